@@ -1,0 +1,94 @@
+"""``contensou-sym``: the command line.
+
+Each subcommand is a thin shell around one function of the module that owns the work; the
+modules are imported only when their subcommand runs, so ``contensou-sym --help`` is instant.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+
+def _verify(args: argparse.Namespace) -> int:
+    from .verify import run
+
+    return run(pattern=args.only, json_path=args.json)
+
+
+def _report(args: argparse.Namespace) -> int:
+    from .report import run
+
+    return run(out_dir=args.out)
+
+
+def _regenerate(args: argparse.Namespace) -> int:
+    from .codegen import regenerate
+
+    return regenerate(check=args.check)
+
+
+def _bench(args: argparse.Namespace) -> int:
+    return importlib.import_module("contensou_sym.bench").main(args)
+
+
+def _simulate(args: argparse.Namespace) -> int:
+    return importlib.import_module("contensou_sym.simulate").main(args)
+
+
+def _plot(args: argparse.Namespace) -> int:
+    return importlib.import_module("contensou_sym.plots").main(args)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="contensou-sym",
+        description="Derive, verify and generate numeric code for the Contensou-Zhuravlev "
+        "model of combined dry friction (Zhuravlev 1999).",
+    )
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    s = sub.add_parser("verify", help="run every check of the paper's formulas; exit 1 if any fails")
+    s.add_argument("--only", metavar="PATTERN", help="run only checks whose name or equation matches")
+    s.add_argument("--json", metavar="PATH", help="also write the records as JSON")
+    s.set_defaults(func=_verify)
+
+    s = sub.add_parser("report", help="run the derivation scripts and write derivations/report/")
+    s.add_argument("--out", default="derivations/report", metavar="DIR", help="output folder")
+    s.set_defaults(func=_report)
+
+    s = sub.add_parser("regenerate", help="rewrite the generated numeric code from the derivation")
+    s.add_argument("--check", action="store_true",
+                   help="do not write; exit 1 with a diff if the committed code is stale")
+    s.set_defaults(func=_regenerate)
+
+    # --- bench (issue 3 / 4) ---
+    s = sub.add_parser("bench", help="speed and accuracy of every method, with charts")
+    s.add_argument("--quick", action="store_true", help="fewer points and rounds")
+    s.add_argument("--out", default="benchmarks/out", metavar="DIR", help="where tables and charts go")
+    s.set_defaults(func=_bench)
+
+    # --- simulate (issue 5) ---
+    s = sub.add_parser("simulate", help="the rolling sphere: slip time and plot of u, v against τ")
+    s.add_argument("--mu", type=float, default=0.05, help="μ = ε/R")
+    s.add_argument("--u0", type=float, default=1.0, help="initial R ω_z")
+    s.add_argument("--v0", type=float, default=1.0, help="initial slip speed")
+    s.add_argument("--law", choices=("pade", "exact"), default="pade", help="friction law")
+    s.add_argument("--out", default="simulate.png", metavar="PNG", help="plot file")
+    s.set_defaults(func=_simulate)
+
+    # --- plot ---
+    s = sub.add_parser("plot", help="figures of the paper (Fig. 2, Fig. 4) from the derived results")
+    s.add_argument("--out", default="figures", metavar="DIR", help="output folder")
+    s.set_defaults(func=_plot)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    return int(args.func(args) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

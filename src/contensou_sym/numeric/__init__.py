@@ -1,0 +1,13 @@
+"""Fast float64 evaluators of the derived results (NumPy only; SymPy is never imported here).
+
+Functions accept scalars or arrays (broadcasting), return float64, and raise ``ValueError``
+naming the argument for input outside the domain of the law.
+"""
+
+# --- friction law (issue 3) ---
+
+# --- rational laws and law(tol) (issue 4) ---
+
+# --- the rolling sphere (issue 5) ---
+
+# --- small-μ asymptotics (issue 6) ---

@@ -1,0 +1,147 @@
+"""The registry of checks run by ``contensou-sym verify``.
+
+A check is a small function in one of the modules of :mod:`contensou_sym.checks` (one module per
+part of the paper), registered with :func:`check`, that returns a :class:`Record`
+(or a ``(status, detail)`` pair that :func:`run` turns into one).  Status is one of
+
+* ``"confirmed"``  the paper's claim (or the package's own claim) holds exactly;
+* ``"corrected"``  the check passed, but what holds differs from what the paper prints;
+* ``"failed"``     the claim does not hold: ``contensou-sym verify`` exits 1.
+
+Checks raise nothing on purpose; an exception inside a check is recorded as ``failed`` with the
+traceback's last line, so one broken derivation does not hide the others.  The tests call the
+same checks (``tests/test_verify.py``).
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import json
+import sys
+import time
+import traceback
+from dataclasses import asdict, dataclass, field
+from typing import Callable, Iterable
+
+STATUSES = ("confirmed", "corrected", "failed")
+
+
+@dataclass
+class Record:
+    """Result of one check: what was checked, against which equation, and how it came out."""
+
+    name: str
+    equation: str
+    status: str
+    detail: str = ""
+    seconds: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.status not in STATUSES:
+            raise ValueError(f"status must be one of {STATUSES}, got {self.status!r}")
+
+
+@dataclass
+class Check:
+    name: str
+    equation: str
+    func: Callable[[], tuple[str, str]]
+    section: str = field(default="")
+
+
+REGISTRY: list[Check] = []
+
+
+def check(name: str, equation: str, section: str = "") -> Callable:
+    """Register ``func() -> (status, detail)`` as the check ``name`` of paper equation ``equation``."""
+
+    def register(func: Callable[[], tuple[str, str]]) -> Callable[[], tuple[str, str]]:
+        if any(c.name == name for c in REGISTRY):
+            raise ValueError(f"duplicate check name {name!r}")
+        REGISTRY.append(Check(name, equation, func, section))
+        return func
+
+    return register
+
+
+def passed(condition: bool, detail: str, *, printed_differs: bool = False) -> tuple[str, str]:
+    """(status, detail): confirmed/corrected when ``condition`` holds, failed otherwise."""
+    if not condition:
+        return "failed", detail
+    return ("corrected" if printed_differs else "confirmed"), detail
+
+
+def run_one(c: Check) -> Record:
+    """Run one check, timing it and turning an exception into a failed record."""
+    t0 = time.perf_counter()
+    try:
+        status, detail = c.func()
+    except Exception as exc:  # noqa: BLE001 - a check must not take the others down
+        last = traceback.format_exception_only(type(exc), exc)[-1].strip()
+        status, detail = "failed", f"raised {last}"
+    return Record(c.name, c.equation, status, detail, time.perf_counter() - t0)
+
+
+def load_checks() -> list[Check]:
+    """Import the modules whose checks are registered here and return the registry."""
+    import importlib
+    import pkgutil
+
+    from . import checks
+
+    for mod in sorted(m.name for m in pkgutil.iter_modules(checks.__path__)):
+        importlib.import_module(f"{checks.__name__}.{mod}")  # registers its checks
+    return REGISTRY
+
+
+def select(checks: Iterable[Check], pattern: str | None) -> list[Check]:
+    """Checks whose name or equation matches the glob ``pattern`` (substring if no wildcard)."""
+    checks = list(checks)
+    if not pattern:
+        return checks
+    if not any(ch in pattern for ch in "*?["):
+        pattern = f"*{pattern}*"
+    return [c for c in checks if fnmatch.fnmatch(c.name, pattern) or fnmatch.fnmatch(c.equation, pattern)]
+
+
+def run(pattern: str | None = None, json_path: str | None = None, stream=sys.stdout) -> int:
+    """Run the selected checks with live progress, print the table, return the exit code."""
+    t_start = time.perf_counter()
+    chosen = select(load_checks(), pattern)
+    if not chosen:
+        print(f"no check matches {pattern!r}", file=stream)
+        return 2
+    records: list[Record] = []
+    n = len(chosen)
+    for i, c in enumerate(chosen, 1):
+        print(f"[{i:>2}/{n}] {c.name:<44s} ...", end="", file=stream, flush=True)
+        rec = run_one(c)
+        records.append(rec)
+        elapsed = time.perf_counter() - t_start
+        print(f"\r[{i:>2}/{n}] {c.name:<44s} {rec.status:<9s} {rec.seconds:6.2f} s  (total {elapsed:6.1f} s)",
+              file=stream, flush=True)
+    print(file=stream)
+    print(format_table(records), file=stream)
+    total = time.perf_counter() - t_start
+    slow = sorted(records, key=lambda r: -r.seconds)[:3]
+    print(f"\n{len(records)} checks in {total:.1f} s; slowest: "
+          + ", ".join(f"{r.name} {r.seconds:.1f} s" for r in slow), file=stream)
+    counts = {s: sum(r.status == s for r in records) for s in STATUSES}
+    print("  ".join(f"{s}: {counts[s]}" for s in STATUSES), file=stream)
+    if json_path:
+        with open(json_path, "w", encoding="utf-8") as fh:
+            json.dump([asdict(r) for r in records], fh, indent=2)
+    return 1 if counts["failed"] else 0
+
+
+def format_table(records: list[Record]) -> str:
+    """A plain-text table: equation, check, status, seconds, detail."""
+    rows = [("equation", "check", "status", "s", "detail")]
+    rows += [(r.equation, r.name, r.status, f"{r.seconds:.2f}", r.detail) for r in records]
+    w = [max(len(row[i]) for row in rows) for i in range(4)]
+    lines = []
+    for j, row in enumerate(rows):
+        lines.append("  ".join(row[i].ljust(w[i]) for i in range(4)) + "  " + row[4])
+        if j == 0:
+            lines.append("  ".join("-" * w[i] for i in range(4)) + "  " + "-" * 6)
+    return "\n".join(lines)
