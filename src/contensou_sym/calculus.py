@@ -16,8 +16,10 @@ class DerivationError(RuntimeError):
 
 
 def is_zero(expr: sp.Expr) -> bool:
-    """True when ``expr`` simplifies to exactly 0 (``simplify(expr) == 0``)."""
+    """True when ``expr`` simplifies to exactly 0 (``simplify(expr) == 0``); matrices elementwise."""
     expr = sp.sympify(expr)
+    if isinstance(expr, sp.MatrixBase):
+        return all(is_zero(e) for e in expr)
     if expr == 0:
         return True
     return sp.simplify(expr) == 0 or sp.simplify(sp.expand_trig(sp.expand(expr))) == 0

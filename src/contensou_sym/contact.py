@@ -41,13 +41,18 @@ __all__ = [
     "chord_ends",
     "theta_star",
     "Q",
+    "force_per_area",
+    "normal_load",
     "force_density",
+    "transverse_force_density",
     "moment_density",
     "moment_about_ic_density",
     "theta_integral",
     "force",
     "moment",
     "moment_about_ic",
+    "transverse_force",
+    "branches",
     "QUANTITIES",
     "quantity",
 ]
@@ -137,13 +142,26 @@ def _per_area(component: sp.Expr) -> sp.Expr:
     return _polar(component) * eps**2 / (N * f)
 
 
+def force_per_area() -> sp.Expr:
+    """Integrand of (1.1): the component of dF/dA opposite to the slip of C, f σ cos θ, in (θ, q)."""
+    return _polar(-elementary_force()[1])
+
+
+def normal_load() -> sp.Expr:
+    """∬ σ dA over the contact circle, in polar coordinates about C: equals N (Hertz normalisation)."""
+    r = sp.Symbol("r", positive=True)
+    sigma = hertz_pressure().subs(rho, r)
+    radial = definite_integral(sigma * r, r, 0, eps)
+    return sp.simplify(2 * sp.pi * radial)
+
+
 def force_density() -> sp.Expr:
     """θ-integrand of F/(Nf): (3/2π) cos θ · Q_1(θ, k)  (the printed (1.2) omits the cos θ).
 
     Derived from the component of the elementary force opposite to the slip of C (−y):
     −dF_y/dA = f σ cos θ, times the area element q dq dθ.
     """
-    fy = _per_area(-elementary_force()[1])
+    fy = force_per_area() * eps**2 / (N * f)
     sqrt_rad = sp.sqrt(radicand())
     weight = sp.simplify(fy / sqrt_rad)  # (3/2π) cos θ
     if weight.has(q):

@@ -20,6 +20,7 @@ from typing import Callable
 
 import sympy as sp
 
+from . import symbols as _s
 from .calculus import is_zero
 
 ERRATA_STATUSES = ("confirmed", "corrected", "reconstructed")
@@ -64,7 +65,129 @@ def errata() -> list[Erratum]:
 
 
 # =================================================================== section 1 (issue 2) =====
-# (filled below)
+# Symbols of the printed formulas are the package's own (one symbol table); θ* is asin(1/k).
+
+def _theta_star():
+    return sp.asin(1 / _s.k)
+
+
+def printed_hertz_pressure() -> sp.Expr:
+    """Section 1: σ = 3N/(2πε²) · sqrt(1 − ρ²/ε²)."""
+    return 3 * _s.N / (2 * sp.pi * _s.eps**2) * sp.sqrt(1 - _s.rho**2 / _s.eps**2)
+
+
+def printed_force_per_area() -> sp.Expr:
+    """(1.1): F_f = f ∬ σ cos θ dx dy — the integrand f σ cos θ, σ at the point (θ, q)."""
+    sigma = printed_hertz_pressure().subs(_s.rho, _s.eps * sp.sqrt(_s.q**2 + _s.k**2 - 2 * _s.q * _s.k * sp.cos(_s.theta)))
+    return _s.f * sigma * sp.cos(_s.theta)
+
+
+def printed_radicand() -> sp.Expr:
+    """(1.2): the radicand of Q_n, −q² + 2qk cos θ + 1 − k²."""
+    return -_s.q**2 + 2 * _s.q * _s.k * sp.cos(_s.theta) + 1 - _s.k**2
+
+
+def printed_chord_ends() -> tuple[sp.Expr, sp.Expr]:
+    """(1.2): q± = k cos θ ± sqrt(1 − k² sin²θ)."""
+    r = sp.sqrt(1 - _s.k**2 * sp.sin(_s.theta) ** 2)
+    return _s.k * sp.cos(_s.theta) - r, _s.k * sp.cos(_s.theta) + r
+
+
+def printed_force_theta_integrand() -> dict[str, sp.Expr]:
+    """(1.2) and the formula after it: F/(Nf) = (3/π)∫_0^{θ*} Q_1 dθ (k > 1), (3/2π)∫_0^π Q_1 dθ (k ≤ 1).
+
+    Returned as the θ-integrand over θ ∈ [0, π] (k ≤ 1) and over θ ∈ [0, θ*] (k > 1); Q_1 is
+    the package's derived Q_1 — the printed integrands have no cos θ.
+    """
+    from . import contact
+
+    return {"k<=1": 3 / (2 * sp.pi) * contact.Q(1), "k>1": 3 / sp.pi * contact.Q(1)}
+
+
+def printed_force() -> tuple[sp.Expr, sp.Expr]:
+    """(1.3): F/(Nf) = (3/32)πk(4 − k²) for k ≤ 1; (3/64k)[4k²(4 − k²)θ* + 4(k² + 2)sqrt(k² − 1)] for k > 1."""
+    k = _s.k
+    return (sp.Rational(3, 32) * sp.pi * k * (4 - k**2),
+            sp.Rational(3, 64) / k * (4 * k**2 * (4 - k**2) * _theta_star() + 4 * (k**2 + 2) * sp.sqrt(k**2 - 1)))
+
+
+def printed_moment_about_ic_theta_integrand() -> dict[str, sp.Expr]:
+    """M_h/(Nfε) = (3/2π) × {∫_0^π Q_2 dθ, k ≤ 1;  2∫_0^{θ*} Q_2 dθ, k > 1} (reconstructed).
+
+    The OCR text reads "2π ∫_0^0 Q_2(θ,k)dθ, k ≤ 1 / 2θ_0^* Q_2(q,k)dθ, 2 > 1"; the reading
+    here is the one consistent with Q_2 taken over the whole chord [q−, q+].
+    """
+    from . import contact
+
+    return {"k<=1": 3 / (2 * sp.pi) * contact.Q(2), "k>1": 2 * 3 / (2 * sp.pi) * contact.Q(2)}
+
+
+def printed_moment() -> tuple[sp.Expr, sp.Expr]:
+    """(1.5), printed as "M_f°": (3/128) × {π(8 − 8k² + 3k⁴); 2[(8 − 8k² + 3k⁴)θ* + 3(2 − k²)sqrt(k² − 1)]}.
+
+    The printed k > 1 line lacks the closing bracket; it is closed at the end of the line.
+    """
+    k = _s.k
+    c = 8 - 8 * k**2 + 3 * k**4
+    return (sp.Rational(3, 128) * sp.pi * c,
+            sp.Rational(3, 128) * 2 * (c * _theta_star() + 3 * (2 - k**2) * sp.sqrt(k**2 - 1)))
+
+
+def _branchwise(equation: str, printed: tuple, derived: tuple, note_if_differs: str,
+                note_if_same: str = "") -> list[Erratum]:
+    labels = ("k <= 1", "k > 1")
+    return [compare(f"{equation} {lab}", p, d, note_if_differs, note_if_same)
+            for lab, p, d in zip(labels, printed, derived)]
+
+
+@section
+def _section1() -> list[Erratum]:
+    from . import contact
+
+    out = [compare("sigma (section 1)", printed_hertz_pressure(), contact.hertz_pressure(),
+                   "printed Hertz pressure differs from the model",
+                   "the model's input; normalised: the integral of sigma over the disk is N"),
+           compare("(1.1)", printed_force_per_area(), contact.force_per_area(),
+                   "printed integrand of (1.1) differs from Coulomb's elementary force",
+                   "f sigma cos(theta): the projection of the Coulomb element on the slip of C"),
+           compare("(1.2) radicand", printed_radicand(), contact.radicand(),
+                   "printed radicand differs from 1 - rho^2/eps^2 in (theta, q)"),
+           compare("(1.2) q_pm", sp.Matrix(printed_chord_ends()), sp.Matrix(contact.chord_ends()),
+                   "printed chord ends differ"),
+           compare("(1.2) sin theta*", 1 / _s.k, sp.sin(contact.theta_star()),
+                   "printed sin theta* differs", "sin theta* = eps/h = eps*omega/v = 1/k")]
+    pf = printed_force_theta_integrand()
+    out.append(compare("(1.2) F integrand k > 1", pf["k>1"], 2 * contact.force_density(),
+                       "the printed integrand (3Nf/pi) Q_1 lacks the factor cos(theta): the element's "
+                       "force projects on the slip of C with cos(theta); F/(Nf) = (3/pi) int_0^theta* "
+                       "cos(theta) Q_1 dtheta. (1.3) is right, so the omission is in the print only"))
+    out.append(compare("(1.2') F integrand k <= 1", pf["k<=1"], contact.force_density(),
+                       "the printed integrand (3Nf/2pi) Q_1 lacks the factor cos(theta); "
+                       "F/(Nf) = (3/2pi) int_0^pi cos(theta) Q_1 dtheta"))
+    out += _branchwise("(1.3)", printed_force(), contact.branches("force"),
+                       "printed (1.3) differs from the derived force")
+    pm = printed_moment_about_ic_theta_integrand()
+    for lab, key, dens in (("k <= 1", "k<=1", contact.moment_about_ic_density()),
+                           ("k > 1", "k>1", 2 * contact.moment_about_ic_density())):
+        e = compare(f"M_h integrals {lab}", pm[key], dens, "reconstructed M_h integrand differs")
+        out.append(Erratum(e.equation, "reconstructed" if e.status == "confirmed" else "corrected",
+                           e.printed, e.derived,
+                           "OCR garbled ('2 pi int_0^0 Q_2 dtheta ... 2 theta_0^* Q_2(q,k) dtheta, 2 > 1'); "
+                           "read as (3Nf eps/2pi){int_0^pi Q_2 dtheta, k<=1; 2 int_0^theta* Q_2 dtheta, k>1}, "
+                           "which the derivation confirms" + ("" if e.status == "confirmed" else "; DIFFERS")))
+    M_in, M_out = contact.branches("moment")
+    Mh_in, Mh_out = contact.branches("moment_about_ic")
+    F_in, F_out = contact.branches("force")
+    out.append(compare("M_f = M_f^h - h F_f", sp.Matrix([Mh_in - _s.k * F_in, Mh_out - _s.k * F_out]),
+                       sp.Matrix([M_in, M_out]), "the transfer of the moment from I to C fails",
+                       "moment about C = moment about I - h F (h = k eps), both branches"))
+    out += _branchwise("(1.5)", printed_moment(), (M_in, M_out),
+                       "printed (1.5) differs from the derived moment about the contact centre",
+                       "(1.5) is M_f, the moment about the contact CENTRE (not M_f^h about the "
+                       "instantaneous centre, which is larger by k F); the k > 1 line lacks its "
+                       "closing bracket in the print")
+    return out
+
 
 # =================================================================== section 1, Padé verdicts (issue 4) ===
 

@@ -6,6 +6,7 @@ part of the paper), registered with :func:`check`, that returns a :class:`Record
 
 * ``"confirmed"``  the paper's claim (or the package's own claim) holds exactly;
 * ``"corrected"``  the check passed, but what holds differs from what the paper prints;
+* ``"reconstructed"`` the printed (OCR) text is unreadable; the reading given is confirmed;
 * ``"failed"``     the claim does not hold: ``contensou-sym verify`` exits 1.
 
 Checks raise nothing on purpose; an exception inside a check is recorded as ``failed`` with the
@@ -23,7 +24,7 @@ import traceback
 from dataclasses import asdict, dataclass, field
 from typing import Callable, Iterable
 
-STATUSES = ("confirmed", "corrected", "failed")
+STATUSES = ("confirmed", "corrected", "reconstructed", "failed")
 
 
 @dataclass
@@ -71,15 +72,23 @@ def passed(condition: bool, detail: str, *, printed_differs: bool = False) -> tu
     return ("corrected" if printed_differs else "confirmed"), detail
 
 
-def run_one(c: Check) -> Record:
-    """Run one check, timing it and turning an exception into a failed record."""
+def run_one(c: Check) -> list[Record]:
+    """Run one check, timing it and turning an exception into a failed record.
+
+    A check returns ``(status, detail)``, or a list of ``(name, equation, status, detail)`` when
+    it checks several equations at once (e.g. every printed formula of a section).
+    """
     t0 = time.perf_counter()
     try:
-        status, detail = c.func()
+        out = c.func()
+        rows = [(c.name, c.equation, *out)] if isinstance(out, tuple) else list(out)
+        if not rows:
+            rows = [(c.name, c.equation, "failed", "the check returned no result")]
     except Exception as exc:  # noqa: BLE001 - a check must not take the others down
         last = traceback.format_exception_only(type(exc), exc)[-1].strip()
-        status, detail = "failed", f"raised {last}"
-    return Record(c.name, c.equation, status, detail, time.perf_counter() - t0)
+        rows = [(c.name, c.equation, "failed", f"raised {last}")]
+    dt = (time.perf_counter() - t0) / len(rows)
+    return [Record(name, eq, status, detail, dt) for name, eq, status, detail in rows]
 
 
 def load_checks() -> list[Check]:
@@ -104,8 +113,9 @@ def select(checks: Iterable[Check], pattern: str | None) -> list[Check]:
     return [c for c in checks if fnmatch.fnmatch(c.name, pattern) or fnmatch.fnmatch(c.equation, pattern)]
 
 
-def run(pattern: str | None = None, json_path: str | None = None, stream=sys.stdout) -> int:
+def run(pattern: str | None = None, json_path: str | None = None, stream=None) -> int:
     """Run the selected checks with live progress, print the table, return the exit code."""
+    stream = sys.stdout if stream is None else stream
     t_start = time.perf_counter()
     chosen = select(load_checks(), pattern)
     if not chosen:
@@ -113,12 +123,17 @@ def run(pattern: str | None = None, json_path: str | None = None, stream=sys.std
         return 2
     records: list[Record] = []
     n = len(chosen)
+    live = getattr(stream, "isatty", lambda: False)()
     for i, c in enumerate(chosen, 1):
-        print(f"[{i:>2}/{n}] {c.name:<44s} ...", end="", file=stream, flush=True)
-        rec = run_one(c)
-        records.append(rec)
+        if live:
+            print(f"[{i:>2}/{n}] {c.name:<44s} ...", end="", file=stream, flush=True)
+        recs = run_one(c)
+        records.extend(recs)
         elapsed = time.perf_counter() - t_start
-        print(f"\r[{i:>2}/{n}] {c.name:<44s} {rec.status:<9s} {rec.seconds:6.2f} s  (total {elapsed:6.1f} s)",
+        worst = "failed" if any(r.status == "failed" for r in recs) else recs[0].status
+        label = worst if len(recs) == 1 else f"{worst} ({len(recs)} records)"
+        seconds = sum(r.seconds for r in recs)
+        print(f"{chr(13) if live else ''}[{i:>2}/{n}] {c.name:<44s} {label:<13s} {seconds:6.2f} s  (total {elapsed:6.1f} s)",
               file=stream, flush=True)
     print(file=stream)
     print(format_table(records), file=stream)
