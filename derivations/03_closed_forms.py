@@ -1,0 +1,29 @@
+# %% [markdown]
+# # 3. The closed forms F(k), M(k), M_h(k) (eqs. 1.3, 1.5)
+#
+# For k ≤ 1 the instantaneous centre lies in the contact and θ runs over [0, π] (each chord through
+# I once); for k > 1 the contact is seen from I under the angle 2θ*, sin θ* = 1/k.  Each
+# θ-integral is elementary.
+
+# %%
+import sympy as sp
+
+from contensou_sym import contact, paper
+from contensou_sym.symbols import k
+
+for name, label in (("force", "F/(Nf)"), ("moment", "M/(Nf\\varepsilon)"),
+                    ("moment_about_ic", "M_h/(Nf\\varepsilon)")):
+    inner, outer = contact.branches(name)
+    print(f"{label} = {sp.latex(sp.factor(inner))}  (k \\le 1)")
+    print(f"{' ' * len(label)}   {sp.latex(outer)}  (k > 1)")
+
+# %% [markdown]
+# Compared with the paper: (1.3) is confirmed; (1.5) is the moment about the contact centre,
+# M = M_h − hF.
+
+# %%
+for e in paper.errata():
+    if e.equation.startswith(("(1.3)", "(1.5)", "M_")):
+        print(f"{e.equation:24s} {e.status:13s} {e.note}")
+print("F(1) =", sp.latex(contact.branches('force')[0].subs(k, 1)),
+      "  M(1) =", sp.latex(contact.branches('moment')[0].subs(k, 1)))
