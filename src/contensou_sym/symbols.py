@@ -47,3 +47,8 @@ rho = sp.Symbol("rho", nonnegative=True)
 x, y = sp.symbols("x y", real=True)
 
 # --- section 2: the sphere (added by sphere.py / similarity.py) -------------------------------
+
+# --- section 1: expansions of analysis.py (issue 2) -------------------------------------------
+e_k1 = sp.Symbol("e", positive=True)                  # k = 1 + e², e = sqrt(k − 1): Puiseux variable at k = 1+
+w_inf = sp.Symbol("w", positive=True)                 # w = 1/k: expansion variable at k = ∞
+j_index = sp.Symbol("j", integer=True, nonnegative=True)  # index of a general term of a series
