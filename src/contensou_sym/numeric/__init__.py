@@ -5,6 +5,18 @@ naming the argument for input outside the domain of the law.
 """
 
 # --- friction law (issue 3) ---
+from .friction import (  # noqa: E402
+    backend,
+    contact_friction,
+    force,
+    force_pade,
+    friction,
+    moment,
+    moment_about_ic,
+    moment_pade,
+)
+from ._validate import as_float_array  # noqa: E402
+# --- end friction law (issue 3) ---
 
 # --- rational laws and law(tol) (issue 4) ---
 

@@ -1,0 +1,723 @@
+"""Numeric code generated from the derivation: stable rewrites, error bounds, printers.
+
+The closed forms of :mod:`contensou_sym.contact` are exact but not good float64 code: the k > 1
+branch A(k)·asin(1/k) + B(k)·sqrt(k² − 1) cancels catastrophically for large k (F loses about
+2·log10 k digits, M about 4·log10 k), ``asin(1/k)`` is ill-conditioned just above k = 1, and
+``k**2`` overflows.  This module rewrites each branch into forms that are stable on their own
+range, *checks every rewrite symbolically against the derived expression*, derives the series
+truncation orders from a rigorous bound on the tail, and prints the result with SymPy's code
+printers (the ``math`` printer for scalar kernels that numba compiles, the NumPy printer for
+the array fallback) into ``numeric/_generated.py``.
+
+Pieces of each quantity Q ∈ {F, M, M_h} (k = h/ε):
+
+* ``k ≤ 1``: the polynomial branch, written as ``c · k^j · E(v)`` with E in Horner form in the
+  variable v ∈ {k², 1 − k² = (1 − k)(1 + k)} whose Horner evaluation has the smallest
+  condition number on [0, 1];
+* ``1 < k ≤ k_c``: the closed form ``A(k)·θ* + B(k)·S`` with ``S = sqrt((k − 1)(k + 1))`` and
+  ``θ* = atan2(1, S)`` (= asin(1/k), but well conditioned at k → 1).  ``k_c`` is the first root
+  > 1 of A or B, so on this piece both terms are ≥ 0 and nothing cancels;
+* ``k > k_c``: the convergent series ``Q = k^p Σ c_n z^n`` in ``z = 1/k²`` (derived from the
+  general terms of the series of asin and sqrt, checked coefficient by coefficient against
+  ``sympy.series`` of the closed form), cut in segments of k; on each segment the order N is the
+  least for which the tail bound ``|c_N| z^N / (1 − z)`` (valid because |c_{n+1}/c_n| ≤ 1 for
+  n ≥ N, proved on the rational ratio) is below 2⁻⁵⁶ of a lower bound of |Σ c_n z^n|.
+
+``regenerate(check)`` rewrites (or, with ``check``, compares) every registered target.
+"""
+
+from __future__ import annotations
+
+import difflib
+import sys
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import lru_cache
+from pathlib import Path
+from typing import Callable
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.pycode import PythonCodePrinter
+
+from . import contact, pade
+from .calculus import is_zero
+from .symbols import k
+
+__all__ = [
+    "TARGETS",
+    "register",
+    "regenerate",
+    "inner_form",
+    "near_form",
+    "large_k_series",
+    "series_segments",
+    "tail_bound",
+    "pieces",
+    "build_friction_module",
+]
+
+PACKAGE_DIR = Path(__file__).resolve().parent
+TAIL_TOL = sp.Rational(1, 2**56)  # series truncation: tail ≤ 2⁻⁵⁶ |value| (1/8 ulp)
+# k at which the segments of the large-k series start (after k_c); beyond the last, one term.
+SEGMENT_KS = (2, 3, 4, 6, 8, 12, 16, 32, 64, 128, 2**10, 2**14, 2**20, 2**27)
+
+s = sp.Symbol("s", positive=True)  # 1/k
+z = sp.Symbol("z", positive=True)  # 1/k²
+n = sp.Symbol("n", integer=True, nonnegative=True)
+x = sp.Symbol("x", nonnegative=True)  # k² (or 1 − k²): the Horner variable of a polynomial piece
+S = sp.Symbol("S", nonnegative=True)  # sqrt((k − 1)(k + 1))
+T = sp.Symbol("T", positive=True)  # θ* = atan2(1, S)
+km1 = sp.Symbol("km1", real=True)  # the variable named w below: (1 − k)(1 + k) or (k − 1)(k + 1)
+
+
+class RewriteError(RuntimeError):
+    """A stable rewrite failed its symbolic check against the derived expression."""
+
+
+# ============================================================ polynomial pieces =================
+
+@dataclass(frozen=True)
+class PolyForm:
+    """c · k^j · E(v) with E a polynomial with integer coefficients in the variable v(k)."""
+
+    const: sp.Expr
+    j: int
+    var: str  # "k2" (v = k²), "w_in" (v = (1 − k)(1 + k)), "w_out" (v = (k − 1)(k + 1))
+    coeffs: tuple[int, ...]  # E(v) = Σ coeffs[i] v^i
+    cond: float  # max over the range of Σ|e_i| |v|^i, over max |E(v)|
+
+    def expr(self) -> sp.Expr:
+        """The form as a SymPy expression in k (for the symbolic check)."""
+        v = VARIABLES[self.var]
+        return self.const * k**self.j * sum(c * v**i for i, c in enumerate(self.coeffs))
+
+    def horner(self, v: sp.Symbol) -> sp.Expr:
+        """E in Horner form in the symbol ``v``."""
+        return sp.horner(sum(c * v**i for i, c in enumerate(self.coeffs)), wrt=v)
+
+
+VARIABLES = {"k2": k**2, "w_in": (1 - k) * (1 + k), "w_out": (k - 1) * (k + 1)}
+
+
+def _poly_form(expr: sp.Expr, lo: sp.Expr, hi: sp.Expr, variables: tuple[str, ...]) -> PolyForm:
+    """Write a Laurent polynomial c k^j E(k²) in the best-conditioned variable on [lo, hi]."""
+    expr = sp.expand(expr)
+    num, den = sp.fraction(sp.together(expr))
+    j = -int(sp.degree(den, k)) if den.has(k) else 0
+    if den.has(k) and sp.expand(den - sp.LC(sp.Poly(den, k)) * k ** (-j)) != 0:
+        raise RewriteError(f"not a Laurent polynomial: {expr}")
+    P = sp.Poly(sp.expand(expr * k ** (-j)), k)
+    low = min(m[0] for m in P.monoms())
+    j += low
+    P = sp.Poly(sp.expand(expr * k ** (-j)), k)
+    if any(m[0] % 2 for m in P.monoms()):
+        raise RewriteError(f"{expr} is not k^j times a polynomial in k²")
+    best = None
+    flo, fhi = float(lo), float(hi)
+    samples = [flo + (fhi - flo) * i / 64 for i in range(65)]
+    for name in variables:
+        v = VARIABLES[name]
+        # E(k²) in terms of v: v = k² (+ shift) is linear in k²
+        Ek2 = sp.Poly(P.as_expr().subs(k, sp.sqrt(x)), x).as_expr()
+        shift = sp.expand(v).coeff(k, 0)  # v = sign·k² + shift
+        sign = sp.expand(v).coeff(k, 2)
+        Ev = sp.Poly(sp.expand(Ek2.subs(x, (x - shift) / sign)), x)
+        lead = Ev.all_coeffs()[-1] if Ev.all_coeffs()[-1] != 0 else Ev.LC()
+        ratios = [sp.nsimplify(c / lead) for c in reversed(Ev.all_coeffs())]
+        if not all(r.is_Rational for r in ratios):
+            raise RewriteError(f"coefficients of {expr} are not rational multiples of one constant")
+        fr = [Fraction(int(r.p), int(r.q)) for r in ratios]
+        den_l = 1
+        for f_ in fr:
+            den_l = den_l * f_.denominator // _gcd(den_l, f_.denominator)
+        ints = [int(f_ * den_l) for f_ in fr]
+        g = 0
+        for c in ints:
+            g = _gcd(g, abs(c))
+        ints = [c // g for c in ints]
+        const = sp.nsimplify(lead * g / den_l)
+        # Σ|e_i||v|^i over max|E|: the Horner rounding error relative to the size of the term
+        # (an E that vanishes at an end of the range, as A does at k_c, stays finite); floats
+        # suffice for choosing, the rewrite itself is checked exactly below
+        vf = sp.lambdify(k, v, "math")
+        vals = [vf(kk) for kk in samples]
+        absv = max(sum(abs(c) * abs(vv) ** i for i, c in enumerate(ints)) for vv in vals)
+        top = max(abs(sum(c * vv**i for i, c in enumerate(ints))) for vv in vals)
+        cond = float(absv / top)
+        form = PolyForm(const, j, name, tuple(ints), cond)
+        if not is_zero(form.expr() - expr):
+            raise RewriteError(f"rewrite of {expr} in {name} is not equal to it")
+        if best is None or form.cond < best.cond - 1e-12:
+            best = form
+    return best
+
+
+def _gcd(a: int, b: int) -> int:
+    while b:
+        a, b = b, a % b
+    return abs(a)
+
+
+@lru_cache(maxsize=None)
+def inner_form(name: str) -> PolyForm:
+    """The k ≤ 1 branch of ``name`` as c · k^j · E(v), v ∈ {k², 1 − k²}, checked equal to it."""
+    inner, _ = contact.branches(name)
+    return _poly_form(inner, sp.Integer(0), sp.Integer(1), ("k2", "w_in"))
+
+
+# ============================================================ near k = 1 (k > 1) ===============
+
+@dataclass(frozen=True)
+class NearForm:
+    """A(k)·θ* + B(k)·S on (1, k_c], with A, B as PolyForms; both ≥ 0 there."""
+
+    A: PolyForm
+    B: PolyForm
+    k_c: sp.Expr  # first root > 1 of A·B
+
+
+def _split_out(name: str) -> tuple[sp.Expr, sp.Expr]:
+    """(A, B) with the k > 1 branch = A(k)·asin(1/k) + B(k)·sqrt(k² − 1), A, B rational in k."""
+    _, out = contact.branches(name)
+    e = sp.expand(out)
+    parts = sp.collect(e, [sp.asin(1 / k), sp.sqrt(k**2 - 1)], evaluate=False)
+    A = parts.pop(sp.asin(1 / k), sp.Integer(0))
+    B = parts.pop(sp.sqrt(k**2 - 1), sp.Integer(0))
+    if parts or A.has(sp.asin) or B.has(sp.sqrt) or B.has(sp.asin) or A.has(sp.sqrt):
+        raise RewriteError(f"k > 1 branch of {name} is not A asin(1/k) + B sqrt(k²−1): {out}")
+    if not is_zero(A * sp.asin(1 / k) + B * sp.sqrt(k**2 - 1) - out):
+        raise RewriteError(f"split of {name} does not add up")
+    return sp.factor(A), sp.factor(B)
+
+
+def theta_star_rewrite_holds() -> bool:
+    """atan2(1, sqrt((k−1)(k+1))) = asin(1/k) for k > 1: equal derivatives and equal at k = 2."""
+    lhs = sp.atan(1 / sp.sqrt((k - 1) * (k + 1)))  # atan2(1, S) = atan(1/S) for S > 0
+    rhs = contact.theta_star()
+    same_slope = is_zero(sp.diff(lhs, k) - sp.diff(rhs, k))
+    return same_slope and is_zero(lhs.subs(k, 2) - rhs.subs(k, 2))
+
+
+@lru_cache(maxsize=None)
+def near_form(name: str) -> NearForm:
+    """The k > 1 branch as A·θ* + B·S on (1, k_c], k_c the first root > 1 of A or B."""
+    A, B = _split_out(name)
+    roots = []
+    for expr in (A, B):
+        num = sp.numer(sp.together(expr))
+        roots += [r for r in sp.real_roots(sp.Poly(num, k)) if r > 1]
+    if not roots:
+        raise RewriteError(f"{name}: A and B never change sign for k > 1")
+    k_c = sp.nsimplify(sp.simplify(min(roots)))
+    mid = (1 + k_c) / 2
+    if not (A.subs(k, mid) > 0 and B.subs(k, mid) > 0):
+        raise RewriteError(f"{name}: A, B are not both positive on (1, k_c)")
+    variables = ("k2", "w_out")
+    return NearForm(_poly_form(A, sp.Integer(1), k_c, variables),
+                    _poly_form(B, sp.Integer(1), k_c, variables), k_c)
+
+
+# ============================================================ large k: series in z = 1/k² ======
+
+@dataclass(frozen=True)
+class Series:
+    """Q(k) = k^p Σ_{n≥0} c_n z^n, z = 1/k², with the general term and the proved ratio bound."""
+
+    p: int
+    term: sp.Expr  # c_n as an expression in n (valid for n ≥ n_valid)
+    n_valid: int
+    head: tuple[sp.Rational, ...]  # c_0 .. c_{n_valid + 11} from sympy.series (exact)
+    ratio: sp.Expr  # c_{n+1}/c_n, rational in n
+    n_mono: int  # |ratio(n)| ≤ 1 for every n ≥ n_mono
+
+    def coeff(self, m: int) -> sp.Rational:
+        """c_m: from the checked head, then by the recurrence c_(m+1) = ratio(m) c_m."""
+        return _coeffs(self, m + 1)[m]
+
+
+@lru_cache(maxsize=None)
+def _coeffs(ser: "Series", count: int) -> tuple[sp.Rational, ...]:
+    out = list(ser.head[:count])
+    r = sp.lambdify(n, ser.ratio, "sympy")
+    while len(out) < count:
+        m = len(out) - 1
+        out.append(sp.Rational(r(sp.Integer(m))) * out[m])
+    return tuple(out)
+
+
+def _fps_term(func: sp.Expr, index: sp.Expr) -> sp.Expr:
+    """Coefficient of s**index in the formal power series of func(s) (sympy.fps), index symbolic."""
+    ser = sp.fps(func, s)
+    (var,) = ser.ak.variables
+    return sp.piecewise_fold(ser.ak.formula.subs(var, index))
+
+
+def _laurent_terms(expr: sp.Expr) -> list[tuple[sp.Rational, int]]:
+    out = []
+    for t in sp.Add.make_args(sp.expand(expr)):
+        c, pw = t.as_coeff_exponent(s)
+        if c.has(s) or not pw.is_Integer:
+            raise RewriteError(f"not a Laurent monomial in s: {t}")
+        out.append((c, int(pw)))
+    return out
+
+
+def _positive_for(poly_expr: sp.Expr, n0: int) -> bool:
+    """Sufficient test that a rational function of n is > 0 for all n ≥ n0: after n = n0 + m,
+    numerator and denominator are polynomials in m whose coefficients all have one sign."""
+    m = sp.Symbol("m", nonnegative=True)
+    num, den = sp.fraction(sp.together(poly_expr))
+    ok = []
+    for part in (num, den):
+        cs = sp.Poly(sp.expand(part.subs(n, n0 + m)), m).all_coeffs()
+        cs = [c for c in cs if c != 0]
+        if all(c > 0 for c in cs):
+            ok.append(1)
+        elif all(c < 0 for c in cs):
+            ok.append(-1)
+        else:
+            return False
+    return ok[0] * ok[1] > 0
+
+
+@lru_cache(maxsize=None)
+def large_k_series(name: str) -> Series:
+    """The k > 1 branch of ``name`` as k^p Σ c_n (1/k²)^n, with a proved bound on the ratio.
+
+    With k = 1/s the branch is Σ a_i s^{α_i} asin(s) + Σ b_j s^{β_j} sqrt(1 − s²) (α, β integers);
+    the coefficient of s^m is Σ a_i [s^{m−α_i}] asin + Σ b_j [s^{m−β_j}] sqrt(1 − s²), with the
+    general terms of asin and sqrt from ``sympy.fps``.  Checked against ``sympy.series`` of the
+    closed form for the first 16 coefficients past the point where the general term applies.
+    """
+    A, B = _split_out(name)
+    e_s = sp.expand(A.subs(k, 1 / s) * sp.asin(s) + B.subs(k, 1 / s) * sp.sqrt(1 - s**2) / s)
+    if not is_zero(e_s.subs(s, 1 / k) - contact.branches(name)[1]):
+        raise RewriteError(f"{name}: the form in s = 1/k is not the k > 1 branch")
+    a_terms = _laurent_terms(A.subs(k, 1 / s))
+    b_terms = [(c, pw - 1) for c, pw in _laurent_terms(B.subs(k, 1 / s))]
+    low = min(pw for _, pw in a_terms + b_terms)
+    order = 2 * 14 + 8  # enough for the 12 checked coefficients past n_valid
+    ser = sp.series(e_s, s, 0, order - low + 1).removeO()
+    lead_pow = min(t.as_coeff_exponent(s)[1] for t in sp.Add.make_args(ser))
+    p = -int(lead_pow)  # Q ~ c_0 k^p
+    # coefficient of z^n is that of s^(2n − p)
+    m_of_n = 2 * n - p
+    term = sp.Integer(0)
+    for c, pw in a_terms:
+        term += c * _fps_term(sp.asin(s), m_of_n - pw)
+    for c, pw in b_terms:
+        term += c * _fps_term(sp.sqrt(1 - s**2), m_of_n - pw)
+    n_valid = max(0, max((pw + p + 1) // 2 + 1 for _, pw in a_terms + b_terms))
+    poly = sp.Poly(sp.expand(ser * s**p), s)
+    head = []
+    n_head = n_valid + 12
+    for i in range(n_head):
+        head.append(sp.Rational(poly.coeff_monomial(s ** (2 * i))))
+        if poly.coeff_monomial(s ** (2 * i + 1)) != 0:
+            raise RewriteError(f"{name}: odd power in the series in 1/k")
+    if 2 * n_head - p > order - low:
+        raise RewriteError("series order too low for the coefficient check")
+    t0 = (sp.RisingFactorial(sp.Rational(1, 2), n) / sp.factorial(n))
+    rational = sp.factor(sp.simplify(sp.expand_func((term / t0).rewrite(sp.gamma))))
+    if rational.has(sp.gamma, sp.factorial, sp.RisingFactorial):
+        raise RewriteError(f"{name}: c_n / ((1/2)_n / n!) is not rational in n: {rational}")
+    ratio = sp.factor(sp.simplify((n + sp.Rational(1, 2)) / (n + 1) * rational.subs(n, n + 1) / rational))
+    for i in range(n_valid, n_head):
+        if sp.nsimplify(sp.expand_func(term.subs(n, i))) != head[i]:
+            raise RewriteError(f"{name}: general term disagrees with sympy.series at n = {i}")
+        if i > n_valid and ratio.subs(n, i - 1) * head[i - 1] != head[i]:
+            raise RewriteError(f"{name}: the ratio recurrence disagrees with sympy.series at n = {i}")
+    for n_mono in range(n_valid, 60):
+        if _positive_for(1 - ratio, n_mono) and _positive_for(1 + ratio, n_mono):
+            break
+    else:
+        raise RewriteError(f"{name}: could not prove |c_(n+1)/c_n| ≤ 1")
+    return Series(p, term, n_valid, tuple(head), ratio, n_mono)
+
+
+def tail_bound(name: str, N: int, zmax: Fraction) -> Fraction:
+    """Bound on Σ_{n≥N} |c_n| z^n for 0 ≤ z ≤ zmax: |c_N| zmax^N / (1 − zmax), valid for N ≥ n_mono."""
+    ser = large_k_series(name)
+    if N < ser.n_mono:
+        raise ValueError(f"N = {N} is below n_mono = {ser.n_mono}, where the ratio bound starts")
+    zmax = Fraction(zmax) if not isinstance(zmax, sp.Basic) else _frac(sp.Rational(zmax))
+    return abs(_frac(ser.coeff(N))) * zmax**N / (1 - zmax)
+
+
+@lru_cache(maxsize=None)
+def series_segments(name: str) -> tuple[tuple[sp.Expr, int], ...]:
+    """((k_lo, N), ...): on k ≥ k_lo (up to the next k_lo) the series is cut after N terms.
+
+    N is the least order ≥ n_mono with tail_bound ≤ 2⁻⁵⁶ · (|c_0| − Σ_{1≤n<N} |c_n| z^n − tail),
+    a lower bound of |Σ c_n z^n| on the segment, so the truncation costs ≤ 1/8 ulp.
+    """
+    ser = large_k_series(name)
+    k_c = near_form(name).k_c
+    starts = [k_c] + [sp.Integer(v) for v in SEGMENT_KS if v > k_c]
+    out = []
+    tol = Fraction(int(TAIL_TOL.p), int(TAIL_TOL.q))
+    for k_lo in starts:
+        zmax = _zmax(k_lo)
+        for N in range(max(1, ser.n_mono), 400):
+            tail = Fraction(tail_bound(name, N, zmax))
+            c = [abs(_frac(ser.coeff(i))) for i in range(N)]
+            lower = c[0] - sum(c[i] * zmax**i for i in range(1, N)) - tail
+            if lower > 0 and tail <= tol * lower:
+                break
+        else:
+            raise RewriteError(f"{name}: no order reaches the tolerance at k = {k_lo}")
+        out.append((k_lo, N))
+    # merge consecutive segments with the same order
+    merged: list[tuple[sp.Expr, int]] = []
+    for k_lo, N in out:
+        if merged and merged[-1][1] == N:
+            continue
+        merged.append((k_lo, N))
+    return tuple(merged)
+
+
+def _frac(r: sp.Rational) -> Fraction:
+    return Fraction(int(r.p), int(r.q))
+
+
+def _zmax(k_lo: sp.Expr) -> Fraction:
+    """A rational upper bound of 1/k_lo² (exact when k_lo² is rational)."""
+    k2 = sp.nsimplify(k_lo**2)
+    if k2.is_Rational:
+        return 1 / _frac(k2)
+    lower_k2 = Fraction(sp.floor(k2 * 10**30)) / 10**30
+    return 1 / lower_k2
+
+
+def series_form(name: str, N: int) -> sp.Expr:
+    """k^p c_0 (1 + z R(z)) with R in Horner form, as an expression in k and z (floats later)."""
+    ser = large_k_series(name)
+    c0 = ser.coeff(0)
+    rest = sum(ser.coeff(i) / c0 * z ** (i - 1) for i in range(1, N))
+    poly = 1 + z * sp.horner(rest, wrt=z) if N > 1 else sp.Integer(1)
+    inv = 1 / c0
+    if ser.p <= 0 and inv.is_Integer:
+        # divide by the exact integer 1/c_0 times k^(-p): one rounding fewer than c_0 · … / k
+        scale = inv * k ** (-ser.p)
+        return sp.Mul(poly, sp.Pow(sp.UnevaluatedExpr(scale), -1), evaluate=False) if scale != 1 else poly
+    return sp.Mul(c0 * k**ser.p, poly, evaluate=False)
+
+
+def series_rewrite_holds(name: str, N: int = 12) -> bool:
+    """The truncated series equals the closed form to O(z^N): exact coefficient identity."""
+    _, out = contact.branches(name)
+    ser = large_k_series(name)
+    e_s = out.subs(k, 1 / s)
+    e_s = e_s.subs(sp.sqrt(-1 + s**-2), sp.sqrt(1 - s**2) / s)
+    exact = sp.series(e_s * s**ser.p, s, 0, 2 * N).removeO()
+    trunc = sum(ser.coeff(i) * s ** (2 * i) for i in range(N))
+    return sp.expand(exact - trunc) == 0
+
+
+# ============================================================ pieces and code ===================
+
+@dataclass(frozen=True)
+class Piece:
+    """One piece of the evaluation: k in (lo, hi]; ``expr`` uses k and the symbols S, T, z."""
+
+    hi: sp.Expr
+    expr: sp.Expr
+    note: str
+
+
+def _poly_code(form: PolyForm) -> sp.Expr:
+    v = {"k2": sp.Symbol("k2"), "w_in": sp.Symbol("w_in"), "w_out": sp.Symbol("w_out")}[form.var]
+    return sp.Mul(form.const, k**form.j, form.horner(v), evaluate=False)
+
+
+@lru_cache(maxsize=None)
+def pieces(name: str) -> tuple[Piece, ...]:
+    """The pieces of ``name``: k ≤ 1, (1, k_c], then the series segments, the last up to ∞."""
+    inner = inner_form(name)
+    near = near_form(name)
+    out = [Piece(sp.Integer(1), _poly_code(inner),
+                 f"k <= 1: {inner.var} Horner form, condition number {inner.cond:.3g}"),
+           Piece(near.k_c, _poly_code(near.A) * T + _poly_code(near.B) * S,
+                 f"1 < k <= k_c = {near.k_c}: A(k) theta* + B(k) S, A, B >= 0")]
+    segs = series_segments(name)
+    for i, (k_lo, N) in enumerate(segs):
+        hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
+        bound = tail_bound(name, N, _zmax(k_lo))
+        out.append(Piece(hi, series_form(name, N),
+                         f"k > {k_lo}: {N} terms of the series in z = 1/k^2; "
+                         f"tail <= |c_{N}| z^{N}/(1-z) <= {float(bound):.3g}"))
+    return tuple(out)
+
+
+def _is_exact(c: sp.Expr) -> bool:
+    """A rational that float64 holds exactly (small dyadic)."""
+    return c.is_Rational and abs(c.p) < 2**53 and (c.q & (c.q - 1)) == 0
+
+
+def _const(c: sp.Expr) -> sp.Expr:
+    if _is_exact(c):
+        return c if c.is_Integer else sp.Float(float(c), 17)
+    return sp.Float(float(sp.N(c, 40)), 17)
+
+
+def _floatify(expr: sp.Expr) -> sp.Expr:
+    """Replace each constant factor/term by the float64 nearest to its exact value (integers
+    and small dyadic rationals are kept exact; exponents are left alone)."""
+    if expr.is_number:
+        return _const(expr)
+    if isinstance(expr, (sp.Add, sp.Mul)):
+        consts = [a for a in expr.args if a.is_number]
+        others = [_floatify(a) for a in expr.args if not a.is_number]
+        if consts:
+            c = expr.func(*consts)
+            if not (isinstance(expr, sp.Mul) and c == 1) and not (isinstance(expr, sp.Add) and c == 0):
+                others.insert(0, _const(c))
+        return expr.func(*others, evaluate=False)
+    if isinstance(expr, sp.Pow):
+        return sp.Pow(_floatify(expr.base), expr.exp, evaluate=False)
+    if expr.args:
+        return expr.func(*[_floatify(a) for a in expr.args])
+    return expr
+
+
+class _ExactFloats:
+    """Printer mixin: floats printed to round-trip exactly, small powers as products."""
+
+    def _print_Float(self, expr):  # noqa: N802 - SymPy printer protocol
+        return repr(float(expr))
+
+    def _print_Pow(self, expr, rational=False):  # noqa: N802
+        if expr.exp == 1:
+            return self.parenthesize(expr.base, 100)
+        if expr.exp.is_Integer and 1 < expr.exp <= 4:
+            b = self.parenthesize(expr.base, 100)
+            return "(" + "*".join([b] * int(expr.exp)) + ")"
+        if expr.exp.is_Integer and -4 <= expr.exp < 0:
+            return "(1.0/" + self._print_Pow(sp.Pow(expr.base, -expr.exp, evaluate=False)) + ")"
+        return super()._print_Pow(expr, rational=rational)
+
+
+    def _print_Mul(self, expr):  # noqa: N802
+        # poly · UnevaluatedExpr(d)^-1 is printed as one division: (poly)/(d)
+        dens = [a for a in expr.args if isinstance(a, sp.Pow) and a.exp == -1
+                and isinstance(a.base, sp.UnevaluatedExpr)]
+        if len(dens) == 1:
+            num = sp.Mul(*[a for a in expr.args if a is not dens[0]], evaluate=False)
+            return f"({self._print(num)})/({self._print(dens[0].base.args[0])})"
+        return super()._print_Mul(expr)
+
+
+class _ScalarPrinter(_ExactFloats, PythonCodePrinter):
+    """lambdify's ``math``-module printer (scalar code that numba compiles)."""
+
+
+class _ArrayPrinter(_ExactFloats, NumPyPrinter):
+    """lambdify's NumPy printer: the same expression trees on arrays."""
+
+
+def _common(names: tuple[str, ...]) -> list[tuple[str, sp.Expr]]:
+    """Definitions of the helper variables the pieces use, in dependency order."""
+    return [
+        ("k2", k * k),
+        ("w_in", (1 - k) * (1 + k)),
+        ("w_out", (k - 1) * (k + 1)),
+        ("S", sp.sqrt(sp.Symbol("w_out"))),
+        ("T", sp.atan2(1, S)),
+        ("z", 1 / (k * k)),
+    ]
+
+
+def _body(exprs: list[sp.Expr], printer, indent: str) -> list[str]:
+    """Lines computing the helper variables the expressions need, then ``return``."""
+    defs = _common(())
+    needed: set[str] = set()
+    frontier = set().union(*[{str(v) for v in e.free_symbols} for e in exprs])
+    while frontier:
+        needed |= frontier
+        new = set()
+        for nm, d in defs:
+            if nm in frontier:
+                new |= {str(v) for v in d.free_symbols}
+        frontier = new - needed
+    lines = []
+    for nm, d in defs:
+        if nm in needed:
+            lines.append(f"{indent}{nm} = {printer.doprint(_floatify(d))}")
+    rets = ", ".join(printer.doprint(_floatify(e)) for e in exprs)
+    lines.append(f"{indent}return {rets}")
+    return lines
+
+
+def _bounds(pcs: tuple[Piece, ...]) -> list[float]:
+    return [float(sp.N(p.hi, 30)) if p.hi != sp.oo else float("inf") for p in pcs]
+
+
+def _piece_floats(hi: sp.Expr) -> str:
+    return "math.inf" if hi == sp.oo else repr(float(sp.N(hi, 30)))
+
+
+def _merged(names: tuple[str, ...]) -> list[tuple[sp.Expr, list[Piece]]]:
+    """Common refinement of the pieces of several quantities: (hi, [piece of each])."""
+    his = sorted({p.hi for nm in names for p in pieces(nm)}, key=lambda h: float(sp.N(h)) if h != sp.oo else 1e999)
+    out = []
+    for hi in his:
+        chosen = []
+        for nm in names:
+            for p in pieces(nm):
+                if (p.hi == sp.oo) or (hi != sp.oo and sp.N(hi) <= sp.N(p.hi)):
+                    chosen.append(p)
+                    break
+        out.append((hi, chosen))
+    return out
+
+
+def _scalar_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
+    pr = _ScalarPrinter()
+    lines = [f"def {fname}(k):", f'    """{doc}"""']
+    for i, (hi, chosen) in enumerate(_merged(names)):
+        kw = "if" if i == 0 else "elif"
+        notes = "; ".join(f"{nm}: {p.note}" for nm, p in zip(names, chosen))
+        cond = "True" if hi == sp.oo else f"k <= {_piece_floats(hi)}"
+        if hi == sp.oo:
+            lines.append("    else:")
+        else:
+            lines.append(f"    {kw} {cond}:")
+        lines.append(f"        # {notes}")
+        lines += _body([p.expr for p in chosen], pr, "        ")
+    return lines
+
+
+def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
+    pr = _ArrayPrinter()
+    merged = _merged(names)
+    lines = [f"def {fname}(k):", f'    """{doc}"""',
+             "    outs = tuple(numpy.empty_like(k) for _ in range(%d))" % len(names),
+             "    piece = numpy.searchsorted(_BOUNDS_%s, k, side='left')" % "_".join(names).upper()]
+    for i, (hi, chosen) in enumerate(merged):
+        lines.append(f"    sel = piece == {i}")
+        lines.append("    if sel.any():")
+        lines.append(f"        vals = _piece_{fname}_{i}(k[sel])")
+        for j in range(len(names)):
+            lines.append(f"        outs[{j}][sel] = vals[{j}]")
+    lines.append("    return outs")
+    for i, (hi, chosen) in enumerate(merged):
+        lines.append("")
+        lines.append("")
+        lines.append(f"def _piece_{fname}_{i}(k):")
+        lines += _body([p.expr for p in chosen], pr, "    ")[:-1]
+        rets = ", ".join(pr.doprint(_floatify(p.expr)) for p in chosen)
+        lines.append(f"    return ({rets},)")
+    return lines
+
+
+def _loop(fname: str, scalar: str, nout: int) -> list[str]:
+    outs = ", ".join(f"out{j}" for j in range(nout))
+    lines = [f"@jit", f"def {fname}(k, {outs}):",
+             f'    """Fill {outs} with {scalar}(k[i]) for the 1-D array k."""',
+             "    for i in range(k.shape[0]):"]
+    if nout == 1:
+        lines.append(f"        out0[i] = {scalar}(k[i])")
+    else:
+        tmp = ", ".join(f"v{j}" for j in range(nout))
+        lines.append(f"        {tmp} = {scalar}(k[i])")
+        for j in range(nout):
+            lines.append(f"        out{j}[i] = v{j}")
+    return lines
+
+
+# (public name, quantities, docstring)
+FUNCTIONS = (
+    ("force", ("force",), "F/(Nf), eq. (1.3)"),
+    ("moment", ("moment",), "M/(Nf eps) about the contact centre, eq. (1.5)"),
+    ("moment_about_ic", ("moment_about_ic",), "M_h/(Nf eps) about the instantaneous centre"),
+    ("friction", ("force", "moment"), "(F/(Nf), M/(Nf eps)) sharing the common work"),
+)
+
+
+def _pade_lines() -> list[str]:
+    pr_s, pr_a = _ScalarPrinter(), _ArrayPrinter()
+    lines = []
+    for fname, expr, eq in (("force_pade", pade.force_pade(), "(1.4)"),
+                            ("moment_pade", pade.moment_pade(), "(1.6)")):
+        fl = _floatify(expr)
+        lines += ["", "", "@jit", f"def {fname}_scalar(k):", f'    """Eq. {eq}: {expr}."""',
+                  f"    return {pr_s.doprint(fl)}", "", "",
+                  f"def {fname}_array(k):", f'    """Eq. {eq}: {expr}, NumPy."""',
+                  f"    return ({pr_a.doprint(fl)},)"]
+        lines += [""] * 2 + _loop(f"{fname}_loop", f"{fname}_scalar", 1)
+    return lines
+
+
+HEADER = '''"""Generated by ``contensou-sym regenerate`` from contensou_sym.codegen; DO NOT EDIT.
+
+Each function evaluates a piece-wise stable rewrite of a derived closed form (see codegen.py for
+the rewrites, their symbolic checks and the series error bounds).  ``*_scalar`` take one float
+(compiled by numba when available), ``*_loop`` fill output arrays from a 1-D input, ``*_array``
+are the pure-NumPy twins (same expression trees, printed by SymPy's NumPy printer).
+"""
+# fmt: off
+# ruff: noqa
+import math
+
+import numpy
+
+from ._kernels import jit
+'''
+
+
+def build_friction_module() -> str:
+    """Text of ``numeric/_generated.py``."""
+    lines = [HEADER]
+    for nm in ("force", "moment", "moment_about_ic"):
+        bounds = ", ".join(_piece_floats(p.hi).replace("math.inf", "math.inf") for p in pieces(nm)[:-1])
+        lines.append(f"_BOUNDS_{nm.upper()} = numpy.array([{bounds}])")
+    names_fm = ("force", "moment")
+    bounds = ", ".join(_piece_floats(h) for h, _ in _merged(names_fm)[:-1])
+    lines.append(f"_BOUNDS_FORCE_MOMENT = numpy.array([{bounds}])")
+    for fname, names, doc in FUNCTIONS:
+        lines += ["", ""]
+        lines += ["@jit"] + _scalar_function(f"{fname}_scalar", names, doc)
+        lines += ["", ""] + _loop(f"{fname}_loop", f"{fname}_scalar", len(names))
+        lines += ["", ""] + _array_function(f"{fname}_array", names, doc + " (NumPy)")
+    lines += _pade_lines()
+    return "\n".join(lines) + "\n"
+
+
+# ============================================================ the registry ======================
+
+TARGETS: dict[str, Callable[[], str]] = {}
+
+
+def register(path: str, builder: Callable[[], str]) -> None:
+    """Register a generated file: ``path`` relative to the package directory, ``builder`` → text."""
+    TARGETS[path] = builder
+
+
+register("numeric/_generated.py", build_friction_module)
+# --- targets (issue 4) ---
+# register("numeric/_laws_generated.py", rational.build_laws_module)
+# --- end targets (issue 4) ---
+
+
+def regenerate(check: bool = False, stream=sys.stdout) -> int:
+    """Rewrite every registered target; with ``check``, write nothing and return 1 (with a
+    unified diff) if any committed file differs from what the derivation generates."""
+    stale = 0
+    for rel, builder in TARGETS.items():
+        path = PACKAGE_DIR / rel
+        new = builder()
+        old = path.read_text(encoding="utf-8") if path.exists() else ""
+        if old == new:
+            print(f"up to date: {path.relative_to(PACKAGE_DIR.parent.parent)}", file=stream)
+            continue
+        if check:
+            stale += 1
+            diff = difflib.unified_diff(old.splitlines(True), new.splitlines(True),
+                                        f"{rel} (committed)", f"{rel} (from the derivation)", n=2)
+            stream.writelines(list(diff)[:400])
+            print(f"\nSTALE: {rel}; run `contensou-sym regenerate` to update it", file=stream)
+        else:
+            path.write_text(new, encoding="utf-8")
+            print(f"wrote {path}", file=stream)
+    return 1 if stale else 0

@@ -1,0 +1,58 @@
+"""Input checking shared by the numeric functions (NumPy only).
+
+Every public numeric function converts its arguments with :func:`as_float_array`, so bad input
+fails early with a ``ValueError`` that names the argument and the broken rule, and results are
+returned with :func:`restore` (a float for scalar input, an array otherwise).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+__all__ = ["as_float_array", "restore", "broadcast"]
+
+
+def as_float_array(name: str, value: Any, *, nonnegative: bool = False, positive: bool = False,
+                   allow_inf: bool = True, last_dim: int | None = None) -> np.ndarray:
+    """``value`` as a float64 array, or ``ValueError`` naming ``name``.
+
+    Rejected: non-numeric or complex input, NaN, ±inf unless ``allow_inf``, negative values if
+    ``nonnegative`` (or non-positive if ``positive``), and a last axis of length other than
+    ``last_dim`` when given (e.g. ``last_dim=2`` for vectors of shape (..., 2)).
+    """
+    try:
+        arr = np.asarray(value)
+    except Exception as exc:  # ragged lists and the like
+        raise ValueError(f"{name} must be a real number or array of real numbers: {exc}") from None
+    if arr.dtype == object or arr.dtype.kind not in "biuf":
+        raise ValueError(f"{name} must be a real number or array of real numbers, got dtype {arr.dtype}")
+    arr = arr.astype(np.float64, copy=False)
+    if last_dim is not None and (arr.ndim == 0 or arr.shape[-1] != last_dim):
+        raise ValueError(f"{name} must have shape (..., {last_dim}), got shape {arr.shape}")
+    if np.isnan(arr).any():
+        raise ValueError(f"{name} must not be NaN")
+    if not allow_inf and np.isinf(arr).any():
+        raise ValueError(f"{name} must be finite")
+    if positive and (arr <= 0).any():
+        raise ValueError(f"{name} must be positive, got min {arr.min()!r}")
+    if nonnegative and (arr < 0).any():
+        raise ValueError(f"{name} must be non-negative, got min {arr.min()!r}")
+    return arr
+
+
+def broadcast(**arrays: np.ndarray) -> list[np.ndarray]:
+    """np.broadcast_arrays with a ValueError naming the arguments that do not broadcast."""
+    try:
+        return list(np.broadcast_arrays(*arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{n} {np.shape(a)}" for n, a in arrays.items())
+        raise ValueError(f"shapes do not broadcast: {shapes}") from None
+
+
+def restore(result: np.ndarray, like: np.ndarray) -> np.ndarray | np.float64:
+    """A float64 scalar when the input ``like`` was 0-d, else ``result`` unchanged."""
+    if np.ndim(like) == 0:
+        return np.float64(np.asarray(result).reshape(()))
+    return result
