@@ -180,7 +180,7 @@ def test_leading_singular_terms_obey_the_moment_transfer_rule():
 def test_singularity_explanation_names_the_blow_up(quantity):
     text = an.singularity_explanation(quantity)
     n = an.smoothness_class(quantity) + 1
-    assert f"the {n}-th" in text and "(k−1)^(-1/2)" in text
+    assert f"the one of order {n} behaves like (k−1)^(-1/2)" in text
 
 
 # ---------------------------------------------------------------- k = 0 -------------------------

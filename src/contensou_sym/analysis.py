@@ -122,6 +122,8 @@ def _difference_in_e(quantity: str) -> sp.Expr:
     """D(e) = outer(1 + e²) − inner(1 + e²), written so that it is analytic at e = 0."""
     _unfolding_identities()
     A, B = _asin_sqrt_parts(quantity)
+    if any(sp.denom(sp.together(p)).subs(k, 1) == 0 for p in (A, B)):
+        raise DerivationError(f"{quantity}: A or B has a pole at k = 1; D(e) would not be analytic")
     inner, _ = _branches(quantity)
     at = {k: 1 + e**2}
     asin = sp.pi / 2 - sp.atan(e * sp.sqrt(2 + e**2))
@@ -133,7 +135,7 @@ def _puiseux_to(quantity: str, order: int) -> tuple[sp.Expr, ...]:
     series = sp.expand(sp.series(_difference_in_e(quantity), e, 0, order).removeO())
     if series.has(sp.log, sp.atan) or not series.is_polynomial(e):
         raise DerivationError(f"{quantity}: D(e) is not a power series in e: {series}")
-    return tuple(sp.radsimp(series.coeff(e, m)) for m in range(order))
+    return tuple(sp.simplify(sp.radsimp(series.coeff(e, m))) for m in range(order))
 
 
 def _puiseux(quantity: str, order: int) -> tuple[sp.Expr, ...]:
@@ -180,8 +182,7 @@ def one_sided_limits(quantity: str, order: int) -> tuple[sp.Expr, sp.Expr]:
     Exact: a SymPy number or ±oo.
     """
     _check_count("order", order, 0)
-    poly = _inner_polynomial(quantity)
-    left = sp.simplify(poly.diff((k, order)).as_expr().subs(k, 1)) if order else poly.as_expr().subs(k, 1)
+    left = sp.diff(_inner_polynomial(quantity).as_expr(), k, order).subs(k, 1)
     right_extra = _right_limit_of_difference(quantity, order)
     right = right_extra if right_extra.is_infinite else sp.simplify(left + right_extra)
     return sp.simplify(left), right
@@ -226,10 +227,11 @@ def singularity_explanation(quantity: str) -> str:
     n = smoothness_class(quantity) + 1
     if m % 2:
         return (f"{quantity}: outer − inner = {sp.sstr(term)} + …, a half-integer power "
-                f"(k−1)^({m}/2): derivatives 0..{n - 1} of it vanish at k = 1+, the {n}-th behaves like "
-                f"(k−1)^(-1/2) and tends to {sp.sstr(jump(quantity, n))}; no finite non-zero jump occurs.")
-    return (f"{quantity}: outer − inner = {sp.sstr(term)} + …, an integer power: the {n}-th "
-            f"derivative jumps by {sp.sstr(jump(quantity, n))}")
+                f"(k−1)^({m}/2): its derivatives of order 0..{n - 1} vanish at k = 1+, the one of order "
+                f"{n} behaves like (k−1)^(-1/2) and tends to {sp.sstr(jump(quantity, n))}; "
+                f"no derivative has a finite non-zero jump.")
+    return (f"{quantity}: outer − inner = {sp.sstr(term)} + …, an integer power: the derivative of "
+            f"order {n} jumps by {sp.sstr(jump(quantity, n))}")
 
 
 # ---------------------------------------------------------------- k = 0 ------------------------
@@ -262,7 +264,7 @@ def _series_in_w(quantity: str, order: int) -> sp.Expr:
 def _terms_at_infinity(quantity: str, n: int) -> list[tuple[int, sp.Expr]]:
     """[(exponent of k, coefficient), …]: the first n non-zero terms of outer as k → ∞."""
     order = 2 * n + 4
-    while True:
+    while order <= 64 * (n + 2):
         series = _series_in_w(quantity, order)
         terms = sorted(((-int(p.as_base_exp()[1]) if p != 1 else 0, c)
                         for p, c in series.as_coefficients_dict(w).items()), key=lambda t: -t[0])
@@ -271,6 +273,7 @@ def _terms_at_infinity(quantity: str, n: int) -> list[tuple[int, sp.Expr]]:
         if len(terms) >= n and -terms[n - 1][0] < order:
             return terms[:n]
         order *= 2
+    raise DerivationError(f"{quantity}: fewer than {n} non-zero terms up to O(1/k^{order // 2})")
 
 
 def series_at_infinity(quantity: str, n: int) -> sp.Expr:
@@ -404,7 +407,7 @@ class Claim:
 
 
 def _claim_continuous(quantity: str, equation: str, said: str) -> Claim:
-    left, right = one_sided_limits(quantity, 0)
+    left, _ = one_sided_limits(quantity, 0)
     ok = jump(quantity, 0) == 0
     detail = (f"{quantity}(1−) = {left} = {quantity}(1+); sharp class C^{smoothness_class(quantity)}: "
               + singularity_explanation(quantity))
