@@ -12,7 +12,7 @@ import pytest
 import sympy as sp
 
 from contensou_sym import analysis as an
-from contensou_sym import contact, verify
+from contensou_sym import contact, reference, verify
 from contensou_sym.symbols import k
 
 QUANTITIES = contact.QUANTITIES
@@ -301,6 +301,43 @@ def test_general_term_is_a_rising_factorial_times_a_rational_function():
         g = an.general_term_at_infinity(quantity)
         ratio = sp.simplify(g.coefficient / (sp.rf(sp.Rational(1, 2), g.index) / sp.factorial(g.index)))
         assert ratio.is_rational_function(g.index), quantity
+
+
+# ---------------------------------------------------------------- first principles --------------
+# reference.py integrates the elementary Coulomb forces over the disk (no closed form involved)
+
+REFERENCE = {"force": reference.force, "moment": reference.moment, "moment_about_ic": reference.moment_about_ic}
+
+
+@pytest.mark.parametrize("quantity", QUANTITIES)
+def test_leading_singular_term_from_first_principles_quadrature(quantity):
+    # (quadrature at 1 + δ − the k <= 1 polynomial continued to 1 + δ) / (c δ^p) = 1 + O(δ)
+    term = an.leading_singular_term(quantity)
+    c, p = term.as_coeff_exponent(k - 1)
+    inner, _ = mp_branches(quantity)
+    with mp.workdps(40):
+        d = mp.mpf("1e-4")
+        value = REFERENCE[quantity](1 + d, dps=40)
+        ratio = (value - inner(1 + d)) / (mp.mpf(sp.N(c, 50)) * d ** mp.mpf(sp.N(p, 50)))
+        assert abs(ratio - 1) < 10 * d
+
+
+def test_F_small_k_remainder_from_first_principles_quadrature():
+    # (F − 3πk/8)/k² → 0 (the paper's O(k²) is not sharp); /k³ is the k³ coefficient of the series
+    cubic = an.series_at_zero("force", 2).coeff(k, 3)
+    with mp.workdps(40):
+        for kk in (mp.mpf("1e-2"), mp.mpf("1e-3")):
+            rem = reference.force(kk, dps=40) - 3 * mp.pi * kk / 8
+            assert abs(rem / kk**3 - mp.mpf(sp.N(cubic, 50))) < mp.mpf("1e-25")
+
+
+@pytest.mark.parametrize("quantity", QUANTITIES)
+def test_series_at_infinity_from_first_principles_quadrature(quantity):
+    # 8 terms at k = 100: the first omitted term is ~k^(−15), far below the 1e-25 asked
+    partial = sp.lambdify(k, an.series_at_infinity(quantity, 8), "mpmath")
+    with mp.workdps(40):
+        K = mp.mpf(100)
+        assert abs(REFERENCE[quantity](K, dps=40) - partial(K)) < mp.mpf("1e-25")
 
 
 # ---------------------------------------------------------------- the paper's claims ------------

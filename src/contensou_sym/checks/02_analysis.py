@@ -16,7 +16,7 @@ from ..contact import QUANTITIES
 from ..symbols import k
 from ..verify import check, passed
 
-_EQUATION = {"force": "(1.3)", "moment": "(1.5)", "moment_about_ic": "M_h (section 1)"}
+_EQUATION = {"force": "(1.3)", "moment": "(1.5)", "moment_about_ic": "M_h"}
 
 
 def _claim(func) -> tuple[str, str]:
