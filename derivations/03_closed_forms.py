@@ -27,3 +27,23 @@ for e in paper.errata():
         print(f"{e.equation:24s} {e.status:13s} {e.note}")
 print("F(1) =", sp.latex(contact.branches('force')[0].subs(k, 1)),
       "  M(1) =", sp.latex(contact.branches('moment')[0].subs(k, 1)))
+
+# %% [markdown]
+# ## Behaviour at k = 1 and the series at 0 and ∞ (analysis.py)
+#
+# Writing k = 1 + e², the difference between the k > 1 branch and the analytic continuation of
+# the k ≤ 1 polynomial is a series in odd powers of e = sqrt(k − 1): its leading term fixes the
+# smoothness class.  The paper claims F and F′ continuous and M continuous; in fact F and M are C²
+# and M_h is C³, and no derivative jumps by a finite amount: the first discontinuous one blows up.
+
+# %%
+from contensou_sym import analysis
+
+for name in contact.QUANTITIES:
+    print(f"{name}: C^{analysis.smoothness_class(name)},  outer - inner ~",
+          sp.latex(analysis.leading_singular_term(name)),
+          "; jumps of derivatives 0..5:", [sp.latex(analysis.jump(name, n)) for n in range(6)])
+    print("   k -> 0:  ", sp.latex(analysis.series_at_zero(name, 6)))
+    print("   k -> oo: ", sp.latex(analysis.series_at_infinity(name, 6)))
+for c in analysis.paper_claims():
+    print(f"{c.equation} {c.claim}: {c.status}. {c.detail}")

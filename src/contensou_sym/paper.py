@@ -189,6 +189,16 @@ def _section1() -> list[Erratum]:
     return out
 
 
+@section
+def _section1_claims() -> list[Erratum]:
+    """The statements of section 1 on continuity at k = 1 and on the behaviour for small and
+    large k, as judged by :func:`contensou_sym.analysis.paper_claims`."""
+    from . import analysis
+
+    return [Erratum(f"{c.equation} {c.claim}", c.status, c.claim, c.detail, c.detail)
+            for c in analysis.paper_claims()]
+
+
 # =================================================================== section 1, Padé verdicts (issue 4) ===
 
 # =================================================================== section 2 (issue 5) =====

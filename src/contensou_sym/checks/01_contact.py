@@ -56,5 +56,7 @@ def section1_errata():
     for e in paper.errata():
         if not (e.equation.startswith("(1.") or e.equation.startswith("sigma") or e.equation.startswith("M_")):
             continue
+        if isinstance(e.printed, str):  # claims in words: checked with mpmath in 02_analysis
+            continue
         rows.append((f"printed {e.equation}", e.equation.split(" ")[0], e.status, e.note))
     return rows
