@@ -12,10 +12,10 @@ Precision is only ever set locally (``mp.workdps``); every public function takes
 
 from __future__ import annotations
 
-import math
+import numbers
 from functools import lru_cache
 
-from mpmath import mp
+from mpmath import mp, mpf
 from mpmath.calculus.quadrature import TanhSinh
 
 __all__ = [
@@ -78,8 +78,8 @@ def _check_dps(dps: object) -> int:
 
 
 def _parse_k(k: object) -> object:
-    """Validate k (int, float, str or mpf; k ≥ 0, +inf allowed) and return it unchanged."""
-    if isinstance(k, bool) or not isinstance(k, (int, float, str, type(mp.mpf(0)))):
+    """Validate k (a real number, a decimal string or an mpf; k ≥ 0, +inf allowed); return it."""
+    if isinstance(k, bool) or not isinstance(k, (numbers.Real, str, mpf)):
         raise ValueError(f"k must be a real number (int, float, str or mpf), got {type(k).__name__} {k!r}")
     with mp.workdps(20):
         try:
