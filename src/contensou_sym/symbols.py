@@ -47,6 +47,29 @@ rho = sp.Symbol("rho", nonnegative=True)
 x, y = sp.symbols("x y", real=True)
 
 # --- section 2: the sphere (added by sphere.py / similarity.py) -------------------------------
+# Section 2 (issue 5).  The paper reuses letters of section 1 with new meanings; where a name is
+# taken the section-2 symbol differs by its assumptions (and prints the same), e.g. ``q_ratio``
+# (positive, v/u) is not section 1's ``q`` (real, r/ε), and ``time`` is not the shifted variable t.
+R = sp.Symbol("R", positive=True)                     # radius of the sphere
+m = sp.Symbol("m", positive=True)                     # mass of the sphere
+J = sp.Symbol("J", positive=True)                     # moment of inertia about a diameter, 2/5 m R²
+mu = sp.Symbol("mu", positive=True)                   # μ = ε/R
+u = sp.Symbol("u", real=True)                         # u = R ω_z, the pivoting speed (signed)
+up = sp.Symbol("u", positive=True)                    # u on the half-plane u > 0 (similarity reduction)
+alpha = sp.Symbol("alpha", real=True)                 # direction of the slip velocity, (2.2)
+omega_x, omega_y, omega_z = sp.symbols("omega_x omega_y omega_z", real=True)
+v_x, v_y = sp.symbols("v_x v_y", real=True)           # slip velocity of the contact point, (2.1)
+xdot, ydot = sp.symbols("xdot ydot", real=True)       # velocity of the centre of the sphere
+time = sp.Symbol("t", nonnegative=True)               # physical time
+tau = sp.Symbol("tau", nonnegative=True)              # τ = (3πNf/(2m)) t
+beta = sp.Symbol("beta", positive=True)               # the time of the homogeneous system (2.7)
+lam = sp.Symbol("lambda", positive=True)              # parameter of the similarity group
+q_ratio = sp.Symbol("q", positive=True)               # q = v/u, canonical coordinate, section 2
+p = sp.Symbol("p", real=True)                         # p = ln v, canonical coordinate, section 2
+A_ray, B_ray = sp.symbols("A B", real=True)           # ray solutions u = A/β, v = B/β of (2.7)
+C_x, C_y = sp.symbols("C_x C_y", real=True)           # constants of the first integrals
+x0, y0 = sp.symbols("x_0 y_0", real=True)             # initial position of the centre
+u_0, v_0, q_0 = sp.symbols("u_0 v_0 q_0", positive=True)  # initial u, v and q = v_0/u_0
 
 # --- section 1: expansions of analysis.py (issue 2) -------------------------------------------
 e_k1 = sp.Symbol("e", positive=True)                  # k = 1 + e², e = sqrt(k − 1): Puiseux variable at k = 1+

@@ -1,0 +1,335 @@
+"""The similarity reduction of the sphere's slip phase: exact orbits and slip time (section 2).
+
+For u = Rω_z > 0 the pair (u, v) of (2.6) obeys
+
+    du/dτ = −5μ²u/(16μu + 15πv),      dv/dτ = −7v/(8μu + 3πv),
+
+whose right-hand sides are homogeneous of degree 0: the group (u, v, τ) → (λu, λv, λτ) maps
+solutions to solutions.  Its canonical coordinates q = v/u, p = ln v separate the variables:
+
+    dp/dq = 7(16μ + 15πq) / (q (a + bq)),   a = 8μ(14 − 5μ²),  b = 15π(7 − μ²),
+
+which integrates in elementary functions (:func:`orbit`):
+
+    v = v_0 (q/q_0)^(n_q) ((a + bq)/(a + bq_0))^(n_b),   u = v/q,
+    n_q = 14/(14 − 5μ²),  n_b = −21μ²/((7 − μ²)(14 − 5μ²)).
+
+Along an orbit dτ/dq = −u(q) P(q)/(q (a + bq)), P(q) = (16μ + 15πq)(8μ + 3πq), and the slip time
+from (u, v), τ* = u T(v/u), is (:func:`stop_time`)
+
+    T(q) = 16/(5μ) + (3π/7) q + K (₂F₁(1, e; 1 + s; −bq/a) − 1),
+
+with s = n_q − 1 = 5μ²/(14 − 5μ²), e = s + n_b = μ²/(7 − μ²) and K a rational function of μ
+(:func:`stop_time_parts`).  ₂F₁ is Gauss's hypergeometric function; equivalently
+₂F₁(1, e; 1+s; −bq/a) = (1 − x) ₂F₁(1, 1 − s + e… ) — see :func:`stop_time_beta_form` for the
+incomplete-beta form B(x; s, 1 − e), x = bq/(a + bq).
+
+Public API (stable; the small-μ asymptotics of issue 6 builds on it):
+
+    planar_rates()          (du/dτ, dv/dτ) for u > 0, from :func:`sphere.reduced_system`
+    scaling_residuals()     the group symmetry, residuals that are 0
+    canonical_equation()    dp/dq
+    orbit_constants()       {'a', 'b', 'n_q', 'n_b', 's', 'e'}
+    orbit()                 (u(q), v(q)) through (u_0, v_0), q_0 = v_0/u_0
+    time_density()          dτ/dq along the orbit through (u_0, v_0)
+    stop_time()             τ*(u_0, v_0) closed form (SymPy ``hyper``)
+    stop_time_parts()       {'T0', 'T1', 'K', 'F'}: T(q) = T0 + T1 q + K (F − 1)
+    homogeneous_system()    (2.7): d/dβ of (u, v), and dτ/dβ (2.8)
+    ray_solutions()         every u = A/β, v = B/β of (2.7)
+    end_of_slip()           exponents of u, v near τ* (in β and in τ*−τ)
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+from . import sphere
+from .calculus import DerivationError, antiderivative, is_zero
+from .symbols import A_ray, B_ray, alpha, beta, lam, mu, p, q_0, q_ratio, tau, u, u_0, up, v, v_0
+
+__all__ = [
+    "planar_rates",
+    "scaling_residuals",
+    "canonical_equation",
+    "orbit_constants",
+    "orbit",
+    "time_density",
+    "stop_time",
+    "stop_time_parts",
+    "stop_time_beta_form",
+    "stop_time_rate_residual",
+    "axis_limits",
+    "homogeneous_system",
+    "ray_solutions",
+    "end_of_slip",
+]
+
+q = q_ratio
+
+
+@lru_cache(maxsize=None)
+def planar_rates() -> tuple[sp.Expr, sp.Expr]:
+    """(du/dτ, dv/dτ) of (2.6) on u > 0 (α drops out): −5μ²u/(16μu + 15πv), −7v/(8μu + 3πv)."""
+    rhs = sphere.reduced_system()
+    du, dv = (sp.simplify(rhs[s].subs(u, up)) for s in (u, v))
+    if du.has(alpha) or dv.has(alpha):
+        raise DerivationError("the (u, v) subsystem depends on α")
+    return du, dv
+
+
+def scaling_residuals() -> tuple[sp.Expr, sp.Expr]:
+    """The group (u, v, τ) → (λu, λv, λτ): d(λu)/d(λτ) = du/dτ at (λu, λv); both residuals are 0."""
+    du, dv = planar_rates()
+    scaled = {up: lam * up, v: lam * v}
+    return (sp.simplify(lam * du.subs(scaled, simultaneous=True) / lam - du),
+            sp.simplify(lam * dv.subs(scaled, simultaneous=True) / lam - dv))
+
+
+@lru_cache(maxsize=None)
+def canonical_equation() -> sp.Expr:
+    """dp/dq with q = v/u, p = ln v: (d ln v/dτ)/(dq/dτ), a function of q alone (separable)."""
+    du, dv = planar_rates()
+    dlnv = dv / v
+    dq = (dv * up - v * du) / up**2
+    expr = sp.cancel((dlnv / dq).subs(v, q * up))
+    if expr.has(up):
+        raise DerivationError(f"dp/dq still depends on u: {expr}")
+    return sp.factor(expr)
+
+
+@lru_cache(maxsize=None)
+def orbit_constants() -> dict[str, sp.Expr]:
+    """a, b with dp/dq = 7(16μ + 15πq)/(q(a + bq)), and the exponents of the orbit.
+
+    From the partial fractions dp/dq = n_q/q + n_b b/(a + bq):  n_q = 14/(14 − 5μ²),
+    n_b = −21μ²/((7 − μ²)(14 − 5μ²)); s = n_q − 1 (exponent of u in q near q = 0) and
+    e = s + n_b = μ²/(7 − μ²) (exponent of u in 1/q as q → ∞, up to the factor q).
+    """
+    expr = canonical_equation()
+    num, den = sp.fraction(sp.cancel(expr))
+    den_poly = sp.Poly(den, q)
+    if den_poly.degree() != 2 or den_poly.coeff_monomial(1) != 0:
+        raise DerivationError(f"dp/dq denominator is not q(a + bq): {den}")
+    lead = sp.Poly(num, q).LC() / 105 / sp.pi  # normalise the numerator to 7(16μ + 15πq)
+    a_ = sp.factor(den_poly.coeff_monomial(q) * lead)
+    b_ = sp.factor(den_poly.coeff_monomial(q**2) * lead)
+    pf = sp.apart(expr, q)
+    n_q = sp.factor(sp.limit(q * expr, q, 0))
+    n_b = sp.factor(sp.simplify((pf - n_q / q).subs(q, 0) * a_ / b_))
+    if not is_zero(expr - (n_q / q + n_b * b_ / (a_ + b_ * q))):
+        raise DerivationError("partial fractions of dp/dq do not recombine")
+    s = sp.factor(n_q - 1)
+    return {"a": a_, "b": b_, "n_q": n_q, "n_b": n_b, "s": s, "e": sp.factor(s + n_b)}
+
+
+@lru_cache(maxsize=None)
+def orbit() -> tuple[sp.Expr, sp.Expr]:
+    """(u(q), v(q)) through (u_0, v_0): p = ∫ dp/dq dq, v = e^p, u = v/q.
+
+    v = v_0 (q/q_0)^(n_q) ((a + bq)/(a + bq_0))^(n_b),  q_0 = v_0/u_0.  Built from the partial
+    fractions of :func:`orbit_constants` and checked: d ln v/dq = dp/dq, v(q_0) = v_0.
+    """
+    c = orbit_constants()
+    v_q = v_0 * (q / q_0) ** c["n_q"] * ((c["a"] + c["b"] * q) / (c["a"] + c["b"] * q_0)) ** c["n_b"]
+    if not is_zero(sp.diff(sp.expand_log(sp.log(v_q), force=True), q) - canonical_equation()):
+        raise DerivationError("d ln v/dq of the orbit is not dp/dq")
+    if not is_zero(v_q.subs(q, q_0) - v_0):
+        raise DerivationError("the orbit does not pass through (u_0, v_0)")
+    return v_q / q, v_q
+
+
+@lru_cache(maxsize=None)
+def time_density() -> sp.Expr:
+    """dτ/dq along the orbit through (u_0, v_0): 1/(dq/dτ) with u = u(q); negative (q decreases)."""
+    du, dv = planar_rates()
+    dq_dtau = sp.factor(sp.simplify(((dv * up - v * du) / up**2).subs(v, q * up)))
+    u_q, _ = orbit()
+    return (1 / dq_dtau).subs(up, u_q)
+
+
+def _polynomial_P() -> sp.Expr:
+    """P(q) = (16μ + 15πq)(8μ + 3πq): dτ/dq = −u(q) P(q)/(q (a + bq))."""
+    c = orbit_constants()
+    u_q, _ = orbit()
+    P = sp.factor(sp.cancel(sp.powsimp(-time_density() * q * (c["a"] + c["b"] * q) / u_q, force=True)))
+    if P.has(u_0) or P.has(v_0) or sp.Poly(P, q).degree() != 2:
+        raise DerivationError(f"dτ/dq is not −u P/(q(a+bq)) with P quadratic: {P}")
+    return P
+
+
+@lru_cache(maxsize=None)
+def stop_time_parts() -> dict[str, sp.Expr]:
+    """T(q) = τ*/u at q = v/u:  T = T0 + T1 q + K (F − 1),  F = ₂F₁(1, e; 1 + s; −bq/a).
+
+    Derivation.  τ* = ∫_0^{q_0} u(q) P(q)/(q(a + bq)) dq, u(q) = u_0 Π(q_0)/Π(q) ... written with
+    I_j = ∫_0^{q_0} t^(s−1+j) (a + bt)^(n_b − 1) dt and P = P_0 + P_1 t + P_2 t².  The identity
+    d/dt [t^(s+j) (a+bt)^(n_b)] = t^(s+j−1)(a+bt)^(n_b−1) [(s+j) a + (s+j+n_b) b t]  reduces I_1, I_2
+    to I_0 plus elementary terms, and I_0 = q_0^s a^(n_b−1) ₂F₁(1 − n_b, s; 1 + s; −bq_0/a)/s, which
+    Pfaff's transformation turns into (a+bq_0)^(n_b) q_0^s ₂F₁(1, e; 1+s; −bq_0/a)/(a s).
+    """
+    c = orbit_constants()
+    a_, b_, s, nb = c["a"], c["b"], c["s"], c["n_b"]
+    P = sp.Poly(_polynomial_P(), q)
+    P0, P1, P2 = (P.coeff_monomial(q**j) for j in range(3))
+    # normalised integrals J_j = I_j · q_0^(−s) (a + bq_0)^(−n_b); J_0 is the unknown F-term
+    J0 = sp.Symbol("J_0")
+    J1 = (1 - s * a_ * J0) / ((s + nb) * b_)
+    J2 = (q_0 - (s + 1) * a_ * J1) / ((s + 1 + nb) * b_)
+    T = P0 * J0 + P1 * J1 + P2 * J2  # linear in J_0 and in q_0
+    coeff_J0 = sp.cancel(sp.diff(T, J0))
+    T1 = sp.factor(sp.cancel(sp.diff(T, q_0)))
+    Tc = sp.cancel(T.subs({J0: 0, q_0: 0}))
+    # J_0 = F/(a s):  T = Tc + T1 q + coeff/(a s) · F = (Tc + K) + T1 q + K (F − 1)
+    K = sp.factor(sp.cancel(coeff_J0 / (a_ * s)))
+    T0 = sp.factor(sp.cancel(Tc + K))
+    F = sp.hyper([1, c["e"]], [1 + s], -b_ * q / a_)
+    return {"T0": T0, "T1": T1, "K": K, "F": F}
+
+
+@lru_cache(maxsize=None)
+def stop_time() -> sp.Expr:
+    """τ*(u_0, v_0) = u_0 T(v_0/u_0), T of :func:`stop_time_parts` (closed form with ₂F₁)."""
+    c = stop_time_parts()
+    T = c["T0"] + c["T1"] * q + c["K"] * (c["F"] - 1)
+    return u_0 * T.subs(q, v_0 / u_0)
+
+
+def stop_time_beta_form() -> sp.Expr:
+    """T(q) with the ₂F₁ written as an incomplete beta function: F = (1−x)^(1−e) x^(−s) s B(x; s, 1 − e),
+
+    x = bq/(a + bq) (Euler's integral with t = x-substitution; B(x; A, B) = ∫_0^x t^(A−1)(1−t)^(B−1) dt).
+    """
+    c, o = stop_time_parts(), orbit_constants()
+    xx = o["b"] * q / (o["a"] + o["b"] * q)
+    tt = sp.Symbol("t", positive=True)
+    Bx = sp.Integral(tt ** (o["s"] - 1) * (1 - tt) ** (-o["e"]), (tt, 0, xx))
+    F = (1 - xx) ** (1 - o["e"]) * xx ** (-o["s"]) * o["s"] * Bx
+    return c["T0"] + c["T1"] * q + c["K"] * (F - 1)
+
+
+def stop_time_rate_residual() -> tuple[sp.Expr, sp.Expr]:
+    """Two residuals that are 0 iff :func:`stop_time` is the slip time.
+
+    * along a solution the remaining time decreases at unit rate:
+      (du/dτ) ∂τ*/∂u + (dv/dτ) ∂τ*/∂v + 1 = 0 (u, v in place of u_0, v_0);
+    * at v = 0 the motion is du/dτ = −5μ/16, so τ*(u, 0) = 16u/(5μ).
+
+    F'(z) is eliminated with the hypergeometric equation of F = ₂F₁(1, e; 1+s; z) reduced to first
+    order, z(1 − z)F' + (s − e z)F = s (proved term by term in
+    :func:`hypergeometric_identity_residual`).
+    """
+    du, dv = planar_rates()
+    c, o = stop_time_parts(), orbit_constants()
+    s_, e_ = o["s"], o["e"]
+    zs = sp.Symbol("z", negative=True)
+    Fs, dFs = sp.symbols("F dF")  # F(z) and F'(z) as plain symbols
+    zval = -o["b"] * v / (o["a"] * up)
+    T = c["T0"] + c["T1"] * v / up + c["K"] * (Fs - 1)
+    G = up * T
+    # chain rule by hand: ∂G/∂u = explicit + ∂G/∂F · F'(z) ∂z/∂u, likewise for v
+    dG_du = sp.diff(G, up) + sp.diff(G, Fs) * dFs * sp.diff(zval, up)
+    dG_dv = sp.diff(G, v) + sp.diff(G, Fs) * dFs * sp.diff(zval, v)
+    rate = du * dG_du + dv * dG_dv + 1
+    rate = rate.subs(dFs, (s_ - (s_ - e_ * zs) * Fs) / (zs * (1 - zs))).subs(zs, zval)
+    r1 = sp.cancel(sp.together(rate))
+    F0 = sp.hyperexpand(c["F"].subs(q, 0))
+    r2 = sp.simplify(u_0 * (c["T0"] + c["K"] * (F0 - 1)) - axis_limits()["pure_pivot"])
+    return r1, r2
+
+
+def hypergeometric_identity_residual() -> sp.Expr:
+    """(n + s) c_n − (n − 1 + e) c_(n−1), c_n = (1)_n (e)_n/((1+s)_n n!) the z^n coefficient of F.
+
+    This is the coefficient of z^n (n ≥ 1) in z(1 − z)F' + (s − ez)F − s; the z^0 coefficient is
+    s c_0 − s = 0.  Identically 0 in n.
+    """
+    o = orbit_constants()
+    s_, e_ = o["s"], o["e"]
+    n = sp.Symbol("n", integer=True, positive=True)
+
+    def c(j):  # (1)_j (e)_j / ((1+s)_j j!) = Γ(e+j) Γ(1+s) / (Γ(e) Γ(1+s+j))
+        return sp.gamma(e_ + j) * sp.gamma(1 + s_) / (sp.gamma(e_) * sp.gamma(1 + s_ + j))
+
+    ratio = sp.gammasimp((n + s_) * c(n) / ((n - 1 + e_) * c(n - 1)))
+    return sp.simplify(ratio - 1)
+
+
+@lru_cache(maxsize=None)
+def axis_limits() -> dict[str, sp.Expr]:
+    """Motions on the axes and the limits of τ* there.
+
+    * ``"pure_slip"``: u ≡ 0 solves (2.6) (du/dτ = 0), dv/dτ = −7/(3π): τ* = 3πv_0/7;
+    * ``"pure_pivot"``: v ≡ 0, du/dτ = −5μ/16: τ* = 16u_0/(5μ);
+    * ``"T(0)"``: lim T(q) as q → 0 (equals 16/(5μ): τ* is analytic in v_0 at v_0 = 0);
+    * ``"slope_inf"``: lim T(q)/q as q → ∞ (equals 3π/7: τ* → 3πv_0/7 as u_0 → 0);
+    * ``"u0_exponent"``: the first non-analytic power of u_0 in τ* near u_0 = 0, 1 + e.
+    """
+    du, dv = planar_rates()
+    c, o = stop_time_parts(), orbit_constants()
+    slip_rate = sp.limit(dv, up, 0)
+    pivot_rate = sp.limit(du.subs(v, 0), up, 0) if du.subs(v, 0).has(up) else du.subs(v, 0)
+    return {
+        "pure_slip": sp.simplify(-v_0 / slip_rate),
+        "pure_pivot": sp.simplify(-u_0 / pivot_rate),
+        "u_rate_on_slip_axis": sp.limit(du, up, 0),
+        "T(0)": sp.simplify(c["T0"] + c["K"] * (sp.hyperexpand(c["F"].subs(q, 0)) - 1)),
+        "slope_inf": sp.simplify(c["T1"]),
+        "u0_exponent": 1 + o["e"],
+    }
+
+
+# ------------------------------------------------------------------ (2.7), (2.8) ------------
+
+@lru_cache(maxsize=None)
+def homogeneous_system() -> dict[str, sp.Expr]:
+    """(2.7) and (2.8): dβ = dτ/((16μu + 15πv)(8μu + 3πv)) clears the denominators of (2.6).
+
+    Returns ``{"du/dbeta", "dv/dbeta", "dtau/dbeta"}``; the right-hand sides of (2.7) are
+    homogeneous quadratic polynomials (the OCR copy's "elliptic right-hand side").
+    """
+    du, dv = planar_rates()
+    den = sp.Mul(*[d for d in (sp.denom(du), sp.denom(dv))])
+    den = sp.factor(den)
+    return {"du/dbeta": sp.factor(sp.cancel(du * den)), "dv/dbeta": sp.factor(sp.cancel(dv * den)),
+            "dtau/dbeta": den}
+
+
+@lru_cache(maxsize=None)
+def ray_solutions() -> list[tuple[sp.Expr, sp.Expr]]:
+    """All solutions u = A/β, v = B/β of (2.7) with (A, B) ≠ (0, 0).
+
+    Substituting gives A = −A·(RHS_u at (A, B)), B = −B·(RHS_v at (A, B))... solved exactly:
+    (0, 1/(105π)), (1/(40μ³), 0) and ((7 − μ²)/(168μ³), (5μ² − 14)/(315πμ²)).
+    """
+    h = homogeneous_system()
+    eqs = [sp.expand(h["du/dbeta"].subs({up: A_ray, v: B_ray}) + A_ray),
+           sp.expand(h["dv/dbeta"].subs({up: A_ray, v: B_ray}) + B_ray)]
+    sols = sp.solve(eqs, [A_ray, B_ray], dict=True)
+    out = [(sp.factor(s_[A_ray]), sp.factor(s_[B_ray])) for s_ in sols]
+    return [r for r in out if not (r[0] == 0 and r[1] == 0)]
+
+
+@lru_cache(maxsize=None)
+def end_of_slip() -> dict[str, sp.Expr]:
+    """How u and v reach 0 (for u_0 > 0), from the behaviour of q = v/u.
+
+    * ``"dq/dbeta over q u"``: (dq/dβ)/(q u) = −(a + bq) < 0 for μ² < 7: q → 0, orbits end tangent to the u axis;
+    * ``"u_beta"``: u ~ A_u/β, A_u = 1/(40μ³) (the ray on the u axis);
+    * ``"v_beta_exponent"``: v ~ β^(−ν), ν = 14/(5μ²) (from d ln v/d ln β → −7·16μ A_u);
+    * ``"u_tau_exponent"``: u ~ (5μ/16)(τ* − τ), exponent 1;
+    * ``"v_tau_exponent"``: v ~ C (τ* − τ)^(14/(5μ²));
+    * ``"u_tau_slope"``: −du/dτ at v = 0, 5μ/16.
+    """
+    h = homogeneous_system()
+    dq = sp.factor(sp.simplify(((h["dv/dbeta"] * up - v * h["du/dbeta"]) / up**2).subs(v, q * up) / (q * up)))
+    A_u = [r[0] for r in ray_solutions() if r[1] == 0][0]
+    nu = sp.simplify(-sp.limit(beta * (h["dv/dbeta"] / v).subs(up, A_u / beta), v, 0))
+    du, dv = planar_rates()
+    slope = sp.simplify(-du.subs(v, 0))
+    # v-exponent in (τ* − τ): d ln v/dτ → −7/(8μu), u = slope·(τ* − τ)
+    v_tau = sp.simplify(sp.limit(-dv / v, v, 0) * up)  # = 7/(8μ); times 1/slope
+    return {"dq/dbeta over q u": dq, "u_beta": A_u / beta, "v_beta_exponent": nu,
+            "u_tau_exponent": sp.Integer(1), "v_tau_exponent": sp.simplify(v_tau / slope),
+            "u_tau_slope": slope}
