@@ -60,7 +60,10 @@ __all__ = [
 PACKAGE_DIR = Path(__file__).resolve().parent
 TAIL_TOL = sp.Rational(1, 2**56)  # series truncation: tail ≤ 2⁻⁵⁶ |value| (1/8 ulp)
 # k at which the segments of the large-k series start (after k_c); beyond the last, one term.
-SEGMENT_KS = (2, 3, 4, 6, 8, 12, 16, 32, 64, 128, 2**10, 2**14, 2**20, 2**27)
+# The last start is where the far piece begins: it is evaluated together with the k ≤ 1 piece
+# without a branch, so it should cover most k > 1 (a few extra terms there cost less than a
+# mispredicted branch).
+SEGMENT_KS = (2, 3, 4, 6, 8, 12, 16, 32)
 
 s = sp.Symbol("s", positive=True)  # 1/k
 z = sp.Symbol("z", positive=True)  # 1/k²
@@ -239,18 +242,29 @@ class Series:
 @lru_cache(maxsize=None)
 def _coeffs(ser: "Series", count: int) -> tuple[sp.Rational, ...]:
     out = list(ser.head[:count])
-    r = sp.lambdify(n, ser.ratio, "sympy")
     while len(out) < count:
         m = len(out) - 1
-        out.append(sp.Rational(r(sp.Integer(m))) * out[m])
+        out.append(sp.Rational(ser.ratio.subs(n, m)) * out[m])
     return tuple(out)
+
+
+@lru_cache(maxsize=None)
+def _fps(func: sp.Expr) -> tuple[sp.Symbol, sp.Expr]:
+    ser = sp.fps(func, s)
+    (var,) = ser.ak.variables
+    return var, ser.ak.formula
 
 
 def _fps_term(func: sp.Expr, index: sp.Expr) -> sp.Expr:
     """Coefficient of s**index in the formal power series of func(s) (sympy.fps), index symbolic."""
-    ser = sp.fps(func, s)
-    (var,) = ser.ak.variables
-    return sp.piecewise_fold(ser.ak.formula.subs(var, index))
+    var, formula = _fps(func)
+    return sp.piecewise_fold(formula.subs(var, index))
+
+
+@lru_cache(maxsize=None)
+def _taylor(func: sp.Expr, order: int) -> sp.Poly:
+    """sympy.series of func(s) to O(s**order), as a polynomial."""
+    return sp.Poly(sp.series(func, s, 0, order).removeO(), s)
 
 
 def _laurent_terms(expr: sp.Expr) -> list[tuple[sp.Rational, int]]:
@@ -298,7 +312,13 @@ def large_k_series(name: str) -> Series:
     b_terms = [(c, pw - 1) for c, pw in _laurent_terms(B.subs(k, 1 / s))]
     low = min(pw for _, pw in a_terms + b_terms)
     order = 2 * 14 + 8  # enough for the 12 checked coefficients past n_valid
-    ser = sp.series(e_s, s, 0, order - low + 1).removeO()
+    # the series of the closed form, term by term: Σ a_i s^α_i series(asin) + Σ b_j s^β_j series(sqrt)
+    ser = sp.Integer(0)
+    for terms, func in ((a_terms, sp.asin(s)), (b_terms, sp.sqrt(1 - s**2))):
+        base = _taylor(func, order - low + 1).as_expr()
+        ser += sum(c * s**pw for c, pw in terms) * base
+    ser = sp.expand(ser)
+    ser = sum(t_ for t_ in sp.Add.make_args(ser) if t_.as_coeff_exponent(s)[1] <= order)
     lead_pow = min(t.as_coeff_exponent(s)[1] for t in sp.Add.make_args(ser))
     p = -int(lead_pow)  # Q ~ c_0 k^p
     # coefficient of z^n is that of s^(2n − p)
@@ -322,7 +342,7 @@ def large_k_series(name: str) -> Series:
     rational = sp.factor(sp.simplify(sp.expand_func((term / t0).rewrite(sp.gamma))))
     if rational.has(sp.gamma, sp.factorial, sp.RisingFactorial):
         raise RewriteError(f"{name}: c_n / ((1/2)_n / n!) is not rational in n: {rational}")
-    ratio = sp.factor(sp.simplify((n + sp.Rational(1, 2)) / (n + 1) * rational.subs(n, n + 1) / rational))
+    ratio = sp.factor(sp.cancel((n + sp.Rational(1, 2)) / (n + 1) * rational.subs(n, n + 1) / rational))
     for i in range(n_valid, n_head):
         if sp.nsimplify(sp.expand_func(term.subs(n, i))) != head[i]:
             raise RewriteError(f"{name}: general term disagrees with sympy.series at n = {i}")
@@ -428,7 +448,8 @@ class Piece:
 
 def _poly_code(form: PolyForm) -> sp.Expr:
     v = {"k2": sp.Symbol("k2"), "w_in": sp.Symbol("w_in"), "w_out": sp.Symbol("w_out")}[form.var]
-    return sp.Mul(form.const, k**form.j, form.horner(v), evaluate=False)
+    # the constant multiplies last, so that a subnormal k is not flushed by c·k first
+    return sp.Mul(form.const, sp.UnevaluatedExpr(k**form.j * form.horner(v)), evaluate=False)
 
 
 @lru_cache(maxsize=None)
@@ -513,7 +534,11 @@ class _ScalarPrinter(_ExactFloats, PythonCodePrinter):
 
 
 class _ArrayPrinter(_ExactFloats, NumPyPrinter):
-    """lambdify's NumPy printer: the same expression trees on arrays."""
+    """lambdify's NumPy printer: the same expression trees on arrays.  atan2 is the libm one
+    applied elementwise (NumPy's SIMD arctan2 can differ from libm, which numba calls, by 1 ulp)."""
+
+    def _print_atan2(self, expr):  # noqa: N802
+        return f"_libm_atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
 
 
 def _common(names: tuple[str, ...]) -> list[tuple[str, sp.Expr]]:
@@ -573,19 +598,55 @@ def _merged(names: tuple[str, ...]) -> list[tuple[sp.Expr, list[Piece]]]:
 
 
 def _scalar_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
-    pr = _ScalarPrinter()
+    """Scalar function of one float k (see :func:`_piecewise_lines`)."""
     lines = [f"def {fname}(k):", f'    """{doc}"""']
-    for i, (hi, chosen) in enumerate(_merged(names)):
-        kw = "if" if i == 0 else "elif"
-        notes = "; ".join(f"{nm}: {p.note}" for nm, p in zip(names, chosen))
-        cond = "True" if hi == sp.oo else f"k <= {_piece_floats(hi)}"
-        if hi == sp.oo:
-            lines.append("    else:")
-        else:
-            lines.append(f"    {kw} {cond}:")
-        lines.append(f"        # {notes}")
-        lines += _body([p.expr for p in chosen], pr, "        ")
+    return lines + _piecewise_lines(names, "    ", lambda vals: f"return {', '.join(vals)}")
+
+
+def _piecewise_lines(names: tuple[str, ...], ind: str, sink: Callable[[list[str]], str]) -> list[str]:
+    """The pieces as scalar code.  The two common pieces (k ≤ 1 and the far series) are both
+    evaluated and one is selected without a branch; the middle pieces follow in an if-chain
+    (the rare case, so the one hard-to-predict branch is the first test).  ``sink(values)``
+    gives the statement that delivers the values (``return …`` or stores into arrays)."""
+    pr = _ScalarPrinter()
+    merged = _merged(names)
+    (hi0, first), mids, (_, last) = merged[0], merged[1:-1], merged[-1]
+    k_far = mids[-1][0]
+    i2 = ind + "    "
+    lines = [f"{ind}if k <= {_piece_floats(hi0)} or k > {_piece_floats(k_far)}:",
+             f"{i2}# " + "; ".join(f"{nm}: {p.note}" for nm, p in zip(names, first)),
+             f"{i2}# " + "; ".join(f"{nm}: {p.note}" for nm, p in zip(names, last))]
+    body = _body([p.expr for p in first] + [p.expr for p in last], pr, i2)
+    lines += body[:-1]
+    vals = _split_top(body[-1].split("return ", 1)[1])
+    nn = len(names)
+    for j in range(nn):
+        lines.append(f"{i2}a{j} = {vals[j]}")
+        lines.append(f"{i2}b{j} = {vals[nn + j]}")
+    lines.append(i2 + sink([f"a{j} if k <= {_piece_floats(hi0)} else b{j}" for j in range(nn)]))
+    for i, (hi, chosen) in enumerate(mids):
+        head = f"{ind}elif k <= {_piece_floats(hi)}:" if i < len(mids) - 1 else f"{ind}else:"
+        lines.append(head)
+        lines.append(f"{i2}# " + "; ".join(f"{nm}: {p.note}" for nm, p in zip(names, chosen)))
+        body = _body([p.expr for p in chosen], pr, i2)
+        lines += body[:-1]
+        lines.append(i2 + sink(_split_top(body[-1].split("return ", 1)[1])))
     return lines
+
+
+def _split_top(text: str) -> list[str]:
+    """Split ``a, b, c`` at the commas outside parentheses."""
+    out, depth, cur = [], 0, ""
+    for ch in text:
+        if ch == "," and depth == 0:
+            out.append(cur.strip())
+            cur = ""
+            continue
+        depth += ch in "([" 
+        depth -= ch in ")]"
+        cur += ch
+    out.append(cur.strip())
+    return out
 
 
 def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
@@ -611,18 +672,24 @@ def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
     return lines
 
 
-def _loop(fname: str, scalar: str, nout: int) -> list[str]:
+def _loop(fname: str, names: tuple[str, ...] | None, nout: int, scalar: str = "") -> list[str]:
+    """Loop kernel over a 1-D array with the pieces inlined: fills the outputs and counts the
+    inputs that are not ≥ 0 (NaN, negative), so the wrapper validates without another pass."""
     outs = ", ".join(f"out{j}" for j in range(nout))
-    lines = [f"@jit", f"def {fname}(k, {outs}):",
-             f'    """Fill {outs} with {scalar}(k[i]) for the 1-D array k."""',
-             "    for i in range(k.shape[0]):"]
-    if nout == 1:
-        lines.append(f"        out0[i] = {scalar}(k[i])")
+    lines = ["@jit", f"def {fname}(karr, {outs}):",
+             f'    """Fill {outs} from karr; return the number of karr[i] that are not >= 0."""',
+             "    bad = 0",
+             "    for i in range(karr.shape[0]):",
+             "        k = karr[i]",
+             "        if not k >= 0.0:",
+             "            bad += 1"]
+    def sink(vals: list[str]) -> str:
+        return "; ".join(f"out{j}[i] = {v}" for j, v in enumerate(vals))
+    if names is None:
+        lines.append("        " + sink([f"{scalar}(k)"]))
     else:
-        tmp = ", ".join(f"v{j}" for j in range(nout))
-        lines.append(f"        {tmp} = {scalar}(k[i])")
-        for j in range(nout):
-            lines.append(f"        out{j}[i] = v{j}")
+        lines += _piecewise_lines(names, "        ", sink)
+    lines.append("    return bad")
     return lines
 
 
@@ -635,17 +702,30 @@ FUNCTIONS = (
 )
 
 
+def pade_forms(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """(form for k ≤ 1, form for k > 1) of a rational fit p(k)/q(k): for k > 1 numerator and
+    denominator are divided by k^deg q, so that k = ∞ gives the limit instead of ∞/∞.
+    Both are checked equal to the fit."""
+    num, den = sp.fraction(sp.cancel(expr))
+    d = sp.degree(den, k)
+    far = sp.Mul(sp.expand(num / k**d), sp.Pow(sp.expand(den / k**d), -1), evaluate=False)
+    if not is_zero(far - expr):
+        raise RewriteError(f"far form of {expr} is not equal to it")
+    return expr, far
+
+
 def _pade_lines() -> list[str]:
     pr_s, pr_a = _ScalarPrinter(), _ArrayPrinter()
     lines = []
     for fname, expr, eq in (("force_pade", pade.force_pade(), "(1.4)"),
                             ("moment_pade", pade.moment_pade(), "(1.6)")):
-        fl = _floatify(expr)
+        near, far = (_floatify(e) for e in pade_forms(expr))
         lines += ["", "", "@jit", f"def {fname}_scalar(k):", f'    """Eq. {eq}: {expr}."""',
-                  f"    return {pr_s.doprint(fl)}", "", "",
+                  f"    a = {pr_s.doprint(near)}", f"    b = {pr_s.doprint(far)}",
+                  "    return a if k <= 1.0 else b", "", "",
                   f"def {fname}_array(k):", f'    """Eq. {eq}: {expr}, NumPy."""',
-                  f"    return ({pr_a.doprint(fl)},)"]
-        lines += [""] * 2 + _loop(f"{fname}_loop", f"{fname}_scalar", 1)
+                  f"    return (numpy.where(k <= 1.0, {pr_a.doprint(near)}, {pr_a.doprint(far)}),)"]
+        lines += [""] * 2 + _loop(f"{fname}_loop", None, 1, f"{fname}_scalar")
     return lines
 
 
@@ -663,6 +743,11 @@ import math
 import numpy
 
 from ._kernels import jit
+
+
+def _libm_atan2(y, x):
+    """math.atan2 elementwise, so that the NumPy path gives the compiled path's numbers."""
+    return numpy.frompyfunc(math.atan2, 2, 1)(y, x).astype(numpy.float64)
 '''
 
 
@@ -678,7 +763,7 @@ def build_friction_module() -> str:
     for fname, names, doc in FUNCTIONS:
         lines += ["", ""]
         lines += ["@jit"] + _scalar_function(f"{fname}_scalar", names, doc)
-        lines += ["", ""] + _loop(f"{fname}_loop", f"{fname}_scalar", len(names))
+        lines += ["", ""] + _loop(f"{fname}_loop", names, len(names))
         lines += ["", ""] + _array_function(f"{fname}_array", names, doc + " (NumPy)")
     lines += _pade_lines()
     return "\n".join(lines) + "\n"

@@ -22,7 +22,8 @@ def _choose() -> tuple[Callable, str]:
         import numba
     except ImportError:
         return (lambda fn: fn), "numpy"
-    return numba.njit(cache=True, nogil=True), "numba"
+    # error_model="numpy": 1/0 gives inf (as in NumPy) instead of raising ZeroDivisionError
+    return numba.njit(cache=True, nogil=True, error_model="numpy"), "numba"
 
 
 jit, BACKEND = _choose()

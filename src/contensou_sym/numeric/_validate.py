@@ -15,12 +15,15 @@ __all__ = ["as_float_array", "restore", "broadcast"]
 
 
 def as_float_array(name: str, value: Any, *, nonnegative: bool = False, positive: bool = False,
-                   allow_inf: bool = True, last_dim: int | None = None) -> np.ndarray:
+                   allow_inf: bool = True, last_dim: int | None = None,
+                   check_values: bool = True) -> np.ndarray:
     """``value`` as a float64 array, or ``ValueError`` naming ``name``.
 
     Rejected: non-numeric or complex input, NaN, ±inf unless ``allow_inf``, negative values if
     ``nonnegative`` (or non-positive if ``positive``), and a last axis of length other than
     ``last_dim`` when given (e.g. ``last_dim=2`` for vectors of shape (..., 2)).
+    ``check_values=False`` checks type and shape only (for kernels that test the values in
+    their own pass and call this again, with the checks, only when something is wrong).
     """
     try:
         arr = np.asarray(value)
@@ -31,6 +34,8 @@ def as_float_array(name: str, value: Any, *, nonnegative: bool = False, positive
     arr = arr.astype(np.float64, copy=False)
     if last_dim is not None and (arr.ndim == 0 or arr.shape[-1] != last_dim):
         raise ValueError(f"{name} must have shape (..., {last_dim}), got shape {arr.shape}")
+    if not check_values:
+        return arr
     if np.isnan(arr).any():
         raise ValueError(f"{name} must not be NaN")
     if not allow_inf and np.isinf(arr).any():

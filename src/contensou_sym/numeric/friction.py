@@ -43,14 +43,17 @@ def backend() -> str:
 
 
 def _evaluate(fname: str, nout: int, k: Any) -> tuple[np.ndarray, ...]:
-    kk = as_float_array("k", k, nonnegative=True)
+    kk = as_float_array("k", k, check_values=False)
     flat = np.ascontiguousarray(kk).reshape(-1)
     g = _gen()
     if backend() == "numba":
         outs = tuple(np.empty_like(flat) for _ in range(nout))
-        getattr(g, f"{fname}_loop")(flat, *outs)
+        if getattr(g, f"{fname}_loop")(flat, *outs):  # count of k that are not >= 0
+            as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
     else:
-        outs = getattr(g, f"{fname}_array")(flat)
+        as_float_array("k", kk, nonnegative=True)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            outs = getattr(g, f"{fname}_array")(flat)
         outs = tuple(np.broadcast_to(np.asarray(o, dtype=np.float64), flat.shape).copy() for o in outs)
     return tuple(restore(o.reshape(kk.shape), kk) for o in outs)
 
