@@ -11,14 +11,26 @@ read off the derived closed forms of :mod:`contensou_sym.contact`.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import lru_cache
 
+import mpmath
 import sympy as sp
 
 from . import contact
 from .symbols import k
 
-__all__ = ["force_pade", "moment_pade", "pade_conditions"]
+__all__ = [
+    "force_pade",
+    "moment_pade",
+    "pade_conditions",
+    "exact_value",
+    "error_report",
+    "ErrorReport",
+    "Extremum",
+    "preserved_properties",
+    "paper_fit_errors",
+]
 
 
 @lru_cache(maxsize=None)
@@ -54,3 +66,201 @@ def moment_pade() -> sp.Expr:
     sol = sp.solve([sp.Eq(law.subs(k, 0), c["M(0)"]),
                     sp.Eq(sp.limit(k * law, k, sp.oo), c["kM(oo)"])], [A, B], dict=True)
     return sp.cancel(law.subs(sol[0]))
+
+
+# ================================================================ error analysis ===============
+# Everything below is mpmath at explicit precision (``mp.workdps``), fed by the derived closed
+# forms of :mod:`contact`.  The variable t = k/(1 + k) maps k ∈ [0, ∞) onto t ∈ [0, 1]; grids and
+# root brackets live in t, values and derivatives are taken in k.
+
+QUANTITY_NAMES = ("force", "moment")
+ERROR_KINDS = ("rel", "abs")
+
+
+def _check_quantity(name: str) -> None:
+    if name not in QUANTITY_NAMES:
+        raise ValueError(f"quantity must be one of {QUANTITY_NAMES}, got {name!r}")
+
+
+@lru_cache(maxsize=None)
+def _exact_callables(name: str) -> tuple:
+    """mpmath callables (value_in, value_out, slope_in, slope_out) of the two branches."""
+    _check_quantity(name)
+    e_in, e_out = contact.branches(name)
+    return tuple(sp.lambdify(k, e, "mpmath") for e in (e_in, e_out, sp.diff(e_in, k), sp.diff(e_out, k)))
+
+
+def guard_digits(kk) -> int:
+    """Extra decimal digits lost to cancellation in the k > 1 branch: about 4·log10(k) + 5.
+
+    For k > 1 the branch is A(k)·asin(1/k) + B(k)·sqrt(k² − 1) with |A asin| ≈ k³ for the moment
+    while the sum is ≈ 1/(5k), so 4·log10(k) digits cancel (2·log10(k) for the force).
+    """
+    kk = mpmath.mpf(kk)
+    return 5 + (int(4 * mpmath.log10(kk)) if kk > 1 else 0)
+
+
+def exact_value(name: str, kk, dps: int = 30, derivative: bool = False) -> mpmath.mpf:
+    """The exact law (1.3) / (1.5) (or its k-derivative) at ``kk``, good to ``dps`` digits."""
+    f_in, f_out, d_in, d_out = _exact_callables(name)
+    with mpmath.workdps(dps + guard_digits(kk)):
+        kk = mpmath.mpf(kk)
+        if derivative:
+            val = d_in(kk) if kk <= 1 else d_out(kk)
+        else:
+            val = f_in(kk) if kk <= 1 else f_out(kk)
+    return +val
+
+
+@dataclass(frozen=True)
+class Extremum:
+    """One local extremum of an error function: location (k and t = k/(1+k)) and value."""
+
+    k: mpmath.mpf
+    t: mpmath.mpf
+    value: mpmath.mpf
+
+
+@dataclass(frozen=True)
+class ErrorReport:
+    """Max |error| of an approximation of F or M over k ∈ [0, ∞), and every local extremum.
+
+    ``kind`` is ``"rel"`` (approx/exact − 1) or ``"abs"`` (approx − exact); ``value`` is the
+    signed error at ``k`` where |error| is largest (k = ∞ when the sup is the limit at ∞).
+    """
+
+    quantity: str
+    kind: str
+    value: mpmath.mpf
+    k: mpmath.mpf
+    extrema: tuple[Extremum, ...]
+    samples: int
+
+    @property
+    def max_abs(self) -> mpmath.mpf:
+        return abs(self.value)
+
+
+def _error_callables(approx: sp.Expr, name: str, kind: str):
+    """(e(k), e'(k)) as mpmath callables for the approximation ``approx`` of quantity ``name``."""
+    if kind not in ERROR_KINDS:
+        raise ValueError(f"kind must be one of {ERROR_KINDS}, got {kind!r}")
+    R = sp.lambdify(k, approx, "mpmath")
+    dR = sp.lambdify(k, sp.diff(approx, k), "mpmath")
+
+    def err(kk, dps):
+        F = exact_value(name, kk, dps)
+        with mpmath.workdps(dps):
+            return R(mpmath.mpf(kk)) / F - 1 if kind == "rel" else R(mpmath.mpf(kk)) - F
+
+    def derr(kk, dps):
+        F, dF = exact_value(name, kk, dps), exact_value(name, kk, dps, derivative=True)
+        with mpmath.workdps(dps):
+            kk = mpmath.mpf(kk)
+            r, dr = R(kk), dR(kk)
+            return (dr * F - r * dF) / F**2 if kind == "rel" else dr - dF
+
+    return err, derr
+
+
+def _end_values(approx: sp.Expr, name: str, kind: str) -> tuple[sp.Expr, sp.Expr]:
+    """Exact limits of the error at k → 0 and k → ∞ (sympy; the rational approx is cheap)."""
+    e_in, _ = contact.branches(name)
+    c = pade_conditions()
+    at_inf = sp.limit(approx, k, sp.oo)
+    if kind == "abs":
+        exact_inf = c["F(oo)"] if name == "force" else 0
+        return sp.simplify((approx - e_in).subs(k, 0)), sp.simplify(at_inf - exact_inf)
+    e0 = sp.limit(sp.cancel(approx / e_in), k, 0) - 1
+    if name == "force":
+        einf = at_inf / c["F(oo)"] - 1
+    else:
+        einf = sp.limit(k * approx, k, sp.oo) / c["kM(oo)"] - 1
+    return sp.simplify(e0), sp.simplify(einf)
+
+
+def t_grid(n: int) -> list[mpmath.mpf]:
+    """n + 1 points of [0, 1] in t = k/(1+k), Chebyshev-clustered at both ends, plus
+    geometric points down to 1e-12 from each end (k from 1e-12 to 1e12)."""
+    pts = {mpmath.mpf(0), mpmath.mpf(1)}
+    pts |= {(1 - mpmath.cospi(mpmath.mpf(i) / n)) / 2 for i in range(1, n)}
+    pts |= {mpmath.mpf(10) ** -j for j in range(3, 13)} | {1 - mpmath.mpf(10) ** -j for j in range(3, 13)}
+    return sorted(pts)
+
+
+def error_report(approx: sp.Expr, name: str, kind: str = "rel", n: int = 1500, dps: int = 30) -> ErrorReport:
+    """Max |error| of ``approx`` over [0, ∞): sample e' on a dense grid in t, locate every sign
+    change of e' with a bracketing root finder (mpmath ``findroot``, Anderson–Björck), and compare
+    the local extrema with the exact limits of e at k = 0 and k = ∞."""
+    _check_quantity(name)
+    err, derr = _error_callables(approx, name, kind)
+    e0, einf = _end_values(approx, name, kind)
+    with mpmath.workdps(dps):
+        ts = t_grid(n)
+        inner = ts[1:-1]
+        kt = [t / (1 - t) for t in inner]
+        d = [derr(kk, dps) for kk in kt]
+        samples = [err(kk, dps) for kk in kt]
+        extrema = []
+        for i in range(len(inner) - 1):
+            if d[i] == 0 or d[i] * d[i + 1] < 0:
+                ta, tb = inner[i], inner[i + 1]
+                g = lambda tt: derr(tt / (1 - tt), dps)  # noqa: E731 - sign of e'(k) = sign of de/dt
+                tr = ta if d[i] == 0 else mpmath.findroot(g, (ta, tb), solver="anderson")
+                kr = tr / (1 - tr)
+                extrema.append(Extremum(kr, tr, err(kr, dps)))
+        cands = [Extremum(mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(sp.N(e0, dps)))]
+        cands += extrema
+        cands.append(Extremum(mpmath.inf, mpmath.mpf(1), mpmath.mpf(sp.N(einf, dps))))
+        best = max(cands, key=lambda c: abs(c.value))
+        worst_sample = max(abs(s) for s in samples)
+        if worst_sample > abs(best.value) * (1 + mpmath.mpf(10) ** (-dps // 2)):
+            raise ArithmeticError(f"a sample exceeds every located extremum ({worst_sample} > {best.value})")
+    return ErrorReport(name, kind, best.value, best.k, tuple(extrema), len(ts))
+
+
+# ================================================================ what the fits preserve ======
+
+def series_at_zero(expr: sp.Expr, order: int) -> list[sp.Expr]:
+    """Coefficients c_0 … c_{order-1} of expr = Σ c_j k^j at k = 0."""
+    s = sp.series(expr, k, 0, order).removeO()
+    return [sp.simplify(s.coeff(k, j)) for j in range(order)]
+
+
+def series_at_infinity(expr: sp.Expr, order: int) -> list[sp.Expr]:
+    """Coefficients d_0 … d_{order-1} of expr = Σ d_j k^{−j} as k → ∞."""
+    u = sp.Symbol("u", positive=True)
+    s = sp.series(sp.simplify(expr.subs(k, 1 / u)), u, 0, order).removeO()
+    return [sp.simplify(s.coeff(u, j)) for j in range(order)]
+
+
+@lru_cache(maxsize=None)
+def exact_series(name: str, order: int = 6) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+    """(coefficients at 0 in k, coefficients at ∞ in 1/k) of the exact F or M."""
+    e_in, e_out = contact.branches(name)
+    return tuple(series_at_zero(e_in, order)), tuple(series_at_infinity(e_out, order))
+
+
+PROPERTY_NAMES = ("value at 0", "slope at 0", "leading term at ∞", "next term at ∞")
+
+
+def preserved_properties(approx: sp.Expr, name: str) -> dict[str, tuple[sp.Expr, sp.Expr, bool]]:
+    """For each of PROPERTY_NAMES: (exact, approx, equal?).
+
+    The leading term at ∞ is k^0 for F (→ 1) and k^{−1} for M (~ 1/(5k)); the next term is the
+    following power of 1/k (whose exact coefficient is 0 for both: F = 1 − 1/(10k²) + …,
+    M = 1/(5k) + 1/(70k³) + …).
+    """
+    _check_quantity(name)
+    z_ex, i_ex = exact_series(name, 4)
+    z_ap, i_ap = series_at_zero(approx, 2), series_at_infinity(approx, 4)
+    lead = 0 if name == "force" else 1
+    pairs = [(z_ex[0], z_ap[0]), (z_ex[1], z_ap[1]), (i_ex[lead], i_ap[lead]), (i_ex[lead + 1], i_ap[lead + 1])]
+    return {p: (e, a, sp.simplify(e - a) == 0) for p, (e, a) in zip(PROPERTY_NAMES, pairs)}
+
+
+@lru_cache(maxsize=None)
+def paper_fit_errors(dps: int = 30) -> dict[tuple[str, str], ErrorReport]:
+    """Max abs and rel error of (1.4) for F and (1.6) for M over k ∈ [0, ∞)."""
+    fits = {"force": force_pade(), "moment": moment_pade()}
+    return {(q, kind): error_report(fits[q], q, kind, dps=dps) for q in QUANTITY_NAMES for kind in ERROR_KINDS}
