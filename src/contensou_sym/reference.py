@@ -7,7 +7,9 @@ with the closed forms of :mod:`contensou_sym.contact` is evidence, not a formula
 against itself.
 
 Precision is only ever set locally (``mp.workdps``); every public function takes ``dps``
-(an integer ≥ 15) and returns mpmath numbers rounded to that many digits.
+(an integer ≥ 15) and returns mpmath numbers rounded to that many digits.  Bad input raises
+``ValueError`` naming the argument; a quadrature that does not converge raises
+:class:`QuadratureError` rather than return a poor value.
 """
 
 from __future__ import annotations
@@ -60,6 +62,12 @@ __all__ = [
 # θ ∈ [0, π] covers the disk once; for k > 1 only |θ| ≤ θ* = asin(1/k) meets it.  The θ-range
 # is split at π/2 (k ≤ 1) or at 0 (k > 1): the points where a(θ) is singular or nearly so
 # (a = |cos θ| at k = 1, a ~ sqrt(θ* − θ) at θ*) are endpoints, which tanh-sinh tolerates.
+# At k = 1 the point I is the end of every chord, at k = 0 their midpoint.
+#
+# k = ∞ (ω = 0, pure sliding) has limits: F = 1 (= ∬ σ dA, integrated), T = M = 0, M_h = +∞.
+#
+# Cost: one 2-D quadrature gives all four quantities (~0.8 s per k at dps = 50 on one core,
+# growing roughly like dps²), cached per (k, dps).
 
 _TANH_SINH = TanhSinh(mp)  # mpmath's tanh-sinh rule (nodes and weights, cached per precision)
 _GUARD = 10  # extra working digits beyond the requested dps
@@ -236,21 +244,24 @@ def _friction_law(k: object, dps: int) -> tuple:
 
 
 def _normal_load():
-    """∬ σ dA over the unit disk in polar coordinates about C, at the working precision."""
+    """∬ σ dA over the unit disk in polar coordinates (ρ, φ) about C, at the working precision."""
 
-    def radial(degree: int) -> list:  # ρ = (1 + x)/2 ∈ [0, 1]
-        return [mp.fsum(w * 3 / (2 * mp.pi) * mp.sqrt(1 - rho * rho) * rho
-                        for rho, w in ((mp.mpf(1) / 2 * (1 + x), w) for x, w in _nodes(degree)))]
+    def radial(degree: int) -> list:  # ∫_0^1 σ(ρ) ρ dρ with ρ = (1 + x)/2
+        total = mp.zero
+        for x, w in _nodes(degree):
+            rho = (1 + x) / 2
+            total += w * 3 / (2 * mp.pi) * mp.sqrt(1 - rho * rho) * rho
+        return [total / 2]
 
-    ring = _tanh_sinh(radial, 1, "radial integral")[0] / 2
+    ring = _tanh_sinh(radial, 1, "radial integral")[0]
 
-    def angular(degree: int) -> list:  # φ ∈ [0, 2π]; the integrand does not depend on φ
-        return [mp.fsum(w * ring for _x, w in _nodes(degree))]
+    def angular(degree: int) -> list:  # ∫_0^2π ring dφ with φ = π (1 + x): no φ-dependence
+        return [mp.fsum(w * ring for _x, w in _nodes(degree)) * mp.pi]
 
-    return _tanh_sinh(angular, 1, "angular integral")[0] * mp.pi
+    return _tanh_sinh(angular, 1, "angular integral")[0]
 
 
-def normal_load(dps: int = 50):
+def normal_load(dps: int = 50) -> mpf:
     """∬ σ dA over the contact disk in units of N: equals 1 if the Hertz pressure is normalised.
 
     σ(ρ) = (3N / 2πε²) sqrt(1 − ρ²/ε²) (section 1), integrated numerically in polar
@@ -263,7 +274,7 @@ def normal_load(dps: int = 50):
         return +value
 
 
-def force(k: object, dps: int = 50):
+def force(k: object, dps: int = 50) -> mpf:
     """F / (N f): the friction force opposite to the slip of the contact centre, eq. (1.1)/(1.3).
 
     F = ∬ σ cos θ dA (the elementary forces projected on the slip of C), by 2-D quadrature.
@@ -272,7 +283,7 @@ def force(k: object, dps: int = 50):
     return _friction_law(_parse_k(k), _check_dps(dps))[0]
 
 
-def transverse_force(k: object, dps: int = 50):
+def transverse_force(k: object, dps: int = 50) -> mpf:
     """The force component along the line IC, per N f: zero by symmetry (text after eq. 1.1).
 
     Integrated numerically over the whole disk, so its size measures the quadrature's noise.
@@ -280,7 +291,7 @@ def transverse_force(k: object, dps: int = 50):
     return _friction_law(_parse_k(k), _check_dps(dps))[1]
 
 
-def moment(k: object, dps: int = 50):
+def moment(k: object, dps: int = 50) -> mpf:
     """M / (N f ε): the friction moment about the contact centre C, eq. (1.5).
 
     Positive when it opposes the spin.  M = ∬ σ (P − C)·(P − I)/|P − I| dA.
@@ -289,7 +300,7 @@ def moment(k: object, dps: int = 50):
     return _friction_law(_parse_k(k), _check_dps(dps))[2]
 
 
-def moment_about_ic(k: object, dps: int = 50):
+def moment_about_ic(k: object, dps: int = 50) -> mpf:
     """M_h / (N f ε): the friction moment about the instantaneous centre I (the M_h integrals).
 
     M_h = ∬ σ |P − I| dA, positive when it opposes the spin.  k = inf gives +inf.
