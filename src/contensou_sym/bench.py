@@ -278,16 +278,18 @@ def accuracy_table(ks: np.ndarray, name: str, progress=print) -> dict[str, dict]
     return res
 
 
+DECADE_BINS = ([-324, -308] + list(range(-300, -30, 30)) + list(range(-30, -3, 3)) + list(range(-3, 3))
+               + list(range(3, 30, 3)) + list(range(30, 301, 30)))
+
+
 def per_decade(ks: np.ndarray, err: np.ndarray) -> list[tuple[str, float, float, int]]:
-    """(decade label, max ulp, mean ulp, count) of an error array."""
+    """(range of k, max ulp, mean ulp, count): one row per decade on [1e-3, 1e3], wider bins
+    (3 then 30 decades) outside, plus k = 0, k = inf and 1 ± 1e-2."""
     rows = []
-    finite = ks[np.isfinite(ks) & (ks > 0)]
-    lo = int(np.floor(np.log10(finite.min())))
-    hi = int(np.ceil(np.log10(finite.max())))
-    for d in range(lo, hi):
-        m = (ks >= 10.0**d) & (ks < 10.0 ** (d + 1))
+    for lo, hi in zip(DECADE_BINS[:-1], DECADE_BINS[1:]):
+        m = (ks >= 10.0**lo) & (ks < 10.0**hi)
         if m.any():
-            rows.append((f"1e{d}", float(err[m].max()), float(err[m].mean()), int(m.sum())))
+            rows.append((f"[1e{lo}, 1e{hi})", float(err[m].max()), float(err[m].mean()), int(m.sum())))
     for label, m in (("k = 0", ks == 0), ("k = inf", np.isinf(ks)), ("1 ± 1e-2", np.abs(ks - 1) < 1e-2)):
         if m.any():
             rows.append((label, float(err[m].max()), float(err[m].mean()), int(m.sum())))

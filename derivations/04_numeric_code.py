@@ -1,0 +1,80 @@
+# %% [markdown]
+# # 4. From the closed forms to few-ulp float64 code
+#
+# The closed forms of part 3 are exact, but evaluated as printed in float64 they fail: for k > 1
+# the two terms A(k)·asin(1/k) and B(k)·sqrt(k² − 1) are each of size k² (F), k³ (M, M_h) while
+# the result is of size 1, 1/k, k, so F loses ~2·log10 k digits and M ~4·log10 k; asin(1/k) is
+# ill-conditioned just above k = 1; and k**2 overflows for k > 1e154.  `contensou_sym.codegen`
+# rewrites each quantity into pieces that are stable on their own range and **checks each
+# rewrite symbolically against the derived expression**; the pieces are printed with SymPy's
+# code printers into `numeric/_generated.py`.
+
+# %%
+import sympy as sp
+
+from contensou_sym import codegen, contact
+from contensou_sym.symbols import k
+
+NAMES = ("force", "moment", "moment_about_ic")
+v = sp.Symbol("v")
+
+# %% [markdown]
+# ## k ≤ 1: the polynomial branch in the best variable
+#
+# Each branch is c·k^j·E(k²).  E is written in Horner form in v = k² or v = 1 − k² =
+# (1 − k)(1 + k) (computed without cancellation), whichever has the smaller Horner condition
+# number Σ|e_i||v|^i / |E| on [0, 1].  For M the variable 1 − k² turns 3k⁴ − 8k² + 8 (condition
+# 6 at k = 1) into 3 + 2v + 3v² (all terms positive, condition 1).
+
+# %%
+for nm in NAMES:
+    f = codegen.inner_form(nm)
+    E = sum(c * v**i for i, c in enumerate(f.coeffs))
+    vname = {"k2": "k^2", "w_in": "1-k^2"}[f.var]
+    print(f"{nm}: {sp.latex(f.const)} k^{{{f.j}}} ({sp.latex(E)}),  v = {vname},  condition {f.cond:.3g}")
+    assert sp.simplify(f.expr() - contact.branches(nm)[0]) == 0
+
+# %% [markdown]
+# ## 1 < k ≤ k_c: the closed form where nothing cancels
+#
+# Write the k > 1 branch as A(k)·θ* + B(k)·S with S = sqrt((k − 1)(k + 1)) and
+# θ* = atan2(1, S) (= asin(1/k): same derivative, same value at k = 2; atan2 is well conditioned
+# at k → 1 where asin(1/k) is not).  k_c is the first root > 1 of A or B: on (1, k_c] both terms
+# are ≥ 0, so the sum loses nothing.
+
+# %%
+print("atan2(1, sqrt((k-1)(k+1))) == asin(1/k) for k > 1:", codegen.theta_star_rewrite_holds())
+for nm in NAMES:
+    nf = codegen.near_form(nm)
+    print(f"{nm}: A = {sp.latex(sp.factor(nf.A.expr()))},  B = {sp.latex(sp.factor(nf.B.expr()))},"
+          f"  k_c = {sp.latex(nf.k_c)}")
+
+# %% [markdown]
+# ## k > k_c: the series in z = 1/k², truncated by a proved bound
+#
+# With k = 1/s the branch is a sum of Laurent monomials times asin(s) and sqrt(1 − s²); the
+# general terms of those two series (`sympy.fps`) give the general term c_n of
+# Q = k^p Σ c_n z^n, checked against `sympy.series` of the closed form.  c_n / ((1/2)_n/n!) is
+# rational in n, so the ratio c_{n+1}/c_n is a rational function; |ratio| ≤ 1 for n ≥ n_mono is
+# proved by shifting n = n_mono + m and checking that numerator and denominator polynomials in m
+# have one-signed coefficients.  Then the tail after N terms is at most |c_N| z^N / (1 − z), and
+# N on each segment of k is the least order with tail ≤ 2⁻⁵⁶ × (a lower bound of the sum).
+
+# %%
+for nm in NAMES:
+    ser = codegen.large_k_series(nm)
+    head = " + ".join(f"{sp.latex(ser.coeff(i))} z^{i}" for i in range(4))
+    print(f"{nm}: k^{{{ser.p}}}({head} + ...),  c_(n+1)/c_n = {sp.latex(ser.ratio)},  n_mono = {ser.n_mono}")
+    print("   segments (k from, terms):", [(str(a), N) for a, N in codegen.series_segments(nm)])
+    print("   series equals the closed form to O(z^12):", codegen.series_rewrite_holds(nm, N=12))
+
+# %% [markdown]
+# ## The generated code
+#
+# k ≤ 1 and the far series (k > 32) — most of the points — are both evaluated and one is
+# selected without a branch; the middle pieces follow in an if-chain.  The scalar code (lambdify's
+# `math` printer) is compiled by numba; the NumPy printer gives the fallback from the same
+# expression trees (and the libm atan2), so both paths give the same numbers.
+
+# %%
+print("\n".join(codegen.build_friction_module().splitlines()[20:60]))
