@@ -75,3 +75,9 @@ u_0, v_0, q_0 = sp.symbols("u_0 v_0 q_0", positive=True)  # initial u, v and q =
 e_k1 = sp.Symbol("e", positive=True)                  # k = 1 + e², e = sqrt(k − 1): Puiseux variable at k = 1+
 w_inf = sp.Symbol("w", positive=True)                 # w = 1/k: expansion variable at k = ∞
 j_index = sp.Symbol("j", integer=True, nonnegative=True)  # index of a general term of a series
+
+# --- section 2: small-μ asymptotics (issue 6) -------------------------------------------------
+k_0 = sp.Symbol("k_0", positive=True)                 # initial k = v_0/(μ u_0): ratio of slip to pivoting
+Z_0 = sp.Symbol("Z_0", positive=True)                 # Z_0 = 15π k_0/16 (Padé law): argument of the logarithms
+T_layer = sp.Symbol("T", real=True)                   # stretched time of the inner layer, τ = τ_1 + μ T
+sigma_slow = sp.Symbol("sigma", nonnegative=True)     # slow time of the pivot stage, σ = μ τ
