@@ -201,6 +201,69 @@ def _section1_claims() -> list[Erratum]:
 
 # =================================================================== section 1, Padé verdicts (issue 4) ===
 
+def printed_force_pade() -> tuple[sp.Expr, sp.Expr]:
+    """(1.4): F_f = Nf·3πk/(8 + 3πk) = Nf·3πv/(8εω + 3πv)."""
+    k, v, e, w = _s.k, _s.v, _s.eps, _s.omega
+    Nf = _s.N * _s.f
+    return Nf * 3 * sp.pi * k / (8 + 3 * sp.pi * k), Nf * 3 * sp.pi * v / (8 * e * w + 3 * sp.pi * v)
+
+
+def printed_moment_pade() -> tuple[sp.Expr, sp.Expr]:
+    """(1.6): M_f = 3πNε/(16 + 15πk) = 3πNfε²ω/(16εω + 15πv) (the first form as printed, without f)."""
+    k, v, e, w = _s.k, _s.v, _s.eps, _s.omega
+    return (3 * sp.pi * _s.N * e / (16 + 15 * sp.pi * k),
+            3 * sp.pi * _s.N * _s.f * e**2 * w / (16 * e * w + 15 * sp.pi * v))
+
+
+def _fmt_err(rep) -> str:
+    import mpmath
+
+    where = "k -> oo" if rep.k == mpmath.inf else f"k = {mpmath.nstr(rep.k, 10)}"
+    return f"{mpmath.nstr(rep.value, 10)} at {where}"
+
+
+@section
+def _section1_pade() -> list[Erratum]:
+    """(1.4), (1.6) against their derivation from the stated conditions, what they preserve,
+    and the verdict on "approximates function (1.3) quantitatively fairly well"."""
+    from . import pade
+
+    k, v, e, w = _s.k, _s.v, _s.eps, _s.omega
+    Nf = _s.N * _s.f
+    F4, M6 = pade.force_pade(), pade.moment_pade()
+    in_v = {k: v / (e * w)}
+    pf, pm = printed_force_pade(), printed_moment_pade()
+    out = [compare("(1.4) in k", pf[0], Nf * F4, "printed (1.4) differs from the fit derived from F'(0), F(oo)",
+                   "derived from alpha k/(1 + beta k) with the slope F'(0) = 3 pi/8 and the limit F(oo) = 1"),
+           compare("(1.4) in v, omega", pf[1], Nf * F4.subs(in_v), "printed (1.4) in v, omega differs",
+                   "k = v/(eps omega)"),
+           compare("(1.6) in k", pm[0], Nf * e * M6,
+                   "the printed first form 3 pi N eps/(16 + 15 pi k) lacks the factor f: "
+                   "M_f = 3 pi N f eps/(16 + 15 pi k) (the second form, and (2.4), have it)"),
+           compare("(1.6) in v, omega", pm[1], Nf * e * M6.subs(in_v), "printed (1.6) in v, omega differs",
+                   "derived from A/(1 + B k) with M(0) = 3 pi/16 and k M -> 1/5; k = v/(eps omega)")]
+    for eq, fit, name, said in (("(1.4)", F4, "force", ("slope at 0", "leading term at ∞")),
+                                ("(1.6)", M6, "moment", ("value at 0", "leading term at ∞"))):
+        props = pade.preserved_properties(fit, name)
+        kept = [p for p, (_, _, ok) in props.items() if ok]
+        lost = [f"{p} ({sp.sstr(a)} instead of {sp.sstr(x)})" for p, (x, a, ok) in props.items() if not ok]
+        status = "confirmed" if all(props[p][2] for p in said) else "corrected"
+        out.append(Erratum(f"{eq} preserves " + " and ".join(said), status, " and ".join(said),
+                           "; ".join(kept), "keeps " + ", ".join(kept) + "; does not keep " + ", ".join(lost)))
+    errs = pade.paper_fit_errors()
+    note = ("not 'fairly well': over k in [0, oo) (1.4) is off by up to "
+            f"{_fmt_err(errs['force', 'rel'])} relative and {_fmt_err(errs['force', 'abs'])} absolute "
+            "(in units of Nf), and (1.6) by up to "
+            f"{_fmt_err(errs['moment', 'rel'])} relative and {_fmt_err(errs['moment', 'abs'])} absolute "
+            "(units Nf eps): both underestimate the friction, by about 40 % and 50 % at their worst, "
+            "with the instantaneous centre inside the contact (k < 1). The qualitative shape (F increasing from 0 "
+            "to 1, M decreasing from 3 pi/16 to 0) is right; contensou_sym.rational gives laws of the "
+            "same kind good to 1e-2 ... 1e-4")
+    out.append(Erratum("(1.4), (1.6) 'approximates (1.3) quantitatively fairly well'", "corrected",
+                       "fairly well", {q: _fmt_err(r) for q, r in errs.items()}, note))
+    return out
+
+
 # =================================================================== section 2 (issue 5) =====
 
 # =================================================================== small-μ asymptotics (issue 6) ===
