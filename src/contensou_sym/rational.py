@@ -27,6 +27,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from fractions import Fraction
+from pathlib import Path
 from functools import lru_cache
 from typing import Sequence
 
@@ -49,7 +50,7 @@ __all__ = [
 ]
 
 T = sp.Symbol("t", nonnegative=True)  # t = k/(1 + k): a private variable of the fits
-MAX_DEGREE = 6
+MAX_DEGREE = 7
 
 
 def _weight(name: str, var: sp.Expr = T) -> sp.Expr:
@@ -287,12 +288,16 @@ def physical_checks(law: sp.Expr, name: str) -> dict[str, bool]:
     c = pade.pade_conditions()
     num, den = sp.fraction(sp.cancel(law))
     out = {}
+    Pn, Pd = sp.Poly(num, k), sp.Poly(den, k)
+    # lim k^j·law at ∞ = LC(num)/LC(den) when deg den − deg num = j, 0 when larger
+    gap_deg = Pd.degree() - Pn.degree()
+    lead = Pn.LC() / Pd.LC()
     if name == "force":
         out["value at 0"] = sp.simplify(law.subs(k, 0)) == 0
-        out["limit at ∞"] = sp.simplify(sp.limit(law, k, sp.oo) - c["F(oo)"]) == 0
+        out["limit at ∞"] = gap_deg == 0 and sp.simplify(lead - c["F(oo)"]) == 0
     else:
         out["value at 0"] = sp.simplify(law.subs(k, 0) - c["M(0)"]) == 0
-        out["limit at ∞"] = sp.simplify(sp.limit(k * law, k, sp.oo) - c["kM(oo)"]) == 0
+        out["limit at ∞"] = gap_deg == 1 and sp.simplify(lead - c["kM(oo)"]) == 0
     out["no pole"] = _sign(den.subs(k, 0)) != 0 and not has_positive_root(den)
     dnum = sp.expand(sp.diff(num, k) * den - num * sp.diff(den, k))
     want = 1 if name == "force" else -1
@@ -306,21 +311,37 @@ def physical_checks(law: sp.Expr, name: str) -> dict[str, bool]:
     return out
 
 
-@lru_cache(maxsize=None)
-def pade_rung(name: str, n: int) -> Law | None:
-    """The two-point Padé law of degree n: of the splits that keep the physics, the one with the
-    smallest (sampled) max relative error."""
+def select_pade_split(name: str, n: int) -> tuple[int, int] | None:
+    """(a, b) of the two-point Padé law of degree n to put on the ladder: of the splits that keep
+    the physics (:func:`physical_checks`), the one with the smallest sampled max rel. error."""
     best = None
     for a, law in pade_candidates(name, n):
         if law is None or not all(physical_checks(law, name).values()):
             continue
         err = _float_max_rel(law, name)
         if best is None or err < best[0]:
-            best = (err, a, law)
-    if best is None:
+            best = (err, a)
+    return None if best is None else (best[1], 2 * n - best[1])
+
+
+@lru_cache(maxsize=None)
+def pade_rung(name: str, n: int) -> Law | None:
+    """The two-point Padé law of degree n on the ladder, as committed in ``_ladder_data.PADE``
+    (split and exact t-form coefficients over ℚ(π); the tests re-derive them with
+    :func:`two_point_pade`)."""
+    from . import _ladder_data
+
+    entry = _ladder_data.PADE.get(f"{name}:{n}")
+    if entry is None:
         return None
-    _, a, law = best
-    return _from_k(law, name, n, "pade", (a, 2 * n - a))
+    split, num, den = entry
+    return Law(name, "pade", n, tuple(sp.sympify(c) for c in num), tuple(sp.sympify(c) for c in den),
+               tuple(split))
+
+
+def derive_pade_rung(name: str, n: int, split: tuple[int, int]) -> Law:
+    """The two-point Padé law of degree n for the split (a, b), from scratch."""
+    return _from_k(two_point_pade(name, n, split[0]), name, n, "pade", tuple(split))
 
 
 # ================================================================ minimax (Remez) ==============
@@ -346,20 +367,74 @@ def _s_exact(name: str, t: mpmath.mpf, dps: int) -> tuple[mpmath.mpf, mpmath.mpf
         return F / (1 - t), (dF * (1 - t) + F) / (1 - t) ** 2
 
 
-def _unpack(name: str, n: int, free: Sequence) -> tuple[list, list]:
-    """Coefficients (P, Q) from the free ones; the constrained ones follow from S(0), S(1)."""
-    s0, s1 = (None if v is None else _mpf(v) for v in _targets(name))
-    if name == "force":  # free = p0 … p_{n−2}, q1 … qn;  p_{n−1} from P(1) = Q(1)
-        p, q = list(free[: n - 1]), [mpmath.mpf(1)] + list(free[n - 1:])
-        p.append(s1 * sum(q) - sum(p))
-    else:  # free = p1 … p_{n−2}, q1 … qn;  p0 = M(0), p_{n−1} from P(1) = Q(1)/5
-        p, q = [s0] + list(free[: n - 2]), [mpmath.mpf(1)] + list(free[n - 2:])
-        p.append(s1 * sum(q) - sum(p))
-    return p, q
+# A minimax fit is specified by ``spec = (name, n, c0, c1)``: S = P/Q with deg P = n − 1,
+# deg Q = n, Q(0) = 1, matching c0 Taylor coefficients of the exact S at t = 0 and c1 at t = 1
+# (c1 ≥ 1 always: F → 1, M ~ 1/(5k); for M c0 ≥ 1: M(0) = 3π/16).  For F, c0 = 1 fixes F'(0)
+# and c1 = 2 removes the 1/k term at ∞; for M, c0 = 2 gives M'(0) = 0 and c1 = 2 removes the
+# 1/k² term.  The matched coefficients are solved for exactly ("pivots") in terms of the rest.
+
+@lru_cache(maxsize=None)
+def s_series(name: str, order: int) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+    """Taylor coefficients of the exact S(t) at t = 0 (in t) and at t = 1 (in w = 1 − t)."""
+    w = sp.Symbol("w", positive=True)
+    z, inf = pade.exact_series(name, order + 2)
+    e_in, _ = contact.branches(name)
+    s0 = sp.series(sp.cancel(e_in.subs(k, T / (1 - T)) / _weight(name)), T, 0, order).removeO()
+    u = w / (1 - w)  # 1/k at t = 1 − w
+    s1 = sp.series(sum(d * u**j for j, d in enumerate(inf)) / _weight(name, 1 - w), w, 0, order).removeO()
+    return (tuple(sp.simplify(s0.coeff(T, j)) for j in range(order)),
+            tuple(sp.simplify(s1.coeff(w, j)) for j in range(order)))
 
 
-def _n_free(name: str, n: int) -> int:
-    return 2 * n - 1 if name == "force" else 2 * n - 2
+def _symbols(n: int) -> tuple[tuple[sp.Symbol, ...], tuple[sp.Symbol, ...]]:
+    return sp.symbols(f"p0:{n}"), sp.symbols(f"q1:{n + 1}")
+
+
+@lru_cache(maxsize=None)
+def end_conditions(spec: tuple) -> tuple[tuple[sp.Symbol, ...], dict[sp.Symbol, sp.Expr]]:
+    """(free symbols, {pivot: exact linear expression in the free ones}) for ``spec``."""
+    name, n, c0, c1 = spec
+    ps, qs = _symbols(n)
+    w = sp.Symbol("w", positive=True)
+    S0, S1 = s_series(name, max(c0, c1) + 1)
+    P = sum(c * T**j for j, c in enumerate(ps))
+    Q = 1 + sum(c * T ** (j + 1) for j, c in enumerate(qs))
+    r0 = sp.expand(P - sum(c * T**j for j, c in enumerate(S0)) * Q)
+    r1 = sp.expand((P - sum(c * w**j for j, c in enumerate(S1)) * Q).subs(T, 1 - w))
+    eqs = [r0.coeff(T, j) for j in range(c0)] + [r1.coeff(w, j) for j in range(c1)]
+    if c0 + c1 <= n:
+        pivots = list(ps[:c0]) + list(ps[n - c1:])
+    else:
+        pivots = list(ps) + list(qs[n - (c0 + c1 - n):])
+    sol = sp.linsolve(eqs, pivots)
+    if not sol:
+        raise ValueError(f"end conditions {spec} cannot be met")
+    (vals,) = sol
+    free = tuple(x for x in (*ps, *qs) if x not in pivots)
+    if any(v.free_symbols - set(free) for v in vals):
+        raise ValueError(f"end conditions {spec} do not fix the pivots")
+    return free, {pv: sp.expand(v) for pv, v in zip(pivots, vals)}
+
+
+@lru_cache(maxsize=None)
+def _pivot_funcs(spec: tuple):
+    free, piv = end_conditions(spec)
+    return tuple((pv, sp.lambdify(free, e, "mpmath")) for pv, e in piv.items())
+
+
+def _unpack(spec: tuple, free: Sequence) -> tuple[list, list]:
+    """Coefficients (P, Q) at the working precision from the free ones (pivots re-derived)."""
+    name, n, c0, c1 = spec
+    fsyms, _ = end_conditions(spec)
+    vals = dict(zip(fsyms, free))
+    for pv, fn in _pivot_funcs(spec):
+        vals[pv] = fn(*free) if fsyms else fn()
+    ps, qs = _symbols(n)
+    return [mpmath.mpf(vals[x]) for x in ps], [mpmath.mpf(1)] + [mpmath.mpf(vals[x]) for x in qs]
+
+
+def _n_free(spec: tuple) -> int:
+    return len(end_conditions(spec)[0])
 
 
 def _rel_err(name, p, q, t, dps, with_derivative=False):
@@ -391,7 +466,8 @@ def _extrema(name, p, q, dps, npts=600):
 
 def _alternant(points, m):
     """m points with alternating signs of e, largest |e| kept (the Remez exchange)."""
-    pts = [pt for pt in points if pt[1] != 0]
+    top = max(abs(e) for _, e in points)
+    pts = [pt for pt in points if abs(pt[1]) > top * 1e-12]  # drop the ends where e = 0 by design
     merged = []
     for pt in pts:
         if merged and mpmath.sign(merged[-1][1]) == mpmath.sign(pt[1]):
@@ -404,69 +480,123 @@ def _alternant(points, m):
     return merged
 
 
-def remez(name: str, n: int, start: Law, dps: int = 40, tol: float = 1e-14, maxiter: int = 40):
-    """Best rational approximation S = P/Q (t-form) in relative error, by Remez exchange.
+def _affine(spec: tuple) -> tuple:
+    """The affine maps free → (P coefficients, Q coefficients) as float arrays (c, M): c + M x."""
+    import numpy as np
+
+    nf = _n_free(spec)
+    with mpmath.workdps(20):
+        p0, q0 = _unpack(spec, [mpmath.mpf(0)] * nf)
+        cols = [_unpack(spec, [mpmath.mpf(int(i == j)) for i in range(nf)]) for j in range(nf)]
+    c = np.array([float(x) for x in p0 + q0])
+    M = np.array([[float(x) for x in pj + qj] for pj, qj in cols]).T - c[:, None]
+    return c, M
+
+
+def lawson_seed(spec: tuple, npts: int = 2000, iters: int = 300) -> list[float]:
+    """Near-minimax start for Remez (float64): linearised least squares of P − S·Q with
+    Sanathanan–Koerner weights 1/(S·Q_old)² (the residual is then the relative error), then a
+    damped Lawson update of the weights, w ← w·|e|^½.  Returns the iterate of smallest max |e|
+    (the iteration is not monotone)."""
+    import numpy as np
+
+    name, n = spec[:2]
+    c, M = _affine(spec)
+    ts = (1 - np.cos(np.pi * (np.arange(npts) + 0.5) / npts)) / 2
+    with mpmath.workdps(20):
+        S = np.array([float(_s_exact(name, mpmath.mpf(float(t)), 20)[0]) for t in ts])
+    V = np.vander(ts, n + 1, increasing=True)
+    Vp, Vq = V[:, :n], V
+    # residual P(t_i) − S_i·Q(t_i) = A x + b, with (p, q) = c + M x
+    A = np.hstack([Vp, -S[:, None] * Vq]) @ M
+    b = np.hstack([Vp, -S[:, None] * Vq]) @ c
+    w = np.full(npts, 1.0 / npts)
+    qvals = np.ones(npts)
+    best = (np.inf, None)
+    for it in range(iters):
+        sw = np.sqrt(w) / (S * np.abs(qvals))
+        x = np.linalg.lstsq(A * sw[:, None], -b * sw, rcond=None)[0]
+        coef = c + M @ x
+        qvals = Vq @ coef[n:]
+        e = (Vp @ coef[:n]) / (S * qvals) - 1
+        if np.all(qvals > 0) and np.abs(e).max() < best[0]:
+            best = (np.abs(e).max(), x)
+        if it >= 20:  # plain SK iterations first, then Lawson
+            w = w * np.sqrt(np.abs(e))
+            w /= w.sum()
+    if best[1] is None:
+        raise ArithmeticError(f"no pole-free seed for {spec}")
+    return list(best[1])
+
+
+def remez(spec: tuple, dps: int = 40, tol: float = 1e-14, maxiter: int = 40):
+    """Best rational approximation S = P/Q (t-form) in relative error under the end conditions
+    of ``spec``, by Remez exchange seeded with :func:`lawson_seed`.
 
     Unknowns: the free coefficients and the levelled error E; equations
-    P(t_i) = S_exact(t_i)·(1 + (−1)^i E)·Q(t_i) at the m = n_free + 1 reference points.
-    ``start`` (e.g. the two-point Padé rung) seeds both the coefficients and the reference.
-    Returns (free coefficients, E, max |e| found) — at ``dps`` digits.
+    P(t_i) = S_exact(t_i)·(1 + σ(−1)^i E)·Q(t_i) at m = n_free + 1 reference points, solved by
+    Newton (mpmath ``findroot``); the reference is exchanged for the alternant of the new error.
+    Returns (free coefficients, E, max |e| found) at ``dps`` digits.
     """
-    m = _n_free(name, n) + 1
+    name, n = spec[:2]
+    m = _n_free(spec) + 1
     with mpmath.workdps(dps):
-        p = [_mpf(c) for c in start.num]
-        q = [_mpf(c) for c in start.den]
-        free = p[: n - 1] + q[1:] if name == "force" else p[1: n - 1] + q[1:]
+        free = [mpmath.mpf(x) for x in lawson_seed(spec)]
+        E = mpmath.mpf(0)
         for it in range(maxiter):
-            p, q = _unpack(name, n, free)
+            p, q = _unpack(spec, free)
             ext = _extrema(name, p, q, dps)
             ref = _alternant(ext, m)
             emax = max(abs(e) for _, e in ext)
-            if len(ref) < m:  # not enough alternation yet: pad with points between the extrema
-                ts = sorted({t for t, _ in ref} | {mpmath.mpf(i + 1) / (m + 1) for i in range(m - len(ref))})
-                ref = [(t, None) for t in ts[:m]]
-            E0 = max(abs(e) for _, e in ref if e is not None) if any(e is not None for _, e in ref) else emax
-            sgn0 = mpmath.sign(ref[0][1]) if ref[0][1] is not None else 1
+            if it > 0 and abs(emax - abs(E)) <= tol * abs(E):
+                break
+            if len(ref) < m:
+                raise ArithmeticError(f"{spec}: only {len(ref)} alternation points of {m}")
+            E0 = max(abs(e) for _, e in ref)
+            sgn0 = mpmath.sign(ref[0][1])
             tref = [t for t, _ in ref]
             Sref = [_s_exact(name, t, dps)[0] for t in tref]
 
             def system(*x):
-                fr, E = list(x[:-1]), x[-1]
-                pp, qq = _unpack(name, n, fr)
-                return [mpmath.polyval(pp[::-1], t) - S * (1 + sgn0 * (-1) ** i * E) * mpmath.polyval(qq[::-1], t)
+                pp, qq = _unpack(spec, list(x[:-1]))
+                return [mpmath.polyval(pp[::-1], t) - S * (1 + sgn0 * (-1) ** i * x[-1]) * mpmath.polyval(qq[::-1], t)
                         for i, (t, S) in enumerate(zip(tref, Sref))]
 
             sol = mpmath.findroot(system, free + [E0], tol=mpmath.mpf(10) ** (-dps + 8), maxsteps=50)
             sol = [sol] if m == 1 else list(sol)
             free, E = sol[:-1], sol[-1]
-            if abs(emax - abs(E)) <= tol * abs(E) and it > 0:
-                break
-        p, q = _unpack(name, n, free)
+            qroots = [r for r in mpmath.polyroots(_unpack(spec, free)[1][::-1], maxsteps=200, extraprec=60)
+                      if abs(mpmath.im(r)) < 1e-20 and 0 <= mpmath.re(r) <= 1]
+            if qroots:
+                raise ArithmeticError(f"Remez step put a pole in [0, 1] at t = {qroots}")
+        p, q = _unpack(spec, free)
         emax = max(abs(e) for _, e in _extrema(name, p, q, dps))
         return free, abs(E), emax
 
 
-def _law_from_free(name: str, n: int, free_str: Sequence[str]) -> Law:
-    """Exact law from 30-digit decimal strings of the free coefficients (constraints exact)."""
-    free = [sp.Rational(s) for s in free_str]
-    s0, s1 = _targets(name)
-    if name == "force":
-        p, q = free[: n - 1], [sp.Integer(1)] + free[n - 1:]
-    else:
-        p, q = [s0] + free[: n - 2], [sp.Integer(1)] + free[n - 2:]
-    p.append(sp.expand(s1 * sum(q) - sum(p)))
-    return Law(name, "minimax", n, tuple(p), tuple(q))
+def law_from_free(spec: tuple, free_str: Sequence[str]) -> Law:
+    """Exact law from decimal strings of the free coefficients; the pivots are re-derived
+    exactly, so the end conditions (F(0) = 0, F → 1, M(0) = 3π/16, M ~ 1/(5k), …) hold exactly."""
+    name, n = spec[:2]
+    fsyms, piv = end_conditions(spec)
+    vals = dict(zip(fsyms, (sp.Rational(x) for x in free_str)))
+    vals.update({pv: e.subs(vals) for pv, e in piv.items()})
+    ps, qs = _symbols(n)
+    return Law(name, "minimax", n, tuple(sp.expand(vals[x]) for x in ps),
+               (sp.Integer(1),) + tuple(sp.expand(vals[x]) for x in qs), tuple(spec[2:]))
 
 
 @lru_cache(maxsize=None)
 def minimax_law(name: str, n: int) -> Law | None:
-    """The committed minimax law of degree n (None if not fitted); M of degree 1 is (1.6) itself."""
+    """The committed minimax law of degree n (None if not fitted; M of degree 1 is (1.6))."""
     from . import _ladder_data
 
-    key = f"{name}:{n}"
-    if key not in _ladder_data.MINIMAX:
+    entry = _ladder_data.MINIMAX.get(f"{name}:{n}")
+    if entry is None:
         return None
-    return _law_from_free(name, n, _ladder_data.MINIMAX[key])
+    conds, _free, num, den = entry
+    return Law(name, "minimax", n, tuple(sp.sympify(c) for c in num), tuple(sp.sympify(c) for c in den),
+               tuple(conds))
 
 
 def ladder(name: str) -> list[Law]:
@@ -482,17 +612,159 @@ def ladder(name: str) -> list[Law]:
 
 # ================================================================ generation ===================
 
-def fit_all(max_degree: int = MAX_DEGREE, dps: int = 40, digits: int = 30) -> dict[str, list[str]]:
-    """Run Remez for every (quantity, n) seeded by the two-point Padé rung; 30-digit strings."""
-    out = {}
+# End conditions for the minimax fits, by increasing total contact c0 + c1: the unconstrained fit
+# first, then more contact at the ends until the law keeps the physics (:func:`physical_checks`);
+# among the valid fits with the least total contact the one with the smallest error is kept.
+END_CONDITIONS = {"force": ((0, 1), (0, 2), (1, 1), (0, 3), (1, 2), (2, 1), (0, 4), (1, 3), (2, 2),
+                            (1, 4), (2, 3)),
+                  "moment": ((1, 1), (1, 2), (2, 1), (1, 3), (2, 2), (3, 1), (2, 3), (3, 2), (1, 4),
+                             (3, 3), (2, 4))}
+
+
+def fit_minimax(name: str, n: int, dps: int = 40, digits: int = 30):
+    """((c0, c1), 30-digit free coefficients) of the minimax law of degree n that keeps the
+    physics with the least contact at the ends, or None."""
+    best = None
+    for c0, c1 in END_CONDITIONS[name]:
+        if best is not None and c0 + c1 > sum(best[1]):
+            break
+        spec = (name, n, c0, c1)
+        try:
+            if _n_free(spec) == 0:
+                continue
+            free, E, emax = remez(spec, dps=dps)
+        except (ArithmeticError, ZeroDivisionError, ValueError) as exc:
+            print(f"{spec}: no fit ({exc})", flush=True)
+            continue
+        strs = [mpmath.nstr(c, digits, min_fixed=1, max_fixed=0) for c in free]
+        checks = physical_checks(law_from_free(spec, strs).expr(), name)
+        print(f"{spec}: levelled E = {mpmath.nstr(E, 12)}, max |e| = {mpmath.nstr(emax, 12)}; "
+              f"broken: {[c for c, ok in checks.items() if not ok]}", flush=True)
+        if all(checks.values()) and (best is None or emax < best[0]):
+            best = (emax, (c0, c1), strs)
+    return None if best is None else best[1:]
+
+
+def fit_all(max_degree: int = MAX_DEGREE, dps: int = 40) -> dict:
+    """Everything :mod:`contensou_sym._ladder_data` holds, computed from scratch (minutes):
+    the Padé splits with their exact coefficients, the Remez fits as 30-digit strings, and the
+    certified max relative error of every law (:func:`pade.error_report`, findroot on e')."""
+    pade_laws, minimax, certified = {}, {}, {}
     for name in QUANTITY_NAMES:
         for n in range(1, max_degree + 1):
-            if _n_free(name, n) == 0:
-                continue  # fully fixed by the constraints: that law is (1.6)
-            start = pade_rung(name, n)
-            if start is None:
-                continue
-            free, E, emax = remez(name, n, start, dps=dps)
-            out[f"{name}:{n}"] = [mpmath.nstr(c, digits, min_fixed=1, max_fixed=0) for c in free]
-            print(f"{name} n={n}: levelled E = {mpmath.nstr(E, 12)}, max |e| = {mpmath.nstr(emax, 12)}", flush=True)
-    return out
+            split = select_pade_split(name, n)
+            if split is not None:
+                law = derive_pade_rung(name, n, split)
+                pade_laws[f"{name}:{n}"] = (split, tuple(str(c) for c in law.num), tuple(str(c) for c in law.den))
+                certified[f"{name}:pade:{n}"] = _certify(law)
+            fit = fit_minimax(name, n, dps)
+            if fit is not None:
+                law = law_from_free((name, n, *fit[0]), fit[1])
+                minimax[f"{name}:{n}"] = (*fit, tuple(str(c) for c in law.num), tuple(str(c) for c in law.den))
+                certified[f"{name}:minimax:{n}"] = _certify(law_from_free((name, n, *fit[0]), fit[1]))
+    return {"PADE": pade_laws, "MINIMAX": minimax, "CERTIFIED": certified}
+
+
+def _certify(law: Law, dps: int = 30) -> tuple[str, str]:
+    """(signed max rel. error, k where it occurs) as 20-digit strings."""
+    rep = error_report(law.expr(), law.quantity, "rel", n=1500, dps=dps)
+    print(f"certified {law.quantity} {law.name}: {mpmath.nstr(rep.value, 12)} at k = {mpmath.nstr(rep.k, 12)}",
+          flush=True)
+    return mpmath.nstr(rep.value, 20), mpmath.nstr(rep.k, 20)
+
+
+DATA_PATH = Path(__file__).with_name("_ladder_data.py")
+
+
+def write_ladder_data(data: dict, cost_ns: dict | None = None) -> None:
+    """Write :mod:`contensou_sym._ladder_data` (keeps the committed COST_NS unless given)."""
+    if cost_ns is None:
+        try:
+            from . import _ladder_data
+
+            cost_ns = dict(_ladder_data.COST_NS)
+        except ImportError:
+            cost_ns = {}
+    lines = ['"""The committed rational ladder (generated: ``python -m contensou_sym.rational``; do not edit).',
+             "",
+             "PADE         ((a, b), P, Q): the two-point Padé law of degree n matching a terms at k = 0 and b",
+             "             at k = ∞, with its exact t-form coefficients (sympy strings, see rational.Law)",
+             "MINIMAX      ((c0, c1), free coefficients (30 digits), P, Q) of the Remez fits: c0, c1 Taylor",
+             "             coefficients matched at t = 0 and t = 1 (rational.end_conditions); P, Q exact",
+             "             t-form coefficients with the pivots re-derived (rational.law_from_free)",
+             "CERTIFIED    (signed max relative error on [0, ∞), k where it occurs), 20 digits",
+             "COST_NS      float64 ns per value, measured by ``benchmarks/bench_laws.py --write-costs``",
+             '"""', ""]
+    for key in ("PADE", "MINIMAX", "CERTIFIED"):
+        lines.append(f"{key} = {{")
+        for kk, vv in data[key].items():
+            lines.append(f"    {kk!r}: {tuple(vv)!r},")
+        lines.append("}")
+        lines.append("")
+    lines.append("COST_NS = {")
+    for kk, vv in cost_ns.items():
+        lines.append(f"    {kk!r}: {vv!r},")
+    lines.append("}")
+    DATA_PATH.write_text("\n".join(lines) + "\n", encoding="utf-8")
+
+
+# ================================================================ numeric code ==================
+
+def numeric_source() -> str:
+    """Source of ``numeric/_laws_generated.py``: float64 t-form coefficients of every ladder law
+    with its certified error and cost (NumPy-only consumer: :mod:`contensou_sym.numeric.laws`).
+    Registered with :mod:`contensou_sym.codegen` (``contensou-sym regenerate``)."""
+    from . import _ladder_data
+
+    lines = ['"""Generated from contensou_sym._ladder_data by contensou_sym.rational.numeric_source(); do not edit.',
+             "",
+             "Each law: (key, name, quantity, n, num, den, max_rel, k_at_max, cost_ns) with",
+             "F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t), t = k/(1 + k), P = num, Q = den (increasing powers).",
+             '"""', "", "LAWS = ("]
+    for name in QUANTITY_NAMES:
+        for law in ladder(name):
+            key = f"{name}:{law.family}:{law.n}"
+            val, kmax = _ladder_data.CERTIFIED[key]
+            num = tuple(float(sp.N(c, 30)) for c in law.num)
+            den = tuple(float(sp.N(c, 30)) for c in law.den)
+            cost = _ladder_data.COST_NS.get(key)
+            lines.append(f"    ({key!r}, {law.name!r}, {name!r}, {law.n}, {num!r}, {den!r}, "
+                         f"{abs(float(val))!r}, {float(kmax)!r}, {cost!r}),")
+    lines.append(")")
+    lines.append("")
+    lines.append(f"EXACT_COST_NS = {_ladder_data.COST_NS.get('exact')!r}")
+    return "\n".join(lines) + "\n"
+
+
+build_laws_module = numeric_source  # the name codegen's registry uses
+
+NUMERIC_PATH = Path(__file__).parent / "numeric" / "_laws_generated.py"
+
+
+def write_numeric() -> None:
+    NUMERIC_PATH.write_text(numeric_source(), encoding="utf-8")
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m contensou_sym.rational [--max-degree N]``: refit, certify, write both files."""
+    import argparse
+
+    ap = argparse.ArgumentParser(description=main.__doc__)
+    ap.add_argument("--max-degree", type=int, default=MAX_DEGREE)
+    ap.add_argument("--numeric-only", action="store_true", help="only rewrite numeric/_laws_generated.py")
+    args = ap.parse_args(argv)
+    if not args.numeric_only:
+        write_ladder_data(fit_all(args.max_degree))
+        import importlib
+
+        from . import _ladder_data
+
+        importlib.reload(_ladder_data)
+        minimax_law.cache_clear()
+        pade_rung.cache_clear()
+    write_numeric()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,193 @@
+"""Rational friction laws in float64 and :func:`law`: the cheapest law good to a tolerance.
+
+The ladder (derived and certified in :mod:`contensou_sym.rational`, coefficients generated into
+``_laws_generated.py``) holds, for F = F̂/(Nf) and M = M̂/(Nfε) as functions of k = v/(ε|ω|),
+
+* the two-point Padé laws ``pade[m/n]`` (``pade[1/1]`` is (1.4) 3πk/(8 + 3πk), ``pade[0/1]`` is
+  (1.6) 3π/(16 + 15πk)), and
+* the minimax laws ``minimax[m/n]`` (best relative error on [0, ∞) under the end conditions),
+
+each evaluated as F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t) with t = k/(1 + k), so nothing
+overflows for large k and k = inf gives the limits F = 1, M = 0.  Every law keeps F(0) = 0,
+F → 1, M(0) = 3π/16, M ~ 1/(5k), has no pole on [0, ∞), F ≤ 1, F increasing, M decreasing.
+
+``law(tol)`` answers "model no more than the problem needs": the law whose certified max
+relative error on [0, ∞) is ≤ tol at the least cost per value, falling back on the exact law
+(:func:`contensou_sym.numeric.force`, :func:`contensou_sym.numeric.moment`).
+
+NumPy only (numba, if installed, compiles the loop); SymPy and mpmath are never imported here.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable
+
+import numpy as np
+
+from . import _laws_generated as _gen
+from ._kernels import BACKEND, jit
+from ._validate import as_float_array, restore
+
+__all__ = ["RationalLaw", "Law", "ladder", "law", "EXACT_MAX_REL", "QUANTITIES"]
+
+QUANTITIES = ("force", "moment", "both")
+
+# The exact law's float64 relative error bound (a few ulp: see the issue-3 benchmarks); the
+# tests re-measure it against mpmath.  No tolerance below it can be met.
+EXACT_MAX_REL = 1e-15
+
+
+@jit
+def _rational_loop(k, num, den, force, out):  # pragma: no cover - compiled or run as plain Python
+    """out[i] = t·P(t)/Q(t) (force) or (1 − t)·P(t)/Q(t); returns the count of k not >= 0."""
+    bad = 0
+    for i in range(k.size):
+        x = k[i]
+        if not x >= 0.0:
+            bad += 1
+            out[i] = np.nan
+            continue
+        if x == np.inf:
+            s, t = 0.0, 1.0
+        else:
+            s = 1.0 / (1.0 + x)
+            t = x * s
+        p = num[num.size - 1]
+        for j in range(num.size - 2, -1, -1):
+            p = p * t + num[j]
+        q = den[den.size - 1]
+        for j in range(den.size - 2, -1, -1):
+            q = q * t + den[j]
+        out[i] = (t if force else s) * p / q
+    return bad
+
+
+def _horner(c: np.ndarray, t: np.ndarray) -> np.ndarray:
+    acc = np.full_like(t, c[-1])
+    for cj in c[-2::-1]:
+        acc = acc * t + cj
+    return acc
+
+
+def _rational_array(k: np.ndarray, num: np.ndarray, den: np.ndarray, force: bool) -> np.ndarray:
+    """The NumPy path of :func:`_rational_loop` (k already checked)."""
+    if force:  # t = k/(1 + k) to full relative accuracy; min() maps k = inf to t = 1
+        kc = np.minimum(k, 1e300)
+        w = t = kc / (1.0 + kc)
+    else:  # 1 − t = 1/(1 + k) exactly 0 at k = inf; t needs only absolute accuracy here
+        w = 1.0 / (1.0 + k)
+        t = 1.0 - w
+    return w * _horner(num, t) / _horner(den, t)
+
+
+@dataclass(frozen=True)
+class RationalLaw:
+    """One law of the ladder for one quantity; ``max_error`` is its certified max relative
+    error on k ∈ [0, ∞), attained at ``k_at_max``; ``cost_ns`` float64 ns per value (benchmark)."""
+
+    key: str
+    name: str
+    quantity: str
+    n: int
+    num: tuple[float, ...]
+    den: tuple[float, ...]
+    max_error: float
+    k_at_max: float
+    cost_ns: float | None
+
+    def __call__(self, k: Any) -> np.ndarray | np.float64:
+        kk = as_float_array("k", k, check_values=False)
+        flat = np.ascontiguousarray(kk).reshape(-1)
+        num, den = np.asarray(self.num), np.asarray(self.den)
+        if BACKEND == "numba":
+            out = np.empty_like(flat)
+            if _rational_loop(flat, num, den, self.quantity == "force", out):
+                as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
+        else:
+            as_float_array("k", kk, nonnegative=True)
+            out = _rational_array(flat, num, den, self.quantity == "force")
+        return restore(out.reshape(kk.shape), kk)
+
+
+_LADDER = tuple(RationalLaw(*row) for row in _gen.LAWS)
+
+
+def ladder(quantity: str) -> tuple[RationalLaw, ...]:
+    """The committed laws for ``"force"`` or ``"moment"``, by increasing degree."""
+    if quantity not in ("force", "moment"):
+        raise ValueError(f"quantity must be 'force' or 'moment', got {quantity!r}")
+    return tuple(r for r in _LADDER if r.quantity == quantity)
+
+
+def _exact(quantity: str) -> Callable:
+    from . import friction
+
+    return friction.force if quantity == "force" else friction.moment
+
+
+@dataclass(frozen=True)
+class Law:
+    """A friction law chosen by :func:`law`: ``force(k)``, ``moment(k)`` (dimensionless, as in
+    :func:`contensou_sym.numeric.force`), ``max_error`` (certified max relative error over
+    k ∈ [0, ∞) of the quantities the tolerance was asked for), ``cost_ns`` (float64 ns per
+    value of those quantities), ``name``.  A quantity the tolerance was not asked for is
+    evaluated by the exact law."""
+
+    name: str
+    max_error: float
+    cost_ns: float | None
+    force_law: RationalLaw | None
+    moment_law: RationalLaw | None
+
+    def force(self, k: Any) -> np.ndarray | np.float64:
+        """F/(Nf) at k = v/(ε|ω|) (exact law (1.3) when ``force_law`` is None)."""
+        return (self.force_law or _exact("force"))(k)
+
+    def moment(self, k: Any) -> np.ndarray | np.float64:
+        """M/(Nfε) at k (exact law (1.5) when ``moment_law`` is None)."""
+        return (self.moment_law or _exact("moment"))(k)
+
+
+def _cheapest(quantity: str, tol: float) -> RationalLaw | None:
+    """The ladder law of least cost with max_error ≤ tol; None when the exact law is cheaper
+    (or nothing in the ladder is good enough)."""
+    ok = [r for r in ladder(quantity) if r.max_error <= tol]
+    exact_cost = (_gen.EXACT_COST_NS or {}).get(quantity)
+    if not ok:
+        return None
+    best = min(ok, key=lambda r: (r.cost_ns if r.cost_ns is not None else math.inf, r.n, r.max_error))
+    if exact_cost is not None and best.cost_ns is not None and exact_cost <= best.cost_ns:
+        return None
+    return best
+
+
+def law(tol: float, quantity: str = "both") -> Law:
+    """The cheapest friction law whose certified max relative error over k ∈ [0, ∞) is ≤ ``tol``.
+
+    ``quantity`` is ``"force"``, ``"moment"`` or ``"both"`` (each quantity gets its own rung:
+    ``max_error`` is then the larger error, ``cost_ns`` the sum).  Candidates are the ladder's
+    laws and the exact law (error ``EXACT_MAX_REL``); ``tol`` must be a real number ≥
+    ``EXACT_MAX_REL`` (below that nothing in float64 qualifies).
+    """
+    if quantity not in QUANTITIES:
+        raise ValueError(f"quantity must be one of {QUANTITIES}, got {quantity!r}")
+    if isinstance(tol, bool) or not isinstance(tol, (int, float, np.integer, np.floating)):
+        raise ValueError(f"tol must be a real number, got {type(tol).__name__}")
+    tol = float(tol)
+    if math.isnan(tol):
+        raise ValueError("tol must not be NaN")
+    if tol < EXACT_MAX_REL:
+        raise ValueError(f"tol must be >= {EXACT_MAX_REL:g} (the float64 accuracy of the exact law), got {tol!r}")
+    names = ("force", "moment") if quantity == "both" else (quantity,)
+    chosen = {q: _cheapest(q, tol) for q in names}
+    errs, costs, parts = [], [], []
+    exact_costs = _gen.EXACT_COST_NS or {}
+    for q in names:
+        r = chosen[q]
+        errs.append(EXACT_MAX_REL if r is None else r.max_error)
+        costs.append(exact_costs.get(q) if r is None else r.cost_ns)
+        parts.append(f"{q} {'exact' if r is None else r.name}")
+    cost = None if any(c is None for c in costs) else float(sum(costs))
+    return Law(", ".join(parts), max(errs), cost, chosen.get("force"), chosen.get("moment"))
