@@ -60,10 +60,10 @@ __all__ = [
 PACKAGE_DIR = Path(__file__).resolve().parent
 TAIL_TOL = sp.Rational(1, 2**56)  # series truncation: tail ≤ 2⁻⁵⁶ |value| (1/8 ulp)
 # k at which the segments of the large-k series start (after k_c); beyond the last, one term.
-# The last start is where the far piece begins: it is evaluated together with the k ≤ 1 piece
-# without a branch, so it should cover most k > 1 (a few extra terms there cost less than a
-# mispredicted branch).
-SEGMENT_KS = (2, 3, 4, 6, 8, 12, 16, 32)
+# Where the series segments start (after k_c).  From the last start on, one truncation (the
+# one its start needs) serves every larger k: that piece is evaluated together with the k ≤ 1
+# piece without a branch for nearly all inputs, and extra terms cost less than a branch.
+SEGMENT_KS = (2,)
 
 s = sp.Symbol("s", positive=True)  # 1/k
 z = sp.Symbol("z", positive=True)  # 1/k²
@@ -673,24 +673,71 @@ def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
 
 
 def _loop(fname: str, names: tuple[str, ...] | None, nout: int, scalar: str = "") -> list[str]:
-    """Loop kernel over a 1-D array with the pieces inlined: fills the outputs and counts the
-    inputs that are not ≥ 0 (NaN, negative), so the wrapper validates without another pass."""
+    """Loop kernel over a 1-D array; returns the number of inputs that are not ≥ 0 (NaN,
+    negative), so the wrapper validates without another pass.
+
+    Per block of BLOCK inputs: a branch-free loop (which the compiler vectorizes) evaluates the
+    two common pieces (k ≤ 1 and the series for k > 2) for every k and selects one; a second
+    loop lists, without a branch, the few k in the middle pieces (1 < k ≤ 2, or k_c), which a
+    third loop evaluates with an if-chain.  Random k thus cost few mispredicted branches."""
     outs = ", ".join(f"out{j}" for j in range(nout))
     lines = ["@jit", f"def {fname}(karr, {outs}):",
              f'    """Fill {outs} from karr; return the number of karr[i] that are not >= 0."""',
-             "    bad = 0",
-             "    for i in range(karr.shape[0]):",
-             "        k = karr[i]",
-             "        if not k >= 0.0:",
-             "            bad += 1"]
-    def sink(vals: list[str]) -> str:
-        return "; ".join(f"out{j}[i] = {v}" for j, v in enumerate(vals))
+             "    n = karr.shape[0]",
+             "    bad = 0"]
     if names is None:
-        lines.append("        " + sink([f"{scalar}(k)"]))
-    else:
-        lines += _piecewise_lines(names, "        ", sink)
+        lines += ["    for i in range(n):", "        k = karr[i]", "        bad += not k >= 0.0",
+                  f"        out0[i] = {scalar}(k)", "    return bad"]
+        return lines
+    pr = _ScalarPrinter()
+    merged = _merged(names)
+    (hi0, first), mids, (_, last) = merged[0], merged[1:-1], merged[-1]
+    k_far = mids[-1][0]
+    nn = len(names)
+    # blocks of BLOCK inputs: the index buffer stays small and in cache
+    lines += [f"    mid = numpy.empty({BLOCK}, numpy.int64)",
+              f"    for blo in range(0, n, {BLOCK}):",
+              f"        bhi = min(n, blo + {BLOCK})",
+              "        nmid = 0",
+              "        for i in range(blo, bhi):",
+              "            k = karr[i]",
+              "            bad += not k >= 0.0",
+              "            # " + "; ".join(f"{nm}: {p.note}" for nm, p in zip(names, first)),
+              "            # " + "; ".join(f"{nm}: {p.note}" for nm, p in zip(names, last))]
+    body = _body([p.expr for p in first] + [p.expr for p in last], pr, "            ")
+    lines += body[:-1]
+    vals = _split_top(body[-1].split("return ", 1)[1])
+    for j in range(nn):  # both values first, so that the choice is a select, not a branch
+        lines.append(f"            a{j} = {vals[j]}")
+        lines.append(f"            b{j} = {vals[nn + j]}")
+    for j in range(nn):
+        lines.append(f"            out{j}[i] = a{j} if k <= {_piece_floats(hi0)} else b{j}")
+    lines += ["        for i in range(blo, bhi):  # apart from the loop above, which then vectorizes",
+              "            k = karr[i]",
+              "            mid[nmid] = i",
+              f"            nmid += (k > {_piece_floats(hi0)}) & (k <= {_piece_floats(k_far)})",
+              "        for j in range(nmid):",
+              "            i = mid[j]",
+              "            k = karr[i]"]
+    for q, (hi, chosen) in enumerate(mids):
+        head = f"            if k <= {_piece_floats(hi)}:" if q == 0 else (
+            f"            elif k <= {_piece_floats(hi)}:" if q < len(mids) - 1 else "            else:")
+        if len(mids) == 1:
+            head = "            if True:"
+        lines += [head, "                # " + "; ".join(f"{nm}: {p.note}" for nm, p in zip(names, chosen))]
+        body = _body([p.expr for p in chosen], pr, "                ")
+        lines += body[:-1]
+        for j, v in enumerate(_split_top(body[-1].split("return ", 1)[1])):
+            lines.append(f"                out{j}[i] = {v}")
     lines.append("    return bad")
     return lines
+
+
+BLOCK = 512  # inputs per block of the loop kernels
+
+
+def npieces_of(names: tuple[str, ...]) -> int:
+    return len(_merged(names)) - 2
 
 
 # (public name, quantities, docstring)
@@ -702,29 +749,45 @@ FUNCTIONS = (
 )
 
 
-def pade_forms(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
-    """(form for k ≤ 1, form for k > 1) of a rational fit p(k)/q(k): for k > 1 numerator and
-    denominator are divided by k^deg q, so that k = ∞ gives the limit instead of ∞/∞.
-    Both are checked equal to the fit."""
-    num, den = sp.fraction(sp.cancel(expr))
-    d = sp.degree(den, k)
-    far = sp.Mul(sp.expand(num / k**d), sp.Pow(sp.expand(den / k**d), -1), evaluate=False)
-    if not is_zero(far - expr):
-        raise RewriteError(f"far form of {expr} is not equal to it")
-    return expr, far
+PADE_BIG = 2**1000  # beyond it a fit with a finite limit L is evaluated as L (see pade_far_bound)
+
+
+def pade_far_bound(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """(L, C) with L = lim_{k→∞} fit and |fit − L| ≤ C/k for k ≥ 1 (C = sup k|fit − L| over
+    k ≥ 1, a rational function bounded by its values at 1 and ∞ when monotone)."""
+    L = sp.limit(expr, k, sp.oo)
+    g = sp.cancel(k * (expr - L))
+    C = sp.Max(abs(g.subs(k, 1)), abs(sp.limit(g, k, sp.oo)))
+    if sp.solve(sp.diff(g, k), k) and any(r.is_real and r > 1 for r in sp.solve(sp.diff(g, k), k)):
+        raise RewriteError(f"k(fit − L) is not monotone on [1, ∞) for {expr}")
+    return L, C
 
 
 def _pade_lines() -> list[str]:
+    """The fits in their printed form, one division; a fit p/q with deg p = deg q gives ∞/∞ at
+    k = ∞, so above PADE_BIG (where |fit − L| ≤ C/PADE_BIG ≪ ulp) its limit L is returned."""
     pr_s, pr_a = _ScalarPrinter(), _ArrayPrinter()
     lines = []
     for fname, expr, eq in (("force_pade", pade.force_pade(), "(1.4)"),
                             ("moment_pade", pade.moment_pade(), "(1.6)")):
-        near, far = (_floatify(e) for e in pade_forms(expr))
-        lines += ["", "", "@jit", f"def {fname}_scalar(k):", f'    """Eq. {eq}: {expr}."""',
-                  f"    a = {pr_s.doprint(near)}", f"    b = {pr_s.doprint(far)}",
-                  "    return a if k <= 1.0 else b", "", "",
+        num, den = sp.fraction(sp.cancel(expr))
+        fl = _floatify(expr)
+        body_s, body_a = pr_s.doprint(fl), pr_a.doprint(fl)
+        if sp.degree(num, k) == sp.degree(den, k):
+            L, C = pade_far_bound(expr)
+            if not C / PADE_BIG < sp.Rational(1, 2**60) * abs(L):
+                raise RewriteError("PADE_BIG too small")
+            big = repr(float(PADE_BIG))
+            lim = repr(float(L))
+            body_s = f"{body_s} if k <= {big} else {lim}"
+            body_a = f"numpy.where(k <= {big}, {body_a}, {lim})"
+            note = f"; for k > 2**1000 the limit {L} (|fit - L| <= {C}/k)"
+        else:
+            note = ""
+        lines += ["", "", "@jit", f"def {fname}_scalar(k):", f'    """Eq. {eq}: {expr}{note}."""',
+                  f"    return {body_s}", "", "",
                   f"def {fname}_array(k):", f'    """Eq. {eq}: {expr}, NumPy."""',
-                  f"    return (numpy.where(k <= 1.0, {pr_a.doprint(near)}, {pr_a.doprint(far)}),)"]
+                  f"    return ({body_a},)"]
         lines += [""] * 2 + _loop(f"{fname}_loop", None, 1, f"{fname}_scalar")
     return lines
 
