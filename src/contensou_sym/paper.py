@@ -265,5 +265,120 @@ def _section1_pade() -> list[Erratum]:
 
 
 # =================================================================== section 2 (issue 5) =====
+# The printed formulas of section 2.  OCR readings: "ν" is v throughout (2.3), (2.6), the integral
+# curves; "16 ε i ω_z |" in (2.4) is 16ε|ω_z|; "elliptic right-hand side" before (2.7) is read as
+# "homogeneous (quadratic) right-hand side".  Symbols are the package's (u = Rω_z real, so |u|).
+
+def printed_section2() -> dict[str, object]:
+    """Section 2 as printed: (2.1)–(2.8), the first integrals, the quadratures, the integral curves."""
+    R, m, N, f, e, mu = _s.R, _s.m, _s.N, _s.f, _s.eps, _s.mu
+    v, u, al, wx, wy, wz = _s.v, _s.u, _s.alpha, _s.omega_x, _s.omega_y, _s.omega_z
+    F = 3 * sp.pi * N * f * v / (8 * e * sp.Abs(wz) + 3 * sp.pi * v)
+    Fx, Fy = -F * sp.cos(al), -F * sp.sin(al)
+    Mz = 3 * sp.pi * N * f * e**2 * wz / (16 * e * sp.Abs(wz) + 15 * sp.pi * v)
+    J = sp.Rational(2, 5) * m * R**2
+    den = 8 * mu * sp.Abs(u) + 3 * sp.pi * v
+    up, vv = _s.up, _s.v
+    return {
+        "(2.1)": sp.Matrix([_s.xdot - R * wy, _s.ydot + R * wx]),
+        "(2.2)": u - sp.sqrt(_s.v_x**2 + _s.v_y**2),  # printed "u = sqrt(v_x² + v_y²)"
+        "(2.3)": sp.Matrix([Fx, Fy]),
+        "(2.4)": sp.Matrix([R * Fy, -R * Fx, Mz]),
+        "(2.5)": sp.Matrix([R * Fy / J, -R * Fx / J, -Mz / J, Fx / m, Fy / m]),
+        "(2.6)": sp.Matrix([-5 * v * sp.sin(al) / (R * den), 5 * v * sp.cos(al) / (R * den),
+                            -5 * mu**2 * u / (16 * mu * sp.Abs(u) + 15 * sp.pi * v), -7 * v / den, 0]),
+        "tau": 3 * sp.pi * N * f / (2 * m),
+        "first integrals": sp.Matrix([al, wx, 7 * R * wy + 5 * v]),
+        "omega_y": (_s.C_x - 5 * v) / (7 * R),
+        "x": (2 * v + _s.C_x) / 7,             # the integrand of x = (1/7)∫(2v + const) dt
+        "y": _s.y0 - R * wx * _s.time,
+        "dv/du": 7 * v * (16 * mu * sp.Abs(u) + 15 * sp.pi * v) / (5 * mu**2 * u * den),
+        "(2.7)": sp.Matrix([-5 * mu**2 * up * (8 * mu * up + 3 * sp.pi * vv),
+                            -7 * vv * (16 * mu * up + 15 * sp.pi * vv)]),
+        "(2.8)": (16 * mu * up + 15 * sp.pi * vv) * (8 * mu * up + 3 * sp.pi * vv),
+        "v ~ beta^-1": sp.Integer(1),          # "all the other solutions u ~ 1/β, v ~ 1/β"
+    }
+
+
+@section
+def _section2() -> list[Erratum]:
+    """(2.1)–(2.8) and the claims of section 2 against :mod:`sphere` and :mod:`similarity`."""
+    from . import similarity, sphere
+
+    P = printed_section2()
+    rs = sphere.reduced_system()
+    ne = sphere.newton_euler()
+    qd = sphere.quadratures()
+    fi = sphere.first_integrals()
+    du, dv = similarity.planar_rates()
+    h = similarity.homogeneous_system()
+    tq = sphere.friction_torque()
+    vx, vy = sphere.slip_polar()[_s.v_x], sphere.slip_polar()[_s.v_y]
+    u, up = _s.u, _s.up
+    ratio = sp.cancel(rs[_s.v] / rs[u])
+    out = [
+        compare("(2.1)", P["(2.1)"], sphere.contact_velocity(), "printed (2.1) differs",
+                "velocity of the contact point, ṙ + ω × (−R e_z)"),
+        compare("(2.2)", P["(2.2)"], _s.v - sp.sqrt(_s.v_x**2 + _s.v_y**2),
+                "typo: the modulus of the slip velocity is printed as u = sqrt(v_x² + v_y²); it is "
+                "v (u is Rω_z from (2.6) on, and cos α = v_x/v uses v)"),
+        compare("(2.3)", P["(2.3)"], sphere.friction_force(), "printed (2.3) differs from (1.4) applied to the slip",
+                "confirmed with ν read as v (OCR)"),
+        compare("(2.4) M_x, M_y", P["(2.4)"][:2, 0], tq[:2, 0], "printed M_x, M_y differ",
+                "moment of F applied at the contact point about the centre"),
+        compare("(2.4) M_z", P["(2.4)"][2], -tq[2],
+                "printed M_z differs from (1.6)",
+                "with the OCR '16 ε i ω_z |' read as 16ε|ω_z|; note the sign convention: (2.4) "
+                "calls M_z the moment acting on the body, but it points along ω_z — it is the "
+                "resisting moment, acting as −M_z, which is how (2.5) uses it"),
+        compare("(2.5)", P["(2.5)"], sp.Matrix([ne[k_] for k_ in (_s.omega_x, _s.omega_y, _s.omega_z, _s.xdot, _s.ydot)]),
+                "printed (2.5) differs from Newton–Euler", "with J = 2/5 mR² derived by integration"),
+        compare("tau", P["tau"], sphere.time_scale(), "printed time scale differs", "dτ/dt = 3πNf/(2m)"),
+        compare("(2.6)", P["(2.6)"], sp.Matrix([rs[k_] for k_ in sphere.STATE]),
+                "printed (2.6) differs from the change of variables of (2.5)",
+                "all five equations, with ν read as v (OCR)"),
+        compare("first integrals", sp.zeros(3, 1),
+                sp.Matrix([fi["alpha"][1], fi["omega_x"][1], fi["7R omega_y + 5v"][1]]),
+                "a printed first integral is not constant",
+                "dα/dτ = 0; for α = 0 d(ω_x)/dτ = 0 and d(7Rω_y + 5v)/dτ = 0"),
+        compare("quadrature omega_y", P["omega_y"], qd["omega_y"], "printed ω_y quadrature differs",
+                "ω_y = (const − 5v)/(7R)"),
+        compare("quadrature x", P["x"], qd["xdot"], "printed x quadrature differs",
+                "x = x_0 + (1/7)∫(2v + const) dt is right (dimensional t; const = 7Rω_y + 5v)"),
+        compare("quadrature y", P["y"], qd["y"], "printed y quadrature differs",
+                "y = y_0 − Rω_x t is right: with α = 0 the slip is along x, v_y = ẏ + Rω_x = 0"),
+        compare("integral curves dv/du", P["dv/du"], ratio, "printed dv/du differs", "with ν read as v (OCR)"),
+        compare("(2.7)", P["(2.7)"], sp.Matrix([h["du/dbeta"], h["dv/dbeta"]]),
+                "printed (2.7) differs",
+                "dβ = dτ/((16μu + 15πv)(8μu + 3πv)); the right-hand side is homogeneous quadratic "
+                "(the OCR's 'elliptic right-hand side')"),
+        compare("(2.8)", P["(2.8)"], h["dtau/dbeta"], "printed (2.8) differs", "dτ/dβ"),
+        Erratum("(2.7) 'elliptic right-hand side'", "reconstructed", "elliptic", "homogeneous",
+                "read as 'homogeneous': each right-hand side of (2.7) is a homogeneous quadratic form in (u, v)"),
+    ]
+    rays = similarity.ray_solutions()
+    es = similarity.end_of_slip()
+    out.append(Erratum(
+        "(2.7) particular solution", "corrected", "u = u(1)/β, v = v(1)/β (one ray)", rays,
+        "(2.7) has three rays u = A/β, v = B/β: (0, 1/(105π)) on the v axis, (1/(40μ³), 0) on the u "
+        "axis and ((7 − μ²)/(168μ³), (5μ² − 14)/(315πμ²)), which has B < 0 for μ² < 14/5, i.e. for "
+        "every physical μ: no ray lies inside the open quadrant u, v > 0"))
+    out.append(compare(
+        "(2.7) v ~ 1/beta", P["v ~ beta^-1"], es["v_beta_exponent"],
+        "not all solutions behave like 1/β: for u_0 > 0, q = v/u → 0 (dq/dβ = −q u (a + bq)), the orbit "
+        "ends on the u-axis ray u ~ 1/(40μ³β), and v ~ β^(−14/(5μ²)); in τ, u ≈ (5μ/16)(τ* − τ) and "
+        "v ~ (τ* − τ)^(14/(5μ²)). The conclusion (2.8) converges still holds (integrand ~ 1/β²)"))
+    out.append(Erratum(
+        "(2.8) u, v vanish together", "confirmed", "simultaneously",
+        similarity.stop_time_rate_residual(),
+        "τ* = u_0 T(v_0/u_0) is finite and both u and v are positive before it (neither axis is reached "
+        "earlier: v = 0 and u = 0 are invariant lines); the closed form satisfies the slip-time PDE "
+        "exactly (residuals 0)"))
+    ce = similarity.canonical_equation()
+    out.append(Erratum(
+        "canonical coordinates q = v/u, p = ln v", "confirmed" if not ce.has(up) else "corrected",
+        "separable", ce, "dp/dq = 7(16μ + 15πq)/(q(a + bq)) depends on q only; integrated in elementary functions"))
+    return out
+
 
 # =================================================================== small-μ asymptotics (issue 6) ===

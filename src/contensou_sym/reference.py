@@ -309,3 +309,211 @@ def moment_about_ic(k: object, dps: int = 50) -> mpf:
 
 
 # =================================================================== rolling sphere (issue 5) =====
+#
+# The model is the system (2.6) itself, for u = Rω_z ≥ 0 and the slip speed v ≥ 0:
+#
+#     du/dτ = −5μ²u/(16μu + 15πv),      dv/dτ = −7v/(8μu + 3πv).
+#
+# Nothing of the closed-form solution (orbits, ₂F₁) is used.  The only fact used is that the
+# right-hand sides are homogeneous of degree 0, read off from the formulas above: with
+# y = ln(v/u) and L = ln u as functions of w = y_0 − y (w grows as the motion proceeds),
+#
+#     dL/dw = −φ_u/(φ_v − φ_u),      dτ/dw = −e^L/(φ_v − φ_u),
+#     φ_u = (du/dτ)/u and φ_v = (dv/dτ)/v at (u, v) = (1, e^y)   (both scale like 1/u),
+#
+# a smooth, non-stiff system whose right-hand side is singular only at complex w (q = e^y on the
+# negative real axis, |Im w| = π).  It is integrated by a high-order Taylor method: q(w) = q_c e^(−h)
+# has known Taylor coefficients, and truncated power-series arithmetic (reciprocal, product,
+# exponential) gives those of L and τ, so each step of length h = 1/2 ≤ π/6 is exact to the
+# working precision with ~(dps + 15)/0.8 terms.  The end of slip, y → −∞ (u, v → 0 together at τ*),
+# is an infinitely long tail in w; below q_t = μ/50 (a quarter of the radius of convergence
+# in q, whose nearest singularity is at |q| ≈ 0.25μ…0.34μ) the same rates are expanded in powers of q,
+#     dL/dq = α(q)/q,  α = −A,   dτ/dq = −e^L B(q)/q,
+# and integrated term by term: e^L = C q^(α_0) G(q), τ_rem(q) = C Σ_k (G·B)_k q^(k+α_0)/(k+α_0).
+# On the axes the motion is elementary: u ≡ 0, v = v_0 − 7τ/(3π); v ≡ 0, u = u_0 − 5μτ/16.
+
+_SPHERE_GUARD = 12
+_TAYLOR_STEP = mpf(1) / 2
+
+
+def _parse_nonneg(name: str, value: object, positive: bool = False) -> mpf:
+    if isinstance(value, bool) or not isinstance(value, (numbers.Real, str, mpf)):
+        raise ValueError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
+    x = mp.mpf(value)
+    if mp.isnan(x) or mp.isinf(x):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if x < 0 or (positive and x == 0):
+        raise ValueError(f"{name} must be {'positive' if positive else '>= 0'}, got {value!r}")
+    return x
+
+
+def _sphere_inputs(mu, u0, v0, dps):
+    dps = _check_dps(dps)
+    out = [_parse_nonneg("mu", mu, positive=True), _parse_nonneg("u0", u0), _parse_nonneg("v0", v0)]
+    if out[0] > 1:
+        raise ValueError(f"mu must be at most 1 (μ = ε/R), got {mu!r}")
+    return dps, out
+
+
+# --- truncated power series (lists of coefficients, n terms) ---
+
+def _s_mul(a: list, b: list) -> list:
+    return [mp.fsum(a[j] * b[k - j] for j in range(k + 1)) for k in range(len(a))]
+
+
+def _s_recip(d: list) -> list:
+    r = [1 / d[0]]
+    for k in range(1, len(d)):
+        r.append(-mp.fsum(d[j] * r[k - j] for j in range(1, k + 1)) * r[0])
+    return r
+
+
+def _s_exp(L: list, value0) -> list:
+    """Series of e^L given e^(L_0) = value0 (L[0] is not used)."""
+    E = [value0]
+    for k in range(1, len(L)):
+        E.append(mp.fsum(j * L[j] * E[k - j] for j in range(1, k + 1)) / k)
+    return E
+
+
+def _s_integrate(a: list, c0) -> list:
+    return [c0] + [a[k] / (k + 1) for k in range(len(a) - 1)]
+
+
+def _rates_series(mu, qser: list) -> tuple:
+    """Series of A = dL/dw and B = e^(−L) dτ/dw when q has the series ``qser``."""
+    d1 = [15 * mp.pi * c for c in qser]
+    d1[0] += 16 * mu
+    d2 = [3 * mp.pi * c for c in qser]
+    d2[0] += 8 * mu
+    phi_u = [-5 * mu**2 * c for c in _s_recip(d1)]   # (du/dτ)/u at u = 1
+    phi_v = [-7 * c for c in _s_recip(d2)]           # (dv/dτ)/v at u = 1
+    rden = _s_recip([pv - pu for pu, pv in zip(phi_u, phi_v)])
+    A = [-c for c in _s_mul(phi_u, rden)]
+    B = [-c for c in rden]
+    return A, B
+
+
+def _polyval(c: list, x):
+    return mp.polyval(c[::-1], x)
+
+
+class _SlipSolution:
+    """The solution of (2.6) from (u_0, v_0) (u_0, v_0 > 0): Taylor steps in w, then the q-series tail."""
+
+    def __init__(self, mu, u0, v0, dps):
+        self.mu = mu
+        n = int((dps + 5) / 0.79) + 4     # (h/π)^n ≤ 10^−(dps+5) for h = 1/2
+        self.y0 = mp.log(v0 / u0)
+        q_t = mu / 50
+        self.steps = []                    # (w_start, h, L series, τ series)
+        w, L, T = mp.zero, mp.log(u0), mp.zero
+        w_tail = max(self.y0 - mp.log(q_t), mp.zero)
+        while w < w_tail:
+            h = min(_TAYLOR_STEP, w_tail - w)
+            q_c = mp.exp(self.y0 - w)
+            qser = [q_c * (-1) ** k / mp.factorial(k) for k in range(n)]
+            A, B = _rates_series(mu, qser)
+            Ls = _s_integrate(A, L)
+            Ts = _s_integrate(_s_mul(_s_exp(Ls, mp.exp(L)), B), T)
+            self.steps.append((w, h, Ls, Ts))
+            w, L, T = w + h, _polyval(Ls, h), _polyval(Ts, h)
+        self.q_tail = mp.exp(self.y0 - w)
+        self.T_tail, self.L_tail = T, L
+        # tail: series in q about 0 (ratio q_t / radius ≤ 1/4: n_t terms)
+        n_t = int((dps + 5) / 0.6) + 4
+        A, B = _rates_series(mu, [mp.zero, mp.one] + [mp.zero] * (n_t - 2))
+        self.alpha = [-c for c in A]       # dL/dq = α(q)/q
+        logG = [mp.zero] + [self.alpha[k] / k for k in range(1, n_t)]
+        G = _s_exp(logG, mp.one)
+        self.GB = _s_mul(G, B)
+        self.logG = logG
+        a0 = self.alpha[0]
+        qt = self.q_tail
+        self.C = mp.exp(L) * qt ** (-a0) / mp.exp(_polyval(logG, qt))
+        self.stop = T + self.tail_time(qt)
+
+    def tail_time(self, q):
+        """Remaining time from the point q ≤ q_t of the orbit."""
+        a0 = self.alpha[0]
+        return self.C * mp.fsum(c * q ** (k + a0) / (k + a0) for k, c in enumerate(self.GB))
+
+    def tail_L(self, q):
+        return mp.log(self.C) + self.alpha[0] * mp.log(q) + _polyval(self.logG, q)
+
+    def at_time(self, tau):
+        """(u, v) at τ (0 ≤ τ < τ*)."""
+        if tau <= self.T_tail:
+            for w0, h, Ls, Ts in self.steps:
+                if _polyval(Ts, h) >= tau:
+                    break
+            dTs = [(k + 1) * Ts[k + 1] for k in range(len(Ts) - 1)]
+            x = h * (tau - Ts[0]) / (_polyval(Ts, h) - Ts[0]) if _polyval(Ts, h) > Ts[0] else mp.zero
+            for _ in range(100):
+                dx = (_polyval(Ts, x) - tau) / _polyval(dTs, x)
+                x -= dx
+                if abs(dx) <= 16 * mp.eps * (1 + abs(tau) / abs(_polyval(dTs, x))):
+                    break
+            else:
+                raise ArithmeticError("sphere_trajectory: Newton on a Taylor step did not converge")
+            u = mp.exp(_polyval(Ls, x))
+            return u, u * mp.exp(self.y0 - w0 - x)
+        rem = self.stop - tau
+        a0 = self.alpha[0]
+        lq = mp.log(rem * a0 / (self.C * self.GB[0])) / a0      # leading term of the tail
+        lq = min(lq, mp.log(self.q_tail))
+        for _ in range(200):
+            q = mp.exp(lq)
+            tr = self.tail_time(q)
+            slope = mp.exp(self.tail_L(q)) * _polyval(self.GB, q) / mp.exp(_polyval(self.logG, q)) / tr
+            dl = (mp.log(tr) - mp.log(rem)) / slope
+            lq -= dl
+            # converged to the working precision: the residual's rounding is eps·|ln rem|
+            if abs(dl) <= 16 * mp.eps * (1 + abs(lq) + abs(mp.log(rem)) / slope):
+                break
+        else:
+            raise ArithmeticError("sphere_trajectory: Newton in the tail did not converge")
+        q = mp.exp(lq)
+        u = mp.exp(self.tail_L(q))
+        return u, q * u
+
+
+@lru_cache(maxsize=256)
+def _slip_solution(mu, u0, v0, dps):
+    return _SlipSolution(mu, u0, v0, dps)
+
+
+def sphere_stop_time(mu: object, u0: object, v0: object, dps: int = 30) -> mpf:
+    """τ* of (2.6) from (u_0, v_0): the time at which u and v vanish (mpmath, first principles).
+
+    ``mu`` ∈ (0, 1], ``u0``, ``v0`` ≥ 0 (floats are taken exactly, as binary64 values).
+    """
+    dps, (m_, u_, v_) = _sphere_inputs(mu, u0, v0, dps)
+    with mp.workdps(dps + _SPHERE_GUARD):
+        if u_ == 0 or v_ == 0:
+            out = 3 * mp.pi * v_ / 7 if u_ == 0 else 16 * u_ / (5 * m_)
+        else:
+            out = _slip_solution(m_, u_, v_, dps + _SPHERE_GUARD).stop
+    with mp.workdps(dps):
+        return +out
+
+
+def sphere_trajectory(mu: object, u0: object, v0: object, tau: object, dps: int = 30) -> tuple:
+    """(u, v) of (2.6) at time τ from (u_0, v_0), by Taylor-series integration (see the notes above)."""
+    dps, (m_, u_, v_) = _sphere_inputs(mu, u0, v0, dps)
+    t_ = _parse_nonneg("tau", tau)
+    with mp.workdps(dps + _SPHERE_GUARD):
+        if u_ == 0 or v_ == 0:
+            u = max(u_ - 5 * m_ * t_ / 16, 0) if u_ > 0 else mp.zero
+            v = max(v_ - 7 * t_ / (3 * mp.pi), 0) if v_ > 0 and u_ == 0 else mp.zero
+        else:
+            s = _slip_solution(m_, u_, v_, dps + _SPHERE_GUARD)
+            u, v = (mp.zero, mp.zero) if t_ >= s.stop else s.at_time(t_)
+    with mp.workdps(dps):
+        return +u, +v
+
+
+#: The names of the design (``reference.stop_time``, ``reference.trajectory``).
+stop_time = sphere_stop_time
+trajectory = sphere_trajectory
+__all__ += ["sphere_stop_time", "sphere_trajectory", "stop_time", "trajectory"]

@@ -21,5 +21,7 @@ from ._validate import as_float_array  # noqa: E402
 # --- rational laws and law(tol) (issue 4) ---
 
 # --- the rolling sphere (issue 5) ---
+from .sphere import Motion, motion, slip_distance, stop_time, trajectory  # noqa: E402
+# --- end rolling sphere (issue 5) ---
 
 # --- small-μ asymptotics (issue 6) ---

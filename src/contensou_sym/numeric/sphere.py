@@ -1,0 +1,433 @@
+"""The rolling sphere from its exact solution (float64, NumPy only): τ*, (u, v)(τ), full motion.
+
+Section 2 of Zhuravlev (1999), eq. (2.6) in the units of τ = (3πNf/(2m)) t.  The exact solution
+is that of :mod:`contensou_sym.similarity`: with ζ = bq/a, q = v/u (so ζ is q in units of a/b),
+
+    orbit      u = u_0 (ζ/ζ_0)^s ((1+ζ)/(1+ζ_0))^(n_b),   v = u q,
+    time       dτ = h dlnζ,  h = u P(ζ)/(a(1 + ζ)),  P = (16μ + 15π(a/b)ζ)(8μ + 3π(a/b)ζ),
+
+a = 8μ(14 − 5μ²), b = 15π(7 − μ²), s = 5μ²/(14 − 5μ²), n_b = −21μ²/((7 − μ²)(14 − 5μ²)).  Every
+time is a quadrature ∫ ζ^σ (1+ζ)^(γ−1) P(ζ) dlnζ of positive terms, evaluated exactly in three
+pieces: a convergent power series in ζ for ζ < 1/20 (the end of slip: q → 0 is the infinitely
+long ln ζ → −∞ tail, summed in closed form), a series in 1/ζ for ζ > 20, and 2×16-point
+Gauss–Legendre in ln ζ between (the integrand is analytic in |Im ln ζ| < π).  No ODE solver.
+
+The constants above are those derived by :func:`contensou_sym.similarity.orbit_constants`
+(``tests/test_numeric_sphere.py`` compares them).
+
+Public functions (stable API; issue 6 builds on ``stop_time``):
+
+    stop_time(mu, u0, v0)             τ*, the end of slip (u = v = 0)
+    trajectory(mu, u0, v0, tau)       (u, v) at τ; 0 after τ*
+    slip_distance(mu, u0, v0, tau)    ∫_0^τ v dτ' (the slip path of the contact point)
+    motion(mu, state0, tau, R=1)      ω_x, ω_y, ω_z, ẋ, ẏ, x, y at τ from any initial state
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from ._validate import as_float_array, broadcast, restore
+
+__all__ = ["stop_time", "trajectory", "slip_distance", "motion", "Motion", "MU_MAX"]
+
+#: Largest μ = ε/R accepted (physically ε ≪ R; the closed form needs μ² < 14/5).
+MU_MAX = 1.0
+
+_ZETA_SMALL = np.log(1 / 20)   # series in ζ below, in 1/ζ above ln 20
+_ZETA_LARGE = np.log(20.0)
+_N_SERIES = 16                 # (1/20)^16 ≈ 1.5e-21
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(16)
+_GL_PANELS = 2
+_MAX_NEWTON = 200
+
+
+# ------------------------------------------------------------------ constants of the orbit ----
+
+class _Orbit:
+    """μ-dependent constants, as arrays broadcast to the batch."""
+
+    def __init__(self, mu: np.ndarray) -> None:
+        m2 = mu * mu
+        self.mu = mu
+        self.a = 8 * mu * (14 - 5 * m2)
+        self.b = 15 * np.pi * (7 - m2)
+        self.s = 5 * m2 / (14 - 5 * m2)
+        self.n_b = -21 * m2 / ((7 - m2) * (14 - 5 * m2))
+        self.n_q = 14 / (14 - 5 * m2)
+        self.e = m2 / (7 - m2)
+        self.ln_ba = np.log(self.b / self.a)
+        ab = self.a / self.b
+        c1, c2 = 15 * np.pi * ab, 3 * np.pi * ab  # P = (16μ + c1 ζ)(8μ + c2 ζ)
+        self.P = (128 * m2, 16 * mu * c2 + 8 * mu * c1, c1 * c2)
+        self.lnP_parts = ((np.log(16 * mu), np.log(c1)), (np.log(8 * mu), np.log(c2)))
+
+    def ln_P(self, lz: np.ndarray) -> np.ndarray:
+        (l0, l1), (m0, m1) = self.lnP_parts
+        return np.logaddexp(l0, l1 + lz) + np.logaddexp(m0, m1 + lz)
+
+
+def _softplus(x: np.ndarray) -> np.ndarray:
+    """ln(1 + e^x) without overflow."""
+    return np.logaddexp(0.0, x)
+
+
+def _binomial_series(power: np.ndarray, n: int) -> list[np.ndarray]:
+    """Coefficients of (1 + w)^power = Σ β_k w^k, k < n."""
+    out = [np.ones_like(power)]
+    for k in range(1, n):
+        out.append(out[-1] * (power - (k - 1)) / k)
+    return out
+
+
+def _series_coefficients(orb: _Orbit, gamma: np.ndarray, large: bool) -> list[np.ndarray]:
+    """(1+ζ)^(γ−1) P(ζ) = Σ d_n ζ^n (small ζ), or ζ^(γ+1) Σ D_m ζ^(−m) (large ζ)."""
+    beta = _binomial_series(gamma - 1, _N_SERIES)
+    zero = np.zeros_like(gamma)
+    p = orb.P
+    out = []
+    for n in range(_N_SERIES):
+        if large:  # ζ^(γ−1+j−k) = ζ^(γ+1−m), m = 2 − j + k
+            terms = [p[j] * beta[n - 2 + j] for j in range(3) if 0 <= n - 2 + j < _N_SERIES]
+        else:
+            terms = [p[j] * beta[n - j] for j in range(3) if n - j >= 0]
+        out.append(sum(terms, zero))
+    return out
+
+
+def _power_piece(coef: list[np.ndarray], k0: np.ndarray, step: int, base, lz0: np.ndarray,
+                 la: np.ndarray, lb: np.ndarray, length: np.ndarray) -> np.ndarray:
+    """Σ_n coef_n ∫_{la}^{lb} e^(base(k_n) + p_n (l − lz0)) dl,  k_n = k0 + step·n,  p_n = k_n + c_u s.
+
+    ``base(k)`` is the log of the integrand's factor at ζ_0 for the power ζ^p (see :class:`_Base`);
+    each term is anchored at the end of [la, lb] where it is largest, so any length is exact.
+    """
+    total = np.zeros_like(lz0)
+    for n, c in enumerate(coef):
+        k = k0 + step * n
+        sig = k + base.cs
+        anchor = np.where(sig > 0, lb, la)  # the end where e^(σ l) is largest
+        with np.errstate(over="ignore", invalid="ignore"):
+            rel = np.where(anchor == lz0, 0.0, anchor - lz0)
+            mag = np.exp(base(k) + sig * rel)
+            frac = -np.expm1(-np.abs(sig) * length) / np.abs(sig)
+            term = np.where(length > 0, c * mag * frac, 0.0)
+        total = total + term
+    return total
+
+
+class _Base:
+    """The integrand e^(c0) u(ζ)^(c_u) ζ^j (1+ζ)^(−1) P(ζ) dlnζ, u(ζ) = u_0 (ζ/ζ_0)^s ((1+ζ)/(1+ζ_0))^(n_b).
+
+    Written as ζ^σ (1+ζ)^(γ−1) P with σ = c_u s + j, γ = c_u n_b, and the constant in logs,
+    ``base(k)`` = ln of the coefficient of ζ^(k + c_u s) measured from ζ_0:
+    c_u ln u_0 + k ln ζ_0 − γ ln(1+ζ_0) + c0, with c_u ln u_0 + k ln ζ_0 evaluated as
+    (c_u − k) ln u_0 + k (ln(b/a) + ln v_0) so that no large logarithms cancel (for ζ_0 > 1 with
+    k − γ in place of k and −γ ln(1 + 1/ζ_0) for the rest).
+    """
+
+    def __init__(self, orb: _Orbit, cu: int, j: int, c0: np.ndarray, lu0, lv0, lz0) -> None:
+        self.cu, self.j = cu, j
+        self.cs = cu * orb.s
+        self.sigma = self.cs + j
+        self.gamma = cu * orb.n_b
+        self.lu0, self.lw0 = lu0, orb.ln_ba + lv0
+        # ln(1+ζ_0)^(−γ): for ζ_0 > 1 its part −γ ln ζ_0 is merged with ζ_0^k (so ζ_0^(k−γ))
+        self.big = lz0 > 0
+        self.shift = np.where(self.big, self.gamma, 0.0)
+        self.const = c0 - self.gamma * np.where(self.big, _softplus(-lz0), _softplus(lz0))
+
+    def __call__(self, k):
+        kk = k - self.shift
+        return (self.cu - kk) * self.lu0 + kk * self.lw0 + self.const
+
+
+def _clipped(length, la, lb, lo, hi):
+    """Length of [la, lb] ∩ [lo, hi], exact (= ``length``) when the interval is not clipped."""
+    with np.errstate(invalid="ignore"):
+        cut = np.maximum(0.0, lo - la) + np.maximum(0.0, lb - hi)
+        exact = np.where(cut == 0, length, length - cut)
+        direct = np.minimum(lb, hi) - np.maximum(la, lo)
+    return np.where(np.isfinite(exact), exact, direct)
+
+
+def _integral(orb: _Orbit, base: _Base, lz0: np.ndarray,
+              la: np.ndarray, lb: np.ndarray, length: np.ndarray) -> np.ndarray:
+    """∫_{la}^{lb} of the integrand of ``base`` in ln ζ (la may be −∞; ``length`` = lb − la exactly)."""
+    total = np.zeros_like(lz0)
+    # --- ζ < 1/20: Σ d_n ζ^(σ+n)/(σ+n)
+    ln_ = _clipped(length, la, lb, -np.inf, _ZETA_SMALL)
+    m = ln_ > 0
+    if m.any():
+        coef = _series_coefficients(orb, base.gamma, large=False)
+        piece = _power_piece(coef, base.j, 1, base, lz0, la, np.minimum(lb, _ZETA_SMALL), np.where(m, ln_, 0.0))
+        total = total + np.where(m, piece, 0.0)
+    # --- ζ > 20: Σ D_m ζ^(σ+γ+1−m)/(σ+γ+1−m)
+    ln_ = _clipped(length, la, lb, _ZETA_LARGE, np.inf)
+    m = ln_ > 0
+    if m.any():
+        coef = _series_coefficients(orb, base.gamma, large=True)
+        piece = _power_piece(coef, base.j + base.gamma + 1, -1, base, lz0, np.maximum(la, _ZETA_LARGE), lb,
+                             np.where(m, ln_, 0.0))
+        total = total + np.where(m, piece, 0.0)
+    # --- between: Gauss–Legendre in ln ζ
+    lo = np.maximum(la, _ZETA_SMALL)
+    ln_ = _clipped(length, la, lb, _ZETA_SMALL, _ZETA_LARGE)
+    m = ln_ > 0
+    if m.any():
+        ln_ = np.where(m, ln_, 0.0)
+        lo = np.where(m, lo, 0.0)
+        width = ln_ / _GL_PANELS
+        acc = np.zeros_like(lz0)
+        lead = base(base.j)  # coefficient of ζ^σ, measured from ζ_0
+        for i in range(_GL_PANELS):
+            centre = lo + (i + 0.5) * width
+            for x, w in zip(_GL_X, _GL_W):
+                lz = centre + 0.5 * width * x
+                acc = acc + w * np.exp(lead + base.sigma * (lz - lz0) + (base.gamma - 1) * _softplus(lz)
+                                       + orb.ln_P(lz))
+        total = total + np.where(m, 0.5 * width * acc, 0.0)
+    return total
+
+
+def _log_h(orb: _Orbit, base: _Base, lz0: np.ndarray, lz: np.ndarray) -> np.ndarray:
+    """ln of the integrand of ``base`` (per dlnζ) at ln ζ = lz."""
+    return base(base.j) + base.sigma * (lz - lz0) + (base.gamma - 1) * _softplus(lz) + orb.ln_P(lz)
+
+
+# ------------------------------------------------------------------ input handling ------------
+
+def _inputs(mu, u0, v0, *extra):
+    mu_ = as_float_array("mu", mu, positive=True, allow_inf=False)
+    if (mu_ > MU_MAX).any():
+        raise ValueError(f"mu must be at most {MU_MAX} (μ = ε/R), got max {mu_.max()!r}")
+    u0_ = as_float_array("u0", u0, nonnegative=True, allow_inf=False)
+    v0_ = as_float_array("v0", v0, nonnegative=True, allow_inf=False)
+    named = {"mu": mu_, "u0": u0_, "v0": v0_}
+    for name, value in extra:
+        named[name] = as_float_array(name, value, nonnegative=True, allow_inf=False)
+    return broadcast(**named)
+
+
+def _scaled(u0: np.ndarray, v0: np.ndarray, tau: np.ndarray | None = None):
+    """Exact power-of-two rescaling by the group (u, v, τ) → (λu, λv, λτ): max(u0, v0) ∈ [1/2, 1).
+
+    Returns (E, u0/λ, v0/λ, τ/λ) with λ = 2^E; times scale back with ldexp(·, E), the slip
+    distance with ldexp(·, 2E).  Removes the size of the initial speeds from all logarithms.
+    """
+    _, E = np.frexp(np.maximum(u0, v0))
+    E = np.where(np.maximum(u0, v0) > 0, E, 0)
+    out = [E, np.ldexp(u0, -E), np.ldexp(v0, -E)]
+    if tau is not None:
+        out.append(np.ldexp(tau, -E))
+    return out
+
+
+def _interior(mu, u0, v0):
+    """Orbit constants, ln ζ_0 and the time integrand for u0 > 0, v0 > 0 (placeholders elsewhere)."""
+    inside = (u0 > 0) & (v0 > 0)
+    lu, lv = np.log(np.where(inside, u0, 1.0)), np.log(np.where(inside, v0, 1.0))
+    orb = _Orbit(mu)
+    lz0 = orb.ln_ba + lv - lu
+    # dτ = u P/(a(1+ζ)) dlnζ
+    time_base = _Base(orb, 1, 0, -np.log(orb.a), lu, lv, lz0)
+    return inside, orb, lz0, time_base
+
+
+def _full(orb, base, lz0):
+    return _integral(orb, base, lz0, np.full_like(lz0, -np.inf), lz0, np.full_like(lz0, np.inf))
+
+
+def _stop_time(mu, u0, v0) -> np.ndarray:
+    inside, orb, lz0, tb = _interior(mu, u0, v0)
+    on_axes = np.where(u0 == 0, 3 * np.pi * v0 / 7, 16 * u0 / (5 * mu))
+    return np.where(inside, _full(orb, tb, lz0), on_axes)
+
+
+def stop_time(mu, u0, v0):
+    """Slip time τ* of the sphere: the τ at which u = Rω_z and v reach 0 together, eq. (2.6).
+
+    τ* = ∫_0^{q_0} u(q) P(q)/(q(a + bq)) dq, equal to u_0 T(v_0/u_0) with
+    T(q) = 16/(5μ) + (3π/7)q + (24/(5μ))(1 − ₂F₁(1, e; 1+s; −bq/a)) (:mod:`similarity`);
+    on the axes τ* = 3πv_0/7 (u_0 = 0) and 16u_0/(5μ) (v_0 = 0).
+
+    Parameters: ``mu`` ∈ (0, 1], ``u0`` = R|ω_z(0)| ≥ 0, ``v0`` = slip speed ≥ 0, broadcast
+    together.  Returns float64 (scalar for scalar input).
+    """
+    mu_, u0_, v0_ = _inputs(mu, u0, v0)
+    E, us, vs = _scaled(u0_, v0_)
+    return restore(np.ldexp(_stop_time(mu_, us, vs), E), mu_ + u0_ + v0_)
+
+
+def _solve(mu, u0, v0, tau):
+    """(u, v, Δ, inside, orb, lz0, τ*): Δ = ln(q/q_0) at time τ on the orbit (interior points).
+
+    For τ ≤ τ*/2 the elapsed time E(Δ) = ∫_{ln ζ_0 + Δ}^{ln ζ_0} h = τ is solved; later, the
+    remaining time W(Δ) = ∫_{−∞}^{ln ζ_0 + Δ} h = τ* − τ.  Both are positive quadratures, so Δ is
+    as well conditioned as the problem; Newton's method in Δ with a bracket.
+    """
+    inside, orb, lz0, tb = _interior(mu, u0, v0)
+    tstar = np.where(inside, _full(orb, tb, lz0), 1.0)
+    active = inside & (tau > 0) & (tau < tstar)
+    early = tau <= 0.5 * tstar
+    rem = tstar - tau
+    target = np.log(np.where(active, np.where(early, tau, rem), 1.0))
+    # first guesses: E ≈ h(ζ_0)(−Δ); W ≈ h(ζ)/s as ζ → 0
+    guess_early = -np.exp(target - _log_h(orb, tb, lz0, lz0))
+    # W ≈ e^(base(0)) (ζ/ζ_0)^s P(0)/s for ζ → 0
+    guess_late = np.minimum((target - tb(0) - np.log(orb.P[0] / orb.s)) / orb.s, 0.0)
+    delta = np.where(early, np.maximum(guess_early, -1.0), guess_late)
+    lo = np.full_like(delta, -np.inf)
+    hi = np.zeros_like(delta)
+    todo = active.copy()
+    for _ in range(_MAX_NEWTON):
+        if not todo.any():
+            break
+        d = np.where(todo, delta, -1.0)
+        lz = lz0 + d
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+            E = np.where(early, _integral(orb, tb, lz0, lz, lz0, -d),
+                         _integral(orb, tb, lz0, np.full_like(lz, -np.inf), lz, np.full_like(lz, np.inf)))
+            r = np.log(E) - target  # increasing in Δ when late, decreasing when early
+            slope = np.exp(_log_h(orb, tb, lz0, lz) - np.log(E)) * np.where(early, -1.0, 1.0)
+        rising = np.where(early, -r, r)  # increasing in Δ
+        hi = np.where(todo & (rising > 0), np.minimum(hi, d), hi)
+        lo = np.where(todo & (rising < 0), np.maximum(lo, d), lo)
+        step = -r / slope
+        new = d + step
+        bad = ~np.isfinite(new) | (new >= hi) | (new <= lo)
+        fallback = np.where(np.isfinite(lo), 0.5 * (lo + hi), hi - 2 * np.maximum(1.0, hi - d))
+        new = np.where(bad, fallback, new)
+        conv = (np.abs(new - d) <= 4e-16 * np.maximum(1.0, np.abs(d))) | (r == 0) | (hi - lo <= 4e-16 * np.maximum(1.0, np.abs(hi)))
+        delta = np.where(todo, new, delta)
+        todo = todo & ~conv
+    if todo.any():
+        raise RuntimeError(f"trajectory: Newton did not converge for {int(todo.sum())} points")
+    # the orbit at Δ: ln((1+ζ)/(1+ζ_0)) = ln(1 − x_0 + x_0 e^Δ), x_0 = ζ_0/(1+ζ_0)
+    sp0 = _softplus(lz0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio_small = np.log1p(np.exp(lz0 - sp0) * np.expm1(delta))
+        ratio_far = np.logaddexp(-sp0, lz0 - sp0 + delta)
+    lnratio = np.where(delta > -1.0, ratio_small, ratio_far)
+    with np.errstate(over="ignore", invalid="ignore"):
+        u = np.where(active, u0 * np.exp(orb.s * delta + orb.n_b * lnratio), 0.0)
+        v = np.where(active, v0 * np.exp(orb.n_q * delta + orb.n_b * lnratio), 0.0)
+    start = inside & (tau == 0)
+    u, v = np.where(start, u0, u), np.where(start, v0, v)
+    delta = np.where(active, delta, np.where(start, 0.0, -np.inf))
+    return u, v, delta, inside, orb, lz0, tstar
+
+
+def _axes(mu, u0, v0, tau):
+    """(u, v) on the axes: u ≡ 0, v = v_0 − 7τ/(3π); v ≡ 0, u = u_0 − 5μτ/16 (both clipped at 0)."""
+    v_axis = np.maximum(v0 - 7 * tau / (3 * np.pi), 0.0)
+    u_axis = np.maximum(u0 - 5 * mu * tau / 16, 0.0)
+    return np.where(u0 == 0, 0.0, u_axis), np.where(u0 == 0, v_axis, 0.0)
+
+
+def trajectory(mu, u0, v0, tau):
+    """(u, v) at the times ``tau`` on the solution of (2.6) from (u0, v0); (0, 0) for τ ≥ τ*.
+
+    u = Rω_z ≥ 0 and v the slip speed, both in the velocity unit of τ.  All arguments broadcast.
+    The orbit is the exact one of :func:`contensou_sym.similarity.orbit`; the position on it is
+    found from the exact time quadrature (see :func:`_solve`).  v decays like (τ* − τ)^(14/(5μ²))
+    at the end and underflows to 0 long before τ*; u ≈ (5μ/16)(τ* − τ).
+    """
+    mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
+    u, v = _uv(mu_, u0_, v0_, tau_)
+    like = mu_ + u0_ + v0_ + tau_
+    return restore(u, like), restore(v, like)
+
+
+def _uv(mu, u0, v0, tau):
+    """(u, v) at τ for validated, broadcast arrays (interior and axes), with exact rescaling."""
+    E, us, vs, ts = _scaled(u0, v0, tau)
+    u, v, *_ = _solve(mu, us, vs, ts)
+    ua, va = _axes(mu, u0, v0, tau)
+    inside = (u0 > 0) & (v0 > 0)
+    return np.where(inside, np.ldexp(u, E), ua), np.where(inside, np.ldexp(v, E), va)
+
+
+def _slip_distance(mu, u0, v0, tau):
+    """∫_0^τ v dτ' and (u, v) for interior points (the total after τ*); unscaled."""
+    u, v, delta, inside, orb, lz0, tstar = _solve(mu, u0, v0, tau)
+    # v dτ = (u²/b) ζ P/(1+ζ) dlnζ
+    lu, lv = np.log(np.where(inside, u0, 1.0)), np.log(np.where(inside, v0, 1.0))
+    base = _Base(orb, 2, 1, -np.log(orb.b), lu, lv, lz0)
+    fin = np.isfinite(delta)
+    lz = np.where(fin, lz0 + np.where(fin, delta, 0.0), -np.inf)
+    S = _integral(orb, base, lz0, lz, lz0, np.where(fin, -np.where(fin, delta, 0.0), np.inf))
+    return np.where(inside & (tau > 0), S, 0.0), u, v, inside
+
+
+def slip_distance(mu, u0, v0, tau):
+    """∫_0^τ v dτ': the path length slid by the contact point up to τ (constant after τ*).
+
+    Exact quadrature on the orbit: v dτ = (u²/b) ζ P(ζ)/(1+ζ) dlnζ; on the slip axis u ≡ 0,
+    v_0 τ − 7τ²/(6π).  Used by :func:`motion` for the position of the centre.
+    """
+    mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
+    S, *_ = _slip_distance_scaled(mu_, u0_, v0_, tau_)
+    return restore(S, mu_ + u0_ + v0_ + tau_)
+
+
+def _slip_distance_scaled(mu, u0, v0, tau):
+    """:func:`_slip_distance` with the exact rescaling of :func:`_scaled` (S scales like λ²)."""
+    E, us, vs, ts = _scaled(u0, v0, tau)
+    S, u, v, inside = _slip_distance(mu, us, vs, ts)
+    ua, va = _axes(mu, u0, v0, tau)
+    t_axis = np.minimum(tau, 3 * np.pi * v0 / 7)
+    S_axis = np.where(u0 == 0, v0 * t_axis - 7 * t_axis**2 / (6 * np.pi), 0.0)
+    return (np.where(inside, np.ldexp(S, 2 * E), S_axis), np.where(inside, np.ldexp(u, E), ua),
+            np.where(inside, np.ldexp(v, E), va), inside)
+
+
+class Motion(NamedTuple):
+    """State of the sphere at the times τ (velocities are d/dτ; R the radius)."""
+
+    omega_x: np.ndarray
+    omega_y: np.ndarray
+    omega_z: np.ndarray
+    xdot: np.ndarray
+    ydot: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+
+
+def motion(mu, state0, tau, R: float = 1.0) -> Motion:
+    """Full motion of the sphere from ``state0`` = (ω_x, ω_y, ω_z, ẋ, ẏ, x, y) (last axis, length 7).
+
+    Time is τ (dots are d/dτ, i.e. velocities in units where 3πNf/(2m) = 1).  With the slip
+    v (cos α, sin α) = (ẋ − Rω_y, ẏ + Rω_x) (2.1)–(2.2), u = R|ω_z|, and (u, v)(τ) from
+    :func:`trajectory`, the first integrals of (2.5) give (K_x = 2Rω_y + 5ẋ, K_y = 2Rω_x − 5ẏ):
+
+        ẋ = (K_x + 2v cos α)/7,   Rω_y = (K_x − 5v cos α)/7,
+        ẏ = (2v sin α − K_y)/7,   Rω_x = (K_y + 5v sin α)/7,   ω_z = sign(ω_z(0)) u/R,
+        x = x_0 + (K_x τ + 2 cos α S)/7,   y = y_0 + (2 sin α S − K_y τ)/7,   S = ∫_0^τ v dτ'.
+
+    After τ* the sphere rolls without slipping: ẋ = K_x/7, ẏ = −K_y/7, constant.  Any α and
+    either sign of spin; ``tau`` broadcasts against ``state0[..., 0]``.
+    """
+    st = as_float_array("state0", state0, allow_inf=False, last_dim=7)
+    R_ = float(as_float_array("R", R, positive=True, allow_inf=False))
+    wx, wy, wz, xd, yd, x0, y0 = np.moveaxis(st, -1, 0)
+    vx, vy = xd - R_ * wy, yd + R_ * wx
+    v0 = np.hypot(vx, vy)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ca = np.where(v0 > 0, vx / v0, 1.0)
+        sa = np.where(v0 > 0, vy / v0, 0.0)
+    u0 = R_ * np.abs(wz)
+    mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
+    S, u, v, inside = _slip_distance_scaled(mu_, u0_, v0_, tau_)
+    Kx, Ky = 2 * R_ * wy + 5 * xd, 2 * R_ * wx - 5 * yd
+    return Motion(
+        omega_x=(Ky + 5 * v * sa) / (7 * R_),
+        omega_y=(Kx - 5 * v * ca) / (7 * R_),
+        omega_z=np.sign(wz) * u / R_,
+        xdot=(Kx + 2 * v * ca) / 7,
+        ydot=(2 * v * sa - Ky) / 7,
+        x=x0 + (Kx * tau_ + 2 * ca * S) / 7,
+        y=y0 + (2 * sa * S - Ky * tau_) / 7,
+    )
