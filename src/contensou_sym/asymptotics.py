@@ -507,11 +507,27 @@ def stop_time_from_exact(terms: int = 3) -> dict[int, sp.Expr]:
         if key is None:
             raise DerivationError(f"unexpected term of c_n: {term}")
         summed += c * S[key]
-    summed = summed.subs({es: a2, ss: b1 - 1})
-    Zmu = sp.simplify(-zarg.subs(q, mu * k_0))
-    T = parts["T0"] + parts["T1"] * mu * k_0 + parts["K"] * summed.subs(Zs, Zmu)
-    ser = sp.expand(sp.series(T, mu, 0, 2 * terms - 2).removeO())
-    return {j: sp.simplify(ser.coeff(mu, j)) for j in (-1, 1, 3)[:terms]}
+    # everything but the prefactors is a function of x = μ²: Taylor coefficients by differentiation
+    x = sp.Symbol("x", positive=True)
+
+    def in_x(e: sp.Expr) -> sp.Expr:
+        return sp.simplify(e.subs(mu, sp.sqrt(x)))
+
+    Zx = in_x(-zarg.subs(q, mu * k_0))
+    summed_x = summed.subs({es: in_x(a2), ss: in_x(b1 - 1)}).subs(Zs, Zx)
+    pre = {name: sp.simplify(parts[name] * mu) for name in ("T0", "K")}
+    if any(e.has(mu) for e in pre.values()) or parts["T1"].has(mu):
+        raise DerivationError(f"T_0, K are not c/μ or T_1 not constant: {parts}")
+    taylor = [sp.simplify(sp.diff(summed_x, x, j).subs(x, 0) / sp.factorial(j)) for j in range(terms)]
+    if taylor[0] != 0:
+        raise DerivationError("F − 1 does not vanish at μ = 0")
+    # τ*/u_0 = T0 + T1 μk_0 + K (F − 1) = μ⁻¹ [T0μ + Kμ Σ_j x^j a_j] + T1 μ k_0
+    out = {-1: pre["T0"]}
+    if terms > 1:
+        out[1] = sp.simplify(parts["T1"] * k_0 + pre["K"] * taylor[1])
+    if terms > 2:
+        out[3] = sp.simplify(pre["K"] * taylor[2])
+    return out
 
 
 def _in_Z0(expr: sp.Expr) -> sp.Expr:
@@ -646,69 +662,112 @@ def _large_k_limits(F: sp.Expr, M: sp.Expr) -> dict[str, sp.Expr]:
 
 # ======================================================================== F. the reference ====
 
-def reference_stop_time(mu_: object, u0: object, v0: object, dps: int = 40,
+def reference_stop_time(mu_: object, u0: object, v0: object, dps: int = 30,
                         law: str = "pade") -> mpmath.mpf:
     """τ* by mpmath quadrature of the exact identity, from the raw rates (no expansion used).
 
     The rates of (2.6) at u = 1, v = μk (:func:`similarity.planar_rates` for the Padé law; the
     closed forms of :func:`contact.force`, :func:`contact.moment` with the constants of
     :func:`law_form` for ``law="exact"``) give G(k) = d ln u/dp = v u̇/(u v̇) and
-    D(k) = −dτ/dp/u = −v/(u v̇); then, with β = G(0)/(1 − G(0)) (G(0) as the limit at k → 0),
+    D(k) = −dτ/dp/u = −v/(u v̇); then, with β = G(0)/(1 − G(0)) and x = ln(k/k_0),
 
-        τ*/u_0 = Ω(0)/β + ∫_0^{k_0} (k/k_0)^β (Ω(k) − Ω(0)) dk/k,   Ω = e^{ℓ̃} D/(1 − G),
-        ℓ̃(k) = −∫_k^{k_0} [G/(1 − G) − β] dk'/k'      (nested tanh-sinh quadrature).
+        τ*/u_0 = Ω(0)/β + ∫_{−∞}^0 e^{βx} (Ω(k) − Ω(0)) dx,   Ω = e^{ℓ̃} D/(1 − G),
+        ℓ̃(x) = −∫_x^0 [G/(1 − G) − β] dx'.
+
+    Both integrands are analytic in x except where the law has a break (k = 1 for the exact law,
+    where the panels are graded geometrically), so composite Gauss–Legendre panels (width ≤ 1 in x,
+    ``n`` nodes) are used, ℓ̃ accumulated panel by panel from x = 0 and, inside a panel, integrated
+    from the panel's right end to each node with its own Gauss–Legendre rule.  The integrand
+    Ω − Ω(0) = O(k), so the range is cut where k < 10^−(dps+5).
     """
     if law not in ("pade", "exact"):
         raise ValueError(f"law must be 'pade' or 'exact', got {law!r}")
     rates = _mp_rates(law)
     with mpmath.workdps(dps + 10):
         m_, U0, V0 = mpmath.mpf(mu_), mpmath.mpf(u0), mpmath.mpf(v0)
-        if m_ <= 0 or U0 < 0 or V0 < 0 or (U0 == 0 and V0 == 0):
+        if not m_ > 0 or U0 < 0 or V0 < 0 or (U0 == 0 and V0 == 0):
             raise ValueError("mu must be > 0, u0, v0 ≥ 0 and not both 0")
         if U0 == 0:
-            du, dv = rates(m_, mpmath.mpf(0), mpmath.mpf(1))
+            _, dv = rates(m_, mpmath.mpf(0), mpmath.mpf(1))
             return +(-V0 / dv)
         K0 = V0 / (m_ * U0)
 
-        def G(kk):
+        def GD(kk):
             du, dv = rates(m_, mpmath.mpf(1), m_ * kk)
-            return m_ * kk * du / dv
+            return m_ * kk * du / dv, -m_ * kk / dv
 
-        def D(kk):
-            du, dv = rates(m_, mpmath.mpf(1), m_ * kk)
-            return -m_ * kk / dv
-
-        tiny = mpmath.mpf(10) ** (-(dps + 20))
-        G0, D0 = G(tiny), D(tiny)
+        tiny = mpmath.mpf(10) ** (-(2 * dps + 20))
+        G0, D0 = GD(tiny)
         beta_ = G0 / (1 - G0)
 
-        def ker(kk):
-            g = G(kk)
-            return (g / (1 - g) - beta_) / kk
+        def ker(x):
+            g, _ = GD(K0 * mpmath.exp(x))
+            return g / (1 - g) - beta_
 
-        def pts(a, b):
-            out = [a]
-            x = mpmath.mpf(1) / 64 if a == 0 else a
-            while x * 4 < b:
-                x *= 4
-                if x > out[-1]:
-                    out.append(x)
-            return out + [b]
-
-        def ell(kk):
-            return -mpmath.quad(ker, pts(kk, K0)) if kk < K0 else mpmath.mpf(0)
-
-        ell0 = ell(mpmath.mpf(0))
-        Om0 = mpmath.exp(ell0) * D0 / (1 - G0)
-
-        def inner(kk):
-            g = G(kk)
-            return (kk / K0) ** beta_ * (mpmath.exp(ell(kk)) * D(kk) / (1 - g) - Om0) / kk
-
-        if V0 == 0:
+        n = max(12, dps // 2 + 6)
+        xg, wg = _gauss_legendre(n)
+        # ℓ̃(−∞) → Ω(0): integrate ker over the whole range first
+        x_min = mpmath.log(mpmath.mpf(10) ** (-(dps + 5)) / max(K0, 1)) - 5
+        panels = _panels(x_min, mpmath.mpf(0), [mpmath.log(1 / K0)] if law == "exact" else [])
+        ell_at = [mpmath.mpf(0)]  # ℓ̃ at the panel left ends, from the right (x = 0) leftwards
+        for a, b in reversed(panels):
+            h = (b - a) / 2
+            ell_at.append(ell_at[-1] - h * mpmath.fsum(w * ker(a + h * (t + 1)) for t, w in zip(xg, wg)))
+        ell_left = list(reversed(ell_at[1:]))  # ℓ̃(a) for each panel, in panel order
+        ell_right = ell_left[1:] + [mpmath.mpf(0)]
+        Om0 = mpmath.exp(ell_left[0]) * D0 / (1 - G0)  # ℓ̃ beyond x_min is O(k_min): negligible
+        if V0 == 0 or K0 == 0:
             return +(U0 * Om0 / beta_)
-        tot = Om0 / beta_ + mpmath.quad(inner, pts(mpmath.mpf(0), K0))
-        return +(U0 * tot)
+        total = mpmath.mpf(0)
+        for (a, b), er in zip(panels, ell_right):
+            h = (b - a) / 2
+            for t, w in zip(xg, wg):
+                x = a + h * (t + 1)
+                hh = (b - x) / 2  # ℓ̃(x) = ℓ̃(b) − ∫_x^b ker
+                ell_x = er - hh * mpmath.fsum(w2 * ker(x + hh * (t2 + 1)) for t2, w2 in zip(xg, wg))
+                g, d = GD(K0 * mpmath.exp(x))
+                total += h * w * mpmath.exp(beta_ * x) * (mpmath.exp(ell_x) * d / (1 - g) - Om0)
+        return +(U0 * (Om0 / beta_ + total))
+
+
+@lru_cache(maxsize=None)
+def _gauss_legendre(n: int) -> tuple[list, list]:
+    """Nodes and weights of the n-point Gauss–Legendre rule on [−1, 1] at the working precision."""
+    with mpmath.workdps(mpmath.mp.dps):
+        xs, ws = [], []
+        for i in range(1, n + 1):
+            x = mpmath.cos(mpmath.pi * (i - mpmath.mpf(1) / 4) / (n + mpmath.mpf(1) / 2))
+            for _ in range(100):
+                p0, p1 = mpmath.mpf(1), x
+                for j in range(2, n + 1):
+                    p0, p1 = p1, ((2 * j - 1) * x * p1 - (j - 1) * p0) / j
+                dp = n * (x * p1 - p0) / (x * x - 1)
+                dx = p1 / dp
+                x -= dx
+                if abs(dx) < mpmath.mpf(10) ** (-mpmath.mp.dps - 2):
+                    break
+            xs.append(x)
+            ws.append(2 / ((1 - x * x) * dp * dp))
+        return xs, ws
+
+
+def _panels(a, b, breaks: list) -> list[tuple]:
+    """Panels of width ≤ 1 covering [a, b], graded geometrically (ratio 1/2, to 1e−12) at each break."""
+    pts = {a, b}
+    x = a
+    while x + 1 < b:
+        x += 1
+        pts.add(x)
+    for c in breaks:
+        if a < c < b:
+            for j in range(0, 40):
+                d = mpmath.mpf(2) ** (-j)
+                for y in (c - d, c + d):
+                    if a < y < b:
+                        pts.add(y)
+            pts.add(c)
+    s = sorted(pts)
+    return list(zip(s[:-1], s[1:]))
 
 
 @lru_cache(maxsize=None)

@@ -25,3 +25,11 @@ from .sphere import Motion, motion, slip_distance, stop_time, trajectory  # noqa
 # --- end rolling sphere (issue 5) ---
 
 # --- small-μ asymptotics (issue 6) ---
+from .asymptotics import (  # noqa: E402
+    AsymptoticLaw,
+    asymptotic_law,
+    stop_time_asymptotic,
+    stop_time_error_bound,
+    trajectory_asymptotic,
+)
+# --- end small-μ asymptotics (issue 6) ---

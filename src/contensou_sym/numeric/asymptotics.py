@@ -24,6 +24,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ._validate import as_float_array, broadcast, restore
+
 __all__ = [
     "stop_time_asymptotic",
     "trajectory_asymptotic",
@@ -92,26 +94,18 @@ ERROR_BOUND = {0: 0.2358, 1: 0.01684, 2: 0.000802}
 
 
 def _as_array(name: str, x, positive: bool = False) -> np.ndarray:
-    a = np.asarray(x, dtype=np.float64)
-    if np.any(np.isnan(a)):
-        raise ValueError(f"{name} must not be NaN")
-    if np.any(~np.isfinite(a)):
-        raise ValueError(f"{name} must be finite")
-    if positive and np.any(a <= 0):
-        raise ValueError(f"{name} must be > 0")
-    if np.any(a < 0):
-        raise ValueError(f"{name} must be ≥ 0")
-    return a
+    return as_float_array(name, x, positive=positive, nonnegative=True, allow_inf=False)
 
 
-def _inputs(mu, u0, v0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _inputs(mu, u0, v0) -> list[np.ndarray]:
     m = _as_array("mu", mu, positive=True)
     if np.any(m > 1):
         raise ValueError("mu = ε/R must be ≤ 1 (the contact radius cannot exceed the sphere's)")
     u, v = _as_array("u0", u0), _as_array("v0", v0)
+    m, u, v = broadcast(mu=m, u0=u, v0=v)
     if np.any((u == 0) & (v == 0)):
         raise ValueError("u0 and v0 must not both be 0 (no motion: v = ω = 0)")
-    return np.broadcast_arrays(m, u, v)
+    return [m, u, v]
 
 
 def dilog_neg(z) -> np.ndarray:
@@ -130,7 +124,7 @@ def dilog_neg(z) -> np.ndarray:
         s = y * (s + 1.0 / (n * n))
     li = -s - 0.5 * np.log1p(x) ** 2
     lz = np.log(np.where(big, z, 1))
-    return np.where(big, -np.pi**2 / 6 - 0.5 * lz**2 - li, li)
+    return restore(np.where(big, -np.pi**2 / 6 - 0.5 * lz**2 - li, li), z)
 
 
 def _c3(Z: np.ndarray) -> np.ndarray:
@@ -156,14 +150,14 @@ def stop_time_asymptotic(mu, u0, v0, order: int = 2) -> np.ndarray:
     m, u, v = _inputs(mu, u0, v0)
     out = PIVOT * u / m + SLIP * v
     if order == 0:
-        return out
+        return restore(out, m)
     safe_u = np.where(u > 0, u, 1.0)
     Z = np.where(u > 0, Z_SCALE * v / (m * safe_u), 0.0)
     # u ln(1 + Z) → 0 as u → 0 at fixed v: evaluate with u = 0 giving 0
     out = out + np.where(u > 0, C1_LOG * m * u * np.log1p(Z), 0.0)
     if order == 2:
         out = out + np.where(u > 0, m**3 * u * _c3(Z), 0.0)
-    return out
+    return restore(out, m)
 
 
 def trajectory_asymptotic(mu, u0, v0, tau, order: int = 1, log_v: bool = False):
@@ -177,8 +171,18 @@ def trajectory_asymptotic(mu, u0, v0, tau, order: int = 1, log_v: bool = False):
     """
     if order not in (0, 1):
         raise ValueError(f"order must be 0 or 1, got {order!r}")
-    m, u, v = (float(a) for a in _inputs(mu, u0, v0))
-    t = _as_array("tau", tau)
+    args = _inputs(mu, u0, v0)
+    if any(a.ndim for a in args):
+        raise ValueError("mu, u0 and v0 must be scalars (tau may be an array)")
+    m, u, v = (float(a) for a in args)
+    t0 = _as_array("tau", tau)
+    t = np.atleast_1d(t0)
+    u_out, second = _composite_at(m, u, v, t, order, log_v)
+    return restore(u_out, t0), restore(second, t0)
+
+
+def _composite_at(m: float, u: float, v: float, t: np.ndarray, order: int, log_v: bool):
+    """The composite (u, v or ln v) at the times t (1-d array), for scalar μ, u_0, v_0."""
     kappa = KAPPA * m * m
     lam = LAMBDA * m * m if order == 1 else 0.0
     if u == 0:  # pure slip: u ≡ 0, v = v_0 − 7τ/(3π) (exact)
@@ -224,7 +228,7 @@ def stop_time_error_bound(mu, order: int) -> np.ndarray:
     m = _as_array("mu", mu, positive=True)
     if np.any(m > MU_MAX):
         raise ValueError(f"mu must be ≤ {MU_MAX} (the bound was measured there)")
-    return ERROR_BOUND[order] * m ** (2 * order + 2) * (1 + np.log1p(1 / (m * m))) ** (order + 1)
+    return restore(ERROR_BOUND[order] * m ** (2 * order + 2) * (1 + np.log1p(1 / (m * m))) ** (order + 1), m)
 
 
 class AsymptoticLaw(NamedTuple):
