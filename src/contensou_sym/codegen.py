@@ -459,8 +459,8 @@ def pieces(name: str) -> tuple[Piece, ...]:
     near = near_form(name)
     out = [Piece(sp.Integer(1), _poly_code(inner),
                  f"k <= 1: {inner.var} Horner form, condition number {inner.cond:.3g}"),
-           Piece(near.k_c, _poly_code(near.A) * T + _poly_code(near.B) * S,
-                 f"1 < k <= k_c = {near.k_c}: A(k) theta* + B(k) S, A, B >= 0")]
+           Piece(near.k_c, DoubleDouble(_poly_code(near.A) * T + _poly_code(near.B) * S),
+                 f"1 < k <= k_c = {near.k_c}: A(k) theta* + B(k) S, A, B >= 0, in double-double")]
     segs = series_segments(name)
     for i, (k_lo, N) in enumerate(segs):
         hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
@@ -553,8 +553,102 @@ def _common(names: tuple[str, ...]) -> list[tuple[str, sp.Expr]]:
     ]
 
 
+class DoubleDouble(sp.Function):
+    """Marker: evaluate the wrapped expression in double-double arithmetic (error-free
+    transformations), so that its only rounding errors are atan2's and the final one."""
+
+
+_DD_PRIMS = {sp.Add: "_dd_add", sp.Mul: "_dd_mul"}
+
+
+def _dd_lines(expr: sp.Expr, indent: str, array: bool = False, tag: str = "d") -> tuple[list[str], str]:
+    """Code evaluating ``expr`` (in k and the helpers S, T, w_out, k2) in double-double; returns
+    (lines, name of the hi part of the result)."""
+    lines: list[str] = []
+    memo: dict = {}
+    counter = [0]
+    pre = "_np" if array else ""
+    atan2 = "_libm_atan2" if array else "math.atan2"
+    defs = dict(_common(()))
+
+    def new() -> str:
+        counter[0] += 1
+        return f"{tag}{counter[0]}"
+
+    def emit(e: sp.Expr) -> str:
+        if e in memo:
+            return memo[e]
+        if isinstance(e, sp.UnevaluatedExpr):
+            name = emit(e.args[0])
+        elif e == k:
+            name = new()
+            lines.append(f"{indent}{name}h, {name}l = k, 0.0")
+        elif e.is_number:
+            hi = float(sp.N(e, 40))
+            lo = float(sp.N(e - sp.Rational(hi), 40))
+            name = new()
+            lines.append(f"{indent}{name}h, {name}l = {hi!r}, {lo!r}")
+        elif e == T:
+            s = emit(sp.Symbol("S"))
+            name = new()
+            # θ = atan2(1, S): hi from libm, lo from dθ/dS = −1/(1 + S²) times S's low part
+            lines.append(f"{indent}{name}h = {atan2}(1.0, {s}h)")
+            lines.append(f"{indent}{name}l = -{s}l/(1.0 + {s}h*{s}h)")
+        elif isinstance(e, sp.Symbol) and e.name == "S":
+            w = emit(sp.Symbol("w_out"))
+            name = new()
+            lines.append(f"{indent}{name}h, {name}l = {pre}_dd_sqrt({w}h, {w}l)")
+        elif isinstance(e, sp.Symbol) and e.name in defs:
+            name = emit(defs[e.name])
+        elif isinstance(e, (sp.Add, sp.Mul)):
+            args = list(e.args)
+            if isinstance(e, sp.Mul):
+                dens = [a.base for a in args if isinstance(a, sp.Pow) and a.exp == -1]
+                args = [a for a in args if not (isinstance(a, sp.Pow) and a.exp == -1)]
+            else:
+                dens = []
+            name = emit(args[0])
+            for a in args[1:]:
+                b = emit(a)
+                nn_ = new()
+                lines.append(f"{indent}{nn_}h, {nn_}l = {pre}{_DD_PRIMS[type(e)]}({name}h, {name}l, {b}h, {b}l)")
+                name = nn_
+            for d in dens:
+                b = emit(d)
+                nn_ = new()
+                lines.append(f"{indent}{nn_}h, {nn_}l = {pre}_dd_div({name}h, {name}l, {b}h, {b}l)")
+                name = nn_
+        elif isinstance(e, sp.Pow) and e.exp.is_Integer and e.exp > 0:
+            base = emit(e.base)
+            name = base
+            for _ in range(int(e.exp) - 1):
+                nn_ = new()
+                lines.append(f"{indent}{nn_}h, {nn_}l = {pre}_dd_mul({name}h, {name}l, {base}h, {base}l)")
+                name = nn_
+        elif isinstance(e, sp.Pow) and e.exp == -1:
+            return emit(sp.Mul(1, e, evaluate=False))
+        else:
+            raise RewriteError(f"no double-double rule for {e!r}")
+        memo[e] = name
+        return name
+
+    res = emit(expr)
+    return lines, f"{res}h"
+
+
 def _body(exprs: list[sp.Expr], printer, indent: str) -> list[str]:
     """Lines computing the helper variables the expressions need, then ``return``."""
+    dd_lines: list[str] = []
+    plain = []
+    for i, e in enumerate(exprs):
+        if isinstance(e, DoubleDouble):
+            ls, res = _dd_lines(e.args[0], indent, array=isinstance(printer, _ArrayPrinter),
+                                tag=f"d{i}_")
+            dd_lines += ls
+            plain.append(sp.Symbol(res))
+        else:
+            plain.append(e)
+    exprs = plain
     defs = _common(())
     needed: set[str] = set()
     frontier = set().union(*[{str(v) for v in e.free_symbols} for e in exprs])
@@ -565,7 +659,7 @@ def _body(exprs: list[sp.Expr], printer, indent: str) -> list[str]:
             if nm in frontier:
                 new |= {str(v) for v in d.free_symbols}
         frontier = new - needed
-    lines = []
+    lines = list(dd_lines)
     for nm, d in defs:
         if nm in needed:
             lines.append(f"{indent}{nm} = {printer.doprint(_floatify(d))}")
@@ -666,9 +760,9 @@ def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
         lines.append("")
         lines.append("")
         lines.append(f"def _piece_{fname}_{i}(k):")
-        lines += _body([p.expr for p in chosen], pr, "    ")[:-1]
-        rets = ", ".join(pr.doprint(_floatify(p.expr)) for p in chosen)
-        lines.append(f"    return ({rets},)")
+        body = _body([p.expr for p in chosen], pr, "    ")
+        lines += body[:-1]
+        lines.append(f"    return ({body[-1].split('return ', 1)[1]},)")
     return lines
 
 
@@ -792,6 +886,64 @@ def _pade_lines() -> list[str]:
     return lines
 
 
+_DD_HELPERS = '''
+# double-double arithmetic (Dekker, Knuth): error-free transformations, no FMA needed, so the
+# compiled and the NumPy paths give the same numbers; valid for |values| < 1e300
+@jit
+def _two_prod(a, b):
+    p = a*b
+    c = 134217729.0*a
+    ah = c - (c - a)
+    al = a - ah
+    c = 134217729.0*b
+    bh = c - (c - b)
+    bl = b - bh
+    return p, ((ah*bh - p) + ah*bl + al*bh) + al*bl
+
+
+@jit
+def _fast_two_sum(a, b):
+    s = a + b
+    return s, b - (s - a)
+
+
+@jit
+def _dd_add(ah, al, bh, bl):
+    s = ah + bh
+    bb = s - ah
+    e = (ah - (s - bb)) + (bh - bb)
+    return _fast_two_sum(s, e + (al + bl))
+
+
+@jit
+def _dd_mul(ah, al, bh, bl):
+    p, e = _two_prod(ah, bh)
+    return _fast_two_sum(p, e + (ah*bl + al*bh))
+
+
+@jit
+def _dd_div(ah, al, bh, bl):
+    q = ah/bh
+    p, e = _two_prod(q, bh)
+    return _fast_two_sum(q, (((ah - p) - e) + al - q*bl)/bh)
+
+
+@jit
+def _dd_sqrt(ah, al):
+    s = numpy.sqrt(ah)
+    p, e = _two_prod(s, s)
+    return _fast_two_sum(s, (((ah - p) - e) + al)/(2.0*s))
+'''
+
+
+def _dd_helpers() -> str:
+    """The double-double helpers twice: compiled (``_dd_*``) and plain NumPy (``_np_dd_*``)."""
+    plain = _DD_HELPERS.replace("@jit\n", "").replace("_two_prod", "_np_two_prod")
+    plain = plain.replace("_fast_two_sum", "_np_fast_two_sum").replace("_dd_", "_np_dd_")
+    plain = plain.replace("# double-double arithmetic", "# the same, for the NumPy path; double-double arithmetic")
+    return _DD_HELPERS + "\n\n" + plain
+
+
 HEADER = '''"""Generated by ``contensou-sym regenerate`` from contensou_sym.codegen; DO NOT EDIT.
 
 Each function evaluates a piece-wise stable rewrite of a derived closed form (see codegen.py for
@@ -811,12 +963,14 @@ from ._kernels import jit
 def _libm_atan2(y, x):
     """math.atan2 elementwise, so that the NumPy path gives the compiled path's numbers."""
     return numpy.frompyfunc(math.atan2, 2, 1)(y, x).astype(numpy.float64)
+
+
 '''
 
 
 def build_friction_module() -> str:
     """Text of ``numeric/_generated.py``."""
-    lines = [HEADER]
+    lines = [HEADER, _dd_helpers()]
     for nm in ("force", "moment", "moment_about_ic"):
         bounds = ", ".join(_piece_floats(p.hi).replace("math.inf", "math.inf") for p in pieces(nm)[:-1])
         lines.append(f"_BOUNDS_{nm.upper()} = numpy.array([{bounds}])")

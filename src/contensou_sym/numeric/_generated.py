@@ -18,6 +18,99 @@ def _libm_atan2(y, x):
     """math.atan2 elementwise, so that the NumPy path gives the compiled path's numbers."""
     return numpy.frompyfunc(math.atan2, 2, 1)(y, x).astype(numpy.float64)
 
+
+
+
+# double-double arithmetic (Dekker, Knuth): error-free transformations, no FMA needed, so the
+# compiled and the NumPy paths give the same numbers; valid for |values| < 1e300
+@jit
+def _two_prod(a, b):
+    p = a*b
+    c = 134217729.0*a
+    ah = c - (c - a)
+    al = a - ah
+    c = 134217729.0*b
+    bh = c - (c - b)
+    bl = b - bh
+    return p, ((ah*bh - p) + ah*bl + al*bh) + al*bl
+
+
+@jit
+def _fast_two_sum(a, b):
+    s = a + b
+    return s, b - (s - a)
+
+
+@jit
+def _dd_add(ah, al, bh, bl):
+    s = ah + bh
+    bb = s - ah
+    e = (ah - (s - bb)) + (bh - bb)
+    return _fast_two_sum(s, e + (al + bl))
+
+
+@jit
+def _dd_mul(ah, al, bh, bl):
+    p, e = _two_prod(ah, bh)
+    return _fast_two_sum(p, e + (ah*bl + al*bh))
+
+
+@jit
+def _dd_div(ah, al, bh, bl):
+    q = ah/bh
+    p, e = _two_prod(q, bh)
+    return _fast_two_sum(q, (((ah - p) - e) + al - q*bl)/bh)
+
+
+@jit
+def _dd_sqrt(ah, al):
+    s = numpy.sqrt(ah)
+    p, e = _two_prod(s, s)
+    return _fast_two_sum(s, (((ah - p) - e) + al)/(2.0*s))
+
+
+
+# the same, for the NumPy path; double-double arithmetic (Dekker, Knuth): error-free transformations, no FMA needed, so the
+# compiled and the NumPy paths give the same numbers; valid for |values| < 1e300
+def _np_two_prod(a, b):
+    p = a*b
+    c = 134217729.0*a
+    ah = c - (c - a)
+    al = a - ah
+    c = 134217729.0*b
+    bh = c - (c - b)
+    bl = b - bh
+    return p, ((ah*bh - p) + ah*bl + al*bh) + al*bl
+
+
+def _np_fast_two_sum(a, b):
+    s = a + b
+    return s, b - (s - a)
+
+
+def _np_dd_add(ah, al, bh, bl):
+    s = ah + bh
+    bb = s - ah
+    e = (ah - (s - bb)) + (bh - bb)
+    return _np_fast_two_sum(s, e + (al + bl))
+
+
+def _np_dd_mul(ah, al, bh, bl):
+    p, e = _np_two_prod(ah, bh)
+    return _np_fast_two_sum(p, e + (ah*bl + al*bh))
+
+
+def _np_dd_div(ah, al, bh, bl):
+    q = ah/bh
+    p, e = _np_two_prod(q, bh)
+    return _np_fast_two_sum(q, (((ah - p) - e) + al - q*bl)/bh)
+
+
+def _np_dd_sqrt(ah, al):
+    s = numpy.sqrt(ah)
+    p, e = _np_two_prod(s, s)
+    return _np_fast_two_sum(s, (((ah - p) - e) + al)/(2.0*s))
+
 _BOUNDS_FORCE = numpy.array([1.0, 2.0])
 _BOUNDS_MOMENT = numpy.array([1.0, 1.4142135623730951, 2.0])
 _BOUNDS_MOMENT_ABOUT_IC = numpy.array([1.0, 2.983115734524284])
@@ -36,12 +129,32 @@ def force_scalar(k):
         b0 = z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(-6.520223144641038e-06*z - 7.844407458958097e-06) - 9.53553945660361e-06) - 1.1726010397270128e-05) - 1.4608600272461117e-05) - 1.8470644022651988e-05) - 2.3751880017276925e-05) - 3.1145943535698785e-05) - 4.1785862134850544e-05) - 5.759955933375388e-05) - 8.20303321781015e-05) - 0.00012159790416989164) - 0.00018956801470588236) - 0.0003155048076923077) - 0.0005736451048951049) - 0.0011837121212121212) - 0.002976190476190476) - 0.010714285714285714) - 0.1) + 1
         return a0 if k <= 1.0 else b0
     else:
-        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0
-        k2 = (k*k)
-        w_out = (k - 1)*(k + 1)
-        S = math.sqrt(w_out)
-        T = math.atan2(1, S)
-        return 0.1875*S*((k2 + 2)/k) + 0.1875*T*(k*(3 - w_out))
+        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double
+        d0_1h, d0_1l = 0.1875, 0.0
+        d0_2h, d0_2l = 1.0, 0.0
+        d0_3h, d0_3l = k, 0.0
+        d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+        d0_5h, d0_5l = -1.0, 0.0
+        d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+        d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+        d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
+        d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+        d0_10h, d0_10l = 2.0, 0.0
+        d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+        d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+        d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
+        d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
+        d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
+        d0_16h = math.atan2(1.0, d0_15h)
+        d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
+        d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
+        d0_18h, d0_18l = 3.0, 0.0
+        d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+        d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+        d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
+        d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
+        d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
+        return d0_23h
 
 
 @jit
@@ -71,12 +184,32 @@ def force_loop(karr, out0):
             i = mid[j]
             k = karr[i]
             if True:
-                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0
-                k2 = (k*k)
-                w_out = (k - 1)*(k + 1)
-                S = math.sqrt(w_out)
-                T = math.atan2(1, S)
-                out0[i] = 0.1875*S*((k2 + 2)/k) + 0.1875*T*(k*(3 - w_out))
+                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double
+                d0_1h, d0_1l = 0.1875, 0.0
+                d0_2h, d0_2l = 1.0, 0.0
+                d0_3h, d0_3l = k, 0.0
+                d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+                d0_5h, d0_5l = -1.0, 0.0
+                d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+                d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+                d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
+                d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+                d0_10h, d0_10l = 2.0, 0.0
+                d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+                d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+                d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
+                d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
+                d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
+                d0_16h = math.atan2(1.0, d0_15h)
+                d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
+                d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
+                d0_18h, d0_18l = 3.0, 0.0
+                d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+                d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+                d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
+                d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
+                d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
+                out0[i] = d0_23h
     return bad
 
 
@@ -105,11 +238,31 @@ def _piece_force_array_0(k):
 
 
 def _piece_force_array_1(k):
-    k2 = (k*k)
-    w_out = (k - 1)*(k + 1)
-    S = numpy.sqrt(w_out)
-    T = _libm_atan2(1, S)
-    return (0.1875*S*((k2 + 2)/k) + 0.1875*T*(k*(3 - w_out)),)
+    d0_1h, d0_1l = 0.1875, 0.0
+    d0_2h, d0_2l = 1.0, 0.0
+    d0_3h, d0_3l = k, 0.0
+    d0_4h, d0_4l = _np_dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+    d0_5h, d0_5l = -1.0, 0.0
+    d0_6h, d0_6l = _np_dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+    d0_7h, d0_7l = _np_dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+    d0_8h, d0_8l = _np_dd_sqrt(d0_7h, d0_7l)
+    d0_9h, d0_9l = _np_dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+    d0_10h, d0_10l = 2.0, 0.0
+    d0_11h, d0_11l = _np_dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+    d0_12h, d0_12l = _np_dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+    d0_13h, d0_13l = _np_dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
+    d0_14h, d0_14l = _np_dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
+    d0_15h, d0_15l = _np_dd_sqrt(d0_7h, d0_7l)
+    d0_16h = _libm_atan2(1.0, d0_15h)
+    d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
+    d0_17h, d0_17l = _np_dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
+    d0_18h, d0_18l = 3.0, 0.0
+    d0_19h, d0_19l = _np_dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+    d0_20h, d0_20l = _np_dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+    d0_21h, d0_21l = _np_dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
+    d0_22h, d0_22l = _np_dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
+    d0_23h, d0_23l = _np_dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
+    return (d0_23h,)
 
 
 def _piece_force_array_2(k):
@@ -129,11 +282,33 @@ def moment_scalar(k):
         b0 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.370404379269791e-05*z + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
         return a0 if k <= 1.0 else b0
     elif k <= 1.4142135623730951:
-        # moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0
-        w_out = (k - 1)*(k + 1)
-        S = math.sqrt(w_out)
-        T = math.atan2(1, S)
-        return 0.140625*S*(1 - w_out) + 0.046875*T*(w_out*(3*w_out - 2) + 3)
+        # moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
+        d0_1h, d0_1l = 0.046875, 0.0
+        d0_2h, d0_2l = 1.0, 0.0
+        d0_3h, d0_3l = k, 0.0
+        d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+        d0_5h, d0_5l = -1.0, 0.0
+        d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+        d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+        d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
+        d0_9h = math.atan2(1.0, d0_8h)
+        d0_9l = -d0_8l/(1.0 + d0_8h*d0_8h)
+        d0_10h, d0_10l = _dd_mul(d0_1h, d0_1l, d0_9h, d0_9l)
+        d0_11h, d0_11l = 3.0, 0.0
+        d0_12h, d0_12l = -2.0, 0.0
+        d0_13h, d0_13l = _dd_mul(d0_11h, d0_11l, d0_7h, d0_7l)
+        d0_14h, d0_14l = _dd_add(d0_12h, d0_12l, d0_13h, d0_13l)
+        d0_15h, d0_15l = _dd_mul(d0_7h, d0_7l, d0_14h, d0_14l)
+        d0_16h, d0_16l = _dd_add(d0_11h, d0_11l, d0_15h, d0_15l)
+        d0_17h, d0_17l = _dd_mul(d0_10h, d0_10l, d0_16h, d0_16l)
+        d0_18h, d0_18l = 0.140625, 0.0
+        d0_19h, d0_19l = _dd_sqrt(d0_7h, d0_7l)
+        d0_20h, d0_20l = _dd_mul(d0_18h, d0_18l, d0_19h, d0_19l)
+        d0_21h, d0_21l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+        d0_22h, d0_22l = _dd_add(d0_2h, d0_2l, d0_21h, d0_21l)
+        d0_23h, d0_23l = _dd_mul(d0_20h, d0_20l, d0_22h, d0_22l)
+        d0_24h, d0_24l = _dd_add(d0_17h, d0_17l, d0_23h, d0_23l)
+        return d0_24h
     else:
         # moment: k > sqrt(2): 39 terms of the series in z = 1/k^2; tail <= |c_39| z^39/(1-z) <= 1.85e-18
         z = (1.0/(k*k))
@@ -167,11 +342,33 @@ def moment_loop(karr, out0):
             i = mid[j]
             k = karr[i]
             if k <= 1.4142135623730951:
-                # moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0
-                w_out = (k - 1)*(k + 1)
-                S = math.sqrt(w_out)
-                T = math.atan2(1, S)
-                out0[i] = 0.140625*S*(1 - w_out) + 0.046875*T*(w_out*(3*w_out - 2) + 3)
+                # moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
+                d0_1h, d0_1l = 0.046875, 0.0
+                d0_2h, d0_2l = 1.0, 0.0
+                d0_3h, d0_3l = k, 0.0
+                d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+                d0_5h, d0_5l = -1.0, 0.0
+                d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+                d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+                d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
+                d0_9h = math.atan2(1.0, d0_8h)
+                d0_9l = -d0_8l/(1.0 + d0_8h*d0_8h)
+                d0_10h, d0_10l = _dd_mul(d0_1h, d0_1l, d0_9h, d0_9l)
+                d0_11h, d0_11l = 3.0, 0.0
+                d0_12h, d0_12l = -2.0, 0.0
+                d0_13h, d0_13l = _dd_mul(d0_11h, d0_11l, d0_7h, d0_7l)
+                d0_14h, d0_14l = _dd_add(d0_12h, d0_12l, d0_13h, d0_13l)
+                d0_15h, d0_15l = _dd_mul(d0_7h, d0_7l, d0_14h, d0_14l)
+                d0_16h, d0_16l = _dd_add(d0_11h, d0_11l, d0_15h, d0_15l)
+                d0_17h, d0_17l = _dd_mul(d0_10h, d0_10l, d0_16h, d0_16l)
+                d0_18h, d0_18l = 0.140625, 0.0
+                d0_19h, d0_19l = _dd_sqrt(d0_7h, d0_7l)
+                d0_20h, d0_20l = _dd_mul(d0_18h, d0_18l, d0_19h, d0_19l)
+                d0_21h, d0_21l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+                d0_22h, d0_22l = _dd_add(d0_2h, d0_2l, d0_21h, d0_21l)
+                d0_23h, d0_23l = _dd_mul(d0_20h, d0_20l, d0_22h, d0_22l)
+                d0_24h, d0_24l = _dd_add(d0_17h, d0_17l, d0_23h, d0_23l)
+                out0[i] = d0_24h
             else:
                 # moment: k > sqrt(2): 39 terms of the series in z = 1/k^2; tail <= |c_39| z^39/(1-z) <= 1.85e-18
                 z = (1.0/(k*k))
@@ -208,10 +405,32 @@ def _piece_moment_array_0(k):
 
 
 def _piece_moment_array_1(k):
-    w_out = (k - 1)*(k + 1)
-    S = numpy.sqrt(w_out)
-    T = _libm_atan2(1, S)
-    return (0.140625*S*(1 - w_out) + 0.046875*T*(w_out*(3*w_out - 2) + 3),)
+    d0_1h, d0_1l = 0.046875, 0.0
+    d0_2h, d0_2l = 1.0, 0.0
+    d0_3h, d0_3l = k, 0.0
+    d0_4h, d0_4l = _np_dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+    d0_5h, d0_5l = -1.0, 0.0
+    d0_6h, d0_6l = _np_dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+    d0_7h, d0_7l = _np_dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+    d0_8h, d0_8l = _np_dd_sqrt(d0_7h, d0_7l)
+    d0_9h = _libm_atan2(1.0, d0_8h)
+    d0_9l = -d0_8l/(1.0 + d0_8h*d0_8h)
+    d0_10h, d0_10l = _np_dd_mul(d0_1h, d0_1l, d0_9h, d0_9l)
+    d0_11h, d0_11l = 3.0, 0.0
+    d0_12h, d0_12l = -2.0, 0.0
+    d0_13h, d0_13l = _np_dd_mul(d0_11h, d0_11l, d0_7h, d0_7l)
+    d0_14h, d0_14l = _np_dd_add(d0_12h, d0_12l, d0_13h, d0_13l)
+    d0_15h, d0_15l = _np_dd_mul(d0_7h, d0_7l, d0_14h, d0_14l)
+    d0_16h, d0_16l = _np_dd_add(d0_11h, d0_11l, d0_15h, d0_15l)
+    d0_17h, d0_17l = _np_dd_mul(d0_10h, d0_10l, d0_16h, d0_16l)
+    d0_18h, d0_18l = 0.140625, 0.0
+    d0_19h, d0_19l = _np_dd_sqrt(d0_7h, d0_7l)
+    d0_20h, d0_20l = _np_dd_mul(d0_18h, d0_18l, d0_19h, d0_19l)
+    d0_21h, d0_21l = _np_dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+    d0_22h, d0_22l = _np_dd_add(d0_2h, d0_2l, d0_21h, d0_21l)
+    d0_23h, d0_23l = _np_dd_mul(d0_20h, d0_20l, d0_22h, d0_22l)
+    d0_24h, d0_24l = _np_dd_add(d0_17h, d0_17l, d0_23h, d0_23l)
+    return (d0_24h,)
 
 
 def _piece_moment_array_2(k):
@@ -236,12 +455,33 @@ def moment_about_ic_scalar(k):
         b0 = k*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(1.989802958802407e-06*z + 3.031555754408099e-06) + 4.8253136575353825e-06) + 8.106526944659443e-06) + 1.4582154977375566e-05) + 2.8682255244755244e-05) + 6.373834498834498e-05) + 0.0001691017316017316) + 0.0005952380952380953) + 0.0035714285714285713) + 0.1) + 1)
         return a0 if k <= 1.0 else b0
     else:
-        # moment_about_ic: 1 < k <= k_c = sqrt(4 + 2*sqrt(6)): A(k) theta* + B(k) S, A, B >= 0
-        k2 = (k*k)
-        w_out = (k - 1)*(k + 1)
-        S = math.sqrt(w_out)
-        T = math.atan2(1, S)
-        return 0.046875*S*(k2 + 14) + 0.046875*T*(w_out*(6 - w_out) + 15)
+        # moment_about_ic: 1 < k <= k_c = sqrt(4 + 2*sqrt(6)): A(k) theta* + B(k) S, A, B >= 0, in double-double
+        d0_1h, d0_1l = 0.046875, 0.0
+        d0_2h, d0_2l = 1.0, 0.0
+        d0_3h, d0_3l = k, 0.0
+        d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+        d0_5h, d0_5l = -1.0, 0.0
+        d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+        d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+        d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
+        d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+        d0_10h, d0_10l = 14.0, 0.0
+        d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+        d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+        d0_13h, d0_13l = _dd_mul(d0_9h, d0_9l, d0_12h, d0_12l)
+        d0_14h, d0_14l = _dd_sqrt(d0_7h, d0_7l)
+        d0_15h = math.atan2(1.0, d0_14h)
+        d0_15l = -d0_14l/(1.0 + d0_14h*d0_14h)
+        d0_16h, d0_16l = _dd_mul(d0_1h, d0_1l, d0_15h, d0_15l)
+        d0_17h, d0_17l = 15.0, 0.0
+        d0_18h, d0_18l = 6.0, 0.0
+        d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+        d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+        d0_21h, d0_21l = _dd_mul(d0_7h, d0_7l, d0_20h, d0_20l)
+        d0_22h, d0_22l = _dd_add(d0_17h, d0_17l, d0_21h, d0_21l)
+        d0_23h, d0_23l = _dd_mul(d0_16h, d0_16l, d0_22h, d0_22l)
+        d0_24h, d0_24l = _dd_add(d0_13h, d0_13l, d0_23h, d0_23l)
+        return d0_24h
 
 
 @jit
@@ -271,12 +511,33 @@ def moment_about_ic_loop(karr, out0):
             i = mid[j]
             k = karr[i]
             if True:
-                # moment_about_ic: 1 < k <= k_c = sqrt(4 + 2*sqrt(6)): A(k) theta* + B(k) S, A, B >= 0
-                k2 = (k*k)
-                w_out = (k - 1)*(k + 1)
-                S = math.sqrt(w_out)
-                T = math.atan2(1, S)
-                out0[i] = 0.046875*S*(k2 + 14) + 0.046875*T*(w_out*(6 - w_out) + 15)
+                # moment_about_ic: 1 < k <= k_c = sqrt(4 + 2*sqrt(6)): A(k) theta* + B(k) S, A, B >= 0, in double-double
+                d0_1h, d0_1l = 0.046875, 0.0
+                d0_2h, d0_2l = 1.0, 0.0
+                d0_3h, d0_3l = k, 0.0
+                d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+                d0_5h, d0_5l = -1.0, 0.0
+                d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+                d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+                d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
+                d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+                d0_10h, d0_10l = 14.0, 0.0
+                d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+                d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+                d0_13h, d0_13l = _dd_mul(d0_9h, d0_9l, d0_12h, d0_12l)
+                d0_14h, d0_14l = _dd_sqrt(d0_7h, d0_7l)
+                d0_15h = math.atan2(1.0, d0_14h)
+                d0_15l = -d0_14l/(1.0 + d0_14h*d0_14h)
+                d0_16h, d0_16l = _dd_mul(d0_1h, d0_1l, d0_15h, d0_15l)
+                d0_17h, d0_17l = 15.0, 0.0
+                d0_18h, d0_18l = 6.0, 0.0
+                d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+                d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+                d0_21h, d0_21l = _dd_mul(d0_7h, d0_7l, d0_20h, d0_20l)
+                d0_22h, d0_22l = _dd_add(d0_17h, d0_17l, d0_21h, d0_21l)
+                d0_23h, d0_23l = _dd_mul(d0_16h, d0_16l, d0_22h, d0_22l)
+                d0_24h, d0_24l = _dd_add(d0_13h, d0_13l, d0_23h, d0_23l)
+                out0[i] = d0_24h
     return bad
 
 
@@ -305,11 +566,32 @@ def _piece_moment_about_ic_array_0(k):
 
 
 def _piece_moment_about_ic_array_1(k):
-    k2 = (k*k)
-    w_out = (k - 1)*(k + 1)
-    S = numpy.sqrt(w_out)
-    T = _libm_atan2(1, S)
-    return (0.046875*S*(k2 + 14) + 0.046875*T*(w_out*(6 - w_out) + 15),)
+    d0_1h, d0_1l = 0.046875, 0.0
+    d0_2h, d0_2l = 1.0, 0.0
+    d0_3h, d0_3l = k, 0.0
+    d0_4h, d0_4l = _np_dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+    d0_5h, d0_5l = -1.0, 0.0
+    d0_6h, d0_6l = _np_dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+    d0_7h, d0_7l = _np_dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+    d0_8h, d0_8l = _np_dd_sqrt(d0_7h, d0_7l)
+    d0_9h, d0_9l = _np_dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+    d0_10h, d0_10l = 14.0, 0.0
+    d0_11h, d0_11l = _np_dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+    d0_12h, d0_12l = _np_dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+    d0_13h, d0_13l = _np_dd_mul(d0_9h, d0_9l, d0_12h, d0_12l)
+    d0_14h, d0_14l = _np_dd_sqrt(d0_7h, d0_7l)
+    d0_15h = _libm_atan2(1.0, d0_14h)
+    d0_15l = -d0_14l/(1.0 + d0_14h*d0_14h)
+    d0_16h, d0_16l = _np_dd_mul(d0_1h, d0_1l, d0_15h, d0_15l)
+    d0_17h, d0_17l = 15.0, 0.0
+    d0_18h, d0_18l = 6.0, 0.0
+    d0_19h, d0_19l = _np_dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+    d0_20h, d0_20l = _np_dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+    d0_21h, d0_21l = _np_dd_mul(d0_7h, d0_7l, d0_20h, d0_20l)
+    d0_22h, d0_22l = _np_dd_add(d0_17h, d0_17l, d0_21h, d0_21l)
+    d0_23h, d0_23l = _np_dd_mul(d0_16h, d0_16l, d0_22h, d0_22l)
+    d0_24h, d0_24l = _np_dd_add(d0_13h, d0_13l, d0_23h, d0_23l)
+    return (d0_24h,)
 
 
 def _piece_moment_about_ic_array_2(k):
@@ -331,20 +613,85 @@ def friction_scalar(k):
         b1 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.370404379269791e-05*z + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
         return a0 if k <= 1.0 else b0, a1 if k <= 1.0 else b1
     elif k <= 1.4142135623730951:
-        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0; moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0
-        k2 = (k*k)
-        w_out = (k - 1)*(k + 1)
-        S = math.sqrt(w_out)
-        T = math.atan2(1, S)
-        return 0.1875*S*((k2 + 2)/k) + 0.1875*T*(k*(3 - w_out)), 0.140625*S*(1 - w_out) + 0.046875*T*(w_out*(3*w_out - 2) + 3)
+        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
+        d0_1h, d0_1l = 0.1875, 0.0
+        d0_2h, d0_2l = 1.0, 0.0
+        d0_3h, d0_3l = k, 0.0
+        d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+        d0_5h, d0_5l = -1.0, 0.0
+        d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+        d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+        d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
+        d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+        d0_10h, d0_10l = 2.0, 0.0
+        d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+        d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+        d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
+        d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
+        d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
+        d0_16h = math.atan2(1.0, d0_15h)
+        d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
+        d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
+        d0_18h, d0_18l = 3.0, 0.0
+        d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+        d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+        d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
+        d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
+        d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
+        d1_1h, d1_1l = 0.046875, 0.0
+        d1_2h, d1_2l = 1.0, 0.0
+        d1_3h, d1_3l = k, 0.0
+        d1_4h, d1_4l = _dd_add(d1_2h, d1_2l, d1_3h, d1_3l)
+        d1_5h, d1_5l = -1.0, 0.0
+        d1_6h, d1_6l = _dd_add(d1_5h, d1_5l, d1_3h, d1_3l)
+        d1_7h, d1_7l = _dd_mul(d1_4h, d1_4l, d1_6h, d1_6l)
+        d1_8h, d1_8l = _dd_sqrt(d1_7h, d1_7l)
+        d1_9h = math.atan2(1.0, d1_8h)
+        d1_9l = -d1_8l/(1.0 + d1_8h*d1_8h)
+        d1_10h, d1_10l = _dd_mul(d1_1h, d1_1l, d1_9h, d1_9l)
+        d1_11h, d1_11l = 3.0, 0.0
+        d1_12h, d1_12l = -2.0, 0.0
+        d1_13h, d1_13l = _dd_mul(d1_11h, d1_11l, d1_7h, d1_7l)
+        d1_14h, d1_14l = _dd_add(d1_12h, d1_12l, d1_13h, d1_13l)
+        d1_15h, d1_15l = _dd_mul(d1_7h, d1_7l, d1_14h, d1_14l)
+        d1_16h, d1_16l = _dd_add(d1_11h, d1_11l, d1_15h, d1_15l)
+        d1_17h, d1_17l = _dd_mul(d1_10h, d1_10l, d1_16h, d1_16l)
+        d1_18h, d1_18l = 0.140625, 0.0
+        d1_19h, d1_19l = _dd_sqrt(d1_7h, d1_7l)
+        d1_20h, d1_20l = _dd_mul(d1_18h, d1_18l, d1_19h, d1_19l)
+        d1_21h, d1_21l = _dd_mul(d1_5h, d1_5l, d1_7h, d1_7l)
+        d1_22h, d1_22l = _dd_add(d1_2h, d1_2l, d1_21h, d1_21l)
+        d1_23h, d1_23l = _dd_mul(d1_20h, d1_20l, d1_22h, d1_22l)
+        d1_24h, d1_24l = _dd_add(d1_17h, d1_17l, d1_23h, d1_23l)
+        return d0_23h, d1_24h
     else:
-        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0; moment: k > sqrt(2): 39 terms of the series in z = 1/k^2; tail <= |c_39| z^39/(1-z) <= 1.85e-18
-        k2 = (k*k)
-        w_out = (k - 1)*(k + 1)
-        S = math.sqrt(w_out)
-        T = math.atan2(1, S)
+        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): 39 terms of the series in z = 1/k^2; tail <= |c_39| z^39/(1-z) <= 1.85e-18
+        d0_1h, d0_1l = 0.1875, 0.0
+        d0_2h, d0_2l = 1.0, 0.0
+        d0_3h, d0_3l = k, 0.0
+        d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+        d0_5h, d0_5l = -1.0, 0.0
+        d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+        d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+        d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
+        d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+        d0_10h, d0_10l = 2.0, 0.0
+        d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+        d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+        d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
+        d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
+        d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
+        d0_16h = math.atan2(1.0, d0_15h)
+        d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
+        d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
+        d0_18h, d0_18l = 3.0, 0.0
+        d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+        d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+        d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
+        d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
+        d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
         z = (1.0/(k*k))
-        return 0.1875*S*((k2 + 2)/k) + 0.1875*T*(k*(3 - w_out)), (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
+        return d0_23h, (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
 
 
 @jit
@@ -377,21 +724,86 @@ def friction_loop(karr, out0, out1):
             i = mid[j]
             k = karr[i]
             if k <= 1.4142135623730951:
-                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0; moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0
-                k2 = (k*k)
-                w_out = (k - 1)*(k + 1)
-                S = math.sqrt(w_out)
-                T = math.atan2(1, S)
-                out0[i] = 0.1875*S*((k2 + 2)/k) + 0.1875*T*(k*(3 - w_out))
-                out1[i] = 0.140625*S*(1 - w_out) + 0.046875*T*(w_out*(3*w_out - 2) + 3)
+                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
+                d0_1h, d0_1l = 0.1875, 0.0
+                d0_2h, d0_2l = 1.0, 0.0
+                d0_3h, d0_3l = k, 0.0
+                d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+                d0_5h, d0_5l = -1.0, 0.0
+                d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+                d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+                d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
+                d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+                d0_10h, d0_10l = 2.0, 0.0
+                d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+                d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+                d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
+                d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
+                d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
+                d0_16h = math.atan2(1.0, d0_15h)
+                d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
+                d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
+                d0_18h, d0_18l = 3.0, 0.0
+                d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+                d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+                d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
+                d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
+                d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
+                d1_1h, d1_1l = 0.046875, 0.0
+                d1_2h, d1_2l = 1.0, 0.0
+                d1_3h, d1_3l = k, 0.0
+                d1_4h, d1_4l = _dd_add(d1_2h, d1_2l, d1_3h, d1_3l)
+                d1_5h, d1_5l = -1.0, 0.0
+                d1_6h, d1_6l = _dd_add(d1_5h, d1_5l, d1_3h, d1_3l)
+                d1_7h, d1_7l = _dd_mul(d1_4h, d1_4l, d1_6h, d1_6l)
+                d1_8h, d1_8l = _dd_sqrt(d1_7h, d1_7l)
+                d1_9h = math.atan2(1.0, d1_8h)
+                d1_9l = -d1_8l/(1.0 + d1_8h*d1_8h)
+                d1_10h, d1_10l = _dd_mul(d1_1h, d1_1l, d1_9h, d1_9l)
+                d1_11h, d1_11l = 3.0, 0.0
+                d1_12h, d1_12l = -2.0, 0.0
+                d1_13h, d1_13l = _dd_mul(d1_11h, d1_11l, d1_7h, d1_7l)
+                d1_14h, d1_14l = _dd_add(d1_12h, d1_12l, d1_13h, d1_13l)
+                d1_15h, d1_15l = _dd_mul(d1_7h, d1_7l, d1_14h, d1_14l)
+                d1_16h, d1_16l = _dd_add(d1_11h, d1_11l, d1_15h, d1_15l)
+                d1_17h, d1_17l = _dd_mul(d1_10h, d1_10l, d1_16h, d1_16l)
+                d1_18h, d1_18l = 0.140625, 0.0
+                d1_19h, d1_19l = _dd_sqrt(d1_7h, d1_7l)
+                d1_20h, d1_20l = _dd_mul(d1_18h, d1_18l, d1_19h, d1_19l)
+                d1_21h, d1_21l = _dd_mul(d1_5h, d1_5l, d1_7h, d1_7l)
+                d1_22h, d1_22l = _dd_add(d1_2h, d1_2l, d1_21h, d1_21l)
+                d1_23h, d1_23l = _dd_mul(d1_20h, d1_20l, d1_22h, d1_22l)
+                d1_24h, d1_24l = _dd_add(d1_17h, d1_17l, d1_23h, d1_23l)
+                out0[i] = d0_23h
+                out1[i] = d1_24h
             else:
-                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0; moment: k > sqrt(2): 39 terms of the series in z = 1/k^2; tail <= |c_39| z^39/(1-z) <= 1.85e-18
-                k2 = (k*k)
-                w_out = (k - 1)*(k + 1)
-                S = math.sqrt(w_out)
-                T = math.atan2(1, S)
+                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): 39 terms of the series in z = 1/k^2; tail <= |c_39| z^39/(1-z) <= 1.85e-18
+                d0_1h, d0_1l = 0.1875, 0.0
+                d0_2h, d0_2l = 1.0, 0.0
+                d0_3h, d0_3l = k, 0.0
+                d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+                d0_5h, d0_5l = -1.0, 0.0
+                d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+                d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+                d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
+                d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+                d0_10h, d0_10l = 2.0, 0.0
+                d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+                d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+                d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
+                d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
+                d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
+                d0_16h = math.atan2(1.0, d0_15h)
+                d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
+                d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
+                d0_18h, d0_18l = 3.0, 0.0
+                d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+                d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+                d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
+                d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
+                d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
                 z = (1.0/(k*k))
-                out0[i] = 0.1875*S*((k2 + 2)/k) + 0.1875*T*(k*(3 - w_out))
+                out0[i] = d0_23h
                 out1[i] = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
     return bad
 
@@ -429,20 +841,85 @@ def _piece_friction_array_0(k):
 
 
 def _piece_friction_array_1(k):
-    k2 = (k*k)
-    w_out = (k - 1)*(k + 1)
-    S = numpy.sqrt(w_out)
-    T = _libm_atan2(1, S)
-    return (0.1875*S*((k2 + 2)/k) + 0.1875*T*(k*(3 - w_out)), 0.140625*S*(1 - w_out) + 0.046875*T*(w_out*(3*w_out - 2) + 3),)
+    d0_1h, d0_1l = 0.1875, 0.0
+    d0_2h, d0_2l = 1.0, 0.0
+    d0_3h, d0_3l = k, 0.0
+    d0_4h, d0_4l = _np_dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+    d0_5h, d0_5l = -1.0, 0.0
+    d0_6h, d0_6l = _np_dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+    d0_7h, d0_7l = _np_dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+    d0_8h, d0_8l = _np_dd_sqrt(d0_7h, d0_7l)
+    d0_9h, d0_9l = _np_dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+    d0_10h, d0_10l = 2.0, 0.0
+    d0_11h, d0_11l = _np_dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+    d0_12h, d0_12l = _np_dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+    d0_13h, d0_13l = _np_dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
+    d0_14h, d0_14l = _np_dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
+    d0_15h, d0_15l = _np_dd_sqrt(d0_7h, d0_7l)
+    d0_16h = _libm_atan2(1.0, d0_15h)
+    d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
+    d0_17h, d0_17l = _np_dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
+    d0_18h, d0_18l = 3.0, 0.0
+    d0_19h, d0_19l = _np_dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+    d0_20h, d0_20l = _np_dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+    d0_21h, d0_21l = _np_dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
+    d0_22h, d0_22l = _np_dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
+    d0_23h, d0_23l = _np_dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
+    d1_1h, d1_1l = 0.046875, 0.0
+    d1_2h, d1_2l = 1.0, 0.0
+    d1_3h, d1_3l = k, 0.0
+    d1_4h, d1_4l = _np_dd_add(d1_2h, d1_2l, d1_3h, d1_3l)
+    d1_5h, d1_5l = -1.0, 0.0
+    d1_6h, d1_6l = _np_dd_add(d1_5h, d1_5l, d1_3h, d1_3l)
+    d1_7h, d1_7l = _np_dd_mul(d1_4h, d1_4l, d1_6h, d1_6l)
+    d1_8h, d1_8l = _np_dd_sqrt(d1_7h, d1_7l)
+    d1_9h = _libm_atan2(1.0, d1_8h)
+    d1_9l = -d1_8l/(1.0 + d1_8h*d1_8h)
+    d1_10h, d1_10l = _np_dd_mul(d1_1h, d1_1l, d1_9h, d1_9l)
+    d1_11h, d1_11l = 3.0, 0.0
+    d1_12h, d1_12l = -2.0, 0.0
+    d1_13h, d1_13l = _np_dd_mul(d1_11h, d1_11l, d1_7h, d1_7l)
+    d1_14h, d1_14l = _np_dd_add(d1_12h, d1_12l, d1_13h, d1_13l)
+    d1_15h, d1_15l = _np_dd_mul(d1_7h, d1_7l, d1_14h, d1_14l)
+    d1_16h, d1_16l = _np_dd_add(d1_11h, d1_11l, d1_15h, d1_15l)
+    d1_17h, d1_17l = _np_dd_mul(d1_10h, d1_10l, d1_16h, d1_16l)
+    d1_18h, d1_18l = 0.140625, 0.0
+    d1_19h, d1_19l = _np_dd_sqrt(d1_7h, d1_7l)
+    d1_20h, d1_20l = _np_dd_mul(d1_18h, d1_18l, d1_19h, d1_19l)
+    d1_21h, d1_21l = _np_dd_mul(d1_5h, d1_5l, d1_7h, d1_7l)
+    d1_22h, d1_22l = _np_dd_add(d1_2h, d1_2l, d1_21h, d1_21l)
+    d1_23h, d1_23l = _np_dd_mul(d1_20h, d1_20l, d1_22h, d1_22l)
+    d1_24h, d1_24l = _np_dd_add(d1_17h, d1_17l, d1_23h, d1_23l)
+    return (d0_23h, d1_24h,)
 
 
 def _piece_friction_array_2(k):
-    k2 = (k*k)
-    w_out = (k - 1)*(k + 1)
-    S = numpy.sqrt(w_out)
-    T = _libm_atan2(1, S)
+    d0_1h, d0_1l = 0.1875, 0.0
+    d0_2h, d0_2l = 1.0, 0.0
+    d0_3h, d0_3l = k, 0.0
+    d0_4h, d0_4l = _np_dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
+    d0_5h, d0_5l = -1.0, 0.0
+    d0_6h, d0_6l = _np_dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
+    d0_7h, d0_7l = _np_dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
+    d0_8h, d0_8l = _np_dd_sqrt(d0_7h, d0_7l)
+    d0_9h, d0_9l = _np_dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
+    d0_10h, d0_10l = 2.0, 0.0
+    d0_11h, d0_11l = _np_dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
+    d0_12h, d0_12l = _np_dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
+    d0_13h, d0_13l = _np_dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
+    d0_14h, d0_14l = _np_dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
+    d0_15h, d0_15l = _np_dd_sqrt(d0_7h, d0_7l)
+    d0_16h = _libm_atan2(1.0, d0_15h)
+    d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
+    d0_17h, d0_17l = _np_dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
+    d0_18h, d0_18l = 3.0, 0.0
+    d0_19h, d0_19l = _np_dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
+    d0_20h, d0_20l = _np_dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
+    d0_21h, d0_21l = _np_dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
+    d0_22h, d0_22l = _np_dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
+    d0_23h, d0_23l = _np_dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
     z = (1.0/(k*k))
-    return (0.1875*S*((k2 + 2)/k) + 0.1875*T*(k*(3 - w_out)), (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k),)
+    return (d0_23h, (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k),)
 
 
 def _piece_friction_array_3(k):
