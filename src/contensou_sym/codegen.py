@@ -457,7 +457,7 @@ def pieces(name: str) -> tuple[Piece, ...]:
     """The pieces of ``name``: k ≤ 1, (1, k_c], then the series segments, the last up to ∞."""
     inner = inner_form(name)
     near = near_form(name)
-    out = [Piece(sp.Integer(1), _poly_code(inner),
+    out = [Piece(sp.Integer(1), _compensated_poly_code(inner),
                  f"k <= 1: {inner.var} Horner form, condition number {inner.cond:.3g}"),
            Piece(near.k_c, DoubleDouble(_poly_code(near.A) * T + _poly_code(near.B) * S),
                  f"1 < k <= k_c = {near.k_c}: A(k) theta* + B(k) S, A, B >= 0, in double-double")]
@@ -529,6 +529,17 @@ class _ExactFloats:
         return super()._print_Mul(expr)
 
 
+    _eft_prefix = ""
+
+    def _print_ProductError(self, expr):  # noqa: N802
+        a, b = (self._print(x) for x in expr.args)
+        return f"{self._eft_prefix}_tp_lo({a}, {b})"
+
+    def _print_SumError(self, expr):  # noqa: N802
+        a, b = (self._print(x) for x in expr.args)
+        return f"{self._eft_prefix}_ts_lo({a}, {b})"
+
+
 class _ScalarPrinter(_ExactFloats, PythonCodePrinter):
     """lambdify's ``math``-module printer (scalar code that numba compiles)."""
 
@@ -536,6 +547,8 @@ class _ScalarPrinter(_ExactFloats, PythonCodePrinter):
 class _ArrayPrinter(_ExactFloats, NumPyPrinter):
     """lambdify's NumPy printer: the same expression trees on arrays.  atan2 is the libm one
     applied elementwise (NumPy's SIMD arctan2 can differ from libm, which numba calls, by 1 ulp)."""
+
+    _eft_prefix = "_np"
 
     def _print_atan2(self, expr):  # noqa: N802
         return f"_libm_atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
@@ -550,7 +563,42 @@ def _common(names: tuple[str, ...]) -> list[tuple[str, sp.Expr]]:
         ("S", sp.sqrt(sp.Symbol("w_out"))),
         ("T", sp.atan2(1, S)),
         ("z", 1 / (k * k)),
+        # k² = ph + pl and 1 − k² = wh + wl exactly (error-free transformations)
+        ("ph", k * k),
+        ("pl", ProductError(k, k)),
+        ("wh", 1 - sp.Symbol("ph")),
+        ("wl", sp.Add(SumError(1, -sp.Symbol("ph")), -sp.Symbol("pl"), evaluate=False)),
     ]
+
+
+class ProductError(sp.Function):
+    """a·b − fl(a·b), exact (Dekker): printed as a call of ``_tp_lo``."""
+
+
+class SumError(sp.Function):
+    """a + b − fl(a + b), exact (Knuth): printed as a call of ``_ts_lo``."""
+
+
+def _compensated_poly_code(form: PolyForm) -> sp.Expr:
+    """c · k^j · E(v) with the rounding of v and of the constant compensated:
+
+        v = vh + vl exactly, E(v) = E(vh) + E'(vh) vl + O(vl²)   (|vl| ≤ 2⁻⁵³|v|, so the
+        neglected term is below 2⁻¹⁰⁰ relative), and c·P = c_hi P + (err(c_hi·P) + c_lo P)
+        with c = c_hi + c_lo to 106 bits; what is left is E's Horner rounding and the last one.
+    """
+    vh, vl = {"k2": (sp.Symbol("ph"), sp.Symbol("pl")), "w_in": (sp.Symbol("wh"), sp.Symbol("wl"))}[form.var]
+    E = sum(c * x**i for i, c in enumerate(form.coeffs))
+    Eh = sp.horner(E, wrt=x).subs(x, vh)
+    dE = sp.horner(sp.diff(E, x), wrt=x).subs(x, vh) if sp.diff(E, x).free_symbols else sp.diff(E, x)
+    P = sp.Add(sp.UnevaluatedExpr(Eh), sp.Mul(dE, vl), evaluate=False)
+    if form.j:
+        P = sp.Mul(k**form.j, sp.UnevaluatedExpr(P), evaluate=False)
+    c_hi = sp.Float(float(sp.N(form.const, 40)), 17)
+    c_lo = sp.Float(float(sp.N(form.const - sp.Rational(float(c_hi)), 40)), 17)
+    Pu = sp.UnevaluatedExpr(P)
+    return sp.Add(sp.Mul(c_hi, Pu, evaluate=False),
+                  sp.UnevaluatedExpr(sp.Add(ProductError(c_hi, Pu), sp.Mul(c_lo, Pu, evaluate=False),
+                                            evaluate=False)), evaluate=False)
 
 
 class DoubleDouble(sp.Function):
@@ -902,6 +950,18 @@ def _two_prod(a, b):
 
 
 @jit
+def _tp_lo(a, b):
+    return _two_prod(a, b)[1]
+
+
+@jit
+def _ts_lo(a, b):
+    s = a + b
+    bb = s - a
+    return (a - (s - bb)) + (b - bb)
+
+
+@jit
 def _fast_two_sum(a, b):
     s = a + b
     return s, b - (s - a)
@@ -940,6 +1000,7 @@ def _dd_helpers() -> str:
     """The double-double helpers twice: compiled (``_dd_*``) and plain NumPy (``_np_dd_*``)."""
     plain = _DD_HELPERS.replace("@jit\n", "").replace("_two_prod", "_np_two_prod")
     plain = plain.replace("_fast_two_sum", "_np_fast_two_sum").replace("_dd_", "_np_dd_")
+    plain = plain.replace("_tp_lo", "_np_tp_lo").replace("_ts_lo", "_np_ts_lo")
     plain = plain.replace("# double-double arithmetic", "# the same, for the NumPy path; double-double arithmetic")
     return _DD_HELPERS + "\n\n" + plain
 
@@ -998,7 +1059,13 @@ def register(path: str, builder: Callable[[], str]) -> None:
 
 register("numeric/_generated.py", build_friction_module)
 # --- targets (issue 4) ---
-# register("numeric/_laws_generated.py", rational.build_laws_module)
+def _laws_module() -> str:
+    from . import rational  # the ladder: two-point Padé and minimax laws, committed coefficients
+
+    return rational.build_laws_module()
+
+
+register("numeric/_laws_generated.py", _laws_module)
 # --- end targets (issue 4) ---
 
 
