@@ -170,10 +170,18 @@ def slip_stage() -> dict[str, sp.Expr]:
     va = v_0 + sp.integrate(va_rate.subs(v, 1), (s, 0, tau)) if not va_rate.has(v) else None
     if va is None:
         raise DerivationError(f"leading slip rate depends on v: {va_rate}")
-    vb_rate = sp.diff(dv, mu).subs(mu, 0).subs({up: u_0, v: va.subs(tau, s)})
-    vb = sp.simplify(sp.integrate(vb_rate, (s, 0, tau)))
-    u2_rate = (sp.diff(du, mu, 2) / 2).subs(mu, 0).subs({up: u_0, v: va.subs(tau, s)})
-    u2 = sp.simplify(sp.integrate(u2_rate, (s, 0, tau)))
+    # integrate in y = v_a(s)/v_0 ∈ (y(τ), 1] (positive), so that the logarithms come out real
+    y = sp.Symbol("y", positive=True)
+    s_of_y = sp.solve(sp.Eq(va.subs(tau, s) / v_0, y), s)[0]
+    jac = -sp.diff(s_of_y, y)
+    y_tau = sp.simplify(va / v_0)
+
+    def along(rate: sp.Expr) -> sp.Expr:
+        A_ = antiderivative(sp.simplify(rate.subs(s, s_of_y) * jac), y)
+        return sp.simplify(sp.expand_log(A_.subs(y, 1) - A_.subs(y, y_tau), force=True))
+
+    vb = along(sp.diff(dv, mu).subs(mu, 0).subs({up: u_0, v: va.subs(tau, s)}))
+    u2 = along((sp.diff(du, mu, 2) / 2).subs(mu, 0).subs({up: u_0, v: va.subs(tau, s)}))
     tau1 = sp.solve(sp.Eq(va, 0), tau)[0]
     return {"v_a": va, "v_b": vb, "u_2": u2, "tau_1": tau1}
 
@@ -569,34 +577,36 @@ def stop_time_asymptotic(order: int) -> sp.Expr:
 def fixed_ratio_gauges() -> dict[str, sp.Expr]:
     """The expansion at fixed q_0 = v_0/u_0 (k_0 = q_0/μ → ∞): logarithms of μ appear.
 
-    Uses ln(1 + Z) = ln Z + ln(1 + 1/Z) and the inversion Li₂(−Z) = −π²/6 − ½ln²Z − Li₂(−1/Z)
-    (checked by differentiation), with Z = 15πq_0/(16μ).  Returns the coefficient of each gauge
-    μ^a ln^b(1/μ) of τ*/u_0 up to μ³ (terms O(μ²) from ln(1 + 1/Z) are listed as such).
+    With Z = Z_0 = (15π/16) q_0/μ: ln(1 + Z) = ln Z + ln(1 + w), w = 1/Z, and the inversion
+    Li₂(−Z) = −π²/6 − ½ ln²Z − Li₂(−w) (checked by differentiation and at Z = 1); each coefficient
+    c_j is expanded in w at fixed ln Z and its w⁰ part kept (the w-terms are higher powers of μ,
+    e.g. μ·w = O(μ²)); then ln Z = ln(15πq_0/16) + ℓ, ℓ = ln(1/μ).  Returns {"mu^j ell^b": coefficient}
+    of τ*/u_0 for the c_j of :func:`stop_time_coefficients` (j = −1, 1, 3).
     """
-    Z = sp.Symbol("Z", positive=True)
+    Z, w, Lz = sp.symbols("Z w L_Z", positive=True)
     inv = sp.polylog(2, -Z) - (-sp.pi**2 / 6 - sp.log(Z) ** 2 / 2 - sp.polylog(2, -1 / Z))
-    if not is_zero(sp.expand_func(sp.diff(inv, Z))) or sp.N(inv.subs(Z, 1)) != 0 and abs(sp.N(inv.subs(Z, 1))) > 1e-30:
+    if not is_zero(sp.expand_func(sp.diff(inv, Z))) or abs(sp.N(inv.subs(Z, 1), 30)) > 1e-25:
         raise DerivationError("dilogarithm inversion failed")
-    Lmu = sp.Symbol("ell", positive=True)  # ℓ = ln(1/μ)
-    c = stop_time_coefficients()
-    Zq = z_scale() * q_0
-    out = {}
-    big = {}
-    for j, cj in c.items():
-        e = _in_Z0(cj) if j != -1 else cj
-        e = e.subs(Z_0, Z)
-        # drop the o(1) parts at Z → ∞: ln(1+Z) → ln Z, Z/(1+Z) → 1, Li₂(−Z) → −π²/6 − ½ ln²Z
-        e = sp.expand(sp.expand_log(e.subs(sp.polylog(2, -Z), -sp.pi**2 / 6 - sp.log(Z) ** 2 / 2), force=True))
-        e = e.subs(sp.log(1 + Z), sp.log(Z)).subs(Z / (Z + 1), 1)
-        e = sp.limit(e - sp.log(Z) * 0, Z, sp.oo) if not e.has(Z) else e
-        e = sp.expand(sp.expand_log(e.subs(Z, Zq / sp.exp(-Lmu)), force=True).subs(sp.log(sp.exp(Lmu)), Lmu))
-        big[j] = sp.expand(e)
-    for j, e in big.items():
-        e = sp.expand(e).subs(k_0, q_0 / mu)
+    ell = sp.Symbol("ell", positive=True)  # ℓ = ln(1/μ)
+    out: dict[str, sp.Expr] = {}
+    for j, cj in stop_time_coefficients().items():
+        e = cj.subs(Z_0, Z)
+        e = e.subs(sp.polylog(2, -Z), -sp.pi**2 / 6 - Lz**2 / 2 - sp.polylog(2, -w))
+        e = e.subs(sp.log(Z + 1), Lz + sp.log(1 + w)).subs(Z, 1 / w)
+        lead = sp.expand(sp.series(sp.expand_func(e), w, 0, 1).removeO())
+        # the term linear in Z (3πk_0/7 = (16/35) Z) is the slip term: μ·Z = (15π/16) q_0 at order μ⁰
+        slip = sp.expand(lead).coeff(w, -1)
+        lead0 = sp.expand(lead - slip / w)
+        if lead0.has(w):
+            raise DerivationError(f"c_{j} at Z → ∞ has other negative powers of w: {lead}")
+        lead0 = sp.expand(lead0.subs(Lz, sp.log(z_scale() * q_0) + ell))
+        lead0 = sp.expand(sp.expand_log(lead0, force=True))
+        if slip != 0:
+            out[f"mu^{j - 1} ell^0"] = sp.simplify(slip * z_scale() * q_0)
         for b in range(0, 4):
-            cb = sp.expand(e).coeff(Lmu, b)
+            cb = lead0.coeff(ell, b)
             if cb != 0:
-                out[f"mu^{j} ell^{b}"] = sp.simplify(cb if j != 1 else cb)
+                out[f"mu^{j} ell^{b}"] = sp.simplify(cb)
     return out
 
 

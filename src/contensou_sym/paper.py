@@ -382,3 +382,33 @@ def _section2() -> list[Erratum]:
 
 
 # =================================================================== small-μ asymptotics (issue 6) ===
+# The paper's last paragraph: "The analytical solution can be simplified considerably using the
+# smallness of the dimensionless parameter μ = ε/R by finding a solution in the form of appropriate
+# asymptotic forms in μ."  No formula is printed; the record says what the derivation finds.
+
+PRINTED_SMALL_MU = ("The analytical solution can be simplified considerably using the smallness of "
+                    "the dimensionless parameter mu = eps/R by finding a solution in the form of "
+                    "appropriate asymptotic forms in mu.")
+
+
+@section
+def _small_mu() -> list[Erratum]:
+    """The closing claim, against :mod:`asymptotics` (matched expansion = expansion of the exact τ*)."""
+    from . import asymptotics
+
+    c = asymptotics.stop_time_coefficients()  # raises if the two routes disagree
+    tau = asymptotics.stop_time_asymptotic(2)
+    exact_law = asymptotics.exact_law_stop_time()
+    note = ("confirmed, and made concrete: with k0 = v0/(mu u0), Z0 = 15 pi k0/16, "
+            "tau*/u0 = 16/(5mu) + mu[3 pi k0/7 + (24/35) ln(1+Z0)] + mu^3 (6/245)[6Z0/(1+Z0) + 4 ln(1+Z0) "
+            "+ 3 ln^2(1+Z0) + 10 Li2(-Z0)] + O(mu^5), uniformly in k0 in [0, oo); derived twice (matched "
+            "expansions of (2.6), and the expansion of the exact 2F1 slip time) with identical coefficients. "
+            "Gauges: odd powers of mu at fixed k0; at fixed v0/u0 logarithms appear (mu^-1, 1, mu ln mu, mu, "
+            "mu^3 ln^2 mu, ...). Three regions: slip stage tau = O(1) (v falls at 7/(3pi), u frozen), an inner "
+            "layer v ~ mu u of duration O(mu), the pivot stage tau = O(1/mu) (u falls at 5mu/16, v ~ "
+            "u^(14/(5mu^2))). The two leading terms 16u0/(5mu) + 3 pi v0/7 = 3pi u0/(5 mu M(0)) + "
+            "3 pi v0/(7 F(oo)) are the same under the exact law (1.3)/(1.5); the O(mu u0) term is not: its "
+            f"large-k0 logarithm has coefficient {exact_law['pade']['log coefficient A']} (Pade) but "
+            f"{exact_law['exact']['log coefficient A']} (exact law), because (1.4) adds a 1/k term at k = oo "
+            "that the exact F lacks.")
+    return [Erratum("section 2, last paragraph (small mu)", "confirmed", PRINTED_SMALL_MU, tau, note)]

@@ -1,0 +1,102 @@
+# %% [markdown]
+# # 8. The small-μ asymptotics of the rolling sphere (the paper's last paragraph)
+#
+# The paper ends: "The analytical solution can be simplified considerably using the smallness of
+# the dimensionless parameter μ = ε/R".  Here that is done, twice — by matched expansions of the
+# ODE (2.6) and by expanding the exact ₂F₁ slip time of the similarity reduction — and the two are
+# shown to agree; then the error of each order is measured against the exact solution.
+#
+# Variable: k = v/(μu), the section-1 k (distance of the instantaneous centre from the contact
+# centre, in contact radii); k₀ = v₀/(μu₀); Z₀ = 15πk₀/16.
+
+# %%
+import mpmath as mp
+import sympy as sp
+
+from contensou_sym import asymptotics as A
+from contensou_sym import similarity as S
+from contensou_sym.symbols import k, mu, u_0, v_0
+
+t = A.time_along_orbit()
+print(r"d\tau/du =", sp.latex(t["dtau/du"]), r",\quad d\tau/dv =", sp.latex(t["dtau/dv"]))
+lf = A.law_form()
+print(r"\dot v = ", sp.latex(lf["c_v"]), r"F(k),\quad \dot u = \mu", sp.latex(lf["c_u"]), r"M(k)")
+of = A.orbit_functions()
+print(r"\frac{d\ln u}{dp} = \mu^2\gamma(k),\ \gamma =", sp.latex(of["gamma"]),
+      r";\quad \frac{d\tau}{dp} = -\mu u\,\delta(k),\ \delta =", sp.latex(of["delta"]))
+
+# %% [markdown]
+# ## The three regions in time
+#
+# Slip stage (τ = O(1)): v falls linearly and u is frozen; its first correction is singular at
+# τ₁ = 3πv₀/7, where v ~ μu: the inner layer.  The layer has a first integral (a Lambert-W
+# solution).  After it, the pivot stage (τ = O(1/μ)): u falls linearly, v ∝ u^{14/(5μ²)}.
+
+# %%
+sl, la, pv, ma = A.slip_stage(), A.inner_layer(), A.pivot_stage(), A.matching()
+print("slip stage: v_a =", sp.latex(sl["v_a"]), r",\ v_b =", sp.latex(sl["v_b"]), r",\ u_2 =", sp.latex(sl["u_2"]))
+print(r"layer: dK/dT =", sp.latex(la["dK/dT"]), r",\ first integral", sp.latex(la["first_integral"]))
+print(r"pivot stage: du/d\sigma =", sp.latex(pv["du/dsigma"]), r",\ v \propto u^{", sp.latex(pv["v exponent in u"]), "}")
+print(r"matching: the layer's decay rate of ln v is that of the pivot stage,", sp.latex(ma["pivot decay rate of ln v"]))
+
+# %% [markdown]
+# ## A uniformly valid composite (v as parameter)
+
+# %%
+for n in (0, 1):
+    c = A.composite(n)
+    print(f"order {n}: u_c =", sp.latex(c["u"]), r",\quad \tau_c =", sp.latex(c["tau"]))
+
+# %% [markdown]
+# ## The slip time: the exact identity, the matched expansion and the exact expansion
+#
+# τ*/u₀ = μ[Ω(0)/β + ∫₀^{k₀}(k/k₀)^β(Ω(k) − Ω(0)) dk/k]: the term Ω(0)/β is the pivot stage, the
+# integral the slip stage and the layer.  Expanding in μ² at fixed k₀:
+
+# %%
+m3 = A.stop_time_matched(3)
+e3 = A.stop_time_from_exact(3)
+for j in (-1, 1, 3):
+    print(f"mu^{j}: matched", sp.latex(m3[j]), r"\quad exact", sp.latex(e3[j]))
+c = A.stop_time_coefficients()  # raises if they differ
+print("agree: yes")
+for n in (0, 1, 2):
+    print(rf"\tau^*_{n} =", sp.latex(A.stop_time_asymptotic(n)))
+
+# %% [markdown]
+# At fixed v₀/u₀ (k₀ = q₀/μ → ∞) logarithms of μ appear (ℓ = ln(1/μ)):
+
+# %%
+for key, val in A.fixed_ratio_gauges().items():
+    print(key, ":", sp.latex(val))
+
+# %% [markdown]
+# ## The error of each order against the exact slip time (₂F₁ at 60 digits)
+
+# %%
+exact = sp.lambdify((mu, u_0, v_0), S.stop_time(), "mpmath")
+orders = {n: sp.lambdify((mu, u_0, v_0), A.stop_time_asymptotic(n), "mpmath") for n in (0, 1, 2)}
+with mp.workdps(60):
+    for label, v0f in (("k0 = 1", lambda M: M), ("v0/u0 = 1", lambda M: mp.mpf(1))):
+        print(label)
+        for m_ in ("0.3", "0.1", "0.01", "1e-3", "1e-5"):
+            M = mp.mpf(m_)
+            ref = exact(M, 1, v0f(M))
+            print(f"  mu = {m_:>5s}: " + "  ".join(
+                f"order {n}: {mp.nstr(abs(orders[n](M, 1, v0f(M)) - ref) / ref, 3):>9s}" for n in (0, 1, 2)))
+
+# %% [markdown]
+# Where each approximation fails: μ not small (at μ = 0.3 order 0 is off by 2–4 %); the orders
+# are uniform in k₀ ∈ [0, ∞) (each correction vanishes at k₀ = 0 and grows only like ln^j k₀ next
+# to 3πk₀/7), but at fixed v₀/u₀ each order loses a power of ln(1/μ); the composite trajectory's
+# relative error in u grows near the stop, where u → 0 (its τ* is off by the order's error).
+#
+# ## The same under the exact law (1.3)/(1.5)
+
+# %%
+ex = A.exact_law_stop_time()
+for law in ("pade", "exact"):
+    r = ex[law]
+    print(law, ": pivot", sp.latex(r["pivot coefficient (of u0/mu)"]), "u0/mu, slip", sp.latex(r["slip coefficient (of v0)"]),
+          r"v0; \Psi(k_0\le1) =", sp.latex(r["Psi(k0), k0<=1"]), r"; \Psi'(0) =", sp.latex(r["Psi'(0)"]),
+          "; large-k0 log coefficient", sp.latex(r["log coefficient A"]))
