@@ -274,37 +274,41 @@ def _solve(mu, u0, v0, tau):
     early = tau <= 0.5 * tstar
     rem = tstar - tau
     target = np.log(np.where(active, np.where(early, tau, rem), 1.0))
-    # first guesses: E ≈ h(ζ_0)(−Δ); W ≈ h(ζ)/s as ζ → 0
+    # first guesses: E ≈ h(ζ_0)(−Δ); W ≈ e^(base(0)) (ζ/ζ_0)^s P(0)/s, the ζ → 0 tail
     guess_early = -np.exp(target - _log_h(orb, tb, lz0, lz0))
-    # W ≈ e^(base(0)) (ζ/ζ_0)^s P(0)/s for ζ → 0
     guess_late = np.minimum((target - tb(0) - np.log(orb.P[0] / orb.s)) / orb.s, 0.0)
     delta = np.where(early, np.maximum(guess_early, -1.0), guess_late)
-    lo = np.full_like(delta, -np.inf)
-    hi = np.zeros_like(delta)
-    todo = active.copy()
+    idx = np.flatnonzero(active)
+    sub = [np.ravel(x)[idx] for x in (mu, tb.lu0, tb.lw0 - orb.ln_ba, lz0, early, target, delta)]
+    mu_a, lu_a, lv_a, lz0_a, early_a, target_a, delta_a = sub
+    lo_a, hi_a = np.full_like(delta_a, -np.inf), np.zeros_like(delta_a)
+    pending = np.arange(idx.size)
     for _ in range(_MAX_NEWTON):
-        if not todo.any():
+        if pending.size == 0:
             break
-        d = np.where(todo, delta, -1.0)
-        lz = lz0 + d
+        o = _Orbit(mu_a[pending])
+        z0, ea, d = lz0_a[pending], early_a[pending], delta_a[pending]
+        b = _Base(o, 1, 0, -np.log(o.a), lu_a[pending], lv_a[pending], z0)
+        lz = z0 + d
         with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
-            E = np.where(early, _integral(orb, tb, lz0, lz, lz0, -d),
-                         _integral(orb, tb, lz0, np.full_like(lz, -np.inf), lz, np.full_like(lz, np.inf)))
-            r = np.log(E) - target  # increasing in Δ when late, decreasing when early
-            slope = np.exp(_log_h(orb, tb, lz0, lz) - np.log(E)) * np.where(early, -1.0, 1.0)
-        rising = np.where(early, -r, r)  # increasing in Δ
-        hi = np.where(todo & (rising > 0), np.minimum(hi, d), hi)
-        lo = np.where(todo & (rising < 0), np.maximum(lo, d), lo)
-        step = -r / slope
-        new = d + step
+            # early: E = ∫_{lz}^{lz0} h (length −Δ exactly); late: W = ∫_{−∞}^{lz} h
+            E = _integral(o, b, z0, np.where(ea, lz, -np.inf), np.where(ea, z0, lz), np.where(ea, -d, np.inf))
+            r = np.log(E) - target_a[pending]
+            slope = np.exp(_log_h(o, b, z0, lz) - np.log(E)) * np.where(ea, -1.0, 1.0)
+        rising = np.where(ea, -r, r)  # increasing in Δ
+        hi = np.where(rising > 0, np.minimum(hi_a[pending], d), hi_a[pending])
+        lo = np.where(rising < 0, np.maximum(lo_a[pending], d), lo_a[pending])
+        new = d - r / slope
         bad = ~np.isfinite(new) | (new >= hi) | (new <= lo)
-        fallback = np.where(np.isfinite(lo), 0.5 * (lo + hi), hi - 2 * np.maximum(1.0, hi - d))
-        new = np.where(bad, fallback, new)
-        conv = (np.abs(new - d) <= 4e-16 * np.maximum(1.0, np.abs(d))) | (r == 0) | (hi - lo <= 4e-16 * np.maximum(1.0, np.abs(hi)))
-        delta = np.where(todo, new, delta)
-        todo = todo & ~conv
-    if todo.any():
-        raise RuntimeError(f"trajectory: Newton did not converge for {int(todo.sum())} points")
+        new = np.where(bad, np.where(np.isfinite(lo), 0.5 * (lo + hi), hi - 2 * np.maximum(1.0, hi - d)), new)
+        conv = ((np.abs(new - d) <= 4e-16 * np.maximum(1.0, np.abs(d))) | (r == 0)
+                | (hi - lo <= 4e-16 * np.maximum(1.0, np.abs(hi))))
+        delta_a[pending], lo_a[pending], hi_a[pending] = new, lo, hi
+        pending = pending[~conv]
+    if pending.size:
+        raise RuntimeError(f"trajectory: Newton did not converge for {pending.size} points")
+    delta = np.zeros(np.shape(lz0))
+    delta.ravel()[idx] = delta_a
     # the orbit at Δ: ln((1+ζ)/(1+ζ_0)) = ln(1 − x_0 + x_0 e^Δ), x_0 = ζ_0/(1+ζ_0)
     sp0 = _softplus(lz0)
     with np.errstate(divide="ignore", invalid="ignore"):

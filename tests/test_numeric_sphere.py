@@ -1,0 +1,197 @@
+"""numeric.sphere against the first-principles mpmath reference (Taylor integration of (2.6)).
+
+Tolerances: 1e-13 relative, or 4κε where the value is ill-conditioned, κ = Σ |d ln value/d ln input|
+over (μ, u0, v0, τ) (estimated by central differences of the numeric solution itself; κ is a
+property of the problem, and only enters the bound where it exceeds 1e-13/(4ε) ≈ 113).
+"""
+
+import subprocess
+import sys
+
+import mpmath as mp
+import numpy as np
+import pytest
+import sympy as sp
+
+from contensou_sym import reference, similarity
+from contensou_sym.numeric import sphere as ns
+from contensou_sym.symbols import mu as mu_s
+
+EPS = np.finfo(float).eps
+TOL = 1e-13
+
+
+def test_orbit_constants_match_the_derivation():
+    c = similarity.orbit_constants()
+    for m in (1e-4, 0.01, 0.3, 1.0):
+        orb = ns._Orbit(np.array(m))
+        for name in ("a", "b", "s", "n_b", "n_q", "e"):
+            exact = float(c[name].subs(mu_s, sp.Float(m, 30)))
+            assert abs(float(getattr(orb, name)) - exact) <= 4 * EPS * abs(exact), (name, m)
+
+
+STOP_CASES = [
+    (0.05, 1.0, 1.0), (1e-4, 3.0, 0.2), (1.0, 1e3, 1e3), (0.3, 1e-3, 500.0), (2e-3, 700.0, 1e-5),
+    (0.02, 0.0, 3.0), (0.02, 3.0, 0.0), (0.7, 0.0, 0.0), (1e-4, 1e-6, 1e3),
+]
+
+
+@pytest.mark.parametrize("mu, u0, v0", STOP_CASES)
+def test_stop_time_against_reference(mu, u0, v0):
+    got = ns.stop_time(mu, u0, v0)
+    ref = reference.stop_time(mu, u0, v0, dps=30)
+    if ref == 0:
+        assert got == 0
+    else:
+        assert abs(got - ref) <= TOL * ref, (got, ref)
+
+
+def test_stop_time_against_closed_form_wide_sweep():
+    # the ₂F₁ closed form of similarity.stop_time, at 30 digits, over the whole domain incl. tiny speeds
+    expr = similarity.stop_time()
+    syms = sorted(expr.free_symbols, key=str)
+    f = sp.lambdify(syms, expr, "mpmath")
+    names = [str(s_) for s_ in syms]
+    rng = np.random.default_rng(7)
+    n = 120
+    mus = 10 ** rng.uniform(-4, 0, n)
+    u0 = 10 ** rng.uniform(-300, 3, n)
+    v0 = 10 ** rng.uniform(-300, 3, n)
+    got = ns.stop_time(mus, u0, v0)
+    with mp.workdps(30):
+        for i in range(n):
+            args = {"mu": mp.mpf(mus[i]), "u_0": mp.mpf(u0[i]), "v_0": mp.mpf(v0[i])}
+            ref = f(*[args[k] for k in names])
+            assert abs(got[i] - ref) <= TOL * ref, (mus[i], u0[i], v0[i], got[i], ref)
+
+
+def _kappa(mu, u0, v0, tau, which):
+    h = 1e-6
+    k = 0.0
+    for i in range(4):
+        a, b = [mu, u0, v0, tau], [mu, u0, v0, tau]
+        if a[i] == 0:
+            continue
+        a[i] *= 1 + h
+        b[i] *= 1 - h
+        if i == 0 and a[0] > 1:
+            a[0], b[0] = mu, mu * (1 - 2 * h)
+            fa, fb = ns.trajectory(*a)[which], ns.trajectory(*b)[which]
+            k += abs((np.log(fa) - np.log(fb)) / (2 * h)) if fa > 0 and fb > 0 else 0
+            continue
+        fa, fb = ns.trajectory(*a)[which], ns.trajectory(*b)[which]
+        if fa > 0 and fb > 0:
+            k += abs((np.log(fa) - np.log(fb)) / (2 * h))
+    return k
+
+
+ORBITS = [(0.02, 1.0, 1.0), (0.6, 7.0, 0.3), (1e-3, 0.05, 80.0)]
+
+
+@pytest.mark.parametrize("mu, u0, v0", ORBITS)
+def test_trajectory_against_reference(mu, u0, v0):
+    tstar = ns.stop_time(mu, u0, v0)
+    taus = tstar * np.array([1e-6, 0.1, 0.5, 0.9, 0.99, 0.999])
+    U, V = ns.trajectory(mu, u0, v0, taus)
+    for t, uu, vv in zip(taus, U, V):
+        ru, rv = reference.trajectory(mu, u0, v0, float(t), dps=30)
+        for which, (num, ref) in enumerate(((uu, ru), (vv, rv))):
+            if ref < 1e-300:  # below the normal range: only require underflow to 0 or agreement
+                assert num == 0 or abs(num - ref) <= 1e-6 * ref
+                continue
+            bound = max(TOL, 4 * _kappa(mu, u0, v0, float(t), which) * EPS)
+            assert abs(num - ref) <= bound * ref, (t / tstar, "uv"[which], num, ref, bound)
+
+
+def test_trajectory_special_values():
+    assert ns.trajectory(0.1, 2.0, 3.0, 0.0) == (2.0, 3.0)
+    T = ns.stop_time(0.1, 2.0, 3.0)
+    assert ns.trajectory(0.1, 2.0, 3.0, T) == (0.0, 0.0)
+    assert ns.trajectory(0.1, 2.0, 3.0, 2 * T) == (0.0, 0.0)
+    # axes: elementary motions
+    u, v = ns.trajectory(0.1, 0.0, 3.0, 1.0)
+    assert u == 0 and abs(v - (3.0 - 7 / (3 * np.pi))) <= 4 * EPS * 3
+    u, v = ns.trajectory(0.1, 3.0, 0.0, 1.0)
+    assert v == 0 and abs(u - (3.0 - 0.5 / 16)) <= 4 * EPS * 3
+
+
+def test_trajectory_monotone_and_broadcasting():
+    taus = np.linspace(0, 1.2, 200) * ns.stop_time(0.05, 1.0, 1.0)
+    U, V = ns.trajectory(0.05, 1.0, 1.0, taus)
+    assert U.shape == V.shape == (200,)
+    assert np.all(np.diff(U) <= 0) and np.all(np.diff(V) <= 0)
+    U2, V2 = ns.trajectory(np.array([[0.05], [0.1]]), 1.0, 1.0, taus[:5])
+    assert U2.shape == (2, 5)
+    assert np.array_equal(U2[0], U[:5])
+
+
+def test_scaling_symmetry_is_exact():
+    # (u, v, τ) → (2u, 2v, 2τ): the implementation rescales by powers of two exactly
+    assert ns.stop_time(0.1, 2.0, 6.0) == 2 * ns.stop_time(0.1, 1.0, 3.0)
+
+
+def test_slip_distance_and_motion():
+    mu, state0 = 0.05, np.array([0.3, -0.2, 1.5, 0.4, 0.1, 0.0, 0.0])
+    T = ns.stop_time(mu, 1.5, np.hypot(0.4 + 0.2, 0.1 + 0.3))
+    taus = np.linspace(0, 1.5 * T, 7)
+    mo = ns.motion(mu, state0, taus)
+    # initial state reproduced
+    for j, name in enumerate(("omega_x", "omega_y", "omega_z", "xdot", "ydot", "x", "y")):
+        assert abs(getattr(mo, name)[0] - state0[j]) <= 1e-15 * max(1, abs(state0[j])), name
+    # after the stop: rolling without slipping (contact point at rest), ω_z = 0
+    after = taus > T
+    assert np.allclose(mo.xdot[after] - mo.omega_y[after], 0, atol=1e-15)
+    assert np.allclose(mo.ydot[after] + mo.omega_x[after], 0, atol=1e-15)
+    assert np.all(mo.omega_z[after] == 0)
+    # dx/dτ = ẋ: central differences of the position
+    t0, h = 0.3 * T, 1e-5 * T
+    m1, m2 = ns.motion(mu, state0, t0 - h), ns.motion(mu, state0, t0 + h)
+    mid = ns.motion(mu, state0, t0)
+    assert abs((m2.x - m1.x) / (2 * h) - mid.xdot) <= 1e-8
+    assert abs((m2.y - m1.y) / (2 * h) - mid.ydot) <= 1e-8
+    # slip distance on the slip axis: ∫ v dτ = 3πv0²/14 in total
+    assert abs(ns.slip_distance(0.1, 0.0, 2.0, 10.0) - 3 * np.pi * 4 / 14) <= 4 * EPS * 3
+
+
+def test_slip_distance_against_quadrature_of_reference():
+    mu, u0, v0 = 0.3, 1.0, 1.0
+    T = ns.stop_time(mu, u0, v0)
+    t = 0.4 * T
+    with mp.workdps(20):
+        ref = mp.quad(lambda s: reference.trajectory(mu, u0, v0, s, dps=20)[1], [0, t / 4, t])
+    assert abs(ns.slip_distance(mu, u0, v0, t) - ref) <= 1e-13 * ref
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    (dict(mu=-0.1, u0=1, v0=1), "mu"), (dict(mu=0.0, u0=1, v0=1), "mu"), (dict(mu=2.0, u0=1, v0=1), "mu"),
+    (dict(mu=0.1, u0=-1, v0=1), "u0"), (dict(mu=0.1, u0=1, v0=np.nan), "v0"),
+    (dict(mu=0.1, u0=np.inf, v0=1), "u0"), (dict(mu="x", u0=1, v0=1), "mu"),
+])
+def test_bad_input(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        ns.stop_time(**kwargs)
+    with pytest.raises(ValueError, match=name):
+        ns.trajectory(tau=1.0, **kwargs)
+
+
+def test_bad_tau_and_state():
+    with pytest.raises(ValueError, match="tau"):
+        ns.trajectory(0.1, 1, 1, -1.0)
+    with pytest.raises(ValueError, match="state0"):
+        ns.motion(0.1, [1, 2, 3], 1.0)
+    with pytest.raises(ValueError, match="shapes"):
+        ns.trajectory(0.1, [1, 2], [1, 2, 3], 1.0)
+
+
+def test_reference_bad_input():
+    with pytest.raises(ValueError, match="u0"):
+        reference.stop_time(0.1, -1, 1)
+    with pytest.raises(ValueError, match="dps"):
+        reference.stop_time(0.1, 1, 1, dps=5)
+
+
+def test_numeric_sphere_imports_no_sympy_or_mpmath():
+    code = ("import sys, contensou_sym.numeric.sphere as s; s.stop_time(0.1, 1, 1); "
+            "print('sympy' in sys.modules or 'mpmath' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "False"
