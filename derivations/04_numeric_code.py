@@ -35,12 +35,31 @@ for nm in NAMES:
     assert sp.simplify(f.expr() - contact.branches(nm)[0]) == 0
 
 # %% [markdown]
+# In the code the rounding of v and of the constant is compensated with error-free
+# transformations (Dekker's product, Knuth's sum): v = vh + vl exactly, and
+# E(v) = E(vh) + E'(vh)·vl up to a term of order vl² (below 2⁻¹⁰⁰ relative); c·P is
+# c_hi·P + (err(c_hi·P) + c_lo·P).  That takes M from 2.8 to 2.2 ulp at worst on k ≤ 1, for a
+# few vectorized flops.
+
+# %%
+for nm in NAMES:
+    print(f"{nm}: first-order compensation is exact to O(vl^2), split constant to 2^-100:",
+          codegen.compensated_rewrite_holds(nm))
+
+# %% [markdown]
 # ## 1 < k ≤ k_c: the closed form where nothing cancels
 #
 # Write the k > 1 branch as A(k)·θ* + B(k)·S with S = sqrt((k − 1)(k + 1)) and
 # θ* = atan2(1, S) (= asin(1/k): same derivative, same value at k = 2; atan2 is well conditioned
 # at k → 1 where asin(1/k) is not).  k_c is the first root > 1 of A or B: on (1, k_c] both terms
 # are ≥ 0, so the sum loses nothing.
+
+#
+# Even without cancellation, the half-dozen roundings of this piece add up to 3.5 ulp near
+# k = 2, so the piece is evaluated in double-double arithmetic (error-free transformations,
+# no FMA, hence the same numbers in the compiled and the NumPy paths); the only roundings left
+# are libm's atan2 and the final one (≤ 1.05 ulp measured).  The piece is rare (1 < k ≤ 2 or
+# k_c), so its cost hardly shows.
 
 # %%
 print("atan2(1, sqrt((k-1)(k+1))) == asin(1/k) for k > 1:", codegen.theta_star_rewrite_holds())
@@ -71,8 +90,12 @@ for nm in NAMES:
 # %% [markdown]
 # ## The generated code
 #
-# k ≤ 1 and the far series (k > 32) — most of the points — are both evaluated and one is
-# selected without a branch; the middle pieces follow in an if-chain.  The scalar code (lambdify's
+# The series from k = 2 on is used with the order its start needs (20 terms for F, 21 for M)
+# for every larger k: extra terms are cheaper than branches.  The loop kernels evaluate the k ≤ 1
+# piece and that series for every k in a branch-free loop that the compiler vectorizes and
+# select one; a second loop lists the few k in (1, 2] (or (1, k_c]) without a branch and a third
+# evaluates them.  Fit (1.4) is p/q with deg p = deg q, so above 2¹⁰⁰⁰ (where
+# |fit − 1| ≤ (8/3π)/k is far below an ulp) its limit 1 is returned instead of ∞/∞.  The scalar code (lambdify's
 # `math` printer) is compiled by numba; the NumPy printer gives the fallback from the same
 # expression trees (and the libm atan2), so both paths give the same numbers.
 

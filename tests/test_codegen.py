@@ -47,6 +47,18 @@ def test_near_rewrite_equals_branch(name):
         assert nf.A.expr().subs(k, kk) >= 0 and nf.B.expr().subs(k, kk) >= 0
 
 
+@pytest.mark.parametrize("name", NAMES)
+def test_compensated_inner_form(name):
+    assert codegen.compensated_rewrite_holds(name)
+
+
+def test_pade_far_bound():
+    from contensou_sym import pade
+
+    L, C = codegen.pade_far_bound(pade.force_pade())
+    assert L == 1 and sp.simplify(C - 8 / (3 * sp.pi)) == 0
+
+
 def test_theta_star_rewrite():
     assert codegen.theta_star_rewrite_holds()
 

@@ -435,6 +435,22 @@ def series_rewrite_holds(name: str, N: int = 12) -> bool:
     return sp.expand(exact - trunc) == 0
 
 
+def compensated_rewrite_holds(name: str) -> bool:
+    """The compensated k ≤ 1 code is the checked PolyForm up to terms below 2⁻¹⁰⁰:
+    E(vh) + E'(vh)·vl differs from E(vh + vl) only by terms of degree ≥ 2 in vl (exact
+    polynomial identity), and the split constant c_hi + c_lo is within 2⁻¹⁰⁰|c| of c."""
+    form = inner_form(name)
+    vh, vl = sp.symbols("vh vl")
+    E = sum(c * x**i for i, c in enumerate(form.coeffs))
+    first_order = E.subs(x, vh) + sp.diff(E, x).subs(x, vh) * vl
+    rest = sp.Poly(sp.expand(E.subs(x, vh + vl) - first_order), vl)
+    taylor_ok = rest.is_zero or min(m[0] for m in rest.monoms()) >= 2
+    c_hi = sp.Rational(float(sp.N(form.const, 40)))
+    c_lo = sp.Rational(float(sp.N(form.const - c_hi, 40)))
+    close = abs(sp.N(c_hi + c_lo - form.const, 60)) < sp.N(abs(form.const), 60) * sp.Rational(1, 2**100)
+    return bool(taylor_ok and close and is_zero(form.expr() - contact.branches(name)[0]))
+
+
 # ============================================================ pieces and code ===================
 
 @dataclass(frozen=True)

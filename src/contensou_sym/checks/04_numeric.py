@@ -29,6 +29,8 @@ def rewrites_exact():
         inner, outer = contact.branches(nm)
         if sp.simplify(codegen.inner_form(nm).expr() - inner) != 0:
             bad.append(f"{nm} k<=1")
+        if not codegen.compensated_rewrite_holds(nm):
+            bad.append(f"{nm} k<=1 compensation")
         nf = codegen.near_form(nm)
         if sp.simplify(nf.A.expr() * sp.asin(1 / k) + nf.B.expr() * sp.sqrt(k**2 - 1) - outer) != 0:
             bad.append(f"{nm} 1<k<=k_c")
