@@ -273,8 +273,10 @@ def accuracy_table(ks: np.ndarray, name: str, progress=print) -> dict[str, dict]
         err = ulp_error(vals, [refs[i] for i in idx])
         bad = sub[err > 3]
         where = "nowhere" if bad.size == 0 else f"{bad.size} pts, k in [{bad.min():.3g}, {bad.max():.3g}]"
+        # cost on the same standard input for every method: log-uniform k in [1e-3, 1e3]
+        timing_k = 10 ** np.random.default_rng(2).uniform(-3, 3, 100_000 if npts == 0 else min(npts, 200))
         res[meth] = {"k": sub, "err": err, "max": float(np.max(err)), "mean": float(np.mean(err[np.isfinite(err)])) if np.isfinite(err).any() else math.inf,
-                     "where": where, "ns": _time_per_value(fn, sub, 3 if npts == 0 else 1)}
+                     "where": where, "ns": _time_per_value(fn, timing_k, 5 if npts == 0 else 1)}
     return res
 
 
@@ -317,6 +319,9 @@ def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict[str, f
     base = np.median(times["np.arcsin"])
     out = {nm: float(np.median(v) / base) for nm, v in times.items()}
     out["np.arcsin ns/value"] = float(base / n * 1e9)
+    # the fastest round of each, less sensitive to other processes on a shared machine
+    best = min(times["np.arcsin"])
+    out.update({f"{nm} (fastest rounds)": float(min(v) / best) for nm, v in times.items() if nm != "np.arcsin"})
     return out
 
 
@@ -391,7 +396,10 @@ def run(n_points: int = 100_000, rounds: int = 15, out_dir: str = "benchmarks/ou
     ks = sample_points(n_points)
     progress(f"{len(ks)} points; reference: closed forms in mpmath with guard digits")
     tables = {name: accuracy_table(ks, name, progress) for name in QUANTITIES}
-    lines = ["| quantity | method | ns/value | max ulp | mean ulp | where > 3 ulp |", "|---|---|---|---|---|---|"]
+    lines = [f"{len(ks)} points (log-uniform over [1e-300, 1e300] and [1e-3, 1e3], dense on both sides of k = 1,"
+             " subnormals, 0, inf, thresholds ± 4 ulp); reference: the closed forms in mpmath with guard digits;"
+             " ns/value on log-uniform k in [1e-3, 1e3]", "",
+             "| quantity | method | ns/value | max ulp | mean ulp | where > 3 ulp |", "|---|---|---|---|---|---|"]
     for name, tab in tables.items():
         for meth, r in tab.items():
             lines.append(f"| {name} | {meth} | {r['ns']:.3g} | {r['max']:.3g} | {r['mean']:.3g} | {r['where']} |")
@@ -405,7 +413,8 @@ def run(n_points: int = 100_000, rounds: int = 15, out_dir: str = "benchmarks/ou
     progress(f"speed: {speed_n} log-uniform k in [1e-3, 1e3], {rounds} interleaved rounds ...")
     ratios = speed_ratios(speed_n, rounds)
     start = startup_times()
-    lines += ["", "speed, ratio to np.arcsin on the same array (median of interleaved rounds):", ""]
+    lines += ["", f"speed: {speed_n} log-uniform k in [1e-3, 1e3], ratio to np.arcsin on the same array "
+              f"(median of {rounds} interleaved rounds; also the ratio of the fastest rounds):", ""]
     lines += [f"- {k_}: {v:.3g}" for k_, v in ratios.items()]
     lines += [f"- {k_}: {v:.3g}" for k_, v in start.items()]
     text = "\n".join(lines)
