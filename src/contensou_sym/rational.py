@@ -69,7 +69,9 @@ class Law:
     """One rational law, F ≈ t·P(t)/Q(t) or M ≈ (1 − t)·P(t)/Q(t) with t = k/(1 + k).
 
     ``num`` and ``den`` are the exact coefficients of P and Q in increasing powers of t
-    (den[0] = 1); ``split`` is (a, b) for a two-point Padé law, ``None`` for a minimax law.
+    (den[0] = 1); ``split`` is (a, b), the series terms matched at k = 0 and k = ∞, for a
+    two-point Padé law, and (c0, c1), the Taylor coefficients of S matched at t = 0 and t = 1
+    (see :func:`end_conditions`), for a minimax law.
     """
 
     quantity: str
@@ -710,17 +712,47 @@ def write_ladder_data(data: dict, cost_ns: dict | None = None) -> None:
 
 # ================================================================ numeric code ==================
 
+def _horner_src(coeffs: Sequence[float], var: str) -> str:
+    """c0 + v*(c1 + v*(c2 + …)) with the float64 coefficients written as literals."""
+    out = repr(coeffs[-1])
+    for c in reversed(coeffs[:-1]):
+        out = f"{c!r} + {var} * ({out})"
+    return out
+
+
+def _kernel_src(fname: str, name: str, num: Sequence[float], den: Sequence[float]) -> list[str]:
+    """A numba-compilable loop (literal Horner, one division for t) and its NumPy twin."""
+    P, Q = _horner_src(num, "t"), _horner_src(den, "t")
+    if name == "force":  # t = k/(1 + k) with full relative accuracy; min() sends k = inf to t = 1
+        t_loop = ["        xc = min(x, 1e300)", "        t = xc / (1.0 + xc)", "        w = t"]
+        t_arr = ["    kc = np.minimum(k, 1e300)", "    t = kc / (1.0 + kc)", "    w = t"]
+    else:  # w = 1 − t = 1/(1 + k) exactly 0 at k = inf; t needs only absolute accuracy
+        t_loop = ["        w = 1.0 / (1.0 + x)", "        t = 1.0 - w"]
+        t_arr = ["    w = 1.0 / (1.0 + k)", "    t = 1.0 - w"]
+    # F ≤ 1 holds exactly for the law; min(·, 1) keeps it through the last rounding
+    val = f"w * ({P}) / ({Q})"
+    loop_val, arr_val = (f"min({val}, 1.0)", f"np.minimum({val}, 1.0)") if name == "force" else (val, val)
+    return ["", "", "@jit", f"def {fname}_loop(k, out):  # pragma: no cover - compiled",
+            "    bad = 0", "    for i in range(k.size):", "        x = k[i]",
+            "        if not x >= 0.0:", "            bad += 1", *t_loop,
+            f"        out[i] = {loop_val}", "    return bad", "", "",
+            f"def {fname}_array(k):", *t_arr, f"    return {arr_val}"]
+
+
 def numeric_source() -> str:
-    """Source of ``numeric/_laws_generated.py``: float64 t-form coefficients of every ladder law
-    with its certified error and cost (NumPy-only consumer: :mod:`contensou_sym.numeric.laws`).
-    Registered with :mod:`contensou_sym.codegen` (``contensou-sym regenerate``)."""
+    """Source of ``numeric/_laws_generated.py``: for every ladder law a kernel with the float64
+    t-form coefficients as literals (numba loop and NumPy twin), its certified error and cost
+    (consumer: :mod:`contensou_sym.numeric.laws`, NumPy only).  Registered with
+    :mod:`contensou_sym.codegen` (``contensou-sym regenerate``)."""
     from . import _ladder_data
 
-    lines = ['"""Generated from contensou_sym._ladder_data by contensou_sym.rational.numeric_source(); do not edit.',
-             "",
-             "Each law: (key, name, quantity, n, num, den, max_rel, k_at_max, cost_ns) with",
-             "F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t), t = k/(1 + k), P = num, Q = den (increasing powers).",
-             '"""', "", "LAWS = ("]
+    head = ['"""Generated from contensou_sym._ladder_data by contensou_sym.rational.numeric_source(); do not edit.',
+            "",
+            "LAWS rows: (key, name, quantity, n, num, den, max_rel, k_at_max, cost_ns); the kernel of a law",
+            "is <key with ':' -> '_'>_loop / _array: F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t), t = k/(1 + k),",
+            "P = num, Q = den (increasing powers).",
+            '"""', "", "import numpy as np", "", "from ._kernels import jit", "", "LAWS = ("]
+    body = []
     for name in QUANTITY_NAMES:
         for law in ladder(name):
             key = f"{name}:{law.family}:{law.n}"
@@ -728,12 +760,11 @@ def numeric_source() -> str:
             num = tuple(float(sp.N(c, 30)) for c in law.num)
             den = tuple(float(sp.N(c, 30)) for c in law.den)
             cost = _ladder_data.COST_NS.get(key)
-            lines.append(f"    ({key!r}, {law.name!r}, {name!r}, {law.n}, {num!r}, {den!r}, "
-                         f"{abs(float(val))!r}, {float(kmax)!r}, {cost!r}),")
-    lines.append(")")
-    lines.append("")
-    lines.append(f"EXACT_COST_NS = {_ladder_data.COST_NS.get('exact')!r}")
-    return "\n".join(lines) + "\n"
+            head.append(f"    ({key!r}, {law.name!r}, {name!r}, {law.n}, {num!r}, {den!r}, "
+                        f"{abs(float(val))!r}, {float(kmax)!r}, {cost!r}),")
+            body += _kernel_src(key.replace(":", "_"), name, num, den)
+    head += [")", "", f"EXACT_COST_NS = {_ladder_data.COST_NS.get('exact')!r}"]
+    return "\n".join(head + body) + "\n"
 
 
 build_laws_module = numeric_source  # the name codegen's registry uses

@@ -19,6 +19,8 @@ from ._validate import as_float_array  # noqa: E402
 # --- end friction law (issue 3) ---
 
 # --- rational laws and law(tol) (issue 4) ---
+from .laws import law  # noqa: E402  (the cheapest law good to a tolerance)
+# --- end rational laws (issue 4) ---
 
 # --- the rolling sphere (issue 5) ---
 from .sphere import Motion, motion, slip_distance, stop_time, trajectory  # noqa: E402

@@ -15,7 +15,8 @@ F → 1, M(0) = 3π/16, M ~ 1/(5k), has no pole on [0, ∞), F ≤ 1, F increasi
 relative error on [0, ∞) is ≤ tol at the least cost per value, falling back on the exact law
 (:func:`contensou_sym.numeric.force`, :func:`contensou_sym.numeric.moment`).
 
-NumPy only (numba, if installed, compiles the loop); SymPy and mpmath are never imported here.
+NumPy only (numba, if installed, compiles the generated loops, which have the coefficients as
+literals); SymPy and mpmath are never imported here.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _laws_generated as _gen
-from ._kernels import BACKEND, jit
+from ._kernels import BACKEND
 from ._validate import as_float_array, restore
 
 __all__ = ["RationalLaw", "Law", "ladder", "law", "EXACT_MAX_REL", "QUANTITIES"]
@@ -37,49 +38,6 @@ QUANTITIES = ("force", "moment", "both")
 # The exact law's float64 relative error bound (a few ulp: see the issue-3 benchmarks); the
 # tests re-measure it against mpmath.  No tolerance below it can be met.
 EXACT_MAX_REL = 1e-15
-
-
-@jit
-def _rational_loop(k, num, den, force, out):  # pragma: no cover - compiled or run as plain Python
-    """out[i] = t·P(t)/Q(t) (force) or (1 − t)·P(t)/Q(t); returns the count of k not >= 0."""
-    bad = 0
-    for i in range(k.size):
-        x = k[i]
-        if not x >= 0.0:
-            bad += 1
-            out[i] = np.nan
-            continue
-        if x == np.inf:
-            s, t = 0.0, 1.0
-        else:
-            s = 1.0 / (1.0 + x)
-            t = x * s
-        p = num[num.size - 1]
-        for j in range(num.size - 2, -1, -1):
-            p = p * t + num[j]
-        q = den[den.size - 1]
-        for j in range(den.size - 2, -1, -1):
-            q = q * t + den[j]
-        out[i] = (t if force else s) * p / q
-    return bad
-
-
-def _horner(c: np.ndarray, t: np.ndarray) -> np.ndarray:
-    acc = np.full_like(t, c[-1])
-    for cj in c[-2::-1]:
-        acc = acc * t + cj
-    return acc
-
-
-def _rational_array(k: np.ndarray, num: np.ndarray, den: np.ndarray, force: bool) -> np.ndarray:
-    """The NumPy path of :func:`_rational_loop` (k already checked)."""
-    if force:  # t = k/(1 + k) to full relative accuracy; min() maps k = inf to t = 1
-        kc = np.minimum(k, 1e300)
-        w = t = kc / (1.0 + kc)
-    else:  # 1 − t = 1/(1 + k) exactly 0 at k = inf; t needs only absolute accuracy here
-        w = 1.0 / (1.0 + k)
-        t = 1.0 - w
-    return w * _horner(num, t) / _horner(den, t)
 
 
 @dataclass(frozen=True)
@@ -100,14 +58,14 @@ class RationalLaw:
     def __call__(self, k: Any) -> np.ndarray | np.float64:
         kk = as_float_array("k", k, check_values=False)
         flat = np.ascontiguousarray(kk).reshape(-1)
-        num, den = np.asarray(self.num), np.asarray(self.den)
+        fname = self.key.replace(":", "_")
         if BACKEND == "numba":
             out = np.empty_like(flat)
-            if _rational_loop(flat, num, den, self.quantity == "force", out):
+            if getattr(_gen, f"{fname}_loop")(flat, out):
                 as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
         else:
             as_float_array("k", kk, nonnegative=True)
-            out = _rational_array(flat, num, den, self.quantity == "force")
+            out = getattr(_gen, f"{fname}_array")(flat)
         return restore(out.reshape(kk.shape), kk)
 
 
@@ -122,9 +80,9 @@ def ladder(quantity: str) -> tuple[RationalLaw, ...]:
 
 
 def _exact(quantity: str) -> Callable:
-    from . import friction
+    from .friction import force, moment
 
-    return friction.force if quantity == "force" else friction.moment
+    return force if quantity == "force" else moment
 
 
 @dataclass(frozen=True)
@@ -150,6 +108,12 @@ class Law:
         return (self.moment_law or _exact("moment"))(k)
 
 
+def _cost_key(cost: float | None) -> float:
+    """Cost to 2 significant digits: differences below that are timing noise (the laws are
+    memory-bound in the compiled path), and among laws that cost the same the more accurate wins."""
+    return math.inf if cost is None else float(f"{cost:.2g}")
+
+
 def _cheapest(quantity: str, tol: float) -> RationalLaw | None:
     """The ladder law of least cost with max_error ≤ tol; None when the exact law is cheaper
     (or nothing in the ladder is good enough)."""
@@ -157,8 +121,8 @@ def _cheapest(quantity: str, tol: float) -> RationalLaw | None:
     exact_cost = (_gen.EXACT_COST_NS or {}).get(quantity)
     if not ok:
         return None
-    best = min(ok, key=lambda r: (r.cost_ns if r.cost_ns is not None else math.inf, r.n, r.max_error))
-    if exact_cost is not None and best.cost_ns is not None and exact_cost <= best.cost_ns:
+    best = min(ok, key=lambda r: (_cost_key(r.cost_ns), r.max_error))
+    if exact_cost is not None and _cost_key(exact_cost) <= _cost_key(best.cost_ns):
         return None
     return best
 

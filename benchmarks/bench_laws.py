@@ -1,0 +1,178 @@
+"""Cost and error of the rational ladder (issue 4), with the charts.
+
+    .venv/bin/python benchmarks/bench_laws.py [--quick] [--out benchmarks/out] [--write-costs]
+
+* ns per value of every ladder law and of the exact law (numeric.force / numeric.moment) on the
+  same 1e6 log-uniform k in [1e-3, 1e3], fastest of interleaved rounds, with the ratio to
+  np.arcsin on the same array measured in the same run;
+* ``laws.md``: the table law, degree, certified max rel. error F and M, ns per value;
+* ``laws_fig2.png``: the paper's Fig. 2 (F and M, exact, with (1.4) and (1.6)) and beneath it the
+  relative error |law/exact − 1| against k of (1.4), (1.6) and every ladder law;
+* ``laws_cost_error.png``: the ladder on the cost–error plane (certified error vs ns/value);
+* ``--write-costs`` stores the measured ns in ``_ladder_data.COST_NS`` and regenerates
+  ``numeric/_laws_generated.py`` (what ``numeric.law(tol)`` ranks by).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+import contensou_sym.numeric as cn
+from contensou_sym.numeric import laws
+
+
+def timings(n: int, rounds: int, seed: int = 1) -> dict[str, float]:
+    """ns per value of every law, np.arcsin and the exact law: the fastest of interleaved rounds
+    (the minimum, not the median: the machine is shared and load only ever adds time)."""
+    kk = 10 ** np.random.default_rng(seed).uniform(-3, 3, n)
+    x = np.minimum(kk, 1 / kk)
+    fns = {"np.arcsin": lambda: np.arcsin(x), "exact force": lambda: cn.force(kk),
+           "exact moment": lambda: cn.moment(kk)}
+    fns.update({r.key: (lambda r=r: r(kk)) for r in laws._LADDER})
+    for f in fns.values():
+        f()
+    times = {nm: [] for nm in fns}
+    for _ in range(rounds):
+        for nm, f in fns.items():
+            t0 = time.perf_counter()
+            f()
+            times[nm].append(time.perf_counter() - t0)
+    return {nm: float(np.min(v)) / n * 1e9 for nm, v in times.items()}
+
+
+def table(ns: dict[str, float]) -> str:
+    base = ns["np.arcsin"]
+    rows = ["| law | degree F | degree M | max rel. error F | max rel. error M | ns/value F | ns/value M "
+            "| ratio to np.arcsin (F, M) |", "|---|---|---|---|---|---|---|---|"]
+    by = {}
+    for r in laws._LADDER:
+        fam = r.key.split(":")[1]
+        by.setdefault((fam, r.n), {})[r.quantity] = r
+    for (fam, n), d in sorted(by.items(), key=lambda kv: (kv[0][1], kv[0][0] != "pade")):
+        F, M = d.get("force"), d.get("moment")
+        cell = lambda r, what: "—" if r is None else what(r)  # noqa: E731
+        rows.append(f"| {fam} n={n} | {cell(F, lambda r: r.name)} | {cell(M, lambda r: r.name)} "
+                    f"| {cell(F, lambda r: f'{r.max_error:.3e}')} | {cell(M, lambda r: f'{r.max_error:.3e}')} "
+                    f"| {cell(F, lambda r: f'{ns[r.key]:.2f}')} | {cell(M, lambda r: f'{ns[r.key]:.2f}')} "
+                    f"| {cell(F, lambda r: f'{ns[r.key] / base:.2f}')}, {cell(M, lambda r: f'{ns[r.key] / base:.2f}')} |")
+    rows.append(f"| exact (numeric.force/moment) | (1.3) | (1.5) | {laws.EXACT_MAX_REL:.0e} | {laws.EXACT_MAX_REL:.0e} "
+                f"| {ns['exact force']:.2f} | {ns['exact moment']:.2f} "
+                f"| {ns['exact force'] / base:.2f}, {ns['exact moment'] / base:.2f} |")
+    rows.append(f"\nnp.arcsin on the same array: {base:.2f} ns/value; backend: {cn.backend()}")
+    return "\n".join(rows)
+
+
+def _exact_mp(name: str, ks: np.ndarray) -> np.ndarray:
+    from contensou_sym import pade
+
+    return np.array([float(pade.exact_value(name, float(x), 30)) for x in ks])
+
+
+def charts(out: Path, npts: int) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    paths = []
+    # --- Fig. 2 with error curves beneath it
+    kl = np.linspace(0, 4, 401)
+    ke = np.logspace(-3, 3, npts)
+    ex = {q: _exact_mp(q, ke) for q in ("force", "moment")}
+    fig, (a1, a2, a3) = plt.subplots(3, 1, figsize=(7, 10), height_ratios=[1.2, 1, 1])
+    a1.plot(kl, cn.force(kl), "k-", label="F/(Nf), exact (1.3)")
+    a1.plot(kl, cn.force_pade(kl), "k--", label="(1.4)")
+    a1.plot(kl, cn.moment(kl), "b-", label="M/(Nfε), exact (1.5)")
+    a1.plot(kl, cn.moment_pade(kl), "b--", label="(1.6)")
+    a1.set_xlabel("k = v/(ε|ω|)")
+    a1.set_title("Fig. 2 of the paper: the exact law and the fractional-linear fits")
+    a1.legend(fontsize=8)
+    for ax, q in ((a2, "force"), (a3, "moment")):
+        for r in laws.ladder(q):
+            err = np.abs(r(ke) / ex[q] - 1)
+            fam = r.key.split(":")[1]
+            style = "--" if fam == "pade" else "-"
+            lw = 2.5 if r.n == 1 and fam == "pade" else 1
+            lab = r.name + (" = (1.4)" if q == "force" and r.n == 1 and fam == "pade" else "")
+            lab += " = (1.6)" if q == "moment" and r.n == 1 and fam == "pade" else ""
+            ax.loglog(ke, np.maximum(err, 1e-17), style, lw=lw, label=lab)
+        ax.set_ylim(1e-9, 1)
+        ax.axvline(1, color="0.7", lw=0.5)
+        ax.set_ylabel(f"|{'F' if q == 'force' else 'M'}_law/{'F' if q == 'force' else 'M'} − 1|")
+        ax.set_xlabel("k")
+        ax.legend(fontsize=6, ncol=3)
+    fig.tight_layout()
+    p = out / "laws_fig2.png"
+    fig.savefig(p, dpi=130)
+    plt.close(fig)
+    paths.append(p)
+    return paths
+
+
+def cost_chart(out: Path, ns: dict[str, float]) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for q, mk in (("force", "o"), ("moment", "s")):
+        for fam, col in (("pade", "tab:orange"), ("minimax", "tab:blue")):
+            rs = [r for r in laws.ladder(q) if r.key.split(":")[1] == fam]
+            ax.semilogy([ns[r.key] for r in rs], [r.max_error for r in rs], mk + "-", color=col,
+                        label=f"{q} {fam}", mfc="none" if q == "moment" else col)
+            for r in rs:
+                ax.annotate(r.name.split("[")[1][:-1], (ns[r.key], r.max_error), fontsize=6)
+        ax.semilogy([ns[f"exact {q}"]], [laws.EXACT_MAX_REL], mk, color="k", label=f"{q} exact (numeric.{q})")
+    ax.set_xlabel(f"ns per value (float64, {cn.backend()}; np.arcsin = {ns['np.arcsin']:.1f} ns)")
+    ax.set_ylabel("certified max relative error on [0, ∞)")
+    ax.set_title("The rational ladder: cost against error")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    p = out / "laws_cost_error.png"
+    fig.savefig(p, dpi=130)
+    plt.close(fig)
+    return p
+
+
+def write_costs(ns: dict[str, float]) -> None:
+    from contensou_sym import _ladder_data, rational
+
+    costs = {r.key: round(ns[r.key], 2) for r in laws._LADDER}
+    costs["exact"] = {"force": round(ns["exact force"], 2), "moment": round(ns["exact moment"], 2)}
+    data = {"PADE": _ladder_data.PADE, "MINIMAX": _ladder_data.MINIMAX, "CERTIFIED": _ladder_data.CERTIFIED}
+    rational.write_ladder_data(data, cost_ns=costs)
+    import importlib
+
+    importlib.reload(_ladder_data)
+    rational.minimax_law.cache_clear()
+    rational.pade_rung.cache_clear()
+    rational.write_numeric()
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default="benchmarks/out")
+    ap.add_argument("--write-costs", action="store_true")
+    args = ap.parse_args(argv)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    ns = timings(10**5 if args.quick else 10**6, 5 if args.quick else 25)
+    text = table(ns)
+    (out / "laws.md").write_text(text + "\n", encoding="utf-8")
+    print(text)
+    paths = charts(out, 150 if args.quick else 600) + [cost_chart(out, ns)]
+    print("charts:", ", ".join(map(str, paths)))
+    if args.write_costs:
+        write_costs(ns)
+        print("wrote COST_NS to _ladder_data.py and regenerated numeric/_laws_generated.py")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

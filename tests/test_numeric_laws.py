@@ -1,0 +1,149 @@
+"""numeric.laws: the float64 ladder and law(tol), against mpmath at 30 digits."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import mpmath as mp
+import numpy as np
+import pytest
+import sympy as sp
+
+import contensou_sym.numeric as cn
+from contensou_sym import pade, rational
+from contensou_sym.numeric import laws
+from contensou_sym.symbols import k
+
+KS = np.concatenate([[0.0], np.logspace(-8, 8, 161), np.linspace(0.01, 3.0, 300)])
+
+
+def _exact(name: str, ks: np.ndarray) -> list:
+    return [pade.exact_value(name, float(x), 30) for x in ks]
+
+
+REF = {name: _exact(name, KS) for name in ("force", "moment")}
+
+
+def _max_rel(values: np.ndarray, name: str) -> float:
+    worst = 0.0
+    for v, x, ref in zip(values, KS, REF[name]):
+        if ref == 0:  # F(0) = 0: exact in every law
+            assert v == 0.0
+            continue
+        worst = max(worst, abs(float(mp.mpf(float(v)) / ref - 1)))
+    return worst
+
+
+def test_numeric_laws_import_neither_sympy_nor_mpmath():
+    code = ("import sys; import contensou_sym.numeric.laws as L; L.law(1e-2).force(1.0); "
+            "bad = [m for m in ('sympy', 'mpmath') if m in sys.modules]; print(bad); sys.exit(bool(bad))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+@pytest.mark.parametrize("r", laws._LADDER, ids=[f"{r.quantity}-{r.name}" for r in laws._LADDER])
+def test_each_float_law_matches_its_exact_law_and_its_certified_error(r):
+    exact_law = {(x.family, x.n): x for x in rational.ladder(r.quantity)}[(r.key.split(":")[1], r.n)]
+    R = sp.lambdify(k, exact_law.expr(), "mpmath")
+    vals = r(KS)
+    u = 2.0**-53
+    with mp.workdps(30):
+        for v, x in zip(vals, KS):
+            want = R(mp.mpf(float(x)))
+            if want == 0:
+                assert v == 0.0
+                continue
+            # rounding bound of the float64 evaluation: coefficients, Horner (2 flops per degree),
+            # t = k/(1+k) (its error propagates with the slope) and the last products/quotient;
+            # cond(P) = Σ|p_j| t^j / |P(t)|, likewise Q
+            t = mp.mpf(float(x)) / (1 + mp.mpf(float(x))) if mp.isfinite(float(x)) else mp.mpf(1)
+            cP = sum(abs(c) * t**j for j, c in enumerate(r.num)) / abs(mp.polyval(r.num[::-1], t))
+            cQ = sum(abs(c) * t**j for j, c in enumerate(r.den)) / abs(mp.polyval(r.den[::-1], t))
+            bound = (2 * r.n + 3) * u * (cP + cQ) + 6 * u
+            assert abs(mp.mpf(float(v)) / want - 1) <= bound
+    assert _max_rel(vals, r.quantity) <= r.max_error
+
+
+def test_float_laws_at_the_ends():
+    for r in laws.ladder("force"):
+        assert r(0.0) == 0.0 and 1.0 - 2.0**-52 <= r(np.inf) <= 1.0
+        assert 1.0 - 2.0**-52 <= r(1e300) <= 1.0
+        assert np.all(r(KS) <= 1.0) and np.all(np.diff(r(np.sort(KS))) >= -1e-15)  # monotone up to rounding
+    for r in laws.ladder("moment"):
+        assert r(np.inf) == 0.0 and abs(r(0.0) - 3 * np.pi / 16) < 1e-15
+        assert abs(r(1e300) * 1e300 * 5 - 1) < 1e-14
+
+
+def test_float_laws_bad_input():
+    r = laws.ladder("force")[0]
+    for bad in (-1.0, np.nan, [0.5, -0.1], "x"):
+        with pytest.raises(ValueError, match="k"):
+            r(bad)
+    assert r(np.array([[0.5, 2.0]])).shape == (1, 2)
+    assert isinstance(r(0.5), np.float64)
+
+
+@pytest.mark.parametrize("quantity", ["force", "moment", "both"])
+@pytest.mark.parametrize("tol", [1.0, 0.4, 0.1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 1e-6, 1e-12, 1e-15])
+def test_law_never_returns_a_law_worse_than_tol(tol, quantity):
+    chosen = cn.law(tol, quantity)
+    assert chosen.max_error <= tol
+    names = ("force", "moment") if quantity == "both" else (quantity,)
+    for name in names:
+        vals = chosen.force(KS) if name == "force" else chosen.moment(KS)
+        assert _max_rel(vals, name) <= tol
+    assert isinstance(chosen.name, str) and chosen.name
+
+
+def test_law_is_the_cheapest_that_qualifies():
+    for q in ("force", "moment"):
+        for tol in (0.5, 0.05, 5e-3, 5e-4):
+            chosen = cn.law(tol, q)
+            picked = chosen.force_law if q == "force" else chosen.moment_law
+            ok = [r for r in laws.ladder(q) if r.max_error <= tol]
+            ck = laws._cost_key  # costs to 2 significant digits: finer is timing noise
+            if picked is not None:
+                assert picked in ok
+                assert all(ck(picked.cost_ns) <= ck(r.cost_ns) for r in ok)
+                assert all(picked.max_error <= r.max_error for r in ok if ck(r.cost_ns) == ck(picked.cost_ns))
+                assert ck(picked.cost_ns) < ck(laws._gen.EXACT_COST_NS[q])
+            else:
+                assert not ok or all(ck(r.cost_ns) >= ck(laws._gen.EXACT_COST_NS[q]) for r in ok)
+
+
+def test_law_falls_back_on_the_exact_law():
+    chosen = cn.law(1e-15)
+    assert chosen.force_law is None and chosen.moment_law is None
+    assert chosen.max_error == laws.EXACT_MAX_REL
+    np.testing.assert_array_equal(chosen.force(KS), cn.force(KS))
+    np.testing.assert_array_equal(chosen.moment(KS), cn.moment(KS))
+
+
+def test_exact_law_meets_its_stated_bound():
+    for name, fn in (("force", cn.force), ("moment", cn.moment)):
+        assert _max_rel(fn(KS), name) <= laws.EXACT_MAX_REL
+
+
+@pytest.mark.parametrize("tol", [-1.0, 0.0, 1e-16, float("nan"), "0.1", None, True])
+def test_law_bad_tol(tol):
+    with pytest.raises(ValueError, match="tol"):
+        cn.law(tol)
+
+
+def test_law_bad_quantity():
+    with pytest.raises(ValueError, match="quantity"):
+        cn.law(0.1, "torque")
+
+
+def test_numpy_path_agrees_with_the_compiled_one():
+    code = ("import numpy as np, contensou_sym.numeric.laws as L; ks = np.logspace(-5, 5, 41); "
+            "print(repr([list(r(np.append(ks, np.inf))) for r in L._LADDER]))")
+    env = dict(os.environ, CONTENSOU_SYM_NO_NUMBA="1")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    other = eval(r.stdout)  # noqa: S307 - our own repr of floats
+    ks = np.append(np.logspace(-5, 5, 41), np.inf)
+    for row, law_ in zip(other, laws._LADDER):
+        np.testing.assert_allclose(row, law_(ks), rtol=4e-16, atol=0)
