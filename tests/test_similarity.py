@@ -85,3 +85,22 @@ def test_axis_limits():
     assert is_zero(al["T(0)"] - 16 / (5 * mu))
     assert is_zero(al["slope_inf"] - 3 * sp.pi / 7)
     assert al["u_rate_on_slip_axis"] == 0
+
+
+def test_general_law_reduces_to_pade():
+    from contensou_sym import pade
+    from contensou_sym.symbols import k
+
+    du, dv = similarity.general_rates()
+    sub = {sp.Function("Fhat")(v / (mu * up)): pade.force_pade().subs(k, v / (mu * up)),
+           sp.Function("Mhat")(v / (mu * up)): pade.moment_pade().subs(k, v / (mu * up))}
+    pu, pv = similarity.planar_rates()
+    assert is_zero(du.subs(sub) - pu) and is_zero(dv.subs(sub) - pv)
+
+
+def test_law_quadrature_reproduces_closed_form_for_pade():
+    # the quadrature route of the exact-law computation, run on the Padé law, against the ₂F₁ closed form
+    from contensou_sym.numeric import sphere as ns
+
+    got = similarity.law_stop_time(0.2, 1.0, 0.5, "pade", dps=15)
+    assert abs(got - ns.stop_time(0.2, 1.0, 0.5)) <= 1e-13 * got

@@ -43,6 +43,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+import mpmath as mp
 import sympy as sp
 
 from . import sphere
@@ -333,3 +334,134 @@ def end_of_slip() -> dict[str, sp.Expr]:
     return {"dq/dbeta over q u": dq, "u_beta": A_u / beta, "v_beta_exponent": nu,
             "u_tau_exponent": sp.Integer(1), "v_tau_exponent": sp.simplify(v_tau / slope),
             "u_tau_slope": slope}
+
+
+# ------------------------------------------------------------------ the exact law (1.3)/(1.5) --
+
+@lru_cache(maxsize=None)
+def general_rates() -> tuple[sp.Expr, sp.Expr]:
+    """(du/dτ, dv/dτ) on u > 0 for any law F̂(k), M̂(k), k = v/(μu): −(5μ/3π) M̂(k), −(7/3π) F̂(k).
+
+    Still homogeneous of degree 0 in (u, v): the similarity reduction applies to the exact law too.
+    """
+    rhs = sphere.reduced_system("general")
+    du = sp.piecewise_fold(rhs[u].subs(u, up))
+    du = du.args[-1].expr if isinstance(du, sp.Piecewise) else du
+    return sp.simplify(du), sp.simplify(rhs[v].subs(u, up))
+
+
+@lru_cache(maxsize=None)
+def general_orbit_integrands() -> dict[str, sp.Expr]:
+    """In the variable k = q/μ = v/(μu) along an orbit (k decreases in time to 0):
+
+    * ``"alpha"``: α(k) = k · d ln u/dk = 5μ²k M̂/(7F̂ − 5μ²k M̂)  (→ (5μ²/14)(16/3π)·M̂(0)/F̂'(0)… at 0);
+    * ``"beta"``:  β(k) = −k (dτ/dk)/u = 3πμk/(7F̂ − 5μ²k M̂) — the slip time is
+      τ* = ∫_0^{k_0} u(k) β(k) dk/k with u(k) = u_0 exp(−∫_k^{k_0} α dk'/k');
+    * ``"alpha0"``, ``"beta0"``: their limits at k = 0 for a law with F̂ ~ F'(0) k, M̂(0) finite,
+      in terms of the symbols F1 = F'(0), M0 = M̂(0) (shared by (1.3)/(1.5) and the Padé fits).
+    """
+    du, dv = general_rates()
+    kk = sp.Symbol("k_", positive=True)
+    dq = sp.simplify((dv * up - v * du) / up**2)          # dq/dτ
+    sub = {v: mu * kk * up}
+    dk = sp.simplify(dq.subs(sub) / mu)                   # dk/dτ
+    alpha_k = sp.simplify(kk * (du / up).subs(sub) / dk)
+    beta_k = sp.simplify(-kk / (dk * up))
+    from .symbols import k as k_sym
+
+    F1, M0 = sp.symbols("F1 M0", positive=True)
+    small = {sp.Function("Fhat")(kk): F1 * kk, sp.Function("Mhat")(kk): M0}
+    return {"alpha": sp.simplify(alpha_k.subs(kk, k_sym)), "beta": sp.simplify(beta_k.subs(kk, k_sym)),
+            "alpha0": sp.simplify(sp.limit(alpha_k.subs(small), kk, 0)),
+            "beta0": sp.simplify(sp.limit(beta_k.subs(small), kk, 0))}
+
+
+def _law_functions(law: str):
+    """mpmath callables F̂(k), M̂(k) for law 'exact' ((1.3), (1.5) from contact) or 'pade' ((1.4), (1.6))."""
+    from . import contact, pade
+    from .symbols import k as k_sym
+
+    if law == "exact":
+        exprs = (contact.force(), contact.moment())
+    elif law == "pade":
+        exprs = (pade.force_pade(), pade.moment_pade())
+    else:
+        raise ValueError(f"law must be 'exact' or 'pade', got {law!r}")
+    return tuple(sp.lambdify(k_sym, e_, "mpmath") for e_ in exprs)
+
+
+@lru_cache(maxsize=None)
+def _integrand_functions(law: str):
+    from .symbols import k as k_sym
+
+    Fh, Mh = _law_functions(law)
+    g = general_orbit_integrands()
+    F_, M_ = sp.Function("Fhat"), sp.Function("Mhat")
+    fa = sp.lambdify((k_sym, mu, "F", "M"), g["alpha"].subs({F_(k_sym): sp.Symbol("F"), M_(k_sym): sp.Symbol("M")}), "mpmath")
+    fb = sp.lambdify((k_sym, mu, "F", "M"), g["beta"].subs({F_(k_sym): sp.Symbol("F"), M_(k_sym): sp.Symbol("M")}), "mpmath")
+
+    from . import pade
+
+    cond = pade.pade_conditions()  # F'(0), M(0): the same for (1.3)/(1.5) and the Padé fits
+    vals = {sp.Symbol("F1", positive=True): cond["F'(0)"], sp.Symbol("M0", positive=True): cond["M(0)"]}
+    a0 = sp.lambdify(mu, g["alpha0"].subs(vals), "mpmath")
+    b0 = sp.lambdify(mu, g["beta0"].subs(vals), "mpmath")
+
+    def alpha(kv, m_):
+        return fa(kv, m_, Fh(kv), Mh(kv)) if kv > 0 else a0(m_)
+
+    def beta(kv, m_):
+        return fb(kv, m_, Fh(kv), Mh(kv)) if kv > 0 else b0(m_)
+
+    return alpha, beta
+
+
+def law_stop_time(mu_: float, u0: float, v0: float, law: str = "exact", dps: int = 20):
+    """τ* of the sphere under the exact law (1.3)/(1.5) (or the Padé law), as quadratures (mpmath).
+
+    With k = v/(μu), α(k), β(k) of :func:`general_orbit_integrands` and α_0 = α(0), c(k) = ∫_0^k (α − α_0) dk'/k':
+        u(k) = u_0 (k/k_0)^(α_0) e^(c(k) − c(k_0)),
+        τ* = u_0 k_0^(−α_0) e^(−c(k_0)) [β_0 k_0^(α_0)/α_0 + ∫_0^{k_0} k^(α_0−1) (e^(c(k)) β(k) − β_0) dk]
+    (the k → 0 end, where the integrand decays only like k^(α_0 − 1), α_0 ~ μ², summed exactly).
+    Quadratures split at k = 1, where the exact law is only C¹.
+    """
+    with mp.workdps(dps + 10):
+        m_, u_, v_ = mp.mpf(mu_), mp.mpf(u0), mp.mpf(v0)
+        if u_ == 0 or v_ == 0:  # both laws have F̂(∞) = 1, M̂(0) = 3π/16: the axis motions of axis_limits()
+            lim = axis_limits()
+            out = lim["pure_slip"].subs(v_0, v_) if u_ == 0 else lim["pure_pivot"].subs({u_0: u_, mu: m_})
+            return mp.mpf(sp.N(out, dps))
+        alpha, beta = _integrand_functions(law)
+        a0, b0 = alpha(mp.mpf(0), m_), beta(mp.mpf(0), m_)
+        k0 = v_ / (m_ * u_)
+
+        def pts(hi):
+            return [0, 1, hi] if hi > 1 else [0, hi]
+
+        def c(kv):
+            return mp.quad(lambda t: (alpha(t, m_) - a0) / t, pts(kv)) if kv > 0 else mp.mpf(0)
+
+        inner = mp.quad(lambda t: t ** (a0 - 1) * (mp.exp(c(t)) * beta(t, m_) - b0), pts(k0))
+        out = u_ * k0 ** (-a0) * mp.exp(-c(k0)) * (b0 * k0**a0 / a0 + inner)
+    with mp.workdps(dps):
+        return +out
+
+
+def law_orbit(mu_: float, u0: float, v0: float, ks, law: str = "exact", dps: int = 20) -> list:
+    """(u, v, τ) at the points k (0 < k ≤ k_0) of the orbit through (u_0, v_0), exact or Padé law.
+
+    τ(k) is the time at which the orbit reaches k: τ*(u_0, v_0) − τ*(u(k), v(k)).
+    """
+    with mp.workdps(dps + 10):
+        m_, u_, v_ = mp.mpf(mu_), mp.mpf(u0), mp.mpf(v0)
+        alpha, _ = _integrand_functions(law)
+        k0 = v_ / (m_ * u_)
+        T0 = law_stop_time(mu_, u0, v0, law, dps + 10)
+        out = []
+        for kv in ks:
+            kv = mp.mpf(kv)
+            brk = [kv, 1, k0] if kv < 1 < k0 else [kv, k0]
+            uk = u_ * mp.exp(-mp.quad(lambda t: alpha(t, m_) / t, brk))
+            vk = m_ * kv * uk
+            out.append((uk, vk, T0 - law_stop_time(mu_, uk, vk, law, dps + 10)))
+    return out

@@ -107,44 +107,58 @@ def _k_sphere() -> sp.Expr:
 
 
 @lru_cache(maxsize=None)
-def friction_force() -> sp.Matrix:
+def _law(law: str) -> tuple[sp.Expr, sp.Expr]:
+    """(F/(Nf), M/(Nfε)) as expressions in k: the Padé fits (1.4), (1.6), or undefined functions.
+
+    ``law="general"`` gives F̂(k), M̂(k) (``sympy.Function``), for any law that, like Contensou's,
+    depends on v and ω only through k = v/(ε|ω|); substitute contact.force()/moment() for (1.3)/(1.5).
+    """
+    if law == "pade":
+        return pade.force_pade(), pade.moment_pade()
+    if law == "general":
+        return sp.Function("Fhat")(k), sp.Function("Mhat")(k)
+    raise ValueError(f"law must be 'pade' or 'general', got {law!r}")
+
+
+@lru_cache(maxsize=None)
+def friction_force(law: str = "pade") -> sp.Matrix:
     """Eq. (2.3): (F_x, F_y) = −F (cos α, sin α) with F = N f · 3πk/(8 + 3πk) (1.4), k = v/(ε|ω_z|).
 
     F = 3πNfv/(8ε|ω_z| + 3πv).  The force opposes the slip of the contact point.
     """
-    F = _cancel_abs(N * f * pade.force_pade().subs(k, _k_sphere()), omega_z)
+    F = _cancel_abs(N * f * _law(law)[0].subs(k, _k_sphere()), omega_z)
     return -F * sp.Matrix([sp.cos(alpha), sp.sin(alpha)])
 
 
 @lru_cache(maxsize=None)
-def pivot_moment() -> sp.Expr:
+def pivot_moment(law: str = "pade") -> sp.Expr:
     """The z-torque of friction on the sphere: −sign(ω_z) N f ε · 3π/(16 + 15πk) (1.6).
 
     = −3πNfε²ω_z/(16ε|ω_z| + 15πv): it opposes the spin.  The paper's (2.4) prints the
     magnitude-carrying quantity M_z = +3πNfε²ω_z/(16ε|ω_z| + 15πv) and puts the minus sign in (2.5).
     """
-    M = N * f * eps * pade.moment_pade().subs(k, _k_sphere())
+    M = N * f * eps * _law(law)[1].subs(k, _k_sphere())
     return sp.cancel(-sp.sign(omega_z) * M).subs(sp.sign(omega_z) * sp.Abs(omega_z), omega_z)
 
 
 @lru_cache(maxsize=None)
-def friction_torque() -> sp.Matrix:
+def friction_torque(law: str = "pade") -> sp.Matrix:
     """Eq. (2.4): torque of the friction about the centre: (−R e_z) × (F_x, F_y, 0) + M_pivot e_z = (R F_y, −R F_x, M_pivot)."""
-    F = friction_force()
-    return _contact_arm().cross(sp.Matrix([F[0], F[1], 0])) + sp.Matrix([0, 0, pivot_moment()])
+    F = friction_force(law)
+    return _contact_arm().cross(sp.Matrix([F[0], F[1], 0])) + sp.Matrix([0, 0, pivot_moment(law)])
 
 
 # ------------------------------------------------------------------ Newton–Euler: (2.5) ---------
 
 @lru_cache(maxsize=None)
-def newton_euler() -> dict[sp.Symbol, sp.Expr]:
+def newton_euler(law: str = "pade") -> dict[sp.Symbol, sp.Expr]:
     """Eq. (2.5): {ω̇_x, ω̇_y, ω̇_z, ẍ, ÿ} from J ω̇ = torque, m r̈ = F (keys: ω_x, ω_y, ω_z, ẋ, ẏ).
 
     J ω̇_x = R F_y,  J ω̇_y = −R F_x,  J ω̇_z = −M_z,  m ẍ = F_x,  m ÿ = F_y,
     with J = 2/5 mR² derived by :func:`inertia`; (2.1), (2.2) are substituted back so that
     the right-hand sides depend on the velocities only.
     """
-    torque, F = friction_torque(), friction_force()
+    torque, F = friction_torque(law), friction_force(law)
     Jv = inertia()
     rates = {omega_x: torque[0] / Jv, omega_y: torque[1] / Jv, omega_z: torque[2] / Jv,
              xdot: F[0] / m, ydot: F[1] / m}
@@ -160,12 +174,12 @@ def newton_euler_symbolic_J() -> dict[sp.Symbol, sp.Expr]:
 # ------------------------------------------------------------------ the change of variables: (2.6)
 
 @lru_cache(maxsize=None)
-def slip_equations() -> dict[str, sp.Expr]:
+def slip_equations(law: str = "pade") -> dict[str, sp.Expr]:
     """d/dt of (v_x, v_y), then of (v, α), from (2.1) and (2.5) (dimensional time t).
 
     v̇_x = ẍ − Rω̇_y,  v̇_y = ÿ + Rω̇_x;  v̇ = (v_x v̇_x + v_y v̇_y)/v,  α̇ = (v_x v̇_y − v_y v̇_x)/v².
     """
-    rates = newton_euler()
+    rates = newton_euler(law)
     vx_dot = rates[xdot] - R * rates[omega_y]
     vy_dot = rates[ydot] + R * rates[omega_x]
     # (2.1) is linear in the velocities: check that d/dt of it is what is used above
@@ -187,14 +201,14 @@ def _to_paper_variables(expr: sp.Expr) -> sp.Expr:
 
 
 @lru_cache(maxsize=None)
-def reduced_system() -> dict[sp.Symbol, sp.Expr]:
+def reduced_system(law: str = "pade") -> dict[sp.Symbol, sp.Expr]:
     """Eq. (2.6): d/dτ of (ω_x, ω_y, u, v, α), keyed by the state symbols :data:`STATE`.
 
     dω_x/dτ = −5v sin α/(R(8μ|u| + 3πv)),  dω_y/dτ = 5v cos α/(R(8μ|u| + 3πv)),
     du/dτ = −5μ²u/(16μ|u| + 15πv),  dv/dτ = −7v/(8μ|u| + 3πv),  dα/dτ = 0.
     """
-    rates = newton_euler()
-    slip = slip_equations()
+    rates = newton_euler(law)
+    slip = slip_equations(law)
     out = {
         omega_x: rates[omega_x].subs(slip_polar()),
         omega_y: rates[omega_y].subs(slip_polar()),

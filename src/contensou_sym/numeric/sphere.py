@@ -21,6 +21,7 @@ Public functions (stable API; issue 6 builds on ``stop_time``):
     trajectory(mu, u0, v0, tau)       (u, v) at τ; 0 after τ*
     slip_distance(mu, u0, v0, tau)    ∫_0^τ v dτ' (the slip path of the contact point)
     motion(mu, state0, tau, R=1)      ω_x, ω_y, ω_z, ẋ, ẏ, x, y at τ from any initial state
+    orbit(mu, u0, v0, q)              (u, v) where the orbit through (u0, v0) has v/u = q (no time)
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ import numpy as np
 
 from ._validate import as_float_array, broadcast, restore
 
-__all__ = ["stop_time", "trajectory", "slip_distance", "motion", "Motion", "MU_MAX"]
+__all__ = ["stop_time", "trajectory", "orbit", "slip_distance", "motion", "Motion", "MU_MAX"]
 
 #: Largest μ = ε/R accepted (physically ε ≪ R; the closed form needs μ² < 14/5).
 MU_MAX = 1.0
@@ -322,6 +323,22 @@ def _solve(mu, u0, v0, tau):
     u, v = np.where(start, u0, u), np.where(start, v0, v)
     delta = np.where(active, delta, np.where(start, 0.0, -np.inf))
     return u, v, delta, inside, orb, lz0, tstar
+
+
+def orbit(mu, u0, v0, q):
+    """(u, v) on the integral curve of (2.6) through (u0, v0) at the ratio v/u = q (0 < q ≤ v0/u0).
+
+    The exact orbit u = u_0 (q/q_0)^s ((a + bq)/(a + bq_0))^(n_b), v = q u (:func:`similarity.orbit`).
+    Requires u0 > 0 and v0 > 0 (on the axes the orbit is the axis itself).
+    """
+    mu_, u0_, v0_, q_ = _inputs(mu, u0, v0, ("q", q))
+    if ((u0_ == 0) | (v0_ == 0)).any():
+        raise ValueError("u0 and v0 must be positive for orbit (the axes are invariant lines)")
+    orb = _Orbit(mu_)
+    ln_ratio = np.log(orb.a + orb.b * q_) - np.log(orb.a + orb.b * (v0_ / u0_))
+    u = u0_ * np.exp(orb.s * (np.log(q_) - np.log(v0_ / u0_)) + orb.n_b * ln_ratio)
+    like = mu_ + u0_ + v0_ + q_
+    return restore(u, like), restore(q_ * u, like)
 
 
 def _axes(mu, u0, v0, tau):
