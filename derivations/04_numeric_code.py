@@ -50,19 +50,19 @@ for nm in NAMES:
 # ## 1 < k ≤ k_c: the closed form where nothing cancels
 #
 # Write the k > 1 branch as A(k)·θ* + B(k)·S with S = sqrt((k − 1)(k + 1)) and
-# θ* = atan2(1, S) (= asin(1/k): same derivative, same value at k = 2; atan2 is well conditioned
-# at k → 1 where asin(1/k) is not).  k_c is the first root > 1 of A or B: on (1, k_c] both terms
+# θ* = 2 atan(1/(k + S)) (= asin(1/k): same derivative, same value at k = 2; the half-angle form
+# is well conditioned at k → 1 where asin(1/k) is not, and libm's atan is 2-3× faster than atan2).  k_c is the first root > 1 of A or B: on (1, k_c] both terms
 # are ≥ 0, so the sum loses nothing.
 
 #
 # Even without cancellation, the half-dozen roundings of this piece add up to 3.5 ulp near
 # k = 2, so the piece is evaluated in double-double arithmetic (error-free transformations,
 # no FMA, hence the same numbers in the compiled and the NumPy paths); the only roundings left
-# are libm's atan2 and the final one (≤ 1.05 ulp measured).  The piece is rare (1 < k ≤ 2 or
+# are libm's atan and the final one (≤ 1.05 ulp measured).  The piece is rare (1 < k ≤ 2 or
 # k_c), so its cost hardly shows.
 
 # %%
-print("atan2(1, sqrt((k-1)(k+1))) == asin(1/k) for k > 1:", codegen.theta_star_rewrite_holds())
+print("2 atan(1/(k + sqrt((k-1)(k+1)))) == asin(1/k) for k > 1:", codegen.theta_star_rewrite_holds())
 for nm in NAMES:
     nf = codegen.near_form(nm)
     print(f"{nm}: A = {sp.latex(sp.factor(nf.A.expr()))},  B = {sp.latex(sp.factor(nf.B.expr()))},"
@@ -97,7 +97,7 @@ for nm in NAMES:
 # evaluates them.  Fit (1.4) is p/q with deg p = deg q, so above 2¹⁰⁰⁰ (where
 # |fit − 1| ≤ (8/3π)/k is far below an ulp) its limit 1 is returned instead of ∞/∞.  The scalar code (lambdify's
 # `math` printer) is compiled by numba; the NumPy printer gives the fallback from the same
-# expression trees (and the libm atan2), so both paths give the same numbers.
+# expression trees (and the libm atan), so both paths give the same numbers.
 
 # %%
 print("\n".join(codegen.build_friction_module().splitlines()[20:60]))

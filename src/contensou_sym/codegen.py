@@ -15,8 +15,9 @@ Pieces of each quantity Q ∈ {F, M, M_h} (k = h/ε):
   variable v ∈ {k², 1 − k² = (1 − k)(1 + k)} whose Horner evaluation has the smallest
   condition number on [0, 1];
 * ``1 < k ≤ k_c``: the closed form ``A(k)·θ* + B(k)·S`` with ``S = sqrt((k − 1)(k + 1))`` and
-  ``θ* = atan2(1, S)`` (= asin(1/k), but well conditioned at k → 1).  ``k_c`` is the first root
-  > 1 of A or B, so on this piece both terms are ≥ 0 and nothing cancels;
+  ``θ* = 2 atan(1/(k + S))`` (= asin(1/k), but well conditioned at k → 1), evaluated in
+  double-double.  ``k_c`` is the first root > 1 of A or B, so on this piece both terms are ≥ 0
+  and nothing cancels;
 * ``k > k_c``: the convergent series ``Q = k^p Σ c_n z^n`` in ``z = 1/k²`` (derived from the
   general terms of the series of asin and sqrt, checked coefficient by coefficient against
   ``sympy.series`` of the closed form), cut in segments of k; on each segment the order N is the
@@ -70,7 +71,7 @@ z = sp.Symbol("z", positive=True)  # 1/k²
 n = sp.Symbol("n", integer=True, nonnegative=True)
 x = sp.Symbol("x", nonnegative=True)  # k² (or 1 − k²): the Horner variable of a polynomial piece
 S = sp.Symbol("S", nonnegative=True)  # sqrt((k − 1)(k + 1))
-T = sp.Symbol("T", positive=True)  # θ* = atan2(1, S)
+T = sp.Symbol("T", positive=True)  # θ* = 2 atan(1/(k + S))
 km1 = sp.Symbol("km1", real=True)  # the variable named w below: (1 − k)(1 + k) or (k − 1)(k + 1)
 
 
@@ -195,8 +196,10 @@ def _split_out(name: str) -> tuple[sp.Expr, sp.Expr]:
 
 
 def theta_star_rewrite_holds() -> bool:
-    """atan2(1, sqrt((k−1)(k+1))) = asin(1/k) for k > 1: equal derivatives and equal at k = 2."""
-    lhs = sp.atan(1 / sp.sqrt((k - 1) * (k + 1)))  # atan2(1, S) = atan(1/S) for S > 0
+    """θ* = asin(1/k) = 2 atan(1/(k + sqrt((k−1)(k+1)))) for k > 1 (the half-angle form, whose
+    argument lies in (0.27, 1) on (1, 2] and is computed without cancellation; libm's atan is
+    also much faster than atan2): equal derivatives, and equal at k = 2."""
+    lhs = 2 * sp.atan(1 / (k + sp.sqrt((k - 1) * (k + 1))))
     rhs = contact.theta_star()
     same_slope = is_zero(sp.diff(lhs, k) - sp.diff(rhs, k))
     return same_slope and is_zero(lhs.subs(k, 2) - rhs.subs(k, 2))
@@ -410,11 +413,16 @@ def _zmax(k_lo: sp.Expr) -> Fraction:
     return 1 / lower_k2
 
 
-def series_form(name: str, N: int) -> sp.Expr:
-    """k^p c_0 (1 + z R(z)) with R in Horner form, as an expression in k and z (floats later)."""
+def series_form(name: str, N: int, coeffs: tuple[Fraction, ...] | None = None) -> sp.Expr:
+    """k^p c_0 (1 + z R(z)) with R in Horner form, as an expression in k and z (floats later);
+    R is the Taylor polynomial of N terms, or the polynomial with monomial ``coeffs``."""
     ser = large_k_series(name)
     c0 = ser.coeff(0)
-    rest = sum(ser.coeff(i) / c0 * z ** (i - 1) for i in range(1, N))
+    if coeffs is None:
+        rest = sum(ser.coeff(i) / c0 * z ** (i - 1) for i in range(1, N))
+    else:
+        rest = sum(sp.Rational(a.numerator, a.denominator) * z**i for i, a in enumerate(coeffs))
+        N = len(coeffs) + 1
     poly = 1 + z * sp.horner(rest, wrt=z) if N > 1 else sp.Integer(1)
     inv = 1 / c0
     if ser.p <= 0 and inv.is_Integer:
@@ -422,6 +430,87 @@ def series_form(name: str, N: int) -> sp.Expr:
         scale = inv * k ** (-ser.p)
         return sp.Mul(poly, sp.Pow(sp.UnevaluatedExpr(scale), -1), evaluate=False) if scale != 1 else poly
     return sp.Mul(c0 * k**ser.p, poly, evaluate=False)
+
+
+def _sum_lower_bound(name: str, zmax: Fraction, terms: int = 400) -> Fraction:
+    """A lower bound of |Σ c_n z^n| on 0 ≤ z ≤ zmax: |c_0| when every c_n has c_0's sign (the
+    sum only grows), else |c_0| − Σ_{n≥1} |c_n| zmax^n (with the tail bound beyond ``terms``)."""
+    ser = large_k_series(name)
+    c = [_frac(ser.coeff(i)) for i in range(terms)]
+    if all(ci * c[0] >= 0 for ci in c[ser.n_mono:]) and all(ci * c[0] >= 0 for ci in c):
+        # the signs beyond ``terms`` follow from the ratio: positive for n ≥ n_mono
+        if _positive_for(ser.ratio, ser.n_mono):
+            return abs(c[0])
+    low = abs(c[0]) - sum(abs(ci) * zmax**i for i, ci in enumerate(c) if i) - Fraction(tail_bound(name, terms, zmax))
+    if low <= 0:
+        raise RewriteError(f"{name}: no positive lower bound of the series at z = {zmax}")
+    return low
+
+
+def _cheb_monomials(n: int) -> list[list[Fraction]]:
+    """Monomial coefficients of T_0 .. T_n (T_{j+1} = 2t T_j − T_{j−1})."""
+    T = [[Fraction(1)], [Fraction(0), Fraction(1)]]
+    while len(T) <= n:
+        a, b = T[-1], T[-2]
+        nxt = [Fraction(0)] + [2 * c for c in a]
+        for i, c in enumerate(b):
+            nxt[i] -= c
+        T.append(nxt)
+    return T[: n + 1]
+
+
+def _binom(n: int, j: int) -> int:
+    from math import comb
+
+    return comb(n, j)
+
+
+@lru_cache(maxsize=None)
+def economized(name: str, k_lo: sp.Expr, k_hi: sp.Expr) -> tuple[tuple[Fraction, ...], Fraction, int]:
+    """R(z) = (Σ c_n z^n / c_0 − 1)/z on z ∈ [1/k_hi², 1/k_lo²] by a polynomial of low degree:
+    the Taylor series cut where its tail is ≤ 2⁻⁶⁰ of the value, rewritten exactly in Chebyshev
+    polynomials of the interval, the highest of which are dropped while the tail plus the sum
+    of the dropped |coefficients| (|T_j| ≤ 1 there) stays ≤ 2⁻⁵⁶ of a lower bound of the sum
+    (Lanczos economization).  Returns (monomial coefficients in z, error bound, Taylor order)."""
+    ser = large_k_series(name)
+    zb = _zmax(k_lo)
+    za = Fraction(0) if k_hi == sp.oo else 1 / Fraction(sp.ceiling(sp.N(k_hi**2, 40) * 10**30), 10**30)
+    c = [_frac(ser.coeff(i)) for i in range(400)]
+    lower = _sum_lower_bound(name, zb)
+    for NT in range(max(2, ser.n_mono), 400):
+        tail = Fraction(tail_bound(name, NT, zb))
+        if tail <= Fraction(1, 2**60) * lower:
+            break
+    r = [c[i + 1] / c[0] for i in range(NT - 1)]  # R(z) = Σ r_i z^i
+    m, h = (za + zb) / 2, (zb - za) / 2
+    deg = len(r) - 1
+    q = [sum(r[i] * _binom(i, j) * m ** (i - j) * h**j for i in range(j, deg + 1)) for j in range(deg + 1)]
+    Tm = _cheb_monomials(deg)
+    b = [Fraction(0)] * (deg + 1)
+    # monomials → Chebyshev: t^j = 2^(1−j) Σ_i binom(j, i) T_(j−2i), the T_0 term halved
+    for j, qj in enumerate(q):
+        for i in range(j // 2 + 1):
+            w = Fraction(_binom(j, i), 2 ** (j - 1)) if j else Fraction(1)
+            if j and 2 * i == j:
+                w /= 2
+            b[j - 2 * i] += qj * w
+    budget = (Fraction(1, 2**56) * lower - tail) / (abs(c[0]) * zb)  # on Σ|dropped b_j|
+    dropped = Fraction(0)
+    top = deg
+    while top > 0 and dropped + abs(b[top]) <= budget:
+        dropped += abs(b[top])
+        top -= 1
+    # back to monomials in t, then in z: t = (z − m)/h
+    mono_t = [Fraction(0)] * (top + 1)
+    for j in range(top + 1):
+        for i, cc in enumerate(Tm[j]):
+            mono_t[i] += b[j] * cc
+    mono_z = [Fraction(0)] * (top + 1)
+    for i, a in enumerate(mono_t):  # a ((z − m)/h)^i
+        for j in range(i + 1):
+            mono_z[j] += a * _binom(i, j) * (-m) ** (i - j) / h**i
+    err = abs(c[0]) * zb * dropped + tail
+    return tuple(mono_z), err, NT
 
 
 def series_rewrite_holds(name: str, N: int = 12) -> bool:
@@ -433,6 +522,22 @@ def series_rewrite_holds(name: str, N: int = 12) -> bool:
     exact = sp.series(e_s * s**ser.p, s, 0, 2 * N).removeO()
     trunc = sum(ser.coeff(i) * s ** (2 * i) for i in range(N))
     return sp.expand(exact - trunc) == 0
+
+
+TARGET_ULP = 3.0
+
+
+def plain_error_bound(form: PolyForm) -> float:
+    """First-order a-priori bound, in ulps at the least favourable ulp granularity, of
+    evaluating c·k^j·E(v) plainly: 1 (rounding of c) + 1 (the product) + 2κ_v (v = k² or
+    1 − k² carries ≤ 2 roundings, κ_v = max |v E'(v)/E(v)|) + Σ 2i|e_i||v|^i/|E(v)| (Horner),
+    maximised over v on a fine grid of [0, 1].  Above TARGET_ULP the piece is compensated."""
+    E = sum(c * x**i for i, c in enumerate(form.coeffs))
+    Ef, dEf = sp.lambdify(x, E, "math"), sp.lambdify(x, sp.diff(E, x), "math")
+    vs = [i / 400 for i in range(401)]
+    kappa = max(abs(v * dEf(v) / Ef(v)) for v in vs)
+    horner = max(sum(2 * i * abs(c) * v**i for i, c in enumerate(form.coeffs)) / abs(Ef(v)) for v in vs)
+    return 2 + 2 * kappa + horner
 
 
 def compensated_rewrite_holds(name: str) -> bool:
@@ -473,17 +578,20 @@ def pieces(name: str) -> tuple[Piece, ...]:
     """The pieces of ``name``: k ≤ 1, (1, k_c], then the series segments, the last up to ∞."""
     inner = inner_form(name)
     near = near_form(name)
-    out = [Piece(sp.Integer(1), _compensated_poly_code(inner),
-                 f"k <= 1: {inner.var} Horner form, condition number {inner.cond:.3g}"),
+    bound = plain_error_bound(inner)
+    compensate = bound > TARGET_ULP
+    out = [Piece(sp.Integer(1), _compensated_poly_code(inner) if compensate else _poly_code(inner),
+                 f"k <= 1: {inner.var} Horner form, condition number {inner.cond:.3g}; "
+                 f"plain error bound {bound:.2f} ulp" + (", so compensated" if compensate else "")),
            Piece(near.k_c, DoubleDouble(_poly_code(near.A) * T + _poly_code(near.B) * S),
                  f"1 < k <= k_c = {near.k_c}: A(k) theta* + B(k) S, A, B >= 0, in double-double")]
     segs = series_segments(name)
     for i, (k_lo, N) in enumerate(segs):
         hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
-        bound = tail_bound(name, N, _zmax(k_lo))
-        out.append(Piece(hi, series_form(name, N),
-                         f"k > {k_lo}: {N} terms of the series in z = 1/k^2; "
-                         f"tail <= |c_{N}| z^{N}/(1-z) <= {float(bound):.3g}"))
+        coeffs, err, NT = economized(name, k_lo, hi)
+        out.append(Piece(hi, series_form(name, N, coeffs),
+                         f"k > {k_lo}: the series in z = 1/k^2 to {NT} terms (tail bound), "
+                         f"economized to degree {len(coeffs)} in z; error <= {float(err):.3g}"))
     return tuple(out)
 
 
@@ -561,13 +669,13 @@ class _ScalarPrinter(_ExactFloats, PythonCodePrinter):
 
 
 class _ArrayPrinter(_ExactFloats, NumPyPrinter):
-    """lambdify's NumPy printer: the same expression trees on arrays.  atan2 is the libm one
-    applied elementwise (NumPy's SIMD arctan2 can differ from libm, which numba calls, by 1 ulp)."""
+    """lambdify's NumPy printer: the same expression trees on arrays.  atan is the libm one
+    applied elementwise (NumPy's SIMD arctan can differ from libm, which numba calls, by 1 ulp)."""
 
     _eft_prefix = "_np"
 
-    def _print_atan2(self, expr):  # noqa: N802
-        return f"_libm_atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
+    def _print_atan(self, expr):  # noqa: N802
+        return f"_libm_atan({self._print(expr.args[0])})"
 
 
 def _common(names: tuple[str, ...]) -> list[tuple[str, sp.Expr]]:
@@ -577,7 +685,7 @@ def _common(names: tuple[str, ...]) -> list[tuple[str, sp.Expr]]:
         ("w_in", (1 - k) * (1 + k)),
         ("w_out", (k - 1) * (k + 1)),
         ("S", sp.sqrt(sp.Symbol("w_out"))),
-        ("T", sp.atan2(1, S)),
+        ("T", 2 * sp.atan(1 / (k + S))),
         ("z", 1 / (k * k)),
         # k² = ph + pl and 1 − k² = wh + wl exactly (error-free transformations)
         ("ph", k * k),
@@ -619,20 +727,21 @@ def _compensated_poly_code(form: PolyForm) -> sp.Expr:
 
 class DoubleDouble(sp.Function):
     """Marker: evaluate the wrapped expression in double-double arithmetic (error-free
-    transformations), so that its only rounding errors are atan2's and the final one."""
+    transformations), so that its only rounding errors are libm atan's and the final one."""
 
 
 _DD_PRIMS = {sp.Add: "_dd_add", sp.Mul: "_dd_mul"}
 
 
-def _dd_lines(expr: sp.Expr, indent: str, array: bool = False, tag: str = "d") -> tuple[list[str], str]:
-    """Code evaluating ``expr`` (in k and the helpers S, T, w_out, k2) in double-double; returns
-    (lines, name of the hi part of the result)."""
+def _dd_lines(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str = "d") -> tuple[list[str], list[str]]:
+    """Code evaluating ``exprs`` (in k and the helpers S, T, w_out, k2) in double-double, sharing
+    common subexpressions (S and θ* for F and M together); returns (lines, names of the hi
+    parts of the results)."""
     lines: list[str] = []
     memo: dict = {}
     counter = [0]
     pre = "_np" if array else ""
-    atan2 = "_libm_atan2" if array else "math.atan2"
+    atan = "_libm_atan" if array else "math.atan"
     defs = dict(_common(()))
 
     def new() -> str:
@@ -653,12 +762,15 @@ def _dd_lines(expr: sp.Expr, indent: str, array: bool = False, tag: str = "d") -
             name = new()
             lines.append(f"{indent}{name}h, {name}l = {hi!r}, {lo!r}")
         elif e == T:
-            s = emit(sp.Symbol("S"))
-            name = new()
-            # θ = atan2(1, S): hi from libm, lo from dθ/dS = −1/(1 + S²) times S's low part
-            lines.append(f"{indent}{name}h = {atan2}(1.0, {s}h)")
-            lines.append(f"{indent}{name}l = -{s}l/(1.0 + {s}h*{s}h)")
-        elif isinstance(e, sp.Symbol) and e.name == "S":
+            # θ* = 2 atan(u), u = 1/(k + S) (half-angle; see theta_star_rewrite_holds): u in
+            # double-double, hi from libm atan, lo from d(2 atan u)/du = 2/(1 + u²) times u's low part
+            kk, ss = emit(k), emit(S)
+            den, u, name = new(), new(), new()
+            lines.append(f"{indent}{den}h, {den}l = {pre}_dd_add({kk}h, {kk}l, {ss}h, {ss}l)")
+            lines.append(f"{indent}{u}h, {u}l = {pre}_dd_div(1.0, 0.0, {den}h, {den}l)")
+            lines.append(f"{indent}{name}h = 2.0*{atan}({u}h)")
+            lines.append(f"{indent}{name}l = 2.0*{u}l/(1.0 + {u}h*{u}h)")
+        elif e == S:
             w = emit(sp.Symbol("w_out"))
             name = new()
             lines.append(f"{indent}{name}h, {name}l = {pre}_dd_sqrt({w}h, {w}l)")
@@ -696,22 +808,19 @@ def _dd_lines(expr: sp.Expr, indent: str, array: bool = False, tag: str = "d") -
         memo[e] = name
         return name
 
-    res = emit(expr)
-    return lines, f"{res}h"
+    return lines, [f"{emit(e)}h" for e in exprs]
 
 
 def _body(exprs: list[sp.Expr], printer, indent: str) -> list[str]:
     """Lines computing the helper variables the expressions need, then ``return``."""
     dd_lines: list[str] = []
     plain = []
-    for i, e in enumerate(exprs):
-        if isinstance(e, DoubleDouble):
-            ls, res = _dd_lines(e.args[0], indent, array=isinstance(printer, _ArrayPrinter),
-                                tag=f"d{i}_")
-            dd_lines += ls
-            plain.append(sp.Symbol(res))
-        else:
-            plain.append(e)
+    dds = [e.args[0] for e in exprs if isinstance(e, DoubleDouble)]
+    if dds:
+        dd_lines, names = _dd_lines(dds, indent, array=isinstance(printer, _ArrayPrinter))
+        names = iter(names)
+    for e in exprs:
+        plain.append(sp.Symbol(next(names)) if isinstance(e, DoubleDouble) else e)
     exprs = plain
     defs = _common(())
     needed: set[str] = set()
@@ -1037,9 +1146,10 @@ import numpy
 from ._kernels import jit
 
 
-def _libm_atan2(y, x):
-    """math.atan2 elementwise, so that the NumPy path gives the compiled path's numbers."""
-    return numpy.frompyfunc(math.atan2, 2, 1)(y, x).astype(numpy.float64)
+def _libm_atan(x):
+    """math.atan elementwise, so that the NumPy path gives the compiled path's numbers
+    (NumPy's SIMD arctan can differ from libm, which numba calls, by 1 ulp)."""
+    return numpy.frompyfunc(math.atan, 1, 1)(x).astype(numpy.float64)
 
 
 '''

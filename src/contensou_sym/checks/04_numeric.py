@@ -37,7 +37,7 @@ def rewrites_exact():
         if not codegen.series_rewrite_holds(nm, N=10):
             bad.append(f"{nm} series")
     if not codegen.theta_star_rewrite_holds():
-        bad.append("theta* = atan2(1, sqrt((k-1)(k+1)))")
+        bad.append("theta* = 2 atan(1/(k + sqrt((k-1)(k+1))))")
     kcs = ", ".join(f"{nm}: k_c = {codegen.near_form(nm).k_c}" for nm in NAMES)
     return passed(not bad, ("all rewrites exact; " + kcs) if not bad else "not equal: " + ", ".join(bad))
 

@@ -14,9 +14,10 @@ import numpy
 from ._kernels import jit
 
 
-def _libm_atan2(y, x):
-    """math.atan2 elementwise, so that the NumPy path gives the compiled path's numbers."""
-    return numpy.frompyfunc(math.atan2, 2, 1)(y, x).astype(numpy.float64)
+def _libm_atan(x):
+    """math.atan elementwise, so that the NumPy path gives the compiled path's numbers
+    (NumPy's SIMD arctan can differ from libm, which numba calls, by 1 ulp)."""
+    return numpy.frompyfunc(math.atan, 1, 1)(x).astype(numpy.float64)
 
 
 
@@ -143,43 +144,41 @@ _BOUNDS_FORCE_MOMENT = numpy.array([1.0, 1.4142135623730951, 2.0])
 def force_scalar(k):
     """F/(Nf), eq. (1.3)"""
     if k <= 1.0 or k > 2.0:
-        # force: k <= 1: w_in Horner form, condition number 1
-        # force: k > 2: 20 terms of the series in z = 1/k^2; tail <= |c_20| z^20/(1-z) <= 6.63e-18
+        # force: k <= 1: w_in Horner form, condition number 1; plain error bound 3.00 ulp
+        # force: k > 2: the series in z = 1/k^2 to 22 terms (tail bound), economized to degree 11 in z; error <= 3.59e-18
+        w_in = (1 - k)*(k + 1)
         z = (1.0/(k*k))
-        ph = (k*k)
-        pl = _tp_lo(k, k)
-        wh = 1 - ph
-        wl = -pl + _ts_lo(1, -ph)
-        a0 = 0.2945243112740431*(k*(wl + (wh + 3))) + (_tp_lo(0.2945243112740431, k*(wl + (wh + 3))) + 1.1481063742006436e-17*(k*(wl + (wh + 3))))
-        b0 = z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(-6.520223144641038e-06*z - 7.844407458958097e-06) - 9.53553945660361e-06) - 1.1726010397270128e-05) - 1.4608600272461117e-05) - 1.8470644022651988e-05) - 2.3751880017276925e-05) - 3.1145943535698785e-05) - 4.1785862134850544e-05) - 5.759955933375388e-05) - 8.20303321781015e-05) - 0.00012159790416989164) - 0.00018956801470588236) - 0.0003155048076923077) - 0.0005736451048951049) - 0.0011837121212121212) - 0.002976190476190476) - 0.010714285714285714) - 0.1) + 1
+        a0 = 0.2945243112740431*(k*(w_in + 3))
+        b0 = z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(5.209629218455087e-06 - 0.00012883598310370334*z) - 0.00010525142830764881) - 0.00011646552657638618) - 0.0001902829614707353) - 0.0003154415512235026) - 0.0005736485695578944) - 0.0011837120110356478) - 0.0029761904779812155) - 0.01071428571427439) - 0.1) + 1
         return a0 if k <= 1.0 else b0
     else:
         # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double
-        d0_1h, d0_1l = 0.1875, 0.0
-        d0_2h, d0_2l = 1.0, 0.0
-        d0_3h, d0_3l = k, 0.0
-        d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-        d0_5h, d0_5l = -1.0, 0.0
-        d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-        d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-        d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
-        d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-        d0_10h, d0_10l = 2.0, 0.0
-        d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-        d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-        d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
-        d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
-        d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
-        d0_16h = math.atan2(1.0, d0_15h)
-        d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
-        d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
-        d0_18h, d0_18l = 3.0, 0.0
-        d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-        d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-        d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
-        d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
-        d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
-        return d0_23h
+        d1h, d1l = 0.1875, 0.0
+        d2h, d2l = 1.0, 0.0
+        d3h, d3l = k, 0.0
+        d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
+        d5h, d5l = -1.0, 0.0
+        d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
+        d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
+        d8h, d8l = _dd_sqrt(d7h, d7l)
+        d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
+        d10h, d10l = 2.0, 0.0
+        d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
+        d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
+        d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
+        d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
+        d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
+        d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
+        d17h = 2.0*math.atan(d16h)
+        d17l = 2.0*d16l/(1.0 + d16h*d16h)
+        d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
+        d19h, d19l = 3.0, 0.0
+        d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
+        d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
+        d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
+        d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
+        d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
+        return d24h
 
 
 @jit
@@ -194,15 +193,12 @@ def force_loop(karr, out0):
         for i in range(blo, bhi):
             k = karr[i]
             bad += not k >= 0.0
-            # force: k <= 1: w_in Horner form, condition number 1
-            # force: k > 2: 20 terms of the series in z = 1/k^2; tail <= |c_20| z^20/(1-z) <= 6.63e-18
+            # force: k <= 1: w_in Horner form, condition number 1; plain error bound 3.00 ulp
+            # force: k > 2: the series in z = 1/k^2 to 22 terms (tail bound), economized to degree 11 in z; error <= 3.59e-18
+            w_in = (1 - k)*(k + 1)
             z = (1.0/(k*k))
-            ph = (k*k)
-            pl = _tp_lo(k, k)
-            wh = 1 - ph
-            wl = -pl + _ts_lo(1, -ph)
-            a0 = 0.2945243112740431*(k*(wl + (wh + 3))) + (_tp_lo(0.2945243112740431, k*(wl + (wh + 3))) + 1.1481063742006436e-17*(k*(wl + (wh + 3))))
-            b0 = z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(-6.520223144641038e-06*z - 7.844407458958097e-06) - 9.53553945660361e-06) - 1.1726010397270128e-05) - 1.4608600272461117e-05) - 1.8470644022651988e-05) - 2.3751880017276925e-05) - 3.1145943535698785e-05) - 4.1785862134850544e-05) - 5.759955933375388e-05) - 8.20303321781015e-05) - 0.00012159790416989164) - 0.00018956801470588236) - 0.0003155048076923077) - 0.0005736451048951049) - 0.0011837121212121212) - 0.002976190476190476) - 0.010714285714285714) - 0.1) + 1
+            a0 = 0.2945243112740431*(k*(w_in + 3))
+            b0 = z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(5.209629218455087e-06 - 0.00012883598310370334*z) - 0.00010525142830764881) - 0.00011646552657638618) - 0.0001902829614707353) - 0.0003154415512235026) - 0.0005736485695578944) - 0.0011837120110356478) - 0.0029761904779812155) - 0.01071428571427439) - 0.1) + 1
             out0[i] = a0 if k <= 1.0 else b0
         for i in range(blo, bhi):  # apart from the loop above, which then vectorizes
             k = karr[i]
@@ -213,31 +209,32 @@ def force_loop(karr, out0):
             k = karr[i]
             if True:
                 # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double
-                d0_1h, d0_1l = 0.1875, 0.0
-                d0_2h, d0_2l = 1.0, 0.0
-                d0_3h, d0_3l = k, 0.0
-                d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-                d0_5h, d0_5l = -1.0, 0.0
-                d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-                d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-                d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
-                d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-                d0_10h, d0_10l = 2.0, 0.0
-                d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-                d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-                d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
-                d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
-                d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
-                d0_16h = math.atan2(1.0, d0_15h)
-                d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
-                d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
-                d0_18h, d0_18l = 3.0, 0.0
-                d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-                d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-                d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
-                d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
-                d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
-                out0[i] = d0_23h
+                d1h, d1l = 0.1875, 0.0
+                d2h, d2l = 1.0, 0.0
+                d3h, d3l = k, 0.0
+                d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
+                d5h, d5l = -1.0, 0.0
+                d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
+                d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
+                d8h, d8l = _dd_sqrt(d7h, d7l)
+                d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
+                d10h, d10l = 2.0, 0.0
+                d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
+                d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
+                d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
+                d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
+                d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
+                d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
+                d17h = 2.0*math.atan(d16h)
+                d17l = 2.0*d16l/(1.0 + d16h*d16h)
+                d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
+                d19h, d19l = 3.0, 0.0
+                d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
+                d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
+                d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
+                d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
+                d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
+                out0[i] = d24h
     return bad
 
 
@@ -261,92 +258,91 @@ def force_array(k):
 
 
 def _piece_force_array_0(k):
-    ph = (k*k)
-    pl = _np_tp_lo(k, k)
-    wh = 1 - ph
-    wl = -pl + _np_ts_lo(1, -ph)
-    return (0.2945243112740431*(k*(wl + (wh + 3))) + (_np_tp_lo(0.2945243112740431, k*(wl + (wh + 3))) + 1.1481063742006436e-17*(k*(wl + (wh + 3)))),)
+    w_in = (1 - k)*(k + 1)
+    return (0.2945243112740431*(k*(w_in + 3)),)
 
 
 def _piece_force_array_1(k):
-    d0_1h, d0_1l = 0.1875, 0.0
-    d0_2h, d0_2l = 1.0, 0.0
-    d0_3h, d0_3l = k, 0.0
-    d0_4h, d0_4l = _np_dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-    d0_5h, d0_5l = -1.0, 0.0
-    d0_6h, d0_6l = _np_dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-    d0_7h, d0_7l = _np_dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-    d0_8h, d0_8l = _np_dd_sqrt(d0_7h, d0_7l)
-    d0_9h, d0_9l = _np_dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-    d0_10h, d0_10l = 2.0, 0.0
-    d0_11h, d0_11l = _np_dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-    d0_12h, d0_12l = _np_dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-    d0_13h, d0_13l = _np_dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
-    d0_14h, d0_14l = _np_dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
-    d0_15h, d0_15l = _np_dd_sqrt(d0_7h, d0_7l)
-    d0_16h = _libm_atan2(1.0, d0_15h)
-    d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
-    d0_17h, d0_17l = _np_dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
-    d0_18h, d0_18l = 3.0, 0.0
-    d0_19h, d0_19l = _np_dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-    d0_20h, d0_20l = _np_dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-    d0_21h, d0_21l = _np_dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
-    d0_22h, d0_22l = _np_dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
-    d0_23h, d0_23l = _np_dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
-    return (d0_23h,)
+    d1h, d1l = 0.1875, 0.0
+    d2h, d2l = 1.0, 0.0
+    d3h, d3l = k, 0.0
+    d4h, d4l = _np_dd_add(d2h, d2l, d3h, d3l)
+    d5h, d5l = -1.0, 0.0
+    d6h, d6l = _np_dd_add(d5h, d5l, d3h, d3l)
+    d7h, d7l = _np_dd_mul(d4h, d4l, d6h, d6l)
+    d8h, d8l = _np_dd_sqrt(d7h, d7l)
+    d9h, d9l = _np_dd_mul(d1h, d1l, d8h, d8l)
+    d10h, d10l = 2.0, 0.0
+    d11h, d11l = _np_dd_mul(d3h, d3l, d3h, d3l)
+    d12h, d12l = _np_dd_add(d10h, d10l, d11h, d11l)
+    d13h, d13l = _np_dd_div(d12h, d12l, d3h, d3l)
+    d14h, d14l = _np_dd_mul(d9h, d9l, d13h, d13l)
+    d15h, d15l = _np_dd_add(d3h, d3l, d8h, d8l)
+    d16h, d16l = _np_dd_div(1.0, 0.0, d15h, d15l)
+    d17h = 2.0*_libm_atan(d16h)
+    d17l = 2.0*d16l/(1.0 + d16h*d16h)
+    d18h, d18l = _np_dd_mul(d1h, d1l, d17h, d17l)
+    d19h, d19l = 3.0, 0.0
+    d20h, d20l = _np_dd_mul(d5h, d5l, d7h, d7l)
+    d21h, d21l = _np_dd_add(d19h, d19l, d20h, d20l)
+    d22h, d22l = _np_dd_mul(d3h, d3l, d21h, d21l)
+    d23h, d23l = _np_dd_mul(d18h, d18l, d22h, d22l)
+    d24h, d24l = _np_dd_add(d14h, d14l, d23h, d23l)
+    return (d24h,)
 
 
 def _piece_force_array_2(k):
     z = (1.0/(k*k))
-    return (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(-6.520223144641038e-06*z - 7.844407458958097e-06) - 9.53553945660361e-06) - 1.1726010397270128e-05) - 1.4608600272461117e-05) - 1.8470644022651988e-05) - 2.3751880017276925e-05) - 3.1145943535698785e-05) - 4.1785862134850544e-05) - 5.759955933375388e-05) - 8.20303321781015e-05) - 0.00012159790416989164) - 0.00018956801470588236) - 0.0003155048076923077) - 0.0005736451048951049) - 0.0011837121212121212) - 0.002976190476190476) - 0.010714285714285714) - 0.1) + 1,)
+    return (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(5.209629218455087e-06 - 0.00012883598310370334*z) - 0.00010525142830764881) - 0.00011646552657638618) - 0.0001902829614707353) - 0.0003154415512235026) - 0.0005736485695578944) - 0.0011837120110356478) - 0.0029761904779812155) - 0.01071428571427439) - 0.1) + 1,)
 
 
 @jit
 def moment_scalar(k):
     """M/(Nf eps) about the contact centre, eq. (1.5)"""
     if k <= 1.0 or k > 2.0:
-        # moment: k <= 1: w_in Horner form, condition number 1
-        # moment: k > 2: 21 terms of the series in z = 1/k^2; tail <= |c_21| z^21/(1-z) <= 1.22e-18
+        # moment: k <= 1: w_in Horner form, condition number 1; plain error bound 6.00 ulp, so compensated
+        # moment: k > 2: the series in z = 1/k^2 to 23 terms (tail bound), economized to degree 11 in z; error <= 2.73e-18
         z = (1.0/(k*k))
         ph = (k*k)
         pl = _tp_lo(k, k)
         wh = 1 - ph
         wl = -pl + _ts_lo(1, -ph)
         a0 = 0.07363107781851078*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + (_tp_lo(0.07363107781851078, wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + 2.870265935501609e-18*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)))
-        b0 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.370404379269791e-05*z + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
+        b0 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.0005122544818890518*z - 3.419268132600199e-05) + 0.00039684772720377135) + 0.0004135525570325249) + 0.0006514109555599501) + 0.0010204951458495962) + 0.001720949324565119) + 0.003186916803785416) + 0.0067640692713138335) + 0.01785714285709704) + 0.07142857142857148) + 1)/(5*k)
         return a0 if k <= 1.0 else b0
     elif k <= 1.4142135623730951:
         # moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
-        d0_1h, d0_1l = 0.046875, 0.0
-        d0_2h, d0_2l = 1.0, 0.0
-        d0_3h, d0_3l = k, 0.0
-        d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-        d0_5h, d0_5l = -1.0, 0.0
-        d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-        d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-        d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
-        d0_9h = math.atan2(1.0, d0_8h)
-        d0_9l = -d0_8l/(1.0 + d0_8h*d0_8h)
-        d0_10h, d0_10l = _dd_mul(d0_1h, d0_1l, d0_9h, d0_9l)
-        d0_11h, d0_11l = 3.0, 0.0
-        d0_12h, d0_12l = -2.0, 0.0
-        d0_13h, d0_13l = _dd_mul(d0_11h, d0_11l, d0_7h, d0_7l)
-        d0_14h, d0_14l = _dd_add(d0_12h, d0_12l, d0_13h, d0_13l)
-        d0_15h, d0_15l = _dd_mul(d0_7h, d0_7l, d0_14h, d0_14l)
-        d0_16h, d0_16l = _dd_add(d0_11h, d0_11l, d0_15h, d0_15l)
-        d0_17h, d0_17l = _dd_mul(d0_10h, d0_10l, d0_16h, d0_16l)
-        d0_18h, d0_18l = 0.140625, 0.0
-        d0_19h, d0_19l = _dd_sqrt(d0_7h, d0_7l)
-        d0_20h, d0_20l = _dd_mul(d0_18h, d0_18l, d0_19h, d0_19l)
-        d0_21h, d0_21l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-        d0_22h, d0_22l = _dd_add(d0_2h, d0_2l, d0_21h, d0_21l)
-        d0_23h, d0_23l = _dd_mul(d0_20h, d0_20l, d0_22h, d0_22l)
-        d0_24h, d0_24l = _dd_add(d0_17h, d0_17l, d0_23h, d0_23l)
-        return d0_24h
+        d1h, d1l = 0.046875, 0.0
+        d2h, d2l = k, 0.0
+        d3h, d3l = 1.0, 0.0
+        d4h, d4l = _dd_add(d3h, d3l, d2h, d2l)
+        d5h, d5l = -1.0, 0.0
+        d6h, d6l = _dd_add(d5h, d5l, d2h, d2l)
+        d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
+        d8h, d8l = _dd_sqrt(d7h, d7l)
+        d9h, d9l = _dd_add(d2h, d2l, d8h, d8l)
+        d10h, d10l = _dd_div(1.0, 0.0, d9h, d9l)
+        d11h = 2.0*math.atan(d10h)
+        d11l = 2.0*d10l/(1.0 + d10h*d10h)
+        d12h, d12l = _dd_mul(d1h, d1l, d11h, d11l)
+        d13h, d13l = 3.0, 0.0
+        d14h, d14l = -2.0, 0.0
+        d15h, d15l = _dd_mul(d13h, d13l, d7h, d7l)
+        d16h, d16l = _dd_add(d14h, d14l, d15h, d15l)
+        d17h, d17l = _dd_mul(d7h, d7l, d16h, d16l)
+        d18h, d18l = _dd_add(d13h, d13l, d17h, d17l)
+        d19h, d19l = _dd_mul(d12h, d12l, d18h, d18l)
+        d20h, d20l = 0.140625, 0.0
+        d21h, d21l = _dd_mul(d20h, d20l, d8h, d8l)
+        d22h, d22l = _dd_mul(d5h, d5l, d7h, d7l)
+        d23h, d23l = _dd_add(d3h, d3l, d22h, d22l)
+        d24h, d24l = _dd_mul(d21h, d21l, d23h, d23l)
+        d25h, d25l = _dd_add(d19h, d19l, d24h, d24l)
+        return d25h
     else:
-        # moment: k > sqrt(2): 39 terms of the series in z = 1/k^2; tail <= |c_39| z^39/(1-z) <= 1.85e-18
+        # moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
         z = (1.0/(k*k))
-        return (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
+        return (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5*k)
 
 
 @jit
@@ -361,15 +357,15 @@ def moment_loop(karr, out0):
         for i in range(blo, bhi):
             k = karr[i]
             bad += not k >= 0.0
-            # moment: k <= 1: w_in Horner form, condition number 1
-            # moment: k > 2: 21 terms of the series in z = 1/k^2; tail <= |c_21| z^21/(1-z) <= 1.22e-18
+            # moment: k <= 1: w_in Horner form, condition number 1; plain error bound 6.00 ulp, so compensated
+            # moment: k > 2: the series in z = 1/k^2 to 23 terms (tail bound), economized to degree 11 in z; error <= 2.73e-18
             z = (1.0/(k*k))
             ph = (k*k)
             pl = _tp_lo(k, k)
             wh = 1 - ph
             wl = -pl + _ts_lo(1, -ph)
             a0 = 0.07363107781851078*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + (_tp_lo(0.07363107781851078, wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + 2.870265935501609e-18*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)))
-            b0 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.370404379269791e-05*z + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
+            b0 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.0005122544818890518*z - 3.419268132600199e-05) + 0.00039684772720377135) + 0.0004135525570325249) + 0.0006514109555599501) + 0.0010204951458495962) + 0.001720949324565119) + 0.003186916803785416) + 0.0067640692713138335) + 0.01785714285709704) + 0.07142857142857148) + 1)/(5*k)
             out0[i] = a0 if k <= 1.0 else b0
         for i in range(blo, bhi):  # apart from the loop above, which then vectorizes
             k = karr[i]
@@ -380,36 +376,37 @@ def moment_loop(karr, out0):
             k = karr[i]
             if k <= 1.4142135623730951:
                 # moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
-                d0_1h, d0_1l = 0.046875, 0.0
-                d0_2h, d0_2l = 1.0, 0.0
-                d0_3h, d0_3l = k, 0.0
-                d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-                d0_5h, d0_5l = -1.0, 0.0
-                d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-                d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-                d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
-                d0_9h = math.atan2(1.0, d0_8h)
-                d0_9l = -d0_8l/(1.0 + d0_8h*d0_8h)
-                d0_10h, d0_10l = _dd_mul(d0_1h, d0_1l, d0_9h, d0_9l)
-                d0_11h, d0_11l = 3.0, 0.0
-                d0_12h, d0_12l = -2.0, 0.0
-                d0_13h, d0_13l = _dd_mul(d0_11h, d0_11l, d0_7h, d0_7l)
-                d0_14h, d0_14l = _dd_add(d0_12h, d0_12l, d0_13h, d0_13l)
-                d0_15h, d0_15l = _dd_mul(d0_7h, d0_7l, d0_14h, d0_14l)
-                d0_16h, d0_16l = _dd_add(d0_11h, d0_11l, d0_15h, d0_15l)
-                d0_17h, d0_17l = _dd_mul(d0_10h, d0_10l, d0_16h, d0_16l)
-                d0_18h, d0_18l = 0.140625, 0.0
-                d0_19h, d0_19l = _dd_sqrt(d0_7h, d0_7l)
-                d0_20h, d0_20l = _dd_mul(d0_18h, d0_18l, d0_19h, d0_19l)
-                d0_21h, d0_21l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-                d0_22h, d0_22l = _dd_add(d0_2h, d0_2l, d0_21h, d0_21l)
-                d0_23h, d0_23l = _dd_mul(d0_20h, d0_20l, d0_22h, d0_22l)
-                d0_24h, d0_24l = _dd_add(d0_17h, d0_17l, d0_23h, d0_23l)
-                out0[i] = d0_24h
+                d1h, d1l = 0.046875, 0.0
+                d2h, d2l = k, 0.0
+                d3h, d3l = 1.0, 0.0
+                d4h, d4l = _dd_add(d3h, d3l, d2h, d2l)
+                d5h, d5l = -1.0, 0.0
+                d6h, d6l = _dd_add(d5h, d5l, d2h, d2l)
+                d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
+                d8h, d8l = _dd_sqrt(d7h, d7l)
+                d9h, d9l = _dd_add(d2h, d2l, d8h, d8l)
+                d10h, d10l = _dd_div(1.0, 0.0, d9h, d9l)
+                d11h = 2.0*math.atan(d10h)
+                d11l = 2.0*d10l/(1.0 + d10h*d10h)
+                d12h, d12l = _dd_mul(d1h, d1l, d11h, d11l)
+                d13h, d13l = 3.0, 0.0
+                d14h, d14l = -2.0, 0.0
+                d15h, d15l = _dd_mul(d13h, d13l, d7h, d7l)
+                d16h, d16l = _dd_add(d14h, d14l, d15h, d15l)
+                d17h, d17l = _dd_mul(d7h, d7l, d16h, d16l)
+                d18h, d18l = _dd_add(d13h, d13l, d17h, d17l)
+                d19h, d19l = _dd_mul(d12h, d12l, d18h, d18l)
+                d20h, d20l = 0.140625, 0.0
+                d21h, d21l = _dd_mul(d20h, d20l, d8h, d8l)
+                d22h, d22l = _dd_mul(d5h, d5l, d7h, d7l)
+                d23h, d23l = _dd_add(d3h, d3l, d22h, d22l)
+                d24h, d24l = _dd_mul(d21h, d21l, d23h, d23l)
+                d25h, d25l = _dd_add(d19h, d19l, d24h, d24l)
+                out0[i] = d25h
             else:
-                # moment: k > sqrt(2): 39 terms of the series in z = 1/k^2; tail <= |c_39| z^39/(1-z) <= 1.85e-18
+                # moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
                 z = (1.0/(k*k))
-                out0[i] = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
+                out0[i] = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5*k)
     return bad
 
 
@@ -445,84 +442,86 @@ def _piece_moment_array_0(k):
 
 
 def _piece_moment_array_1(k):
-    d0_1h, d0_1l = 0.046875, 0.0
-    d0_2h, d0_2l = 1.0, 0.0
-    d0_3h, d0_3l = k, 0.0
-    d0_4h, d0_4l = _np_dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-    d0_5h, d0_5l = -1.0, 0.0
-    d0_6h, d0_6l = _np_dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-    d0_7h, d0_7l = _np_dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-    d0_8h, d0_8l = _np_dd_sqrt(d0_7h, d0_7l)
-    d0_9h = _libm_atan2(1.0, d0_8h)
-    d0_9l = -d0_8l/(1.0 + d0_8h*d0_8h)
-    d0_10h, d0_10l = _np_dd_mul(d0_1h, d0_1l, d0_9h, d0_9l)
-    d0_11h, d0_11l = 3.0, 0.0
-    d0_12h, d0_12l = -2.0, 0.0
-    d0_13h, d0_13l = _np_dd_mul(d0_11h, d0_11l, d0_7h, d0_7l)
-    d0_14h, d0_14l = _np_dd_add(d0_12h, d0_12l, d0_13h, d0_13l)
-    d0_15h, d0_15l = _np_dd_mul(d0_7h, d0_7l, d0_14h, d0_14l)
-    d0_16h, d0_16l = _np_dd_add(d0_11h, d0_11l, d0_15h, d0_15l)
-    d0_17h, d0_17l = _np_dd_mul(d0_10h, d0_10l, d0_16h, d0_16l)
-    d0_18h, d0_18l = 0.140625, 0.0
-    d0_19h, d0_19l = _np_dd_sqrt(d0_7h, d0_7l)
-    d0_20h, d0_20l = _np_dd_mul(d0_18h, d0_18l, d0_19h, d0_19l)
-    d0_21h, d0_21l = _np_dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-    d0_22h, d0_22l = _np_dd_add(d0_2h, d0_2l, d0_21h, d0_21l)
-    d0_23h, d0_23l = _np_dd_mul(d0_20h, d0_20l, d0_22h, d0_22l)
-    d0_24h, d0_24l = _np_dd_add(d0_17h, d0_17l, d0_23h, d0_23l)
-    return (d0_24h,)
+    d1h, d1l = 0.046875, 0.0
+    d2h, d2l = k, 0.0
+    d3h, d3l = 1.0, 0.0
+    d4h, d4l = _np_dd_add(d3h, d3l, d2h, d2l)
+    d5h, d5l = -1.0, 0.0
+    d6h, d6l = _np_dd_add(d5h, d5l, d2h, d2l)
+    d7h, d7l = _np_dd_mul(d4h, d4l, d6h, d6l)
+    d8h, d8l = _np_dd_sqrt(d7h, d7l)
+    d9h, d9l = _np_dd_add(d2h, d2l, d8h, d8l)
+    d10h, d10l = _np_dd_div(1.0, 0.0, d9h, d9l)
+    d11h = 2.0*_libm_atan(d10h)
+    d11l = 2.0*d10l/(1.0 + d10h*d10h)
+    d12h, d12l = _np_dd_mul(d1h, d1l, d11h, d11l)
+    d13h, d13l = 3.0, 0.0
+    d14h, d14l = -2.0, 0.0
+    d15h, d15l = _np_dd_mul(d13h, d13l, d7h, d7l)
+    d16h, d16l = _np_dd_add(d14h, d14l, d15h, d15l)
+    d17h, d17l = _np_dd_mul(d7h, d7l, d16h, d16l)
+    d18h, d18l = _np_dd_add(d13h, d13l, d17h, d17l)
+    d19h, d19l = _np_dd_mul(d12h, d12l, d18h, d18l)
+    d20h, d20l = 0.140625, 0.0
+    d21h, d21l = _np_dd_mul(d20h, d20l, d8h, d8l)
+    d22h, d22l = _np_dd_mul(d5h, d5l, d7h, d7l)
+    d23h, d23l = _np_dd_add(d3h, d3l, d22h, d22l)
+    d24h, d24l = _np_dd_mul(d21h, d21l, d23h, d23l)
+    d25h, d25l = _np_dd_add(d19h, d19l, d24h, d24l)
+    return (d25h,)
 
 
 def _piece_moment_array_2(k):
     z = (1.0/(k*k))
-    return ((z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k),)
+    return ((z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5*k),)
 
 
 def _piece_moment_array_3(k):
     z = (1.0/(k*k))
-    return ((z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.370404379269791e-05*z + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k),)
+    return ((z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.0005122544818890518*z - 3.419268132600199e-05) + 0.00039684772720377135) + 0.0004135525570325249) + 0.0006514109555599501) + 0.0010204951458495962) + 0.001720949324565119) + 0.003186916803785416) + 0.0067640692713138335) + 0.01785714285709704) + 0.07142857142857148) + 1)/(5*k),)
 
 
 @jit
 def moment_about_ic_scalar(k):
     """M_h/(Nf eps) about the instantaneous centre"""
     if k <= 1.0 or k > 2.983115734524284:
-        # moment_about_ic: k <= 1: k2 Horner form, condition number 1.13
-        # moment_about_ic: k > sqrt(4 + 2*sqrt(6)): 12 terms of the series in z = 1/k^2; tail <= |c_12| z^12/(1-z) <= 6.19e-18
+        # moment_about_ic: k <= 1: k2 Horner form, condition number 1.13; plain error bound 4.13 ulp, so compensated
+        # moment_about_ic: k > sqrt(4 + 2*sqrt(6)): the series in z = 1/k^2 to 13 terms (tail bound), economized to degree 8 in z; error <= 1.08e-18
         z = (1.0/(k*k))
         ph = (k*k)
         pl = _tp_lo(k, k)
         a0 = 0.07363107781851078*(pl*(8 - 2*ph) + (ph*(8 - ph) + 8)) + (_tp_lo(0.07363107781851078, pl*(8 - 2*ph) + (ph*(8 - ph) + 8)) + 2.870265935501609e-18*(pl*(8 - 2*ph) + (ph*(8 - ph) + 8)))
-        b0 = k*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(1.989802958802407e-06*z + 3.031555754408099e-06) + 4.8253136575353825e-06) + 8.106526944659443e-06) + 1.4582154977375566e-05) + 2.8682255244755244e-05) + 6.373834498834498e-05) + 0.0001691017316017316) + 0.0005952380952380953) + 0.0035714285714285713) + 0.1) + 1)
+        b0 = k*(z*(z*(z*(z*(z*(z*(z*(1.0697983397238076e-05*z + 1.40813918623109e-05) + 2.8731234136177172e-05) + 6.373572075441028e-05) + 0.00016910180752601636) + 0.0005952380941628571) + 0.0035714285714343605) + 0.09999999999999999) + 1)
         return a0 if k <= 1.0 else b0
     else:
         # moment_about_ic: 1 < k <= k_c = sqrt(4 + 2*sqrt(6)): A(k) theta* + B(k) S, A, B >= 0, in double-double
-        d0_1h, d0_1l = 0.046875, 0.0
-        d0_2h, d0_2l = 1.0, 0.0
-        d0_3h, d0_3l = k, 0.0
-        d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-        d0_5h, d0_5l = -1.0, 0.0
-        d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-        d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-        d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
-        d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-        d0_10h, d0_10l = 14.0, 0.0
-        d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-        d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-        d0_13h, d0_13l = _dd_mul(d0_9h, d0_9l, d0_12h, d0_12l)
-        d0_14h, d0_14l = _dd_sqrt(d0_7h, d0_7l)
-        d0_15h = math.atan2(1.0, d0_14h)
-        d0_15l = -d0_14l/(1.0 + d0_14h*d0_14h)
-        d0_16h, d0_16l = _dd_mul(d0_1h, d0_1l, d0_15h, d0_15l)
-        d0_17h, d0_17l = 15.0, 0.0
-        d0_18h, d0_18l = 6.0, 0.0
-        d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-        d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-        d0_21h, d0_21l = _dd_mul(d0_7h, d0_7l, d0_20h, d0_20l)
-        d0_22h, d0_22l = _dd_add(d0_17h, d0_17l, d0_21h, d0_21l)
-        d0_23h, d0_23l = _dd_mul(d0_16h, d0_16l, d0_22h, d0_22l)
-        d0_24h, d0_24l = _dd_add(d0_13h, d0_13l, d0_23h, d0_23l)
-        return d0_24h
+        d1h, d1l = 0.046875, 0.0
+        d2h, d2l = 1.0, 0.0
+        d3h, d3l = k, 0.0
+        d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
+        d5h, d5l = -1.0, 0.0
+        d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
+        d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
+        d8h, d8l = _dd_sqrt(d7h, d7l)
+        d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
+        d10h, d10l = 14.0, 0.0
+        d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
+        d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
+        d13h, d13l = _dd_mul(d9h, d9l, d12h, d12l)
+        d14h, d14l = _dd_add(d3h, d3l, d8h, d8l)
+        d15h, d15l = _dd_div(1.0, 0.0, d14h, d14l)
+        d16h = 2.0*math.atan(d15h)
+        d16l = 2.0*d15l/(1.0 + d15h*d15h)
+        d17h, d17l = _dd_mul(d1h, d1l, d16h, d16l)
+        d18h, d18l = 15.0, 0.0
+        d19h, d19l = 6.0, 0.0
+        d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
+        d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
+        d22h, d22l = _dd_mul(d7h, d7l, d21h, d21l)
+        d23h, d23l = _dd_add(d18h, d18l, d22h, d22l)
+        d24h, d24l = _dd_mul(d17h, d17l, d23h, d23l)
+        d25h, d25l = _dd_add(d13h, d13l, d24h, d24l)
+        return d25h
 
 
 @jit
@@ -537,13 +536,13 @@ def moment_about_ic_loop(karr, out0):
         for i in range(blo, bhi):
             k = karr[i]
             bad += not k >= 0.0
-            # moment_about_ic: k <= 1: k2 Horner form, condition number 1.13
-            # moment_about_ic: k > sqrt(4 + 2*sqrt(6)): 12 terms of the series in z = 1/k^2; tail <= |c_12| z^12/(1-z) <= 6.19e-18
+            # moment_about_ic: k <= 1: k2 Horner form, condition number 1.13; plain error bound 4.13 ulp, so compensated
+            # moment_about_ic: k > sqrt(4 + 2*sqrt(6)): the series in z = 1/k^2 to 13 terms (tail bound), economized to degree 8 in z; error <= 1.08e-18
             z = (1.0/(k*k))
             ph = (k*k)
             pl = _tp_lo(k, k)
             a0 = 0.07363107781851078*(pl*(8 - 2*ph) + (ph*(8 - ph) + 8)) + (_tp_lo(0.07363107781851078, pl*(8 - 2*ph) + (ph*(8 - ph) + 8)) + 2.870265935501609e-18*(pl*(8 - 2*ph) + (ph*(8 - ph) + 8)))
-            b0 = k*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(1.989802958802407e-06*z + 3.031555754408099e-06) + 4.8253136575353825e-06) + 8.106526944659443e-06) + 1.4582154977375566e-05) + 2.8682255244755244e-05) + 6.373834498834498e-05) + 0.0001691017316017316) + 0.0005952380952380953) + 0.0035714285714285713) + 0.1) + 1)
+            b0 = k*(z*(z*(z*(z*(z*(z*(z*(1.0697983397238076e-05*z + 1.40813918623109e-05) + 2.8731234136177172e-05) + 6.373572075441028e-05) + 0.00016910180752601636) + 0.0005952380941628571) + 0.0035714285714343605) + 0.09999999999999999) + 1)
             out0[i] = a0 if k <= 1.0 else b0
         for i in range(blo, bhi):  # apart from the loop above, which then vectorizes
             k = karr[i]
@@ -554,32 +553,33 @@ def moment_about_ic_loop(karr, out0):
             k = karr[i]
             if True:
                 # moment_about_ic: 1 < k <= k_c = sqrt(4 + 2*sqrt(6)): A(k) theta* + B(k) S, A, B >= 0, in double-double
-                d0_1h, d0_1l = 0.046875, 0.0
-                d0_2h, d0_2l = 1.0, 0.0
-                d0_3h, d0_3l = k, 0.0
-                d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-                d0_5h, d0_5l = -1.0, 0.0
-                d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-                d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-                d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
-                d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-                d0_10h, d0_10l = 14.0, 0.0
-                d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-                d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-                d0_13h, d0_13l = _dd_mul(d0_9h, d0_9l, d0_12h, d0_12l)
-                d0_14h, d0_14l = _dd_sqrt(d0_7h, d0_7l)
-                d0_15h = math.atan2(1.0, d0_14h)
-                d0_15l = -d0_14l/(1.0 + d0_14h*d0_14h)
-                d0_16h, d0_16l = _dd_mul(d0_1h, d0_1l, d0_15h, d0_15l)
-                d0_17h, d0_17l = 15.0, 0.0
-                d0_18h, d0_18l = 6.0, 0.0
-                d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-                d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-                d0_21h, d0_21l = _dd_mul(d0_7h, d0_7l, d0_20h, d0_20l)
-                d0_22h, d0_22l = _dd_add(d0_17h, d0_17l, d0_21h, d0_21l)
-                d0_23h, d0_23l = _dd_mul(d0_16h, d0_16l, d0_22h, d0_22l)
-                d0_24h, d0_24l = _dd_add(d0_13h, d0_13l, d0_23h, d0_23l)
-                out0[i] = d0_24h
+                d1h, d1l = 0.046875, 0.0
+                d2h, d2l = 1.0, 0.0
+                d3h, d3l = k, 0.0
+                d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
+                d5h, d5l = -1.0, 0.0
+                d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
+                d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
+                d8h, d8l = _dd_sqrt(d7h, d7l)
+                d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
+                d10h, d10l = 14.0, 0.0
+                d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
+                d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
+                d13h, d13l = _dd_mul(d9h, d9l, d12h, d12l)
+                d14h, d14l = _dd_add(d3h, d3l, d8h, d8l)
+                d15h, d15l = _dd_div(1.0, 0.0, d14h, d14l)
+                d16h = 2.0*math.atan(d15h)
+                d16l = 2.0*d15l/(1.0 + d15h*d15h)
+                d17h, d17l = _dd_mul(d1h, d1l, d16h, d16l)
+                d18h, d18l = 15.0, 0.0
+                d19h, d19l = 6.0, 0.0
+                d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
+                d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
+                d22h, d22l = _dd_mul(d7h, d7l, d21h, d21l)
+                d23h, d23l = _dd_add(d18h, d18l, d22h, d22l)
+                d24h, d24l = _dd_mul(d17h, d17l, d23h, d23l)
+                d25h, d25l = _dd_add(d13h, d13l, d24h, d24l)
+                out0[i] = d25h
     return bad
 
 
@@ -609,135 +609,127 @@ def _piece_moment_about_ic_array_0(k):
 
 
 def _piece_moment_about_ic_array_1(k):
-    d0_1h, d0_1l = 0.046875, 0.0
-    d0_2h, d0_2l = 1.0, 0.0
-    d0_3h, d0_3l = k, 0.0
-    d0_4h, d0_4l = _np_dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-    d0_5h, d0_5l = -1.0, 0.0
-    d0_6h, d0_6l = _np_dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-    d0_7h, d0_7l = _np_dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-    d0_8h, d0_8l = _np_dd_sqrt(d0_7h, d0_7l)
-    d0_9h, d0_9l = _np_dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-    d0_10h, d0_10l = 14.0, 0.0
-    d0_11h, d0_11l = _np_dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-    d0_12h, d0_12l = _np_dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-    d0_13h, d0_13l = _np_dd_mul(d0_9h, d0_9l, d0_12h, d0_12l)
-    d0_14h, d0_14l = _np_dd_sqrt(d0_7h, d0_7l)
-    d0_15h = _libm_atan2(1.0, d0_14h)
-    d0_15l = -d0_14l/(1.0 + d0_14h*d0_14h)
-    d0_16h, d0_16l = _np_dd_mul(d0_1h, d0_1l, d0_15h, d0_15l)
-    d0_17h, d0_17l = 15.0, 0.0
-    d0_18h, d0_18l = 6.0, 0.0
-    d0_19h, d0_19l = _np_dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-    d0_20h, d0_20l = _np_dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-    d0_21h, d0_21l = _np_dd_mul(d0_7h, d0_7l, d0_20h, d0_20l)
-    d0_22h, d0_22l = _np_dd_add(d0_17h, d0_17l, d0_21h, d0_21l)
-    d0_23h, d0_23l = _np_dd_mul(d0_16h, d0_16l, d0_22h, d0_22l)
-    d0_24h, d0_24l = _np_dd_add(d0_13h, d0_13l, d0_23h, d0_23l)
-    return (d0_24h,)
+    d1h, d1l = 0.046875, 0.0
+    d2h, d2l = 1.0, 0.0
+    d3h, d3l = k, 0.0
+    d4h, d4l = _np_dd_add(d2h, d2l, d3h, d3l)
+    d5h, d5l = -1.0, 0.0
+    d6h, d6l = _np_dd_add(d5h, d5l, d3h, d3l)
+    d7h, d7l = _np_dd_mul(d4h, d4l, d6h, d6l)
+    d8h, d8l = _np_dd_sqrt(d7h, d7l)
+    d9h, d9l = _np_dd_mul(d1h, d1l, d8h, d8l)
+    d10h, d10l = 14.0, 0.0
+    d11h, d11l = _np_dd_mul(d3h, d3l, d3h, d3l)
+    d12h, d12l = _np_dd_add(d10h, d10l, d11h, d11l)
+    d13h, d13l = _np_dd_mul(d9h, d9l, d12h, d12l)
+    d14h, d14l = _np_dd_add(d3h, d3l, d8h, d8l)
+    d15h, d15l = _np_dd_div(1.0, 0.0, d14h, d14l)
+    d16h = 2.0*_libm_atan(d15h)
+    d16l = 2.0*d15l/(1.0 + d15h*d15h)
+    d17h, d17l = _np_dd_mul(d1h, d1l, d16h, d16l)
+    d18h, d18l = 15.0, 0.0
+    d19h, d19l = 6.0, 0.0
+    d20h, d20l = _np_dd_mul(d5h, d5l, d7h, d7l)
+    d21h, d21l = _np_dd_add(d19h, d19l, d20h, d20l)
+    d22h, d22l = _np_dd_mul(d7h, d7l, d21h, d21l)
+    d23h, d23l = _np_dd_add(d18h, d18l, d22h, d22l)
+    d24h, d24l = _np_dd_mul(d17h, d17l, d23h, d23l)
+    d25h, d25l = _np_dd_add(d13h, d13l, d24h, d24l)
+    return (d25h,)
 
 
 def _piece_moment_about_ic_array_2(k):
     z = (1.0/(k*k))
-    return (k*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(1.989802958802407e-06*z + 3.031555754408099e-06) + 4.8253136575353825e-06) + 8.106526944659443e-06) + 1.4582154977375566e-05) + 2.8682255244755244e-05) + 6.373834498834498e-05) + 0.0001691017316017316) + 0.0005952380952380953) + 0.0035714285714285713) + 0.1) + 1),)
+    return (k*(z*(z*(z*(z*(z*(z*(z*(1.0697983397238076e-05*z + 1.40813918623109e-05) + 2.8731234136177172e-05) + 6.373572075441028e-05) + 0.00016910180752601636) + 0.0005952380941628571) + 0.0035714285714343605) + 0.09999999999999999) + 1),)
 
 
 @jit
 def friction_scalar(k):
     """(F/(Nf), M/(Nf eps)) sharing the common work"""
     if k <= 1.0 or k > 2.0:
-        # force: k <= 1: w_in Horner form, condition number 1; moment: k <= 1: w_in Horner form, condition number 1
-        # force: k > 2: 20 terms of the series in z = 1/k^2; tail <= |c_20| z^20/(1-z) <= 6.63e-18; moment: k > 2: 21 terms of the series in z = 1/k^2; tail <= |c_21| z^21/(1-z) <= 1.22e-18
+        # force: k <= 1: w_in Horner form, condition number 1; plain error bound 3.00 ulp; moment: k <= 1: w_in Horner form, condition number 1; plain error bound 6.00 ulp, so compensated
+        # force: k > 2: the series in z = 1/k^2 to 22 terms (tail bound), economized to degree 11 in z; error <= 3.59e-18; moment: k > 2: the series in z = 1/k^2 to 23 terms (tail bound), economized to degree 11 in z; error <= 2.73e-18
+        w_in = (1 - k)*(k + 1)
         z = (1.0/(k*k))
         ph = (k*k)
         pl = _tp_lo(k, k)
         wh = 1 - ph
         wl = -pl + _ts_lo(1, -ph)
-        a0 = 0.2945243112740431*(k*(wl + (wh + 3))) + (_tp_lo(0.2945243112740431, k*(wl + (wh + 3))) + 1.1481063742006436e-17*(k*(wl + (wh + 3))))
-        b0 = z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(-6.520223144641038e-06*z - 7.844407458958097e-06) - 9.53553945660361e-06) - 1.1726010397270128e-05) - 1.4608600272461117e-05) - 1.8470644022651988e-05) - 2.3751880017276925e-05) - 3.1145943535698785e-05) - 4.1785862134850544e-05) - 5.759955933375388e-05) - 8.20303321781015e-05) - 0.00012159790416989164) - 0.00018956801470588236) - 0.0003155048076923077) - 0.0005736451048951049) - 0.0011837121212121212) - 0.002976190476190476) - 0.010714285714285714) - 0.1) + 1
+        a0 = 0.2945243112740431*(k*(w_in + 3))
+        b0 = z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(5.209629218455087e-06 - 0.00012883598310370334*z) - 0.00010525142830764881) - 0.00011646552657638618) - 0.0001902829614707353) - 0.0003154415512235026) - 0.0005736485695578944) - 0.0011837120110356478) - 0.0029761904779812155) - 0.01071428571427439) - 0.1) + 1
         a1 = 0.07363107781851078*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + (_tp_lo(0.07363107781851078, wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + 2.870265935501609e-18*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)))
-        b1 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.370404379269791e-05*z + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
+        b1 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.0005122544818890518*z - 3.419268132600199e-05) + 0.00039684772720377135) + 0.0004135525570325249) + 0.0006514109555599501) + 0.0010204951458495962) + 0.001720949324565119) + 0.003186916803785416) + 0.0067640692713138335) + 0.01785714285709704) + 0.07142857142857148) + 1)/(5*k)
         return a0 if k <= 1.0 else b0, a1 if k <= 1.0 else b1
     elif k <= 1.4142135623730951:
         # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
-        d0_1h, d0_1l = 0.1875, 0.0
-        d0_2h, d0_2l = 1.0, 0.0
-        d0_3h, d0_3l = k, 0.0
-        d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-        d0_5h, d0_5l = -1.0, 0.0
-        d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-        d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-        d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
-        d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-        d0_10h, d0_10l = 2.0, 0.0
-        d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-        d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-        d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
-        d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
-        d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
-        d0_16h = math.atan2(1.0, d0_15h)
-        d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
-        d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
-        d0_18h, d0_18l = 3.0, 0.0
-        d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-        d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-        d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
-        d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
-        d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
-        d1_1h, d1_1l = 0.046875, 0.0
-        d1_2h, d1_2l = 1.0, 0.0
-        d1_3h, d1_3l = k, 0.0
-        d1_4h, d1_4l = _dd_add(d1_2h, d1_2l, d1_3h, d1_3l)
-        d1_5h, d1_5l = -1.0, 0.0
-        d1_6h, d1_6l = _dd_add(d1_5h, d1_5l, d1_3h, d1_3l)
-        d1_7h, d1_7l = _dd_mul(d1_4h, d1_4l, d1_6h, d1_6l)
-        d1_8h, d1_8l = _dd_sqrt(d1_7h, d1_7l)
-        d1_9h = math.atan2(1.0, d1_8h)
-        d1_9l = -d1_8l/(1.0 + d1_8h*d1_8h)
-        d1_10h, d1_10l = _dd_mul(d1_1h, d1_1l, d1_9h, d1_9l)
-        d1_11h, d1_11l = 3.0, 0.0
-        d1_12h, d1_12l = -2.0, 0.0
-        d1_13h, d1_13l = _dd_mul(d1_11h, d1_11l, d1_7h, d1_7l)
-        d1_14h, d1_14l = _dd_add(d1_12h, d1_12l, d1_13h, d1_13l)
-        d1_15h, d1_15l = _dd_mul(d1_7h, d1_7l, d1_14h, d1_14l)
-        d1_16h, d1_16l = _dd_add(d1_11h, d1_11l, d1_15h, d1_15l)
-        d1_17h, d1_17l = _dd_mul(d1_10h, d1_10l, d1_16h, d1_16l)
-        d1_18h, d1_18l = 0.140625, 0.0
-        d1_19h, d1_19l = _dd_sqrt(d1_7h, d1_7l)
-        d1_20h, d1_20l = _dd_mul(d1_18h, d1_18l, d1_19h, d1_19l)
-        d1_21h, d1_21l = _dd_mul(d1_5h, d1_5l, d1_7h, d1_7l)
-        d1_22h, d1_22l = _dd_add(d1_2h, d1_2l, d1_21h, d1_21l)
-        d1_23h, d1_23l = _dd_mul(d1_20h, d1_20l, d1_22h, d1_22l)
-        d1_24h, d1_24l = _dd_add(d1_17h, d1_17l, d1_23h, d1_23l)
-        return d0_23h, d1_24h
+        d1h, d1l = 0.1875, 0.0
+        d2h, d2l = 1.0, 0.0
+        d3h, d3l = k, 0.0
+        d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
+        d5h, d5l = -1.0, 0.0
+        d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
+        d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
+        d8h, d8l = _dd_sqrt(d7h, d7l)
+        d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
+        d10h, d10l = 2.0, 0.0
+        d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
+        d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
+        d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
+        d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
+        d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
+        d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
+        d17h = 2.0*math.atan(d16h)
+        d17l = 2.0*d16l/(1.0 + d16h*d16h)
+        d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
+        d19h, d19l = 3.0, 0.0
+        d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
+        d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
+        d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
+        d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
+        d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
+        d25h, d25l = 0.046875, 0.0
+        d26h, d26l = _dd_mul(d25h, d25l, d17h, d17l)
+        d27h, d27l = -2.0, 0.0
+        d28h, d28l = _dd_mul(d19h, d19l, d7h, d7l)
+        d29h, d29l = _dd_add(d27h, d27l, d28h, d28l)
+        d30h, d30l = _dd_mul(d7h, d7l, d29h, d29l)
+        d31h, d31l = _dd_add(d19h, d19l, d30h, d30l)
+        d32h, d32l = _dd_mul(d26h, d26l, d31h, d31l)
+        d33h, d33l = 0.140625, 0.0
+        d34h, d34l = _dd_mul(d33h, d33l, d8h, d8l)
+        d35h, d35l = _dd_add(d2h, d2l, d20h, d20l)
+        d36h, d36l = _dd_mul(d34h, d34l, d35h, d35l)
+        d37h, d37l = _dd_add(d32h, d32l, d36h, d36l)
+        return d24h, d37h
     else:
-        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): 39 terms of the series in z = 1/k^2; tail <= |c_39| z^39/(1-z) <= 1.85e-18
-        d0_1h, d0_1l = 0.1875, 0.0
-        d0_2h, d0_2l = 1.0, 0.0
-        d0_3h, d0_3l = k, 0.0
-        d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-        d0_5h, d0_5l = -1.0, 0.0
-        d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-        d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-        d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
-        d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-        d0_10h, d0_10l = 2.0, 0.0
-        d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-        d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-        d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
-        d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
-        d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
-        d0_16h = math.atan2(1.0, d0_15h)
-        d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
-        d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
-        d0_18h, d0_18l = 3.0, 0.0
-        d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-        d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-        d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
-        d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
-        d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
+        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
+        d1h, d1l = 0.1875, 0.0
+        d2h, d2l = 1.0, 0.0
+        d3h, d3l = k, 0.0
+        d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
+        d5h, d5l = -1.0, 0.0
+        d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
+        d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
+        d8h, d8l = _dd_sqrt(d7h, d7l)
+        d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
+        d10h, d10l = 2.0, 0.0
+        d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
+        d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
+        d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
+        d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
+        d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
+        d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
+        d17h = 2.0*math.atan(d16h)
+        d17l = 2.0*d16l/(1.0 + d16h*d16h)
+        d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
+        d19h, d19l = 3.0, 0.0
+        d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
+        d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
+        d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
+        d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
+        d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
         z = (1.0/(k*k))
-        return d0_23h, (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
+        return d24h, (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5*k)
 
 
 @jit
@@ -752,17 +744,18 @@ def friction_loop(karr, out0, out1):
         for i in range(blo, bhi):
             k = karr[i]
             bad += not k >= 0.0
-            # force: k <= 1: w_in Horner form, condition number 1; moment: k <= 1: w_in Horner form, condition number 1
-            # force: k > 2: 20 terms of the series in z = 1/k^2; tail <= |c_20| z^20/(1-z) <= 6.63e-18; moment: k > 2: 21 terms of the series in z = 1/k^2; tail <= |c_21| z^21/(1-z) <= 1.22e-18
+            # force: k <= 1: w_in Horner form, condition number 1; plain error bound 3.00 ulp; moment: k <= 1: w_in Horner form, condition number 1; plain error bound 6.00 ulp, so compensated
+            # force: k > 2: the series in z = 1/k^2 to 22 terms (tail bound), economized to degree 11 in z; error <= 3.59e-18; moment: k > 2: the series in z = 1/k^2 to 23 terms (tail bound), economized to degree 11 in z; error <= 2.73e-18
+            w_in = (1 - k)*(k + 1)
             z = (1.0/(k*k))
             ph = (k*k)
             pl = _tp_lo(k, k)
             wh = 1 - ph
             wl = -pl + _ts_lo(1, -ph)
-            a0 = 0.2945243112740431*(k*(wl + (wh + 3))) + (_tp_lo(0.2945243112740431, k*(wl + (wh + 3))) + 1.1481063742006436e-17*(k*(wl + (wh + 3))))
-            b0 = z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(-6.520223144641038e-06*z - 7.844407458958097e-06) - 9.53553945660361e-06) - 1.1726010397270128e-05) - 1.4608600272461117e-05) - 1.8470644022651988e-05) - 2.3751880017276925e-05) - 3.1145943535698785e-05) - 4.1785862134850544e-05) - 5.759955933375388e-05) - 8.20303321781015e-05) - 0.00012159790416989164) - 0.00018956801470588236) - 0.0003155048076923077) - 0.0005736451048951049) - 0.0011837121212121212) - 0.002976190476190476) - 0.010714285714285714) - 0.1) + 1
+            a0 = 0.2945243112740431*(k*(w_in + 3))
+            b0 = z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(5.209629218455087e-06 - 0.00012883598310370334*z) - 0.00010525142830764881) - 0.00011646552657638618) - 0.0001902829614707353) - 0.0003154415512235026) - 0.0005736485695578944) - 0.0011837120110356478) - 0.0029761904779812155) - 0.01071428571427439) - 0.1) + 1
             a1 = 0.07363107781851078*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + (_tp_lo(0.07363107781851078, wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + 2.870265935501609e-18*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)))
-            b1 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.370404379269791e-05*z + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
+            b1 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.0005122544818890518*z - 3.419268132600199e-05) + 0.00039684772720377135) + 0.0004135525570325249) + 0.0006514109555599501) + 0.0010204951458495962) + 0.001720949324565119) + 0.003186916803785416) + 0.0067640692713138335) + 0.01785714285709704) + 0.07142857142857148) + 1)/(5*k)
             out0[i] = a0 if k <= 1.0 else b0
             out1[i] = a1 if k <= 1.0 else b1
         for i in range(blo, bhi):  # apart from the loop above, which then vectorizes
@@ -774,86 +767,76 @@ def friction_loop(karr, out0, out1):
             k = karr[i]
             if k <= 1.4142135623730951:
                 # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
-                d0_1h, d0_1l = 0.1875, 0.0
-                d0_2h, d0_2l = 1.0, 0.0
-                d0_3h, d0_3l = k, 0.0
-                d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-                d0_5h, d0_5l = -1.0, 0.0
-                d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-                d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-                d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
-                d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-                d0_10h, d0_10l = 2.0, 0.0
-                d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-                d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-                d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
-                d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
-                d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
-                d0_16h = math.atan2(1.0, d0_15h)
-                d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
-                d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
-                d0_18h, d0_18l = 3.0, 0.0
-                d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-                d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-                d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
-                d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
-                d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
-                d1_1h, d1_1l = 0.046875, 0.0
-                d1_2h, d1_2l = 1.0, 0.0
-                d1_3h, d1_3l = k, 0.0
-                d1_4h, d1_4l = _dd_add(d1_2h, d1_2l, d1_3h, d1_3l)
-                d1_5h, d1_5l = -1.0, 0.0
-                d1_6h, d1_6l = _dd_add(d1_5h, d1_5l, d1_3h, d1_3l)
-                d1_7h, d1_7l = _dd_mul(d1_4h, d1_4l, d1_6h, d1_6l)
-                d1_8h, d1_8l = _dd_sqrt(d1_7h, d1_7l)
-                d1_9h = math.atan2(1.0, d1_8h)
-                d1_9l = -d1_8l/(1.0 + d1_8h*d1_8h)
-                d1_10h, d1_10l = _dd_mul(d1_1h, d1_1l, d1_9h, d1_9l)
-                d1_11h, d1_11l = 3.0, 0.0
-                d1_12h, d1_12l = -2.0, 0.0
-                d1_13h, d1_13l = _dd_mul(d1_11h, d1_11l, d1_7h, d1_7l)
-                d1_14h, d1_14l = _dd_add(d1_12h, d1_12l, d1_13h, d1_13l)
-                d1_15h, d1_15l = _dd_mul(d1_7h, d1_7l, d1_14h, d1_14l)
-                d1_16h, d1_16l = _dd_add(d1_11h, d1_11l, d1_15h, d1_15l)
-                d1_17h, d1_17l = _dd_mul(d1_10h, d1_10l, d1_16h, d1_16l)
-                d1_18h, d1_18l = 0.140625, 0.0
-                d1_19h, d1_19l = _dd_sqrt(d1_7h, d1_7l)
-                d1_20h, d1_20l = _dd_mul(d1_18h, d1_18l, d1_19h, d1_19l)
-                d1_21h, d1_21l = _dd_mul(d1_5h, d1_5l, d1_7h, d1_7l)
-                d1_22h, d1_22l = _dd_add(d1_2h, d1_2l, d1_21h, d1_21l)
-                d1_23h, d1_23l = _dd_mul(d1_20h, d1_20l, d1_22h, d1_22l)
-                d1_24h, d1_24l = _dd_add(d1_17h, d1_17l, d1_23h, d1_23l)
-                out0[i] = d0_23h
-                out1[i] = d1_24h
+                d1h, d1l = 0.1875, 0.0
+                d2h, d2l = 1.0, 0.0
+                d3h, d3l = k, 0.0
+                d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
+                d5h, d5l = -1.0, 0.0
+                d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
+                d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
+                d8h, d8l = _dd_sqrt(d7h, d7l)
+                d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
+                d10h, d10l = 2.0, 0.0
+                d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
+                d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
+                d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
+                d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
+                d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
+                d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
+                d17h = 2.0*math.atan(d16h)
+                d17l = 2.0*d16l/(1.0 + d16h*d16h)
+                d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
+                d19h, d19l = 3.0, 0.0
+                d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
+                d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
+                d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
+                d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
+                d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
+                d25h, d25l = 0.046875, 0.0
+                d26h, d26l = _dd_mul(d25h, d25l, d17h, d17l)
+                d27h, d27l = -2.0, 0.0
+                d28h, d28l = _dd_mul(d19h, d19l, d7h, d7l)
+                d29h, d29l = _dd_add(d27h, d27l, d28h, d28l)
+                d30h, d30l = _dd_mul(d7h, d7l, d29h, d29l)
+                d31h, d31l = _dd_add(d19h, d19l, d30h, d30l)
+                d32h, d32l = _dd_mul(d26h, d26l, d31h, d31l)
+                d33h, d33l = 0.140625, 0.0
+                d34h, d34l = _dd_mul(d33h, d33l, d8h, d8l)
+                d35h, d35l = _dd_add(d2h, d2l, d20h, d20l)
+                d36h, d36l = _dd_mul(d34h, d34l, d35h, d35l)
+                d37h, d37l = _dd_add(d32h, d32l, d36h, d36l)
+                out0[i] = d24h
+                out1[i] = d37h
             else:
-                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): 39 terms of the series in z = 1/k^2; tail <= |c_39| z^39/(1-z) <= 1.85e-18
-                d0_1h, d0_1l = 0.1875, 0.0
-                d0_2h, d0_2l = 1.0, 0.0
-                d0_3h, d0_3l = k, 0.0
-                d0_4h, d0_4l = _dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-                d0_5h, d0_5l = -1.0, 0.0
-                d0_6h, d0_6l = _dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-                d0_7h, d0_7l = _dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-                d0_8h, d0_8l = _dd_sqrt(d0_7h, d0_7l)
-                d0_9h, d0_9l = _dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-                d0_10h, d0_10l = 2.0, 0.0
-                d0_11h, d0_11l = _dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-                d0_12h, d0_12l = _dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-                d0_13h, d0_13l = _dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
-                d0_14h, d0_14l = _dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
-                d0_15h, d0_15l = _dd_sqrt(d0_7h, d0_7l)
-                d0_16h = math.atan2(1.0, d0_15h)
-                d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
-                d0_17h, d0_17l = _dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
-                d0_18h, d0_18l = 3.0, 0.0
-                d0_19h, d0_19l = _dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-                d0_20h, d0_20l = _dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-                d0_21h, d0_21l = _dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
-                d0_22h, d0_22l = _dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
-                d0_23h, d0_23l = _dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
+                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
+                d1h, d1l = 0.1875, 0.0
+                d2h, d2l = 1.0, 0.0
+                d3h, d3l = k, 0.0
+                d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
+                d5h, d5l = -1.0, 0.0
+                d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
+                d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
+                d8h, d8l = _dd_sqrt(d7h, d7l)
+                d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
+                d10h, d10l = 2.0, 0.0
+                d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
+                d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
+                d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
+                d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
+                d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
+                d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
+                d17h = 2.0*math.atan(d16h)
+                d17l = 2.0*d16l/(1.0 + d16h*d16h)
+                d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
+                d19h, d19l = 3.0, 0.0
+                d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
+                d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
+                d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
+                d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
+                d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
                 z = (1.0/(k*k))
-                out0[i] = d0_23h
-                out1[i] = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k)
+                out0[i] = d24h
+                out1[i] = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5*k)
     return bad
 
 
@@ -885,98 +868,89 @@ def friction_array(k):
 
 
 def _piece_friction_array_0(k):
+    w_in = (1 - k)*(k + 1)
     ph = (k*k)
     pl = _np_tp_lo(k, k)
     wh = 1 - ph
     wl = -pl + _np_ts_lo(1, -ph)
-    return (0.2945243112740431*(k*(wl + (wh + 3))) + (_np_tp_lo(0.2945243112740431, k*(wl + (wh + 3))) + 1.1481063742006436e-17*(k*(wl + (wh + 3)))), 0.07363107781851078*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + (_np_tp_lo(0.07363107781851078, wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + 2.870265935501609e-18*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3))),)
+    return (0.2945243112740431*(k*(w_in + 3)), 0.07363107781851078*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + (_np_tp_lo(0.07363107781851078, wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + 2.870265935501609e-18*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3))),)
 
 
 def _piece_friction_array_1(k):
-    d0_1h, d0_1l = 0.1875, 0.0
-    d0_2h, d0_2l = 1.0, 0.0
-    d0_3h, d0_3l = k, 0.0
-    d0_4h, d0_4l = _np_dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-    d0_5h, d0_5l = -1.0, 0.0
-    d0_6h, d0_6l = _np_dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-    d0_7h, d0_7l = _np_dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-    d0_8h, d0_8l = _np_dd_sqrt(d0_7h, d0_7l)
-    d0_9h, d0_9l = _np_dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-    d0_10h, d0_10l = 2.0, 0.0
-    d0_11h, d0_11l = _np_dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-    d0_12h, d0_12l = _np_dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-    d0_13h, d0_13l = _np_dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
-    d0_14h, d0_14l = _np_dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
-    d0_15h, d0_15l = _np_dd_sqrt(d0_7h, d0_7l)
-    d0_16h = _libm_atan2(1.0, d0_15h)
-    d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
-    d0_17h, d0_17l = _np_dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
-    d0_18h, d0_18l = 3.0, 0.0
-    d0_19h, d0_19l = _np_dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-    d0_20h, d0_20l = _np_dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-    d0_21h, d0_21l = _np_dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
-    d0_22h, d0_22l = _np_dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
-    d0_23h, d0_23l = _np_dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
-    d1_1h, d1_1l = 0.046875, 0.0
-    d1_2h, d1_2l = 1.0, 0.0
-    d1_3h, d1_3l = k, 0.0
-    d1_4h, d1_4l = _np_dd_add(d1_2h, d1_2l, d1_3h, d1_3l)
-    d1_5h, d1_5l = -1.0, 0.0
-    d1_6h, d1_6l = _np_dd_add(d1_5h, d1_5l, d1_3h, d1_3l)
-    d1_7h, d1_7l = _np_dd_mul(d1_4h, d1_4l, d1_6h, d1_6l)
-    d1_8h, d1_8l = _np_dd_sqrt(d1_7h, d1_7l)
-    d1_9h = _libm_atan2(1.0, d1_8h)
-    d1_9l = -d1_8l/(1.0 + d1_8h*d1_8h)
-    d1_10h, d1_10l = _np_dd_mul(d1_1h, d1_1l, d1_9h, d1_9l)
-    d1_11h, d1_11l = 3.0, 0.0
-    d1_12h, d1_12l = -2.0, 0.0
-    d1_13h, d1_13l = _np_dd_mul(d1_11h, d1_11l, d1_7h, d1_7l)
-    d1_14h, d1_14l = _np_dd_add(d1_12h, d1_12l, d1_13h, d1_13l)
-    d1_15h, d1_15l = _np_dd_mul(d1_7h, d1_7l, d1_14h, d1_14l)
-    d1_16h, d1_16l = _np_dd_add(d1_11h, d1_11l, d1_15h, d1_15l)
-    d1_17h, d1_17l = _np_dd_mul(d1_10h, d1_10l, d1_16h, d1_16l)
-    d1_18h, d1_18l = 0.140625, 0.0
-    d1_19h, d1_19l = _np_dd_sqrt(d1_7h, d1_7l)
-    d1_20h, d1_20l = _np_dd_mul(d1_18h, d1_18l, d1_19h, d1_19l)
-    d1_21h, d1_21l = _np_dd_mul(d1_5h, d1_5l, d1_7h, d1_7l)
-    d1_22h, d1_22l = _np_dd_add(d1_2h, d1_2l, d1_21h, d1_21l)
-    d1_23h, d1_23l = _np_dd_mul(d1_20h, d1_20l, d1_22h, d1_22l)
-    d1_24h, d1_24l = _np_dd_add(d1_17h, d1_17l, d1_23h, d1_23l)
-    return (d0_23h, d1_24h,)
+    d1h, d1l = 0.1875, 0.0
+    d2h, d2l = 1.0, 0.0
+    d3h, d3l = k, 0.0
+    d4h, d4l = _np_dd_add(d2h, d2l, d3h, d3l)
+    d5h, d5l = -1.0, 0.0
+    d6h, d6l = _np_dd_add(d5h, d5l, d3h, d3l)
+    d7h, d7l = _np_dd_mul(d4h, d4l, d6h, d6l)
+    d8h, d8l = _np_dd_sqrt(d7h, d7l)
+    d9h, d9l = _np_dd_mul(d1h, d1l, d8h, d8l)
+    d10h, d10l = 2.0, 0.0
+    d11h, d11l = _np_dd_mul(d3h, d3l, d3h, d3l)
+    d12h, d12l = _np_dd_add(d10h, d10l, d11h, d11l)
+    d13h, d13l = _np_dd_div(d12h, d12l, d3h, d3l)
+    d14h, d14l = _np_dd_mul(d9h, d9l, d13h, d13l)
+    d15h, d15l = _np_dd_add(d3h, d3l, d8h, d8l)
+    d16h, d16l = _np_dd_div(1.0, 0.0, d15h, d15l)
+    d17h = 2.0*_libm_atan(d16h)
+    d17l = 2.0*d16l/(1.0 + d16h*d16h)
+    d18h, d18l = _np_dd_mul(d1h, d1l, d17h, d17l)
+    d19h, d19l = 3.0, 0.0
+    d20h, d20l = _np_dd_mul(d5h, d5l, d7h, d7l)
+    d21h, d21l = _np_dd_add(d19h, d19l, d20h, d20l)
+    d22h, d22l = _np_dd_mul(d3h, d3l, d21h, d21l)
+    d23h, d23l = _np_dd_mul(d18h, d18l, d22h, d22l)
+    d24h, d24l = _np_dd_add(d14h, d14l, d23h, d23l)
+    d25h, d25l = 0.046875, 0.0
+    d26h, d26l = _np_dd_mul(d25h, d25l, d17h, d17l)
+    d27h, d27l = -2.0, 0.0
+    d28h, d28l = _np_dd_mul(d19h, d19l, d7h, d7l)
+    d29h, d29l = _np_dd_add(d27h, d27l, d28h, d28l)
+    d30h, d30l = _np_dd_mul(d7h, d7l, d29h, d29l)
+    d31h, d31l = _np_dd_add(d19h, d19l, d30h, d30l)
+    d32h, d32l = _np_dd_mul(d26h, d26l, d31h, d31l)
+    d33h, d33l = 0.140625, 0.0
+    d34h, d34l = _np_dd_mul(d33h, d33l, d8h, d8l)
+    d35h, d35l = _np_dd_add(d2h, d2l, d20h, d20l)
+    d36h, d36l = _np_dd_mul(d34h, d34l, d35h, d35l)
+    d37h, d37l = _np_dd_add(d32h, d32l, d36h, d36l)
+    return (d24h, d37h,)
 
 
 def _piece_friction_array_2(k):
-    d0_1h, d0_1l = 0.1875, 0.0
-    d0_2h, d0_2l = 1.0, 0.0
-    d0_3h, d0_3l = k, 0.0
-    d0_4h, d0_4l = _np_dd_add(d0_2h, d0_2l, d0_3h, d0_3l)
-    d0_5h, d0_5l = -1.0, 0.0
-    d0_6h, d0_6l = _np_dd_add(d0_5h, d0_5l, d0_3h, d0_3l)
-    d0_7h, d0_7l = _np_dd_mul(d0_4h, d0_4l, d0_6h, d0_6l)
-    d0_8h, d0_8l = _np_dd_sqrt(d0_7h, d0_7l)
-    d0_9h, d0_9l = _np_dd_mul(d0_1h, d0_1l, d0_8h, d0_8l)
-    d0_10h, d0_10l = 2.0, 0.0
-    d0_11h, d0_11l = _np_dd_mul(d0_3h, d0_3l, d0_3h, d0_3l)
-    d0_12h, d0_12l = _np_dd_add(d0_10h, d0_10l, d0_11h, d0_11l)
-    d0_13h, d0_13l = _np_dd_div(d0_12h, d0_12l, d0_3h, d0_3l)
-    d0_14h, d0_14l = _np_dd_mul(d0_9h, d0_9l, d0_13h, d0_13l)
-    d0_15h, d0_15l = _np_dd_sqrt(d0_7h, d0_7l)
-    d0_16h = _libm_atan2(1.0, d0_15h)
-    d0_16l = -d0_15l/(1.0 + d0_15h*d0_15h)
-    d0_17h, d0_17l = _np_dd_mul(d0_1h, d0_1l, d0_16h, d0_16l)
-    d0_18h, d0_18l = 3.0, 0.0
-    d0_19h, d0_19l = _np_dd_mul(d0_5h, d0_5l, d0_7h, d0_7l)
-    d0_20h, d0_20l = _np_dd_add(d0_18h, d0_18l, d0_19h, d0_19l)
-    d0_21h, d0_21l = _np_dd_mul(d0_3h, d0_3l, d0_20h, d0_20l)
-    d0_22h, d0_22l = _np_dd_mul(d0_17h, d0_17l, d0_21h, d0_21l)
-    d0_23h, d0_23l = _np_dd_add(d0_14h, d0_14l, d0_22h, d0_22l)
+    d1h, d1l = 0.1875, 0.0
+    d2h, d2l = 1.0, 0.0
+    d3h, d3l = k, 0.0
+    d4h, d4l = _np_dd_add(d2h, d2l, d3h, d3l)
+    d5h, d5l = -1.0, 0.0
+    d6h, d6l = _np_dd_add(d5h, d5l, d3h, d3l)
+    d7h, d7l = _np_dd_mul(d4h, d4l, d6h, d6l)
+    d8h, d8l = _np_dd_sqrt(d7h, d7l)
+    d9h, d9l = _np_dd_mul(d1h, d1l, d8h, d8l)
+    d10h, d10l = 2.0, 0.0
+    d11h, d11l = _np_dd_mul(d3h, d3l, d3h, d3l)
+    d12h, d12l = _np_dd_add(d10h, d10l, d11h, d11l)
+    d13h, d13l = _np_dd_div(d12h, d12l, d3h, d3l)
+    d14h, d14l = _np_dd_mul(d9h, d9l, d13h, d13l)
+    d15h, d15l = _np_dd_add(d3h, d3l, d8h, d8l)
+    d16h, d16l = _np_dd_div(1.0, 0.0, d15h, d15l)
+    d17h = 2.0*_libm_atan(d16h)
+    d17l = 2.0*d16l/(1.0 + d16h*d16h)
+    d18h, d18l = _np_dd_mul(d1h, d1l, d17h, d17l)
+    d19h, d19l = 3.0, 0.0
+    d20h, d20l = _np_dd_mul(d5h, d5l, d7h, d7l)
+    d21h, d21l = _np_dd_add(d19h, d19l, d20h, d20l)
+    d22h, d22l = _np_dd_mul(d3h, d3l, d21h, d21l)
+    d23h, d23l = _np_dd_mul(d18h, d18l, d22h, d22l)
+    d24h, d24l = _np_dd_add(d14h, d14l, d23h, d23l)
     z = (1.0/(k*k))
-    return (d0_23h, (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.7771103051158915e-06*z + 3.0392695179188314e-06) + 3.3341282795559185e-06) + 3.666813565137475e-06) + 4.043430207303454e-06) + 4.471282590566795e-06) + 4.959155081513847e-06) + 5.517669145871793e-06) + 6.159741368436289e-06) + 6.9011753337838336e-06) + 7.761432646859381e-06) + 8.764645924519552e-06) + 9.940961878077355e-06) + 1.1328339487359201e-05) + 1.297498275311862e-05) + 1.4942669137136156e-05) + 1.7311358911467367e-05) + 2.0185662419212355e-05) + 2.370404379269791e-05) + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k),)
+    return (d24h, (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5*k),)
 
 
 def _piece_friction_array_3(k):
     z = (1.0/(k*k))
-    return (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(-6.520223144641038e-06*z - 7.844407458958097e-06) - 9.53553945660361e-06) - 1.1726010397270128e-05) - 1.4608600272461117e-05) - 1.8470644022651988e-05) - 2.3751880017276925e-05) - 3.1145943535698785e-05) - 4.1785862134850544e-05) - 5.759955933375388e-05) - 8.20303321781015e-05) - 0.00012159790416989164) - 0.00018956801470588236) - 0.0003155048076923077) - 0.0005736451048951049) - 0.0011837121212121212) - 0.002976190476190476) - 0.010714285714285714) - 0.1) + 1, (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(2.370404379269791e-05*z + 2.805212283159516e-05) + 3.348222695896749e-05) + 4.0342666931784505e-05) + 4.912247598856405e-05) + 6.052134398591034e-05) + 7.556172554721267e-05) + 9.577370974708438e-05) + 0.00012350977608984002) + 0.00016250057496886323) + 0.00021887832546826474) + 0.0003031555754408099) + 0.0004342782291781844) + 0.0006485221555727554) + 0.0010207508484162897) + 0.0017209353146853147) + 0.0031869172494172495) + 0.006764069264069264) + 0.017857142857142856) + 0.07142857142857142) + 1)/(5*k),)
+    return (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(5.209629218455087e-06 - 0.00012883598310370334*z) - 0.00010525142830764881) - 0.00011646552657638618) - 0.0001902829614707353) - 0.0003154415512235026) - 0.0005736485695578944) - 0.0011837120110356478) - 0.0029761904779812155) - 0.01071428571427439) - 0.1) + 1, (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.0005122544818890518*z - 3.419268132600199e-05) + 0.00039684772720377135) + 0.0004135525570325249) + 0.0006514109555599501) + 0.0010204951458495962) + 0.001720949324565119) + 0.003186916803785416) + 0.0067640692713138335) + 0.01785714285709704) + 0.07142857142857148) + 1)/(5*k),)
 
 
 @jit
