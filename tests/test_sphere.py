@@ -52,7 +52,7 @@ def test_quadratures_reproduce_the_equations_of_motion():
 
 
 def test_section2_errata_records():
-    recs = {e.equation: e for e in paper.errata() if e.equation.startswith(("(2.", "tau", "first", "quadrature", "integral", "canonical"))}
+    recs = {e.equation: e for e in paper.section2_errata()}
     for eq in ("(2.1)", "(2.3)", "(2.4) M_x, M_y", "(2.4) M_z", "(2.5)", "tau", "(2.6)", "first integrals",
                "quadrature omega_y", "quadrature x", "quadrature y", "integral curves dv/du", "(2.7)", "(2.8)"):
         assert recs[eq].status == "confirmed", (eq, recs[eq])

@@ -381,6 +381,11 @@ def _section2() -> list[Erratum]:
     return out
 
 
+def section2_errata() -> list[Erratum]:
+    """The errata of section 2 only (without deriving section 1's), cached with the rest."""
+    return [e for e in _section2()]
+
+
 # =================================================================== small-μ asymptotics (issue 6) ===
 # The paper's last paragraph: "The analytical solution can be simplified considerably using the
 # smallness of the dimensionless parameter μ = ε/R by finding a solution in the form of appropriate

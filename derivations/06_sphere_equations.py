@@ -1,0 +1,57 @@
+# %% [markdown]
+# # 6. The rolling sphere: Newton–Euler → (2.1)–(2.6) (section 2)
+#
+# A homogeneous ball of radius R and mass m on the plane z = 0:
+#
+#     J ω̇ = (−R e_z) × F + M_z e_z,     m r̈ = F,     J = 2/5 m R²,
+#
+# with the friction force F of (1.4), opposite to the slip of the contact point, and the pivoting
+# moment of (1.6), opposite to the spin.  Every equation below is derived by
+# :mod:`contensou_sym.sphere` and compared with the printed one by :mod:`contensou_sym.paper`.
+
+# %%
+import sympy as sp
+
+from contensou_sym import paper, sphere
+from contensou_sym.symbols import alpha, omega_x, omega_y, omega_z, u, v, xdot, ydot
+
+print("J = \\int (x^2+y^2)\\,dm =", sp.latex(sphere.inertia()))
+print("(2.1)  (v_x, v_y) =", sp.latex(sphere.contact_velocity().T))
+print("(2.3)  (F_x, F_y) =", sp.latex(sphere.friction_force().T))
+print("(2.4)  torque about the centre =", sp.latex(sphere.friction_torque().T))
+
+# %% [markdown]
+# Newton–Euler (2.5), solved for the accelerations; the right-hand sides depend on the velocities
+# only, not on the position or orientation.
+
+# %%
+for key, rhs in sphere.newton_euler().items():
+    print(f"\\dot{{{sp.latex(key)}}} =", sp.latex(rhs))
+
+# %% [markdown]
+# The change to (ω_x, ω_y, u, v, α) with u = Rω_z, μ = ε/R and τ = (3πNf/(2m)) t gives (2.6).
+# The slip velocity obeys v̇_x = ẍ − Rω̇_y = (7/2) F_x/m (and likewise v̇_y), so it stays
+# parallel to itself: dα/dτ = 0.
+
+# %%
+for key, rhs in sphere.reduced_system().items():
+    print(f"\\frac{{d{sp.latex(key)}}}{{d\\tau}} =", sp.latex(rhs))
+
+# %% [markdown]
+# First integrals and quadratures (α = 0): ω_x and 7Rω_y + 5v are constant, so with the
+# constant C = 7Rω_y + 5v, ω_y = (C − 5v)/(7R), ẋ = (C + 2v)/7, ẏ = −Rω_x.  Both printed
+# quadratures for x and y are right (the slip is along x when α = 0).
+
+# %%
+for name, (integral, d) in sphere.first_integrals().items():
+    print(f"d/dτ [{sp.latex(integral)}] =", sp.latex(d))
+for name, expr in sphere.quadratures().items():
+    print(f"{name} =", sp.latex(expr))
+print("residuals against (2.5):", sphere.quadrature_rates_check())
+
+# %% [markdown]
+# The printed formulas of section 2, compared.
+
+# %%
+for e in paper.section2_errata():
+    print(f"{e.equation:<32s} {e.status:<13s} {e.note}")
