@@ -86,3 +86,23 @@ def test_tail_bound_holds(name):
         tail = sum(abs(Fraction(str(ser.coeff(i)))) * z**i for i in range(N, N + 200))
         assert tail <= codegen.tail_bound(name, N, z)
         assert codegen.tail_bound(name, N, z) < Fraction(1, 2**55)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_economized_series_within_its_bound(name):
+    """On each series piece the economized polynomial differs from the Taylor polynomial it
+    came from by no more than the stated bound (exact rational arithmetic on a grid)."""
+    ser = codegen.large_k_series(name)
+    segs = codegen.series_segments(name)
+    for i, (k_lo, _) in enumerate(segs):
+        k_hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
+        coeffs, err, NT = codegen.economized(name, k_lo, k_hi)
+        c = [Fraction(str(ser.coeff(j))) for j in range(NT)]
+        zb = codegen._zmax(k_lo)
+        za = Fraction(0) if k_hi == sp.oo else 1 / Fraction(str(sp.Rational(sp.ceiling(sp.N(k_hi**2, 40) * 10**30), 10**30)))
+        for m in range(41):
+            zz = za + (zb - za) * Fraction(m, 40)
+            taylor = sum(c[j] * zz**j for j in range(NT))
+            econ = c[0] * (1 + zz * sum(a * zz**j for j, a in enumerate(coeffs)))
+            assert abs(taylor - econ) <= err
+        assert err < Fraction(1, 2**56)

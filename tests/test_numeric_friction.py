@@ -43,7 +43,7 @@ def test_friction_is_force_and_moment(points):
 
 @pytest.mark.parametrize("name", ["force", "moment", "moment_about_ic", "friction", "force_pade", "moment_pade"])
 def test_numpy_path_gives_the_same_numbers(name, points):
-    """The NumPy twins (same expression trees) agree with the loop kernels to ≤ 1 ulp
+    """The NumPy twins (same expression trees) give the loop kernels' numbers bit for bit
     (the NumPy path calls libm atan elementwise, as the compiled one does)."""
     nout = 2 if name == "friction" else 1
     outs = [np.empty_like(points) for _ in range(nout)]
