@@ -212,12 +212,70 @@ def law_table(mus, k0s, out_dir: str) -> None:
         fh.write("\n".join(md) + "\n")
 
 
+def _kappa(mu, u0, v0, tau, which, h=1e-6):
+    """Σ |d ln value/d ln input| over (μ, u0, v0, τ), central differences of the numeric solution."""
+    k = 0.0
+    for i in range(4):
+        a, b = [mu, u0, v0, tau], [mu, u0, v0, tau]
+        a[i] *= 1 + h
+        b[i] *= 1 - h
+        if i == 0 and a[0] > 1:
+            a[0], b[0] = mu, mu * (1 - 2 * h)
+        fa, fb = ns.trajectory(*a)[which], ns.trajectory(*b)[which]
+        if fa > 0 and fb > 0:
+            k += abs(np.log(fa / fb) / ((a[i] - b[i]) / [mu, u0, v0, tau][i]))
+    return k
+
+
+def accuracy(n_stop: int, n_orbits: int, out_dir: str) -> None:
+    """τ* and (u, v)(τ) against the Taylor-series reference at 30 digits; κ for each trajectory value."""
+    rng = np.random.default_rng(11)
+    lines = ["# numeric.sphere against reference (Taylor integration of (2.6), 30 digits)", "",
+             "μ ∈ [1e-4, 1] and u0, v0 ∈ [1e-3, 1e3] log-uniform, plus the axes.", "",
+             "| quantity | points | max rel. error | max error/(4κε) | max κ |", "|---|---|---|---|---|"]
+    errs = []
+    for _ in range(n_stop):
+        mu, u0, v0 = 10 ** rng.uniform(-4, 0), 10 ** rng.uniform(-3, 3), 10 ** rng.uniform(-3, 3)
+        ref = reference.stop_time(mu, u0, v0, dps=30)
+        errs.append(float(abs(ns.stop_time(mu, u0, v0) - ref) / ref))
+    lines.append(f"| τ* | {n_stop} | {max(errs):.2e} | | ~2 (homogeneous of degree 1) |")
+    rows = {0: [], 1: []}
+    for _ in range(n_orbits):
+        mu, u0, v0 = 10 ** rng.uniform(-4, 0), 10 ** rng.uniform(-3, 3), 10 ** rng.uniform(-3, 3)
+        T = ns.stop_time(mu, u0, v0)
+        for frac in (1e-4, 0.1, 0.5, 0.9, 0.99, 0.999):
+            t = float(T * frac)
+            num = ns.trajectory(mu, u0, v0, t)
+            ref = reference.trajectory(mu, u0, v0, t, dps=30)
+            for w in (0, 1):
+                if ref[w] < 1e-300:
+                    continue
+                e = float(abs(num[w] - ref[w]) / ref[w])
+                kap = _kappa(mu, u0, v0, t, w)
+                rows[w].append((e, e / max(4 * kap * 2.2e-16, 1e-13), kap))
+    for w, name in ((0, "u(τ)"), (1, "v(τ)")):
+        r = np.array(rows[w])
+        lines.append(f"| {name} | {len(r)} | {r[:, 0].max():.2e} | {r[:, 1].max():.2f} (bound max(1e-13, 4κε)) | "
+                     f"{r[:, 2].max():.3g} |")
+        well = r[r[:, 2] < 113]
+        if len(well):
+            lines.append(f"| {name}, κ < 113 | {len(well)} | {well[:, 0].max():.2e} | | |")
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, "sphere_accuracy.md"), "w", encoding="utf-8") as fh:
+        fh.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--quick", action="store_true")
     p.add_argument("--out", default="benchmarks/out")
     p.add_argument("--skip-law-table", action="store_true")
+    p.add_argument("--accuracy-only", action="store_true", help="only the accuracy sweep against the reference")
     a = p.parse_args(argv)
+    if a.accuracy_only:
+        accuracy(40 if a.quick else 200, 8 if a.quick else 30, a.out)
+        return 0
     mus = (0.3, 0.1, 0.01, 0.001)
     rtols = (1e-6, 1e-9, 1e-12) if a.quick else (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)
     per_tau, ratio = exact_timing()

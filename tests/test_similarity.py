@@ -85,6 +85,8 @@ def test_axis_limits():
     assert is_zero(al["T(0)"] - 16 / (5 * mu))
     assert is_zero(al["slope_inf"] - 3 * sp.pi / 7)
     assert al["u_rate_on_slip_axis"] == 0
+    assert is_zero(al["slope_at_v0=0"] - 15 * sp.pi / 14)
+    assert is_zero(al["slope_at_u0=0"] - 8 / mu)
 
 
 def test_general_law_reduces_to_pade():
@@ -102,5 +104,5 @@ def test_law_quadrature_reproduces_closed_form_for_pade():
     # the quadrature route of the exact-law computation, run on the Padé law, against the ₂F₁ closed form
     from contensou_sym.numeric import sphere as ns
 
-    got = similarity.law_stop_time(0.2, 1.0, 0.5, "pade", dps=15)
-    assert abs(got - ns.stop_time(0.2, 1.0, 0.5)) <= 1e-13 * got
+    got = similarity.law_stop_time(0.2, 1.0, 0.1, "pade", dps=15)
+    assert abs(got - ns.stop_time(0.2, 1.0, 0.1)) <= 1e-13 * got

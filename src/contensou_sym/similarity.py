@@ -265,6 +265,8 @@ def axis_limits() -> dict[str, sp.Expr]:
     * ``"pure_pivot"``: v ≡ 0, du/dτ = −5μ/16: τ* = 16u_0/(5μ);
     * ``"T(0)"``: lim T(q) as q → 0 (equals 16/(5μ): τ* is analytic in v_0 at v_0 = 0);
     * ``"slope_inf"``: lim T(q)/q as q → ∞ (equals 3π/7: τ* → 3πv_0/7 as u_0 → 0);
+    * ``"slope_at_v0=0"``: ∂τ*/∂v_0 at v_0 = 0, T'(0) (= 15π/14, independent of μ);
+    * ``"slope_at_u0=0"``: ∂τ*/∂u_0 at u_0 = 0, T0 − K (= 8/μ; ₂F₁ → 0 as q → ∞), approached like u_0^e;
     * ``"u0_exponent"``: the first non-analytic power of u_0 in τ* near u_0 = 0, 1 + e.
     """
     du, dv = planar_rates()
@@ -277,6 +279,9 @@ def axis_limits() -> dict[str, sp.Expr]:
         "u_rate_on_slip_axis": sp.limit(du, up, 0),
         "T(0)": sp.simplify(c["T0"] + c["K"] * (sp.hyperexpand(c["F"].subs(q, 0)) - 1)),
         "slope_inf": sp.simplify(c["T1"]),
+        "slope_at_v0=0": sp.simplify(sp.hyperexpand(sp.diff(c["T0"] + c["T1"] * q + c["K"] * (c["F"] - 1), q)
+                                                    .subs(q, 0))),
+        "slope_at_u0=0": sp.simplify(c["T0"] - c["K"]),
         "u0_exponent": 1 + o["e"],
     }
 
