@@ -116,6 +116,36 @@ def trajectory_errors(mus, q0: float, npts: int):
     return res
 
 
+def speed(n_points: int, rounds: int) -> list[str]:
+    """ns per value of each order and of the exact float64 τ* (issue 5), as ratios to np.arcsin."""
+    import contensou_sym.numeric as cn
+
+    rng = np.random.default_rng(0)
+    m = 10 ** rng.uniform(-5, -0.6, n_points)
+    u = 10 ** rng.uniform(-2, 2, n_points)
+    v = m * u * 10 ** rng.uniform(-3, 6, n_points)
+    x = rng.uniform(-1, 1, n_points)
+
+    def best(f) -> float:
+        f()
+        ts = []
+        for _ in range(rounds):
+            t = time.perf_counter()
+            f()
+            ts.append(time.perf_counter() - t)
+        return min(ts) / n_points * 1e9
+
+    base = best(lambda: np.arcsin(x))
+    rows = [("np.arcsin (baseline)", base)]
+    for n in ORDERS:
+        rows.append((f"stop_time_asymptotic order {n}", best(lambda n=n: N.stop_time_asymptotic(m, u, v, n))))
+    rows.append(("numeric.stop_time (exact, issue 5)", best(lambda: cn.stop_time(m, u, v))))
+    out = [f"{n_points} random points (μ ∈ [1e-5, 0.25], k_0 ∈ [1e-3, 1e6]), best of {rounds}", "",
+           "| method | ns/value | ratio to np.arcsin |", "|---|---|---|"]
+    out += [f"| {name} | {ns:.1f} | {ns / base:.1f} |" for name, ns in rows]
+    return out
+
+
 def chart(mus, table, path: Path) -> None:
     import matplotlib
 
@@ -199,6 +229,7 @@ def main(argv=None) -> int:
         for qn, label in (("u", "max |u_c − u|/u0 at the exact τ"), ("v", "max |v_c − v|/v0"),
                           ("tau*", "|τ*_c − τ*|/τ*")):
             lines.append(f"| {n} | {label} | " + " | ".join(f"{e:.2e}" for e in traj[n][qn]) + " |")
+    lines += ["", "## Speed (float64)", ""] + speed(20000 if args.quick else 200000, 3 if args.quick else 7)
     (out / "asymptotics.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
     chart(mus, table, out / "asymptotics_error.png")
     print("\n".join(lines))

@@ -170,3 +170,20 @@ def test_composite_shape():
     assert u_ax[0] == 0 and v_ax[0] == pytest.approx(1 - 7 * 0.5 / (3 * math.pi), rel=1e-15)
     u_ax, v_ax = N.trajectory_asymptotic(m_, 1.0, 0.0, [2.0], order=0)
     assert v_ax[0] == 0 and u_ax[0] == pytest.approx(1 - 5 * m_ * 2.0 / 16, rel=1e-15)
+
+
+def test_issue5_float64_exact_solution_agrees_with_the_references(exact_mp):
+    # numeric.stop_time (issue 5, float64 quadrature of the exact solution) against the ₂F₁ value
+    # and the independent quadrature of the raw rates: all three agree, and the order-2 asymptotic
+    # value is within its bound of it
+    import contensou_sym.numeric as cn
+
+    for m_, v0 in ((0.2, 0.05), (0.01, 0.003), (1e-4, 1.0), (0.05, 30.0)):
+        f = float(cn.stop_time(m_, 1.0, v0))
+        with mp.workdps(30):
+            ref = exact_mp(mp.mpf(m_), mp.mpf(1), mp.mpf(v0))
+        assert abs(f - ref) / ref < 1e-14, (m_, v0)
+        assert abs(float(N.stop_time_asymptotic(m_, 1.0, v0, 2)) - f) / f <= float(N.stop_time_error_bound(m_, 2)) + 1e-15
+    with mp.workdps(25):
+        q = A.reference_stop_time(0.05, 1, 30.0, dps=20)
+    assert abs(float(cn.stop_time(0.05, 1.0, 30.0)) - q) / q < 1e-14

@@ -41,7 +41,6 @@ Public API:
     orbit_functions(F, M)     γ(k), δ(k) for any law (F, M)
     slip_stage(), inner_layer(), pivot_stage(), matching()   the three regions in time
     composite(order)          uniformly valid (u(v), τ(v)) with v = e^p as parameter
-    composite_residuals(order)  residuals of (2.6) along the composite, with their orders
     stop_time_identity(F, M)  the exact quadrature above (pieces)
     stop_time_matched(F, M, terms)     coefficients of τ*/u_0 from the matched expansion
     stop_time_from_exact(terms)        the same from the hypergeometric closed form
@@ -73,7 +72,6 @@ __all__ = [
     "pivot_stage",
     "matching",
     "composite",
-    "composite_residuals",
     "stop_time_identity",
     "stop_time_matched",
     "stop_time_from_exact",
@@ -229,8 +227,8 @@ def matching() -> dict[str, sp.Expr]:
 
     * T → −∞ (K → ∞): 3πK + 8 ln K + 7T/u_0 = C gives v = μu_0K ≈ (7/(3π))(τ_1 − τ) − (8μu_0/(3π)) ln K:
       the slip stage v_a + μ v_b with ln K = ln(v/(μu_0)), iff C = 3πk_0 + 8 ln k_0 (the layer's
-      initial point is k_0 = v_0/(μu_0)) — returned as the residual of v_a + μv_b against the layer,
-      expanded in μ at fixed τ < τ_1: it is O(μ² ln μ) … of the next order;
+      initial point is k_0 = v_0/(μu_0)) — returned as the residual τ_layer(v) − (τ_a + μτ_b)(v) of the
+      inverted slip stage against the layer: it is identically 0 (the layer contains the two-term slip stage);
     * T → +∞ (K → 0): ln K = (C − 7T/u_0)/8 − 3πK/8 → the pivot stage's exponential decay of v
       with rate 7/(8μu_0) = (14/(5μ²)) · (5μ/16)/u_0: the pivot stage's v ∝ u^(14/(5μ²)) at u = u_0.
     """
@@ -250,7 +248,7 @@ def matching() -> dict[str, sp.Expr]:
     decay = sp.simplify(-sp.diff(sp.solve(sp.Eq(la["first_integral"], Cst), T_layer)[0], K) ** -1)
     rate_pivot = sp.simplify(pv["v exponent in u"] * (-pv["du/dsigma"]) * mu / u_0)
     return {"layer constant": Cst, "slip residual": slip_residual,
-            "layer decay rate of ln K": sp.limit(decay / K, K, 0) * 8 / 8,
+            "layer decay rate of ln K": sp.limit(decay / K, K, 0),
             "pivot decay rate of ln v": rate_pivot}
 
 
@@ -298,30 +296,6 @@ def composite(order: int = 1) -> dict[str, sp.Expr]:
     tau_c = of["delta_inf"] * (v_0 - v) + mu * of["delta_0"] * u_0 * Lambda.subs(v, 0) ** lam_val \
         * (1 - (v / v_0) ** kappa) / kappa
     return {"u": u_c, "tau": sp.simplify(tau_c), "kappa": kappa, "lambda": lam_val, "Lambda": Lambda}
-
-
-def composite_residuals(order: int = 1) -> dict[str, sp.Expr]:
-    """Residuals of the orbit equations along the composite, with v as parameter.
-
-    r_u = d ln u_c/dp − μ²γ(v/(μu_c)),   r_τ = dτ_c/dp + μ u_c δ(v/(μu_c))  (p = ln v).
-    Returned with their leading orders in μ at fixed K = v/(μu_0) (the layer) and at fixed v
-    (slip stage): r_u = O(μ⁴) (order 1) or O(μ²) (order 0); r_τ = O(μ³) (order 1) or O(μ) (order 0),
-    relative to the size μu_0 δ_0 ~ μu_0 of the terms of −dτ/dp in the layer.
-    """
-    c = composite(order)
-    of = orbit_functions()
-    K = sp.Symbol("K", positive=True)
-    uc, tc = c["u"], c["tau"]
-    kk = v / (mu * uc)
-    r_u = v * sp.diff(sp.log(uc), v) - mu**2 * of["gamma"].subs(k, kk)
-    r_t = v * sp.diff(tc, v) + mu * uc * of["delta"].subs(k, kk)
-    out = {}
-    for name, r in (("r_u", r_u), ("r_tau", r_t)):
-        layer = sp.simplify(r.subs(v, mu * u_0 * K))
-        lead = sp.series(layer, mu, 0, 6).removeO()
-        out[name] = r
-        out[name + " layer leading"] = sp.simplify(sp.Poly(lead, mu).terms()[-1][1] * mu ** sp.Poly(lead, mu).terms()[-1][0][0]) if lead != 0 else sp.Integer(0)
-    return out
 
 
 # ======================================================================== D. the slip time ====

@@ -143,7 +143,11 @@ def stop_time_asymptotic(mu, u0, v0, order: int = 2) -> np.ndarray:
     """τ*_n(μ, u_0, v_0), the small-μ slip time of (2.6) to order n ∈ {0, 1, 2} (see module doc).
 
     Exact on both axes (u_0 = 0: 3πv_0/7; v_0 = 0: 16u_0/(5μ)) at every order.  The relative
-    error is ≤ :func:`stop_time_error_bound` for μ ≤ 0.3 and all u_0, v_0 ≥ 0.
+    error is ≤ :func:`stop_time_error_bound` for μ ≤ 0.3 and all u_0, v_0 ≥ 0: O(μ^(2n+2)) at
+    fixed k_0 = v_0/(μu_0), O(μ^(2n+2) ln^(n+1)(1/μ)) at fixed v_0/u_0 (the worst k_0 is ~1/μ²).
+    Measured (v_0 = u_0): order 0/1/2 err 3.9e-2/5.1e-4/4.4e-7 at μ = 0.3, 1.2e-4/4.0e-9/5.7e-14
+    at μ = 0.01; float64 reaches its floor (~1e-16) for μ ≲ 1e-3 at order 2.  Where it fails: only
+    for μ not small — the expansion is uniform in k_0, including v_0 ≫ μu_0 and v_0 ≪ μu_0.
     """
     if order not in (0, 1, 2):
         raise ValueError(f"order must be 0, 1 or 2, got {order!r}")
@@ -165,9 +169,14 @@ def trajectory_asymptotic(mu, u0, v0, tau, order: int = 1, log_v: bool = False):
 
     μ, u_0, v_0 are scalars; ``tau`` a scalar or an array (τ ≥ 0).  With ``log_v`` the second
     result is ln v (v itself underflows to 0 in the pivot stage, where ln v ~ −1/μ²); ln v = −inf
-    after the stop.  Error (measured against the exact solution): u and v to O(μ²) relative in the
-    slip stage and the layer (order 1: the u error O(μ⁴)), τ to O(μ^(2·order+1) u_0) — so near the
-    stop, where u → 0, the relative error of u grows like (that) / (τ*_c − τ).
+    after the stop.  Exact on both axes (u_0 = 0 or v_0 = 0).
+
+    Measured against the exact solution (``benchmarks/bench_asymptotics.py``, v_0 = u_0):
+    max_τ |u_c − u|/u_0 = O(μ²) at order 0 (1.2e-4 at μ = 0.01) and O(μ⁴) at order 1 (1.1e-8);
+    max_τ |v_c − v|/v_0 ≈ O(μ^2.5) at both orders (~1e-6 at μ = 0.01); its own stop time has the
+    error of ``stop_time_asymptotic`` of the same order.  Where it fails: μ not small (5 % in u at
+    μ = 0.3, order 0); near the stop, where u → 0, the *relative* error of u grows like
+    (error of τ*)/(τ* − τ); in the pivot stage v is only meaningful as ln v (relative error O(μ²)).
     """
     if order not in (0, 1):
         raise ValueError(f"order must be 0 or 1, got {order!r}")
