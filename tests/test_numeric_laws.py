@@ -43,12 +43,20 @@ def test_numeric_laws_import_neither_sympy_nor_mpmath():
     assert r.returncode == 0, r.stdout + r.stderr
 
 
+def _rounding_bound(r, t) -> float:
+    """Relative rounding bound of the float64 evaluation at t: coefficients, Horner (2 flops per
+    degree), t = k/(1 + k) and the last product/quotient; cond(P) = Σ|p_j| t^j / |P(t)|, same Q."""
+    u = 2.0**-53
+    cP = sum(abs(c) * t**j for j, c in enumerate(r.num)) / abs(mp.polyval(r.num[::-1], t))
+    cQ = sum(abs(c) * t**j for j, c in enumerate(r.den)) / abs(mp.polyval(r.den[::-1], t))
+    return float((2 * r.n + 3) * u * (cP + cQ) + 6 * u)
+
+
 @pytest.mark.parametrize("r", laws._LADDER, ids=[f"{r.quantity}-{r.name}" for r in laws._LADDER])
 def test_each_float_law_matches_its_exact_law_and_its_certified_error(r):
     exact_law = {(x.family, x.n): x for x in rational.ladder(r.quantity)}[(r.key.split(":")[1], r.n)]
     R = sp.lambdify(k, exact_law.expr(), "mpmath")
     vals = r(KS)
-    u = 2.0**-53
     with mp.workdps(30):
         for v, x in zip(vals, KS):
             want = R(mp.mpf(float(x)))
@@ -59,21 +67,21 @@ def test_each_float_law_matches_its_exact_law_and_its_certified_error(r):
             # t = k/(1+k) (its error propagates with the slope) and the last products/quotient;
             # cond(P) = Σ|p_j| t^j / |P(t)|, likewise Q
             t = mp.mpf(float(x)) / (1 + mp.mpf(float(x))) if mp.isfinite(float(x)) else mp.mpf(1)
-            cP = sum(abs(c) * t**j for j, c in enumerate(r.num)) / abs(mp.polyval(r.num[::-1], t))
-            cQ = sum(abs(c) * t**j for j, c in enumerate(r.den)) / abs(mp.polyval(r.den[::-1], t))
-            bound = (2 * r.n + 3) * u * (cP + cQ) + 6 * u
-            assert abs(mp.mpf(float(v)) / want - 1) <= bound
+            assert abs(mp.mpf(float(v)) / want - 1) <= _rounding_bound(r, t)
     assert _max_rel(vals, r.quantity) <= r.max_error
 
 
 def test_float_laws_at_the_ends():
     for r in laws.ladder("force"):
-        assert r(0.0) == 0.0 and 1.0 - 2.0**-52 <= r(np.inf) <= 1.0
-        assert 1.0 - 2.0**-52 <= r(1e300) <= 1.0
-        assert np.all(r(KS) <= 1.0) and np.all(np.diff(r(np.sort(KS))) >= -1e-15)  # monotone up to rounding
+        tol = _rounding_bound(r, mp.mpf(1))
+        assert r(0.0) == 0.0 and 1.0 - tol <= r(np.inf) <= 1.0
+        assert 1.0 - tol <= r(1e300) <= 1.0
+        assert np.all(r(KS) <= 1.0) and np.all(np.diff(r(np.sort(KS))) >= -2 * tol)  # monotone up to rounding
     for r in laws.ladder("moment"):
-        assert r(np.inf) == 0.0 and abs(r(0.0) - 3 * np.pi / 16) < 1e-15
-        assert abs(r(1e300) * 1e300 * 5 - 1) < 1e-14
+        tol = _rounding_bound(r, mp.mpf(1))
+        assert r(np.inf) == 0.0 and abs(r(0.0) / (3 * np.pi / 16) - 1) <= _rounding_bound(r, mp.mpf(0))
+        assert abs(r(1e300) * 1e300 * 5 - 1) <= tol
+        assert np.all(np.diff(r(np.sort(KS))) <= 2 * tol * r(np.sort(KS))[1:])  # decreasing up to rounding
 
 
 def test_float_laws_bad_input():

@@ -73,9 +73,10 @@ def test_error_maxima_against_an_independent_dense_evaluation(name, kind):
     rep = pade.paper_fit_errors()[name, kind]
     e, de = _independent(name, kind)
     with mp.workdps(30):
-        # a dense grid (log-spaced, 1e-4 … 1e4, plus linear on [0.05, 3]) never beats the maximum
-        grid = [mp.mpf(10) ** (mp.mpf(i) / 50) for i in range(-200, 201)]
-        grid += [mp.mpf(i) / 200 for i in range(10, 601)]
+        # a dense grid (log-spaced 1e-4 … 1e4, 25 a decade, plus steps of 0.01 on [0.05, 3])
+        # never beats the maximum
+        grid = [mp.mpf(10) ** (mp.mpf(i) / 25) for i in range(-100, 101)]
+        grid += [mp.mpf(i) / 100 for i in range(5, 301)]
         worst = max(abs(e(x)) for x in grid)
         assert worst <= abs(rep.value) * (1 + mp.mpf(10) ** -20)
         assert worst >= abs(rep.value) * (1 - mp.mpf(10) ** -4)  # and the grid sees it

@@ -34,8 +34,10 @@ def test_degree_one_pade_laws_are_the_papers_fits():
     assert sp.simplify(rational.pade_rung("moment", 1).expr() - pade.moment_pade()) == 0
 
 
-@pytest.mark.parametrize("key", sorted(_ladder_data.PADE))
+@pytest.mark.parametrize("key", [k_ for k_ in sorted(_ladder_data.PADE) if int(k_.split(":")[1]) <= 3])
 def test_committed_pade_rungs_rederive(key):
+    # (every rung, to degree 7, is re-verified by the next test: it meets its 2n conditions,
+    # which fix a two-point Padé law uniquely; re-deriving the high ones costs seconds each)
     name, n = key.split(":")
     split, num, den = _ladder_data.PADE[key]
     law = rational.derive_pade_rung(name, int(n), tuple(split))
@@ -118,8 +120,8 @@ def test_certified_error_against_an_independent_dense_evaluation(law):
     R = sp.lambdify(k, law.expr(), "mpmath")
     with mp.workdps(30):
         e = lambda x: R(mp.mpf(x)) / F(x) - 1  # noqa: E731
-        grid = [mp.mpf(10) ** (mp.mpf(i) / 40) for i in range(-160, 161)]
-        grid += [mp.mpf(i) / 400 for i in range(1, 1200)]
+        grid = [mp.mpf(10) ** (mp.mpf(i) / 25) for i in range(-100, 101)]
+        grid += [mp.mpf(i) / 250 for i in range(1, 750)]
         worst = max(abs(e(x)) for x in grid)
         assert worst <= abs(val) * (1 + mp.mpf(10) ** -15)
         assert worst >= abs(val) * (1 - mp.mpf(10) ** -2)

@@ -141,42 +141,73 @@ class ErrorReport:
         return abs(self.value)
 
 
+def _ratio_polys(approx: sp.Expr) -> tuple[sp.Poly, sp.Poly]:
+    num, den = sp.fraction(sp.together(approx))
+    return sp.Poly(num, k), sp.Poly(den, k)
+
+
 def _error_callables(approx: sp.Expr, name: str, kind: str):
-    """(e(k), e'(k)) as mpmath callables for the approximation ``approx`` of quantity ``name``."""
+    """(e(k), e'(k)) as mpmath callables for the rational approximation ``approx`` of ``name``.
+
+    The numerator and denominator coefficients are rounded once to 60 digits and evaluated with
+    ``mpmath.polyval`` (value and derivative), which is exact enough for dps ≤ 50.
+    """
     if kind not in ERROR_KINDS:
         raise ValueError(f"kind must be one of {ERROR_KINDS}, got {kind!r}")
-    R = sp.lambdify(k, approx, "mpmath")
-    dR = sp.lambdify(k, sp.diff(approx, k), "mpmath")
+    Pn, Pd = _ratio_polys(approx)
+    with mpmath.workdps(60):
+        cn = [mpmath.mpf(str(sp.N(c, 60))) for c in Pn.all_coeffs()]
+        cd = [mpmath.mpf(str(sp.N(c, 60))) for c in Pd.all_coeffs()]
+
+    def R_dR(kk):
+        n, dn = mpmath.polyval(cn, kk, derivative=True)
+        d, dd = mpmath.polyval(cd, kk, derivative=True)
+        return n / d, (dn * d - n * dd) / d**2
 
     def err(kk, dps):
         F = exact_value(name, kk, dps)
         with mpmath.workdps(dps):
-            return R(mpmath.mpf(kk)) / F - 1 if kind == "rel" else R(mpmath.mpf(kk)) - F
+            r = R_dR(mpmath.mpf(kk))[0]
+            return r / F - 1 if kind == "rel" else r - F
 
     def derr(kk, dps):
         F, dF = exact_value(name, kk, dps), exact_value(name, kk, dps, derivative=True)
         with mpmath.workdps(dps):
-            kk = mpmath.mpf(kk)
-            r, dr = R(kk), dR(kk)
+            r, dr = R_dR(mpmath.mpf(kk))
             return (dr * F - r * dF) / F**2 if kind == "rel" else dr - dF
 
     return err, derr
 
 
+def _limit_at_infinity(expr: sp.Expr, power: int = 0) -> sp.Expr:
+    """lim_{k→∞} k^power · expr for a rational function of k (from the leading coefficients)."""
+    num, den = _ratio_polys(expr)  # a common factor would not change the limit
+    gap = den.degree() - num.degree() - power
+    if gap < 0:
+        return sp.oo
+    return num.LC() / den.LC() if gap == 0 else sp.Integer(0)
+
+
 def _end_values(approx: sp.Expr, name: str, kind: str) -> tuple[sp.Expr, sp.Expr]:
-    """Exact limits of the error at k → 0 and k → ∞ (sympy; the rational approx is cheap)."""
+    """Exact limits of the error at k → 0 and k → ∞ (the rational approx is cheap to expand)."""
     e_in, _ = contact.branches(name)
     c = pade_conditions()
-    at_inf = sp.limit(approx, k, sp.oo)
+    at_inf = _limit_at_infinity(approx)
     if kind == "abs":
         exact_inf = c["F(oo)"] if name == "force" else 0
-        return sp.simplify((approx - e_in).subs(k, 0)), sp.simplify(at_inf - exact_inf)
-    e0 = sp.limit(sp.cancel(approx / e_in), k, 0) - 1
+        return (approx - e_in).subs(k, 0), at_inf - exact_inf
+    Pn, Pd = _ratio_polys(approx)
+    Pe = sp.Poly(e_in, k)
+    j = 0  # strip the common zero at k = 0 (F(0) = 0 for the force)
+    while Pe.coeff_monomial(k**j) == 0:
+        j += 1
+    e0 = (Pn.coeff_monomial(k**j) / Pd.coeff_monomial(1)) / Pe.coeff_monomial(k**j) - 1 if j else \
+        Pn.coeff_monomial(1) / Pd.coeff_monomial(1) / Pe.coeff_monomial(1) - 1
     if name == "force":
         einf = at_inf / c["F(oo)"] - 1
     else:
-        einf = sp.limit(k * approx, k, sp.oo) / c["kM(oo)"] - 1
-    return sp.simplify(e0), sp.simplify(einf)
+        einf = _limit_at_infinity(approx, 1) / c["kM(oo)"] - 1
+    return e0, einf
 
 
 def t_grid(n: int) -> list[mpmath.mpf]:

@@ -190,15 +190,27 @@ def _float_max_rel(law: sp.Expr, name: str, npts: int = 400) -> float:
 # Roots in (0, ∞) are excluded by Descartes' rule of signs on the Möbius images of (0, 1) and
 # (1, ∞) (Vincent's theorem: the recursion ends for square-free polynomials).
 
-def _pi_coeffs(poly: sp.Expr, square_free: bool = False) -> list[dict[int, Fraction]]:
+PI = sp.Symbol("PI", positive=True)  # π as a plain symbol inside the exact polynomial arithmetic
+
+
+def _kpi_poly(poly) -> sp.Poly:
+    """``poly`` (an expression in k and π, or such a Poly) as a Poly in (k, PI) over ℚ."""
+    if isinstance(poly, sp.Poly) and poly.gens == (k, PI):
+        P = poly
+    else:
+        expr = poly.as_expr() if isinstance(poly, sp.Poly) else sp.sympify(poly)
+        P = sp.Poly(sp.expand(expr.subs(sp.pi, PI)), k, PI)
+    if not (P.domain.is_QQ or P.domain.is_ZZ):
+        raise ValueError(f"poly must be a polynomial in k over Q[pi], got domain {P.domain}")
+    return P
+
+
+def _pi_coeffs(poly, square_free: bool = False) -> list[dict[int, Fraction]]:
     """Coefficients in increasing powers of k, each as {power of π: Fraction} (of the
     square-free part if ``square_free``)."""
-    PI = sp.Symbol("PI", positive=True)
-    P = sp.Poly(sp.expand(sp.sympify(poly).subs(sp.pi, PI)), k, PI)
+    P = _kpi_poly(poly)
     if square_free and P.degree(k) > 1:
         P = sp.Poly(sp.sqf_part(P), k, PI)
-    if P.free_symbols - {k, PI} or not P.domain.is_QQ and not P.domain.is_ZZ:
-        raise ValueError(f"poly must be a polynomial in k over Q[pi], got domain {P.domain}")
     out: list[dict[int, Fraction]] = [dict() for _ in range(P.degree(k) + 1)]
     for (ek, ep), c in P.terms():
         out[ek][ep] = Fraction(int(c.p), int(c.q))
@@ -239,9 +251,15 @@ def _sign_changes(cs: list[dict]) -> int:
     return sum(1 for x, y in zip(s, s[1:]) if x != y)
 
 
-def has_positive_root(poly: sp.Expr, max_depth: int = 80) -> bool:
+def has_positive_root(poly: sp.Expr, max_depth: int = 40) -> bool:
     """True iff the polynomial ``poly`` (in k, coefficients in ℚ[π]) has a root in (0, ∞)."""
-    cs = _pi_coeffs(poly, square_free=True)
+    try:
+        return _descartes_search(_pi_coeffs(poly), max_depth)
+    except ArithmeticError:  # a multiple root stops Vincent's recursion: use the square-free part
+        return _descartes_search(_pi_coeffs(poly, square_free=True), max_depth)
+
+
+def _descartes_search(cs: list[dict], max_depth: int) -> bool:
     if all(_csign(c) == 0 for c in cs):
         raise ValueError("poly must not vanish identically")
     stack = [(cs, 0)]
@@ -277,40 +295,53 @@ def _sign(x: sp.Expr) -> int:
 
 
 def physical_checks(law: sp.Expr, name: str) -> dict[str, bool]:
-    """The physics a law must keep, each proved exactly:
+    """The physics a law A(k)/B(k) must keep, each proved exactly (polynomials over ℚ[π]):
 
     * ``value at 0``, ``limit at ∞``: F(0) = 0, F → 1 | M(0) = 3π/16, kM → 1/5;
-    * ``no pole``: the denominator B has no root on [0, ∞) (B(0) ≠ 0, Sturm count on (0, ∞));
-    * ``monotone``: the numerator of the derivative has no root in (0, ∞) and the right sign at
-      k = 1 (F increasing, M decreasing);
-    * ``F <= 1`` (force only): 1 − F = (B − kA)/B with B − kA free of roots on (0, ∞), > 0 at 0;
-      ``M > 0`` (moment only): the numerator has no root in [0, ∞).
+    * ``no pole``: B(0) ≠ 0 and B has no root in (0, ∞);
+    * ``monotone``: the numerator A'B − AB' of the derivative has no root in (0, ∞) and the
+      right sign at k = 1 (F increasing, M decreasing);
+    * ``F <= 1`` (force only): 1 − F = (B − A)/B with B − A free of roots in (0, ∞) and of the
+      sign of B at 0; ``M > 0`` (moment only): A(0)B(0) > 0 and A has no root in (0, ∞).
     """
     pade._check_quantity(name)
     c = pade.pade_conditions()
-    num, den = sp.fraction(sp.cancel(law))
+    num, den = sp.fraction(sp.together(law))
+    A, B = _kpi_poly(num), _kpi_poly(den)
+
+    def target(x: sp.Expr) -> sp.Poly:
+        return sp.Poly(sp.sympify(x).subs(sp.pi, PI), PI)
+
     out = {}
-    Pn, Pd = sp.Poly(num, k), sp.Poly(den, k)
-    # lim k^j·law at ∞ = LC(num)/LC(den) when deg den − deg num = j, 0 when larger
-    gap_deg = Pd.degree() - Pn.degree()
-    lead = Pn.LC() / Pd.LC()
+    gap_deg = B.degree(k) - A.degree(k)
+    # lim k^j·A/B at ∞ = LC(A)/LC(B) when deg B − deg A = j; the leading coefficients are in ℚ[π]
+    lcA, lcB = (sp.Poly(P.as_expr().coeff(k, P.degree(k)), PI) for P in (A, B))
+    A0, B0 = (sp.Poly(P.as_expr().subs(k, 0), PI) for P in (A, B))
     if name == "force":
-        out["value at 0"] = sp.simplify(law.subs(k, 0)) == 0
-        out["limit at ∞"] = gap_deg == 0 and sp.simplify(lead - c["F(oo)"]) == 0
+        out["value at 0"] = A0.is_zero
+        out["limit at ∞"] = gap_deg == 0 and (lcA - lcB * target(c["F(oo)"])).is_zero
     else:
-        out["value at 0"] = sp.simplify(law.subs(k, 0) - c["M(0)"]) == 0
-        out["limit at ∞"] = gap_deg == 1 and sp.simplify(lead - c["kM(oo)"]) == 0
-    out["no pole"] = _sign(den.subs(k, 0)) != 0 and not has_positive_root(den)
-    dnum = sp.expand(sp.diff(num, k) * den - num * sp.diff(den, k))
+        out["value at 0"] = (A0 - B0 * target(c["M(0)"])).is_zero
+        out["limit at ∞"] = gap_deg == 1 and (lcA - lcB * target(c["kM(oo)"])).is_zero
+    out["no pole"] = _pi_value(B, 0) != 0 and not has_positive_root(B)
+    dA = A.diff(k) * B - A * B.diff(k)
     want = 1 if name == "force" else -1
-    sign_at_1 = _sign(dnum.subs(k, 1)) * _sign(den.subs(k, 1)) ** 2
-    out["monotone"] = not has_positive_root(dnum) and sign_at_1 == want
+    out["monotone"] = not has_positive_root(dA) and _pi_value(dA, 1) == want
     if name == "force":
-        gap = sp.expand(den - num)  # (B − kA): 1 − F = gap/B
-        out["F <= 1"] = (gap == 0) or (not has_positive_root(gap) and _sign(gap.subs(k, 0)) * _sign(den.subs(k, 0)) > 0)
+        gap = B - A  # 1 − F = (B − A)/B
+        out["F <= 1"] = gap.is_zero or (not has_positive_root(gap) and _pi_value(gap, 0) * _pi_value(B, 0) > 0)
     else:
-        out["M > 0"] = _sign(num.subs(k, 0)) * _sign(den.subs(k, 0)) > 0 and not has_positive_root(num)
+        out["M > 0"] = _pi_value(A, 0) * _pi_value(B, 0) > 0 and not has_positive_root(A)
     return out
+
+
+def _pi_value(P: sp.Poly, x: int) -> int:
+    """Exact sign of P(x, π) for a Poly in (k, PI) and an integer x."""
+    cs = _pi_coeffs(P)
+    acc: dict = {}
+    for j, cj in enumerate(cs):
+        acc = _cadd(acc, {e: r * x**j for e, r in cj.items()})
+    return _csign(acc)
 
 
 def select_pade_split(name: str, n: int) -> tuple[int, int] | None:
