@@ -359,6 +359,13 @@ def large_k_series(name: str) -> Series:
     return Series(p, term, n_valid, tuple(head), ratio, n_mono)
 
 
+def near_end(name: str) -> sp.Expr:
+    """End of the closed-form piece: k_c, or the first series start if that comes first (the
+    closed form is cancellation-free up to k_c, but the series from 2 on is cheaper)."""
+    k_c = near_form(name).k_c
+    return min(k_c, sp.Integer(SEGMENT_KS[0]), key=lambda v: float(sp.N(v)))
+
+
 def tail_bound(name: str, N: int, zmax: Fraction) -> Fraction:
     """Bound on Σ_{n≥N} |c_n| z^n for 0 ≤ z ≤ zmax: |c_N| zmax^N / (1 − zmax), valid for N ≥ n_mono."""
     ser = large_k_series(name)
@@ -376,7 +383,7 @@ def series_segments(name: str) -> tuple[tuple[sp.Expr, int], ...]:
     a lower bound of |Σ c_n z^n| on the segment, so the truncation costs ≤ 1/8 ulp.
     """
     ser = large_k_series(name)
-    k_c = near_form(name).k_c
+    k_c = near_end(name)
     starts = [k_c] + [sp.Integer(v) for v in SEGMENT_KS if v > k_c]
     out = []
     tol = Fraction(int(TAIL_TOL.p), int(TAIL_TOL.q))
@@ -583,8 +590,9 @@ def pieces(name: str) -> tuple[Piece, ...]:
     out = [Piece(sp.Integer(1), _compensated_poly_code(inner) if compensate else _poly_code(inner),
                  f"k <= 1: {inner.var} Horner form, condition number {inner.cond:.3g}; "
                  f"plain error bound {bound:.2f} ulp" + (", so compensated" if compensate else "")),
-           Piece(near.k_c, DoubleDouble(_poly_code(near.A) * T + _poly_code(near.B) * S),
-                 f"1 < k <= k_c = {near.k_c}: A(k) theta* + B(k) S, A, B >= 0, in double-double")]
+           Piece(near_end(name), DoubleDouble(_poly_code(near.A) * T + _poly_code(near.B) * S),
+                 f"1 < k <= {near_end(name)} (k_c = {near.k_c}): A(k) theta* + B(k) S, A, B >= 0, "
+                 "in double-double")]
     segs = series_segments(name)
     for i, (k_lo, N) in enumerate(segs):
         hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo

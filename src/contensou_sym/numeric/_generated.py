@@ -136,7 +136,7 @@ def _np_dd_sqrt(ah, al):
 
 _BOUNDS_FORCE = numpy.array([1.0, 2.0])
 _BOUNDS_MOMENT = numpy.array([1.0, 1.4142135623730951, 2.0])
-_BOUNDS_MOMENT_ABOUT_IC = numpy.array([1.0, 2.983115734524284])
+_BOUNDS_MOMENT_ABOUT_IC = numpy.array([1.0, 2.0])
 _BOUNDS_FORCE_MOMENT = numpy.array([1.0, 1.4142135623730951, 2.0])
 
 
@@ -152,7 +152,7 @@ def force_scalar(k):
         b0 = z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(5.209629218455087e-06 - 0.00012883598310370334*z) - 0.00010525142830764881) - 0.00011646552657638618) - 0.0001902829614707353) - 0.0003154415512235026) - 0.0005736485695578944) - 0.0011837120110356478) - 0.0029761904779812155) - 0.01071428571427439) - 0.1) + 1
         return a0 if k <= 1.0 else b0
     else:
-        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double
+        # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double
         d1h, d1l = 0.1875, 0.0
         d2h, d2l = 1.0, 0.0
         d3h, d3l = k, 0.0
@@ -208,7 +208,7 @@ def force_loop(karr, out0):
             i = mid[j]
             k = karr[i]
             if True:
-                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double
+                # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double
                 d1h, d1l = 0.1875, 0.0
                 d2h, d2l = 1.0, 0.0
                 d3h, d3l = k, 0.0
@@ -311,7 +311,7 @@ def moment_scalar(k):
         b0 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.0005122544818890518*z - 3.419268132600199e-05) + 0.00039684772720377135) + 0.0004135525570325249) + 0.0006514109555599501) + 0.0010204951458495962) + 0.001720949324565119) + 0.003186916803785416) + 0.0067640692713138335) + 0.01785714285709704) + 0.07142857142857148) + 1)/(5*k)
         return a0 if k <= 1.0 else b0
     elif k <= 1.4142135623730951:
-        # moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
+        # moment: 1 < k <= sqrt(2) (k_c = sqrt(2)): A(k) theta* + B(k) S, A, B >= 0, in double-double
         d1h, d1l = 0.046875, 0.0
         d2h, d2l = k, 0.0
         d3h, d3l = 1.0, 0.0
@@ -375,7 +375,7 @@ def moment_loop(karr, out0):
             i = mid[j]
             k = karr[i]
             if k <= 1.4142135623730951:
-                # moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
+                # moment: 1 < k <= sqrt(2) (k_c = sqrt(2)): A(k) theta* + B(k) S, A, B >= 0, in double-double
                 d1h, d1l = 0.046875, 0.0
                 d2h, d2l = k, 0.0
                 d3h, d3l = 1.0, 0.0
@@ -484,17 +484,17 @@ def _piece_moment_array_3(k):
 @jit
 def moment_about_ic_scalar(k):
     """M_h/(Nf eps) about the instantaneous centre"""
-    if k <= 1.0 or k > 2.983115734524284:
+    if k <= 1.0 or k > 2.0:
         # moment_about_ic: k <= 1: k2 Horner form, condition number 1.13; plain error bound 4.13 ulp, so compensated
-        # moment_about_ic: k > sqrt(4 + 2*sqrt(6)): the series in z = 1/k^2 to 13 terms (tail bound), economized to degree 8 in z; error <= 1.08e-18
+        # moment_about_ic: k > 2: the series in z = 1/k^2 to 19 terms (tail bound), economized to degree 10 in z; error <= 3.5e-18
         z = (1.0/(k*k))
         ph = (k*k)
         pl = _tp_lo(k, k)
         a0 = 0.07363107781851078*(pl*(8 - 2*ph) + (ph*(8 - ph) + 8)) + (_tp_lo(0.07363107781851078, pl*(8 - 2*ph) + (ph*(8 - ph) + 8)) + 2.870265935501609e-18*(pl*(8 - 2*ph) + (ph*(8 - ph) + 8)))
-        b0 = k*(z*(z*(z*(z*(z*(z*(z*(1.0697983397238076e-05*z + 1.40813918623109e-05) + 2.8731234136177172e-05) + 6.373572075441028e-05) + 0.00016910180752601636) + 0.0005952380941628571) + 0.0035714285714343605) + 0.09999999999999999) + 1)
+        b0 = k*(z*(z*(z*(z*(z*(z*(z*(z*(z*(7.431436404477e-06*z + 2.0734111637038665e-06) + 8.984546915991838e-06) + 1.4418177920339972e-05) + 2.8700907753549852e-05) + 6.373706522476189e-05) + 0.00016910178173972705) + 0.0005952380942445338) + 0.003571428571436187) + 0.09999999999999999) + 1)
         return a0 if k <= 1.0 else b0
     else:
-        # moment_about_ic: 1 < k <= k_c = sqrt(4 + 2*sqrt(6)): A(k) theta* + B(k) S, A, B >= 0, in double-double
+        # moment_about_ic: 1 < k <= 2 (k_c = sqrt(4 + 2*sqrt(6))): A(k) theta* + B(k) S, A, B >= 0, in double-double
         d1h, d1l = 0.046875, 0.0
         d2h, d2l = 1.0, 0.0
         d3h, d3l = k, 0.0
@@ -537,22 +537,22 @@ def moment_about_ic_loop(karr, out0):
             k = karr[i]
             bad += not k >= 0.0
             # moment_about_ic: k <= 1: k2 Horner form, condition number 1.13; plain error bound 4.13 ulp, so compensated
-            # moment_about_ic: k > sqrt(4 + 2*sqrt(6)): the series in z = 1/k^2 to 13 terms (tail bound), economized to degree 8 in z; error <= 1.08e-18
+            # moment_about_ic: k > 2: the series in z = 1/k^2 to 19 terms (tail bound), economized to degree 10 in z; error <= 3.5e-18
             z = (1.0/(k*k))
             ph = (k*k)
             pl = _tp_lo(k, k)
             a0 = 0.07363107781851078*(pl*(8 - 2*ph) + (ph*(8 - ph) + 8)) + (_tp_lo(0.07363107781851078, pl*(8 - 2*ph) + (ph*(8 - ph) + 8)) + 2.870265935501609e-18*(pl*(8 - 2*ph) + (ph*(8 - ph) + 8)))
-            b0 = k*(z*(z*(z*(z*(z*(z*(z*(1.0697983397238076e-05*z + 1.40813918623109e-05) + 2.8731234136177172e-05) + 6.373572075441028e-05) + 0.00016910180752601636) + 0.0005952380941628571) + 0.0035714285714343605) + 0.09999999999999999) + 1)
+            b0 = k*(z*(z*(z*(z*(z*(z*(z*(z*(z*(7.431436404477e-06*z + 2.0734111637038665e-06) + 8.984546915991838e-06) + 1.4418177920339972e-05) + 2.8700907753549852e-05) + 6.373706522476189e-05) + 0.00016910178173972705) + 0.0005952380942445338) + 0.003571428571436187) + 0.09999999999999999) + 1)
             out0[i] = a0 if k <= 1.0 else b0
         for i in range(blo, bhi):  # apart from the loop above, which then vectorizes
             k = karr[i]
             mid[nmid] = i
-            nmid += (k > 1.0) & (k <= 2.983115734524284)
+            nmid += (k > 1.0) & (k <= 2.0)
         for j in range(nmid):
             i = mid[j]
             k = karr[i]
             if True:
-                # moment_about_ic: 1 < k <= k_c = sqrt(4 + 2*sqrt(6)): A(k) theta* + B(k) S, A, B >= 0, in double-double
+                # moment_about_ic: 1 < k <= 2 (k_c = sqrt(4 + 2*sqrt(6))): A(k) theta* + B(k) S, A, B >= 0, in double-double
                 d1h, d1l = 0.046875, 0.0
                 d2h, d2l = 1.0, 0.0
                 d3h, d3l = k, 0.0
@@ -640,7 +640,7 @@ def _piece_moment_about_ic_array_1(k):
 
 def _piece_moment_about_ic_array_2(k):
     z = (1.0/(k*k))
-    return (k*(z*(z*(z*(z*(z*(z*(z*(1.0697983397238076e-05*z + 1.40813918623109e-05) + 2.8731234136177172e-05) + 6.373572075441028e-05) + 0.00016910180752601636) + 0.0005952380941628571) + 0.0035714285714343605) + 0.09999999999999999) + 1),)
+    return (k*(z*(z*(z*(z*(z*(z*(z*(z*(z*(7.431436404477e-06*z + 2.0734111637038665e-06) + 8.984546915991838e-06) + 1.4418177920339972e-05) + 2.8700907753549852e-05) + 6.373706522476189e-05) + 0.00016910178173972705) + 0.0005952380942445338) + 0.003571428571436187) + 0.09999999999999999) + 1),)
 
 
 @jit
@@ -661,7 +661,7 @@ def friction_scalar(k):
         b1 = (z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.0005122544818890518*z - 3.419268132600199e-05) + 0.00039684772720377135) + 0.0004135525570325249) + 0.0006514109555599501) + 0.0010204951458495962) + 0.001720949324565119) + 0.003186916803785416) + 0.0067640692713138335) + 0.01785714285709704) + 0.07142857142857148) + 1)/(5*k)
         return a0 if k <= 1.0 else b0, a1 if k <= 1.0 else b1
     elif k <= 1.4142135623730951:
-        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
+        # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: 1 < k <= sqrt(2) (k_c = sqrt(2)): A(k) theta* + B(k) S, A, B >= 0, in double-double
         d1h, d1l = 0.1875, 0.0
         d2h, d2l = 1.0, 0.0
         d3h, d3l = k, 0.0
@@ -702,7 +702,7 @@ def friction_scalar(k):
         d37h, d37l = _dd_add(d32h, d32l, d36h, d36l)
         return d24h, d37h
     else:
-        # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
+        # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
         d1h, d1l = 0.1875, 0.0
         d2h, d2l = 1.0, 0.0
         d3h, d3l = k, 0.0
@@ -766,7 +766,7 @@ def friction_loop(karr, out0, out1):
             i = mid[j]
             k = karr[i]
             if k <= 1.4142135623730951:
-                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: 1 < k <= k_c = sqrt(2): A(k) theta* + B(k) S, A, B >= 0, in double-double
+                # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: 1 < k <= sqrt(2) (k_c = sqrt(2)): A(k) theta* + B(k) S, A, B >= 0, in double-double
                 d1h, d1l = 0.1875, 0.0
                 d2h, d2l = 1.0, 0.0
                 d3h, d3l = k, 0.0
@@ -808,7 +808,7 @@ def friction_loop(karr, out0, out1):
                 out0[i] = d24h
                 out1[i] = d37h
             else:
-                # force: 1 < k <= k_c = 2: A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
+                # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
                 d1h, d1l = 0.1875, 0.0
                 d2h, d2l = 1.0, 0.0
                 d3h, d3l = k, 0.0
