@@ -198,8 +198,13 @@ def _kpi_poly(poly) -> sp.Poly:
     if isinstance(poly, sp.Poly) and poly.gens == (k, PI):
         P = poly
     else:
+        # coefficients in ℚ(π): clear the π-denominator, keeping signs (multiply by |d(π)|)
         expr = poly.as_expr() if isinstance(poly, sp.Poly) else sp.sympify(poly)
-        P = sp.Poly(sp.expand(expr.subs(sp.pi, PI)), k, PI)
+        n, d = sp.fraction(sp.together(sp.expand(expr.subs(sp.pi, PI))))
+        if d.has(k):
+            raise ValueError(f"poly must be a polynomial in k, got denominator {d}")
+        sd = _csign(_pi_coeffs(sp.Poly(d, k, PI))[0])
+        P = sp.Poly(sp.expand(n * sd), k, PI)
     if not (P.domain.is_QQ or P.domain.is_ZZ):
         raise ValueError(f"poly must be a polynomial in k over Q[pi], got domain {P.domain}")
     return P
@@ -209,6 +214,8 @@ def _pi_coeffs(poly, square_free: bool = False) -> list[dict[int, Fraction]]:
     """Coefficients in increasing powers of k, each as {power of π: Fraction} (of the
     square-free part if ``square_free``)."""
     P = _kpi_poly(poly)
+    if P.is_zero:
+        return [dict()]
     if square_free and P.degree(k) > 1:
         P = sp.Poly(sp.sqf_part(P), k, PI)
     out: list[dict[int, Fraction]] = [dict() for _ in range(P.degree(k) + 1)]

@@ -50,29 +50,28 @@ def paper_fit_errors_independent():
 
 @check("ladder laws keep F(0)=0, F->1, M(0)=3pi/16, M~1/(5k), no pole", "ladder")
 def ladder_end_values_and_poles():
+    # On the committed t-form F = t·P/Q, M = (1 − t)·P/Q (t = k/(1+k)): F(0) = 0 by the factor t;
+    # F(∞) = P(1)/Q(1) = 1, M(0) = P(0) = 3π/16, kM → P(1)/Q(1) = 1/5, checked exactly over ℚ(π);
+    # no pole: Σ q_j k^j (1 + k)^(n−j) = (1 + k)^n Q(k/(1+k)) has no root in [0, ∞) (Descartes /
+    # Vincent, exact).  The tests prove the rest (monotone, F ≤ 1) on every law.
     bad, count = [], 0
     c = pade.pade_conditions()
+
+    def zero(x) -> bool:
+        return rational._pi_value(rational._kpi_poly(x), 0) == 0
+
     for name in pade.QUANTITY_NAMES:
         for law in rational.ladder(name):
             count += 1
-            num, den = (sp.Poly(x, rational.T) for x in sp.fraction(sp.cancel(law.expr_t())))
-            at0, at1 = sp.cancel(law.expr_t() / rational._weight(name)).subs(rational.T, 0), None
-            at1 = sp.cancel(law.expr_t() / rational._weight(name)).subs(rational.T, 1)
-            ok = is_zero(at1 - (c["F(oo)"] if name == "force" else c["kM(oo)"]))
+            s1 = c["F(oo)"] if name == "force" else c["kM(oo)"]
+            ok = zero(sum(law.num) - s1 * sum(law.den))
             if name == "moment":
-                ok &= is_zero(at0 - c["M(0)"])
-            q_t = sum(cf * rational.T**j for j, cf in enumerate(law.den))
-            ok &= not _has_root_01(q_t)
+                ok &= zero(law.num[0] - c["M(0)"] * law.den[0])
+            qk = sum(cf * k**j * (1 + k) ** (law.n - j) for j, cf in enumerate(law.den))
+            ok &= rational._pi_value(rational._kpi_poly(qk), 0) != 0 and not rational.has_positive_root(qk)
             if not ok:
                 bad.append(f"{name} {law.name}")
     return passed(not bad, f"{count} laws; failing: {bad or 'none'}")
-
-
-def _has_root_01(q_t: sp.Expr) -> bool:
-    """Q(t) has a root in [0, 1] iff (1 + k)^n Q(k/(1 + k)) has one in [0, ∞]; Q(0) = 1, Q(1) ≠ 0."""
-    n = sp.Poly(q_t, rational.T).degree()
-    qk = sp.expand(sp.cancel(q_t.subs(rational.T, k / (1 + k)) * (1 + k) ** n))
-    return rational._sign(q_t.subs(rational.T, 1)) == 0 or rational.has_positive_root(qk)
 
 
 @check("ladder certified max errors recomputed", "ladder")
@@ -87,8 +86,13 @@ def ladder_certified_errors():
         for name in pade.QUANTITY_NAMES:
             for law in rational.ladder(name):
                 val, kmax = (mp.mpf(x) for x in _ladder_data.CERTIFIED[f"{name}:{law.family}:{law.n}"])
-                R = sp.lambdify(k, law.expr(), "mpmath")
-                e = (lambda kk: R(kk) / pade.exact_value(name, kk, 30) - 1)  # noqa: E731
+                num = [mp.mpf(str(sp.N(x, 40))) for x in law.num][::-1]
+                den = [mp.mpf(str(sp.N(x, 40))) for x in law.den][::-1]
+
+                def e(kk, name=name, num=num, den=den):
+                    t = kk / (1 + kk)
+                    w = t if name == "force" else 1 - t
+                    return w * mp.polyval(num, t) / mp.polyval(den, t) / pade.exact_value(name, kk, 30) - 1
                 if mp.isfinite(kmax) and kmax > 0:
                     worst_gap = max(worst_gap, abs(e(kmax) - val) / abs(val))
                 worst_excess = max(worst_excess, max(abs(e(t / (1 - t))) for t in ts) / abs(val) - 1)
