@@ -194,3 +194,32 @@ def test_exact_law_against_quadrature():
             assert abs(ref - (16 / (5 * M) + 3 * mp.pi * M * K0 / 7 + M * mp.mpf(24) / 35 * mp.log(1 + 15 * mp.pi * K0 / 16))) > M
     assert errs[1] < float(errs[0]) / 40  # ratio 64 for O(μ³)
     assert errs[0] < mp.mpf("0.02") ** 3 * 10
+
+
+def test_psi_quadrature_reproduces_the_pade_closed_form():
+    with mp.workdps(30):
+        for k0 in ("0.3", "5", "1e4"):
+            K0 = mp.mpf(k0)
+            assert abs(A.psi(K0, "pade") - mp.mpf(24) / 35 * mp.log(1 + 15 * mp.pi * K0 / 16)) < mp.mpf(10) ** -25
+        A_, B = A.psi_large_k0("pade")
+        assert A_ == sp.Rational(24, 35)
+        assert abs(B - mp.mpf(24) / 35 * mp.log(15 * mp.pi / 16)) < mp.mpf(10) ** -25
+
+
+def test_exact_law_psi_at_large_k0():
+    A_, B = A.psi_large_k0("exact")
+    assert A_ == sp.Rational(-16, 35)
+    with mp.workdps(30):
+        for k0 in (mp.mpf(10) ** 5,):
+            # Ψ − (A ln k0 + B) = O(1/k0)
+            assert abs(A.psi(k0, "exact") - (mp.mpf(-16) / 35 * mp.log(k0) + B)) < 10 / k0
+
+
+def test_exact_law_beyond_k_equal_1():
+    # k0 = 5: the orbit crosses k = 1, where the exact law changes branch
+    M, K0 = mp.mpf("0.01"), 5
+    with mp.workdps(15):
+        ref = A.reference_stop_time(M, 1, M * K0, dps=12, law="exact")
+        lead = 16 / (5 * M) + 3 * mp.pi * M * K0 / 7
+        assert abs(ref - (lead + M * A.psi(K0, "exact", dps=15))) < M**3
+        assert abs(ref - (lead + M * A.psi(K0, "pade", dps=15))) > M  # the Padé O(μ) term is wrong here

@@ -79,6 +79,8 @@ __all__ = [
     "stop_time_asymptotic",
     "fixed_ratio_gauges",
     "exact_law_stop_time",
+    "psi",
+    "psi_large_k0",
     "reference_stop_time",
     "z_scale",
     "dilog_lemmas",
@@ -623,6 +625,96 @@ def exact_law_stop_time() -> dict[str, object]:
     return out
 
 
+@lru_cache(maxsize=None)
+def _psi_integrands(law: str) -> tuple[Callable, Callable, object]:
+    """mpmath callables of the Ψ integrand on k ≤ 1 and k > 1, and the log coefficient A."""
+    e = exact_law_stop_time()[law]
+    if law == "pade":
+        f = sp.lambdify(k, e["Psi integrand"], "mpmath")
+        return f, f, e["log coefficient A"]
+    F_in, F_out = contact.branches("force")
+    M_in, M_out = contact.branches("moment")
+    d0g0 = e["pivot coefficient (of u0/mu)"]
+    of_out = orbit_functions(F_out, M_out)
+    big = _large_k_limits(F_out, M_out)
+    of_in = orbit_functions(F_in, M_in)
+    out_expr = ((of_out["delta"] - of_in["delta_0"] - big["delta_inf"] * k) / k
+                - d0g0 * (of_out["gamma"] - of_in["gamma_0"]) / k)
+    return (sp.lambdify(k, e["Psi integrand"], "mpmath"), sp.lambdify(k, out_expr, "mpmath"),
+            e["log coefficient A"])
+
+
+@lru_cache(maxsize=None)
+def _psi_tail(law: str, K: int = 10**4, terms: int = 8) -> tuple[sp.Expr, sp.Expr]:
+    """(∫_K^∞ (Ψ' − A/k) dk, the truncation bound) from the series of Ψ' at k = ∞ (SymPy)."""
+    from . import analysis
+
+    e = exact_law_stop_time()[law]
+    w = sp.Symbol("w", positive=True)
+    if law == "pade":
+        expr = e["Psi integrand"]
+    else:
+        # the k > 1 branches replaced by their series at ∞ (analysis.py, exact coefficients):
+        # F and M to O(k^−(2·terms)), ample for Ψ' to O(k^−terms)
+        F_s, M_s = analysis.series_at_infinity("force", terms), analysis.series_at_infinity("moment", terms)
+        of_out = orbit_functions(F_s, M_s)
+        of_in = orbit_functions(contact.branches("force")[0], contact.branches("moment")[0])
+        expr = ((of_out["delta"] - of_in["delta_0"] - sp.limit(of_out["delta"] / k, k, sp.oo) * k) / k
+                - e["pivot coefficient (of u0/mu)"] * (of_out["gamma"] - of_in["gamma_0"]) / k)
+    ser = sp.series((expr - e["log coefficient A"] / k).subs(k, 1 / w), w, 0, terms + 1).removeO()
+    tail = sum(ser.coeff(w, j) * sp.Integer(K) ** (1 - j) / (j - 1) for j in range(2, terms + 1))
+    if ser.coeff(w, 1) != 0 or ser.coeff(w, 0) != 0:
+        raise DerivationError(f"Ψ' − A/k is not O(1/k²) at ∞: {ser}")
+    return tail, abs(ser.coeff(w, terms)) * sp.Integer(K) ** (1 - terms)
+
+
+def psi(k0: object, law: str = "exact", dps: int = 30) -> mpmath.mpf:
+    """Ψ(k_0) of :func:`exact_law_stop_time` for any k_0 ≥ 0, by mpmath quadrature (split at k = 1).
+
+    τ* = 16u_0/(5μ) + 3πv_0/7 + μu_0Ψ(k_0) + O(μ³u_0) for both laws (the leading terms are the
+    same); ``psi(k0, "pade")`` is (24/35) ln(1 + 15πk_0/16).  The k > 1 closed forms cancel for
+    large k, so they are evaluated with 4·log10(k) guard digits.
+    """
+    f_in, f_out, _ = _psi_integrands(law)
+    with mpmath.workdps(dps + 5):
+        K0 = mpmath.mpf(k0)
+        if K0 <= 1:
+            return +mpmath.quad(f_in, [0, K0])
+        return +(mpmath.quad(f_in, [0, 1]) + mpmath.quad(_guarded(f_out, dps), _log_points(K0)))
+
+
+def _guarded(f: Callable, dps: int) -> Callable:
+    def g(kk):
+        with mpmath.workdps(dps + 10 + 4 * max(0, int(mpmath.log10(kk)))):
+            return +f(kk)
+    return g
+
+
+def _log_points(K0) -> list:
+    pts, x = [mpmath.mpf(1)], mpmath.mpf(2)
+    while x < K0:
+        pts.append(x)
+        x *= 8
+    return pts + [K0]
+
+
+def psi_large_k0(law: str = "exact", dps: int = 30) -> tuple[object, mpmath.mpf]:
+    """(A, B) with Ψ(k_0) = A ln k_0 + B + o(1) as k_0 → ∞.
+
+    B = Ψ(1) + ∫_1^K (Ψ' − A/k) dk + ∫_K^∞ (series of Ψ' − A/k at ∞), K = 10⁴.
+    """
+    f_in, f_out, A_ = _psi_integrands(law)
+    tail, bound = _psi_tail(law)
+    with mpmath.workdps(dps + 5):
+        a = mpmath.mpf(sp.N(A_, dps + 10))
+        g = _guarded(f_out, dps)
+        B = (mpmath.quad(f_in, [0, 1]) + mpmath.quad(lambda kk: g(kk) - a / kk, _log_points(mpmath.mpf(10**4)))
+             + mpmath.mpf(sp.N(tail, dps + 10)))
+        if mpmath.mpf(sp.N(bound, 20)) > mpmath.mpf(10) ** (-dps + 5):
+            raise DerivationError("series tail of Ψ' at ∞ not accurate enough")
+        return A_, +B
+
+
 def _definite(integrand: sp.Expr) -> sp.Expr:
     """∫_0^{k_0} integrand dk for 0 < k_0 ≤ 1 (antiderivative checked by differentiation), real form."""
     A = antiderivative(sp.cancel(integrand) if not integrand.has(sp.log) else integrand, k)
@@ -736,7 +828,7 @@ def _gauss_legendre(n: int) -> tuple[list, list]:
 
 
 def _panels(a, b, breaks: list) -> list[tuple]:
-    """Panels of width ≤ 1 covering [a, b], graded geometrically (ratio 1/2, to 1e−12) at each break."""
+    """Panels of width ≤ 1 covering [a, b], graded geometrically (ratio 1/2, to 2^−23) at each break."""
     pts = {a, b}
     x = a
     while x + 1 < b:
@@ -744,7 +836,7 @@ def _panels(a, b, breaks: list) -> list[tuple]:
         pts.add(x)
     for c in breaks:
         if a < c < b:
-            for j in range(0, 40):
+            for j in range(0, 24):
                 d = mpmath.mpf(2) ** (-j)
                 for y in (c - d, c + d):
                     if a < y < b:
@@ -759,18 +851,20 @@ def _mp_rates(law: str) -> Callable:
     du, dv = similarity.planar_rates()
     if law == "exact":
         lf = law_form()
-        kk = v / (mu * up)
         Fin, Fout = contact.branches("force")
         Min, Mout = contact.branches("moment")
         fi, fo, mi, mo = (sp.lambdify(k, e, "mpmath") for e in (Fin, Fout, Min, Mout))
-        cv, cu = (float(0) + 0, 0)
-        cv_, cu_ = sp.lambdify([], lf["c_v"], "mpmath")(), sp.lambdify([], lf["c_u"], "mpmath")()
+        cv_f, cu_f = sp.lambdify([], lf["c_v"], "mpmath"), sp.lambdify([], lf["c_u"], "mpmath")
 
         def rates(m_, uu, vv):
+            # constants evaluated at the caller's working precision
             kv = vv / (m_ * uu)
-            F = fi(kv) if kv <= 1 else fo(kv)
-            M = mi(kv) if kv <= 1 else mo(kv)
-            return m_ * cu_ * M, cv_ * F
+            if kv <= 1:
+                return m_ * cu_f() * mi(kv), cv_f() * fi(kv)
+            # the k > 1 closed forms cancel like k^−2 (F) and k^−4 (M): 4 log10 k guard digits
+            with mpmath.workdps(mpmath.mp.dps + 5 + 4 * int(mpmath.log10(kv))):
+                M, F = mo(kv), fo(kv)
+            return m_ * cu_f() * M, cv_f() * F
 
         return rates
     f = sp.lambdify((mu, up, v), (du, dv), "mpmath")
