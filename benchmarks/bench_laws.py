@@ -3,8 +3,9 @@
     .venv/bin/python benchmarks/bench_laws.py [--quick] [--out benchmarks/out] [--write-costs]
 
 * ns per value of every ladder law and of the exact law (numeric.force / numeric.moment) on the
-  same 1e6 log-uniform k in [1e-3, 1e3], fastest of interleaved rounds, with the ratio to
-  np.arcsin on the same array measured in the same run;
+  same log-uniform k in [1e-3, 1e3], in cache (8192 values, 200 calls a round: the arithmetic
+  cost, which ``law(tol)`` ranks by) and streaming (1e6 values: memory-bound), fastest of
+  interleaved rounds, with the ratio to np.arcsin on the same array measured in the same run;
 * ``laws.md``: the table law, degree, certified max rel. error F and M, ns per value;
 * ``laws_fig2.png``: the paper's Fig. 2 (F and M, exact, with (1.4) and (1.6)) and beneath it the
   relative error |law/exact − 1| against k of (1.4), (1.6) and every ladder law;
@@ -25,9 +26,10 @@ import contensou_sym.numeric as cn
 from contensou_sym.numeric import laws
 
 
-def timings(n: int, rounds: int, seed: int = 1) -> dict[str, float]:
+def timings(n: int, rounds: int, reps: int = 1, seed: int = 1) -> dict[str, float]:
     """ns per value of every law, np.arcsin and the exact law: the fastest of interleaved rounds
-    (the minimum, not the median: the machine is shared and load only ever adds time)."""
+    (the minimum, not the median: the machine is shared and load only ever adds time), each round
+    ``reps`` calls on the same ``n`` log-uniform k in [1e-3, 1e3]."""
     kk = 10 ** np.random.default_rng(seed).uniform(-3, 3, n)
     x = np.minimum(kk, 1 / kk)
     fns = {"np.arcsin": lambda: np.arcsin(x), "exact force": lambda: cn.force(kk),
@@ -39,8 +41,9 @@ def timings(n: int, rounds: int, seed: int = 1) -> dict[str, float]:
     for _ in range(rounds):
         for nm, f in fns.items():
             t0 = time.perf_counter()
-            f()
-            times[nm].append(time.perf_counter() - t0)
+            for _ in range(reps):
+                f()
+            times[nm].append((time.perf_counter() - t0) / reps)
     return {nm: float(np.min(v)) / n * 1e9 for nm, v in times.items()}
 
 
@@ -99,7 +102,8 @@ def charts(out: Path, npts: int) -> list[Path]:
             lw = 2.5 if r.n == 1 and fam == "pade" else 1
             lab = r.name + (" = (1.4)" if q == "force" and r.n == 1 and fam == "pade" else "")
             lab += " = (1.6)" if q == "moment" and r.n == 1 and fam == "pade" else ""
-            ax.loglog(ke, np.maximum(err, 1e-17), style, lw=lw, label=lab)
+            col = "k" if (r.n == 1 and fam == "pade") else plt.cm.viridis((r.n - 1) / 7)
+            ax.loglog(ke, np.maximum(err, 1e-17), style, lw=lw, label=lab, color=col)
         ax.set_ylim(1e-9, 1)
         ax.axvline(1, color="0.7", lw=0.5)
         ax.set_ylabel(f"|{'F' if q == 'force' else 'M'}_law/{'F' if q == 'force' else 'M'} − 1|")
@@ -123,12 +127,12 @@ def cost_chart(out: Path, ns: dict[str, float]) -> Path:
     for q, mk in (("force", "o"), ("moment", "s")):
         for fam, col in (("pade", "tab:orange"), ("minimax", "tab:blue")):
             rs = [r for r in laws.ladder(q) if r.key.split(":")[1] == fam]
-            ax.semilogy([ns[r.key] for r in rs], [r.max_error for r in rs], mk + "-", color=col,
+            ax.loglog([ns[r.key] for r in rs], [r.max_error for r in rs], mk + "-", color=col,
                         label=f"{q} {fam}", mfc="none" if q == "moment" else col)
             for r in rs:
                 ax.annotate(r.name.split("[")[1][:-1], (ns[r.key], r.max_error), fontsize=6)
-        ax.semilogy([ns[f"exact {q}"]], [laws.EXACT_MAX_REL], mk, color="k", label=f"{q} exact (numeric.{q})")
-    ax.set_xlabel(f"ns per value (float64, {cn.backend()}; np.arcsin = {ns['np.arcsin']:.1f} ns)")
+        ax.loglog([ns[f"exact {q}"]], [laws.EXACT_MAX_REL], mk, color="k", label=f"{q} exact (numeric.{q})")
+    ax.set_xlabel(f"ns per value, in cache (float64, {cn.backend()}; np.arcsin = {ns['np.arcsin']:.1f} ns)")
     ax.set_ylabel("certified max relative error on [0, ∞)")
     ax.set_title("The rational ladder: cost against error")
     ax.legend(fontsize=7)
@@ -162,8 +166,12 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    ns = timings(10**5 if args.quick else 10**6, 5 if args.quick else 25)
-    text = table(ns)
+    # in cache (8192 values, 64 kB): the arithmetic cost, what law(tol) ranks by; streaming
+    # (1e6 values): memory-bound, all rational laws cost about the same
+    ns = timings(8192, 5 if args.quick else 25, reps=20 if args.quick else 200)
+    big = timings(10**5 if args.quick else 10**6, 3 if args.quick else 10)
+    text = "in cache (8192 values per call):\n\n" + table(ns)
+    text += "\n\nstreaming (1e6 values per call, memory-bound):\n\n" + table(big)
     (out / "laws.md").write_text(text + "\n", encoding="utf-8")
     print(text)
     paths = charts(out, 150 if args.quick else 600) + [cost_chart(out, ns)]
