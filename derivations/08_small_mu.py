@@ -100,3 +100,17 @@ for law in ("pade", "exact"):
     print(law, ": pivot", sp.latex(r["pivot coefficient (of u0/mu)"]), "u0/mu, slip", sp.latex(r["slip coefficient (of v0)"]),
           r"v0; \Psi(k_0\le1) =", sp.latex(r["Psi(k0), k0<=1"]), r"; \Psi'(0) =", sp.latex(r["Psi'(0)"]),
           "; large-k0 log coefficient", sp.latex(r["log coefficient A"]))
+
+# %% [markdown]
+# Ψ for any k₀ (quadrature split at k = 1) and its large-k₀ form Ψ ≈ A ln k₀ + B.  The leading
+# terms 16u₀/(5μ) + 3πv₀/7 = 3πu₀/(5μM(0)) + 3πv₀/(7F(∞)) are the same for both laws; the O(μu₀)
+# term is not: it depends on the whole law on [0, k₀] — near k₀ = 0 on F″(0) and M′(0) (both 0 for
+# the exact law, not for the Padé fits), and for large k₀ on F′(0), M(0), lim kM and the 1/k term of
+# F at ∞ ((1.4) has F = 1 − 8/(3πk) + …, (1.3) has no 1/k term), which flips the sign of the
+# logarithm.  At k₀ → 0 the slope ∂τ*/∂v₀ = 3π/7 + Ψ′(0) is 15π/14 (Padé) but 0 (exact law).
+
+# %%
+for law in ("pade", "exact"):
+    A_, B = A.psi_large_k0(law)
+    vals = "  ".join(f"Psi({k0}) = {mp.nstr(A.psi(k0, law), 10)}" for k0 in (0.1, 1, 5, 100))
+    print(f"{law}: A = {sp.latex(A_)}, B = {mp.nstr(B, 15)};  {vals}")

@@ -404,6 +404,7 @@ def _small_mu() -> list[Erratum]:
     c = asymptotics.stop_time_coefficients()  # raises if the two routes disagree
     tau = asymptotics.stop_time_asymptotic(2)
     exact_law = asymptotics.exact_law_stop_time()
+    slope = {law: sp.sstr(sp.simplify(3 * sp.pi / 7 + exact_law[law]["Psi'(0)"])) for law in exact_law}
     note = ("confirmed, and made concrete: with k0 = v0/(mu u0), Z0 = 15 pi k0/16, "
             "tau*/u0 = 16/(5mu) + mu[3 pi k0/7 + (24/35) ln(1+Z0)] + mu^3 (6/245)[6Z0/(1+Z0) + 4 ln(1+Z0) "
             "+ 3 ln^2(1+Z0) + 10 Li2(-Z0)] + O(mu^5), uniformly in k0 in [0, oo); derived twice (matched "
@@ -415,5 +416,7 @@ def _small_mu() -> list[Erratum]:
             "3 pi v0/(7 F(oo)) are the same under the exact law (1.3)/(1.5); the O(mu u0) term is not: its "
             f"large-k0 logarithm has coefficient {exact_law['pade']['log coefficient A']} (Pade) but "
             f"{exact_law['exact']['log coefficient A']} (exact law), because (1.4) adds a 1/k term at k = oo "
-            "that the exact F lacks.")
+            "that the exact F lacks; and at v0 << mu u0 the slope d tau*/d v0 = 3pi/7 + Psi'(0) is "
+            f"{slope['pade']} (Pade) but {slope['exact']} (exact law, to leading order in mu), "
+            "since the exact F''(0) = M'(0) = 0.")
     return [Erratum("section 2, last paragraph (small mu)", "confirmed", PRINTED_SMALL_MU, tau, note)]
