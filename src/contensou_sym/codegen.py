@@ -30,6 +30,7 @@ Pieces of each quantity Q ∈ {F, M, M_h} (k = h/ε):
 from __future__ import annotations
 
 import difflib
+import re
 import sys
 from dataclasses import dataclass
 from fractions import Fraction
@@ -990,8 +991,9 @@ def _loop(fname: str, names: tuple[str, ...] | None, nout: int, scalar: str = ""
     lines += ["        for i in range(blo, bhi):  # apart from the loop above, which then vectorizes",
               "            k = karr[i]",
               "            mid[nmid] = i",
-              f"            nmid += (k > {_piece_floats(hi0)}) & (k <= {_piece_floats(k_far)})",
-              "        for j in range(nmid):",
+              f"            nmid += (k > {_piece_floats(hi0)}) & (k <= {_piece_floats(k_far)})"]
+    lines += _lanes(mids, names, pr, LANES)
+    lines += [f"        for j in range(nmid - nmid % {LANES}, nmid):",
               "            i = mid[j]",
               "            k = karr[i]"]
     for q, (hi, chosen) in enumerate(mids):
@@ -1009,6 +1011,44 @@ def _loop(fname: str, names: tuple[str, ...] | None, nout: int, scalar: str = ""
 
 
 BLOCK = 512  # inputs per block of the loop kernels
+LANES = 8  # rare inputs evaluated together, statement by statement interleaved
+
+
+def _lanes(mids, names: tuple[str, ...], pr, lanes: int) -> list[str]:
+    """The rare pieces for ``lanes`` inputs at a time, branch-free: every rare piece is
+    evaluated for every lane (the double-double chains are long and latency-bound, so
+    independent lanes interleaved statement by statement run in parallel), then a select per
+    lane picks the piece its k belongs to."""
+    nn = len(names)
+    exprs = [p.expr for _, chosen in mids for p in chosen]
+    body = _body(exprs, pr, "")
+    stmts, vals = body[:-1], _split_top(body[-1].split("return ", 1)[1])
+    assigned = {"k"}
+    for st in stmts:
+        lhs = st.split(" = ", 1)[0]
+        assigned |= {v.strip() for v in lhs.split(",")}
+    pat = re.compile(r"\b(" + "|".join(sorted(map(re.escape, assigned), key=len, reverse=True)) + r")\b")
+
+    def lane(text: str, q: int) -> str:
+        return pat.sub(lambda m: f"{m.group(1)}_{q}", text)
+
+    ind = "            "
+    out = [f"        for j in range(0, nmid - nmid % {lanes}, {lanes}):",
+           ind + "# " + " | ".join("; ".join(f"{nm}: {p.note}" for nm, p in zip(names, chosen))
+                                   for _, chosen in mids)]
+    for q in range(lanes):
+        out.append(f"{ind}i_{q} = mid[j + {q}]")
+        out.append(f"{ind}k_{q} = karr[i_{q}]")
+    for st in stmts:
+        out += [ind + lane(st, q) for q in range(lanes)]
+    his = [hi for hi, _ in mids]
+    for q in range(lanes):
+        for j in range(nn):
+            choice = vals[(len(mids) - 1) * nn + j]
+            for m in range(len(mids) - 2, -1, -1):
+                choice = f"({vals[m * nn + j]} if k <= {_piece_floats(his[m])} else {choice})"
+            out.append(f"{ind}out{j}[i_{q}] = {lane(choice, q)}")
+    return out
 
 
 def npieces_of(names: tuple[str, ...]) -> int:
@@ -1068,18 +1108,12 @@ def _pade_lines() -> list[str]:
 
 
 _DD_HELPERS = '''
-# double-double arithmetic (Dekker, Knuth): error-free transformations, no FMA needed, so the
-# compiled and the NumPy paths give the same numbers; valid for |values| < 1e300
+# double-double arithmetic (Dekker, Knuth): error-free transformations, which give the same
+# exact values with or without FMA, so the compiled and the NumPy paths give the same numbers;
+# valid for |values| < 1e300
 @jit
 def _two_prod(a, b):
-    p = a*b
-    c = 134217729.0*a
-    ah = c - (c - a)
-    al = a - ah
-    c = 134217729.0*b
-    bh = c - (c - b)
-    bl = b - bh
-    return p, ((ah*bh - p) + ah*bl + al*bh) + al*bl
+    return a*b, product_error(a, b)
 
 
 @jit
@@ -1129,9 +1163,26 @@ def _dd_sqrt(ah, al):
 '''
 
 
+_NP_TWO_PROD = '''
+def _np_two_prod(a, b):
+    p = a*b
+    c = 134217729.0*a
+    ah = c - (c - a)
+    al = a - ah
+    c = 134217729.0*b
+    bh = c - (c - b)
+    bl = b - bh
+    return p, ((ah*bh - p) + ah*bl + al*bh) + al*bl
+'''
+
+
 def _dd_helpers() -> str:
-    """The double-double helpers twice: compiled (``_dd_*``) and plain NumPy (``_np_dd_*``)."""
+    """The double-double helpers twice: compiled (``_dd_*``, the product error by one fused
+    multiply-add) and plain NumPy (``_np_dd_*``, Dekker's splitting: the same exact value)."""
     plain = _DD_HELPERS.replace("@jit\n", "").replace("_two_prod", "_np_two_prod")
+    start = plain.index("def _np_two_prod")
+    end = plain.index("\n\n", start)
+    plain = plain[:start] + _NP_TWO_PROD.strip() + plain[end:]
     plain = plain.replace("_fast_two_sum", "_np_fast_two_sum").replace("_dd_", "_np_dd_")
     plain = plain.replace("_tp_lo", "_np_tp_lo").replace("_ts_lo", "_np_ts_lo")
     plain = plain.replace("# double-double arithmetic", "# the same, for the NumPy path; double-double arithmetic")
@@ -1151,7 +1202,7 @@ import math
 
 import numpy
 
-from ._kernels import jit
+from ._kernels import jit, product_error
 
 
 def _libm_atan(x):
