@@ -127,7 +127,7 @@ def cost_chart(out: Path, ns: dict[str, float]) -> Path:
     for q, mk in (("force", "o"), ("moment", "s")):
         for fam, col in (("pade", "tab:orange"), ("minimax", "tab:blue")):
             rs = [r for r in laws.ladder(q) if r.key.split(":")[1] == fam]
-            ax.loglog([ns[r.key] for r in rs], [r.max_error for r in rs], mk + "-", color=col,
+            ax.loglog([ns[r.key] for r in rs], [r.max_error for r in rs], mk, color=col,
                         label=f"{q} {fam}", mfc="none" if q == "moment" else col)
             for r in rs:
                 ax.annotate(r.name.split("[")[1][:-1], (ns[r.key], r.max_error), fontsize=6)
