@@ -176,9 +176,9 @@ def write_peers(rows, lines_past, per_tau, ratio, out_dir):
         for j, method in enumerate(METHODS):
             pts = [(r["wall"], r["err"]) for r in rows if r["mu"] == mu and r["method"] == method
                    and np.isfinite(r["err"])]
-            if pts:
-                w, e = zip(*pts)
-                ax.loglog(w, np.maximum(e, 1e-17), "o-", color=f"C{j}", label=method, ms=4)
+            w, e = zip(*pts) if pts else ((), ())
+            ax.loglog(w, np.maximum(e, 1e-17), "o-", color=f"C{j}", ms=4,
+                      label=method if pts else f"{method} (no τ*: capped or missed)")
         ex = [r for r in rows if r["mu"] == mu and r["method"].startswith("exact")][0]
         ax.loglog([per_tau], [max(ex["err"], 1e-17)], "k*", ms=12, label="exact, per τ* in a 1e4 batch")
         ax.loglog([ex["wall"]], [max(ex["err"], 1e-17)], "k^", ms=8, label="exact, one call")
@@ -231,7 +231,7 @@ def accuracy(n_stop: int, n_orbits: int, out_dir: str) -> None:
     """τ* and (u, v)(τ) against the Taylor-series reference at 30 digits; κ for each trajectory value."""
     rng = np.random.default_rng(11)
     lines = ["# numeric.sphere against reference (Taylor integration of (2.6), 30 digits)", "",
-             "μ ∈ [1e-4, 1] and u0, v0 ∈ [1e-3, 1e3] log-uniform, plus the axes.", "",
+             "μ ∈ [1e-4, 1] and u0, v0 ∈ [1e-3, 1e3] log-uniform (the axes and tiny speeds: tests/test_numeric_sphere.py).", "",
              "| quantity | points | max rel. error | max error/(4κε) | max κ |", "|---|---|---|---|---|"]
     errs = []
     for _ in range(n_stop):
