@@ -1011,7 +1011,7 @@ def _loop(fname: str, names: tuple[str, ...] | None, nout: int, scalar: str = ""
 
 
 BLOCK = 512  # inputs per block of the loop kernels
-LANES = 8  # rare inputs evaluated together, statement by statement interleaved
+LANES = 4  # rare inputs evaluated together, statement by statement interleaved
 
 
 def _lanes(mids, names: tuple[str, ...], pr, lanes: int) -> list[str]:

@@ -44,13 +44,17 @@ def rewrites_exact():
 
 @check("generated F, M, M_h within 3 ulp of mpmath", "(1.3), (1.5), M_h")
 def ulp_quick():
+    # the NumPy twins of the kernels: the same numbers bit for bit (tests/test_numeric_friction.py),
+    # and no compilation, which keeps this check fast in a fresh environment
     from .. import bench
-    import contensou_sym.numeric as cn
+    from ..numeric import _generated as g
 
     ks = bench.sample_points(300, seed=3)
     worst = {}
     for nm in NAMES:
-        err = bench.ulp_error(getattr(cn, nm)(ks), bench.references(nm, ks))
+        with np.errstate(all="ignore"):
+            vals = getattr(g, f"{nm}_array")(ks)[0]
+        err = bench.ulp_error(vals, bench.references(nm, ks))
         worst[nm] = (float(err.max()), float(ks[int(np.argmax(err))]))
     ok = all(w <= 3 for w, _ in worst.values())
     return passed(ok, f"{len(ks)} points incl. 0, subnormals, 1±1e-12, thresholds, 1e300, inf; max ulp: "
