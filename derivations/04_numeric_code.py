@@ -47,19 +47,19 @@ for nm in NAMES:
           codegen.compensated_rewrite_holds(nm))
 
 # %% [markdown]
-# ## 1 < k ≤ k_c: the closed form where nothing cancels
+# ## 1 < k ≤ min(k_c, 2): the closed form where nothing cancels
 #
 # Write the k > 1 branch as A(k)·θ* + B(k)·S with S = sqrt((k − 1)(k + 1)) and
-# θ* = 2 atan(1/(k + S)) (= asin(1/k): same derivative, same value at k = 2; the half-angle form
-# is well conditioned at k → 1 where asin(1/k) is not, and libm's atan is 2-3× faster than atan2).  k_c is the first root > 1 of A or B: on (1, k_c] both terms
-# are ≥ 0, so the sum loses nothing.
-
+# θ* = 2 atan(1/(k + S)) (= asin(1/k): same derivative, same value at k = 2; the half-angle
+# form is well conditioned at k → 1 where asin(1/k) is not, and libm's atan is 2-3× faster than
+# atan2).  k_c is the first root > 1 of A or B: on (1, k_c] both terms are ≥ 0, so the sum loses
+# nothing.  The piece ends at min(k_c, 2), where the series takes over.
 #
 # Even without cancellation, the half-dozen roundings of this piece add up to 3.5 ulp near
 # k = 2, so the piece is evaluated in double-double arithmetic (error-free transformations,
-# no FMA, hence the same numbers in the compiled and the NumPy paths); the only roundings left
-# are libm's atan and the final one (≤ 1.05 ulp measured).  The piece is rare (1 < k ≤ 2 or
-# k_c), so its cost hardly shows.
+# which give the same exact values with or without FMA, hence the same numbers in the compiled
+# and the NumPy paths); the only roundings left are libm's atan and the final one (≤ 1.1 ulp
+# measured).  The piece is rare (1 < k ≤ 2), so its cost hardly shows.
 
 # %%
 print("2 atan(1/(k + sqrt((k-1)(k+1)))) == asin(1/k) for k > 1:", codegen.theta_star_rewrite_holds())
@@ -69,7 +69,7 @@ for nm in NAMES:
           f"  k_c = {sp.latex(nf.k_c)}")
 
 # %% [markdown]
-# ## k > k_c: the series in z = 1/k², truncated by a proved bound
+# ## k > 2 (and √2 < k ≤ 2 for M): the series in z = 1/k², truncated by a proved bound
 #
 # With k = 1/s the branch is a sum of Laurent monomials times asin(s) and sqrt(1 − s²); the
 # general terms of those two series (`sympy.fps`) give the general term c_n of
@@ -78,6 +78,10 @@ for nm in NAMES:
 # proved by shifting n = n_mono + m and checking that numerator and denominator polynomials in m
 # have one-signed coefficients.  Then the tail after N terms is at most |c_N| z^N / (1 − z), and
 # N on each segment of k is the least order with tail ≤ 2⁻⁵⁶ × (a lower bound of the sum).
+# The Taylor polynomial (cut at tail ≤ 2⁻⁶⁰) is then economized (Lanczos): rewritten exactly
+# in the Chebyshev polynomials of the segment's z-interval, whose highest terms are dropped
+# while tail + Σ|dropped coefficients| ≤ 2⁻⁵⁶ of the sum — about half the terms of the Taylor
+# polynomial for the same proved error.
 
 # %%
 for nm in NAMES:
@@ -86,6 +90,12 @@ for nm in NAMES:
     print(f"{nm}: k^{{{ser.p}}}({head} + ...),  c_(n+1)/c_n = {sp.latex(ser.ratio)},  n_mono = {ser.n_mono}")
     print("   segments (k from, terms):", [(str(a), N) for a, N in codegen.series_segments(nm)])
     print("   series equals the closed form to O(z^12):", codegen.series_rewrite_holds(nm, N=12))
+    segs = codegen.series_segments(nm)
+    for i, (k_lo, N) in enumerate(segs):
+        k_hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
+        coeffs, err, NT = codegen.economized(nm, k_lo, k_hi)
+        print(f"   k in ({k_lo}, {k_hi}]: Taylor {NT} terms -> economized {len(coeffs) + 1} terms, "
+              f"proved error <= {float(err):.2e}")
 
 # %% [markdown]
 # ## The generated code
@@ -93,8 +103,11 @@ for nm in NAMES:
 # The series from k = 2 on is used with the order its start needs (20 terms for F, 21 for M)
 # for every larger k: extra terms are cheaper than branches.  The loop kernels evaluate the k ≤ 1
 # piece and that series for every k in a branch-free loop that the compiler vectorizes and
-# select one; a second loop lists the few k in (1, 2] (or (1, k_c]) without a branch and a third
-# evaluates them.  Fit (1.4) is p/q with deg p = deg q, so above 2¹⁰⁰⁰ (where
+# select one; a second loop lists the few k in (1, 2] without a branch, and a third evaluates
+# them four at a time, statement by statement interleaved and branch-free (the double-double
+# chains are long and latency-bound, so independent lanes run in parallel), with the exact
+# product error of the double-double arithmetic from one fused multiply-add (the NumPy twin
+# gets the same exact value from Dekker's splitting).  Fit (1.4) is p/q with deg p = deg q, so above 2¹⁰⁰⁰ (where
 # |fit − 1| ≤ (8/3π)/k is far below an ulp) its limit 1 is returned instead of ∞/∞.  The scalar code (lambdify's
 # `math` printer) is compiled by numba; the NumPy printer gives the fallback from the same
 # expression trees (and the libm atan), so both paths give the same numbers.
