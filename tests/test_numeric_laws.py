@@ -55,9 +55,15 @@ def _rounding_bound(r, t) -> float:
 @pytest.mark.parametrize("r", laws._LADDER, ids=[f"{r.quantity}-{r.name}" for r in laws._LADDER])
 def test_each_float_law_matches_its_exact_law_and_its_certified_error(r):
     exact_law = {(x.family, x.n): x for x in rational.ladder(r.quantity)}[(r.key.split(":")[1], r.n)]
-    R = sp.lambdify(k, exact_law.expr(), "mpmath")
     vals = r(KS)
     with mp.workdps(30):
+        # the exact law in its t-form, coefficients to 40 digits (exact rationals / Q(pi) values)
+        num = [mp.mpf(str(sp.N(c, 40))) for c in exact_law.num][::-1]
+        den = [mp.mpf(str(sp.N(c, 40))) for c in exact_law.den][::-1]
+
+        def R(x):
+            t = x / (1 + x)
+            return (t if r.quantity == "force" else 1 - t) * mp.polyval(num, t) / mp.polyval(den, t)
         for v, x in zip(vals, KS):
             want = R(mp.mpf(float(x)))
             if want == 0:

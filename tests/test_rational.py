@@ -117,9 +117,15 @@ def _printed_exact(name: str):
 def test_certified_error_against_an_independent_dense_evaluation(law):
     val, kmax = (mp.mpf(x) for x in _ladder_data.CERTIFIED[f"{law.quantity}:{law.family}:{law.n}"])
     F = _printed_exact(law.quantity)
-    R = sp.lambdify(k, law.expr(), "mpmath")
     with mp.workdps(30):
-        e = lambda x: R(mp.mpf(x)) / F(x) - 1  # noqa: E731
+        num = [mp.mpf(str(sp.N(c, 40))) for c in law.num][::-1]
+        den = [mp.mpf(str(sp.N(c, 40))) for c in law.den][::-1]
+
+        def e(x):
+            x = mp.mpf(x)
+            t = x / (1 + x)
+            R = (t if law.quantity == "force" else 1 - t) * mp.polyval(num, t) / mp.polyval(den, t)
+            return R / F(x) - 1
         grid = [mp.mpf(10) ** (mp.mpf(i) / 25) for i in range(-100, 101)]
         grid += [mp.mpf(i) / 250 for i in range(1, 750)]
         worst = max(abs(e(x)) for x in grid)
