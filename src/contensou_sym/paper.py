@@ -381,9 +381,14 @@ def _section2() -> list[Erratum]:
     return out
 
 
+@lru_cache(maxsize=None)
+def _section2_cached() -> tuple[Erratum, ...]:
+    return tuple(_section2())
+
+
 def section2_errata() -> list[Erratum]:
-    """The errata of section 2 only (without deriving section 1's), cached with the rest."""
-    return [e for e in _section2()]
+    """The errata of section 2 only (without deriving section 1's), computed once."""
+    return list(_section2_cached())
 
 
 # =================================================================== small-μ asymptotics (issue 6) ===
