@@ -45,23 +45,34 @@ def compare(equation: str, printed, derived, note_if_differs: str, note_if_same:
     return Erratum(equation, "corrected", printed, derived, note_if_differs)
 
 
-_SECTIONS: list[Callable[[], list[Erratum]]] = []
+_SECTIONS: dict[str, Callable[[], tuple[Erratum, ...]]] = {}
 
 
 def section(func: Callable[[], list[Erratum]]) -> Callable[[], list[Erratum]]:
-    """Register a function returning the errata of one part of the paper."""
-    _SECTIONS.append(func)
+    """Register a function returning the errata of one part of the paper.
+
+    The part is named by the function's name without its leading underscore (``_section1`` →
+    ``"section1"``); each part is computed once, when first asked for.
+    """
+    _SECTIONS[func.__name__.lstrip("_")] = lru_cache(maxsize=None)(lambda: tuple(func()))
     return func
 
 
-@lru_cache(maxsize=None)
-def _errata() -> tuple[Erratum, ...]:
-    return tuple(e for sec in _SECTIONS for e in sec())
+def parts() -> list[str]:
+    """Names of the registered parts, in the order of the paper."""
+    return list(_SECTIONS)
 
 
-def errata() -> list[Erratum]:
-    """One record per printed formula: equation, status, printed, derived, note."""
-    return list(_errata())
+def errata(*names: str) -> list[Erratum]:
+    """One record per printed formula: equation, status, printed, derived, note.
+
+    With ``names``, only those parts (see :func:`parts`), so that a check of section 1 does not
+    pay for the derivations of section 2.
+    """
+    unknown = set(names) - set(_SECTIONS)
+    if unknown:
+        raise ValueError(f"names must be among {parts()}, got {sorted(unknown)}")
+    return [e for name, part in _SECTIONS.items() if not names or name in names for e in part()]
 
 
 # =================================================================== section 1 (issue 2) =====
@@ -381,14 +392,9 @@ def _section2() -> list[Erratum]:
     return out
 
 
-@lru_cache(maxsize=None)
-def _section2_cached() -> tuple[Erratum, ...]:
-    return tuple(_section2())
-
-
 def section2_errata() -> list[Erratum]:
-    """The errata of section 2 only (without deriving section 1's), computed once."""
-    return list(_section2_cached())
+    """The errata of section 2 only (without deriving section 1's): ``errata("section2")``."""
+    return errata("section2")
 
 
 # =================================================================== small-μ asymptotics (issue 6) ===

@@ -53,10 +53,7 @@ def moment_transfer():
 @check("printed formulas of section 1", "(1.1)-(1.5)")
 def section1_errata():
     rows = []
-    for e in paper.errata():
-        if not (e.equation.startswith("(1.") or e.equation.startswith("sigma") or e.equation.startswith("M_")):
-            continue
-        if isinstance(e.printed, str):  # claims in words: checked with mpmath in 02_analysis
-            continue
+    # the claims in words of section 1 are checked with mpmath in 02_analysis
+    for e in paper.errata("section1", "section1_pade"):
         rows.append((f"printed {e.equation}", e.equation.split(" ")[0], e.status, e.note))
     return rows
