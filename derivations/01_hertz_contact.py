@@ -36,6 +36,6 @@ print("Coulomb element: dF/dA =", sp.latex(sp.simplify(dF.T)))
 # %%
 print("(1.1) integrand: ", sp.latex(contact.force_per_area()))
 print("(1.2) radicand:  ", sp.latex(contact.radicand()))
-for e in paper.errata():
+for e in paper.errata("section1"):
     if e.equation in ("(1.1)", "(1.2) radicand", "sigma (section 1)"):
         print(f"paper {e.equation}: {e.status}")

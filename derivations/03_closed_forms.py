@@ -22,7 +22,7 @@ for name, label in (("force", "F/(Nf)"), ("moment", "M/(Nf\\varepsilon)"),
 # M = M_h − hF.
 
 # %%
-for e in paper.errata():
+for e in paper.errata("section1"):
     if e.equation.startswith(("(1.3)", "(1.5)", "M_")):
         print(f"{e.equation:24s} {e.status:13s} {e.note}")
 print("F(1) =", sp.latex(contact.branches('force')[0].subs(k, 1)),

@@ -18,7 +18,7 @@ c = pade.pade_conditions()
 print("conditions read off the derived law:", ", ".join(f"{n} = {sp.latex(v)}" for n, v in c.items()))
 print("(1.4):  F \\approx", sp.latex(pade.force_pade()))
 print("(1.6):  M \\approx", sp.latex(pade.moment_pade()))
-for e in paper._section1_pade():  # the Padé records of paper.errata()
+for e in paper.errata("section1_pade"):
     print(f"paper {e.equation}: {e.status}. {e.note}")
 
 # %% [markdown]

@@ -189,6 +189,8 @@ def _reference_2d(name: str) -> Callable | None:
         return None
 
     def run_(ks):
+        # the reference caches one quadrature for F, M and M_h: clear it so each is timed cold
+        ref._friction_law.cache_clear()
         return np.array([float(fn(float(x), dps=20)) if not math.isinf(x) else float(LIMITS[name])
                          for x in ks])
     return run_
@@ -426,7 +428,22 @@ def run(n_points: int = 100_000, rounds: int = 15, out_dir: str = "benchmarks/ou
 
 
 def main(args) -> int:
+    """``contensou-sym bench``: the friction-law methods, then the ladder of rational laws (issue 4)."""
     quick = getattr(args, "quick", False)
+    out_dir = getattr(args, "out", "benchmarks/out")
     run(n_points=4000 if quick else 100_000, rounds=5 if quick else 15,
-        out_dir=getattr(args, "out", "benchmarks/out"), speed_n=10**5 if quick else 10**6)
+        out_dir=out_dir, speed_n=10**5 if quick else 10**6)
+    script = Path(__file__).resolve().parents[2] / "benchmarks" / "bench_laws.py"
+    if script.exists():  # a source checkout: the ladder's table and charts too
+        import runpy
+        import sys
+
+        argv, sys.argv = sys.argv, [str(script), "--out", out_dir] + (["--quick"] if quick else [])
+        try:
+            runpy.run_path(str(script), run_name="__main__")
+        except SystemExit as exc:
+            if exc.code:
+                return int(exc.code)
+        finally:
+            sys.argv = argv
     return 0
