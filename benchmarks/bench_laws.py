@@ -17,12 +17,12 @@
 from __future__ import annotations
 
 import argparse
-import time
 from pathlib import Path
 
 import numpy as np
 
 import contensou_sym.numeric as cn
+from contensou_sym.bench import interleaved_times
 from contensou_sym.numeric import laws
 
 
@@ -35,15 +35,7 @@ def timings(n: int, rounds: int, reps: int = 1, seed: int = 1) -> dict[str, floa
     fns = {"np.arcsin": lambda: np.arcsin(x), "exact force": lambda: cn.force(kk),
            "exact moment": lambda: cn.moment(kk)}
     fns.update({r.key: (lambda r=r: r(kk)) for r in laws._LADDER})
-    for f in fns.values():
-        f()
-    times = {nm: [] for nm in fns}
-    for _ in range(rounds):
-        for nm, f in fns.items():
-            t0 = time.perf_counter()
-            for _ in range(reps):
-                f()
-            times[nm].append((time.perf_counter() - t0) / reps)
+    times = interleaved_times(fns, rounds, reps)
     return {nm: float(np.min(v)) / n * 1e9 for nm, v in times.items()}
 
 

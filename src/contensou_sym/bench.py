@@ -28,7 +28,7 @@ import sympy as sp
 from . import contact, pade
 from .symbols import k as K
 
-__all__ = ["reference", "ulp_error", "sample_points", "run", "main"]
+__all__ = ["reference", "ulp_error", "sample_points", "interleaved_times", "speed_ratios", "run", "main"]
 
 _s = sp.Symbol("s", positive=True)
 QUANTITIES = ("force", "moment", "moment_about_ic")
@@ -300,6 +300,24 @@ def per_decade(ks: np.ndarray, err: np.ndarray) -> list[tuple[str, float, float,
     return rows
 
 
+def interleaved_times(fns: dict[str, Callable[[], object]], rounds: int, reps: int = 1) -> dict[str, list[float]]:
+    """Seconds per call of each function, one list entry per round.
+
+    Every function is called once to warm up (compilation, caches); then each round calls every
+    function ``reps`` times in turn, so that a change of machine load hits all methods alike.
+    """
+    for f in fns.values():
+        f()
+    times: dict[str, list[float]] = {nm: [] for nm in fns}
+    for _ in range(rounds):
+        for nm, f in fns.items():
+            t0 = time.perf_counter()
+            for _ in range(reps):
+                f()
+            times[nm].append((time.perf_counter() - t0) / reps)
+    return times
+
+
 def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict[str, float]:
     """Median over interleaved rounds of time(method)/time(np.arcsin) on 1e6 log-uniform k."""
     import contensou_sym.numeric as cn
@@ -310,14 +328,7 @@ def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict[str, f
            "force": lambda: cn.force(k), "moment": lambda: cn.moment(k),
            "moment_about_ic": lambda: cn.moment_about_ic(k),
            "force_pade": lambda: cn.force_pade(k), "moment_pade": lambda: cn.moment_pade(k)}
-    for f in fns.values():
-        f()
-    times = {nm: [] for nm in fns}
-    for _ in range(rounds):
-        for nm, f in fns.items():
-            t0 = time.perf_counter()
-            f()
-            times[nm].append(time.perf_counter() - t0)
+    times = interleaved_times(fns, rounds)
     base = np.median(times["np.arcsin"])
     out = {nm: float(np.median(v) / base) for nm, v in times.items()}
     out["np.arcsin ns/value"] = float(base / n * 1e9)
