@@ -1165,14 +1165,7 @@ def _dd_sqrt(ah, al):
 
 _NP_TWO_PROD = '''
 def _np_two_prod(a, b):
-    p = a*b
-    c = 134217729.0*a
-    ah = c - (c - a)
-    al = a - ah
-    c = 134217729.0*b
-    bh = c - (c - b)
-    bl = b - bh
-    return p, ((ah*bh - p) + ah*bl + al*bh) + al*bl
+    return a*b, dekker_product_error(a, b)
 '''
 
 
@@ -1202,7 +1195,7 @@ import math
 
 import numpy
 
-from ._kernels import jit, product_error
+from ._kernels import dekker_product_error, jit, product_error
 
 
 def _libm_atan(x):

@@ -11,7 +11,7 @@ import math
 
 import numpy
 
-from ._kernels import jit, product_error
+from ._kernels import dekker_product_error, jit, product_error
 
 
 def _libm_atan(x):
@@ -81,14 +81,7 @@ def _dd_sqrt(ah, al):
 # exact values with or without FMA, so the compiled and the NumPy paths give the same numbers;
 # valid for |values| < 1e300
 def _np_two_prod(a, b):
-    p = a*b
-    c = 134217729.0*a
-    ah = c - (c - a)
-    al = a - ah
-    c = 134217729.0*b
-    bh = c - (c - b)
-    bl = b - bh
-    return p, ((ah*bh - p) + ah*bl + al*bh) + al*bl
+    return a*b, dekker_product_error(a, b)
 
 
 def _np_tp_lo(a, b):

@@ -16,10 +16,10 @@ from __future__ import annotations
 import os
 from typing import Callable
 
-__all__ = ["jit", "BACKEND", "product_error"]
+__all__ = ["jit", "BACKEND", "product_error", "dekker_product_error"]
 
 
-def _dekker_product_error(a, b):
+def dekker_product_error(a, b):
     """a·b − fl(a·b) by Dekker's splitting (exact barring overflow)."""
     p = a * b
     c = 134217729.0 * a
@@ -33,14 +33,14 @@ def _dekker_product_error(a, b):
 
 def _choose() -> tuple[Callable, str, Callable]:
     if os.environ.get("CONTENSOU_SYM_NO_NUMBA", "") == "1":
-        return (lambda fn: fn), "numpy", _dekker_product_error
+        return (lambda fn: fn), "numpy", dekker_product_error
     try:
         import numba
         from llvmlite import ir
         from numba.core import types
         from numba.extending import intrinsic
     except ImportError:
-        return (lambda fn: fn), "numpy", _dekker_product_error
+        return (lambda fn: fn), "numpy", dekker_product_error
 
     @intrinsic
     def _fma(typingctx, a, b, c):
