@@ -30,6 +30,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ._sphere_generated import orbit_constants
 from ._validate import as_float_array, broadcast, restore
 
 __all__ = ["stop_time", "trajectory", "orbit", "slip_distance", "motion", "Motion", "MU_MAX"]
@@ -53,12 +54,9 @@ class _Orbit:
     def __init__(self, mu: np.ndarray) -> None:
         m2 = mu * mu
         self.mu = mu
-        self.a = 8 * mu * (14 - 5 * m2)
-        self.b = 15 * np.pi * (7 - m2)
-        self.s = 5 * m2 / (14 - 5 * m2)
-        self.n_b = -21 * m2 / ((7 - m2) * (14 - 5 * m2))
-        self.n_q = 14 / (14 - 5 * m2)
-        self.e = m2 / (7 - m2)
+        c = orbit_constants(mu)  # generated from similarity.orbit_constants()
+        self.a, self.b, self.s = c["a"], c["b"], c["s"]
+        self.n_b, self.n_q, self.e = c["n_b"], c["n_q"], c["e"]
         self.ln_ba = np.log(self.b / self.a)
         ab = self.a / self.b
         c1, c2 = 15 * np.pi * ab, 3 * np.pi * ab  # P = (16μ + c1 ζ)(8μ + c2 ζ)
