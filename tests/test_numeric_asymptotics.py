@@ -179,11 +179,11 @@ def test_issue5_float64_exact_solution_agrees_with_the_references(exact_mp):
     import contensou_sym.numeric as cn
 
     for m_, v0 in ((0.2, 0.05), (0.01, 0.003), (1e-4, 1.0), (0.05, 30.0)):
-        f = float(cn.stop_time(m_, 1.0, v0))
+        f = float(cn.stop_time(m_, 1.0, v0, law="pade"))
         with mp.workdps(30):
             ref = exact_mp(mp.mpf(m_), mp.mpf(1), mp.mpf(v0))
         assert abs(f - ref) / ref < 1e-14, (m_, v0)
         assert abs(float(N.stop_time_asymptotic(m_, 1.0, v0, 2)) - f) / f <= float(N.stop_time_error_bound(m_, 2)) + 1e-15
     with mp.workdps(25):
         q = A.reference_stop_time(0.05, 1, 30.0, dps=20)
-    assert abs(float(cn.stop_time(0.05, 1.0, 30.0)) - q) / q < 1e-14
+    assert abs(float(cn.stop_time(0.05, 1.0, 30.0, law="pade")) - q) / q < 1e-14

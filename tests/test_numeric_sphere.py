@@ -1,4 +1,5 @@
-"""numeric.sphere against the first-principles mpmath reference (Taylor integration of (2.6)).
+"""numeric.sphere under the Padé law (its closed form) against the first-principles mpmath
+reference under the same law (Taylor integration of (2.6)).
 
 Tolerances: 1e-13 relative, or 4κε where the value is ill-conditioned, κ = Σ |d ln value/d ln input|
 over (μ, u0, v0, τ) (estimated by central differences of the numeric solution itself; κ is a
@@ -7,15 +8,24 @@ property of the problem, and only enters the bound where it exceeds 1e-13/(4ε) 
 
 import subprocess
 import sys
+from functools import partial
+from types import SimpleNamespace
 
 import mpmath as mp
 import numpy as np
 import pytest
 import sympy as sp
 
-from contensou_sym import reference, similarity
-from contensou_sym.numeric import sphere as ns
+from contensou_sym import reference as _reference
+from contensou_sym import similarity
+from contensou_sym.numeric import sphere as _ns
 from contensou_sym.symbols import mu as mu_s
+
+# every call below is under the Padé law (1.4)/(1.6): the closed-form path of numeric.sphere
+ns = SimpleNamespace(_Orbit=_ns._Orbit, **{name: partial(getattr(_ns, name), law="pade")
+                                           for name in ("stop_time", "trajectory", "slip_distance", "motion")})
+reference = SimpleNamespace(**{name: partial(getattr(_reference, name), law="pade")
+                               for name in ("stop_time", "trajectory")})
 
 EPS = np.finfo(float).eps
 TOL = 1e-13
@@ -191,7 +201,7 @@ def test_reference_bad_input():
 
 
 def test_numeric_sphere_imports_no_sympy_or_mpmath():
-    code = ("import sys, contensou_sym.numeric.sphere as s; s.stop_time(0.1, 1, 1); "
+    code = ("import sys, contensou_sym.numeric.sphere as s; s.stop_time(0.1, 1, 1); s.stop_time(0.1, 1, 1, law='pade'); "
             "print('sympy' in sys.modules or 'mpmath' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"

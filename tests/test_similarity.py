@@ -54,7 +54,7 @@ def test_closed_form_against_first_principles_reference(mu_, u0_, v0_):
     f = sp.lambdify((mu, u_0, v_0), expr, "mpmath")
     with mp.workdps(30):
         closed = f(mp.mpf(mu_), mp.mpf(u0_), mp.mpf(v0_))
-        ref = reference.stop_time(mu_, u0_, v0_, dps=30)
+        ref = reference.stop_time(mu_, u0_, v0_, law="pade", dps=30)
         assert abs(closed - ref) <= mp.mpf(10) ** -26 * ref
 
 
@@ -105,4 +105,4 @@ def test_law_quadrature_reproduces_closed_form_for_pade():
     from contensou_sym.numeric import sphere as ns
 
     got = similarity.law_stop_time(0.2, 1.0, 0.1, "pade", dps=15)
-    assert abs(got - ns.stop_time(0.2, 1.0, 0.1)) <= 1e-13 * got
+    assert abs(got - ns.stop_time(0.2, 1.0, 0.1, law="pade")) <= 1e-13 * got

@@ -66,20 +66,20 @@ def stop_time_vs_reference():
     worst = mp.mpf(0)
     with mp.workdps(30):
         for m_, u_, v_ in ((0.05, 1.0, 1.0), (0.9, 0.2, 3.0)):
-            ref = reference.stop_time(m_, u_, v_, dps=30)
+            ref = reference.stop_time(m_, u_, v_, law="pade", dps=30)
             worst = max(worst, abs(f(mp.mpf(m_), mp.mpf(u_), mp.mpf(v_)) - ref) / ref)
     return passed(worst < mp.mpf(10) ** -25, f"relative difference {mp.nstr(worst, 3)} at 30 digits")
 
 
-@check("numeric.stop_time / trajectory vs reference (1e-13)", "tau*, (u, v)(tau)", "2")
+@check("numeric.stop_time / trajectory (Padé law, closed form) vs reference (1e-13)", "tau*, (u, v)(tau)", "2")
 def numeric_vs_reference():
     worst = 0.0
     for m_, u_, v_ in ((1e-4, 3.0, 0.2), (1.0, 1e3, 1e3)):
-        ref = reference.stop_time(m_, u_, v_, dps=30)
-        worst = max(worst, float(abs(ns.stop_time(m_, u_, v_) - ref) / ref))
-    T = ns.stop_time(0.6, 7.0, 0.3)
+        ref = reference.stop_time(m_, u_, v_, law="pade", dps=30)
+        worst = max(worst, float(abs(ns.stop_time(m_, u_, v_, law="pade") - ref) / ref))
+    T = ns.stop_time(0.6, 7.0, 0.3, law="pade")
     for t in (0.1 * T, 0.5 * T):
-        U, V = ns.trajectory(0.6, 7.0, 0.3, t)
-        ru, rv = reference.trajectory(0.6, 7.0, 0.3, float(t), dps=30)
+        U, V = ns.trajectory(0.6, 7.0, 0.3, t, law="pade")
+        ru, rv = reference.trajectory(0.6, 7.0, 0.3, float(t), law="pade", dps=30)
         worst = max(worst, float(abs(U - ru) / ru), float(abs(V - rv) / rv))
     return passed(worst <= 1e-13 and np.isfinite(worst), f"worst relative error {worst:.2e}")

@@ -1,7 +1,14 @@
-"""The rolling sphere from its exact solution (float64, NumPy only): τ*, (u, v)(τ), full motion.
+"""The rolling sphere (float64, NumPy only): τ*, (u, v)(τ), slip distance, full motion, for any law.
 
-Section 2 of Zhuravlev (1999), eq. (2.6) in the units of τ = (3πNf/(2m)) t.  The exact solution
-is that of :mod:`contensou_sym.similarity`: with ζ = bq/a, q = v/u (so ζ is q in units of a/b),
+Section 2 of Zhuravlev (1999), eq. (2.6) in the units of τ = (3πNf/(2m)) t.  Every function takes
+``law=``: ``"exact"`` (the default: the law (1.3)/(1.5) itself), ``"pade"`` (the fits (1.4)/(1.6),
+whose solution is in closed form, below) or a law object from :func:`contensou_sym.numeric.law`
+(anything with ``force(k)`` and ``moment(k)``).  Under a law other than ``"pade"`` the motion comes
+from the similarity reduction, u(k) and τ as quadratures in k = v/(μu)
+(:mod:`contensou_sym.numeric.similarity`).
+
+Under the Padé law the solution is that of :mod:`contensou_sym.similarity`: with ζ = bq/a, q = v/u
+(so ζ is q in units of a/b),
 
     orbit      u = u_0 (ζ/ζ_0)^s ((1+ζ)/(1+ζ_0))^(n_b),   v = u q,
     time       dτ = h dlnζ,  h = u P(ζ)/(a(1 + ζ)),  P = (16μ + 15π(a/b)ζ)(8μ + 3π(a/b)ζ),
@@ -15,13 +22,13 @@ Gauss–Legendre in ln ζ between (the integrand is analytic in |Im ln ζ| < π)
 The constants above are those derived by :func:`contensou_sym.similarity.orbit_constants`
 (``tests/test_numeric_sphere.py`` compares them).
 
-Public functions (stable API; issue 6 builds on ``stop_time``):
+Public functions:
 
-    stop_time(mu, u0, v0)             τ*, the end of slip (u = v = 0)
-    trajectory(mu, u0, v0, tau)       (u, v) at τ; 0 after τ*
-    slip_distance(mu, u0, v0, tau)    ∫_0^τ v dτ' (the slip path of the contact point)
-    motion(mu, state0, tau, R=1)      ω_x, ω_y, ω_z, ẋ, ẏ, x, y at τ from any initial state
-    orbit(mu, u0, v0, q)              (u, v) where the orbit through (u0, v0) has v/u = q (no time)
+    stop_time(mu, u0, v0, law)             τ*, the end of slip (u = v = 0)
+    trajectory(mu, u0, v0, tau, law)       (u, v) at τ; 0 after τ*
+    slip_distance(mu, u0, v0, tau, law)    ∫_0^τ v dτ' (the slip path of the contact point)
+    motion(mu, state0, tau, R=1, law)      ω_x, ω_y, ω_z, ẋ, ẏ, x, y at τ from any initial state
+    orbit(mu, u0, v0, q)                   (u, v) on the Padé-law orbit where v/u = q (no time)
 """
 
 from __future__ import annotations
@@ -30,6 +37,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from . import similarity as _sim
 from ._sphere_generated import orbit_constants
 from ._validate import as_float_array, broadcast, restore
 
@@ -210,6 +218,33 @@ def _inputs(mu, u0, v0, *extra):
     return broadcast(**named)
 
 
+def _law(law) -> _sim.LawFunctions | None:
+    """None for the Padé closed form, else the law's functions for the quadrature."""
+    if isinstance(law, str) and law == "pade":
+        return None
+    return _sim.law_functions(law)
+
+
+def _axis_rates(lf: _sim.LawFunctions, mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(−du/dτ at v = 0, −dv/dτ at u = 0) of a law: α_0/β_0 and μ(1 + α_∞)/β_∞ (the k → 0 and
+    k → ∞ ends of the reduction; 5μ M(0)/(3π) and 7 F(∞)/(3π))."""
+    r = _sim._Rates(lf, np.ravel(mu))
+    shape = np.shape(mu)
+    return (r.a0 / r.b0).reshape(shape), (np.ravel(mu) * (1 + r.a_inf) / r.b_inf).reshape(shape)
+
+
+def _on_subset(fn, nout: int, inside: np.ndarray, *arrays) -> list[np.ndarray]:
+    """The ``nout`` results of fn(*arrays[inside]) scattered back (0 elsewhere)."""
+    idx = np.flatnonzero(inside)
+    outs = fn(*(np.ravel(a)[idx] for a in arrays)) if idx.size else [np.zeros(0)] * nout
+    results = []
+    for out in outs[:nout]:
+        full = np.zeros(np.shape(inside))
+        full.ravel()[idx] = out
+        results.append(full)
+    return results
+
+
 def _scaled(u0: np.ndarray, v0: np.ndarray, tau: np.ndarray | None = None):
     """Exact power-of-two rescaling by the group (u, v, τ) → (λu, λv, λτ): max(u0, v0) ∈ [1/2, 1).
 
@@ -245,19 +280,28 @@ def _stop_time(mu, u0, v0) -> np.ndarray:
     return np.where(inside, _full(orb, tb, lz0), on_axes)
 
 
-def stop_time(mu, u0, v0):
+def stop_time(mu, u0, v0, law="exact"):
     """Slip time τ* of the sphere: the τ at which u = Rω_z and v reach 0 together, eq. (2.6).
 
-    τ* = ∫_0^{q_0} u(q) P(q)/(q(a + bq)) dq, equal to u_0 T(v_0/u_0) with
-    T(q) = 16/(5μ) + (3π/7)q + (24/(5μ))(1 − ₂F₁(1, e; 1+s; −bq/a)) (:mod:`similarity`);
-    on the axes τ* = 3πv_0/7 (u_0 = 0) and 16u_0/(5μ) (v_0 = 0).
+    Any law: τ* = C H(k_0) of the similarity reduction (:mod:`.similarity`), the time integral
+    ∫ u β d ln k along the orbit.  Padé law: τ* = u_0 T(v_0/u_0) with
+    T(q) = 16/(5μ) + (3π/7)q + (24/(5μ))(1 − ₂F₁(1, e; 1+s; −bq/a)) (:mod:`contensou_sym.similarity`).
+    On the axes τ* = 3πv_0/(7F(∞)) (u_0 = 0) and 3πu_0/(5μM(0)) (v_0 = 0): 3πv_0/7 and
+    16u_0/(5μ) for (1.3)/(1.5) and for the fits.
 
     Parameters: ``mu`` ∈ (0, 1], ``u0`` = R|ω_z(0)| ≥ 0, ``v0`` = slip speed ≥ 0, broadcast
-    together.  Returns float64 (scalar for scalar input).
+    together; ``law`` as in the module docstring.  Returns float64 (scalar for scalar input).
     """
     mu_, u0_, v0_ = _inputs(mu, u0, v0)
+    lf = _law(law)
     E, us, vs = _scaled(u0_, v0_)
-    return restore(np.ldexp(_stop_time(mu_, us, vs), E), mu_ + u0_ + v0_)
+    if lf is None:
+        return restore(np.ldexp(_stop_time(mu_, us, vs), E), mu_ + u0_ + v0_)
+    inside = (u0_ > 0) & (v0_ > 0)
+    (t,) = _on_subset(lambda m, a, b: (_sim.stop_time(lf, m, a, b),), 1, inside, mu_, us, vs)
+    pivot, slip = _axis_rates(lf, mu_)
+    axes = np.where(u0_ == 0, v0_ / slip, u0_ / pivot)
+    return restore(np.where(inside, np.ldexp(t, E), axes), mu_ + u0_ + v0_)
 
 
 def _solve(mu, u0, v0, tau):
@@ -339,32 +383,38 @@ def orbit(mu, u0, v0, q):
     return restore(u, like), restore(q_ * u, like)
 
 
-def _axes(mu, u0, v0, tau):
-    """(u, v) on the axes: u ≡ 0, v = v_0 − 7τ/(3π); v ≡ 0, u = u_0 − 5μτ/16 (both clipped at 0)."""
-    v_axis = np.maximum(v0 - 7 * tau / (3 * np.pi), 0.0)
-    u_axis = np.maximum(u0 - 5 * mu * tau / 16, 0.0)
+def _axes(mu, u0, v0, tau, pivot, slip):
+    """(u, v) on the axes: u ≡ 0, v = v_0 − slip·τ; v ≡ 0, u = u_0 − pivot·τ (both clipped at 0);
+    Padé and exact law: slip = 7/(3π), pivot = 5μ/16."""
+    v_axis = np.maximum(v0 - slip * tau, 0.0)
+    u_axis = np.maximum(u0 - pivot * tau, 0.0)
     return np.where(u0 == 0, 0.0, u_axis), np.where(u0 == 0, v_axis, 0.0)
 
 
-def trajectory(mu, u0, v0, tau):
+def trajectory(mu, u0, v0, tau, law="exact"):
     """(u, v) at the times ``tau`` on the solution of (2.6) from (u0, v0); (0, 0) for τ ≥ τ*.
 
     u = Rω_z ≥ 0 and v the slip speed, both in the velocity unit of τ.  All arguments broadcast.
-    The orbit is the exact one of :func:`contensou_sym.similarity.orbit`; the position on it is
-    found from the exact time quadrature (see :func:`_solve`).  v decays like (τ* − τ)^(14/(5μ²))
-    at the end and underflows to 0 long before τ*; u ≈ (5μ/16)(τ* − τ).
+    Any law: the point of the orbit where the elapsed time (τ ≤ τ*/2) or the time left equals
+    the target, by Newton's method on the quadratures of :mod:`.similarity`.  Padé law: the exact
+    orbit of :func:`contensou_sym.similarity.orbit` and its time quadrature (:func:`_solve`).
+    v decays like (τ* − τ)^(1/α_0), 1/α_0 ≈ 14/(5μ²), at the end and underflows to 0 long before
+    τ*; u ≈ (5μM(0)/(3π))(τ* − τ).
     """
     mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
-    u, v = _uv(mu_, u0_, v0_, tau_)
+    u, v = _uv(mu_, u0_, v0_, tau_, _law(law))
     like = mu_ + u0_ + v0_ + tau_
     return restore(u, like), restore(v, like)
 
 
-def _uv(mu, u0, v0, tau):
+def _uv(mu, u0, v0, tau, lf=None):
     """(u, v) at τ for validated, broadcast arrays (interior and axes), with exact rescaling."""
+    if lf is not None:
+        _, u, v, _ = _slip_distance_scaled(mu, u0, v0, tau, lf)
+        return u, v
     E, us, vs, ts = _scaled(u0, v0, tau)
     u, v, *_ = _solve(mu, us, vs, ts)
-    ua, va = _axes(mu, u0, v0, tau)
+    ua, va = _axes(mu, u0, v0, tau, 5 * mu / 16, 7 / (3 * np.pi))
     inside = (u0 > 0) & (v0 > 0)
     return np.where(inside, np.ldexp(u, E), ua), np.where(inside, np.ldexp(v, E), va)
 
@@ -381,24 +431,32 @@ def _slip_distance(mu, u0, v0, tau):
     return np.where(inside & (tau > 0), S, 0.0), u, v, inside
 
 
-def slip_distance(mu, u0, v0, tau):
+def slip_distance(mu, u0, v0, tau, law="exact"):
     """∫_0^τ v dτ': the path length slid by the contact point up to τ (constant after τ*).
 
-    Exact quadrature on the orbit: v dτ = (u²/b) ζ P(ζ)/(1+ζ) dlnζ; on the slip axis u ≡ 0,
-    v_0 τ − 7τ²/(6π).  Used by :func:`motion` for the position of the centre.
+    Any law: S = μ C² ∫ t^(2α_0) e^(2c) β dt over the part of the orbit passed (:mod:`.similarity`).
+    Padé law: v dτ = (u²/b) ζ P(ζ)/(1+ζ) dlnζ on the exact orbit.  On the slip axis u ≡ 0,
+    v_0 τ − (ν/2)τ², ν = 7F(∞)/(3π).  Used by :func:`motion` for the position of the centre.
     """
     mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
-    S, *_ = _slip_distance_scaled(mu_, u0_, v0_, tau_)
+    S, *_ = _slip_distance_scaled(mu_, u0_, v0_, tau_, _law(law))
     return restore(S, mu_ + u0_ + v0_ + tau_)
 
 
-def _slip_distance_scaled(mu, u0, v0, tau):
-    """:func:`_slip_distance` with the exact rescaling of :func:`_scaled` (S scales like λ²)."""
+def _slip_distance_scaled(mu, u0, v0, tau, lf=None):
+    """(S, u, v, inside) at τ, with the exact rescaling of :func:`_scaled` (S scales like λ²);
+    ``lf`` None for the Padé closed form."""
     E, us, vs, ts = _scaled(u0, v0, tau)
-    S, u, v, inside = _slip_distance(mu, us, vs, ts)
-    ua, va = _axes(mu, u0, v0, tau)
-    t_axis = np.minimum(tau, 3 * np.pi * v0 / 7)
-    S_axis = np.where(u0 == 0, v0 * t_axis - 7 * t_axis**2 / (6 * np.pi), 0.0)
+    inside = (u0 > 0) & (v0 > 0)
+    if lf is None:
+        S, u, v, _ = _slip_distance(mu, us, vs, ts)
+        pivot, slip = 5 * mu / 16, 7 / (3 * np.pi)
+    else:
+        u, v, S = _on_subset(lambda *a: _sim.solve(lf, *a), 3, inside, mu, us, vs, ts)
+        pivot, slip = _axis_rates(lf, mu)
+    ua, va = _axes(mu, u0, v0, tau, pivot, slip)
+    t_axis = np.minimum(tau, v0 / slip)
+    S_axis = np.where(u0 == 0, v0 * t_axis - slip * t_axis**2 / 2, 0.0)
     return (np.where(inside, np.ldexp(S, 2 * E), S_axis), np.where(inside, np.ldexp(u, E), ua),
             np.where(inside, np.ldexp(v, E), va), inside)
 
@@ -415,7 +473,7 @@ class Motion(NamedTuple):
     y: np.ndarray
 
 
-def motion(mu, state0, tau, R: float = 1.0) -> Motion:
+def motion(mu, state0, tau, R: float = 1.0, law="exact") -> Motion:
     """Full motion of the sphere from ``state0`` = (ω_x, ω_y, ω_z, ẋ, ẏ, x, y) (last axis, length 7).
 
     Time is τ (dots are d/dτ, i.e. velocities in units where 3πNf/(2m) = 1).  With the slip
@@ -427,7 +485,8 @@ def motion(mu, state0, tau, R: float = 1.0) -> Motion:
         x = x_0 + (K_x τ + 2 cos α S)/7,   y = y_0 + (2 sin α S − K_y τ)/7,   S = ∫_0^τ v dτ'.
 
     After τ* the sphere rolls without slipping: ẋ = K_x/7, ẏ = −K_y/7, constant.  Any α and
-    either sign of spin; ``tau`` broadcasts against ``state0[..., 0]``.
+    either sign of spin; ``tau`` broadcasts against ``state0[..., 0]``; ``law`` as in the module
+    docstring.
     """
     st = as_float_array("state0", state0, allow_inf=False, last_dim=7)
     R_ = float(as_float_array("R", R, positive=True, allow_inf=False))
@@ -439,7 +498,7 @@ def motion(mu, state0, tau, R: float = 1.0) -> Motion:
         sa = np.where(v0 > 0, vy / v0, 0.0)
     u0 = R_ * np.abs(wz)
     mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
-    S, u, v, inside = _slip_distance_scaled(mu_, u0_, v0_, tau_)
+    S, u, v, inside = _slip_distance_scaled(mu_, u0_, v0_, tau_, _law(law))
     Kx, Ky = 2 * R_ * wy + 5 * xd, 2 * R_ * wx - 5 * yd
     return Motion(
         omega_x=(Ky + 5 * v * sa) / (7 * R_),

@@ -1,0 +1,543 @@
+"""The rolling sphere under any friction law, by the similarity reduction (float64, NumPy only).
+
+Eq. (2.6) for a law F(k), M(k) of k = v/(μu) (u = R|ω_z|, v the slip speed, τ = (3πNf/(2m)) t):
+
+    du/dτ = −(5μ/3π) M(k),      dv/dτ = −(7/3π) F(k).
+
+Both rates are homogeneous of degree 0 in (u, v), so along an orbit everything is a function of
+k alone (:func:`contensou_sym.similarity.general_orbit_integrands`, generated into
+``_sphere_generated.orbit_rates``):
+
+    d ln u/d ln k = α(k) = 5μ²kM/(7F − 5μ²kM),    dτ = −u β(k) d ln k,    β = 3πμk/(7F − 5μ²kM).
+
+With α_0 = α(0), c(k) = ∫_0^k (α − α_0) dt/t and H(k) = ∫_0^k t^(α_0−1) e^(c(t)) β(t) dt,
+
+    u(k) = u_0 (k/k_0)^(α_0) e^(c(k) − c(k_0)),   v = μku,
+    time left at k:  R(k) = C H(k),   C = u_0 k_0^(−α_0) e^(−c(k_0)),   τ* = R(k_0),
+    slip distance:   S = ∫ v dτ = μ C² ∫ t^(2α_0) e^(2c(t)) β(t) dt.
+
+Quadrature (sums of positive terms; no ODE solver):
+
+* k ∈ [0, k_L], k_L = min(k_0, 1), where every law is analytic (the exact law (1.3)/(1.5) is a
+  polynomial there).  In x = k/k_L: on [0, 1/2] a product Gauss rule for the weight x^(α_0) — the
+  k → 0 end, where the integrand of H decays only like k^(α_0 − 1) with α_0 ~ 5μ²/14, is summed
+  exactly as H = k^(α_0) (β_0/α_0 + ∫_0^1 x^(α_0) (g(kx) − β_0)/x dx), g = e^c β; on [1/2, 1]
+  Gauss–Legendre.
+* k ∈ [1, k_0] in z = arccosh k: the branch point of the exact law at k = 1 (F and M only C²
+  there) is removed, sqrt(k² − 1) = sinh z, asin(1/k) = π/2 − atan(sinh z); fixed panels in z
+  up to z = 40, where ln k is z − ln 2 to 1e−35.
+* k > cosh 40 ≈ 1.2e17: F = F(∞) and kM = lim kM to O(1/k), so α and β/k are constants and the
+  piece is integrated in closed form.
+
+c(k) at the nodes of a panel comes from its spectral integration matrix (the integral of the
+interpolating polynomial).  :func:`stop_time`, :func:`trajectory` and :func:`slip_distance` take
+validated, broadcast float64 arrays of interior points (u_0, v_0 > 0) scaled so that
+max(u_0, v_0) ∈ [1/2, 1); :mod:`contensou_sym.numeric.sphere` does the validation, the scaling
+and the axes.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Any, Callable, NamedTuple
+
+import numpy as np
+
+from ._sphere_generated import orbit_rates, orbit_rates_at_zero
+
+__all__ = ["LawFunctions", "law_functions", "stop_time", "solve", "Solution"]
+
+_N = 20                   # Gauss–Legendre nodes per panel
+_Z_EDGES = (0.0, 1.0, 2.0, 3.5, 5.0, 7.0, 9.5, 12.5, 16.0, 20.0, 25.0, 31.0, 40.0)
+_Z_CAP = _Z_EDGES[-1]     # k > cosh(_Z_CAP): the law at its k → ∞ limits
+_K_TINY = 1e-250          # laws are evaluated at k ≥ this (the rates are O(k) there: no underflow)
+_LN2 = np.log(2.0)
+_MAX_NEWTON = 100
+
+
+# ------------------------------------------------------------------ quadrature rules ----------
+
+class _Rule(NamedTuple):
+    x: np.ndarray   # nodes on [0, 1]
+    w: np.ndarray   # weights on [0, 1] (sum 1)
+    S: np.ndarray   # S[i, j] = ∫_0^{x_i} ℓ_j: cumulative integral of the interpolant
+    B: np.ndarray   # B[n, i] = (2n + 1) P̃_n(x_i) w_i: Legendre coefficients from node values
+
+
+@lru_cache(maxsize=None)
+def _rule(n: int) -> _Rule:
+    leg = np.polynomial.legendre
+    xi, wi = leg.leggauss(n)
+    x, w = (xi + 1) / 2, wi / 2
+    V = leg.legvander(xi, n - 1)                       # P_m(ξ_i)
+    B = (2 * np.arange(n)[:, None] + 1) * V.T * w      # p = Σ_m a_m P̃_m, a = B @ p(x)
+    # ∫_0^{x_i} P̃_m = ½ ∫_{−1}^{ξ_i} P_m
+    I = np.stack([leg.legval(xi, leg.legint(np.eye(n)[m], lbnd=-1)) / 2 for m in range(n)], axis=1)
+    return _Rule(x, w, I @ B, B)
+
+
+def _power_weights(a: np.ndarray) -> np.ndarray:
+    """W[..., i] with ∫_0^1 x^a h(x) dx = Σ_i W_i h(x_i) for h of degree < N (product rule).
+
+    m_n = ∫_0^1 x^a P̃_n(x) dx = a(a − 1)⋯(a − n + 1)/((a + 1)(a + 2)⋯(a + n + 1)).
+    """
+    r = _rule(_N)
+    a = np.asarray(a, dtype=np.float64)[..., None]
+    n = np.arange(1, _N)
+    ratios = (a - n + 1) / (a + n + 1)
+    m = np.concatenate([1 / (a + 1), np.cumprod(ratios, axis=-1) / (a + 1)], axis=-1)
+    return m @ r.B
+
+
+# ------------------------------------------------------------------ the law -------------------
+
+class LawFunctions(NamedTuple):
+    """A friction law for the quadrature: ``pair(k)`` → (F, M) and its limits.
+
+    ``F1`` = F'(0), ``M0`` = M(0), ``F_inf`` = F(∞), ``kM_inf`` = lim kM — read off the law's own
+    float64 values (so that α − α_0 and β/k − β_∞ vanish at the ends in the same arithmetic).
+    """
+
+    name: str
+    pair: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
+    F1: float
+    M0: float
+    F_inf: float
+    kM_inf: float
+
+
+def _exact_pair(k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    from .friction import friction
+
+    return friction(k)
+
+
+def law_functions(law: Any) -> LawFunctions:
+    """``"exact"`` ((1.3), (1.5)) or a law object with ``force(k)`` and ``moment(k)`` (e.g. the
+    result of :func:`contensou_sym.numeric.law`)."""
+    if isinstance(law, str):
+        if law != "exact":
+            raise ValueError(f"law must be 'exact', 'pade' or a law object from numeric.law(tol), got {law!r}")
+        pair, name = _exact_pair, "exact"
+    elif callable(getattr(law, "force", None)) and callable(getattr(law, "moment", None)):
+        def pair(k, _law=law):
+            return np.asarray(_law.force(k), dtype=np.float64), np.asarray(_law.moment(k), dtype=np.float64)
+        name = str(getattr(law, "name", type(law).__name__))
+    else:
+        raise ValueError(f"law must be 'exact', 'pade' or a law object with force(k) and moment(k), got {law!r}")
+    small, big = 1e-200, 1e200
+    F, M = pair(np.array([small, 0.0, big]))
+    out = LawFunctions(name, pair, float(F[0] / small), float(M[1]), float(F[2]), float(big * M[2]))
+    if not (out.F1 > 0 and out.M0 > 0 and out.F_inf > 0 and out.kM_inf > 0 and all(np.isfinite(out[2:]))):
+        raise ValueError(f"law {name!r} must have F'(0) > 0, M(0) > 0, F(∞) > 0 and lim kM > 0, "
+                         f"got {out.F1}, {out.M0}, {out.F_inf}, {out.kM_inf}")
+    return out
+
+
+class _Rates:
+    """α, β of a law for a batch of μ (shape (n,)), and their limits at k = 0 and k = ∞."""
+
+    def __init__(self, law: LawFunctions, mu: np.ndarray) -> None:
+        self.law, self.mu = law, mu
+        self.a0, self.b0 = orbit_rates_at_zero(mu, law.F1, law.M0)
+        # k → ∞: F → F_inf, kM → kM_inf; α → α_∞ and β/k → β_∞ (orbit_rates is linear in 1/k there)
+        self.a_inf, self.b_inf = orbit_rates(1.0, mu, law.F_inf, law.kM_inf)
+
+    def subset(self, idx: np.ndarray) -> "_Rates":
+        out = object.__new__(_Rates)
+        out.law, out.mu = self.law, self.mu[idx]
+        out.a0, out.b0, out.a_inf, out.b_inf = self.a0[idx], self.b0[idx], self.a_inf[idx], self.b_inf[idx]
+        return out
+
+    def at(self, k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(α, β) at k of shape (n, m)."""
+        kk = np.maximum(k, _K_TINY)
+        F, M = self.law.pair(kk.ravel())
+        return orbit_rates(kk, self.mu[:, None], F.reshape(kk.shape), M.reshape(kk.shape))
+
+
+# ------------------------------------------------------------------ the panels ----------------
+
+class _Left(NamedTuple):
+    """[0, k] (k ≤ 1): c(k), Ĵ with H(k) = k^(α_0)(β_0/α_0 + Ĵ), K̂ with ∫_0^k t^(2α_0) e^(2c) β dt
+    = k^(1 + 2α_0) K̂, and g(k) = e^(c(k)) β(k)."""
+
+    c: np.ndarray
+    J: np.ndarray
+    K2: np.ndarray
+    g: np.ndarray
+
+
+def _left(rates: _Rates, k: np.ndarray) -> _Left:
+    r = _rule(_N)
+    a0, b0 = rates.a0[:, None], rates.b0[:, None]
+    xa, xb = r.x / 2, 0.5 + r.x / 2                          # [0, 1/2] and [1/2, 1] in x = t/k
+    x = np.concatenate([xa, xb, [1.0]])
+    alpha, beta = rates.at(k[:, None] * x)
+    f = (alpha - a0) / x                                     # dc/dx
+    fa, fb = f[:, :_N], f[:, _N:2 * _N]
+    c_half = 0.5 * fa @ r.w
+    ca = 0.5 * fa @ r.S.T
+    cb = c_half[:, None] + 0.5 * fb @ r.S.T
+    c_end = c_half + 0.5 * fb @ r.w
+    ga, gb = np.exp(ca) * beta[:, :_N], np.exp(cb) * beta[:, _N:2 * _N]
+    half_a0 = np.exp(-rates.a0 * _LN2)                       # (1/2)^α_0
+    W1, W2 = _power_weights(rates.a0), _power_weights(2 * rates.a0)
+    # ∫_0^{1/2} x^(α_0 − 1) g dx = (1/2)^α_0 [β_0/α_0 + (1/2) Σ W_i (g(x_i/2) − β_0)/(x_i/2)]
+    J = (rates.b0 * np.expm1(-rates.a0 * _LN2) / rates.a0
+         + half_a0 * 0.5 * np.sum(W1 * (ga - b0) / xa, axis=1)
+         + 0.5 * np.sum(r.w * xb ** (a0 - 1) * gb, axis=1))
+    K2 = (half_a0 ** 2 * 0.5 * np.sum(W2 * np.exp(ca) * ga, axis=1)
+          + 0.5 * np.sum(r.w * xb ** (2 * a0) * np.exp(cb) * gb, axis=1))
+    return _Left(c_end, J, K2, np.exp(c_end) * beta[:, -1])
+
+
+class _Panel(NamedTuple):
+    """[z_a, z_b] in z = arccosh k: c at both ends, ∫ of the H and S integrands, g and ln k at the end
+    named by ``at``."""
+
+    c_a: np.ndarray
+    c_b: np.ndarray
+    H: np.ndarray
+    K2: np.ndarray
+    g: np.ndarray
+    lk: np.ndarray
+
+
+def _ln_cosh(z: np.ndarray) -> np.ndarray:
+    return z + np.log1p(np.exp(-2 * z)) - _LN2
+
+
+def _panel(rates: _Rates, za: np.ndarray, d: np.ndarray, c_known: np.ndarray, known_at_a: bool,
+           at_b: bool = True) -> _Panel:
+    """Gauss–Legendre on [z_a, z_a + d] with c given at z_a (``known_at_a``) or at z_a + d.
+
+    In z: d ln k = tanh z dz, dk = sinh z dz; the H integrand is k^(α_0) e^c β tanh z, the S
+    integrand k^(2α_0) e^(2c) β sinh z.  ``g`` and ``lk`` are that H integrand and ln k at the upper
+    end (``at_b``) or the lower one.  The length d is passed, not the upper end, so that a short
+    piece next to a known point keeps its relative accuracy.
+    """
+    r = _rule(_N)
+    d = d[:, None]
+    z = np.concatenate([za[:, None] + d * r.x, (za + d[:, 0] if at_b else za)[:, None]], axis=1)
+    k = np.cosh(z)
+    th = np.tanh(z)
+    alpha, beta = rates.at(k)
+    a0 = rates.a0[:, None]
+    f = (alpha - a0) * th
+    tot = d[:, 0] * (f[:, :_N] @ r.w)
+    c_a = c_known if known_at_a else c_known - tot
+    c_b = c_a + tot
+    cz = c_a[:, None] + d * (f[:, :_N] @ r.S.T)
+    c_end = (c_b if at_b else c_a)[:, None]
+    cz = np.concatenate([cz, c_end], axis=1)
+    lk = _ln_cosh(z)
+    e1 = np.exp(a0 * lk + cz)
+    g = e1 * beta * th
+    s = e1 * e1 * beta * np.sinh(z)
+    return _Panel(c_a, c_b, d[:, 0] * (g[:, :_N] @ r.w), d[:, 0] * (s[:, :_N] @ r.w), g[:, -1], lk[:, -1])
+
+
+def _below_kL(rates: _Rates, yL: np.ndarray, delta: np.ndarray, cL: np.ndarray) -> _Panel:
+    """[k, k_L] with ln k = ln k_L + δ (−ln 4 ≤ δ ≤ 0), Gauss–Legendre in ln t, c known at k_L.
+
+    Returns c and g = e^c β at k, and the H and S integrals over the piece (H: t^(α_0) e^c β d ln t,
+    S: t^(2α_0) e^(2c) β dt): a short piece next to k_L keeps its relative accuracy.
+    """
+    r = _rule(_N)
+    d = -delta[:, None]
+    t = np.concatenate([(yL + delta)[:, None] + d * r.x, (yL + delta)[:, None]], axis=1)
+    alpha, beta = rates.at(np.exp(t))
+    a0 = rates.a0[:, None]
+    f = alpha[:, :_N] - a0                                    # dc/d ln t
+    tot = d[:, 0] * (f @ r.w)
+    c = cL[:, None] - tot[:, None] + d * (f @ r.S.T)
+    c = np.concatenate([c, (cL - tot)[:, None]], axis=1)
+    e1 = np.exp(a0 * t + c)
+    H = d[:, 0] * ((e1 * beta)[:, :_N] @ r.w)
+    K2 = d[:, 0] * ((e1 * e1 * beta * np.exp(t))[:, :_N] @ r.w)
+    return _Panel(cL - tot, cL, H, K2, np.exp(c[:, -1]) * beta[:, -1], t[:, -1])
+
+
+# ------------------------------------------------------------------ slip time -----------------
+
+class _Pass(NamedTuple):
+    """One pass from k = 0 to k_0 for interior points (all arrays of shape (n,) or (n, P))."""
+
+    rates: _Rates
+    y0: np.ndarray          # ln k_0
+    z0: np.ndarray          # arccosh k_0 (0 if k_0 ≤ 1)
+    kL: np.ndarray          # min(k_0, 1)
+    left: _Left
+    c_edge: np.ndarray      # c at the lower edge of each z-panel (n, P)
+    dH: np.ndarray          # ∫ of the H integrand over each z-panel (0 where inactive)
+    dK2: np.ndarray         # ∫ of the S integrand over each z-panel
+    c0: np.ndarray          # c(k_0) (c at the cap when k_0 > cosh 40)
+    H_cap: np.ndarray       # H at min(k_0, cosh 40)
+    K2_cap: np.ndarray
+    lnC: np.ndarray         # ln C, C = u_0 k_0^(−α_0) e^(−c(k_0)), for the part below the cap
+    top_time: np.ndarray    # time spent above the cap (0 if k_0 ≤ cosh 40)
+    tstar: np.ndarray
+
+
+def _pass(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> _Pass:
+    rates = _Rates(law, mu)
+    y0 = np.log(v0) - np.log(mu) - np.log(u0)
+    n = mu.size
+    kL = np.minimum(np.exp(np.minimum(y0, 0.0)), 1.0)
+    left = _left(rates, kL)
+    z0 = np.arccosh(np.exp(np.clip(y0, 0.0, 700.0)))
+    z0 = np.where(y0 > 700.0, y0 + _LN2, z0)   # arccosh k = ln k + ln 2 + O(1/k²)
+    P = len(_Z_EDGES) - 1
+    c_edge, dH, dK2 = np.zeros((n, P)), np.zeros((n, P)), np.zeros((n, P))
+    c = left.c.copy()
+    for p in range(P):
+        lo, hi = _Z_EDGES[p], _Z_EDGES[p + 1]
+        idx = np.flatnonzero(z0 > lo)
+        if idx.size == 0:
+            break
+        c_edge[idx, p] = c[idx]
+        zb = np.minimum(z0[idx], hi)
+        pan = _panel(rates.subset(idx), np.full(idx.size, lo), zb - lo, c[idx], known_at_a=True)
+        c[idx] = pan.c_b
+        dH[idx, p], dK2[idx, p] = pan.H, pan.K2
+    H_cap = kL ** rates.a0 * (rates.b0 / rates.a0 + left.J) + dH.sum(axis=1)
+    K2_cap = kL ** (1 + 2 * rates.a0) * left.K2 + dK2.sum(axis=1)
+    capped = z0 > _Z_CAP
+    lk_cap = np.where(capped, _ln_cosh(np.full(n, _Z_CAP)), y0)      # ln k at the top of the quadrature
+    # above the cap: u = u_0 (k/k_0)^α_∞, dτ = −u β_∞ k d ln k (closed form)
+    ln_rho = np.where(capped, lk_cap - y0, 0.0)                      # ln(K/k_0) ≤ 0
+    lnu_cap = np.log(u0) + rates.a_inf * ln_rho
+    top_time = np.where(capped, (v0 / mu) * rates.b_inf / (1 + rates.a_inf)
+                        * -np.expm1((1 + rates.a_inf) * ln_rho), 0.0)
+    lnC = lnu_cap - rates.a0 * lk_cap - c
+    tstar = top_time + np.exp(lnC) * H_cap
+    return _Pass(rates, y0, z0, kL, left, c_edge, dH, dK2, c, H_cap, K2_cap, lnC, top_time, tstar)
+
+
+def stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> np.ndarray:
+    """τ* for interior points (u_0, v_0 > 0), arrays of one shape."""
+    shape = np.shape(mu)
+    return _pass(law, *(np.ravel(a) for a in (mu, u0, v0))).tstar.reshape(shape)
+
+
+# ------------------------------------------------------------------ the position at a time ----
+
+class Solution(NamedTuple):
+    """(u, v) at τ, the slip distance S(τ) = ∫_0^τ v dτ', and τ* (interior points)."""
+
+    u: np.ndarray
+    v: np.ndarray
+    S: np.ndarray
+    tstar: np.ndarray
+
+
+def _newton(f: Callable, x: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, Any]:
+    """Solve ln(V(x)/target) = 0 elementwise for V increasing on [lo, hi] (lo may be −inf).
+
+    ``f(x, idx)`` → (ln(V/target), d ln V/dx, payload).  Newton with a bracket; bisection (or an
+    expanding step towards −inf) whenever a step leaves it.  Converged when the residual is at
+    rounding level, the step is below 2 ulp of x, or the bracket has closed; returns x and the
+    payload of the last evaluation.
+    """
+    x, lo, hi = x.copy(), lo.copy(), hi.copy()
+    pending = np.arange(x.size)
+    payload = None
+    for _ in range(_MAX_NEWTON):
+        if pending.size == 0:
+            break
+        xp = x[pending]
+        res, slope, pay = f(xp, pending)
+        if payload is None:
+            payload = {key: np.zeros(x.size) for key in pay}
+        for key, val in pay.items():
+            payload[key][pending] = val
+        hi[pending] = np.where(res > 0, np.minimum(hi[pending], xp), hi[pending])
+        lo[pending] = np.where(res < 0, np.maximum(lo[pending], xp), lo[pending])
+        l, h = lo[pending], hi[pending]
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            new = xp - res / slope
+        bad = ~np.isfinite(new) | (new >= h) | (new <= l)
+        new = np.where(bad, np.where(np.isfinite(l), 0.5 * (l + h), h - 2 * np.maximum(1.0, h - xp)), new)
+        scale = np.maximum(np.abs(xp), 1e-300)
+        done = (np.abs(res) <= 4e-16) | (np.abs(new - xp) <= 2e-16 * scale) | (h - l <= 4e-16 * scale)
+        x[pending] = np.where(done, xp, new)
+        pending = pending[~done]
+    if pending.size:
+        raise RuntimeError(f"trajectory: Newton did not converge for {pending.size} points")
+    return x, payload
+
+
+def _left_late(rt: _Rates, lnC, target):
+    """Left part, τ > τ*/2: ln R(y) = ln C + α_0 y + ln(β_0/α_0 + Ĵ(e^y)) = ln target, y = ln k."""
+    def f(y, j):
+        r = rt.subset(j)
+        lf = _left(r, np.maximum(np.exp(y), _K_TINY))
+        h = r.b0 / r.a0 + lf.J
+        res = (lnC[j] + r.a0 * y - np.log(target[j])) + np.log(h)
+        return res, lf.g / h, {"c": lf.c, "K2": np.exp((1 + 2 * rt.a0[j]) * y) * lf.K2}
+    return f
+
+
+def _left_early(rt: _Rates, C, target, yL, E_left, left: _Left):
+    """Left part, τ ≤ τ*/2, in x = −δ = ln(k_L/k) ≥ 0: the elapsed time E = E(k_L) + C (H(k_L) − H(k))
+    = target.  For δ ≥ −ln 4 the piece [k, k_L] is integrated directly (:func:`_below_kL`), below
+    that H(k_L) − H(k) = β_0 k_L^(α_0) (1 − e^(α_0 δ))/α_0 + k_L^(α_0) Ĵ(k_L) − k^(α_0) Ĵ(k) (no
+    cancellation: H(k) ≤ H(k_L)/4^(α_0) … the Ĵ terms are O(k_L))."""
+    def f(x, j):
+        delta = -x
+        r = rt.subset(j)
+        y = yL[j] + delta
+        near = delta >= -2 * _LN2
+        dH, c, g, K2 = (np.zeros(j.size) for _ in range(4))
+        ka = np.exp(r.a0 * y)
+        if near.any():
+            m = np.flatnonzero(near)
+            pc = _below_kL(r.subset(m), yL[j[m]], delta[m], left.c[j[m]])
+            dH[m], c[m], g[m], K2[m] = pc.H, pc.c_a, pc.g, pc.K2
+        if (~near).any():
+            m = np.flatnonzero(~near)
+            rm = r.subset(m)
+            lf = _left(rm, np.maximum(np.exp(y[m]), _K_TINY))
+            kLa = np.exp(rm.a0 * yL[j[m]])
+            dH[m] = (rm.b0 * kLa * -np.expm1(rm.a0 * delta[m]) / rm.a0 + kLa * left.J[j[m]] - ka[m] * lf.J)
+            c[m], g[m] = lf.c, lf.g
+            K2[m] = np.exp((1 + 2 * rm.a0) * y[m]) * lf.K2
+        E = np.maximum(E_left[j] + C[j] * dH, 1e-300)
+        return np.log(E / target[j]), C[j] * ka * g / E, {"c": c, "K2": K2}
+    return f
+
+
+def _panel_late(rt: _Rates, za, ca, C, R_lower, target):
+    """A z-panel, τ > τ*/2, in w = z − z_a: R = R(z_a) + C ∫_{z_a}^{z} = target (c known at z_a)."""
+    def f(w, j):
+        pan = _panel(rt.subset(j), za[j], w, ca[j], known_at_a=True, at_b=True)
+        R = R_lower[j] + C[j] * pan.H
+        return np.log(R / target[j]), C[j] * pan.g / R, {"c": pan.c_b, "lk": pan.lk}
+    return f
+
+
+def _panel_early(rt: _Rates, zb, cb, C, E_upper, target):
+    """A z-panel, τ ≤ τ*/2, in w = z_b − z: E = E(z_b) + C ∫_{z}^{z_b} = target (c known at z_b)."""
+    def f(w, j):
+        pan = _panel(rt.subset(j), zb[j] - w, w, cb[j], known_at_a=False, at_b=False)
+        E = E_upper[j] + C[j] * pan.H
+        return np.log(E / target[j]), C[j] * pan.g / E, {"c": pan.c_a, "lk": pan.lk}
+    return f
+
+
+def solve(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray, tau: np.ndarray) -> Solution:
+    """(u, v, S) at τ for interior points: arrays of one shape.
+
+    For τ ≤ τ*/2 the elapsed time E(k) = τ is solved, later the time left R(k) = τ* − τ, each from
+    its own positive quadrature (never a difference of two large times).  The segment — the left
+    part, a z-panel or the part above the cap — is found from the panel sums of the pass; inside
+    it, Newton's method in ln k (left part) or z, or the closed form above the cap.
+    """
+    shape = np.shape(mu)
+    mu, u0, v0, tau = (np.ravel(a).astype(np.float64) for a in (mu, u0, v0, tau))
+    ps = _pass(law, mu, u0, v0)
+    n, P = mu.size, ps.dH.shape[1]
+    rt = ps.rates
+    C = np.exp(ps.lnC)
+    late = tau > 0.5 * ps.tstar
+    target = np.where(late, ps.tstar - tau, tau)
+    active = (tau > 0) & (tau < ps.tstar)
+    capped = ps.z0 > _Z_CAP
+    on = ps.dH > 0                                            # active z-panels
+    # segments 0 (left part), 1..P (z-panels), P + 1 (above the cap): time left at each lower
+    # edge, elapsed time at each upper edge (inactive segments +inf: never chosen)
+    R_left = C * ps.kL ** rt.a0 * (rt.b0 / rt.a0 + ps.left.J)
+    cum = np.cumsum(ps.dH, axis=1)
+    R_lower = np.concatenate([np.zeros((n, 1)), R_left[:, None] + C[:, None] * (cum - ps.dH),
+                              (C * ps.H_cap)[:, None]], axis=1)
+    above = ps.dH.sum(axis=1)[:, None] - cum                  # Σ of the panels above panel p
+    E_upper = np.concatenate([(ps.top_time + C * ps.dH.sum(axis=1))[:, None],
+                              ps.top_time[:, None] + C[:, None] * above, np.zeros((n, 1))], axis=1)
+    valid = np.concatenate([np.ones((n, 1), bool), on, capped[:, None]], axis=1)
+    R_lower = np.where(valid, R_lower, np.inf)
+    E_upper = np.where(valid, E_upper, np.inf)
+    cols = np.arange(P + 2)
+    seg_late = np.max(np.where(R_lower < target[:, None], cols, 0), axis=1)
+    seg_early = np.min(np.where(E_upper < target[:, None], cols, P + 1), axis=1)
+    seg = np.where(late, seg_late, seg_early)
+
+    lk = np.zeros(n)          # ln k at the solution
+    cc = np.zeros(n)          # c(k) at the solution
+    K2_above = np.zeros(n)    # ∫_k^{k_top} t^(2α_0) e^(2c) β dt
+    for phase in (True, False):
+        # --- left part: y = ln k ∈ (−∞, ln k_L] (late), δ = y − ln k_L (early)
+        idx = np.flatnonzero(active & (seg == 0) & (late == phase))
+        if idx.size:
+            r = rt.subset(idx)
+            yL, tg, Ci = np.log(ps.kL[idx]), target[idx], C[idx]
+            if phase:
+                f = _left_late(r, ps.lnC[idx], tg)
+                y = (np.log(tg) - ps.lnC[idx] - np.log(r.b0 / r.a0)) / r.a0
+                y, pay = _newton(f, np.minimum(y, yL), np.full(idx.size, -np.inf), yL)
+                delta = y - yL
+            else:
+                f = _left_early(r, Ci, tg, yL, E_upper[idx, 0], _Left(*(a[idx] for a in ps.left)))
+                rho = (tg - E_upper[idx, 0]) * r.a0 / (Ci * r.b0 * ps.kL[idx] ** r.a0)
+                delta = np.log1p(-np.clip(rho, 0.0, 0.5)) / r.a0
+                x, pay = _newton(f, np.maximum(-delta, 0.0), np.zeros(idx.size), np.full(idx.size, np.inf))
+                delta = -x
+                y = yL + delta
+            lk[idx], cc[idx] = y, pay["c"]
+            # ∫_k^{k_top}: directly near k_L, else as the difference (then ≥ 3/4 of the whole)
+            K2_above[idx] = ps.K2_cap[idx] - pay["K2"]
+            near = delta >= -2 * _LN2
+            if near.any():
+                j = np.flatnonzero(near)
+                K2_above[idx[j]] = (_below_kL(r.subset(j), yL[j], delta[j], ps.left.c[idx[j]]).K2
+                                    + ps.dK2[idx[j]].sum(axis=1))
+        # --- z-panel p: z ∈ [edge_p, min(edge_(p+1), z_0)], w = z − z_a (late) or z_b − z (early)
+        for p in range(P):
+            idx = np.flatnonzero(active & (seg == p + 1) & (late == phase))
+            if idx.size == 0:
+                continue
+            r = rt.subset(idx)
+            za = np.full(idx.size, _Z_EDGES[p])
+            zb = np.minimum(ps.z0[idx], _Z_EDGES[p + 1])
+            tg, Ci, dH = target[idx], C[idx], ps.dH[idx, p]
+            nxt = p + 1 < P
+            c_top = np.where(ps.z0[idx] > _Z_EDGES[p + 1], ps.c_edge[idx, p + 1] if nxt else ps.c0[idx],
+                             ps.c0[idx])
+            if phase:
+                f = _panel_late(r, za, ps.c_edge[idx, p], Ci, R_lower[idx, p + 1], tg)
+                lo_, hi_ = np.log(R_lower[idx, p + 1]), np.log(R_lower[idx, p + 1] + Ci * dH)
+            else:
+                f = _panel_early(r, zb, c_top, Ci, E_upper[idx, p + 1], tg)
+                lo_ = np.log(np.maximum(E_upper[idx, p + 1], 1e-300))
+                hi_ = np.log(E_upper[idx, p + 1] + Ci * dH)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                frac = np.clip(np.nan_to_num((np.log(tg) - lo_) / (hi_ - lo_), nan=0.5), 0.01, 0.99)
+            w, pay = _newton(f, (zb - za) * frac, np.zeros(idx.size), zb - za)
+            lk[idx], cc[idx] = pay["lk"], pay["c"]
+            if phase:   # S above the point: the rest of this panel, then the panels above
+                upper = _panel(r, za + w, zb - (za + w), c_top, known_at_a=False, at_b=False).K2
+            else:
+                upper = _panel(r, zb - w, w, c_top, known_at_a=False, at_b=False).K2
+            K2_above[idx] = upper + ps.dK2[idx, p + 1:].sum(axis=1)
+    below = active & (seg <= P)
+    with np.errstate(over="ignore", under="ignore"):
+        lnu = ps.lnC + rt.a0 * lk + cc
+        u = np.where(below, np.exp(lnu), 0.0)
+        v = np.where(below, np.exp(np.log(mu) + lk + lnu), 0.0)
+    # above the cap (k > cosh 40): u = u_0 ρ^α_∞, v = v_0 ρ^(1+α_∞), ρ = k/k_0, from the elapsed time
+    ap1 = 1 + rt.a_inf
+    top = active & (seg == P + 1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ln_rho = np.log1p(-np.minimum(tau * ap1 * mu / (v0 * rt.b_inf), 1.0)) / ap1
+    u = np.where(top, u0 * np.exp(rt.a_inf * ln_rho), u)
+    v = np.where(top, v0 * np.exp(ap1 * ln_rho), v)
+    # slip distance: above the cap (v_0²/μ) β_∞ (1 − ρ^(2+2α_∞))/(2 + 2α_∞), below it μ C² ∫ t^(2α_0) e^(2c) β
+    ln_rho_cap = np.where(capped, _ln_cosh(np.full(n, _Z_CAP)) - ps.y0, 0.0)
+    S_top = (v0 * v0 / mu) * rt.b_inf / (2 * ap1) * -np.expm1(2 * ap1 * np.where(top, ln_rho, ln_rho_cap))
+    S_top = np.where(capped, S_top, 0.0)
+    S_total = S_top + mu * C * C * ps.K2_cap
+    S = np.where(top, S_top, np.where(below, S_top + mu * C * C * K2_above, 0.0))
+    S = np.where(tau >= ps.tstar, S_total, S)
+    start = tau <= 0
+    u, v = np.where(start, u0, u), np.where(start, v0, v)
+    return Solution(*(a.reshape(shape) for a in (u, v, S, ps.tstar)))
