@@ -602,33 +602,37 @@ def exact_law_stop_time() -> dict[str, object]:
     0 for the exact law, whose F = 1 − 1/(10k²) + …) and γ_∞ = (5/7) lim kM.
     Returned: leading terms and A, Ψ'(0), and Ψ in closed form on k_0 ≤ 1, for both laws.
     """
-    F_in, _ = contact.branches("force")
-    M_in, _ = contact.branches("moment")
-    Fx, Mx = contact.force(), contact.moment()
-    out: dict[str, object] = {}
-    for name, (F, M, Fsmall, Msmall) in {"pade": (pade.force_pade(), pade.moment_pade(),
-                                                  pade.force_pade(), pade.moment_pade()),
-                                         "exact": (Fx, Mx, F_in, M_in)}.items():
-        of = orbit_functions(Fsmall, Msmall)  # k ≤ 1 branch: γ_0, δ_0 and Ψ on [0, 1]
-        of_big = _large_k_limits(F if name == "pade" else contact.branches("force")[1],
-                                 M if name == "pade" else contact.branches("moment")[1])
-        d0, g0 = of["delta_0"], of["gamma_0"]
-        lead = sp.simplify(d0 / g0)
-        integrand = sp.simplify((of["delta"] - d0 - of_big["delta_inf"] * k) / k
-                                - lead * (of["gamma"] - g0) / k)
-        psi_small = _definite(integrand)
-        A = sp.simplify(of_big["delta_rest_inf"] - d0 - lead * (of_big["gamma_inf"] - g0))
-        out[name] = {"pivot coefficient (of u0/mu)": lead, "slip coefficient (of v0)": of_big["delta_inf"],
-                     "Psi integrand": integrand, "Psi(k0), k0<=1": psi_small,
-                     "Psi'(0)": sp.limit(integrand, k, 0), "log coefficient A": A,
-                     "F'(0)": sp.diff(Fsmall, k).subs(k, 0), "M(0)": Msmall.subs(k, 0)}
-    return out
+    return {name: law_stop_time_terms(name) for name in ("pade", "exact")}
+
+
+@lru_cache(maxsize=None)
+def law_stop_time_terms(name: str) -> dict[str, object]:
+    """One law's entry of :func:`exact_law_stop_time` (``"pade"`` or ``"exact"``)."""
+    if name == "pade":
+        F, M = pade.force_pade(), pade.moment_pade()
+        Fsmall, Msmall, Fbig, Mbig = F, M, F, M
+    elif name == "exact":
+        (Fsmall, Fbig), (Msmall, Mbig) = contact.branches("force"), contact.branches("moment")
+    else:
+        raise ValueError(f"law must be 'pade' or 'exact', got {name!r}")
+    of = orbit_functions(Fsmall, Msmall)  # k ≤ 1 branch: γ_0, δ_0 and Ψ on [0, 1]
+    of_big = _large_k_limits(Fbig, Mbig)
+    d0, g0 = of["delta_0"], of["gamma_0"]
+    lead = sp.simplify(d0 / g0)
+    integrand = sp.simplify((of["delta"] - d0 - of_big["delta_inf"] * k) / k
+                            - lead * (of["gamma"] - g0) / k)
+    psi_small = _definite(integrand)
+    A = sp.simplify(of_big["delta_rest_inf"] - d0 - lead * (of_big["gamma_inf"] - g0))
+    return {"pivot coefficient (of u0/mu)": lead, "slip coefficient (of v0)": of_big["delta_inf"],
+            "Psi integrand": integrand, "Psi(k0), k0<=1": psi_small,
+            "Psi'(0)": sp.limit(integrand, k, 0), "log coefficient A": A,
+            "F'(0)": sp.diff(Fsmall, k).subs(k, 0), "M(0)": Msmall.subs(k, 0)}
 
 
 @lru_cache(maxsize=None)
 def _psi_integrands(law: str) -> tuple[Callable, Callable, object]:
     """mpmath callables of the Ψ integrand on k ≤ 1 and k > 1, and the log coefficient A."""
-    e = exact_law_stop_time()[law]
+    e = law_stop_time_terms(law)
     if law == "pade":
         f = sp.lambdify(k, e["Psi integrand"], "mpmath")
         return f, f, e["log coefficient A"]
@@ -649,7 +653,7 @@ def _psi_tail(law: str, K: int = 10**4, terms: int = 8) -> tuple[sp.Expr, sp.Exp
     """(∫_K^∞ (Ψ' − A/k) dk, the truncation bound) from the series of Ψ' at k = ∞ (SymPy)."""
     from . import analysis
 
-    e = exact_law_stop_time()[law]
+    e = law_stop_time_terms(law)
     w = sp.Symbol("w", positive=True)
     if law == "pade":
         expr = e["Psi integrand"]
@@ -681,6 +685,54 @@ def psi(k0: object, law: str = "exact", dps: int = 30) -> mpmath.mpf:
         if K0 <= 1:
             return +mpmath.quad(f_in, [0, K0])
         return +(mpmath.quad(f_in, [0, 1]) + mpmath.quad(_guarded(f_out, dps), _log_points(K0)))
+
+
+def psi_chebyshev(n: int = 28, dps: int = 30) -> dict[str, object]:
+    """Ψ(k_0) of the exact law for k_0 ≥ 1 as A ln k_0 + G(w), w = 1/(k_0 + sqrt(k_0² − 1)) ∈ (0, 1].
+
+    In z = arccosh k_0 = −ln w the law's branch point at k = 1 is removed (sqrt(k² − 1) = sinh z,
+    asin(1/k) = π/2 − atan(sinh z)), and Ψ' − A/k = O(1/k²) at ∞; so G = Ψ − A ln k_0 is analytic
+    on w ∈ [0, 1] (its nearest singularities are at w = ±i, z = ∓iπ/2), G(0) = B of
+    :func:`psi_large_k0`.  G is interpolated at the n Chebyshev points of the first kind on
+    [0, 1]; the values Ψ(k) = Ψ(1) + ∫_0^z ψ(cosh t) sinh t dt come from Gauss–Legendre panels
+    (width ≤ 1/2, 20 nodes, guard digits growing with log k) of the k > 1 integrand of
+    :func:`_psi_integrands`.
+
+    Returns ``{"A", "coefficients", "max_error"}``: A exact, the Chebyshev coefficients of G in
+    x = 2w − 1 rounded to float64, and the largest difference between that float64 series and G
+    at the n − 1 points between the nodes.  Raises :class:`DerivationError` if it exceeds 1e−15.
+    """
+    _, f_out, A_ = _psi_integrands("exact")
+    e = law_stop_time_terms("exact")
+    with mpmath.workdps(dps + 10):
+        theta = [mpmath.pi * (j + mpmath.mpf(1) / 2) / n for j in range(n)]
+        mids = [mpmath.pi * j / n for j in range(1, n)]
+        ws = [(1 + mpmath.cos(t)) / 2 for t in theta + mids]
+        zs = [-mpmath.log(w) for w in ws]
+        psi1 = mpmath.mpf(sp.N(e["Psi(k0), k0<=1"].subs(k_0, 1), dps + 15))
+        g = _guarded(f_out, dps)
+        xg, wg = _gauss_legendre(20)
+        order = sorted(range(len(zs)), key=lambda i: zs[i])
+        values = [mpmath.mpf(0)] * len(zs)
+        z, total = mpmath.mpf(0), psi1
+        for i in order:
+            while z < zs[i]:
+                b = min(z + mpmath.mpf(1) / 2, zs[i])
+                h = (b - z) / 2
+                total += h * mpmath.fsum(w_ * g(mpmath.cosh(z + h * (t + 1))) * mpmath.sinh(z + h * (t + 1))
+                                         for t, w_ in zip(xg, wg))
+                z = b
+            values[i] = total
+        a = mpmath.mpf(sp.N(A_, dps + 15))
+        G = [val - a * mpmath.log((1 / w + w) / 2) for val, w in zip(values, ws)]
+        coef = [2 * mpmath.fsum(G[j] * mpmath.cos(m * theta[j]) for j in range(n)) / n for m in range(n)]
+        coef[0] /= 2
+        coef = [float(c) for c in coef]
+        worst = max(abs(mpmath.fsum(c * mpmath.cos(m * t) for m, c in enumerate(coef)) - Gv)
+                    for t, Gv in zip(mids, G[n:]))
+    if worst > 1e-15:
+        raise DerivationError(f"Chebyshev series of Ψ − A ln k0 off by {mpmath.nstr(worst, 3)} between the nodes")
+    return {"A": A_, "coefficients": coef, "max_error": float(worst)}
 
 
 def _guarded(f: Callable, dps: int) -> Callable:

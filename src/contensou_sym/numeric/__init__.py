@@ -24,12 +24,14 @@ from .laws import law  # noqa: E402  (the cheapest law good to a tolerance)
 
 # --- the rolling sphere (issue 5) ---
 from .sphere import Motion, motion, slip_distance, stop_time, trajectory  # noqa: E402
+from .slip_model import SlipModel, slip_model  # noqa: E402
 # --- end rolling sphere (issue 5) ---
 
 # --- small-μ asymptotics (issue 6) ---
 from .asymptotics import (  # noqa: E402
     AsymptoticLaw,
     asymptotic_law,
+    psi,
     stop_time_asymptotic,
     stop_time_error_bound,
     trajectory_asymptotic,

@@ -24,6 +24,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ._psi_generated import PSI_CHEBYSHEV, PSI_LOG, psi_small
 from ._validate import as_float_array, broadcast, restore
 
 __all__ = [
@@ -33,6 +34,7 @@ __all__ = [
     "AsymptoticLaw",
     "asymptotic_law",
     "dilog_neg",
+    "psi",
     "ERROR_BOUND",
 ]
 
@@ -127,6 +129,28 @@ def dilog_neg(z) -> np.ndarray:
     return restore(np.where(big, -np.pi**2 / 6 - 0.5 * lz**2 - li, li), z)
 
 
+def psi(k0) -> np.ndarray:
+    """Ψ(k_0), the O(μu_0) term of the slip time under the exact law (1.3)/(1.5), float64.
+
+    τ* = 16u_0/(5μ) + 3πv_0/7 + μu_0 Ψ(k_0) + O(μ³u_0 …), k_0 = v_0/(μu_0)
+    (:func:`contensou_sym.asymptotics.exact_law_stop_time`).  Generated (``_psi_generated``):
+    Ψ = (6/7)k_0² − (3π/7)k_0 + (8/7) ln(1 − k_0²/4) on k_0 ≤ 1, and for k_0 > 1
+    Ψ = −(16/35) ln k_0 + G(w) with G a Chebyshev series in w = 1/(k_0 + sqrt(k_0² − 1)) ∈ (0, 1).
+    ``k0`` ≥ 0 and finite.
+    """
+    k = _as_array("k0", k0)
+    small = k <= 1
+    out_small = psi_small(np.where(small, k, 0.0))
+    kb = np.where(small, 2.0, k)
+    w = 1 / (kb * (1 + np.sqrt(1 - (1 / kb) ** 2)))
+    x = 2 * w - 1
+    b1 = b2 = np.zeros_like(x)
+    for c in PSI_CHEBYSHEV[:0:-1]:  # Clenshaw: Σ c_m T_m(x)
+        b1, b2 = 2 * x * b1 - b2 + c, b1
+    G = x * b1 - b2 + PSI_CHEBYSHEV[0]
+    return restore(np.where(small, out_small, PSI_LOG * np.log(kb) + G), k)
+
+
 def _c3(Z: np.ndarray) -> np.ndarray:
     """c_3(Z): the closed form, or its Taylor series for Z < 0.25 (the closed form cancels as Z²)."""
     small = Z < 0.25
@@ -139,8 +163,11 @@ def _c3(Z: np.ndarray) -> np.ndarray:
     return np.where(small, t, closed)
 
 
-def stop_time_asymptotic(mu, u0, v0, order: int = 2) -> np.ndarray:
+def stop_time_asymptotic(mu, u0, v0, order: int = 2, law: str = "pade") -> np.ndarray:
     """τ*_n(μ, u_0, v_0), the small-μ slip time of (2.6) to order n ∈ {0, 1, 2} (see module doc).
+
+    ``law="pade"`` (the paper's (2.6), orders 0–2) or ``"exact"`` ((1.3)/(1.5), orders 0 and 1:
+    τ*_1 = τ*_0 + μu_0 Ψ(k_0), :func:`psi`).  Order 0 is the same for both laws.
 
     Exact on both axes (u_0 = 0: 3πv_0/7; v_0 = 0: 16u_0/(5μ)) at every order.  The relative
     error is ≤ :func:`stop_time_error_bound` for μ ≤ 0.3 and all u_0, v_0 ≥ 0: O(μ^(2n+2)) at
@@ -151,11 +178,23 @@ def stop_time_asymptotic(mu, u0, v0, order: int = 2) -> np.ndarray:
     """
     if order not in (0, 1, 2):
         raise ValueError(f"order must be 0, 1 or 2, got {order!r}")
+    if law not in ("pade", "exact"):
+        raise ValueError(f"law must be 'pade' or 'exact', got {law!r}")
+    if law == "exact" and order == 2:
+        raise ValueError("order 2 is derived for the Padé law only (law='pade'); the exact law has orders 0 and 1")
     m, u, v = _inputs(mu, u0, v0)
     out = PIVOT * u / m + SLIP * v
     if order == 0:
         return restore(out, m)
     safe_u = np.where(u > 0, u, 1.0)
+    if law == "exact":
+        k0 = np.where(u > 0, v / (m * safe_u), 0.0)
+        with np.errstate(over="ignore", divide="ignore"):
+            term = np.where(u > 0, m * u * psi(np.where(np.isfinite(k0), k0, 1.0)), 0.0)
+            # k0 overflowing: Ψ = A ln k0 + G(0) + O(1/k0²), G(0) the series at w = 0
+            big = m * u * (PSI_LOG * (np.log(np.where(v > 0, v, 1.0)) - np.log(m * safe_u))
+                           + sum(c * (-1) ** j for j, c in enumerate(PSI_CHEBYSHEV)))
+        return restore(out + np.where(np.isfinite(k0), term, big), m)
     Z = np.where(u > 0, Z_SCALE * v / (m * safe_u), 0.0)
     # u ln(1 + Z) → 0 as u → 0 at fixed v: evaluate with u = 0 giving 0
     out = out + np.where(u > 0, C1_LOG * m * u * np.log1p(Z), 0.0)

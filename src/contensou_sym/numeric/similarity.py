@@ -45,7 +45,7 @@ import numpy as np
 
 from ._sphere_generated import orbit_rates, orbit_rates_at_zero
 
-__all__ = ["LawFunctions", "law_functions", "stop_time", "solve", "Solution"]
+__all__ = ["LawFunctions", "law_functions", "stop_time", "solve", "Solution", "quadrature_cost"]
 
 _N = 20                   # Gauss–Legendre nodes per panel
 _Z_EDGES = (0.0, 1.0, 2.0, 3.5, 5.0, 7.0, 9.5, 12.5, 16.0, 20.0, 25.0, 31.0, 40.0)
@@ -319,6 +319,17 @@ def stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray)
     """τ* for interior points (u_0, v_0 > 0), arrays of one shape."""
     shape = np.shape(mu)
     return _pass(law, *(np.ravel(a) for a in (mu, u0, v0))).tstar.reshape(shape)
+
+
+def quadrature_cost(law_cost: int) -> int:
+    """Operations (:mod:`.cost`) per τ* in the worst case, k_0 > cosh 40 (every z-panel in use):
+    the nodes times (the law, the rates α, β, one row of the integration matrix and of the
+    product weights, and five transcendental functions: cosh, tanh, ln cosh, two exp)."""
+    from .cost import WEIGHTS, op_count
+
+    nodes = (2 * _N + 1) + (len(_Z_EDGES) - 1) * (_N + 1)
+    per_node = law_cost + op_count(orbit_rates) + 2 * 2 * _N + 5 * WEIGHTS["transcendental"]
+    return nodes * per_node
 
 
 # ------------------------------------------------------------------ the position at a time ----

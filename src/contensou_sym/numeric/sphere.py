@@ -204,6 +204,17 @@ def _log_h(orb: _Orbit, base: _Base, lz0: np.ndarray, lz: np.ndarray) -> np.ndar
     return base(base.j) + base.sigma * (lz - lz0) + (base.gamma - 1) * _softplus(lz) + orb.ln_P(lz)
 
 
+def closed_form_cost() -> int:
+    """Operations (:mod:`.cost`) per τ* of the Padé closed form: the Gauss–Legendre nodes in ln ζ
+    (two logaddexp, a softplus and an exp each, ~10 flops) and the two series in ζ and 1/ζ
+    (per term an exp and an expm1, ~15 flops and the binomial recurrence)."""
+    from .cost import WEIGHTS
+
+    t = WEIGHTS["transcendental"]
+    nodes = _GL_PANELS * len(_GL_X)
+    return nodes * (4 * t + 10) + 2 * _N_SERIES * (2 * t + 15 + 6)
+
+
 # ------------------------------------------------------------------ input handling ------------
 
 def _inputs(mu, u0, v0, *extra):

@@ -1,0 +1,84 @@
+"""A deterministic cost model: weighted operation counts read off the code (no timing).
+
+Used to choose between methods ("model no more than the problem needs") the same way on every
+machine.  The unit is one floating-point addition or multiplication; the weights of the dearer
+operations are the usual latency ratios of a current x86 core, rounded:
+
+    + − × and comparisons 1,   ÷ and sqrt 4,   exp, log, log1p, expm1, atan, asin, … 20.
+
+:func:`op_count` counts the operations in the source of a NumPy function by walking its syntax
+tree, following calls to functions of the same module (the double-double helpers of the
+generated kernels, say) and counting each call of a known NumPy function by its weight.  For a
+branchy kernel the cost of its dearest piece is used (:func:`kernel_cost`).
+"""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import sys
+import textwrap
+from functools import lru_cache
+from typing import Callable
+
+__all__ = ["WEIGHTS", "op_count", "kernel_cost"]
+
+WEIGHTS = {"flop": 1, "div": 4, "sqrt": 4, "transcendental": 20}
+
+_CALLS = {
+    **{name: WEIGHTS["sqrt"] for name in ("sqrt",)},
+    **{name: WEIGHTS["transcendental"] for name in (
+        "exp", "log", "log1p", "expm1", "arctan", "arcsin", "atan", "asin", "arctan2", "logaddexp",
+        "cosh", "sinh", "tanh", "arccosh", "_libm_atan")},
+    **{name: WEIGHTS["flop"] for name in ("minimum", "maximum", "where", "abs", "fabs", "min", "max", "fma")},
+}
+
+
+def _callee_name(node: ast.Call) -> str:
+    f = node.func
+    return f.attr if isinstance(f, ast.Attribute) else f.id if isinstance(f, ast.Name) else ""
+
+
+@lru_cache(maxsize=None)
+def op_count(fn: Callable) -> int:
+    """Weighted operation count of one call of ``fn`` (see the module docstring).
+
+    Loops are not unrolled: a function with a ``for`` or ``while`` loop raises ``ValueError``
+    (its cost depends on its data; model it explicitly).
+    """
+    tree = ast.parse(textwrap.dedent(inspect.getsource(fn)))
+    module = sys.modules[fn.__module__]
+    total = 0
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.For, ast.While)):
+            raise ValueError(f"{fn.__name__} has a loop: its operation count depends on the data")
+        if isinstance(node, ast.BinOp):
+            if isinstance(node.op, ast.Div):
+                total += WEIGHTS["div"]
+            elif isinstance(node.op, ast.Pow):
+                small = isinstance(node.right, ast.Constant) and node.right.value in (2, 2.0)
+                total += WEIGHTS["flop"] if small else WEIGHTS["transcendental"]
+            else:
+                total += WEIGHTS["flop"]
+        elif isinstance(node, (ast.Compare, ast.BoolOp)):
+            total += WEIGHTS["flop"]
+        elif isinstance(node, ast.Call):
+            name = _callee_name(node)
+            helper = getattr(module, name, None)
+            if name in _CALLS:
+                total += _CALLS[name]
+            elif callable(helper) and getattr(helper, "__module__", None) == fn.__module__:
+                total += op_count(getattr(helper, "py_func", helper))
+    return total
+
+
+@lru_cache(maxsize=None)
+def kernel_cost(name: str) -> int:
+    """Cost per value of a generated friction kernel (``"force"``, ``"moment"``, ``"friction"``, …):
+    the dearest of its pieces ``_piece_<name>_array_<i>`` in ``_generated``."""
+    from . import _generated
+
+    pieces = [getattr(_generated, a) for a in dir(_generated) if a.startswith(f"_piece_{name}_array_")]
+    if not pieces:
+        raise ValueError(f"no generated kernel named {name!r}")
+    return max(op_count(p) for p in pieces)
