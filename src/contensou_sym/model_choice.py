@@ -52,7 +52,7 @@ def sweep(stop_time, mus=MU_GRID, k0s=K0_GRID) -> np.ndarray:
 
 def build_module() -> str:
     """The text of ``numeric/_slip_model_generated.py``."""
-    from .numeric import slip_model as sm
+    from .numeric import slip_models as sm
 
     pairs = ladder_pairs()
     lines = [

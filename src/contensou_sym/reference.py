@@ -14,6 +14,7 @@ Precision is only ever set locally (``mp.workdps``); every public function takes
 
 from __future__ import annotations
 
+import math
 import numbers
 from functools import lru_cache
 
@@ -337,9 +338,22 @@ _TAYLOR_STEP = mpf(1) / 2
 
 
 def _parse_nonneg(name: str, value: object, positive: bool = False) -> mpf:
+    """``value`` as an mpf at the working precision (call it inside ``mp.workdps``).
+
+    Floats and ints are taken exactly (a binary64 value has 53 bits, the working precision more);
+    a decimal string is rounded once, to the working precision, so "0.1" is one tenth to all the
+    working digits and not the binary64 neighbour of 0.1; an mpf is rounded to the working
+    precision; a Fraction is divided at it.
+    """
     if isinstance(value, bool) or not isinstance(value, (numbers.Real, str, mpf)):
         raise ValueError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
-    x = mp.mpf(value)
+    try:
+        if isinstance(value, numbers.Rational) and not isinstance(value, numbers.Integral):
+            x = mp.mpf(value.numerator) / value.denominator
+        else:
+            x = mp.mpf(value)
+    except (ValueError, TypeError):
+        raise ValueError(f"{name} must be a real number, got {type(value).__name__} {value!r}") from None
     if mp.isnan(x) or mp.isinf(x):
         raise ValueError(f"{name} must be finite, got {value!r}")
     if x < 0 or (positive and x == 0):
@@ -347,12 +361,18 @@ def _parse_nonneg(name: str, value: object, positive: bool = False) -> mpf:
     return x
 
 
-def _sphere_inputs(mu, u0, v0, dps):
-    dps = _check_dps(dps)
+def _check_law(law: object) -> str:
+    if not isinstance(law, str) or law not in ("exact", "pade"):
+        raise ValueError(f"law must be 'exact' (eqs. (1.3), (1.5)) or 'pade' (the fits (1.4), (1.6)), got {law!r}")
+    return law
+
+
+def _sphere_values(mu, u0, v0) -> list:
+    """mu, u0, v0 parsed at the working precision (call inside ``mp.workdps``)."""
     out = [_parse_nonneg("mu", mu, positive=True), _parse_nonneg("u0", u0), _parse_nonneg("v0", v0)]
     if out[0] > 1:
         raise ValueError(f"mu must be at most 1 (μ = ε/R), got {mu!r}")
-    return dps, out
+    return out
 
 
 # --- truncated power series (lists of coefficients, n terms) ---
@@ -483,14 +503,607 @@ def _slip_solution(mu, u0, v0, dps):
     return _SlipSolution(mu, u0, v0, dps)
 
 
-def sphere_stop_time(mu: object, u0: object, v0: object, dps: int = 30) -> mpf:
-    """τ* of (2.6) from (u_0, v_0): the time at which u and v vanish (mpmath, first principles).
+# ============================================================ rolling sphere, exact law =====
+#
+# The model.  In the time τ = (3πNf/(2m)) t, with u = R|ω_z| ≥ 0, the slip speed v ≥ 0 and
+# μ = ε/R ∈ (0, 1], the slip phase of the sphere is (section 2: (2.5) with the friction force
+# F̂ = Nf F(k) of eq. (1.1)/(1.3) and the friction moment M̂ = Nfε M(k) about the contact centre
+# of eq. (1.5), k = h/ε = v/(ε|ω_z|) = v/(μu)):
+#
+#     du/dτ = −(5μ/(3π)) M(k),      dv/dτ = −(7/(3π)) F(k),      k = v/(μu).
+#
+# With the Padé fits F = 3πk/(8 + 3πk), M = 3π/(16 + 15πk) this is the system of the section
+# above: −(5μ/3π)·3π/(16 + 15πv/(μu)) = −5μ²u/(16μu + 15πv) and −(7/3π)·3πk/(8 + 3πk) =
+# −7v/(8μu + 3πv).  Here F and M are the model's own, evaluated as below (nothing is taken from
+# the closed forms of the derivation).
+#
+# F and M by a 1-D quadrature.  In the coordinates of the friction-law section (lines through I
+# at angle θ, chord r = m + a t, m = k cos θ, a = sqrt(1 − k² sin²θ), σ = (3/2π) a sqrt(1 − t²),
+# dr = a dt) the per-line integrands are F: σ r cos θ and M: σ r a t per unit dr dθ.  Along a chord
+# only t varies, and with the semicircle moments
+#     ∫_{−1}^{1} sqrt(1 − t²) dt = π/2,   ∫ sqrt(1 − t²) t dt = 0,   ∫ sqrt(1 − t²) t² dt = π/8
+# (t = sin φ: ∫ cos²φ dφ = π/2, ∫ sin²φ cos²φ dφ = π/8 over [−π/2, π/2]) they integrate to
+#     F: (3/2π) a · a · cos θ · ∫ sqrt(1 − t²)(m + a t) dt = (3/2π) a² cos θ (π/2) m
+#          = (3/4) k cos²θ (1 − k² sin²θ),
+#     M: (3/2π) a · a · a · ∫ sqrt(1 − t²)(m + a t) t dt = (3/2π) a³ · a π/8
+#          = (3/16) (1 − k² sin²θ)²,
+# per unit θ (σ's amplitude (3/2π) a, the Jacobian dr = a dt, then the chord moment).  Both are
+# trigonometric polynomials in θ; they are integrated numerically, by an n-point Gauss–Legendre
+# rule, over θ ∈ [0, π] for k ≤ 1 and over θ = θ* x, x ∈ [−1, 1], θ* = asin(1/k), for k > 1
+# (both densities are even in θ and even about π/2, so only the nodes x > 0 are evaluated).
+#
+# The rule's error is bounded a priori (Trefethen, SIAM Rev. 50 (2008), Thm 4.5): if g is analytic
+# in the Bernstein ellipse E_ρ (foci ±1, semi-axes sum ρ) and |g| ≤ B there, the n-point rule errs
+# by at most (64/15) B ρ^(−2n)/(ρ² − 1).  The densities are entire; on E_ρ, |Im x| ≤ b = (ρ − 1/ρ)/2
+# and |Re x| ≤ A = (ρ + 1/ρ)/2, and with |cos θ|, |sin θ| ≤ cosh(Im θ):
+#   * k ≤ 1, θ = (π/2)(1 + x): |Im θ| ≤ Y = (π/2) b, so with C = cosh Y
+#       |g_F| ≤ k (π/2)(3/4) C² (1 + C²),   |g_M| ≤ (π/2)(3/16)(1 + C²)²;
+#   * k > 1, g = θ*·density(θ* x): kθ* ≤ π/2 (asin y ≤ πy/2), |k sin(Re θ)| ≤ kθ*A ≤ πA/2 and
+#     k sinh(θ* b) ≤ sinh((π/2) b) (sinh(tb)/t increases with t ≤ π/2), so k²|sin θ|² ≤ Q =
+#     (πA/2)² + sinh²Y and
+#       |g_F| ≤ (π/2)(3/4) C² (1 + Q),   |g_M| ≤ θ* (3/16)(1 + Q)².
+# n is the smallest even number for which these bounds (minimised over ρ) are below the working
+# precision relative to F and M; every evaluation checks its bound against the value it computed
+# and raises QuadratureError rather than return a value the bound does not certify.  n ≈ 0.6·dps.
+# No cancellation: both sums have positive terms (1 − k² sin²θ ≥ 0 on the range); at large k
+# (F → 1, M ~ 1/(5k)) the factor 1 − (k sin θ)² is formed as (1 − k sin θ)(1 + k sin θ), which is
+# exact to the working precision relative to 1, and M's θ* is factored out.
+#
+# Limits, from the same rule: k = 0: F = 0, M(0) = ∫_0^π 3/16 dθ (= 3π/16).  k → ∞ on θ = θ* x:
+# kθ* → 1, k sin θ → x, cos θ → 1, so F → ∫_{−1}^{1} (3/4)(1 − x²) dx (= 1, which is also the
+# normal load ∬σ dA) and kM → ∫ (3/16)(1 − x²)² dx (= 1/5).  On the axes the motion is therefore
+# elementary: u ≡ 0 (k = ∞, du/dτ = 0): v = v_0 − 7F(∞)τ/(3π), τ* = 3πv_0/(7F(∞)); v ≡ 0 (k = 0):
+# u = u_0 − 5μM(0)τ/(3π), τ* = 3πu_0/(5μM(0)).
+#
+# Smoothness in k.  For k ≤ 1 the θ-range is fixed and both densities are polynomials in k on each
+# line: F = f_1 k + f_3 k³, M = m_0 + m_2 k² + m_4 k⁴ with the coefficients θ-integrals of the
+# densities' coefficients — an entire function of k, evaluated on this branch only for k ≤ 1.  For
+# k > 1 the range shrinks: compared with that polynomial, the lines |θ − π/2| ≲ δ = sqrt(2(k − 1))
+# are lost, where the densities are O(δ²·δ²) (F: a² cos²θ, a² ≤ δ², cos²θ ≤ δ²; M: a⁴), so F and M
+# differ from the continued polynomial by O(δ⁵) = O((k − 1)^(5/2)): C², with F''' ~ (k − 1)^(−1/2).
+# Beyond k = 1 everything (θ* = asin(1/k), k sin(θ* x), kθ*) is analytic in z = 1/k for |z| < 1
+# and even in z, so F = F(∞) + O(k^(−2)) and kM = (kM)(∞) + O(k^(−2)).
+#
+# Reduction to one variable.  The rates are homogeneous of degree 0 in (u, v), so along the motion
+# (k decreases from k_0 to 0; x = ln k)
+#     dk/dτ = −D/(3πμu),   D(k) = 7F − 5μ²kM > 0,
+#     d ln u/dx = α(k) = 5μ²kM/D,        dτ/dx = −u k b(k),   b = 3πμ/D,
+# and the remaining slip time from a point of the motion is τ_rem = u k S(x) with S a function of
+# k alone (the remaining time from (u, v) is u T(k) by homogeneity, T = kS).  d τ_rem/dx = u k b
+# gives the linear ODE
+#     dS/dx = b − (1 + α) S,     A(x) = ∫ α dx,   u(x) = u_0 e^(A(x) − A(x_0)),
+# and τ* = u_0 k_0 S(ln k_0).  S is integrated in the direction of increasing x, from the end of
+# slip (k → 0) to k_0, in which direction the ODE is stable (1 + α > 0).
+#
+# The end of slip, k ≤ K_T = 1/8: series in k.  At k → 0, α → α_0 = 5μ²m_0/(7f_1 − 5μ²m_0) ~ μ², so
+# u ~ k^(α_0) and x = ln k → −∞ is an infinitely long tail.  There α = 5μ²M/P and kb = 3πμk/D =
+# 3πμ/P are power series in k (P = D/k = 7(f_1 + f_3 k²) − 5μ²(m_0 + m_2 k² + m_4 k⁴)), and
+# T = kS solves k dT/dk = kb − αT; its only solution bounded at k = 0 is the power series
+#     T = Σ t_j k^j,   (j + α_0) t_j = β_j − Σ_{i=1..j} α_i t_{j−i},   β_j the coefficients of 3πμ/P
+# (t_0 = β_0/α_0 = 3π/(5μm_0): the pivoting time 16/(5μ)).  The series converge for |k| below the
+# nearest zero of P (|k| ≳ 1.3 for μ ≤ 1), so at K_T each term is ≲ 10× smaller than the last; the
+# truncation is checked on the terms and raises if they have not decayed.  In the tail
+#     A(k) = −α_0 ln(K_T/k) − Σ_{j≥1} α_j (K_T^j − k^j)/j,      τ_rem = u T(k).
+#
+# K_T ≤ k ≤ min(k_0, k_far): an implicit Runge–Kutta method, the s-stage Gauss–Legendre
+# collocation method (order 2s, s = 16) for (S, A) in x, at the working precision.  Each stage
+# solves the s×s linear system of the collocation conditions (the ODE is linear in S).  Steps are
+# controlled by step doubling: a step h and its two halves are computed, the halves are kept if
+# the two results differ by ≤ 10^(−digits) (relative for S, absolute for A = ln u), and the next h
+# follows from the error ∝ h^(2s+1).  The steps never cross k = 1: the k ≤ 1 segment is smooth up to
+# its end (the polynomial branch); the k > 1 segment starts at the branch point, where the rates
+# have a (k − 1)^(5/2) ~ x^(5/2) term, with a first step of 10^(−2·digits/7) (its error ~ h^(7/2))
+# from which the controller grades the steps geometrically away from k = 1.  Past k = 1 the
+# singularities of the rates in the x-plane are at distance ≥ x (the branch points k = ±1, i.e.
+# x = iπm) or at the complex zeros of D, so the steps grow with x.
+#
+# k > k_far = 10^(digits/2 + 3): α and b are constant to the working precision (O(k^(−2)) from their
+# limits at k = ∞), and the ODE is solved in closed form with those constants:
+#     S = S_p + (S_far − S_p) e^(−(1+α)(x − x_far)),  S_p = b/(1 + α),   A = A_far + α (x − x_far),
+# so the cost does not grow with k_0.
+#
+# The trajectory: (u, v) at τ is the point where τ_rem = τ* − τ.  τ_rem increases with x (its
+# logarithmic derivative is b/S > 0), so the step (or the tail, or the far range) is found from the
+# values at the step ends, x is solved by Newton's method — first on the collocation polynomial of
+# the step (its dense output, ~half the digits), then with a fresh collocation step from the step
+# start to the Newton iterate — and u = u_0 e^(A − A(x_0)), v = μ k u.  Near the end of slip
+# v ~ (τ* − τ)^(14/(5μ²)) is astronomically small and ill-conditioned: an error δ in τ* moves ln v
+# by κ δ/τ*, κ = (τ*/τ_rem)(1 + α) S/b (→ (τ*/τ_rem)(1 + 1/α_0) in the tail).  The point is
+# recomputed with log10 κ more digits (cached solutions at each precision) until the working digits
+# cover κ; if τ agrees with τ* to more digits than that can afford, ArithmeticError is raised.
+#
+# Cost (one core, dps = 30): a few thousand F, M evaluations (~0.3 ms each) and ~100 s×s solves
+# for k_0 ≫ 1, much less for k_0 ≤ 1; see the report of the tests.
 
-    ``mu`` ∈ (0, 1], ``u0``, ``v0`` ≥ 0 (floats are taken exactly, as binary64 values).
+_TAIL_K = mpf(1) / 8           # the k-series of the tail is used for k ≤ 1/8
+_RK_STAGES = 16                # Gauss–Legendre collocation: order 32
+_EXACT_DIGITS = 8              # ODE tolerance 10^−(dps + 8); working precision dps + 12
+_MAX_EXTRA_DIGITS = 120        # the trajectory's extra digits for the end of slip, at most
+
+
+@lru_cache(maxsize=64)
+def _gauss_legendre(n: int, prec: int) -> tuple:
+    """The n-point Gauss–Legendre rule on [−1, 1] (n even): its n/2 nodes x > 0 and their weights.
+
+    Newton's method on P_n (three-term recurrence) from Tricomi's guess cos(π(4i − 1)/(4n + 2)), at
+    prec + 20 bits; w = 2/((1 − x²) P_n'(x)²).  The other nodes are −x, with the same weights.
     """
-    dps, (m_, u_, v_) = _sphere_inputs(mu, u0, v0, dps)
+    if n < 2 or n % 2:
+        raise ValueError(f"n must be an even number >= 2, got {n!r}")
+    with mp.workprec(prec + 20):
+        tiny = mp.ldexp(1, -prec - 12)
+        out = []
+        for i in range(1, n // 2 + 1):
+            x = mp.cos(mp.pi * (4 * i - 1) / (4 * n + 2))
+            for _ in range(100):
+                p0, p1 = mp.one, x
+                for j in range(2, n + 1):
+                    p0, p1 = p1, ((2 * j - 1) * x * p1 - (j - 1) * p0) / j
+                dp = n * (x * p1 - p0) / (x * x - 1)
+                dx = p1 / dp
+                x -= dx
+                if abs(dx) <= tiny:
+                    break
+            else:
+                raise QuadratureError(f"Gauss–Legendre nodes: Newton did not converge (n = {n})")
+            out.append((x, 2 / ((1 - x * x) * dp * dp)))
+    return tuple(out)
+
+
+def _gl_log_bound(n: int, log_b) -> float:
+    """min over ρ of ln[(64/15) B(ρ) ρ^(−2n)/(ρ² − 1)] with ln B(ρ) = log_b(ρ) (Trefethen's bound)."""
+    best = math.inf
+    for rho in (1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0, 96.0, 128.0):
+        best = min(best, math.log(64 / 15) + log_b(rho) - 2 * n * math.log(rho) - math.log(rho * rho - 1))
+    return best
+
+
+def _theta_bounds(rho: float) -> tuple:
+    """ln of the four bounds on E_ρ: (k ≤ 1: g_F/k, g_M; k > 1: g_F, g_M/θ*), see the notes."""
+    b, a = (rho - 1 / rho) / 2, (rho + 1 / rho) / 2
+    y = math.pi / 2 * b
+    lc2 = 2 * (y + math.log1p(math.exp(-2 * y)) - math.log(2))       # ln cosh²Y
+    lq = math.log((math.pi * a / 2) ** 2 + math.sinh(y) ** 2)          # ln Q
+    l1c2 = math.log1p(math.exp(lc2)) if lc2 < 700 else lc2            # ln(1 + C²)
+    l1q = math.log1p(math.exp(lq)) if lq < 700 else lq
+    half_pi = math.log(math.pi / 2)
+    return (half_pi + math.log(3 / 4) + lc2 + l1c2, half_pi + math.log(3 / 16) + 2 * l1c2,
+            half_pi + math.log(3 / 4) + lc2 + l1q, math.log(3 / 16) + 2 * l1q)
+
+
+class _ThetaRule:
+    """The θ-rule at one precision: nodes, the k ≤ 1 lines, the error bounds, the limits."""
+
+    __slots__ = ("nodes", "fixed", "target", "e1f", "e1m", "e2f", "e2m", "n")
+
+    def __init__(self, prec: int):
+        # value floors only choose n (F/k ≥ 1/2, M ≥ 1/10 for k ≤ 1; F ≥ 1/2, M/θ* ≥ 1/10 for k > 1);
+        # each evaluation checks the bound against its own value
+        log_target = -(prec - 8) * math.log(2)
+        floors = (math.log(0.5), math.log(0.1), math.log(0.5), math.log(0.1))
+        for n in range(8, 2000, 2):
+            logs = [_gl_log_bound(n, lambda r, i=i: _theta_bounds(r)[i]) for i in range(4)]
+            if all(lg - fl <= log_target for lg, fl in zip(logs, floors)):
+                break
+        else:
+            raise QuadratureError(f"θ-rule: no n below 2000 for {prec} bits")
+        self.n = n
+        self.nodes = _gauss_legendre(n, prec)
+        self.target = mp.ldexp(1, -(prec - 8))
+        self.e1f, self.e1m, self.e2f, self.e2m = (mp.exp(lg) for lg in logs)
+        # k ≤ 1: θ = (π/2)(1 + x) for the nodes x > 0 (θ ∈ (π/2, π)); ∫_0^π = π Σ_{x>0} w g(θ)
+        self.fixed = []
+        for x, w in self.nodes:
+            c, s = mp.cos_sin(mp.pi / 2 * (1 + x))
+            self.fixed.append((mp.pi * w, c * c, s * s))
+
+
+@lru_cache(maxsize=16)
+def _theta_rule(prec: int) -> _ThetaRule:
+    with mp.workprec(prec):
+        return _ThetaRule(prec)
+
+
+def _law(k, rule: _ThetaRule) -> tuple:
+    """(F(k), M(k)) for 0 ≤ k < ∞ by the θ-quadrature of the notes, at the working precision."""
+    sF = sM = mp.zero
+    if k <= 1:
+        k2 = k * k
+        for w, c2, s2 in rule.fixed:
+            a2 = 1 - k2 * s2
+            sF += w * c2 * a2
+            sM += w * a2 * a2
+        F, M = 3 * k * sF / 4, 3 * sM / 16
+        err_F, err_M = k * rule.e1f, rule.e1m
+    else:
+        ts = mp.asin(1 / k)
+        for x, w in rule.nodes:
+            c, s = mp.cos_sin(ts * x)
+            ks = k * s
+            a2 = (1 - ks) * (1 + ks)
+            sF += w * c * c * a2
+            sM += w * a2 * a2
+        F, M = 3 * k * ts * sF / 2, 3 * ts * sM / 8   # ∫_{−θ*}^{θ*} = 2θ* Σ_{x>0} w g(θ* x)
+        err_F, err_M = rule.e2f, ts * rule.e2m
+    if err_F > rule.target * F or err_M > rule.target * M:
+        raise QuadratureError(f"θ-quadrature at k = {mp.nstr(k, 8)}: the error bound is not below the "
+                              f"working precision ({rule.n} nodes)")
+    return F, M
+
+
+def _law_limits(rule: _ThetaRule) -> tuple:
+    """(F(∞), lim kM) = (∫(3/4)(1 − x²) dx, ∫(3/16)(1 − x²)² dx) over [−1, 1], by the same rule."""
+    sF = mp.fsum(w * (1 - x * x) for x, w in rule.nodes)
+    sM = mp.fsum(w * (1 - x * x) ** 2 for x, w in rule.nodes)
+    return 3 * sF / 2, 3 * sM / 8
+
+
+def _law_coefficients(rule: _ThetaRule) -> tuple:
+    """(f_1, f_3, m_0, m_2, m_4): F = f_1 k + f_3 k³, M = m_0 + m_2 k² + m_4 k⁴ on k ≤ 1.
+
+    The θ-integrals (same rule) of the coefficients of the densities (3/4) k cos²θ (1 − k² sin²θ)
+    and (3/16)(1 − k² sin²θ)² on each line.
+    """
+    f1 = 3 * mp.fsum(w * c2 for w, c2, _ in rule.fixed) / 4
+    f3 = -3 * mp.fsum(w * c2 * s2 for w, c2, s2 in rule.fixed) / 4
+    m0 = 3 * mp.fsum(w for w, _, _ in rule.fixed) / 16
+    m2 = -3 * mp.fsum(w * s2 for w, _, s2 in rule.fixed) / 8
+    m4 = 3 * mp.fsum(w * s2 * s2 for w, _, s2 in rule.fixed) / 16
+    return f1, f3, m0, m2, m4
+
+
+@lru_cache(maxsize=16)
+def _rk_tableau(s: int, prec: int) -> tuple:
+    """The s-stage Gauss–Legendre Runge–Kutta method on [0, 1]: (c, b, A, y, P).
+
+    c_i = (1 + y_i)/2 at the Gauss nodes y_i of [−1, 1], b_i = w_i/2, and A_ij = ∫_0^{c_i} ℓ_j with
+    ℓ_j the Lagrange basis; from ℓ_j(t) = b_j Σ_{m<s} (2m + 1) P_m(y_j) P_m(2t − 1) and
+    ∫_0^c P_m(2t − 1) dt = (P_{m+1} − P_{m−1})(2c − 1)/(2(2m + 1)) (m ≥ 1; c for m = 0),
+        A_ij = b_j [c_i + ½ Σ_{m=1}^{s−1} P_m(y_j) (P_{m+1}(y_i) − P_{m−1}(y_i))].
+    P[i] = [P_0(y_i), …, P_s(y_i)].
+    """
+    half = _gauss_legendre(s, prec)
+    with mp.workprec(prec + 10):
+        ys = [-x for x, _ in half] + [x for x, _ in reversed(half)]
+        ws = [w for _, w in half] + [w for _, w in reversed(half)]
+        c = [(1 + y) / 2 for y in ys]
+        b = [w / 2 for w in ws]
+        P = [_legendre_values(y, s) for y in ys]
+        A = [[b[j] * (c[i] + mp.fsum(P[j][m] * (P[i][m + 1] - P[i][m - 1]) for m in range(1, s)) / 2)
+              for j in range(s)] for i in range(s)]
+    return c, b, A, ys, P
+
+
+def _legendre_values(y, n: int) -> list:
+    """[P_0(y), …, P_n(y)]."""
+    out = [mp.one, y]
+    for j in range(2, n + 1):
+        out.append(((2 * j - 1) * y * out[-1] - (j - 1) * out[-2]) / j)
+    return out[: n + 1]
+
+
+def _solve(M: list, r: list) -> list:
+    """Solve M z = r (Gaussian elimination with partial pivoting; M, r are overwritten)."""
+    n = len(r)
+    for col in range(n):
+        piv = max(range(col, n), key=lambda i: abs(M[i][col]))
+        if M[piv][col] == 0:
+            raise ArithmeticError("collocation system is singular")
+        if piv != col:
+            M[col], M[piv] = M[piv], M[col]
+            r[col], r[piv] = r[piv], r[col]
+        inv = 1 / M[col][col]
+        row = M[col]
+        for i in range(col + 1, n):
+            f = M[i][col] * inv
+            if f:
+                Mi = M[i]
+                for j in range(col + 1, n):
+                    Mi[j] -= f * row[j]
+                r[i] -= f * r[col]
+    z = [mp.zero] * n
+    for i in range(n - 1, -1, -1):
+        z[i] = (r[i] - mp.fsum(M[i][j] * z[j] for j in range(i + 1, n))) / M[i][i]
+    return z
+
+
+class _Step:
+    """One accepted collocation step on [x, x + h]: start values, stage slopes of S and α."""
+
+    __slots__ = ("x", "h", "S", "A", "K", "al", "S1", "A1")
+
+    def __init__(self, x, h, S, A, K, al, S1, A1):
+        self.x, self.h, self.S, self.A, self.K, self.al, self.S1, self.A1 = x, h, S, A, K, al, S1, A1
+
+
+class _ExactSlip:
+    """The slip phase under the exact law from (u_0, v_0), u_0, v_0 > 0 (see the notes above)."""
+
+    def __init__(self, mu, u0, v0, digits: int):
+        self.mu, self.u0 = mu, u0
+        self.tol = mp.mpf(10) ** (-digits)
+        self.rule = _theta_rule(mp.prec)
+        self.tab = _rk_tableau(_RK_STAGES, mp.prec)
+        self.evaluations = 0
+        self.k0 = k0 = v0 / (mu * u0)
+        self.x0 = x0 = mp.log(k0)
+        self._tail_series(digits)
+        self.x_t = x_t = mp.log(_TAIL_K)
+        self.steps: list = []
+        self.far = None
+        if k0 <= _TAIL_K:
+            self.A_end = self.tail_A(x0)
+            self.stop = u0 * self.tail_T(k0)
+            self._step_rem = []
+            return
+        S, A = self.tail_T(_TAIL_K) / _TAIL_K, mp.zero
+        x_far = (mp.mpf(digits) / 2 + 3) * mp.ln10
+        x_end = min(x0, x_far)
+        x, S, A = self._integrate(x_t, min(x_end, mp.zero), S, A, mp.mpf(1) / 4)
+        if x_end > 0:
+            h0 = mp.mpf(10) ** (-mp.mpf(2 * digits) / 7)
+            x, S, A = self._integrate(mp.zero, x_end, S, A, h0)
+        if x0 > x_far:
+            F_inf, kM_inf = _law_limits(self.rule)
+            D = 7 * F_inf - 5 * mu**2 * kM_inf
+            al, b = 5 * mu**2 * kM_inf / D, 3 * mp.pi * mu / D
+            self.far = (x_far, S, A, al, b / (1 + al))
+            S, A = self._far_values(x0)
+        self.A_end = A
+        self.stop = u0 * k0 * S
+        self._step_rem = [self.rem_at(st.x, st.S, st.A) for st in self.steps]
+
+    # --- the rates ---------------------------------------------------------------------------
+
+    def rates(self, k) -> tuple:
+        """(α, b) at k: α = 5μ²kM/D, b = 3πμ/D, D = 7F − 5μ²kM."""
+        self.evaluations += 1
+        F, M = _law(k, self.rule)
+        kM = 5 * self.mu**2 * k * M
+        D = 7 * F - kM
+        return kM / D, 3 * mp.pi * self.mu / D
+
+    # --- the tail k ≤ K_T ----------------------------------------------------------------------
+
+    def _tail_series(self, digits: int) -> None:
+        mu = self.mu
+        f1, f3, m0, m2, m4 = _law_coefficients(self.rule)
+        n = int(digits / 0.9) + 16
+        for _attempt in range(2):
+            P = [7 * f1 - 5 * mu**2 * m0, mp.zero, 7 * f3 - 5 * mu**2 * m2, mp.zero, -5 * mu**2 * m4]
+            P += [mp.zero] * (n - len(P))
+            rP = _s_recip(P[:n])
+            Mser = ([m0, mp.zero, m2, mp.zero, m4] + [mp.zero] * n)[:n]
+            al = [5 * mu**2 * c for c in _s_mul(Mser, rP)]
+            be = [3 * mp.pi * mu * c for c in rP]
+            t = []
+            for j in range(n):
+                t.append((be[j] - mp.fsum(al[i] * t[j - i] for i in range(1, j + 1))) / (j + al[0]))
+            # the truncation: the last terms at K_T must be negligible
+            ok = True
+            for ser in (t, al, be):
+                scale = max(abs(c) * _TAIL_K**j for j, c in enumerate(ser))
+                tail = max(abs(ser[j]) * _TAIL_K**j for j in range(n - 6, n))
+                ok = ok and tail <= self.tol * mp.mpf(10) ** -3 * scale
+            if ok:
+                break
+            n *= 2
+        else:
+            raise QuadratureError("the k-series of the end of slip did not converge at k = 1/8")
+        self.t_ser, self.al_ser, self.be_ser = t, al, be
+
+    def tail_T(self, k):
+        return _polyval(self.t_ser, k)
+
+    def tail_A(self, lk):
+        """A at ln k = lk ≤ ln K_T (A = 0 at K_T)."""
+        k = mp.exp(lk)
+        a = self.al_ser
+        return (-a[0] * (mp.log(_TAIL_K) - lk)
+                - mp.fsum(a[j] * (_TAIL_K**j - k**j) / j for j in range(1, len(a))))
+
+    # --- the collocation steps -----------------------------------------------------------------
+
+    def _gl_step(self, x, h, S, A):
+        c, b, Am, _, _ = self.tab
+        s = len(c)
+        al, bb = [], []
+        for ci in c:
+            a_, b_ = self.rates(mp.exp(x + ci * h))
+            al.append(a_)
+            bb.append(b_)
+        # K_i = S'(x_i) = b_i − (1 + α_i)(S + h Σ_j A_ij K_j)
+        M = [[h * (1 + al[i]) * Am[i][j] for j in range(s)] for i in range(s)]
+        for i in range(s):
+            M[i][i] += 1
+        K = _solve(M, [bb[i] - (1 + al[i]) * S for i in range(s)])
+        S1 = S + h * mp.fsum(bi * Ki for bi, Ki in zip(b, K))
+        A1 = A + h * mp.fsum(bi * ai for bi, ai in zip(b, al))
+        return _Step(x, h, S, A, K, al, S1, A1)
+
+    def _integrate(self, xa, xb, S, A, h):
+        """Controlled steps from xa to xb (appended to self.steps); returns (xb, S, A, h)."""
+        expo = mp.one / (2 * len(self.tab[0]) + 1)
+        x = xa
+        for _ in range(100000):
+            if x >= xb:
+                return x, S, A
+            last = h >= xb - x
+            if last:
+                h = xb - x
+            full = self._gl_step(x, h, S, A)
+            first = self._gl_step(x, h / 2, S, A)
+            second = self._gl_step(x + h / 2, h / 2, first.S1, first.A1)
+            err = max(abs(full.S1 - second.S1) / abs(second.S1), abs(full.A1 - second.A1))
+            fac = 3 if err == 0 else min(mp.mpf(3), mp.mpf("0.9") * (self.tol / err) ** expo)
+            if err <= self.tol:
+                self.steps += [first, second]
+                x = xb if last else x + h
+                S, A = second.S1, second.A1
+                h *= max(fac, mp.mpf("0.5"))
+            else:
+                h *= max(mp.mpf("0.1"), min(fac, mp.mpf("0.9")))
+        raise QuadratureError("collocation: too many steps")
+
+    # --- the far range -------------------------------------------------------------------------
+
+    def _far_values(self, x) -> tuple:
+        x_far, S_far, A_far, al, Sp = self.far
+        return Sp + (S_far - Sp) * mp.exp(-(1 + al) * (x - x_far)), A_far + al * (x - x_far)
+
+    # --- the trajectory ------------------------------------------------------------------------
+
+    def rem_at(self, x, S, A):
+        """τ_rem at the point x of the motion where S, A are known."""
+        return self.u0 * mp.exp(A - self.A_end + x) * S
+
+    def at_time(self, tau) -> tuple:
+        """(u, v, κ) at 0 < τ < τ*: κ = (τ*/τ_rem)·d ln v/d ln τ_rem (the conditioning of v)."""
+        rem = self.stop - tau
+        target = mp.log(rem)
+        if self.far is not None and rem >= self.rem_at(self.far[0], self.far[1], self.far[2]):
+            x, u, ldv = self._solve_far(target)
+        elif self.steps and rem > self._step_rem[0]:
+            j = max(i for i, r in enumerate(self._step_rem) if r <= rem)
+            x, u, ldv = self._solve_step(self.steps[j], target)
+        else:
+            x, u, ldv = self._solve_tail(target)
+        v = self.mu * mp.exp(x) * u
+        return u, v, self.stop / rem * ldv
+
+    def _solve_far(self, target):
+        x_far, _, _, al, Sp = self.far
+        x = self.x0
+        for _ in range(200):
+            S, A = self._far_values(x)
+            g = mp.log(self.rem_at(x, S, A))
+            slope = al + 1 + (Sp - S) * (1 + al) / S
+            dx = (target - g) / slope
+            x = min(x + dx, self.x0)
+            if abs(dx) <= 16 * mp.eps * (1 + abs(x)):
+                break
+        else:
+            raise ArithmeticError("sphere trajectory: Newton in the far range did not converge")
+        S, A = self._far_values(x)
+        return x, self.u0 * mp.exp(A - self.A_end), (1 + al) * S / (Sp * (1 + al))
+
+    def _dense(self, st: _Step, theta) -> tuple:
+        """(S, A, S', A') of the step's collocation polynomial at x = st.x + θ h."""
+        c, b, _, ys, P = self.tab
+        s = len(c)
+        Y = 2 * theta - 1
+        PY = _legendre_values(Y, s)
+        Sv, Av, dS, dA = st.S, st.A, mp.zero, mp.zero
+        for j in range(s):
+            Pj = P[j]
+            integral = b[j] * (theta + mp.fsum(Pj[m] * (PY[m + 1] - PY[m - 1]) for m in range(1, s)) / 2)
+            basis = b[j] * mp.fsum((2 * m + 1) * Pj[m] * PY[m] for m in range(s))
+            Sv += st.h * integral * st.K[j]
+            Av += st.h * integral * st.al[j]
+            dS += basis * st.K[j]
+            dA += basis * st.al[j]
+        return Sv, Av, dS, dA
+
+    def _solve_step(self, st: _Step, target):
+        # Newton on the collocation polynomial (about half the digits) ...
+        theta = mp.mpf(1) / 2
+        for _ in range(100):
+            Sv, Av, dS, dA = self._dense(st, theta)
+            g = mp.log(self.rem_at(st.x + theta * st.h, Sv, Av))
+            dth = (target - g) / ((dA + 1 + dS / Sv) * st.h)
+            theta = min(max(theta + dth, mp.zero), mp.one)
+            if abs(dth) <= mp.mpf(10) ** (-(mp.dps // 3)):
+                break
+        # ... then with fresh collocation steps from the step start, and one linearised update
+        x = st.x + theta * st.h
+        for _ in range(20):
+            sub = self._gl_step(st.x, x - st.x, st.S, st.A) if x > st.x else st
+            S, A = (sub.S1, sub.A1) if x > st.x else (st.S, st.A)
+            al, b = self.rates(mp.exp(x))
+            slope = b / S
+            dx = (target - mp.log(self.rem_at(x, S, A))) / slope
+            if abs(dx) <= mp.mpf(10) ** (-(mp.dps // 2) - 2):
+                break
+            x += dx
+        else:
+            raise ArithmeticError("sphere trajectory: Newton on a collocation step did not converge")
+        dlnS = (b - (1 + al) * S) / S
+        A += al * dx
+        S *= 1 + dlnS * dx
+        x += dx
+        return x, self.u0 * mp.exp(A - self.A_end), (1 + al) * S / b
+
+    def _solve_tail(self, target):
+        lk_top = min(self.x0, self.x_t)
+        lA_top = self.A_end if self.x0 <= self.x_t else mp.zero
+        g_top = mp.log(self.u0 * mp.exp(lA_top - self.A_end) * self.tail_T(mp.exp(lk_top)))
+        lk = min(lk_top + (target - g_top) / self.al_ser[0], lk_top)
+        for _ in range(200):
+            k = mp.exp(lk)
+            T = self.tail_T(k)
+            g = mp.log(self.u0 * T) + self.tail_A(lk) - self.A_end
+            slope = _polyval(self.be_ser, k) / T     # d ln τ_rem/d ln k = kb/T
+            dl = (target - g) / slope
+            lk = min(lk + dl, lk_top)
+            if abs(dl) <= 16 * mp.eps * (1 + abs(lk) + abs(target) / slope):
+                break
+        else:
+            raise ArithmeticError("sphere trajectory: Newton in the tail did not converge")
+        k = mp.exp(lk)
+        T = self.tail_T(k)
+        u = self.u0 * mp.exp(self.tail_A(lk) - self.A_end)
+        return lk, u, (1 + _polyval(self.al_ser, k)) * T / _polyval(self.be_ser, k)
+
+
+@lru_cache(maxsize=256)
+def _exact_slip(mu, u0, v0, digits: int) -> _ExactSlip:
+    return _ExactSlip(mu, u0, v0, digits)
+
+
+def _exact_stop(mu, u0, v0, digits: int):
+    """τ* under the exact law, at the working precision (axes from the law's own limits)."""
+    rule = _theta_rule(mp.prec)
+    if u0 == 0:
+        return 3 * mp.pi * v0 / (7 * _law_limits(rule)[0])
+    if v0 == 0:
+        return 3 * mp.pi * u0 / (5 * mu * _law(mp.zero, rule)[1])
+    return _exact_slip(mu, u0, v0, digits).stop
+
+
+def _exact_point(mu, u0, v0, tau, digits: int):
+    """(u, v, d): (u, v) at τ under the exact law and d, the digits the end of slip costs (None if
+    τ is too close to τ* to tell which side it is on)."""
+    rule = _theta_rule(mp.prec)
+    if u0 == 0:   # k = ∞: du/dτ = −(5μ/3π) M(∞) = 0
+        return mp.zero, max(v0 - 7 * _law_limits(rule)[0] * tau / (3 * mp.pi), mp.zero), 0
+    if v0 == 0:   # k = 0: dv/dτ = −(7/3π) F(0) = 0
+        return max(u0 - 5 * mu * _law(mp.zero, rule)[1] * tau / (3 * mp.pi), mp.zero), mp.zero, 0
+    if tau == 0:
+        return u0, v0, 0
+    sol = _exact_slip(mu, u0, v0, digits)
+    rem = sol.stop - tau
+    fuzz = sol.stop * mp.mpf(10) ** (4 - digits)
+    if rem <= fuzz:
+        return (mp.zero, mp.zero, 0) if rem < -fuzz else (None, None, None)
+    u, v, kappa = sol.at_time(tau)
+    return u, v, mp.log10(kappa)
+
+
+def sphere_stop_time(mu: object, u0: object, v0: object, law: str = "exact", dps: int = 30) -> mpf:
+    """τ* from (u_0, v_0): the time at which u and v vanish (mpmath, first principles).
+
+    ``law="exact"``: the sphere under the exact law (1.3)/(1.5), F and M by the θ-quadrature of
+    the model and the slip by Gauss–Legendre collocation (see the notes); ``law="pade"``: the
+    system (2.6) with the Padé fits (1.4)/(1.6), by Taylor series.  ``mu`` ∈ (0, 1], ``u0``,
+    ``v0`` ≥ 0: floats are taken exactly (as binary64 values), decimal strings exactly to the
+    working precision.
+    """
+    law, dps = _check_law(law), _check_dps(dps)
     with mp.workdps(dps + _SPHERE_GUARD):
-        if u_ == 0 or v_ == 0:
+        m_, u_, v_ = _sphere_values(mu, u0, v0)
+        if law == "exact":
+            out = _exact_stop(m_, u_, v_, dps + _EXACT_DIGITS)
+        elif u_ == 0 or v_ == 0:
             out = 3 * mp.pi * v_ / 7 if u_ == 0 else 16 * u_ / (5 * m_)
         else:
             out = _slip_solution(m_, u_, v_, dps + _SPHERE_GUARD).stop
@@ -498,17 +1111,43 @@ def sphere_stop_time(mu: object, u0: object, v0: object, dps: int = 30) -> mpf:
         return +out
 
 
-def sphere_trajectory(mu: object, u0: object, v0: object, tau: object, dps: int = 30) -> tuple:
-    """(u, v) of (2.6) at time τ from (u_0, v_0), by Taylor-series integration (see the notes above)."""
-    dps, (m_, u_, v_) = _sphere_inputs(mu, u0, v0, dps)
-    t_ = _parse_nonneg("tau", tau)
+def sphere_trajectory(mu: object, u0: object, v0: object, tau: object, law: str = "exact",
+                      dps: int = 30) -> tuple:
+    """(u, v) at time τ from (u_0, v_0); (0, 0) for τ ≥ τ*.
+
+    ``law`` as in :func:`sphere_stop_time`.  For the exact law the end of slip, where
+    v ~ (τ* − τ)^(14/(5μ²)) may be astronomically small, is resolved by recomputing with as many
+    more digits as its conditioning costs (ArithmeticError if τ is within ~10^(−dps−80) of τ*).
+    """
+    law, dps = _check_law(law), _check_dps(dps)
     with mp.workdps(dps + _SPHERE_GUARD):
-        if u_ == 0 or v_ == 0:
-            u = max(u_ - 5 * m_ * t_ / 16, 0) if u_ > 0 else mp.zero
-            v = max(v_ - 7 * t_ / (3 * mp.pi), 0) if v_ > 0 and u_ == 0 else mp.zero
+        m_, u_, v_ = _sphere_values(mu, u0, v0)
+        t_ = _parse_nonneg("tau", tau)
+        if law == "pade":
+            if u_ == 0 or v_ == 0:
+                u = max(u_ - 5 * m_ * t_ / 16, 0) if u_ > 0 else mp.zero
+                v = max(v_ - 7 * t_ / (3 * mp.pi), 0) if v_ > 0 and u_ == 0 else mp.zero
+            else:
+                s = _slip_solution(m_, u_, v_, dps + _SPHERE_GUARD)
+                u, v = (mp.zero, mp.zero) if t_ >= s.stop else s.at_time(t_)
+            with mp.workdps(dps):
+                return +u, +v
+    extra = 0
+    while True:
+        with mp.workdps(dps + _SPHERE_GUARD + extra):
+            m_, u_, v_ = _sphere_values(mu, u0, v0)
+            t_ = _parse_nonneg("tau", tau)
+            u, v, cost = _exact_point(m_, u_, v_, t_, dps + _EXACT_DIGITS + extra)
+        if cost is None:            # τ within the working precision of τ*
+            new = extra + 15
+        elif cost <= extra + 6:      # the result has ≥ dps + 2 correct digits
+            break
         else:
-            s = _slip_solution(m_, u_, v_, dps + _SPHERE_GUARD)
-            u, v = (mp.zero, mp.zero) if t_ >= s.stop else s.at_time(t_)
+            new = max(int(mp.ceil(cost)) - 2, extra + 5)
+        if new > _MAX_EXTRA_DIGITS:
+            raise ArithmeticError(f"tau is too close to the end of slip τ*: the point needs more than "
+                                  f"{dps + _MAX_EXTRA_DIGITS} digits")
+        extra = new
     with mp.workdps(dps):
         return +u, +v
 

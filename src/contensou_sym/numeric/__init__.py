@@ -24,7 +24,7 @@ from .laws import law  # noqa: E402  (the cheapest law good to a tolerance)
 
 # --- the rolling sphere (issue 5) ---
 from .sphere import Motion, motion, slip_distance, stop_time, trajectory  # noqa: E402
-from .slip_model import SlipModel, slip_model  # noqa: E402
+from .slip_models import SlipModel, slip_model  # noqa: E402
 # --- end rolling sphere (issue 5) ---
 
 # --- small-μ asymptotics (issue 6) ---
