@@ -74,7 +74,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--mu", type=float, default=0.05, help="μ = ε/R")
     s.add_argument("--u0", type=float, default=1.0, help="initial R ω_z")
     s.add_argument("--v0", type=float, default=1.0, help="initial slip speed")
-    s.add_argument("--law", choices=("pade", "exact"), default="pade", help="friction law")
+    s.add_argument("--law", choices=("exact", "pade"), default="exact",
+                   help="friction law: exact (1.3)/(1.5) (default) or the Padé fits (1.4)/(1.6)")
+    s.add_argument("--tol", type=float, default=None, metavar="TOL",
+                   help="also print the cheapest slip model with τ* error ≤ TOL for μ ≤ --mu")
     s.add_argument("--out", default="simulate.png", metavar="PNG", help="plot file")
     s.set_defaults(func=_simulate)
 

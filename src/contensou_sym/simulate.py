@@ -1,10 +1,10 @@
 """``contensou-sym simulate``: the rolling sphere's slip phase from (u0, v0), printed and plotted.
 
-u = Rω_z and v (slip speed) in the velocity unit of τ = (3πNf/(2m)) t, eq. (2.6).  With
-``--law pade`` the motion is the exact solution of (2.6) (:mod:`contensou_sym.numeric.sphere`); with
-``--law exact`` the friction law is (1.3)/(1.5): τ* is the quadrature of
-:func:`contensou_sym.similarity.law_stop_time` (mpmath) and the curve is integrated along the
-orbit in the variable ln k (fixed-step RK4 on the reduced quadratures, for the picture only).
+u = Rω_z and v (slip speed) in the velocity unit of τ = (3πNf/(2m)) t, eq. (2.6).  Both laws run
+the float64 solution of :mod:`contensou_sym.numeric.sphere`: ``--law exact`` (the default) the
+similarity quadrature under (1.3)/(1.5), ``--law pade`` the closed form under (1.4)/(1.6).  With
+``--tol`` the slip model a scene with this μ needs for that tolerance on τ* is printed
+(:func:`contensou_sym.numeric.slip_model`).
 """
 
 from __future__ import annotations
@@ -13,76 +13,35 @@ import argparse
 
 import numpy as np
 
-# --- simulate (issue 5) ---
-
-
-def _exact_law_curve(mu: float, u0: float, v0: float, n: int = 4000):
-    """(τ, u, v) along the orbit under (1.3)/(1.5): d ln u/d ln k = α(k), dτ/d ln k = −u β(k)."""
-    from .numeric import force, moment
-
-    def rates(lk):
-        kk = np.exp(lk)
-        F, M = force(kk), moment(kk)
-        den = 7 * F - 5 * mu**2 * kk * M
-        return 5 * mu**2 * kk * M / den, 3 * np.pi * mu * kk / den
-
-    k0 = v0 / (mu * u0)
-    grid = np.linspace(np.log(k0), np.log(k0) - 40.0, n)
-    h = grid[1] - grid[0]
-    L, T = np.log(u0), 0.0
-    out = [(0.0, u0, v0)]
-    for lk in grid[:-1]:
-        def f(l_, L_):
-            a, b = rates(l_)
-            return a, -np.exp(L_) * b
-        a1, b1 = f(lk, L)
-        a2, b2 = f(lk + h / 2, L + h / 2 * a1)
-        a3, b3 = f(lk + h / 2, L + h / 2 * a2)
-        a4, b4 = f(lk + h, L + h * a3)
-        L += h * (a1 + 2 * a2 + 2 * a3 + a4) / 6
-        T += h * (b1 + 2 * b2 + 2 * b3 + b4) / 6
-        uu = np.exp(L)
-        out.append((T, uu, mu * np.exp(lk + h) * uu))
-    # below k ~ e^-40 the slip is negligible: du/dτ = −(5μ/3π) M̂(0) = −5μ/16 until u = 0
-    T_end = T + 16 * np.exp(L) / (5 * mu)
-    out += [(t_, np.exp(L) - 5 * mu * (t_ - T) / 16, 0.0) for t_ in np.linspace(T, T_end, 200)[1:]]
-    return np.array(out).T
-
 
 def main(args: argparse.Namespace) -> int:
-    """Print τ* and the state at the stop; write the plot of u, v against τ to ``args.out``."""
-    from .numeric import sphere as ns
+    """Print τ*, the other law's τ*, the slip path and the slip model; plot u, v against τ."""
+    import contensou_sym.numeric as cn
 
     mu, u0, v0, law = args.mu, args.u0, args.v0, args.law
+    other = "pade" if law == "exact" else "exact"
     try:
-        tstar_pade = float(ns.stop_time(mu, u0, v0))
+        tstar = float(cn.stop_time(mu, u0, v0, law=law))
+        tstar_other = float(cn.stop_time(mu, u0, v0, law=other))
+        model = cn.slip_model(args.tol, mu_max=mu) if args.tol is not None else None
     except ValueError as exc:
         print(f"simulate: {exc}")
         return 2
-    if law == "pade":
-        tstar = tstar_pade
-        taus = np.linspace(0.0, 1.05 * tstar, 801)
-        u, v = ns.trajectory(mu, u0, v0, taus)
-        slid = float(ns.slip_distance(mu, u0, v0, tstar))
-    else:
-        from .similarity import law_stop_time
-
-        tstar = float(law_stop_time(mu, u0, v0, "exact", dps=15))
-        if u0 > 0 and v0 > 0:
-            taus, u, v = _exact_law_curve(mu, u0, v0)
-        else:
-            taus = np.linspace(0.0, tstar, 801)
-            u = np.maximum(u0 - 5 * mu * taus / 16, 0) if v0 == 0 else 0 * taus
-            v = np.maximum(v0 - 7 * taus / (3 * np.pi), 0) if u0 == 0 else 0 * taus
-        slid = float("nan")
+    taus = np.linspace(0.0, 1.05 * tstar, 801)
+    u, v = cn.trajectory(mu, u0, v0, taus, law=law)
+    slid = float(cn.slip_distance(mu, u0, v0, tstar, law=law))
     print(f"law {law}: mu = {mu:g}, u0 = R omega_z(0) = {u0:g}, v0 = {v0:g}")
-    print(f"  slip time tau* = {tstar:.15g}" + ("" if law == "pade" else f"   (Pade law: {tstar_pade:.15g}, "
-                                                                          f"ratio exact/Pade = {tstar / tstar_pade:.6f})"))
+    print(f"  slip time tau* = {tstar:.15g}   ({other} law: {tstar_other:.15g}, "
+          f"ratio {law}/{other} = {tstar / tstar_other if tstar_other else float('nan'):.6f})")
     print("  at tau*: u = 0, v = 0 together; afterwards pure rolling with constant velocity")
     print(f"  with the slip along +x (alpha = 0): delta xdot = -2 v0/7 = {-2 * v0 / 7:.6g}, "
           f"delta (R omega_y) = +5 v0/7 = {5 * v0 / 7:.6g}")
-    if law == "pade":
-        print(f"  slip path of the contact point, int_0^tau* v dtau = {slid:.15g}")
+    print(f"  slip path of the contact point, int_0^tau* v dtau = {slid:.15g}")
+    if model is not None:
+        approx = float(model.stop_time(mu, u0, v0))
+        print(f"  slip model for tol = {args.tol:g} at mu <= {mu:g}: {model.name} "
+              f"(max error {model.max_error:.2g}, cost {model.cost} operations; "
+              f"its tau* = {approx:.15g}, error here {abs(approx / float(cn.stop_time(mu, u0, v0)) - 1):.2g})")
     _plot(taus, u, v, tstar, mu, u0, v0, law, args.out)
     print(f"  plot written to {args.out}")
     return 0
@@ -107,5 +66,3 @@ def _plot(taus, u, v, tstar, mu, u0, v0, law, path) -> None:
     ax.legend()
     fig.savefig(path, dpi=130)
     plt.close(fig)
-
-# --- end simulate (issue 5) ---

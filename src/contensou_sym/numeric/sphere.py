@@ -220,7 +220,7 @@ def closed_form_cost() -> int:
 def _inputs(mu, u0, v0, *extra):
     mu_ = as_float_array("mu", mu, positive=True, allow_inf=False)
     if (mu_ > MU_MAX).any():
-        raise ValueError(f"mu must be at most {MU_MAX} (μ = ε/R), got max {mu_.max()!r}")
+        raise ValueError(f"mu must be at most {MU_MAX} (μ = ε/R), got max {float(mu_.max())!r}")
     u0_ = as_float_array("u0", u0, nonnegative=True, allow_inf=False)
     v0_ = as_float_array("v0", v0, nonnegative=True, allow_inf=False)
     named = {"mu": mu_, "u0": u0_, "v0": v0_}
