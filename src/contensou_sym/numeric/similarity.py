@@ -369,7 +369,9 @@ def _newton(f: Callable, x: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             new = xp - res / slope
         bad = ~np.isfinite(new) | (new >= h) | (new <= l)
-        new = np.where(bad, np.where(np.isfinite(l), 0.5 * (l + h), h - 2 * np.maximum(1.0, h - xp)), new)
+        with np.errstate(invalid="ignore"):
+            step_out = np.where(np.isfinite(h), h - 2 * np.maximum(1.0, h - xp), l + 2 * np.maximum(1.0, xp - l))
+            new = np.where(bad, np.where(np.isfinite(l) & np.isfinite(h), 0.5 * (l + h), step_out), new)
         scale = np.maximum(np.abs(xp), 1e-300)
         done = (np.abs(res) <= 4e-16) | (np.abs(new - xp) <= 2e-16 * scale) | (h - l <= 4e-16 * scale)
         x[pending] = np.where(done, xp, new)
