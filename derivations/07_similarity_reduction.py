@@ -44,7 +44,7 @@ print("limits:", {k: sp.latex(v) for k, v in similarity.axis_limits().items()})
 
 # %%
 for u0 in (1e-2, 1e-4, 1e-6, 1e-8):
-    print(f"u0 = {u0:g}:  (τ* − 3πv0/7)/u0 = {(ns.stop_time(0.3, u0, 1.0, law="pade") - 3 * 3.141592653589793 / 7) / u0:.10f}"
+    print(f"u0 = {u0:g}:  (τ* − 3πv0/7)/u0 = {(ns.stop_time(0.3, u0, 1.0, law='pade') - 3 * 3.141592653589793 / 7) / u0:.10f}"
           f"   (8/μ = {8 / 0.3:.10f})")
 
 # %% [markdown]
