@@ -1,4 +1,4 @@
-"""The small-μ asymptotics of the sphere's slip phase (issue 6; the paper's last paragraph).
+"""The small-μ asymptotics of the sphere's slip phase (the paper's last paragraph).
 
 For u, v ≥ 0 the slip phase of (2.6) (taken from :func:`sphere.reduced_system`, never retyped) is
 

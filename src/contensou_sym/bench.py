@@ -439,7 +439,7 @@ def run(n_points: int = 100_000, rounds: int = 15, out_dir: str = "benchmarks/ou
 
 
 def main(args) -> int:
-    """``contensou-sym bench``: the friction-law methods, then the ladder of rational laws (issue 4)."""
+    """``contensou-sym bench``: the friction-law methods, then the ladder of rational laws."""
     quick = getattr(args, "quick", False)
     out_dir = getattr(args, "out", "benchmarks/out")
     run(n_points=4000 if quick else 100_000, rounds=5 if quick else 15,

@@ -63,13 +63,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help="do not write; exit 1 with a diff if the committed code is stale")
     s.set_defaults(func=_regenerate)
 
-    # --- bench (issue 3 / 4) ---
+    # --- bench ---
     s = sub.add_parser("bench", help="speed and accuracy of every method, with charts")
     s.add_argument("--quick", action="store_true", help="fewer points and rounds")
     s.add_argument("--out", default="benchmarks/out", metavar="DIR", help="where tables and charts go")
     s.set_defaults(func=_bench)
 
-    # --- simulate (issue 5) ---
+    # --- simulate ---
     s = sub.add_parser("simulate", help="the rolling sphere: slip time and plot of u, v against τ")
     s.add_argument("--mu", type=float, default=0.05, help="μ = ε/R")
     s.add_argument("--u0", type=float, default=1.0, help="initial R ω_z")

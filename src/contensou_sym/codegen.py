@@ -1236,7 +1236,6 @@ def register(path: str, builder: Callable[[], str]) -> None:
 
 
 register("numeric/_generated.py", build_friction_module)
-# --- targets (issue 4) ---
 def _laws_module() -> str:
     from . import rational  # the ladder: two-point Padé and minimax laws, committed coefficients
 
@@ -1244,8 +1243,6 @@ def _laws_module() -> str:
 
 
 register("numeric/_laws_generated.py", _laws_module)
-# --- end targets (issue 4) ---
-# --- targets (issue 5) ---
 def _sphere_module() -> str:
     """numeric/_sphere_generated.py: the μ-dependent constants of the exact orbit and the orbit
     rates α(k), β(k) of any law (similarity.py)."""
@@ -1360,7 +1357,6 @@ def _slip_model_module() -> str:
 
 
 register("numeric/_slip_model_generated.py", _slip_model_module)
-# --- end targets (issue 5) ---
 
 
 def regenerate(check: bool = False, stream=sys.stdout) -> int:

@@ -75,7 +75,7 @@ def errata(*names: str) -> list[Erratum]:
     return [e for name, part in _SECTIONS.items() if not names or name in names for e in part()]
 
 
-# =================================================================== section 1 (issue 2) =====
+# =================================================================== section 1 ====================
 # Symbols of the printed formulas are the package's own (one symbol table); θ* is asin(1/k).
 
 def _theta_star():
@@ -210,7 +210,7 @@ def _section1_claims() -> list[Erratum]:
             for c in analysis.paper_claims()]
 
 
-# =================================================================== section 1, Padé verdicts (issue 4) ===
+# =================================================================== section 1, Padé verdicts ===
 
 def printed_force_pade() -> tuple[sp.Expr, sp.Expr]:
     """(1.4): F_f = Nf·3πk/(8 + 3πk) = Nf·3πv/(8εω + 3πv)."""
@@ -275,7 +275,7 @@ def _section1_pade() -> list[Erratum]:
     return out
 
 
-# =================================================================== section 2 (issue 5) =====
+# =================================================================== section 2 ====================
 # The printed formulas of section 2.  OCR readings: "ν" is v throughout (2.3), (2.6), the integral
 # curves; "16 ε i ω_z |" in (2.4) is 16ε|ω_z|; "elliptic right-hand side" before (2.7) is read as
 # "homogeneous (quadratic) right-hand side".  Symbols are the package's (u = Rω_z real, so |u|).
@@ -397,7 +397,7 @@ def section2_errata() -> list[Erratum]:
     return errata("section2")
 
 
-# =================================================================== small-μ asymptotics (issue 6) ===
+# =================================================================== small-μ asymptotics ===
 # The paper's last paragraph: "The analytical solution can be simplified considerably using the
 # smallness of the dimensionless parameter μ = ε/R by finding a solution in the form of appropriate
 # asymptotic forms in μ."  No formula is printed; the record says what the derivation finds.

@@ -2,7 +2,7 @@
 
 * Fig. 4: the phase portrait of (2.6) in the (u, v) plane, orbits from the exact solution
   (:func:`contensou_sym.numeric.sphere.orbit`), drawn for u of both signs (the system is odd in u).
-* Fig. 2: the friction law (1.3)–(1.6) (issue 3/4 block below).
+* Fig. 2: the friction law (1.3)–(1.6).
 """
 
 from __future__ import annotations
@@ -22,12 +22,11 @@ def _pyplot():
     return plt
 
 
-# --- Fig. 2 (issue 3/4) ---
-
-# --- end Fig. 2 (issue 3/4) ---
+# --- Fig. 2 ---
 
 
-# --- Fig. 4 (issue 5) ---
+
+# --- Fig. 4 ---
 
 def fig4_phase_portrait(path: str, mus=(0.6, 0.2)) -> str:
     """Integral curves dv/du of (2.6) for several μ: v = v_0 (q/q_0)^(n_q)((a+bq)/(a+bq_0))^(n_b), u = v/q.
@@ -60,7 +59,6 @@ def fig4_phase_portrait(path: str, mus=(0.6, 0.2)) -> str:
     plt.close(fig)
     return path
 
-# --- end Fig. 4 (issue 5) ---
 
 
 def main(args: argparse.Namespace) -> int:

@@ -24,7 +24,7 @@ with s = n_q − 1 = 5μ²/(14 − 5μ²), e = s + n_b = μ²/(7 − μ²) and K
 ₂F₁(1, e; 1+s; −bq/a) = (1 − x) ₂F₁(1, 1 − s + e… ) — see :func:`stop_time_beta_form` for the
 incomplete-beta form B(x; s, 1 − e), x = bq/(a + bq).
 
-Public API (stable; the small-μ asymptotics of issue 6 builds on it):
+Public API (the small-μ asymptotics of :mod:`asymptotics` builds on it):
 
     planar_rates()          (du/dτ, dv/dτ) for u > 0, from :func:`sphere.reduced_system`
     scaling_residuals()     the group symmetry, residuals that are 0

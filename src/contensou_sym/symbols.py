@@ -47,7 +47,7 @@ rho = sp.Symbol("rho", nonnegative=True)
 x, y = sp.symbols("x y", real=True)
 
 # --- section 2: the sphere (added by sphere.py / similarity.py) -------------------------------
-# Section 2 (issue 5).  The paper reuses letters of section 1 with new meanings; where a name is
+# Section 2.  The paper reuses letters of section 1 with new meanings; where a name is
 # taken the section-2 symbol differs by its assumptions (and prints the same), e.g. ``q_ratio``
 # (positive, v/u) is not section 1's ``q`` (real, r/ε), and ``time`` is not the shifted variable t.
 R = sp.Symbol("R", positive=True)                     # radius of the sphere
@@ -71,12 +71,12 @@ C_x, C_y = sp.symbols("C_x C_y", real=True)           # constants of the first i
 x0, y0 = sp.symbols("x_0 y_0", real=True)             # initial position of the centre
 u_0, v_0, q_0 = sp.symbols("u_0 v_0 q_0", positive=True)  # initial u, v and q = v_0/u_0
 
-# --- section 1: expansions of analysis.py (issue 2) -------------------------------------------
+# --- section 1: expansions of analysis.py -----------------------------------------------------
 e_k1 = sp.Symbol("e", positive=True)                  # k = 1 + e², e = sqrt(k − 1): Puiseux variable at k = 1+
 w_inf = sp.Symbol("w", positive=True)                 # w = 1/k: expansion variable at k = ∞
 j_index = sp.Symbol("j", integer=True, nonnegative=True)  # index of a general term of a series
 
-# --- section 2: small-μ asymptotics (issue 6) -------------------------------------------------
+# --- section 2: small-μ asymptotics -----------------------------------------------------------
 k_0 = sp.Symbol("k_0", positive=True)                 # initial k = v_0/(μ u_0): ratio of slip to pivoting
 Z_0 = sp.Symbol("Z_0", positive=True)                 # Z_0 = 15π k_0/16 (Padé law): argument of the logarithms
 T_layer = sp.Symbol("T", real=True)                   # stretched time of the inner layer, τ = τ_1 + μ T

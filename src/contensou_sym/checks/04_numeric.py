@@ -1,4 +1,4 @@
-"""The generated numeric code (issue 3): not stale, rewrites exact, a few ulp."""
+"""The generated numeric code: not stale, rewrites exact, a few ulp."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Section 1: the fits (1.4), (1.6), their errors, and the ladder of rational laws (issue 4)."""
+"""Section 1: the fits (1.4), (1.6), their errors, and the ladder of rational laws."""
 
 from __future__ import annotations
 

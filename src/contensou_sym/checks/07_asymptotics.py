@@ -1,4 +1,4 @@
-"""Checks of the small-μ asymptotics (issue 6; the paper's closing paragraph).
+"""Checks of the small-μ asymptotics (the paper's closing paragraph).
 
 Each check pairs a symbolic result of :mod:`contensou_sym.asymptotics` with a numeric
 confirmation against an exact value that does not use the expansion (the ₂F₁ slip time of

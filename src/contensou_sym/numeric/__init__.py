@@ -4,8 +4,8 @@ Functions accept scalars or arrays (broadcasting), return float64, and raise ``V
 naming the argument for input outside the domain of the law.
 """
 
-# --- friction law (issue 3) ---
-from .friction import (  # noqa: E402
+# the friction law (1.3)–(1.6) and the dimensional law
+from .friction import (
     backend,
     contact_friction,
     force,
@@ -15,20 +15,17 @@ from .friction import (  # noqa: E402
     moment_about_ic,
     moment_pade,
 )
-from ._validate import as_float_array  # noqa: E402
-# --- end friction law (issue 3) ---
+from ._validate import as_float_array
 
-# --- rational laws and law(tol) (issue 4) ---
-from .laws import law  # noqa: E402  (the cheapest law good to a tolerance)
-# --- end rational laws (issue 4) ---
+# rational laws: law(tol), the cheapest law good to a tolerance
+from .laws import law
 
-# --- the rolling sphere (issue 5) ---
-from .sphere import Motion, motion, slip_distance, stop_time, trajectory  # noqa: E402
-from .slip_models import SlipModel, slip_model  # noqa: E402
-# --- end rolling sphere (issue 5) ---
+# the rolling sphere (2.6) under any law, and the slip model a scene needs
+from .sphere import Motion, motion, slip_distance, stop_time, trajectory
+from .slip_models import SlipModel, slip_model
 
-# --- small-μ asymptotics (issue 6) ---
-from .asymptotics import (  # noqa: E402
+# small-μ asymptotics
+from .asymptotics import (
     AsymptoticLaw,
     asymptotic_law,
     psi,
@@ -36,4 +33,3 @@ from .asymptotics import (  # noqa: E402
     stop_time_error_bound,
     trajectory_asymptotic,
 )
-# --- end small-μ asymptotics (issue 6) ---

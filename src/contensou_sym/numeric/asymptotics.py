@@ -1,4 +1,4 @@
-"""Small-μ asymptotic slip time and trajectory of the sphere, float64 (NumPy only; issue 6).
+"""Small-μ asymptotic slip time and trajectory of the sphere, float64 (NumPy only).
 
 The formulas are derived in :mod:`contensou_sym.asymptotics`; the constants and the coefficient
 c_3 below are generated from that derivation (``asymptotics.write_numeric()``; a test fails when
