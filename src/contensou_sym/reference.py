@@ -6,6 +6,10 @@ elementary force, summed over the contact disk by 2-D tanh-sinh quadrature — s
 with the closed forms of :mod:`contensou_sym.contact` is evidence, not a formula checked
 against itself.
 
+The rolling sphere of section 2 (:func:`stop_time`, :func:`trajectory`) is integrated under the
+exact law with F and M from the same model (a 1-D θ-quadrature of the chord moments, checked
+against the 2-D one), or under the Padé fits (1.4)/(1.6) with ``law="pade"``.
+
 Precision is only ever set locally (``mp.workdps``); every public function takes ``dps``
 (an integer ≥ 15) and returns mpmath numbers rounded to that many digits.  Bad input raises
 ``ValueError`` naming the argument; a quadrature that does not converge raises
@@ -20,6 +24,7 @@ from functools import lru_cache
 
 from mpmath import mp, mpf
 from mpmath.calculus.quadrature import TanhSinh
+from mpmath.libmp import from_man_exp, to_fixed
 
 __all__ = [
     "QuadratureError",
@@ -363,7 +368,8 @@ def _parse_nonneg(name: str, value: object, positive: bool = False) -> mpf:
 
 def _check_law(law: object) -> str:
     if not isinstance(law, str) or law not in ("exact", "pade"):
-        raise ValueError(f"law must be 'exact' (eqs. (1.3), (1.5)) or 'pade' (the fits (1.4), (1.6)), got {law!r}")
+        raise ValueError(f"law must be 'exact' (eqs. (1.3), (1.5)) or 'pade' (the fits (1.4), (1.6)), "
+                         f"got {law!r}")
     return law
 
 
@@ -544,10 +550,11 @@ def _slip_solution(mu, u0, v0, dps):
 #       |g_F| ≤ (π/2)(3/4) C² (1 + Q),   |g_M| ≤ θ* (3/16)(1 + Q)².
 # n is the smallest even number for which these bounds (minimised over ρ) are below the working
 # precision relative to F and M; every evaluation checks its bound against the value it computed
-# and raises QuadratureError rather than return a value the bound does not certify.  n ≈ 0.6·dps.
-# No cancellation: both sums have positive terms (1 − k² sin²θ ≥ 0 on the range); at large k
-# (F → 1, M ~ 1/(5k)) the factor 1 − (k sin θ)² is formed as (1 − k sin θ)(1 + k sin θ), which is
-# exact to the working precision relative to 1, and M's θ* is factored out.
+# and raises QuadratureError rather than return a value the bound does not certify.  n ≈ 0.6 times
+# the working digits (26 nodes, 13 evaluated, at dps = 30).  No cancellation: both sums have
+# positive terms (1 − k² sin²θ ≥ 0 on the range); at large k (F → 1, M ~ 1/(5k)) the factor
+# 1 − (k sin θ)² is formed as (1 − k sin θ)(1 + k sin θ), accurate to the working precision
+# relative to 1, and M's factor θ* ~ 1/k is kept outside the sum, so M has full relative accuracy.
 #
 # Limits, from the same rule: k = 0: F = 0, M(0) = ∫_0^π 3/16 dθ (= 3π/16).  k → ∞ on θ = θ* x:
 # kθ* → 1, k sin θ → x, cos θ → 1, so F → ∫_{−1}^{1} (3/4)(1 − x²) dx (= 1, which is also the
@@ -561,8 +568,9 @@ def _slip_solution(mu, u0, v0, dps):
 # k > 1 the range shrinks: compared with that polynomial, the lines |θ − π/2| ≲ δ = sqrt(2(k − 1))
 # are lost, where the densities are O(δ²·δ²) (F: a² cos²θ, a² ≤ δ², cos²θ ≤ δ²; M: a⁴), so F and M
 # differ from the continued polynomial by O(δ⁵) = O((k − 1)^(5/2)): C², with F''' ~ (k − 1)^(−1/2).
-# Beyond k = 1 everything (θ* = asin(1/k), k sin(θ* x), kθ*) is analytic in z = 1/k for |z| < 1
-# and even in z, so F = F(∞) + O(k^(−2)) and kM = (kM)(∞) + O(k^(−2)).
+# Beyond k = 1, F and kM are analytic in z = 1/k for |z| < 1 and even in z (θ* = asin z is odd;
+# k sin(θ* x) = sin(θ* x)/z, cos(θ* x) and kθ* are even), so F = F(∞) + O(k^(−2)) and
+# kM = (kM)(∞) + O(k^(−2)).
 #
 # Reduction to one variable.  The rates are homogeneous of degree 0 in (u, v), so along the motion
 # (k decreases from k_0 to 0; x = ln k)
@@ -586,16 +594,19 @@ def _slip_solution(mu, u0, v0, dps):
 #     A(k) = −α_0 ln(K_T/k) − Σ_{j≥1} α_j (K_T^j − k^j)/j,      τ_rem = u T(k).
 #
 # K_T ≤ k ≤ min(k_0, k_far): an implicit Runge–Kutta method, the s-stage Gauss–Legendre
-# collocation method (order 2s, s = 16) for (S, A) in x, at the working precision.  Each stage
-# solves the s×s linear system of the collocation conditions (the ODE is linear in S).  Steps are
-# controlled by step doubling: a step h and its two halves are computed, the halves are kept if
-# the two results differ by ≤ 10^(−digits) (relative for S, absolute for A = ln u), and the next h
-# follows from the error ∝ h^(2s+1).  The steps never cross k = 1: the k ≤ 1 segment is smooth up to
-# its end (the polynomial branch); the k > 1 segment starts at the branch point, where the rates
-# have a (k − 1)^(5/2) ~ x^(5/2) term, with a first step of 10^(−2·digits/7) (its error ~ h^(7/2))
-# from which the controller grades the steps geometrically away from k = 1.  Past k = 1 the
-# singularities of the rates in the x-plane are at distance ≥ x (the branch points k = ±1, i.e.
-# x = iπm) or at the complex zeros of D, so the steps grow with x.
+# collocation method (order 2s; s ≈ 0.6·digits, 24 at dps = 30) for (S, A), at the working
+# precision.  The ODE is linear in S, so each step solves the s×s linear system of the collocation
+# conditions (in fixed-point integers).  Steps are controlled by step doubling: a step h and its two
+# halves are computed, the halves are kept if the two results differ by ≤ 10^(−digits) (relative
+# for S, absolute for A = ln u), and the next h follows from the error ∝ h^(2s+1).  No step crosses
+# k = 1, where F and M are only C²:
+#   * K_T ≤ k ≤ 1 in t = x: the polynomial branch is smooth up to and beyond the end k = 1;
+#   * 1 ≤ k ≤ e in t = ζ = sqrt(x) (dx = 2ζ dζ).  On θ = θ* x the densities are entire functions
+#     of (θ*, k), and θ* = π/2 − acos(1/k) with acos(1/k) = sqrt(k − 1)·(a function analytic at
+#     k = 1); k − 1 = e^(ζ²) − 1 = ζ²·(analytic, ≠ 0), so sqrt(k − 1) and with it F, M, α, b are
+#     analytic in ζ at ζ = 0: the (k − 1)^(5/2 + j) terms become odd powers ζ^(5 + 2j);
+#   * k ≥ e in t = x: the singularities of the rates in the x-plane are at distance ≥ x (k = ±1,
+#     i.e. x = iπm) or at the complex zeros of D, so the steps grow with x.
 #
 # k > k_far = 10^(digits/2 + 3): α and b are constant to the working precision (O(k^(−2)) from their
 # limits at k = ∞), and the ODE is solved in closed form with those constants:
@@ -612,13 +623,18 @@ def _slip_solution(mu, u0, v0, dps):
 # recomputed with log10 κ more digits (cached solutions at each precision) until the working digits
 # cover κ; if τ agrees with τ* to more digits than that can afford, ArithmeticError is raised.
 #
-# Cost (one core, dps = 30): a few thousand F, M evaluations (~0.3 ms each) and ~100 s×s solves
-# for k_0 ≫ 1, much less for k_0 ≤ 1; see the report of the tests.
+# Cost (one core, dps = 30): ~600–1300 evaluations of F, M (0.2–0.7 ms each) and ~50–100 s×s
+# solves, 1–3 s per τ*, for k_0 > K_T; ~0.02 s in the tail alone (k_0 ≤ 1/8).  A trajectory point
+# reuses the cached solution (~0.1 s) unless the end of slip asks for more digits.
 
 _TAIL_K = mpf(1) / 8           # the k-series of the tail is used for k ≤ 1/8
-_RK_STAGES = 16                # Gauss–Legendre collocation: order 32
 _EXACT_DIGITS = 8              # ODE tolerance 10^−(dps + 8); working precision dps + 12
-_MAX_EXTRA_DIGITS = 120        # the trajectory's extra digits for the end of slip, at most
+_MAX_EXTRA_DIGITS = 80         # the trajectory's extra digits for the end of slip, at most
+
+
+def _rk_stages(digits: int) -> int:
+    """Stages of the collocation method for a tolerance of 10^(−digits): even, ≈ 0.6·digits (24 at dps 30)."""
+    return max(16, 2 * math.ceil(0.3 * digits))
 
 
 @lru_cache(maxsize=64)
@@ -782,9 +798,19 @@ def _legendre_values(y, n: int) -> list:
     return out[: n + 1]
 
 
-def _solve(M: list, r: list) -> list:
-    """Solve M z = r (Gaussian elimination with partial pivoting; M, r are overwritten)."""
-    n = len(r)
+def _solve_fixed(A_fx: list, f_fx: list, r_fx: list, p: int) -> list:
+    """Solve (I + diag(f) A) z = r in fixed point (ints scaled by 2^p; Gaussian elimination, pivoting).
+
+    The collocation matrix has entries of size O(1) and is well conditioned (I plus h times a
+    bounded matrix), so p = prec + 40 fraction bits carry the working precision through the
+    O(s³) operations, which run at the speed of Python's integers instead of mpf arithmetic.
+    """
+    one = 1 << p
+    n = len(r_fx)
+    M = [[(f_fx[i] * A_fx[i][j]) >> p for j in range(n)] for i in range(n)]
+    for i in range(n):
+        M[i][i] += one
+    r = list(r_fx)
     for col in range(n):
         piv = max(range(col, n), key=lambda i: abs(M[i][col]))
         if M[piv][col] == 0:
@@ -792,38 +818,61 @@ def _solve(M: list, r: list) -> list:
         if piv != col:
             M[col], M[piv] = M[piv], M[col]
             r[col], r[piv] = r[piv], r[col]
-        inv = 1 / M[col][col]
-        row = M[col]
+        row, d, rc = M[col], M[col][col], r[col]
         for i in range(col + 1, n):
-            f = M[i][col] * inv
+            Mi = M[i]
+            f = (Mi[col] << p) // d
             if f:
-                Mi = M[i]
                 for j in range(col + 1, n):
-                    Mi[j] -= f * row[j]
-                r[i] -= f * r[col]
-    z = [mp.zero] * n
+                    Mi[j] -= (f * row[j]) >> p
+                r[i] -= (f * rc) >> p
+    z = [0] * n
     for i in range(n - 1, -1, -1):
-        z[i] = (r[i] - mp.fsum(M[i][j] * z[j] for j in range(i + 1, n))) / M[i][i]
+        Mi = M[i]
+        acc = r[i] - sum((Mi[j] * z[j]) >> p for j in range(i + 1, n))
+        z[i] = (acc << p) // Mi[i]
     return z
 
 
+def _fx(x, p: int) -> int:
+    return to_fixed(x._mpf_, p)
+
+
+def _from_fx(n: int, p: int) -> mpf:
+    return mp.mpf(from_man_exp(n, -p))
+
+
 class _Step:
-    """One accepted collocation step on [x, x + h]: start values, stage slopes of S and α."""
+    """One accepted collocation step in the variable t ∈ [t0, t0 + h] (x = t, or x = t² near k = 1).
 
-    __slots__ = ("x", "h", "S", "A", "K", "al", "S1", "A1")
+    S, A at the start, the stage slopes dS/dt (K) and dA/dt (dA), and S, A at the end.
+    """
 
-    def __init__(self, x, h, S, A, K, al, S1, A1):
-        self.x, self.h, self.S, self.A, self.K, self.al, self.S1, self.A1 = x, h, S, A, K, al, S1, A1
+    __slots__ = ("kind", "t", "h", "S", "A", "K", "dA", "S1", "A1")
+
+    def __init__(self, kind, t, h, S, A, K, dA, S1, A1):
+        self.kind, self.t, self.h, self.S, self.A = kind, t, h, S, A
+        self.K, self.dA, self.S1, self.A1 = K, dA, S1, A1
+
+    def x_of(self, t):
+        return t * t if self.kind == "z" else t
+
+
+def _x_and_jacobian(kind: str, t) -> tuple:
+    """x(t) and dx/dt: t = x, or t = ζ = sqrt(x) on the first segment past k = 1."""
+    return (t * t, 2 * t) if kind == "z" else (t, mp.one)
 
 
 class _ExactSlip:
     """The slip phase under the exact law from (u_0, v_0), u_0, v_0 > 0 (see the notes above)."""
 
-    def __init__(self, mu, u0, v0, digits: int):
+    def __init__(self, mu, u0, v0, digits: int, stages: int = 0):
         self.mu, self.u0 = mu, u0
         self.tol = mp.mpf(10) ** (-digits)
         self.rule = _theta_rule(mp.prec)
-        self.tab = _rk_tableau(_RK_STAGES, mp.prec)
+        self.tab = _rk_tableau(stages or _rk_stages(digits), mp.prec)
+        self.p = mp.prec + 40
+        self.A_fx = [[_fx(a, self.p) for a in row] for row in self.tab[2]]
         self.evaluations = 0
         self.k0 = k0 = v0 / (mu * u0)
         self.x0 = x0 = mp.log(k0)
@@ -839,10 +888,11 @@ class _ExactSlip:
         S, A = self.tail_T(_TAIL_K) / _TAIL_K, mp.zero
         x_far = (mp.mpf(digits) / 2 + 3) * mp.ln10
         x_end = min(x0, x_far)
-        x, S, A = self._integrate(x_t, min(x_end, mp.zero), S, A, mp.mpf(1) / 4)
+        S, A = self._integrate("x", x_t, min(x_end, mp.zero), S, A, mp.mpf(1) / 2)
         if x_end > 0:
-            h0 = mp.mpf(10) ** (-mp.mpf(2 * digits) / 7)
-            x, S, A = self._integrate(mp.zero, x_end, S, A, h0)
+            S, A = self._integrate("z", mp.zero, mp.sqrt(min(x_end, mp.one)), S, A, mp.mpf(1) / 2)
+        if x_end > 1:
+            S, A = self._integrate("x", mp.one, x_end, S, A, mp.mpf(1) / 2)
         if x0 > x_far:
             F_inf, kM_inf = _law_limits(self.rule)
             D = 7 * F_inf - 5 * mu**2 * kM_inf
@@ -851,7 +901,7 @@ class _ExactSlip:
             S, A = self._far_values(x0)
         self.A_end = A
         self.stop = u0 * k0 * S
-        self._step_rem = [self.rem_at(st.x, st.S, st.A) for st in self.steps]
+        self._step_rem = [self.rem_at(st.x_of(st.t), st.S, st.A) for st in self.steps]
 
     # --- the rates ---------------------------------------------------------------------------
 
@@ -904,41 +954,42 @@ class _ExactSlip:
 
     # --- the collocation steps -----------------------------------------------------------------
 
-    def _gl_step(self, x, h, S, A):
-        c, b, Am, _, _ = self.tab
-        s = len(c)
-        al, bb = [], []
+    def _gl_step(self, kind, t, h, S, A):
+        """One s-stage Gauss–Legendre step of dS/dt = J (b − (1 + α) S), dA/dt = J α, J = dx/dt."""
+        c, b, _, _, _ = self.tab
+        p = self.p
+        f_fx, r_fx, dA = [], [], []
         for ci in c:
-            a_, b_ = self.rates(mp.exp(x + ci * h))
-            al.append(a_)
-            bb.append(b_)
-        # K_i = S'(x_i) = b_i − (1 + α_i)(S + h Σ_j A_ij K_j)
-        M = [[h * (1 + al[i]) * Am[i][j] for j in range(s)] for i in range(s)]
-        for i in range(s):
-            M[i][i] += 1
-        K = _solve(M, [bb[i] - (1 + al[i]) * S for i in range(s)])
+            x, J = _x_and_jacobian(kind, t + ci * h)
+            al, bb = self.rates(mp.exp(x))
+            fac = J * (1 + al)
+            f_fx.append(_fx(h * fac, p))
+            r_fx.append(_fx(J * bb - fac * S, p))
+            dA.append(J * al)
+        # K_i = dS/dt at stage i = J_i b_i − J_i (1 + α_i)(S + h Σ_j A_ij K_j)
+        K = [_from_fx(z, p) for z in _solve_fixed(self.A_fx, f_fx, r_fx, p)]
         S1 = S + h * mp.fsum(bi * Ki for bi, Ki in zip(b, K))
-        A1 = A + h * mp.fsum(bi * ai for bi, ai in zip(b, al))
-        return _Step(x, h, S, A, K, al, S1, A1)
+        A1 = A + h * mp.fsum(bi * ai for bi, ai in zip(b, dA))
+        return _Step(kind, t, h, S, A, K, dA, S1, A1)
 
-    def _integrate(self, xa, xb, S, A, h):
-        """Controlled steps from xa to xb (appended to self.steps); returns (xb, S, A, h)."""
+    def _integrate(self, kind, ta, tb, S, A, h):
+        """Controlled steps in t from ta to tb (appended to self.steps); returns (S, A) at tb."""
         expo = mp.one / (2 * len(self.tab[0]) + 1)
-        x = xa
-        for _ in range(100000):
-            if x >= xb:
-                return x, S, A
-            last = h >= xb - x
+        t = ta
+        for _ in range(10000):
+            if t >= tb:
+                return S, A
+            last = h >= tb - t
             if last:
-                h = xb - x
-            full = self._gl_step(x, h, S, A)
-            first = self._gl_step(x, h / 2, S, A)
-            second = self._gl_step(x + h / 2, h / 2, first.S1, first.A1)
+                h = tb - t
+            full = self._gl_step(kind, t, h, S, A)
+            first = self._gl_step(kind, t, h / 2, S, A)
+            second = self._gl_step(kind, t + h / 2, h / 2, first.S1, first.A1)
             err = max(abs(full.S1 - second.S1) / abs(second.S1), abs(full.A1 - second.A1))
-            fac = 3 if err == 0 else min(mp.mpf(3), mp.mpf("0.9") * (self.tol / err) ** expo)
+            fac = mp.mpf(3) if err == 0 else min(mp.mpf(3), mp.mpf("0.9") * (self.tol / err) ** expo)
             if err <= self.tol:
                 self.steps += [first, second]
-                x = xb if last else x + h
+                t = tb if last else t + h
                 S, A = second.S1, second.A1
                 h *= max(fac, mp.mpf("0.5"))
             else:
@@ -977,7 +1028,7 @@ class _ExactSlip:
         for _ in range(200):
             S, A = self._far_values(x)
             g = mp.log(self.rem_at(x, S, A))
-            slope = al + 1 + (Sp - S) * (1 + al) / S
+            slope = al + 1 + (Sp - S) * (1 + al) / S      # d ln τ_rem/dx
             dx = (target - g) / slope
             x = min(x + dx, self.x0)
             if abs(dx) <= 16 * mp.eps * (1 + abs(x)):
@@ -985,53 +1036,58 @@ class _ExactSlip:
         else:
             raise ArithmeticError("sphere trajectory: Newton in the far range did not converge")
         S, A = self._far_values(x)
-        return x, self.u0 * mp.exp(A - self.A_end), (1 + al) * S / (Sp * (1 + al))
+        return x, self.u0 * mp.exp(A - self.A_end), S / Sp
 
     def _dense(self, st: _Step, theta) -> tuple:
-        """(S, A, S', A') of the step's collocation polynomial at x = st.x + θ h."""
-        c, b, _, ys, P = self.tab
+        """(S, A, dS/dt, dA/dt) of the step's collocation polynomial at t = st.t + θ h."""
+        c, b, _, _, P = self.tab
         s = len(c)
-        Y = 2 * theta - 1
-        PY = _legendre_values(Y, s)
+        PY = _legendre_values(2 * theta - 1, s)
         Sv, Av, dS, dA = st.S, st.A, mp.zero, mp.zero
         for j in range(s):
             Pj = P[j]
             integral = b[j] * (theta + mp.fsum(Pj[m] * (PY[m + 1] - PY[m - 1]) for m in range(1, s)) / 2)
             basis = b[j] * mp.fsum((2 * m + 1) * Pj[m] * PY[m] for m in range(s))
             Sv += st.h * integral * st.K[j]
-            Av += st.h * integral * st.al[j]
+            Av += st.h * integral * st.dA[j]
             dS += basis * st.K[j]
-            dA += basis * st.al[j]
+            dA += basis * st.dA[j]
         return Sv, Av, dS, dA
 
     def _solve_step(self, st: _Step, target):
-        # Newton on the collocation polynomial (about half the digits) ...
+        # Newton in θ on the collocation polynomial (about half the digits) ...
         theta = mp.mpf(1) / 2
         for _ in range(100):
             Sv, Av, dS, dA = self._dense(st, theta)
-            g = mp.log(self.rem_at(st.x + theta * st.h, Sv, Av))
-            dth = (target - g) / ((dA + 1 + dS / Sv) * st.h)
+            x, J = _x_and_jacobian(st.kind, st.t + theta * st.h)
+            slope = (dA + J + dS / Sv) * st.h            # d ln τ_rem/dθ
+            if slope <= 0:
+                break
+            dth = (target - mp.log(self.rem_at(x, Sv, Av))) / slope
             theta = min(max(theta + dth, mp.zero), mp.one)
             if abs(dth) <= mp.mpf(10) ** (-(mp.dps // 3)):
                 break
-        # ... then with fresh collocation steps from the step start, and one linearised update
-        x = st.x + theta * st.h
-        for _ in range(20):
-            sub = self._gl_step(st.x, x - st.x, st.S, st.A) if x > st.x else st
-            S, A = (sub.S1, sub.A1) if x > st.x else (st.S, st.A)
+        # ... then in x, each iterate with a fresh collocation step from the step start, and a
+        # linearised last update (its error is the square of a step below 10^(−dps/2))
+        x_lo, x_hi = st.x_of(st.t), st.x_of(st.t + st.h)
+        x, _ = _x_and_jacobian(st.kind, st.t + theta * st.h)
+        for _ in range(30):
+            t = x if st.kind == "x" else mp.sqrt(x)
+            if t > st.t:
+                sub = self._gl_step(st.kind, st.t, t - st.t, st.S, st.A)
+                S, A = sub.S1, sub.A1
+            else:
+                S, A = st.S, st.A
             al, b = self.rates(mp.exp(x))
-            slope = b / S
-            dx = (target - mp.log(self.rem_at(x, S, A))) / slope
+            dx = (target - mp.log(self.rem_at(x, S, A))) / (b / S)   # d ln τ_rem/dx = b/S
             if abs(dx) <= mp.mpf(10) ** (-(mp.dps // 2) - 2):
                 break
-            x += dx
+            x = min(max(x + dx, x_lo), x_hi)
         else:
             raise ArithmeticError("sphere trajectory: Newton on a collocation step did not converge")
-        dlnS = (b - (1 + al) * S) / S
+        S *= 1 + (b - (1 + al) * S) / S * dx
         A += al * dx
-        S *= 1 + dlnS * dx
-        x += dx
-        return x, self.u0 * mp.exp(A - self.A_end), (1 + al) * S / b
+        return x + dx, self.u0 * mp.exp(A - self.A_end), (1 + al) * S / b
 
     def _solve_tail(self, target):
         lk_top = min(self.x0, self.x_t)
@@ -1055,8 +1111,9 @@ class _ExactSlip:
         return lk, u, (1 + _polyval(self.al_ser, k)) * T / _polyval(self.be_ser, k)
 
 
-@lru_cache(maxsize=256)
+@lru_cache(maxsize=64)
 def _exact_slip(mu, u0, v0, digits: int) -> _ExactSlip:
+    """The solution, cached per (μ, u_0, v_0, digits); the caller sets the working precision digits + 4."""
     return _ExactSlip(mu, u0, v0, digits)
 
 
@@ -1117,7 +1174,7 @@ def sphere_trajectory(mu: object, u0: object, v0: object, tau: object, law: str 
 
     ``law`` as in :func:`sphere_stop_time`.  For the exact law the end of slip, where
     v ~ (τ* − τ)^(14/(5μ²)) may be astronomically small, is resolved by recomputing with as many
-    more digits as its conditioning costs (ArithmeticError if τ is within ~10^(−dps−80) of τ*).
+    more digits as its conditioning costs (ArithmeticError if that would take more than dps + 92 digits).
     """
     law, dps = _check_law(law), _check_dps(dps)
     with mp.workdps(dps + _SPHERE_GUARD):
