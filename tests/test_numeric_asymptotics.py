@@ -23,7 +23,9 @@ from contensou_sym.symbols import mu, q_0, q_ratio, u_0, v_0
 
 
 def test_generated_block_is_current():
-    assert A.write_numeric(check=True), "stale: run python -c 'from contensou_sym import asymptotics as A; A.write_numeric()'"
+    from contensou_sym import codegen
+
+    assert codegen.is_current("numeric/_asymptotics_generated.py"), "stale: run `contensou-sym regenerate`"
 
 
 def test_dilog_against_mpmath():

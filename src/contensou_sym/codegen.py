@@ -1359,6 +1359,21 @@ def _slip_model_module() -> str:
 register("numeric/_slip_model_generated.py", _slip_model_module)
 
 
+def _asymptotics_module() -> str:
+    from . import asymptotics
+
+    return asymptotics.numeric_source()
+
+
+register("numeric/_asymptotics_generated.py", _asymptotics_module)
+
+
+def is_current(rel: str) -> bool:
+    """Is the committed generated file ``rel`` (a registered target) what its builder writes?"""
+    path = PACKAGE_DIR / rel
+    return path.exists() and path.read_text(encoding="utf-8") == TARGETS[rel]()
+
+
 def regenerate(check: bool = False, stream=sys.stdout) -> int:
     """Rewrite every registered target; with ``check``, write nothing and return 1 (with a
     unified diff) if any committed file differs from what the derivation generates."""

@@ -13,6 +13,7 @@ import mpmath as mp
 import sympy as sp
 
 from .. import asymptotics as A
+from .. import codegen
 from .. import similarity as S
 from ..symbols import mu, u_0, v_0
 from ..verify import check, passed
@@ -98,6 +99,6 @@ def numeric_evaluator():
                     e_expr = orders[n](M, mp.mpf(1), V0)
                     worst_tr = max(worst_tr, float(abs(f - e_expr) / e_expr))
                     ok &= float(abs(e_expr - ref) / ref) <= float(N.stop_time_error_bound(m_, n))
-    return passed(ok and worst_tr < 2e-15 and A.write_numeric(check=True),
+    return passed(ok and worst_tr < 2e-15 and codegen.is_current("numeric/_asymptotics_generated.py"),
                   f"transcription rel. error ≤ {worst_tr:.1e}; bounds C_n mu^(2n+2)(1+ln(1+1/mu^2))^(n+1), "
                   f"C = {N.ERROR_BOUND}, hold; generated block current")
