@@ -47,7 +47,8 @@ from ._sphere_generated import orbit_rates, orbit_rates_at_zero
 
 __all__ = ["LawFunctions", "law_functions", "stop_time", "solve", "Solution", "quadrature_cost"]
 
-_N = 20                   # Gauss–Legendre nodes per panel
+_N = 16                   # Gauss–Legendre nodes per panel (the fits (1.4)/(1.6), whose poles at
+                          # k = −0.34, −0.85 are the nearest seen, need 16 for 3e−14)
 _Z_EDGES = (0.0, 1.0, 2.0, 3.5, 5.0, 7.0, 9.5, 12.5, 16.0, 20.0, 25.0, 31.0, 40.0)
 _Z_CAP = _Z_EDGES[-1]     # k > cosh(_Z_CAP): the law at its k → ∞ limits
 _K_TINY = 1e-250          # laws are evaluated at k ≥ this (the rates are O(k) there: no underflow)
