@@ -6,6 +6,10 @@
 both axes: the worst relative error of τ*, of u(τ), v(τ) at τ/τ* = 1e-6, 1/4, 1/2, 3/4, 0.99 where
 the condition number κ = τ*|du/dτ|/u (resp. v) is below 1e3, and the worst error/(κ ε) overall.
 """
+import time
+
+import numpy as np
+
 import contensou_sym.numeric as cn
 from contensou_sym import reference as ref
 rng = np.random.default_rng(123)
