@@ -242,8 +242,10 @@ def _panel(rates: _Rates, za: np.ndarray, d: np.ndarray, c_known: np.ndarray, kn
 def _below_kL(rates: _Rates, yL: np.ndarray, delta: np.ndarray, cL: np.ndarray) -> _Panel:
     """[k, k_L] with ln k = ln k_L + δ (−ln 4 ≤ δ ≤ 0), Gauss–Legendre in ln t, c known at k_L.
 
-    Returns c and g = e^c β at k, and the H and S integrals over the piece (H: t^(α_0) e^c β d ln t,
-    S: t^(2α_0) e^(2c) β dt): a short piece next to k_L keeps its relative accuracy.
+    Returns c and g = e^c β at k, and the H and S integrals over the piece (H: t^(α_0) e^c β d ln t
+    over k_L^(α_0), S: t^(2α_0) e^(2c) β dt over k_L^(1 + 2α_0), like Ĵ and K̂ of :class:`_Left`, so
+    that neither underflows nor needs the large C): a short piece next to k_L keeps its relative
+    accuracy.
     """
     r = _rule(_N)
     d = -delta[:, None]
@@ -254,9 +256,10 @@ def _below_kL(rates: _Rates, yL: np.ndarray, delta: np.ndarray, cL: np.ndarray) 
     tot = d[:, 0] * (f @ r.w)
     c = cL[:, None] - tot[:, None] + d * (f @ r.S.T)
     c = np.concatenate([c, (cL - tot)[:, None]], axis=1)
-    e1 = np.exp(a0 * t + c)
-    H = d[:, 0] * ((e1 * beta)[:, :_N] @ r.w)
-    K2 = d[:, 0] * ((e1 * e1 * beta * np.exp(t))[:, :_N] @ r.w)
+    ts = t - yL[:, None]                                      # ln(t/k_L)
+    e1s = np.exp(a0 * ts + c)
+    H = d[:, 0] * ((e1s * beta)[:, :_N] @ r.w)
+    K2 = d[:, 0] * ((e1s * e1s * beta * np.exp(ts))[:, :_N] @ r.w)
     return _Panel(cL - tot, cL, H, K2, np.exp(c[:, -1]) * beta[:, -1], t[:, -1])
 
 
@@ -277,6 +280,9 @@ class _Pass(NamedTuple):
     H_cap: np.ndarray       # H at min(k_0, cosh 40)
     K2_cap: np.ndarray
     lnC: np.ndarray         # ln C, C = u_0 k_0^(−α_0) e^(−c(k_0)), for the part below the cap
+    yL: np.ndarray          # ln k_L = min(ln k_0, 0)
+    lnCL: np.ndarray        # ln(C k_L^(α_0)), formed without the large logarithms (= ln u_0 − c(k_0), k_0 ≤ 1)
+    R_left: np.ndarray      # time left at k_L: C k_L^(α_0) (β_0/α_0 + Ĵ(k_L))
     top_time: np.ndarray    # time spent above the cap (0 if k_0 ≤ cosh 40)
     tstar: np.ndarray
 
@@ -285,7 +291,8 @@ def _pass(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> 
     rates = _Rates(law, mu)
     y0 = np.log(v0) - np.log(mu) - np.log(u0)
     n = mu.size
-    kL = np.minimum(np.exp(np.minimum(y0, 0.0)), 1.0)
+    yL = np.minimum(y0, 0.0)
+    kL = np.exp(yL)    # may be subnormal or 0: only the nodes of the left part use it
     left = _left(rates, kL)
     z0 = np.arccosh(np.exp(np.clip(y0, 0.0, 700.0)))
     z0 = np.where(y0 > 700.0, y0 + _LN2, z0)   # arccosh k = ln k + ln 2 + O(1/k²)
@@ -312,8 +319,13 @@ def _pass(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> 
     top_time = np.where(capped, (v0 / mu) * rates.b_inf / (1 + rates.a_inf)
                         * -np.expm1((1 + rates.a_inf) * ln_rho), 0.0)
     lnC = lnu_cap - rates.a0 * lk_cap - c
-    tstar = top_time + np.exp(lnC) * H_cap
-    return _Pass(rates, y0, z0, kL, left, c_edge, dH, dK2, c, H_cap, K2_cap, lnC, top_time, tstar)
+    # C k_L^(α_0) in logs: for k_0 ≤ 1 the terms ∓α_0 ln k_0 of ln C and of ln k_L^(α_0) (each up
+    # to ~400 for μ = 1, k_0 ~ 1e-300, and k_L itself subnormal below 1e-308) cancel exactly
+    lnCL = lnu_cap - c + rates.a0 * (yL - lk_cap)
+    R_left = np.exp(lnCL) * (rates.b0 / rates.a0 + left.J)
+    tstar = top_time + R_left + np.exp(lnC) * dH.sum(axis=1)
+    return _Pass(rates, y0, z0, kL, left, c_edge, dH, dK2, c, H_cap, K2_cap, lnC, yL, lnCL, R_left,
+                 top_time, tstar)
 
 
 def stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> np.ndarray:
@@ -370,6 +382,16 @@ def _newton(f: Callable, x: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             new = xp - res / slope
         bad = ~np.isfinite(new) | (new >= h) | (new <= l)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            # x ≥ 0 and V more than e times the target: a step in ln x.  Where V ∝ x^p near 0 (a
+            # target far below the bracket's scale, e.g. τ = 1e-100 τ*) the step in x leaves the
+            # bracket and bisection would need hundreds of halvings; in ln x it is Newton's step
+            # for the power law (p = d ln V/d ln x, at least 1: where V is concave, e.g. nearly
+            # saturated, x·target/V(x) stays above the root)
+            lstep = xp * np.exp(np.clip(-res / np.maximum(slope * xp, 1.0), -700.0, 700.0))
+        use_log = bad & (res > 1) & (l >= 0) & (xp > 0) & np.isfinite(lstep) & (lstep > l) & (lstep < h)
+        new = np.where(use_log, lstep, new)
+        bad = bad & ~use_log
         with np.errstate(invalid="ignore"):
             step_out = np.where(np.isfinite(h), h - 2 * np.maximum(1.0, h - xp), l + 2 * np.maximum(1.0, xp - l))
             new = np.where(bad, np.where(np.isfinite(l) & np.isfinite(h), 0.5 * (l + h), step_out), new)
@@ -382,29 +404,31 @@ def _newton(f: Callable, x: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple
     return x, payload
 
 
-def _left_late(rt: _Rates, lnC, target):
-    """Left part, τ > τ*/2: ln R(y) = ln C + α_0 y + ln(β_0/α_0 + Ĵ(e^y)) = ln target, y = ln k."""
+def _left_late(rt: _Rates, lnCL, yL, target):
+    """Left part, τ > τ*/2: ln R(y) = ln C + α_0 y + ln(β_0/α_0 + Ĵ(e^y)) = ln target, y = ln k
+    (ln C + α_0 y as ln(C k_L^(α_0)) + α_0 (y − ln k_L))."""
     def f(y, j):
         r = rt.subset(j)
         lf = _left(r, np.maximum(np.exp(y), _K_TINY))
         h = r.b0 / r.a0 + lf.J
-        res = (lnC[j] + r.a0 * y - np.log(target[j])) + np.log(h)
-        return res, lf.g / h, {"c": lf.c, "K2": np.exp((1 + 2 * rt.a0[j]) * y) * lf.K2}
+        res = (lnCL[j] + r.a0 * (y - yL[j]) - np.log(target[j])) + np.log(h)
+        return res, lf.g / h, {"c": lf.c, "K2": np.exp((1 + 2 * rt.a0[j]) * (y - yL[j])) * lf.K2}
     return f
 
 
-def _left_early(rt: _Rates, C, target, yL, E_left, left: _Left):
+def _left_early(rt: _Rates, CL, target, yL, E_left, left: _Left):
     """Left part, τ ≤ τ*/2, in x = −δ = ln(k_L/k) ≥ 0: the elapsed time E = E(k_L) + C (H(k_L) − H(k))
     = target.  For δ ≥ −ln 4 the piece [k, k_L] is integrated directly (:func:`_below_kL`), below
     that H(k_L) − H(k) = β_0 k_L^(α_0) (1 − e^(α_0 δ))/α_0 + k_L^(α_0) Ĵ(k_L) − k^(α_0) Ĵ(k) (no
-    cancellation: H(k) ≤ H(k_L)/4^(α_0) … the Ĵ terms are O(k_L))."""
+    cancellation: H(k) ≤ H(k_L)/4^(α_0) … the Ĵ terms are O(k_L)).  Both over k_L^(α_0), times
+    CL = C k_L^(α_0) (:class:`_Pass`)."""
     def f(x, j):
         delta = -x
         r = rt.subset(j)
         y = yL[j] + delta
         near = delta >= -2 * _LN2
         dH, c, g, K2 = (np.zeros(j.size) for _ in range(4))
-        ka = np.exp(r.a0 * y)
+        ka = np.exp(r.a0 * delta)                 # (k/k_L)^(α_0)
         if near.any():
             m = np.flatnonzero(near)
             pc = _below_kL(r.subset(m), yL[j[m]], delta[m], left.c[j[m]])
@@ -413,12 +437,11 @@ def _left_early(rt: _Rates, C, target, yL, E_left, left: _Left):
             m = np.flatnonzero(~near)
             rm = r.subset(m)
             lf = _left(rm, np.maximum(np.exp(y[m]), _K_TINY))
-            kLa = np.exp(rm.a0 * yL[j[m]])
-            dH[m] = (rm.b0 * kLa * -np.expm1(rm.a0 * delta[m]) / rm.a0 + kLa * left.J[j[m]] - ka[m] * lf.J)
+            dH[m] = rm.b0 * -np.expm1(rm.a0 * delta[m]) / rm.a0 + left.J[j[m]] - ka[m] * lf.J
             c[m], g[m] = lf.c, lf.g
-            K2[m] = np.exp((1 + 2 * rm.a0) * y[m]) * lf.K2
-        E = np.maximum(E_left[j] + C[j] * dH, 1e-300)
-        return np.log(E / target[j]), C[j] * ka * g / E, {"c": c, "K2": K2}
+            K2[m] = np.exp((1 + 2 * rm.a0) * delta[m]) * lf.K2      # over k_L^(1 + 2α_0)
+        E = np.maximum(E_left[j] + CL[j] * dH, 1e-300)
+        return np.log(E / target[j]), CL[j] * ka * g / E, {"c": c, "K2": K2}
     return f
 
 
@@ -461,10 +484,10 @@ def solve(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray, tau
     on = ps.dH > 0                                            # active z-panels
     # segments 0 (left part), 1..P (z-panels), P + 1 (above the cap): time left at each lower
     # edge, elapsed time at each upper edge (inactive segments +inf: never chosen)
-    R_left = C * ps.kL ** rt.a0 * (rt.b0 / rt.a0 + ps.left.J)
+    R_left = ps.R_left
     cum = np.cumsum(ps.dH, axis=1)
     R_lower = np.concatenate([np.zeros((n, 1)), R_left[:, None] + C[:, None] * (cum - ps.dH),
-                              (C * ps.H_cap)[:, None]], axis=1)
+                              (R_left + C * ps.dH.sum(axis=1))[:, None]], axis=1)
     above = ps.dH.sum(axis=1)[:, None] - cum                  # Σ of the panels above panel p
     E_upper = np.concatenate([(ps.top_time + C * ps.dH.sum(axis=1))[:, None],
                               ps.top_time[:, None] + C[:, None] * above, np.zeros((n, 1))], axis=1)
@@ -478,33 +501,36 @@ def solve(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray, tau
 
     lk = np.zeros(n)          # ln k at the solution
     cc = np.zeros(n)          # c(k) at the solution
-    K2_above = np.zeros(n)    # ∫_k^{k_top} t^(2α_0) e^(2c) β dt
+    K2_above = np.zeros(n)    # ∫_k^{k_top} t^(2α_0) e^(2c) β dt over the z-panels
+    K2_left = np.zeros(n)     # the part of it below k_L, over k_L^(1 + 2α_0)
     for phase in (True, False):
         # --- left part: y = ln k ∈ (−∞, ln k_L] (late), δ = y − ln k_L (early)
         idx = np.flatnonzero(active & (seg == 0) & (late == phase))
         if idx.size:
             r = rt.subset(idx)
-            yL, tg, Ci = np.log(ps.kL[idx]), target[idx], C[idx]
+            yL, tg, Ci = ps.yL[idx], target[idx], C[idx]
             if phase:
-                f = _left_late(r, ps.lnC[idx], tg)
-                y = (np.log(tg) - ps.lnC[idx] - np.log(r.b0 / r.a0)) / r.a0
+                f = _left_late(r, ps.lnCL[idx], yL, tg)
+                y = yL + (np.log(tg) - ps.lnCL[idx] - np.log(r.b0 / r.a0)) / r.a0
                 y, pay = _newton(f, np.minimum(y, yL), np.full(idx.size, -np.inf), yL)
                 delta = y - yL
             else:
-                f = _left_early(r, Ci, tg, yL, E_upper[idx, 0], _Left(*(a[idx] for a in ps.left)))
-                rho = (tg - E_upper[idx, 0]) * r.a0 / (Ci * r.b0 * ps.kL[idx] ** r.a0)
+                CL = np.exp(ps.lnCL[idx])
+                f = _left_early(r, CL, tg, yL, E_upper[idx, 0], _Left(*(a[idx] for a in ps.left)))
+                rho = (tg - E_upper[idx, 0]) * r.a0 / (CL * r.b0)
                 delta = np.log1p(-np.clip(rho, 0.0, 0.5)) / r.a0
                 x, pay = _newton(f, np.maximum(-delta, 0.0), np.zeros(idx.size), np.full(idx.size, np.inf))
                 delta = -x
                 y = yL + delta
             lk[idx], cc[idx] = y, pay["c"]
-            # ∫_k^{k_top}: directly near k_L, else as the difference (then ≥ 3/4 of the whole)
-            K2_above[idx] = ps.K2_cap[idx] - pay["K2"]
+            # ∫_k^{k_L} over k_L^(1 + 2α_0): directly near k_L, else as the difference (then ≥ 3/4
+            # of the whole); the z-panels above k_L in K2_above
+            K2_left[idx] = ps.left.K2[idx] - pay["K2"]
+            K2_above[idx] = ps.dK2[idx].sum(axis=1)
             near = delta >= -2 * _LN2
             if near.any():
                 j = np.flatnonzero(near)
-                K2_above[idx[j]] = (_below_kL(r.subset(j), yL[j], delta[j], ps.left.c[idx[j]]).K2
-                                    + ps.dK2[idx[j]].sum(axis=1))
+                K2_left[idx[j]] = _below_kL(r.subset(j), yL[j], delta[j], ps.left.c[idx[j]]).K2
         # --- z-panel p: z ∈ [edge_p, min(edge_(p+1), z_0)], w = z − z_a (late) or z_b − z (early)
         for p in range(P):
             idx = np.flatnonzero(active & (seg == p + 1) & (late == phase))
@@ -535,13 +561,13 @@ def solve(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray, tau
             K2_above[idx] = upper + ps.dK2[idx, p + 1:].sum(axis=1)
     below = active & (seg <= P)
     with np.errstate(over="ignore", under="ignore"):
-        lnu = ps.lnC + rt.a0 * lk + cc
+        lnu = ps.lnCL + rt.a0 * (lk - ps.yL) + cc     # = ln C + α_0 ln k + c, without large logs
         u = np.where(below, np.exp(lnu), 0.0)
         v = np.where(below, np.exp(np.log(mu) + lk + lnu), 0.0)
     # above the cap (k > cosh 40): u = u_0 ρ^α_∞, v = v_0 ρ^(1+α_∞), ρ = k/k_0, from the elapsed time
     ap1 = 1 + rt.a_inf
     top = active & (seg == P + 1)
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         ln_rho = np.log1p(-np.minimum(tau * ap1 * mu / (v0 * rt.b_inf), 1.0)) / ap1
     u = np.where(top, u0 * np.exp(rt.a_inf * ln_rho), u)
     v = np.where(top, v0 * np.exp(ap1 * ln_rho), v)
@@ -549,8 +575,14 @@ def solve(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray, tau
     ln_rho_cap = np.where(capped, _ln_cosh(np.full(n, _Z_CAP)) - ps.y0, 0.0)
     S_top = (v0 * v0 / mu) * rt.b_inf / (2 * ap1) * -np.expm1(2 * ap1 * np.where(top, ln_rho, ln_rho_cap))
     S_top = np.where(capped, S_top, 0.0)
-    S_total = S_top + mu * C * C * ps.K2_cap
-    S = np.where(top, S_top, np.where(below, S_top + mu * C * C * K2_above, 0.0))
+    # the left part as μ k_L (C k_L^(α_0))² K̂ (C² alone overflows for k_0 ≪ 1 when α_0 ln k_0 ≪ −354)
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        S_unit = mu * np.exp(2 * ps.lnCL + ps.yL)
+
+        def panels(K2):
+            return np.where(K2 > 0, mu * C * C * K2, 0.0)
+        S_total = S_top + S_unit * ps.left.K2 + panels(ps.dK2.sum(axis=1))
+        S = np.where(top, S_top, np.where(below, S_top + panels(K2_above) + S_unit * K2_left, 0.0))
     S = np.where(tau >= ps.tstar, S_total, S)
     start = tau <= 0
     u, v = np.where(start, u0, u), np.where(start, v0, v)

@@ -261,6 +261,9 @@ def _scaled(u0: np.ndarray, v0: np.ndarray, tau: np.ndarray | None = None):
 
     Returns (E, u0/λ, v0/λ, τ/λ) with λ = 2^E; times scale back with ldexp(·, E), the slip
     distance with ldexp(·, 2E).  Removes the size of the initial speeds from all logarithms.
+    The smaller speed underflows to 0 when it is below 2^(−1075) of the larger: such a point is
+    treated as on the axis of the larger one (its τ* is the axis value to rounding), so callers
+    test u0/λ > 0 and v0/λ > 0, not u0 and v0.
     """
     _, E = np.frexp(np.maximum(u0, v0))
     E = np.where(np.maximum(u0, v0) > 0, E, 0)
@@ -308,10 +311,10 @@ def stop_time(mu, u0, v0, law="exact"):
     E, us, vs = _scaled(u0_, v0_)
     if lf is None:
         return restore(np.ldexp(_stop_time(mu_, us, vs), E), mu_ + u0_ + v0_)
-    inside = (u0_ > 0) & (v0_ > 0)
+    inside = (us > 0) & (vs > 0)   # not the unscaled values: see _scaled
     (t,) = _on_subset(lambda m, a, b: (_sim.stop_time(lf, m, a, b),), 1, inside, mu_, us, vs)
     pivot, slip = _axis_rates(lf, mu_)
-    axes = np.where(u0_ == 0, v0_ / slip, u0_ / pivot)
+    axes = np.where(us == 0, v0_ / slip, u0_ / pivot)
     return restore(np.where(inside, np.ldexp(t, E), axes), mu_ + u0_ + v0_)
 
 
@@ -382,14 +385,16 @@ def orbit(mu, u0, v0, q):
     """(u, v) on the integral curve of (2.6) through (u0, v0) at the ratio v/u = q (0 < q ≤ v0/u0).
 
     The exact orbit u = u_0 (q/q_0)^s ((a + bq)/(a + bq_0))^(n_b), v = q u (:func:`similarity.orbit`).
-    Requires u0 > 0 and v0 > 0 (on the axes the orbit is the axis itself).
+    Requires u0 > 0 and v0 > 0 (on the axes the orbit is the axis itself); q = 0 gives (0, 0),
+    the end of slip where every orbit ends.
     """
     mu_, u0_, v0_, q_ = _inputs(mu, u0, v0, ("q", q))
     if ((u0_ == 0) | (v0_ == 0)).any():
         raise ValueError("u0 and v0 must be positive for orbit (the axes are invariant lines)")
     orb = _Orbit(mu_)
     ln_ratio = np.log(orb.a + orb.b * q_) - np.log(orb.a + orb.b * (v0_ / u0_))
-    u = u0_ * np.exp(orb.s * (np.log(q_) - np.log(v0_ / u0_)) + orb.n_b * ln_ratio)
+    with np.errstate(divide="ignore"):  # q = 0: ln q = −inf, u = 0
+        u = u0_ * np.exp(orb.s * (np.log(q_) - np.log(v0_ / u0_)) + orb.n_b * ln_ratio)
     like = mu_ + u0_ + v0_ + q_
     return restore(u, like), restore(q_ * u, like)
 
@@ -425,8 +430,8 @@ def _uv(mu, u0, v0, tau, lf=None):
         return u, v
     E, us, vs, ts = _scaled(u0, v0, tau)
     u, v, *_ = _solve(mu, us, vs, ts)
-    ua, va = _axes(mu, u0, v0, tau, 5 * mu / 16, 7 / (3 * np.pi))
-    inside = (u0 > 0) & (v0 > 0)
+    ua, va = _axes(mu, np.where(us > 0, u0, 0.0), v0, tau, 5 * mu / 16, 7 / (3 * np.pi))
+    inside = (us > 0) & (vs > 0)
     return np.where(inside, np.ldexp(u, E), ua), np.where(inside, np.ldexp(v, E), va)
 
 
@@ -458,7 +463,8 @@ def _slip_distance_scaled(mu, u0, v0, tau, lf=None):
     """(S, u, v, inside) at τ, with the exact rescaling of :func:`_scaled` (S scales like λ²);
     ``lf`` None for the Padé closed form."""
     E, us, vs, ts = _scaled(u0, v0, tau)
-    inside = (u0 > 0) & (v0 > 0)
+    inside = (us > 0) & (vs > 0)
+    u0 = np.where(us > 0, u0, 0.0)   # on the slip axis when u0 underflows in the scaling
     if lf is None:
         S, u, v, _ = _slip_distance(mu, us, vs, ts)
         pivot, slip = 5 * mu / 16, 7 / (3 * np.pi)
@@ -500,7 +506,10 @@ def motion(mu, state0, tau, R: float = 1.0, law="exact") -> Motion:
     docstring.
     """
     st = as_float_array("state0", state0, allow_inf=False, last_dim=7)
-    R_ = float(as_float_array("R", R, positive=True, allow_inf=False))
+    R_ = as_float_array("R", R, positive=True, allow_inf=False)
+    if R_.ndim:
+        raise ValueError(f"R must be a scalar (the sphere's radius), got shape {R_.shape}")
+    R_ = float(R_)
     wx, wy, wz, xd, yd, x0, y0 = np.moveaxis(st, -1, 0)
     vx, vy = xd - R_ * wy, yd + R_ * wx
     v0 = np.hypot(vx, vy)
@@ -508,6 +517,8 @@ def motion(mu, state0, tau, R: float = 1.0, law="exact") -> Motion:
         ca = np.where(v0 > 0, vx / v0, 1.0)
         sa = np.where(v0 > 0, vy / v0, 0.0)
     u0 = R_ * np.abs(wz)
+    broadcast(mu=as_float_array("mu", mu, check_values=False), state0=wx,
+              tau=as_float_array("tau", tau, check_values=False))  # shapes named as given
     mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
     S, u, v, inside = _slip_distance_scaled(mu_, u0_, v0_, tau_, _law(law))
     Kx, Ky = 2 * R_ * wy + 5 * xd, 2 * R_ * wx - 5 * yd
