@@ -27,12 +27,12 @@ A and B and re-indexing gives the general coefficient as (1/2)_j/j! times a rati
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import lru_cache, wraps
 from typing import Callable
 
 import sympy as sp
 
-from . import contact
+from . import _args, contact
 from .calculus import DerivationError, is_zero
 from .symbols import e_k1 as e
 from .symbols import j_index as j
@@ -50,6 +50,7 @@ __all__ = [
     "GeneralTerm",
     "general_term_at_infinity",
     "Claim",
+    "expansion_verdict",
     "paper_claims",
     "mpmath_branches",
 ]
@@ -61,16 +62,25 @@ _MAX_PUISEUX_ORDER = 48  # far beyond the leading term of any quantity here
 
 def _branches(quantity: str) -> tuple[sp.Expr, sp.Expr]:
     """(inner, outer) of ``quantity``; ValueError for an unknown name (from contact.quantity)."""
-    if not isinstance(quantity, str):
-        raise ValueError(f"quantity must be one of {contact.QUANTITIES}, got {quantity!r}")
     return contact.branches(quantity)
 
 
-def _check_count(name: str, value: int, minimum: int) -> None:
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise ValueError(f"{name} must be an integer, got {value!r}")
-    if value < minimum:
-        raise ValueError(f"{name} must be >= {minimum}, got {value}")
+def _checks_quantity(fn: Callable) -> Callable:
+    """``fn`` with its first argument, the quantity's name, checked before anything is cached.
+
+    An lru_cache'd function hashes its arguments first, so a list would raise TypeError there.
+    """
+    @wraps(fn)
+    def checked(quantity, *args):
+        if not isinstance(quantity, str) or quantity not in contact.QUANTITIES:
+            contact.quantity(quantity)  # raises the ValueError naming the argument
+        return fn(quantity, *args)
+    return checked
+
+
+def _check_count(name: str, value: int, minimum: int) -> int:
+    """``value`` as a Python int (NumPy integers accepted), or ValueError naming ``name``."""
+    return _args.integer(name, value, minimum=minimum)
 
 
 # ---------------------------------------------------------------- the k > 1 branch as A·asin + B·sqrt
@@ -96,6 +106,7 @@ def _inner_polynomial(quantity: str) -> sp.Poly:
     return sp.Poly(sp.expand(inner), k)
 
 
+@_checks_quantity
 @lru_cache(maxsize=None)
 def mpmath_branches(quantity: str) -> tuple[Callable, Callable]:
     """(inner, outer) of ``quantity`` as mpmath functions of k (for numeric cross-checks)."""
@@ -174,6 +185,7 @@ def _right_limit_of_difference(quantity: str, order: int) -> sp.Expr:
     return sp.factorial(order) * d[2 * order]
 
 
+@_checks_quantity
 def one_sided_limits(quantity: str, order: int) -> tuple[sp.Expr, sp.Expr]:
     """(lim_{k→1−}, lim_{k→1+}) of d^order/dk^order of the quantity (F: eq. 1.3, M: eq. 1.5).
 
@@ -181,19 +193,21 @@ def one_sided_limits(quantity: str, order: int) -> tuple[sp.Expr, sp.Expr]:
     limit of the derivative of D = outer − inner from its Puiseux series (module docstring).
     Exact: a SymPy number or ±oo.
     """
-    _check_count("order", order, 0)
+    order = _check_count("order", order, 0)
     left = sp.diff(_inner_polynomial(quantity).as_expr(), k, order).subs(k, 1)
     right_extra = _right_limit_of_difference(quantity, order)
     right = right_extra if right_extra.is_infinite else sp.simplify(left + right_extra)
     return sp.simplify(left), right
 
 
+@_checks_quantity
 def jump(quantity: str, order: int) -> sp.Expr:
     """Jump (right − left limit) at k = 1 of the order-th derivative: 0, a number, or ±oo."""
     left, right = one_sided_limits(quantity, order)
     return right if right.is_infinite else sp.simplify(right - left)
 
 
+@_checks_quantity
 def smoothness_class(quantity: str) -> int | sp.Expr:
     """Largest n with the quantity C^n at k = 1 (all derivatives up to n continuous).
 
@@ -207,6 +221,7 @@ def smoothness_class(quantity: str) -> int | sp.Expr:
     return (m - 1) // 2 if m % 2 else m // 2 - 1
 
 
+@_checks_quantity
 def leading_singular_term(quantity: str) -> sp.Expr:
     """Leading term d_m·(k − 1)^(m/2) of outer − (analytic continuation of inner) as k → 1+.
 
@@ -218,6 +233,7 @@ def leading_singular_term(quantity: str) -> sp.Expr:
     return _puiseux(quantity, m + 1)[m] * (k - 1) ** sp.Rational(m, 2)
 
 
+@_checks_quantity
 def singularity_explanation(quantity: str) -> str:
     """One sentence: which derivative is first discontinuous at k = 1 and why, from the leading term."""
     m = _leading_index(quantity)
@@ -236,6 +252,7 @@ def singularity_explanation(quantity: str) -> str:
 
 # ---------------------------------------------------------------- k = 0 ------------------------
 
+@_checks_quantity
 def series_at_zero(quantity: str, n: int) -> sp.Expr:
     """First n non-zero terms of the Taylor series at k = 0 (F: (3/8)πk − (3/32)πk³, eq. 1.3).
 
@@ -243,7 +260,7 @@ def series_at_zero(quantity: str, n: int) -> sp.Expr:
     polynomial.  If it has fewer than n non-zero terms, all of them are returned (F and M_h have 2,
     M has 3), and the result is then exact for 0 ≤ k ≤ 1, with no remainder.
     """
-    _check_count("n", n, 1)
+    n = _check_count("n", n, 1)
     poly = _inner_polynomial(quantity)
     terms = sorted(poly.terms(), key=lambda t: t[0][0])
     return sp.Add(*[c * k**i for (i,), c in terms[:n]])
@@ -276,13 +293,14 @@ def _terms_at_infinity(quantity: str, n: int) -> list[tuple[int, sp.Expr]]:
     raise DerivationError(f"{quantity}: fewer than {n} non-zero terms up to O(1/k^{order // 2})")
 
 
+@_checks_quantity
 def series_at_infinity(quantity: str, n: int) -> sp.Expr:
     """First n non-zero terms of the k > 1 branch as k → ∞, in powers of 1/k (exact).
 
     F = 1 − 1/(10k²) − 3/(280k⁴) − 1/(336k⁶) − …  (the paper's (1.3) remark stops at O(1/k³));
     M = 1/(5k) + 1/(70k³) + …;  M_h = k + 1/(10k) + … .
     """
-    _check_count("n", n, 1)
+    n = _check_count("n", n, 1)
     return sp.Add(*[c * k**p for p, c in _terms_at_infinity(quantity, n)])
 
 
@@ -337,6 +355,7 @@ def _binomial_series_checked() -> tuple[sp.Expr, sp.Expr]:
     return a_j, b_j
 
 
+@_checks_quantity
 @lru_cache(maxsize=None)
 def general_term_at_infinity(quantity: str) -> GeneralTerm | None:
     """Closed form of the general term of the k > 1 branch at k = ∞, derived from binomial series.
@@ -435,41 +454,110 @@ def claim_moment_continuous() -> Claim:
     return _claim_continuous("moment", "(1.5)", "M is continuous at k = 1")
 
 
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def _order_text(exponent: int) -> str:
+    """k^e as printed in the claims: k, k³, 1/k⁴, 1."""
+    if exponent == 0:
+        return "1"
+    if exponent > 0:
+        return "k" + ("" if exponent == 1 else str(exponent).translate(_SUPERSCRIPT))
+    return "1/k" + ("" if exponent == -1 else str(-exponent).translate(_SUPERSCRIPT))
+
+
+def _derived_terms(quantity: str, at: str, beyond: int) -> list[tuple[int, sp.Expr]]:
+    """[(exponent of k, coefficient)] of the derived expansion at k = 0 (ascending) or k = ∞
+    (descending), complete up to and including the first term past the exponent ``beyond``;
+    at k = 0 the series is the k ≤ 1 polynomial itself (it terminates)."""
+    if at == "0":
+        return sorted(((i, c) for (i,), c in _inner_polynomial(quantity).terms()), key=lambda t: t[0])
+    n = 2
+    while True:
+        terms = _terms_at_infinity(quantity, n)
+        if terms[-1][0] < beyond:
+            return terms
+        n += 2
+
+
+def expansion_verdict(quantity: str, at: str, main: sp.Expr, order: int) -> tuple[str, str]:
+    """Judge a printed "quantity = main + O(k^order)" as k → 0 (``at="0"``) or k → ∞ (``at="oo"``).
+
+    The derived expansion is split at the printed order: its terms before it (exponents < order at
+    0, > order at ∞) must add up to ``main``, and its first term after them is the true remainder.
+    ``"confirmed"`` iff ``main`` is right and the remainder is exactly of the printed order (a
+    sharp O-term); ``"corrected"`` if ``main`` differs or the O-term is not the true order of the
+    remainder (too weak, as when a printed O(k²) hides a remainder that is O(k³); or false).
+    Returns (status, detail).
+    """
+    if at not in ("0", "oo"):
+        raise ValueError(f"at must be '0' or 'oo', got {at!r}")
+    terms = _derived_terms(quantity, at, order)
+    before = (lambda p: p < order) if at == "0" else (lambda p: p > order)
+    lead = sp.Add(*[c * k**p for p, c in terms if before(p)])
+    rest = [(p, c) for p, c in terms if not before(p)]
+    main_ok = is_zero(sp.sympify(main) - lead)
+    name = {"force": "F", "moment": "M", "moment_about_ic": "M_h"}[quantity]
+    printed = f"{name} = {sp.sstr(main)} + O({_order_text(order)})"
+    if not rest:
+        sharp = False
+        detail = f"{name} = {sp.sstr(lead)} exactly: the remainder is 0"
+    else:
+        p1, c1 = rest[0]
+        sharp = p1 == order
+        more = len(rest) > 1 or at == "oo"
+        exact = " exactly for 0 ≤ k ≤ 1" if at == "0" and not more else ""
+        rem = sp.sstr(c1 * k**p1)
+        detail = (f"{name} = {sp.sstr(lead)} + ({rem})" + (" + …" if more else "") + exact
+                  + f": the remainder is {rem}" + (" + …" if more else "") + f" = O({_order_text(p1)})")
+        if not sharp:
+            missing = "there is no " + _order_text(order) + " term" if (p1 > order if at == "0" else p1 < order) \
+                else "the remainder is larger than printed"
+            detail += f", not merely O({_order_text(order)}) ({missing})"
+    if not main_ok:
+        detail = f"the terms before O({_order_text(order)}) are {sp.sstr(lead)}, not {sp.sstr(main)}; " + detail
+    status = "confirmed" if main_ok and sharp else "corrected"
+    return status, f"printed {printed}; derived {detail}"
+
+
+def _printed_claim(name: str):
+    from . import paper
+
+    return getattr(paper, name)()
+
+
 def claim_force_small_k() -> Claim:
-    """(1.3) remark: F = (3/8)πk + O(k²) as k → 0."""
-    lead, rest = series_at_zero("force", 1), series_at_zero("force", 2) - series_at_zero("force", 1)
-    detail = (f"F = {lead} + ({rest}) exactly for 0 ≤ k ≤ 1: there is no k² term, the remainder is "
-              f"{rest} = O(k³), not merely O(k²)")
-    if not is_zero(lead - 3 * sp.pi * k / 8):
-        detail = f"the leading term is {lead}, not (3/8)πk; " + detail
-    return Claim("F = (3/8)πk + O(k²)", "(1.3)", "corrected", detail)
+    """(1.3) remark: F = (3/8)πk + O(k²) as k → 0 (:func:`paper.printed_force_small_k`)."""
+    main, order = _printed_claim("printed_force_small_k")
+    status, detail = expansion_verdict("force", "0", main, order)
+    return Claim("F = (3/8)πk + O(k²)", "(1.3)", status, detail)
 
 
 def claim_force_large_k() -> Claim:
-    """(1.3) remark: F = 1 − 1/(10k²) + O(1/k³) as k → ∞."""
-    two = series_at_infinity("force", 2)
-    three = series_at_infinity("force", 3)
-    detail = (f"F = {two} + ({three - two}) + O(1/k⁶): no 1/k³ term (the expansion is in even powers of 1/k); "
-              f"the remainder is {three - two} = O(1/k⁴)")
-    if not is_zero(two - (1 - 1 / (10 * k**2))):
-        detail = f"leading terms are {two}, not 1 − 1/(10k²); " + detail
-    return Claim("F = 1 − 1/(10k²) + O(1/k³)", "(1.3)", "corrected", detail)
+    """(1.3) remark: F = 1 − 1/(10k²) + O(1/k³) as k → ∞ (:func:`paper.printed_force_large_k`)."""
+    main, order = _printed_claim("printed_force_large_k")
+    status, detail = expansion_verdict("force", "oo", main, order)
+    return Claim("F = 1 − 1/(10k²) + O(1/k³)", "(1.3)", status, detail)
 
 
 def claim_moment_at_zero() -> Claim:
     """M(0) = 3π/16: the value at zero that the Padé form (1.6) preserves."""
     m0 = _inner_polynomial("moment").as_expr().subs(k, 0)
-    ok = is_zero(m0 - 3 * sp.pi / 16)
+    said = _printed_claim("printed_moment_at_zero")
+    ok = is_zero(m0 - said)
     detail = f"M(0) = {m0}; M = {series_at_zero('moment', 3)} exactly for 0 ≤ k ≤ 1"
-    return Claim("M(0) = 3π/16", "(1.5)", "confirmed" if ok else "corrected", detail)
+    return Claim("M(0) = 3π/16", "(1.5)", "confirmed" if ok else "corrected",
+                 detail if ok else f"printed {sp.sstr(said)}; " + detail)
 
 
 def claim_moment_large_k() -> Claim:
     """M ~ 1/(5k) as k → ∞: the behaviour at infinity that the Padé form (1.6) preserves."""
     one, two = series_at_infinity("moment", 1), series_at_infinity("moment", 2)
-    ok = is_zero(one - 1 / (5 * k))
+    said = _printed_claim("printed_moment_large_k")
+    ok = is_zero(one - said)
     detail = f"M = {one} + ({two - one}) + O(1/k⁵)"
-    return Claim("M ~ 1/(5k) as k → ∞", "(1.5)", "confirmed" if ok else "corrected", detail)
+    return Claim("M ~ 1/(5k) as k → ∞", "(1.5)", "confirmed" if ok else "corrected",
+                 detail if ok else f"printed M ~ {sp.sstr(said)}; " + detail)
 
 
 CLAIMS = (claim_force_continuous, claim_force_derivative_continuous, claim_moment_continuous,

@@ -60,6 +60,7 @@ import mpmath
 import sympy as sp
 
 from . import contact, pade, similarity
+from ._args import choice, dps as _dps, integer, mp_real
 from .calculus import DerivationError, antiderivative, is_zero
 from .symbols import T_layer, Z_0, k, k_0, mu, p, q_0, q_ratio, sigma_slow, tau, u_0, up, v, v_0
 
@@ -125,6 +126,16 @@ def law_form() -> dict[str, sp.Expr]:
     return {"c_v": c_v, "c_u": c_u, "F": pade.force_pade(), "M": pade.moment_pade()}
 
 
+def _law_expr(name: str, value: object) -> sp.Expr:
+    """A law given as a SymPy expression of k (or a number); anything else is a ValueError."""
+    if isinstance(value, bool) or not isinstance(value, (sp.Expr, int, float)):
+        raise ValueError(f"{name} must be a SymPy expression in k (or None for the Padé law), got {value!r}")
+    value = sp.sympify(value)
+    if not value.free_symbols <= {k}:
+        raise ValueError(f"{name} must be an expression in k alone, got {value}")
+    return value
+
+
 def orbit_functions(F: sp.Expr | None = None, M: sp.Expr | None = None) -> dict[str, sp.Expr]:
     """γ(k), δ(k) of d ln u/dp = μ²γ(k), dτ/dp = −μ u δ(k) for the law (F, M) (default Padé).
 
@@ -133,8 +144,8 @@ def orbit_functions(F: sp.Expr | None = None, M: sp.Expr | None = None) -> dict[
     Also returned: γ_0 = γ(0), δ_0 = δ(0) and δ_∞ = lim δ/k (the slip-stage speed).
     """
     lf = law_form()
-    F = lf["F"] if F is None else F
-    M = lf["M"] if M is None else M
+    F = lf["F"] if F is None else _law_expr("F", F)
+    M = lf["M"] if M is None else _law_expr("M", M)
     vk = mu * k * up
     G = sp.simplify(vk * mu * lf["c_u"] * M / (up * lf["c_v"] * F))
     D = sp.simplify(-vk / (lf["c_v"] * F) / up)
@@ -256,7 +267,6 @@ def matching() -> dict[str, sp.Expr]:
 
 # ======================================================================== C. the composite ====
 
-@lru_cache(maxsize=None)
 def composite(order: int = 1) -> dict[str, sp.Expr]:
     """A uniformly valid trajectory with v as parameter (v from v_0 down to 0, p = ln v).
 
@@ -271,8 +281,11 @@ def composite(order: int = 1) -> dict[str, sp.Expr]:
     first integral; v → 0: u = (5μ/16)(τ*_c − τ), v ∝ u^(1/κ) (pivot stage).
     Returns {"u": u_c(v), "tau": τ_c(v), "kappa", "lambda", "Lambda"}.
     """
-    if order not in (0, 1):
-        raise ValueError(f"order must be 0 or 1, got {order!r}")
+    return _composite(integer("order", order, allowed=(0, 1)))
+
+
+@lru_cache(maxsize=None)
+def _composite(order: int) -> dict[str, sp.Expr]:
     of = orbit_functions()
     gamma, delta = of["gamma"], of["delta"]
     kappa = mu**2 * of["gamma_0"]
@@ -374,7 +387,6 @@ def _int_dz_0_to_Z0(expr: sp.Expr) -> sp.Expr:
     return G.subs(_z, Z_0) - low
 
 
-@lru_cache(maxsize=None)
 def stop_time_matched(terms: int = 3) -> dict[int, sp.Expr]:
     """Coefficients of τ*/u_0 = Σ μ^(2j−1) c_(2j−1)(k_0), j = 0 … terms−1, from the identity (Padé law).
 
@@ -382,8 +394,11 @@ def stop_time_matched(terms: int = 3) -> dict[int, sp.Expr]:
     expanded in ε = μ² at fixed k and k_0 (every term of the inner integrand is integrable at 0),
     integrated term by term (:func:`_int_dz_0_to_Z0` in z = 15πk/16, nested: ℓ̃(k) first); returned in Z_0.
     """
-    if terms not in (1, 2, 3):
-        raise ValueError("terms must be 1, 2 or 3")
+    return _stop_time_matched(integer("terms", terms, allowed=(1, 2, 3)))
+
+
+@lru_cache(maxsize=None)
+def _stop_time_matched(terms: int) -> dict[int, sp.Expr]:
     pieces = stop_time_identity()
     sub = {mu: sp.sqrt(_e2)}
     N = terms  # orders ε^0 … ε^(N−1) inside the bracket; Ω(0)/β has a 1/ε in front
@@ -456,7 +471,6 @@ def _harmonic_sums(Z: sp.Symbol) -> dict[str, sp.Expr]:
     return {"1/n": -L, "H(n-1)/n": L**2 / 2, "H(n)/n": sp.polylog(2, -Z) + L**2 / 2}
 
 
-@lru_cache(maxsize=None)
 def stop_time_from_exact(terms: int = 3) -> dict[int, sp.Expr]:
     """The same coefficients from the exact slip time τ* = u_0[T_0 + T_1 q + K(F − 1)] of :mod:`similarity`.
 
@@ -464,8 +478,11 @@ def stop_time_from_exact(terms: int = 3) -> dict[int, sp.Expr]:
     c_n = (e/n)[1 + e H_(n−1) − s H_n + O(μ⁴)] (series of the Γ ratio, ψ(n) = H_(n−1) − γ_E),
     summed with :func:`dilog_lemmas`, then Z = Z(μ) k_0 expanded (q = μk_0).
     """
-    if terms not in (1, 2, 3):
-        raise ValueError("terms must be 1, 2 or 3")
+    return _stop_time_from_exact(integer("terms", terms, allowed=(1, 2, 3)))
+
+
+@lru_cache(maxsize=None)
+def _stop_time_from_exact(terms: int) -> dict[int, sp.Expr]:
     parts, oc = similarity.stop_time_parts(), similarity.orbit_constants()
     Fh = parts["F"]
     (a1, a2), (b1,), zarg = Fh.ap, Fh.bq, Fh.argument
@@ -541,8 +558,7 @@ def stop_time_asymptotic(order: int) -> sp.Expr:
     order 1: + (24/35) μu_0 ln(1 + 15πv_0/(16μu_0));   order 2: + μ³u_0 c_3.
     The error of order n is O(μ^(2n+1) u_0) at fixed k_0, i.e. O(μ^(2n+2)) relative.
     """
-    if order not in (0, 1, 2):
-        raise ValueError(f"order must be 0, 1 or 2, got {order!r}")
+    order = integer("order", order, allowed=(0, 1, 2))
     c = {j: e.subs(Z_0, z_scale() * k_0) for j, e in stop_time_coefficients().items()}
     of = orbit_functions()
     slip = of["delta_inf"] * k_0
@@ -605,9 +621,16 @@ def exact_law_stop_time() -> dict[str, object]:
     return {name: law_stop_time_terms(name) for name in ("pade", "exact")}
 
 
-@lru_cache(maxsize=None)
 def law_stop_time_terms(name: str) -> dict[str, object]:
     """One law's entry of :func:`exact_law_stop_time` (``"pade"`` or ``"exact"``)."""
+    return _law_stop_time_terms(choice("law", name, LAWS))
+
+
+LAWS = ("pade", "exact")
+
+
+@lru_cache(maxsize=None)
+def _law_stop_time_terms(name: str) -> dict[str, object]:
     if name == "pade":
         F, M = pade.force_pade(), pade.moment_pade()
         Fsmall, Msmall, Fbig, Mbig = F, M, F, M
@@ -677,11 +700,14 @@ def psi(k0: object, law: str = "exact", dps: int = 30) -> mpmath.mpf:
 
     τ* = 16u_0/(5μ) + 3πv_0/7 + μu_0Ψ(k_0) + O(μ³u_0) for both laws (the leading terms are the
     same); ``psi(k0, "pade")`` is (24/35) ln(1 + 15πk_0/16).  The k > 1 closed forms cancel for
-    large k, so they are evaluated with 4·log10(k) guard digits.
+    large k, so they are evaluated with 4·log10(k) guard digits.  ``k0`` a finite real >= 0
+    (float, int, mpf or decimal string), ``dps`` a positive integer.
     """
+    law, dps = choice("law", law, LAWS), _dps(dps)
+    with mpmath.workdps(dps + 5):
+        K0 = mp_real("k0", k0, nonnegative=True)  # before the (cached, slow) integrands
     f_in, f_out, _ = _psi_integrands(law)
     with mpmath.workdps(dps + 5):
-        K0 = mpmath.mpf(k0)
         if K0 <= 1:
             return +mpmath.quad(f_in, [0, K0])
         return +(mpmath.quad(f_in, [0, 1]) + mpmath.quad(_guarded(f_out, dps), _log_points(K0)))
@@ -701,7 +727,9 @@ def psi_chebyshev(n: int = 28, dps: int = 30) -> dict[str, object]:
     Returns ``{"A", "coefficients", "max_error"}``: A exact, the Chebyshev coefficients of G in
     x = 2w − 1 rounded to float64, and the largest difference between that float64 series and G
     at the n − 1 points between the nodes.  Raises :class:`DerivationError` if it exceeds 1e−15.
+    ``n`` an integer >= 2, ``dps`` a positive integer.
     """
+    n, dps = integer("n", n, minimum=2), _dps(dps)
     _, f_out, A_ = _psi_integrands("exact")
     e = law_stop_time_terms("exact")
     with mpmath.workdps(dps + 10):
@@ -755,6 +783,7 @@ def psi_large_k0(law: str = "exact", dps: int = 30) -> tuple[object, mpmath.mpf]
 
     B = Ψ(1) + ∫_1^K (Ψ' − A/k) dk + ∫_K^∞ (series of Ψ' − A/k at ∞), K = 10⁴.
     """
+    law, dps = choice("law", law, LAWS), _dps(dps)
     f_in, f_out, A_ = _psi_integrands(law)
     tail, bound = _psi_tail(law)
     with mpmath.workdps(dps + 5):
@@ -808,13 +837,13 @@ def reference_stop_time(mu_: object, u0: object, v0: object, dps: int = 30,
     from the panel's right end to each node with its own Gauss–Legendre rule.  The integrand
     Ω − Ω(0) = O(k), so the range is cut where k < 10^−(dps+5).
     """
-    if law not in ("pade", "exact"):
-        raise ValueError(f"law must be 'pade' or 'exact', got {law!r}")
+    law, dps = choice("law", law, LAWS), _dps(dps)
     rates = _mp_rates(law)
     with mpmath.workdps(dps + 10):
-        m_, U0, V0 = mpmath.mpf(mu_), mpmath.mpf(u0), mpmath.mpf(v0)
-        if not m_ > 0 or U0 < 0 or V0 < 0 or (U0 == 0 and V0 == 0):
-            raise ValueError("mu must be > 0, u0, v0 ≥ 0 and not both 0")
+        m_ = mp_real("mu", mu_, positive=True, maximum=1)
+        U0, V0 = mp_real("u0", u0, nonnegative=True), mp_real("v0", v0, nonnegative=True)
+        if U0 == 0 and V0 == 0:
+            raise ValueError("u0 and v0 must not both be 0 (no motion: v = ω = 0)")
         if U0 == 0:
             _, dv = rates(m_, mpmath.mpf(0), mpmath.mpf(1))
             return +(-V0 / dv)

@@ -76,7 +76,8 @@ def ulp_error(values: np.ndarray, refs: list[mp.mpf]) -> np.ndarray:
                 out[i] = 0.0 if (mp.isinf(r) and v == float(r)) else math.inf
                 continue
             rf = float(r)
-            out[i] = float(abs(mp.mpf(v) - r)) / math.ulp(rf) if rf != 0 else (0.0 if v == 0 else math.inf)
+            # divided in mpmath: |v − r| of a subnormal r is itself below the float grid
+            out[i] = float(abs(mp.mpf(v) - r) / math.ulp(rf)) if rf != 0 else (0.0 if v == 0 else math.inf)
     return out
 
 

@@ -2,13 +2,38 @@
 
 Each subcommand is a thin shell around one function of the module that owns the work; the
 modules are imported only when their subcommand runs, so ``contensou-sym --help`` is instant.
+
+Bad arguments exit with status 2 and one ``error:`` line on stderr (after argparse's usage line):
+argparse's own checks, the output paths below (checked before any work is done), and for
+``simulate`` the numeric checks of μ, u0, v0 and --tol (``simulate --mu -1``, ``--mu nan``,
+``--tol 0``).  ``verify --only PATTERN`` that matches no check also exits 2.  ``verify --json PATH``
+writes a list of records in the form of :data:`contensou_sym.verify.JSON_SCHEMA`; it is the only
+JSON the command line writes.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
+
+
+def _new_file(path: str) -> str:
+    """An output file: its folder must exist and it must not be a folder itself."""
+    folder = os.path.dirname(path) or "."
+    if os.path.isdir(path):
+        raise argparse.ArgumentTypeError(f"{path!r} is a directory, not a file")
+    if not os.path.isdir(folder):
+        raise argparse.ArgumentTypeError(f"the folder {folder!r} does not exist")
+    return path
+
+
+def _out_dir(path: str) -> str:
+    """An output folder (created if missing): it must not be an existing file."""
+    if os.path.exists(path) and not os.path.isdir(path):
+        raise argparse.ArgumentTypeError(f"{path!r} exists and is not a directory")
+    return path
 
 
 def _verify(args: argparse.Namespace) -> int:
@@ -51,11 +76,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("verify", help="run every check of the paper's formulas; exit 1 if any fails")
     s.add_argument("--only", metavar="PATTERN", help="run only checks whose name or equation matches")
-    s.add_argument("--json", metavar="PATH", help="also write the records as JSON")
+    s.add_argument("--json", metavar="PATH", type=_new_file,
+                   help="also write the records as JSON (a list of {name, equation, status, detail, seconds})")
     s.set_defaults(func=_verify)
 
     s = sub.add_parser("report", help="run the derivation scripts and write derivations/report/")
-    s.add_argument("--out", default="derivations/report", metavar="DIR", help="output folder")
+    s.add_argument("--out", default="derivations/report", metavar="DIR", type=_out_dir, help="output folder")
     s.set_defaults(func=_report)
 
     s = sub.add_parser("regenerate", help="rewrite the generated numeric code from the derivation")
@@ -66,7 +92,8 @@ def build_parser() -> argparse.ArgumentParser:
     # --- bench ---
     s = sub.add_parser("bench", help="speed and accuracy of every method, with charts")
     s.add_argument("--quick", action="store_true", help="fewer points and rounds")
-    s.add_argument("--out", default="benchmarks/out", metavar="DIR", help="where tables and charts go")
+    s.add_argument("--out", default="benchmarks/out", metavar="DIR", type=_out_dir,
+                   help="where tables and charts go")
     s.set_defaults(func=_bench)
 
     # --- simulate ---
@@ -78,12 +105,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="friction law: exact (1.3)/(1.5) (default) or the Padé fits (1.4)/(1.6)")
     s.add_argument("--tol", type=float, default=None, metavar="TOL",
                    help="also print the cheapest slip model with τ* error ≤ TOL for μ ≤ --mu")
-    s.add_argument("--out", default="simulate.png", metavar="PNG", help="plot file")
+    s.add_argument("--out", default="simulate.png", metavar="PNG", type=_new_file, help="plot file")
     s.set_defaults(func=_simulate)
 
     # --- plot ---
     s = sub.add_parser("plot", help="figures of the paper (Fig. 2, Fig. 4) from the derived results")
-    s.add_argument("--out", default="figures", metavar="DIR", help="output folder")
+    s.add_argument("--out", default="figures", metavar="DIR", type=_out_dir, help="output folder")
     s.set_defaults(func=_plot)
     return p
 

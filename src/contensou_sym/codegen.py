@@ -66,6 +66,10 @@ TAIL_TOL = sp.Rational(1, 2**56)  # series truncation: tail ≤ 2⁻⁵⁶ |valu
 # one its start needs) serves every larger k: that piece is evaluated together with the k ≤ 1
 # piece without a branch for nearly all inputs, and extra terms cost less than a branch.
 SEGMENT_KS = (2,)
+# z = 1/k² is computed from min(k, Z_CLIP_K): k·k stays finite up to the largest float, and
+# from Z_CLIP_K on the computed series is exactly 1 with the true z or the clipped one
+# (far_clip_holds), so the clip changes no result; Z_CLIP_K² ≤ 2^1022 keeps z normal too.
+Z_CLIP_K = 2**32
 
 s = sp.Symbol("s", positive=True)  # 1/k
 z = sp.Symbol("z", positive=True)  # 1/k²
@@ -434,9 +438,12 @@ def series_form(name: str, N: int, coeffs: tuple[Fraction, ...] | None = None) -
     poly = 1 + z * sp.horner(rest, wrt=z) if N > 1 else sp.Integer(1)
     inv = 1 / c0
     if ser.p <= 0 and inv.is_Integer:
-        # divide by the exact integer 1/c_0 times k^(-p): one rounding fewer than c_0 · … / k
-        scale = inv * k ** (-ser.p)
-        return sp.Mul(poly, sp.Pow(sp.UnevaluatedExpr(scale), -1), evaluate=False) if scale != 1 else poly
+        # divide by the exact integer 1/c_0, then by k (−p times): one rounding fewer than
+        # c_0 · … / k, and no overflow of (1/c_0)·k near the largest float (M = 1/(5k) > 0 there)
+        out = poly if inv == 1 else sp.Mul(poly, sp.Pow(sp.UnevaluatedExpr(inv), -1), evaluate=False)
+        for _ in range(-ser.p):
+            out = sp.Mul(out, sp.Pow(sp.UnevaluatedExpr(k), -1), evaluate=False)
+        return out
     return sp.Mul(c0 * k**ser.p, poly, evaluate=False)
 
 
@@ -521,6 +528,24 @@ def economized(name: str, k_lo: sp.Expr, k_hi: sp.Expr) -> tuple[tuple[Fraction,
     return tuple(mono_z), err, NT
 
 
+def far_clip_holds(name: str) -> bool:
+    """The far piece's computed series 1 + z·R(z) (Horner) is exactly 1.0 for every
+    0 ≤ z ≤ 1/Z_CLIP_K², so evaluating z from min(k, Z_CLIP_K) changes no result for k ≥ Z_CLIP_K.
+
+    Proof: |fl(z·R)| ≤ z Σ|a_i| z^i (1 + 2⁻⁴⁰) (Horner's roundings: fewer than 2⁹ of them), which
+    is increasing in z; if it is < 2⁻⁵⁴ at z = 1/Z_CLIP_K², then fl(1 + fl(z·R)) = 1 (a sum within
+    half an ulp of 1 below it, and less than half an ulp above it, rounds to 1).  The last piece
+    must start below Z_CLIP_K, so that the clip touches no other piece."""
+    segs = series_segments(name)
+    k_lo = segs[-1][0]
+    if not float(sp.N(k_lo)) < Z_CLIP_K:
+        return False
+    coeffs, _, _ = economized(name, k_lo, sp.oo)
+    zc = Fraction(1, Z_CLIP_K**2)
+    bound = zc * sum(abs(a) * zc**i for i, a in enumerate(coeffs)) * (1 + Fraction(1, 2**40))
+    return bound < Fraction(1, 2**54)
+
+
 def series_rewrite_holds(name: str, N: int = 12) -> bool:
     """The truncated series equals the closed form to O(z^N): exact coefficient identity."""
     _, out = contact.branches(name)
@@ -595,6 +620,8 @@ def pieces(name: str) -> tuple[Piece, ...]:
                  f"1 < k <= {near_end(name)} (k_c = {near.k_c}): A(k) theta* + B(k) S, A, B >= 0, "
                  "in double-double")]
     segs = series_segments(name)
+    if not far_clip_holds(name):
+        raise RewriteError(f"{name}: the series is not exactly 1 in float64 beyond Z_CLIP_K = {Z_CLIP_K}")
     for i, (k_lo, N) in enumerate(segs):
         hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
         coeffs, err, NT = economized(name, k_lo, hi)
@@ -615,14 +642,22 @@ def _const(c: sp.Expr) -> sp.Expr:
     return sp.Float(float(sp.N(c, 40)), 17)
 
 
+
+def _integer_division(a: sp.Expr) -> bool:
+    """Is ``a`` the factor 1/n of an exact division by an integer n (series_form's 1/c_0)?"""
+    return (isinstance(a, sp.Pow) and a.exp == -1 and isinstance(a.base, sp.UnevaluatedExpr)
+            and a.base.args[0].is_Integer)
+
 def _floatify(expr: sp.Expr) -> sp.Expr:
     """Replace each constant factor/term by the float64 nearest to its exact value (integers
     and small dyadic rationals are kept exact; exponents are left alone)."""
     if expr.is_number:
         return _const(expr)
     if isinstance(expr, (sp.Add, sp.Mul)):
-        consts = [a for a in expr.args if a.is_number]
-        others = [_floatify(a) for a in expr.args if not a.is_number]
+        # a division by an exact integer, Pow(UnevaluatedExpr(n), -1), is kept as it is
+        keep = [a for a in expr.args if _integer_division(a)]
+        consts = [a for a in expr.args if a.is_number and not _integer_division(a)]
+        others = [_floatify(a) for a in expr.args if not a.is_number] + keep
         if consts:
             c = expr.func(*consts)
             if not (isinstance(expr, sp.Mul) and c == 1) and not (isinstance(expr, sp.Add) and c == 0):
@@ -663,6 +698,11 @@ class _ExactFloats:
 
 
     _eft_prefix = ""
+    _min = "min"
+
+    def _print_ClipAbove(self, expr):  # noqa: N802
+        a, b = (self._print(x) for x in expr.args)
+        return f"{self._min}({a}, {b})"
 
     def _print_ProductError(self, expr):  # noqa: N802
         a, b = (self._print(x) for x in expr.args)
@@ -682,6 +722,7 @@ class _ArrayPrinter(_ExactFloats, NumPyPrinter):
     applied elementwise (NumPy's SIMD arctan can differ from libm, which numba calls, by 1 ulp)."""
 
     _eft_prefix = "_np"
+    _min = "numpy.minimum"
 
     def _print_atan(self, expr):  # noqa: N802
         return f"_libm_atan({self._print(expr.args[0])})"
@@ -695,13 +736,20 @@ def _common(names: tuple[str, ...]) -> list[tuple[str, sp.Expr]]:
         ("w_out", (k - 1) * (k + 1)),
         ("S", sp.sqrt(sp.Symbol("w_out"))),
         ("T", 2 * sp.atan(1 / (k + S))),
-        ("z", 1 / (k * k)),
+        # z = 1/k² from k clipped at Z_CLIP_K: k·k never overflows, and the computed series is
+        # exactly 1 + 0 there either way (far_clip_holds), so the clip changes no result
+        ("kz", ClipAbove(k, sp.Float(float(Z_CLIP_K)))),
+        ("z", 1 / (sp.Symbol("kz") * sp.Symbol("kz"))),
         # k² = ph + pl and 1 − k² = wh + wl exactly (error-free transformations)
         ("ph", k * k),
         ("pl", ProductError(k, k)),
         ("wh", 1 - sp.Symbol("ph")),
         ("wl", sp.Add(SumError(1, -sp.Symbol("ph")), -sp.Symbol("pl"), evaluate=False)),
     ]
+
+
+class ClipAbove(sp.Function):
+    """min(a, b): printed as ``min`` (scalar code) or ``numpy.minimum`` (array code)."""
 
 
 class ProductError(sp.Function):
@@ -1064,7 +1112,7 @@ FUNCTIONS = (
 )
 
 
-PADE_BIG = 2**1000  # beyond it a fit with a finite limit L is evaluated as L (see pade_far_bound)
+PADE_BIG = 2**1000  # beyond it a fit is evaluated as its limit L, or as L1/k when it decays (pade_far_bound)
 
 
 def pade_far_bound(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
@@ -1079,30 +1127,42 @@ def pade_far_bound(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
 
 
 def _pade_lines() -> list[str]:
-    """The fits in their printed form, one division; a fit p/q with deg p = deg q gives ∞/∞ at
-    k = ∞, so above PADE_BIG (where |fit − L| ≤ C/PADE_BIG ≪ ulp) its limit L is returned."""
+    """The fits in their printed form, one division, for k ≤ PADE_BIG; beyond it the leading
+    term of the fit at infinity: its limit L when deg p = deg q (p/q would give ∞/∞ at k = ∞),
+    L1/k when deg q = deg p + 1 (15πk in (1.6) overflows near the largest float, where the fit
+    ≈ 1/(5k) is still a subnormal number); |fit − far form| ≤ 2⁻⁶⁰ |far form| there.  The array
+    code evaluates each form at k clipped to its own range (then selects), so neither overflows
+    nor divides by zero."""
     pr_s, pr_a = _ScalarPrinter(), _ArrayPrinter()
+    kc, kf = sp.Symbol("kc"), sp.Symbol("kf")
+    big = repr(float(PADE_BIG))
     lines = []
     for fname, expr, eq in (("force_pade", pade.force_pade(), "(1.4)"),
                             ("moment_pade", pade.moment_pade(), "(1.6)")):
         num, den = sp.fraction(sp.cancel(expr))
-        fl = _floatify(expr)
-        body_s, body_a = pr_s.doprint(fl), pr_a.doprint(fl)
-        if sp.degree(num, k) == sp.degree(den, k):
-            L, C = pade_far_bound(expr)
-            if not C / PADE_BIG < sp.Rational(1, 2**60) * abs(L):
-                raise RewriteError("PADE_BIG too small")
-            big = repr(float(PADE_BIG))
-            lim = repr(float(L))
-            body_s = f"{body_s} if k <= {big} else {lim}"
-            body_a = f"numpy.where(k <= {big}, {body_a}, {lim})"
-            note = f"; for k > 2**1000 the limit {L} (|fit - L| <= {C}/k)"
+        drop = sp.degree(den, k) - sp.degree(num, k)
+        if drop not in (0, 1):
+            raise RewriteError(f"no far form for a fit with deg q - deg p = {drop}: {expr}")
+        L, C = pade_far_bound(sp.cancel(expr * k**drop))  # |k^drop fit − L| ≤ C/k for k ≥ 1
+        if L == 0 or not C / PADE_BIG < sp.Rational(1, 2**60) * abs(L):
+            raise RewriteError("PADE_BIG too small")
+        near = _floatify(expr)
+        if drop:
+            far = _floatify(L / k)
+            far_s, far_a = pr_s.doprint(far), pr_a.doprint(far.subs(k, kf))
+            note = f"; for k > 2**1000 ({L})/k (|k fit - {L}| <= {C}/k)"
         else:
-            note = ""
+            far_s = far_a = repr(float(L))
+            note = f"; for k > 2**1000 the limit {L} (|fit - L| <= {C}/k)"
+        body_s = f"{pr_s.doprint(near)} if k <= {big} else {far_s}"
+        body_a = f"numpy.where(k <= {big}, {pr_a.doprint(near.subs(k, kc))}, {far_a})"
         lines += ["", "", "@jit", f"def {fname}_scalar(k):", f'    """Eq. {eq}: {expr}{note}."""',
                   f"    return {body_s}", "", "",
                   f"def {fname}_array(k):", f'    """Eq. {eq}: {expr}, NumPy."""',
-                  f"    return ({body_a},)"]
+                  f"    kc = numpy.minimum(k, {big})"]
+        if drop:
+            lines.append(f"    kf = numpy.maximum(k, {big})")
+        lines += [f"    return ({body_a},)"]
         lines += [""] * 2 + _loop(f"{fname}_loop", None, 1, f"{fname}_scalar")
     return lines
 

@@ -29,6 +29,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from ._args import integer, show
 from .calculus import DerivationError, definite_integral, is_zero
 from .symbols import N, a, eps, f, h, k, omega, q, rho, t, theta, x, y
 
@@ -116,16 +117,19 @@ def _check_completed_square() -> None:
         raise DerivationError("the radicand is not a² − (q − k cos θ)²")
 
 
-@lru_cache(maxsize=None)
 def Q(n: int) -> sp.Expr:
     """Inner integral (1.2): Q_n(θ, k) = ∫_{q−}^{q+} sqrt(−q² + 2qk cos θ + 1 − k²) q^n dq.
 
     Evaluated by completing the square, q = t + k cos θ, so that the radicand is a² − t² with
     a = sqrt(1 − k² sin²θ) and the chord is t ∈ [−a, a]; the antiderivative in t is checked by
     differentiation.  Closed forms: Q_1 = (π/2) k cos θ · a², Q_2 = (π/8) a² (a² + 4k² cos²θ).
+    ``n`` is an integer >= 0 (int or NumPy integer; not bool).
     """
-    if not isinstance(n, int) or n < 0:
-        raise ValueError(f"n must be a non-negative integer, got {n!r}")
+    return _Q(integer("n", n, minimum=0))
+
+
+@lru_cache(maxsize=None)
+def _Q(n: int) -> sp.Expr:
     _check_completed_square()
     integrand = sp.sqrt(a**2 - t**2) * (t + k * sp.cos(theta)) ** n
     value = definite_integral(integrand, t, -a, a)
@@ -260,8 +264,8 @@ QUANTITIES = ("force", "moment", "moment_about_ic")
 def quantity(name: str) -> sp.Piecewise:
     """The Piecewise for ``name`` ∈ {"force", "moment", "moment_about_ic"}."""
     table = {"force": force, "moment": moment, "moment_about_ic": moment_about_ic}
-    if name not in table:
-        raise ValueError(f"quantity must be one of {QUANTITIES}, got {name!r}")
+    if not isinstance(name, str) or name not in table:  # a list is not hashable: no TypeError
+        raise ValueError(f"quantity must be one of {QUANTITIES}, got {show(name)}")
     return table[name]()
 
 

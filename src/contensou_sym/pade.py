@@ -18,6 +18,7 @@ import mpmath
 import sympy as sp
 
 from . import contact
+from ._args import choice, dps as _dps, flag, integer, mp_real, scalar
 from .symbols import k
 
 __all__ = [
@@ -78,8 +79,13 @@ ERROR_KINDS = ("rel", "abs")
 
 
 def _check_quantity(name: str) -> None:
-    if name not in QUANTITY_NAMES:
-        raise ValueError(f"quantity must be one of {QUANTITY_NAMES}, got {name!r}")
+    choice("quantity", name, QUANTITY_NAMES)
+
+
+def _check_approx(approx: object) -> None:
+    """``approx`` must be a SymPy expression in k alone (a rational function for error_report)."""
+    if not isinstance(approx, sp.Expr) or not approx.free_symbols <= {k}:
+        raise ValueError(f"approx must be a SymPy expression in k, got {approx!r}")
 
 
 @lru_cache(maxsize=None)
@@ -101,7 +107,21 @@ def guard_digits(kk) -> int:
 
 
 def exact_value(name: str, kk, dps: int = 30, derivative: bool = False) -> mpmath.mpf:
-    """The exact law (1.3) / (1.5) (or its k-derivative) at ``kk``, good to ``dps`` digits."""
+    """The exact law (1.3) / (1.5) (or its k-derivative) at ``kk``, good to ``dps`` digits.
+
+    ``name`` "force" or "moment"; ``kk`` a finite real >= 0 (float, int, mpf or decimal string);
+    ``dps`` a positive integer; ``derivative`` True or False.
+    """
+    _check_quantity(name)
+    dps, derivative = _dps(dps), flag("derivative", derivative)
+    kk = scalar(kk)  # NumPy numbers and 0-d arrays as Python numbers
+    with mpmath.workdps(20):
+        mp_real("kk", kk, nonnegative=True)
+    return _exact_value(name, kk, dps, derivative)
+
+
+def _exact_value(name: str, kk, dps: int = 30, derivative: bool = False) -> mpmath.mpf:
+    """:func:`exact_value` without the argument checks (the error scans call it thousands of times)."""
     f_in, f_out, d_in, d_out = _exact_callables(name)
     with mpmath.workdps(dps + guard_digits(kk)):
         kk = mpmath.mpf(kk)
@@ -165,13 +185,13 @@ def _error_callables(approx: sp.Expr, name: str, kind: str):
         return n / d, (dn * d - n * dd) / d**2
 
     def err(kk, dps):
-        F = exact_value(name, kk, dps)
+        F = _exact_value(name, kk, dps)
         with mpmath.workdps(dps):
             r = R_dR(mpmath.mpf(kk))[0]
             return r / F - 1 if kind == "rel" else r - F
 
     def derr(kk, dps):
-        F, dF = exact_value(name, kk, dps), exact_value(name, kk, dps, derivative=True)
+        F, dF = _exact_value(name, kk, dps), _exact_value(name, kk, dps, derivative=True)
         with mpmath.workdps(dps):
             r, dr = R_dR(mpmath.mpf(kk))
             return (dr * F - r * dF) / F**2 if kind == "rel" else dr - dF
@@ -213,6 +233,7 @@ def _end_values(approx: sp.Expr, name: str, kind: str) -> tuple[sp.Expr, sp.Expr
 def t_grid(n: int) -> list[mpmath.mpf]:
     """n + 1 points of [0, 1] in t = k/(1+k), Chebyshev-clustered at both ends, plus
     geometric points down to 1e-12 from each end (k from 1e-12 to 1e12)."""
+    n = integer("n", n, minimum=2)
     pts = {mpmath.mpf(0), mpmath.mpf(1)}
     pts |= {(1 - mpmath.cospi(mpmath.mpf(i) / n)) / 2 for i in range(1, n)}
     pts |= {mpmath.mpf(10) ** -j for j in range(3, 13)} | {1 - mpmath.mpf(10) ** -j for j in range(3, 13)}
@@ -222,8 +243,14 @@ def t_grid(n: int) -> list[mpmath.mpf]:
 def error_report(approx: sp.Expr, name: str, kind: str = "rel", n: int = 1500, dps: int = 30) -> ErrorReport:
     """Max |error| of ``approx`` over [0, ∞): sample e' on a dense grid in t, locate every sign
     change of e' with a bracketing root finder (mpmath ``findroot``, Anderson–Björck), and compare
-    the local extrema with the exact limits of e at k = 0 and k = ∞."""
+    the local extrema with the exact limits of e at k = 0 and k = ∞.
+
+    ``approx`` a SymPy rational function of k; ``name`` "force" or "moment"; ``kind`` "rel" or
+    "abs"; ``n`` (grid size) an integer >= 2; ``dps`` a positive integer."""
+    _check_approx(approx)
     _check_quantity(name)
+    choice("kind", kind, ERROR_KINDS)
+    n, dps = integer("n", n, minimum=2), _dps(dps)
     err, derr = _error_callables(approx, name, kind)
     e0, einf = _end_values(approx, name, kind)
     with mpmath.workdps(dps):
@@ -282,6 +309,7 @@ def preserved_properties(approx: sp.Expr, name: str) -> dict[str, tuple[sp.Expr,
     following power of 1/k (whose exact coefficient is 0 for both: F = 1 − 1/(10k²) + …,
     M = 1/(5k) + 1/(70k³) + …).
     """
+    _check_approx(approx)
     _check_quantity(name)
     z_ex, i_ex = exact_series(name, 4)
     z_ap, i_ap = series_at_zero(approx, 2), series_at_infinity(approx, 4)
@@ -290,8 +318,12 @@ def preserved_properties(approx: sp.Expr, name: str) -> dict[str, tuple[sp.Expr,
     return {p: (e, a, sp.simplify(e - a) == 0) for p, (e, a) in zip(PROPERTY_NAMES, pairs)}
 
 
-@lru_cache(maxsize=None)
 def paper_fit_errors(dps: int = 30) -> dict[tuple[str, str], ErrorReport]:
-    """Max abs and rel error of (1.4) for F and (1.6) for M over k ∈ [0, ∞)."""
+    """Max abs and rel error of (1.4) for F and (1.6) for M over k ∈ [0, ∞) (``dps`` a positive integer)."""
+    return _paper_fit_errors(_dps(dps))
+
+
+@lru_cache(maxsize=None)
+def _paper_fit_errors(dps: int) -> dict[tuple[str, str], ErrorReport]:
     fits = {"force": force_pade(), "moment": moment_pade()}
     return {(q, kind): error_report(fits[q], q, kind, dps=dps) for q in QUANTITY_NAMES for kind in ERROR_KINDS}

@@ -20,6 +20,7 @@ from typing import Callable
 
 import sympy as sp
 
+from . import _args
 from . import symbols as _s
 from .calculus import is_zero
 
@@ -69,9 +70,8 @@ def errata(*names: str) -> list[Erratum]:
     With ``names``, only those parts (see :func:`parts`), so that a check of section 1 does not
     pay for the derivations of section 2.
     """
-    unknown = set(names) - set(_SECTIONS)
-    if unknown:
-        raise ValueError(f"names must be among {parts()}, got {sorted(unknown)}")
+    for name in names:
+        _args.choice("names", name, _SECTIONS)
     return [e for name, part in _SECTIONS.items() if not names or name in names for e in part()]
 
 
@@ -120,6 +120,26 @@ def printed_force() -> tuple[sp.Expr, sp.Expr]:
     k = _s.k
     return (sp.Rational(3, 32) * sp.pi * k * (4 - k**2),
             sp.Rational(3, 64) / k * (4 * k**2 * (4 - k**2) * _theta_star() + 4 * (k**2 + 2) * sp.sqrt(k**2 - 1)))
+
+
+def printed_force_small_k() -> tuple[sp.Expr, int]:
+    """After (1.3): F_f = (3/8)πNfk + O(k²), as (main term of F/(Nf), exponent of the O-term)."""
+    return 3 * sp.pi * _s.k / 8, 2
+
+
+def printed_force_large_k() -> tuple[sp.Expr, int]:
+    """After (1.3): F_f = Nf(1 − 1/(10k²)) + O(1/k³), as (main term of F/(Nf), exponent −3)."""
+    return 1 - 1 / (10 * _s.k**2), -3
+
+
+def printed_moment_at_zero() -> sp.Expr:
+    """Before (1.6): the Padé form "preserves the value at zero" of M/(Nfε), 3π/16 (its k = 0 value)."""
+    return 3 * sp.pi / 16
+
+
+def printed_moment_large_k() -> sp.Expr:
+    """Before (1.6): "… and the behaviour at infinity": M/(Nfε) ~ 1/(5k) (the fit's leading term)."""
+    return 1 / (5 * _s.k)
 
 
 def printed_moment_about_ic_theta_integrand() -> dict[str, sp.Expr]:
@@ -253,15 +273,17 @@ def _section1_pade() -> list[Erratum]:
                    "M_f = 3 pi N f eps/(16 + 15 pi k) (the second form, and (2.4), have it)"),
            compare("(1.6) in v, omega", pm[1], Nf * e * M6.subs(in_v), "printed (1.6) in v, omega differs",
                    "derived from A/(1 + B k) with M(0) = 3 pi/16 and k M -> 1/5; k = v/(eps omega)")]
-    for eq, fit, name, said in (("(1.4)", F4, "force", ("slope at 0", "leading term at ∞")),
-                                ("(1.6)", M6, "moment", ("value at 0", "leading term at ∞"))):
+    fits = printed_fits_in_k()
+    for eq, fit, name, said in (("(1.4)", fits["force"], "force", ("slope at 0", "leading term at ∞")),
+                                ("(1.6)", fits["moment"], "moment", ("value at 0", "leading term at ∞"))):
         props = pade.preserved_properties(fit, name)
         kept = [p for p, (_, _, ok) in props.items() if ok]
         lost = [f"{p} ({sp.sstr(a)} instead of {sp.sstr(x)})" for p, (x, a, ok) in props.items() if not ok]
         status = "confirmed" if all(props[p][2] for p in said) else "corrected"
         out.append(Erratum(f"{eq} preserves " + " and ".join(said), status, " and ".join(said),
                            "; ".join(kept), "keeps " + ", ".join(kept) + "; does not keep " + ", ".join(lost)))
-    errs = pade.paper_fit_errors()
+    errs = printed_fit_errors()
+    status = fairly_well_verdict({q: errs[q, "rel"].value for q in ("force", "moment")})
     note = ("not 'fairly well': over k in [0, oo) (1.4) is off by up to "
             f"{_fmt_err(errs['force', 'rel'])} relative and {_fmt_err(errs['force', 'abs'])} absolute "
             "(in units of Nf), and (1.6) by up to "
@@ -270,9 +292,44 @@ def _section1_pade() -> list[Erratum]:
             "with the instantaneous centre inside the contact (k < 1). The qualitative shape (F increasing from 0 "
             "to 1, M decreasing from 3 pi/16 to 0) is right; contensou_sym.rational gives laws of the "
             "same kind good to 1e-2 ... 1e-4")
-    out.append(Erratum("(1.4), (1.6) 'approximates (1.3) quantitatively fairly well'", "corrected",
+    if status == "confirmed":
+        note = (f"both fits are within {sp.sstr(FAIRLY_WELL)} relative of (1.3)/(1.5) over k in [0, oo): "
+                f"(1.4) {_fmt_err(errs['force', 'rel'])}, (1.6) {_fmt_err(errs['moment', 'rel'])}")
+    out.append(Erratum("(1.4), (1.6) 'approximates (1.3) quantitatively fairly well'", status,
                        "fairly well", {q: _fmt_err(r) for q, r in errs.items()}, note))
     return out
+
+
+#: The reading of "approximates function (1.3) quantitatively fairly well": a relative error of at
+#: most 10 % over k ∈ [0, ∞), for (1.4) and for (1.6) (an engineering approximation of a friction law,
+#: whose coefficient f is itself seldom known better).  The verdict is this comparison.
+FAIRLY_WELL = sp.Rational(1, 10)
+
+
+def fairly_well_verdict(max_rel_errors: dict, tol=FAIRLY_WELL) -> str:
+    """"confirmed" iff every max |relative error| is at most ``tol``, else "corrected"."""
+    return "confirmed" if all(abs(sp.Float(str(e), 30)) <= tol for e in max_rel_errors.values()) else "corrected"
+
+
+def printed_fits_in_k() -> dict[str, sp.Expr]:
+    """(1.4) and (1.6) as printed in v, ω (the forms with f), divided by Nf and Nfε, with v = kεω."""
+    v, e, w = _s.v, _s.eps, _s.omega
+    in_k = {v: _s.k * e * w}
+    F = sp.simplify(printed_force_pade()[1].subs(in_k) / (_s.N * _s.f))
+    M = sp.simplify(printed_moment_pade()[1].subs(in_k) / (_s.N * _s.f * e))
+    return {"force": F, "moment": M}
+
+
+def printed_fit_errors() -> dict:
+    """Max abs and rel error over k ∈ [0, ∞) of the printed fits (:func:`printed_fits_in_k`) against
+    (1.3)/(1.5); :func:`pade.paper_fit_errors` (cached) when they are the derived fits, as they are."""
+    from . import pade
+
+    fits = printed_fits_in_k()
+    derived = {"force": pade.force_pade(), "moment": pade.moment_pade()}
+    if all(is_zero(fits[q] - derived[q]) for q in fits):
+        return pade.paper_fit_errors()
+    return {(q, kind): pade.error_report(fits[q], q, kind) for q in fits for kind in pade.ERROR_KINDS}
 
 
 # =================================================================== section 2 ====================
@@ -364,32 +421,79 @@ def _section2() -> list[Erratum]:
                 "dβ = dτ/((16μu + 15πv)(8μu + 3πv)); the right-hand side is homogeneous quadratic "
                 "(the OCR's 'elliptic right-hand side')"),
         compare("(2.8)", P["(2.8)"], h["dtau/dbeta"], "printed (2.8) differs", "dτ/dβ"),
-        Erratum("(2.7) 'elliptic right-hand side'", "reconstructed", "elliptic", "homogeneous",
-                "read as 'homogeneous': each right-hand side of (2.7) is a homogeneous quadratic form in (u, v)"),
     ]
+    rhs_status = right_hand_side_verdict([h["du/dbeta"], h["dv/dbeta"]], (up, _s.v))
+    out.append(Erratum(
+        "(2.7) 'elliptic right-hand side'", rhs_status, "elliptic",
+        "elliptic" if rhs_status == "confirmed" else "homogeneous" if rhs_status == "reconstructed" else "neither",
+        {"confirmed": "each right-hand side of (2.7) is an elliptic (definite) quadratic form in (u, v)",
+         "reconstructed": "read as 'homogeneous': each right-hand side of (2.7) is a homogeneous quadratic "
+                          "form in (u, v), and none is elliptic (definite): both are indefinite",
+         "corrected": "the right-hand sides of (2.7) are not homogeneous quadratic forms in (u, v)"}[rhs_status]))
     rays = similarity.ray_solutions()
     es = similarity.end_of_slip()
+    ray_status = particular_ray_verdict(rays)
     out.append(Erratum(
-        "(2.7) particular solution", "corrected", "u = u(1)/β, v = v(1)/β (one ray)", rays,
-        "(2.7) has three rays u = A/β, v = B/β: (0, 1/(105π)) on the v axis, (1/(40μ³), 0) on the u "
-        "axis and ((7 − μ²)/(168μ³), (5μ² − 14)/(315πμ²)), which has B < 0 for μ² < 14/5, i.e. for "
-        "every physical μ: no ray lies inside the open quadrant u, v > 0"))
+        "(2.7) particular solution", ray_status, "u = u(1)/β, v = v(1)/β (one ray)", rays,
+        "a ray u = A/β, v = B/β with A, B > 0 for every μ in (0, 1] solves (2.7)" if ray_status == "confirmed" else
+        "(2.7) has the rays u = A/β, v = B/β " + ", ".join(f"({sp.sstr(A)}, {sp.sstr(B)})" for A, B in rays)
+        + ": (0, 1/(105π)) on the v axis, (1/(40μ³), 0) on the u axis, and the third has B < 0 for "
+        "μ² < 14/5, i.e. for every physical μ: no ray lies inside the open quadrant u, v > 0"))
     out.append(compare(
         "(2.7) v ~ 1/beta", P["v ~ beta^-1"], es["v_beta_exponent"],
         "not all solutions behave like 1/β: for u_0 > 0, q = v/u → 0 (dq/dβ = −q u (a + bq)), the orbit "
         "ends on the u-axis ray u ~ 1/(40μ³β), and v ~ β^(−14/(5μ²)); in τ, u ≈ (5μ/16)(τ* − τ) and "
         "v ~ (τ* − τ)^(14/(5μ²)). The conclusion (2.8) converges still holds (integrand ~ 1/β²)"))
+    residuals = similarity.stop_time_rate_residual()
+    together = vanish_together_verdict(residuals, (du.subs(up, 0), dv.subs(_s.v, 0)),
+                                       (es["u_tau_exponent"], es["v_tau_exponent"]))
     out.append(Erratum(
-        "(2.8) u, v vanish together", "confirmed", "simultaneously",
-        similarity.stop_time_rate_residual(),
+        "(2.8) u, v vanish together", together, "simultaneously", residuals,
         "τ* = u_0 T(v_0/u_0) is finite and both u and v are positive before it (neither axis is reached "
         "earlier: v = 0 and u = 0 are invariant lines); the closed form satisfies the slip-time PDE "
-        "exactly (residuals 0)"))
+        "exactly (residuals 0)" if together == "confirmed" else
+        f"not shown: slip-time residuals {residuals}, rates on the axes {(du.subs(up, 0), dv.subs(_s.v, 0))}, "
+        f"end exponents {(es['u_tau_exponent'], es['v_tau_exponent'])}"))
     ce = similarity.canonical_equation()
     out.append(Erratum(
         "canonical coordinates q = v/u, p = ln v", "confirmed" if not ce.has(up) else "corrected",
         "separable", ce, "dp/dq = 7(16μ + 15πq)/(q(a + bq)) depends on q only; integrated in elementary functions"))
     return out
+
+
+def right_hand_side_verdict(forms: list, variables: tuple) -> str:
+    """The OCR's "elliptic right-hand side" of (2.7): "confirmed" if every form is a quadratic form
+    in ``variables`` that is definite (elliptic: discriminant b² − 4ac < 0), "reconstructed" if
+    every one is a homogeneous quadratic form (the reading "homogeneous") but not all are
+    definite, "corrected" otherwise."""
+    x, y = variables
+    polys = [sp.Poly(sp.expand(f_), x, y) for f_ in forms]
+    if not all(P.is_homogeneous and P.total_degree() == 2 for P in polys):
+        return "corrected"
+    disc = [P.coeff_monomial(x * y) ** 2 - 4 * P.coeff_monomial(x**2) * P.coeff_monomial(y**2) for P in polys]
+    return "confirmed" if all(sp.simplify(d).is_negative for d in disc) else "reconstructed"
+
+
+def particular_ray_verdict(rays: list, mu_range=sp.Interval.Lopen(0, 1)) -> str:
+    """"The particular solution u = u(1)/β, v = v(1)/β" of (2.7), a ray inside the quadrant of the
+    motion: "confirmed" iff some ray (A, B) has A > 0 and B > 0 for every μ in ``mu_range``."""
+    mu = _s.mu
+
+    def positive_on(expr):
+        return sp.solveset(sp.sympify(expr) > 0, mu, mu_range)
+
+    return "confirmed" if any(positive_on(A).intersect(positive_on(B)) == mu_range for A, B in rays) \
+        else "corrected"
+
+
+def vanish_together_verdict(residuals, axis_rates, end_exponents) -> str:
+    """(2.8) "v and ω_z simultaneously vanish": "confirmed" iff the closed-form τ* satisfies the
+    slip-time equation (both residuals 0: it is the time at which the motion stops), both axes are
+    invariant (du/dτ = 0 at u = 0, dv/dτ = 0 at v = 0: neither speed reaches 0 alone), and both
+    u ~ (τ* − τ)^a, v ~ (τ* − τ)^b end at τ* (a, b > 0)."""
+    ok = (all(is_zero(r) for r in residuals) and all(is_zero(r) for r in axis_rates)
+          and all(sp.sympify(e).is_positive for e in end_exponents))
+    return "confirmed" if ok else "corrected"
 
 
 def section2_errata() -> list[Erratum]:
@@ -430,4 +534,35 @@ def _small_mu() -> list[Erratum]:
             "that the exact F lacks; and at v0 << mu u0 the slope d tau*/d v0 = 3pi/7 + Psi'(0) is "
             f"{slope['pade']} (Pade) but {slope['exact']} (exact law, to leading order in mu), "
             "since the exact F''(0) = M'(0) = 0.")
-    return [Erratum("section 2, last paragraph (small mu)", "confirmed", PRINTED_SMALL_MU, tau, note)]
+    from . import similarity
+
+    status, measured = small_mu_verdict(tau, similarity.stop_time())
+    if status != "confirmed":
+        note = "not confirmed: " + measured
+    return [Erratum("section 2, last paragraph (small mu)", status, PRINTED_SMALL_MU, tau, note + " " + measured)]
+
+
+def small_mu_verdict(asymptotic: sp.Expr, exact: sp.Expr, mus=("0.02", "0.01"), rate: int = 4) -> tuple[str, str]:
+    """The closing claim "simplified considerably … by asymptotic forms in μ": "confirmed" iff the
+    asymptotic τ* is free of the ₂F₁ of the exact τ* (simpler), and its relative error against
+    the exact τ* at k0 = 1 (v0 = μ u0) falls at least like μ^rate between the two μ (an asymptotic
+    form; order 2 is O(μ⁶) there).  Returns (status, what was measured)."""
+    import mpmath
+
+    from .symbols import u_0, v_0
+
+    mu = _s.mu
+    simpler = exact.has(sp.hyper) and not asymptotic.has(sp.hyper)
+    fa = sp.lambdify((mu, u_0, v_0), asymptotic, "mpmath")
+    fe = sp.lambdify((mu, u_0, v_0), exact, "mpmath")
+    with mpmath.workdps(40):
+        errs = []
+        for m in mus:
+            m = mpmath.mpf(m)
+            e = fe(m, 1, m)
+            errs.append(abs(fa(m, 1, m) - e) / e)
+        falls = errs[0] >= errs[1] * (mpmath.mpf(mus[0]) / mpmath.mpf(mus[1])) ** rate
+        ratio = mpmath.nstr(errs[0] / errs[1], 3) if errs[1] else "-"
+        measured = (f"(relative error at k0 = 1: {mpmath.nstr(errs[0], 3)} at mu = {mus[0]}, "
+                    f"{mpmath.nstr(errs[1], 3)} at mu = {mus[1]}; ratio {ratio})")
+    return ("confirmed" if simpler and falls else "corrected"), measured

@@ -35,7 +35,7 @@ __all__ = [
     "normal_load",
 ]
 
-# =================================================================== friction law (issue 2) =====
+# =================================================================== friction law ==================
 #
 # The model (section 1 of the paper), in units of the contact radius ε and of N f:
 #
@@ -83,18 +83,44 @@ class QuadratureError(ArithmeticError):
     """The tanh-sinh sums did not converge to the working precision within the degree cap."""
 
 
+def _scalar(value: object) -> object:
+    """A 0-d array as the Python scalar it holds, NumPy scalars as Python int/float (exactly).
+
+    mpmath takes neither a NumPy float32 nor a 0-d array; ``bool`` (and NumPy bools) stay as they
+    are, to be refused by the callers.
+    """
+    if getattr(value, "shape", None) == () and callable(getattr(value, "item", None)):
+        value = value.item()
+    if type(value).__module__ == "numpy" and not isinstance(value, (bool, mpf)):
+        if isinstance(value, numbers.Integral):
+            return int(value)
+        if isinstance(value, numbers.Real):
+            return float(value)
+    return value
+
+
+def _show(value: object) -> str:
+    """``value`` for a message: plain numbers (``-1.0``, not ``np.float64(-1.0)``)."""
+    value = _scalar(value)
+    return f"{type(value).__name__} {value!r}" if not isinstance(value, (numbers.Real, str, mpf)) else repr(value)
+
+
 def _check_dps(dps: object) -> int:
-    if isinstance(dps, bool) or not isinstance(dps, int):
-        raise ValueError(f"dps must be an integer (decimal digits), got {dps!r}")
-    if dps < 15:
-        raise ValueError(f"dps must be >= 15 (below double precision there is no point), got {dps}")
-    return dps
+    value = _scalar(dps)
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise ValueError(f"dps must be an integer (decimal digits), got {_show(dps)}")
+    value = int(value)
+    if value < 15:
+        raise ValueError(f"dps must be >= 15 (below double precision there is no point), got {value}")
+    return value
 
 
 def _parse_k(k: object) -> object:
-    """Validate k (a real number, a decimal string or an mpf; k ≥ 0, +inf allowed); return it."""
+    """Validate k (a real number, a decimal string or an mpf; k ≥ 0, +inf allowed); return it
+    (NumPy scalars and 0-d arrays as the Python number they hold)."""
+    k = _scalar(k)
     if isinstance(k, bool) or not isinstance(k, (numbers.Real, str, mpf)):
-        raise ValueError(f"k must be a real number (int, float, str or mpf), got {type(k).__name__} {k!r}")
+        raise ValueError(f"k must be a real number (int, float, str or mpf), got {_show(k)}")
     with mp.workdps(20):
         try:
             value = mp.mpf(k)
@@ -314,7 +340,7 @@ def moment_about_ic(k: object, dps: int = 50) -> mpf:
     return _friction_law(_parse_k(k), _check_dps(dps))[3]
 
 
-# =================================================================== rolling sphere (issue 5) =====
+# =================================================================== rolling sphere =================
 #
 # The model is the system (2.6) itself, for u = Rω_z ≥ 0 and the slip speed v ≥ 0:
 #
@@ -348,10 +374,12 @@ def _parse_nonneg(name: str, value: object, positive: bool = False) -> mpf:
     Floats and ints are taken exactly (a binary64 value has 53 bits, the working precision more);
     a decimal string is rounded once, to the working precision, so "0.1" is one tenth to all the
     working digits and not the binary64 neighbour of 0.1; an mpf is rounded to the working
-    precision; a Fraction is divided at it.
+    precision; a Fraction is divided at it.  NumPy scalars and 0-d arrays are taken as the Python
+    numbers they hold.
     """
+    value = _scalar(value)
     if isinstance(value, bool) or not isinstance(value, (numbers.Real, str, mpf)):
-        raise ValueError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
+        raise ValueError(f"{name} must be a real number, got {_show(value)}")
     try:
         if isinstance(value, numbers.Rational) and not isinstance(value, numbers.Integral):
             x = mp.mpf(value.numerator) / value.denominator
@@ -377,7 +405,7 @@ def _sphere_values(mu, u0, v0) -> list:
     """mu, u0, v0 parsed at the working precision (call inside ``mp.workdps``)."""
     out = [_parse_nonneg("mu", mu, positive=True), _parse_nonneg("u0", u0), _parse_nonneg("v0", v0)]
     if out[0] > 1:
-        raise ValueError(f"mu must be at most 1 (μ = ε/R), got {mu!r}")
+        raise ValueError(f"mu must be at most 1 (μ = ε/R), got {_show(mu)}")
     return out
 
 

@@ -46,7 +46,7 @@ from functools import lru_cache
 import mpmath as mp
 import sympy as sp
 
-from . import sphere
+from . import _args, sphere
 from .calculus import DerivationError, antiderivative, is_zero
 from .symbols import A_ray, B_ray, alpha, beta, lam, mu, p, q_0, q_ratio, tau, u, u_0, up, v, v_0
 
@@ -412,13 +412,61 @@ def _integrand_functions(law: str):
     a0 = sp.lambdify(mu, g["alpha0"].subs(vals), "mpmath")
     b0 = sp.lambdify(mu, g["beta0"].subs(vals), "mpmath")
 
+    def law_at(kv):
+        # guard digits growing with log10 k (asymptotics._guarded): the k > 1 branches cancel,
+        # F = 1 − 1/(10k²) out of terms of size k², M = 1/(5k) out of terms of size k³ (about 2
+        # and 4 log10 k digits)
+        from . import asymptotics  # (asymptotics imports this module)
+
+        return asymptotics._guarded(Fh, mp.mp.dps)(kv), asymptotics._guarded(Mh, mp.mp.dps)(kv)
+
     def alpha(kv, m_):
-        return fa(kv, m_, Fh(kv), Mh(kv)) if kv > 0 else a0(m_)
+        return fa(kv, m_, *law_at(kv)) if kv > 0 else a0(m_)
 
     def beta(kv, m_):
-        return fb(kv, m_, Fh(kv), Mh(kv)) if kv > 0 else b0(m_)
+        return fb(kv, m_, *law_at(kv)) if kv > 0 else b0(m_)
 
     return alpha, beta
+
+
+_CHEB_N = 64  # Chebyshev nodes per piece (the integrands are analytic a distance ~1 around each)
+
+
+def _chebyshev(f, lo, hi, n: int = _CHEB_N) -> tuple:
+    """f at the n Chebyshev points of the first kind on [lo, hi]: (nodes, values, coefficients a_m of
+    f = Σ a_m T_m(x), x = (2t − lo − hi)/(hi − lo)); at the working precision."""
+    theta = [mp.pi * (j + mp.mpf(1) / 2) / n for j in range(n)]
+    xs = [mp.cos(t) for t in theta]
+    nodes = [(lo + hi) / 2 + (hi - lo) / 2 * x for x in xs]
+    vals = [f(t) for t in nodes]
+    coef = [2 * mp.fsum(v * mp.cos(m * t) for v, t in zip(vals, theta)) / n for m in range(n)]
+    coef[0] /= 2
+    return nodes, vals, coef
+
+
+def _chebyshev_antiderivative(a: list) -> list:
+    """b with Σ b_m T_m(x) = ∫_{−1}^{x} Σ a_m T_m: ∫T_0 = T_1, ∫T_1 = T_2/4, ∫T_m = T_(m+1)/(2(m+1))
+    − T_(m−1)/(2(m−1)); the constant makes it 0 at x = −1 (T_m(−1) = (−1)^m)."""
+    n = len(a)
+    b = [mp.mpf(0)] * (n + 1)
+    for m, am in enumerate(a):
+        if m == 0:
+            b[1] += am
+        elif m == 1:
+            b[2] += am / 4
+        else:
+            b[m + 1] += am / (2 * (m + 1))
+            b[m - 1] -= am / (2 * (m - 1))
+    b[0] -= mp.fsum(bm * (-1) ** m for m, bm in enumerate(b))
+    return b
+
+
+def _chebyshev_value(b: list, x):
+    """Σ b_m T_m(x) by Clenshaw's recurrence."""
+    b1 = b2 = mp.mpf(0)
+    for bm in reversed(b[1:]):
+        b1, b2 = 2 * x * b1 - b2 + bm, b1
+    return x * b1 - b2 + b[0]
 
 
 def law_stop_time(mu_: float, u0: float, v0: float, law: str = "exact", dps: int = 20):
@@ -428,10 +476,24 @@ def law_stop_time(mu_: float, u0: float, v0: float, law: str = "exact", dps: int
         u(k) = u_0 (k/k_0)^(α_0) e^(c(k) − c(k_0)),
         τ* = u_0 k_0^(−α_0) e^(−c(k_0)) [β_0 k_0^(α_0)/α_0 + ∫_0^{k_0} k^(α_0−1) (e^(c(k)) β(k) − β_0) dk]
     (the k → 0 end, where the integrand decays only like k^(α_0 − 1), α_0 ~ μ², summed exactly).
-    Quadratures split at k = 1, where the exact law is only C¹.
+
+    Quadratures split at k = 1, where the exact law is only C²:
+
+    * on [0, k_L], k_L = min(k_0, 1), where the law is analytic (a polynomial for (1.3)/(1.5)), c is
+      the antiderivative of the Chebyshev interpolant of (α − α_0)/k and the outer integral is
+      tanh-sinh (the factor k^(α_0 − 1) at 0);
+    * on [1, k_0] in z = arccosh k (which removes the branch point at k = 1), pieces of width 1 in
+      z: c and the integral of k^(α_0) e^c β tanh z dz (= k^(α_0 − 1) e^c β dk) from the Chebyshev
+      interpolants at the same nodes; then τ* = C [β_0/α_0 + ∫_0^1 … + ∫_1^{k_0} k^(α_0−1) e^c β dk].
+
+    The law is evaluated with guard digits growing with log10 k (the k > 1 branches cancel).
     """
+    dps = _args.dps(dps)
+    law = _args.choice("law", law, ("exact", "pade"))
     with mp.workdps(dps + 10):
-        m_, u_, v_ = mp.mpf(mu_), mp.mpf(u0), mp.mpf(v0)
+        m_ = _args.mp_real("mu", mu_, positive=True, maximum=1)
+        u_ = _args.mp_real("u0", u0, nonnegative=True)
+        v_ = _args.mp_real("v0", v0, nonnegative=True)
         if u_ == 0 or v_ == 0:  # both laws have F̂(∞) = 1, M̂(0) = 3π/16: the axis motions of axis_limits()
             lim = axis_limits()
             out = lim["pure_slip"].subs(v_0, v_) if u_ == 0 else lim["pure_pivot"].subs({u_0: u_, mu: m_})
@@ -439,15 +501,43 @@ def law_stop_time(mu_: float, u0: float, v0: float, law: str = "exact", dps: int
         alpha, beta = _integrand_functions(law)
         a0, b0 = alpha(mp.mpf(0), m_), beta(mp.mpf(0), m_)
         k0 = v_ / (m_ * u_)
+        kL = min(k0, mp.mpf(1))
+        # [0, k_L]: c(t) = (k_L/2) B((2t − k_L)/k_L), B the antiderivative of (α − α_0)/k
+        _, _, ga = _chebyshev(lambda t: (alpha(t, m_) - a0) / t, mp.mpf(0), kL)
+        gb = _chebyshev_antiderivative(ga)
 
-        def pts(hi):
-            return [0, 1, hi] if hi > 1 else [0, hi]
+        def c_left(t):
+            return kL / 2 * _chebyshev_value(gb, (2 * t - kL) / kL)
 
-        def c(kv):
-            return mp.quad(lambda t: (alpha(t, m_) - a0) / t, pts(kv)) if kv > 0 else mp.mpf(0)
+        left = mp.quad(lambda t: t ** (a0 - 1) * (mp.exp(c_left(t)) * beta(t, m_) - b0), [0, kL])
+        c = kL / 2 * _chebyshev_value(gb, mp.mpf(1))
+        if k0 <= 1:
+            bracket = b0 * k0**a0 / a0 + left
+        else:
+            z0 = mp.acosh(k0)
+            edges = [mp.mpf(j) for j in range(int(mp.floor(z0)) + 1)]
+            edges = edges + [z0] if z0 - edges[-1] > mp.mpf(10) ** (-dps) else edges[:-1] + [z0]
+            right = []
+            for za, zb in zip(edges, edges[1:]):
+                h = (zb - za) / 2
 
-        inner = mp.quad(lambda t: t ** (a0 - 1) * (mp.exp(c(t)) * beta(t, m_) - b0), pts(k0))
-        out = u_ * k0 ** (-a0) * mp.exp(-c(k0)) * (b0 * k0**a0 / a0 + inner)
+                def dc(z):  # dc/dz = (α − α_0) tanh z
+                    return (alpha(mp.cosh(z), m_) - a0) * mp.tanh(z)
+
+                zs, _, ca = _chebyshev(dc, za, zb)
+                cb = _chebyshev_antiderivative(ca)
+                c_nodes = [c + h * _chebyshev_value(cb, (z - za) / h - 1) for z in zs]
+                # k^(α_0) e^c β tanh z at the nodes, integrated through its interpolant
+                w = [mp.exp(a0 * mp.log(mp.cosh(z)) + cz) * beta(mp.cosh(z), m_) * mp.tanh(z)
+                     for z, cz in zip(zs, c_nodes)]
+                n = len(zs)
+                theta = [mp.pi * (j + mp.mpf(1) / 2) / n for j in range(n)]
+                wa = [2 * mp.fsum(v * mp.cos(m * t) for v, t in zip(w, theta)) / n for m in range(n)]
+                wa[0] /= 2
+                right.append(h * mp.fsum(am * 2 / (1 - m * m) for m, am in enumerate(wa) if m % 2 == 0))
+                c = c + h * _chebyshev_value(cb, mp.mpf(1))
+            bracket = b0 / a0 + left + mp.fsum(right)
+        out = u_ * k0 ** (-a0) * mp.exp(-c) * bracket
     with mp.workdps(dps):
         return +out
 
@@ -457,8 +547,12 @@ def law_orbit(mu_: float, u0: float, v0: float, ks, law: str = "exact", dps: int
 
     τ(k) is the time at which the orbit reaches k: τ*(u_0, v_0) − τ*(u(k), v(k)).
     """
+    dps = _args.dps(dps)
+    law = _args.choice("law", law, ("exact", "pade"))
     with mp.workdps(dps + 10):
-        m_, u_, v_ = mp.mpf(mu_), mp.mpf(u0), mp.mpf(v0)
+        m_ = _args.mp_real("mu", mu_, positive=True, maximum=1)
+        u_ = _args.mp_real("u0", u0, nonnegative=True)
+        v_ = _args.mp_real("v0", v0, nonnegative=True)
         alpha, _ = _integrand_functions(law)
         k0 = v_ / (m_ * u_)
         T0 = law_stop_time(mu_, u0, v0, law, dps + 10)

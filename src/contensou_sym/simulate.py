@@ -10,6 +10,7 @@ similarity quadrature under (1.3)/(1.5), ``--law pade`` the closed form under (1
 from __future__ import annotations
 
 import argparse
+import sys
 
 import numpy as np
 
@@ -24,8 +25,8 @@ def main(args: argparse.Namespace) -> int:
         tstar = float(cn.stop_time(mu, u0, v0, law=law))
         tstar_other = float(cn.stop_time(mu, u0, v0, law=other))
         model = cn.slip_model(args.tol, mu_max=mu) if args.tol is not None else None
-    except ValueError as exc:
-        print(f"simulate: {exc}")
+    except ValueError as exc:  # μ, u0, v0 or --tol outside the domain: like an argparse error
+        print(f"contensou-sym simulate: error: {exc}", file=sys.stderr)
         return 2
     taus = np.linspace(0.0, 1.05 * tstar, 801)
     u, v = cn.trajectory(mu, u0, v0, taus, law=law)

@@ -23,11 +23,12 @@ All functions are cached; SymPy time is spent once.
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import lru_cache, wraps
 
 import sympy as sp
 
 from . import pade
+from ._args import choice
 from .calculus import DerivationError, is_zero
 from .symbols import (C_x, J, N, R, alpha, eps, f, k, m, mu, omega_x, omega_y, omega_z, tau, time, u, v,
                       v_x, v_y, x0, xdot, y0, ydot)
@@ -106,6 +107,22 @@ def _k_sphere() -> sp.Expr:
     return v / (eps * sp.Abs(omega_z))
 
 
+LAWS = ("pade", "general")
+
+
+def _law_cached(func):
+    """Cache ``func(law)`` per law, after checking ``law`` (so a list or a typo is a ValueError
+    naming ``law``, not lru_cache's TypeError)."""
+    cached = lru_cache(maxsize=None)(func)
+
+    @wraps(func)
+    def wrapper(law: str = "pade"):
+        return cached(choice("law", law, LAWS))
+
+    wrapper.cache_clear = cached.cache_clear
+    return wrapper
+
+
 @lru_cache(maxsize=None)
 def _law(law: str) -> tuple[sp.Expr, sp.Expr]:
     """(F/(Nf), M/(Nfε)) as expressions in k: the Padé fits (1.4), (1.6), or undefined functions.
@@ -120,7 +137,7 @@ def _law(law: str) -> tuple[sp.Expr, sp.Expr]:
     raise ValueError(f"law must be 'pade' or 'general', got {law!r}")
 
 
-@lru_cache(maxsize=None)
+@_law_cached
 def friction_force(law: str = "pade") -> sp.Matrix:
     """Eq. (2.3): (F_x, F_y) = −F (cos α, sin α) with F = N f · 3πk/(8 + 3πk) (1.4), k = v/(ε|ω_z|).
 
@@ -130,7 +147,7 @@ def friction_force(law: str = "pade") -> sp.Matrix:
     return -F * sp.Matrix([sp.cos(alpha), sp.sin(alpha)])
 
 
-@lru_cache(maxsize=None)
+@_law_cached
 def pivot_moment(law: str = "pade") -> sp.Expr:
     """The z-torque of friction on the sphere: −sign(ω_z) N f ε · 3π/(16 + 15πk) (1.6).
 
@@ -141,7 +158,7 @@ def pivot_moment(law: str = "pade") -> sp.Expr:
     return sp.cancel(-sp.sign(omega_z) * M).subs(sp.sign(omega_z) * sp.Abs(omega_z), omega_z)
 
 
-@lru_cache(maxsize=None)
+@_law_cached
 def friction_torque(law: str = "pade") -> sp.Matrix:
     """Eq. (2.4): torque of the friction about the centre: (−R e_z) × (F_x, F_y, 0) + M_pivot e_z = (R F_y, −R F_x, M_pivot)."""
     F = friction_force(law)
@@ -150,7 +167,7 @@ def friction_torque(law: str = "pade") -> sp.Matrix:
 
 # ------------------------------------------------------------------ Newton–Euler: (2.5) ---------
 
-@lru_cache(maxsize=None)
+@_law_cached
 def newton_euler(law: str = "pade") -> dict[sp.Symbol, sp.Expr]:
     """Eq. (2.5): {ω̇_x, ω̇_y, ω̇_z, ẍ, ÿ} from J ω̇ = torque, m r̈ = F (keys: ω_x, ω_y, ω_z, ẋ, ẏ).
 
@@ -173,7 +190,7 @@ def newton_euler_symbolic_J() -> dict[sp.Symbol, sp.Expr]:
 
 # ------------------------------------------------------------------ the change of variables: (2.6)
 
-@lru_cache(maxsize=None)
+@_law_cached
 def slip_equations(law: str = "pade") -> dict[str, sp.Expr]:
     """d/dt of (v_x, v_y), then of (v, α), from (2.1) and (2.5) (dimensional time t).
 
@@ -200,7 +217,7 @@ def _to_paper_variables(expr: sp.Expr) -> sp.Expr:
     return _cancel_abs(sp.simplify(expr), u)
 
 
-@lru_cache(maxsize=None)
+@_law_cached
 def reduced_system(law: str = "pade") -> dict[sp.Symbol, sp.Expr]:
     """Eq. (2.6): d/dτ of (ω_x, ω_y, u, v, α), keyed by the state symbols :data:`STATE`.
 

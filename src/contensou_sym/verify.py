@@ -26,6 +26,28 @@ from typing import Callable, Iterable
 
 STATUSES = ("confirmed", "corrected", "reconstructed", "failed")
 
+#: What ``contensou-sym verify --json PATH`` writes (JSON Schema, draft 2020-12): one record per
+#: checked equation, in the order of the table.  ``tests/test_cli.py`` validates real output.
+JSON_SCHEMA = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "title": "contensou-sym verify --json",
+    "description": "The records of the checks run, one per checked equation (Record).",
+    "type": "array",
+    "minItems": 1,
+    "items": {
+        "type": "object",
+        "required": ["name", "equation", "status", "detail", "seconds"],
+        "additionalProperties": False,
+        "properties": {
+            "name": {"type": "string", "minLength": 1, "description": "the check"},
+            "equation": {"type": "string", "description": "the paper's equation it checks, e.g. (1.3)"},
+            "status": {"enum": list(STATUSES), "description": "failed makes verify exit 1"},
+            "detail": {"type": "string", "description": "what was found"},
+            "seconds": {"type": "number", "minimum": 0, "description": "run time of the check (per record)"},
+        },
+    },
+}
+
 
 @dataclass
 class Record:

@@ -17,7 +17,7 @@ from .. import contact, reference
 from ..symbols import k
 from ..verify import check, passed
 
-#: The k of the acceptance test (issue 2, item 5), as strings so that 1 ± 1e-10 are exact decimals.
+#: The k of the acceptance test, as strings so that 1 ± 1e-10 are exact decimals.
 K_VALUES = ("0", "1e-6", "0.1", "0.5", "0.9", "0.9999999999", "1", "1.0000000001",
             "1.1", "2", "10", "1e3", "1e6")
 DPS = 50

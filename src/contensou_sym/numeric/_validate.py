@@ -29,7 +29,9 @@ def as_float_array(name: str, value: Any, *, nonnegative: bool = False, positive
         arr = np.asarray(value)
     except Exception as exc:  # ragged lists and the like
         raise ValueError(f"{name} must be a real number or array of real numbers: {exc}") from None
-    if arr.dtype == object or arr.dtype.kind not in "biuf":
+    if arr.dtype.kind == "b":
+        raise ValueError(f"{name} must be a real number or array of real numbers, not a boolean")
+    if arr.dtype == object or arr.dtype.kind not in "iuf":
         raise ValueError(f"{name} must be a real number or array of real numbers, got dtype {arr.dtype}")
     arr = arr.astype(np.float64, copy=False)
     if last_dim is not None and (arr.ndim == 0 or arr.shape[-1] != last_dim):
@@ -41,9 +43,9 @@ def as_float_array(name: str, value: Any, *, nonnegative: bool = False, positive
     if not allow_inf and np.isinf(arr).any():
         raise ValueError(f"{name} must be finite")
     if positive and (arr <= 0).any():
-        raise ValueError(f"{name} must be positive, got min {arr.min()!r}")
+        raise ValueError(f"{name} must be positive, got min {float(arr.min())!r}")
     if nonnegative and (arr < 0).any():
-        raise ValueError(f"{name} must be non-negative, got min {arr.min()!r}")
+        raise ValueError(f"{name} must be non-negative, got min {float(arr.min())!r}")
     return arr
 
 

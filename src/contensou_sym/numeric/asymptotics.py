@@ -24,6 +24,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .._args import choice, flag, integer, real
 from ._asymptotics_generated import C1_LOG, C3_TAYLOR, KAPPA, LAMBDA, PIVOT, SLIP, Z_SCALE
 from ._asymptotics_generated import c3_closed as _c3_closed
 from ._psi_generated import PSI_CHEBYSHEV, PSI_LOG, psi_small
@@ -59,7 +60,7 @@ def _as_array(name: str, x, positive: bool = False) -> np.ndarray:
 def _inputs(mu, u0, v0) -> list[np.ndarray]:
     m = _as_array("mu", mu, positive=True)
     if np.any(m > 1):
-        raise ValueError("mu = ε/R must be ≤ 1 (the contact radius cannot exceed the sphere's)")
+        raise ValueError(f"mu = ε/R must be ≤ 1 (the contact radius cannot exceed the sphere's), got max {float(m.max())!r}")
     u, v = _as_array("u0", u0), _as_array("v0", v0)
     m, u, v = broadcast(mu=m, u0=u, v0=v)
     if np.any((u == 0) & (v == 0)):
@@ -133,10 +134,8 @@ def stop_time_asymptotic(mu, u0, v0, order: int = 2, law: str = "pade") -> np.nd
     at μ = 0.01; float64 reaches its floor (~1e-16) for μ ≲ 1e-3 at order 2.  Where it fails: only
     for μ not small — the expansion is uniform in k_0, including v_0 ≫ μu_0 and v_0 ≪ μu_0.
     """
-    if order not in (0, 1, 2):
-        raise ValueError(f"order must be 0, 1 or 2, got {order!r}")
-    if law not in ("pade", "exact"):
-        raise ValueError(f"law must be 'pade' or 'exact', got {law!r}")
+    order = integer("order", order, allowed=(0, 1, 2))
+    law = choice("law", law, ("pade", "exact"))
     if law == "exact" and order == 2:
         raise ValueError("order 2 is derived for the Padé law only (law='pade'); the exact law has orders 0 and 1")
     m, u, v = _inputs(mu, u0, v0)
@@ -174,8 +173,7 @@ def trajectory_asymptotic(mu, u0, v0, tau, order: int = 1, log_v: bool = False):
     μ = 0.3, order 0); near the stop, where u → 0, the *relative* error of u grows like
     (error of τ*)/(τ* − τ); in the pivot stage v is only meaningful as ln v (relative error O(μ²)).
     """
-    if order not in (0, 1):
-        raise ValueError(f"order must be 0 or 1, got {order!r}")
+    order, log_v = integer("order", order, allowed=(0, 1)), flag("log_v", log_v)
     args = _inputs(mu, u0, v0)
     if any(a.ndim for a in args):
         raise ValueError("mu, u0 and v0 must be scalars (tau may be an array)")
@@ -228,11 +226,10 @@ def _composite_at(m: float, u: float, v: float, t: np.ndarray, order: int, log_v
 
 def stop_time_error_bound(mu, order: int) -> np.ndarray:
     """Bound of |τ*_n − τ*|/τ* over all u_0, v_0 ≥ 0: C_n μ^(2n+2) (1 + ln(1 + 1/μ²))^(n+1), μ ≤ 0.3."""
-    if order not in ERROR_BOUND:
-        raise ValueError(f"order must be 0, 1 or 2, got {order!r}")
+    order = integer("order", order, allowed=tuple(ERROR_BOUND))
     m = _as_array("mu", mu, positive=True)
     if np.any(m > MU_MAX):
-        raise ValueError(f"mu must be ≤ {MU_MAX} (the bound was measured there)")
+        raise ValueError(f"mu must be ≤ {MU_MAX} (the bound was measured there), got max {float(m.max())!r}")
     return restore(ERROR_BOUND[order] * m ** (2 * order + 2) * (1 + np.log1p(1 / (m * m))) ** (order + 1), m)
 
 
@@ -252,10 +249,10 @@ def asymptotic_law(tol: float, mu_max: float) -> AsymptoticLaw | None:
 
     The bound is increasing in μ on (0, 0.3], so its value at mu_max bounds the whole domain.
     """
-    if not (tol > 0):
-        raise ValueError("tol must be > 0")
+    tol = real("tol", tol, positive=True, finite=False)
+    mu_max = real("mu_max", mu_max)
     if not (0 < mu_max <= MU_MAX):
-        raise ValueError(f"mu_max must be in (0, {MU_MAX}]")
+        raise ValueError(f"mu_max must be in (0, {MU_MAX}], got {mu_max!r}")
     for n in sorted(ERROR_BOUND):
         b = float(stop_time_error_bound(mu_max, n))
         if b <= tol:

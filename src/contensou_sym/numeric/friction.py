@@ -52,8 +52,7 @@ def _evaluate(fname: str, nout: int, k: Any) -> tuple[np.ndarray, ...]:
             as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
     else:
         as_float_array("k", kk, nonnegative=True)
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            outs = getattr(g, f"{fname}_array")(flat)
+        outs = getattr(g, f"{fname}_array")(flat)  # no overflow, no 0/0: the pieces see only their k
         outs = tuple(np.broadcast_to(np.asarray(o, dtype=np.float64), flat.shape).copy() for o in outs)
     return tuple(restore(o.reshape(kk.shape), kk) for o in outs)
 
@@ -94,6 +93,22 @@ def moment_pade(k: Any) -> np.ndarray | np.float64:
 
 
 AT_REST = ("raise", "zero", "nan")
+_K_ASYMPTOTIC = 2.0**64  # beyond it (and below its inverse) contact_friction uses the leading terms
+_F1 = 3 * np.pi / 8  # F ~ (3π/8) k as k → 0, both laws
+
+
+def _ratio(nums: tuple, dens: tuple) -> np.ndarray:
+    """Π nums / Π dens for non-negative finite arrays (dens > 0), with mantissas and exponents
+    apart (np.frexp) so that no intermediate overflows or underflows; one np.ldexp at the end
+    (inf only if the result itself exceeds the largest float)."""
+    m, ex = np.float64(1.0), 0
+    for a in nums:
+        ma, ea = np.frexp(a)
+        m, ex = m * ma, ex + ea
+    for b in dens:
+        mb, eb = np.frexp(b)
+        m, ex = m / mb, ex - eb
+    return np.ldexp(m, ex)
 
 
 def contact_friction(v: Any, omega: Any, eps: Any, N: Any, f: Any, *, at_rest: str = "raise",
@@ -111,7 +126,9 @@ def contact_friction(v: Any, omega: Any, eps: Any, N: Any, f: Any, *, at_rest: s
     gives no force and −(3π/16) N f ε sign(ω).  At v = ω = 0 the law has no limit (the paper's
     conclusion 3): ``at_rest="raise"`` (default) raises ``ValueError``; ``"zero"`` returns zero
     force and moment there (a body at rest); ``"nan"`` returns NaN there.  ``law="pade"`` uses
-    the fits (1.4), (1.6) instead of the exact law.
+    the fits (1.4), (1.6) instead of the exact law.  Any finite inputs: |v|, k and the products
+    are formed without intermediate overflow or underflow, so a result that is a float is
+    returned as one (e.g. the moment ε²|ω|N f/(5|v|) when k overflows).
     """
     if at_rest not in AT_REST:
         raise ValueError(f"at_rest must be one of {AT_REST}, got {at_rest!r}")
@@ -122,22 +139,46 @@ def contact_friction(v: Any, omega: Any, eps: Any, N: Any, f: Any, *, at_rest: s
     e = as_float_array("eps", eps, positive=True, allow_inf=False)
     NN = as_float_array("N", N, nonnegative=True, allow_inf=False)
     ff = as_float_array("f", f, nonnegative=True, allow_inf=False)
-    speed = np.hypot(vv[..., 0], vv[..., 1])
-    speed, w, e, NN, ff = broadcast(v=speed, omega=w, eps=e, N=NN, f=ff)
-    rest = (speed == 0) & (w == 0)
+    # |v| = scale·h with h = |v/scale| in [1, √2] (no overflow of |v|; a component that
+    # underflows in v/scale changes h by less than 2^-1074)
+    scale = np.maximum(np.abs(vv[..., 0]), np.abs(vv[..., 1]))
+    h = np.hypot(*np.moveaxis(vv / np.where(scale > 0, scale, 1.0)[..., None], -1, 0))
+    scale, w, e, NN, ff = broadcast(v=scale, omega=w, eps=e, N=NN, f=ff)
+    h = np.broadcast_to(h, scale.shape)
+    vx, vy = (np.broadcast_to(vv[..., i], scale.shape) for i in (0, 1))
+    rest = (scale == 0) & (w == 0)
     if rest.any() and at_rest == "raise":
         raise ValueError("v = 0 and omega = 0: the friction law has no limit at rest "
                          "(pass at_rest='zero' or 'nan' to choose a value)")
-    with np.errstate(divide="ignore", invalid="ignore"):
-        k = np.where(rest, 0.0, speed / (e * np.abs(w)))
-        k = np.where(np.isnan(k), np.inf, k)  # |v| = inf is rejected above; 0/0 only at rest
-        if law == "exact":
-            F, M = friction(k)
-        else:
-            F, M = force_pade(k), moment_pade(k)
-        unit = np.where(speed[..., None] > 0, vv / np.where(speed > 0, speed, 1.0)[..., None], 0.0)
-    fvec = -(NN * ff * F)[..., None] * unit
-    mom = -NN * ff * e * M * np.sign(w)
+    spin = np.abs(w)
+    spinning = spin > 0
+    with np.errstate(over="ignore"):  # k beyond the largest float is inf: sliding, F = 1, below
+        k = _ratio((scale, h), (e, np.where(spinning, spin, 1.0)))
+    k = np.where(rest, 0.0, np.where(spinning, k, np.inf))
+    if law == "exact":
+        F, M = friction(k)
+    else:
+        F, M = force_pade(k), moment_pade(k)
+    # the products without intermediate overflow or underflow (_ratio), the force componentwise,
+    # force_i = N f F v_i/|v|; for k ≤ 2^-64 from F = (3π/8) k, force_i = (3π/8) N f v_i/(ε|ω|),
+    # for k ≥ 2^64 the moment from M = 1/(5k), ε M = ε²|ω|/(5|v|) (no k, which may overflow, and
+    # no subnormal M); both laws have these leading terms, with relative corrections below 2^-63
+    # there.  Where a form is not used its inputs are 0 (numerators) and 1 (denominators).
+    far, near = k >= _K_ASYMPTOTIC, k <= 1 / _K_ASYMPTOTIC
+    moving = scale > 0
+    one = np.float64(1.0)
+
+    def component(c: np.ndarray) -> np.ndarray:
+        a = np.abs(c)
+        lead = _ratio((NN, ff, _F1, np.where(near, a, 0.0)), (e, np.where(near & spinning, spin, one)))
+        full = _ratio((NN, ff, F, np.where(near, 0.0, a)), (np.where(moving, scale, one), np.where(moving, h, one)))
+        return -np.sign(c) * np.where(near, lead, full)
+
+    fvec = np.stack([component(vx), component(vy)], axis=-1)
+    mmag = np.where(far, _ratio((NN, ff, e, e, np.where(far, spin, 0.0)),
+                                (5.0, np.where(far, scale, one), np.where(far, h, one))),
+                    _ratio((NN, ff, e, M), ()))
+    mom = -mmag * np.sign(w)
     if rest.any():
         fill = 0.0 if at_rest == "zero" else np.nan
         fvec = np.where(rest[..., None], fill, fvec)

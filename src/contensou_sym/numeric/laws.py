@@ -28,6 +28,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _laws_generated as _gen
+from .._args import choice, real
 from ._kernels import BACKEND
 from ._validate import as_float_array, restore
 
@@ -74,8 +75,7 @@ _LADDER = tuple(RationalLaw(*row) for row in _gen.LAWS)
 
 def ladder(quantity: str) -> tuple[RationalLaw, ...]:
     """The committed laws for ``"force"`` or ``"moment"``, by increasing degree."""
-    if quantity not in ("force", "moment"):
-        raise ValueError(f"quantity must be 'force' or 'moment', got {quantity!r}")
+    choice("quantity", quantity, ("force", "moment"))
     return tuple(r for r in _LADDER if r.quantity == quantity)
 
 
@@ -135,13 +135,8 @@ def law(tol: float, quantity: str = "both") -> Law:
     laws and the exact law (error ``EXACT_MAX_REL``); ``tol`` must be a real number ≥
     ``EXACT_MAX_REL`` (below that nothing in float64 qualifies).
     """
-    if quantity not in QUANTITIES:
-        raise ValueError(f"quantity must be one of {QUANTITIES}, got {quantity!r}")
-    if isinstance(tol, bool) or not isinstance(tol, (int, float, np.integer, np.floating)):
-        raise ValueError(f"tol must be a real number, got {type(tol).__name__}")
-    tol = float(tol)
-    if math.isnan(tol):
-        raise ValueError("tol must not be NaN")
+    quantity = choice("quantity", quantity, QUANTITIES)
+    tol = real("tol", tol, finite=False)  # a scalar (0-d arrays too), not bool, not NaN; inf: any law
     if tol < EXACT_MAX_REL:
         raise ValueError(f"tol must be >= {EXACT_MAX_REL:g} (the float64 accuracy of the exact law), got {tol!r}")
     names = ("force", "moment") if quantity == "both" else (quantity,)

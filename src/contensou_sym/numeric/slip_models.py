@@ -29,14 +29,15 @@ which is about τ*).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Callable
 
 import numpy as np
 
+from .._args import real
 from . import _slip_model_generated as _gen
+from ._validate import as_float_array
 
 __all__ = ["SlipModel", "slip_model", "candidates", "EXACT_BOUND"]
 
@@ -63,7 +64,7 @@ class SlipModel:
     _trajectory: Callable
 
     def _check_mu(self, mu) -> None:
-        m = np.asarray(mu, dtype=np.float64)
+        m = as_float_array("mu", mu, check_values=False)  # type and shape; NaN etc.: the model's checks
         if np.any(m > self.mu_max):
             raise ValueError(f"mu must be at most mu_max = {self.mu_max!r} for this model, got max {float(m.max())!r}")
 
@@ -127,12 +128,8 @@ def _rational_ops(r) -> int:
 
 
 def _real(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ValueError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
-    value = float(value)
-    if math.isnan(value):
-        raise ValueError(f"{name} must not be NaN")
-    return value
+    """A real scalar (Python or NumPy number, 0-d array; not bool, not NaN; inf allowed)."""
+    return real(name, value, finite=False)
 
 
 def slip_model(tol: float, mu_max: float = 1.0) -> SlipModel:
