@@ -1,17 +1,18 @@
-"""Cost and error of the rational ladder (issue 4), with the charts.
+"""Cost and error of the rational ladder, with the charts.
 
-    .venv/bin/python benchmarks/bench_laws.py [--quick] [--out benchmarks/out] [--write-costs]
+    .venv/bin/python benchmarks/bench_laws.py [--quick] [--out benchmarks/out]
 
 * ns per value of every ladder law and of the exact law (numeric.force / numeric.moment) on the
   same log-uniform k in [1e-3, 1e3], in cache (8192 values, 200 calls a round: the arithmetic
-  cost, which ``law(tol)`` ranks by) and streaming (1e6 values: memory-bound), fastest of
+  cost) and streaming (1e6 values: memory-bound), fastest of
   interleaved rounds, with the ratio to np.arcsin on the same array measured in the same run;
 * ``laws.md``: the table law, degree, certified max rel. error F and M, ns per value;
 * ``laws_fig2.png``: the paper's Fig. 2 (F and M, exact, with (1.4) and (1.6)) and beneath it the
   relative error |law/exact − 1| against k of (1.4), (1.6) and every ladder law;
-* ``laws_cost_error.png``: the ladder on the cost–error plane (certified error vs ns/value);
-* ``--write-costs`` stores the measured ns in ``_ladder_data.COST_NS`` and regenerates
-  ``numeric/_laws_generated.py`` (what ``numeric.law(tol)`` ranks by).
+* ``laws_cost_error.png``: the ladder on the cost–error plane (certified error vs ns/value).
+
+``numeric.law(tol)`` does not use these timings: it ranks by the operation count of
+``numeric/cost.py`` (column "op count"), the same on every machine.
 """
 
 from __future__ import annotations
@@ -42,7 +43,7 @@ def timings(n: int, rounds: int, reps: int = 1, seed: int = 1) -> dict[str, floa
 def table(ns: dict[str, float]) -> str:
     base = ns["np.arcsin"]
     rows = ["| law | degree F | degree M | max rel. error F | max rel. error M | ns/value F | ns/value M "
-            "| ratio to np.arcsin (F, M) |", "|---|---|---|---|---|---|---|---|"]
+            "| ratio to np.arcsin (F, M) | op count (F, M) |", "|---|---|---|---|---|---|---|---|---|"]
     by = {}
     for r in laws._LADDER:
         fam = r.key.split(":")[1]
@@ -53,10 +54,12 @@ def table(ns: dict[str, float]) -> str:
         rows.append(f"| {fam} n={n} | {cell(F, lambda r: r.name)} | {cell(M, lambda r: r.name)} "
                     f"| {cell(F, lambda r: f'{r.max_error:.3e}')} | {cell(M, lambda r: f'{r.max_error:.3e}')} "
                     f"| {cell(F, lambda r: f'{ns[r.key]:.2f}')} | {cell(M, lambda r: f'{ns[r.key]:.2f}')} "
-                    f"| {cell(F, lambda r: f'{ns[r.key] / base:.2f}')}, {cell(M, lambda r: f'{ns[r.key] / base:.2f}')} |")
+                    f"| {cell(F, lambda r: f'{ns[r.key] / base:.2f}')}, {cell(M, lambda r: f'{ns[r.key] / base:.2f}')} "
+                    f"| {cell(F, lambda r: str(r.cost))}, {cell(M, lambda r: str(r.cost))} |")
     rows.append(f"| exact (numeric.force/moment) | (1.3) | (1.5) | {laws.EXACT_MAX_REL:.0e} | {laws.EXACT_MAX_REL:.0e} "
                 f"| {ns['exact force']:.2f} | {ns['exact moment']:.2f} "
-                f"| {ns['exact force'] / base:.2f}, {ns['exact moment'] / base:.2f} |")
+                f"| {ns['exact force'] / base:.2f}, {ns['exact moment'] / base:.2f} "
+                f"| {laws.exact_cost('force')}, {laws.exact_cost('moment')} |")
     rows.append(f"\nnp.arcsin on the same array: {base:.2f} ns/value; backend: {cn.backend()}")
     return "\n".join(rows)
 
@@ -135,26 +138,10 @@ def cost_chart(out: Path, ns: dict[str, float]) -> Path:
     return p
 
 
-def write_costs(ns: dict[str, float]) -> None:
-    from contensou_sym import _ladder_data, rational
-
-    costs = {r.key: round(ns[r.key], 2) for r in laws._LADDER}
-    costs["exact"] = {"force": round(ns["exact force"], 2), "moment": round(ns["exact moment"], 2)}
-    data = {"PADE": _ladder_data.PADE, "MINIMAX": _ladder_data.MINIMAX, "CERTIFIED": _ladder_data.CERTIFIED}
-    rational.write_ladder_data(data, cost_ns=costs)
-    import importlib
-
-    importlib.reload(_ladder_data)
-    rational.minimax_law.cache_clear()
-    rational.pade_rung.cache_clear()
-    rational.write_numeric()
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out", default="benchmarks/out")
-    ap.add_argument("--write-costs", action="store_true")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -168,9 +155,6 @@ def main(argv: list[str] | None = None) -> int:
     print(text)
     paths = charts(out, 150 if args.quick else 600) + [cost_chart(out, ns)]
     print("charts:", ", ".join(map(str, paths)))
-    if args.write_costs:
-        write_costs(ns)
-        print("wrote COST_NS to _ladder_data.py and regenerated numeric/_laws_generated.py")
     return 0
 
 

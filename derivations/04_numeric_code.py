@@ -12,7 +12,7 @@
 # %%
 import sympy as sp
 
-from contensou_sym import codegen, contact
+from contensou_sym import contact, emit, stable_forms
 from contensou_sym.symbols import k
 
 NAMES = ("force", "moment", "moment_about_ic")
@@ -28,7 +28,7 @@ v = sp.Symbol("v")
 
 # %%
 for nm in NAMES:
-    f = codegen.inner_form(nm)
+    f = stable_forms.inner_form(nm)
     E = sum(c * v**i for i, c in enumerate(f.coeffs))
     vname = {"k2": "k^2", "w_in": "1-k^2"}[f.var]
     print(f"{nm}: {sp.latex(f.const)} k^{{{f.j}}} ({sp.latex(E)}),  v = {vname},  condition {f.cond:.3g}")
@@ -44,7 +44,7 @@ for nm in NAMES:
 # %%
 for nm in NAMES:
     print(f"{nm}: first-order compensation is exact to O(vl^2), split constant to 2^-100:",
-          codegen.compensated_rewrite_holds(nm))
+          stable_forms.compensated_rewrite_holds(nm))
 
 # %% [markdown]
 # ## 1 < k ≤ min(k_c, 2): the closed form where nothing cancels
@@ -62,9 +62,9 @@ for nm in NAMES:
 # measured).  The piece is rare (1 < k ≤ 2), so its cost hardly shows.
 
 # %%
-print("2 atan(1/(k + sqrt((k-1)(k+1)))) == asin(1/k) for k > 1:", codegen.theta_star_rewrite_holds())
+print("2 atan(1/(k + sqrt((k-1)(k+1)))) == asin(1/k) for k > 1:", stable_forms.theta_star_rewrite_holds())
 for nm in NAMES:
-    nf = codegen.near_form(nm)
+    nf = stable_forms.near_form(nm)
     print(f"{nm}: A = {sp.latex(sp.factor(nf.A.expr()))},  B = {sp.latex(sp.factor(nf.B.expr()))},"
           f"  k_c = {sp.latex(nf.k_c)}")
 
@@ -85,15 +85,15 @@ for nm in NAMES:
 
 # %%
 for nm in NAMES:
-    ser = codegen.large_k_series(nm)
+    ser = stable_forms.large_k_series(nm)
     head = " + ".join(f"{sp.latex(ser.coeff(i))} z^{i}" for i in range(4))
     print(f"{nm}: k^{{{ser.p}}}({head} + ...),  c_(n+1)/c_n = {sp.latex(ser.ratio)},  n_mono = {ser.n_mono}")
-    print("   segments (k from, terms):", [(str(a), N) for a, N in codegen.series_segments(nm)])
-    print("   series equals the closed form to O(z^12):", codegen.series_rewrite_holds(nm, N=12))
-    segs = codegen.series_segments(nm)
+    print("   segments (k from, terms):", [(str(a), N) for a, N in stable_forms.series_segments(nm)])
+    print("   series equals the closed form to O(z^12):", stable_forms.series_rewrite_holds(nm, N=12))
+    segs = stable_forms.series_segments(nm)
     for i, (k_lo, N) in enumerate(segs):
         k_hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
-        coeffs, err, NT = codegen.economized(nm, k_lo, k_hi)
+        coeffs, err, NT = stable_forms.economized(nm, k_lo, k_hi)
         print(f"   k in ({k_lo}, {k_hi}]: Taylor {NT} terms -> economized {len(coeffs) + 1} terms, "
               f"proved error <= {float(err):.2e}")
 
@@ -113,4 +113,4 @@ for nm in NAMES:
 # expression trees (and the libm atan), so both paths give the same numbers.
 
 # %%
-print("\n".join(codegen.build_friction_module().splitlines()[20:60]))
+print("\n".join(emit.build_friction_module().splitlines()[20:60]))

@@ -8,7 +8,7 @@ from fractions import Fraction
 import pytest
 import sympy as sp
 
-from contensou_sym import codegen, contact
+from contensou_sym import codegen, contact, stable_forms
 from contensou_sym.symbols import k
 
 NAMES = ("force", "moment", "moment_about_ic")
@@ -25,20 +25,52 @@ def test_check_reports_a_stale_file(tmp_path, monkeypatch):
     target.parent.mkdir()
     target.write_text("# edited by hand\n")
     monkeypatch.setattr(codegen, "PACKAGE_DIR", tmp_path)
-    monkeypatch.setattr(codegen, "TARGETS", {"numeric/_generated.py": lambda: "# generated\n"})
+    monkeypatch.setattr(codegen, "ARTIFACTS", (codegen.Artifact("numeric/_generated.py", "symbols", "__doc__"),))
+    monkeypatch.setattr(codegen.Artifact, "text", lambda self: "# generated\n")
     buf = io.StringIO()
     assert codegen.regenerate(check=True, stream=buf) == 1
     assert "contensou-sym regenerate" in buf.getvalue() and "-# edited by hand" in buf.getvalue()
 
 
+def test_every_generated_file_is_registered():
+    package = codegen.PACKAGE_DIR
+    found = {str(p.relative_to(package)) for p in package.rglob("*_generated.py")} | {"_ladder_data.py"}
+    assert found == {a.path for a in codegen.ARTIFACTS}
+    for a in codegen.ARTIFACTS:  # each names a derivation module that has the builder
+        assert callable(a._function(a.builder)) and (a.recertify is None or callable(a._function(a.recertify)))
+
+
+def test_a_changed_digit_of_the_ladder_data_fails_its_check(monkeypatch):
+    """The fitted ladder is checked by re-certifying the committed numbers: one digit changed in a
+    free coefficient, or in a certified maximum, is reported (and so fails regenerate --check)."""
+    from contensou_sym import _ladder_data, rational
+
+    def bump(text: str, position: int) -> str:  # the digit at ``position`` from the end, changed
+        i = len(text) - position
+        return text[:i] + ("1" if text[i] != "1" else "2") + text[i + 1:]
+
+    minimax = dict(_ladder_data.MINIMAX)
+    conds, free, num, den = minimax["force:3"]
+    minimax["force:3"] = (conds, (bump(free[0], 12),) + tuple(free[1:]), num, den)
+    certified = dict(_ladder_data.CERTIFIED)
+    val, kmax = certified["moment:pade:2"]
+    certified["moment:pade:2"] = (bump(val, 3), kmax)
+    monkeypatch.setattr(_ladder_data, "MINIMAX", minimax)
+    monkeypatch.setattr(_ladder_data, "CERTIFIED", certified)
+    problems = rational.ladder_data_problems()
+    assert any("MINIMAX['force:3']" in p for p in problems), problems
+    assert any("CERTIFIED['moment:pade:2']" in p for p in problems), problems
+    assert len(problems) == 2, problems
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_inner_rewrite_equals_branch(name):
-    assert sp.simplify(codegen.inner_form(name).expr() - contact.branches(name)[0]) == 0
+    assert sp.simplify(stable_forms.inner_form(name).expr() - contact.branches(name)[0]) == 0
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_near_rewrite_equals_branch(name):
-    nf = codegen.near_form(name)
+    nf = stable_forms.near_form(name)
     th = sp.asin(1 / k)
     rebuilt = nf.A.expr() * th + nf.B.expr() * sp.sqrt(k**2 - 1)
     assert sp.simplify(rebuilt - contact.branches(name)[1]) == 0
@@ -49,24 +81,24 @@ def test_near_rewrite_equals_branch(name):
 
 @pytest.mark.parametrize("name", NAMES)
 def test_compensated_inner_form(name):
-    assert codegen.compensated_rewrite_holds(name)
+    assert stable_forms.compensated_rewrite_holds(name)
 
 
 def test_pade_far_bound():
     from contensou_sym import pade
 
-    L, C = codegen.pade_far_bound(pade.force_pade())
+    L, C = stable_forms.pade_far_bound(pade.force_pade())
     assert L == 1 and sp.simplify(C - 8 / (3 * sp.pi)) == 0
 
 
 def test_theta_star_rewrite():
-    assert codegen.theta_star_rewrite_holds()
+    assert stable_forms.theta_star_rewrite_holds()
 
 
 def test_thresholds_are_the_sign_changes():
-    assert codegen.near_form("force").k_c == 2
-    assert codegen.near_form("moment").k_c == sp.sqrt(2)
-    kc = codegen.near_form("moment_about_ic").k_c
+    assert stable_forms.near_form("force").k_c == 2
+    assert stable_forms.near_form("moment").k_c == sp.sqrt(2)
+    kc = stable_forms.near_form("moment_about_ic").k_c
     assert sp.simplify(kc**2 - (4 + 2 * sp.sqrt(6))) == 0
 
 
@@ -74,31 +106,31 @@ def test_thresholds_are_the_sign_changes():
 def test_series_coefficients_are_exact(name):
     """The truncated series equals the series of the closed form coefficient by coefficient,
     also beyond the coefficients used to derive the general term."""
-    assert codegen.series_rewrite_holds(name, N=16)
+    assert stable_forms.series_rewrite_holds(name, N=16)
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_tail_bound_holds(name):
     """The bound |c_N| z^N/(1−z) dominates the actual tail (summed far enough to tell)."""
-    ser = codegen.large_k_series(name)
-    for k_lo, N in codegen.series_segments(name):
-        z = codegen._zmax(k_lo)
+    ser = stable_forms.large_k_series(name)
+    for k_lo, N in stable_forms.series_segments(name):
+        z = stable_forms._zmax(k_lo)
         tail = sum(abs(Fraction(str(ser.coeff(i)))) * z**i for i in range(N, N + 200))
-        assert tail <= codegen.tail_bound(name, N, z)
-        assert codegen.tail_bound(name, N, z) < Fraction(1, 2**55)
+        assert tail <= stable_forms.tail_bound(name, N, z)
+        assert stable_forms.tail_bound(name, N, z) < Fraction(1, 2**55)
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_economized_series_within_its_bound(name):
     """On each series piece the economized polynomial differs from the Taylor polynomial it
     came from by no more than the stated bound (exact rational arithmetic on a grid)."""
-    ser = codegen.large_k_series(name)
-    segs = codegen.series_segments(name)
+    ser = stable_forms.large_k_series(name)
+    segs = stable_forms.series_segments(name)
     for i, (k_lo, _) in enumerate(segs):
         k_hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
-        coeffs, err, NT = codegen.economized(name, k_lo, k_hi)
+        coeffs, err, NT = stable_forms.economized(name, k_lo, k_hi)
         c = [Fraction(str(ser.coeff(j))) for j in range(NT)]
-        zb = codegen._zmax(k_lo)
+        zb = stable_forms._zmax(k_lo)
         za = Fraction(0) if k_hi == sp.oo else 1 / Fraction(str(sp.Rational(sp.ceiling(sp.N(k_hi**2, 40) * 10**30), 10**30)))
         for m in range(41):
             zz = za + (zb - za) * Fraction(m, 40)

@@ -22,7 +22,7 @@ import pytest
 import sympy as sp
 
 import contensou_sym.numeric as cn
-from contensou_sym import bench, codegen, contact
+from contensou_sym import bench, contact, stable_forms
 from contensou_sym.numeric import _generated as g
 from contensou_sym.numeric import laws
 from contensou_sym.symbols import k as K
@@ -59,8 +59,8 @@ EDGES = {
     "1/k^2 underflows to 0": 2.0**537,
     "M = 1/(5k) becomes subnormal": 2.0**1022 / 5,
     "1/(1 + k) becomes subnormal (ladder M)": 2.0**1022,
-    "z clip Z_CLIP_K": float(codegen.Z_CLIP_K),
-    "Pade far form 2^1000": float(codegen.PADE_BIG),
+    "z clip Z_CLIP_K": float(stable_forms.Z_CLIP_K),
+    "Pade far form 2^1000": float(stable_forms.PADE_BIG),
     "ladder F clip 1e300": 1e300,
     "t = k/(1 + k) rounds to 1": 2.0**53,
     "contact_friction leading terms 2^64": 2.0**64,
@@ -240,9 +240,9 @@ def test_limits_at_infinity():
 
 def test_z_clip_changes_no_result():
     """z = 1/k² is computed from min(k, Z_CLIP_K); the generator proves the computed series is
-    exactly 1 beyond the clip with either z (codegen.far_clip_holds, run by every regeneration
+    exactly 1 beyond the clip with either z (stable_forms.far_clip_holds, run by every regeneration
     and so by tests/test_codegen.py), so F = 1, M = (1/5)/k, M_h = k there, bit for bit."""
-    ks = np.concatenate([_around(float(codegen.Z_CLIP_K))[4:], 10 ** np.linspace(10, 308, 300), TOP[::50]])
+    ks = np.concatenate([_around(float(stable_forms.Z_CLIP_K))[4:], 10 ** np.linspace(10, 308, 300), TOP[::50]])
     for path in (_api, _array):
         assert np.all(path("force", ks) == 1.0)
         assert np.array_equal(path("moment", ks), (1 / 5) / ks)

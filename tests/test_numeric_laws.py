@@ -112,19 +112,41 @@ def test_law_never_returns_a_law_worse_than_tol(tol, quantity):
 
 
 def test_law_is_the_cheapest_that_qualifies():
+    """Ranked by the deterministic operation count (numeric/cost.py), ties to the lower degree."""
     for q in ("force", "moment"):
-        for tol in (0.5, 0.05, 5e-3, 5e-4):
+        exact = laws.exact_cost(q)
+        for tol in (0.5, 0.05, 5e-3, 5e-4, 1e-4):
             chosen = cn.law(tol, q)
             picked = chosen.force_law if q == "force" else chosen.moment_law
             ok = [r for r in laws.ladder(q) if r.max_error <= tol]
-            ck = laws._cost_key  # costs to 2 significant digits: finer is timing noise
             if picked is not None:
-                assert picked in ok
-                assert all(ck(picked.cost_ns) <= ck(r.cost_ns) for r in ok)
-                assert all(picked.max_error <= r.max_error for r in ok if ck(r.cost_ns) == ck(picked.cost_ns))
-                assert ck(picked.cost_ns) < ck(laws._gen.EXACT_COST_NS[q])
+                assert picked in ok and picked.cost < exact
+                assert all((picked.cost, picked.n) <= (r.cost, r.n) for r in ok)
+                assert chosen.cost == picked.cost
             else:
-                assert not ok or all(ck(r.cost_ns) >= ck(laws._gen.EXACT_COST_NS[q]) for r in ok)
+                assert not ok or all(r.cost >= exact for r in ok)
+                assert chosen.cost == exact
+
+
+def test_law_costs_are_operation_counts():
+    """A rational law of degree n costs its Horner sums: 2 flops per coefficient plus the
+    division forming t (or w) and the final one: cost grows by 4 per degree, the same on every
+    machine; the exact law, a few hundred, is dearer than every rung."""
+    for q in ("force", "moment"):
+        rungs = laws.ladder(q)
+        for a, b in zip(rungs, rungs[1:]):
+            assert b.cost - a.cost == 4 * (b.n - a.n)
+        assert all(r.cost < laws.exact_cost(q) for r in rungs)
+
+
+def test_law_at_half_is_the_papers_fits_or_no_costlier():
+    """law(0.5): the Padé fits (1.4) and (1.6) qualify (errors 0.39 and 0.48), and nothing costs less."""
+    chosen = cn.law(0.5)
+    pade_f = next(r for r in laws.ladder("force") if r.name == "pade[1/1]")
+    pade_m = next(r for r in laws.ladder("moment") if r.name == "pade[0/1]")
+    assert pade_f.max_error <= 0.5 and pade_m.max_error <= 0.5
+    assert chosen.force_law.cost <= pade_f.cost and chosen.moment_law.cost <= pade_m.cost
+    assert chosen.moment_law is pade_m
 
 
 def test_law_falls_back_on_the_exact_law():

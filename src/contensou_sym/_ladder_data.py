@@ -6,7 +6,6 @@ MINIMAX      ((c0, c1), free coefficients (30 digits), P, Q) of the Remez fits: 
              coefficients matched at t = 0 and t = 1 (rational.end_conditions); P, Q exact
              t-form coefficients with the pivots re-derived (rational.law_from_free)
 CERTIFIED    (signed max relative error on [0, ∞), k where it occurs), 20 digits
-COST_NS      float64 ns per value, measured by ``benchmarks/bench_laws.py --write-costs``
 """
 
 PADE = {
@@ -70,35 +69,4 @@ CERTIFIED = {
     'moment:minimax:6': ('-0.001115008406811356135', '0.57008583082662378287'),
     'moment:pade:7': ('-0.089815792450318992739', '0.71489342070735014213'),
     'moment:minimax:7': ('0.00038318290132884247963', '0.81998992795681260067'),
-}
-
-COST_NS = {
-    'force:pade:1': 2.18,
-    'force:minimax:1': 2.1,
-    'force:pade:2': 2.02,
-    'force:minimax:2': 2.16,
-    'force:pade:3': 2.62,
-    'force:minimax:3': 3.7,
-    'force:pade:4': 2.25,
-    'force:minimax:4': 2.18,
-    'force:pade:5': 2.34,
-    'force:minimax:5': 2.03,
-    'force:pade:6': 2.34,
-    'force:minimax:6': 4.98,
-    'force:pade:7': 4.71,
-    'force:minimax:7': 4.75,
-    'moment:pade:1': 2.14,
-    'moment:pade:2': 4.6,
-    'moment:minimax:2': 2.19,
-    'moment:pade:3': 2.3,
-    'moment:minimax:3': 2.3,
-    'moment:pade:4': 4.65,
-    'moment:minimax:4': 4.59,
-    'moment:pade:5': 2.12,
-    'moment:minimax:5': 2.14,
-    'moment:pade:6': 4.78,
-    'moment:minimax:6': 2.07,
-    'moment:pade:7': 4.82,
-    'moment:minimax:7': 4.78,
-    'exact': {'force': 15.62, 'moment': 21.07},
 }

@@ -62,7 +62,7 @@ import sympy as sp
 from . import contact, pade, similarity
 from ._args import choice, dps as _dps, integer, mp_real
 from .calculus import DerivationError, antiderivative, is_zero
-from .symbols import T_layer, Z_0, k, k_0, mu, p, q_0, q_ratio, sigma_slow, tau, u_0, up, v, v_0
+from .symbols import T_layer, Z_0, k, k_0, mu, mu2, q_0, q_ratio, sigma_slow, tau, u_0, up, v, v_0
 
 __all__ = [
     "time_along_orbit",
@@ -88,8 +88,6 @@ __all__ = [
 ]
 
 q = q_ratio
-#: ε = μ², the expansion parameter of the inner region (a plain symbol, to expand in)
-_e2 = sp.Symbol("varepsilon", positive=True)
 
 
 # ======================================================================== A. the orbit =======
@@ -391,7 +389,7 @@ def stop_time_matched(terms: int = 3) -> dict[int, sp.Expr]:
     """Coefficients of τ*/u_0 = Σ μ^(2j−1) c_(2j−1)(k_0), j = 0 … terms−1, from the identity (Padé law).
 
     Outer (pivot stage) part μΩ(0)/β and inner part μ∫_0^{k_0}(k/k_0)^β (Ω − Ω(0)) dk/k, each
-    expanded in ε = μ² at fixed k and k_0 (every term of the inner integrand is integrable at 0),
+    expanded in μ² at fixed k and k_0 (every term of the inner integrand is integrable at 0),
     integrated term by term (:func:`_int_dz_0_to_Z0` in z = 15πk/16, nested: ℓ̃(k) first); returned in Z_0.
     """
     return _stop_time_matched(integer("terms", terms, allowed=(1, 2, 3)))
@@ -400,40 +398,40 @@ def stop_time_matched(terms: int = 3) -> dict[int, sp.Expr]:
 @lru_cache(maxsize=None)
 def _stop_time_matched(terms: int) -> dict[int, sp.Expr]:
     pieces = stop_time_identity()
-    sub = {mu: sp.sqrt(_e2)}
+    sub = {mu: sp.sqrt(mu2)}
     N = terms  # orders ε^0 … ε^(N−1) inside the bracket; Ω(0)/β has a 1/ε in front
     ker = pieces["ell integrand"].subs(sub)
     # ℓ̃(k) = −∫_k^{k_0} ker dk': expand ker in ε, integrate each coefficient
-    ker_ser = sp.series(ker, _e2, 0, N).removeO()
+    ker_ser = sp.series(ker, mu2, 0, N).removeO()
     w = sp.Symbol("w", positive=True)
     ell = sp.Integer(0)
     for j in range(1, N):
-        cj = sp.simplify(ker_ser.coeff(_e2, j))
+        cj = sp.simplify(ker_ser.coeff(mu2, j))
         if cj == 0:
             continue
         A = antiderivative(sp.cancel(cj.subs(k, w)), w)
-        ell += -_e2**j * sp.expand_log(A.subs(w, k_0) - A.subs(w, k), force=True)
+        ell += -mu2**j * sp.expand_log(A.subs(w, k_0) - A.subs(w, k), force=True)
     ell0 = sp.Integer(0)
     for j in range(1, N):
-        cj = sp.expand(ell.coeff(_e2, j))
-        ell0 += _e2**j * sp.limit(cj, k, 0, "+")
+        cj = sp.expand(ell.coeff(mu2, j))
+        ell0 += mu2**j * sp.limit(cj, k, 0, "+")
     Om_rest = pieces["Omega without exp"].subs(sub)
     beta_ = pieces["beta"].subs(sub)
     # outer part: μ Ω(0)/β, Ω(0) = e^{ℓ̃(0)} δ_0/(1 − εγ_0)
     outer = sp.exp(ell0) * Om_rest.subs(k, 0) / beta_
-    outer_ser = sp.expand(sp.series(outer, _e2, 0, N - 1).removeO())
+    outer_ser = sp.expand(sp.series(outer, mu2, 0, N - 1).removeO())
     # inner part: (k/k_0)^β (Ω(k) − Ω(0)) expanded in ε (exp of ℓ̃ and β ln(k/k_0))
     Lk = sp.Symbol("L")  # L = ln(k/k_0)
     inner = sp.exp(beta_ * Lk) * (sp.exp(ell) * Om_rest - sp.exp(ell0) * Om_rest.subs(k, 0))
-    inner_ser = sp.series(inner, _e2, 0, N - 1).removeO() if N > 1 else inner.subs(_e2, 0)
+    inner_ser = sp.series(inner, mu2, 0, N - 1).removeO() if N > 1 else inner.subs(mu2, 0)
     inner_ser = sp.expand(inner_ser).subs(Lk, sp.log(k) - sp.log(k_0))
     out: dict[int, sp.Expr] = {}
     for j in range(-1, N - 1):
-        oc = outer_ser.coeff(_e2, j) if j >= 0 else sp.expand(outer_ser * _e2).coeff(_e2, 0)
+        oc = outer_ser.coeff(mu2, j) if j >= 0 else sp.expand(outer_ser * mu2).coeff(mu2, 0)
         if j == -1:
             out[-1] = sp.simplify(oc)
             continue
-        ic = sp.expand(inner_ser.coeff(_e2, j))
+        ic = sp.expand(inner_ser.coeff(mu2, j))
         zs = z_scale()
         ic_z = _split_logs(ic.subs({k: _z / zs, k_0: Z_0 / zs}) / _z)
         out[2 * j + 1] = sp.simplify(_split_logs(oc.subs(k_0, Z_0 / zs)) + _int_dz_0_to_Z0(ic_z))
@@ -981,8 +979,31 @@ def numeric_constants() -> dict[str, sp.Expr]:
             "C3": sp.simplify(c3), "C3_TAYLOR": coeffs, "_symbols": (Z_0, Lsym, li2)}
 
 
+#: the μ-range on which the error bounds of :func:`stop_time_error_constants` are claimed
+ERROR_BOUND_MU_MAX = sp.Rational(3, 10)
+
+
+def stop_time_error_constants() -> dict[int, sp.Rational]:
+    """C_n of the bound |τ*_n − τ*|/τ* ≤ C_n μ^(2n+2) (1 + ln(1 + 1/μ²))^(n+1), 0 < μ ≤ 0.3, all k_0.
+
+    The leading logarithms give the μ → 0 limit of the worst ratio over k_0: at k_0 → ∞,
+    F − 1 ~ Z^(−e) − 1 with e ~ μ²/7, so τ*/u_0 − (order n) ~ −(24/(5μ)) (−μ² ln Z/7)^(n+1)/(n+1)!
+    and, with τ* ~ 16u_0/(5μ), the ratio tends to (3/2)/(7^(n+1) (n+1)!).  C_n is 1.1 times that
+    limit, rounded up to 4 digits; ``benchmarks/bench_asymptotics.py`` measures the ratio at 60
+    digits for μ ∈ [1e-5, 0.3], k_0 ∈ {0} ∪ [1e-3, 1e12] (max below C_n/1.25 at every order) and
+    ``tests/test_numeric_asymptotics.py`` re-checks the bound against the exact slip time.
+    """
+    out = {}
+    for n in (0, 1, 2):
+        c = sp.Rational(11, 10) * sp.Rational(3, 2) / (7 ** (n + 1) * sp.factorial(n + 1))
+        scale = 10 ** (3 - sp.floor(sp.log(c, 10)))
+        out[n] = sp.ceiling(c * scale) / scale
+    return out
+
+
 def numeric_source() -> str:
-    """The text of ``numeric/_asymptotics_generated.py`` (constants as 17-digit floats, c_3)."""
+    """The text of ``numeric/_asymptotics_generated.py`` (constants as 17-digit floats, c_3,
+    the error-bound constants)."""
     from sympy.printing.numpy import NumPyPrinter
 
     c = numeric_constants()
@@ -1003,8 +1024,57 @@ def numeric_source() -> str:
     for j, cj in enumerate(c["C3_TAYLOR"]):
         lines.append(f"    {float(cj)!r},  # Z^{j}")
     lines.append(")")
+    bounds = stop_time_error_constants()
+    lines.append(f"MU_MAX = {float(ERROR_BOUND_MU_MAX)!r}  # the error bounds hold for 0 < mu <= MU_MAX")
+    lines.append("ERROR_BOUND = {" + ", ".join(f"{n}: {float(b)!r}" for n, b in bounds.items())
+                 + "}  # C_n (stop_time_error_constants)")
     expr = c["C3"].subs({Zs: sp.Symbol("Z"), Ls: sp.Symbol("L"), ls: sp.Symbol("li2")})
     lines += ["", "", "def c3_closed(Z, L, li2):",
               f'    """c_3 = {sp.sstr(expr)}."""',
               f"    return {pr.doprint(expr)}", ""]
     return "\n".join(lines)
+
+
+def psi_source() -> str:
+    """numeric/_psi_generated.py: Ψ(k_0), the exact-law O(μu_0) term of the slip time (asymptotics.py)."""
+    from sympy.codegen.cfunctions import log1p
+    from sympy.printing.numpy import NumPyPrinter
+
+    e = law_stop_time_terms("exact")
+    small = e["Psi(k0), k0<=1"]
+
+    def stable_log(arg):  # ln a(k0) = ln a(0) + log1p(a/a(0) − 1): no cancellation at small k0
+        a0 = arg.subs(k_0, 0)
+        return sp.log(a0) + log1p(sp.cancel(arg / a0 - 1)) if a0.is_nonzero and arg.has(k_0) else sp.log(arg)
+
+    stable = sp.expand_log(sp.expand(small.replace(sp.log, stable_log)), force=True)
+    back = stable.replace(log1p, lambda a: sp.log(1 + a))  # equal iff same derivative and value at 0
+    if not (is_zero(sp.diff(back - small, k_0)) and is_zero((back - small).subs(k_0, 0))):
+        raise DerivationError("the log1p form of Ψ on k0 ≤ 1 differs from the derived one")
+    cheb = psi_chebyshev()
+    printer = NumPyPrinter({"fully_qualified_modules": True})
+    coef = "".join(f"    {c!r},\n" for c in cheb["coefficients"])
+    return "\n".join([
+        '"""Generated by ``contensou-sym regenerate`` from contensou_sym.asymptotics; DO NOT EDIT.',
+        "",
+        "Ψ(k_0), the O(μu_0) term of the slip time under the exact law (1.3)/(1.5):",
+        "τ* = 16u_0/(5μ) + 3πv_0/7 + μu_0 Ψ(k_0) + O(μ³u_0 …), k_0 = v_0/(μu_0).",
+        "psi_small: the closed form on 0 ≤ k_0 ≤ 1 (law_stop_time_terms).  For k_0 ≥ 1,",
+        "Ψ = PSI_LOG ln k_0 + Σ PSI_CHEBYSHEV[m] T_m(2w − 1), w = 1/(k_0 + sqrt(k_0² − 1))",
+        f"(psi_chebyshev: interpolation at {len(cheb['coefficients'])} Chebyshev points, "
+        f"max error {cheb['max_error']:.1e} between them).",
+        '"""',
+        "# fmt: off",
+        "import numpy",
+        "",
+        f"PSI_LOG = {float(cheb['A'])!r}  # {cheb['A']}",
+        "PSI_CHEBYSHEV = (",
+        coef.rstrip("\n"),
+        ")",
+        "",
+        "",
+        f"def psi_small({k_0.name}):",
+        '    """Ψ(k_0) for 0 ≤ k_0 ≤ 1 (NumPy, broadcasting)."""',
+        f"    return {printer.doprint(stable)}",
+        "",
+    ])

@@ -124,10 +124,10 @@ def _lambdify_plain(name: str) -> Callable:
 
 def _series_only(name: str) -> Callable:
     """The generated far-piece series (the one evaluated for large k) used for every k > 1."""
-    from . import codegen
+    from . import stable_forms
 
-    N = codegen.series_segments(name)[-1][1]
-    expr = codegen.series_form(name, N)
+    N = stable_forms.series_segments(name)[-1][1]
+    expr = stable_forms.series_form(name, N)
     z = sp.Symbol("z", positive=True)
     f = sp.lambdify(K, expr.subs(z, 1 / K**2).doit(), "numpy")
     inner = sp.lambdify(K, contact.branches(name)[0], "numpy")

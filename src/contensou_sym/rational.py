@@ -35,6 +35,7 @@ import mpmath
 import sympy as sp
 
 from . import contact, pade
+from .calculus import is_zero
 from .pade import QUANTITY_NAMES, error_report, exact_value
 from .symbols import k
 
@@ -716,15 +717,8 @@ def _certify(law: Law, dps: int = 30) -> tuple[str, str]:
 DATA_PATH = Path(__file__).with_name("_ladder_data.py")
 
 
-def write_ladder_data(data: dict, cost_ns: dict | None = None) -> None:
-    """Write :mod:`contensou_sym._ladder_data` (keeps the committed COST_NS unless given)."""
-    if cost_ns is None:
-        try:
-            from . import _ladder_data
-
-            cost_ns = dict(_ladder_data.COST_NS)
-        except ImportError:
-            cost_ns = {}
+def ladder_data_source(data: dict) -> str:
+    """Text of :mod:`contensou_sym._ladder_data` for the fitted and certified ``data``."""
     lines = ['"""The committed rational ladder (generated: ``python -m contensou_sym.rational``; do not edit).',
              "",
              "PADE         ((a, b), P, Q): the two-point Padé law of degree n matching a terms at k = 0 and b",
@@ -733,7 +727,6 @@ def write_ladder_data(data: dict, cost_ns: dict | None = None) -> None:
              "             coefficients matched at t = 0 and t = 1 (rational.end_conditions); P, Q exact",
              "             t-form coefficients with the pivots re-derived (rational.law_from_free)",
              "CERTIFIED    (signed max relative error on [0, ∞), k where it occurs), 20 digits",
-             "COST_NS      float64 ns per value, measured by ``benchmarks/bench_laws.py --write-costs``",
              '"""', ""]
     for key in ("PADE", "MINIMAX", "CERTIFIED"):
         lines.append(f"{key} = {{")
@@ -741,11 +734,66 @@ def write_ladder_data(data: dict, cost_ns: dict | None = None) -> None:
             lines.append(f"    {kk!r}: {tuple(vv)!r},")
         lines.append("}")
         lines.append("")
-    lines.append("COST_NS = {")
-    for kk, vv in cost_ns.items():
-        lines.append(f"    {kk!r}: {vv!r},")
-    lines.append("}")
-    DATA_PATH.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return "\n".join(lines).rstrip("\n") + "\n"
+
+
+def committed_ladder_data_source() -> str:
+    """Text of :mod:`contensou_sym._ladder_data` for the data it holds (its canonical form)."""
+    from . import _ladder_data
+
+    return ladder_data_source({key: getattr(_ladder_data, key) for key in ("PADE", "MINIMAX", "CERTIFIED")})
+
+
+def write_ladder_data(data: dict) -> None:
+    """Write :mod:`contensou_sym._ladder_data`."""
+    DATA_PATH.write_text(ladder_data_source(data), encoding="utf-8")
+
+
+def ladder_data_problems(dps: int = 40) -> list[str]:
+    """Re-certify the committed ladder without refitting it; the list of what does not hold.
+
+    For each minimax law the exact P, Q are re-derived from its free coefficients
+    (:func:`law_from_free`).  For every law the certified maximum is re-computed where it was
+    found: at an interior k the relative error e(k) must equal the committed value and one Newton
+    step on e'(k) = 0 must return the committed k (both to 18 digits), at k = 0 or ∞ the committed
+    value must be the exact end value.  A changed digit of any coefficient or certificate fails.
+    """
+    from . import _ladder_data
+
+    problems = []
+    for key, (conds, free, num, den) in _ladder_data.MINIMAX.items():
+        name, n = key.split(":")
+        law = law_from_free((name, int(n), *conds), free)
+        committed = tuple(sp.sympify(c) for c in (*num, *den))
+        if len(committed) != len(law.num + law.den) or \
+                not all(is_zero(a - b) for a, b in zip(law.num + law.den, committed)):
+            problems.append(f"MINIMAX[{key!r}]: P, Q differ from those of its free coefficients")
+    for name in QUANTITY_NAMES:
+        for law in ladder(name):
+            key = f"{name}:{law.family}:{law.n}"
+            if key not in _ladder_data.CERTIFIED:
+                problems.append(f"CERTIFIED[{key!r}] missing")
+                continue
+            val_s, k_s = _ladder_data.CERTIFIED[key]
+            err, derr = pade._error_callables(law.expr(), name, "rel")
+            with mpmath.workdps(dps):
+                val, kk = mpmath.mpf(val_s), mpmath.mpf(k_s)
+                close = lambda a, b: abs(a - b) <= mpmath.mpf(10) ** -18 * max(abs(b), mpmath.mpf(10) ** -30)  # noqa: E731
+                if kk == 0 or mpmath.isinf(kk):
+                    ends = pade._end_values(law.expr(), name, "rel")
+                    found = mpmath.mpf(sp.N(ends[0] if kk == 0 else ends[1], dps))
+                    if not close(found, val):
+                        problems.append(f"CERTIFIED[{key!r}]: e({k_s}) = {mpmath.nstr(found, 20)}, committed {val_s}")
+                    continue
+                found = err(kk, dps)
+                h = kk * mpmath.mpf(10) ** -12  # e'' by a central difference, 30 digits beyond dps
+                d2 = (derr(kk + h, dps + 30) - derr(kk - h, dps + 30)) / (2 * h)
+                k_newton = kk - derr(kk, dps + 30) / d2
+                if not close(found, val):
+                    problems.append(f"CERTIFIED[{key!r}]: e({k_s}) = {mpmath.nstr(found, 20)}, committed {val_s}")
+                if not close(k_newton, kk):
+                    problems.append(f"CERTIFIED[{key!r}]: e' vanishes at k = {mpmath.nstr(k_newton, 20)}, committed {k_s}")
+    return problems
 
 
 # ================================================================ numeric code ==================
@@ -779,14 +827,14 @@ def _kernel_src(fname: str, name: str, num: Sequence[float], den: Sequence[float
 
 def numeric_source() -> str:
     """Source of ``numeric/_laws_generated.py``: for every ladder law a kernel with the float64
-    t-form coefficients as literals (numba loop and NumPy twin), its certified error and cost
+    t-form coefficients as literals (numba loop and NumPy twin) and its certified error
     (consumer: :mod:`contensou_sym.numeric.laws`, NumPy only).  Registered with
     :mod:`contensou_sym.codegen` (``contensou-sym regenerate``)."""
     from . import _ladder_data
 
     head = ['"""Generated from contensou_sym._ladder_data by contensou_sym.rational.numeric_source(); do not edit.',
             "",
-            "LAWS rows: (key, name, quantity, n, num, den, max_rel, k_at_max, cost_ns); the kernel of a law",
+            "LAWS rows: (key, name, quantity, n, num, den, max_rel, k_at_max); the kernel of a law",
             "is <key with ':' -> '_'>_loop / _array: F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t), t = k/(1 + k),",
             "P = num, Q = den (increasing powers).",
             '"""', "", "import numpy as np", "", "from ._kernels import jit", "", "LAWS = ("]
@@ -797,15 +845,12 @@ def numeric_source() -> str:
             val, kmax = _ladder_data.CERTIFIED[key]
             num = tuple(float(sp.N(c, 30)) for c in law.num)
             den = tuple(float(sp.N(c, 30)) for c in law.den)
-            cost = _ladder_data.COST_NS.get(key)
             head.append(f"    ({key!r}, {law.name!r}, {name!r}, {law.n}, {num!r}, {den!r}, "
-                        f"{abs(float(val))!r}, {float(kmax)!r}, {cost!r}),")
+                        f"{abs(float(val))!r}, {float(kmax)!r}),")
             body += _kernel_src(key.replace(":", "_"), name, num, den)
-    head += [")", "", f"EXACT_COST_NS = {_ladder_data.COST_NS.get('exact')!r}"]
+    head += [")"]
     return "\n".join(head + body) + "\n"
 
-
-build_laws_module = numeric_source  # the name codegen's registry uses
 
 NUMERIC_PATH = Path(__file__).parent / "numeric" / "_laws_generated.py"
 

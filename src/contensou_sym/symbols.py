@@ -75,9 +75,14 @@ u_0, v_0, q_0 = sp.symbols("u_0 v_0 q_0", positive=True)  # initial u, v and q =
 e_k1 = sp.Symbol("e", positive=True)                  # k = 1 + e², e = sqrt(k − 1): Puiseux variable at k = 1+
 w_inf = sp.Symbol("w", positive=True)                 # w = 1/k: expansion variable at k = ∞
 j_index = sp.Symbol("j", integer=True, nonnegative=True)  # index of a general term of a series
+z_inf = sp.Symbol("z", positive=True)                 # z = 1/k²: variable of the large-k series of the kernels
+x_horner = sp.Symbol("x_h", nonnegative=True)         # Horner variable of a polynomial piece: k² or 1 − k²
+S_root = sp.Symbol("S", nonnegative=True)             # S = sqrt((k − 1)(k + 1)) in the k > 1 kernels
+theta_star = sp.Symbol("theta_star", positive=True)   # θ* = asin(1/k) = 2 atan(1/(k + S)), k > 1
 
 # --- section 2: small-μ asymptotics -----------------------------------------------------------
 k_0 = sp.Symbol("k_0", positive=True)                 # initial k = v_0/(μ u_0): ratio of slip to pivoting
 Z_0 = sp.Symbol("Z_0", positive=True)                 # Z_0 = 15π k_0/16 (Padé law): argument of the logarithms
 T_layer = sp.Symbol("T", real=True)                   # stretched time of the inner layer, τ = τ_1 + μ T
 sigma_slow = sp.Symbol("sigma", nonnegative=True)     # slow time of the pivot stage, σ = μ τ
+mu2 = sp.Symbol("mu2", positive=True)                 # μ²: the expansion variable of the small-μ series

@@ -7,7 +7,7 @@ import io
 import numpy as np
 import sympy as sp
 
-from .. import codegen, contact
+from .. import codegen, contact, stable_forms
 from ..symbols import k
 from ..verify import check, passed
 
@@ -27,18 +27,18 @@ def rewrites_exact():
     bad = []
     for nm in NAMES:
         inner, outer = contact.branches(nm)
-        if sp.simplify(codegen.inner_form(nm).expr() - inner) != 0:
+        if sp.simplify(stable_forms.inner_form(nm).expr() - inner) != 0:
             bad.append(f"{nm} k<=1")
-        if not codegen.compensated_rewrite_holds(nm):
+        if not stable_forms.compensated_rewrite_holds(nm):
             bad.append(f"{nm} k<=1 compensation")
-        nf = codegen.near_form(nm)
+        nf = stable_forms.near_form(nm)
         if sp.simplify(nf.A.expr() * sp.asin(1 / k) + nf.B.expr() * sp.sqrt(k**2 - 1) - outer) != 0:
             bad.append(f"{nm} 1<k<=k_c")
-        if not codegen.series_rewrite_holds(nm, N=10):
+        if not stable_forms.series_rewrite_holds(nm, N=10):
             bad.append(f"{nm} series")
-    if not codegen.theta_star_rewrite_holds():
+    if not stable_forms.theta_star_rewrite_holds():
         bad.append("theta* = 2 atan(1/(k + sqrt((k-1)(k+1))))")
-    kcs = ", ".join(f"{nm}: k_c = {codegen.near_form(nm).k_c}" for nm in NAMES)
+    kcs = ", ".join(f"{nm}: k_c = {stable_forms.near_form(nm).k_c}" for nm in NAMES)
     return passed(not bad, ("all rewrites exact; " + kcs) if not bad else "not equal: " + ", ".join(bad))
 
 

@@ -45,6 +45,8 @@ C3_TAYLOR = (
     -0.1297033090000099,  # Z^28
     0.1301270762955622,  # Z^29
 )
+MU_MAX = 0.3  # the error bounds hold for 0 < mu <= MU_MAX
+ERROR_BOUND = {0: 0.2358, 1: 0.01684, 2: 0.0008018}  # C_n (stop_time_error_constants)
 
 
 def c3_closed(Z, L, li2):

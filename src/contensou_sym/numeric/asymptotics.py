@@ -25,7 +25,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .._args import choice, flag, integer, real
-from ._asymptotics_generated import C1_LOG, C3_TAYLOR, KAPPA, LAMBDA, PIVOT, SLIP, Z_SCALE
+from ._asymptotics_generated import C1_LOG, C3_TAYLOR, ERROR_BOUND, KAPPA, LAMBDA, MU_MAX, PIVOT, SLIP, Z_SCALE
 from ._asymptotics_generated import c3_closed as _c3_closed
 from ._psi_generated import PSI_CHEBYSHEV, PSI_LOG, psi_small
 from ._validate import as_float_array, broadcast, restore
@@ -42,15 +42,8 @@ __all__ = [
 ]
 
 
-#: Bound of the relative error of τ*_n over u_0, v_0 ≥ 0 (all k_0) and 0 < μ ≤ MU_MAX:
-#:     |τ*_n − τ*|/τ* ≤ C_n μ^(2n+2) (1 + ln(1 + 1/μ²))^(n+1).
-#: C_n = max(1.25 × the largest ratio measured by ``benchmarks/bench_asymptotics.py`` (mpmath,
-#: 60 digits, μ ∈ [1e-5, 0.3], k_0 ∈ {0} ∪ [1e-3, 1e12]), 1.1 × the μ → 0 limit of the ratio).
-#: The limit comes from the leading logarithms: at k_0 → ∞, F − 1 ~ Z^(−e) − 1 with e ~ μ²/7 gives
-#: τ*/u_0 − (order n) ~ −(24/(5μ)) (−μ² ln Z/7)^(n+1)/(n+1)!, so sup_k0 ratio → (3/2)/(7^(n+1) (n+1)!).
-#: ``tests/test_numeric_asymptotics.py`` re-checks the bound against the exact slip time.
-MU_MAX = 0.3
-ERROR_BOUND = {0: 0.2358, 1: 0.01684, 2: 0.000802}
+# The error bound |τ*_n − τ*|/τ* ≤ C_n μ^(2n+2) (1 + ln(1 + 1/μ²))^(n+1) for 0 < μ ≤ MU_MAX and
+# all u_0, v_0 ≥ 0: C_n = ERROR_BOUND[n] from asymptotics.stop_time_error_constants (generated).
 
 
 def _as_array(name: str, x, positive: bool = False) -> np.ndarray:

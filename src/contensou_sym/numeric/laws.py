@@ -13,7 +13,9 @@ F → 1, M(0) = 3π/16, M ~ 1/(5k), has no pole on [0, ∞), F ≤ 1, F increasi
 
 ``law(tol)`` answers "model no more than the problem needs": the law whose certified max
 relative error on [0, ∞) is ≤ tol at the least cost per value, falling back on the exact law
-(:func:`contensou_sym.numeric.force`, :func:`contensou_sym.numeric.moment`).
+(:func:`contensou_sym.numeric.force`, :func:`contensou_sym.numeric.moment`).  The cost is the
+deterministic operation count of :mod:`contensou_sym.numeric.cost` (the same choice on every
+machine; measured timings are in ``benchmarks/bench_laws.py`` only).
 
 NumPy only (numba, if installed, compiles the generated loops, which have the coefficients as
 literals); SymPy and mpmath are never imported here.
@@ -21,7 +23,6 @@ literals); SymPy and mpmath are never imported here.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any, Callable
 
@@ -31,20 +32,21 @@ from . import _laws_generated as _gen
 from .._args import choice, real
 from ._kernels import BACKEND
 from ._validate import as_float_array, restore
+from .cost import kernel_cost, op_count
 
-__all__ = ["RationalLaw", "Law", "ladder", "law", "EXACT_MAX_REL", "QUANTITIES"]
+__all__ = ["RationalLaw", "Law", "ladder", "law", "exact_cost", "EXACT_MAX_REL", "QUANTITIES"]
 
 QUANTITIES = ("force", "moment", "both")
 
-# The exact law's float64 relative error bound (a few ulp: see the issue-3 benchmarks); the
-# tests re-measure it against mpmath.  No tolerance below it can be met.
+# The exact law's float64 relative error bound (a few ulp; tests/test_every_float.py measures
+# ≤ 3 ulp against mpmath on every float).  No tolerance below it can be met.
 EXACT_MAX_REL = 1e-15
 
 
 @dataclass(frozen=True)
 class RationalLaw:
     """One law of the ladder for one quantity; ``max_error`` is its certified max relative
-    error on k ∈ [0, ∞), attained at ``k_at_max``; ``cost_ns`` float64 ns per value (benchmark)."""
+    error on k ∈ [0, ∞), attained at ``k_at_max``; :attr:`cost` its weighted operation count."""
 
     key: str
     name: str
@@ -54,7 +56,11 @@ class RationalLaw:
     den: tuple[float, ...]
     max_error: float
     k_at_max: float
-    cost_ns: float | None
+
+    @property
+    def cost(self) -> int:
+        """Weighted operation count per value (:func:`contensou_sym.numeric.cost.op_count`)."""
+        return op_count(getattr(_gen, self.key.replace(":", "_") + "_array"))
 
     def __call__(self, k: Any) -> np.ndarray | np.float64:
         kk = as_float_array("k", k, check_values=False)
@@ -89,13 +95,13 @@ def _exact(quantity: str) -> Callable:
 class Law:
     """A friction law chosen by :func:`law`: ``force(k)``, ``moment(k)`` (dimensionless, as in
     :func:`contensou_sym.numeric.force`), ``max_error`` (certified max relative error over
-    k ∈ [0, ∞) of the quantities the tolerance was asked for), ``cost_ns`` (float64 ns per
-    value of those quantities), ``name``.  A quantity the tolerance was not asked for is
+    k ∈ [0, ∞) of the quantities the tolerance was asked for), ``cost`` (weighted operation
+    count per value of those quantities, :mod:`contensou_sym.numeric.cost`), ``name``.  A quantity the tolerance was not asked for is
     evaluated by the exact law."""
 
     name: str
     max_error: float
-    cost_ns: float | None
+    cost: int
     force_law: RationalLaw | None
     moment_law: RationalLaw | None
 
@@ -108,30 +114,26 @@ class Law:
         return (self.moment_law or _exact("moment"))(k)
 
 
-def _cost_key(cost: float | None) -> float:
-    """Cost to 2 significant digits: differences below that are timing noise (the laws are
-    memory-bound in the compiled path), and among laws that cost the same the more accurate wins."""
-    return math.inf if cost is None else float(f"{cost:.2g}")
+def exact_cost(quantity: str) -> int:
+    """Weighted operation count per value of the exact law's kernel for ``quantity``."""
+    return kernel_cost(quantity)
 
 
 def _cheapest(quantity: str, tol: float) -> RationalLaw | None:
-    """The ladder law of least cost with max_error ≤ tol; None when the exact law is cheaper
-    (or nothing in the ladder is good enough)."""
+    """The ladder law of least cost with max_error ≤ tol (ties: the lower degree, then the
+    smaller error); None when the exact law costs no more (or nothing in the ladder qualifies)."""
     ok = [r for r in ladder(quantity) if r.max_error <= tol]
-    exact_cost = (_gen.EXACT_COST_NS or {}).get(quantity)
     if not ok:
         return None
-    best = min(ok, key=lambda r: (_cost_key(r.cost_ns), r.max_error))
-    if exact_cost is not None and _cost_key(exact_cost) <= _cost_key(best.cost_ns):
-        return None
-    return best
+    best = min(ok, key=lambda r: (r.cost, r.n, r.max_error))
+    return None if exact_cost(quantity) <= best.cost else best
 
 
 def law(tol: float, quantity: str = "both") -> Law:
     """The cheapest friction law whose certified max relative error over k ∈ [0, ∞) is ≤ ``tol``.
 
     ``quantity`` is ``"force"``, ``"moment"`` or ``"both"`` (each quantity gets its own rung:
-    ``max_error`` is then the larger error, ``cost_ns`` the sum).  Candidates are the ladder's
+    ``max_error`` is then the larger error, ``cost`` the sum).  Candidates are the ladder's
     laws and the exact law (error ``EXACT_MAX_REL``); ``tol`` must be a real number ≥
     ``EXACT_MAX_REL`` (below that nothing in float64 qualifies).
     """
@@ -142,11 +144,9 @@ def law(tol: float, quantity: str = "both") -> Law:
     names = ("force", "moment") if quantity == "both" else (quantity,)
     chosen = {q: _cheapest(q, tol) for q in names}
     errs, costs, parts = [], [], []
-    exact_costs = _gen.EXACT_COST_NS or {}
     for q in names:
         r = chosen[q]
         errs.append(EXACT_MAX_REL if r is None else r.max_error)
-        costs.append(exact_costs.get(q) if r is None else r.cost_ns)
+        costs.append(exact_cost(q) if r is None else r.cost)
         parts.append(f"{q} {'exact' if r is None else r.name}")
-    cost = None if any(c is None for c in costs) else float(sum(costs))
-    return Law(", ".join(parts), max(errs), cost, chosen.get("force"), chosen.get("moment"))
+    return Law(", ".join(parts), max(errs), sum(costs), chosen.get("force"), chosen.get("moment"))
