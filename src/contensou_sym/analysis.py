@@ -32,7 +32,7 @@ from typing import Callable
 
 import sympy as sp
 
-from . import _args, contact
+from . import _args, closed_forms, contact
 from .calculus import DerivationError, is_zero
 from .symbols import e_k1 as e
 from .symbols import j_index as j
@@ -110,7 +110,7 @@ def _inner_polynomial(quantity: str) -> sp.Poly:
 @lru_cache(maxsize=None)
 def mpmath_branches(quantity: str) -> tuple[Callable, Callable]:
     """(inner, outer) of ``quantity`` as mpmath functions of k (for numeric cross-checks)."""
-    return tuple(sp.lambdify(k, b, "mpmath") for b in _branches(quantity))
+    return closed_forms.branch_callables(quantity)[:2]
 
 
 # ---------------------------------------------------------------- k = 1: Puiseux expansion -----

@@ -59,7 +59,7 @@ from typing import Callable
 import mpmath
 import sympy as sp
 
-from . import contact, pade, similarity
+from . import closed_forms, contact, pade, similarity
 from ._args import choice, dps as _dps, integer, mp_real
 from .calculus import DerivationError, antiderivative, is_zero
 from .symbols import T_layer, Z_0, k, k_0, mu, mu2, q_0, q_ratio, sigma_slow, tau, u_0, up, v, v_0
@@ -708,7 +708,7 @@ def psi(k0: object, law: str = "exact", dps: int = 30) -> mpmath.mpf:
     with mpmath.workdps(dps + 5):
         if K0 <= 1:
             return +mpmath.quad(f_in, [0, K0])
-        return +(mpmath.quad(f_in, [0, 1]) + mpmath.quad(_guarded(f_out, dps), _log_points(K0)))
+        return +(mpmath.quad(f_in, [0, 1]) + mpmath.quad(closed_forms.guarded(f_out, dps), _log_points(K0)))
 
 
 def psi_chebyshev(n: int = 28, dps: int = 30) -> dict[str, object]:
@@ -736,7 +736,7 @@ def psi_chebyshev(n: int = 28, dps: int = 30) -> dict[str, object]:
         ws = [(1 + mpmath.cos(t)) / 2 for t in theta + mids]
         zs = [-mpmath.log(w) for w in ws]
         psi1 = mpmath.mpf(sp.N(e["Psi(k0), k0<=1"].subs(k_0, 1), dps + 15))
-        g = _guarded(f_out, dps)
+        g = closed_forms.guarded(f_out, dps)
         xg, wg = _gauss_legendre(20)
         order = sorted(range(len(zs)), key=lambda i: zs[i])
         values = [mpmath.mpf(0)] * len(zs)
@@ -761,13 +761,6 @@ def psi_chebyshev(n: int = 28, dps: int = 30) -> dict[str, object]:
     return {"A": A_, "coefficients": coef, "max_error": float(worst)}
 
 
-def _guarded(f: Callable, dps: int) -> Callable:
-    def g(kk):
-        with mpmath.workdps(dps + 10 + 4 * max(0, int(mpmath.log10(kk)))):
-            return +f(kk)
-    return g
-
-
 def _log_points(K0) -> list:
     pts, x = [mpmath.mpf(1)], mpmath.mpf(2)
     while x < K0:
@@ -786,7 +779,7 @@ def psi_large_k0(law: str = "exact", dps: int = 30) -> tuple[object, mpmath.mpf]
     tail, bound = _psi_tail(law)
     with mpmath.workdps(dps + 5):
         a = mpmath.mpf(sp.N(A_, dps + 10))
-        g = _guarded(f_out, dps)
+        g = closed_forms.guarded(f_out, dps)
         B = (mpmath.quad(f_in, [0, 1]) + mpmath.quad(lambda kk: g(kk) - a / kk, _log_points(mpmath.mpf(10**4)))
              + mpmath.mpf(sp.N(tail, dps + 10)))
         if mpmath.mpf(sp.N(bound, 20)) > mpmath.mpf(10) ** (-dps + 5):
@@ -930,20 +923,14 @@ def _mp_rates(law: str) -> Callable:
     du, dv = similarity.planar_rates()
     if law == "exact":
         lf = law_form()
-        Fin, Fout = contact.branches("force")
-        Min, Mout = contact.branches("moment")
-        fi, fo, mi, mo = (sp.lambdify(k, e, "mpmath") for e in (Fin, Fout, Min, Mout))
         cv_f, cu_f = sp.lambdify([], lf["c_v"], "mpmath"), sp.lambdify([], lf["c_u"], "mpmath")
 
         def rates(m_, uu, vv):
-            # constants evaluated at the caller's working precision
+            # constants evaluated at the caller's working precision, the law with its guard digits
             kv = vv / (m_ * uu)
-            if kv <= 1:
-                return m_ * cu_f() * mi(kv), cv_f() * fi(kv)
-            # the k > 1 closed forms cancel like k^−2 (F) and k^−4 (M): 4 log10 k guard digits
-            with mpmath.workdps(mpmath.mp.dps + 5 + 4 * int(mpmath.log10(kv))):
-                M, F = mo(kv), fo(kv)
-            return m_ * cu_f() * M, cv_f() * F
+            dps = mpmath.mp.dps
+            return (m_ * cu_f() * closed_forms.law_value("moment", kv, dps),
+                    cv_f() * closed_forms.law_value("force", kv, dps))
 
         return rates
     f = sp.lambdify((mu, up, v), (du, dv), "mpmath")

@@ -25,40 +25,32 @@ import mpmath as mp
 import numpy as np
 import sympy as sp
 
-from . import contact, pade
+from . import closed_forms, contact
 from .symbols import k as K
+from .symbols import w_inf as _s
 
 __all__ = ["reference", "ulp_error", "sample_points", "interleaved_times", "speed_ratios", "run", "main"]
 
-_s = sp.Symbol("s", positive=True)
 QUANTITIES = ("force", "moment", "moment_about_ic")
 LIMITS = {"force": mp.mpf(1), "moment": mp.mpf(0), "moment_about_ic": mp.inf}
 
 
 @lru_cache(maxsize=None)
-def _ref_parts(name: str) -> tuple[Callable, Callable, Callable]:
-    inner, outer = contact.branches(name)
-    f_in = sp.lambdify(K, inner, "mpmath")
-    f_out = sp.lambdify(K, outer, "mpmath")
+def _series_at_infinity(name: str) -> Callable:
+    """The k > 1 branch of ``name`` as its series in s = 1/k to O(s^14), an mpmath function of s."""
+    _, outer = contact.branches(name)
     e_s = outer.subs(K, 1 / _s).subs(sp.sqrt(-1 + _s**-2), sp.sqrt(1 - _s**2) / _s)
-    ser = sp.series(e_s, _s, 0, 14).removeO()
-    return f_in, f_out, sp.lambdify(_s, ser, "mpmath")
+    return sp.lambdify(_s, sp.series(e_s, _s, 0, 14).removeO(), "mpmath")
 
 
 def reference(name: str, k: float) -> mp.mpf:
     """The derived closed form of ``name`` at float k, correct to ≥ 40 digits."""
-    f_in, f_out, f_ser = _ref_parts(name)
     if math.isinf(k):
         return LIMITS[name]
-    kk = mp.mpf(k)
-    if k <= 1:
-        with mp.workdps(50):
-            return +f_in(kk)
     if k < 1e8:
-        with mp.workdps(60 + int(4 * math.log10(k))):
-            return +f_out(kk)
-    with mp.workdps(60):  # the omitted terms are O(k^-14) relative
-        return +f_ser(1 / kk)
+        return closed_forms.law_value(name, k, 50)
+    with mp.workdps(60):  # the omitted terms of the series at ∞ are O(k^-14) relative
+        return +_series_at_infinity(name)(1 / mp.mpf(k))
 
 
 def references(name: str, ks: np.ndarray) -> list[mp.mpf]:

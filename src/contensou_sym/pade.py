@@ -18,6 +18,7 @@ import mpmath
 import sympy as sp
 
 from . import contact
+from .closed_forms import law_value
 from ._args import choice, dps as _dps, flag, integer, mp_real, scalar
 from .symbols import k
 
@@ -89,23 +90,6 @@ def _check_approx(approx: object) -> None:
 
 
 @lru_cache(maxsize=None)
-def _exact_callables(name: str) -> tuple:
-    """mpmath callables (value_in, value_out, slope_in, slope_out) of the two branches."""
-    _check_quantity(name)
-    e_in, e_out = contact.branches(name)
-    return tuple(sp.lambdify(k, e, "mpmath") for e in (e_in, e_out, sp.diff(e_in, k), sp.diff(e_out, k)))
-
-
-def guard_digits(kk) -> int:
-    """Extra decimal digits lost to cancellation in the k > 1 branch: about 4·log10(k) + 5.
-
-    For k > 1 the branch is A(k)·asin(1/k) + B(k)·sqrt(k² − 1) with |A asin| ≈ k³ for the moment
-    while the sum is ≈ 1/(5k), so 4·log10(k) digits cancel (2·log10(k) for the force).
-    """
-    kk = mpmath.mpf(kk)
-    return 5 + (int(4 * mpmath.log10(kk)) if kk > 1 else 0)
-
-
 def exact_value(name: str, kk, dps: int = 30, derivative: bool = False) -> mpmath.mpf:
     """The exact law (1.3) / (1.5) (or its k-derivative) at ``kk``, good to ``dps`` digits.
 
@@ -122,14 +106,7 @@ def exact_value(name: str, kk, dps: int = 30, derivative: bool = False) -> mpmat
 
 def _exact_value(name: str, kk, dps: int = 30, derivative: bool = False) -> mpmath.mpf:
     """:func:`exact_value` without the argument checks (the error scans call it thousands of times)."""
-    f_in, f_out, d_in, d_out = _exact_callables(name)
-    with mpmath.workdps(dps + guard_digits(kk)):
-        kk = mpmath.mpf(kk)
-        if derivative:
-            val = d_in(kk) if kk <= 1 else d_out(kk)
-        else:
-            val = f_in(kk) if kk <= 1 else f_out(kk)
-    return +val
+    return law_value(name, kk, dps, derivative)
 
 
 @dataclass(frozen=True)

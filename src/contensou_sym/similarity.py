@@ -46,9 +46,9 @@ from functools import lru_cache
 import mpmath as mp
 import sympy as sp
 
-from . import _args, sphere
-from .calculus import DerivationError, antiderivative, is_zero
-from .symbols import A_ray, B_ray, alpha, beta, lam, mu, p, q_0, q_ratio, tau, u, u_0, up, v, v_0
+from . import _args, closed_forms, sphere
+from .calculus import DerivationError, is_zero
+from .symbols import A_ray, B_ray, alpha, beta, lam, mu, q_0, q_ratio, u, u_0, up, v, v_0
 
 __all__ = [
     "planar_rates",
@@ -413,12 +413,10 @@ def _integrand_functions(law: str):
     b0 = sp.lambdify(mu, g["beta0"].subs(vals), "mpmath")
 
     def law_at(kv):
-        # guard digits growing with log10 k (asymptotics._guarded): the k > 1 branches cancel,
+        # guard digits growing with log10 k (closed_forms.guarded): the k > 1 branches cancel,
         # F = 1 − 1/(10k²) out of terms of size k², M = 1/(5k) out of terms of size k³ (about 2
         # and 4 log10 k digits)
-        from . import asymptotics  # (asymptotics imports this module)
-
-        return asymptotics._guarded(Fh, mp.mp.dps)(kv), asymptotics._guarded(Mh, mp.mp.dps)(kv)
+        return closed_forms.guarded(Fh, mp.mp.dps)(kv), closed_forms.guarded(Mh, mp.mp.dps)(kv)
 
     def alpha(kv, m_):
         return fa(kv, m_, *law_at(kv)) if kv > 0 else a0(m_)
