@@ -83,21 +83,7 @@ def _check_count(name: str, value: int, minimum: int) -> int:
     return _args.integer(name, value, minimum=minimum)
 
 
-# ---------------------------------------------------------------- the k > 1 branch as A·asin + B·sqrt
-
-@lru_cache(maxsize=None)
-def _asin_sqrt_parts(quantity: str) -> tuple[sp.Expr, sp.Expr]:
-    """(A, B) with outer = A(k)·asin(1/k) + B(k)·sqrt(k² − 1), A and B rational in k (checked)."""
-    _, outer = _branches(quantity)
-    asin, root = sp.asin(1 / k), sp.sqrt(k**2 - 1)
-    expanded = sp.expand(outer)
-    A, B = expanded.coeff(asin), expanded.coeff(root)
-    if any(p.has(asin) or p.has(root) or not p.is_rational_function(k) for p in (A, B)):
-        raise DerivationError(f"{quantity}: k > 1 branch is not A·asin(1/k) + B·sqrt(k²−1)")
-    if not is_zero(outer - A * asin - B * root):
-        raise DerivationError(f"{quantity}: A·asin(1/k) + B·sqrt(k²−1) does not rebuild the branch")
-    return sp.factor(A), sp.factor(B)
-
+# ---------------------------------------------------------------- the k ≤ 1 branch as a polynomial -
 
 def _inner_polynomial(quantity: str) -> sp.Poly:
     inner, _ = _branches(quantity)
@@ -132,7 +118,7 @@ def _unfolding_identities() -> None:
 def _difference_in_e(quantity: str) -> sp.Expr:
     """D(e) = outer(1 + e²) − inner(1 + e²), written so that it is analytic at e = 0."""
     _unfolding_identities()
-    A, B = _asin_sqrt_parts(quantity)
+    A, B = contact.asin_sqrt_parts(quantity)
     if any(sp.denom(sp.together(p)).subs(k, 1) == 0 for p in (A, B)):
         raise DerivationError(f"{quantity}: A or B has a pole at k = 1; D(e) would not be analytic")
     inner, _ = _branches(quantity)
@@ -373,7 +359,7 @@ def general_term_at_infinity(quantity: str) -> GeneralTerm | None:
 
     Returns None (no closed form derived here) if the exponents do not share one parity.
     """
-    A, B = _asin_sqrt_parts(quantity)
+    A, B = contact.asin_sqrt_parts(quantity)
     a_j, b_j = _binomial_series_checked()
     pieces = []  # (coefficient, exponent of k at index 0, rational factor in j)
     for poly, power0, factor in ((A, -1, a_j), (sp.expand(B * k), 0, b_j)):

@@ -56,6 +56,7 @@ __all__ = [
     "branches",
     "QUANTITIES",
     "quantity",
+    "asin_sqrt_parts",
 ]
 
 
@@ -273,3 +274,20 @@ def branches(name: str) -> tuple[sp.Expr, sp.Expr]:
     """(expression for k ≤ 1, expression for k > 1) of a quantity."""
     pw = quantity(name)
     return pw.args[0].expr, pw.args[1].expr
+
+
+@lru_cache(maxsize=None)
+def asin_sqrt_parts(name: str) -> tuple[sp.Expr, sp.Expr]:
+    """(A, B), rational in k, with the k > 1 branch of ``name`` = A(k)·asin(1/k) + B(k)·sqrt(k² − 1).
+
+    Raises :class:`DerivationError` if the branch is not of that form or the parts do not rebuild it.
+    """
+    _, outer = branches(name)
+    asin, root = sp.asin(1 / k), sp.sqrt(k**2 - 1)
+    expanded = sp.expand(outer)
+    A, B = expanded.coeff(asin), expanded.coeff(root)
+    if any(p.has(asin) or p.has(root) or not p.is_rational_function(k) for p in (A, B)):
+        raise DerivationError(f"{name}: k > 1 branch is not A·asin(1/k) + B·sqrt(k²−1)")
+    if not is_zero(outer - A * asin - B * root):
+        raise DerivationError(f"{name}: A·asin(1/k) + B·sqrt(k²−1) does not rebuild the branch")
+    return sp.factor(A), sp.factor(B)

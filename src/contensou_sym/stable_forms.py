@@ -183,20 +183,6 @@ class NearForm:
     k_c: sp.Expr  # first root > 1 of A·B
 
 
-def _split_out(name: str) -> tuple[sp.Expr, sp.Expr]:
-    """(A, B) with the k > 1 branch = A(k)·asin(1/k) + B(k)·sqrt(k² − 1), A, B rational in k."""
-    _, out = contact.branches(name)
-    e = sp.expand(out)
-    parts = sp.collect(e, [sp.asin(1 / k), sp.sqrt(k**2 - 1)], evaluate=False)
-    A = parts.pop(sp.asin(1 / k), sp.Integer(0))
-    B = parts.pop(sp.sqrt(k**2 - 1), sp.Integer(0))
-    if parts or A.has(sp.asin) or B.has(sp.sqrt) or B.has(sp.asin) or A.has(sp.sqrt):
-        raise RewriteError(f"k > 1 branch of {name} is not A asin(1/k) + B sqrt(k²−1): {out}")
-    if not is_zero(A * sp.asin(1 / k) + B * sp.sqrt(k**2 - 1) - out):
-        raise RewriteError(f"split of {name} does not add up")
-    return sp.factor(A), sp.factor(B)
-
-
 def theta_star_rewrite_holds() -> bool:
     """θ* = asin(1/k) = 2 atan(1/(k + sqrt((k−1)(k+1)))) for k > 1 (the half-angle form, whose
     argument lies in (0.27, 1) on (1, 2] and is computed without cancellation; libm's atan is
@@ -210,7 +196,7 @@ def theta_star_rewrite_holds() -> bool:
 @lru_cache(maxsize=None)
 def near_form(name: str) -> NearForm:
     """The k > 1 branch as A·θ* + B·S on (1, k_c], k_c the first root > 1 of A or B."""
-    A, B = _split_out(name)
+    A, B = contact.asin_sqrt_parts(name)
     roots = []
     for expr in (A, B):
         num = sp.numer(sp.together(expr))
@@ -309,7 +295,7 @@ def large_k_series(name: str) -> Series:
     general terms of asin and sqrt from ``sympy.fps``.  Checked against ``sympy.series`` of the
     closed form for the first 16 coefficients past the point where the general term applies.
     """
-    A, B = _split_out(name)
+    A, B = contact.asin_sqrt_parts(name)
     e_s = sp.expand(A.subs(k, 1 / s) * sp.asin(s) + B.subs(k, 1 / s) * sp.sqrt(1 - s**2) / s)
     if not is_zero(e_s.subs(s, 1 / k) - contact.branches(name)[1]):
         raise RewriteError(f"{name}: the form in s = 1/k is not the k > 1 branch")

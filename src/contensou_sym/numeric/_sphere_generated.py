@@ -11,6 +11,12 @@ F1 = F'(0) and M0 = M(0).
 # fmt: off
 import numpy
 
+AXIS_PIVOT = 3.2  # 16/5: τ* = AXIS_PIVOT·u_0/μ on the axis v_0 = 0
+AXIS_SLIP = 1.3463968515384828  # 3*pi/7: τ* = AXIS_SLIP·v_0 on the axis u_0 = 0
+F_SLOPE_AT_ZERO = 1.1780972450961724  # 3*pi/8: F ~ F_SLOPE_AT_ZERO·k as k → 0 (both laws)
+PADE_F_DENOMINATOR = (8.0, 9.42477796076938)  # (8, 3*pi): (1.4): F = 3πk/(c_0 + c_1 k)
+PADE_M_DENOMINATOR = (16.0, 47.1238898038469)  # (16, 15*pi): (1.6): M = 3π/(c_0 + c_1 k)
+
 
 def orbit_constants(mu):
     """a, b, s, n_b, n_q, e as NumPy expressions in μ (broadcasting)."""

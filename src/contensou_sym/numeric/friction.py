@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from ._sphere_generated import F_SLOPE_AT_ZERO
 from ._validate import as_float_array, broadcast, restore
 
 __all__ = ["force", "moment", "moment_about_ic", "friction", "force_pade", "moment_pade",
@@ -94,7 +95,7 @@ def moment_pade(k: Any) -> np.ndarray | np.float64:
 
 AT_REST = ("raise", "zero", "nan")
 _K_ASYMPTOTIC = 2.0**64  # beyond it (and below its inverse) contact_friction uses the leading terms
-_F1 = 3 * np.pi / 8  # F ~ (3π/8) k as k → 0, both laws
+_F1 = F_SLOPE_AT_ZERO  # F ~ (3π/8) k as k → 0, both laws (generated)
 
 
 def _ratio(nums: tuple, dens: tuple) -> np.ndarray:

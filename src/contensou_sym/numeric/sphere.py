@@ -38,7 +38,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import similarity as _sim
-from ._sphere_generated import orbit_constants
+from ._sphere_generated import AXIS_PIVOT, AXIS_SLIP, PADE_F_DENOMINATOR, PADE_M_DENOMINATOR, orbit_constants
 from ._validate import as_float_array, broadcast, restore
 
 __all__ = ["stop_time", "trajectory", "orbit", "slip_distance", "motion", "Motion", "MU_MAX"]
@@ -67,9 +67,10 @@ class _Orbit:
         self.n_b, self.n_q, self.e = c["n_b"], c["n_q"], c["e"]
         self.ln_ba = np.log(self.b / self.a)
         ab = self.a / self.b
-        c1, c2 = 15 * np.pi * ab, 3 * np.pi * ab  # P = (16μ + c1 ζ)(8μ + c2 ζ)
-        self.P = (128 * m2, 16 * mu * c2 + 8 * mu * c1, c1 * c2)
-        self.lnP_parts = ((np.log(16 * mu), np.log(c1)), (np.log(8 * mu), np.log(c2)))
+        (m0, m1), (f0, f1) = PADE_M_DENOMINATOR, PADE_F_DENOMINATOR
+        c1, c2 = m1 * ab, f1 * ab  # P = (16μ + c1 ζ)(8μ + c2 ζ): the denominators of (1.6), (1.4)
+        self.P = (m0 * f0 * m2, m0 * mu * c2 + f0 * mu * c1, c1 * c2)
+        self.lnP_parts = ((np.log(m0 * mu), np.log(c1)), (np.log(f0 * mu), np.log(c2)))
 
     def ln_P(self, lz: np.ndarray) -> np.ndarray:
         (l0, l1), (m0, m1) = self.lnP_parts
@@ -290,7 +291,7 @@ def _full(orb, base, lz0):
 
 def _stop_time(mu, u0, v0) -> np.ndarray:
     inside, orb, lz0, tb = _interior(mu, u0, v0)
-    on_axes = np.where(u0 == 0, 3 * np.pi * v0 / 7, 16 * u0 / (5 * mu))
+    on_axes = np.where(u0 == 0, AXIS_SLIP * v0, AXIS_PIVOT * u0 / mu)
     return np.where(inside, _full(orb, tb, lz0), on_axes)
 
 
@@ -430,7 +431,7 @@ def _uv(mu, u0, v0, tau, lf=None):
         return u, v
     E, us, vs, ts = _scaled(u0, v0, tau)
     u, v, *_ = _solve(mu, us, vs, ts)
-    ua, va = _axes(mu, np.where(us > 0, u0, 0.0), v0, tau, 5 * mu / 16, 7 / (3 * np.pi))
+    ua, va = _axes(mu, np.where(us > 0, u0, 0.0), v0, tau, mu / AXIS_PIVOT, 1 / AXIS_SLIP)
     inside = (us > 0) & (vs > 0)
     return np.where(inside, np.ldexp(u, E), ua), np.where(inside, np.ldexp(v, E), va)
 
@@ -467,7 +468,7 @@ def _slip_distance_scaled(mu, u0, v0, tau, lf=None):
     u0 = np.where(us > 0, u0, 0.0)   # on the slip axis when u0 underflows in the scaling
     if lf is None:
         S, u, v, _ = _slip_distance(mu, us, vs, ts)
-        pivot, slip = 5 * mu / 16, 7 / (3 * np.pi)
+        pivot, slip = mu / AXIS_PIVOT, 1 / AXIS_SLIP
     else:
         u, v, S = _on_subset(lambda *a: _sim.solve(lf, *a), 3, inside, mu, us, vs, ts)
         pivot, slip = _axis_rates(lf, mu)
