@@ -1,10 +1,17 @@
 """Choice of the compiled (numba) or pure-NumPy path for the generated kernels.
 
-``jit`` is ``numba.njit(cache=True)`` when numba imports and the environment variable
-``CONTENSOU_SYM_NO_NUMBA`` is not ``"1"``; otherwise it is the identity and the generated
-``*_array`` functions (NumPy only, same expression trees) are used instead of the loops.
-Compiled kernels are cached on disk by numba, so a fresh process loads them instead of
-compiling them again.
+``BACKEND`` is ``"numba"`` when numba (and llvmlite) is installed and the environment variable
+``CONTENSOU_SYM_NO_NUMBA`` is not ``"1"``; otherwise ``"numpy"``, ``jit`` is the identity and the
+generated ``*_array`` functions (NumPy only, same expression trees) are used instead of the loops.
+
+numba is found without being imported: ``jit`` wraps a function in a :class:`Kernel`, which imports
+numba and hands the function to ``numba.njit(cache=True)`` on its first call, so
+``import contensou_sym.numeric`` costs about an ``import numpy`` and a process pays for numba only
+if it evaluates a kernel.  Compiled kernels are cached on disk by numba, so that first call loads
+them instead of compiling them again.  A kernel called from another kernel is typed through
+``Kernel._numba_type_`` (numba's hook for objects that stand for a jitted function), which compiles
+the callee then.  Should numba be installed but fail to import, the kernels run as Python
+functions (same arithmetic, slow) and a ``RuntimeWarning`` says so.
 
 ``product_error(a, b)`` is a·b − fl(a·b), exactly: one fused multiply-add in compiled code
 (``llvm.fma``); the NumPy path computes the same exact value with Dekker's splitting, so the two
@@ -13,10 +20,14 @@ paths give the same numbers.
 
 from __future__ import annotations
 
+import functools
+import importlib.util
 import os
-from typing import Callable
+import threading
+import warnings
+from typing import Any, Callable
 
-__all__ = ["jit", "BACKEND", "product_error", "dekker_product_error"]
+__all__ = ["jit", "BACKEND", "Kernel", "product_error", "dekker_product_error"]
 
 
 def dekker_product_error(a, b):
@@ -31,19 +42,35 @@ def dekker_product_error(a, b):
     return ((ah * bh - p) + ah * bl + al * bh) + al * bl
 
 
-def _choose() -> tuple[Callable, str, Callable]:
-    if os.environ.get("CONTENSOU_SYM_NO_NUMBA", "") == "1":
-        return (lambda fn: fn), "numpy", dekker_product_error
+_fma: Any = None  # the llvm.fma intrinsic, defined when numba is imported (see _numba)
+
+
+def _fma_product_error(a, b):
+    """a·b − fl(a·b) = fma(a, b, −fl(a·b)), exact (compiled code only)."""
+    return _fma(a, b, -(a * b))
+
+
+_lock = threading.RLock()
+
+
+@functools.lru_cache(maxsize=None)
+def _numba() -> Callable | None:
+    """Import numba once; return its ``njit`` decorator with the package's options (or ``None``,
+    with a warning, if numba does not import)."""
+    global _fma
     try:
         import numba
         from llvmlite import ir
         from numba.core import types
         from numba.extending import intrinsic
-    except ImportError:
-        return (lambda fn: fn), "numpy", dekker_product_error
+    except ImportError as exc:
+        warnings.warn(f"numba is installed but does not import ({exc}); the kernels run as Python "
+                      "functions (slow); set CONTENSOU_SYM_NO_NUMBA=1 for the NumPy path",
+                      RuntimeWarning, stacklevel=3)
+        return None
 
     @intrinsic
-    def _fma(typingctx, a, b, c):
+    def fma(typingctx, a, b, c):
         sig = types.float64(types.float64, types.float64, types.float64)
 
         def codegen(context, builder, signature, args):
@@ -53,14 +80,55 @@ def _choose() -> tuple[Callable, str, Callable]:
 
         return sig, codegen
 
+    _fma = fma
     # error_model="numpy": 1/0 gives inf (as in NumPy) instead of raising ZeroDivisionError
-    jit = numba.njit(cache=True, nogil=True, error_model="numpy")
+    return numba.njit(cache=True, nogil=True, error_model="numpy")
 
-    @jit
-    def product_error(a, b):
-        return _fma(a, b, -(a * b))
 
-    return jit, "numba", product_error
+class Kernel:
+    """A function that numba compiles (or loads from its cache) on the first call.
+
+    ``py_func`` is the Python function; ``dispatcher`` the numba dispatcher (created on first
+    access); calling the kernel calls the dispatcher.  ``fallback`` replaces ``py_func`` when numba
+    does not import."""
+
+    def __init__(self, py_func: Callable, fallback: Callable | None = None) -> None:
+        self.py_func = py_func
+        self._fallback = fallback or py_func
+        self._dispatcher: Callable | None = None
+        functools.update_wrapper(self, py_func)
+
+    @property
+    def dispatcher(self) -> Callable:
+        d = self._dispatcher
+        if d is None:
+            with _lock:
+                if self._dispatcher is None:
+                    njit = _numba()
+                    self._dispatcher = self._fallback if njit is None else njit(self.py_func)
+                d = self._dispatcher
+        return d
+
+    @property
+    def _numba_type_(self) -> Any:
+        """The numba type of the compiled function (how numba types a call from another kernel)."""
+        return self.dispatcher._numba_type_
+
+    def __call__(self, *args: Any) -> Any:
+        d = self._dispatcher
+        return (d if d is not None else self.dispatcher)(*args)
+
+    def __repr__(self) -> str:
+        state = "not compiled" if self._dispatcher is None else "compiled"
+        return f"<Kernel {self.__qualname__} ({state})>"
+
+
+def _choose() -> tuple[Callable, str, Callable]:
+    if os.environ.get("CONTENSOU_SYM_NO_NUMBA", "") == "1":
+        return (lambda fn: fn), "numpy", dekker_product_error
+    if importlib.util.find_spec("numba") is None or importlib.util.find_spec("llvmlite") is None:
+        return (lambda fn: fn), "numpy", dekker_product_error
+    return Kernel, "numba", Kernel(_fma_product_error, fallback=dekker_product_error)
 
 
 jit, BACKEND, product_error = _choose()
