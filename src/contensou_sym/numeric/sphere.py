@@ -18,6 +18,8 @@ time is a quadrature ∫ ζ^σ (1+ζ)^(γ−1) P(ζ) dlnζ of positive terms, ev
 pieces: a convergent power series in ζ for ζ < 1/20 (the end of slip: q → 0 is the infinitely
 long ln ζ → −∞ tail, summed in closed form), a series in 1/ζ for ζ > 20, and 2×16-point
 Gauss–Legendre in ln ζ between (the integrand is analytic in |Im ln ζ| < π).  No ODE solver.
+The whole time τ* is the closed form T(q) of :mod:`contensou_sym.similarity` instead, with its
+₂F₁ evaluated by :mod:`.hypergeometric` (two series; trajectories use that τ* too).
 
 The constants above are those derived by :func:`contensou_sym.similarity.orbit_constants`
 (``tests/test_numeric_sphere.py`` compares them).
@@ -39,6 +41,7 @@ import numpy as np
 
 from . import similarity as _sim
 from ._sphere_generated import orbit_constants
+from .hypergeometric import slip_hyp2f1
 from ._validate import as_float_array, broadcast, restore
 
 __all__ = ["stop_time", "trajectory", "orbit", "slip_distance", "motion", "Motion", "MU_MAX"]
@@ -284,14 +287,26 @@ def _interior(mu, u0, v0):
     return inside, orb, lz0, time_base
 
 
-def _full(orb, base, lz0):
-    return _integral(orb, base, lz0, np.full_like(lz0, -np.inf), lz0, np.full_like(lz0, np.inf))
+#: (μ T0, T1, μ K) of T(q) = T0 + T1 q + K (F − 1), :func:`contensou_sym.similarity.stop_time_parts`
+#: (T0 = 16/(5μ), T1 = 3π/7, K = −24/(5μ); compared with the derivation in the tests)
+STOP_TIME_PARTS = (16 / 5, 3 * np.pi / 7, -24 / 5)
 
 
 def _stop_time(mu, u0, v0) -> np.ndarray:
-    inside, orb, lz0, tb = _interior(mu, u0, v0)
-    on_axes = np.where(u0 == 0, 3 * np.pi * v0 / 7, 16 * u0 / (5 * mu))
-    return np.where(inside, _full(orb, tb, lz0), on_axes)
+    """τ* = (u_0/μ)(μT0 − μK (1 − F)) + T1 v_0, F = ₂F₁(1, e; 1 + s; −bq/a) by
+    :func:`.hypergeometric.slip_hyp2f1` at ln z = ln(b/a) + ln v_0 − ln u_0 (of the speeds scaled
+    by :func:`_scaled`); F = 1 on v_0 = 0 (z = 0) and 0 on u_0 = 0 (z = ∞).  Every term ≥ 0."""
+    mu, u0, v0 = (np.ravel(a) for a in np.broadcast_arrays(mu, u0, v0))
+    _, us, vs = _scaled(u0, v0)
+    inside = (us > 0) & (vs > 0)
+    F = np.where(vs > 0, 0.0, 1.0)
+    idx = np.flatnonzero(inside)
+    if idx.size:
+        c = orbit_constants(mu[idx])
+        lz = np.log(c["b"]) - np.log(c["a"]) + np.log(vs[idx]) - np.log(us[idx])
+        F[idx] = slip_hyp2f1(c["e"], c["s"], lz)
+    t0, t1, k = STOP_TIME_PARTS
+    return (u0 / mu) * (t0 - k * (1.0 - F)) + t1 * v0
 
 
 def stop_time(mu, u0, v0, law="exact"):
@@ -310,7 +325,8 @@ def stop_time(mu, u0, v0, law="exact"):
     lf = _law(law)
     E, us, vs = _scaled(u0_, v0_)
     if lf is None:
-        return restore(np.ldexp(_stop_time(mu_, us, vs), E), mu_ + u0_ + v0_)
+        shape = np.broadcast_shapes(np.shape(mu_), np.shape(u0_), np.shape(v0_))
+        return restore(_stop_time(mu_, u0_, v0_).reshape(shape), mu_ + u0_ + v0_)
     inside = (us > 0) & (vs > 0)   # not the unscaled values: see _scaled
     (t,) = _on_subset(lambda m, a, b: (_sim.stop_time(lf, m, a, b),), 1, inside, mu_, us, vs)
     pivot, slip = _axis_rates(lf, mu_)
@@ -326,7 +342,7 @@ def _solve(mu, u0, v0, tau):
     as well conditioned as the problem; Newton's method in Δ with a bracket.
     """
     inside, orb, lz0, tb = _interior(mu, u0, v0)
-    tstar = np.where(inside, _full(orb, tb, lz0), 1.0)
+    tstar = np.where(inside, _stop_time(mu, u0, v0).reshape(np.shape(lz0)), 1.0)  # as stop_time
     active = inside & (tau > 0) & (tau < tstar)
     early = tau <= 0.5 * tstar
     rem = tstar - tau
