@@ -32,14 +32,15 @@ c_(N+1) y^(N+1)/(1 − y).  :func:`terms` picks the least N with each tail (and 
 1/2, times the factor 2^(s−e) ≥ z^(−e)(1 + 1/z)^(s−e) they meet, TAIL/2 each) below
 ``TAIL`` = 2^(−55), using
 the largest s and e of the batch (the tails increase with s and e; c_k decreases with e, so its
-bound takes the least e).  At μ = 1 this is 48 terms below the split, 45 above and 41 + 50 for G.
+bound takes the least e).  At μ = 1 this is 46 terms below the split, 47 above and 43 + 52 for G.
 
 Rounding: each series is a sum of positive terms whose k-th term carries ≤ (4k + 3) roundings;
 the terms fall geometrically, so the measured error of F over μ ∈ (0, 1], z ∈ [0, 1e300] is a
 few ulp (``tests/test_numeric_pade_hyp2f1.py``: against mpmath ``hyp2f1`` at 40 digits).
 
-The same expressions evaluate scalars (the numba loops) and arrays (the NumPy path), so the two
-paths do the same arithmetic.
+The same functions evaluate scalars (compiled, in the numba loops) and arrays (the NumPy path,
+``CONTENSOU_SYM_NO_NUMBA=1``), so the two paths do the same arithmetic; they differ only where
+NumPy's exp/log1p differ from libm's by an ulp.
 """
 
 from __future__ import annotations
@@ -62,9 +63,9 @@ TAIL = 2.0 ** -55
 @jit
 def _h_series(x, e, s, n):
     """H(x) = ₂F₁(e, s; 1 + s; x) = 1 + s Σ_{k=1}^{n} r_k x^k/(s + k), r_k = (e)_k/k!."""
-    r = 1.0
-    xp = 1.0
-    acc = 0.0
+    r = 0.0 * e + 1.0  # scalar or array like the arguments (one type for numba)
+    xp = 0.0 * x + 1.0
+    acc = 0.0 * (x + e)
     for k in range(1, n + 1):
         r = r * ((k - 1 + e) / k)
         xp = xp * x
@@ -75,9 +76,9 @@ def _h_series(x, e, s, n):
 @jit
 def _s_series(y, e, s, n):
     """S(y) = ₂F₁(1, 1 + s − e; 2 − e; y) = Σ_{k=0}^{n} c_k y^k, c_k/c_(k−1) = (k + s − e)/(k + 1 − e)."""
-    c = 1.0
-    yp = 1.0
-    acc = 1.0
+    c = 0.0 * e + 1.0  # scalar or array like the arguments (one type for numba)
+    yp = 0.0 * y + 1.0
+    acc = 0.0 * (y + e) + 1.0
     d = s - e
     for k in range(1, n + 1):
         c = c * ((k + d) / (k + 1 - e))
@@ -121,10 +122,6 @@ def _f_loop(lz, e, s, g, na, nb, out):  # pragma: no cover - compiled
             out[i] = _f_small(lz[i], e[i], s[i], na)
         else:
             out[i] = _f_large(lz[i], e[i], s[i], g[i], nb)
-
-
-def _py(fn):
-    return getattr(fn, "py_func", fn)
 
 
 def _h_terms(e: float, s: float, x: float, tail: float = TAIL) -> int:
@@ -195,8 +192,8 @@ def slip_hyp2f1(e: np.ndarray, s: np.ndarray, lz: np.ndarray) -> np.ndarray:
         return out
     i = np.flatnonzero(small)
     if i.size:
-        out[i] = _py(_f_small)(lz[i], e[i], s[i], n["small"])
+        out[i] = _f_small(lz[i], e[i], s[i], n["small"])
     if large.size:
-        g = _py(_connection)(e[sub], s[sub], n["g_h"], n["g_s"])
-        out[large] = _py(_f_large)(lz[large], e[large], s[large], g, n["large"])
+        g = _connection(e[sub], s[sub], n["g_h"], n["g_s"])
+        out[large] = _f_large(lz[large], e[large], s[large], g, n["large"])
     return out
