@@ -1,0 +1,95 @@
+"""Benchmark: the Padé-law slip time ``numeric.stop_time(..., law="pade")`` per value, as a ratio to
+``np.arcsin`` on an array of the same size in the same run, before and after the ₂F₁ evaluator.
+
+Run on demand (never in the unit tests):
+
+    PYTHONPATH=src .venv/bin/python benchmarks/bench_pade_stop_time.py [--n 10000] [--rounds 15]
+    CONTENSOU_SYM_NO_NUMBA=1 PYTHONPATH=src .venv/bin/python benchmarks/bench_pade_stop_time.py
+
+"after" is ``numeric.stop_time(law="pade")``: T(q) with ₂F₁(1, e; 1 + s; −bq/a) from
+:mod:`contensou_sym.numeric.hypergeometric`.  "before" is the former path, rebuilt here from the
+same module's pieces: the three-piece quadrature of the time integrand in ln ζ (series in ζ,
+2×16-point Gauss–Legendre, series in 1/ζ; ``sphere._integral`` over (−∞, ln ζ_0]), which the
+trajectories still use.  Batches: μ per value log-uniform in [1e-4, 1], and one μ = 0.3; u0, v0
+log-uniform in [1e-3, 1e3] (k0 from ~1e-6 to ~1e10).  Medians over interleaved rounds
+(:func:`contensou_sym.bench.interleaved_times`); the accuracy of both against the ₂F₁ closed form
+of ``similarity.stop_time`` at 30 digits is printed for 200 values of the first batch.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from contensou_sym.bench import interleaved_times
+from contensou_sym.numeric import sphere as ns
+from contensou_sym.numeric._kernels import BACKEND
+
+
+def before(mu, u0, v0):
+    """The quadrature path of τ* (the code of ``sphere`` before the ₂F₁ evaluator)."""
+    mu_, u0_, v0_ = ns._inputs(mu, u0, v0)
+    E, us, vs = ns._scaled(u0_, v0_)
+    inside, orb, lz0, tb = ns._interior(mu_, us, vs)
+    full = ns._integral(orb, tb, lz0, np.full_like(lz0, -np.inf), lz0, np.full_like(lz0, np.inf))
+    on_axes = np.where(us == 0, 3 * np.pi * vs / 7, 16 * us / (5 * mu_))
+    return np.ldexp(np.where(inside, full, on_axes), E)
+
+
+def after(mu, u0, v0):
+    return ns.stop_time(mu, u0, v0, law="pade")
+
+
+def accuracy(mu, u0, v0, m: int = 200) -> dict[str, float]:
+    import mpmath as mp
+    import sympy as sp
+
+    from contensou_sym import similarity
+
+    expr = similarity.stop_time()
+    syms = sorted(expr.free_symbols, key=str)
+    f = sp.lambdify(syms, expr, "mpmath")
+    names = [str(x) for x in syms]
+    idx = np.linspace(0, mu.size - 1, m).astype(int)
+    got = {"before": before(mu[idx], u0[idx], v0[idx]), "after": after(mu[idx], u0[idx], v0[idx])}
+    worst = {k: 0.0 for k in got}
+    with mp.workdps(30):
+        for j, i in enumerate(idx):
+            args = {"mu": mp.mpf(mu[i]), "u_0": mp.mpf(u0[i]), "v_0": mp.mpf(v0[i])}
+            ref = f(*[args[k] for k in names])
+            for k, g in got.items():
+                worst[k] = max(worst[k], float(abs(g[j] - ref) / ref))
+    return worst
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--n", type=int, default=10_000, help="batch size (default 1e4)")
+    ap.add_argument("--rounds", type=int, default=15)
+    ap.add_argument("--no-accuracy", action="store_true")
+    args = ap.parse_args(argv)
+    rng = np.random.default_rng(2)
+    n = args.n
+    u0 = 10 ** rng.uniform(-3, 3, n)
+    v0 = 10 ** rng.uniform(-3, 3, n)
+    x = rng.uniform(-1, 1, n)
+    batches = {"mu per value": 10 ** rng.uniform(-4, 0, n), "one mu = 0.3": np.full(n, 0.3)}
+    print(f"backend {BACKEND}, batch {n}, medians of {args.rounds} interleaved rounds")
+    for label, mu in batches.items():
+        fns = {"np.arcsin": lambda: np.arcsin(x), "before": lambda: before(mu, u0, v0),
+               "after": lambda: after(mu, u0, v0)}
+        times = interleaved_times(fns, args.rounds)
+        base = float(np.median(times["np.arcsin"]))
+        row = ", ".join(f"{k} {np.median(times[k]) / n * 1e9:.0f} ns/value = "
+                        f"{np.median(times[k]) / base:.0f}x np.arcsin" for k in ("before", "after"))
+        print(f"{label}: np.arcsin {base / n * 1e9:.2f} ns/value; {row}")
+    if not args.no_accuracy:
+        worst = accuracy(batches["mu per value"], u0, v0)
+        print("max relative error vs the 2F1 closed form (30 digits): "
+              + ", ".join(f"{k} {v:.2e}" for k, v in worst.items()))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
