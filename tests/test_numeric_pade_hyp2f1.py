@@ -152,6 +152,18 @@ def test_stop_time_against_the_closed_form_over_k0():
     assert worst > 0
 
 
+@pytest.mark.parametrize("mu, u0, v0", [(5e-324, 5e-324, 1.0), (1e-310, 5e-324, 1.0), (1e-100, 1e-310, 1.0),
+                                        (1e-100, 1e-310, 1e-300), (0.3, 5e-324, 1e308), (1.0, 1e307, 5e-324)])
+def test_stop_time_in_the_subnormal_corners(mu, u0, v0):
+    # q = v0/u0 overflows (or u0/μ is not small): the logs of the speeds themselves give z
+    f, names = _closed_form()
+    with mp.workdps(30):
+        args = {"mu": mp.mpf(mu), "u_0": mp.mpf(u0), "v_0": mp.mpf(v0)}
+        ref = f(*[args[k] for k in names])
+    got = ns.stop_time(mu, u0, v0, law="pade")
+    assert abs(got - ref) <= 1e-14 * ref, (got, ref)
+
+
 def test_stop_time_axes_and_scaling():
     assert ns.stop_time(0.3, 0.0, 2.0, law="pade") == 3 * np.pi * 2.0 / 7
     assert ns.stop_time(0.3, 2.0, 0.0, law="pade") == 2.0 / 0.3 * (16 / 5)

@@ -294,19 +294,24 @@ STOP_TIME_PARTS = (16 / 5, 3 * np.pi / 7, -24 / 5)
 
 def _stop_time(mu, u0, v0) -> np.ndarray:
     """τ* = (u_0/μ)(μT0 − μK (1 − F)) + T1 v_0, F = ₂F₁(1, e; 1 + s; −bq/a) by
-    :func:`.hypergeometric.slip_hyp2f1` at ln z = ln(b/a) + ln v_0 − ln u_0 (of the speeds scaled
-    by :func:`_scaled`); F = 1 on v_0 = 0 (z = 0) and 0 on u_0 = 0 (z = ∞).  Every term ≥ 0."""
+    :func:`.hypergeometric.slip_hyp2f1` at ln z = ln b − ln a + ln v_0 − ln u_0 (finite for every
+    pair of positive floats); F = 1 on v_0 = 0 (z = 0), 0 on u_0 = 0 (z = ∞).  Every term ≥ 0."""
     mu, u0, v0 = (np.ravel(a) for a in np.broadcast_arrays(mu, u0, v0))
-    _, us, vs = _scaled(u0, v0)
-    inside = (us > 0) & (vs > 0)
-    F = np.where(vs > 0, 0.0, 1.0)
+    inside = (u0 > 0) & (v0 > 0)
+    F = np.where(v0 > 0, 0.0, 1.0)
     idx = np.flatnonzero(inside)
     if idx.size:
         c = orbit_constants(mu[idx])
-        lz = np.log(c["b"]) - np.log(c["a"]) + np.log(vs[idx]) - np.log(us[idx])
+        # the logs of the speeds scaled by 2^(−E) (so that λ = 2^j maps τ* to λτ* exactly), of
+        # the speeds themselves where the smaller one underflows in the scaling
+        _, us, vs = _scaled(u0[idx], v0[idx])
+        ok = (us > 0) & (vs > 0)
+        lq = np.log(np.where(ok, vs, v0[idx])) - np.log(np.where(ok, us, u0[idx]))
+        lz = np.log(c["b"]) - np.log(c["a"]) + lq
         F[idx] = slip_hyp2f1(c["e"], c["s"], lz)
     t0, t1, k = STOP_TIME_PARTS
-    return (u0 / mu) * (t0 - k * (1.0 - F)) + t1 * v0
+    with np.errstate(over="ignore"):  # τ* > the largest float: inf
+        return (u0 / mu) * (t0 - k * (1.0 - F)) + t1 * v0
 
 
 def stop_time(mu, u0, v0, law="exact"):
