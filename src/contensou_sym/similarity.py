@@ -584,7 +584,7 @@ def numeric_source() -> str:
     rates0 = [printer.doprint(g[name].subs(ends)) for name in ("alpha0", "beta0")]
     from . import pade
 
-    lim, cond = axis_limits(), pade.pade_conditions()
+    lim, cond, tp = axis_limits(), pade.pade_conditions(), stop_time_parts()
     fit_f, fit_m = (sp.Poly(sp.fraction(sp.cancel(fit))[1], k) for fit in (pade.force_pade(), pade.moment_pade()))
     scalars = [  # (name, exact value, meaning)
         ("AXIS_PIVOT", sp.simplify(lim["pure_pivot"] * mu / u_0), "τ* = AXIS_PIVOT·u_0/μ on the axis v_0 = 0"),
@@ -592,6 +592,8 @@ def numeric_source() -> str:
         ("F_SLOPE_AT_ZERO", cond["F'(0)"], "F ~ F_SLOPE_AT_ZERO·k as k → 0 (both laws)"),
         ("PADE_F_DENOMINATOR", tuple(fit_f.all_coeffs()[::-1]), "(1.4): F = 3πk/(c_0 + c_1 k)"),
         ("PADE_M_DENOMINATOR", tuple(fit_m.all_coeffs()[::-1]), "(1.6): M = 3π/(c_0 + c_1 k)"),
+        ("STOP_TIME_PARTS", tuple(sp.simplify(f) for f in (mu * tp["T0"], tp["T1"], mu * tp["K"])),
+         "(μT0, T1, μK) of T(q) = T0 + T1 q + K (F − 1) (stop_time_parts)"),
     ]
     for name, value, _ in scalars:
         if any(not sp.sympify(x).is_number for x in (value if isinstance(value, tuple) else (value,))):

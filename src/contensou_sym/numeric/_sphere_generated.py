@@ -16,6 +16,7 @@ AXIS_SLIP = 1.3463968515384828  # 3*pi/7: τ* = AXIS_SLIP·v_0 on the axis u_0 =
 F_SLOPE_AT_ZERO = 1.1780972450961724  # 3*pi/8: F ~ F_SLOPE_AT_ZERO·k as k → 0 (both laws)
 PADE_F_DENOMINATOR = (8.0, 9.42477796076938)  # (8, 3*pi): (1.4): F = 3πk/(c_0 + c_1 k)
 PADE_M_DENOMINATOR = (16.0, 47.1238898038469)  # (16, 15*pi): (1.6): M = 3π/(c_0 + c_1 k)
+STOP_TIME_PARTS = (3.2, 1.3463968515384828, -4.8)  # (16/5, 3*pi/7, -24/5): (μT0, T1, μK) of T(q) = T0 + T1 q + K (F − 1) (stop_time_parts)
 
 
 def orbit_constants(mu):

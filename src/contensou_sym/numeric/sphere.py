@@ -18,6 +18,8 @@ time is a quadrature ∫ ζ^σ (1+ζ)^(γ−1) P(ζ) dlnζ of positive terms, ev
 pieces: a convergent power series in ζ for ζ < 1/20 (the end of slip: q → 0 is the infinitely
 long ln ζ → −∞ tail, summed in closed form), a series in 1/ζ for ζ > 20, and 2×16-point
 Gauss–Legendre in ln ζ between (the integrand is analytic in |Im ln ζ| < π).  No ODE solver.
+The whole time τ* is the closed form T(q) of :mod:`contensou_sym.similarity` instead, with its
+₂F₁ evaluated by :mod:`.hypergeometric` (two series; trajectories use that τ* too).
 
 The constants above are those derived by :func:`contensou_sym.similarity.orbit_constants`
 (``tests/test_numeric_sphere.py`` compares them).
@@ -38,7 +40,9 @@ from typing import NamedTuple
 import numpy as np
 
 from . import similarity as _sim
-from ._sphere_generated import AXIS_PIVOT, AXIS_SLIP, PADE_F_DENOMINATOR, PADE_M_DENOMINATOR, orbit_constants
+from ._sphere_generated import (AXIS_PIVOT, AXIS_SLIP, PADE_F_DENOMINATOR, PADE_M_DENOMINATOR, STOP_TIME_PARTS,
+                                orbit_constants)
+from .hypergeometric import slip_hyp2f1
 from ._validate import as_float_array, broadcast, restore
 
 __all__ = ["stop_time", "trajectory", "orbit", "slip_distance", "motion", "Motion", "MU_MAX"]
@@ -285,14 +289,26 @@ def _interior(mu, u0, v0):
     return inside, orb, lz0, time_base
 
 
-def _full(orb, base, lz0):
-    return _integral(orb, base, lz0, np.full_like(lz0, -np.inf), lz0, np.full_like(lz0, np.inf))
-
-
 def _stop_time(mu, u0, v0) -> np.ndarray:
-    inside, orb, lz0, tb = _interior(mu, u0, v0)
-    on_axes = np.where(u0 == 0, AXIS_SLIP * v0, AXIS_PIVOT * u0 / mu)
-    return np.where(inside, _full(orb, tb, lz0), on_axes)
+    """τ* = (u_0/μ)(μT0 − μK (1 − F)) + T1 v_0, F = ₂F₁(1, e; 1 + s; −bq/a) by
+    :func:`.hypergeometric.slip_hyp2f1` at ln z = ln b − ln a + ln v_0 − ln u_0 (finite for every
+    pair of positive floats); F = 1 on v_0 = 0 (z = 0), 0 on u_0 = 0 (z = ∞).  Every term ≥ 0."""
+    mu, u0, v0 = (np.ravel(a) for a in np.broadcast_arrays(mu, u0, v0))
+    inside = (u0 > 0) & (v0 > 0)
+    F = np.where(v0 > 0, 0.0, 1.0)
+    idx = np.flatnonzero(inside)
+    if idx.size:
+        c = orbit_constants(mu[idx])
+        # the logs of the speeds scaled by 2^(−E) (so that λ = 2^j maps τ* to λτ* exactly), of
+        # the speeds themselves where the smaller one underflows in the scaling
+        _, us, vs = _scaled(u0[idx], v0[idx])
+        ok = (us > 0) & (vs > 0)
+        lq = np.log(np.where(ok, vs, v0[idx])) - np.log(np.where(ok, us, u0[idx]))
+        lz = np.log(c["b"]) - np.log(c["a"]) + lq
+        F[idx] = slip_hyp2f1(c["e"], c["s"], lz)
+    t0, t1, k = STOP_TIME_PARTS
+    with np.errstate(over="ignore"):  # τ* > the largest float: inf
+        return (u0 / mu) * (t0 - k * (1.0 - F)) + t1 * v0
 
 
 def stop_time(mu, u0, v0, law="exact"):
@@ -311,7 +327,8 @@ def stop_time(mu, u0, v0, law="exact"):
     lf = _law(law)
     E, us, vs = _scaled(u0_, v0_)
     if lf is None:
-        return restore(np.ldexp(_stop_time(mu_, us, vs), E), mu_ + u0_ + v0_)
+        shape = np.broadcast_shapes(np.shape(mu_), np.shape(u0_), np.shape(v0_))
+        return restore(_stop_time(mu_, u0_, v0_).reshape(shape), mu_ + u0_ + v0_)
     inside = (us > 0) & (vs > 0)   # not the unscaled values: see _scaled
     (t,) = _on_subset(lambda m, a, b: (_sim.stop_time(lf, m, a, b),), 1, inside, mu_, us, vs)
     pivot, slip = _axis_rates(lf, mu_)
@@ -327,7 +344,7 @@ def _solve(mu, u0, v0, tau):
     as well conditioned as the problem; Newton's method in Δ with a bracket.
     """
     inside, orb, lz0, tb = _interior(mu, u0, v0)
-    tstar = np.where(inside, _full(orb, tb, lz0), 1.0)
+    tstar = np.where(inside, _stop_time(mu, u0, v0).reshape(np.shape(lz0)), 1.0)  # as stop_time
     active = inside & (tau > 0) & (tau < tstar)
     early = tau <= 0.5 * tstar
     rem = tstar - tau
