@@ -6,9 +6,10 @@ modules are imported only when their subcommand runs, so ``contensou-sym --help`
 Bad arguments exit with status 2 and one ``error:`` line on stderr (after argparse's usage line):
 argparse's own checks, the output paths below (checked before any work is done), and for
 ``simulate`` the numeric checks of μ, u0, v0 and --tol (``simulate --mu -1``, ``--mu nan``,
-``--tol 0``).  ``verify --only PATTERN`` that matches no check also exits 2.  ``verify --json PATH``
-writes a list of records in the form of :data:`contensou_sym.verify.JSON_SCHEMA`; it is the only
-JSON the command line writes.
+``--tol 0``); ``mujoco`` without MuJoCo installed, or with R, eps, f, spin, slip outside their
+domain, also exits 2 with one line.  ``verify --only PATTERN`` that matches no check also exits 2.  ``verify --json PATH``
+writes a list of records in the form of :data:`contensou_sym.verify.JSON_SCHEMA`; ``mujoco --json
+PATH`` a list of the table's rows (:class:`contensou_sym.mujoco.SceneResult` fields).
 """
 
 from __future__ import annotations
@@ -66,6 +67,16 @@ def _plot(args: argparse.Namespace) -> int:
     return importlib.import_module("contensou_sym.plots").main(args)
 
 
+def _mujoco(args: argparse.Namespace) -> int:
+    try:
+        import mujoco  # noqa: F401  (only to fail early, with one line, when it is missing)
+    except ModuleNotFoundError:
+        print('contensou-sym mujoco: error: MuJoCo is not installed '
+              '(pip install "contensou-sym[mujoco]")', file=sys.stderr)
+        return 2
+    return importlib.import_module("contensou_sym.mujoco_table").main(args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="contensou-sym",
@@ -112,6 +123,18 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("plot", help="figures of the paper (Fig. 2, Fig. 4) from the derived results")
     s.add_argument("--out", default="figures", metavar="DIR", type=_out_dir, help="output folder")
     s.set_defaults(func=_plot)
+
+    # --- mujoco ---
+    s = sub.add_parser("mujoco", help="the ball scene in MuJoCo: the law against MuJoCo's own friction")
+    s.add_argument("--R", type=float, default=0.02, help="ball radius (m)")
+    s.add_argument("--eps", type=float, default=0.001, help="contact radius (m)")
+    s.add_argument("--f", type=float, default=0.3, help="friction coefficient")
+    s.add_argument("--spin", type=float, default=100.0, help="initial spin omega_z (rad/s)")
+    s.add_argument("--slip", type=float, default=0.3, help="initial slip speed (m/s)")
+    s.add_argument("--timestep", type=float, default=0.002, help="MuJoCo time step (s)")
+    s.add_argument("--json", metavar="PATH", type=_new_file, help="also write the rows as JSON")
+    s.add_argument("--out", default=None, metavar="PNG", type=_new_file, help="also chart the rows")
+    s.set_defaults(func=_mujoco)
     return p
 
 
