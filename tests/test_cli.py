@@ -188,9 +188,11 @@ def _validate(data) -> list[str]:
 
 
 def test_every_json_writer_documents_its_schema():
-    """Only modules with a JSON_SCHEMA write JSON (today: verify); a new writer needs one."""
+    """Only modules with a JSON_SCHEMA write JSON (today: verify, mujoco_table); a new writer needs one."""
     writers = sorted(p.name for p in SRC.rglob("*.py") if re.search(r"\bjson\.dumps?\(", p.read_text(encoding="utf-8")))
-    assert writers == ["verify.py"]
+    assert writers == ["mujoco_table.py", "verify.py"]
+    from contensou_sym import mujoco_table
+    assert mujoco_table.JSON_SCHEMA["$schema"] == "https://json-schema.org/draft/2020-12/schema"
     assert verify.JSON_SCHEMA["$schema"] == "https://json-schema.org/draft/2020-12/schema"
 
 

@@ -112,6 +112,17 @@ def test_implicit_step_sticks_inside_the_rest_set():
     assert Me <= float(cn.moment(Fe)) or Me <= 3 * math.pi / 16
 
 
+def test_cli_without_mujoco_fails_with_one_line(monkeypatch, capsys):
+    import sys
+
+    from contensou_sym import cli
+
+    monkeypatch.setitem(sys.modules, "mujoco", None)     # import mujoco now raises ImportError
+    assert cli.main(["mujoco"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "contensou-sym[mujoco]" in err[0]
+
+
 # ------------------------------------------------------------------ in MuJoCo ------------------
 
 mujoco = pytest.importorskip("mujoco", reason="MuJoCo not installed (pip install 'contensou-sym[mujoco]')")

@@ -70,7 +70,7 @@ def _plot(args: argparse.Namespace) -> int:
 def _mujoco(args: argparse.Namespace) -> int:
     try:
         import mujoco  # noqa: F401  (only to fail early, with one line, when it is missing)
-    except ModuleNotFoundError:
+    except ImportError:
         print('contensou-sym mujoco: error: MuJoCo is not installed '
               '(pip install "contensou-sym[mujoco]")', file=sys.stderr)
         return 2

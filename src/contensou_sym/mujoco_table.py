@@ -9,6 +9,28 @@ import sys
 
 from . import mujoco as cm
 
+_TIME = {"type": ["number", "null"], "minimum": 0}
+#: What ``contensou-sym mujoco --json PATH`` writes: one record per row of the table.
+JSON_SCHEMA = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "type": "array",
+    "minItems": 1,
+    "items": {
+        "type": "object",
+        "additionalProperties": False,
+        "required": ["row", "spin_stop_time", "slip_stop_time", "final_velocity", "steps",
+                     "seconds_per_step"],
+        "properties": {
+            "row": {"type": "string"},
+            "spin_stop_time": _TIME,            # s; null: not stopped within the run
+            "slip_stop_time": _TIME,
+            "final_velocity": {"type": "number", "minimum": 0},   # m/s, rolling speed at the end
+            "steps": {"type": "integer", "minimum": 0},            # 0 for the package's solution
+            "seconds_per_step": {"type": "number", "minimum": 0},  # wall clock, this run
+        },
+    },
+}
+
 
 def _fmt(t: float | None) -> str:
     return "not stopped" if t is None else f"{t:.4f}"
@@ -68,7 +90,9 @@ def main(args: argparse.Namespace) -> int:
     print(table(rows, ref))
     if args.json:
         with open(args.json, "w") as fh:
-            json.dump([r.as_dict() for r in rows], fh, indent=1)
+            json.dump([{k: (None if v is None else (v if isinstance(v, str) else
+                                                    int(v) if k == "steps" else float(v)))
+                        for k, v in r.as_dict().items()} for r in rows], fh, indent=1)
         print(f"rows written to {args.json}")
     if args.out:
         chart(rows, args.out)
