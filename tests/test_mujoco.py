@@ -112,6 +112,16 @@ def test_implicit_step_sticks_inside_the_rest_set():
     assert Me <= float(cn.moment(Fe)) or Me <= 3 * math.pi / 16
 
 
+def test_the_package_does_not_import_mujoco():
+    import subprocess
+    import sys
+
+    code = ("import sys, contensou_sym, contensou_sym.numeric, contensou_sym.cli, contensou_sym.mujoco; "
+            "contensou_sym.mujoco.torsional_coefficient(1e-3, 0.3); "
+            "sys.exit(1 if 'mujoco' in sys.modules else 0)")
+    assert subprocess.run([sys.executable, "-c", code], env={**__import__("os").environ}).returncode == 0
+
+
 def test_cli_without_mujoco_fails_with_one_line(monkeypatch, capsys):
     import sys
 

@@ -31,7 +31,8 @@ through a polytope; the law through F(k), M(k).
 moment of :func:`contensou_sym.numeric.contact_friction` are added each step as a generalised
 force, ``mjData.qfrc_applied`` through ``mj_applyFT`` at the contact point (a force at a point
 plus a torque about the normal, mapped by the body's Jacobian: exactly the wrench the law
-describes, whatever the body's frame).  ``qfrc_applied`` is chosen over ``mjcb_passive`` (a
+describes, whatever the body's frame).  The ball's free joint has its angular velocity in the body
+frame; ``mj_applyFT`` maps a world-frame torque into it.  ``qfrc_applied`` is chosen over ``mjcb_passive`` (a
 process-wide C callback, so it would act on every model in the process and re-enter Python once
 per integrator stage) and over ``xfrc_applied`` (a wrench at the body's centre of mass, so the
 moment of the contact force about it would have to be formed by hand).  With MuJoCo's default
@@ -49,14 +50,23 @@ end-of-step velocities solve
 one equation in k, g(k) = ε k w⁺(k) − s⁺(k) = 0, with g increasing wherever w⁺ ≥ 0 (F increases,
 M decreases): a unique root, found by bracketing in ln k.  If no root with s⁺, w⁺ > 0 exists, the
 required (s/P, w/Q) lies under the law's (F(k), M(k)) curve and the contact sticks (s⁺ = w⁺ = 0,
-the force that stops it).  The wrench applied is then ``contact_friction(s⁺ t, ±w⁺, ε, N, f,
-law=..., at_rest="zero")``.  The slip direction t and the sense of spin are those at the start of
+the force that stops it).  The wrench applied is then −N f F(k) t and −N f ε M(k) n sign ω,
+which is ``contact_friction(s⁺ t, ±w⁺, ε, N, f, law=..., at_rest="zero")`` (the same kernels;
+``tests/test_mujoco.py`` compares them), formed from the root's F, M instead of a second call.  The slip direction t and the sense of spin are those at the start of
 the step (for the ball both are constant: eq. (2.6) has dα/dτ = 0).
 
-N lags one step: the normal force of step n is MuJoCo's contact force of step n − 1
-(``mj_contactForce`` after ``mj_step``; before the first step an ``mj_forward``).  On a level plane
-the friction is tangential and leaves N = mg unchanged; the scene lets the ball settle on the plane
-before it is launched, so the lag only repeats the steady value.
+Each step runs ``mj_step1`` (kinematics, contacts, velocities of the current state), then
+:meth:`LawContact.apply`, then ``mj_step2`` (constraint forces, integration): the contact point,
+the Jacobian and the body's orientation are those of the state the velocities belong to.  After
+a whole ``mj_step`` they would be those of the state before, and a ball spinning at ω would see
+the wrench turned by ω h about the normal (0.2 rad at 100 rad/s and h = 2 ms: the slip direction
+then drifts, which the law's dα/dτ = 0 forbids).
+
+N lags one step: MuJoCo computes the normal force in ``mj_step2``, after the wrench is set, so
+step n uses the contact force of step n − 1 (``mj_contactForce`` after ``mj_step2``; before the
+first step an ``mj_forward``).  On a level plane the friction is tangential and leaves N = mg
+unchanged; the scene lets the ball settle into the soft contact before it is launched, so the lag
+only repeats the steady value (measured: N = mg to 5 digits during the run).
 
 **The Hertz contact radius** (:func:`hertz_radius`): ε = (3 N R/(4 E*))^(1/3),
 1/E* = (1 − ν_1²)/E_1 + (1 − ν_2²)/E_2 (ball on a flat).

@@ -1,0 +1,165 @@
+"""The law inside MuJoCo: accuracy against the time step, and the cost per step against MuJoCo's own.
+
+    PYTHONPATH=src .venv/bin/python benchmarks/bench_mujoco.py [--quick] [--out benchmarks/figures]
+
+Scene: the ball of ``contensou_sym.mujoco.ball_scene`` (R = 20 mm, ε = 1 mm, f = 0.3, spin
+100 rad/s, slip 0.3 m/s).  Yardstick: the package's float64 exact solution
+(``mujoco.package_solution``, from ``numeric.trajectory``/``motion``; τ* = ``numeric.stop_time``).
+
+a. Step study: MuJoCo driven by the exact law at h = 4, 2, 1, 0.5, 0.25 ms, default solref
+   (0.02 1) and tightened (0.004 1 or 2h, whichever is larger; impratio 10), and at 2 ms with 8
+   friction sub-steps; relative error of the spin-stop time, the slip-stop time and the final
+   rolling speed.  MuJoCo's own condim-4 elliptic friction (coefficient from
+   ``torsional_coefficient``) at the same steps for contrast.
+b. Cost per step: the law-driven step (``mj_step1``, ``LawContact.apply``, ``mj_step2``,
+   ``after_step``) and the native condim-4 step (``mj_step1``, ``mj_step2``) on the same scene
+   state, interleaved rounds, fastest of each; ratio to native in the same run.
+
+Writes ``mujoco.md`` and ``mujoco_step_study.png``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from contensou_sym import mujoco as cm
+
+SCENE = dict(R=0.02, eps=0.001, f=0.3, spin=100.0, slip=0.3)
+
+
+def step_study(steps: list[float]) -> list[dict]:
+    ref = cm.package_solution(**SCENE)
+    rows = []
+    for h in steps:
+        for friction, solver, sub in (("exact", "default", 1), ("exact", "tight", 1),
+                                      ("native", "default", 1), ("native", "tight", 1)):
+            kw = dict(friction=friction, solver=solver, timestep=h, substeps=sub)
+            if friction == "native":
+                kw.pop("substeps")
+                kw["condim"] = 4
+            if solver == "tight" and 2 * h > cm.TIGHT_SOLREF[0]:
+                continue   # MuJoCo clamps timeconst to 2h: that is the default-like row again
+            r = cm.ball_scene(**SCENE, **kw)
+            rows.append(_row(r, ref, h, friction, solver, sub))
+            print(f"  h = {h:g}: {friction} {solver}", file=sys.stderr, flush=True)
+    r = cm.ball_scene(**SCENE, friction="exact", timestep=0.002, substeps=8)
+    rows.append(_row(r, ref, 0.002, "exact", "default", 8))
+    return rows
+
+
+def _row(r, ref, h, friction, solver, sub) -> dict:
+    def rel(a, b):
+        return float("nan") if a is None else a / b - 1
+    return dict(h=h, friction=friction, solver=solver, substeps=sub,
+                spin=rel(r.spin_stop_time, ref.spin_stop_time),
+                slip=rel(r.slip_stop_time, ref.slip_stop_time),
+                vfin=rel(r.final_velocity, ref.final_velocity), steps=r.steps)
+
+
+def cost_per_step(n: int, rounds: int) -> dict:
+    mj = cm.require_mujoco()
+
+    def make(friction):
+        xml = cm._scene_xml(SCENE["R"], SCENE["f"], 1 if friction != "native" else 4,
+                            (0.0, 0.0, 0.0) if friction != "native" else
+                            (SCENE["f"], cm.torsional_coefficient(SCENE["eps"], SCENE["f"]), 1e-4),
+                            "elliptic", 0.002, None, 1.0)
+        m = mj.MjModel.from_xml_string(xml)
+        d = mj.MjData(m)
+        for _ in range(150):
+            mj.mj_step(m, d)
+        d.qvel[:] = 0.0
+        d.qvel[0], d.qvel[5] = SCENE["slip"], SCENE["spin"]
+        drv = None if friction == "native" else cm.LawContact(m, d, "ball", SCENE["eps"], SCENE["f"], friction)
+        return m, d, drv, d.qpos.copy(), d.qvel.copy()
+
+    setups = {name: make(name) for name in ("native", "exact", "pade")}
+    best = {name: np.inf for name in setups}
+    for _ in range(rounds):
+        for name, (m, d, drv, q0, v0) in setups.items():
+            d.qpos[:], d.qvel[:] = q0, v0
+            t0 = time.perf_counter()
+            for _ in range(n):
+                mj.mj_step1(m, d)
+                if drv is not None:
+                    drv.apply()
+                mj.mj_step2(m, d)
+                if drv is not None:
+                    drv.after_step()
+            best[name] = min(best[name], (time.perf_counter() - t0) / n)
+    return best
+
+
+def chart(rows: list[dict], cost: dict, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True,
+                                 gridspec_kw={"width_ratios": [2.2, 1]})
+    styles = {("exact", "default"): ("C0", "o", "MuJoCo + exact law, solref 0.02"),
+              ("exact", "tight"): ("C0", "s", "MuJoCo + exact law, solref 0.004"),
+              ("native", "default"): ("C1", "o", "native condim 4, solref 0.02"),
+              ("native", "tight"): ("C1", "s", "native condim 4, solref 0.004")}
+    for (fr, so), (c, mk, label) in styles.items():
+        sel = [r for r in rows if r["friction"] == fr and r["solver"] == so and r["substeps"] == 1]
+        if not sel:
+            continue
+        hs = [r["h"] * 1e3 for r in sel]
+        ax.plot(hs, [abs(r["slip"]) for r in sel], color=c, marker=mk, ls="-", label=f"{label}: slip stop")
+        ax.plot(hs, [max(abs(r["spin"]), 1e-7) for r in sel], color=c, marker=mk, ls=":",
+                label=f"{label}: spin stop")
+    sub = [r for r in rows if r["substeps"] > 1]
+    for r in sub:
+        ax.plot([r["h"] * 1e3], [abs(r["slip"])], "k*", ms=10, label=f"exact law, {r['substeps']} friction sub-steps: slip stop")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("MuJoCo time step h (ms)")
+    ax.set_ylabel("|relative error| vs the package's exact solution")
+    ax.legend(fontsize=6.5)
+    ax.set_title("stop times, ball R = 20 mm, ε = 1 mm, f = 0.3, 100 rad/s, 0.3 m/s", fontsize=9)
+    names = ["native", "exact", "pade"]
+    bx.bar(["native\ncondim 4", "exact law\n(Python)", "Padé law\n(Python)"],
+           [cost[n] / cost["native"] for n in names], color=["C1", "C0", "C2"])
+    bx.set_ylabel("cost per step / native condim 4 (same run)")
+    bx.set_yscale("log")
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default="benchmarks/figures")
+    args = ap.parse_args()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    steps = [0.004, 0.002, 0.001] if args.quick else [0.004, 0.002, 0.001, 0.0005, 0.00025]
+    rows = step_study(steps)
+    cost = cost_per_step(300 if args.quick else 2000, 3 if args.quick else 5)
+    lines = ["# The law inside MuJoCo: step study and cost", "",
+             "`PYTHONPATH=src python benchmarks/bench_mujoco.py` (scene: R = 20 mm, ε = 1 mm, f = 0.3, "
+             "spin 100 rad/s, slip 0.3 m/s; relative errors against `mujoco.package_solution`).", "",
+             "| h (ms) | friction | solref | friction sub-steps | spin stop | slip stop | final speed | steps |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['h'] * 1e3:g} | {r['friction']} | {'0.02 1' if r['solver'] == 'default' else '0.004 1, impratio 10'} "
+                     f"| {r['substeps']} | {r['spin']:+.2e} | {r['slip']:+.2e} | {r['vfin']:+.2e} | {r['steps']} |")
+    lines += ["", "Cost per step (fastest of the rounds, same run, same scene state; h = 2 ms):", "",
+              "| step | µs | / native |", "|---|---|---|"]
+    for n in ("native", "exact", "pade"):
+        lines.append(f"| {n} | {cost[n] * 1e6:.1f} | {cost[n] / cost['native']:.1f} |")
+    (out / "mujoco.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    chart(rows, cost, out / "mujoco_step_study.png")
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
