@@ -180,3 +180,20 @@ def test_ball_scene_rejects_bad_input():
         cm.ball_scene(R, EPS, F, 1.0, 0.1, "native", condim=5)
     with pytest.raises(ValueError, match="law"):
         cm.ball_scene(R, EPS, F, 1.0, 0.1, "coulomb")
+
+
+def test_cli_bad_number_exits_2(capsys):
+    from contensou_sym import cli
+
+    assert cli.main(["mujoco", "--R", "-1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "R must be positive" in err[0]
+
+
+def test_a_rational_law_drives_the_contact_too():
+    lw = cn.law(1e-3)
+    spin, slip = 20.0, 0.1
+    r = cm.ball_scene(R, EPS, F, spin, slip, lw)
+    exact = cm.ball_scene(R, EPS, F, spin, slip, "exact")
+    assert r.spin_stop_time == pytest.approx(exact.spin_stop_time, rel=2e-3)
+    assert r.slip_stop_time == pytest.approx(exact.slip_stop_time, rel=2e-2)

@@ -488,7 +488,8 @@ def ball_scene(R: float, eps: float, f: float, spin: float, slip: float, frictio
             driver.after_step()
     cost = (time.perf_counter() - t0) / max(steps, 1)
     vfin = float(np.linalg.norm(d.qvel[0:2]))
-    name = row or (f"native c{condim} {cone} {solver} {torsion}" if native else f"MuJoCo + {friction} law")
+    law_name = friction if isinstance(friction, str) else getattr(friction, "name", type(friction).__name__)
+    name = row or (f"native c{condim} {cone} {solver} {torsion}" if native else f"MuJoCo + {law_name} law")
     return SceneResult(name, t_spin, t_slip, vfin, steps, cost)
 
 
