@@ -107,7 +107,8 @@ TIGHT_IMPRATIO = 10.0
 _LN_K_RANGE = (-60.0, 60.0)     # F(e^-60) ≈ 1e-26, 1 − F(e^60) ≈ 1e-53: the ends of the law
 _GRID = 16                      # points per bracketing grid of ln k
 _WARM = 0.25                    # half-width of the first grid around the previous step's ln k
-_Z_TOL = 1e-3                   # bracket width in ln k before the final linear interpolation
+_Z_TOL = 4e-3                   # bracket width in ln k before the final linear interpolation
+                                # (its error ≈ width²/8 · |g''/g'| ≲ 1e-6 in ln k)
 
 
 def require_mujoco() -> Any:
@@ -202,27 +203,30 @@ def implicit_step(s: float, w: float, P: float, Q: float, eps: float, law: Any =
 
     full = _LN_K_RANGE
     lo, hi = full
+    ends = None                                    # (g, s⁺, w⁺) at the bracket's ends, if known
     if z_guess is not None and full[0] < z_guess < full[1]:
         z = np.linspace(z_guess - _WARM, z_guess + _WARM, _GRID)
-        g, _, _ = g_on(z)
+        g, sp, wp = g_on(z)
         if g[0] <= 0 < g[-1]:
             i = int(np.searchsorted(g > 0, True))
             lo, hi = z[i - 1], z[i]
+            ends = (g[i - 1:i + 1], sp[i - 1:i + 1], wp[i - 1:i + 1])
     rounds = 0
     while hi - lo > _Z_TOL and rounds < 12:
         z = np.linspace(lo, hi, _GRID)
-        g, _, _ = g_on(z)
+        g, sp, wp = g_on(z)
         rounds += 1
         i = int(np.searchsorted(g > 0, True))      # first grid point past the root (g increasing)
         if i == 0:
-            hi = lo                                # root at or below the lower end
+            hi, ends = lo, None                    # root at or below the lower end
             break
         if i == _GRID:
-            lo = hi                                # root at or above the upper end
+            lo, ends = hi, None                    # root at or above the upper end
             break
         lo, hi = z[i - 1], z[i]
+        ends = (g[i - 1:i + 1], sp[i - 1:i + 1], wp[i - 1:i + 1])
     if lo < hi:
-        g, sp, wp = g_on(np.array([lo, hi]))
+        g, sp, wp = ends if ends is not None else g_on(np.array([lo, hi]))
         zr = hi if not np.isfinite(g[0]) else lo + (hi - lo) * (-g[0]) / (g[1] - g[0])
     else:
         zr = lo
