@@ -92,9 +92,9 @@ from xml.etree import ElementTree
 import numpy as np
 
 from ._args import choice, integer, real
-from .numeric import contact_friction, force, force_pade, friction, moment, moment_pade
+from .numeric import force_pade, friction, moment, moment_pade
 
-__all__ = ["torsional_coefficient", "hertz_radius", "pivot_moment_ratio", "LawContact",
+__all__ = ["torsional_coefficient", "hertz_radius", "pivot_moment_ratio", "implicit_step", "LawContact",
            "SceneResult", "ball_scene", "package_solution", "comparison", "ROWS", "STOP_FRACTION",
            "require_mujoco"]
 
