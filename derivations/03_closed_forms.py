@@ -24,7 +24,7 @@ for name, label in (("force", "F/(Nf)"), ("moment", "M/(Nf\\varepsilon)"),
 # %%
 for e in paper.errata("section1"):
     if e.equation.startswith(("(1.3)", "(1.5)", "M_")):
-        print(f"{e.equation:24s} {e.status:13s} {e.note}")
+        print(f"{e.equation:24s} {e.status:13s} {e.detail}")
 print("F(1) =", sp.latex(contact.branches('force')[0].subs(k, 1)),
       "  M(1) =", sp.latex(contact.branches('moment')[0].subs(k, 1)))
 
@@ -46,4 +46,4 @@ for name in contact.QUANTITIES:
     print("   k -> 0:  ", sp.latex(analysis.series_at_zero(name, 6)))
     print("   k -> oo: ", sp.latex(analysis.series_at_infinity(name, 6)))
 for c in analysis.paper_claims():
-    print(f"{c.equation} {c.claim}: {c.status}. {c.detail}")
+    print(f"{c.equation} {c.subject}: {c.status}. {c.detail}")

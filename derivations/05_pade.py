@@ -19,7 +19,7 @@ print("conditions read off the derived law:", ", ".join(f"{n} = {sp.latex(v)}" f
 print("(1.4):  F \\approx", sp.latex(pade.force_pade()))
 print("(1.6):  M \\approx", sp.latex(pade.moment_pade()))
 for e in paper.errata("section1_pade"):
-    print(f"paper {e.equation}: {e.status}. {e.note}")
+    print(f"paper {e.equation}: {e.status}. {e.detail}")
 
 # %% [markdown]
 # ## What the fits keep

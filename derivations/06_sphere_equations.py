@@ -54,4 +54,4 @@ print("residuals against (2.5):", sphere.quadrature_rates_check())
 
 # %%
 for e in paper.section2_errata():
-    print(f"{e.equation:<32s} {e.status:<13s} {e.note}")
+    print(f"{e.equation:<32s} {e.status:<13s} {e.detail}")

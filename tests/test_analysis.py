@@ -344,7 +344,7 @@ def test_series_at_infinity_from_first_principles_quadrature(quantity):
 
 def test_paper_claims_records():
     claims = an.paper_claims()
-    by_claim = {c.claim: c for c in claims}
+    by_claim = {c.subject: c for c in claims}
     assert len(claims) == 7
     assert {c.equation for c in claims} == {"(1.3)", "(1.5)"}
     # continuity of F, F' and M hold (jumps 0 by sympy limits above); M(0), M ~ 1/(5k) hold

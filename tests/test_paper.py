@@ -15,7 +15,7 @@ def test_every_record_has_a_known_status_and_a_note_when_not_confirmed():
     for e in paper.errata():
         assert e.status in paper.ERRATA_STATUSES
         if e.status != "confirmed":
-            assert e.note, e.equation
+            assert e.detail, e.equation
 
 
 def test_confirmed_means_printed_minus_derived_simplifies_to_zero():
@@ -43,7 +43,7 @@ def test_1_3_is_confirmed_on_both_branches_and_1_5_is_the_moment_about_the_centr
     rec = _by_equation()
     for eq in ("(1.3) k <= 1", "(1.3) k > 1", "(1.5) k <= 1", "(1.5) k > 1"):
         assert rec[eq].status == "confirmed", eq
-    assert "CENTRE" in rec["(1.5) k <= 1"].note
+    assert "CENTRE" in rec["(1.5) k <= 1"].detail
 
 
 def test_the_garbled_moment_integrals_are_reconstructed():

@@ -130,8 +130,8 @@ def test_small_mu_verdict():
 
 
 def test_statuses_are_not_typed_in():
-    """No Claim or Erratum in analysis.py and paper.py is built with a literal status, except in
-    paper.compare, whose two returns are the two branches of its comparison."""
+    """No Verdict in analysis.py and paper.py is built with a literal status (directly or through
+    paper.erratum), except in paper.compare, whose two returns are the two branches of its comparison."""
     import ast
     import inspect
 
@@ -142,8 +142,8 @@ def test_statuses_are_not_typed_in():
             if not isinstance(fn, ast.FunctionDef) or fn.name == "compare":
                 continue
             for node in ast.walk(fn):
-                if isinstance(node, ast.Call) and getattr(node.func, "id", None) in ("Claim", "Erratum"):
-                    at = {"Claim": 2, "Erratum": 1}[node.func.id]      # Claim(claim, equation, status, …)
+                if isinstance(node, ast.Call) and getattr(node.func, "id", None) in ("Verdict", "erratum"):
+                    at = {"Verdict": 2, "erratum": 1}[node.func.id]    # Verdict(subject, equation, status, …)
                     status = node.args[at] if len(node.args) > at else next(
                         (kw.value for kw in node.keywords if kw.arg == "status"), None)
                     if isinstance(status, ast.Constant):
@@ -154,6 +154,6 @@ def test_statuses_are_not_typed_in():
 def test_the_literal_status_check_can_fail():
     import ast
 
-    src = 'def f():\n    return Erratum("(2.8) x", "confirmed", "p", "d", "n")\n'
+    src = 'def f():\n    return erratum("(2.8) x", "confirmed", "p", "d", "n")\n'
     calls = [n for n in ast.walk(ast.parse(src)) if isinstance(n, ast.Call)]
     assert isinstance(calls[0].args[1], ast.Constant) and calls[0].args[1].value == "confirmed"

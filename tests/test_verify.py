@@ -12,7 +12,7 @@ CHECKS = verify.load_checks()
 @pytest.mark.parametrize("c", CHECKS, ids=[c.name for c in CHECKS])
 def test_check_passes(c):
     for rec in verify.run_one(c):
-        assert rec.status != "failed", f"{rec.name}: {rec.detail}"
+        assert rec.status != "failed", f"{rec.subject}: {rec.detail}"
 
 
 def test_a_raising_check_is_recorded_as_failed_and_the_run_exits_1(monkeypatch, capsys):
@@ -41,7 +41,7 @@ def test_only_with_no_match_is_an_error(capsys):
 
 def test_record_rejects_unknown_status():
     with pytest.raises(ValueError, match="status must be"):
-        verify.Record("x", "(1.1)", "fine")
+        verify.Verdict("x", "(1.1)", "fine")
 
 
 def test_help_lists_every_subcommand(capsys):

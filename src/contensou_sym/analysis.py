@@ -33,6 +33,7 @@ from typing import Callable
 import sympy as sp
 
 from . import _args, closed_forms, contact
+from .verdicts import Verdict
 from .calculus import DerivationError, is_zero
 from .symbols import e_k1 as e
 from .symbols import j_index as j
@@ -49,7 +50,6 @@ __all__ = [
     "series_at_infinity",
     "GeneralTerm",
     "general_term_at_infinity",
-    "Claim",
     "expansion_verdict",
     "paper_claims",
     "mpmath_branches",
@@ -401,41 +401,31 @@ def general_term_at_infinity(quantity: str) -> GeneralTerm | None:
 
 # ---------------------------------------------------------------- the paper's claims ------------
 
-@dataclass(frozen=True)
-class Claim:
-    """A claim of section 1 about F or M: what the paper says, and how it came out."""
-
-    claim: str
-    equation: str
-    status: str  # "confirmed" | "corrected"
-    detail: str
-
-
-def _claim_continuous(quantity: str, equation: str, said: str) -> Claim:
+def _claim_continuous(quantity: str, equation: str, said: str) -> Verdict:
     left, _ = one_sided_limits(quantity, 0)
     ok = jump(quantity, 0) == 0
     detail = (f"{quantity}(1−) = {left} = {quantity}(1+); sharp class C^{smoothness_class(quantity)}: "
               + singularity_explanation(quantity))
-    return Claim(said, equation, "confirmed" if ok else "corrected",
+    return Verdict(said, equation, "confirmed" if ok else "corrected",
                  detail if ok else f"jump {jump(quantity, 0)}; " + detail)
 
 
-def claim_force_continuous() -> Claim:
+def claim_force_continuous() -> Verdict:
     """(1.3): F is continuous at k = 1."""
     return _claim_continuous("force", "(1.3)", "F is continuous at k = 1")
 
 
-def claim_force_derivative_continuous() -> Claim:
+def claim_force_derivative_continuous() -> Verdict:
     """(1.3): "both the first derivative of F and F itself are continuous" at k = 1."""
     left, right = one_sided_limits("force", 1)
     ok = left == right
     n = smoothness_class("force")
     detail = (f"F'(1∓) = {left}, {right}; holds, and more: F is C^{n} (F'' continuous too, "
               f"F''(1) = {one_sided_limits('force', 2)[0]}), F^({n + 1})(1+) = {jump('force', n + 1)}")
-    return Claim("F' is continuous at k = 1", "(1.3)", "confirmed" if ok else "corrected", detail)
+    return Verdict("F' is continuous at k = 1", "(1.3)", "confirmed" if ok else "corrected", detail)
 
 
-def claim_moment_continuous() -> Claim:
+def claim_moment_continuous() -> Verdict:
     """(1.5): "Like the function (1.3) it is continuous at the point k = 1"."""
     return _claim_continuous("moment", "(1.5)", "M is continuous at k = 1")
 
@@ -512,37 +502,37 @@ def _printed_claim(name: str):
     return getattr(paper, name)()
 
 
-def claim_force_small_k() -> Claim:
+def claim_force_small_k() -> Verdict:
     """(1.3) remark: F = (3/8)πk + O(k²) as k → 0 (:func:`paper.printed_force_small_k`)."""
     main, order = _printed_claim("printed_force_small_k")
     status, detail = expansion_verdict("force", "0", main, order)
-    return Claim("F = (3/8)πk + O(k²)", "(1.3)", status, detail)
+    return Verdict("F = (3/8)πk + O(k²)", "(1.3)", status, detail)
 
 
-def claim_force_large_k() -> Claim:
+def claim_force_large_k() -> Verdict:
     """(1.3) remark: F = 1 − 1/(10k²) + O(1/k³) as k → ∞ (:func:`paper.printed_force_large_k`)."""
     main, order = _printed_claim("printed_force_large_k")
     status, detail = expansion_verdict("force", "oo", main, order)
-    return Claim("F = 1 − 1/(10k²) + O(1/k³)", "(1.3)", status, detail)
+    return Verdict("F = 1 − 1/(10k²) + O(1/k³)", "(1.3)", status, detail)
 
 
-def claim_moment_at_zero() -> Claim:
+def claim_moment_at_zero() -> Verdict:
     """M(0) = 3π/16: the value at zero that the Padé form (1.6) preserves."""
     m0 = _inner_polynomial("moment").as_expr().subs(k, 0)
     said = _printed_claim("printed_moment_at_zero")
     ok = is_zero(m0 - said)
     detail = f"M(0) = {m0}; M = {series_at_zero('moment', 3)} exactly for 0 ≤ k ≤ 1"
-    return Claim("M(0) = 3π/16", "(1.5)", "confirmed" if ok else "corrected",
+    return Verdict("M(0) = 3π/16", "(1.5)", "confirmed" if ok else "corrected",
                  detail if ok else f"printed {sp.sstr(said)}; " + detail)
 
 
-def claim_moment_large_k() -> Claim:
+def claim_moment_large_k() -> Verdict:
     """M ~ 1/(5k) as k → ∞: the behaviour at infinity that the Padé form (1.6) preserves."""
     one, two = series_at_infinity("moment", 1), series_at_infinity("moment", 2)
     said = _printed_claim("printed_moment_large_k")
     ok = is_zero(one - said)
     detail = f"M = {one} + ({two - one}) + O(1/k⁵)"
-    return Claim("M ~ 1/(5k) as k → ∞", "(1.5)", "confirmed" if ok else "corrected",
+    return Verdict("M ~ 1/(5k) as k → ∞", "(1.5)", "confirmed" if ok else "corrected",
                  detail if ok else f"printed M ~ {sp.sstr(said)}; " + detail)
 
 
@@ -550,6 +540,6 @@ CLAIMS = (claim_force_continuous, claim_force_derivative_continuous, claim_momen
           claim_force_small_k, claim_force_large_k, claim_moment_at_zero, claim_moment_large_k)
 
 
-def paper_claims() -> list[Claim]:
+def paper_claims() -> list[Verdict]:
     """One record per claim of section 1 on F and M (continuity, C¹, the expansions at 0 and ∞)."""
     return [c() for c in CLAIMS]

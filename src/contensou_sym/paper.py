@@ -5,7 +5,8 @@ Everything in this module is *transcribed*, never used as an answer: the derivat
 them with what is printed here.  Where the OCR copy is garbled the transcription is a
 reconstruction and says so.
 
-Each record of :func:`errata` has a ``status``:
+Each record of :func:`errata` is a :class:`~contensou_sym.verdicts.Verdict` (subject = equation,
+``detail`` = the note) whose ``status`` is:
 
 * ``"confirmed"``      ``simplify(printed − derived) == 0``;
 * ``"corrected"``      the printed formula differs from the derived one; the note says how;
@@ -14,7 +15,6 @@ Each record of :func:`errata` has a ``status``:
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
 from typing import Callable
 
@@ -23,33 +23,28 @@ import sympy as sp
 from . import _args
 from . import symbols as _s
 from .calculus import is_zero
+from .verdicts import Verdict
 
 ERRATA_STATUSES = ("confirmed", "corrected", "reconstructed")
 
 
-@dataclass(frozen=True)
-class Erratum:
-    """One printed formula compared with its derivation."""
-
-    equation: str
-    status: str
-    printed: object
-    derived: object
-    note: str
+def erratum(equation: str, status: str, printed, derived, note: str) -> Verdict:
+    """The verdict on the printed formula ``equation``: ``printed`` against ``derived``, with the ``note``."""
+    return Verdict(equation, equation, status, note, printed, derived)
 
 
-def compare(equation: str, printed, derived, note_if_differs: str, note_if_same: str = "") -> Erratum:
+def compare(equation: str, printed, derived, note_if_differs: str, note_if_same: str = "") -> Verdict:
     """Confirmed iff ``simplify(printed - derived) == 0``; otherwise corrected with the note."""
     same = is_zero(sp.sympify(printed) - sp.sympify(derived))
     if same:
-        return Erratum(equation, "confirmed", printed, derived, note_if_same)
-    return Erratum(equation, "corrected", printed, derived, note_if_differs)
+        return erratum(equation, "confirmed", printed, derived, note_if_same)
+    return erratum(equation, "corrected", printed, derived, note_if_differs)
 
 
-_SECTIONS: dict[str, Callable[[], tuple[Erratum, ...]]] = {}
+_SECTIONS: dict[str, Callable[[], tuple[Verdict, ...]]] = {}
 
 
-def section(func: Callable[[], list[Erratum]]) -> Callable[[], list[Erratum]]:
+def section(func: Callable[[], list[Verdict]]) -> Callable[[], list[Verdict]]:
     """Register a function returning the errata of one part of the paper.
 
     The part is named by the function's name without its leading underscore (``_section1`` →
@@ -64,7 +59,7 @@ def parts() -> list[str]:
     return list(_SECTIONS)
 
 
-def errata(*names: str) -> list[Erratum]:
+def errata(*names: str) -> list[Verdict]:
     """One record per printed formula: equation, status, printed, derived, note.
 
     With ``names``, only those parts (see :func:`parts`), so that a check of section 1 does not
@@ -165,14 +160,14 @@ def printed_moment() -> tuple[sp.Expr, sp.Expr]:
 
 
 def _branchwise(equation: str, printed: tuple, derived: tuple, note_if_differs: str,
-                note_if_same: str = "") -> list[Erratum]:
+                note_if_same: str = "") -> list[Verdict]:
     labels = ("k <= 1", "k > 1")
     return [compare(f"{equation} {lab}", p, d, note_if_differs, note_if_same)
             for lab, p, d in zip(labels, printed, derived)]
 
 
 @section
-def _section1() -> list[Erratum]:
+def _section1() -> list[Verdict]:
     from . import contact
 
     out = [compare("sigma (section 1)", printed_hertz_pressure(), contact.hertz_pressure(),
@@ -201,7 +196,7 @@ def _section1() -> list[Erratum]:
     for lab, key, dens in (("k <= 1", "k<=1", contact.moment_about_ic_density()),
                            ("k > 1", "k>1", 2 * contact.moment_about_ic_density())):
         e = compare(f"M_h integrals {lab}", pm[key], dens, "reconstructed M_h integrand differs")
-        out.append(Erratum(e.equation, "reconstructed" if e.status == "confirmed" else "corrected",
+        out.append(erratum(e.equation, "reconstructed" if e.status == "confirmed" else "corrected",
                            e.printed, e.derived,
                            "OCR garbled ('2 pi int_0^0 Q_2 dtheta ... 2 theta_0^* Q_2(q,k) dtheta, 2 > 1'); "
                            "read as (3Nf eps/2pi){int_0^pi Q_2 dtheta, k<=1; 2 int_0^theta* Q_2 dtheta, k>1}, "
@@ -221,12 +216,12 @@ def _section1() -> list[Erratum]:
 
 
 @section
-def _section1_claims() -> list[Erratum]:
+def _section1_claims() -> list[Verdict]:
     """The statements of section 1 on continuity at k = 1 and on the behaviour for small and
     large k, as judged by :func:`contensou_sym.analysis.paper_claims`."""
     from . import analysis
 
-    return [Erratum(f"{c.equation} {c.claim}", c.status, c.claim, c.detail, c.detail)
+    return [erratum(f"{c.equation} {c.subject}", c.status, c.subject, c.detail, c.detail)
             for c in analysis.paper_claims()]
 
 
@@ -254,7 +249,7 @@ def _fmt_err(rep) -> str:
 
 
 @section
-def _section1_pade() -> list[Erratum]:
+def _section1_pade() -> list[Verdict]:
     """(1.4), (1.6) against their derivation from the stated conditions, what they preserve,
     and the verdict on "approximates function (1.3) quantitatively fairly well"."""
     from . import pade
@@ -280,7 +275,7 @@ def _section1_pade() -> list[Erratum]:
         kept = [p for p, (_, _, ok) in props.items() if ok]
         lost = [f"{p} ({sp.sstr(a)} instead of {sp.sstr(x)})" for p, (x, a, ok) in props.items() if not ok]
         status = "confirmed" if all(props[p][2] for p in said) else "corrected"
-        out.append(Erratum(f"{eq} preserves " + " and ".join(said), status, " and ".join(said),
+        out.append(erratum(f"{eq} preserves " + " and ".join(said), status, " and ".join(said),
                            "; ".join(kept), "keeps " + ", ".join(kept) + "; does not keep " + ", ".join(lost)))
     errs = printed_fit_errors()
     status = fairly_well_verdict({q: errs[q, "rel"].value for q in ("force", "moment")})
@@ -295,7 +290,7 @@ def _section1_pade() -> list[Erratum]:
     if status == "confirmed":
         note = (f"both fits are within {sp.sstr(FAIRLY_WELL)} relative of (1.3)/(1.5) over k in [0, oo): "
                 f"(1.4) {_fmt_err(errs['force', 'rel'])}, (1.6) {_fmt_err(errs['moment', 'rel'])}")
-    out.append(Erratum("(1.4), (1.6) 'approximates (1.3) quantitatively fairly well'", status,
+    out.append(erratum("(1.4), (1.6) 'approximates (1.3) quantitatively fairly well'", status,
                        "fairly well", {q: _fmt_err(r) for q, r in errs.items()}, note))
     return out
 
@@ -369,7 +364,7 @@ def printed_section2() -> dict[str, object]:
 
 
 @section
-def _section2() -> list[Erratum]:
+def _section2() -> list[Verdict]:
     """(2.1)–(2.8) and the claims of section 2 against :mod:`sphere` and :mod:`similarity`."""
     from . import similarity, sphere
 
@@ -423,7 +418,7 @@ def _section2() -> list[Erratum]:
         compare("(2.8)", P["(2.8)"], h["dtau/dbeta"], "printed (2.8) differs", "dτ/dβ"),
     ]
     rhs_status = right_hand_side_verdict([h["du/dbeta"], h["dv/dbeta"]], (up, _s.v))
-    out.append(Erratum(
+    out.append(erratum(
         "(2.7) 'elliptic right-hand side'", rhs_status, "elliptic",
         "elliptic" if rhs_status == "confirmed" else "homogeneous" if rhs_status == "reconstructed" else "neither",
         {"confirmed": "each right-hand side of (2.7) is an elliptic (definite) quadratic form in (u, v)",
@@ -433,7 +428,7 @@ def _section2() -> list[Erratum]:
     rays = similarity.ray_solutions()
     es = similarity.end_of_slip()
     ray_status = particular_ray_verdict(rays)
-    out.append(Erratum(
+    out.append(erratum(
         "(2.7) particular solution", ray_status, "u = u(1)/β, v = v(1)/β (one ray)", rays,
         "a ray u = A/β, v = B/β with A, B > 0 for every μ in (0, 1] solves (2.7)" if ray_status == "confirmed" else
         "(2.7) has the rays u = A/β, v = B/β " + ", ".join(f"({sp.sstr(A)}, {sp.sstr(B)})" for A, B in rays)
@@ -447,7 +442,7 @@ def _section2() -> list[Erratum]:
     residuals = similarity.stop_time_rate_residual()
     together = vanish_together_verdict(residuals, (du.subs(up, 0), dv.subs(_s.v, 0)),
                                        (es["u_tau_exponent"], es["v_tau_exponent"]))
-    out.append(Erratum(
+    out.append(erratum(
         "(2.8) u, v vanish together", together, "simultaneously", residuals,
         "τ* = u_0 T(v_0/u_0) is finite and both u and v are positive before it (neither axis is reached "
         "earlier: v = 0 and u = 0 are invariant lines); the closed form satisfies the slip-time PDE "
@@ -455,7 +450,7 @@ def _section2() -> list[Erratum]:
         f"not shown: slip-time residuals {residuals}, rates on the axes {(du.subs(up, 0), dv.subs(_s.v, 0))}, "
         f"end exponents {(es['u_tau_exponent'], es['v_tau_exponent'])}"))
     ce = similarity.canonical_equation()
-    out.append(Erratum(
+    out.append(erratum(
         "canonical coordinates q = v/u, p = ln v", "confirmed" if not ce.has(up) else "corrected",
         "separable", ce, "dp/dq = 7(16μ + 15πq)/(q(a + bq)) depends on q only; integrated in elementary functions"))
     return out
@@ -496,7 +491,7 @@ def vanish_together_verdict(residuals, axis_rates, end_exponents) -> str:
     return "confirmed" if ok else "corrected"
 
 
-def section2_errata() -> list[Erratum]:
+def section2_errata() -> list[Verdict]:
     """The errata of section 2 only (without deriving section 1's): ``errata("section2")``."""
     return errata("section2")
 
@@ -512,7 +507,7 @@ PRINTED_SMALL_MU = ("The analytical solution can be simplified considerably usin
 
 
 @section
-def _small_mu() -> list[Erratum]:
+def _small_mu() -> list[Verdict]:
     """The closing claim, against :mod:`asymptotics` (matched expansion = expansion of the exact τ*)."""
     from . import asymptotics
 
@@ -539,7 +534,7 @@ def _small_mu() -> list[Erratum]:
     status, measured = small_mu_verdict(tau, similarity.stop_time())
     if status != "confirmed":
         note = "not confirmed: " + measured
-    return [Erratum("section 2, last paragraph (small mu)", status, PRINTED_SMALL_MU, tau, note + " " + measured)]
+    return [erratum("section 2, last paragraph (small mu)", status, PRINTED_SMALL_MU, tau, note + " " + measured)]
 
 
 def small_mu_verdict(asymptotic: sp.Expr, exact: sp.Expr, mus=("0.02", "0.01"), rate: int = 4) -> tuple[str, str]:

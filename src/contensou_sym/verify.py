@@ -1,7 +1,7 @@
 """The registry of checks run by ``contensou-sym verify``.
 
 A check is a small function in one of the modules of :mod:`contensou_sym.checks` (one module per
-part of the paper), registered with :func:`check`, that returns a :class:`Record`
+part of the paper), registered with :func:`check`, that returns a :class:`Verdict`
 (or a ``(status, detail)`` pair that :func:`run` turns into one).  Status is one of
 
 * ``"confirmed"``  the paper's claim (or the package's own claim) holds exactly;
@@ -21,17 +21,18 @@ import json
 import sys
 import time
 import traceback
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from typing import Callable, Iterable
 
-STATUSES = ("confirmed", "corrected", "reconstructed", "failed")
+from .verdicts import STATUSES, Verdict
+
 
 #: What ``contensou-sym verify --json PATH`` writes (JSON Schema, draft 2020-12): one record per
 #: checked equation, in the order of the table.  ``tests/test_cli.py`` validates real output.
 JSON_SCHEMA = {
     "$schema": "https://json-schema.org/draft/2020-12/schema",
     "title": "contensou-sym verify --json",
-    "description": "The records of the checks run, one per checked equation (Record).",
+    "description": "The records of the checks run, one per checked equation (Verdict).",
     "type": "array",
     "minItems": 1,
     "items": {
@@ -47,21 +48,6 @@ JSON_SCHEMA = {
         },
     },
 }
-
-
-@dataclass
-class Record:
-    """Result of one check: what was checked, against which equation, and how it came out."""
-
-    name: str
-    equation: str
-    status: str
-    detail: str = ""
-    seconds: float = 0.0
-
-    def __post_init__(self) -> None:
-        if self.status not in STATUSES:
-            raise ValueError(f"status must be one of {STATUSES}, got {self.status!r}")
 
 
 @dataclass
@@ -94,7 +80,7 @@ def passed(condition: bool, detail: str, *, printed_differs: bool = False) -> tu
     return ("corrected" if printed_differs else "confirmed"), detail
 
 
-def run_one(c: Check) -> list[Record]:
+def run_one(c: Check) -> list[Verdict]:
     """Run one check, timing it and turning an exception into a failed record.
 
     A check returns ``(status, detail)``, or a list of ``(name, equation, status, detail)`` when
@@ -110,7 +96,7 @@ def run_one(c: Check) -> list[Record]:
         last = traceback.format_exception_only(type(exc), exc)[-1].strip()
         rows = [(c.name, c.equation, "failed", f"raised {last}")]
     dt = (time.perf_counter() - t0) / len(rows)
-    return [Record(name, eq, status, detail, dt) for name, eq, status, detail in rows]
+    return [Verdict(name, eq, status, detail, seconds=dt) for name, eq, status, detail in rows]
 
 
 def load_checks() -> list[Check]:
@@ -143,7 +129,7 @@ def run(pattern: str | None = None, json_path: str | None = None, stream=None) -
     if not chosen:
         print(f"no check matches {pattern!r}", file=stream)
         return 2
-    records: list[Record] = []
+    records: list[Verdict] = []
     n = len(chosen)
     live = getattr(stream, "isatty", lambda: False)()
     for i, c in enumerate(chosen, 1):
@@ -162,19 +148,20 @@ def run(pattern: str | None = None, json_path: str | None = None, stream=None) -
     total = time.perf_counter() - t_start
     slow = sorted(records, key=lambda r: -r.seconds)[:3]
     print(f"\n{len(records)} checks in {total:.1f} s; slowest: "
-          + ", ".join(f"{r.name} {r.seconds:.1f} s" for r in slow), file=stream)
+          + ", ".join(f"{r.subject} {r.seconds:.1f} s" for r in slow), file=stream)
     counts = {s: sum(r.status == s for r in records) for s in STATUSES}
     print("  ".join(f"{s}: {counts[s]}" for s in STATUSES), file=stream)
     if json_path:
         with open(json_path, "w", encoding="utf-8") as fh:
-            json.dump([asdict(r) for r in records], fh, indent=2)
+            json.dump([{"name": r.subject, "equation": r.equation, "status": r.status, "detail": r.detail,
+                        "seconds": r.seconds} for r in records], fh, indent=2)
     return 1 if counts["failed"] else 0
 
 
-def format_table(records: list[Record]) -> str:
+def format_table(records: list[Verdict]) -> str:
     """A plain-text table: equation, check, status, seconds, detail."""
     rows = [("equation", "check", "status", "s", "detail")]
-    rows += [(r.equation, r.name, r.status, f"{r.seconds:.2f}", r.detail) for r in records]
+    rows += [(r.equation, r.subject, r.status, f"{r.seconds:.2f}", r.detail) for r in records]
     w = [max(len(row[i]) for row in rows) for i in range(4)]
     lines = []
     for j, row in enumerate(rows):

@@ -55,5 +55,5 @@ def section1_errata():
     rows = []
     # the claims in words of section 1 are checked with mpmath in 02_analysis
     for e in paper.errata("section1", "section1_pade"):
-        rows.append((f"printed {e.equation}", e.equation.split(" ")[0], e.status, e.note))
+        rows.append((f"printed {e.equation}", e.equation.split(" ")[0], e.status, e.detail))
     return rows

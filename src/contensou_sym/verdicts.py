@@ -1,0 +1,36 @@
+"""The one record of how a statement of the paper came out: :class:`Verdict`.
+
+Claims of section 1 (:mod:`contensou_sym.analysis`), printed formulas compared with their
+derivation (:mod:`contensou_sym.paper`) and the checks that ``contensou-sym verify`` runs
+(:mod:`contensou_sym.verify`) all end in a Verdict whose status is computed, never typed in.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["STATUSES", "Verdict"]
+
+#: confirmed: as printed; corrected: the derivation differs (the note says how); reconstructed:
+#: the printed text is garbled and was read so that it agrees; failed: a check did not pass
+STATUSES = ("confirmed", "corrected", "reconstructed", "failed")
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """``subject`` (the claim, the printed formula's equation, or the check's name), the paper's
+    ``equation``, the computed ``status`` (one of :data:`STATUSES`), the evidence ``detail``,
+    the two sides compared (``printed``, ``derived``) when there are two, and for a check of
+    ``verify`` its run time ``seconds``."""
+
+    subject: str
+    equation: str
+    status: str
+    detail: str = ""
+    printed: object = None
+    derived: object = None
+    seconds: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.status not in STATUSES:
+            raise ValueError(f"status must be one of {STATUSES}, got {self.status!r}")
