@@ -47,3 +47,44 @@ def definite_integral(integrand: sp.Expr, var: sp.Symbol, lower: sp.Expr, upper:
     """
     G = antiderivative(integrand, var)
     return sp.simplify(G.subs(var, upper) - G.subs(var, lower))
+
+
+def elliptic_antiderivative(integrand: sp.Expr, var: sp.Symbol, m: sp.Expr) -> sp.Expr:
+    """An antiderivative of R(sin²var)/sqrt(1 − m sin²var) (R a polynomial), checked.
+
+    The ansatz (Legendre's reduction of the elliptic integrals of the second kind)
+
+        G = A·E(var | m) + B·F(var | m) + sin·cos·sqrt(1 − m sin²)·S(sin²),
+
+    with E(φ|m) = ∫_0^φ sqrt(1 − m sin²), F(φ|m) = ∫_0^φ 1/sqrt(1 − m sin²) (SymPy's
+    ``elliptic_e(φ, m)``, ``elliptic_f(φ, m)``, parameter m = k²) and S a polynomial, is linear in
+    the unknowns A, B and the coefficients of S; G'·sqrt(1 − m sin²) is a polynomial in sin², which
+    is matched with R.  The result is differentiated back and compared with the integrand, as for
+    :func:`antiderivative`.  Raises :class:`DerivationError` if the integrand is not of that form
+    or the check fails.
+    """
+    s = sp.Dummy("s")
+    root = sp.sqrt(1 - m * sp.sin(var) ** 2)
+    R = sp.simplify(integrand * root)
+    R = sp.simplify(R.subs(sp.cos(var), sp.sqrt(1 - sp.sin(var) ** 2)).subs(sp.sin(var), sp.sqrt(s)))
+    R = sp.expand(R)
+    if R.has(var) or not R.is_polynomial(s):
+        raise DerivationError(f"{integrand} is not R(sin²{var})/sqrt(1 − m sin²{var}), R a polynomial")
+    degree = max(sp.degree(R, s), 2)
+    coeffs = sp.symbols(f"b0:{degree - 1}", cls=sp.Dummy)
+    A, B = sp.Dummy("A"), sp.Dummy("B")
+    S = sum(c * s**i for i, c in enumerate(coeffs))
+    delta = 1 - m * s
+    # d/dvar [sin cos root S(sin²)] · root, with cos² = 1 − s, sin² = s
+    poly = A * delta + B + ((1 - 2 * s) * delta * S - m * s * (1 - s) * S
+                            + 2 * s * (1 - s) * delta * sp.diff(S, s))
+    equations = sp.Poly(sp.expand(poly - R), s).all_coeffs()
+    solution = sp.solve(equations, [A, B, *coeffs], dict=True)
+    if len(solution) != 1:
+        raise DerivationError(f"no Legendre reduction of {integrand}")
+    sol = solution[0]
+    G = (sol.get(A, 0) * sp.elliptic_e(var, m) + sol.get(B, 0) * sp.elliptic_f(var, m)
+         + sp.sin(var) * sp.cos(var) * root * S.subs(sol).subs(s, sp.sin(var) ** 2))
+    if not is_zero(sp.diff(G, var) - integrand):
+        raise DerivationError(f"d/d{var} of the elliptic antiderivative {G} is not {integrand}")
+    return G

@@ -13,6 +13,8 @@ k         h/ε = v/(ε|ω|): distance of the instantaneous centre of velocities
           from the centre of the contact, in contact radii (k ≥ 0)
 theta     polar angle about the instantaneous centre, measured from the line
           joining it to the contact centre
+phi       sin φ = k sin θ (k > 1): the angle that turns the θ-integrals of the
+          uniform-pressure law into complete elliptic integrals of parameter 1/k²
 q         r/ε: distance from the instantaneous centre, in contact radii
 t         q − k cos θ: the shifted radial variable that completes the square
 eps       ε, radius of the Hertz contact circle
@@ -36,6 +38,7 @@ theta = sp.Symbol("theta", real=True)
 q = sp.Symbol("q", real=True)
 t = sp.Symbol("t", real=True)
 a = sp.Symbol("a", positive=True)  # half-chord a = sqrt(1 - k² sin²θ) in units of ε
+phi = sp.Symbol("phi", real=True)  # sin φ = k sin θ: the angle of the reciprocal-modulus substitution (k > 1)
 
 eps = sp.Symbol("epsilon", positive=True)
 N = sp.Symbol("N", positive=True)
