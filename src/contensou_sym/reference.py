@@ -24,7 +24,7 @@ from functools import lru_cache
 
 from mpmath import mp, mpf
 from mpmath.calculus.quadrature import TanhSinh
-from mpmath.libmp import from_man_exp, to_fixed
+from mpmath.libmp import dps_to_prec, from_man_exp, to_fixed
 
 __all__ = [
     "QuadratureError",
@@ -72,9 +72,17 @@ __all__ = [
 #
 # k = ∞ (ω = 0, pure sliding) has limits: F = 1 (= ∬ σ dA, integrated), T = M = 0, M_h = +∞.
 #
+# Uniform pressure (``pressure="uniform"``, a flat punch): σ = 1/π on the unit disk, so σ has no
+# edge factor: σ dr = (a/π) dt on the chord, whose integrands r, r², r t are then polynomials of
+# degree ≤ 2 in t, integrated exactly by the 2-point Gauss–Legendre rule (nodes ±1/√3, computed
+# by the Newton iteration of the sphere's collocation below).  The θ-densities then carry odd powers
+# of a(θ): at k = 1 ± δ they are nearly singular at the cut θ = π/2 (k < 1) or at θ* (k > 1),
+# endpoints of the tanh-sinh rule.
+#
 # Cost: one 2-D quadrature gives all four quantities (~0.8 s per k at dps = 50 on one core,
 # growing roughly like dps²), cached per (k, dps).
 
+PRESSURES = ("hertz", "uniform")
 _TANH_SINH = TanhSinh(mp)  # mpmath's tanh-sinh rule (nodes and weights, cached per precision)
 _GUARD = 10  # extra working digits beyond the requested dps
 
@@ -103,6 +111,12 @@ def _show(value: object) -> str:
     """``value`` for a message: plain numbers (``-1.0``, not ``np.float64(-1.0)``)."""
     value = _scalar(value)
     return f"{type(value).__name__} {value!r}" if not isinstance(value, (numbers.Real, str, mpf)) else repr(value)
+
+
+def _check_pressure(pressure: object) -> str:
+    if not isinstance(pressure, str) or pressure not in PRESSURES:
+        raise ValueError(f"pressure must be one of {', '.join(map(repr, PRESSURES))}, got {_show(pressure)}")
+    return pressure
 
 
 def _check_dps(dps: object) -> int:
@@ -222,26 +236,37 @@ def _chord_integrals(m, a, bits: int) -> list:
     return _tanh_sinh(step_sum, 3, "chord integral")
 
 
-def _line_integrands(k, theta, bits: int) -> list:
+def _uniform_chord_integrals(m, a) -> list:
+    """∫_{−1}^{1} [r, r², r t] dt with r = m + a t, by the 2-point Gauss–Legendre rule (exact here)."""
+    (x, w), = _gauss_legendre(2, mp.prec)
+    rp, rm = m + a * x, m - a * x
+    return [w * (rp + rm), w * (rp * rp + rm * rm), w * x * (rp - rm)]
+
+
+def _line_integrands(k, theta, bits: int, pressure: str = "hertz") -> list:
     """[F, T, M, M_h] integrated along the chord of the line through I at angle θ (per dθ)."""
     c, s = mp.cos(theta), mp.sin(theta)
     a2 = 1 - (k * s) ** 2
     if a2 <= 0:  # the line misses the disk (only at θ = ±θ* up to rounding)
         return [mp.zero] * 4
     a = mp.sqrt(a2)
+    if pressure == "uniform":
+        p1, p2, p3 = _uniform_chord_integrals(k * c, a)
+        w = a / mp.pi  # σ = 1/π times the Jacobian dr = a dt
+        return [w * c * p1, w * s * p1, w * a * p3, w * p2]
     p1, p2, p3 = _chord_integrals(k * c, a, bits)
     w = 3 / (2 * mp.pi) * a2  # σ's amplitude (3/2π) a times the Jacobian dr = a dt
     return [w * c * p1, w * s * p1, w * a * p3, w * p2]
 
 
-def _theta_integral(k, lo, hi, bits: int) -> list:
+def _theta_integral(k, lo, hi, bits: int, pressure: str = "hertz") -> list:
     """[F, T, M, M_h] contributed by the lines θ ∈ [lo, hi] (tanh-sinh in θ, chords inside)."""
     half, mid = (hi - lo) / 2, (hi + lo) / 2
 
     def step_sum(degree: int) -> list:
         sums = [mp.zero] * 4
         for x, w in _nodes(degree):
-            for i, v in enumerate(_line_integrands(k, mid + half * x, bits)):
+            for i, v in enumerate(_line_integrands(k, mid + half * x, bits, pressure)):
                 sums[i] += w * v
         return sums
 
@@ -250,15 +275,22 @@ def _theta_integral(k, lo, hi, bits: int) -> list:
 
 
 @lru_cache(maxsize=256)
-def _friction_law(k: object, dps: int) -> tuple:
+def _friction_law(k: object, dps: int, pressure: str = "hertz") -> tuple:
     """(F, T, M, M_h) at k, rounded to ``dps`` digits; one 2-D quadrature shared by all four."""
-    with mp.workdps(dps + _GUARD):
+    # the uniform chord sums cancel in floating point (r± = m ± a t, m ≪ a for small k; m ≫ a for
+    # large k): log2 of the ratio in extra bits keeps the working precision on the result
+    extra = 0
+    if pressure == "uniform":
+        with mp.workdps(20):
+            kk = mp.mpf(k)
+            extra = 0 if (kk == 0 or mp.isinf(kk)) else abs(int(mp.mag(kk))) + 8
+    with mp.workprec(dps_to_prec(dps + _GUARD) + extra):
         kk = mp.mpf(k)
         if mp.isinf(kk):
             # Pure translation (ω = 0): every element slips along +y, so F = ∬ σ dA; the moment
             # about C and the transverse force vanish by the symmetry x ↦ −x of the disk; the
             # moment about the (infinitely distant) I is infinite.
-            values = (_normal_load(), mp.zero, mp.zero, mp.inf)
+            values = (_normal_load(pressure), mp.zero, mp.zero, mp.inf)
         else:
             # F ~ (3π/8) k for small k: the chord sums then need log2(1/k) more fraction bits
             bits = mp.prec + 20 + (max(0, -mp.mag(kk)) if kk else 0)
@@ -269,20 +301,25 @@ def _friction_law(k: object, dps: int) -> tuple:
                 cuts = [-theta_star, mp.zero, theta_star]
             total = [mp.zero] * 4
             for lo, hi in zip(cuts, cuts[1:]):
-                total = [t + v for t, v in zip(total, _theta_integral(kk, lo, hi, bits))]
+                total = [t + v for t, v in zip(total, _theta_integral(kk, lo, hi, bits, pressure))]
             values = tuple(total)
     with mp.workdps(dps):
         return tuple(+v for v in values)
 
 
-def _normal_load():
+def _pressure(rho, pressure: str):
+    """σ(ρ) in units of N/ε²: (3/2π) sqrt(1 − ρ²) (Hertz) or 1/π (uniform), for ρ ≤ 1."""
+    return 3 / (2 * mp.pi) * mp.sqrt(1 - rho * rho) if pressure == "hertz" else 1 / mp.pi
+
+
+def _normal_load(pressure: str = "hertz"):
     """∬ σ dA over the unit disk in polar coordinates (ρ, φ) about C, at the working precision."""
 
     def radial(degree: int) -> list:  # ∫_0^1 σ(ρ) ρ dρ with ρ = (1 + x)/2
         total = mp.zero
         for x, w in _nodes(degree):
             rho = (1 + x) / 2
-            total += w * 3 / (2 * mp.pi) * mp.sqrt(1 - rho * rho) * rho
+            total += w * _pressure(rho, pressure) * rho
         return [total / 2]
 
     ring = _tanh_sinh(radial, 1, "radial integral")[0]
@@ -293,51 +330,51 @@ def _normal_load():
     return _tanh_sinh(angular, 1, "angular integral")[0]
 
 
-def normal_load(dps: int = 50) -> mpf:
+def normal_load(dps: int = 50, pressure: str = "hertz") -> mpf:
     """∬ σ dA over the contact disk in units of N: equals 1 if the Hertz pressure is normalised.
 
     σ(ρ) = (3N / 2πε²) sqrt(1 − ρ²/ε²) (section 1), integrated numerically in polar
     coordinates about the contact centre.
     """
-    dps = _check_dps(dps)
+    dps, pressure = _check_dps(dps), _check_pressure(pressure)
     with mp.workdps(dps + _GUARD):
-        value = _normal_load()
+        value = _normal_load(pressure)
     with mp.workdps(dps):
         return +value
 
 
-def force(k: object, dps: int = 50) -> mpf:
+def force(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
     """F / (N f): the friction force opposite to the slip of the contact centre, eq. (1.1)/(1.3).
 
     F = ∬ σ cos θ dA (the elementary forces projected on the slip of C), by 2-D quadrature.
     k = h/ε ≥ 0; k = inf (pure sliding) gives 1.
     """
-    return _friction_law(_parse_k(k), _check_dps(dps))[0]
+    return _friction_law(_parse_k(k), _check_dps(dps), _check_pressure(pressure))[0]
 
 
-def transverse_force(k: object, dps: int = 50) -> mpf:
+def transverse_force(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
     """The force component along the line IC, per N f: zero by symmetry (text after eq. 1.1).
 
     Integrated numerically over the whole disk, so its size measures the quadrature's noise.
     """
-    return _friction_law(_parse_k(k), _check_dps(dps))[1]
+    return _friction_law(_parse_k(k), _check_dps(dps), _check_pressure(pressure))[1]
 
 
-def moment(k: object, dps: int = 50) -> mpf:
+def moment(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
     """M / (N f ε): the friction moment about the contact centre C, eq. (1.5).
 
     Positive when it opposes the spin.  M = ∬ σ (P − C)·(P − I)/|P − I| dA.
     k = inf (pure sliding) gives 0.
     """
-    return _friction_law(_parse_k(k), _check_dps(dps))[2]
+    return _friction_law(_parse_k(k), _check_dps(dps), _check_pressure(pressure))[2]
 
 
-def moment_about_ic(k: object, dps: int = 50) -> mpf:
+def moment_about_ic(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
     """M_h / (N f ε): the friction moment about the instantaneous centre I (the M_h integrals).
 
     M_h = ∬ σ |P − I| dA, positive when it opposes the spin.  k = inf gives +inf.
     """
-    return _friction_law(_parse_k(k), _check_dps(dps))[3]
+    return _friction_law(_parse_k(k), _check_dps(dps), _check_pressure(pressure))[3]
 
 
 # =================================================================== rolling sphere =================
