@@ -42,7 +42,7 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-from . import contact, pade
+from . import contact, pade, uniform
 from .calculus import DerivationError, is_zero
 from .symbols import k
 
@@ -1426,6 +1426,9 @@ def _asymptotics_module() -> str:
 
 
 register("numeric/_asymptotics_generated.py", _asymptotics_module)
+
+
+register("numeric/_uniform_generated.py", uniform.numeric_source)
 
 
 def is_current(rel: str) -> bool:

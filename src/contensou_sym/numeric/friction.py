@@ -21,7 +21,15 @@ from typing import Any
 
 import numpy as np
 
+from .._args import choice
 from ._validate import as_float_array, broadcast, restore
+
+PRESSURES = ("hertz", "uniform")
+
+
+def _uniform(pressure: Any) -> bool:
+    """True for ``pressure="uniform"`` (numeric/uniform.py), False for "hertz"; ValueError otherwise."""
+    return choice("pressure", pressure, PRESSURES) == "uniform"
 
 __all__ = ["force", "moment", "moment_about_ic", "friction", "force_pade", "moment_pade",
            "contact_friction", "backend"]
@@ -57,27 +65,42 @@ def _evaluate(fname: str, nout: int, k: Any) -> tuple[np.ndarray, ...]:
     return tuple(restore(o.reshape(kk.shape), kk) for o in outs)
 
 
-def force(k: Any) -> np.ndarray | np.float64:
+def force(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:
     """F/(Nf), eq. (1.3): (3π/32) k (4 − k²) for k ≤ 1; for k > 1
-    (3k/16 + 3/(8k)) sqrt(k² − 1) + (3k/4 − 3k³/16) asin(1/k); F(∞) = 1.  A few ulp."""
+    (3k/16 + 3/(8k)) sqrt(k² − 1) + (3k/4 − 3k³/16) asin(1/k); F(∞) = 1.  A few ulp.
+    ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
+    if _uniform(pressure):
+        from . import uniform
+        return uniform.force(k)
     return _evaluate("force", 1, k)[0]
 
 
-def moment(k: Any) -> np.ndarray | np.float64:
+def moment(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:
     """M/(Nfε) about the contact centre, eq. (1.5): (3π/128)(3k⁴ − 8k² + 8) for k ≤ 1; for k > 1
-    (9/32 − 9k²/64) sqrt(k² − 1) + (9k⁴/64 − 3k²/8 + 3/8) asin(1/k); M ~ 1/(5k), M(∞) = 0."""
+    (9/32 − 9k²/64) sqrt(k² − 1) + (9k⁴/64 − 3k²/8 + 3/8) asin(1/k); M ~ 1/(5k), M(∞) = 0.
+    ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
+    if _uniform(pressure):
+        from . import uniform
+        return uniform.moment(k)
     return _evaluate("moment", 1, k)[0]
 
 
-def moment_about_ic(k: Any) -> np.ndarray | np.float64:
+def moment_about_ic(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:
     """M_h/(Nfε) about the instantaneous centre of velocities, = M + kF:
     (3π/128)(8 + 8k² − k⁴) for k ≤ 1; (21/32 + 3k²/64) sqrt(k² − 1)
-    + (3/8 + 3k²/8 − 3k⁴/64) asin(1/k) for k > 1; M_h ~ k, M_h(∞) = ∞."""
+    + (3/8 + 3k²/8 − 3k⁴/64) asin(1/k) for k > 1; M_h ~ k, M_h(∞) = ∞.
+    ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
+    if _uniform(pressure):
+        from . import uniform
+        return uniform.moment_about_ic(k)
     return _evaluate("moment_about_ic", 1, k)[0]
 
 
-def friction(k: Any) -> tuple[np.ndarray | np.float64, np.ndarray | np.float64]:
+def friction(k: Any, pressure: str = "hertz") -> tuple[np.ndarray | np.float64, np.ndarray | np.float64]:
     """(F/(Nf), M/(Nfε)), eqs. (1.3) and (1.5), computed together (one pass, shared work)."""
+    if _uniform(pressure):
+        from . import uniform
+        return uniform.friction(k)
     F, M = _evaluate("friction", 2, k)
     return F, M
 

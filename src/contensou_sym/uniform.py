@@ -1,0 +1,375 @@
+"""The uniform-pressure law and the sliding–spinning disk.
+
+The law is :func:`contact.force`, :func:`contact.moment`, :func:`contact.moment_about_ic` with
+``pressure="uniform"`` (σ = N/(πε²)); each branch is A(k)·E(m) + B(k)·K(m) with A, B rational,
+m = k² for k ≤ 1 and m = 1/k² for k > 1 (SymPy's parameter convention, K(m) = ∫_0^{π/2} dφ/
+sqrt(1 − m sin²φ)).  Nothing is typed in: every value below is computed from those branches.
+
+**At k = 1.**  E(1) = 1 and K(m) ≤ (π/2)/sqrt(1 − m), so (1 − m)K(m) → 0: a branch whose K
+coefficient B(k) vanishes at k = 1 has the limit A(1).  Derivatives stay of the same form
+(dK/dm = (E − (1 − m)K)/(2m(1 − m)), dE/dm = (E − K)/(2m)); the first derivative whose K
+coefficient D_j does not vanish at k = 1 diverges logarithmically, since
+K(k²) = −½ ln(1 − k) + O(1) and K(1/k²) = −½ ln(k − 1) + O(1):
+
+    d^jX/dk^j = −(D_j(1)/2)·ln|k − 1| + O(1)     on each side.
+
+**Series.**  At k = 0 the k ≤ 1 branch is analytic in k (F odd, M even); at ∞ the k > 1 branch is
+analytic in w = 1/k.  Both are SymPy series of the closed forms, with exact rational coefficients.
+
+**The disk.**  A rigid disk of radius a (= ε, the contact is its whole face) and radius of gyration
+κa slides with speed v and spins with ω on a plane; with k = v/(aω),
+
+    dv/dt = −f g F(k),     dω/dt = −f g M(k)/(κ² a),
+    dk/dt = (f g/(a ω)) · (k M(k)/κ² − F(k))                      (derived in :func:`disk_rates`).
+
+A fixed point 0 < k* < ∞ solves κ² F(k*) = k* M(k*): v and ω then vanish at the same instant.
+Near k = 0 the sign of dk/dt is that of M(0)/κ² − F'(0), near ∞ that of lim kM/κ² − F(∞), so
+with κ_0² = M(0)/F'(0) and κ_∞² = lim kM / F(∞): κ² ≥ κ_0² ⇒ k → 0 (sliding stops first);
+κ² ≤ κ_∞² ⇒ k → ∞ (spinning stops first); in between k → k* (when k M/F decreases strictly, which
+:func:`disk_terminal_ratio` checks by the sign of g at its bracket ends and the tests on a grid).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import mpmath
+import sympy as sp
+
+from . import _args, contact
+from .calculus import DerivationError, is_zero
+from .symbols import k
+from .symbols import w_inf as w
+
+__all__ = [
+    "branches",
+    "elliptic_parts",
+    "value_at_one",
+    "smoothness_at_one",
+    "series_at_zero",
+    "series_at_infinity",
+    "limits",
+    "disk_rates",
+    "disk_thresholds",
+    "disk_fixed_point_function",
+    "disk_terminal_ratio",
+    "mpmath_law",
+    "numeric_source",
+]
+
+kappa2 = sp.Symbol("kappa2", positive=True)  # κ², I = κ² m a² (1/2 for a uniform disk)
+
+
+def _name(quantity: object) -> str:
+    if not isinstance(quantity, str) or quantity not in contact.QUANTITIES:
+        contact.quantity(quantity)  # the ValueError naming the argument
+    return quantity
+
+
+def branches(quantity: str) -> tuple[sp.Expr, sp.Expr]:
+    """(k ≤ 1 branch, k > 1 branch) of the uniform-pressure ``quantity``."""
+    return contact.branches(_name(quantity), "uniform")
+
+
+def _param(side: str) -> sp.Expr:
+    return k**2 if side == "inner" else 1 / k**2
+
+
+def elliptic_parts(expr: sp.Expr, side: str) -> tuple[sp.Expr, sp.Expr]:
+    """(A, B) with expr = A·E(m) + B·K(m), m = k² (``side="inner"``) or 1/k² (``"outer"``)."""
+    m = _param(side)
+    E, K = sp.elliptic_e(m), sp.elliptic_k(m)
+    ex = sp.expand(expr)
+    A, B = sp.factor(ex.coeff(E)), sp.factor(ex.coeff(K))
+    if not is_zero(A * E + B * K - ex) or A.has(sp.elliptic_e, sp.elliptic_k) or B.has(sp.elliptic_k, sp.elliptic_e):
+        raise DerivationError(f"{expr} is not A·E + B·K on the {side} branch")
+    return A, B
+
+
+def _at_one(expr: sp.Expr) -> sp.Expr:
+    value = sp.simplify(sp.cancel(expr).subs(k, 1))
+    if value.has(sp.zoo, sp.oo, sp.nan) or not value.is_finite:
+        raise DerivationError(f"{expr} has a pole at k = 1")
+    return value
+
+
+@lru_cache(maxsize=None)
+def _derivative_parts(quantity: str, order: int, side: str) -> tuple[sp.Expr, sp.Expr]:
+    expr = branches(quantity)[0 if side == "inner" else 1]
+    return elliptic_parts(sp.diff(expr, k, order), side)
+
+
+def value_at_one(quantity: str, order: int = 0) -> tuple[sp.Expr, sp.Expr]:
+    """(left, right) limits at k = 1 of the order-th derivative; ``oo``·sign if it diverges (log)."""
+    order = _args.integer("order", order, minimum=0)
+    out = []
+    for side in ("inner", "outer"):
+        A, B = _derivative_parts(_name(quantity), order, side)
+        d = _at_one(B)
+        out.append(_at_one(A) if d == 0 else sp.sign(d) * sp.oo)  # −(d/2) ln|k − 1| → sign(d)·∞
+    return tuple(out)
+
+
+def smoothness_at_one(quantity: str, max_order: int = 4) -> dict:
+    """The smoothness of ``quantity`` at k = 1: the first derivative that is not continuous.
+
+    Returns {"continuous_derivatives": j − 1, "order": j, "log_coefficients": (c_left, c_right)}
+    with d^jX/dk^j = c·ln|k − 1| + O(1) on each side (c = −D_j(1)/2), and the common limits of the
+    lower derivatives under "limits".
+    """
+    quantity = _name(quantity)
+    limits_ = []
+    for j in range(max_order + 1):
+        coeffs = []
+        values = []
+        for side in ("inner", "outer"):
+            A, B = _derivative_parts(quantity, j, side)
+            coeffs.append(-_at_one(B) / 2)
+            values.append(_at_one(A))
+        if any(c != 0 for c in coeffs):
+            return {"continuous_derivatives": j - 1, "order": j, "log_coefficients": tuple(coeffs),
+                    "limits": tuple(limits_)}
+        if not is_zero(values[0] - values[1]):
+            return {"continuous_derivatives": j - 1, "order": j, "jump": values[1] - values[0],
+                    "log_coefficients": (0, 0), "limits": tuple(limits_)}
+        limits_.append(values[0])
+    raise DerivationError(f"{quantity}: no singular derivative up to order {max_order}")
+
+
+def series_at_zero(quantity: str, n: int) -> sp.Expr:
+    """Taylor polynomial of the k ≤ 1 branch at k = 0 up to (excluding) k^n, exact coefficients."""
+    n = _args.integer("n", n, minimum=1)
+    return sp.series(branches(quantity)[0], k, 0, n).removeO()
+
+
+def series_at_infinity(quantity: str, n: int) -> sp.Expr:
+    """The k > 1 branch in powers of w = 1/k up to (excluding) w^n, exact coefficients."""
+    n = _args.integer("n", n, minimum=1)
+    return sp.series(branches(quantity)[1].subs(k, 1 / w), w, 0, n).removeO()
+
+
+@lru_cache(maxsize=None)
+def limits(pressure: str = "uniform") -> dict:
+    """F'(0), M(0), F(∞), lim_{k→∞} kM, F(1), M(1), M_h(1) of the law, exact.
+
+    Hertz: from the polynomial k ≤ 1 branch and the w-series of the k > 1 branch; uniform: the same
+    from the elliptic branches (:func:`series_at_zero`, :func:`series_at_infinity`).
+    """
+    if contact._pressure(pressure) == "uniform":
+        br = {name: branches(name) for name in contact.QUANTITIES}
+        one = {name: value_at_one(name)[0] for name in contact.QUANTITIES}
+    else:
+        br = {name: contact.branches(name, "hertz") for name in contact.QUANTITIES}
+        one = {name: sp.simplify(br[name][0].subs(k, 1)) for name in contact.QUANTITIES}
+    F0, F1 = br["force"]
+    M0, M1 = br["moment"]
+    dF0 = sp.series(F0, k, 0, 2).removeO().coeff(k, 1)
+    M_zero = sp.series(M0, k, 0, 1).removeO()
+    F_inf = sp.series(F1.subs(k, 1 / w), w, 0, 1).removeO()
+    kM_inf = sp.series((M1 / w).subs(k, 1 / w), w, 0, 1).removeO()
+    return {"dF0": sp.nsimplify(sp.simplify(dF0)) if dF0.is_rational else sp.simplify(dF0),
+            "M0": sp.simplify(M_zero), "F_inf": sp.simplify(F_inf), "kM_inf": sp.simplify(kM_inf),
+            "F1": one["force"], "M1": one["moment"], "Mh1": one["moment_about_ic"]}
+
+
+# ---------------------------------------------------------------- the disk --------------------
+
+def disk_rates() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """(dv/dt, dω/dt, dk/dt) of the disk, with F, M as undefined functions of k.
+
+    Newton for the centre and Euler about the axis: m dv/dt = −F̂ = −f m g F(k),
+    κ² m a² dω/dt = −M̂ = −f m g a M(k); k = v/(aω) differentiated and simplified.
+    """
+    g, f, a, t = sp.symbols("g f a t", positive=True)
+    V, W = sp.Function("v")(t), sp.Function("omega")(t)
+    Ff, Mf = sp.Function("F"), sp.Function("M")
+    kk = V / (a * W)
+    dv = -f * g * Ff(kk)
+    dw = -f * g * Mf(kk) / (kappa2 * a)
+    dk = sp.diff(kk, t).subs({sp.Derivative(V, t): dv, sp.Derivative(W, t): dw})
+    ks = sp.Symbol("k", positive=True)
+    dk = sp.simplify(dk.subs(V, ks * a * W))
+    expected = f * g / (a * W) * (ks * Mf(ks) / kappa2 - Ff(ks))
+    if not is_zero(dk - expected):
+        raise DerivationError(f"dk/dt = {dk}")
+    return dv, dw, expected
+
+
+@lru_cache(maxsize=None)
+def disk_thresholds(pressure: str = "uniform") -> tuple[sp.Expr, sp.Expr]:
+    """(κ_∞², κ_0²) = (lim kM / F(∞), M(0)/F'(0)): the regimes of the disk in κ² (module notes)."""
+    L = limits(pressure)
+    return sp.simplify(L["kM_inf"] / L["F_inf"]), sp.simplify(L["M0"] / L["dF0"])
+
+
+def disk_fixed_point_function(pressure: str = "uniform") -> tuple[sp.Expr, sp.Expr]:
+    """g(k) = κ² F(k) − k M(k) on (k ≤ 1, k > 1): its zero is the terminal ratio k* (module notes)."""
+    pressure = contact._pressure(pressure)
+    Fb = contact.branches("force", pressure)
+    Mb = contact.branches("moment", pressure)
+    return tuple(sp.expand(kappa2 * Fv - k * Mv) for Fv, Mv in zip(Fb, Mb))
+
+
+@lru_cache(maxsize=None)
+def _mp_functions(pressure: str) -> tuple:
+    inner, outer = disk_fixed_point_function(pressure)
+    return (sp.lambdify((k, kappa2), inner, "mpmath"), sp.lambdify((k, kappa2), outer, "mpmath"))
+
+
+def mpmath_law(quantity: str, pressure: str = "uniform"):
+    """X(k) from the closed forms, for mpmath numbers (k = 1 by its exact limit)."""
+    inner, outer = (sp.lambdify(k, b, "mpmath") for b in contact.branches(_name(quantity), pressure))
+    at_one = limits(pressure)[{"force": "F1", "moment": "M1", "moment_about_ic": "Mh1"}[quantity]]
+
+    def value(x):
+        x = mpmath.mpf(x)
+        if x == 1:
+            return mpmath.mpf(sp.N(at_one, mpmath.mp.dps + 10))
+        return inner(x) if x < 1 else outer(x)
+
+    return value
+
+
+def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: int = 30):
+    """The terminal ratio k* = v/(aω) of the sliding–spinning disk, to ``dps`` digits (mpmath).
+
+    κ² ≥ κ_0² returns 0 (sliding stops first), κ² ≤ κ_∞² returns +inf (spinning stops first);
+    in between the zero of g(k) = κ² F − k M.  For Hertz pressure and k* ≤ 1, g/k is a quadratic
+    in k² and k* is exact (a SymPy expression); otherwise an mpmath root of the closed forms,
+    bracketed in x = k/(1 + k) and refined by the Anderson–Björck method.
+    """
+    pressure = contact._pressure(pressure)
+    dps = _args.integer("dps", dps, minimum=15)
+    kap = _args.real("kappa2", kappa2_value, positive=True)
+    lo, hi = disk_thresholds(pressure)
+    kap_exact = sp.Rational(kap)  # the binary value of a float, exactly
+    if kap_exact >= hi:
+        return mpmath.mpf(0)
+    if kap_exact <= lo:
+        return mpmath.inf
+    if pressure == "hertz":
+        inner = disk_fixed_point_function("hertz")[0]
+        roots = [r for r in sp.solve(sp.cancel(inner.subs(kappa2, kap_exact) / k), k)
+                 if r.is_real and 0 < r <= 1]
+        if roots:
+            with mpmath.workdps(dps):
+                return +mpmath.mpf(sp.N(roots[0], dps + 10))
+    f_in, f_out = _mp_functions(pressure)
+    with mpmath.workdps(dps + 15):
+        kv = mpmath.mpf(sp.N(kap_exact, dps + 20))
+
+        def g(x):
+            kk = x / (1 - x)
+            if kk == 1:
+                L = limits(pressure)
+                return kv * mpmath.mpf(sp.N(L["F1"], dps + 20)) - mpmath.mpf(sp.N(L["M1"], dps + 20))
+            return f_in(kk, kv) if kk < 1 else f_out(kk, kv)
+
+        a_, b_ = mpmath.mpf("1e-6"), 1 - mpmath.mpf("1e-6")
+        if not (g(a_) < 0 < g(b_)):  # g ≈ k(κ²F'(0) − M(0)) < 0 at 0, → κ²F(∞) − lim kM > 0 at ∞
+            raise DerivationError("g(k) = κ²F − kM does not change sign from − to + on the bracket")
+        # bisection to a small bracket, then a bracketing secant method
+        for _ in range(40):
+            mid = (a_ + b_) / 2
+            if g(mid) < 0:
+                a_ = mid
+            else:
+                b_ = mid
+        x = mpmath.findroot(g, (a_, b_), solver="anderson", tol=mpmath.mpf(10) ** (-dps - 8))
+        kstar = x / (1 - x)
+    with mpmath.workdps(dps):
+        return +kstar
+
+
+# ---------------------------------------------------------------- generated float64 code --------
+
+def _printed(expr: sp.Expr) -> str:
+    from sympy.printing.numpy import NumPyPrinter
+
+    E_, K_ = sp.symbols("E K")
+    ex = expr
+    for m in (k**2, 1 / k**2):
+        ex = ex.subs({sp.elliptic_e(m): E_, sp.elliptic_k(m): K_})
+    return NumPyPrinter({"fully_qualified_modules": True}).doprint(ex)
+
+
+def _elliptic_coefficients(n: int) -> tuple[list, list]:
+    """Taylor coefficients in m of K(m) and E(m): (π/2)((1/2)_j/j!)² and the same/(1 − 2j).
+
+    (The binomial series of (1 − m sin²φ)^(∓1/2) integrated termwise with the Wallis integrals
+    ∫_0^{π/2} sin^{2j} = (π/2)(1/2)_j/j!.)  The first terms are checked against SymPy's series.
+    """
+    c = [sp.pi / 2 * (sp.rf(sp.Rational(1, 2), j) / sp.factorial(j)) ** 2 for j in range(n)]
+    Kc, Ec = c, [cj / (1 - 2 * j) for j, cj in enumerate(c)]
+    mm = sp.Symbol("m", positive=True)
+    for coeffs, fn in ((Kc, sp.elliptic_k), (Ec, sp.elliptic_e)):
+        ser = sp.series(fn(mm), mm, 0, 6).removeO()
+        if not is_zero(ser - sum(coeffs[j] * mm**j for j in range(6))):
+            raise DerivationError(f"the series of {fn.__name__} is not the binomial–Wallis one")
+    return Kc, Ec
+
+
+def _parameter_series(expr: sp.Expr, side: str, n: int) -> list:
+    """Coefficients c_0 … c_{n−1} of expr = Σ c_j p^j, p = k² (inner) or 1/k² (outer), exact.
+
+    expr = A·E(p) + B·K(p) with A, B Laurent polynomials in p; the negative powers must cancel
+    (checked exactly on the truncated series).
+    """
+    A, B = elliptic_parts(expr, side)
+    p = sp.Symbol("p", positive=True)
+    to_p = {k: sp.sqrt(p)} if side == "inner" else {k: 1 / sp.sqrt(p)}
+    A, B = (sp.expand(sp.simplify(X.subs(to_p))) for X in (A, B))
+    low = min(int(sp.Poly(sp.expand(X * p**8), p).monoms()[-1][0]) - 8 for X in (A, B) if X != 0)
+    Kc, Ec = _elliptic_coefficients(n - low + 1)
+    out = {}
+    for X, series in ((A, Ec), (B, Kc)):
+        for (e,), c in sp.Poly(sp.expand(X * p ** (-low)), p).terms():
+            for j, s in enumerate(series):
+                out[e + low + j] = out.get(e + low + j, 0) + c * s
+    for e in range(low, 0):
+        if not is_zero(out.get(e, 0)):
+            raise DerivationError(f"{expr}: the p^{e} terms do not cancel")
+    if any(sp.sympify(out.get(j, 0)).has(sp.sqrt(p)) for j in range(n)):
+        raise DerivationError(f"{expr}: not a series in p")
+    return [sp.simplify(out.get(j, 0)) for j in range(n)]
+
+
+def numeric_source() -> str:
+    """Text of ``numeric/_uniform_generated.py``: the branches as A·E + B·K, series, thresholds.
+
+    For each quantity: ``<q>_inner(k, E, K)`` (k ≤ 1, E = E(k²), K = K(k²)), ``<q>_outer(k, E, K)``
+    (k > 1, E = E(1/k²), K = K(1/k²)); Taylor coefficients of F/k and M in m = k² (small k, where
+    the elliptic form of F cancels) and of F, kM and M_h/k in n = 1/k² (large k); the values at
+    k = 1 and the disk's thresholds in κ².
+    """
+    lines = [
+        '"""Generated by ``contensou-sym regenerate`` from contensou_sym.uniform; DO NOT EDIT.',
+        "",
+        "The uniform-pressure law (contact.force/moment/moment_about_ic, pressure=\"uniform\") as",
+        "A(k)·E + B(k)·K with E, K the complete elliptic integrals of parameter m = k² (k ≤ 1) or",
+        "1/k² (k > 1); series in m and 1/k² with exact coefficients (as floats); disk thresholds.",
+        '"""',
+        "# fmt: off",
+        "import numpy",
+        "",
+    ]
+    for name in contact.QUANTITIES:
+        inner, outer = branches(name)
+        lines += [f"def {name}_inner(k, E, K):", f"    return {_printed(inner)}", "",
+                  f"def {name}_outer(k, E, K):", f"    return {_printed(outer)}", ""]
+    nser = 40
+    small = {"force": (branches("force")[0] / k, "inner"), "moment": (branches("moment")[0], "inner"),
+             "moment_about_ic": (branches("moment_about_ic")[0], "inner")}
+    big = {"force": (branches("force")[1], "outer"), "moment": (branches("moment")[1] * k, "outer"),
+           "moment_about_ic": (branches("moment_about_ic")[1] / k, "outer")}
+    for name in contact.QUANTITIES:
+        for tag, (expr, side) in (("SMALL", small[name]), ("LARGE", big[name])):
+            coeffs = _parameter_series(expr, side, nser)
+            lines.append(f"{name.upper()}_{tag} = ({', '.join(repr(float(c)) for c in coeffs)},)")
+    L = limits("uniform")
+    lines += ["", *(f"{name.upper()}_AT_ONE = {float(L[key])!r}  # {L[key]}" for name, key in
+                    (("force", "F1"), ("moment", "M1"), ("moment_about_ic", "Mh1")))]
+    lo, hi = disk_thresholds("uniform")
+    lines += ["", f"KAPPA2_SPIN_FIRST = {float(lo)!r}  # {lo}: kappa2 at or below: spinning stops first",
+              f"KAPPA2_SLIDE_FIRST = {float(hi)!r}  # {hi}: kappa2 at or above: sliding stops first", ""]
+    return "\n".join(lines)
