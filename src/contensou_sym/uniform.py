@@ -357,7 +357,7 @@ def numeric_source() -> str:
         inner, outer = branches(name)
         lines += [f"def {name}_inner(k, E, K):", f"    return {_printed(inner)}", "",
                   f"def {name}_outer(k, E, K):", f"    return {_printed(outer)}", ""]
-    nser = 40
+    nser = 48
     small = {"force": (branches("force")[0] / k, "inner"), "moment": (branches("moment")[0], "inner"),
              "moment_about_ic": (branches("moment_about_ic")[0], "inner")}
     big = {"force": (branches("force")[1], "outer"), "moment": (branches("moment")[1] * k, "outer"),

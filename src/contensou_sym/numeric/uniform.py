@@ -3,8 +3,8 @@
 F(k), M(k), M_h(k) of a flat circular contact under uniform pressure (``contact.force(pressure=
 "uniform")`` …), evaluated from the generated ``_uniform_generated.py``:
 
-* k ≤ 1/2: Taylor series of F/k, M, M_h in m = k² (the elliptic form of F cancels like 1/k² there);
-* k ≥ 2:   series of F, kM, M_h/k in n = 1/k² (the elliptic form of M cancels like k⁴);
+* k ≤ 0.7: Taylor series of F/k, M, M_h in m = k² (the elliptic form of F cancels like 1/k² there);
+* k ≥ 1.4: series of F, kM, M_h/k in n = 1/k² (the elliptic form of M cancels like k⁴);
 * between: A(k)·E(m) + B(k)·K(m) with E, K by the arithmetic–geometric mean
   K = π/(2 AGM(1, sqrt(1 − m))), E = K·(1 − Σ_j 2^(j−1) c_j²), c_0² = m, c_{j+1} = (a_j − b_j)/2;
   k = 1 is the derived limit.
@@ -24,14 +24,13 @@ from ._validate import as_float_array, restore
 
 __all__ = ["elliptic_ke", "force", "moment", "moment_about_ic", "friction", "disk_terminal_ratio"]
 
-_SMALL_K, _LARGE_K = 0.5, 2.0
-_AGM_STEPS = 12  # b_0 = sqrt(1 − m) ≥ 2^−27 on 1/2 ≤ k ≤ 2 away from k = 1 ± 2^−53: converged by then
+_SMALL_K, _LARGE_K = 0.7, 1.4
+_AGM_STEPS = 12  # b_0 = sqrt(1 − m) ≥ 2^−27 for float64 k ≠ 1: the AGM has converged after 12 steps
 
 
-def elliptic_ke(m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(K(m), E(m)) for 0 ≤ m < 1 by the AGM (parameter m = k², as SymPy's elliptic_k/elliptic_e)."""
-    m = np.asarray(m, dtype=np.float64)
-    a, b = np.ones_like(m), np.sqrt(1.0 - m)
+def _agm(m: np.ndarray, mc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(K(m), Σ_j 2^(j−1) c_j²) by the AGM of 1 and sqrt(mc), mc = 1 − m (both given accurately)."""
+    a, b = np.ones_like(m), np.sqrt(mc)
     total = m / 2.0  # 2^(−1) c_0²
     power = 0.5
     for _ in range(_AGM_STEPS):
@@ -39,8 +38,26 @@ def elliptic_ke(m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         a, b = (a + b) / 2.0, np.sqrt(a * b)
         power *= 2.0
         total = total + power * c * c
-    K = np.pi / (2.0 * a)
-    return K, K * (1.0 - total)
+    return np.pi / (2.0 * a), total
+
+
+def elliptic_ke(m: Any, mc: Any = None) -> tuple[np.ndarray, np.ndarray]:
+    """(K(m), E(m)) for 0 ≤ m < 1 (parameter m = k², as SymPy's elliptic_k/elliptic_e).
+
+    ``mc`` = 1 − m, if known more accurately than by subtraction.  K = π/(2 AGM(1, sqrt(mc))).
+    For m ≤ 1/2, E = K(1 − Σ) (Σ ≤ 0.6: no cancellation); for m > 1/2, where 1 − Σ = E/K → 0,
+    Legendre's relation E K' + E' K − K K' = π/2 with K' = K(mc), E' = K'(1 − Σ') gives
+    E = π/(2K') + K Σ', a sum of positive terms.
+    """
+    m = np.asarray(m, dtype=np.float64)
+    mc = 1.0 - m if mc is None else np.asarray(mc, dtype=np.float64)
+    K, total = _agm(m, mc)
+    E = K * (1.0 - total)
+    big = m > 0.5
+    if np.any(big):
+        Kc, total_c = _agm(mc[big], m[big])
+        E[big] = np.pi / (2.0 * Kc) + K[big] * total_c
+    return K, E
 
 
 def _poly(coeffs: tuple, z: np.ndarray) -> np.ndarray:
@@ -65,9 +82,10 @@ def _law(name: str, k: np.ndarray) -> np.ndarray:
     km = k[mid]
     inner, outer, one = km < 1.0, km > 1.0, km == 1.0
     vals = np.empty_like(km)
-    K, E = elliptic_ke(km[inner] ** 2)
-    vals[inner] = getattr(_g, f"{name}_inner")(km[inner], E, K)
-    K, E = elliptic_ke(1.0 / km[outer] ** 2)
+    ki, ko = km[inner], km[outer]
+    K, E = elliptic_ke(ki * ki, (1.0 - ki) * (1.0 + ki))
+    vals[inner] = getattr(_g, f"{name}_inner")(ki, E, K)
+    K, E = elliptic_ke(1.0 / (ko * ko), (ko - 1.0) * (ko + 1.0) / (ko * ko))
     vals[outer] = getattr(_g, f"{name}_outer")(km[outer], E, K)
     vals[one] = getattr(_g, f"{name.upper()}_AT_ONE")
     out[mid] = vals
@@ -114,8 +132,8 @@ def _disk_g(k: float, kappa2: float, d0: float, dinf: float) -> float:
     """A positive multiple of g(k) = κ²F(k) − kM(k), the disk's fixed-point function (zero at k*).
 
     Near the ends the leading terms are taken out exactly so that g keeps its relative accuracy
-    when κ² is close to a threshold (k* → 0 or ∞): for k ≤ 1/2, g/k = (κ² − M(0)/F'(0)) +
-    Σ_{j≥1}(κ² f_j − m_j) k^(2j); for k ≥ 2, g = (κ² − lim kM) + Σ_{j≥1}(κ² F_j − (kM)_j) k^(−2j)
+    when κ² is close to a threshold (k* → 0 or ∞): for k ≤ 0.7, g/k = (κ² − M(0)/F'(0)) +
+    Σ_{j≥1}(κ² f_j − m_j) k^(2j); for k ≥ 1.4, g = (κ² − lim kM) + Σ_{j≥1}(κ² F_j − (kM)_j) k^(−2j)
     (F'(0) = F(∞) = 1 for this law, checked by the generator's coefficients).
     """
     if k <= _SMALL_K:
