@@ -33,6 +33,7 @@ from typing import Callable
 import sympy as sp
 
 from . import _args, contact
+from .uniform import disk_terminal_ratio  # the sliding–spinning disk's k* (any pressure law)
 from .calculus import DerivationError, is_zero
 from .symbols import e_k1 as e
 from .symbols import j_index as j
@@ -53,6 +54,7 @@ __all__ = [
     "expansion_verdict",
     "paper_claims",
     "mpmath_branches",
+    "disk_terminal_ratio",
 ]
 
 _MAX_PUISEUX_ORDER = 48  # far beyond the leading term of any quantity here

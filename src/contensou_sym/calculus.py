@@ -49,6 +49,30 @@ def definite_integral(integrand: sp.Expr, var: sp.Symbol, lower: sp.Expr, upper:
     return sp.simplify(G.subs(var, upper) - G.subs(var, lower))
 
 
+def _on_the_curve(expr: sp.Expr, var: sp.Symbol, m: sp.Expr) -> tuple[sp.Expr, sp.Expr, tuple]:
+    """expr(var) as N/D, N a polynomial in s = sin, c = cos, d = sqrt(1 − m s²) reduced modulo
+    c² + s² − 1 and d² + m s² − 1 (a Gröbner basis: the leading terms c², d² are coprime), so N is
+    the unique normal form: expr ≡ 0 iff N = 0."""
+    s_, c_, d_ = sp.Dummy("s"), sp.Dummy("c"), sp.Dummy("d")
+    square = sp.expand(1 - m * sp.sin(var) ** 2)
+
+    def ratio(e: sp.Expr) -> sp.Expr:
+        return sp.cancel(e.base / square)
+
+    def is_root(e: sp.Expr) -> bool:  # (c·(1 − m sin²))^(j/2) with c free of var
+        return bool(e.is_Pow and e.exp.is_Rational and e.exp.q == 2 and e.base.has(var)
+                    and not ratio(e).has(var))
+
+    e = expr.replace(is_root, lambda e: ratio(e) ** e.exp * d_ ** (2 * e.exp))
+    e = e.subs({sp.sin(var): s_, sp.cos(var): c_})
+    if e.has(var):
+        raise DerivationError(f"{expr} is not algebraic in sin, cos and sqrt(1 − m sin²) of {var}")
+    num, den = sp.fraction(sp.cancel(sp.together(e)))
+    relations = [c_**2 + s_**2 - 1, d_**2 + m * s_**2 - 1]
+    _, rem = sp.reduced(sp.expand(num), relations, c_, d_, s_)
+    return sp.expand(rem), den, (s_, c_, d_)
+
+
 def elliptic_antiderivative(integrand: sp.Expr, var: sp.Symbol, m: sp.Expr) -> sp.Expr:
     """An antiderivative of R(sin²var)/sqrt(1 − m sin²var) (R a polynomial), checked.
 
@@ -59,17 +83,19 @@ def elliptic_antiderivative(integrand: sp.Expr, var: sp.Symbol, m: sp.Expr) -> s
     with E(φ|m) = ∫_0^φ sqrt(1 − m sin²), F(φ|m) = ∫_0^φ 1/sqrt(1 − m sin²) (SymPy's
     ``elliptic_e(φ, m)``, ``elliptic_f(φ, m)``, parameter m = k²) and S a polynomial, is linear in
     the unknowns A, B and the coefficients of S; G'·sqrt(1 − m sin²) is a polynomial in sin², which
-    is matched with R.  The result is differentiated back and compared with the integrand, as for
-    :func:`antiderivative`.  Raises :class:`DerivationError` if the integrand is not of that form
-    or the check fails.
+    is matched with R.  The result is differentiated back and compared with the integrand exactly
+    (normal form modulo cos² + sin² = 1 and d² = 1 − m sin², d the root).  Raises
+    :class:`DerivationError` if the integrand is not of that form or the check fails.
     """
     s = sp.Dummy("s")
     root = sp.sqrt(1 - m * sp.sin(var) ** 2)
-    R = sp.simplify(integrand * root)
-    R = sp.simplify(R.subs(sp.cos(var), sp.sqrt(1 - sp.sin(var) ** 2)).subs(sp.sin(var), sp.sqrt(s)))
-    R = sp.expand(R)
-    if R.has(var) or not R.is_polynomial(s):
+    num, den, (s_, c_, d_) = _on_the_curve(integrand * root, var, m)
+    if num.has(c_, d_) or den.has(c_, d_, s_):
         raise DerivationError(f"{integrand} is not R(sin²{var})/sqrt(1 − m sin²{var}), R a polynomial")
+    R = sp.expand(num / den)
+    if any(e % 2 for (e,) in sp.Poly(R, s_).monoms()):
+        raise DerivationError(f"{integrand} is not R(sin²{var})/sqrt(1 − m sin²{var}): odd in sin")
+    R = R.subs(s_, sp.sqrt(s))
     degree = max(sp.degree(R, s), 2)
     coeffs = sp.symbols(f"b0:{degree - 1}", cls=sp.Dummy)
     A, B = sp.Dummy("A"), sp.Dummy("B")
@@ -85,6 +111,6 @@ def elliptic_antiderivative(integrand: sp.Expr, var: sp.Symbol, m: sp.Expr) -> s
     sol = solution[0]
     G = (sol.get(A, 0) * sp.elliptic_e(var, m) + sol.get(B, 0) * sp.elliptic_f(var, m)
          + sp.sin(var) * sp.cos(var) * root * S.subs(sol).subs(s, sp.sin(var) ** 2))
-    if not is_zero(sp.diff(G, var) - integrand):
+    if _on_the_curve(sp.diff(G, var) - integrand, var, m)[0] != 0:
         raise DerivationError(f"d/d{var} of the elliptic antiderivative {G} is not {integrand}")
     return G

@@ -79,9 +79,15 @@ def elliptic_parts(expr: sp.Expr, side: str) -> tuple[sp.Expr, sp.Expr]:
     """(A, B) with expr = A·E(m) + B·K(m), m = k² (``side="inner"``) or 1/k² (``"outer"``)."""
     m = _param(side)
     E, K = sp.elliptic_e(m), sp.elliptic_k(m)
-    ex = sp.expand(expr)
-    A, B = sp.factor(ex.coeff(E)), sp.factor(ex.coeff(K))
-    if not is_zero(A * E + B * K - ex) or A.has(sp.elliptic_e, sp.elliptic_k) or B.has(sp.elliptic_k, sp.elliptic_e):
+    e_, k_ = sp.Dummy("E"), sp.Dummy("K")
+    num, den = sp.fraction(sp.cancel(sp.together(expr.subs({E: e_, K: k_}))))
+    if num.has(sp.elliptic_e, sp.elliptic_k) or den.has(e_, k_, sp.elliptic_e, sp.elliptic_k):
+        raise DerivationError(f"{expr} is not A·E + B·K on the {side} branch")
+    P = sp.Poly(num, e_, k_)
+    if any(sum(mon) != 1 for mon in P.monoms()):
+        raise DerivationError(f"{expr} is not A·E + B·K on the {side} branch")
+    A, B = sp.factor(P.coeff_monomial(e_) / den), sp.factor(P.coeff_monomial(k_) / den)
+    if sp.cancel(A * e_ + B * k_ - num / den) != 0:
         raise DerivationError(f"{expr} is not A·E + B·K on the {side} branch")
     return A, B
 
