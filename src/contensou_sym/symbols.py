@@ -74,6 +74,12 @@ C_x, C_y = sp.symbols("C_x C_y", real=True)           # constants of the first i
 x0, y0 = sp.symbols("x_0 y_0", real=True)             # initial position of the centre
 u_0, v_0, q_0 = sp.symbols("u_0 v_0 q_0", positive=True)  # initial u, v and q = v_0/u_0
 
+# --- beyond Hertz: uniform pressure and the sliding–spinning disk (uniform.py) -----------------
+kappa2 = sp.Symbol("kappa2", positive=True)           # κ²: the disk's I = κ² m ε² (1/2 for a uniform disk)
+g_grav = sp.Symbol("g", positive=True)                # gravity; the disk's normal load is m g
+m_param = sp.Symbol("m_ell", positive=True)           # parameter m of K(m), E(m) (m = k² or 1/k²; not the mass m)
+E_ell, K_ell = sp.symbols("E K", positive=True)       # E(m), K(m) as plain symbols in generated code
+
 # --- section 1: expansions of analysis.py -----------------------------------------------------
 e_k1 = sp.Symbol("e", positive=True)                  # k = 1 + e², e = sqrt(k − 1): Puiseux variable at k = 1+
 w_inf = sp.Symbol("w", positive=True)                 # w = 1/k: expansion variable at k = ∞

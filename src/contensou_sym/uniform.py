@@ -38,7 +38,7 @@ import sympy as sp
 
 from . import _args, contact
 from .calculus import DerivationError, is_zero
-from .symbols import k
+from .symbols import E_ell, K_ell, eps, f, g_grav, k, kappa2, m_param, time
 from .symbols import w_inf as w
 
 __all__ = [
@@ -57,7 +57,6 @@ __all__ = [
     "numeric_source",
 ]
 
-kappa2 = sp.Symbol("kappa2", positive=True)  # κ², I = κ² m a² (1/2 for a uniform disk)
 
 
 def _name(quantity: object) -> str:
@@ -184,18 +183,18 @@ def disk_rates() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """(dv/dt, dω/dt, dk/dt) of the disk, with F, M as undefined functions of k.
 
     Newton for the centre and Euler about the axis: m dv/dt = −F̂ = −f m g F(k),
-    κ² m a² dω/dt = −M̂ = −f m g a M(k); k = v/(aω) differentiated and simplified.
+    κ² m a² dω/dt = −M̂ = −f m g a M(k); k = v/(aω) differentiated and simplified.  The contact is
+    the whole face, so the disk's radius a is the contact radius ε.
     """
-    g, f, a, t = sp.symbols("g f a t", positive=True)
+    g, a, t = g_grav, eps, time
     V, W = sp.Function("v")(t), sp.Function("omega")(t)
     Ff, Mf = sp.Function("F"), sp.Function("M")
     kk = V / (a * W)
     dv = -f * g * Ff(kk)
     dw = -f * g * Mf(kk) / (kappa2 * a)
     dk = sp.diff(kk, t).subs({sp.Derivative(V, t): dv, sp.Derivative(W, t): dw})
-    ks = sp.Symbol("k", positive=True)
-    dk = sp.simplify(dk.subs(V, ks * a * W))
-    expected = f * g / (a * W) * (ks * Mf(ks) / kappa2 - Ff(ks))
+    dk = sp.simplify(dk.subs(V, k * a * W))
+    expected = f * g / (a * W) * (k * Mf(k) / kappa2 - Ff(k))
     if not is_zero(dk - expected):
         raise DerivationError(f"dk/dt = {dk}")
     return dv, dw, expected
@@ -292,10 +291,9 @@ def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: in
 def _printed(expr: sp.Expr) -> str:
     from sympy.printing.numpy import NumPyPrinter
 
-    E_, K_ = sp.symbols("E K")
     ex = expr
     for m in (k**2, 1 / k**2):
-        ex = ex.subs({sp.elliptic_e(m): E_, sp.elliptic_k(m): K_})
+        ex = ex.subs({sp.elliptic_e(m): E_ell, sp.elliptic_k(m): K_ell})
     return NumPyPrinter({"fully_qualified_modules": True}).doprint(ex)
 
 
@@ -307,7 +305,7 @@ def _elliptic_coefficients(n: int) -> tuple[list, list]:
     """
     c = [sp.pi / 2 * (sp.rf(sp.Rational(1, 2), j) / sp.factorial(j)) ** 2 for j in range(n)]
     Kc, Ec = c, [cj / (1 - 2 * j) for j, cj in enumerate(c)]
-    mm = sp.Symbol("m", positive=True)
+    mm = m_param
     for coeffs, fn in ((Kc, sp.elliptic_k), (Ec, sp.elliptic_e)):
         ser = sp.series(fn(mm), mm, 0, 6).removeO()
         if not is_zero(ser - sum(coeffs[j] * mm**j for j in range(6))):
@@ -322,7 +320,7 @@ def _parameter_series(expr: sp.Expr, side: str, n: int) -> list:
     (checked exactly on the truncated series).
     """
     A, B = elliptic_parts(expr, side)
-    p = sp.Symbol("p", positive=True)
+    p = m_param
     to_p = {k: sp.sqrt(p)} if side == "inner" else {k: 1 / sp.sqrt(p)}
     A, B = (sp.expand(sp.simplify(X.subs(to_p))) for X in (A, B))
     low = min(int(sp.Poly(sp.expand(X * p**8), p).monoms()[-1][0]) - 8 for X in (A, B) if X != 0)
