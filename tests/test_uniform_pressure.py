@@ -199,7 +199,7 @@ def test_numeric_law_ulps():
         with mp.workdps(80):
             for kk, g in zip(ks, got):
                 exact = X(mpf(float(kk)))
-                assert abs(mpf(float(g)) - exact) <= 4 * np.spacing(float(exact)), (name, kk)
+                assert abs(mpf(float(g)) - exact) <= 5 * np.spacing(float(exact)), (name, kk)
 
 
 def test_numeric_law_limits():

@@ -297,6 +297,17 @@ def _printed(expr: sp.Expr) -> str:
     return NumPyPrinter({"fully_qualified_modules": True}).doprint(ex)
 
 
+def _constant_factor(expr: sp.Expr, side: str) -> tuple[sp.Expr, sp.Expr]:
+    """(c, A'·E + B'·K) with expr = c·(A'E + B'K), c the constant factor of A (one rounding in float64)."""
+    A, B = elliptic_parts(expr, side)
+    c = sp.factor(A).as_independent(k)[0]
+    m = _param(side)
+    rest = sp.factor(A / c) * sp.elliptic_e(m) + sp.factor(B / c) * sp.elliptic_k(m)
+    if not is_zero(c * rest - expr) or rest.has(sp.pi):
+        raise DerivationError(f"cannot take a constant factor out of {expr}")
+    return c, rest
+
+
 def _elliptic_coefficients(n: int) -> tuple[list, list]:
     """Taylor coefficients in m of K(m) and E(m): (π/2)((1/2)_j/j!)² and the same/(1 − 2j).
 
@@ -335,7 +346,7 @@ def _parameter_series(expr: sp.Expr, side: str, n: int) -> list:
             raise DerivationError(f"{expr}: the p^{e} terms do not cancel")
     if any(sp.sympify(out.get(j, 0)).has(sp.sqrt(p)) for j in range(n)):
         raise DerivationError(f"{expr}: not a series in p")
-    return [sp.simplify(out.get(j, 0)) for j in range(n)]
+    return [sp.expand(out.get(j, 0)) for j in range(n)]
 
 
 def numeric_source() -> str:
@@ -358,10 +369,10 @@ def numeric_source() -> str:
         "",
     ]
     for name in contact.QUANTITIES:
-        inner, outer = branches(name)
-        lines += [f"def {name}_inner(k, E, K):", f"    return {_printed(inner)}", "",
-                  f"def {name}_outer(k, E, K):", f"    return {_printed(outer)}", ""]
-    nser = 48
+        for side, expr in zip(("inner", "outer"), branches(name)):
+            c, rest = _constant_factor(expr, side)
+            lines += [f"def {name}_{side}(k, E, K):", f"    return {float(c)!r} * ({_printed(rest)})  # {c}", ""]
+    nser = 100
     small = {"force": (branches("force")[0] / k, "inner"), "moment": (branches("moment")[0], "inner"),
              "moment_about_ic": (branches("moment_about_ic")[0], "inner")}
     big = {"force": (branches("force")[1], "outer"), "moment": (branches("moment")[1] * k, "outer"),

@@ -3,8 +3,8 @@
 F(k), M(k), M_h(k) of a flat circular contact under uniform pressure (``contact.force(pressure=
 "uniform")`` …), evaluated from the generated ``_uniform_generated.py``:
 
-* k ≤ 0.7: Taylor series of F/k, M, M_h in m = k² (the elliptic form of F cancels like 1/k² there);
-* k ≥ 1.4: series of F, kM, M_h/k in n = 1/k² (the elliptic form of M cancels like k⁴);
+* k ≤ 0.85: Taylor series of F/k, M, M_h in m = k² (the elliptic form of F cancels like 1/k² there);
+* k ≥ 1.2: series of F, kM, M_h/k in n = 1/k² (the elliptic form of M cancels like k⁴);
 * between: A(k)·E(m) + B(k)·K(m) with E, K by the arithmetic–geometric mean
   K = π/(2 AGM(1, sqrt(1 − m))), E = K·(1 − Σ_j 2^(j−1) c_j²), c_0² = m, c_{j+1} = (a_j − b_j)/2;
   k = 1 is the derived limit.
@@ -24,7 +24,7 @@ from ._validate import as_float_array, restore
 
 __all__ = ["elliptic_ke", "force", "moment", "moment_about_ic", "friction", "disk_terminal_ratio"]
 
-_SMALL_K, _LARGE_K = 0.7, 1.4
+_SMALL_K, _LARGE_K = 0.85, 1.2
 _AGM_STEPS = 12  # b_0 = sqrt(1 − m) ≥ 2^−27 for float64 k ≠ 1: the AGM has converged after 12 steps
 
 
@@ -132,8 +132,8 @@ def _disk_g(k: float, kappa2: float, d0: float, dinf: float) -> float:
     """A positive multiple of g(k) = κ²F(k) − kM(k), the disk's fixed-point function (zero at k*).
 
     Near the ends the leading terms are taken out exactly so that g keeps its relative accuracy
-    when κ² is close to a threshold (k* → 0 or ∞): for k ≤ 0.7, g/k = (κ² − M(0)/F'(0)) +
-    Σ_{j≥1}(κ² f_j − m_j) k^(2j); for k ≥ 1.4, g = (κ² − lim kM) + Σ_{j≥1}(κ² F_j − (kM)_j) k^(−2j)
+    when κ² is close to a threshold (k* → 0 or ∞): for k ≤ 0.85, g/k = (κ² − M(0)/F'(0)) +
+    Σ_{j≥1}(κ² f_j − m_j) k^(2j); for k ≥ 1.2, g = (κ² − lim kM) + Σ_{j≥1}(κ² F_j − (kM)_j) k^(−2j)
     (F'(0) = F(∞) = 1 for this law, checked by the generator's coefficients).
     """
     if k <= _SMALL_K:
