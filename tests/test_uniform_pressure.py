@@ -187,6 +187,17 @@ def test_regimes():
     assert np.all(np.diff(r) < 0) and abs(r[0] - 2 / 3) < 1e-7 and abs(r[-1] - 0.25) < 1e-7
 
 
+def test_thin_ring_terminal_ratio_is_one():
+    assert uniform.ring_terminal_ratio() == 1
+    F_int, M_int = (sp.lambdify((uniform.psi, k), e, "mpmath") for e in uniform.ring_law_integrands())
+    with mp.workdps(30):
+        def g(kk):
+            return mp.quad(lambda p: F_int(p, kk) - kk * M_int(p, kk), [0, mp.pi, 2 * mp.pi])
+        assert g(mpf("0.5")) < 0 < g(mpf(2))
+        # F(0) = 0, M(0) = 1, F(∞) = 1: the ring's own limits, by quadrature
+        assert abs(mp.quad(lambda p: M_int(p, 0), [0, 2 * mp.pi]) - 1) < mpf("1e-25")
+
+
 # ---------------------------------------------------------------- numeric law ------------------
 
 def test_numeric_law_ulps():

@@ -79,6 +79,8 @@ kappa2 = sp.Symbol("kappa2", positive=True)           # κ²: the disk's I = κ�
 g_grav = sp.Symbol("g", positive=True)                # gravity; the disk's normal load is m g
 m_param = sp.Symbol("m_ell", positive=True)           # parameter m of K(m), E(m) (m = k² or 1/k²; not the mass m)
 E_ell, K_ell = sp.symbols("E K", positive=True)       # E(m), K(m) as plain symbols in generated code
+psi = sp.Symbol("psi", real=True)                     # angle along a thin ring contact, from the line IC
+c_psi = sp.Symbol("c", positive=True)                 # a positive value of cos ψ on the ring (pairing ψ, π − ψ)
 
 # --- section 1: expansions of analysis.py -----------------------------------------------------
 e_k1 = sp.Symbol("e", positive=True)                  # k = 1 + e², e = sqrt(k − 1): Puiseux variable at k = 1+

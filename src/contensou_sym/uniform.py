@@ -38,7 +38,7 @@ import sympy as sp
 
 from . import _args, contact
 from .calculus import DerivationError, is_zero
-from .symbols import E_ell, K_ell, eps, f, g_grav, k, kappa2, m_param, time
+from .symbols import E_ell, K_ell, c_psi, eps, f, g_grav, k, kappa2, m_param, psi, time
 from .symbols import w_inf as w
 
 __all__ = [
@@ -54,6 +54,8 @@ __all__ = [
     "disk_fixed_point_function",
     "disk_terminal_ratio",
     "mpmath_law",
+    "ring_law_integrands",
+    "ring_terminal_ratio",
     "numeric_source",
 ]
 
@@ -284,6 +286,44 @@ def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: in
         kstar = x / (1 - x)
     with mpmath.workdps(dps):
         return +kstar
+
+
+# ---------------------------------------------------------------- the thin ring -----------------
+
+def ring_law_integrands() -> tuple[sp.Expr, sp.Expr]:
+    """(F, M) integrands per dψ of a thin ring contact (radius a = ε, line load N/(2πa)), per N f.
+
+    The point P = C + a(cos ψ, sin ψ) slips with v ŷ + ω ẑ × (P − C), i.e. aω·(−sin ψ, k + cos ψ);
+    Coulomb's element −(N f/2π) û dψ gives F = (1/2π)∫(k + cos ψ)/|u| dψ and, with the lever
+    (P − C) × dF, M = (1/2π)∫(1 + k cos ψ)/|u| dψ, |u| = sqrt(1 + k² + 2k cos ψ).
+    """
+    u = sp.Matrix([-sp.sin(psi), k + sp.cos(psi)])
+    norm = sp.sqrt(sp.simplify(u.dot(u)))
+    dF = -u / norm / (2 * sp.pi)
+    lever = sp.Matrix([sp.cos(psi), sp.sin(psi)])
+    F_int = sp.simplify(-dF[1])
+    M_int = sp.simplify(-(lever[0] * dF[1] - lever[1] * dF[0]))
+    return F_int, M_int
+
+
+def ring_terminal_ratio() -> sp.Integer:
+    """k* = 1 for a thin ring (κ² = 1, contact on the rim), derived.
+
+    κ²F − kM has the integrand (1 − k²) cos ψ /(2π|u|) (checked exactly), and
+    ∫_0^{2π} cos ψ/|u| dψ < 0 for k > 0: pairing ψ with π − ψ (cos ψ = c ↦ −c) gives
+    c·(1/|u|(c) − 1/|u|(−c)) < 0 for c > 0, since |u|²(c) − |u|²(−c) = 4kc > 0.  So the sign of
+    κ²F − kM is that of k² − 1: k rises below 1 and falls above it.
+    """
+    F_int, M_int = ring_law_integrands()
+    norm = sp.sqrt(1 + k**2 + 2 * k * sp.cos(psi))
+    combination = 1 * F_int - k * M_int
+    if not is_zero(combination - (1 - k**2) * sp.cos(psi) / (2 * sp.pi * norm)):
+        raise DerivationError(f"ring: κ²F − kM integrand is {combination}")
+    c_pos = c_psi
+    gap = sp.expand((1 + k**2 + 2 * k * c_pos) - (1 + k**2 - 2 * k * c_pos))
+    if not gap.is_positive:
+        raise DerivationError(f"ring: |u|²(c) − |u|²(−c) = {gap} is not positive")
+    return sp.Integer(1)
 
 
 # ---------------------------------------------------------------- generated float64 code --------

@@ -22,6 +22,9 @@ import numpy as np
 from . import _uniform_generated as _g
 from ._validate import as_float_array, restore
 
+# Accuracy (measured against mpmath, docs/uniform_pressure.md): ≤ 5 ulp; the worst points are on
+# 1 < k < 1.2, the AGM part of the k > 1 branch.
+
 __all__ = ["elliptic_ke", "force", "moment", "moment_about_ic", "friction", "disk_terminal_ratio"]
 
 _SMALL_K, _LARGE_K = 0.85, 1.2
