@@ -12,7 +12,6 @@ import sympy as sp
 
 import contensou_sym.numeric as cn
 from contensou_sym import contact, reference, uniform
-from contensou_sym.symbols import k
 
 for name in contact.QUANTITIES:
     inner, outer = contact.branches(name, "uniform")

@@ -246,6 +246,11 @@ def test_bad_kappa2(value):
         uniform.disk_terminal_ratio(value)
 
 
+def test_kappa2_must_be_a_scalar():
+    with pytest.raises(ValueError, match="kappa2 must be a scalar"):
+        numeric.disk_terminal_ratio([0.5, 0.6])
+
+
 def test_bad_k():
     with pytest.raises(ValueError, match="k"):
         numeric.force(-1.0, pressure="uniform")

@@ -158,7 +158,10 @@ def disk_terminal_ratio(kappa2: Any, pressure: str = "uniform") -> float:
     """
     if pressure != "uniform":
         raise ValueError(f"pressure must be 'uniform' (the numeric disk), got {pressure!r}")
-    kap = float(as_float_array("kappa2", kappa2, positive=True))
+    arr = as_float_array("kappa2", kappa2, positive=True)
+    if arr.ndim != 0:
+        raise ValueError(f"kappa2 must be a scalar, got an array of shape {arr.shape}")
+    kap = float(arr)
     if not np.isfinite(kap):
         raise ValueError(f"kappa2 must be finite, got {kap!r}")
     if kap >= _g.KAPPA2_SLIDE_FIRST:
