@@ -1,7 +1,8 @@
 """First-principles reference values in mpmath, at any precision.
 
 Nothing here comes from the derivation: this module imports no SymPy and no other module of
-the package.  It integrates the *model* numerically — the Hertz pressure times Coulomb's
+the package.  It integrates the *model* numerically — the Hertz (or, with ``pressure="uniform"``,
+the uniform) pressure times Coulomb's
 elementary force, summed over the contact disk by 2-D tanh-sinh quadrature — so agreement
 with the closed forms of :mod:`contensou_sym.contact` is evidence, not a formula checked
 against itself.
@@ -347,7 +348,9 @@ def force(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
     """F / (N f): the friction force opposite to the slip of the contact centre, eq. (1.1)/(1.3).
 
     F = ∬ σ cos θ dA (the elementary forces projected on the slip of C), by 2-D quadrature.
-    k = h/ε ≥ 0; k = inf (pure sliding) gives 1.
+    k = h/ε ≥ 0; k = inf (pure sliding) gives 1.  ``pressure`` is "hertz" (the paper's) or
+    "uniform" (σ = N/(πε²)); the same for :func:`moment`, :func:`moment_about_ic`,
+    :func:`transverse_force` and :func:`normal_load`.
     """
     return _friction_law(_parse_k(k), _check_dps(dps), _check_pressure(pressure))[0]
 
