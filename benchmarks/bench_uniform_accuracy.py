@@ -1,0 +1,63 @@
+"""Accuracy of the float64 uniform-pressure law and of the disk's terminal ratio, against mpmath.
+
+Run on demand: ``PYTHONPATH=src python benchmarks/bench_uniform_accuracy.py`` (about a minute).
+The exact values are the closed forms of ``contact.*(pressure="uniform")`` in mpmath at 60 digits
+(their exact series for k < 1e-6 and k > 1e6, where the closed forms cancel), and
+``uniform.disk_terminal_ratio`` at 30 digits.
+"""
+
+from __future__ import annotations
+
+import mpmath as mp
+import numpy as np
+import sympy as sp
+
+from contensou_sym import uniform
+from contensou_sym.numeric import uniform as nu
+from contensou_sym.symbols import k, w_inf
+
+NAMES = ("force", "moment", "moment_about_ic")
+
+
+def law_ulps(ks: np.ndarray) -> dict:
+    exact_law = {n: uniform.mpmath_law(n) for n in NAMES}
+    at_zero = {n: sp.lambdify(k, uniform.series_at_zero(n, 8), "mpmath") for n in NAMES}
+    at_inf = {n: sp.lambdify(w_inf, uniform.series_at_infinity(n, 8), "mpmath") for n in NAMES}
+    out = {}
+    for n in NAMES:
+        got = getattr(nu, n)(ks)
+        worst = (0.0, 0.0)
+        with mp.workdps(60):
+            for kk, g in zip(ks, got):
+                x = mp.mpf(float(kk))
+                ex = at_zero[n](x) if x < mp.mpf("1e-6") else at_inf[n](1 / x) if x > mp.mpf("1e6") else exact_law[n](x)
+                exf = float(ex)
+                if exf == 0 or not np.isfinite(exf):
+                    continue
+                e = float(abs(mp.mpf(float(g)) - ex) / np.spacing(abs(exf)))
+                worst = max(worst, (e, float(kk)))
+        out[n] = worst
+    return out
+
+
+def main() -> None:
+    rng = np.random.default_rng(11)
+    wide = np.concatenate([np.geomspace(1e-300, 1e300, 300), rng.uniform(0, 3, 400),
+                           1 + np.geomspace(1e-16, 1e-1, 60), 1 - np.geomspace(1e-16, 1e-1, 60)])
+    dense = rng.uniform(0.6, 1.5, 2500)
+    for label, ks in (("wide sweep", wide), ("dense on [0.6, 1.5]", dense)):
+        for n, (e, kk) in law_ulps(ks).items():
+            print(f"{label:22s} {n:16s} max {e:5.2f} ulp at k = {kk!r}")
+    worst = 0.0
+    with mp.workdps(40):
+        for kap in (0.25 + 1e-12, 0.25 + 1e-8, 0.2501, 0.26, 0.3, 0.4, 0.5, 0.6, 0.66, 0.6666,
+                    2 / 3 - 1e-8, 2 / 3 - 1e-12):
+            exact = uniform.disk_terminal_ratio(kap, dps=30)
+            rel = float(abs(mp.mpf(nu.disk_terminal_ratio(kap)) / exact - 1))
+            worst = max(worst, rel)
+            print(f"kappa2 = {kap!r:22s} k* = {mp.nstr(exact, 20):>26s}  float64 relative error {rel:.1e}")
+    print(f"terminal ratio: max relative error {worst:.1e}")
+
+
+if __name__ == "__main__":
+    main()
