@@ -70,6 +70,7 @@ ARTIFACTS: tuple[Artifact, ...] = (
     Artifact("numeric/_psi_generated.py", "asymptotics", "psi_source"),
     Artifact("numeric/_asymptotics_generated.py", "asymptotics", "numeric_source"),
     Artifact("numeric/_slip_model_generated.py", "model_choice", "build_module"),
+    Artifact("numeric/_uniform_generated.py", "uniform", "numeric_source"),
 )
 
 #: path → the function returning its text (the registry seen as a table)

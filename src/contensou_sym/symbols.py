@@ -13,6 +13,8 @@ k         h/ε = v/(ε|ω|): distance of the instantaneous centre of velocities
           from the centre of the contact, in contact radii (k ≥ 0)
 theta     polar angle about the instantaneous centre, measured from the line
           joining it to the contact centre
+phi       sin φ = k sin θ (k > 1): the angle that turns the θ-integrals of the
+          uniform-pressure law into complete elliptic integrals of parameter 1/k²
 q         r/ε: distance from the instantaneous centre, in contact radii
 t         q − k cos θ: the shifted radial variable that completes the square
 eps       ε, radius of the Hertz contact circle
@@ -36,6 +38,7 @@ theta = sp.Symbol("theta", real=True)
 q = sp.Symbol("q", real=True)
 t = sp.Symbol("t", real=True)
 a = sp.Symbol("a", positive=True)  # half-chord a = sqrt(1 - k² sin²θ) in units of ε
+phi = sp.Symbol("phi", real=True)  # sin φ = k sin θ: the angle of the reciprocal-modulus substitution (k > 1)
 
 eps = sp.Symbol("epsilon", positive=True)
 N = sp.Symbol("N", positive=True)
@@ -70,6 +73,14 @@ A_ray, B_ray = sp.symbols("A B", real=True)           # ray solutions u = A/β, 
 C_x, C_y = sp.symbols("C_x C_y", real=True)           # constants of the first integrals
 x0, y0 = sp.symbols("x_0 y_0", real=True)             # initial position of the centre
 u_0, v_0, q_0 = sp.symbols("u_0 v_0 q_0", positive=True)  # initial u, v and q = v_0/u_0
+
+# --- beyond Hertz: uniform pressure and the sliding–spinning disk (uniform.py) -----------------
+kappa2 = sp.Symbol("kappa2", positive=True)           # κ²: the disk's I = κ² m ε² (1/2 for a uniform disk)
+g_grav = sp.Symbol("g", positive=True)                # gravity; the disk's normal load is m g
+m_param = sp.Symbol("m_ell", positive=True)           # parameter m of K(m), E(m) (m = k² or 1/k²; not the mass m)
+E_ell, K_ell = sp.symbols("E K", positive=True)       # E(m), K(m) as plain symbols in generated code
+psi = sp.Symbol("psi", real=True)                     # angle along a thin ring contact, from the line IC
+c_psi = sp.Symbol("c", positive=True)                 # a positive value of cos ψ on the ring (pairing ψ, π − ψ)
 
 # --- section 1: expansions of analysis.py -----------------------------------------------------
 e_k1 = sp.Symbol("e", positive=True)                  # k = 1 + e², e = sqrt(k − 1): Puiseux variable at k = 1+
