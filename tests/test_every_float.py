@@ -402,24 +402,17 @@ def test_numpy_process_top_binade_within_3_ulp(numpy_process):
 
 # ------------------------------------------------------------------ the dimensional law ---------
 
-_PARTS = {}
-
-
 def _law_mp(name: str, kk) -> mp.mpf:
-    """F or M at an mpmath k (exact, not rounded to float), at ≥ 40 digits."""
-    if name not in _PARTS:
-        _PARTS[name] = bench._ref_parts(name)
-    f_in, f_out, f_ser = _PARTS[name]
+    """F or M at an mpmath k (exact, not rounded to float), at ≥ 40 digits: the closed form with
+    its guard digits below 1e8, the series at ∞ (to O(k^-14)) above."""
+    from contensou_sym import closed_forms
+
     if mp.isinf(kk):
         return bench.LIMITS[name]
-    if kk <= 1:
-        with mp.workdps(50):
-            return +f_in(kk)
     if kk < 1e8:
-        with mp.workdps(60 + int(4 * mp.log10(kk))):
-            return +f_out(kk)
+        return closed_forms.law_value(name, kk, 50)
     with mp.workdps(60):
-        return +f_ser(1 / kk)
+        return +bench._series_at_infinity(name)(1 / kk)
 
 
 def _pade_mp(name: str, kk) -> mp.mpf:

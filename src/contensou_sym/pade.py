@@ -89,7 +89,6 @@ def _check_approx(approx: object) -> None:
         raise ValueError(f"approx must be a SymPy expression in k, got {approx!r}")
 
 
-@lru_cache(maxsize=None)
 def exact_value(name: str, kk, dps: int = 30, derivative: bool = False) -> mpmath.mpf:
     """The exact law (1.3) / (1.5) (or its k-derivative) at ``kk``, good to ``dps`` digits.
 
