@@ -1,4 +1,4 @@
-"""Error of the small-μ asymptotics against the exact slip time and trajectory (issue 6).
+"""Error of the small-μ asymptotics against the exact slip time and trajectory.
 
     python benchmarks/bench_asymptotics.py            # μ from 0.3 to 1e-5, ~2-4 minutes
     python benchmarks/bench_asymptotics.py --quick    # fewer μ and k_0
@@ -117,7 +117,7 @@ def trajectory_errors(mus, q0: float, npts: int):
 
 
 def speed(n_points: int, rounds: int) -> list[str]:
-    """ns per value of each order and of the exact float64 τ* (issue 5), as ratios to np.arcsin."""
+    """ns per value of each order and of the exact float64 τ*, as ratios to np.arcsin."""
     import contensou_sym.numeric as cn
 
     rng = np.random.default_rng(0)
@@ -139,7 +139,7 @@ def speed(n_points: int, rounds: int) -> list[str]:
     rows = [("np.arcsin (baseline)", base)]
     for n in ORDERS:
         rows.append((f"stop_time_asymptotic order {n}", best(lambda n=n: N.stop_time_asymptotic(m, u, v, n))))
-    rows.append(("numeric.stop_time (exact, issue 5)", best(lambda: cn.stop_time(m, u, v))))
+    rows.append(("numeric.stop_time (exact)", best(lambda: cn.stop_time(m, u, v))))
     out = [f"{n_points} random points (μ ∈ [1e-5, 0.25], k_0 ∈ [1e-3, 1e6]), best of {rounds}", "",
            "| method | ns/value | ratio to np.arcsin |", "|---|---|---|"]
     out += [f"| {name} | {ns:.1f} | {ns / base:.1f} |" for name, ns in rows]
@@ -187,7 +187,7 @@ def main(argv=None) -> int:
     sup_mus = mus[:-1] if not args.quick else mus
     traj = trajectory_errors([0.3, 0.1, 0.03, 0.01, 1e-3] if not args.quick else [0.1, 0.01], 1.0,
                              60 if not args.quick else 25)
-    lines = ["# Small-μ asymptotics: measured errors (issue 6)", "",
+    lines = ["# Small-μ asymptotics: measured errors", "",
              f"Command: `python benchmarks/bench_asymptotics.py{' --quick' if args.quick else ''}`  "
              f"({time.perf_counter() - t0:.0f} s). Reference: exact τ* (similarity, ₂F₁) at {DPS} digits.",
              "", "## Relative error of τ*_n (mpmath evaluation of the expansion)", ""]

@@ -1,4 +1,4 @@
-"""Speed and accuracy of every method for the friction law (issue 3).
+"""Speed and accuracy of every method for the friction law.
 
     python benchmarks/bench_friction.py            # full: 1e5 accuracy points, 1e6 speed, 15 rounds
     python benchmarks/bench_friction.py --quick    # ~1-2 minutes

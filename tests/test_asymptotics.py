@@ -1,4 +1,4 @@
-"""Small-μ asymptotics (issue 6): the expansions symbolically, their errors against exact references.
+"""Small-μ asymptotics: the expansions symbolically, their errors against exact references.
 
 Expected coefficients are the hand derivation (matched expansion written out on paper), not the
 code's output; numeric rates are measured against two independent exact values — the
@@ -118,7 +118,7 @@ def orders():
 
 
 def test_the_two_exact_references_agree(exact):
-    # the ₂F₁ closed form (issue 5) and the quadrature of the raw rates of (2.6): independent
+    # the ₂F₁ closed form and the quadrature of the raw rates of (2.6): independent
     with mp.workdps(30):
         for m_, v0 in (("0.2", "0.05"), ("0.01", "0.003")):
             a = exact(mp.mpf(m_), mp.mpf(1), mp.mpf(v0))

@@ -1,4 +1,4 @@
-"""The bad-input matrix (issue #11): every public function against meaningless and odd input.
+"""The bad-input matrix: every public function against meaningless and odd input.
 
 One table of cases, :data:`CASES`, drives both the tests and ``docs/bad_input.md``.  A case is a
 function, its arguments, and what must happen:

@@ -1,4 +1,4 @@
-"""numeric.asymptotics (issue 6): float64 evaluators against mpmath, error bounds, composite trajectory.
+"""numeric.asymptotics: float64 evaluators against mpmath, error bounds, composite trajectory.
 
 References: the SymPy expressions of :mod:`asymptotics` evaluated in mpmath (for the float64
 transcription), the exact ₂F₁ slip time of :mod:`similarity` and its exact orbit (for the
@@ -175,7 +175,7 @@ def test_composite_shape():
 
 
 def test_issue5_float64_exact_solution_agrees_with_the_references(exact_mp):
-    # numeric.stop_time (issue 5, float64 quadrature of the exact solution) against the ₂F₁ value
+    # numeric.stop_time (float64 quadrature of the exact solution) against the ₂F₁ value
     # and the independent quadrature of the raw rates: all three agree, and the order-2 asymptotic
     # value is within its bound of it
     import contensou_sym.numeric as cn

@@ -57,6 +57,26 @@ def _is_number(value: Any) -> bool:
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
+def _not_a_real(name: str, value: Any) -> str:
+    kind = "a scalar" if getattr(value, "shape", ()) != () or isinstance(value, (list, tuple)) else "a real number"
+    return f"{name} must be {kind}, got {show(value)}"
+
+
+def _check_range(name: str, x, shown: str, isnan: bool, isinf: bool, *, positive: bool,
+                 nonnegative: bool, finite: bool, maximum) -> None:
+    """The domain rules shared by :func:`real` and :func:`mp_real` (``shown``: x for the message)."""
+    if isnan:
+        raise ValueError(f"{name} must not be NaN")
+    if finite and isinf:
+        raise ValueError(f"{name} must be finite, got {shown}")
+    if positive and not x > 0:
+        raise ValueError(f"{name} must be positive, got {shown}")
+    if nonnegative and x < 0:
+        raise ValueError(f"{name} must be >= 0, got {shown}")
+    if maximum is not None and x > maximum:
+        raise ValueError(f"{name} must be at most {show(maximum)}, got {shown}")
+
+
 def integer(name: str, value: Any, *, minimum: int | None = None, allowed: Iterable[int] | None = None) -> int:
     """``value`` as an ``int`` (int, NumPy integer or 0-d integer array; not bool, not 2.0)."""
     v = _unwrap(value)
@@ -78,19 +98,10 @@ def real(name: str, value: Any, *, positive: bool = False, nonnegative: bool = F
     finite unless ``finite=False`` (+inf then allowed, −inf only if nothing forbids negatives)."""
     v = _unwrap(value)
     if not _is_number(v):
-        kind = "a scalar" if getattr(value, "shape", ()) != () or isinstance(value, (list, tuple)) else "a real number"
-        raise ValueError(f"{name} must be {kind}, got {show(value)}")
+        raise ValueError(_not_a_real(name, value))
     v = float(v)
-    if math.isnan(v):
-        raise ValueError(f"{name} must not be NaN")
-    if finite and math.isinf(v):
-        raise ValueError(f"{name} must be finite, got {show(v)}")
-    if positive and not v > 0:
-        raise ValueError(f"{name} must be positive, got {show(v)}")
-    if nonnegative and v < 0:
-        raise ValueError(f"{name} must be >= 0, got {show(v)}")
-    if maximum is not None and v > maximum:
-        raise ValueError(f"{name} must be at most {show(maximum)}, got {show(v)}")
+    _check_range(name, v, show(v), math.isnan(v), math.isinf(v), positive=positive,
+                 nonnegative=nonnegative, finite=finite, maximum=maximum)
     return v
 
 
@@ -105,8 +116,7 @@ def mp_real(name: str, value: Any, *, positive: bool = False, nonnegative: bool 
 
     v = scalar(value)
     if isinstance(v, bool) or not isinstance(v, (numbers.Real, str, mpmath.mpf)):
-        kind = "a scalar" if getattr(value, "shape", ()) != () or isinstance(value, (list, tuple)) else "a real number"
-        raise ValueError(f"{name} must be {kind}, got {show(value)}")
+        raise ValueError(_not_a_real(name, value))
     try:
         if isinstance(v, numbers.Rational) and not isinstance(v, int):
             x = mpmath.mpf(v.numerator) / v.denominator
@@ -114,16 +124,8 @@ def mp_real(name: str, value: Any, *, positive: bool = False, nonnegative: bool 
             x = mpmath.mpf(v)
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a real number, got {show(value)}") from None
-    if mpmath.isnan(x):
-        raise ValueError(f"{name} must not be NaN")
-    if finite and mpmath.isinf(x):
-        raise ValueError(f"{name} must be finite, got {show(value)}")
-    if positive and not x > 0:
-        raise ValueError(f"{name} must be positive, got {show(value)}")
-    if nonnegative and x < 0:
-        raise ValueError(f"{name} must be >= 0, got {show(value)}")
-    if maximum is not None and x > maximum:
-        raise ValueError(f"{name} must be at most {show(maximum)}, got {show(value)}")
+    _check_range(name, x, show(value), mpmath.isnan(x), mpmath.isinf(x), positive=positive,
+                 nonnegative=nonnegative, finite=finite, maximum=maximum)
     return x
 
 

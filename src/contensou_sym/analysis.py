@@ -80,11 +80,6 @@ def _checks_quantity(fn: Callable) -> Callable:
     return checked
 
 
-def _check_count(name: str, value: int, minimum: int) -> int:
-    """``value`` as a Python int (NumPy integers accepted), or ValueError naming ``name``."""
-    return _args.integer(name, value, minimum=minimum)
-
-
 # ---------------------------------------------------------------- the k ≤ 1 branch as a polynomial -
 
 def _inner_polynomial(quantity: str) -> sp.Poly:
@@ -181,7 +176,7 @@ def one_sided_limits(quantity: str, order: int) -> tuple[sp.Expr, sp.Expr]:
     limit of the derivative of D = outer − inner from its Puiseux series (module docstring).
     Exact: a SymPy number or ±oo.
     """
-    order = _check_count("order", order, 0)
+    order = _args.integer("order", order, minimum=0)
     left = sp.diff(_inner_polynomial(quantity).as_expr(), k, order).subs(k, 1)
     right_extra = _right_limit_of_difference(quantity, order)
     right = right_extra if right_extra.is_infinite else sp.simplify(left + right_extra)
@@ -248,7 +243,7 @@ def series_at_zero(quantity: str, n: int) -> sp.Expr:
     polynomial.  If it has fewer than n non-zero terms, all of them are returned (F and M_h have 2,
     M has 3), and the result is then exact for 0 ≤ k ≤ 1, with no remainder.
     """
-    n = _check_count("n", n, 1)
+    n = _args.integer("n", n, minimum=1)
     poly = _inner_polynomial(quantity)
     terms = sorted(poly.terms(), key=lambda t: t[0][0])
     return sp.Add(*[c * k**i for (i,), c in terms[:n]])
@@ -288,7 +283,7 @@ def series_at_infinity(quantity: str, n: int) -> sp.Expr:
     F = 1 − 1/(10k²) − 3/(280k⁴) − 1/(336k⁶) − …  (the paper's (1.3) remark stops at O(1/k³));
     M = 1/(5k) + 1/(70k³) + …;  M_h = k + 1/(10k) + … .
     """
-    n = _check_count("n", n, 1)
+    n = _args.integer("n", n, minimum=1)
     return sp.Add(*[c * k**p for p, c in _terms_at_infinity(quantity, n)])
 
 

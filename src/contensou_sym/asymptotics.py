@@ -973,16 +973,23 @@ ERROR_BOUND_MU_MAX = sp.Rational(3, 10)
 def stop_time_error_constants() -> dict[int, sp.Rational]:
     """C_n of the bound |τ*_n − τ*|/τ* ≤ C_n μ^(2n+2) (1 + ln(1 + 1/μ²))^(n+1), 0 < μ ≤ 0.3, all k_0.
 
-    The leading logarithms give the μ → 0 limit of the worst ratio over k_0: at k_0 → ∞,
-    F − 1 ~ Z^(−e) − 1 with e ~ μ²/7, so τ*/u_0 − (order n) ~ −(24/(5μ)) (−μ² ln Z/7)^(n+1)/(n+1)!
-    and, with τ* ~ 16u_0/(5μ), the ratio tends to (3/2)/(7^(n+1) (n+1)!).  C_n is 1.1 times that
-    limit, rounded up to 4 digits; ``benchmarks/bench_asymptotics.py`` measures the ratio at 60
+    The leading logarithms give the μ → 0 limit of the worst ratio over k_0: with
+    T(q) = T0 + T1 q + K (F − 1) (:func:`similarity.stop_time_parts`) and, at k_0 → ∞,
+    F − 1 ~ Z^(−e) − 1, e ~ ε μ² (ε = lim e/μ², from :func:`similarity.orbit_constants`), the
+    order-n remainder of τ*/u_0 is ~ K (−ε μ² ln Z)^(n+1)/(n+1)! while τ* ~ T0 u_0, so the ratio
+    tends to (−K/T0) ε^(n+1)/(n+1)! (= (3/2)/(7^(n+1) (n+1)!)).  C_n is 1.1 times that limit,
+    rounded up to 4 digits; ``benchmarks/bench_asymptotics.py`` measures the ratio at 60
     digits for μ ∈ [1e-5, 0.3], k_0 ∈ {0} ∪ [1e-3, 1e12] (max below C_n/1.25 at every order) and
     ``tests/test_numeric_asymptotics.py`` re-checks the bound against the exact slip time.
     """
+    parts = similarity.stop_time_parts()
+    ratio = sp.simplify(-parts["K"] / parts["T0"])
+    rate = sp.limit(similarity.orbit_constants()["e"] / mu**2, mu, 0)
+    if not (ratio.is_number and rate.is_number and ratio > 0 and rate > 0):
+        raise DerivationError(f"the leading-log constants are not positive numbers: {ratio}, {rate}")
     out = {}
     for n in (0, 1, 2):
-        c = sp.Rational(11, 10) * sp.Rational(3, 2) / (7 ** (n + 1) * sp.factorial(n + 1))
+        c = sp.Rational(11, 10) * ratio * rate ** (n + 1) / sp.factorial(n + 1)
         scale = 10 ** (3 - sp.floor(sp.log(c, 10)))
         out[n] = sp.ceiling(c * scale) / scale
     return out
