@@ -8,13 +8,22 @@ from fractions import Fraction
 import pytest
 import sympy as sp
 
-from contensou_sym import codegen, contact, stable_forms
+from contensou_sym import codegen, verify, contact, stable_forms
 from contensou_sym.symbols import k
 
 NAMES = ("force", "moment", "moment_about_ic")
 
 
 def test_generated_code_is_up_to_date():
+    """Every committed generated file equals a fresh derivation.  A full ``contensou-sym verify``
+    of this very source has made the same comparison when its records are cached under this
+    source's hash (:func:`contensou_sym.verify.cached_records`); its verdict is used, else the
+    comparison is made here."""
+    cached = verify.cached_records()
+    if cached is not None:
+        found = [r for r in cached if r.subject == "generated numeric code is up to date"]
+        assert len(found) == 1 and found[0].status == "confirmed", found
+        return
     buf = io.StringIO()
     status = codegen.regenerate(check=True, stream=buf)
     assert status == 0, buf.getvalue()

@@ -46,7 +46,7 @@ def _verify(args: argparse.Namespace) -> int:
 def _report(args: argparse.Namespace) -> int:
     from .report import run
 
-    return run(out_dir=args.out)
+    return run(out_dir=args.out, only=args.only)
 
 
 def _regenerate(args: argparse.Namespace) -> int:
@@ -91,8 +91,15 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also write the records as JSON (a list of {name, equation, status, detail, seconds})")
     s.set_defaults(func=_verify)
 
-    s = sub.add_parser("report", help="run the derivation scripts and write derivations/report/")
-    s.add_argument("--out", default="derivations/report", metavar="DIR", type=_out_dir, help="output folder")
+    s = sub.add_parser("report", help="the worked solution of the paper as a static HTML site (index.html)",
+                       description="Run the derivation scripts shipped with the package and write a static "
+                       "HTML site: index.html, one page per step of the paper (formulas in MathML, the printed "
+                       "formula beside the derived one, the verdicts and the checks of `contensou-sym verify`), "
+                       "an errata page, the figures as SVG, and the same pages as Markdown. Nothing is fetched "
+                       "at view time. The checks' records are reused from the last full `verify` run of this "
+                       "source, else run first.")
+    s.add_argument("--out", default="report", metavar="DIR", type=_out_dir, help="output folder (default: report)")
+    s.add_argument("--only", metavar="PATTERN", help="build only the steps whose script name matches (glob)")
     s.set_defaults(func=_report)
 
     s = sub.add_parser("regenerate", help="rewrite the generated numeric code from the derivation")
@@ -120,8 +127,13 @@ def build_parser() -> argparse.ArgumentParser:
     s.set_defaults(func=_simulate)
 
     # --- plot ---
-    s = sub.add_parser("plot", help="figures of the paper (Fig. 2, Fig. 4) from the derived results")
+    from .plots import FIGURES
+
+    s = sub.add_parser("plot", help="figures of the paper (Fig. 2, Fig. 4) and the package's charts")
     s.add_argument("--out", default="figures", metavar="DIR", type=_out_dir, help="output folder")
+    s.add_argument("--only", choices=sorted(FIGURES), metavar="NAME",
+                   help=f"draw only this figure: {', '.join(FIGURES)}")
+    s.add_argument("--format", choices=("png", "svg"), default="png", help="file format (default png)")
     s.set_defaults(func=_plot)
 
     # --- mujoco ---

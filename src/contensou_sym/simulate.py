@@ -12,7 +12,6 @@ from __future__ import annotations
 import argparse
 import sys
 
-import numpy as np
 
 
 def main(args: argparse.Namespace) -> int:
@@ -28,8 +27,6 @@ def main(args: argparse.Namespace) -> int:
     except ValueError as exc:  # μ, u0, v0 or --tol outside the domain: like an argparse error
         print(f"contensou-sym simulate: error: {exc}", file=sys.stderr)
         return 2
-    taus = np.linspace(0.0, 1.05 * tstar, 801)
-    u, v = cn.trajectory(mu, u0, v0, taus, law=law)
     slid = float(cn.slip_distance(mu, u0, v0, tstar, law=law))
     print(f"law {law}: mu = {mu:g}, u0 = R omega_z(0) = {u0:g}, v0 = {v0:g}")
     print(f"  slip time tau* = {tstar:.15g}   ({other} law: {tstar_other:.15g}, "
@@ -43,27 +40,8 @@ def main(args: argparse.Namespace) -> int:
         print(f"  slip model for tol = {args.tol:g} at mu <= {mu:g}: {model.name} "
               f"(max error {model.max_error:.2g}, cost {model.cost} operations; "
               f"its tau* = {approx:.15g}, error here {abs(approx / float(cn.stop_time(mu, u0, v0)) - 1):.2g})")
-    _plot(taus, u, v, tstar, mu, u0, v0, law, args.out)
+    from .plots import sphere_history
+
+    sphere_history(args.out, mu, u0, v0, law)
     print(f"  plot written to {args.out}")
     return 0
-
-
-def _plot(taus, u, v, tstar, mu, u0, v0, law, path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6.4, 4.0), constrained_layout=True)
-    ax.plot(taus, u, label=r"$u = R\omega_z$")
-    ax.plot(taus, v, label=r"$v$ (slip speed)")
-    ax.axvline(tstar, color="0.5", ls=":", lw=1)
-    ax.annotate(r"$\tau^*$", (tstar, 0), textcoords="offset points", xytext=(3, 5), color="0.4")
-    ax.set_xlabel(r"$\tau = (3\pi N f/2m)\,t$")
-    ax.set_ylabel("speed")
-    ax.set_title(f"rolling sphere, {law} law: $\\mu$ = {mu:g}, $u_0$ = {u0:g}, $v_0$ = {v0:g}")
-    ax.set_xlim(0, 1.05 * tstar if tstar > 0 else 1)
-    ax.set_ylim(bottom=0)
-    ax.legend()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)

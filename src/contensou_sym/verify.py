@@ -12,16 +12,24 @@ part of the paper), registered with :func:`check`, that returns a :class:`Verdic
 Checks raise nothing on purpose; an exception inside a check is recorded as ``failed`` with the
 traceback's last line, so one broken derivation does not hide the others.  The tests call the
 same checks (``tests/test_verify.py``).
+
+A run of every check leaves its records in the user's cache (:func:`cache_path`, keyed by a hash
+of the package's source), where ``contensou-sym report`` finds them instead of running the
+checks again; :func:`records` gives the cached records while they are current, else runs the
+checks.
 """
 
 from __future__ import annotations
 
 import fnmatch
+import hashlib
 import json
+import os
 import sys
 import time
 import traceback
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Callable, Iterable
 
 from .verdicts import STATUSES, Verdict
@@ -153,9 +161,76 @@ def run(pattern: str | None = None, json_path: str | None = None, stream=None) -
     print("  ".join(f"{s}: {counts[s]}" for s in STATUSES), file=stream)
     if json_path:
         with open(json_path, "w", encoding="utf-8") as fh:
-            json.dump([{"name": r.subject, "equation": r.equation, "status": r.status, "detail": r.detail,
-                        "seconds": r.seconds} for r in records], fh, indent=2)
+            json.dump(_as_json(records), fh, indent=2)
+    if pattern is None:
+        _write_cache(records)
     return 1 if counts["failed"] else 0
+
+
+def _as_json(records: list[Verdict]) -> list[dict]:
+    return [{"name": r.subject, "equation": r.equation, "status": r.status, "detail": r.detail,
+             "seconds": r.seconds} for r in records]
+
+
+#: Modules that present results and are never imported by a check: not part of the hash.
+PRESENTATION = ("cli.py", "display.py", "mathml.py", "plots.py", "report.py", "derivations/")
+
+
+def source_hash() -> str:
+    """SHA-256 (first 16 hex digits) of the ``.py`` files of the installed package that the
+    checks can depend on (all but :data:`PRESENTATION`)."""
+    root = Path(__file__).resolve().parent
+    digest = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        if path.relative_to(root).as_posix().startswith(PRESENTATION):
+            continue
+        digest.update(path.relative_to(root).as_posix().encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def cache_path() -> Path:
+    """Where a full run leaves its records: ``$CONTENSOU_SYM_CACHE``, else
+    ``$XDG_CACHE_HOME/contensou-sym``, else ``~/.cache/contensou-sym``; one file per source hash."""
+    base = os.environ.get("CONTENSOU_SYM_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "contensou-sym")
+    return Path(base) / f"verify-{source_hash()}.json"
+
+
+def _write_cache(records: list[Verdict]) -> None:
+    path = cache_path()
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(json.dumps(_as_json(records), indent=1), encoding="utf-8")
+        tmp.replace(path)
+    except OSError:  # a read-only home: the report will run the checks itself
+        pass
+
+
+def cached_records() -> list[Verdict] | None:
+    """The records of the last full run for this source, or None."""
+    try:
+        rows = json.loads(cache_path().read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return [Verdict(r["name"], r["equation"], r["status"], r["detail"], seconds=r["seconds"]) for r in rows]
+
+
+def records(stream=None) -> list[Verdict]:
+    """The records of every check: cached while current, else run (with progress on ``stream``)
+    and cached."""
+    cached = cached_records()
+    if cached is not None:
+        return cached
+    stream = sys.stderr if stream is None else stream
+    chosen = load_checks()
+    out: list[Verdict] = []
+    for i, c in enumerate(chosen, 1):
+        print(f"[verify {i}/{len(chosen)}] {c.name}", file=stream, flush=True)
+        out.extend(run_one(c))
+    _write_cache(out)
+    return out
 
 
 def format_table(records: list[Verdict]) -> str:

@@ -15,15 +15,16 @@ import sympy as sp
 
 from contensou_sym import asymptotics as A
 from contensou_sym import similarity as S
-from contensou_sym.symbols import k, mu, u_0, v_0
+from contensou_sym.display import figure, show, verdicts
+from contensou_sym.symbols import mu, u_0, v_0
 
 t = A.time_along_orbit()
-print(r"d\tau/du =", sp.latex(t["dtau/du"]), r",\quad d\tau/dv =", sp.latex(t["dtau/dv"]))
+show("dτ/du =", t["dtau/du"], ",  dτ/dv =", t["dtau/dv"])
 lf = A.law_form()
-print(r"\dot v = ", sp.latex(lf["c_v"]), r"F(k),\quad \dot u = \mu", sp.latex(lf["c_u"]), r"M(k)")
+show("v̇ =", lf["c_v"], "F(k),  u̇ = μ ·", lf["c_u"], "M(k)")
 of = A.orbit_functions()
-print(r"\frac{d\ln u}{dp} = \mu^2\gamma(k),\ \gamma =", sp.latex(of["gamma"]),
-      r";\quad \frac{d\tau}{dp} = -\mu u\,\delta(k),\ \delta =", sp.latex(of["delta"]))
+show("d ln u/dp = μ²γ(k), γ =", of["gamma"],
+     "; dτ/dp = −μuδ(k), δ =", of["delta"])
 
 # %% [markdown]
 # ## The three regions in time
@@ -34,10 +35,10 @@ print(r"\frac{d\ln u}{dp} = \mu^2\gamma(k),\ \gamma =", sp.latex(of["gamma"]),
 
 # %%
 sl, la, pv, ma = A.slip_stage(), A.inner_layer(), A.pivot_stage(), A.matching()
-print("slip stage: v_a =", sp.latex(sl["v_a"]), r",\ v_b =", sp.latex(sl["v_b"]), r",\ u_2 =", sp.latex(sl["u_2"]))
-print(r"layer: dK/dT =", sp.latex(la["dK/dT"]), r",\ first integral", sp.latex(la["first_integral"]))
-print(r"pivot stage: du/d\sigma =", sp.latex(pv["du/dsigma"]), r",\ v \propto u^{", sp.latex(pv["v exponent in u"]), "}")
-print(r"matching: the layer's decay rate of ln v is that of the pivot stage,", sp.latex(ma["pivot decay rate of ln v"]))
+show("slip stage: v_a =", sl["v_a"], ", v_b =", sl["v_b"], ", u_2 =", sl["u_2"])
+show("layer: dK/dT =", la["dK/dT"], ", first integral", la["first_integral"])
+show("pivot stage: du/dσ =", pv["du/dsigma"], ", v ∝ u to the power", pv["v exponent in u"])
+show("matching: the layer's decay rate of ln v is that of the pivot stage,", ma["pivot decay rate of ln v"])
 
 # %% [markdown]
 # ## A uniformly valid composite (v as parameter)
@@ -45,7 +46,7 @@ print(r"matching: the layer's decay rate of ln v is that of the pivot stage,", s
 # %%
 for n in (0, 1):
     c = A.composite(n)
-    print(f"order {n}: u_c =", sp.latex(c["u"]), r",\quad \tau_c =", sp.latex(c["tau"]))
+    show(f"order {n}: u_c =", c["u"], ",  τ_c =", c["tau"])
 
 # %% [markdown]
 # ## The slip time: the exact identity, the matched expansion and the exact expansion
@@ -57,18 +58,18 @@ for n in (0, 1):
 m3 = A.stop_time_matched(3)
 e3 = A.stop_time_from_exact(3)
 for j in (-1, 1, 3):
-    print(f"mu^{j}: matched", sp.latex(m3[j]), r"\quad exact", sp.latex(e3[j]))
+    show(f"μ^{j}: matched", m3[j], "  exact", e3[j])
 c = A.stop_time_coefficients()  # raises if they differ
-print("agree: yes")
+show("agree: yes")
 for n in (0, 1, 2):
-    print(rf"\tau^*_{n} =", sp.latex(A.stop_time_asymptotic(n)))
+    show(f"τ*_{n} =", A.stop_time_asymptotic(n))
 
 # %% [markdown]
 # At fixed v₀/u₀ (k₀ = q₀/μ → ∞) logarithms of μ appear (ℓ = ln(1/μ)):
 
 # %%
 for key, val in A.fixed_ratio_gauges().items():
-    print(key, ":", sp.latex(val))
+    show(key, ":", val)
 
 # %% [markdown]
 # ## The error of each order against the exact slip time (₂F₁ at 60 digits)
@@ -78,11 +79,11 @@ exact = sp.lambdify((mu, u_0, v_0), S.stop_time(), "mpmath")
 orders = {n: sp.lambdify((mu, u_0, v_0), A.stop_time_asymptotic(n), "mpmath") for n in (0, 1, 2)}
 with mp.workdps(60):
     for label, v0f in (("k0 = 1", lambda M: M), ("v0/u0 = 1", lambda M: mp.mpf(1))):
-        print(label)
+        show(label)
         for m_ in ("0.3", "0.1", "0.01", "1e-3", "1e-5"):
             M = mp.mpf(m_)
             ref = exact(M, 1, v0f(M))
-            print(f"  mu = {m_:>5s}: " + "  ".join(
+            show(f"  mu = {m_:>5s}: " + "  ".join(
                 f"order {n}: {mp.nstr(abs(orders[n](M, 1, v0f(M)) - ref) / ref, 3):>9s}" for n in (0, 1, 2)))
 
 # %% [markdown]
@@ -97,9 +98,9 @@ with mp.workdps(60):
 ex = A.exact_law_stop_time()
 for law in ("pade", "exact"):
     r = ex[law]
-    print(law, ": pivot", sp.latex(r["pivot coefficient (of u0/mu)"]), "u0/mu, slip", sp.latex(r["slip coefficient (of v0)"]),
-          r"v0; \Psi(k_0\le1) =", sp.latex(r["Psi(k0), k0<=1"]), r"; \Psi'(0) =", sp.latex(r["Psi'(0)"]),
-          "; large-k0 log coefficient", sp.latex(r["log coefficient A"]))
+    show(f"{law} law: pivot", r["pivot coefficient (of u0/mu)"], "u0/mu, slip", r["slip coefficient (of v0)"],
+         "v0; Ψ(k₀ ≤ 1) =", r["Psi(k0), k0<=1"], "; Ψ′(0) =", r["Psi'(0)"],
+         "; large-k₀ log coefficient", r["log coefficient A"])
 
 # %% [markdown]
 # Ψ for any k₀ (quadrature split at k = 1) and its large-k₀ form Ψ ≈ A ln k₀ + B.  The leading
@@ -113,4 +114,7 @@ for law in ("pade", "exact"):
 for law in ("pade", "exact"):
     A_, B = A.psi_large_k0(law)
     vals = "  ".join(f"Psi({k0}) = {mp.nstr(A.psi(k0, law), 10)}" for k0 in (0.1, 1, 5, 100))
-    print(f"{law}: A = {sp.latex(A_)}, B = {mp.nstr(B, 15)};  {vals}")
+    show(f"{law}: A = {A_}, B = {mp.nstr(B, 15)};  {vals}")
+
+verdicts("section 2, small mu", "section 2, last paragraph*", "exact law (1.3)/(1.5)*", "numeric.stop_time_asymptotic*")
+figure("stop_time_orders")

@@ -10,12 +10,12 @@
 # %%
 import sympy as sp
 
-from contensou_sym import contact, paper
-from contensou_sym.symbols import N, eps, h, omega, x, y
+from contensou_sym import contact
+from contensou_sym.display import show, verdicts
+from contensou_sym.symbols import h, x, y
 
-sigma = contact.hertz_pressure()
-print("Hertz pressure:  \\sigma(\\rho) =", sp.latex(sigma))
-print("load carried:    \\iint \\sigma\\,dA =", sp.latex(contact.normal_load()))
+show("Hertz pressure: σ(ρ) =", contact.hertz_pressure())
+show("load carried: ∬ σ dA =", contact.normal_load())
 
 # %% [markdown]
 # The slip velocity of a point P = (x, y) is ω ẑ × P; the centre C = (h, 0) moves with speed ωh,
@@ -23,10 +23,9 @@ print("load carried:    \\iint \\sigma\\,dA =", sp.latex(contact.normal_load()))
 
 # %%
 w = contact.slip_velocity()
-print("slip velocity:   w(x, y) =", sp.latex(w.T))
-print("slip of C:       w(h, 0) =", sp.latex(w.subs({x: h, y: 0}).T))
-dF = contact.elementary_force()
-print("Coulomb element: dF/dA =", sp.latex(sp.simplify(dF.T)))
+show("slip velocity: w(x, y) =", w)
+show("slip of C: w(h, 0) =", w.subs({x: h, y: 0}))
+show("Coulomb element: dF/dA =", sp.simplify(contact.elementary_force()))
 
 # %% [markdown]
 # In polar coordinates (r, θ) about I, with q = r/ε, the projection of the element on the slip of
@@ -34,8 +33,6 @@ print("Coulomb element: dF/dA =", sp.latex(sp.simplify(dF.T)))
 # radicand of (1.2).
 
 # %%
-print("(1.1) integrand: ", sp.latex(contact.force_per_area()))
-print("(1.2) radicand:  ", sp.latex(contact.radicand()))
-for e in paper.errata("section1"):
-    if e.equation in ("(1.1)", "(1.2) radicand", "sigma (section 1)"):
-        print(f"paper {e.equation}: {e.status}")
+show("(1.1) integrand:", contact.force_per_area())
+show("(1.2) radicand:", contact.radicand())
+verdicts("sigma*", "(1.1)", "(1.2) radicand")

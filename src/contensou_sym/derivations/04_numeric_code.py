@@ -13,7 +13,8 @@
 import sympy as sp
 
 from contensou_sym import contact, emit, stable_forms
-from contensou_sym.symbols import k
+from contensou_sym.display import code, show, verdicts
+from contensou_sym.symbols import z_inf
 
 NAMES = ("force", "moment", "moment_about_ic")
 v = sp.Symbol("v")
@@ -30,8 +31,8 @@ v = sp.Symbol("v")
 for nm in NAMES:
     f = stable_forms.inner_form(nm)
     E = sum(c * v**i for i, c in enumerate(f.coeffs))
-    vname = {"k2": "k^2", "w_in": "1-k^2"}[f.var]
-    print(f"{nm}: {sp.latex(f.const)} k^{{{f.j}}} ({sp.latex(E)}),  v = {vname},  condition {f.cond:.3g}")
+    vname = {"k2": "k²", "w_in": "1 − k²"}[f.var]
+    show(f"{nm}: c·k^{f.j}·E(v) with c =", f.const, ", E(v) =", E, f", v = {vname}, condition {f.cond:.3g}")
     assert sp.simplify(f.expr() - contact.branches(nm)[0]) == 0
 
 # %% [markdown]
@@ -43,8 +44,8 @@ for nm in NAMES:
 
 # %%
 for nm in NAMES:
-    print(f"{nm}: first-order compensation is exact to O(vl^2), split constant to 2^-100:",
-          stable_forms.compensated_rewrite_holds(nm))
+    show(f"{nm}: first-order compensation exact to O(vl²), split constant to 2⁻¹⁰⁰:",
+         str(stable_forms.compensated_rewrite_holds(nm)))
 
 # %% [markdown]
 # ## 1 < k ≤ min(k_c, 2): the closed form where nothing cancels
@@ -62,11 +63,10 @@ for nm in NAMES:
 # measured).  The piece is rare (1 < k ≤ 2), so its cost hardly shows.
 
 # %%
-print("2 atan(1/(k + sqrt((k-1)(k+1)))) == asin(1/k) for k > 1:", stable_forms.theta_star_rewrite_holds())
+show("2 atan(1/(k + √((k − 1)(k + 1)))) = asin(1/k) for k > 1:", str(stable_forms.theta_star_rewrite_holds()))
 for nm in NAMES:
     nf = stable_forms.near_form(nm)
-    print(f"{nm}: A = {sp.latex(sp.factor(nf.A.expr()))},  B = {sp.latex(sp.factor(nf.B.expr()))},"
-          f"  k_c = {sp.latex(nf.k_c)}")
+    show(f"{nm}: A =", sp.factor(nf.A.expr()), ", B =", sp.factor(nf.B.expr()), ", k_c =", nf.k_c)
 
 # %% [markdown]
 # ## k > 2 (and √2 < k ≤ 2 for M): the series in z = 1/k², truncated by a proved bound
@@ -86,16 +86,16 @@ for nm in NAMES:
 # %%
 for nm in NAMES:
     ser = stable_forms.large_k_series(nm)
-    head = " + ".join(f"{sp.latex(ser.coeff(i))} z^{i}" for i in range(4))
-    print(f"{nm}: k^{{{ser.p}}}({head} + ...),  c_(n+1)/c_n = {sp.latex(ser.ratio)},  n_mono = {ser.n_mono}")
-    print("   segments (k from, terms):", [(str(a), N) for a, N in stable_forms.series_segments(nm)])
-    print("   series equals the closed form to O(z^12):", stable_forms.series_rewrite_holds(nm, N=12))
+    head = sum(ser.coeff(i) * z_inf**i for i in range(4))
+    show(f"{nm}: k^{ser.p}·(", head, "+ …), z = 1/k²; c_(n+1)/c_n =", ser.ratio, f", n_mono = {ser.n_mono}")
+    show("segments (k from, terms):", str([(str(a), N) for a, N in stable_forms.series_segments(nm)]))
+    show("series equals the closed form to O(z¹²):", str(stable_forms.series_rewrite_holds(nm, N=12)))
     segs = stable_forms.series_segments(nm)
     for i, (k_lo, N) in enumerate(segs):
         k_hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
         coeffs, err, NT = stable_forms.economized(nm, k_lo, k_hi)
-        print(f"   k in ({k_lo}, {k_hi}]: Taylor {NT} terms -> economized {len(coeffs) + 1} terms, "
-              f"proved error <= {float(err):.2e}")
+        show(f"k in ({k_lo}, {k_hi}]: Taylor {NT} terms → economized {len(coeffs) + 1} terms, "
+             f"proved error ≤ {float(err):.2e}")
 
 # %% [markdown]
 # ## The generated code
@@ -113,4 +113,5 @@ for nm in NAMES:
 # expression trees (and the libm atan), so both paths give the same numbers.
 
 # %%
-print("\n".join(emit.build_friction_module().splitlines()[20:60]))
+code("\n".join(emit.build_friction_module().splitlines()[20:60]))
+verdicts("codegen", "stable rewrites*", "generated F, M*")

@@ -6,19 +6,18 @@
 # section 7 applies to the exact law too: along an orbit everything is a function of k.
 
 # %%
-import numpy as np
-import sympy as sp
 
 import contensou_sym.numeric as cn
 from contensou_sym import asymptotics, reference, similarity
+from contensou_sym.display import figure, show, verdicts
 from contensou_sym.numeric import slip_models
 
 du, dv = similarity.general_rates()
-print("du/dtau =", sp.latex(du), ",  dv/dtau =", sp.latex(dv))
+show("du/dtau =", du, ",  dv/dtau =", dv)
 g = similarity.general_orbit_integrands()
-print("alpha(k) = d ln u / d ln k =", sp.latex(g["alpha"]))
-print("beta(k) = -(dtau/d ln k)/u =", sp.latex(g["beta"]))
-print("alpha_0 =", sp.latex(g["alpha0"]), ",  beta_0 =", sp.latex(g["beta0"]))
+show("alpha(k) = d ln u / d ln k =", g["alpha"])
+show("beta(k) = -(dtau/d ln k)/u =", g["beta"])
+show("alpha_0 =", g["alpha0"], ",  beta_0 =", g["beta0"])
 
 # %% [markdown]
 # With c(k) = ∫_0^k (α − α_0) dt/t and H(k) = ∫_0^k t^(α_0 − 1) e^(c) β dt:
@@ -38,10 +37,10 @@ print("alpha_0 =", sp.latex(g["alpha0"]), ",  beta_0 =", sp.latex(g["beta0"]))
 # %%
 for mu, u0, v0 in ((0.05, 1.0, 1.0), (0.3, 1.0, 0.3), (1e-4, 1.0, 1e3), (1.0, 1e-3, 1e3)):
     ex, pa = cn.stop_time(mu, u0, v0), cn.stop_time(mu, u0, v0, law="pade")
-    print(f"mu = {mu:g}, u0 = {u0:g}, v0 = {v0:g}: tau* exact law {ex:.15g}, Pade law {pa:.15g} "
+    show(f"mu = {mu:g}, u0 = {u0:g}, v0 = {v0:g}: tau* exact law {ex:.15g}, Pade law {pa:.15g} "
           f"({100 * (pa / ex - 1):+.3f} %)")
 ref = reference.stop_time(0.05, 1, 1, law="exact", dps=20)
-print(f"float64 tau*(0.05, 1, 1) = {cn.stop_time(0.05, 1.0, 1.0)!r}; mpmath reference {ref}; "
+show(f"float64 tau*(0.05, 1, 1) = {cn.stop_time(0.05, 1.0, 1.0)!r}; mpmath reference {ref}; "
       f"relative difference {float(abs(cn.stop_time(0.05, 1.0, 1.0) - ref) / ref):.1e}")
 
 # %% [markdown]
@@ -52,8 +51,8 @@ print(f"float64 tau*(0.05, 1, 1) = {cn.stop_time(0.05, 1.0, 1.0)!r}; mpmath refe
 
 # %%
 e = asymptotics.law_stop_time_terms("exact")
-print("Psi(k0), k0 <= 1 =", sp.latex(e["Psi(k0), k0<=1"]), "; log coefficient A =", e["log coefficient A"])
-print("Psi(0.5), Psi(30) float64:", cn.psi([0.5, 30.0]))
+show("Psi(k0), k0 <= 1 =", e["Psi(k0), k0<=1"], "; log coefficient A =", e["log coefficient A"])
+show("Psi(0.5), Psi(30) float64:", cn.psi([0.5, 30.0]))
 
 # %% [markdown]
 # The model a scene needs.  `numeric.slip_model(tol, mu_max)` returns the cheapest method whose
@@ -66,5 +65,8 @@ for mu_max in (1e-3, 0.05, 1.0):
     for tol in (1e-1, 1e-3, 1e-6, 1e-9, 1e-12):
         m = cn.slip_model(tol, mu_max)
         row.append(f"tol {tol:g}: {m.name} (bound {m.max_error:.1g}, {m.cost} ops)")
-    print(f"mu_max = {mu_max:g}:", "; ".join(row))
-print("candidates:", [(key, cost) for key, _n, _s, _t, cost in slip_models.candidates()])
+    show(f"mu_max = {mu_max:g}:", "; ".join(row))
+show("candidates:", [(key, cost) for key, _n, _s, _t, cost in slip_models.candidates()])
+
+verdicts("(2.6) under*")
+figure("sphere_history")

@@ -11,14 +11,16 @@ import sympy as sp
 
 from contensou_sym import contact
 from contensou_sym.calculus import antiderivative
+from contensou_sym.display import show, verdicts
 from contensou_sym.symbols import a, k, t, theta
 
-print("chord ends:  q_\\mp =", sp.latex(contact.chord_ends()))
+show("chord ends: (q₋, q₊) =", contact.chord_ends())
 for n in (1, 2):
     integrand = sp.sqrt(a**2 - t**2) * (t + k * sp.cos(theta)) ** n
     G = antiderivative(integrand, t)
-    print(f"\\int {sp.latex(integrand)}\\,dt =", sp.latex(G), " (checked by differentiation)")
-    print(f"Q_{n}(\\theta, k) =", sp.latex(contact.Q(n)))
+    show("∫", integrand, "dt =", G, "(checked by differentiation)")
+    show(f"Q_{n}(θ, k) =", contact.Q(n))
+verdicts("(1.2)", "(1.2')")
 
 # %% [markdown]
 # The θ-integrands of the three quantities.  The force density has a factor cos θ that the printed
@@ -26,6 +28,6 @@ for n in (1, 2):
 # (3/16)(1 − k² sin²θ)², since Q_2 − k cos θ Q_1 = (π/8) a⁴.
 
 # %%
-print("F:   ", sp.latex(sp.factor(contact.force_density())))
-print("M_h: ", sp.latex(sp.factor(contact.moment_about_ic_density())))
-print("M:   ", sp.latex(sp.factor(contact.moment_density())))
+show("F:", sp.factor(contact.force_density()))
+show("M_h:", sp.factor(contact.moment_about_ic_density()))
+show("M:", sp.factor(contact.moment_density()))

@@ -10,15 +10,14 @@
 # :mod:`contensou_sym.sphere` and compared with the printed one by :mod:`contensou_sym.paper`.
 
 # %%
-import sympy as sp
 
-from contensou_sym import paper, sphere
-from contensou_sym.symbols import alpha, omega_x, omega_y, omega_z, u, v, xdot, ydot
+from contensou_sym import sphere
+from contensou_sym.display import show, verdicts
 
-print("J = \\int (x^2+y^2)\\,dm =", sp.latex(sphere.inertia()))
-print("(2.1)  (v_x, v_y) =", sp.latex(sphere.contact_velocity().T))
-print("(2.3)  (F_x, F_y) =", sp.latex(sphere.friction_force().T))
-print("(2.4)  torque about the centre =", sp.latex(sphere.friction_torque().T))
+show("J = ∫ (x² + y²) dm =", sphere.inertia())
+show("(2.1) (v_x, v_y) =", sphere.contact_velocity().T)
+show("(2.3) (F_x, F_y) =", sphere.friction_force().T)
+show("(2.4) torque about the centre =", sphere.friction_torque().T)
 
 # %% [markdown]
 # Newton–Euler (2.5), solved for the accelerations; the right-hand sides depend on the velocities
@@ -26,7 +25,7 @@ print("(2.4)  torque about the centre =", sp.latex(sphere.friction_torque().T))
 
 # %%
 for key, rhs in sphere.newton_euler().items():
-    print(f"\\dot{{{sp.latex(key)}}} =", sp.latex(rhs))
+    show("d/dt", key, "=", rhs)
 
 # %% [markdown]
 # The change to (ω_x, ω_y, u, v, α) with u = Rω_z, μ = ε/R and τ = (3πNf/(2m)) t gives (2.6).
@@ -35,7 +34,7 @@ for key, rhs in sphere.newton_euler().items():
 
 # %%
 for key, rhs in sphere.reduced_system().items():
-    print(f"\\frac{{d{sp.latex(key)}}}{{d\\tau}} =", sp.latex(rhs))
+    show("d/dτ", key, "=", rhs)
 
 # %% [markdown]
 # First integrals and quadratures (α = 0): ω_x and 7Rω_y + 5v are constant, so with the
@@ -44,14 +43,13 @@ for key, rhs in sphere.reduced_system().items():
 
 # %%
 for name, (integral, d) in sphere.first_integrals().items():
-    print(f"d/dτ [{sp.latex(integral)}] =", sp.latex(d))
+    show("d/dτ [", integral, "] =", d)
 for name, expr in sphere.quadratures().items():
-    print(f"{name} =", sp.latex(expr))
-print("residuals against (2.5):", sphere.quadrature_rates_check())
+    show(f"{name} =", expr)
+show("residuals against (2.5):", str(sphere.quadrature_rates_check()))
 
 # %% [markdown]
 # The printed formulas of section 2, compared.
 
 # %%
-for e in paper.section2_errata():
-    print(f"{e.equation:<32s} {e.status:<13s} {e.detail}")
+verdicts("(2.*", "first integrals", "quadrature*", "section 2 quadratures")

@@ -6,18 +6,18 @@
 # canonical coordinates q = v/u, p = ln v the variables separate.
 
 # %%
-import sympy as sp
 
 from contensou_sym import similarity
+from contensou_sym.display import figure, show, verdicts
 from contensou_sym.numeric import sphere as ns
 
-print("rates:", sp.latex(similarity.planar_rates()))
-print("scaling residuals:", similarity.scaling_residuals())
-print("dp/dq =", sp.latex(similarity.canonical_equation()))
+show("rates:", similarity.planar_rates())
+show("scaling residuals:", similarity.scaling_residuals())
+show("dp/dq =", similarity.canonical_equation())
 c = similarity.orbit_constants()
-print("a =", sp.latex(c["a"]), ", b =", sp.latex(c["b"]), ", n_q =", sp.latex(c["n_q"]), ", n_b =", sp.latex(c["n_b"]))
+show("a =", c["a"], ", b =", c["b"], ", n_q =", c["n_q"], ", n_b =", c["n_b"])
 u_q, v_q = similarity.orbit()
-print("orbit: v(q) =", sp.latex(v_q))
+show("orbit: v(q) =", v_q)
 
 # %% [markdown]
 # The slip time.  Along the orbit dτ/dq = −u(q)P(q)/(q(a + bq)), P = (16μ + 15πq)(8μ + 3πq);
@@ -31,11 +31,11 @@ print("orbit: v(q) =", sp.latex(v_q))
 
 # %%
 parts = similarity.stop_time_parts()
-print("T0 =", sp.latex(parts["T0"]), ", T1 =", sp.latex(parts["T1"]), ", K =", sp.latex(parts["K"]))
-print("F =", sp.latex(parts["F"]))
-print("PDE and boundary residuals:", similarity.stop_time_rate_residual())
-print("term-by-term identity residual:", similarity.hypergeometric_identity_residual())
-print("limits:", {k: sp.latex(v) for k, v in similarity.axis_limits().items()})
+show("T0 =", parts["T0"], ", T1 =", parts["T1"], ", K =", parts["K"])
+show("F =", parts["F"])
+show("PDE and boundary residuals:", similarity.stop_time_rate_residual())
+show("term-by-term identity residual:", similarity.hypergeometric_identity_residual())
+show("limits:", {k: v for k, v in similarity.axis_limits().items()})
 
 # %% [markdown]
 # Near the axes: at v0 = 0 the bracket is analytic in q (τ* = 16u0/(5μ) + O(v0)); at u0 = 0,
@@ -44,7 +44,7 @@ print("limits:", {k: sp.latex(v) for k, v in similarity.axis_limits().items()})
 
 # %%
 for u0 in (1e-2, 1e-4, 1e-6, 1e-8):
-    print(f"u0 = {u0:g}:  (τ* − 3πv0/7)/u0 = {(ns.stop_time(0.3, u0, 1.0, law='pade') - 3 * 3.141592653589793 / 7) / u0:.10f}"
+    show(f"u0 = {u0:g}:  (τ* − 3πv0/7)/u0 = {(ns.stop_time(0.3, u0, 1.0, law='pade') - 3 * 3.141592653589793 / 7) / u0:.10f}"
           f"   (8/μ = {8 / 0.3:.10f})")
 
 # %% [markdown]
@@ -53,17 +53,21 @@ for u0 in (1e-2, 1e-4, 1e-6, 1e-8):
 
 # %%
 h = similarity.homogeneous_system()
-print("(2.7):", sp.latex(h["du/dbeta"]), ",", sp.latex(h["dv/dbeta"]))
-print("(2.8) integrand:", sp.latex(h["dtau/dbeta"]))
+show("(2.7):", h["du/dbeta"], ",", h["dv/dbeta"])
+show("(2.8) integrand:", h["dtau/dbeta"])
 for A, B in similarity.ray_solutions():
-    print("ray: A =", sp.latex(A), ", B =", sp.latex(B))
+    show("ray: A =", A, ", B =", B)
 for k_, val in similarity.end_of_slip().items():
-    print(k_, "=", sp.latex(val))
+    show(k_, "=", val)
 
 # %% [markdown]
 # The same reduction under the exact law (1.3)/(1.5): the rates depend on k = v/(μu) only.
 
 # %%
-print("general rates:", sp.latex(similarity.general_rates()))
+show("general rates:", similarity.general_rates())
 g = similarity.general_orbit_integrands()
-print("alpha(k) =", sp.latex(g["alpha"]), ",  beta(k) =", sp.latex(g["beta"]))
+show("alpha(k) =", g["alpha"], ",  beta(k) =", g["beta"])
+
+verdicts("q = v/u*", "canonical coordinates*", "integral curves*", "(2.7)*", "tau*")
+figure("fig4_phase_portrait")
+figure("ode_solvers")

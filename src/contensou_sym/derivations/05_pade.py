@@ -11,15 +11,14 @@
 import mpmath as mp
 import sympy as sp
 
-from contensou_sym import _ladder_data, pade, paper, rational
-from contensou_sym.symbols import k
+from contensou_sym import _ladder_data, pade, rational
+from contensou_sym.display import figure, show, table, verdicts
 
 c = pade.pade_conditions()
-print("conditions read off the derived law:", ", ".join(f"{n} = {sp.latex(v)}" for n, v in c.items()))
-print("(1.4):  F \\approx", sp.latex(pade.force_pade()))
-print("(1.6):  M \\approx", sp.latex(pade.moment_pade()))
-for e in paper.errata("section1_pade"):
-    print(f"paper {e.equation}: {e.status}. {e.detail}")
+show("conditions read off the derived law:", *[p for n, v in c.items() for p in (f"{n} =", v)])
+show("(1.4): F ≈", pade.force_pade())
+show("(1.6): M ≈", pade.moment_pade())
+verdicts("(1.4)*", "(1.6)*")
 
 # %% [markdown]
 # ## What the fits keep
@@ -29,9 +28,10 @@ for e in paper.errata("section1_pade"):
 # the exact M has none.
 
 # %%
-for name, fit in (("force", pade.force_pade()), ("moment", pade.moment_pade())):
-    for prop, (exact, approx, ok) in pade.preserved_properties(fit, name).items():
-        print(f"{name:6s} {prop:18s} exact {sp.latex(exact):>22s}   fit {sp.latex(approx):>24s}   {'kept' if ok else 'LOST'}")
+table(("quantity", "property", "exact law", "fit", "kept?"),
+      [(name, prop, exact, approx, "kept" if ok else "LOST")
+       for name, fit in (("force", pade.force_pade()), ("moment", pade.moment_pade()))
+       for prop, (exact, approx, ok) in pade.preserved_properties(fit, name).items()])
 
 # %% [markdown]
 # ## How well: maximum errors over k ∈ [0, ∞)
@@ -40,8 +40,10 @@ for name, fit in (("force", pade.force_pade()), ("moment", pade.moment_pade())):
 
 # %%
 for (name, kind), rep in pade.paper_fit_errors().items():
-    print(f"{'(1.4)' if name == 'force' else '(1.6)'} {kind} error: max |e| = {mp.nstr(abs(rep.value), 12)} "
-          f"(e = {mp.nstr(rep.value, 12)}) at k = {mp.nstr(rep.k, 12)}")
+    show(f"{'(1.4)' if name == 'force' else '(1.6)'} {kind} error: max |e| = {mp.nstr(abs(rep.value), 12)} "
+         f"(e = {mp.nstr(rep.value, 12)}) at k = {mp.nstr(rep.k, 12)}")
+verdicts("max errors of (1.4)*")
+figure("fig2_friction_law")
 
 # %% [markdown]
 # ## The ladder
@@ -52,16 +54,20 @@ for (name, kind), rep in pade.paper_fit_errors().items():
 # with F ≤ 1, F increasing, M decreasing (Descartes' rule on Möbius images, exact over ℚ[π]).
 
 # %%
-print("law & quantity & conditions & max rel. error & at k \\\\")
+rows = []
 for name in pade.QUANTITY_NAMES:
     for law in rational.ladder(name):
         val, kmax = _ladder_data.CERTIFIED[f"{name}:{law.family}:{law.n}"]
         cond = f"a={law.split[0]}, b={law.split[1]}" if law.family == "pade" else f"c0={law.split[0]}, c1={law.split[1]}"
-        print(f"{law.name} & {name} & {cond} & {mp.nstr(abs(mp.mpf(val)), 6)} & {mp.nstr(mp.mpf(kmax), 6)} \\\\")
+        rows.append((law.name, name, cond, mp.nstr(abs(mp.mpf(val)), 6), mp.nstr(mp.mpf(kmax), 6)))
+table(("law", "quantity", "conditions", "max rel. error", "at k"), rows)
+verdicts("ladder*")
+figure("ladder_errors")
+figure("law_cost_error")
 
 # %% [markdown]
 # Two laws written out: the two-point Padé [2/2] for F and the minimax [2/3] for M.
 
 # %%
-print("F \\approx", sp.latex(sp.nsimplify(rational.pade_rung("force", 2).expr())))
-print("M \\approx", sp.latex(sp.N(rational.minimax_law("moment", 3).expr(), 8)))
+show("F ≈", sp.nsimplify(rational.pade_rung("force", 2).expr()))
+show("M ≈", sp.N(rational.minimax_law("moment", 3).expr(), 8))

@@ -1,0 +1,110 @@
+"""What the derivation scripts show: formulas, tables, verdicts and figures.
+
+The scripts in :mod:`contensou_sym.derivations` are the teaching reference.  They never print
+TeX: they hand SymPy expressions (and plain text) to :func:`show`, :func:`table`,
+:func:`verdicts` and :func:`figure`.  Run as a script (or in a notebook), these print plain text
+(``str`` of the expression, which SymPy writes as Python syntax); run by ``contensou-sym report``
+(:mod:`contensou_sym.report`), they are recorded instead and rendered as MathML, HTML tables and
+embedded SVG figures.
+
+One item of the record is a tuple ``(kind, payload)``:
+
+* ``("line", parts)``           text (``str``) and math (anything else SymPy can sympify);
+* ``("table", (header, rows))`` cells as in ``line``;
+* ``("verdicts", patterns)``    the errata and the checks of ``contensou-sym verify`` whose
+  equation or name matches one of the glob ``patterns``;
+* ``("figure", name)``          a figure of :mod:`contensou_sym.plots` by its function's name;
+* ``("code", text)``            verbatim text (a listing of generated code, say).
+"""
+
+from __future__ import annotations
+
+import fnmatch
+from typing import Any, Iterable, Sequence
+
+__all__ = ["show", "table", "verdicts", "figure", "code", "recording", "matches"]
+
+_RECORD: list[tuple[str, Any]] | None = None
+
+
+class recording:
+    """Context manager: while active, what the functions of this module are given is appended
+    to the list it returns instead of being printed."""
+
+    def __enter__(self) -> list[tuple[str, Any]]:
+        global _RECORD
+        self._saved, _RECORD = _RECORD, []
+        return _RECORD
+
+    def __exit__(self, *exc) -> None:
+        global _RECORD
+        _RECORD = self._saved
+
+
+def _emit(kind: str, payload: Any, text: str) -> None:
+    if _RECORD is None:
+        print(text)
+    else:
+        _RECORD.append((kind, payload))
+
+
+def _plain(part: Any) -> str:
+    return part if isinstance(part, str) else str(part)
+
+
+def show(*parts: Any) -> None:
+    """One line of text and formulas: ``show("F(1) =", expr)``; strings are text, the rest math."""
+    _emit("line", parts, " ".join(_plain(p) for p in parts))
+
+
+def table(header: Sequence[str], rows: Iterable[Sequence[Any]]) -> None:
+    """A table; each cell is text (``str``) or math."""
+    rows = [tuple(r) for r in rows]
+    if any(len(r) != len(header) for r in rows):
+        raise ValueError(f"rows must have {len(header)} cells (the header's length)")
+    text = "\n".join(" | ".join(_plain(c) for c in r) for r in [tuple(header), *rows])
+    _emit("table", (tuple(header), rows), text)
+
+
+def matches(patterns: Sequence[str], *fields: str) -> bool:
+    """True when one of the glob ``patterns`` matches one of ``fields`` (a pattern without a
+    wildcard matches as a substring)."""
+    for p in patterns:
+        glob = p if any(ch in p for ch in "*?[") else f"*{p}*"
+        if any(fnmatch.fnmatchcase(f, glob) for f in fields):
+            return True
+    return False
+
+
+def verdicts(*patterns: str) -> None:
+    """The paper's printed formulas against the derived ones, and the checks, for the equations
+    matching ``patterns`` (globs on the equation or the check's name: ``"(1.3)"``, ``"tau*"``).
+
+    In a report this is a table of printed formula, derived formula, status, note, and the
+    records of ``contensou-sym verify`` that prove it; run as a script it prints the errata.
+    """
+    if not patterns:
+        raise ValueError("patterns: give at least one equation or check-name pattern")
+    if _RECORD is not None:
+        _RECORD.append(("verdicts", patterns))
+        return
+    from . import paper
+
+    for e in paper.errata(*paper.parts()):
+        if matches(patterns, e.equation, e.subject):
+            print(f"{e.equation:<28s} {e.status:<13s} {e.detail}")
+
+
+def figure(name: str) -> None:
+    """The figure drawn by :mod:`contensou_sym.plots`'s function ``name`` (in a report; run as a
+    script this says how to draw it)."""
+    from . import plots
+
+    if name not in plots.FIGURES:
+        raise ValueError(f"name must be one of {sorted(plots.FIGURES)}, got {name!r}")
+    _emit("figure", name, f"[figure {name}: contensou-sym plot --only {name}]")
+
+
+def code(text: str) -> None:
+    """Verbatim text (a code listing)."""
+    _emit("code", str(text), str(text))
