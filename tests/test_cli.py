@@ -94,6 +94,7 @@ BAD = [
     (["report", "--out", "<file>"], "is not a directory"),
     (["bench", "--out", "<file>"], "is not a directory"),
     (["plot", "--out", "<file>"], "is not a directory"),
+    (["plot", "--only", "fig3"], "argument --only: invalid choice"),
 ]
 
 
@@ -123,6 +124,14 @@ def test_simulate_still_works(paths):
     assert code == 0, err
     assert re.search(r"slip time tau\* = \d", out) and "slip model for tol = 0.001" in out
     assert Path(paths["<png>"]).stat().st_size > 0
+
+
+def test_plot_draws_fig2_and_says_what_it_wrote(tmp_path):
+    code, out, err = run(["plot", "--only", "fig2_friction_law", "--out", str(tmp_path)])
+    assert code == 0, err
+    target = tmp_path / "fig2_friction_law.png"
+    assert out.strip() == f"wrote {target}"
+    assert target.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 # ------------------------------------------------------------------ JSON and its schema ---------

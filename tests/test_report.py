@@ -26,17 +26,23 @@ RAW_TEX = re.compile(r"\\(frac|left|right|sqrt|operatorname|mathrm|cdot|quad|beg
 
 
 class _Text(html.parser.HTMLParser):
-    """The text a reader sees (outside <style>), math included."""
+    """The text a reader sees as prose and formulas: all but <style> and the scripts' source
+    code (<pre class="code">, Python, where ``Q_{n}`` is an f-string and not TeX)."""
 
     def __init__(self):
         super().__init__(convert_charrefs=True)
-        self.parts, self._skip = [], 0
+        self.parts, self._skip, self._stack = [], 0, []
 
     def handle_starttag(self, tag, attrs):
-        self._skip += tag in ("style", "script")
+        if tag in ("meta", "img", "br", "hr", "link", "input"):
+            return
+        skip = tag in ("style", "script") or (tag == "pre" and ("class", "code") in attrs)
+        self._stack.append(skip)
+        self._skip += skip
 
     def handle_endtag(self, tag):
-        self._skip -= tag in ("style", "script")
+        if self._stack:
+            self._skip -= self._stack.pop()
 
     def handle_data(self, data):
         if not self._skip:
@@ -49,13 +55,23 @@ def visible_text(page: str) -> str:
     return " ".join(p.parts)
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def site(tmp_path_factory):
-    out = tmp_path_factory.mktemp("report")
-    log = tmp_path_factory.mktemp("log") / "stderr.txt"
-    with open(log, "w", encoding="utf-8") as fh:
-        rc = report.build(out, stream=fh)
-    assert rc == 0, log.read_text()
+    """The whole site, built once per test run: under pytest-xdist the workers share one build
+    (the first to take the lock builds it, the others wait for it and read it)."""
+    import fcntl
+
+    root = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        root = root.parent
+    out, status = root / "report-site", root / "report-site.status"
+    with open(root / "report-site.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not status.exists():
+            with open(root / "report-site.log", "w", encoding="utf-8") as log:
+                rc = report.build(out, stream=log)
+            status.write_text(str(rc))
+    assert status.read_text() == "0", (root / "report-site.log").read_text()
     return out
 
 
@@ -175,6 +191,16 @@ def test_every_script_opens_with_a_titled_markdown_cell():
         assert first[0] == "markdown" and first[1].startswith("# "), path.name
 
 
+def test_scripts_open_as_notebooks_with_jupytext():
+    jupytext = pytest.importorskip("jupytext", reason="jupytext is the optional extra 'notebook'")
+    for path in report.scripts():
+        text = path.read_text(encoding="utf-8")
+        nb = jupytext.reads(text, fmt="py:percent")
+        ours = report.cells(text)
+        theirs = [(c.cell_type, c.source) for c in nb.cells if c.source.strip()]
+        assert [k for k, _ in theirs] == [k for k, _ in ours], path.name
+
+
 def test_markdown_prose():
     out = report.markdown("# T\na *b* `c`\n\n    J = 2/5 m R²\n\n- one\n- two")
     assert out == ("<h1>T</h1>\n<p>a <em>b</em> <code>c</code></p>\n<pre>J = 2/5 m R²</pre>\n"
@@ -247,7 +273,8 @@ window.addEventListener('load', () => {
     flat_fractions: fracs.filter(f => r(f.children[0]).bottom > r(f.children[1]).top + 1).length,
     images: imgs.length,
     broken_images: imgs.filter(i => !(i.complete && i.naturalWidth > 0)).length,
-    text: document.body.innerText,
+    text: (() => { const b = document.body.cloneNode(true);
+                   b.querySelectorAll('pre.code').forEach(e => e.remove()); return b.innerText; })(),
   };
   const pre = document.createElement('pre'); pre.id = 'probe';
   pre.textContent = JSON.stringify(out); document.body.appendChild(pre);

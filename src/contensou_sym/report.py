@@ -118,8 +118,8 @@ td,th{border:1px solid #ddd;padding:.3rem .5rem;vertical-align:top;text-align:le
 th{background:#f2f4f7}
 table.errata,table.checks{width:100%;table-layout:fixed}
 table.errata td,table.checks td{overflow-x:auto;overflow-wrap:anywhere}
-table.errata th:nth-child(1){width:12%}table.errata th:nth-child(2),table.errata th:nth-child(3){width:38%}
-table.errata th:nth-child(4){width:12%}
+table.errata th:nth-child(1){width:12%}table.errata th:nth-child(2),table.errata th:nth-child(3){width:36%}
+table.errata th:nth-child(4){width:16%}
 table.checks th:nth-child(1){width:13%}table.checks th:nth-child(2){width:30%}table.checks th:nth-child(3){width:12%}
 .status{font-weight:600;white-space:nowrap}
 .confirmed{color:#1a7f37}.corrected{color:#9a6700}.reconstructed{color:#6639ba}.failed{color:#cf222e}

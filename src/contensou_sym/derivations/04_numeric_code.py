@@ -74,7 +74,7 @@ for nm in NAMES:
 # With k = 1/s the branch is a sum of Laurent monomials times asin(s) and sqrt(1 − s²); the
 # general terms of those two series (`sympy.fps`) give the general term c_n of
 # Q = k^p Σ c_n z^n, checked against `sympy.series` of the closed form.  c_n / ((1/2)_n/n!) is
-# rational in n, so the ratio c_{n+1}/c_n is a rational function; |ratio| ≤ 1 for n ≥ n_mono is
+# rational in n, so the ratio c_(n+1)/c_n is a rational function; |ratio| ≤ 1 for n ≥ n_mono is
 # proved by shifting n = n_mono + m and checking that numerator and denominator polynomials in m
 # have one-signed coefficients.  Then the tail after N terms is at most |c_N| z^N / (1 − z), and
 # N on each segment of k is the least order with tail ≤ 2⁻⁵⁶ × (a lower bound of the sum).

@@ -31,7 +31,7 @@ show("d ln u/dp = μ²γ(k), γ =", of["gamma"],
 #
 # Slip stage (τ = O(1)): v falls linearly and u is frozen; its first correction is singular at
 # τ₁ = 3πv₀/7, where v ~ μu: the inner layer.  The layer has a first integral (a Lambert-W
-# solution).  After it, the pivot stage (τ = O(1/μ)): u falls linearly, v ∝ u^{14/(5μ²)}.
+# solution).  After it, the pivot stage (τ = O(1/μ)): u falls linearly, v ∝ u^(14/(5μ²)).
 
 # %%
 sl, la, pv, ma = A.slip_stage(), A.inner_layer(), A.pivot_stage(), A.matching()
@@ -51,7 +51,7 @@ for n in (0, 1):
 # %% [markdown]
 # ## The slip time: the exact identity, the matched expansion and the exact expansion
 #
-# τ*/u₀ = μ[Ω(0)/β + ∫₀^{k₀}(k/k₀)^β(Ω(k) − Ω(0)) dk/k]: the term Ω(0)/β is the pivot stage, the
+# τ*/u₀ = μ[Ω(0)/β + ∫ from 0 to k₀ of (k/k₀)^β(Ω(k) − Ω(0)) dk/k]: the term Ω(0)/β is the pivot stage, the
 # integral the slip stage and the layer.  Expanding in μ² at fixed k₀:
 
 # %%
