@@ -5,6 +5,7 @@ beside the derived one with its computed verdict, and every check of ``verify``.
 from __future__ import annotations
 
 import html.parser
+import io
 import json
 import os
 import re
@@ -148,12 +149,16 @@ def test_two_builds_write_the_same_bytes(site, tmp_path):
     """A second build of two steps, in a fresh interpreter with another hash seed, writes exactly
     the pages and figures of the first."""
     env = dict(os.environ, PYTHONHASHSEED="12345")
-    for step in ("02_q_integrals", "07_similarity_reduction"):
-        proc = subprocess.run([sys.executable, "-m", "contensou_sym", "report", "--only", step,
-                               "--out", str(tmp_path)], capture_output=True, text=True, env=env, timeout=600)
-        assert proc.returncode == 0, proc.stderr[-2000:]
+    steps = ("02_q_integrals", "07_similarity_reduction")
+    proc = subprocess.run([sys.executable, "-m", "contensou_sym", "report", "--only", "0[27]_*",
+                           "--out", str(tmp_path)], capture_output=True, text=True, env=env, timeout=900)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert sorted(p.stem for p in tmp_path.glob("0*.html")) == list(steps)
+    for step in steps:
         assert (tmp_path / f"{step}.html").read_bytes() == (site / f"{step}.html").read_bytes(), step
-    for fig in (tmp_path / "figures").glob("*.svg"):
+    figures = list((tmp_path / "figures").glob("*.svg"))
+    assert figures
+    for fig in figures:
         assert fig.read_bytes() == (site / "figures" / fig.name).read_bytes(), fig.name
 
 
@@ -163,10 +168,10 @@ def test_a_failing_step_shows_its_traceback_and_fails_the_build(tmp_path, monkey
     monkeypatch.setattr(report, "scripts", lambda: [bad])
     monkeypatch.setattr(verify, "records", lambda stream=None: [])
     out = tmp_path / "site"
-    assert report.build(out, stream=open(os.devnull, "w")) == 1
+    assert report.build(out, stream=io.StringIO()) == 1
     page = (out / "01_broken.html").read_text()
     assert "This step failed" in page and "no such law" in page
-    assert report.build(out, only="no-such-step", stream=open(os.devnull, "w")) == 2
+    assert report.build(out, only="no-such-step", stream=io.StringIO()) == 2
 
 
 # --- the pieces ---
