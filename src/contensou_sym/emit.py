@@ -243,14 +243,35 @@ class DoubleDouble(sp.Function):
     transformations), so that its only rounding errors are libm atan's and the final one."""
 
 
-_DD_PRIMS = {sp.Add: "_dd_add", sp.Mul: "_dd_mul"}
+def _is_power_of_two(c: float) -> bool:
+    m, _ = __import__("math").frexp(abs(c))
+    return c != 0 and m == 0.5
+
+
+@dataclass(frozen=True)
+class _DD:
+    """A value in the double-double code: ``lo`` is ``None`` for a plain double (``hi`` is then a
+    variable or a literal, its low part an exact 0, folded away); ``normal`` says that
+    fl(hi + lo) = hi (an output of a fast two-sum), so that a power-of-two scaling is exact."""
+
+    hi: str
+    lo: str | None
+    normal: bool = True
 
 
 def _dd_lines(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str = "d",
               suffix: str = "") -> tuple[list[str], list[str]]:
     """Code evaluating ``exprs`` (in k and the helpers S, θ*, w_out, k2) in double-double, sharing
     common subexpressions (S and θ* for F and M together); returns (lines, names of the hi
-    parts of the results).  Every name it reads or writes ends in ``suffix`` (one lane's copy)."""
+    parts of the results).  Every name it reads or writes ends in ``suffix`` (one lane's copy).
+
+    Operands whose low part is an exact zero (k, constants that float64 holds exactly) are
+    plain doubles, and each operation takes the helper for its kinds of operands
+    (``_two_sum``, ``_dd_add_d``, ``_two_prod``, ``_dd_mul_d``, ``_dd_div_d``, ``_d_div_dd``):
+    the general helper with the zero low parts written out computes the same numbers (each
+    dropped term is an exact ±0 added to another term; only the sign of a zero low part can
+    differ).  A product by a power of two of a double, or of a normalized double-double, is exact
+    and is written as two multiplications."""
     lines: list[str] = []
     memo: dict = {}
     counter = [0]
@@ -262,34 +283,85 @@ def _dd_lines(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str =
         counter[0] += 1
         return f"{tag}{counter[0]}{suffix}"
 
-    def emit(e: sp.Expr) -> str:
+    def put(call: str) -> _DD:
+        name = new()
+        lines.append(f"{indent}{name}h, {name}l = {call}")
+        return _DD(f"{name}h", f"{name}l")
+
+    def full(v: _DD) -> str:
+        return f"{v.hi}, {v.lo if v.lo is not None else '0.0'}"
+
+    def const(v: _DD) -> float | None:
+        try:
+            return float(v.hi) if v.lo is None else None
+        except ValueError:
+            return None
+
+    def add(a: _DD, b: _DD) -> _DD:
+        if a.lo is None and b.lo is None:
+            return put(f"{pre}_two_sum({a.hi}, {b.hi})")
+        if b.lo is None:
+            return put(f"{pre}_dd_add_d({a.hi}, {a.lo}, {b.hi})")
+        if a.lo is None:
+            return put(f"{pre}_dd_add_d({b.hi}, {b.lo}, {a.hi})")
+        return put(f"{pre}_dd_add({full(a)}, {full(b)})")
+
+    def mul(a: _DD, b: _DD) -> _DD:
+        for c, other in ((const(a), b), (const(b), a)):
+            if c is not None and _is_power_of_two(c) and (other.lo is None or other.normal):
+                name = new()
+                lo = f"{c!r}*{other.lo}" if other.lo is not None else None
+                if lo is None:
+                    lines.append(f"{indent}{name}h = {c!r}*{other.hi}")
+                    return _DD(f"{name}h", None)
+                lines.append(f"{indent}{name}h, {name}l = {c!r}*{other.hi}, {lo}")
+                return _DD(f"{name}h", f"{name}l")
+        if a.lo is None and b.lo is None:
+            return put(f"{pre}_two_prod({a.hi}, {b.hi})")
+        if b.lo is None:
+            return put(f"{pre}_dd_mul_d({a.hi}, {a.lo}, {b.hi})")
+        if a.lo is None:
+            return put(f"{pre}_dd_mul_d({b.hi}, {b.lo}, {a.hi})")
+        return put(f"{pre}_dd_mul({full(a)}, {full(b)})")
+
+    def div(a: _DD, b: _DD) -> _DD:
+        if b.lo is None and a.lo is not None:
+            return put(f"{pre}_dd_div_d({a.hi}, {a.lo}, {b.hi})")
+        if a.lo is None and b.lo is not None:
+            return put(f"{pre}_d_div_dd({a.hi}, {b.hi}, {b.lo})")
+        return put(f"{pre}_dd_div({full(a)}, {full(b)})")
+
+    def emit(e: sp.Expr) -> _DD:
         if e in memo:
             return memo[e]
         if isinstance(e, sp.UnevaluatedExpr):
-            name = emit(e.args[0])
+            v = emit(e.args[0])
         elif e == k:
-            name = new()
-            lines.append(f"{indent}{name}h, {name}l = k{suffix}, 0.0")
+            v = _DD(f"k{suffix}", None)
         elif e.is_number:
             hi = float(sp.N(e, 40))
             lo = float(sp.N(e - sp.Rational(hi), 40))
-            name = new()
-            lines.append(f"{indent}{name}h, {name}l = {hi!r}, {lo!r}")
+            if lo == 0.0:
+                v = _DD(repr(hi), None)
+            else:
+                name = new()
+                lines.append(f"{indent}{name}h, {name}l = {hi!r}, {lo!r}")
+                v = _DD(f"{name}h", f"{name}l")
         elif e == T:
             # θ* = 2 atan(u), u = 1/(k + S) (half-angle; see theta_star_rewrite_holds): u in
             # double-double, hi from libm atan, lo from d(2 atan u)/du = 2/(1 + u²) times u's low part
-            kk, ss = emit(k), emit(S)
-            den, u, name = new(), new(), new()
-            lines.append(f"{indent}{den}h, {den}l = {pre}_dd_add({kk}h, {kk}l, {ss}h, {ss}l)")
-            lines.append(f"{indent}{u}h, {u}l = {pre}_dd_div(1.0, 0.0, {den}h, {den}l)")
-            lines.append(f"{indent}{name}h = 2.0*{atan}({u}h)")
-            lines.append(f"{indent}{name}l = 2.0*{u}l/(1.0 + {u}h*{u}h)")
+            u = div(emit(sp.Integer(1)), add(emit(k), emit(S)))
+            if u.lo is None:
+                raise RewriteError("θ*: 1/(k + S) is not a double-double")
+            name = new()
+            lines.append(f"{indent}{name}h = 2.0*{atan}({u.hi})")
+            lines.append(f"{indent}{name}l = 2.0*{u.lo}/(1.0 + {u.hi}*{u.hi})")
+            v = _DD(f"{name}h", f"{name}l", normal=False)
         elif e == S:
             w = emit(sp.Symbol("w_out"))
-            name = new()
-            lines.append(f"{indent}{name}h, {name}l = {pre}_dd_sqrt({w}h, {w}l)")
+            v = put(f"{pre}_dd_sqrt({full(w)})")
         elif isinstance(e, sp.Symbol) and e.name in defs:
-            name = emit(defs[e.name])
+            v = emit(defs[e.name])
         elif isinstance(e, (sp.Add, sp.Mul)):
             args = list(e.args)
             if isinstance(e, sp.Mul):
@@ -297,32 +369,25 @@ def _dd_lines(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str =
                 args = [a for a in args if not (isinstance(a, sp.Pow) and a.exp == -1)]
             else:
                 dens = []
-            name = emit(args[0])
+            op = add if isinstance(e, sp.Add) else mul
+            v = emit(args[0])
             for a in args[1:]:
-                b = emit(a)
-                nn_ = new()
-                lines.append(f"{indent}{nn_}h, {nn_}l = {pre}{_DD_PRIMS[type(e)]}({name}h, {name}l, {b}h, {b}l)")
-                name = nn_
+                v = op(v, emit(a))
             for d in dens:
-                b = emit(d)
-                nn_ = new()
-                lines.append(f"{indent}{nn_}h, {nn_}l = {pre}_dd_div({name}h, {name}l, {b}h, {b}l)")
-                name = nn_
+                v = div(v, emit(d))
         elif isinstance(e, sp.Pow) and e.exp.is_Integer and e.exp > 0:
             base = emit(e.base)
-            name = base
+            v = base
             for _ in range(int(e.exp) - 1):
-                nn_ = new()
-                lines.append(f"{indent}{nn_}h, {nn_}l = {pre}_dd_mul({name}h, {name}l, {base}h, {base}l)")
-                name = nn_
+                v = mul(v, base)
         elif isinstance(e, sp.Pow) and e.exp == -1:
             return emit(sp.Mul(1, e, evaluate=False))
         else:
             raise RewriteError(f"no double-double rule for {e!r}")
-        memo[e] = name
-        return name
+        memo[e] = v
+        return v
 
-    return lines, [f"{emit(e)}h" for e in exprs]
+    return lines, [emit(e).hi for e in exprs]
 
 
 @dataclass(frozen=True)
@@ -360,7 +425,50 @@ def _block(exprs: list[sp.Expr], printer, indent: str, suffix: str = "") -> Bloc
     for nm, d in defs:
         if nm in needed:
             lines.append(f"{indent}{nm}{suffix} = {printer.doprint(_floatify(d))}")
-    return Block(tuple(lines), tuple(printer.doprint(_floatify(e)) for e in exprs))
+    values = [_floatify(e) for e in exprs]
+    if isinstance(printer, _ArrayPrinter):  # whole-array code: each repeated subtree once
+        shared, values = _shared_subtrees(values)
+        lines += [f"{indent}{nm} = {printer.doprint(e)}" for nm, e in shared]
+    return Block(tuple(lines), tuple(printer.doprint(e) for e in values))
+
+
+def _shared_subtrees(exprs: list[sp.Expr]) -> tuple[list[tuple[str, sp.Expr]], list[sp.Expr]]:
+    """Name each parenthesized subtree (``UnevaluatedExpr``) that occurs more than once, largest
+    first: ([(name, subtree)], the expressions with the names).  The arithmetic is unchanged: a
+    named subtree is replaced only where its parent has at most two operands (so the order of
+    the parent's operations does not depend on how the printer sorts them) and is not a
+    denominator (printed as one division)."""
+    shared: list[tuple[str, sp.Expr]] = []
+    while True:
+        counts: dict[sp.Expr, int] = {}
+        unsafe: set[sp.Expr] = set()
+        for e in exprs:
+            for node in sp.preorder_traversal(e):
+                for a in node.args:
+                    if isinstance(a, sp.UnevaluatedExpr):
+                        counts[a] = counts.get(a, 0) + 1
+                        if (isinstance(node, (sp.Add, sp.Mul)) and len(node.args) > 2) or isinstance(node, sp.Pow):
+                            unsafe.add(a)
+        reps = [a for a, c in counts.items() if c > 1 and a not in unsafe and not a.args[0].is_Atom]
+        if not reps:
+            return shared, exprs
+        a = max(reps, key=sp.count_ops)
+        name = sp.Symbol(f"c{len(shared)}")
+        shared.append((name.name, a.args[0]))
+        exprs = [_replaced(e, a, name) for e in exprs]
+
+
+def _replaced(e: sp.Expr, old: sp.Expr, new: sp.Expr) -> sp.Expr:
+    """``e`` with ``old`` replaced by ``new``, rebuilt without evaluation (no operand is
+    reordered or merged, so the printed operations stay the same)."""
+    if e == old:
+        return new
+    if not e.args:
+        return e
+    args = [_replaced(a, old, new) for a in e.args]
+    if isinstance(e, (sp.Add, sp.Mul, sp.Pow)):
+        return e.func(*args, evaluate=False)
+    return e.func(*args)
 
 
 def _bounds(pcs: tuple[Piece, ...]) -> list[float]:
@@ -424,17 +532,23 @@ def _piecewise_lines(names: tuple[str, ...], ind: str, sink: Callable[[list[str]
 
 
 def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
+    """The NumPy twin: each k gets the number of piece bounds below it (comparisons, one pass),
+    each piece's inputs are gathered by index and evaluated in blocks of NP_BLOCK (so that the
+    temporaries of the long expressions stay in cache), and the values are scattered back; a
+    piece sees only its own k (no overflow, no 0/0)."""
     pr = _ArrayPrinter()
     merged = _merged(names)
+    his = [hi for hi, _ in merged[:-1]]
+    count = " + ".join(f"(k > {_piece_floats(hi)}).view(numpy.int8)" for hi in his)
     lines = [f"def {fname}(k):", f'    """{doc}"""',
              "    outs = tuple(numpy.empty_like(k) for _ in range(%d))" % len(names),
-             "    piece = numpy.searchsorted(_BOUNDS_%s, k, side='left')" % "_".join(names).upper()]
-    for i, (hi, chosen) in enumerate(merged):
-        lines.append(f"    sel = piece == {i}")
-        lines.append("    if sel.any():")
-        lines.append(f"        vals = _piece_{fname}_{i}(k[sel])")
-        for j in range(len(names)):
-            lines.append(f"        outs[{j}][sel] = vals[{j}]")
+             f"    piece = {count}",
+             f"    for i, fn in enumerate(({', '.join(f'_piece_{fname}_{i}' for i in range(len(merged)))},)):",
+             "        idx = numpy.flatnonzero(piece == i)",
+             f"        for lo in range(0, idx.size, {NP_BLOCK}):",
+             f"            j = idx[lo:lo + {NP_BLOCK}]",
+             "            vals = fn(k[j])"]
+    lines += [f"            outs[{j}][j] = vals[{j}]" for j in range(len(names))]
     lines.append("    return outs")
     for i, (hi, chosen) in enumerate(merged):
         lines.append("")
@@ -444,6 +558,9 @@ def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
         lines += body.statements
         lines.append(f"    return ({', '.join(body.values)},)")
     return lines
+
+
+NP_BLOCK = 8192  # inputs per block of the NumPy twins (64 KiB per temporary)
 
 
 def _loop(fname: str, names: tuple[str, ...] | None, nout: int, scalar: str = "") -> list[str]:
@@ -620,6 +737,36 @@ ${jit}def ${p}_fast_two_sum(a, b):
     return s, b - (s - a)
 
 
+${jit}def ${p}_two_sum(a, b):
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
+
+
+${jit}def ${p}_dd_add_d(ah, al, b):
+    s = ah + b
+    bb = s - ah
+    e = (ah - (s - bb)) + (b - bb)
+    return ${p}_fast_two_sum(s, e + al)
+
+
+${jit}def ${p}_dd_mul_d(ah, al, b):
+    p, e = ${p}_two_prod(ah, b)
+    return ${p}_fast_two_sum(p, e + al*b)
+
+
+${jit}def ${p}_dd_div_d(ah, al, b):
+    q = ah/b
+    p, e = ${p}_two_prod(q, b)
+    return ${p}_fast_two_sum(q, (((ah - p) - e) + al)/b)
+
+
+${jit}def ${p}_d_div_dd(a, bh, bl):
+    q = a/bh
+    p, e = ${p}_two_prod(q, bh)
+    return ${p}_fast_two_sum(q, (((a - p) - e) - q*bl)/bh)
+
+
 ${jit}def ${p}_dd_add(ah, al, bh, bl):
     s = ah + bh
     bb = s - ah
@@ -675,7 +822,7 @@ from ._kernels import dekker_product_error, jit, product_error
 def _libm_atan(x):
     """math.atan elementwise, so that the NumPy path gives the compiled path's numbers
     (NumPy's SIMD arctan can differ from libm, which numba calls, by 1 ulp)."""
-    return numpy.frompyfunc(math.atan, 1, 1)(x).astype(numpy.float64)
+    return numpy.fromiter(map(math.atan, x.tolist()), numpy.float64, x.size)
 
 
 '''

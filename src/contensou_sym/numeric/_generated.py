@@ -18,7 +18,7 @@ from ._kernels import dekker_product_error, jit, product_error
 def _libm_atan(x):
     """math.atan elementwise, so that the NumPy path gives the compiled path's numbers
     (NumPy's SIMD arctan can differ from libm, which numba calls, by 1 ulp)."""
-    return numpy.frompyfunc(math.atan, 1, 1)(x).astype(numpy.float64)
+    return numpy.fromiter(map(math.atan, x.tolist()), numpy.float64, x.size)
 
 
 
@@ -47,6 +47,41 @@ def _ts_lo(a, b):
 def _fast_two_sum(a, b):
     s = a + b
     return s, b - (s - a)
+
+
+@jit
+def _two_sum(a, b):
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
+
+
+@jit
+def _dd_add_d(ah, al, b):
+    s = ah + b
+    bb = s - ah
+    e = (ah - (s - bb)) + (b - bb)
+    return _fast_two_sum(s, e + al)
+
+
+@jit
+def _dd_mul_d(ah, al, b):
+    p, e = _two_prod(ah, b)
+    return _fast_two_sum(p, e + al*b)
+
+
+@jit
+def _dd_div_d(ah, al, b):
+    q = ah/b
+    p, e = _two_prod(q, b)
+    return _fast_two_sum(q, (((ah - p) - e) + al)/b)
+
+
+@jit
+def _d_div_dd(a, bh, bl):
+    q = a/bh
+    p, e = _two_prod(q, bh)
+    return _fast_two_sum(q, (((a - p) - e) - q*bl)/bh)
 
 
 @jit
@@ -100,6 +135,36 @@ def _np_fast_two_sum(a, b):
     return s, b - (s - a)
 
 
+def _np_two_sum(a, b):
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
+
+
+def _np_dd_add_d(ah, al, b):
+    s = ah + b
+    bb = s - ah
+    e = (ah - (s - bb)) + (b - bb)
+    return _np_fast_two_sum(s, e + al)
+
+
+def _np_dd_mul_d(ah, al, b):
+    p, e = _np_two_prod(ah, b)
+    return _np_fast_two_sum(p, e + al*b)
+
+
+def _np_dd_div_d(ah, al, b):
+    q = ah/b
+    p, e = _np_two_prod(q, b)
+    return _np_fast_two_sum(q, (((ah - p) - e) + al)/b)
+
+
+def _np_d_div_dd(a, bh, bl):
+    q = a/bh
+    p, e = _np_two_prod(q, bh)
+    return _np_fast_two_sum(q, (((a - p) - e) - q*bl)/bh)
+
+
 def _np_dd_add(ah, al, bh, bl):
     s = ah + bh
     bb = s - ah
@@ -143,32 +208,26 @@ def force_scalar(k):
         return a0 if k <= 1.0 else b0
     else:
         # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double
-        d1h, d1l = 0.1875, 0.0
-        d2h, d2l = 1.0, 0.0
-        d3h, d3l = k, 0.0
-        d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
-        d5h, d5l = -1.0, 0.0
-        d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
-        d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
-        d8h, d8l = _dd_sqrt(d7h, d7l)
-        d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
-        d10h, d10l = 2.0, 0.0
-        d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
-        d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
-        d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
-        d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
-        d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
-        d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
-        d17h = 2.0*math.atan(d16h)
-        d17l = 2.0*d16l/(1.0 + d16h*d16h)
-        d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
-        d19h, d19l = 3.0, 0.0
-        d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
-        d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
-        d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
-        d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
-        d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
-        return d24h
+        d1h, d1l = _two_sum(1.0, k)
+        d2h, d2l = _two_sum(-1.0, k)
+        d3h, d3l = _dd_mul(d1h, d1l, d2h, d2l)
+        d4h, d4l = _dd_sqrt(d3h, d3l)
+        d5h, d5l = _dd_mul_d(d4h, d4l, 0.1875)
+        d6h, d6l = _two_prod(k, k)
+        d7h, d7l = _dd_add_d(d6h, d6l, 2.0)
+        d8h, d8l = _dd_div_d(d7h, d7l, k)
+        d9h, d9l = _dd_mul(d5h, d5l, d8h, d8l)
+        d10h, d10l = _dd_add_d(d4h, d4l, k)
+        d11h, d11l = _d_div_dd(1.0, d10h, d10l)
+        d12h = 2.0*math.atan(d11h)
+        d12l = 2.0*d11l/(1.0 + d11h*d11h)
+        d13h, d13l = _dd_mul_d(d12h, d12l, 0.1875)
+        d14h, d14l = -1.0*d3h, -1.0*d3l
+        d15h, d15l = _dd_add_d(d14h, d14l, 3.0)
+        d16h, d16l = _dd_mul_d(d15h, d15l, k)
+        d17h, d17l = _dd_mul(d13h, d13l, d16h, d16l)
+        d18h, d18l = _dd_add(d9h, d9l, d17h, d17l)
+        return d18h
 
 
 @jit
@@ -205,160 +264,124 @@ def force_loop(karr, out0):
             k_2 = karr[i_2]
             i_3 = mid[j + 3]
             k_3 = karr[i_3]
-            d1_0h, d1_0l = 0.1875, 0.0
-            d1_1h, d1_1l = 0.1875, 0.0
-            d1_2h, d1_2l = 0.1875, 0.0
-            d1_3h, d1_3l = 0.1875, 0.0
-            d2_0h, d2_0l = 1.0, 0.0
-            d2_1h, d2_1l = 1.0, 0.0
-            d2_2h, d2_2l = 1.0, 0.0
-            d2_3h, d2_3l = 1.0, 0.0
-            d3_0h, d3_0l = k_0, 0.0
-            d3_1h, d3_1l = k_1, 0.0
-            d3_2h, d3_2l = k_2, 0.0
-            d3_3h, d3_3l = k_3, 0.0
-            d4_0h, d4_0l = _dd_add(d2_0h, d2_0l, d3_0h, d3_0l)
-            d4_1h, d4_1l = _dd_add(d2_1h, d2_1l, d3_1h, d3_1l)
-            d4_2h, d4_2l = _dd_add(d2_2h, d2_2l, d3_2h, d3_2l)
-            d4_3h, d4_3l = _dd_add(d2_3h, d2_3l, d3_3h, d3_3l)
-            d5_0h, d5_0l = -1.0, 0.0
-            d5_1h, d5_1l = -1.0, 0.0
-            d5_2h, d5_2l = -1.0, 0.0
-            d5_3h, d5_3l = -1.0, 0.0
-            d6_0h, d6_0l = _dd_add(d5_0h, d5_0l, d3_0h, d3_0l)
-            d6_1h, d6_1l = _dd_add(d5_1h, d5_1l, d3_1h, d3_1l)
-            d6_2h, d6_2l = _dd_add(d5_2h, d5_2l, d3_2h, d3_2l)
-            d6_3h, d6_3l = _dd_add(d5_3h, d5_3l, d3_3h, d3_3l)
-            d7_0h, d7_0l = _dd_mul(d4_0h, d4_0l, d6_0h, d6_0l)
-            d7_1h, d7_1l = _dd_mul(d4_1h, d4_1l, d6_1h, d6_1l)
-            d7_2h, d7_2l = _dd_mul(d4_2h, d4_2l, d6_2h, d6_2l)
-            d7_3h, d7_3l = _dd_mul(d4_3h, d4_3l, d6_3h, d6_3l)
-            d8_0h, d8_0l = _dd_sqrt(d7_0h, d7_0l)
-            d8_1h, d8_1l = _dd_sqrt(d7_1h, d7_1l)
-            d8_2h, d8_2l = _dd_sqrt(d7_2h, d7_2l)
-            d8_3h, d8_3l = _dd_sqrt(d7_3h, d7_3l)
-            d9_0h, d9_0l = _dd_mul(d1_0h, d1_0l, d8_0h, d8_0l)
-            d9_1h, d9_1l = _dd_mul(d1_1h, d1_1l, d8_1h, d8_1l)
-            d9_2h, d9_2l = _dd_mul(d1_2h, d1_2l, d8_2h, d8_2l)
-            d9_3h, d9_3l = _dd_mul(d1_3h, d1_3l, d8_3h, d8_3l)
-            d10_0h, d10_0l = 2.0, 0.0
-            d10_1h, d10_1l = 2.0, 0.0
-            d10_2h, d10_2l = 2.0, 0.0
-            d10_3h, d10_3l = 2.0, 0.0
-            d11_0h, d11_0l = _dd_mul(d3_0h, d3_0l, d3_0h, d3_0l)
-            d11_1h, d11_1l = _dd_mul(d3_1h, d3_1l, d3_1h, d3_1l)
-            d11_2h, d11_2l = _dd_mul(d3_2h, d3_2l, d3_2h, d3_2l)
-            d11_3h, d11_3l = _dd_mul(d3_3h, d3_3l, d3_3h, d3_3l)
-            d12_0h, d12_0l = _dd_add(d10_0h, d10_0l, d11_0h, d11_0l)
-            d12_1h, d12_1l = _dd_add(d10_1h, d10_1l, d11_1h, d11_1l)
-            d12_2h, d12_2l = _dd_add(d10_2h, d10_2l, d11_2h, d11_2l)
-            d12_3h, d12_3l = _dd_add(d10_3h, d10_3l, d11_3h, d11_3l)
-            d13_0h, d13_0l = _dd_div(d12_0h, d12_0l, d3_0h, d3_0l)
-            d13_1h, d13_1l = _dd_div(d12_1h, d12_1l, d3_1h, d3_1l)
-            d13_2h, d13_2l = _dd_div(d12_2h, d12_2l, d3_2h, d3_2l)
-            d13_3h, d13_3l = _dd_div(d12_3h, d12_3l, d3_3h, d3_3l)
-            d14_0h, d14_0l = _dd_mul(d9_0h, d9_0l, d13_0h, d13_0l)
-            d14_1h, d14_1l = _dd_mul(d9_1h, d9_1l, d13_1h, d13_1l)
-            d14_2h, d14_2l = _dd_mul(d9_2h, d9_2l, d13_2h, d13_2l)
-            d14_3h, d14_3l = _dd_mul(d9_3h, d9_3l, d13_3h, d13_3l)
-            d15_0h, d15_0l = _dd_add(d3_0h, d3_0l, d8_0h, d8_0l)
-            d15_1h, d15_1l = _dd_add(d3_1h, d3_1l, d8_1h, d8_1l)
-            d15_2h, d15_2l = _dd_add(d3_2h, d3_2l, d8_2h, d8_2l)
-            d15_3h, d15_3l = _dd_add(d3_3h, d3_3l, d8_3h, d8_3l)
-            d16_0h, d16_0l = _dd_div(1.0, 0.0, d15_0h, d15_0l)
-            d16_1h, d16_1l = _dd_div(1.0, 0.0, d15_1h, d15_1l)
-            d16_2h, d16_2l = _dd_div(1.0, 0.0, d15_2h, d15_2l)
-            d16_3h, d16_3l = _dd_div(1.0, 0.0, d15_3h, d15_3l)
-            d17_0h = 2.0*math.atan(d16_0h)
-            d17_1h = 2.0*math.atan(d16_1h)
-            d17_2h = 2.0*math.atan(d16_2h)
-            d17_3h = 2.0*math.atan(d16_3h)
-            d17_0l = 2.0*d16_0l/(1.0 + d16_0h*d16_0h)
-            d17_1l = 2.0*d16_1l/(1.0 + d16_1h*d16_1h)
-            d17_2l = 2.0*d16_2l/(1.0 + d16_2h*d16_2h)
-            d17_3l = 2.0*d16_3l/(1.0 + d16_3h*d16_3h)
-            d18_0h, d18_0l = _dd_mul(d1_0h, d1_0l, d17_0h, d17_0l)
-            d18_1h, d18_1l = _dd_mul(d1_1h, d1_1l, d17_1h, d17_1l)
-            d18_2h, d18_2l = _dd_mul(d1_2h, d1_2l, d17_2h, d17_2l)
-            d18_3h, d18_3l = _dd_mul(d1_3h, d1_3l, d17_3h, d17_3l)
-            d19_0h, d19_0l = 3.0, 0.0
-            d19_1h, d19_1l = 3.0, 0.0
-            d19_2h, d19_2l = 3.0, 0.0
-            d19_3h, d19_3l = 3.0, 0.0
-            d20_0h, d20_0l = _dd_mul(d5_0h, d5_0l, d7_0h, d7_0l)
-            d20_1h, d20_1l = _dd_mul(d5_1h, d5_1l, d7_1h, d7_1l)
-            d20_2h, d20_2l = _dd_mul(d5_2h, d5_2l, d7_2h, d7_2l)
-            d20_3h, d20_3l = _dd_mul(d5_3h, d5_3l, d7_3h, d7_3l)
-            d21_0h, d21_0l = _dd_add(d19_0h, d19_0l, d20_0h, d20_0l)
-            d21_1h, d21_1l = _dd_add(d19_1h, d19_1l, d20_1h, d20_1l)
-            d21_2h, d21_2l = _dd_add(d19_2h, d19_2l, d20_2h, d20_2l)
-            d21_3h, d21_3l = _dd_add(d19_3h, d19_3l, d20_3h, d20_3l)
-            d22_0h, d22_0l = _dd_mul(d3_0h, d3_0l, d21_0h, d21_0l)
-            d22_1h, d22_1l = _dd_mul(d3_1h, d3_1l, d21_1h, d21_1l)
-            d22_2h, d22_2l = _dd_mul(d3_2h, d3_2l, d21_2h, d21_2l)
-            d22_3h, d22_3l = _dd_mul(d3_3h, d3_3l, d21_3h, d21_3l)
-            d23_0h, d23_0l = _dd_mul(d18_0h, d18_0l, d22_0h, d22_0l)
-            d23_1h, d23_1l = _dd_mul(d18_1h, d18_1l, d22_1h, d22_1l)
-            d23_2h, d23_2l = _dd_mul(d18_2h, d18_2l, d22_2h, d22_2l)
-            d23_3h, d23_3l = _dd_mul(d18_3h, d18_3l, d22_3h, d22_3l)
-            d24_0h, d24_0l = _dd_add(d14_0h, d14_0l, d23_0h, d23_0l)
-            d24_1h, d24_1l = _dd_add(d14_1h, d14_1l, d23_1h, d23_1l)
-            d24_2h, d24_2l = _dd_add(d14_2h, d14_2l, d23_2h, d23_2l)
-            d24_3h, d24_3l = _dd_add(d14_3h, d14_3l, d23_3h, d23_3l)
-            out0[i_0] = d24_0h
-            out0[i_1] = d24_1h
-            out0[i_2] = d24_2h
-            out0[i_3] = d24_3h
+            d1_0h, d1_0l = _two_sum(1.0, k_0)
+            d1_1h, d1_1l = _two_sum(1.0, k_1)
+            d1_2h, d1_2l = _two_sum(1.0, k_2)
+            d1_3h, d1_3l = _two_sum(1.0, k_3)
+            d2_0h, d2_0l = _two_sum(-1.0, k_0)
+            d2_1h, d2_1l = _two_sum(-1.0, k_1)
+            d2_2h, d2_2l = _two_sum(-1.0, k_2)
+            d2_3h, d2_3l = _two_sum(-1.0, k_3)
+            d3_0h, d3_0l = _dd_mul(d1_0h, d1_0l, d2_0h, d2_0l)
+            d3_1h, d3_1l = _dd_mul(d1_1h, d1_1l, d2_1h, d2_1l)
+            d3_2h, d3_2l = _dd_mul(d1_2h, d1_2l, d2_2h, d2_2l)
+            d3_3h, d3_3l = _dd_mul(d1_3h, d1_3l, d2_3h, d2_3l)
+            d4_0h, d4_0l = _dd_sqrt(d3_0h, d3_0l)
+            d4_1h, d4_1l = _dd_sqrt(d3_1h, d3_1l)
+            d4_2h, d4_2l = _dd_sqrt(d3_2h, d3_2l)
+            d4_3h, d4_3l = _dd_sqrt(d3_3h, d3_3l)
+            d5_0h, d5_0l = _dd_mul_d(d4_0h, d4_0l, 0.1875)
+            d5_1h, d5_1l = _dd_mul_d(d4_1h, d4_1l, 0.1875)
+            d5_2h, d5_2l = _dd_mul_d(d4_2h, d4_2l, 0.1875)
+            d5_3h, d5_3l = _dd_mul_d(d4_3h, d4_3l, 0.1875)
+            d6_0h, d6_0l = _two_prod(k_0, k_0)
+            d6_1h, d6_1l = _two_prod(k_1, k_1)
+            d6_2h, d6_2l = _two_prod(k_2, k_2)
+            d6_3h, d6_3l = _two_prod(k_3, k_3)
+            d7_0h, d7_0l = _dd_add_d(d6_0h, d6_0l, 2.0)
+            d7_1h, d7_1l = _dd_add_d(d6_1h, d6_1l, 2.0)
+            d7_2h, d7_2l = _dd_add_d(d6_2h, d6_2l, 2.0)
+            d7_3h, d7_3l = _dd_add_d(d6_3h, d6_3l, 2.0)
+            d8_0h, d8_0l = _dd_div_d(d7_0h, d7_0l, k_0)
+            d8_1h, d8_1l = _dd_div_d(d7_1h, d7_1l, k_1)
+            d8_2h, d8_2l = _dd_div_d(d7_2h, d7_2l, k_2)
+            d8_3h, d8_3l = _dd_div_d(d7_3h, d7_3l, k_3)
+            d9_0h, d9_0l = _dd_mul(d5_0h, d5_0l, d8_0h, d8_0l)
+            d9_1h, d9_1l = _dd_mul(d5_1h, d5_1l, d8_1h, d8_1l)
+            d9_2h, d9_2l = _dd_mul(d5_2h, d5_2l, d8_2h, d8_2l)
+            d9_3h, d9_3l = _dd_mul(d5_3h, d5_3l, d8_3h, d8_3l)
+            d10_0h, d10_0l = _dd_add_d(d4_0h, d4_0l, k_0)
+            d10_1h, d10_1l = _dd_add_d(d4_1h, d4_1l, k_1)
+            d10_2h, d10_2l = _dd_add_d(d4_2h, d4_2l, k_2)
+            d10_3h, d10_3l = _dd_add_d(d4_3h, d4_3l, k_3)
+            d11_0h, d11_0l = _d_div_dd(1.0, d10_0h, d10_0l)
+            d11_1h, d11_1l = _d_div_dd(1.0, d10_1h, d10_1l)
+            d11_2h, d11_2l = _d_div_dd(1.0, d10_2h, d10_2l)
+            d11_3h, d11_3l = _d_div_dd(1.0, d10_3h, d10_3l)
+            d12_0h = 2.0*math.atan(d11_0h)
+            d12_1h = 2.0*math.atan(d11_1h)
+            d12_2h = 2.0*math.atan(d11_2h)
+            d12_3h = 2.0*math.atan(d11_3h)
+            d12_0l = 2.0*d11_0l/(1.0 + d11_0h*d11_0h)
+            d12_1l = 2.0*d11_1l/(1.0 + d11_1h*d11_1h)
+            d12_2l = 2.0*d11_2l/(1.0 + d11_2h*d11_2h)
+            d12_3l = 2.0*d11_3l/(1.0 + d11_3h*d11_3h)
+            d13_0h, d13_0l = _dd_mul_d(d12_0h, d12_0l, 0.1875)
+            d13_1h, d13_1l = _dd_mul_d(d12_1h, d12_1l, 0.1875)
+            d13_2h, d13_2l = _dd_mul_d(d12_2h, d12_2l, 0.1875)
+            d13_3h, d13_3l = _dd_mul_d(d12_3h, d12_3l, 0.1875)
+            d14_0h, d14_0l = -1.0*d3_0h, -1.0*d3_0l
+            d14_1h, d14_1l = -1.0*d3_1h, -1.0*d3_1l
+            d14_2h, d14_2l = -1.0*d3_2h, -1.0*d3_2l
+            d14_3h, d14_3l = -1.0*d3_3h, -1.0*d3_3l
+            d15_0h, d15_0l = _dd_add_d(d14_0h, d14_0l, 3.0)
+            d15_1h, d15_1l = _dd_add_d(d14_1h, d14_1l, 3.0)
+            d15_2h, d15_2l = _dd_add_d(d14_2h, d14_2l, 3.0)
+            d15_3h, d15_3l = _dd_add_d(d14_3h, d14_3l, 3.0)
+            d16_0h, d16_0l = _dd_mul_d(d15_0h, d15_0l, k_0)
+            d16_1h, d16_1l = _dd_mul_d(d15_1h, d15_1l, k_1)
+            d16_2h, d16_2l = _dd_mul_d(d15_2h, d15_2l, k_2)
+            d16_3h, d16_3l = _dd_mul_d(d15_3h, d15_3l, k_3)
+            d17_0h, d17_0l = _dd_mul(d13_0h, d13_0l, d16_0h, d16_0l)
+            d17_1h, d17_1l = _dd_mul(d13_1h, d13_1l, d16_1h, d16_1l)
+            d17_2h, d17_2l = _dd_mul(d13_2h, d13_2l, d16_2h, d16_2l)
+            d17_3h, d17_3l = _dd_mul(d13_3h, d13_3l, d16_3h, d16_3l)
+            d18_0h, d18_0l = _dd_add(d9_0h, d9_0l, d17_0h, d17_0l)
+            d18_1h, d18_1l = _dd_add(d9_1h, d9_1l, d17_1h, d17_1l)
+            d18_2h, d18_2l = _dd_add(d9_2h, d9_2l, d17_2h, d17_2l)
+            d18_3h, d18_3l = _dd_add(d9_3h, d9_3l, d17_3h, d17_3l)
+            out0[i_0] = d18_0h
+            out0[i_1] = d18_1h
+            out0[i_2] = d18_2h
+            out0[i_3] = d18_3h
         for j in range(nmid - nmid % 4, nmid):
             i = mid[j]
             k = karr[i]
             if True:
                 # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double
-                d1h, d1l = 0.1875, 0.0
-                d2h, d2l = 1.0, 0.0
-                d3h, d3l = k, 0.0
-                d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
-                d5h, d5l = -1.0, 0.0
-                d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
-                d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
-                d8h, d8l = _dd_sqrt(d7h, d7l)
-                d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
-                d10h, d10l = 2.0, 0.0
-                d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
-                d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
-                d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
-                d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
-                d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
-                d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
-                d17h = 2.0*math.atan(d16h)
-                d17l = 2.0*d16l/(1.0 + d16h*d16h)
-                d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
-                d19h, d19l = 3.0, 0.0
-                d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
-                d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
-                d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
-                d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
-                d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
-                out0[i] = d24h
+                d1h, d1l = _two_sum(1.0, k)
+                d2h, d2l = _two_sum(-1.0, k)
+                d3h, d3l = _dd_mul(d1h, d1l, d2h, d2l)
+                d4h, d4l = _dd_sqrt(d3h, d3l)
+                d5h, d5l = _dd_mul_d(d4h, d4l, 0.1875)
+                d6h, d6l = _two_prod(k, k)
+                d7h, d7l = _dd_add_d(d6h, d6l, 2.0)
+                d8h, d8l = _dd_div_d(d7h, d7l, k)
+                d9h, d9l = _dd_mul(d5h, d5l, d8h, d8l)
+                d10h, d10l = _dd_add_d(d4h, d4l, k)
+                d11h, d11l = _d_div_dd(1.0, d10h, d10l)
+                d12h = 2.0*math.atan(d11h)
+                d12l = 2.0*d11l/(1.0 + d11h*d11h)
+                d13h, d13l = _dd_mul_d(d12h, d12l, 0.1875)
+                d14h, d14l = -1.0*d3h, -1.0*d3l
+                d15h, d15l = _dd_add_d(d14h, d14l, 3.0)
+                d16h, d16l = _dd_mul_d(d15h, d15l, k)
+                d17h, d17l = _dd_mul(d13h, d13l, d16h, d16l)
+                d18h, d18l = _dd_add(d9h, d9l, d17h, d17l)
+                out0[i] = d18h
     return bad
 
 
 def force_array(k):
     """F/(Nf), eq. (1.3) (NumPy)"""
     outs = tuple(numpy.empty_like(k) for _ in range(1))
-    piece = numpy.searchsorted(_BOUNDS_FORCE, k, side='left')
-    sel = piece == 0
-    if sel.any():
-        vals = _piece_force_array_0(k[sel])
-        outs[0][sel] = vals[0]
-    sel = piece == 1
-    if sel.any():
-        vals = _piece_force_array_1(k[sel])
-        outs[0][sel] = vals[0]
-    sel = piece == 2
-    if sel.any():
-        vals = _piece_force_array_2(k[sel])
-        outs[0][sel] = vals[0]
+    piece = (k > 1.0).view(numpy.int8) + (k > 2.0).view(numpy.int8)
+    for i, fn in enumerate((_piece_force_array_0, _piece_force_array_1, _piece_force_array_2,)):
+        idx = numpy.flatnonzero(piece == i)
+        for lo in range(0, idx.size, 8192):
+            j = idx[lo:lo + 8192]
+            vals = fn(k[j])
+            outs[0][j] = vals[0]
     return outs
 
 
@@ -368,32 +391,26 @@ def _piece_force_array_0(k):
 
 
 def _piece_force_array_1(k):
-    d1h, d1l = 0.1875, 0.0
-    d2h, d2l = 1.0, 0.0
-    d3h, d3l = k, 0.0
-    d4h, d4l = _np_dd_add(d2h, d2l, d3h, d3l)
-    d5h, d5l = -1.0, 0.0
-    d6h, d6l = _np_dd_add(d5h, d5l, d3h, d3l)
-    d7h, d7l = _np_dd_mul(d4h, d4l, d6h, d6l)
-    d8h, d8l = _np_dd_sqrt(d7h, d7l)
-    d9h, d9l = _np_dd_mul(d1h, d1l, d8h, d8l)
-    d10h, d10l = 2.0, 0.0
-    d11h, d11l = _np_dd_mul(d3h, d3l, d3h, d3l)
-    d12h, d12l = _np_dd_add(d10h, d10l, d11h, d11l)
-    d13h, d13l = _np_dd_div(d12h, d12l, d3h, d3l)
-    d14h, d14l = _np_dd_mul(d9h, d9l, d13h, d13l)
-    d15h, d15l = _np_dd_add(d3h, d3l, d8h, d8l)
-    d16h, d16l = _np_dd_div(1.0, 0.0, d15h, d15l)
-    d17h = 2.0*_libm_atan(d16h)
-    d17l = 2.0*d16l/(1.0 + d16h*d16h)
-    d18h, d18l = _np_dd_mul(d1h, d1l, d17h, d17l)
-    d19h, d19l = 3.0, 0.0
-    d20h, d20l = _np_dd_mul(d5h, d5l, d7h, d7l)
-    d21h, d21l = _np_dd_add(d19h, d19l, d20h, d20l)
-    d22h, d22l = _np_dd_mul(d3h, d3l, d21h, d21l)
-    d23h, d23l = _np_dd_mul(d18h, d18l, d22h, d22l)
-    d24h, d24l = _np_dd_add(d14h, d14l, d23h, d23l)
-    return (d24h,)
+    d1h, d1l = _np_two_sum(1.0, k)
+    d2h, d2l = _np_two_sum(-1.0, k)
+    d3h, d3l = _np_dd_mul(d1h, d1l, d2h, d2l)
+    d4h, d4l = _np_dd_sqrt(d3h, d3l)
+    d5h, d5l = _np_dd_mul_d(d4h, d4l, 0.1875)
+    d6h, d6l = _np_two_prod(k, k)
+    d7h, d7l = _np_dd_add_d(d6h, d6l, 2.0)
+    d8h, d8l = _np_dd_div_d(d7h, d7l, k)
+    d9h, d9l = _np_dd_mul(d5h, d5l, d8h, d8l)
+    d10h, d10l = _np_dd_add_d(d4h, d4l, k)
+    d11h, d11l = _np_d_div_dd(1.0, d10h, d10l)
+    d12h = 2.0*_libm_atan(d11h)
+    d12l = 2.0*d11l/(1.0 + d11h*d11h)
+    d13h, d13l = _np_dd_mul_d(d12h, d12l, 0.1875)
+    d14h, d14l = -1.0*d3h, -1.0*d3l
+    d15h, d15l = _np_dd_add_d(d14h, d14l, 3.0)
+    d16h, d16l = _np_dd_mul_d(d15h, d15l, k)
+    d17h, d17l = _np_dd_mul(d13h, d13l, d16h, d16l)
+    d18h, d18l = _np_dd_add(d9h, d9l, d17h, d17l)
+    return (d18h,)
 
 
 def _piece_force_array_2(k):
@@ -419,33 +436,26 @@ def moment_scalar(k):
         return a0 if k <= 1.0 else b0
     elif k <= 1.4142135623730951:
         # moment: 1 < k <= sqrt(2) (k_c = sqrt(2)): A(k) theta* + B(k) S, A, B >= 0, in double-double
-        d1h, d1l = 0.046875, 0.0
-        d2h, d2l = k, 0.0
-        d3h, d3l = 1.0, 0.0
-        d4h, d4l = _dd_add(d3h, d3l, d2h, d2l)
-        d5h, d5l = -1.0, 0.0
-        d6h, d6l = _dd_add(d5h, d5l, d2h, d2l)
-        d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
-        d8h, d8l = _dd_sqrt(d7h, d7l)
-        d9h, d9l = _dd_add(d2h, d2l, d8h, d8l)
-        d10h, d10l = _dd_div(1.0, 0.0, d9h, d9l)
-        d11h = 2.0*math.atan(d10h)
-        d11l = 2.0*d10l/(1.0 + d10h*d10h)
-        d12h, d12l = _dd_mul(d1h, d1l, d11h, d11l)
-        d13h, d13l = 3.0, 0.0
-        d14h, d14l = -2.0, 0.0
-        d15h, d15l = _dd_mul(d13h, d13l, d7h, d7l)
-        d16h, d16l = _dd_add(d14h, d14l, d15h, d15l)
-        d17h, d17l = _dd_mul(d7h, d7l, d16h, d16l)
+        d1h, d1l = _two_sum(1.0, k)
+        d2h, d2l = _two_sum(-1.0, k)
+        d3h, d3l = _dd_mul(d1h, d1l, d2h, d2l)
+        d4h, d4l = _dd_sqrt(d3h, d3l)
+        d5h, d5l = _dd_add_d(d4h, d4l, k)
+        d6h, d6l = _d_div_dd(1.0, d5h, d5l)
+        d7h = 2.0*math.atan(d6h)
+        d7l = 2.0*d6l/(1.0 + d6h*d6h)
+        d8h, d8l = _dd_mul_d(d7h, d7l, 0.046875)
+        d9h, d9l = _dd_mul_d(d3h, d3l, 3.0)
+        d10h, d10l = _dd_add_d(d9h, d9l, -2.0)
+        d11h, d11l = _dd_mul(d3h, d3l, d10h, d10l)
+        d12h, d12l = _dd_add_d(d11h, d11l, 3.0)
+        d13h, d13l = _dd_mul(d8h, d8l, d12h, d12l)
+        d14h, d14l = _dd_mul_d(d4h, d4l, 0.140625)
+        d15h, d15l = -1.0*d3h, -1.0*d3l
+        d16h, d16l = _dd_add_d(d15h, d15l, 1.0)
+        d17h, d17l = _dd_mul(d14h, d14l, d16h, d16l)
         d18h, d18l = _dd_add(d13h, d13l, d17h, d17l)
-        d19h, d19l = _dd_mul(d12h, d12l, d18h, d18l)
-        d20h, d20l = 0.140625, 0.0
-        d21h, d21l = _dd_mul(d20h, d20l, d8h, d8l)
-        d22h, d22l = _dd_mul(d5h, d5l, d7h, d7l)
-        d23h, d23l = _dd_add(d3h, d3l, d22h, d22l)
-        d24h, d24l = _dd_mul(d21h, d21l, d23h, d23l)
-        d25h, d25l = _dd_add(d19h, d19l, d24h, d24l)
-        return d25h
+        return d18h
     else:
         # moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
         kz = min(k, 4294967296.0)
@@ -490,110 +500,82 @@ def moment_loop(karr, out0):
             k_2 = karr[i_2]
             i_3 = mid[j + 3]
             k_3 = karr[i_3]
-            d1_0h, d1_0l = 0.046875, 0.0
-            d1_1h, d1_1l = 0.046875, 0.0
-            d1_2h, d1_2l = 0.046875, 0.0
-            d1_3h, d1_3l = 0.046875, 0.0
-            d2_0h, d2_0l = k_0, 0.0
-            d2_1h, d2_1l = k_1, 0.0
-            d2_2h, d2_2l = k_2, 0.0
-            d2_3h, d2_3l = k_3, 0.0
-            d3_0h, d3_0l = 1.0, 0.0
-            d3_1h, d3_1l = 1.0, 0.0
-            d3_2h, d3_2l = 1.0, 0.0
-            d3_3h, d3_3l = 1.0, 0.0
-            d4_0h, d4_0l = _dd_add(d3_0h, d3_0l, d2_0h, d2_0l)
-            d4_1h, d4_1l = _dd_add(d3_1h, d3_1l, d2_1h, d2_1l)
-            d4_2h, d4_2l = _dd_add(d3_2h, d3_2l, d2_2h, d2_2l)
-            d4_3h, d4_3l = _dd_add(d3_3h, d3_3l, d2_3h, d2_3l)
-            d5_0h, d5_0l = -1.0, 0.0
-            d5_1h, d5_1l = -1.0, 0.0
-            d5_2h, d5_2l = -1.0, 0.0
-            d5_3h, d5_3l = -1.0, 0.0
-            d6_0h, d6_0l = _dd_add(d5_0h, d5_0l, d2_0h, d2_0l)
-            d6_1h, d6_1l = _dd_add(d5_1h, d5_1l, d2_1h, d2_1l)
-            d6_2h, d6_2l = _dd_add(d5_2h, d5_2l, d2_2h, d2_2l)
-            d6_3h, d6_3l = _dd_add(d5_3h, d5_3l, d2_3h, d2_3l)
-            d7_0h, d7_0l = _dd_mul(d4_0h, d4_0l, d6_0h, d6_0l)
-            d7_1h, d7_1l = _dd_mul(d4_1h, d4_1l, d6_1h, d6_1l)
-            d7_2h, d7_2l = _dd_mul(d4_2h, d4_2l, d6_2h, d6_2l)
-            d7_3h, d7_3l = _dd_mul(d4_3h, d4_3l, d6_3h, d6_3l)
-            d8_0h, d8_0l = _dd_sqrt(d7_0h, d7_0l)
-            d8_1h, d8_1l = _dd_sqrt(d7_1h, d7_1l)
-            d8_2h, d8_2l = _dd_sqrt(d7_2h, d7_2l)
-            d8_3h, d8_3l = _dd_sqrt(d7_3h, d7_3l)
-            d9_0h, d9_0l = _dd_add(d2_0h, d2_0l, d8_0h, d8_0l)
-            d9_1h, d9_1l = _dd_add(d2_1h, d2_1l, d8_1h, d8_1l)
-            d9_2h, d9_2l = _dd_add(d2_2h, d2_2l, d8_2h, d8_2l)
-            d9_3h, d9_3l = _dd_add(d2_3h, d2_3l, d8_3h, d8_3l)
-            d10_0h, d10_0l = _dd_div(1.0, 0.0, d9_0h, d9_0l)
-            d10_1h, d10_1l = _dd_div(1.0, 0.0, d9_1h, d9_1l)
-            d10_2h, d10_2l = _dd_div(1.0, 0.0, d9_2h, d9_2l)
-            d10_3h, d10_3l = _dd_div(1.0, 0.0, d9_3h, d9_3l)
-            d11_0h = 2.0*math.atan(d10_0h)
-            d11_1h = 2.0*math.atan(d10_1h)
-            d11_2h = 2.0*math.atan(d10_2h)
-            d11_3h = 2.0*math.atan(d10_3h)
-            d11_0l = 2.0*d10_0l/(1.0 + d10_0h*d10_0h)
-            d11_1l = 2.0*d10_1l/(1.0 + d10_1h*d10_1h)
-            d11_2l = 2.0*d10_2l/(1.0 + d10_2h*d10_2h)
-            d11_3l = 2.0*d10_3l/(1.0 + d10_3h*d10_3h)
-            d12_0h, d12_0l = _dd_mul(d1_0h, d1_0l, d11_0h, d11_0l)
-            d12_1h, d12_1l = _dd_mul(d1_1h, d1_1l, d11_1h, d11_1l)
-            d12_2h, d12_2l = _dd_mul(d1_2h, d1_2l, d11_2h, d11_2l)
-            d12_3h, d12_3l = _dd_mul(d1_3h, d1_3l, d11_3h, d11_3l)
-            d13_0h, d13_0l = 3.0, 0.0
-            d13_1h, d13_1l = 3.0, 0.0
-            d13_2h, d13_2l = 3.0, 0.0
-            d13_3h, d13_3l = 3.0, 0.0
-            d14_0h, d14_0l = -2.0, 0.0
-            d14_1h, d14_1l = -2.0, 0.0
-            d14_2h, d14_2l = -2.0, 0.0
-            d14_3h, d14_3l = -2.0, 0.0
-            d15_0h, d15_0l = _dd_mul(d13_0h, d13_0l, d7_0h, d7_0l)
-            d15_1h, d15_1l = _dd_mul(d13_1h, d13_1l, d7_1h, d7_1l)
-            d15_2h, d15_2l = _dd_mul(d13_2h, d13_2l, d7_2h, d7_2l)
-            d15_3h, d15_3l = _dd_mul(d13_3h, d13_3l, d7_3h, d7_3l)
-            d16_0h, d16_0l = _dd_add(d14_0h, d14_0l, d15_0h, d15_0l)
-            d16_1h, d16_1l = _dd_add(d14_1h, d14_1l, d15_1h, d15_1l)
-            d16_2h, d16_2l = _dd_add(d14_2h, d14_2l, d15_2h, d15_2l)
-            d16_3h, d16_3l = _dd_add(d14_3h, d14_3l, d15_3h, d15_3l)
-            d17_0h, d17_0l = _dd_mul(d7_0h, d7_0l, d16_0h, d16_0l)
-            d17_1h, d17_1l = _dd_mul(d7_1h, d7_1l, d16_1h, d16_1l)
-            d17_2h, d17_2l = _dd_mul(d7_2h, d7_2l, d16_2h, d16_2l)
-            d17_3h, d17_3l = _dd_mul(d7_3h, d7_3l, d16_3h, d16_3l)
+            d1_0h, d1_0l = _two_sum(1.0, k_0)
+            d1_1h, d1_1l = _two_sum(1.0, k_1)
+            d1_2h, d1_2l = _two_sum(1.0, k_2)
+            d1_3h, d1_3l = _two_sum(1.0, k_3)
+            d2_0h, d2_0l = _two_sum(-1.0, k_0)
+            d2_1h, d2_1l = _two_sum(-1.0, k_1)
+            d2_2h, d2_2l = _two_sum(-1.0, k_2)
+            d2_3h, d2_3l = _two_sum(-1.0, k_3)
+            d3_0h, d3_0l = _dd_mul(d1_0h, d1_0l, d2_0h, d2_0l)
+            d3_1h, d3_1l = _dd_mul(d1_1h, d1_1l, d2_1h, d2_1l)
+            d3_2h, d3_2l = _dd_mul(d1_2h, d1_2l, d2_2h, d2_2l)
+            d3_3h, d3_3l = _dd_mul(d1_3h, d1_3l, d2_3h, d2_3l)
+            d4_0h, d4_0l = _dd_sqrt(d3_0h, d3_0l)
+            d4_1h, d4_1l = _dd_sqrt(d3_1h, d3_1l)
+            d4_2h, d4_2l = _dd_sqrt(d3_2h, d3_2l)
+            d4_3h, d4_3l = _dd_sqrt(d3_3h, d3_3l)
+            d5_0h, d5_0l = _dd_add_d(d4_0h, d4_0l, k_0)
+            d5_1h, d5_1l = _dd_add_d(d4_1h, d4_1l, k_1)
+            d5_2h, d5_2l = _dd_add_d(d4_2h, d4_2l, k_2)
+            d5_3h, d5_3l = _dd_add_d(d4_3h, d4_3l, k_3)
+            d6_0h, d6_0l = _d_div_dd(1.0, d5_0h, d5_0l)
+            d6_1h, d6_1l = _d_div_dd(1.0, d5_1h, d5_1l)
+            d6_2h, d6_2l = _d_div_dd(1.0, d5_2h, d5_2l)
+            d6_3h, d6_3l = _d_div_dd(1.0, d5_3h, d5_3l)
+            d7_0h = 2.0*math.atan(d6_0h)
+            d7_1h = 2.0*math.atan(d6_1h)
+            d7_2h = 2.0*math.atan(d6_2h)
+            d7_3h = 2.0*math.atan(d6_3h)
+            d7_0l = 2.0*d6_0l/(1.0 + d6_0h*d6_0h)
+            d7_1l = 2.0*d6_1l/(1.0 + d6_1h*d6_1h)
+            d7_2l = 2.0*d6_2l/(1.0 + d6_2h*d6_2h)
+            d7_3l = 2.0*d6_3l/(1.0 + d6_3h*d6_3h)
+            d8_0h, d8_0l = _dd_mul_d(d7_0h, d7_0l, 0.046875)
+            d8_1h, d8_1l = _dd_mul_d(d7_1h, d7_1l, 0.046875)
+            d8_2h, d8_2l = _dd_mul_d(d7_2h, d7_2l, 0.046875)
+            d8_3h, d8_3l = _dd_mul_d(d7_3h, d7_3l, 0.046875)
+            d9_0h, d9_0l = _dd_mul_d(d3_0h, d3_0l, 3.0)
+            d9_1h, d9_1l = _dd_mul_d(d3_1h, d3_1l, 3.0)
+            d9_2h, d9_2l = _dd_mul_d(d3_2h, d3_2l, 3.0)
+            d9_3h, d9_3l = _dd_mul_d(d3_3h, d3_3l, 3.0)
+            d10_0h, d10_0l = _dd_add_d(d9_0h, d9_0l, -2.0)
+            d10_1h, d10_1l = _dd_add_d(d9_1h, d9_1l, -2.0)
+            d10_2h, d10_2l = _dd_add_d(d9_2h, d9_2l, -2.0)
+            d10_3h, d10_3l = _dd_add_d(d9_3h, d9_3l, -2.0)
+            d11_0h, d11_0l = _dd_mul(d3_0h, d3_0l, d10_0h, d10_0l)
+            d11_1h, d11_1l = _dd_mul(d3_1h, d3_1l, d10_1h, d10_1l)
+            d11_2h, d11_2l = _dd_mul(d3_2h, d3_2l, d10_2h, d10_2l)
+            d11_3h, d11_3l = _dd_mul(d3_3h, d3_3l, d10_3h, d10_3l)
+            d12_0h, d12_0l = _dd_add_d(d11_0h, d11_0l, 3.0)
+            d12_1h, d12_1l = _dd_add_d(d11_1h, d11_1l, 3.0)
+            d12_2h, d12_2l = _dd_add_d(d11_2h, d11_2l, 3.0)
+            d12_3h, d12_3l = _dd_add_d(d11_3h, d11_3l, 3.0)
+            d13_0h, d13_0l = _dd_mul(d8_0h, d8_0l, d12_0h, d12_0l)
+            d13_1h, d13_1l = _dd_mul(d8_1h, d8_1l, d12_1h, d12_1l)
+            d13_2h, d13_2l = _dd_mul(d8_2h, d8_2l, d12_2h, d12_2l)
+            d13_3h, d13_3l = _dd_mul(d8_3h, d8_3l, d12_3h, d12_3l)
+            d14_0h, d14_0l = _dd_mul_d(d4_0h, d4_0l, 0.140625)
+            d14_1h, d14_1l = _dd_mul_d(d4_1h, d4_1l, 0.140625)
+            d14_2h, d14_2l = _dd_mul_d(d4_2h, d4_2l, 0.140625)
+            d14_3h, d14_3l = _dd_mul_d(d4_3h, d4_3l, 0.140625)
+            d15_0h, d15_0l = -1.0*d3_0h, -1.0*d3_0l
+            d15_1h, d15_1l = -1.0*d3_1h, -1.0*d3_1l
+            d15_2h, d15_2l = -1.0*d3_2h, -1.0*d3_2l
+            d15_3h, d15_3l = -1.0*d3_3h, -1.0*d3_3l
+            d16_0h, d16_0l = _dd_add_d(d15_0h, d15_0l, 1.0)
+            d16_1h, d16_1l = _dd_add_d(d15_1h, d15_1l, 1.0)
+            d16_2h, d16_2l = _dd_add_d(d15_2h, d15_2l, 1.0)
+            d16_3h, d16_3l = _dd_add_d(d15_3h, d15_3l, 1.0)
+            d17_0h, d17_0l = _dd_mul(d14_0h, d14_0l, d16_0h, d16_0l)
+            d17_1h, d17_1l = _dd_mul(d14_1h, d14_1l, d16_1h, d16_1l)
+            d17_2h, d17_2l = _dd_mul(d14_2h, d14_2l, d16_2h, d16_2l)
+            d17_3h, d17_3l = _dd_mul(d14_3h, d14_3l, d16_3h, d16_3l)
             d18_0h, d18_0l = _dd_add(d13_0h, d13_0l, d17_0h, d17_0l)
             d18_1h, d18_1l = _dd_add(d13_1h, d13_1l, d17_1h, d17_1l)
             d18_2h, d18_2l = _dd_add(d13_2h, d13_2l, d17_2h, d17_2l)
             d18_3h, d18_3l = _dd_add(d13_3h, d13_3l, d17_3h, d17_3l)
-            d19_0h, d19_0l = _dd_mul(d12_0h, d12_0l, d18_0h, d18_0l)
-            d19_1h, d19_1l = _dd_mul(d12_1h, d12_1l, d18_1h, d18_1l)
-            d19_2h, d19_2l = _dd_mul(d12_2h, d12_2l, d18_2h, d18_2l)
-            d19_3h, d19_3l = _dd_mul(d12_3h, d12_3l, d18_3h, d18_3l)
-            d20_0h, d20_0l = 0.140625, 0.0
-            d20_1h, d20_1l = 0.140625, 0.0
-            d20_2h, d20_2l = 0.140625, 0.0
-            d20_3h, d20_3l = 0.140625, 0.0
-            d21_0h, d21_0l = _dd_mul(d20_0h, d20_0l, d8_0h, d8_0l)
-            d21_1h, d21_1l = _dd_mul(d20_1h, d20_1l, d8_1h, d8_1l)
-            d21_2h, d21_2l = _dd_mul(d20_2h, d20_2l, d8_2h, d8_2l)
-            d21_3h, d21_3l = _dd_mul(d20_3h, d20_3l, d8_3h, d8_3l)
-            d22_0h, d22_0l = _dd_mul(d5_0h, d5_0l, d7_0h, d7_0l)
-            d22_1h, d22_1l = _dd_mul(d5_1h, d5_1l, d7_1h, d7_1l)
-            d22_2h, d22_2l = _dd_mul(d5_2h, d5_2l, d7_2h, d7_2l)
-            d22_3h, d22_3l = _dd_mul(d5_3h, d5_3l, d7_3h, d7_3l)
-            d23_0h, d23_0l = _dd_add(d3_0h, d3_0l, d22_0h, d22_0l)
-            d23_1h, d23_1l = _dd_add(d3_1h, d3_1l, d22_1h, d22_1l)
-            d23_2h, d23_2l = _dd_add(d3_2h, d3_2l, d22_2h, d22_2l)
-            d23_3h, d23_3l = _dd_add(d3_3h, d3_3l, d22_3h, d22_3l)
-            d24_0h, d24_0l = _dd_mul(d21_0h, d21_0l, d23_0h, d23_0l)
-            d24_1h, d24_1l = _dd_mul(d21_1h, d21_1l, d23_1h, d23_1l)
-            d24_2h, d24_2l = _dd_mul(d21_2h, d21_2l, d23_2h, d23_2l)
-            d24_3h, d24_3l = _dd_mul(d21_3h, d21_3l, d23_3h, d23_3l)
-            d25_0h, d25_0l = _dd_add(d19_0h, d19_0l, d24_0h, d24_0l)
-            d25_1h, d25_1l = _dd_add(d19_1h, d19_1l, d24_1h, d24_1l)
-            d25_2h, d25_2l = _dd_add(d19_2h, d19_2l, d24_2h, d24_2l)
-            d25_3h, d25_3l = _dd_add(d19_3h, d19_3l, d24_3h, d24_3l)
             kz_0 = min(k_0, 4294967296.0)
             kz_1 = min(k_1, 4294967296.0)
             kz_2 = min(k_2, 4294967296.0)
@@ -602,42 +584,35 @@ def moment_loop(karr, out0):
             z_1 = (1.0/(kz_1*kz_1))
             z_2 = (1.0/(kz_2*kz_2))
             z_3 = (1.0/(kz_3*kz_3))
-            out0[i_0] = (d25_0h if k_0 <= 1.4142135623730951 else ((z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(0.012364277895261948*z_0 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_0))
-            out0[i_1] = (d25_1h if k_1 <= 1.4142135623730951 else ((z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(0.012364277895261948*z_1 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_1))
-            out0[i_2] = (d25_2h if k_2 <= 1.4142135623730951 else ((z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(0.012364277895261948*z_2 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_2))
-            out0[i_3] = (d25_3h if k_3 <= 1.4142135623730951 else ((z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(0.012364277895261948*z_3 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_3))
+            out0[i_0] = (d18_0h if k_0 <= 1.4142135623730951 else ((z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(0.012364277895261948*z_0 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_0))
+            out0[i_1] = (d18_1h if k_1 <= 1.4142135623730951 else ((z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(0.012364277895261948*z_1 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_1))
+            out0[i_2] = (d18_2h if k_2 <= 1.4142135623730951 else ((z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(0.012364277895261948*z_2 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_2))
+            out0[i_3] = (d18_3h if k_3 <= 1.4142135623730951 else ((z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(0.012364277895261948*z_3 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_3))
         for j in range(nmid - nmid % 4, nmid):
             i = mid[j]
             k = karr[i]
             if k <= 1.4142135623730951:
                 # moment: 1 < k <= sqrt(2) (k_c = sqrt(2)): A(k) theta* + B(k) S, A, B >= 0, in double-double
-                d1h, d1l = 0.046875, 0.0
-                d2h, d2l = k, 0.0
-                d3h, d3l = 1.0, 0.0
-                d4h, d4l = _dd_add(d3h, d3l, d2h, d2l)
-                d5h, d5l = -1.0, 0.0
-                d6h, d6l = _dd_add(d5h, d5l, d2h, d2l)
-                d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
-                d8h, d8l = _dd_sqrt(d7h, d7l)
-                d9h, d9l = _dd_add(d2h, d2l, d8h, d8l)
-                d10h, d10l = _dd_div(1.0, 0.0, d9h, d9l)
-                d11h = 2.0*math.atan(d10h)
-                d11l = 2.0*d10l/(1.0 + d10h*d10h)
-                d12h, d12l = _dd_mul(d1h, d1l, d11h, d11l)
-                d13h, d13l = 3.0, 0.0
-                d14h, d14l = -2.0, 0.0
-                d15h, d15l = _dd_mul(d13h, d13l, d7h, d7l)
-                d16h, d16l = _dd_add(d14h, d14l, d15h, d15l)
-                d17h, d17l = _dd_mul(d7h, d7l, d16h, d16l)
+                d1h, d1l = _two_sum(1.0, k)
+                d2h, d2l = _two_sum(-1.0, k)
+                d3h, d3l = _dd_mul(d1h, d1l, d2h, d2l)
+                d4h, d4l = _dd_sqrt(d3h, d3l)
+                d5h, d5l = _dd_add_d(d4h, d4l, k)
+                d6h, d6l = _d_div_dd(1.0, d5h, d5l)
+                d7h = 2.0*math.atan(d6h)
+                d7l = 2.0*d6l/(1.0 + d6h*d6h)
+                d8h, d8l = _dd_mul_d(d7h, d7l, 0.046875)
+                d9h, d9l = _dd_mul_d(d3h, d3l, 3.0)
+                d10h, d10l = _dd_add_d(d9h, d9l, -2.0)
+                d11h, d11l = _dd_mul(d3h, d3l, d10h, d10l)
+                d12h, d12l = _dd_add_d(d11h, d11l, 3.0)
+                d13h, d13l = _dd_mul(d8h, d8l, d12h, d12l)
+                d14h, d14l = _dd_mul_d(d4h, d4l, 0.140625)
+                d15h, d15l = -1.0*d3h, -1.0*d3l
+                d16h, d16l = _dd_add_d(d15h, d15l, 1.0)
+                d17h, d17l = _dd_mul(d14h, d14l, d16h, d16l)
                 d18h, d18l = _dd_add(d13h, d13l, d17h, d17l)
-                d19h, d19l = _dd_mul(d12h, d12l, d18h, d18l)
-                d20h, d20l = 0.140625, 0.0
-                d21h, d21l = _dd_mul(d20h, d20l, d8h, d8l)
-                d22h, d22l = _dd_mul(d5h, d5l, d7h, d7l)
-                d23h, d23l = _dd_add(d3h, d3l, d22h, d22l)
-                d24h, d24l = _dd_mul(d21h, d21l, d23h, d23l)
-                d25h, d25l = _dd_add(d19h, d19l, d24h, d24l)
-                out0[i] = d25h
+                out0[i] = d18h
             else:
                 # moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
                 kz = min(k, 4294967296.0)
@@ -649,23 +624,13 @@ def moment_loop(karr, out0):
 def moment_array(k):
     """M/(Nf eps) about the contact centre, eq. (1.5) (NumPy)"""
     outs = tuple(numpy.empty_like(k) for _ in range(1))
-    piece = numpy.searchsorted(_BOUNDS_MOMENT, k, side='left')
-    sel = piece == 0
-    if sel.any():
-        vals = _piece_moment_array_0(k[sel])
-        outs[0][sel] = vals[0]
-    sel = piece == 1
-    if sel.any():
-        vals = _piece_moment_array_1(k[sel])
-        outs[0][sel] = vals[0]
-    sel = piece == 2
-    if sel.any():
-        vals = _piece_moment_array_2(k[sel])
-        outs[0][sel] = vals[0]
-    sel = piece == 3
-    if sel.any():
-        vals = _piece_moment_array_3(k[sel])
-        outs[0][sel] = vals[0]
+    piece = (k > 1.0).view(numpy.int8) + (k > 1.4142135623730951).view(numpy.int8) + (k > 2.0).view(numpy.int8)
+    for i, fn in enumerate((_piece_moment_array_0, _piece_moment_array_1, _piece_moment_array_2, _piece_moment_array_3,)):
+        idx = numpy.flatnonzero(piece == i)
+        for lo in range(0, idx.size, 8192):
+            j = idx[lo:lo + 8192]
+            vals = fn(k[j])
+            outs[0][j] = vals[0]
     return outs
 
 
@@ -674,37 +639,31 @@ def _piece_moment_array_0(k):
     pl = _np_tp_lo(k, k)
     wh = 1 - ph
     wl = -pl + _np_ts_lo(1, -ph)
-    return (0.07363107781851078*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + (_np_tp_lo(0.07363107781851078, wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + 2.870265935501609e-18*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3))),)
+    c0 = wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)
+    return (0.07363107781851078*c0 + (2.870265935501609e-18*c0 + _np_tp_lo(0.07363107781851078, c0)),)
 
 
 def _piece_moment_array_1(k):
-    d1h, d1l = 0.046875, 0.0
-    d2h, d2l = k, 0.0
-    d3h, d3l = 1.0, 0.0
-    d4h, d4l = _np_dd_add(d3h, d3l, d2h, d2l)
-    d5h, d5l = -1.0, 0.0
-    d6h, d6l = _np_dd_add(d5h, d5l, d2h, d2l)
-    d7h, d7l = _np_dd_mul(d4h, d4l, d6h, d6l)
-    d8h, d8l = _np_dd_sqrt(d7h, d7l)
-    d9h, d9l = _np_dd_add(d2h, d2l, d8h, d8l)
-    d10h, d10l = _np_dd_div(1.0, 0.0, d9h, d9l)
-    d11h = 2.0*_libm_atan(d10h)
-    d11l = 2.0*d10l/(1.0 + d10h*d10h)
-    d12h, d12l = _np_dd_mul(d1h, d1l, d11h, d11l)
-    d13h, d13l = 3.0, 0.0
-    d14h, d14l = -2.0, 0.0
-    d15h, d15l = _np_dd_mul(d13h, d13l, d7h, d7l)
-    d16h, d16l = _np_dd_add(d14h, d14l, d15h, d15l)
-    d17h, d17l = _np_dd_mul(d7h, d7l, d16h, d16l)
+    d1h, d1l = _np_two_sum(1.0, k)
+    d2h, d2l = _np_two_sum(-1.0, k)
+    d3h, d3l = _np_dd_mul(d1h, d1l, d2h, d2l)
+    d4h, d4l = _np_dd_sqrt(d3h, d3l)
+    d5h, d5l = _np_dd_add_d(d4h, d4l, k)
+    d6h, d6l = _np_d_div_dd(1.0, d5h, d5l)
+    d7h = 2.0*_libm_atan(d6h)
+    d7l = 2.0*d6l/(1.0 + d6h*d6h)
+    d8h, d8l = _np_dd_mul_d(d7h, d7l, 0.046875)
+    d9h, d9l = _np_dd_mul_d(d3h, d3l, 3.0)
+    d10h, d10l = _np_dd_add_d(d9h, d9l, -2.0)
+    d11h, d11l = _np_dd_mul(d3h, d3l, d10h, d10l)
+    d12h, d12l = _np_dd_add_d(d11h, d11l, 3.0)
+    d13h, d13l = _np_dd_mul(d8h, d8l, d12h, d12l)
+    d14h, d14l = _np_dd_mul_d(d4h, d4l, 0.140625)
+    d15h, d15l = -1.0*d3h, -1.0*d3l
+    d16h, d16l = _np_dd_add_d(d15h, d15l, 1.0)
+    d17h, d17l = _np_dd_mul(d14h, d14l, d16h, d16l)
     d18h, d18l = _np_dd_add(d13h, d13l, d17h, d17l)
-    d19h, d19l = _np_dd_mul(d12h, d12l, d18h, d18l)
-    d20h, d20l = 0.140625, 0.0
-    d21h, d21l = _np_dd_mul(d20h, d20l, d8h, d8l)
-    d22h, d22l = _np_dd_mul(d5h, d5l, d7h, d7l)
-    d23h, d23l = _np_dd_add(d3h, d3l, d22h, d22l)
-    d24h, d24l = _np_dd_mul(d21h, d21l, d23h, d23l)
-    d25h, d25l = _np_dd_add(d19h, d19l, d24h, d24l)
-    return (d25h,)
+    return (d18h,)
 
 
 def _piece_moment_array_2(k):
@@ -734,33 +693,26 @@ def moment_about_ic_scalar(k):
         return a0 if k <= 1.0 else b0
     else:
         # moment_about_ic: 1 < k <= 2 (k_c = sqrt(4 + 2*sqrt(6))): A(k) theta* + B(k) S, A, B >= 0, in double-double
-        d1h, d1l = 0.046875, 0.0
-        d2h, d2l = 1.0, 0.0
-        d3h, d3l = k, 0.0
-        d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
-        d5h, d5l = -1.0, 0.0
-        d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
-        d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
-        d8h, d8l = _dd_sqrt(d7h, d7l)
-        d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
-        d10h, d10l = 14.0, 0.0
-        d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
-        d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
-        d13h, d13l = _dd_mul(d9h, d9l, d12h, d12l)
-        d14h, d14l = _dd_add(d3h, d3l, d8h, d8l)
-        d15h, d15l = _dd_div(1.0, 0.0, d14h, d14l)
-        d16h = 2.0*math.atan(d15h)
-        d16l = 2.0*d15l/(1.0 + d15h*d15h)
-        d17h, d17l = _dd_mul(d1h, d1l, d16h, d16l)
-        d18h, d18l = 15.0, 0.0
-        d19h, d19l = 6.0, 0.0
-        d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
-        d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
-        d22h, d22l = _dd_mul(d7h, d7l, d21h, d21l)
-        d23h, d23l = _dd_add(d18h, d18l, d22h, d22l)
-        d24h, d24l = _dd_mul(d17h, d17l, d23h, d23l)
-        d25h, d25l = _dd_add(d13h, d13l, d24h, d24l)
-        return d25h
+        d1h, d1l = _two_sum(1.0, k)
+        d2h, d2l = _two_sum(-1.0, k)
+        d3h, d3l = _dd_mul(d1h, d1l, d2h, d2l)
+        d4h, d4l = _dd_sqrt(d3h, d3l)
+        d5h, d5l = _dd_mul_d(d4h, d4l, 0.046875)
+        d6h, d6l = _two_prod(k, k)
+        d7h, d7l = _dd_add_d(d6h, d6l, 14.0)
+        d8h, d8l = _dd_mul(d5h, d5l, d7h, d7l)
+        d9h, d9l = _dd_add_d(d4h, d4l, k)
+        d10h, d10l = _d_div_dd(1.0, d9h, d9l)
+        d11h = 2.0*math.atan(d10h)
+        d11l = 2.0*d10l/(1.0 + d10h*d10h)
+        d12h, d12l = _dd_mul_d(d11h, d11l, 0.046875)
+        d13h, d13l = -1.0*d3h, -1.0*d3l
+        d14h, d14l = _dd_add_d(d13h, d13l, 6.0)
+        d15h, d15l = _dd_mul(d3h, d3l, d14h, d14l)
+        d16h, d16l = _dd_add_d(d15h, d15l, 15.0)
+        d17h, d17l = _dd_mul(d12h, d12l, d16h, d16l)
+        d18h, d18l = _dd_add(d8h, d8l, d17h, d17l)
+        return d18h
 
 
 @jit
@@ -798,202 +750,155 @@ def moment_about_ic_loop(karr, out0):
             k_2 = karr[i_2]
             i_3 = mid[j + 3]
             k_3 = karr[i_3]
-            d1_0h, d1_0l = 0.046875, 0.0
-            d1_1h, d1_1l = 0.046875, 0.0
-            d1_2h, d1_2l = 0.046875, 0.0
-            d1_3h, d1_3l = 0.046875, 0.0
-            d2_0h, d2_0l = 1.0, 0.0
-            d2_1h, d2_1l = 1.0, 0.0
-            d2_2h, d2_2l = 1.0, 0.0
-            d2_3h, d2_3l = 1.0, 0.0
-            d3_0h, d3_0l = k_0, 0.0
-            d3_1h, d3_1l = k_1, 0.0
-            d3_2h, d3_2l = k_2, 0.0
-            d3_3h, d3_3l = k_3, 0.0
-            d4_0h, d4_0l = _dd_add(d2_0h, d2_0l, d3_0h, d3_0l)
-            d4_1h, d4_1l = _dd_add(d2_1h, d2_1l, d3_1h, d3_1l)
-            d4_2h, d4_2l = _dd_add(d2_2h, d2_2l, d3_2h, d3_2l)
-            d4_3h, d4_3l = _dd_add(d2_3h, d2_3l, d3_3h, d3_3l)
-            d5_0h, d5_0l = -1.0, 0.0
-            d5_1h, d5_1l = -1.0, 0.0
-            d5_2h, d5_2l = -1.0, 0.0
-            d5_3h, d5_3l = -1.0, 0.0
-            d6_0h, d6_0l = _dd_add(d5_0h, d5_0l, d3_0h, d3_0l)
-            d6_1h, d6_1l = _dd_add(d5_1h, d5_1l, d3_1h, d3_1l)
-            d6_2h, d6_2l = _dd_add(d5_2h, d5_2l, d3_2h, d3_2l)
-            d6_3h, d6_3l = _dd_add(d5_3h, d5_3l, d3_3h, d3_3l)
-            d7_0h, d7_0l = _dd_mul(d4_0h, d4_0l, d6_0h, d6_0l)
-            d7_1h, d7_1l = _dd_mul(d4_1h, d4_1l, d6_1h, d6_1l)
-            d7_2h, d7_2l = _dd_mul(d4_2h, d4_2l, d6_2h, d6_2l)
-            d7_3h, d7_3l = _dd_mul(d4_3h, d4_3l, d6_3h, d6_3l)
-            d8_0h, d8_0l = _dd_sqrt(d7_0h, d7_0l)
-            d8_1h, d8_1l = _dd_sqrt(d7_1h, d7_1l)
-            d8_2h, d8_2l = _dd_sqrt(d7_2h, d7_2l)
-            d8_3h, d8_3l = _dd_sqrt(d7_3h, d7_3l)
-            d9_0h, d9_0l = _dd_mul(d1_0h, d1_0l, d8_0h, d8_0l)
-            d9_1h, d9_1l = _dd_mul(d1_1h, d1_1l, d8_1h, d8_1l)
-            d9_2h, d9_2l = _dd_mul(d1_2h, d1_2l, d8_2h, d8_2l)
-            d9_3h, d9_3l = _dd_mul(d1_3h, d1_3l, d8_3h, d8_3l)
-            d10_0h, d10_0l = 14.0, 0.0
-            d10_1h, d10_1l = 14.0, 0.0
-            d10_2h, d10_2l = 14.0, 0.0
-            d10_3h, d10_3l = 14.0, 0.0
-            d11_0h, d11_0l = _dd_mul(d3_0h, d3_0l, d3_0h, d3_0l)
-            d11_1h, d11_1l = _dd_mul(d3_1h, d3_1l, d3_1h, d3_1l)
-            d11_2h, d11_2l = _dd_mul(d3_2h, d3_2l, d3_2h, d3_2l)
-            d11_3h, d11_3l = _dd_mul(d3_3h, d3_3l, d3_3h, d3_3l)
-            d12_0h, d12_0l = _dd_add(d10_0h, d10_0l, d11_0h, d11_0l)
-            d12_1h, d12_1l = _dd_add(d10_1h, d10_1l, d11_1h, d11_1l)
-            d12_2h, d12_2l = _dd_add(d10_2h, d10_2l, d11_2h, d11_2l)
-            d12_3h, d12_3l = _dd_add(d10_3h, d10_3l, d11_3h, d11_3l)
-            d13_0h, d13_0l = _dd_mul(d9_0h, d9_0l, d12_0h, d12_0l)
-            d13_1h, d13_1l = _dd_mul(d9_1h, d9_1l, d12_1h, d12_1l)
-            d13_2h, d13_2l = _dd_mul(d9_2h, d9_2l, d12_2h, d12_2l)
-            d13_3h, d13_3l = _dd_mul(d9_3h, d9_3l, d12_3h, d12_3l)
-            d14_0h, d14_0l = _dd_add(d3_0h, d3_0l, d8_0h, d8_0l)
-            d14_1h, d14_1l = _dd_add(d3_1h, d3_1l, d8_1h, d8_1l)
-            d14_2h, d14_2l = _dd_add(d3_2h, d3_2l, d8_2h, d8_2l)
-            d14_3h, d14_3l = _dd_add(d3_3h, d3_3l, d8_3h, d8_3l)
-            d15_0h, d15_0l = _dd_div(1.0, 0.0, d14_0h, d14_0l)
-            d15_1h, d15_1l = _dd_div(1.0, 0.0, d14_1h, d14_1l)
-            d15_2h, d15_2l = _dd_div(1.0, 0.0, d14_2h, d14_2l)
-            d15_3h, d15_3l = _dd_div(1.0, 0.0, d14_3h, d14_3l)
-            d16_0h = 2.0*math.atan(d15_0h)
-            d16_1h = 2.0*math.atan(d15_1h)
-            d16_2h = 2.0*math.atan(d15_2h)
-            d16_3h = 2.0*math.atan(d15_3h)
-            d16_0l = 2.0*d15_0l/(1.0 + d15_0h*d15_0h)
-            d16_1l = 2.0*d15_1l/(1.0 + d15_1h*d15_1h)
-            d16_2l = 2.0*d15_2l/(1.0 + d15_2h*d15_2h)
-            d16_3l = 2.0*d15_3l/(1.0 + d15_3h*d15_3h)
-            d17_0h, d17_0l = _dd_mul(d1_0h, d1_0l, d16_0h, d16_0l)
-            d17_1h, d17_1l = _dd_mul(d1_1h, d1_1l, d16_1h, d16_1l)
-            d17_2h, d17_2l = _dd_mul(d1_2h, d1_2l, d16_2h, d16_2l)
-            d17_3h, d17_3l = _dd_mul(d1_3h, d1_3l, d16_3h, d16_3l)
-            d18_0h, d18_0l = 15.0, 0.0
-            d18_1h, d18_1l = 15.0, 0.0
-            d18_2h, d18_2l = 15.0, 0.0
-            d18_3h, d18_3l = 15.0, 0.0
-            d19_0h, d19_0l = 6.0, 0.0
-            d19_1h, d19_1l = 6.0, 0.0
-            d19_2h, d19_2l = 6.0, 0.0
-            d19_3h, d19_3l = 6.0, 0.0
-            d20_0h, d20_0l = _dd_mul(d5_0h, d5_0l, d7_0h, d7_0l)
-            d20_1h, d20_1l = _dd_mul(d5_1h, d5_1l, d7_1h, d7_1l)
-            d20_2h, d20_2l = _dd_mul(d5_2h, d5_2l, d7_2h, d7_2l)
-            d20_3h, d20_3l = _dd_mul(d5_3h, d5_3l, d7_3h, d7_3l)
-            d21_0h, d21_0l = _dd_add(d19_0h, d19_0l, d20_0h, d20_0l)
-            d21_1h, d21_1l = _dd_add(d19_1h, d19_1l, d20_1h, d20_1l)
-            d21_2h, d21_2l = _dd_add(d19_2h, d19_2l, d20_2h, d20_2l)
-            d21_3h, d21_3l = _dd_add(d19_3h, d19_3l, d20_3h, d20_3l)
-            d22_0h, d22_0l = _dd_mul(d7_0h, d7_0l, d21_0h, d21_0l)
-            d22_1h, d22_1l = _dd_mul(d7_1h, d7_1l, d21_1h, d21_1l)
-            d22_2h, d22_2l = _dd_mul(d7_2h, d7_2l, d21_2h, d21_2l)
-            d22_3h, d22_3l = _dd_mul(d7_3h, d7_3l, d21_3h, d21_3l)
-            d23_0h, d23_0l = _dd_add(d18_0h, d18_0l, d22_0h, d22_0l)
-            d23_1h, d23_1l = _dd_add(d18_1h, d18_1l, d22_1h, d22_1l)
-            d23_2h, d23_2l = _dd_add(d18_2h, d18_2l, d22_2h, d22_2l)
-            d23_3h, d23_3l = _dd_add(d18_3h, d18_3l, d22_3h, d22_3l)
-            d24_0h, d24_0l = _dd_mul(d17_0h, d17_0l, d23_0h, d23_0l)
-            d24_1h, d24_1l = _dd_mul(d17_1h, d17_1l, d23_1h, d23_1l)
-            d24_2h, d24_2l = _dd_mul(d17_2h, d17_2l, d23_2h, d23_2l)
-            d24_3h, d24_3l = _dd_mul(d17_3h, d17_3l, d23_3h, d23_3l)
-            d25_0h, d25_0l = _dd_add(d13_0h, d13_0l, d24_0h, d24_0l)
-            d25_1h, d25_1l = _dd_add(d13_1h, d13_1l, d24_1h, d24_1l)
-            d25_2h, d25_2l = _dd_add(d13_2h, d13_2l, d24_2h, d24_2l)
-            d25_3h, d25_3l = _dd_add(d13_3h, d13_3l, d24_3h, d24_3l)
-            out0[i_0] = d25_0h
-            out0[i_1] = d25_1h
-            out0[i_2] = d25_2h
-            out0[i_3] = d25_3h
+            d1_0h, d1_0l = _two_sum(1.0, k_0)
+            d1_1h, d1_1l = _two_sum(1.0, k_1)
+            d1_2h, d1_2l = _two_sum(1.0, k_2)
+            d1_3h, d1_3l = _two_sum(1.0, k_3)
+            d2_0h, d2_0l = _two_sum(-1.0, k_0)
+            d2_1h, d2_1l = _two_sum(-1.0, k_1)
+            d2_2h, d2_2l = _two_sum(-1.0, k_2)
+            d2_3h, d2_3l = _two_sum(-1.0, k_3)
+            d3_0h, d3_0l = _dd_mul(d1_0h, d1_0l, d2_0h, d2_0l)
+            d3_1h, d3_1l = _dd_mul(d1_1h, d1_1l, d2_1h, d2_1l)
+            d3_2h, d3_2l = _dd_mul(d1_2h, d1_2l, d2_2h, d2_2l)
+            d3_3h, d3_3l = _dd_mul(d1_3h, d1_3l, d2_3h, d2_3l)
+            d4_0h, d4_0l = _dd_sqrt(d3_0h, d3_0l)
+            d4_1h, d4_1l = _dd_sqrt(d3_1h, d3_1l)
+            d4_2h, d4_2l = _dd_sqrt(d3_2h, d3_2l)
+            d4_3h, d4_3l = _dd_sqrt(d3_3h, d3_3l)
+            d5_0h, d5_0l = _dd_mul_d(d4_0h, d4_0l, 0.046875)
+            d5_1h, d5_1l = _dd_mul_d(d4_1h, d4_1l, 0.046875)
+            d5_2h, d5_2l = _dd_mul_d(d4_2h, d4_2l, 0.046875)
+            d5_3h, d5_3l = _dd_mul_d(d4_3h, d4_3l, 0.046875)
+            d6_0h, d6_0l = _two_prod(k_0, k_0)
+            d6_1h, d6_1l = _two_prod(k_1, k_1)
+            d6_2h, d6_2l = _two_prod(k_2, k_2)
+            d6_3h, d6_3l = _two_prod(k_3, k_3)
+            d7_0h, d7_0l = _dd_add_d(d6_0h, d6_0l, 14.0)
+            d7_1h, d7_1l = _dd_add_d(d6_1h, d6_1l, 14.0)
+            d7_2h, d7_2l = _dd_add_d(d6_2h, d6_2l, 14.0)
+            d7_3h, d7_3l = _dd_add_d(d6_3h, d6_3l, 14.0)
+            d8_0h, d8_0l = _dd_mul(d5_0h, d5_0l, d7_0h, d7_0l)
+            d8_1h, d8_1l = _dd_mul(d5_1h, d5_1l, d7_1h, d7_1l)
+            d8_2h, d8_2l = _dd_mul(d5_2h, d5_2l, d7_2h, d7_2l)
+            d8_3h, d8_3l = _dd_mul(d5_3h, d5_3l, d7_3h, d7_3l)
+            d9_0h, d9_0l = _dd_add_d(d4_0h, d4_0l, k_0)
+            d9_1h, d9_1l = _dd_add_d(d4_1h, d4_1l, k_1)
+            d9_2h, d9_2l = _dd_add_d(d4_2h, d4_2l, k_2)
+            d9_3h, d9_3l = _dd_add_d(d4_3h, d4_3l, k_3)
+            d10_0h, d10_0l = _d_div_dd(1.0, d9_0h, d9_0l)
+            d10_1h, d10_1l = _d_div_dd(1.0, d9_1h, d9_1l)
+            d10_2h, d10_2l = _d_div_dd(1.0, d9_2h, d9_2l)
+            d10_3h, d10_3l = _d_div_dd(1.0, d9_3h, d9_3l)
+            d11_0h = 2.0*math.atan(d10_0h)
+            d11_1h = 2.0*math.atan(d10_1h)
+            d11_2h = 2.0*math.atan(d10_2h)
+            d11_3h = 2.0*math.atan(d10_3h)
+            d11_0l = 2.0*d10_0l/(1.0 + d10_0h*d10_0h)
+            d11_1l = 2.0*d10_1l/(1.0 + d10_1h*d10_1h)
+            d11_2l = 2.0*d10_2l/(1.0 + d10_2h*d10_2h)
+            d11_3l = 2.0*d10_3l/(1.0 + d10_3h*d10_3h)
+            d12_0h, d12_0l = _dd_mul_d(d11_0h, d11_0l, 0.046875)
+            d12_1h, d12_1l = _dd_mul_d(d11_1h, d11_1l, 0.046875)
+            d12_2h, d12_2l = _dd_mul_d(d11_2h, d11_2l, 0.046875)
+            d12_3h, d12_3l = _dd_mul_d(d11_3h, d11_3l, 0.046875)
+            d13_0h, d13_0l = -1.0*d3_0h, -1.0*d3_0l
+            d13_1h, d13_1l = -1.0*d3_1h, -1.0*d3_1l
+            d13_2h, d13_2l = -1.0*d3_2h, -1.0*d3_2l
+            d13_3h, d13_3l = -1.0*d3_3h, -1.0*d3_3l
+            d14_0h, d14_0l = _dd_add_d(d13_0h, d13_0l, 6.0)
+            d14_1h, d14_1l = _dd_add_d(d13_1h, d13_1l, 6.0)
+            d14_2h, d14_2l = _dd_add_d(d13_2h, d13_2l, 6.0)
+            d14_3h, d14_3l = _dd_add_d(d13_3h, d13_3l, 6.0)
+            d15_0h, d15_0l = _dd_mul(d3_0h, d3_0l, d14_0h, d14_0l)
+            d15_1h, d15_1l = _dd_mul(d3_1h, d3_1l, d14_1h, d14_1l)
+            d15_2h, d15_2l = _dd_mul(d3_2h, d3_2l, d14_2h, d14_2l)
+            d15_3h, d15_3l = _dd_mul(d3_3h, d3_3l, d14_3h, d14_3l)
+            d16_0h, d16_0l = _dd_add_d(d15_0h, d15_0l, 15.0)
+            d16_1h, d16_1l = _dd_add_d(d15_1h, d15_1l, 15.0)
+            d16_2h, d16_2l = _dd_add_d(d15_2h, d15_2l, 15.0)
+            d16_3h, d16_3l = _dd_add_d(d15_3h, d15_3l, 15.0)
+            d17_0h, d17_0l = _dd_mul(d12_0h, d12_0l, d16_0h, d16_0l)
+            d17_1h, d17_1l = _dd_mul(d12_1h, d12_1l, d16_1h, d16_1l)
+            d17_2h, d17_2l = _dd_mul(d12_2h, d12_2l, d16_2h, d16_2l)
+            d17_3h, d17_3l = _dd_mul(d12_3h, d12_3l, d16_3h, d16_3l)
+            d18_0h, d18_0l = _dd_add(d8_0h, d8_0l, d17_0h, d17_0l)
+            d18_1h, d18_1l = _dd_add(d8_1h, d8_1l, d17_1h, d17_1l)
+            d18_2h, d18_2l = _dd_add(d8_2h, d8_2l, d17_2h, d17_2l)
+            d18_3h, d18_3l = _dd_add(d8_3h, d8_3l, d17_3h, d17_3l)
+            out0[i_0] = d18_0h
+            out0[i_1] = d18_1h
+            out0[i_2] = d18_2h
+            out0[i_3] = d18_3h
         for j in range(nmid - nmid % 4, nmid):
             i = mid[j]
             k = karr[i]
             if True:
                 # moment_about_ic: 1 < k <= 2 (k_c = sqrt(4 + 2*sqrt(6))): A(k) theta* + B(k) S, A, B >= 0, in double-double
-                d1h, d1l = 0.046875, 0.0
-                d2h, d2l = 1.0, 0.0
-                d3h, d3l = k, 0.0
-                d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
-                d5h, d5l = -1.0, 0.0
-                d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
-                d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
-                d8h, d8l = _dd_sqrt(d7h, d7l)
-                d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
-                d10h, d10l = 14.0, 0.0
-                d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
-                d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
-                d13h, d13l = _dd_mul(d9h, d9l, d12h, d12l)
-                d14h, d14l = _dd_add(d3h, d3l, d8h, d8l)
-                d15h, d15l = _dd_div(1.0, 0.0, d14h, d14l)
-                d16h = 2.0*math.atan(d15h)
-                d16l = 2.0*d15l/(1.0 + d15h*d15h)
-                d17h, d17l = _dd_mul(d1h, d1l, d16h, d16l)
-                d18h, d18l = 15.0, 0.0
-                d19h, d19l = 6.0, 0.0
-                d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
-                d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
-                d22h, d22l = _dd_mul(d7h, d7l, d21h, d21l)
-                d23h, d23l = _dd_add(d18h, d18l, d22h, d22l)
-                d24h, d24l = _dd_mul(d17h, d17l, d23h, d23l)
-                d25h, d25l = _dd_add(d13h, d13l, d24h, d24l)
-                out0[i] = d25h
+                d1h, d1l = _two_sum(1.0, k)
+                d2h, d2l = _two_sum(-1.0, k)
+                d3h, d3l = _dd_mul(d1h, d1l, d2h, d2l)
+                d4h, d4l = _dd_sqrt(d3h, d3l)
+                d5h, d5l = _dd_mul_d(d4h, d4l, 0.046875)
+                d6h, d6l = _two_prod(k, k)
+                d7h, d7l = _dd_add_d(d6h, d6l, 14.0)
+                d8h, d8l = _dd_mul(d5h, d5l, d7h, d7l)
+                d9h, d9l = _dd_add_d(d4h, d4l, k)
+                d10h, d10l = _d_div_dd(1.0, d9h, d9l)
+                d11h = 2.0*math.atan(d10h)
+                d11l = 2.0*d10l/(1.0 + d10h*d10h)
+                d12h, d12l = _dd_mul_d(d11h, d11l, 0.046875)
+                d13h, d13l = -1.0*d3h, -1.0*d3l
+                d14h, d14l = _dd_add_d(d13h, d13l, 6.0)
+                d15h, d15l = _dd_mul(d3h, d3l, d14h, d14l)
+                d16h, d16l = _dd_add_d(d15h, d15l, 15.0)
+                d17h, d17l = _dd_mul(d12h, d12l, d16h, d16l)
+                d18h, d18l = _dd_add(d8h, d8l, d17h, d17l)
+                out0[i] = d18h
     return bad
 
 
 def moment_about_ic_array(k):
     """M_h/(Nf eps) about the instantaneous centre (NumPy)"""
     outs = tuple(numpy.empty_like(k) for _ in range(1))
-    piece = numpy.searchsorted(_BOUNDS_MOMENT_ABOUT_IC, k, side='left')
-    sel = piece == 0
-    if sel.any():
-        vals = _piece_moment_about_ic_array_0(k[sel])
-        outs[0][sel] = vals[0]
-    sel = piece == 1
-    if sel.any():
-        vals = _piece_moment_about_ic_array_1(k[sel])
-        outs[0][sel] = vals[0]
-    sel = piece == 2
-    if sel.any():
-        vals = _piece_moment_about_ic_array_2(k[sel])
-        outs[0][sel] = vals[0]
+    piece = (k > 1.0).view(numpy.int8) + (k > 2.0).view(numpy.int8)
+    for i, fn in enumerate((_piece_moment_about_ic_array_0, _piece_moment_about_ic_array_1, _piece_moment_about_ic_array_2,)):
+        idx = numpy.flatnonzero(piece == i)
+        for lo in range(0, idx.size, 8192):
+            j = idx[lo:lo + 8192]
+            vals = fn(k[j])
+            outs[0][j] = vals[0]
     return outs
 
 
 def _piece_moment_about_ic_array_0(k):
     ph = (k*k)
     pl = _np_tp_lo(k, k)
-    return (0.07363107781851078*(pl*(8 - 2*ph) + (ph*(8 - ph) + 8)) + (_np_tp_lo(0.07363107781851078, pl*(8 - 2*ph) + (ph*(8 - ph) + 8)) + 2.870265935501609e-18*(pl*(8 - 2*ph) + (ph*(8 - ph) + 8))),)
+    c0 = pl*(8 - 2*ph) + (ph*(8 - ph) + 8)
+    return (0.07363107781851078*c0 + (2.870265935501609e-18*c0 + _np_tp_lo(0.07363107781851078, c0)),)
 
 
 def _piece_moment_about_ic_array_1(k):
-    d1h, d1l = 0.046875, 0.0
-    d2h, d2l = 1.0, 0.0
-    d3h, d3l = k, 0.0
-    d4h, d4l = _np_dd_add(d2h, d2l, d3h, d3l)
-    d5h, d5l = -1.0, 0.0
-    d6h, d6l = _np_dd_add(d5h, d5l, d3h, d3l)
-    d7h, d7l = _np_dd_mul(d4h, d4l, d6h, d6l)
-    d8h, d8l = _np_dd_sqrt(d7h, d7l)
-    d9h, d9l = _np_dd_mul(d1h, d1l, d8h, d8l)
-    d10h, d10l = 14.0, 0.0
-    d11h, d11l = _np_dd_mul(d3h, d3l, d3h, d3l)
-    d12h, d12l = _np_dd_add(d10h, d10l, d11h, d11l)
-    d13h, d13l = _np_dd_mul(d9h, d9l, d12h, d12l)
-    d14h, d14l = _np_dd_add(d3h, d3l, d8h, d8l)
-    d15h, d15l = _np_dd_div(1.0, 0.0, d14h, d14l)
-    d16h = 2.0*_libm_atan(d15h)
-    d16l = 2.0*d15l/(1.0 + d15h*d15h)
-    d17h, d17l = _np_dd_mul(d1h, d1l, d16h, d16l)
-    d18h, d18l = 15.0, 0.0
-    d19h, d19l = 6.0, 0.0
-    d20h, d20l = _np_dd_mul(d5h, d5l, d7h, d7l)
-    d21h, d21l = _np_dd_add(d19h, d19l, d20h, d20l)
-    d22h, d22l = _np_dd_mul(d7h, d7l, d21h, d21l)
-    d23h, d23l = _np_dd_add(d18h, d18l, d22h, d22l)
-    d24h, d24l = _np_dd_mul(d17h, d17l, d23h, d23l)
-    d25h, d25l = _np_dd_add(d13h, d13l, d24h, d24l)
-    return (d25h,)
+    d1h, d1l = _np_two_sum(1.0, k)
+    d2h, d2l = _np_two_sum(-1.0, k)
+    d3h, d3l = _np_dd_mul(d1h, d1l, d2h, d2l)
+    d4h, d4l = _np_dd_sqrt(d3h, d3l)
+    d5h, d5l = _np_dd_mul_d(d4h, d4l, 0.046875)
+    d6h, d6l = _np_two_prod(k, k)
+    d7h, d7l = _np_dd_add_d(d6h, d6l, 14.0)
+    d8h, d8l = _np_dd_mul(d5h, d5l, d7h, d7l)
+    d9h, d9l = _np_dd_add_d(d4h, d4l, k)
+    d10h, d10l = _np_d_div_dd(1.0, d9h, d9l)
+    d11h = 2.0*_libm_atan(d10h)
+    d11l = 2.0*d10l/(1.0 + d10h*d10h)
+    d12h, d12l = _np_dd_mul_d(d11h, d11l, 0.046875)
+    d13h, d13l = -1.0*d3h, -1.0*d3l
+    d14h, d14l = _np_dd_add_d(d13h, d13l, 6.0)
+    d15h, d15l = _np_dd_mul(d3h, d3l, d14h, d14l)
+    d16h, d16l = _np_dd_add_d(d15h, d15l, 15.0)
+    d17h, d17l = _np_dd_mul(d12h, d12l, d16h, d16l)
+    d18h, d18l = _np_dd_add(d8h, d8l, d17h, d17l)
+    return (d18h,)
 
 
 def _piece_moment_about_ic_array_2(k):
@@ -1022,75 +927,60 @@ def friction_scalar(k):
         return a0 if k <= 1.0 else b0, a1 if k <= 1.0 else b1
     elif k <= 1.4142135623730951:
         # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: 1 < k <= sqrt(2) (k_c = sqrt(2)): A(k) theta* + B(k) S, A, B >= 0, in double-double
-        d1h, d1l = 0.1875, 0.0
-        d2h, d2l = 1.0, 0.0
-        d3h, d3l = k, 0.0
-        d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
-        d5h, d5l = -1.0, 0.0
-        d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
-        d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
-        d8h, d8l = _dd_sqrt(d7h, d7l)
-        d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
-        d10h, d10l = 2.0, 0.0
-        d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
-        d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
-        d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
-        d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
-        d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
-        d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
-        d17h = 2.0*math.atan(d16h)
-        d17l = 2.0*d16l/(1.0 + d16h*d16h)
-        d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
-        d19h, d19l = 3.0, 0.0
-        d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
-        d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
+        d1h, d1l = _two_sum(1.0, k)
+        d2h, d2l = _two_sum(-1.0, k)
+        d3h, d3l = _dd_mul(d1h, d1l, d2h, d2l)
+        d4h, d4l = _dd_sqrt(d3h, d3l)
+        d5h, d5l = _dd_mul_d(d4h, d4l, 0.1875)
+        d6h, d6l = _two_prod(k, k)
+        d7h, d7l = _dd_add_d(d6h, d6l, 2.0)
+        d8h, d8l = _dd_div_d(d7h, d7l, k)
+        d9h, d9l = _dd_mul(d5h, d5l, d8h, d8l)
+        d10h, d10l = _dd_add_d(d4h, d4l, k)
+        d11h, d11l = _d_div_dd(1.0, d10h, d10l)
+        d12h = 2.0*math.atan(d11h)
+        d12l = 2.0*d11l/(1.0 + d11h*d11h)
+        d13h, d13l = _dd_mul_d(d12h, d12l, 0.1875)
+        d14h, d14l = -1.0*d3h, -1.0*d3l
+        d15h, d15l = _dd_add_d(d14h, d14l, 3.0)
+        d16h, d16l = _dd_mul_d(d15h, d15l, k)
+        d17h, d17l = _dd_mul(d13h, d13l, d16h, d16l)
+        d18h, d18l = _dd_add(d9h, d9l, d17h, d17l)
+        d19h, d19l = _dd_mul_d(d12h, d12l, 0.046875)
+        d20h, d20l = _dd_mul_d(d3h, d3l, 3.0)
+        d21h, d21l = _dd_add_d(d20h, d20l, -2.0)
         d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
-        d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
-        d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
-        d25h, d25l = 0.046875, 0.0
-        d26h, d26l = _dd_mul(d25h, d25l, d17h, d17l)
-        d27h, d27l = -2.0, 0.0
-        d28h, d28l = _dd_mul(d19h, d19l, d7h, d7l)
-        d29h, d29l = _dd_add(d27h, d27l, d28h, d28l)
-        d30h, d30l = _dd_mul(d7h, d7l, d29h, d29l)
-        d31h, d31l = _dd_add(d19h, d19l, d30h, d30l)
-        d32h, d32l = _dd_mul(d26h, d26l, d31h, d31l)
-        d33h, d33l = 0.140625, 0.0
-        d34h, d34l = _dd_mul(d33h, d33l, d8h, d8l)
-        d35h, d35l = _dd_add(d2h, d2l, d20h, d20l)
-        d36h, d36l = _dd_mul(d34h, d34l, d35h, d35l)
-        d37h, d37l = _dd_add(d32h, d32l, d36h, d36l)
-        return d24h, d37h
+        d23h, d23l = _dd_add_d(d22h, d22l, 3.0)
+        d24h, d24l = _dd_mul(d19h, d19l, d23h, d23l)
+        d25h, d25l = _dd_mul_d(d4h, d4l, 0.140625)
+        d26h, d26l = _dd_add_d(d14h, d14l, 1.0)
+        d27h, d27l = _dd_mul(d25h, d25l, d26h, d26l)
+        d28h, d28l = _dd_add(d24h, d24l, d27h, d27l)
+        return d18h, d28h
     else:
         # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
-        d1h, d1l = 0.1875, 0.0
-        d2h, d2l = 1.0, 0.0
-        d3h, d3l = k, 0.0
-        d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
-        d5h, d5l = -1.0, 0.0
-        d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
-        d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
-        d8h, d8l = _dd_sqrt(d7h, d7l)
-        d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
-        d10h, d10l = 2.0, 0.0
-        d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
-        d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
-        d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
-        d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
-        d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
-        d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
-        d17h = 2.0*math.atan(d16h)
-        d17l = 2.0*d16l/(1.0 + d16h*d16h)
-        d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
-        d19h, d19l = 3.0, 0.0
-        d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
-        d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
-        d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
-        d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
-        d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
+        d1h, d1l = _two_sum(1.0, k)
+        d2h, d2l = _two_sum(-1.0, k)
+        d3h, d3l = _dd_mul(d1h, d1l, d2h, d2l)
+        d4h, d4l = _dd_sqrt(d3h, d3l)
+        d5h, d5l = _dd_mul_d(d4h, d4l, 0.1875)
+        d6h, d6l = _two_prod(k, k)
+        d7h, d7l = _dd_add_d(d6h, d6l, 2.0)
+        d8h, d8l = _dd_div_d(d7h, d7l, k)
+        d9h, d9l = _dd_mul(d5h, d5l, d8h, d8l)
+        d10h, d10l = _dd_add_d(d4h, d4l, k)
+        d11h, d11l = _d_div_dd(1.0, d10h, d10l)
+        d12h = 2.0*math.atan(d11h)
+        d12l = 2.0*d11l/(1.0 + d11h*d11h)
+        d13h, d13l = _dd_mul_d(d12h, d12l, 0.1875)
+        d14h, d14l = -1.0*d3h, -1.0*d3l
+        d15h, d15l = _dd_add_d(d14h, d14l, 3.0)
+        d16h, d16l = _dd_mul_d(d15h, d15l, k)
+        d17h, d17l = _dd_mul(d13h, d13l, d16h, d16l)
+        d18h, d18l = _dd_add(d9h, d9l, d17h, d17l)
         kz = min(k, 4294967296.0)
         z = (1.0/(kz*kz))
-        return d24h, ((z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k)
+        return d18h, ((z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k)
 
 
 @jit
@@ -1134,158 +1024,122 @@ def friction_loop(karr, out0, out1):
             k_2 = karr[i_2]
             i_3 = mid[j + 3]
             k_3 = karr[i_3]
-            d1_0h, d1_0l = 0.1875, 0.0
-            d1_1h, d1_1l = 0.1875, 0.0
-            d1_2h, d1_2l = 0.1875, 0.0
-            d1_3h, d1_3l = 0.1875, 0.0
-            d2_0h, d2_0l = 1.0, 0.0
-            d2_1h, d2_1l = 1.0, 0.0
-            d2_2h, d2_2l = 1.0, 0.0
-            d2_3h, d2_3l = 1.0, 0.0
-            d3_0h, d3_0l = k_0, 0.0
-            d3_1h, d3_1l = k_1, 0.0
-            d3_2h, d3_2l = k_2, 0.0
-            d3_3h, d3_3l = k_3, 0.0
-            d4_0h, d4_0l = _dd_add(d2_0h, d2_0l, d3_0h, d3_0l)
-            d4_1h, d4_1l = _dd_add(d2_1h, d2_1l, d3_1h, d3_1l)
-            d4_2h, d4_2l = _dd_add(d2_2h, d2_2l, d3_2h, d3_2l)
-            d4_3h, d4_3l = _dd_add(d2_3h, d2_3l, d3_3h, d3_3l)
-            d5_0h, d5_0l = -1.0, 0.0
-            d5_1h, d5_1l = -1.0, 0.0
-            d5_2h, d5_2l = -1.0, 0.0
-            d5_3h, d5_3l = -1.0, 0.0
-            d6_0h, d6_0l = _dd_add(d5_0h, d5_0l, d3_0h, d3_0l)
-            d6_1h, d6_1l = _dd_add(d5_1h, d5_1l, d3_1h, d3_1l)
-            d6_2h, d6_2l = _dd_add(d5_2h, d5_2l, d3_2h, d3_2l)
-            d6_3h, d6_3l = _dd_add(d5_3h, d5_3l, d3_3h, d3_3l)
-            d7_0h, d7_0l = _dd_mul(d4_0h, d4_0l, d6_0h, d6_0l)
-            d7_1h, d7_1l = _dd_mul(d4_1h, d4_1l, d6_1h, d6_1l)
-            d7_2h, d7_2l = _dd_mul(d4_2h, d4_2l, d6_2h, d6_2l)
-            d7_3h, d7_3l = _dd_mul(d4_3h, d4_3l, d6_3h, d6_3l)
-            d8_0h, d8_0l = _dd_sqrt(d7_0h, d7_0l)
-            d8_1h, d8_1l = _dd_sqrt(d7_1h, d7_1l)
-            d8_2h, d8_2l = _dd_sqrt(d7_2h, d7_2l)
-            d8_3h, d8_3l = _dd_sqrt(d7_3h, d7_3l)
-            d9_0h, d9_0l = _dd_mul(d1_0h, d1_0l, d8_0h, d8_0l)
-            d9_1h, d9_1l = _dd_mul(d1_1h, d1_1l, d8_1h, d8_1l)
-            d9_2h, d9_2l = _dd_mul(d1_2h, d1_2l, d8_2h, d8_2l)
-            d9_3h, d9_3l = _dd_mul(d1_3h, d1_3l, d8_3h, d8_3l)
-            d10_0h, d10_0l = 2.0, 0.0
-            d10_1h, d10_1l = 2.0, 0.0
-            d10_2h, d10_2l = 2.0, 0.0
-            d10_3h, d10_3l = 2.0, 0.0
-            d11_0h, d11_0l = _dd_mul(d3_0h, d3_0l, d3_0h, d3_0l)
-            d11_1h, d11_1l = _dd_mul(d3_1h, d3_1l, d3_1h, d3_1l)
-            d11_2h, d11_2l = _dd_mul(d3_2h, d3_2l, d3_2h, d3_2l)
-            d11_3h, d11_3l = _dd_mul(d3_3h, d3_3l, d3_3h, d3_3l)
-            d12_0h, d12_0l = _dd_add(d10_0h, d10_0l, d11_0h, d11_0l)
-            d12_1h, d12_1l = _dd_add(d10_1h, d10_1l, d11_1h, d11_1l)
-            d12_2h, d12_2l = _dd_add(d10_2h, d10_2l, d11_2h, d11_2l)
-            d12_3h, d12_3l = _dd_add(d10_3h, d10_3l, d11_3h, d11_3l)
-            d13_0h, d13_0l = _dd_div(d12_0h, d12_0l, d3_0h, d3_0l)
-            d13_1h, d13_1l = _dd_div(d12_1h, d12_1l, d3_1h, d3_1l)
-            d13_2h, d13_2l = _dd_div(d12_2h, d12_2l, d3_2h, d3_2l)
-            d13_3h, d13_3l = _dd_div(d12_3h, d12_3l, d3_3h, d3_3l)
-            d14_0h, d14_0l = _dd_mul(d9_0h, d9_0l, d13_0h, d13_0l)
-            d14_1h, d14_1l = _dd_mul(d9_1h, d9_1l, d13_1h, d13_1l)
-            d14_2h, d14_2l = _dd_mul(d9_2h, d9_2l, d13_2h, d13_2l)
-            d14_3h, d14_3l = _dd_mul(d9_3h, d9_3l, d13_3h, d13_3l)
-            d15_0h, d15_0l = _dd_add(d3_0h, d3_0l, d8_0h, d8_0l)
-            d15_1h, d15_1l = _dd_add(d3_1h, d3_1l, d8_1h, d8_1l)
-            d15_2h, d15_2l = _dd_add(d3_2h, d3_2l, d8_2h, d8_2l)
-            d15_3h, d15_3l = _dd_add(d3_3h, d3_3l, d8_3h, d8_3l)
-            d16_0h, d16_0l = _dd_div(1.0, 0.0, d15_0h, d15_0l)
-            d16_1h, d16_1l = _dd_div(1.0, 0.0, d15_1h, d15_1l)
-            d16_2h, d16_2l = _dd_div(1.0, 0.0, d15_2h, d15_2l)
-            d16_3h, d16_3l = _dd_div(1.0, 0.0, d15_3h, d15_3l)
-            d17_0h = 2.0*math.atan(d16_0h)
-            d17_1h = 2.0*math.atan(d16_1h)
-            d17_2h = 2.0*math.atan(d16_2h)
-            d17_3h = 2.0*math.atan(d16_3h)
-            d17_0l = 2.0*d16_0l/(1.0 + d16_0h*d16_0h)
-            d17_1l = 2.0*d16_1l/(1.0 + d16_1h*d16_1h)
-            d17_2l = 2.0*d16_2l/(1.0 + d16_2h*d16_2h)
-            d17_3l = 2.0*d16_3l/(1.0 + d16_3h*d16_3h)
-            d18_0h, d18_0l = _dd_mul(d1_0h, d1_0l, d17_0h, d17_0l)
-            d18_1h, d18_1l = _dd_mul(d1_1h, d1_1l, d17_1h, d17_1l)
-            d18_2h, d18_2l = _dd_mul(d1_2h, d1_2l, d17_2h, d17_2l)
-            d18_3h, d18_3l = _dd_mul(d1_3h, d1_3l, d17_3h, d17_3l)
-            d19_0h, d19_0l = 3.0, 0.0
-            d19_1h, d19_1l = 3.0, 0.0
-            d19_2h, d19_2l = 3.0, 0.0
-            d19_3h, d19_3l = 3.0, 0.0
-            d20_0h, d20_0l = _dd_mul(d5_0h, d5_0l, d7_0h, d7_0l)
-            d20_1h, d20_1l = _dd_mul(d5_1h, d5_1l, d7_1h, d7_1l)
-            d20_2h, d20_2l = _dd_mul(d5_2h, d5_2l, d7_2h, d7_2l)
-            d20_3h, d20_3l = _dd_mul(d5_3h, d5_3l, d7_3h, d7_3l)
-            d21_0h, d21_0l = _dd_add(d19_0h, d19_0l, d20_0h, d20_0l)
-            d21_1h, d21_1l = _dd_add(d19_1h, d19_1l, d20_1h, d20_1l)
-            d21_2h, d21_2l = _dd_add(d19_2h, d19_2l, d20_2h, d20_2l)
-            d21_3h, d21_3l = _dd_add(d19_3h, d19_3l, d20_3h, d20_3l)
+            d1_0h, d1_0l = _two_sum(1.0, k_0)
+            d1_1h, d1_1l = _two_sum(1.0, k_1)
+            d1_2h, d1_2l = _two_sum(1.0, k_2)
+            d1_3h, d1_3l = _two_sum(1.0, k_3)
+            d2_0h, d2_0l = _two_sum(-1.0, k_0)
+            d2_1h, d2_1l = _two_sum(-1.0, k_1)
+            d2_2h, d2_2l = _two_sum(-1.0, k_2)
+            d2_3h, d2_3l = _two_sum(-1.0, k_3)
+            d3_0h, d3_0l = _dd_mul(d1_0h, d1_0l, d2_0h, d2_0l)
+            d3_1h, d3_1l = _dd_mul(d1_1h, d1_1l, d2_1h, d2_1l)
+            d3_2h, d3_2l = _dd_mul(d1_2h, d1_2l, d2_2h, d2_2l)
+            d3_3h, d3_3l = _dd_mul(d1_3h, d1_3l, d2_3h, d2_3l)
+            d4_0h, d4_0l = _dd_sqrt(d3_0h, d3_0l)
+            d4_1h, d4_1l = _dd_sqrt(d3_1h, d3_1l)
+            d4_2h, d4_2l = _dd_sqrt(d3_2h, d3_2l)
+            d4_3h, d4_3l = _dd_sqrt(d3_3h, d3_3l)
+            d5_0h, d5_0l = _dd_mul_d(d4_0h, d4_0l, 0.1875)
+            d5_1h, d5_1l = _dd_mul_d(d4_1h, d4_1l, 0.1875)
+            d5_2h, d5_2l = _dd_mul_d(d4_2h, d4_2l, 0.1875)
+            d5_3h, d5_3l = _dd_mul_d(d4_3h, d4_3l, 0.1875)
+            d6_0h, d6_0l = _two_prod(k_0, k_0)
+            d6_1h, d6_1l = _two_prod(k_1, k_1)
+            d6_2h, d6_2l = _two_prod(k_2, k_2)
+            d6_3h, d6_3l = _two_prod(k_3, k_3)
+            d7_0h, d7_0l = _dd_add_d(d6_0h, d6_0l, 2.0)
+            d7_1h, d7_1l = _dd_add_d(d6_1h, d6_1l, 2.0)
+            d7_2h, d7_2l = _dd_add_d(d6_2h, d6_2l, 2.0)
+            d7_3h, d7_3l = _dd_add_d(d6_3h, d6_3l, 2.0)
+            d8_0h, d8_0l = _dd_div_d(d7_0h, d7_0l, k_0)
+            d8_1h, d8_1l = _dd_div_d(d7_1h, d7_1l, k_1)
+            d8_2h, d8_2l = _dd_div_d(d7_2h, d7_2l, k_2)
+            d8_3h, d8_3l = _dd_div_d(d7_3h, d7_3l, k_3)
+            d9_0h, d9_0l = _dd_mul(d5_0h, d5_0l, d8_0h, d8_0l)
+            d9_1h, d9_1l = _dd_mul(d5_1h, d5_1l, d8_1h, d8_1l)
+            d9_2h, d9_2l = _dd_mul(d5_2h, d5_2l, d8_2h, d8_2l)
+            d9_3h, d9_3l = _dd_mul(d5_3h, d5_3l, d8_3h, d8_3l)
+            d10_0h, d10_0l = _dd_add_d(d4_0h, d4_0l, k_0)
+            d10_1h, d10_1l = _dd_add_d(d4_1h, d4_1l, k_1)
+            d10_2h, d10_2l = _dd_add_d(d4_2h, d4_2l, k_2)
+            d10_3h, d10_3l = _dd_add_d(d4_3h, d4_3l, k_3)
+            d11_0h, d11_0l = _d_div_dd(1.0, d10_0h, d10_0l)
+            d11_1h, d11_1l = _d_div_dd(1.0, d10_1h, d10_1l)
+            d11_2h, d11_2l = _d_div_dd(1.0, d10_2h, d10_2l)
+            d11_3h, d11_3l = _d_div_dd(1.0, d10_3h, d10_3l)
+            d12_0h = 2.0*math.atan(d11_0h)
+            d12_1h = 2.0*math.atan(d11_1h)
+            d12_2h = 2.0*math.atan(d11_2h)
+            d12_3h = 2.0*math.atan(d11_3h)
+            d12_0l = 2.0*d11_0l/(1.0 + d11_0h*d11_0h)
+            d12_1l = 2.0*d11_1l/(1.0 + d11_1h*d11_1h)
+            d12_2l = 2.0*d11_2l/(1.0 + d11_2h*d11_2h)
+            d12_3l = 2.0*d11_3l/(1.0 + d11_3h*d11_3h)
+            d13_0h, d13_0l = _dd_mul_d(d12_0h, d12_0l, 0.1875)
+            d13_1h, d13_1l = _dd_mul_d(d12_1h, d12_1l, 0.1875)
+            d13_2h, d13_2l = _dd_mul_d(d12_2h, d12_2l, 0.1875)
+            d13_3h, d13_3l = _dd_mul_d(d12_3h, d12_3l, 0.1875)
+            d14_0h, d14_0l = -1.0*d3_0h, -1.0*d3_0l
+            d14_1h, d14_1l = -1.0*d3_1h, -1.0*d3_1l
+            d14_2h, d14_2l = -1.0*d3_2h, -1.0*d3_2l
+            d14_3h, d14_3l = -1.0*d3_3h, -1.0*d3_3l
+            d15_0h, d15_0l = _dd_add_d(d14_0h, d14_0l, 3.0)
+            d15_1h, d15_1l = _dd_add_d(d14_1h, d14_1l, 3.0)
+            d15_2h, d15_2l = _dd_add_d(d14_2h, d14_2l, 3.0)
+            d15_3h, d15_3l = _dd_add_d(d14_3h, d14_3l, 3.0)
+            d16_0h, d16_0l = _dd_mul_d(d15_0h, d15_0l, k_0)
+            d16_1h, d16_1l = _dd_mul_d(d15_1h, d15_1l, k_1)
+            d16_2h, d16_2l = _dd_mul_d(d15_2h, d15_2l, k_2)
+            d16_3h, d16_3l = _dd_mul_d(d15_3h, d15_3l, k_3)
+            d17_0h, d17_0l = _dd_mul(d13_0h, d13_0l, d16_0h, d16_0l)
+            d17_1h, d17_1l = _dd_mul(d13_1h, d13_1l, d16_1h, d16_1l)
+            d17_2h, d17_2l = _dd_mul(d13_2h, d13_2l, d16_2h, d16_2l)
+            d17_3h, d17_3l = _dd_mul(d13_3h, d13_3l, d16_3h, d16_3l)
+            d18_0h, d18_0l = _dd_add(d9_0h, d9_0l, d17_0h, d17_0l)
+            d18_1h, d18_1l = _dd_add(d9_1h, d9_1l, d17_1h, d17_1l)
+            d18_2h, d18_2l = _dd_add(d9_2h, d9_2l, d17_2h, d17_2l)
+            d18_3h, d18_3l = _dd_add(d9_3h, d9_3l, d17_3h, d17_3l)
+            d19_0h, d19_0l = _dd_mul_d(d12_0h, d12_0l, 0.046875)
+            d19_1h, d19_1l = _dd_mul_d(d12_1h, d12_1l, 0.046875)
+            d19_2h, d19_2l = _dd_mul_d(d12_2h, d12_2l, 0.046875)
+            d19_3h, d19_3l = _dd_mul_d(d12_3h, d12_3l, 0.046875)
+            d20_0h, d20_0l = _dd_mul_d(d3_0h, d3_0l, 3.0)
+            d20_1h, d20_1l = _dd_mul_d(d3_1h, d3_1l, 3.0)
+            d20_2h, d20_2l = _dd_mul_d(d3_2h, d3_2l, 3.0)
+            d20_3h, d20_3l = _dd_mul_d(d3_3h, d3_3l, 3.0)
+            d21_0h, d21_0l = _dd_add_d(d20_0h, d20_0l, -2.0)
+            d21_1h, d21_1l = _dd_add_d(d20_1h, d20_1l, -2.0)
+            d21_2h, d21_2l = _dd_add_d(d20_2h, d20_2l, -2.0)
+            d21_3h, d21_3l = _dd_add_d(d20_3h, d20_3l, -2.0)
             d22_0h, d22_0l = _dd_mul(d3_0h, d3_0l, d21_0h, d21_0l)
             d22_1h, d22_1l = _dd_mul(d3_1h, d3_1l, d21_1h, d21_1l)
             d22_2h, d22_2l = _dd_mul(d3_2h, d3_2l, d21_2h, d21_2l)
             d22_3h, d22_3l = _dd_mul(d3_3h, d3_3l, d21_3h, d21_3l)
-            d23_0h, d23_0l = _dd_mul(d18_0h, d18_0l, d22_0h, d22_0l)
-            d23_1h, d23_1l = _dd_mul(d18_1h, d18_1l, d22_1h, d22_1l)
-            d23_2h, d23_2l = _dd_mul(d18_2h, d18_2l, d22_2h, d22_2l)
-            d23_3h, d23_3l = _dd_mul(d18_3h, d18_3l, d22_3h, d22_3l)
-            d24_0h, d24_0l = _dd_add(d14_0h, d14_0l, d23_0h, d23_0l)
-            d24_1h, d24_1l = _dd_add(d14_1h, d14_1l, d23_1h, d23_1l)
-            d24_2h, d24_2l = _dd_add(d14_2h, d14_2l, d23_2h, d23_2l)
-            d24_3h, d24_3l = _dd_add(d14_3h, d14_3l, d23_3h, d23_3l)
-            d25_0h, d25_0l = 0.046875, 0.0
-            d25_1h, d25_1l = 0.046875, 0.0
-            d25_2h, d25_2l = 0.046875, 0.0
-            d25_3h, d25_3l = 0.046875, 0.0
-            d26_0h, d26_0l = _dd_mul(d25_0h, d25_0l, d17_0h, d17_0l)
-            d26_1h, d26_1l = _dd_mul(d25_1h, d25_1l, d17_1h, d17_1l)
-            d26_2h, d26_2l = _dd_mul(d25_2h, d25_2l, d17_2h, d17_2l)
-            d26_3h, d26_3l = _dd_mul(d25_3h, d25_3l, d17_3h, d17_3l)
-            d27_0h, d27_0l = -2.0, 0.0
-            d27_1h, d27_1l = -2.0, 0.0
-            d27_2h, d27_2l = -2.0, 0.0
-            d27_3h, d27_3l = -2.0, 0.0
-            d28_0h, d28_0l = _dd_mul(d19_0h, d19_0l, d7_0h, d7_0l)
-            d28_1h, d28_1l = _dd_mul(d19_1h, d19_1l, d7_1h, d7_1l)
-            d28_2h, d28_2l = _dd_mul(d19_2h, d19_2l, d7_2h, d7_2l)
-            d28_3h, d28_3l = _dd_mul(d19_3h, d19_3l, d7_3h, d7_3l)
-            d29_0h, d29_0l = _dd_add(d27_0h, d27_0l, d28_0h, d28_0l)
-            d29_1h, d29_1l = _dd_add(d27_1h, d27_1l, d28_1h, d28_1l)
-            d29_2h, d29_2l = _dd_add(d27_2h, d27_2l, d28_2h, d28_2l)
-            d29_3h, d29_3l = _dd_add(d27_3h, d27_3l, d28_3h, d28_3l)
-            d30_0h, d30_0l = _dd_mul(d7_0h, d7_0l, d29_0h, d29_0l)
-            d30_1h, d30_1l = _dd_mul(d7_1h, d7_1l, d29_1h, d29_1l)
-            d30_2h, d30_2l = _dd_mul(d7_2h, d7_2l, d29_2h, d29_2l)
-            d30_3h, d30_3l = _dd_mul(d7_3h, d7_3l, d29_3h, d29_3l)
-            d31_0h, d31_0l = _dd_add(d19_0h, d19_0l, d30_0h, d30_0l)
-            d31_1h, d31_1l = _dd_add(d19_1h, d19_1l, d30_1h, d30_1l)
-            d31_2h, d31_2l = _dd_add(d19_2h, d19_2l, d30_2h, d30_2l)
-            d31_3h, d31_3l = _dd_add(d19_3h, d19_3l, d30_3h, d30_3l)
-            d32_0h, d32_0l = _dd_mul(d26_0h, d26_0l, d31_0h, d31_0l)
-            d32_1h, d32_1l = _dd_mul(d26_1h, d26_1l, d31_1h, d31_1l)
-            d32_2h, d32_2l = _dd_mul(d26_2h, d26_2l, d31_2h, d31_2l)
-            d32_3h, d32_3l = _dd_mul(d26_3h, d26_3l, d31_3h, d31_3l)
-            d33_0h, d33_0l = 0.140625, 0.0
-            d33_1h, d33_1l = 0.140625, 0.0
-            d33_2h, d33_2l = 0.140625, 0.0
-            d33_3h, d33_3l = 0.140625, 0.0
-            d34_0h, d34_0l = _dd_mul(d33_0h, d33_0l, d8_0h, d8_0l)
-            d34_1h, d34_1l = _dd_mul(d33_1h, d33_1l, d8_1h, d8_1l)
-            d34_2h, d34_2l = _dd_mul(d33_2h, d33_2l, d8_2h, d8_2l)
-            d34_3h, d34_3l = _dd_mul(d33_3h, d33_3l, d8_3h, d8_3l)
-            d35_0h, d35_0l = _dd_add(d2_0h, d2_0l, d20_0h, d20_0l)
-            d35_1h, d35_1l = _dd_add(d2_1h, d2_1l, d20_1h, d20_1l)
-            d35_2h, d35_2l = _dd_add(d2_2h, d2_2l, d20_2h, d20_2l)
-            d35_3h, d35_3l = _dd_add(d2_3h, d2_3l, d20_3h, d20_3l)
-            d36_0h, d36_0l = _dd_mul(d34_0h, d34_0l, d35_0h, d35_0l)
-            d36_1h, d36_1l = _dd_mul(d34_1h, d34_1l, d35_1h, d35_1l)
-            d36_2h, d36_2l = _dd_mul(d34_2h, d34_2l, d35_2h, d35_2l)
-            d36_3h, d36_3l = _dd_mul(d34_3h, d34_3l, d35_3h, d35_3l)
-            d37_0h, d37_0l = _dd_add(d32_0h, d32_0l, d36_0h, d36_0l)
-            d37_1h, d37_1l = _dd_add(d32_1h, d32_1l, d36_1h, d36_1l)
-            d37_2h, d37_2l = _dd_add(d32_2h, d32_2l, d36_2h, d36_2l)
-            d37_3h, d37_3l = _dd_add(d32_3h, d32_3l, d36_3h, d36_3l)
+            d23_0h, d23_0l = _dd_add_d(d22_0h, d22_0l, 3.0)
+            d23_1h, d23_1l = _dd_add_d(d22_1h, d22_1l, 3.0)
+            d23_2h, d23_2l = _dd_add_d(d22_2h, d22_2l, 3.0)
+            d23_3h, d23_3l = _dd_add_d(d22_3h, d22_3l, 3.0)
+            d24_0h, d24_0l = _dd_mul(d19_0h, d19_0l, d23_0h, d23_0l)
+            d24_1h, d24_1l = _dd_mul(d19_1h, d19_1l, d23_1h, d23_1l)
+            d24_2h, d24_2l = _dd_mul(d19_2h, d19_2l, d23_2h, d23_2l)
+            d24_3h, d24_3l = _dd_mul(d19_3h, d19_3l, d23_3h, d23_3l)
+            d25_0h, d25_0l = _dd_mul_d(d4_0h, d4_0l, 0.140625)
+            d25_1h, d25_1l = _dd_mul_d(d4_1h, d4_1l, 0.140625)
+            d25_2h, d25_2l = _dd_mul_d(d4_2h, d4_2l, 0.140625)
+            d25_3h, d25_3l = _dd_mul_d(d4_3h, d4_3l, 0.140625)
+            d26_0h, d26_0l = _dd_add_d(d14_0h, d14_0l, 1.0)
+            d26_1h, d26_1l = _dd_add_d(d14_1h, d14_1l, 1.0)
+            d26_2h, d26_2l = _dd_add_d(d14_2h, d14_2l, 1.0)
+            d26_3h, d26_3l = _dd_add_d(d14_3h, d14_3l, 1.0)
+            d27_0h, d27_0l = _dd_mul(d25_0h, d25_0l, d26_0h, d26_0l)
+            d27_1h, d27_1l = _dd_mul(d25_1h, d25_1l, d26_1h, d26_1l)
+            d27_2h, d27_2l = _dd_mul(d25_2h, d25_2l, d26_2h, d26_2l)
+            d27_3h, d27_3l = _dd_mul(d25_3h, d25_3l, d26_3h, d26_3l)
+            d28_0h, d28_0l = _dd_add(d24_0h, d24_0l, d27_0h, d27_0l)
+            d28_1h, d28_1l = _dd_add(d24_1h, d24_1l, d27_1h, d27_1l)
+            d28_2h, d28_2l = _dd_add(d24_2h, d24_2l, d27_2h, d27_2l)
+            d28_3h, d28_3l = _dd_add(d24_3h, d24_3l, d27_3h, d27_3l)
             kz_0 = min(k_0, 4294967296.0)
             kz_1 = min(k_1, 4294967296.0)
             kz_2 = min(k_2, 4294967296.0)
@@ -1294,89 +1148,74 @@ def friction_loop(karr, out0, out1):
             z_1 = (1.0/(kz_1*kz_1))
             z_2 = (1.0/(kz_2*kz_2))
             z_3 = (1.0/(kz_3*kz_3))
-            out0[i_0] = (d24_0h if k_0 <= 1.4142135623730951 else d24_0h)
-            out1[i_0] = (d37_0h if k_0 <= 1.4142135623730951 else ((z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(0.012364277895261948*z_0 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_0))
-            out0[i_1] = (d24_1h if k_1 <= 1.4142135623730951 else d24_1h)
-            out1[i_1] = (d37_1h if k_1 <= 1.4142135623730951 else ((z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(0.012364277895261948*z_1 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_1))
-            out0[i_2] = (d24_2h if k_2 <= 1.4142135623730951 else d24_2h)
-            out1[i_2] = (d37_2h if k_2 <= 1.4142135623730951 else ((z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(0.012364277895261948*z_2 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_2))
-            out0[i_3] = (d24_3h if k_3 <= 1.4142135623730951 else d24_3h)
-            out1[i_3] = (d37_3h if k_3 <= 1.4142135623730951 else ((z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(0.012364277895261948*z_3 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_3))
+            out0[i_0] = (d18_0h if k_0 <= 1.4142135623730951 else d18_0h)
+            out1[i_0] = (d28_0h if k_0 <= 1.4142135623730951 else ((z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(z_0*(0.012364277895261948*z_0 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_0))
+            out0[i_1] = (d18_1h if k_1 <= 1.4142135623730951 else d18_1h)
+            out1[i_1] = (d28_1h if k_1 <= 1.4142135623730951 else ((z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(z_1*(0.012364277895261948*z_1 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_1))
+            out0[i_2] = (d18_2h if k_2 <= 1.4142135623730951 else d18_2h)
+            out1[i_2] = (d28_2h if k_2 <= 1.4142135623730951 else ((z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(z_2*(0.012364277895261948*z_2 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_2))
+            out0[i_3] = (d18_3h if k_3 <= 1.4142135623730951 else d18_3h)
+            out1[i_3] = (d28_3h if k_3 <= 1.4142135623730951 else ((z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(z_3*(0.012364277895261948*z_3 - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k_3))
         for j in range(nmid - nmid % 4, nmid):
             i = mid[j]
             k = karr[i]
             if k <= 1.4142135623730951:
                 # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: 1 < k <= sqrt(2) (k_c = sqrt(2)): A(k) theta* + B(k) S, A, B >= 0, in double-double
-                d1h, d1l = 0.1875, 0.0
-                d2h, d2l = 1.0, 0.0
-                d3h, d3l = k, 0.0
-                d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
-                d5h, d5l = -1.0, 0.0
-                d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
-                d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
-                d8h, d8l = _dd_sqrt(d7h, d7l)
-                d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
-                d10h, d10l = 2.0, 0.0
-                d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
-                d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
-                d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
-                d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
-                d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
-                d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
-                d17h = 2.0*math.atan(d16h)
-                d17l = 2.0*d16l/(1.0 + d16h*d16h)
-                d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
-                d19h, d19l = 3.0, 0.0
-                d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
-                d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
+                d1h, d1l = _two_sum(1.0, k)
+                d2h, d2l = _two_sum(-1.0, k)
+                d3h, d3l = _dd_mul(d1h, d1l, d2h, d2l)
+                d4h, d4l = _dd_sqrt(d3h, d3l)
+                d5h, d5l = _dd_mul_d(d4h, d4l, 0.1875)
+                d6h, d6l = _two_prod(k, k)
+                d7h, d7l = _dd_add_d(d6h, d6l, 2.0)
+                d8h, d8l = _dd_div_d(d7h, d7l, k)
+                d9h, d9l = _dd_mul(d5h, d5l, d8h, d8l)
+                d10h, d10l = _dd_add_d(d4h, d4l, k)
+                d11h, d11l = _d_div_dd(1.0, d10h, d10l)
+                d12h = 2.0*math.atan(d11h)
+                d12l = 2.0*d11l/(1.0 + d11h*d11h)
+                d13h, d13l = _dd_mul_d(d12h, d12l, 0.1875)
+                d14h, d14l = -1.0*d3h, -1.0*d3l
+                d15h, d15l = _dd_add_d(d14h, d14l, 3.0)
+                d16h, d16l = _dd_mul_d(d15h, d15l, k)
+                d17h, d17l = _dd_mul(d13h, d13l, d16h, d16l)
+                d18h, d18l = _dd_add(d9h, d9l, d17h, d17l)
+                d19h, d19l = _dd_mul_d(d12h, d12l, 0.046875)
+                d20h, d20l = _dd_mul_d(d3h, d3l, 3.0)
+                d21h, d21l = _dd_add_d(d20h, d20l, -2.0)
                 d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
-                d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
-                d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
-                d25h, d25l = 0.046875, 0.0
-                d26h, d26l = _dd_mul(d25h, d25l, d17h, d17l)
-                d27h, d27l = -2.0, 0.0
-                d28h, d28l = _dd_mul(d19h, d19l, d7h, d7l)
-                d29h, d29l = _dd_add(d27h, d27l, d28h, d28l)
-                d30h, d30l = _dd_mul(d7h, d7l, d29h, d29l)
-                d31h, d31l = _dd_add(d19h, d19l, d30h, d30l)
-                d32h, d32l = _dd_mul(d26h, d26l, d31h, d31l)
-                d33h, d33l = 0.140625, 0.0
-                d34h, d34l = _dd_mul(d33h, d33l, d8h, d8l)
-                d35h, d35l = _dd_add(d2h, d2l, d20h, d20l)
-                d36h, d36l = _dd_mul(d34h, d34l, d35h, d35l)
-                d37h, d37l = _dd_add(d32h, d32l, d36h, d36l)
-                out0[i] = d24h
-                out1[i] = d37h
+                d23h, d23l = _dd_add_d(d22h, d22l, 3.0)
+                d24h, d24l = _dd_mul(d19h, d19l, d23h, d23l)
+                d25h, d25l = _dd_mul_d(d4h, d4l, 0.140625)
+                d26h, d26l = _dd_add_d(d14h, d14l, 1.0)
+                d27h, d27l = _dd_mul(d25h, d25l, d26h, d26l)
+                d28h, d28l = _dd_add(d24h, d24l, d27h, d27l)
+                out0[i] = d18h
+                out1[i] = d28h
             else:
                 # force: 1 < k <= 2 (k_c = 2): A(k) theta* + B(k) S, A, B >= 0, in double-double; moment: k > sqrt(2): the series in z = 1/k^2 to 43 terms (tail bound), economized to degree 13 in z; error <= 8.29e-19
-                d1h, d1l = 0.1875, 0.0
-                d2h, d2l = 1.0, 0.0
-                d3h, d3l = k, 0.0
-                d4h, d4l = _dd_add(d2h, d2l, d3h, d3l)
-                d5h, d5l = -1.0, 0.0
-                d6h, d6l = _dd_add(d5h, d5l, d3h, d3l)
-                d7h, d7l = _dd_mul(d4h, d4l, d6h, d6l)
-                d8h, d8l = _dd_sqrt(d7h, d7l)
-                d9h, d9l = _dd_mul(d1h, d1l, d8h, d8l)
-                d10h, d10l = 2.0, 0.0
-                d11h, d11l = _dd_mul(d3h, d3l, d3h, d3l)
-                d12h, d12l = _dd_add(d10h, d10l, d11h, d11l)
-                d13h, d13l = _dd_div(d12h, d12l, d3h, d3l)
-                d14h, d14l = _dd_mul(d9h, d9l, d13h, d13l)
-                d15h, d15l = _dd_add(d3h, d3l, d8h, d8l)
-                d16h, d16l = _dd_div(1.0, 0.0, d15h, d15l)
-                d17h = 2.0*math.atan(d16h)
-                d17l = 2.0*d16l/(1.0 + d16h*d16h)
-                d18h, d18l = _dd_mul(d1h, d1l, d17h, d17l)
-                d19h, d19l = 3.0, 0.0
-                d20h, d20l = _dd_mul(d5h, d5l, d7h, d7l)
-                d21h, d21l = _dd_add(d19h, d19l, d20h, d20l)
-                d22h, d22l = _dd_mul(d3h, d3l, d21h, d21l)
-                d23h, d23l = _dd_mul(d18h, d18l, d22h, d22l)
-                d24h, d24l = _dd_add(d14h, d14l, d23h, d23l)
+                d1h, d1l = _two_sum(1.0, k)
+                d2h, d2l = _two_sum(-1.0, k)
+                d3h, d3l = _dd_mul(d1h, d1l, d2h, d2l)
+                d4h, d4l = _dd_sqrt(d3h, d3l)
+                d5h, d5l = _dd_mul_d(d4h, d4l, 0.1875)
+                d6h, d6l = _two_prod(k, k)
+                d7h, d7l = _dd_add_d(d6h, d6l, 2.0)
+                d8h, d8l = _dd_div_d(d7h, d7l, k)
+                d9h, d9l = _dd_mul(d5h, d5l, d8h, d8l)
+                d10h, d10l = _dd_add_d(d4h, d4l, k)
+                d11h, d11l = _d_div_dd(1.0, d10h, d10l)
+                d12h = 2.0*math.atan(d11h)
+                d12l = 2.0*d11l/(1.0 + d11h*d11h)
+                d13h, d13l = _dd_mul_d(d12h, d12l, 0.1875)
+                d14h, d14l = -1.0*d3h, -1.0*d3l
+                d15h, d15l = _dd_add_d(d14h, d14l, 3.0)
+                d16h, d16l = _dd_mul_d(d15h, d15l, k)
+                d17h, d17l = _dd_mul(d13h, d13l, d16h, d16l)
+                d18h, d18l = _dd_add(d9h, d9l, d17h, d17l)
                 kz = min(k, 4294967296.0)
                 z = (1.0/(kz*kz))
-                out0[i] = d24h
+                out0[i] = d18h
                 out1[i] = ((z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k)
     return bad
 
@@ -1384,27 +1223,14 @@ def friction_loop(karr, out0, out1):
 def friction_array(k):
     """(F/(Nf), M/(Nf eps)) sharing the common work (NumPy)"""
     outs = tuple(numpy.empty_like(k) for _ in range(2))
-    piece = numpy.searchsorted(_BOUNDS_FORCE_MOMENT, k, side='left')
-    sel = piece == 0
-    if sel.any():
-        vals = _piece_friction_array_0(k[sel])
-        outs[0][sel] = vals[0]
-        outs[1][sel] = vals[1]
-    sel = piece == 1
-    if sel.any():
-        vals = _piece_friction_array_1(k[sel])
-        outs[0][sel] = vals[0]
-        outs[1][sel] = vals[1]
-    sel = piece == 2
-    if sel.any():
-        vals = _piece_friction_array_2(k[sel])
-        outs[0][sel] = vals[0]
-        outs[1][sel] = vals[1]
-    sel = piece == 3
-    if sel.any():
-        vals = _piece_friction_array_3(k[sel])
-        outs[0][sel] = vals[0]
-        outs[1][sel] = vals[1]
+    piece = (k > 1.0).view(numpy.int8) + (k > 1.4142135623730951).view(numpy.int8) + (k > 2.0).view(numpy.int8)
+    for i, fn in enumerate((_piece_friction_array_0, _piece_friction_array_1, _piece_friction_array_2, _piece_friction_array_3,)):
+        idx = numpy.flatnonzero(piece == i)
+        for lo in range(0, idx.size, 8192):
+            j = idx[lo:lo + 8192]
+            vals = fn(k[j])
+            outs[0][j] = vals[0]
+            outs[1][j] = vals[1]
     return outs
 
 
@@ -1414,80 +1240,66 @@ def _piece_friction_array_0(k):
     pl = _np_tp_lo(k, k)
     wh = 1 - ph
     wl = -pl + _np_ts_lo(1, -ph)
-    return (0.2945243112740431*(k*(w_in + 3)), 0.07363107781851078*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + (_np_tp_lo(0.07363107781851078, wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)) + 2.870265935501609e-18*(wl*(6*wh + 2) + (wh*(3*wh + 2) + 3))),)
+    c0 = wl*(6*wh + 2) + (wh*(3*wh + 2) + 3)
+    return (0.2945243112740431*(k*(w_in + 3)), 0.07363107781851078*c0 + (2.870265935501609e-18*c0 + _np_tp_lo(0.07363107781851078, c0)),)
 
 
 def _piece_friction_array_1(k):
-    d1h, d1l = 0.1875, 0.0
-    d2h, d2l = 1.0, 0.0
-    d3h, d3l = k, 0.0
-    d4h, d4l = _np_dd_add(d2h, d2l, d3h, d3l)
-    d5h, d5l = -1.0, 0.0
-    d6h, d6l = _np_dd_add(d5h, d5l, d3h, d3l)
-    d7h, d7l = _np_dd_mul(d4h, d4l, d6h, d6l)
-    d8h, d8l = _np_dd_sqrt(d7h, d7l)
-    d9h, d9l = _np_dd_mul(d1h, d1l, d8h, d8l)
-    d10h, d10l = 2.0, 0.0
-    d11h, d11l = _np_dd_mul(d3h, d3l, d3h, d3l)
-    d12h, d12l = _np_dd_add(d10h, d10l, d11h, d11l)
-    d13h, d13l = _np_dd_div(d12h, d12l, d3h, d3l)
-    d14h, d14l = _np_dd_mul(d9h, d9l, d13h, d13l)
-    d15h, d15l = _np_dd_add(d3h, d3l, d8h, d8l)
-    d16h, d16l = _np_dd_div(1.0, 0.0, d15h, d15l)
-    d17h = 2.0*_libm_atan(d16h)
-    d17l = 2.0*d16l/(1.0 + d16h*d16h)
-    d18h, d18l = _np_dd_mul(d1h, d1l, d17h, d17l)
-    d19h, d19l = 3.0, 0.0
-    d20h, d20l = _np_dd_mul(d5h, d5l, d7h, d7l)
-    d21h, d21l = _np_dd_add(d19h, d19l, d20h, d20l)
+    d1h, d1l = _np_two_sum(1.0, k)
+    d2h, d2l = _np_two_sum(-1.0, k)
+    d3h, d3l = _np_dd_mul(d1h, d1l, d2h, d2l)
+    d4h, d4l = _np_dd_sqrt(d3h, d3l)
+    d5h, d5l = _np_dd_mul_d(d4h, d4l, 0.1875)
+    d6h, d6l = _np_two_prod(k, k)
+    d7h, d7l = _np_dd_add_d(d6h, d6l, 2.0)
+    d8h, d8l = _np_dd_div_d(d7h, d7l, k)
+    d9h, d9l = _np_dd_mul(d5h, d5l, d8h, d8l)
+    d10h, d10l = _np_dd_add_d(d4h, d4l, k)
+    d11h, d11l = _np_d_div_dd(1.0, d10h, d10l)
+    d12h = 2.0*_libm_atan(d11h)
+    d12l = 2.0*d11l/(1.0 + d11h*d11h)
+    d13h, d13l = _np_dd_mul_d(d12h, d12l, 0.1875)
+    d14h, d14l = -1.0*d3h, -1.0*d3l
+    d15h, d15l = _np_dd_add_d(d14h, d14l, 3.0)
+    d16h, d16l = _np_dd_mul_d(d15h, d15l, k)
+    d17h, d17l = _np_dd_mul(d13h, d13l, d16h, d16l)
+    d18h, d18l = _np_dd_add(d9h, d9l, d17h, d17l)
+    d19h, d19l = _np_dd_mul_d(d12h, d12l, 0.046875)
+    d20h, d20l = _np_dd_mul_d(d3h, d3l, 3.0)
+    d21h, d21l = _np_dd_add_d(d20h, d20l, -2.0)
     d22h, d22l = _np_dd_mul(d3h, d3l, d21h, d21l)
-    d23h, d23l = _np_dd_mul(d18h, d18l, d22h, d22l)
-    d24h, d24l = _np_dd_add(d14h, d14l, d23h, d23l)
-    d25h, d25l = 0.046875, 0.0
-    d26h, d26l = _np_dd_mul(d25h, d25l, d17h, d17l)
-    d27h, d27l = -2.0, 0.0
-    d28h, d28l = _np_dd_mul(d19h, d19l, d7h, d7l)
-    d29h, d29l = _np_dd_add(d27h, d27l, d28h, d28l)
-    d30h, d30l = _np_dd_mul(d7h, d7l, d29h, d29l)
-    d31h, d31l = _np_dd_add(d19h, d19l, d30h, d30l)
-    d32h, d32l = _np_dd_mul(d26h, d26l, d31h, d31l)
-    d33h, d33l = 0.140625, 0.0
-    d34h, d34l = _np_dd_mul(d33h, d33l, d8h, d8l)
-    d35h, d35l = _np_dd_add(d2h, d2l, d20h, d20l)
-    d36h, d36l = _np_dd_mul(d34h, d34l, d35h, d35l)
-    d37h, d37l = _np_dd_add(d32h, d32l, d36h, d36l)
-    return (d24h, d37h,)
+    d23h, d23l = _np_dd_add_d(d22h, d22l, 3.0)
+    d24h, d24l = _np_dd_mul(d19h, d19l, d23h, d23l)
+    d25h, d25l = _np_dd_mul_d(d4h, d4l, 0.140625)
+    d26h, d26l = _np_dd_add_d(d14h, d14l, 1.0)
+    d27h, d27l = _np_dd_mul(d25h, d25l, d26h, d26l)
+    d28h, d28l = _np_dd_add(d24h, d24l, d27h, d27l)
+    return (d18h, d28h,)
 
 
 def _piece_friction_array_2(k):
-    d1h, d1l = 0.1875, 0.0
-    d2h, d2l = 1.0, 0.0
-    d3h, d3l = k, 0.0
-    d4h, d4l = _np_dd_add(d2h, d2l, d3h, d3l)
-    d5h, d5l = -1.0, 0.0
-    d6h, d6l = _np_dd_add(d5h, d5l, d3h, d3l)
-    d7h, d7l = _np_dd_mul(d4h, d4l, d6h, d6l)
-    d8h, d8l = _np_dd_sqrt(d7h, d7l)
-    d9h, d9l = _np_dd_mul(d1h, d1l, d8h, d8l)
-    d10h, d10l = 2.0, 0.0
-    d11h, d11l = _np_dd_mul(d3h, d3l, d3h, d3l)
-    d12h, d12l = _np_dd_add(d10h, d10l, d11h, d11l)
-    d13h, d13l = _np_dd_div(d12h, d12l, d3h, d3l)
-    d14h, d14l = _np_dd_mul(d9h, d9l, d13h, d13l)
-    d15h, d15l = _np_dd_add(d3h, d3l, d8h, d8l)
-    d16h, d16l = _np_dd_div(1.0, 0.0, d15h, d15l)
-    d17h = 2.0*_libm_atan(d16h)
-    d17l = 2.0*d16l/(1.0 + d16h*d16h)
-    d18h, d18l = _np_dd_mul(d1h, d1l, d17h, d17l)
-    d19h, d19l = 3.0, 0.0
-    d20h, d20l = _np_dd_mul(d5h, d5l, d7h, d7l)
-    d21h, d21l = _np_dd_add(d19h, d19l, d20h, d20l)
-    d22h, d22l = _np_dd_mul(d3h, d3l, d21h, d21l)
-    d23h, d23l = _np_dd_mul(d18h, d18l, d22h, d22l)
-    d24h, d24l = _np_dd_add(d14h, d14l, d23h, d23l)
+    d1h, d1l = _np_two_sum(1.0, k)
+    d2h, d2l = _np_two_sum(-1.0, k)
+    d3h, d3l = _np_dd_mul(d1h, d1l, d2h, d2l)
+    d4h, d4l = _np_dd_sqrt(d3h, d3l)
+    d5h, d5l = _np_dd_mul_d(d4h, d4l, 0.1875)
+    d6h, d6l = _np_two_prod(k, k)
+    d7h, d7l = _np_dd_add_d(d6h, d6l, 2.0)
+    d8h, d8l = _np_dd_div_d(d7h, d7l, k)
+    d9h, d9l = _np_dd_mul(d5h, d5l, d8h, d8l)
+    d10h, d10l = _np_dd_add_d(d4h, d4l, k)
+    d11h, d11l = _np_d_div_dd(1.0, d10h, d10l)
+    d12h = 2.0*_libm_atan(d11h)
+    d12l = 2.0*d11l/(1.0 + d11h*d11h)
+    d13h, d13l = _np_dd_mul_d(d12h, d12l, 0.1875)
+    d14h, d14l = -1.0*d3h, -1.0*d3l
+    d15h, d15l = _np_dd_add_d(d14h, d14l, 3.0)
+    d16h, d16l = _np_dd_mul_d(d15h, d15l, k)
+    d17h, d17l = _np_dd_mul(d13h, d13l, d16h, d16l)
+    d18h, d18l = _np_dd_add(d9h, d9l, d17h, d17l)
     kz = numpy.minimum(k, 4294967296.0)
     z = (1.0/(kz*kz))
-    return (d24h, ((z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k),)
+    return (d18h, ((z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(z*(0.012364277895261948*z - 0.04554887805552951) + 0.08098285922153435) - 0.08803356970561452) + 0.0660464270779246) - 0.03462211924726584) + 0.014333745906346253) - 0.002913140281289409) + 0.0025463025131637488) + 0.003063770660395613) + 0.006776462755500739) + 0.017856387902933438) + 0.07142859246957262) + 1)/(5))/(k),)
 
 
 def _piece_friction_array_3(k):

@@ -31,14 +31,18 @@ __all__ = ["jit", "BACKEND", "Kernel", "product_error", "dekker_product_error"]
 
 
 def dekker_product_error(a, b):
-    """a·b − fl(a·b) by Dekker's splitting (exact barring overflow)."""
+    """a·b − fl(a·b) by Dekker's splitting (exact barring overflow); a square (``b is a``)
+    splits its factor once."""
     p = a * b
     c = 134217729.0 * a
     ah = c - (c - a)
     al = a - ah
-    c = 134217729.0 * b
-    bh = c - (c - b)
-    bl = b - bh
+    if b is a:
+        bh, bl = ah, al
+    else:
+        c = 134217729.0 * b
+        bh = c - (c - b)
+        bl = b - bh
     return ((ah * bh - p) + ah * bl + al * bh) + al * bl
 
 
