@@ -40,36 +40,47 @@ def _callee_name(node: ast.Call) -> str:
 
 
 @lru_cache(maxsize=None)
-def op_count(fn: Callable) -> int:
+def op_count(fn: Callable, iterations: tuple[tuple[str, int], ...] = ()) -> int:
     """Weighted operation count of one call of ``fn`` (see the module docstring).
 
-    Loops are not unrolled: a function with a ``for`` or ``while`` loop raises ``ValueError``
-    (its cost depends on its data; model it explicitly).
+    Loops are not unrolled from the code: a function with a ``for`` or ``while`` loop raises
+    ``ValueError`` (its cost depends on its data) unless ``iterations`` gives, for its name, the
+    number of times its loop runs — ``(("_h_series", 46),)`` — and then the loop's body counts
+    that many times (its header once); the same holds for the helpers it calls.
     """
+    fn = getattr(fn, "py_func", fn)
     tree = ast.parse(textwrap.dedent(inspect.getsource(fn)))
-    module = sys.modules[fn.__module__]
-    total = 0
-    for node in ast.walk(tree):
-        if isinstance(node, (ast.For, ast.While)):
+    return _count(tree, fn, dict(iterations))
+
+
+def _count(node: ast.AST, fn: Callable, iterations: dict[str, int]) -> int:
+    """Weighted operations of the syntax tree ``node`` of ``fn``'s source."""
+    if isinstance(node, (ast.For, ast.While)):
+        if fn.__name__ not in iterations:
             raise ValueError(f"{fn.__name__} has a loop: its operation count depends on the data")
-        if isinstance(node, ast.BinOp):
-            if isinstance(node.op, ast.Div):
-                total += WEIGHTS["div"]
-            elif isinstance(node.op, ast.Pow):
-                small = isinstance(node.right, ast.Constant) and node.right.value in (2, 2.0)
-                total += WEIGHTS["flop"] if small else WEIGHTS["transcendental"]
-            else:
-                total += WEIGHTS["flop"]
-        elif isinstance(node, (ast.Compare, ast.BoolOp)):
+        head = _count(node.iter if isinstance(node, ast.For) else node.test, fn, iterations)
+        body = sum(_count(b, fn, iterations) for b in node.body)
+        return head + iterations[fn.__name__] * body
+    total = 0
+    if isinstance(node, ast.BinOp):
+        if isinstance(node.op, ast.Div):
+            total += WEIGHTS["div"]
+        elif isinstance(node.op, ast.Pow):
+            small = isinstance(node.right, ast.Constant) and node.right.value in (2, 2.0)
+            total += WEIGHTS["flop"] if small else WEIGHTS["transcendental"]
+        else:
             total += WEIGHTS["flop"]
-        elif isinstance(node, ast.Call):
-            name = _callee_name(node)
-            helper = getattr(module, name, None)
-            if name in _CALLS:
-                total += _CALLS[name]
-            elif callable(helper) and getattr(helper, "__module__", None) == fn.__module__:
-                total += op_count(getattr(helper, "py_func", helper))
-    return total
+    elif isinstance(node, (ast.Compare, ast.BoolOp)):
+        total += WEIGHTS["flop"]
+    elif isinstance(node, ast.Call):
+        name = _callee_name(node)
+        module = sys.modules[fn.__module__]
+        helper = getattr(module, name, None)
+        if name in _CALLS:
+            total += _CALLS[name]
+        elif callable(helper) and getattr(helper, "__module__", None) == fn.__module__:
+            total += op_count(getattr(helper, "py_func", helper), tuple(sorted(iterations.items())))
+    return total + sum(_count(child, fn, iterations) for child in ast.iter_child_nodes(node))
 
 
 @lru_cache(maxsize=None)

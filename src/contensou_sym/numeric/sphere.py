@@ -210,14 +210,23 @@ def _log_h(orb: _Orbit, base: _Base, lz0: np.ndarray, lz: np.ndarray) -> np.ndar
 
 
 def closed_form_cost() -> int:
-    """Operations (:mod:`.cost`) per τ* of the Padé closed form: the Gauss–Legendre nodes in ln ζ
-    (two logaddexp, a softplus and an exp each, ~10 flops) and the two series in ζ and 1/ζ
-    (per term an exp and an expm1, ~15 flops and the binomial recurrence)."""
-    from .cost import WEIGHTS
+    """Operations (:mod:`.cost`, read off the code) per τ* of the Padé closed form, as
+    :func:`stop_time` computes it: :func:`_stop_time`'s own work (the orbit constants, the
+    scaled logarithms, τ* from F) and F = ₂F₁(1, e; 1 + s; −z) by
+    :func:`.hypergeometric.slip_hyp2f1` on the dearer side of its split, with the term counts
+    of :func:`.hypergeometric.terms` at their largest (μ = 1, z at the split); on the large side
+    with the connection constant G per value (a batch of several μ)."""
+    from . import hypergeometric as H
+    from .cost import op_count
+    from ._sphere_generated import orbit_constants
 
-    t = WEIGHTS["transcendental"]
-    nodes = _GL_PANELS * len(_GL_X)
-    return nodes * (4 * t + 10) + 2 * _N_SERIES * (2 * t + 15 + 6)
+    c = orbit_constants(np.array([1.0, 1.0]))
+    lz = np.array([H._LZ_SPLIT, np.nextafter(H._LZ_SPLIT, np.inf)])
+    n = H.terms(c["e"], c["s"], lz)
+    small = op_count(H._f_small, (("_h_series", n["small"]),))
+    large = (op_count(H._f_large, (("_s_series", n["large"]),))
+             + op_count(H._connection, (("_h_series", n["g_h"]), ("_s_series", n["g_s"]))))
+    return op_count(_stop_time) + op_count(orbit_constants) + max(small, large)
 
 
 # ------------------------------------------------------------------ input handling ------------
