@@ -312,8 +312,13 @@ def interleaved_times(fns: dict[str, Callable[[], object]], rounds: int, reps: i
 
 
 def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict[str, float]:
-    """Median over interleaved rounds of time(method)/time(np.arcsin) on 1e6 log-uniform k."""
+    """Median over interleaved rounds of time(method)/time(np.arcsin) on 1e6 log-uniform k.
+
+    The public functions run on this process's backend; the ``… (NumPy twin)`` entries call the
+    generated pure-NumPy functions directly (the path of ``CONTENSOU_SYM_NO_NUMBA=1`` without the
+    input check), so that both paths are timed in one run."""
     import contensou_sym.numeric as cn
+    from .numeric import _generated as g
 
     k = 10 ** np.random.default_rng(seed).uniform(-3, 3, n)
     x = np.minimum(k, 1 / k)
@@ -321,6 +326,9 @@ def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict[str, f
            "force": lambda: cn.force(k), "moment": lambda: cn.moment(k),
            "moment_about_ic": lambda: cn.moment_about_ic(k),
            "force_pade": lambda: cn.force_pade(k), "moment_pade": lambda: cn.moment_pade(k)}
+    if cn.backend() == "numba":
+        fns.update({f"{nm} (NumPy twin)": (lambda nm=nm: getattr(g, f"{nm}_array")(k))
+                    for nm in ("friction", "force", "moment")})
     times = interleaved_times(fns, rounds)
     base = np.median(times["np.arcsin"])
     out = {nm: float(np.median(v) / base) for nm, v in times.items()}

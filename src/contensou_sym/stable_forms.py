@@ -13,11 +13,11 @@ Pieces of each quantity Q ∈ {F, M, M_h} (k = h/ε):
 * ``k ≤ 1``: the polynomial branch, written as ``c · k^j · E(v)`` with E in Horner form in the
   variable v ∈ {k², 1 − k² = (1 − k)(1 + k)} whose Horner evaluation has the smallest
   condition number on [0, 1];
-* ``1 < k ≤ k_c``: the closed form ``A(k)·θ* + B(k)·S`` with ``S = sqrt((k − 1)(k + 1))`` and
-  ``θ* = 2 atan(1/(k + S))`` (= asin(1/k), but well conditioned at k → 1), evaluated in
-  double-double.  ``k_c`` is the first root > 1 of A or B, so on this piece both terms are ≥ 0
-  and nothing cancels;
-* ``k > k_c``: the convergent series ``Q = k^p Σ c_n z^n`` in ``z = 1/k²`` (derived from the
+* ``1 < k ≤ k_e = min(k_c, √2)``: the closed form ``A(k)·θ* + B(k)·S`` with
+  ``S = sqrt((k − 1)(k + 1))`` and ``θ* = 2 atan(1/(k + S))`` (= asin(1/k), but well conditioned
+  at k → 1), evaluated in double-double.  ``k_c`` is the first root > 1 of A or B, so on this
+  piece both terms are ≥ 0 and nothing cancels;
+* ``k > k_e``: the convergent series ``Q = k^p Σ c_n z^n`` in ``z = 1/k²`` (derived from the
   general terms of the series of asin and sqrt, checked coefficient by coefficient against
   ``sympy.series`` of the closed form), cut in segments of k; on each segment the order N is the
   least for which the tail bound ``|c_N| z^N / (1 − z)`` (valid because |c_{n+1}/c_n| ≤ 1 for
@@ -70,7 +70,10 @@ TAIL_TOL = sp.Rational(1, 2**56)  # series truncation: tail ≤ 2⁻⁵⁶ |valu
 # Where the series segments start (after k_c).  From the last start on, one truncation (the
 # one its start needs) serves every larger k: that piece is evaluated together with the k ≤ 1
 # piece without a branch for nearly all inputs, and extra terms cost less than a branch.
-SEGMENT_KS = (2,)
+# The first start, √2 (z ≤ 1/2), ends the double-double piece there for every quantity (the
+# moment's k_c): the economized series costs a Horner sum where the closed form costs a
+# double-double chain with a square root, a division and an atan.
+SEGMENT_KS = (sp.sqrt(2), sp.Integer(2))
 # z = 1/k² is computed from min(k, Z_CLIP_K): k·k stays finite up to the largest float, and
 # from Z_CLIP_K on the computed series is exactly 1 with the true z or the clipped one
 # (far_clip_holds), so the clip changes no result; Z_CLIP_K² ≤ 2^1022 keeps z normal too.
@@ -349,9 +352,9 @@ def large_k_series(name: str) -> Series:
 
 def near_end(name: str) -> sp.Expr:
     """End of the closed-form piece: k_c, or the first series start if that comes first (the
-    closed form is cancellation-free up to k_c, but the series from 2 on is cheaper)."""
+    closed form is cancellation-free up to k_c, but the series from √2 on is cheaper)."""
     k_c = near_form(name).k_c
-    return min(k_c, sp.Integer(SEGMENT_KS[0]), key=lambda v: float(sp.N(v)))
+    return min(k_c, SEGMENT_KS[0], key=lambda v: float(sp.N(v)))
 
 
 def tail_bound(name: str, N: int, zmax: Fraction) -> Fraction:
@@ -372,7 +375,7 @@ def series_segments(name: str) -> tuple[tuple[sp.Expr, int], ...]:
     """
     ser = large_k_series(name)
     k_c = near_end(name)
-    starts = [k_c] + [sp.Integer(v) for v in SEGMENT_KS if v > k_c]
+    starts = [k_c] + [v for v in SEGMENT_KS if float(sp.N(v)) > float(sp.N(k_c))]
     out = []
     tol = Fraction(int(TAIL_TOL.p), int(TAIL_TOL.q))
     for k_lo in starts:

@@ -62,7 +62,8 @@ def _evaluate(fname: str, nout: int, k: Any) -> tuple[np.ndarray, ...]:
     else:
         as_float_array("k", kk, nonnegative=True)
         outs = getattr(g, f"{fname}_array")(flat)  # no overflow, no 0/0: the pieces see only their k
-        outs = tuple(np.broadcast_to(np.asarray(o, dtype=np.float64), flat.shape).copy() for o in outs)
+        outs = tuple(o if np.shape(o) == flat.shape else np.broadcast_to(o, flat.shape).astype(np.float64)
+                     for o in outs)
     return tuple(restore(o.reshape(kk.shape), kk) for o in outs)
 
 
