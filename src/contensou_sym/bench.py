@@ -443,6 +443,16 @@ def main(args) -> int:
     """``contensou-sym bench``: the friction-law methods, then the ladder of rational laws."""
     quick = getattr(args, "quick", False)
     out_dir = getattr(args, "out", "benchmarks/out")
+    if getattr(args, "speed_only", False):  # the speed ratios alone, on 1e6 k (this backend)
+        import contensou_sym.numeric as cn
+
+        rounds = getattr(args, "rounds", None) or (5 if quick else 15)
+        ratios = speed_ratios(10**5 if quick else 10**6, rounds)
+        print(f"backend {cn.backend()}; ratio to np.arcsin on the same array, median of {rounds} "
+              "interleaved rounds, and of the fastest rounds:")
+        for k_, v in ratios.items():
+            print(f"- {k_}: {v:.3g}")
+        return 0
     run(n_points=4000 if quick else 100_000, rounds=5 if quick else 15,
         out_dir=out_dir, speed_n=10**5 if quick else 10**6)
     script = Path(__file__).resolve().parents[2] / "benchmarks" / "bench_laws.py"
