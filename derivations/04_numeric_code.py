@@ -47,19 +47,18 @@ for nm in NAMES:
           stable_forms.compensated_rewrite_holds(nm))
 
 # %% [markdown]
-# ## 1 < k ≤ min(k_c, 2): the closed form where nothing cancels
+# ## 1 < k ≤ min(k_c, √2): the closed form where nothing cancels
 #
 # Write the k > 1 branch as A(k)·θ* + B(k)·S with S = sqrt((k − 1)(k + 1)) and
 # θ* = 2 atan(1/(k + S)) (= asin(1/k): same derivative, same value at k = 2; the half-angle
 # form is well conditioned at k → 1 where asin(1/k) is not, and libm's atan is 2-3× faster than
 # atan2).  k_c is the first root > 1 of A or B: on (1, k_c] both terms are ≥ 0, so the sum loses
-# nothing.  The piece ends at min(k_c, 2), where the series takes over.
+# nothing.  The piece ends at min(k_c, √2) (√2 is M's k_c), where the series takes over.
 #
-# Even without cancellation, the half-dozen roundings of this piece add up to 3.5 ulp near
-# k = 2, so the piece is evaluated in double-double arithmetic (error-free transformations,
+# Even without cancellation, the half-dozen roundings of this piece add up to a few ulp, so the piece is evaluated in double-double arithmetic (error-free transformations,
 # which give the same exact values with or without FMA, hence the same numbers in the compiled
 # and the NumPy paths); the only roundings left are libm's atan and the final one (≤ 1.1 ulp
-# measured).  The piece is rare (1 < k ≤ 2), so its cost hardly shows.
+# measured).  The piece is rare (1 < k ≤ √2), so its cost hardly shows.
 
 # %%
 print("2 atan(1/(k + sqrt((k-1)(k+1)))) == asin(1/k) for k > 1:", stable_forms.theta_star_rewrite_holds())
@@ -69,7 +68,7 @@ for nm in NAMES:
           f"  k_c = {sp.latex(nf.k_c)}")
 
 # %% [markdown]
-# ## k > 2 (and √2 < k ≤ 2 for M): the series in z = 1/k², truncated by a proved bound
+# ## k > √2: the series in z = 1/k², truncated by a proved bound
 #
 # With k = 1/s the branch is a sum of Laurent monomials times asin(s) and sqrt(1 − s²); the
 # general terms of those two series (`sympy.fps`) give the general term c_n of
@@ -101,7 +100,8 @@ for nm in NAMES:
 # ## The generated code
 #
 # The series from k = 2 on is used with the order its start needs (20 terms for F, 21 for M)
-# for every larger k: extra terms are cheaper than branches.  The loop kernels evaluate the k ≤ 1
+# for every larger k: extra terms are cheaper than branches; (√2, 2] has its own economized
+# series (a Horner sum instead of a double-double chain with a square root, a division and an atan).  The loop kernels evaluate the k ≤ 1
 # piece and that series for every k in a branch-free loop that the compiler vectorizes and
 # select one; a second loop lists the few k in (1, 2] without a branch, and a third evaluates
 # them four at a time, statement by statement interleaved and branch-free (the double-double
@@ -110,7 +110,10 @@ for nm in NAMES:
 # gets the same exact value from Dekker's splitting).  Fit (1.4) is p/q with deg p = deg q, so above 2¹⁰⁰⁰ (where
 # |fit − 1| ≤ (8/3π)/k is far below an ulp) its limit 1 is returned instead of ∞/∞.  The scalar code (lambdify's
 # `math` printer) is compiled by numba; the NumPy printer gives the fallback from the same
-# expression trees (and the libm atan), so both paths give the same numbers.
+# expression trees (and the libm atan), so both paths give the same numbers.  The NumPy twin
+# gathers each piece's k by index and evaluates it in cache-sized blocks; the double-double code
+# drops the low parts that are exact zeros (k, dyadic constants) and writes products by powers
+# of two as two multiplications, which changes no number (docs/numeric_speed.md).
 
 # %%
 print("\n".join(emit.build_friction_module().splitlines()[20:60]))

@@ -532,19 +532,30 @@ def _piecewise_lines(names: tuple[str, ...], ind: str, sink: Callable[[list[str]
 
 
 def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
-    """The NumPy twin: each k gets the number of piece bounds below it (comparisons, one pass),
-    each piece's inputs are gathered by index and evaluated in blocks of NP_BLOCK (so that the
-    temporaries of the long expressions stay in cache), and the values are scattered back; a
-    piece sees only its own k (no overflow, no 0/0)."""
+    """The NumPy twin: the indices of the k of the two common pieces (k ≤ 1 and the last) and
+    of the rest, which is then split among the middle pieces by comparisons on its own k; each
+    piece's inputs are gathered by index and evaluated in blocks of NP_BLOCK (so that the
+    temporaries of the long expressions stay in cache), and the values are scattered back.
+    A piece sees only its own k (no overflow, no 0/0); a NaN goes to the last piece (NaN out)."""
     pr = _ArrayPrinter()
     merged = _merged(names)
-    his = [hi for hi, _ in merged[:-1]]
-    count = " + ".join(f"(k > {_piece_floats(hi)}).view(numpy.int8)" for hi in his)
+    (hi0, _), mids, k_far = merged[0], merged[1:-1], merged[-2][0]
+    lo_s, far_s = _piece_floats(hi0), _piece_floats(k_far)
+    count = " + ".join(f"(km > {_piece_floats(hi)}).view(numpy.int8)" for hi, _ in mids[:-1])
+    pieces_ = ", ".join(f"_piece_{fname}_{i}" for i in range(len(merged)))
     lines = [f"def {fname}(k):", f'    """{doc}"""',
              "    outs = tuple(numpy.empty_like(k) for _ in range(%d))" % len(names),
-             f"    piece = {count}",
-             f"    for i, fn in enumerate(({', '.join(f'_piece_{fname}_{i}' for i in range(len(merged)))},)):",
-             "        idx = numpy.flatnonzero(piece == i)",
+             f"    mid = numpy.flatnonzero((k > {lo_s}) & (k <= {far_s}))",
+             f"    fns = ({pieces_},)",
+             f"    parts = [(numpy.flatnonzero(k <= {lo_s}), fns[0]), (numpy.flatnonzero(~(k <= {far_s})), fns[-1])]"]
+    if len(mids) > 1:
+        lines += ["    km = k[mid]",
+                  f"    piece = {count}",
+                  f"    parts += [(mid[piece == i], fns[1 + i]) for i in range({len(mids)})]"]
+    else:
+        lines += ["    parts.append((mid, fns[1]))"]
+    lines += [
+             "    for idx, fn in parts:",
              f"        for lo in range(0, idx.size, {NP_BLOCK}):",
              f"            j = idx[lo:lo + {NP_BLOCK}]",
              "            vals = fn(k[j])"]

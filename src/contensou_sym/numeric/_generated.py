@@ -393,9 +393,13 @@ def force_loop(karr, out0):
 def force_array(k):
     """F/(Nf), eq. (1.3) (NumPy)"""
     outs = tuple(numpy.empty_like(k) for _ in range(1))
-    piece = (k > 1.0).view(numpy.int8) + (k > 1.4142135623730951).view(numpy.int8) + (k > 2.0).view(numpy.int8)
-    for i, fn in enumerate((_piece_force_array_0, _piece_force_array_1, _piece_force_array_2, _piece_force_array_3,)):
-        idx = numpy.flatnonzero(piece == i)
+    mid = numpy.flatnonzero((k > 1.0) & (k <= 2.0))
+    fns = (_piece_force_array_0, _piece_force_array_1, _piece_force_array_2, _piece_force_array_3,)
+    parts = [(numpy.flatnonzero(k <= 1.0), fns[0]), (numpy.flatnonzero(~(k <= 2.0)), fns[-1])]
+    km = k[mid]
+    piece = (km > 1.4142135623730951).view(numpy.int8)
+    parts += [(mid[piece == i], fns[1 + i]) for i in range(2)]
+    for idx, fn in parts:
         for lo in range(0, idx.size, 8192):
             j = idx[lo:lo + 8192]
             vals = fn(k[j])
@@ -648,9 +652,13 @@ def moment_loop(karr, out0):
 def moment_array(k):
     """M/(Nf eps) about the contact centre, eq. (1.5) (NumPy)"""
     outs = tuple(numpy.empty_like(k) for _ in range(1))
-    piece = (k > 1.0).view(numpy.int8) + (k > 1.4142135623730951).view(numpy.int8) + (k > 2.0).view(numpy.int8)
-    for i, fn in enumerate((_piece_moment_array_0, _piece_moment_array_1, _piece_moment_array_2, _piece_moment_array_3,)):
-        idx = numpy.flatnonzero(piece == i)
+    mid = numpy.flatnonzero((k > 1.0) & (k <= 2.0))
+    fns = (_piece_moment_array_0, _piece_moment_array_1, _piece_moment_array_2, _piece_moment_array_3,)
+    parts = [(numpy.flatnonzero(k <= 1.0), fns[0]), (numpy.flatnonzero(~(k <= 2.0)), fns[-1])]
+    km = k[mid]
+    piece = (km > 1.4142135623730951).view(numpy.int8)
+    parts += [(mid[piece == i], fns[1 + i]) for i in range(2)]
+    for idx, fn in parts:
         for lo in range(0, idx.size, 8192):
             j = idx[lo:lo + 8192]
             vals = fn(k[j])
@@ -903,9 +911,13 @@ def moment_about_ic_loop(karr, out0):
 def moment_about_ic_array(k):
     """M_h/(Nf eps) about the instantaneous centre (NumPy)"""
     outs = tuple(numpy.empty_like(k) for _ in range(1))
-    piece = (k > 1.0).view(numpy.int8) + (k > 1.4142135623730951).view(numpy.int8) + (k > 2.0).view(numpy.int8)
-    for i, fn in enumerate((_piece_moment_about_ic_array_0, _piece_moment_about_ic_array_1, _piece_moment_about_ic_array_2, _piece_moment_about_ic_array_3,)):
-        idx = numpy.flatnonzero(piece == i)
+    mid = numpy.flatnonzero((k > 1.0) & (k <= 2.0))
+    fns = (_piece_moment_about_ic_array_0, _piece_moment_about_ic_array_1, _piece_moment_about_ic_array_2, _piece_moment_about_ic_array_3,)
+    parts = [(numpy.flatnonzero(k <= 1.0), fns[0]), (numpy.flatnonzero(~(k <= 2.0)), fns[-1])]
+    km = k[mid]
+    piece = (km > 1.4142135623730951).view(numpy.int8)
+    parts += [(mid[piece == i], fns[1 + i]) for i in range(2)]
+    for idx, fn in parts:
         for lo in range(0, idx.size, 8192):
             j = idx[lo:lo + 8192]
             vals = fn(k[j])
@@ -1233,9 +1245,13 @@ def friction_loop(karr, out0, out1):
 def friction_array(k):
     """(F/(Nf), M/(Nf eps)) sharing the common work (NumPy)"""
     outs = tuple(numpy.empty_like(k) for _ in range(2))
-    piece = (k > 1.0).view(numpy.int8) + (k > 1.4142135623730951).view(numpy.int8) + (k > 2.0).view(numpy.int8)
-    for i, fn in enumerate((_piece_friction_array_0, _piece_friction_array_1, _piece_friction_array_2, _piece_friction_array_3,)):
-        idx = numpy.flatnonzero(piece == i)
+    mid = numpy.flatnonzero((k > 1.0) & (k <= 2.0))
+    fns = (_piece_friction_array_0, _piece_friction_array_1, _piece_friction_array_2, _piece_friction_array_3,)
+    parts = [(numpy.flatnonzero(k <= 1.0), fns[0]), (numpy.flatnonzero(~(k <= 2.0)), fns[-1])]
+    km = k[mid]
+    piece = (km > 1.4142135623730951).view(numpy.int8)
+    parts += [(mid[piece == i], fns[1 + i]) for i in range(2)]
+    for idx, fn in parts:
         for lo in range(0, idx.size, 8192):
             j = idx[lo:lo + 8192]
             vals = fn(k[j])
