@@ -201,16 +201,37 @@ def test_thin_ring_terminal_ratio_is_one():
 # ---------------------------------------------------------------- numeric law ------------------
 
 def test_numeric_law_ulps():
+    """≤ 3 ulp against the closed forms in mpmath at 80 digits, k = 1 ± 2^−j included."""
     rng = np.random.default_rng(7)
-    ks = np.concatenate([np.geomspace(1e-6, 1e6, 60), rng.uniform(0, 3, 60), 1 + np.geomspace(1e-15, 1e-2, 12),
-                         1 - np.geomspace(1e-15, 1e-2, 12), [0.7, np.nextafter(0.7, 1), 1.4, np.nextafter(1.4, 0), 1.0]])
+    j = np.arange(1, 53)
+    ks = np.concatenate([np.geomspace(1e-6, 1e6, 60), rng.uniform(0, 3, 60), rng.uniform(0.8, 1.25, 60),
+                         1 + 2.0**-j, 1 - 2.0**-np.arange(1, 54), [0.85, np.nextafter(0.85, 1), 1.2,
+                         np.nextafter(1.2, 0), 1.0, np.nextafter(1.0, 0), np.nextafter(1.0, 2)]])
     for name in NAMES:
         got = getattr(numeric, name)(ks, pressure="uniform")
         X = uniform.mpmath_law(name)
         with mp.workdps(80):
             for kk, g in zip(ks, got):
                 exact = X(mpf(float(kk)))
-                assert abs(mpf(float(g)) - exact) <= 5 * np.spacing(float(exact)), (name, kk)
+                assert abs(mpf(float(g)) - exact) <= 3 * np.spacing(float(exact)), (name, kk)
+
+
+def test_elliptic_ke_against_mpmath():
+    """K(m), E(m) by the double-double AGM: ≤ 1 ulp, m → 1 included (mpmath: parameter m too)."""
+    m = np.concatenate([[0.0, 0.1, 0.5, np.nextafter(0.5, 1), 0.7, 0.9], 1 - 2.0**-np.arange(2, 53)])
+    K, E = nu.elliptic_ke(m)
+    with mp.workdps(50):
+        for mm, Kv, Ev in zip(m, K, E):
+            for got, exact in ((Kv, mp.ellipk(mpf(float(mm)))), (Ev, mp.ellipe(mpf(float(mm))))):
+                assert abs(mpf(float(got)) - exact) <= np.spacing(float(exact)), mm
+
+
+def test_agm_steps_is_the_convergence_count():
+    """The generated step count is the least that converges for the smallest 1 − m (and one
+    fewer does not: the criterion can fail)."""
+    n = uniform.agm_steps()
+    assert nu._g.AGM_STEPS_DD == n
+    assert uniform.agm_steps(sp.Rational(1, 2**53), bits=200) > n
 
 
 def test_numeric_law_limits():

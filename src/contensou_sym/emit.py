@@ -30,7 +30,7 @@ from .symbols import k
 from .symbols import theta_star as T
 from .symbols import x_horner as x
 
-__all__ = ["Piece", "pieces", "npieces_of", "FUNCTIONS", "build_friction_module"]
+__all__ = ["Piece", "pieces", "npieces_of", "FUNCTIONS", "build_friction_module", "dd_lines", "numpy_dd_helpers"]
 
 
 # ============================================================ pieces and code ===================
@@ -247,12 +247,14 @@ _DD_PRIMS = {sp.Add: "_dd_add", sp.Mul: "_dd_mul"}
 
 
 def _dd_lines(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str = "d",
-              suffix: str = "") -> tuple[list[str], list[str]]:
+              suffix: str = "", inputs: dict | None = None) -> tuple[list[str], list[str]]:
     """Code evaluating ``exprs`` (in k and the helpers S, θ*, w_out, k2) in double-double, sharing
     common subexpressions (S and θ* for F and M together); returns (lines, names of the hi
-    parts of the results).  Every name it reads or writes ends in ``suffix`` (one lane's copy)."""
+    parts of the results).  Every name it reads or writes ends in ``suffix`` (one lane's copy).
+    ``inputs`` maps further symbols to the names of double-double variables the code receives
+    (``{E: "E"}`` reads ``Eh``, ``El``)."""
     lines: list[str] = []
-    memo: dict = {}
+    memo: dict = {sym: name for sym, name in (inputs or {}).items()}
     counter = [0]
     pre = "_np" if array else ""
     atan = "_libm_atan" if array else "math.atan"
@@ -643,6 +645,21 @@ ${jit}def ${p}_dd_sqrt(ah, al):
     p, e = ${p}_two_prod(s, s)
     return ${p}_fast_two_sum(s, (((ah - p) - e) + al)/(2.0*s))
 ''')
+
+
+def dd_lines(exprs: list[sp.Expr], inputs: dict, indent: str = "    ") -> tuple[list[str], list[str]]:
+    """NumPy double-double code for ``exprs`` in k and the double-double ``inputs`` (symbol →
+    variable name): (lines, names of the hi and lo parts ``[(hi, lo), …]``) — the expression trees
+    of another derivation printed as in :func:`_dd_lines`."""
+    lines, his = _dd_lines(exprs, indent, array=True, tag="u", inputs=inputs)
+    return lines, [(h, h[:-1] + "l") for h in his]
+
+
+def numpy_dd_helpers() -> str:
+    """The NumPy double-double helpers (``_np_dd_*``, ``_np_two_prod``, …) for another generated
+    module; they need ``numpy`` and ``dekker_product_error`` (from ``numeric._kernels``)."""
+    return _DD_TEMPLATE.substitute(title="double-double arithmetic (Dekker, Knuth)", jit="",
+                                   p="_np", product_error="dekker_product_error")
 
 
 def _dd_helpers() -> str:

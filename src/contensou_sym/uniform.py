@@ -56,6 +56,7 @@ __all__ = [
     "mpmath_law",
     "ring_law_integrands",
     "ring_terminal_ratio",
+    "agm_steps",
     "numeric_source",
 ]
 
@@ -389,6 +390,50 @@ def _parameter_series(expr: sp.Expr, side: str, n: int) -> list:
     return [sp.expand(out.get(j, 0)) for j in range(n)]
 
 
+def agm_steps(mc_min: object = sp.Rational(1, 2**53), bits: int = 110) -> int:
+    """The least n such that n AGM steps give K(m) and Σ_j 2^(j−1) c_j² to 2^(−bits) for mc ≥ mc_min.
+
+    AGM(1, b_0), b_0 = sqrt(mc): the tail after step n is bounded by its first neglected term
+    times 2 (c_{j+1} ≤ c_j²/(4 a_{j+1}) once c_j < a_j: each later term is below the square of the
+    one before), and the terms decrease with b_0 at every j (a smaller b_0 is farther from the
+    mean), so mc_min is the worst case.  Computed in mpmath at 60 digits; a_n − b_n is bounded too.
+    """
+    with mpmath.workdps(60):
+        a, b = mpmath.mpf(1), mpmath.sqrt(mpmath.mpf(sp.N(sp.sympify(mc_min), 70)))
+        power = mpmath.mpf(1) / 2
+        tol = mpmath.mpf(2) ** (-bits)
+        for n in range(1, 40):
+            c = (a - b) / 2
+            a, b = (a + b) / 2, mpmath.sqrt(a * b)
+            power *= 2
+            nxt = (a - b) / 2
+            if c < a / 4 and 2 * power * 2 * nxt**2 < tol and (a - b) / a < tol:
+                return n
+    raise DerivationError("the AGM did not converge in 40 steps")
+
+
+def _dd_kernel(name: str, side: str) -> list[str]:
+    """``<name>_<side>_dd(k, Eh, El, Kh, Kl)``: the branch c·(A·E + B·K) in double-double (E, K
+    given in double-double), rounded once at the end: the hi part of the result."""
+    from .emit import dd_lines
+
+    expr = branches(name)[0 if side == "inner" else 1]
+    c, rest = _constant_factor(expr, side)
+    m = _param(side)
+    rest = rest.subs({sp.elliptic_e(m): E_ell, sp.elliptic_k(m): K_ell})
+    A, B = (sp.factor(rest.coeff(s)) for s in (E_ell, K_ell))
+    if not is_zero(sp.expand(A * E_ell + B * K_ell - rest)):
+        raise DerivationError(f"{name}: not A·E + B·K")
+    tree = sp.Mul(c, sp.Add(sp.Mul(A, E_ell, evaluate=False), sp.Mul(B, K_ell, evaluate=False),
+                            evaluate=False), evaluate=False)
+    if not is_zero(tree.subs({E_ell: sp.elliptic_e(m), K_ell: sp.elliptic_k(m)}) - expr):
+        raise DerivationError(f"{name}: the double-double tree is not the branch")
+    body, [(hi, _lo)] = dd_lines([tree], {E_ell: "E", K_ell: "K"})
+    return [f"def {name}_{side}_dd(k, Eh, El, Kh, Kl):",
+            f'    """{c}·(({A})·E + ({B})·K) in double-double, rounded once."""', *body,
+            f"    return {hi}", ""]
+
+
 def numeric_source() -> str:
     """Text of ``numeric/_uniform_generated.py``: the branches as A·E + B·K, series, thresholds.
 
@@ -412,6 +457,16 @@ def numeric_source() -> str:
         for side, expr in zip(("inner", "outer"), branches(name)):
             c, rest = _constant_factor(expr, side)
             lines += [f"def {name}_{side}(k, E, K):", f"    return {float(c)!r} * ({_printed(rest)})  # {c}", ""]
+    from .emit import numpy_dd_helpers
+
+    lines += ["from ._kernels import dekker_product_error", "", numpy_dd_helpers(), ""]
+    for name in contact.QUANTITIES:
+        for side in ("inner", "outer"):
+            lines += _dd_kernel(name, side)
+    pi_hi = float(sp.N(sp.pi, 50))
+    pi_lo = float(sp.N(sp.pi - sp.Rational(pi_hi), 50))
+    lines += [f"PI_DD = ({pi_hi!r}, {pi_lo!r})  # pi = hi + lo to 106 bits",
+              f"AGM_STEPS_DD = {agm_steps()}  # AGM(1, sqrt(mc)), mc >= 2^-53: converged to 2^-110", ""]
     nser = 100
     small = {"force": (branches("force")[0] / k, "inner"), "moment": (branches("moment")[0], "inner"),
              "moment_about_ic": (branches("moment_about_ic")[0], "inner")}

@@ -5,8 +5,10 @@ F(k), M(k), M_h(k) of a flat circular contact under uniform pressure (``contact.
 
 * k ≤ 0.85: Taylor series of F/k, M, M_h in m = k² (the elliptic form of F cancels like 1/k² there);
 * k ≥ 1.2: series of F, kM, M_h/k in n = 1/k² (the elliptic form of M cancels like k⁴);
-* between: A(k)·E(m) + B(k)·K(m) with E, K by the arithmetic–geometric mean
-  K = π/(2 AGM(1, sqrt(1 − m))), E = K·(1 − Σ_j 2^(j−1) c_j²), c_0² = m, c_{j+1} = (a_j − b_j)/2;
+* between: A(k)·E(m) + B(k)·K(m) in double-double arithmetic, rounded once, with K and E by the
+  arithmetic–geometric mean in double-double: K = π/(2 AGM(1, sqrt(1 − m))), and by Legendre's
+  relation E = π/(2K') + K·Σ_j 2^(j−1) c_j'² (the AGM of the complementary parameter,
+  c_0'² = 1 − m, c_{j+1} = (a_j − b_j)/2); m and 1 − m are formed in double-double from k;
   k = 1 is the derived limit.
 
 :func:`disk_terminal_ratio` is the zero of g(k) = κ²F − kM (the disk's fixed point,
@@ -22,44 +24,65 @@ import numpy as np
 from . import _uniform_generated as _g
 from ._validate import as_float_array, restore
 
-# Accuracy (measured against mpmath, docs/uniform_pressure.md): ≤ 5 ulp; the worst points are on
-# 1 < k < 1.2, the AGM part of the k > 1 branch.
+# Accuracy (measured against mpmath, docs/uniform_pressure.md): ≤ 3 ulp over [0, inf].
 
 __all__ = ["elliptic_ke", "force", "moment", "moment_about_ic", "friction", "disk_terminal_ratio"]
 
 _SMALL_K, _LARGE_K = 0.85, 1.2
-_AGM_STEPS = 12  # b_0 = sqrt(1 − m) ≥ 2^−27 for float64 k ≠ 1: the AGM has converged after 12 steps
 
 
-def _agm(m: np.ndarray, mc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(K(m), Σ_j 2^(j−1) c_j²) by the AGM of 1 and sqrt(mc), mc = 1 − m (both given accurately)."""
-    a, b = np.ones_like(m), np.sqrt(mc)
-    total = m / 2.0  # 2^(−1) c_0²
+def _dd_agm(bh: np.ndarray, bl: np.ndarray, m_h: np.ndarray, m_l: np.ndarray) -> tuple:
+    """(K, Σ_j 2^(j−1) c_j²) in double-double from the AGM of 1 and b = sqrt(1 − m), c_0² = m.
+
+    ``AGM_STEPS_DD`` steps: converged to 2^−110 for 1 − m ≥ 2^−53 (:func:`uniform.agm_steps`).
+    """
+    ah, al = np.ones_like(bh), np.zeros_like(bh)
+    th, tl = m_h / 2.0, m_l / 2.0  # 2^(−1) c_0²
     power = 0.5
-    for _ in range(_AGM_STEPS):
-        c = (a - b) / 2.0
-        a, b = (a + b) / 2.0, np.sqrt(a * b)
+    for _ in range(_g.AGM_STEPS_DD):
+        ch, cl = _g._np_dd_add(ah, al, -bh, -bl)
+        ch, cl = ch / 2.0, cl / 2.0
+        sh, sl = _g._np_dd_add(ah, al, bh, bl)
+        ph, pl = _g._np_dd_mul(ah, al, bh, bl)
+        ah, al = sh / 2.0, sl / 2.0
+        bh, bl = _g._np_dd_sqrt(ph, pl)
         power *= 2.0
-        total = total + power * c * c
-    return np.pi / (2.0 * a), total
+        qh, ql = _g._np_dd_mul(ch, cl, ch, cl)
+        th, tl = _g._np_dd_add(th, tl, power * qh, power * ql)
+    Kh, Kl = _g._np_dd_div(_g.PI_DD[0] / 2.0, _g.PI_DD[1] / 2.0, ah, al)
+    return Kh, Kl, th, tl
+
+
+def _dd_elliptic_ke(m_h, m_l, mc_h, mc_l) -> tuple:
+    """(K, E) of parameter m = m_h + m_l, 1/2 < m < 1, mc = 1 − m, all in double-double.
+
+    K = π/(2 AGM(1, sqrt(mc))); E by Legendre's relation E K' + E' K − K K' = π/2 with
+    K' = K(mc), E' = K'(1 − Σ'): E = π/(2K') + K Σ', a sum of positive terms.
+    """
+    Kh, Kl, _, _ = _dd_agm(*_g._np_dd_sqrt(mc_h, mc_l), m_h, m_l)
+    Kch, Kcl, tch, tcl = _dd_agm(*_g._np_dd_sqrt(m_h, m_l), mc_h, mc_l)
+    qh, ql = _g._np_dd_div(_g.PI_DD[0] / 2.0, _g.PI_DD[1] / 2.0, Kch, Kcl)
+    rh, rl = _g._np_dd_mul(Kh, Kl, tch, tcl)
+    Eh, El = _g._np_dd_add(qh, ql, rh, rl)
+    return Kh, Kl, Eh, El
 
 
 def elliptic_ke(m: Any, mc: Any = None) -> tuple[np.ndarray, np.ndarray]:
     """(K(m), E(m)) for 0 ≤ m < 1 (parameter m = k², as SymPy's elliptic_k/elliptic_e).
 
-    ``mc`` = 1 − m, if known more accurately than by subtraction.  K = π/(2 AGM(1, sqrt(mc))).
-    For m ≤ 1/2, E = K(1 − Σ) (Σ ≤ 0.6: no cancellation); for m > 1/2, where 1 − Σ = E/K → 0,
-    Legendre's relation E K' + E' K − K K' = π/2 with K' = K(mc), E' = K'(1 − Σ') gives
-    E = π/(2K') + K Σ', a sum of positive terms.
+    ``mc`` = 1 − m, if known more accurately than by subtraction.  In double-double, rounded once:
+    for m ≤ 1/2, E = K(1 − Σ) (Σ ≤ 0.6: no cancellation); for m > 1/2 :func:`_dd_elliptic_ke`.
     """
-    m = np.asarray(m, dtype=np.float64)
-    mc = 1.0 - m if mc is None else np.asarray(mc, dtype=np.float64)
-    K, total = _agm(m, mc)
-    E = K * (1.0 - total)
+    m = np.atleast_1d(np.asarray(m, dtype=np.float64))
+    mc = 1.0 - m if mc is None else np.atleast_1d(np.asarray(mc, dtype=np.float64))
+    K, E = np.empty_like(m), np.empty_like(m)
+    zero = np.zeros_like(m)
     big = m > 0.5
-    if np.any(big):
-        Kc, total_c = _agm(mc[big], m[big])
-        E[big] = np.pi / (2.0 * Kc) + K[big] * total_c
+    K[big], _, E[big], _ = _dd_elliptic_ke(m[big], zero[big], mc[big], zero[big])
+    sm = ~big
+    Kh, Kl, th, tl = _dd_agm(*_g._np_dd_sqrt(mc[sm], zero[sm]), m[sm], zero[sm])
+    K[sm] = Kh
+    E[sm] = _g._np_dd_mul(Kh, Kl, *_g._np_dd_add(np.ones_like(th), zero[sm], -th, -tl))[0]
     return K, E
 
 
@@ -85,11 +108,24 @@ def _law(name: str, k: np.ndarray) -> np.ndarray:
     km = k[mid]
     inner, outer, one = km < 1.0, km > 1.0, km == 1.0
     vals = np.empty_like(km)
-    ki, ko = km[inner], km[outer]
-    K, E = elliptic_ke(ki * ki, (1.0 - ki) * (1.0 + ki))
-    vals[inner] = getattr(_g, f"{name}_inner")(ki, E, K)
-    K, E = elliptic_ke(1.0 / (ko * ko), (ko - 1.0) * (ko + 1.0) / (ko * ko))
-    vals[outer] = getattr(_g, f"{name}_outer")(km[outer], E, K)
+    # inner: m = k² and 1 − m = (1 − k)(1 + k) (1 − k exact by Sterbenz) in double-double
+    ki = km[inner]
+    zero = np.zeros_like(ki)
+    m_h, m_l = _g._np_two_prod(ki, ki)
+    s_h, s_l = _g._np_dd_add(np.ones_like(ki), zero, ki, zero)
+    mc_h, mc_l = _g._np_dd_mul(1.0 - ki, zero, s_h, s_l)
+    Kh, Kl, Eh, El = _dd_elliptic_ke(m_h, m_l, mc_h, mc_l)
+    vals[inner] = getattr(_g, f"{name}_inner_dd")(ki, Eh, El, Kh, Kl)
+    # outer: m = 1/k², 1 − m = (k − 1)(k + 1)/k²
+    ko = km[outer]
+    zero = np.zeros_like(ko)
+    ph, pl = _g._np_two_prod(ko, ko)
+    m_h, m_l = _g._np_dd_div(np.ones_like(ko), zero, ph, pl)
+    s_h, s_l = _g._np_dd_add(np.ones_like(ko), zero, ko, zero)
+    w_h, w_l = _g._np_dd_mul(ko - 1.0, zero, s_h, s_l)
+    mc_h, mc_l = _g._np_dd_div(w_h, w_l, ph, pl)
+    Kh, Kl, Eh, El = _dd_elliptic_ke(m_h, m_l, mc_h, mc_l)
+    vals[outer] = getattr(_g, f"{name}_outer_dd")(ko, Eh, El, Kh, Kl)
     vals[one] = getattr(_g, f"{name.upper()}_AT_ONE")
     out[mid] = vals
     return out
