@@ -252,7 +252,7 @@ def test_generated_file_is_current():
     lambda: contact.quantity("moment", ["uniform"]),
     lambda: reference.force(0.5, 30, "flat"),
     lambda: numeric.force(0.5, pressure="flat"),
-    lambda: numeric.disk_terminal_ratio(0.5, pressure="hertz"),
+    lambda: numeric.disk_terminal_ratio(0.5, pressure="flat"),
 ])
 def test_bad_pressure(call):
     with pytest.raises(ValueError, match="pressure"):

@@ -50,9 +50,11 @@ __all__ = [
     "series_at_infinity",
     "limits",
     "disk_rates",
+    "disk_orbit_rates",
     "disk_thresholds",
     "disk_fixed_point_function",
     "disk_terminal_ratio",
+    "disk_motion_reference",
     "mpmath_law",
     "ring_law_integrands",
     "ring_terminal_ratio",
@@ -203,6 +205,37 @@ def disk_rates() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     return dv, dw, expected
 
 
+def disk_orbit_rates() -> tuple[sp.Expr, sp.Expr]:
+    """(dx/dσ, ds/dσ · e^σ/N_0) of the disk along its orbit, derived from :func:`disk_rates`.
+
+    With u = aω, s = f g t, N = u + v, x = v/N = k/(1 + k) and σ = ln(N_0/N):
+
+        dx/dσ = ψ = −(κ²F − kM)/((1 + k)(κ²F + M)),     ds/dσ = N_0 e^(−σ) κ²/(κ²F + M),
+
+    in terms of k (F, M undefined functions of k): both rates depend on k alone.
+    """
+    s_, u_, v_ = sp.symbols("s u v", positive=True)
+    Ff, Mf = sp.Function("F"), sp.Function("M")
+    kk = v_ / u_
+    dv, du = -Ff(kk), -Mf(kk) / kappa2          # d/ds: the rates of disk_rates over f g, u = aω
+    dv0, dw0, _ = disk_rates()
+    W = sp.Function("omega")(time)
+    if not is_zero(dv0 / (f * g_grav) - (-Ff(sp.Function("v")(time) / (eps * W)))) or \
+            not is_zero(eps * dw0 / (f * g_grav) - (-Mf(sp.Function("v")(time) / (eps * W)) / kappa2)):
+        raise DerivationError("disk_orbit_rates: the rates are not those of disk_rates")
+    N_ = u_ + v_
+    dN = du + dv
+    dx = sp.simplify((dv * N_ - v_ * dN) / N_**2)
+    dsigma = -dN / N_                            # dσ/ds
+    psi_ = sp.simplify((dx / dsigma).subs(v_, k * u_))
+    ds = sp.simplify((1 / dsigma).subs(v_, k * u_) / (u_ * (1 + k)))  # ds/dσ / N
+    psi_expected = -(kappa2 * Ff(k) - k * Mf(k)) / ((1 + k) * (kappa2 * Ff(k) + Mf(k)))
+    ds_expected = kappa2 / (kappa2 * Ff(k) + Mf(k))
+    if not is_zero(psi_ - psi_expected) or not is_zero(ds - ds_expected):
+        raise DerivationError(f"disk orbit: dx/dσ = {psi_}, ds/dσ/N = {ds}")
+    return psi_expected, ds_expected
+
+
 @lru_cache(maxsize=None)
 def disk_thresholds(pressure: str = "uniform") -> tuple[sp.Expr, sp.Expr]:
     """(κ_∞², κ_0²) = (lim kM / F(∞), M(0)/F'(0)): the regimes of the disk in κ² (module notes)."""
@@ -287,6 +320,114 @@ def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: in
         kstar = x / (1 - x)
     with mpmath.workdps(dps):
         return +kstar
+
+
+def _gauss_legendre(n: int) -> list:
+    """(x, w) of n-point Gauss–Legendre on [0, 1], at the working precision (Newton from NumPy's)."""
+    import numpy as np
+
+    out = []
+    for x0 in np.polynomial.legendre.leggauss(n)[0]:
+        x = mpmath.findroot(lambda t: mpmath.legendre(n, t), mpmath.mpf(float(x0)))
+        dP = mpmath.diff(lambda t: mpmath.legendre(n, t), x)
+        out.append(((x + 1) / 2, 1 / ((1 - x**2) * dP**2)))
+    return out
+
+
+def _tanh_sinh(a, b, level: int) -> list:
+    """(x, w, x − a, b − x) of the tanh-sinh rule on [a, b], step 2^−level, |t| ≤ 4."""
+    h = mpmath.mpf(2) ** (-level)
+    half = (b - a) / 2
+    out = []
+    for j in range(-(4 * 2**level), 4 * 2**level + 1):
+        t = j * h
+        z = mpmath.pi / 2 * mpmath.sinh(t)
+        w = half * (mpmath.pi / 2) * mpmath.cosh(t) / mpmath.cosh(z) ** 2 * h
+        to_b = 2 * half / (1 + mpmath.exp(2 * z))      # b − x, without cancellation
+        to_a = 2 * half / (1 + mpmath.exp(-2 * z))     # x − a
+        out.append((a + to_a if to_a < to_b else b - to_b, w, to_a, to_b))
+    return out
+
+
+def disk_motion_reference(kappa2_value: object, k0: object, k_end: object = None,
+                          pressure: str = "uniform", dps: int = 30, level: int = 6) -> tuple:
+    """(s/u_0, u/u_0) of the disk when k = v/u reaches ``k_end`` from ``k0`` (s = f g t, u = aω);
+    ``k_end=None``: at the stop (k → k*, u → 0; for 0 < k* < ∞).
+
+    From the rates alone (:func:`disk_rates`; not the σ-quadrature of the float64 code):
+    d ln u/dk = M/g and ds = −κ² u dk/g, g = κ²F − kM, so with p = M(k*)/g'(k*) (0 if k* is 0
+    or ∞)
+
+        ln(u/u_0) = p ln((k* − k)/(k* − k_0)) + ∫_{k_0}^{k} (M/g − p/(k' − k*)) dk',
+        s = −κ² ∫_{k_0}^{k} u/g dk;
+
+    the outer integral by tanh-sinh (step 2^−``level``; split at k = 1, where the law is not
+    analytic; the endpoint singularity |k − k*|^(p−1) at the stop is the rule's strength), the
+    inner one accumulated between consecutive outer nodes by 6-point Gauss–Legendre, in mpmath
+    at dps + 10 digits, on the closed forms (:func:`mpmath_law`).
+    """
+    pressure = contact._pressure(pressure)
+    dps = _args.integer("dps", dps, minimum=15)
+    level = _args.integer("level", level, minimum=2)
+    with mpmath.workdps(dps + 10):
+        kap = _args.mp_real("kappa2", kappa2_value, positive=True)
+        kk0 = _args.mp_real("k0", k0, positive=True)
+        kstar = disk_terminal_ratio(kap, pressure, dps=dps + 10)
+        F, M = mpmath_law("force", pressure), mpmath_law("moment", pressure)
+
+        def g(x):
+            return kap * F(x) - x * M(x)
+
+        finite = 0 < kstar < mpmath.inf
+        if k_end is None:
+            if not finite:
+                raise ValueError("k_end must be given when the terminal ratio is 0 or inf")
+            kend = kstar
+        else:
+            kend = _args.mp_real("k_end", k_end, positive=True)
+            if not (min(kk0, kstar) <= kend <= max(kk0, kstar)) or kend == kstar:
+                raise ValueError(f"k_end must lie between k0 = {mpmath.nstr(kk0, 15)} and the "
+                                 f"terminal ratio {mpmath.nstr(kstar, 15)} (k* itself: k_end=None)")
+        p = M(kstar) / mpmath.diff(g, kstar) if finite else mpmath.mpf(0)
+        sign = 1 if kend > kk0 else -1
+        cuts = [mpmath.mpf(1)] if min(kk0, kend) < 1 < max(kk0, kend) else []
+        ends = sorted([kk0, kend, *cuts])
+        nodes = []  # (x, weight, |x − k*|)
+        for a, b in zip(ends[:-1], ends[1:]):
+            for x, w, to_a, to_b in _tanh_sinh(a, b, level):
+                dist = (to_b if b == kstar else to_a if a == kstar else abs(x - kstar)) if finite else None
+                nodes.append((x, w, dist))
+        nodes.sort(key=lambda t: t[0], reverse=sign < 0)
+        gl = _gauss_legendre(6)
+
+        def reg(x):
+            return M(x) / g(x) - (p / (x - kstar) if finite else 0)
+
+        inner, prev = mpmath.mpf(0), kk0
+        s_total = mpmath.mpf(0)
+        d_stop = mpmath.mpf(10) ** (-dps) * max(1, kstar) if finite else 0
+        u_last = None
+        for x, w, dist in nodes:
+            if finite and dist < d_stop:
+                # beyond: u ≈ u_c (d/d_c)^p, |g| ≈ g'(k*) d: the rest is κ² u_c/(g'(k*) p) (1 + O(d_c))
+                s_total += u_last / M(kstar) if u_last is not None else 0  # g'(k*) p = M(k*)
+                break
+            inner += (x - prev) * mpmath.fsum(wj * reg(prev + (x - prev) * xj) for xj, wj in gl)
+            prev = x
+            log_u = inner + (p * mpmath.log(dist / abs(kstar - kk0)) if finite else 0)
+            gx = g(x)
+            if gx == 0:
+                continue
+            s_total += w * mpmath.exp(log_u) / abs(gx)   # −(u/g) dk > 0 along the motion
+            u_last = mpmath.exp(log_u)
+        s_total *= kap
+        if k_end is None:
+            u_end = mpmath.mpf(0)
+        else:
+            inner += (kend - prev) * mpmath.fsum(wj * reg(prev + (kend - prev) * xj) for xj, wj in gl)
+            u_end = mpmath.exp(inner + (p * mpmath.log(abs(kstar - kend) / abs(kstar - kk0)) if finite else 0))
+    with mpmath.workdps(dps):
+        return +s_total, +u_end
 
 
 # ---------------------------------------------------------------- the thin ring -----------------
@@ -479,6 +620,14 @@ def numeric_source() -> str:
     L = limits("uniform")
     lines += ["", *(f"{name.upper()}_AT_ONE = {float(L[key])!r}  # {L[key]}" for name, key in
                     (("force", "F1"), ("moment", "M1"), ("moment_about_ic", "Mh1")))]
+    lines.append("")
+    for pressure in ("uniform", "hertz"):
+        Lp = limits(pressure)
+        lo_p, hi_p = disk_thresholds(pressure)
+        vals = {"M0": Lp["M0"], "F_inf": Lp["F_inf"], "kM_inf": Lp["kM_inf"], "kappa2_spin_first": lo_p,
+                "kappa2_slide_first": hi_p}
+        body = ", ".join(f'"{key}": {float(v)!r}' for key, v in vals.items())
+        lines.append(f"DISK_{pressure.upper()} = {{{body}}}  # " + ", ".join(f"{key} = {v}" for key, v in vals.items()))
     lo, hi = disk_thresholds("uniform")
     lines += ["", f"KAPPA2_SPIN_FIRST = {float(lo)!r}  # {lo}: kappa2 at or below: spinning stops first",
               f"KAPPA2_SLIDE_FIRST = {float(hi)!r}  # {hi}: kappa2 at or above: sliding stops first", ""]

@@ -24,8 +24,8 @@ from .laws import law
 from .sphere import Motion, motion, slip_distance, stop_time, trajectory
 from .slip_models import SlipModel, slip_model
 
-# the sliding–spinning disk (uniform pressure)
-from .uniform import disk_terminal_ratio
+# the sliding–spinning disk (uniform or Hertz pressure)
+from .disk import DiskMotion, disk_motion, disk_terminal_ratio
 
 # small-μ asymptotics
 from .asymptotics import (

@@ -1,0 +1,102 @@
+"""The sliding–spinning disk's motion (numeric.disk_motion) against the mpmath reference."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+from mpmath import mp, mpf
+
+from contensou_sym import numeric, uniform
+from contensou_sym.symbols import k, kappa2
+
+LEVEL, DPS = 4, 20   # tanh-sinh step 1/16: 19 digits (checked against 1/32 below)
+
+
+def test_orbit_rates_are_derived():
+    psi, H = uniform.disk_orbit_rates()
+    F, M = sp.Function("F")(k), sp.Function("M")(k)
+    # at a fixed point κ²F = kM the orbit does not move, and H is then the time per unit N
+    assert sp.simplify(psi.subs(F, k * M / kappa2)) == 0
+    assert sp.simplify(H - kappa2 / (kappa2 * F + M)) == 0
+
+
+def test_reference_converges():
+    s4, _ = uniform.disk_motion_reference(0.4, 5.0, None, "hertz", dps=DPS, level=LEVEL)
+    s5, _ = uniform.disk_motion_reference(0.4, 5.0, None, "hertz", dps=DPS, level=LEVEL + 1)
+    assert abs(s4 / s5 - 1) < mpf("1e-18")
+
+
+@pytest.mark.parametrize("pressure, kap, k0", [("hertz", 0.4, 5.0), ("uniform", 0.5, 1.0),
+                                               ("uniform", 0.3, 0.02)])
+def test_stop_time_against_the_reference(pressure, kap, k0):
+    """Interior terminal ratio: the whole time to the stop (the tail of the quadrature included)."""
+    s_ref, _ = uniform.disk_motion_reference(kap, k0, None, pressure, dps=DPS, level=LEVEL)
+    got = numeric.disk_motion(kap, k0, 1.0, pressure=pressure)   # v0 = k0, u0 = aω0 = 1
+    assert abs(mpf(got.stop_time) / s_ref - 1) < mpf("2e-15")
+    assert got.terminal_ratio == numeric.disk_terminal_ratio(kap, pressure)
+
+
+@pytest.mark.parametrize("pressure, kap, k0", [("hertz", 0.7, 3.0), ("hertz", 0.1, 0.5),
+                                               ("uniform", 0.2, 0.5)])
+def test_trajectory_against_the_reference(pressure, kap, k0):
+    """At t = s*/4 and s*/2: the reference's time to reach the computed k, and its u there.
+
+    (Measured this way, not as k at a given t: near the stop k(t) is ill-conditioned.)"""
+    full = numeric.disk_motion(kap, k0, 1.0, pressure=pressure)
+    times = np.array([0.25, 0.5]) * full.stop_time
+    got = numeric.disk_motion(kap, k0, 1.0, times, pressure=pressure)
+    for t, v, w in zip(times, got.v, got.omega):
+        s_ref, u_ref = uniform.disk_motion_reference(kap, k0, float(v / w), pressure, dps=DPS, level=LEVEL)
+        assert abs(s_ref - mpf(t)) < mpf("1e-14") * full.stop_time
+        assert abs(u_ref - mpf(w)) < mpf("1e-14")
+
+
+def test_the_axes_decelerate_uniformly():
+    slide = numeric.disk_motion(0.5, 2.0, 0.0, [0.0, 1.0, 5.0], fg=0.5)   # F(∞) = 1: v = 2 − 0.5 t
+    assert slide.stop_time == 4.0 and np.array_equal(slide.v, [2.0, 1.5, 0.0])
+    assert np.array_equal(slide.omega, [0.0, 0.0, 0.0]) and slide.terminal_ratio == np.inf
+    spin = numeric.disk_motion(0.5, 0.0, 3.0, [0.5], radius=2.0, pressure="hertz")
+    M0 = float(uniform.limits("hertz")["M0"])
+    assert abs(spin.stop_time - 0.5 * 2.0 * 3.0 / M0) < 1e-15 * spin.stop_time
+    assert abs(spin.omega[0] - (3.0 - 0.5 * M0 / (0.5 * 2.0))) < 1e-15 and spin.v[0] == 0.0
+
+
+def test_units_scale_exactly_like_the_equations():
+    """With u = aω and s = f g t, the radius a and f g only rescale ω and t."""
+    base = numeric.disk_motion(0.45, 1.5, 2.0, [0.3], pressure="uniform")
+    other = numeric.disk_motion(0.45, 1.5, 1.0, [0.3 / 4.0], radius=2.0, fg=4.0, pressure="uniform")
+    assert abs(other.stop_time * 4.0 / base.stop_time - 1) < 1e-15
+    assert abs(other.omega[0] * 2.0 / base.omega[0] - 1) < 1e-14 and abs(other.v[0] / base.v[0] - 1) < 1e-14
+
+
+def test_motion_is_consistent_from_a_later_state():
+    """Restarted from its own state at t, the disk stops at the same instant."""
+    t = np.array([0.2, 0.6])
+    got = numeric.disk_motion(0.35, 4.0, 1.0, t, pressure="hertz")
+    for ti, v, w in zip(t, got.v, got.omega):
+        later = numeric.disk_motion(0.35, v, w, pressure="hertz")
+        assert abs(later.stop_time + ti - got.stop_time) < 1e-14 * got.stop_time
+    after = numeric.disk_motion(0.35, 4.0, 1.0, [got.stop_time, 2 * got.stop_time], pressure="hertz")
+    assert np.array_equal(after.v, [0.0, 0.0]) and np.array_equal(after.omega, [0.0, 0.0])
+
+
+@pytest.mark.parametrize("kap", [0.21, 0.3, 0.4, 0.49])
+def test_hertz_terminal_ratio(kap):
+    with mp.workdps(30):
+        exact = uniform.disk_terminal_ratio(kap, "hertz", dps=25)
+        assert abs(mpf(numeric.disk_terminal_ratio(kap, "hertz")) / exact - 1) < mpf("1e-14")
+    assert numeric.disk_terminal_ratio(0.5, "hertz") == 0.0 and numeric.disk_terminal_ratio(0.2, "hertz") == np.inf
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(kappa2=-1.0), "kappa2"), (dict(kappa2=[0.5]), "kappa2"), (dict(v0=-1.0), "v0"),
+    (dict(v0=float("nan")), "v0"), (dict(omega0=-2.0), "omega0"), (dict(omega0=float("inf")), "omega0"),
+    (dict(v0=0.0, omega0=0.0), "both be 0"), (dict(radius=0.0), "radius"), (dict(fg=-1.0), "fg"),
+    (dict(t=[-1.0]), "t"), (dict(pressure="flat"), "pressure"),
+])
+def test_bad_input(kwargs, match):
+    args = dict(kappa2=0.5, v0=1.0, omega0=1.0, t=[0.1])
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=match):
+        numeric.disk_motion(**args)
