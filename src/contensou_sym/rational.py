@@ -122,7 +122,7 @@ def _from_k(expr: sp.Expr, name: str, n: int, family: str, split=None) -> Law:
 
 # ================================================================ two-point Padé ===============
 
-def two_point_pade(name: str, n: int, a: int) -> sp.Expr | None:
+def two_point_pade(name: str, n: int, a: int, series: tuple | None = None) -> sp.Expr | None:
     """The rational law of type [n/n] (F, with F(0) = 0) or [n−1/n] (M) matching ``a`` series
     coefficients at k = 0 and b = 2n − a at k = ∞, or None if no such law exists.
 
@@ -130,7 +130,8 @@ def two_point_pade(name: str, n: int, a: int) -> sp.Expr | None:
     M: at 0 those of k⁰ … k^{a−1}, at ∞ those of k^{−1} … k^{−b}.  (1.4), (1.6) are n = 1, a = 1.
     The conditions are linearised (B·F − numerator = O(·) at both ends) and solved exactly over
     ℚ(π) (π kept as a symbol while solving); the linearised conditions are the true ones when
-    B(0) ≠ 0 and deg B = n, which is checked.
+    B(0) ≠ 0 and deg B = n, which is checked.  ``series``: (coefficients at 0 in k, at ∞ in
+    1/k), at least 2n + 3 of each, of another law (default: the Hertz law's, pade.exact_series).
     """
     pade._check_quantity(name)
     b = 2 * n - a
@@ -142,7 +143,7 @@ def two_point_pade(name: str, n: int, a: int) -> sp.Expr | None:
     A = sum(c * k**j for j, c in enumerate(ca))
     B = 1 + sum(c * k ** (j + 1) for j, c in enumerate(cb))
     num = k * A if name == "force" else A
-    z, inf = pade.exact_series(name, 2 * n + 3)
+    z, inf = pade.exact_series(name, 2 * n + 3) if series is None else series
     ser0 = sum(c.subs(sp.pi, PI) * k**j for j, c in enumerate(z))
     u = sp.Symbol("u", positive=True)
     ser_inf = sum(d.subs(sp.pi, PI) * u**j for j, d in enumerate(inf))

@@ -56,6 +56,13 @@ __all__ = [
     "disk_terminal_ratio",
     "disk_motion_reference",
     "mpmath_law",
+    "exact_series",
+    "two_point_pade",
+    "pade_max_error",
+    "pade_fits",
+    "annulus_law",
+    "annulus_thresholds",
+    "annulus_terminal_ratio",
     "ring_law_integrands",
     "ring_terminal_ratio",
     "agm_steps",
@@ -306,20 +313,88 @@ def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: in
                 return kv * mpmath.mpf(sp.N(L["F1"], dps + 20)) - mpmath.mpf(sp.N(L["M1"], dps + 20))
             return f_in(kk, kv) if kk < 1 else f_out(kk, kv)
 
-        a_, b_ = mpmath.mpf("1e-6"), 1 - mpmath.mpf("1e-6")
-        if not (g(a_) < 0 < g(b_)):  # g ≈ k(κ²F'(0) − M(0)) < 0 at 0, → κ²F(∞) − lim kM > 0 at ∞
-            raise DerivationError("g(k) = κ²F − kM does not change sign from − to + on the bracket")
-        # bisection to a small bracket, then a bracketing secant method
-        for _ in range(40):
-            mid = (a_ + b_) / 2
-            if g(mid) < 0:
-                a_ = mid
-            else:
-                b_ = mid
-        x = mpmath.findroot(g, (a_, b_), solver="anderson", tol=mpmath.mpf(10) ** (-dps - 8))
-        kstar = x / (1 - x)
+        kstar = _root_in_x(g, dps)
     with mpmath.workdps(dps):
         return +kstar
+
+
+def _root_in_x(g, dps: int):
+    """k* from the zero of g(x), x = k/(1 + k), g < 0 near x = 0 and > 0 near 1: bisection to a
+    small bracket, then a bracketing secant method (Anderson–Björck)."""
+    a_, b_ = mpmath.mpf("1e-6"), 1 - mpmath.mpf("1e-6")
+    if not (g(a_) < 0 < g(b_)):  # g ≈ k(κ²F'(0) − M(0)) < 0 at 0, → κ²F(∞) − lim kM > 0 at ∞
+        raise DerivationError("g(k) = κ²F − kM does not change sign from − to + on the bracket")
+    for _ in range(40):
+        mid = (a_ + b_) / 2
+        if g(mid) < 0:
+            a_ = mid
+        else:
+            b_ = mid
+    x = mpmath.findroot(g, (a_, b_), solver="anderson", tol=mpmath.mpf(10) ** (-dps - 8))
+    return x / (1 - x)
+
+
+# ---------------------------------------------------------------- the annulus ------------------
+
+def annulus_law(beta: object) -> tuple:
+    """(F, M) of a uniformly loaded annulus b ≤ ρ ≤ a, β = b/a ∈ [0, 1), in units of N f and N f a,
+    as functions of k = v/(aω) for mpmath numbers.
+
+    Uniform pressure is additive: the annulus is the disk of radius a less the disk of radius b at
+    the same σ, and a disk of radius r contributes f σ π r² F(v/(rω)) and f σ π r³ M(v/(rω)).
+    With N = σπa²(1 − β²):
+
+        F_β(k) = (F(k) − β² F(k/β))/(1 − β²),     M_β(k) = (M(k) − β³ M(k/β))/(1 − β²).
+    """
+    b = _args.mp_real("beta", beta, nonnegative=True, maximum=mpmath.mpf(1))
+    if b == 1:
+        raise ValueError("beta must be < 1 (beta = 1 is the thin ring: ring_terminal_ratio)")
+    F, M = mpmath_law("force"), mpmath_law("moment")
+
+    def force(x):
+        return (F(x) - (b**2 * F(x / b) if b else 0)) / (1 - b**2)
+
+    def moment(x):
+        return (M(x) - (b**3 * M(x / b) if b else 0)) / (1 - b**2)
+
+    return force, moment
+
+
+def annulus_thresholds(beta: object = None) -> tuple[sp.Expr, sp.Expr]:
+    """(κ_∞², κ_0²) of the annulus (:func:`annulus_law`), exact in β (a symbol if not given):
+    F_β'(0) = (1 − β)F'(0)/(1 − β²), M_β(0) = (1 − β³)M(0)/(1 − β²), F_β(∞) = F(∞),
+    lim kM_β = (1 − β⁴) lim kM/(1 − β²), from the disk's :func:`limits`."""
+    b = sp.Symbol("beta", nonnegative=True) if beta is None else sp.nsimplify(beta)
+    L = limits("uniform")
+    dF0 = (1 - b) * L["dF0"] / (1 - b**2)
+    M0 = (1 - b**3) * L["M0"] / (1 - b**2)
+    kM = (1 - b**4) * L["kM_inf"] / (1 - b**2)
+    return sp.factor(sp.cancel(kM / L["F_inf"])), sp.factor(sp.cancel(M0 / dF0))
+
+
+def annulus_terminal_ratio(beta: object, kappa2_value: object = None, dps: int = 30):
+    """k* of a disk whose face is a uniformly loaded annulus β = b/a (:func:`annulus_law`), to
+    ``dps`` digits; κ² defaults to (1 + β²)/2, a uniform annular body (I = m(a² + b²)/2)."""
+    dps = _args.integer("dps", dps, minimum=15)
+    with mpmath.workdps(dps + 15):
+        b = _args.mp_real("beta", beta, nonnegative=True, maximum=mpmath.mpf(1))
+        kap = (1 + b**2) / 2 if kappa2_value is None else _args.mp_real("kappa2", kappa2_value, positive=True)
+        lo, hi = annulus_thresholds_mp(b)
+        if kap >= hi:
+            return mpmath.mpf(0)
+        if kap <= lo:
+            return mpmath.inf
+        F, M = annulus_law(b)
+        kstar = _root_in_x(lambda x: kap * F(x / (1 - x)) - x / (1 - x) * M(x / (1 - x)), dps)
+    with mpmath.workdps(dps):
+        return +kstar
+
+
+def annulus_thresholds_mp(b) -> tuple:
+    """:func:`annulus_thresholds` at an mpmath β."""
+    lo, hi = annulus_thresholds()
+    beta = sp.Symbol("beta", nonnegative=True)
+    return tuple(sp.lambdify(beta, t, "mpmath")(b) for t in (lo, hi))
 
 
 def _gauss_legendre(n: int) -> list:
@@ -428,6 +503,80 @@ def disk_motion_reference(kappa2_value: object, k0: object, k_end: object = None
             u_end = mpmath.exp(inner + (p * mpmath.log(abs(kstar - kend) / abs(kstar - kk0)) if finite else 0))
     with mpmath.workdps(dps):
         return +s_total, +u_end
+
+
+# ---------------------------------------------------------------- two-point Padé fits -----------
+
+@lru_cache(maxsize=None)
+def exact_series(name: str, order: int) -> tuple[tuple, tuple]:
+    """(coefficients of k^0 … at 0, of k^0, k^−1, … at ∞) of the uniform-pressure law, exact
+    (:func:`series_at_zero`, :func:`series_at_infinity`), in the convention of pade.exact_series."""
+    order = _args.integer("order", order, minimum=1)
+    s0, s1 = series_at_zero(_name(name), order), series_at_infinity(name, order)
+    return (tuple(sp.expand(s0).coeff(k, j) for j in range(order)),
+            tuple(sp.expand(s1).coeff(w, j) for j in range(order)))
+
+
+def two_point_pade(name: str, n: int, a: int) -> sp.Expr | None:
+    """The two-point Padé law of the uniform pressure: type [n/n] (F) or [n−1/n] (M) matching
+    ``a`` series coefficients at k = 0 and 2n − a at ∞ (:func:`rational.two_point_pade` with the
+    series of this law); None if no such law exists.  n = 1, a = 1 is the analogue of (1.4), (1.6):
+    F ≈ k/(1 + k), M ≈ 2/(3 + 8k)."""
+    from . import rational
+
+    n = _args.integer("n", n, minimum=1)
+    return rational.two_point_pade(_name(name), n, a, series=exact_series(name, 2 * n + 3))
+
+
+def _has_positive_pole(law: sp.Expr) -> bool:
+    den = sp.fraction(sp.cancel(law))[1]
+    return any(r.is_real and r > 0 for r in sp.Poly(den, k).nroots(n=30)) if sp.degree(den, k) > 0 else False
+
+
+def pade_max_error(law: sp.Expr, name: str, dps: int = 30, npts: int = 400) -> tuple[float, float]:
+    """(max |law/X − 1| over k ≥ 0, the k where it is attained) against the exact uniform law.
+
+    Sampled at ``npts`` Chebyshev points in t = k/(1 + k) ∈ (0, 1) (both ends included through
+    the limits: the fits match the exact values there), the largest refined by golden-section
+    search on its two neighbouring intervals; the closed forms in mpmath (:func:`mpmath_law`).
+    """
+    R = sp.lambdify(k, law, "mpmath")
+    X = mpmath_law(name)
+    with mpmath.workdps(dps):
+        def err(t):
+            kk = t / (1 - t)
+            return abs(R(kk) / X(kk) - 1)
+
+        ts = [(1 - mpmath.cospi(mpmath.mpf(i) / npts)) / 2 for i in range(1, npts)]
+        es = [err(t) for t in ts]
+        i = max(range(len(es)), key=lambda j: es[j])
+        lo, hi = ts[max(i - 1, 0)], ts[min(i + 1, len(ts) - 1)]
+        phi = (mpmath.sqrt(5) - 1) / 2
+        for _ in range(60):
+            m1, m2 = hi - phi * (hi - lo), lo + phi * (hi - lo)
+            if err(m1) > err(m2):
+                hi = m2
+            else:
+                lo = m1
+        t = (lo + hi) / 2
+        return float(max(err(t), es[i])), float(t / (1 - t))
+
+
+def pade_fits(max_n: int = 3) -> dict:
+    """{(name, n): [(a, law, max rel. error, at k) for every split a that gives a law without
+    a pole on k ≥ 0]}: the uniform-pressure two-point Padé family (:func:`two_point_pade`)."""
+    max_n = _args.integer("max_n", max_n, minimum=1)
+    out = {}
+    for name in ("force", "moment"):
+        for n in range(1, max_n + 1):
+            rows = []
+            for a in range(1, 2 * n):
+                law = two_point_pade(name, n, a)
+                if law is None or _has_positive_pole(law):
+                    continue
+                rows.append((a, law, *pade_max_error(law, name)))
+            out[(name, n)] = rows
+    return out
 
 
 # ---------------------------------------------------------------- the thin ring -----------------
