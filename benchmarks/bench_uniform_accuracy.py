@@ -3,7 +3,9 @@
 Run on demand: ``PYTHONPATH=src python benchmarks/bench_uniform_accuracy.py`` (about a minute).
 The exact values are the closed forms of ``contact.*(pressure="uniform")`` in mpmath at 60 digits
 (their exact series for k < 1e-6 and k > 1e6, where the closed forms cancel), and
-``uniform.disk_terminal_ratio`` at 30 digits.
+``uniform.disk_terminal_ratio`` at 30 digits; the disk's motion (``numeric.disk_motion``)
+against ``uniform.disk_motion_reference`` (tanh-sinh in k, mpmath at 30 digits); the two-point
+Padé fits' max relative errors (``uniform.pade_fits``) and the annulus terminal ratios.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import numpy as np
 import sympy as sp
 
 from contensou_sym import uniform
+from contensou_sym import numeric
 from contensou_sym.numeric import uniform as nu
 from contensou_sym.symbols import k, w_inf
 
@@ -57,6 +60,31 @@ def main() -> None:
             worst = max(worst, rel)
             print(f"kappa2 = {kap!r:22s} k* = {mp.nstr(exact, 20):>26s}  float64 relative error {rel:.1e}")
     print(f"terminal ratio: max relative error {worst:.1e}")
+    motion()
+    for (name, n), rows in uniform.pade_fits(3).items():
+        for a, law, err, at in rows:
+            print(f"pade {name:7s} n={n} a={a}: max rel error {err:.4g} at k = {at:.4g}   {law}")
+    for beta in ("0", "0.1", "0.25", "0.5", "0.75", "0.9", "0.99"):
+        print(f"annulus beta = {beta:5s} kappa2 = (1 + beta^2)/2: k* = {mp.nstr(uniform.annulus_terminal_ratio(beta, dps=20), 15)}")
+
+
+def motion() -> None:
+    """Stop time (interior k*) and the state at s*/4, s*/2 (as the reference's time to the computed k)."""
+    worst_stop, worst_state = 0.0, 0.0
+    cases = [("uniform", 0.5, 1.0), ("uniform", 0.3, 0.02), ("uniform", 0.6, 50.0), ("hertz", 0.4, 5.0),
+             ("hertz", 0.25, 0.1), ("uniform", 0.26, 1.0), ("uniform", 0.66, 1.0)]
+    for pressure, kap, k0 in cases:
+        s_ref, _ = uniform.disk_motion_reference(kap, k0, None, pressure, dps=30, level=5)
+        full = numeric.disk_motion(kap, k0, 1.0, pressure=pressure)
+        rel = float(abs(mp.mpf(full.stop_time) / s_ref - 1))
+        worst_stop = max(worst_stop, rel)
+        times = np.array([0.25, 0.5]) * full.stop_time
+        got = numeric.disk_motion(kap, k0, 1.0, times, pressure=pressure)
+        for t, v, w in zip(times, got.v, got.omega):
+            s_k, u_k = uniform.disk_motion_reference(kap, k0, float(v / w), pressure, dps=30, level=5)
+            worst_state = max(worst_state, float(abs(s_k - t) / full.stop_time), float(abs(u_k - w)))
+        print(f"disk {pressure:7s} kappa2 = {kap:<5} k0 = {k0:<5}: stop time {full.stop_time!r}, relative error {rel:.1e}")
+    print(f"disk motion: stop time max relative error {worst_stop:.1e}; state max error {worst_state:.1e}")
 
 
 if __name__ == "__main__":

@@ -47,3 +47,26 @@ print("float64:", repr(cn.disk_terminal_ratio(0.5)))
 with mp.workdps(35):
     print("reference quadrature, kappa^2 F - k M at k*:",
           mp.nstr(reference.force(kstar, 35, "uniform") / 2 - kstar * reference.moment(kstar, 35, "uniform"), 3))
+
+# %% [markdown]
+# The motion itself: with N = u + v (u = aω), σ = ln(N_0/N) and y = ln k both rates depend on k
+# alone, so the time to the stop is a quadrature along the orbit (float64: `numeric.disk_motion`;
+# mpmath: `uniform.disk_motion_reference`, integrating d ln u/dk = M/g in k directly).
+
+# %%
+psi_, H_ = uniform.disk_orbit_rates()
+print("dx/dsigma =", sp.latex(psi_), ";  ds/dsigma = N e^-sigma *", sp.latex(H_))
+m = cn.disk_motion(0.5, 1.0, 1.0, [0.25, 0.5, 1.0])
+s_ref, _ = uniform.disk_motion_reference(sp.Rational(1, 2), 1, None, "uniform", dps=20, level=4)
+print("stop time from v0 = a*omega0:", repr(m.stop_time), " reference:", mp.nstr(s_ref, 20))
+print("v(t), omega(t):", m.v, m.omega)
+
+# %% [markdown]
+# Two-point Padé fits (the construction of `rational.two_point_pade`, fed this law's series) and
+# the uniformly loaded annulus b ≤ ρ ≤ a (superposition of two disks), with κ² = (1 + β²)/2.
+
+# %%
+print("F ~", uniform.two_point_pade("force", 1, 1), "; M ~", uniform.two_point_pade("moment", 1, 1))
+print("annulus thresholds (kappa_inf^2, kappa_0^2):", uniform.annulus_thresholds())
+for beta in ("0", "0.5", "0.9"):
+    print(f"annulus beta = {beta}: k* =", mp.nstr(uniform.annulus_terminal_ratio(beta, dps=20), 15))

@@ -76,3 +76,12 @@ def test_annulus_law_tends_to_the_ring():
 def test_annulus_bad_beta(beta):
     with pytest.raises(ValueError, match="beta"):
         uniform.annulus_law(beta)
+
+
+def test_force_reciprocity():
+    """F(1/k) = F(k)/k exactly: the k > 1 branch at 1/k is the k ≤ 1 branch over k (so the two
+    series of F, in k² and in 1/k², have the same coefficients)."""
+    inner, outer = uniform.branches("force")
+    assert sp.simplify(outer.subs(k, 1 / k) - inner / k) == 0
+    z, inf = uniform.exact_series("force", 9)
+    assert all(z[j + 1] == inf[j] for j in range(8))
