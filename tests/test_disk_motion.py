@@ -100,3 +100,25 @@ def test_bad_input(kwargs, match):
     args.update(kwargs)
     with pytest.raises(ValueError, match=match):
         numeric.disk_motion(**args)
+
+
+@pytest.mark.parametrize("v0, omega0, limit", [(1.0, 1e-300, "slide"), (1e-300, 1.0, "spin")])
+def test_extreme_ratios_tend_to_the_axes(v0, omega0, limit):
+    """k0 = 1e±300: the stop time is the axis's (v0/F(∞) or κ²aω0/M(0)) to O(1e−300); no warning."""
+    kap = 0.4
+    got = numeric.disk_motion(kap, v0, omega0, [0.1], pressure="hertz")
+    L = uniform.limits("hertz")
+    axis = v0 / float(L["F_inf"]) if limit == "slide" else kap * omega0 / float(L["M0"])
+    assert abs(got.stop_time / axis - 1) < 1e-15
+
+
+@pytest.mark.parametrize("kap", [1e-6, 1e6])
+def test_extreme_inertia(kap):
+    """κ² → 0: the spin dies at once and the disk slides to rest (t* → v0/F(∞) = 1);
+    κ² → ∞: the slip dies at once and the spin decays over κ²aω0/M(0)."""
+    got = numeric.disk_motion(kap, 1.0, 1.0, [0.5], pressure="hertz")
+    M0 = float(uniform.limits("hertz")["M0"])
+    if kap < 1:
+        assert abs(got.stop_time - 1.0) < 1e-5 and got.terminal_ratio == np.inf
+    else:
+        assert abs(got.stop_time / (kap / M0) - 1) < 1e-5 and got.terminal_ratio == 0.0

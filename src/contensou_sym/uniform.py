@@ -469,9 +469,9 @@ def disk_motion_reference(kappa2_value: object, k0: object, k_end: object = None
         ends = sorted([kk0, kend, *cuts])
         nodes = []  # (x, weight, |x − k*|)
         for a, b in zip(ends[:-1], ends[1:]):
-            for x, w, to_a, to_b in _tanh_sinh(a, b, level):
+            for x, wt, to_a, to_b in _tanh_sinh(a, b, level):
                 dist = (to_b if b == kstar else to_a if a == kstar else abs(x - kstar)) if finite else None
-                nodes.append((x, w, dist))
+                nodes.append((x, wt, dist))
         nodes.sort(key=lambda t: t[0], reverse=sign < 0)
         gl = _gauss_legendre(6)
 
@@ -482,7 +482,7 @@ def disk_motion_reference(kappa2_value: object, k0: object, k_end: object = None
         s_total = mpmath.mpf(0)
         d_stop = mpmath.mpf(10) ** (-dps) * max(1, kstar) if finite else 0
         u_last = None
-        for x, w, dist in nodes:
+        for x, wt, dist in nodes:
             if finite and dist < d_stop:
                 # beyond: u ≈ u_c (d/d_c)^p, |g| ≈ g'(k*) d: the rest is κ² u_c/(g'(k*) p) (1 + O(d_c))
                 s_total += u_last / M(kstar) if u_last is not None else 0  # g'(k*) p = M(k*)
@@ -493,7 +493,7 @@ def disk_motion_reference(kappa2_value: object, k0: object, k_end: object = None
             gx = g(x)
             if gx == 0:
                 continue
-            s_total += w * mpmath.exp(log_u) / abs(gx)   # −(u/g) dk > 0 along the motion
+            s_total += wt * mpmath.exp(log_u) / abs(gx)   # −(u/g) dk > 0 along the motion
             u_last = mpmath.exp(log_u)
         s_total *= kap
         if k_end is None:

@@ -25,6 +25,9 @@ sides and toward an interior y*, where 1/φ ≈ 1/(φ'(y*)(y − y*)); each pane
 by at most 2 on it (e^(−σ) is then a tame factor).  Toward k* = 0 or ∞ the orbit is a straight
 line in y at the end (φ → const), so the panels march on until e^(−σ) < 2^−64.
 
+Beyond |y| = 575 (k* ∈ {0, ∞}) F and M are at their limits to O(e^−575) and the rest is the
+tail N_0 e^(−σ_e) H(k_e).
+
 **Tail** at an interior y*: the panels stop at |y − y*| = 2^−17; beyond, φ ≈ λ(y − y*) with
 λ = φ(y_e)/(y_e − y*) and H ≈ H* + H'(y − y*), so the remaining time is
 
@@ -56,7 +59,8 @@ _N = 16                  # Gauss–Legendre nodes per panel
 _D_END = 2.0**-17        # distance in y = ln k at which the tail takes over (interior k*)
 _H_ONE = 2.0**-10        # panels touching k = 1 (y = 0) are at most this long
 _SIGMA_STEP = 2.0        # σ grows by at most this on a panel
-_SIGMA_END = 45.0        # k* ∈ {0, ∞}: march until σ > this (e^−45 < 2^−64)
+_SIGMA_END = 45.0        # k* ∈ {0, ∞}: march until σ > this (e^−45 < 2^−64) …
+_Y_CAP = 575.0           # … or |ln k| > this: F, M are at their limits to O(e^−575) (the tail)
 _MAX_PANELS = 20000
 
 
@@ -105,7 +109,7 @@ class _Law:
             small, large = k <= _SMALL_K, k >= _LARGE_K
             z = k[small] ** 2
             out[small] = self.d0 + z * _poly(self.rest_small, z)
-            with np.errstate(divide="ignore"):
+            with np.errstate(divide="ignore", over="ignore"):
                 z = np.where(np.isinf(k[large]), 0.0, 1.0 / (k[large] * k[large]))
             out[large] = self.dinf + z * _poly(self.rest_large, z)
         return out
@@ -115,7 +119,7 @@ class _Law:
         F, M = self.fm(k)
         G = self.g_scaled(k, F, M)
         den = self.kappa2 * F + M
-        with np.errstate(divide="ignore"):
+        with np.errstate(divide="ignore", over="ignore"):
             factor = np.where(k <= 1.0, 1.0 + k, 1.0 + 1.0 / k)
         return -G * factor / den, self.kappa2 / den
 
@@ -226,7 +230,9 @@ def _orbit(law: _Law, y0: float, y_star: float) -> _Panels:
     interior = np.isfinite(y_star)
     phi_y = float(law.rates(np.exp(np.array([y0])))[0][0])
     while len(starts) < _MAX_PANELS:
-        if (interior and abs(y_star - y) <= _D_END) or (not interior and sigmas[-1] > _SIGMA_END):
+        if interior and abs(y_star - y) <= _D_END:
+            break
+        if not interior and (sigmas[-1] > _SIGMA_END or abs(y) > _Y_CAP):
             break
         if phi_y == 0.0:  # the fixed point reached in float64 (at a threshold of κ²)
             break
