@@ -40,7 +40,7 @@ for name in contact.QUANTITIES:
 # %%
 print("dk/dt =", sp.latex(uniform.disk_rates()[2]))
 lo, hi = uniform.disk_thresholds("uniform")
-print("spinning stops first for kappa^2 <=", lo, "; sliding stops first for kappa^2 >=", hi)
+print("k -> inf at the stop for kappa^2 <=", lo, "; k -> 0 at the stop for kappa^2 >=", hi)
 kstar = uniform.disk_terminal_ratio(sp.Rational(1, 2), dps=30)
 print("uniform disk (kappa^2 = 1/2): k* =", mp.nstr(kstar, 30), "(Farkas et al. 2003 print 0.653)")
 print("float64:", repr(cn.disk_terminal_ratio(0.5)))

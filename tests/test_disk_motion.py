@@ -122,3 +122,15 @@ def test_extreme_inertia(kap):
         assert abs(got.stop_time - 1.0) < 1e-5 and got.terminal_ratio == np.inf
     else:
         assert abs(got.stop_time / (kap / M0) - 1) < 1e-5 and got.terminal_ratio == 0.0
+
+
+@pytest.mark.parametrize("kap, terminal", [(0.7, 0.0), (0.15, np.inf)])
+def test_the_end_regimes_stop_together(kap, terminal):
+    """k → 0 or ∞, yet v and ω vanish at the same instant: both positive just before the stop,
+    and k = v/(aω) moving toward its terminal value."""
+    full = numeric.disk_motion(kap, 1.0, 1.0, pressure="hertz")
+    assert full.terminal_ratio == terminal
+    got = numeric.disk_motion(kap, 1.0, 1.0, full.stop_time * np.array([0.5, 0.9, 0.99]), pressure="hertz")
+    assert np.all(got.v > 0) and np.all(got.omega > 0)
+    ratio = got.v / got.omega
+    assert np.all(np.diff(ratio) < 0) if terminal == 0.0 else np.all(np.diff(ratio) > 0)

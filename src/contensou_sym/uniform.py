@@ -22,10 +22,11 @@ analytic in w = 1/k.  Both are SymPy series of the closed forms, with exact rati
     dv/dt = −f g F(k),     dω/dt = −f g M(k)/(κ² a),
     dk/dt = (f g/(a ω)) · (k M(k)/κ² − F(k))                      (derived in :func:`disk_rates`).
 
-A fixed point 0 < k* < ∞ solves κ² F(k*) = k* M(k*): v and ω then vanish at the same instant.
+A fixed point 0 < k* < ∞ solves κ² F(k*) = k* M(k*).  In every regime v and ω vanish at the same
+instant (:func:`disk_orbit_rates`: k only tends to its terminal value 0, k* or ∞ as u + v → 0).
 Near k = 0 the sign of dk/dt is that of M(0)/κ² − F'(0), near ∞ that of lim kM/κ² − F(∞), so
-with κ_0² = M(0)/F'(0) and κ_∞² = lim kM / F(∞): κ² ≥ κ_0² ⇒ k → 0 (sliding stops first);
-κ² ≤ κ_∞² ⇒ k → ∞ (spinning stops first); in between k → k* (when k M/F decreases strictly, which
+with κ_0² = M(0)/F'(0) and κ_∞² = lim kM / F(∞): κ² ≥ κ_0² ⇒ k → 0 (the slip dies faster);
+κ² ≤ κ_∞² ⇒ k → ∞ (the spin dies faster); in between k → k* (when k M/F decreases strictly, which
 :func:`disk_terminal_ratio` checks by the sign of g at its bracket ends and the tests on a grid).
 """
 
@@ -281,7 +282,7 @@ def mpmath_law(quantity: str, pressure: str = "uniform"):
 def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: int = 30):
     """The terminal ratio k* = v/(aω) of the sliding–spinning disk, to ``dps`` digits (mpmath).
 
-    κ² ≥ κ_0² returns 0 (sliding stops first), κ² ≤ κ_∞² returns +inf (spinning stops first);
+    κ² ≥ κ_0² returns 0 (the slip dies faster), κ² ≤ κ_∞² returns +inf (the spin dies faster);
     in between the zero of g(k) = κ² F − k M.  For Hertz pressure and k* ≤ 1, g/k is a quadratic
     in k² and k* is exact (a SymPy expression); otherwise an mpmath root of the closed forms,
     bracketed in x = k/(1 + k) and refined by the Anderson–Björck method.
@@ -778,6 +779,6 @@ def numeric_source() -> str:
         body = ", ".join(f'"{key}": {float(v)!r}' for key, v in vals.items())
         lines.append(f"DISK_{pressure.upper()} = {{{body}}}  # " + ", ".join(f"{key} = {v}" for key, v in vals.items()))
     lo, hi = disk_thresholds("uniform")
-    lines += ["", f"KAPPA2_SPIN_FIRST = {float(lo)!r}  # {lo}: kappa2 at or below: spinning stops first",
-              f"KAPPA2_SLIDE_FIRST = {float(hi)!r}  # {hi}: kappa2 at or above: sliding stops first", ""]
+    lines += ["", f"KAPPA2_SPIN_FIRST = {float(lo)!r}  # {lo}: kappa2 at or below: k -> inf at the stop",
+              f"KAPPA2_SLIDE_FIRST = {float(hi)!r}  # {hi}: kappa2 at or above: k -> 0 at the stop", ""]
     return "\n".join(lines)

@@ -42,5 +42,28 @@ def regimes():
     ok = (lo, hi) == (sp.Rational(1, 4), sp.Rational(2, 3)) and L["dF0"] == 1 and L["M0"] == sp.Rational(2, 3)
     ok = ok and numeric.disk_terminal_ratio(0.7) == 0.0 and numeric.disk_terminal_ratio(0.2) == float("inf")
     ok = ok and codegen.is_current("numeric/_uniform_generated.py")
-    return passed(ok, f"spinning stops first for κ² ≤ {lo}, sliding first for κ² ≥ {hi}, "
-                      f"together (k → k*) in between; F'(0) = {L['dF0']}, M(0) = {L['M0']}, lim kM = {L['kM_inf']}")
+    return passed(ok, f"k → ∞ at the common stop for κ² ≤ {lo} (the spin dies faster), k → 0 for "
+                      f"κ² ≥ {hi} (the slip dies faster), k → k* in between; F'(0) = {L['dF0']}, M(0) = {L['M0']}, lim kM = {L['kM_inf']}")
+
+
+#: Weidman & Malhotra print the regime boundaries in the normalised radius of gyration κ and the
+#: range of the annulus's terminal ratio (radius ratio η from 0 to 1).
+PUBLISHED_KAPPA_BOUNDS = ("sqrt(2/3)", "1/2")
+PUBLISHED_ANNULUS_RANGE = ("0.653", "1")
+_WM = "Weidman & Malhotra (2005/2007)"
+
+
+@check("uniform disk: regimes kappa = sqrt(2/3), 1/2 and the annulus from 0.653 to 1", _WM)
+def weidman_malhotra():
+    lo, hi = uniform.disk_thresholds("uniform")
+    bounds = tuple(sp.sympify(b) for b in PUBLISHED_KAPPA_BOUNDS)
+    ok = sp.simplify(sp.sqrt(hi) - bounds[0]) == 0 and sp.simplify(sp.sqrt(lo) - bounds[1]) == 0
+    with mp.workdps(25):
+        ends = [uniform.annulus_terminal_ratio(b, dps=16) for b in ("0", "0.999")]
+        mid = [uniform.annulus_terminal_ratio("0.5", dps=16)]
+        first, last = (mp.mpf(x) for x in PUBLISHED_ANNULUS_RANGE)
+        ok = ok and abs(ends[0] - first) < mp.mpf("5e-4") and abs(ends[1] - last) < mp.mpf("1e-3")
+        ok = ok and all(a < b for a, b in zip([ends[0], *mid], [*mid, ends[1]]))
+    return passed(ok, f"κ_0 = sqrt({hi}), κ_∞ = sqrt({lo}) (printed {', '.join(PUBLISHED_KAPPA_BOUNDS)}); "
+                      f"annulus k* = {mp.nstr(ends[0], 6)} (η = 0) … {mp.nstr(ends[1], 6)} (η = 0.999), "
+                      f"increasing (printed {PUBLISHED_ANNULUS_RANGE[0]} to {PUBLISHED_ANNULUS_RANGE[1]})")

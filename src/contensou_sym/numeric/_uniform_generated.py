@@ -219,5 +219,5 @@ MOMENT_ABOUT_IC_AT_ONE = 1.1317684842090334  # 32/(9*pi)
 DISK_UNIFORM = {"M0": 0.6666666666666666, "F_inf": 1.0, "kM_inf": 0.25, "kappa2_spin_first": 0.25, "kappa2_slide_first": 0.6666666666666666}  # M0 = 2/3, F_inf = 1, kM_inf = 1/4, kappa2_spin_first = 1/4, kappa2_slide_first = 2/3
 DISK_HERTZ = {"M0": 0.5890486225480862, "F_inf": 1.0, "kM_inf": 0.2, "kappa2_spin_first": 0.2, "kappa2_slide_first": 0.5}  # M0 = 3*pi/16, F_inf = 1, kM_inf = 1/5, kappa2_spin_first = 1/5, kappa2_slide_first = 1/2
 
-KAPPA2_SPIN_FIRST = 0.25  # 1/4: kappa2 at or below: spinning stops first
-KAPPA2_SLIDE_FIRST = 0.6666666666666666  # 2/3: kappa2 at or above: sliding stops first
+KAPPA2_SPIN_FIRST = 0.25  # 1/4: kappa2 at or below: k -> inf at the stop
+KAPPA2_SLIDE_FIRST = 0.6666666666666666  # 2/3: kappa2 at or above: k -> 0 at the stop

@@ -137,7 +137,7 @@ def _validated_kappa2(kappa2: Any) -> float:
 def disk_terminal_ratio(kappa2: Any, pressure: str = "uniform") -> float:
     """k* = v/(aω) at which a disk with I = κ²ma² stops sliding and spinning together (float64).
 
-    0.0 if κ² ≥ M(0)/F'(0) (the slip dies first on the way to the common stop), inf if
+    0.0 if κ² ≥ M(0)/F'(0) (the slip dies faster on the way to the common stop), inf if
     κ² ≤ lim kM/F(∞); in between the zero of g = κ²F − kM, by bisection in ln k and the Illinois
     method in k.  ``pressure``: "uniform" (thresholds 1/4, 2/3) or "hertz" (1/5, 1/2).
     """

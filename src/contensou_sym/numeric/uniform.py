@@ -74,8 +74,9 @@ def elliptic_ke(m: Any, mc: Any = None) -> tuple[np.ndarray, np.ndarray]:
     ``mc`` = 1 − m, if known more accurately than by subtraction.  In double-double, rounded once:
     for m ≤ 1/2, E = K(1 − Σ) (Σ ≤ 0.6: no cancellation); for m > 1/2 :func:`_dd_elliptic_ke`.
     """
-    m = np.atleast_1d(np.asarray(m, dtype=np.float64))
-    mc = 1.0 - m if mc is None else np.atleast_1d(np.asarray(mc, dtype=np.float64))
+    shape = np.shape(m)
+    m = np.asarray(m, dtype=np.float64).reshape(-1)
+    mc = 1.0 - m if mc is None else np.broadcast_to(np.asarray(mc, dtype=np.float64), shape).reshape(-1)
     K, E = np.empty_like(m), np.empty_like(m)
     zero = np.zeros_like(m)
     big = m > 0.5
@@ -84,7 +85,7 @@ def elliptic_ke(m: Any, mc: Any = None) -> tuple[np.ndarray, np.ndarray]:
     Kh, Kl, th, tl = _dd_agm(*_g._np_dd_sqrt(mc[sm], zero[sm]), m[sm], zero[sm])
     K[sm] = Kh
     E[sm] = _g._np_dd_mul(Kh, Kl, *_g._np_dd_add(np.ones_like(th), zero[sm], -th, -tl))[0]
-    return K, E
+    return K.reshape(shape), E.reshape(shape)
 
 
 def _poly(coeffs: tuple, z: np.ndarray) -> np.ndarray:
