@@ -756,8 +756,17 @@ def numeric_source() -> str:
             lines += _dd_kernel(name, side)
     pi_hi = float(sp.N(sp.pi, 50))
     pi_lo = float(sp.N(sp.pi - sp.Rational(pi_hi), 50))
+    # the elliptic form is used for SMALL_K < k < LARGE_K, where m = k² or 1/k² ≥ M_MIN: the AGM
+    # of the complementary parameter, AGM(1, sqrt(m)), converges in fewer steps
+    small_k, large_k = sp.Rational(17, 20), sp.Rational(6, 5)
+    m_min = min(small_k**2, 1 / large_k**2)
     lines += [f"PI_DD = ({pi_hi!r}, {pi_lo!r})  # pi = hi + lo to 106 bits",
-              f"AGM_STEPS_DD = {agm_steps()}  # AGM(1, sqrt(mc)), mc >= 2^-53: converged to 2^-110", ""]
+              f"SMALL_K, LARGE_K = {float(small_k)!r}, {float(large_k)!r}  # series below and above",
+              f"AGM_STEPS_DD = {agm_steps()}  # AGM(1, sqrt(mc)), mc >= 2^-53: converged to 2^-110",
+              f"AGM_STEPS_DD_COMPLEMENT = {agm_steps(m_min)}  # AGM(1, sqrt(m)), m >= M_MIN",
+              f"M_MIN = {float(m_min)!r}  # {m_min} (the float64 value is below it: m >= M_MIN holds)", ""]
+    if sp.Rational(float(m_min)) > m_min:
+        raise DerivationError("M_MIN rounds up")
     nser = 100
     small = {"force": (branches("force")[0] / k, "inner"), "moment": (branches("moment")[0], "inner"),
              "moment_about_ic": (branches("moment_about_ic")[0], "inner")}

@@ -27,18 +27,20 @@ from ._validate import as_float_array, restore
 
 __all__ = ["elliptic_ke", "force", "moment", "moment_about_ic", "friction", "disk_terminal_ratio"]
 
-_SMALL_K, _LARGE_K = 0.85, 1.2
+_SMALL_K, _LARGE_K = _g.SMALL_K, _g.LARGE_K
 
 
-def _dd_agm(bh: np.ndarray, bl: np.ndarray, m_h: np.ndarray, m_l: np.ndarray) -> tuple:
+def _dd_agm(bh: np.ndarray, bl: np.ndarray, m_h: np.ndarray, m_l: np.ndarray,
+            steps: int = _g.AGM_STEPS_DD) -> tuple:
     """(K, Σ_j 2^(j−1) c_j²) in double-double from the AGM of 1 and b = sqrt(1 − m), c_0² = m.
 
-    ``AGM_STEPS_DD`` steps: converged to 2^−110 for 1 − m ≥ 2^−53 (:func:`uniform.agm_steps`).
+    ``steps``: ``AGM_STEPS_DD`` converges to 2^−110 for 1 − m ≥ 2^−53, ``AGM_STEPS_DD_COMPLEMENT``
+    for 1 − m ≥ the least parameter of the elliptic branches (:func:`uniform.agm_steps`).
     """
     ah, al = np.ones_like(bh), np.zeros_like(bh)
     th, tl = m_h / 2.0, m_l / 2.0  # 2^(−1) c_0²
     power = 0.5
-    for _ in range(_g.AGM_STEPS_DD):
+    for _ in range(steps):
         ch, cl = _g._np_dd_add(ah, al, -bh, -bl)
         ch, cl = ch / 2.0, cl / 2.0
         sh, sl = _g._np_dd_add(ah, al, bh, bl)
@@ -61,7 +63,8 @@ def _dd_elliptic_ke(m_h, m_l, mc_h, mc_l) -> tuple:
     if m_h.size == 0:
         return m_h, m_h, m_h, m_h
     Kh, Kl, _, _ = _dd_agm(*_g._np_dd_sqrt(mc_h, mc_l), m_h, m_l)
-    Kch, Kcl, tch, tcl = _dd_agm(*_g._np_dd_sqrt(m_h, m_l), mc_h, mc_l)
+    steps = _g.AGM_STEPS_DD_COMPLEMENT if m_h.min() >= _g.M_MIN else _g.AGM_STEPS_DD
+    Kch, Kcl, tch, tcl = _dd_agm(*_g._np_dd_sqrt(m_h, m_l), mc_h, mc_l, steps)
     qh, ql = _g._np_dd_div(_g.PI_DD[0] / 2.0, _g.PI_DD[1] / 2.0, Kch, Kcl)
     rh, rl = _g._np_dd_mul(Kh, Kl, tch, tcl)
     Eh, El = _g._np_dd_add(qh, ql, rh, rl)
