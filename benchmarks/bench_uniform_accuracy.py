@@ -60,12 +60,32 @@ def main() -> None:
             worst = max(worst, rel)
             print(f"kappa2 = {kap!r:22s} k* = {mp.nstr(exact, 20):>26s}  float64 relative error {rel:.1e}")
     print(f"terminal ratio: max relative error {worst:.1e}")
+    speed()
     motion()
     for (name, n), rows in uniform.pade_fits(3).items():
         for a, law, err, at in rows:
             print(f"pade {name:7s} n={n} a={a}: max rel error {err:.4g} at k = {at:.4g}   {law}")
     for beta in ("0", "0.1", "0.25", "0.5", "0.75", "0.9", "0.99"):
         print(f"annulus beta = {beta:5s} kappa2 = (1 + beta^2)/2: k* = {mp.nstr(uniform.annulus_terminal_ratio(beta, dps=20), 15)}")
+
+
+def speed() -> None:
+    """Speed of the float64 law as a ratio to np.arcsin on the same 10^5 points (best of 5)."""
+    import time
+
+    def best(f, x):
+        out = []
+        for _ in range(5):
+            t0 = time.perf_counter()
+            f(x)
+            out.append(time.perf_counter() - t0)
+        return min(out)
+
+    rng = np.random.default_rng(3)
+    for label, x in (("[0, 3]", rng.uniform(0, 3, 100000)), ("[0.85, 1.2]", rng.uniform(0.85, 1.2, 100000))):
+        base = best(np.arcsin, x / 3)
+        print(f"speed on {label}: force {best(nu.force, x) / base:.0f}x, friction (F, M) "
+              f"{best(nu.friction, x) / base:.0f}x the time of np.arcsin")
 
 
 def motion() -> None:
