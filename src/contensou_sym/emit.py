@@ -30,7 +30,7 @@ from .symbols import k
 from .symbols import theta_star as T
 from .symbols import x_horner as x
 
-__all__ = ["Piece", "pieces", "npieces_of", "FUNCTIONS", "build_friction_module"]
+__all__ = ["Piece", "pieces", "npieces_of", "FUNCTIONS", "build_friction_module", "dd_lines", "numpy_dd_helpers"]
 
 
 # ============================================================ pieces and code ===================
@@ -260,10 +260,17 @@ class _DD:
 
 
 def _dd_lines(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str = "d",
-              suffix: str = "") -> tuple[list[str], list[str]]:
+              suffix: str = "", inputs: dict | None = None) -> tuple[list[str], list[str]]:
+    """:func:`_dd_values` with the names of the hi parts of the results."""
+    lines, values = _dd_values(exprs, indent, array, tag, suffix, inputs)
+    return lines, [v.hi for v in values]
+
+
+def _dd_values(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str = "d",
+               suffix: str = "", inputs: dict | None = None) -> tuple[list[str], list[_DD]]:
     """Code evaluating ``exprs`` (in k and the helpers S, θ*, w_out, k2) in double-double, sharing
-    common subexpressions (S and θ* for F and M together); returns (lines, names of the hi
-    parts of the results).  Every name it reads or writes ends in ``suffix`` (one lane's copy).
+    common subexpressions (S and θ* for F and M together); returns (lines, the results as
+    :class:`_DD`).  Every name it reads or writes ends in ``suffix`` (one lane's copy).
 
     Operands whose low part is an exact zero (k, constants that float64 holds exactly) are
     plain doubles, and each operation takes the helper for its kinds of operands
@@ -271,9 +278,11 @@ def _dd_lines(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str =
     the general helper with the zero low parts written out computes the same numbers (each
     dropped term is an exact ±0 added to another term; only the sign of a zero low part can
     differ).  A product by a power of two of a double, or of a normalized double-double, is exact
-    and is written as two multiplications."""
+    and is written as two multiplications.
+    ``inputs`` maps further symbols to the names of double-double variables the code receives
+    (``{E: "E"}`` reads ``Eh``, ``El``)."""
     lines: list[str] = []
-    memo: dict = {}
+    memo: dict = {sym: _DD(f"{name}h", f"{name}l") for sym, name in (inputs or {}).items()}
     counter = [0]
     pre = "_np" if array else ""
     atan = "_libm_atan" if array else "math.atan"
@@ -387,7 +396,7 @@ def _dd_lines(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str =
         memo[e] = v
         return v
 
-    return lines, [emit(e).hi for e in exprs]
+    return lines, [emit(e) for e in exprs]
 
 
 @dataclass(frozen=True)
@@ -801,6 +810,21 @@ ${jit}def ${p}_dd_sqrt(ah, al):
     p, e = ${p}_two_prod(s, s)
     return ${p}_fast_two_sum(s, (((ah - p) - e) + al)/(2.0*s))
 ''')
+
+
+def dd_lines(exprs: list[sp.Expr], inputs: dict, indent: str = "    ") -> tuple[list[str], list[str]]:
+    """NumPy double-double code for ``exprs`` in k and the double-double ``inputs`` (symbol →
+    variable name): (lines, names of the hi and lo parts ``[(hi, lo), …]``) — the expression trees
+    of another derivation printed as in :func:`_dd_lines`."""
+    lines, values = _dd_values(exprs, indent, array=True, tag="u", inputs=inputs)
+    return lines, [(v.hi, v.lo if v.lo is not None else "0.0") for v in values]
+
+
+def numpy_dd_helpers() -> str:
+    """The NumPy double-double helpers (``_np_dd_*``, ``_np_two_prod``, …) for another generated
+    module; they need ``numpy`` and ``dekker_product_error`` (from ``numeric._kernels``)."""
+    return _DD_TEMPLATE.substitute(title="double-double arithmetic (Dekker, Knuth)", jit="",
+                                   p="_np", product_error="dekker_product_error")
 
 
 def _dd_helpers() -> str:

@@ -22,10 +22,11 @@ analytic in w = 1/k.  Both are SymPy series of the closed forms, with exact rati
     dv/dt = −f g F(k),     dω/dt = −f g M(k)/(κ² a),
     dk/dt = (f g/(a ω)) · (k M(k)/κ² − F(k))                      (derived in :func:`disk_rates`).
 
-A fixed point 0 < k* < ∞ solves κ² F(k*) = k* M(k*): v and ω then vanish at the same instant.
+A fixed point 0 < k* < ∞ solves κ² F(k*) = k* M(k*).  In every regime v and ω vanish at the same
+instant (:func:`disk_orbit_rates`: k only tends to its terminal value 0, k* or ∞ as u + v → 0).
 Near k = 0 the sign of dk/dt is that of M(0)/κ² − F'(0), near ∞ that of lim kM/κ² − F(∞), so
-with κ_0² = M(0)/F'(0) and κ_∞² = lim kM / F(∞): κ² ≥ κ_0² ⇒ k → 0 (sliding stops first);
-κ² ≤ κ_∞² ⇒ k → ∞ (spinning stops first); in between k → k* (when k M/F decreases strictly, which
+with κ_0² = M(0)/F'(0) and κ_∞² = lim kM / F(∞): κ² ≥ κ_0² ⇒ k → 0 (the slip dies faster);
+κ² ≤ κ_∞² ⇒ k → ∞ (the spin dies faster); in between k → k* (when k M/F decreases strictly, which
 :func:`disk_terminal_ratio` checks by the sign of g at its bracket ends and the tests on a grid).
 """
 
@@ -50,12 +51,22 @@ __all__ = [
     "series_at_infinity",
     "limits",
     "disk_rates",
+    "disk_orbit_rates",
     "disk_thresholds",
     "disk_fixed_point_function",
     "disk_terminal_ratio",
+    "disk_motion_reference",
     "mpmath_law",
+    "exact_series",
+    "two_point_pade",
+    "pade_max_error",
+    "pade_fits",
+    "annulus_law",
+    "annulus_thresholds",
+    "annulus_terminal_ratio",
     "ring_law_integrands",
     "ring_terminal_ratio",
+    "agm_steps",
     "numeric_source",
 ]
 
@@ -202,6 +213,37 @@ def disk_rates() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     return dv, dw, expected
 
 
+def disk_orbit_rates() -> tuple[sp.Expr, sp.Expr]:
+    """(dx/dσ, ds/dσ · e^σ/N_0) of the disk along its orbit, derived from :func:`disk_rates`.
+
+    With u = aω, s = f g t, N = u + v, x = v/N = k/(1 + k) and σ = ln(N_0/N):
+
+        dx/dσ = ψ = −(κ²F − kM)/((1 + k)(κ²F + M)),     ds/dσ = N_0 e^(−σ) κ²/(κ²F + M),
+
+    in terms of k (F, M undefined functions of k): both rates depend on k alone.
+    """
+    s_, u_, v_ = sp.symbols("s u v", positive=True)
+    Ff, Mf = sp.Function("F"), sp.Function("M")
+    kk = v_ / u_
+    dv, du = -Ff(kk), -Mf(kk) / kappa2          # d/ds: the rates of disk_rates over f g, u = aω
+    dv0, dw0, _ = disk_rates()
+    W = sp.Function("omega")(time)
+    if not is_zero(dv0 / (f * g_grav) - (-Ff(sp.Function("v")(time) / (eps * W)))) or \
+            not is_zero(eps * dw0 / (f * g_grav) - (-Mf(sp.Function("v")(time) / (eps * W)) / kappa2)):
+        raise DerivationError("disk_orbit_rates: the rates are not those of disk_rates")
+    N_ = u_ + v_
+    dN = du + dv
+    dx = sp.simplify((dv * N_ - v_ * dN) / N_**2)
+    dsigma = -dN / N_                            # dσ/ds
+    psi_ = sp.simplify((dx / dsigma).subs(v_, k * u_))
+    ds = sp.simplify((1 / dsigma).subs(v_, k * u_) / (u_ * (1 + k)))  # ds/dσ / N
+    psi_expected = -(kappa2 * Ff(k) - k * Mf(k)) / ((1 + k) * (kappa2 * Ff(k) + Mf(k)))
+    ds_expected = kappa2 / (kappa2 * Ff(k) + Mf(k))
+    if not is_zero(psi_ - psi_expected) or not is_zero(ds - ds_expected):
+        raise DerivationError(f"disk orbit: dx/dσ = {psi_}, ds/dσ/N = {ds}")
+    return psi_expected, ds_expected
+
+
 @lru_cache(maxsize=None)
 def disk_thresholds(pressure: str = "uniform") -> tuple[sp.Expr, sp.Expr]:
     """(κ_∞², κ_0²) = (lim kM / F(∞), M(0)/F'(0)): the regimes of the disk in κ² (module notes)."""
@@ -240,7 +282,7 @@ def mpmath_law(quantity: str, pressure: str = "uniform"):
 def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: int = 30):
     """The terminal ratio k* = v/(aω) of the sliding–spinning disk, to ``dps`` digits (mpmath).
 
-    κ² ≥ κ_0² returns 0 (sliding stops first), κ² ≤ κ_∞² returns +inf (spinning stops first);
+    κ² ≥ κ_0² returns 0 (the slip dies faster), κ² ≤ κ_∞² returns +inf (the spin dies faster);
     in between the zero of g(k) = κ² F − k M.  For Hertz pressure and k* ≤ 1, g/k is a quadratic
     in k² and k* is exact (a SymPy expression); otherwise an mpmath root of the closed forms,
     bracketed in x = k/(1 + k) and refined by the Anderson–Björck method.
@@ -272,20 +314,270 @@ def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: in
                 return kv * mpmath.mpf(sp.N(L["F1"], dps + 20)) - mpmath.mpf(sp.N(L["M1"], dps + 20))
             return f_in(kk, kv) if kk < 1 else f_out(kk, kv)
 
-        a_, b_ = mpmath.mpf("1e-6"), 1 - mpmath.mpf("1e-6")
-        if not (g(a_) < 0 < g(b_)):  # g ≈ k(κ²F'(0) − M(0)) < 0 at 0, → κ²F(∞) − lim kM > 0 at ∞
-            raise DerivationError("g(k) = κ²F − kM does not change sign from − to + on the bracket")
-        # bisection to a small bracket, then a bracketing secant method
-        for _ in range(40):
-            mid = (a_ + b_) / 2
-            if g(mid) < 0:
-                a_ = mid
-            else:
-                b_ = mid
-        x = mpmath.findroot(g, (a_, b_), solver="anderson", tol=mpmath.mpf(10) ** (-dps - 8))
-        kstar = x / (1 - x)
+        kstar = _root_in_x(g, dps)
     with mpmath.workdps(dps):
         return +kstar
+
+
+def _root_in_x(g, dps: int):
+    """k* from the zero of g(x), x = k/(1 + k), g < 0 near x = 0 and > 0 near 1: bisection to a
+    small bracket, then a bracketing secant method (Anderson–Björck)."""
+    a_, b_ = mpmath.mpf("1e-6"), 1 - mpmath.mpf("1e-6")
+    if not (g(a_) < 0 < g(b_)):  # g ≈ k(κ²F'(0) − M(0)) < 0 at 0, → κ²F(∞) − lim kM > 0 at ∞
+        raise DerivationError("g(k) = κ²F − kM does not change sign from − to + on the bracket")
+    for _ in range(40):
+        mid = (a_ + b_) / 2
+        if g(mid) < 0:
+            a_ = mid
+        else:
+            b_ = mid
+    x = mpmath.findroot(g, (a_, b_), solver="anderson", tol=mpmath.mpf(10) ** (-dps - 8))
+    return x / (1 - x)
+
+
+# ---------------------------------------------------------------- the annulus ------------------
+
+def annulus_law(beta: object) -> tuple:
+    """(F, M) of a uniformly loaded annulus b ≤ ρ ≤ a, β = b/a ∈ [0, 1), in units of N f and N f a,
+    as functions of k = v/(aω) for mpmath numbers.
+
+    Uniform pressure is additive: the annulus is the disk of radius a less the disk of radius b at
+    the same σ, and a disk of radius r contributes f σ π r² F(v/(rω)) and f σ π r³ M(v/(rω)).
+    With N = σπa²(1 − β²):
+
+        F_β(k) = (F(k) − β² F(k/β))/(1 − β²),     M_β(k) = (M(k) − β³ M(k/β))/(1 − β²).
+    """
+    b = _args.mp_real("beta", beta, nonnegative=True, maximum=mpmath.mpf(1))
+    if b == 1:
+        raise ValueError("beta must be < 1 (beta = 1 is the thin ring: ring_terminal_ratio)")
+    F, M = mpmath_law("force"), mpmath_law("moment")
+
+    def force(x):
+        return (F(x) - (b**2 * F(x / b) if b else 0)) / (1 - b**2)
+
+    def moment(x):
+        return (M(x) - (b**3 * M(x / b) if b else 0)) / (1 - b**2)
+
+    return force, moment
+
+
+def annulus_thresholds(beta: object = None) -> tuple[sp.Expr, sp.Expr]:
+    """(κ_∞², κ_0²) of the annulus (:func:`annulus_law`), exact in β (a symbol if not given):
+    F_β'(0) = (1 − β)F'(0)/(1 − β²), M_β(0) = (1 − β³)M(0)/(1 − β²), F_β(∞) = F(∞),
+    lim kM_β = (1 − β⁴) lim kM/(1 − β²), from the disk's :func:`limits`."""
+    b = sp.Symbol("beta", nonnegative=True) if beta is None else sp.nsimplify(beta)
+    L = limits("uniform")
+    dF0 = (1 - b) * L["dF0"] / (1 - b**2)
+    M0 = (1 - b**3) * L["M0"] / (1 - b**2)
+    kM = (1 - b**4) * L["kM_inf"] / (1 - b**2)
+    return sp.factor(sp.cancel(kM / L["F_inf"])), sp.factor(sp.cancel(M0 / dF0))
+
+
+def annulus_terminal_ratio(beta: object, kappa2_value: object = None, dps: int = 30):
+    """k* of a disk whose face is a uniformly loaded annulus β = b/a (:func:`annulus_law`), to
+    ``dps`` digits; κ² defaults to (1 + β²)/2, a uniform annular body (I = m(a² + b²)/2)."""
+    dps = _args.integer("dps", dps, minimum=15)
+    with mpmath.workdps(dps + 15):
+        b = _args.mp_real("beta", beta, nonnegative=True, maximum=mpmath.mpf(1))
+        kap = (1 + b**2) / 2 if kappa2_value is None else _args.mp_real("kappa2", kappa2_value, positive=True)
+        lo, hi = annulus_thresholds_mp(b)
+        if kap >= hi:
+            return mpmath.mpf(0)
+        if kap <= lo:
+            return mpmath.inf
+        F, M = annulus_law(b)
+        kstar = _root_in_x(lambda x: kap * F(x / (1 - x)) - x / (1 - x) * M(x / (1 - x)), dps)
+    with mpmath.workdps(dps):
+        return +kstar
+
+
+def annulus_thresholds_mp(b) -> tuple:
+    """:func:`annulus_thresholds` at an mpmath β."""
+    lo, hi = annulus_thresholds()
+    beta = sp.Symbol("beta", nonnegative=True)
+    return tuple(sp.lambdify(beta, t, "mpmath")(b) for t in (lo, hi))
+
+
+def _gauss_legendre(n: int) -> list:
+    """(x, w) of n-point Gauss–Legendre on [0, 1], at the working precision (Newton from NumPy's)."""
+    import numpy as np
+
+    out = []
+    for x0 in np.polynomial.legendre.leggauss(n)[0]:
+        x = mpmath.findroot(lambda t: mpmath.legendre(n, t), mpmath.mpf(float(x0)))
+        dP = mpmath.diff(lambda t: mpmath.legendre(n, t), x)
+        out.append(((x + 1) / 2, 1 / ((1 - x**2) * dP**2)))
+    return out
+
+
+def _tanh_sinh(a, b, level: int) -> list:
+    """(x, w, x − a, b − x) of the tanh-sinh rule on [a, b], step 2^−level, |t| ≤ 4."""
+    h = mpmath.mpf(2) ** (-level)
+    half = (b - a) / 2
+    out = []
+    for j in range(-(4 * 2**level), 4 * 2**level + 1):
+        t = j * h
+        z = mpmath.pi / 2 * mpmath.sinh(t)
+        w = half * (mpmath.pi / 2) * mpmath.cosh(t) / mpmath.cosh(z) ** 2 * h
+        to_b = 2 * half / (1 + mpmath.exp(2 * z))      # b − x, without cancellation
+        to_a = 2 * half / (1 + mpmath.exp(-2 * z))     # x − a
+        out.append((a + to_a if to_a < to_b else b - to_b, w, to_a, to_b))
+    return out
+
+
+def disk_motion_reference(kappa2_value: object, k0: object, k_end: object = None,
+                          pressure: str = "uniform", dps: int = 30, level: int = 6) -> tuple:
+    """(s/u_0, u/u_0) of the disk when k = v/u reaches ``k_end`` from ``k0`` (s = f g t, u = aω);
+    ``k_end=None``: at the stop (k → k*, u → 0; for 0 < k* < ∞).
+
+    From the rates alone (:func:`disk_rates`; not the σ-quadrature of the float64 code):
+    d ln u/dk = M/g and ds = −κ² u dk/g, g = κ²F − kM, so with p = M(k*)/g'(k*) (0 if k* is 0
+    or ∞)
+
+        ln(u/u_0) = p ln((k* − k)/(k* − k_0)) + ∫_{k_0}^{k} (M/g − p/(k' − k*)) dk',
+        s = −κ² ∫_{k_0}^{k} u/g dk;
+
+    the outer integral by tanh-sinh (step 2^−``level``; split at k = 1, where the law is not
+    analytic; the endpoint singularity |k − k*|^(p−1) at the stop is the rule's strength), the
+    inner one accumulated between consecutive outer nodes by 6-point Gauss–Legendre, in mpmath
+    at dps + 10 digits, on the closed forms (:func:`mpmath_law`).
+    """
+    pressure = contact._pressure(pressure)
+    dps = _args.integer("dps", dps, minimum=15)
+    level = _args.integer("level", level, minimum=2)
+    with mpmath.workdps(dps + 10):
+        kap = _args.mp_real("kappa2", kappa2_value, positive=True)
+        kk0 = _args.mp_real("k0", k0, positive=True)
+        kstar = disk_terminal_ratio(kap, pressure, dps=dps + 10)
+        F, M = mpmath_law("force", pressure), mpmath_law("moment", pressure)
+
+        def g(x):
+            return kap * F(x) - x * M(x)
+
+        finite = 0 < kstar < mpmath.inf
+        if k_end is None:
+            if not finite:
+                raise ValueError("k_end must be given when the terminal ratio is 0 or inf")
+            kend = kstar
+        else:
+            kend = _args.mp_real("k_end", k_end, positive=True)
+            if not (min(kk0, kstar) <= kend <= max(kk0, kstar)) or kend == kstar:
+                raise ValueError(f"k_end must lie between k0 = {mpmath.nstr(kk0, 15)} and the "
+                                 f"terminal ratio {mpmath.nstr(kstar, 15)} (k* itself: k_end=None)")
+        p = M(kstar) / mpmath.diff(g, kstar) if finite else mpmath.mpf(0)
+        sign = 1 if kend > kk0 else -1
+        cuts = [mpmath.mpf(1)] if min(kk0, kend) < 1 < max(kk0, kend) else []
+        ends = sorted([kk0, kend, *cuts])
+        nodes = []  # (x, weight, |x − k*|)
+        for a, b in zip(ends[:-1], ends[1:]):
+            for x, wt, to_a, to_b in _tanh_sinh(a, b, level):
+                dist = (to_b if b == kstar else to_a if a == kstar else abs(x - kstar)) if finite else None
+                nodes.append((x, wt, dist))
+        nodes.sort(key=lambda t: t[0], reverse=sign < 0)
+        gl = _gauss_legendre(6)
+
+        def reg(x):
+            return M(x) / g(x) - (p / (x - kstar) if finite else 0)
+
+        inner, prev = mpmath.mpf(0), kk0
+        s_total = mpmath.mpf(0)
+        d_stop = mpmath.mpf(10) ** (-dps) * max(1, kstar) if finite else 0
+        u_last = None
+        for x, wt, dist in nodes:
+            if finite and dist < d_stop:
+                # beyond: u ≈ u_c (d/d_c)^p, |g| ≈ g'(k*) d: the rest is κ² u_c/(g'(k*) p) (1 + O(d_c))
+                s_total += u_last / M(kstar) if u_last is not None else 0  # g'(k*) p = M(k*)
+                break
+            inner += (x - prev) * mpmath.fsum(wj * reg(prev + (x - prev) * xj) for xj, wj in gl)
+            prev = x
+            log_u = inner + (p * mpmath.log(dist / abs(kstar - kk0)) if finite else 0)
+            gx = g(x)
+            if gx == 0:
+                continue
+            s_total += wt * mpmath.exp(log_u) / abs(gx)   # −(u/g) dk > 0 along the motion
+            u_last = mpmath.exp(log_u)
+        s_total *= kap
+        if k_end is None:
+            u_end = mpmath.mpf(0)
+        else:
+            inner += (kend - prev) * mpmath.fsum(wj * reg(prev + (kend - prev) * xj) for xj, wj in gl)
+            u_end = mpmath.exp(inner + (p * mpmath.log(abs(kstar - kend) / abs(kstar - kk0)) if finite else 0))
+    with mpmath.workdps(dps):
+        return +s_total, +u_end
+
+
+# ---------------------------------------------------------------- two-point Padé fits -----------
+
+@lru_cache(maxsize=None)
+def exact_series(name: str, order: int) -> tuple[tuple, tuple]:
+    """(coefficients of k^0 … at 0, of k^0, k^−1, … at ∞) of the uniform-pressure law, exact
+    (:func:`series_at_zero`, :func:`series_at_infinity`), in the convention of pade.exact_series."""
+    order = _args.integer("order", order, minimum=1)
+    s0, s1 = series_at_zero(_name(name), order), series_at_infinity(name, order)
+    return (tuple(sp.expand(s0).coeff(k, j) for j in range(order)),
+            tuple(sp.expand(s1).coeff(w, j) for j in range(order)))
+
+
+def two_point_pade(name: str, n: int, a: int) -> sp.Expr | None:
+    """The two-point Padé law of the uniform pressure: type [n/n] (F) or [n−1/n] (M) matching
+    ``a`` series coefficients at k = 0 and 2n − a at ∞ (:func:`rational.two_point_pade` with the
+    series of this law); None if no such law exists.  n = 1, a = 1 is the analogue of (1.4), (1.6):
+    F ≈ k/(1 + k), M ≈ 2/(3 + 8k)."""
+    from . import rational
+
+    n = _args.integer("n", n, minimum=1)
+    return rational.two_point_pade(_name(name), n, a, series=exact_series(name, 2 * n + 3))
+
+
+def _has_positive_pole(law: sp.Expr) -> bool:
+    den = sp.fraction(sp.cancel(law))[1]
+    return any(r.is_real and r > 0 for r in sp.Poly(den, k).nroots(n=30)) if sp.degree(den, k) > 0 else False
+
+
+def pade_max_error(law: sp.Expr, name: str, dps: int = 30, npts: int = 400) -> tuple[float, float]:
+    """(max |law/X − 1| over k ≥ 0, the k where it is attained) against the exact uniform law.
+
+    Sampled at ``npts`` Chebyshev points in t = k/(1 + k) ∈ (0, 1) (both ends included through
+    the limits: the fits match the exact values there), the largest refined by golden-section
+    search on its two neighbouring intervals; the closed forms in mpmath (:func:`mpmath_law`).
+    """
+    R = sp.lambdify(k, law, "mpmath")
+    X = mpmath_law(name)
+    with mpmath.workdps(dps):
+        def err(t):
+            kk = t / (1 - t)
+            return abs(R(kk) / X(kk) - 1)
+
+        ts = [(1 - mpmath.cospi(mpmath.mpf(i) / npts)) / 2 for i in range(1, npts)]
+        es = [err(t) for t in ts]
+        i = max(range(len(es)), key=lambda j: es[j])
+        lo, hi = ts[max(i - 1, 0)], ts[min(i + 1, len(ts) - 1)]
+        phi = (mpmath.sqrt(5) - 1) / 2
+        for _ in range(60):
+            m1, m2 = hi - phi * (hi - lo), lo + phi * (hi - lo)
+            if err(m1) > err(m2):
+                hi = m2
+            else:
+                lo = m1
+        t = (lo + hi) / 2
+        return float(max(err(t), es[i])), float(t / (1 - t))
+
+
+def pade_fits(max_n: int = 3) -> dict:
+    """{(name, n): [(a, law, max rel. error, at k) for every split a that gives a law without
+    a pole on k ≥ 0]}: the uniform-pressure two-point Padé family (:func:`two_point_pade`)."""
+    max_n = _args.integer("max_n", max_n, minimum=1)
+    out = {}
+    for name in ("force", "moment"):
+        for n in range(1, max_n + 1):
+            rows = []
+            for a in range(1, 2 * n):
+                law = two_point_pade(name, n, a)
+                if law is None or _has_positive_pole(law):
+                    continue
+                rows.append((a, law, *pade_max_error(law, name)))
+            out[(name, n)] = rows
+    return out
 
 
 # ---------------------------------------------------------------- the thin ring -----------------
@@ -389,6 +681,50 @@ def _parameter_series(expr: sp.Expr, side: str, n: int) -> list:
     return [sp.expand(out.get(j, 0)) for j in range(n)]
 
 
+def agm_steps(mc_min: object = sp.Rational(1, 2**53), bits: int = 110) -> int:
+    """The least n such that n AGM steps give K(m) and Σ_j 2^(j−1) c_j² to 2^(−bits) for mc ≥ mc_min.
+
+    AGM(1, b_0), b_0 = sqrt(mc): the tail after step n is bounded by its first neglected term
+    times 2 (c_{j+1} ≤ c_j²/(4 a_{j+1}) once c_j < a_j: each later term is below the square of the
+    one before), and the terms decrease with b_0 at every j (a smaller b_0 is farther from the
+    mean), so mc_min is the worst case.  Computed in mpmath at 60 digits; a_n − b_n is bounded too.
+    """
+    with mpmath.workdps(60):
+        a, b = mpmath.mpf(1), mpmath.sqrt(mpmath.mpf(sp.N(sp.sympify(mc_min), 70)))
+        power = mpmath.mpf(1) / 2
+        tol = mpmath.mpf(2) ** (-bits)
+        for n in range(1, 40):
+            c = (a - b) / 2
+            a, b = (a + b) / 2, mpmath.sqrt(a * b)
+            power *= 2
+            nxt = (a - b) / 2
+            if c < a / 4 and 2 * power * 2 * nxt**2 < tol and (a - b) / a < tol:
+                return n
+    raise DerivationError("the AGM did not converge in 40 steps")
+
+
+def _dd_kernel(name: str, side: str) -> list[str]:
+    """``<name>_<side>_dd(k, Eh, El, Kh, Kl)``: the branch c·(A·E + B·K) in double-double (E, K
+    given in double-double), rounded once at the end: the hi part of the result."""
+    from .emit import dd_lines
+
+    expr = branches(name)[0 if side == "inner" else 1]
+    c, rest = _constant_factor(expr, side)
+    m = _param(side)
+    rest = rest.subs({sp.elliptic_e(m): E_ell, sp.elliptic_k(m): K_ell})
+    A, B = (sp.factor(rest.coeff(s)) for s in (E_ell, K_ell))
+    if not is_zero(sp.expand(A * E_ell + B * K_ell - rest)):
+        raise DerivationError(f"{name}: not A·E + B·K")
+    tree = sp.Mul(c, sp.Add(sp.Mul(A, E_ell, evaluate=False), sp.Mul(B, K_ell, evaluate=False),
+                            evaluate=False), evaluate=False)
+    if not is_zero(tree.subs({E_ell: sp.elliptic_e(m), K_ell: sp.elliptic_k(m)}) - expr):
+        raise DerivationError(f"{name}: the double-double tree is not the branch")
+    body, [(hi, _lo)] = dd_lines([tree], {E_ell: "E", K_ell: "K"})
+    return [f"def {name}_{side}_dd(k, Eh, El, Kh, Kl):",
+            f'    """{c}·(({A})·E + ({B})·K) in double-double, rounded once."""', *body,
+            f"    return {hi}", ""]
+
+
 def numeric_source() -> str:
     """Text of ``numeric/_uniform_generated.py``: the branches as A·E + B·K, series, thresholds.
 
@@ -412,6 +748,25 @@ def numeric_source() -> str:
         for side, expr in zip(("inner", "outer"), branches(name)):
             c, rest = _constant_factor(expr, side)
             lines += [f"def {name}_{side}(k, E, K):", f"    return {float(c)!r} * ({_printed(rest)})  # {c}", ""]
+    from .emit import numpy_dd_helpers
+
+    lines += ["from ._kernels import dekker_product_error", "", numpy_dd_helpers(), ""]
+    for name in contact.QUANTITIES:
+        for side in ("inner", "outer"):
+            lines += _dd_kernel(name, side)
+    pi_hi = float(sp.N(sp.pi, 50))
+    pi_lo = float(sp.N(sp.pi - sp.Rational(pi_hi), 50))
+    # the elliptic form is used for SMALL_K < k < LARGE_K, where m = k² or 1/k² ≥ M_MIN: the AGM
+    # of the complementary parameter, AGM(1, sqrt(m)), converges in fewer steps
+    small_k, large_k = sp.Rational(17, 20), sp.Rational(6, 5)
+    m_min = min(small_k**2, 1 / large_k**2)
+    lines += [f"PI_DD = ({pi_hi!r}, {pi_lo!r})  # pi = hi + lo to 106 bits",
+              f"SMALL_K, LARGE_K = {float(small_k)!r}, {float(large_k)!r}  # series below and above",
+              f"AGM_STEPS_DD = {agm_steps()}  # AGM(1, sqrt(mc)), mc >= 2^-53: converged to 2^-110",
+              f"AGM_STEPS_DD_COMPLEMENT = {agm_steps(m_min)}  # AGM(1, sqrt(m)), m >= M_MIN",
+              f"M_MIN = {float(m_min)!r}  # {m_min} (the float64 value is below it: m >= M_MIN holds)", ""]
+    if sp.Rational(float(m_min)) > m_min:
+        raise DerivationError("M_MIN rounds up")
     nser = 100
     small = {"force": (branches("force")[0] / k, "inner"), "moment": (branches("moment")[0], "inner"),
              "moment_about_ic": (branches("moment_about_ic")[0], "inner")}
@@ -424,7 +779,15 @@ def numeric_source() -> str:
     L = limits("uniform")
     lines += ["", *(f"{name.upper()}_AT_ONE = {float(L[key])!r}  # {L[key]}" for name, key in
                     (("force", "F1"), ("moment", "M1"), ("moment_about_ic", "Mh1")))]
+    lines.append("")
+    for pressure in ("uniform", "hertz"):
+        Lp = limits(pressure)
+        lo_p, hi_p = disk_thresholds(pressure)
+        vals = {"M0": Lp["M0"], "F_inf": Lp["F_inf"], "kM_inf": Lp["kM_inf"], "kappa2_spin_first": lo_p,
+                "kappa2_slide_first": hi_p}
+        body = ", ".join(f'"{key}": {float(v)!r}' for key, v in vals.items())
+        lines.append(f"DISK_{pressure.upper()} = {{{body}}}  # " + ", ".join(f"{key} = {v}" for key, v in vals.items()))
     lo, hi = disk_thresholds("uniform")
-    lines += ["", f"KAPPA2_SPIN_FIRST = {float(lo)!r}  # {lo}: kappa2 at or below: spinning stops first",
-              f"KAPPA2_SLIDE_FIRST = {float(hi)!r}  # {hi}: kappa2 at or above: sliding stops first", ""]
+    lines += ["", f"KAPPA2_SPIN_FIRST = {float(lo)!r}  # {lo}: kappa2 at or below: k -> inf at the stop",
+              f"KAPPA2_SLIDE_FIRST = {float(hi)!r}  # {hi}: kappa2 at or above: k -> 0 at the stop", ""]
     return "\n".join(lines)

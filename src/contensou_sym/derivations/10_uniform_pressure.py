@@ -41,7 +41,7 @@ for name in contact.QUANTITIES:
 # %%
 show("dk/dt =", uniform.disk_rates()[2])
 lo, hi = uniform.disk_thresholds("uniform")
-show("spinning stops first for kappa^2 <=", lo, "; sliding stops first for kappa^2 >=", hi)
+show("k → ∞ at the stop for κ² ≤", lo, "; k → 0 at the stop for κ² ≥", hi)
 kstar = uniform.disk_terminal_ratio(sp.Rational(1, 2), dps=30)
 show("uniform disk (kappa^2 = 1/2): k* =", mp.nstr(kstar, 30), "(Farkas et al. 2003 print 0.653)")
 show("float64:", repr(cn.disk_terminal_ratio(0.5)))
@@ -49,4 +49,27 @@ with mp.workdps(35):
     show("reference quadrature, kappa^2 F - k M at k*:",
           mp.nstr(reference.force(kstar, 35, "uniform") / 2 - kstar * reference.moment(kstar, 35, "uniform"), 3))
 
-verdicts("PRL*")
+# %% [markdown]
+# The motion itself: with N = u + v (u = aω), σ = ln(N_0/N) and y = ln k both rates depend on k
+# alone, so the time to the stop is a quadrature along the orbit (float64: `numeric.disk_motion`;
+# mpmath: `uniform.disk_motion_reference`, integrating d ln u/dk = M/g in k directly).
+
+# %%
+psi_, H_ = uniform.disk_orbit_rates()
+show("dx/dσ =", psi_, ";  ds/dσ = N e^(−σ) ·", H_)
+m = cn.disk_motion(0.5, 1.0, 1.0, [0.25, 0.5, 1.0])
+s_ref, _ = uniform.disk_motion_reference(sp.Rational(1, 2), 1, None, "uniform", dps=20, level=4)
+show("stop time from v0 = aω0:", repr(m.stop_time), " reference:", mp.nstr(s_ref, 20))
+show("v(t), ω(t):", str(m.v), str(m.omega))
+
+# %% [markdown]
+# Two-point Padé fits (the construction of `rational.two_point_pade`, fed this law's series) and
+# the uniformly loaded annulus b ≤ ρ ≤ a (superposition of two disks), with κ² = (1 + β²)/2.
+
+# %%
+show("F ≈", uniform.two_point_pade("force", 1, 1), "; M ≈", uniform.two_point_pade("moment", 1, 1))
+show("annulus thresholds (κ∞², κ0²):", uniform.annulus_thresholds())
+for beta in ("0", "0.5", "0.9"):
+    show(f"annulus β = {beta}: k* =", mp.nstr(uniform.annulus_terminal_ratio(beta, dps=20), 15))
+
+verdicts("PRL*", "*Weidman*")
