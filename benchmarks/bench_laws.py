@@ -6,10 +6,14 @@
   same log-uniform k in [1e-3, 1e3], in cache (8192 values, 200 calls a round: the arithmetic
   cost) and streaming (1e6 values: memory-bound), fastest of
   interleaved rounds, with the ratio to np.arcsin on the same array measured in the same run;
+* the split ladder (``split[y^d]``: the exact polynomial on k ≤ 1, a polynomial in
+  y = sqrt(1 − 1/k²) on k > 1) likewise, and ``law(tol)`` for tol = 1e-4 … 1e-15: F and M
+  together (``law.force(k)`` then ``law.moment(k)``) as a ratio to np.arcsin on the same 1e6 array;
 * ``laws.md``: the table law, degree, certified max rel. error F and M, ns per value;
 * ``laws_fig2.png``: the paper's Fig. 2 (F and M, exact, with (1.4) and (1.6)) and beneath it the
   relative error |law/exact − 1| against k of (1.4), (1.6) and every ladder law;
-* ``laws_cost_error.png``: the ladder on the cost–error plane (certified error vs ns/value).
+* ``laws_cost_error.png``: the ladder and the split ladder on the cost–error plane (certified
+  error vs ns/value), with the exact law.
 
 ``numeric.law(tol)`` does not use these timings: it ranks by the operation count of
 ``numeric/cost.py`` (column "op count"), the same on every machine.
@@ -35,9 +39,42 @@ def timings(n: int, rounds: int, reps: int = 1, seed: int = 1) -> dict[str, floa
     x = np.minimum(kk, 1 / kk)
     fns = {"np.arcsin": lambda: np.arcsin(x), "exact force": lambda: cn.force(kk),
            "exact moment": lambda: cn.moment(kk)}
-    fns.update({r.key: (lambda r=r: r(kk)) for r in laws._LADDER})
+    fns.update({r.key: (lambda r=r: r(kk)) for r in laws._LADDER + laws._SPLIT})
+    for tol in TOLS:
+        chosen = laws.law(tol)
+        fns[f"law({tol:g})"] = lambda c=chosen: (c.force(kk), c.moment(kk))
     times = interleaved_times(fns, rounds, reps)
     return {nm: float(np.min(v)) / n * 1e9 for nm, v in times.items()}
+
+
+TOLS = (1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14, 1e-15)
+
+
+def split_table(ns: dict[str, float]) -> str:
+    """The split laws by degree, and law(tol) (F and M together)."""
+    base = ns["np.arcsin"]
+    rows = ["| split law | max rel. error F | max rel. error M | ns/value F | ns/value M "
+            "| ratio to np.arcsin (F, M) | op count (F, M) |", "|---|---|---|---|---|---|---|"]
+    by: dict = {}
+    for r in laws._SPLIT:
+        by.setdefault(r.n, {})[r.quantity] = r
+    for d, pair in sorted(by.items()):
+        F, M = pair.get("force"), pair.get("moment")
+        cell = lambda r, what: "—" if r is None else what(r)  # noqa: E731
+        rows.append(f"| split[y^{d}] | {cell(F, lambda r: f'{r.max_error:.2e}')} | {cell(M, lambda r: f'{r.max_error:.2e}')} "
+                    f"| {cell(F, lambda r: f'{ns[r.key]:.2f}')} | {cell(M, lambda r: f'{ns[r.key]:.2f}')} "
+                    f"| {cell(F, lambda r: f'{ns[r.key] / base:.2f}')}, {cell(M, lambda r: f'{ns[r.key] / base:.2f}')} "
+                    f"| {cell(F, lambda r: str(r.cost))}, {cell(M, lambda r: str(r.cost))} |")
+    rows += ["", "| law(tol) | chosen | max_error | op count F+M | ns/value F+M | ratio F+M to np.arcsin |",
+             "|---|---|---|---|---|---|"]
+    for tol in TOLS:
+        c = laws.law(tol)
+        t = ns[f"law({tol:g})"]
+        rows.append(f"| {tol:g} | {c.name} | {c.max_error:.2e} | {c.cost} | {t:.2f} | {t / base:.2f} |")
+    ex = ns["exact force"] + ns["exact moment"]
+    rows.append(f"| (exact, separately) | force exact, moment exact | {laws.EXACT_MAX_REL:.0e} "
+                f"| {laws.exact_cost('force') + laws.exact_cost('moment')} | {ex:.2f} | {ex / base:.2f} |")
+    return "\n".join(rows)
 
 
 def table(ns: dict[str, float]) -> str:
@@ -126,10 +163,17 @@ def cost_chart(out: Path, ns: dict[str, float]) -> Path:
                         label=f"{q} {fam}", mfc="none" if q == "moment" else col)
             for r in rs:
                 ax.annotate(r.name.split("[")[1][:-1], (ns[r.key], r.max_error), fontsize=6)
+        rs = laws.split_ladder(q)
+        ax.loglog([ns[r.key] for r in rs], [max(r.max_error, 1e-18) for r in rs], mk + "-", color="tab:green",
+                  label=f"{q} split[y^d]", mfc="none" if q == "moment" else "tab:green", lw=0.8)
+        for r in rs[::3]:
+            ax.annotate(str(r.n), (ns[r.key], max(r.max_error, 1e-18)), fontsize=6)
         ax.loglog([ns[f"exact {q}"]], [laws.EXACT_MAX_REL], mk, color="k", label=f"{q} exact (numeric.{q})")
     ax.set_xlabel(f"ns per value, in cache (float64, {cn.backend()}; np.arcsin = {ns['np.arcsin']:.1f} ns)")
-    ax.set_ylabel("certified max relative error on [0, ∞)")
-    ax.set_title("The rational ladder: cost against error")
+    ax.axhline(2.0**-53, color="0.6", lw=0.5, ls=":")
+    ax.axvline(ns["np.arcsin"], color="0.6", lw=0.5, ls=":")
+    ax.set_ylabel("certified max relative (approximation) error on [0, ∞)")
+    ax.set_title("The rational ladder and the split ladder: cost against error")
     ax.legend(fontsize=7)
     fig.tight_layout()
     p = out / "laws_cost_error.png"
@@ -150,7 +194,9 @@ def main(argv: list[str] | None = None) -> int:
     ns = timings(8192, 5 if args.quick else 25, reps=20 if args.quick else 200)
     big = timings(10**5 if args.quick else 10**6, 3 if args.quick else 10)
     text = "in cache (8192 values per call):\n\n" + table(ns)
+    text += "\n\nsplit ladder and law(tol), in cache:\n\n" + split_table(ns)
     text += "\n\nstreaming (1e6 values per call, memory-bound):\n\n" + table(big)
+    text += "\n\nsplit ladder and law(tol), streaming (1e6 values per call):\n\n" + split_table(big)
     (out / "laws.md").write_text(text + "\n", encoding="utf-8")
     print(text)
     paths = charts(out, 150 if args.quick else 600) + [cost_chart(out, ns)]

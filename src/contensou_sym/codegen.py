@@ -66,6 +66,8 @@ ARTIFACTS: tuple[Artifact, ...] = (
     Artifact("_ladder_data.py", "rational", "committed_ladder_data_source", "ladder_data_problems",
              fix="python -m contensou_sym.rational"),
     Artifact("numeric/_laws_generated.py", "rational", "numeric_source"),
+    Artifact("_split_ladder_data.py", "split_ladder", "committed_data_source", "data_problems", fix="python -m contensou_sym.split_ladder"),
+    Artifact("numeric/_split_laws_generated.py", "split_ladder", "numeric_source"),
     Artifact("numeric/_sphere_generated.py", "similarity", "numeric_source"),
     Artifact("numeric/_psi_generated.py", "asymptotics", "psi_source"),
     Artifact("numeric/_asymptotics_generated.py", "asymptotics", "numeric_source"),

@@ -11,6 +11,12 @@ each evaluated as F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t) with t = k/(1 + k),
 overflows for large k and k = inf gives the limits F = 1, M = 0.  Every law keeps F(0) = 0,
 F → 1, M(0) = 3π/16, M ~ 1/(5k), has no pole on [0, ∞), F ≤ 1, F increasing, M decreasing.
 
+The split ladder (:mod:`contensou_sym.split_ladder`, generated into ``_split_laws_generated.py``)
+continues it down to the float64 floor: ``split[y^d]`` is the exact law on k ≤ 1 (a polynomial
+there) and on k > 1 a polynomial of degree d in y = sqrt(1 − 1/k²), F ≈ P(y), M ≈ P(y)/k, with
+the value and the C² join at k = 1 and the limit at ∞ exact.  Its ``max_error`` is the certified
+approximation error (over k > 1; it is 0 on k ≤ 1); the float64 evaluation adds a few ulp.
+
 ``law(tol)`` answers "model no more than the problem needs": the law whose certified max
 relative error on [0, ∞) is ≤ tol at the least cost per value, falling back on the exact law
 (:func:`contensou_sym.numeric.force`, :func:`contensou_sym.numeric.moment`).  The cost is the
@@ -29,18 +35,27 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _laws_generated as _gen
+from . import _split_laws_generated as _split_gen
 from .._args import choice, real
 from ._kernels import BACKEND
 from ._validate import as_float_array, restore
 from .cost import kernel_cost, op_count
 
-__all__ = ["RationalLaw", "Law", "ladder", "law", "exact_cost", "EXACT_MAX_REL", "QUANTITIES"]
+__all__ = ["RationalLaw", "SplitLaw", "Law", "ladder", "split_ladder", "law", "exact_cost", "EXACT_MAX_REL",
+           "SPLIT_FLOAT64_ULP", "SPLIT_FLOAT64_REL", "QUANTITIES"]
 
 QUANTITIES = ("force", "moment", "both")
 
 # The exact law's float64 relative error bound (a few ulp; tests/test_every_float.py measures
 # ≤ 3 ulp against mpmath on every float).  No tolerance below it can be met.
 EXACT_MAX_REL = 1e-15
+
+# The split laws' float64 evaluation error, in ulps of the result, against the law itself in
+# mpmath (tests/test_split_ladder.py measures every kernel at k = 1 ± 2^-j, on a log grid and far
+# out).  law(tol) counts it on top of the certified approximation error, so a split law is chosen
+# only when both together stay within tol.
+SPLIT_FLOAT64_ULP = 8
+SPLIT_FLOAT64_REL = SPLIT_FLOAT64_ULP * 2.0**-52
 
 
 @dataclass(frozen=True)
@@ -57,10 +72,12 @@ class RationalLaw:
     max_error: float
     k_at_max: float
 
+    _module = _gen
+
     @property
     def cost(self) -> int:
         """Weighted operation count per value (:func:`contensou_sym.numeric.cost.op_count`)."""
-        return op_count(getattr(_gen, self.key.replace(":", "_") + "_array"))
+        return op_count(getattr(self._module, self.key.replace(":", "_") + "_array"))
 
     def __call__(self, k: Any) -> np.ndarray | np.float64:
         kk = as_float_array("k", k, check_values=False)
@@ -68,21 +85,41 @@ class RationalLaw:
         fname = self.key.replace(":", "_")
         if BACKEND == "numba":
             out = np.empty_like(flat)
-            if getattr(_gen, f"{fname}_loop")(flat, out):
+            if getattr(self._module, f"{fname}_loop")(flat, out):
                 as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
         else:
             as_float_array("k", kk, nonnegative=True)
-            out = getattr(_gen, f"{fname}_array")(flat)
+            out = getattr(self._module, f"{fname}_array")(flat)
         return restore(out.reshape(kk.shape), kk)
 
 
+@dataclass(frozen=True)
+class SplitLaw(RationalLaw):
+    """One law of the split ladder: the exact polynomial on k ≤ 1, on k > 1 F = P(y) or
+    M = P(y)/k with y = sqrt(1 − 1/k²); ``num`` holds the coefficients of P in increasing powers
+    of y − ``centre``, ``den`` is (1.0,), ``n`` the degree of P.  ``max_error`` is the certified
+    max relative approximation error over k ∈ (1, ∞] (attained at ``k_at_max``)."""
+
+    centre: float = 0.0
+
+    _module = _split_gen
+
+
 _LADDER = tuple(RationalLaw(*row) for row in _gen.LAWS)
+_SPLIT = tuple(SplitLaw(key, name, q, d, coeffs, (1.0,), err, kmax, centre)
+               for key, name, q, d, coeffs, err, kmax, centre in _split_gen.LAWS)
 
 
 def ladder(quantity: str) -> tuple[RationalLaw, ...]:
     """The committed laws for ``"force"`` or ``"moment"``, by increasing degree."""
     choice("quantity", quantity, ("force", "moment"))
     return tuple(r for r in _LADDER if r.quantity == quantity)
+
+
+def split_ladder(quantity: str) -> tuple[SplitLaw, ...]:
+    """The committed split laws for ``"force"`` or ``"moment"``, by increasing degree."""
+    choice("quantity", quantity, ("force", "moment"))
+    return tuple(r for r in _SPLIT if r.quantity == quantity)
 
 
 def _exact(quantity: str) -> Callable:
@@ -95,7 +132,8 @@ def _exact(quantity: str) -> Callable:
 class Law:
     """A friction law chosen by :func:`law`: ``force(k)``, ``moment(k)`` (dimensionless, as in
     :func:`contensou_sym.numeric.force`), ``max_error`` (certified max relative error over
-    k ∈ [0, ∞) of the quantities the tolerance was asked for), ``cost`` (weighted operation
+    k ∈ [0, ∞) of the quantities the tolerance was asked for; for a split law its approximation
+    error plus ``SPLIT_FLOAT64_REL``), ``cost`` (weighted operation
     count per value of those quantities, :mod:`contensou_sym.numeric.cost`), ``name``.  A quantity the tolerance was not asked for is
     evaluated by the exact law."""
 
@@ -119,10 +157,16 @@ def exact_cost(quantity: str) -> int:
     return kernel_cost(quantity)
 
 
+def _total_error(r: RationalLaw) -> float:
+    """Certified approximation error, plus the float64 evaluation error for a split law (whose
+    approximation error reaches below it)."""
+    return r.max_error + (SPLIT_FLOAT64_REL if isinstance(r, SplitLaw) else 0.0)
+
+
 def _cheapest(quantity: str, tol: float) -> RationalLaw | None:
-    """The ladder law of least cost with max_error ≤ tol (ties: the lower degree, then the
-    smaller error); None when the exact law costs no more (or nothing in the ladder qualifies)."""
-    ok = [r for r in ladder(quantity) if r.max_error <= tol]
+    """The ladder or split law of least cost with max_error ≤ tol (ties: the lower degree, then
+    the smaller error); None when the exact law costs no more (or nothing qualifies)."""
+    ok = [r for r in ladder(quantity) + split_ladder(quantity) if _total_error(r) <= tol]
     if not ok:
         return None
     best = min(ok, key=lambda r: (r.cost, r.n, r.max_error))
@@ -134,7 +178,7 @@ def law(tol: float, quantity: str = "both") -> Law:
 
     ``quantity`` is ``"force"``, ``"moment"`` or ``"both"`` (each quantity gets its own rung:
     ``max_error`` is then the larger error, ``cost`` the sum).  Candidates are the ladder's
-    laws and the exact law (error ``EXACT_MAX_REL``); ``tol`` must be a real number ≥
+    laws, the split laws and the exact law (error ``EXACT_MAX_REL``); ``tol`` must be a real number ≥
     ``EXACT_MAX_REL`` (below that nothing in float64 qualifies).
     """
     quantity = choice("quantity", quantity, QUANTITIES)
@@ -146,7 +190,7 @@ def law(tol: float, quantity: str = "both") -> Law:
     errs, costs, parts = [], [], []
     for q in names:
         r = chosen[q]
-        errs.append(EXACT_MAX_REL if r is None else r.max_error)
+        errs.append(EXACT_MAX_REL if r is None else _total_error(r))
         costs.append(exact_cost(q) if r is None else r.cost)
         parts.append(f"{q} {'exact' if r is None else r.name}")
     return Law(", ".join(parts), max(errs), sum(costs), chosen.get("force"), chosen.get("moment"))

@@ -1,0 +1,195 @@
+"""The split ladder: the join at k = 1 proved symbolically, the certified errors against an
+independent mpmath evaluation of the *printed* (1.3)/(1.5), the float64 kernels in ulps, law(tol)
+down to 1e-15."""
+
+from __future__ import annotations
+
+import mpmath as mp
+import numpy as np
+import pytest
+import sympy as sp
+
+import contensou_sym.numeric as cn
+from contensou_sym import _split_ladder_data, contact, paper, split_ladder
+from contensou_sym.numeric import laws
+from contensou_sym.symbols import k
+
+SPLIT = [(name, law) for name in ("force", "moment") for law in split_ladder.split_ladder(name)]
+IDS = [f"{name}-{law.name}" for name, law in SPLIT]
+FLOATS = laws._SPLIT
+
+
+def _printed_exact(name: str):
+    """The paper's printed law (an independent transcription of (1.3)/(1.5), confirmed by the
+    errata), at 40 digits plus the digits the k > 1 branch cancels."""
+    lo, hi = paper.printed_force() if name == "force" else paper.printed_moment()
+    f_lo, f_hi = (sp.lambdify(k, sp.simplify(x), "mpmath") for x in (lo, hi))
+
+    def F(x):
+        with mp.workdps(40 + int(4 * max(0, mp.log10(max(x, 1))))):
+            x = mp.mpf(x)
+            return +(f_lo(x) if x <= 1 else f_hi(x))
+    return F
+
+
+PRINTED = {name: _printed_exact(name) for name in ("force", "moment")}
+
+# k > 1 where the branch point is (1 + 2^-j), the bulk, and far out (y → 1)
+K_OUT = [1 + mp.mpf(2) ** -j for j in range(1, 52, 2)] + [mp.mpf(10) ** (i / 20) for i in range(1, 241)]
+
+
+def _law_mp(law, x):
+    """The law at k = x (> 1) from its exact coefficients, at the working precision."""
+    y = mp.sqrt((x - 1) * (x + 1)) / x
+    P = mp.polyval([mp.mpf(str(sp.N(c, 50))) for c in law.coeffs][::-1], y)
+    return P if law.quantity == "force" else P / x
+
+
+# ================================================================ symbolic claims ===============
+
+def test_branch_point_is_removed_in_y():
+    """H(y) is analytic at both ends: its series at y = 0 is a power series and joins the k ≤ 1
+    polynomial through y⁴ (C²) but not at y⁵; at y = 1 it is even in u = 1/k."""
+    for name in ("force", "moment"):
+        h = split_ladder.join(name)
+        assert h[1] == 0 and h[3] == 0
+        assert split_ladder.even_at_infinity(name)
+        inner, _ = contact.branches(name)
+        assert sp.simplify(h[0] - (inner * (1 if name == "force" else k)).subs(k, 1)) == 0
+
+
+@pytest.mark.parametrize("name", ["force", "moment"])
+def test_each_law_joins_the_exact_law_c2_at_k_equal_1(name):
+    """law(1 + ε) − inner(1 + ε) = c·ε^(5/2) + O(ε³), c ≠ 0, exactly (ℚ(π), on the series in ε):
+    value, slope and curvature agree at k = 1; checked for every third committed degree."""
+    inner, _ = contact.branches(name)
+    eps = sp.Symbol("eps", positive=True)
+    y = sp.sqrt(eps * (2 + eps)) / (1 + eps)
+    for law in split_ladder.split_ladder(name)[:: max(1, len(split_ladder.split_ladder(name)) // 3)]:
+        P = law.expr_y().subs(split_ladder.Y, y)
+        value = P if name == "force" else P / (1 + eps)
+        d = sp.series(value - inner.subs(k, 1 + eps), eps, 0, 3).removeO()
+        c = sp.simplify(d / eps ** sp.Rational(5, 2))
+        # no ε⁰, ε¹, ε², ε^(1/2), ε^(3/2) term; the ε^(5/2) term is there (like the exact law, not C³)
+        assert not c.has(eps) and c != 0, (law.name, d)
+
+
+@pytest.mark.parametrize("name,law", SPLIT, ids=IDS)
+def test_end_conditions_hold_exactly(name, law):
+    assert sp.simplify(sum(law.coeffs) - (1 if name == "force" else sp.Rational(1, 5))) == 0
+    assert tuple(law.coeffs[:5]) == split_ladder.join(name)
+
+
+# ================================================================ certified errors ==============
+
+@pytest.mark.parametrize("name,law", SPLIT, ids=IDS)
+def test_certified_error_against_the_printed_law(name, law):
+    val, ys = (mp.mpf(x) for x in _split_ladder_data.SPLIT[f"{name}:{law.degree}"][1])
+    F = PRINTED[name]
+    with mp.workdps(40):
+        def e(x):
+            return _law_mp(law, x) / F(x) - 1
+        worst = max(abs(e(x)) for x in K_OUT)
+        assert worst <= abs(val) * (1 + mp.mpf(10) ** -12)
+        kmax = 1 / mp.sqrt((1 - ys) * (1 + ys))
+        assert abs(e(kmax) - val) <= abs(val) * mp.mpf(10) ** -12
+        assert abs(e(mp.mpf(10) ** 30)) <= abs(val) * mp.mpf(10) ** -10  # e → 0 at ∞ (by construction)
+
+
+def test_split_ladder_improves_with_degree_down_to_float64():
+    for name in ("force", "moment"):
+        errs = [abs(mp.mpf(_split_ladder_data.SPLIT[f"{name}:{law.degree}"][1][0]))
+                for law in split_ladder.split_ladder(name)]
+        assert errs == sorted(errs, reverse=True)
+        assert errs[-1] < 2.0**-53
+
+
+# ================================================================ float64 ======================
+
+KS_F = np.concatenate([1 + 2.0 ** -np.arange(1, 53), 1 - 2.0 ** -np.arange(1, 54), np.logspace(-8, 8, 161),
+                       np.linspace(0.01, 3.0, 300), [0.0, 1.0, 1e20, 1e100, 1e160, 1e300]])
+
+
+def _ulps(v: float, ref) -> float:
+    return float(abs(mp.mpf(v) - ref) / mp.mpf(np.spacing(abs(v)) if v else 2.0**-1074))
+
+
+@pytest.mark.parametrize("r", FLOATS, ids=[f"{r.quantity}-{r.name}" for r in FLOATS])
+def test_float_kernel_ulps_against_the_law_in_mpmath(r):
+    """The float64 kernel against its own law at 40 digits: the evaluation error alone."""
+    law = split_ladder.split_law(r.quantity, r.n)
+    inner, _ = contact.branches(r.quantity)
+    f_in = sp.lambdify(k, inner, "mpmath")
+    vals = r(KS_F)
+    worst = 0.0
+    with mp.workdps(40):
+        for v, x in zip(vals, KS_F):
+            x = mp.mpf(float(x))
+            want = f_in(x) if x <= 1 else _law_mp(law, x)
+            if want == 0:
+                assert v == 0.0
+                continue
+            worst = max(worst, _ulps(float(v), want))
+    assert worst <= laws.SPLIT_FLOAT64_ULP
+
+
+def test_float_kernels_at_the_ends():
+    for r in FLOATS:
+        if r.quantity == "force":
+            assert r(0.0) == 0.0 and r(np.inf) == 1.0 and np.all(r(KS_F) <= 1.0)
+        else:
+            assert r(np.inf) == 0.0 and abs(r(1e300) * 1e300 * 5 - 1) <= 4e-16
+        with pytest.raises(ValueError, match="k"):
+            r(-1.0)
+
+
+# ================================================================ law(tol) ======================
+
+@pytest.mark.parametrize("tol", list(np.logspace(-15, np.log10(0.5), 29)) + [1e-12, 1e-14])
+def test_law_is_certified_for_every_tol(tol):
+    chosen = cn.law(tol)
+    assert chosen.max_error <= tol
+    for r in (chosen.force_law, chosen.moment_law):
+        if r is not None:
+            assert laws._total_error(r) <= tol
+
+
+def test_law_at_1e_12_is_split_and_cheaper_than_exact():
+    chosen = cn.law(1e-12)
+    assert isinstance(chosen.force_law, laws.SplitLaw) and isinstance(chosen.moment_law, laws.SplitLaw)
+    assert chosen.cost < laws.exact_cost("force") + laws.exact_cost("moment")
+    ok = [r for r in laws.split_ladder("force") + laws.ladder("force")
+          if laws._total_error(r) <= 1e-12]
+    assert chosen.force_law.cost == min(r.cost for r in ok)
+
+
+def test_numpy_path_agrees_with_the_compiled_one():
+    import os
+    import subprocess
+    import sys
+
+    code = ("import numpy as np, contensou_sym.numeric.laws as L; "
+            "ks = np.concatenate([np.logspace(-5, 5, 41), 1 + 2.0 ** -np.arange(1, 53), [1e200, np.inf]]); "
+            "print(repr([list(r(ks)) for r in L._SPLIT]))")
+    env = dict(os.environ, CONTENSOU_SYM_NO_NUMBA="1")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert res.returncode == 0, res.stderr
+    other = eval(res.stdout)  # noqa: S307 - our own repr of floats
+    ks = np.concatenate([np.logspace(-5, 5, 41), 1 + 2.0 ** -np.arange(1, 53), [1e200, np.inf]])
+    for row, r in zip(other, laws._SPLIT):
+        np.testing.assert_allclose(row, r(ks), rtol=4e-16, atol=0)
+
+
+def test_a_changed_digit_of_the_split_data_fails_its_check(monkeypatch):
+    data = dict(_split_ladder_data.SPLIT)
+    key = "force:10"
+    free, cert = data[key]
+    i = 8  # the 7th significant digit (free[0] is "±d.dddd…e±x")
+    changed = free[0][:i] + ("1" if free[0][i] != "1" else "2") + free[0][i + 1:]
+    data[key] = ((changed,) + free[1:], cert)
+    monkeypatch.setattr(_split_ladder_data, "SPLIT", data)
+    split_ladder.split_law.cache_clear()
+    try:
+        assert any("force:10" in p for p in split_ladder.data_problems())
+    finally:
+        split_ladder.split_law.cache_clear()
