@@ -112,13 +112,14 @@ def test_law_never_returns_a_law_worse_than_tol(tol, quantity):
 
 
 def test_law_is_the_cheapest_that_qualifies():
-    """Ranked by the deterministic operation count (numeric/cost.py), ties to the lower degree."""
+    """Ranked by the deterministic operation count (numeric/cost.py), ties to the lower degree;
+    the candidates are the rational ladder and the split ladder (whose float64 error counts)."""
     for q in ("force", "moment"):
         exact = laws.exact_cost(q)
-        for tol in (0.5, 0.05, 5e-3, 5e-4, 1e-4):
+        for tol in (0.5, 0.05, 5e-3, 5e-4, 1e-4, 1e-8, 1e-12, 1e-14):
             chosen = cn.law(tol, q)
             picked = chosen.force_law if q == "force" else chosen.moment_law
-            ok = [r for r in laws.ladder(q) if r.max_error <= tol]
+            ok = [r for r in laws.ladder(q) + laws.split_ladder(q) if laws._total_error(r) <= tol]
             if picked is not None:
                 assert picked in ok and picked.cost < exact
                 assert all((picked.cost, picked.n) <= (r.cost, r.n) for r in ok)

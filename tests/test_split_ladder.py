@@ -4,6 +4,8 @@ down to 1e-15."""
 
 from __future__ import annotations
 
+import functools
+
 import mpmath as mp
 import numpy as np
 import pytest
@@ -19,6 +21,7 @@ IDS = [f"{name}-{law.name}" for name, law in SPLIT]
 FLOATS = laws._SPLIT
 
 
+@functools.lru_cache(maxsize=None)
 def _printed_exact(name: str):
     """The paper's printed law (an independent transcription of (1.3)/(1.5), confirmed by the
     errata), at 40 digits plus the digits the k > 1 branch cancels."""
@@ -32,16 +35,28 @@ def _printed_exact(name: str):
     return F
 
 
-PRINTED = {name: _printed_exact(name) for name in ("force", "moment")}
-
 # k > 1 where the branch point is (1 + 2^-j), the bulk, and far out (y → 1)
-K_OUT = [1 + mp.mpf(2) ** -j for j in range(1, 52, 2)] + [mp.mpf(10) ** (i / 20) for i in range(1, 241)]
+K_OUT = [1 + mp.mpf(2) ** -j for j in range(1, 52, 2)] + [mp.mpf(10) ** (mp.mpf(i) / 20) for i in range(1, 241)]
+
+
+def _printed_values(name: str) -> list:
+    F = _printed_exact(name)
+    with mp.workdps(40):
+        return [F(x) for x in K_OUT]
+
+
+PRINTED = {name: _printed_values(name) for name in ("force", "moment")}
+
+
+@functools.lru_cache(maxsize=None)
+def _coeffs_50(name: str, degree: int) -> tuple[str, ...]:
+    return tuple(str(sp.N(c, 50)) for c in split_ladder.split_law(name, degree).coeffs)
 
 
 def _law_mp(law, x):
-    """The law at k = x (> 1) from its exact coefficients, at the working precision."""
+    """The law at k = x (> 1) from its exact coefficients (to 50 digits), at the working precision."""
     y = mp.sqrt((x - 1) * (x + 1)) / x
-    P = mp.polyval([mp.mpf(str(sp.N(c, 50))) for c in law.coeffs][::-1], y)
+    P = mp.polyval([mp.mpf(c) for c in _coeffs_50(law.quantity, law.degree)][::-1], y)
     return P if law.quantity == "force" else P / x
 
 
@@ -84,14 +99,16 @@ def test_end_conditions_hold_exactly(name, law):
 
 @pytest.mark.parametrize("name,law", SPLIT, ids=IDS)
 def test_certified_error_against_the_printed_law(name, law):
-    val, ys = (mp.mpf(x) for x in _split_ladder_data.SPLIT[f"{name}:{law.degree}"][1])
-    F = PRINTED[name]
     with mp.workdps(40):
+        val, ys = (mp.mpf(x) for x in _split_ladder_data.SPLIT[f"{name}:{law.degree}"][1])
+        worst = max(abs(_law_mp(law, x) / F - 1) for x, F in zip(K_OUT, PRINTED[name]))
+        assert worst <= abs(val) * (1 + mp.mpf(10) ** -12)
+        assert worst >= abs(val) * mp.mpf("0.5")  # the grid sees the level of the error
+        kmax = 1 / mp.sqrt((1 - ys) * (1 + ys))
+        F = _printed_exact(name)
+
         def e(x):
             return _law_mp(law, x) / F(x) - 1
-        worst = max(abs(e(x)) for x in K_OUT)
-        assert worst <= abs(val) * (1 + mp.mpf(10) ** -12)
-        kmax = 1 / mp.sqrt((1 - ys) * (1 + ys))
         assert abs(e(kmax) - val) <= abs(val) * mp.mpf(10) ** -12
         assert abs(e(mp.mpf(10) ** 30)) <= abs(val) * mp.mpf(10) ** -10  # e → 0 at ∞ (by construction)
 
@@ -106,8 +123,9 @@ def test_split_ladder_improves_with_degree_down_to_float64():
 
 # ================================================================ float64 ======================
 
-KS_F = np.concatenate([1 + 2.0 ** -np.arange(1, 53), 1 - 2.0 ** -np.arange(1, 54), np.logspace(-8, 8, 161),
-                       np.linspace(0.01, 3.0, 300), [0.0, 1.0, 1e20, 1e100, 1e160, 1e300]])
+KS_F = np.concatenate([1 + 2.0 ** -np.arange(1, 53), np.logspace(0.002, 8, 120), np.linspace(1.01, 3.0, 60),
+                       [1e20, 1e100, 1e160, 1e300]])
+KS_IN = np.concatenate([1 - 2.0 ** -np.arange(1, 54), np.logspace(-8, 0, 60), np.linspace(0.01, 1.0, 60), [0.0]])
 
 
 def _ulps(v: float, ref) -> float:
@@ -116,21 +134,30 @@ def _ulps(v: float, ref) -> float:
 
 @pytest.mark.parametrize("r", FLOATS, ids=[f"{r.quantity}-{r.name}" for r in FLOATS])
 def test_float_kernel_ulps_against_the_law_in_mpmath(r):
-    """The float64 kernel against its own law at 40 digits: the evaluation error alone."""
+    """The float64 kernel against its own law at 40 digits on k > 1: the evaluation error alone."""
     law = split_ladder.split_law(r.quantity, r.n)
-    inner, _ = contact.branches(r.quantity)
-    f_in = sp.lambdify(k, inner, "mpmath")
     vals = r(KS_F)
-    worst = 0.0
     with mp.workdps(40):
-        for v, x in zip(vals, KS_F):
-            x = mp.mpf(float(x))
-            want = f_in(x) if x <= 1 else _law_mp(law, x)
+        worst = max(_ulps(float(v), _law_mp(law, mp.mpf(float(x)))) for v, x in zip(vals, KS_F))
+    assert worst <= laws.SPLIT_FLOAT64_ULP
+
+
+@pytest.mark.parametrize("name", ["force", "moment"])
+def test_float_kernels_are_the_exact_polynomial_on_k_le_1(name):
+    """On k ≤ 1 every split kernel is the same code, the exact polynomial: ulps against mpmath."""
+    inner, _ = contact.branches(name)
+    f_in = sp.lambdify(k, inner, "mpmath")
+    rs = laws.split_ladder(name)
+    first = rs[0](KS_IN)
+    for r in rs[1:]:
+        np.testing.assert_array_equal(r(KS_IN), first)
+    with mp.workdps(40):
+        for v, x in zip(first, KS_IN):
+            want = f_in(mp.mpf(float(x)))
             if want == 0:
                 assert v == 0.0
                 continue
-            worst = max(worst, _ulps(float(v), want))
-    assert worst <= laws.SPLIT_FLOAT64_ULP
+            assert _ulps(float(v), want) <= 3
 
 
 def test_float_kernels_at_the_ends():
