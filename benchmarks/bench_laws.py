@@ -8,7 +8,8 @@
   interleaved rounds, with the ratio to np.arcsin on the same array measured in the same run;
 * the split ladder (``split[y^d]``: the exact polynomial on k ≤ 1, a polynomial in
   y = sqrt(1 − 1/k²) on k > 1) likewise, and ``law(tol)`` for tol = 1e-4 … 1e-15: F and M
-  together (``law.force(k)`` then ``law.moment(k)``) as a ratio to np.arcsin on the same 1e6 array;
+  together (``law.force_and_moment(k)``: one pass, y computed once, for a pair of split laws)
+  as a ratio to np.arcsin on the same array;
 * ``laws.md``: the table law, degree, certified max rel. error F and M, ns per value;
 * ``laws_fig2.png``: the paper's Fig. 2 (F and M, exact, with (1.4) and (1.6)) and beneath it the
   relative error |law/exact − 1| against k of (1.4), (1.6) and every ladder law;
@@ -42,7 +43,7 @@ def timings(n: int, rounds: int, reps: int = 1, seed: int = 1) -> dict[str, floa
     fns.update({r.key: (lambda r=r: r(kk)) for r in laws._LADDER + laws._SPLIT})
     for tol in TOLS:
         chosen = laws.law(tol)
-        fns[f"law({tol:g})"] = lambda c=chosen: (c.force(kk), c.moment(kk))
+        fns[f"law({tol:g})"] = lambda c=chosen: c.force_and_moment(kk)
     times = interleaved_times(fns, rounds, reps)
     return {nm: float(np.min(v)) / n * 1e9 for nm, v in times.items()}
 

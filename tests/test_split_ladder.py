@@ -190,21 +190,68 @@ def test_law_at_1e_12_is_split_and_cheaper_than_exact():
     assert chosen.force_law.cost == min(r.cost for r in ok)
 
 
-def test_numpy_path_agrees_with_the_compiled_one():
+K_PATHS = np.concatenate([np.logspace(-5, 5, 41), 1 + 2.0 ** -np.arange(1, 53, 3), [1e151, 1e200, np.inf]])
+# the fused kernels of the pairs law(tol) picks at a few tolerances (each kernel compiles once)
+PICKED = sorted({(cn.law(t).force_law.n, cn.law(t).moment_law.n) for t in (1e-5, 1e-8, 1e-12, 1e-14)})
+
+
+def _numpy_path_values() -> tuple[list, list]:
     import os
     import subprocess
     import sys
 
-    code = ("import numpy as np, contensou_sym.numeric.laws as L; "
-            "ks = np.concatenate([np.logspace(-5, 5, 41), 1 + 2.0 ** -np.arange(1, 53), [1e200, np.inf]]); "
-            "print(repr([list(r(ks)) for r in L._SPLIT]))")
+    code = ("import numpy as np, contensou_sym.numeric.laws as L, contensou_sym.numeric._split_laws_generated as G; "
+            f"ks = np.array({[repr(float(x)) for x in K_PATHS]!r}, dtype=float); "
+            "print(repr(([list(r(ks)) for r in L._SPLIT], "
+            f"[[list(v) for v in getattr(G, f'friction_split_{{a}}_{{b}}_array')(ks)] for a, b in {PICKED!r}])))")
     env = dict(os.environ, CONTENSOU_SYM_NO_NUMBA="1")
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     assert res.returncode == 0, res.stderr
-    other = eval(res.stdout)  # noqa: S307 - our own repr of floats
-    ks = np.concatenate([np.logspace(-5, 5, 41), 1 + 2.0 ** -np.arange(1, 53), [1e200, np.inf]])
-    for row, r in zip(other, laws._SPLIT):
-        np.testing.assert_allclose(row, r(ks), rtol=4e-16, atol=0)
+    return eval(res.stdout.replace("inf", "float('inf')"))  # noqa: S307 - our own repr of floats
+
+
+def _worst_ulps(law, values) -> float:
+    worst = 0.0
+    with mp.workdps(40):
+        for v, x in zip(values, K_PATHS):
+            x = mp.mpf(float(x))
+            if x <= 1:
+                continue  # the exact polynomial: test_float_kernels_are_the_exact_polynomial_on_k_le_1
+            want = _law_mp(law, x) if mp.isfinite(x) else mp.mpf(1 if law.quantity == "force" else 0)
+            worst = max(worst, 0.0 if want == v == 0 else _ulps(float(v), want))
+    return worst
+
+
+def test_both_paths_and_the_fused_kernels_are_within_the_float64_bound():
+    """The compiled loops (which may fuse a·b + c into one fma), the NumPy twins and the fused
+    F-and-M kernels (of the pairs law(tol) picks): each within SPLIT_FLOAT64_ULP of the law in mpmath."""
+    singles, fused = _numpy_path_values()
+    for r, row in zip(laws._SPLIT, singles):
+        law = split_ladder.split_law(r.quantity, r.n)
+        assert _worst_ulps(law, row) <= laws.SPLIT_FLOAT64_ULP
+        assert _worst_ulps(law, r(K_PATHS)) <= laws.SPLIT_FLOAT64_ULP
+    both = {(r.quantity, r.n): r for r in laws._SPLIT}
+    for (df, dm), (row_f, row_m) in zip(PICKED, fused):
+        chosen = laws.Law("pair", 0.0, 0, both["force", df], both["moment", dm])
+        F, M = chosen.force_and_moment(K_PATHS)
+        for vals in (row_f, F):
+            assert _worst_ulps(split_ladder.split_law("force", df), vals) <= laws.SPLIT_FLOAT64_ULP
+        for vals in (row_m, M):
+            assert _worst_ulps(split_ladder.split_law("moment", dm), vals) <= laws.SPLIT_FLOAT64_ULP
+        np.testing.assert_array_equal(F[K_PATHS <= 1], chosen.force(K_PATHS[K_PATHS <= 1]))
+
+
+def test_law_force_and_moment():
+    for tol in (1e-12, 1e-14, 1e-3, 1e-15):  # split pair, split pair, rational, exact
+        chosen = cn.law(tol)
+        F, M = chosen.force_and_moment(KS_F)
+        np.testing.assert_allclose(F, chosen.force(KS_F), rtol=4 * laws.SPLIT_FLOAT64_REL, atol=0)
+        np.testing.assert_allclose(M, chosen.moment(KS_F), rtol=4 * laws.SPLIT_FLOAT64_REL, atol=0)
+    pair = cn.law(1e-12)
+    assert (pair.force_law.n, pair.moment_law.n) in __import__("contensou_sym.numeric._split_laws_generated",
+                                                                 fromlist=["PAIRS"]).PAIRS
+    with pytest.raises(ValueError, match="k"):
+        pair.force_and_moment([1.0, -2.0])
 
 
 def test_a_changed_digit_of_the_split_data_fails_its_check(monkeypatch):

@@ -398,24 +398,21 @@ def data_problems(dps: int = 40) -> list[str]:
 
 # ================================================================ numeric code ==================
 
-def _inner_code(name: str) -> tuple[str, str]:
-    """The k ≤ 1 polynomial (the exact law there) printed for scalars (in ``x``) and for arrays
-    (in ``ki`` = min(k, 1)), from its best-conditioned Horner form (:func:`contensou_sym.stable_forms.inner_form`,
-    c·k^j·E(v), v = k² or (1 − k)(1 + k)), each with the line defining v."""
+def _inner_code(name: str, var: str, array: bool) -> tuple[str, str]:
+    """(line defining v, the value) of the k ≤ 1 polynomial (the exact law there) in the variable
+    ``var`` (min(k, 1), so that it is never evaluated, nor overflows, beyond k = 1), from its
+    best-conditioned Horner form c·k^j·E(v), v = k² or (1 − k)(1 + k)
+    (:func:`contensou_sym.stable_forms.inner_form`, proved equal to the branch here)."""
     from .emit import _ArrayPrinter, _floatify, _poly_code, _ScalarPrinter
     from .stable_forms import VARIABLES, inner_form
 
     form = inner_form(name)
     if not is_zero(form.expr() - contact.branches(name)[0]):
         raise DerivationError(f"{name}: the inner form is not the k <= 1 branch")
-    expr = _floatify(_poly_code(form))
-    x = sp.Symbol("x")
-    scalar = f"{form.var} = {_ScalarPrinter().doprint(VARIABLES[form.var].subs(k, x))}; " \
-             f"out[i] = {_ScalarPrinter().doprint(expr.subs(k, x))}"
-    ki = sp.Symbol("ki")  # min(k, 1): the polynomial is not evaluated (nor overflows) beyond k = 1
-    array = f"ki = np.minimum(k, 1.0)\n    {form.var} = {_ArrayPrinter().doprint(VARIABLES[form.var].subs(k, ki))}\n" \
-            f"    inner = {_ArrayPrinter().doprint(expr.subs(k, ki))}"
-    return scalar, array
+    printer = _ArrayPrinter() if array else _ScalarPrinter()
+    x = sp.Symbol(var)
+    expr = _floatify(_poly_code(form)).subs(k, x)
+    return f"{form.var} = {printer.doprint(VARIABLES[form.var].subs(k, x))}", printer.doprint(expr).replace("numpy.", "np.")
 
 
 def _horner(coeffs: Sequence[float], var: str) -> str:
@@ -446,26 +443,77 @@ def centred_coeffs(law: SplitLaw, dps: int = 40) -> list[mpmath.mpf]:
         return [+x for x in out]
 
 
-def _kernel(fname: str, name: str, coeffs: Sequence[float]) -> list[str]:
-    """Loop (numba) and array twin: k ≤ 1 the exact polynomial; k > 1 P(y), y = sqrt((k−1)(k+1))/k
-    (k − 1 exact near 1, so y has full relative accuracy; k clipped at 1e150 against overflow of
-    (k − 1)(k + 1), where y = 1 in float64), M = P(y)/k (0 at k = inf); ``coeffs`` in powers of
-    z = y − CENTRE (exact in float64: y ≥ 1/4 makes it exact by Sterbenz's lemma)."""
-    scalar, array = _inner_code(name)
+def _outer_value(name: str, coeffs: Sequence[float], array: bool) -> str:
+    """F = min(P(z), 1) (F ≤ 1 through the last rounding) or M = P(z)·u, u = 1/k (0 at k = inf)."""
     P = _horner(coeffs, "z")
     if name == "force":
-        out_s, out_a = f"min({P}, 1.0)", f"np.minimum({P}, 1.0)"  # F ≤ 1 through the last rounding
-    else:
-        out_s, out_a = f"({P}) / x", f"({P}) / k"
-    return ["", "", "@jit", f"def {fname}_loop(k, out):  # pragma: no cover - compiled",
+        return f"np.minimum({P}, 1.0)" if array else f"min({P}, 1.0)"
+    return f"({P}) * u"
+
+
+# y = sqrt((k − 1)(k + 1))·(1/k): k − 1 is exact near k = 1, so y has full relative accuracy there;
+# k is clipped at K_CLIP against overflow of (k − 1)(k + 1), and beyond it y = 1 in float64
+K_CLIP = 1e150
+_Z_LOOP = ["        xc = min(max(x, 1.0), 1e150)", "        u = 1.0 / x",
+           "        y = np.sqrt((xc - 1.0) * (xc + 1.0)) * u if x <= 1e150 else 1.0",
+           f"        z = y - {float(CENTRE)!r}"]
+_Z_ARRAY = ["    kc = np.minimum(np.maximum(k, 1.0), 1e150)", "    u = 1.0 / np.maximum(k, 1.0)",
+            "    y = np.where(k <= 1e150, np.sqrt((kc - 1.0) * (kc + 1.0)) * u, 1.0)",
+            f"    z = y - {float(CENTRE)!r}"]
+
+
+def _loop_head(fname: str, outs: str) -> list[str]:
+    return ["", "", "@jit_contract", f"def {fname}_loop(k, {outs}):  # pragma: no cover - compiled",
             "    bad = 0", "    for i in range(k.size):", "        x = k[i]",
-            "        if not x >= 0.0:", "            bad += 1",
-            "        if x <= 1.0:", *(f"            {line.strip()}" for line in scalar.split(";")), "        else:", "            xc = min(x, 1e150)",
-            f"            z = np.sqrt((xc - 1.0) * (xc + 1.0)) / xc - {float(CENTRE)!r}",
-            f"            out[i] = {out_s}", "    return bad", "", "",
-            f"def {fname}_array(k):", f"    {array}",
-            "    kc = np.minimum(np.maximum(k, 1.0), 1e150)", f"    z = np.sqrt((kc - 1.0) * (kc + 1.0)) / kc - {float(CENTRE)!r}",
-            f"    return np.where(k <= 1.0, inner, {out_a})"]
+            "        if not x >= 0.0:", "            bad += 1", "        xi = min(x, 1.0)"]
+
+
+def _kernel(fname: str, name: str, coeffs: Sequence[float]) -> list[str]:
+    """Loop (numba) and array twin of one split law, branch-free (both branches computed, one
+    selected, so that the loop vectorises): k ≤ 1 the exact polynomial, k > 1 F = P(z) or
+    M = P(z)/k with z = y − CENTRE (``coeffs`` in powers of z)."""
+    v_s, in_s = _inner_code(name, "xi", array=False)
+    v_a, in_a = _inner_code(name, "ki", array=True)
+    return [*_loop_head(fname, "out"), f"        {v_s}", f"        inner = {in_s}", *_Z_LOOP,
+            f"        out[i] = inner if x <= 1.0 else {_outer_value(name, coeffs, False)}",
+            "    return bad", "", "",
+            f"def {fname}_array(k):", "    ki = np.minimum(k, 1.0)", f"    {v_a}", f"    inner = {in_a}", *_Z_ARRAY,
+            f"    return np.where(k <= 1.0, inner, {_outer_value(name, coeffs, True)})"]
+
+
+def _pair_kernel(fname: str, cf: Sequence[float], cm: Sequence[float]) -> list[str]:
+    """F and M of two split laws in one pass: y (one sqrt, one division) computed once."""
+    lines = _loop_head(fname, "out_f, out_m")
+    arr = [f"def {fname}_array(k):", "    ki = np.minimum(k, 1.0)"]
+    for name, tag in (("force", "f"), ("moment", "m")):
+        v_s, in_s = _inner_code(name, "xi", array=False)
+        v_a, in_a = _inner_code(name, "ki", array=True)
+        lines += [f"        {v_s}", f"        inner_{tag} = {in_s}"]
+        arr += [f"    {v_a}", f"    inner_{tag} = {in_a}"]
+    lines += _Z_LOOP
+    arr += _Z_ARRAY
+    for name, tag, c in (("force", "f", cf), ("moment", "m", cm)):
+        lines.append(f"        out_{tag}[i] = inner_{tag} if x <= 1.0 else {_outer_value(name, c, False)}")
+    arr.append(f"    return (np.where(k <= 1.0, inner_f, {_outer_value('force', cf, True)}), "
+               f"np.where(k <= 1.0, inner_m, {_outer_value('moment', cm, True)}))")
+    return lines + ["    return bad", "", ""] + arr
+
+
+def pairs(rows: Sequence[tuple]) -> list[tuple[int, int]]:
+    """(force degree, moment degree) that ``numeric.law(tol)`` can pick together: for each tol at
+    which a split law starts to qualify, the least degree of each quantity that qualifies (the
+    cost grows with the degree), counting the float64 error as law(tol) does."""
+    from .numeric.laws import SPLIT_FLOAT64_REL
+
+    errs = {q: sorted((err + SPLIT_FLOAT64_REL, d) for _, _, qq, d, _, err, *_ in rows if qq == q)
+            for q in QUANTITY_NAMES}
+    out = []
+    for tol in sorted(e for q in QUANTITY_NAMES for e, _ in errs[q]):
+        df = min((d for e, d in errs["force"] if e <= tol), default=None)
+        dm = min((d for e, d in errs["moment"] if e <= tol), default=None)
+        if df is not None and dm is not None and (df, dm) not in out:
+            out.append((df, dm))
+    return out
 
 
 def numeric_source() -> str:
@@ -479,8 +527,12 @@ def numeric_source() -> str:
             "LAWS rows: (key, name, quantity, degree, coefficients of P in z = y - centre, max_rel, k_at_max,",
             "centre); the kernel of a law is <key with ':' -> '_'>_loop / _array: k <= 1 the exact polynomial,",
             "k > 1 F = P(y), M = P(y)/k with y = sqrt((k - 1)(k + 1))/k.",
-            '"""', "", "import numpy as np", "", "from ._kernels import jit", "", "LAWS = ("]
+            "PAIRS: (force degree, moment degree) with a kernel friction_split_<df>_<dm>_loop(k, out_f, out_m)",
+            "/ _array(k) -> (F, M) computing y once.",
+            '"""', "", "import numpy as np", "", "from ._kernels import jit_contract", "", "LAWS = ("]
     body = []
+    rows = []
+    coeffs_of = {}
     for name in QUANTITY_NAMES:
         for law in split_ladder(name):
             key = f"{name}:split:{law.degree}"
@@ -489,10 +541,16 @@ def numeric_source() -> str:
             with mpmath.workdps(30):
                 y = mpmath.mpf(ys)
                 kmax = float(1 / mpmath.sqrt((1 - y) * (1 + y)))
-            head.append(f"    ({key!r}, {law.name!r}, {name!r}, {law.degree}, {coeffs!r}, {abs(float(val))!r}, "
-                        f"{kmax!r}, {float(CENTRE)!r}),")
+            row = (key, law.name, name, law.degree, coeffs, abs(float(val)), kmax, float(CENTRE))
+            rows.append(row)
+            coeffs_of[name, law.degree] = coeffs
+            head.append(f"    {row!r},")
             body += _kernel(key.replace(":", "_"), name, coeffs)
     head.append(")")
+    both = pairs(rows)
+    head += ["", f"PAIRS = {tuple(both)!r}"]
+    for df, dm in both:
+        body += _pair_kernel(f"friction_split_{df}_{dm}", coeffs_of["force", df], coeffs_of["moment", dm])
     return "\n".join(head + body) + "\n"
 
 

@@ -27,7 +27,7 @@ import threading
 import warnings
 from typing import Any, Callable
 
-__all__ = ["jit", "BACKEND", "Kernel", "product_error", "dekker_product_error"]
+__all__ = ["jit", "jit_contract", "BACKEND", "Kernel", "product_error", "dekker_product_error"]
 
 
 def dekker_product_error(a, b):
@@ -82,7 +82,7 @@ def _numba() -> Callable | None:
 
     _fma = fma
     # error_model="numpy": 1/0 gives inf (as in NumPy) instead of raising ZeroDivisionError
-    return numba.njit(cache=True, nogil=True, error_model="numpy")
+    return functools.partial(numba.njit, cache=True, nogil=True, error_model="numpy")
 
 
 class Kernel:
@@ -92,9 +92,10 @@ class Kernel:
     access); calling the kernel calls the dispatcher.  ``fallback`` replaces ``py_func`` when numba
     does not import."""
 
-    def __init__(self, py_func: Callable, fallback: Callable | None = None) -> None:
+    def __init__(self, py_func: Callable, fallback: Callable | None = None, **options: Any) -> None:
         self.py_func = py_func
         self._fallback = fallback or py_func
+        self._options = options
         self._dispatcher: Callable | None = None
         functools.update_wrapper(self, py_func)
 
@@ -105,7 +106,7 @@ class Kernel:
             with _lock:
                 if self._dispatcher is None:
                     njit = _numba()
-                    self._dispatcher = self._fallback if njit is None else njit(self.py_func)
+                    self._dispatcher = self._fallback if njit is None else njit(self.py_func, **self._options)
                 d = self._dispatcher
         return d
 
@@ -123,12 +124,16 @@ class Kernel:
         return f"<Kernel {self.__qualname__} ({state})>"
 
 
-def _choose() -> tuple[Callable, str, Callable]:
+def _choose() -> tuple[Callable, Callable, str, Callable]:
     if os.environ.get("CONTENSOU_SYM_NO_NUMBA", "") == "1":
-        return (lambda fn: fn), "numpy", dekker_product_error
+        return (lambda fn: fn), (lambda fn: fn), "numpy", dekker_product_error
     if importlib.util.find_spec("numba") is None or importlib.util.find_spec("llvmlite") is None:
-        return (lambda fn: fn), "numpy", dekker_product_error
-    return Kernel, "numba", Kernel(_fma_product_error, fallback=dekker_product_error)
+        return (lambda fn: fn), (lambda fn: fn), "numpy", dekker_product_error
+    return (Kernel, functools.partial(Kernel, fastmath={"contract"}), "numba",
+            Kernel(_fma_product_error, fallback=dekker_product_error))
 
 
-jit, BACKEND, product_error = _choose()
+# jit_contract: the same, and LLVM may fuse a·b + c into one fma (one rounding instead of two, so
+# the compiled values can differ from the NumPy path's by the rounding of the products; only for
+# kernels without error-free transformations, which need every product rounded)
+jit, jit_contract, BACKEND, product_error = _choose()

@@ -58,6 +58,22 @@ SPLIT_FLOAT64_ULP = 8
 SPLIT_FLOAT64_REL = SPLIT_FLOAT64_ULP * 2.0**-52
 
 
+def _evaluate(module: Any, fname: str, k: Any, nout: int) -> list:
+    """The generated kernel ``fname`` of ``module`` at k: the compiled loop (which counts the bad
+    values) or the NumPy twin; ``nout`` outputs."""
+    kk = as_float_array("k", k, check_values=False)
+    flat = np.ascontiguousarray(kk).reshape(-1)
+    if BACKEND == "numba":
+        outs = [np.empty_like(flat) for _ in range(nout)]
+        if getattr(module, f"{fname}_loop")(flat, *outs):
+            as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
+    else:
+        as_float_array("k", kk, nonnegative=True)
+        res = getattr(module, f"{fname}_array")(flat)
+        outs = list(res) if nout > 1 else [res]
+    return [restore(o.reshape(kk.shape), kk) for o in outs]
+
+
 @dataclass(frozen=True)
 class RationalLaw:
     """One law of the ladder for one quantity; ``max_error`` is its certified max relative
@@ -80,17 +96,7 @@ class RationalLaw:
         return op_count(getattr(self._module, self.key.replace(":", "_") + "_array"))
 
     def __call__(self, k: Any) -> np.ndarray | np.float64:
-        kk = as_float_array("k", k, check_values=False)
-        flat = np.ascontiguousarray(kk).reshape(-1)
-        fname = self.key.replace(":", "_")
-        if BACKEND == "numba":
-            out = np.empty_like(flat)
-            if getattr(self._module, f"{fname}_loop")(flat, out):
-                as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
-        else:
-            as_float_array("k", kk, nonnegative=True)
-            out = getattr(self._module, f"{fname}_array")(flat)
-        return restore(out.reshape(kk.shape), kk)
+        return _evaluate(self._module, self.key.replace(":", "_"), k, 1)[0]
 
 
 @dataclass(frozen=True)
@@ -150,6 +156,16 @@ class Law:
     def moment(self, k: Any) -> np.ndarray | np.float64:
         """M/(Nfε) at k (exact law (1.5) when ``moment_law`` is None)."""
         return (self.moment_law or _exact("moment"))(k)
+
+    def force_and_moment(self, k: Any) -> tuple:
+        """(F, M) at k, the same values as ``force(k)``, ``moment(k)`` up to rounding; in one pass
+        (y = sqrt(1 − 1/k²) computed once) when both are split laws of a pair with a fused kernel
+        (``_split_laws_generated.PAIRS``: every pair that :func:`law` picks)."""
+        f, m = self.force_law, self.moment_law
+        if isinstance(f, SplitLaw) and isinstance(m, SplitLaw) and (f.n, m.n) in _split_gen.PAIRS:
+            F, M = _evaluate(_split_gen, f"friction_split_{f.n}_{m.n}", k, 2)
+            return F, M
+        return self.force(k), self.moment(k)
 
 
 def exact_cost(quantity: str) -> int:
