@@ -193,7 +193,7 @@ def main(argv: list[str] | None = None) -> int:
     # in cache (8192 values, 64 kB): the arithmetic cost, what law(tol) ranks by; streaming
     # (1e6 values): memory-bound, all rational laws cost about the same
     ns = timings(8192, 5 if args.quick else 25, reps=20 if args.quick else 200)
-    big = timings(10**5 if args.quick else 10**6, 3 if args.quick else 10)
+    big = timings(10**5 if args.quick else 10**6, 3 if args.quick else 20)
     text = "in cache (8192 values per call):\n\n" + table(ns)
     text += "\n\nsplit ladder and law(tol), in cache:\n\n" + split_table(ns)
     text += "\n\nstreaming (1e6 values per call, memory-bound):\n\n" + table(big)

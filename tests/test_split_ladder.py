@@ -163,7 +163,8 @@ def test_float_kernels_are_the_exact_polynomial_on_k_le_1(name):
 def test_float_kernels_at_the_ends():
     for r in FLOATS:
         if r.quantity == "force":
-            assert r(0.0) == 0.0 and r(np.inf) == 1.0 and np.all(r(KS_F) <= 1.0)
+            # F(∞) = P(1) = 1 exactly for the law; float64 within its bound, never above 1
+            assert r(0.0) == 0.0 and 1.0 - laws.SPLIT_FLOAT64_REL <= r(np.inf) <= 1.0 and np.all(r(KS_F) <= 1.0)
         else:
             assert r(np.inf) == 0.0 and abs(r(1e300) * 1e300 * 5 - 1) <= 4e-16
         with pytest.raises(ValueError, match="k"):

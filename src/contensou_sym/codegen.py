@@ -8,10 +8,11 @@ committed numbers.  ``contensou-sym regenerate`` rewrites every artifact from it
 fixes it) when a committed file is not what its derivation gives or when committed fit data no
 longer certifies.
 
-The ladder of rational laws is the one fitted artifact: refitting it (Remez, minutes) is
-``python -m contensou_sym.rational``; its check re-derives P, Q from the committed free
-coefficients and re-computes each certified maximum where it was found
-(:func:`contensou_sym.rational.ladder_data_problems`), so a changed digit fails.
+The ladder of rational laws and the split ladder are the fitted artifacts: refitting them (Remez,
+minutes) is ``python -m contensou_sym.rational`` and ``python -m contensou_sym.split_ladder``; their
+checks re-derive the coefficients from the committed free ones and re-compute each certified
+maximum where it was found (:func:`contensou_sym.rational.ladder_data_problems`,
+:func:`contensou_sym.split_ladder.data_problems`), so a changed digit fails.
 
 To add an artifact: write a function returning the file's text in the module that derives its
 content (printing expression trees with SymPy's printers), and add one :class:`Artifact` line

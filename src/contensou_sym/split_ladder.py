@@ -41,7 +41,15 @@ the law (30-digit coefficients, exact pivots) against the exact law, over k ∈ 
 included: e(0) = e(1) = 0 by construction); the float64 evaluation error is separate (a few ulp,
 measured by the tests against mpmath).
 
-``python -m contensou_sym.split_ladder`` refits and certifies (about a minute) and writes
+Float64 evaluation (:func:`numeric_source`): branch-free loops (both branches computed, one
+selected, so that they vectorise), y = sqrt((k − 1)(k + 1))·(1/k) (k − 1 exact near k = 1),
+P in z = y − 1/2 (condition number ≤ 1.2, against up to 100 in powers of y) as
+E(z²) + z·O(z²) (second-order Horner: two chains of half the length, since the latency of one
+chain is what bounds the vectorised loop), compiled
+with fma contraction (:data:`contensou_sym.numeric._kernels.jit_contract`); for every pair of
+degrees that ``numeric.law(tol)`` picks, a fused kernel computes F and M with one y.
+
+``python -m contensou_sym.split_ladder`` refits and certifies (a few minutes) and writes
 :mod:`contensou_sym._split_ladder_data`; :func:`data_problems` re-certifies the committed numbers
 cheaply (``contensou-sym regenerate --check``); :func:`numeric_source` prints the float64 kernels
 ``numeric/_split_laws_generated.py``.
@@ -443,9 +451,17 @@ def centred_coeffs(law: SplitLaw, dps: int = 40) -> list[mpmath.mpf]:
         return [+x for x in out]
 
 
+def _horner2(coeffs: Sequence[float]) -> str:
+    """P(z) = E(w) + z·O(w), w = z², E and O by Horner in w: two independent chains of half the
+    length (the vectorised loop is bound by the latency of one chain, not by the count of flops;
+    measured: about 1.35× faster than one chain, and four chains are no faster than two)."""
+    even, odd = list(coeffs[0::2]), list(coeffs[1::2])
+    return f"({_horner(even, 'w')}) + z * ({_horner(odd, 'w')})" if odd else _horner(even, "w")
+
+
 def _outer_value(name: str, coeffs: Sequence[float], array: bool) -> str:
     """F = min(P(z), 1) (F ≤ 1 through the last rounding) or M = P(z)·u, u = 1/k (0 at k = inf)."""
-    P = _horner(coeffs, "z")
+    P = _horner2(coeffs)
     if name == "force":
         return f"np.minimum({P}, 1.0)" if array else f"min({P}, 1.0)"
     return f"({P}) * u"
@@ -456,10 +472,10 @@ def _outer_value(name: str, coeffs: Sequence[float], array: bool) -> str:
 K_CLIP = 1e150
 _Z_LOOP = ["        xc = min(max(x, 1.0), 1e150)", "        u = 1.0 / x",
            "        y = np.sqrt((xc - 1.0) * (xc + 1.0)) * u if x <= 1e150 else 1.0",
-           f"        z = y - {float(CENTRE)!r}"]
+           f"        z = y - {float(CENTRE)!r}", "        w = z * z"]
 _Z_ARRAY = ["    kc = np.minimum(np.maximum(k, 1.0), 1e150)", "    u = 1.0 / np.maximum(k, 1.0)",
             "    y = np.where(k <= 1e150, np.sqrt((kc - 1.0) * (kc + 1.0)) * u, 1.0)",
-            f"    z = y - {float(CENTRE)!r}"]
+            f"    z = y - {float(CENTRE)!r}", "    w = z * z"]
 
 
 def _loop_head(fname: str, outs: str) -> list[str]:
