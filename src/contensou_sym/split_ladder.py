@@ -220,7 +220,7 @@ def h_value(name: str, y, dps: int) -> tuple[mpmath.mpf, mpmath.mpf]:
         y = mpmath.mpf(y)
         if y == 1:
             h1 = mpmath.mpf(str(sp.N(limit_at_one(name), dps + 10)))
-            return h1, mpmath.mpf(0) if name == "moment" else mpmath.mpf(0)  # e'(1) is not used
+            return h1, mpmath.mpf(0)  # H'(1) is not used: e(1) = 0 is an end condition
         kk = 1 / mpmath.sqrt((1 - y) * (1 + y))
         v, dv = law_value(name, kk, dps + 5), law_value(name, kk, dps + 5, derivative=True)
         if name == "moment":
