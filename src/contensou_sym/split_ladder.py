@@ -406,6 +406,7 @@ def data_problems(dps: int = 40) -> list[str]:
 
 # ================================================================ numeric code ==================
 
+@lru_cache(maxsize=None)
 def _inner_code(name: str, var: str, array: bool) -> tuple[str, str]:
     """(line defining v, the value) of the k ≤ 1 polynomial (the exact law there) in the variable
     ``var`` (min(k, 1), so that it is never evaluated, nor overflows, beyond k = 1), from its
