@@ -107,9 +107,18 @@ def fig4_phase_portrait(path: str, mus=(0.6, 0.2)) -> str:
     return path
 
 
+_FAMILIES = (("pade", "--", "C1", "two-point Padé [n/n]"), ("minimax", "-", "C0", "minimax [n/n]"),
+             ("split", "-", "C2", "split: exact on k ≤ 1, polynomial in √(1 − 1/k²) beyond"))
+
+
+def _family(law) -> str:
+    return law.key.split(":")[1]
+
+
 @_figure
 def ladder_errors(path: str) -> str:
-    """The rational ladder: relative error of each law against the exact law, for F and M."""
+    """The ladder of friction laws: relative error of each law against the exact law, for F and
+    M: the rational laws (Padé and minimax, n = 1…7) and the split laws (degree 6…23)."""
     from . import numeric as cn
     from .numeric import laws
 
@@ -117,16 +126,16 @@ def ladder_errors(path: str) -> str:
     with _canvas(path, 2, 1, figsize=(6.4, 7.0), sharex=True) as (fig, axes):
         for ax, q, exact in ((axes[0], "force", cn.force), (axes[1], "moment", cn.moment)):
             ref = exact(k)
-            for r in laws.ladder(q):
-                pade_family = r.key.split(":")[1] == "pade"
-                ax.loglog(k, np.maximum(np.abs(r(k) / ref - 1), 1e-17), "--" if pade_family else "-",
-                          lw=0.9, color=("C1" if pade_family else "C0"), alpha=0.35 + 0.65 * r.n / 7)
-            ax.plot([], [], "--", color="C1", label="two-point Padé, n = 1…7")
-            ax.plot([], [], "-", color="C0", label="minimax, n = 1…7")
-            ax.set_ylim(1e-12, 1)
+            rungs = laws.ladder(q) + laws.split_ladder(q)
+            for fam, style, colour, label in _FAMILIES:
+                mine = [r for r in rungs if _family(r) == fam]
+                for i, r in enumerate(mine):
+                    ax.loglog(k, np.maximum(np.abs(r(k) / ref - 1), 1e-17), style, lw=0.8, color=colour,
+                              alpha=0.35 + 0.65 * (i + 1) / len(mine), label=label if i == 0 else None)
+            ax.set_ylim(1e-17, 1)
             ax.axvline(1, color="0.7", lw=0.6)
             ax.set_ylabel(f"|{'F' if q == 'force' else 'M'}_law / {'F' if q == 'force' else 'M'} − 1|")
-            ax.set_title(f"{q}: the ladder of rational laws")
+            ax.set_title(f"{q}: the ladder of friction laws")
             ax.legend(fontsize=7)
         axes[1].set_xlabel("k")
     return path
@@ -134,14 +143,15 @@ def ladder_errors(path: str) -> str:
 
 @_figure
 def law_cost_error(path: str) -> str:
-    """Cost against certified max relative error of the friction-law methods: the ladder's laws
-    and the exact law (cost: the deterministic operation count per value)."""
+    """Cost against certified max relative error of the friction-law methods: the rational
+    ladder, the split ladder and the exact law (cost: the deterministic operation count per value)."""
     from .numeric import laws
 
     with _canvas(path, 1, 1, figsize=(6.4, 4.6)) as (fig, ax):
         for q, marker in (("force", "o"), ("moment", "s")):
-            for fam, colour in (("pade", "C1"), ("minimax", "C0")):
-                rs = [r for r in laws.ladder(q) if r.key.split(":")[1] == fam]
+            rungs = laws.ladder(q) + laws.split_ladder(q)
+            for fam, _style, colour, label in _FAMILIES:
+                rs = [r for r in rungs if _family(r) == fam]
                 ax.semilogy([r.cost for r in rs], [r.max_error for r in rs], marker, color=colour,
                             mfc="none" if q == "moment" else colour, label=f"{q}, {fam}")
             ax.semilogy([laws.exact_cost(q)], [laws.EXACT_MAX_REL], marker, color="k", mfc="none" if q == "moment" else "k",
@@ -149,7 +159,7 @@ def law_cost_error(path: str) -> str:
         ax.set_xlabel("operations per value (+ − × = 1, ÷ √ = 4, atan = 20)")
         ax.set_ylabel("certified max relative error on [0, ∞)")
         ax.set_title("Friction-law methods: cost against error")
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, ncol=2)
     return path
 
 
