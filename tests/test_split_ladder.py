@@ -12,35 +12,22 @@ import pytest
 import sympy as sp
 
 import contensou_sym.numeric as cn
-from contensou_sym import _split_ladder_data, contact, paper, split_ladder
+from contensou_sym import _split_ladder_data, contact, split_ladder
 from contensou_sym.numeric import laws
 from contensou_sym.symbols import k
+from test_rational import _printed_exact  # the paper's printed (1.3)/(1.5) in mpmath
 
 SPLIT = [(name, law) for name in ("force", "moment") for law in split_ladder.split_ladder(name)]
 IDS = [f"{name}-{law.name}" for name, law in SPLIT]
 FLOATS = laws._SPLIT
-
-
-@functools.lru_cache(maxsize=None)
-def _printed_exact(name: str):
-    """The paper's printed law (an independent transcription of (1.3)/(1.5), confirmed by the
-    errata), at 40 digits plus the digits the k > 1 branch cancels."""
-    lo, hi = paper.printed_force() if name == "force" else paper.printed_moment()
-    f_lo, f_hi = (sp.lambdify(k, sp.simplify(x), "mpmath") for x in (lo, hi))
-
-    def F(x):
-        with mp.workdps(40 + int(4 * max(0, mp.log10(max(x, 1))))):
-            x = mp.mpf(x)
-            return +(f_lo(x) if x <= 1 else f_hi(x))
-    return F
-
+printed_exact = functools.lru_cache(maxsize=None)(_printed_exact)
 
 # k > 1 where the branch point is (1 + 2^-j), the bulk, and far out (y → 1)
 K_OUT = [1 + mp.mpf(2) ** -j for j in range(1, 52, 2)] + [mp.mpf(10) ** (mp.mpf(i) / 20) for i in range(1, 241)]
 
 
 def _printed_values(name: str) -> list:
-    F = _printed_exact(name)
+    F = printed_exact(name)
     with mp.workdps(40):
         return [F(x) for x in K_OUT]
 
@@ -105,7 +92,7 @@ def test_certified_error_against_the_printed_law(name, law):
         assert worst <= abs(val) * (1 + mp.mpf(10) ** -12)
         assert worst >= abs(val) * mp.mpf("0.5")  # the grid sees the level of the error
         kmax = 1 / mp.sqrt((1 - ys) * (1 + ys))
-        F = _printed_exact(name)
+        F = printed_exact(name)
 
         def e(x):
             return _law_mp(law, x) / F(x) - 1
