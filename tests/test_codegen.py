@@ -129,6 +129,14 @@ def test_tail_bound_holds(name):
         assert stable_forms.tail_bound(name, N, z) < Fraction(1, 2**55)
 
 
+def _horner(coeffs, z):
+    """Σ coeffs[j] z^j, exactly (Horner's rule in rationals)."""
+    acc = Fraction(0)
+    for cj in reversed(coeffs):
+        acc = acc * z + cj
+    return acc
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_economized_series_within_its_bound(name):
     """On each series piece the economized polynomial differs from the Taylor polynomial it
@@ -141,9 +149,10 @@ def test_economized_series_within_its_bound(name):
         c = [Fraction(str(ser.coeff(j))) for j in range(NT)]
         zb = stable_forms._zmax(k_lo)
         za = Fraction(0) if k_hi == sp.oo else 1 / Fraction(str(sp.Rational(sp.ceiling(sp.N(k_hi**2, 40) * 10**30), 10**30)))
+        a = [Fraction(x) if not isinstance(x, Fraction) else x for x in coeffs]
         for m in range(41):
             zz = za + (zb - za) * Fraction(m, 40)
-            taylor = sum(c[j] * zz**j for j in range(NT))
-            econ = c[0] * (1 + zz * sum(a * zz**j for j, a in enumerate(coeffs)))
+            taylor = _horner(c, zz)
+            econ = c[0] * (1 + zz * _horner(a, zz))
             assert abs(taylor - econ) <= err
         assert err < Fraction(1, 2**56)

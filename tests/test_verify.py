@@ -7,12 +7,37 @@ import pytest
 from contensou_sym import cli, verify
 
 CHECKS = verify.load_checks()
+CACHED = verify.cached_by_check()
 
 
 @pytest.mark.parametrize("c", CHECKS, ids=[c.name for c in CHECKS])
 def test_check_passes(c):
-    for rec in verify.run_one(c):
+    """Every check passes.  When ``contensou-sym verify`` has run every check on this very
+    source (its records cached under the source hash, :func:`verify.cached_by_check`), that run's
+    records are the verdict; otherwise the check runs here."""
+    records = CACHED[c.name] if CACHED is not None else verify.run_one(c)
+    assert records
+    for rec in records:
         assert rec.status != "failed", f"{rec.subject}: {rec.detail}"
+
+
+def test_the_cache_holds_only_a_run_of_the_registered_checks(tmp_path, monkeypatch):
+    monkeypatch.setenv("CONTENSOU_SYM_CACHE", str(tmp_path))
+    assert verify.cached_by_check() is None
+    fake = verify.Verdict("two plus two", "(0.1)", "confirmed", "4")
+    verify._write_cache({"a check that is not registered": [fake]})
+    assert verify.cached_by_check() is None and verify.cached_records() is None
+    verify._write_cache({c.name: [fake] for c in CHECKS})
+    assert verify.cached_records() == [fake] * len(CHECKS)
+    assert verify.cache_path().parent == tmp_path and verify.source_hash() in verify.cache_path().name
+
+
+def test_a_run_of_a_test_registry_does_not_touch_the_cache(tmp_path, monkeypatch, capsys):
+    monkeypatch.setenv("CONTENSOU_SYM_CACHE", str(tmp_path))
+    monkeypatch.setattr(verify, "REGISTRY", [verify.Check("fine", "(0.0)", lambda: ("confirmed", ""))])
+    monkeypatch.setattr(verify, "load_checks", lambda: verify.REGISTRY)
+    assert verify.run() == 0
+    assert not list(tmp_path.iterdir())
 
 
 def test_a_raising_check_is_recorded_as_failed_and_the_run_exits_1(monkeypatch, capsys):

@@ -40,7 +40,7 @@ def _out_dir(path: str) -> str:
 def _verify(args: argparse.Namespace) -> int:
     from .verify import run
 
-    return run(pattern=args.only, json_path=args.json)
+    return run(pattern=args.only, json_path=args.json, cache=True)
 
 
 def _report(args: argparse.Namespace) -> int:

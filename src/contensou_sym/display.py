@@ -12,7 +12,8 @@ One item of the record is a tuple ``(kind, payload)``:
 * ``("line", parts)``           text (``str``) and math (anything else SymPy can sympify);
 * ``("table", (header, rows))`` cells as in ``line``;
 * ``("verdicts", patterns)``    the errata and the checks of ``contensou-sym verify`` whose
-  equation or name matches one of the glob ``patterns``;
+  equation or name matches one of the glob ``patterns`` (a script run alone prints where to
+  find them);
 * ``("figure", name)``          a figure of :mod:`contensou_sym.plots` by its function's name;
 * ``("code", text)``            verbatim text (a listing of generated code, say).
 """
@@ -81,18 +82,13 @@ def verdicts(*patterns: str) -> None:
     matching ``patterns`` (globs on the equation or the check's name: ``"(1.3)"``, ``"tau*"``).
 
     In a report this is a table of printed formula, derived formula, status, note, and the
-    records of ``contensou-sym verify`` that prove it; run as a script it prints the errata.
+    records of ``contensou-sym verify`` that prove it.  Run as a script it says where they are
+    (computing every erratum of the paper takes a minute; the report and ``verify`` do it once).
     """
     if not patterns:
         raise ValueError("patterns: give at least one equation or check-name pattern")
-    if _RECORD is not None:
-        _RECORD.append(("verdicts", patterns))
-        return
-    from . import paper
-
-    for e in paper.errata(*paper.parts()):
-        if matches(patterns, e.equation, e.subject):
-            print(f"{e.equation:<28s} {e.status:<13s} {e.detail}")
+    _emit("verdicts", patterns, f"[verdicts on {', '.join(patterns)}: contensou-sym report, "
+                                f"or contensou-sym verify --only PATTERN]")
 
 
 def figure(name: str) -> None:

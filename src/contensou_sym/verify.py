@@ -129,8 +129,9 @@ def select(checks: Iterable[Check], pattern: str | None) -> list[Check]:
     return [c for c in checks if fnmatch.fnmatch(c.name, pattern) or fnmatch.fnmatch(c.equation, pattern)]
 
 
-def run(pattern: str | None = None, json_path: str | None = None, stream=None) -> int:
-    """Run the selected checks with live progress, print the table, return the exit code."""
+def run(pattern: str | None = None, json_path: str | None = None, stream=None, cache: bool = False) -> int:
+    """Run the selected checks with live progress, print the table, return the exit code; with
+    ``cache`` a run of every check leaves its records in :func:`cache_path`."""
     stream = sys.stdout if stream is None else stream
     t_start = time.perf_counter()
     chosen = select(load_checks(), pattern)
@@ -138,12 +139,13 @@ def run(pattern: str | None = None, json_path: str | None = None, stream=None) -
         print(f"no check matches {pattern!r}", file=stream)
         return 2
     records: list[Verdict] = []
+    by_check: dict[str, list[Verdict]] = {}
     n = len(chosen)
     live = getattr(stream, "isatty", lambda: False)()
     for i, c in enumerate(chosen, 1):
         if live:
             print(f"[{i:>2}/{n}] {c.name:<44s} ...", end="", file=stream, flush=True)
-        recs = run_one(c)
+        recs = by_check[c.name] = run_one(c)
         records.extend(recs)
         elapsed = time.perf_counter() - t_start
         worst = "failed" if any(r.status == "failed" for r in recs) else recs[0].status
@@ -162,8 +164,8 @@ def run(pattern: str | None = None, json_path: str | None = None, stream=None) -
     if json_path:
         with open(json_path, "w", encoding="utf-8") as fh:
             json.dump(_as_json(records), fh, indent=2)
-    if pattern is None:
-        _write_cache(records)
+    if cache and pattern is None:
+        _write_cache(by_check)
     return 1 if counts["failed"] else 0
 
 
@@ -197,24 +199,35 @@ def cache_path() -> Path:
     return Path(base) / f"verify-{source_hash()}.json"
 
 
-def _write_cache(records: list[Verdict]) -> None:
+def _write_cache(by_check: dict[str, list[Verdict]]) -> None:
     path = cache_path()
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(json.dumps(_as_json(records), indent=1), encoding="utf-8")
+        body = {"checks": {name: _as_json(recs) for name, recs in by_check.items()}}
+        tmp.write_text(json.dumps(body, indent=1), encoding="utf-8")
         tmp.replace(path)
     except OSError:  # a read-only home: the report will run the checks itself
         pass
 
 
-def cached_records() -> list[Verdict] | None:
-    """The records of the last full run for this source, or None."""
+def cached_by_check() -> dict[str, list[Verdict]] | None:
+    """The records of the last full run for this source, check by check, or None (also when
+    that run did not run exactly the registered checks, in their order)."""
     try:
-        rows = json.loads(cache_path().read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+        body = json.loads(cache_path().read_text(encoding="utf-8"))
+        if list(body["checks"]) != [c.name for c in load_checks()]:
+            return None
+        return {name: [Verdict(r["name"], r["equation"], r["status"], r["detail"], seconds=r["seconds"])
+                       for r in rows] for name, rows in body["checks"].items()}
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None
-    return [Verdict(r["name"], r["equation"], r["status"], r["detail"], seconds=r["seconds"]) for r in rows]
+
+
+def cached_records() -> list[Verdict] | None:
+    """The records of the last full run for this source, in order, or None."""
+    by_check = cached_by_check()
+    return None if by_check is None else [r for recs in by_check.values() for r in recs]
 
 
 def records(stream=None) -> list[Verdict]:
@@ -225,12 +238,12 @@ def records(stream=None) -> list[Verdict]:
         return cached
     stream = sys.stderr if stream is None else stream
     chosen = load_checks()
-    out: list[Verdict] = []
+    by_check: dict[str, list[Verdict]] = {}
     for i, c in enumerate(chosen, 1):
         print(f"[verify {i}/{len(chosen)}] {c.name}", file=stream, flush=True)
-        out.extend(run_one(c))
-    _write_cache(out)
-    return out
+        by_check[c.name] = run_one(c)
+    _write_cache(by_check)
+    return [r for recs in by_check.values() for r in recs]
 
 
 def format_table(records: list[Verdict]) -> str:
