@@ -108,7 +108,8 @@ def run_one(c: Check) -> list[Verdict]:
 
 
 def load_checks() -> list[Check]:
-    """Import the modules whose checks are registered here and return the registry."""
+    """Import the modules whose checks are registered here and return the registry, in the order
+    of the paper (module by module, each in the order of its source), whichever was imported first."""
     import importlib
     import pkgutil
 
@@ -116,6 +117,7 @@ def load_checks() -> list[Check]:
 
     for mod in sorted(m.name for m in pkgutil.iter_modules(checks.__path__)):
         importlib.import_module(f"{checks.__name__}.{mod}")  # registers its checks
+    REGISTRY.sort(key=lambda c: (c.func.__module__, c.func.__code__.co_firstlineno))
     return REGISTRY
 
 
@@ -212,11 +214,11 @@ def _write_cache(by_check: dict[str, list[Verdict]]) -> None:
 
 
 def cached_by_check() -> dict[str, list[Verdict]] | None:
-    """The records of the last full run for this source, check by check, or None (also when
-    that run did not run exactly the registered checks, in their order)."""
+    """The records of the last full run for this source, check by check (in that run's order), or
+    None (also when that run did not run exactly the registered checks)."""
     try:
         body = json.loads(cache_path().read_text(encoding="utf-8"))
-        if list(body["checks"]) != [c.name for c in load_checks()]:
+        if sorted(body["checks"]) != sorted(c.name for c in load_checks()):
             return None
         return {name: [Verdict(r["name"], r["equation"], r["status"], r["detail"], seconds=r["seconds"])
                        for r in rows] for name, rows in body["checks"].items()}
