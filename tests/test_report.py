@@ -56,23 +56,11 @@ def visible_text(page: str) -> str:
     return " ".join(p.parts)
 
 
-@pytest.fixture(scope="session")
-def site(tmp_path_factory):
-    """The whole site, built once per test run: under pytest-xdist the workers share one build
-    (the first to take the lock builds it, the others wait for it and read it)."""
-    import fcntl
-
-    root = tmp_path_factory.getbasetemp()
-    if os.environ.get("PYTEST_XDIST_WORKER"):
-        root = root.parent
-    out, status = root / "report-site", root / "report-site.status"
-    with open(root / "report-site.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        if not status.exists():
-            with open(root / "report-site.log", "w", encoding="utf-8") as log:
-                rc = report.build(out, stream=log)
-            status.write_text(str(rc))
-    assert status.read_text() == "0", (root / "report-site.log").read_text()
+def build_site(out: Path) -> Path:
+    log = out.parent / f"{out.name}.log"
+    with open(log, "w", encoding="utf-8") as fh:
+        rc = report.build(out, stream=fh)
+    assert rc == 0, log.read_text()
     return out
 
 
@@ -80,7 +68,7 @@ def pages(site: Path) -> dict[str, str]:
     return {p.name: p.read_text(encoding="utf-8") for p in sorted(site.glob("*.html"))}
 
 
-def test_a_page_per_step_an_index_and_errata(site):
+def _a_page_per_step_an_index_and_errata(site):
     names = set(pages(site))
     assert {"index.html", "errata.html"} <= names
     assert {f"{p.stem}.html" for p in report.scripts()} <= names
@@ -89,13 +77,13 @@ def test_a_page_per_step_an_index_and_errata(site):
         assert f'href="{p.stem}.html"' in index
 
 
-def test_every_equation_number_of_the_paper_is_cited(site):
+def _every_equation_number_of_the_paper_is_cited(site):
     text = " ".join(visible_text(t) for n, t in pages(site).items() if n not in ("index.html", "errata.html"))
     missing = [e for e in EQUATIONS if e not in text]
     assert not missing
 
 
-def test_every_printed_formula_is_shown_with_its_computed_verdict(site):
+def _every_printed_formula_is_shown_with_its_computed_verdict(site):
     steps = " ".join(t for n, t in pages(site).items() if n not in ("index.html", "errata.html"))
     for e in paper.errata(*paper.parts()):
         shown = re.findall(rf'<tr><td>{re.escape(_esc(e.equation))}</td>.*?<span class="status (\w+)">', steps)
@@ -103,7 +91,7 @@ def test_every_printed_formula_is_shown_with_its_computed_verdict(site):
         assert _esc(e.detail) in steps, e.equation
 
 
-def test_every_check_of_verify_is_shown_on_a_step_page(site):
+def _every_check_of_verify_is_shown_on_a_step_page(site):
     steps = " ".join(t for n, t in pages(site).items() if n not in ("index.html", "errata.html"))
     errata = {f"printed {e.equation}" for e in paper.errata(*paper.parts())}
     missing = [r.subject for r in verify.records() if r.subject not in errata and
@@ -111,20 +99,20 @@ def test_every_check_of_verify_is_shown_on_a_step_page(site):
     assert not missing
 
 
-def test_errata_page_lists_every_correction(site):
+def _errata_page_lists_every_correction(site):
     page = pages(site)["errata.html"]
     for e in paper.errata(*paper.parts()):
         if e.status != "confirmed":
             assert _esc(e.detail) in page, e.equation
 
 
-def test_no_raw_tex_is_visible(site):
+def _no_raw_tex_is_visible(site):
     for name, page in pages(site).items():
         found = RAW_TEX.search(visible_text(page))
         assert found is None, f"{name}: {visible_text(page)[max(0, found.start() - 80):found.end() + 40]!r}"
 
 
-def test_formulas_are_well_formed_mathml(site):
+def _formulas_are_well_formed_mathml(site):
     for name, page in pages(site).items():
         maths = re.findall(r"<math\b.*?</math>", page, flags=re.S)
         if name not in ("index.html",):
@@ -133,7 +121,7 @@ def test_formulas_are_well_formed_mathml(site):
             ET.fromstring(_xml_entities(m))
 
 
-def test_offline_every_image_is_local_and_drawn(site):
+def _offline_every_image_is_local_and_drawn(site):
     for name, page in pages(site).items():
         for attr in re.findall(r'(?:src|href)="([^"]+)"', page):
             assert not re.match(r"[a-z]+://", attr), (name, attr)
@@ -145,7 +133,7 @@ def test_offline_every_image_is_local_and_drawn(site):
         "stop_time_orders", "sphere_history"}
 
 
-def test_two_builds_write_the_same_bytes(site, tmp_path):
+def _two_builds_write_the_same_bytes(site, tmp_path):
     """A second build of two steps, in a fresh interpreter with another hash seed, writes exactly
     the pages and figures of the first."""
     env = dict(os.environ, PYTHONHASHSEED="12345")
@@ -296,9 +284,7 @@ def _chromium(*args: str, cwd: Path) -> str:
     return proc.stdout
 
 
-@pytest.mark.skipif(CHROMIUM is None, reason="needs Chromium (Debian package 'chromium'; .ci/run installs it)")
-@pytest.mark.parametrize("name", ["index.html", "03_closed_forms.html", "05_pade.html"])
-def test_pages_lay_out_in_headless_chromium(site, name, tmp_path):
+def _pages_lay_out_in_headless_chromium(site, name, tmp_path):
     probe = site / f"probe_{name}"
     probe.write_text(pages(site)[name].replace("</body>", PROBE + "</body>"), encoding="utf-8")
     dom = _chromium("--dump-dom", probe.as_uri(), cwd=tmp_path)
@@ -313,3 +299,23 @@ def test_pages_lay_out_in_headless_chromium(site, name, tmp_path):
     _chromium(f"--screenshot={shot}", "--window-size=1200,1600", (site / name).as_uri(), cwd=tmp_path)
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
+
+# --- the site: built once, in one worker, and every claim about it checked on that build ---
+
+def test_the_report_site(tmp_path_factory):
+    """The whole site: a page per step, coverage of equations and verdicts, no raw TeX, MathML,
+    offline images, determinism, and (with Chromium) the layout in a real browser."""
+    site = build_site(tmp_path_factory.mktemp("report") / "site")
+    _a_page_per_step_an_index_and_errata(site)
+    _every_equation_number_of_the_paper_is_cited(site)
+    _every_printed_formula_is_shown_with_its_computed_verdict(site)
+    _every_check_of_verify_is_shown_on_a_step_page(site)
+    _errata_page_lists_every_correction(site)
+    _no_raw_tex_is_visible(site)
+    _formulas_are_well_formed_mathml(site)
+    _offline_every_image_is_local_and_drawn(site)
+    _two_builds_write_the_same_bytes(site, tmp_path_factory.mktemp("rebuild"))
+    if CHROMIUM is None:
+        pytest.skip("the layout check needs Chromium (Debian package 'chromium'; .ci/run installs it)")
+    for name in ("index.html", "03_closed_forms.html", "05_pade.html"):
+        _pages_lay_out_in_headless_chromium(site, name, tmp_path_factory.mktemp("chromium"))

@@ -60,22 +60,26 @@ JSON_SCHEMA = {
 
 @dataclass
 class Check:
+    """A registered check; an ``alone`` check (a long one that shares no work with the others)
+    runs in a process of its own, beside the others, when the machine has more than one core."""
+
     name: str
     equation: str
     func: Callable[[], tuple[str, str]]
     section: str = field(default="")
+    alone: bool = False
 
 
 REGISTRY: list[Check] = []
 
 
-def check(name: str, equation: str, section: str = "") -> Callable:
+def check(name: str, equation: str, section: str = "", alone: bool = False) -> Callable:
     """Register ``func() -> (status, detail)`` as the check ``name`` of paper equation ``equation``."""
 
     def register(func: Callable[[], tuple[str, str]]) -> Callable[[], tuple[str, str]]:
         if any(c.name == name for c in REGISTRY):
             raise ValueError(f"duplicate check name {name!r}")
-        REGISTRY.append(Check(name, equation, func, section))
+        REGISTRY.append(Check(name, equation, func, section, alone))
         return func
 
     return register
@@ -105,6 +109,28 @@ def run_one(c: Check) -> list[Verdict]:
         rows = [(c.name, c.equation, "failed", f"raised {last}")]
     dt = (time.perf_counter() - t0) / len(rows)
     return [Verdict(name, eq, status, detail, seconds=dt) for name, eq, status, detail in rows]
+
+
+def _run_named(name: str) -> list[Verdict]:
+    """Run the registered check ``name`` (in a worker process)."""
+    return run_one(next(c for c in load_checks() if c.name == name))
+
+
+def _start_alone(chosen: list[Check]) -> dict:
+    """Futures of the ``alone`` checks, each started in its own process (none on one core)."""
+    alone = [c for c in chosen if c.alone]
+    if not alone or (os.cpu_count() or 1) < 2:
+        return {}
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    try:
+        pool = ProcessPoolExecutor(max_workers=len(alone), mp_context=multiprocessing.get_context("spawn"))
+        futures = {c.name: pool.submit(_run_named, c.name) for c in alone}
+    except OSError:
+        return {}
+    pool.shutdown(wait=False)
+    return futures
 
 
 def load_checks() -> list[Check]:
@@ -140,21 +166,30 @@ def run(pattern: str | None = None, json_path: str | None = None, stream=None, c
     if not chosen:
         print(f"no check matches {pattern!r}", file=stream)
         return 2
-    records: list[Verdict] = []
     by_check: dict[str, list[Verdict]] = {}
     n = len(chosen)
     live = getattr(stream, "isatty", lambda: False)()
-    for i, c in enumerate(chosen, 1):
+    futures = _start_alone(chosen)
+    order = [c for c in chosen if c.name not in futures] + [c for c in chosen if c.name in futures]
+    for c in order:
+        i = chosen.index(c) + 1
         if live:
             print(f"[{i:>2}/{n}] {c.name:<44s} ...", end="", file=stream, flush=True)
-        recs = by_check[c.name] = run_one(c)
-        records.extend(recs)
+        if c.name in futures:
+            try:
+                recs = futures[c.name].result()
+            except Exception:  # noqa: BLE001 - the worker died: run the check here instead
+                recs = run_one(c)
+        else:
+            recs = run_one(c)
+        by_check[c.name] = recs
         elapsed = time.perf_counter() - t_start
         worst = "failed" if any(r.status == "failed" for r in recs) else recs[0].status
         label = worst if len(recs) == 1 else f"{worst} ({len(recs)} records)"
         seconds = sum(r.seconds for r in recs)
         print(f"{chr(13) if live else ''}[{i:>2}/{n}] {c.name:<44s} {label:<13s} {seconds:6.2f} s  (total {elapsed:6.1f} s)",
               file=stream, flush=True)
+    records = [r for c in chosen for r in by_check[c.name]]
     print(file=stream)
     print(format_table(records), file=stream)
     total = time.perf_counter() - t_start

@@ -14,7 +14,7 @@ from ..verify import check, passed
 NAMES = ("force", "moment", "moment_about_ic")
 
 
-@check("generated numeric code is up to date", "codegen")
+@check("generated numeric code is up to date", "codegen", alone=True)
 def generated_not_stale():
     buf = io.StringIO()
     status = codegen.regenerate(check=True, stream=buf)
