@@ -167,19 +167,22 @@ def law_cost_error(path: str) -> str:
 def ode_solvers(path: str, mu: float = 0.3) -> str:
     """General-purpose ODE solvers on (2.6) under the Padé law against its closed-form solution:
     error of (u, v) at τ*/2 against the number of right-hand-side evaluations."""
+    import sympy as sp
     from scipy.integrate import solve_ivp
 
     from . import numeric as cn
+    from . import similarity
+    from .symbols import mu as mu_sym, up, v as v_sym
 
     u0, v0 = 1.0, 1.0
-    t_half = float(cn.stop_time(mu, u0, v0, law="pade")) / 2
+    t_half = float(cn.stop_time(mu, u0, v0, law="pade")) / 2  # u > 0 on [0, τ*/2]
     exact = np.array(cn.trajectory(mu, u0, v0, t_half, law="pade"), dtype=float)
+    rates = sp.lambdify((up, v_sym), [r.subs(mu_sym, mu) for r in similarity.planar_rates()], "numpy")
     count = [0]
 
     def rhs(t, y):
         count[0] += 1
-        u, v = y
-        return [-5 * mu**2 * u / (16 * mu * abs(u) + 15 * np.pi * v), -7 * v / (8 * mu * abs(u) + 3 * np.pi * v)]
+        return rates(*y)
 
     with _canvas(path, 1, 1, figsize=(6.4, 4.4)) as (fig, ax):
         for method in ("RK45", "DOP853", "Radau", "LSODA"):

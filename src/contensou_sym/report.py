@@ -29,10 +29,10 @@ from pathlib import Path
 from typing import Any, Iterable, Sequence
 
 from . import display
+from .verdicts import STATUSES
 
 __all__ = ["scripts", "cells", "Step", "run_step", "build", "run"]
 
-STATUS_ORDER = ("confirmed", "corrected", "reconstructed", "failed")
 PAPER = "V. Ph. Zhuravlev, “The model of dry friction in the problem of the rolling of rigid bodies”, 1999"
 
 
@@ -299,7 +299,7 @@ def _render_step(step: Step, ctx: _Context) -> tuple[str, list[str]]:
 
 def _counts(statuses: Iterable[str]) -> str:
     st = list(statuses)
-    return ", ".join(f"{st.count(s)} {s}" for s in STATUS_ORDER if st.count(s))
+    return ", ".join(f"{st.count(s)} {s}" for s in STATUSES if st.count(s))
 
 
 def _errata_page(ctx: _Context) -> str:
