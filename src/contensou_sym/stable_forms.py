@@ -230,16 +230,35 @@ class Series:
 
     def coeff(self, m: int) -> sp.Rational:
         """c_m: from the checked head, then by the recurrence c_(m+1) = ratio(m) c_m."""
-        return _coeffs(self, m + 1)[m]
+        return _coeffs(self, _COEFF_BLOCK * (m // _COEFF_BLOCK + 1))[m]
+
+
+_COEFF_BLOCK = 512  # coefficients are made in blocks, so that c_0 … c_m costs O(m), not O(m²)
+
+
+@lru_cache(maxsize=None)
+def _ratio_polys(ser: "Series") -> tuple[tuple[Fraction, ...], tuple[Fraction, ...]]:
+    """The numerator and denominator of ratio(n) as Fraction coefficients (highest first)."""
+    num, den = sp.fraction(sp.cancel(ser.ratio))
+    return tuple(tuple(_frac(c) for c in sp.Poly(part, n).all_coeffs()) for part in (num, den))
+
+
+def _poly_at(coeffs: tuple[Fraction, ...], x: int) -> Fraction:
+    acc = Fraction(0)
+    for c in coeffs:
+        acc = acc * x + c
+    return acc
 
 
 @lru_cache(maxsize=None)
 def _coeffs(ser: "Series", count: int) -> tuple[sp.Rational, ...]:
-    out = list(ser.head[:count])
+    """c_0 … c_(count−1): the head, then c_(m+1) = ratio(m) c_m in exact rationals."""
+    num, den = _ratio_polys(ser)
+    out = [_frac(c) for c in ser.head[:count]]
     while len(out) < count:
         m = len(out) - 1
-        out.append(sp.Rational(ser.ratio.subs(n, m)) * out[m])
-    return tuple(out)
+        out.append(_poly_at(num, m) / _poly_at(den, m) * out[m])
+    return tuple(sp.Rational(c.numerator, c.denominator) for c in out)
 
 
 @lru_cache(maxsize=None)
