@@ -589,8 +589,9 @@ def _loop(fname: str, names: tuple[str, ...] | None, nout: int, scalar: str = ""
 
     Per block of BLOCK inputs: a branch-free loop (which the compiler vectorizes) evaluates the
     two common pieces (k ≤ 1 and the series for k > 2) for every k and selects one; a second
-    loop lists, without a branch, the few k in the middle pieces (1 < k ≤ 2, or k_c), which a
-    third loop evaluates with an if-chain.  Random k thus cost few mispredicted branches."""
+    loop lists, without a branch, the few k of each middle piece (1 < k ≤ 2, cut at k_c) in an
+    index list of its own; each list is then evaluated by that piece alone, LANES inputs at a
+    time.  Random k thus cost few mispredicted branches, and a k does only its own piece's work."""
     outs = ", ".join(f"out{j}" for j in range(nout))
     lines = ["@jit", f"def {fname}(karr, {outs}):",
              f'    """Fill {outs} from karr; return the number of karr[i] that are not >= 0."""',
@@ -603,13 +604,11 @@ def _loop(fname: str, names: tuple[str, ...] | None, nout: int, scalar: str = ""
     pr = _ScalarPrinter()
     merged = _merged(names)
     (hi0, first), mids, (_, last) = merged[0], merged[1:-1], merged[-1]
-    k_far = mids[-1][0]
     nn = len(names)
-    # blocks of BLOCK inputs: the index buffer stays small and in cache
-    lines += [f"    mid = numpy.empty({BLOCK}, numpy.int64)",
+    # blocks of BLOCK inputs: the index buffers stay small and in cache
+    lines += [f"    mid = numpy.empty(({len(mids)}, {BLOCK}), numpy.int64)",
               f"    for blo in range(0, n, {BLOCK}):",
               f"        bhi = min(n, blo + {BLOCK})",
-              "        nmid = 0",
               "        for i in range(blo, bhi):",
               "            k = karr[i]",
               "            bad += not k >= 0.0",
@@ -623,56 +622,44 @@ def _loop(fname: str, names: tuple[str, ...] | None, nout: int, scalar: str = ""
         lines.append(f"            b{j} = {vals[nn + j]}")
     for j in range(nn):
         lines.append(f"            out{j}[i] = a{j} if k <= {_piece_floats(hi0)} else b{j}")
+    lines += [f"        nmid{q} = 0" for q in range(len(mids))]
     lines += ["        for i in range(blo, bhi):  # apart from the loop above, which then vectorizes",
-              "            k = karr[i]",
-              "            mid[nmid] = i",
-              f"            nmid += (k > {_piece_floats(hi0)}) & (k <= {_piece_floats(k_far)})"]
-    lines += _lanes(mids, names, pr, LANES)
-    lines += [f"        for j in range(nmid - nmid % {LANES}, nmid):",
-              "            i = mid[j]",
               "            k = karr[i]"]
-    for q, (hi, chosen) in enumerate(mids):
-        head = f"            if k <= {_piece_floats(hi)}:" if q == 0 else (
-            f"            elif k <= {_piece_floats(hi)}:" if q < len(mids) - 1 else "            else:")
-        if len(mids) == 1:
-            head = "            if True:"
-        lines += [head, "                # " + "; ".join(f"{nm}: {p.note}" for nm, p in zip(names, chosen))]
-        body = _block([p.expr for p in chosen], pr, "                ")
+    los = [hi0] + [hi for hi, _ in mids[:-1]]
+    for q, ((hi, _), lo) in enumerate(zip(mids, los)):
+        lines += [f"            mid[{q}, nmid{q}] = i",
+                  f"            nmid{q} += (k > {_piece_floats(lo)}) & (k <= {_piece_floats(hi)})"]
+    for q, (_, chosen) in enumerate(mids):
+        lines += _lanes(q, chosen, names, pr, LANES)
+        lines += [f"        for j in range(nmid{q} - nmid{q} % {LANES}, nmid{q}):",
+                  f"            i = mid[{q}, j]",
+                  "            k = karr[i]"]
+        body = _block([p.expr for p in chosen], pr, "            ")
         lines += body.statements
-        for j, v in enumerate(body.values):
-            lines.append(f"                out{j}[i] = {v}")
+        lines += [f"            out{j}[i] = {v}" for j, v in enumerate(body.values)]
     lines.append("    return bad")
     return lines
 
 
 BLOCK = 512  # inputs per block of the loop kernels
-LANES = 4  # rare inputs evaluated together, statement by statement interleaved
+LANES = 4  # inputs of one middle piece evaluated together, statement by statement interleaved
 
 
-def _lanes(mids, names: tuple[str, ...], pr, lanes: int) -> list[str]:
-    """The rare pieces for ``lanes`` inputs at a time, branch-free: every rare piece is
-    evaluated for every lane (the double-double chains are long and latency-bound, so
-    independent lanes interleaved statement by statement run in parallel), then a select per
-    lane picks the piece its k belongs to."""
-    nn = len(names)
-    exprs = [p.expr for _, chosen in mids for p in chosen]
-    blocks = [_block(exprs, pr, "", suffix=f"_{q}") for q in range(lanes)]
+def _lanes(q: int, chosen: list[Piece], names: tuple[str, ...], pr, lanes: int) -> list[str]:
+    """Middle piece ``q`` for ``lanes`` inputs of its index list at a time: the double-double
+    chains are long and latency-bound, so independent lanes interleaved statement by statement
+    run in parallel."""
+    blocks = [_block([p.expr for p in chosen], pr, "", suffix=f"_{r}") for r in range(lanes)]
     ind = "            "
-    out = [f"        for j in range(0, nmid - nmid % {lanes}, {lanes}):",
-           ind + "# " + " | ".join("; ".join(f"{nm}: {p.note}" for nm, p in zip(names, chosen))
-                                   for _, chosen in mids)]
-    for q in range(lanes):
-        out.append(f"{ind}i_{q} = mid[j + {q}]")
-        out.append(f"{ind}k_{q} = karr[i_{q}]")
+    out = [f"        for j in range(0, nmid{q} - nmid{q} % {lanes}, {lanes}):",
+           ind + "# " + "; ".join(f"{nm}: {p.note}" for nm, p in zip(names, chosen))]
+    for r in range(lanes):
+        out.append(f"{ind}i_{r} = mid[{q}, j + {r}]")
+        out.append(f"{ind}k_{r} = karr[i_{r}]")
     for statements in zip(*(b.statements for b in blocks)):
         out += [ind + st for st in statements]
-    his = [hi for hi, _ in mids]
-    for q, b in enumerate(blocks):
-        for j in range(nn):
-            choice = b.values[(len(mids) - 1) * nn + j]
-            for m in range(len(mids) - 2, -1, -1):
-                choice = f"({b.values[m * nn + j]} if k_{q} <= {_piece_floats(his[m])} else {choice})"
-            out.append(f"{ind}out{j}[i_{q}] = {choice}")
+    for r, b in enumerate(blocks):
+        out += [f"{ind}out{j}[i_{r}] = {v}" for j, v in enumerate(b.values)]
     return out
 
 
