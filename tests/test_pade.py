@@ -111,3 +111,17 @@ def test_exact_value_keeps_its_digits_at_large_k():
         assert abs(pade.exact_value("force", x, 30) - series) < mp.mpf(10) ** -30
         m_series = 1 / (5 * x) + 1 / (70 * x**3)
         assert abs(pade.exact_value("moment", x, 30) / m_series - 1) < mp.mpf(10) ** -25
+
+
+@pytest.mark.parametrize("kk", ["0.5", "2.5", "1e6"])
+def test_exact_value_has_its_digits_whatever_the_callers_precision(kk):
+    """exact_value(…, dps=40) called at mpmath's default 15 digits still carries 40 digits: the
+    series F = 1 − 1/(10k²) − 3/(280k⁴) − 1/(560k⁶) − … at k = 1e6, and at 0.5 and 2.5 the value
+    computed with the caller at 60 digits."""
+    with mp.workdps(15):
+        low = pade.exact_value("force", kk, 40)
+    with mp.workdps(60):
+        x = mp.mpf(kk)
+        want = (1 - 1 / (10 * x**2) - mp.mpf(3) / (280 * x**4) if x > 1e5
+                else pade.exact_value("force", kk, 55))
+        assert abs(low / want - 1) < mp.mpf(10) ** -38

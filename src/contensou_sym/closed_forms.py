@@ -40,19 +40,22 @@ def branch_callables(name: str) -> tuple[Callable, Callable, Callable, Callable]
 
 
 def law_value(name: str, kk, dps: int, derivative: bool = False) -> mpmath.mpf:
-    """``name`` (or its k-derivative) at the finite ``kk`` ≥ 0, correct to ``dps`` digits.
+    """``name`` (or its k-derivative) at the finite ``kk`` ≥ 0, correct to ``dps`` digits
+    whatever the caller's precision (rounded to ``dps`` digits, or to the caller's if it has more).
 
     No argument checks (the error scans call it thousands of times): the public wrappers
     (:func:`contensou_sym.pade.exact_value`) check.
     """
     f_in, f_out, d_in, d_out = branch_callables(name)
+    keep = max(dps, mpmath.mp.dps)
     with mpmath.workdps(dps + guard_digits(kk)):
         x = mpmath.mpf(kk)
         if derivative:
             val = d_in(x) if x <= 1 else d_out(x)
         else:
             val = f_in(x) if x <= 1 else f_out(x)
-    return +val
+    with mpmath.workdps(keep):
+        return +val
 
 
 def guarded(f: Callable, dps: int, extra: int = 5) -> Callable:

@@ -1,0 +1,115 @@
+"""Where the exact law's time goes: each piece of the numba kernel, its common loop with and
+without fused multiply-adds, and the cost of one NumPy array pass; all as ratios to np.arcsin in
+the same run.
+
+    PYTHONPATH=src .venv/bin/python benchmarks/bench_kernel_anatomy.py [--rounds 7]
+
+* ``friction_loop`` on 8192 k drawn inside one piece at a time (k ≤ 1, (1, √2], (√2, 2], k > 2)
+  and on 8192 log-uniform k in [1e-3, 1e3] (the benchmark's mix);
+* the branch-free common loop alone (both common pieces for every k and a select, as printed in
+  ``numeric/_generated.py``), compiled as it is and with ``fastmath={"contract"}`` (LLVM fuses
+  a·b + c into one fma; this changes roundings, so it is an experiment, not the package's code);
+* NumPy: one multiply of two 8192-arrays, one add of a scalar, and on 1e6 values the index
+  list (``flatnonzero``), the gather and the scatter of the NumPy twins.
+
+Best of ``--rounds`` rounds of 300 calls (8192 values) or 3 calls (1e6 values).
+"""
+
+from __future__ import annotations
+
+import argparse
+import inspect
+import time
+
+import numpy as np
+
+import contensou_sym.numeric as cn
+from contensou_sym.numeric import _generated as gen
+
+_COMMON = ("w_in", "kz", "z", "ph", "pl", "wh", "wl", "a0", "b0", "a1", "b1")
+
+
+def common_loop_source() -> str:
+    """The common loop of ``friction_loop`` (both common pieces, then a select) as a function."""
+    src = inspect.getsource(gen.friction_loop.py_func).splitlines()
+    body = []
+    for line in src:
+        s = line.strip()
+        if s.split(" = ")[0] in _COMMON and line.startswith(" " * 12) and not line.startswith(" " * 13):
+            if s.split(" = ")[0] not in {b.split(" = ")[0] for b in body}:
+                body.append(s)
+    lines = ["def common(karr, out0, out1):", "    for i in range(karr.shape[0]):", "        k = karr[i]"]
+    lines += ["        " + s for s in body]
+    lines += ["        out0[i] = a0 if k <= 1.0 else b0", "        out1[i] = a1 if k <= 1.0 else b1"]
+    return "\n".join(lines) + "\n"
+
+
+def best(fn, calls: int, n: int, rounds: int) -> float:
+    """ns per value: the fastest of ``rounds`` rounds of ``calls`` calls on ``n`` values."""
+    out = np.inf
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            fn()
+        out = min(out, (time.perf_counter() - t0) / calls)
+    return out / n * 1e9
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--rounds", type=int, default=7)
+    rounds = p.parse_args().rounds
+    if cn.backend() != "numba":
+        raise SystemExit("this benchmark needs numba (unset CONTENSOU_SYM_NO_NUMBA)")
+    import numba
+
+    namespace = dict(vars(gen))
+    exec(common_loop_source(), namespace)  # noqa: S102 - the generated module's own statements
+    plain = numba.njit(error_model="numpy")(namespace["common"])
+    fused = numba.njit(error_model="numpy", fastmath={"contract"})(namespace["common"])
+
+    rng = np.random.default_rng(1)
+    n = 8192
+    mix = 10 ** rng.uniform(-3, 3, n)
+    x = np.minimum(mix, 1 / mix)
+    o0, o1, ox = np.empty(n), np.empty(n), np.empty(n)
+    cases = {f"friction_loop, k in {lo}..{hi}": rng.uniform(a, b, n)
+             for lo, hi, a, b in (("0", "1", 1e-3, 1.0), ("1", "sqrt 2", 1.0, 2**0.5),
+                                  ("sqrt 2", "2", 2**0.5, 2.0), ("2", "1e3", 2.0, 1e3))}
+    cases["friction_loop, log-uniform [1e-3, 1e3]"] = mix
+    for ks in cases.values():
+        gen.friction_loop(ks, o0, o1)
+    plain(mix, o0, o1)
+    fused(mix, o0, o1)
+    a = b = 1 + rng.random(n)
+    rows = {"np.arcsin (8192)": best(lambda: np.arcsin(x, out=ox), 300, n, rounds)}
+    for name, ks in cases.items():
+        rows[name] = best(lambda ks=ks: gen.friction_loop(ks, o0, o1), 300, n, rounds)
+    rows["common loop alone"] = best(lambda: plain(mix, o0, o1), 300, n, rounds)
+    rows["common loop alone, contracted to fma"] = best(lambda: fused(mix, o0, o1), 300, n, rounds)
+    rows["NumPy a*b (8192)"] = best(lambda: a * b, 300, n, rounds)
+    rows["NumPy a + 1.5 (8192)"] = best(lambda: a + 1.5, 300, n, rounds)
+    base = rows["np.arcsin (8192)"]
+    for name, ns in rows.items():
+        print(f"{name:44s} {ns:8.2f} ns/value  {ns / base:6.2f}x np.arcsin")
+
+    big = 10 ** rng.uniform(-3, 3, 10**6)
+    xb = np.minimum(big, 1 / big)
+    idx = np.flatnonzero(big <= 1)
+    vals = big[idx]
+    out = np.empty_like(big)
+
+    def scatter():
+        out[idx] = vals
+
+    big_rows = {"np.arcsin (1e6)": best(lambda: np.arcsin(xb), 3, big.size, rounds),
+                "flatnonzero(k <= 1), per input": best(lambda: np.flatnonzero(big <= 1), 3, big.size, rounds),
+                "gather k[idx], per element": best(lambda: big[idx], 3, idx.size, rounds),
+                "scatter out[idx] = v, per element": best(scatter, 3, idx.size, rounds)}
+    base = big_rows["np.arcsin (1e6)"]
+    for name, ns in big_rows.items():
+        print(f"{name:44s} {ns:8.2f} ns        {ns / base:6.2f}x np.arcsin")
+
+
+if __name__ == "__main__":
+    main()
