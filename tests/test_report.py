@@ -155,6 +155,7 @@ def test_a_failing_step_shows_its_traceback_and_fails_the_build(tmp_path, monkey
     bad.write_text("# %% [markdown]\n# # Broken\n\n# %%\nraise RuntimeError('no such law')\n")
     monkeypatch.setattr(report, "scripts", lambda: [bad])
     monkeypatch.setattr(verify, "records", lambda stream=None: [])
+    monkeypatch.setattr(paper, "errata", lambda *parts: [])
     out = tmp_path / "site"
     assert report.build(out, stream=io.StringIO()) == 1
     page = (out / "01_broken.html").read_text()
