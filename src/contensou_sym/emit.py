@@ -12,6 +12,7 @@ printed code is parsed again.  :func:`build_friction_module` is the text of
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from string import Template
@@ -30,7 +31,7 @@ from .symbols import k
 from .symbols import theta_star as T
 from .symbols import x_horner as x
 
-__all__ = ["Piece", "pieces", "npieces_of", "FUNCTIONS", "build_friction_module", "dd_lines", "numpy_dd_helpers"]
+__all__ = ["Piece", "pieces", "npieces_of", "FUNCTIONS", "build_friction_module", "dd_lines", "numpy_dd_import"]
 
 
 # ============================================================ pieces and code ===================
@@ -306,14 +307,19 @@ def _dd_values(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str 
         except ValueError:
             return None
 
-    def add(a: _DD, b: _DD) -> _DD:
+    def by_kinds(a: _DD, b: _DD, two: str, mixed: str, general: str) -> _DD:
+        """A commutative operation by its operands' kinds: ``two`` doubles, a double-double and a
+        double (``mixed``, the double-double first), or two double-doubles (``general``)."""
         if a.lo is None and b.lo is None:
-            return put(f"{pre}_two_sum({a.hi}, {b.hi})")
-        if b.lo is None:
-            return put(f"{pre}_dd_add_d({a.hi}, {a.lo}, {b.hi})")
+            return put(f"{pre}_{two}({a.hi}, {b.hi})")
         if a.lo is None:
-            return put(f"{pre}_dd_add_d({b.hi}, {b.lo}, {a.hi})")
-        return put(f"{pre}_dd_add({full(a)}, {full(b)})")
+            a, b = b, a
+        if b.lo is None:
+            return put(f"{pre}_{mixed}({a.hi}, {a.lo}, {b.hi})")
+        return put(f"{pre}_{general}({full(a)}, {full(b)})")
+
+    def add(a: _DD, b: _DD) -> _DD:
+        return by_kinds(a, b, "two_sum", "dd_add_d", "dd_add")
 
     def mul(a: _DD, b: _DD) -> _DD:
         for c, other in ((const(a), b), (const(b), a)):
@@ -325,13 +331,7 @@ def _dd_values(exprs: list[sp.Expr], indent: str, array: bool = False, tag: str 
                     return _DD(f"{name}h", None)
                 lines.append(f"{indent}{name}h, {name}l = {c!r}*{other.hi}, {lo}")
                 return _DD(f"{name}h", f"{name}l")
-        if a.lo is None and b.lo is None:
-            return put(f"{pre}_two_prod({a.hi}, {b.hi})")
-        if b.lo is None:
-            return put(f"{pre}_dd_mul_d({a.hi}, {a.lo}, {b.hi})")
-        if a.lo is None:
-            return put(f"{pre}_dd_mul_d({b.hi}, {b.lo}, {a.hi})")
-        return put(f"{pre}_dd_mul({full(a)}, {full(b)})")
+        return by_kinds(a, b, "two_prod", "dd_mul_d", "dd_mul")
 
     def div(a: _DD, b: _DD) -> _DD:
         if b.lo is None and a.lo is not None:
@@ -807,11 +807,12 @@ def dd_lines(exprs: list[sp.Expr], inputs: dict, indent: str = "    ") -> tuple[
     return lines, [(v.hi, v.lo if v.lo is not None else "0.0") for v in values]
 
 
-def numpy_dd_helpers() -> str:
-    """The NumPy double-double helpers (``_np_dd_*``, ``_np_two_prod``, …) for another generated
-    module; they need ``numpy`` and ``dekker_product_error`` (from ``numeric._kernels``)."""
-    return _DD_TEMPLATE.substitute(title="double-double arithmetic (Dekker, Knuth)", jit="",
-                                   p="_np", product_error="dekker_product_error")
+def numpy_dd_import() -> str:
+    """The import of the NumPy double-double helpers (``_np_dd_*``, ``_np_two_prod``, …) from
+    ``numeric/_generated.py``, which prints them once, for another generated module."""
+    plain = _DD_TEMPLATE.substitute(title="", jit="", p="_np", product_error="dekker_product_error")
+    names = re.findall(r"^def (\w+)\(", plain, flags=re.M)
+    return f"from ._generated import {', '.join(names)}"
 
 
 def _dd_helpers() -> str:

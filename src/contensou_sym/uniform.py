@@ -748,9 +748,9 @@ def numeric_source() -> str:
         for side, expr in zip(("inner", "outer"), branches(name)):
             c, rest = _constant_factor(expr, side)
             lines += [f"def {name}_{side}(k, E, K):", f"    return {float(c)!r} * ({_printed(rest)})  # {c}", ""]
-    from .emit import numpy_dd_helpers
+    from .emit import numpy_dd_import
 
-    lines += ["from ._kernels import dekker_product_error", "", numpy_dd_helpers(), ""]
+    lines += [numpy_dd_import(), ""]
     for name in contact.QUANTITIES:
         for side in ("inner", "outer"):
             lines += _dd_kernel(name, side)
