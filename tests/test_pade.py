@@ -12,7 +12,7 @@ import mpmath as mp
 import pytest
 import sympy as sp
 
-from contensou_sym import contact, pade, paper
+from contensou_sym import contact, pade, paper, reference
 from contensou_sym.symbols import k
 
 
@@ -115,13 +115,13 @@ def test_exact_value_keeps_its_digits_at_large_k():
 
 @pytest.mark.parametrize("kk", ["0.5", "2.5", "1e6"])
 def test_exact_value_has_its_digits_whatever_the_callers_precision(kk):
-    """exact_value(…, dps=40) called at mpmath's default 15 digits still carries 40 digits: the
-    series F = 1 − 1/(10k²) − 3/(280k⁴) − 1/(560k⁶) − … at k = 1e6, and at 0.5 and 2.5 the value
-    computed with the caller at 60 digits."""
+    """exact_value(…, dps=40) called at mpmath's default 15 digits still carries 40 digits: against
+    the series F = 1 − 1/(10k²) − 3/(280k⁴) − … at k = 1e6, and against the first-principles 2-D
+    quadrature of reference.py (eq. 1.1) at 0.5 and 2.5."""
     with mp.workdps(15):
         low = pade.exact_value("force", kk, 40)
     with mp.workdps(60):
         x = mp.mpf(kk)
         want = (1 - 1 / (10 * x**2) - mp.mpf(3) / (280 * x**4) if x > 1e5
-                else pade.exact_value("force", kk, 55))
+                else reference.force(kk, 45))
         assert abs(low / want - 1) < mp.mpf(10) ** -38
