@@ -26,22 +26,16 @@ import numpy as np
 import contensou_sym.numeric as cn
 from contensou_sym.numeric import _generated as gen
 
-_COMMON = ("w_in", "kz", "z", "ph", "pl", "wh", "wl", "a0", "b0", "a1", "b1")
-
-
 def common_loop_source() -> str:
-    """The common loop of ``friction_loop`` (both common pieces, then a select) as a function."""
+    """The common loop of ``friction_loop`` as a function of its own: the generated statements of
+    the first inner loop (both common pieces for every k), then its select, without the blocks
+    and the count of bad inputs."""
     src = inspect.getsource(gen.friction_loop.py_func).splitlines()
-    body = []
-    for line in src:
-        s = line.strip()
-        if s.split(" = ")[0] in _COMMON and line.startswith(" " * 12) and not line.startswith(" " * 13):
-            if s.split(" = ")[0] not in {b.split(" = ")[0] for b in body}:
-                body.append(s)
+    start = next(i for i, line in enumerate(src) if line.strip() == "bad += not k >= 0.0") + 1
+    stop = next(i for i, line in enumerate(src) if line.strip().startswith("nmid0 = 0"))
+    body = [line.strip() for line in src[start:stop] if line.strip()]
     lines = ["def common(karr, out0, out1):", "    for i in range(karr.shape[0]):", "        k = karr[i]"]
-    lines += ["        " + s for s in body]
-    lines += ["        out0[i] = a0 if k <= 1.0 else b0", "        out1[i] = a1 if k <= 1.0 else b1"]
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines + ["        " + s for s in body]) + "\n"
 
 
 def best(fn, calls: int, n: int, rounds: int) -> float:
