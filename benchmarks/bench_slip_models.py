@@ -17,7 +17,7 @@ a. ``slip_models_cost_error.png``: every candidate of ``numeric.slip_models.cand
    for mu_max = 0.05 and 1.  The ODE runs are on a subset of the batch in two formulations:
    (u, ln v) with an event at k = v/(μu) = 1e-8 and the remaining pure-pivot time added (works),
    and the raw (u, v) with an event at u = 0 (stiff and discontinuous at the end: fails often).
-   Also a dense (μ, k0) sweep checking every measured error against the certified bound.
+   Also a dense (μ, k0) sweep checking every measured error against its measured bound.
 b. ``pade_bias.png``: τ*_Padé/τ*_exact − 1 over (μ, k0 = v0/(μu0)), and u along the orbit under
    both laws at equal v/u.
 c. ``slip_models_region.png``: the model ``slip_model(tol, mu_max)`` returns, over (mu_max, tol).
@@ -41,6 +41,7 @@ import numpy as np
 import contensou_sym.numeric as cn
 from contensou_sym.bench import interleaved_times
 from contensou_sym.numeric import _slip_model_generated as gen
+from contensou_sym.numeric import _slip_model_measured as measured
 from contensou_sym.numeric import slip_models as sm
 from contensou_sym.numeric import sphere as nsphere
 
@@ -74,12 +75,12 @@ def batch(n: int, mu_max: float, seed: int) -> tuple[np.ndarray, np.ndarray, np.
 
 
 def bound_index(mu) -> np.ndarray:
-    """j with BOUNDS[key][j] the certified bound for this μ (first grid μ ≥ μ, as slip_model)."""
+    """j with the measured bound of index j for this μ (first grid μ ≥ μ, as slip_model)."""
     return np.searchsorted(np.array(gen.MU_GRID), np.maximum(mu, gen.MU_GRID[0]) * (1 - 1e-12))
 
 
 def bound(key: str, mu_max: float) -> float:
-    return sm.EXACT_BOUND if key == "exact" else float(gen.BOUNDS[key][int(bound_index(mu_max))])
+    return sm.bound(key, "stop_time", int(bound_index(mu_max)))
 
 
 # ------------------------------------------------------------------ timing ---------------------
@@ -246,7 +247,7 @@ def panel(mu_max: float, n: int, n_ode: int, n_raw: int, rtols, raw_rtols, round
         tau = stop(mu, u0, v0)
         err = np.abs(tau / tref - 1)
         err = np.where(np.isfinite(err), err, np.inf)   # a NaN counts as over the bound
-        per_point = sm.EXACT_BOUND if key == "exact" else np.array(gen.BOUNDS[key])[j]
+        per_point = sm.EXACT_BOUND if key == "exact" else np.array(measured.STOP_TIME[key])[j]
         i = int(np.argmax(err))
         over = np.flatnonzero(err > per_point)
         rows.append(dict(key=key, name=name, cost=cost, max_err=float(err.max()), bound=bound(key, mu_max),
@@ -282,7 +283,7 @@ def panel(mu_max: float, n: int, n_ode: int, n_raw: int, rtols, raw_rtols, round
 
 
 def bound_sweep(n: int, seed: int) -> list[dict]:
-    """Measured error / certified bound on random (μ, k0): μ log-uniform in [1e-4, 1] (bound of
+    """Measured error / measured bound on random (μ, k0): μ log-uniform in [1e-4, 1] (bound of
     the next grid μ up) and in [1e-6, 1e-4] (bound at 1e-4), k0 in [1e-6, 1e14] and the axes."""
     rng = np.random.default_rng(seed)
     mu = np.concatenate([10 ** rng.uniform(-4, 0, n), 10 ** rng.uniform(-6, -4, n // 4),
@@ -299,7 +300,7 @@ def bound_sweep(n: int, seed: int) -> list[dict]:
             continue
         err = np.abs(stop(mu, u0, v0) / tref - 1)
         err = np.where(np.isfinite(err), err, np.inf)   # a NaN counts as over the bound
-        b = np.array(gen.BOUNDS[key])[j]
+        b = np.array(measured.STOP_TIME[key])[j]
         r = err / b
         i = int(np.argmax(r))
         out.append(dict(key=key, n=m, max_ratio=float(r[i]), at=(float(mu[i]), float(u0[i]), float(v0[i])),
@@ -391,7 +392,7 @@ def chart_cost_error(panels: list[dict], out: Path, refchk: list[tuple]) -> Path
         ax.grid(True, which="major", lw=0.3)
     np.atleast_1d(axes)[0].set_ylabel(f"max relative error of τ* vs exact-law quadrature (0 plotted at {FLOOR:g})")
     handles = [Line2D([], [], marker="o", ls="", color="k", label="slip_models candidate (measured)"),
-               Line2D([], [], marker="_", ls="", color="k", ms=12, mew=2, label="its certified bound (slip_model)")]
+               Line2D([], [], marker="_", ls="", color="k", ms=12, mew=2, label="its measured bound (slip_model)")]
     handles += [Line2D([], [], marker="s", ls="-", color=plt.get_cmap("Dark2")(j), label=f"{m}, (u, ln v)")
                 for j, m in enumerate(METHODS)]
     handles += [Line2D([], [], marker="^", ls=":", mfc="none", color="0.3", label="raw (u, v), event u = 0"),
@@ -544,7 +545,7 @@ def region(out: Path, n: int) -> tuple[Path, list[str]]:
     ax.set_yscale("log")
     ax.set_xlabel("mu_max (largest μ = ε/R of the scene)")
     ax.set_ylabel("tol (relative error of τ*)")
-    ax.set_title("The model numeric.slip_model(tol, mu_max) returns (cheapest certified)")
+    ax.set_title("The model numeric.slip_model(tol, mu_max) returns (cheapest within tol)")
     ax.legend(handles=[Patch(color=colours(i % 10), label=short(keys[i])) for i in used],
               loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)
     never = [short(keys[i]) for i in range(len(keys)) if i not in used]
@@ -617,7 +618,7 @@ def report(panels, sweep, refchk, bias, region_md, sp, out: Path, args) -> str:
                f"{p['exact_scalar'] * 1e6:.0f} µs ({p['exact_scalar'] / p['pade_scalar']:.2f}× the Padé one call at a time).  "
                f"Noise: the baseline, timed first and last in every round, differs by {100 * (p['noise'] - 1):.0f} % "
                "between the two positions (fastest rounds).", "",
-               "| model | max rel. error of τ* | at (μ, u0, v0) | certified bound (slip_model) | max err/bound per point "
+               "| model | max rel. error of τ* | at (μ, u0, v0) | measured bound (slip_model) | max err/bound per point "
                "| time / Padé | deterministic `.cost` | `.cost` / Padé's | vs cheapest scipy at ≤ this error |",
                "|---|---|---|---|---|---|---|---|---|"]
         pade_cost = next(r["cost"] for r in p["rows"] if r["key"] == "pade")
@@ -650,7 +651,7 @@ def report(panels, sweep, refchk, bias, region_md, sp, out: Path, args) -> str:
                    + (lambda c: f"{c['method']} rtol {c['rtol']:.0e}, {c['ratio']:.3g}× Padé, max error {c['max_err']:.2e}.")(
                        min(best, key=lambda o: o["wall"]))]
         over = [r for r in p["rows"] if r["over"].size]
-        md += ["", "Measured error above the certified per-point bound: " + (
+        md += ["", "Measured error above the measured per-point bound: " + (
             "none." if not over else "; ".join(f"{r['name']}: {r['over'].size} points" for r in over)), ""]
     md += ["## a'. Certified bounds against a dense random (μ, k0) sweep", "",
            f"{sweep[0]['n']} points: μ log-uniform in [1e-4, 1] (bound of the next grid μ up, as `slip_model`) and "
@@ -678,7 +679,7 @@ def report(panels, sweep, refchk, bias, region_md, sp, out: Path, args) -> str:
            "| check: u_exact vs quad of α(k)/k (6 points) |", "|---|---|---|---|---|---|---|"]
     for mu, v, k, kl, ue, up, chk in bias["orbit"]:
         md.append(f"| {mu:g} | {v:.3e} | {k:.3g} | {kl:.2g} | {ue:.6g} | {up:.6g} | {chk:.1e} |")
-    md += ["", "## c. Which model `slip_model(tol, mu_max)` returns (with its certified bound)", ""] + region_md
+    md += ["", "## c. Which model `slip_model(tol, mu_max)` returns (with its measured bound)", ""] + region_md
     md += ["", "Labels: " + "; ".join(f"{short(k)} = {n}" for k, n, *_ in sm.candidates()) + ".", ""]
     t = sp["t"]
     md += ["## d. Speed of the float64 exact-law path", "",

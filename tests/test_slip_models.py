@@ -54,7 +54,7 @@ def test_bound_holds_on_an_independent_sweep():
             if key == "exact":
                 continue
             j = int(np.searchsorted(sm._gen.MU_GRID, mu_max * (1 - 1e-12)))
-            bound = sm._gen.BOUNDS[key][j]
+            bound = sm.bound(key, "stop_time", j)
             err = np.max(np.abs(np.asarray(stop(mu, u0, v0)) / exact - 1))
             assert err <= bound, (key, mu_max, err, bound)
 
@@ -72,7 +72,7 @@ def test_models_kept_below_their_tolerance_and_cheapest():
         for key, _n, _s, _t, cost in sm.candidates():
             if cost < m.cost and key != "exact":
                 j = int(np.searchsorted(sm._gen.MU_GRID, 0.05 * (1 - 1e-12)))
-                assert sm._gen.BOUNDS[key][j] > tol
+                assert sm.bound(key, "stop_time", j) > tol
 
 
 def test_at_least_three_methods_from_1e_1_to_1e_12():
@@ -110,3 +110,78 @@ def test_mu_above_the_models_range_is_refused():
     m = cn.slip_model(1e-2, mu_max=0.05)
     with pytest.raises(ValueError, match="mu_max"):
         m.stop_time(0.1, 1.0, 1.0)
+
+
+# ------------------------------------------------------------ the trajectory meets the tolerance too
+
+def test_exact_trajectory_within_its_bound_against_the_reference():
+    # max(|Δu|, |Δv|)/max(u0, v0) of the float64 exact-law trajectory against mpmath (20 digits)
+    from contensou_sym import reference
+
+    worst = 0.0
+    for mu, u0, v0 in ((0.05, 1.0, 1.0), (1e-4, 1.0, 1e3), (1.0, 1.0, 1e-3), (0.3, 1.0, 30.0)):
+        tstar = cn.stop_time(mu, u0, v0)
+        for s in (1e-3, 0.03125, 0.3, 0.6, 0.97):
+            u, v = cn.trajectory(mu, u0, v0, s * tstar)
+            ru, rv = reference.trajectory(mu, u0, v0, float(s * tstar), law="exact", dps=20)
+            worst = max(worst, float(max(abs(u - ru), abs(v - rv)) / max(u0, v0)))
+    assert worst <= sm.EXACT_TRAJECTORY_BOUND
+
+
+def _trajectory_error(model, mu, u0, v0, fractions):
+    tau = cn.stop_time(mu, u0, v0) * fractions
+    u, v = model.trajectory(mu, u0, v0, tau)
+    ue, ve = cn.trajectory(mu, u0, v0, tau)
+    return float(np.max(np.maximum(np.abs(u - ue), np.abs(v - ve))) / max(u0, v0))
+
+
+@pytest.mark.parametrize("tol", [1e-2, 1e-5, 1e-8, 1e-12])
+def test_trajectory_of_the_chosen_model_meets_its_bound_off_the_sweep(tol):
+    rng = np.random.default_rng(int(-np.log10(tol)))
+    m = cn.slip_model(tol, mu_max=0.05)
+    assert m.trajectory_error <= max(tol, sm.EXACT_TRAJECTORY_BOUND)
+    fractions = np.sort(rng.uniform(0, 1.2, 40))
+    for _ in range(6):   # (μ, k0) off the sweep's grid; the small-μ models take scalars
+        mu = 0.05 * 10 ** rng.uniform(-2, 0)
+        u0 = 10 ** rng.uniform(-2, 2)
+        v0 = mu * u0 * 10 ** rng.uniform(-5, 12)
+        assert _trajectory_error(m, mu, u0, v0, fractions) <= m.trajectory_error, (tol, m.trajectory_key, mu, u0, v0)
+
+
+def test_a_tight_tolerance_draws_the_trajectory_from_a_quadrature():
+    m = cn.slip_model(1e-5, mu_max=0.05)
+    assert m.key == "order1"                          # τ* to O(μ^4): within 1e-5 at μ ≤ 0.05 ...
+    assert m.trajectory_key not in ("order0", "order1")   # ... but the order-0 composite is O(μ²) off
+    assert m.trajectory_error <= 1e-5 < sm.bound("order1", "trajectory", 22)
+    loose = cn.slip_model(0.2, mu_max=0.05)
+    assert loose.trajectory_key == "order0"
+
+
+# ------------------------------------------------------------ the measured bounds, as a property
+
+def test_a_bound_below_the_error_or_too_loose_fails_the_property_check(monkeypatch):
+    from contensou_sym import model_choice
+    from contensou_sym.numeric import _slip_model_measured as data
+
+    row = list(data.STOP_TIME["pade"])
+    row[5] *= 0.5    # below the fresh sweep's error
+    row[20] *= 3.0   # looser than 1.5 x (1.25 e + 1e-13)
+    monkeypatch.setattr(data, "STOP_TIME", dict(data.STOP_TIME, pade=tuple(row)))
+    problems = model_choice.data_problems()
+    assert len(problems) == 2, problems
+    assert "STOP_TIME['pade'][5]" in problems[0] and "STOP_TIME['pade'][20]" in problems[1]
+
+
+def test_the_grid_is_decimal_powers_rounded_once():
+    from fractions import Fraction
+
+    from contensou_sym import model_choice
+
+    assert sm._gen.MU_GRID == model_choice.MU_GRID
+    for j, mu in enumerate(model_choice.MU_GRID):
+        with mp.workdps(60):
+            exact = mp.power(10, mp.mpf(j - 32) / 8)
+            # the nearest float: no other float is closer to the 60-digit value
+            for other in (np.nextafter(mu, 0), np.nextafter(mu, 1)):
+                assert abs(mp.mpf(mu) - exact) <= abs(mp.mpf(float(other)) - exact)
+    assert model_choice.MU_GRID[-1] == 1.0 and Fraction(model_choice.MU_GRID[0]) == Fraction(1e-4)

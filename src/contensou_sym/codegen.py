@@ -73,6 +73,8 @@ ARTIFACTS: tuple[Artifact, ...] = (
     Artifact("numeric/_psi_generated.py", "asymptotics", "psi_source"),
     Artifact("numeric/_asymptotics_generated.py", "asymptotics", "numeric_source"),
     Artifact("numeric/_slip_model_generated.py", "model_choice", "build_module"),
+    Artifact("numeric/_slip_model_measured.py", "model_choice", "committed_data_source", "data_problems",
+             fix="python -m contensou_sym.model_choice"),
     Artifact("numeric/_uniform_generated.py", "uniform", "numeric_source"),
 )
 

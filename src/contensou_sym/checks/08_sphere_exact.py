@@ -60,7 +60,7 @@ def slip_model_bounds():
         for key, _name, stop, _t, _c in sm.candidates():
             if key == "exact":
                 continue
-            ratio = float(np.max(np.abs(np.asarray(stop(mu, u0, v0)) / exact - 1)) / sm._gen.BOUNDS[key][j])
+            ratio = float(np.max(np.abs(np.asarray(stop(mu, u0, v0)) / exact - 1)) / sm.bound(key, "stop_time", j))
             worst = max(worst, ratio)
     chosen = [sm.slip_model(10.0 ** -e, 0.05).name for e in (1, 4, 12)]
     return passed(worst <= 1, f"largest error/bound {worst:.2f}; at mu_max = 0.05, tol 1e-1, 1e-4, 1e-12: "

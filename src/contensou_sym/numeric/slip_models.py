@@ -13,18 +13,21 @@
   the ladder (:func:`contensou_sym.numeric.law`);
 * ``quadrature, exact law``.
 
-The error is the relative error of τ*.  By the similarity (u, v, τ) → λ(u, v, τ) it depends on
-μ and k_0 = v_0/(μu_0) only, so it is certified by a dense sweep of (μ, k_0) — 33 values of μ in
-[1e−4, 1], 161 of k_0 in [1e−6, 1e14] and both axes — against the float64 exact-law quadrature
-(itself within 1e−13 of the mpmath reference: tests), generated into ``_slip_model_generated``
-by :mod:`contensou_sym.model_choice`.  The bound for μ ≤ μ_j is 1.25 × the largest error seen
-at μ ≤ μ_j, plus 1e−13; below μ = 1e−4 every candidate's error falls like μ² or faster, so the
-bound at 1e−4 holds there (tests check it).  ``cost`` is the deterministic operation count of
-:mod:`.cost` (worst case over k_0), never a timing.
+Two errors are bounded: the relative error of τ*, and that of the trajectory,
+max_τ max(|u − u_exact|, |v − v_exact|)/max(u_0, v_0).  By the similarity (u, v, τ) → λ(u, v, τ)
+both depend on μ and k_0 = v_0/(μu_0) only, so they are bounded by dense sweeps of (μ, k_0) and
+both axes against the float64 exact-law quadrature (itself within 1e−13 in τ* and 1e−11 in the
+trajectory of the mpmath reference: tests), made by :mod:`contensou_sym.model_choice` on the grid
+of ``_slip_model_generated`` and kept in ``_slip_model_measured``.  The bound for μ ≤ μ_j is
+1.25 × the largest error seen at μ ≤ μ_j, plus 1e−13: a *measured* bound (a sweep, not a proof);
+below μ = 1e−4 every candidate's error falls like μ² or faster, so the bound at 1e−4 holds there
+(tests check it).  ``cost`` is the deterministic operation count of :mod:`.cost` (worst case over
+k_0), never a timing.
 
-The trajectory of the small-μ models is the composite of order 0
-(:func:`.asymptotics.trajectory_asymptotic`): its error is O(μ²) (not covered by ``max_error``,
-which is about τ*).
+A model's τ* and its trajectory are each the cheapest candidate within ``tol``: the small-μ models
+give τ* to high order, but their trajectory is the composite of order 0
+(:func:`.asymptotics.trajectory_asymptotic`), whose error is O(μ²), so a tight ``tol`` draws the
+trajectory from a quadrature.
 """
 
 from __future__ import annotations
@@ -37,21 +40,30 @@ import numpy as np
 
 from .._args import real
 from . import _slip_model_generated as _gen
+from . import _slip_model_measured as _measured
 from ._validate import as_float_array
 
-__all__ = ["SlipModel", "slip_model", "candidates", "EXACT_BOUND"]
+__all__ = ["SlipModel", "slip_model", "candidates", "bound", "EXACT_BOUND", "EXACT_TRAJECTORY_BOUND",
+           "SCALAR_TRAJECTORIES"]
 
 #: Bound of the float64 exact-law quadrature's relative error in τ* (measured ≤ 2e−14 against the
 #: mpmath reference and against itself with 32 nodes per panel: tests).
 EXACT_BOUND = 1e-13
+#: Bound of its trajectory error max(|Δu|, |Δv|)/max(u_0, v_0) (measured against the mpmath
+#: reference: tests).
+EXACT_TRAJECTORY_BOUND = 1e-11
+#: the candidates whose trajectory takes scalar μ, u_0, v_0 (τ an array)
+SCALAR_TRAJECTORIES = frozenset({"order0", "order1"})
 
 
 @dataclass(frozen=True)
 class SlipModel:
-    """A method for the slip phase with its certified error bound and its cost.
+    """A method for the slip phase with its measured error bounds and its cost.
 
     ``max_error`` bounds |τ*_model − τ*_exact|/τ*_exact for 0 < μ ≤ ``mu_max`` and all u_0, v_0 ≥ 0;
     ``cost`` is operations per τ* (:mod:`.cost`); ``bound`` says how ``max_error`` was obtained.
+    :meth:`trajectory` is the candidate ``trajectory_key`` (the cheapest whose trajectory is within
+    the tolerance), with error max_τ max(|Δu|, |Δv|)/max(u_0, v_0) ≤ ``trajectory_error``.
     """
 
     name: str
@@ -60,6 +72,8 @@ class SlipModel:
     cost: int
     mu_max: float
     bound: str
+    trajectory_key: str
+    trajectory_error: float
     _stop: Callable
     _trajectory: Callable
 
@@ -74,7 +88,7 @@ class SlipModel:
         return self._stop(mu, u0, v0)
 
     def trajectory(self, mu, u0, v0, tau):
-        """(u, v) at τ by this model (scalars μ, u_0, v_0 for the small-μ models)."""
+        """(u, v) at τ by the model ``trajectory_key`` (scalars μ, u_0, v_0 for the small-μ models)."""
         self._check_mu(mu)
         return self._trajectory(mu, u0, v0, tau)
 
@@ -135,7 +149,7 @@ def _real(name: str, value) -> float:
 def slip_model(tol: float, mu_max: float = 1.0) -> SlipModel:
     """The cheapest slip-phase model whose τ* is within ``tol`` (relative) of the exact law's for
     every 0 < μ ≤ ``mu_max`` and all u_0, v_0 ≥ 0 (see the module docstring for the candidates and
-    how their bounds are certified).  Ties in cost go to the smaller error.
+    how their bounds are measured).  Ties in cost go to the smaller error.
 
     ``tol`` must be ≥ 1e−13 (the exact-law quadrature's own bound), ``mu_max`` in (0, 1].
     """
@@ -145,12 +159,26 @@ def slip_model(tol: float, mu_max: float = 1.0) -> SlipModel:
     if not 0 < mu_max <= 1:
         raise ValueError(f"mu_max must be in (0, 1] (μ = ε/R), got {mu_max!r}")
     j = int(np.searchsorted(_gen.MU_GRID, mu_max * (1 - 1e-12)))   # first grid μ ≥ mu_max
-    best = None
-    for key, name, stop, traj, cost in candidates():
-        err = EXACT_BOUND if key == "exact" else _gen.BOUNDS[key][j]
-        if err <= tol and (best is None or (cost, err) < (best[4], best[2])):
-            how = ("tests against the mpmath reference" if key == "exact" else
-                   f"dense (μ, k0) sweep against the exact-law quadrature, μ ≤ {_gen.MU_GRID[j]:.3g}")
-            best = (key, name, err, how, cost, stop, traj)
-    key, name, err, how, cost, stop, traj = best
-    return SlipModel(name, key, float(err), int(cost), mu_max, how, stop, traj)
+    table = candidates()
+    stop = _cheapest(table, "stop_time", j, tol)
+    traj = _cheapest(table, "trajectory", j, tol)
+    key, name, _s, _t, cost = stop
+    how = ("tests against the mpmath reference" if key == "exact" else
+           f"measured: dense (μ, k0) sweep against the exact-law quadrature, μ ≤ {_gen.MU_GRID[j]:.3g}")
+    return SlipModel(name, key, bound(key, "stop_time", j), int(cost), mu_max, how,
+                     traj[0], bound(traj[0], "trajectory", j), stop[2], traj[3])
+
+
+def bound(key: str, what: str, j: int) -> float:
+    """The bound of candidate ``key``'s error in ``what`` ("stop_time" or "trajectory") for
+    0 < μ ≤ MU_GRID[j]."""
+    if key == "exact":
+        return EXACT_BOUND if what == "stop_time" else EXACT_TRAJECTORY_BOUND
+    return float({"stop_time": _measured.STOP_TIME, "trajectory": _measured.TRAJECTORY}[what][key][j])
+
+
+def _cheapest(table, what: str, j: int, tol: float):
+    """The cheapest candidate whose ``what`` bound is ≤ tol (ties: the smaller bound); the
+    exact-law quadrature if none is."""
+    within = [c for c in table if bound(c[0], what, j) <= tol]
+    return min(within, key=lambda c: (c[4], bound(c[0], what, j))) if within else table[-1]
