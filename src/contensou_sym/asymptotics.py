@@ -63,6 +63,7 @@ from . import closed_forms, contact, pade, similarity
 from ._args import choice, dps as _dps, integer, mp_real
 from .calculus import DerivationError, antiderivative, is_zero
 from .symbols import T_layer, Z_0, k, k_0, mu, mu2, q_0, q_ratio, sigma_slow, tau, u_0, up, v, v_0
+from .store import stored
 
 __all__ = [
     "time_along_orbit",
@@ -395,7 +396,7 @@ def stop_time_matched(terms: int = 3) -> dict[int, sp.Expr]:
     return _stop_time_matched(integer("terms", terms, allowed=(1, 2, 3)))
 
 
-@lru_cache(maxsize=None)
+@stored
 def _stop_time_matched(terms: int) -> dict[int, sp.Expr]:
     pieces = stop_time_identity()
     sub = {mu: sp.sqrt(mu2)}
@@ -479,7 +480,7 @@ def stop_time_from_exact(terms: int = 3) -> dict[int, sp.Expr]:
     return _stop_time_from_exact(integer("terms", terms, allowed=(1, 2, 3)))
 
 
-@lru_cache(maxsize=None)
+@stored
 def _stop_time_from_exact(terms: int) -> dict[int, sp.Expr]:
     parts, oc = similarity.stop_time_parts(), similarity.orbit_constants()
     Fh = parts["F"]
@@ -535,7 +536,7 @@ def _in_Z0(expr: sp.Expr) -> sp.Expr:
     return sp.simplify(sp.logcombine(sp.expand(e), force=True))
 
 
-@lru_cache(maxsize=None)
+@stored
 def stop_time_coefficients() -> dict[int, sp.Expr]:
     """c_j(k_0) of τ*/u_0 = 16/(5μ) + μ c_1 + μ³ c_3 + O(μ⁵): matched = exact (checked), in Z_0.
 
@@ -602,7 +603,7 @@ def fixed_ratio_gauges() -> dict[str, sp.Expr]:
 
 # ======================================================================== E. the exact law ====
 
-@lru_cache(maxsize=None)
+@stored
 def exact_law_stop_time() -> dict[str, object]:
     """Item 4: τ* under the exact law (1.3)/(1.5) vs the Padé law, from the same identity.
 
@@ -627,7 +628,7 @@ def law_stop_time_terms(name: str) -> dict[str, object]:
 LAWS = ("pade", "exact")
 
 
-@lru_cache(maxsize=None)
+@stored
 def _law_stop_time_terms(name: str) -> dict[str, object]:
     if name == "pade":
         F, M = pade.force_pade(), pade.moment_pade()
@@ -939,7 +940,7 @@ def _mp_rates(law: str) -> Callable:
 
 # ======================================================================== G. generated numeric code
 
-@lru_cache(maxsize=None)
+@stored
 def numeric_constants() -> dict[str, sp.Expr]:
     """The derived constants and coefficient functions that ``numeric.asymptotics`` uses.
 

@@ -151,7 +151,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run the command line; a command-line run may write the derivation store (:mod:`.store`)."""
     args = build_parser().parse_args(argv)
+    from .store import enable_writing
+
+    enable_writing()
     return int(args.func(args) or 0)
 
 

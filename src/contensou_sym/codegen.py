@@ -2,17 +2,28 @@
 
 Every file under ``src/contensou_sym`` that is written by code rather than by hand is an
 :class:`Artifact` of :data:`ARTIFACTS`: its path, the module whose derivation it comes from, the
-function that returns its text, and, for data from an expensive fit, a re-certification of the
-committed numbers.  ``contensou-sym regenerate`` rewrites every artifact from its derivation;
+function that returns its text, and, for fitted or measured data, a check of the committed
+numbers.  ``contensou-sym regenerate`` rewrites every artifact from its derivation;
 ``contensou-sym regenerate --check`` writes nothing and fails (with a diff, and the command that
-fixes it) when a committed file is not what its derivation gives or when committed fit data no
-longer certifies.
+fixes it) when a committed file is not what its derivation gives or when committed data no
+longer passes its check.
 
-The ladder of rational laws and the split ladder are the fitted artifacts: refitting them (Remez,
-minutes) is ``python -m contensou_sym.rational`` and ``python -m contensou_sym.split_ladder``; their
-checks re-derive the coefficients from the committed free ones and re-compute each certified
-maximum where it was found (:func:`contensou_sym.rational.ladder_data_problems`,
-:func:`contensou_sym.split_ladder.data_problems`), so a changed digit fails.
+Every text is a function of the source alone: grids, constants and coefficients are computed in
+exact or mpmath arithmetic and rounded once, never by this machine's libm
+(``tests/test_portable_artifacts.py`` builds every artifact under a libm one ulp off).  Texts and
+checks are kept in the derivation store (:mod:`.store`) under the source's hash and the committed
+data's fingerprint, so a second check of the same source reads them.
+
+Three artifacts hold data that is not derived text:
+
+* the ladder of rational laws and the split ladder (fits: Remez, minutes; refit with
+  ``python -m contensou_sym.rational`` and ``python -m contensou_sym.split_ladder``): their checks
+  re-derive the coefficients from the committed free ones and re-compute each certified maximum
+  where it was found (:func:`contensou_sym.rational.ladder_data_problems`,
+  :func:`contensou_sym.split_ladder.data_problems`), so a changed digit fails;
+* the slip-model bounds (measured by float64 sweeps, whose last bits differ between machines;
+  re-measure with ``python -m contensou_sym.model_choice``): checked as a property on a fresh
+  sweep (:func:`contensou_sym.model_choice.data_problems`).
 
 To add an artifact: write a function returning the file's text in the module that derives its
 content (printing expression trees with SymPy's printers), and add one :class:`Artifact` line
@@ -22,11 +33,14 @@ below.  Its consumer imports the generated module; hand-written modules hold no 
 from __future__ import annotations
 
 import difflib
+import hashlib
 import importlib
 import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
+
+from .store import stored
 
 __all__ = ["Artifact", "ARTIFACTS", "TARGETS", "artifact", "is_current", "regenerate"]
 
@@ -50,12 +64,12 @@ class Artifact:
         return getattr(importlib.import_module(f"contensou_sym.{self.source}"), name)
 
     def text(self) -> str:
-        """The file's text as the derivation gives it."""
-        return self._function(self.builder)()
+        """The file's text as the derivation gives it (kept in the derivation store)."""
+        return _text(self.path, _data_fingerprint())
 
     def problems(self) -> list[str]:
         """What the committed fit data fails (empty when it certifies, or when nothing is fitted)."""
-        return list(self._function(self.recertify)()) if self.recertify else []
+        return list(_problems(self.path, _data_fingerprint())) if self.recertify else []
 
     def committed(self) -> str:
         path = PACKAGE_DIR / self.path
@@ -77,6 +91,30 @@ ARTIFACTS: tuple[Artifact, ...] = (
              fix="python -m contensou_sym.model_choice"),
     Artifact("numeric/_uniform_generated.py", "uniform", "numeric_source"),
 )
+
+def _data_fingerprint() -> str:
+    """SHA-256 of the committed data the builders read (the upper-case names of every fitted or
+    measured module, as loaded): a stored text or check is reused only for the same data, also
+    when a test has replaced some of it in memory."""
+    digest = hashlib.sha256()
+    for a in ARTIFACTS:
+        if a.recertify:
+            module = importlib.import_module("contensou_sym." + a.path[:-3].replace("/", "."))
+            digest.update(repr(sorted((k, v) for k, v in vars(module).items() if k.isupper())).encode())
+    return digest.hexdigest()
+
+
+@stored
+def _text(path: str, data: str) -> str:
+    a = artifact(path)
+    return a._function(a.builder)()
+
+
+@stored
+def _problems(path: str, data: str) -> tuple[str, ...]:
+    a = artifact(path)
+    return tuple(a._function(a.recertify)())
+
 
 #: path → the function returning its text (the registry seen as a table)
 TARGETS: dict[str, Callable[[], str]] = {a.path: a.text for a in ARTIFACTS}

@@ -31,13 +31,13 @@ a checked Legendre ansatz (:func:`calculus.elliptic_antiderivative`).
 
 from __future__ import annotations
 
-from functools import lru_cache
 
 import sympy as sp
 
 from ._args import integer, show
 from .calculus import DerivationError, definite_integral, elliptic_antiderivative, is_zero
 from .symbols import N, a, eps, f, h, k, omega, phi, q, rho, t, theta, x, y
+from .store import stored
 
 __all__ = [
     "PRESSURES",
@@ -168,7 +168,7 @@ def Q(n: int, pressure: str = "hertz") -> sp.Expr:
     return _Q(integer("n", n, minimum=0), _pressure(pressure))
 
 
-@lru_cache(maxsize=None)
+@stored
 def _Q(n: int, pressure: str = "hertz") -> sp.Expr:
     _check_completed_square()
     integrand = (a**2 - t**2) ** _EDGE[pressure] * (t + k * sp.cos(theta)) ** n
@@ -364,22 +364,22 @@ def transverse_force(pressure: str = "hertz") -> sp.Piecewise:
     return _transverse_force(_pressure(pressure))
 
 
-@lru_cache(maxsize=None)
+@stored
 def _force(pressure: str) -> sp.Piecewise:
     return theta_integral(force_density(pressure), pressure)
 
 
-@lru_cache(maxsize=None)
+@stored
 def _moment_about_ic(pressure: str) -> sp.Piecewise:
     return theta_integral(moment_about_ic_density(pressure), pressure)
 
 
-@lru_cache(maxsize=None)
+@stored
 def _moment(pressure: str) -> sp.Piecewise:
     return theta_integral(moment_density(pressure), pressure)
 
 
-@lru_cache(maxsize=None)
+@stored
 def _transverse_force(pressure: str) -> sp.Piecewise:
     density = transverse_force_density(pressure)
     if pressure == "uniform":  # odd in θ about 0 and about π/2 ... integrated on a symmetric range
@@ -408,7 +408,7 @@ def branches(name: str, pressure: str = "hertz") -> tuple[sp.Expr, sp.Expr]:
     return pw.args[0].expr, pw.args[1].expr
 
 
-@lru_cache(maxsize=None)
+@stored
 def asin_sqrt_parts(name: str) -> tuple[sp.Expr, sp.Expr]:
     """(A, B), rational in k, with the k > 1 branch of ``name`` = A(k)·asin(1/k) + B(k)·sqrt(k² − 1).
 

@@ -21,6 +21,7 @@ from . import contact
 from .closed_forms import law_value
 from ._args import choice, dps as _dps, flag, integer, mp_real, scalar
 from .symbols import k
+from .store import stored
 
 __all__ = [
     "force_pade",
@@ -268,7 +269,7 @@ def series_at_infinity(expr: sp.Expr, order: int) -> list[sp.Expr]:
     return [sp.simplify(s.coeff(u, j)) for j in range(order)]
 
 
-@lru_cache(maxsize=None)
+@stored
 def exact_series(name: str, order: int = 6) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
     """(coefficients at 0 in k, coefficients at ∞ in 1/k) of the exact F or M."""
     e_in, e_out = contact.branches(name)

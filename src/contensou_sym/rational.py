@@ -38,6 +38,7 @@ from . import contact, pade
 from .calculus import is_zero
 from .pade import QUANTITY_NAMES, error_report, exact_value
 from .symbols import k
+from .store import stored
 
 __all__ = [
     "Law",
@@ -415,7 +416,7 @@ def _s_exact(name: str, t: mpmath.mpf, dps: int) -> tuple[mpmath.mpf, mpmath.mpf
 # and c1 = 2 removes the 1/k term at ∞; for M, c0 = 2 gives M'(0) = 0 and c1 = 2 removes the
 # 1/k² term.  The matched coefficients are solved for exactly ("pivots") in terms of the rest.
 
-@lru_cache(maxsize=None)
+@stored
 def s_series(name: str, order: int) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
     """Taylor coefficients of the exact S(t) at t = 0 (in t) and at t = 1 (in w = 1 − t)."""
     w = sp.Symbol("w", positive=True)
@@ -432,7 +433,7 @@ def _symbols(n: int) -> tuple[tuple[sp.Symbol, ...], tuple[sp.Symbol, ...]]:
     return sp.symbols(f"p0:{n}"), sp.symbols(f"q1:{n + 1}")
 
 
-@lru_cache(maxsize=None)
+@stored
 def end_conditions(spec: tuple) -> tuple[tuple[sp.Symbol, ...], dict[sp.Symbol, sp.Expr]]:
     """(free symbols, {pivot: exact linear expression in the free ones}) for ``spec``."""
     name, n, c0, c1 = spec

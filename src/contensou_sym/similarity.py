@@ -49,6 +49,7 @@ import sympy as sp
 from . import _args, closed_forms, sphere
 from .calculus import DerivationError, is_zero
 from .symbols import A_ray, B_ray, alpha, beta, lam, mu, q_0, q_ratio, u, u_0, up, v, v_0
+from .store import stored
 
 __all__ = [
     "planar_rates",
@@ -100,7 +101,7 @@ def canonical_equation() -> sp.Expr:
     return sp.factor(expr)
 
 
-@lru_cache(maxsize=None)
+@stored
 def orbit_constants() -> dict[str, sp.Expr]:
     """a, b with dp/dq = 7(16μ + 15πq)/(q(a + bq)), and the exponents of the orbit.
 
@@ -355,7 +356,7 @@ def general_rates() -> tuple[sp.Expr, sp.Expr]:
     return sp.simplify(du), sp.simplify(rhs[v].subs(u, up))
 
 
-@lru_cache(maxsize=None)
+@stored
 def general_orbit_integrands() -> dict[str, sp.Expr]:
     """In the variable k = q/μ = v/(μu) along an orbit (k decreases in time to 0):
 

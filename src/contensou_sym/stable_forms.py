@@ -41,6 +41,7 @@ from .symbols import k
 from .symbols import w_inf as s
 from .symbols import x_horner as x
 from .symbols import z_inf as z
+from .store import stored
 
 __all__ = [
     "RewriteError",
@@ -168,7 +169,7 @@ def _gcd(a: int, b: int) -> int:
     return abs(a)
 
 
-@lru_cache(maxsize=None)
+@stored
 def inner_form(name: str) -> PolyForm:
     """The k ≤ 1 branch of ``name`` as c · k^j · E(v), v ∈ {k², 1 − k²}, checked equal to it."""
     inner, _ = contact.branches(name)
@@ -196,7 +197,7 @@ def theta_star_rewrite_holds() -> bool:
     return same_slope and is_zero(lhs.subs(k, 2) - rhs.subs(k, 2))
 
 
-@lru_cache(maxsize=None)
+@stored
 def near_form(name: str) -> NearForm:
     """The k > 1 branch as A·θ* + B·S on (1, k_c], k_c the first root > 1 of A or B."""
     A, B = contact.asin_sqrt_parts(name)
@@ -308,7 +309,7 @@ def _positive_for(poly_expr: sp.Expr, n0: int) -> bool:
     return ok[0] * ok[1] > 0
 
 
-@lru_cache(maxsize=None)
+@stored
 def large_k_series(name: str) -> Series:
     """The k > 1 branch of ``name`` as k^p Σ c_n (1/k²)^n, with a proved bound on the ratio.
 
@@ -385,7 +386,7 @@ def tail_bound(name: str, N: int, zmax: Fraction) -> Fraction:
     return abs(_frac(ser.coeff(N))) * zmax**N / (1 - zmax)
 
 
-@lru_cache(maxsize=None)
+@stored
 def series_segments(name: str) -> tuple[tuple[sp.Expr, int], ...]:
     """((k_lo, N), ...): on k ≥ k_lo (up to the next k_lo) the series is cut after N terms.
 

@@ -41,6 +41,7 @@ from . import _args, contact
 from .calculus import DerivationError, is_zero
 from .symbols import E_ell, K_ell, c_psi, eps, f, g_grav, k, kappa2, m_param, psi, time
 from .symbols import w_inf as w
+from .store import stored
 
 __all__ = [
     "branches",
@@ -166,7 +167,7 @@ def series_at_infinity(quantity: str, n: int) -> sp.Expr:
     return sp.series(branches(quantity)[1].subs(k, 1 / w), w, 0, n).removeO()
 
 
-@lru_cache(maxsize=None)
+@stored
 def limits(pressure: str = "uniform") -> dict:
     """F'(0), M(0), F(∞), lim_{k→∞} kM, F(1), M(1), M_h(1) of the law, exact.
 

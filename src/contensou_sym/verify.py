@@ -22,7 +22,6 @@ checks.
 from __future__ import annotations
 
 import fnmatch
-import hashlib
 import json
 import os
 import sys
@@ -32,6 +31,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable
 
+from .store import cache_dir, source_hash
 from .verdicts import STATUSES, Verdict
 
 
@@ -211,29 +211,10 @@ def _as_json(records: list[Verdict]) -> list[dict]:
              "seconds": r.seconds} for r in records]
 
 
-#: Modules that present results and are never imported by a check: not part of the hash.
-PRESENTATION = ("cli.py", "display.py", "mathml.py", "plots.py", "report.py", "derivations/")
-
-
-def source_hash() -> str:
-    """SHA-256 (first 16 hex digits) of the ``.py`` files of the installed package that the
-    checks can depend on (all but :data:`PRESENTATION`)."""
-    root = Path(__file__).resolve().parent
-    digest = hashlib.sha256()
-    for path in sorted(root.rglob("*.py")):
-        if path.relative_to(root).as_posix().startswith(PRESENTATION):
-            continue
-        digest.update(path.relative_to(root).as_posix().encode())
-        digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
-
-
 def cache_path() -> Path:
-    """Where a full run leaves its records: ``$CONTENSOU_SYM_CACHE``, else
-    ``$XDG_CACHE_HOME/contensou-sym``, else ``~/.cache/contensou-sym``; one file per source hash."""
-    base = os.environ.get("CONTENSOU_SYM_CACHE") or os.path.join(
-        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "contensou-sym")
-    return Path(base) / f"verify-{source_hash()}.json"
+    """Where a full run leaves its records: one file per source hash (:func:`.store.source_hash`)
+    in the cache directory that the derivation store shares (:func:`.store.cache_dir`)."""
+    return cache_dir() / f"verify-{source_hash()}.json"
 
 
 def _write_cache(by_check: dict[str, list[Verdict]]) -> None:
