@@ -5,11 +5,12 @@
 * ns per value of every ladder law and of the exact law (numeric.force / numeric.moment) on the
   same log-uniform k in [1e-3, 1e3], in cache (8192 values, 200 calls a round: the arithmetic
   cost) and streaming (1e6 values: memory-bound), fastest of
-  interleaved rounds, with the ratio to np.arcsin on the same array measured in the same run;
+  interleaved rounds, with the ratios to both baselines of ``contensou_sym.bench_baselines``
+  (np.arcsin on the same array, the reference loop on as many values) measured in the same run;
 * the split ladder (``split[y^d]``: the exact polynomial on k ≤ 1, a polynomial in
   y = sqrt(1 − 1/k²) on k > 1) likewise, and ``law(tol)`` for tol = 1e-4 … 1e-15: F and M
   together (``law.force_and_moment(k)``: one pass, y computed once, for a pair of split laws)
-  as a ratio to np.arcsin on the same array;
+  as ratios to both baselines;
 * ``laws.md``: the table law, degree, certified max rel. error F and M, ns per value;
 * ``laws_fig2.png``: the paper's Fig. 2 (F and M, exact, with (1.4) and (1.6)) and beneath it the
   relative error |law/exact − 1| against k of (1.4), (1.6) and every ladder law;
@@ -28,18 +29,18 @@ from pathlib import Path
 import numpy as np
 
 import contensou_sym.numeric as cn
+from contensou_sym import bench_baselines as bb
 from contensou_sym.bench import interleaved_times
 from contensou_sym.numeric import laws
 
 
 def timings(n: int, rounds: int, reps: int = 1, seed: int = 1) -> dict[str, float]:
-    """ns per value of every law, np.arcsin and the exact law: the fastest of interleaved rounds
+    """ns per value of every law, both baselines and the exact law: the fastest of interleaved rounds
     (the minimum, not the median: the machine is shared and load only ever adds time), each round
-    ``reps`` calls on the same ``n`` log-uniform k in [1e-3, 1e3]."""
+    ``reps`` calls on the same ``n`` log-uniform k in [1e-3, 1e3] (np.arcsin on min(k, 1/k))."""
     kk = 10 ** np.random.default_rng(seed).uniform(-3, 3, n)
-    x = np.minimum(kk, 1 / kk)
-    fns = {"np.arcsin": lambda: np.arcsin(x), "exact force": lambda: cn.force(kk),
-           "exact moment": lambda: cn.moment(kk)}
+    fns = dict(bb.baseline_functions(n, np.minimum(kk, 1 / kk)))
+    fns.update({"exact force": lambda: cn.force(kk), "exact moment": lambda: cn.moment(kk)})
     fns.update({r.key: (lambda r=r: r(kk)) for r in laws._LADDER + laws._SPLIT})
     for tol in TOLS:
         chosen = laws.law(tol)
@@ -53,9 +54,9 @@ TOLS = (1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14, 1e-15)
 
 def split_table(ns: dict[str, float]) -> str:
     """The split laws by degree, and law(tol) (F and M together)."""
-    base = ns["np.arcsin"]
     rows = ["| split law | max rel. error F | max rel. error M | ns/value F | ns/value M "
-            "| ratio to np.arcsin (F, M) | op count (F, M) |", "|---|---|---|---|---|---|---|"]
+            "| × np.arcsin F | × ref. loop F | × np.arcsin M | × ref. loop M | op count (F, M) |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
     by: dict = {}
     for r in laws._SPLIT:
         by.setdefault(r.n, {})[r.quantity] = r
@@ -64,24 +65,29 @@ def split_table(ns: dict[str, float]) -> str:
         cell = lambda r, what: "—" if r is None else what(r)  # noqa: E731
         rows.append(f"| split[y^{d}] | {cell(F, lambda r: f'{r.max_error:.2e}')} | {cell(M, lambda r: f'{r.max_error:.2e}')} "
                     f"| {cell(F, lambda r: f'{ns[r.key]:.2f}')} | {cell(M, lambda r: f'{ns[r.key]:.2f}')} "
-                    f"| {cell(F, lambda r: f'{ns[r.key] / base:.2f}')}, {cell(M, lambda r: f'{ns[r.key] / base:.2f}')} "
+                    f"| {_ratios(F, ns)} | {_ratios(M, ns)} "
                     f"| {cell(F, lambda r: str(r.cost))}, {cell(M, lambda r: str(r.cost))} |")
-    rows += ["", "| law(tol) | chosen | max_error | op count F+M | ns/value F+M | ratio F+M to np.arcsin |",
-             "|---|---|---|---|---|---|"]
+    rows += ["", "| law(tol) | chosen | max_error | op count F+M | ns/value F+M | × np.arcsin F+M | × ref. loop F+M |",
+             "|---|---|---|---|---|---|---|"]
     for tol in TOLS:
         c = laws.law(tol)
         t = ns[f"law({tol:g})"]
-        rows.append(f"| {tol:g} | {c.name} | {c.max_error:.2e} | {c.cost} | {t:.2f} | {t / base:.2f} |")
+        rows.append(f"| {tol:g} | {c.name} | {c.max_error:.2e} | {c.cost} | {t:.2f} | {bb.ratio_cells(t, ns, '.2f')} |")
     ex = ns["exact force"] + ns["exact moment"]
     rows.append(f"| (exact, separately) | force exact, moment exact | {laws.EXACT_MAX_REL:.0e} "
-                f"| {laws.exact_cost('force') + laws.exact_cost('moment')} | {ex:.2f} | {ex / base:.2f} |")
+                f"| {laws.exact_cost('force') + laws.exact_cost('moment')} | {ex:.2f} | {bb.ratio_cells(ex, ns, '.2f')} |")
     return "\n".join(rows)
 
 
+def _ratios(r, ns: dict[str, float]) -> str:
+    """The two ratio cells of law ``r`` (None: two dashes)."""
+    return "— | —" if r is None else bb.ratio_cells(ns[r.key], ns, ".2f")
+
+
 def table(ns: dict[str, float]) -> str:
-    base = ns["np.arcsin"]
     rows = ["| law | degree F | degree M | max rel. error F | max rel. error M | ns/value F | ns/value M "
-            "| ratio to np.arcsin (F, M) | op count (F, M) |", "|---|---|---|---|---|---|---|---|---|"]
+            "| × np.arcsin F | × ref. loop F | × np.arcsin M | × ref. loop M | op count (F, M) |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     by = {}
     for r in laws._LADDER:
         fam = r.key.split(":")[1]
@@ -92,13 +98,12 @@ def table(ns: dict[str, float]) -> str:
         rows.append(f"| {fam} n={n} | {cell(F, lambda r: r.name)} | {cell(M, lambda r: r.name)} "
                     f"| {cell(F, lambda r: f'{r.max_error:.3e}')} | {cell(M, lambda r: f'{r.max_error:.3e}')} "
                     f"| {cell(F, lambda r: f'{ns[r.key]:.2f}')} | {cell(M, lambda r: f'{ns[r.key]:.2f}')} "
-                    f"| {cell(F, lambda r: f'{ns[r.key] / base:.2f}')}, {cell(M, lambda r: f'{ns[r.key] / base:.2f}')} "
+                    f"| {_ratios(F, ns)} | {_ratios(M, ns)} "
                     f"| {cell(F, lambda r: str(r.cost))}, {cell(M, lambda r: str(r.cost))} |")
     rows.append(f"| exact (numeric.force/moment) | (1.3) | (1.5) | {laws.EXACT_MAX_REL:.0e} | {laws.EXACT_MAX_REL:.0e} "
                 f"| {ns['exact force']:.2f} | {ns['exact moment']:.2f} "
-                f"| {ns['exact force'] / base:.2f}, {ns['exact moment'] / base:.2f} "
+                f"| {bb.ratio_cells(ns['exact force'], ns, '.2f')} | {bb.ratio_cells(ns['exact moment'], ns, '.2f')} "
                 f"| {laws.exact_cost('force')}, {laws.exact_cost('moment')} |")
-    rows.append(f"\nnp.arcsin on the same array: {base:.2f} ns/value; backend: {cn.backend()}")
     return "\n".join(rows)
 
 
@@ -170,7 +175,8 @@ def cost_chart(out: Path, ns: dict[str, float]) -> Path:
         for r in rs[::3]:
             ax.annotate(str(r.n), (ns[r.key], max(r.max_error, 1e-18)), fontsize=6)
         ax.loglog([ns[f"exact {q}"]], [laws.EXACT_MAX_REL], mk, color="k", label=f"{q} exact (numeric.{q})")
-    ax.set_xlabel(f"ns per value, in cache (float64, {cn.backend()}; np.arcsin = {ns['np.arcsin']:.1f} ns)")
+    ax.set_xlabel(f"ns per value, in cache (float64, {cn.backend()}, {bb.machine()['cpu']}; np.arcsin "
+                  f"{ns['np.arcsin']:.1f} ns, reference loop {ns.get('reference loop', float('nan')):.1f} ns)")
     ax.axhline(2.0**-53, color="0.6", lw=0.5, ls=":")
     ax.axvline(ns["np.arcsin"], color="0.6", lw=0.5, ls=":")
     ax.set_ylabel("certified max relative (approximation) error on [0, ∞)")
@@ -192,12 +198,22 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     # in cache (8192 values, 64 kB): the arithmetic cost, what law(tol) ranks by; streaming
     # (1e6 values): memory-bound, all rational laws cost about the same
-    ns = timings(8192, 5 if args.quick else 25, reps=20 if args.quick else 200)
-    big = timings(10**5 if args.quick else 10**6, 3 if args.quick else 20)
-    text = "in cache (8192 values per call):\n\n" + table(ns)
+    r_cache, r_big = (5, 20) if args.quick else (25, 200), (3 if args.quick else 20)
+    e_big = 5 if args.quick else 6
+    n_big = 10**e_big
+    ns = timings(8192, r_cache[0], reps=r_cache[1])
+    big = timings(n_big, r_big)
+    cmd = "python benchmarks/bench_laws.py" + (" --quick" if args.quick else "")
+    head = lambda t, on, st, first: "\n".join(bb.speed_header(t, on, st, machine_line=first))  # noqa: E731
+    text = f"`{cmd}`; backend {cn.backend()}; ns/value on log-uniform k in [1e-3, 1e3].\n\n"
+    text += head(ns, "the same 8192 values per call (np.arcsin on min(k, 1/k))",
+                 f"fastest of {r_cache[0]} interleaved rounds of {r_cache[1]} calls", True)
+    text += "\n\nin cache (8192 values per call):\n\n" + table(ns)
     text += "\n\nsplit ladder and law(tol), in cache:\n\n" + split_table(ns)
-    text += "\n\nstreaming (1e6 values per call, memory-bound):\n\n" + table(big)
-    text += "\n\nsplit ladder and law(tol), streaming (1e6 values per call):\n\n" + split_table(big)
+    text += "\n\n" + head(big, f"the same {n_big} values per call (np.arcsin on min(k, 1/k))",
+                          f"fastest of {r_big} interleaved rounds", False)
+    text += f"\n\nstreaming (1e{e_big} values per call, memory-bound):\n\n" + table(big)
+    text += f"\n\nsplit ladder and law(tol), streaming (1e{e_big} values per call):\n\n" + split_table(big)
     (out / "laws.md").write_text(text + "\n", encoding="utf-8")
     print(text)
     paths = charts(out, 150 if args.quick else 600) + [cost_chart(out, ns)]

@@ -143,10 +143,11 @@ def test_machine_degrades_without_numpys_cpu_tables(monkeypatch):
 
 def test_header_and_ratio_cells_give_both_baselines():
     base = {"np.arcsin": 20.0, "reference loop": 4.0}
-    head = "\n".join(bb.speed_header(base, 1000, "median of 5 interleaved rounds"))
+    head = "\n".join(bb.speed_header(base, "1000 values", "median of 5 interleaved rounds"))
     assert "np.arcsin 20 ns/value" in head and "reference loop" in head and "4 ns/value" in head
     assert "Machine:" in head and "this machine" in head
     assert bb.ratios(40.0, base) == (2.0, 10.0)
     assert bb.ratio_cells(40.0, base) == "2 | 10"
     assert bb.ratio_cells(40.0, {"np.arcsin": 20.0}) == "2 | n/a"
-    assert "n/a" in "\n".join(bb.speed_header({"np.arcsin": 20.0}, 10, "fastest"))
+    assert "n/a" in "\n".join(bb.speed_header({"np.arcsin": 20.0}, "10 values", "fastest"))
+    assert "Machine:" not in "\n".join(bb.speed_header(base, "10 values", "fastest", machine_line=False))

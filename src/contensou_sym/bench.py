@@ -11,6 +11,10 @@ Methods: the generated stable code (numba and NumPy paths), the Padé fits (1.4)
 and 30 digits, mpmath 1-D quadrature of the θ-integrals, the 2-D first-principles reference
 (``contensou_sym.reference`` when present) and scipy ``dblquad`` of the first-principles
 integral.  ``contensou-sym bench [--quick]`` prints a table and writes PNG charts.
+
+Every time is also given as ratios to the two baselines of :mod:`contensou_sym.bench_baselines`
+(``np.arcsin`` and the reference loop) timed in the same run on the same number of values with the
+same statistic, under a header naming the machine.
 """
 
 from __future__ import annotations
@@ -25,11 +29,13 @@ import mpmath as mp
 import numpy as np
 import sympy as sp
 
+from . import bench_baselines as bb
 from . import closed_forms, contact
 from .symbols import k as K
 from .symbols import w_inf as _s
 
-__all__ = ["reference", "ulp_error", "sample_points", "interleaved_times", "speed_ratios", "run", "main"]
+__all__ = ["reference", "ulp_error", "sample_points", "interleaved_times", "speed_ratios", "speed_table",
+           "run", "main"]
 
 QUANTITIES = ("force", "moment", "moment_about_ic")
 LIMITS = {"force": mp.mpf(1), "moment": mp.mpf(0), "moment_about_ic": mp.inf}
@@ -256,6 +262,23 @@ def _time_per_value(fn: Callable, ks: np.ndarray, rounds: int) -> float:
     return float(np.median(best)) / len(ks) * 1e9
 
 
+TIMING_N = 100_000   # the accuracy table's cost: log-uniform k in [1e-3, 1e3], seed 2
+
+
+def _timing_k(n: int = TIMING_N) -> np.ndarray:
+    return 10 ** np.random.default_rng(2).uniform(-3, 3, n)
+
+
+def table_baselines() -> dict[str, float]:
+    """ns/value of both baselines as the accuracy table times its fast methods: the median of 5
+    rounds on :data:`TIMING_N` values (np.arcsin on min(k, 1/k) of the table's timing k)."""
+    k = _timing_k()
+    fns = bb.baseline_functions(k.size, np.minimum(k, 1 / k))
+    for f in fns.values():
+        f()
+    return {nm: _time_per_value(lambda _, f=f: f(), k, 5) for nm, f in fns.items()}
+
+
 def accuracy_table(ks: np.ndarray, name: str, progress=print) -> dict[str, dict]:
     """For each method: ns per value, max and mean ulp error, and where it exceeds 3 ulp."""
     refs = references(name, ks)
@@ -269,7 +292,7 @@ def accuracy_table(ks: np.ndarray, name: str, progress=print) -> dict[str, dict]
         bad = sub[err > 3]
         where = "nowhere" if bad.size == 0 else f"{bad.size} pts, k in [{bad.min():.3g}, {bad.max():.3g}]"
         # cost on the same standard input for every method: log-uniform k in [1e-3, 1e3]
-        timing_k = 10 ** np.random.default_rng(2).uniform(-3, 3, 100_000 if npts == 0 else min(npts, 200))
+        timing_k = _timing_k(TIMING_N if npts == 0 else min(npts, 200))
         res[meth] = {"k": sub, "err": err, "max": float(np.max(err)), "mean": float(np.mean(err[np.isfinite(err)])) if np.isfinite(err).any() else math.inf,
                      "where": where, "ns": _time_per_value(fn, timing_k, 5 if npts == 0 else 1)}
     return res
@@ -311,8 +334,10 @@ def interleaved_times(fns: dict[str, Callable[[], object]], rounds: int, reps: i
     return times
 
 
-def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict[str, float]:
-    """Median over interleaved rounds of time(method)/time(np.arcsin) on 1e6 log-uniform k.
+def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict:
+    """ns/value of each public function and of both baselines on 1e6 log-uniform k: the median and
+    the fastest of interleaved rounds (the fastest is less sensitive to other processes on a
+    shared machine); np.arcsin runs on min(k, 1/k) of the same k.
 
     The public functions run on this process's backend; the ``… (NumPy twin)`` entries call the
     generated pure-NumPy functions directly (the path of ``CONTENSOU_SYM_NO_NUMBA=1`` without the
@@ -321,22 +346,33 @@ def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict[str, f
     from .numeric import _generated as g
 
     k = 10 ** np.random.default_rng(seed).uniform(-3, 3, n)
-    x = np.minimum(k, 1 / k)
-    fns = {"np.arcsin": lambda: np.arcsin(x), "friction": lambda: cn.friction(k),
-           "force": lambda: cn.force(k), "moment": lambda: cn.moment(k),
-           "moment_about_ic": lambda: cn.moment_about_ic(k),
-           "force_pade": lambda: cn.force_pade(k), "moment_pade": lambda: cn.moment_pade(k)}
+    fns = dict(bb.baseline_functions(n, np.minimum(k, 1 / k)))
+    fns.update({"friction": lambda: cn.friction(k),
+                "force": lambda: cn.force(k), "moment": lambda: cn.moment(k),
+                "moment_about_ic": lambda: cn.moment_about_ic(k),
+                "force_pade": lambda: cn.force_pade(k), "moment_pade": lambda: cn.moment_pade(k)})
     if cn.backend() == "numba":
         fns.update({f"{nm} (NumPy twin)": (lambda nm=nm: getattr(g, f"{nm}_array")(k))
                     for nm in ("friction", "force", "moment")})
     times = interleaved_times(fns, rounds)
-    base = np.median(times["np.arcsin"])
-    out = {nm: float(np.median(v) / base) for nm, v in times.items()}
-    out["np.arcsin ns/value"] = float(base / n * 1e9)
-    # the fastest round of each, less sensitive to other processes on a shared machine
-    best = min(times["np.arcsin"])
-    out.update({f"{nm} (fastest rounds)": float(min(v) / best) for nm, v in times.items() if nm != "np.arcsin"})
-    return out
+    return {"n": n, "rounds": rounds,
+            "median_ns": {nm: float(np.median(v)) / n * 1e9 for nm, v in times.items()},
+            "fastest_ns": {nm: float(np.min(v)) / n * 1e9 for nm, v in times.items()}}
+
+
+def speed_table(res: dict, machine_line: bool = True) -> list[str]:
+    """The result of :func:`speed_ratios` as Markdown: the machine, both baselines, and per function
+    its ns/value and ratios to both baselines, median and fastest rounds."""
+    med, fast = res["median_ns"], res["fastest_ns"]
+    lines = bb.speed_header(med, f"the same {res['n']} log-uniform k in [1e-3, 1e3] (np.arcsin on min(k, 1/k))",
+                            f"median of {res['rounds']} interleaved rounds (fastest rounds: "
+                            + ", ".join(f"{b} {fast[b]:.3g}" for b in bb.BASELINES if b in fast) + " ns/value)",
+                            machine_line=machine_line)
+    lines += ["", "| function | ns/value | × np.arcsin | × ref. loop | fastest rounds: × np.arcsin | × ref. loop |",
+              "|---|---|---|---|---|---|"]
+    lines += [f"| {nm} | {ns:.3g} | {bb.ratio_cells(ns, med)} | {bb.ratio_cells(fast[nm], fast)} |"
+              for nm, ns in med.items() if nm not in bb.BASELINES]
+    return lines
 
 
 def startup_times() -> dict[str, float]:
@@ -352,7 +388,7 @@ def startup_times() -> dict[str, float]:
     return {"import s": imp, "first call s (cached kernels)": first}
 
 
-def charts(tables: dict[str, dict[str, dict]], out_dir: Path) -> list[Path]:
+def charts(tables: dict[str, dict[str, dict]], out_dir: Path, base: dict[str, float] | None = None) -> list[Path]:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -371,7 +407,9 @@ def charts(tables: dict[str, dict[str, dict]], out_dir: Path) -> list[Path]:
     ax.set_xlim(min(ns) / 2, max(ns) * 2)
     ax.set_ylim(0.05, 1e18)
     ax.axhline(3, color="k", lw=0.5, ls="--")
-    ax.set_xlabel("cost, ns per value")
+    ax.set_xlabel("cost, ns per value" + ("" if base is None else
+                  f" ({bb.machine()['cpu']}; np.arcsin {base['np.arcsin']:.3g}, reference loop "
+                  f"{base.get('reference loop', float('nan')):.3g} ns/value, same run)"))
     ax.set_ylabel("max error, ulp (inf plotted at 1e17)")
     ax.set_title("cost against error (o force, s moment, ^ moment about IC)")
     p = out_dir / "cost_vs_error.png"
@@ -410,13 +448,19 @@ def run(n_points: int = 100_000, rounds: int = 15, out_dir: str = "benchmarks/ou
     ks = sample_points(n_points)
     progress(f"{len(ks)} points; reference: closed forms in mpmath with guard digits")
     tables = {name: accuracy_table(ks, name, progress) for name in QUANTITIES}
-    lines = [f"{len(ks)} points (log-uniform over [1e-300, 1e300] and [1e-3, 1e3], dense on both sides of k = 1,"
+    base = table_baselines()
+    lines = bb.speed_header(base, f"{TIMING_N} log-uniform k in [1e-3, 1e3] (np.arcsin on min(k, 1/k))",
+                            "median of 5 rounds, as the fast methods below") + [
+             "", f"{len(ks)} points (log-uniform over [1e-300, 1e300] and [1e-3, 1e3], dense on both sides of k = 1,"
              " subnormals, 0, inf, thresholds ± 4 ulp); reference: the closed forms in mpmath with guard digits;"
-             " ns/value on log-uniform k in [1e-3, 1e3]", "",
-             "| quantity | method | ns/value | max ulp | mean ulp | where > 3 ulp |", "|---|---|---|---|---|---|"]
+             f" ns/value on log-uniform k in [1e-3, 1e3] ({TIMING_N} values, median of 5 rounds; the slow methods"
+             " on at most 200 of them, one round)", "",
+             "| quantity | method | ns/value | × np.arcsin | × ref. loop | max ulp | mean ulp | where > 3 ulp |",
+             "|---|---|---|---|---|---|---|---|"]
     for name, tab in tables.items():
         for meth, r in tab.items():
-            lines.append(f"| {name} | {meth} | {r['ns']:.3g} | {r['max']:.3g} | {r['mean']:.3g} | {r['where']} |")
+            lines.append(f"| {name} | {meth} | {r['ns']:.3g} | {bb.ratio_cells(r['ns'], base)} | {r['max']:.3g} "
+                         f"| {r['mean']:.3g} | {r['where']} |")
     lines += ["", "ulps per decade of the generated code (max / mean / count):", "",
               "| decade | " + " | ".join(QUANTITIES) + " |", "|---" * (len(QUANTITIES) + 1) + "|"]
     gen_key = next(iter(tables["force"]))
@@ -427,16 +471,14 @@ def run(n_points: int = 100_000, rounds: int = 15, out_dir: str = "benchmarks/ou
     progress(f"speed: {speed_n} log-uniform k in [1e-3, 1e3], {rounds} interleaved rounds ...")
     ratios = speed_ratios(speed_n, rounds)
     start = startup_times()
-    lines += ["", f"speed: {speed_n} log-uniform k in [1e-3, 1e3], ratio to np.arcsin on the same array "
-              f"(median of {rounds} interleaved rounds; also the ratio of the fastest rounds):", ""]
-    lines += [f"- {k_}: {v:.3g}" for k_, v in ratios.items()]
-    lines += [f"- {k_}: {v:.3g}" for k_, v in start.items()]
+    lines += ["", "## Speed of the public functions", ""] + speed_table(ratios, machine_line=False)
+    lines += ["", "Start-up (fresh process):", ""] + [f"- {k_}: {v:.3g}" for k_, v in start.items()]
     text = "\n".join(lines)
     (out / "bench.md").write_text(text + "\n", encoding="utf-8")
-    paths = charts(tables, out)
+    paths = charts(tables, out, base)
     progress(text)
     progress("charts: " + ", ".join(str(p) for p in paths) + f"  ({time.perf_counter() - t0:.0f} s)")
-    return {"tables": tables, "ratios": ratios, "startup": start, "per_decade": dec}
+    return {"tables": tables, "baselines": base, "ratios": ratios, "startup": start, "per_decade": dec}
 
 
 def main(args) -> int:
@@ -447,11 +489,8 @@ def main(args) -> int:
         import contensou_sym.numeric as cn
 
         rounds = getattr(args, "rounds", None) or (5 if quick else 15)
-        ratios = speed_ratios(10**5 if quick else 10**6, rounds)
-        print(f"backend {cn.backend()}; ratio to np.arcsin on the same array, median of {rounds} "
-              "interleaved rounds, and of the fastest rounds:")
-        for k_, v in ratios.items():
-            print(f"- {k_}: {v:.3g}")
+        print(f"backend {cn.backend()}")
+        print("\n".join(speed_table(speed_ratios(10**5 if quick else 10**6, rounds))))
         return 0
     run(n_points=4000 if quick else 100_000, rounds=5 if quick else 15,
         out_dir=out_dir, speed_n=10**5 if quick else 10**6)

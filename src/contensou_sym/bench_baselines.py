@@ -205,17 +205,20 @@ def describe_machine(m: dict | None = None) -> str:
             f"numba {m['numba'] or 'not installed'}, backend {m['backend']}")
 
 
-def speed_header(base_ns: dict[str, float], n: int | str, statistic: str, m: dict | None = None) -> list[str]:
-    """Markdown lines for the top of a speed table: the machine, and both baselines' ns/value
-    (``base_ns``: ns/value by name of :data:`BASELINES`) timed on ``n`` values with ``statistic``."""
+def speed_header(base_ns: dict[str, float], on: str, statistic: str, m: dict | None = None,
+                 machine_line: bool = True) -> list[str]:
+    """Markdown lines for the top of a speed table: the machine (unless ``machine_line`` is False,
+    for a second table under the same header), and both baselines' ns/value (``base_ns``: ns/value
+    by name of :data:`BASELINES`), timed on ``on`` (e.g. "8192 values") with ``statistic``."""
     loop = base_ns.get("reference loop", math.nan)
-    return [f"Machine: {describe_machine(m)}.  Every speed figure is from this machine and this run.",
-            "",
-            f"Baselines, timed in the same run on {n} values, {statistic}: np.arcsin "
-            f"{base_ns['np.arcsin']:.3g} ns/value; reference loop (`bench_baselines.reference_loop`: "
-            "1 sqrt + 2 Horner sums of degree 16 per value, numba, no fma) "
-            + (f"{loop:.3g} ns/value" if math.isfinite(loop) else "n/a (numba not installed)")
-            + ".  \"× np.arcsin\", \"× ref. loop\": time per value / the baseline's."]
+    head = [f"Machine: {describe_machine(m)}.  Every speed figure is from this machine and this run.",
+            ""] if machine_line else []
+    return head + [
+        f"Baselines, timed in the same run on {on}, {statistic}: np.arcsin "
+        f"{base_ns['np.arcsin']:.3g} ns/value; reference loop (`bench_baselines.reference_loop`: "
+        "1 sqrt + 2 Horner sums of degree 16 per value, numba, no fma) "
+        + (f"{loop:.3g} ns/value" if math.isfinite(loop) else "n/a (numba not installed)")
+        + ".  \"× np.arcsin\", \"× ref. loop\": time per value / the baseline's."]
 
 
 def ratios(ns: float, base_ns: dict[str, float]) -> tuple[float, float]:
