@@ -25,6 +25,7 @@ import numpy as np
 import sympy as sp
 
 from contensou_sym import asymptotics as A
+from contensou_sym import bench_baselines as bb
 from contensou_sym import similarity as S
 from contensou_sym.numeric import asymptotics as N
 from contensou_sym.symbols import mu, q_0, q_ratio, u_0, v_0
@@ -117,7 +118,8 @@ def trajectory_errors(mus, q0: float, npts: int):
 
 
 def speed(n_points: int, rounds: int) -> list[str]:
-    """ns per value of each order and of the exact float64 τ*, as ratios to np.arcsin."""
+    """ns per value of each order and of the exact float64 τ*, with the ratios to both baselines
+    (np.arcsin on n uniform values in [−1, 1], the reference loop on n values), best of ``rounds``."""
     import contensou_sym.numeric as cn
 
     rng = np.random.default_rng(0)
@@ -135,14 +137,15 @@ def speed(n_points: int, rounds: int) -> list[str]:
             ts.append(time.perf_counter() - t)
         return min(ts) / n_points * 1e9
 
-    base = best(lambda: np.arcsin(x))
-    rows = [("np.arcsin (baseline)", base)]
+    base = {nm: best(f) for nm, f in bb.baseline_functions(n_points, x).items()}
+    rows = []
     for n in ORDERS:
         rows.append((f"stop_time_asymptotic order {n}", best(lambda n=n: N.stop_time_asymptotic(m, u, v, n))))
     rows.append(("numeric.stop_time (exact)", best(lambda: cn.stop_time(m, u, v))))
-    out = [f"{n_points} random points (μ ∈ [1e-5, 0.25], k_0 ∈ [1e-3, 1e6]), best of {rounds}", "",
-           "| method | ns/value | ratio to np.arcsin |", "|---|---|---|"]
-    out += [f"| {name} | {ns:.1f} | {ns / base:.1f} |" for name, ns in rows]
+    out = bb.speed_header(base, f"{n_points} values (np.arcsin on uniform x in [-1, 1])", f"best of {rounds}")
+    out += ["", f"{n_points} random points (μ ∈ [1e-5, 0.25], k_0 ∈ [1e-3, 1e6]), best of {rounds}", "",
+            "| method | ns/value | × np.arcsin | × ref. loop |", "|---|---|---|---|"]
+    out += [f"| {name} | {ns:.1f} | {bb.ratio_cells(ns, base, '.1f')} |" for name, ns in rows]
     return out
 
 

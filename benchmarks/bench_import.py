@@ -24,6 +24,8 @@ import sys
 
 import numpy as np
 
+from contensou_sym.bench_baselines import describe_machine
+
 _NUMPY = "import time; t = time.perf_counter(); import numpy; print(time.perf_counter() - t)"
 _PACKAGE = (
     "import json, sys, time; t = time.perf_counter(); import contensou_sym.numeric as cn; "
@@ -68,6 +70,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--src", action="append", default=[], help="another source tree to time")
     args = ap.parse_args(argv)
     res = measure(args.runs, [None, *args.src])
+    print(f"Machine: {describe_machine()}.  Times from this machine and this run; the baseline of an "
+          "import time is `import numpy` (the speed baselines of bench_baselines do not apply to it).")
     print(f"import numpy: {res['import numpy s'] * 1e3:.1f} ms (median of {args.runs} fresh interpreters)")
     for name, row in res["package"].items():
         print(f"import contensou_sym.numeric [{name}]: {row['import s'] * 1e3:.1f} ms = "

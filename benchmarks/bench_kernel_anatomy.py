@@ -1,6 +1,6 @@
 """Where the exact law's time goes: each piece of the numba kernel, its common loop with and
-without fused multiply-adds, and the cost of one NumPy array pass; all as ratios to np.arcsin in
-the same run.
+without fused multiply-adds, and the cost of one NumPy array pass; all as ratios to the two
+baselines of ``contensou_sym.bench_baselines`` (np.arcsin, the reference loop) in the same run.
 
     PYTHONPATH=src .venv/bin/python benchmarks/bench_kernel_anatomy.py [--rounds 7]
 
@@ -24,6 +24,7 @@ import time
 import numpy as np
 
 import contensou_sym.numeric as cn
+from contensou_sym import bench_baselines as bb
 from contensou_sym.numeric import _generated as gen
 
 def common_loop_source() -> str:
@@ -77,15 +78,21 @@ def main() -> None:
     fused(mix, o0, o1)
     a = b = 1 + rng.random(n)
     rows = {"np.arcsin (8192)": best(lambda: np.arcsin(x, out=ox), 300, n, rounds)}
+    t_ref = bb.reference_input(n)
+    bb.reference_loop(t_ref)
+    rows["reference loop (8192)"] = best(lambda: bb.reference_loop(t_ref), 300, n, rounds)
     for name, ks in cases.items():
         rows[name] = best(lambda ks=ks: gen.friction_loop(ks, o0, o1), 300, n, rounds)
     rows["common loop alone"] = best(lambda: plain(mix, o0, o1), 300, n, rounds)
     rows["common loop alone, contracted to fma"] = best(lambda: fused(mix, o0, o1), 300, n, rounds)
     rows["NumPy a*b (8192)"] = best(lambda: a * b, 300, n, rounds)
     rows["NumPy a + 1.5 (8192)"] = best(lambda: a + 1.5, 300, n, rounds)
-    base = rows["np.arcsin (8192)"]
+    base = {"np.arcsin": rows["np.arcsin (8192)"], "reference loop": rows["reference loop (8192)"]}
+    print("\n".join(bb.speed_header(base, "8192 values (np.arcsin on min(k, 1/k), into a given array)",
+                                    f"fastest of {rounds} rounds of 300 calls")))
+    print(f"\n| 8192 values | ns/value | {' | '.join(bb.RATIO_COLUMNS)} |\n|---|---|---|---|")
     for name, ns in rows.items():
-        print(f"{name:44s} {ns:8.2f} ns/value  {ns / base:6.2f}x np.arcsin")
+        print(f"| {name} | {ns:.2f} | {bb.ratio_cells(ns, base, '.2f')} |")
 
     big = 10 ** rng.uniform(-3, 3, 10**6)
     xb = np.minimum(big, 1 / big)
@@ -96,13 +103,19 @@ def main() -> None:
     def scatter():
         out[idx] = vals
 
+    t_big = bb.reference_input(big.size)
     big_rows = {"np.arcsin (1e6)": best(lambda: np.arcsin(xb), 3, big.size, rounds),
+                "reference loop (1e6)": best(lambda: bb.reference_loop(t_big), 3, big.size, rounds),
                 "flatnonzero(k <= 1), per input": best(lambda: np.flatnonzero(big <= 1), 3, big.size, rounds),
                 "gather k[idx], per element": best(lambda: big[idx], 3, idx.size, rounds),
                 "scatter out[idx] = v, per element": best(scatter, 3, idx.size, rounds)}
-    base = big_rows["np.arcsin (1e6)"]
+    base = {"np.arcsin": big_rows["np.arcsin (1e6)"], "reference loop": big_rows["reference loop (1e6)"]}
+    print()
+    print("\n".join(bb.speed_header(base, "1e6 values (np.arcsin on min(k, 1/k))",
+                                    f"fastest of {rounds} rounds of 3 calls", machine_line=False)))
+    print(f"\n| 1e6 values | ns (per input or element) | {' | '.join(bb.RATIO_COLUMNS)} |\n|---|---|---|---|")
     for name, ns in big_rows.items():
-        print(f"{name:44s} {ns:8.2f} ns        {ns / base:6.2f}x np.arcsin")
+        print(f"| {name} | {ns:.2f} | {bb.ratio_cells(ns, base, '.2f')} |")
 
 
 if __name__ == "__main__":

@@ -13,7 +13,9 @@ a. Step study: MuJoCo driven by the exact law at h = 4, 2, 1, 0.5, 0.25 ms, defa
    ``torsional_coefficient``) at the same steps for contrast.
 b. Cost per step: the law-driven step (``mj_step1``, ``LawContact.apply``, ``mj_step2``,
    ``after_step``) and the native condim-4 step (``mj_step1``, ``mj_step2``) on the same scene
-   state, interleaved rounds, fastest of each; ratio to native in the same run.
+   state, interleaved rounds, fastest of each; ratio to native in the same run, and to the two
+   baselines of ``contensou_sym.bench_baselines`` (ns per value on 8192 values, timed in the same
+   rounds): a step's time over one baseline value's.
 
 Writes ``mujoco.md`` and ``mujoco_step_study.png``.
 """
@@ -27,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from contensou_sym import bench_baselines as bb
 from contensou_sym import mujoco as cm
 
 SCENE = dict(R=0.02, eps=0.001, f=0.3, spin=100.0, slip=0.3)
@@ -61,7 +64,11 @@ def _row(r, ref, h, friction, solver, sub) -> dict:
                 vfin=rel(r.final_velocity, ref.final_velocity), steps=r.steps)
 
 
+BASE_N = 8192
+
+
 def cost_per_step(n: int, rounds: int) -> dict:
+    """Seconds per step of each setup and ns per value of each baseline, fastest of the rounds."""
     mj = cm.require_mujoco()
 
     def make(friction):
@@ -79,8 +86,16 @@ def cost_per_step(n: int, rounds: int) -> dict:
         return m, d, drv, d.qpos.copy(), d.qvel.copy()
 
     setups = {name: make(name) for name in ("native", "exact", "pade")}
-    best = {name: np.inf for name in setups}
+    base_fns = bb.baseline_functions(BASE_N)
+    for f in base_fns.values():
+        f()
+    best = {name: np.inf for name in (*setups, *base_fns)}
     for _ in range(rounds):
+        for name, f in base_fns.items():   # ns per value: fastest of 20 calls on BASE_N values
+            t0 = time.perf_counter()
+            for _ in range(20):
+                f()
+            best[name] = min(best[name], (time.perf_counter() - t0) / 20 / BASE_N * 1e9)
         for name, (m, d, drv, q0, v0) in setups.items():
             d.qpos[:], d.qvel[:] = q0, v0
             t0 = time.perf_counter()
@@ -142,7 +157,8 @@ def main() -> int:
     out.mkdir(parents=True, exist_ok=True)
     steps = [0.004, 0.002, 0.001] if args.quick else [0.004, 0.002, 0.001, 0.0005, 0.00025]
     rows = step_study(steps)
-    cost = cost_per_step(300 if args.quick else 2000, 3 if args.quick else 5)
+    rounds = 3 if args.quick else 5
+    cost = cost_per_step(300 if args.quick else 2000, rounds)
     lines = ["# The law inside MuJoCo: step study and cost", "",
              "`PYTHONPATH=src python benchmarks/bench_mujoco.py` (scene: R = 20 mm, ε = 1 mm, f = 0.3, "
              "spin 100 rad/s, slip 0.3 m/s; relative errors against `mujoco.package_solution`).", "",
@@ -151,10 +167,14 @@ def main() -> int:
     for r in rows:
         lines.append(f"| {r['h'] * 1e3:g} | {r['friction']} | {'0.02 1' if r['solver'] == 'default' else '0.004 1, impratio 10'} "
                      f"| {r['substeps']} | {r['spin']:+.2e} | {r['slip']:+.2e} | {r['vfin']:+.2e} | {r['steps']} |")
-    lines += ["", "Cost per step (fastest of the rounds, same run, same scene state; h = 2 ms):", "",
-              "| step | µs | / native |", "|---|---|---|"]
+    base = {b: cost[b] for b in bb.BASELINES if b in cost}
+    lines += ["", f"Cost per step (fastest of {rounds} interleaved rounds, same run, same scene state; h = 2 ms):", ""]
+    lines += bb.speed_header(base, f"{BASE_N} values (np.arcsin on uniform x in [-1, 1])",
+                             f"fastest of 20 calls in each of the same {rounds} rounds", per="step")
+    lines += ["", "| step | µs | / native | × np.arcsin | × ref. loop |", "|---|---|---|---|---|"]
     for n in ("native", "exact", "pade"):
-        lines.append(f"| {n} | {cost[n] * 1e6:.1f} | {cost[n] / cost['native']:.1f} |")
+        lines.append(f"| {n} | {cost[n] * 1e6:.1f} | {cost[n] / cost['native']:.1f} | "
+                     f"{bb.ratio_cells(cost[n] * 1e9, base)} |")
     (out / "mujoco.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
     chart(rows, cost, out / "mujoco_step_study.png")
     print("\n".join(lines))

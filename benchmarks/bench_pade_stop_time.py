@@ -1,5 +1,6 @@
-"""Benchmark: the Padé-law slip time ``numeric.stop_time(..., law="pade")`` per value, as a ratio to
-``np.arcsin`` on an array of the same size in the same run, before and after the ₂F₁ evaluator.
+"""Benchmark: the Padé-law slip time ``numeric.stop_time(..., law="pade")`` per value, as ratios to
+the two baselines of ``contensou_sym.bench_baselines`` (``np.arcsin`` on an array of the same size,
+the reference loop on as many values) in the same run, before and after the ₂F₁ evaluator.
 
 Run on demand (never in the unit tests):
 
@@ -22,6 +23,7 @@ import argparse
 
 import numpy as np
 
+from contensou_sym import bench_baselines as bb
 from contensou_sym.bench import interleaved_times
 from contensou_sym.numeric import sphere as ns
 from contensou_sym.numeric._kernels import BACKEND
@@ -75,15 +77,20 @@ def main(argv: list[str] | None = None) -> int:
     v0 = 10 ** rng.uniform(-3, 3, n)
     x = rng.uniform(-1, 1, n)
     batches = {"mu per value": 10 ** rng.uniform(-4, 0, n), "one mu = 0.3": np.full(n, 0.3)}
-    print(f"backend {BACKEND}, batch {n}, medians of {args.rounds} interleaved rounds")
+    print(bb.machine_sentence())
+    print(f"\nbatch {n}, medians of {args.rounds} interleaved rounds (the baselines: {max(1, 200_000 // n)} calls "
+          "a round)\n")
+    print(f"| batch | stop_time | ns/value | {' | '.join(bb.RATIO_COLUMNS)} | np.arcsin ns/value | ref. loop ns/value |")
+    print("|---|---|---|---|---|---|---|")
     for label, mu in batches.items():
-        fns = {"np.arcsin": lambda: np.arcsin(x), "before": lambda: before(mu, u0, v0),
+        fns = {**bb.baseline_functions(n, x), "before": lambda: before(mu, u0, v0),
                "after": lambda: after(mu, u0, v0)}
-        times = interleaved_times(fns, args.rounds)
-        base = float(np.median(times["np.arcsin"]))
-        row = ", ".join(f"{k} {np.median(times[k]) / n * 1e9:.0f} ns/value = "
-                        f"{np.median(times[k]) / base:.0f}x np.arcsin" for k in ("before", "after"))
-        print(f"{label}: np.arcsin {base / n * 1e9:.2f} ns/value; {row}")
+        # the baselines warm: enough calls a round for ~1 ms, not one call after a slow method
+        times = interleaved_times(fns, args.rounds, reps={b: max(1, 200_000 // n) for b in bb.BASELINES})
+        ns = {k: float(np.median(v)) / n * 1e9 for k, v in times.items()}
+        for k in ("before", "after"):
+            print(f"| {label} | {k} | {ns[k]:.0f} | {bb.ratio_cells(ns[k], ns, '.0f')} | {ns['np.arcsin']:.3g} "
+                  f"| {ns.get('reference loop', float('nan')):.3g} |")
     if not args.no_accuracy:
         worst = accuracy(batches["mu per value"], u0, v0)
         print("max relative error vs the 2F1 closed form (30 digits): "

@@ -6,7 +6,8 @@ Yardstick: the float64 exact-law similarity quadrature, ``numeric.stop_time(...,
 (within ~1e-14 of the mpmath reference; a few points are re-checked against
 ``reference.stop_time(..., law="exact")`` when that is available).  Every speed is a ratio to a
 baseline timed in the same run on the same batch: the Padé closed form
-``numeric.stop_time(..., law="pade")`` and ``np.arcsin`` on an array of the same size, with the
+``numeric.stop_time(..., law="pade")``, and the two baselines of ``contensou_sym.bench_baselines``
+(``np.arcsin`` on an array of the same size, the reference loop on as many values), with the
 interleaved-rounds timer of :func:`contensou_sym.bench.interleaved_times` (fastest rounds, and the
 median of the per-round ratios).
 
@@ -39,6 +40,7 @@ from typing import Callable
 import numpy as np
 
 import contensou_sym.numeric as cn
+from contensou_sym import bench_baselines as bb
 from contensou_sym.bench import interleaved_times
 from contensou_sym.numeric import _slip_model_generated as gen
 from contensou_sym.numeric import slip_models as sm
@@ -254,7 +256,7 @@ def panel(mu_max: float, n: int, n_ode: int, n_raw: int, rtols, raw_rtols, round
                          ratio_pp=float(np.max(err / per_point))))
     log(f"  timing the {len(cands)} candidates, {rounds} interleaved rounds ...")
     x = np.random.default_rng(seed + 1).uniform(0, 1, n)
-    fns = {"baseline": lambda: cn.stop_time(mu, u0, v0, law="pade"), "np.arcsin": lambda: np.arcsin(x)}
+    fns = {"baseline": lambda: cn.stop_time(mu, u0, v0, law="pade"), **bb.baseline_functions(n, x)}
     # the Padé candidate is the baseline itself (ratio 1 by construction): not timed twice
     fns.update({key: (lambda s=stop: s(mu, u0, v0)) for key, _n, stop, _t, _c in cands if key != "pade"})
     times = ratio_times(fns, "baseline", rounds)
@@ -275,10 +277,9 @@ def panel(mu_max: float, n: int, n_ode: int, n_raw: int, rtols, raw_rtols, round
     ode += ode_runs(mu[:n_raw], u0[:n_raw], v0[:n_raw], tref[:n_raw], raw_rtols, "raw", raw_cap)
     for r in ode:
         r["ratio"] = r["wall"] / pade_per
-    return dict(mu_max=mu_max, n=n, rows=rows, ode=ode, pade_per=pade_per, pade_scalar=pade_scalar,
-                exact_scalar=exact_scalar,
-                arcsin_ratio=times["baseline"]["ratio"] / times["np.arcsin"]["ratio"], n_ode=n_ode, n_raw=n_raw,
-                noise=times["_noise"]["s"])
+    base_ns = {b: times[b]["s"] / n * 1e9 for b in bb.BASELINES if b in times}
+    return dict(mu_max=mu_max, n=n, rows=rows, ode=ode, pade_per=pade_per, pade_scalar=pade_scalar, base_ns=base_ns,
+                exact_scalar=exact_scalar, rounds=rounds, n_ode=n_ode, n_raw=n_raw, noise=times["_noise"]["s"])
 
 
 def bound_sweep(n: int, seed: int) -> list[dict]:
@@ -577,7 +578,7 @@ def speed(n: int, rounds: int) -> dict:
     tau = rng.uniform(0, 1, n) * cn.stop_time(mu, u0, v0, law="exact")
     x = rng.uniform(0, 1, n)
     lw = cn.law(1e-3)
-    fns = {"np.arcsin": lambda: np.arcsin(x),
+    fns = {**bb.baseline_functions(n, x),
            "stop_time pade": lambda: cn.stop_time(mu, u0, v0, law="pade"),
            "stop_time exact": lambda: cn.stop_time(mu, u0, v0, law="exact"),
            "stop_time law(1e-3)": lambda: cn.stop_time(mu, u0, v0, law=lw),
@@ -599,7 +600,8 @@ def report(panels, sweep, refchk, bias, region_md, sp, out: Path, args) -> str:
           f"`python benchmarks/bench_slip_models.py{' --quick' if args.quick else ''}`; backend {cn.backend()}; "
           "yardstick: the float64 exact-law quadrature `numeric.stop_time(law=\"exact\")`.  Costs are ratios to "
           "the Padé closed form `numeric.stop_time(law=\"pade\")` timed in the same run on the same batch "
-          "(interleaved rounds; fastest rounds, and in brackets the median of the per-round ratios).", ""]
+          "(interleaved rounds; fastest rounds, and in brackets the median of the per-round ratios), and to the two "
+          "baselines of `bench_baselines` timed in the same rounds on as many values.", "", bb.machine_sentence(), ""]
     if refchk:
         md.append(f"Yardstick against `reference.stop_time(law=\"exact\", dps=20)` on {len(refchk)} random (μ, u0, v0): "
                   f"max rel. difference {max(r[3] for r in refchk):.2e}.")
@@ -611,15 +613,19 @@ def report(panels, sweep, refchk, bias, region_md, sp, out: Path, args) -> str:
         best = [r for r in p["ode"] if r["n_event"] == r["n"]]
         md += [f"## a. μ ≤ {p['mu_max']:g}", "",
                f"{p['n']} points, μ log-uniform in [1e-4, {p['mu_max']:g}], u0, v0 log-uniform in [1e-3, 1e3].  "
-               f"Padé closed form: {p['pade_per'] * 1e6:.2f} µs per τ* in the batch ({p['arcsin_ratio']:.0f}× np.arcsin "
-               f"on an array of the same size), {p['pade_scalar'] * 1e6:.0f} µs per τ* one call at a time "
+               f"Padé closed form: {p['pade_per'] * 1e6:.2f} µs per τ* in the batch "
+               "({:.0f}× np.arcsin, {:.0f}× the reference loop), ".format(*bb.ratios(p['pade_per'] * 1e9, p['base_ns']))
+               + f"{p['pade_scalar'] * 1e6:.0f} µs per τ* one call at a time "
                f"({p['pade_scalar'] / p['pade_per']:.0f}× the batch); the exact-law quadrature one call at a time: "
                f"{p['exact_scalar'] * 1e6:.0f} µs ({p['exact_scalar'] / p['pade_scalar']:.2f}× the Padé one call at a time).  "
                f"Noise: the baseline, timed first and last in every round, differs by {100 * (p['noise'] - 1):.0f} % "
-               "between the two positions (fastest rounds).", "",
-               "| model | max rel. error of τ* | at (μ, u0, v0) | certified bound (slip_model) | max err/bound per point "
-               "| time / Padé | deterministic `.cost` | `.cost` / Padé's | vs cheapest scipy at ≤ this error |",
-               "|---|---|---|---|---|---|---|---|---|"]
+               "between the two positions (fastest rounds).", ""]
+        md += bb.speed_header(p["base_ns"], f"{p['n']} values (np.arcsin on uniform x in [0, 1])",
+                              f"fastest of {p['rounds']} interleaved rounds", machine_line=False, per="τ*")
+        md += ["", "| model | max rel. error of τ* | at (μ, u0, v0) | certified bound (slip_model) | max err/bound per point "
+               "| time / Padé | × np.arcsin | × ref. loop | deterministic `.cost` | `.cost` / Padé's "
+               "| vs cheapest scipy at ≤ this error |",
+               "|---|---|---|---|---|---|---|---|---|---|---|"]
         pade_cost = next(r["cost"] for r in p["rows"] if r["key"] == "pade")
         for r in p["rows"]:
             ok = [o for o in best if o["max_err"] <= max(r["max_err"], 1e-16)]
@@ -627,17 +633,20 @@ def report(panels, sweep, refchk, bias, region_md, sp, out: Path, args) -> str:
             vs = (f"{r['ratio'] / cheap['ratio']:.2g} ({cheap['method']} rtol {cheap['rtol']:.0e})" if cheap
                   else "no scipy run that accurate")
             md.append(f"| {r['name']} | {r['max_err']:.2e} | {_fmt_pt(r['worst'])} | {r['bound']:.2g} | "
-                      f"{r['ratio_pp']:.2f} | {r['ratio']:.3g} ({r['ratio_median']:.3g}) | {r['cost']} | "
+                      f"{r['ratio_pp']:.2f} | {r['ratio']:.3g} ({r['ratio_median']:.3g}) | "
+                      f"{bb.ratio_cells(r['s'] * 1e9, p['base_ns'])} | {r['cost']} | "
                       f"{r['cost'] / pade_cost:.3g} | {vs} |")
         md += ["", f"scipy `solve_ivp` on (2.6) under the exact law (RHS: `numeric.friction`, one scalar call per "
                f"evaluation), {p['n_ode']} points ((u, ln v)) / {p['n_raw']} points (raw): max error over the runs "
                "that returned a τ*, mean wall time and RHS evaluations per τ*.", "",
-               "| form | method | rtol | max rel. error | time / Padé (batch) | RHS evals | outcome | worst (μ, u0, v0) |",
-               "|---|---|---|---|---|---|---|---|"]
+               "| form | method | rtol | max rel. error | time / Padé (batch) | × np.arcsin | × ref. loop | RHS evals "
+               "| outcome | worst (μ, u0, v0) |",
+               "|---|---|---|---|---|---|---|---|---|---|"]
         for r in p["ode"]:
             form = "(u, ln v), event k = 1e-8" if r["form"] == "lnv" else "raw (u, v), event u = 0"
             st = ", ".join(f"{k} {v}" for k, v in r["statuses"].items())
             md.append(f"| {form} | {r['method']} | {r['rtol']:.0e} | {r['max_err']:.2e} | {r['ratio']:.3g} | "
+                      f"{bb.ratio_cells(r['wall'] * 1e9, p['base_ns'])} | "
                       f"{r['nfev']:.0f} | {st} | {_fmt_pt(r['worst']) if r['worst'] else ''} |")
         if best:
             b = min(best, key=lambda o: (o["max_err"], o["wall"]))
@@ -683,15 +692,19 @@ def report(panels, sweep, refchk, bias, region_md, sp, out: Path, args) -> str:
     t = sp["t"]
     md += ["## d. Speed of the float64 exact-law path", "",
            f"{sp['n']} values (μ log-uniform in [1e-4, 1], u0, v0 log-uniform in [1e-3, 1e3], τ uniform in "
-           f"(0, τ*)), {sp['rounds']} interleaved rounds; `law(1e-3)` = {sp['law']}.", "",
-           "| call | µs per value | / Padé closed form (same function) | / np.arcsin |", "|---|---|---|---|"]
+           f"(0, τ*)), {sp['rounds']} interleaved rounds; `law(1e-3)` = {sp['law']}.", ""]
+    base = {b: t[b]["s"] / sp["n"] * 1e9 for b in bb.BASELINES if b in t}
+    md += bb.speed_header(base, f"{sp['n']} values (np.arcsin on uniform x in [0, 1])",
+                          f"fastest of {sp['rounds']} interleaved rounds", machine_line=False)
+    md += ["", "| call | µs per value | / Padé closed form (same function) | × np.arcsin | × ref. loop |",
+           "|---|---|---|---|---|"]
     for nm, v in t.items():
-        if nm in ("np.arcsin", "_noise"):
+        if nm in bb.BASELINES or nm == "_noise":
             continue
         fam = "stop_time" if nm.startswith("stop_time") else "trajectory"
         md.append(f"| `{nm}` | {v['s'] / sp['n'] * 1e6:.3g} | {v['s'] / t[fam + ' pade']['s']:.3g} "
-                  f"| {v['s'] / t['np.arcsin']['s']:.3g} |")
-    md.append(f"\nnp.arcsin: {t['np.arcsin']['s'] / sp['n'] * 1e9:.2g} ns per value (for scale only).  Noise: "
+                  f"| {bb.ratio_cells(v['s'] / sp['n'] * 1e9, base)} |")
+    md.append(f"\nNoise: "
               f"`stop_time pade`, timed first and last in every round, differs by {100 * (t['_noise']['s'] - 1):.0f} % "
               "between the two positions (fastest rounds).")
     text = "\n".join(md) + "\n"

@@ -28,8 +28,9 @@ cheap; its own benchmark against the other slip models is ``bench_slip_models.py
 3. ``--accuracy-only``: τ* and (u, v)(τ) of the Padé closed form against the reference (Taylor
    integration, 30 digits), plus a few points of the exact-law path against ``reference`` (law="exact").
 
-Speeds are ratios to a baseline timed in the same run (np.arcsin on an array of the batch's size;
-the Padé closed form for the exact-law path), by the interleaved rounds of
+Speeds are ratios to baselines timed in the same run (the two of ``contensou_sym.bench_baselines``,
+np.arcsin and the reference loop, on arrays of the batch's size; the Padé closed form for the
+exact-law path and the SciPy rows), by the interleaved rounds of
 :func:`contensou_sym.bench.interleaved_times`.
 
 Writes ``sphere_peers.md``, ``sphere_peers.png`` (cost against error), ``sphere_law_table.md`` and
@@ -45,6 +46,7 @@ import time
 
 import numpy as np
 
+from contensou_sym import bench_baselines as bb
 from contensou_sym import reference
 from contensou_sym.bench import interleaved_times
 from contensou_sym.numeric import sphere as ns
@@ -129,18 +131,20 @@ def solve(method: str, mu: float, rtol: float, event: bool = True, t_end: float 
 
 
 def exact_timing(n: int = 10_000, rounds: int = 5) -> dict:
-    """Per τ* on a batch of n random (μ, u0, v0): the Padé closed form (its ratio to np.arcsin on an
-    array of the same size) and the exact-law quadrature (its ratio to the Padé closed form);
-    fastest of interleaved rounds."""
+    """Per τ* on a batch of n random (μ, u0, v0): the Padé closed form (its ratios to both baselines
+    on n values) and the exact-law quadrature (its ratio to the Padé closed form); fastest of
+    interleaved rounds."""
     rng = np.random.default_rng(0)
     mu = 10 ** rng.uniform(-4, 0, n)
     u0, v0 = 10 ** rng.uniform(-3, 3, n), 10 ** rng.uniform(-3, 3, n)
     x = rng.uniform(0, 1, n)
-    t = interleaved_times({"np.arcsin": lambda: np.arcsin(x), "pade": lambda: ns.stop_time(mu, u0, v0, law=PADE),
-                           "exact": lambda: ns.stop_time(mu, u0, v0, law="exact")}, rounds)
+    t = interleaved_times({**bb.baseline_functions(n, x), "pade": lambda: ns.stop_time(mu, u0, v0, law=PADE),
+                           "exact": lambda: ns.stop_time(mu, u0, v0, law="exact")}, rounds,
+                          reps={b: max(1, 200_000 // n) for b in bb.BASELINES})   # baselines warm, ~1 ms a round
     best = {k: min(v) for k, v in t.items()}
     return dict(pade=best["pade"] / n, pade_arcsin=best["pade"] / best["np.arcsin"], exact=best["exact"] / n,
-                exact_pade=best["exact"] / best["pade"], n=n)
+                exact_pade=best["exact"] / best["pade"], n=n, rounds=rounds,
+                base_ns={b: best[b] / n * 1e9 for b in bb.BASELINES if b in best})
 
 
 CLOSED = "closed form (numeric.stop_time, law='pade')"
@@ -195,21 +199,26 @@ def past_the_stop(mus) -> list[str]:
 
 def write_peers(rows, lines_past, tm, out_dir):
     os.makedirs(out_dir, exist_ok=True)
-    md = ["# Slip time of the sphere under the Padé law: closed-form solution vs SciPy solve_ivp on (2.6)", "",
-          f"u0 = v0 = 1, the Padé fits (1.4)/(1.6).  Closed form: `numeric.stop_time(law=\"pade\")`, batch of "
-          f"{tm['n']} random (μ, u0, v0): {tm['pade'] * 1e6:.2f} µs per τ* ({tm['pade_arcsin']:.0f}× np.arcsin on an "
-          f"array of the same size, same run).  The exact law (1.3)/(1.5) by the float64 quadrature "
+    md = ["# Slip time of the sphere under the Padé law: closed-form solution vs SciPy solve_ivp on (2.6)", ""]
+    md += bb.speed_header(tm["base_ns"], f"{tm['n']} values (np.arcsin on uniform x in [0, 1])",
+                          f"fastest of {tm['rounds']} interleaved rounds with the batch below "
+                          f"({max(1, 200_000 // tm['n'])} calls a round)", per="τ*") + [""]
+    md += [f"u0 = v0 = 1, the Padé fits (1.4)/(1.6).  Closed form: `numeric.stop_time(law=\"pade\")`, batch of "
+          f"{tm['n']} random (μ, u0, v0): {tm['pade'] * 1e6:.2f} µs per τ* "
+          "({:.0f}× np.arcsin, {:.0f}× the reference loop, same run).  ".format(*bb.ratios(tm["pade"] * 1e9, tm["base_ns"]))
+          + "The exact law (1.3)/(1.5) by the float64 quadrature "
           f"(`law=\"exact\"`) on the same batch: {tm['exact'] * 1e6:.2f} µs per τ*, {tm['exact_pade']:.2f}× the Padé "
           "closed form.  Single-call times below include the Python overhead; the exact-law rows solve a different "
           "law (error against `reference.stop_time(law=\"exact\", dps=20)`) and are not in the SciPy comparison."
           + (f"  (`reference.{'/'.join(sorted(set(_REF_NO_LAW)))}` took no `law` argument: called without, the Padé law.)"
              if _REF_NO_LAW else ""), "",
-          "| μ | method | rtol | status | RHS evals | wall [ms] | wall / closed form per τ* in the batch | rel. error of τ* |",
-          "|---|---|---|---|---|---|---|---|"]
+          "| μ | method | rtol | status | RHS evals | wall [ms] | wall / closed form per τ* in the batch "
+          "| × np.arcsin | × ref. loop | rel. error of τ* |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         rt = "" if np.isnan(r["rtol"]) else f"{r['rtol']:.0e}"
         md.append(f"| {r['mu']:g} | {r['method']} | {rt} | {r['status']} | {r['nfev']} | {r['wall'] * 1e3:.3f} | "
-                  f"{r['wall'] / tm['pade']:.3g} | {r['err']:.2e} |")
+                  f"{r['wall'] / tm['pade']:.3g} | {bb.ratio_cells(r['wall'] * 1e9, tm['base_ns'])} | {r['err']:.2e} |")
     md += ["", "## Without the terminal event, to 1.5 τ* (rtol 1e-8)", ""] + lines_past
     best = {}
     for r in rows:
@@ -421,8 +430,10 @@ def main(argv=None) -> int:
     mus = (0.3, 0.1, 0.01, 0.001)
     rtols = (1e-6, 1e-9, 1e-12) if a.quick else (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)
     tm = exact_timing(rounds=3 if a.quick else 7)
-    print(f"Padé closed form: {tm['pade'] * 1e6:.2f} µs per τ* on a batch of {tm['n']} ({tm['pade_arcsin']:.0f}× "
-          f"np.arcsin); exact-law quadrature {tm['exact'] * 1e6:.2f} µs ({tm['exact_pade']:.2f}× Padé)")
+    print(bb.machine_sentence())
+    print(f"Padé closed form: {tm['pade'] * 1e6:.2f} µs per τ* on a batch of {tm['n']} "
+          "({:.0f}× np.arcsin, {:.0f}× the reference loop); ".format(*bb.ratios(tm["pade"] * 1e9, tm["base_ns"]))
+          + f"exact-law quadrature {tm['exact'] * 1e6:.2f} µs ({tm['exact_pade']:.2f}× Padé)")
     rows = peers(mus, rtols, a.out)
     write_peers(rows, past_the_stop(mus), tm, a.out)
     if not a.skip_law_table:

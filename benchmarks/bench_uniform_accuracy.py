@@ -14,6 +14,7 @@ import mpmath as mp
 import numpy as np
 import sympy as sp
 
+from contensou_sym import bench_baselines as bb
 from contensou_sym import uniform
 from contensou_sym import numeric
 from contensou_sym.numeric import uniform as nu
@@ -70,7 +71,8 @@ def main() -> None:
 
 
 def speed() -> None:
-    """Speed of the float64 law as a ratio to np.arcsin on the same 10^5 points (best of 5)."""
+    """Speed of the float64 law as ratios to both baselines (np.arcsin on the same 10^5 points / 3,
+    the reference loop on 10^5 values), best of 5."""
     import time
 
     def best(f, x):
@@ -82,10 +84,16 @@ def speed() -> None:
         return min(out)
 
     rng = np.random.default_rng(3)
+    print(bb.machine_sentence())
     for label, x in (("[0, 3]", rng.uniform(0, 3, 100000)), ("[0.85, 1.2]", rng.uniform(0.85, 1.2, 100000))):
-        base = best(np.arcsin, x / 3)
-        print(f"speed on {label}: force {best(nu.force, x) / base:.0f}x, friction (F, M) "
-              f"{best(nu.friction, x) / base:.0f}x the time of np.arcsin")
+        base = {nm: best(lambda _, f=f: f(), x) / x.size * 1e9
+                for nm, f in bb.baseline_functions(x.size, x / 3).items()}
+        f, fm = (best(fn, x) / x.size * 1e9 for fn in (nu.force, nu.friction))
+        print(f"speed on {label} (np.arcsin {base['np.arcsin']:.3g}, reference loop "
+              f"{base.get('reference loop', float('nan')):.3g} ns/value, best of 5): force {f:.3g} ns/value = "
+              "{:.0f}x np.arcsin, {:.0f}x the reference loop; ".format(*bb.ratios(f, base))
+              + f"friction (F, M) {fm:.3g} ns/value = " + "{:.0f}x np.arcsin, {:.0f}x the reference loop".format(
+                  *bb.ratios(fm, base)))
 
 
 def motion() -> None:

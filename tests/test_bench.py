@@ -26,6 +26,9 @@ def test_interleaved_times_warms_up_then_calls_each_function_reps_times_per_roun
     assert calls == {"a": 1 + 4 * 3, "b": 1 + 4 * 3}
     assert {k: len(v) for k, v in times.items()} == {"a": 4, "b": 4}
     assert all(t >= 0 for v in times.values() for t in v)
+    calls.update(a=0, b=0)
+    bench.interleaved_times({"a": make("a"), "b": make("b")}, rounds=2, reps={"a": 5})
+    assert calls == {"a": 1 + 2 * 5, "b": 1 + 2 * 1}
 
 
 # ------------------------------------------------------------------ the speed baselines ---------

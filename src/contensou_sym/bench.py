@@ -316,21 +316,25 @@ def per_decade(ks: np.ndarray, err: np.ndarray) -> list[tuple[str, float, float,
     return rows
 
 
-def interleaved_times(fns: dict[str, Callable[[], object]], rounds: int, reps: int = 1) -> dict[str, list[float]]:
+def interleaved_times(fns: dict[str, Callable[[], object]], rounds: int,
+                      reps: int | dict[str, int] = 1) -> dict[str, list[float]]:
     """Seconds per call of each function, one list entry per round.
 
     Every function is called once to warm up (compilation, caches); then each round calls every
-    function ``reps`` times in turn, so that a change of machine load hits all methods alike.
+    function ``reps`` times in turn (``reps`` a dict: per name, 1 for a name not in it; e.g. more
+    calls of a fast baseline next to slow methods, so that its time is not one cold call), so that
+    a change of machine load hits all methods alike.
     """
     for f in fns.values():
         f()
     times: dict[str, list[float]] = {nm: [] for nm in fns}
+    count = {nm: (reps.get(nm, 1) if isinstance(reps, dict) else reps) for nm in fns}
     for _ in range(rounds):
         for nm, f in fns.items():
             t0 = time.perf_counter()
-            for _ in range(reps):
+            for _ in range(count[nm]):
                 f()
-            times[nm].append((time.perf_counter() - t0) / reps)
+            times[nm].append((time.perf_counter() - t0) / count[nm])
     return times
 
 

@@ -31,7 +31,7 @@ from typing import Callable
 import numpy as np
 
 __all__ = ["P_COEFFS", "Q_COEFFS", "DEGREE", "BASELINES", "reference_loop", "reference_input",
-           "baseline_functions", "numpy_simd", "machine", "describe_machine", "speed_header",
+           "baseline_functions", "numpy_simd", "machine", "describe_machine", "machine_sentence", "speed_header",
            "ratios", "ratio_cells", "RATIO_COLUMNS", "metadata_record"]
 
 DEGREE = 16
@@ -205,20 +205,25 @@ def describe_machine(m: dict | None = None) -> str:
             f"numba {m['numba'] or 'not installed'}, backend {m['backend']}")
 
 
+def machine_sentence(m: dict | None = None) -> str:
+    """"Machine: …" (:func:`describe_machine`), and that the speed figures are this machine's."""
+    return f"Machine: {describe_machine(m)}.  Every speed figure is from this machine and this run."
+
+
 def speed_header(base_ns: dict[str, float], on: str, statistic: str, m: dict | None = None,
-                 machine_line: bool = True) -> list[str]:
+                 machine_line: bool = True, per: str = "value") -> list[str]:
     """Markdown lines for the top of a speed table: the machine (unless ``machine_line`` is False,
     for a second table under the same header), and both baselines' ns/value (``base_ns``: ns/value
-    by name of :data:`BASELINES`), timed on ``on`` (e.g. "8192 values") with ``statistic``."""
+    by name of :data:`BASELINES`), timed on ``on`` (e.g. "8192 values") with ``statistic``; the
+    table's ratios are time per ``per`` (a value, a step, a τ*) over the baseline's time per value."""
     loop = base_ns.get("reference loop", math.nan)
-    head = [f"Machine: {describe_machine(m)}.  Every speed figure is from this machine and this run.",
-            ""] if machine_line else []
+    head = [machine_sentence(m), ""] if machine_line else []
     return head + [
         f"Baselines, timed in the same run on {on}, {statistic}: np.arcsin "
         f"{base_ns['np.arcsin']:.3g} ns/value; reference loop (`bench_baselines.reference_loop`: "
         "1 sqrt + 2 Horner sums of degree 16 per value, numba, no fma) "
         + (f"{loop:.3g} ns/value" if math.isfinite(loop) else "n/a (numba not installed)")
-        + ".  \"× np.arcsin\", \"× ref. loop\": time per value / the baseline's."]
+        + f".  \"× np.arcsin\", \"× ref. loop\": time per {per} / the baseline's time per value."]
 
 
 def ratios(ns: float, base_ns: dict[str, float]) -> tuple[float, float]:
