@@ -86,16 +86,10 @@ def cost_per_step(n: int, rounds: int) -> dict:
         return m, d, drv, d.qpos.copy(), d.qvel.copy()
 
     setups = {name: make(name) for name in ("native", "exact", "pade")}
-    base_fns = bb.baseline_functions(BASE_N)
-    for f in base_fns.values():
-        f()
-    best = {name: np.inf for name in (*setups, *base_fns)}
+    best = {name: np.inf for name in (*setups, *bb.BASELINES)}
     for _ in range(rounds):
-        for name, f in base_fns.items():   # ns per value: fastest of 20 calls on BASE_N values
-            t0 = time.perf_counter()
-            for _ in range(20):
-                f()
-            best[name] = min(best[name], (time.perf_counter() - t0) / 20 / BASE_N * 1e9)
+        for name, ns in bb.time_baselines(BASE_N, rounds=1, calls=20).items():   # ns per value
+            best[name] = min(best[name], ns)
         for name, (m, d, drv, q0, v0) in setups.items():
             d.qpos[:], d.qvel[:] = q0, v0
             t0 = time.perf_counter()
@@ -108,6 +102,10 @@ def cost_per_step(n: int, rounds: int) -> dict:
                     drv.after_step()
             best[name] = min(best[name], (time.perf_counter() - t0) / n)
     return best
+
+
+def _mujoco_version() -> str:
+    return getattr(cm.require_mujoco(), "__version__", "?")
 
 
 def chart(rows: list[dict], cost: dict, path: Path) -> None:
@@ -162,15 +160,17 @@ def main() -> int:
     lines = ["# The law inside MuJoCo: step study and cost", "",
              "`PYTHONPATH=src python benchmarks/bench_mujoco.py` (scene: R = 20 mm, ε = 1 mm, f = 0.3, "
              "spin 100 rad/s, slip 0.3 m/s; relative errors against `mujoco.package_solution`).", "",
+             bb.machine_sentence() + f"  MuJoCo {_mujoco_version()}.", "",
              "| h (ms) | friction | solref | friction sub-steps | spin stop | slip stop | final speed | steps |",
              "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['h'] * 1e3:g} | {r['friction']} | {'0.02 1' if r['solver'] == 'default' else '0.004 1, impratio 10'} "
                      f"| {r['substeps']} | {r['spin']:+.2e} | {r['slip']:+.2e} | {r['vfin']:+.2e} | {r['steps']} |")
-    base = {b: cost[b] for b in bb.BASELINES if b in cost}
+    base = {b: cost[b] for b in bb.BASELINES if np.isfinite(cost[b])}
     lines += ["", f"Cost per step (fastest of {rounds} interleaved rounds, same run, same scene state; h = 2 ms):", ""]
     lines += bb.speed_header(base, f"{BASE_N} values (np.arcsin on uniform x in [-1, 1])",
-                             f"fastest of 20 calls in each of the same {rounds} rounds", per="step")
+                             f"fastest of 20 calls in each of the same {rounds} rounds", per="step",
+                             machine_line=False)
     lines += ["", "| step | µs | / native | × np.arcsin | × ref. loop |", "|---|---|---|---|---|"]
     for n in ("native", "exact", "pade"):
         lines.append(f"| {n} | {cost[n] * 1e6:.1f} | {cost[n] / cost['native']:.1f} | "

@@ -156,7 +156,8 @@ def schema_errors(instance, schema: dict, where: str = "$") -> list[str]:
     """
     unknown = set(schema) - _KEYWORDS
     assert not unknown, f"schema keywords this validator does not know: {sorted(unknown)}"
-    if "type" in schema and not _TYPES[schema["type"]](instance):
+    types = schema.get("type", ())
+    if types and not any(_TYPES[t](instance) for t in ([types] if isinstance(types, str) else types)):
         return [f"{where}: not of type {schema['type']}: {instance!r}"]
     errors = []
     if "enum" in schema and instance not in schema["enum"]:
@@ -203,6 +204,23 @@ def test_every_json_writer_documents_its_schema():
     from contensou_sym import mujoco_table
     assert mujoco_table.JSON_SCHEMA["$schema"] == "https://json-schema.org/draft/2020-12/schema"
     assert verify.JSON_SCHEMA["$schema"] == "https://json-schema.org/draft/2020-12/schema"
+
+
+def test_mujoco_json_matches_its_schema():
+    """``mujoco --json``: rows (here two made-up ones) with the machine and both speed baselines."""
+    pytest.importorskip("mujoco")
+    from contensou_sym import mujoco_table
+    from contensou_sym.mujoco import SceneResult
+
+    rows = [SceneResult("package exact solution", 9.24, 0.069, 0.214, 0, 0.0),
+            SceneResult("MuJoCo + exact law", 9.24, None, 0.213, 4646, 2.3e-3)]
+    data = json.loads(json.dumps(mujoco_table.json_record(rows, baseline_values=256)))
+    assert schema_errors(data, mujoco_table.JSON_SCHEMA) == []
+    assert data["rows"][0]["step_over_np_arcsin"] is None          # no steps: no ratio
+    arcsin = data["baselines_ns_per_value"]["np.arcsin"]
+    assert data["rows"][1]["step_over_np_arcsin"] == pytest.approx(2.3e-3 * 1e9 / arcsin)
+    assert data["machine"]["numpy"] and data["machine"]["cpu"]
+    assert schema_errors([data["rows"]], mujoco_table.JSON_SCHEMA)   # the old bare list is refused
 
 
 @pytest.mark.parametrize("pattern", ["Hertz pressure", "numeric ladder coefficients"])

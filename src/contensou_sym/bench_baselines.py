@@ -31,7 +31,7 @@ from typing import Callable
 import numpy as np
 
 __all__ = ["P_COEFFS", "Q_COEFFS", "DEGREE", "BASELINES", "reference_loop", "reference_input",
-           "baseline_functions", "numpy_simd", "machine", "describe_machine", "machine_sentence", "speed_header",
+           "baseline_functions", "time_baselines", "numpy_simd", "machine", "describe_machine", "machine_sentence", "speed_header",
            "ratios", "ratio_cells", "RATIO_COLUMNS", "metadata_record"]
 
 DEGREE = 16
@@ -114,6 +114,26 @@ def baseline_functions(n: int, arcsin_input: np.ndarray | None = None) -> dict[s
     if _compiled() is not None:
         t = reference_input(n)
         out["reference loop"] = lambda: reference_loop(t)
+    return out
+
+
+def time_baselines(n: int = 8192, rounds: int = 5, calls: int = 20) -> dict[str, float]:
+    """ns/value of each baseline of :func:`baseline_functions` (n), on its own: the fastest of
+    ``rounds`` rounds of ``calls`` calls, after one warm-up call (for a script that cannot
+    interleave the baselines with its methods, or interleaves by calling this once a round)."""
+    import time
+
+    fns = baseline_functions(n)
+    out = {}
+    for nm, f in fns.items():
+        f()
+        best = math.inf
+        for _ in range(rounds):
+            t0 = time.perf_counter()
+            for _ in range(calls):
+                f()
+            best = min(best, (time.perf_counter() - t0) / calls)
+        out[nm] = best / n * 1e9
     return out
 
 

@@ -9,7 +9,8 @@ argparse's own checks, the output paths below (checked before any work is done),
 ``--tol 0``); ``mujoco`` without MuJoCo installed, or with R, eps, f, spin, slip outside their
 domain, also exits 2 with one line.  ``verify --only PATTERN`` that matches no check also exits 2.  ``verify --json PATH``
 writes a list of records in the form of :data:`contensou_sym.verify.JSON_SCHEMA`; ``mujoco --json
-PATH`` a list of the table's rows (:class:`contensou_sym.mujoco.SceneResult` fields).
+PATH`` the table's rows (:class:`contensou_sym.mujoco.SceneResult` fields) with the machine and the
+speed baselines, in the form of :data:`contensou_sym.mujoco_table.JSON_SCHEMA`.
 """
 
 from __future__ import annotations

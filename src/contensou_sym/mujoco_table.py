@@ -5,28 +5,50 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 
+from . import bench_baselines as bb
 from . import mujoco as cm
 
 _TIME = {"type": ["number", "null"], "minimum": 0}
-#: What ``contensou-sym mujoco --json PATH`` writes: one record per row of the table.
+_RATIO = {"type": ["number", "null"], "minimum": 0}
+#: What ``contensou-sym mujoco --json PATH`` writes: the machine and the two speed baselines of
+#: :mod:`contensou_sym.bench_baselines` (measured after the rows, same process), and one record
+#: per row of the table.
 JSON_SCHEMA = {
     "$schema": "https://json-schema.org/draft/2020-12/schema",
-    "type": "array",
-    "minItems": 1,
-    "items": {
-        "type": "object",
-        "additionalProperties": False,
-        "required": ["row", "spin_stop_time", "slip_stop_time", "final_velocity", "steps",
-                     "seconds_per_step"],
-        "properties": {
-            "row": {"type": "string"},
-            "spin_stop_time": _TIME,            # s; null: not stopped within the run
-            "slip_stop_time": _TIME,
-            "final_velocity": {"type": "number", "minimum": 0},   # m/s, rolling speed at the end
-            "steps": {"type": "integer", "minimum": 0},            # 0 for the package's solution
-            "seconds_per_step": {"type": "number", "minimum": 0},  # wall clock, this run
+    "type": "object",
+    "additionalProperties": False,
+    "required": ["machine", "baselines_ns_per_value", "baseline_values", "statistic", "reference_loop",
+                 "command_line", "mujoco", "rows"],
+    "properties": {
+        "machine": {"type": "object"},                   # bench_baselines.machine()
+        "baselines_ns_per_value": {"type": "object"},    # np.arcsin, reference loop (null: not timed)
+        "baseline_values": {"type": "integer", "minimum": 1},
+        "statistic": {"type": "string"},
+        "reference_loop": {"type": "string"},
+        "command_line": {"type": "string"},
+        "mujoco": {"type": "string"},                    # MuJoCo's version
+        "rows": {
+            "type": "array",
+            "minItems": 1,
+            "items": {
+                "type": "object",
+                "additionalProperties": False,
+                "required": ["row", "spin_stop_time", "slip_stop_time", "final_velocity", "steps",
+                             "seconds_per_step", "step_over_np_arcsin", "step_over_reference_loop"],
+                "properties": {
+                    "row": {"type": "string"},
+                    "spin_stop_time": _TIME,            # s; null: not stopped within the run
+                    "slip_stop_time": _TIME,
+                    "final_velocity": {"type": "number", "minimum": 0},   # m/s, rolling speed at the end
+                    "steps": {"type": "integer", "minimum": 0},            # 0 for the package's solution
+                    "seconds_per_step": {"type": "number", "minimum": 0},  # wall clock, this run
+                    "step_over_np_arcsin": _RATIO,        # seconds_per_step / one np.arcsin value's time
+                    "step_over_reference_loop": _RATIO,   # null for the package's solution (no steps)
+                },
+            },
         },
     },
 }
@@ -74,6 +96,24 @@ def chart(rows: list[cm.SceneResult], path: str) -> None:
     plt.close(fig)
 
 
+def json_record(rows: list[cm.SceneResult], baseline_values: int = 8192) -> dict:
+    """The rows with the machine and both speed baselines (timed now, fastest of 5 rounds of 20
+    calls on ``baseline_values`` values): each row's wall-clock time per step also as a ratio to
+    one value of each baseline."""
+    base = bb.time_baselines(baseline_values, rounds=5, calls=20)
+    out = bb.metadata_record(base, baseline_values, "fastest of 5 rounds of 20 calls, after the rows")
+    out["mujoco"] = getattr(cm.require_mujoco(), "__version__", "?")
+    out["rows"] = []
+    for r in rows:
+        rec = {k: (None if v is None else (v if isinstance(v, str) else int(v) if k == "steps" else float(v)))
+               for k, v in r.as_dict().items()}
+        for key, ratio in zip(("step_over_np_arcsin", "step_over_reference_loop"),
+                              bb.ratios(r.seconds_per_step * 1e9, base)):
+            rec[key] = ratio if r.steps and math.isfinite(ratio) else None
+        out["rows"].append(rec)
+    return out
+
+
 def main(args: argparse.Namespace) -> int:
     try:
         rows = cm.comparison(args.R, args.eps, args.f, args.spin, args.slip, timestep=args.timestep)
@@ -90,9 +130,7 @@ def main(args: argparse.Namespace) -> int:
     print(table(rows, ref))
     if args.json:
         with open(args.json, "w") as fh:
-            json.dump([{k: (None if v is None else (v if isinstance(v, str) else
-                                                    int(v) if k == "steps" else float(v)))
-                        for k, v in r.as_dict().items()} for r in rows], fh, indent=1)
+            json.dump(json_record(rows), fh, indent=1)
         print(f"rows written to {args.json}")
     if args.out:
         chart(rows, args.out)
