@@ -104,7 +104,13 @@ def ratio_times(fns: dict[str, Callable[[], object]], base: str, rounds: int,
         t0 = time.perf_counter()
         f()
         reps[nm] = max(1, math.ceil(min_call / max(time.perf_counter() - t0, 1e-7)))
-    wrapped = {nm: (lambda f=f, r=reps[nm]: [f() for _ in range(r)]) for nm, f in fns.items()}
+    def repeated(f, r):
+        def run():
+            for _ in range(r):   # results dropped at once: r live outputs would be fresh memory each call
+                f()
+        return run
+
+    wrapped = {nm: repeated(f, reps[nm]) for nm, f in fns.items()}
     t = {nm: np.array(v) / reps[nm] for nm, v in interleaved_times(wrapped, rounds).items()}
     noise = float(max(t[base].min(), t[again].min()) / min(t[base].min(), t[again].min()))
     t[base] = np.minimum(t[base], t.pop(again))

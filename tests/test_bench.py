@@ -125,7 +125,7 @@ def test_baseline_functions_time_both_baselines_on_n_values():
 
 def test_machine_names_cpu_simd_and_versions():
     m = bb.machine()
-    assert set(m) >= {"cpu", "virtual_machine", "logical_cpus", "usable_cpus", "system", "numpy_simd",
+    assert set(m) >= {"cpu", "virtual_machine", "logical_cpus", "usable_cpus", "load_average_1min", "system", "numpy_simd",
                       "python", "numpy", "numba", "backend"}
     assert m["cpu"] and m["logical_cpus"] >= 1 and m["numpy"] == np.__version__
     simd = m["numpy_simd"]

@@ -192,8 +192,9 @@ def _version(dist: str) -> str | None:
 
 def machine() -> dict:
     """The machine and software a timing ran on: CPU model, logical CPUs (and those this process
-    may use), OS and architecture, NumPy's runtime SIMD report, Python/numpy/numba versions, the
-    package's numeric backend."""
+    may use), the 1-minute load average now (other processes on a shared machine), OS and
+    architecture, NumPy's runtime SIMD report, Python/numpy/numba versions, the package's numeric
+    backend."""
     model, virtual = _cpu_model()
     try:
         usable = len(os.sched_getaffinity(0))
@@ -204,8 +205,12 @@ def machine() -> dict:
         be = backend()
     except ImportError:
         be = None
+    try:
+        load = round(os.getloadavg()[0], 2)
+    except (AttributeError, OSError):
+        load = None
     return {"cpu": model, "virtual_machine": virtual, "logical_cpus": os.cpu_count(),
-            "usable_cpus": usable, "system": f"{platform.system()} {platform.machine()}",
+            "usable_cpus": usable, "load_average_1min": load, "system": f"{platform.system()} {platform.machine()}",
             "numpy_simd": numpy_simd(), "python": platform.python_version(),
             "numpy": np.__version__, "numba": _version("numba"), "backend": be}
 
@@ -217,6 +222,8 @@ def describe_machine(m: dict | None = None) -> str:
     avx = {True: "AVX-512: yes", False: "AVX-512: no", None: "AVX-512: not reported"}[simd["avx512"]]
     cpus = f"{m['logical_cpus']} logical CPUs" + (f" ({m['usable_cpus']} usable)"
                                                  if m["usable_cpus"] != m["logical_cpus"] else "")
+    if m.get("load_average_1min") is not None:
+        cpus += f" (1-minute load average {m['load_average_1min']:g} when written)"
     simd_txt = (f"baseline {' '.join(simd['baseline']) or '?'}, dispatch found {' '.join(simd['found']) or 'none'}"
                 f", not found {' '.join(simd['not_found']) or 'none'}; {avx}") if simd["baseline"] or simd["found"] \
         else "not reported by this NumPy"
