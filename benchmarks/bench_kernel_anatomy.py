@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import inspect
-import time
 
 import numpy as np
 
@@ -41,13 +40,7 @@ def common_loop_source() -> str:
 
 def best(fn, calls: int, n: int, rounds: int) -> float:
     """ns per value: the fastest of ``rounds`` rounds of ``calls`` calls on ``n`` values."""
-    out = np.inf
-    for _ in range(rounds):
-        t0 = time.perf_counter()
-        for _ in range(calls):
-            fn()
-        out = min(out, (time.perf_counter() - t0) / calls)
-    return out / n * 1e9
+    return bb.fastest_ns(fn, n, rounds, calls)
 
 
 def main() -> None:

@@ -31,7 +31,7 @@ from typing import Callable
 import numpy as np
 
 __all__ = ["P_COEFFS", "Q_COEFFS", "DEGREE", "BASELINES", "reference_loop", "reference_input",
-           "baseline_functions", "time_baselines", "numpy_simd", "machine", "describe_machine", "machine_sentence", "speed_header",
+           "baseline_functions", "fastest_ns", "time_baselines", "numpy_simd", "machine", "describe_machine", "machine_sentence", "speed_header",
            "ratios", "ratio_cells", "RATIO_COLUMNS", "metadata_record"]
 
 DEGREE = 16
@@ -117,23 +117,27 @@ def baseline_functions(n: int, arcsin_input: np.ndarray | None = None) -> dict[s
     return out
 
 
+def fastest_ns(fn: Callable[[], object], n: int, rounds: int, calls: int) -> float:
+    """ns per value of ``fn`` (a call on n values): the fastest of ``rounds`` rounds of ``calls`` calls."""
+    import time
+
+    best = math.inf
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            fn()
+        best = min(best, (time.perf_counter() - t0) / calls)
+    return best / n * 1e9
+
+
 def time_baselines(n: int = 8192, rounds: int = 5, calls: int = 20) -> dict[str, float]:
     """ns/value of each baseline of :func:`baseline_functions` (n), on its own: the fastest of
     ``rounds`` rounds of ``calls`` calls, after one warm-up call (for a script that cannot
     interleave the baselines with its methods, or interleaves by calling this once a round)."""
-    import time
-
-    fns = baseline_functions(n)
     out = {}
-    for nm, f in fns.items():
+    for nm, f in baseline_functions(n).items():
         f()
-        best = math.inf
-        for _ in range(rounds):
-            t0 = time.perf_counter()
-            for _ in range(calls):
-                f()
-            best = min(best, (time.perf_counter() - t0) / calls)
-        out[nm] = best / n * 1e9
+        out[nm] = fastest_ns(f, n, rounds, calls)
     return out
 
 
