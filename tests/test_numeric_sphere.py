@@ -15,6 +15,8 @@ import mpmath as mp
 import numpy as np
 import pytest
 import sympy as sp
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from contensou_sym import reference as _reference
 from contensou_sym import similarity
@@ -25,7 +27,7 @@ from contensou_sym.symbols import mu as mu_s
 ns = SimpleNamespace(_Orbit=_ns._Orbit, **{name: partial(getattr(_ns, name), law="pade")
                                            for name in ("stop_time", "trajectory", "slip_distance", "motion")})
 reference = SimpleNamespace(**{name: partial(getattr(_reference, name), law="pade")
-                               for name in ("stop_time", "trajectory")})
+                               for name in ("stop_time", "trajectory", "slip_distance")})
 
 EPS = np.finfo(float).eps
 TOL = 1e-13
@@ -170,6 +172,42 @@ def test_slip_distance_against_quadrature_of_reference():
     with mp.workdps(20):
         ref = mp.quad(lambda s: reference.trajectory(mu, u0, v0, s, dps=20)[1], [0, t / 4, t])
     assert abs(ns.slip_distance(mu, u0, v0, t) - ref) <= 1e-13 * ref
+
+
+def _slip_distance_grid(T):
+    """τ over [0, 1.1 τ*]: uniform, and geometric towards 0 and towards τ* (the slip and pivot ends)."""
+    g = np.geomspace(1e-12, 1, 300)
+    return np.unique(np.concatenate([np.linspace(0, 1.1, 1500), g, 1 - g]) * T)
+
+
+def _check_slip_distance(mu, u0, v0):
+    """S(τ) nondecreasing on a dense grid, its total and a few interior values within 1e-12 of the reference."""
+    T = float(ns.stop_time(mu, u0, v0))
+    taus = _slip_distance_grid(T)
+    S = ns.slip_distance(mu, u0, v0, taus)
+    drops = np.flatnonzero(np.diff(S) < 0)
+    assert drops.size == 0, (mu, u0, v0, taus[drops[:3]], S[drops[:3]], S[drops[:3] + 1])
+    total = reference.slip_distance(mu, u0, v0, 2 * T, dps=30)
+    assert abs(S[-1] - total) <= 1e-12 * total, (mu, u0, v0, float((S[-1] - total) / total))
+    for f in (1e-3, 0.3, 0.7, 0.999):
+        ref = reference.slip_distance(mu, u0, v0, f * T, dps=30)
+        assert abs(ns.slip_distance(mu, u0, v0, f * T) - ref) <= 1e-12 * ref, (mu, u0, v0, f)
+
+
+def test_slip_distance_is_nondecreasing_through_the_pivot_stage():
+    """S(0.3τ*) > S(0.46τ*) > S(0.9τ*) by 6e-9 here: the middle quadrature's width, clipped from a
+    length ln ζ_0 − ln ζ of 4e8, came out of a cancellation of that length."""
+    _check_slip_distance(1.8e-4, 1.0, 6.6e-4)
+
+
+@pytest.mark.slow
+@settings(max_examples=30, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(st.one_of(st.sampled_from([1e-4, 1.8e-4, 0.05, 1.0]), st.floats(-4.0, 0.0).map(lambda e: 10.0**e)),
+       st.floats(-3.0, 3.0), st.one_of(st.floats(-30.0, 20.0), st.floats(-4.0, 2.0)))
+def test_slip_distance_is_nondecreasing_and_reaches_the_reference_total(mu, log_u0, log_q):
+    u0 = 10.0**log_u0
+    _check_slip_distance(mu, u0, u0 * 10.0**log_q)
 
 
 @pytest.mark.parametrize("kwargs, name", [

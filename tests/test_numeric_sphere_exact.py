@@ -113,17 +113,14 @@ def test_trajectory_on_the_pade_law_against_the_closed_form():
         assert np.all(np.abs(v[ok] / vc[ok] - 1) <= 1e-11 + 5e-14 * kv[ok])
 
 
-def test_slip_distance_in_the_slip_stage_against_the_closed_form_and_total():
-    # compared where v is still ≥ v0/100 (later the closed form's S loses up to 1e-7: it exceeds its
-    # own total there, a defect of the Padé path, not of the quadrature)
+def test_slip_distance_against_the_closed_form_and_total():
+    # over the whole slip phase, the pivot stage included (where v ≪ v0 and S is nearly its total)
     mu, u0, v0 = _sweep(1500, 14)
     tstar = cn.stop_time(mu, u0, v0, law="pade")
-    tau = np.random.default_rng(15).uniform(0, 0.5, mu.size) * tstar
+    tau = np.random.default_rng(15).uniform(0, 1, mu.size) * tstar
     S = cn.slip_distance(mu, u0, v0, tau, law=PADE_LAW)
     Sc = cn.slip_distance(mu, u0, v0, tau, law="pade")
-    slipping = cn.trajectory(mu, u0, v0, tau, law="pade")[1] >= v0 / 100
-    assert slipping.sum() > 300
-    assert np.max(np.abs(S[slipping] / Sc[slipping] - 1)) <= 1e-11
+    assert np.max(np.abs(S / Sc - 1)) <= 1e-13
     tot = cn.slip_distance(mu, u0, v0, 2 * tstar, law=PADE_LAW)
     assert np.max(np.abs(tot / cn.slip_distance(mu, u0, v0, 2 * tstar, law="pade") - 1)) <= 1e-13
     assert np.all(S <= tot)

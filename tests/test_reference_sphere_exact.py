@@ -343,8 +343,45 @@ def test_pade_trajectory_semigroup():
         assert abs(ref.stop_time(0.9, u1, v1, law="pade", dps=30) - (T - tau1)) <= mp.mpf("1e-27") * T
 
 
+def test_pade_slip_distance_is_the_quadrature_of_v_and_adds_along_the_motion():
+    mu, u0, v0 = 0.9, 0.2, 3.0
+    T = ref.stop_time(mu, u0, v0, law="pade", dps=30)
+    with mp.workdps(30):
+        t1 = T / 3
+        quad = mp.quad(lambda t: ref.trajectory(mu, u0, v0, t, law="pade", dps=30)[1], [0, t1 / 4, t1])
+    S1 = ref.slip_distance(mu, u0, v0, t1, dps=30)
+    assert rel(S1, quad) <= mp.mpf("1e-27")
+    # the distance left from the state at t1 is the total from that state
+    u1, v1 = ref.trajectory(mu, u0, v0, t1, law="pade", dps=30)
+    total = ref.slip_distance(mu, u0, v0, 2 * T, dps=30)
+    with mp.workdps(40):
+        rest = ref.slip_distance(mu, u1, v1, 2 * T, dps=30)
+        assert rel(S1 + rest, total) <= mp.mpf("1e-27")
+    # in the q-series tail (τ near τ*): the closed form of the distance left
+    with mp.workdps(30):
+        t2 = T * (1 - mp.mpf("1e-6"))
+    u2, v2 = ref.trajectory(mu, u0, v0, t2, law="pade", dps=30)
+    with mp.workdps(40):
+        left = ref.slip_distance(mu, u2, v2, 2 * T, dps=30)
+        assert abs(ref.slip_distance(mu, u0, v0, t2, dps=30) + left - total) <= mp.mpf("1e-28") * total
+
+
+def test_pade_slip_distance_on_the_axes():
+    with mp.workdps(40):
+        nu = 7 / (3 * mp.pi)
+        half = 3 * mp.pi / 7
+        assert rel(ref.slip_distance(0.5, 0, 2, half, dps=30), 2 * half - nu * half**2 / 2) <= mp.mpf("1e-29")
+        assert rel(ref.slip_distance(0.5, 0, 2, 10, dps=30), 3 * mp.pi * 4 / 14) <= mp.mpf("1e-29")
+    assert ref.slip_distance(0.5, 2, 0, 1, dps=30) == 0
+    with pytest.raises(ValueError, match="law must be 'pade'"):
+        ref.slip_distance(0.5, 1, 1, 1, law="exact")
+    with pytest.raises(ValueError, match="law must be 'exact'"):
+        ref.slip_distance(0.5, 1, 1, 1, law="fit")
+
+
 def test_aliases():
     assert ref.stop_time is ref.sphere_stop_time and ref.trajectory is ref.sphere_trajectory
+    assert ref.slip_distance is ref.sphere_slip_distance
 
 
 # ---------------------------------------------------------------- inputs

@@ -9,7 +9,8 @@ against itself.
 
 The rolling sphere of section 2 (:func:`stop_time`, :func:`trajectory`) is integrated under the
 exact law with F and M from the same model (a 1-D θ-quadrature of the chord moments, checked
-against the 2-D one), or under the Padé fits (1.4)/(1.6) with ``law="pade"``.
+against the 2-D one), or under the Padé fits (1.4)/(1.6) with ``law="pade"``; under the fits
+also its slip distance ∫ v dτ (:func:`slip_distance`).
 
 Precision is only ever set locally (``mp.workdps``); every public function takes ``dps``
 (an integer ≥ 15) and returns mpmath numbers rounded to that many digits.  Bad input raises
@@ -402,6 +403,8 @@ def moment_about_ic(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
 # in q, whose nearest singularity is at |q| ≈ 0.25μ…0.34μ) the same rates are expanded in powers of q,
 #     dL/dq = α(q)/q,  α = −A,   dτ/dq = −e^L B(q)/q,
 # and integrated term by term: e^L = C q^(α_0) G(q), τ_rem(q) = C Σ_k (G·B)_k q^(k+α_0)/(k+α_0).
+# The slip distance S = ∫ v dτ rides along: dS/dw = v dτ/dw = q e^(2L) B in the steps, and in the
+# tail dS/dq = −e^(2L) B(q), so the distance left S_rem(q) = C² Σ_k (G²·B)_k q^(k+2α_0+1)/(k+2α_0+1).
 # On the axes the motion is elementary: u ≡ 0, v = v_0 − 7τ/(3π); v ≡ 0, u = u_0 − 5μτ/16.
 
 _SPHERE_GUARD = 12
@@ -500,8 +503,8 @@ class _SlipSolution:
         n = int((dps + 5) / 0.79) + 4     # (h/π)^n ≤ 10^−(dps+5) for h = 1/2
         self.y0 = mp.log(v0 / u0)
         q_t = mu / 50
-        self.steps = []                    # (w_start, h, L series, τ series)
-        w, L, T = mp.zero, mp.log(u0), mp.zero
+        self.steps = []                    # (w_start, h, L series, τ series, S series)
+        w, L, T, S = mp.zero, mp.log(u0), mp.zero, mp.zero
         w_tail = max(self.y0 - mp.log(q_t), mp.zero)
         while w < w_tail:
             h = min(_TAYLOR_STEP, w_tail - w)
@@ -510,8 +513,9 @@ class _SlipSolution:
             A, B = _rates_series(mu, qser)
             Ls = _s_integrate(A, L)
             Ts = _s_integrate(_s_mul(_s_exp(Ls, mp.exp(L)), B), T)
-            self.steps.append((w, h, Ls, Ts))
-            w, L, T = w + h, _polyval(Ls, h), _polyval(Ts, h)
+            Ss = _s_integrate(_s_mul(_s_mul(_s_exp([2 * c for c in Ls], mp.exp(2 * L)), qser), B), S)
+            self.steps.append((w, h, Ls, Ts, Ss))
+            w, L, T, S = w + h, _polyval(Ls, h), _polyval(Ts, h), _polyval(Ss, h)
         self.q_tail = mp.exp(self.y0 - w)
         self.T_tail, self.L_tail = T, L
         # tail: series in q about 0 (ratio q_t / radius ≤ 1/4: n_t terms)
@@ -526,19 +530,26 @@ class _SlipSolution:
         qt = self.q_tail
         self.C = mp.exp(L) * qt ** (-a0) / mp.exp(_polyval(logG, qt))
         self.stop = T + self.tail_time(qt)
+        self.GGB = _s_mul(G, self.GB)
+        self.distance = S + self.tail_distance(qt)
 
     def tail_time(self, q):
         """Remaining time from the point q ≤ q_t of the orbit."""
         a0 = self.alpha[0]
         return self.C * mp.fsum(c * q ** (k + a0) / (k + a0) for k, c in enumerate(self.GB))
 
+    def tail_distance(self, q):
+        """Remaining slip distance ∫ v dτ from the point q ≤ q_t of the orbit."""
+        p = 2 * self.alpha[0] + 1
+        return self.C**2 * mp.fsum(c * q ** (k + p) / (k + p) for k, c in enumerate(self.GGB))
+
     def tail_L(self, q):
         return mp.log(self.C) + self.alpha[0] * mp.log(q) + _polyval(self.logG, q)
 
     def at_time(self, tau):
-        """(u, v) at τ (0 ≤ τ < τ*)."""
+        """(u, v, S) at τ (0 ≤ τ < τ*), S = ∫_0^τ v dτ'."""
         if tau <= self.T_tail:
-            for w0, h, Ls, Ts in self.steps:
+            for w0, h, Ls, Ts, Ss in self.steps:
                 if _polyval(Ts, h) >= tau:
                     break
             dTs = [(k + 1) * Ts[k + 1] for k in range(len(Ts) - 1)]
@@ -551,7 +562,7 @@ class _SlipSolution:
             else:
                 raise ArithmeticError("sphere_trajectory: Newton on a Taylor step did not converge")
             u = mp.exp(_polyval(Ls, x))
-            return u, u * mp.exp(self.y0 - w0 - x)
+            return u, u * mp.exp(self.y0 - w0 - x), _polyval(Ss, x)
         rem = self.stop - tau
         a0 = self.alpha[0]
         lq = mp.log(rem * a0 / (self.C * self.GB[0])) / a0      # leading term of the tail
@@ -569,7 +580,7 @@ class _SlipSolution:
             raise ArithmeticError("sphere_trajectory: Newton in the tail did not converge")
         q = mp.exp(lq)
         u = mp.exp(self.tail_L(q))
-        return u, q * u
+        return u, q * u, self.distance - self.tail_distance(q)
 
 
 @lru_cache(maxsize=256)
@@ -1254,7 +1265,7 @@ def sphere_trajectory(mu: object, u0: object, v0: object, tau: object, law: str 
                 v = max(v_ - 7 * t_ / (3 * mp.pi), 0) if v_ > 0 and u_ == 0 else mp.zero
             else:
                 s = _slip_solution(m_, u_, v_, dps + _SPHERE_GUARD)
-                u, v = (mp.zero, mp.zero) if t_ >= s.stop else s.at_time(t_)
+                u, v = (mp.zero, mp.zero) if t_ >= s.stop else s.at_time(t_)[:2]
             with mp.workdps(dps):
                 return +u, +v
     extra = 0
@@ -1277,7 +1288,37 @@ def sphere_trajectory(mu: object, u0: object, v0: object, tau: object, law: str 
         return +u, +v
 
 
-#: The names of the design (``reference.stop_time``, ``reference.trajectory``).
+def sphere_slip_distance(mu: object, u0: object, v0: object, tau: object, law: str = "pade",
+                         dps: int = 30) -> mpf:
+    """S = ∫_0^τ v dτ', the path slid by the contact point up to τ (its total for τ ≥ τ*).
+
+    Only ``law="pade"``: the system (2.6) with the fits (1.4)/(1.6), S integrated along with τ by
+    the same Taylor series (dS/dw = q e^(2L) B) and summed in closed form in the q-series tail
+    (S_rem = C² Σ (G²B)_k q^(k+2α_0+1)/(k+2α_0+1)).  On the axes: S = v_0 t − (7/(3π)) t²/2,
+    t = min(τ, 3πv_0/7) (u_0 = 0), and S = 0 (v_0 = 0).  Arguments as in :func:`sphere_trajectory`.
+    """
+    if law != "pade":
+        _check_law(law)
+        raise ValueError("law must be 'pade' for sphere_slip_distance (the exact law's slip distance is "
+                         "not offered here: integrate v of sphere_trajectory)")
+    dps = _check_dps(dps)
+    with mp.workdps(dps + _SPHERE_GUARD):
+        m_, u_, v_ = _sphere_values(mu, u0, v0)
+        t_ = _parse_nonneg("tau", tau)
+        if u_ == 0 or v_ == 0:
+            nu = 7 / (3 * mp.pi)
+            t = min(t_, v_ / nu)
+            out = v_ * t - nu * t**2 / 2 if u_ == 0 else mp.zero
+        else:
+            s = _slip_solution(m_, u_, v_, dps + _SPHERE_GUARD)
+            out = s.distance if t_ >= s.stop else s.at_time(t_)[2]
+    with mp.workdps(dps):
+        return +out
+
+
+#: The names of the design (``reference.stop_time``, ``reference.trajectory``, ``reference.slip_distance``).
 stop_time = sphere_stop_time
 trajectory = sphere_trajectory
-__all__ += ["sphere_stop_time", "sphere_trajectory", "stop_time", "trajectory"]
+slip_distance = sphere_slip_distance
+__all__ += ["sphere_stop_time", "sphere_trajectory", "sphere_slip_distance", "stop_time", "trajectory",
+            "slip_distance"]

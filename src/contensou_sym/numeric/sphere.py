@@ -157,12 +157,16 @@ class _Base:
 
 
 def _clipped(length, la, lb, lo, hi):
-    """Length of [la, lb] ∩ [lo, hi], exact (= ``length``) when the interval is not clipped."""
+    """Length of [la, lb] ∩ [lo, hi], given ``length`` = lb − la (exact, also where la is rounded).
+
+    Clipped at la < lo, the length is the difference of the two ends min(lb, hi) − lo, one of them
+    the constant lo: never ``length`` − (lo − la), which cancels the whole length (ln ζ_0 − ln ζ
+    is ~4e8 in the pivot stage at small μ) down to the ln 400 of the middle piece.  Not clipped
+    there, it is ``length`` − max(0, lb − hi) (= ``length`` unclipped)."""
     with np.errstate(invalid="ignore"):
-        cut = np.maximum(0.0, lo - la) + np.maximum(0.0, lb - hi)
-        exact = np.where(cut == 0, length, length - cut)
-        direct = np.minimum(lb, hi) - np.maximum(la, lo)
-    return np.where(np.isfinite(exact), exact, direct)
+        direct = np.minimum(lb, hi) - lo
+        right = length - np.maximum(0.0, lb - hi)
+    return np.where(la < lo, direct, right)
 
 
 def _integral(orb: _Orbit, base: _Base, lz0: np.ndarray,
