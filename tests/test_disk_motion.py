@@ -7,7 +7,7 @@ import pytest
 import sympy as sp
 from mpmath import mp, mpf
 
-from contensou_sym import numeric, uniform
+from contensou_sym import analysis, contact, numeric, reference, uniform
 from contensou_sym.symbols import k, kappa2
 
 LEVEL, DPS = 4, 20   # tanh-sinh step 1/16: 19 digits (checked against 1/32 below)
@@ -85,8 +85,42 @@ def test_motion_is_consistent_from_a_later_state():
 def test_hertz_terminal_ratio(kap):
     with mp.workdps(30):
         exact = uniform.disk_terminal_ratio(kap, "hertz", dps=25)
+        exact = mpf(sp.N(exact, 30)) if isinstance(exact, sp.Basic) else exact
         assert abs(mpf(numeric.disk_terminal_ratio(kap, "hertz")) / exact - 1) < mpf("1e-14")
     assert numeric.disk_terminal_ratio(0.5, "hertz") == 0.0 and numeric.disk_terminal_ratio(0.2, "hertz") == np.inf
+
+
+def test_hertz_terminal_ratio_is_exact_on_the_polynomial_branch():
+    """κ² = 3/10: k* solves κ²F(k) = kM(k) on k ≤ 1, where the Hertz F and M are polynomials."""
+    kap = sp.Rational(3, 10)
+    got = analysis.disk_terminal_ratio(kap, "hertz")
+    assert isinstance(got, sp.Expr), type(got)
+    F_in, M_in = contact.branches("force", "hertz")[0], contact.branches("moment", "hertz")[0]
+    roots = [r for r in sp.solve(sp.Eq(kap * F_in, k * M_in), k) if r.is_positive and r <= 1]
+    assert len(roots) == 1
+    assert sp.simplify(got - roots[0]) == 0
+    assert sp.simplify(got - sp.sqrt(6) / 3) == 0
+    # the first-principles reference vanishes there too: κ²F(k*) − k*M(k*) = 0 to its digits
+    with mp.workdps(30):
+        ks = mpf(sp.N(got, 40))
+        g = mpf(3) / 10 * reference.force(ks, dps=30) - ks * reference.moment(ks, dps=30)
+        assert abs(g) < mpf("1e-28")
+
+
+def test_terminal_ratio_is_exact_or_mpf_as_documented():
+    """0 and ∞ (the end regimes) are exact; Hertz k* ≤ 1 (κ² ≥ 1/4) is algebraic, also for a float κ²
+    (its binary value, exactly); Hertz k* > 1 (1/5 < κ² < 1/4) and uniform pressure: an mpf."""
+    assert analysis.disk_terminal_ratio(sp.Rational(1, 2), "hertz") is sp.S.Zero
+    assert analysis.disk_terminal_ratio(sp.Rational(1, 5), "hertz") is sp.oo
+    assert analysis.disk_terminal_ratio(1, "uniform") is sp.S.Zero
+    quarter = analysis.disk_terminal_ratio(sp.Rational(1, 4), "hertz")
+    assert isinstance(quarter, sp.Expr) and quarter == 1   # κ²F(1) = M(1): 9π/128 = 9π/128
+    half_float = analysis.disk_terminal_ratio(0.3, "hertz")
+    assert isinstance(half_float, sp.Expr)
+    F_in, M_in = contact.branches("force", "hertz")[0], contact.branches("moment", "hertz")[0]
+    assert sp.simplify((sp.Rational(0.3) * F_in - k * M_in).subs(k, half_float)) == 0
+    assert isinstance(analysis.disk_terminal_ratio(0.22, "hertz"), type(mpf(1)))
+    assert isinstance(analysis.disk_terminal_ratio(sp.Rational(1, 2), "uniform"), type(mpf(1)))
 
 
 @pytest.mark.parametrize("kwargs, match", [

@@ -180,7 +180,7 @@ def test_numeric_terminal_ratio(kap):
 def test_regimes():
     assert numeric.disk_terminal_ratio(2 / 3) == 0.0 and numeric.disk_terminal_ratio(1.0) == 0.0
     assert numeric.disk_terminal_ratio(0.25) == np.inf and numeric.disk_terminal_ratio(0.1) == np.inf
-    assert uniform.disk_terminal_ratio(1) == 0 and uniform.disk_terminal_ratio(sp.Rational(1, 5)) == mp.inf
+    assert uniform.disk_terminal_ratio(1) is sp.S.Zero and uniform.disk_terminal_ratio(sp.Rational(1, 5)) is sp.oo
     # k M / F decreases strictly from 2/3 to 1/4: one fixed point for each κ² in between
     ks = np.geomspace(1e-4, 1e4, 400)
     r = ks * nu.moment(ks) / nu.force(ks)

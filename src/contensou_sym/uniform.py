@@ -32,6 +32,7 @@ with κ_0² = M(0)/F'(0) and κ_∞² = lim kM / F(∞): κ² ≥ κ_0² ⇒ k �
 
 from __future__ import annotations
 
+import numbers
 from functools import lru_cache
 
 import mpmath
@@ -280,29 +281,37 @@ def mpmath_law(quantity: str, pressure: str = "uniform"):
 
 
 def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: int = 30):
-    """The terminal ratio k* = v/(aω) of the sliding–spinning disk, to ``dps`` digits (mpmath).
+    """The terminal ratio k* = v/(aω) of the sliding–spinning disk: exact where it is algebraic,
+    else an mpmath mpf to ``dps`` digits.
 
-    κ² ≥ κ_0² returns 0 (the slip dies faster), κ² ≤ κ_∞² returns +inf (the spin dies faster);
-    in between the zero of g(k) = κ² F − k M.  For Hertz pressure and k* ≤ 1, g/k is a quadratic
-    in k² and k* is exact (a SymPy expression); otherwise an mpmath root of the closed forms,
-    bracketed in x = k/(1 + k) and refined by the Anderson–Björck method.
+    κ² is taken exactly: a rational (int, ``fractions.Fraction``, SymPy ``Rational``) as itself, a
+    float as its binary value (``0.3`` is 5404319552844595/2^54, not 3/10).  Returned:
+
+    * ``sympy.S.Zero`` for κ² ≥ κ_0² (the slip dies faster), ``sympy.oo`` for κ² ≤ κ_∞² (the spin
+      dies faster), both exact;
+    * Hertz pressure, k* ≤ 1 (κ² ≥ 1/4, where κ²F(1) = M(1)): on k ≤ 1 F and M are polynomials
+      and g/k = (κ²F − kM)/k a quadratic in k², so k* is the exact root, a SymPy expression
+      (√6/3 at κ² = 3/10);
+    * otherwise (uniform pressure, whose branches hold E and K; Hertz with 1/5 < κ² < 1/4, where
+      k* > 1 lies on the branch with asin(1/k)) an mpf, the zero of g(k) = κ² F − k M of the
+      closed forms bracketed in x = k/(1 + k) and refined by the Anderson–Björck method.
     """
     pressure = contact._pressure(pressure)
     dps = _args.integer("dps", dps, minimum=15)
     kap = _args.real("kappa2", kappa2_value, positive=True)
+    exact_input = _args.scalar(kappa2_value)
+    kap_exact = sp.Rational(exact_input) if isinstance(exact_input, numbers.Rational) else sp.Rational(kap)
     lo, hi = disk_thresholds(pressure)
-    kap_exact = sp.Rational(kap)  # the binary value of a float, exactly
     if kap_exact >= hi:
-        return mpmath.mpf(0)
+        return sp.S.Zero
     if kap_exact <= lo:
-        return mpmath.inf
+        return sp.oo
     if pressure == "hertz":
         inner = disk_fixed_point_function("hertz")[0]
         roots = [r for r in sp.solve(sp.cancel(inner.subs(kappa2, kap_exact) / k), k)
-                 if r.is_real and 0 < r <= 1]
+                 if r.is_positive and r <= 1]
         if roots:
-            with mpmath.workdps(dps):
-                return +mpmath.mpf(sp.N(roots[0], dps + 10))
+            return min(roots, key=lambda r: sp.N(r, 30))
     f_in, f_out = _mp_functions(pressure)
     with mpmath.workdps(dps + 15):
         kv = mpmath.mpf(sp.N(kap_exact, dps + 20))
@@ -317,6 +326,14 @@ def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: in
         kstar = _root_in_x(g, dps)
     with mpmath.workdps(dps):
         return +kstar
+
+
+def _terminal_ratio_mpf(kappa2_value: object, pressure: str, dps: int):
+    """:func:`disk_terminal_ratio` as an mpf at the working precision (0, +inf, or k* to ``dps`` digits)."""
+    kstar = disk_terminal_ratio(kappa2_value, pressure, dps=dps)
+    if kstar is sp.oo:
+        return mpmath.inf
+    return mpmath.mpf(sp.N(kstar, dps + 10)) if isinstance(kstar, sp.Basic) else kstar
 
 
 def _root_in_x(g, dps: int):
@@ -448,7 +465,7 @@ def disk_motion_reference(kappa2_value: object, k0: object, k_end: object = None
     with mpmath.workdps(dps + 10):
         kap = _args.mp_real("kappa2", kappa2_value, positive=True)
         kk0 = _args.mp_real("k0", k0, positive=True)
-        kstar = disk_terminal_ratio(kap, pressure, dps=dps + 10)
+        kstar = _terminal_ratio_mpf(kap, pressure, dps + 10)
         F, M = mpmath_law("force", pressure), mpmath_law("moment", pressure)
 
         def g(x):
