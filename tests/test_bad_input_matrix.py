@@ -174,13 +174,15 @@ def add(func: str, args: tuple, arg: str, value: Any, *, kwargs: dict | None = N
 
 def array_params(func: str, names: list[str], good: dict, rules: dict, *, kwargs: dict | None = None,
                  ints: dict | None = None, scalar_only: tuple = (), varied: list[str] | None = None,
-                 empty_check: tuple[str, Callable] = ("empty, shape (0,)", empty((0,)))) -> None:
+                 empty_check: tuple[str, Callable] = ("empty, shape (0,)", empty((0,))),
+                 inf_ok: str = "accepted (the k = ∞ limit)") -> None:
     """The standard rows for NumPy functions whose arguments broadcast.
 
     ``names`` are the positional arguments, ``good`` a valid value of each; the rows vary one
     argument of ``varied`` (default: all) at a time.  ``rules[name]`` is a set of: "neg"
     (negatives allowed), "zero" (0 allowed), "inf" (+inf allowed), "below1" (1.0 is outside the
-    domain, so ``True`` is refused even where bool is taken as 1.0).  Every argument gets −1, 0,
+    domain, so ``True`` is refused even where bool is taken as 1.0); ``inf_ok`` says what +inf gives
+    where it is allowed.  Every argument gets −1, 0,
     nan, ±inf, non-numbers, True, a list, an int, a float32, a 0-d array and an empty array; the
     first two get shapes that do not broadcast.
     """
@@ -198,7 +200,7 @@ def array_params(func: str, names: list[str], good: dict, rules: dict, *, kwargs
         row(-1.0, *(("accepted (any sign)", finite_float64) if "neg" in r else ()))
         row(0.0, *(("accepted", finite_float64) if "zero" in r else ()))
         row(math.nan)
-        row(math.inf, *(("accepted (the k = ∞ limit)", lambda res: all(not np.isnan(x).any() for x in _leaves(res)))
+        row(math.inf, *((inf_ok, lambda res: all(not np.isnan(x).any() for x in _leaves(res)))
                         if "inf" in r else ()))
         row(-math.inf)
         for bad in NOT_A_NUMBER:
@@ -339,6 +341,34 @@ array_params(ORBIT, ["mu", "u0", "v0", "q"], {"mu": 0.25, "u0": 1.0, "v0": 1.0, 
 CASES[:] = [Case(c.func, c.args, c.kwargs, c.arg, c.what, c.error, c.check, "(0, 0), the end of the orbit",
                  c.known) if c.func == ORBIT and c.arg == "q" and c.what == "q = 0.0" else c for c in CASES]
 
+# ------------------------------------------------------------------ numeric: the disk -----------
+
+# disk_motion(kappa2, v0, omega0, t, *, radius, fg, pressure): scalars but t, which is any shape
+DM = "numeric.disk_motion"
+DM_NAMES = ["kappa2", "v0", "omega0", "t"]
+DM_GOOD = {"kappa2": 0.375, "v0": 0.75, "omega0": 0.5, "t": 0.5}
+array_params(DM, DM_NAMES, DM_GOOD, {"kappa2": set(), "v0": {"zero"}, "omega0": {"zero"}, "t": {"zero", "inf"}},
+             ints={"kappa2": 1, "v0": 2, "omega0": 1, "t": 1}, scalar_only=("kappa2", "v0", "omega0"),
+             empty_check=("empty, shape (0,)", lambda r: r.t.shape == r.v.shape == r.omega.shape == (0,)),
+             inf_ok="accepted")
+_dm = _call_args(DM_NAMES, DM_GOOD)
+add(DM, _call_args(DM_NAMES, DM_GOOD, v0=0.0, omega0=0.0), "v0", None, what="v0 = 0.0 and omega0 = 0.0 (at rest)")
+add(DM, _call_args(DM_NAMES, DM_GOOD, t=np.full((2, 3), 0.5)), "t", None, ok="shape (2, 3) kept",
+    what="t shape (2, 3)", check=lambda r: r.v.shape == r.omega.shape == (2, 3))
+for n in ("radius", "fg"):
+    for value in (-1.0, 0.0, math.nan, math.inf, -math.inf, *NOT_A_NUMBER, True, [2.0], np.empty(0)):
+        add(DM, _dm, n, value, kwargs={n: value})
+    add(DM, _dm, n, 2, kwargs={n: 2}, ok="same as float64", check=same_as(DM, *_dm, **{n: 2.0}))
+    add(DM, _dm, n, np.float32(2.0), kwargs={n: np.float32(2.0)}, ok="same as float64",
+        check=same_as(DM, *_dm, **{n: 2.0}))
+    add(DM, _dm, n, np.array(2.0), kwargs={n: np.array(2.0)}, ok="same as float64",
+        check=same_as(DM, *_dm, **{n: 2.0}))
+choice_param(DM, _dm, "pressure", ("nope", None, ["uniform"]))
+
+DTR = "numeric.disk_terminal_ratio"
+array_params(DTR, ["kappa2"], {"kappa2": 0.375}, {"kappa2": set()}, ints={"kappa2": 1}, scalar_only=("kappa2",))
+choice_param(DTR, (0.375,), "pressure", ("nope", None, ["uniform"]))
+
 # ------------------------------------------------------------------ numeric: small μ ------------
 
 STA = "numeric.stop_time_asymptotic"
@@ -415,9 +445,10 @@ for value in (14, 0, -1, 15.0, "30", None, True, [30]):
 add("reference.force", (0.5,), "dps", np.int64(15), kwargs={"dps": np.int64(15)}, ok="same as int",
     check=same_as("reference.force", 0.5, dps=15))
 
-REF_ST, REF_TR = "reference.stop_time", "reference.trajectory"
+REF_ST, REF_TR, REF_SD = "reference.stop_time", "reference.trajectory", "reference.slip_distance"
 REF = {"mu": 0.5, "u0": 0.0, "v0": 1.0, "tau": 0.25}      # the pure-slip axis: elementary, fast
-for f, names in ((REF_ST, ["mu", "u0", "v0"]), (REF_TR, ["mu", "u0", "v0", "tau"])):
+for f, names in ((REF_ST, ["mu", "u0", "v0"]), (REF_TR, ["mu", "u0", "v0", "tau"]),
+                 (REF_SD, ["mu", "u0", "v0", "tau"])):
     kw = {"law": "pade", "dps": 15}
     for n in names:
         bad = [-1.0, math.nan, math.inf, -math.inf, *NOT_A_NUMBER, True, [0.5], np.empty(0)]
