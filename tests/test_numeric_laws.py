@@ -74,6 +74,8 @@ def test_each_float_law_matches_its_exact_law_and_its_certified_error(r):
             # cond(P) = Σ|p_j| t^j / |P(t)|, likewise Q
             t = mp.mpf(float(x)) / (1 + mp.mpf(float(x))) if mp.isfinite(float(x)) else mp.mpf(1)
             assert abs(mp.mpf(float(v)) / want - 1) <= _rounding_bound(r, t)
+            # and within the kernel's generated (proved, t-independent) rounding bound
+            assert abs(mp.mpf(float(v)) / want - 1) <= r.float64_error
     assert _max_rel(vals, r.quantity) <= r.max_error
 
 
@@ -184,3 +186,49 @@ def test_numpy_path_agrees_with_the_compiled_one():
     ks = np.append(np.logspace(-5, 5, 41), np.inf)
     for row, law_ in zip(other, laws._LADDER):
         np.testing.assert_allclose(row, law_(ks), rtol=4e-16, atol=0)
+
+
+# ------------------------------------------------------------------ the stated bound on every float
+
+DMAX = float(np.finfo(np.float64).max)
+SUBNORMAL_SPACING = 2.0**-1074
+#: subnormal k and results, the smallest normals, tiny and huge k, the top binade and inf
+END_KS = np.array([5e-324, 1e-323, 1e-320, 1e-315, 1e-310, 2.2e-308, 2.2250738585072014e-308, 2.3e-308, 1e-307,
+                   1e-300, 1e-200, 1.5e-154, 1e-100, 1e-20, 1e-8, 1e8, 1e20, 1e100, 1.4e154, 1e200, 1e300, 1e305,
+                   1e307, 1e308, 1.7e308, DMAX, np.inf])
+with mp.workdps(40):
+    END_REF = {name: [mp.mpf(int(name == "force")) if np.isinf(x) else pade.exact_value(name, float(x), 30)
+                      for x in END_KS] for name in ("force", "moment")}
+
+
+def _within_stated_bound(vals, name: str, bound: float) -> list:
+    """The k where |value − exact| > bound·|exact| + 2^-1074: the stated relative bound, and where
+    the result is subnormal the spacing of the subnormals (no float is nearer than that)."""
+    with mp.workdps(40):
+        return [float(x) for v, x, ref in zip(vals, END_KS, END_REF[name])
+                if not abs(mp.mpf(float(v)) - ref) <= bound * ref + mp.mpf(SUBNORMAL_SPACING)]
+
+
+ALL_RUNGS = laws._LADDER + laws._SPLIT
+
+
+@pytest.mark.parametrize("r", ALL_RUNGS, ids=[r.key for r in ALL_RUNGS])
+def test_every_rung_keeps_its_stated_bound_at_the_ends_of_the_floats(r):
+    """Each law law(tol) can pick, on both paths (the compiled loop, the NumPy twin), within the error
+    law(tol) states for it, from the smallest subnormal through the top binade to inf."""
+    bound = laws._total_error(r)
+    name = r.key.replace(":", "_")
+    loop = np.empty_like(END_KS)
+    getattr(r._module, f"{name}_loop")(END_KS, loop)
+    for vals in (r(END_KS), loop, getattr(r._module, f"{name}_array")(END_KS)):
+        assert np.all(np.isfinite(vals))
+        assert not _within_stated_bound(vals, r.quantity, bound)
+
+
+@pytest.mark.parametrize("tol", [0.5, 0.3, 0.1, 3e-2, 1e-2, 1e-3, 1e-4, 1e-6, 1e-9, 1e-12, 5e-15, 1e-15])
+def test_law_keeps_its_max_error_at_the_ends_of_the_floats(tol):
+    chosen = cn.law(tol)
+    F, M = chosen.force_and_moment(END_KS)
+    for name, vals in (("force", chosen.force(END_KS)), ("moment", chosen.moment(END_KS)), ("force", F),
+                       ("moment", M)):
+        assert not _within_stated_bound(vals, name, chosen.max_error), (chosen.name, name)

@@ -25,6 +25,7 @@ are not stored but re-derived exactly, so the constraints hold exactly.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
@@ -35,7 +36,7 @@ import mpmath
 import sympy as sp
 
 from . import contact, pade
-from .calculus import is_zero
+from .calculus import DerivationError, is_zero
 from .pade import QUANTITY_NAMES, error_report, exact_value
 from .symbols import k
 
@@ -826,18 +827,113 @@ def _kernel_src(fname: str, name: str, num: Sequence[float], den: Sequence[float
             f"def {fname}_array(k):", *t_arr, f"    return {arr_val}"]
 
 
+_U = Fraction(1, 2**53)  # the unit roundoff of binary64
+
+
+def _abs_poly(c: Sequence[Fraction], t: Fraction, derivative: bool = False) -> Fraction:
+    """Σ |c_j| t^j, or Σ j |c_j| t^(j−1): increasing in t ≥ 0."""
+    if derivative:
+        return sum((j * abs(cj) * t ** (j - 1) for j, cj in enumerate(c) if j), Fraction(0))
+    return sum((abs(cj) * t**j for j, cj in enumerate(c)), Fraction(0))
+
+
+def _poly_value(c: Sequence[Fraction], t: Fraction) -> Fraction:
+    return sum((cj * t**j for j, cj in enumerate(c)), Fraction(0))
+
+
+class _LowerBound:
+    """Lower bounds of |P| on subintervals of [0, 1], exact: from the ends and the critical points
+    of P, each isolated by SymPy in a rational interval of width ≤ 2^−60 over which P moves by at
+    most max|P'|·2^−60."""
+
+    def __init__(self, c: Sequence[Fraction]) -> None:
+        self.c = list(c)
+        x = sp.Symbol("x")
+        poly = sp.Poly([sp.Rational(cj.numerator, cj.denominator) for cj in reversed(self.c)], x, domain="QQ")
+        crit = poly.diff(x)
+        iso = crit.intervals(eps=sp.Rational(1, 2**60), inf=0, sup=1) if crit.degree() > 0 else []
+        slack = _abs_poly(self.c, Fraction(1), derivative=True)
+        self.critical = []
+        for (r1, r2), _ in iso:
+            f1, f2 = (Fraction(int(r.p), int(r.q)) for r in (r1, r2))
+            self.critical.append((f1, f2, min(abs(_poly_value(self.c, f1)), abs(_poly_value(self.c, f2)))
+                                  - slack * (f2 - f1)))
+
+    def on(self, a: Fraction, b: Fraction) -> Fraction:
+        """min |P| on [a, b] from below (the sign of P is constant there when the result is > 0)."""
+        pa, pb = _poly_value(self.c, a), _poly_value(self.c, b)
+        if (pa > 0) != (pb > 0):
+            return Fraction(0)
+        out = min(abs(pa), abs(pb))
+        for r1, r2, low in self.critical:
+            if r2 >= a and r1 <= b:
+                out = min(out, low)
+        return out
+
+
+def kernel_rounding_bound(name: str, num: Sequence[float], den: Sequence[float]) -> float:
+    """A proved bound on the relative rounding error of the float64 kernel of :func:`_kernel_src`
+    against the law with the exact coefficients, over every k ∈ [0, ∞] whose result is normal.
+
+    With u = 2^−53, A(t) = Σ |c_j| t^j, D(t) = Σ j |c_j| t^(j−1), d the degree and cond = A/|P|
+    (likewise Q), the standard model fl(a ∘ b) = (a ∘ b)(1 + δ), |δ| ≤ u, gives to first order:
+
+    * force, t = k/(1 + k) (two roundings: t̂ = t(1 + θ), |θ| ≤ 2u): P at t̂ differs from P at t
+      by ≤ D t 2u ≤ 2d u A; Horner (Higham, Thm 5.1) adds 2d u A, the coefficients' own rounding
+      u A; with w = t̂ and the last product and quotient,
+          e ≤ u (4 + (4d_P + 1) cond_P + (4d_Q + 1) cond_Q);
+    * moment, w = 1/(1 + k) (ŵ = w(1 + θ)), t = 1 − ŵ (|t̂ − t| ≤ 2u w + u t, so P moves by
+      ≤ u (2 D + d A)), Horner and coefficients as above:
+          e ≤ u (4 + ((3d_P + 1) A_P + 2 D_P)/|P| + ((3d_Q + 1) A_Q + 2 D_Q)/|Q|).
+
+    min(·, 1) of the force only brings it nearer the law (F ≤ 1), the clip of k at 1e300 moves t
+    by < 1e−300.  The supremum over t ∈ [0, 1] is bounded in exact rational arithmetic on 128
+    equal intervals [a, b]: the numerators (increasing in t) at b + 2^−40 (t̂ may pass t by a few
+    u), the denominators by :class:`_LowerBound` less the coefficients' rounding u A(b).  The
+    result is multiplied by 1 + 2^−20 (the higher-order terms are below 2^−20 of it) and rounded
+    up.  Where the result is subnormal its rounding is absolute (the spacing 2^−1074), not covered.
+    """
+    P = [Fraction(c) for c in num]
+    Q = [Fraction(c) for c in den]
+    lower = (_LowerBound(P), _LowerBound(Q))
+    force = name == "force"
+    worst = Fraction(0)
+    n = 128
+    for j in range(n):
+        a, b = Fraction(j, n), Fraction(j + 1, n)
+        top = min(Fraction(1), b + Fraction(1, 2**40))
+        total = Fraction(4)
+        for c, low in zip((P, Q), lower):
+            d = len(c) - 1
+            L = low.on(a, b) - _U * _abs_poly(c, b)
+            if L <= 0:
+                raise DerivationError(f"kernel_rounding_bound: {name} {num}/{den} may vanish on t ∈ "
+                                      f"[{float(a)}, {float(b)}]")
+            if force:
+                total += (4 * d + 1) * _abs_poly(c, top) / L
+            else:
+                total += ((3 * d + 1) * _abs_poly(c, top) + 2 * _abs_poly(c, top, derivative=True)) / L
+        worst = max(worst, _U * total)
+    bound = worst * (1 + Fraction(1, 2**20))
+    out = float(bound)
+    return out if Fraction(out) >= bound else math.nextafter(out, math.inf)
+
+
 def numeric_source() -> str:
     """Source of ``numeric/_laws_generated.py``: for every ladder law a kernel with the float64
-    t-form coefficients as literals (numba loop and NumPy twin) and its certified error
-    (consumer: :mod:`contensou_sym.numeric.laws`, NumPy only).  Registered with
-    :mod:`contensou_sym.codegen` (``contensou-sym regenerate``)."""
+    t-form coefficients as literals (numba loop and NumPy twin), its certified error and the
+    proved rounding bound of the kernel (:func:`kernel_rounding_bound`, times 1 + max_rel: a bound
+    on the error that the rounding adds to max_rel against the exact law) (consumer:
+    :mod:`contensou_sym.numeric.laws`, NumPy only).  Registered with :mod:`contensou_sym.codegen`
+    (``contensou-sym regenerate``)."""
     from . import _ladder_data
 
     head = ['"""Generated from contensou_sym._ladder_data by contensou_sym.rational.numeric_source(); do not edit.',
             "",
-            "LAWS rows: (key, name, quantity, n, num, den, max_rel, k_at_max); the kernel of a law",
-            "is <key with ':' -> '_'>_loop / _array: F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t), t = k/(1 + k),",
-            "P = num, Q = den (increasing powers).",
+            "LAWS rows: (key, name, quantity, n, num, den, max_rel, k_at_max, float64_rel); the kernel of a",
+            "law is <key with ':' -> '_'>_loop / _array: F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t), t = k/(1 + k),",
+            "P = num, Q = den (increasing powers); its values are within max_rel + float64_rel of the exact",
+            "law (relative; where a value is subnormal, within that plus 2^-1074).",
             '"""', "", "import numpy as np", "", "from ._kernels import jit", "", "LAWS = ("]
     body = []
     for name in QUANTITY_NAMES:
@@ -846,8 +942,12 @@ def numeric_source() -> str:
             val, kmax = _ladder_data.CERTIFIED[key]
             num = tuple(float(sp.N(c, 30)) for c in law.num)
             den = tuple(float(sp.N(c, 30)) for c in law.den)
+            err = abs(float(val))
+            rounding = Fraction(kernel_rounding_bound(name, num, den)) * (1 + Fraction(err) + _U)
+            f64 = float(rounding)
+            f64 = f64 if Fraction(f64) >= rounding else math.nextafter(f64, math.inf)
             head.append(f"    ({key!r}, {law.name!r}, {name!r}, {law.n}, {num!r}, {den!r}, "
-                        f"{abs(float(val))!r}, {float(kmax)!r}),")
+                        f"{err!r}, {float(kmax)!r}, {f64!r}),")
             body += _kernel_src(key.replace(":", "_"), name, num, den)
     head += [")"]
     return "\n".join(head + body) + "\n"

@@ -10,6 +10,9 @@ The ladder (derived and certified in :mod:`contensou_sym.rational`, coefficients
 each evaluated as F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t) with t = k/(1 + k), so nothing
 overflows for large k and k = inf gives the limits F = 1, M = 0.  Every law keeps F(0) = 0,
 F → 1, M(0) = 3π/16, M ~ 1/(5k), has no pole on [0, ∞), F ≤ 1, F increasing, M decreasing.
+Its ``max_error`` is the certified error of the law with exact coefficients; its float64 kernel
+adds at most ``float64_error`` (a proved a-priori rounding bound, :func:`contensou_sym.rational.
+kernel_rounding_bound`; 1e-15 to 1e-10, largest for the minimax laws of degree 7).
 
 The split ladder (:mod:`contensou_sym.split_ladder`, generated into ``_split_laws_generated.py``)
 continues it down to the float64 floor: ``split[y^d]`` is the exact law on k ≤ 1 (a polynomial
@@ -17,11 +20,17 @@ there) and on k > 1 a polynomial of degree d in y = sqrt(1 − 1/k²), F ≈ P(y
 the value and the C² join at k = 1 and the limit at ∞ exact.  Its ``max_error`` is the certified
 approximation error (over k > 1; it is 0 on k ≤ 1); the float64 evaluation adds a few ulp.
 
-``law(tol)`` answers "model no more than the problem needs": the law whose certified max
-relative error on [0, ∞) is ≤ tol at the least cost per value, falling back on the exact law
+``law(tol)`` answers "model no more than the problem needs": the law whose max relative error on
+[0, ∞) — certified approximation error plus float64 evaluation error — is ≤ tol at the least cost
+per value, falling back on the exact law
 (:func:`contensou_sym.numeric.force`, :func:`contensou_sym.numeric.moment`).  The cost is the
 deterministic operation count of :mod:`contensou_sym.numeric.cost` (the same choice on every
 machine; measured timings are in ``benchmarks/bench_laws.py`` only).
+
+Every bound is relative, on every float k (subnormal, the top binade, inf), except where a value
+is itself subnormal (F for k < 2^−1022/1.18, M for k > ~9e306): there no float is nearer than the
+spacing 2^−1074 of the subnormals, and the values carry that much absolute error on top
+(measured, ``tests/test_numeric_laws.py``: within bound·|F| + 2^−1074 on both paths).
 
 NumPy only (numba, if installed, compiles the generated loops, which have the coefficients as
 literals); SymPy and mpmath are never imported here.
@@ -77,7 +86,9 @@ def _evaluate(module: Any, fname: str, k: Any, nout: int) -> list:
 @dataclass(frozen=True)
 class RationalLaw:
     """One law of the ladder for one quantity; ``max_error`` is its certified max relative
-    error on k ∈ [0, ∞), attained at ``k_at_max``; :attr:`cost` its weighted operation count."""
+    error on k ∈ [0, ∞), attained at ``k_at_max``, of the law with exact coefficients;
+    ``float64_error`` bounds what the rounding of its float64 kernel adds to that (relative to
+    the exact law); :attr:`cost` its weighted operation count."""
 
     key: str
     name: str
@@ -87,6 +98,7 @@ class RationalLaw:
     den: tuple[float, ...]
     max_error: float
     k_at_max: float
+    float64_error: float
 
     _module = _gen
 
@@ -104,7 +116,8 @@ class SplitLaw(RationalLaw):
     """One law of the split ladder: the exact polynomial on k ≤ 1, on k > 1 F = P(y) or
     M = P(y)/k with y = sqrt(1 − 1/k²); ``num`` holds the coefficients of P in increasing powers
     of y − ``centre``, ``den`` is (1.0,), ``n`` the degree of P.  ``max_error`` is the certified
-    max relative approximation error over k ∈ (1, ∞] (attained at ``k_at_max``)."""
+    max relative approximation error over k ∈ (1, ∞] (attained at ``k_at_max``), ``float64_error``
+    the measured evaluation error ``SPLIT_FLOAT64_REL``."""
 
     centre: float = 0.0
 
@@ -112,7 +125,7 @@ class SplitLaw(RationalLaw):
 
 
 _LADDER = tuple(RationalLaw(*row) for row in _gen.LAWS)
-_SPLIT = tuple(SplitLaw(key, name, q, d, coeffs, (1.0,), err, kmax, centre)
+_SPLIT = tuple(SplitLaw(key, name, q, d, coeffs, (1.0,), err, kmax, SPLIT_FLOAT64_REL, centre)
                for key, name, q, d, coeffs, err, kmax, centre in _split_gen.LAWS)
 
 
@@ -137,9 +150,10 @@ def _exact(quantity: str) -> Callable:
 @dataclass(frozen=True)
 class Law:
     """A friction law chosen by :func:`law`: ``force(k)``, ``moment(k)`` (dimensionless, as in
-    :func:`contensou_sym.numeric.force`), ``max_error`` (certified max relative error over
-    k ∈ [0, ∞) of the quantities the tolerance was asked for; for a split law its approximation
-    error plus ``SPLIT_FLOAT64_REL``), ``cost`` (weighted operation
+    :func:`contensou_sym.numeric.force`), ``max_error`` (max relative error of the float64 values
+    over k ∈ [0, ∞] of the quantities the tolerance was asked for: a rung's certified approximation
+    error plus its ``float64_error``; plus 2^−1074 absolute where a value is subnormal), ``cost``
+    (weighted operation
     count per value of those quantities, :mod:`contensou_sym.numeric.cost`), ``name``.  A quantity the tolerance was not asked for is
     evaluated by the exact law."""
 
@@ -174,9 +188,8 @@ def exact_cost(quantity: str) -> int:
 
 
 def _total_error(r: RationalLaw) -> float:
-    """Certified approximation error, plus the float64 evaluation error for a split law (whose
-    approximation error reaches below it)."""
-    return r.max_error + (SPLIT_FLOAT64_REL if isinstance(r, SplitLaw) else 0.0)
+    """Certified approximation error plus the float64 evaluation error of the rung's kernel."""
+    return r.max_error + r.float64_error
 
 
 def _cheapest(quantity: str, tol: float) -> RationalLaw | None:
@@ -190,7 +203,8 @@ def _cheapest(quantity: str, tol: float) -> RationalLaw | None:
 
 
 def law(tol: float, quantity: str = "both") -> Law:
-    """The cheapest friction law whose certified max relative error over k ∈ [0, ∞) is ≤ ``tol``.
+    """The cheapest friction law whose max relative error over k ∈ [0, ∞] (certified approximation
+    error plus float64 evaluation error) is ≤ ``tol``.
 
     ``quantity`` is ``"force"``, ``"moment"`` or ``"both"`` (each quantity gets its own rung:
     ``max_error`` is then the larger error, ``cost`` the sum).  Candidates are the ladder's
