@@ -53,7 +53,8 @@ def test_every_generated_file_is_registered():
 def test_a_changed_digit_of_the_ladder_data_fails_its_check(monkeypatch):
     """The fitted ladder is checked by re-certifying the committed numbers: one digit changed in a
     free coefficient, or in a certified maximum, is reported (and so fails regenerate --check)."""
-    from contensou_sym import _ladder_data, rational
+    from contensou_sym import rational
+    from contensou_sym.generate import _ladder_data
 
     def bump(text: str, position: int) -> str:  # the digit at ``position`` from the end, changed
         i = len(text) - position

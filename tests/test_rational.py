@@ -13,7 +13,8 @@ import mpmath as mp
 import pytest
 import sympy as sp
 
-from contensou_sym import _ladder_data, pade, paper, rational
+from contensou_sym import pade, paper, rational
+from contensou_sym.generate import _ladder_data
 from contensou_sym.symbols import k
 
 LAWS = [law for name in pade.QUANTITY_NAMES for law in rational.ladder(name)]

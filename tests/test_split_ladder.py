@@ -12,7 +12,8 @@ import pytest
 import sympy as sp
 
 import contensou_sym.numeric as cn
-from contensou_sym import _split_ladder_data, contact, split_ladder
+from contensou_sym import contact, split_ladder
+from contensou_sym.generate import _split_ladder_data
 from contensou_sym.numeric import laws
 from contensou_sym.symbols import k
 from test_rational import _printed_exact  # the paper's printed (1.3)/(1.5) in mpmath

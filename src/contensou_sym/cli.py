@@ -39,19 +39,19 @@ def _out_dir(path: str) -> str:
 
 
 def _verify(args: argparse.Namespace) -> int:
-    from .verify import run
+    from .verification.verify import run
 
     return run(pattern=args.only, json_path=args.json, cache=True)
 
 
 def _report(args: argparse.Namespace) -> int:
-    from .report import run
+    from .teach.report import run
 
     return run(out_dir=args.out, only=args.only)
 
 
 def _regenerate(args: argparse.Namespace) -> int:
-    from .codegen import regenerate
+    from .generate.codegen import regenerate
 
     return regenerate(check=args.check)
 
@@ -128,7 +128,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.set_defaults(func=_simulate)
 
     # --- plot ---
-    from .plots import FIGURES
+    from .teach.plots import FIGURES
 
     s = sub.add_parser("plot", help="figures of the paper (Fig. 2, Fig. 4) and the package's charts")
     s.add_argument("--out", default="figures", metavar="DIR", type=_out_dir, help="output folder")
@@ -154,7 +154,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; a command-line run may write the derivation store (:mod:`.store`)."""
     args = build_parser().parse_args(argv)
-    from .store import enable_writing
+    from .base.store import enable_writing
 
     enable_writing()
     return int(args.func(args) or 0)

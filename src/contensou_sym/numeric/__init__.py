@@ -5,16 +5,7 @@ naming the argument for input outside the domain of the law.
 """
 
 # the friction law (1.3)–(1.6) and the dimensional law
-from .friction import (
-    backend,
-    contact_friction,
-    force,
-    force_pade,
-    friction,
-    moment,
-    moment_about_ic,
-    moment_pade,
-)
+from .friction import backend, contact_friction, force, force_pade, friction, moment, moment_about_ic, moment_pade
 from ._validate import as_float_array
 
 # rational laws: law(tol), the cheapest law good to a tolerance
@@ -28,11 +19,4 @@ from .slip_models import SlipModel, slip_model
 from .disk import DiskMotion, disk_motion, disk_terminal_ratio
 
 # small-μ asymptotics
-from .asymptotics import (
-    AsymptoticLaw,
-    asymptotic_law,
-    psi,
-    stop_time_asymptotic,
-    stop_time_error_bound,
-    trajectory_asymptotic,
-)
+from .asymptotics import AsymptoticLaw, asymptotic_law, psi, stop_time_asymptotic, stop_time_error_bound, trajectory_asymptotic

@@ -24,7 +24,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._args import choice, flag, integer, real
+from ..base.args import choice, flag, integer, real
 from ._asymptotics_generated import C1_LOG, C3_TAYLOR, ERROR_BOUND, KAPPA, LAMBDA, MU_MAX, PIVOT, SLIP, Z_SCALE
 from ._asymptotics_generated import c3_closed as _c3_closed
 from ._psi_generated import PSI_CHEBYSHEV, PSI_LOG, psi_small

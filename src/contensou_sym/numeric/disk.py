@@ -46,7 +46,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .._args import choice, real
+from ..base.args import choice, real
 from . import _uniform_generated as _g
 from ._validate import as_float_array
 from .similarity import _rule

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from .._args import choice
+from ..base.args import choice
 from ._sphere_generated import F_SLOPE_AT_ZERO
 from ._validate import as_float_array, broadcast, restore
 

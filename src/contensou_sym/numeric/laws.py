@@ -45,7 +45,7 @@ import numpy as np
 
 from . import _laws_generated as _gen
 from . import _split_laws_generated as _split_gen
-from .._args import choice, real
+from ..base.args import choice, real
 from ._kernels import BACKEND
 from ._validate import as_float_array, restore
 from .cost import kernel_cost, op_count

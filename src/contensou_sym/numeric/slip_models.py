@@ -38,7 +38,7 @@ from typing import Callable
 
 import numpy as np
 
-from .._args import real
+from ..base.args import real
 from . import _slip_model_generated as _gen
 from . import _slip_model_measured as _measured
 from ._validate import as_float_array

@@ -40,8 +40,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import similarity as _sim
-from ._sphere_generated import (AXIS_PIVOT, AXIS_SLIP, PADE_F_DENOMINATOR, PADE_M_DENOMINATOR, STOP_TIME_PARTS,
-                                orbit_constants)
+from ._sphere_generated import AXIS_PIVOT, AXIS_SLIP, PADE_F_DENOMINATOR, PADE_M_DENOMINATOR, STOP_TIME_PARTS, orbit_constants
 from .hypergeometric import slip_hyp2f1
 from ._validate import as_float_array, broadcast, restore
 

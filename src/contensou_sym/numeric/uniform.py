@@ -172,4 +172,4 @@ def friction(k: Any) -> tuple[np.ndarray | np.float64, np.ndarray | np.float64]:
     return restore(F.reshape(kk.shape), kk), restore(M.reshape(kk.shape), kk)
 
 
-from .disk import disk_terminal_ratio  # noqa: E402  (the disk's k*, any pressure law)
+from .disk import disk_terminal_ratio

@@ -1,0 +1,563 @@
+"""The paper's formulas as printed (Zhuravlev 1999, OCR copy), and the errata.
+
+Everything in this module is *transcribed*, never used as an answer: the derivations of
+:mod:`contact`, :mod:`pade`, :mod:`sphere`, … produce the results, and :func:`errata` compares
+them with what is printed here.  Where the OCR copy is garbled the transcription is a
+reconstruction and says so.
+
+Each record of :func:`errata` is a :class:`~contensou_sym.verdicts.Verdict` (subject = equation,
+``detail`` = the note) whose ``status`` is:
+
+* ``"confirmed"``      ``simplify(printed − derived) == 0``;
+* ``"corrected"``      the printed formula differs from the derived one; the note says how;
+* ``"reconstructed"``  the OCR text cannot be read as a formula; the note gives the reading.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Callable
+
+import sympy as sp
+
+from ..base import args as _args
+from ..derive import symbols as _s
+from ..derive.calculus import is_zero
+from .verdicts import Verdict
+
+ERRATA_STATUSES = ("confirmed", "corrected", "reconstructed")
+
+
+def erratum(equation: str, status: str, printed, derived, note: str) -> Verdict:
+    """The verdict on the printed formula ``equation``: ``printed`` against ``derived``, with the ``note``."""
+    return Verdict(equation, equation, status, note, printed, derived)
+
+
+def compare(equation: str, printed, derived, note_if_differs: str, note_if_same: str = "") -> Verdict:
+    """Confirmed iff ``simplify(printed - derived) == 0``; otherwise corrected with the note."""
+    same = is_zero(sp.sympify(printed) - sp.sympify(derived))
+    if same:
+        return erratum(equation, "confirmed", printed, derived, note_if_same)
+    return erratum(equation, "corrected", printed, derived, note_if_differs)
+
+
+_SECTIONS: dict[str, Callable[[], tuple[Verdict, ...]]] = {}
+
+
+def section(func: Callable[[], list[Verdict]]) -> Callable[[], list[Verdict]]:
+    """Register a function returning the errata of one part of the paper.
+
+    The part is named by the function's name without its leading underscore (``_section1`` →
+    ``"section1"``); each part is computed once, when first asked for.
+    """
+    _SECTIONS[func.__name__.lstrip("_")] = lru_cache(maxsize=None)(lambda: tuple(func()))
+    return func
+
+
+def parts() -> list[str]:
+    """Names of the registered parts, in the order of the paper."""
+    return list(_SECTIONS)
+
+
+def errata(*names: str) -> list[Verdict]:
+    """One record per printed formula: equation, status, printed, derived, note.
+
+    With ``names``, only those parts (see :func:`parts`), so that a check of section 1 does not
+    pay for the derivations of section 2.
+    """
+    for name in names:
+        _args.choice("names", name, _SECTIONS)
+    return [e for name, part in _SECTIONS.items() if not names or name in names for e in part()]
+
+
+# =================================================================== section 1 ====================
+# Symbols of the printed formulas are the package's own (one symbol table); θ* is asin(1/k).
+
+def _theta_star():
+    return sp.asin(1 / _s.k)
+
+
+def printed_hertz_pressure() -> sp.Expr:
+    """Section 1: σ = 3N/(2πε²) · sqrt(1 − ρ²/ε²)."""
+    return 3 * _s.N / (2 * sp.pi * _s.eps**2) * sp.sqrt(1 - _s.rho**2 / _s.eps**2)
+
+
+def printed_force_per_area() -> sp.Expr:
+    """(1.1): F_f = f ∬ σ cos θ dx dy — the integrand f σ cos θ, σ at the point (θ, q)."""
+    sigma = printed_hertz_pressure().subs(_s.rho, _s.eps * sp.sqrt(_s.q**2 + _s.k**2 - 2 * _s.q * _s.k * sp.cos(_s.theta)))
+    return _s.f * sigma * sp.cos(_s.theta)
+
+
+def printed_radicand() -> sp.Expr:
+    """(1.2): the radicand of Q_n, −q² + 2qk cos θ + 1 − k²."""
+    return -_s.q**2 + 2 * _s.q * _s.k * sp.cos(_s.theta) + 1 - _s.k**2
+
+
+def printed_chord_ends() -> tuple[sp.Expr, sp.Expr]:
+    """(1.2): q± = k cos θ ± sqrt(1 − k² sin²θ)."""
+    r = sp.sqrt(1 - _s.k**2 * sp.sin(_s.theta) ** 2)
+    return _s.k * sp.cos(_s.theta) - r, _s.k * sp.cos(_s.theta) + r
+
+
+def printed_force_theta_integrand() -> dict[str, sp.Expr]:
+    """(1.2) and the formula after it: F/(Nf) = (3/π)∫_0^{θ*} Q_1 dθ (k > 1), (3/2π)∫_0^π Q_1 dθ (k ≤ 1).
+
+    Returned as the θ-integrand over θ ∈ [0, π] (k ≤ 1) and over θ ∈ [0, θ*] (k > 1); Q_1 is
+    the package's derived Q_1 — the printed integrands have no cos θ.
+    """
+    from ..derive import contact
+
+    return {"k<=1": 3 / (2 * sp.pi) * contact.Q(1), "k>1": 3 / sp.pi * contact.Q(1)}
+
+
+def printed_force() -> tuple[sp.Expr, sp.Expr]:
+    """(1.3): F/(Nf) = (3/32)πk(4 − k²) for k ≤ 1; (3/64k)[4k²(4 − k²)θ* + 4(k² + 2)sqrt(k² − 1)] for k > 1."""
+    k = _s.k
+    return (sp.Rational(3, 32) * sp.pi * k * (4 - k**2),
+            sp.Rational(3, 64) / k * (4 * k**2 * (4 - k**2) * _theta_star() + 4 * (k**2 + 2) * sp.sqrt(k**2 - 1)))
+
+
+def printed_force_small_k() -> tuple[sp.Expr, int]:
+    """After (1.3): F_f = (3/8)πNfk + O(k²), as (main term of F/(Nf), exponent of the O-term)."""
+    return 3 * sp.pi * _s.k / 8, 2
+
+
+def printed_force_large_k() -> tuple[sp.Expr, int]:
+    """After (1.3): F_f = Nf(1 − 1/(10k²)) + O(1/k³), as (main term of F/(Nf), exponent −3)."""
+    return 1 - 1 / (10 * _s.k**2), -3
+
+
+def printed_moment_at_zero() -> sp.Expr:
+    """Before (1.6): the Padé form "preserves the value at zero" of M/(Nfε), 3π/16 (its k = 0 value)."""
+    return 3 * sp.pi / 16
+
+
+def printed_moment_large_k() -> sp.Expr:
+    """Before (1.6): "… and the behaviour at infinity": M/(Nfε) ~ 1/(5k) (the fit's leading term)."""
+    return 1 / (5 * _s.k)
+
+
+def printed_moment_about_ic_theta_integrand() -> dict[str, sp.Expr]:
+    """M_h/(Nfε) = (3/2π) × {∫_0^π Q_2 dθ, k ≤ 1;  2∫_0^{θ*} Q_2 dθ, k > 1} (reconstructed).
+
+    The OCR text reads "2π ∫_0^0 Q_2(θ,k)dθ, k ≤ 1 / 2θ_0^* Q_2(q,k)dθ, 2 > 1"; the reading
+    here is the one consistent with Q_2 taken over the whole chord [q−, q+].
+    """
+    from ..derive import contact
+
+    return {"k<=1": 3 / (2 * sp.pi) * contact.Q(2), "k>1": 2 * 3 / (2 * sp.pi) * contact.Q(2)}
+
+
+def printed_moment() -> tuple[sp.Expr, sp.Expr]:
+    """(1.5), printed as "M_f°": (3/128) × {π(8 − 8k² + 3k⁴); 2[(8 − 8k² + 3k⁴)θ* + 3(2 − k²)sqrt(k² − 1)]}.
+
+    The printed k > 1 line lacks the closing bracket; it is closed at the end of the line.
+    """
+    k = _s.k
+    c = 8 - 8 * k**2 + 3 * k**4
+    return (sp.Rational(3, 128) * sp.pi * c,
+            sp.Rational(3, 128) * 2 * (c * _theta_star() + 3 * (2 - k**2) * sp.sqrt(k**2 - 1)))
+
+
+def _branchwise(equation: str, printed: tuple, derived: tuple, note_if_differs: str,
+                note_if_same: str = "") -> list[Verdict]:
+    labels = ("k <= 1", "k > 1")
+    return [compare(f"{equation} {lab}", p, d, note_if_differs, note_if_same)
+            for lab, p, d in zip(labels, printed, derived)]
+
+
+@section
+def _section1() -> list[Verdict]:
+    from ..derive import contact
+
+    out = [compare("sigma (section 1)", printed_hertz_pressure(), contact.hertz_pressure(),
+                   "printed Hertz pressure differs from the model",
+                   "the model's input; normalised: the integral of sigma over the disk is N"),
+           compare("(1.1)", printed_force_per_area(), contact.force_per_area(),
+                   "printed integrand of (1.1) differs from Coulomb's elementary force",
+                   "f sigma cos(theta): the projection of the Coulomb element on the slip of C"),
+           compare("(1.2) radicand", printed_radicand(), contact.radicand(),
+                   "printed radicand differs from 1 - rho^2/eps^2 in (theta, q)"),
+           compare("(1.2) q_pm", sp.Matrix(printed_chord_ends()), sp.Matrix(contact.chord_ends()),
+                   "printed chord ends differ"),
+           compare("(1.2) sin theta*", 1 / _s.k, sp.sin(contact.theta_star()),
+                   "printed sin theta* differs", "sin theta* = eps/h = eps*omega/v = 1/k")]
+    pf = printed_force_theta_integrand()
+    out.append(compare("(1.2) F integrand k > 1", pf["k>1"], 2 * contact.force_density(),
+                       "the printed integrand (3Nf/pi) Q_1 lacks the factor cos(theta): the element's "
+                       "force projects on the slip of C with cos(theta); F/(Nf) = (3/pi) int_0^theta* "
+                       "cos(theta) Q_1 dtheta. (1.3) is right, so the omission is in the print only"))
+    out.append(compare("(1.2') F integrand k <= 1", pf["k<=1"], contact.force_density(),
+                       "the printed integrand (3Nf/2pi) Q_1 lacks the factor cos(theta); "
+                       "F/(Nf) = (3/2pi) int_0^pi cos(theta) Q_1 dtheta"))
+    out += _branchwise("(1.3)", printed_force(), contact.branches("force"),
+                       "printed (1.3) differs from the derived force")
+    pm = printed_moment_about_ic_theta_integrand()
+    for lab, key, dens in (("k <= 1", "k<=1", contact.moment_about_ic_density()),
+                           ("k > 1", "k>1", 2 * contact.moment_about_ic_density())):
+        e = compare(f"M_h integrals {lab}", pm[key], dens, "reconstructed M_h integrand differs")
+        out.append(erratum(e.equation, "reconstructed" if e.status == "confirmed" else "corrected",
+                           e.printed, e.derived,
+                           "OCR garbled ('2 pi int_0^0 Q_2 dtheta ... 2 theta_0^* Q_2(q,k) dtheta, 2 > 1'); "
+                           "read as (3Nf eps/2pi){int_0^pi Q_2 dtheta, k<=1; 2 int_0^theta* Q_2 dtheta, k>1}, "
+                           "which the derivation confirms" + ("" if e.status == "confirmed" else "; DIFFERS")))
+    M_in, M_out = contact.branches("moment")
+    Mh_in, Mh_out = contact.branches("moment_about_ic")
+    F_in, F_out = contact.branches("force")
+    out.append(compare("M_f = M_f^h - h F_f", sp.Matrix([Mh_in - _s.k * F_in, Mh_out - _s.k * F_out]),
+                       sp.Matrix([M_in, M_out]), "the transfer of the moment from I to C fails",
+                       "moment about C = moment about I - h F (h = k eps), both branches"))
+    out += _branchwise("(1.5)", printed_moment(), (M_in, M_out),
+                       "printed (1.5) differs from the derived moment about the contact centre",
+                       "(1.5) is M_f, the moment about the contact CENTRE (not M_f^h about the "
+                       "instantaneous centre, which is larger by k F); the k > 1 line lacks its "
+                       "closing bracket in the print")
+    return out
+
+
+@section
+def _section1_claims() -> list[Verdict]:
+    """The statements of section 1 on continuity at k = 1 and on the behaviour for small and
+    large k, as judged by :func:`contensou_sym.analysis.paper_claims`."""
+    from ..derive import analysis
+
+    return [erratum(f"{c.equation} {c.subject}", c.status, c.subject, c.detail, c.detail)
+            for c in analysis.paper_claims()]
+
+
+# =================================================================== section 1, Padé verdicts ===
+
+def printed_force_pade() -> tuple[sp.Expr, sp.Expr]:
+    """(1.4): F_f = Nf·3πk/(8 + 3πk) = Nf·3πv/(8εω + 3πv)."""
+    k, v, e, w = _s.k, _s.v, _s.eps, _s.omega
+    Nf = _s.N * _s.f
+    return Nf * 3 * sp.pi * k / (8 + 3 * sp.pi * k), Nf * 3 * sp.pi * v / (8 * e * w + 3 * sp.pi * v)
+
+
+def printed_moment_pade() -> tuple[sp.Expr, sp.Expr]:
+    """(1.6): M_f = 3πNε/(16 + 15πk) = 3πNfε²ω/(16εω + 15πv) (the first form as printed, without f)."""
+    k, v, e, w = _s.k, _s.v, _s.eps, _s.omega
+    return (3 * sp.pi * _s.N * e / (16 + 15 * sp.pi * k),
+            3 * sp.pi * _s.N * _s.f * e**2 * w / (16 * e * w + 15 * sp.pi * v))
+
+
+def _fmt_err(rep) -> str:
+    import mpmath
+
+    where = "k -> oo" if rep.k == mpmath.inf else f"k = {mpmath.nstr(rep.k, 10)}"
+    return f"{mpmath.nstr(rep.value, 10)} at {where}"
+
+
+@section
+def _section1_pade() -> list[Verdict]:
+    """(1.4), (1.6) against their derivation from the stated conditions, what they preserve,
+    and the verdict on "approximates function (1.3) quantitatively fairly well"."""
+    from ..derive import pade
+
+    k, v, e, w = _s.k, _s.v, _s.eps, _s.omega
+    Nf = _s.N * _s.f
+    F4, M6 = pade.force_pade(), pade.moment_pade()
+    in_v = {k: v / (e * w)}
+    pf, pm = printed_force_pade(), printed_moment_pade()
+    out = [compare("(1.4) in k", pf[0], Nf * F4, "printed (1.4) differs from the fit derived from F'(0), F(oo)",
+                   "derived from alpha k/(1 + beta k) with the slope F'(0) = 3 pi/8 and the limit F(oo) = 1"),
+           compare("(1.4) in v, omega", pf[1], Nf * F4.subs(in_v), "printed (1.4) in v, omega differs",
+                   "k = v/(eps omega)"),
+           compare("(1.6) in k", pm[0], Nf * e * M6,
+                   "the printed first form 3 pi N eps/(16 + 15 pi k) lacks the factor f: "
+                   "M_f = 3 pi N f eps/(16 + 15 pi k) (the second form, and (2.4), have it)"),
+           compare("(1.6) in v, omega", pm[1], Nf * e * M6.subs(in_v), "printed (1.6) in v, omega differs",
+                   "derived from A/(1 + B k) with M(0) = 3 pi/16 and k M -> 1/5; k = v/(eps omega)")]
+    fits = printed_fits_in_k()
+    for eq, fit, name, said in (("(1.4)", fits["force"], "force", ("slope at 0", "leading term at ∞")),
+                                ("(1.6)", fits["moment"], "moment", ("value at 0", "leading term at ∞"))):
+        props = pade.preserved_properties(fit, name)
+        kept = [p for p, (_, _, ok) in props.items() if ok]
+        lost = [f"{p} ({sp.sstr(a)} instead of {sp.sstr(x)})" for p, (x, a, ok) in props.items() if not ok]
+        status = "confirmed" if all(props[p][2] for p in said) else "corrected"
+        out.append(erratum(f"{eq} preserves " + " and ".join(said), status, " and ".join(said),
+                           "; ".join(kept), "keeps " + ", ".join(kept) + "; does not keep " + ", ".join(lost)))
+    errs = printed_fit_errors()
+    status = fairly_well_verdict({q: errs[q, "rel"].value for q in ("force", "moment")})
+    note = ("not 'fairly well': over k in [0, oo) (1.4) is off by up to "
+            f"{_fmt_err(errs['force', 'rel'])} relative and {_fmt_err(errs['force', 'abs'])} absolute "
+            "(in units of Nf), and (1.6) by up to "
+            f"{_fmt_err(errs['moment', 'rel'])} relative and {_fmt_err(errs['moment', 'abs'])} absolute "
+            "(units Nf eps): both underestimate the friction, by about 40 % and 50 % at their worst, "
+            "with the instantaneous centre inside the contact (k < 1). The qualitative shape (F increasing from 0 "
+            "to 1, M decreasing from 3 pi/16 to 0) is right; contensou_sym.rational gives laws of the "
+            "same kind good to 1e-2 ... 1e-4")
+    if status == "confirmed":
+        note = (f"both fits are within {sp.sstr(FAIRLY_WELL)} relative of (1.3)/(1.5) over k in [0, oo): "
+                f"(1.4) {_fmt_err(errs['force', 'rel'])}, (1.6) {_fmt_err(errs['moment', 'rel'])}")
+    out.append(erratum("(1.4), (1.6) 'approximates (1.3) quantitatively fairly well'", status,
+                       "fairly well", {q: _fmt_err(r) for q, r in errs.items()}, note))
+    return out
+
+
+#: The reading of "approximates function (1.3) quantitatively fairly well": a relative error of at
+#: most 10 % over k ∈ [0, ∞), for (1.4) and for (1.6) (an engineering approximation of a friction law,
+#: whose coefficient f is itself seldom known better).  The verdict is this comparison.
+FAIRLY_WELL = sp.Rational(1, 10)
+
+
+def fairly_well_verdict(max_rel_errors: dict, tol=FAIRLY_WELL) -> str:
+    """"confirmed" iff every max |relative error| is at most ``tol``, else "corrected"."""
+    return "confirmed" if all(abs(sp.Float(str(e), 30)) <= tol for e in max_rel_errors.values()) else "corrected"
+
+
+def printed_fits_in_k() -> dict[str, sp.Expr]:
+    """(1.4) and (1.6) as printed in v, ω (the forms with f), divided by Nf and Nfε, with v = kεω."""
+    v, e, w = _s.v, _s.eps, _s.omega
+    in_k = {v: _s.k * e * w}
+    F = sp.simplify(printed_force_pade()[1].subs(in_k) / (_s.N * _s.f))
+    M = sp.simplify(printed_moment_pade()[1].subs(in_k) / (_s.N * _s.f * e))
+    return {"force": F, "moment": M}
+
+
+def printed_fit_errors() -> dict:
+    """Max abs and rel error over k ∈ [0, ∞) of the printed fits (:func:`printed_fits_in_k`) against
+    (1.3)/(1.5); :func:`pade.paper_fit_errors` (cached) when they are the derived fits, as they are."""
+    from ..derive import pade
+
+    fits = printed_fits_in_k()
+    derived = {"force": pade.force_pade(), "moment": pade.moment_pade()}
+    if all(is_zero(fits[q] - derived[q]) for q in fits):
+        return pade.paper_fit_errors()
+    return {(q, kind): pade.error_report(fits[q], q, kind) for q in fits for kind in pade.ERROR_KINDS}
+
+
+# =================================================================== section 2 ====================
+# The printed formulas of section 2.  OCR readings: "ν" is v throughout (2.3), (2.6), the integral
+# curves; "16 ε i ω_z |" in (2.4) is 16ε|ω_z|; "elliptic right-hand side" before (2.7) is read as
+# "homogeneous (quadratic) right-hand side".  Symbols are the package's (u = Rω_z real, so |u|).
+
+def printed_section2() -> dict[str, object]:
+    """Section 2 as printed: (2.1)–(2.8), the first integrals, the quadratures, the integral curves."""
+    R, m, N, f, e, mu = _s.R, _s.m, _s.N, _s.f, _s.eps, _s.mu
+    v, u, al, wx, wy, wz = _s.v, _s.u, _s.alpha, _s.omega_x, _s.omega_y, _s.omega_z
+    F = 3 * sp.pi * N * f * v / (8 * e * sp.Abs(wz) + 3 * sp.pi * v)
+    Fx, Fy = -F * sp.cos(al), -F * sp.sin(al)
+    Mz = 3 * sp.pi * N * f * e**2 * wz / (16 * e * sp.Abs(wz) + 15 * sp.pi * v)
+    J = sp.Rational(2, 5) * m * R**2
+    den = 8 * mu * sp.Abs(u) + 3 * sp.pi * v
+    up, vv = _s.up, _s.v
+    return {
+        "(2.1)": sp.Matrix([_s.xdot - R * wy, _s.ydot + R * wx]),
+        "(2.2)": u - sp.sqrt(_s.v_x**2 + _s.v_y**2),  # printed "u = sqrt(v_x² + v_y²)"
+        "(2.3)": sp.Matrix([Fx, Fy]),
+        "(2.4)": sp.Matrix([R * Fy, -R * Fx, Mz]),
+        "(2.5)": sp.Matrix([R * Fy / J, -R * Fx / J, -Mz / J, Fx / m, Fy / m]),
+        "(2.6)": sp.Matrix([-5 * v * sp.sin(al) / (R * den), 5 * v * sp.cos(al) / (R * den),
+                            -5 * mu**2 * u / (16 * mu * sp.Abs(u) + 15 * sp.pi * v), -7 * v / den, 0]),
+        "tau": 3 * sp.pi * N * f / (2 * m),
+        "first integrals": sp.Matrix([al, wx, 7 * R * wy + 5 * v]),
+        "omega_y": (_s.C_x - 5 * v) / (7 * R),
+        "x": (2 * v + _s.C_x) / 7,             # the integrand of x = (1/7)∫(2v + const) dt
+        "y": _s.y0 - R * wx * _s.time,
+        "dv/du": 7 * v * (16 * mu * sp.Abs(u) + 15 * sp.pi * v) / (5 * mu**2 * u * den),
+        "(2.7)": sp.Matrix([-5 * mu**2 * up * (8 * mu * up + 3 * sp.pi * vv),
+                            -7 * vv * (16 * mu * up + 15 * sp.pi * vv)]),
+        "(2.8)": (16 * mu * up + 15 * sp.pi * vv) * (8 * mu * up + 3 * sp.pi * vv),
+        "v ~ beta^-1": sp.Integer(1),          # "all the other solutions u ~ 1/β, v ~ 1/β"
+    }
+
+
+@section
+def _section2() -> list[Verdict]:
+    """(2.1)–(2.8) and the claims of section 2 against :mod:`sphere` and :mod:`similarity`."""
+    from ..derive import similarity, sphere
+
+    P = printed_section2()
+    rs = sphere.reduced_system()
+    ne = sphere.newton_euler()
+    qd = sphere.quadratures()
+    fi = sphere.first_integrals()
+    du, dv = similarity.planar_rates()
+    h = similarity.homogeneous_system()
+    tq = sphere.friction_torque()
+    vx, vy = sphere.slip_polar()[_s.v_x], sphere.slip_polar()[_s.v_y]
+    u, up = _s.u, _s.up
+    ratio = sp.cancel(rs[_s.v] / rs[u])
+    out = [
+        compare("(2.1)", P["(2.1)"], sphere.contact_velocity(), "printed (2.1) differs",
+                "velocity of the contact point, ṙ + ω × (−R e_z)"),
+        compare("(2.2)", P["(2.2)"], _s.v - sp.sqrt(_s.v_x**2 + _s.v_y**2),
+                "typo: the modulus of the slip velocity is printed as u = sqrt(v_x² + v_y²); it is "
+                "v (u is Rω_z from (2.6) on, and cos α = v_x/v uses v)"),
+        compare("(2.3)", P["(2.3)"], sphere.friction_force(), "printed (2.3) differs from (1.4) applied to the slip",
+                "confirmed with ν read as v (OCR)"),
+        compare("(2.4) M_x, M_y", P["(2.4)"][:2, 0], tq[:2, 0], "printed M_x, M_y differ",
+                "moment of F applied at the contact point about the centre"),
+        compare("(2.4) M_z", P["(2.4)"][2], -tq[2],
+                "printed M_z differs from (1.6)",
+                "with the OCR '16 ε i ω_z |' read as 16ε|ω_z|; note the sign convention: (2.4) "
+                "calls M_z the moment acting on the body, but it points along ω_z — it is the "
+                "resisting moment, acting as −M_z, which is how (2.5) uses it"),
+        compare("(2.5)", P["(2.5)"], sp.Matrix([ne[k_] for k_ in (_s.omega_x, _s.omega_y, _s.omega_z, _s.xdot, _s.ydot)]),
+                "printed (2.5) differs from Newton–Euler", "with J = 2/5 mR² derived by integration"),
+        compare("tau", P["tau"], sphere.time_scale(), "printed time scale differs", "dτ/dt = 3πNf/(2m)"),
+        compare("(2.6)", P["(2.6)"], sp.Matrix([rs[k_] for k_ in sphere.STATE]),
+                "printed (2.6) differs from the change of variables of (2.5)",
+                "all five equations, with ν read as v (OCR)"),
+        compare("first integrals", sp.zeros(3, 1),
+                sp.Matrix([fi["alpha"][1], fi["omega_x"][1], fi["7R omega_y + 5v"][1]]),
+                "a printed first integral is not constant",
+                "dα/dτ = 0; for α = 0 d(ω_x)/dτ = 0 and d(7Rω_y + 5v)/dτ = 0"),
+        compare("quadrature omega_y", P["omega_y"], qd["omega_y"], "printed ω_y quadrature differs",
+                "ω_y = (const − 5v)/(7R)"),
+        compare("quadrature x", P["x"], qd["xdot"], "printed x quadrature differs",
+                "x = x_0 + (1/7)∫(2v + const) dt is right (dimensional t; const = 7Rω_y + 5v)"),
+        compare("quadrature y", P["y"], qd["y"], "printed y quadrature differs",
+                "y = y_0 − Rω_x t is right: with α = 0 the slip is along x, v_y = ẏ + Rω_x = 0"),
+        compare("integral curves dv/du", P["dv/du"], ratio, "printed dv/du differs", "with ν read as v (OCR)"),
+        compare("(2.7)", P["(2.7)"], sp.Matrix([h["du/dbeta"], h["dv/dbeta"]]),
+                "printed (2.7) differs",
+                "dβ = dτ/((16μu + 15πv)(8μu + 3πv)); the right-hand side is homogeneous quadratic "
+                "(the OCR's 'elliptic right-hand side')"),
+        compare("(2.8)", P["(2.8)"], h["dtau/dbeta"], "printed (2.8) differs", "dτ/dβ"),
+    ]
+    rhs_status = right_hand_side_verdict([h["du/dbeta"], h["dv/dbeta"]], (up, _s.v))
+    out.append(erratum(
+        "(2.7) 'elliptic right-hand side'", rhs_status, "elliptic",
+        "elliptic" if rhs_status == "confirmed" else "homogeneous" if rhs_status == "reconstructed" else "neither",
+        {"confirmed": "each right-hand side of (2.7) is an elliptic (definite) quadratic form in (u, v)",
+         "reconstructed": "read as 'homogeneous': each right-hand side of (2.7) is a homogeneous quadratic "
+                          "form in (u, v), and none is elliptic (definite): both are indefinite",
+         "corrected": "the right-hand sides of (2.7) are not homogeneous quadratic forms in (u, v)"}[rhs_status]))
+    rays = similarity.ray_solutions()
+    es = similarity.end_of_slip()
+    ray_status = particular_ray_verdict(rays)
+    out.append(erratum(
+        "(2.7) particular solution", ray_status, "u = u(1)/β, v = v(1)/β (one ray)", rays,
+        "a ray u = A/β, v = B/β with A, B > 0 for every μ in (0, 1] solves (2.7)" if ray_status == "confirmed" else
+        "(2.7) has the rays u = A/β, v = B/β " + ", ".join(f"({sp.sstr(A)}, {sp.sstr(B)})" for A, B in rays)
+        + ": (0, 1/(105π)) on the v axis, (1/(40μ³), 0) on the u axis, and the third has B < 0 for "
+        "μ² < 14/5, i.e. for every physical μ: no ray lies inside the open quadrant u, v > 0"))
+    out.append(compare(
+        "(2.7) v ~ 1/beta", P["v ~ beta^-1"], es["v_beta_exponent"],
+        "not all solutions behave like 1/β: for u_0 > 0, q = v/u → 0 (dq/dβ = −q u (a + bq)), the orbit "
+        "ends on the u-axis ray u ~ 1/(40μ³β), and v ~ β^(−14/(5μ²)); in τ, u ≈ (5μ/16)(τ* − τ) and "
+        "v ~ (τ* − τ)^(14/(5μ²)). The conclusion (2.8) converges still holds (integrand ~ 1/β²)"))
+    residuals = similarity.stop_time_rate_residual()
+    together = vanish_together_verdict(residuals, (du.subs(up, 0), dv.subs(_s.v, 0)),
+                                       (es["u_tau_exponent"], es["v_tau_exponent"]))
+    out.append(erratum(
+        "(2.8) u, v vanish together", together, "simultaneously", residuals,
+        "τ* = u_0 T(v_0/u_0) is finite and both u and v are positive before it (neither axis is reached "
+        "earlier: v = 0 and u = 0 are invariant lines); the closed form satisfies the slip-time PDE "
+        "exactly (residuals 0)" if together == "confirmed" else
+        f"not shown: slip-time residuals {residuals}, rates on the axes {(du.subs(up, 0), dv.subs(_s.v, 0))}, "
+        f"end exponents {(es['u_tau_exponent'], es['v_tau_exponent'])}"))
+    ce = similarity.canonical_equation()
+    out.append(erratum(
+        "canonical coordinates q = v/u, p = ln v", "confirmed" if not ce.has(up) else "corrected",
+        "separable", ce, "dp/dq = 7(16μ + 15πq)/(q(a + bq)) depends on q only; integrated in elementary functions"))
+    return out
+
+
+def right_hand_side_verdict(forms: list, variables: tuple) -> str:
+    """The OCR's "elliptic right-hand side" of (2.7): "confirmed" if every form is a quadratic form
+    in ``variables`` that is definite (elliptic: discriminant b² − 4ac < 0), "reconstructed" if
+    every one is a homogeneous quadratic form (the reading "homogeneous") but not all are
+    definite, "corrected" otherwise."""
+    x, y = variables
+    polys = [sp.Poly(sp.expand(f_), x, y) for f_ in forms]
+    if not all(P.is_homogeneous and P.total_degree() == 2 for P in polys):
+        return "corrected"
+    disc = [P.coeff_monomial(x * y) ** 2 - 4 * P.coeff_monomial(x**2) * P.coeff_monomial(y**2) for P in polys]
+    return "confirmed" if all(sp.simplify(d).is_negative for d in disc) else "reconstructed"
+
+
+def particular_ray_verdict(rays: list, mu_range=sp.Interval.Lopen(0, 1)) -> str:
+    """"The particular solution u = u(1)/β, v = v(1)/β" of (2.7), a ray inside the quadrant of the
+    motion: "confirmed" iff some ray (A, B) has A > 0 and B > 0 for every μ in ``mu_range``."""
+    mu = _s.mu
+
+    def positive_on(expr):
+        return sp.solveset(sp.sympify(expr) > 0, mu, mu_range)
+
+    return "confirmed" if any(positive_on(A).intersect(positive_on(B)) == mu_range for A, B in rays) \
+        else "corrected"
+
+
+def vanish_together_verdict(residuals, axis_rates, end_exponents) -> str:
+    """(2.8) "v and ω_z simultaneously vanish": "confirmed" iff the closed-form τ* satisfies the
+    slip-time equation (both residuals 0: it is the time at which the motion stops), both axes are
+    invariant (du/dτ = 0 at u = 0, dv/dτ = 0 at v = 0: neither speed reaches 0 alone), and both
+    u ~ (τ* − τ)^a, v ~ (τ* − τ)^b end at τ* (a, b > 0)."""
+    ok = (all(is_zero(r) for r in residuals) and all(is_zero(r) for r in axis_rates)
+          and all(sp.sympify(e).is_positive for e in end_exponents))
+    return "confirmed" if ok else "corrected"
+
+
+def section2_errata() -> list[Verdict]:
+    """The errata of section 2 only (without deriving section 1's): ``errata("section2")``."""
+    return errata("section2")
+
+
+# =================================================================== small-μ asymptotics ===
+# The paper's last paragraph: "The analytical solution can be simplified considerably using the
+# smallness of the dimensionless parameter μ = ε/R by finding a solution in the form of appropriate
+# asymptotic forms in μ."  No formula is printed; the record says what the derivation finds.
+
+PRINTED_SMALL_MU = ("The analytical solution can be simplified considerably using the smallness of "
+                    "the dimensionless parameter mu = eps/R by finding a solution in the form of "
+                    "appropriate asymptotic forms in mu.")
+
+
+@section
+def _small_mu() -> list[Verdict]:
+    """The closing claim, against :mod:`asymptotics` (matched expansion = expansion of the exact τ*)."""
+    from ..derive import asymptotics
+
+    c = asymptotics.stop_time_coefficients()  # raises if the two routes disagree
+    tau = asymptotics.stop_time_asymptotic(2)
+    exact_law = asymptotics.exact_law_stop_time()
+    slope = {law: sp.sstr(sp.simplify(3 * sp.pi / 7 + exact_law[law]["Psi'(0)"])) for law in exact_law}
+    note = ("confirmed, and made concrete: with k0 = v0/(mu u0), Z0 = 15 pi k0/16, "
+            "tau*/u0 = 16/(5mu) + mu[3 pi k0/7 + (24/35) ln(1+Z0)] + mu^3 (6/245)[6Z0/(1+Z0) + 4 ln(1+Z0) "
+            "+ 3 ln^2(1+Z0) + 10 Li2(-Z0)] + O(mu^5), uniformly in k0 in [0, oo); derived twice (matched "
+            "expansions of (2.6), and the expansion of the exact 2F1 slip time) with identical coefficients. "
+            "Gauges: odd powers of mu at fixed k0; at fixed v0/u0 logarithms appear (mu^-1, 1, mu ln mu, mu, "
+            "mu^3 ln^2 mu, ...). Three regions: slip stage tau = O(1) (v falls at 7/(3pi), u frozen), an inner "
+            "layer v ~ mu u of duration O(mu), the pivot stage tau = O(1/mu) (u falls at 5mu/16, v ~ "
+            "u^(14/(5mu^2))). The two leading terms 16u0/(5mu) + 3 pi v0/7 = 3pi u0/(5 mu M(0)) + "
+            "3 pi v0/(7 F(oo)) are the same under the exact law (1.3)/(1.5); the O(mu u0) term is not: its "
+            f"large-k0 logarithm has coefficient {exact_law['pade']['log coefficient A']} (Pade) but "
+            f"{exact_law['exact']['log coefficient A']} (exact law), because (1.4) adds a 1/k term at k = oo "
+            "that the exact F lacks; and at v0 << mu u0 the slope d tau*/d v0 = 3pi/7 + Psi'(0) is "
+            f"{slope['pade']} (Pade) but {slope['exact']} (exact law, to leading order in mu), "
+            "since the exact F''(0) = M'(0) = 0.")
+    from ..derive import similarity
+
+    status, measured = small_mu_verdict(tau, similarity.stop_time())
+    if status != "confirmed":
+        note = "not confirmed: " + measured
+    return [erratum("section 2, last paragraph (small mu)", status, PRINTED_SMALL_MU, tau, note + " " + measured)]
+
+
+def small_mu_verdict(asymptotic: sp.Expr, exact: sp.Expr, mus=("0.02", "0.01"), rate: int = 4) -> tuple[str, str]:
+    """The closing claim "simplified considerably … by asymptotic forms in μ": "confirmed" iff the
+    asymptotic τ* is free of the ₂F₁ of the exact τ* (simpler), and its relative error against
+    the exact τ* at k0 = 1 (v0 = μ u0) falls at least like μ^rate between the two μ (an asymptotic
+    form; order 2 is O(μ⁶) there).  Returns (status, what was measured)."""
+    import mpmath
+
+    from ..derive.symbols import u_0, v_0
+
+    mu = _s.mu
+    simpler = exact.has(sp.hyper) and not asymptotic.has(sp.hyper)
+    fa = sp.lambdify((mu, u_0, v_0), asymptotic, "mpmath")
+    fe = sp.lambdify((mu, u_0, v_0), exact, "mpmath")
+    with mpmath.workdps(40):
+        errs = []
+        for m in mus:
+            m = mpmath.mpf(m)
+            e = fe(m, 1, m)
+            errs.append(abs(fa(m, 1, m) - e) / e)
+        falls = errs[0] >= errs[1] * (mpmath.mpf(mus[0]) / mpmath.mpf(mus[1])) ** rate
+        ratio = mpmath.nstr(errs[0] / errs[1], 3) if errs[1] else "-"
+        measured = (f"(relative error at k0 = 1: {mpmath.nstr(errs[0], 3)} at mu = {mus[0]}, "
+                    f"{mpmath.nstr(errs[1], 3)} at mu = {mus[1]}; ratio {ratio})")
+    return ("confirmed" if simpler and falls else "corrected"), measured
