@@ -12,7 +12,7 @@ import pytest
 import sympy as sp
 
 from contensou_sym import analysis as an
-from contensou_sym import contact, reference, verify
+from contensou_sym import contact, paper, reference, verify
 from contensou_sym.symbols import k
 
 QUANTITIES = contact.QUANTITIES
@@ -343,7 +343,7 @@ def test_series_at_infinity_from_first_principles_quadrature(quantity):
 # ---------------------------------------------------------------- the paper's claims ------------
 
 def test_paper_claims_records():
-    claims = an.paper_claims()
+    claims = paper.paper_claims()
     by_claim = {c.subject: c for c in claims}
     assert len(claims) == 7
     assert {c.equation for c in claims} == {"(1.3)", "(1.5)"}

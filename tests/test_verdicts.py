@@ -25,37 +25,37 @@ PI = sp.pi
     ("oo", sp.Integer(1), -1, "corrected"),                # true but not sharp
 ])
 def test_expansion_verdict(at, main, order, status):
-    got, detail = analysis.expansion_verdict("force", at, main, order)
+    got, detail = paper.expansion_verdict("force", at, main, order)
     assert got == status, detail
 
 
 def test_expansion_verdict_names_what_is_wrong():
-    _, detail = analysis.expansion_verdict("force", "0", 3 * PI * k / 7, 3)
+    _, detail = paper.expansion_verdict("force", "0", 3 * PI * k / 7, 3)
     assert "not 3*pi*k/7" in detail
-    _, detail = analysis.expansion_verdict("force", "0", 3 * PI * k / 8, 2)
+    _, detail = paper.expansion_verdict("force", "0", 3 * PI * k / 8, 2)
     assert "no k² term" in detail and "O(k³)" in detail
 
 
 def test_claims_follow_the_printed_expansions(monkeypatch):
-    assert analysis.claim_force_small_k().status == "corrected"
-    assert analysis.claim_force_large_k().status == "corrected"
+    assert paper.claim_force_small_k().status == "corrected"
+    assert paper.claim_force_large_k().status == "corrected"
     # the derived sharp forms fed as "printed"
     monkeypatch.setattr(paper, "printed_force_small_k", lambda: (3 * PI * k / 8, 3))
     monkeypatch.setattr(paper, "printed_force_large_k", lambda: (1 - 1 / (10 * k**2), -4))
-    assert analysis.claim_force_small_k().status == "confirmed"
-    assert analysis.claim_force_large_k().status == "confirmed"
+    assert paper.claim_force_small_k().status == "confirmed"
+    assert paper.claim_force_large_k().status == "confirmed"
     # a wrong leading term
     monkeypatch.setattr(paper, "printed_force_small_k", lambda: (3 * PI * k / 16, 3))
-    assert analysis.claim_force_small_k().status == "corrected"
+    assert paper.claim_force_small_k().status == "corrected"
 
 
 def test_moment_claims_follow_the_printed_values(monkeypatch):
-    assert analysis.claim_moment_at_zero().status == "confirmed"
-    assert analysis.claim_moment_large_k().status == "confirmed"
+    assert paper.claim_moment_at_zero().status == "confirmed"
+    assert paper.claim_moment_large_k().status == "confirmed"
     monkeypatch.setattr(paper, "printed_moment_at_zero", lambda: 3 * PI / 17)
     monkeypatch.setattr(paper, "printed_moment_large_k", lambda: 1 / (4 * k))
-    assert analysis.claim_moment_at_zero().status == "corrected"
-    assert analysis.claim_moment_large_k().status == "corrected"
+    assert paper.claim_moment_at_zero().status == "corrected"
+    assert paper.claim_moment_large_k().status == "corrected"
 
 
 def test_compare_confirms_the_derived_formula_fed_as_printed():

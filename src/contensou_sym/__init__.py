@@ -51,10 +51,12 @@ class _PublicNames(importlib.abc.MetaPathFinder, importlib.abc.Loader):
         return None
 
     def create_module(self, spec):
-        return importlib.import_module(f"{__name__}.{PUBLIC[spec.name.rpartition('.')[2]]}")
+        module = importlib.import_module(f"{__name__}.{PUBLIC[spec.name.rpartition('.')[2]]}")
+        spec.loader_state = module.__spec__   # the import system gives the module this spec ...
+        return module
 
     def exec_module(self, module):
-        pass
+        module.__spec__ = module.__spec__.loader_state   # ... and here it gets its own back
 
 
 if not any(isinstance(f, _PublicNames) for f in sys.meta_path):

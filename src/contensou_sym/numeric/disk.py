@@ -49,7 +49,9 @@ import numpy as np
 from ..base.args import choice, real
 from . import _uniform_generated as _g
 from ._validate import as_float_array
+from .friction import friction
 from .similarity import _rule
+from .uniform import LARGE_K, SMALL_K, horner
 
 __all__ = ["disk_terminal_ratio", "disk_motion", "DiskMotion", "PRESSURES"]
 
@@ -91,8 +93,6 @@ class _Law:
             self.rest_large = tuple(kappa2 * f - m for f, m in zip(_g.FORCE_LARGE[1:], _g.MOMENT_LARGE[1:]))
 
     def fm(self, k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        from .friction import friction
-
         F, M = friction(k, pressure=self.pressure)
         return np.asarray(F), np.asarray(M)
 
@@ -104,14 +104,12 @@ class _Law:
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
             out = np.where(k <= 1.0, kap * F / k - M, kap * F - np.where(np.isinf(k), self.limits["kM_inf"], k * M))
         if self.pressure == "uniform":
-            from .uniform import _LARGE_K, _SMALL_K, _poly
-
-            small, large = k <= _SMALL_K, k >= _LARGE_K
+            small, large = k <= SMALL_K, k >= LARGE_K
             z = k[small] ** 2
-            out[small] = self.d0 + z * _poly(self.rest_small, z)
+            out[small] = self.d0 + z * horner(self.rest_small, z)
             with np.errstate(divide="ignore", over="ignore"):
                 z = np.where(np.isinf(k[large]), 0.0, 1.0 / (k[large] * k[large]))
-            out[large] = self.dinf + z * _poly(self.rest_large, z)
+            out[large] = self.dinf + z * horner(self.rest_large, z)
         return out
 
     def rates(self, k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from ..base.args import choice
+from . import uniform
 from ._sphere_generated import F_SLOPE_AT_ZERO
 from ._validate import as_float_array, broadcast, restore
 
@@ -72,7 +73,6 @@ def force(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:
     (3k/16 + 3/(8k)) sqrt(k² − 1) + (3k/4 − 3k³/16) asin(1/k); F(∞) = 1.  A few ulp.
     ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
     if _uniform(pressure):
-        from . import uniform
         return uniform.force(k)
     return _evaluate("force", 1, k)[0]
 
@@ -82,7 +82,6 @@ def moment(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:
     (9/32 − 9k²/64) sqrt(k² − 1) + (9k⁴/64 − 3k²/8 + 3/8) asin(1/k); M ~ 1/(5k), M(∞) = 0.
     ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
     if _uniform(pressure):
-        from . import uniform
         return uniform.moment(k)
     return _evaluate("moment", 1, k)[0]
 
@@ -93,7 +92,6 @@ def moment_about_ic(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:
     + (3/8 + 3k²/8 − 3k⁴/64) asin(1/k) for k > 1; M_h ~ k, M_h(∞) = ∞.
     ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
     if _uniform(pressure):
-        from . import uniform
         return uniform.moment_about_ic(k)
     return _evaluate("moment_about_ic", 1, k)[0]
 
@@ -101,7 +99,6 @@ def moment_about_ic(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:
 def friction(k: Any, pressure: str = "hertz") -> tuple[np.ndarray | np.float64, np.ndarray | np.float64]:
     """(F/(Nf), M/(Nfε)), eqs. (1.3) and (1.5), computed together (one pass, shared work)."""
     if _uniform(pressure):
-        from . import uniform
         return uniform.friction(k)
     F, M = _evaluate("friction", 2, k)
     return F, M

@@ -11,7 +11,6 @@ F(k), M(k), M_h(k) of a flat circular contact under uniform pressure (``contact.
   c_0'² = 1 − m, c_{j+1} = (a_j − b_j)/2); m and 1 − m are formed in double-double from k;
   k = 1 is the derived limit.
 
-:func:`disk_terminal_ratio` (the disk's fixed point) lives in :mod:`.disk`.
 """
 
 from __future__ import annotations
@@ -25,9 +24,9 @@ from ._validate import as_float_array, restore
 
 # Accuracy (measured against mpmath, docs/uniform_pressure.md): ≤ 3 ulp over [0, inf].
 
-__all__ = ["elliptic_ke", "force", "moment", "moment_about_ic", "friction", "disk_terminal_ratio"]
+__all__ = ["elliptic_ke", "force", "moment", "moment_about_ic", "friction", "horner", "SMALL_K", "LARGE_K"]
 
-_SMALL_K, _LARGE_K = _g.SMALL_K, _g.LARGE_K
+SMALL_K, LARGE_K = _g.SMALL_K, _g.LARGE_K
 
 
 def _dd_agm(bh: np.ndarray, bl: np.ndarray, m_h: np.ndarray, m_l: np.ndarray,
@@ -91,7 +90,8 @@ def elliptic_ke(m: Any, mc: Any = None) -> tuple[np.ndarray, np.ndarray]:
     return K.reshape(shape), E.reshape(shape)
 
 
-def _poly(coeffs: tuple, z: np.ndarray) -> np.ndarray:
+def horner(coeffs: tuple, z: np.ndarray) -> np.ndarray:
+    """Σ_j coeffs[j] z^j by Horner's scheme."""
     out = np.zeros_like(z)
     for c in reversed(coeffs):
         out = out * z + c
@@ -101,7 +101,7 @@ def _poly(coeffs: tuple, z: np.ndarray) -> np.ndarray:
 def _laws(names: tuple[str, ...], k: np.ndarray) -> list[np.ndarray]:
     """The quantities ``names`` at the flat array k ≥ 0 (one E, K evaluation shared by all)."""
     outs = [np.empty_like(k) for _ in names]
-    small, large = k <= _SMALL_K, k >= _LARGE_K
+    small, large = k <= SMALL_K, k >= LARGE_K
     mid = ~(small | large)
     ks, kl, km = k[small], k[large], k[mid]
     with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
@@ -124,10 +124,10 @@ def _laws(names: tuple[str, ...], k: np.ndarray) -> list[np.ndarray]:
     mc_h, mc_l = _g._np_dd_div(w_h, w_l, ph, pl)
     ke_outer = _dd_elliptic_ke(m_h, m_l, mc_h, mc_l)
     for name, out in zip(names, outs):
-        s = _poly(getattr(_g, f"{name.upper()}_SMALL"), ks * ks)
+        s = horner(getattr(_g, f"{name.upper()}_SMALL"), ks * ks)
         out[small] = s * ks if name == "force" else s
         with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
-            s = _poly(getattr(_g, f"{name.upper()}_LARGE"), n)
+            s = horner(getattr(_g, f"{name.upper()}_LARGE"), n)
             out[large] = {"force": s, "moment": s / kl, "moment_about_ic": s * kl}[name]
         vals = np.empty_like(km)
         Kh, Kl, Eh, El = ke_inner
@@ -171,5 +171,3 @@ def friction(k: Any) -> tuple[np.ndarray | np.float64, np.ndarray | np.float64]:
     F, M = _laws(("force", "moment"), flat)
     return restore(F.reshape(kk.shape), kk), restore(M.reshape(kk.shape), kk)
 
-
-from .disk import disk_terminal_ratio

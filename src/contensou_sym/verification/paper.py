@@ -21,8 +21,10 @@ from typing import Callable
 import sympy as sp
 
 from ..base import args as _args
+from ..derive import analysis
 from ..derive import symbols as _s
 from ..derive.calculus import is_zero
+from ..derive.symbols import k
 from .verdicts import Verdict
 
 ERRATA_STATUSES = ("confirmed", "corrected", "reconstructed")
@@ -215,14 +217,161 @@ def _section1() -> list[Verdict]:
     return out
 
 
+# ----------------------------------------------------- section 1: the claims on F and M -------
+# Continuity and C¹ at k = 1 ((1.3), (1.5)) and the expansions printed after (1.3) and kept by
+# (1.6), judged against the one-sided limits and series of :mod:`contensou_sym.analysis`.
+
+def _claim_continuous(quantity: str, equation: str, said: str) -> Verdict:
+    left, _ = analysis.one_sided_limits(quantity, 0)
+    ok = analysis.jump(quantity, 0) == 0
+    detail = (f"{quantity}(1−) = {left} = {quantity}(1+); sharp class C^{analysis.smoothness_class(quantity)}: "
+              + analysis.singularity_explanation(quantity))
+    return Verdict(said, equation, "confirmed" if ok else "corrected",
+                 detail if ok else f"jump {analysis.jump(quantity, 0)}; " + detail)
+
+
+def claim_force_continuous() -> Verdict:
+    """(1.3): F is continuous at k = 1."""
+    return _claim_continuous("force", "(1.3)", "F is continuous at k = 1")
+
+
+def claim_force_derivative_continuous() -> Verdict:
+    """(1.3): "both the first derivative of F and F itself are continuous" at k = 1."""
+    left, right = analysis.one_sided_limits("force", 1)
+    ok = left == right
+    n = analysis.smoothness_class("force")
+    detail = (f"F'(1∓) = {left}, {right}; holds, and more: F is C^{n} (F'' continuous too, "
+              f"F''(1) = {analysis.one_sided_limits('force', 2)[0]}), F^({n + 1})(1+) = {analysis.jump('force', n + 1)}")
+    return Verdict("F' is continuous at k = 1", "(1.3)", "confirmed" if ok else "corrected", detail)
+
+
+def claim_moment_continuous() -> Verdict:
+    """(1.5): "Like the function (1.3) it is continuous at the point k = 1"."""
+    return _claim_continuous("moment", "(1.5)", "M is continuous at k = 1")
+
+
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def _order_text(exponent: int) -> str:
+    """k^e as printed in the claims: k, k³, 1/k⁴, 1."""
+    if exponent == 0:
+        return "1"
+    if exponent > 0:
+        return "k" + ("" if exponent == 1 else str(exponent).translate(_SUPERSCRIPT))
+    return "1/k" + ("" if exponent == -1 else str(-exponent).translate(_SUPERSCRIPT))
+
+
+def _derived_terms(quantity: str, at: str, beyond: int) -> list[tuple[int, sp.Expr]]:
+    """[(exponent of k, coefficient)] of the derived expansion at k = 0 (ascending) or k = ∞
+    (descending), complete up to and including the first term past the exponent ``beyond``;
+    at k = 0 the series is the k ≤ 1 polynomial itself (it terminates)."""
+    if at == "0":
+        return sorted(((i, c) for (i,), c in analysis.inner_polynomial(quantity).terms()), key=lambda t: t[0])
+    n = 2
+    while True:
+        terms = analysis.terms_at_infinity(quantity, n)
+        if terms[-1][0] < beyond:
+            return terms
+        n += 2
+
+
+def expansion_verdict(quantity: str, at: str, main: sp.Expr, order: int) -> tuple[str, str]:
+    """Judge a printed "quantity = main + O(k^order)" as k → 0 (``at="0"``) or k → ∞ (``at="oo"``).
+
+    The derived expansion is split at the printed order: its terms before it (exponents < order at
+    0, > order at ∞) must add up to ``main``, and its first term after them is the true remainder.
+    ``"confirmed"`` iff ``main`` is right and the remainder is exactly of the printed order (a
+    sharp O-term); ``"corrected"`` if ``main`` differs or the O-term is not the true order of the
+    remainder (too weak, as when a printed O(k²) hides a remainder that is O(k³); or false).
+    Returns (status, detail).
+    """
+    if at not in ("0", "oo"):
+        raise ValueError(f"at must be '0' or 'oo', got {at!r}")
+    terms = _derived_terms(quantity, at, order)
+    before = (lambda p: p < order) if at == "0" else (lambda p: p > order)
+    lead = sp.Add(*[c * k**p for p, c in terms if before(p)])
+    rest = [(p, c) for p, c in terms if not before(p)]
+    main_ok = is_zero(sp.sympify(main) - lead)
+    name = {"force": "F", "moment": "M", "moment_about_ic": "M_h"}[quantity]
+    printed = f"{name} = {sp.sstr(main)} + O({_order_text(order)})"
+    if not rest:
+        sharp = False
+        detail = f"{name} = {sp.sstr(lead)} exactly: the remainder is 0"
+    else:
+        p1, c1 = rest[0]
+        sharp = p1 == order
+        more = len(rest) > 1 or at == "oo"
+        exact = " exactly for 0 ≤ k ≤ 1" if at == "0" and not more else ""
+        rem = sp.sstr(c1 * k**p1)
+        detail = (f"{name} = {sp.sstr(lead)} + ({rem})" + (" + …" if more else "") + exact
+                  + f": the remainder is {rem}" + (" + …" if more else "") + f" = O({_order_text(p1)})")
+        if not sharp:
+            missing = "there is no " + _order_text(order) + " term" if (p1 > order if at == "0" else p1 < order) \
+                else "the remainder is larger than printed"
+            detail += f", not merely O({_order_text(order)}) ({missing})"
+    if not main_ok:
+        detail = f"the terms before O({_order_text(order)}) are {sp.sstr(lead)}, not {sp.sstr(main)}; " + detail
+    status = "confirmed" if main_ok and sharp else "corrected"
+    return status, f"printed {printed}; derived {detail}"
+
+
+def _printed_claim(name: str):
+    from ..verification import paper
+
+    return getattr(paper, name)()
+
+
+def claim_force_small_k() -> Verdict:
+    """(1.3) remark: F = (3/8)πk + O(k²) as k → 0 (:func:`paper.printed_force_small_k`)."""
+    main, order = _printed_claim("printed_force_small_k")
+    status, detail = expansion_verdict("force", "0", main, order)
+    return Verdict("F = (3/8)πk + O(k²)", "(1.3)", status, detail)
+
+
+def claim_force_large_k() -> Verdict:
+    """(1.3) remark: F = 1 − 1/(10k²) + O(1/k³) as k → ∞ (:func:`paper.printed_force_large_k`)."""
+    main, order = _printed_claim("printed_force_large_k")
+    status, detail = expansion_verdict("force", "oo", main, order)
+    return Verdict("F = 1 − 1/(10k²) + O(1/k³)", "(1.3)", status, detail)
+
+
+def claim_moment_at_zero() -> Verdict:
+    """M(0) = 3π/16: the value at zero that the Padé form (1.6) preserves."""
+    m0 = analysis.inner_polynomial("moment").as_expr().subs(k, 0)
+    said = _printed_claim("printed_moment_at_zero")
+    ok = is_zero(m0 - said)
+    detail = f"M(0) = {m0}; M = {analysis.series_at_zero('moment', 3)} exactly for 0 ≤ k ≤ 1"
+    return Verdict("M(0) = 3π/16", "(1.5)", "confirmed" if ok else "corrected",
+                 detail if ok else f"printed {sp.sstr(said)}; " + detail)
+
+
+def claim_moment_large_k() -> Verdict:
+    """M ~ 1/(5k) as k → ∞: the behaviour at infinity that the Padé form (1.6) preserves."""
+    one, two = analysis.series_at_infinity("moment", 1), analysis.series_at_infinity("moment", 2)
+    said = _printed_claim("printed_moment_large_k")
+    ok = is_zero(one - said)
+    detail = f"M = {one} + ({two - one}) + O(1/k⁵)"
+    return Verdict("M ~ 1/(5k) as k → ∞", "(1.5)", "confirmed" if ok else "corrected",
+                 detail if ok else f"printed M ~ {sp.sstr(said)}; " + detail)
+
+
+CLAIMS = (claim_force_continuous, claim_force_derivative_continuous, claim_moment_continuous,
+          claim_force_small_k, claim_force_large_k, claim_moment_at_zero, claim_moment_large_k)
+
+
+def paper_claims() -> list[Verdict]:
+    """One record per claim of section 1 on F and M (continuity, C¹, the expansions at 0 and ∞)."""
+    return [c() for c in CLAIMS]
+
+
+
 @section
 def _section1_claims() -> list[Verdict]:
     """The statements of section 1 on continuity at k = 1 and on the behaviour for small and
-    large k, as judged by :func:`contensou_sym.analysis.paper_claims`."""
-    from ..derive import analysis
-
+    large k, as judged by :func:`paper_claims`."""
     return [erratum(f"{c.equation} {c.subject}", c.status, c.subject, c.detail, c.detail)
-            for c in analysis.paper_claims()]
+            for c in paper_claims()]
 
 
 # =================================================================== section 1, Padé verdicts ===

@@ -14,6 +14,7 @@ import sympy as sp
 from ...derive import analysis as an
 from ...derive.contact import QUANTITIES
 from ...derive.symbols import k
+from .. import paper
 from ..verify import check, passed
 
 _EQUATION = {"force": "(1.3)", "moment": "(1.5)", "moment_about_ic": "M_h"}
@@ -56,24 +57,24 @@ def _continuity(quantity: str, func) -> tuple[str, str]:
 
 @check("F continuous at k = 1", "(1.3)")
 def force_continuous():
-    return _continuity("force", an.claim_force_continuous)
+    return _continuity("force", paper.claim_force_continuous)
 
 
 @check("F' continuous at k = 1", "(1.3)")
 def force_derivative_continuous():
-    status, detail = _claim(an.claim_force_derivative_continuous)
+    status, detail = _claim(paper.claim_force_derivative_continuous)
     return passed(status == "confirmed" and _numeric_limits_agree("force", 1), detail)
 
 
 @check("M continuous at k = 1", "(1.5)")
 def moment_continuous():
-    return _continuity("moment", an.claim_moment_continuous)
+    return _continuity("moment", paper.claim_moment_continuous)
 
 
 @check("F = (3/8)πk + O(k²) as k -> 0", "(1.3)")
 def force_small_k():
     # the paper's leading term holds; the remainder is O(k³): (F − 3πk/8)/k³ → const ≠ 0
-    status, detail = _claim(an.claim_force_small_k)
+    status, detail = _claim(paper.claim_force_small_k)
     inner, _ = an.mpmath_branches("force")
     with mp.workdps(40):
         c1, c2, c3, c4 = mp.taylor(inner, 0, 3)
@@ -86,7 +87,7 @@ def force_small_k():
 @check("F = 1 - 1/(10k²) + O(1/k³) as k -> oo", "(1.3)")
 def force_large_k():
     # numerically: (F − 1 + 1/(10k²))·k⁴ at k = 10⁵ is the true next coefficient, not O(k)
-    status, detail = _claim(an.claim_force_large_k)
+    status, detail = _claim(paper.claim_force_large_k)
     _, outer = an.mpmath_branches("force")
     remainder = an.series_at_infinity("force", 3) - an.series_at_infinity("force", 2)
     with mp.workdps(60):
@@ -99,7 +100,7 @@ def force_large_k():
 
 @check("M(0) = 3π/16 (value kept by (1.6))", "(1.5)")
 def moment_at_zero():
-    status, detail = _claim(an.claim_moment_at_zero)
+    status, detail = _claim(paper.claim_moment_at_zero)
     inner, _ = an.mpmath_branches("moment")
     with mp.workdps(30):
         ok = status == "confirmed" and abs(inner(0) - 3 * mp.pi / 16) < mp.mpf("1e-25")
@@ -108,7 +109,7 @@ def moment_at_zero():
 
 @check("M ~ 1/(5k) as k -> oo (kept by (1.6))", "(1.5)")
 def moment_large_k():
-    status, detail = _claim(an.claim_moment_large_k)
+    status, detail = _claim(paper.claim_moment_large_k)
     _, outer = an.mpmath_branches("moment")
     with mp.workdps(40):
         big = mp.mpf(10) ** 6
