@@ -19,7 +19,7 @@ import pytest
 
 from contensou_sym import reference as ref
 
-checks = importlib.import_module("contensou_sym.checks.03_reference")
+checks = importlib.import_module("contensou_sym.verification.checks.03_reference")
 
 QUANTITIES = ("force", "moment", "moment_about_ic")
 FUNCTIONS = {"force": ref.force, "moment": ref.moment, "moment_about_ic": ref.moment_about_ic}

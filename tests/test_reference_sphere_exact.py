@@ -19,7 +19,7 @@ import pytest
 
 from contensou_sym import reference as ref
 
-checks = importlib.import_module("contensou_sym.checks.03_reference")
+checks = importlib.import_module("contensou_sym.verification.checks.03_reference")
 
 
 def rel(a, b):

@@ -33,7 +33,7 @@ PUBLIC = {
                                            "rational", "split_ladder", "sphere", "similarity", "asymptotics",
                                            "uniform")},
     **{name: f"generate.{name}" for name in ("stable_forms", "emit", "codegen", "model_choice")},
-    **{name: f"verification.{name}" for name in ("paper", "verdicts", "verify", "checks")},
+    **{name: f"verification.{name}" for name in ("paper", "verdicts", "verify")},
     **{name: f"teach.{name}" for name in ("report", "display", "mathml", "plots")},
     "mujoco": "engines.mujoco",
     **{name: f"tools.{name}" for name in ("bench", "bench_baselines", "simulate", "mujoco_table")},

@@ -1,6 +1,6 @@
 """The registry of checks run by ``contensou-sym verify``.
 
-A check is a small function in one of the modules of :mod:`contensou_sym.checks` (one module per
+A check is a small function in one of the modules of :mod:`contensou_sym.verification.checks` (one module per
 part of the paper), registered with :func:`check`, that returns a :class:`Verdict`
 (or a ``(status, detail)`` pair that :func:`run` turns into one).  Status is one of
 
