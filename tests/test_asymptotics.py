@@ -3,7 +3,7 @@
 Expected coefficients are the hand derivation (matched expansion written out on paper), not the
 code's output; numeric rates are measured against two independent exact values — the
 hypergeometric slip time of :mod:`similarity` and the mpmath quadrature of the raw rates of (2.6)
-(:func:`asymptotics.reference_stop_time`), which are first shown to agree.
+(:func:`slip_time_quadrature.reference_stop_time`), which are first shown to agree.
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ import pytest
 import sympy as sp
 
 from contensou_sym import asymptotics as A
+from contensou_sym.derive.slip_time_quadrature import reference_stop_time
 from contensou_sym import similarity as S
 from contensou_sym.symbols import Z_0, k, k_0, mu, q_ratio, u_0, v_0
 
@@ -122,7 +123,7 @@ def test_the_two_exact_references_agree(exact):
     with mp.workdps(30):
         for m_, v0 in (("0.2", "0.05"), ("0.01", "0.003")):
             a = exact(mp.mpf(m_), mp.mpf(1), mp.mpf(v0))
-            b = A.reference_stop_time(m_, 1, v0, dps=25)
+            b = reference_stop_time(m_, 1, v0, dps=25)
             assert abs(a - b) < mp.mpf(10) ** -22 * a
 
 
@@ -187,7 +188,7 @@ def test_exact_law_against_quadrature():
     with mp.workdps(20):
         for m_ in ("0.02", "0.005"):
             M, K0 = mp.mpf(m_), mp.mpf("0.5")
-            ref = A.reference_stop_time(M, 1, M * K0, dps=18, law="exact")
+            ref = reference_stop_time(M, 1, M * K0, dps=18, law="exact")
             approx = 16 / (5 * M) + 3 * mp.pi * M * K0 / 7 + M * psi(K0)
             errs.append(abs(ref - approx))
             # the Padé-law slip time differs at O(μ): Ψ_pade(0.5) − Ψ_exact(0.5) ≈ 1.27
@@ -219,7 +220,7 @@ def test_exact_law_beyond_k_equal_1():
     # k0 = 5: the orbit crosses k = 1, where the exact law changes branch
     M, K0 = mp.mpf("0.01"), 5
     with mp.workdps(15):
-        ref = A.reference_stop_time(M, 1, M * K0, dps=12, law="exact")
+        ref = reference_stop_time(M, 1, M * K0, dps=12, law="exact")
         lead = 16 / (5 * M) + 3 * mp.pi * M * K0 / 7
         assert abs(ref - (lead + M * A.psi(K0, "exact", dps=15))) < M**3
         assert abs(ref - (lead + M * A.psi(K0, "pade", dps=15))) > M  # the Padé O(μ) term is wrong here

@@ -555,7 +555,7 @@ for value in (0, -1, "30", None, True, 1.5):
     add(f"{ASYM}.psi_large_k0", (), "dps", value, kwargs={"law": "pade", "dps": value})
 for value in (1, 0, -1, "x", None, True, 1.5):
     add(f"{ASYM}.psi_chebyshev", (), "n", value, kwargs={"n": value})
-RST = f"{ASYM}.reference_stop_time"
+RST = "derive.slip_time_quadrature.reference_stop_time"
 for n, bad in (("mu", (-1.0, 0.0, 2.0, math.nan, math.inf, "abc", None, [0.05])),
                ("u0", (-1.0, math.nan, math.inf, None)), ("v0", (-1.0, math.nan, math.inf, "abc"))):
     for value in bad:

@@ -17,6 +17,7 @@ import pytest
 import sympy as sp
 
 from contensou_sym import asymptotics as A
+from contensou_sym.derive.slip_time_quadrature import reference_stop_time
 from contensou_sym import similarity as S
 from contensou_sym.numeric import asymptotics as N
 from contensou_sym.symbols import mu, q_0, q_ratio, u_0, v_0
@@ -187,5 +188,5 @@ def test_issue5_float64_exact_solution_agrees_with_the_references(exact_mp):
         assert abs(f - ref) / ref < 1e-14, (m_, v0)
         assert abs(float(N.stop_time_asymptotic(m_, 1.0, v0, 2)) - f) / f <= float(N.stop_time_error_bound(m_, 2)) + 1e-15
     with mp.workdps(25):
-        q = A.reference_stop_time(0.05, 1, 30.0, dps=20)
+        q = reference_stop_time(0.05, 1, 30.0, dps=20)
     assert abs(float(cn.stop_time(0.05, 1.0, 30.0, law="pade")) - q) / q < 1e-14

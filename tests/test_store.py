@@ -7,7 +7,7 @@ import sys
 import pytest
 import sympy as sp
 
-from contensou_sym import store
+from contensou_sym import contact, store
 from contensou_sym.symbols import k, theta
 
 CALLS = []

@@ -48,7 +48,10 @@ Public API:
     stop_time_asymptotic(order)   τ*_n(μ, u_0, v_0), n = 0, 1, 2
     fixed_ratio_gauges()      the same expansion at fixed q_0 = v_0/u_0 (logs of μ)
     exact_law_stop_time()     item 4: the leading and next terms under the exact law (1.3)/(1.5)
-    reference_stop_time(...)  mpmath: the quadrature of the rates of (2.6) (no expansion)
+    numeric_constants(), stop_time_error_constants()   what numeric.asymptotics evaluates
+
+The mpmath quadrature of the rates that checks these expansions is
+:func:`contensou_sym.derive.slip_time_quadrature.reference_stop_time`.
 """
 
 from __future__ import annotations
@@ -62,6 +65,7 @@ import sympy as sp
 from . import closed_forms, contact, pade, similarity
 from ..base.args import choice, dps as _dps, integer, mp_real
 from .calculus import DerivationError, antiderivative, is_zero
+from .quadrature import gauss_legendre
 from .symbols import T_layer, Z_0, k, k_0, mu, mu2, q_0, q_ratio, sigma_slow, tau, u_0, up, v, v_0
 from ..base.store import stored
 
@@ -83,7 +87,8 @@ __all__ = [
     "exact_law_stop_time",
     "psi",
     "psi_large_k0",
-    "reference_stop_time",
+    "numeric_constants",
+    "stop_time_error_constants",
     "z_scale",
     "dilog_lemmas",
 ]
@@ -738,7 +743,7 @@ def psi_chebyshev(n: int = 28, dps: int = 30) -> dict[str, object]:
         zs = [-mpmath.log(w) for w in ws]
         psi1 = mpmath.mpf(sp.N(e["Psi(k0), k0<=1"].subs(k_0, 1), dps + 15))
         g = closed_forms.guarded(f_out, dps)
-        xg, wg = _gauss_legendre(20)
+        xg, wg = gauss_legendre(20)
         order = sorted(range(len(zs)), key=lambda i: zs[i])
         values = [mpmath.mpf(0)] * len(zs)
         z, total = mpmath.mpf(0), psi1
@@ -809,136 +814,7 @@ def _large_k_limits(F: sp.Expr, M: sp.Expr) -> dict[str, sp.Expr]:
             "gamma_inf": sp.limit(of["gamma"], k, sp.oo)}
 
 
-# ======================================================================== F. the reference ====
-
-def reference_stop_time(mu_: object, u0: object, v0: object, dps: int = 30,
-                        law: str = "pade") -> mpmath.mpf:
-    """τ* by mpmath quadrature of the exact identity, from the raw rates (no expansion used).
-
-    The rates of (2.6) at u = 1, v = μk (:func:`similarity.planar_rates` for the Padé law; the
-    closed forms of :func:`contact.force`, :func:`contact.moment` with the constants of
-    :func:`law_form` for ``law="exact"``) give G(k) = d ln u/dp = v u̇/(u v̇) and
-    D(k) = −dτ/dp/u = −v/(u v̇); then, with β = G(0)/(1 − G(0)) and x = ln(k/k_0),
-
-        τ*/u_0 = Ω(0)/β + ∫_{−∞}^0 e^{βx} (Ω(k) − Ω(0)) dx,   Ω = e^{ℓ̃} D/(1 − G),
-        ℓ̃(x) = −∫_x^0 [G/(1 − G) − β] dx'.
-
-    Both integrands are analytic in x except where the law has a break (k = 1 for the exact law,
-    where the panels are graded geometrically), so composite Gauss–Legendre panels (width ≤ 1 in x,
-    ``n`` nodes) are used, ℓ̃ accumulated panel by panel from x = 0 and, inside a panel, integrated
-    from the panel's right end to each node with its own Gauss–Legendre rule.  The integrand
-    Ω − Ω(0) = O(k), so the range is cut where k < 10^−(dps+5).
-    """
-    law, dps = choice("law", law, LAWS), _dps(dps)
-    rates = _mp_rates(law)
-    with mpmath.workdps(dps + 10):
-        m_ = mp_real("mu", mu_, positive=True, maximum=1)
-        U0, V0 = mp_real("u0", u0, nonnegative=True), mp_real("v0", v0, nonnegative=True)
-        if U0 == 0 and V0 == 0:
-            raise ValueError("u0 and v0 must not both be 0 (no motion: v = ω = 0)")
-        if U0 == 0:
-            _, dv = rates(m_, mpmath.mpf(0), mpmath.mpf(1))
-            return +(-V0 / dv)
-        K0 = V0 / (m_ * U0)
-
-        def GD(kk):
-            du, dv = rates(m_, mpmath.mpf(1), m_ * kk)
-            return m_ * kk * du / dv, -m_ * kk / dv
-
-        tiny = mpmath.mpf(10) ** (-(2 * dps + 20))
-        G0, D0 = GD(tiny)
-        beta_ = G0 / (1 - G0)
-
-        def ker(x):
-            g, _ = GD(K0 * mpmath.exp(x))
-            return g / (1 - g) - beta_
-
-        n = max(12, dps // 2 + 6)
-        xg, wg = _gauss_legendre(n)
-        # ℓ̃(−∞) → Ω(0): integrate ker over the whole range first
-        x_min = mpmath.log(mpmath.mpf(10) ** (-(dps + 5)) / max(K0, 1)) - 5
-        panels = _panels(x_min, mpmath.mpf(0), [mpmath.log(1 / K0)] if law == "exact" else [])
-        ell_at = [mpmath.mpf(0)]  # ℓ̃ at the panel left ends, from the right (x = 0) leftwards
-        for a, b in reversed(panels):
-            h = (b - a) / 2
-            ell_at.append(ell_at[-1] - h * mpmath.fsum(w * ker(a + h * (t + 1)) for t, w in zip(xg, wg)))
-        ell_left = list(reversed(ell_at[1:]))  # ℓ̃(a) for each panel, in panel order
-        ell_right = ell_left[1:] + [mpmath.mpf(0)]
-        Om0 = mpmath.exp(ell_left[0]) * D0 / (1 - G0)  # ℓ̃ beyond x_min is O(k_min): negligible
-        if V0 == 0 or K0 == 0:
-            return +(U0 * Om0 / beta_)
-        total = mpmath.mpf(0)
-        for (a, b), er in zip(panels, ell_right):
-            h = (b - a) / 2
-            for t, w in zip(xg, wg):
-                x = a + h * (t + 1)
-                hh = (b - x) / 2  # ℓ̃(x) = ℓ̃(b) − ∫_x^b ker
-                ell_x = er - hh * mpmath.fsum(w2 * ker(x + hh * (t2 + 1)) for t2, w2 in zip(xg, wg))
-                g, d = GD(K0 * mpmath.exp(x))
-                total += h * w * mpmath.exp(beta_ * x) * (mpmath.exp(ell_x) * d / (1 - g) - Om0)
-        return +(U0 * (Om0 / beta_ + total))
-
-
-@lru_cache(maxsize=None)
-def _gauss_legendre(n: int) -> tuple[list, list]:
-    """Nodes and weights of the n-point Gauss–Legendre rule on [−1, 1] at the working precision."""
-    with mpmath.workdps(mpmath.mp.dps):
-        xs, ws = [], []
-        for i in range(1, n + 1):
-            x = mpmath.cos(mpmath.pi * (i - mpmath.mpf(1) / 4) / (n + mpmath.mpf(1) / 2))
-            for _ in range(100):
-                p0, p1 = mpmath.mpf(1), x
-                for j in range(2, n + 1):
-                    p0, p1 = p1, ((2 * j - 1) * x * p1 - (j - 1) * p0) / j
-                dp = n * (x * p1 - p0) / (x * x - 1)
-                dx = p1 / dp
-                x -= dx
-                if abs(dx) < mpmath.mpf(10) ** (-mpmath.mp.dps - 2):
-                    break
-            xs.append(x)
-            ws.append(2 / ((1 - x * x) * dp * dp))
-        return xs, ws
-
-
-def _panels(a, b, breaks: list) -> list[tuple]:
-    """Panels of width ≤ 1 covering [a, b], graded geometrically (ratio 1/2, to 2^−23) at each break."""
-    pts = {a, b}
-    x = a
-    while x + 1 < b:
-        x += 1
-        pts.add(x)
-    for c in breaks:
-        if a < c < b:
-            for j in range(0, 24):
-                d = mpmath.mpf(2) ** (-j)
-                for y in (c - d, c + d):
-                    if a < y < b:
-                        pts.add(y)
-            pts.add(c)
-    s = sorted(pts)
-    return list(zip(s[:-1], s[1:]))
-
-
-@lru_cache(maxsize=None)
-def _mp_rates(law: str) -> Callable:
-    du, dv = similarity.planar_rates()
-    if law == "exact":
-        lf = law_form()
-        cv_f, cu_f = sp.lambdify([], lf["c_v"], "mpmath"), sp.lambdify([], lf["c_u"], "mpmath")
-
-        def rates(m_, uu, vv):
-            # constants evaluated at the caller's working precision, the law with its guard digits
-            kv = vv / (m_ * uu)
-            dps = mpmath.mp.dps
-            return (m_ * cu_f() * closed_forms.law_value("moment", kv, dps),
-                    cv_f() * closed_forms.law_value("force", kv, dps))
-
-        return rates
-    f = sp.lambdify((mu, up, v), (du, dv), "mpmath")
-    return lambda m_, uu, vv: f(m_, uu, vv)
-
-
-# ======================================================================== G. generated numeric code
+# ======================================================================== F. constants of the float64 code
 
 @stored
 def numeric_constants() -> dict[str, sp.Expr]:
@@ -994,82 +870,3 @@ def stop_time_error_constants() -> dict[int, sp.Rational]:
         scale = 10 ** (3 - sp.floor(sp.log(c, 10)))
         out[n] = sp.ceiling(c * scale) / scale
     return out
-
-
-def numeric_source() -> str:
-    """The text of ``numeric/_asymptotics_generated.py`` (constants as 17-digit floats, c_3,
-    the error-bound constants)."""
-    from sympy.printing.numpy import NumPyPrinter
-
-    c = numeric_constants()
-    Zs, Ls, ls = c["_symbols"]
-    pr = NumPyPrinter({"fully_qualified_modules": True})
-    lines = ['"""Generated by ``contensou-sym regenerate`` from contensou_sym.asymptotics.numeric_constants; DO NOT EDIT.',
-             "",
-             "The small-μ slip time under the Padé law: τ*_0 = PIVOT u_0/μ + SLIP v_0, Z_0 = Z_SCALE k_0,",
-             "τ*_1 = τ*_0 + C1_LOG μu_0 ln(1 + Z_0), τ*_2 = τ*_1 + μ³u_0 c_3(Z_0); the composite's",
-             "κ = KAPPA μ², λ = LAMBDA μ²; C3_TAYLOR the Taylor coefficients of c_3 at Z = 0.",
-             '"""',
-             "# fmt: off",
-             "import numpy",
-             ""]
-    for name in ("PIVOT", "SLIP", "Z_SCALE", "C1_LOG", "KAPPA", "LAMBDA"):
-        lines.append(f"{name} = {float(c[name])!r}  # {sp.sstr(c[name])}")
-    lines.append("C3_TAYLOR = (")
-    for j, cj in enumerate(c["C3_TAYLOR"]):
-        lines.append(f"    {float(cj)!r},  # Z^{j}")
-    lines.append(")")
-    bounds = stop_time_error_constants()
-    lines.append(f"MU_MAX = {float(ERROR_BOUND_MU_MAX)!r}  # the error bounds hold for 0 < mu <= MU_MAX")
-    lines.append("ERROR_BOUND = {" + ", ".join(f"{n}: {float(b)!r}" for n, b in bounds.items())
-                 + "}  # C_n (stop_time_error_constants)")
-    expr = c["C3"].subs({Zs: sp.Symbol("Z"), Ls: sp.Symbol("L"), ls: sp.Symbol("li2")})
-    lines += ["", "", "def c3_closed(Z, L, li2):",
-              f'    """c_3 = {sp.sstr(expr)}."""',
-              f"    return {pr.doprint(expr)}", ""]
-    return "\n".join(lines)
-
-
-def psi_source() -> str:
-    """numeric/_psi_generated.py: Ψ(k_0), the exact-law O(μu_0) term of the slip time (asymptotics.py)."""
-    from sympy.codegen.cfunctions import log1p
-    from sympy.printing.numpy import NumPyPrinter
-
-    e = law_stop_time_terms("exact")
-    small = e["Psi(k0), k0<=1"]
-
-    def stable_log(arg):  # ln a(k0) = ln a(0) + log1p(a/a(0) − 1): no cancellation at small k0
-        a0 = arg.subs(k_0, 0)
-        return sp.log(a0) + log1p(sp.cancel(arg / a0 - 1)) if a0.is_nonzero and arg.has(k_0) else sp.log(arg)
-
-    stable = sp.expand_log(sp.expand(small.replace(sp.log, stable_log)), force=True)
-    back = stable.replace(log1p, lambda a: sp.log(1 + a))  # equal iff same derivative and value at 0
-    if not (is_zero(sp.diff(back - small, k_0)) and is_zero((back - small).subs(k_0, 0))):
-        raise DerivationError("the log1p form of Ψ on k0 ≤ 1 differs from the derived one")
-    cheb = psi_chebyshev()
-    printer = NumPyPrinter({"fully_qualified_modules": True})
-    coef = "".join(f"    {c!r},\n" for c in cheb["coefficients"])
-    return "\n".join([
-        '"""Generated by ``contensou-sym regenerate`` from contensou_sym.asymptotics; DO NOT EDIT.',
-        "",
-        "Ψ(k_0), the O(μu_0) term of the slip time under the exact law (1.3)/(1.5):",
-        "τ* = 16u_0/(5μ) + 3πv_0/7 + μu_0 Ψ(k_0) + O(μ³u_0 …), k_0 = v_0/(μu_0).",
-        "psi_small: the closed form on 0 ≤ k_0 ≤ 1 (law_stop_time_terms).  For k_0 ≥ 1,",
-        "Ψ = PSI_LOG ln k_0 + Σ PSI_CHEBYSHEV[m] T_m(2w − 1), w = 1/(k_0 + sqrt(k_0² − 1))",
-        f"(psi_chebyshev: interpolation at {len(cheb['coefficients'])} Chebyshev points, "
-        f"max error {cheb['max_error']:.1e} between them).",
-        '"""',
-        "# fmt: off",
-        "import numpy",
-        "",
-        f"PSI_LOG = {float(cheb['A'])!r}  # {cheb['A']}",
-        "PSI_CHEBYSHEV = (",
-        coef.rstrip("\n"),
-        ")",
-        "",
-        "",
-        f"def psi_small({k_0.name}):",
-        '    """Ψ(k_0) for 0 ≤ k_0 ≤ 1 (NumPy, broadcasting)."""',
-        f"    return {printer.doprint(stable)}",
-        "",
-    ])

@@ -41,12 +41,17 @@ import sympy as sp
 from ..base import args as _args
 from . import contact
 from .calculus import DerivationError, is_zero
-from .symbols import E_ell, K_ell, c_psi, eps, f, g_grav, k, kappa2, m_param, psi, time
+from .symbols import c_psi, eps, f, g_grav, k, kappa2, m_param, psi, time
 from .symbols import w_inf as w
 from ..base.store import stored
 
 __all__ = [
     "branches",
+    "parameter",
+    "constant_factor",
+    "elliptic_coefficients",
+    "parameter_series",
+    "agm_steps",
     "elliptic_parts",
     "value_at_one",
     "smoothness_at_one",
@@ -69,8 +74,6 @@ __all__ = [
     "annulus_terminal_ratio",
     "ring_law_integrands",
     "ring_terminal_ratio",
-    "agm_steps",
-    "numeric_source",
 ]
 
 
@@ -86,13 +89,13 @@ def branches(quantity: str) -> tuple[sp.Expr, sp.Expr]:
     return contact.branches(_name(quantity), "uniform")
 
 
-def _param(side: str) -> sp.Expr:
+def parameter(side: str) -> sp.Expr:
     return k**2 if side == "inner" else 1 / k**2
 
 
 def elliptic_parts(expr: sp.Expr, side: str) -> tuple[sp.Expr, sp.Expr]:
     """(A, B) with expr = A·E(m) + B·K(m), m = k² (``side="inner"``) or 1/k² (``"outer"``)."""
-    m = _param(side)
+    m = parameter(side)
     E, K = sp.elliptic_e(m), sp.elliptic_k(m)
     e_, k_ = sp.Dummy("E"), sp.Dummy("K")
     num, den = sp.fraction(sp.cancel(sp.together(expr.subs({E: e_, K: k_}))))
@@ -637,29 +640,20 @@ def ring_terminal_ratio() -> sp.Integer:
     return sp.Integer(1)
 
 
-# ---------------------------------------------------------------- generated float64 code --------
+# ---------------------------------------------------------------- series and constants of the float64 code
 
-def _printed(expr: sp.Expr) -> str:
-    from sympy.printing.numpy import NumPyPrinter
-
-    ex = expr
-    for m in (k**2, 1 / k**2):
-        ex = ex.subs({sp.elliptic_e(m): E_ell, sp.elliptic_k(m): K_ell})
-    return NumPyPrinter({"fully_qualified_modules": True}).doprint(ex)
-
-
-def _constant_factor(expr: sp.Expr, side: str) -> tuple[sp.Expr, sp.Expr]:
+def constant_factor(expr: sp.Expr, side: str) -> tuple[sp.Expr, sp.Expr]:
     """(c, A'·E + B'·K) with expr = c·(A'E + B'K), c the constant factor of A (one rounding in float64)."""
     A, B = elliptic_parts(expr, side)
     c = sp.factor(A).as_independent(k)[0]
-    m = _param(side)
+    m = parameter(side)
     rest = sp.factor(A / c) * sp.elliptic_e(m) + sp.factor(B / c) * sp.elliptic_k(m)
     if not is_zero(c * rest - expr) or rest.has(sp.pi):
         raise DerivationError(f"cannot take a constant factor out of {expr}")
     return c, rest
 
 
-def _elliptic_coefficients(n: int) -> tuple[list, list]:
+def elliptic_coefficients(n: int) -> tuple[list, list]:
     """Taylor coefficients in m of K(m) and E(m): (π/2)((1/2)_j/j!)² and the same/(1 − 2j).
 
     (The binomial series of (1 − m sin²φ)^(∓1/2) integrated termwise with the Wallis integrals
@@ -675,7 +669,7 @@ def _elliptic_coefficients(n: int) -> tuple[list, list]:
     return Kc, Ec
 
 
-def _parameter_series(expr: sp.Expr, side: str, n: int) -> list:
+def parameter_series(expr: sp.Expr, side: str, n: int) -> list:
     """Coefficients c_0 … c_{n−1} of expr = Σ c_j p^j, p = k² (inner) or 1/k² (outer), exact.
 
     expr = A·E(p) + B·K(p) with A, B Laurent polynomials in p; the negative powers must cancel
@@ -686,7 +680,7 @@ def _parameter_series(expr: sp.Expr, side: str, n: int) -> list:
     to_p = {k: sp.sqrt(p)} if side == "inner" else {k: 1 / sp.sqrt(p)}
     A, B = (sp.expand(sp.simplify(X.subs(to_p))) for X in (A, B))
     low = min(int(sp.Poly(sp.expand(X * p**8), p).monoms()[-1][0]) - 8 for X in (A, B) if X != 0)
-    Kc, Ec = _elliptic_coefficients(n - low + 1)
+    Kc, Ec = elliptic_coefficients(n - low + 1)
     out = {}
     for X, series in ((A, Ec), (B, Kc)):
         for (e,), c in sp.Poly(sp.expand(X * p ** (-low)), p).terms():
@@ -720,93 +714,3 @@ def agm_steps(mc_min: object = sp.Rational(1, 2**53), bits: int = 110) -> int:
             if c < a / 4 and 2 * power * 2 * nxt**2 < tol and (a - b) / a < tol:
                 return n
     raise DerivationError("the AGM did not converge in 40 steps")
-
-
-def _dd_kernel(name: str, side: str) -> list[str]:
-    """``<name>_<side>_dd(k, Eh, El, Kh, Kl)``: the branch c·(A·E + B·K) in double-double (E, K
-    given in double-double), rounded once at the end: the hi part of the result."""
-    from ..generate.emit import dd_lines
-
-    expr = branches(name)[0 if side == "inner" else 1]
-    c, rest = _constant_factor(expr, side)
-    m = _param(side)
-    rest = rest.subs({sp.elliptic_e(m): E_ell, sp.elliptic_k(m): K_ell})
-    A, B = (sp.factor(rest.coeff(s)) for s in (E_ell, K_ell))
-    if not is_zero(sp.expand(A * E_ell + B * K_ell - rest)):
-        raise DerivationError(f"{name}: not A·E + B·K")
-    tree = sp.Mul(c, sp.Add(sp.Mul(A, E_ell, evaluate=False), sp.Mul(B, K_ell, evaluate=False),
-                            evaluate=False), evaluate=False)
-    if not is_zero(tree.subs({E_ell: sp.elliptic_e(m), K_ell: sp.elliptic_k(m)}) - expr):
-        raise DerivationError(f"{name}: the double-double tree is not the branch")
-    body, [(hi, _lo)] = dd_lines([tree], {E_ell: "E", K_ell: "K"})
-    return [f"def {name}_{side}_dd(k, Eh, El, Kh, Kl):",
-            f'    """{c}·(({A})·E + ({B})·K) in double-double, rounded once."""', *body,
-            f"    return {hi}", ""]
-
-
-def numeric_source() -> str:
-    """Text of ``numeric/_uniform_generated.py``: the branches as A·E + B·K, series, thresholds.
-
-    For each quantity: ``<q>_inner(k, E, K)`` (k ≤ 1, E = E(k²), K = K(k²)), ``<q>_outer(k, E, K)``
-    (k > 1, E = E(1/k²), K = K(1/k²)); Taylor coefficients of F/k and M in m = k² (small k, where
-    the elliptic form of F cancels) and of F, kM and M_h/k in n = 1/k² (large k); the values at
-    k = 1 and the disk's thresholds in κ².
-    """
-    lines = [
-        '"""Generated by ``contensou-sym regenerate`` from contensou_sym.uniform; DO NOT EDIT.',
-        "",
-        "The uniform-pressure law (contact.force/moment/moment_about_ic, pressure=\"uniform\") as",
-        "A(k)·E + B(k)·K with E, K the complete elliptic integrals of parameter m = k² (k ≤ 1) or",
-        "1/k² (k > 1); series in m and 1/k² with exact coefficients (as floats); disk thresholds.",
-        '"""',
-        "# fmt: off",
-        "import numpy",
-        "",
-    ]
-    for name in contact.QUANTITIES:
-        for side, expr in zip(("inner", "outer"), branches(name)):
-            c, rest = _constant_factor(expr, side)
-            lines += [f"def {name}_{side}(k, E, K):", f"    return {float(c)!r} * ({_printed(rest)})  # {c}", ""]
-    from ..generate.emit import numpy_dd_import
-
-    lines += [numpy_dd_import(), ""]
-    for name in contact.QUANTITIES:
-        for side in ("inner", "outer"):
-            lines += _dd_kernel(name, side)
-    pi_hi = float(sp.N(sp.pi, 50))
-    pi_lo = float(sp.N(sp.pi - sp.Rational(pi_hi), 50))
-    # the elliptic form is used for SMALL_K < k < LARGE_K, where m = k² or 1/k² ≥ M_MIN: the AGM
-    # of the complementary parameter, AGM(1, sqrt(m)), converges in fewer steps
-    small_k, large_k = sp.Rational(17, 20), sp.Rational(6, 5)
-    m_min = min(small_k**2, 1 / large_k**2)
-    lines += [f"PI_DD = ({pi_hi!r}, {pi_lo!r})  # pi = hi + lo to 106 bits",
-              f"SMALL_K, LARGE_K = {float(small_k)!r}, {float(large_k)!r}  # series below and above",
-              f"AGM_STEPS_DD = {agm_steps()}  # AGM(1, sqrt(mc)), mc >= 2^-53: converged to 2^-110",
-              f"AGM_STEPS_DD_COMPLEMENT = {agm_steps(m_min)}  # AGM(1, sqrt(m)), m >= M_MIN",
-              f"M_MIN = {float(m_min)!r}  # {m_min} (the float64 value is below it: m >= M_MIN holds)", ""]
-    if sp.Rational(float(m_min)) > m_min:
-        raise DerivationError("M_MIN rounds up")
-    nser = 100
-    small = {"force": (branches("force")[0] / k, "inner"), "moment": (branches("moment")[0], "inner"),
-             "moment_about_ic": (branches("moment_about_ic")[0], "inner")}
-    big = {"force": (branches("force")[1], "outer"), "moment": (branches("moment")[1] * k, "outer"),
-           "moment_about_ic": (branches("moment_about_ic")[1] / k, "outer")}
-    for name in contact.QUANTITIES:
-        for tag, (expr, side) in (("SMALL", small[name]), ("LARGE", big[name])):
-            coeffs = _parameter_series(expr, side, nser)
-            lines.append(f"{name.upper()}_{tag} = ({', '.join(repr(float(c)) for c in coeffs)},)")
-    L = limits("uniform")
-    lines += ["", *(f"{name.upper()}_AT_ONE = {float(L[key])!r}  # {L[key]}" for name, key in
-                    (("force", "F1"), ("moment", "M1"), ("moment_about_ic", "Mh1")))]
-    lines.append("")
-    for pressure in ("uniform", "hertz"):
-        Lp = limits(pressure)
-        lo_p, hi_p = disk_thresholds(pressure)
-        vals = {"M0": Lp["M0"], "F_inf": Lp["F_inf"], "kM_inf": Lp["kM_inf"], "kappa2_spin_first": lo_p,
-                "kappa2_slide_first": hi_p}
-        body = ", ".join(f'"{key}": {float(v)!r}' for key, v in vals.items())
-        lines.append(f"DISK_{pressure.upper()} = {{{body}}}  # " + ", ".join(f"{key} = {v}" for key, v in vals.items()))
-    lo, hi = disk_thresholds("uniform")
-    lines += ["", f"KAPPA2_SPIN_FIRST = {float(lo)!r}  # {lo}: kappa2 at or below: k -> inf at the stop",
-              f"KAPPA2_SLIDE_FIRST = {float(hi)!r}  # {hi}: kappa2 at or above: k -> 0 at the stop", ""]
-    return "\n".join(lines)

@@ -77,19 +77,19 @@ class Artifact:
 
 
 ARTIFACTS: tuple[Artifact, ...] = (
-    Artifact("numeric/_generated.py", "emit", "build_friction_module"),
-    Artifact("generate/_ladder_data.py", "rational", "committed_ladder_data_source", "ladder_data_problems",
+    Artifact("numeric/_generated.py", "generate.emit", "build_friction_module"),
+    Artifact("generate/_ladder_data.py", "derive.rational", "committed_ladder_data_source", "ladder_data_problems",
              fix="python -m contensou_sym.rational"),
-    Artifact("numeric/_laws_generated.py", "rational", "numeric_source"),
-    Artifact("generate/_split_ladder_data.py", "split_ladder", "committed_data_source", "data_problems", fix="python -m contensou_sym.split_ladder"),
-    Artifact("numeric/_split_laws_generated.py", "split_ladder", "numeric_source"),
-    Artifact("numeric/_sphere_generated.py", "similarity", "numeric_source"),
-    Artifact("numeric/_psi_generated.py", "asymptotics", "psi_source"),
-    Artifact("numeric/_asymptotics_generated.py", "asymptotics", "numeric_source"),
-    Artifact("numeric/_slip_model_generated.py", "model_choice", "build_module"),
-    Artifact("numeric/_slip_model_measured.py", "model_choice", "committed_data_source", "data_problems",
+    Artifact("numeric/_laws_generated.py", "derive.rational", "numeric_source"),
+    Artifact("generate/_split_ladder_data.py", "derive.split_ladder", "committed_data_source", "data_problems", fix="python -m contensou_sym.split_ladder"),
+    Artifact("numeric/_split_laws_generated.py", "derive.split_ladder", "numeric_source"),
+    Artifact("numeric/_sphere_generated.py", "generate.sphere_constants", "numeric_source"),
+    Artifact("numeric/_psi_generated.py", "generate.asymptotic_constants", "psi_source"),
+    Artifact("numeric/_asymptotics_generated.py", "generate.asymptotic_constants", "numeric_source"),
+    Artifact("numeric/_slip_model_generated.py", "generate.model_choice", "build_module"),
+    Artifact("numeric/_slip_model_measured.py", "generate.model_choice", "committed_data_source", "data_problems",
              fix="python -m contensou_sym.model_choice"),
-    Artifact("numeric/_uniform_generated.py", "uniform", "numeric_source"),
+    Artifact("numeric/_uniform_generated.py", "generate.uniform_kernels", "numeric_source"),
 )
 
 def _data_fingerprint() -> str:

@@ -13,6 +13,7 @@ import mpmath as mp
 import sympy as sp
 
 from ...derive import asymptotics as A
+from ...derive.slip_time_quadrature import reference_stop_time
 from ...generate import codegen
 from ...derive import similarity as S
 from ...derive.symbols import mu, u_0, v_0
@@ -59,7 +60,7 @@ def references_agree():
     exact, _ = _lambdas()
     with mp.workdps(30):
         a = exact(mp.mpf("0.05"), mp.mpf(1), mp.mpf("0.2"))
-        b = A.reference_stop_time("0.05", 1, "0.2", dps=25)
+        b = reference_stop_time("0.05", 1, "0.2", dps=25)
         rel = abs(a - b) / a
     return passed(rel < mp.mpf(10) ** -22, f"mu = 0.05, v0/u0 = 0.2: tau* = {mp.nstr(a, 20)}, rel. diff {mp.nstr(rel, 3)}")
 
@@ -72,7 +73,7 @@ def exact_law():
     psi = sp.lambdify(A.k_0, e["exact"]["Psi(k0), k0<=1"], "mpmath")
     with mp.workdps(20):
         M, K0 = mp.mpf("0.01"), mp.mpf("0.5")
-        ref = A.reference_stop_time(M, 1, M * K0, dps=18, law="exact")
+        ref = reference_stop_time(M, 1, M * K0, dps=18, law="exact")
         approx = 16 / (5 * M) + 3 * mp.pi * M * K0 / 7 + M * psi(K0)
         err = abs(ref - approx)
     detail = (f"tau* = 3pi u0/(5mu M(0)) + 3pi v0/(7F(oo)) + mu u0 Psi(k0): Psi = "
