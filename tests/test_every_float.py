@@ -2,7 +2,7 @@
 smallest subnormal to the largest float, on both paths (numba loops and NumPy twins), against
 mpmath; the dimensional law at huge and tiny k; the float64 edges of every intermediate.
 
-Accuracy is in ulps of the reference rounded to float64 (:func:`contensou_sym.bench.ulp_error`),
+Accuracy is in ulps of the reference rounded to float64 (:func:`contensou_sym.oracle.ulp_error`),
 which for a subnormal reference is the subnormal grid 2^-1074: F, M, M_h within 3 ulp
 everywhere, M ≈ 1/(5k) within 3 ulp of the subnormal grid where it is subnormal (k ≳ 9e306).
 The ladder laws are held to their rounding bound (tests/test_numeric_laws.py), which is above
@@ -22,14 +22,15 @@ import pytest
 import sympy as sp
 
 import contensou_sym.numeric as cn
-from contensou_sym import bench, contact, stable_forms
+from contensou_sym import contact, stable_forms
+from contensou_sym.verification import oracle
 from contensou_sym.numeric import _generated as g
 from contensou_sym.numeric import laws
 from contensou_sym.symbols import k as K
 
 DMAX = float(np.finfo(np.float64).max)
 TINY = 2.0**-1074
-MAX_ULP = 3.0
+MAX_ULP = oracle.ULP_BOUND["force"]  # the same 3 ulp for every kernel of the law (oracle.ULP_BOUND)
 NAMES = ("force", "moment", "moment_about_ic")
 
 
@@ -91,7 +92,7 @@ _s = sp.Symbol("s", positive=True)
 
 def _far_coeffs(name: str) -> list[tuple[int, sp.Rational]]:
     """(power of s = 1/k, coefficient) of the first terms of the closed form's series at k = ∞
-    (sympy.series of the k > 1 branch, as bench.reference uses), exact rationals."""
+    (sympy.series of the k > 1 branch, as oracle.reference uses), exact rationals."""
     _, outer = contact.branches(name)
     e_s = outer.subs(K, 1 / _s).subs(sp.sqrt(-1 + _s**-2), sp.sqrt(1 - _s**2) / _s)
     ser = sp.expand(sp.series(e_s, _s, 0, 8).removeO())
@@ -109,7 +110,7 @@ _FAR = {}
 def _far_reference(name: str, ks: np.ndarray) -> list:
     """The series at k = ∞ to s^7 (the omitted terms are below (1/k)^8 ≤ 2^-8000 relative for
     k ≥ 2^1000), at 40 digits: a fast reference for the top binade, checked against
-    bench.reference in test_far_reference_is_the_reference."""
+    oracle.reference in test_far_reference_is_the_reference."""
     if name not in _FAR:
         _FAR[name] = _far_coeffs(name)
     out = []
@@ -122,7 +123,7 @@ def _far_reference(name: str, ks: np.ndarray) -> list:
 
 
 def _reference(name: str, ks: np.ndarray) -> list:
-    """F, M, M_h at float k: bench.reference (the closed forms in mpmath with guard digits),
+    """F, M, M_h at float k: oracle.reference (the closed forms in mpmath with guard digits),
     the series at infinity from 2^1000 on."""
     ks = np.asarray(ks, dtype=float)
     far = ks >= 2.0**1000
@@ -130,7 +131,7 @@ def _reference(name: str, ks: np.ndarray) -> list:
     for i, r in zip(np.flatnonzero(far), _far_reference(name, ks[far])):
         out[i] = r
     for i in np.flatnonzero(~far):
-        out[i] = bench.reference(name, float(ks[i]))
+        out[i] = oracle.reference(name, float(ks[i]))
     return out
 
 
@@ -189,7 +190,7 @@ def _quantity(kernel: str) -> str:
 
 
 def _worst(values: np.ndarray, ref: list, ks: np.ndarray) -> tuple[float, float]:
-    err = bench.ulp_error(values, ref)
+    err = oracle.ulp_error(values, ref)
     i = int(np.argmax(err))
     return float(err[i]), float(ks[i])
 
@@ -205,12 +206,12 @@ def test_kernel_within_3_ulp(kernel, path, sample):
 
 
 def test_far_reference_is_the_reference():
-    """The short series used for the top binade agrees with bench.reference (the closed forms'
+    """The short series used for the top binade agrees with oracle.reference (the closed forms'
     14-order series at 60 digits) to 30 digits there."""
     ks = np.concatenate([TOP[::97], [2.0**1000, DMAX]])
     for name in NAMES:
         with mp.workdps(40):
-            for a, b in zip(_far_reference(name, ks), (bench.reference(name, float(x)) for x in ks)):
+            for a, b in zip(_far_reference(name, ks), (oracle.reference(name, float(x)) for x in ks)):
                 assert abs(a - b) <= mp.mpf(10) ** -30 * abs(b)
 
 
@@ -408,11 +409,11 @@ def _law_mp(name: str, kk) -> mp.mpf:
     from contensou_sym import closed_forms
 
     if mp.isinf(kk):
-        return bench.LIMITS[name]
+        return oracle.LIMITS[name]
     if kk < 1e8:
         return closed_forms.law_value(name, kk, 50)
     with mp.workdps(60):
-        return +bench._series_at_infinity(name)(1 / kk)
+        return +oracle.series_at_infinity(name)(1 / kk)
 
 
 def _pade_mp(name: str, kk) -> mp.mpf:

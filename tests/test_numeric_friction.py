@@ -12,28 +12,27 @@ import numpy as np
 import pytest
 
 import contensou_sym.numeric as cn
-from contensou_sym import bench
+from contensou_sym.verification import oracle
 from contensou_sym.numeric import _generated as g
 
 FUNCS = {"force": cn.force, "moment": cn.moment, "moment_about_ic": cn.moment_about_ic}
-MAX_ULP = 3.0  # the target, per quantity, on every sampled point
 
 
 @pytest.fixture(scope="module")
 def points() -> np.ndarray:
-    return bench.sample_points(3000, seed=7)
+    return oracle.sample_points(3000, seed=7)
 
 
 @pytest.fixture(scope="module")
 def refs(points):
-    return {name: bench.references(name, points) for name in FUNCS}
+    return {name: oracle.references(name, points) for name in FUNCS}
 
 
 @pytest.mark.parametrize("name", list(FUNCS))
 def test_within_3_ulp(name, points, refs):
-    err = bench.ulp_error(FUNCS[name](points), refs[name])
+    err = oracle.ulp_error(FUNCS[name](points), refs[name])
     worst = int(np.argmax(err))
-    assert err.max() <= MAX_ULP, f"{name}: {err.max():.2f} ulp at k = {points[worst]!r}"
+    assert err.max() <= oracle.ULP_BOUND[name], f"{name}: {err.max():.2f} ulp at k = {points[worst]!r}"
 
 
 def test_friction_is_force_and_moment(points):
@@ -119,8 +118,8 @@ def test_pade_matches_its_formula():
         f = sp.lambdify(K, expr, "mpmath")
         with mp.workdps(40):
             refs = [f(mp.mpf(x)) if np.isfinite(x) else mp.mpf(sp.limit(expr, K, sp.oo)) for x in ks]
-        err = bench.ulp_error(fn(ks), refs)
-        assert err.max() <= MAX_ULP, f"{fn.__name__}: {err.max():.2f} ulp at k = {ks[np.argmax(err)]!r}"
+        err = oracle.ulp_error(fn(ks), refs)
+        assert err.max() <= oracle.ULP_BOUND[fn.__name__], f"{fn.__name__}: {err.max():.2f} ulp at k = {ks[np.argmax(err)]!r}"
 
 
 # ------------------------------------------------------------------ dimensional law ------------

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import math
 import time
-from functools import lru_cache
 from pathlib import Path
 from typing import Callable
 
@@ -30,83 +29,12 @@ import numpy as np
 import sympy as sp
 
 from . import bench_baselines as bb
-from ..derive import closed_forms, contact
+from ..derive import contact
+from ..verification.oracle import LIMITS, QUANTITIES, references, sample_points, ulp_error
 from ..derive.symbols import k as K
-from ..derive.symbols import w_inf as _s
 
-__all__ = ["reference", "ulp_error", "sample_points", "interleaved_times", "speed_ratios", "speed_table",
+__all__ = ["interleaved_times", "speed_ratios", "speed_table",
            "run", "main"]
-
-QUANTITIES = ("force", "moment", "moment_about_ic")
-LIMITS = {"force": mp.mpf(1), "moment": mp.mpf(0), "moment_about_ic": mp.inf}
-
-
-@lru_cache(maxsize=None)
-def _series_at_infinity(name: str) -> Callable:
-    """The k > 1 branch of ``name`` as its series in s = 1/k to O(s^14), an mpmath function of s."""
-    _, outer = contact.branches(name)
-    e_s = outer.subs(K, 1 / _s).subs(sp.sqrt(-1 + _s**-2), sp.sqrt(1 - _s**2) / _s)
-    return sp.lambdify(_s, sp.series(e_s, _s, 0, 14).removeO(), "mpmath")
-
-
-def reference(name: str, k: float) -> mp.mpf:
-    """The derived closed form of ``name`` at float k, correct to ≥ 40 digits."""
-    if math.isinf(k):
-        return LIMITS[name]
-    if k < 1e8:
-        return closed_forms.law_value(name, k, 50)
-    with mp.workdps(60):  # the omitted terms of the series at ∞ are O(k^-14) relative
-        return +_series_at_infinity(name)(1 / mp.mpf(k))
-
-
-def references(name: str, ks: np.ndarray) -> list[mp.mpf]:
-    return [reference(name, float(x)) for x in ks]
-
-
-def ulp_error(values: np.ndarray, refs: list[mp.mpf]) -> np.ndarray:
-    """|value − ref| in units of the last place of float(ref) (inf where one is not finite
-    and they differ, e.g. a nan or ±inf from a method that breaks down)."""
-    out = np.empty(len(refs))
-    with mp.workdps(60):
-        for i, (v, r) in enumerate(zip(values, refs)):
-            v = float(v)
-            if mp.isinf(r) or math.isinf(v) or math.isnan(v):
-                out[i] = 0.0 if (mp.isinf(r) and v == float(r)) else math.inf
-                continue
-            rf = float(r)
-            # divided in mpmath: |v − r| of a subnormal r is itself below the float grid
-            out[i] = float(abs(mp.mpf(v) - r) / math.ulp(rf)) if rf != 0 else (0.0 if v == 0 else math.inf)
-    return out
-
-
-def sample_points(n: int, seed: int = 0) -> np.ndarray:
-    """Test points: log-uniform over [1e-300, 1e300], dense on both sides of k = 1 (1e-12..1e-2),
-    log-uniform [1e-3, 1e3], subnormals, 0, inf, and every branch threshold ± a few ulp."""
-    from ..numeric import _generated as g
-
-    rng = np.random.default_rng(seed)
-    m = max(n // 5, 1)
-    parts = [
-        10 ** rng.uniform(-300, 300, m),
-        10 ** rng.uniform(-3, 3, m),
-        1 + 10 ** rng.uniform(-12, -2, m),
-        1 - 10 ** rng.uniform(-12, -2, m),
-        10 ** rng.uniform(0, 2, m),
-        np.array([0.0, 5e-324, 1e-310, 2.2250738585072014e-308, 1e-200, 1.0, np.inf, 1e300]),
-    ]
-    edges = set()
-    for nm in ("BOUNDS_FORCE", "BOUNDS_MOMENT", "BOUNDS_MOMENT_ABOUT_IC"):
-        edges |= set(getattr(g, f"_{nm}").tolist())
-    for e in sorted(edges):
-        x = e
-        lo, hi = [e], [e]
-        for _ in range(4):
-            lo.append(np.nextafter(lo[-1], 0))
-            hi.append(np.nextafter(hi[-1], np.inf))
-        parts.append(np.array(lo + hi[1:]))
-        del x
-    return np.concatenate(parts)
-
 
 # ------------------------------------------------------------------ the methods ------------------
 

@@ -10,6 +10,7 @@ import sympy as sp
 from ...generate import codegen, stable_forms
 from ...derive import contact
 from ...derive.symbols import k
+from .. import oracle
 from ..verify import check, passed
 
 NAMES = ("force", "moment", "moment_about_ic")
@@ -47,16 +48,15 @@ def rewrites_exact():
 def ulp_quick():
     # the NumPy twins of the kernels: the same numbers bit for bit (tests/test_numeric_friction.py),
     # and no compilation, which keeps this check fast in a fresh environment
-    from ...tools import bench
     from ...numeric import _generated as g
 
-    ks = bench.sample_points(300, seed=3)
+    ks = oracle.sample_points(300, seed=3)
     worst = {}
     for nm in NAMES:
         with np.errstate(all="ignore"):
             vals = getattr(g, f"{nm}_array")(ks)[0]
-        err = bench.ulp_error(vals, bench.references(nm, ks))
+        err = oracle.ulp_error(vals, oracle.references(nm, ks))
         worst[nm] = (float(err.max()), float(ks[int(np.argmax(err))]))
-    ok = all(w <= 3 for w, _ in worst.values())
+    ok = all(w <= oracle.ULP_BOUND[nm] for nm, (w, _) in worst.items())
     return passed(ok, f"{len(ks)} points incl. 0, subnormals, 1±1e-12, thresholds, 1e300, inf; max ulp: "
                   + ", ".join(f"{nm} {w:.2f} (k={kk:.3g})" for nm, (w, kk) in worst.items()))
