@@ -27,7 +27,7 @@ import threading
 import warnings
 from typing import Any, Callable
 
-__all__ = ["jit", "jit_contract", "BACKEND", "Kernel", "product_error", "dekker_product_error"]
+__all__ = ["jit", "jit_contract", "BACKEND", "Kernel", "product_error", "dekker_product_error", "evaluate"]
 
 
 def dekker_product_error(a, b):
@@ -141,3 +141,28 @@ def _choose() -> tuple[Callable, Callable, str, Callable]:
 # the compiled values can differ from the NumPy path's by the rounding of the products; only for
 # kernels without error-free transformations, which need every product rounded)
 jit, jit_contract, BACKEND, product_error = _choose()
+
+
+def evaluate(k: Any, array: Callable, nout: int = 1, loop: Callable | None = None) -> list:
+    """``nout`` arrays of k's shape: the compiled ``loop(k, *outs)`` on the numba path (it returns
+    how many k are not ≥ 0), else ``array(k)`` (NumPy), on k as a flat float64 array ≥ 0.
+
+    Bad k (NaN, negative, wrong type) raise the ValueError of :func:`._validate.as_float_array`
+    naming ``k``; scalars and 0-d input give NumPy scalars (:func:`._validate.restore`).
+    """
+    import numpy as np
+
+    from ._validate import as_float_array, restore
+
+    kk = as_float_array("k", k, check_values=False)
+    flat = np.ascontiguousarray(kk).reshape(-1)
+    if loop is not None and BACKEND == "numba":
+        outs = [np.empty_like(flat) for _ in range(nout)]
+        if loop(flat, *outs):
+            as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
+    else:
+        as_float_array("k", kk, nonnegative=True)
+        res = array(flat)   # an array, or a tuple of nout arrays (a constant piece may give a scalar)
+        outs = [np.broadcast_to(o, flat.shape).astype(np.float64) if np.shape(o) != flat.shape else o
+                for o in (res if isinstance(res, (tuple, list)) else (res,))]
+    return [restore(o.reshape(kk.shape), kk) for o in outs]

@@ -24,7 +24,8 @@ import numpy as np
 from ..base.args import choice
 from . import uniform
 from ._sphere_generated import F_SLOPE_AT_ZERO
-from ._validate import as_float_array, broadcast, restore
+from ._kernels import evaluate
+from ._validate import as_float_array, broadcast
 
 PRESSURES = ("hertz", "uniform")
 
@@ -52,20 +53,9 @@ def backend() -> str:
     return BACKEND
 
 
-def _evaluate(fname: str, nout: int, k: Any) -> tuple[np.ndarray, ...]:
-    kk = as_float_array("k", k, check_values=False)
-    flat = np.ascontiguousarray(kk).reshape(-1)
+def _evaluate(fname: str, nout: int, k: Any) -> list:
     g = _gen()
-    if backend() == "numba":
-        outs = tuple(np.empty_like(flat) for _ in range(nout))
-        if getattr(g, f"{fname}_loop")(flat, *outs):  # count of k that are not >= 0
-            as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
-    else:
-        as_float_array("k", kk, nonnegative=True)
-        outs = getattr(g, f"{fname}_array")(flat)  # no overflow, no 0/0: the pieces see only their k
-        outs = tuple(o if np.shape(o) == flat.shape else np.broadcast_to(o, flat.shape).astype(np.float64)
-                     for o in outs)
-    return tuple(restore(o.reshape(kk.shape), kk) for o in outs)
+    return evaluate(k, getattr(g, f"{fname}_array"), nout, getattr(g, f"{fname}_loop"))
 
 
 def force(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:

@@ -46,8 +46,7 @@ import numpy as np
 from . import _laws_generated as _gen
 from . import _split_laws_generated as _split_gen
 from ..base.args import choice, real
-from ._kernels import BACKEND
-from ._validate import as_float_array, restore
+from ._kernels import evaluate
 from .cost import kernel_cost, op_count
 
 __all__ = ["RationalLaw", "SplitLaw", "Law", "ladder", "split_ladder", "law", "exact_cost", "EXACT_MAX_REL",
@@ -68,19 +67,8 @@ SPLIT_FLOAT64_REL = SPLIT_FLOAT64_ULP * 2.0**-52
 
 
 def _evaluate(module: Any, fname: str, k: Any, nout: int) -> list:
-    """The generated kernel ``fname`` of ``module`` at k: the compiled loop (which counts the bad
-    values) or the NumPy twin; ``nout`` outputs."""
-    kk = as_float_array("k", k, check_values=False)
-    flat = np.ascontiguousarray(kk).reshape(-1)
-    if BACKEND == "numba":
-        outs = [np.empty_like(flat) for _ in range(nout)]
-        if getattr(module, f"{fname}_loop")(flat, *outs):
-            as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
-    else:
-        as_float_array("k", kk, nonnegative=True)
-        res = getattr(module, f"{fname}_array")(flat)
-        outs = list(res) if nout > 1 else [res]
-    return [restore(o.reshape(kk.shape), kk) for o in outs]
+    """The generated kernel ``fname`` of ``module`` at k (:func:`._kernels.evaluate`)."""
+    return evaluate(k, getattr(module, f"{fname}_array"), nout, getattr(module, f"{fname}_loop"))
 
 
 @dataclass(frozen=True)

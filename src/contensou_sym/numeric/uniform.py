@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from . import _uniform_generated as _g
-from ._validate import as_float_array, restore
+from ._kernels import evaluate
 
 # Accuracy (measured against mpmath, docs/uniform_pressure.md): ≤ 3 ulp over [0, inf].
 
@@ -144,9 +144,7 @@ def _law(name: str, k: np.ndarray) -> np.ndarray:
 
 
 def _evaluate(name: str, k: Any) -> np.ndarray | np.float64:
-    kk = as_float_array("k", k, nonnegative=True)
-    flat = np.ascontiguousarray(kk, dtype=np.float64).reshape(-1)
-    return restore(_law(name, flat).reshape(kk.shape), kk)
+    return evaluate(k, lambda flat: _law(name, flat))[0]
 
 
 def force(k: Any) -> np.ndarray | np.float64:
@@ -166,8 +164,6 @@ def moment_about_ic(k: Any) -> np.ndarray | np.float64:
 
 def friction(k: Any) -> tuple[np.ndarray | np.float64, np.ndarray | np.float64]:
     """(F, M) under uniform pressure (one evaluation of E and K for both)."""
-    kk = as_float_array("k", k, nonnegative=True)
-    flat = np.ascontiguousarray(kk, dtype=np.float64).reshape(-1)
-    F, M = _laws(("force", "moment"), flat)
-    return restore(F.reshape(kk.shape), kk), restore(M.reshape(kk.shape), kk)
+    F, M = evaluate(k, lambda flat: _laws(("force", "moment"), flat), 2)
+    return F, M
 
