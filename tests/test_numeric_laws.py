@@ -121,7 +121,7 @@ def test_law_is_the_cheapest_that_qualifies():
         for tol in (0.5, 0.05, 5e-3, 5e-4, 1e-4, 1e-8, 1e-12, 1e-14):
             chosen = cn.law(tol, q)
             picked = chosen.force_law if q == "force" else chosen.moment_law
-            ok = [r for r in laws.ladder(q) + laws.split_ladder(q) if laws._total_error(r) <= tol]
+            ok = [r for r in laws.ladder(q) + laws.split_ladder(q) if laws.total_error(r) <= tol]
             if picked is not None:
                 assert picked in ok and picked.cost < exact
                 assert all((picked.cost, picked.n) <= (r.cost, r.n) for r in ok)
@@ -216,7 +216,7 @@ ALL_RUNGS = laws._LADDER + laws._SPLIT
 def test_every_rung_keeps_its_stated_bound_at_the_ends_of_the_floats(r):
     """Each law law(tol) can pick, on both paths (the compiled loop, the NumPy twin), within the error
     law(tol) states for it, from the smallest subnormal through the top binade to inf."""
-    bound = laws._total_error(r)
+    bound = laws.total_error(r)
     name = r.key.replace(":", "_")
     loop = np.empty_like(END_KS)
     getattr(r._module, f"{name}_loop")(END_KS, loop)

@@ -167,7 +167,7 @@ def test_law_is_certified_for_every_tol(tol):
     assert chosen.max_error <= tol
     for r in (chosen.force_law, chosen.moment_law):
         if r is not None:
-            assert laws._total_error(r) <= tol
+            assert laws.total_error(r) <= tol
 
 
 def test_law_at_1e_12_is_split_and_cheaper_than_exact():
@@ -175,7 +175,7 @@ def test_law_at_1e_12_is_split_and_cheaper_than_exact():
     assert isinstance(chosen.force_law, laws.SplitLaw) and isinstance(chosen.moment_law, laws.SplitLaw)
     assert chosen.cost < laws.exact_cost("force") + laws.exact_cost("moment")
     ok = [r for r in laws.split_ladder("force") + laws.ladder("force")
-          if laws._total_error(r) <= 1e-12]
+          if laws.total_error(r) <= 1e-12]
     assert chosen.force_law.cost == min(r.cost for r in ok)
 
 

@@ -49,7 +49,7 @@ from ..base.args import choice, real
 from ._kernels import evaluate
 from .cost import kernel_cost, op_count
 
-__all__ = ["RationalLaw", "SplitLaw", "Law", "ladder", "split_ladder", "law", "exact_cost", "EXACT_MAX_REL",
+__all__ = ["RationalLaw", "SplitLaw", "Law", "ladder", "split_ladder", "law", "total_error", "exact_cost", "EXACT_MAX_REL",
            "SPLIT_FLOAT64_ULP", "SPLIT_FLOAT64_REL", "QUANTITIES"]
 
 QUANTITIES = ("force", "moment", "both")
@@ -175,7 +175,7 @@ def exact_cost(quantity: str) -> int:
     return kernel_cost(quantity)
 
 
-def _total_error(r: RationalLaw) -> float:
+def total_error(r: RationalLaw) -> float:
     """Certified approximation error plus the float64 evaluation error of the rung's kernel."""
     return r.max_error + r.float64_error
 
@@ -183,7 +183,7 @@ def _total_error(r: RationalLaw) -> float:
 def _cheapest(quantity: str, tol: float) -> RationalLaw | None:
     """The ladder or split law of least cost with max_error ≤ tol (ties: the lower degree, then
     the smaller error); None when the exact law costs no more (or nothing qualifies)."""
-    ok = [r for r in ladder(quantity) + split_ladder(quantity) if _total_error(r) <= tol]
+    ok = [r for r in ladder(quantity) + split_ladder(quantity) if total_error(r) <= tol]
     if not ok:
         return None
     best = min(ok, key=lambda r: (r.cost, r.n, r.max_error))
@@ -208,7 +208,7 @@ def law(tol: float, quantity: str = "both") -> Law:
     errs, costs, parts = [], [], []
     for q in names:
         r = chosen[q]
-        errs.append(EXACT_MAX_REL if r is None else _total_error(r))
+        errs.append(EXACT_MAX_REL if r is None else total_error(r))
         costs.append(exact_cost(q) if r is None else r.cost)
         parts.append(f"{q} {'exact' if r is None else r.name}")
     return Law(", ".join(parts), max(errs), sum(costs), chosen.get("force"), chosen.get("moment"))

@@ -94,11 +94,11 @@ class SlipModel:
 
 
 def _ladder_law(force_key: str, moment_key: str):
-    from .laws import Law, ladder
+    from .laws import Law, ladder, total_error
 
     f = next(r for r in ladder("force") if r.key == force_key)
     m = next(r for r in ladder("moment") if r.key == moment_key)
-    return Law(f"force {f.name}, moment {m.name}", max(f.max_error, m.max_error), None, f, m)
+    return Law(f"force {f.name}, moment {m.name}", max(total_error(f), total_error(m)), None, f, m)
 
 
 @lru_cache(maxsize=None)
