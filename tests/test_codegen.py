@@ -10,6 +10,7 @@ import sympy as sp
 
 from contensou_sym import codegen, verify, contact, stable_forms
 from contensou_sym.symbols import k
+from contensou_sym.generate import ladder_laws
 
 NAMES = ("force", "moment", "moment_about_ic")
 
@@ -68,7 +69,7 @@ def test_a_changed_digit_of_the_ladder_data_fails_its_check(monkeypatch):
     certified["moment:pade:2"] = (bump(val, 3), kmax)
     monkeypatch.setattr(_ladder_data, "MINIMAX", minimax)
     monkeypatch.setattr(_ladder_data, "CERTIFIED", certified)
-    problems = rational.ladder_data_problems()
+    problems = ladder_laws.ladder_data_problems()
     assert any("MINIMAX['force:3']" in p for p in problems), problems
     assert any("CERTIFIED['moment:pade:2']" in p for p in problems), problems
     assert len(problems) == 2, problems

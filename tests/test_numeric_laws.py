@@ -15,6 +15,7 @@ import contensou_sym.numeric as cn
 from contensou_sym import pade, rational
 from contensou_sym.numeric import laws
 from contensou_sym.symbols import k
+from contensou_sym.generate import ladder_laws
 
 KS = np.concatenate([[0.0], np.logspace(-8, 8, 161), np.linspace(0.01, 3.0, 300)])
 
@@ -54,7 +55,7 @@ def _rounding_bound(r, t) -> float:
 
 @pytest.mark.parametrize("r", laws._LADDER, ids=[f"{r.quantity}-{r.name}" for r in laws._LADDER])
 def test_each_float_law_matches_its_exact_law_and_its_certified_error(r):
-    exact_law = {(x.family, x.n): x for x in rational.ladder(r.quantity)}[(r.key.split(":")[1], r.n)]
+    exact_law = {(x.family, x.n): x for x in ladder_laws.ladder(r.quantity)}[(r.key.split(":")[1], r.n)]
     vals = r(KS)
     with mp.workdps(30):
         # the exact law in its t-form, coefficients to 40 digits (exact rationals / Q(pi) values)

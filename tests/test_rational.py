@@ -16,14 +16,15 @@ import sympy as sp
 from contensou_sym import pade, paper, rational
 from contensou_sym.generate import _ladder_data
 from contensou_sym.symbols import k
+from contensou_sym.generate import ladder_laws
 
-LAWS = [law for name in pade.QUANTITY_NAMES for law in rational.ladder(name)]
+LAWS = [law for name in pade.QUANTITY_NAMES for law in ladder_laws.ladder(name)]
 IDS = [f"{law.quantity}-{law.name}" for law in LAWS]
 
 
 def test_the_ladder_reaches_degree_four_for_both_quantities():
     for name in pade.QUANTITY_NAMES:
-        fams = {(law.family, law.n) for law in rational.ladder(name)}
+        fams = {(law.family, law.n) for law in ladder_laws.ladder(name)}
         assert {("pade", n) for n in range(1, 5)} <= fams
         assert {("minimax", n) for n in range(2, 5)} <= fams
 
@@ -31,8 +32,8 @@ def test_the_ladder_reaches_degree_four_for_both_quantities():
 def test_degree_one_pade_laws_are_the_papers_fits():
     assert sp.simplify(rational.two_point_pade("force", 1, 1) - pade.force_pade()) == 0
     assert sp.simplify(rational.two_point_pade("moment", 1, 1) - pade.moment_pade()) == 0
-    assert sp.simplify(rational.pade_rung("force", 1).expr() - pade.force_pade()) == 0
-    assert sp.simplify(rational.pade_rung("moment", 1).expr() - pade.moment_pade()) == 0
+    assert sp.simplify(ladder_laws.pade_rung("force", 1).expr() - pade.force_pade()) == 0
+    assert sp.simplify(ladder_laws.pade_rung("moment", 1).expr() - pade.moment_pade()) == 0
 
 
 @pytest.mark.parametrize("key", [k_ for k_ in sorted(_ladder_data.PADE) if int(k_.split(":")[1]) <= 3])
@@ -51,7 +52,7 @@ def test_pade_rungs_match_their_series_terms(key):
     name, n = key.split(":")
     n = int(n)
     a, b = _ladder_data.PADE[key][0]
-    num, den = sp.fraction(sp.cancel(rational.pade_rung(name, n).expr()))
+    num, den = sp.fraction(sp.cancel(ladder_laws.pade_rung(name, n).expr()))
     z, inf = pade.exact_series(name, 2 * n + 2)
     lo, lo_inf = (1, 0) if name == "force" else (0, 1)
     res0 = sp.expand(den * sum(c * k**j for j, c in enumerate(z)) - num)
@@ -141,7 +142,7 @@ def test_minimax_laws_equioscillate(key):
     """de la Vallée Poussin: the error alternates n_free + 1 times with the same |e|, so no law
     of the family (same end conditions) does better: the committed law is the best one."""
     name, n = key.split(":")
-    law = rational.minimax_law(name, int(n))
+    law = ladder_laws.minimax_law(name, int(n))
     spec = (name, int(n), *law.split)
     rep = pade.error_report(law.expr(), name, "rel", n=400)
     e0, _ = pade._end_values(law.expr(), name, "rel")
@@ -163,4 +164,4 @@ def test_bad_arguments():
     with pytest.raises(ValueError, match="a must be"):
         rational.two_point_pade("force", 2, 4)
     with pytest.raises(ValueError, match="quantity"):
-        rational.ladder("torque")
+        ladder_laws.ladder("torque")

@@ -17,8 +17,9 @@ from contensou_sym.generate import _split_ladder_data
 from contensou_sym.numeric import laws
 from contensou_sym.symbols import k
 from test_rational import _printed_exact  # the paper's printed (1.3)/(1.5) in mpmath
+from contensou_sym.generate import split_laws
 
-SPLIT = [(name, law) for name in ("force", "moment") for law in split_ladder.split_ladder(name)]
+SPLIT = [(name, law) for name in ("force", "moment") for law in split_laws.split_ladder(name)]
 IDS = [f"{name}-{law.name}" for name, law in SPLIT]
 FLOATS = laws._SPLIT
 printed_exact = functools.lru_cache(maxsize=None)(_printed_exact)
@@ -38,7 +39,7 @@ PRINTED = {name: _printed_values(name) for name in ("force", "moment")}
 
 @functools.lru_cache(maxsize=None)
 def _coeffs_50(name: str, degree: int) -> tuple[str, ...]:
-    return tuple(str(sp.N(c, 50)) for c in split_ladder.split_law(name, degree).coeffs)
+    return tuple(str(sp.N(c, 50)) for c in split_laws.split_law(name, degree).coeffs)
 
 
 def _law_mp(law, x):
@@ -68,7 +69,7 @@ def test_each_law_joins_the_exact_law_c2_at_k_equal_1(name):
     inner, _ = contact.branches(name)
     eps = sp.Symbol("eps", positive=True)
     y = sp.sqrt(eps * (2 + eps)) / (1 + eps)
-    for law in split_ladder.split_ladder(name)[:: max(1, len(split_ladder.split_ladder(name)) // 3)]:
+    for law in split_laws.split_ladder(name)[:: max(1, len(split_laws.split_ladder(name)) // 3)]:
         P = law.expr_y().subs(split_ladder.Y, y)
         value = P if name == "force" else P / (1 + eps)
         d = sp.series(value - inner.subs(k, 1 + eps), eps, 0, 3).removeO()
@@ -104,7 +105,7 @@ def test_certified_error_against_the_printed_law(name, law):
 def test_split_ladder_improves_with_degree_down_to_float64():
     for name in ("force", "moment"):
         errs = [abs(mp.mpf(_split_ladder_data.SPLIT[f"{name}:{law.degree}"][1][0]))
-                for law in split_ladder.split_ladder(name)]
+                for law in split_laws.split_ladder(name)]
         assert errs == sorted(errs, reverse=True)
         assert errs[-1] < 2.0**-53
 
@@ -123,7 +124,7 @@ def _ulps(v: float, ref) -> float:
 @pytest.mark.parametrize("r", FLOATS, ids=[f"{r.quantity}-{r.name}" for r in FLOATS])
 def test_float_kernel_ulps_against_the_law_in_mpmath(r):
     """The float64 kernel against its own law at 40 digits on k > 1: the evaluation error alone."""
-    law = split_ladder.split_law(r.quantity, r.n)
+    law = split_laws.split_law(r.quantity, r.n)
     vals = r(KS_F)
     with mp.workdps(40):
         worst = max(_ulps(float(v), _law_mp(law, mp.mpf(float(x)))) for v, x in zip(vals, KS_F))
@@ -216,7 +217,7 @@ def test_both_paths_and_the_fused_kernels_are_within_the_float64_bound():
     F-and-M kernels (of the pairs law(tol) picks): each within SPLIT_FLOAT64_ULP of the law in mpmath."""
     singles, fused = _numpy_path_values()
     for r, row in zip(laws._SPLIT, singles):
-        law = split_ladder.split_law(r.quantity, r.n)
+        law = split_laws.split_law(r.quantity, r.n)
         assert _worst_ulps(law, row) <= laws.SPLIT_FLOAT64_ULP
         assert _worst_ulps(law, r(K_PATHS)) <= laws.SPLIT_FLOAT64_ULP
     both = {(r.quantity, r.n): r for r in laws._SPLIT}
@@ -224,9 +225,9 @@ def test_both_paths_and_the_fused_kernels_are_within_the_float64_bound():
         chosen = laws.Law("pair", 0.0, 0, both["force", df], both["moment", dm])
         F, M = chosen.force_and_moment(K_PATHS)
         for vals in (row_f, F):
-            assert _worst_ulps(split_ladder.split_law("force", df), vals) <= laws.SPLIT_FLOAT64_ULP
+            assert _worst_ulps(split_laws.split_law("force", df), vals) <= laws.SPLIT_FLOAT64_ULP
         for vals in (row_m, M):
-            assert _worst_ulps(split_ladder.split_law("moment", dm), vals) <= laws.SPLIT_FLOAT64_ULP
+            assert _worst_ulps(split_laws.split_law("moment", dm), vals) <= laws.SPLIT_FLOAT64_ULP
         np.testing.assert_array_equal(F[K_PATHS <= 1], chosen.force(K_PATHS[K_PATHS <= 1]))
 
 
@@ -251,8 +252,8 @@ def test_a_changed_digit_of_the_split_data_fails_its_check(monkeypatch):
     changed = free[0][:i] + ("1" if free[0][i] != "1" else "2") + free[0][i + 1:]
     data[key] = ((changed,) + free[1:], cert)
     monkeypatch.setattr(_split_ladder_data, "SPLIT", data)
-    split_ladder.split_law.cache_clear()
+    split_laws.split_law.cache_clear()
     try:
-        assert any("force:10" in p for p in split_ladder.data_problems())
+        assert any("force:10" in p for p in split_laws.data_problems())
     finally:
-        split_ladder.split_law.cache_clear()
+        split_laws.split_law.cache_clear()

@@ -80,7 +80,8 @@ QUANTITY_NAMES = ("force", "moment")
 ERROR_KINDS = ("rel", "abs")
 
 
-def _check_quantity(name: str) -> None:
+def check_quantity(name: str) -> None:
+    """ValueError naming ``quantity`` unless ``name`` is "force" or "moment"."""
     choice("quantity", name, QUANTITY_NAMES)
 
 
@@ -96,7 +97,7 @@ def exact_value(name: str, kk, dps: int = 30, derivative: bool = False) -> mpmat
     ``name`` "force" or "moment"; ``kk`` a finite real >= 0 (float, int, mpf or decimal string);
     ``dps`` a positive integer; ``derivative`` True or False.
     """
-    _check_quantity(name)
+    check_quantity(name)
     dps, derivative = _dps(dps), flag("derivative", derivative)
     kk = scalar(kk)  # NumPy numbers and 0-d arrays as Python numbers
     with mpmath.workdps(20):
@@ -225,7 +226,7 @@ def error_report(approx: sp.Expr, name: str, kind: str = "rel", n: int = 1500, d
     ``approx`` a SymPy rational function of k; ``name`` "force" or "moment"; ``kind`` "rel" or
     "abs"; ``n`` (grid size) an integer >= 2; ``dps`` a positive integer."""
     _check_approx(approx)
-    _check_quantity(name)
+    check_quantity(name)
     choice("kind", kind, ERROR_KINDS)
     n, dps = integer("n", n, minimum=2), _dps(dps)
     err, derr = _error_callables(approx, name, kind)
@@ -287,7 +288,7 @@ def preserved_properties(approx: sp.Expr, name: str) -> dict[str, tuple[sp.Expr,
     M = 1/(5k) + 1/(70k³) + …).
     """
     _check_approx(approx)
-    _check_quantity(name)
+    check_quantity(name)
     z_ex, i_ex = exact_series(name, 4)
     z_ap, i_ap = series_at_zero(approx, 2), series_at_infinity(approx, 4)
     lead = 0 if name == "force" else 1

@@ -1,4 +1,4 @@
-"""The committed rational ladder (generated: ``python -m contensou_sym.rational``; do not edit).
+"""The committed rational ladder (generated: ``python -m contensou_sym.generate.ladder_laws``; do not edit).
 
 PADE         ((a, b), P, Q): the two-point Padé law of degree n matching a terms at k = 0 and b
              at k = ∞, with its exact t-form coefficients (sympy strings, see rational.Law)

@@ -1,4 +1,4 @@
-"""The committed split ladder (generated: ``python -m contensou_sym.split_ladder``; do not edit).
+"""The committed split ladder (generated: ``python -m contensou_sym.generate.split_laws``; do not edit).
 
 SPLIT  {'quantity:degree': (a_5 … a_{d−1} (30 digits), (signed max relative error over
        k ∈ (1, ∞], y = sqrt(1 − 1/k²) where it occurs) (20 digits))}; the other coefficients

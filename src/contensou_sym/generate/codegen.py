@@ -17,13 +17,13 @@ data's fingerprint, so a second check of the same source reads them.
 Three artifacts hold data that is not derived text:
 
 * the ladder of rational laws and the split ladder (fits: Remez, minutes; refit with
-  ``python -m contensou_sym.rational`` and ``python -m contensou_sym.split_ladder``): their checks
+  ``python -m contensou_sym.generate.ladder_laws`` and ``python -m contensou_sym.generate.split_laws``): their checks
   re-derive the coefficients from the committed free ones and re-compute each certified maximum
-  where it was found (:func:`contensou_sym.rational.ladder_data_problems`,
-  :func:`contensou_sym.split_ladder.data_problems`), so a changed digit fails;
+  where it was found (:func:`contensou_sym.generate.ladder_laws.ladder_data_problems`,
+  :func:`contensou_sym.generate.split_laws.data_problems`), so a changed digit fails;
 * the slip-model bounds (measured by float64 sweeps, whose last bits differ between machines;
-  re-measure with ``python -m contensou_sym.model_choice``): checked as a property on a fresh
-  sweep (:func:`contensou_sym.model_choice.data_problems`).
+  re-measure with ``python -m contensou_sym.generate.model_choice``): checked as a property on a fresh
+  sweep (:func:`contensou_sym.generate.model_choice.data_problems`).
 
 To add an artifact: write a function returning the file's text in the module that derives its
 content (printing expression trees with SymPy's printers), and add one :class:`Artifact` line
@@ -78,17 +78,17 @@ class Artifact:
 
 ARTIFACTS: tuple[Artifact, ...] = (
     Artifact("numeric/_generated.py", "generate.emit", "build_friction_module"),
-    Artifact("generate/_ladder_data.py", "derive.rational", "committed_ladder_data_source", "ladder_data_problems",
-             fix="python -m contensou_sym.rational"),
-    Artifact("numeric/_laws_generated.py", "derive.rational", "numeric_source"),
-    Artifact("generate/_split_ladder_data.py", "derive.split_ladder", "committed_data_source", "data_problems", fix="python -m contensou_sym.split_ladder"),
-    Artifact("numeric/_split_laws_generated.py", "derive.split_ladder", "numeric_source"),
+    Artifact("generate/_ladder_data.py", "generate.ladder_laws", "committed_ladder_data_source", "ladder_data_problems",
+             fix="python -m contensou_sym.generate.ladder_laws"),
+    Artifact("numeric/_laws_generated.py", "generate.ladder_laws", "numeric_source"),
+    Artifact("generate/_split_ladder_data.py", "generate.split_laws", "committed_data_source", "data_problems", fix="python -m contensou_sym.generate.split_laws"),
+    Artifact("numeric/_split_laws_generated.py", "generate.split_laws", "numeric_source"),
     Artifact("numeric/_sphere_generated.py", "generate.sphere_constants", "numeric_source"),
     Artifact("numeric/_psi_generated.py", "generate.asymptotic_constants", "psi_source"),
     Artifact("numeric/_asymptotics_generated.py", "generate.asymptotic_constants", "numeric_source"),
     Artifact("numeric/_slip_model_generated.py", "generate.model_choice", "build_module"),
     Artifact("numeric/_slip_model_measured.py", "generate.model_choice", "committed_data_source", "data_problems",
-             fix="python -m contensou_sym.model_choice"),
+             fix="python -m contensou_sym.generate.model_choice"),
     Artifact("numeric/_uniform_generated.py", "generate.uniform_kernels", "numeric_source"),
 )
 

@@ -43,7 +43,7 @@ class Piece:
     note: str
 
 
-def _poly_code(form: PolyForm) -> sp.Expr:
+def poly_code(form: PolyForm) -> sp.Expr:
     v = {"k2": sp.Symbol("k2"), "w_in": sp.Symbol("w_in"), "w_out": sp.Symbol("w_out")}[form.var]
     # the constant multiplies last, so that a subnormal k is not flushed by c·k first
     return sp.Mul(form.const, sp.UnevaluatedExpr(k**form.j * form.horner(v)), evaluate=False)
@@ -56,10 +56,10 @@ def pieces(name: str) -> tuple[Piece, ...]:
     near = near_form(name)
     bound = plain_error_bound(inner)
     compensate = bound > TARGET_ULP
-    out = [Piece(sp.Integer(1), _compensated_poly_code(inner) if compensate else _poly_code(inner),
+    out = [Piece(sp.Integer(1), _compensated_poly_code(inner) if compensate else poly_code(inner),
                  f"k <= 1: {inner.var} Horner form, condition number {inner.cond:.3g}; "
                  f"plain error bound {bound:.2f} ulp" + (", so compensated" if compensate else "")),
-           Piece(near_end(name), DoubleDouble(_poly_code(near.A) * T + _poly_code(near.B) * S),
+           Piece(near_end(name), DoubleDouble(poly_code(near.A) * T + poly_code(near.B) * S),
                  f"1 < k <= {near_end(name)} (k_c = {near.k_c}): A(k) theta* + B(k) S, A, B >= 0, "
                  "in double-double")]
     segs = series_segments(name)
@@ -91,7 +91,7 @@ def _integer_division(a: sp.Expr) -> bool:
     return (isinstance(a, sp.Pow) and a.exp == -1 and isinstance(a.base, sp.UnevaluatedExpr)
             and a.base.args[0].is_Integer)
 
-def _floatify(expr: sp.Expr) -> sp.Expr:
+def floatify(expr: sp.Expr) -> sp.Expr:
     """Replace each constant factor/term by the float64 nearest to its exact value (integers
     and small dyadic rationals are kept exact; exponents are left alone)."""
     if expr.is_number:
@@ -100,16 +100,16 @@ def _floatify(expr: sp.Expr) -> sp.Expr:
         # a division by an exact integer, Pow(UnevaluatedExpr(n), -1), is kept as it is
         keep = [a for a in expr.args if _integer_division(a)]
         consts = [a for a in expr.args if a.is_number and not _integer_division(a)]
-        others = [_floatify(a) for a in expr.args if not a.is_number] + keep
+        others = [floatify(a) for a in expr.args if not a.is_number] + keep
         if consts:
             c = expr.func(*consts)
             if not (isinstance(expr, sp.Mul) and c == 1) and not (isinstance(expr, sp.Add) and c == 0):
                 others.insert(0, _const(c))
         return expr.func(*others, evaluate=False)
     if isinstance(expr, sp.Pow):
-        return sp.Pow(_floatify(expr.base), expr.exp, evaluate=False)
+        return sp.Pow(floatify(expr.base), expr.exp, evaluate=False)
     if expr.args:
-        return expr.func(*[_floatify(a) for a in expr.args])
+        return expr.func(*[floatify(a) for a in expr.args])
     return expr
 
 
@@ -168,11 +168,11 @@ class _ExactFloats:
         return f"{self._eft_prefix}_ts_lo({a}, {b})"
 
 
-class _ScalarPrinter(_ExactFloats, PythonCodePrinter):
+class ScalarPrinter(_ExactFloats, PythonCodePrinter):
     """lambdify's ``math``-module printer (scalar code that numba compiles)."""
 
 
-class _ArrayPrinter(_ExactFloats, NumPyPrinter):
+class ArrayPrinter(_ExactFloats, NumPyPrinter):
     """lambdify's NumPy printer: the same expression trees on arrays.  atan is the libm one
     applied elementwise (NumPy's SIMD arctan can differ from libm, which numba calls, by 1 ulp)."""
 
@@ -416,7 +416,7 @@ def _block(exprs: list[sp.Expr], printer, indent: str, suffix: str = "") -> Bloc
     dd_lines: list[str] = []
     dds = [e.args[0] for e in exprs if isinstance(e, DoubleDouble)]
     if dds:
-        dd_lines, names = _dd_lines(dds, indent, array=isinstance(printer, _ArrayPrinter), suffix=suffix)
+        dd_lines, names = _dd_lines(dds, indent, array=isinstance(printer, ArrayPrinter), suffix=suffix)
         names = iter(names)
     exprs = [sp.Symbol(next(names)) if isinstance(e, DoubleDouble) else e for e in exprs]
     needed: set[str] = set()
@@ -431,9 +431,9 @@ def _block(exprs: list[sp.Expr], printer, indent: str, suffix: str = "") -> Bloc
     lines = list(dd_lines)
     for nm, d in defs:
         if nm in needed:
-            lines.append(f"{indent}{nm}{suffix} = {printer.doprint(_floatify(d))}")
-    values = [_floatify(e) for e in exprs]
-    if isinstance(printer, _ArrayPrinter):  # whole-array code: each repeated subtree once
+            lines.append(f"{indent}{nm}{suffix} = {printer.doprint(floatify(d))}")
+    values = [floatify(e) for e in exprs]
+    if isinstance(printer, ArrayPrinter):  # whole-array code: each repeated subtree once
         shared, values = _shared_subtrees(values)
         lines += [f"{indent}{nm} = {printer.doprint(e)}" for nm, e in shared]
     return Block(tuple(lines), tuple(printer.doprint(e) for e in values))
@@ -512,7 +512,7 @@ def _piecewise_lines(names: tuple[str, ...], ind: str, sink: Callable[[list[str]
     evaluated and one is selected without a branch; the middle pieces follow in an if-chain
     (the rare case, so the one hard-to-predict branch is the first test).  ``sink(values)``
     gives the statement that delivers the values (``return …`` or stores into arrays)."""
-    pr = _ScalarPrinter()
+    pr = ScalarPrinter()
     merged = _merged(names)
     (hi0, first), mids, (_, last) = merged[0], merged[1:-1], merged[-1]
     k_far = mids[-1][0]
@@ -544,7 +544,7 @@ def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
     piece's inputs are gathered by index and evaluated in blocks of NP_BLOCK (so that the
     temporaries of the long expressions stay in cache), and the values are scattered back.
     A piece sees only its own k (no overflow, no 0/0); a NaN goes to the last piece (NaN out)."""
-    pr = _ArrayPrinter()
+    pr = ArrayPrinter()
     merged = _merged(names)
     (hi0, _), mids, k_far = merged[0], merged[1:-1], merged[-2][0]
     lo_s, far_s = _piece_floats(hi0), _piece_floats(k_far)
@@ -599,7 +599,7 @@ def _loop(fname: str, names: tuple[str, ...] | None, nout: int, scalar: str = ""
         lines += ["    for i in range(n):", "        k = karr[i]", "        bad += not k >= 0.0",
                   f"        out0[i] = {scalar}(k)", "    return bad"]
         return lines
-    pr = _ScalarPrinter()
+    pr = ScalarPrinter()
     merged = _merged(names)
     (hi0, first), mids, (_, last) = merged[0], merged[1:-1], merged[-1]
     nn = len(names)
@@ -681,7 +681,7 @@ def _pade_lines() -> list[str]:
     ≈ 1/(5k) is still a subnormal number); |fit − far form| ≤ 2⁻⁶⁰ |far form| there.  The array
     code evaluates each form at k clipped to its own range (then selects), so neither overflows
     nor divides by zero."""
-    pr_s, pr_a = _ScalarPrinter(), _ArrayPrinter()
+    pr_s, pr_a = ScalarPrinter(), ArrayPrinter()
     kc, kf = sp.Symbol("kc"), sp.Symbol("kf")
     big = repr(float(PADE_BIG))
     lines = []
@@ -694,9 +694,9 @@ def _pade_lines() -> list[str]:
         L, C = pade_far_bound(sp.cancel(expr * k**drop))  # |k^drop fit − L| ≤ C/k for k ≥ 1
         if L == 0 or not C / PADE_BIG < sp.Rational(1, 2**60) * abs(L):
             raise RewriteError("PADE_BIG too small")
-        near = _floatify(expr)
+        near = floatify(expr)
         if drop:
-            far = _floatify(L / k)
+            far = floatify(L / k)
             far_s, far_a = pr_s.doprint(far), pr_a.doprint(far.subs(k, kf))
             note = f"; for k > 2**1000 ({L})/k (|k fit - {L}| <= {C}/k)"
         else:

@@ -15,7 +15,7 @@ Two kinds of numbers come out, and they are kept apart:
   ``numeric/_slip_model_generated.py`` (:func:`build_module`) is the same text on every machine;
 * the bounds are *measured*: float64 kernels run on this machine's libm and SIMD units, so their
   last bits differ between machines.  They live in ``numeric/_slip_model_measured.py``, written
-  by ``python -m contensou_sym.model_choice`` as :data:`MARGIN` × the largest error + :data:`FLOOR`,
+  by ``python -m contensou_sym.generate.model_choice`` as :data:`MARGIN` × the largest error + :data:`FLOOR`,
   rounded up to two significant digits, and checked as a property (:func:`data_problems`): on a
   fresh sweep every committed bound b and the error e it covers satisfy
   e ≤ b ≤ :data:`LOOSENESS` · (MARGIN · e + FLOOR).
@@ -161,14 +161,14 @@ def build_module() -> str:
 def data_source(bounds: dict[str, dict[str, tuple]]) -> str:
     """The text of ``numeric/_slip_model_measured.py`` for ``bounds`` (see :func:`measured_bounds`)."""
     lines = [
-        '"""Measured by ``python -m contensou_sym.model_choice`` (float64 sweeps on one machine); DO NOT EDIT.',
+        '"""Measured by ``python -m contensou_sym.generate.model_choice`` (float64 sweeps on one machine); DO NOT EDIT.',
         "",
         "STOP_TIME[key][j], TRAJECTORY[key][j]: bounds of the relative τ* error and of the trajectory",
         "error max_τ max(|Δu|, |Δv|)/max(u0, v0) of slip model ``key`` against the exact-law sphere, for",
         "0 < μ ≤ MU_GRID[j] and all u0, v0 ≥ 0: 1.25 × the sweep's largest error + 1e-13, rounded up.",
         "The sweep runs float64 kernels, whose last bits differ between machines, so these numbers are",
         "not compared as text: ``contensou-sym regenerate --check`` sweeps again and requires",
-        "error <= bound <= 1.5 × (1.25 × error + 1e-13) (contensou_sym.model_choice.data_problems).",
+        "error <= bound <= 1.5 × (1.25 × error + 1e-13) (contensou_sym.generate.model_choice.data_problems).",
         '"""',
         "# fmt: off",
         "",

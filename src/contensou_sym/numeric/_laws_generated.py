@@ -1,4 +1,4 @@
-"""Generated from contensou_sym._ladder_data by contensou_sym.rational.numeric_source(); do not edit.
+"""Generated from contensou_sym.generate._ladder_data by contensou_sym.generate.ladder_laws.numeric_source(); do not edit.
 
 LAWS rows: (key, name, quantity, n, num, den, max_rel, k_at_max, float64_rel); the kernel of a
 law is <key with ':' -> '_'>_loop / _array: F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t), t = k/(1 + k),

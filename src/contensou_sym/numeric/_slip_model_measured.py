@@ -1,11 +1,11 @@
-"""Measured by ``python -m contensou_sym.model_choice`` (float64 sweeps on one machine); DO NOT EDIT.
+"""Measured by ``python -m contensou_sym.generate.model_choice`` (float64 sweeps on one machine); DO NOT EDIT.
 
 STOP_TIME[key][j], TRAJECTORY[key][j]: bounds of the relative τ* error and of the trajectory
 error max_τ max(|Δu|, |Δv|)/max(u0, v0) of slip model ``key`` against the exact-law sphere, for
 0 < μ ≤ MU_GRID[j] and all u0, v0 ≥ 0: 1.25 × the sweep's largest error + 1e-13, rounded up.
 The sweep runs float64 kernels, whose last bits differ between machines, so these numbers are
 not compared as text: ``contensou-sym regenerate --check`` sweeps again and requires
-error <= bound <= 1.5 × (1.25 × error + 1e-13) (contensou_sym.model_choice.data_problems).
+error <= bound <= 1.5 × (1.25 × error + 1e-13) (contensou_sym.generate.model_choice.data_problems).
 """
 # fmt: off
 

@@ -1,4 +1,4 @@
-"""Generated from contensou_sym._split_ladder_data by contensou_sym.split_ladder.numeric_source(); do not edit.
+"""Generated from contensou_sym.generate._split_ladder_data by contensou_sym.generate.split_laws.numeric_source(); do not edit.
 
 LAWS rows: (key, name, quantity, degree, coefficients of P in z = y - centre, max_rel, k_at_max,
 centre); the kernel of a law is <key with ':' -> '_'>_loop / _array: k <= 1 the exact polynomial,

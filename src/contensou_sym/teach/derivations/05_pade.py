@@ -11,9 +11,10 @@
 import mpmath as mp
 import sympy as sp
 
-from contensou_sym import pade, rational
+from contensou_sym import pade
 from contensou_sym.generate import _ladder_data
 from contensou_sym.display import figure, show, table, verdicts
+from contensou_sym.generate import ladder_laws
 
 c = pade.pade_conditions()
 show("conditions read off the derived law:", *[p for n, v in c.items() for p in (f"{n} =", v)])
@@ -57,7 +58,7 @@ figure("fig2_friction_law")
 # %%
 rows = []
 for name in pade.QUANTITY_NAMES:
-    for law in rational.ladder(name):
+    for law in ladder_laws.ladder(name):
         val, kmax = _ladder_data.CERTIFIED[f"{name}:{law.family}:{law.n}"]
         cond = f"a={law.split[0]}, b={law.split[1]}" if law.family == "pade" else f"c0={law.split[0]}, c1={law.split[1]}"
         rows.append((law.name, name, cond, mp.nstr(abs(mp.mpf(val)), 6), mp.nstr(mp.mpf(kmax), 6)))
@@ -70,5 +71,5 @@ figure("law_cost_error")
 # Two laws written out: the two-point Padé [2/2] for F and the minimax [2/3] for M.
 
 # %%
-show("F ≈", sp.nsimplify(rational.pade_rung("force", 2).expr()))
-show("M ≈", sp.N(rational.minimax_law("moment", 3).expr(), 8))
+show("F ≈", sp.nsimplify(ladder_laws.pade_rung("force", 2).expr()))
+show("M ≈", sp.N(ladder_laws.minimax_law("moment", 3).expr(), 8))

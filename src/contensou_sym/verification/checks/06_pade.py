@@ -11,6 +11,7 @@ from ... import reference
 from ...derive.calculus import is_zero
 from ...derive.symbols import N, eps, f, k
 from ..verify import check, passed
+from ...generate import ladder_laws
 
 
 @check("(1.4) derived from F'(0) and F(oo)", "(1.4)")
@@ -63,7 +64,7 @@ def ladder_end_values_and_poles():
         return rational._pi_value(rational._kpi_poly(x), 0) == 0
 
     for name in pade.QUANTITY_NAMES:
-        for law in rational.ladder(name):
+        for law in ladder_laws.ladder(name):
             count += 1
             s1 = c["F(oo)"] if name == "force" else c["kM(oo)"]
             ok = zero(sum(law.num) - s1 * sum(law.den))
@@ -86,7 +87,7 @@ def ladder_certified_errors():
     with mp.workdps(30):
         ts = [mp.mpf(i) / 97 for i in range(1, 97)]
         for name in pade.QUANTITY_NAMES:
-            for law in rational.ladder(name):
+            for law in ladder_laws.ladder(name):
                 val, kmax = (mp.mpf(x) for x in _ladder_data.CERTIFIED[f"{name}:{law.family}:{law.n}"])
                 num = [mp.mpf(str(sp.N(x, 40))) for x in law.num][::-1]
                 den = [mp.mpf(str(sp.N(x, 40))) for x in law.den][::-1]
@@ -111,10 +112,10 @@ def numeric_ladder_coefficients():
     rows = {row[0]: row for row in gen.LAWS}
     bad = []
     for name in pade.QUANTITY_NAMES:
-        for law in rational.ladder(name):
+        for law in ladder_laws.ladder(name):
             row = rows.get(f"{name}:{law.family}:{law.n}")
             exact = [float(sp.N(c, 30)) for c in law.num], [float(sp.N(c, 30)) for c in law.den]
             if row is None or (list(row[4]), list(row[5])) != exact:
                 bad.append(law.name)
-    return passed(not bad and len(rows) == sum(len(rational.ladder(q)) for q in pade.QUANTITY_NAMES),
+    return passed(not bad and len(rows) == sum(len(ladder_laws.ladder(q)) for q in pade.QUANTITY_NAMES),
                   f"{len(rows)} laws in numeric/_laws_generated.py; mismatched: {bad or 'none'}")
