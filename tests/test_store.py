@@ -99,5 +99,5 @@ def test_a_derivation_written_by_a_command_line_process_is_the_derivation(cache)
     expected = {(1, "hertz"): sp.pi / 2 * k * sp.cos(theta) * a**2,
                 (2, "uniform"): 2 * a**3 / 3 + 2 * a * k**2 * sp.cos(theta) ** 2}
     for (n, pressure), value in expected.items():
-        found, got = store._read(f"contensou_sym.contact._Q({n}, {pressure!r})[]")
+        found, got = store._read(f"{contact.__name__}._Q({n}, {pressure!r})[]")
         assert found and sp.simplify(got - value) == 0
