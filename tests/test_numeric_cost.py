@@ -51,5 +51,5 @@ def test_closed_form_cost_counts_the_hypergeometric_series():
     # and it is the count of the series actually run for that batch
     from contensou_sym.numeric._sphere_generated import orbit_constants
     c = orbit_constants(np.array([1.0, 1.0]))
-    n = H.terms(c["e"], c["s"], np.array([H._LZ_SPLIT, np.nextafter(H._LZ_SPLIT, np.inf)]))
+    n = H.terms(c["e"], c["s"], np.array([H.LZ_SPLIT, np.nextafter(H.LZ_SPLIT, np.inf)]))
     assert (n["small"], n["large"], n["g_h"], n["g_s"]) == (46, 47, 43, 52)

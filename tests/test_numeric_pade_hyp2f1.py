@@ -44,7 +44,7 @@ def _sample(n, seed):
     mu[: n // 8] = 1.0
     mu[n // 8: n // 4] = rng.uniform(0.5, 1.0, n // 8)
     lz = np.concatenate([rng.uniform(-40, 700, n // 2), rng.uniform(-3, 3, n - n // 2 - 4),
-                         [-np.inf, H._LZ_SPLIT, np.nextafter(H._LZ_SPLIT, 1), 0.0]])
+                         [-np.inf, H.LZ_SPLIT, np.nextafter(H.LZ_SPLIT, 1), 0.0]])
     return mu, lz
 
 
@@ -90,7 +90,7 @@ def test_numpy_path_against_mpmath_and_the_compiled_path():
 def test_connection_constant_is_the_gamma_ratio(m):
     e, s = (float(v) for v in _params(m))
     n = H.terms(np.array([e]), np.array([s]), np.array([10.0]))
-    g = H._connection(e, s, n["g_h"], n["g_s"])
+    g = H.connection(e, s, n["g_h"], n["g_s"])
     with mp.workdps(40):
         em, sm = _mp_params(m)
         ref = mp.gamma(1 + sm) * mp.gamma(1 - em) / mp.gamma(1 + sm - em)

@@ -53,7 +53,7 @@ def test_bound_holds_on_an_independent_sweep():
         for key, name, stop, _traj, _cost in sm.candidates():
             if key == "exact":
                 continue
-            j = int(np.searchsorted(sm._gen.MU_GRID, mu_max * (1 - 1e-12)))
+            j = int(np.searchsorted(sm.MU_GRID, mu_max * (1 - 1e-12)))
             bound = sm.bound(key, "stop_time", j)
             err = np.max(np.abs(np.asarray(stop(mu, u0, v0)) / exact - 1))
             assert err <= bound, (key, mu_max, err, bound)
@@ -71,7 +71,7 @@ def test_models_kept_below_their_tolerance_and_cheapest():
         # nothing cheaper qualifies
         for key, _n, _s, _t, cost in sm.candidates():
             if cost < m.cost and key != "exact":
-                j = int(np.searchsorted(sm._gen.MU_GRID, 0.05 * (1 - 1e-12)))
+                j = int(np.searchsorted(sm.MU_GRID, 0.05 * (1 - 1e-12)))
                 assert sm.bound(key, "stop_time", j) > tol
 
 
@@ -177,7 +177,7 @@ def test_the_grid_is_decimal_powers_rounded_once():
 
     from contensou_sym import model_choice
 
-    assert sm._gen.MU_GRID == model_choice.MU_GRID
+    assert sm.MU_GRID == model_choice.MU_GRID
     for j, mu in enumerate(model_choice.MU_GRID):
         with mp.workdps(60):
             exact = mp.power(10, mp.mpf(j - 32) / 8)

@@ -148,3 +148,12 @@ def flag(name: str, value: Any) -> bool:
 def dps(value: Any, name: str = "dps") -> int:
     """Decimal digits of an mpmath computation: a positive integer."""
     return integer(name, value, minimum=1)
+
+
+#: the pressure laws of the contact: Hertz's, and the uniform pressure of a flat punch
+PRESSURES = ("hertz", "uniform")
+
+
+def pressure(value: Any) -> str:
+    """``value`` if it names a pressure law of :data:`PRESSURES` (ValueError naming ``pressure``)."""
+    return choice("pressure", value, PRESSURES)

@@ -34,7 +34,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..base.args import integer, show
+from ..base.args import PRESSURES, integer, show
+from ..base.args import pressure as pressure_name
 from .calculus import DerivationError, definite_integral, elliptic_antiderivative, is_zero
 from .symbols import N, a, eps, f, h, k, omega, phi, q, rho, t, theta, x, y
 from ..base.store import stored
@@ -81,22 +82,13 @@ def uniform_pressure() -> sp.Expr:
     return N / (sp.pi * eps**2) + 0 * rho
 
 
-PRESSURES = ("hertz", "uniform")
-
 #: the pressure's edge exponent α in σ ∝ (1 − ρ²/ε²)^α
 _EDGE = {"hertz": sp.Rational(1, 2), "uniform": sp.Integer(0)}
 
 
-def _pressure(name: object) -> str:
-    """``name`` if it is one of :data:`PRESSURES` (ValueError naming ``pressure`` otherwise)."""
-    if not isinstance(name, str) or name not in PRESSURES:
-        raise ValueError(f"pressure must be one of {', '.join(map(repr, PRESSURES))}, got {show(name)}")
-    return name
-
-
 def pressure_law(pressure: str = "hertz") -> sp.Expr:
     """σ(ρ) for ``pressure`` ∈ {"hertz", "uniform"}."""
-    return {"hertz": hertz_pressure, "uniform": uniform_pressure}[_pressure(pressure)]()
+    return {"hertz": hertz_pressure, "uniform": uniform_pressure}[pressure_name(pressure)]()
 
 
 def _edge_factor(pressure: str) -> sp.Expr:
@@ -165,7 +157,7 @@ def Q(n: int, pressure: str = "hertz") -> sp.Expr:
     weight sqrt(radicand) is replaced by 1 (σ ∝ radicand^α with α = 0): Q_1 = 2a k cos θ,
     Q_2 = 2a³/3 + 2a k² cos²θ.
     """
-    return _Q(integer("n", n, minimum=0), _pressure(pressure))
+    return _Q(integer("n", n, minimum=0), pressure_name(pressure))
 
 
 @stored
@@ -213,14 +205,14 @@ def force_density(pressure: str = "hertz") -> sp.Expr:
     Derived from the component of the elementary force opposite to the slip of C (−y):
     −dF_y/dA = f σ cos θ, times the area element q dq dθ.  Uniform pressure: (1/π) cos θ · Q_1.
     """
-    pressure = _pressure(pressure)
+    pressure = pressure_name(pressure)
     fy = force_per_area(pressure) * eps**2 / (N * f)
     return _weight(fy, pressure, "force") * Q(1, pressure)
 
 
 def transverse_force_density(pressure: str = "hertz") -> sp.Expr:
     """θ-integrand of the force component along the line IC (x): odd in θ, so it integrates to 0."""
-    pressure = _pressure(pressure)
+    pressure = pressure_name(pressure)
     fx = _per_area(-elementary_force(pressure)[0])
     return sp.simplify(fx / _edge_factor(pressure)) * Q(1, pressure)
 
@@ -230,7 +222,7 @@ def moment_about_ic_density(pressure: str = "hertz") -> sp.Expr:
 
     The moment about I of the element is |P − I| × (f σ dA) = ε q · f σ ε² q dq dθ.
     """
-    pressure = _pressure(pressure)
+    pressure = pressure_name(pressure)
     dF = elementary_force(pressure)
     force_magnitude = sp.simplify(sp.sqrt(_per_area(dF[0]) ** 2 + _per_area(dF[1]) ** 2))
     return _weight(force_magnitude, pressure, "moment") * Q(2, pressure)
@@ -244,7 +236,7 @@ def moment_density(pressure: str = "hertz") -> sp.Expr:
     (3/2π)(Q_2 − k cos θ Q_1) (the sign makes M > 0 when it opposes ω); uniform pressure:
     (1/π)(Q_2 − k cos θ Q_1) = 2a³/(3π).
     """
-    pressure = _pressure(pressure)
+    pressure = pressure_name(pressure)
     dF = elementary_force(pressure)
     lever = sp.Matrix([x - h, y, 0]).cross(sp.Matrix([dF[0], dF[1], 0]))[2]
     per_area = -_per_area(lever) / eps
@@ -269,7 +261,7 @@ def theta_integral(density: sp.Expr, pressure: str = "hertz") -> sp.Piecewise:
     Hertz densities are polynomials in cos θ, sin θ (elementary integrals).  Uniform densities
     carry odd powers of a = sqrt(1 − k² sin²θ): see :func:`elliptic_theta_integral`.
     """
-    if _pressure(pressure) == "uniform":
+    if pressure_name(pressure) == "uniform":
         return elliptic_theta_integral(density)
     inner = definite_integral(sp.expand(density), theta, 0, sp.pi)
     outer = definite_integral(sp.expand(density), theta, -theta_star(), theta_star())
@@ -346,22 +338,22 @@ def _tidy(expr: sp.Expr) -> sp.Expr:
 
 def force(pressure: str = "hertz") -> sp.Piecewise:
     """F/(Nf) as a Piecewise in k: the sliding friction force, eq. (1.3)."""
-    return _force(_pressure(pressure))
+    return _force(pressure_name(pressure))
 
 
 def moment_about_ic(pressure: str = "hertz") -> sp.Piecewise:
     """M_h/(Nfε) as a Piecewise in k: the friction moment about the instantaneous centre."""
-    return _moment_about_ic(_pressure(pressure))
+    return _moment_about_ic(pressure_name(pressure))
 
 
 def moment(pressure: str = "hertz") -> sp.Piecewise:
     """M/(Nfε) as a Piecewise in k: the pivoting friction moment about the contact centre, eq. (1.5)."""
-    return _moment(_pressure(pressure))
+    return _moment(pressure_name(pressure))
 
 
 def transverse_force(pressure: str = "hertz") -> sp.Piecewise:
     """The force component along IC, per Nf: zero on both branches (symmetry, section 1)."""
-    return _transverse_force(_pressure(pressure))
+    return _transverse_force(pressure_name(pressure))
 
 
 @stored

@@ -144,7 +144,7 @@ def _ratio_polys(approx: sp.Expr) -> tuple[sp.Poly, sp.Poly]:
     return sp.Poly(num, k), sp.Poly(den, k)
 
 
-def _error_callables(approx: sp.Expr, name: str, kind: str):
+def error_callables(approx: sp.Expr, name: str, kind: str):
     """(e(k), e'(k)) as mpmath callables for the rational approximation ``approx`` of ``name``.
 
     The numerator and denominator coefficients are rounded once to 60 digits and evaluated with
@@ -186,7 +186,7 @@ def _limit_at_infinity(expr: sp.Expr, power: int = 0) -> sp.Expr:
     return num.LC() / den.LC() if gap == 0 else sp.Integer(0)
 
 
-def _end_values(approx: sp.Expr, name: str, kind: str) -> tuple[sp.Expr, sp.Expr]:
+def end_values(approx: sp.Expr, name: str, kind: str) -> tuple[sp.Expr, sp.Expr]:
     """Exact limits of the error at k → 0 and k → ∞ (the rational approx is cheap to expand)."""
     e_in, _ = contact.branches(name)
     c = pade_conditions()
@@ -229,8 +229,8 @@ def error_report(approx: sp.Expr, name: str, kind: str = "rel", n: int = 1500, d
     check_quantity(name)
     choice("kind", kind, ERROR_KINDS)
     n, dps = integer("n", n, minimum=2), _dps(dps)
-    err, derr = _error_callables(approx, name, kind)
-    e0, einf = _end_values(approx, name, kind)
+    err, derr = error_callables(approx, name, kind)
+    e0, einf = end_values(approx, name, kind)
     with mpmath.workdps(dps):
         ts = t_grid(n)
         inner = ts[1:-1]

@@ -193,7 +193,7 @@ def _float_max_rel(law: sp.Expr, name: str, npts: int = 400) -> float:
 PI = sp.Symbol("PI", positive=True)  # π as a plain symbol inside the exact polynomial arithmetic
 
 
-def _kpi_poly(poly) -> sp.Poly:
+def kpi_poly(poly) -> sp.Poly:
     """``poly`` (an expression in k and π, or such a Poly) as a Poly in (k, PI) over ℚ."""
     if isinstance(poly, sp.Poly) and poly.gens == (k, PI):
         P = poly
@@ -213,7 +213,7 @@ def _kpi_poly(poly) -> sp.Poly:
 def _pi_coeffs(poly, square_free: bool = False) -> list[dict[int, Fraction]]:
     """Coefficients in increasing powers of k, each as {power of π: Fraction} (of the
     square-free part if ``square_free``)."""
-    P = _kpi_poly(poly)
+    P = kpi_poly(poly)
     if P.is_zero:
         return [dict()]
     if square_free and P.degree(k) > 1:
@@ -314,7 +314,7 @@ def physical_checks(law: sp.Expr, name: str) -> dict[str, bool]:
     pade.check_quantity(name)
     c = pade.pade_conditions()
     num, den = sp.fraction(sp.together(law))
-    A, B = _kpi_poly(num), _kpi_poly(den)
+    A, B = kpi_poly(num), kpi_poly(den)
 
     def target(x: sp.Expr) -> sp.Poly:
         return sp.Poly(sp.sympify(x).subs(sp.pi, PI), PI)
@@ -330,19 +330,19 @@ def physical_checks(law: sp.Expr, name: str) -> dict[str, bool]:
     else:
         out["value at 0"] = (A0 - B0 * target(c["M(0)"])).is_zero
         out["limit at ∞"] = gap_deg == 1 and (lcA - lcB * target(c["kM(oo)"])).is_zero
-    out["no pole"] = _pi_value(B, 0) != 0 and not has_positive_root(B)
+    out["no pole"] = pi_value(B, 0) != 0 and not has_positive_root(B)
     dA = A.diff(k) * B - A * B.diff(k)
     want = 1 if name == "force" else -1
-    out["monotone"] = not has_positive_root(dA) and _pi_value(dA, 1) == want
+    out["monotone"] = not has_positive_root(dA) and pi_value(dA, 1) == want
     if name == "force":
         gap = B - A  # 1 − F = (B − A)/B
-        out["F <= 1"] = gap.is_zero or (not has_positive_root(gap) and _pi_value(gap, 0) * _pi_value(B, 0) > 0)
+        out["F <= 1"] = gap.is_zero or (not has_positive_root(gap) and pi_value(gap, 0) * pi_value(B, 0) > 0)
     else:
-        out["M > 0"] = _pi_value(A, 0) * _pi_value(B, 0) > 0 and not has_positive_root(A)
+        out["M > 0"] = pi_value(A, 0) * pi_value(B, 0) > 0 and not has_positive_root(A)
     return out
 
 
-def _pi_value(P: sp.Poly, x: int) -> int:
+def pi_value(P: sp.Poly, x: int) -> int:
     """Exact sign of P(x, π) for a Poly in (k, PI) and an integer x."""
     cs = _pi_coeffs(P)
     acc: dict = {}

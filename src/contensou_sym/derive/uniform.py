@@ -179,7 +179,7 @@ def limits(pressure: str = "uniform") -> dict:
     Hertz: from the polynomial k ≤ 1 branch and the w-series of the k > 1 branch; uniform: the same
     from the elliptic branches (:func:`series_at_zero`, :func:`series_at_infinity`).
     """
-    if contact._pressure(pressure) == "uniform":
+    if _args.pressure(pressure) == "uniform":
         br = {name: branches(name) for name in contact.QUANTITIES}
         one = {name: value_at_one(name)[0] for name in contact.QUANTITIES}
     else:
@@ -259,7 +259,7 @@ def disk_thresholds(pressure: str = "uniform") -> tuple[sp.Expr, sp.Expr]:
 
 def disk_fixed_point_function(pressure: str = "uniform") -> tuple[sp.Expr, sp.Expr]:
     """g(k) = κ² F(k) − k M(k) on (k ≤ 1, k > 1): its zero is the terminal ratio k* (module notes)."""
-    pressure = contact._pressure(pressure)
+    pressure = _args.pressure(pressure)
     Fb = contact.branches("force", pressure)
     Mb = contact.branches("moment", pressure)
     return tuple(sp.expand(kappa2 * Fv - k * Mv) for Fv, Mv in zip(Fb, Mb))
@@ -301,7 +301,7 @@ def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: in
       k* > 1 lies on the branch with asin(1/k)) an mpf, the zero of g(k) = κ² F − k M of the
       closed forms bracketed in x = k/(1 + k) and refined by the Anderson–Björck method.
     """
-    pressure = contact._pressure(pressure)
+    pressure = _args.pressure(pressure)
     dps = _args.integer("dps", dps, minimum=15)
     kap = _args.real("kappa2", kappa2_value, positive=True)
     exact_input = _args.scalar(kappa2_value)
@@ -464,7 +464,7 @@ def disk_motion_reference(kappa2_value: object, k0: object, k_end: object = None
     inner one accumulated between consecutive outer nodes by 6-point Gauss–Legendre, in mpmath
     at dps + 10 digits, on the closed forms (:func:`mpmath_law`).
     """
-    pressure = contact._pressure(pressure)
+    pressure = _args.pressure(pressure)
     dps = _args.integer("dps", dps, minimum=15)
     level = _args.integer("level", level, minimum=2)
     with mpmath.workdps(dps + 10):

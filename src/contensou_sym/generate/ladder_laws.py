@@ -123,12 +123,12 @@ def ladder_data_problems(dps: int = 40) -> list[str]:
                 problems.append(f"CERTIFIED[{key!r}] missing")
                 continue
             val_s, k_s = _ladder_data.CERTIFIED[key]
-            err, derr = pade._error_callables(law.expr(), name, "rel")
+            err, derr = pade.error_callables(law.expr(), name, "rel")
             with mpmath.workdps(dps):
                 val, kk = mpmath.mpf(val_s), mpmath.mpf(k_s)
                 close = lambda a, b: abs(a - b) <= mpmath.mpf(10) ** -18 * max(abs(b), mpmath.mpf(10) ** -30)  # noqa: E731
                 if kk == 0 or mpmath.isinf(kk):
-                    ends = pade._end_values(law.expr(), name, "rel")
+                    ends = pade.end_values(law.expr(), name, "rel")
                     found = mpmath.mpf(sp.N(ends[0] if kk == 0 else ends[1], dps))
                     if not close(found, val):
                         problems.append(f"CERTIFIED[{key!r}]: e({k_s}) = {mpmath.nstr(found, 20)}, committed {val_s}")

@@ -19,7 +19,7 @@ of :mod:`contensou_sym.uniform`), which it reaches only as σ → ∞: u and v v
 
 **Quadrature** (no ODE solver).  σ(y) = ∫ dy/φ and s(y) = N_0 ∫ e^(−σ) H dy/φ on panels in y with
 16-point Gauss–Legendre nodes; σ at the nodes from the panel's cumulative integration matrix
-(:func:`contensou_sym.numeric.similarity._rule`).  The panels are graded geometrically (ratio 1/2)
+(:func:`contensou_sym.numeric.similarity.quadrature_rule`).  The panels are graded geometrically (ratio 1/2)
 toward y = 0 (k = 1, where the law has a logarithmic singularity of a higher derivative) from both
 sides and toward an interior y*, where 1/φ ≈ 1/(φ'(y*)(y − y*)); each panel is cut so that σ grows
 by at most 2 on it (e^(−σ) is then a tame factor).  Toward k* = 0 or ∞ the orbit is a straight
@@ -46,16 +46,15 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from ..base.args import choice, real
+from ..base.args import real
+from ..base.args import pressure as pressure_name
 from . import _uniform_generated as _g
 from ._validate import as_float_array
 from .friction import friction
-from .similarity import _rule
+from .similarity import quadrature_rule
 from .uniform import LARGE_K, SMALL_K, horner
 
-__all__ = ["disk_terminal_ratio", "disk_motion", "DiskMotion", "PRESSURES"]
-
-PRESSURES = ("uniform", "hertz")
+__all__ = ["disk_terminal_ratio", "disk_motion", "DiskMotion"]
 
 _N = 16                  # Gauss–Legendre nodes per panel
 _D_END = 2.0**-17        # distance in y = ln k at which the tail takes over (interior k*)
@@ -139,7 +138,7 @@ def disk_terminal_ratio(kappa2: Any, pressure: str = "uniform") -> float:
     κ² ≤ lim kM/F(∞); in between the zero of g = κ²F − kM, by bisection in ln k and the Illinois
     method in k.  ``pressure``: "uniform" (thresholds 1/4, 2/3) or "hertz" (1/5, 1/2).
     """
-    pressure = choice("pressure", pressure, PRESSURES)
+    pressure = pressure_name(pressure)
     kap = _validated_kappa2(kappa2)
     law = _Law(pressure, kap)
     if kap >= law.limits["kappa2_slide_first"]:
@@ -211,7 +210,7 @@ class _Panels(NamedTuple):
 
 
 def _panel(law: _Law, y0: float, length: float, sigma0: float) -> tuple:
-    r = _rule(_N)
+    r = quadrature_rule(_N)
     y = y0 + length * r.x
     phi, H = law.rates(np.exp(y))
     a = length / phi                        # dσ/dξ > 0
@@ -302,7 +301,7 @@ def disk_motion(kappa2: Any, v0: Any, omega0: Any, t: Any = (), *, radius: Any =
     deceleration: ω0 = 0 gives t* = v0/(f g F(∞)), v0 = 0 gives t* = κ² a ω0/(f g M(0)).
     Elsewhere the quadrature of the module notes; the terminal ratio is :func:`disk_terminal_ratio`.
     """
-    pressure = choice("pressure", pressure, PRESSURES)
+    pressure = pressure_name(pressure)
     kap = _validated_kappa2(kappa2)
     v0_ = real("v0", v0, nonnegative=True)
     w0_ = real("omega0", omega0, nonnegative=True)

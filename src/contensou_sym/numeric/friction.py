@@ -21,18 +21,15 @@ from typing import Any
 
 import numpy as np
 
-from ..base.args import choice
+from ..base.args import pressure as pressure_name
 from . import uniform
 from ._sphere_generated import F_SLOPE_AT_ZERO
 from ._kernels import evaluate
 from ._validate import as_float_array, broadcast
 
-PRESSURES = ("hertz", "uniform")
-
-
 def _uniform(pressure: Any) -> bool:
     """True for ``pressure="uniform"`` (numeric/uniform.py), False for "hertz"; ValueError otherwise."""
-    return choice("pressure", pressure, PRESSURES) == "uniform"
+    return pressure_name(pressure) == "uniform"
 
 __all__ = ["force", "moment", "moment_about_ic", "friction", "force_pade", "moment_pade",
            "contact_friction", "backend"]

@@ -55,7 +55,7 @@ __all__ = ["slip_hyp2f1", "terms", "X_SPLIT", "TAIL"]
 
 #: x = z/(1 + z) at the split between the two expansions
 X_SPLIT = 0.53
-_LZ_SPLIT = math.log(X_SPLIT / (1 - X_SPLIT))   # ln z there
+LZ_SPLIT = math.log(X_SPLIT / (1 - X_SPLIT))   # ln z there
 #: truncation error allowed in each series (absolute, on F)
 TAIL = 2.0 ** -55
 
@@ -88,21 +88,21 @@ def _s_series(y, e, s, n):
 
 
 @jit
-def _connection(e, s, na, nb):
+def connection(e, s, na, nb):
     """G = Γ(1 + s)Γ(1 − e)/Γ(1 + s − e) = 2^(−s) H(1/2) + 2^(e−s−1) (s/(1 − e)) S(1/2)."""
     return (np.exp(-s * math.log(2.0)) * _h_series(0.5, e, s, na)
             + np.exp((e - s - 1.0) * math.log(2.0)) * (s / (1.0 - e)) * _s_series(0.5, e, s, nb))
 
 
 @jit
-def _f_small(lz, e, s, n):
+def f_small(lz, e, s, n):
     """F for z = e^lz ≤ z_s: (1 + z)^(−e) H(z/(1 + z))."""
     z = np.exp(lz)
     return np.exp(-e * np.log1p(z)) * _h_series(z / (1.0 + z), e, s, n)
 
 
 @jit
-def _f_large(lz, e, s, g, n):
+def f_large(lz, e, s, g, n):
     """F for z = e^lz > z_s: G z^(−e) (1 + 1/z)^(s−e) − (s/(1 − e)) y S(y), y = 1/(1 + z)."""
     w = np.exp(-lz)
     y = w / (1.0 + w)
@@ -112,16 +112,16 @@ def _f_large(lz, e, s, g, n):
 @jit
 def _connection_loop(e, s, na, nb, out):  # pragma: no cover - compiled
     for i in range(e.size):
-        out[i] = _connection(e[i], s[i], na, nb)
+        out[i] = connection(e[i], s[i], na, nb)
 
 
 @jit
 def _f_loop(lz, e, s, g, na, nb, out):  # pragma: no cover - compiled
     for i in range(lz.size):
-        if lz[i] <= _LZ_SPLIT:
-            out[i] = _f_small(lz[i], e[i], s[i], na)
+        if lz[i] <= LZ_SPLIT:
+            out[i] = f_small(lz[i], e[i], s[i], na)
         else:
-            out[i] = _f_large(lz[i], e[i], s[i], g[i], nb)
+            out[i] = f_large(lz[i], e[i], s[i], g[i], nb)
 
 
 def _h_terms(e: float, s: float, x: float, tail: float = TAIL) -> int:
@@ -156,13 +156,13 @@ def terms(e: np.ndarray, s: np.ndarray, lz: np.ndarray) -> dict[str, int]:
     if e.size == 0:
         return {"small": 0, "large": 0, "g_h": 0, "g_s": 0}
     e_hi, e_lo, s_hi = float(e.max()), float(e.min()), float(s.max())
-    small = lz <= _LZ_SPLIT
+    small = lz <= LZ_SPLIT
     out = {"small": 0, "large": 0, "g_h": 0, "g_s": 0}
     if small.any():
-        zx = math.exp(min(float(lz[small].max()), _LZ_SPLIT))
+        zx = math.exp(min(float(lz[small].max()), LZ_SPLIT))
         out["small"] = _h_terms(e_hi, s_hi, zx / (1 + zx))
     if (~small).any():
-        w = math.exp(-max(float(lz[~small].min()), _LZ_SPLIT))
+        w = math.exp(-max(float(lz[~small].min()), LZ_SPLIT))
         out["large"] = _s_terms(e_lo, e_hi, s_hi, w / (1 + w))
         out["g_h"] = _h_terms(e_hi, s_hi, 0.5, TAIL / 2)
         out["g_s"] = _s_terms(e_lo, e_hi, s_hi, 0.5, TAIL / 2)
@@ -177,7 +177,7 @@ def slip_hyp2f1(e: np.ndarray, s: np.ndarray, lz: np.ndarray) -> np.ndarray:
     if lz.size == 0:
         return out
     n = terms(e, s, lz)
-    small = lz <= _LZ_SPLIT
+    small = lz <= LZ_SPLIT
     large = np.flatnonzero(~small)
     # G depends on μ only: once for a batch of one μ
     one_mu = large.size > 1 and e[large].min() == e[large].max() and s[large].min() == s[large].max()
@@ -192,8 +192,8 @@ def slip_hyp2f1(e: np.ndarray, s: np.ndarray, lz: np.ndarray) -> np.ndarray:
         return out
     i = np.flatnonzero(small)
     if i.size:
-        out[i] = _f_small(lz[i], e[i], s[i], n["small"])
+        out[i] = f_small(lz[i], e[i], s[i], n["small"])
     if large.size:
-        g = _connection(e[sub], s[sub], n["g_h"], n["g_s"])
-        out[large] = _f_large(lz[large], e[large], s[large], g, n["large"])
+        g = connection(e[sub], s[sub], n["g_h"], n["g_s"])
+        out[large] = f_large(lz[large], e[large], s[large], g, n["large"])
     return out

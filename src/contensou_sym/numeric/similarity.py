@@ -58,7 +58,7 @@ _MAX_NEWTON = 100
 
 # ------------------------------------------------------------------ quadrature rules ----------
 
-class _Rule(NamedTuple):
+class QuadratureRule(NamedTuple):
     x: np.ndarray   # nodes on [0, 1]
     w: np.ndarray   # weights on [0, 1] (sum 1)
     S: np.ndarray   # S[i, j] = ∫_0^{x_i} ℓ_j: cumulative integral of the interpolant
@@ -66,7 +66,7 @@ class _Rule(NamedTuple):
 
 
 @lru_cache(maxsize=None)
-def _rule(n: int) -> _Rule:
+def quadrature_rule(n: int) -> QuadratureRule:
     leg = np.polynomial.legendre
     xi, wi = leg.leggauss(n)
     x, w = (xi + 1) / 2, wi / 2
@@ -74,7 +74,7 @@ def _rule(n: int) -> _Rule:
     B = (2 * np.arange(n)[:, None] + 1) * V.T * w      # p = Σ_m a_m P̃_m, a = B @ p(x)
     # ∫_0^{x_i} P̃_m = ½ ∫_{−1}^{ξ_i} P_m
     I = np.stack([leg.legval(xi, leg.legint(np.eye(n)[m], lbnd=-1)) / 2 for m in range(n)], axis=1)
-    return _Rule(x, w, I @ B, B)
+    return QuadratureRule(x, w, I @ B, B)
 
 
 def _power_weights(a: np.ndarray) -> np.ndarray:
@@ -82,7 +82,7 @@ def _power_weights(a: np.ndarray) -> np.ndarray:
 
     m_n = ∫_0^1 x^a P̃_n(x) dx = a(a − 1)⋯(a − n + 1)/((a + 1)(a + 2)⋯(a + n + 1)).
     """
-    r = _rule(_N)
+    r = quadrature_rule(_N)
     a = np.asarray(a, dtype=np.float64)[..., None]
     n = np.arange(1, _N)
     ratios = (a - n + 1) / (a + n + 1)
@@ -135,7 +135,7 @@ def law_functions(law: Any) -> LawFunctions:
     return out
 
 
-class _Rates:
+class Rates:
     """α, β of a law for a batch of μ (shape (n,)), and their limits at k = 0 and k = ∞."""
 
     def __init__(self, law: LawFunctions, mu: np.ndarray) -> None:
@@ -144,8 +144,8 @@ class _Rates:
         # k → ∞: F → F_inf, kM → kM_inf; α → α_∞ and β/k → β_∞ (orbit_rates is linear in 1/k there)
         self.a_inf, self.b_inf = orbit_rates(1.0, mu, law.F_inf, law.kM_inf)
 
-    def subset(self, idx: np.ndarray) -> "_Rates":
-        out = object.__new__(_Rates)
+    def subset(self, idx: np.ndarray) -> "Rates":
+        out = object.__new__(Rates)
         out.law, out.mu = self.law, self.mu[idx]
         out.a0, out.b0, out.a_inf, out.b_inf = self.a0[idx], self.b0[idx], self.a_inf[idx], self.b_inf[idx]
         return out
@@ -169,8 +169,8 @@ class _Left(NamedTuple):
     g: np.ndarray
 
 
-def _left(rates: _Rates, k: np.ndarray) -> _Left:
-    r = _rule(_N)
+def _left(rates: Rates, k: np.ndarray) -> _Left:
+    r = quadrature_rule(_N)
     a0, b0 = rates.a0[:, None], rates.b0[:, None]
     xa, xb = r.x / 2, 0.5 + r.x / 2                          # [0, 1/2] and [1/2, 1] in x = t/k
     x = np.concatenate([xa, xb, [1.0]])
@@ -209,7 +209,7 @@ def _ln_cosh(z: np.ndarray) -> np.ndarray:
     return z + np.log1p(np.exp(-2 * z)) - _LN2
 
 
-def _panel(rates: _Rates, za: np.ndarray, d: np.ndarray, c_known: np.ndarray, known_at_a: bool,
+def _panel(rates: Rates, za: np.ndarray, d: np.ndarray, c_known: np.ndarray, known_at_a: bool,
            at_b: bool = True) -> _Panel:
     """Gauss–Legendre on [z_a, z_a + d] with c given at z_a (``known_at_a``) or at z_a + d.
 
@@ -218,7 +218,7 @@ def _panel(rates: _Rates, za: np.ndarray, d: np.ndarray, c_known: np.ndarray, kn
     end (``at_b``) or the lower one.  The length d is passed, not the upper end, so that a short
     piece next to a known point keeps its relative accuracy.
     """
-    r = _rule(_N)
+    r = quadrature_rule(_N)
     d = d[:, None]
     z = np.concatenate([za[:, None] + d * r.x, (za + d[:, 0] if at_b else za)[:, None]], axis=1)
     k = np.cosh(z)
@@ -239,7 +239,7 @@ def _panel(rates: _Rates, za: np.ndarray, d: np.ndarray, c_known: np.ndarray, kn
     return _Panel(c_a, c_b, d[:, 0] * (g[:, :_N] @ r.w), d[:, 0] * (s[:, :_N] @ r.w), g[:, -1], lk[:, -1])
 
 
-def _below_kL(rates: _Rates, yL: np.ndarray, delta: np.ndarray, cL: np.ndarray) -> _Panel:
+def _below_kL(rates: Rates, yL: np.ndarray, delta: np.ndarray, cL: np.ndarray) -> _Panel:
     """[k, k_L] with ln k = ln k_L + δ (−ln 4 ≤ δ ≤ 0), Gauss–Legendre in ln t, c known at k_L.
 
     Returns c and g = e^c β at k, and the H and S integrals over the piece (H: t^(α_0) e^c β d ln t
@@ -247,7 +247,7 @@ def _below_kL(rates: _Rates, yL: np.ndarray, delta: np.ndarray, cL: np.ndarray) 
     that neither underflows nor needs the large C): a short piece next to k_L keeps its relative
     accuracy.
     """
-    r = _rule(_N)
+    r = quadrature_rule(_N)
     d = -delta[:, None]
     t = np.concatenate([(yL + delta)[:, None] + d * r.x, (yL + delta)[:, None]], axis=1)
     alpha, beta = rates.at(np.exp(t))
@@ -268,7 +268,7 @@ def _below_kL(rates: _Rates, yL: np.ndarray, delta: np.ndarray, cL: np.ndarray) 
 class _Pass(NamedTuple):
     """One pass from k = 0 to k_0 for interior points (all arrays of shape (n,) or (n, P))."""
 
-    rates: _Rates
+    rates: Rates
     y0: np.ndarray          # ln k_0
     z0: np.ndarray          # arccosh k_0 (0 if k_0 ≤ 1)
     kL: np.ndarray          # min(k_0, 1)
@@ -288,7 +288,7 @@ class _Pass(NamedTuple):
 
 
 def _pass(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> _Pass:
-    rates = _Rates(law, mu)
+    rates = Rates(law, mu)
     y0 = np.log(v0) - np.log(mu) - np.log(u0)
     n = mu.size
     yL = np.minimum(y0, 0.0)
@@ -404,7 +404,7 @@ def _newton(f: Callable, x: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple
     return x, payload
 
 
-def _left_late(rt: _Rates, lnCL, yL, target):
+def _left_late(rt: Rates, lnCL, yL, target):
     """Left part, τ > τ*/2: ln R(y) = ln C + α_0 y + ln(β_0/α_0 + Ĵ(e^y)) = ln target, y = ln k
     (ln C + α_0 y as ln(C k_L^(α_0)) + α_0 (y − ln k_L))."""
     def f(y, j):
@@ -416,7 +416,7 @@ def _left_late(rt: _Rates, lnCL, yL, target):
     return f
 
 
-def _left_early(rt: _Rates, CL, target, yL, E_left, left: _Left):
+def _left_early(rt: Rates, CL, target, yL, E_left, left: _Left):
     """Left part, τ ≤ τ*/2, in x = −δ = ln(k_L/k) ≥ 0: the elapsed time E = E(k_L) + C (H(k_L) − H(k))
     = target.  For δ ≥ −ln 4 the piece [k, k_L] is integrated directly (:func:`_below_kL`), below
     that H(k_L) − H(k) = β_0 k_L^(α_0) (1 − e^(α_0 δ))/α_0 + k_L^(α_0) Ĵ(k_L) − k^(α_0) Ĵ(k) (no
@@ -445,7 +445,7 @@ def _left_early(rt: _Rates, CL, target, yL, E_left, left: _Left):
     return f
 
 
-def _panel_late(rt: _Rates, za, ca, C, R_lower, target):
+def _panel_late(rt: Rates, za, ca, C, R_lower, target):
     """A z-panel, τ > τ*/2, in w = z − z_a: R = R(z_a) + C ∫_{z_a}^{z} = target (c known at z_a)."""
     def f(w, j):
         pan = _panel(rt.subset(j), za[j], w, ca[j], known_at_a=True, at_b=True)
@@ -454,7 +454,7 @@ def _panel_late(rt: _Rates, za, ca, C, R_lower, target):
     return f
 
 
-def _panel_early(rt: _Rates, zb, cb, C, E_upper, target):
+def _panel_early(rt: Rates, zb, cb, C, E_upper, target):
     """A z-panel, τ ≤ τ*/2, in w = z_b − z: E = E(z_b) + C ∫_{z}^{z_b} = target (c known at z_b)."""
     def f(w, j):
         pan = _panel(rt.subset(j), zb[j] - w, w, cb[j], known_at_a=False, at_b=False)

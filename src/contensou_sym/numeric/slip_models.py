@@ -44,7 +44,10 @@ from . import _slip_model_measured as _measured
 from ._validate import as_float_array
 
 __all__ = ["SlipModel", "slip_model", "candidates", "bound", "EXACT_BOUND", "EXACT_TRAJECTORY_BOUND",
-           "SCALAR_TRAJECTORIES"]
+           "SCALAR_TRAJECTORIES", "MU_GRID"]
+
+#: the μ of the bounds: bound(key, what, j) holds for 0 < μ ≤ MU_GRID[j]
+MU_GRID = _gen.MU_GRID
 
 #: Bound of the float64 exact-law quadrature's relative error in τ* (measured ≤ 2e−14 against the
 #: mpmath reference and against itself with 32 nodes per panel: tests).

@@ -224,11 +224,11 @@ def closed_form_cost() -> int:
     from ._sphere_generated import orbit_constants
 
     c = orbit_constants(np.array([1.0, 1.0]))
-    lz = np.array([H._LZ_SPLIT, np.nextafter(H._LZ_SPLIT, np.inf)])
+    lz = np.array([H.LZ_SPLIT, np.nextafter(H.LZ_SPLIT, np.inf)])
     n = H.terms(c["e"], c["s"], lz)
-    small = op_count(H._f_small, (("_h_series", n["small"]),))
-    large = (op_count(H._f_large, (("_s_series", n["large"]),))
-             + op_count(H._connection, (("_h_series", n["g_h"]), ("_s_series", n["g_s"]))))
+    small = op_count(H.f_small, (("_h_series", n["small"]),))
+    large = (op_count(H.f_large, (("_s_series", n["large"]),))
+             + op_count(H.connection, (("_h_series", n["g_h"]), ("_s_series", n["g_s"]))))
     return op_count(_stop_time) + op_count(orbit_constants) + max(small, large)
 
 
@@ -256,7 +256,7 @@ def _law(law) -> _sim.LawFunctions | None:
 def _axis_rates(lf: _sim.LawFunctions, mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(−du/dτ at v = 0, −dv/dτ at u = 0) of a law: α_0/β_0 and μ(1 + α_∞)/β_∞ (the k → 0 and
     k → ∞ ends of the reduction; 5μ M(0)/(3π) and 7 F(∞)/(3π))."""
-    r = _sim._Rates(lf, np.ravel(mu))
+    r = _sim.Rates(lf, np.ravel(mu))
     shape = np.shape(mu)
     return (r.a0 / r.b0).reshape(shape), (np.ravel(mu) * (1 + r.a_inf) / r.b_inf).reshape(shape)
 

@@ -8,7 +8,7 @@ import sympy as sp
 from ...derive import contact
 from .. import paper
 from ...derive.calculus import is_zero
-from ...derive.symbols import N, k, t, theta
+from ...derive.symbols import N, k, q, t, theta
 from ..verify import check, passed
 
 
@@ -27,7 +27,7 @@ def q_integrals_numerically():
         for n in (1, 2):
             Qn = sp.lambdify((theta, k), contact.Q(n), "mpmath")
             lo, hi = (sp.lambdify((theta, k), e, "mpmath") for e in contact.chord_ends())
-            rad = sp.lambdify((t, theta, k), paper.printed_radicand().subs(paper._s.q, t), "mpmath")
+            rad = sp.lambdify((t, theta, k), paper.printed_radicand().subs(q, t), "mpmath")
             for th, kk in ((0.3, 0.5), (1.2, 0.9), (0.05, 3.0), (2.5, 0.2)):
                 th, kk = mp.mpf(th), mp.mpf(kk)
                 if kk * abs(mp.sin(th)) >= 1:

@@ -61,7 +61,7 @@ def ladder_end_values_and_poles():
     c = pade.pade_conditions()
 
     def zero(x) -> bool:
-        return rational._pi_value(rational._kpi_poly(x), 0) == 0
+        return rational.pi_value(rational.kpi_poly(x), 0) == 0
 
     for name in pade.QUANTITY_NAMES:
         for law in ladder_laws.ladder(name):
@@ -71,7 +71,7 @@ def ladder_end_values_and_poles():
             if name == "moment":
                 ok &= zero(law.num[0] - c["M(0)"] * law.den[0])
             qk = sum(cf * k**j * (1 + k) ** (law.n - j) for j, cf in enumerate(law.den))
-            ok &= rational._pi_value(rational._kpi_poly(qk), 0) != 0 and not rational.has_positive_root(qk)
+            ok &= rational.pi_value(rational.kpi_poly(qk), 0) != 0 and not rational.has_positive_root(qk)
             if not ok:
                 bad.append(f"{name} {law.name}")
     return passed(not bad, f"{count} laws; failing: {bad or 'none'}")

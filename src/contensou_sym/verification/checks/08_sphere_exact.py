@@ -56,7 +56,7 @@ def slip_model_bounds():
         u0 = 10 ** rng.uniform(-3, 3, n)
         v0 = u0 * 10 ** rng.uniform(-10, 12, n)
         exact = ns.stop_time(mu, u0, v0)
-        j = int(np.searchsorted(sm._gen.MU_GRID, mu_max * (1 - 1e-12)))
+        j = int(np.searchsorted(sm.MU_GRID, mu_max * (1 - 1e-12)))
         for key, _name, stop, _t, _c in sm.candidates():
             if key == "exact":
                 continue
