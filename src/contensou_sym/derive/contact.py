@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..base.args import PRESSURES, integer, show
+from ..base.args import PRESSURES, choice, integer, show
 from ..base.args import pressure as pressure_name
 from .calculus import DerivationError, definite_integral, elliptic_antiderivative, is_zero
 from .symbols import N, a, eps, f, h, k, omega, phi, q, rho, t, theta, x, y
@@ -389,9 +389,7 @@ QUANTITIES = ("force", "moment", "moment_about_ic")
 def quantity(name: str, pressure: str = "hertz") -> sp.Piecewise:
     """The Piecewise for ``name`` ∈ {"force", "moment", "moment_about_ic"}."""
     table = {"force": force, "moment": moment, "moment_about_ic": moment_about_ic}
-    if not isinstance(name, str) or name not in table:  # a list is not hashable: no TypeError
-        raise ValueError(f"quantity must be one of {QUANTITIES}, got {show(name)}")
-    return table[name](pressure)
+    return table[choice("quantity", name, QUANTITIES)](pressure)
 
 
 def branches(name: str, pressure: str = "hertz") -> tuple[sp.Expr, sp.Expr]:

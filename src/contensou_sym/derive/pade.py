@@ -150,8 +150,7 @@ def error_callables(approx: sp.Expr, name: str, kind: str):
     The numerator and denominator coefficients are rounded once to 60 digits and evaluated with
     ``mpmath.polyval`` (value and derivative), which is exact enough for dps ≤ 50.
     """
-    if kind not in ERROR_KINDS:
-        raise ValueError(f"kind must be one of {ERROR_KINDS}, got {kind!r}")
+    choice("kind", kind, ERROR_KINDS)
     Pn, Pd = _ratio_polys(approx)
     with mpmath.workdps(60):
         cn = [mpmath.mpf(str(sp.N(c, 60))) for c in Pn.all_coeffs()]

@@ -41,6 +41,7 @@ from pathlib import Path
 from typing import Callable
 
 from ..base.store import stored
+from ..base.args import choice
 
 __all__ = ["Artifact", "ARTIFACTS", "TARGETS", "artifact", "is_current", "regenerate"]
 
@@ -122,10 +123,8 @@ TARGETS: dict[str, Callable[[], str]] = {a.path: a.text for a in ARTIFACTS}
 
 def artifact(path: str) -> Artifact:
     """The registered artifact at ``path`` (relative to the package directory)."""
-    for a in ARTIFACTS:
-        if a.path == path:
-            return a
-    raise ValueError(f"path must be one of {[a.path for a in ARTIFACTS]}, got {path!r}")
+    by_path = {a.path: a for a in ARTIFACTS}
+    return by_path[choice("path", path, by_path)]
 
 
 def is_current(path: str) -> bool:

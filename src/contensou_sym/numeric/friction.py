@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from ..base.args import choice
 from ..base.args import pressure as pressure_name
 from . import uniform
 from ._sphere_generated import F_SLOPE_AT_ZERO
@@ -139,10 +140,8 @@ def contact_friction(v: Any, omega: Any, eps: Any, N: Any, f: Any, *, at_rest: s
     are formed without intermediate overflow or underflow, so a result that is a float is
     returned as one (e.g. the moment ε²|ω|N f/(5|v|) when k overflows).
     """
-    if at_rest not in AT_REST:
-        raise ValueError(f"at_rest must be one of {AT_REST}, got {at_rest!r}")
-    if law not in ("exact", "pade"):
-        raise ValueError(f"law must be 'exact' or 'pade', got {law!r}")
+    choice("at_rest", at_rest, AT_REST)
+    choice("law", law, ("exact", "pade"))
     vv = as_float_array("v", v, allow_inf=False, last_dim=2)
     w = as_float_array("omega", omega, allow_inf=False)
     e = as_float_array("eps", eps, positive=True, allow_inf=False)

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import fnmatch
 from typing import Any, Iterable, Sequence
+from ..base.args import choice
 
 __all__ = ["show", "table", "verdicts", "figure", "code", "recording", "matches"]
 
@@ -96,8 +97,7 @@ def figure(name: str) -> None:
     script this says how to draw it)."""
     from . import plots
 
-    if name not in plots.FIGURES:
-        raise ValueError(f"name must be one of {sorted(plots.FIGURES)}, got {name!r}")
+    choice("name", name, sorted(plots.FIGURES))
     _emit("figure", name, f"[figure {name}: contensou-sym plot --only {name}]")
 
 

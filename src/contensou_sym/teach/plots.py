@@ -16,6 +16,7 @@ import os
 from typing import Callable
 
 import numpy as np
+from ..base.args import choice
 
 __all__ = ["FIGURES", "draw"]
 
@@ -45,9 +46,7 @@ def _canvas(path: str, *args, **kwargs):
 
 def draw(name: str, path: str) -> str:
     """Draw the figure ``name`` of :data:`FIGURES` to ``path``."""
-    if name not in FIGURES:
-        raise ValueError(f"name must be one of {sorted(FIGURES)}, got {name!r}")
-    return FIGURES[name](path)
+    return FIGURES[choice("name", name, sorted(FIGURES))](path)
 
 
 @_figure

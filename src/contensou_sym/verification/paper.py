@@ -286,8 +286,7 @@ def expansion_verdict(quantity: str, at: str, main: sp.Expr, order: int) -> tupl
     remainder (too weak, as when a printed O(k²) hides a remainder that is O(k³); or false).
     Returns (status, detail).
     """
-    if at not in ("0", "oo"):
-        raise ValueError(f"at must be '0' or 'oo', got {at!r}")
+    _args.choice("at", at, ("0", "oo"))
     terms = _derived_terms(quantity, at, order)
     before = (lambda p: p < order) if at == "0" else (lambda p: p > order)
     lead = sp.Add(*[c * k**p for p, c in terms if before(p)])

@@ -8,6 +8,7 @@ derivation (:mod:`contensou_sym.paper`) and the checks that ``contensou-sym veri
 from __future__ import annotations
 
 from dataclasses import dataclass
+from ..base.args import choice
 
 __all__ = ["STATUSES", "Verdict"]
 
@@ -32,5 +33,4 @@ class Verdict:
     seconds: float = 0.0
 
     def __post_init__(self) -> None:
-        if self.status not in STATUSES:
-            raise ValueError(f"status must be one of {STATUSES}, got {self.status!r}")
+        choice("status", self.status, STATUSES)
