@@ -145,7 +145,7 @@ def test_minimax_laws_equioscillate(key):
     law = ladder_laws.minimax_law(name, int(n))
     spec = (name, int(n), *law.split)
     rep = pade.error_report(law.expr(), name, "rel", n=400)
-    e0, _ = pade._end_values(law.expr(), name, "rel")
+    e0, _ = pade.end_values(law.expr(), name, "rel")
     pts = ([mp.mpf(sp.N(e0, 30))] if e0 != 0 else []) + [x.value for x in rep.extrema]  # in order of k
     level = [v for v in pts if abs(v) >= abs(rep.value) * (1 - mp.mpf(10) ** -9)]
     assert len(level) >= rational._n_free(spec) + 1
