@@ -26,12 +26,14 @@ The rational laws in the sweep are the minimax rungs of the ladder, degree by de
 
 from __future__ import annotations
 
+import platform
 from decimal import ROUND_CEILING, Decimal
-from functools import lru_cache
 from pathlib import Path
 
 import mpmath
 import numpy as np
+
+from ..base.store import stored
 
 __all__ = ["MU_GRID", "K0_GRID", "TRAJECTORY_K0_GRID", "TAU_FRACTIONS", "MARGIN", "FLOOR", "LOOSENESS",
            "decimal_powers", "ladder_pairs", "sweep", "trajectory_sweep", "measured_bounds", "bound_of",
@@ -127,9 +129,15 @@ def measured_bounds() -> dict[str, dict[str, tuple[Decimal, ...]]]:
     return out
 
 
-@lru_cache(maxsize=1)
 def _fresh_errors() -> dict[str, dict[str, np.ndarray]]:
-    """{key: {"stop_time": errors, "trajectory": errors}} of one sweep (kept for the process)."""
+    """{key: {"stop_time": errors, "trajectory": errors}} of one sweep on this machine."""
+    return _sweep_on(f"{platform.node()} {platform.machine()}")
+
+
+@stored
+def _sweep_on(machine: str) -> dict[str, dict[str, np.ndarray]]:
+    """The sweep of :func:`_fresh_errors`, kept in the derivation store under the machine that ran
+    it (float64 kernels: another machine sweeps for itself)."""
     from ..numeric import slip_models as sm
 
     out = {}
