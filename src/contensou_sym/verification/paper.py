@@ -15,7 +15,6 @@ Each record of :func:`errata` is a :class:`~contensou_sym.verdicts.Verdict` (sub
 
 from __future__ import annotations
 
-from functools import lru_cache
 from typing import Callable
 
 import sympy as sp
@@ -25,6 +24,7 @@ from ..derive import analysis
 from ..derive import symbols as _s
 from ..derive.calculus import is_zero
 from ..derive.symbols import k
+from ..base.store import stored
 from .verdicts import Verdict
 
 ERRATA_STATUSES = ("confirmed", "corrected", "reconstructed")
@@ -43,17 +43,23 @@ def compare(equation: str, printed, derived, note_if_differs: str, note_if_same:
     return erratum(equation, "corrected", printed, derived, note_if_differs)
 
 
-_SECTIONS: dict[str, Callable[[], tuple[Verdict, ...]]] = {}
+_SECTIONS: dict[str, Callable[[], list[Verdict]]] = {}
 
 
 def section(func: Callable[[], list[Verdict]]) -> Callable[[], list[Verdict]]:
     """Register a function returning the errata of one part of the paper.
 
     The part is named by the function's name without its leading underscore (``_section1`` →
-    ``"section1"``); each part is computed once, when first asked for.
+    ``"section1"``); each part is computed once, when first asked for (:func:`_part`).
     """
-    _SECTIONS[func.__name__.lstrip("_")] = lru_cache(maxsize=None)(lambda: tuple(func()))
+    _SECTIONS[func.__name__.lstrip("_")] = func
     return func
+
+
+@stored
+def _part(name: str) -> tuple[Verdict, ...]:
+    """The errata of the part ``name``, kept in the derivation store."""
+    return tuple(_SECTIONS[name]())
 
 
 def parts() -> list[str]:
@@ -69,7 +75,7 @@ def errata(*names: str) -> list[Verdict]:
     """
     for name in names:
         _args.choice("names", name, _SECTIONS)
-    return [e for name, part in _SECTIONS.items() if not names or name in names for e in part()]
+    return [e for name in _SECTIONS if not names or name in names for e in _part(name)]
 
 
 # =================================================================== section 1 ====================
