@@ -1,8 +1,8 @@
 """Run every registered artifact's builder under a libm whose transcendental results are one ulp off.
 
 Run as a script (``python tests/perturbed_libm.py``), it replaces NumPy's transcendental ufuncs,
-``np.geomspace``/``np.logspace`` and the ``math`` module's transcendental functions by versions
-whose results are moved by one ulp (up or down by the parity of the argument's last bit, as a
+``np.geomspace``/``np.logspace`` and, in every module of the package, the ``math`` module's
+transcendental functions by versions whose results are moved by one ulp (up or down by the parity of the argument's last bit, as a
 different libm or SIMD kernel would round them; exact zeros, infinities and NaN are kept), then
 builds every artifact of ``codegen.ARTIFACTS`` with the NumPy twins of the kernels
 (``CONTENSOU_SYM_NO_NUMBA=1``: numba would call the real libm) and no derivation store, and
@@ -28,6 +28,8 @@ UFUNCS = ("exp", "exp2", "expm1", "log", "log2", "log10", "log1p", "power", "sin
 MATH = ("exp", "expm1", "log", "log2", "log10", "log1p", "pow", "sin", "cos", "tan", "asin", "acos",
         "atan", "atan2", "sinh", "cosh", "tanh", "asinh", "acosh", "atanh")
 CALLS = {"count": 0}
+#: the layers a builder can reach (the teaching site, the tools and the engines print nothing generated)
+BUILDER_LAYERS = ("base", "numeric", "derive", "generate", "verification", "reference")
 
 
 def _moved(result, argument):
@@ -81,18 +83,36 @@ def _perturbed_math(original):
 
 
 def install() -> None:
-    """Replace the functions (NumPy's and math's) for the rest of the process."""
+    """Replace NumPy's functions for the rest of the process, and ``math`` in every module of the
+    package (mpmath's own use of ``math``, for bit counts, is left alone: it does not round).
+    The package's modules are imported first, so that each sees the replacement."""
+    import importlib
+    import pkgutil
+    import types
+
+    import contensou_sym
+
     for name in UFUNCS:
         setattr(np, name, _perturbed_ufunc(getattr(np, name)))
     np.geomspace, np.logspace = _perturbed_space(np.geomspace), _perturbed_space(np.logspace)
+    perturbed_math = types.ModuleType("math")
+    perturbed_math.__dict__.update(vars(math))
     for name in MATH:
-        setattr(math, name, _perturbed_math(getattr(math, name)))
+        setattr(perturbed_math, name, _perturbed_math(getattr(math, name)))
+    for info in pkgutil.walk_packages(contensou_sym.__path__, "contensou_sym."):
+        if info.name.split(".")[1] not in BUILDER_LAYERS:
+            continue
+        module = importlib.import_module(info.name)
+        if getattr(module, "math", None) is math:
+            module.math = perturbed_math
 
 
 def main() -> None:
-    exp_half, log_three = float(np.exp(0.5)), math.log(3.0)
+    exp_half = float(np.exp(0.5))
     install()
-    live = float(np.exp(0.5)) != exp_half and math.log(3.0) != log_three
+    from contensou_sym.numeric import hypergeometric
+
+    live = float(np.exp(0.5)) != exp_half and hypergeometric.math.log(3.0) != math.log(3.0)
 
     from contensou_sym import codegen
 
