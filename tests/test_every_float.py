@@ -44,8 +44,9 @@ def _around(x: float, n: int = 4) -> list[float]:
 
 
 _rng = np.random.default_rng(20261216)
-# the top binade [2^1023, DBL_MAX], log-uniform, with both ends and their neighbours
-TOP = np.unique(np.concatenate([np.exp(_rng.uniform(math.log(2.0**1023), math.log(DMAX), 20000)),
+# the top binade [2^1023, DBL_MAX], uniform (m·2^1023, m in [1, 2): exact, the same points on every
+# machine), with both ends and their neighbours
+TOP = np.unique(np.concatenate([np.ldexp(_rng.uniform(1.0, 2.0, 20000), 1023),
                                 _around(DMAX, 8), _around(2.0**1023, 8)]))
 TOP = TOP[(TOP >= 2.0**1023) & (TOP <= DMAX)]
 
