@@ -121,18 +121,25 @@ def law_wrench(ncon, cgeom, cpos, cframe, cefc, cdim,
                geom_bodyid, body_parentid, body_rootid, body_dofnum, body_dofadr, dof_parentid,
                rownnz, rowadr, colind,
                driven, geom_eps, geom_f, pair_keys, pair_eps_, pair_f, hertz, compliance, curvature,
-               prev_keys, prev_N, prev_z, h, code, substeps,
-               qfrc, keys, rec, jac, vec, mark, dofs):
-    """The law's generalised force ``qfrc`` (nv) for the contacts of one step (module docstring).
+               prev_keys, prev_N, prev_z, nprev, h, code, substeps,
+               qfrc, qfrc_applied, saved, keys, rec, jac, vec, mark, dofs):
+    """The law's generalised force ``qfrc`` (nv) for the contacts of one step (module docstring),
+    added to ``qfrc_applied`` after copying it to ``saved``.
 
-    Writes one row of ``rec`` (columns :data:`RECORD`) and ``keys`` per driven contact, in the
-    order of the contact list, and returns their number; returns −1 − i if contact i involves a
-    driven geom and has ``dim`` ≠ 1 (MuJoCo's own friction would act as well).  ``jac`` (nv × 6),
-    ``vec`` (nv × 4), ``mark`` (nv) must be zero and are left zero.
+    N and the warm start of ln k⁺ come from the first ``nprev`` entries of the previous step's
+    sorted ``prev_keys``, ``prev_N``, ``prev_z`` (:func:`normal_forces`).  Writes one row of
+    ``rec`` (columns :data:`RECORD`) and ``keys`` per driven contact, in the order of the contact
+    list, and returns their number; returns −1 − i (and changes nothing) if contact i involves a
+    driven geom and has ``dim`` ≠ 1 (MuJoCo's own friction would act as well).  ``jac``
+    (nv × 6), ``vec`` (nv × 4), ``mark`` (nv) must be zero and are left zero.
     """
     ngeom = driven.shape[0]
+    for i in range(ncon):
+        if cefc[i] >= 0 and (driven[cgeom[i, 0]] or driven[cgeom[i, 1]]) and cdim[i] != 1:
+            return -1 - i
     for j in range(qfrc.shape[0]):
         qfrc[j] = 0.0
+    pk = prev_keys[:nprev]
     m = 0
     last, rank = np.int64(-1), 0
     for i in range(ncon):
@@ -142,10 +149,8 @@ def law_wrench(ncon, cgeom, cpos, cframe, cefc, cdim,
         last = pair
         if cefc[i] < 0 or not (driven[g1] or driven[g2]):
             continue
-        if cdim[i] != 1:
-            return -1 - i
         key = contact_key(g1, g2, rank, ngeom)
-        jp = _lookup(prev_keys, key)
+        jp = _lookup(pk, key)
         N = prev_N[jp] if jp >= 0 else 0.0
         zg = prev_z[jp] if jp >= 0 else math.nan
         jq = _lookup(pair_keys, np.int64(min(g1, g2)) * ngeom + max(g1, g2)) if pair_keys.shape[0] else -1
@@ -232,14 +237,18 @@ def law_wrench(ncon, cgeom, cpos, cframe, cefc, cdim,
                 jac[j, c] = 0.0
             for c in range(4):
                 vec[j, c] = 0.0
+    for j in range(qfrc.shape[0]):
+        saved[j] = qfrc_applied[j]
+        qfrc_applied[j] += qfrc[j]
     return m
 
 
 @jit
-def normal_forces(ncon, cgeom, cefc, efc_force, driven, keys, N, order):
-    """The normal force of each driven contact after a step (condim 1: the row's ``efc_force``),
-    with its :func:`contact_key`, in the order of the contact list; returns their number and
-    writes into ``order`` the permutation that sorts the keys."""
+def normal_forces(ncon, cgeom, cefc, efc_force, driven, rec, m_applied, keys, N, z, order, buf):
+    """The normal force of each driven contact after a step (condim 1: its row's ``efc_force``)
+    into ``keys``, ``N``, ``z`` sorted by :func:`contact_key`, z the ln k⁺ of ``rec`` if
+    :func:`law_wrench` wrote ``m_applied`` rows for these contacts (else NaN); returns their
+    number.  ``order`` and ``buf`` (int64, float64) are work arrays of the same size."""
     ngeom = driven.shape[0]
     m = 0
     last, rank = np.int64(-1), 0
@@ -250,8 +259,12 @@ def normal_forces(ncon, cgeom, cefc, efc_force, driven, keys, N, order):
         last = pair
         if cefc[i] < 0 or not (driven[g1] or driven[g2]):
             continue
-        keys[m] = contact_key(g1, g2, rank, ngeom)
-        N[m] = efc_force[cefc[i]]
+        order[m] = contact_key(g1, g2, rank, ngeom)
+        buf[m] = efc_force[cefc[i]]
         m += 1
-    order[:m] = np.argsort(keys[:m])
+    perm = np.argsort(order[:m])
+    for a in range(m):
+        keys[a] = order[perm[a]]
+        N[a] = buf[perm[a]]
+        z[a] = rec[perm[a], 10] if m == m_applied else math.nan
     return m

@@ -207,7 +207,7 @@ class LawContacts:
         cap = max(n, 2 * self._cap)
         old = (self._prev_keys, self._prev_N, self._prev_z) if self._cap else None
         self._keys, self._rec = np.zeros(cap, np.int64), np.zeros((cap, len(RECORD)))
-        self._keys2, self._N2, self._order = np.zeros(cap, np.int64), np.zeros(cap), np.zeros(cap, np.int64)
+        self._order, self._buf = np.zeros(cap, np.int64), np.zeros(cap)
         self._prev_keys, self._prev_N, self._prev_z = np.zeros(cap, np.int64), np.zeros(cap), np.zeros(cap)
         if old is not None:
             for new, o in zip((self._prev_keys, self._prev_N, self._prev_z), old):
@@ -223,11 +223,11 @@ class LawContacts:
         if ncon > self._cap:
             self._grow(ncon)
         c = d.contact
-        n = self._nprev
         m = self._kernel(ncon, c.geom, c.pos, c.frame, c.efc_address, c.dim, *self._data_arrays,
-                         *self._model_arrays, *self._params, self._prev_keys[:n], self._prev_N[:n],
-                         self._prev_z[:n], self.m.opt.timestep, self._code, self.substeps,
-                         self.qfrc, self._keys, self._rec, self._jac, self._vec, self._mark, self._dofs)
+                         *self._model_arrays, *self._params, self._prev_keys, self._prev_N,
+                         self._prev_z, self._nprev, self.m.opt.timestep, self._code, self.substeps,
+                         self.qfrc, self._qfrc_applied, self._saved, self._keys, self._rec, self._jac,
+                         self._vec, self._mark, self._dofs)
         if m < 0:
             i = -1 - m
             g1, g2 = (int(x) for x in c.geom[i])
@@ -235,10 +235,7 @@ class LawContacts:
                              f"{_name(self._mj, self.m, g2)!r} has condim {int(c.dim[i])} (a pair takes "
                              "the larger condim of its geoms, or the one of higher priority): MuJoCo's "
                              "friction would act besides the law; give the other geom condim=\"1\" too")
-        self._m = m
-        self._saved[:] = self._qfrc_applied
-        self._qfrc_applied += self.qfrc
-        self._applied = True
+        self._m, self._applied = m, True
 
     def after_step(self) -> None:
         """After ``mj_step2``: restore the user's ``qfrc_applied`` and keep the normal force of
@@ -250,13 +247,10 @@ class LawContacts:
         if ncon > self._cap:
             self._grow(ncon)
         c = d.contact
-        m = normal_forces(ncon, c.geom, c.efc_address, d.efc_force, self._params[0], self._keys2,
-                          self._N2, self._order)
-        order = self._order[:m]
-        self._prev_keys[:m] = self._keys2[order]
-        self._prev_N[:m] = self._N2[order]
-        self._prev_z[:m] = self._rec[order, RECORD.index("z")] if self._applied and m == self._m else np.nan
-        self._nprev, self._applied = m, False
+        self._nprev = normal_forces(ncon, c.geom, c.efc_address, d.efc_force, self._params[0], self._rec,
+                                    self._m if self._applied else -1, self._prev_keys, self._prev_N,
+                                    self._prev_z, self._order, self._buf)
+        self._applied = False
 
     def step(self) -> None:
         """Advance the model one step with the law applied (``mj_step1``, :meth:`apply`,

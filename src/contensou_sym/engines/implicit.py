@@ -9,24 +9,28 @@ the end-of-step velocities solve
 
     s⁺ = s − P F(k),   w⁺ = w − Q M(k),   k = s⁺/(ε w⁺),
 
-one equation in z = ln k:
+one equation in z = ln k.  F increases and M decreases in k (eqs. 1.3, 1.5), so s⁺(z) decreases
+and w⁺(z) increases: both are positive exactly on an interval (z_w, z_s) (w⁺(z_w) = 0,
+s⁺(z_s) = 0; ends at ±∞ when s > P or w > Q M(0)), and there
 
-    g(z) = ε e^z w⁺(z) − s⁺(z) = 0.
+    h(z) = z + ln(ε w⁺(z)) − ln s⁺(z),   h'(z) = 1 + Q k|M'|/w⁺ + P k F'/s⁺ ≥ 1,
 
-g is increasing wherever w⁺ ≥ 0 (F increases, M decreases in k), g(−∞) = −s < 0 and
-g(+∞) = +∞, so it has a root; where w⁺ > 0 and s⁺ > 0 it is the only one (a root with w⁺ < 0
-needs s⁺ = ε k w⁺ < 0, i.e. P F(k₀) > s, and then F(k₁) > F(k₀) forbids s⁺ > 0 at any larger
-root k₁).  The root is bracketed (from the previous step's root when there is one, widening
-fourfold) and refined by regula falsi with the Illinois rule to |Δz| ≤ :data:`Z_TOL`.  If the root
-has s⁺ ≤ 0 or w⁺ ≤ 0, the required (s/P, w/Q) lies inside the law's rest set and the contact
-sticks: s⁺ = w⁺ = 0 under the force and moment (s/P, w/Q) that stop it (the law has no limit at
-v = ω = 0, the paper's conclusion 3).  Pure pivoting (s = 0: k = 0, F = 0, M = M(0)) and pure
-sliding (w = 0: k = ∞, F = 1, M = 0) are one-line cases.
+runs from −∞ to +∞: one root, the end-of-step k⁺.  Outside, h = −∞ where only w⁺ ≤ 0 (the root
+is above) and +∞ where only s⁺ ≤ 0 (below).  Where both are ≤ 0 the interval is empty (z_s ≤ z ≤
+z_w) and the contact sticks: s⁺ = w⁺ = 0 under the force and moment (s/P, w/Q) that stop it,
+inside the law's rest set (the law has no limit at v = ω = 0, the paper's conclusion 3).
+
+Since h' ≥ 1, one value h(z₀) places the root in [z₀, z₀ − h(z₀)] (or [z₀ − h(z₀), z₀]): the
+search starts at the previous step's root (else at k = 1), takes that bracket and closes it by
+regula falsi with the Illinois rule (bisection while an end is infinite) until |h| ≤ :data:`Z_TOL`,
+which puts z within Z_TOL of the root.  h is nearly linear (h' − 1 is small unless P or Q is
+large against s, w), so a step of a sliding contact takes a few values of the law.  Pure pivoting
+(s = 0: k = 0, F = 0, M = M(0)) and pure sliding (w = 0: k = ∞, F = 1, M = 0) are one-line cases.
 
 :func:`implicit_solve` is compiled by numba (through :mod:`contensou_sym.numeric`'s ``jit``) and
 evaluates the exact law (1.3)/(1.5) (``numeric.friction``'s scalar kernel) or the Padé fits
 (1.4)/(1.6); any other law object (``force(k)``, ``moment(k)``, e.g. ``numeric.law(tol)``) runs
-the same code as Python (:func:`python_twin`).  No MuJoCo here.
+the same code as Python (:func:`python_solver`).  No MuJoCo here.
 """
 
 from __future__ import annotations
@@ -46,9 +50,8 @@ __all__ = ["EXACT", "PADE", "Z_RANGE", "Z_TOL", "law_code", "law_values", "impli
 EXACT, PADE = 0, 1
 #: the range of z = ln k searched: F(e^-60) ≈ 1.1e-26, 1 − F(e^60) ≈ 1e-53, the ends of the law
 Z_RANGE = (-60.0, 60.0)
-#: the root's bracket in z = ln k is closed to this width (relative 1e-12 in k)
+#: the search stops at |h(z)| ≤ Z_TOL, which is |z − ln k⁺| ≤ Z_TOL (h' ≥ 1): k⁺ to 1e-12
 Z_TOL = 1e-12
-_WARM = 1.0 / 64.0        # half-width of the first bracket around the previous step's root
 _MAX_ITER = 200
 
 
@@ -87,15 +90,22 @@ def python_twin(kernel: Any, **names: Any) -> Callable:
 def python_solver(law: Any) -> Callable:
     """:func:`implicit_solve` run as Python with the ``force(k)``, ``moment(k)`` of a law object."""
     values = python_law_values(law)
-    return python_twin(implicit_solve, _g=python_twin(_g, law_values=values), law_values=values)
+    return python_twin(implicit_solve, _h=python_twin(_h, law_values=values), law_values=values)
 
 
 @jit
-def _g(z, s, w, P, Q, eps, code):
-    """g(z) = ε e^z (w − Q M(e^z)) − (s − P F(e^z)) (module docstring)."""
-    k = math.exp(z)
-    F, M = law_values(code, k)
-    return eps * k * (w - Q * M) - (s - P * F)
+def _h(z, s, w, P, Q, eps, code):
+    """(h(z), F, M) at k = e^z: h = z + ln(ε w⁺) − ln s⁺ (module docstring); −inf where only
+    w⁺ ≤ 0, +inf where only s⁺ ≤ 0, NaN where both are (the contact sticks)."""
+    F, M = law_values(code, math.exp(z))
+    sp, wp = s - P * F, w - Q * M
+    if sp <= 0.0 and wp <= 0.0:
+        return math.nan, F, M
+    if wp <= 0.0:
+        return -math.inf, F, M
+    if sp <= 0.0:
+        return math.inf, F, M
+    return z + math.log(eps * wp) - math.log(sp), F, M
 
 
 @jit
@@ -117,51 +127,48 @@ def implicit_solve(s, w, P, Q, eps, code, z_guess):
         sp = max(s - P, 0.0)
         return sp, 0.0, (s - sp) / P, 0.0, math.inf
     zmin, zmax = Z_RANGE
-    if zmin < z_guess < zmax:                       # bracket around the previous root, widening
-        half = _WARM
-        lo, hi = max(z_guess - half, zmin), min(z_guess + half, zmax)
-        glo, ghi = _g(lo, s, w, P, Q, eps, code), _g(hi, s, w, P, Q, eps, code)
-        while not (glo < 0.0 <= ghi) and (lo > zmin or hi < zmax):
-            half *= 4.0
-            if glo >= 0.0:
-                hi, ghi = lo, glo
-                lo = max(lo - half, zmin)
-                glo = _g(lo, s, w, P, Q, eps, code)
-            else:
-                lo, glo = hi, ghi
-                hi = min(hi + half, zmax)
-                ghi = _g(hi, s, w, P, Q, eps, code)
-    else:
-        lo, hi = zmin, zmax
-        glo, ghi = _g(lo, s, w, P, Q, eps, code), _g(hi, s, w, P, Q, eps, code)
-    if glo >= 0.0:                                  # k⁺ below e^-60: the lower end
-        zr = lo
-    elif ghi < 0.0:                                 # k⁺ above e^60: the upper end
-        zr = hi
-    else:                                           # regula falsi, Illinois rule
-        zr, side = hi, 0
-        for _ in range(_MAX_ITER):
-            zr = lo + (hi - lo) * (-glo) / (ghi - glo)
-            if not lo < zr < hi:
+    zr = z_guess if zmin < z_guess < zmax else 0.0
+    hr, F, M = _h(zr, s, w, P, Q, eps, code)
+    if hr != 0.0 and hr == hr:
+        if hr > 0.0:                                # the root in [z0 − h0, z0] (h' ≥ 1)
+            hi, hhi = zr, hr
+            lo = max(zr - hr, zmin)
+            zr = lo
+            hlo, F, M = _h(lo, s, w, P, Q, eps, code)
+            hr = hlo
+        else:                                       # ... in [z0, z0 − h0]
+            lo, hlo = zr, hr
+            hi = min(zr - hr, zmax)
+            zr = hi
+            hhi, F, M = _h(hi, s, w, P, Q, eps, code)
+            hr = hhi
+        side = 0
+        for _ in range(_MAX_ITER):                  # regula falsi, Anderson–Björck rule
+            if hr != hr or abs(hr) <= Z_TOL or hi - lo <= Z_TOL or hlo >= 0.0 or hhi <= 0.0:
+                break                               # (the last two: the root at an end of the range)
+            if math.isinf(hlo) or math.isinf(hhi):
                 zr = 0.5 * (lo + hi)
-            gr = _g(zr, s, w, P, Q, eps, code)
-            if gr < 0.0:
-                lo, glo = zr, gr
-                if side == -1:
-                    ghi *= 0.5
-                side = -1
             else:
-                hi, ghi = zr, gr
-                if side == 1:
-                    glo *= 0.5
+                zr = lo + (hi - lo) * (-hlo) / (hhi - hlo)
+                if not lo < zr < hi:
+                    zr = 0.5 * (lo + hi)
+            hr, F, M = _h(zr, s, w, P, Q, eps, code)
+            if hr < 0.0:
+                if side == -1 and not math.isinf(hlo):
+                    g = 1.0 - hr / hlo
+                    hhi *= g if g > 0.0 else 0.5
+                lo, hlo = zr, hr
+                side = -1
+            elif hr > 0.0:
+                if side == 1 and not math.isinf(hhi):
+                    g = 1.0 - hr / hhi
+                    hlo *= g if g > 0.0 else 0.5
+                hi, hhi = zr, hr
                 side = 1
-            if gr == 0.0 or hi - lo <= Z_TOL:
-                break
-    F, M = law_values(code, math.exp(zr))
     sp, wp = s - P * F, w - Q * M
-    if sp <= 0.0 or wp <= 0.0:                      # no root with both positive: the contact sticks
-        return 0.0, 0.0, s / P, w / Q, zr
-    return sp, wp, F, M, zr
+    if hr == hr and sp > 0.0 and wp > 0.0:
+        return sp, wp, F, M, zr
+    return 0.0, 0.0, s / P, w / Q, zr               # no root with both positive: the contact sticks
 
 
 def implicit_step(s: float, w: float, P: float, Q: float, eps: float, law: Any = "exact",

@@ -4,9 +4,9 @@
 
      Every geom is at condim="1": MuJoCo computes the normal forces only, and the friction is the
      Contensou-Zhuravlev law, driven by contensou_sym.mujoco.LawContacts with the parameters of the
-     <custom> block (contensou_sym.mujoco.scene("billiard") reads them; `contensou-sym mujoco
-     --scene billiard` runs the break with the law and with MuJoCo's own condim-4 cones side by
-     side).  The contacts are stiff and lightly damped (solref -4e6 -80: a ball-ball restitution
+     <custom> block (contensou_sym.mujoco.billiard_parameters reads them; the command
+     "contensou-sym mujoco" with the option "scene billiard" runs the break with the law and with
+     MuJoCo's own condim-4 cones side by side).  The contacts are stiff and lightly damped (solref -4e6 -80: a ball-ball restitution
      near 0.93 at 5 m/s), hence the 0.5 ms step. -->
 <mujoco model="contensou_billiard">
   <option timestep="0.0005" gravity="0 0 -9.81" cone="elliptic" impratio="1"/>
