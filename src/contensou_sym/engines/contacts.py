@@ -39,9 +39,12 @@ __all__ = ["RECORD", "MAX_RANK", "law_wrench", "normal_forces", "contact_key"]
 
 #: columns of a contact's record (``rec`` of :func:`law_wrench`): contact index, N, ε, f, slip s
 #: and signed spin at the start, s⁺ and signed spin at the end, F_eff, M_eff, ln k⁺, the force on
-#: geom2's body (world, 3) and the moment on it (world, 3; geom1's body gets the opposites)
+#: geom2's body (world, 3) and the moment on it (world, 3; geom1's body gets the opposites), the
+#: mobilities a along the slip and b about the normal
 RECORD = ("contact", "N", "eps", "f", "slip", "spin", "slip_end", "spin_end", "F", "M", "z",
-          "force_x", "force_y", "force_z", "torque_x", "torque_y", "torque_z")
+          "force_x", "force_y", "force_z", "torque_x", "torque_y", "torque_z", "mobility_slip",
+          "mobility_spin")
+_Z = RECORD.index("z")
 #: contacts of one geom pair told apart by their rank in the pair's run (at most this many)
 MAX_RANK = 64
 
@@ -158,7 +161,7 @@ def law_wrench(ncon, cgeom, cpos, cframe, cefc, cdim,
         eps = pair_eps(g1, g2, N, geom_eps, jq, pair_eps_, hertz, compliance, curvature)
         r = rec[m]
         r[:] = 0.0
-        r[0], r[1], r[2], r[3], r[10] = i, N, eps, f, zg
+        r[0], r[1], r[2], r[3], r[_Z] = i, N, eps, f, zg
         keys[m] = key
         m += 1
         nx, ny, nz = cframe[i, 0], cframe[i, 1], cframe[i, 2]
@@ -212,6 +215,7 @@ def law_wrench(ncon, cgeom, cpos, cframe, cefc, cdim,
                         vec[c, 3] -= qLD[adr] * yn
                 am += yt * yt * qLDiagInv[j]
                 bm += yn * yn * qLDiagInv[j]
+            r[17], r[18] = am, bm
             P, Q = h * am * N * f, h * bm * N * f * eps
             if not (s > 0.0 and P <= 0.0 or w > 0.0 and Q <= 0.0):
                 Ps = (P if P > 0.0 else 1.0) / substeps
@@ -266,5 +270,5 @@ def normal_forces(ncon, cgeom, cefc, efc_force, driven, rec, m_applied, keys, N,
     for a in range(m):
         keys[a] = order[perm[a]]
         N[a] = buf[perm[a]]
-        z[a] = rec[perm[a], 10] if m == m_applied else math.nan
+        z[a] = rec[perm[a], _Z] if m == m_applied else math.nan
     return m

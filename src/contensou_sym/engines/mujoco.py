@@ -31,10 +31,12 @@ from .driver import LawContact, LawContacts, require_mujoco
 from .implicit import implicit_step
 from .runs import (ROWS, STOP_FRACTION, TIGHT_IMPRATIO, TIGHT_SOLREF, Ball, BreakRun, SceneResult,
                    ball_scene, balls_scene, billiard_break, billiard_contacts, comparison, package_solution)
-from .scenes import G, SCENES, STEEL_DENSITY, balls_xml, billiard_parameters, native_variant, scene
+from .scenes import (G, SCENES, STEEL_DENSITY, ball_names, balls_xml, billiard_parameters, native_variant,
+                     scene)
 
 __all__ = ["torsional_coefficient", "hertz_radius", "pivot_moment_ratio", "Hertz", "implicit_step",
            "LawContacts", "LawContact", "RECORD", "SceneResult", "Ball", "ball_scene", "balls_scene",
            "package_solution", "comparison", "ROWS", "STOP_FRACTION", "TIGHT_SOLREF", "TIGHT_IMPRATIO",
-           "G", "STEEL_DENSITY", "SCENES", "scene", "balls_xml", "billiard_parameters", "native_variant",
+           "G", "STEEL_DENSITY", "SCENES", "scene", "balls_xml", "billiard_parameters", "ball_names",
+           "native_variant",
            "BreakRun", "billiard_break", "billiard_contacts", "require_mujoco"]
