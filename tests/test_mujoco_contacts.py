@@ -285,6 +285,11 @@ def test_billiard_break_starts():
     moved = np.linalg.norm(run.xy[-1] - run.xy[0], axis=1)
     assert (moved[1:] > 1e-3).sum() >= 3                   # and broke it
     assert abs(run.spin[0, 0]) == pytest.approx(60.0)
+    hit = run.first_impact()
+    f_ball = cm.billiard_parameters()["f_ball"]
+    assert 0 < hit["throw"] <= f_ball                       # Coulomb: |J_t| ≤ f J_n
+    assert abs(hit["spin_after"]) < abs(hit["spin_before"])
+    assert cm.billiard_break("exact", t_end=0.2).first_impact() is None
 
 
 def test_cli_scene(tmp_path, capsys):

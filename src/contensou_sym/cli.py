@@ -138,7 +138,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.set_defaults(func=_plot)
 
     # --- mujoco ---
-    s = sub.add_parser("mujoco", help="the ball scene in MuJoCo: the law against MuJoCo's own friction")
+    s = sub.add_parser("mujoco", help="the ball scene in MuJoCo: the law against MuJoCo's own friction",
+                       description="Without --scene: one ball sliding and spinning on a plane, every row of "
+                       "MuJoCo's own friction beside the law and the package's exact solution. --scene billiard: "
+                       "the break at pool shipped with the package (engines/data/billiard.xml), the law against "
+                       "MuJoCo's condim-4 cones side by side (--out: each ball's path and spin). --scene balls: "
+                       "16 balls, each ball's stop times against the exact solution.")
     s.add_argument("--R", type=float, default=0.02, help="ball radius (m)")
     s.add_argument("--eps", type=float, default=0.001, help="contact radius (m)")
     s.add_argument("--f", type=float, default=0.3, help="friction coefficient")
@@ -147,6 +152,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--timestep", type=float, default=0.002, help="MuJoCo time step (s)")
     s.add_argument("--json", metavar="PATH", type=_new_file, help="also write the rows as JSON")
     s.add_argument("--out", default=None, metavar="PNG", type=_new_file, help="also chart the rows")
+    s.add_argument("--scene", choices=("billiard", "balls"), default=None,
+                   help="run a shipped scene instead of the one-ball table")
+    s.add_argument("--t-end", type=float, default=4.0, help="duration of --scene billiard (s)")
     s.set_defaults(func=_mujoco)
     return p
 

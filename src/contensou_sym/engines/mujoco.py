@@ -30,12 +30,13 @@ from .contacts import RECORD
 from .driver import LawContact, LawContacts, require_mujoco
 from .implicit import implicit_step
 from .runs import (ROWS, STOP_FRACTION, TIGHT_IMPRATIO, TIGHT_SOLREF, Ball, BreakRun, SceneResult,
-                   ball_scene, balls_scene, billiard_break, billiard_contacts, comparison, package_solution)
+                   ball_scene, balls_scene, billiard_break, billiard_contacts, comparison, package_solution,
+                   row_of_balls)
 from .scenes import (G, SCENES, STEEL_DENSITY, ball_names, balls_xml, billiard_parameters, native_variant,
                      scene)
 
 __all__ = ["torsional_coefficient", "hertz_radius", "pivot_moment_ratio", "Hertz", "implicit_step",
-           "LawContacts", "LawContact", "RECORD", "SceneResult", "Ball", "ball_scene", "balls_scene",
+           "LawContacts", "LawContact", "RECORD", "SceneResult", "Ball", "ball_scene", "balls_scene", "row_of_balls",
            "package_solution", "comparison", "ROWS", "STOP_FRACTION", "TIGHT_SOLREF", "TIGHT_IMPRATIO",
            "G", "STEEL_DENSITY", "SCENES", "scene", "balls_xml", "billiard_parameters", "ball_names",
            "native_variant",

@@ -22,14 +22,14 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ..base.args import choice, real
+from ..base.args import choice, integer, real
 from .coefficients import torsional_coefficient
 from .driver import LawContacts, require_mujoco
 from .implicit import law_code
 from .scenes import G, ball_names, balls_xml, billiard_parameters, native_variant, scene
 
 __all__ = ["STOP_FRACTION", "TIGHT_SOLREF", "TIGHT_IMPRATIO", "Ball", "SceneResult", "balls_scene",
-           "ball_scene", "package_solution", "ROWS", "comparison", "BreakRun", "billiard_break",
+           "ball_scene", "row_of_balls", "package_solution", "ROWS", "comparison", "BreakRun", "billiard_break",
            "billiard_contacts"]
 
 #: A speed counts as stopped below this fraction of its start (spin: |ω_z|; slip: |v|).
@@ -114,6 +114,18 @@ class _Probe:
             slip[b] = np.linalg.norm(vt, axis=1)
             spin[b] = np.einsum("ni,ni->n", omega[b], n)
         return slip, spin
+
+
+def row_of_balls(n: int) -> list[Ball]:
+    """n balls (the 16-ball pattern repeated), ball i: R = 15, 20, 25, 30 mm by i mod 4,
+    f = 0.2, 0.3, 0.4, 0.5 by ⌊i/4⌋ mod 4, ε = (3 + i mod 5) % of R, spin 60 + 6 (i mod 16)
+    rad/s and slip 0.1 + 0.02 (i mod 16) m/s: each sliding and spinning, all different."""
+    out = []
+    for i in range(integer("n", n, minimum=1)):
+        j = i % 16
+        R = (0.015, 0.02, 0.025, 0.03)[j % 4]
+        out.append(Ball(R, R * (3 + i % 5) / 100, (0.2, 0.3, 0.4, 0.5)[j // 4], 60.0 + 6 * j, 0.1 + 0.02 * j))
+    return out
 
 
 def balls_scene(balls: Sequence[Ball], friction: Any = "exact", *, condim: int = 4, cone: str = "elliptic",
@@ -284,13 +296,16 @@ def comparison(R: float, eps: float, f: float, spin: float, slip: float, *,
 @dataclass(frozen=True)
 class BreakRun:
     """A run of the break: ``times`` (s), each ball's position ``xy`` (times × balls × 2, m) and
-    spin ``spin`` (ω_z, rad/s) at those times, ``names`` (cue ball first)."""
+    spin ``spin`` (ω_z, rad/s) at those times, ``names`` (cue ball first); ``cue`` the cue ball's
+    (v_x, v_y, ω_z) at every step (steps + 1 × 3), ``timestep`` the step."""
 
     row: str
     names: tuple[str, ...]
     times: np.ndarray
     xy: np.ndarray
     spin: np.ndarray
+    cue: np.ndarray
+    timestep: float
     steps: int
     seconds_per_step: float
 
@@ -305,6 +320,23 @@ class BreakRun:
         """Each ball's distance travelled on the table (m)."""
         return np.linalg.norm(np.diff(self.xy, axis=0), axis=2).sum(axis=0)
 
+    def first_impact(self) -> dict[str, float] | None:
+        """The cue ball's first impact: from the first step whose velocity change exceeds
+        0.05 m/s (the cloth's friction changes it by f g h ≈ 0.001 m/s a step) to the first after
+        it below 0.005 m/s: its time ``t``, the side spin before and after (``spin_before``,
+        ``spin_after``, rad/s) and the tangential over the normal impulse ``throw`` = |Δp_y|/|Δp_x|
+        (the contact's effective friction coefficient; the break is head-on along x); None if the
+        run ends first."""
+        dv = np.linalg.norm(np.diff(self.cue[:, :2], axis=0), axis=1)
+        start = int(np.argmax(dv > 0.05))
+        end = start + int(np.argmax(dv[start:] < 0.005))
+        if not dv[start] > 0.05 or end == start:
+            return None
+        before, after = self.cue[start], self.cue[end]
+        dp = after[:2] - before[:2]
+        return {"t": start * self.timestep, "spin_before": float(before[2]), "spin_after": float(after[2]),
+                "throw": float(abs(dp[1]) / abs(dp[0]))}
+
 
 def billiard_contacts(names: Sequence[str], p: dict[str, float]) -> tuple[dict, dict]:
     """(eps, f) of :class:`~.driver.LawContacts` for the billiard balls: each ball's cloth values,
@@ -317,15 +349,18 @@ def billiard_contacts(names: Sequence[str], p: dict[str, float]) -> tuple[dict, 
 
 
 def billiard_break(friction: Any = "exact", *, cone: str = "elliptic", t_end: float = 4.0,
-                   every: float = 0.01, settle: float = 0.1) -> BreakRun:
+                   every: float = 0.01, settle: float = 0.1, offset: float = 0.0) -> BreakRun:
     """The break of ``data/billiard.xml``: the balls settle at rest for ``settle`` s, then get the
-    velocities of keyframe "break"; recorded every ``every`` s up to ``t_end`` s.  ``friction``:
+    velocities of keyframe "break" (the cue ball moved ``offset`` m sideways, along y, first: a
+    break is chaotic, and a small offset shows how much of a difference between two runs is
+    chaos); recorded every ``every`` s up to ``t_end`` s.  ``friction``:
     "exact", "pade" or a law object (:class:`~.driver.LawContacts` with the scene's
     :func:`~.scenes.billiard_parameters`), or "native": MuJoCo's condim-4 ``cone`` with the same f
     and the torsional coefficient of the law (:func:`~.scenes.native_variant`)."""
     mj = require_mujoco()
     te = real("t_end", t_end, positive=True)
     dt = real("every", every, positive=True)
+    dy = real("offset", offset)
     native = isinstance(friction, str) and friction == "native"
     xml = scene("billiard")
     if native:
@@ -337,6 +372,7 @@ def billiard_break(friction: Any = "exact", *, cone: str = "elliptic", t_end: fl
     names = ball_names(xml)
     key = m.key("break").id
     mj.mj_resetDataKeyframe(m, d, key)
+    d.qpos[m.jnt_qposadr[m.body_jntadr[m.body(names[0]).id]] + 1] += dy
     d.qvel[:] = 0.0
     h = m.opt.timestep
     for _ in range(int(round(settle / h))):
@@ -352,8 +388,12 @@ def billiard_break(friction: Any = "exact", *, cone: str = "elliptic", t_end: fl
     n_steps = int(math.ceil(te / h))
     stride = max(1, int(round(dt / h)))
     times, xy, spin = [], [], []
+    cue = np.zeros((n_steps + 1, 3))
+    lin0 = m.body_dofadr[bodies[0]]
     t0 = time.perf_counter()
     for i in range(n_steps + 1):
+        cue[i, :2] = d.qvel[lin0:lin0 + 2]
+        cue[i, 2] = d.xmat[bodies[0]][6:9] @ d.qvel[lin0 + 3:lin0 + 6]
         if i % stride == 0:
             times.append(d.time)
             xy.append(d.xpos[bodies, :2].copy())
@@ -367,4 +407,6 @@ def billiard_break(friction: Any = "exact", *, cone: str = "elliptic", t_end: fl
     cost = (time.perf_counter() - t0) / n_steps
     law_name = friction if isinstance(friction, str) else getattr(friction, "name", type(friction).__name__)
     row = f"native condim 4, {cone}" if native else f"MuJoCo + {law_name} law"
-    return BreakRun(row, tuple(names), np.array(times), np.array(xy), np.array(spin), n_steps, cost)
+    if dy:
+        row += f", cue ball {dy:g} m aside"
+    return BreakRun(row, tuple(names), np.array(times), np.array(xy), np.array(spin), cue, h, n_steps, cost)
