@@ -11,8 +11,8 @@ a. Step study: MuJoCo driven by the exact law at h = 4, 2, 1, 0.5, 0.25 ms, defa
    friction sub-steps; relative error of the spin-stop time, the slip-stop time and the final
    rolling speed.  MuJoCo's own condim-4 elliptic friction (coefficient from
    ``torsional_coefficient``) at the same steps for contrast.
-b. Cost per step: the law-driven step (``mj_step1``, ``LawContact.apply``, ``mj_step2``,
-   ``after_step``) and the native condim-4 step (``mj_step1``, ``mj_step2``) on the same scene
+b. Cost per step: the law-driven step (``LawContacts.step``: ``mj_step1``, the compiled law,
+   ``mj_step2``) and the native condim-4 step (``mj_step``) on the same scene
    state, interleaved rounds, fastest of each; ratio to native in the same run, and to the two
    baselines of ``contensou_sym.bench_baselines`` (ns per value on 8192 values, timed in the same
    rounds): a step's time over one baseline value's.
@@ -68,40 +68,11 @@ BASE_N = 8192
 
 
 def cost_per_step(n: int, rounds: int) -> dict:
-    """Seconds per step of each setup and ns per value of each baseline, fastest of the rounds."""
-    mj = cm.require_mujoco()
+    """Seconds per step of each setup and ns per value of each baseline, fastest of the rounds
+    (``bench_mujoco_scenes.step_costs`` on the one ball)."""
+    from bench_mujoco_scenes import step_costs
 
-    def make(friction):
-        xml = cm._scene_xml(SCENE["R"], SCENE["f"], 1 if friction != "native" else 4,
-                            (0.0, 0.0, 0.0) if friction != "native" else
-                            (SCENE["f"], cm.torsional_coefficient(SCENE["eps"], SCENE["f"]), 1e-4),
-                            "elliptic", 0.002, None, 1.0)
-        m = mj.MjModel.from_xml_string(xml)
-        d = mj.MjData(m)
-        for _ in range(150):
-            mj.mj_step(m, d)
-        d.qvel[:] = 0.0
-        d.qvel[0], d.qvel[5] = SCENE["slip"], SCENE["spin"]
-        drv = None if friction == "native" else cm.LawContact(m, d, "ball", SCENE["eps"], SCENE["f"], friction)
-        return m, d, drv, d.qpos.copy(), d.qvel.copy()
-
-    setups = {name: make(name) for name in ("native", "exact", "pade")}
-    best = {name: np.inf for name in (*setups, *bb.BASELINES)}
-    for _ in range(rounds):
-        for name, ns in bb.time_baselines(BASE_N, rounds=1, calls=20).items():   # ns per value
-            best[name] = min(best[name], ns)
-        for name, (m, d, drv, q0, v0) in setups.items():
-            d.qpos[:], d.qvel[:] = q0, v0
-            t0 = time.perf_counter()
-            for _ in range(n):
-                mj.mj_step1(m, d)
-                if drv is not None:
-                    drv.apply()
-                mj.mj_step2(m, d)
-                if drv is not None:
-                    drv.after_step()
-            best[name] = min(best[name], (time.perf_counter() - t0) / n)
-    return best
+    return step_costs([cm.Ball(**SCENE)], ("native", "exact", "pade"), n, rounds)
 
 
 def _mujoco_version() -> str:
@@ -138,7 +109,7 @@ def chart(rows: list[dict], cost: dict, path: Path) -> None:
     ax.legend(fontsize=6.5)
     ax.set_title("stop times, ball R = 20 mm, ε = 1 mm, f = 0.3, 100 rad/s, 0.3 m/s", fontsize=9)
     names = ["native", "exact", "pade"]
-    bx.bar(["native\ncondim 4", "exact law\n(Python)", "Padé law\n(Python)"],
+    bx.bar(["native\ncondim 4", "exact law\n(compiled)", "Padé law\n(compiled)"],
            [cost[n] / cost["native"] for n in names], color=["C1", "C0", "C2"])
     bx.set_ylabel("cost per step / native condim 4 (same run)")
     bx.set_yscale("log")

@@ -344,3 +344,12 @@ def test_law_contacts_rejects_a_model_it_cannot_drive():
     with pytest.raises(ValueError, match=r"model: the contact of geoms 'floor' and 'ball' has condim 3"):
         for _ in range(5):        # (the ball sinks into the floor: the contact becomes active)
             lc.step()
+
+
+def test_a_factor_in_another_layout_is_refused(monkeypatch):
+    from contensou_sym.engines import driver
+
+    m, d = _legs()
+    monkeypatch.setattr(driver, "inverse_mass_form", lambda x, *a: 2.0 * float(x @ x))
+    with pytest.raises(RuntimeError, match="qLD"):
+        cm.LawContacts(m, d, ["foot1"], eps=0.004, f=0.5)

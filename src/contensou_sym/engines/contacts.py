@@ -35,7 +35,7 @@ import numpy as np
 from ..numeric._kernels import jit
 from .implicit import implicit_solve
 
-__all__ = ["RECORD", "MAX_RANK", "law_wrench", "normal_forces", "contact_key"]
+__all__ = ["RECORD", "MAX_RANK", "law_wrench", "normal_forces", "contact_key", "inverse_mass_form"]
 
 #: columns of a contact's record (``rec`` of :func:`law_wrench`): contact index, N, ε, f, slip s
 #: and signed spin at the start, s⁺ and signed spin at the end, F_eff, M_eff, ln k⁺, the force on
@@ -245,6 +245,21 @@ def law_wrench(ncon, cgeom, cpos, cframe, cefc, cdim,
         saved[j] = qfrc_applied[j]
         qfrc_applied[j] += qfrc[j]
     return m
+
+
+@jit
+def inverse_mass_form(x, qLD, qLDiagInv, rownnz, rowadr, colind):
+    """xᵀ M⁻¹ x from MuJoCo's factor M = Lᵀ D L by the sweep of :func:`law_wrench` over every dof
+    (``x`` is overwritten with L⁻ᵀ x): the check that the factor is in the layout read here."""
+    out = 0.0
+    for j in range(x.shape[0] - 1, -1, -1):
+        y = x[j]
+        for adr in range(rowadr[j], rowadr[j] + rownnz[j]):
+            c = colind[adr]
+            if c != j:
+                x[c] -= qLD[adr] * y
+        out += y * y * qLDiagInv[j]
+    return out
 
 
 @jit

@@ -43,7 +43,7 @@ import numpy as np
 
 from ..base.args import integer, real, show
 from .coefficients import Hertz
-from .contacts import RECORD, law_wrench, normal_forces
+from .contacts import RECORD, inverse_mass_form, law_wrench, normal_forces
 from .implicit import law_code, python_solver, python_twin
 
 __all__ = ["LawContacts", "LawContact", "require_mujoco"]
@@ -185,6 +185,9 @@ class LawContacts:
                         np.array([epairs.get(k, np.nan) for k in keys]),
                         np.array([fpairs.get(k, np.nan) for k in keys]),
                         self.hertz, compliance, curvature)
+        if not all(hasattr(model, a) for a in ("M_rownnz", "M_rowadr", "M_colind")):
+            raise ValueError("model: LawContacts reads the reduced sparse inertia of MuJoCo's mjModel "
+                             "(M_rownnz, M_rowadr, M_colind), which this MuJoCo does not have")
         self._model_arrays = tuple(np.ascontiguousarray(a) for a in (
             model.geom_bodyid, model.body_parentid, model.body_rootid, model.body_dofnum,
             model.body_dofadr, model.dof_parentid, model.M_rownnz, model.M_rowadr, model.M_colind))
@@ -201,7 +204,23 @@ class LawContacts:
         self._grow(max(16, data.ncon))
         self._m, self._nprev, self._applied = 0, 0, False
         mj.mj_forward(model, data)
+        self._check_factor()
         self.after_step()
+
+    def _check_factor(self) -> None:
+        """xᵀ M⁻¹ x from the factor as :mod:`.contacts` reads it against ``mj_solveM`` (a
+        MuJoCo that stored its factor otherwise would give wrong mobilities)."""
+        m, d = self.m, self.d
+        if not m.nv:
+            return
+        x = np.random.default_rng(0).uniform(-1.0, 1.0, m.nv)
+        y = np.zeros((1, m.nv))
+        self._mj.mj_solveM(m, d, y, x[None, :])
+        expect = float(x @ y[0])
+        got = inverse_mass_form(x.copy(), d.qLD, d.qLDiagInv, *self._model_arrays[6:])
+        if not abs(got - expect) <= 1e-9 * abs(expect):
+            raise RuntimeError("LawContacts: this MuJoCo's factor of the inertia (qLD) is not in the "
+                               f"layout read here (x'M^-1 x = {got!r}, mj_solveM gives {expect!r})")
 
     def _grow(self, n: int) -> None:
         cap = max(n, 2 * self._cap)
