@@ -35,7 +35,8 @@ import numpy as np
 from ..numeric._kernels import jit
 from .implicit import implicit_solve
 
-__all__ = ["RECORD", "MAX_RANK", "law_wrench", "normal_forces", "contact_key", "inverse_mass_form"]
+__all__ = ["RECORD", "MAX_RANK", "law_wrench", "normal_forces", "driven_contacts", "contact_key",
+           "inverse_mass_form"]
 
 #: columns of a contact's record (``rec`` of :func:`law_wrench`): contact index, N, ε, f, slip s
 #: and signed spin at the start, s⁺ and signed spin at the end, F_eff, M_eff, ln k⁺, the force on
@@ -53,6 +54,26 @@ MAX_RANK = 64
 def contact_key(g1, g2, rank, ngeom):
     """The key of a contact between geoms g1, g2 (in MuJoCo's order) of rank ``rank`` in its pair."""
     return (np.int64(g1) * ngeom + g2) * MAX_RANK + min(rank, MAX_RANK - 1)
+
+
+@jit
+def driven_contacts(ncon, cgeom, cefc, driven, keys, index):
+    """The active contacts (``efc_address`` ≥ 0) that involve a driven geom, in the order of the
+    contact list: their :func:`contact_key` into ``keys``, their index into ``index``; returns
+    their number."""
+    ngeom = driven.shape[0]
+    m = 0
+    last, rank = np.int64(-1), 0
+    for i in range(ncon):
+        g1, g2 = cgeom[i, 0], cgeom[i, 1]
+        pair = np.int64(g1) * ngeom + g2
+        rank = rank + 1 if pair == last else 0
+        last = pair
+        if cefc[i] >= 0 and (driven[g1] or driven[g2]):
+            keys[m] = contact_key(g1, g2, rank, ngeom)
+            index[m] = i
+            m += 1
+    return m
 
 
 @jit
@@ -125,45 +146,37 @@ def law_wrench(ncon, cgeom, cpos, cframe, cefc, cdim,
                rownnz, rowadr, colind,
                driven, geom_eps, geom_f, pair_keys, pair_eps_, pair_f, hertz, compliance, curvature,
                prev_keys, prev_N, prev_z, nprev, h, code, substeps,
-               qfrc, qfrc_applied, saved, keys, rec, jac, vec, mark, dofs):
+               qfrc, qfrc_applied, saved, keys, index, rec, jac, vec, mark, dofs):
     """The law's generalised force ``qfrc`` (nv) for the contacts of one step (module docstring),
     added to ``qfrc_applied`` after copying it to ``saved``.
 
     N and the warm start of ln k⁺ come from the first ``nprev`` entries of the previous step's
     sorted ``prev_keys``, ``prev_N``, ``prev_z`` (:func:`normal_forces`).  Writes one row of
-    ``rec`` (columns :data:`RECORD`) and ``keys`` per driven contact, in the order of the contact
-    list, and returns their number; returns −1 − i (and changes nothing) if contact i involves a
-    driven geom and has ``dim`` ≠ 1 (MuJoCo's own friction would act as well).  ``jac``
-    (nv × 6), ``vec`` (nv × 4), ``mark`` (nv) must be zero and are left zero.
+    ``rec`` (columns :data:`RECORD`), ``keys`` and ``index`` per driven contact
+    (:func:`driven_contacts`) and returns their number; returns −1 − i (and changes nothing
+    else) if contact i involves a driven geom and has ``dim`` ≠ 1 (MuJoCo's own friction would
+    act as well).  ``jac`` (nv × 6), ``vec`` (nv × 4), ``mark`` (nv) must be zero and are left zero.
     """
     ngeom = driven.shape[0]
-    for i in range(ncon):
-        if cefc[i] >= 0 and (driven[cgeom[i, 0]] or driven[cgeom[i, 1]]) and cdim[i] != 1:
-            return -1 - i
+    m = driven_contacts(ncon, cgeom, cefc, driven, keys, index)
+    for a in range(m):
+        if cdim[index[a]] != 1:
+            return -1 - index[a]
     for j in range(qfrc.shape[0]):
         qfrc[j] = 0.0
     pk = prev_keys[:nprev]
-    m = 0
-    last, rank = np.int64(-1), 0
-    for i in range(ncon):
+    for row in range(m):
+        i = index[row]
         g1, g2 = cgeom[i, 0], cgeom[i, 1]
-        pair = np.int64(g1) * ngeom + g2
-        rank = rank + 1 if pair == last else 0
-        last = pair
-        if cefc[i] < 0 or not (driven[g1] or driven[g2]):
-            continue
-        key = contact_key(g1, g2, rank, ngeom)
-        jp = _lookup(pk, key)
+        jp = _lookup(pk, keys[row])
         N = prev_N[jp] if jp >= 0 else 0.0
         zg = prev_z[jp] if jp >= 0 else math.nan
         jq = _lookup(pair_keys, np.int64(min(g1, g2)) * ngeom + max(g1, g2)) if pair_keys.shape[0] else -1
         f = pair_f[jq] if jq >= 0 and pair_f[jq] == pair_f[jq] else _larger(geom_f[g1], geom_f[g2])
         eps = pair_eps(g1, g2, N, geom_eps, jq, pair_eps_, hertz, compliance, curvature)
-        r = rec[m]
+        r = rec[row]
         r[:] = 0.0
         r[0], r[1], r[2], r[3], r[_Z] = i, N, eps, f, zg
-        keys[m] = key
-        m += 1
         nx, ny, nz = cframe[i, 0], cframe[i, 1], cframe[i, 2]
         p = cpos[i]
         count = _add_chain(geom_bodyid[g2], 1.0, p, cdof, subtree_com, body_parentid, body_rootid,
@@ -263,27 +276,15 @@ def inverse_mass_form(x, qLD, qLDiagInv, rownnz, rowadr, colind):
 
 
 @jit
-def normal_forces(ncon, cgeom, cefc, efc_force, driven, rec, m_applied, keys, N, z, order, buf):
+def normal_forces(ncon, cgeom, cefc, efc_force, driven, rec, m_applied, keys, N, z, work, index):
     """The normal force of each driven contact after a step (condim 1: its row's ``efc_force``)
     into ``keys``, ``N``, ``z`` sorted by :func:`contact_key`, z the ln k⁺ of ``rec`` if
     :func:`law_wrench` wrote ``m_applied`` rows for these contacts (else NaN); returns their
-    number.  ``order`` and ``buf`` (int64, float64) are work arrays of the same size."""
-    ngeom = driven.shape[0]
-    m = 0
-    last, rank = np.int64(-1), 0
-    for i in range(ncon):
-        g1, g2 = cgeom[i, 0], cgeom[i, 1]
-        pair = np.int64(g1) * ngeom + g2
-        rank = rank + 1 if pair == last else 0
-        last = pair
-        if cefc[i] < 0 or not (driven[g1] or driven[g2]):
-            continue
-        order[m] = contact_key(g1, g2, rank, ngeom)
-        buf[m] = efc_force[cefc[i]]
-        m += 1
-    perm = np.argsort(order[:m])
+    number.  ``work`` and ``index`` (int64) are work arrays of the same size."""
+    m = driven_contacts(ncon, cgeom, cefc, driven, work, index)
+    perm = np.argsort(work[:m])
     for a in range(m):
-        keys[a] = order[perm[a]]
-        N[a] = buf[perm[a]]
+        keys[a] = work[perm[a]]
+        N[a] = efc_force[cefc[index[perm[a]]]]
         z[a] = rec[perm[a], _Z] if m == m_applied else math.nan
     return m

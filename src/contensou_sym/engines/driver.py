@@ -226,7 +226,7 @@ class LawContacts:
         cap = max(n, 2 * self._cap)
         old = (self._prev_keys, self._prev_N, self._prev_z) if self._cap else None
         self._keys, self._rec = np.zeros(cap, np.int64), np.zeros((cap, len(RECORD)))
-        self._order, self._buf = np.zeros(cap, np.int64), np.zeros(cap)
+        self._index, self._work = np.zeros(cap, np.int64), np.zeros(cap, np.int64)
         self._prev_keys, self._prev_N, self._prev_z = np.zeros(cap, np.int64), np.zeros(cap), np.zeros(cap)
         if old is not None:
             for new, o in zip((self._prev_keys, self._prev_N, self._prev_z), old):
@@ -245,8 +245,8 @@ class LawContacts:
         m = self._kernel(ncon, c.geom, c.pos, c.frame, c.efc_address, c.dim, *self._data_arrays,
                          *self._model_arrays, *self._params, self._prev_keys, self._prev_N,
                          self._prev_z, self._nprev, self.m.opt.timestep, self._code, self.substeps,
-                         self.qfrc, self._qfrc_applied, self._saved, self._keys, self._rec, self._jac,
-                         self._vec, self._mark, self._dofs)
+                         self.qfrc, self._qfrc_applied, self._saved, self._keys, self._index, self._rec,
+                         self._jac, self._vec, self._mark, self._dofs)
         if m < 0:
             i = -1 - m
             g1, g2 = (int(x) for x in c.geom[i])
@@ -268,7 +268,7 @@ class LawContacts:
         c = d.contact
         self._nprev = normal_forces(ncon, c.geom, c.efc_address, d.efc_force, self._params[0], self._rec,
                                     self._m if self._applied else -1, self._prev_keys, self._prev_N,
-                                    self._prev_z, self._order, self._buf)
+                                    self._prev_z, self._work, self._index)
         self._applied = False
 
     def step(self) -> None:
