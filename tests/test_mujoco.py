@@ -101,9 +101,59 @@ def test_implicit_step_is_backward_euler_on_contact_friction(law, s, w):
     assert sp_ == pytest.approx(s - P * Fe, rel=1e-12, abs=1e-300)
     assert wp == pytest.approx(w - Q * Me, rel=1e-12)
     fv, mom = cn.contact_friction(np.array([sp_, 0.0]), wp, EPS, Nl, F, law=law, at_rest="zero")
-    assert -fv[0] / (Nl * F) == pytest.approx(Fe, rel=2e-6)        # k⁺ found to ~1e-7
-    assert -float(mom) / (Nl * F * EPS) == pytest.approx(Me, rel=2e-6)
-    assert float(cn.friction(sp_ / (EPS * wp))[0]) == pytest.approx(Fe, rel=2e-6) if law == "exact" else True
+    assert -fv[0] / (Nl * F) == pytest.approx(Fe, rel=1e-11)       # k⁺ found to 1e-12
+    assert -float(mom) / (Nl * F * EPS) == pytest.approx(Me, rel=1e-11)
+    assert float(cn.friction(sp_ / (EPS * wp))[0]) == pytest.approx(Fe, rel=1e-11) if law == "exact" else True
+
+
+def _mp_implicit_step(s, w, P, Q, e):
+    """(k⁺, F, M) of the backward-Euler step at 40 digits, or None if the contact sticks: bisection
+    in z = ln k on the sign of ε k w⁺ − s⁺ where s⁺, w⁺ > 0 (− where only w⁺ ≤ 0, + where only
+    s⁺ ≤ 0), F and M from the derived closed forms (1.3), (1.5) in mpmath."""
+    from contensou_sym.derive.closed_forms import law_value
+
+    with mp.workdps(40):
+        s, w, P, Q, e = (mp.mpf(x) for x in (s, w, P, Q, e))
+
+        def side(z):
+            k = mp.exp(z)
+            F, M = law_value("force", k, 40), law_value("moment", k, 40)
+            sp_, wp = s - P * F, w - Q * M
+            if sp_ <= 0 and wp <= 0:
+                return None, k, F, M
+            if wp <= 0:
+                return -1, k, F, M
+            if sp_ <= 0:
+                return 1, k, F, M
+            return (1 if e * k * wp - sp_ > 0 else -1), k, F, M
+
+        lo, hi = mp.mpf(-60), mp.mpf(60)
+        for _ in range(80):                       # 120 · 2^-80 ≈ 1e-22 in z
+            mid = (lo + hi) / 2
+            sign, k, F, M = side(mid)
+            if sign is None:
+                return None
+            lo, hi = (mid, hi) if sign < 0 else (lo, mid)
+        sign, k, F, M = side((lo + hi) / 2)
+        return None if s - P * F <= 0 or w - Q * M <= 0 else (k, F, M)
+
+
+def test_implicit_step_against_a_40_digit_solution():
+    rng = np.random.default_rng(5)
+    sticks = 0
+    for _ in range(24):
+        s, w = 10 ** rng.uniform(-6, 1), 10 ** rng.uniform(-3, 3)
+        P, Q, e = 10 ** rng.uniform(-4, 1), 10 ** rng.uniform(-4, 2), 10 ** rng.uniform(-4, -2)
+        sp_, wp, Fe, Me, z = cm.implicit_step(s, w, P, Q, e)
+        ref = _mp_implicit_step(s, w, P, Q, e)
+        if ref is None:
+            sticks += 1
+            assert (sp_, wp, Fe, Me) == (0.0, 0.0, s / P, w / Q)
+            continue
+        k, F, M = ref
+        assert math.exp(z) == pytest.approx(float(k), rel=1e-11)
+        assert Fe == pytest.approx(float(F), rel=1e-11) and Me == pytest.approx(float(M), rel=1e-11)
+    assert 0 < sticks < 24
 
 
 def test_implicit_step_sticks_inside_the_rest_set():
