@@ -107,17 +107,17 @@ def test_implicit_step_is_backward_euler_on_contact_friction(law, s, w):
 
 
 def _mp_implicit_step(s, w, P, Q, e):
-    """(k⁺, F, M) of the backward-Euler step at 40 digits, or None if the contact sticks: bisection
+    """(k⁺, F, M) of the backward-Euler step at 30 digits, or None if the contact sticks: bisection
     in z = ln k on the sign of ε k w⁺ − s⁺ where s⁺, w⁺ > 0 (− where only w⁺ ≤ 0, + where only
     s⁺ ≤ 0), F and M from the derived closed forms (1.3), (1.5) in mpmath."""
     from contensou_sym.derive.closed_forms import law_value
 
-    with mp.workdps(40):
+    with mp.workdps(30):
         s, w, P, Q, e = (mp.mpf(x) for x in (s, w, P, Q, e))
 
         def side(z):
             k = mp.exp(z)
-            F, M = law_value("force", k, 40), law_value("moment", k, 40)
+            F, M = law_value("force", k, 30), law_value("moment", k, 30)
             sp_, wp = s - P * F, w - Q * M
             if sp_ <= 0 and wp <= 0:
                 return None, k, F, M
@@ -128,7 +128,7 @@ def _mp_implicit_step(s, w, P, Q, e):
             return (1 if e * k * wp - sp_ > 0 else -1), k, F, M
 
         lo, hi = mp.mpf(-60), mp.mpf(60)
-        for _ in range(80):                       # 120 · 2^-80 ≈ 1e-22 in z
+        for _ in range(60):                       # 120 · 2^-60 ≈ 1e-16 in z
             mid = (lo + hi) / 2
             sign, k, F, M = side(mid)
             if sign is None:
@@ -138,7 +138,7 @@ def _mp_implicit_step(s, w, P, Q, e):
         return None if s - P * F <= 0 or w - Q * M <= 0 else (k, F, M)
 
 
-def test_implicit_step_against_a_40_digit_solution():
+def test_implicit_step_against_a_30_digit_solution():
     rng = np.random.default_rng(5)
     sticks = 0
     for _ in range(24):
