@@ -58,9 +58,9 @@ def contact_key(g1, g2, rank, ngeom):
 
 @jit
 def driven_contacts(ncon, cgeom, cefc, driven, keys, index):
-    """The active contacts (``efc_address`` ≥ 0) that involve a driven geom, in the order of the
-    contact list: their :func:`contact_key` into ``keys``, their index into ``index``; returns
-    their number."""
+    """The active contacts (``efc_address`` ≥ 0) between two geoms, one of them driven, in the
+    order of the contact list (a flex's contacts, geom −1, are not driven): their
+    :func:`contact_key` into ``keys``, their index into ``index``; returns their number."""
     ngeom = driven.shape[0]
     m = 0
     last, rank = np.int64(-1), 0
@@ -69,7 +69,7 @@ def driven_contacts(ncon, cgeom, cefc, driven, keys, index):
         pair = np.int64(g1) * ngeom + g2
         rank = rank + 1 if pair == last else 0
         last = pair
-        if cefc[i] >= 0 and (driven[g1] or driven[g2]):
+        if cefc[i] >= 0 and g1 >= 0 and g2 >= 0 and (driven[g1] or driven[g2]):
             keys[m] = contact_key(g1, g2, rank, ngeom)
             index[m] = i
             m += 1
