@@ -18,6 +18,7 @@ import mpmath as mp
 import pytest
 
 from contensou_sym import reference as ref
+from contensou_sym.reference import tanh_sinh
 
 checks = importlib.import_module("contensou_sym.verification.checks.03_reference")
 
@@ -194,7 +195,7 @@ def test_global_precision_untouched():
 
 
 def test_non_convergence_raises_instead_of_returning_a_poor_value(monkeypatch):
-    monkeypatch.setattr(ref._TANH_SINH, "guess_degree", lambda prec: 1)  # cap: degree 3
+    monkeypatch.setattr(tanh_sinh.TANH_SINH, "guess_degree", lambda prec: 1)  # cap: degree 3
     before = mp.mp.dps
     with pytest.raises(ref.QuadratureError, match="did not reach"):
         ref.moment("0.123", 40)
@@ -204,12 +205,19 @@ def test_non_convergence_raises_instead_of_returning_a_poor_value(monkeypatch):
 # ---------------------------------------------------------------- independence
 
 def test_reference_imports_only_mpmath_and_the_standard_library():
-    tree = ast.parse(Path(ref.__file__).read_text(encoding="utf-8"))
-    imported = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            imported |= {alias.name.split(".")[0] for alias in node.names}
-        elif isinstance(node, ast.ImportFrom):
-            assert node.level == 0, "reference.py must not import from the package"
-            imported.add(node.module.split(".")[0])
-    assert imported <= {"__future__", "math", "functools", "numbers", "mpmath"}, imported
+    """Every module of the reference imports the standard library, mpmath and its own modules (the
+    balls also python-flint), never the rest of the package."""
+    folder = Path(ref.__file__).parent
+    for path in sorted(folder.glob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        imported = set()
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                imported |= {alias.name.split(".")[0] for alias in node.names}
+            elif isinstance(node, ast.ImportFrom):
+                if node.level:
+                    assert node.level == 1, f"{path.name} imports from outside the reference"
+                    continue
+                imported.add(node.module.split(".")[0])
+        allowed = {"__future__", "math", "functools", "numbers", "mpmath"} | ({"flint"} if path.name == "balls.py" else set())
+        assert imported <= allowed, (path.name, imported)

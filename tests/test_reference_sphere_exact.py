@@ -18,6 +18,7 @@ import mpmath as mp
 import pytest
 
 from contensou_sym import reference as ref
+from contensou_sym.reference import collocation, series, theta_rule
 
 checks = importlib.import_module("contensou_sym.verification.checks.03_reference")
 
@@ -34,7 +35,7 @@ def test_theta_densities_agree_with_the_2d_quadrature(k):
     """F, M from the 1-D θ-integrals of the chord moments against the 2-D tanh-sinh of the model."""
     F2, M2 = ref.force(k, 35), ref.moment(k, 35)
     with mp.workdps(45):
-        F1, M1 = ref._law(mp.mpf(k), ref._theta_rule(mp.mp.prec))
+        F1, M1 = theta_rule.law(mp.mpf(k), theta_rule.theta_rule(mp.mp.prec))
         assert abs(M1 - M2) <= mp.mpf("1e-28") * M2
         if k == "0":
             assert F1 == 0 and abs(F2) <= mp.mpf("1e-33")
@@ -48,7 +49,7 @@ def test_theta_quadrature_keeps_all_digits_near_k_1_and_at_large_k(k):
     dps digits, against the 2-D quadrature (whose exact chord sums absorb the cancellation)."""
     F2, M2 = ref.force(k, 35), ref.moment(k, 35)
     with mp.workdps(42):
-        F1, M1 = ref._law(mp.mpf(k), ref._theta_rule(mp.mp.prec))
+        F1, M1 = theta_rule.law(mp.mpf(k), theta_rule.theta_rule(mp.mp.prec))
     assert rel(F1, F2) <= mp.mpf("1e-33") and rel(M1, M2) <= mp.mpf("1e-33")
 
 
@@ -59,7 +60,7 @@ def test_theta_quadrature_keeps_all_digits_where_the_closed_forms_cancel(k):
     cancellation needs (F → 1 − 1/(10k²), M → 1/(5k)), at dps 30 and 45."""
     for dps in (30, 45):
         with mp.workdps(dps + 12):
-            F, M = ref._law(mp.mpf(k), ref._theta_rule(mp.mp.prec))
+            F, M = theta_rule.law(mp.mpf(k), theta_rule.theta_rule(mp.mp.prec))
         for value, quantity in ((F, "force"), (M, "moment")):
             exact = checks.closed_form_value(quantity, k, dps + 5)
             assert rel(value, exact) <= mp.mpf(10) ** -(dps + 2), (k, quantity, dps)
@@ -68,15 +69,15 @@ def test_theta_quadrature_keeps_all_digits_where_the_closed_forms_cancel(k):
 def test_limits_from_the_same_rule():
     """F(∞) = 1 (the normal load), lim kM = 1/5, M(0) = 3π/16: the axes use these."""
     with mp.workdps(52):
-        rule = ref._theta_rule(mp.mp.prec)
-        F_inf, kM_inf = ref._law_limits(rule)
-        M0 = ref._law(mp.mpf(0), rule)[1]
+        rule = theta_rule.theta_rule(mp.mp.prec)
+        F_inf, kM_inf = theta_rule.law_limits(rule)
+        M0 = theta_rule.law(mp.mpf(0), rule)[1]
         assert abs(F_inf - 1) <= mp.mpf("1e-50") and abs(kM_inf - mp.mpf(1) / 5) <= mp.mpf("1e-50")
         assert abs(M0 - 3 * mp.pi / 16) <= mp.mpf("1e-50")
         assert abs(F_inf - ref.normal_load(40)) <= mp.mpf("1e-38")
         # the approach to the limits, by the quadrature at finite k
         k = mp.mpf(10) ** 8
-        F, M = ref._law(k, rule)
+        F, M = theta_rule.law(k, rule)
         assert abs((1 - F) * 10 * k**2 - 1) <= mp.mpf("1e-10")
         assert abs(k * M * 5 - 1) <= mp.mpf("1e-10")
 
@@ -84,21 +85,21 @@ def test_limits_from_the_same_rule():
 def test_polynomial_branch_coefficients_reproduce_the_law():
     """The tail's k-coefficients (θ-integrals of the densities' coefficients) against the rule at k."""
     with mp.workdps(52):
-        rule = ref._theta_rule(mp.mp.prec)
-        f1, f3, m0, m2, m4 = ref._law_coefficients(rule)
+        rule = theta_rule.theta_rule(mp.mp.prec)
+        f1, f3, m0, m2, m4 = theta_rule.law_coefficients(rule)
         for k in (mp.mpf("0.01"), mp.mpf("0.4"), mp.mpf(1)):
-            F, M = ref._law(k, rule)
+            F, M = theta_rule.law(k, rule)
             assert abs(F - (f1 * k + f3 * k**3)) <= mp.mpf("1e-48")
             assert abs(M - (m0 + m2 * k**2 + m4 * k**4)) <= mp.mpf("1e-48")
 
 
 def test_uncertified_quadrature_raises(monkeypatch):
     with mp.workdps(52):
-        rule = ref._ThetaRule(mp.mp.prec)
+        rule = theta_rule.ThetaRule(mp.mp.prec)
         rule.e2m = mp.mpf(1)        # pretend the error bound of M on k > 1 were large
         with pytest.raises(ref.QuadratureError, match="error bound"):
-            ref._law(mp.mpf(3), rule)
-        ref._law(mp.mpf("0.5"), rule)  # the k ≤ 1 branch is unaffected
+            theta_rule.law(mp.mpf(3), rule)
+        theta_rule.law(mp.mpf("0.5"), rule)  # the k ≤ 1 branch is unaffected
 
 
 # ---------------------------------------------------------------- the ODE machinery, driven by the Padé law
@@ -108,12 +109,12 @@ def _pade_law(k, rule):
 
 
 def _pade_tail(self, digits):
-    """The tail series of _ExactSlip for the Padé law: F/k = 3π/(8 + 3πk), M = 3π/(16 + 15πk)."""
+    """The tail series of ExactSlip for the Padé law: F/k = 3π/(8 + 3πk), M = 3π/(16 + 15πk)."""
     mu, n = self.mu, int(digits / 0.5) + 20
-    Fk = [c * 3 * mp.pi for c in ref._s_recip([mp.mpf(8), 3 * mp.pi] + [mp.mpf(0)] * (n - 2))]
-    M = [c * 3 * mp.pi for c in ref._s_recip([mp.mpf(16), 15 * mp.pi] + [mp.mpf(0)] * (n - 2))]
-    rP = ref._s_recip([7 * f - 5 * mu**2 * m for f, m in zip(Fk, M)])
-    al = [5 * mu**2 * c for c in ref._s_mul(M, rP)]
+    Fk = [c * 3 * mp.pi for c in series.s_recip([mp.mpf(8), 3 * mp.pi] + [mp.mpf(0)] * (n - 2))]
+    M = [c * 3 * mp.pi for c in series.s_recip([mp.mpf(16), 15 * mp.pi] + [mp.mpf(0)] * (n - 2))]
+    rP = series.s_recip([7 * f - 5 * mu**2 * m for f, m in zip(Fk, M)])
+    al = [5 * mu**2 * c for c in series.s_mul(M, rP)]
     be = [3 * mp.pi * mu * c for c in rP]
     t = []
     for j in range(n):
@@ -129,10 +130,10 @@ def test_collocation_with_the_pade_law_reproduces_the_taylor_solver(monkeypatch,
     with mp.workdps(40):
         tau1 = pade_T * mp.mpf("0.37")
     pade_uv = ref.trajectory(mu, u0, v0, tau1, law="pade", dps=30)
-    monkeypatch.setattr(ref, "_law", _pade_law)
-    monkeypatch.setattr(ref._ExactSlip, "_tail_series", _pade_tail)
+    monkeypatch.setattr(collocation, "law", _pade_law)
+    monkeypatch.setattr(collocation.ExactSlip, "_tail_series", _pade_tail)
     with mp.workdps(42):
-        sol = ref._ExactSlip(mp.mpf(mu), mp.mpf(u0), mp.mpf(v0), 38)
+        sol = collocation.ExactSlip(mp.mpf(mu), mp.mpf(u0), mp.mpf(v0), 38)
         assert rel(sol.stop, pade_T) <= mp.mpf("1e-29")
         u, v, _ = sol.at_time(mp.mpf(tau1))
     assert rel(u, pade_uv[0]) <= mp.mpf("1e-28") and rel(v, pade_uv[1]) <= mp.mpf("1e-28")
@@ -170,7 +171,7 @@ def test_huge_k0_costs_no_more_and_tends_to_pure_slip():
             slip = 3 * mp.pi * mp.mpf(v0) / 7
         assert rel(ref.stop_time(0.3, 1, v0, dps=20), slip) <= mp.mpf("1e-19")
     with mp.workdps(32):
-        counts = [ref._exact_slip(mp.mpf("0.3"), mp.mpf(1), mp.mpf(v0), 28).evaluations
+        counts = [collocation.exact_slip(mp.mpf("0.3"), mp.mpf(1), mp.mpf(v0), 28).evaluations
                   for v0 in ("1e60", "1e200")]
     assert counts[0] == counts[1]
 
