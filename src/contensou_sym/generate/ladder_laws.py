@@ -26,7 +26,8 @@ from ..derive.rational import MAX_DEGREE, Law, fit_all, law_from_free
 from . import _ladder_data
 
 __all__ = ["pade_rung", "minimax_law", "ladder", "ladder_data_source", "committed_ladder_data_source",
-           "write_ladder_data", "ladder_data_problems", "kernel_rounding_bound", "numeric_source", "main"]
+           "write_ladder_data", "ladder_data_problems", "proved_row_problems", "kernel_rounding_bound",
+           "float_up", "numeric_source", "main"]
 
 
 @lru_cache(maxsize=None)
@@ -65,6 +66,7 @@ def ladder(name: str) -> list[Law]:
 
 
 DATA_PATH = Path(__file__).with_name("_ladder_data.py")
+DATA_TABLES = ("PADE", "MINIMAX", "CERTIFIED", "PROVED")
 
 
 def ladder_data_source(data: dict) -> str:
@@ -76,11 +78,15 @@ def ladder_data_source(data: dict) -> str:
              "MINIMAX      ((c0, c1), free coefficients (30 digits), P, Q) of the Remez fits: c0, c1 Taylor",
              "             coefficients matched at t = 0 and t = 1 (rational.end_conditions); P, Q exact",
              "             t-form coefficients with the pivots re-derived (rational.law_from_free)",
-             "CERTIFIED    (signed max relative error on [0, ∞), k where it occurs), 20 digits",
+             "CERTIFIED    (signed max relative error on [0, ∞), k where it occurs), 20 digits: measured (a",
+             "             dense grid, the extrema refined by a root finder), not proved",
+             "PROVED       (lo, hi, k-intervals): lo ≤ max |relative error| on [0, ∞] ≤ hi, enclosed by ball",
+             "             arithmetic (contensou_sym.proofs.ladders; 14 digits, rounded outward), and the",
+             "             k-intervals whose union holds every maximiser (8 digits, outward)",
              '"""', ""]
-    for key in ("PADE", "MINIMAX", "CERTIFIED"):
+    for key in DATA_TABLES:
         lines.append(f"{key} = {{")
-        for kk, vv in data[key].items():
+        for kk, vv in data.get(key, {}).items():
             lines.append(f"    {kk!r}: {tuple(vv)!r},")
         lines.append("}")
         lines.append("")
@@ -90,7 +96,7 @@ def ladder_data_source(data: dict) -> str:
 def committed_ladder_data_source() -> str:
     """Text of :mod:`contensou_sym._ladder_data` for the data it holds (its canonical form)."""
 
-    return ladder_data_source({key: getattr(_ladder_data, key) for key in ("PADE", "MINIMAX", "CERTIFIED")})
+    return ladder_data_source({key: getattr(_ladder_data, key, {}) for key in DATA_TABLES})
 
 
 def write_ladder_data(data: dict) -> None:
@@ -106,6 +112,8 @@ def ladder_data_problems(dps: int = 40) -> list[str]:
     found: at an interior k the relative error e(k) must equal the committed value and one Newton
     step on e'(k) = 0 must return the committed k (both to 18 digits), at k = 0 or ∞ the committed
     value must be the exact end value.  A changed digit of any coefficient or certificate fails.
+    The proved enclosure of each law (``PROVED``) must be consistent with its measured maximum
+    (:func:`proved_row_problems`).
     """
 
     problems = []
@@ -123,6 +131,8 @@ def ladder_data_problems(dps: int = 40) -> list[str]:
                 problems.append(f"CERTIFIED[{key!r}] missing")
                 continue
             val_s, k_s = _ladder_data.CERTIFIED[key]
+            problems += proved_row_problems(f"PROVED[{key!r}]", getattr(_ladder_data, "PROVED", {}).get(key),
+                                            val_s, k_s)
             err, derr = pade._error_callables(law.expr(), name, "rel")
             with mpmath.workdps(dps):
                 val, kk = mpmath.mpf(val_s), mpmath.mpf(k_s)
@@ -142,6 +152,35 @@ def ladder_data_problems(dps: int = 40) -> list[str]:
                 if not close(k_newton, kk):
                     problems.append(f"CERTIFIED[{key!r}]: e' vanishes at k = {mpmath.nstr(k_newton, 20)}, committed {k_s}")
     return problems
+
+
+#: the relative width every committed enclosure must have at most (the proofs reach 1e−10)
+PROVED_WIDTH = Fraction(1, 10**9)
+
+
+def proved_row_problems(label: str, row, value: str, k_value: str) -> list[str]:
+    """The consistency of a committed enclosure (lo, hi, k-intervals) with the law's measured
+    maximum ``value`` at ``k_value``: 0 < lo ≤ hi, hi − lo ≤ 1e−9·hi, |value| ∈ [lo, hi] (a sampled
+    value cannot exceed the maximum; below lo the sampling missed the peak), and ``k_value`` in one
+    of the k-intervals.  (:mod:`contensou_sym.proofs.ladders` proves the enclosures themselves.)"""
+    if row is None:
+        return [f"{label} missing (run python -m contensou_sym.proofs.ladders)"]
+    lo, hi, ks = Fraction(row[0]), Fraction(row[1]), row[2]
+    out = []
+    if not 0 < lo <= hi or hi - lo > PROVED_WIDTH * hi:
+        out.append(f"{label}: [{row[0]}, {row[1]}] is not an enclosure of relative width <= 1e-9")
+    v = abs(Fraction(value))
+    slack = Fraction(1, 10**18) * v  # the measured value has 20 digits
+    if not lo - slack <= v <= hi + slack:
+        out.append(f"{label}: the measured maximum {value} is outside the proved [{row[0]}, {row[1]}]")
+    kv = Fraction(k_value) if k_value not in ("inf", "+inf") else None
+    def holds(kl, kh):
+        if kv is None:
+            return kh == "inf"
+        return Fraction(kl) * (1 - Fraction(1, 10**15)) <= kv and (kh == "inf" or kv <= Fraction(kh) * (1 + Fraction(1, 10**15)))
+    if not any(holds(kl, kh) for kl, kh in ks):
+        out.append(f"{label}: the measured argmax k = {k_value} is in none of the proved k-intervals")
+    return out
 
 
 # ================================================================ numeric code ==================
@@ -265,6 +304,12 @@ def kernel_rounding_bound(name: str, num: Sequence[float], den: Sequence[float])
     return out if Fraction(out) >= bound else math.nextafter(out, math.inf)
 
 
+def float_up(x: Fraction) -> float:
+    """The least float64 ≥ x."""
+    out = float(x)
+    return out if Fraction(out) >= x else math.nextafter(out, math.inf)
+
+
 def numeric_source() -> str:
     """Source of ``numeric/_laws_generated.py``: for every ladder law a kernel with the float64
     t-form coefficients as literals (numba loop and NumPy twin), its certified error and the
@@ -275,24 +320,28 @@ def numeric_source() -> str:
 
     head = ['"""Generated from contensou_sym.generate._ladder_data by contensou_sym.generate.ladder_laws.numeric_source(); do not edit.',
             "",
-            "LAWS rows: (key, name, quantity, n, num, den, max_rel, k_at_max, float64_rel); the kernel of a",
-            "law is <key with ':' -> '_'>_loop / _array: F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t), t = k/(1 + k),",
+            "LAWS rows: (key, name, quantity, n, num, den, max_rel, k_at_max, float64_rel, proved); the kernel of",
+            "a law is <key with ':' -> '_'>_loop / _array: F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t), t = k/(1 + k),",
             "P = num, Q = den (increasing powers); its values are within max_rel + float64_rel of the exact",
-            "law (relative; where a value is subnormal, within that plus 2^-1074).",
+            "law (relative; where a value is subnormal, within that plus 2^-1074).  max_rel is the upper end of",
+            "the ball-arithmetic enclosure of the law's max relative error (PROVED), rounded up; k_at_max the",
+            "measured argmax; proved: max_rel is a proved bound (float64_rel is one too: kernel_rounding_bound).",
             '"""', "", "import numpy as np", "", "from ._kernels import jit", "", "LAWS = ("]
     body = []
     for name in QUANTITY_NAMES:
         for law in ladder(name):
             key = f"{name}:{law.family}:{law.n}"
-            val, kmax = _ladder_data.CERTIFIED[key]
+            _val, kmax = _ladder_data.CERTIFIED[key]
+            if key not in getattr(_ladder_data, "PROVED", {}):
+                raise DerivationError(f"{key}: no proved bound (run python -m contensou_sym.proofs.ladders)")
             num = tuple(float(sp.N(c, 30)) for c in law.num)
             den = tuple(float(sp.N(c, 30)) for c in law.den)
-            err = abs(float(val))
+            err = float_up(Fraction(_ladder_data.PROVED[key][1]))
             rounding = Fraction(kernel_rounding_bound(name, num, den)) * (1 + Fraction(err) + _U)
             f64 = float(rounding)
             f64 = f64 if Fraction(f64) >= rounding else math.nextafter(f64, math.inf)
             head.append(f"    ({key!r}, {law.name!r}, {name!r}, {law.n}, {num!r}, {den!r}, "
-                        f"{err!r}, {float(kmax)!r}, {f64!r}),")
+                        f"{err!r}, {float(kmax)!r}, {f64!r}, True),")
             body += _kernel_src(key.replace(":", "_"), name, num, den)
     head += [")"]
     return "\n".join(head + body) + "\n"
@@ -314,13 +363,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--numeric-only", action="store_true", help="only rewrite numeric/_laws_generated.py")
     args = ap.parse_args(argv)
     if not args.numeric_only:
-        write_ladder_data(fit_all(args.max_degree))
-        import importlib
-
-    
-        importlib.reload(_ladder_data)
-        minimax_law.cache_clear()
-        pade_rung.cache_clear()
+        write_ladder_data(fit_all(args.max_degree))  # new laws: no PROVED table yet
+        print("refitted; now run `python -m contensou_sym.proofs.ladders` (the proved bounds), then "
+              "`contensou-sym regenerate` (the kernels)")
+        return 0
     write_numeric()
     return 0
 

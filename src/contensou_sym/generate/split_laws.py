@@ -11,6 +11,7 @@ F-and-M pairs for the degrees ``numeric.law(tol)`` picks (:func:`numeric_source`
 
 from __future__ import annotations
 
+from fractions import Fraction
 from functools import lru_cache
 from pathlib import Path
 from typing import Sequence
@@ -25,6 +26,7 @@ from ..derive.split_ladder import (DEGREES, SplitLaw, certify, fit_all, law_from
                                    relative_error)
 from ..derive.symbols import k
 from . import _split_ladder_data
+from .ladder_laws import float_up, proved_row_problems
 from .emit import ArrayPrinter, ScalarPrinter, floatify, poly_code
 from .stable_forms import VARIABLES, inner_form
 
@@ -35,22 +37,29 @@ __all__ = ["split_law", "split_ladder", "data_source", "committed_data_source", 
 DATA_PATH = Path(__file__).with_name("_split_ladder_data.py")
 
 
-def data_source(data: dict) -> str:
-    """Text of :mod:`contensou_sym._split_ladder_data`."""
+def data_source(data: dict, proved: dict | None = None) -> str:
+    """Text of :mod:`contensou_sym._split_ladder_data`: the fits ``data`` and their ``proved`` enclosures."""
     lines = ['"""The committed split ladder (generated: ``python -m contensou_sym.generate.split_laws``; do not edit).',
              "",
-             "SPLIT  {'quantity:degree': (a_5 … a_{d−1} (30 digits), (signed max relative error over",
-             "       k ∈ (1, ∞], y = sqrt(1 − 1/k²) where it occurs) (20 digits))}; the other coefficients",
-             "       are re-derived exactly (split_ladder.law_from_free)",
+             "SPLIT   {'quantity:degree': (a_5 … a_{d−1} (30 digits), (signed max relative error over",
+             "        k ∈ (1, ∞], y = sqrt(1 − 1/k²) where it occurs) (20 digits))}; the other coefficients",
+             "        are re-derived exactly (split_ladder.law_from_free); the maximum is measured (a dense",
+             "        grid, the extrema refined by a root finder), not proved",
+             "PROVED  {'quantity:degree': (lo, hi, k-intervals)}: lo ≤ max |relative error| over k > 1 ≤ hi,",
+             "        enclosed by ball arithmetic (contensou_sym.proofs.ladders; 14 digits, rounded outward),",
+             "        and the k-intervals whose union holds every maximiser (8 digits, outward)",
              '"""', "", "SPLIT = {"]
     for key, (free, cert) in data.items():
         lines.append(f"    {key!r}: ({tuple(free)!r}, {tuple(cert)!r}),")
+    lines += ["}", "", "PROVED = {"]
+    for key, row in (proved or {}).items():
+        lines.append(f"    {key!r}: {tuple(row)!r},")
     lines += ["}", ""]
     return "\n".join(lines)
 
 
 def committed_data_source() -> str:
-    return data_source(_split_ladder_data.SPLIT)
+    return data_source(_split_ladder_data.SPLIT, getattr(_split_ladder_data, "PROVED", {}))
 
 
 @lru_cache(maxsize=None)
@@ -70,7 +79,8 @@ def split_ladder(name: str) -> list[SplitLaw]:
 def data_problems(dps: int = 40) -> list[str]:
     """Re-certify the committed split ladder without refitting: at the committed y* the relative
     error must equal the committed value and one Newton step on e'(y) = 0 must return y* (18
-    digits both); a changed digit of a coefficient or a certificate fails."""
+    digits both); a changed digit of a coefficient or a certificate fails.  The proved enclosure
+    of each law must be consistent with its measured maximum (:func:`ladder_laws.proved_row_problems`)."""
     problems = []
     tol = mpmath.mpf(10) ** -18
     for key, (free, (val_s, y_s)) in _split_ladder_data.SPLIT.items():
@@ -87,6 +97,9 @@ def data_problems(dps: int = 40) -> list[str]:
                 problems.append(f"SPLIT[{key!r}]: e(y = {y_s}) = {mpmath.nstr(e, 20)}, committed {val_s}")
             if abs(y_newton - ys) > tol * ys:
                 problems.append(f"SPLIT[{key!r}]: e' vanishes at y = {mpmath.nstr(y_newton, 20)}, committed {y_s}")
+            k_s = mpmath.nstr(1 / mpmath.sqrt((1 - ys) * (1 + ys)), 25)
+        problems += proved_row_problems(f"PROVED[{key!r}]", getattr(_split_ladder_data, "PROVED", {}).get(key),
+                                        val_s, k_s)
     return problems
 
 
@@ -223,8 +236,10 @@ def numeric_source() -> str:
     head = ['"""Generated from contensou_sym.generate._split_ladder_data by contensou_sym.generate.split_laws.numeric_source(); do not edit.',
             "",
             "LAWS rows: (key, name, quantity, degree, coefficients of P in z = y - centre, max_rel, k_at_max,",
-            "centre); the kernel of a law is <key with ':' -> '_'>_loop / _array: k <= 1 the exact polynomial,",
-            "k > 1 F = P(y), M = P(y)/k with y = sqrt((k - 1)(k + 1))/k.",
+            "centre, proved); the kernel of a law is <key with ':' -> '_'>_loop / _array: k <= 1 the exact",
+            "polynomial, k > 1 F = P(y), M = P(y)/k with y = sqrt((k - 1)(k + 1))/k.  max_rel is the upper end",
+            "of the ball-arithmetic enclosure of the law's max relative error (PROVED), rounded up; k_at_max",
+            "the measured argmax; proved: max_rel is a proved bound.",
             "PAIRS: (force degree, moment degree) with a kernel friction_split_<df>_<dm>_loop(k, out_f, out_m)",
             "/ _array(k) -> (F, M) computing y once.",
             '"""', "", "import numpy as np", "", "from ._kernels import jit_contract", "", "LAWS = ("]
@@ -234,12 +249,15 @@ def numeric_source() -> str:
     for name in QUANTITY_NAMES:
         for law in split_ladder(name):
             key = f"{name}:split:{law.degree}"
-            val, ys = _split_ladder_data.SPLIT[f"{name}:{law.degree}"][1]
+            _val, ys = _split_ladder_data.SPLIT[f"{name}:{law.degree}"][1]
+            proved = getattr(_split_ladder_data, "PROVED", {}).get(f"{name}:{law.degree}")
+            if proved is None:
+                raise DerivationError(f"{key}: no proved bound (run python -m contensou_sym.proofs.ladders)")
             coeffs = tuple(float(c) for c in centred_coeffs(law))
             with mpmath.workdps(30):
                 y = mpmath.mpf(ys)
                 kmax = float(1 / mpmath.sqrt((1 - y) * (1 + y)))
-            row = (key, law.name, name, law.degree, coeffs, abs(float(val)), kmax, float(CENTRE))
+            row = (key, law.name, name, law.degree, coeffs, float_up(Fraction(proved[1])), kmax, float(CENTRE), True)
             rows.append(row)
             coeffs_of[name, law.degree] = coeffs
             head.append(f"    {row!r},")
@@ -268,9 +286,12 @@ def main(argv: list[str] | None = None) -> int:
     if args.certify_only:
         data = {key: (free, certify(law_from_free(key.split(":")[0], int(key.split(":")[1]), free)))
                 for key, (free, _) in _split_ladder_data.SPLIT.items() if int(key.split(":")[1]) in DEGREES}
-        DATA_PATH.write_text(data_source(data), encoding="utf-8")
+        DATA_PATH.write_text(data_source(data, getattr(_split_ladder_data, "PROVED", {})), encoding="utf-8")
     elif not args.numeric_only:
-        DATA_PATH.write_text(data_source(fit_all()), encoding="utf-8")
+        DATA_PATH.write_text(data_source(fit_all()), encoding="utf-8")  # new laws: no PROVED table yet
+        print("refitted; now run `python -m contensou_sym.proofs.ladders` (the proved bounds), then "
+              "`contensou-sym regenerate` (the kernels)")
+        return 0
     if not args.numeric_only:
         importlib.reload(_split_ladder_data)
         split_law.cache_clear()

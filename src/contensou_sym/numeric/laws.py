@@ -10,18 +10,20 @@ The ladder (derived and certified in :mod:`contensou_sym.rational`, coefficients
 each evaluated as F = t·P(t)/Q(t), M = (1 − t)·P(t)/Q(t) with t = k/(1 + k), so nothing
 overflows for large k and k = inf gives the limits F = 1, M = 0.  Every law keeps F(0) = 0,
 F → 1, M(0) = 3π/16, M ~ 1/(5k), has no pole on [0, ∞), F ≤ 1, F increasing, M decreasing.
-Its ``max_error`` is the certified error of the law with exact coefficients; its float64 kernel
-adds at most ``float64_error`` (a proved a-priori rounding bound, :func:`contensou_sym.rational.
+Its ``max_error`` is a proved upper bound of the max relative error of the law with exact
+coefficients (the upper end of a ball-arithmetic enclosure, :mod:`contensou_sym.proofs.ladders`;
+``proved`` is True); its float64 kernel adds at most ``float64_error`` (a proved a-priori rounding bound, :func:`contensou_sym.rational.
 kernel_rounding_bound`; 1e-15 to 1e-10, largest for the minimax laws of degree 7).
 
 The split ladder (:mod:`contensou_sym.split_ladder`, generated into ``_split_laws_generated.py``)
 continues it down to the float64 floor: ``split[y^d]`` is the exact law on k ≤ 1 (a polynomial
 there) and on k > 1 a polynomial of degree d in y = sqrt(1 − 1/k²), F ≈ P(y), M ≈ P(y)/k, with
-the value and the C² join at k = 1 and the limit at ∞ exact.  Its ``max_error`` is the certified
-approximation error (over k > 1; it is 0 on k ≤ 1); the float64 evaluation adds a few ulp.
+the value and the C² join at k = 1 and the limit at ∞ exact.  Its ``max_error`` is the proved
+approximation error (over k > 1; it is 0 on k ≤ 1); the float64 evaluation adds a few ulp
+(``SPLIT_FLOAT64_REL``, measured).
 
 ``law(tol)`` answers "model no more than the problem needs": the law whose max relative error on
-[0, ∞) — certified approximation error plus float64 evaluation error — is ≤ tol at the least cost
+[0, ∞) — proved approximation error plus float64 evaluation error — is ≤ tol at the least cost
 per value, falling back on the exact law
 (:func:`contensou_sym.numeric.force`, :func:`contensou_sym.numeric.moment`).  The cost is the
 deterministic operation count of :mod:`contensou_sym.numeric.cost` (the same choice on every
@@ -73,10 +75,11 @@ def _evaluate(module: Any, fname: str, k: Any, nout: int) -> list:
 
 @dataclass(frozen=True)
 class RationalLaw:
-    """One law of the ladder for one quantity; ``max_error`` is its certified max relative
-    error on k ∈ [0, ∞), attained at ``k_at_max``, of the law with exact coefficients;
-    ``float64_error`` bounds what the rounding of its float64 kernel adds to that (relative to
-    the exact law); :attr:`cost` its weighted operation count."""
+    """One law of the ladder for one quantity; ``max_error`` bounds its max relative error on
+    k ∈ [0, ∞] (the law with exact coefficients; ``proved``: the bound is the upper end of a
+    ball-arithmetic enclosure), attained near ``k_at_max``; ``float64_error`` bounds what the
+    rounding of its float64 kernel adds to that (relative to the exact law; proved a priori,
+    ``float64_proved``); :attr:`cost` its weighted operation count."""
 
     key: str
     name: str
@@ -87,8 +90,10 @@ class RationalLaw:
     max_error: float
     k_at_max: float
     float64_error: float
+    proved: bool = False
 
     _module = _gen
+    float64_proved = True
 
     @property
     def cost(self) -> int:
@@ -103,18 +108,19 @@ class RationalLaw:
 class SplitLaw(RationalLaw):
     """One law of the split ladder: the exact polynomial on k ≤ 1, on k > 1 F = P(y) or
     M = P(y)/k with y = sqrt(1 − 1/k²); ``num`` holds the coefficients of P in increasing powers
-    of y − ``centre``, ``den`` is (1.0,), ``n`` the degree of P.  ``max_error`` is the certified
-    max relative approximation error over k ∈ (1, ∞] (attained at ``k_at_max``), ``float64_error``
-    the measured evaluation error ``SPLIT_FLOAT64_REL``."""
+    of y − ``centre``, ``den`` is (1.0,), ``n`` the degree of P.  ``max_error`` bounds the max
+    relative approximation error over k ∈ (1, ∞] (proved; attained near ``k_at_max``),
+    ``float64_error`` is the measured evaluation error ``SPLIT_FLOAT64_REL``."""
 
     centre: float = 0.0
 
     _module = _split_gen
+    float64_proved = False
 
 
 _LADDER = tuple(RationalLaw(*row) for row in _gen.LAWS)
-_SPLIT = tuple(SplitLaw(key, name, q, d, coeffs, (1.0,), err, kmax, SPLIT_FLOAT64_REL, centre)
-               for key, name, q, d, coeffs, err, kmax, centre in _split_gen.LAWS)
+_SPLIT = tuple(SplitLaw(key, name, q, d, coeffs, (1.0,), err, kmax, SPLIT_FLOAT64_REL, proved=proved, centre=centre)
+               for key, name, q, d, coeffs, err, kmax, centre, proved in _split_gen.LAWS)
 
 
 def ladder(quantity: str) -> tuple[RationalLaw, ...]:
@@ -151,6 +157,14 @@ class Law:
     force_law: RationalLaw | None
     moment_law: RationalLaw | None
 
+    @property
+    def proved(self) -> bool:
+        """Is ``max_error`` proved in full: every quantity by a rung whose approximation error and
+        float64 error are both proved bounds (the exact law's float64 error is measured)?"""
+        exact = any(part.endswith(" exact") for part in self.name.split(", "))
+        rungs = [r for r in (self.force_law, self.moment_law) if r is not None]
+        return not exact and all(r.proved and r.float64_proved for r in rungs)
+
     def force(self, k: Any) -> np.ndarray | np.float64:
         """F/(Nf) at k = v/(ε|ω|) (exact law (1.3) when ``force_law`` is None)."""
         return (self.force_law or _exact("force"))(k)
@@ -176,7 +190,7 @@ def exact_cost(quantity: str) -> int:
 
 
 def total_error(r: RationalLaw) -> float:
-    """Certified approximation error plus the float64 evaluation error of the rung's kernel."""
+    """Proved approximation error plus the float64 evaluation error of the rung's kernel."""
     return r.max_error + r.float64_error
 
 
@@ -191,7 +205,7 @@ def _cheapest(quantity: str, tol: float) -> RationalLaw | None:
 
 
 def law(tol: float, quantity: str = "both") -> Law:
-    """The cheapest friction law whose max relative error over k ∈ [0, ∞] (certified approximation
+    """The cheapest friction law whose max relative error over k ∈ [0, ∞] (proved approximation
     error plus float64 evaluation error) is ≤ ``tol``.
 
     ``quantity`` is ``"force"``, ``"moment"`` or ``"both"`` (each quantity gets its own rung:

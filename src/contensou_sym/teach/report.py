@@ -122,7 +122,7 @@ table.errata th:nth-child(1){width:12%}table.errata th:nth-child(2),table.errata
 table.errata th:nth-child(4){width:16%}
 table.checks th:nth-child(1){width:13%}table.checks th:nth-child(2){width:30%}table.checks th:nth-child(3){width:12%}
 .status{font-weight:600;white-space:nowrap}
-.confirmed{color:#1a7f37}.corrected{color:#9a6700}.reconstructed{color:#6639ba}.failed{color:#cf222e}
+.confirmed{color:#1a7f37}.corrected{color:#9a6700}.reconstructed{color:#6639ba}.proved{color:#0550ae}.failed{color:#cf222e}
 figure{margin:1rem 0}figure img{max-width:100%;height:auto;border:1px solid #eee}
 figcaption{font-size:.9rem;color:#555}
 .error{background:#ffebe9}

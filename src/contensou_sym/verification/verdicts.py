@@ -12,8 +12,10 @@ from dataclasses import dataclass
 __all__ = ["STATUSES", "Verdict"]
 
 #: confirmed: as printed; corrected: the derivation differs (the note says how); reconstructed:
-#: the printed text is garbled and was read so that it agrees; failed: a check did not pass
-STATUSES = ("confirmed", "corrected", "reconstructed", "failed")
+#: the printed text is garbled and was read so that it agrees; proved: a ball of interval
+#: arithmetic (Arb), computed and tight, encloses the claimed value (:mod:`contensou_sym.proofs`);
+#: failed: a check did not pass
+STATUSES = ("confirmed", "corrected", "reconstructed", "proved", "failed")
 
 
 @dataclass(frozen=True)

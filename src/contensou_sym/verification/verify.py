@@ -7,6 +7,8 @@ part of the paper), registered with :func:`check`, that returns a :class:`Verdic
 * ``"confirmed"``  the paper's claim (or the package's own claim) holds exactly;
 * ``"corrected"``  the check passed, but what holds differs from what the paper prints;
 * ``"reconstructed"`` the printed (OCR) text is unreadable; the reading given is confirmed;
+* ``"proved"``     a ball of interval arithmetic encloses the claimed value (computed and tight,
+  :mod:`contensou_sym.proofs`): a theorem, where ``confirmed`` may rest on sampling;
 * ``"failed"``     the claim does not hold: ``contensou-sym verify`` exits 1.
 
 Checks raise nothing on purpose; an exception inside a check is recorded as ``failed`` with the
@@ -24,6 +26,7 @@ from __future__ import annotations
 import fnmatch
 import json
 import os
+import re
 import sys
 import time
 import traceback
@@ -198,12 +201,32 @@ def run(pattern: str | None = None, json_path: str | None = None, stream=None, c
           + ", ".join(f"{r.subject} {r.seconds:.1f} s" for r in slow), file=stream)
     counts = {s: sum(r.status == s for r in records) for s in STATUSES}
     print("  ".join(f"{s}: {counts[s]}" for s in STATUSES), file=stream)
+    note = proof_summary(records)
+    if note:
+        print(note, file=stream)
     if json_path:
         with open(json_path, "w", encoding="utf-8") as fh:
             json.dump(_as_json(records), fh, indent=2)
     if cache and pattern is None:
         _write_cache(by_check)
     return 1 if counts["failed"] else 0
+
+
+_PROOF_NOTE = re.compile(r"relative width ([0-9.e+-]+); ([0-9]+) ball evaluations")
+
+
+def proof_summary(records: list[Verdict]) -> str:
+    """The closing note on the ``proved`` records: how many, their widest relative enclosure, the
+    cost (ball evaluations and seconds), from the tail every proof's detail ends with."""
+    proved = [(r, _PROOF_NOTE.search(r.detail)) for r in records if r.status == "proved"]
+    found = [(r, m) for r, m in proved if m]
+    if not found:
+        return ""
+    widths = [float(m.group(1)) for _, m in found]
+    cost = sum(int(m.group(2)) for _, m in found)
+    seconds = sum(r.seconds for r, _ in found)
+    return (f"proved: {len(found)} enclosures by ball arithmetic, relative widths {min(widths):.1e} to "
+            f"{max(widths):.1e}; cost {cost} ball evaluations, {seconds:.1f} s")
 
 
 def _as_json(records: list[Verdict]) -> list[dict]:

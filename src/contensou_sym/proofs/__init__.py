@@ -1,0 +1,1 @@
+"""Proofs by ball arithmetic (Arb, through python-flint)."""

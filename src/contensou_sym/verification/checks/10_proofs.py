@@ -1,0 +1,112 @@
+"""Proved by ball arithmetic: the maximum errors of the fits (1.4), (1.6) and of every committed law.
+
+Each record is ``proved`` when its enclosure lo ≤ max |e| ≤ hi was computed here (Arb balls,
+:mod:`contensou_sym.proofs`; read from the derivation store after the first run), is tight
+(hi − lo ≤ 1e−9·hi) and encloses the claim: the maximum the package states (the sampled maximum of
+:func:`contensou_sym.derive.pade.paper_fit_errors`, the committed ``PROVED`` and measured
+``CERTIFIED`` tables of the ladders); ``failed`` otherwise.  The detail gives the enclosure, its
+relative width and the proof's cost (ball evaluations); ``verify`` sums them in its closing note.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import mpmath as mp
+
+from ...derive import pade
+from ...generate import _ladder_data, _split_ladder_data, ladder_laws, split_laws
+from ...proofs import fits, ladders
+from ..verify import check
+
+#: the relative width a proved enclosure may have at most
+WIDTH = Fraction(1, 10**9)
+
+
+def _num(x: Fraction | None, digits: int = 12) -> str:
+    return "inf" if x is None else mp.nstr(mp.mpf(x.numerator) / x.denominator, digits)
+
+
+def proof_note(enc) -> str:
+    """"relative width w; n ball evaluations": the tail of every proved record (verify sums it)."""
+    return f"relative width {float(enc.width):.1e}; {enc.evaluations} ball evaluations"
+
+
+def _inside(value, enc, slack: Fraction = Fraction(1, 10**18)) -> bool:
+    v = abs(Fraction(str(value)))
+    return enc.lo - slack * v <= v <= enc.hi + slack * v
+
+
+def _k_inside(k_value, enc) -> bool:
+    kv = None if mp.isinf(k_value) else Fraction(mp.nstr(k_value, 25))
+    for lo, hi in enc.k_intervals:
+        if kv is None and hi is None:
+            return True
+        if kv is not None and lo * (1 - Fraction(1, 10**15)) <= kv and (hi is None or kv <= hi * (1 + Fraction(1, 10**15))):
+            return True
+    return False
+
+
+def _where(enc) -> str:
+    ks = [f"[{_num(lo, 8)}, {_num(hi, 8)}]" for lo, hi in enc.k_intervals]
+    head = ", ".join(ks[:3]) + (f" and {len(ks) - 3} more" if len(ks) > 3 else "")
+    return f"k in {head}"
+
+
+@check("(1.4), (1.6) max errors proved by ball arithmetic", "(1.4), (1.6)", alone=True)
+def fit_maxima_proved():
+    out = []
+    sampled = pade.paper_fit_errors()
+    for q, eq in fits.FITS.items():
+        for kind in ("rel", "abs"):
+            enc = fits.fit_max_error(q, kind)
+            rep = sampled[q, kind]
+            ok = enc.width <= WIDTH and _inside(rep.value, enc) and _k_inside(rep.k, enc) \
+                and enc.sign == (1 if rep.value > 0 else -1)
+            sign = "-" if enc.sign < 0 else "+"
+            detail = (f"max |{kind}. error| in [{_num(enc.lo, 14)}, {_num(enc.hi, 14)}] (e {sign}), {_where(enc)}; "
+                      f"the sampled maximum {mp.nstr(rep.value, 12)} at k = {mp.nstr(rep.k, 10)} "
+                      f"{'lies inside' if ok else 'is NOT inside'}; {proof_note(enc)}")
+            out.append((f"{eq} max {kind}. error proved", eq, "proved" if ok else "failed", detail))
+    return out
+
+
+def _ladder_records(laws, table, enclosure, measured, label):
+    out = []
+    for key, law in laws:
+        enc = enclosure(law)
+        row = ladders.proved_row(enc)
+        committed = table.get(key)
+        val, kmax = measured(key)
+        ok = enc.width <= WIDTH and committed is not None and tuple(committed) == row and _inside(val, enc) \
+            and _k_inside(kmax, enc)
+        detail = (f"max |rel. error| in [{_num(enc.lo, 14)}, {_num(enc.hi, 14)}], {_where(enc)}; committed "
+                  f"PROVED {'equal' if committed is not None and tuple(committed) == row else 'DIFFERENT'}, the "
+                  f"measured maximum {mp.nstr(mp.mpf(val), 12)} {'inside' if _inside(val, enc) else 'OUTSIDE'}; "
+                  f"{proof_note(enc)}")
+        out.append((f"{label} {law.quantity} {law.name} max error proved", "ladder", "proved" if ok else "failed", detail))
+    return out
+
+
+@check("ladder laws' max errors proved by ball arithmetic", "ladder", alone=True)
+def ladder_maxima_proved():
+    laws = [(f"{q}:{law.family}:{law.n}", law) for q in pade.QUANTITY_NAMES for law in ladder_laws.ladder(q)]
+
+    def measured(key):
+        val, kk = _ladder_data.CERTIFIED[key]
+        return val, mp.mpf(kk)
+
+    return _ladder_records(laws, getattr(_ladder_data, "PROVED", {}), ladders.ladder_enclosure, measured, "ladder")
+
+
+@check("split laws' max errors proved by ball arithmetic", "ladder", alone=True)
+def split_maxima_proved():
+    laws = [(f"{q}:{law.degree}", law) for q in pade.QUANTITY_NAMES for law in split_laws.split_ladder(q)]
+
+    def measured(key):
+        val, ys = _split_ladder_data.SPLIT[key][1]
+        with mp.workdps(30):
+            y = mp.mpf(ys)
+            return val, 1 / mp.sqrt((1 - y) * (1 + y))
+
+    return _ladder_records(laws, getattr(_split_ladder_data, "PROVED", {}), ladders.split_enclosure, measured, "split")
