@@ -24,6 +24,7 @@ lie, and the count of ball evaluations (the proof's cost, a deterministic number
 from __future__ import annotations
 
 import heapq
+import time
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Callable, Sequence
@@ -67,7 +68,8 @@ class Enclosure:
     """lo ≤ max |e| ≤ hi (exact rationals); ``sign`` of e at the maximum (0 when the candidates have
     both signs, as at the levelled extrema of a minimax law); ``k_intervals`` the k-intervals
     (k_lo, k_hi), k_hi None for ∞, whose union holds every point where |e| ≥ lo, hence every
-    maximiser; ``k`` their hull; ``evaluations`` the count of ball evaluations (the proof's cost)."""
+    maximiser; ``k`` their hull; ``evaluations`` the count of ball evaluations (the proof's cost,
+    deterministic) and ``seconds`` the time the proof took where it was made (for the record only)."""
 
     lo: Fraction
     hi: Fraction
@@ -75,6 +77,7 @@ class Enclosure:
     k_intervals: tuple
     evaluations: int
     pieces: tuple = field(default=())
+    seconds: float = 0.0
 
     @property
     def width(self) -> Fraction:
@@ -144,6 +147,7 @@ def _clusters(live: list) -> list:
 def enclose_max(pieces: Sequence[Piece], order: int = ORDER, rel_tol: Fraction = REL_TOL,
                 initial: int = 16) -> Enclosure:
     """The :class:`Enclosure` of max |e| over the union of ``pieces`` (see the module docstring)."""
+    t_start = time.perf_counter()
     heap: list = []
     count = 0
     lo = Fraction(0)
@@ -177,4 +181,4 @@ def enclose_max(pieces: Sequence[Piece], order: int = ORDER, rel_tol: Fraction =
         ks = tuple(pieces[i].k_of(a, b) for a, b, i in _clusters(live))
     signs = {sign for *_, sign in live}
     sign = signs.pop() if len(signs) == 1 else 0
-    return Enclosure(lo, hi, sign, ks, count, tuple(p.name for p in pieces))
+    return Enclosure(lo, hi, sign, ks, count, tuple(p.name for p in pieces), time.perf_counter() - t_start)

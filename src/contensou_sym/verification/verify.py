@@ -212,21 +212,22 @@ def run(pattern: str | None = None, json_path: str | None = None, stream=None, c
     return 1 if counts["failed"] else 0
 
 
-_PROOF_NOTE = re.compile(r"relative width ([0-9.e+-]+); ([0-9]+) ball evaluations")
+_PROOF_NOTE = re.compile(r"relative width ([0-9.e+-]+); ([0-9]+) ball evaluations in ([0-9.]+) s")
 
 
 def proof_summary(records: list[Verdict]) -> str:
-    """The closing note on the ``proved`` records: how many, their widest relative enclosure, the
-    cost (ball evaluations and seconds), from the tail every proof's detail ends with."""
+    """The closing note on the ``proved`` records: how many, their relative widths, the cost (ball
+    evaluations, and the seconds the proofs took where they were made: a run that reads them from
+    the derivation store takes less), from the tail every proof's detail ends with."""
     proved = [(r, _PROOF_NOTE.search(r.detail)) for r in records if r.status == "proved"]
     found = [(r, m) for r, m in proved if m]
     if not found:
         return ""
     widths = [float(m.group(1)) for _, m in found]
     cost = sum(int(m.group(2)) for _, m in found)
-    seconds = sum(r.seconds for r, _ in found)
+    seconds = sum(float(m.group(3)) for _, m in found)
     return (f"proved: {len(found)} enclosures by ball arithmetic, relative widths {min(widths):.1e} to "
-            f"{max(widths):.1e}; cost {cost} ball evaluations, {seconds:.1f} s")
+            f"{max(widths):.1e}; cost {cost} ball evaluations, {seconds:.1f} s of proof")
 
 
 def _as_json(records: list[Verdict]) -> list[dict]:

@@ -28,8 +28,9 @@ def _num(x: Fraction | None, digits: int = 12) -> str:
 
 
 def proof_note(enc) -> str:
-    """"relative width w; n ball evaluations": the tail of every proved record (verify sums it)."""
-    return f"relative width {float(enc.width):.1e}; {enc.evaluations} ball evaluations"
+    """"relative width w; n ball evaluations in s s": the tail of every proved record (verify sums
+    it; the seconds are those of the proof where it was made, before the store kept it)."""
+    return f"relative width {float(enc.width):.1e}; {enc.evaluations} ball evaluations in {enc.seconds:.2f} s"
 
 
 def _inside(value, enc, slack: Fraction = Fraction(1, 10**18)) -> bool:
