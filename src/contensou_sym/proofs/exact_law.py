@@ -18,8 +18,8 @@ on the whole closed piece:
   g_j = Σ_i N_i a_{j+p−i} + Σ_i D_i s_{j+p−i} *exact rationals* (a_n, s_n the Taylor
   coefficients of asin u and sqrt(1 − u²)); the coefficients below u^p cancel exactly (checked).
   The tail beyond u^N is bounded rigorously: |a_n| ≤ 1 (a_{2m+1} = C(2m, m)/(4^m (2m + 1)) and
-  C(2m, m) ≤ 4^m) and |s_n| ≤ 1/2 for n ≥ 1 (|C(1/2, m)| ≤ 1/2), so |g_j| ≤ C_G = Σ|N_i| + Σ|D_i|/2,
-  and on [0, b] the j-th Taylor coefficient of the tail at any point is at most C_G times that of
+  C(2m, m) ≤ 4^m) and |s_n| ≤ 1 (|C(1/2, m)| ≤ 1/2 for m ≥ 1), so |g_j| ≤ C_G = Σ|N_i| + Σ|D_i|,
+  and for |ξ| ≤ b the i-th Taylor coefficient of the tail at ξ is at most C_G times that of
   Σ_{n>N} u^n = u^(N+1)/(1 − u) at u = b (a series with positive coefficients).  N is chosen per
   interval so that the tail is below 2^−(PREC+20).
 
@@ -39,7 +39,7 @@ from flint import arb, arb_series, fmpq
 from ..derive import contact, split_ladder
 from ..derive.calculus import DerivationError, is_zero
 from ..derive.symbols import k
-from .ball import PREC, ProofError, ball, working
+from .ball import PREC, ProofError, ball, upper, working
 from .polynomial import Polynomial, polynomial, rational_function
 
 __all__ = ["U1", "Y1", "K1", "U", "Y", "HertzLaw", "hertz_law", "asin_coefficients", "sqrt_coefficients"]
@@ -74,7 +74,7 @@ def sqrt_coefficients(n: int) -> list[Fraction]:
 
 def _check_series_bounds(a: list[Fraction], s: list[Fraction]) -> None:
     """The bounds the tail uses, on every coefficient computed (they hold for all n: see above)."""
-    if any(abs(x) > 1 for x in a) or any(abs(x) > Fraction(1, 2) for x in s[1:]):
+    if any(abs(x) > 1 for x in a) or any(abs(x) > 1 for x in s):
         raise ProofError("a Taylor coefficient of asin or sqrt(1 − u²) exceeds its bound")
 
 
@@ -123,7 +123,7 @@ class HertzLaw:
         if any(bracket[j] != 0 for j in range(p)):
             raise DerivationError(f"{name}: the far form has a pole at u = 0")
         self.far_coeffs = bracket[p:]
-        self.far_bound = sum(map(abs, N), Fraction(0)) + sum(map(abs, D), Fraction(0)) / 2
+        self.far_bound = sum(map(abs, N), Fraction(0)) + sum(map(abs, D), Fraction(0))
         with working(PREC):
             self._far_balls = tuple(arb(fmpq(c.numerator, c.denominator)) for c in self.far_coeffs)
 
@@ -139,9 +139,10 @@ class HertzLaw:
         return self.A(kk) * y.acos() + self.Bk(kk) * y
 
     def far_terms(self, b: Fraction) -> int:
-        """The number of terms N + 1 for which the tail on [0, b] is below 2^−(PREC+20)."""
-        if not 0 <= b <= U1:
-            raise ValueError(f"b must be in [0, {U1}], got {b}")
+        """The number of terms N + 1 for which the tail on [−b, b] is below 2^−(PREC+20) (b ≤ U_1
+        up to the radius of a ball)."""
+        if not 0 <= b < Fraction(1, 2):
+            raise ValueError(f"b must be in [0, 1/2), got {b}")
         target = Fraction(1, 2**_TAIL_BITS)
         n = 1
         while self.far_bound * b ** (n) / (1 - b) > target:
@@ -150,9 +151,11 @@ class HertzLaw:
                 raise ProofError(f"{self.name}: the far series needs more than {len(self.far_coeffs)} terms")
         return n
 
-    def far(self, x0: arb, b: Fraction, n: int) -> arb_series:
-        """Series (length n) of G = F or kM at u = x0 + h, for a ball x0 ⊂ [0, b], b ≤ U_1: the
-        truncated exact series plus, coefficient by coefficient, the ball of its tail."""
+    def far(self, x0: arb, n: int) -> arb_series:
+        """Series (length n) of G = F or kM at u = x0 + h, for a ball x0 ⊂ [−b, b], b ≤ U_1: the
+        truncated exact series plus, coefficient by coefficient, the ball of its tail (b is the
+        exact upper bound of |x0|)."""
+        b = upper(abs(x0))
         terms = self.far_terms(b)
         h = arb_series([x0, 1], prec=n)
         out = Polynomial(self._far_balls[:terms])(h)

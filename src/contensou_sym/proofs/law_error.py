@@ -107,7 +107,7 @@ def pieces(name: str, kind: str, law, exact: HertzLaw | None = None) -> list[Pie
             approx = law.far(u)
         else:
             approx = law.P((1 - u * u).sqrt())
-        return combine(approx, X.far(interval_ball(a, b), b, n), None if force else u)
+        return combine(approx, X.far(interval_ball(a, b), n), None if force else u)
 
     out.append(Piece("far", Fraction(0), U1, far, lambda a, b: (1 / b if b else None, 1 / a if a else None)))
     return out

@@ -60,7 +60,7 @@ from mpmath import mp, mpf
 from mpmath.libmp import dps_to_prec
 
 from .gauss_legendre import gauss_legendre
-from .inputs import check_dps, check_pressure, parse_k
+from .inputs import check_dps, check_pressure, parse_k, show
 from .tanh_sinh import TANH_SINH, integrate, nodes
 
 __all__ = ["force", "transverse_force", "moment", "moment_about_ic", "normal_load"]
@@ -213,14 +213,35 @@ def normal_load(dps: int = 50, pressure: str = "hertz") -> mpf:
         return +value
 
 
-def force(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
+def _ball(k: object, dps: int, pressure: str, index: int, name: str):
+    """The ``index``-th of (F, M, M_h) as an Arb ball (:mod:`.balls`), arguments checked."""
+    from .balls import friction_balls
+
+    k, dps, pressure = parse_k(k), check_dps(dps), check_pressure(pressure)
+    value = friction_balls(k, dps, pressure)[index]
+    if value is None:
+        raise ValueError(f"{name} is infinite at k = inf: there is no ball to return")
+    return value
+
+
+def _flag(ball: object) -> bool:
+    if not isinstance(ball, bool):
+        raise ValueError(f"ball must be True or False, got {show(ball)}")
+    return ball
+
+
+def force(k: object, dps: int = 50, pressure: str = "hertz", ball: bool = False):
     """F / (N f): the friction force opposite to the slip of the contact centre, eq. (1.1)/(1.3).
 
     F = ∬ σ cos θ dA (the elementary forces projected on the slip of C), by 2-D quadrature.
     k = h/ε ≥ 0; k = inf (pure sliding) gives 1.  ``pressure`` is "hertz" (the paper's) or
     "uniform" (σ = N/(πε²)); the same for :func:`moment`, :func:`moment_about_ic`,
-    :func:`transverse_force` and :func:`normal_load`.
+    :func:`transverse_force` and :func:`normal_load`.  ``ball=True``: an Arb ball (``flint.arb``)
+    that provably contains F, of relative radius ≤ 10^−(dps−3), from the θ-quadrature of the chord
+    moments in Arb (:mod:`.balls`); the same for :func:`moment` and :func:`moment_about_ic`.
     """
+    if _flag(ball):
+        return _ball(k, dps, pressure, 0, "F")
     return _friction_law(parse_k(k), check_dps(dps), check_pressure(pressure))[0]
 
 
@@ -232,18 +253,23 @@ def transverse_force(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
     return _friction_law(parse_k(k), check_dps(dps), check_pressure(pressure))[1]
 
 
-def moment(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
+def moment(k: object, dps: int = 50, pressure: str = "hertz", ball: bool = False):
     """M / (N f ε): the friction moment about the contact centre C, eq. (1.5).
 
     Positive when it opposes the spin.  M = ∬ σ (P − C)·(P − I)/|P − I| dA.
-    k = inf (pure sliding) gives 0.
+    k = inf (pure sliding) gives 0.  ``ball`` as in :func:`force`.
     """
+    if _flag(ball):
+        return _ball(k, dps, pressure, 1, "M")
     return _friction_law(parse_k(k), check_dps(dps), check_pressure(pressure))[2]
 
 
-def moment_about_ic(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
+def moment_about_ic(k: object, dps: int = 50, pressure: str = "hertz", ball: bool = False):
     """M_h / (N f ε): the friction moment about the instantaneous centre I (the M_h integrals).
 
-    M_h = ∬ σ |P − I| dA, positive when it opposes the spin.  k = inf gives +inf.
+    M_h = ∬ σ |P − I| dA, positive when it opposes the spin.  k = inf gives +inf (with
+    ``ball=True``: ValueError, an infinite value has no ball).  ``ball`` as in :func:`force`.
     """
+    if _flag(ball):
+        return _ball(k, dps, pressure, 2, "M_h")
     return _friction_law(parse_k(k), check_dps(dps), check_pressure(pressure))[3]
