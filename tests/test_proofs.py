@@ -39,8 +39,9 @@ def error_function(name: str, kind: str, law: sp.Expr, dps: int = 50):
     R = sp.lambdify(k, law, "mpmath")
 
     def e(kk):
-        with mp.workdps(dps + 10):
-            X = pade.exact_value(name, kk, dps + 10)
+        d = max(dps, mp.mp.dps) + 10   # never below the caller's (mp.diff raises the precision)
+        with mp.workdps(d):
+            X = pade.exact_value(name, kk, d)
             return R(kk) / X - 1 if kind == "rel" else R(kk) - X
     return e
 
@@ -144,7 +145,8 @@ def _ladder_error(law):
 
 
 def _split_error(law):
-    P = [mp.mpf(str(sp.N(c, 45))) for c in law.coeffs]
+    with mp.workdps(50):
+        P = [mp.mpf(str(sp.N(c, 50))) for c in law.coeffs]
 
     def e(kk):
         with mp.workdps(50):
