@@ -557,7 +557,9 @@ def _has_positive_pole(law: sp.Expr) -> bool:
 
 
 def pade_max_error(law: sp.Expr, name: str, dps: int = 30, npts: int = 400) -> tuple[float, float]:
-    """(max |law/X − 1| over k ≥ 0, the k where it is attained) against the exact uniform law.
+    """(max |law/X − 1| over k ≥ 0, the k where it is attained) against the exact uniform law:
+    *measured*, not proved (a sample and a refinement of its largest point; the Hertz fits and
+    ladders are proved by :mod:`contensou_sym.proofs`).
 
     Sampled at ``npts`` Chebyshev points in t = k/(1 + k) ∈ (0, 1) (both ends included through
     the limits: the fits match the exact values there), the largest refined by golden-section

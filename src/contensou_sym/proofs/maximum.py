@@ -69,7 +69,8 @@ class Enclosure:
     both signs, as at the levelled extrema of a minimax law); ``k_intervals`` the k-intervals
     (k_lo, k_hi), k_hi None for ∞, whose union holds every point where |e| ≥ lo, hence every
     maximiser; ``k`` their hull; ``evaluations`` the count of ball evaluations (the proof's cost,
-    deterministic) and ``seconds`` the time the proof took where it was made (for the record only)."""
+    deterministic) and ``seconds`` the processor time the proof took where it was made (for the
+    record only)."""
 
     lo: Fraction
     hi: Fraction
@@ -147,7 +148,7 @@ def _clusters(live: list) -> list:
 def enclose_max(pieces: Sequence[Piece], order: int = ORDER, rel_tol: Fraction = REL_TOL,
                 initial: int = 16) -> Enclosure:
     """The :class:`Enclosure` of max |e| over the union of ``pieces`` (see the module docstring)."""
-    t_start = time.perf_counter()
+    t_start = time.process_time()
     heap: list = []
     count = 0
     lo = Fraction(0)
@@ -181,4 +182,4 @@ def enclose_max(pieces: Sequence[Piece], order: int = ORDER, rel_tol: Fraction =
         ks = tuple(pieces[i].k_of(a, b) for a, b, i in _clusters(live))
     signs = {sign for *_, sign in live}
     sign = signs.pop() if len(signs) == 1 else 0
-    return Enclosure(lo, hi, sign, ks, count, tuple(p.name for p in pieces), time.perf_counter() - t_start)
+    return Enclosure(lo, hi, sign, ks, count, tuple(p.name for p in pieces), time.process_time() - t_start)
