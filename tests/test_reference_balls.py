@@ -91,3 +91,47 @@ def test_ball_flag_is_a_bool(bad):
 def test_bad_k_still_raises_with_ball():
     with pytest.raises(ValueError, match="k"):
         ref.moment(-1, 30, ball=True)
+
+
+# ---------------------------------------------------------------- the slip time τ* (Padé law)
+
+STOP_POINTS = [(0.05, 1.0, 1.0), (0.9, 0.2, 3.0), (0.3, 1.0, 1e-3), (1e-3, 1.0, 1e3), (1.0, 1e3, 1e-3),
+               (0.5, 0.0, 2.0), (0.5, 2.0, 0.0), ("1e-6", "1", "1"), (0.3, 1.0, 1e60)]
+
+
+def _closed_form_stop_time(mu, u0, v0):
+    """The derivation's τ* (₂F₁ closed form of similarity.stop_time) at 45 digits."""
+    import sympy as sp
+
+    from contensou_sym.derive import similarity
+    from contensou_sym.derive.symbols import mu as MU, u_0, v_0
+
+    if float(u0) == 0:
+        return 3 * mp.pi * mp.mpf(v0) / 7
+    if float(v0) == 0:
+        return 16 * mp.mpf(u0) / (5 * mp.mpf(mu))
+    expr = similarity.stop_time().subs({MU: sp.Rational(str(mu)) if isinstance(mu, str) else sp.Rational(mu),
+                                        u_0: sp.Rational(str(u0)) if isinstance(u0, str) else sp.Rational(u0),
+                                        v_0: sp.Rational(str(v0)) if isinstance(v0, str) else sp.Rational(v0)})
+    return mp.mpf(str(sp.N(expr, 45)))
+
+
+@pytest.mark.parametrize("mu, u0, v0", STOP_POINTS)
+def test_pade_stop_time_ball_contains_the_closed_form_and_the_taylor_solver(mu, u0, v0):
+    b = ref.stop_time(mu, u0, v0, law="pade", dps=30, ball=True)
+    assert b.rad() <= abs(b).lower() * arb(10) ** -27
+    with mp.workdps(50):
+        assert _contains(b, _closed_form_stop_time(mu, u0, v0))
+    assert _contains(b, ref.stop_time(mu, u0, v0, law="pade", dps=35))
+
+
+def test_stop_time_ball_of_the_exact_law_raises():
+    with pytest.raises(QuadratureError, match="exact-law"):
+        ref.stop_time(0.3, 1, 1, law="exact", ball=True)
+
+
+def test_stop_time_ball_checks_its_arguments():
+    with pytest.raises(ValueError, match="mu"):
+        ref.stop_time(0, 1, 1, law="pade", ball=True)
+    with pytest.raises(ValueError, match="ball"):
+        ref.stop_time(0.3, 1, 1, law="pade", ball="yes")

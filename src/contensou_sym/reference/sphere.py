@@ -5,7 +5,8 @@ from __future__ import annotations
 from mpmath import mp, mpf
 
 from .collocation import EXACT_DIGITS, MAX_EXTRA_DIGITS, exact_point, exact_stop
-from .inputs import check_dps, check_law, parse_nonneg, show
+from .errors import QuadratureError
+from .inputs import check_dps, check_law, parse_nonneg, scalar, show
 from .pade_slip import slip_solution
 
 __all__ = ["sphere_stop_time", "sphere_trajectory", "sphere_slip_distance", "stop_time", "trajectory",
@@ -22,7 +23,8 @@ def _sphere_values(mu, u0, v0) -> list:
     return out
 
 
-def sphere_stop_time(mu: object, u0: object, v0: object, law: str = "exact", dps: int = 30) -> mpf:
+def sphere_stop_time(mu: object, u0: object, v0: object, law: str = "exact", dps: int = 30,
+                     ball: bool = False):
     """τ* from (u_0, v_0): the time at which u and v vanish (mpmath, first principles).
 
     ``law="exact"``: the sphere under the exact law (1.3)/(1.5), F and M by the θ-quadrature of
@@ -30,8 +32,23 @@ def sphere_stop_time(mu: object, u0: object, v0: object, law: str = "exact", dps
     system (2.6) with the Padé fits (1.4)/(1.6), by Taylor series.  ``mu`` ∈ (0, 1], ``u0``,
     ``v0`` ≥ 0: floats are taken exactly (as binary64 values), decimal strings exactly to the
     working precision.
+
+    ``ball=True``: an Arb ball (``flint.arb``) that provably contains τ*, of relative radius
+    ≤ 10^−(dps−3) (:mod:`.stop_time_balls`: the orbit integral of (2.6), its singular end by series
+    with Cauchy's bound, the rest by Arb's quadrature).  Only for ``law="pade"``: for the exact law
+    there is no enclosure yet, and QuadratureError is raised rather than an unproved ball returned.
     """
     law, dps = check_law(law), check_dps(dps)
+    if not isinstance(ball, bool):
+        raise ValueError(f"ball must be True or False, got {show(ball)}")
+    if ball:
+        with mp.workdps(dps + _SPHERE_GUARD):
+            _sphere_values(mu, u0, v0)
+        if law == "exact":
+            raise QuadratureError("no rigorous enclosure of the exact-law slip time: ball=True needs law='pade'")
+        from .stop_time_balls import pade_stop_time_ball
+
+        return pade_stop_time_ball(scalar(mu), scalar(u0), scalar(v0), dps)
     with mp.workdps(dps + _SPHERE_GUARD):
         m_, u_, v_ = _sphere_values(mu, u0, v0)
         if law == "exact":
