@@ -37,12 +37,13 @@ import sympy as sp
 from flint import arb, arb_series, fmpq
 
 from ..derive import contact, split_ladder
-from ..derive.calculus import DerivationError, is_zero
+from ..derive.calculus import DerivationError
 from ..derive.symbols import k
 from .ball import PREC, ProofError, ball, upper, working
 from .polynomial import Polynomial, polynomial, rational_function
 
-__all__ = ["U1", "Y1", "K1", "U", "Y", "HertzLaw", "hertz_law", "asin_coefficients", "sqrt_coefficients"]
+__all__ = ["U1", "Y1", "K1", "U", "Y", "HertzLaw", "ExactSeries", "hertz_law", "asin_coefficients",
+           "sqrt_coefficients", "laurent"]
 
 U1 = Fraction(5, 13)
 Y1 = Fraction(12, 13)
@@ -102,7 +103,7 @@ class HertzLaw:
         w = 1 if name == "force" else 1 / U
         e_asin = sp.expand(w * A.subs(k, 1 / U))
         e_sqrt = sp.expand(w * B.subs(k, 1 / U) / U)
-        parts = [_laurent(e) for e in (e_asin, e_sqrt)]
+        parts = [laurent(e) for e in (e_asin, e_sqrt)]
         p = max(0, *(-j for part in parts for j in part))
         N, D = ([part.get(i - p, Fraction(0)) for i in range(max(part) + p + 1)] for part in parts)
         # the same function as w·(A(k)·asin(1/k) + B(k)·sqrt(k² − 1)) at k = 1/u (asin_sqrt_parts
@@ -117,15 +118,15 @@ class HertzLaw:
         total = n_far + p + max(len(N), len(D))
         a, s = asin_coefficients(total), sqrt_coefficients(total)
         _check_series_bounds(a, s)
-        bracket = [sum((N[i] * a[j - i] for i in range(len(N)) if 0 <= j - i), Fraction(0))
-                   + sum((D[i] * s[j - i] for i in range(len(D)) if 0 <= j - i), Fraction(0))
-                   for j in range(n_far + p)]
-        if any(bracket[j] != 0 for j in range(p)):
-            raise DerivationError(f"{name}: the far form has a pole at u = 0")
-        self.far_coeffs = bracket[p:]
-        self.far_bound = sum(map(abs, N), Fraction(0)) + sum(map(abs, D), Fraction(0))
-        with working(PREC):
-            self._far_balls = tuple(arb(fmpq(c.numerator, c.denominator)) for c in self.far_coeffs)
+        self.far_series = ExactSeries.of_products(((N, a), (D, s)), p, n_far, name)
+
+    @property
+    def far_coeffs(self) -> list[Fraction]:
+        return self.far_series.coeffs
+
+    @property
+    def far_bound(self) -> Fraction:
+        return self.far_series.bound
 
     # ---------------------------------------------------------------- the pieces
 
@@ -138,42 +139,64 @@ class HertzLaw:
         kk = (1 - y * y).rsqrt()
         return self.A(kk) * y.acos() + self.Bk(kk) * y
 
-    def far_terms(self, b: Fraction) -> int:
-        """The number of terms N + 1 for which the tail on [−b, b] is below 2^−(PREC+20) (b ≤ U_1
-        up to the radius of a ball)."""
-        if not 0 <= b < Fraction(1, 2):
-            raise ValueError(f"b must be in [0, 1/2), got {b}")
+    def far(self, x0: arb, n: int) -> arb_series:
+        """Series (length n) of G = F or kM at u = x0 + h, x0 a ball in [−U_1, U_1] (:class:`ExactSeries`)."""
+        return self.far_series(x0, n)
+
+
+class ExactSeries:
+    """G(x) = Σ g_j x^j with exact rational ``coeffs`` g_0 … g_{N_max} and a ``bound`` C ≥ |g_j| for
+    every j (also beyond N_max): evaluated as the truncated series plus a ball for the tail."""
+
+    def __init__(self, coeffs: list[Fraction], bound: Fraction, name: str = ""):
+        self.coeffs, self.bound, self.name = coeffs, bound, name
+        with working(PREC):
+            self._balls = tuple(arb(fmpq(c.numerator, c.denominator)) for c in coeffs)
+
+    @classmethod
+    def of_products(cls, parts, p: int, n: int, name: str = "") -> "ExactSeries":
+        """The series of Σ_i P_i(x)·S_i(x)/x^p for polynomials P_i (coefficient lists) and series
+        S_i (coefficient lists with |coefficient| ≤ 1): the coefficients below x^p must cancel
+        (checked, exactly); the bound is Σ_i Σ_j |P_ij|."""
+        bracket = [sum((P[i] * S[j - i] for P, S in parts for i in range(len(P)) if 0 <= j - i < len(S)),
+                       Fraction(0)) for j in range(n + p)]
+        if any(bracket[j] != 0 for j in range(p)):
+            raise DerivationError(f"{name}: the series has a pole at 0")
+        return cls(bracket[p:], sum((abs(c) for P, _ in parts for c in P), Fraction(0)), name)
+
+    def terms(self, b: Fraction) -> int:
+        """The number of terms N for which the tail on [−b, b] is below 2^−(PREC+20)."""
+        if not 0 <= b < 1:
+            raise ValueError(f"b must be in [0, 1), got {b}")
         target = Fraction(1, 2**_TAIL_BITS)
         n = 1
-        while self.far_bound * b ** (n) / (1 - b) > target:
+        while self.bound * b**n / (1 - b) > target:
             n += 1
-            if n >= len(self.far_coeffs):
-                raise ProofError(f"{self.name}: the far series needs more than {len(self.far_coeffs)} terms")
+            if n >= len(self.coeffs):
+                raise ProofError(f"{self.name}: the series needs more than {len(self.coeffs)} terms at {float(b)}")
         return n
 
-    def far(self, x0: arb, n: int) -> arb_series:
-        """Series (length n) of G = F or kM at u = x0 + h, for a ball x0 ⊂ [−b, b], b ≤ U_1: the
-        truncated exact series plus, coefficient by coefficient, the ball of its tail (b is the
-        exact upper bound of |x0|)."""
+    def __call__(self, x0: arb, n: int) -> arb_series:
+        """The series (length n) of G at x = x0 + h: the truncated series plus, coefficient by
+        coefficient, the ball of the tail, whose j-th Taylor coefficient at any ξ with |ξ| ≤ b is at
+        most C times that of Σ_{i≥N} x^i = x^N/(1 − x) at b (b the exact upper bound of |x0|)."""
         b = upper(abs(x0))
-        terms = self.far_terms(b)
+        terms = self.terms(b)
         h = arb_series([x0, 1], prec=n)
-        out = Polynomial(self._far_balls[:terms])(h)
-        bb = ball(b)
-        hb = arb_series([bb, 1], prec=n)
-        majorant = hb**terms * (1 - hb).inv() * ball(self.far_bound)
+        out = Polynomial(self._balls[:terms])(h)
+        hb = arb_series([ball(b), 1], prec=n)
+        majorant = hb**terms * (1 - hb).inv() * ball(self.bound)
         unit = arb(0, 1)
-        tail = arb_series([c.abs_upper() * unit for c in majorant.coeffs()], prec=n)
-        return out + tail
+        return out + arb_series([c.abs_upper() * unit for c in majorant.coeffs()], prec=n)
 
 
-def _laurent(e: sp.Expr) -> dict[int, Fraction]:
-    """{exponent: coefficient} of a Laurent polynomial in u over ℚ."""
+def laurent(e: sp.Expr, var: sp.Symbol = U) -> dict[int, Fraction]:
+    """{exponent: coefficient} of a Laurent polynomial in ``var`` over ℚ."""
     out: dict[int, Fraction] = {}
     for term in sp.Add.make_args(sp.expand(e)):
-        c, j = term.as_coeff_exponent(U)
-        if c.has(U) or not j.is_Integer or not sp.sympify(c).is_Rational:
-            raise DerivationError(f"{e} is not a Laurent polynomial in u over Q")
+        c, j = term.as_coeff_exponent(var)
+        if c.has(var) or not j.is_Integer or not sp.sympify(c).is_Rational:
+            raise DerivationError(f"{e} is not a Laurent polynomial in {var} over Q")
         out[int(j)] = out.get(int(j), Fraction(0)) + Fraction(int(c.p), int(c.q))
     return out
 

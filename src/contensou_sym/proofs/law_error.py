@@ -24,7 +24,7 @@ import sympy as sp
 from flint import arb, arb_series, fmpq
 
 from ..derive.symbols import k
-from .ball import ProofError, lower, upper
+from .ball import lower, upper
 from .exact_law import U, U1, Y1, HertzLaw, hertz_law
 from .maximum import Piece, interval_ball
 from .polynomial import Polynomial, RationalFunction, polynomial, rational_function

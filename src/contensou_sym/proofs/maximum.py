@@ -9,7 +9,9 @@ m and half-width r, Taylor's theorem with the Lagrange remainder gives, for ever
 
 e_j(m) the coefficients at the point m (balls of tiny radius: the values of e and its
 derivatives at m, computed at the working precision) and c_n the n-th coefficient at the ball
-[a, b] (it encloses e^(n)(η)/n! for every η there).  This *upper* bound U is tight to O(r²) at a
+[a, b] (it encloses e^(n)(η)/n! for every η there); the smaller of U and the enclosure of e over
+the ball (the constant coefficient at [a, b]) is kept — a piece where e is not smooth up to an end
+(the uniform pressure's log at k = 1) gives only that enclosure there.  The Taylor bound U is tight to O(r²) at a
 maximum (where e'(m) = O(r)), and its only interval overestimation is in the remainder, r^n times
 the width of c_n: the derivatives' cancellation (e = R/X − 1 with R ≈ X) is computed at points,
 where the balls are tiny.  The *lower* bound is |e(m)| itself (the lower end of its ball).
@@ -121,10 +123,14 @@ def _bound(piece: Piece, a: Fraction, b: Fraction, order: int) -> tuple[Fraction
         rj *= r
         c = _coefficient(at_m, j) if j < order else _coefficient(on_ab, order)
         spread += abs(c) * rj
-    if not spread.is_finite():
-        return INF, lower(abs(e0)), 0
+    whole = _coefficient(on_ab, 0)       # e over the whole ball (a zeroth-order enclosure)
+    direct = abs(whole)
+    if not spread.is_finite():           # no Taylor bound (a piece may give only the enclosure)
+        if not direct.is_finite():
+            return INF, lower(abs(e0)), 0
+        sign = 1 if whole > 0 else (-1 if whole < 0 else 0)
+        return upper(direct), lower(abs(e0)), sign
     U = upper(abs(e0) + spread)
-    direct = abs(_coefficient(on_ab, 0))
     if direct.is_finite():
         U = min(U, upper(direct))
     L = lower(abs(e0))
@@ -160,6 +166,15 @@ def enclose_max(pieces: Sequence[Piece], order: int = ORDER, rel_tol: Fraction =
             lo = max(lo, L)
             heapq.heappush(heap, (-U, a, b, piece_index, sign))
 
+        for p in pieces:  # the ends of the pieces: lower bounds (a maximum may sit at an end)
+            for end in (p.lo, p.hi):
+                try:
+                    value = _coefficient(p.series(end, end, 1), 0)
+                except (ValueError, ZeroDivisionError):
+                    continue
+                count += 1
+                if value.is_finite():
+                    lo = max(lo, lower(abs(value)))
         for i, p in enumerate(pieces):
             step = (p.hi - p.lo) / initial
             for j in range(initial):

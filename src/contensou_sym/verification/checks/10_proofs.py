@@ -1,4 +1,5 @@
-"""Proved by ball arithmetic: the maximum errors of the fits (1.4), (1.6) and of every committed law.
+"""Proved by ball arithmetic: the maximum errors of the fits (1.4), (1.6), of every committed law, and of
+the uniform-pressure two-point Padé fits.
 
 Each record is ``proved`` when its enclosure lo ≤ max |e| ≤ hi was computed here (Arb balls,
 :mod:`contensou_sym.proofs`; read from the derivation store after the first run), is tight
@@ -111,3 +112,22 @@ def split_maxima_proved():
             return val, 1 / mp.sqrt((1 - y) * (1 + y))
 
     return _ladder_records(laws, getattr(_split_ladder_data, "PROVED", {}), ladders.split_enclosure, measured, "split")
+
+
+@check("uniform-pressure fits' max errors proved by ball arithmetic", "uniform", alone=True)
+def uniform_fit_maxima_proved():
+    from ...derive import uniform
+    from ...proofs import uniform as proofs_uniform
+
+    out = []
+    for (name, n), rows in uniform.pade_fits(3).items():
+        for a, law, err, at in rows:
+            enc = proofs_uniform.fit_max_error(name, n, a)
+            with mp.workdps(30):
+                ok = enc.width <= WIDTH and _inside(mp.mpf(err), enc, Fraction(1, 10**12))
+            detail = (f"max |rel. error| in [{_num(enc.lo, 14)}, {_num(enc.hi, 14)}], {_where(enc)}; the "
+                      f"sampled maximum {err:.12g} at k = {at:.8g} {'lies inside' if ok else 'is NOT inside'}; "
+                      f"{proof_note(enc)}")
+            out.append((f"uniform {name} two-point Pade n={n}, a={a} max error proved", "uniform",
+                        "proved" if ok else "failed", detail))
+    return out
