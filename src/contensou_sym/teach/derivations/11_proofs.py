@@ -70,8 +70,29 @@ for table_name, data, measured in (("ladder", _ladder_data.PROVED, _ladder_data.
 table(("law", "measured max", "proved lo", "proved hi", "k-intervals"), rows)
 
 # %% [markdown]
+# ## The uniform pressure
+# The same for the flat punch, whose law has complete elliptic integrals K, E: exact series near k = 0
+# and ∞, Arb's K with E by Legendre's relation in between, and at k = 1 — where K has a logarithmic
+# singularity and the law's higher derivatives are infinite — an enclosure from the expansion of K
+# about m = 1 (DLMF 19.12.1).  The fits of odd split have their maximum exactly at k = 1.
+
+# %%
+from contensou_sym.derive import uniform
+from contensou_sym.proofs import uniform as proofs_uniform
+
+rows = []
+for (name, n), fits in uniform.pade_fits(3).items():
+    for a, law, err, at in fits:
+        enc = proofs_uniform.fit_max_error(name, n, a)
+        rows.append((name, n, a, f"{err:.12g}", mp.nstr(mp.mpf(enc.lo.numerator) / enc.lo.denominator, 13),
+                     mp.nstr(mp.mpf(enc.hi.numerator) / enc.hi.denominator, 13), enc.evaluations))
+table(("quantity", "n", "a", "sampled max", "proved lo", "proved hi", "ball evaluations"), rows)
+verdicts("uniform*proved*")
+
+# %% [markdown]
 # ## The cost
-# A proof costs a few hundred ball evaluations for a Padé law (one peak), a few thousand for a
+# A proof costs a few hundred ball evaluations for a law with one peak, a few thousand for a
 # minimax or split law of high degree (every levelled extremum must be resolved to 1e−10): from
-# 0.1 s to 4 s each on one core, two minutes for all 67 when first proved; ``contensou-sym verify``
-# keeps the results in the derivation store, so a second run and the tests read them.
+# 0.2 s to a few seconds each, under three minutes of processor time for all 80 when first proved;
+# ``contensou-sym verify`` keeps the results in the derivation store, so a second run and the tests
+# read them.  docs/proofs.md has the figures.
