@@ -9,12 +9,13 @@ m and half-width r, Taylor's theorem with the Lagrange remainder gives, for ever
 
 e_j(m) the coefficients at the point m (balls of tiny radius: the values of e and its
 derivatives at m, computed at the working precision) and c_n the n-th coefficient at the ball
-[a, b] (it encloses e^(n)(η)/n! for every η there); the smaller of U and the enclosure of e over
-the ball (the constant coefficient at [a, b]) is kept — a piece where e is not smooth up to an end
-(the uniform pressure's log at k = 1) gives only that enclosure there.  The Taylor bound U is tight to O(r²) at a
+[a, b] (it encloses e^(n)(η)/n! for every η there).  This Taylor bound U is tight to O(r²) at a
 maximum (where e'(m) = O(r)), and its only interval overestimation is in the remainder, r^n times
 the width of c_n: the derivatives' cancellation (e = R/X − 1 with R ≈ X) is computed at points,
-where the balls are tiny.  The *lower* bound is |e(m)| itself (the lower end of its ball).
+where the balls are tiny.  The smaller of U and the enclosure of e over the ball (the constant
+coefficient at [a, b]) is kept: a piece on which e is not smooth up to an end (the uniform
+pressure's logarithm at k = 1) gives only that enclosure there.  The *lower* bound is |e(m)|
+itself (the lower end of its ball), and |e| at the ends of every piece.
 
 Best-first search: the subinterval of largest U is split in two until U_max − lo ≤ (tol/2)·U_max,
 lo the largest lower bound found; then every subinterval not discarded (U ≥ lo) is kept, and
