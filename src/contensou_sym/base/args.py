@@ -28,7 +28,12 @@ def _unwrap(value: Any) -> Any:
 
 def scalar(value: Any) -> Any:
     """A 0-d array as the scalar it holds, and NumPy numbers as Python ``int``/``float`` (exactly);
-    anything else unchanged (mpmath takes neither a float32 nor a 0-d array)."""
+    anything else unchanged (mpmath takes neither a float32 nor a 0-d array).
+
+    >>> import numpy as np
+    >>> scalar(np.float32(0.5)), scalar(np.array(3)), scalar("x")
+    (0.5, 3, 'x')
+    """
     value = _unwrap(value)
     if type(value).__module__ == "numpy" and not isinstance(value, bool) and type(value).__name__ != "bool_":
         if isinstance(value, numbers.Integral):
@@ -39,7 +44,12 @@ def scalar(value: Any) -> Any:
 
 
 def show(value: Any) -> str:
-    """``value`` for a message: numbers plainly (``-1.0``, ``3``), strings quoted, others by repr."""
+    """``value`` for a message: numbers plainly (``-1.0``, ``3``), strings quoted, others by repr.
+
+    >>> import numpy as np
+    >>> show(np.float64(-1.0)), show(3), show("hertz"), show(None)
+    ('-1.0', '3', "'hertz'", 'None')
+    """
     value = _unwrap(value)
     if isinstance(value, bool) or value is None or isinstance(value, str):
         return repr(value)
@@ -78,7 +88,15 @@ def _check_range(name: str, x, shown: str, isnan: bool, isinf: bool, *, positive
 
 
 def integer(name: str, value: Any, *, minimum: int | None = None, allowed: Iterable[int] | None = None) -> int:
-    """``value`` as an ``int`` (int, NumPy integer or 0-d integer array; not bool, not 2.0)."""
+    """``value`` as an ``int`` (int, NumPy integer or 0-d integer array; not bool, not 2.0).
+
+    >>> integer("order", 4, minimum=1)
+    4
+    >>> integer("order", 2.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: order must be an integer, got 2.0
+    """
     v = _unwrap(value)
     if isinstance(v, bool) or not isinstance(v, numbers.Integral):
         raise ValueError(f"{name} must be an integer, got {show(value)}")
@@ -95,7 +113,15 @@ def integer(name: str, value: Any, *, minimum: int | None = None, allowed: Itera
 def real(name: str, value: Any, *, positive: bool = False, nonnegative: bool = False,
          finite: bool = True, maximum: float | None = None) -> float:
     """``value`` as a ``float``: a real scalar (int, float, NumPy scalar, 0-d array), not NaN;
-    finite unless ``finite=False`` (+inf then allowed, −inf only if nothing forbids negatives)."""
+    finite unless ``finite=False`` (+inf then allowed, −inf only if nothing forbids negatives).
+
+    >>> real("tol", 1e-6, positive=True)
+    1e-06
+    >>> real("tol", -1, positive=True)
+    Traceback (most recent call last):
+        ...
+    ValueError: tol must be positive, got -1.0
+    """
     v = _unwrap(value)
     if not _is_number(v):
         raise ValueError(_not_a_real(name, value))
@@ -111,6 +137,11 @@ def mp_real(name: str, value: Any, *, positive: bool = False, nonnegative: bool 
 
     Accepted: Python and NumPy reals (taken exactly), 0-d arrays, mpf, and decimal strings
     (``"0.05"``, rounded once at the working precision); call inside ``mpmath.workdps``.
+
+    >>> import mpmath
+    >>> with mpmath.workdps(30):
+    ...     print(mp_real("mu", "0.05", positive=True))
+    0.05
     """
     import mpmath
 
@@ -130,7 +161,15 @@ def mp_real(name: str, value: Any, *, positive: bool = False, nonnegative: bool 
 
 
 def choice(name: str, value: Any, options: Iterable[str]) -> str:
-    """``value`` if it is one of the strings ``options`` (any other type: ValueError, not TypeError)."""
+    """``value`` if it is one of the strings ``options`` (any other type: ValueError, not TypeError).
+
+    >>> choice("pressure", "hertz", ("hertz", "uniform"))
+    'hertz'
+    >>> choice("pressure", "flat", ("hertz", "uniform"))
+    Traceback (most recent call last):
+        ...
+    ValueError: pressure must be one of 'hertz', 'uniform', got 'flat'
+    """
     options = tuple(options)
     if not isinstance(value, str) or value not in options:
         raise ValueError(f"{name} must be one of {', '.join(map(repr, options))}, got {show(value)}")
@@ -138,7 +177,15 @@ def choice(name: str, value: Any, options: Iterable[str]) -> str:
 
 
 def flag(name: str, value: Any) -> bool:
-    """``value`` as a ``bool``: True/False (or a NumPy bool), nothing else."""
+    """``value`` as a ``bool``: True/False (or a NumPy bool), nothing else.
+
+    >>> flag("at_rest", True)
+    True
+    >>> flag("at_rest", 1)
+    Traceback (most recent call last):
+        ...
+    ValueError: at_rest must be True or False, got 1
+    """
     v = _unwrap(value)
     if not isinstance(v, bool) and type(v).__name__ != "bool_":
         raise ValueError(f"{name} must be True or False, got {show(value)}")
@@ -146,7 +193,11 @@ def flag(name: str, value: Any) -> bool:
 
 
 def dps(value: Any, name: str = "dps") -> int:
-    """Decimal digits of an mpmath computation: a positive integer."""
+    """Decimal digits of an mpmath computation: a positive integer.
+
+    >>> dps(30)
+    30
+    """
     return integer(name, value, minimum=1)
 
 
@@ -155,5 +206,9 @@ PRESSURES = ("hertz", "uniform")
 
 
 def pressure(value: Any) -> str:
-    """``value`` if it names a pressure law of :data:`PRESSURES` (ValueError naming ``pressure``)."""
+    """``value`` if it names a pressure law of :data:`PRESSURES` (ValueError naming ``pressure``).
+
+    >>> pressure("uniform")
+    'uniform'
+    """
     return choice("pressure", value, PRESSURES)

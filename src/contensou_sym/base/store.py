@@ -47,7 +47,13 @@ PRESENTATION = ("cli.py", "teach/")
 
 
 def cache_dir() -> Path:
-    """``$CONTENSOU_SYM_CACHE``, else ``$XDG_CACHE_HOME/contensou-sym``, else ``~/.cache/contensou-sym``."""
+    """``$CONTENSOU_SYM_CACHE``, else ``$XDG_CACHE_HOME/contensou-sym``, else ``~/.cache/contensou-sym``.
+
+    >>> from unittest import mock
+    >>> with mock.patch.dict(os.environ, {"CONTENSOU_SYM_CACHE": "/tmp/cs"}):
+    ...     print(cache_dir().as_posix())
+    /tmp/cs
+    """
     base = os.environ.get("CONTENSOU_SYM_CACHE")
     if base:
         return Path(base)
@@ -57,7 +63,12 @@ def cache_dir() -> Path:
 
 @functools.lru_cache(maxsize=1)
 def source_hash() -> str:
-    """SHA-256 (first 16 hex digits) of the package's ``.py`` files, all but :data:`PRESENTATION`."""
+    """SHA-256 (first 16 hex digits) of the package's ``.py`` files, all but :data:`PRESENTATION`.
+
+    >>> h = source_hash()
+    >>> len(h), set(h) <= set("0123456789abcdef")
+    (16, True)
+    """
     digest = hashlib.sha256()
     for path in sorted(PACKAGE_DIR.rglob("*.py")):
         rel = path.relative_to(PACKAGE_DIR).as_posix()
@@ -78,21 +89,50 @@ def _versions() -> str:
 
 
 def store_dir() -> Path:
-    """The folder of this source and these versions."""
+    """The folder of this source and these versions.
+
+    >>> store_dir().name.startswith(f"derivations-{source_hash()}-py")
+    True
+    """
     return cache_dir() / f"derivations-{source_hash()}-{_versions()}"
 
 
 def enabled() -> bool:
+    """False when ``CONTENSOU_SYM_STORE`` is ``off``, ``0`` or ``no``: the store is neither read nor written.
+
+    >>> from unittest import mock
+    >>> with mock.patch.dict(os.environ, {"CONTENSOU_SYM_STORE": "off"}):
+    ...     enabled()
+    False
+    """
     return os.environ.get("CONTENSOU_SYM_STORE", "").lower() not in ("off", "0", "no")
 
 
 def enable_writing() -> None:
-    """Let this process and the processes it starts write the store (the command line does this)."""
+    """Let this process and the processes it starts write the store (the command line does this).
+
+    >>> from unittest import mock
+    >>> with mock.patch.dict(os.environ):
+    ...     enable_writing()
+    ...     os.environ["CONTENSOU_SYM_STORE_WRITE"]
+    '1'
+    """
     os.environ[_WRITE_FLAG] = "1"
 
 
 def writable() -> bool:
-    """True in a command-line run outside a test."""
+    """True in a command-line run outside a test.
+
+    >>> from unittest import mock
+    >>> outside_tests = {k: v for k, v in os.environ.items() if k not in ("PYTEST_CURRENT_TEST", "CONTENSOU_SYM_STORE")}
+    >>> with mock.patch.dict(os.environ, outside_tests, clear=True):
+    ...     enable_writing()
+    ...     print(writable())
+    ...     os.environ["PYTEST_CURRENT_TEST"] = "a test"
+    ...     print(writable())
+    True
+    False
+    """
     return enabled() and os.environ.get(_WRITE_FLAG) == "1" and "PYTEST_CURRENT_TEST" not in os.environ
 
 
@@ -138,7 +178,16 @@ def _prune(keep: Path) -> None:
 
 def stored(func: Callable[..., T]) -> Callable[..., T]:
     """Memoize ``func`` (a pure derivation of hashable, ``repr``-stable arguments) in memory and in
-    the derivation store; a drop-in for ``functools.lru_cache(maxsize=None)``."""
+    the derivation store; a drop-in for ``functools.lru_cache(maxsize=None)``.
+
+    >>> calls = []
+    >>> @stored
+    ... def square(n):
+    ...     calls.append(n)
+    ...     return n * n
+    >>> square(12), square(12), calls
+    (144, 144, [12])
+    """
     name = f"{func.__module__}.{func.__qualname__}"
     memo: dict[str, Any] = {}
 
