@@ -12,11 +12,23 @@ import sympy as sp
 
 
 class DerivationError(RuntimeError):
-    """A symbolic step failed its own check (e.g. d/dx of an antiderivative ≠ integrand)."""
+    """A symbolic step failed its own check (e.g. d/dx of an antiderivative ≠ integrand).
+
+    >>> x, m = sp.Symbol("x", real=True), sp.Symbol("m", positive=True)
+    >>> elliptic_antiderivative(sp.sin(x) / sp.sqrt(1 - m * sp.sin(x)**2), x, m)
+    Traceback (most recent call last):
+        ...
+    contensou_sym.derive.calculus.DerivationError: sin(x)/sqrt(-m*sin(x)**2 + 1) is not R(sin²x)/sqrt(1 − m sin²x): odd in sin
+    """
 
 
 def is_zero(expr: sp.Expr) -> bool:
-    """True when ``expr`` simplifies to exactly 0 (``simplify(expr) == 0``); matrices elementwise."""
+    """True when ``expr`` simplifies to exactly 0 (``simplify(expr) == 0``); matrices elementwise.
+
+    >>> x = sp.Symbol("x", real=True)
+    >>> is_zero(sp.sin(x)**2 + sp.cos(x)**2 - 1), is_zero(sp.sin(x))
+    (True, False)
+    """
     expr = sp.sympify(expr)
     if isinstance(expr, sp.MatrixBase):
         return all(is_zero(e) for e in expr)
@@ -30,6 +42,10 @@ def antiderivative(integrand: sp.Expr, var: sp.Symbol) -> sp.Expr:
 
     Raises :class:`DerivationError` if SymPy returns an unevaluated integral or a function
     whose derivative is not the integrand.
+
+    >>> x = sp.Symbol("x", real=True)
+    >>> antiderivative(x * sp.exp(x), x)
+    (x - 1)*exp(x)
     """
     G = sp.integrate(integrand, var)
     if G.has(sp.Integral):
@@ -44,6 +60,10 @@ def definite_integral(integrand: sp.Expr, var: sp.Symbol, lower: sp.Expr, upper:
 
     G must be continuous on the interval; the callers use it only where the integrand is
     smooth on the closed interval (the endpoints of the Hertz chords, the θ-ranges).
+
+    >>> x = sp.Symbol("x", real=True)
+    >>> definite_integral(sp.sqrt(1 - x**2), x, -1, 1)
+    pi/2
     """
     G = antiderivative(integrand, var)
     return sp.simplify(G.subs(var, upper) - G.subs(var, lower))
@@ -86,6 +106,10 @@ def elliptic_antiderivative(integrand: sp.Expr, var: sp.Symbol, m: sp.Expr) -> s
     is matched with R.  The result is differentiated back and compared with the integrand exactly
     (normal form modulo cos² + sin² = 1 and d² = 1 − m sin², d the root).  Raises
     :class:`DerivationError` if the integrand is not of that form or the check fails.
+
+    >>> x, m = sp.Symbol("x", real=True), sp.Symbol("m", positive=True)
+    >>> elliptic_antiderivative(sp.sin(x)**2 / sp.sqrt(1 - m * sp.sin(x)**2), x, m)
+    -elliptic_e(x, m)/m + elliptic_f(x, m)/m
     """
     s = sp.Dummy("s")
     root = sp.sqrt(1 - m * sp.sin(var) ** 2)

@@ -12,7 +12,12 @@ __all__ = ["gauss_legendre", "panels"]
 
 @lru_cache(maxsize=None)
 def gauss_legendre(n: int) -> tuple[list, list]:
-    """Nodes and weights of the n-point Gauss–Legendre rule on [−1, 1] at the working precision."""
+    """Nodes and weights of the n-point Gauss–Legendre rule on [−1, 1] at the working precision.
+
+    >>> xs, ws = gauss_legendre(3)       # ±sqrt(3/5), 0 with weights 5/9, 8/9, 5/9
+    >>> [mpmath.nstr(x, 12) for x in xs], [mpmath.nstr(w, 12) for w in ws]
+    (['0.774596669241', '0.0', '-0.774596669241'], ['0.555555555556', '0.888888888889', '0.555555555556'])
+    """
     with mpmath.workdps(mpmath.mp.dps):
         xs, ws = [], []
         for i in range(1, n + 1):
@@ -32,7 +37,14 @@ def gauss_legendre(n: int) -> tuple[list, list]:
 
 
 def panels(a, b, breaks: list) -> list[tuple]:
-    """Panels of width ≤ 1 covering [a, b], graded geometrically (ratio 1/2, to 2^−23) at each break."""
+    """Panels of width ≤ 1 covering [a, b], graded geometrically (ratio 1/2, to 2^−23) at each break.
+
+    >>> panels(0, 3, [])
+    [(0, 1), (1, 2), (2, 3)]
+    >>> p = panels(mpmath.mpf(0), mpmath.mpf(2), [mpmath.mpf(1)])
+    >>> len(p), [(float(a), float(b)) for a, b in p[:2]], p[22][1] == 1 - mpmath.mpf(2)**-23
+    (48, [(0.0, 0.5), (0.5, 0.75)], True)
+    """
     pts = {a, b}
     x = a
     while x + 1 < b:
