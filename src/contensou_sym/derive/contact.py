@@ -73,12 +73,20 @@ __all__ = [
 # ---------------------------------------------------------------- the model ---------------------
 
 def hertz_pressure() -> sp.Expr:
-    """Hertz normal stress σ(ρ) = 3N/(2πε²) · sqrt(1 − ρ²/ε²) on the contact circle (section 1)."""
+    """Hertz normal stress σ(ρ) = 3N/(2πε²) · sqrt(1 − ρ²/ε²) on the contact circle (section 1).
+
+    >>> hertz_pressure()
+    3*N*sqrt(1 - rho**2/epsilon**2)/(2*pi*epsilon**2)
+    """
     return 3 * N / (2 * sp.pi * eps**2) * sp.sqrt(1 - rho**2 / eps**2)
 
 
 def uniform_pressure() -> sp.Expr:
-    """Uniform normal stress σ = N/(πε²) of a flat punch on the contact circle ρ ≤ ε."""
+    """Uniform normal stress σ = N/(πε²) of a flat punch on the contact circle ρ ≤ ε.
+
+    >>> uniform_pressure()
+    N/(pi*epsilon**2)
+    """
     return N / (sp.pi * eps**2) + 0 * rho
 
 
@@ -87,7 +95,15 @@ _EDGE = {"hertz": sp.Rational(1, 2), "uniform": sp.Integer(0)}
 
 
 def pressure_law(pressure: str = "hertz") -> sp.Expr:
-    """σ(ρ) for ``pressure`` ∈ {"hertz", "uniform"}."""
+    """σ(ρ) for ``pressure`` ∈ {"hertz", "uniform"}.
+
+    >>> pressure_law("uniform")
+    N/(pi*epsilon**2)
+    >>> pressure_law("flat")
+    Traceback (most recent call last):
+        ...
+    ValueError: pressure must be one of 'hertz', 'uniform', got 'flat'
+    """
     return {"hertz": hertz_pressure, "uniform": uniform_pressure}[pressure_name(pressure)]()
 
 
@@ -97,7 +113,13 @@ def _edge_factor(pressure: str) -> sp.Expr:
 
 
 def slip_velocity() -> sp.Matrix:
-    """Slip velocity ω ẑ × (P − I) of the point P = (x, y), with I at the origin."""
+    """Slip velocity ω ẑ × (P − I) of the point P = (x, y), with I at the origin.
+
+    >>> slip_velocity()
+    Matrix([
+    [-omega*y],
+    [ omega*x]])
+    """
     return sp.Matrix([0, 0, omega]).cross(sp.Matrix([x, y, 0]))[:2, 0]
 
 
@@ -105,6 +127,9 @@ def elementary_force(pressure: str = "hertz") -> sp.Matrix:
     """Coulomb's law: dF/dA = −f σ · (slip velocity)/|slip velocity| at P = (x, y).
 
     σ is evaluated at ρ = |P − C| with C = (h, 0).
+
+    >>> sp.simplify(elementary_force("uniform").norm())      # |dF/dA| = f σ
+    N*f/(pi*epsilon**2)
     """
     w = slip_velocity()
     sigma = pressure_law(pressure).subs(rho, sp.sqrt((x - h) ** 2 + y**2))
@@ -119,23 +144,39 @@ def _polar(expr: sp.Expr) -> sp.Expr:
 
 
 def radicand() -> sp.Expr:
-    """1 − ρ²/ε² in the (θ, q) variables: −q² + 2qk cos θ + 1 − k² (under the root in 1.2)."""
+    """1 − ρ²/ε² in the (θ, q) variables: −q² + 2qk cos θ + 1 − k² (under the root in 1.2).
+
+    >>> radicand()
+    -k**2 + 2*k*q*cos(theta) - q**2 + 1
+    """
     r2 = _polar((x - h) ** 2 + y**2) / eps**2
     return sp.expand(sp.simplify(1 - r2))
 
 
 def half_chord() -> sp.Expr:
-    """a(θ, k) = sqrt(1 − k² sin²θ): the radicand is a² − (q − k cos θ)²."""
+    """a(θ, k) = sqrt(1 − k² sin²θ): the radicand is a² − (q − k cos θ)².
+
+    >>> half_chord()
+    sqrt(-k**2*sin(theta)**2 + 1)
+    """
     return sp.sqrt(1 - k**2 * sp.sin(theta) ** 2)
 
 
 def chord_ends() -> tuple[sp.Expr, sp.Expr]:
-    """q_∓ = k cos θ ∓ sqrt(1 − k² sin²θ): where the ray θ from I crosses the contact circle (1.2)."""
+    """q_∓ = k cos θ ∓ sqrt(1 − k² sin²θ): where the ray θ from I crosses the contact circle (1.2).
+
+    >>> chord_ends()
+    (k*cos(theta) - sqrt(-k**2*sin(theta)**2 + 1), k*cos(theta) + sqrt(-k**2*sin(theta)**2 + 1))
+    """
     return k * sp.cos(theta) - half_chord(), k * sp.cos(theta) + half_chord()
 
 
 def theta_star() -> sp.Expr:
-    """θ*, with sin θ* = ε/h = 1/k: the half-angle under which the contact is seen from I (k > 1)."""
+    """θ*, with sin θ* = ε/h = 1/k: the half-angle under which the contact is seen from I (k > 1).
+
+    >>> theta_star().subs(k, 2)
+    pi/6
+    """
     return sp.asin(1 / k)
 
 
@@ -156,6 +197,13 @@ def Q(n: int, pressure: str = "hertz") -> sp.Expr:
     ``n`` is an integer >= 0 (int or NumPy integer; not bool).  For ``pressure="uniform"`` the
     weight sqrt(radicand) is replaced by 1 (σ ∝ radicand^α with α = 0): Q_1 = 2a k cos θ,
     Q_2 = 2a³/3 + 2a k² cos²θ.
+
+    >>> Q(1)                                    # (π/2) k cos θ · a²
+    -pi*k*(k*sin(theta) - 1)*(k*sin(theta) + 1)*cos(theta)/2
+    >>> Q(-1)
+    Traceback (most recent call last):
+        ...
+    ValueError: n must be >= 0, got -1
     """
     return _Q(integer("n", n, minimum=0), pressure_name(pressure))
 
@@ -179,12 +227,20 @@ def _per_area(component: sp.Expr) -> sp.Expr:
 
 
 def force_per_area(pressure: str = "hertz") -> sp.Expr:
-    """Integrand of (1.1): the component of dF/dA opposite to the slip of C, f σ cos θ, in (θ, q)."""
+    """Integrand of (1.1): the component of dF/dA opposite to the slip of C, f σ cos θ, in (θ, q).
+
+    >>> force_per_area()
+    3*N*f*sqrt(-k**2 + 2*k*q*cos(theta) - q**2 + 1)*cos(theta)/(2*pi*epsilon**2)
+    """
     return _polar(-elementary_force(pressure)[1])
 
 
 def normal_load(pressure: str = "hertz") -> sp.Expr:
-    """∬ σ dA over the contact circle, in polar coordinates about C: equals N (the normalisation)."""
+    """∬ σ dA over the contact circle, in polar coordinates about C: equals N (the normalisation).
+
+    >>> normal_load(), normal_load("uniform")
+    (N, N)
+    """
     r = sp.Symbol("r", positive=True)
     sigma = pressure_law(pressure).subs(rho, r)
     radial = definite_integral(sigma * r, r, 0, eps)
@@ -204,6 +260,9 @@ def force_density(pressure: str = "hertz") -> sp.Expr:
 
     Derived from the component of the elementary force opposite to the slip of C (−y):
     −dF_y/dA = f σ cos θ, times the area element q dq dθ.  Uniform pressure: (1/π) cos θ · Q_1.
+
+    >>> force_density()                         # (3/2π) cos θ · Q_1
+    -3*k*(k*sin(theta) - 1)*(k*sin(theta) + 1)*cos(theta)**2/4
     """
     pressure = pressure_name(pressure)
     fy = force_per_area(pressure) * eps**2 / (N * f)
@@ -211,7 +270,11 @@ def force_density(pressure: str = "hertz") -> sp.Expr:
 
 
 def transverse_force_density(pressure: str = "hertz") -> sp.Expr:
-    """θ-integrand of the force component along the line IC (x): odd in θ, so it integrates to 0."""
+    """θ-integrand of the force component along the line IC (x): odd in θ, so it integrates to 0.
+
+    >>> transverse_force_density()
+    3*k*(k*sin(theta) - 1)*(k*sin(theta) + 1)*sin(theta)*cos(theta)/4
+    """
     pressure = pressure_name(pressure)
     fx = _per_area(-elementary_force(pressure)[0])
     return sp.simplify(fx / _edge_factor(pressure)) * Q(1, pressure)
@@ -221,6 +284,9 @@ def moment_about_ic_density(pressure: str = "hertz") -> sp.Expr:
     """θ-integrand of M_h/(Nfε): (3/2π) Q_2(θ, k)  (uniform pressure: (1/π) Q_2).
 
     The moment about I of the element is |P − I| × (f σ dA) = ε q · f σ ε² q dq dθ.
+
+    >>> moment_about_ic_density()               # (3/2π) Q_2
+    -3*(k*sin(theta) - 1)*(k*sin(theta) + 1)*(-k**2*sin(theta)**2 + 4*k**2*cos(theta)**2 + 1)/16
     """
     pressure = pressure_name(pressure)
     dF = elementary_force(pressure)
@@ -235,6 +301,9 @@ def moment_density(pressure: str = "hertz") -> sp.Expr:
     −(3/2π)(q² − k q cos θ) per unit sqrt(radicand) dq dθ, so the density is
     (3/2π)(Q_2 − k cos θ Q_1) (the sign makes M > 0 when it opposes ω); uniform pressure:
     (1/π)(Q_2 − k cos θ Q_1) = 2a³/(3π).
+
+    >>> moment_density("uniform")               # 2a³/(3π)
+    2*(-k**2*sin(theta)**2 + 1)**(3/2)/(3*pi)
     """
     pressure = pressure_name(pressure)
     dF = elementary_force(pressure)
@@ -260,6 +329,9 @@ def theta_integral(density: sp.Expr, pressure: str = "hertz") -> sp.Piecewise:
 
     Hertz densities are polynomials in cos θ, sin θ (elementary integrals).  Uniform densities
     carry odd powers of a = sqrt(1 − k² sin²θ): see :func:`elliptic_theta_integral`.
+
+    >>> theta_integral(sp.cos(theta)**2)
+    Piecewise((pi/2, k <= 1), (asin(1/k) + sqrt(k**2 - 1)/k**2, True))
     """
     if pressure_name(pressure) == "uniform":
         return elliptic_theta_integral(density)
@@ -337,22 +409,41 @@ def _tidy(expr: sp.Expr) -> sp.Expr:
 
 
 def force(pressure: str = "hertz") -> sp.Piecewise:
-    """F/(Nf) as a Piecewise in k: the sliding friction force, eq. (1.3)."""
+    """F/(Nf) as a Piecewise in k: the sliding friction force, eq. (1.3).
+
+    >>> F = force()
+    >>> F.args[0]                               # k ≤ 1: (3π/32) k (4 − k²)
+    (-3*pi*k*(k - 2)*(k + 2)/32, k <= 1)
+    >>> F.subs(k, sp.Rational(1, 2))
+    45*pi/256
+    """
     return _force(pressure_name(pressure))
 
 
 def moment_about_ic(pressure: str = "hertz") -> sp.Piecewise:
-    """M_h/(Nfε) as a Piecewise in k: the friction moment about the instantaneous centre."""
+    """M_h/(Nfε) as a Piecewise in k: the friction moment about the instantaneous centre.
+
+    >>> moment_about_ic().args[0]
+    (-3*pi*(k**4 - 8*k**2 - 8)/128, k <= 1)
+    """
     return _moment_about_ic(pressure_name(pressure))
 
 
 def moment(pressure: str = "hertz") -> sp.Piecewise:
-    """M/(Nfε) as a Piecewise in k: the pivoting friction moment about the contact centre, eq. (1.5)."""
+    """M/(Nfε) as a Piecewise in k: the pivoting friction moment about the contact centre, eq. (1.5).
+
+    >>> moment().args[0]
+    (3*pi*(3*k**4 - 8*k**2 + 8)/128, k <= 1)
+    """
     return _moment(pressure_name(pressure))
 
 
 def transverse_force(pressure: str = "hertz") -> sp.Piecewise:
-    """The force component along IC, per Nf: zero on both branches (symmetry, section 1)."""
+    """The force component along IC, per Nf: zero on both branches (symmetry, section 1).
+
+    >>> transverse_force()
+    0
+    """
     return _transverse_force(pressure_name(pressure))
 
 
@@ -387,13 +478,24 @@ QUANTITIES = ("force", "moment", "moment_about_ic")
 
 
 def quantity(name: str, pressure: str = "hertz") -> sp.Piecewise:
-    """The Piecewise for ``name`` ∈ {"force", "moment", "moment_about_ic"}."""
+    """The Piecewise for ``name`` ∈ {"force", "moment", "moment_about_ic"}.
+
+    >>> quantity("moment").subs(k, 0)
+    3*pi/16
+    """
     table = {"force": force, "moment": moment, "moment_about_ic": moment_about_ic}
     return table[choice("quantity", name, QUANTITIES)](pressure)
 
 
 def branches(name: str, pressure: str = "hertz") -> tuple[sp.Expr, sp.Expr]:
-    """(expression for k ≤ 1, expression for k > 1) of a quantity."""
+    """(expression for k ≤ 1, expression for k > 1) of a quantity.
+
+    >>> inner, outer = branches("force")
+    >>> outer
+    (3*k/16 + 3/(8*k))*sqrt(k**2 - 1) + (-3*k**3/16 + 3*k/4)*asin(1/k)
+    >>> sp.simplify(inner.subs(k, 1) - outer.subs(k, 1))
+    0
+    """
     pw = quantity(name, pressure)
     return pw.args[0].expr, pw.args[1].expr
 
@@ -403,6 +505,9 @@ def asin_sqrt_parts(name: str) -> tuple[sp.Expr, sp.Expr]:
     """(A, B), rational in k, with the k > 1 branch of ``name`` = A(k)·asin(1/k) + B(k)·sqrt(k² − 1).
 
     Raises :class:`DerivationError` if the branch is not of that form or the parts do not rebuild it.
+
+    >>> asin_sqrt_parts("force")
+    (-3*k*(k - 2)*(k + 2)/16, 3*(k**2 + 2)/(16*k))
     """
     _, outer = branches(name)
     asin, root = sp.asin(1 / k), sp.sqrt(k**2 - 1)
