@@ -83,6 +83,11 @@ def _checks_quantity(fn: Callable) -> Callable:
 # ---------------------------------------------------------------- the k ≤ 1 branch as a polynomial -
 
 def inner_polynomial(quantity: str) -> sp.Poly:
+    """The k ≤ 1 branch of ``quantity`` as a ``Poly`` in k (DerivationError if it is not one).
+
+    >>> inner_polynomial("force")
+    Poly(-3*pi/32*k**3 + 3*pi/8*k, k, domain='QQ[pi]')
+    """
     inner, _ = _branches(quantity)
     if not inner.is_polynomial(k):
         raise DerivationError(f"{quantity}: the k ≤ 1 branch {inner} is not a polynomial in k")
@@ -92,7 +97,13 @@ def inner_polynomial(quantity: str) -> sp.Poly:
 @_checks_quantity
 @lru_cache(maxsize=None)
 def mpmath_branches(quantity: str) -> tuple[Callable, Callable]:
-    """(inner, outer) of ``quantity`` as mpmath functions of k (for numeric cross-checks)."""
+    """(inner, outer) of ``quantity`` as mpmath functions of k (for numeric cross-checks).
+
+    >>> import mpmath
+    >>> inner, outer = mpmath_branches("force")
+    >>> mpmath.nstr(outer(mpmath.mpf(2)), 12)
+    '0.974278579257'
+    """
     return closed_forms.branch_callables(quantity)[:2]
 
 
@@ -175,6 +186,11 @@ def one_sided_limits(quantity: str, order: int) -> tuple[sp.Expr, sp.Expr]:
     The left limit is the derivative of the k ≤ 1 polynomial at 1; the right one is that plus the
     limit of the derivative of D = outer − inner from its Puiseux series (module docstring).
     Exact: a SymPy number or ±oo.
+
+    >>> one_sided_limits("force", 1)
+    (3*pi/32, 3*pi/32)
+    >>> one_sided_limits("force", 3)
+    (-9*pi/16, oo)
     """
     order = _args.integer("order", order, minimum=0)
     left = sp.diff(inner_polynomial(quantity).as_expr(), k, order).subs(k, 1)
@@ -185,7 +201,11 @@ def one_sided_limits(quantity: str, order: int) -> tuple[sp.Expr, sp.Expr]:
 
 @_checks_quantity
 def jump(quantity: str, order: int) -> sp.Expr:
-    """Jump (right − left limit) at k = 1 of the order-th derivative: 0, a number, or ±oo."""
+    """Jump (right − left limit) at k = 1 of the order-th derivative: 0, a number, or ±oo.
+
+    >>> jump("force", 2), jump("force", 3)
+    (0, oo)
+    """
     left, right = one_sided_limits(quantity, order)
     return right if right.is_infinite else sp.simplify(right - left)
 
@@ -197,6 +217,9 @@ def smoothness_class(quantity: str) -> int | sp.Expr:
     From the leading Puiseux term d_m (k − 1)^(m/2) of D: m = 2i + 1 gives C^i (the (i+1)-th
     derivative blows up), m = 2i gives C^(i−1) (the i-th derivative jumps by i!·d_{2i}); −1 means
     the quantity itself jumps, ``sympy.oo`` that the branches are one analytic function.
+
+    >>> smoothness_class("force")
+    2
     """
     m = _leading_index(quantity)
     if m is None:
@@ -209,6 +232,9 @@ def leading_singular_term(quantity: str) -> sp.Expr:
     """Leading term d_m·(k − 1)^(m/2) of outer − (analytic continuation of inner) as k → 1+.
 
     E.g. F: (4√2/5)(k − 1)^(5/2).  Returns 0 when the two branches are one analytic function.
+
+    >>> leading_singular_term("force")
+    4*sqrt(2)*(k - 1)**(5/2)/5
     """
     m = _leading_index(quantity)
     if m is None:
@@ -218,7 +244,11 @@ def leading_singular_term(quantity: str) -> sp.Expr:
 
 @_checks_quantity
 def singularity_explanation(quantity: str) -> str:
-    """One sentence: which derivative is first discontinuous at k = 1 and why, from the leading term."""
+    """One sentence: which derivative is first discontinuous at k = 1 and why, from the leading term.
+
+    >>> print(singularity_explanation("force"))
+    force: outer − inner = 4*sqrt(2)*(k - 1)**(5/2)/5 + …, a half-integer power (k−1)^(5/2): its derivatives of order 0..2 vanish at k = 1+, the one of order 3 behaves like (k−1)^(-1/2) and tends to oo; no derivative has a finite non-zero jump.
+    """
     m = _leading_index(quantity)
     if m is None:
         return f"{quantity}: both branches are one analytic function; C^∞ at k = 1"
@@ -242,6 +272,13 @@ def series_at_zero(quantity: str, n: int) -> sp.Expr:
     Near 0 the quantity is its k ≤ 1 branch, a polynomial, so the series terminates: it *is* that
     polynomial.  If it has fewer than n non-zero terms, all of them are returned (F and M_h have 2,
     M has 3), and the result is then exact for 0 ≤ k ≤ 1, with no remainder.
+
+    >>> series_at_zero("force", 5)              # the whole k ≤ 1 polynomial: two terms
+    -3*pi*k**3/32 + 3*pi*k/8
+    >>> series_at_zero("torque", 2)
+    Traceback (most recent call last):
+        ...
+    ValueError: quantity must be one of 'force', 'moment', 'moment_about_ic', got 'torque'
     """
     n = _args.integer("n", n, minimum=1)
     poly = inner_polynomial(quantity)
@@ -262,7 +299,11 @@ def _series_in_w(quantity: str, order: int) -> sp.Expr:
 
 
 def terms_at_infinity(quantity: str, n: int) -> list[tuple[int, sp.Expr]]:
-    """[(exponent of k, coefficient), …]: the first n non-zero terms of outer as k → ∞."""
+    """[(exponent of k, coefficient), …]: the first n non-zero terms of outer as k → ∞.
+
+    >>> terms_at_infinity("force", 3)
+    [(0, 1), (-2, -1/10), (-4, -3/280)]
+    """
     order = 2 * n + 4
     while order <= 64 * (n + 2):
         series = _series_in_w(quantity, order)
@@ -282,6 +323,9 @@ def series_at_infinity(quantity: str, n: int) -> sp.Expr:
 
     F = 1 − 1/(10k²) − 3/(280k⁴) − 1/(336k⁶) − …  (the paper's (1.3) remark stops at O(1/k³));
     M = 1/(5k) + 1/(70k³) + …;  M_h = k + 1/(10k) + … .
+
+    >>> series_at_infinity("force", 4)
+    1 - 1/(10*k**2) - 3/(280*k**4) - 1/(336*k**6)
     """
     n = _args.integer("n", n, minimum=1)
     return sp.Add(*[c * k**p for p, c in terms_at_infinity(quantity, n)])
@@ -289,7 +333,12 @@ def series_at_infinity(quantity: str, n: int) -> sp.Expr:
 
 @dataclass(frozen=True)
 class GeneralTerm:
-    """outer(k) = Σ_{j ≥ 0} coefficient(j)·k^exponent(j) for k > 1 (convergent for k > 1)."""
+    """outer(k) = Σ_{j ≥ 0} coefficient(j)·k^exponent(j) for k > 1 (convergent for k > 1).
+
+    >>> g = general_term_at_infinity("force")
+    >>> g.coefficient, g.exponent
+    (-3*RisingFactorial(1/2, j)/((2*j - 1)*(2*j + 1)*(2*j + 3)*factorial(j)), -2*j)
+    """
 
     quantity: str
     index: sp.Symbol
@@ -297,11 +346,19 @@ class GeneralTerm:
     exponent: sp.Expr
 
     def term(self, jj: int) -> tuple[int, sp.Expr]:
-        """(exponent of k, exact coefficient) of the term with index jj."""
+        """(exponent of k, exact coefficient) of the term with index jj.
+
+        >>> general_term_at_infinity("force").term(2)
+        (-4, -3/280)
+        """
         return int(self.exponent.subs(self.index, jj)), sp.radsimp(sp.expand_func(self.coefficient.subs(self.index, jj)))
 
     def partial_sum(self, n: int) -> sp.Expr:
-        """Σ_{j < n} coefficient(j)·k^exponent(j)."""
+        """Σ_{j < n} coefficient(j)·k^exponent(j).
+
+        >>> general_term_at_infinity("force").partial_sum(3)
+        1 - 1/(10*k**2) - 3/(280*k**4)
+        """
         return sp.Add(*[c * k**p for p, c in (self.term(i) for i in range(n))])
 
 
@@ -355,6 +412,9 @@ def general_term_at_infinity(quantity: str) -> GeneralTerm | None:
         M_h = Σ_j  3 (1/2)_j / (j! (2j−1)²(2j+1)(2j+3)) · k^(1−2j)
 
     Returns None (no closed form derived here) if the exponents do not share one parity.
+
+    >>> general_term_at_infinity("force").term(3)
+    (-6, -1/336)
     """
     A, B = contact.asin_sqrt_parts(quantity)
     a_j, b_j = _binomial_series_checked()
