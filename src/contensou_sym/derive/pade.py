@@ -38,7 +38,11 @@ __all__ = [
 
 @lru_cache(maxsize=None)
 def pade_conditions() -> dict[str, sp.Expr]:
-    """The exact data the fits preserve: F'(0), F(∞), M(0) and lim k·M(k) as k → ∞."""
+    """The exact data the fits preserve: F'(0), F(∞), M(0) and lim k·M(k) as k → ∞.
+
+    >>> pade_conditions()
+    {"F'(0)": 3*pi/8, 'F(oo)': 1, 'M(0)': 3*pi/16, 'kM(oo)': 1/5}
+    """
     F_in, F_out = contact.branches("force")
     M_in, M_out = contact.branches("moment")
     return {
@@ -51,7 +55,11 @@ def pade_conditions() -> dict[str, sp.Expr]:
 
 @lru_cache(maxsize=None)
 def force_pade() -> sp.Expr:
-    """Eq. (1.4): F/(Nf) ≈ 3πk/(8 + 3πk), from αk/(1+βk) with α = F'(0), α/β = F(∞)."""
+    """Eq. (1.4): F/(Nf) ≈ 3πk/(8 + 3πk), from αk/(1+βk) with α = F'(0), α/β = F(∞).
+
+    >>> force_pade()
+    3*pi*k/(3*pi*k + 8)
+    """
     al, be = sp.symbols("alpha beta", positive=True)
     c = pade_conditions()
     law = al * k / (1 + be * k)
@@ -62,7 +70,11 @@ def force_pade() -> sp.Expr:
 
 @lru_cache(maxsize=None)
 def moment_pade() -> sp.Expr:
-    """Eq. (1.6): M/(Nfε) ≈ 3π/(16 + 15πk), from A/(1+Bk) with A = M(0), A/B = lim kM."""
+    """Eq. (1.6): M/(Nfε) ≈ 3π/(16 + 15πk), from A/(1+Bk) with A = M(0), A/B = lim kM.
+
+    >>> moment_pade()
+    3*pi/(15*pi*k + 16)
+    """
     A, B = sp.symbols("A B", positive=True)
     c = pade_conditions()
     law = A / (1 + B * k)
@@ -96,6 +108,13 @@ def exact_value(name: str, kk, dps: int = 30, derivative: bool = False) -> mpmat
 
     ``name`` "force" or "moment"; ``kk`` a finite real >= 0 (float, int, mpf or decimal string);
     ``dps`` a positive integer; ``derivative`` True or False.
+
+    >>> mpmath.nstr(exact_value("force", 2, 30), 20)
+    '0.97427857925749347761'
+    >>> exact_value("force", -1)
+    Traceback (most recent call last):
+        ...
+    ValueError: kk must be >= 0, got -1
     """
     check_quantity(name)
     dps, derivative = _dps(dps), flag("derivative", derivative)
@@ -112,7 +131,12 @@ def _exact_value(name: str, kk, dps: int = 30, derivative: bool = False) -> mpma
 
 @dataclass(frozen=True)
 class Extremum:
-    """One local extremum of an error function: location (k and t = k/(1+k)) and value."""
+    """One local extremum of an error function: location (k and t = k/(1+k)) and value.
+
+    >>> e = error_report(force_pade(), "force", n=50, dps=15).extrema[0]
+    >>> mpmath.nstr(e.k, 12), mpmath.nstr(e.t, 12), mpmath.nstr(e.value, 12)
+    ('0.905918500383', '0.475318593214', '-0.391400253934')
+    """
 
     k: mpmath.mpf
     t: mpmath.mpf
@@ -125,6 +149,10 @@ class ErrorReport:
 
     ``kind`` is ``"rel"`` (approx/exact − 1) or ``"abs"`` (approx − exact); ``value`` is the
     signed error at ``k`` where |error| is largest (k = ∞ when the sup is the limit at ∞).
+
+    >>> r = error_report(moment_pade(), "moment", kind="abs", n=50, dps=15)
+    >>> r.quantity, r.kind, mpmath.nstr(r.k, 12), mpmath.nstr(r.max_abs, 12)
+    ('moment', 'abs', '0.373186190114', '0.230680992369')
     """
 
     quantity: str
@@ -223,7 +251,12 @@ def error_report(approx: sp.Expr, name: str, kind: str = "rel", n: int = 1500, d
     the local extrema with the exact limits of e at k = 0 and k = ∞.
 
     ``approx`` a SymPy rational function of k; ``name`` "force" or "moment"; ``kind`` "rel" or
-    "abs"; ``n`` (grid size) an integer >= 2; ``dps`` a positive integer."""
+    "abs"; ``n`` (grid size) an integer >= 2; ``dps`` a positive integer.
+
+    >>> r = error_report(force_pade(), "force", n=50, dps=15)     # (1.4): 39 % low near k = 0.9
+    >>> mpmath.nstr(r.value, 12), mpmath.nstr(r.k, 12), len(r.extrema)
+    ('-0.391400253934', '0.905918500383', 1)
+    """
     _check_approx(approx)
     check_quantity(name)
     choice("kind", kind, ERROR_KINDS)
@@ -285,6 +318,13 @@ def preserved_properties(approx: sp.Expr, name: str) -> dict[str, tuple[sp.Expr,
     The leading term at ∞ is k^0 for F (→ 1) and k^{−1} for M (~ 1/(5k)); the next term is the
     following power of 1/k (whose exact coefficient is 0 for both: F = 1 − 1/(10k²) + …,
     M = 1/(5k) + 1/(70k³) + …).
+
+    >>> for name, (exact, fit, same) in preserved_properties(force_pade(), "force").items():
+    ...     print(f"{name}: {exact}, {fit}, {same}")
+    value at 0: 0, 0, True
+    slope at 0: 3*pi/8, 3*pi/8, True
+    leading term at ∞: 1, 1, True
+    next term at ∞: 0, -8/(3*pi), False
     """
     _check_approx(approx)
     check_quantity(name)
@@ -296,7 +336,12 @@ def preserved_properties(approx: sp.Expr, name: str) -> dict[str, tuple[sp.Expr,
 
 
 def paper_fit_errors(dps: int = 30) -> dict[tuple[str, str], ErrorReport]:
-    """Max abs and rel error of (1.4) for F and (1.6) for M over k ∈ [0, ∞) (``dps`` a positive integer)."""
+    """Max abs and rel error of (1.4) for F and (1.6) for M over k ∈ [0, ∞) (``dps`` a positive integer).
+
+    >>> errors = paper_fit_errors(15)
+    >>> {key: mpmath.nstr(r.value, 6) for key, r in errors.items()}
+    {('force', 'rel'): '-0.3914', ('force', 'abs'): '-0.343703', ('moment', 'rel'): '-0.478532', ('moment', 'abs'): '-0.230681'}
+    """
     return _paper_fit_errors(_dps(dps))
 
 
