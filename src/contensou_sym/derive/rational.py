@@ -71,6 +71,12 @@ class Law:
     (den[0] = 1); ``split`` is (a, b), the series terms matched at k = 0 and k = ∞, for a
     two-point Padé law, and (c0, c1), the Taylor coefficients of S matched at t = 0 and t = 1
     (see :func:`end_conditions`), for a minimax law.
+
+    >>> law = law_from_free(("force", 1, 0, 1), ["0.5"])     # F = t·P/Q, P(1) = Q(1) re-derived
+    >>> law
+    Law(quantity='force', family='minimax', n=1, num=(3/2,), den=(1, 1/2), split=(0, 1))
+    >>> law.name, law.degree, law.expr()
+    ('minimax[1/1]', (1, 1), 3*k/(2*(3*k/2 + 1)))
     """
 
     quantity: str
@@ -96,7 +102,11 @@ class Law:
         return _weight(self.quantity) * P / Q
 
     def expr(self) -> sp.Expr:
-        """The law as a rational function of k (numerator and denominator expanded, B(0) = 1)."""
+        """The law as a rational function of k (numerator and denominator expanded, B(0) = 1).
+
+        >>> law_from_free(("force", 1, 0, 1), ["0.5"]).expr()
+        3*k/(2*(3*k/2 + 1))
+        """
         return _normalise_k(self.expr_t().subs(T, k / (1 + k)))
 
 
@@ -130,6 +140,13 @@ def two_point_pade(name: str, n: int, a: int, series: tuple | None = None) -> sp
     ℚ(π) (π kept as a symbol while solving); the linearised conditions are the true ones when
     B(0) ≠ 0 and deg B = n, which is checked.  ``series``: (coefficients at 0 in k, at ∞ in
     1/k), at least 2n + 3 of each, of another law (default: the Hertz law's, pade.exact_series).
+
+    >>> two_point_pade("force", 1, 1)                         # (1.4), normalised B(0) = 1
+    3*pi*k/(8*(3*pi*k/8 + 1))
+    >>> two_point_pade("force", 1, 2)
+    Traceback (most recent call last):
+        ...
+    ValueError: a must be in 1..1 for n = 1, got 2
     """
     pade.check_quantity(name)
     b = 2 * n - a
@@ -310,6 +327,11 @@ def physical_checks(law: sp.Expr, name: str) -> dict[str, bool]:
       right sign at k = 1 (F increasing, M decreasing);
     * ``F <= 1`` (force only): 1 − F = (B − A)/B with B − A free of roots in (0, ∞) and of the
       sign of B at 0; ``M > 0`` (moment only): A(0)B(0) > 0 and A has no root in (0, ∞).
+
+    >>> physical_checks(pade.force_pade(), "force")
+    {'value at 0': True, 'limit at ∞': True, 'no pole': True, 'monotone': True, 'F <= 1': True}
+    >>> physical_checks(k / (1 - k), "force")
+    {'value at 0': True, 'limit at ∞': False, 'no pole': False, 'monotone': True, 'F <= 1': False}
     """
     pade.check_quantity(name)
     c = pade.pade_conditions()
@@ -365,7 +387,11 @@ def select_pade_split(name: str, n: int) -> tuple[int, int] | None:
 
 
 def derive_pade_rung(name: str, n: int, split: tuple[int, int]) -> Law:
-    """The two-point Padé law of degree n for the split (a, b), from scratch."""
+    """The two-point Padé law of degree n for the split (a, b), from scratch.
+
+    >>> derive_pade_rung("force", 1, (1, 1))
+    Law(quantity='force', family='pade', n=1, num=(3*pi/8,), den=(1, -1 + 3*pi/8), split=(1, 1))
+    """
     return _from_k(two_point_pade(name, n, split[0]), name, n, "pade", tuple(split))
 
 
@@ -562,6 +588,10 @@ def remez(spec: tuple, dps: int = 40, tol: float = 1e-14, maxiter: int = 40):
     P(t_i) = S_exact(t_i)·(1 + σ(−1)^i E)·Q(t_i) at m = n_free + 1 reference points, solved by
     Newton (mpmath ``findroot``); the reference is exchanged for the alternant of the new error.
     Returns (free coefficients, E, max |e| found) at ``dps`` digits.
+
+    >>> free, E, emax = remez(("force", 1, 0, 1), dps=20)    # F ≈ t(1 + q)/(1 + q t)
+    >>> mpmath.nstr(free[0], 12), mpmath.nstr(E, 12), mpmath.nstr(emax, 12)
+    ('0.547269691117', '0.313363304733', '0.313363304733')
     """
     name, n = spec[:2]
     m = _n_free(spec) + 1
@@ -601,7 +631,11 @@ def remez(spec: tuple, dps: int = 40, tol: float = 1e-14, maxiter: int = 40):
 
 def law_from_free(spec: tuple, free_str: Sequence[str]) -> Law:
     """Exact law from decimal strings of the free coefficients; the pivots are re-derived
-    exactly, so the end conditions (F(0) = 0, F → 1, M(0) = 3π/16, M ~ 1/(5k), …) hold exactly."""
+    exactly, so the end conditions (F(0) = 0, F → 1, M(0) = 3π/16, M ~ 1/(5k), …) hold exactly.
+
+    >>> law_from_free(("force", 1, 0, 1), ["0.5"]).num      # P(1) = Q(1) = 3/2: F → 1
+    (3/2,)
+    """
     name, n = spec[:2]
     fsyms, piv = end_conditions(spec)
     vals = dict(zip(fsyms, (sp.Rational(x) for x in free_str)))
@@ -649,7 +683,17 @@ def fit_minimax(name: str, n: int, dps: int = 40, digits: int = 30):
 def fit_all(max_degree: int = MAX_DEGREE, dps: int = 40) -> dict:
     """Everything :mod:`contensou_sym._ladder_data` holds, computed from scratch (minutes):
     the Padé splits with their exact coefficients, the Remez fits as 30-digit strings, and the
-    certified max relative error of every law (:func:`pade.error_report`, findroot on e')."""
+    certified max relative error of every law (:func:`pade.error_report`, findroot on e').
+
+    >>> fit_all(0)                                            # no degree: nothing to fit
+    {'PADE': {}, 'MINIMAX': {}, 'CERTIFIED': {}}
+    >>> data = fit_all(1, dps=20)                  # doctest: +SKIP
+    certified force pade[1/1]: -0.391400253934 at k = 0.905918500383
+    ('force', 1, 0, 1): levelled E = 0.313363304733, max |e| = 0.313363304733; broken: []
+    ...
+    >>> data["CERTIFIED"]["force:pade:1"]          # doctest: +SKIP
+    ('-0.39140025393449132058', '0.90591850038277097425')
+    """
     pade_laws, minimax, certified = {}, {}, {}
     for name in QUANTITY_NAMES:
         for n in range(1, max_degree + 1):
