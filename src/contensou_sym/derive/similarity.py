@@ -21,8 +21,9 @@ from (u, v), τ* = u T(v/u), is (:func:`stop_time`)
 
 with s = n_q − 1 = 5μ²/(14 − 5μ²), e = s + n_b = μ²/(7 − μ²) and K a rational function of μ
 (:func:`stop_time_parts`).  ₂F₁ is Gauss's hypergeometric function; equivalently
-₂F₁(1, e; 1+s; −bq/a) = (1 − x) ₂F₁(1, 1 − s + e… ) — see :func:`stop_time_beta_form` for the
-incomplete-beta form B(x; s, 1 − e), x = bq/(a + bq).
+₂F₁(1, e; 1+s; −bq/a) = (1 − x)^e ₂F₁(s, e; 1 + s; x) = (1 − x)^e s x^(−s) B(x; s, 1 − e) with
+x = bq/(a + bq) (Pfaff's transformation, then the incomplete beta function): see
+:func:`stop_time_beta_form`.
 
 Public API (the small-μ asymptotics of :mod:`asymptotics` builds on it):
 
@@ -74,7 +75,11 @@ q = q_ratio
 
 @lru_cache(maxsize=None)
 def planar_rates() -> tuple[sp.Expr, sp.Expr]:
-    """(du/dτ, dv/dτ) of (2.6) on u > 0 (α drops out): −5μ²u/(16μu + 15πv), −7v/(8μu + 3πv)."""
+    """(du/dτ, dv/dτ) of (2.6) on u > 0 (α drops out): −5μ²u/(16μu + 15πv), −7v/(8μu + 3πv).
+
+    >>> planar_rates()
+    (-5*mu**2*u/(16*mu*u + 15*pi*v), -7*v/(8*mu*u + 3*pi*v))
+    """
     rhs = sphere.reduced_system()
     du, dv = (sp.simplify(rhs[s].subs(u, up)) for s in (u, v))
     if du.has(alpha) or dv.has(alpha):
@@ -83,7 +88,11 @@ def planar_rates() -> tuple[sp.Expr, sp.Expr]:
 
 
 def scaling_residuals() -> tuple[sp.Expr, sp.Expr]:
-    """The group (u, v, τ) → (λu, λv, λτ): d(λu)/d(λτ) = du/dτ at (λu, λv); both residuals are 0."""
+    """The group (u, v, τ) → (λu, λv, λτ): d(λu)/d(λτ) = du/dτ at (λu, λv); both residuals are 0.
+
+    >>> scaling_residuals()
+    (0, 0)
+    """
     du, dv = planar_rates()
     scaled = {up: lam * up, v: lam * v}
     return (sp.simplify(lam * du.subs(scaled, simultaneous=True) / lam - du),
@@ -92,7 +101,11 @@ def scaling_residuals() -> tuple[sp.Expr, sp.Expr]:
 
 @lru_cache(maxsize=None)
 def canonical_equation() -> sp.Expr:
-    """dp/dq with q = v/u, p = ln v: (d ln v/dτ)/(dq/dτ), a function of q alone (separable)."""
+    """dp/dq with q = v/u, p = ln v: (d ln v/dτ)/(dq/dτ), a function of q alone (separable).
+
+    >>> canonical_equation()
+    -7*(16*mu + 15*pi*q)/(q*(40*mu**3 + 15*pi*mu**2*q - 112*mu - 105*pi*q))
+    """
     du, dv = planar_rates()
     dlnv = dv / v
     dq = (dv * up - v * du) / up**2
@@ -109,6 +122,10 @@ def orbit_constants() -> dict[str, sp.Expr]:
     From the partial fractions dp/dq = n_q/q + n_b b/(a + bq):  n_q = 14/(14 − 5μ²),
     n_b = −21μ²/((7 − μ²)(14 − 5μ²)); s = n_q − 1 (exponent of u in q near q = 0) and
     e = s + n_b = μ²/(7 − μ²) (exponent of u in 1/q as q → ∞, up to the factor q).
+
+    >>> c = orbit_constants()
+    >>> c["a"], c["b"], c["e"]
+    (-8*mu*(5*mu**2 - 14), -15*pi*(mu**2 - 7), -mu**2/(mu**2 - 7))
     """
     expr = canonical_equation()
     num, den = sp.fraction(sp.cancel(expr))
@@ -133,6 +150,10 @@ def orbit() -> tuple[sp.Expr, sp.Expr]:
 
     v = v_0 (q/q_0)^(n_q) ((a + bq)/(a + bq_0))^(n_b),  q_0 = v_0/u_0.  Built from the partial
     fractions of :func:`orbit_constants` and checked: d ln v/dq = dp/dq, v(q_0) = v_0.
+
+    >>> u_q, v_q = orbit()
+    >>> sp.simplify(u_q.subs(q, q_0) - v_0 / q_0), sp.simplify(v_q.subs(q, q_0) - v_0)
+    (0, 0)
     """
     c = orbit_constants()
     v_q = v_0 * (q / q_0) ** c["n_q"] * ((c["a"] + c["b"] * q) / (c["a"] + c["b"] * q_0)) ** c["n_b"]
@@ -145,7 +166,11 @@ def orbit() -> tuple[sp.Expr, sp.Expr]:
 
 @lru_cache(maxsize=None)
 def time_density() -> sp.Expr:
-    """dτ/dq along the orbit through (u_0, v_0): 1/(dq/dτ) with u = u(q); negative (q decreases)."""
+    """dτ/dq along the orbit through (u_0, v_0): 1/(dq/dτ) with u = u(q); negative (q decreases).
+
+    >>> sp.simplify(time_density().subs({q: q_0, v_0: q_0 * u_0, mu: 1}))     # −u P/(q(a + bq)) at q_0
+    -u_0*(3*pi*q_0 + 8)*(15*pi*q_0 + 16)/(18*q_0*(5*pi*q_0 + 4))
+    """
     du, dv = planar_rates()
     dq_dtau = sp.factor(sp.simplify(((dv * up - v * du) / up**2).subs(v, q * up)))
     u_q, _ = orbit()
@@ -171,6 +196,10 @@ def stop_time_parts() -> dict[str, sp.Expr]:
     d/dt [t^(s+j) (a+bt)^(n_b)] = t^(s+j−1)(a+bt)^(n_b−1) [(s+j) a + (s+j+n_b) b t]  reduces I_1, I_2
     to I_0 plus elementary terms, and I_0 = q_0^s a^(n_b−1) ₂F₁(1 − n_b, s; 1 + s; −bq_0/a)/s, which
     Pfaff's transformation turns into (a+bq_0)^(n_b) q_0^s ₂F₁(1, e; 1+s; −bq_0/a)/(a s).
+
+    >>> c = stop_time_parts()
+    >>> c["T0"], c["T1"], c["K"]
+    (16/(5*mu), 3*pi/7, -24/(5*mu))
     """
     c = orbit_constants()
     a_, b_, s, nb = c["a"], c["b"], c["s"], c["n_b"]
@@ -193,7 +222,12 @@ def stop_time_parts() -> dict[str, sp.Expr]:
 
 @lru_cache(maxsize=None)
 def stop_time() -> sp.Expr:
-    """τ*(u_0, v_0) = u_0 T(v_0/u_0), T of :func:`stop_time_parts` (closed form with ₂F₁)."""
+    """τ*(u_0, v_0) = u_0 T(v_0/u_0), T of :func:`stop_time_parts` (closed form with ₂F₁).
+
+    >>> tau = stop_time().subs({mu: sp.Rational(1, 10), u_0: 1, v_0: 1})
+    >>> print(f"{float(tau):.12g}")
+    33.5801868286
+    """
     c = stop_time_parts()
     T = c["T0"] + c["T1"] * q + c["K"] * (c["F"] - 1)
     return u_0 * T.subs(q, v_0 / u_0)
@@ -203,6 +237,9 @@ def stop_time_beta_form() -> sp.Expr:
     """T(q) with the ₂F₁ written as an incomplete beta function: F = (1−x)^(1−e) x^(−s) s B(x; s, 1 − e),
 
     x = bq/(a + bq) (Euler's integral with t = x-substitution; B(x; A, B) = ∫_0^x t^(A−1)(1−t)^(B−1) dt).
+
+    >>> stop_time_beta_form().atoms(sp.Integral)              # B(x; s, 1 − e)
+    {Integral(t**(-5*mu**2/(5*mu**2 - 14) - 1)*(1 - t)**(mu**2/(mu**2 - 7)), (t, 0, -15*pi*q*(mu**2 - 7)/(-8*mu*(5*mu**2 - 14) - 15*pi*q*(mu**2 - 7))))}
     """
     c, o = stop_time_parts(), orbit_constants()
     xx = o["b"] * q / (o["a"] + o["b"] * q)
@@ -222,6 +259,9 @@ def stop_time_rate_residual() -> tuple[sp.Expr, sp.Expr]:
     F'(z) is eliminated with the hypergeometric equation of F = ₂F₁(1, e; 1+s; z) reduced to first
     order, z(1 − z)F' + (s − e z)F = s (proved term by term in
     :func:`hypergeometric_identity_residual`).
+
+    >>> stop_time_rate_residual()
+    (0, 0)
     """
     du, dv = planar_rates()
     c, o = stop_time_parts(), orbit_constants()
@@ -270,6 +310,10 @@ def axis_limits() -> dict[str, sp.Expr]:
     * ``"slope_at_v0=0"``: ∂τ*/∂v_0 at v_0 = 0, T'(0) (= 15π/14, independent of μ);
     * ``"slope_at_u0=0"``: ∂τ*/∂u_0 at u_0 = 0, T0 − K (= 8/μ; ₂F₁ → 0 as q → ∞), approached like u_0^e;
     * ``"u0_exponent"``: the first non-analytic power of u_0 in τ* near u_0 = 0, 1 + e.
+
+    >>> lim = axis_limits()
+    >>> lim["pure_slip"], lim["pure_pivot"], lim["slope_at_v0=0"], lim["slope_at_u0=0"]
+    (3*pi*v_0/7, 16*u_0/(5*mu), 15*pi/14, 8/mu)
     """
     du, dv = planar_rates()
     c, o = stop_time_parts(), orbit_constants()
@@ -296,6 +340,9 @@ def homogeneous_system() -> dict[str, sp.Expr]:
 
     Returns ``{"du/dbeta", "dv/dbeta", "dtau/dbeta"}``; the right-hand sides of (2.7) are
     homogeneous quadratic polynomials (the OCR copy's "elliptic right-hand side").
+
+    >>> homogeneous_system()["du/dbeta"]
+    -5*mu**2*u*(8*mu*u + 3*pi*v)
     """
     du, dv = planar_rates()
     den = sp.Mul(*[d for d in (sp.denom(du), sp.denom(dv))])
@@ -310,6 +357,9 @@ def ray_solutions() -> list[tuple[sp.Expr, sp.Expr]]:
 
     Substituting gives A = −A·(RHS_u at (A, B)), B = −B·(RHS_v at (A, B))... solved exactly:
     (0, 1/(105π)), (1/(40μ³), 0) and ((7 − μ²)/(168μ³), (5μ² − 14)/(315πμ²)).
+
+    >>> ray_solutions()
+    [(0, 1/(105*pi)), (1/(40*mu**3), 0), (-(mu**2 - 7)/(168*mu**3), (5*mu**2 - 14)/(315*pi*mu**2))]
     """
     h = homogeneous_system()
     eqs = [sp.expand(h["du/dbeta"].subs({up: A_ray, v: B_ray}) + A_ray),
@@ -329,6 +379,10 @@ def end_of_slip() -> dict[str, sp.Expr]:
     * ``"u_tau_exponent"``: u ~ (5μ/16)(τ* − τ), exponent 1;
     * ``"v_tau_exponent"``: v ~ C (τ* − τ)^(14/(5μ²));
     * ``"u_tau_slope"``: −du/dτ at v = 0, 5μ/16.
+
+    >>> ends = end_of_slip()
+    >>> ends["u_beta"], ends["v_tau_exponent"], ends["u_tau_slope"]
+    (1/(40*beta*mu**3), 14/(5*mu**2), 5*mu/16)
     """
     h = homogeneous_system()
     dq = sp.factor(sp.simplify(((h["dv/dbeta"] * up - v * h["du/dbeta"]) / up**2).subs(v, q * up) / (q * up)))
