@@ -53,7 +53,11 @@ STATE = (omega_x, omega_y, u, v, alpha)
 
 
 def inertia() -> sp.Expr:
-    """J = 2/5 m R², from ∫ (x² + y²) dm over the homogeneous ball (checked by integration)."""
+    """J = 2/5 m R², from ∫ (x² + y²) dm over the homogeneous ball (checked by integration).
+
+    >>> inertia()
+    2*R**2*m/5
+    """
     r, th, ph = sp.symbols("r theta_s phi_s", nonnegative=True)
     density = m / (sp.Rational(4, 3) * sp.pi * R**3)
     # moment of inertia about the z axis in spherical coordinates: dist² = r² sin²θ
@@ -63,7 +67,11 @@ def inertia() -> sp.Expr:
 
 
 def time_scale() -> sp.Expr:
-    """dτ/dt = 3πNf/(2m): the paper's replacement t → τ (section 2, before (2.6))."""
+    """dτ/dt = 3πNf/(2m): the paper's replacement t → τ (section 2, before (2.6)).
+
+    >>> time_scale()
+    3*pi*N*f/(2*m)
+    """
     return 3 * sp.pi * N * f / (2 * m)
 
 
@@ -80,7 +88,13 @@ def _contact_arm() -> sp.Matrix:
 
 @lru_cache(maxsize=None)
 def contact_velocity() -> sp.Matrix:
-    """Eq. (2.1): velocity of the material point at the contact, ṙ + ω × (−R e_z) = (ẋ − Rω_y, ẏ + Rω_x)."""
+    """Eq. (2.1): velocity of the material point at the contact, ṙ + ω × (−R e_z) = (ẋ − Rω_y, ẏ + Rω_x).
+
+    >>> contact_velocity()
+    Matrix([
+    [-R*omega_y + xdot],
+    [ R*omega_x + ydot]])
+    """
     vel = sp.Matrix([xdot, ydot, 0]) + _omega().cross(_contact_arm())
     if vel[2] != 0:
         raise DerivationError(f"contact velocity has a normal component {vel[2]}")
@@ -88,7 +102,11 @@ def contact_velocity() -> sp.Matrix:
 
 
 def slip_polar() -> dict[sp.Symbol, sp.Expr]:
-    """Eq. (2.2): v = sqrt(v_x² + v_y²) ≥ 0, cos α = v_x/v, sin α = v_y/v, as the map (v_x, v_y) = v(cos α, sin α)."""
+    """Eq. (2.2): v = sqrt(v_x² + v_y²) ≥ 0, cos α = v_x/v, sin α = v_y/v, as the map (v_x, v_y) = v(cos α, sin α).
+
+    >>> slip_polar()
+    {v_x: v*cos(alpha), v_y: v*sin(alpha)}
+    """
     return {v_x: v * sp.cos(alpha), v_y: v * sp.sin(alpha)}
 
 
@@ -141,6 +159,13 @@ def friction_force(law: str = "pade") -> sp.Matrix:
     """Eq. (2.3): (F_x, F_y) = −F (cos α, sin α) with F = N f · 3πk/(8 + 3πk) (1.4), k = v/(ε|ω_z|).
 
     F = 3πNfv/(8ε|ω_z| + 3πv).  The force opposes the slip of the contact point.
+
+    >>> friction_force()[0]
+    -3*pi*N*f*v*cos(alpha)/(8*epsilon*Abs(omega_z) + 3*pi*v)
+    >>> friction_force("exact")
+    Traceback (most recent call last):
+        ...
+    ValueError: law must be one of 'pade', 'general', got 'exact'
     """
     F = _cancel_abs(N * f * _law(law)[0].subs(k, _k_sphere()), omega_z)
     return -F * sp.Matrix([sp.cos(alpha), sp.sin(alpha)])
@@ -152,6 +177,9 @@ def pivot_moment(law: str = "pade") -> sp.Expr:
 
     = −3πNfε²ω_z/(16ε|ω_z| + 15πv): it opposes the spin.  The paper's (2.4) prints the
     magnitude-carrying quantity M_z = +3πNfε²ω_z/(16ε|ω_z| + 15πv) and puts the minus sign in (2.5).
+
+    >>> pivot_moment()
+    -3*pi*N*epsilon**2*f*omega_z/(16*epsilon*Abs(omega_z) + 15*pi*v)
     """
     M = N * f * eps * _law(law)[1].subs(k, _k_sphere())
     return sp.cancel(-sp.sign(omega_z) * M).subs(sp.sign(omega_z) * sp.Abs(omega_z), omega_z)
@@ -159,7 +187,11 @@ def pivot_moment(law: str = "pade") -> sp.Expr:
 
 @_law_cached
 def friction_torque(law: str = "pade") -> sp.Matrix:
-    """Eq. (2.4): torque of the friction about the centre: (−R e_z) × (F_x, F_y, 0) + M_pivot e_z = (R F_y, −R F_x, M_pivot)."""
+    """Eq. (2.4): torque of the friction about the centre: (−R e_z) × (F_x, F_y, 0) + M_pivot e_z = (R F_y, −R F_x, M_pivot).
+
+    >>> friction_torque()[1]
+    3*pi*N*R*f*v*cos(alpha)/(8*epsilon*Abs(omega_z) + 3*pi*v)
+    """
     F = friction_force(law)
     return _contact_arm().cross(sp.Matrix([F[0], F[1], 0])) + sp.Matrix([0, 0, pivot_moment(law)])
 
@@ -173,6 +205,9 @@ def newton_euler(law: str = "pade") -> dict[sp.Symbol, sp.Expr]:
     J ω̇_x = R F_y,  J ω̇_y = −R F_x,  J ω̇_z = −M_z,  m ẍ = F_x,  m ÿ = F_y,
     with J = 2/5 mR² derived by :func:`inertia`; (2.1), (2.2) are substituted back so that
     the right-hand sides depend on the velocities only.
+
+    >>> newton_euler()[omega_z]
+    -15*pi*N*epsilon**2*f*omega_z/(2*R**2*m*(16*epsilon*Abs(omega_z) + 15*pi*v))
     """
     torque, F = friction_torque(law), friction_force(law)
     Jv = inertia()
@@ -194,6 +229,9 @@ def slip_equations(law: str = "pade") -> dict[str, sp.Expr]:
     """d/dt of (v_x, v_y), then of (v, α), from (2.1) and (2.5) (dimensional time t).
 
     v̇_x = ẍ − Rω̇_y,  v̇_y = ÿ + Rω̇_x;  v̇ = (v_x v̇_x + v_y v̇_y)/v,  α̇ = (v_x v̇_y − v_y v̇_x)/v².
+
+    >>> slip_equations()["v"], slip_equations()["alpha"]
+    (-21*pi*N*f*v/(2*m*(8*epsilon*Abs(omega_z) + 3*pi*v)), 0)
     """
     rates = newton_euler(law)
     vx_dot = rates[xdot] - R * rates[omega_y]
@@ -222,6 +260,12 @@ def reduced_system(law: str = "pade") -> dict[sp.Symbol, sp.Expr]:
 
     dω_x/dτ = −5v sin α/(R(8μ|u| + 3πv)),  dω_y/dτ = 5v cos α/(R(8μ|u| + 3πv)),
     du/dτ = −5μ²u/(16μ|u| + 15πv),  dv/dτ = −7v/(8μ|u| + 3πv),  dα/dτ = 0.
+
+    >>> rhs = reduced_system()
+    >>> rhs[u], rhs[v], rhs[alpha]
+    (-5*mu**2*u/(16*mu*Abs(u) + 15*pi*v), -7*v/(8*mu*Abs(u) + 3*pi*v), 0)
+    >>> reduced_system("general")[v]
+    -7*Fhat(v/(mu*Abs(u)))/(3*pi)
     """
     rates = newton_euler(law)
     slip = slip_equations(law)
@@ -245,6 +289,9 @@ def first_integrals() -> dict[str, tuple[sp.Expr, sp.Expr]]:
     * ``"omega_x"``: ω_x, for α = 0;
     * ``"7R omega_y + 5v"``: 7Rω_y + 5v, for α = 0;
     * ``"omega_x - (5/(7R)) v sin(alpha)"``, ``"omega_y + (5/(7R)) v cos(alpha)"``: their forms for any α.
+
+    >>> first_integrals()["7R omega_y + 5v"]               # (integral, its d/dτ)
+    (7*R*omega_y + 5*v, 0)
     """
     rhs = reduced_system()
 
@@ -276,6 +323,10 @@ def quadratures() -> dict[str, sp.Expr]:
         ẏ = −Rω_x,               y = y_0 − Rω_x t.
 
     Returned as expressions in the symbol v (for ẋ, ω_y) and ``Integral`` objects for x, y.
+
+    >>> qd = quadratures()
+    >>> qd["omega_y"], qd["xdot"], qd["y"]
+    ((C_x - 5*v)/(7*R), C_x/7 + 2*v/7, -R*omega_x*t + y_0)
     """
     vf = sp.Function("v")(time)
     # solve (2.1) with v_x = v, v_y = 0 and the first integral 7Rω_y + 5v = C_x for ω_y, ẋ, ẏ
