@@ -104,6 +104,9 @@ def time_along_orbit() -> dict[str, sp.Expr]:
 
     1/(du/dτ) and 1/(dv/dτ) of :func:`similarity.planar_rates` with v = qu: both depend on q
     only (the similarity group), so τ* = 16u_0/(5μ) + (3π/μ²)∫ q du = 3πv_0/7 + (8μ/7)∫ (u/v) dv.
+
+    >>> time_along_orbit()
+    {'dtau/du': -(16*mu + 15*pi*q)/(5*mu**2), 'dtau/dv': -(8*mu + 3*pi*q)/(7*q)}
     """
     du, dv = similarity.planar_rates()
     out = {"dtau/du": sp.factor(sp.simplify((1 / du).subs(v, q * up))),
@@ -120,6 +123,10 @@ def law_form() -> dict[str, sp.Expr]:
     The ratios (dv/dτ)/F_pade(k) and (du/dτ)/(μ M_pade(k)) at v = μku are constants:
     c_v = −7/(3π), c_u = −5/(3π).  (2.6) is linear in the law — F enters only the slip
     equation and M only the spin equation — so any law (F, M) gives the same form.
+
+    >>> lf = law_form()
+    >>> lf["c_v"], lf["c_u"]
+    (-7/(3*pi), -5/(3*pi))
     """
     du, dv = similarity.planar_rates()
     at = {v: mu * k * up}
@@ -146,6 +153,16 @@ def orbit_functions(F: sp.Expr | None = None, M: sp.Expr | None = None) -> dict[
     With dv/dτ = c_v F(k), du/dτ = μ c_u M(k), v = μku and p = ln v:
     d ln u/dp = v (du/dτ)/(u dv/dτ) = μ² (c_u/c_v) kM/F,   dτ/dp = v/(dv/dτ) = μ u k/(c_v F).
     Also returned: γ_0 = γ(0), δ_0 = δ(0) and δ_∞ = lim δ/k (the slip-stage speed).
+
+    >>> of = orbit_functions()                  # the Padé law (1.4), (1.6)
+    >>> of["gamma"], of["delta"]
+    (5*(3*pi*k + 8)/(7*(15*pi*k + 16)), 3*pi*k/7 + 8/7)
+    >>> of["gamma_0"], of["delta_0"], of["delta_inf"]
+    (5/14, 8/7, 3*pi/7)
+    >>> orbit_functions(F="k")
+    Traceback (most recent call last):
+        ...
+    ValueError: F must be a SymPy expression in k (or None for the Padé law), got 'k'
     """
     lf = law_form()
     F = lf["F"] if F is None else _law_expr("F", F)
@@ -163,7 +180,11 @@ def orbit_functions(F: sp.Expr | None = None, M: sp.Expr | None = None) -> dict[
 
 @lru_cache(maxsize=None)
 def z_scale() -> sp.Expr:
-    """Z = bq/a of :mod:`similarity` at q = μk, as μ → 0: Z_0 = (15π/16) k_0."""
+    """Z = bq/a of :mod:`similarity` at q = μk, as μ → 0: Z_0 = (15π/16) k_0.
+
+    >>> z_scale()
+    15*pi/16
+    """
     c = similarity.orbit_constants()
     return sp.limit(c["b"] * mu / c["a"], mu, 0)
 
@@ -178,6 +199,12 @@ def slip_stage() -> dict[str, sp.Expr]:
     v_b' = (∂/∂μ of dv/dτ at μ = 0), v_b(0) = 0;  u_2' = (½ ∂²/∂μ² of du/dτ at μ = 0).
     v_b = (8u_0/(3π)) ln(1 − 7τ/(3πv_0)) is singular at τ_1 = 3πv_0/7: the expansion fails
     where v ~ μu (the inner layer), as it must.
+
+    >>> s = slip_stage()
+    >>> s["v_a"], s["tau_1"]
+    (-7*tau/(3*pi) + v_0, 3*pi*v_0/7)
+    >>> s["v_b"]
+    -8*u_0*log(-7*tau/(3*pi*v_0) + 1)/(3*pi)
     """
     du, dv = similarity.planar_rates()
     s = sp.Symbol("s", nonnegative=True)
@@ -209,6 +236,12 @@ def inner_layer() -> dict[str, sp.Expr]:
     unknown W = 3πK/8 it is W e^W = (3πK_c/8) e^(3πK_c/8) e^(−7(T − T_c)/(8u_0)): the Lambert W
     function.  Returned: the rate, the first integral H(K, T) (dH/dT = 0 along solutions) and
     the Lambert form.
+
+    >>> layer = inner_layer()
+    >>> layer["dK/dT"]
+    -7*K/(u_0*(3*pi*K + 8))
+    >>> layer["first_integral"]
+    3*pi*K*u_0 + 7*T + 8*u_0*log(K)
     """
     du, dv = similarity.planar_rates()
     K = sp.Symbol("K", positive=True)
@@ -230,6 +263,10 @@ def pivot_stage() -> dict[str, sp.Expr]:
 
     Rates of (2.6) at v = 0: du/dτ = −5μ/16 exactly; d ln v/d ln u → (dv/v)/(du/u) at v → 0
     = 14/(5μ²).  So u = (5μ/16)(τ* − τ) and v = v_1 (u/u_1)^(14/(5μ²)) (astronomically small).
+
+    >>> p = pivot_stage()
+    >>> p["du/dsigma"], p["v exponent in u"]
+    (-5/16, 14/(5*mu**2))
     """
     du, dv = similarity.planar_rates()
     du_dsigma = sp.simplify(du.subs(v, 0) / mu)
@@ -248,6 +285,10 @@ def matching() -> dict[str, sp.Expr]:
       inverted slip stage against the layer: it is identically 0 (the layer contains the two-term slip stage);
     * T → +∞ (K → 0): ln K = (C − 7T/u_0)/8 − 3πK/8 → the pivot stage's exponential decay of v
       with rate 7/(8μu_0) = (14/(5μ²)) · (5μ/16)/u_0: the pivot stage's v ∝ u^(14/(5μ²)) at u = u_0.
+
+    >>> m = matching()
+    >>> m["slip residual"], m["layer decay rate of ln K"], m["pivot decay rate of ln v"]
+    (0, 7/(8*u_0), 7/(8*mu*u_0))
     """
     sl, la, pv = slip_stage(), inner_layer(), pivot_stage()
     K = la["K"]
@@ -284,6 +325,14 @@ def composite(order: int = 1) -> dict[str, sp.Expr]:
     Its stage limits are the stage solutions: v ≫ μu_0: the slip stage; (v ~ μu_0): the layer's
     first integral; v → 0: u = (5μ/16)(τ*_c − τ), v ∝ u^(1/κ) (pivot stage).
     Returns {"u": u_c(v), "tau": τ_c(v), "kappa", "lambda", "Lambda"}.
+
+    >>> c = composite(1)
+    >>> c["kappa"], c["lambda"], c["Lambda"]
+    (5*mu**2/14, 3*mu**2/14, (16*mu*u_0 + 15*pi*v_0)/(16*mu*u_0 + 15*pi*v))
+    >>> composite(2)
+    Traceback (most recent call last):
+        ...
+    ValueError: order must be one of 0, 1, got 2
     """
     return _composite(integer("order", order, allowed=(0, 1)))
 
@@ -329,6 +378,10 @@ def stop_time_identity(F: sp.Expr | None = None, M: sp.Expr | None = None) -> di
         Ω(k) = e^{ℓ̃(k)} δ(k)/(1 − μ²γ(k)),   ∫_0^{k_0} (k/k_0)^β dk/k = 1/β.
 
     Returned: {"gamma", "delta", "beta", "ell integrand", "Omega without exp"} (Ω = e^{ℓ̃} · that).
+
+    >>> ident = stop_time_identity()
+    >>> ident["beta"]
+    -5*mu**2/(5*mu**2 - 14)
     """
     of = orbit_functions(F, M)
     G = mu**2 * of["gamma"]
@@ -397,6 +450,9 @@ def stop_time_matched(terms: int = 3) -> dict[int, sp.Expr]:
     Outer (pivot stage) part μΩ(0)/β and inner part μ∫_0^{k_0}(k/k_0)^β (Ω − Ω(0)) dk/k, each
     expanded in μ² at fixed k and k_0 (every term of the inner integrand is integrable at 0),
     integrated term by term (:func:`_int_dz_0_to_Z0` in z = 15πk/16, nested: ℓ̃(k) first); returned in Z_0.
+
+    >>> stop_time_matched(2)
+    {-1: 16/5, 1: 16*Z_0/35 + 24*log(Z_0 + 1)/35}
     """
     return _stop_time_matched(integer("terms", terms, allowed=(1, 2, 3)))
 
@@ -452,6 +508,9 @@ def dilog_lemmas() -> dict[str, sp.Expr]:
     is Σ (−Z)^n {1, H_(n−1), H_n} = −Z/(1+Z), Z ln(1+Z)/(1+Z), −ln(1+Z)/(1+Z) (the Cauchy products
     of Σ x^n with Σ x^n/n); the residuals below are those ODEs, and the first 10 Taylor
     coefficients against the harmonic numbers.
+
+    >>> set(dilog_lemmas().values())
+    {0}
     """
     Z = sp.Symbol("Z", positive=True)
     S = _harmonic_sums(Z)
@@ -481,6 +540,9 @@ def stop_time_from_exact(terms: int = 3) -> dict[int, sp.Expr]:
     F = ₂F₁(1, e; 1+s; −Z) = 1 + Σ_{n≥1} c_n (−Z)^n, c_n = (e)_n/(1+s)_n; with e, s = O(μ²),
     c_n = (e/n)[1 + e H_(n−1) − s H_n + O(μ⁴)] (series of the Γ ratio, ψ(n) = H_(n−1) − γ_E),
     summed with :func:`dilog_lemmas`, then Z = Z(μ) k_0 expanded (q = μk_0).
+
+    >>> stop_time_from_exact(2)
+    {-1: 16/5, 1: 3*pi*k_0/7 + 24*log(15*pi*k_0/16 + 1)/35}
     """
     return _stop_time_from_exact(integer("terms", terms, allowed=(1, 2, 3)))
 
@@ -547,6 +609,12 @@ def stop_time_coefficients() -> dict[int, sp.Expr]:
 
     c_{−1} = 16/5,  c_1 = 3πk_0/7 + (24/35) ln(1 + Z_0),
     c_3 = (6/245)[6Z_0/(1 + Z_0) + 4 ln(1 + Z_0) + 3 ln²(1 + Z_0) + 10 Li₂(−Z_0)].
+
+    >>> c = stop_time_coefficients()
+    >>> c[-1], c[1]
+    (16/5, 16*Z_0/35 + 24*log(Z_0 + 1)/35)
+    >>> c[3]
+    6*(3*Z_0*log(Z_0 + 1)**2 + 4*Z_0*log(Z_0 + 1) + 10*Z_0*polylog(2, -Z_0) + 6*Z_0 + 3*log(Z_0 + 1)**2 + 4*log(Z_0 + 1) + 10*polylog(2, -Z_0))/(245*(Z_0 + 1))
     """
     m_, e_ = stop_time_matched(3), stop_time_from_exact(3)
     for j in e_:
@@ -561,6 +629,12 @@ def stop_time_asymptotic(order: int) -> sp.Expr:
     order 0: 16u_0/(5μ) + 3πv_0/7 (the two stages as if independent; exact on both axes);
     order 1: + (24/35) μu_0 ln(1 + 15πv_0/(16μu_0));   order 2: + μ³u_0 c_3.
     The error of order n is O(μ^(2n+1) u_0) at fixed k_0, i.e. O(μ^(2n+2)) relative.
+
+    >>> stop_time_asymptotic(0)
+    u_0*(3*pi*v_0/(7*u_0) + 16/(5*mu))
+    >>> at = {mu: sp.Rational(1, 10), u_0: 1, v_0: 1}       # exact slip time 33.5801868286 (similarity)
+    >>> [f"{float(stop_time_asymptotic(n).subs(at)):.10f}" for n in (0, 1, 2)]
+    ['33.3463968515', '33.5806482228', '33.5801865821']
     """
     order = integer("order", order, allowed=(0, 1, 2))
     c = {j: e.subs(Z_0, z_scale() * k_0) for j, e in stop_time_coefficients().items()}
@@ -578,6 +652,10 @@ def fixed_ratio_gauges() -> dict[str, sp.Expr]:
     c_j is expanded in w at fixed ln Z and its w⁰ part kept (the w-terms are higher powers of μ,
     e.g. μ·w = O(μ²)); then ln Z = ln(15πq_0/16) + ℓ, ℓ = ln(1/μ).  Returns {"mu^j ell^b": coefficient}
     of τ*/u_0 for the c_j of :func:`stop_time_coefficients` (j = −1, 1, 3).
+
+    >>> g = fixed_ratio_gauges()
+    >>> g["mu^-1 ell^0"], g["mu^0 ell^0"], g["mu^1 ell^1"]
+    (16/5, 3*pi*q_0/7, 24/35)
     """
     Z, w, Lz = sp.symbols("Z w L_Z", positive=True)
     inv = sp.polylog(2, -Z) - (-sp.pi**2 / 6 - sp.log(Z) ** 2 / 2 - sp.polylog(2, -1 / Z))
@@ -621,6 +699,12 @@ def exact_law_stop_time() -> dict[str, object]:
     where lim(δ − δ_∞k) = (3π/7) lim k(1/F − 1/F(∞)) is the 1/k term of F at ∞ (8/(3π) for the Padé,
     0 for the exact law, whose F = 1 − 1/(10k²) + …) and γ_∞ = (5/7) lim kM.
     Returned: leading terms and A, Ψ'(0), and Ψ in closed form on k_0 ≤ 1, for both laws.
+
+    >>> terms = exact_law_stop_time()["exact"]
+    >>> terms["pivot coefficient (of u0/mu)"], terms["slip coefficient (of v0)"], terms["log coefficient A"]
+    (16/5, 3*pi/7, -16/35)
+    >>> terms["Psi(k0), k0<=1"]
+    6*k_0**2/7 - 3*pi*k_0/7 + 8*log(4 - k_0**2)/7 - 16*log(2)/7
     """
     return {name: law_stop_time_terms(name) for name in ("pade", "exact")}
 
@@ -706,6 +790,9 @@ def psi(k0: object, law: str = "exact", dps: int = 30) -> mpmath.mpf:
     same); ``psi(k0, "pade")`` is (24/35) ln(1 + 15πk_0/16).  The k > 1 closed forms cancel for
     large k, so they are evaluated with 4·log10(k) guard digits.  ``k0`` a finite real >= 0
     (float, int, mpf or decimal string), ``dps`` a positive integer.
+
+    >>> mpmath.nstr(psi(1, "pade", 20), 12), mpmath.nstr(mpmath.mpf(24) / 35 * mpmath.log(1 + 15 * mpmath.pi / 16), 12)
+    ('0.941150110584', '0.941150110584')
     """
     law, dps = choice("law", law, LAWS), _dps(dps)
     with mpmath.workdps(dps + 5):
@@ -779,6 +866,10 @@ def psi_large_k0(law: str = "exact", dps: int = 30) -> tuple[object, mpmath.mpf]
     """(A, B) with Ψ(k_0) = A ln k_0 + B + o(1) as k_0 → ∞.
 
     B = Ψ(1) + ∫_1^K (Ψ' − A/k) dk + ∫_K^∞ (series of Ψ' − A/k at ∞), K = 10⁴.
+
+    >>> A, B = psi_large_k0("pade", 20)         # Ψ = (24/35) ln(1 + 15πk_0/16) = A ln k_0 + B + o(1)
+    >>> A, mpmath.nstr(B, 12), mpmath.nstr(A * mpmath.log(15 * mpmath.pi / 16), 12)
+    (24/35, '0.740702650088', '0.740702650088')
     """
     law, dps = choice("law", law, LAWS), _dps(dps)
     f_in, f_out, A_ = _psi_integrands(law)
@@ -823,6 +914,12 @@ def numeric_constants() -> dict[str, sp.Expr]:
     PIVOT, SLIP: τ*_0 = PIVOT u_0/μ + SLIP v_0;  Z_SCALE: Z_0 = Z_SCALE k_0;  C1_LOG: the μ-term
     C1_LOG μu_0 ln(1 + Z_0);  KAPPA, LAMBDA: κ = KAPPA μ², λ = LAMBDA μ² of the composite;
     C3: c_3 as a function of (Z, L = ln(1+Z), li2 = Li₂(−Z));  C3_TAYLOR: its Taylor coefficients at Z = 0.
+
+    >>> c = numeric_constants()
+    >>> c["PIVOT"], c["SLIP"], c["Z_SCALE"], c["C1_LOG"], c["KAPPA"], c["LAMBDA"]
+    (16/5, 3*pi/7, 15*pi/16, 24/35, 5/14, 3/14)
+    >>> c["C3_TAYLOR"][:5]
+    [0, 0, -3/49, 58/735, -87/980]
     """
     c = stop_time_coefficients()
     of = orbit_functions()
@@ -858,6 +955,9 @@ def stop_time_error_constants() -> dict[int, sp.Rational]:
     rounded up to 4 digits; ``benchmarks/bench_asymptotics.py`` measures the ratio at 60
     digits for μ ∈ [1e-5, 0.3], k_0 ∈ {0} ∪ [1e-3, 1e12] (max below C_n/1.25 at every order) and
     ``tests/test_numeric_asymptotics.py`` re-checks the bound against the exact slip time.
+
+    >>> stop_time_error_constants()
+    {0: 1179/5000, 1: 421/25000, 2: 4009/5000000}
     """
     parts = similarity.stop_time_parts()
     ratio = sp.simplify(-parts["K"] / parts["T0"])
