@@ -39,6 +39,13 @@ def reference_stop_time(mu_: object, u0: object, v0: object, dps: int = 30,
     ``n`` nodes) are used, ℓ̃ accumulated panel by panel from x = 0 and, inside a panel, integrated
     from the panel's right end to each node with its own Gauss–Legendre rule.  The integrand
     Ω − Ω(0) = O(k), so the range is cut where k < 10^−(dps+5).
+
+    >>> mpmath.nstr(reference_stop_time(0.1, 1, 1, dps=20), 12)       # = similarity.stop_time at μ = 1/10
+    '33.5801868286'
+    >>> reference_stop_time(0.1, 0, 0)
+    Traceback (most recent call last):
+        ...
+    ValueError: u0 and v0 must not both be 0 (no motion: v = ω = 0)
     """
     law, dps = choice("law", law, LAWS), _dps(dps)
     rates = _mp_rates(law)
