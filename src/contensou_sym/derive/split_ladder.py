@@ -98,6 +98,9 @@ def outer_in_y(name: str) -> sp.Expr:
 
     Checked: asin(1/k) = acos(y) (:func:`asin_is_acos_y`), sqrt(k² − 1) = y·k (both positive and
     with equal squares), and H(y(k)) rebuilds weight·branch at rational points k > 1 to 40 digits.
+
+    >>> outer_in_y("force")
+    3*y*(2 + 1/(1 - y**2))/16 - 3*(-2 + 1/sqrt(1 - y**2))*(2 + 1/sqrt(1 - y**2))*acos(y)/(16*sqrt(1 - y**2))
     """
     pade.check_quantity(name)
     A, B = contact.asin_sqrt_parts(name)
@@ -121,7 +124,11 @@ def join(name: str) -> tuple[sp.Expr, ...]:
     (weight · polynomial at k = 1/sqrt(1 − y²)), with the y⁵ coefficients proved different.
 
     Since k − 1 = y²/2 + O(y⁴), agreement through y⁴ is agreement of F, F', F'' at k = 1 (the law
-    is C²) and the difference at y⁵ ∝ (k − 1)^(5/2) is the infinite F''' of the exact law."""
+    is C²) and the difference at y⁵ ∝ (k − 1)^(5/2) is the infinite F''' of the exact law.
+
+    >>> join("force")                           # H = F = 9π/32 + (3π/64) y² − (9π/256) y⁴ + O(y⁵)
+    (9*pi/32, 0, 3*pi/64, 0, -9*pi/256)
+    """
     inner, _ = contact.branches(name)
     A, B = (_weight(name) * part for part in contact.asin_sqrt_parts(name))
     outer_in_y(name)  # H = A(k(y))·acos(y) + B(k(y))·y·k(y), checked there
@@ -152,7 +159,11 @@ def join(name: str) -> tuple[sp.Expr, ...]:
 
 @lru_cache(maxsize=None)
 def limit_at_one(name: str) -> sp.Expr:
-    """H(1): lim F = 1, lim k·M = 1/5 as k → ∞ (:func:`pade.pade_conditions`)."""
+    """H(1): lim F = 1, lim k·M = 1/5 as k → ∞ (:func:`pade.pade_conditions`).
+
+    >>> limit_at_one("force"), limit_at_one("moment")
+    (1, 1/5)
+    """
     c = pade.pade_conditions()
     return c["F(oo)"] if name == "force" else c["kM(oo)"]
 
@@ -160,7 +171,11 @@ def limit_at_one(name: str) -> sp.Expr:
 def even_at_infinity(name: str) -> bool:
     """With u = 1/k the k > 1 branch (times the weight) is f(u) = w·A·asin(u) + w·B·sqrt(1 − u²)/u
     (the same function for u > 0, proved); f is even in u and its Laurent series at u = 0 has no
-    negative power, so f is a power series in u² = 1 − y²: H is analytic at y = 1."""
+    negative power, so f is a power series in u² = 1 − y²: H is analytic at y = 1.
+
+    >>> even_at_infinity("force")
+    True
+    """
     _, outer = contact.branches(name)
     u = sp.Symbol("u", positive=True)
     A, B = (_weight(name) * part for part in contact.asin_sqrt_parts(name))
@@ -182,7 +197,14 @@ class SplitLaw:
     """The exact polynomial on k ≤ 1 and, on k > 1, F ≈ P(y) or M ≈ P(y)/k, y = sqrt(1 − 1/k²).
 
     ``coeffs`` are the exact coefficients of P (increasing powers of y, in ℚ(π)), ``free`` the
-    30-digit decimals of a_5 … a_{d−1} they come from."""
+    30-digit decimals of a_5 … a_{d−1} they come from.
+
+    >>> law = law_from_free("force", 6, ["0.138050187698237036066445057799"])
+    >>> law.name, law.coeffs[:5]
+    ('split[y^6]', (9*pi/32, 0, 3*pi/64, 0, -9*pi/256))
+    >>> sp.simplify(law.expr_y().subs(Y, 1))                 # P(1) = F(∞) = 1, exactly
+    1
+    """
 
     quantity: str
     degree: int
@@ -199,7 +221,15 @@ class SplitLaw:
 
 def law_from_free(name: str, degree: int, free: Sequence[str]) -> SplitLaw:
     """The law with a_5 … a_{d−1} = ``free`` (decimal strings) and the pivots re-derived exactly:
-    p_j = h_j (j < 5), p_d = H(1) − Σ_{j<d} p_j."""
+    p_j = h_j (j < 5), p_d = H(1) − Σ_{j<d} p_j.
+
+    >>> law_from_free("force", 6, ["0.125"]).coeffs[5:]       # a_5, and the pivot p_6 = 1 − Σ p_j
+    (1/8, 7/8 - 75*pi/256)
+    >>> law_from_free("force", 6, ["1", "2"])
+    Traceback (most recent call last):
+        ...
+    ValueError: free must hold 1 coefficients for degree 6, got 2
+    """
     if len(free) != degree - JOIN_ORDER:
         raise ValueError(f"free must hold {degree - JOIN_ORDER} coefficients for degree {degree}, got {len(free)}")
     h = list(join(name))
@@ -209,12 +239,22 @@ def law_from_free(name: str, degree: int, free: Sequence[str]) -> SplitLaw:
 
 
 def mp_coeffs(law_or_coeffs) -> list[mpmath.mpf]:
+    """The coefficients of a :class:`SplitLaw` (or a list of SymPy numbers) as mpf at the working precision.
+
+    >>> [mpmath.nstr(c, 8) for c in mp_coeffs(law_from_free("force", 6, ["0.125"]))]
+    ['0.88357293', '0.0', '0.14726216', '0.0', '-0.11044662', '0.125', '-0.045388473']
+    """
     cs = law_or_coeffs.coeffs if isinstance(law_or_coeffs, SplitLaw) else law_or_coeffs
     return [c if isinstance(c, mpmath.mpf) else mpmath.mpf(str(sp.N(c, mpmath.mp.dps + 10))) for c in cs]
 
 
 def h_value(name: str, y, dps: int) -> tuple[mpmath.mpf, mpmath.mpf]:
-    """(H(y), H'(y)) of the exact law to ``dps`` digits; dk/dy = y·k³, d(kM)/dk = M + k·M'."""
+    """(H(y), H'(y)) of the exact law to ``dps`` digits; dk/dy = y·k³, d(kM)/dk = M + k·M'.
+
+    >>> H, dH = h_value("force", mpmath.mpf(1) / 2, 20)      # F and dF/dy at k = 2/sqrt(3)
+    >>> mpmath.nstr(H, 12), mpmath.nstr(dH, 12)
+    ('0.917099788078', '0.125')
+    """
     with mpmath.workdps(dps + 10):
         y = mpmath.mpf(y)
         if y == 1:
@@ -228,7 +268,13 @@ def h_value(name: str, y, dps: int) -> tuple[mpmath.mpf, mpmath.mpf]:
 
 
 def relative_error(name: str, p: list, y, dps: int) -> tuple[mpmath.mpf, mpmath.mpf]:
-    """(e, de/dy) with e = P(y)/H(y) − 1."""
+    """(e, de/dy) with e = P(y)/H(y) − 1.
+
+    >>> p = mp_coeffs(law_from_free("force", 6, ["0.138050187698237036066445057799"]))
+    >>> e, de = relative_error("force", p, mpmath.mpf(1) / 2, 20)
+    >>> mpmath.nstr(e, 8)
+    '-0.00023254241'
+    """
     H, dH = h_value(name, y, dps)
     with mpmath.workdps(dps):
         P, dP = mpmath.polyval(p[::-1], y, derivative=True)
@@ -263,7 +309,12 @@ def _extrema(name: str, p: list, dps: int, cache: dict, n: int) -> list[tuple]:
 def remez_poly(name: str, degree: int, dps: int = 50, n: int = 1200, maxiter: int = 40):
     """Free coefficients a_5 … a_{d−1}, levelled error E and max |e| of the minimax P_d (see the
     module docstring): Remez exchange, each step one linear solve of
-    P(y_i) = H(y_i)(1 + (−1)^i E) at the m = d − 4 reference points."""
+    P(y_i) = H(y_i)(1 + (−1)^i E) at the m = d − 4 reference points.
+
+    >>> a, E, emax = remez_poly("force", 6, dps=20, n=200)
+    >>> mpmath.nstr(a[0], 12), mpmath.nstr(E, 8), mpmath.nstr(emax, 8)
+    ('0.138050187698', '0.00027305125', '0.00027305125')
+    """
     free_idx = list(range(JOIN_ORDER, degree))
     m = len(free_idx) + 1
     with mpmath.workdps(dps):
@@ -312,7 +363,11 @@ def certify(law: SplitLaw, dps: int = 50, n: int = 1500) -> tuple[str, str]:
     """(signed max relative error over y ∈ [0, 1], y where it occurs) as 20-digit strings (``dps``
     digits absolute: ≥ 20 significant down to errors of 1e−30): every
     local extremum of e located (sign changes of e' on a dense Chebyshev grid, bracketing root
-    finder), e(0) = e(1) = 0 by construction; no grid sample may exceed the maximum found."""
+    finder), e(0) = e(1) = 0 by construction; no grid sample may exceed the maximum found.
+
+    >>> certify(law_from_free("force", 6, ["0.138050187698237036066445057799"]), dps=20, n=200)
+    ('-0.00027305125394090638388', '0.58774950586596568044')
+    """
     with mpmath.workdps(dps):
         p = mp_coeffs(law)
         ext = _extrema(law.quantity, p, dps, {}, n)
@@ -324,7 +379,14 @@ def certify(law: SplitLaw, dps: int = 50, n: int = 1500) -> tuple[str, str]:
 
 
 def fit_all(degrees: Sequence[int] = DEGREES, dps: int = 50) -> dict:
-    """{"name:degree": (free coefficients (30 digits), (signed max rel. error, y at max))}."""
+    """{"name:degree": (free coefficients (30 digits), (signed max rel. error, y at max))}.
+
+    >>> data = fit_all((6,), dps=20)
+    force degree 6: E = 0.000273051, certified -0.000273051 at y = 0.5877495058
+    moment degree 6: E = 0.00138183, certified 0.0013818294 at y = 0.5947957439
+    >>> data["force:6"][1][0][:12]
+    '-0.000273051'
+    """
     out = {}
     for name in QUANTITY_NAMES:
         for d in degrees:
