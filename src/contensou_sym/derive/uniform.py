@@ -85,16 +85,30 @@ def _name(quantity: object) -> str:
 
 
 def branches(quantity: str) -> tuple[sp.Expr, sp.Expr]:
-    """(k ≤ 1 branch, k > 1 branch) of the uniform-pressure ``quantity``."""
+    """(k ≤ 1 branch, k > 1 branch) of the uniform-pressure ``quantity``.
+
+    >>> inner, outer = branches("force")
+    >>> inner
+    4*(k - 1)*(k + 1)*elliptic_k(k**2)/(3*pi*k) + 4*(k**2 + 1)*elliptic_e(k**2)/(3*pi*k)
+    """
     return contact.branches(_name(quantity), "uniform")
 
 
 def parameter(side: str) -> sp.Expr:
+    """The parameter m of E(m), K(m) on a branch: k² for ``side="inner"`` (k ≤ 1), 1/k² otherwise.
+
+    >>> parameter("inner"), parameter("outer")
+    (k**2, k**(-2))
+    """
     return k**2 if side == "inner" else 1 / k**2
 
 
 def elliptic_parts(expr: sp.Expr, side: str) -> tuple[sp.Expr, sp.Expr]:
-    """(A, B) with expr = A·E(m) + B·K(m), m = k² (``side="inner"``) or 1/k² (``"outer"``)."""
+    """(A, B) with expr = A·E(m) + B·K(m), m = k² (``side="inner"``) or 1/k² (``"outer"``).
+
+    >>> elliptic_parts(branches("force")[0], "inner")          # (A, B): F = A·E(k²) + B·K(k²)
+    (4*(k**2 + 1)/(3*pi*k), 4*(k - 1)*(k + 1)/(3*pi*k))
+    """
     m = parameter(side)
     E, K = sp.elliptic_e(m), sp.elliptic_k(m)
     e_, k_ = sp.Dummy("E"), sp.Dummy("K")
@@ -124,7 +138,11 @@ def _derivative_parts(quantity: str, order: int, side: str) -> tuple[sp.Expr, sp
 
 
 def value_at_one(quantity: str, order: int = 0) -> tuple[sp.Expr, sp.Expr]:
-    """(left, right) limits at k = 1 of the order-th derivative; ``oo``·sign if it diverges (log)."""
+    """(left, right) limits at k = 1 of the order-th derivative; ``oo``·sign if it diverges (log).
+
+    >>> value_at_one("force"), value_at_one("force", 2)          # F(1) = 8/(3π); F'' → (2/π) ln|k − 1|
+    ((8/(3*pi), 8/(3*pi)), (-oo, -oo))
+    """
     order = _args.integer("order", order, minimum=0)
     out = []
     for side in ("inner", "outer"):
@@ -140,6 +158,9 @@ def smoothness_at_one(quantity: str, max_order: int = 4) -> dict:
     Returns {"continuous_derivatives": j − 1, "order": j, "log_coefficients": (c_left, c_right)}
     with d^jX/dk^j = c·ln|k − 1| + O(1) on each side (c = −D_j(1)/2), and the common limits of the
     lower derivatives under "limits".
+
+    >>> smoothness_at_one("force")
+    {'continuous_derivatives': 1, 'order': 2, 'log_coefficients': (2/pi, 2/pi), 'limits': (8/(3*pi), 4/(3*pi))}
     """
     quantity = _name(quantity)
     limits_ = []
@@ -161,13 +182,21 @@ def smoothness_at_one(quantity: str, max_order: int = 4) -> dict:
 
 
 def series_at_zero(quantity: str, n: int) -> sp.Expr:
-    """Taylor polynomial of the k ≤ 1 branch at k = 0 up to (excluding) k^n, exact coefficients."""
+    """Taylor polynomial of the k ≤ 1 branch at k = 0 up to (excluding) k^n, exact coefficients.
+
+    >>> series_at_zero("force", 4)
+    -k**3/8 + k
+    """
     n = _args.integer("n", n, minimum=1)
     return sp.series(branches(quantity)[0], k, 0, n).removeO()
 
 
 def series_at_infinity(quantity: str, n: int) -> sp.Expr:
-    """The k > 1 branch in powers of w = 1/k up to (excluding) w^n, exact coefficients."""
+    """The k > 1 branch in powers of w = 1/k up to (excluding) w^n, exact coefficients.
+
+    >>> series_at_infinity("force", 4)
+    1 - w**2/8
+    """
     n = _args.integer("n", n, minimum=1)
     return sp.series(branches(quantity)[1].subs(k, 1 / w), w, 0, n).removeO()
 
@@ -178,6 +207,9 @@ def limits(pressure: str = "uniform") -> dict:
 
     Hertz: from the polynomial k ≤ 1 branch and the w-series of the k > 1 branch; uniform: the same
     from the elliptic branches (:func:`series_at_zero`, :func:`series_at_infinity`).
+
+    >>> limits()
+    {'dF0': 1, 'M0': 2/3, 'F_inf': 1, 'kM_inf': 1/4, 'F1': 8/(3*pi), 'M1': 8/(9*pi), 'Mh1': 32/(9*pi)}
     """
     if _args.pressure(pressure) == "uniform":
         br = {name: branches(name) for name in contact.QUANTITIES}
@@ -204,6 +236,9 @@ def disk_rates() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     Newton for the centre and Euler about the axis: m dv/dt = −F̂ = −f m g F(k),
     κ² m a² dω/dt = −M̂ = −f m g a M(k); k = v/(aω) differentiated and simplified.  The contact is
     the whole face, so the disk's radius a is the contact radius ε.
+
+    >>> disk_rates()[2]                                          # dk/dt
+    f*g*(k*M(k)/kappa2 - F(k))/(epsilon*omega(t))
     """
     g, a, t = g_grav, eps, time
     V, W = sp.Function("v")(t), sp.Function("omega")(t)
@@ -227,6 +262,9 @@ def disk_orbit_rates() -> tuple[sp.Expr, sp.Expr]:
         dx/dσ = ψ = −(κ²F − kM)/((1 + k)(κ²F + M)),     ds/dσ = N_0 e^(−σ) κ²/(κ²F + M),
 
     in terms of k (F, M undefined functions of k): both rates depend on k alone.
+
+    >>> disk_orbit_rates()
+    ((k*M(k) - kappa2*F(k))/((k + 1)*(kappa2*F(k) + M(k))), kappa2/(kappa2*F(k) + M(k)))
     """
     s_, u_, v_ = sp.symbols("s u v", positive=True)
     Ff, Mf = sp.Function("F"), sp.Function("M")
@@ -252,13 +290,21 @@ def disk_orbit_rates() -> tuple[sp.Expr, sp.Expr]:
 
 @lru_cache(maxsize=None)
 def disk_thresholds(pressure: str = "uniform") -> tuple[sp.Expr, sp.Expr]:
-    """(κ_∞², κ_0²) = (lim kM / F(∞), M(0)/F'(0)): the regimes of the disk in κ² (module notes)."""
+    """(κ_∞², κ_0²) = (lim kM / F(∞), M(0)/F'(0)): the regimes of the disk in κ² (module notes).
+
+    >>> disk_thresholds()                                        # (κ_∞², κ_0²) of the uniform disk
+    (1/4, 2/3)
+    """
     L = limits(pressure)
     return sp.simplify(L["kM_inf"] / L["F_inf"]), sp.simplify(L["M0"] / L["dF0"])
 
 
 def disk_fixed_point_function(pressure: str = "uniform") -> tuple[sp.Expr, sp.Expr]:
-    """g(k) = κ² F(k) − k M(k) on (k ≤ 1, k > 1): its zero is the terminal ratio k* (module notes)."""
+    """g(k) = κ² F(k) − k M(k) on (k ≤ 1, k > 1): its zero is the terminal ratio k* (module notes).
+
+    >>> disk_fixed_point_function("hertz")[0]
+    -9*pi*k**5/128 - 3*pi*k**3*kappa2/32 + 3*pi*k**3/16 + 3*pi*k*kappa2/8 - 3*pi*k/16
+    """
     pressure = _args.pressure(pressure)
     Fb = contact.branches("force", pressure)
     Mb = contact.branches("moment", pressure)
@@ -272,7 +318,12 @@ def _mp_functions(pressure: str) -> tuple:
 
 
 def mpmath_law(quantity: str, pressure: str = "uniform"):
-    """X(k) from the closed forms, for mpmath numbers (k = 1 by its exact limit)."""
+    """X(k) from the closed forms, for mpmath numbers (k = 1 by its exact limit).
+
+    >>> F = mpmath_law("force")
+    >>> mpmath.nstr(F(mpmath.mpf(1) / 2), 12), mpmath.nstr(F(1), 12), mpmath.nstr(8 / (3 * mpmath.pi), 12)
+    ('0.48384375563', '0.848826363157', '0.848826363157')
+    """
     inner, outer = (sp.lambdify(k, b, "mpmath") for b in contact.branches(_name(quantity), pressure))
     at_one = limits(pressure)[{"force": "F1", "moment": "M1", "moment_about_ic": "Mh1"}[quantity]]
 
@@ -300,6 +351,17 @@ def disk_terminal_ratio(kappa2_value: object, pressure: str = "uniform", dps: in
     * otherwise (uniform pressure, whose branches hold E and K; Hertz with 1/5 < κ² < 1/4, where
       k* > 1 lies on the branch with asin(1/k)) an mpf, the zero of g(k) = κ² F − k M of the
       closed forms bracketed in x = k/(1 + k) and refined by the Anderson–Björck method.
+
+    >>> disk_terminal_ratio(sp.Rational(3, 10), "hertz")
+    sqrt(6)/3
+    >>> mpmath.nstr(disk_terminal_ratio(sp.Rational(1, 2), dps=15), 12)    # the uniform disk, κ² = 1/2
+    '0.653001789206'
+    >>> disk_terminal_ratio(1), disk_terminal_ratio(sp.Rational(1, 5))
+    (0, oo)
+    >>> disk_terminal_ratio(-1)
+    Traceback (most recent call last):
+        ...
+    ValueError: kappa2 must be positive, got -1.0
     """
     pressure = _args.pressure(pressure)
     dps = _args.integer("dps", dps, minimum=15)
@@ -368,6 +430,14 @@ def annulus_law(beta: object) -> tuple:
     With N = σπa²(1 − β²):
 
         F_β(k) = (F(k) − β² F(k/β))/(1 − β²),     M_β(k) = (M(k) − β³ M(k/β))/(1 − β²).
+
+    >>> F, M = annulus_law(0.5)
+    >>> mpmath.nstr(F(1), 12), mpmath.nstr(M(1), 12)
+    ('0.809205980456', '0.355954628356')
+    >>> annulus_law(1)
+    Traceback (most recent call last):
+        ...
+    ValueError: beta must be < 1 (beta = 1 is the thin ring: ring_terminal_ratio)
     """
     b = _args.mp_real("beta", beta, nonnegative=True, maximum=mpmath.mpf(1))
     if b == 1:
@@ -386,7 +456,11 @@ def annulus_law(beta: object) -> tuple:
 def annulus_thresholds(beta: object = None) -> tuple[sp.Expr, sp.Expr]:
     """(κ_∞², κ_0²) of the annulus (:func:`annulus_law`), exact in β (a symbol if not given):
     F_β'(0) = (1 − β)F'(0)/(1 − β²), M_β(0) = (1 − β³)M(0)/(1 − β²), F_β(∞) = F(∞),
-    lim kM_β = (1 − β⁴) lim kM/(1 − β²), from the disk's :func:`limits`."""
+    lim kM_β = (1 − β⁴) lim kM/(1 − β²), from the disk's :func:`limits`.
+
+    >>> annulus_thresholds()
+    ((beta**2 + 1)/4, 2*(beta**2 + beta + 1)/3)
+    """
     b = sp.Symbol("beta", nonnegative=True) if beta is None else sp.nsimplify(beta)
     L = limits("uniform")
     dF0 = (1 - b) * L["dF0"] / (1 - b**2)
@@ -397,7 +471,11 @@ def annulus_thresholds(beta: object = None) -> tuple[sp.Expr, sp.Expr]:
 
 def annulus_terminal_ratio(beta: object, kappa2_value: object = None, dps: int = 30):
     """k* of a disk whose face is a uniformly loaded annulus β = b/a (:func:`annulus_law`), to
-    ``dps`` digits; κ² defaults to (1 + β²)/2, a uniform annular body (I = m(a² + b²)/2)."""
+    ``dps`` digits; κ² defaults to (1 + β²)/2, a uniform annular body (I = m(a² + b²)/2).
+
+    >>> mpmath.nstr(annulus_terminal_ratio(0.5, dps=15), 12)
+    '0.774468869913'
+    """
     dps = _args.integer("dps", dps, minimum=15)
     with mpmath.workdps(dps + 15):
         b = _args.mp_real("beta", beta, nonnegative=True, maximum=mpmath.mpf(1))
@@ -463,6 +541,10 @@ def disk_motion_reference(kappa2_value: object, k0: object, k_end: object = None
     analytic; the endpoint singularity |k − k*|^(p−1) at the stop is the rule's strength), the
     inner one accumulated between consecutive outer nodes by 6-point Gauss–Legendre, in mpmath
     at dps + 10 digits, on the closed forms (:func:`mpmath_law`).
+
+    >>> s, u = disk_motion_reference(sp.Rational(1, 2), 1, dps=15, level=4)    # from k_0 = 1 to the stop
+    >>> mpmath.nstr(s, 12), u
+    ('1.34029828212', mpf('0.0'))
     """
     pressure = _args.pressure(pressure)
     dps = _args.integer("dps", dps, minimum=15)
@@ -533,7 +615,11 @@ def disk_motion_reference(kappa2_value: object, k0: object, k_end: object = None
 @lru_cache(maxsize=None)
 def exact_series(name: str, order: int) -> tuple[tuple, tuple]:
     """(coefficients of k^0 … at 0, of k^0, k^−1, … at ∞) of the uniform-pressure law, exact
-    (:func:`series_at_zero`, :func:`series_at_infinity`), in the convention of pade.exact_series."""
+    (:func:`series_at_zero`, :func:`series_at_infinity`), in the convention of pade.exact_series.
+
+    >>> exact_series("force", 3)
+    ((0, 1, 0), (1, 0, -1/8))
+    """
     order = _args.integer("order", order, minimum=1)
     s0, s1 = series_at_zero(_name(name), order), series_at_infinity(name, order)
     return (tuple(sp.expand(s0).coeff(k, j) for j in range(order)),
@@ -544,7 +630,11 @@ def two_point_pade(name: str, n: int, a: int) -> sp.Expr | None:
     """The two-point Padé law of the uniform pressure: type [n/n] (F) or [n−1/n] (M) matching
     ``a`` series coefficients at k = 0 and 2n − a at ∞ (:func:`rational.two_point_pade` with the
     series of this law); None if no such law exists.  n = 1, a = 1 is the analogue of (1.4), (1.6):
-    F ≈ k/(1 + k), M ≈ 2/(3 + 8k)."""
+    F ≈ k/(1 + k), M ≈ 2/(3 + 8k).
+
+    >>> two_point_pade("force", 1, 1), two_point_pade("moment", 1, 1)
+    (k/(k + 1), 2/(3*(8*k/3 + 1)))
+    """
     from . import rational
 
     n = _args.integer("n", n, minimum=1)
@@ -562,6 +652,10 @@ def pade_max_error(law: sp.Expr, name: str, dps: int = 30, npts: int = 400) -> t
     Sampled at ``npts`` Chebyshev points in t = k/(1 + k) ∈ (0, 1) (both ends included through
     the limits: the fits match the exact values there), the largest refined by golden-section
     search on its two neighbouring intervals; the closed forms in mpmath (:func:`mpmath_law`).
+
+    >>> err, at = pade_max_error(two_point_pade("force", 1, 1), "force", dps=15, npts=100)
+    >>> print(f"{err:.6f} at k = {at:.6f}")                     # 1/2 against F(1) = 8/(3π)
+    0.410951 at k = 1.000000
     """
     R = sp.lambdify(k, law, "mpmath")
     X = mpmath_law(name)
@@ -587,7 +681,12 @@ def pade_max_error(law: sp.Expr, name: str, dps: int = 30, npts: int = 400) -> t
 
 def pade_fits(max_n: int = 3) -> dict:
     """{(name, n): [(a, law, max rel. error, at k) for every split a that gives a law without
-    a pole on k ≥ 0]}: the uniform-pressure two-point Padé family (:func:`two_point_pade`)."""
+    a pole on k ≥ 0]}: the uniform-pressure two-point Padé family (:func:`two_point_pade`).
+
+    >>> fits = pade_fits(1)
+    >>> [(a, law) for a, law, err, at in fits[("moment", 1)]]
+    [(1, 2/(3*(8*k/3 + 1)))]
+    """
     max_n = _args.integer("max_n", max_n, minimum=1)
     out = {}
     for name in ("force", "moment"):
@@ -610,6 +709,9 @@ def ring_law_integrands() -> tuple[sp.Expr, sp.Expr]:
     The point P = C + a(cos ψ, sin ψ) slips with v ŷ + ω ẑ × (P − C), i.e. aω·(−sin ψ, k + cos ψ);
     Coulomb's element −(N f/2π) û dψ gives F = (1/2π)∫(k + cos ψ)/|u| dψ and, with the lever
     (P − C) × dF, M = (1/2π)∫(1 + k cos ψ)/|u| dψ, |u| = sqrt(1 + k² + 2k cos ψ).
+
+    >>> ring_law_integrands()[0]
+    (k + cos(psi))/(2*pi*sqrt(k**2 + 2*k*cos(psi) + 1))
     """
     u = sp.Matrix([-sp.sin(psi), k + sp.cos(psi)])
     norm = sp.sqrt(sp.simplify(u.dot(u)))
@@ -627,6 +729,9 @@ def ring_terminal_ratio() -> sp.Integer:
     ∫_0^{2π} cos ψ/|u| dψ < 0 for k > 0: pairing ψ with π − ψ (cos ψ = c ↦ −c) gives
     c·(1/|u|(c) − 1/|u|(−c)) < 0 for c > 0, since |u|²(c) − |u|²(−c) = 4kc > 0.  So the sign of
     κ²F − kM is that of k² − 1: k rises below 1 and falls above it.
+
+    >>> ring_terminal_ratio()
+    1
     """
     F_int, M_int = ring_law_integrands()
     norm = sp.sqrt(1 + k**2 + 2 * k * sp.cos(psi))
@@ -643,7 +748,11 @@ def ring_terminal_ratio() -> sp.Integer:
 # ---------------------------------------------------------------- series and constants of the float64 code
 
 def constant_factor(expr: sp.Expr, side: str) -> tuple[sp.Expr, sp.Expr]:
-    """(c, A'·E + B'·K) with expr = c·(A'E + B'K), c the constant factor of A (one rounding in float64)."""
+    """(c, A'·E + B'·K) with expr = c·(A'E + B'K), c the constant factor of A (one rounding in float64).
+
+    >>> constant_factor(branches("force")[0], "inner")
+    (4/(3*pi), (k - 1)*(k + 1)*elliptic_k(k**2)/k + (k**2 + 1)*elliptic_e(k**2)/k)
+    """
     A, B = elliptic_parts(expr, side)
     c = sp.factor(A).as_independent(k)[0]
     m = parameter(side)
@@ -658,6 +767,10 @@ def elliptic_coefficients(n: int) -> tuple[list, list]:
 
     (The binomial series of (1 − m sin²φ)^(∓1/2) integrated termwise with the Wallis integrals
     ∫_0^{π/2} sin^{2j} = (π/2)(1/2)_j/j!.)  The first terms are checked against SymPy's series.
+
+    >>> K, E = elliptic_coefficients(6)
+    >>> K[:3], E[:3]
+    ([pi/2, pi/8, 9*pi/128], [pi/2, -pi/8, -3*pi/128])
     """
     c = [sp.pi / 2 * (sp.rf(sp.Rational(1, 2), j) / sp.factorial(j)) ** 2 for j in range(n)]
     Kc, Ec = c, [cj / (1 - 2 * j) for j, cj in enumerate(c)]
@@ -674,6 +787,9 @@ def parameter_series(expr: sp.Expr, side: str, n: int) -> list:
 
     expr = A·E(p) + B·K(p) with A, B Laurent polynomials in p; the negative powers must cancel
     (checked exactly on the truncated series).
+
+    >>> parameter_series(branches("force")[0] / k, "inner", 5)    # F/k in powers of k²
+    [1, -1/8, -1/64, -5/1024, -35/16384]
     """
     A, B = elliptic_parts(expr, side)
     p = m_param
@@ -701,6 +817,9 @@ def agm_steps(mc_min: object = sp.Rational(1, 2**53), bits: int = 110) -> int:
     times 2 (c_{j+1} ≤ c_j²/(4 a_{j+1}) once c_j < a_j: each later term is below the square of the
     one before), and the terms decrease with b_0 at every j (a smaller b_0 is farther from the
     mean), so mc_min is the worst case.  Computed in mpmath at 60 digits; a_n − b_n is bounded too.
+
+    >>> agm_steps()
+    9
     """
     with mpmath.workdps(60):
         a, b = mpmath.mpf(1), mpmath.sqrt(mpmath.mpf(sp.N(sp.sympify(mc_min), 70)))
