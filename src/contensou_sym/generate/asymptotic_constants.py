@@ -16,7 +16,14 @@ __all__ = ["numeric_source", "psi_source"]
 
 def numeric_source() -> str:
     """The text of ``numeric/_asymptotics_generated.py`` (constants as 17-digit floats, c_3,
-    the error-bound constants)."""
+    the error-bound constants).
+
+    >>> for line in numeric_source().splitlines():
+    ...     if line.startswith(("PIVOT", "C1_LOG")):
+    ...         print(line)
+    PIVOT = 3.2  # 16/5
+    C1_LOG = 0.6857142857142857  # 24/35
+    """
     from sympy.printing.numpy import NumPyPrinter
 
     c = numeric_constants()
@@ -49,7 +56,11 @@ def numeric_source() -> str:
 
 
 def psi_source() -> str:
-    """numeric/_psi_generated.py: Ψ(k_0), the exact-law O(μu_0) term of the slip time (asymptotics.py)."""
+    """numeric/_psi_generated.py: Ψ(k_0), the exact-law O(μu_0) term of the slip time (asymptotics.py).
+
+    >>> [line for line in psi_source().splitlines() if line.startswith("PSI_LOG")]
+    ['PSI_LOG = -0.45714285714285713  # -16/35']
+    """
     from sympy.codegen.cfunctions import log1p
     from sympy.printing.numpy import NumPyPrinter
 

@@ -53,7 +53,14 @@ class Artifact:
     """A generated file: ``path`` (relative to the package), ``source`` (the module holding its
     derivation), ``builder`` (the name of the function in ``source`` that returns its text),
     ``recertify`` (optional: a function in ``source`` returning the problems of committed fit
-    data, checked in addition to the text), ``fix`` (the command that rewrites it)."""
+    data, checked in addition to the text), ``fix`` (the command that rewrites it).
+
+    >>> a = artifact("numeric/_sphere_generated.py")
+    >>> a
+    Artifact(path='numeric/_sphere_generated.py', source='generate.sphere_constants', builder='numeric_source', recertify=None, fix='contensou-sym regenerate')
+    >>> a.text() == a.committed(), a.problems()
+    (True, [])
+    """
 
     path: str
     source: str
@@ -122,21 +129,43 @@ TARGETS: dict[str, Callable[[], str]] = {a.path: a.text for a in ARTIFACTS}
 
 
 def artifact(path: str) -> Artifact:
-    """The registered artifact at ``path`` (relative to the package directory)."""
+    """The registered artifact at ``path`` (relative to the package directory).
+
+    >>> artifact("generate/_ladder_data.py").recertify
+    'ladder_data_problems'
+    >>> artifact("numeric/nothing.py")
+    Traceback (most recent call last):
+        ...
+    ValueError: path must be one of 'numeric/_generated.py', ..., got 'numeric/nothing.py'
+    """
     by_path = {a.path: a for a in ARTIFACTS}
     return by_path[choice("path", path, by_path)]
 
 
 def is_current(path: str) -> bool:
     """Is the committed artifact at ``path`` what its derivation writes (and, for fit data, does
-    it still certify)?"""
+    it still certify)?
+
+    >>> is_current("numeric/_sphere_generated.py")
+    True
+    """
     a = artifact(path)
     return a.committed() == a.text() and not a.problems()
 
 
 def regenerate(check: bool = False, stream=sys.stdout) -> int:
     """Rewrite every registered artifact; with ``check``, write nothing and return 1 (with a
-    unified diff or the failed certificates, and the command that fixes it) if any differs."""
+    unified diff or the failed certificates, and the command that fixes it) if any differs.
+
+    >>> import io
+    >>> from unittest import mock
+    >>> out = io.StringIO()
+    >>> with mock.patch("contensou_sym.generate.codegen.ARTIFACTS", (artifact("numeric/_sphere_generated.py"),)):
+    ...     regenerate(check=True, stream=out)          # check: writes nothing
+    0
+    >>> print(out.getvalue().strip())
+    up to date: src/contensou_sym/numeric/_sphere_generated.py
+    """
     stale = 0
     for a in ARTIFACTS:
         path = PACKAGE_DIR / a.path

@@ -17,7 +17,14 @@ __all__ = ["numeric_source"]
 
 def numeric_source() -> str:
     """numeric/_sphere_generated.py: the μ-dependent constants of the exact orbit and the orbit
-    rates α(k), β(k) of any law (:mod:`contensou_sym.derive.similarity`)."""
+    rates α(k), β(k) of any law (:mod:`contensou_sym.derive.similarity`).
+
+    >>> for line in numeric_source().splitlines():
+    ...     if line.startswith("AXIS_"):
+    ...         print(line)
+    AXIS_PIVOT = 3.2  # 16/5: τ* = AXIS_PIVOT·u_0/μ on the axis v_0 = 0
+    AXIS_SLIP = 1.3463968515384828  # 3*pi/7: τ* = AXIS_SLIP·v_0 on the axis u_0 = 0
+    """
     consts = orbit_constants()
     printer = NumPyPrinter({"fully_qualified_modules": True})
     body = [f"        {name!r}: {printer.doprint(consts[name])}," for name in ("a", "b", "s", "n_b", "n_q", "e")]
