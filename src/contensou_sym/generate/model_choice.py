@@ -47,7 +47,11 @@ DATA_PATH = Path(__file__).resolve().parents[1] / "numeric" / "_slip_model_measu
 
 def decimal_powers(lo: int, hi: int, per_decade: int) -> tuple[float, ...]:
     """10^(j/per_decade) for j = lo·per_decade … hi·per_decade, each the float64 nearest to a
-    60-digit mpmath value (exact powers of ten are exact decimal literals, rounded once)."""
+    60-digit mpmath value (exact powers of ten are exact decimal literals, rounded once).
+
+    >>> decimal_powers(0, 1, 4)
+    (1.0, 1.7782794100389228, 3.1622776601683795, 5.623413251903491, 10.0)
+    """
     with mpmath.workdps(60):
         return tuple(float(Decimal(1).scaleb(j // per_decade)) if j % per_decade == 0 else
                      float(mpmath.power(10, mpmath.mpf(j) / per_decade))
@@ -62,7 +66,11 @@ TAU_FRACTIONS = tuple(j / 32 for j in range(0, 33)) + (1.125, 1.25)
 
 
 def ladder_pairs() -> list[tuple[str, str]]:
-    """(force key, moment key) of the minimax rungs of equal degree n in the committed ladder."""
+    """(force key, moment key) of the minimax rungs of equal degree n in the committed ladder.
+
+    >>> ladder_pairs()[0]
+    ('force:minimax:2', 'moment:minimax:2')
+    """
     from ..numeric.laws import ladder
 
     moment = {r.n: r.key for r in ladder("moment") if r.key.split(":")[1] == "minimax"}
@@ -80,7 +88,13 @@ def _points(mus, k0s) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def sweep(stop_time, mus=MU_GRID, k0s=K0_GRID) -> np.ndarray:
     """Largest relative τ* error of ``stop_time(mu, u0, v0)`` against the exact-law quadrature at
-    each μ (over k_0 in ``k0s`` and both axes)."""
+    each μ (over k_0 in ``k0s`` and both axes).
+
+    >>> from contensou_sym.numeric import sphere
+    >>> errors = sweep(lambda mu, u0, v0: sphere.stop_time(mu, u0, v0, law="pade"), mus=(0.01, 0.1), k0s=(0.1, 1.0, 10.0))
+    >>> [f"{e:.4g}" for e in errors]           # the Padé law's τ* against the exact law's, per μ
+    ['0.0001289', '0.01242']
+    """
     from ..numeric import sphere
 
     m, u0, v0 = _points(mus, k0s)
@@ -93,7 +107,14 @@ def trajectory_sweep(trajectory, mus=MU_GRID, k0s=TRAJECTORY_K0_GRID, fractions=
                      scalar: bool = False) -> np.ndarray:
     """Largest trajectory error of ``trajectory(mu, u0, v0, tau)`` against the exact-law
     quadrature at each μ: max over k_0, both axes and τ = s·τ*_exact of
-    max(|Δu|, |Δv|)/max(u_0, v_0).  ``scalar``: the model takes scalar μ, u0, v0 (τ an array)."""
+    max(|Δu|, |Δv|)/max(u_0, v_0).  ``scalar``: the model takes scalar μ, u0, v0 (τ an array).
+
+    >>> from contensou_sym.numeric import sphere
+    >>> errors = trajectory_sweep(lambda mu, u0, v0, tau: sphere.trajectory(mu, u0, v0, tau, law="pade"),
+    ...                           mus=(0.01, 0.1), k0s=(1.0,), fractions=(0.0, 0.5, 1.0))
+    >>> [f"{e:.4g}" for e in errors]
+    ['5.497e-05', '0.005493']
+    """
     from ..numeric import sphere
 
     m, u0, v0 = _points(mus, k0s)
@@ -110,7 +131,11 @@ def trajectory_sweep(trajectory, mus=MU_GRID, k0s=TRAJECTORY_K0_GRID, fractions=
 
 
 def bound_of(error: float) -> Decimal:
-    """MARGIN × error + FLOOR rounded up to two significant digits, in exact decimal arithmetic."""
+    """MARGIN × error + FLOOR rounded up to two significant digits, in exact decimal arithmetic.
+
+    >>> bound_of(1e-6), bound_of(0.0)
+    (Decimal('0.0000013'), Decimal('1E-13'))
+    """
     x = MARGIN * Decimal(float(error)) + FLOOR
     quantum = Decimal(1).scaleb(x.adjusted() - 1)
     return x.quantize(quantum, rounding=ROUND_CEILING).normalize()
@@ -119,7 +144,14 @@ def bound_of(error: float) -> Decimal:
 def measured_bounds() -> dict[str, dict[str, tuple[Decimal, ...]]]:
     """{"stop_time": {key: bounds}, "trajectory": {key: bounds}} from fresh sweeps, bounds[j]
     covering 0 < μ ≤ MU_GRID[j] (the candidates of :func:`numeric.slip_models.candidates` on the
-    ladder of :func:`ladder_pairs`, all but the exact-law quadrature)."""
+    ladder of :func:`ladder_pairs`, all but the exact-law quadrature).
+
+    >>> from unittest import mock
+    >>> errors = {"pade": {"stop_time": np.array([1e-3, 4e-4, 2e-3]), "trajectory": np.array([1e-4, 1e-4, 1e-4])}}
+    >>> with mock.patch("contensou_sym.generate.model_choice._fresh_errors", return_value=errors):
+    ...     measured_bounds()                    # (a sweep's errors stand in for a fresh sweep's)
+    {'stop_time': {'pade': (Decimal('0.0013'), Decimal('0.0013'), Decimal('0.0026'))}, 'trajectory': {'pade': (Decimal('0.00013'), Decimal('0.00013'), Decimal('0.00013'))}}
+    """
     out: dict[str, dict[str, tuple[Decimal, ...]]] = {"stop_time": {}, "trajectory": {}}
     for key, errors in _fresh_errors().items():
         for what, e in errors.items():
@@ -142,7 +174,11 @@ def _fresh_errors() -> dict[str, dict[str, np.ndarray]]:
 
 
 def build_module() -> str:
-    """The text of ``numeric/_slip_model_generated.py``: the μ grid and the swept laws."""
+    """The text of ``numeric/_slip_model_generated.py``: the μ grid and the swept laws.
+
+    >>> build_module().splitlines()[7][:40]
+    'MU_GRID = (0.0001, 0.0001333521432163324'
+    """
     return "\n".join([
         '"""Generated by ``contensou-sym regenerate`` from contensou_sym.model_choice; DO NOT EDIT.',
         "",
@@ -159,7 +195,13 @@ def build_module() -> str:
 
 
 def data_source(bounds: dict[str, dict[str, tuple]]) -> str:
-    """The text of ``numeric/_slip_model_measured.py`` for ``bounds`` (see :func:`measured_bounds`)."""
+    """The text of ``numeric/_slip_model_measured.py`` for ``bounds`` (see :func:`measured_bounds`).
+
+    >>> bounds = {"stop_time": {"pade": (Decimal("0.0013"), Decimal("0.0026"))},
+    ...           "trajectory": {"pade": (Decimal("0.00013"), Decimal("0.00013"))}}
+    >>> data_source(bounds).splitlines()[11:14]
+    ['STOP_TIME = {', "    'pade': (1.3e-3, 2.6e-3),", '}']
+    """
     lines = [
         '"""Measured by ``python -m contensou_sym.generate.model_choice`` (float64 sweeps on one machine); DO NOT EDIT.',
         "",
@@ -182,7 +224,11 @@ def data_source(bounds: dict[str, dict[str, tuple]]) -> str:
 
 
 def committed_data_source() -> str:
-    """Text of ``numeric/_slip_model_measured.py`` for the data it holds (its canonical form)."""
+    """Text of ``numeric/_slip_model_measured.py`` for the data it holds (its canonical form).
+
+    >>> committed_data_source() == DATA_PATH.read_text(encoding="utf-8")
+    True
+    """
     from ..numeric import _slip_model_measured as data
 
     def exact(row):
@@ -194,7 +240,21 @@ def committed_data_source() -> str:
 
 def data_problems() -> list[str]:
     """What the committed bounds fail on a fresh sweep: a bound below the error it must cover, a
-    bound looser than LOOSENESS × (MARGIN × error + FLOOR), a key missing or left over."""
+    bound looser than LOOSENESS × (MARGIN × error + FLOOR), a key missing or left over.
+
+    >>> from unittest import mock
+    >>> from contensou_sym.numeric import _slip_model_measured as data
+    >>> fresh = {key: {"stop_time": 0.8 * np.array(data.STOP_TIME[key]),
+    ...                "trajectory": 0.8 * np.array(data.TRAJECTORY[key])} for key in data.STOP_TIME}
+    >>> with mock.patch("contensou_sym.generate.model_choice._fresh_errors", return_value=fresh):
+    ...     data_problems()                      # errors 0.8 × the bounds: every bound holds
+    []
+    >>> fresh["pade"]["stop_time"] *= 2          # errors 1.6 × the bounds: every pade τ* bound fails
+    >>> with mock.patch("contensou_sym.generate.model_choice._fresh_errors", return_value=fresh):
+    ...     problems = data_problems()
+    >>> len(problems), problems[0]
+    (33, "STOP_TIME['pade'][0] = 7.5e-08 (mu <= 0.0001): the fresh sweep's error is 1.2e-07, bound must lie in [error, 2.25e-07]")
+    """
     from ..numeric import _slip_model_measured as data
 
     problems = []
@@ -218,7 +278,19 @@ def data_problems() -> list[str]:
 
 
 def write_data() -> None:
-    """Sweep and write ``numeric/_slip_model_measured.py``."""
+    """Sweep and write ``numeric/_slip_model_measured.py``.
+
+    >>> import tempfile
+    >>> from unittest import mock
+    >>> errors = {"pade": {"stop_time": np.array([1e-3, 2e-3]), "trajectory": np.array([1e-4, 1e-4])}}
+    >>> with tempfile.TemporaryDirectory() as folder:             # (not the package's file)
+    ...     target = Path(folder) / "_slip_model_measured.py"
+    ...     with mock.patch("contensou_sym.generate.model_choice.DATA_PATH", target):
+    ...         with mock.patch("contensou_sym.generate.model_choice._fresh_errors", return_value=errors):
+    ...             write_data()
+    ...     print(target.read_text(encoding="utf-8").splitlines()[12])
+        'pade': (1.3e-3, 2.6e-3),
+    """
     DATA_PATH.write_text(data_source(measured_bounds()), encoding="utf-8")
 
 
