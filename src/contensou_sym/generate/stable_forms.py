@@ -82,14 +82,27 @@ Z_CLIP_K = 2**32
 
 
 class RewriteError(RuntimeError):
-    """A stable rewrite failed its symbolic check against the derived expression."""
+    """A stable rewrite failed its symbolic check against the derived expression.
+
+    >>> _poly_form(k**3 + k**2, sp.Integer(0), sp.Integer(1), ("k2",))
+    Traceback (most recent call last):
+        ...
+    contensou_sym.generate.stable_forms.RewriteError: k**3 + k**2 is not k^j times a polynomial in k²
+    """
 
 
 # ============================================================ polynomial pieces =================
 
 @dataclass(frozen=True)
 class PolyForm:
-    """c · k^j · E(v) with E a polynomial with integer coefficients in the variable v(k)."""
+    """c · k^j · E(v) with E a polynomial with integer coefficients in the variable v(k).
+
+    >>> f = inner_form("force")                  # F = (3π/32) k (3 + (1 − k²)), k ≤ 1
+    >>> f
+    PolyForm(const=3*pi/32, j=1, var='w_in', coeffs=(3, 1), cond=1.0)
+    >>> f.expr(), f.horner(sp.Symbol("v"))
+    (3*pi*k*((1 - k)*(k + 1) + 3)/32, v + 3)
+    """
 
     const: sp.Expr
     j: int
@@ -98,7 +111,11 @@ class PolyForm:
     cond: float  # max over the range of Σ|e_i| |v|^i, over max |E(v)|
 
     def expr(self) -> sp.Expr:
-        """The form as a SymPy expression in k (for the symbolic check)."""
+        """The form as a SymPy expression in k (for the symbolic check).
+
+        >>> sp.expand(inner_form("force").expr())
+        -3*pi*k**3/32 + 3*pi*k/8
+        """
         v = VARIABLES[self.var]
         return self.const * k**self.j * sum(c * v**i for i, c in enumerate(self.coeffs))
 
@@ -171,7 +188,11 @@ def _gcd(a: int, b: int) -> int:
 
 @stored
 def inner_form(name: str) -> PolyForm:
-    """The k ≤ 1 branch of ``name`` as c · k^j · E(v), v ∈ {k², 1 − k²}, checked equal to it."""
+    """The k ≤ 1 branch of ``name`` as c · k^j · E(v), v ∈ {k², 1 − k²}, checked equal to it.
+
+    >>> inner_form("moment")
+    PolyForm(const=3*pi/128, j=0, var='w_in', coeffs=(3, 2, 3), cond=1.0)
+    """
     inner, _ = contact.branches(name)
     return _poly_form(inner, sp.Integer(0), sp.Integer(1), ("k2", "w_in"))
 
@@ -180,7 +201,12 @@ def inner_form(name: str) -> PolyForm:
 
 @dataclass(frozen=True)
 class NearForm:
-    """A(k)·θ* + B(k)·S on (1, k_c], with A, B as PolyForms; both ≥ 0 there."""
+    """A(k)·θ* + B(k)·S on (1, k_c], with A, B as PolyForms; both ≥ 0 there.
+
+    >>> nf = near_form("force")                  # A = (3k/16)(3 − (k² − 1)), B = (3/(16k))(2 + k²)
+    >>> nf.A, nf.k_c
+    (PolyForm(const=3/16, j=1, var='w_out', coeffs=(3, -1), cond=2.0), 2)
+    """
 
     A: PolyForm
     B: PolyForm
@@ -190,7 +216,11 @@ class NearForm:
 def theta_star_rewrite_holds() -> bool:
     """θ* = asin(1/k) = 2 atan(1/(k + sqrt((k−1)(k+1)))) for k > 1 (the half-angle form, whose
     argument lies in (0.27, 1) on (1, 2] and is computed without cancellation; libm's atan is
-    also much faster than atan2): equal derivatives, and equal at k = 2."""
+    also much faster than atan2): equal derivatives, and equal at k = 2.
+
+    >>> theta_star_rewrite_holds()
+    True
+    """
     lhs = 2 * sp.atan(1 / (k + sp.sqrt((k - 1) * (k + 1))))
     rhs = contact.theta_star()
     same_slope = is_zero(sp.diff(lhs, k) - sp.diff(rhs, k))
@@ -199,7 +229,11 @@ def theta_star_rewrite_holds() -> bool:
 
 @stored
 def near_form(name: str) -> NearForm:
-    """The k > 1 branch as A·θ* + B·S on (1, k_c], k_c the first root > 1 of A or B."""
+    """The k > 1 branch as A·θ* + B·S on (1, k_c], k_c the first root > 1 of A or B.
+
+    >>> near_form("force").B
+    PolyForm(const=3/16, j=-1, var='k2', coeffs=(2, 1), cond=1.0)
+    """
     A, B = contact.asin_sqrt_parts(name)
     roots = []
     for expr in (A, B):
@@ -220,7 +254,12 @@ def near_form(name: str) -> NearForm:
 
 @dataclass(frozen=True)
 class Series:
-    """Q(k) = k^p Σ_{n≥0} c_n z^n, z = 1/k², with the general term and the proved ratio bound."""
+    """Q(k) = k^p Σ_{n≥0} c_n z^n, z = 1/k², with the general term and the proved ratio bound.
+
+    >>> ser = large_k_series("force")            # F = Σ c_n k^(−2n)
+    >>> ser.p, ser.ratio, ser.n_mono
+    (0, (2*j - 1)*(2*j + 1)/(2*(j + 1)*(2*j + 5)), 1)
+    """
 
     p: int
     term: sp.Expr  # c_n as an expression in n (valid for n ≥ n_valid)
@@ -230,7 +269,11 @@ class Series:
     n_mono: int  # |ratio(n)| ≤ 1 for every n ≥ n_mono
 
     def coeff(self, m: int) -> sp.Rational:
-        """c_m: from the checked head, then by the recurrence c_(m+1) = ratio(m) c_m."""
+        """c_m: from the checked head, then by the recurrence c_(m+1) = ratio(m) c_m.
+
+        >>> [large_k_series("force").coeff(i) for i in range(4)]
+        [1, -1/10, -3/280, -1/336]
+        """
         return _coeffs(self, _COEFF_BLOCK * (m // _COEFF_BLOCK + 1))[m]
 
 
@@ -317,6 +360,9 @@ def large_k_series(name: str) -> Series:
     the coefficient of s^m is Σ a_i [s^{m−α_i}] asin + Σ b_j [s^{m−β_j}] sqrt(1 − s²), with the
     general terms of asin and sqrt from ``sympy.fps``.  Checked against ``sympy.series`` of the
     closed form for the first 16 coefficients past the point where the general term applies.
+
+    >>> large_k_series("moment").head[:3]        # M = 1/(5k) + 1/(70k³) + 1/(280k⁵) + …
+    (1/5, 1/70, 1/280)
     """
     A, B = contact.asin_sqrt_parts(name)
     e_s = sp.expand(A.subs(k, 1 / s) * sp.asin(s) + B.subs(k, 1 / s) * sp.sqrt(1 - s**2) / s)
@@ -372,13 +418,25 @@ def large_k_series(name: str) -> Series:
 
 def near_end(name: str) -> sp.Expr:
     """End of the closed-form piece: k_c, or the first series start if that comes first (the
-    closed form is cancellation-free up to k_c, but the series from √2 on is cheaper)."""
+    closed form is cancellation-free up to k_c, but the series from √2 on is cheaper).
+
+    >>> near_end("force")
+    sqrt(2)
+    """
     k_c = near_form(name).k_c
     return min(k_c, SEGMENT_KS[0], key=lambda v: float(sp.N(v)))
 
 
 def tail_bound(name: str, N: int, zmax: Fraction) -> Fraction:
-    """Bound on Σ_{n≥N} |c_n| z^n for 0 ≤ z ≤ zmax: |c_N| zmax^N / (1 − zmax), valid for N ≥ n_mono."""
+    """Bound on Σ_{n≥N} |c_n| z^n for 0 ≤ z ≤ zmax: |c_N| zmax^N / (1 − zmax), valid for N ≥ n_mono.
+
+    >>> tail_bound("force", 10, Fraction(1, 4))
+    Fraction(2431, 33191507263488)
+    >>> tail_bound("force", 0, Fraction(1, 4))
+    Traceback (most recent call last):
+        ...
+    ValueError: N = 0 is below n_mono = 1, where the ratio bound starts
+    """
     ser = large_k_series(name)
     if N < ser.n_mono:
         raise ValueError(f"N = {N} is below n_mono = {ser.n_mono}, where the ratio bound starts")
@@ -392,6 +450,9 @@ def series_segments(name: str) -> tuple[tuple[sp.Expr, int], ...]:
 
     N is the least order ≥ n_mono with tail_bound ≤ 2⁻⁵⁶ · (|c_0| − Σ_{1≤n<N} |c_n| z^n − tail),
     a lower bound of |Σ c_n z^n| on the segment, so the truncation costs ≤ 1/8 ulp.
+
+    >>> series_segments("force")                 # 37 terms on [√2, 2), 20 from 2 on
+    ((sqrt(2), 37), (2, 20))
     """
     ser = large_k_series(name)
     k_c = near_end(name)
@@ -433,7 +494,11 @@ def _zmax(k_lo: sp.Expr) -> Fraction:
 
 def series_form(name: str, N: int, coeffs: tuple[Fraction, ...] | None = None) -> sp.Expr:
     """k^p c_0 (1 + z R(z)) with R in Horner form, as an expression in k and z (floats later);
-    R is the Taylor polynomial of N terms, or the polynomial with monomial ``coeffs``."""
+    R is the Taylor polynomial of N terms, or the polynomial with monomial ``coeffs``.
+
+    >>> series_form("force", 4)
+    z*(z*(-z/336 - 3/280) - 1/10) + 1
+    """
     ser = large_k_series(name)
     c0 = ser.coeff(0)
     if coeffs is None:
@@ -492,7 +557,12 @@ def economized(name: str, k_lo: sp.Expr, k_hi: sp.Expr) -> tuple[tuple[Fraction,
     the Taylor series cut where its tail is ≤ 2⁻⁶⁰ of the value, rewritten exactly in Chebyshev
     polynomials of the interval, the highest of which are dropped while the tail plus the sum
     of the dropped |coefficients| (|T_j| ≤ 1 there) stays ≤ 2⁻⁵⁶ of a lower bound of the sum
-    (Lanczos economization).  Returns (monomial coefficients in z, error bound, Taylor order)."""
+    (Lanczos economization).  Returns (monomial coefficients in z, error bound, Taylor order).
+
+    >>> coeffs, err, taylor_order = economized("force", sp.Integer(2), sp.oo)
+    >>> len(coeffs), taylor_order, float(err) < 2**-56
+    (11, 22, True)
+    """
     ser = large_k_series(name)
     zb = _zmax(k_lo)
     za = Fraction(0) if k_hi == sp.oo else 1 / Fraction(sp.ceiling(sp.N(k_hi**2, 40) * 10**30), 10**30)
@@ -541,7 +611,11 @@ def far_clip_holds(name: str) -> bool:
     Proof: |fl(z·R)| ≤ z Σ|a_i| z^i (1 + 2⁻⁴⁰) (Horner's roundings: fewer than 2⁹ of them), which
     is increasing in z; if it is < 2⁻⁵⁴ at z = 1/Z_CLIP_K², then fl(1 + fl(z·R)) = 1 (a sum within
     half an ulp of 1 below it, and less than half an ulp above it, rounds to 1).  The last piece
-    must start below Z_CLIP_K, so that the clip touches no other piece."""
+    must start below Z_CLIP_K, so that the clip touches no other piece.
+
+    >>> far_clip_holds("force")
+    True
+    """
     segs = series_segments(name)
     k_lo = segs[-1][0]
     if not float(sp.N(k_lo)) < Z_CLIP_K:
@@ -553,7 +627,11 @@ def far_clip_holds(name: str) -> bool:
 
 
 def series_rewrite_holds(name: str, N: int = 12) -> bool:
-    """The truncated series equals the closed form to O(z^N): exact coefficient identity."""
+    """The truncated series equals the closed form to O(z^N): exact coefficient identity.
+
+    >>> series_rewrite_holds("force")
+    True
+    """
     _, out = contact.branches(name)
     ser = large_k_series(name)
     e_s = out.subs(k, 1 / s)
@@ -570,7 +648,11 @@ def plain_error_bound(form: PolyForm) -> float:
     """First-order a-priori bound, in ulps at the least favourable ulp granularity, of
     evaluating c·k^j·E(v) plainly: 1 (rounding of c) + 1 (the product) + 2κ_v (v = k² or
     1 − k² carries ≤ 2 roundings, κ_v = max |v E'(v)/E(v)|) + Σ 2i|e_i||v|^i/|E(v)| (Horner),
-    maximised over v on a fine grid of [0, 1].  Above TARGET_ULP the piece is compensated."""
+    maximised over v on a fine grid of [0, 1].  Above TARGET_ULP the piece is compensated.
+
+    >>> plain_error_bound(inner_form("force")), plain_error_bound(inner_form("moment"))
+    (3.0, 6.0)
+    """
     E = sum(c * x**i for i, c in enumerate(form.coeffs))
     Ef, dEf = sp.lambdify(x, E, "math"), sp.lambdify(x, sp.diff(E, x), "math")
     vs = [i / 400 for i in range(401)]
@@ -582,7 +664,11 @@ def plain_error_bound(form: PolyForm) -> float:
 def compensated_rewrite_holds(name: str) -> bool:
     """The compensated k ≤ 1 code is the checked PolyForm up to terms below 2⁻¹⁰⁰:
     E(vh) + E'(vh)·vl differs from E(vh + vl) only by terms of degree ≥ 2 in vl (exact
-    polynomial identity), and the split constant c_hi + c_lo is within 2⁻¹⁰⁰|c| of c."""
+    polynomial identity), and the split constant c_hi + c_lo is within 2⁻¹⁰⁰|c| of c.
+
+    >>> compensated_rewrite_holds("moment")
+    True
+    """
     form = inner_form(name)
     vh, vl = sp.symbols("vh vl")
     E = sum(c * x**i for i, c in enumerate(form.coeffs))
@@ -602,7 +688,12 @@ PADE_BIG = 2**1000  # beyond it a fit is evaluated as its limit L, or as L1/k wh
 
 def pade_far_bound(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
     """(L, C) with L = lim_{k→∞} fit and |fit − L| ≤ C/k for k ≥ 1 (C = sup k|fit − L| over
-    k ≥ 1, a rational function bounded by its values at 1 and ∞ when monotone)."""
+    k ≥ 1, a rational function bounded by its values at 1 and ∞ when monotone).
+
+    >>> from contensou_sym.derive import pade
+    >>> pade_far_bound(pade.force_pade())        # |F_pade − 1| ≤ (8/(3π))/k
+    (1, 8/(3*pi))
+    """
     L = sp.limit(expr, k, sp.oo)
     g = sp.cancel(k * (expr - L))
     C = sp.Max(abs(g.subs(k, 1)), abs(sp.limit(g, k, sp.oo)))
