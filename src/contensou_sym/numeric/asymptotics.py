@@ -67,6 +67,9 @@ def dilog_neg(z) -> np.ndarray:
     z ≤ 1: Landen's identity Li₂(−z) = −Li₂(y) − ½ ln²(1 + z), y = z/(1 + z) ∈ [0, ½], and the
     power series Li₂(y) = Σ yⁿ/n² (55 terms: y⁵⁵/55² < 2⁻⁶⁰);  z > 1: the inversion
     Li₂(−z) = −π²/6 − ½ ln² z − Li₂(−1/z).
+
+    >>> print(f"{float(dilog_neg(1.0)):.12g}", f"{-np.pi**2 / 12:.12g}")      # Li₂(−1) = −π²/12
+    -0.822467033424 -0.822467033424
     """
     z = _as_array("z", z)
     big = z > 1
@@ -88,6 +91,9 @@ def psi(k0) -> np.ndarray:
     Ψ = (6/7)k_0² − (3π/7)k_0 + (8/7) ln(1 − k_0²/4) on k_0 ≤ 1, and for k_0 > 1
     Ψ = −(16/35) ln k_0 + G(w) with G a Chebyshev series in w = 1/(k_0 + sqrt(k_0² − 1)) ∈ (0, 1).
     ``k0`` ≥ 0 and finite.
+
+    >>> print(f"{float(psi(2.0)):.10f}")
+    -1.0933377239
     """
     k = _as_array("k0", k0)
     small = k <= 1
@@ -126,6 +132,15 @@ def stop_time_asymptotic(mu, u0, v0, order: int = 2, law: str = "pade") -> np.nd
     Measured (v_0 = u_0): order 0/1/2 err 3.9e-2/5.1e-4/4.4e-7 at μ = 0.3, 1.2e-4/4.0e-9/5.7e-14
     at μ = 0.01; float64 reaches its floor (~1e-16) for μ ≲ 1e-3 at order 2.  Where it fails: only
     for μ not small — the expansion is uniform in k_0, including v_0 ≫ μu_0 and v_0 ≪ μu_0.
+
+    >>> [f"{float(stop_time_asymptotic(0.1, 1.0, 1.0, order=n)):.10f}" for n in (0, 1, 2)]
+    ['33.3463968515', '33.5806482228', '33.5801865821']
+    >>> print(f"{float(stop_time_asymptotic(0.1, 1.0, 1.0, order=1, law='exact')):.6f}")   # exact law: 33.168379
+    33.168020
+    >>> stop_time_asymptotic(0.1, 0.0, 0.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: u0 and v0 must not both be 0 (no motion: v = ω = 0)
     """
     order = integer("order", order, allowed=(0, 1, 2))
     law = choice("law", law, ("pade", "exact"))
@@ -165,6 +180,10 @@ def trajectory_asymptotic(mu, u0, v0, tau, order: int = 1, log_v: bool = False):
     error of ``stop_time_asymptotic`` of the same order.  Where it fails: μ not small (5 % in u at
     μ = 0.3, order 0); near the stop, where u → 0, the *relative* error of u grows like
     (error of τ*)/(τ* − τ); in the pivot stage v is only meaningful as ln v (relative error O(μ²)).
+
+    >>> u, v = trajectory_asymptotic(0.1, 1.0, 1.0, [0.0, 10.0, 40.0])       # stops at τ ≈ 33.58
+    >>> np.array2string(u, precision=6), np.array2string(v, precision=6)
+    ('[1.       0.736922 0.      ]', '[1.00000e+00 9.72461e-39 0.00000e+00]')
     """
     order, log_v = integer("order", order, allowed=(0, 1)), flag("log_v", log_v)
     args = _inputs(mu, u0, v0)
@@ -218,7 +237,11 @@ def _composite_at(m: float, u: float, v: float, t: np.ndarray, order: int, log_v
 
 
 def stop_time_error_bound(mu, order: int) -> np.ndarray:
-    """Bound of |τ*_n − τ*|/τ* over all u_0, v_0 ≥ 0: C_n μ^(2n+2) (1 + ln(1 + 1/μ²))^(n+1), μ ≤ 0.3."""
+    """Bound of |τ*_n − τ*|/τ* over all u_0, v_0 ≥ 0: C_n μ^(2n+2) (1 + ln(1 + 1/μ²))^(n+1), μ ≤ 0.3.
+
+    >>> print(f"{float(stop_time_error_bound(0.1, 1)):.6g}")
+    5.30958e-05
+    """
     order = integer("order", order, allowed=tuple(ERROR_BOUND))
     m = _as_array("mu", mu, positive=True)
     if np.any(m > MU_MAX):
@@ -227,7 +250,14 @@ def stop_time_error_bound(mu, order: int) -> np.ndarray:
 
 
 class AsymptoticLaw(NamedTuple):
-    """The lowest order whose error bound meets the tolerance: order, bound, domain."""
+    """The lowest order whose error bound meets the tolerance: order, bound, domain.
+
+    >>> law = asymptotic_law(1e-6, 0.01)
+    >>> law.order, f"{law.max_rel_error:.4g}"
+    (1, '1.756e-08')
+    >>> print(f"{float(law.stop_time(0.01, 1.0, 1.0)):.9f}")
+    321.385405431
+    """
 
     order: int
     max_rel_error: float
@@ -241,6 +271,9 @@ def asymptotic_law(tol: float, mu_max: float) -> AsymptoticLaw | None:
     """Lowest order n with relative error ≤ tol for all μ ≤ mu_max and all u_0, v_0 ≥ 0; None if none.
 
     The bound is increasing in μ on (0, 0.3], so its value at mu_max bounds the whole domain.
+
+    >>> asymptotic_law(1e-6, 0.01).order, asymptotic_law(1e-20, 0.3)
+    (1, None)
     """
     tol = real("tol", tol, positive=True, finite=False)
     mu_max = real("mu_max", mu_max)
