@@ -67,6 +67,16 @@ class SlipModel:
     ``cost`` is operations per τ* (:mod:`.cost`); ``bound`` says how ``max_error`` was obtained.
     :meth:`trajectory` is the candidate ``trajectory_key`` (the cheapest whose trajectory is within
     the tolerance), with error max_τ max(|Δu|, |Δv|)/max(u_0, v_0) ≤ ``trajectory_error``.
+
+    >>> model = slip_model(1e-3, mu_max=0.01)
+    >>> model.name, model.cost, model.max_error <= 1e-3
+    ('small-mu order 0', 7, True)
+    >>> print(f"{float(model.stop_time(0.01, 1.0, 1.0)):.10f}")      # 16u_0/(5μ) + 3πv_0/7
+    321.3463968515
+    >>> model.stop_time(0.5, 1.0, 1.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: mu must be at most mu_max = 0.01 for this model, got max 0.5
     """
 
     name: str
@@ -107,7 +117,11 @@ def _ladder_law(force_key: str, moment_key: str):
 @lru_cache(maxsize=None)
 def candidates(ladder: tuple[tuple[str, str], ...] | None = None) -> tuple[tuple[str, str, Callable, Callable, int], ...]:
     """(key, name, stop_time, trajectory, cost) of every candidate; ``ladder`` the (force key,
-    moment key) pairs of the rational laws (default: the swept ones, ``_gen.LADDER``)."""
+    moment key) pairs of the rational laws (default: the swept ones, ``_gen.LADDER``).
+
+    >>> [(key, cost) for key, name, stop, trajectory, cost in candidates()][:2]
+    [('order0', 7), ('order1', ...)]
+    """
     from . import asymptotics as A
     from . import sphere as S
     from .cost import WEIGHTS, kernel_cost, op_count
@@ -155,6 +169,13 @@ def slip_model(tol: float, mu_max: float = 1.0) -> SlipModel:
     how their bounds are measured).  Ties in cost go to the smaller error.
 
     ``tol`` must be ≥ 1e−13 (the exact-law quadrature's own bound), ``mu_max`` in (0, 1].
+
+    >>> slip_model(1e-3, mu_max=0.01).key, slip_model(1e-12, mu_max=0.1).key
+    ('order0', 'exact')
+    >>> slip_model(1e-20)
+    Traceback (most recent call last):
+        ...
+    ValueError: tol must be >= 1e-13 (the float64 exact-law quadrature's bound), got 1e-20
     """
     tol, mu_max = _real("tol", tol), _real("mu_max", mu_max)
     if not tol >= EXACT_BOUND:
@@ -174,7 +195,13 @@ def slip_model(tol: float, mu_max: float = 1.0) -> SlipModel:
 
 def bound(key: str, what: str, j: int) -> float:
     """The bound of candidate ``key``'s error in ``what`` ("stop_time" or "trajectory") for
-    0 < μ ≤ MU_GRID[j]."""
+    0 < μ ≤ MU_GRID[j].
+
+    >>> bound("exact", "stop_time", 0), bound("exact", "trajectory", 0)
+    (1e-13, 1e-11)
+    >>> bound("order0", "stop_time", 16) < 1e-3                       # μ ≤ MU_GRID[16] = 0.01
+    True
+    """
     if key == "exact":
         return EXACT_BOUND if what == "stop_time" else EXACT_TRAJECTORY_BOUND
     return float({"stop_time": _measured.STOP_TIME, "trajectory": _measured.TRAJECTORY}[what][key][j])
