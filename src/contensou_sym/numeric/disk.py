@@ -137,6 +137,15 @@ def disk_terminal_ratio(kappa2: Any, pressure: str = "uniform") -> float:
     0.0 if κ² ≥ M(0)/F'(0) (the slip dies faster on the way to the common stop), inf if
     κ² ≤ lim kM/F(∞); in between the zero of g = κ²F − kM, by bisection in ln k and the Illinois
     method in k.  ``pressure``: "uniform" (thresholds 1/4, 2/3) or "hertz" (1/5, 1/2).
+
+    >>> print(f"{disk_terminal_ratio(0.5):.12f}", f"{disk_terminal_ratio(0.3, 'hertz'):.12f}")   # Hertz: √6/3
+    0.653001789206 0.816496580928
+    >>> disk_terminal_ratio(1.0), disk_terminal_ratio(0.2)       # κ² ≥ 2/3: slip dies first; κ² ≤ 1/4: spin
+    (0.0, inf)
+    >>> disk_terminal_ratio(0.5, "flat")
+    Traceback (most recent call last):
+        ...
+    ValueError: pressure must be one of 'hertz', 'uniform', got 'flat'
     """
     pressure = pressure_name(pressure)
     kap = _validated_kappa2(kappa2)
@@ -282,7 +291,14 @@ def _legint_at(coef: np.ndarray, xi: np.ndarray) -> np.ndarray:
 # ------------------------------------------------------------------ the motion ----------------
 
 class DiskMotion(NamedTuple):
-    """The disk's motion: its stop time, terminal ratio and (v, ω) at the requested times."""
+    """The disk's motion: its stop time, terminal ratio and (v, ω) at the requested times.
+
+    >>> m = disk_motion(0.5, 1.0, 1.0, [0.0, 0.5, 2.0])          # a uniform disk, v0 = aω0
+    >>> print(f"{m.stop_time:.12f}", f"{m.terminal_ratio:.12f}")
+    1.340298282117 0.653001789206
+    >>> np.array2string(m.v, precision=8), np.array2string(m.omega, precision=8)
+    ('[1.         0.59321799 0.        ]', '[1.         0.68348245 0.        ]')
+    """
 
     stop_time: float
     terminal_ratio: float
@@ -300,6 +316,13 @@ def disk_motion(kappa2: Any, v0: Any, omega0: Any, t: Any = (), *, radius: Any =
     both 0; ``t`` ≥ 0 any shape (v = ω = 0 from the stop on).  On the axes the motion is uniform
     deceleration: ω0 = 0 gives t* = v0/(f g F(∞)), v0 = 0 gives t* = κ² a ω0/(f g M(0)).
     Elsewhere the quadrature of the module notes; the terminal ratio is :func:`disk_terminal_ratio`.
+
+    >>> disk_motion(0.5, 1.0, 0.0).stop_time, disk_motion(0.5, 0.0, 1.0).stop_time    # v0/F(∞), κ²aω0/M(0)
+    (1.0, 0.75)
+    >>> disk_motion(0.5, 0.0, 0.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: v0 and omega0 must not both be 0 (the disk is at rest)
     """
     pressure = pressure_name(pressure)
     kap = _validated_kappa2(kappa2)
