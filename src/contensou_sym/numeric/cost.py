@@ -47,6 +47,22 @@ def op_count(fn: Callable, iterations: tuple[tuple[str, int], ...] = ()) -> int:
     ``ValueError`` (its cost depends on its data) unless ``iterations`` gives, for its name, the
     number of times its loop runs — ``(("_h_series", 46),)`` — and then the loop's body counts
     that many times (its header once); the same holds for the helpers it calls.
+
+    >>> import numpy as np
+    >>> def kernel(x):
+    ...     return np.sqrt(x) / (1 + x * x)
+    >>> op_count(kernel)                         # sqrt 4, ÷ 4, + 1, × 1
+    10
+    >>> def looping(x):
+    ...     for _ in range(3):
+    ...         x = x * x
+    ...     return x
+    >>> op_count(looping)
+    Traceback (most recent call last):
+        ...
+    ValueError: looping has a loop: its operation count depends on the data
+    >>> op_count(looping, (("looping", 3),))     # the loop's body (one ×) three times
+    3
     """
     fn = getattr(fn, "py_func", fn)
     tree = ast.parse(textwrap.dedent(inspect.getsource(fn)))
@@ -86,7 +102,15 @@ def _count(node: ast.AST, fn: Callable, iterations: dict[str, int]) -> int:
 @lru_cache(maxsize=None)
 def kernel_cost(name: str) -> int:
     """Cost per value of a generated friction kernel (``"force"``, ``"moment"``, ``"friction"``, …):
-    the dearest of its pieces ``_piece_<name>_array_<i>`` in ``_generated``."""
+    the dearest of its pieces ``_piece_<name>_array_<i>`` in ``_generated``.
+
+    >>> kernel_cost("friction") > kernel_cost("force") > 0
+    True
+    >>> kernel_cost("torque")
+    Traceback (most recent call last):
+        ...
+    ValueError: no generated kernel named 'torque'
+    """
     from . import _generated
 
     pieces = [getattr(_generated, a) for a in dir(_generated) if a.startswith(f"_piece_{name}_array_")]

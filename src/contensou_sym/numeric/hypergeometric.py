@@ -152,7 +152,13 @@ def terms(e: np.ndarray, s: np.ndarray, lz: np.ndarray) -> dict[str, int]:
     largest x resp. y of the batch there) and ``"g_h"``, ``"g_s"`` (G at 1/2).  An error δG moves F
     by ≤ 2^(s−e) δG; the two series of G, weighted 2^(−s) and 2^(e−s−1) s/(1 − e), get TAIL/2 each
     after that factor: 2^(−e) (tail of H(1/2)) and 2^(−1) s/(1 − e) (tail of S(1/2)), which is the
-    bound of :func:`_s_terms` at y = 1/2."""
+    bound of :func:`_s_terms` at y = 1/2.
+
+    >>> mu = 0.1
+    >>> e, s = np.full(3, mu**2 / (7 - mu**2)), np.full(3, 5 * mu**2 / (14 - 5 * mu**2))
+    >>> terms(e, s, np.log([0.5, 1.0, 100.0]))
+    {'small': 28, 'large': 5, 'g_h': 29, 'g_s': 42}
+    """
     if e.size == 0:
         return {"small": 0, "large": 0, "g_h": 0, "g_s": 0}
     e_hi, e_lo, s_hi = float(e.max()), float(e.min()), float(s.max())
@@ -171,7 +177,16 @@ def terms(e: np.ndarray, s: np.ndarray, lz: np.ndarray) -> dict[str, int]:
 
 def slip_hyp2f1(e: np.ndarray, s: np.ndarray, lz: np.ndarray) -> np.ndarray:
     """F = ₂F₁(1, e; 1 + s; −z), z = exp(lz), elementwise over 1-D float64 arrays of one size
-    (lz may be ±inf: F(0) = 1, F(∞) = 0).  0 ≤ e < s < 1 (the family's parameters)."""
+    (lz may be ±inf: F(0) = 1, F(∞) = 0).  0 ≤ e < s < 1 (the family's parameters).
+
+    >>> mu = 0.1
+    >>> e, s = np.full(3, mu**2 / (7 - mu**2)), np.full(3, 5 * mu**2 / (14 - 5 * mu**2))
+    >>> F = slip_hyp2f1(e, s, np.log([0.5, 1.0, 100.0]))
+    >>> [f"{x:.10f}" for x in F]                 # mpmath.hyp2f1(1, e, 1 + s, -z): 0.9994219743, …
+    ['0.9994219743', '0.9990118381', '0.9934273676']
+    >>> slip_hyp2f1(e[:2], s[:2], np.array([-np.inf, np.inf]))      # F(0) = 1, F(∞) = 0
+    array([1., 0.])
+    """
     e, s, lz = (np.ascontiguousarray(a, dtype=np.float64) for a in (e, s, lz))
     out = np.empty_like(lz)
     if lz.size == 0:
