@@ -24,6 +24,17 @@ def as_float_array(name: str, value: Any, *, nonnegative: bool = False, positive
     ``last_dim`` when given (e.g. ``last_dim=2`` for vectors of shape (..., 2)).
     ``check_values=False`` checks type and shape only (for kernels that test the values in
     their own pass and call this again, with the checks, only when something is wrong).
+
+    >>> as_float_array("k", [0, 1, 2.5])
+    array([0. , 1. , 2.5])
+    >>> as_float_array("k", [1.0, -2.0], nonnegative=True)
+    Traceback (most recent call last):
+        ...
+    ValueError: k must be non-negative, got min -2.0
+    >>> as_float_array("v", [[1, 2, 3]], last_dim=2)
+    Traceback (most recent call last):
+        ...
+    ValueError: v must have shape (..., 2), got shape (1, 3)
     """
     try:
         arr = np.asarray(value)
@@ -50,7 +61,15 @@ def as_float_array(name: str, value: Any, *, nonnegative: bool = False, positive
 
 
 def broadcast(**arrays: np.ndarray) -> list[np.ndarray]:
-    """np.broadcast_arrays with a ValueError naming the arguments that do not broadcast."""
+    """np.broadcast_arrays with a ValueError naming the arguments that do not broadcast.
+
+    >>> [a.shape for a in broadcast(mu=np.ones(3), u0=np.float64(1.0))]
+    [(3,), (3,)]
+    >>> broadcast(mu=np.ones(3), u0=np.ones(2))
+    Traceback (most recent call last):
+        ...
+    ValueError: shapes do not broadcast: mu (3,), u0 (2,)
+    """
     try:
         return list(np.broadcast_arrays(*arrays.values()))
     except ValueError:
@@ -59,7 +78,12 @@ def broadcast(**arrays: np.ndarray) -> list[np.ndarray]:
 
 
 def restore(result: np.ndarray, like: np.ndarray) -> np.ndarray | np.float64:
-    """A float64 scalar when the input ``like`` was 0-d, else ``result`` unchanged."""
+    """A float64 scalar when the input ``like`` was 0-d, else ``result`` unchanged.
+
+    >>> x = restore(np.array([0.5]), 2.0)
+    >>> type(x).__name__, float(x), restore(np.array([0.5]), np.array([2.0]))
+    ('float64', 0.5, array([0.5]))
+    """
     if np.ndim(like) == 0:
         return np.float64(np.asarray(result).reshape(()))
     return result
