@@ -42,14 +42,24 @@ LIMITS = {"force": mp.mpf(1), "moment": mp.mpf(0), "moment_about_ic": mp.inf}
 
 @lru_cache(maxsize=None)
 def series_at_infinity(name: str) -> Callable:
-    """The k > 1 branch of ``name`` as its series in s = 1/k to O(s^14), an mpmath function of s."""
+    """The k > 1 branch of ``name`` as its series in s = 1/k to O(s^14), an mpmath function of s.
+
+    >>> mp.nstr(series_at_infinity("force")(mp.mpf(1) / 1000), 17)     # 1 − 1/(10k²) − 3/(280k⁴) …
+    '0.99999989999998928'
+    """
     _, outer = contact.branches(name)
     e_s = outer.subs(K, 1 / _s).subs(sp.sqrt(-1 + _s**-2), sp.sqrt(1 - _s**2) / _s)
     return sp.lambdify(_s, sp.series(e_s, _s, 0, 14).removeO(), "mpmath")
 
 
 def reference(name: str, k: float) -> mp.mpf:
-    """The derived closed form of ``name`` at float k, correct to ≥ 40 digits."""
+    """The derived closed form of ``name`` at float k, correct to ≥ 40 digits.
+
+    >>> mp.nstr(reference("force", 2.0), 20), mp.nstr(reference("moment", 1e10), 20)
+    ('0.97427857925749347761', '2.0e-11')
+    >>> reference("moment_about_ic", float("inf"))
+    mpf('+inf')
+    """
     if math.isinf(k):
         return LIMITS[name]
     if k < 1e8:
@@ -59,12 +69,25 @@ def reference(name: str, k: float) -> mp.mpf:
 
 
 def references(name: str, ks: np.ndarray) -> list[mp.mpf]:
+    """:func:`reference` at each float of ``ks``.
+
+    >>> [mp.nstr(x, 15) for x in references("moment", np.array([0.0, 1.0]))]      # 3π/16, 9π/128
+    ['0.589048622548086', '0.220893233455532']
+    """
     return [reference(name, float(x)) for x in ks]
 
 
 def ulp_error(values: np.ndarray, refs: list[mp.mpf]) -> np.ndarray:
     """|value − ref| in units of the last place of float(ref) (inf where one is not finite
-    and they differ, e.g. a nan or ±inf from a method that breaks down)."""
+    and they differ, e.g. a nan or ±inf from a method that breaks down).
+
+    >>> with mp.workdps(30):
+    ...     refs = [mp.mpf(1) / 10, mp.mpf(3) / 10]
+    >>> ulp_error(np.array([0.1, 0.1 + 0.2]), refs)
+    array([0.4, 0.8])
+    >>> ulp_error(np.array([np.nan, np.inf]), [mp.mpf(1), mp.inf])
+    array([inf,  0.])
+    """
     out = np.empty(len(refs))
     with mp.workdps(60):
         for i, (v, r) in enumerate(zip(values, refs)):
@@ -84,6 +107,10 @@ def sample_points(n: int, seed: int = 0) -> np.ndarray:
 
     The same points on every machine: each is m·2^e with m uniform in [1, 2) and e a uniform
     integer (``np.ldexp``, exact), never a libm's ``10 ** x``.
+
+    >>> p = sample_points(100)
+    >>> float(p.min()), bool(np.isinf(p).any()), bool(np.any((p > 1) & (p < 1 + 1e-11)))
+    (0.0, True, True)
     """
     from ..numeric import _generated as g
 

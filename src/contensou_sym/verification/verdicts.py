@@ -22,7 +22,16 @@ class Verdict:
     """``subject`` (the claim, the printed formula's equation, or the check's name), the paper's
     ``equation``, the computed ``status`` (one of :data:`STATUSES`), the evidence ``detail``,
     the two sides compared (``printed``, ``derived``) when there are two, and for a check of
-    ``verify`` its run time ``seconds``."""
+    ``verify`` its run time ``seconds``.
+
+    >>> v = Verdict("F(k) for k <= 1", "(1.3)", "confirmed", "(3π/32) k (4 − k²), as printed")
+    >>> v.status, v.equation
+    ('confirmed', '(1.3)')
+    >>> Verdict("F(k) for k <= 1", "(1.3)", "ok")
+    Traceback (most recent call last):
+        ...
+    ValueError: status must be one of 'confirmed', 'corrected', 'reconstructed', 'failed', got 'ok'
+    """
 
     subject: str
     equation: str
