@@ -61,7 +61,12 @@ JSON_SCHEMA = {
 @dataclass
 class Check:
     """A registered check; an ``alone`` check (a long one that shares no work with the others)
-    runs in a process of its own, beside the others, when the machine has more than one core."""
+    runs in a process of its own, beside the others, when the machine has more than one core.
+
+    >>> c = Check("F at 0", "(1.3)", lambda: ("confirmed", "F(0) = 0"))
+    >>> run_one(c)[0].status
+    'confirmed'
+    """
 
     name: str
     equation: str
@@ -74,7 +79,16 @@ REGISTRY: list[Check] = []
 
 
 def check(name: str, equation: str, section: str = "", alone: bool = False) -> Callable:
-    """Register ``func() -> (status, detail)`` as the check ``name`` of paper equation ``equation``."""
+    """Register ``func() -> (status, detail)`` as the check ``name`` of paper equation ``equation``.
+
+    >>> from unittest import mock
+    >>> with mock.patch("contensou_sym.verification.verify.REGISTRY", []) as registry:  # (not the real one)
+    ...     @check("F at 0", "(1.3)", section="1")
+    ...     def f_at_zero():
+    ...         return passed(True, "F(0) = 0")
+    ...     [(c.name, c.equation, c.func()) for c in registry]
+    [('F at 0', '(1.3)', ('confirmed', 'F(0) = 0'))]
+    """
 
     def register(func: Callable[[], tuple[str, str]]) -> Callable[[], tuple[str, str]]:
         if any(c.name == name for c in REGISTRY):
@@ -86,7 +100,11 @@ def check(name: str, equation: str, section: str = "", alone: bool = False) -> C
 
 
 def passed(condition: bool, detail: str, *, printed_differs: bool = False) -> tuple[str, str]:
-    """(status, detail): confirmed/corrected when ``condition`` holds, failed otherwise."""
+    """(status, detail): confirmed/corrected when ``condition`` holds, failed otherwise.
+
+    >>> passed(True, "as printed"), passed(True, "sign", printed_differs=True), passed(False, "off by 2")
+    (('confirmed', 'as printed'), ('corrected', 'sign'), ('failed', 'off by 2'))
+    """
     if not condition:
         return "failed", detail
     return ("corrected" if printed_differs else "confirmed"), detail
@@ -97,6 +115,11 @@ def run_one(c: Check) -> list[Verdict]:
 
     A check returns ``(status, detail)``, or a list of ``(name, equation, status, detail)`` when
     it checks several equations at once (e.g. every printed formula of a section).
+
+    >>> broken = Check("broken", "(1.3)", lambda: 1 / 0)
+    >>> r = run_one(broken)[0]
+    >>> r.status, r.detail
+    ('failed', 'raised ZeroDivisionError: division by zero')
     """
     t0 = time.perf_counter()
     try:
@@ -135,7 +158,12 @@ def _start_alone(chosen: list[Check]) -> dict:
 
 def load_checks() -> list[Check]:
     """Import the modules whose checks are registered here and return the registry, in the order
-    of the paper (module by module, each in the order of its source), whichever was imported first."""
+    of the paper (module by module, each in the order of its source), whichever was imported first.
+
+    >>> checks = load_checks()
+    >>> all(isinstance(c, Check) for c in checks), {"(1.3)", "(1.5)"} <= {c.equation for c in checks}
+    (True, True)
+    """
     import importlib
     import pkgutil
 
@@ -148,7 +176,12 @@ def load_checks() -> list[Check]:
 
 
 def select(checks: Iterable[Check], pattern: str | None) -> list[Check]:
-    """Checks whose name or equation matches the glob ``pattern`` (substring if no wildcard)."""
+    """Checks whose name or equation matches the glob ``pattern`` (substring if no wildcard).
+
+    >>> checks = [Check("F at 0", "(1.3)", lambda: ("confirmed", "")), Check("M at 0", "(1.5)", lambda: ("confirmed", ""))]
+    >>> [c.name for c in select(checks, "1.5")], [c.name for c in select(checks, "F*")]
+    (['M at 0'], ['F at 0'])
+    """
     checks = list(checks)
     if not pattern:
         return checks
@@ -159,7 +192,19 @@ def select(checks: Iterable[Check], pattern: str | None) -> list[Check]:
 
 def run(pattern: str | None = None, json_path: str | None = None, stream=None, cache: bool = False) -> int:
     """Run the selected checks with live progress, print the table, return the exit code; with
-    ``cache`` a run of every check leaves its records in :func:`cache_path`."""
+    ``cache`` a run of every check leaves its records in :func:`cache_path`.
+
+    >>> import io
+    >>> from unittest import mock
+    >>> demo = [Check("F at 0", "(1.3)", lambda: ("confirmed", "F(0) = 0")),
+    ...         Check("M at 0", "(1.5)", lambda: passed(True, "M(0) = 3π/16", printed_differs=True))]
+    >>> out = io.StringIO()
+    >>> with mock.patch("contensou_sym.verification.verify.load_checks", return_value=demo):
+    ...     run(stream=out)                      # the exit code: no check failed
+    0
+    >>> print(out.getvalue().splitlines()[-1])
+    confirmed: 1  corrected: 1  reconstructed: 0  failed: 0
+    """
     stream = sys.stdout if stream is None else stream
     t_start = time.perf_counter()
     chosen = select(load_checks(), pattern)
@@ -213,7 +258,11 @@ def _as_json(records: list[Verdict]) -> list[dict]:
 
 def cache_path() -> Path:
     """Where a full run leaves its records: one file per source hash (:func:`.store.source_hash`)
-    in the cache directory that the derivation store shares (:func:`.store.cache_dir`)."""
+    in the cache directory that the derivation store shares (:func:`.store.cache_dir`).
+
+    >>> cache_path().name == f"verify-{source_hash()}.json"
+    True
+    """
     return cache_dir() / f"verify-{source_hash()}.json"
 
 
@@ -231,7 +280,21 @@ def _write_cache(by_check: dict[str, list[Verdict]]) -> None:
 
 def cached_by_check() -> dict[str, list[Verdict]] | None:
     """The records of the last full run for this source, check by check (in that run's order), or
-    None (also when that run did not run exactly the registered checks)."""
+    None (also when that run did not run exactly the registered checks).
+
+    >>> import tempfile
+    >>> from unittest import mock
+    >>> demo = [Check("F at 0", "(1.3)", lambda: ("confirmed", "F(0) = 0"))]
+    >>> import io
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     with mock.patch("contensou_sym.verification.verify.cache_path", return_value=Path(folder) / "v.json"):
+    ...         with mock.patch("contensou_sym.verification.verify.load_checks", return_value=demo):
+    ...             before = cached_by_check()
+    ...             _ = records(stream=io.StringIO())      # runs the checks and caches their records
+    ...             after = cached_by_check()
+    >>> before, list(after), after["F at 0"][0].status
+    (None, ['F at 0'], 'confirmed')
+    """
     try:
         body = json.loads(cache_path().read_text(encoding="utf-8"))
         if sorted(body["checks"]) != sorted(c.name for c in load_checks()):
@@ -243,14 +306,34 @@ def cached_by_check() -> dict[str, list[Verdict]] | None:
 
 
 def cached_records() -> list[Verdict] | None:
-    """The records of the last full run for this source, in order, or None."""
+    """The records of the last full run for this source, in order, or None.
+
+    >>> import tempfile
+    >>> from unittest import mock
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     with mock.patch("contensou_sym.verification.verify.cache_path", return_value=Path(folder) / "v.json"):
+    ...         cached_records()                 # no run cached for this source: None
+    """
     by_check = cached_by_check()
     return None if by_check is None else [r for recs in by_check.values() for r in recs]
 
 
 def records(stream=None) -> list[Verdict]:
     """The records of every check: cached while current, else run (with progress on ``stream``)
-    and cached."""
+    and cached.
+
+    >>> import io, tempfile
+    >>> from unittest import mock
+    >>> demo = [Check("F at 0", "(1.3)", lambda: ("confirmed", "F(0) = 0"))]
+    >>> progress = io.StringIO()
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     with mock.patch("contensou_sym.verification.verify.cache_path", return_value=Path(folder) / "v.json"):
+    ...         with mock.patch("contensou_sym.verification.verify.load_checks", return_value=demo):
+    ...             [(r.subject, r.status) for r in records(stream=progress)]
+    [('F at 0', 'confirmed')]
+    >>> print(progress.getvalue().strip())
+    [verify 1/1] F at 0
+    """
     cached = cached_records()
     if cached is not None:
         return cached
@@ -265,7 +348,13 @@ def records(stream=None) -> list[Verdict]:
 
 
 def format_table(records: list[Verdict]) -> str:
-    """A plain-text table: equation, check, status, seconds, detail."""
+    """A plain-text table: equation, check, status, seconds, detail.
+
+    >>> print(format_table([Verdict("F at 0", "(1.3)", "confirmed", "F(0) = 0", seconds=0.25)]))
+    equation  check   status     s     detail
+    --------  ------  ---------  ----  ------
+    (1.3)     F at 0  confirmed  0.25  F(0) = 0
+    """
     rows = [("equation", "check", "status", "s", "detail")]
     rows += [(r.equation, r.subject, r.status, f"{r.seconds:.2f}", r.detail) for r in records]
     w = [max(len(row[i]) for row in rows) for i in range(4)]
