@@ -31,12 +31,23 @@ ERRATA_STATUSES = ("confirmed", "corrected", "reconstructed")
 
 
 def erratum(equation: str, status: str, printed, derived, note: str) -> Verdict:
-    """The verdict on the printed formula ``equation``: ``printed`` against ``derived``, with the ``note``."""
+    """The verdict on the printed formula ``equation``: ``printed`` against ``derived``, with the ``note``.
+
+    >>> erratum("(2.2)", "corrected", "u", "v", "typo: the slip speed is v").status
+    'corrected'
+    """
     return Verdict(equation, equation, status, note, printed, derived)
 
 
 def compare(equation: str, printed, derived, note_if_differs: str, note_if_same: str = "") -> Verdict:
-    """Confirmed iff ``simplify(printed - derived) == 0``; otherwise corrected with the note."""
+    """Confirmed iff ``simplify(printed - derived) == 0``; otherwise corrected with the note.
+
+    >>> compare("(1.4)", k / (1 + k), 1 - 1 / (1 + k), "differs").status
+    'confirmed'
+    >>> v = compare("(1.4)", k / (1 + k), 1 / (1 + k), "the printed fit differs")
+    >>> v.status, v.detail
+    ('corrected', 'the printed fit differs')
+    """
     same = is_zero(sp.sympify(printed) - sp.sympify(derived))
     if same:
         return erratum(equation, "confirmed", printed, derived, note_if_same)
@@ -51,13 +62,25 @@ def section(func: Callable[[], list[Verdict]]) -> Callable[[], list[Verdict]]:
 
     The part is named by the function's name without its leading underscore (``_section1`` →
     ``"section1"``); each part is computed once, when first asked for.
+
+    >>> from unittest import mock
+    >>> with mock.patch.dict("contensou_sym.verification.paper._SECTIONS"):   # (the registry restored after)
+    ...     @section
+    ...     def _demo():
+    ...         return [compare("demo", 1, 1, "differs")]
+    ...     [e.status for e in errata("demo")]
+    ['confirmed']
     """
     _SECTIONS[func.__name__.lstrip("_")] = lru_cache(maxsize=None)(lambda: tuple(func()))
     return func
 
 
 def parts() -> list[str]:
-    """Names of the registered parts, in the order of the paper."""
+    """Names of the registered parts, in the order of the paper.
+
+    >>> parts()
+    ['section1', 'section1_claims', 'section1_pade', 'section2', 'small_mu']
+    """
     return list(_SECTIONS)
 
 
@@ -66,6 +89,13 @@ def errata(*names: str) -> list[Verdict]:
 
     With ``names``, only those parts (see :func:`parts`), so that a check of section 1 does not
     pay for the derivations of section 2.
+
+    >>> [(e.equation, e.status) for e in errata("section1_claims")][:4]
+    [('(1.3) F is continuous at k = 1', 'confirmed'), ("(1.3) F' is continuous at k = 1", 'confirmed'), ('(1.5) M is continuous at k = 1', 'confirmed'), ('(1.3) F = (3/8)πk + O(k²)', 'corrected')]
+    >>> errata("section3")
+    Traceback (most recent call last):
+        ...
+    ValueError: names must be one of 'section1', 'section1_claims', 'section1_pade', 'section2', 'small_mu', got 'section3'
     """
     for name in names:
         _args.choice("names", name, _SECTIONS)
@@ -80,23 +110,39 @@ def _theta_star():
 
 
 def printed_hertz_pressure() -> sp.Expr:
-    """Section 1: σ = 3N/(2πε²) · sqrt(1 − ρ²/ε²)."""
+    """Section 1: σ = 3N/(2πε²) · sqrt(1 − ρ²/ε²).
+
+    >>> printed_hertz_pressure()
+    3*N*sqrt(1 - rho**2/epsilon**2)/(2*pi*epsilon**2)
+    """
     return 3 * _s.N / (2 * sp.pi * _s.eps**2) * sp.sqrt(1 - _s.rho**2 / _s.eps**2)
 
 
 def printed_force_per_area() -> sp.Expr:
-    """(1.1): F_f = f ∬ σ cos θ dx dy — the integrand f σ cos θ, σ at the point (θ, q)."""
+    """(1.1): F_f = f ∬ σ cos θ dx dy — the integrand f σ cos θ, σ at the point (θ, q).
+
+    >>> printed_force_per_area()
+    3*N*f*sqrt(-k**2 + 2*k*q*cos(theta) - q**2 + 1)*cos(theta)/(2*pi*epsilon**2)
+    """
     sigma = printed_hertz_pressure().subs(_s.rho, _s.eps * sp.sqrt(_s.q**2 + _s.k**2 - 2 * _s.q * _s.k * sp.cos(_s.theta)))
     return _s.f * sigma * sp.cos(_s.theta)
 
 
 def printed_radicand() -> sp.Expr:
-    """(1.2): the radicand of Q_n, −q² + 2qk cos θ + 1 − k²."""
+    """(1.2): the radicand of Q_n, −q² + 2qk cos θ + 1 − k².
+
+    >>> printed_radicand()
+    -k**2 + 2*k*q*cos(theta) - q**2 + 1
+    """
     return -_s.q**2 + 2 * _s.q * _s.k * sp.cos(_s.theta) + 1 - _s.k**2
 
 
 def printed_chord_ends() -> tuple[sp.Expr, sp.Expr]:
-    """(1.2): q± = k cos θ ± sqrt(1 − k² sin²θ)."""
+    """(1.2): q± = k cos θ ± sqrt(1 − k² sin²θ).
+
+    >>> printed_chord_ends()[1]
+    k*cos(theta) + sqrt(-k**2*sin(theta)**2 + 1)
+    """
     r = sp.sqrt(1 - _s.k**2 * sp.sin(_s.theta) ** 2)
     return _s.k * sp.cos(_s.theta) - r, _s.k * sp.cos(_s.theta) + r
 
@@ -106,6 +152,9 @@ def printed_force_theta_integrand() -> dict[str, sp.Expr]:
 
     Returned as the θ-integrand over θ ∈ [0, π] (k ≤ 1) and over θ ∈ [0, θ*] (k > 1); Q_1 is
     the package's derived Q_1 — the printed integrands have no cos θ.
+
+    >>> printed_force_theta_integrand()["k<=1"]          # (3/2π) Q_1: no cos θ
+    -3*k*(k*sin(theta) - 1)*(k*sin(theta) + 1)*cos(theta)/4
     """
     from ..derive import contact
 
@@ -113,29 +162,49 @@ def printed_force_theta_integrand() -> dict[str, sp.Expr]:
 
 
 def printed_force() -> tuple[sp.Expr, sp.Expr]:
-    """(1.3): F/(Nf) = (3/32)πk(4 − k²) for k ≤ 1; (3/64k)[4k²(4 − k²)θ* + 4(k² + 2)sqrt(k² − 1)] for k > 1."""
+    """(1.3): F/(Nf) = (3/32)πk(4 − k²) for k ≤ 1; (3/64k)[4k²(4 − k²)θ* + 4(k² + 2)sqrt(k² − 1)] for k > 1.
+
+    >>> printed_force()[0]
+    3*pi*k*(4 - k**2)/32
+    """
     k = _s.k
     return (sp.Rational(3, 32) * sp.pi * k * (4 - k**2),
             sp.Rational(3, 64) / k * (4 * k**2 * (4 - k**2) * _theta_star() + 4 * (k**2 + 2) * sp.sqrt(k**2 - 1)))
 
 
 def printed_force_small_k() -> tuple[sp.Expr, int]:
-    """After (1.3): F_f = (3/8)πNfk + O(k²), as (main term of F/(Nf), exponent of the O-term)."""
+    """After (1.3): F_f = (3/8)πNfk + O(k²), as (main term of F/(Nf), exponent of the O-term).
+
+    >>> printed_force_small_k()
+    (3*pi*k/8, 2)
+    """
     return 3 * sp.pi * _s.k / 8, 2
 
 
 def printed_force_large_k() -> tuple[sp.Expr, int]:
-    """After (1.3): F_f = Nf(1 − 1/(10k²)) + O(1/k³), as (main term of F/(Nf), exponent −3)."""
+    """After (1.3): F_f = Nf(1 − 1/(10k²)) + O(1/k³), as (main term of F/(Nf), exponent −3).
+
+    >>> printed_force_large_k()
+    (1 - 1/(10*k**2), -3)
+    """
     return 1 - 1 / (10 * _s.k**2), -3
 
 
 def printed_moment_at_zero() -> sp.Expr:
-    """Before (1.6): the Padé form "preserves the value at zero" of M/(Nfε), 3π/16 (its k = 0 value)."""
+    """Before (1.6): the Padé form "preserves the value at zero" of M/(Nfε), 3π/16 (its k = 0 value).
+
+    >>> printed_moment_at_zero()
+    3*pi/16
+    """
     return 3 * sp.pi / 16
 
 
 def printed_moment_large_k() -> sp.Expr:
-    """Before (1.6): "… and the behaviour at infinity": M/(Nfε) ~ 1/(5k) (the fit's leading term)."""
+    """Before (1.6): "… and the behaviour at infinity": M/(Nfε) ~ 1/(5k) (the fit's leading term).
+
+    >>> printed_moment_large_k()
+    1/(5*k)
+    """
     return 1 / (5 * _s.k)
 
 
@@ -144,6 +213,9 @@ def printed_moment_about_ic_theta_integrand() -> dict[str, sp.Expr]:
 
     The OCR text reads "2π ∫_0^0 Q_2(θ,k)dθ, k ≤ 1 / 2θ_0^* Q_2(q,k)dθ, 2 > 1"; the reading
     here is the one consistent with Q_2 taken over the whole chord [q−, q+].
+
+    >>> sp.simplify(printed_moment_about_ic_theta_integrand()["k>1"] / printed_moment_about_ic_theta_integrand()["k<=1"])
+    2
     """
     from ..derive import contact
 
@@ -154,6 +226,9 @@ def printed_moment() -> tuple[sp.Expr, sp.Expr]:
     """(1.5), printed as "M_f°": (3/128) × {π(8 − 8k² + 3k⁴); 2[(8 − 8k² + 3k⁴)θ* + 3(2 − k²)sqrt(k² − 1)]}.
 
     The printed k > 1 line lacks the closing bracket; it is closed at the end of the line.
+
+    >>> printed_moment()[0]
+    3*pi*(3*k**4 - 8*k**2 + 8)/128
     """
     k = _s.k
     c = 8 - 8 * k**2 + 3 * k**4
@@ -231,12 +306,21 @@ def _claim_continuous(quantity: str, equation: str, said: str) -> Verdict:
 
 
 def claim_force_continuous() -> Verdict:
-    """(1.3): F is continuous at k = 1."""
+    """(1.3): F is continuous at k = 1.
+
+    >>> claim_force_continuous().status
+    'confirmed'
+    """
     return _claim_continuous("force", "(1.3)", "F is continuous at k = 1")
 
 
 def claim_force_derivative_continuous() -> Verdict:
-    """(1.3): "both the first derivative of F and F itself are continuous" at k = 1."""
+    """(1.3): "both the first derivative of F and F itself are continuous" at k = 1.
+
+    >>> v = claim_force_derivative_continuous()
+    >>> v.status, v.detail
+    ('confirmed', "F'(1∓) = 3*pi/32, 3*pi/32; holds, and more: F is C^2 (F'' continuous too, F''(1) = -9*pi/16), F^(3)(1+) = oo")
+    """
     left, right = analysis.one_sided_limits("force", 1)
     ok = left == right
     n = analysis.smoothness_class("force")
@@ -246,7 +330,11 @@ def claim_force_derivative_continuous() -> Verdict:
 
 
 def claim_moment_continuous() -> Verdict:
-    """(1.5): "Like the function (1.3) it is continuous at the point k = 1"."""
+    """(1.5): "Like the function (1.3) it is continuous at the point k = 1".
+
+    >>> claim_moment_continuous().detail[:44]
+    'moment(1−) = 9*pi/128 = moment(1+); sharp cl'
+    """
     return _claim_continuous("moment", "(1.5)", "M is continuous at k = 1")
 
 
@@ -285,6 +373,14 @@ def expansion_verdict(quantity: str, at: str, main: sp.Expr, order: int) -> tupl
     sharp O-term); ``"corrected"`` if ``main`` differs or the O-term is not the true order of the
     remainder (too weak, as when a printed O(k²) hides a remainder that is O(k³); or false).
     Returns (status, detail).
+
+    >>> status, detail = expansion_verdict("force", "0", 3 * sp.pi * k / 8, 2)
+    >>> status
+    'corrected'
+    >>> print(detail)
+    printed F = 3*pi*k/8 + O(k²); derived F = 3*pi*k/8 + (-3*pi*k**3/32) exactly for 0 ≤ k ≤ 1: the remainder is -3*pi*k**3/32 = O(k³), not merely O(k²) (there is no k² term)
+    >>> expansion_verdict("force", "0", 3 * sp.pi * k / 8, 3)[0]
+    'confirmed'
     """
     _args.choice("at", at, ("0", "oo"))
     terms = _derived_terms(quantity, at, order)
@@ -322,21 +418,33 @@ def _printed_claim(name: str):
 
 
 def claim_force_small_k() -> Verdict:
-    """(1.3) remark: F = (3/8)πk + O(k²) as k → 0 (:func:`paper.printed_force_small_k`)."""
+    """(1.3) remark: F = (3/8)πk + O(k²) as k → 0 (:func:`paper.printed_force_small_k`).
+
+    >>> claim_force_small_k().status                   # the O(k²) is not sharp: the remainder is O(k³)
+    'corrected'
+    """
     main, order = _printed_claim("printed_force_small_k")
     status, detail = expansion_verdict("force", "0", main, order)
     return Verdict("F = (3/8)πk + O(k²)", "(1.3)", status, detail)
 
 
 def claim_force_large_k() -> Verdict:
-    """(1.3) remark: F = 1 − 1/(10k²) + O(1/k³) as k → ∞ (:func:`paper.printed_force_large_k`)."""
+    """(1.3) remark: F = 1 − 1/(10k²) + O(1/k³) as k → ∞ (:func:`paper.printed_force_large_k`).
+
+    >>> print(claim_force_large_k().detail)
+    printed F = 1 - 1/(10*k**2) + O(1/k³); derived F = 1 - 1/(10*k**2) + (-3/(280*k**4)) + …: the remainder is -3/(280*k**4) + … = O(1/k⁴), not merely O(1/k³) (there is no 1/k³ term)
+    """
     main, order = _printed_claim("printed_force_large_k")
     status, detail = expansion_verdict("force", "oo", main, order)
     return Verdict("F = 1 − 1/(10k²) + O(1/k³)", "(1.3)", status, detail)
 
 
 def claim_moment_at_zero() -> Verdict:
-    """M(0) = 3π/16: the value at zero that the Padé form (1.6) preserves."""
+    """M(0) = 3π/16: the value at zero that the Padé form (1.6) preserves.
+
+    >>> claim_moment_at_zero().detail
+    'M(0) = 3*pi/16; M = 9*pi*k**4/128 - 3*pi*k**2/16 + 3*pi/16 exactly for 0 ≤ k ≤ 1'
+    """
     m0 = analysis.inner_polynomial("moment").as_expr().subs(k, 0)
     said = _printed_claim("printed_moment_at_zero")
     ok = is_zero(m0 - said)
@@ -346,7 +454,11 @@ def claim_moment_at_zero() -> Verdict:
 
 
 def claim_moment_large_k() -> Verdict:
-    """M ~ 1/(5k) as k → ∞: the behaviour at infinity that the Padé form (1.6) preserves."""
+    """M ~ 1/(5k) as k → ∞: the behaviour at infinity that the Padé form (1.6) preserves.
+
+    >>> claim_moment_large_k().detail
+    'M = 1/(5*k) + (1/(70*k**3)) + O(1/k⁵)'
+    """
     one, two = analysis.series_at_infinity("moment", 1), analysis.series_at_infinity("moment", 2)
     said = _printed_claim("printed_moment_large_k")
     ok = is_zero(one - said)
@@ -360,7 +472,11 @@ CLAIMS = (claim_force_continuous, claim_force_derivative_continuous, claim_momen
 
 
 def paper_claims() -> list[Verdict]:
-    """One record per claim of section 1 on F and M (continuity, C¹, the expansions at 0 and ∞)."""
+    """One record per claim of section 1 on F and M (continuity, C¹, the expansions at 0 and ∞).
+
+    >>> [c.status for c in paper_claims()]
+    ['confirmed', 'confirmed', 'confirmed', 'corrected', 'corrected', 'confirmed', 'confirmed']
+    """
     return [c() for c in CLAIMS]
 
 
@@ -376,14 +492,22 @@ def _section1_claims() -> list[Verdict]:
 # =================================================================== section 1, Padé verdicts ===
 
 def printed_force_pade() -> tuple[sp.Expr, sp.Expr]:
-    """(1.4): F_f = Nf·3πk/(8 + 3πk) = Nf·3πv/(8εω + 3πv)."""
+    """(1.4): F_f = Nf·3πk/(8 + 3πk) = Nf·3πv/(8εω + 3πv).
+
+    >>> printed_force_pade()[1]
+    3*pi*N*f*v/(8*epsilon*omega + 3*pi*v)
+    """
     k, v, e, w = _s.k, _s.v, _s.eps, _s.omega
     Nf = _s.N * _s.f
     return Nf * 3 * sp.pi * k / (8 + 3 * sp.pi * k), Nf * 3 * sp.pi * v / (8 * e * w + 3 * sp.pi * v)
 
 
 def printed_moment_pade() -> tuple[sp.Expr, sp.Expr]:
-    """(1.6): M_f = 3πNε/(16 + 15πk) = 3πNfε²ω/(16εω + 15πv) (the first form as printed, without f)."""
+    """(1.6): M_f = 3πNε/(16 + 15πk) = 3πNfε²ω/(16εω + 15πv) (the first form as printed, without f).
+
+    >>> printed_moment_pade()[0]                        # as printed: without f
+    3*pi*N*epsilon/(15*pi*k + 16)
+    """
     k, v, e, w = _s.k, _s.v, _s.eps, _s.omega
     return (3 * sp.pi * _s.N * e / (16 + 15 * sp.pi * k),
             3 * sp.pi * _s.N * _s.f * e**2 * w / (16 * e * w + 15 * sp.pi * v))
@@ -450,12 +574,20 @@ FAIRLY_WELL = sp.Rational(1, 10)
 
 
 def fairly_well_verdict(max_rel_errors: dict, tol=FAIRLY_WELL) -> str:
-    """"confirmed" iff every max |relative error| is at most ``tol``, else "corrected"."""
+    """"confirmed" iff every max |relative error| is at most ``tol``, else "corrected".
+
+    >>> fairly_well_verdict({"force": 0.05, "moment": 0.08}), fairly_well_verdict({"force": -0.39, "moment": -0.48})
+    ('confirmed', 'corrected')
+    """
     return "confirmed" if all(abs(sp.Float(str(e), 30)) <= tol for e in max_rel_errors.values()) else "corrected"
 
 
 def printed_fits_in_k() -> dict[str, sp.Expr]:
-    """(1.4) and (1.6) as printed in v, ω (the forms with f), divided by Nf and Nfε, with v = kεω."""
+    """(1.4) and (1.6) as printed in v, ω (the forms with f), divided by Nf and Nfε, with v = kεω.
+
+    >>> printed_fits_in_k()
+    {'force': 3*pi*k/(3*pi*k + 8), 'moment': 3*pi/(15*pi*k + 16)}
+    """
     v, e, w = _s.v, _s.eps, _s.omega
     in_k = {v: _s.k * e * w}
     F = sp.simplify(printed_force_pade()[1].subs(in_k) / (_s.N * _s.f))
@@ -465,7 +597,12 @@ def printed_fits_in_k() -> dict[str, sp.Expr]:
 
 def printed_fit_errors() -> dict:
     """Max abs and rel error over k ∈ [0, ∞) of the printed fits (:func:`printed_fits_in_k`) against
-    (1.3)/(1.5); :func:`pade.paper_fit_errors` (cached) when they are the derived fits, as they are."""
+    (1.3)/(1.5); :func:`pade.paper_fit_errors` (cached) when they are the derived fits, as they are.
+
+    >>> import mpmath
+    >>> {key: mpmath.nstr(r.value, 6) for key, r in printed_fit_errors().items()}
+    {('force', 'rel'): '-0.3914', ('force', 'abs'): '-0.343703', ('moment', 'rel'): '-0.478532', ('moment', 'abs'): '-0.230681'}
+    """
     from ..derive import pade
 
     fits = printed_fits_in_k()
@@ -481,7 +618,11 @@ def printed_fit_errors() -> dict:
 # "homogeneous (quadratic) right-hand side".  Symbols are the package's (u = Rω_z real, so |u|).
 
 def printed_section2() -> dict[str, object]:
-    """Section 2 as printed: (2.1)–(2.8), the first integrals, the quadratures, the integral curves."""
+    """Section 2 as printed: (2.1)–(2.8), the first integrals, the quadratures, the integral curves.
+
+    >>> printed_section2()["(2.8)"]
+    (8*mu*u + 3*pi*v)*(16*mu*u + 15*pi*v)
+    """
     R, m, N, f, e, mu = _s.R, _s.m, _s.N, _s.f, _s.eps, _s.mu
     v, u, al, wx, wy, wz = _s.v, _s.u, _s.alpha, _s.omega_x, _s.omega_y, _s.omega_z
     F = 3 * sp.pi * N * f * v / (8 * e * sp.Abs(wz) + 3 * sp.pi * v)
@@ -608,7 +749,12 @@ def right_hand_side_verdict(forms: list, variables: tuple) -> str:
     """The OCR's "elliptic right-hand side" of (2.7): "confirmed" if every form is a quadratic form
     in ``variables`` that is definite (elliptic: discriminant b² − 4ac < 0), "reconstructed" if
     every one is a homogeneous quadratic form (the reading "homogeneous") but not all are
-    definite, "corrected" otherwise."""
+    definite, "corrected" otherwise.
+
+    >>> x, y = sp.symbols("x y")
+    >>> right_hand_side_verdict([x**2 + y**2], (x, y)), right_hand_side_verdict([x * y + y**2], (x, y))
+    ('confirmed', 'reconstructed')
+    """
     x, y = variables
     polys = [sp.Poly(sp.expand(f_), x, y) for f_ in forms]
     if not all(P.is_homogeneous and P.total_degree() == 2 for P in polys):
@@ -619,7 +765,12 @@ def right_hand_side_verdict(forms: list, variables: tuple) -> str:
 
 def particular_ray_verdict(rays: list, mu_range=sp.Interval.Lopen(0, 1)) -> str:
     """"The particular solution u = u(1)/β, v = v(1)/β" of (2.7), a ray inside the quadrant of the
-    motion: "confirmed" iff some ray (A, B) has A > 0 and B > 0 for every μ in ``mu_range``."""
+    motion: "confirmed" iff some ray (A, B) has A > 0 and B > 0 for every μ in ``mu_range``.
+
+    >>> mu = _s.mu
+    >>> particular_ray_verdict([(1 / (40 * mu**3), 0)]), particular_ray_verdict([(1 / (40 * mu**3), 1 / mu)])
+    ('corrected', 'confirmed')
+    """
     mu = _s.mu
 
     def positive_on(expr):
@@ -633,14 +784,23 @@ def vanish_together_verdict(residuals, axis_rates, end_exponents) -> str:
     """(2.8) "v and ω_z simultaneously vanish": "confirmed" iff the closed-form τ* satisfies the
     slip-time equation (both residuals 0: it is the time at which the motion stops), both axes are
     invariant (du/dτ = 0 at u = 0, dv/dτ = 0 at v = 0: neither speed reaches 0 alone), and both
-    u ~ (τ* − τ)^a, v ~ (τ* − τ)^b end at τ* (a, b > 0)."""
+    u ~ (τ* − τ)^a, v ~ (τ* − τ)^b end at τ* (a, b > 0).
+
+    >>> mu = _s.mu
+    >>> vanish_together_verdict((0, 0), (0, 0), (1, 14 / (5 * mu**2)))
+    'confirmed'
+    """
     ok = (all(is_zero(r) for r in residuals) and all(is_zero(r) for r in axis_rates)
           and all(sp.sympify(e).is_positive for e in end_exponents))
     return "confirmed" if ok else "corrected"
 
 
 def section2_errata() -> list[Verdict]:
-    """The errata of section 2 only (without deriving section 1's): ``errata("section2")``."""
+    """The errata of section 2 only (without deriving section 1's): ``errata("section2")``.
+
+    >>> [(e.equation, e.status) for e in section2_errata() if e.status != "confirmed"]
+    [('(2.2)', 'corrected'), ("(2.7) 'elliptic right-hand side'", 'reconstructed'), ('(2.7) particular solution', 'corrected'), ('(2.7) v ~ 1/beta', 'corrected')]
+    """
     return errata("section2")
 
 
@@ -689,7 +849,13 @@ def small_mu_verdict(asymptotic: sp.Expr, exact: sp.Expr, mus=("0.02", "0.01"), 
     """The closing claim "simplified considerably … by asymptotic forms in μ": "confirmed" iff the
     asymptotic τ* is free of the ₂F₁ of the exact τ* (simpler), and its relative error against
     the exact τ* at k0 = 1 (v0 = μ u0) falls at least like μ^rate between the two μ (an asymptotic
-    form; order 2 is O(μ⁶) there).  Returns (status, what was measured)."""
+    form; order 2 is O(μ⁶) there).  Returns (status, what was measured).
+
+    >>> from contensou_sym.derive import similarity
+    >>> u_0, v_0, mu = _s.u_0, _s.v_0, _s.mu
+    >>> small_mu_verdict(16 * u_0 / (5 * mu) + 3 * sp.pi * v_0 / 7, similarity.stop_time())   # order 0: O(μ²)
+    ('corrected', '(relative error at k0 = 1: 0.000118 at mu = 0.02, 2.94e-5 at mu = 0.01; ratio 4.0)')
+    """
     import mpmath
 
     from ..derive.symbols import u_0, v_0
