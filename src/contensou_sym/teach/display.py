@@ -31,7 +31,14 @@ _RECORD: list[tuple[str, Any]] | None = None
 
 class recording:
     """Context manager: while active, what the functions of this module are given is appended
-    to the list it returns instead of being printed."""
+    to the list it returns instead of being printed.
+
+    >>> import sympy as sp
+    >>> with recording() as items:
+    ...     show("F(1) =", 9 * sp.pi / 32)
+    >>> items
+    [('line', ('F(1) =', 9*pi/32))]
+    """
 
     def __enter__(self) -> list[tuple[str, Any]]:
         global _RECORD
@@ -55,12 +62,27 @@ def _plain(part: Any) -> str:
 
 
 def show(*parts: Any) -> None:
-    """One line of text and formulas: ``show("F(1) =", expr)``; strings are text, the rest math."""
+    """One line of text and formulas: ``show("F(1) =", expr)``; strings are text, the rest math.
+
+    >>> import sympy as sp
+    >>> show("F(1) =", 9 * sp.pi / 32)
+    F(1) = 9*pi/32
+    """
     _emit("line", parts, " ".join(_plain(p) for p in parts))
 
 
 def table(header: Sequence[str], rows: Iterable[Sequence[Any]]) -> None:
-    """A table; each cell is text (``str``) or math."""
+    """A table; each cell is text (``str``) or math.
+
+    >>> table(("k", "F"), [(0, 0), (1, "9π/32")])
+    k | F
+    0 | 0
+    1 | 9π/32
+    >>> table(("k", "F"), [(0,)])
+    Traceback (most recent call last):
+        ...
+    ValueError: rows must have 2 cells (the header's length)
+    """
     rows = [tuple(r) for r in rows]
     if any(len(r) != len(header) for r in rows):
         raise ValueError(f"rows must have {len(header)} cells (the header's length)")
@@ -70,7 +92,11 @@ def table(header: Sequence[str], rows: Iterable[Sequence[Any]]) -> None:
 
 def matches(patterns: Sequence[str], *fields: str) -> bool:
     """True when one of the glob ``patterns`` matches one of ``fields`` (a pattern without a
-    wildcard matches as a substring)."""
+    wildcard matches as a substring).
+
+    >>> matches(["(1.3)"], "(1.3) k <= 1"), matches(["tau*"], "(2.6)", "tau* exact"), matches(["(1.5)"], "(1.3)")
+    (True, True, False)
+    """
     for p in patterns:
         glob = p if any(ch in p for ch in "*?[") else f"*{p}*"
         if any(fnmatch.fnmatchcase(f, glob) for f in fields):
@@ -85,6 +111,9 @@ def verdicts(*patterns: str) -> None:
     In a report this is a table of printed formula, derived formula, status, note, and the
     records of ``contensou-sym verify`` that prove it.  Run as a script it says where they are
     (computing every erratum of the paper takes a minute; the report and ``verify`` do it once).
+
+    >>> verdicts("(1.3)", "(1.5)")
+    [verdicts on (1.3), (1.5): contensou-sym report, or contensou-sym verify --only PATTERN]
     """
     if not patterns:
         raise ValueError("patterns: give at least one equation or check-name pattern")
@@ -94,7 +123,15 @@ def verdicts(*patterns: str) -> None:
 
 def figure(name: str) -> None:
     """The figure drawn by :mod:`contensou_sym.plots`'s function ``name`` (in a report; run as a
-    script this says how to draw it)."""
+    script this says how to draw it).
+
+    >>> figure("fig2_friction_law")
+    [figure fig2_friction_law: contensou-sym plot --only fig2_friction_law]
+    >>> figure("fig1")
+    Traceback (most recent call last):
+        ...
+    ValueError: name must be one of 'fig2_friction_law', ..., got 'fig1'
+    """
     from . import plots
 
     choice("name", name, sorted(plots.FIGURES))
@@ -102,5 +139,9 @@ def figure(name: str) -> None:
 
 
 def code(text: str) -> None:
-    """Verbatim text (a code listing)."""
+    """Verbatim text (a code listing).
+
+    >>> code("def force(k): ...")
+    def force(k): ...
+    """
     _emit("code", str(text), str(text))

@@ -75,7 +75,14 @@ class _Printer(MathMLPresentationPrinter):
 
 def to_mathml(expr, display: bool = False) -> str:
     """The ``<math>`` element of ``expr`` (anything :func:`sympy.sympify` takes; lists and
-    tuples print as tuples); ``display`` gives a block formula."""
+    tuples print as tuples); ``display`` gives a block formula.
+
+    >>> to_mathml(sp.Symbol("theta_star"))
+    '<math xmlns="http://www.w3.org/1998/Math/MathML"><msup><mi>&#952;</mi><mi>*</mi></msup></math>'
+    >>> k = sp.Symbol("k", positive=True)
+    >>> to_mathml(k**2 / 2, display=True)
+    '<math xmlns="http://www.w3.org/1998/Math/MathML" display="block"><mrow><mfrac><msup><mi>k</mi><mn>2</mn></msup><mn>2</mn></mfrac></mrow></math>'
+    """
     if isinstance(expr, (list, tuple)):
         expr = sp.Tuple(*expr)
     body = _Printer().doprint(sp.sympify(expr))

@@ -45,7 +45,19 @@ def _canvas(path: str, *args, **kwargs):
 
 
 def draw(name: str, path: str) -> str:
-    """Draw the figure ``name`` of :data:`FIGURES` to ``path``."""
+    """Draw the figure ``name`` of :data:`FIGURES` to ``path``.
+
+    >>> import os, tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = draw("fig2_friction_law", os.path.join(folder, "fig2.svg"))
+    ...     with open(path, encoding="utf-8") as fh:
+    ...         print(fh.readline().strip())
+    <?xml version="1.0" encoding="utf-8" standalone="no"?>
+    >>> draw("fig1", "fig1.svg")
+    Traceback (most recent call last):
+        ...
+    ValueError: name must be one of 'fig2_friction_law', ..., got 'fig1'
+    """
     return FIGURES[choice("name", name, sorted(FIGURES))](path)
 
 

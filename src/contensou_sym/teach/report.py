@@ -37,14 +37,22 @@ PAPER = "V. Ph. Zhuravlev, “The model of dry friction in the problem of the ro
 
 
 def scripts() -> list[Path]:
-    """The derivation scripts shipped with the package, in the order of the paper."""
+    """The derivation scripts shipped with the package, in the order of the paper.
+
+    >>> [p.name for p in scripts()][:2]
+    ['01_hertz_contact.py', '02_q_integrals.py']
+    """
     folder = Path(str(resources.files("contensou_sym") / "teach" / "derivations"))
     return sorted(folder.glob("[0-9][0-9]_*.py"))
 
 
 def cells(source: str) -> list[tuple[str, str]]:
-    """The percent-format cells of a script: ``("markdown", text)`` (comment marks removed) or
-    ``("code", source)``, in order; empty cells are dropped."""
+    r"""The percent-format cells of a script: ``("markdown", text)`` (comment marks removed) or
+    ``("code", source)``, in order; empty cells are dropped.
+
+    >>> cells("# %% [markdown]\n# # A title\n# %%\nx = 1\nshow(x)\n")
+    [('markdown', '# A title'), ('code', 'x = 1\nshow(x)')]
+    """
     out: list[tuple[str, list[str]]] = []
     for line in source.splitlines():
         if line.startswith("# %%"):
@@ -65,7 +73,16 @@ def cells(source: str) -> list[tuple[str, str]]:
 
 @dataclass
 class Step:
-    """One script run: its title, its cells with what each recorded, and whether it failed."""
+    r"""One script run: its title, its cells with what each recorded, and whether it failed.
+
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     script = Path(folder) / "01_demo.py"
+    ...     _ = script.write_text("# %% [markdown]\n# # 1. A demo\n# %%\nprint(6 * 7)\n", encoding="utf-8")
+    ...     step = run_step(script)
+    >>> step.name, step.title, step.error, step.cells[1][2]
+    ('01_demo', '1. A demo', '', [('code', '42\n')])
+    """
 
     name: str
     title: str
@@ -75,7 +92,18 @@ class Step:
 
 
 def run_step(path: Path) -> Step:
-    """Run the cells of one script in a fresh namespace, recording what each shows."""
+    r"""Run the cells of one script in a fresh namespace, recording what each shows.
+
+    >>> import tempfile
+    >>> source = ("# %%\nimport sympy as sp\nfrom contensou_sym.teach.display import show\n"
+    ...           "show('F(1) =', 9 * sp.pi / 32)\n")
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     script = Path(folder) / "01_demo.py"
+    ...     _ = script.write_text(source, encoding="utf-8")
+    ...     step = run_step(script)
+    >>> step.cells[0][2]                        # what the cell showed, recorded
+    [('line', ('F(1) =', 9*pi/32))]
+    """
     source = path.read_text(encoding="utf-8")
     parts = cells(source)
     title = next((t.splitlines()[0].lstrip("# ").strip() for k, t in parts if k == "markdown"), path.stem)
@@ -318,8 +346,22 @@ def _errata_page(ctx: _Context) -> str:
 
 
 def build(out_dir: str | Path, only: str | None = None, stream=None) -> int:
-    """Run the scripts (those whose name matches the glob ``only``, or all) and write the site to
-    ``out_dir``; progress on ``stream`` (stderr); exit code 1 if a step failed, 2 if none matched."""
+    r"""Run the scripts (those whose name matches the glob ``only``, or all) and write the site to
+    ``out_dir``; progress on ``stream`` (stderr); exit code 1 if a step failed, 2 if none matched.
+
+    >>> import tempfile
+    >>> from unittest import mock
+    >>> with tempfile.TemporaryDirectory() as folder:          # one tiny script; no checks, no errata
+    ...     script = Path(folder) / "01_demo.py"
+    ...     _ = script.write_text("# %% [markdown]\n# # 1. A demo\n# %%\nprint(6 * 7)\n", encoding="utf-8")
+    ...     with mock.patch("contensou_sym.teach.report.scripts", return_value=[script]):
+    ...         with mock.patch("contensou_sym.verification.verify.records", return_value=[]):
+    ...             with mock.patch("contensou_sym.verification.paper.errata", return_value=[]):
+    ...                 code = build(Path(folder) / "site", stream=io.StringIO())
+    ...     written = sorted(p.name for p in (Path(folder) / "site").iterdir())
+    >>> code, written
+    (0, ['01_demo.html', 'errata.html', 'figures', 'index.html'])
+    """
     from .. import __version__
     from ..verification import paper, verify
 
@@ -363,5 +405,11 @@ def build(out_dir: str | Path, only: str | None = None, stream=None) -> int:
 
 
 def run(out_dir: str = "report", only: str | None = None) -> int:
-    """The ``contensou-sym report`` command."""
+    """The ``contensou-sym report`` command.
+
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     run(folder, only="no-such-step")    # 2: no derivation script matches (said on stderr)
+    2
+    """
     return build(out_dir, only)
