@@ -252,6 +252,10 @@ def interleaved_times(fns: dict[str, Callable[[], object]], rounds: int,
     function ``reps`` times in turn (``reps`` a dict: per name, 1 for a name not in it; e.g. more
     calls of a fast baseline next to slow methods, so that its time is not one cold call), so that
     a change of machine load hits all methods alike.
+
+    >>> times = interleaved_times({"sum": lambda: sum(range(100)), "max": lambda: max(range(100))}, rounds=3)
+    >>> {name: len(seconds) for name, seconds in times.items()}   # one time per round (values vary)
+    {'sum': 3, 'max': 3}
     """
     for f in fns.values():
         f()
@@ -273,7 +277,12 @@ def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict:
 
     The public functions run on this process's backend; the ``… (NumPy twin)`` entries call the
     generated pure-NumPy functions directly (the path of ``CONTENSOU_SYM_NO_NUMBA=1`` without the
-    input check), so that both paths are timed in one run."""
+    input check), so that both paths are timed in one run.
+
+    >>> res = speed_ratios(n=1000, rounds=2)                       # ns/value: this machine's, this run's
+    >>> sorted(res), res["n"], {"np.arcsin", "reference loop", "force"} <= set(res["median_ns"])
+    (['fastest_ns', 'median_ns', 'n', 'rounds'], 1000, True)
+    """
     import contensou_sym.numeric as cn
     from ..numeric import _generated as g
 
@@ -294,7 +303,17 @@ def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict:
 
 def speed_table(res: dict, machine_line: bool = True) -> list[str]:
     """The result of :func:`speed_ratios` as Markdown: the machine, both baselines, and per function
-    its ns/value and ratios to both baselines, median and fastest rounds."""
+    its ns/value and ratios to both baselines, median and fastest rounds.
+
+    >>> res = {"n": 1000, "rounds": 5,                             # made-up figures, to show the layout
+    ...        "median_ns": {"np.arcsin": 3.0, "reference loop": 10.0, "force": 30.0},
+    ...        "fastest_ns": {"np.arcsin": 2.0, "reference loop": 8.0, "force": 24.0}}
+    >>> for line in speed_table(res, machine_line=False)[2:]:
+    ...     print(line)
+    | function | ns/value | × np.arcsin | × ref. loop | fastest rounds: × np.arcsin | × ref. loop |
+    |---|---|---|---|---|---|
+    | force | 30 | 10 | 3 | 12 | 3 |
+    """
     med, fast = res["median_ns"], res["fastest_ns"]
     lines = bb.speed_header(med, f"the same {res['n']} log-uniform k in [1e-3, 1e3] (np.arcsin on min(k, 1/k))",
                             f"median of {res['rounds']} interleaved rounds (fastest rounds: "
@@ -373,7 +392,12 @@ def charts(tables: dict[str, dict[str, dict]], out_dir: Path, base: dict[str, fl
 
 def run(n_points: int = 100_000, rounds: int = 15, out_dir: str = "benchmarks/out",
         speed_n: int = 10**6, progress=print) -> dict:
-    """The whole benchmark: accuracy table, ulps per decade, speed ratios, charts."""
+    """The whole benchmark: accuracy table, ulps per decade, speed ratios, charts.
+
+    >>> res = run(n_points=4000, rounds=5, speed_n=10**5)          # doctest: +SKIP
+    >>> sorted(res)                                                # doctest: +SKIP
+    ['baselines', 'per_decade', 'ratios', 'startup', 'tables']
+    """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()

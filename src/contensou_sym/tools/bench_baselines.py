@@ -86,7 +86,11 @@ def reference_loop(t: np.ndarray) -> np.ndarray:
     all terms are normal and the sums well-conditioned (p's terms are positive, q's alternate with
     ratio ≤ 1/2), so the result is within a few ulp of the exact value of the formula at fl(√t).
     Per value: 1 sqrt, 32 multiplies, 33 adds, one load and one store.  Needs numba (RuntimeError
-    without it)."""
+    without it).
+
+    >>> reference_loop(np.array([0.0, 1.0])).tolist()             # p(0) + q(0); p(1) + q(1), exactly
+    [2.0, 2.666656494140625]
+    """
     fn = _compiled()
     if fn is None:
         raise RuntimeError("the reference loop needs numba (pip install numba)")
@@ -97,7 +101,11 @@ def reference_loop(t: np.ndarray) -> np.ndarray:
 
 
 def reference_input(n: int) -> np.ndarray:
-    """The reference loop's timing input: t_i = (i + 1/2)/n, i < n, a fixed grid on (0, 1)."""
+    """The reference loop's timing input: t_i = (i + 1/2)/n, i < n, a fixed grid on (0, 1).
+
+    >>> reference_input(4)
+    array([0.125, 0.375, 0.625, 0.875])
+    """
     return (np.arange(n, dtype=np.float64) + 0.5) / n
 
 
@@ -106,7 +114,15 @@ def baseline_functions(n: int, arcsin_input: np.ndarray | None = None) -> dict[s
 
     ``np.arcsin`` on ``arcsin_input`` (an array of size n, the script's own; default n values
     uniform in [−1, 1], seed 0), the reference loop on :func:`reference_input` (n); the loop is
-    left out without numba (its ratios then read "n/a")."""
+    left out without numba (its ratios then read "n/a").
+
+    >>> sorted(baseline_functions(8))
+    ['np.arcsin', 'reference loop']
+    >>> baseline_functions(8, np.zeros(3))
+    Traceback (most recent call last):
+        ...
+    ValueError: arcsin_input must have n = 8 values, not 3
+    """
     x = np.random.default_rng(0).uniform(-1, 1, n) if arcsin_input is None else np.asarray(arcsin_input)
     if x.size != n:
         raise ValueError(f"arcsin_input must have n = {n} values, not {x.size}")
@@ -118,7 +134,11 @@ def baseline_functions(n: int, arcsin_input: np.ndarray | None = None) -> dict[s
 
 
 def fastest_ns(fn: Callable[[], object], n: int, rounds: int, calls: int) -> float:
-    """ns per value of ``fn`` (a call on n values): the fastest of ``rounds`` rounds of ``calls`` calls."""
+    """ns per value of ``fn`` (a call on n values): the fastest of ``rounds`` rounds of ``calls`` calls.
+
+    >>> fastest_ns(lambda: np.arcsin(np.zeros(64)), 64, rounds=3, calls=10) > 0     # ns/value (varies)
+    True
+    """
     import time
 
     best = math.inf
@@ -133,7 +153,11 @@ def fastest_ns(fn: Callable[[], object], n: int, rounds: int, calls: int) -> flo
 def time_baselines(n: int = 8192, rounds: int = 5, calls: int = 20) -> dict[str, float]:
     """ns/value of each baseline of :func:`baseline_functions` (n), on its own: the fastest of
     ``rounds`` rounds of ``calls`` calls, after one warm-up call (for a script that cannot
-    interleave the baselines with its methods, or interleaves by calling this once a round)."""
+    interleave the baselines with its methods, or interleaves by calling this once a round).
+
+    >>> sorted(time_baselines(n=64, rounds=2, calls=2))
+    ['np.arcsin', 'reference loop']
+    """
     out = {}
     for nm, f in baseline_functions(n).items():
         f()
@@ -157,7 +181,11 @@ def _numpy_cpu_tables():
 def numpy_simd() -> dict:
     """NumPy's SIMD report at runtime, as ``numpy.show_runtime()`` gives it (numpy ≥ 1.24): the
     compiled-in baseline, the dispatch targets this CPU has (``found``) and lacks, and whether any
-    AVX-512 target is available (None where NumPy does not say)."""
+    AVX-512 target is available (None where NumPy does not say).
+
+    >>> sorted(numpy_simd())
+    ['avx512', 'baseline', 'found', 'not_found']
+    """
     tables = _numpy_cpu_tables()
     if tables is None:
         return {"baseline": [], "found": [], "not_found": [], "avx512": None}
@@ -198,7 +226,12 @@ def machine() -> dict:
     """The machine and software a timing ran on: CPU model, logical CPUs (and those this process
     may use), the 1-minute load average now (other processes on a shared machine), OS and
     architecture, NumPy's runtime SIMD report, Python/numpy/numba versions, the package's numeric
-    backend."""
+    backend.
+
+    >>> m = machine()
+    >>> sorted(m)[:4], m["numpy"] == np.__version__
+    (['backend', 'cpu', 'load_average_1min', 'logical_cpus'], True)
+    """
     model, virtual = _cpu_model()
     try:
         usable = len(os.sched_getaffinity(0))
@@ -220,7 +253,15 @@ def machine() -> dict:
 
 
 def describe_machine(m: dict | None = None) -> str:
-    """One line naming the machine of :func:`machine`."""
+    """One line naming the machine of :func:`machine`.
+
+    >>> m = {"cpu": "Example CPU 3000", "virtual_machine": False, "logical_cpus": 2, "usable_cpus": 2,
+    ...      "load_average_1min": None, "system": "Linux x86_64", "python": "3.11.7", "numpy": "2.0.0",
+    ...      "numba": "0.60.0", "backend": "numba",
+    ...      "numpy_simd": {"baseline": ["SSE", "SSE2"], "found": ["AVX2"], "not_found": ["AVX512F"], "avx512": False}}
+    >>> print(describe_machine(m))
+    Example CPU 3000, 2 logical CPUs, Linux x86_64; NumPy runtime SIMD: baseline SSE SSE2, dispatch found AVX2, not found AVX512F; AVX-512: no; Python 3.11.7, numpy 2.0.0, numba 0.60.0, backend numba
+    """
     m = machine() if m is None else m
     simd = m["numpy_simd"]
     avx = {True: "AVX-512: yes", False: "AVX-512: no", None: "AVX-512: not reported"}[simd["avx512"]]
@@ -237,7 +278,11 @@ def describe_machine(m: dict | None = None) -> str:
 
 
 def machine_sentence(m: dict | None = None) -> str:
-    """"Machine: …" (:func:`describe_machine`), and that the speed figures are this machine's."""
+    """"Machine: …" (:func:`describe_machine`), and that the speed figures are this machine's.
+
+    >>> machine_sentence().startswith("Machine: ")
+    True
+    """
     return f"Machine: {describe_machine(m)}.  Every speed figure is from this machine and this run."
 
 
@@ -246,7 +291,12 @@ def speed_header(base_ns: dict[str, float], on: str, statistic: str, m: dict | N
     """Markdown lines for the top of a speed table: the machine (unless ``machine_line`` is False,
     for a second table under the same header), and both baselines' ns/value (``base_ns``: ns/value
     by name of :data:`BASELINES`), timed on ``on`` (e.g. "8192 values") with ``statistic``; the
-    table's ratios are time per ``per`` (a value, a step, a τ*) over the baseline's time per value."""
+    table's ratios are time per ``per`` (a value, a step, a τ*) over the baseline's time per value.
+
+    >>> print(speed_header({"np.arcsin": 3.0, "reference loop": 10.0}, "8192 values", "median of 5 rounds",
+    ...                    machine_line=False)[0])
+    Baselines, timed in the same run on 8192 values, median of 5 rounds: np.arcsin 3 ns/value; reference loop (`bench_baselines.reference_loop`: 1 sqrt + 2 Horner sums of degree 16 per value, numba, no fma) 10 ns/value.  "× np.arcsin", "× ref. loop": time per value / the baseline's time per value.
+    """
     loop = base_ns.get("reference loop", math.nan)
     head = [machine_sentence(m), ""] if machine_line else []
     return head + [
@@ -258,17 +308,29 @@ def speed_header(base_ns: dict[str, float], on: str, statistic: str, m: dict | N
 
 
 def ratios(ns: float, base_ns: dict[str, float]) -> tuple[float, float]:
-    """(ns / np.arcsin's ns, ns / the reference loop's ns); nan for a baseline not timed."""
+    """(ns / np.arcsin's ns, ns / the reference loop's ns); nan for a baseline not timed.
+
+    >>> ratios(30.0, {"np.arcsin": 3.0, "reference loop": 10.0})
+    (10.0, 3.0)
+    """
     return tuple(ns / base_ns[b] if b in base_ns and base_ns[b] > 0 else math.nan for b in BASELINES)
 
 
 def ratio_cells(ns: float, base_ns: dict[str, float], fmt: str = ".3g") -> str:
-    """``"a | b"``: the two ratios of :func:`ratios` as Markdown cells ("n/a" for nan)."""
+    """``"a | b"``: the two ratios of :func:`ratios` as Markdown cells ("n/a" for nan).
+
+    >>> ratio_cells(30.0, {"np.arcsin": 3.0})                      # the reference loop not timed
+    '10 | n/a'
+    """
     return " | ".join("n/a" if not math.isfinite(r) else format(r, fmt) for r in ratios(ns, base_ns))
 
 
 def metadata_record(base_ns: dict[str, float], n: int, statistic: str) -> dict:
-    """The machine and the baselines, for a JSON output."""
+    """The machine and the baselines, for a JSON output.
+
+    >>> sorted(metadata_record({"np.arcsin": 3.0}, 8192, "median of 5 rounds"))
+    ['baseline_values', 'baselines_ns_per_value', 'command_line', 'machine', 'reference_loop', 'statistic']
+    """
     return {"machine": machine(), "baselines_ns_per_value": {b: base_ns.get(b) for b in BASELINES},
             "baseline_values": n, "statistic": statistic,
             "reference_loop": "per value t: p(t) + q(sqrt t), p = sum 2^-j t^j, q = sum (-1)^j 2^-j s^j, "
