@@ -338,7 +338,7 @@ def preserved_properties(approx: sp.Expr, name: str) -> dict[str, tuple[sp.Expr,
 def paper_fit_errors(dps: int = 30) -> dict[tuple[str, str], ErrorReport]:
     """Max abs and rel error of (1.4) for F and (1.6) for M over k ∈ [0, ∞) (``dps`` a positive integer).
 
-    >>> errors = paper_fit_errors(15)
+    >>> errors = paper_fit_errors(30)
     >>> {key: mpmath.nstr(r.value, 6) for key, r in errors.items()}
     {('force', 'rel'): '-0.3914', ('force', 'abs'): '-0.343703', ('moment', 'rel'): '-0.478532', ('moment', 'abs'): '-0.230681'}
     """
