@@ -1,9 +1,10 @@
 """The ``>>>`` examples of the package's docstrings run, and every public function and class has one.
 
 One test per module runs its doctests (``doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE``), in
-the module's own namespace, as ``python -m doctest`` would.  Modules of the package are every
-``.py`` file under ``src/contensou_sym`` but the scripts of ``teach/derivations/`` and the
-generated or committed data (``_*_generated.py``, :data:`DATA`).
+the module's own namespace (an example uses the module's names without importing them).  Modules
+of the package are every ``.py`` file under ``src/contensou_sym`` but the scripts of
+``teach/derivations/`` and the generated or committed data (``_*_generated.py``, :data:`DATA`).
+An example marked ``# doctest: +SKIP`` (a fit or a benchmark of minutes) is shown, not run.
 
 The coverage test asks, of each module, that every name of its ``__all__`` (or, without
 ``__all__``, every public name) that is a function or a class defined in that module carries at
