@@ -32,7 +32,7 @@ class Verdict:
     >>> Verdict("F(k) for k <= 1", "(1.3)", "ok")
     Traceback (most recent call last):
         ...
-    ValueError: status must be one of 'confirmed', 'corrected', 'reconstructed', 'failed', got 'ok'
+    ValueError: status must be one of 'confirmed', 'corrected', ..., got 'ok'
     """
 
     subject: str

@@ -206,7 +206,7 @@ def run(pattern: str | None = None, json_path: str | None = None, stream=None, c
     ...     run(stream=out)                      # the exit code: no check failed
     0
     >>> print(out.getvalue().splitlines()[-1])
-    confirmed: 1  corrected: 1  reconstructed: 0  failed: 0
+    confirmed: 1  corrected: 1  reconstructed: 0  proved: 0  failed: 0
     """
     stream = sys.stdout if stream is None else stream
     t_start = time.perf_counter()
@@ -263,7 +263,15 @@ _PROOF_NOTE = re.compile(r"relative width ([0-9.e+-]+); ([0-9]+) ball evaluation
 def proof_summary(records: list[Verdict]) -> str:
     """The closing note on the ``proved`` records: how many, their relative widths, the cost (ball
     evaluations, and the seconds the proofs took where they were made: a run that reads them from
-    the derivation store takes less), from the tail every proof's detail ends with."""
+    the derivation store takes less), from the tail every proof's detail ends with.
+
+    >>> r = Verdict("max |e| of (1.4)", "(1.4)", "proved",
+    ...             "[0.3914, 0.3915]; relative width 2.0e-10; 812 ball evaluations in 3.5 s")
+    >>> proof_summary([r])
+    'proved: 1 enclosures by ball arithmetic, relative widths 2.0e-10 to 2.0e-10; cost 812 ball evaluations, 3.5 s of proof'
+    >>> proof_summary([])
+    ''
+    """
     proved = [(r, _PROOF_NOTE.search(r.detail)) for r in records if r.status == "proved"]
     found = [(r, m) for r, m in proved if m]
     if not found:
