@@ -1,0 +1,734 @@
+"""The exact Hertz law in float64, built like a libm: two pieces, one polynomial each, an error budget.
+
+For each quantity q ∈ {F, M, M_h} (:func:`pieces`):
+
+* ``k ≤ 1``: the exact polynomial, c·k^j·E(v) with E in Horner form in v = k² or 1 − k²
+  (:func:`contensou_sym.generate.stable_forms.inner_form`, proved equal to the branch); where that
+  at least halves its a-priori bound (:data:`COMPENSATION_GAIN`) the rounding of v and of c is
+  compensated (v = vh + vl and c = c_hi + c_lo exactly; :func:`~.stable_forms.compensated_rewrite_holds`);
+* ``k > 1``: with S = sqrt((k − 1)(k + 1)), r = 1/(2k + S) (2k exact) and t = 3·S·r ∈ (0, 1]
+  (:mod:`contensou_sym.derive.hertz_fits`: the Möbius variable in which the branch is analytic on
+  [0, 1] with its singularities at t = ±3),
+
+      F = min(P_F(t), 1),    M = P_M(t)·r,    M_h = P_G(t)·k,
+
+  each P a minimax polynomial in z = t − 1/2 with float64 coefficients (the constant one as a
+  pair c0_hi + c0_lo), evaluated as E(z²) + z·O(z²) (two Horner chains).  Beyond K_BIG = 2^32 the
+  kernel takes t = 1 and r = 1/(3k) (S = k there to 2^-65), so nothing overflows up to the largest
+  float and k = inf gives F = 1, M = 0, M_h = inf.
+
+The budget of every piece, stated in the generated file's header (:func:`accuracy_table`):
+
+* model error: the maximum of |P/Ĥ − 1| over t ∈ [0, 1] with the float64 coefficients as exact
+  numbers, located at 50 digits (:func:`contensou_sym.derive.minimax.located_maximum`), required
+  ≤ 2⁻⁵⁵ (a quarter ulp of any value); committed in ``_friction_kernel_data.py`` and located again
+  by :func:`data_problems`;
+* evaluation error: an a-priori bound of the float64 program against the same program in exact
+  arithmetic, over every float k of the piece (:mod:`.rounding`, on a cover of k by boxes; the
+  compensated inner pieces by :func:`compensated_bound`), in ulps (relative bound · 2⁵³);
+* measured: peak and rms ulp error of the kernel (its NumPy twin, run by the builder: basic
+  operations only, so the same on every IEEE-754 machine) against the closed forms at 40 digits on
+  machine-independent sample points (:func:`sample_points`).
+
+Both paths run the same operations: the numba loops (branch-free, so they vectorise; no fma
+contraction) and the NumPy twins (each piece on its own k, in blocks) give the same numbers bit
+for bit, and so does the C export (:mod:`.c_export`), printed from the same
+:class:`~.straight_line.Program` objects.  ``python -m contensou_sym.generate.friction_kernels``
+refits (Remez, about a minute) and writes both files.
+"""
+
+from __future__ import annotations
+
+import math
+import types
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import lru_cache
+from pathlib import Path
+
+import mpmath
+import sympy as sp
+
+from ..derive import contact, hertz_fits, pade
+from ..derive.calculus import DerivationError, is_zero
+from ..derive.closed_forms import law_value
+from ..derive.minimax import located_maximum, rounded
+from ..derive.symbols import k as K
+from . import _friction_kernel_data, stable_forms
+from .rounding import Bound, Interval, RoundingError, U, add_up, analyse, div_up, down, mul_up, slopes, up
+from .straight_line import (Const, Node, Program, Var, array_lines, horner, horner2, maximum, minimum,
+                            operation_count, product_error, scalar_lines, sqrt, where)
+
+__all__ = ["QUANTITIES", "DEGREES", "MODEL_TOL", "K_BIG", "COMPENSATION_GAIN", "FUNCTIONS", "Piece", "pieces",
+           "inner_program", "outer_program", "coefficients", "fit_data", "data_source", "committed_data_source",
+           "data_problems", "evaluation_bound", "compensated_bound", "sample_points", "measured", "accuracy_table",
+           "numeric_source", "main"]
+
+QUANTITIES = contact.QUANTITIES
+DEGREES = {"force": 17, "moment": 16, "moment_about_ic": 17}  # the least with model error ≤ MODEL_TOL
+MODEL_TOL = Fraction(1, 2**55)
+K_BIG = 2.0**32
+COMPENSATION_GAIN = 2  # an inner piece is compensated where that divides its a-priori bound by this much
+TAGS = {"force": "f", "moment": "m", "moment_about_ic": "h"}
+DMAX = float.fromhex("0x1.fffffffffffffp+1023")
+
+# (public name, quantities, docstring)
+FUNCTIONS = (
+    ("force", ("force",), "F/(Nf), eq. (1.3)"),
+    ("moment", ("moment",), "M/(Nf eps) about the contact centre, eq. (1.5)"),
+    ("moment_about_ic", ("moment_about_ic",), "M_h/(Nf eps) about the instantaneous centre"),
+    ("friction", ("force", "moment"), "(F/(Nf), M/(Nf eps)) sharing the common work"),
+)
+
+DATA_PATH = Path(__file__).with_name("_friction_kernel_data.py")
+NUMERIC_PATH = Path(__file__).resolve().parents[1] / "numeric" / "_friction_generated.py"
+
+
+# ================================================================ the committed fits ============
+
+def _target(name: str):
+    return lambda t, dps: hertz_fits.target_value(name, t, dps)
+
+
+def _exact_coeffs(c: tuple[float, ...]) -> list[Fraction]:
+    """The polynomial the kernel evaluates, in exact rationals: c0_hi + c0_lo, c_1, …"""
+    return [Fraction(c[0]) + Fraction(c[1])] + [Fraction(x) for x in c[2:]]
+
+
+def _mp(c: list[Fraction]) -> list[mpmath.mpf]:
+    return [mpmath.mpf(x.numerator) / x.denominator for x in c]
+
+
+def _certificate(name: str, c: tuple[float, ...]) -> tuple[str, str]:
+    with mpmath.workdps(60):
+        p = _mp(_exact_coeffs(c))
+        return located_maximum(_target(name), p, hertz_fits.CENTRE, 0, 1)
+
+
+def fit_data(degrees: dict | None = None) -> dict:
+    """{name: (degree, (c0_hi, c0_lo, c_1, …, c_d), (signed located max of P/Ĥ − 1, t there))}:
+    the Remez fit, its coefficients rounded once (the constant one to two floats), the maximum of
+    the rounded polynomial's error located."""
+    out = {}
+    for name in QUANTITIES:
+        d = (degrees or DEGREES)[name]
+        p, _ = hertz_fits.fit(name, d)
+        rest = rounded(p[1:])
+        with mpmath.workdps(60):
+            hi = float(p[0])
+            lo = float(p[0] - mpmath.mpf(hi))
+        c = (hi, lo, *rest)
+        out[name] = (d, c, _certificate(name, c))
+    return out
+
+
+def data_source(data: dict) -> str:
+    """Text of :mod:`._friction_kernel_data`."""
+    lines = ['"""The committed fits of the exact Hertz kernels on k > 1 (generated: '
+             '``python -m contensou_sym.generate.friction_kernels``; do not edit).',
+             "",
+             "FITS  {quantity: (degree, (c0_hi, c0_lo, c_1 … c_d) float64 coefficients of P in z = t - 1/2,",
+             "      (signed located max of P/H - 1 over t in [0, 1], t where it occurs) (20 digits))}",
+             '"""', "", "FITS = {"]
+    for name, (d, c, cert) in data.items():
+        lines.append(f"    {name!r}: ({d}, {tuple(c)!r},")
+        lines.append(f"        {tuple(cert)!r}),")
+    lines += ["}", ""]
+    return "\n".join(lines)
+
+
+def committed_data_source() -> str:
+    return data_source(_friction_kernel_data.FITS)
+
+
+def coefficients(name: str) -> tuple[float, ...]:
+    """(c0_hi, c0_lo, c_1, …, c_d) of the committed P_q."""
+    return tuple(_friction_kernel_data.FITS[name][1])
+
+
+def data_problems() -> list[str]:
+    """Re-check the committed fits without refitting: the maximum of each rounded polynomial's
+    error located again at 50 digits must be the committed one (15 digits) and ≤ 2⁻⁵⁵, and the
+    kernel's float64 P at t = 1 must give the end value of F and M_h/k, 1.0 exactly (F(∞) = 1, and
+    M_h = P·k does not overflow at the largest float)."""
+    problems = []
+    for name, (d, c, (val_s, t_s)) in _friction_kernel_data.FITS.items():
+        if len(c) != d + 2:
+            problems.append(f"FITS[{name!r}]: {len(c)} coefficients for degree {d}")
+            continue
+        val, t_at = _certificate(name, tuple(c))
+        if abs(mpmath.mpf(val) - mpmath.mpf(val_s)) > mpmath.mpf(10) ** -15 * abs(mpmath.mpf(val_s)):
+            problems.append(f"FITS[{name!r}]: located max {val} at t = {t_at}, committed {val_s} at {t_s}")
+        if abs(Fraction(val)) > MODEL_TOL:
+            problems.append(f"FITS[{name!r}]: model error {val} > 2^-55")
+        end = _poly_value_float(tuple(c), 1.0)
+        want = float(hertz_fits.end_value(name))
+        if name != "moment" and end != want:
+            problems.append(f"FITS[{name!r}]: the kernel's P(1) = {end!r}, not {want!r}")
+    return problems
+
+
+# ================================================================ the programs ==================
+
+def _poly_nodes(c: tuple[float, ...], z: Node, w: Node) -> Node:
+    """c0_hi + ((c0_lo + w·E1(w)) + z·O(w)): P(z) = Σ c_j z^j with E1 = Σ c_{2i+2} w^i and
+    O = Σ c_{2i+1} w^i, w = z²."""
+    coeffs = (0.0,) + tuple(c[2:])  # c_0 = 0 here: the pair (c0_hi, c0_lo) is added apart
+    even, odd = horner2(coeffs, z, w)
+    # even = 0 + w·E1(w): take E1 itself, so that c0_lo is added first
+    e1 = horner(list(coeffs[2::2]), w) if len(coeffs) > 2 else Const(0.0)
+    inner = Const(c[1]) + w * e1
+    if odd is not None:
+        inner = inner + z * odd
+    return Const(c[0]) + inner
+
+
+def _poly_value_float(c: tuple[float, ...], t: float) -> float:
+    """:func:`_poly_nodes` at t in Python floats."""
+    z = t - 0.5
+    w = z * z
+    even = list(c[3::2])      # c_2, c_4, …
+    odd = list(c[2::2])       # c_1, c_3, …
+    e1 = even[-1] if even else 0.0
+    for x in reversed(even[:-1]):
+        e1 = x + w * e1
+    a = c[1] + w * e1
+    if odd:
+        o = odd[-1]
+        for x in reversed(odd[:-1]):
+            o = x + w * o
+        a = a + z * o
+    return c[0] + a
+
+
+def outer_prefix() -> list[tuple[str, Node]]:
+    """kc = min(max(k, 1), K_BIG); S = sqrt((kc − 1)(kc + 1)); d = (2k + S)/4 (3k/4 beyond K_BIG,
+    where S = k to 2⁻⁶⁵: no overflow up to the largest float); s = 1 − t = 2/((k + S)(2k + S))
+    = 0.5/((k + S)·d) (k² − S² = 1), 0 beyond K_BIG; z = t − 1/2 = 1/2 − s, w = z².  The form
+    1 − t keeps the relative accuracy of s as t → 1, where t itself would lose it."""
+    k = Var("k")
+    kc, S, d, s, z = (Var(n) for n in ("kc", "S", "d", "s", "z"))
+    big = k > K_BIG
+    return [("kc", minimum(maximum(k, 1.0), K_BIG)),
+            ("S", sqrt((kc - 1.0) * (kc + 1.0))),
+            ("d", where(big, 0.75 * k, 0.5 * kc + 0.25 * S)),
+            ("s", where(big, 0.0, 0.5 / ((kc + S) * d))),
+            ("z", 0.5 - s),
+            ("w", z * z)]
+
+
+def outer_value(name: str) -> list[tuple[str, Node]]:
+    """P_q(t) and the value: F = min(P, 1), M = (P/4)/d = P/(2k + S), M_h = P·k (output ``b<tag>``)."""
+    tag = TAGS[name]
+    p = _poly_nodes(coefficients(name), Var("z"), Var("w"))
+    P = Var(f"p{tag}")
+    value = {"force": minimum(P, 1.0), "moment": (0.25 * P) / Var("d"), "moment_about_ic": P * Var("k")}[name]
+    return [(f"p{tag}", p), (f"b{tag}", value)]
+
+
+def outer_program(names: tuple[str, ...]) -> Program:
+    body = outer_prefix()
+    for nm in names:
+        body += outer_value(nm)
+    return Program(("k",), tuple(body), tuple(f"b{TAGS[nm]}" for nm in names))
+
+
+def _two_sum_error(a: Node, b: Node, s: str, tag: str) -> tuple[list[tuple[str, Node]], Node]:
+    """Statements for a + b − fl(a + b) (Knuth's two-sum, exact), with fl(a + b) named ``s``."""
+    bb = f"{tag}_bb"
+    return [(bb, Var(s) - a)], (a - (Var(s) - Var(bb))) + (b - Var(bb))
+
+
+def _plain(form: stable_forms.PolyForm, tag: str) -> list[tuple[str, Node]]:
+    k = Var("k")
+    v = f"{tag}_v"
+    vexpr = {"k2": k * k, "w_in": (1.0 - k) * (1.0 + k)}[form.var]
+    E = horner([float(x) for x in form.coeffs], Var(v))
+    inner = k * E if form.j == 1 else E
+    if form.j not in (0, 1):
+        raise DerivationError(f"inner form with k^{form.j}")
+    c = float(sp.N(form.const, 40))
+    return [(v, vexpr), (f"a{tag}", Const(c) * inner)]
+
+
+def _compensated(form: stable_forms.PolyForm, tag: str) -> list[tuple[str, Node]]:
+    """c·k^j·E(v) with v = vh + vl and c = c_hi + c_lo exactly: E(vh) + E'(vh)·vl, then
+    c_hi·P + (err(c_hi·P) + c_lo·P) (:func:`.stable_forms.compensated_rewrite_holds`)."""
+    k = Var("k")
+    ph, pl = f"{tag}_ph", f"{tag}_pl"
+    body: list[tuple[str, Node]] = [(ph, k * k), (pl, product_error(k, k))]
+    if form.var == "k2":
+        vh, vl = Var(ph), Var(pl)
+    elif form.var == "w_in":
+        wh = f"{tag}_wh"
+        body.append((wh, 1.0 - Var(ph)))
+        extra, err = _two_sum_error(Const(1.0), 0.0 - Var(ph), wh, tag)
+        body += extra
+        body.append((f"{tag}_wl", err - Var(pl)))
+        vh, vl = Var(wh), Var(f"{tag}_wl")
+    else:
+        raise DerivationError(f"no compensation for the variable {form.var}")
+    coeffs = [float(x) for x in form.coeffs]
+    deriv = [float(i * x) for i, x in enumerate(form.coeffs)][1:]
+    P: Node = horner(coeffs, vh) + (horner(deriv, vh) if len(deriv) > 1 else Const(deriv[0])) * vl
+    if form.j == 1:
+        P = k * P
+    elif form.j:
+        raise DerivationError(f"inner form with k^{form.j}")
+    body.append((f"{tag}_p", P))
+    c_hi = float(sp.N(form.const, 40))
+    c_lo = float(sp.N(form.const - sp.Rational(c_hi), 40))
+    p = Var(f"{tag}_p")
+    body.append((f"a{tag}", Const(c_hi) * p + (product_error(c_hi, p) + Const(c_lo) * p)))
+    return body
+
+
+@lru_cache(maxsize=None)
+def _inner_choice(name: str) -> tuple[str, float, float]:
+    """("plain" or "compensated", its a-priori evaluation bound in ulps, its model error in ulps:
+    the rounding of the constant c of the plain form, 2⁻¹⁰⁰ relative for c_hi + c_lo).  The
+    compensated form is taken where its bound is at most 1/COMPENSATION_GAIN of the plain one."""
+    form = stable_forms.inner_form(name)
+    if not is_zero(form.expr() - contact.branches(name)[0]):
+        raise DerivationError(f"{name}: the inner form is not the k <= 1 branch")
+    plain = Program(("k",), tuple(_plain(form, TAGS[name])), (f"a{TAGS[name]}",))
+    bound = _ulps(_cover_bound(plain, f"a{TAGS[name]}", _inner_cover())[0])
+    comp = compensated_bound(name)
+    if comp * COMPENSATION_GAIN <= bound:
+        return "compensated", comp, 2.0**-47
+    c = sp.N(form.const, 40)
+    model = float(abs(sp.Rational(float(c)) - c) / c) * 2**53
+    return "plain", bound, model
+
+
+def inner_program(names: tuple[str, ...]) -> Program:
+    body: list[tuple[str, Node]] = []
+    for nm in names:
+        form = stable_forms.inner_form(nm)
+        kind = _inner_choice(nm)[0]
+        body += (_compensated if kind == "compensated" else _plain)(form, TAGS[nm])
+    return Program(("k",), tuple(body), tuple(f"a{TAGS[nm]}" for nm in names))
+
+
+# ================================================================ the error budget ==============
+
+def _ulps(rel: float) -> float:
+    """A relative bound in ulps of the value: |error| ≤ rel·|v| ≤ rel·2^53·ulp(v)."""
+    return up(rel * 2.0**53)
+
+
+def _floats_between(lo: float, hi: float, n: int) -> list[float]:
+    """n + 1 floats from lo to hi, geometric (exact endpoints), by exact arithmetic: the cover
+    is the same on every machine."""
+    with mpmath.workdps(30):
+        a, b = mpmath.log(lo), mpmath.log(hi)
+        pts = [lo] + [float(mpmath.exp(a + (b - a) * i / n)) for i in range(1, n)] + [hi]
+    return sorted(set(pts))
+
+
+@lru_cache(maxsize=None)
+def _inner_cover() -> tuple[tuple[float, float], ...]:
+    """Boxes of k covering [2^-1022, 1]: geometric, cut at 1/2 (Sterbenz for 1 − k)."""
+    pts = _floats_between(2.0**-1022, 0.5, 200) + _floats_between(0.5, 1.0, 64)[1:]
+    return tuple(zip(pts[:-1], pts[1:]))
+
+
+@lru_cache(maxsize=None)
+def _outer_cover() -> tuple[tuple[float, float], ...]:
+    """Boxes of k covering (1, K_BIG]: geometric in k − 1 up to k = 2, geometric in k beyond."""
+    near = [1.0 + x for x in _floats_between(2.0**-52, 1.0, 1200)]
+    far = _floats_between(2.0, K_BIG, 700)[1:]
+    pts = near + far
+    return tuple(zip(pts[:-1], pts[1:]))
+
+
+def _big_cover() -> tuple[tuple[float, float], ...]:
+    """Boxes of k covering (K_BIG, DMAX] by binades (K_BIG itself belongs to the cover below)."""
+    pts = [math.nextafter(K_BIG, math.inf)] + [2.0**j for j in range(33, 1024)] + [DMAX]
+    return tuple(zip(pts[:-1], pts[1:]))
+
+
+def _cover_bound(program: Program, output: str, cover) -> tuple[float, float]:
+    """(max relative bound over the boxes where the output is normal, max absolute bound in units
+    of 2^-1074 where it may be subnormal)."""
+    rel, sub = 0.0, 0.0
+    for lo, hi in cover:
+        b = analyse(program, {"k": Interval.of(lo, hi)})[output]
+        if b.value.mig() >= 2.0**-1022:
+            if b.rel is None:
+                raise RoundingError(f"{output}: no relative bound for k in [{lo!r}, {hi!r}]")
+            rel = max(rel, b.rel)
+        else:
+            sub = max(sub, up(b.abs * 2.0**537 * 2.0**537))
+    return rel, sub
+
+
+def _derivative_bound(c: tuple[float, ...]) -> Fraction:
+    """max |P'| on z ∈ [−1/2, 1/2] ≤ Σ j |c_j| 2^(1−j) (exact)."""
+    cs = _exact_coeffs(c)
+    return sum((j * abs(x) * Fraction(1, 2 ** (j - 1)) for j, x in enumerate(cs) if j), Fraction(0))
+
+
+@lru_cache(maxsize=None)
+def _prefix_bounds() -> tuple[tuple[float, float, float, float], ...]:
+    """(s_lo, s_hi, ρ_s, ρ_d) for every box of k ∈ (1, K_BIG] of :func:`_outer_cover`: the range of
+    the exact s on the box and the relative errors of the computed s and d (the prefix of
+    :func:`outer_prefix`, k → S, d, s)."""
+    prog = Program(("k",), tuple(outer_prefix()[:4]), ("s", "d"))
+    out = []
+    for lo, hi in _outer_cover():
+        b = analyse(prog, {"k": Interval.of(lo, hi)})
+        out.append((b["s"].value.lo, b["s"].value.hi, b["s"].rel, b["d"].rel))
+    return tuple(out)
+
+
+def _prefix_errors(lo: float, hi: float) -> tuple[float, float]:
+    """(ρ_s, ρ_d): the largest over the boxes of k whose s meets [lo, hi]."""
+    rows = [(rs, rd) for a, b, rs, rd in _prefix_bounds() if b >= lo and a <= hi]
+    return max(r for r, _ in rows), max(r for _, r in rows)
+
+
+def _poly_program(name: str) -> Program:
+    """s → z → w → P_q (the polynomial part of the outer piece)."""
+    return Program(("s",), tuple(outer_prefix()[4:] + outer_value(name)[:1]), (f"p{TAGS[name]}",))
+
+
+def _output_program(name: str) -> Program:
+    """(P_q, d, k) → the value."""
+    return Program((f"p{TAGS[name]}", "d", "k"), tuple(outer_value(name)[1:]), (f"b{TAGS[name]}",))
+
+
+T_BOXES = 512  # boxes of s = 1 − t ∈ [0, 1] for the polynomial part of the outer piece
+
+
+@lru_cache(maxsize=None)
+def evaluation_bound(name: str) -> dict:
+    """The a-priori bounds of the float64 program of ``name`` against its exact-arithmetic twin, in
+    ulps: {"inner": k ∈ [2^-1022, 1]; "outer": k ∈ (1, K_BIG]; "big": (K_BIG, DMAX] where the
+    value is normal; "subnormal": the absolute bound where it may be subnormal, in units of
+    2^-1074 (M for k ≳ 9e306)}.
+
+    On (1, K_BIG] in two stages, so that no interval of k is wide where t is nearly constant: the
+    prefix k → (s, d) gives relative bounds ρ_s, ρ_d over every box of k (:func:`_prefix_bounds`);
+    the rest, s → z → P → value, is bounded on T_BOXES boxes of s = 1 − t ∈ [0, 1]: its rounding
+    for the computed s as input, plus max|∂P/∂s|·ρ_s·s for the error of s
+    (:func:`.rounding.slopes`), then the value with d carrying its error ρ_d.  Beyond K_BIG the
+    program (s = 0 exactly) is bounded on every binade of k, and the deviation of s = 0,
+    d = 3k/4 from s(k) ≤ 2⁻⁶⁴, d(k) (relative 2⁻⁶⁵) is added: max|P'|·2⁻⁶⁴/min|P| + 2⁻⁶⁵."""
+    _, inner, _ = _inner_choice(name)
+    poly, output = _poly_program(name), _output_program(name)
+    p, out = f"p{TAGS[name]}", f"b{TAGS[name]}"
+    rel = 0.0
+    k_box = Interval(1.0, DMAX)
+    for i in range(T_BOXES):
+        lo, hi = i / T_BOXES, (i + 1) / T_BOXES
+        rs, rd = _prefix_errors(lo, hi)
+        d_box = Bound(Interval(0.5, 2.0**33), mul_up(rd, 2.0**33), rd)
+        s_box = Interval(down(lo * down(1 - rs)), up(hi * up(1 + rs)))     # the computed s lies in it
+        b = analyse(poly, {"s": s_box})[p]
+        _, slope = slopes(poly, {"s": s_box}, "s")[p]
+        err = add_up(b.abs, mul_up(slope.mag(), mul_up(rs, hi)))
+        if b.value.mig() <= err:
+            raise RoundingError(f"{name}: P may vanish for s in [{lo}, {hi}]")
+        p_in = Bound(b.value, err, div_up(err, b.value.mig()))
+        rel = max(rel, analyse(output, {p: p_in, "d": d_box, "k": k_box})[out].rel)
+    rel_big, sub = _cover_bound(outer_program((name,)), out, _big_cover())
+    c = coefficients(name)
+    cs = _exact_coeffs(c)
+    pmin = abs(cs[0]) - sum(abs(x) / 2**j for j, x in enumerate(cs) if j)
+    dev = float(_derivative_bound(c) * Fraction(1, 2**64) / pmin + Fraction(1, 2**65)) * (1 + 2.0**-50)
+    return {"inner": inner, "outer": _ulps(rel), "big": _ulps(add_up(rel_big, dev)), "subnormal": sub}
+
+
+def compensated_bound(name: str) -> float:
+    """A-priori bound in ulps of the compensated inner piece (:func:`_compensated`), k ∈ [2^-1022, 1].
+
+    With vh + vl = v exactly (|vl| ≤ 2u·max(1, v)) and Ê = fl(E(vh)) (Horner, bounded by
+    :mod:`.rounding` over the floats vh of the box), P̂ = fl(Ê + fl(E'(vh)·vl)) differs from E(v)
+    by |Ê − E(vh)| + max|E''|·vl²/2 + u|E'(vh) vl| (the rounding of the correction) + u|P̂|; the
+    product by k (j = 1) adds u; c_hi·P̂ + (err + c_lo·P̂) with err = c_hi·P̂ − fl(c_hi·P̂) exact is
+    c·P̂ rounded once, up to u|c_lo P̂| + u·|err + c_lo P̂| ≤ 3u²|c P̂|, plus |c − c_hi − c_lo| ≤
+    2⁻¹⁰⁰|c|."""
+    form = stable_forms.inner_form(name)
+    coeffs = [float(x) for x in form.coeffs]
+    deriv = [float(i * x) for i, x in enumerate(form.coeffs)][1:]
+    second = [float(i * (i - 1) * x) for i, x in enumerate(form.coeffs)][2:]
+    prog = Program(("vh",), (("e", horner(coeffs, Var("vh"))),), ("e",))
+    vfun = {"k2": lambda x: x * x, "w_in": lambda x: (1 - x) * (1 + x)}[form.var]
+    worst = 0.0
+    for lo, hi in _inner_cover():
+        vs = sorted(float(vfun(Fraction(x))) for x in (lo, hi))
+        vl = mul_up(2 * U, max(1.0, vs[1]))             # |vl| = |v − vh|
+        vbox = Interval(down(down(vs[0]) - vl), up(up(vs[1]) + vl))
+        b = analyse(prog, {"vh": vbox})["e"]
+        vmag = vbox.mag()
+        d1 = add_up(*(mul_up(abs(x), vmag**i * (1 + 2.0**-40)) for i, x in enumerate(deriv)))
+        d2 = add_up(*(mul_up(abs(x), vmag**i * (1 + 2.0**-40)) for i, x in enumerate(second)))
+        emin = down(down(b.value.mig() - b.abs) - mul_up(d1, vl))
+        if emin <= 0:
+            raise RoundingError(f"{name}: E may vanish near k in [{lo}, {hi}]")
+        err = add_up(b.abs, mul_up(d2, mul_up(vl, vl)) / 2, mul_up(U, mul_up(d1, vl)))
+        r = div_up(err, emin)
+        rho = add_up(r, mul_up(U, add_up(1.0, r)))          # the sum Ê + correction, rounded
+        if form.j:
+            rho = add_up(rho, U, mul_up(rho, U))             # times k
+        rho = add_up(rho, U, 3 * U * U, mul_up(rho, 2 * U), 2.0**-100)
+        worst = max(worst, rho)
+    return _ulps(worst)
+
+
+# ================================================================ measured accuracy ==============
+
+def sample_points(n: int = 1500) -> list[float]:
+    """Machine-independent sample points of every piece: n log-uniform k in [2^-60, 2^60] (exact
+    arithmetic, rounded once), k = 1 ± j ulp, k = 1 ± 2^-j, K_BIG and its neighbours, 2^j up to
+    2^1023, the largest float, 0 and inf."""
+    with mpmath.workdps(30):
+        lo, hi = mpmath.log(2) * -60, mpmath.log(2) * 60
+        ks = [float(mpmath.exp(lo + (hi - lo) * (i + mpmath.mpf(1) / 3) / n)) for i in range(n)]
+    ks += [1.0 + j * 2.0**-52 for j in range(1, 9)] + [1.0 - j * 2.0**-53 for j in range(1, 9)]
+    ks += [1.0 + 2.0**-j for j in range(1, 53)] + [1.0 - 2.0**-j for j in range(1, 54)]
+    ks += [math.nextafter(K_BIG, 0), K_BIG, math.nextafter(K_BIG, math.inf)]
+    ks += [2.0**j for j in range(-1074, 1024, 37)] + [DMAX, 0.0, 1.0, math.inf]
+    return sorted(set(ks))
+
+
+def _reference(name: str, k: float) -> mpmath.mpf:
+    if k == math.inf:
+        return {"force": mpmath.mpf(1), "moment": mpmath.mpf(0), "moment_about_ic": mpmath.inf}[name]
+    return law_value(name, k, 40)
+
+
+def _ulp_error(v: float, ref: mpmath.mpf) -> float:
+    if mpmath.isinf(ref):
+        return 0.0 if v == math.inf else math.inf
+    rf = float(ref)
+    if rf == 0:
+        return 0.0 if v == 0 else math.inf
+    with mpmath.workdps(40):
+        return float(abs(mpmath.mpf(v) - ref) / math.ulp(rf))
+
+
+def _twin_module(text: str) -> types.ModuleType:
+    """The generated text as a module of ``contensou_sym.numeric`` (its NumPy twins are called,
+    nothing is compiled)."""
+    mod = types.ModuleType("contensou_sym.numeric._friction_generated_build")
+    mod.__package__ = "contensou_sym.numeric"
+    exec(compile(text, "<friction kernels>", "exec"), mod.__dict__)  # noqa: S102 - our own generated text
+    return mod
+
+
+def measured(body_text: str) -> dict:
+    """{name: (piece → (peak ulp, rms ulp, points))} of the NumPy twins in ``body_text`` on
+    :func:`sample_points` against the closed forms at 40 digits."""
+    import numpy as np
+
+    mod = _twin_module(body_text)
+    ks = np.array(sample_points())
+    out = {}
+    for name in QUANTITIES:
+        with np.errstate(all="ignore"):
+            vals = getattr(mod, f"{name}_array")(ks)[0]
+        errs = {"inner": [], "outer": []}
+        for kk, v in zip(ks.tolist(), vals.tolist()):
+            errs["inner" if kk <= 1 else "outer"].append(_ulp_error(v, _reference(name, kk)))
+        out[name] = {p: (max(e), math.sqrt(sum(x * x for x in e) / len(e)), len(e)) for p, e in errs.items()}
+    return out
+
+
+# ================================================================ the text ======================
+
+@dataclass(frozen=True)
+class Piece:
+    """One piece of a quantity's kernel: its domain, how it is evaluated, its budget in ulps
+    (model error, a-priori evaluation bound; ``subnormal``: the absolute bound, in units of
+    2^-1074, where the value may be subnormal)."""
+
+    domain: str
+    form: str
+    model: float
+    bound: float
+    subnormal: float = 0.0
+
+
+def pieces(name: str) -> tuple[Piece, Piece]:
+    """The two pieces of ``name`` with their budgets."""
+    form = stable_forms.inner_form(name)
+    kind, _, model_in = _inner_choice(name)
+    b = evaluation_bound(name)
+    d, _, (val, _) = _friction_kernel_data.FITS[name]
+    value = {"force": "min(P, 1)", "moment": "P/(2k + S)", "moment_about_ic": "P k"}[name]
+    var = {"k2": "k^2", "w_in": "1 - k^2"}[form.var]
+    return (Piece("[0, 1]", f"exact, Horner in {var}" + (", compensated" if kind == "compensated" else ""),
+                  model_in, b["inner"]),
+            Piece("(1, inf]", f"{value}, P of degree {d} in t - 1/2", abs(float(val)) * 2**53,
+                  max(b["outer"], b["big"]), b["subnormal"]))
+
+
+def accuracy_table(meas: dict) -> list[str]:
+    """The header table: per quantity and piece, the domain, the form, the model error and the
+    a-priori evaluation bound (ulps), and the measured peak and rms ulp error."""
+    rows = ["quantity         piece     form                                   model  bound  peak  rms",
+            "---------------  --------  -------------------------------------  -----  -----  ----  ----"]
+    notes = []
+    for name in QUANTITIES:
+        for piece, key in zip(pieces(name), ("inner", "outer")):
+            peak, rms, _ = meas[name][key]
+            rows.append(f"{name:16s} {piece.domain:9s} {piece.form:38s} {piece.model:5.2f}  {piece.bound:5.2f}  "
+                        f"{peak:4.2f}  {rms:4.2f}")
+            if piece.subnormal:
+                notes.append(f"{name} on {piece.domain} where the value is subnormal: within the bound plus "
+                             f"{piece.subnormal:.2f} x 2^-1074")
+    return rows + [""] + notes if notes else rows
+
+
+def _loop_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
+    """The numba loop: both pieces for every k and a select (no branch, so it vectorises);
+    returns the number of k that are not ≥ 0 (the wrapper raises then)."""
+    inner, outer = inner_program(names), outer_program(names)
+    outs = ", ".join(f"out{j}" for j in range(len(names)))
+    lines = ["@jit", f"def {fname}_loop(karr, {outs}):",
+             f'    """{doc}: fill {outs} from karr; return the number of karr[i] that are not >= 0."""',
+             "    bad = 0", "    for i in range(karr.shape[0]):", "        k = karr[i]", "        bad += not k >= 0.0"]
+    lines += scalar_lines(inner.body, "        ") + scalar_lines(outer.body, "        ")
+    for j, (a, b) in enumerate(zip(inner.outputs, outer.outputs)):
+        lines.append(f"        out{j}[i] = {a} if k <= 1.0 else {b}")
+    lines.append("    return bad")
+    return lines
+
+
+NP_BLOCK = 8192  # inputs per block of the NumPy twins (the temporaries stay in cache)
+
+
+def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
+    """The NumPy twin: each piece on the indices of its own k, in blocks of NP_BLOCK, scattered back
+    (a NaN goes to the second piece and comes out NaN)."""
+    nn = len(names)
+    lines = [f"def {fname}_array(k):", f'    """{doc} (NumPy)."""',
+             f"    outs = tuple(numpy.empty_like(k) for _ in range({nn}))",
+             "    inner = k <= 1.0",
+             f"    for idx, fn in ((numpy.flatnonzero(inner), _piece_{fname}_array_0), "
+             f"(numpy.flatnonzero(~inner), _piece_{fname}_array_1)):",
+             f"        for lo in range(0, idx.size, {NP_BLOCK}):",
+             f"            j = idx[lo:lo + {NP_BLOCK}]",
+             "            vals = fn(k[j])"]
+    lines += [f"            outs[{j}][j] = vals[{j}]" for j in range(nn)]
+    lines.append("    return outs")
+    for i, prog in enumerate((inner_program(names), outer_program(names))):
+        lines += ["", "", f"def _piece_{fname}_array_{i}(k):"]
+        lines += array_lines(prog.body, "    ")
+        lines.append(f"    return ({', '.join(prog.outputs)},)")
+    return lines
+
+
+def _pade_lines() -> list[str]:
+    """The fits (1.4), (1.6) in their printed form, one division, for k ≤ PADE_BIG; beyond it the
+    leading term at infinity: the limit L when deg p = deg q, L1/k when deg q = deg p + 1
+    (:func:`.stable_forms.pade_far_bound`: |fit − far form| ≤ 2⁻⁶⁰ |far form| there)."""
+    big = stable_forms.PADE_BIG
+    lines = []
+    for fname, expr, eq in (("force_pade", pade.force_pade(), "(1.4)"), ("moment_pade", pade.moment_pade(), "(1.6)")):
+        num, den = sp.fraction(sp.cancel(expr))
+        drop = sp.degree(den, K) - sp.degree(num, K)
+        if drop not in (0, 1):
+            raise stable_forms.RewriteError(f"no far form for a fit with deg q - deg p = {drop}: {expr}")
+        L, C = stable_forms.pade_far_bound(sp.cancel(expr * K**drop))
+        if L == 0 or not C / big < sp.Rational(1, 2**60) * abs(L):
+            raise stable_forms.RewriteError("PADE_BIG too small")
+        k = Var("k")
+        kc = minimum(k, float(big))
+        pn = sp.Poly(num, K).all_coeffs()[::-1]
+        pd = sp.Poly(den, K).all_coeffs()[::-1]
+        fl = lambda c: float(sp.N(c, 40))  # noqa: E731
+        near = horner([fl(c) for c in pn], Var("kc")) / horner([fl(c) for c in pd], Var("kc"))
+        far: Node = Const(fl(L)) / k if drop else Const(fl(L))
+        note = f"for k > 2**1000 ({L})/k" if drop else f"for k > 2**1000 the limit {L}"
+        prog = Program(("k",), (("kc", kc), ("v", where(k <= float(big), near, far))), ("v",))
+        lines += ["", "", "@jit", f"def {fname}_loop(karr, out0):",
+                  f'    """Eq. {eq}: {expr}; {note} (|fit - far form| <= {C}/k)."""',
+                  "    bad = 0", "    for i in range(karr.shape[0]):", "        k = karr[i]",
+                  "        bad += not k >= 0.0", *scalar_lines(prog.body, "        "), "        out0[i] = v",
+                  "    return bad", "", "",
+                  f"def {fname}_array(k):", f'    """Eq. {eq}: {expr} (NumPy)."""',
+                  "    with numpy.errstate(over='ignore', invalid='ignore', divide='ignore'):",
+                  *array_lines(prog.body, "        "), "    return (v,)"]
+    return lines
+
+
+HEADER = '''"""Generated by ``contensou-sym regenerate`` from contensou_sym.generate.friction_kernels; DO NOT EDIT.
+
+The exact Hertz law (1.3), (1.5), M_h in float64.  k <= 1: the exact polynomial.  k > 1: with
+S = sqrt((k - 1)(k + 1)), t = 3S/(2k + S) in (0, 1], z = t - 1/2 = 1/2 - 2/((k + S)(2k + S)),
+F = min(P_F, 1), M = P_M/(2k + S), M_h = P_G k, each P a minimax polynomial in z
+(friction_kernels.py: fits, error budget).  ``*_loop`` fill output arrays from a 1-D input
+(compiled by numba when available), ``*_array`` are the pure-NumPy twins: the same operations,
+the same numbers bit for bit.
+
+Accuracy, in ulps of the exact value (relative bound x 2^53): model error (located maximum of
+|P/H - 1| with the float64 coefficients, 50 digits), a-priori evaluation bound of the float64
+program over every float of the piece, and the error measured against the closed forms at 40
+digits on %(npoints)d machine-independent points (peak, rms):
+
+%(table)s
+"""
+# fmt: off
+# ruff: noqa
+import math
+
+import numpy
+
+from ._kernels import dekker_product_error, jit, product_error
+'''
+
+
+def _body() -> list[str]:
+    lines: list[str] = []
+    for fname, names, doc in FUNCTIONS:
+        lines += ["", ""] + _loop_function(fname, names, doc)
+        lines += ["", ""] + _array_function(fname, names, doc)
+    lines += _pade_lines()
+    return lines
+
+
+def numeric_source() -> str:
+    """Text of ``numeric/_friction_generated.py``."""
+    if not hertz_fits.moebius_holds():
+        raise DerivationError("t = 3S/(2k + S) is not the Moebius image of y = S/k")
+    for name in QUANTITIES:
+        if not stable_forms.compensated_rewrite_holds(name):
+            raise DerivationError(f"{name}: the compensated inner form is not the branch")
+    problems = data_problems()
+    if problems:
+        raise DerivationError("; ".join(problems))
+    body = _body()
+    imports = HEADER.split('"""\n# fmt: off\n', 1)[1]
+    meas = measured("# fmt: off\n" + imports + "\n".join(body) + "\n")
+    table = "\n".join("    " + row for row in accuracy_table(meas))
+    head = HEADER % {"table": table, "npoints": len(sample_points())}
+    return head + "\n".join(body) + "\n"
+
+
+def operation_counts(name: str) -> dict[str, dict[str, int]]:
+    """Operations per value of each piece of ``name``'s kernel (:func:`.straight_line.operation_count`)."""
+    return {"inner": operation_count(inner_program((name,)).body),
+            "outer": operation_count(outer_program((name,)).body)}
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m contensou_sym.generate.friction_kernels [--numeric-only]``: refit, write both files."""
+    import argparse
+    import importlib
+
+    ap = argparse.ArgumentParser(description=main.__doc__)
+    ap.add_argument("--numeric-only", action="store_true", help="only rewrite the kernels")
+    args = ap.parse_args(argv)
+    if not args.numeric_only:
+        DATA_PATH.write_text(data_source(fit_data()), encoding="utf-8")
+        importlib.reload(_friction_kernel_data)
+        evaluation_bound.cache_clear()
+    NUMERIC_PATH.write_text(numeric_source(), encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

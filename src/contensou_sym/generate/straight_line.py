@@ -1,0 +1,302 @@
+"""Straight-line float64 programs, printed as compiled Python (numba), NumPy and C99 from one tree.
+
+A kernel piece is a list of assignments ``name = expression`` over float64 values (:class:`Program`),
+each expression a tree of binary operations (+ − × ÷), square roots, ``min``/``max``, comparisons,
+selections and the exact product error a·b − fl(a·b).  The tree fixes the order of every
+operation, so the three printers give the same roundings:
+
+* :func:`scalar_lines`: Python for a numba loop body (``min``, ``math.sqrt``, ``a if c else b``,
+  the product error by one fused multiply-add, ``_kernels.product_error``);
+* :func:`array_lines`: NumPy on whole arrays (``numpy.minimum``, ``numpy.where``, the product
+  error by Dekker's splitting, ``_kernels.dekker_product_error``: the same exact value);
+* :func:`c_lines`: C99 (``fmin``, ``sqrt``, ``c ? a : b``, ``fma(a, b, -(a*b))``), constants as
+  hexadecimal literals (exact).
+
+Every operation is one IEEE-754 operation rounded to nearest in all three (no contraction of
+a·b + c into an fma: numba's default, C with ``-ffp-contract=off``), so a program gives the same
+numbers bit for bit in each; constants are printed so that they round-trip exactly.  Python's
+operators build the trees: ``(kc - 1.0) * (kc + 1.0)`` is a product of two differences.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Iterable, Sequence, Union
+
+__all__ = ["Node", "Var", "Const", "Bin", "Call", "Compare", "Where", "Program", "var", "const", "sqrt", "minimum",
+           "maximum", "product_error", "where", "horner", "horner2", "scalar_lines", "array_lines", "c_lines",
+           "operation_count", "CALLS"]
+
+
+class Node:
+    """An expression over float64 values."""
+
+    def _bin(self, op: str, other: "Operand", swap: bool = False) -> "Bin":
+        o = lift(other)
+        return Bin(op, o, self) if swap else Bin(op, self, o)
+
+    def __add__(self, other): return self._bin("+", other)
+    def __radd__(self, other): return self._bin("+", other, True)
+    def __sub__(self, other): return self._bin("-", other)
+    def __rsub__(self, other): return self._bin("-", other, True)
+    def __mul__(self, other): return self._bin("*", other)
+    def __rmul__(self, other): return self._bin("*", other, True)
+    def __truediv__(self, other): return self._bin("/", other)
+    def __rtruediv__(self, other): return self._bin("/", other, True)
+    def __le__(self, other): return Compare("<=", self, lift(other))
+    def __lt__(self, other): return Compare("<", self, lift(other))
+    def __ge__(self, other): return Compare(">=", self, lift(other))
+    def __gt__(self, other): return Compare(">", self, lift(other))
+
+
+Operand = Union[Node, float, int]
+
+
+@dataclass(frozen=True, eq=False)
+class Var(Node):
+    name: str
+
+
+@dataclass(frozen=True, eq=False)
+class Const(Node):
+    value: float
+
+
+@dataclass(frozen=True, eq=False)
+class Bin(Node):
+    op: str  # "+", "-", "*", "/"
+    a: Node
+    b: Node
+
+
+#: functions a program may call: name → number of arguments
+CALLS = {"sqrt": 1, "min": 2, "max": 2, "product_error": 2}
+
+
+@dataclass(frozen=True, eq=False)
+class Call(Node):
+    fn: str
+    args: tuple[Node, ...]
+
+
+@dataclass(frozen=True, eq=False)
+class Compare(Node):
+    op: str  # "<=", "<", ">=", ">"
+    a: Node
+    b: Node
+
+
+@dataclass(frozen=True, eq=False)
+class Where(Node):
+    """``a`` where ``cond`` holds, else ``b`` (both are evaluated: no branch)."""
+
+    cond: Compare
+    a: Node
+    b: Node
+
+
+def lift(x: Operand) -> Node:
+    if isinstance(x, Node):
+        return x
+    if isinstance(x, (int, float)) and not isinstance(x, bool):
+        return Const(float(x))
+    raise TypeError(f"not an operand: {x!r}")
+
+
+def var(name: str) -> Var:
+    return Var(name)
+
+
+def const(x: float) -> Const:
+    return Const(float(x))
+
+
+def sqrt(a: Operand) -> Call:
+    return Call("sqrt", (lift(a),))
+
+
+def minimum(a: Operand, b: Operand) -> Call:
+    return Call("min", (lift(a), lift(b)))
+
+
+def maximum(a: Operand, b: Operand) -> Call:
+    return Call("max", (lift(a), lift(b)))
+
+
+def product_error(a: Operand, b: Operand) -> Call:
+    """a·b − fl(a·b), exactly."""
+    return Call("product_error", (lift(a), lift(b)))
+
+
+def where(cond: Compare, a: Operand, b: Operand) -> Where:
+    return Where(cond, lift(a), lift(b))
+
+
+def horner(coeffs: Sequence[float], x: Node) -> Node:
+    """c_0 + x·(c_1 + x·(… + x·c_n)): one multiply, then one add, per coefficient (x·1 is x)."""
+    out: Node = Const(float(coeffs[-1]))
+    for c in reversed(coeffs[:-1]):
+        step = x if isinstance(out, Const) and out.value == 1.0 else x * out
+        out = Const(float(c)) + step
+    return out
+
+
+def horner2(coeffs: Sequence[float], z: Node, w: Node) -> tuple[Node, Node | None]:
+    """(E(w), O(w)) with P(z) = E(z²) + z·O(z²), w = z²: two Horner chains of half the length (the
+    latency of one chain bounds a vectorised loop, not the count of operations)."""
+    even, odd = list(coeffs[0::2]), list(coeffs[1::2])
+    return horner(even, w), (horner(odd, w) if odd else None)
+
+
+@dataclass(frozen=True)
+class Program:
+    """Assignments in order (name, expression); ``outputs`` are names assigned or inputs."""
+
+    inputs: tuple[str, ...]
+    body: tuple[tuple[str, Node], ...]
+    outputs: tuple[str, ...]
+
+    def names(self) -> list[str]:
+        return [n for n, _ in self.body]
+
+
+# ------------------------------------------------------------------ printers --------------------
+
+_PREC = {"+": 1, "-": 1, "*": 2, "/": 2}
+
+
+def _python_float(x: float) -> str:
+    if math.isinf(x):
+        return "math.inf" if x > 0 else "-math.inf"
+    return repr(x)
+
+
+def _c_float(x: float) -> str:
+    if math.isinf(x):
+        return "INFINITY" if x > 0 else "-INFINITY"
+    if x == int(x) and abs(x) < 2**53:
+        return f"{int(x)}.0"
+    return x.hex()
+
+
+class _Printer:
+    float_text = staticmethod(_python_float)
+    calls: dict = {}
+
+    def __init__(self, suffix: str = "", renamed: Iterable[str] = ()) -> None:
+        self.suffix = suffix
+        self.renamed = frozenset(renamed)
+
+    def name(self, n: str) -> str:
+        return n + self.suffix if n in self.renamed else n
+
+    def expr(self, e: Node) -> str:
+        if isinstance(e, Var):
+            return self.name(e.name)
+        if isinstance(e, Const):
+            s = self.float_text(e.value)
+            return f"({s})" if s.startswith("-") else s
+        if isinstance(e, Bin):
+            # every operand of a binary operation that is itself one is parenthesized: the printed
+            # text fixes the association whatever the language's precedence rules
+            a, b = (f"({self.expr(x)})" if isinstance(x, Bin) else self.expr(x) for x in (e.a, e.b))
+            return f"{a} {e.op} {b}"
+        if isinstance(e, Call):
+            return self.calls[e.fn].format(*(self.expr(x) for x in e.args))
+        if isinstance(e, Compare):
+            return f"{self.expr(e.a)} {e.op} {self.expr(e.b)}"
+        if isinstance(e, Where):
+            return self.where(self.expr(e.cond), self.expr(e.a), self.expr(e.b))
+        raise TypeError(f"not a node: {e!r}")
+
+    def where(self, c: str, a: str, b: str) -> str:
+        raise NotImplementedError
+
+    def assign(self, name: str, text: str) -> str:
+        return f"{self.name(name)} = {text}"
+
+
+class _Scalar(_Printer):
+    calls = {"sqrt": "math.sqrt({})", "min": "min({}, {})", "max": "max({}, {})",
+             "product_error": "product_error({}, {})"}
+
+    def where(self, c, a, b):
+        return f"({a} if {c} else {b})"
+
+
+class _Array(_Printer):
+    calls = {"sqrt": "numpy.sqrt({})", "min": "numpy.minimum({}, {})", "max": "numpy.maximum({}, {})",
+             "product_error": "dekker_product_error({}, {})"}
+
+    def where(self, c, a, b):
+        return f"numpy.where({c}, {a}, {b})"
+
+
+class _C(_Printer):
+    float_text = staticmethod(_c_float)
+    calls = {"sqrt": "sqrt({})", "min": "fmin({}, {})", "max": "fmax({}, {})",
+             "product_error": "fma({0}, {1}, -({0} * {1}))"}
+
+    def where(self, c, a, b):
+        return f"(({c}) ? {a} : {b})"
+
+    def assign(self, name, text):
+        return f"const double {self.name(name)} = {text};"
+
+
+def _lines(printer: _Printer, body: Sequence[tuple[str, Node]], indent: str) -> list[str]:
+    return [indent + printer.assign(n, printer.expr(e)) for n, e in body]
+
+
+def scalar_lines(body: Sequence[tuple[str, Node]], indent: str = "", suffix: str = "",
+                 renamed: Iterable[str] = ()) -> list[str]:
+    """The assignments as Python for a numba loop (names in ``renamed`` get ``suffix``)."""
+    return _lines(_Scalar(suffix, renamed), body, indent)
+
+
+def scalar_expr(e: Node) -> str:
+    return _Scalar().expr(e)
+
+
+def array_lines(body: Sequence[tuple[str, Node]], indent: str = "") -> list[str]:
+    """The assignments as NumPy on arrays."""
+    return _lines(_Array(), body, indent)
+
+
+def array_expr(e: Node) -> str:
+    return _Array().expr(e)
+
+
+def c_lines(body: Sequence[tuple[str, Node]], indent: str = "") -> list[str]:
+    """The assignments as C99 declarations (``const double``)."""
+    return _lines(_C(), body, indent)
+
+
+def c_expr(e: Node) -> str:
+    return _C().expr(e)
+
+
+def operation_count(body: Sequence[tuple[str, Node]]) -> dict[str, int]:
+    """Operations by kind (``+``, ``*``, ``/``, ``sqrt``, ...; − counts as +) in the assignments."""
+    out: dict[str, int] = {}
+
+    def visit(e: Node) -> None:
+        if isinstance(e, Bin):
+            key = "+" if e.op == "-" else e.op
+            out[key] = out.get(key, 0) + 1
+            visit(e.a)
+            visit(e.b)
+        elif isinstance(e, Call):
+            out[e.fn] = out.get(e.fn, 0) + 1
+            for x in e.args:
+                visit(x)
+        elif isinstance(e, (Compare, Where)):
+            key = "compare" if isinstance(e, Compare) else "select"
+            out[key] = out.get(key, 0) + 1
+            for x in ((e.a, e.b) if isinstance(e, Compare) else (e.cond, e.a, e.b)):
+                visit(x)
+
+    for _, e in body:
+        visit(e)
+    return out
