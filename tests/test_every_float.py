@@ -23,8 +23,9 @@ import sympy as sp
 
 import contensou_sym.numeric as cn
 from contensou_sym import contact, stable_forms
+from contensou_sym.generate import friction_kernels
 from contensou_sym.verification import oracle
-from contensou_sym.numeric import _generated as g
+from contensou_sym.numeric import _friction_generated as g
 from contensou_sym.numeric import laws
 from contensou_sym.symbols import k as K
 
@@ -51,16 +52,18 @@ TOP = TOP[(TOP >= 2.0**1023) & (TOP <= DMAX)]
 
 # where an intermediate of some kernel over- or underflows, or a piece or clip starts
 EDGES = {
-    "k*k overflows (z = 1/k^2 before the clip)": math.sqrt(DMAX),
+    "k*k overflows": math.sqrt(DMAX),
+    "3k/4 beyond K_BIG, 1/(3k) subnormal": 2.0**1022 * 4 / 3,
     "5k overflows (M = 1/(5k) before the fix)": DMAX / 5,
     "15 pi k overflows (fit 1.6)": DMAX / (15 * math.pi),
     "3 pi k overflows (fit 1.4)": DMAX / (3 * math.pi),
     "Dekker's split 134217729 k overflows": DMAX / 134217729.0,
     "1/k^2 becomes subnormal": 2.0**511,
     "1/k^2 underflows to 0": 2.0**537,
+    "(k + S)(2k + S) overflows": math.sqrt(DMAX / 6),
     "M = 1/(5k) becomes subnormal": 2.0**1022 / 5,
     "1/(1 + k) becomes subnormal (ladder M)": 2.0**1022,
-    "z clip Z_CLIP_K": float(stable_forms.Z_CLIP_K),
+    "t = 1 beyond K_BIG": friction_kernels.K_BIG,
     "Pade far form 2^1000": float(stable_forms.PADE_BIG),
     "ladder F clip 1e300": 1e300,
     "t = k/(1 + k) rounds to 1": 2.0**53,
@@ -239,15 +242,18 @@ def test_limits_at_infinity():
         assert r(np.inf) == (0.0 if r.quantity == "moment" else r(DMAX))
 
 
-def test_z_clip_changes_no_result():
-    """z = 1/k² is computed from min(k, Z_CLIP_K); the generator proves the computed series is
-    exactly 1 beyond the clip with either z (stable_forms.far_clip_holds, run by every regeneration
-    and so by tests/test_codegen.py), so F = 1, M = (1/5)/k, M_h = k there, bit for bit."""
-    ks = np.concatenate([_around(float(stable_forms.Z_CLIP_K))[4:], 10 ** np.linspace(10, 308, 300), TOP[::50]])
+def test_big_k_clip():
+    """Beyond K_BIG = 2^32 the kernels take t = 1 (s = 0) and 2k + S = 3k: F = P_F(1) = 1 and
+    M_h = P_G(1)·k = k bit for bit (the data check of the fits requires P_F(1) = P_G(1) = 1.0 in
+    float64), and M = (P_M(1)/4)/(3k/4) is one float P_M(1)/4 divided by 3k/4 at every such k."""
+    K_BIG = friction_kernels.K_BIG
+    ks = np.concatenate([_around(K_BIG)[5:], 10 ** np.linspace(10, 308, 300), TOP[::50]])
     for path in (_api, _array):
         assert np.all(path("force", ks) == 1.0)
-        assert np.array_equal(path("moment", ks), (1 / 5) / ks)
         assert np.array_equal(path("moment_about_ic", ks), ks)
+        m = path("moment", ks)
+        quarter_p = m[0] * (0.75 * ks[0])
+        assert np.array_equal(m[ks <= 2.0**1000], (quarter_p / (0.75 * ks))[ks <= 2.0**1000])
 
 
 # ------------------------------------------------------------------ the ladder laws -------------

@@ -13,7 +13,7 @@ import pytest
 
 import contensou_sym.numeric as cn
 from contensou_sym.verification import oracle
-from contensou_sym.numeric import _generated as g
+from contensou_sym.numeric import _friction_generated as g
 
 FUNCS = {"force": cn.force, "moment": cn.moment, "moment_about_ic": cn.moment_about_ic}
 

@@ -22,7 +22,7 @@ def test_import_puts_no_numba_sympy_mpmath_in_sys_modules():
 
 @pytest.mark.skipif(_kernels.BACKEND != "numba", reason="numba not installed")
 def test_first_call_compiles_and_keeps_the_backend():
-    code = ("import sys, contensou_sym.numeric as cn; from contensou_sym.numeric import _generated as g; "
+    code = ("import sys, contensou_sym.numeric as cn; from contensou_sym.numeric import _friction_generated as g; "
             "before = 'numba' in sys.modules; f, m = cn.friction(2.0); "
             "print(before, 'numba' in sys.modules, cn.backend(), type(g.friction_loop.dispatcher).__name__, "
             "float(f) == float(cn.force(2.0)))")
@@ -32,7 +32,7 @@ def test_first_call_compiles_and_keeps_the_backend():
 def test_kernel_wraps_its_function():
     if _kernels.BACKEND != "numba":
         pytest.skip("numba not installed")
-    from contensou_sym.numeric import _generated
+    from contensou_sym.numeric import _friction_generated as _generated
 
     k = _generated.friction_loop
     assert isinstance(k, _kernels.Kernel)
@@ -50,7 +50,7 @@ def test_numba_that_does_not_import_falls_back_to_python(tmp_path):
             "k = np.array([0.0, 0.5, 1.0, 1.2, 1.7, 3.0, 1e10, np.inf]); "
             "with_w = warnings.catch_warnings(record=True); w = with_w.__enter__(); "
             "warnings.simplefilter('always'); f, m = cn.friction(k); with_w.__exit__(None, None, None); "
-            "from contensou_sym.numeric import _generated as g; f2, m2 = g.friction_array(k); "
+            "from contensou_sym.numeric import _friction_generated as g; f2, m2 = g.friction_array(k); "
             "print(any(issubclass(x.category, RuntimeWarning) and 'does not import' in str(x.message) for x in w), "
             "bool(np.all(np.abs(f - f2) <= 2e-16 * np.abs(f2)) and np.all(np.abs(m - m2) <= 2e-16 * np.abs(m2))))")
     out = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True, text=True)

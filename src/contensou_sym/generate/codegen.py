@@ -14,13 +14,16 @@ exact or mpmath arithmetic and rounded once, never by this machine's libm
 checks are kept in the derivation store (:mod:`.store`) under the source's hash and the committed
 data's fingerprint, so a second check of the same source reads them.
 
-Three artifacts hold data that is not derived text:
+Four artifacts hold data that is not derived text:
 
 * the ladder of rational laws and the split ladder (fits: Remez, minutes; refit with
   ``python -m contensou_sym.generate.ladder_laws`` and ``python -m contensou_sym.generate.split_laws``): their checks
   re-derive the coefficients from the committed free ones and re-compute each certified maximum
   where it was found (:func:`contensou_sym.generate.ladder_laws.ladder_data_problems`,
   :func:`contensou_sym.generate.split_laws.data_problems`), so a changed digit fails;
+* the fits of the exact Hertz kernels (Remez, a minute; refit with
+  ``python -m contensou_sym.generate.friction_kernels``): the maximum of each rounded polynomial's
+  error is located again (:func:`contensou_sym.generate.friction_kernels.data_problems`);
 * the slip-model bounds (measured by float64 sweeps, whose last bits differ between machines;
   re-measure with ``python -m contensou_sym.generate.model_choice``): checked as a property on a fresh
   sweep (:func:`contensou_sym.generate.model_choice.data_problems`).
@@ -77,7 +80,9 @@ class Artifact:
 
 
 ARTIFACTS: tuple[Artifact, ...] = (
-    Artifact("numeric/_generated.py", "generate.emit", "build_friction_module"),
+    Artifact("generate/_friction_kernel_data.py", "generate.friction_kernels", "committed_data_source", "data_problems",
+             fix="python -m contensou_sym.generate.friction_kernels"),
+    Artifact("numeric/_friction_generated.py", "generate.friction_kernels", "numeric_source"),
     Artifact("generate/_ladder_data.py", "generate.ladder_laws", "committed_ladder_data_source", "ladder_data_problems",
              fix="python -m contensou_sym.generate.ladder_laws"),
     Artifact("numeric/_laws_generated.py", "generate.ladder_laws", "numeric_source"),

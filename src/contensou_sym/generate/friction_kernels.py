@@ -57,10 +57,10 @@ from ..derive.symbols import k as K
 from . import _friction_kernel_data, stable_forms
 from .rounding import Bound, Interval, RoundingError, U, add_up, analyse, div_up, down, mul_up, slopes, up
 from .straight_line import (Const, Node, Program, Var, array_lines, horner, horner2, maximum, minimum,
-                            operation_count, product_error, scalar_lines, sqrt, where)
+                            operation_count, product_error, scalar_lines, specialize, sqrt, where)
 
 __all__ = ["QUANTITIES", "DEGREES", "MODEL_TOL", "K_BIG", "COMPENSATION_GAIN", "FUNCTIONS", "Piece", "pieces",
-           "inner_program", "outer_program", "coefficients", "fit_data", "data_source", "committed_data_source",
+           "inner_program", "outer_program", "plain_inner", "coefficients", "fit_data", "data_source", "committed_data_source",
            "data_problems", "evaluation_bound", "compensated_bound", "sample_points", "measured", "accuracy_table",
            "numeric_source", "main"]
 
@@ -239,8 +239,9 @@ def _two_sum_error(a: Node, b: Node, s: str, tag: str) -> tuple[list[tuple[str, 
     return [(bb, Var(s) - a)], (a - (Var(s) - Var(bb))) + (b - Var(bb))
 
 
-def _plain(form: stable_forms.PolyForm, tag: str) -> list[tuple[str, Node]]:
-    k = Var("k")
+def plain_inner(form: stable_forms.PolyForm, tag: str, k: Node = Var("k")) -> list[tuple[str, Node]]:
+    """c·k^j·E(v) evaluated plainly: v = k² or (1 − k)(1 + k), E by Horner, the constant last (so
+    that a subnormal k is not flushed by c·k first); output ``a<tag>``."""
     v = f"{tag}_v"
     vexpr = {"k2": k * k, "w_in": (1.0 - k) * (1.0 + k)}[form.var]
     E = horner([float(x) for x in form.coeffs], Var(v))
@@ -291,7 +292,7 @@ def _inner_choice(name: str) -> tuple[str, float, float]:
     form = stable_forms.inner_form(name)
     if not is_zero(form.expr() - contact.branches(name)[0]):
         raise DerivationError(f"{name}: the inner form is not the k <= 1 branch")
-    plain = Program(("k",), tuple(_plain(form, TAGS[name])), (f"a{TAGS[name]}",))
+    plain = Program(("k",), tuple(plain_inner(form, TAGS[name])), (f"a{TAGS[name]}",))
     bound = _ulps(_cover_bound(plain, f"a{TAGS[name]}", _inner_cover())[0])
     comp = compensated_bound(name)
     if comp * COMPENSATION_GAIN <= bound:
@@ -306,7 +307,7 @@ def inner_program(names: tuple[str, ...]) -> Program:
     for nm in names:
         form = stable_forms.inner_form(nm)
         kind = _inner_choice(nm)[0]
-        body += (_compensated if kind == "compensated" else _plain)(form, TAGS[nm])
+        body += (_compensated if kind == "compensated" else plain_inner)(form, TAGS[nm])
     return Program(("k",), tuple(body), tuple(f"a{TAGS[nm]}" for nm in names))
 
 
@@ -600,21 +601,31 @@ def _loop_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
 NP_BLOCK = 8192  # inputs per block of the NumPy twins (the temporaries stay in cache)
 
 
+def _twin_pieces(names: tuple[str, ...]) -> list[tuple[str, Program]]:
+    """(NumPy mask, program) of each piece of the NumPy twin: k ≤ 1; 1 < k ≤ K_BIG and k > K_BIG
+    (with inf and NaN), the outer program specialised to each range (:func:`.straight_line.
+    specialize`: the selections decided there replaced by what they select, the same numbers)."""
+    outer = outer_program(names)
+    return [("k <= 1.0", inner_program(names)),
+            (f"(k > 1.0) & (k <= {K_BIG!r})", specialize(outer, {"k": (math.nextafter(1.0, 2.0), K_BIG)})),
+            (f"~(k <= {K_BIG!r})", specialize(outer, {"k": (math.nextafter(K_BIG, math.inf), math.inf)}))]
+
+
 def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
     """The NumPy twin: each piece on the indices of its own k, in blocks of NP_BLOCK, scattered back
-    (a NaN goes to the second piece and comes out NaN)."""
+    (a NaN goes to the last piece and comes out NaN)."""
     nn = len(names)
+    pieces_ = _twin_pieces(names)
+    fns = ", ".join(f"(numpy.flatnonzero({mask}), _piece_{fname}_array_{i})" for i, (mask, _) in enumerate(pieces_))
     lines = [f"def {fname}_array(k):", f'    """{doc} (NumPy)."""',
              f"    outs = tuple(numpy.empty_like(k) for _ in range({nn}))",
-             "    inner = k <= 1.0",
-             f"    for idx, fn in ((numpy.flatnonzero(inner), _piece_{fname}_array_0), "
-             f"(numpy.flatnonzero(~inner), _piece_{fname}_array_1)):",
+             f"    for idx, fn in ({fns}):",
              f"        for lo in range(0, idx.size, {NP_BLOCK}):",
              f"            j = idx[lo:lo + {NP_BLOCK}]",
              "            vals = fn(k[j])"]
     lines += [f"            outs[{j}][j] = vals[{j}]" for j in range(nn)]
     lines.append("    return outs")
-    for i, prog in enumerate((inner_program(names), outer_program(names))):
+    for i, (_, prog) in enumerate(pieces_):
         lines += ["", "", f"def _piece_{fname}_array_{i}(k):"]
         lines += array_lines(prog.body, "    ")
         lines.append(f"    return ({', '.join(prog.outputs)},)")
@@ -682,7 +693,8 @@ from ._kernels import dekker_product_error, jit, product_error
 
 
 def _body() -> list[str]:
-    lines: list[str] = []
+    edges = (1.0, K_BIG, float(stable_forms.PADE_BIG))
+    lines: list[str] = ["", "", f"EDGES = {edges!r}  # where a piece ends or a clip starts (k = 1, K_BIG, the fits' far form)"]
     for fname, names, doc in FUNCTIONS:
         lines += ["", ""] + _loop_function(fname, names, doc)
         lines += ["", ""] + _array_function(fname, names, doc)

@@ -25,8 +25,9 @@ from ..derive.split_ladder import (DEGREES, SplitLaw, certify, fit_all, law_from
                                    relative_error)
 from ..derive.symbols import k
 from . import _split_ladder_data
-from .emit import ArrayPrinter, ScalarPrinter, floatify, poly_code
-from .stable_forms import VARIABLES, inner_form
+from .friction_kernels import TAGS, plain_inner
+from .stable_forms import inner_form
+from .straight_line import Node, Program, Var, array_lines, horner2, maximum, minimum, scalar_lines, sqrt, where
 
 __all__ = ["split_law", "split_ladder", "data_source", "committed_data_source", "data_problems",
            "centred_coeffs", "pairs", "numeric_source", "main", "CENTRE"]
@@ -92,28 +93,6 @@ def data_problems(dps: int = 40) -> list[str]:
 
 # ================================================================ numeric code ==================
 
-@lru_cache(maxsize=None)
-def _inner_code(name: str, var: str, array: bool) -> tuple[str, str]:
-    """(line defining v, the value) of the k ≤ 1 polynomial (the exact law there) in the variable
-    ``var`` (min(k, 1), so that it is never evaluated, nor overflows, beyond k = 1), from its
-    best-conditioned Horner form c·k^j·E(v), v = k² or (1 − k)(1 + k)
-    (:func:`contensou_sym.stable_forms.inner_form`, proved equal to the branch here)."""
-    form = inner_form(name)
-    if not is_zero(form.expr() - contact.branches(name)[0]):
-        raise DerivationError(f"{name}: the inner form is not the k <= 1 branch")
-    printer = ArrayPrinter() if array else ScalarPrinter()
-    x = sp.Symbol(var)
-    expr = floatify(poly_code(form)).subs(k, x)
-    return f"{form.var} = {printer.doprint(VARIABLES[form.var].subs(k, x))}", printer.doprint(expr).replace("numpy.", "np.")
-
-
-def _horner(coeffs: Sequence[float], var: str) -> str:
-    out = repr(coeffs[-1])
-    for c in reversed(coeffs[:-1]):
-        out = f"{c!r} + {var} * ({out})"
-    return out
-
-
 # P is evaluated by Horner in z = y − 1/2: the condition number Σ|q_j||z|^j / |P| is ≤ 1.2 on
 # [0, 1] for every committed law, against up to 8 (F) and 100 (M) in powers of y, whose
 # coefficients alternate and cancel near y = 1 (tests/test_split_ladder.py measures the ulps).
@@ -135,68 +114,65 @@ def centred_coeffs(law: SplitLaw, dps: int = 40) -> list[mpmath.mpf]:
         return [+x for x in out]
 
 
-def _horner2(coeffs: Sequence[float]) -> str:
-    """P(z) = E(w) + z·O(w), w = z², E and O by Horner in w: two independent chains of half the
-    length (the vectorised loop is bound by the latency of one chain, not by the count of flops;
-    measured: about 1.35× faster than one chain, and four chains are no faster than two)."""
-    even, odd = list(coeffs[0::2]), list(coeffs[1::2])
-    return f"({_horner(even, 'w')}) + z * ({_horner(odd, 'w')})" if odd else _horner(even, "w")
-
-
-def _outer_value(name: str, coeffs: Sequence[float], array: bool) -> str:
-    """F = min(P(z), 1) (F ≤ 1 through the last rounding) or M = P(z)·u, u = 1/k (0 at k = inf)."""
-    P = _horner2(coeffs)
-    if name == "force":
-        return f"np.minimum({P}, 1.0)" if array else f"min({P}, 1.0)"
-    return f"({P}) * u"
-
-
 # y = sqrt((k − 1)(k + 1))·(1/k): k − 1 is exact near k = 1, so y has full relative accuracy there;
 # k is clipped at K_CLIP against overflow of (k − 1)(k + 1), and beyond it y = 1 in float64
 K_CLIP = 1e150
-_Z_LOOP = ["        xc = min(max(x, 1.0), 1e150)", "        u = 1.0 / x",
-           "        y = np.sqrt((xc - 1.0) * (xc + 1.0)) * u if x <= 1e150 else 1.0",
-           f"        z = y - {float(CENTRE)!r}", "        w = z * z"]
-_Z_ARRAY = ["    kc = np.minimum(np.maximum(k, 1.0), 1e150)", "    u = 1.0 / np.maximum(k, 1.0)",
-            "    y = np.where(k <= 1e150, np.sqrt((kc - 1.0) * (kc + 1.0)) * u, 1.0)",
-            f"    z = y - {float(CENTRE)!r}", "    w = z * z"]
 
 
-def _loop_head(fname: str, outs: str) -> list[str]:
-    return ["", "", "@jit_contract", f"def {fname}_loop(k, {outs}):  # pragma: no cover - compiled",
-            "    bad = 0", "    for i in range(k.size):", "        x = k[i]",
-            "        if not x >= 0.0:", "            bad += 1", "        xi = min(x, 1.0)"]
+@lru_cache(maxsize=None)
+def _inner(name: str) -> tuple[tuple[str, Node], ...]:
+    """The k ≤ 1 polynomial (the exact law there), evaluated at ki = min(k, 1) (so that it never
+    overflows beyond k = 1), in its best-conditioned Horner form c·k^j·E(v), v = k² or
+    (1 − k)(1 + k) (:func:`contensou_sym.generate.stable_forms.inner_form`, proved equal to the
+    branch here); output ``a<tag>``."""
+    form = inner_form(name)
+    if not is_zero(form.expr() - contact.branches(name)[0]):
+        raise DerivationError(f"{name}: the inner form is not the k <= 1 branch")
+    return tuple(plain_inner(form, TAGS[name], Var("ki")))
 
 
-def _kernel(fname: str, name: str, coeffs: Sequence[float]) -> list[str]:
-    """Loop (numba) and array twin of one split law, branch-free (both branches computed, one
-    selected, so that the loop vectorises): k ≤ 1 the exact polynomial, k > 1 F = P(z) or
-    M = P(z)/k with z = y − CENTRE (``coeffs`` in powers of z)."""
-    v_s, in_s = _inner_code(name, "xi", array=False)
-    v_a, in_a = _inner_code(name, "ki", array=True)
-    return [*_loop_head(fname, "out"), f"        {v_s}", f"        inner = {in_s}", *_Z_LOOP,
-            f"        out[i] = inner if x <= 1.0 else {_outer_value(name, coeffs, False)}",
-            "    return bad", "", "",
-            f"def {fname}_array(k):", "    ki = np.minimum(k, 1.0)", f"    {v_a}", f"    inner = {in_a}", *_Z_ARRAY,
-            f"    return np.where(k <= 1.0, inner, {_outer_value(name, coeffs, True)})"]
+def _prefix() -> list[tuple[str, Node]]:
+    """ki = min(k, 1), kc = min(max(k, 1), K_CLIP), u = 1/max(k, 1), y = sqrt((kc − 1)(kc + 1))·u
+    (1 beyond K_CLIP), z = y − 1/2, w = z²."""
+    k = Var("k")
+    kc, u, y, z = (Var(n) for n in ("kc", "u", "y", "z"))
+    return [("ki", minimum(k, 1.0)), ("kc", minimum(maximum(k, 1.0), K_CLIP)), ("u", 1.0 / maximum(k, 1.0)),
+            ("y", where(k <= K_CLIP, sqrt((kc - 1.0) * (kc + 1.0)) * u, 1.0)), ("z", y - 0.5), ("w", z * z)]
 
 
-def _pair_kernel(fname: str, cf: Sequence[float], cm: Sequence[float]) -> list[str]:
-    """F and M of two split laws in one pass: y (one sqrt, one division) computed once."""
-    lines = _loop_head(fname, "out_f, out_m")
-    arr = [f"def {fname}_array(k):", "    ki = np.minimum(k, 1.0)"]
-    for name, tag in (("force", "f"), ("moment", "m")):
-        v_s, in_s = _inner_code(name, "xi", array=False)
-        v_a, in_a = _inner_code(name, "ki", array=True)
-        lines += [f"        {v_s}", f"        inner_{tag} = {in_s}"]
-        arr += [f"    {v_a}", f"    inner_{tag} = {in_a}"]
-    lines += _Z_LOOP
-    arr += _Z_ARRAY
-    for name, tag, c in (("force", "f", cf), ("moment", "m", cm)):
-        lines.append(f"        out_{tag}[i] = inner_{tag} if x <= 1.0 else {_outer_value(name, c, False)}")
-    arr.append(f"    return (np.where(k <= 1.0, inner_f, {_outer_value('force', cf, True)}), "
-               f"np.where(k <= 1.0, inner_m, {_outer_value('moment', cm, True)}))")
-    return lines + ["    return bad", "", ""] + arr
+def _outer(name: str, coeffs: Sequence[float]) -> list[tuple[str, Node]]:
+    """F = min(P(z), 1) (F ≤ 1 through the last rounding) or M = P(z)·u, u = 1/k (0 at k = inf);
+    P = E(z²) + z·O(z²) (two Horner chains of half the length: the vectorised loop is bound by
+    the latency of one chain; measured about 1.35× faster than one chain)."""
+    tag = TAGS[name]
+    even, odd = horner2(coeffs, Var("z"), Var("w"))
+    P = even + Var("z") * odd if odd is not None else even
+    value = minimum(Var(f"p{tag}"), 1.0) if name == "force" else Var(f"p{tag}") * Var("u")
+    return [(f"p{tag}", P), (f"o{tag}", where(Var("k") <= 1.0, Var(f"a{tag}"), value))]
+
+
+def split_program(parts: Sequence[tuple[str, Sequence[float]]]) -> Program:
+    """The branch-free program of split laws (quantity, coefficients in z) sharing y: k ≤ 1 the
+    exact polynomial, k > 1 P(y) or P(y)/k, both computed and one selected (so that the loop
+    vectorises)."""
+    body = _prefix()
+    for name, _ in parts:
+        body += list(_inner(name))
+    for name, coeffs in parts:
+        body += _outer(name, coeffs)
+    return Program(("k",), tuple(body), tuple(f"o{TAGS[name]}" for name, _ in parts))
+
+
+def _kernel_text(fname: str, prog: Program) -> list[str]:
+    """Loop (numba) and array twin of a split-law program: the same operations, the same numbers."""
+    outs = ["out"] if len(prog.outputs) == 1 else ["out_f", "out_m"]
+    lines = ["", "", "@jit", f"def {fname}_loop(karr, {', '.join(outs)}):  # pragma: no cover - compiled",
+             "    bad = 0", "    for i in range(karr.size):", "        k = karr[i]", "        bad += not k >= 0.0",
+             *scalar_lines(prog.body, "        "),
+             *(f"        {o}[i] = {v}" for o, v in zip(outs, prog.outputs)),
+             "    return bad", "", "", f"def {fname}_array(k):", *array_lines(prog.body, "    "),
+             f"    return {prog.outputs[0]}" if len(prog.outputs) == 1 else f"    return ({', '.join(prog.outputs)})"]
+    return lines
 
 
 def pairs(rows: Sequence[tuple]) -> list[tuple[int, int]]:
@@ -227,7 +203,8 @@ def numeric_source() -> str:
             "k > 1 F = P(y), M = P(y)/k with y = sqrt((k - 1)(k + 1))/k.",
             "PAIRS: (force degree, moment degree) with a kernel friction_split_<df>_<dm>_loop(k, out_f, out_m)",
             "/ _array(k) -> (F, M) computing y once.",
-            '"""', "", "import numpy as np", "", "from ._kernels import jit_contract", "", "LAWS = ("]
+            '"""', "# fmt: off", "# ruff: noqa", "import math", "", "import numpy", "", "from ._kernels import jit", "",
+            "LAWS = ("]
     body = []
     rows = []
     coeffs_of = {}
@@ -243,12 +220,13 @@ def numeric_source() -> str:
             rows.append(row)
             coeffs_of[name, law.degree] = coeffs
             head.append(f"    {row!r},")
-            body += _kernel(key.replace(":", "_"), name, coeffs)
+            body += _kernel_text(key.replace(":", "_"), split_program([(name, coeffs)]))
     head.append(")")
     both = pairs(rows)
     head += ["", f"PAIRS = {tuple(both)!r}"]
     for df, dm in both:
-        body += _pair_kernel(f"friction_split_{df}_{dm}", coeffs_of["force", df], coeffs_of["moment", dm])
+        body += _kernel_text(f"friction_split_{df}_{dm}",
+                             split_program([("force", coeffs_of["force", df]), ("moment", coeffs_of["moment", dm])]))
     return "\n".join(head + body) + "\n"
 
 

@@ -26,7 +26,7 @@ from typing import Iterable, Sequence, Union
 
 __all__ = ["Node", "Var", "Const", "Bin", "Call", "Compare", "Where", "Program", "var", "const", "sqrt", "minimum",
            "maximum", "product_error", "where", "horner", "horner2", "scalar_lines", "array_lines", "c_lines",
-           "operation_count", "CALLS"]
+           "operation_count", "specialize", "CALLS"]
 
 
 class Node:
@@ -159,6 +159,106 @@ class Program:
 
     def names(self) -> list[str]:
         return [n for n, _ in self.body]
+
+
+def specialize(program: Program, ranges: dict[str, tuple[float, float]]) -> Program:
+    """The program for inputs known to lie in ``ranges`` (closed intervals of exact floats): every
+    ``min``/``max`` and selection that the ranges decide is replaced by the operand it returns
+    (the same value, bit for bit), names that become copies are substituted, and assignments no
+    output needs are dropped.  A NumPy twin so evaluates only what its own inputs need (and
+    nothing that would overflow on another piece's inputs)."""
+    known: dict[str, tuple[float, float]] = dict(ranges)
+    alias: dict[str, Node] = {}
+
+    def rng(e: Node) -> tuple[float, float] | None:
+        if isinstance(e, Const):
+            return e.value, e.value
+        if isinstance(e, Var):
+            return known.get(e.name)
+        return None
+
+    def decide(c: Compare) -> bool | None:
+        a, b = rng(c.a), rng(c.b)
+        if a is None or b is None:
+            return None
+        if c.op == "<=":
+            return True if a[1] <= b[0] else False if a[0] > b[1] else None
+        if c.op == "<":
+            return True if a[1] < b[0] else False if a[0] >= b[1] else None
+        if c.op == ">=":
+            return True if a[0] >= b[1] else False if a[1] < b[0] else None
+        return True if a[0] > b[1] else False if a[1] <= b[0] else None
+
+    def walk(e: Node) -> Node:
+        if isinstance(e, Var):
+            return alias.get(e.name, e)
+        if isinstance(e, Const):
+            return e
+        if isinstance(e, Bin):
+            return Bin(e.op, walk(e.a), walk(e.b))
+        if isinstance(e, Compare):
+            return Compare(e.op, walk(e.a), walk(e.b))
+        if isinstance(e, Call):
+            args = tuple(walk(x) for x in e.args)
+            if e.fn in ("min", "max"):
+                ra, rb = rng(args[0]), rng(args[1])
+                if ra is not None and rb is not None:
+                    first = ra[1] <= rb[0] if e.fn == "min" else ra[0] >= rb[1]
+                    second = rb[1] <= ra[0] if e.fn == "min" else rb[0] >= ra[1]
+                    if first or second:
+                        return args[0] if first else args[1]
+            return Call(e.fn, args)
+        if isinstance(e, Where):
+            cond = walk(e.cond)
+            d = decide(cond)
+            if d is not None:
+                return walk(e.a) if d else walk(e.b)
+            return Where(cond, walk(e.a), walk(e.b))
+        raise TypeError(f"not a node: {e!r}")
+
+    body = []
+    for name, e in program.body:
+        new = walk(e)
+        if isinstance(new, (Var, Const)):
+            alias[name] = new
+            r = rng(new)
+            if r is not None:
+                known[name] = r
+            continue
+        if isinstance(new, Call) and new.fn in ("min", "max"):
+            ra, rb = rng(new.args[0]), rng(new.args[1])
+            if ra is not None and rb is not None:
+                pick = min if new.fn == "min" else max
+                known[name] = (pick(ra[0], rb[0]), pick(ra[1], rb[1]))
+        body.append((name, new))
+    outputs = []
+    for o in program.outputs:
+        a = alias.get(o)
+        if a is not None and not isinstance(a, Var):
+            body.append((o, a))
+            a = None
+        outputs.append(a.name if isinstance(a, Var) else o)
+    needed = set(outputs)
+    kept = []
+    for name, e in reversed(body):
+        if name in needed:
+            kept.append((name, e))
+            needed |= _names(e)
+    return Program(program.inputs, tuple(reversed(kept)), tuple(outputs))
+
+
+def _names(e: Node) -> set[str]:
+    if isinstance(e, Var):
+        return {e.name}
+    if isinstance(e, Const):
+        return set()
+    if isinstance(e, (Bin, Compare)):
+        return _names(e.a) | _names(e.b)
+    if isinstance(e, Call):
+        return set().union(*(_names(x) for x in e.args))
+    if isinstance(e, Where):
+        return _names(e.cond) | _names(e.a) | _names(e.b)
+    raise TypeError(f"not a node: {e!r}")
 
 
 # ------------------------------------------------------------------ printers --------------------

@@ -12,7 +12,7 @@ from ..derive.calculus import DerivationError, is_zero
 from ..derive.symbols import E_ell, K_ell, k
 from ..derive.uniform import (agm_steps, branches, constant_factor, disk_thresholds, limits, parameter,
                               parameter_series)
-from .emit import dd_lines, numpy_dd_import
+from .double_double import dd_lines, numpy_dd_helpers
 
 __all__ = ["numeric_source"]
 
@@ -67,7 +67,7 @@ def numeric_source() -> str:
         for side, expr in zip(("inner", "outer"), branches(name)):
             c, rest = constant_factor(expr, side)
             lines += [f"def {name}_{side}(k, E, K):", f"    return {float(c)!r} * ({_printed(rest)})  # {c}", ""]
-    lines += [numpy_dd_import(), ""]
+    lines += ["from ._kernels import dekker_product_error", numpy_dd_helpers(), ""]
     for name in contact.QUANTITIES:
         for side in ("inner", "outer"):
             lines += _dd_kernel(name, side)

@@ -5,7 +5,7 @@ naming the argument for input outside the domain of the law.
 """
 
 # the friction law (1.3)–(1.6) and the dimensional law
-from .friction import backend, contact_friction, force, force_pade, friction, moment, moment_about_ic, moment_pade
+from .hertz import backend, contact_friction, force, force_pade, friction, moment, moment_about_ic, moment_pade
 from ._validate import as_float_array
 
 # rational laws: law(tol), the cheapest law good to a tolerance

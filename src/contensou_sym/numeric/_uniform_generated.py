@@ -25,7 +25,83 @@ def moment_about_ic_inner(k, E, K):
 def moment_about_ic_outer(k, E, K):
     return 0.14147106052612918 * (E*k*(k**2 + 7) - K*(k - 1)*(k + 1)*(k**2 + 3)/k)  # 4/(9*pi)
 
-from ._generated import _np_two_prod, _np_tp_lo, _np_ts_lo, _np_fast_two_sum, _np_two_sum, _np_dd_add_d, _np_dd_mul_d, _np_dd_div_d, _np_d_div_dd, _np_dd_add, _np_dd_mul, _np_dd_div, _np_dd_sqrt
+from ._kernels import dekker_product_error
+
+# double-double arithmetic (Dekker, Knuth): error-free transformations, which give the same
+# exact values with or without FMA, so the compiled and the NumPy paths give the same numbers;
+# valid for |values| < 1e300
+def _np_two_prod(a, b):
+    return a*b, dekker_product_error(a, b)
+
+
+def _np_tp_lo(a, b):
+    return _np_two_prod(a, b)[1]
+
+
+def _np_ts_lo(a, b):
+    s = a + b
+    bb = s - a
+    return (a - (s - bb)) + (b - bb)
+
+
+def _np_fast_two_sum(a, b):
+    s = a + b
+    return s, b - (s - a)
+
+
+def _np_two_sum(a, b):
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
+
+
+def _np_dd_add_d(ah, al, b):
+    s = ah + b
+    bb = s - ah
+    e = (ah - (s - bb)) + (b - bb)
+    return _np_fast_two_sum(s, e + al)
+
+
+def _np_dd_mul_d(ah, al, b):
+    p, e = _np_two_prod(ah, b)
+    return _np_fast_two_sum(p, e + al*b)
+
+
+def _np_dd_div_d(ah, al, b):
+    q = ah/b
+    p, e = _np_two_prod(q, b)
+    return _np_fast_two_sum(q, (((ah - p) - e) + al)/b)
+
+
+def _np_d_div_dd(a, bh, bl):
+    q = a/bh
+    p, e = _np_two_prod(q, bh)
+    return _np_fast_two_sum(q, (((a - p) - e) - q*bl)/bh)
+
+
+def _np_dd_add(ah, al, bh, bl):
+    s = ah + bh
+    bb = s - ah
+    e = (ah - (s - bb)) + (bh - bb)
+    return _np_fast_two_sum(s, e + (al + bl))
+
+
+def _np_dd_mul(ah, al, bh, bl):
+    p, e = _np_two_prod(ah, bh)
+    return _np_fast_two_sum(p, e + (ah*bl + al*bh))
+
+
+def _np_dd_div(ah, al, bh, bl):
+    q = ah/bh
+    p, e = _np_two_prod(q, bh)
+    return _np_fast_two_sum(q, (((ah - p) - e) + al - q*bl)/bh)
+
+
+def _np_dd_sqrt(ah, al):
+    s = numpy.sqrt(ah)
+    p, e = _np_two_prod(s, s)
+    return _np_fast_two_sum(s, (((ah - p) - e) + al)/(2.0*s))
+
 
 def force_inner_dd(k, Eh, El, Kh, Kl):
     """4/(3*pi)·(((k**2 + 1)/k)·E + ((k - 1)*(k + 1)/k)·K) in double-double, rounded once."""

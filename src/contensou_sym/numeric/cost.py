@@ -31,6 +31,9 @@ _CALLS = {
         "exp", "log", "log1p", "expm1", "arctan", "arcsin", "atan", "asin", "arctan2", "logaddexp",
         "cosh", "sinh", "tanh", "arccosh", "_libm_atan")},
     **{name: WEIGHTS["flop"] for name in ("minimum", "maximum", "where", "abs", "fabs", "min", "max", "fma")},
+    # a·b − fl(a·b): one fused multiply-add on the compiled path (the NumPy twin's Dekker
+    # splitting gives the same number with 17 operations)
+    **{name: 2 * WEIGHTS["flop"] for name in ("product_error", "dekker_product_error")},
 }
 
 
@@ -86,10 +89,10 @@ def _count(node: ast.AST, fn: Callable, iterations: dict[str, int]) -> int:
 @lru_cache(maxsize=None)
 def kernel_cost(name: str) -> int:
     """Cost per value of a generated friction kernel (``"force"``, ``"moment"``, ``"friction"``, …):
-    the dearest of its pieces ``_piece_<name>_array_<i>`` in ``_generated``."""
-    from . import _generated
+    the dearest of its pieces ``_piece_<name>_array_<i>`` in ``_friction_generated``."""
+    from . import _friction_generated as g
 
-    pieces = [getattr(_generated, a) for a in dir(_generated) if a.startswith(f"_piece_{name}_array_")]
+    pieces = [getattr(g, a) for a in dir(g) if a.startswith(f"_piece_{name}_array_")]
     if not pieces:
         raise ValueError(f"no generated kernel named {name!r}")
     return max(op_count(p) for p in pieces)

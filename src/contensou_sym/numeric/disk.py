@@ -49,7 +49,7 @@ import numpy as np
 from ..base.args import choice, real
 from . import _uniform_generated as _g
 from ._validate import as_float_array
-from .friction import friction
+from .hertz import friction
 from .similarity import _rule
 from .uniform import LARGE_K, SMALL_K, horner
 

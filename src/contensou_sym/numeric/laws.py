@@ -130,7 +130,7 @@ def split_ladder(quantity: str) -> tuple[SplitLaw, ...]:
 
 
 def _exact(quantity: str) -> Callable:
-    from .friction import force, moment
+    from .hertz import force, moment
 
     return force if quantity == "force" else moment
 

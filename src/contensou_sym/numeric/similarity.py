@@ -108,7 +108,7 @@ class LawFunctions(NamedTuple):
 
 
 def _exact_pair(k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    from .friction import friction
+    from .hertz import friction
 
     return friction(k)
 

@@ -80,12 +80,12 @@ def ulp_error(values: np.ndarray, refs: list[mp.mpf]) -> np.ndarray:
 
 def sample_points(n: int, seed: int = 0) -> np.ndarray:
     """Test points: log-uniform over [1e-300, 1e300], dense on both sides of k = 1 (1e-12..1e-2),
-    log-uniform [1e-3, 1e3], subnormals, 0, inf, and every branch threshold ± a few ulp.
+    log-uniform [1e-3, 1e3], subnormals, 0, inf, and every piece or clip edge of the kernels ± a few ulp.
 
     The same points on every machine: each is m·2^e with m uniform in [1, 2) and e a uniform
     integer (``np.ldexp``, exact), never a libm's ``10 ** x``.
     """
-    from ..numeric import _generated as g
+    from ..numeric import _friction_generated as g
 
     rng = np.random.default_rng(seed)
     m = max(n // 5, 1)
@@ -101,10 +101,7 @@ def sample_points(n: int, seed: int = 0) -> np.ndarray:
         binades(0, 7),             # 1 … 100
         np.array([0.0, 5e-324, 1e-310, 2.2250738585072014e-308, 1e-200, 1.0, np.inf, 1e300]),
     ]
-    edges = set()
-    for nm in ("BOUNDS_FORCE", "BOUNDS_MOMENT", "BOUNDS_MOMENT_ABOUT_IC"):
-        edges |= set(getattr(g, f"_{nm}").tolist())
-    for e in sorted(edges):
+    for e in g.EDGES:
         lo, hi = [e], [e]
         for _ in range(4):
             lo.append(np.nextafter(lo[-1], 0))
