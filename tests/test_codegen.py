@@ -3,13 +3,11 @@
 from __future__ import annotations
 
 import io
-from fractions import Fraction
 
 import pytest
 import sympy as sp
 
 from contensou_sym import codegen, verify, contact, stable_forms
-from contensou_sym.symbols import k
 from contensou_sym.generate import ladder_laws
 
 NAMES = ("force", "moment", "moment_about_ic")
@@ -81,17 +79,6 @@ def test_inner_rewrite_equals_branch(name):
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_near_rewrite_equals_branch(name):
-    nf = stable_forms.near_form(name)
-    th = sp.asin(1 / k)
-    rebuilt = nf.A.expr() * th + nf.B.expr() * sp.sqrt(k**2 - 1)
-    assert sp.simplify(rebuilt - contact.branches(name)[1]) == 0
-    # no cancellation on (1, k_c]: A and B keep one sign there
-    for kk in (sp.Rational(101, 100), (1 + nf.k_c) / 2, nf.k_c - sp.Rational(1, 1000)):
-        assert nf.A.expr().subs(k, kk) >= 0 and nf.B.expr().subs(k, kk) >= 0
-
-
-@pytest.mark.parametrize("name", NAMES)
 def test_compensated_inner_form(name):
     assert stable_forms.compensated_rewrite_holds(name)
 
@@ -101,61 +88,3 @@ def test_pade_far_bound():
 
     L, C = stable_forms.pade_far_bound(pade.force_pade())
     assert L == 1 and sp.simplify(C - 8 / (3 * sp.pi)) == 0
-
-
-def test_theta_star_rewrite():
-    assert stable_forms.theta_star_rewrite_holds()
-
-
-def test_thresholds_are_the_sign_changes():
-    assert stable_forms.near_form("force").k_c == 2
-    assert stable_forms.near_form("moment").k_c == sp.sqrt(2)
-    kc = stable_forms.near_form("moment_about_ic").k_c
-    assert sp.simplify(kc**2 - (4 + 2 * sp.sqrt(6))) == 0
-
-
-@pytest.mark.parametrize("name", NAMES)
-def test_series_coefficients_are_exact(name):
-    """The truncated series equals the series of the closed form coefficient by coefficient,
-    also beyond the coefficients used to derive the general term."""
-    assert stable_forms.series_rewrite_holds(name, N=16)
-
-
-@pytest.mark.parametrize("name", NAMES)
-def test_tail_bound_holds(name):
-    """The bound |c_N| z^N/(1−z) dominates the actual tail (summed far enough to tell)."""
-    ser = stable_forms.large_k_series(name)
-    for k_lo, N in stable_forms.series_segments(name):
-        z = stable_forms._zmax(k_lo)
-        tail = sum(abs(Fraction(str(ser.coeff(i)))) * z**i for i in range(N, N + 200))
-        assert tail <= stable_forms.tail_bound(name, N, z)
-        assert stable_forms.tail_bound(name, N, z) < Fraction(1, 2**55)
-
-
-def _horner(coeffs, z):
-    """Σ coeffs[j] z^j, exactly (Horner's rule in rationals)."""
-    acc = Fraction(0)
-    for cj in reversed(coeffs):
-        acc = acc * z + cj
-    return acc
-
-
-@pytest.mark.parametrize("name", NAMES)
-def test_economized_series_within_its_bound(name):
-    """On each series piece the economized polynomial differs from the Taylor polynomial it
-    came from by no more than the stated bound (exact rational arithmetic on a grid)."""
-    ser = stable_forms.large_k_series(name)
-    segs = stable_forms.series_segments(name)
-    for i, (k_lo, _) in enumerate(segs):
-        k_hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
-        coeffs, err, NT = stable_forms.economized(name, k_lo, k_hi)
-        c = [Fraction(str(ser.coeff(j))) for j in range(NT)]
-        zb = stable_forms._zmax(k_lo)
-        za = Fraction(0) if k_hi == sp.oo else 1 / Fraction(str(sp.Rational(sp.ceiling(sp.N(k_hi**2, 40) * 10**30), 10**30)))
-        a = [Fraction(x) if not isinstance(x, Fraction) else x for x in coeffs]
-        for m in range(41):
-            zz = za + (zb - za) * Fraction(m, 40)
-            taylor = _horner(c, zz)
-            econ = c[0] * (1 + zz * _horner(a, zz))
-            assert abs(taylor - econ) <= err
-        assert err < Fraction(1, 2**56)

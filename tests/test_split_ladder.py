@@ -171,18 +171,23 @@ def test_law_is_certified_for_every_tol(tol):
             assert laws.total_error(r) <= tol
 
 
-def test_law_at_1e_12_is_split_and_cheaper_than_exact():
+def test_law_at_1e_12_is_the_cheapest_law_good_to_it():
+    """law(1e-12) takes, for each quantity, the cheapest candidate whose total error is ≤ 1e-12:
+    the exact law when it costs no more than every split or ladder law that qualifies."""
     chosen = cn.law(1e-12)
-    assert isinstance(chosen.force_law, laws.SplitLaw) and isinstance(chosen.moment_law, laws.SplitLaw)
-    assert chosen.cost < laws.exact_cost("force") + laws.exact_cost("moment")
-    ok = [r for r in laws.split_ladder("force") + laws.ladder("force")
-          if laws.total_error(r) <= 1e-12]
-    assert chosen.force_law.cost == min(r.cost for r in ok)
+    for q, r in (("force", chosen.force_law), ("moment", chosen.moment_law)):
+        ok = [x for x in laws.split_ladder(q) + laws.ladder(q) if laws.total_error(x) <= 1e-12]
+        cheapest = min(x.cost for x in ok)
+        if r is None:
+            assert laws.exact_cost(q) <= cheapest
+        else:
+            assert r.cost == cheapest < laws.exact_cost(q)
 
 
 K_PATHS = np.concatenate([np.logspace(-5, 5, 41), 1 + 2.0 ** -np.arange(1, 53, 3), [1e151, 1e200, np.inf]])
 # the fused kernels of the pairs law(tol) picks at a few tolerances (each kernel compiles once)
-PICKED = sorted({(cn.law(t).force_law.n, cn.law(t).moment_law.n) for t in (1e-5, 1e-8, 1e-12, 1e-14)})
+PICKED = sorted({(cn.law(t).force_law.n, cn.law(t).moment_law.n) for t in (1e-3, 1e-5, 1e-6, 1e-7, 1e-8, 1e-12)
+                 if isinstance(cn.law(t).force_law, laws.SplitLaw) and isinstance(cn.law(t).moment_law, laws.SplitLaw)})
 
 
 def _numpy_path_values() -> tuple[list, list]:
@@ -213,8 +218,8 @@ def _worst_ulps(law, values) -> float:
 
 
 def test_both_paths_and_the_fused_kernels_are_within_the_float64_bound():
-    """The compiled loops (which may fuse a·b + c into one fma), the NumPy twins and the fused
-    F-and-M kernels (of the pairs law(tol) picks): each within SPLIT_FLOAT64_ULP of the law in mpmath."""
+    """The compiled loops, the NumPy twins and the fused F-and-M kernels (of the pairs law(tol)
+    picks): each within SPLIT_FLOAT64_ULP of the law in mpmath."""
     singles, fused = _numpy_path_values()
     for r, row in zip(laws._SPLIT, singles):
         law = split_laws.split_law(r.quantity, r.n)
@@ -232,12 +237,12 @@ def test_both_paths_and_the_fused_kernels_are_within_the_float64_bound():
 
 
 def test_law_force_and_moment():
-    for tol in (1e-12, 1e-14, 1e-3, 1e-15):  # split pair, split pair, rational, exact
+    for tol in (1e-5, 1e-8, 1e-12, 1e-3, 1e-15):  # split pair, split and exact, exact, rational, exact
         chosen = cn.law(tol)
         F, M = chosen.force_and_moment(KS_F)
         np.testing.assert_allclose(F, chosen.force(KS_F), rtol=4 * laws.SPLIT_FLOAT64_REL, atol=0)
         np.testing.assert_allclose(M, chosen.moment(KS_F), rtol=4 * laws.SPLIT_FLOAT64_REL, atol=0)
-    pair = cn.law(1e-12)
+    pair = cn.law(1e-5)
     assert (pair.force_law.n, pair.moment_law.n) in __import__("contensou_sym.numeric._split_laws_generated",
                                                                  fromlist=["PAIRS"]).PAIRS
     with pytest.raises(ValueError, match="k"):

@@ -32,7 +32,7 @@ PUBLIC = {
     **{name: f"derive.{name}" for name in ("symbols", "calculus", "contact", "analysis", "closed_forms", "pade",
                                            "rational", "split_ladder", "sphere", "similarity", "asymptotics",
                                            "uniform")},
-    **{name: f"generate.{name}" for name in ("stable_forms", "emit", "codegen", "model_choice")},
+    **{name: f"generate.{name}" for name in ("stable_forms", "codegen", "model_choice")},
     **{name: f"verification.{name}" for name in ("paper", "verdicts", "verify")},
     **{name: f"teach.{name}" for name in ("report", "display", "mathml", "plots")},
     "mujoco": "engines.mujoco",

@@ -39,7 +39,7 @@ import math
 from dataclasses import dataclass
 from typing import Mapping
 
-from .straight_line import Bin, Call, Compare, Const, Node, Program, Var, Where
+from .straight_line import Bin, Call, Const, Node, Program, Var, Where
 
 __all__ = ["Interval", "Bound", "analyse", "slopes", "U", "ETA", "RoundingError", "up", "down", "add_up", "mul_up",
            "div_up"]

@@ -23,7 +23,6 @@ from ..derive.calculus import DerivationError, is_zero
 from ..derive.pade import QUANTITY_NAMES
 from ..derive.split_ladder import (DEGREES, SplitLaw, certify, fit_all, law_from_free, mp_coeffs,
                                    relative_error)
-from ..derive.symbols import k
 from . import _split_ladder_data
 from .friction_kernels import TAGS, plain_inner
 from .stable_forms import inner_form

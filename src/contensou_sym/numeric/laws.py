@@ -162,11 +162,16 @@ class Law:
     def force_and_moment(self, k: Any) -> tuple:
         """(F, M) at k, the same values as ``force(k)``, ``moment(k)`` up to rounding; in one pass
         (y = sqrt(1 − 1/k²) computed once) when both are split laws of a pair with a fused kernel
-        (``_split_laws_generated.PAIRS``: every pair that :func:`law` picks)."""
+        (``_split_laws_generated.PAIRS``: every pair that :func:`law` picks), and by the exact
+        law's fused kernel when both quantities are exact."""
         f, m = self.force_law, self.moment_law
         if isinstance(f, SplitLaw) and isinstance(m, SplitLaw) and (f.n, m.n) in _split_gen.PAIRS:
             F, M = _evaluate(_split_gen, f"friction_split_{f.n}_{m.n}", k, 2)
             return F, M
+        if f is None and m is None:
+            from .hertz import friction
+
+            return friction(k)
         return self.force(k), self.moment(k)
 
 

@@ -48,22 +48,6 @@ def _lambdify_plain(name: str) -> Callable:
     return run_
 
 
-def _series_only(name: str) -> Callable:
-    """The generated far-piece series (the one evaluated for large k) used for every k > 1."""
-    from ..generate import stable_forms
-
-    N = stable_forms.series_segments(name)[-1][1]
-    expr = stable_forms.series_form(name, N)
-    z = sp.Symbol("z", positive=True)
-    f = sp.lambdify(K, expr.subs(z, 1 / K**2).doit(), "numpy")
-    inner = sp.lambdify(K, contact.branches(name)[0], "numpy")
-
-    def run_(ks):
-        with np.errstate(all="ignore"):
-            return np.where(ks <= 1, inner(ks), f(ks))
-    return run_
-
-
 def _mp_closed(name: str, dps: int) -> Callable:
     inner, outer = contact.branches(name)
     f_in, f_out = sp.lambdify(K, inner, "mpmath"), sp.lambdify(K, outer, "mpmath")
@@ -155,7 +139,7 @@ def _scipy_dblquad(name: str) -> Callable:
 def methods(name: str) -> dict[str, tuple[Callable, int]]:
     """method → (function of a float array, how many points it gets: 0 = all)."""
     import contensou_sym.numeric as cn
-    from ..numeric import _generated as g
+    from ..numeric import _friction_generated as g
 
     gen = {"force": cn.force, "moment": cn.moment, "moment_about_ic": cn.moment_about_ic}[name]
 
@@ -167,7 +151,6 @@ def methods(name: str) -> dict[str, tuple[Callable, int]]:
         "generated (numba)" if cn.backend() == "numba" else "generated": (gen, 0),
         "generated, NumPy path": (numpy_path, 0),
         "lambdify closed form": (_lambdify_plain(name), 0),
-        "series in 1/k only": (_series_only(name), 0),
     }
     if name in ("force", "moment"):
         out["Padé (1.4)/(1.6)"] = ({"force": cn.force_pade, "moment": cn.moment_pade}[name], 0)
@@ -275,7 +258,7 @@ def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict:
     generated pure-NumPy functions directly (the path of ``CONTENSOU_SYM_NO_NUMBA=1`` without the
     input check), so that both paths are timed in one run."""
     import contensou_sym.numeric as cn
-    from ..numeric import _generated as g
+    from ..numeric import _friction_generated as g
 
     k = 10 ** np.random.default_rng(seed).uniform(-3, 3, n)
     fns = dict(bb.baseline_functions(n, np.minimum(k, 1 / k)))

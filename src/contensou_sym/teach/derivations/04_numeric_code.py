@@ -4,17 +4,18 @@
 # The closed forms of part 3 are exact, but evaluated as printed in float64 they fail: for k > 1
 # the two terms A(k)·asin(1/k) and B(k)·sqrt(k² − 1) are each of size k² (F), k³ (M, M_h) while
 # the result is of size 1, 1/k, k, so F loses ~2·log10 k digits and M ~4·log10 k; asin(1/k) is
-# ill-conditioned just above k = 1; and k**2 overflows for k > 1e154.  `contensou_sym.codegen`
-# rewrites each quantity into pieces that are stable on their own range and **checks each
-# rewrite symbolically against the derived expression**; the pieces are printed with SymPy's
-# code printers into `numeric/_generated.py`.
+# ill-conditioned just above k = 1; and k**2 overflows for k > 1e154.  The kernels are built the
+# way a libm builds asin: a polynomial per piece, its error located once, the rounding of its
+# float64 program bounded a priori, and nothing but + − × ÷ and one square root at run time
+# (`contensou_sym.generate.friction_kernels`, printed into `numeric/_friction_generated.py`).
 
 # %%
 import sympy as sp
 
-from contensou_sym import contact, emit, stable_forms
-from contensou_sym.display import code, show, verdicts
-from contensou_sym.symbols import z_inf
+from contensou_sym import contact, stable_forms
+from contensou_sym.derive import hertz_fits
+from contensou_sym.display import code, show, table, verdicts
+from contensou_sym.generate import friction_kernels
 
 NAMES = ("force", "moment", "moment_about_ic")
 v = sp.Symbol("v")
@@ -36,11 +37,11 @@ for nm in NAMES:
     assert sp.simplify(f.expr() - contact.branches(nm)[0]) == 0
 
 # %% [markdown]
-# In the code the rounding of v and of the constant is compensated with error-free
-# transformations (Dekker's product, Knuth's sum): v = vh + vl exactly, and
-# E(v) = E(vh) + E'(vh)·vl up to a term of order vl² (below 2⁻¹⁰⁰ relative); c·P is
-# c_hi·P + (err(c_hi·P) + c_lo·P).  That takes M from 2.8 to 2.2 ulp at worst on k ≤ 1, for a
-# few vectorized flops.
+# Where it halves the a-priori bound (the moment), the rounding of v and of the constant is
+# compensated with error-free transformations: v = vh + vl exactly (Dekker's product, Knuth's
+# sum), E(v) = E(vh) + E'(vh)·vl up to a term of order vl², and c·P is
+# c_hi·P + (err(c_hi·P) + c_lo·P); the exact product error is one fused multiply-add in the
+# compiled code and Dekker's splitting in the NumPy twin, the same number.
 
 # %%
 for nm in NAMES:
@@ -48,73 +49,49 @@ for nm in NAMES:
          str(stable_forms.compensated_rewrite_holds(nm)))
 
 # %% [markdown]
-# ## 1 < k ≤ min(k_c, √2): the closed form where nothing cancels
+# ## k > 1: one polynomial in t = 3S/(2k + S)
 #
-# Write the k > 1 branch as A(k)·θ* + B(k)·S with S = sqrt((k − 1)(k + 1)) and
-# θ* = 2 atan(1/(k + S)) (= asin(1/k): same derivative, same value at k = 2; the half-angle
-# form is well conditioned at k → 1 where asin(1/k) is not, and libm's atan is 2-3× faster than
-# atan2).  k_c is the first root > 1 of A or B: on (1, k_c] both terms are ≥ 0, so the sum loses
-# nothing.  The piece ends at min(k_c, √2) (√2 is M's k_c), where the series takes over.
-#
-# Even without cancellation, the half-dozen roundings of this piece add up to a few ulp, so the piece is evaluated in double-double arithmetic (error-free transformations,
-# which give the same exact values with or without FMA, hence the same numbers in the compiled
-# and the NumPy paths); the only roundings left are libm's atan and the final one (≤ 1.1 ulp
-# measured).  The piece is rare (1 < k ≤ √2), so its cost hardly shows.
+# With y = S/k = sqrt(1 − 1/k²) the branch is analytic on the closed interval y ∈ [0, 1]
+# (part 5's split ladder: a power series in y at k = 1 and in 1 − y² at k = ∞); its nearest
+# singularities are y = −1 and y = ∞.  The Möbius map t = 3y/(2 + y) keeps [0, 1] and sends them
+# to t = −3 and t = 3, which roughly doubles the convergence rate of polynomials (degree 17
+# instead of 22 for F to below 2⁻⁵⁵).  The kernels evaluate F = P_F(t), M = P_M(t)/(2k + S),
+# M_h = P_G(t)·k, so the fitted targets are F, M·(2k + S) and M_h/k, each with an exact end value
+# at t = 1 (k = ∞) that the fit keeps.  In code, s = 1 − t = 2/((k + S)(2k + S)) (since
+# k² − S² = 1) keeps its relative accuracy as k → ∞, where t itself would not.
 
 # %%
-show("2 atan(1/(k + √((k − 1)(k + 1)))) = asin(1/k) for k > 1:", str(stable_forms.theta_star_rewrite_holds()))
+show("t(k) = 3y/(2 + y), y = S/k, and y(t) = 2t/(3 − t):", str(hertz_fits.moebius_holds()))
 for nm in NAMES:
-    nf = stable_forms.near_form(nm)
-    show(f"{nm}: A =", sp.factor(nf.A.expr()), ", B =", sp.factor(nf.B.expr()), ", k_c =", nf.k_c)
+    show(f"{nm}: target", hertz_fits.target(nm), ", value at t = 1:", hertz_fits.end_value(nm))
 
 # %% [markdown]
-# ## k > √2: the series in z = 1/k², truncated by a proved bound
+# ## The error budget of every piece
 #
-# With k = 1/s the branch is a sum of Laurent monomials times asin(s) and sqrt(1 − s²); the
-# general terms of those two series (`sympy.fps`) give the general term c_n of
-# Q = k^p Σ c_n z^n, checked against `sympy.series` of the closed form.  c_n / ((1/2)_n/n!) is
-# rational in n, so the ratio c_(n+1)/c_n is a rational function; |ratio| ≤ 1 for n ≥ n_mono is
-# proved by shifting n = n_mono + m and checking that numerator and denominator polynomials in m
-# have one-signed coefficients.  Then the tail after N terms is at most |c_N| z^N / (1 − z), and
-# N on each segment of k is the least order with tail ≤ 2⁻⁵⁶ × (a lower bound of the sum).
-# The Taylor polynomial (cut at tail ≤ 2⁻⁶⁰) is then economized (Lanczos): rewritten exactly
-# in the Chebyshev polynomials of the segment's z-interval, whose highest terms are dropped
-# while tail + Σ|dropped coefficients| ≤ 2⁻⁵⁶ of the sum — about half the terms of the Taylor
-# polynomial for the same proved error.
+# The model error is the largest |P/Ĥ − 1| over t ∈ [0, 1] with the float64 coefficients taken
+# as exact numbers, located at 50 digits (every sign change of the derivative on a dense grid,
+# refined), and required below a quarter ulp.  The evaluation bound is a-priori: the float64
+# program is followed operation by operation in interval arithmetic over a cover of all floats k
+# of the piece, with the standard model of rounding (`contensou_sym.generate.rounding`); the error
+# of the computed s enters through the derivative of the rest of the program.  The measured
+# errors are those of the kernel against the closed forms at 40 digits.
 
 # %%
+rows = []
 for nm in NAMES:
-    ser = stable_forms.large_k_series(nm)
-    head = sum(ser.coeff(i) * z_inf**i for i in range(4))
-    show(f"{nm}: k^{ser.p}·(", head, "+ …), z = 1/k²; c_(n+1)/c_n =", ser.ratio, f", n_mono = {ser.n_mono}")
-    show("segments (k from, terms):", str([(str(a), N) for a, N in stable_forms.series_segments(nm)]))
-    show("series equals the closed form to O(z¹²):", str(stable_forms.series_rewrite_holds(nm, N=12)))
-    segs = stable_forms.series_segments(nm)
-    for i, (k_lo, N) in enumerate(segs):
-        k_hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
-        coeffs, err, NT = stable_forms.economized(nm, k_lo, k_hi)
-        show(f"k in ({k_lo}, {k_hi}]: Taylor {NT} terms → economized {len(coeffs) + 1} terms, "
-             f"proved error ≤ {float(err):.2e}")
+    for piece in friction_kernels.pieces(nm):
+        rows.append((nm, piece.domain, piece.form, f"{piece.model:.2f}", f"{piece.bound:.2f}"))
+table(("quantity", "k", "form", "model error (ulp)", "a-priori bound (ulp)"), rows)
 
 # %% [markdown]
 # ## The generated code
 #
-# The series from k = 2 on is used with the order its start needs (20 terms for F, 21 for M)
-# for every larger k: extra terms are cheaper than branches; (√2, 2] has its own economized
-# series (a Horner sum instead of a double-double chain with a square root, a division and an atan).  The loop kernels evaluate the k ≤ 1
-# piece and that series for every k in a branch-free loop that the compiler vectorizes and
-# select one; a second loop lists the few k in (1, 2] without a branch, and a third evaluates
-# them four at a time, statement by statement interleaved and branch-free (the double-double
-# chains are long and latency-bound, so independent lanes run in parallel), with the exact
-# product error of the double-double arithmetic from one fused multiply-add (the NumPy twin
-# gets the same exact value from Dekker's splitting).  Fit (1.4) is p/q with deg p = deg q, so above 2¹⁰⁰⁰ (where
-# |fit − 1| ≤ (8/3π)/k is far below an ulp) its limit 1 is returned instead of ∞/∞.  The scalar code (lambdify's
-# `math` printer) is compiled by numba; the NumPy printer gives the fallback from the same
-# expression trees (and the libm atan), so both paths give the same numbers.  The NumPy twin
-# gathers each piece's k by index and evaluates it in cache-sized blocks; the double-double code
-# drops the low parts that are exact zeros (k, dyadic constants) and writes products by powers
-# of two as two multiplications, which changes no number (docs/numeric_speed.md).
+# Each piece is a straight-line program (`contensou_sym.generate.straight_line`), printed once as
+# the body of a numba loop (both pieces for every k and a select, so the loop vectorises), once
+# as NumPy code (each piece on its own k, the selections it does not need removed), and once as
+# C: every operation the same IEEE-754 operation, no fused multiply-add, so the three give the same
+# numbers bit for bit.
 
 # %%
-code("\n".join(emit.build_friction_module().splitlines()[20:60]))
+code("\n".join(friction_kernels.numeric_source().splitlines()[:60]))
 verdicts("codegen", "stable rewrites*", "generated F, M*")

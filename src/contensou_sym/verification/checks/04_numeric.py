@@ -8,8 +8,7 @@ import numpy as np
 import sympy as sp
 
 from ...generate import codegen, stable_forms
-from ...derive import contact
-from ...derive.symbols import k
+from ...derive import contact, hertz_fits
 from .. import oracle
 from ..verify import check, passed
 
@@ -20,7 +19,7 @@ NAMES = ("force", "moment", "moment_about_ic")
 def generated_not_stale():
     buf = io.StringIO()
     status = codegen.regenerate(check=True, stream=buf)
-    return passed(status == 0, "numeric/_generated.py matches the derivation" if status == 0
+    return passed(status == 0, "every generated file matches its derivation" if status == 0
                   else "stale: run `contensou-sym regenerate`")
 
 
@@ -28,27 +27,23 @@ def generated_not_stale():
 def rewrites_exact():
     bad = []
     for nm in NAMES:
-        inner, outer = contact.branches(nm)
+        inner, _ = contact.branches(nm)
         if sp.simplify(stable_forms.inner_form(nm).expr() - inner) != 0:
             bad.append(f"{nm} k<=1")
         if not stable_forms.compensated_rewrite_holds(nm):
             bad.append(f"{nm} k<=1 compensation")
-        nf = stable_forms.near_form(nm)
-        if sp.simplify(nf.A.expr() * sp.asin(1 / k) + nf.B.expr() * sp.sqrt(k**2 - 1) - outer) != 0:
-            bad.append(f"{nm} 1<k<=k_c")
-        if not stable_forms.series_rewrite_holds(nm, N=10):
-            bad.append(f"{nm} series")
-    if not stable_forms.theta_star_rewrite_holds():
-        bad.append("theta* = 2 atan(1/(k + sqrt((k-1)(k+1))))")
-    kcs = ", ".join(f"{nm}: k_c = {stable_forms.near_form(nm).k_c}" for nm in NAMES)
-    return passed(not bad, ("all rewrites exact; " + kcs) if not bad else "not equal: " + ", ".join(bad))
+    if not hertz_fits.moebius_holds():
+        bad.append("t = 3S/(2k + S) = 3y/(2 + y)")
+    ends = ", ".join(f"{nm}: {hertz_fits.end_value(nm)}" for nm in NAMES)
+    return passed(not bad, ("all rewrites exact; k > 1 in t = 3S/(2k + S), end values " + ends) if not bad
+                  else "not equal: " + ", ".join(bad))
 
 
 @check("generated F, M, M_h within 3 ulp of mpmath", "(1.3), (1.5), M_h")
 def ulp_quick():
     # the NumPy twins of the kernels: the same numbers bit for bit (tests/test_numeric_friction.py),
     # and no compilation, which keeps this check fast in a fresh environment
-    from ...numeric import _generated as g
+    from ...numeric import _friction_generated as g
 
     ks = oracle.sample_points(300, seed=3)
     worst = {}
