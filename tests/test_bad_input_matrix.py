@@ -243,6 +243,23 @@ for fn in ("force", "moment", "moment_about_ic", "friction", "force_pade", "mome
         check=empty((2, 3)))
     add(f, ([[0.5], [1.0, 2.0]],), "k", None, what="k = ragged list [[0.5], [1.0, 2.0]]")
     add(f, ("0.5",), "k", "0.5")
+    if fn in ("force", "moment", "moment_about_ic", "friction"):
+        nout = 2 if fn == "friction" else 1
+        buf = (lambda *shape, dtype=np.float64: tuple(np.empty(shape, dtype) for _ in range(nout))
+               if nout == 2 else np.empty(shape, dtype))
+        k3 = (np.full(3, 0.5),)
+        add(f, k3, "out", None, kwargs={"out": buf(3)}, ok="the out array(s), filled", what="out of k's shape",
+            check=lambda res, _n=nout: all(isinstance(x, np.ndarray) and x.shape == (3,) for x in _leaves(res)))
+        add(f, k3, "out", None, kwargs={"out": buf(2)}, what="out shape (2,), k shape (3,)")
+        add(f, k3, "out", None, kwargs={"out": buf(3, dtype=np.float32)}, what="out dtype float32")
+        add(f, k3, "out", None, kwargs={"out": [0.0] * 3 if nout == 1 else ([0.0] * 3, [0.0] * 3)},
+            what="out a list")
+        ro = buf(3)
+        for x in (ro if nout == 2 else (ro,)):
+            x.flags.writeable = False
+        add(f, k3, "out", None, kwargs={"out": ro}, what="out read-only")
+        if nout == 2:
+            add(f, k3, "out", None, kwargs={"out": np.empty(3)}, what="out one array (two results)")
 
 # contact_friction(v, omega, eps, N, f): v (..., 2) any sign; omega any sign; eps > 0; N, f ≥ 0
 CF = "numeric.contact_friction"

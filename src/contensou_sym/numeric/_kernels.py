@@ -143,26 +143,37 @@ def _choose() -> tuple[Callable, Callable, str, Callable]:
 jit, jit_contract, BACKEND, product_error = _choose()
 
 
-def evaluate(k: Any, array: Callable, nout: int = 1, loop: Callable | None = None) -> list:
+def evaluate(k: Any, array: Callable, nout: int = 1, loop: Callable | None = None, out: Any = None) -> list:
     """``nout`` arrays of k's shape: the compiled ``loop(k, *outs)`` on the numba path (it returns
     how many k are not ≥ 0), else ``array(k)`` (NumPy), on k as a flat float64 array ≥ 0.
 
     Bad k (NaN, negative, wrong type) raise the ValueError of :func:`._validate.as_float_array`
-    naming ``k``; scalars and 0-d input give NumPy scalars (:func:`._validate.restore`).
+    naming ``k``; scalars and 0-d input give NumPy scalars (:func:`._validate.restore`).  ``out``
+    (an array, or a tuple of ``nout``, of k's shape and dtype float64,
+    :func:`._validate.output_arrays`) receives the results, which are then those arrays (the
+    compiled loop writes into them directly when they are contiguous: no new memory is touched).
     """
     import numpy as np
 
-    from ._validate import as_float_array, restore
+    from ._validate import as_float_array, output_arrays, restore
 
     kk = as_float_array("k", k, check_values=False)
+    targets = None if out is None else output_arrays(out, kk.shape, nout)
     flat = np.ascontiguousarray(kk).reshape(-1)
     if loop is not None and BACKEND == "numba":
-        outs = [np.empty_like(flat) for _ in range(nout)]
+        direct = targets is not None and all(t.flags.c_contiguous for t in targets)
+        outs = [t.reshape(-1) for t in targets] if direct else [np.empty_like(flat) for _ in range(nout)]
         if loop(flat, *outs):
             as_float_array("k", kk, nonnegative=True)  # raises the ValueError that says why
+        if direct:
+            return list(targets)
     else:
         as_float_array("k", kk, nonnegative=True)
         res = array(flat)   # an array, or a tuple of nout arrays (a constant piece may give a scalar)
         outs = [np.broadcast_to(o, flat.shape).astype(np.float64) if np.shape(o) != flat.shape else o
                 for o in (res if isinstance(res, (tuple, list)) else (res,))]
+    if targets is not None:
+        for t, o in zip(targets, outs):
+            t[...] = o.reshape(kk.shape)
+        return list(targets)
     return [restore(o.reshape(kk.shape), kk) for o in outs]

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["as_float_array", "restore", "broadcast"]
+__all__ = ["as_float_array", "restore", "broadcast", "output_arrays"]
 
 
 def as_float_array(name: str, value: Any, *, nonnegative: bool = False, positive: bool = False,
@@ -63,3 +63,22 @@ def restore(result: np.ndarray, like: np.ndarray) -> np.ndarray | np.float64:
     if np.ndim(like) == 0:
         return np.float64(np.asarray(result).reshape(()))
     return result
+
+
+def output_arrays(out: Any, shape: tuple, nout: int) -> tuple[np.ndarray, ...]:
+    """``out`` (NumPy's convention: an array, or a tuple of ``nout`` arrays, for a function of
+    ``nout`` results) checked to be writeable float64 ndarrays of the result's ``shape``;
+    ``ValueError`` naming ``out`` otherwise."""
+    arrays = out if isinstance(out, tuple) else (out,)
+    if len(arrays) != nout:
+        raise ValueError(f"out must be a tuple of {nout} arrays (one per result), got {len(arrays)}")
+    for a in arrays:
+        if not isinstance(a, np.ndarray):
+            raise ValueError(f"out must be a NumPy array (or a tuple of {nout}), got {type(a).__name__}")
+        if a.dtype != np.float64:
+            raise ValueError(f"out must have dtype float64, got {a.dtype}")
+        if a.shape != tuple(shape):
+            raise ValueError(f"out must have the shape of the result {tuple(shape)}, got {a.shape}")
+        if not a.flags.writeable:
+            raise ValueError("out must be writeable")
+    return arrays

@@ -56,44 +56,49 @@ def backend() -> str:
     return BACKEND
 
 
-def _evaluate(fname: str, nout: int, k: Any) -> list:
+def _evaluate(fname: str, nout: int, k: Any, out: Any = None) -> list:
     g = _gen()
-    return evaluate(k, getattr(g, f"{fname}_array"), nout, getattr(g, f"{fname}_loop"))
+    return evaluate(k, getattr(g, f"{fname}_array"), nout, getattr(g, f"{fname}_loop"), out)
 
 
-def force(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:
+def force(k: Any, pressure: str = "hertz", *, out: np.ndarray | None = None) -> np.ndarray | np.float64:
     """F/(Nf), eq. (1.3): (3π/32) k (4 − k²) for k ≤ 1; for k > 1
     (3k/16 + 3/(8k)) sqrt(k² − 1) + (3k/4 − 3k³/16) asin(1/k); F(∞) = 1.  A few ulp.
-    ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
+    ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`.  ``out``: a float64
+    array of k's shape that receives the result (NumPy's convention; it is returned)."""
     if _uniform(pressure):
-        return uniform.force(k)
-    return _evaluate("force", 1, k)[0]
+        return uniform.force(k, out=out)
+    return _evaluate("force", 1, k, out)[0]
 
 
-def moment(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:
+def moment(k: Any, pressure: str = "hertz", *, out: np.ndarray | None = None) -> np.ndarray | np.float64:
     """M/(Nfε) about the contact centre, eq. (1.5): (3π/128)(3k⁴ − 8k² + 8) for k ≤ 1; for k > 1
     (9/32 − 9k²/64) sqrt(k² − 1) + (9k⁴/64 − 3k²/8 + 3/8) asin(1/k); M ~ 1/(5k), M(∞) = 0.
     ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
     if _uniform(pressure):
-        return uniform.moment(k)
-    return _evaluate("moment", 1, k)[0]
+        return uniform.moment(k, out=out)
+    return _evaluate("moment", 1, k, out)[0]
 
 
-def moment_about_ic(k: Any, pressure: str = "hertz") -> np.ndarray | np.float64:
+def moment_about_ic(k: Any, pressure: str = "hertz", *, out: np.ndarray | None = None) -> np.ndarray | np.float64:
     """M_h/(Nfε) about the instantaneous centre of velocities, = M + kF:
     (3π/128)(8 + 8k² − k⁴) for k ≤ 1; (21/32 + 3k²/64) sqrt(k² − 1)
     + (3/8 + 3k²/8 − 3k⁴/64) asin(1/k) for k > 1; M_h ~ k, M_h(∞) = ∞.
     ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
     if _uniform(pressure):
-        return uniform.moment_about_ic(k)
-    return _evaluate("moment_about_ic", 1, k)[0]
+        return uniform.moment_about_ic(k, out=out)
+    return _evaluate("moment_about_ic", 1, k, out)[0]
 
 
-def friction(k: Any, pressure: str = "hertz") -> tuple[np.ndarray | np.float64, np.ndarray | np.float64]:
-    """(F/(Nf), M/(Nfε)), eqs. (1.3) and (1.5), computed together (one pass, shared work)."""
+def friction(k: Any, pressure: str = "hertz", *, out: tuple[np.ndarray, np.ndarray] | None = None
+             ) -> tuple[np.ndarray | np.float64, np.ndarray | np.float64]:
+    """(F/(Nf), M/(Nfε)), eqs. (1.3) and (1.5), computed together (one pass, shared work).
+
+    ``out=(F_out, M_out)``: float64 arrays of k's shape that receive the results (NumPy's
+    convention; they are returned): a loop over time steps so touches no new memory."""
     if _uniform(pressure):
-        return uniform.friction(k)
-    F, M = _evaluate("friction", 2, k)
+        return uniform.friction(k, out=out)
+    F, M = _evaluate("friction", 2, k, out)
     return F, M
 
 

@@ -47,6 +47,7 @@ from . import _laws_generated as _gen
 from . import _split_laws_generated as _split_gen
 from ..base.args import choice, real
 from ._kernels import evaluate
+from ._validate import output_arrays
 from .cost import kernel_cost, op_count
 
 __all__ = ["RationalLaw", "SplitLaw", "Law", "ladder", "split_ladder", "law", "total_error", "exact_cost", "EXACT_MAX_REL",
@@ -66,9 +67,9 @@ SPLIT_FLOAT64_ULP = 8
 SPLIT_FLOAT64_REL = SPLIT_FLOAT64_ULP * 2.0**-52
 
 
-def _evaluate(module: Any, fname: str, k: Any, nout: int) -> list:
+def _evaluate(module: Any, fname: str, k: Any, nout: int, out: Any = None) -> list:
     """The generated kernel ``fname`` of ``module`` at k (:func:`._kernels.evaluate`)."""
-    return evaluate(k, getattr(module, f"{fname}_array"), nout, getattr(module, f"{fname}_loop"))
+    return evaluate(k, getattr(module, f"{fname}_array"), nout, getattr(module, f"{fname}_loop"), out)
 
 
 @dataclass(frozen=True)
@@ -95,8 +96,8 @@ class RationalLaw:
         """Weighted operation count per value (:func:`contensou_sym.numeric.cost.op_count`)."""
         return op_count(getattr(self._module, self.key.replace(":", "_") + "_array"))
 
-    def __call__(self, k: Any) -> np.ndarray | np.float64:
-        return _evaluate(self._module, self.key.replace(":", "_"), k, 1)[0]
+    def __call__(self, k: Any, *, out: np.ndarray | None = None) -> np.ndarray | np.float64:
+        return _evaluate(self._module, self.key.replace(":", "_"), k, 1, out)[0]
 
 
 @dataclass(frozen=True)
@@ -151,27 +152,31 @@ class Law:
     force_law: RationalLaw | None
     moment_law: RationalLaw | None
 
-    def force(self, k: Any) -> np.ndarray | np.float64:
-        """F/(Nf) at k = v/(ε|ω|) (exact law (1.3) when ``force_law`` is None)."""
-        return (self.force_law or _exact("force"))(k)
+    def force(self, k: Any, *, out: np.ndarray | None = None) -> np.ndarray | np.float64:
+        """F/(Nf) at k = v/(ε|ω|) (exact law (1.3) when ``force_law`` is None); ``out`` as in
+        :func:`contensou_sym.numeric.force`."""
+        return (self.force_law or _exact("force"))(k, out=out)
 
-    def moment(self, k: Any) -> np.ndarray | np.float64:
+    def moment(self, k: Any, *, out: np.ndarray | None = None) -> np.ndarray | np.float64:
         """M/(Nfε) at k (exact law (1.5) when ``moment_law`` is None)."""
-        return (self.moment_law or _exact("moment"))(k)
+        return (self.moment_law or _exact("moment"))(k, out=out)
 
-    def force_and_moment(self, k: Any) -> tuple:
+    def force_and_moment(self, k: Any, *, out: tuple | None = None) -> tuple:
         """(F, M) at k, the same values as ``force(k)``, ``moment(k)`` up to rounding; in one pass
         (y = sqrt(1 − 1/k²) computed once) when both are split laws of a pair with a fused kernel
         (``_split_laws_generated.PAIRS``: every pair that :func:`law` picks), and by the exact
         law's fused kernel when both quantities are exact."""
         f, m = self.force_law, self.moment_law
         if isinstance(f, SplitLaw) and isinstance(m, SplitLaw) and (f.n, m.n) in _split_gen.PAIRS:
-            F, M = _evaluate(_split_gen, f"friction_split_{f.n}_{m.n}", k, 2)
+            F, M = _evaluate(_split_gen, f"friction_split_{f.n}_{m.n}", k, 2, out)
             return F, M
         if f is None and m is None:
             from .hertz import friction
 
-            return friction(k)
+            return friction(k, out=out)
+        if out is not None:
+            output_arrays(out, np.shape(k), 2)
+            return self.force(k, out=out[0]), self.moment(k, out=out[1])
         return self.force(k), self.moment(k)
 
 

@@ -143,27 +143,27 @@ def _law(name: str, k: np.ndarray) -> np.ndarray:
     return _laws((name,), k)[0]
 
 
-def _evaluate(name: str, k: Any) -> np.ndarray | np.float64:
-    return evaluate(k, lambda flat: _law(name, flat))[0]
+def _evaluate(name: str, k: Any, out: Any = None) -> np.ndarray | np.float64:
+    return evaluate(k, lambda flat: _law(name, flat), out=out)[0]
 
 
-def force(k: Any) -> np.ndarray | np.float64:
+def force(k: Any, *, out: np.ndarray | None = None) -> np.ndarray | np.float64:
     """F/(Nf) under uniform pressure; k ≥ 0 (inf: 1)."""
-    return _evaluate("force", k)
+    return _evaluate("force", k, out)
 
 
-def moment(k: Any) -> np.ndarray | np.float64:
+def moment(k: Any, *, out: np.ndarray | None = None) -> np.ndarray | np.float64:
     """M/(Nfε) about the contact centre under uniform pressure; k ≥ 0 (inf: 0)."""
-    return _evaluate("moment", k)
+    return _evaluate("moment", k, out)
 
 
-def moment_about_ic(k: Any) -> np.ndarray | np.float64:
+def moment_about_ic(k: Any, *, out: np.ndarray | None = None) -> np.ndarray | np.float64:
     """M_h/(Nfε) about the instantaneous centre under uniform pressure; k ≥ 0 (inf: inf)."""
-    return _evaluate("moment_about_ic", k)
+    return _evaluate("moment_about_ic", k, out)
 
 
-def friction(k: Any) -> tuple[np.ndarray | np.float64, np.ndarray | np.float64]:
+def friction(k: Any, *, out: tuple | None = None) -> tuple[np.ndarray | np.float64, np.ndarray | np.float64]:
     """(F, M) under uniform pressure (one evaluation of E and K for both)."""
-    F, M = evaluate(k, lambda flat: _laws(("force", "moment"), flat), 2)
+    F, M = evaluate(k, lambda flat: _laws(("force", "moment"), flat), 2, out=out)
     return F, M
 
