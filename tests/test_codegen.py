@@ -42,7 +42,7 @@ def test_check_reports_a_stale_file(tmp_path, monkeypatch):
 
 def test_every_generated_file_is_registered():
     package = codegen.PACKAGE_DIR
-    found = {str(p.relative_to(package)) for pattern in ("*_generated.py", "*_data.py", "*_measured.py")
+    found = {str(p.relative_to(package)) for pattern in ("*_generated.py", "*_data.py", "*_measured.py", "c/*.[ch]")
              for p in package.rglob(pattern)}
     assert found == {a.path for a in codegen.ARTIFACTS}
     for a in codegen.ARTIFACTS:  # each names a derivation module that has the builder

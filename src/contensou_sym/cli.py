@@ -56,6 +56,14 @@ def _regenerate(args: argparse.Namespace) -> int:
     return regenerate(check=args.check)
 
 
+def _export(args: argparse.Namespace) -> int:
+    from .generate.c_export import write
+
+    for path in write(args.dir):
+        print(f"wrote {path}")
+    return 0
+
+
 def _bench(args: argparse.Namespace) -> int:
     return importlib.import_module("contensou_sym.bench").main(args)
 
@@ -107,6 +115,15 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--check", action="store_true",
                    help="do not write; exit 1 with a diff if the committed code is stale")
     s.set_defaults(func=_regenerate)
+
+    s = sub.add_parser("export", help="write the verified kernels as source code in another language",
+                       description="Write the exact Hertz and uniform-pressure laws and the split ladder as C99 "
+                       "(contensou.h, contensou.c; no dependency but libm), printed from the same programs as the "
+                       "numba and NumPy kernels: compiled with -O2 -ffp-contract=off they give the same numbers "
+                       "bit for bit.")
+    s.add_argument("language", choices=("c",), help="the language (c: C99)")
+    s.add_argument("dir", metavar="DIR", type=_out_dir, help="output folder (created if missing)")
+    s.set_defaults(func=_export)
 
     # --- bench ---
     s = sub.add_parser("bench", help="speed and accuracy of every method, with charts")
