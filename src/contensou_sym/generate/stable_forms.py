@@ -1,27 +1,12 @@
 """Stable float64 forms of the derived friction law, each proved against the derivation.
 
-The closed forms of :mod:`contensou_sym.contact` are exact but not good float64 code: the k > 1
-branch A(k)·asin(1/k) + B(k)·sqrt(k² − 1) cancels catastrophically for large k (F loses about
-2·log10 k digits, M about 4·log10 k), ``asin(1/k)`` is ill-conditioned just above k = 1, and
-``k**2`` overflows.  This module rewrites each branch into forms that are stable on their own
-range, *checks every rewrite symbolically against the derived expression*, and derives the
-series truncation orders from a rigorous bound on the tail.  :mod:`contensou_sym.emit` prints
-them as code.
-
-Pieces of each quantity Q ∈ {F, M, M_h} (k = h/ε):
-
-* ``k ≤ 1``: the polynomial branch, written as ``c · k^j · E(v)`` with E in Horner form in the
-  variable v ∈ {k², 1 − k² = (1 − k)(1 + k)} whose Horner evaluation has the smallest
-  condition number on [0, 1];
-* ``1 < k ≤ k_e = min(k_c, √2)``: the closed form ``A(k)·θ* + B(k)·S`` with
-  ``S = sqrt((k − 1)(k + 1))`` and ``θ* = 2 atan(1/(k + S))`` (= asin(1/k), but well conditioned
-  at k → 1), evaluated in double-double.  ``k_c`` is the first root > 1 of A or B, so on this
-  piece both terms are ≥ 0 and nothing cancels;
-* ``k > k_e``: the convergent series ``Q = k^p Σ c_n z^n`` in ``z = 1/k²`` (derived from the
-  general terms of the series of asin and sqrt, checked coefficient by coefficient against
-  ``sympy.series`` of the closed form), cut in segments of k; on each segment the order N is the
-  least for which the tail bound ``|c_N| z^N / (1 − z)`` (valid because |c_{n+1}/c_n| ≤ 1 for
-  n ≥ N, proved on the rational ratio) is below 2⁻⁵⁶ of a lower bound of |Σ c_n z^n|.
+The closed forms of :mod:`contensou_sym.contact` are exact but not all good float64 code.  On
+k ≤ 1 each quantity is a polynomial in k; this module writes it as ``c · k^j · E(v)`` with E in
+Horner form in the variable v ∈ {k², 1 − k² = (1 − k)(1 + k)} whose Horner evaluation has the
+smallest condition number on [0, 1] (:func:`inner_form`), *checks the rewrite symbolically against
+the derived expression*, and proves the compensated variant of it (:func:`compensated_rewrite_holds`:
+v and c split exactly in two floats).  :mod:`contensou_sym.generate.friction_kernels` prints them;
+on k > 1 the kernels evaluate a minimax polynomial (:mod:`contensou_sym.derive.hertz_fits`).
 
 The Padé fits (1.4), (1.6) get their far forms here too (:func:`pade_far_bound`).
 """
@@ -30,56 +15,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from functools import lru_cache
 
 import sympy as sp
 
 from ..derive import contact
 from ..derive.calculus import is_zero
-from ..derive.symbols import j_index as n
 from ..derive.symbols import k
-from ..derive.symbols import w_inf as s
 from ..derive.symbols import x_horner as x
-from ..derive.symbols import z_inf as z
 from ..base.store import stored
 
-__all__ = [
-    "RewriteError",
-    "PolyForm",
-    "inner_form",
-    "NearForm",
-    "near_form",
-    "theta_star_rewrite_holds",
-    "Series",
-    "large_k_series",
-    "near_end",
-    "tail_bound",
-    "series_segments",
-    "series_form",
-    "economized",
-    "far_clip_holds",
-    "series_rewrite_holds",
-    "plain_error_bound",
-    "compensated_rewrite_holds",
-    "TARGET_ULP",
-    "PADE_BIG",
-    "pade_far_bound",
-    "Z_CLIP_K",
-]
-
-TAIL_TOL = sp.Rational(1, 2**56)  # series truncation: tail ≤ 2⁻⁵⁶ |value| (1/8 ulp)
-# Where the series segments start (after k_c).  From the last start on, one truncation (the
-# one its start needs) serves every larger k: that piece is evaluated together with the k ≤ 1
-# piece without a branch for nearly all inputs, and extra terms cost less than a branch.
-# The first start, √2 (z ≤ 1/2), ends the double-double piece there for every quantity (the
-# moment's k_c): the economized series costs a Horner sum where the closed form costs a
-# double-double chain with a square root, a division and an atan.
-SEGMENT_KS = (sp.sqrt(2), sp.Integer(2))
-# z = 1/k² is computed from min(k, Z_CLIP_K): k·k stays finite up to the largest float, and
-# from Z_CLIP_K on the computed series is exactly 1 with the true z or the clipped one
-# (far_clip_holds), so the clip changes no result; Z_CLIP_K² ≤ 2^1022 keeps z normal too.
-Z_CLIP_K = 2**32
-
+__all__ = ["RewriteError", "PolyForm", "VARIABLES", "inner_form", "compensated_rewrite_holds", "PADE_BIG",
+           "pade_far_bound"]
 
 class RewriteError(RuntimeError):
     """A stable rewrite failed its symbolic check against the derived expression.
@@ -197,7 +143,6 @@ def inner_form(name: str) -> PolyForm:
     return _poly_form(inner, sp.Integer(0), sp.Integer(1), ("k2", "w_in"))
 
 
-# ============================================================ near k = 1 (k > 1) ===============
 
 @dataclass(frozen=True)
 class NearForm:
@@ -661,6 +606,7 @@ def plain_error_bound(form: PolyForm) -> float:
     return 2 + 2 * kappa + horner
 
 
+=======
 def compensated_rewrite_holds(name: str) -> bool:
     """The compensated k ≤ 1 code is the checked PolyForm up to terms below 2⁻¹⁰⁰:
     E(vh) + E'(vh)·vl differs from E(vh + vl) only by terms of degree ≥ 2 in vl (exact

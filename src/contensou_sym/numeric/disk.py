@@ -50,7 +50,7 @@ from ..base.args import real
 from ..base.args import pressure as pressure_name
 from . import _uniform_generated as _g
 from ._validate import as_float_array
-from .friction import friction
+from .hertz import friction
 from .similarity import quadrature_rule
 from .uniform import LARGE_K, SMALL_K, horner
 
