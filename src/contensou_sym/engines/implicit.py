@@ -40,7 +40,7 @@ import types
 from typing import Any, Callable
 
 from ..base.args import choice, real
-from ..numeric._generated import force_pade_scalar, friction_scalar, moment_pade_scalar
+from ..numeric._friction_generated import force_pade_scalar, friction_scalar, moment_pade_scalar
 from ..numeric._kernels import jit
 
 __all__ = ["EXACT", "PADE", "Z_RANGE", "Z_TOL", "law_code", "law_values", "implicit_solve",

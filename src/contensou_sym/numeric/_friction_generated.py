@@ -3,9 +3,9 @@
 The exact Hertz law (1.3), (1.5), M_h in float64.  k <= 1: the exact polynomial.  k > 1: with
 S = sqrt((k - 1)(k + 1)), t = 3S/(2k + S) in (0, 1], z = t - 1/2 = 1/2 - 2/((k + S)(2k + S)),
 F = min(P_F, 1), M = P_M/(2k + S), M_h = P_G k, each P a minimax polynomial in z
-(friction_kernels.py: fits, error budget).  ``*_loop`` fill output arrays from a 1-D input
-(compiled by numba when available), ``*_array`` are the pure-NumPy twins: the same operations,
-the same numbers bit for bit.
+(friction_kernels.py: fits, error budget).  ``*_loop`` fill output arrays from a 1-D input and
+``*_scalar`` take one float (compiled by numba when available), ``*_array`` are the pure-NumPy
+twins: the same operations, the same numbers bit for bit.
 
 Accuracy, in ulps of the exact value (relative bound x 2^53): model error (located maximum of
 |P/H - 1| with the float64 coefficients, 50 digits), a-priori evaluation bound of the float64
@@ -54,6 +54,22 @@ def force_loop(karr, out0):
         bf = min(pf, 1.0)
         out0[i] = af if k <= 1.0 else bf
     return bad
+
+
+@jit
+def force_scalar(k):
+    """F/(Nf), eq. (1.3) at one float k >= 0 (the arithmetic of force_loop)."""
+    f_v = (1.0 - k) * (1.0 + k)
+    af = 0.2945243112740431 * (k * (3.0 + f_v))
+    kc = min(max(k, 1.0), 4294967296.0)
+    S = math.sqrt((kc - 1.0) * (kc + 1.0))
+    d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
+    s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
+    z = 0.5 - s
+    w = z * z
+    pf = 0.9056051708131474 + ((6.698288705432075e-18 + (w * (0.13966865843175266 + (w * (0.019389579943707855 + (w * (0.0032056262691798187 + (w * (0.0005385921671373767 + (w * (8.932934978937281e-05 + (w * (1.4631858424871823e-05 + (w * (2.3338689086358995e-06 + (w * 4.598186965181432e-07)))))))))))))))) + (z * (0.10034244290416139 + (w * (0.061640332214092916 + (w * (0.010372725385573272 + (w * (0.0016145748087860378 + (w * (0.00025021496502195375 + (w * (3.909926280966382e-05 + (w * (6.167597263687057e-06 + (w * (9.57617550599773e-07 + (w * 1.9071558906851365e-07))))))))))))))))))
+    bf = min(pf, 1.0)
+    return (af if k <= 1.0 else bf)
 
 
 def force_array(k):
@@ -118,6 +134,27 @@ def moment_loop(karr, out0):
     return bad
 
 
+@jit
+def moment_scalar(k):
+    """M/(Nf eps) about the contact centre, eq. (1.5) at one float k >= 0 (the arithmetic of moment_loop)."""
+    m_ph = k * k
+    m_pl = product_error(k, k)
+    m_wh = 1.0 - m_ph
+    m_bb = m_wh - 1.0
+    m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
+    m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
+    am = (0.07363107781851078 * m_p) + (product_error(0.07363107781851078, m_p) + (2.870265935501609e-18 * m_p))
+    kc = min(max(k, 1.0), 4294967296.0)
+    S = math.sqrt((kc - 1.0) * (kc + 1.0))
+    d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
+    s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
+    z = 0.5 - s
+    w = z * z
+    pm = 0.5182774917618481 + (((-1.9749307941297454e-17) + (w * (0.008922570161786934 + (w * (0.005853797519380972 + (w * (0.0011862633664379198 + (w * (0.00017388529235820636 + (w * (2.206811697168491e-05 + (w * (2.5987949886923266e-06 + (w * (2.9179593694658916e-07 + (w * 3.772271424031352e-08)))))))))))))))) + (z * (0.15754515606969446 + (w * (0.0030627121654001085 + (w * ((-0.0014770719898319494) + (w * ((-0.0003079918010058399) + (w * ((-4.267015191396075e-05) + (w * ((-4.9589190413413145e-06) + (w * ((-5.108861728041458e-07) + (w * (-5.161949213862747e-08)))))))))))))))))
+    bm = (0.25 * pm) / d
+    return (am if k <= 1.0 else bm)
+
+
 def moment_array(k):
     """M/(Nf eps) about the contact centre, eq. (1.5) (NumPy)."""
     outs = tuple(numpy.empty_like(k) for _ in range(1))
@@ -179,6 +216,22 @@ def moment_about_ic_loop(karr, out0):
         bh = ph * k
         out0[i] = ah if k <= 1.0 else bh
     return bad
+
+
+@jit
+def moment_about_ic_scalar(k):
+    """M_h/(Nf eps) about the instantaneous centre at one float k >= 0 (the arithmetic of moment_about_ic_loop)."""
+    h_v = k * k
+    ah = 0.07363107781851078 * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
+    kc = min(max(k, 1.0), 4294967296.0)
+    S = math.sqrt((kc - 1.0) * (kc + 1.0))
+    d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
+    s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
+    z = 0.5 - s
+    w = z * z
+    ph = 1.0870022929297942 + ((6.615077016831202e-18 + (w * ((-0.12869777064022472) + (w * ((-0.03943861052954105) + (w * ((-0.007932926767367428) + (w * ((-0.001444830919709081) + (w * ((-0.00025252998240064535) + (w * ((-4.321478591610391e-05) + (w * ((-7.160027581327655e-06) + (w * (-1.4733460749482767e-06))))))))))))))))) + (z * ((-0.08292439868189577) + (w * ((-0.08149686346780101) + (w * ((-0.01780034694589571) + (w * ((-0.0033649871322074805) + (w * ((-0.0006008219862772393) + (w * ((-0.00010408427375953902) + (w * ((-1.7728917611689297e-05) + (w * ((-2.9042594484659225e-06) + (w * (-6.201670550447115e-07)))))))))))))))))))
+    bh = ph * k
+    return (ah if k <= 1.0 else bh)
 
 
 def moment_about_ic_array(k):
@@ -248,6 +301,31 @@ def friction_loop(karr, out0, out1):
     return bad
 
 
+@jit
+def friction_scalar(k):
+    """(F/(Nf), M/(Nf eps)) sharing the common work at one float k >= 0 (the arithmetic of friction_loop)."""
+    f_v = (1.0 - k) * (1.0 + k)
+    af = 0.2945243112740431 * (k * (3.0 + f_v))
+    m_ph = k * k
+    m_pl = product_error(k, k)
+    m_wh = 1.0 - m_ph
+    m_bb = m_wh - 1.0
+    m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
+    m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
+    am = (0.07363107781851078 * m_p) + (product_error(0.07363107781851078, m_p) + (2.870265935501609e-18 * m_p))
+    kc = min(max(k, 1.0), 4294967296.0)
+    S = math.sqrt((kc - 1.0) * (kc + 1.0))
+    d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
+    s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
+    z = 0.5 - s
+    w = z * z
+    pf = 0.9056051708131474 + ((6.698288705432075e-18 + (w * (0.13966865843175266 + (w * (0.019389579943707855 + (w * (0.0032056262691798187 + (w * (0.0005385921671373767 + (w * (8.932934978937281e-05 + (w * (1.4631858424871823e-05 + (w * (2.3338689086358995e-06 + (w * 4.598186965181432e-07)))))))))))))))) + (z * (0.10034244290416139 + (w * (0.061640332214092916 + (w * (0.010372725385573272 + (w * (0.0016145748087860378 + (w * (0.00025021496502195375 + (w * (3.909926280966382e-05 + (w * (6.167597263687057e-06 + (w * (9.57617550599773e-07 + (w * 1.9071558906851365e-07))))))))))))))))))
+    bf = min(pf, 1.0)
+    pm = 0.5182774917618481 + (((-1.9749307941297454e-17) + (w * (0.008922570161786934 + (w * (0.005853797519380972 + (w * (0.0011862633664379198 + (w * (0.00017388529235820636 + (w * (2.206811697168491e-05 + (w * (2.5987949886923266e-06 + (w * (2.9179593694658916e-07 + (w * 3.772271424031352e-08)))))))))))))))) + (z * (0.15754515606969446 + (w * (0.0030627121654001085 + (w * ((-0.0014770719898319494) + (w * ((-0.0003079918010058399) + (w * ((-4.267015191396075e-05) + (w * ((-4.9589190413413145e-06) + (w * ((-5.108861728041458e-07) + (w * (-5.161949213862747e-08)))))))))))))))))
+    bm = (0.25 * pm) / d
+    return (af if k <= 1.0 else bf), (am if k <= 1.0 else bm)
+
+
 def friction_array(k):
     """(F/(Nf), M/(Nf eps)) sharing the common work (NumPy)."""
     outs = tuple(numpy.empty_like(k) for _ in range(2))
@@ -310,6 +388,14 @@ def force_pade_loop(karr, out0):
     return bad
 
 
+@jit
+def force_pade_scalar(k):
+    """Eq. (1.4) at one float k >= 0 (the arithmetic of force_pade_loop)."""
+    kc = min(k, 1.0715086071862673e+301)
+    v = ((0.0 + (kc * 9.42477796076938)) / (8.0 + (kc * 9.42477796076938)) if k <= 1.0715086071862673e+301 else 1.0)
+    return v
+
+
 def force_pade_array(k):
     """Eq. (1.4): 3*pi*k/(3*pi*k + 8) (NumPy)."""
     with numpy.errstate(over='ignore', invalid='ignore', divide='ignore'):
@@ -329,6 +415,14 @@ def moment_pade_loop(karr, out0):
         v = (9.42477796076938 / (16.0 + (kc * 47.1238898038469)) if k <= 1.0715086071862673e+301 else 0.2 / k)
         out0[i] = v
     return bad
+
+
+@jit
+def moment_pade_scalar(k):
+    """Eq. (1.6) at one float k >= 0 (the arithmetic of moment_pade_loop)."""
+    kc = min(k, 1.0715086071862673e+301)
+    v = (9.42477796076938 / (16.0 + (kc * 47.1238898038469)) if k <= 1.0715086071862673e+301 else 0.2 / k)
+    return v
 
 
 def moment_pade_array(k):
