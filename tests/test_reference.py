@@ -220,5 +220,5 @@ def test_reference_imports_only_mpmath_and_the_standard_library():
                     assert node.level == 1, f"{path.name} imports from outside the reference"
                     continue
                 imported.add(node.module.split(".")[0])
-        allowed = set(sys.stdlib_module_names) | {"mpmath"} | ({"flint"} if path.name == "balls.py" else set())
+        allowed = set(sys.stdlib_module_names) | {"mpmath"} | ({"flint"} if path.name in ("balls.py", "stop_time_balls.py") else set())
         assert imported <= allowed, (path.name, imported)
