@@ -143,7 +143,7 @@ def artifact(path: str) -> Artifact:
     >>> artifact("numeric/nothing.py")
     Traceback (most recent call last):
         ...
-    ValueError: path must be one of 'numeric/_generated.py', ..., got 'numeric/nothing.py'
+    ValueError: path must be one of 'generate/_friction_kernel_data.py', ..., got 'numeric/nothing.py'
     """
     by_path = {a.path: a for a in ARTIFACTS}
     return by_path[choice("path", path, by_path)]
