@@ -37,11 +37,7 @@ DATA = ("generate/_ladder_data.py", "generate/_split_ladder_data.py", "numeric/_
 #: Modules (paths under src/contensou_sym, fnmatch patterns) whose examples are not written yet:
 #: others are rewriting them.  To be emptied.
 PENDING = (
-    "reference.py", "reference/*",          # being split into a package reference/
-    "proofs/*",                             # new
-    "engines/*",
-    "tools/mujoco_table.py",
-    "generate/emit.py", "generate/uniform_kernels.py", "generate/ladder_laws.py", "generate/split_laws.py",
+    "generate/emit.py", "generate/uniform_kernels.py", "generate/split_laws.py",
     "numeric/friction.py", "numeric/uniform.py", "numeric/laws.py", "numeric/_kernels.py",
     "numeric/similarity.py", "numeric/sphere.py",
 )

@@ -14,6 +14,19 @@ def solve_fixed(A_fx: list, f_fx: list, r_fx: list, p: int) -> list:
     The collocation matrix has entries of size O(1) and is well conditioned (I plus h times a
     bounded matrix), so p = prec + 40 fraction bits carry the working precision through the
     O(s³) operations, which run at the speed of Python's integers instead of mpf arithmetic.
+
+    (I + ½ [[0, 1], [1, 0]]) z = (3/2, 3/2) has the solution z = (1, 1), exactly in fixed point:
+
+    >>> p = 40
+    >>> A = [[to_fx(mp.mpf(a), p) for a in row] for row in ([0, 1], [1, 0])]
+    >>> f, r = [to_fx(mp.mpf(0.5), p)] * 2, [to_fx(mp.mpf(1.5), p)] * 2
+    >>> [from_fx(z, p) for z in solve_fixed(A, f, r, p)]
+    [mpf('1.0'), mpf('1.0')]
+    >>> one = 1 << p
+    >>> solve_fixed([[-one, 0], [0, 0]], [one, one], r, p)     # I − diag(1, 0)
+    Traceback (most recent call last):
+        ...
+    ArithmeticError: collocation system is singular
     """
     one = 1 << p
     n = len(r_fx)
@@ -45,8 +58,19 @@ def solve_fixed(A_fx: list, f_fx: list, r_fx: list, p: int) -> list:
 
 
 def to_fx(x, p: int) -> int:
+    """The mpf x as a fixed-point integer: x·2^p rounded to an integer.
+
+    >>> to_fx(mp.mpf(0.75), 4), to_fx(mp.mpf(-0.5), 10)
+    (12, -512)
+    """
     return to_fixed(x._mpf_, p)
 
 
 def from_fx(n: int, p: int) -> mpf:
+    """The fixed-point integer n (scaled by 2^p) as an mpf, n·2^−p (rounded to the working precision).
+
+    >>> from_fx(12, 4)
+    mpf('0.75')
+    """
+
     return mp.mpf(from_man_exp(n, -p))

@@ -16,6 +16,10 @@ def scalar(value: object) -> object:
 
     mpmath takes neither a NumPy float32 nor a 0-d array; ``bool`` (and NumPy bools) stay as they
     are, to be refused by the callers.
+
+    >>> import numpy as np
+    >>> scalar(np.float32(0.5)), scalar(np.array(3)), scalar(np.True_), scalar("0.1")
+    (0.5, 3, True, '0.1')
     """
     if getattr(value, "shape", None) == () and callable(getattr(value, "item", None)):
         value = value.item()
@@ -28,18 +32,41 @@ def scalar(value: object) -> object:
 
 
 def show(value: object) -> str:
-    """``value`` for a message: plain numbers (``-1.0``, not ``np.float64(-1.0)``)."""
+    """``value`` for a message: plain numbers (``-1.0``, not ``np.float64(-1.0)``).
+
+    >>> import numpy as np
+    >>> show(np.float64(-1.0)), show("0.1"), show([1])
+    ('-1.0', "'0.1'", 'list [1]')
+    """
     value = scalar(value)
     return f"{type(value).__name__} {value!r}" if not isinstance(value, (numbers.Real, str, mpf)) else repr(value)
 
 
 def check_pressure(pressure: object) -> str:
+    """``pressure``, one of :data:`PRESSURES` ("hertz": the paper's; "uniform": a flat punch).
+
+    >>> check_pressure("uniform")
+    'uniform'
+    >>> check_pressure("flat")
+    Traceback (most recent call last):
+        ...
+    ValueError: pressure must be one of 'hertz', 'uniform', got 'flat'
+    """
     if not isinstance(pressure, str) or pressure not in PRESSURES:
         raise ValueError(f"pressure must be one of {', '.join(map(repr, PRESSURES))}, got {show(pressure)}")
     return pressure
 
 
 def check_dps(dps: object) -> int:
+    """``dps`` (decimal digits) as an ``int`` ≥ 15.
+
+    >>> check_dps(30)
+    30
+    >>> check_dps(10)
+    Traceback (most recent call last):
+        ...
+    ValueError: dps must be >= 15 (below double precision there is no point), got 10
+    """
     value = scalar(dps)
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise ValueError(f"dps must be an integer (decimal digits), got {show(dps)}")
@@ -51,7 +78,15 @@ def check_dps(dps: object) -> int:
 
 def parse_k(k: object) -> object:
     """Validate k (a real number, a decimal string or an mpf; k ≥ 0, +inf allowed); return it
-    (NumPy scalars and 0-d arrays as the Python number they hold)."""
+    (NumPy scalars and 0-d arrays as the Python number they hold).
+
+    >>> parse_k(0.5), parse_k("inf")
+    (0.5, 'inf')
+    >>> parse_k(-1)
+    Traceback (most recent call last):
+        ...
+    ValueError: k must be >= 0 (the distance of the instantaneous centre), got -1
+    """
     k = scalar(k)
     if isinstance(k, bool) or not isinstance(k, (numbers.Real, str, mpf)):
         raise ValueError(f"k must be a real number (int, float, str or mpf), got {show(k)}")
@@ -74,6 +109,16 @@ def parse_nonneg(name: str, value: object, positive: bool = False) -> mpf:
     working digits and not the binary64 neighbour of 0.1; an mpf is rounded to the working
     precision; a Fraction is divided at it.  NumPy scalars and 0-d arrays are taken as the Python
     numbers they hold.
+
+    >>> from fractions import Fraction
+    >>> with mp.workdps(30):
+    ...     print(parse_nonneg("mu", "0.1"), parse_nonneg("mu", 0.1), parse_nonneg("mu", Fraction(1, 3)))
+    0.1 0.100000000000000005551115123126 0.333333333333333333333333333333
+    >>> with mp.workdps(30):
+    ...     parse_nonneg("v", 0, positive=True)
+    Traceback (most recent call last):
+        ...
+    ValueError: v must be positive, got 0
     """
     value = scalar(value)
     if isinstance(value, bool) or not isinstance(value, (numbers.Real, str, mpf)):
@@ -93,6 +138,16 @@ def parse_nonneg(name: str, value: object, positive: bool = False) -> mpf:
 
 
 def check_law(law: object) -> str:
+    """``law``: "exact" (the integrals (1.3), (1.5)) or "pade" (the fits (1.4), (1.6)).
+
+    >>> check_law("pade")
+    'pade'
+    >>> check_law("linear")
+    Traceback (most recent call last):
+        ...
+    ValueError: law must be 'exact' (eqs. (1.3), (1.5)) or 'pade' (the fits (1.4), (1.6)), got 'linear'
+    """
+
     if not isinstance(law, str) or law not in ("exact", "pade"):
         raise ValueError(f"law must be 'exact' (eqs. (1.3), (1.5)) or 'pade' (the fits (1.4), (1.6)), "
                          f"got {law!r}")
