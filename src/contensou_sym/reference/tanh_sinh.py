@@ -18,6 +18,14 @@ def converged(history: list, scale) -> bool:
     The rule of mpmath's ``quad`` (Borwein, Bailey & Girgensohn): each level roughly doubles
     the number of correct digits, so with b_j = log2(|I_m − I_j| / scale) the error of I_m is
     about 2^max(b_{m−1}²/b_{m−2}, 2 b_{m−1}); converged when that is below 2^−prec.
+
+    Differences 2^−32 and 2^−16 foretell an error near 2^−64 (below 2^−53: converged);
+    2^−16 and 2^−8 only 2^−32:
+
+    >>> converged([mp.mpf(2) ** -16, mp.mpf(2) ** -32, mp.mpf(2) ** -64], 1)
+    True
+    >>> converged([mp.mpf(2) ** -8, mp.mpf(2) ** -16, mp.mpf(2) ** -32], 1)
+    False
     """
     e1 = abs(history[-1] - history[-2])
     if e1 == 0:
@@ -40,6 +48,15 @@ def integrate(step_sum, n: int, what: str, absolute: tuple = ()) -> list:
     to its own size — or, for the indices in ``absolute`` (integrals that vanish), relative
     to the largest component.  Raises :class:`QuadratureError` at the degree cap instead of
     returning a poor value.
+
+    ∫ x² dx = 2/3 and ∫ sqrt(1 − x²) dx = π/2 over [−1, 1], together:
+
+    >>> def step_sum(degree):
+    ...     level = nodes(degree)
+    ...     return [mp.fsum(w * x * x for x, w in level), mp.fsum(w * mp.sqrt(1 - x * x) for x, w in level)]
+    >>> with mp.workdps(30):
+    ...     print(*(mp.nstr(v, 25) for v in integrate(step_sum, 2, "example")))
+    0.6666666666666666666666667 1.570796326794896619231322
     """
     max_degree = TANH_SINH.guess_degree(mp.prec) + 2
     history: list[list] = []
@@ -60,5 +77,15 @@ def integrate(step_sum, n: int, what: str, absolute: tuple = ()) -> list:
 
 
 def nodes(degree: int) -> list:
-    """The (x, w) nodes that tanh-sinh level ``degree`` adds on [−1, 1], at the working precision."""
+    """The (x, w) nodes that tanh-sinh level ``degree`` adds on [−1, 1], at the working precision.
+
+    Level 1 starts at the node x = 0, of weight π/2 (the step h = 1/2 is applied by
+    :func:`integrate`):
+
+    >>> with mp.workdps(30):
+    ...     x, w = nodes(1)[0]
+    ...     print(x, w)
+    0.0 1.57079632679489661923132169164
+    """
+
     return TANH_SINH.get_nodes(-1, 1, degree, mp.prec)

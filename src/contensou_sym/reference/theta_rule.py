@@ -30,7 +30,15 @@ def _theta_bounds(rho: float) -> tuple:
 
 
 class ThetaRule:
-    """The θ-rule at one precision: nodes, the k ≤ 1 lines, the error bounds, the limits."""
+    """The θ-rule at one precision: nodes, the k ≤ 1 lines, the error bounds, the limits.
+
+    ``n`` is the smallest even number of Gauss–Legendre nodes whose a-priori bounds (``e1f`` …
+    ``e2m``) are below 2^−(prec − 8) relative to the floors of F and M.
+
+    >>> rule = ThetaRule(120)
+    >>> rule.n, len(rule.nodes), rule.e1f < rule.target
+    (22, 11, True)
+    """
 
     __slots__ = ("nodes", "fixed", "target", "e1f", "e1m", "e2f", "e2m", "n")
 
@@ -58,12 +66,31 @@ class ThetaRule:
 
 @lru_cache(maxsize=16)
 def theta_rule(prec: int) -> ThetaRule:
+    """The :class:`ThetaRule` of ``prec`` bits, built once (cached) at that precision.
+
+    >>> theta_rule(120) is theta_rule(120)
+    True
+    """
     with mp.workprec(prec):
         return ThetaRule(prec)
 
 
 def law(k, rule: ThetaRule) -> tuple:
-    """(F(k), M(k)) for 0 ≤ k < ∞ by the θ-quadrature of the notes, at the working precision."""
+    """(F(k), M(k)) for 0 ≤ k < ∞ by the θ-quadrature of the notes, at the working precision.
+
+    At k = 1 the exact values are F = 9π/32 and M = 9π/128 (the k ≤ 1 polynomials of
+    :func:`law_coefficients` at k = 1); at k = 0, F = 0 and M = 3π/16.
+
+    >>> rule = theta_rule(120)
+    >>> with mp.workprec(120):
+    ...     F, M = law(mp.mpf(1), rule)
+    ...     print(mp.nstr(F / mp.pi, 30), mp.nstr(M / mp.pi, 30))
+    0.28125 0.0703125
+    >>> with mp.workprec(120):
+    ...     F, M = law(mp.mpf(0), rule)
+    ...     print(F, mp.nstr(M / mp.pi, 30))
+    0.0 0.1875
+    """
     sF = sM = mp.zero
     if k <= 1:
         k2 = k * k
@@ -90,7 +117,14 @@ def law(k, rule: ThetaRule) -> tuple:
 
 
 def law_limits(rule: ThetaRule) -> tuple:
-    """(F(∞), lim kM) = (∫(3/4)(1 − x²) dx, ∫(3/16)(1 − x²)² dx) over [−1, 1], by the same rule."""
+    """(F(∞), lim kM) = (∫(3/4)(1 − x²) dx, ∫(3/16)(1 − x²)² dx) over [−1, 1], by the same rule.
+
+    Exactly 1 and 1/5 (the rule integrates these polynomials exactly):
+
+    >>> with mp.workprec(120):
+    ...     print(*(mp.nstr(v, 30) for v in law_limits(theta_rule(120))))
+    1.0 0.2
+    """
     sF = mp.fsum(w * (1 - x * x) for x, w in rule.nodes)
     sM = mp.fsum(w * (1 - x * x) ** 2 for x, w in rule.nodes)
     return 3 * sF / 2, 3 * sM / 8
@@ -101,7 +135,15 @@ def law_coefficients(rule: ThetaRule) -> tuple:
 
     The θ-integrals (same rule) of the coefficients of the densities (3/4) k cos²θ (1 − k² sin²θ)
     and (3/16)(1 − k² sin²θ)² on each line.
+
+    Exactly (3π/8, −3π/32, 3π/16, −3π/16, 9π/128), from ∫_0^π cos²θ dθ = π/2,
+    ∫_0^π cos²θ sin²θ dθ = π/8, ∫_0^π sin⁴θ dθ = 3π/8:
+
+    >>> with mp.workprec(120):
+    ...     print(*(mp.nstr(c / mp.pi, 30) for c in law_coefficients(theta_rule(120))))
+    0.375 -0.09375 0.1875 -0.1875 0.0703125
     """
+
     f1 = 3 * mp.fsum(w * c2 for w, c2, _ in rule.fixed) / 4
     f3 = -3 * mp.fsum(w * c2 * s2 for w, c2, s2 in rule.fixed) / 4
     m0 = 3 * mp.fsum(w for w, _, _ in rule.fixed) / 16
