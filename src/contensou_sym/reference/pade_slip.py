@@ -56,7 +56,21 @@ def _rates_series(mu, qser: list) -> tuple:
 
 
 class SlipSolution:
-    """The solution of (2.6) from (u_0, v_0) (u_0, v_0 > 0): Taylor steps in w, then the q-series tail."""
+    """The solution of (2.6) from (u_0, v_0) (u_0, v_0 > 0): Taylor steps in w, then the q-series tail.
+
+    ``stop`` is τ*, ``distance`` the whole slip distance ∫ v dτ, ``at_time(τ)`` the point (u, v, S)
+    at τ.  At μ = 1/10, u_0 = v_0 = 1: τ* = 33.580186828553710145… (the ₂F₁ closed form of
+    :func:`contensou_sym.derive.similarity.stop_time`), and mpmath's ``odefun`` on (2.6) gives
+    S = 0.78729291140754847216… and (u, v, S)(0.2) = (0.99977992648573447544…, 0.86387468995405969717…,
+    0.18635976480665828138…):
+
+    >>> with mp.workdps(30):
+    ...     s = SlipSolution(mp.mpf(1) / 10, mp.mpf(1), mp.mpf(1), 30)
+    ...     print(mp.nstr(s.stop, 20), mp.nstr(s.distance, 20))
+    ...     print(*(mp.nstr(x, 20) for x in s.at_time(mp.mpf("0.2"))))
+    33.580186828553710145 0.78729291140754847216
+    0.99977992648573447544 0.86387468995405969717 0.18635976480665828138
+    """
 
     def __init__(self, mu, u0, v0, dps):
         self.mu = mu
@@ -145,4 +159,12 @@ class SlipSolution:
 
 @lru_cache(maxsize=256)
 def slip_solution(mu, u0, v0, dps):
+    """The :class:`SlipSolution` from (u_0, v_0) at μ (mpf arguments), built once per arguments (cached).
+
+    >>> with mp.workdps(30):
+    ...     s = slip_solution(mp.mpf(1) / 10, mp.mpf(1), mp.mpf(1), 30)
+    ...     print(mp.nstr(s.stop, 20), s is slip_solution(mp.mpf(1) / 10, mp.mpf(1), mp.mpf(1), 30))
+    33.580186828553710145 True
+    """
+
     return SlipSolution(mu, u0, v0, dps)

@@ -37,6 +37,23 @@ def sphere_stop_time(mu: object, u0: object, v0: object, law: str = "exact", dps
     ≤ 10^−(dps−3) (:mod:`.stop_time_balls`: the orbit integral of (2.6), its singular end by series
     with Cauchy's bound, the rest by Arb's quadrature).  Only for ``law="pade"``: for the exact law
     there is no enclosure yet, and QuadratureError is raised rather than an unproved ball returned.
+
+    On the axes the motion is elementary under both laws: pure sliding (u_0 = 0) stops at
+    τ* = 3πv_0/7, pure pivoting (v_0 = 0) at τ* = 16u_0/(5μ).  Off the axes, under the fits, τ*
+    has the closed form with ₂F₁ of :func:`contensou_sym.derive.similarity.stop_time`
+    (33.58018682855371014517… at μ = 1/10, u_0 = v_0 = 1):
+
+    >>> print(sphere_stop_time(0.5, 0, 1), sphere_stop_time(0.5, 1, 0))
+    1.34639685153848 6.4
+    >>> print(sphere_stop_time("0.1", 1, 1, law="pade", dps=20))
+    33.5801868285537
+    >>> tau = sphere_stop_time("0.1", 1, 1, law="pade", dps=20, ball=True)
+    >>> print(tau.str(20, radius=False), tau.rad() <= 1e-17 * tau.mid())
+    33.580186828553710145 True
+    >>> sphere_stop_time(2, 1, 1)
+    Traceback (most recent call last):
+        ...
+    ValueError: mu must be at most 1 (μ = ε/R), got 2
     """
     law, dps = check_law(law), check_dps(dps)
     if not isinstance(ball, bool):
@@ -68,6 +85,20 @@ def sphere_trajectory(mu: object, u0: object, v0: object, tau: object, law: str 
     ``law`` as in :func:`sphere_stop_time`.  For the exact law the end of slip, where
     v ~ (τ* − τ)^(14/(5μ²)) may be astronomically small, is resolved by recomputing with as many
     more digits as its conditioning costs (ArithmeticError if that would take more than dps + 92 digits).
+
+    Pure sliding slows down uniformly, v = v_0 − 7τ/(3π) (1 − 7/(6π) = 0.6286384661189… at
+    τ = 1/2); off the axes the values under the fits agree with mpmath's ``odefun`` on (2.6):
+
+    >>> u, v = sphere_trajectory(0.5, 0, 1, 0.5)
+    >>> print(u, v)
+    0.0 0.628638466118911
+    >>> u, v = sphere_trajectory("0.1", 1, 1, "0.2", law="pade", dps=20)
+    >>> print(mp.nstr(u, 15), mp.nstr(v, 15))
+    0.999779926485734 0.86387468995406
+    >>> sphere_trajectory(0.5, 1, 1, -1)
+    Traceback (most recent call last):
+        ...
+    ValueError: tau must be >= 0, got -1
     """
     law, dps = check_law(law), check_dps(dps)
     with mp.workdps(dps + _SPHERE_GUARD):
@@ -110,7 +141,21 @@ def sphere_slip_distance(mu: object, u0: object, v0: object, tau: object, law: s
     the same Taylor series (dS/dw = q e^(2L) B) and summed in closed form in the q-series tail
     (S_rem = C² Σ (G²B)_k q^(k+2α_0+1)/(k+2α_0+1)).  On the axes: S = v_0 t − (7/(3π)) t²/2,
     t = min(τ, 3πv_0/7) (u_0 = 0), and S = 0 (v_0 = 0).  Arguments as in :func:`sphere_trajectory`.
+
+    Pure sliding slides 3πv_0²/14 in all (0.6731984257692414… for v_0 = 1); off the axes the
+    values agree with mpmath's ``odefun`` on (2.6) with dS/dτ = v (μ = 1/10, u_0 = v_0 = 1: S(1) =
+    0.66669624819495158…, and all of it, 0.78729291140754847…, by τ = 20, long before τ* ≈ 33.58):
+
+    >>> print(sphere_slip_distance(0.5, 0, 1, 100))
+    0.673198425769241
+    >>> print(sphere_slip_distance("0.1", 1, 1, 1, dps=20), sphere_slip_distance("0.1", 1, 1, 100, dps=20))
+    0.666696248194952 0.787292911407548
+    >>> sphere_slip_distance(0.5, 1, 1, 1, law="exact")
+    Traceback (most recent call last):
+        ...
+    ValueError: law must be 'pade' for sphere_slip_distance (the exact law's slip distance is not offered here: integrate v of sphere_trajectory)
     """
+
     if law != "pade":
         check_law(law)
         raise ValueError("law must be 'pade' for sphere_slip_distance (the exact law's slip distance is "

@@ -107,7 +107,18 @@ def _pade(mu: Fraction, u0: Fraction, v0: Fraction, bits: int) -> arb:
 
 def pade_stop_time_ball(mu: object, u0: object, v0: object, dps: int) -> arb:
     """τ* of (2.6) from (u_0, v_0) as an Arb ball of relative radius ≤ 10^−(dps−3) (arguments checked by
-    the caller; floats and mpf exactly, decimal strings as the rationals they spell)."""
+    the caller; floats and mpf exactly, decimal strings as the rationals they spell).
+
+    At μ = 1/10, u_0 = v_0 = 1 the closed form with ₂F₁ (:func:`contensou_sym.derive.similarity.stop_time`)
+    is 33.5801868285537101451740…; on the axes τ* = 3πv_0/7 and 16u_0/(5μ):
+
+    >>> tau = pade_stop_time_ball("0.1", 1, 1, 20)
+    >>> print(tau.str(20, radius=False), tau.rad() <= 1e-17 * tau.mid())
+    33.580186828553710145 True
+    >>> print(pade_stop_time_ball(0.5, 0, 1, 20).str(15, radius=False), pade_stop_time_ball(0.5, 1, 0, 20).str(15, radius=False))
+    1.34639685153848 6.40000000000000
+    """
+
     bits = working_bits(dps)
     old_cap = ctx.cap
     try:
