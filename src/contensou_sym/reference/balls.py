@@ -45,14 +45,25 @@ __all__ = ["friction_balls", "exact_ball", "working_bits"]
 
 
 def working_bits(dps: int) -> int:
-    """Arb's working precision for a result good to dps digits: dps·log2(10) + 30 bits."""
+    """Arb's working precision for a result good to dps digits: dps·log2(10) + 30 bits.
+
+    >>> working_bits(50)                 # ⌊166.1⌋ + 30
+    196
+    """
     return int(dps * 3.3219280948873626) + 30
 
 
 def exact_ball(x: object) -> tuple[arb, Fraction | None]:
     """(ball, exact value or None for ∞) of a number the reference accepts: int, float and mpf are
     exact binary numbers; a decimal string is the rational it spells (its ball at the working
-    precision); 'inf' and float inf are ∞."""
+    precision); 'inf' and float inf are ∞.
+
+    >>> ball, q = exact_ball("0.1")
+    >>> q, ball.contains(fmpq(1, 10)), ball.rad() < 1e-15
+    (Fraction(1, 10), True, True)
+    >>> exact_ball(0.5), exact_ball(float("inf"))[1]
+    ((0.500000000000000, Fraction(1, 2)), None)
+    """
     if isinstance(x, str):
         s = x.strip().lower()
         if s in ("inf", "+inf", "infinity"):
@@ -163,7 +174,20 @@ def friction_balls(k: object, dps: int, pressure: str = "hertz") -> tuple:
     """(F, M, M_h) at k as Arb balls, each of relative radius ≤ 10^−(dps−3) (M_h is None at k = ∞).
 
     ``k`` as :func:`.law.force` takes it (already checked); raises :class:`QuadratureError` when a
-    ball is wider than that."""
+    ball is wider than that.
+
+    At k = 1 the exact values are F = 9π/32, M = 9π/128, M_h = 45π/128 (the k ≤ 1 closed forms);
+    at k = ∞ (pure sliding) F = 1, M = 0:
+
+    >>> balls = friction_balls(1, 20)
+    >>> all(b.overlaps(c * arb.pi()) for b, c in zip(balls, (fmpq(9, 32), fmpq(9, 128), fmpq(45, 128))))
+    True
+    >>> [b.str(10, radius=False) for b in balls]
+    ['0.8835729338', '0.2208932335', '1.104466167']
+    >>> friction_balls("inf", 20)
+    (1.00000000000000, 0, None)
+    """
+
     out = _friction_balls(k, dps, pressure)
     limit = arb(10) ** (3 - dps)
     for name, v in zip(("F", "M", "M_h"), out):

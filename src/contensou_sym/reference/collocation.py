@@ -188,7 +188,22 @@ def _x_and_jacobian(kind: str, t) -> tuple:
 
 
 class ExactSlip:
-    """The slip phase under the exact law from (u_0, v_0), u_0, v_0 > 0 (see the notes above)."""
+    """The slip phase under the exact law from (u_0, v_0), u_0, v_0 > 0 (see the notes above).
+
+    Built at the working precision digits + 4; ``stop`` is τ*, ``at_time(τ)`` gives (u, v, κ).
+    At μ = 1/2, u_0 = v_0 = 1, τ* = 7.2156161935882516680… (the same from the derivation's closed
+    forms of F and M, :func:`contensou_sym.derive.slip_time_quadrature.reference_stop_time`), and
+    mpmath's ``odefun`` on du/dτ = −(5μ/3π) M(k), dv/dτ = −(7/3π) F(k) gives (u, v)(0.2) =
+    (0.99415864257276211440…, 0.85591711595334606925…):
+
+    >>> with mp.workdps(24):
+    ...     s = ExactSlip(mp.mpf(1) / 2, mp.mpf(1), mp.mpf(1), 20)
+    ...     print(mp.nstr(s.stop, 20))
+    ...     u, v, kappa = s.at_time(mp.mpf("0.2"))
+    ...     print(mp.nstr(u, 18), mp.nstr(v, 18))
+    7.215616193588251668
+    0.994158642572762114 0.855917115953346069
+    """
 
     def __init__(self, mu, u0, v0, digits: int, stages: int = 0):
         self.mu, self.u0 = mu, u0
@@ -437,12 +452,28 @@ class ExactSlip:
 
 @lru_cache(maxsize=64)
 def exact_slip(mu, u0, v0, digits: int) -> ExactSlip:
-    """The solution, cached per (μ, u_0, v_0, digits); the caller sets the working precision digits + 4."""
+    """The solution, cached per (μ, u_0, v_0, digits); the caller sets the working precision digits + 4.
+
+    >>> with mp.workdps(24):
+    ...     s = exact_slip(mp.mpf(1) / 2, mp.mpf(1), mp.mpf(1), 20)
+    ...     print(mp.nstr(s.stop, 20), s is exact_slip(mp.mpf(1) / 2, mp.mpf(1), mp.mpf(1), 20))
+    7.215616193588251668 True
+    """
     return ExactSlip(mu, u0, v0, digits)
 
 
 def exact_stop(mu, u0, v0, digits: int):
-    """τ* under the exact law, at the working precision (axes from the law's own limits)."""
+    """τ* under the exact law, at the working precision (axes from the law's own limits).
+
+    Pure sliding stops at 3πv_0/(7F(∞)) = 3πv_0/7, pure pivoting at 3πu_0/(5μM(0)) = 16u_0/(5μ):
+
+    >>> with mp.workdps(24):
+    ...     half, one, zero = mp.mpf(1) / 2, mp.mpf(1), mp.mpf(0)
+    ...     print(mp.nstr(exact_stop(half, zero, one, 20), 20), mp.nstr(exact_stop(half, one, zero, 20), 20))
+    ...     print(mp.nstr(exact_stop(half, one, one, 20), 20))
+    1.3463968515384828165 6.4
+    7.215616193588251668
+    """
     rule = theta_rule(mp.prec)
     if u0 == 0:
         return 3 * mp.pi * v0 / (7 * law_limits(rule)[0])
@@ -453,7 +484,19 @@ def exact_stop(mu, u0, v0, digits: int):
 
 def exact_point(mu, u0, v0, tau, digits: int):
     """(u, v, d): (u, v) at τ under the exact law and d, the digits the end of slip costs (None if
-    τ is too close to τ* to tell which side it is on)."""
+    τ is too close to τ* to tell which side it is on).
+
+    The values of :class:`ExactSlip` (μ = 1/2, u_0 = v_0 = 1); after τ* ≈ 7.2156 the sphere rolls:
+
+    >>> with mp.workdps(24):
+    ...     half, one = mp.mpf(1) / 2, mp.mpf(1)
+    ...     u, v, d = exact_point(half, one, one, mp.mpf("0.2"), 20)
+    ...     print(mp.nstr(u, 18), mp.nstr(v, 18), d < 1)
+    ...     print(exact_point(half, one, one, mp.mpf(8), 20))
+    0.994158642572762114 0.855917115953346069 True
+    (mpf('0.0'), mpf('0.0'), 0)
+    """
+
     rule = theta_rule(mp.prec)
     if u0 == 0:   # k = ∞: du/dτ = −(5μ/3π) M(∞) = 0
         return mp.zero, max(v0 - 7 * law_limits(rule)[0] * tau / (3 * mp.pi), mp.zero), 0

@@ -205,6 +205,13 @@ def normal_load(dps: int = 50, pressure: str = "hertz") -> mpf:
 
     σ(ρ) = (3N / 2πε²) sqrt(1 − ρ²/ε²) (section 1), integrated numerically in polar
     coordinates about the contact centre.
+
+    >>> print(normal_load(20), normal_load(20, pressure="uniform"))
+    1.0 1.0
+    >>> normal_load(10)
+    Traceback (most recent call last):
+        ...
+    ValueError: dps must be >= 15 (below double precision there is no point), got 10
     """
     dps, pressure = check_dps(dps), check_pressure(pressure)
     with mp.workdps(dps + _GUARD):
@@ -239,6 +246,20 @@ def force(k: object, dps: int = 50, pressure: str = "hertz", ball: bool = False)
     :func:`transverse_force` and :func:`normal_load`.  ``ball=True``: an Arb ball (``flint.arb``)
     that provably contains F, of relative radius ≤ 10^−(dps−3), from the θ-quadrature of the chord
     moments in Arb (:mod:`.balls`); the same for :func:`moment` and :func:`moment_about_ic`.
+
+    At k = 1, F = 9π/32 (the k ≤ 1 closed form (3π/8) k − (3π/32) k³ of (1.3)); pure sliding
+    gives F = 1:
+
+    >>> print(mp.nstr(force(1, dps=20) / mp.pi, 20), force("inf", dps=20))
+    0.28125 1.0
+    >>> from flint import arb
+    >>> F = force(1, dps=20, ball=True)
+    >>> print(F.str(15, radius=False), F.overlaps(9 * arb.pi() / 32))
+    0.883572933822129 True
+    >>> force(-1)
+    Traceback (most recent call last):
+        ...
+    ValueError: k must be >= 0 (the distance of the instantaneous centre), got -1
     """
     if _flag(ball):
         return _ball(k, dps, pressure, 0, "F")
@@ -249,6 +270,9 @@ def transverse_force(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:
     """The force component along the line IC, per N f: zero by symmetry (text after eq. 1.1).
 
     Integrated numerically over the whole disk, so its size measures the quadrature's noise.
+
+    >>> abs(transverse_force(0.5, dps=20)) < mp.mpf(10) ** -20
+    True
     """
     return _friction_law(parse_k(k), check_dps(dps), check_pressure(pressure))[1]
 
@@ -258,6 +282,14 @@ def moment(k: object, dps: int = 50, pressure: str = "hertz", ball: bool = False
 
     Positive when it opposes the spin.  M = ∬ σ (P − C)·(P − I)/|P − I| dA.
     k = inf (pure sliding) gives 0.  ``ball`` as in :func:`force`.
+
+    The k ≤ 1 closed form of (1.5) is (3π/16)(1 − k² + (3/8) k⁴): 3π/16 at k = 0, 9π/128 at
+    k = 1; under the uniform pressure M(0) = ∬ ρ dA/π = 2/3:
+
+    >>> print(mp.nstr(moment(0, dps=20) / mp.pi, 20), mp.nstr(moment(1, dps=20) / mp.pi, 20))
+    0.1875 0.0703125
+    >>> print(moment(0, dps=20, pressure="uniform"), moment("inf", dps=20))
+    0.666666666666667 0.0
     """
     if _flag(ball):
         return _ball(k, dps, pressure, 1, "M")
@@ -269,7 +301,17 @@ def moment_about_ic(k: object, dps: int = 50, pressure: str = "hertz", ball: boo
 
     M_h = ∬ σ |P − I| dA, positive when it opposes the spin.  k = inf gives +inf (with
     ``ball=True``: ValueError, an infinite value has no ball).  ``ball`` as in :func:`force`.
+
+    For k ≤ 1, M_h = M + (3/4) k² (π/2 − (π/8) k²): 45π/128 at k = 1.
+
+    >>> print(mp.nstr(moment_about_ic(1, dps=20) / mp.pi, 20), moment_about_ic("inf", dps=20))
+    0.3515625 +inf
+    >>> moment_about_ic("inf", dps=20, ball=True)
+    Traceback (most recent call last):
+        ...
+    ValueError: M_h is infinite at k = inf: there is no ball to return
     """
+
     if _flag(ball):
         return _ball(k, dps, pressure, 2, "M_h")
     return _friction_law(parse_k(k), check_dps(dps), check_pressure(pressure))[3]
