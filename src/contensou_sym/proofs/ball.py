@@ -31,12 +31,26 @@ PREC = 200
 
 
 class ProofError(ArithmeticError):
-    """An enclosure could not be made as tight as asked (or a premise of the proof failed)."""
+    """An enclosure could not be made as tight as asked (or a premise of the proof failed).
+
+    >>> upper(arb("inf"))
+    Traceback (most recent call last):
+        ...
+    contensou_sym.proofs.ball.ProofError: the ball [+/- inf] is not finite
+    """
 
 
 @contextmanager
 def working(prec: int = PREC, cap: int | None = None) -> Iterator[None]:
-    """Arb's precision ``prec`` (bits) and, if given, power-series length ``cap``, restored on exit."""
+    """Arb's precision ``prec`` (bits) and, if given, power-series length ``cap``, restored on exit.
+
+    >>> before = ctx.prec
+    >>> with working(100, cap=8):
+    ...     print(ctx.prec, ctx.cap, arb.pi().str(25))
+    100 8 [3.141592653589793238462643 +/- ...]
+    >>> ctx.prec == before
+    True
+    """
     old_prec, old_cap = ctx.prec, ctx.cap
     ctx.prec = prec
     if cap is not None:
@@ -56,14 +70,25 @@ def _fraction_of(x: arb) -> Fraction:
 
 
 def upper(x: arb) -> Fraction:
-    """An exact rational ≥ every point of the ball ``x`` (a ProofError if x is not finite)."""
+    """An exact rational ≥ every point of the ball ``x`` (a ProofError if x is not finite).
+
+    The ball of 1/3 at 53 bits has radius 2^−54; its ends are dyadic rationals 2^−53 apart:
+
+    >>> third = ball(Fraction(1, 3))
+    >>> lower(third) < Fraction(1, 3) < upper(third), upper(third) - lower(third)
+    (True, Fraction(1, 9007199254740992))
+    """
     if not x.is_finite():
         raise ProofError(f"the ball {x} is not finite")
     return _fraction_of(x.upper())
 
 
 def lower(x: arb) -> Fraction:
-    """An exact rational ≤ every point of the ball ``x``."""
+    """An exact rational ≤ every point of the ball ``x``.
+
+    >>> lower(arb(2).sqrt()) ** 2 < 2
+    True
+    """
     if not x.is_finite():
         raise ProofError(f"the ball {x} is not finite")
     return _fraction_of(x.lower())
@@ -71,7 +96,16 @@ def lower(x: arb) -> Fraction:
 
 def ball(x) -> arb:
     """The ball of an exact number: int, Fraction, fmpq, SymPy Rational, or a SymPy constant
-    expression (π, square roots, …; evaluated by :func:`evaluate`)."""
+    expression (π, square roots, …; evaluated by :func:`evaluate`).
+
+    >>> with working(100):
+    ...     print(ball(Fraction(1, 3)).str(20), ball(sp.sqrt(2)).str(20))
+    [0.33333333333333333333 +/- ...] [1.4142135623730950488 +/- ...]
+    >>> ball(True)
+    Traceback (most recent call last):
+        ...
+    TypeError: ball of a bool
+    """
     if isinstance(x, arb):
         return x
     if isinstance(x, bool):
@@ -86,7 +120,11 @@ def ball(x) -> arb:
 
 
 def exact(x) -> Fraction:
-    """An exact rational (int, Fraction, SymPy Rational) as a Fraction."""
+    """An exact rational (int, Fraction, SymPy Rational) as a Fraction.
+
+    >>> exact(sp.Rational(3, 4)), exact(2)
+    (Fraction(3, 4), Fraction(2, 1))
+    """
     if isinstance(x, Fraction):
         return x
     if isinstance(x, int) and not isinstance(x, bool):
@@ -96,7 +134,16 @@ def exact(x) -> Fraction:
 
 
 def constant(expr: sp.Expr) -> arb:
-    """A SymPy constant (no free symbols) as a ball at the working precision."""
+    """A SymPy constant (no free symbols) as a ball at the working precision.
+
+    >>> with working(100):
+    ...     print(constant(sp.pi / 4).str(20))
+    [0.78539816339744830962 +/- ...]
+    >>> constant(sp.Symbol("k") + 1)
+    Traceback (most recent call last):
+        ...
+    ValueError: expr must be a constant, got k + 1
+    """
     if expr.free_symbols:
         raise ValueError(f"expr must be a constant, got {expr}")
     return evaluate(expr, {})
@@ -137,7 +184,18 @@ def evaluate(expr: sp.Expr, env: Mapping[sp.Symbol, object]):
 
     Integer powers by repeated multiplication, x^(j/2) as sqrt(x)^j, x^(−1/2) by rsqrt; asin, acos
     of balls and of series; elliptic_k, elliptic_e of balls.  Anything else raises ValueError.
+
+    >>> x = sp.Symbol("x")
+    >>> evaluate(3 * x**2 / 2 - sp.sqrt(x), {x: arb(4)})          # 24 − 2, exactly
+    22.0000000000000
+    >>> evaluate(sp.asin(x), {x: arb_series([0, 1], prec=4)})     # x + x³/6 + O(x⁴)
+    1.00000000000000*x + ([0.166666666666667 +/- ...])*x^3 + O(x^4)
+    >>> evaluate(sp.exp(x), {x: arb(1)})
+    Traceback (most recent call last):
+        ...
+    ValueError: cannot evaluate exp(x) in balls
     """
+
     if expr.is_Symbol:
         if expr not in env:
             raise ValueError(f"no value for the symbol {expr}")
