@@ -54,13 +54,21 @@ _TAIL_BITS = PREC + 20
 
 
 def asin_coefficients(n: int) -> list[Fraction]:
-    """a_0 … a_{n−1} of asin u = Σ a_j u^j: a_{2m+1} = C(2m, m)/(4^m (2m + 1))."""
+    """a_0 … a_{n−1} of asin u = Σ a_j u^j: a_{2m+1} = C(2m, m)/(4^m (2m + 1)).
+
+    >>> [str(a) for a in asin_coefficients(8)]          # u + u³/6 + 3u⁵/40 + 5u⁷/112
+    ['0', '1', '0', '1/6', '0', '3/40', '0', '5/112']
+    """
     return [Fraction(comb(j - 1, (j - 1) // 2), 4 ** ((j - 1) // 2) * j) if j % 2 else Fraction(0)
             for j in range(n)]
 
 
 def sqrt_coefficients(n: int) -> list[Fraction]:
-    """s_0 … s_{n−1} of sqrt(1 − u²) = Σ s_j u^j: s_{2m} = (−1)^m C(1/2, m)."""
+    """s_0 … s_{n−1} of sqrt(1 − u²) = Σ s_j u^j: s_{2m} = (−1)^m C(1/2, m).
+
+    >>> [str(s) for s in sqrt_coefficients(7)]          # 1 − u²/2 − u⁴/8 − u⁶/16
+    ['1', '0', '-1/2', '0', '-1/8', '0', '-1/16']
+    """
     out = []
     for j in range(n):
         if j % 2:
@@ -85,6 +93,18 @@ class HertzLaw:
     ``inner(x)``: F/k or M at k = x (a ball or a series in k), k ∈ [0, 1];
     ``near(x)``: X at y = x, y ∈ [0, Y_1];
     ``far(x0, n)``: the series (length n) of F or kM at u = x0 + h, for a ball x0 ⊂ [0, U_1].
+
+    At k = 1 (x = 1 inner, y = 0 near) F = 9π/32 on both sides; at k = ∞ (u = 0) F = 1, and its
+    far series is F = 1 − u²/10 + … (exact rationals):
+
+    >>> F = HertzLaw("force")
+    >>> with working(100):
+    ...     print(F.inner(arb(1)).overlaps(9 * arb.pi() / 32), F.near(arb(0)).overlaps(9 * arb.pi() / 32))
+    ...     print(F.far(arb(0), 1))
+    True True
+    1.0000000000000000000000000000 + O(x^1)
+    >>> [str(g) for g in F.far_coeffs[:3]]
+    ['1', '0', '-1/10']
     """
 
     def __init__(self, name: str, n_far: int = 240):
@@ -146,7 +166,18 @@ class HertzLaw:
 
 class ExactSeries:
     """G(x) = Σ g_j x^j with exact rational ``coeffs`` g_0 … g_{N_max} and a ``bound`` C ≥ |g_j| for
-    every j (also beyond N_max): evaluated as the truncated series plus a ball for the tail."""
+    every j (also beyond N_max): evaluated as the truncated series plus a ball for the tail.
+
+    The geometric series 1/(1 − x) (g_j = 1, C = 1) at x = 1/4: 4/3, derivative 16/9:
+
+    >>> G = ExactSeries([Fraction(1)] * 200, Fraction(1), "geometric")
+    >>> with working(100):
+    ...     s = G(arb(1) / 4, 2)
+    ...     print(s.coeffs()[0].overlaps(arb(4) / 3), s.coeffs()[1].overlaps(arb(16) / 9))
+    True True
+    >>> G.terms(Fraction(1, 4))           # the least n with (1/4)^n/(1 − 1/4) ≤ 2^−220
+    111
+    """
 
     def __init__(self, coeffs: list[Fraction], bound: Fraction, name: str = ""):
         self.coeffs, self.bound, self.name = coeffs, bound, name
@@ -157,7 +188,17 @@ class ExactSeries:
     def of_products(cls, parts, p: int, n: int, name: str = "") -> "ExactSeries":
         """The series of Σ_i P_i(x)·S_i(x)/x^p for polynomials P_i (coefficient lists) and series
         S_i (coefficient lists with |coefficient| ≤ 1): the coefficients below x^p must cancel
-        (checked, exactly); the bound is Σ_i Σ_j |P_ij|."""
+        (checked, exactly); the bound is Σ_i Σ_j |P_ij|.
+
+        (asin x − x)/x³ = 1/6 + 3x²/40 + 5x⁴/112 + …, with the bound 1 + 1:
+
+        >>> n = 8
+        >>> one = [Fraction(1)] + [Fraction(0)] * (n + 2)
+        >>> G = ExactSeries.of_products((([Fraction(1)], asin_coefficients(n + 3)),
+        ...                              ([Fraction(0), Fraction(-1)], one)), 3, n)
+        >>> [str(g) for g in G.coeffs[:5]], G.bound
+        (['1/6', '0', '3/40', '0', '5/112'], Fraction(2, 1))
+        """
         bracket = [sum((P[i] * S[j - i] for P, S in parts for i in range(len(P)) if 0 <= j - i < len(S)),
                        Fraction(0)) for j in range(n + p)]
         if any(bracket[j] != 0 for j in range(p)):
@@ -191,7 +232,15 @@ class ExactSeries:
 
 
 def laurent(e: sp.Expr, var: sp.Symbol = U) -> dict[int, Fraction]:
-    """{exponent: coefficient} of a Laurent polynomial in ``var`` over ℚ."""
+    """{exponent: coefficient} of a Laurent polynomial in ``var`` over ℚ.
+
+    >>> sorted(laurent(3 / U + 2 + U**2 / 5).items())
+    [(-1, Fraction(3, 1)), (0, Fraction(2, 1)), (2, Fraction(1, 5))]
+    >>> laurent(sp.sqrt(U))
+    Traceback (most recent call last):
+        ...
+    contensou_sym.derive.calculus.DerivationError: sqrt(u) is not a Laurent polynomial in u over Q
+    """
     out: dict[int, Fraction] = {}
     for term in sp.Add.make_args(sp.expand(e)):
         c, j = term.as_coeff_exponent(var)
@@ -203,5 +252,12 @@ def laurent(e: sp.Expr, var: sp.Symbol = U) -> dict[int, Fraction]:
 
 @lru_cache(maxsize=None)
 def hertz_law(name: str) -> HertzLaw:
-    """The :class:`HertzLaw` of ``name`` (built once per process)."""
+    """The :class:`HertzLaw` of ``name`` (built once per process).
+
+    F at k = ∞ is 1 = ∫(3/4)(1 − x²) dx over [−1, 1] (and kM there is 1/5):
+
+    >>> hertz_law("force") is hertz_law("force"), hertz_law("force").far_coeffs[0]
+    (True, Fraction(1, 1))
+    """
+
     return HertzLaw(name)

@@ -24,7 +24,21 @@ def fit_max_error(quantity: str, kind: str = "rel") -> Enclosure:
     """The enclosure of max |e| over k ∈ [0, ∞] of the fit (1.4) (``quantity="force"``) or (1.6)
     (``"moment"``) against the exact law, e = fit/exact − 1 (``kind="rel"``) or fit − exact
     (``"abs"``, in units of Nf and Nfε): ``lo ≤ max |e| ≤ hi`` (exact rationals, hi − lo ≤
-    1e−10·hi), the sign of e there, and ``k_intervals``/``k``, where the maximum lies."""
+    1e−10·hi), the sign of e there, and ``k_intervals``/``k``, where the maximum lies.
+
+    The proof takes seconds (the derivation of the exact law first): shown, not run.  The
+    maximum of the force fit's relative error is −0.39140025393449… at k = 0.90591850038…
+    (mpmath: the root of d(fit/F)/dk on the k ≤ 1 polynomial F = (3π/8) k − (3π/32) k³):
+
+    >>> e = fit_max_error("force")                                   # doctest: +SKIP
+    >>> f"{float(e.lo):.6f}", e.sign, float(e.width) <= 1e-10           # doctest: +SKIP
+    ('0.391400', -1, True)
+    >>> fit_max_error("torque")
+    Traceback (most recent call last):
+        ...
+    ValueError: quantity must be one of 'force', 'moment', got 'torque'
+    """
+
     choice("quantity", quantity, tuple(FITS))
     choice("kind", kind, KINDS)
     return _fit_max_error(quantity, kind)

@@ -57,7 +57,18 @@ def interval_ball(a: Fraction, b: Fraction) -> arb:
 @dataclass(frozen=True)
 class Piece:
     """e on s ∈ [lo, hi]: ``series(a, b, n)`` is the Arb series (length n) of e at a ball containing
-    [a, b] ⊂ [lo, hi] (a = b: at the point); ``k_of(a, b)`` the (k_lo, k_hi) of [a, b], None for ∞."""
+    [a, b] ⊂ [lo, hi] (a = b: at the point); ``k_of(a, b)`` the (k_lo, k_hi) of [a, b], None for ∞.
+
+    e(s) = s(1 − s) on [0, 1], with s = k:
+
+    >>> from flint import arb_series
+    >>> def series(a, b, n):
+    ...     s = arb_series([interval_ball(a, b), 1], prec=n)
+    ...     return s * (1 - s)
+    >>> parabola = Piece("parabola", Fraction(0), Fraction(1), series, lambda a, b: (a, b))
+    >>> parabola.series(Fraction(1, 2), Fraction(1, 2), 3)        # 1/4 − h², at s = 1/2 + h
+    0.250000000000000 + (-1.00000000000000)*x^2 + O(x^3)
+    """
 
     name: str
     lo: Fraction
@@ -73,7 +84,12 @@ class Enclosure:
     (k_lo, k_hi), k_hi None for ∞, whose union holds every point where |e| ≥ lo, hence every
     maximiser; ``k`` their hull; ``evaluations`` the count of ball evaluations (the proof's cost,
     deterministic) and ``seconds`` the processor time the proof took where it was made (for the
-    record only)."""
+    record only).
+
+    >>> e = Enclosure(Fraction(99, 400), Fraction(1, 4), 1, ((Fraction(1, 4), Fraction(3, 4)),), 10)
+    >>> e.width, e.k, e.signed
+    (Fraction(1, 100), (Fraction(1, 4), Fraction(3, 4)), (Fraction(99, 400), Fraction(1, 4)))
+    """
 
     lo: Fraction
     hi: Fraction
@@ -154,7 +170,22 @@ def _clusters(live: list) -> list:
 
 def enclose_max(pieces: Sequence[Piece], order: int = ORDER, rel_tol: Fraction = REL_TOL,
                 initial: int = 16) -> Enclosure:
-    """The :class:`Enclosure` of max |e| over the union of ``pieces`` (see the module docstring)."""
+    """The :class:`Enclosure` of max |e| over the union of ``pieces`` (see the module docstring).
+
+    max s(1 − s) over [0, 1] is 1/4, at s = 1/2:
+
+    >>> from flint import arb_series
+    >>> def series(a, b, n):
+    ...     s = arb_series([interval_ball(a, b), 1], prec=n)
+    ...     return s * (1 - s)
+    >>> e = enclose_max([Piece("parabola", Fraction(0), Fraction(1), series, lambda a, b: (a, b))])
+    >>> e.lo <= Fraction(1, 4) <= e.hi, e.width <= REL_TOL, e.sign
+    (True, True, 1)
+    >>> kl, kh = e.k
+    >>> kl <= Fraction(1, 2) <= kh
+    True
+    """
+
     t_start = time.process_time()
     heap: list = []
     count = 0
