@@ -36,7 +36,14 @@ KINDS = ("rel", "abs")
 
 @dataclass(frozen=True)
 class RationalLaw:
-    """R(k), a rational function of k, reduced for each piece (ball coefficients)."""
+    """R(k), a rational function of k, reduced for each piece (ball coefficients).
+
+    The fit (1.4) reduced: R/k on the inner piece (3π/8 at k = 0), R(1/u) on the far piece (1 at u = 0):
+
+    >>> R = RationalLaw.of("force", 3 * sp.pi * k / (8 + 3 * sp.pi * k))
+    >>> R.inner(arb(0)).overlaps(3 * arb.pi() / 8), R.far(arb(0)).overlaps(arb(1))
+    (True, True)
+    """
 
     inner: RationalFunction
     near: RationalFunction
@@ -51,7 +58,13 @@ class RationalLaw:
 
 @dataclass(frozen=True)
 class SplitPolynomial:
-    """P(y) of a split law, y = sqrt(1 − 1/k²): F ≈ P(y), M ≈ P(y)/k on k > 1, exact on k ≤ 1."""
+    """P(y) of a split law, y = sqrt(1 − 1/k²): F ≈ P(y), M ≈ P(y)/k on k > 1, exact on k ≤ 1.
+
+    >>> y = sp.Symbol("y")
+    >>> law = SplitPolynomial.of([sp.Integer(1), sp.Rational(-1, 2)], y)      # P = 1 − y/2
+    >>> law.P.degree, law.P(arb(1) / 2)
+    (1, 0.750000000000000)
+    """
 
     P: Polynomial
 
@@ -72,7 +85,29 @@ def _series_variable(a: Fraction, b: Fraction, n: int) -> arb_series:
 
 def pieces(name: str, kind: str, law, exact: HertzLaw | None = None) -> list[Piece]:
     """The pieces of e = R/X − 1 or R − X for ``law`` (:class:`RationalLaw` or
-    :class:`SplitPolynomial`) against the Hertz law of ``name`` ("force" or "moment")."""
+    :class:`SplitPolynomial`) against the Hertz law of ``name`` ("force" or "moment").
+
+    The fit (1.4) against F: e = 0 at k = 0 with slope −3π/8 (fit/k = (3π/8)(1 − 3πk/8 + …),
+    F/k = 3π/8 + O(k²)), e = 32/(24 + 9π) − 1 = (8 − 9π)/(24 + 9π) at k = 1, e = 0 at k = ∞:
+
+    >>> R = RationalLaw.of("force", 3 * sp.pi * k / (8 + 3 * sp.pi * k))
+    >>> inner, near, far = pieces("force", "rel", R)
+    >>> inner.name, near.name, far.name, (near.hi, far.hi)
+    ('inner', 'near', 'far', (Fraction(12, 13), Fraction(5, 13)))
+    >>> from contensou_sym.proofs.ball import PREC, working
+    >>> with working(PREC):
+    ...     e0, slope = inner.series(Fraction(0), Fraction(0), 2).coeffs()
+    ...     e1 = inner.series(Fraction(1), Fraction(1), 1).coeffs()[0]
+    ...     e_inf = far.series(Fraction(0), Fraction(0), 1).coeffs()[0]
+    ...     print(e0.contains(0), slope.overlaps(-3 * arb.pi() / 8),
+    ...           e1.overlaps((8 - 9 * arb.pi()) / (24 + 9 * arb.pi())), e_inf.contains(0))
+    True True True True
+    >>> pieces("force", "max", R)
+    Traceback (most recent call last):
+        ...
+    ValueError: kind must be one of ('rel', 'abs'), got 'max'
+    """
+
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
     X = exact or hertz_law(name)
