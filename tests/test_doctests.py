@@ -13,7 +13,8 @@ least one ``>>>`` example in its docstring, but for
 * :data:`PENDING`: modules being rewritten now, not yet covered (this set is to be emptied);
 * :data:`NEVER`: what is never given an example: the registered checks of
   ``verification/checks/`` (each is run by ``contensou-sym verify`` and its tests, and a check's
-  docstring is the claim it checks) and the command lines (``cli.py``, the ``main`` of each tool).
+  docstring is the claim it checks) and the command lines (``cli.py``, the ``main`` of each tool
+  and of the modules run by ``python -m``).
 """
 
 from __future__ import annotations
@@ -43,16 +44,13 @@ PENDING = (
 )
 
 #: Never given examples (permanent): the registered checks (modules, patterns) and the command
-#: lines (modules, or ``module:name`` for one function).
+#: lines (modules, or ``module:name`` for one function: the ``main`` of the tools and of the
+#: modules run by ``python -m``).
 NEVER = (
     "verification/checks/*",
     "cli.py", "__main__.py",
-    "tools/*:main",
+    "tools/*:main", "proofs/ladders.py:main", "generate/ladder_laws.py:main",
 )
-
-
-#: patterns of modules being moved or created now (may match nothing for a while)
-MOVING = ("reference.py", "reference/*", "proofs/*")
 
 
 def _relative(path: Path) -> str:
@@ -125,5 +123,4 @@ def test_every_public_function_and_class_has_an_example():
 def test_the_exclusions_name_real_modules():
     for pattern in PENDING + NEVER:
         path = pattern.partition(":")[0]
-        if path not in MOVING:
-            assert any(fnmatch.fnmatch(m, path) for m in MODULES), pattern
+        assert any(fnmatch.fnmatch(m, path) for m in MODULES), pattern

@@ -55,14 +55,30 @@ def _decimal(x: Fraction, digits: int, up: bool) -> str:
 
 
 def proved_row(enc: Enclosure) -> tuple:
-    """(lo, hi, ((k_lo, k_hi), …)) as committed: decimal strings, outward; 'inf' for k = ∞."""
+    """(lo, hi, ((k_lo, k_hi), …)) as committed: decimal strings, outward; 'inf' for k = ∞.
+
+    >>> e = Enclosure(Fraction(1, 3), Fraction(2, 3), 1, ((Fraction(1, 7), None),), 0)
+    >>> proved_row(e)               # lo down, hi up to 14 digits; k_lo down to 8
+    ('0.33333333333333', '0.66666666666667', (('0.14285714', 'inf'),))
+    """
     ks = tuple((_decimal(kl, K_DIGITS, False) if kl else "0", "inf" if kh is None else _decimal(kh, K_DIGITS, True))
                for kl, kh in enc.k_intervals)
     return _decimal(enc.lo, DIGITS, False), _decimal(enc.hi, DIGITS, True), ks
 
 
 def ladder_enclosure(law) -> Enclosure:
-    """The enclosure of max |law/exact − 1| over k ∈ [0, ∞] of a ladder law (:class:`rational.Law`)."""
+    """The enclosure of max |law/exact − 1| over k ∈ [0, ∞] of a ladder law (:class:`rational.Law`).
+
+    The first rung of the force ladder is the fit (1.4), whose relative error peaks at
+    −0.39140025393449… at k = 0.905918500… (mpmath, on the k ≤ 1 polynomial of (1.3)); the
+    proof (seconds) is shown, not run:
+
+    >>> law = ladder_laws.ladder("force")[0]
+    >>> law.family, law.n
+    ('pade', 1)
+    >>> proved_row(ladder_enclosure(law))                    # doctest: +SKIP
+    ('0.39140025393443', '0.39140025394123', (('0.90590667', '0.90592957'),))
+    """
     return _ladder_enclosure(law.quantity, law.family, law.n, tuple(map(str, law.num)), tuple(map(str, law.den)))
 
 
@@ -73,7 +89,14 @@ def _ladder_enclosure(name: str, family: str, n: int, num: tuple, den: tuple) ->
 
 
 def split_enclosure(law) -> Enclosure:
-    """The enclosure of max |law/exact − 1| over k > 1 of a split law (:class:`split_ladder.SplitLaw`)."""
+    """The enclosure of max |law/exact − 1| over k > 1 of a split law (:class:`split_ladder.SplitLaw`).
+
+    Shown, not run (seconds): the split force law of degree 6, as in its committed PROVED row:
+
+    >>> law = split_laws.split_ladder("force")[0]             # doctest: +SKIP
+    >>> proved_row(split_enclosure(law)) == tuple(_split_ladder_data.PROVED["force:6"])   # doctest: +SKIP
+    True
+    """
     return _split_enclosure(law.quantity, law.degree, tuple(map(str, law.coeffs)))
 
 
@@ -83,19 +106,38 @@ def _split_enclosure(name: str, degree: int, coeffs: tuple) -> Enclosure:
 
 
 def ladder_rows() -> dict:
-    """{'quantity:family:n': proved row} for every committed ladder law."""
+    """{'quantity:family:n': proved row} for every committed ladder law.
+
+    A minute of proofs: shown, not run.
+
+    >>> ladder_rows()["force:pade:1"]                         # doctest: +SKIP
+    ('0.39140025393443', '0.39140025394123', (('0.90590667', '0.90592957'),))
+    """
     return {f"{name}:{law.family}:{law.n}": proved_row(ladder_enclosure(law))
             for name in QUANTITY_NAMES for law in ladder_laws.ladder(name)}
 
 
 def split_rows() -> dict:
-    """{'quantity:degree': proved row} for every committed split law."""
+    """{'quantity:degree': proved row} for every committed split law.
+
+    A minute of proofs: shown, not run.
+
+    >>> split_rows()["force:6"]                               # doctest: +SKIP
+    ('0.00027305125394054', '0.00027305125395295', (('1.2360220', '1.2360417'), ('2.5022080', '2.5022334')))
+    """
     return {f"{name}:{law.degree}": proved_row(split_enclosure(law))
             for name in QUANTITY_NAMES for law in split_laws.split_ladder(name)}
 
 
 def problems() -> list[str]:
-    """What differs between the committed PROVED tables and the enclosures proved afresh."""
+    """What differs between the committed PROVED tables and the enclosures proved afresh.
+
+    Every committed law proved again (about two minutes): shown, not run.
+
+    >>> problems()                                            # doctest: +SKIP
+    []
+    """
+
     out = []
     for table, fresh in ((getattr(_ladder_data, "PROVED", {}), ladder_rows()),
                          (getattr(_split_ladder_data, "PROVED", {}), split_rows())):

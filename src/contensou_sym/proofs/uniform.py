@@ -54,7 +54,12 @@ X = sp.Symbol("x", positive=True)   # k on k ≤ 1, 1/k on k ≥ 1
 
 def elliptic_coefficients(n: int) -> tuple[list[Fraction], list[Fraction]]:
     """(κ_j, ε_j), j < n: K(m) = (π/2) Σ κ_j m^j, E(m) = (π/2) Σ ε_j m^j, κ_j = (C(2j, j)/4^j)²,
-    ε_j = κ_j/(1 − 2j)."""
+    ε_j = κ_j/(1 − 2j).
+
+    >>> kappa, eps = elliptic_coefficients(3)       # K = (π/2)(1 + m/4 + 9m²/64 + …), E = (π/2)(1 − m/4 − 3m²/64 − …)
+    >>> [str(c) for c in kappa], [str(c) for c in eps]
+    (['1', '1/4', '9/64'], ['1', '-1/4', '-3/64'])
+    """
     kappa, c = [], Fraction(1)
     for j in range(n):
         if j:
@@ -72,7 +77,20 @@ def _in_m_squared(coeffs: list[Fraction]) -> list[Fraction]:
 
 class UniformLaw:
     """F or M of the uniform pressure in balls: ``series_piece(side)`` and ``elliptic(side, x0, n, touches_one)``
-    of the reduced value in x (side "inner": x = k, "outer": x = 1/k)."""
+    of the reduced value in x (side "inner": x = k, "outer": x = 1/k).
+
+    The flat punch: F/k = 1 − k²/8 + … at k = 0, F = 1 − 1/(8k²) + … at k = ∞ (exact series), and
+    F(1) = 8/(3π) (the same from :func:`contensou_sym.reference.force` with ``pressure="uniform"``,
+    by quadrature of the model):
+
+    >>> F = UniformLaw("force")
+    >>> [str(c) for c in F.series["inner"].coeffs[:3]], [str(c) for c in F.series["outer"].coeffs[:3]]
+    (['1', '0', '-1/8'], ['1', '0', '-1/8'])
+    >>> from contensou_sym.proofs.ball import working
+    >>> with working(100):
+    ...     print(F.elliptic("inner", arb(1), 2, True).coeffs()[0].overlaps(8 / (3 * arb.pi())))
+    True
+    """
 
     def __init__(self, name: str, n_series: int = 520):
         self.name = name
@@ -138,6 +156,11 @@ def _ke_series(m: arb, n: int) -> tuple[arb_series, arb_series]:
 
 @lru_cache(maxsize=None)
 def uniform_law(name: str) -> UniformLaw:
+    """The :class:`UniformLaw` of ``name`` (built once per process).
+
+    >>> uniform_law("force") is uniform_law("force")
+    True
+    """
     return UniformLaw(name)
 
 
@@ -186,7 +209,15 @@ def pieces(name: str, kind: str, law: RationalLaw) -> list[Piece]:
 
 def fit_max_error(name: str, n: int, a: int, kind: str = "rel") -> Enclosure:
     """The enclosure of max |e| over k ∈ [0, ∞] of the uniform-pressure two-point Padé fit of degree
-    n matching a terms at 0 (:func:`contensou_sym.derive.uniform.two_point_pade`)."""
+    n matching a terms at 0 (:func:`contensou_sym.derive.uniform.two_point_pade`).
+
+    The proof (seconds to minutes, the enclosure goes to ε ~ 1e−13 at k = 1) is shown, not run:
+
+    >>> e = fit_max_error("force", 1, 1)                     # doctest: +SKIP
+    >>> float(e.width) <= 1e-10, e.lo <= e.hi                # doctest: +SKIP
+    (True, True)
+    """
+
     law = uniform.two_point_pade(name, n, a)
     if law is None:
         raise ValueError(f"there is no two-point Padé law of degree {n} with a = {a} for {name}")
