@@ -34,7 +34,21 @@ __all__ = ["pade_rung", "minimax_law", "ladder", "ladder_data_source", "committe
 def pade_rung(name: str, n: int) -> Law | None:
     """The two-point Padé law of degree n on the ladder, as committed in ``_ladder_data.PADE``
     (split and exact t-form coefficients over ℚ(π); the tests re-derive them with
-    :func:`two_point_pade`)."""
+    :func:`two_point_pade`).
+
+    The rung of degree 1 of the force is the fit (1.4), F = 3πk/(8 + 3πk); that of the moment (1.6):
+
+    >>> from contensou_sym.derive.symbols import k
+    >>> law = pade_rung("force", 1)
+    >>> law.num, law.den, law.split
+    ((3*pi/8,), (1, -1 + 3*pi/8), (1, 1))
+    >>> sp.simplify(law.expr() - 3 * sp.pi * k / (8 + 3 * sp.pi * k))
+    0
+    >>> sp.simplify(pade_rung("moment", 1).expr() - 3 * sp.pi / (16 + 15 * sp.pi * k))
+    0
+    >>> pade_rung("force", 99) is None
+    True
+    """
     entry = _ladder_data.PADE.get(f"{name}:{n}")
     if entry is None:
         return None
@@ -45,7 +59,17 @@ def pade_rung(name: str, n: int) -> Law | None:
 
 @lru_cache(maxsize=None)
 def minimax_law(name: str, n: int) -> Law | None:
-    """The committed minimax law of degree n (None if not fitted; M of degree 1 is (1.6))."""
+    """The committed minimax law of degree n (None if not fitted; M of degree 1 is (1.6)).
+
+    The minimax force law of degree 1 has the form ck/(1 + ck) (t-form P = c, Q = 1 + (c − 1)t),
+    with c fitted to 30 digits:
+
+    >>> law = minimax_law("force", 1)
+    >>> law.family, law.n, law.split, float(law.num[0]) == float(1 + law.den[1])
+    ('minimax', 1, (0, 1), True)
+    >>> minimax_law("moment", 1) is None
+    True
+    """
     entry = _ladder_data.MINIMAX.get(f"{name}:{n}")
     if entry is None:
         return None
@@ -55,7 +79,15 @@ def minimax_law(name: str, n: int) -> Law | None:
 
 
 def ladder(name: str) -> list[Law]:
-    """Every committed law for ``name``, two-point Padé and minimax, by increasing degree."""
+    """Every committed law for ``name``, two-point Padé and minimax, by increasing degree.
+
+    >>> [(law.family, law.n) for law in ladder("force")][:4]
+    [('pade', 1), ('minimax', 1), ('pade', 2), ('minimax', 2)]
+    >>> ladder("torque")
+    Traceback (most recent call last):
+        ...
+    ValueError: quantity must be one of 'force', 'moment', got 'torque'
+    """
     pade.check_quantity(name)
     out = []
     for n in range(1, MAX_DEGREE + 1):
@@ -70,7 +102,23 @@ DATA_TABLES = ("PADE", "MINIMAX", "CERTIFIED", "PROVED")
 
 
 def ladder_data_source(data: dict) -> str:
-    """Text of :mod:`contensou_sym._ladder_data` for the fitted and certified ``data``."""
+    """Text of :mod:`contensou_sym._ladder_data` for the fitted and certified ``data``.
+
+    >>> text = ladder_data_source({"PADE": {"force:1": ((1, 1), ("3*pi/8",), ("1", "-1 + 3*pi/8"))}})
+    >>> print(text[text.index("PADE = {"):].strip())
+    PADE = {
+        'force:1': ((1, 1), ('3*pi/8',), ('1', '-1 + 3*pi/8')),
+    }
+    <BLANKLINE>
+    MINIMAX = {
+    }
+    <BLANKLINE>
+    CERTIFIED = {
+    }
+    <BLANKLINE>
+    PROVED = {
+    }
+    """
     lines = ['"""The committed rational ladder (generated: ``python -m contensou_sym.generate.ladder_laws``; do not edit).',
              "",
              "PADE         ((a, b), P, Q): the two-point Padé law of degree n matching a terms at k = 0 and b",
@@ -94,13 +142,22 @@ def ladder_data_source(data: dict) -> str:
 
 
 def committed_ladder_data_source() -> str:
-    """Text of :mod:`contensou_sym._ladder_data` for the data it holds (its canonical form)."""
+    """Text of :mod:`contensou_sym._ladder_data` for the data it holds (its canonical form).
+
+    >>> committed_ladder_data_source() == DATA_PATH.read_text(encoding="utf-8")
+    True
+    """
 
     return ladder_data_source({key: getattr(_ladder_data, key, {}) for key in DATA_TABLES})
 
 
 def write_ladder_data(data: dict) -> None:
-    """Write :mod:`contensou_sym._ladder_data`."""
+    """Write :mod:`contensou_sym._ladder_data`.
+
+    Rewrites the committed file: shown, not run.
+
+    >>> write_ladder_data({key: getattr(_ladder_data, key) for key in DATA_TABLES})   # doctest: +SKIP
+    """
     DATA_PATH.write_text(ladder_data_source(data), encoding="utf-8")
 
 
@@ -114,6 +171,11 @@ def ladder_data_problems(dps: int = 40) -> list[str]:
     value must be the exact end value.  A changed digit of any coefficient or certificate fails.
     The proved enclosure of each law (``PROVED``) must be consistent with its measured maximum
     (:func:`proved_row_problems`).
+
+    Twenty seconds of mpmath: shown, not run.
+
+    >>> ladder_data_problems()                     # doctest: +SKIP
+    []
     """
 
     problems = []
@@ -162,7 +224,21 @@ def proved_row_problems(label: str, row, value: str, k_value: str) -> list[str]:
     """The consistency of a committed enclosure (lo, hi, k-intervals) with the law's measured
     maximum ``value`` at ``k_value``: 0 < lo ≤ hi, hi − lo ≤ 1e−9·hi, |value| ∈ [lo, hi] (a sampled
     value cannot exceed the maximum; below lo the sampling missed the peak), and ``k_value`` in one
-    of the k-intervals.  (:mod:`contensou_sym.proofs.ladders` proves the enclosures themselves.)"""
+    of the k-intervals.  (:mod:`contensou_sym.proofs.ladders` proves the enclosures themselves.)
+
+    The fit (1.4): measured maximum −0.39140025393449… at k = 0.90591850038… (mpmath: the root of
+    the derivative of its relative error), inside its proved row:
+
+    >>> row = _ladder_data.PROVED["force:pade:1"]
+    >>> row
+    ('0.39140025393443', '0.39140025394123', (('0.90590667', '0.90592957'),))
+    >>> proved_row_problems("PROVED['force:pade:1']", row, *_ladder_data.CERTIFIED["force:pade:1"])
+    []
+    >>> for problem in proved_row_problems("row", row, "0.5", "0.9059"):
+    ...     print(problem)
+    row: the measured maximum 0.5 is outside the proved [0.39140025393443, 0.39140025394123]
+    row: the measured argmax k = 0.9059 is in none of the proved k-intervals
+    """
     if row is None:
         return [f"{label} missing (run python -m contensou_sym.proofs.ladders)"]
     lo, hi, ks = Fraction(row[0]), Fraction(row[1]), row[2]
@@ -277,6 +353,15 @@ def kernel_rounding_bound(name: str, num: Sequence[float], den: Sequence[float])
     u), the denominators by :class:`_LowerBound` less the coefficients' rounding u A(b).  The
     result is multiplied by 1 + 2^−20 (the higher-order terms are below 2^−20 of it) and rounded
     up.  Where the result is subnormal its rounding is absolute (the spacing 2^−1074), not covered.
+
+    For P = Q = 1 (F = t, M = 1 − t: d = 0, cond = 1) both bounds are u (4 + 1 + 1) = 6u, times
+    1 + 2^−20:
+
+    >>> bound = kernel_rounding_bound("force", (1.0,), (1.0,))
+    >>> Fraction(bound) >= 6 * _U * (1 + Fraction(1, 2**20)), f"{bound / float(_U):.8f}"
+    (True, '6.00000572')
+    >>> kernel_rounding_bound("moment", (1.0,), (1.0,)) == bound
+    True
     """
     P = [Fraction(c) for c in num]
     Q = [Fraction(c) for c in den]
@@ -305,7 +390,11 @@ def kernel_rounding_bound(name: str, num: Sequence[float], den: Sequence[float])
 
 
 def float_up(x: Fraction) -> float:
-    """The least float64 ≥ x."""
+    """The least float64 ≥ x.
+
+    >>> float_up(Fraction(1, 3)), float(Fraction(1, 3)) < Fraction(1, 3), float_up(Fraction(1, 2))
+    (0.33333333333333337, True, 0.5)
+    """
     out = float(x)
     return out if Fraction(out) >= x else math.nextafter(out, math.inf)
 
@@ -316,7 +405,15 @@ def numeric_source() -> str:
     proved rounding bound of the kernel (:func:`kernel_rounding_bound`, times 1 + max_rel: a bound
     on the error that the rounding adds to max_rel against the exact law) (consumer:
     :mod:`contensou_sym.numeric.laws`, NumPy only).  Registered with :mod:`contensou_sym.codegen`
-    (``contensou-sym regenerate``)."""
+    (``contensou-sym regenerate``).
+
+    What ``contensou-sym regenerate --check`` compares with the committed file (seconds: shown,
+    not run):
+
+    >>> numeric_source() == NUMERIC_PATH.read_text(encoding="utf-8")      # doctest: +SKIP
+    True
+    """
+
 
     head = ['"""Generated from contensou_sym.generate._ladder_data by contensou_sym.generate.ladder_laws.numeric_source(); do not edit.',
             "",
