@@ -45,6 +45,16 @@ def torsional_coefficient(eps: float, f: float, *, reading: str = "law") -> floa
     M(0) is evaluated by the package's law (:func:`contensou_sym.numeric.moment`), not typed in.
     ``reading="diameter"``: μ_3 = 2ε, MuJoCo's documentation read literally (the diameter of the
     contact patch); its pivoting moment is :func:`pivot_moment_ratio` times the law's.
+
+    >>> import math
+    >>> abs(torsional_coefficient(1.0, 1.0) - 3 * math.pi / 16) < 1e-15    # M(0) = 3π/16
+    True
+    >>> torsional_coefficient(0.001, 0.3, reading="diameter")
+    0.002
+    >>> torsional_coefficient(0.001, 0.3, reading="radius")
+    Traceback (most recent call last):
+        ...
+    ValueError: reading must be one of 'law', 'diameter', got 'radius'
     """
     e = real("eps", eps, positive=True)
     ff = real("f", f, positive=True)
@@ -55,7 +65,15 @@ def torsional_coefficient(eps: float, f: float, *, reading: str = "law") -> floa
 
 
 def pivot_moment_ratio(f: float) -> float:
-    """MuJoCo's pivoting moment with μ_3 = 2ε over the law's: 2/(f M(0)) = 32/(3π f)."""
+    """MuJoCo's pivoting moment with μ_3 = 2ε over the law's: 2/(f M(0)) = 32/(3π f).
+
+    >>> f"{pivot_moment_ratio(0.3):.6f}"          # 32/(0.9π) = 11.3176848…
+    '11.317685'
+    >>> pivot_moment_ratio(0)
+    Traceback (most recent call last):
+        ...
+    ValueError: f must be positive, got 0.0
+    """
     ff = real("f", f, positive=True)
     return 2.0 / (ff * float(moment(0.0)))
 
@@ -63,7 +81,18 @@ def pivot_moment_ratio(f: float) -> float:
 def hertz_radius(R: float, N: float, E: float, nu: float, E2: float | None = None,
                  nu2: float | None = None) -> float:
     """Hertz contact radius of a ball of radius R pressed with N on a flat: (3 N R/(4 E*))^(1/3),
-    1/E* = (1 − ν²)/E + (1 − ν_2²)/E_2 (the flat of the ball's material unless E2, nu2 given)."""
+    1/E* = (1 − ν²)/E + (1 − ν_2²)/E_2 (the flat of the ball's material unless E2, nu2 given).
+
+    A steel ball of radius 1 cm (E = 210 GPa, ν = 0.3) pressed with 1 N on steel:
+    ε = (3 · 0.01 · 2 · 0.91/(4 · 210e9))^(1/3) = 4.0207257…e−5 m (mpmath):
+
+    >>> f"{hertz_radius(0.01, 1.0, 210e9, 0.3):.6e}"
+    '4.020726e-05'
+    >>> hertz_radius(0.01, 1.0, 210e9, 0.6)
+    Traceback (most recent call last):
+        ...
+    ValueError: nu must be at most 0.5, got 0.6
+    """
     RR = real("R", R, positive=True)
     NN = real("N", N, positive=True)
     h = Hertz(E, nu, E2, nu2)
@@ -74,7 +103,17 @@ def hertz_radius(R: float, N: float, E: float, nu: float, E2: float | None = Non
 class Hertz:
     """ε of every contact from its Hertz radius at its normal force (:class:`~.driver.LawContacts`
     ``eps=Hertz(...)``): Young's modulus ``E`` and Poisson's ratio ``nu`` of the driven geoms,
-    ``E2``, ``nu2`` of the geoms they touch that are not driven (default: the same material)."""
+    ``E2``, ``nu2`` of the geoms they touch that are not driven (default: the same material).
+
+    >>> steel_on_rubber = Hertz(210e9, 0.3, E2=0.01e9, nu2=0.5)
+    >>> f"{steel_on_rubber.compliance:.4e}", f"{steel_on_rubber.partner_compliance:.4e}"  # 0.91/E, 0.75/E2
+    ('4.3333e-12', '7.5000e-08')
+    >>> Hertz(-1.0, 0.3)
+    Traceback (most recent call last):
+        ...
+    ValueError: E must be positive, got -1.0
+    """
+
 
     E: float
     nu: float

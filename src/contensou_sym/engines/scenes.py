@@ -32,7 +32,15 @@ SCENES = ("ball_scene", "billiard")
 
 
 def scene(name: str) -> str:
-    """The MJCF text of the shipped scene ``name`` (:data:`SCENES`)."""
+    """The MJCF text of the shipped scene ``name`` (:data:`SCENES`).
+
+    >>> print(scene("ball_scene").splitlines()[3])
+    <mujoco model="contensou_ball">
+    >>> scene("table")
+    Traceback (most recent call last):
+        ...
+    ValueError: scene must be one of 'ball_scene', 'billiard', got 'table'
+    """
     choice("scene", name, SCENES)
     return resources.files("contensou_sym").joinpath(f"engines/data/{name}.xml").read_text()
 
@@ -43,7 +51,13 @@ def _floats(values: Sequence[float]) -> str:
 
 def set_friction(geom: ElementTree.Element, condim: int, friction: Sequence[float],
                  solref: Sequence[float] | None = None) -> None:
-    """Set a geom's contact dimension, friction (sliding, torsional, rolling) and ``solref``."""
+    """Set a geom's contact dimension, friction (sliding, torsional, rolling) and ``solref``.
+
+    >>> geom = ElementTree.Element("geom")
+    >>> set_friction(geom, 4, (0.3, 0.0005, 0.0001), solref=(0.004, 1))
+    >>> geom.attrib
+    {'condim': '4', 'friction': '0.3 0.0005 0.0001', 'solref': '0.004 1.0'}
+    """
     geom.set("condim", str(condim))
     geom.set("friction", _floats(friction))
     if solref is not None:
@@ -57,7 +71,15 @@ def balls_xml(radii: Sequence[float], *, names: Sequence[str] | None = None, con
     """Balls of the given radii on the plane of ``data/ball_scene.xml``, ball i in the lane
     y_i = Σ_{j<i} 3(R_j + R_{j+1})/2, at rest on the plane, named ``names`` (default ball0, ...).
     ``condim`` and ``solref`` for every geom; ``frictions``: each ball's (sliding, torsional,
-    rolling) coefficients (the plane's are zero: a pair takes the larger of its geoms')."""
+    rolling) coefficients (the plane's are zero: a pair takes the larger of its geoms').
+
+    Two balls, R = 1/4 and 1/2: the second in the lane y = 3(1/4 + 1/2)/2 = 9/8, each resting on
+    the plane (z = R):
+
+    >>> root = ElementTree.fromstring(balls_xml([0.25, 0.5]))
+    >>> [(body.get("name"), body.get("pos")) for body in root.iter("body")]
+    [('ball0', '0 0.0 0.25'), ('ball1', '0 1.125 0.5')]
+    """
     root = ElementTree.fromstring(scene("ball_scene"))
     opt = root.find("option")
     opt.set("timestep", repr(float(timestep)))
@@ -89,14 +111,23 @@ def balls_xml(radii: Sequence[float], *, names: Sequence[str] | None = None, con
 def billiard_parameters(xml: str | None = None) -> dict[str, float]:
     """The law's parameters of the billiard scene (its ``<custom>`` numerics without the
     ``contensou_`` prefix): ``eps_cloth``, ``f_cloth`` (ball on cloth and on a cushion),
-    ``eps_ball``, ``f_ball`` (ball on ball)."""
+    ``eps_ball``, ``f_ball`` (ball on ball).
+
+    >>> billiard_parameters()
+    {'eps_cloth': 0.004, 'f_cloth': 0.2, 'eps_ball': 0.0005, 'f_ball': 0.05}
+    """
     root = ElementTree.fromstring(xml or scene("billiard"))
     return {n.get("name").removeprefix("contensou_"): float(n.get("data"))
             for n in root.iter("numeric") if n.get("name", "").startswith("contensou_")}
 
 
 def ball_names(xml: str | None = None) -> list[str]:
-    """The names of the ball geoms of the billiard scene (class ``ball``), cue ball first."""
+    """The names of the ball geoms of the billiard scene (class ``ball``), cue ball first.
+
+    >>> names = ball_names()
+    >>> len(names), names[:3]
+    (16, ['cue', 'ball1', 'ball9'])
+    """
     root = ElementTree.fromstring(xml or scene("billiard"))
     return [g.get("name") for g in root.iter("geom") if g.get("class") == "ball"]
 
@@ -105,7 +136,20 @@ def native_variant(xml: str, condim: int = 4, cone: str = "elliptic", roll: floa
     """The billiard scene with MuJoCo's own friction instead of the law: every geom at ``condim``
     with the law's f and the torsional coefficient :func:`~.coefficients.torsional_coefficient`
     (ball geoms the ball-on-ball values, cloth and cushions the ball-on-cloth ones: MuJoCo gives a
-    pair the larger of its geoms' coefficients, and the cloth's are the larger)."""
+    pair the larger of its geoms' coefficients, and the cloth's are the larger).
+
+    The balls get f = 0.05 and μ_3 = (3π/16) · 0.05 · 0.0005 = 1.4726…e−5 m:
+
+    >>> root = ElementTree.fromstring(native_variant(scene("billiard")))
+    >>> cue = next(g for g in root.iter("geom") if g.get("name") == "cue")
+    >>> cue.get("condim"), [f"{float(x):.4e}" for x in cue.get("friction").split()]
+    ('4', ['5.0000e-02', '1.4726e-05', '1.0000e-04'])
+    >>> native_variant(scene("billiard"), cone="round")
+    Traceback (most recent call last):
+        ...
+    ValueError: cone must be one of 'elliptic', 'pyramidal', got 'round'
+    """
+
     choice("cone", cone, ("elliptic", "pyramidal"))
     p = billiard_parameters(xml)
     root = ElementTree.fromstring(xml)
