@@ -52,7 +52,13 @@ MAX_RANK = 64
 
 @jit
 def contact_key(g1, g2, rank, ngeom):
-    """The key of a contact between geoms g1, g2 (in MuJoCo's order) of rank ``rank`` in its pair."""
+    """The key of a contact between geoms g1, g2 (in MuJoCo's order) of rank ``rank`` in its pair.
+
+    (g1 ngeom + g2) · 64 + min(rank, 63):
+
+    >>> int(contact_key(0, 1, 0, 2)), int(contact_key(0, 1, 99, 2)), int(contact_key(1, 0, 2, 2))
+    (64, 127, 130)
+    """
     return (np.int64(g1) * ngeom + g2) * MAX_RANK + min(rank, MAX_RANK - 1)
 
 
@@ -60,7 +66,23 @@ def contact_key(g1, g2, rank, ngeom):
 def driven_contacts(ncon, cgeom, cefc, driven, keys, index):
     """The active contacts (``efc_address`` ≥ 0) between two geoms, one of them driven, in the
     order of the contact list (a flex's contacts, geom −1, are not driven): their
-    :func:`contact_key` into ``keys``, their index into ``index``; returns their number."""
+    :func:`contact_key` into ``keys``, their index into ``index``; returns their number.
+
+    A ball settled on a plane (geoms 0 and 1, the ball driven): one contact, key 64:
+
+    >>> import mujoco
+    >>> from contensou_sym.engines.scenes import balls_xml
+    >>> model = mujoco.MjModel.from_xml_string(balls_xml([0.02]))
+    >>> data = mujoco.MjData(model)
+    >>> for _ in range(200):
+    ...     mujoco.mj_step(model, data)
+    >>> keys, index = np.zeros(4, np.int64), np.zeros(4, np.int64)
+    >>> c = data.contact
+    >>> driven_contacts(data.ncon, c.geom, c.efc_address, np.array([0, 1], np.int8), keys, index)
+    1
+    >>> int(keys[0]), int(index[0])
+    (64, 0)
+    """
     ngeom = driven.shape[0]
     m = 0
     last, rank = np.int64(-1), 0
@@ -156,6 +178,27 @@ def law_wrench(ncon, cgeom, cpos, cframe, cefc, cdim,
     (:func:`driven_contacts`) and returns their number; returns −1 − i (and changes nothing
     else) if contact i involves a driven geom and has ``dim`` ≠ 1 (MuJoCo's own friction would
     act as well).  ``jac`` (nv × 6), ``vec`` (nv × 4), ``mark`` (nv) must be zero and are left zero.
+
+    :meth:`.driver.LawContacts.apply` passes it MuJoCo's arrays.  A ball settled on a plane, then
+    sliding at 0.5 m/s along x: the force is −N f F x̂ (F = 1: no spin, k = ∞), N = m g, and the
+    generalised force ``qfrc`` holds it and its moment about the centre:
+
+    >>> import mujoco
+    >>> from contensou_sym.engines.driver import LawContacts
+    >>> from contensou_sym.engines.scenes import balls_xml
+    >>> model = mujoco.MjModel.from_xml_string(balls_xml([0.02]))
+    >>> data = mujoco.MjData(model)
+    >>> for _ in range(200):
+    ...     mujoco.mj_step(model, data)
+    >>> data.qvel[0] = 0.5
+    >>> lc = LawContacts(model, data, ["ball0"], eps=0.001, f=0.3)
+    >>> lc.step()
+    >>> weight = model.body_mass[1] * 9.81
+    >>> c = lc.contacts()
+    >>> print(round(float(c["F"][0]), 12), bool(abs(c["force_x"][0] / (-0.3 * weight) - 1) < 1e-6))
+    1.0 True
+    >>> bool(abs(lc.qfrc[0] - c["force_x"][0]) < 1e-15), float(lc.qfrc[1]), float(lc.qfrc[2])
+    (True, 0.0, 0.0)
     """
     ngeom = driven.shape[0]
     m = driven_contacts(ncon, cgeom, cefc, driven, keys, index)
@@ -263,7 +306,22 @@ def law_wrench(ncon, cgeom, cpos, cframe, cefc, cdim,
 @jit
 def inverse_mass_form(x, qLD, qLDiagInv, rownnz, rowadr, colind):
     """xᵀ M⁻¹ x from MuJoCo's factor M = Lᵀ D L by the sweep of :func:`law_wrench` over every dof
-    (``x`` is overwritten with L⁻ᵀ x): the check that the factor is in the layout read here."""
+    (``x`` is overwritten with L⁻ᵀ x): the check that the factor is in the layout read here.
+
+    A free ball: 1/m along a translation, 1/I = 5/(2 m R²) about an axis:
+
+    >>> import mujoco
+    >>> from contensou_sym.engines.scenes import balls_xml
+    >>> model = mujoco.MjModel.from_xml_string(balls_xml([0.02]))
+    >>> data = mujoco.MjData(model)
+    >>> mujoco.mj_forward(model, data)
+    >>> m = model.body_mass[1]
+    >>> arrays = (data.qLD, data.qLDiagInv, model.M_rownnz, model.M_rowadr, model.M_colind)
+    >>> along_x = inverse_mass_form(np.array([1.0, 0, 0, 0, 0, 0]), *arrays)
+    >>> about_z = inverse_mass_form(np.array([0, 0, 0, 0, 0, 1.0]), *arrays)
+    >>> bool(abs(along_x * m - 1) < 1e-12), bool(abs(about_z * 2 * m * 0.02**2 / 5 - 1) < 1e-12)
+    (True, True)
+    """
     out = 0.0
     for j in range(x.shape[0] - 1, -1, -1):
         y = x[j]
@@ -280,7 +338,26 @@ def normal_forces(ncon, cgeom, cefc, efc_force, driven, rec, m_applied, keys, N,
     """The normal force of each driven contact after a step (condim 1: its row's ``efc_force``)
     into ``keys``, ``N``, ``z`` sorted by :func:`contact_key`, z the ln k⁺ of ``rec`` if
     :func:`law_wrench` wrote ``m_applied`` rows for these contacts (else NaN); returns their
-    number.  ``work`` and ``index`` (int64) are work arrays of the same size."""
+    number.  ``work`` and ``index`` (int64) are work arrays of the same size.
+
+    A ball settled on a plane: one contact, N = m g (z NaN: no law step was applied):
+
+    >>> import mujoco
+    >>> from contensou_sym.engines.scenes import balls_xml
+    >>> model = mujoco.MjModel.from_xml_string(balls_xml([0.02]))
+    >>> data = mujoco.MjData(model)
+    >>> for _ in range(200):
+    ...     mujoco.mj_step(model, data)
+    >>> keys, N, z = np.zeros(4, np.int64), np.zeros(4), np.zeros(4)
+    >>> work, index, rec = np.zeros(4, np.int64), np.zeros(4, np.int64), np.zeros((4, len(RECORD)))
+    >>> c = data.contact
+    >>> normal_forces(data.ncon, c.geom, c.efc_address, data.efc_force, np.array([0, 1], np.int8),
+    ...               rec, -1, keys, N, z, work, index)
+    1
+    >>> bool(abs(N[0] / (model.body_mass[1] * 9.81) - 1) < 1e-6), bool(np.isnan(z[0]))
+    (True, True)
+    """
+
     m = driven_contacts(ncon, cgeom, cefc, driven, work, index)
     perm = np.argsort(work[:m])
     for a in range(m):

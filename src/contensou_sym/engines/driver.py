@@ -50,7 +50,11 @@ __all__ = ["LawContacts", "LawContact", "require_mujoco"]
 
 
 def require_mujoco() -> Any:
-    """The :mod:`mujoco` module, or ``ModuleNotFoundError`` with the one line that says how to get it."""
+    """The :mod:`mujoco` module, or ``ModuleNotFoundError`` with the one line that says how to get it.
+
+    >>> require_mujoco().__name__
+    'mujoco'
+    """
     try:
         import mujoco
     except ModuleNotFoundError:
@@ -145,6 +149,37 @@ class LawContacts:
     A loop is ``for _ in range(n): lc.step()``; or call :meth:`apply` between ``mj_step1`` and
     ``mj_step2`` and :meth:`after_step` after it.  :attr:`qfrc` is the law's generalised force of
     the last step, :meth:`contacts` the driven contacts of the last step.
+
+    A steel ball (R = 2 cm) settled on a plane, then launched sliding at 0.5 m/s and spinning at
+    10 rad/s; one step (h = 2 ms) under the law with ε = 1 mm, f = 0.3.  N is the weight m g, the
+    mobility about the normal b = 1/I = 5/(2 m R²), and the step solves s⁺ = s − h a N f F(k⁺)
+    (module :mod:`.implicit`), k⁺ = s⁺/(ε w⁺):
+
+    >>> import math, mujoco
+    >>> XML = '''<mujoco><worldbody><geom name="plane" type="plane" size="0 0 1" condim="1"/>
+    ...   <body pos="0 0 0.02"><freejoint/><geom name="ball" type="sphere" size="0.02" density="7800"
+    ...   condim="1"/></body></worldbody></mujoco>'''
+    >>> model = mujoco.MjModel.from_xml_string(XML)
+    >>> data = mujoco.MjData(model)
+    >>> for _ in range(200):
+    ...     mujoco.mj_step(model, data)
+    >>> data.qvel[0], data.qvel[5] = 0.5, 10.0
+    >>> lc = LawContacts(model, data, ["ball"], eps=0.001, f=0.3)
+    >>> lc.step()
+    >>> c = lc.contacts()
+    >>> m, h = model.body_mass[1], model.opt.timestep
+    >>> N, a, b, F = c["N"][0], c["mobility_slip"][0], c["mobility_spin"][0], c["F"][0]
+    >>> bool(abs(N / (m * 9.81) - 1) < 1e-6), bool(abs(b * 2 * m * 0.02**2 / 5 - 1) < 1e-12)
+    (True, True)
+    >>> bool(abs(c["slip_end"][0] - (0.5 - h * a * N * 0.3 * F)) < 1e-12)
+    True
+    >>> k = c["slip_end"][0] / (0.001 * c["spin_end"][0])
+    >>> bool(abs(math.log(k) - c["z"][0]) < 1e-9), f"{k:.2f}"
+    (True, '47.97')
+    >>> LawContacts(model, data, ["ball"], eps=0.001, f=0.3, law="linear")
+    Traceback (most recent call last):
+        ...
+    ValueError: law must be one of 'exact', 'pade', got 'linear'
     """
 
     def __init__(self, model: Any, data: Any, geoms: Any, *, eps: Any, f: Any, law: Any = "exact",
@@ -296,7 +331,23 @@ class LawContacts:
 
 class LawContact(LawContacts):
     """One driven geom, in the earlier interface: ``LawContacts(model, data, [body_geom], eps=eps,
-    f=f, law=law, substeps=substeps)``; :attr:`normal_force` is N of its first contact."""
+    f=f, law=law, substeps=substeps)``; :attr:`normal_force` is N of its first contact.
+
+    A ball at rest on a plane (settled): N = m g.
+
+    >>> import mujoco
+    >>> XML = '''<mujoco><worldbody><geom name="plane" type="plane" size="0 0 1" condim="1"/>
+    ...   <body pos="0 0 0.02"><freejoint/><geom name="ball" type="sphere" size="0.02" density="7800"
+    ...   condim="1"/></body></worldbody></mujoco>'''
+    >>> model = mujoco.MjModel.from_xml_string(XML)
+    >>> data = mujoco.MjData(model)
+    >>> for _ in range(200):
+    ...     mujoco.mj_step(model, data)
+    >>> lc = LawContact(model, data, "ball", eps=0.001, f=0.3)
+    >>> bool(abs(lc.normal_force / (model.body_mass[1] * 9.81) - 1) < 1e-6)
+    True
+    """
+
 
     def __init__(self, model: Any, data: Any, body_geom: str, eps: float, f: float, law: Any = "exact",
                  substeps: int = 1):

@@ -57,7 +57,16 @@ _MAX_ITER = 200
 
 def law_code(law: Any) -> int:
     """:data:`EXACT` for "exact", :data:`PADE` for "pade", -1 for an object with ``force(k)``
-    and ``moment(k)``; ``ValueError`` naming ``law`` otherwise."""
+    and ``moment(k)``; ``ValueError`` naming ``law`` otherwise.
+
+    >>> import types
+    >>> law_code("exact"), law_code("pade"), law_code(types.SimpleNamespace(force=abs, moment=abs))
+    (0, 1, -1)
+    >>> law_code("linear")
+    Traceback (most recent call last):
+        ...
+    ValueError: law must be one of 'exact', 'pade', got 'linear'
+    """
     if isinstance(law, str):
         return (EXACT, PADE)[("exact", "pade").index(choice("law", law, ("exact", "pade")))]
     if not (callable(getattr(law, "force", None)) and callable(getattr(law, "moment", None))):
@@ -67,28 +76,58 @@ def law_code(law: Any) -> int:
 
 @jit
 def law_values(code, k):
-    """(F(k), M(k)): the exact law (1.3), (1.5) for ``code`` = EXACT, the fits (1.4), (1.6) for PADE."""
+    """(F(k), M(k)): the exact law (1.3), (1.5) for ``code`` = EXACT, the fits (1.4), (1.6) for PADE.
+
+    At k = 1: (9π/32, 9π/128) = (0.8835729338…, 0.2208932335…) exactly, and the fits
+    (3π/(8 + 3π), 3π/(16 + 15π)) = (0.5408836762…, 0.1493060391…):
+
+    >>> print(*(f"{x:.10f}" for x in law_values(EXACT, 1.0)), *(f"{x:.10f}" for x in law_values(PADE, 1.0)))
+    0.8835729338 0.2208932335 0.5408836762 0.1493060391
+    """
     if code == 1:
         return force_pade_scalar(k), moment_pade_scalar(k)
     return friction_scalar(k)
 
 
 def python_law_values(law: Any) -> Callable[[int, float], tuple[float, float]]:
-    """(code, k) → (F, M) of a law object, for :func:`python_twin` (the code is ignored)."""
+    """(code, k) → (F, M) of a law object, for :func:`python_twin` (the code is ignored).
+
+    >>> import types
+    >>> values = python_law_values(types.SimpleNamespace(force=lambda k: k / (1 + k), moment=lambda k: 1 / (1 + k)))
+    >>> values(EXACT, 1.0), values(PADE, 3.0)
+    ((0.5, 0.5), (0.75, 0.25))
+    """
     return lambda code, k: (float(law.force(k)), float(law.moment(k)))
 
 
 def python_twin(kernel: Any, **names: Any) -> Callable:
     """The Python function of a compiled ``kernel`` (its ``py_func``, or itself without numba),
     with the global ``names`` rebound: the same code, run by Python (for a law that numba cannot
-    call, ``law_values=python_law_values(law)``)."""
+    call, ``law_values=python_law_values(law)``).
+
+    The same code as :func:`law_values`, with its global ``friction_scalar`` rebound:
+
+    >>> twin = python_twin(law_values, friction_scalar=lambda k: (k, 1.0))
+    >>> twin(EXACT, 2.0)
+    (2.0, 1.0)
+    """
     fn = getattr(kernel, "py_func", kernel)
     return types.FunctionType(fn.__code__, {**fn.__globals__, **names}, fn.__name__,
                               fn.__defaults__, fn.__closure__)
 
 
 def python_solver(law: Any) -> Callable:
-    """:func:`implicit_solve` run as Python with the ``force(k)``, ``moment(k)`` of a law object."""
+    """:func:`implicit_solve` run as Python with the ``force(k)``, ``moment(k)`` of a law object.
+
+    With the fits (1.4)/(1.6) as a law object it repeats the compiled Padé step:
+
+    >>> import types
+    >>> fits = types.SimpleNamespace(force=force_pade_scalar, moment=moment_pade_scalar)
+    >>> ours = python_solver(fits)(0.5, 10.0, 0.1, 0.1, 0.1, 0, math.nan)
+    >>> compiled = implicit_solve(0.5, 10.0, 0.1, 0.1, 0.1, PADE, math.nan)
+    >>> max(abs(a - b) for a, b in zip(ours[:4], compiled[:4])) < 1e-12
+    True
+    """
     values = python_law_values(law)
     return python_twin(implicit_solve, _h=python_twin(_h, law_values=values), law_values=values)
 
@@ -116,6 +155,11 @@ def implicit_solve(s, w, P, Q, eps, code, z_guess):
     over the step; ``code`` the law (:func:`law_code`); ``z_guess`` the previous step's ln k⁺
     (NaN or ±inf: none).  F_eff = (s − s⁺)/P and M_eff = (w − w⁺)/Q are the dimensionless force
     and moment applied: F(k⁺), M(k⁺) while the contact slides, inside the rest set when it sticks.
+
+    Pure sliding (w = 0): k = ∞, F = 1, so s⁺ = s − P:
+
+    >>> implicit_solve(1.0, 0.0, 0.25, 0.1, 0.01, EXACT, math.nan)
+    (0.75, 0.0, 1.0, 0.0, inf)
     """
     if s <= 0.0 and w <= 0.0:
         return 0.0, 0.0, 0.0, 0.0, -math.inf
@@ -176,7 +220,29 @@ def implicit_step(s: float, w: float, P: float, Q: float, eps: float, law: Any =
     """End-of-step (s⁺, w⁺, F_eff, M_eff, ln k⁺) of the backward-Euler friction step
     (:func:`implicit_solve`, module docstring); ``law`` "exact", "pade" or an object with
     ``force(k)`` and ``moment(k)``; ``z_guess`` the previous step's ln k⁺ (None: search all of
-    :data:`Z_RANGE`)."""
+    :data:`Z_RANGE`).
+
+    Sliding and spinning with s = 1/2, w = 10, ε = P = Q = 1/10: mpmath's ``findroot`` on
+    k = s⁺/(ε w⁺) with the k ≤ 1 polynomials of (1.3)/(1.5) gives k⁺ = 0.4516627403420…,
+    s⁺ = 0.4495034501731…, w⁺ = 9.952192421998…, F = 0.5049654982689…, M = 0.4780757800180…:
+
+    >>> step = implicit_step(0.5, 10.0, 0.1, 0.1, 0.1)
+    >>> print(*(f"{x:.10f}" for x in step[:4]), f"{math.exp(step[4]):.10f}")
+    0.4495034502 9.9521924220 0.5049654983 0.4780757800 0.4516627403
+
+    Pure pivoting (s = 0) loses Q M(0) = (1/2)(3π/16) of w = 1 (1 − 3π/32 = 0.7054756887…); a
+    contact too slow for the step sticks, under (s/P, w/Q):
+
+    >>> print(f"{implicit_step(0.0, 1.0, 0.1, 0.5, 0.01)[1]:.10f}")
+    0.7054756887
+    >>> implicit_step(0.01, 0.01, 1.0, 1.0, 0.01)[:4]
+    (0.0, 0.0, 0.01, 0.01)
+    >>> implicit_step(-1.0, 1.0, 0.1, 0.1, 0.01)
+    Traceback (most recent call last):
+        ...
+    ValueError: s must be >= 0, got -1.0
+    """
+
     ss = real("s", s, nonnegative=True)
     ww = real("w", w, nonnegative=True)
     PP = real("P", P, positive=True)
