@@ -41,7 +41,15 @@ TIGHT_IMPRATIO = 10.0
 @dataclass(frozen=True)
 class Ball:
     """A ball of radius R (m) with contact radius ε (m) and friction coefficient f on the plane,
-    launched with spin ω_z (rad/s) and slip along x (m/s) without rolling."""
+    launched with spin ω_z (rad/s) and slip along x (m/s) without rolling.
+
+    >>> Ball(0.02, 0.001, 0.3, 5, 0.5)
+    Ball(R=0.02, eps=0.001, f=0.3, spin=5.0, slip=0.5)
+    >>> Ball(0.02, 0.001, 0.3, 0, 0)
+    Traceback (most recent call last):
+        ...
+    ValueError: spin and slip must not both be 0 (nothing to stop)
+    """
 
     R: float
     eps: float
@@ -59,7 +67,11 @@ class Ball:
 
 @dataclass(frozen=True)
 class SceneResult:
-    """One run of a ball (seconds, rad/s, m/s); a stop time is None if not reached."""
+    """One run of a ball (seconds, rad/s, m/s); a stop time is None if not reached.
+
+    >>> SceneResult("a row", 0.51, None, 0.357, 280, 5e-4).as_dict()
+    {'row': 'a row', 'spin_stop_time': 0.51, 'slip_stop_time': None, 'final_velocity': 0.357, 'steps': 280, 'seconds_per_step': 0.0005}
+    """
 
     row: str
     spin_stop_time: float | None
@@ -119,7 +131,11 @@ class _Probe:
 def row_of_balls(n: int) -> list[Ball]:
     """n balls (the 16-ball pattern repeated), ball i: R = 15, 20, 25, 30 mm by i mod 4,
     f = 0.2, 0.3, 0.4, 0.5 by ⌊i/4⌋ mod 4, ε = (3 + i mod 5) % of R, spin 60 + 6 (i mod 16)
-    rad/s and slip 0.1 + 0.02 (i mod 16) m/s: each sliding and spinning, all different."""
+    rad/s and slip 0.1 + 0.02 (i mod 16) m/s: each sliding and spinning, all different.
+
+    >>> [(ball.R, ball.f, ball.spin, round(ball.eps / ball.R, 12)) for ball in row_of_balls(3)]
+    [(0.015, 0.2, 60.0, 0.03), (0.02, 0.2, 66.0, 0.04), (0.025, 0.2, 72.0, 0.05)]
+    """
     out = []
     for i in range(integer("n", n, minimum=1)):
         j = i % 16
@@ -145,7 +161,21 @@ def balls_scene(balls: Sequence[Ball], friction: Any = "exact", *, condim: int =
     seconds.  Runs until every speed is below :data:`STOP_FRACTION` of its start and the rolling
     velocities have been measured, or ``t_max`` (default: 3× the package's longest stop time + 1 s).
     ``substeps``: of the law's friction step.  ``row``: the rows' label (default from the setup).
+
+    Two balls at once; the second slides without spin, so its slip stops at t = 2v_0/(7fg)
+    (= 0.0485413… s: v falls at fg, Rω rises at (5/2)fg) — within 1% in MuJoCo under the law:
+
+    >>> runs = balls_scene([Ball(0.02, 0.001, 0.3, 5.0, 0.5), Ball(0.03, 0.001, 0.3, 0.0, 0.5)])
+    >>> [run.row for run in runs], runs[1].spin_stop_time
+    (['ball0: MuJoCo + exact law', 'ball1: MuJoCo + exact law'], 0.0)
+    >>> bool(abs(runs[1].slip_stop_time / (2 * 0.5 / (7 * 0.3 * G)) - 1) < 0.01)
+    True
+    >>> balls_scene([Ball(0.02, 0.001, 0.3, 5.0, 0.5)], friction="native", condim=5)
+    Traceback (most recent call last):
+        ...
+    ValueError: condim must be 3, 4 or 6, got 5
     """
+
     mj = require_mujoco()
     balls = list(balls)
     if not balls or not all(isinstance(b, Ball) for b in balls):
@@ -228,7 +258,19 @@ def ball_scene(R: float, eps: float, f: float, spin: float, slip: float, frictio
                row: str | None = None) -> SceneResult:
     """One ball of :func:`balls_scene`, named ``ball`` (the scene of ``data/ball_scene.xml``):
     radius R, contact radius ε, friction coefficient f, launched with ω_z = ``spin`` (rad/s) and
-    slip ``slip`` (m/s, along x, no rolling)."""
+    slip ``slip`` (m/s, along x, no rolling).
+
+    A ball of 2 cm, ε = 1 mm, f = 0.3, spinning at 5 rad/s and sliding at 0.5 m/s under the law in
+    MuJoCo: its spin stops within 1% of the package's solution (:func:`package_solution`), and it
+    rolls on at 5v_0/7 within 1% (its angular momentum about the contact point is kept):
+
+    >>> run = ball_scene(0.02, 0.001, 0.3, 5.0, 0.5)
+    >>> exact = package_solution(0.02, 0.001, 0.3, 5.0, 0.5)
+    >>> run.row, bool(abs(run.spin_stop_time / exact.spin_stop_time - 1) < 0.01)
+    ('MuJoCo + exact law', True)
+    >>> bool(abs(run.final_velocity / (5 * 0.5 / 7) - 1) < 0.01)
+    True
+    """
     return balls_scene([Ball(R, eps, f, spin, slip)], friction, condim=condim, cone=cone, solver=solver,
                        torsion=torsion, roll=roll, timestep=timestep, substeps=substeps, t_max=t_max,
                        settle=settle, names=["ball"], row=row)[0]
@@ -239,7 +281,17 @@ def package_solution(R: float, eps: float, f: float, spin: float, slip: float,
     """The package's float64 solution of one ball (:mod:`contensou_sym.numeric.sphere`):
     the first t with R|ω_z| < STOP_FRACTION·Rω_0 and v < STOP_FRACTION·v_0 (bisection on the
     monotone u(τ), v(τ) of :func:`~contensou_sym.numeric.trajectory`), t = 2τ/(3π f g), and the
-    rolling speed after τ* from :func:`~contensou_sym.numeric.motion`."""
+    rolling speed after τ* from :func:`~contensou_sym.numeric.motion`.
+
+    μ = ε/R = 1/20, u_0 = Rω_0 = 0.1, v_0 = 0.5: the reference's τ* = 7.0590873218829…
+    (:func:`contensou_sym.reference.sphere_stop_time`), so t* = 2τ*/(3πfg) = 0.50899927… s,
+    and the spin falls below 1/1000 of its start just before; the ball then rolls at 5v_0/7:
+
+    >>> exact = package_solution(0.02, 0.001, 0.3, 5.0, 0.5)
+    >>> t_star = 2 * 7.0590873218829 / (3 * math.pi * 0.3 * G)
+    >>> bool(0 < 1 - exact.spin_stop_time / t_star < 2e-3), f"{exact.final_velocity:.12f}"
+    (True, '0.357142857143')
+    """
     from ..numeric import motion, stop_time, trajectory
 
     R_ = real("R", R, positive=True)
@@ -284,7 +336,16 @@ ROWS: tuple[tuple[str, dict], ...] = (
 
 def comparison(R: float, eps: float, f: float, spin: float, slip: float, *,
                timestep: float = 0.002) -> list[SceneResult]:
-    """Every row: the package's exact solution first, then :data:`ROWS` in order."""
+    """Every row: the package's exact solution first, then :data:`ROWS` in order.
+
+    Twenty-three runs (seconds to minutes): shown, not run.
+
+    >>> len(ROWS)
+    22
+    >>> rows = comparison(0.02, 0.001, 0.3, 5.0, 0.5)           # doctest: +SKIP
+    >>> [r.row for r in rows[:3]]                               # doctest: +SKIP
+    ['package exact solution', 'MuJoCo + exact law', 'MuJoCo + Pade law']
+    """
     out = [package_solution(R, eps, f, spin, slip)]
     for label, kw in ROWS:
         out.append(ball_scene(R, eps, f, spin, slip, timestep=timestep, row=label, **kw))
@@ -297,7 +358,21 @@ def comparison(R: float, eps: float, f: float, spin: float, slip: float, *,
 class BreakRun:
     """A run of the break: ``times`` (s), each ball's position ``xy`` (times × balls × 2, m) and
     spin ``spin`` (ω_z, rad/s) at those times, ``names`` (cue ball first); ``cue`` the cue ball's
-    (v_x, v_y, ω_z) at every step (steps + 1 × 3), ``timestep`` the step."""
+    (v_x, v_y, ω_z) at every step (steps + 1 × 3), ``timestep`` the step.
+
+    The first 0.3 s of the break: the cue ball, sliding at 5 m/s with side spin −60 rad/s, meets the
+    apex ball 1.27 − 2R = 1.21285 m ahead after t with 5t − (fg/2)t² = 1.21285, t = 0.2554 s
+    (f = 0.2; at k = v/(ε|ω|) ≈ 21 the law's F is 1 to 3e−4):
+
+    >>> run = billiard_break(t_end=0.3)
+    >>> run.names[0], run.xy.shape, run.steps, run.spin_stop_time()
+    ('cue', (31, 16, 2), 600, None)
+    >>> impact = run.first_impact()
+    >>> bool(abs(impact["t"] - 0.2554) < 1e-3), impact["spin_before"] < 0
+    (True, True)
+    >>> bool(run.path_length()[0] > 1.21285)
+    True
+    """
 
     row: str
     names: tuple[str, ...]
@@ -340,7 +415,12 @@ class BreakRun:
 
 def billiard_contacts(names: Sequence[str], p: dict[str, float]) -> tuple[dict, dict]:
     """(eps, f) of :class:`~.driver.LawContacts` for the billiard balls: each ball's cloth values,
-    each pair of balls its ball-on-ball values."""
+    each pair of balls its ball-on-ball values.
+
+    >>> eps, f = billiard_contacts(["cue", "ball1", "ball9"], billiard_parameters())
+    >>> len(eps), eps["cue"], eps[("cue", "ball1")], f["ball9"], f[("ball1", "ball9")]
+    (6, 0.004, 0.0005, 0.2, 0.05)
+    """
     eps: dict[Any, float] = {n: p["eps_cloth"] for n in names}
     f: dict[Any, float] = {n: p["f_cloth"] for n in names}
     for a, b in itertools.combinations(names, 2):
@@ -356,7 +436,19 @@ def billiard_break(friction: Any = "exact", *, cone: str = "elliptic", t_end: fl
     chaos); recorded every ``every`` s up to ``t_end`` s.  ``friction``:
     "exact", "pade" or a law object (:class:`~.driver.LawContacts` with the scene's
     :func:`~.scenes.billiard_parameters`), or "native": MuJoCo's condim-4 ``cone`` with the same f
-    and the torsional coefficient of the law (:func:`~.scenes.native_variant`)."""
+    and the torsional coefficient of the law (:func:`~.scenes.native_variant`).
+
+    A run is shown in :class:`BreakRun`; the whole break (4 s) takes a few seconds:
+
+    >>> run = billiard_break(friction="native", t_end=0.01)
+    >>> run.row, [round(float(t), 12) for t in run.times]
+    ('native condim 4, elliptic', [0.0, 0.01])
+    >>> billiard_break(t_end=0)
+    Traceback (most recent call last):
+        ...
+    ValueError: t_end must be positive, got 0.0
+    """
+
     mj = require_mujoco()
     te = real("t_end", t_end, positive=True)
     dt = real("every", every, positive=True)
