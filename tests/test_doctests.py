@@ -49,7 +49,8 @@ PENDING = (
 NEVER = (
     "verification/checks/*",
     "cli.py", "__main__.py",
-    "tools/*:main", "proofs/ladders.py:main", "generate/ladder_laws.py:main",
+    "tools/*:main", "tools/mujoco_table.py:scene_main", "proofs/ladders.py:main",
+    "generate/ladder_laws.py:main",
 )
 
 

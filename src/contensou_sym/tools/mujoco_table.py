@@ -62,7 +62,15 @@ def _fmt(t: float | None) -> str:
 
 
 def table(rows: list[cm.SceneResult], ref: cm.SceneResult) -> str:
-    """The rows as a Markdown table, times in s, ratios to the package's exact solution ``ref``."""
+    """The rows as a Markdown table, times in s, ratios to the package's exact solution ``ref``.
+
+    >>> ref = cm.SceneResult("package exact solution", 0.5, 0.05, 0.357, 0, 0.0)
+    >>> print(table([ref, cm.SceneResult("MuJoCo + exact law", 0.51, None, 0.355, 280, 5e-4)], ref))
+    | row | spin stop (s) | / exact | slip stop (s) | / exact | final speed (m/s) | steps |
+    |---|---|---|---|---|---|---|
+    | package exact solution | 0.5000 | 1.0000 | 0.0500 | 1.0000 | 0.35700 | 0 |
+    | MuJoCo + exact law | 0.5100 | 1.0200 | not stopped |  | 0.35500 | 280 |
+    """
     lines = ["| row | spin stop (s) | / exact | slip stop (s) | / exact | final speed (m/s) | steps |",
              "|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -74,7 +82,16 @@ def table(rows: list[cm.SceneResult], ref: cm.SceneResult) -> str:
 
 
 def chart(rows: list[cm.SceneResult], path: str) -> None:
-    """Horizontal bars: spin-stop and slip-stop time of every row over the package's exact one."""
+    """Horizontal bars: spin-stop and slip-stop time of every row over the package's exact one.
+
+    >>> import os, tempfile
+    >>> rows = [cm.SceneResult("package exact solution", 0.5, 0.05, 0.357, 0, 0.0),
+    ...         cm.SceneResult("MuJoCo + exact law", 0.51, 0.052, 0.355, 280, 5e-4)]
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     chart(rows, os.path.join(tmp, "rows.png"))
+    ...     print(os.listdir(tmp))
+    ['rows.png']
+    """
     import matplotlib
 
     matplotlib.use("Agg")
@@ -102,7 +119,14 @@ def chart(rows: list[cm.SceneResult], path: str) -> None:
 def json_record(rows: list[cm.SceneResult], baseline_values: int = 8192) -> dict:
     """The rows with the machine and both speed baselines (timed now, fastest of 5 rounds of 20
     calls on ``baseline_values`` values): each row's wall-clock time per step also as a ratio to
-    one value of each baseline."""
+    one value of each baseline.
+
+    It times the baselines (a measurement, for ``contensou-sym mujoco --json``): shown, not run.
+
+    >>> record = json_record([cm.package_solution(0.02, 0.001, 0.3, 5.0, 0.5)])     # doctest: +SKIP
+    >>> sorted(record) == sorted(JSON_SCHEMA["required"])                          # doctest: +SKIP
+    True
+    """
     base = bb.time_baselines(baseline_values, rounds=5, calls=20)
     out = bb.metadata_record(base, baseline_values, "fastest of 5 rounds of 20 calls, after the rows")
     out["mujoco"] = getattr(cm.require_mujoco(), "__version__", "?")
@@ -125,7 +149,17 @@ SCENES = ("billiard", "balls")
 
 def billiard_table(runs: list[cm.BreakRun]) -> str:
     """Each ball's end position under the law (``runs[0]``) and under each other run, the
-    distance between them, its path length and its largest |ω_z|, as Markdown."""
+    distance between them, its path length and its largest |ω_z|, as Markdown.
+
+    The first 10 ms of the break, law and MuJoCo's cone: the apex ball has not moved yet.
+
+    >>> runs = [cm.billiard_break("exact", t_end=0.01), cm.billiard_break("native", t_end=0.01)]
+    >>> lines = billiard_table(runs).splitlines()
+    >>> print(lines[0])
+    | ball | law: end (x, y) m | path m | max \\|ω_z\\| rad/s | native condim 4, elliptic: end (x, y) | moved from law's end (m) | path m | max \\|ω_z\\| |
+    >>> print(lines[3])
+    | ball1 | (+0.635, +0.000) | 0.000 | 0.0 | (+0.635, +0.000) | 0.000 | 0.000 | 0.0 |
+    """
     law = runs[0]
     head = "| ball | law: end (x, y) m | path m | max \\|ω_z\\| rad/s |"
     rule = "|---|---|---|---|"
@@ -151,7 +185,15 @@ def billiard_summary(runs: list[cm.BreakRun]) -> list[str]:
     run up to rounding) its side spin before and after and the throw |Δp_y|/|Δp_x|
     (:meth:`~contensou_sym.mujoco.BreakRun.first_impact`); after it the break is chaotic, so the
     balls' end positions are compared with the law's and with those of the law's run whose cue
-    ball started 1 µm aside (a run in ``runs`` whose row says "aside")."""
+    ball started 1 µm aside (a run in ``runs`` whose row says "aside").
+
+    >>> runs = [cm.billiard_break("exact", t_end=0.01), cm.billiard_break("native", t_end=0.01)]
+    >>> for line in billiard_summary(runs):
+    ...     print(line)
+    MuJoCo + exact law: no impact within the run; 20 steps, ... us/step (this run, recording included)
+    native condim 4, elliptic: no impact within the run; 20 steps, ... us/step (this run, recording included)
+    end positions, native condim 4, elliptic against the law: 0.000 m apart on average (largest 0.000 m, ...)
+    """
     law = runs[0]
     p = cm.billiard_parameters()
     out = []
@@ -172,7 +214,15 @@ def billiard_summary(runs: list[cm.BreakRun]) -> list[str]:
 
 def billiard_chart(runs: list[cm.BreakRun], path: str) -> None:
     """Each ball's path on the table, one panel per run, and |ω_z| against t (law solid, the
-    other runs dashed and dotted)."""
+    other runs dashed and dotted).
+
+    >>> import os, tempfile
+    >>> runs = [cm.billiard_break("exact", t_end=0.01)]
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     billiard_chart(runs, os.path.join(tmp, "break.png"))
+    ...     print(os.listdir(tmp))
+    ['break.png']
+    """
     import matplotlib
 
     matplotlib.use("Agg")
@@ -205,7 +255,12 @@ def billiard_chart(runs: list[cm.BreakRun], path: str) -> None:
 
 def balls_rows(balls: list[cm.Ball], timestep: float = 0.002) -> tuple[list, list, list]:
     """(the package's exact solutions, MuJoCo + exact law, MuJoCo's condim-4 elliptic cone with
-    the derived torsional coefficient and the tightened solver), one row per ball each."""
+    the derived torsional coefficient and the tightened solver), one row per ball each.
+
+    >>> exact, law, native = balls_rows([cm.Ball(0.02, 0.001, 0.3, 5.0, 0.5)])
+    >>> exact[0].row, law[0].row, native[0].row
+    ('package exact solution', 'MuJoCo + exact law', 'native c4 elliptic tight law')
+    """
     exact = [cm.package_solution(b.R, b.eps, b.f, b.spin, b.slip) for b in balls]
     law = cm.balls_scene(balls, "exact", timestep=timestep)
     native = cm.balls_scene(balls, "native", condim=4, solver="tight", timestep=timestep)
@@ -219,7 +274,22 @@ def _rel(a: float | None, b: float) -> str:
 def balls_table(balls: list[cm.Ball], exact: list, law: list, native: list, timestep: float = 0.002) -> str:
     """Each ball's stop times: the package's exact solution, and the relative error of MuJoCo +
     exact law and of the native cone; λh/2 is backward Euler's first-order error on the slip's
-    exponential decay at rate λ = (7/2) g f F'(0)/(ε ω_0) (:mod:`contensou_sym.mujoco.implicit`)."""
+    exponential decay at rate λ = (7/2) g f F'(0)/(ε ω_0) (:mod:`contensou_sym.mujoco.implicit`).
+
+    One ball (R = 2 cm, ε = 1 mm, f = 0.3, ω_0 = 5 rad/s): λh/2 = (7/2)(9.81)(0.3)(3π/8)/(0.001 · 5)
+    · 0.001 = 2.42698… (F'(0) = 3π/8); the runs here are made up (:func:`balls_rows` makes them):
+
+    >>> balls = [cm.Ball(0.02, 0.001, 0.3, 5.0, 0.5)]
+    >>> exact = [cm.SceneResult("package exact solution", 0.5, 0.05, 0.357, 0, 0.0)]
+    >>> law = [cm.SceneResult("MuJoCo + exact law", 0.501, 0.0525, 0.355, 280, 5e-4)]
+    >>> native = [cm.SceneResult("native c4 elliptic tight law", 0.53, None, 0.357, 291, 4e-4)]
+    >>> lines = balls_table(balls, exact, law, native).splitlines()
+    >>> print(lines[0])
+    | ball | R mm | ε mm | f | spin rad/s | slip m/s | spin stop s (exact) | law | native c4 | slip stop s (exact) | law | native c4 | λh/2 |
+    >>> print(lines[2])
+    | 0 | 20 | 1 | 0.3 | 5 | 0.5 | 0.5000 | +2.00e-03 | +6.00e-02 | 0.0500 | +5.00e-02 | not stopped | 2.427 |
+    """
+
     from contensou_sym.numeric._sphere_generated import F_SLOPE_AT_ZERO
 
     lines = ["| ball | R mm | ε mm | f | spin rad/s | slip m/s | spin stop s (exact) | law | native c4 "
