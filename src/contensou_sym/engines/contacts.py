@@ -74,8 +74,7 @@ def driven_contacts(ncon, cgeom, cefc, driven, keys, index):
     >>> from contensou_sym.engines.scenes import balls_xml
     >>> model = mujoco.MjModel.from_xml_string(balls_xml([0.02]))
     >>> data = mujoco.MjData(model)
-    >>> for _ in range(200):
-    ...     mujoco.mj_step(model, data)
+    >>> mujoco.mj_step(model, data, nstep=200)
     >>> keys, index = np.zeros(4, np.int64), np.zeros(4, np.int64)
     >>> c = data.contact
     >>> driven_contacts(data.ncon, c.geom, c.efc_address, np.array([0, 1], np.int8), keys, index)
@@ -188,8 +187,7 @@ def law_wrench(ncon, cgeom, cpos, cframe, cefc, cdim,
     >>> from contensou_sym.engines.scenes import balls_xml
     >>> model = mujoco.MjModel.from_xml_string(balls_xml([0.02]))
     >>> data = mujoco.MjData(model)
-    >>> for _ in range(200):
-    ...     mujoco.mj_step(model, data)
+    >>> mujoco.mj_step(model, data, nstep=200)
     >>> data.qvel[0] = 0.5
     >>> lc = LawContacts(model, data, ["ball0"], eps=0.001, f=0.3)
     >>> lc.step()
@@ -346,8 +344,7 @@ def normal_forces(ncon, cgeom, cefc, efc_force, driven, rec, m_applied, keys, N,
     >>> from contensou_sym.engines.scenes import balls_xml
     >>> model = mujoco.MjModel.from_xml_string(balls_xml([0.02]))
     >>> data = mujoco.MjData(model)
-    >>> for _ in range(200):
-    ...     mujoco.mj_step(model, data)
+    >>> mujoco.mj_step(model, data, nstep=200)
     >>> keys, N, z = np.zeros(4, np.int64), np.zeros(4), np.zeros(4)
     >>> work, index, rec = np.zeros(4, np.int64), np.zeros(4, np.int64), np.zeros((4, len(RECORD)))
     >>> c = data.contact

@@ -161,8 +161,7 @@ class LawContacts:
     ...   condim="1"/></body></worldbody></mujoco>'''
     >>> model = mujoco.MjModel.from_xml_string(XML)
     >>> data = mujoco.MjData(model)
-    >>> for _ in range(200):
-    ...     mujoco.mj_step(model, data)
+    >>> mujoco.mj_step(model, data, nstep=200)
     >>> data.qvel[0], data.qvel[5] = 0.5, 10.0
     >>> lc = LawContacts(model, data, ["ball"], eps=0.001, f=0.3)
     >>> lc.step()
@@ -336,14 +335,11 @@ class LawContact(LawContacts):
     A ball at rest on a plane (settled): N = m g.
 
     >>> import mujoco
-    >>> XML = '''<mujoco><worldbody><geom name="plane" type="plane" size="0 0 1" condim="1"/>
-    ...   <body pos="0 0 0.02"><freejoint/><geom name="ball" type="sphere" size="0.02" density="7800"
-    ...   condim="1"/></body></worldbody></mujoco>'''
-    >>> model = mujoco.MjModel.from_xml_string(XML)
+    >>> from contensou_sym.engines.scenes import balls_xml
+    >>> model = mujoco.MjModel.from_xml_string(balls_xml([0.02]))
     >>> data = mujoco.MjData(model)
-    >>> for _ in range(200):
-    ...     mujoco.mj_step(model, data)
-    >>> lc = LawContact(model, data, "ball", eps=0.001, f=0.3)
+    >>> mujoco.mj_step(model, data, nstep=200)
+    >>> lc = LawContact(model, data, "ball0", eps=0.001, f=0.3)
     >>> bool(abs(lc.normal_force / (model.body_mass[1] * 9.81) - 1) < 1e-6)
     True
     """
