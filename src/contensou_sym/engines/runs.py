@@ -70,7 +70,8 @@ class SceneResult:
     """One run of a ball (seconds, rad/s, m/s); a stop time is None if not reached.
 
     >>> SceneResult("a row", 0.51, None, 0.357, 280, 5e-4).as_dict()
-    {'row': 'a row', 'spin_stop_time': 0.51, 'slip_stop_time': None, 'final_velocity': 0.357, 'steps': 280, 'seconds_per_step': 0.0005}
+    {'row': 'a row', 'spin_stop_time': 0.51, 'slip_stop_time': None, 'final_velocity': 0.357,
+     'steps': 280, 'seconds_per_step': 0.0005}
     """
 
     row: str

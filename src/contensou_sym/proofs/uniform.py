@@ -56,7 +56,9 @@ def elliptic_coefficients(n: int) -> tuple[list[Fraction], list[Fraction]]:
     """(κ_j, ε_j), j < n: K(m) = (π/2) Σ κ_j m^j, E(m) = (π/2) Σ ε_j m^j, κ_j = (C(2j, j)/4^j)²,
     ε_j = κ_j/(1 − 2j).
 
-    >>> kappa, eps = elliptic_coefficients(3)       # K = (π/2)(1 + m/4 + 9m²/64 + …), E = (π/2)(1 − m/4 − 3m²/64 − …)
+    K = (π/2)(1 + m/4 + 9m²/64 + …), E = (π/2)(1 − m/4 − 3m²/64 − …):
+
+    >>> kappa, eps = elliptic_coefficients(3)
     >>> [str(c) for c in kappa], [str(c) for c in eps]
     (['1', '1/4', '9/64'], ['1', '-1/4', '-3/64'])
     """
@@ -80,8 +82,9 @@ class UniformLaw:
     of the reduced value in x (side "inner": x = k, "outer": x = 1/k).
 
     The flat punch: F/k = 1 − k²/8 + … at k = 0, F = 1 − 1/(8k²) + … at k = ∞ (exact series), and
-    F(1) = 8/(3π) (the same from :func:`contensou_sym.reference.force` with ``pressure="uniform"``,
-    by quadrature of the model):
+    F(1) = 8/(3π); the same from :func:`contensou_sym.reference.force` with ``pressure="uniform"``,
+    by quadrature of the model (F(1) = 0.8488263631567751…, (F/k − 1)/k² = −0.1250016… at k = 1/100,
+    (1 − F) k² = 0.1250016… at k = 100):
 
     >>> F = UniformLaw("force")
     >>> [str(c) for c in F.series["inner"].coeffs[:3]], [str(c) for c in F.series["outer"].coeffs[:3]]

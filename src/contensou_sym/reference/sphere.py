@@ -153,7 +153,8 @@ def sphere_slip_distance(mu: object, u0: object, v0: object, tau: object, law: s
     >>> sphere_slip_distance(0.5, 1, 1, 1, law="exact")
     Traceback (most recent call last):
         ...
-    ValueError: law must be 'pade' for sphere_slip_distance (the exact law's slip distance is not offered here: integrate v of sphere_trajectory)
+    ValueError: law must be 'pade' for sphere_slip_distance (the exact law's slip distance is not
+    offered here: integrate v of sphere_trajectory)
     """
 
     if law != "pade":

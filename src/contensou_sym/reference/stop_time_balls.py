@@ -115,7 +115,8 @@ def pade_stop_time_ball(mu: object, u0: object, v0: object, dps: int) -> arb:
     >>> tau = pade_stop_time_ball("0.1", 1, 1, 20)
     >>> print(tau.str(20, radius=False), tau.rad() <= 1e-17 * tau.mid())
     33.580186828553710145 True
-    >>> print(pade_stop_time_ball(0.5, 0, 1, 20).str(15, radius=False), pade_stop_time_ball(0.5, 1, 0, 20).str(15, radius=False))
+    >>> sliding, pivoting = pade_stop_time_ball(0.5, 0, 1, 20), pade_stop_time_ball(0.5, 1, 0, 20)
+    >>> print(sliding.str(15, radius=False), pivoting.str(15, radius=False))
     1.34639685153848 6.40000000000000
     """
 
