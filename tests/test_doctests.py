@@ -13,7 +13,8 @@ least one ``>>>`` example in its docstring, but for
 * :data:`PENDING`: modules being rewritten now, not yet covered (this set is to be emptied);
 * :data:`NEVER`: what is never given an example: the registered checks of
   ``verification/checks/`` (each is run by ``contensou-sym verify`` and its tests, and a check's
-  docstring is the claim it checks) and the command lines (``cli.py``, the ``main`` of each tool).
+  docstring is the claim it checks) and the command lines (``cli.py``, the ``main`` of each tool
+  and of the modules run by ``python -m``).
 """
 
 from __future__ import annotations
@@ -37,26 +38,20 @@ DATA = ("generate/_ladder_data.py", "generate/_split_ladder_data.py", "numeric/_
 #: Modules (paths under src/contensou_sym, fnmatch patterns) whose examples are not written yet:
 #: others are rewriting them.  To be emptied.
 PENDING = (
-    "reference.py", "reference/*",          # being split into a package reference/
-    "proofs/*",                             # new
-    "engines/*",
-    "tools/mujoco_table.py",
-    "generate/emit.py", "generate/uniform_kernels.py", "generate/ladder_laws.py", "generate/split_laws.py",
+    "generate/emit.py", "generate/uniform_kernels.py", "generate/split_laws.py",
     "numeric/friction.py", "numeric/uniform.py", "numeric/laws.py", "numeric/_kernels.py",
     "numeric/similarity.py", "numeric/sphere.py",
 )
 
 #: Never given examples (permanent): the registered checks (modules, patterns) and the command
-#: lines (modules, or ``module:name`` for one function).
+#: lines (modules, or ``module:name`` for one function: the ``main`` of the tools and of the
+#: modules run by ``python -m``).
 NEVER = (
     "verification/checks/*",
     "cli.py", "__main__.py",
-    "tools/*:main",
+    "tools/*:main", "tools/mujoco_table.py:scene_main", "proofs/ladders.py:main",
+    "generate/ladder_laws.py:main",
 )
-
-
-#: patterns of modules being moved or created now (may match nothing for a while)
-MOVING = ("reference.py", "reference/*", "proofs/*")
 
 
 def _relative(path: Path) -> str:
@@ -129,5 +124,4 @@ def test_every_public_function_and_class_has_an_example():
 def test_the_exclusions_name_real_modules():
     for pattern in PENDING + NEVER:
         path = pattern.partition(":")[0]
-        if path not in MOVING:
-            assert any(fnmatch.fnmatch(m, path) for m in MODULES), pattern
+        assert any(fnmatch.fnmatch(m, path) for m in MODULES), pattern
