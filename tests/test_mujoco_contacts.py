@@ -353,3 +353,12 @@ def test_a_factor_in_another_layout_is_refused(monkeypatch):
     monkeypatch.setattr(driver, "inverse_mass_form", lambda x, *a: 2.0 * float(x @ x))
     with pytest.raises(RuntimeError, match="qLD"):
         cm.LawContacts(m, d, ["foot1"], eps=0.004, f=0.5)
+
+
+def test_billiard_break_records_positions_at_their_own_times():
+    """Before the first impact the cue ball slides at 5 m/s under friction f g = 0.2·9.81, so it has
+    moved 5t − (f g/2)t² at each recorded time t (a position one 0.5 ms step behind is 2.5 mm off)."""
+    run = cm.billiard_break("exact", t_end=0.05)
+    t = run.times
+    moved = np.linalg.norm(run.xy[:, 0, :] - run.xy[0, 0, :], axis=1)
+    assert np.max(np.abs(moved - (5.0 * t - 0.5 * 0.2 * 9.81 * t**2))) < 1e-4

@@ -488,6 +488,7 @@ def billiard_break(friction: Any = "exact", *, cone: str = "elliptic", t_end: fl
         cue[i, :2] = d.qvel[lin0:lin0 + 2]
         cue[i, 2] = d.xmat[bodies[0]][6:9] @ d.qvel[lin0 + 3:lin0 + 6]
         if i % stride == 0:
+            mj.mj_kinematics(m, d)           # xpos, xmat of the current qpos (mj_step leaves them a step behind)
             times.append(d.time)
             xy.append(d.xpos[bodies, :2].copy())
             spin.append(np.einsum("nj,nj->n", d.xmat[bodies].reshape(-1, 3, 3)[:, 2, :], d.qvel[ang]))
