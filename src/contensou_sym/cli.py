@@ -47,7 +47,7 @@ def _verify(args: argparse.Namespace) -> int:
 def _report(args: argparse.Namespace) -> int:
     from .teach.report import run
 
-    return run(out_dir=args.out, only=args.only)
+    return run(out_dir=args.out, only=args.only, pdf=args.pdf)
 
 
 def _regenerate(args: argparse.Namespace) -> int:
@@ -101,6 +101,8 @@ def build_parser() -> argparse.ArgumentParser:
                        "source, else run first.")
     s.add_argument("--out", default="report", metavar="DIR", type=_out_dir, help="output folder (default: report)")
     s.add_argument("--only", metavar="PATTERN", help="build only the steps whose script name matches (glob)")
+    s.add_argument("--pdf", action="store_true",
+                   help="also print the whole reference as one PDF, DIR/contensou-sym.pdf (headless Chromium)")
     s.set_defaults(func=_report)
 
     s = sub.add_parser("regenerate", help="rewrite the generated numeric code from the derivation")

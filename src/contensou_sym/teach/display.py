@@ -9,7 +9,9 @@ embedded SVG figures.
 
 One item of the record is a tuple ``(kind, payload)``:
 
-* ``("line", parts)``           text (``str``) and math (anything else SymPy can sympify);
+* ``("line", parts)``           text (``str``, in which ``$...$`` is a formula in SymPy's syntax),
+  measured numbers (float, mpf: shown to 4 significant digits, or :func:`number` for another
+  count) and math (anything else SymPy can sympify);
 * ``("table", (header, rows))`` cells as in ``line``;
 * ``("verdicts", patterns)``    the errata and the checks of ``contensou-sym verify`` whose
   equation or name matches one of the glob ``patterns`` (a script run alone prints where to
@@ -24,7 +26,7 @@ import fnmatch
 from typing import Any, Iterable, Sequence
 from ..base.args import choice
 
-__all__ = ["show", "table", "verdicts", "figure", "code", "recording", "matches"]
+__all__ = ["show", "table", "verdicts", "figure", "code", "recording", "matches", "number"]
 
 _RECORD: list[tuple[str, Any]] | None = None
 
@@ -51,7 +53,21 @@ def _emit(kind: str, payload: Any, text: str) -> None:
 
 
 def _plain(part: Any) -> str:
-    return part if isinstance(part, str) else str(part)
+    """The text of a part: prose without its ``$`` marks, numbers to 4 digits, the rest ``str``."""
+    from ..verification.verdicts import Number, plain
+
+    if isinstance(part, str):
+        return plain(part)
+    if isinstance(part, float) or type(part).__name__ == "mpf":
+        return str(Number(part, 4))
+    return str(part)
+
+
+def number(value, digits: int = 4):
+    """A measured number to show with ``digits`` significant digits (m × 10ⁿ in a report)."""
+    from ..verification.verdicts import Number
+
+    return Number(value, digits)
 
 
 def show(*parts: Any) -> None:

@@ -9,12 +9,34 @@ names (``theta_star`` → θ*, ``kappa2`` → κ², ``m_ell`` → m).
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 from sympy.printing.mathml import MathMLPresentationPrinter
 
-__all__ = ["to_mathml"]
+__all__ = ["to_mathml", "formula", "number", "LOCALS"]
 
-_NAMES = {"theta_star": ("θ", "*"), "kappa2": ("κ", "2"), "m_ell": ("m", None)}
+_NAMES = {"theta_star": ("θ", "*"), "tau_star": ("τ", "*"), "kappa2": ("κ", "2"), "m_ell": ("m", None),
+          "mu2": ("μ", "2"), "x_h": ("x", None)}
+
+
+def _locals() -> dict:
+    """The names a formula in text may use: every symbol of :mod:`contensou_sym.symbols` by its
+    Python name and by its own, and plain symbols for the letters SymPy would take for its
+    functions and constants (N, S, E, Q, O, gamma, beta, zeta, lambda)."""
+    from ..derive import symbols as s
+
+    out = {name: sp.Symbol(name) for name in ("N", "S", "E", "Q", "O", "I", "gamma", "beta", "zeta", "tau_star", "e")}
+    for name, obj in vars(s).items():
+        if isinstance(obj, sp.Symbol):
+            out.setdefault(obj.name, obj)
+            out[name] = obj
+    out["eps"] = s.eps
+    out["lam"] = s.lam
+    return out
+
+
+LOCALS = _locals()
 
 
 class _Printer(MathMLPresentationPrinter):
@@ -35,6 +57,18 @@ class _Printer(MathMLPresentationPrinter):
             mi = self._el("mi", text=base)
             return mi if sup is None else self._el("msup", mi, self._el("mi" if sup == "*" else "mn", text=sup))
         return super()._print_Symbol(sym, style)
+
+    def _print_Function(self, expr):
+        from sympy.core.function import AppliedUndef
+
+        if not isinstance(expr, AppliedUndef):
+            return super()._print_Function(expr)
+        args = self._el("mrow")
+        for j, a in enumerate(expr.args):
+            if j:
+                args.appendChild(self._el("mo", text=","))
+            args.appendChild(self._print(a))
+        return self._el("mrow", self._print_Symbol(sp.Symbol(expr.func.__name__)), self._fenced(args))
 
     def _print_Piecewise(self, expr):
         rows = self._el("mtable", *(
@@ -66,6 +100,11 @@ class _Printer(MathMLPresentationPrinter):
     def _print_Order(self, expr):
         return self._el("mrow", self._el("mi", text="O"), self._fenced(self._print(expr.expr)))
 
+    def _print_Float(self, expr):
+        from mpmath.libmp import prec_to_dps
+
+        return _number_node(self, expr, min(15, prec_to_dps(expr._prec)))
+
     def _print_BooleanTrue(self, expr):
         return self._el("mi", text="true")
 
@@ -81,3 +120,75 @@ def to_mathml(expr, display: bool = False) -> str:
     body = _Printer().doprint(sp.sympify(expr))
     mode = ' display="block"' if display else ""
     return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{body}</math>'
+
+
+_RELATIONS = ("<=", ">=", "->", "==", "=", "<", ">", "~", "≈", "≤", "≥", "→")
+_SHOWN = {"<=": "≤", ">=": "≥", "->": "→", "==": "=", "~": "∼"}
+
+
+def _split_relations(src: str) -> list[str]:
+    """``a = b <= c`` as ``[a, "=", b, "<=", c]``: relations outside brackets only."""
+    out, depth, start, i = [], 0, 0, 0
+    while i < len(src):
+        ch = src[i]
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth -= 1
+        elif depth == 0:
+            rel = next((r for r in _RELATIONS if src.startswith(r, i)), None)
+            if rel and not (rel in "<>" and src.startswith(rel * 2, i)):
+                out += [src[start:i].strip(), rel]
+                i += len(rel)
+                start = i
+                continue
+        i += 1
+    return out + [src[start:].strip()]
+
+
+def formula(src: str, display: bool = False) -> str:
+    """The ``<math>`` of a formula written in SymPy's syntax, as typed (not simplified: parsed
+    with ``evaluate=False``), with the package's symbol names (:data:`LOCALS`) and a chain of
+    relations (=, <=, >=, <, >, ~, ->) between terms; an empty term (``F(1) =`` …) is skipped."""
+    from sympy.parsing.sympy_parser import parse_expr
+
+    printer = _Printer({"order": "none"})
+    row = printer.dom.createElement("mrow")
+    for j, piece in enumerate(_split_relations(src)):
+        if j % 2:
+            row.appendChild(printer._el("mo", text=_SHOWN.get(piece, piece)))
+        elif piece:
+            names = dict(LOCALS)
+            for called in re.findall(r"\b([A-Za-z_]\w*)\(", piece):  # sigma(rho): a function, not the symbol
+                if called in names:
+                    names[called] = sp.Function(names[called].name)
+            row.appendChild(printer._print(parse_expr(piece, local_dict=names, evaluate=False)))
+    mode = ' display="block"' if display else ""
+    return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{row.toxml()}</math>'
+
+
+def _number_node(printer, value, digits: int):
+    """m × 10ⁿ as MathML nodes, ``digits`` significant digits (fixed notation from 10⁻³ to 10⁵)."""
+    import mpmath
+
+    text = mpmath.nstr(mpmath.mpf(value), digits, min_fixed=-3, max_fixed=5) if mpmath.isfinite(value) else (
+        "∞" if value > 0 else "−∞")
+    mant, _, exp = text.partition("e")
+    neg = mant.startswith("-")
+    mant = mant.lstrip("-")
+    if "." in mant and not exp:
+        mant = mant.rstrip("0").rstrip(".") if mant.endswith("0") and "." in mant else mant
+    node = printer._el("mn", text=mant)
+    if exp:
+        power = printer._el("msup", printer._el("mn", text="10"),
+                            printer._el("mn", text=str(int(exp))) if int(exp) >= 0 else
+                            printer._el("mrow", printer._el("mo", text="−"), printer._el("mn", text=str(-int(exp)))))
+        node = node if mant != "1.0" and mant != "1" else None
+        node = printer._el("mrow", node, printer._el("mo", text="×"), power) if node is not None else power
+    return printer._el("mrow", printer._el("mo", text="−"), node) if neg else node
+
+
+def number(value, digits: int = 3) -> str:
+    """The ``<math>`` of a measured number with ``digits`` significant digits, as m × 10ⁿ."""
+    node = _number_node(_Printer(), value, digits)
+    return f'<math xmlns="http://www.w3.org/1998/Math/MathML">{node.toxml()}</math>'

@@ -25,14 +25,16 @@ from ..derive import symbols as _s
 from ..derive.calculus import is_zero
 from ..derive.symbols import k
 from ..base.store import stored
-from .verdicts import Verdict
+from .verdicts import Verdict, note, plain
 
 ERRATA_STATUSES = ("confirmed", "corrected", "reconstructed")
 
 
-def erratum(equation: str, status: str, printed, derived, note: str) -> Verdict:
-    """The verdict on the printed formula ``equation``: ``printed`` against ``derived``, with the ``note``."""
-    return Verdict(equation, equation, status, note, printed, derived)
+def erratum(equation: str, status: str, printed, derived, note) -> Verdict:
+    """The verdict on the printed formula ``equation``: ``printed`` against ``derived``, with the
+    ``note`` (text, or the parts of :func:`.verdicts.note`)."""
+    parts = (note,) if isinstance(note, str) else tuple(note)
+    return Verdict(equation, equation, status, plain(parts), printed, derived, note=parts if note else ())
 
 
 def compare(equation: str, printed, derived, note_if_differs: str, note_if_same: str = "") -> Verdict:
@@ -180,24 +182,24 @@ def _section1() -> list[Verdict]:
 
     out = [compare("sigma (section 1)", printed_hertz_pressure(), contact.hertz_pressure(),
                    "printed Hertz pressure differs from the model",
-                   "the model's input; normalised: the integral of sigma over the disk is N"),
+                   "the model's input; normalised: the integral of σ over the disk is N"),
            compare("(1.1)", printed_force_per_area(), contact.force_per_area(),
                    "printed integrand of (1.1) differs from Coulomb's elementary force",
-                   "f sigma cos(theta): the projection of the Coulomb element on the slip of C"),
+                   "$f*sigma*cos(theta)$: the projection of the Coulomb element on the slip of C"),
            compare("(1.2) radicand", printed_radicand(), contact.radicand(),
-                   "printed radicand differs from 1 - rho^2/eps^2 in (theta, q)"),
+                   "printed radicand differs from $1 - rho**2/eps**2$ in (θ, q)"),
            compare("(1.2) q_pm", sp.Matrix(printed_chord_ends()), sp.Matrix(contact.chord_ends()),
                    "printed chord ends differ"),
            compare("(1.2) sin theta*", 1 / _s.k, sp.sin(contact.theta_star()),
-                   "printed sin theta* differs", "sin theta* = eps/h = eps*omega/v = 1/k")]
+                   "printed sin θ* differs", "$sin(theta_star) = eps/h = eps*omega/v = 1/k$")]
     pf = printed_force_theta_integrand()
     out.append(compare("(1.2) F integrand k > 1", pf["k>1"], 2 * contact.force_density(),
-                       "the printed integrand (3Nf/pi) Q_1 lacks the factor cos(theta): the element's "
-                       "force projects on the slip of C with cos(theta); F/(Nf) = (3/pi) int_0^theta* "
-                       "cos(theta) Q_1 dtheta. (1.3) is right, so the omission is in the print only"))
+                       "the printed integrand $(3*N*f/pi)*Q_1$ lacks the factor cos θ: the element's "
+                       "force projects on the slip of C with cos θ; $F/(N*f) = (3/pi)*Integral(cos(theta)*Q_1, "
+                       "(theta, 0, theta_star))$. (1.3) is right, so the omission is in the print only"))
     out.append(compare("(1.2') F integrand k <= 1", pf["k<=1"], contact.force_density(),
-                       "the printed integrand (3Nf/2pi) Q_1 lacks the factor cos(theta); "
-                       "F/(Nf) = (3/2pi) int_0^pi cos(theta) Q_1 dtheta"))
+                       "the printed integrand $(3*N*f/(2*pi))*Q_1$ lacks the factor cos θ; "
+                       "$F/(N*f) = (3/(2*pi))*Integral(cos(theta)*Q_1, (theta, 0, pi))$"))
     out += _branchwise("(1.3)", printed_force(), contact.branches("force"),
                        "printed (1.3) differs from the derived force")
     pm = printed_moment_about_ic_theta_integrand()
@@ -206,15 +208,16 @@ def _section1() -> list[Verdict]:
         e = compare(f"M_h integrals {lab}", pm[key], dens, "reconstructed M_h integrand differs")
         out.append(erratum(e.equation, "reconstructed" if e.status == "confirmed" else "corrected",
                            e.printed, e.derived,
-                           "OCR garbled ('2 pi int_0^0 Q_2 dtheta ... 2 theta_0^* Q_2(q,k) dtheta, 2 > 1'); "
-                           "read as (3Nf eps/2pi){int_0^pi Q_2 dtheta, k<=1; 2 int_0^theta* Q_2 dtheta, k>1}, "
+                           "OCR garbled (“2π ∫₀⁰ Q₂ dθ … 2θ₀* Q₂(q,k) dθ, 2 > 1”); read as "
+                           "$M_h/(N*f*eps) = (3/(2*pi))*Piecewise((Integral(Q_2, (theta, 0, pi)), k <= 1), "
+                           "(2*Integral(Q_2, (theta, 0, theta_star)), True))$, "
                            "which the derivation confirms" + ("" if e.status == "confirmed" else "; DIFFERS")))
     M_in, M_out = contact.branches("moment")
     Mh_in, Mh_out = contact.branches("moment_about_ic")
     F_in, F_out = contact.branches("force")
     out.append(compare("M_f = M_f^h - h F_f", sp.Matrix([Mh_in - _s.k * F_in, Mh_out - _s.k * F_out]),
                        sp.Matrix([M_in, M_out]), "the transfer of the moment from I to C fails",
-                       "moment about C = moment about I - h F (h = k eps), both branches"))
+                       "moment about C = moment about I − hF ($h = k*eps$), both branches"))
     out += _branchwise("(1.5)", printed_moment(), (M_in, M_out),
                        "printed (1.5) differs from the derived moment about the contact centre",
                        "(1.5) is M_f, the moment about the contact CENTRE (not M_f^h about the "
@@ -227,13 +230,45 @@ def _section1() -> list[Verdict]:
 # Continuity and C¹ at k = 1 ((1.3), (1.5)) and the expansions printed after (1.3) and kept by
 # (1.6), judged against the one-sided limits and series of :mod:`contensou_sym.analysis`.
 
+_LETTER = {"force": "F", "moment": "M", "moment_about_ic": "M_h"}
+
+
+def singularity_note(quantity: str) -> tuple:
+    """Which derivative is first discontinuous at k = 1 and why, from the leading term of
+    outer − inner (:func:`.analysis.leading_singular_term`), as the parts of a note."""
+    name = _LETTER[quantity]
+    term = analysis.leading_singular_term(quantity)
+    if term == 0:
+        return note(f"{name}: both branches are one analytic function; C^∞ at k = 1")
+    n = analysis.smoothness_class(quantity) + 1
+    m = sp.Poly(sp.expand(term.subs(k, 1 + sp.Symbol("x", positive=True) ** 2)), sp.Symbol("x", positive=True))
+    power = sp.Rational(m.degree(), 2)
+    if power.q == 2:
+        return note(f"{name}: outer − inner = ", term, f" + …, a half-integer power: its derivatives of order 0 to "
+                    f"{n - 1} vanish at k = 1+, the one of order {n} behaves like ", (k - 1) ** sp.Rational(-1, 2),
+                    " and tends to ", analysis.jump(quantity, n), "; no derivative has a finite non-zero jump.")
+    return note(f"{name}: outer − inner = ", term, f" + …, an integer power: the derivative of order {n} jumps by ",
+                analysis.jump(quantity, n))
+
+
 def _claim_continuous(quantity: str, equation: str, said: str) -> Verdict:
     left, _ = analysis.one_sided_limits(quantity, 0)
     ok = analysis.jump(quantity, 0) == 0
-    detail = (f"{quantity}(1−) = {left} = {quantity}(1+); sharp class C^{analysis.smoothness_class(quantity)}: "
-              + analysis.singularity_explanation(quantity))
-    return Verdict(said, equation, "confirmed" if ok else "corrected",
-                 detail if ok else f"jump {analysis.jump(quantity, 0)}; " + detail)
+    name = _LETTER[quantity]
+    parts = note(f"{name}(1−) = ", left, f" = {name}(1+); sharp class C{_sup(analysis.smoothness_class(quantity))}. ",
+                 *singularity_note(quantity))
+    return claim_verdict(said, equation, "confirmed" if ok else "corrected",
+                         parts if ok else note("jump ", analysis.jump(quantity, 0), "; ", *parts),
+                         sp.Eq(sp.Function(name)(1), left))
+
+
+def claim_verdict(subject: str, equation: str, status: str, parts: tuple, derived) -> Verdict:
+    """A claim of section 1 judged: ``parts`` the evidence (a note), ``derived`` what holds."""
+    return Verdict(subject, equation, status, plain(parts), subject, derived, note=parts)
+
+
+def _sup(n) -> str:
+    return str(n).translate(_SUPERSCRIPT) if set(str(n)) <= set("0123456789-()") else f"^{n}"
 
 
 def claim_force_continuous() -> Verdict:
@@ -246,9 +281,11 @@ def claim_force_derivative_continuous() -> Verdict:
     left, right = analysis.one_sided_limits("force", 1)
     ok = left == right
     n = analysis.smoothness_class("force")
-    detail = (f"F'(1∓) = {left}, {right}; holds, and more: F is C^{n} (F'' continuous too, "
-              f"F''(1) = {analysis.one_sided_limits('force', 2)[0]}), F^({n + 1})(1+) = {analysis.jump('force', n + 1)}")
-    return Verdict("F' is continuous at k = 1", "(1.3)", "confirmed" if ok else "corrected", detail)
+    parts = note("F′(1−) = ", left, ", F′(1+) = ", right, f"; holds, and more: F is C{_sup(n)} (F″ continuous too, "
+                 "F″(1) = ", analysis.one_sided_limits('force', 2)[0], f"), F{_sup(f'({n + 1})')}(1+) = ",
+                 analysis.jump('force', n + 1))
+    return claim_verdict("F' is continuous at k = 1", "(1.3)", "confirmed" if ok else "corrected", parts,
+                         sp.Eq(sp.Derivative(sp.Function("F")(k), k).subs(k, 1), left))
 
 
 def claim_moment_continuous() -> Verdict:
@@ -256,7 +293,7 @@ def claim_moment_continuous() -> Verdict:
     return _claim_continuous("moment", "(1.5)", "M is continuous at k = 1")
 
 
-_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+_SUPERSCRIPT = str.maketrans("0123456789-()", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁽⁾")
 
 
 def _order_text(exponent: int) -> str:
@@ -298,27 +335,27 @@ def expansion_verdict(quantity: str, at: str, main: sp.Expr, order: int) -> tupl
     lead = sp.Add(*[c * k**p for p, c in terms if before(p)])
     rest = [(p, c) for p, c in terms if not before(p)]
     main_ok = is_zero(sp.sympify(main) - lead)
-    name = {"force": "F", "moment": "M", "moment_about_ic": "M_h"}[quantity]
-    printed = f"{name} = {sp.sstr(main)} + O({_order_text(order)})"
+    name = _LETTER[quantity]
+    printed = note(f"printed {name} = ", main, f" + O({_order_text(order)}); derived ")
     if not rest:
         sharp = False
-        detail = f"{name} = {sp.sstr(lead)} exactly: the remainder is 0"
+        detail = note(f"{name} = ", lead, " exactly: the remainder is 0")
     else:
         p1, c1 = rest[0]
         sharp = p1 == order
         more = len(rest) > 1 or at == "oo"
         exact = " exactly for 0 ≤ k ≤ 1" if at == "0" and not more else ""
-        rem = sp.sstr(c1 * k**p1)
-        detail = (f"{name} = {sp.sstr(lead)} + ({rem})" + (" + …" if more else "") + exact
-                  + f": the remainder is {rem}" + (" + …" if more else "") + f" = O({_order_text(p1)})")
+        rem = c1 * k**p1
+        detail = note(f"{name} = ", lead, " + ", rem, (" + …" if more else "") + exact + ": the remainder is ", rem,
+                      (" + …" if more else "") + f" = O({_order_text(p1)})")
         if not sharp:
             missing = "there is no " + _order_text(order) + " term" if (p1 > order if at == "0" else p1 < order) \
                 else "the remainder is larger than printed"
-            detail += f", not merely O({_order_text(order)}) ({missing})"
+            detail += (f", not merely O({_order_text(order)}) ({missing})",)
     if not main_ok:
-        detail = f"the terms before O({_order_text(order)}) are {sp.sstr(lead)}, not {sp.sstr(main)}; " + detail
+        detail = note(f"the terms before O({_order_text(order)}) are ", lead, ", not ", main, "; ", *detail)
     status = "confirmed" if main_ok and sharp else "corrected"
-    return status, f"printed {printed}; derived {detail}"
+    return status, printed + detail
 
 
 def _printed_claim(name: str):
@@ -331,14 +368,15 @@ def claim_force_small_k() -> Verdict:
     """(1.3) remark: F = (3/8)πk + O(k²) as k → 0 (:func:`paper.printed_force_small_k`)."""
     main, order = _printed_claim("printed_force_small_k")
     status, detail = expansion_verdict("force", "0", main, order)
-    return Verdict("F = (3/8)πk + O(k²)", "(1.3)", status, detail)
+    return claim_verdict("F = (3/8)πk + O(k²)", "(1.3)", status, detail, analysis.series_at_zero("force", 6))
 
 
 def claim_force_large_k() -> Verdict:
     """(1.3) remark: F = 1 − 1/(10k²) + O(1/k³) as k → ∞ (:func:`paper.printed_force_large_k`)."""
     main, order = _printed_claim("printed_force_large_k")
     status, detail = expansion_verdict("force", "oo", main, order)
-    return Verdict("F = 1 − 1/(10k²) + O(1/k³)", "(1.3)", status, detail)
+    return claim_verdict("F = 1 − 1/(10k²) + O(1/k³)", "(1.3)", status, detail,
+                         analysis.series_at_infinity("force", 3) + sp.O(k**-6, (k, sp.oo)))
 
 
 def claim_moment_at_zero() -> Verdict:
@@ -346,9 +384,9 @@ def claim_moment_at_zero() -> Verdict:
     m0 = analysis.inner_polynomial("moment").as_expr().subs(k, 0)
     said = _printed_claim("printed_moment_at_zero")
     ok = is_zero(m0 - said)
-    detail = f"M(0) = {m0}; M = {analysis.series_at_zero('moment', 3)} exactly for 0 ≤ k ≤ 1"
-    return Verdict("M(0) = 3π/16", "(1.5)", "confirmed" if ok else "corrected",
-                 detail if ok else f"printed {sp.sstr(said)}; " + detail)
+    detail = note("M(0) = ", m0, "; M = ", analysis.series_at_zero('moment', 3), " exactly for 0 ≤ k ≤ 1")
+    return claim_verdict("M(0) = 3π/16", "(1.5)", "confirmed" if ok else "corrected",
+                         detail if ok else note("printed ", said, "; ", *detail), sp.Eq(sp.Function("M")(0), m0))
 
 
 def claim_moment_large_k() -> Verdict:
@@ -356,9 +394,9 @@ def claim_moment_large_k() -> Verdict:
     one, two = analysis.series_at_infinity("moment", 1), analysis.series_at_infinity("moment", 2)
     said = _printed_claim("printed_moment_large_k")
     ok = is_zero(one - said)
-    detail = f"M = {one} + ({two - one}) + O(1/k⁵)"
-    return Verdict("M ~ 1/(5k) as k → ∞", "(1.5)", "confirmed" if ok else "corrected",
-                 detail if ok else f"printed M ~ {sp.sstr(said)}; " + detail)
+    detail = note("M = ", one, " + ", two - one, " + O(1/k⁵)")
+    return claim_verdict("M ~ 1/(5k) as k → ∞", "(1.5)", "confirmed" if ok else "corrected",
+                         detail if ok else note("printed M ∼ ", said, "; ", *detail), two + sp.O(k**-5, (k, sp.oo)))
 
 
 CLAIMS = (claim_force_continuous, claim_force_derivative_continuous, claim_moment_continuous,
@@ -375,7 +413,7 @@ def paper_claims() -> list[Verdict]:
 def _section1_claims() -> list[Verdict]:
     """The statements of section 1 on continuity at k = 1 and on the behaviour for small and
     large k, as judged by :func:`paper_claims`."""
-    return [erratum(f"{c.equation} {c.subject}", c.status, c.subject, c.detail, c.detail)
+    return [erratum(f"{c.equation} {c.subject}", c.status, c.subject, c.derived, c.note)
             for c in paper_claims()]
 
 
@@ -395,11 +433,14 @@ def printed_moment_pade() -> tuple[sp.Expr, sp.Expr]:
             3 * sp.pi * _s.N * _s.f * e**2 * w / (16 * e * w + 15 * sp.pi * v))
 
 
-def _fmt_err(rep) -> str:
+def _fmt_err(rep) -> tuple:
+    """A maximum error as note parts: the value (4 digits) at k (4 digits, or k → ∞)."""
     import mpmath
 
-    where = "k -> oo" if rep.k == mpmath.inf else f"k = {mpmath.nstr(rep.k, 10)}"
-    return f"{mpmath.nstr(rep.value, 10)} at {where}"
+    from .verdicts import Number
+
+    where = ("k → ∞",) if rep.k == mpmath.inf else ("k = ", Number(rep.k, 4))
+    return (Number(rep.value, 4), " at ", *where)
 
 
 @section
@@ -413,40 +454,50 @@ def _section1_pade() -> list[Verdict]:
     F4, M6 = pade.force_pade(), pade.moment_pade()
     in_v = {k: v / (e * w)}
     pf, pm = printed_force_pade(), printed_moment_pade()
-    out = [compare("(1.4) in k", pf[0], Nf * F4, "printed (1.4) differs from the fit derived from F'(0), F(oo)",
-                   "derived from alpha k/(1 + beta k) with the slope F'(0) = 3 pi/8 and the limit F(oo) = 1"),
+    out = [compare("(1.4) in k", pf[0], Nf * F4, "printed (1.4) differs from the fit derived from F′(0), F(∞)",
+                   "derived from $alpha*k/(1 + beta*k)$ with the slope $F'(0) = 3*pi/8$ and the limit F(∞) = 1"),
            compare("(1.4) in v, omega", pf[1], Nf * F4.subs(in_v), "printed (1.4) in v, omega differs",
-                   "k = v/(eps omega)"),
+                   "$k = v/(eps*omega)$"),
            compare("(1.6) in k", pm[0], Nf * e * M6,
-                   "the printed first form 3 pi N eps/(16 + 15 pi k) lacks the factor f: "
-                   "M_f = 3 pi N f eps/(16 + 15 pi k) (the second form, and (2.4), have it)"),
+                   "the printed first form $3*pi*N*eps/(16 + 15*pi*k)$ lacks the factor f: "
+                   "$M_f = 3*pi*N*f*eps/(16 + 15*pi*k)$ (the second form, and (2.4), have it)"),
            compare("(1.6) in v, omega", pm[1], Nf * e * M6.subs(in_v), "printed (1.6) in v, omega differs",
-                   "derived from A/(1 + B k) with M(0) = 3 pi/16 and k M -> 1/5; k = v/(eps omega)")]
+                   "derived from $A/(1 + B*k)$ with $M(0) = 3*pi/16$ and $k*M -> 1/5$; $k = v/(eps*omega)$")]
     fits = printed_fits_in_k()
     for eq, fit, name, said in (("(1.4)", fits["force"], "force", ("slope at 0", "leading term at ∞")),
                                 ("(1.6)", fits["moment"], "moment", ("value at 0", "leading term at ∞"))):
         props = pade.preserved_properties(fit, name)
         kept = [p for p, (_, _, ok) in props.items() if ok]
-        lost = [f"{p} ({sp.sstr(a)} instead of {sp.sstr(x)})" for p, (x, a, ok) in props.items() if not ok]
+        lost: list = []
+        for p, (x, a, ok) in props.items():
+            if not ok:
+                lost += [", " if lost else "", f"{p} (", a, " instead of ", x, ")"]
         status = "confirmed" if all(props[p][2] for p in said) else "corrected"
         out.append(erratum(f"{eq} preserves " + " and ".join(said), status, " and ".join(said),
-                           "; ".join(kept), "keeps " + ", ".join(kept) + "; does not keep " + ", ".join(lost)))
+                           fit, note("keeps " + ", ".join(kept) + "; does not keep ", *lost)))
     errs = printed_fit_errors()
     status = fairly_well_verdict({q: errs[q, "rel"].value for q in ("force", "moment")})
-    note = ("not 'fairly well': over k in [0, oo) (1.4) is off by up to "
-            f"{_fmt_err(errs['force', 'rel'])} relative and {_fmt_err(errs['force', 'abs'])} absolute "
-            "(in units of Nf), and (1.6) by up to "
-            f"{_fmt_err(errs['moment', 'rel'])} relative and {_fmt_err(errs['moment', 'abs'])} absolute "
-            "(units Nf eps): both underestimate the friction, by about 40 % and 50 % at their worst, "
-            "with the instantaneous centre inside the contact (k < 1). The qualitative shape (F increasing from 0 "
-            "to 1, M decreasing from 3 pi/16 to 0) is right; contensou_sym.rational gives laws of the "
-            "same kind good to 1e-2 ... 1e-4")
+    parts = note("not “fairly well”: over k ∈ [0, ∞) (1.4) is off by up to ", *_fmt_err(errs['force', 'rel']),
+                 " relative and ", *_fmt_err(errs['force', 'abs']), " absolute (in units of Nf), and (1.6) by up to ",
+                 *_fmt_err(errs['moment', 'rel']), " relative and ", *_fmt_err(errs['moment', 'abs']),
+                 " absolute (units Nfε): both underestimate the friction, by about 40 % and 50 % at their worst, "
+                 "with the instantaneous centre inside the contact (k < 1). The qualitative shape (F increasing "
+                 "from 0 to 1, M decreasing from 3π/16 to 0) is right; contensou_sym.rational gives laws of the "
+                 "same kind good to 10⁻² … 10⁻⁴")
     if status == "confirmed":
-        note = (f"both fits are within {sp.sstr(FAIRLY_WELL)} relative of (1.3)/(1.5) over k in [0, oo): "
-                f"(1.4) {_fmt_err(errs['force', 'rel'])}, (1.6) {_fmt_err(errs['moment', 'rel'])}")
+        parts = note("both fits are within ", FAIRLY_WELL, " relative of (1.3)/(1.5) over k ∈ [0, ∞): (1.4) ",
+                     *_fmt_err(errs['force', 'rel']), ", (1.6) ", *_fmt_err(errs['moment', 'rel']))
+    worst = sp.Tuple(*(sp.Float(mpmath_str(abs(errs[q, "rel"].value)), 4) for q in ("force", "moment")))
     out.append(erratum("(1.4), (1.6) 'approximates (1.3) quantitatively fairly well'", status,
-                       "fairly well", {q: _fmt_err(r) for q, r in errs.items()}, note))
+                       "fairly well", worst, parts))
     return out
+
+
+def mpmath_str(x) -> str:
+    """An mpf as a decimal string (for a SymPy Float)."""
+    import mpmath
+
+    return mpmath.nstr(x, 15)
 
 
 #: The reading of "approximates function (1.3) quantitatively fairly well": a relative error of at
@@ -537,7 +588,7 @@ def _section2() -> list[Verdict]:
         compare("(2.1)", P["(2.1)"], sphere.contact_velocity(), "printed (2.1) differs",
                 "velocity of the contact point, ṙ + ω × (−R e_z)"),
         compare("(2.2)", P["(2.2)"], _s.v - sp.sqrt(_s.v_x**2 + _s.v_y**2),
-                "typo: the modulus of the slip velocity is printed as u = sqrt(v_x² + v_y²); it is "
+                "typo: the modulus of the slip velocity is printed as $u = sqrt(v_x**2 + v_y**2)$; it is "
                 "v (u is Rω_z from (2.6) on, and cos α = v_x/v uses v)"),
         compare("(2.3)", P["(2.3)"], sphere.friction_force(), "printed (2.3) differs from (1.4) applied to the slip",
                 "confirmed with ν read as v (OCR)"),
@@ -583,16 +634,16 @@ def _section2() -> list[Verdict]:
     es = similarity.end_of_slip()
     ray_status = particular_ray_verdict(rays)
     out.append(erratum(
-        "(2.7) particular solution", ray_status, "u = u(1)/β, v = v(1)/β (one ray)", rays,
+        "(2.7) particular solution", ray_status, "u = u(1)/β, v = v(1)/β (one ray)", sp.Tuple(*map(sp.Tuple, rays)),
         "a ray u = A/β, v = B/β with A, B > 0 for every μ in (0, 1] solves (2.7)" if ray_status == "confirmed" else
-        "(2.7) has the rays u = A/β, v = B/β " + ", ".join(f"({sp.sstr(A)}, {sp.sstr(B)})" for A, B in rays)
-        + ": (0, 1/(105π)) on the v axis, (1/(40μ³), 0) on the u axis, and the third has B < 0 for "
-        "μ² < 14/5, i.e. for every physical μ: no ray lies inside the open quadrant u, v > 0"))
+        note("(2.7) has the rays u = A/β, v = B/β with (A, B) = ", sp.Tuple(*map(sp.Tuple, rays)),
+             ": (0, 1/(105π)) on the v axis, (1/(40μ³), 0) on the u axis, and the third has B < 0 for "
+             "μ² < 14/5, i.e. for every physical μ: no ray lies inside the open quadrant u, v > 0")))
     out.append(compare(
         "(2.7) v ~ 1/beta", P["v ~ beta^-1"], es["v_beta_exponent"],
-        "not all solutions behave like 1/β: for u_0 > 0, q = v/u → 0 (dq/dβ = −q u (a + bq)), the orbit "
-        "ends on the u-axis ray u ~ 1/(40μ³β), and v ~ β^(−14/(5μ²)); in τ, u ≈ (5μ/16)(τ* − τ) and "
-        "v ~ (τ* − τ)^(14/(5μ²)). The conclusion (2.8) converges still holds (integrand ~ 1/β²)"))
+        "not all solutions behave like 1/β: for u₀ > 0, q = v/u → 0 (dq/dβ = −q u (a + bq)), the orbit "
+        "ends on the u-axis ray u ∼ 1/(40μ³β), and $v ~ beta**(-14/(5*mu**2))$; in τ, u ≈ (5μ/16)(τ* − τ) and "
+        "$v ~ (tau_star - tau)**(14/(5*mu**2))$. The conclusion (2.8) converges still holds (integrand ∼ 1/β²)"))
     residuals = similarity.stop_time_rate_residual()
     together = vanish_together_verdict(residuals, (du.subs(up, 0), dv.subs(_s.v, 0)),
                                        (es["u_tau_exponent"], es["v_tau_exponent"]))
@@ -601,8 +652,9 @@ def _section2() -> list[Verdict]:
         "τ* = u_0 T(v_0/u_0) is finite and both u and v are positive before it (neither axis is reached "
         "earlier: v = 0 and u = 0 are invariant lines); the closed form satisfies the slip-time PDE "
         "exactly (residuals 0)" if together == "confirmed" else
-        f"not shown: slip-time residuals {residuals}, rates on the axes {(du.subs(up, 0), dv.subs(_s.v, 0))}, "
-        f"end exponents {(es['u_tau_exponent'], es['v_tau_exponent'])}"))
+        note("not shown: slip-time residuals ", sp.Tuple(*residuals), ", rates on the axes ",
+             sp.Tuple(du.subs(up, 0), dv.subs(_s.v, 0)), ", end exponents ",
+             sp.Tuple(es['u_tau_exponent'], es['v_tau_exponent']))))
     ce = similarity.canonical_equation()
     out.append(erratum(
         "canonical coordinates q = v/u, p = ln v", "confirmed" if not ce.has(up) else "corrected",
@@ -668,27 +720,28 @@ def _small_mu() -> list[Verdict]:
     c = asymptotics.stop_time_coefficients()  # raises if the two routes disagree
     tau = asymptotics.stop_time_asymptotic(2)
     exact_law = asymptotics.exact_law_stop_time()
-    slope = {law: sp.sstr(sp.simplify(3 * sp.pi / 7 + exact_law[law]["Psi'(0)"])) for law in exact_law}
-    note = ("confirmed, and made concrete: with k0 = v0/(mu u0), Z0 = 15 pi k0/16, "
-            "tau*/u0 = 16/(5mu) + mu[3 pi k0/7 + (24/35) ln(1+Z0)] + mu^3 (6/245)[6Z0/(1+Z0) + 4 ln(1+Z0) "
-            "+ 3 ln^2(1+Z0) + 10 Li2(-Z0)] + O(mu^5), uniformly in k0 in [0, oo); derived twice (matched "
-            "expansions of (2.6), and the expansion of the exact 2F1 slip time) with identical coefficients. "
-            "Gauges: odd powers of mu at fixed k0; at fixed v0/u0 logarithms appear (mu^-1, 1, mu ln mu, mu, "
-            "mu^3 ln^2 mu, ...). Three regions: slip stage tau = O(1) (v falls at 7/(3pi), u frozen), an inner "
-            "layer v ~ mu u of duration O(mu), the pivot stage tau = O(1/mu) (u falls at 5mu/16, v ~ "
-            "u^(14/(5mu^2))). The two leading terms 16u0/(5mu) + 3 pi v0/7 = 3pi u0/(5 mu M(0)) + "
-            "3 pi v0/(7 F(oo)) are the same under the exact law (1.3)/(1.5); the O(mu u0) term is not: its "
-            f"large-k0 logarithm has coefficient {exact_law['pade']['log coefficient A']} (Pade) but "
-            f"{exact_law['exact']['log coefficient A']} (exact law), because (1.4) adds a 1/k term at k = oo "
-            "that the exact F lacks; and at v0 << mu u0 the slope d tau*/d v0 = 3pi/7 + Psi'(0) is "
-            f"{slope['pade']} (Pade) but {slope['exact']} (exact law, to leading order in mu), "
-            "since the exact F''(0) = M'(0) = 0.")
+    slope = {law: sp.simplify(3 * sp.pi / 7 + exact_law[law]["Psi'(0)"]) for law in exact_law}
+    parts = note("confirmed, and made concrete: with $k_0 = v_0/(mu*u_0)$, $Z_0 = 15*pi*k_0/16$, "
+                 "$tau_star/u_0 = 16/(5*mu) + mu*(3*pi*k_0/7 + (24/35)*log(1 + Z_0)) + mu**3*(6/245)*(6*Z_0/(1 + Z_0) "
+                 "+ 4*log(1 + Z_0) + 3*log(1 + Z_0)**2 + 10*polylog(2, -Z_0)) + O(mu**5)$, uniformly in k₀ ∈ [0, ∞); "
+                 "derived twice (matched expansions of (2.6), and the expansion of the exact ₂F₁ slip time) with "
+                 "identical coefficients. Gauges: odd powers of μ at fixed k₀; at fixed v₀/u₀ logarithms appear "
+                 "(μ⁻¹, 1, μ ln μ, μ, μ³ ln²μ, …). Three regions: slip stage τ = O(1) (v falls at 7/(3π), u frozen), "
+                 "an inner layer v ∼ μu of duration O(μ), the pivot stage τ = O(1/μ) (u falls at 5μ/16, "
+                 "$v ~ u**(14/(5*mu**2))$). The two leading terms "
+                 "$16*u_0/(5*mu) + 3*pi*v_0/7 = 3*pi*u_0/(5*mu*M(0)) + 3*pi*v_0/(7*F(oo))$ are the same under the "
+                 "exact law (1.3)/(1.5); the O(μu₀) term is not: its large-k₀ logarithm has coefficient ",
+                 exact_law['pade']['log coefficient A'], " (Padé) but ", exact_law['exact']['log coefficient A'],
+                 " (exact law), because (1.4) adds a 1/k term at k = ∞ that the exact F lacks; and at v₀ ≪ μu₀ the "
+                 "slope $Derivative(tau_star, v_0) = 3*pi/7 + Derivative(Psi(0), k_0)$ is ", slope['pade'],
+                 " (Padé) but ", slope['exact'], " (exact law, to leading order in μ), since the exact "
+                 "F″(0) = M′(0) = 0.")
     from ..derive import similarity
 
     status, measured = small_mu_verdict(tau, similarity.stop_time())
     if status != "confirmed":
-        note = "not confirmed: " + measured
-    return [erratum("section 2, last paragraph (small mu)", status, PRINTED_SMALL_MU, tau, note + " " + measured)]
+        parts = note("not confirmed: ")
+    return [erratum("section 2, last paragraph (small mu)", status, PRINTED_SMALL_MU, tau, note(*parts, " ", *measured))]
 
 
 def small_mu_verdict(asymptotic: sp.Expr, exact: sp.Expr, mus=("0.02", "0.01"), rate: int = 4) -> tuple[str, str]:
@@ -711,7 +764,7 @@ def small_mu_verdict(asymptotic: sp.Expr, exact: sp.Expr, mus=("0.02", "0.01"), 
             e = fe(m, 1, m)
             errs.append(abs(fa(m, 1, m) - e) / e)
         falls = errs[0] >= errs[1] * (mpmath.mpf(mus[0]) / mpmath.mpf(mus[1])) ** rate
-        ratio = mpmath.nstr(errs[0] / errs[1], 3) if errs[1] else "-"
-        measured = (f"(relative error at k0 = 1: {mpmath.nstr(errs[0], 3)} at mu = {mus[0]}, "
-                    f"{mpmath.nstr(errs[1], 3)} at mu = {mus[1]}; ratio {ratio})")
+        ratio = errs[0] / errs[1] if errs[1] else "-"
+        measured = note("(relative error at k₀ = 1: ", errs[0], f" at μ = {mus[0]}, ", errs[1], f" at μ = {mus[1]}; ratio ",
+                        ratio, ")")
     return ("confirmed" if simpler and falls else "corrected"), measured

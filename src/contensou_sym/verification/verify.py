@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Callable, Iterable
 
 from ..base.store import cache_dir, source_hash
-from .verdicts import STATUSES, Verdict
+from .verdicts import STATUSES, Verdict, decode_note, encode_note, plain
 
 
 #: What ``contensou-sym verify --json PATH`` writes (JSON Schema, draft 2020-12): one record per
@@ -108,7 +108,14 @@ def run_one(c: Check) -> list[Verdict]:
         last = traceback.format_exception_only(type(exc), exc)[-1].strip()
         rows = [(c.name, c.equation, "failed", f"raised {last}")]
     dt = (time.perf_counter() - t0) / len(rows)
-    return [Verdict(name, eq, status, detail, seconds=dt) for name, eq, status, detail in rows]
+    return [record(name, eq, status, detail, seconds=dt) for name, eq, status, detail in rows]
+
+
+def record(name: str, equation: str, status: str, detail, **fields) -> Verdict:
+    """The Verdict of a check: ``detail`` is plain text or a note (:func:`.verdicts.note`), kept
+    as the record's ``note`` with its plain text as ``detail``."""
+    parts = (detail,) if isinstance(detail, str) else tuple(detail)
+    return Verdict(name, equation, status, plain(parts), note=parts, **fields)
 
 
 def _run_named(name: str) -> list[Verdict]:
@@ -222,7 +229,8 @@ def _write_cache(by_check: dict[str, list[Verdict]]) -> None:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        body = {"checks": {name: _as_json(recs) for name, recs in by_check.items()}}
+        body = {"checks": {name: [dict(row, note=encode_note(r.note)) for row, r in zip(_as_json(recs), recs)]
+                           for name, recs in by_check.items()}}
         tmp.write_text(json.dumps(body, indent=1), encoding="utf-8")
         tmp.replace(path)
     except OSError:  # a read-only home: the report will run the checks itself
@@ -236,8 +244,9 @@ def cached_by_check() -> dict[str, list[Verdict]] | None:
         body = json.loads(cache_path().read_text(encoding="utf-8"))
         if sorted(body["checks"]) != sorted(c.name for c in load_checks()):
             return None
-        return {name: [Verdict(r["name"], r["equation"], r["status"], r["detail"], seconds=r["seconds"])
-                       for r in rows] for name, rows in body["checks"].items()}
+        return {name: [Verdict(r["name"], r["equation"], r["status"], r["detail"], seconds=r["seconds"],
+                               note=decode_note(r["note"])) for r in rows]
+                for name, rows in body["checks"].items()}
     except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None
 

@@ -2,10 +2,11 @@
 # # 1. The Hertz contact and Coulomb's law for each element (section 1, eq. 1.1)
 #
 # Contact occurs over a circle of radius ε with the Hertz pressure
-# σ(ρ) = 3N/(2πε²) sqrt(1 − ρ²/ε²).  The slip of the contact is a rotation with angular
+# $sigma(rho) = 3*N/(2*pi*eps**2)*sqrt(1 - rho**2/eps**2)$.  The slip of the contact is a rotation with angular
 # velocity ω about the instantaneous centre of velocities I, at distance h = v/ω from the centre C.
 # Each element of the contact carries a Coulomb force of magnitude f σ dA opposite to its own
-# slip velocity.  We put I at the origin and C at (h, 0).
+# slip velocity.  We put I at the origin and C at (h, 0).  This step derives the integrand of
+# (1.1) and the radicand of (1.2) from these three inputs, and checks them against the print.
 
 # %%
 import sympy as sp
@@ -19,7 +20,7 @@ show("load carried: ∬ σ dA =", contact.normal_load())
 
 # %% [markdown]
 # The slip velocity of a point P = (x, y) is ω ẑ × P; the centre C = (h, 0) moves with speed ωh,
-# so v = ωh and k = h/ε = v/(εω).
+# so v = ωh and $k = h/eps = v/(eps*omega)$.
 
 # %%
 w = contact.slip_velocity()

@@ -1,10 +1,12 @@
 # %% [markdown]
 # # 2. The inner integrals Q_n(θ, k) (eq. 1.2)
 #
-# On the ray θ from I the contact is the chord q ∈ [q−, q+]; completing the square,
-# −q² + 2qk cos θ + 1 − k² = a² − (q − k cos θ)² with a² = 1 − k² sin²θ, and with
-# q = t + k cos θ every Q_n is an integral of sqrt(a² − t²) times a polynomial over [−a, a].
-# SymPy finds the antiderivative; the package differentiates it back before using it.
+# On the ray θ from I the contact is the chord q ∈ [q₋, q₊]; completing the square,
+# $-q**2 + 2*q*k*cos(theta) + 1 - k**2 = a**2 - (q - k*cos(theta))**2$ with $a**2 = 1 - k**2*sin(theta)**2$, and with
+# $q = t + k*cos(theta)$ every $Q_n$ is an integral of $sqrt(a**2 - t**2)$ times a polynomial over [−a, a].
+# SymPy finds the antiderivative; the package differentiates it back before using it.  This step
+# gives $Q_1$, $Q_2$ in closed form and the θ-integrands of F, $M_h$ and M, and finds the factor
+# cos θ that the printed (1.2) omits.
 
 # %%
 import sympy as sp
@@ -19,15 +21,15 @@ for n in (1, 2):
     integrand = sp.sqrt(a**2 - t**2) * (t + k * sp.cos(theta)) ** n
     G = antiderivative(integrand, t)
     show("∫", integrand, "dt =", G, "(checked by differentiation)")
-    show(f"Q_{n}(θ, k) =", contact.Q(n))
+    show(f"$Q_{n}(theta, k)$ =", contact.Q(n))
 verdicts("(1.2)", "(1.2')")
 
 # %% [markdown]
 # The θ-integrands of the three quantities.  The force density has a factor cos θ that the printed
 # (1.2) omits; the moment about the contact centre has the remarkably simple density
-# (3/16)(1 − k² sin²θ)², since Q_2 − k cos θ Q_1 = (π/8) a⁴.
+# $(3/16)*(1 - k**2*sin(theta)**2)**2$, since $Q_2 - k*cos(theta)*Q_1 = (pi/8)*a**4$.
 
 # %%
 show("F:", sp.factor(contact.force_density()))
-show("M_h:", sp.factor(contact.moment_about_ic_density()))
+show("$M_h$:", sp.factor(contact.moment_about_ic_density()))
 show("M:", sp.factor(contact.moment_density()))

@@ -2,18 +2,19 @@
 # # 4. From the closed forms to few-ulp float64 code
 #
 # The closed forms of part 3 are exact, but evaluated as printed in float64 they fail: for k > 1
-# the two terms A(k)·asin(1/k) and B(k)·sqrt(k² − 1) are each of size k² (F), k³ (M, M_h) while
-# the result is of size 1, 1/k, k, so F loses ~2·log10 k digits and M ~4·log10 k; asin(1/k) is
-# ill-conditioned just above k = 1; and k**2 overflows for k > 1e154.  `contensou_sym.codegen`
+# the two terms $A(k)*asin(1/k)$ and $B(k)*sqrt(k**2 - 1)$ are each of size k² (F), k³ (M, $M_h$) while
+# the result is of size 1, 1/k, k, so F loses about $2*log(k, 10)$ digits and M about $4*log(k, 10)$; asin(1/k) is
+# ill-conditioned just above k = 1; and k² overflows in float64 for k > 10¹⁵⁴.  `contensou_sym.codegen`
 # rewrites each quantity into pieces that are stable on their own range and **checks each
 # rewrite symbolically against the derived expression**; the pieces are printed with SymPy's
-# code printers into `numeric/_generated.py`.
+# code printers into `numeric/_generated.py`.  This step shows each rewrite, the proof that it is
+# exact, and the generated float64 kernels.
 
 # %%
 import sympy as sp
 
 from contensou_sym import contact, emit, stable_forms
-from contensou_sym.display import code, show, verdicts
+from contensou_sym.display import code, number, show, table, verdicts
 from contensou_sym.symbols import z_inf
 
 NAMES = ("force", "moment", "moment_about_ic")
@@ -22,9 +23,9 @@ v = sp.Symbol("v")
 # %% [markdown]
 # ## k ≤ 1: the polynomial branch in the best variable
 #
-# Each branch is c·k^j·E(k²).  E is written in Horner form in v = k² or v = 1 − k² =
-# (1 − k)(1 + k) (computed without cancellation), whichever has the smaller Horner condition
-# number Σ|e_i||v|^i / |E| on [0, 1].  For M the variable 1 − k² turns 3k⁴ − 8k² + 8 (condition
+# Each branch is $c*k**j*E(k**2)$.  E is written in Horner form in $v = k**2$ or $v = 1 - k**2 =
+# (1 - k)*(1 + k)$ (computed without cancellation), whichever has the smaller Horner condition
+# number $Sum(Abs(e_i)*Abs(v)**i, (i, 0, n))/Abs(E)$ on [0, 1].  For M the variable 1 − k² turns 3k⁴ − 8k² + 8 (condition
 # 6 at k = 1) into 3 + 2v + 3v² (all terms positive, condition 1).
 
 # %%
@@ -32,14 +33,14 @@ for nm in NAMES:
     f = stable_forms.inner_form(nm)
     E = sum(c * v**i for i, c in enumerate(f.coeffs))
     vname = {"k2": "k²", "w_in": "1 − k²"}[f.var]
-    show(f"{nm}: c·k^{f.j}·E(v) with c =", f.const, ", E(v) =", E, f", v = {vname}, condition {f.cond:.3g}")
+    show(f"{nm}: $c*k**{f.j}*E(v)$ with c =", f.const, ", E(v) =", E, f", v = {vname}, condition", number(f.cond, 3))
     assert sp.simplify(f.expr() - contact.branches(nm)[0]) == 0
 
 # %% [markdown]
 # In the code the rounding of v and of the constant is compensated with error-free
-# transformations (Dekker's product, Knuth's sum): v = vh + vl exactly, and
-# E(v) = E(vh) + E'(vh)·vl up to a term of order vl² (below 2⁻¹⁰⁰ relative); c·P is
-# c_hi·P + (err(c_hi·P) + c_lo·P).  That takes M from 2.8 to 2.2 ulp at worst on k ≤ 1, for a
+# transformations (Dekker's product, Knuth's sum): $v = v_h + v_l$ exactly, and
+# $E(v) = E(v_h) + E_1(v_h)*v_l$ (E₁ = E′) up to a term of order $v_l**2$ (below 2⁻¹⁰⁰ relative); c·P is
+# $c_hi*P + (err(c_hi*P) + c_lo*P)$.  That takes M from 2.8 to 2.2 ulp at worst on k ≤ 1, for a
 # few vectorized flops.
 
 # %%
@@ -50,8 +51,8 @@ for nm in NAMES:
 # %% [markdown]
 # ## 1 < k ≤ min(k_c, √2): the closed form where nothing cancels
 #
-# Write the k > 1 branch as A(k)·θ* + B(k)·S with S = sqrt((k − 1)(k + 1)) and
-# θ* = 2 atan(1/(k + S)) (= asin(1/k): same derivative, same value at k = 2; the half-angle
+# Write the k > 1 branch as $A(k)*theta_star + B(k)*S$ with $S = sqrt((k - 1)*(k + 1))$ and
+# $theta_star = 2*atan(1/(k + S))$ (= asin(1/k): same derivative, same value at k = 2; the half-angle
 # form is well conditioned at k → 1 where asin(1/k) is not, and libm's atan is 2-3× faster than
 # atan2).  k_c is the first root > 1 of A or B: on (1, k_c] both terms are ≥ 0, so the sum loses
 # nothing.  The piece ends at min(k_c, √2) (√2 is M's k_c), where the series takes over.
@@ -62,20 +63,20 @@ for nm in NAMES:
 # measured).  The piece is rare (1 < k ≤ √2), so its cost hardly shows.
 
 # %%
-show("2 atan(1/(k + √((k − 1)(k + 1)))) = asin(1/k) for k > 1:", str(stable_forms.theta_star_rewrite_holds()))
+show("$2*atan(1/(k + sqrt((k - 1)*(k + 1)))) = asin(1/k)$ for k > 1:", str(stable_forms.theta_star_rewrite_holds()))
 for nm in NAMES:
     nf = stable_forms.near_form(nm)
-    show(f"{nm}: A =", sp.factor(nf.A.expr()), ", B =", sp.factor(nf.B.expr()), ", k_c =", nf.k_c)
+    show(f"{nm}: A =", sp.factor(nf.A.expr()), ", B =", sp.factor(nf.B.expr()), ", $k_c$ =", nf.k_c)
 
 # %% [markdown]
 # ## k > √2: the series in z = 1/k², truncated by a proved bound
 #
-# With k = 1/s the branch is a sum of Laurent monomials times asin(s) and sqrt(1 − s²); the
-# general terms of those two series (`sympy.fps`) give the general term c_n of
-# Q = k^p Σ c_n z^n, checked against `sympy.series` of the closed form.  c_n / ((1/2)_n/n!) is
-# rational in n, so the ratio c_(n+1)/c_n is a rational function; |ratio| ≤ 1 for n ≥ n_mono is
+# With k = 1/s the branch is a sum of Laurent monomials times asin(s) and $sqrt(1 - s**2)$; the
+# general terms of those two series (`sympy.fps`) give the general term $c_n$ of
+# $Q = k**p*Sum(c_n*z**n, (n, 0, oo))$, checked against `sympy.series` of the closed form.  $c_n/(RisingFactorial(1/2, n)/factorial(n))$ is
+# rational in n, so the ratio cₙ₊₁/cₙ is a rational function; |ratio| ≤ 1 for $n >= n_mono$ is
 # proved by shifting n = n_mono + m and checking that numerator and denominator polynomials in m
-# have one-signed coefficients.  Then the tail after N terms is at most |c_N| z^N / (1 − z), and
+# have one-signed coefficients.  Then the tail after N terms is at most $Abs(c_N)*z**N/(1 - z)$, and
 # N on each segment of k is the least order with tail ≤ 2⁻⁵⁶ × (a lower bound of the sum).
 # The Taylor polynomial (cut at tail ≤ 2⁻⁶⁰) is then economized (Lanczos): rewritten exactly
 # in the Chebyshev polynomials of the segment's z-interval, whose highest terms are dropped
@@ -83,18 +84,18 @@ for nm in NAMES:
 # polynomial for the same proved error.
 
 # %%
+rows = []
 for nm in NAMES:
     ser = stable_forms.large_k_series(nm)
     head = sum(ser.coeff(i) * z_inf**i for i in range(4))
-    show(f"{nm}: k^{ser.p}·(", head, "+ …), z = 1/k²; c_(n+1)/c_n =", ser.ratio, f", n_mono = {ser.n_mono}")
-    show("segments (k from, terms):", str([(str(a), N) for a, N in stable_forms.series_segments(nm)]))
+    show(f"{nm}: $k**{ser.p}$·(", head, "+ …), z = 1/k²; cₙ₊₁/cₙ =", ser.ratio, f", $n_mono$ = {ser.n_mono}")
     show("series equals the closed form to O(z¹²):", str(stable_forms.series_rewrite_holds(nm, N=12)))
     segs = stable_forms.series_segments(nm)
     for i, (k_lo, N) in enumerate(segs):
         k_hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
         coeffs, err, NT = stable_forms.economized(nm, k_lo, k_hi)
-        show(f"k in ({k_lo}, {k_hi}]: Taylor {NT} terms → economized {len(coeffs) + 1} terms, "
-             f"proved error ≤ {float(err):.2e}")
+        rows.append((nm, sp.Interval.Lopen(k_lo, k_hi), N, NT, len(coeffs) + 1, number(float(err), 3)))
+table(("quantity", "segment of k", "series terms", "Taylor terms", "economized terms", "proved error ≤"), rows)
 
 # %% [markdown]
 # ## The generated code

@@ -13,11 +13,12 @@ import sympy as sp
 
 from contensou_sym import pade
 from contensou_sym.generate import _ladder_data
-from contensou_sym.display import figure, show, table, verdicts
+from contensou_sym.display import figure, number, show, table, verdicts
 from contensou_sym.generate import ladder_laws
 
 c = pade.pade_conditions()
-show("conditions read off the derived law:", *[p for n, v in c.items() for p in (f"{n} =", v)])
+show("conditions read off the derived law:",
+     *[p for j, (n, v) in enumerate(c.items()) for p in (("; " if j else "") + n.replace("oo", "∞") + " =", v)])
 show("(1.4): F ≈", pade.force_pade())
 show("(1.6): M ≈", pade.moment_pade())
 verdicts("(1.4)*", "(1.6)*")
@@ -42,8 +43,8 @@ table(("quantity", "property", "exact law", "fit", "kept?"),
 
 # %%
 for (name, kind), rep in pade.paper_fit_errors().items():
-    show(f"{'(1.4)' if name == 'force' else '(1.6)'} {kind} error: max |e| = {mp.nstr(abs(rep.value), 12)} "
-         f"(e = {mp.nstr(rep.value, 12)}) at k = {mp.nstr(rep.k, 12)}")
+    show(f"{'(1.4)' if name == 'force' else '(1.6)'} {kind} error: max |e| =", number(abs(rep.value), 6),
+         "(e =", number(rep.value, 6), ") at k =", number(rep.k, 6))
 verdicts("max errors of (1.4)*")
 figure("fig2_friction_law")
 
@@ -60,8 +61,8 @@ rows = []
 for name in pade.QUANTITY_NAMES:
     for law in ladder_laws.ladder(name):
         val, kmax = _ladder_data.CERTIFIED[f"{name}:{law.family}:{law.n}"]
-        cond = f"a={law.split[0]}, b={law.split[1]}" if law.family == "pade" else f"c0={law.split[0]}, c1={law.split[1]}"
-        rows.append((law.name, name, cond, mp.nstr(abs(mp.mpf(val)), 6), mp.nstr(mp.mpf(kmax), 6)))
+        cond = f"a = {law.split[0]}, b = {law.split[1]}" if law.family == "pade" else f"c₀ = {law.split[0]}, c₁ = {law.split[1]}"
+        rows.append((law.name, name, cond, number(abs(mp.mpf(val)), 4), number(mp.mpf(kmax), 4)))
 table(("law", "quantity", "conditions", "max rel. error", "at k"), rows)
 verdicts("ladder*")
 figure("ladder_errors")

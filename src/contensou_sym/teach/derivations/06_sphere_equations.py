@@ -7,7 +7,8 @@
 #
 # with the friction force F of (1.4), opposite to the slip of the contact point, and the pivoting
 # moment of (1.6), opposite to the spin.  Every equation below is derived by
-# :mod:`contensou_sym.sphere` and compared with the printed one by :mod:`contensou_sym.paper`.
+# :mod:`contensou_sym.sphere` and compared with the printed one by :mod:`contensou_sym.paper`:
+# this step derives (2.1)–(2.6), the first integrals and the quadratures of section 2.
 
 # %%
 
@@ -28,7 +29,7 @@ for key, rhs in sphere.newton_euler().items():
     show("d/dt", key, "=", rhs)
 
 # %% [markdown]
-# The change to (ω_x, ω_y, u, v, α) with u = Rω_z, μ = ε/R and τ = (3πNf/(2m)) t gives (2.6).
+# The change to $(omega_x, omega_y, u, v, alpha)$ with $u = R*omega_z$, $mu = eps/R$ and $tau = (3*pi*N*f/(2*m))*t$ gives (2.6).
 # The slip velocity obeys v̇_x = ẍ − Rω̇_y = (7/2) F_x/m (and likewise v̇_y), so it stays
 # parallel to itself: dα/dτ = 0.
 
@@ -38,7 +39,7 @@ for key, rhs in sphere.reduced_system().items():
 
 # %% [markdown]
 # First integrals and quadratures (α = 0): ω_x and 7Rω_y + 5v are constant, so with the
-# constant C = 7Rω_y + 5v, ω_y = (C − 5v)/(7R), ẋ = (C + 2v)/7, ẏ = −Rω_x.  Both printed
+# constant $C = 7*R*omega_y + 5*v$, $omega_y = (C - 5*v)/(7*R)$, ẋ = (C + 2v)/7, $ydot = -R*omega_x$.  Both printed
 # quadratures for x and y are right (the slip is along x when α = 0).
 
 # %%
@@ -46,7 +47,9 @@ for name, (integral, d) in sphere.first_integrals().items():
     show("d/dτ [", integral, "] =", d)
 for name, expr in sphere.quadratures().items():
     show(f"{name} =", expr)
-show("residuals against (2.5):", str(sphere.quadrature_rates_check()))
+DOTS = {"xddot": "ẍ", "yddot": "ÿ", "omega_y dot": "ω̇_y"}
+show("residuals against (2.5):", *[p for j, (name, r) in enumerate(sphere.quadrature_rates_check().items())
+                                    for p in (("; " if j else "") + f"{DOTS.get(name, name)}:", r)])
 
 # %% [markdown]
 # The printed formulas of section 2, compared.

@@ -8,7 +8,7 @@
 # %%
 
 from contensou_sym import similarity
-from contensou_sym.display import figure, show, verdicts
+from contensou_sym.display import figure, number, show, table, verdicts
 from contensou_sym.numeric import sphere as ns
 
 show("rates:", similarity.planar_rates())
@@ -35,7 +35,8 @@ show("T0 =", parts["T0"], ", T1 =", parts["T1"], ", K =", parts["K"])
 show("F =", parts["F"])
 show("PDE and boundary residuals:", similarity.stop_time_rate_residual())
 show("term-by-term identity residual:", similarity.hypergeometric_identity_residual())
-show("limits:", {k: v for k, v in similarity.axis_limits().items()})
+table(("limit", "value"), [(name.replace("_", " ").replace("v0", "v₀").replace("u0", "u₀"), value)
+                           for name, value in similarity.axis_limits().items()])
 
 # %% [markdown]
 # Near the axes: at v0 = 0 the bracket is analytic in q (τ* = 16u0/(5μ) + O(v0)); at u0 = 0,
@@ -44,8 +45,9 @@ show("limits:", {k: v for k, v in similarity.axis_limits().items()})
 
 # %%
 for u0 in (1e-2, 1e-4, 1e-6, 1e-8):
-    show(f"u0 = {u0:g}:  (τ* − 3πv0/7)/u0 = {(ns.stop_time(0.3, u0, 1.0, law='pade') - 3 * 3.141592653589793 / 7) / u0:.10f}"
-          f"   (8/μ = {8 / 0.3:.10f})")
+    show("u₀ =", u0, ": $(tau_star - 3*pi*v_0/7)/u_0$ =",
+         number((ns.stop_time(0.3, u0, 1.0, law='pade') - 3 * 3.141592653589793 / 7) / u0, 10),
+         "(8/μ =", number(8 / 0.3, 10), ")")
 
 # %% [markdown]
 # (2.7)–(2.8): dβ = dτ/((16μu + 15πv)(8μu + 3πv)) gives a homogeneous quadratic right-hand side.
@@ -57,8 +59,7 @@ show("(2.7):", h["du/dbeta"], ",", h["dv/dbeta"])
 show("(2.8) integrand:", h["dtau/dbeta"])
 for A, B in similarity.ray_solutions():
     show("ray: A =", A, ", B =", B)
-for k_, val in similarity.end_of_slip().items():
-    show(k_, "=", val)
+table(("as the motion ends", "value"), [(name.replace("_", " "), val) for name, val in similarity.end_of_slip().items()])
 
 # %% [markdown]
 # The same reduction under the exact law (1.3)/(1.5): the rates depend on k = v/(μu) only.

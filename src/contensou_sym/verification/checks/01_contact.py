@@ -9,13 +9,14 @@ from ...derive import contact
 from .. import paper
 from ...derive.calculus import is_zero
 from ...derive.symbols import N, k, q, t, theta
+from ..verdicts import note
 from ..verify import check, passed
 
 
 @check("Hertz pressure integrates to the load N", "sigma (section 1)")
 def hertz_normalisation():
     total = contact.normal_load()
-    return passed(is_zero(total - N), f"integral of sigma over the disk = {total}")
+    return passed(is_zero(total - N), note("∬ σ dA over the disk = ", total))
 
 
 @check("Q_1, Q_2 closed forms vs mpmath quadrature", "(1.2)")
@@ -41,14 +42,14 @@ def q_integrals_numerically():
 @check("transverse force vanishes", "(1.1)")
 def transverse_force_zero():
     tf = contact.transverse_force()
-    return passed(is_zero(tf), f"integral of the component along IC = {tf} on both branches")
+    return passed(is_zero(tf), note("integral of the component along IC = ", tf, " on both branches"))
 
 
 @check("moment about C = moment about I - h F", "(1.5)")
 def moment_transfer():
     ok = all(is_zero(m - (mh - k * f_)) for m, mh, f_ in zip(
         contact.branches("moment"), contact.branches("moment_about_ic"), contact.branches("force")))
-    return passed(ok, "M = M_h - k F on both branches (M about the contact centre, M_h about I)")
+    return passed(ok, "$M = M_h - k*F$ on both branches (M about the contact centre, $M_h$ about I)")
 
 
 @check("printed formulas of section 1", "(1.1)-(1.5)")
@@ -56,5 +57,5 @@ def section1_errata():
     rows = []
     # the claims in words of section 1 are checked with mpmath in 02_analysis
     for e in paper.errata("section1", "section1_pade"):
-        rows.append((f"printed {e.equation}", e.equation.split(" ")[0], e.status, e.detail))
+        rows.append((f"printed {e.equation}", e.equation.split(" ")[0], e.status, e.note or e.detail))
     return rows

@@ -15,14 +15,19 @@ from ...derive import analysis as an
 from ...derive.contact import QUANTITIES
 from ...derive.symbols import k
 from .. import paper
+from ..verdicts import note
 from ..verify import check, passed
 
 _EQUATION = {"force": "(1.3)", "moment": "(1.5)", "moment_about_ic": "M_h"}
 
 
+def _sup(n: int) -> str:
+    return str(n).translate(str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹"))
+
+
 def _claim(func) -> tuple[str, str]:
     c = func()
-    return c.status, c.detail
+    return c.status, c.note or c.detail
 
 
 def _right_derivative(quantity: str, order: int, delta: mp.mpf) -> mp.mpf:
@@ -122,7 +127,7 @@ def _smoothness(quantity: str) -> tuple[str, str]:
     orders = range(n + 2)
     exact = all(an.jump(quantity, o) == 0 for o in range(n + 1)) and an.jump(quantity, n + 1) != 0
     numeric = all(_numeric_limits_agree(quantity, o) for o in orders)
-    detail = f"C^{n} at k = 1, not C^{n + 1}. " + an.singularity_explanation(quantity)
+    detail = note(f"C{_sup(n)} at k = 1, not C{_sup(n + 1)}. ", *paper.singularity_note(quantity))
     # the paper states only continuity of M and C¹ of F: the sharp class is more than it says
     return passed(exact and numeric, detail, printed_differs=quantity in ("force", "moment"))
 
@@ -158,8 +163,8 @@ def _series(quantity: str) -> tuple[str, str]:
         rem = (outer(big) - sp.lambdify(k, six, "mpmath")(big)) / big ** (p7[0] - 40)
         inf_ok = abs(rem / mp.mpf(sp.N(c7, 80)) - 1) < mp.mpf("1e-5")
     gen_ok = general is not None and sp.expand(general.partial_sum(7) - at_inf) == 0
-    detail = (f"at 0: {zero} (terminates); at ∞: {six} + …; general term "
-              + (f"{general.coefficient}·k^({general.exponent})" if general else "none"))
+    detail = note("at 0: ", zero, " (terminates); at ∞: ", six, " + …; general term ",
+                  *((sp.Mul(general.coefficient, k**general.exponent, evaluate=False),) if general else ("none",)))
     return passed(zero_ok and inf_ok and gen_ok, detail)
 
 

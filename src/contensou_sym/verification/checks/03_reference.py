@@ -16,6 +16,7 @@ import sympy as sp
 from ...derive import contact
 from ... import reference
 from ...derive.symbols import k
+from ..verdicts import note
 from ..verify import check, passed
 
 #: The k of the acceptance test, as strings so that 1 ± 1e-10 are exact decimals.
@@ -83,4 +84,4 @@ def reference_transverse_force():
     sizes = [(kv, abs(reference.transverse_force(kv, DPS))) for kv in K_VALUES]
     k_worst, worst = max(sizes, key=lambda row: row[1])
     return passed(worst <= mp.mpf(10) ** -45,
-                  f"largest |T|/(Nf) = {mp.nstr(worst, 3)} at k = {k_worst} ({len(sizes)} values of k)")
+                  note("largest |T|/(Nf) = ", worst, f" at k = {k_worst} ({len(sizes)} values of k)"))

@@ -11,6 +11,7 @@ from ...generate import codegen, stable_forms
 from ...derive import contact
 from ...derive.symbols import k
 from .. import oracle
+from ..verdicts import note
 from ..verify import check, passed
 
 NAMES = ("force", "moment", "moment_about_ic")
@@ -39,9 +40,9 @@ def rewrites_exact():
         if not stable_forms.series_rewrite_holds(nm, N=10):
             bad.append(f"{nm} series")
     if not stable_forms.theta_star_rewrite_holds():
-        bad.append("theta* = 2 atan(1/(k + sqrt((k-1)(k+1))))")
-    kcs = ", ".join(f"{nm}: k_c = {stable_forms.near_form(nm).k_c}" for nm in NAMES)
-    return passed(not bad, ("all rewrites exact; " + kcs) if not bad else "not equal: " + ", ".join(bad))
+        bad.append("$theta_star = 2*atan(1/(k + sqrt((k - 1)*(k + 1))))$")
+    kcs = [part for j, nm in enumerate(NAMES) for part in (", " if j else "", f"{nm}: $k_c$ = ", stable_forms.near_form(nm).k_c)]
+    return passed(not bad, note("all rewrites exact; ", *kcs) if not bad else "not equal: " + ", ".join(bad))
 
 
 @check("generated F, M, M_h within 3 ulp of mpmath", "(1.3), (1.5), M_h")

@@ -17,6 +17,7 @@ from ...derive import similarity, sphere
 from ...derive.calculus import is_zero
 from ...numeric import sphere as ns
 from ...derive.symbols import mu, u_0, v_0
+from ..verdicts import note
 from ..verify import check, passed
 
 
@@ -28,7 +29,7 @@ def sphere_equations():
     fi = all(is_zero(d) for _, d in sphere.first_integrals().values())
     return passed(not bad and fi and len(rows) == 8,
                   "printed (2.1), (2.3)-(2.6), τ and the first integrals confirmed (ν read as v; (2.2) names the "
-                  "slip speed u, a typo)" if not bad else f"not confirmed: {bad}")
+                  "slip speed u, a typo)" if not bad else f"not confirmed: {', '.join(bad)}")
 
 
 @check("quadratures for omega_y, x, y (alpha = 0)", "section 2 quadratures", "2")
@@ -36,7 +37,7 @@ def sphere_quadratures():
     res = sphere.quadrature_rates_check()
     rows = [e for e in paper.section2_errata() if e.equation.startswith("quadrature")]
     ok = all(r == 0 for r in res.values()) and all(e.status == "confirmed" for e in rows)
-    return passed(ok, "ω_y = (C − 5v)/(7R), x = x_0 + (1/7)∫(2v + C)dt and y = y_0 − Rω_x t all hold")
+    return passed(ok, "$omega_y = (C - 5*v)/(7*R)$, $x = x_0 + (1/7)*Integral(2*v + C, t)$ and $y = y_0 - R*omega_x*t$ all hold")
 
 
 @check("similarity reduction: exact orbits, slip-time PDE", "q = v/u, p = ln v", "2")
@@ -46,8 +47,8 @@ def similarity_reduction():
     sym = similarity.scaling_residuals()
     ok = r1 == 0 and r2 == 0 and hyp == 0 and sym == (0, 0)
     c = similarity.stop_time_parts()
-    return passed(ok, f"τ* = u0[{c['T0']} + {c['T1']} q − (24/(5μ))(₂F₁(1, e; 1+s; −bq/a) − 1)] satisfies "
-                      "u̇ ∂τ*/∂u + v̇ ∂τ*/∂v = −1 and τ*(u, 0) = 16u/(5μ) exactly")
+    return passed(ok, note("τ* = u₀[", c['T0'], " + ", c['T1'], " q − (24/(5μ))(₂F₁(1, e; 1+s; −bq/a) − 1)] satisfies "
+                           "u̇ ∂τ*/∂u + v̇ ∂τ*/∂v = −1 and $tau_star(u, 0) = 16*u/(5*mu)$ exactly"))
 
 
 @check("rays of (2.7) and the approach to u = v = 0", "(2.7)-(2.8)", "2")
@@ -58,8 +59,9 @@ def rays_and_end_of_slip():
     ok = (len(rays) == 3 and len(interior) == 1
           and sp.solve(sp.Eq(interior[0][1], 0), mu) == [sp.sqrt(sp.Rational(14, 5))]
           and is_zero(es["v_beta_exponent"] - 14 / (5 * mu**2)))
-    return passed(ok, "rays: (0, 1/(105π)), (1/(40μ³), 0) and one with B < 0 for μ² < 14/5; v ~ β^(−14/(5μ²)), "
-                      "not 1/β as printed; u, v still vanish at the same finite τ*", printed_differs=True)
+    return passed(ok, "rays: $(0, 1/(105*pi))$, $(1/(40*mu**3), 0)$ and one with B < 0 for μ² < 14/5; "
+                      "$v ~ beta**(-14/(5*mu**2))$, not 1/β as printed; u, v still vanish at the same finite τ*",
+                  printed_differs=True)
 
 
 @check("closed-form slip time vs Taylor-series reference", "tau*", "2")
@@ -70,7 +72,7 @@ def stop_time_vs_reference():
         for m_, u_, v_ in ((0.05, 1.0, 1.0), (0.9, 0.2, 3.0)):
             ref = reference.stop_time(m_, u_, v_, law="pade", dps=30)
             worst = max(worst, abs(f(mp.mpf(m_), mp.mpf(u_), mp.mpf(v_)) - ref) / ref)
-    return passed(worst < mp.mpf(10) ** -25, f"relative difference {mp.nstr(worst, 3)} at 30 digits")
+    return passed(worst < mp.mpf(10) ** -25, note("relative difference ", worst, " at 30 digits"))
 
 
 @check("numeric.stop_time / trajectory (Padé law, closed form) vs reference (1e-13)", "tau*, (u, v)(tau)", "2")

@@ -10,6 +10,7 @@ from .. import paper
 from ... import reference
 from ...derive.calculus import is_zero
 from ...derive.symbols import N, eps, f, k
+from ..verdicts import Number, note
 from ..verify import check, passed
 from ...generate import ladder_laws
 
@@ -19,8 +20,8 @@ def force_pade_coefficients():
     fit, c = pade.force_pade(), pade.pade_conditions()
     ok = is_zero(sp.diff(fit, k).subs(k, 0) - c["F'(0)"]) and is_zero(sp.limit(fit, k, sp.oo) - c["F(oo)"])
     same = is_zero(paper.printed_force_pade()[0] - N * f * fit)
-    return passed(ok and same, f"alpha k/(1 + beta k) with F'(0) = {c[chr(70) + chr(39) + '(0)']}, F(oo) = 1 "
-                               f"gives {fit}; printed (1.4) {'equal' if same else 'DIFFERENT'}")
+    return passed(ok and same, note("$alpha*k/(1 + beta*k)$ with F′(0) = ", c["F'(0)"], ", F(∞) = 1 gives ", fit,
+                                    f"; printed (1.4) {'equal' if same else 'DIFFERENT'}"))
 
 
 @check("(1.6) derived from M(0) and kM(oo)", "(1.6)")
@@ -29,8 +30,8 @@ def moment_pade_coefficients():
     ok = is_zero(fit.subs(k, 0) - c["M(0)"]) and is_zero(sp.limit(k * fit, k, sp.oo) - c["kM(oo)"])
     printed = paper.printed_moment_pade()[0]
     lacks_f = is_zero(printed * f - N * f * eps * fit)
-    return passed(ok and lacks_f, f"A/(1 + B k) with M(0) = 3 pi/16, kM -> 1/5 gives {fit}; the printed "
-                                  "first form 3 pi N eps/(16 + 15 pi k) lacks the factor f", printed_differs=True)
+    return passed(ok and lacks_f, note("$A/(1 + B*k)$ with $M(0) = 3*pi/16$, $k*M -> 1/5$ gives ", fit, "; the printed "
+                                       "first form $3*pi*N*eps/(16 + 15*pi*k)$ lacks the factor f"), printed_differs=True)
 
 
 @check("max errors of (1.4), (1.6) vs first-principles quadrature", "(1.4), (1.6)")
@@ -47,8 +48,8 @@ def paper_fit_errors_independent():
             exact = (reference.force if q == "force" else reference.moment)(rep.k, dps=25)
             e = approx / exact - 1 if kind == "rel" else approx - exact
             worst = max(worst, abs(e - rep.value) / abs(rep.value))
-            parts.append(f"{q} {kind} {mp.nstr(rep.value, 10)} at k = {mp.nstr(rep.k, 10)}")
-    return passed(worst < 1e-10, "; ".join(parts) + f" (agree to {mp.nstr(worst, 2)})")
+            parts += ["; " if parts else "", f"{q} {kind} ", Number(rep.value, 6), " at k = ", Number(rep.k, 6)]
+    return passed(worst < 1e-10, note(*parts, " (agree to ", Number(worst, 2), ")"))
 
 
 @check("ladder laws keep F(0)=0, F->1, M(0)=3pi/16, M~1/(5k), no pole", "ladder")
@@ -74,7 +75,7 @@ def ladder_end_values_and_poles():
             ok &= rational.pi_value(rational.kpi_poly(qk), 0) != 0 and not rational.has_positive_root(qk)
             if not ok:
                 bad.append(f"{name} {law.name}")
-    return passed(not bad, f"{count} laws; failing: {bad or 'none'}")
+    return passed(not bad, f"{count} laws; failing: {', '.join(bad) or 'none'}")
 
 
 @check("ladder certified max errors recomputed", "ladder")
@@ -101,8 +102,8 @@ def ladder_certified_errors():
                 worst_excess = max(worst_excess, max(abs(e(t / (1 - t))) for t in ts) / abs(val) - 1)
                 count += 1
     return passed(worst_gap < 1e-12 and worst_excess <= 0,
-                  f"{count} laws: value at argmax reproduced to {mp.nstr(worst_gap, 2)}; "
-                  f"grid max / certified max - 1 <= {mp.nstr(worst_excess, 3)}")
+                  note(f"{count} laws: value at argmax reproduced to ", Number(worst_gap, 2),
+                       "; grid max / certified max − 1 ≤ ", worst_excess))
 
 
 @check("numeric ladder coefficients = exact ones rounded", "ladder")
@@ -118,4 +119,4 @@ def numeric_ladder_coefficients():
             if row is None or (list(row[4]), list(row[5])) != exact:
                 bad.append(law.name)
     return passed(not bad and len(rows) == sum(len(ladder_laws.ladder(q)) for q in pade.QUANTITY_NAMES),
-                  f"{len(rows)} laws in numeric/_laws_generated.py; mismatched: {bad or 'none'}")
+                  f"{len(rows)} laws in numeric/_laws_generated.py; mismatched: {', '.join(bad) or 'none'}")

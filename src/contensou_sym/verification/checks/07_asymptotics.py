@@ -17,6 +17,7 @@ from ...derive.slip_time_quadrature import reference_stop_time
 from ...generate import codegen
 from ...derive import similarity as S
 from ...derive.symbols import mu, u_0, v_0
+from ..verdicts import Number, note
 from ..verify import check, passed
 
 _EQ = "section 2, small mu"
@@ -32,8 +33,8 @@ def _lambdas():
 def matched_equals_exact():
     c = A.stop_time_coefficients()  # raises DerivationError if the two routes differ
     lem = all(sp.simplify(r) == 0 for r in A.dilog_lemmas().values())
-    detail = ("tau*/u0 = 16/(5mu) + mu[3pi k0/7 + (24/35)ln(1+Z0)] + mu^3 c3(Z0) + O(mu^5), "
-              f"c3 = {sp.sstr(sp.factor(c[3]))}; both routes, harmonic-sum lemmas proved")
+    detail = note("$tau_star/u_0 = 16/(5*mu) + mu*(3*pi*k_0/7 + (24/35)*log(1 + Z_0)) + mu**3*c_3(Z_0) + O(mu**5)$, "
+                  "$c_3$ = ", sp.factor(c[3]), "; both routes, harmonic-sum lemmas proved")
     return passed(c[-1] == sp.Rational(16, 5) and lem, detail)
 
 
@@ -62,7 +63,7 @@ def references_agree():
         a = exact(mp.mpf("0.05"), mp.mpf(1), mp.mpf("0.2"))
         b = reference_stop_time("0.05", 1, "0.2", dps=25)
         rel = abs(a - b) / a
-    return passed(rel < mp.mpf(10) ** -22, f"mu = 0.05, v0/u0 = 0.2: tau* = {mp.nstr(a, 20)}, rel. diff {mp.nstr(rel, 3)}")
+    return passed(rel < mp.mpf(10) ** -22, note("μ = 0.05, v₀/u₀ = 0.2: τ* = ", Number(a, 20), ", rel. diff ", rel))
 
 
 @check("exact law (1.3)/(1.5): leading terms kept, O(mu u0) term changed", "(1.3), (1.5)")
@@ -76,10 +77,10 @@ def exact_law():
         ref = reference_stop_time(M, 1, M * K0, dps=18, law="exact")
         approx = 16 / (5 * M) + 3 * mp.pi * M * K0 / 7 + M * psi(K0)
         err = abs(ref - approx)
-    detail = (f"tau* = 3pi u0/(5mu M(0)) + 3pi v0/(7F(oo)) + mu u0 Psi(k0): Psi = "
-              f"{sp.sstr(e['exact']['Psi(k0), k0<=1'])} (exact law, k0 <= 1) vs (24/35)ln(1+15pi k0/16) (Pade); "
-              f"large-k0 log coefficient {e['exact']['log coefficient A']} vs {e['pade']['log coefficient A']}; "
-              f"quadrature at mu = 0.01, k0 = 0.5 differs from it by {mp.nstr(err, 3)} (O(mu^3))")
+    detail = note("$tau_star = 3*pi*u_0/(5*mu*M(0)) + 3*pi*v_0/(7*F(oo)) + mu*u_0*Psi(k_0)$: Ψ = ",
+                  e['exact']['Psi(k0), k0<=1'], " (exact law, k₀ ≤ 1) vs $(24/35)*log(1 + 15*pi*k_0/16)$ (Padé); "
+                  "large-k₀ log coefficient ", e['exact']['log coefficient A'], " vs ", e['pade']['log coefficient A'],
+                  "; quadrature at μ = 0.01, k₀ = 0.5 differs from it by ", err, " (O(μ³))")
     return passed(same_lead and err < 10 * M**3, detail)
 
 
@@ -101,5 +102,6 @@ def numeric_evaluator():
                     worst_tr = max(worst_tr, float(abs(f - e_expr) / e_expr))
                     ok &= float(abs(e_expr - ref) / ref) <= float(N.stop_time_error_bound(m_, n))
     return passed(ok and worst_tr < 2e-15 and codegen.is_current("numeric/_asymptotics_generated.py"),
-                  f"transcription rel. error ≤ {worst_tr:.1e}; bounds C_n mu^(2n+2)(1+ln(1+1/mu^2))^(n+1), "
-                  f"C = {N.ERROR_BOUND}, hold; generated block current")
+                  note("transcription rel. error ≤ ", worst_tr, "; bounds $C_n*mu**(2*n + 2)*(1 + log(1 + 1/mu**2))**(n + 1)$, "
+                       "(C₀, C₁, C₂) = ", tuple(N.ERROR_BOUND[n] for n in sorted(N.ERROR_BOUND)),
+                       ", hold; generated block current"))

@@ -31,7 +31,7 @@ def exact_law_vs_reference():
         ru, rv = reference.trajectory(0.3, 1.0, 0.3, float(t), law="exact", dps=20)
         worst_uv = max(worst_uv, float(abs(U - ru) / ru), float(abs(V - rv) / rv))
     return passed(worst_t <= 1e-12 and worst_uv <= 1e-11,
-                  f"worst relative error tau* {worst_t:.1e} (4 points), u, v {worst_uv:.1e} (mu = 0.3, k0 = 1)")
+                  f"worst relative error τ* {worst_t:.1e} (4 points), u, v {worst_uv:.1e} (μ = 0.3, k₀ = 1)")
 
 
 @check("the same quadrature on the Pade law = the 2F1 closed form", _EQ, "2")
@@ -43,7 +43,7 @@ def quadrature_on_pade_law():
     v0 = u0 * 10 ** rng.uniform(-12, 20, n)
     pade = laws.Law("pade", 0.5, None, laws.ladder("force")[0], laws.ladder("moment")[0])
     err = float(np.max(np.abs(ns.stop_time(mu, u0, v0, law=pade) / ns.stop_time(mu, u0, v0, law="pade") - 1)))
-    return passed(err <= 5e-14, f"max relative difference {err:.1e} over {n} random (mu, u0, v0), k0 up to 1e24")
+    return passed(err <= 5e-14, f"max relative difference {err:.1e} over {n} random (μ, u₀, v₀), k₀ up to 1e24")
 
 
 @check("slip_model bounds hold on an independent sweep", _EQ, "2")
@@ -63,5 +63,5 @@ def slip_model_bounds():
             ratio = float(np.max(np.abs(np.asarray(stop(mu, u0, v0)) / exact - 1)) / sm.bound(key, "stop_time", j))
             worst = max(worst, ratio)
     chosen = [sm.slip_model(10.0 ** -e, 0.05).name for e in (1, 4, 12)]
-    return passed(worst <= 1, f"largest error/bound {worst:.2f}; at mu_max = 0.05, tol 1e-1, 1e-4, 1e-12: "
+    return passed(worst <= 1, f"largest error/bound {worst:.2f}; at μ_max = 0.05, tol 1e-1, 1e-4, 1e-12: "
                               + "; ".join(chosen))

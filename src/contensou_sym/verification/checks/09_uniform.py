@@ -15,6 +15,7 @@ import sympy as sp
 from ...generate import codegen
 from ... import numeric, reference
 from ...derive import uniform
+from ..verdicts import Number, note
 from ..verify import check, passed
 
 #: The value printed in the literature, to its printed digits.
@@ -33,8 +34,8 @@ def terminal_ratio():
         g = reference.force(kstar, 35, "uniform") / 2 - kstar * reference.moment(kstar, 35, "uniform")
         numeric_err = abs(mp.mpf(numeric.disk_terminal_ratio(0.5)) / kstar - 1)
     ok = agrees and abs(g) < mp.mpf("1e-28") and numeric_err < mp.mpf("1e-14")
-    return passed(ok, f"k* = {mp.nstr(kstar, 20)} (printed {PUBLISHED_TERMINAL_RATIO}); "
-                      f"reference κ²F − kM at k* = {mp.nstr(g, 2)}; float64 relative error {mp.nstr(numeric_err, 2)}")
+    return passed(ok, note("k* = ", Number(kstar, 20), f" (printed {PUBLISHED_TERMINAL_RATIO}); reference κ²F − kM at k* = ",
+                           Number(g, 2), "; float64 relative error ", Number(numeric_err, 2)))
 
 
 @check("uniform disk: regimes in kappa^2 from F'(0), M(0), lim kM", _CITATION)
@@ -44,8 +45,9 @@ def regimes():
     ok = (lo, hi) == (sp.Rational(1, 4), sp.Rational(2, 3)) and L["dF0"] == 1 and L["M0"] == sp.Rational(2, 3)
     ok = ok and numeric.disk_terminal_ratio(0.7) == 0.0 and numeric.disk_terminal_ratio(0.2) == float("inf")
     ok = ok and codegen.is_current("numeric/_uniform_generated.py")
-    return passed(ok, f"k → ∞ at the common stop for κ² ≤ {lo} (the spin dies faster), k → 0 for "
-                      f"κ² ≥ {hi} (the slip dies faster), k → k* in between; F'(0) = {L['dF0']}, M(0) = {L['M0']}, lim kM = {L['kM_inf']}")
+    return passed(ok, note("k → ∞ at the common stop for κ² ≤ ", lo, " (the spin dies faster), k → 0 for κ² ≥ ", hi,
+                           " (the slip dies faster), k → k* in between; F′(0) = ", L['dF0'], ", M(0) = ", L['M0'],
+                           ", lim kM = ", L['kM_inf']))
 
 
 #: Weidman & Malhotra print the regime boundaries in the normalised radius of gyration κ and the
@@ -66,6 +68,6 @@ def weidman_malhotra():
         first, last = (mp.mpf(x) for x in PUBLISHED_ANNULUS_RANGE)
         ok = ok and abs(ends[0] - first) < mp.mpf("5e-4") and abs(ends[1] - last) < mp.mpf("1e-3")
         ok = ok and all(a < b for a, b in zip([ends[0], *mid], [*mid, ends[1]]))
-    return passed(ok, f"κ_0 = sqrt({hi}), κ_∞ = sqrt({lo}) (printed {', '.join(PUBLISHED_KAPPA_BOUNDS)}); "
-                      f"annulus k* = {mp.nstr(ends[0], 6)} (η = 0) … {mp.nstr(ends[1], 6)} (η = 0.999), "
-                      f"increasing (printed {PUBLISHED_ANNULUS_RANGE[0]} to {PUBLISHED_ANNULUS_RANGE[1]})")
+    return passed(ok, note("κ₀ = ", sp.sqrt(hi), ", κ∞ = ", sp.sqrt(lo), " (printed ", bounds[0], ", ", bounds[1],
+                           "); annulus k* = ", Number(ends[0], 6), " (η = 0) … ", Number(ends[1], 6),
+                           f" (η = 0.999), increasing (printed {PUBLISHED_ANNULUS_RANGE[0]} to {PUBLISHED_ANNULUS_RANGE[1]})"))

@@ -1,0 +1,61 @@
+"""``formulas.tex``: every derived formula of the errata as LaTeX, for authors who cite it.
+
+SymPy's LaTeX printer with the paper's notation (θ* for ``theta_star``, κ² for ``kappa2``, ε, …);
+one ``equation`` environment per formula, labelled ``zh:`` + its equation (e.g. ``zh:1.3-k-le-1``)
+and preceded by a comment with the equation as the paper numbers it and the computed status, so
+that a paper can ``\\ref`` the verified form.  The file is written beside the site by
+``contensou-sym report``; nothing here compiles it.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Iterable
+
+import sympy as sp
+
+__all__ = ["to_latex", "label", "formulas_tex"]
+
+
+def _names() -> dict:
+    from ..derive import symbols as s
+
+    return {s.theta_star: r"\theta^{*}", s.kappa2: r"\kappa^{2}", s.m_param: "m", s.mu2: r"\mu^{2}",
+            s.x_horner: "x", s.eps: r"\varepsilon"}
+
+
+def to_latex(obj) -> str:
+    """LaTeX of a derived value: an expression, a matrix, a tuple, a mapping, or text."""
+    if isinstance(obj, str):
+        return r"\text{" + re.sub(r"([&%$#_{}])", r"\\\1", obj) + "}"
+    if isinstance(obj, dict):
+        return r",\quad ".join(f"{to_latex(k)}: {to_latex(v)}" for k, v in obj.items())
+    if isinstance(obj, (list, tuple)):
+        return r"\left(" + ", ".join(to_latex(x) for x in obj) + r"\right)"
+    return sp.latex(sp.sympify(obj), symbol_names=_names())
+
+
+def label(equation: str) -> str:
+    """The LaTeX label of an equation of the paper: ``(1.3) k <= 1`` → ``zh:1.3-k-le-1``."""
+    text = equation.replace("<=", " le ").replace(">=", " ge ").replace("<", " lt ").replace(">", " gt ")
+    text = text.replace("=", " eq ").replace("*", " star ").replace("'", " prime ")
+    return "zh:" + "-".join(w for w in re.split(r"[^A-Za-z0-9.]+", text) if w).strip(".")
+
+
+def formulas_tex(errata: Iterable, source: str) -> str:
+    """The text of ``formulas.tex`` for the ``errata`` (Verdicts with ``derived``)."""
+    out = ["% formulas.tex -- every derived formula of the paper (Zhuravlev 1999) as LaTeX, written by",
+           f"% `contensou-sym report` (source {source}). Each formula is derived with SymPy and compared",
+           "% with the printed one; the comment before it gives the equation and the computed status.",
+           "% Needs amsmath. Labels: zh:<equation>.", ""]
+    seen: dict[str, int] = {}
+    for e in errata:
+        if e.derived is None:
+            continue
+        name = label(e.equation)
+        seen[name] = seen.get(name, 0) + 1
+        if seen[name] > 1:
+            name += f"-{seen[name]}"
+        out += [f"% {e.equation}: {e.status}", r"\begin{equation}", f"  {to_latex(e.derived)}",
+                rf"  \label{{{name}}}", r"\end{equation}", ""]
+    return "\n".join(out)

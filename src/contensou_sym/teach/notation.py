@@ -1,0 +1,68 @@
+"""The notation page: every symbol of :mod:`contensou_sym.symbols`, its meaning and its equation.
+
+Read from the symbol table's own source, so that the page cannot drift from it: the meaning of a
+symbol is the comment on the line that creates it, else its row in the module's docstring table;
+its place in the paper is the first equation number, e.g. ``(2.2)``, in that meaning, else the
+part of the paper named by the comment heading its block (``# --- section 2: …``).
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from importlib import resources
+
+import sympy as sp
+
+__all__ = ["symbols"]
+
+_EQUATION = re.compile(r"\(\d\.\d\)")
+
+
+def _docstring_meanings(doc: str) -> dict[str, str]:
+    """The rows of the docstring's table: ``name(s)`` → meaning (continuation lines joined)."""
+    out, last = {}, None
+    for line in doc.splitlines():
+        if not line.strip() or line.startswith("==="):
+            continue
+        m = re.match(r"(\S+(?:, \S+)*)\s{2,}(.*)", line)
+        if m and not line.startswith(" "):
+            last = [n.strip() for n in m.group(1).split(",")]
+            for n in last:
+                out[n] = m.group(2).strip()
+        elif last and line.startswith(" "):
+            for n in last:
+                out[n] += " " + line.strip()
+    return out
+
+
+def symbols() -> list[tuple[sp.Symbol, str, str]]:
+    """(symbol, meaning, equation or section) for every symbol, in the order of the table."""
+    from ..derive import symbols as table
+
+    path = resources.files("contensou_sym") / "derive" / "symbols.py"
+    source = path.read_text(encoding="utf-8")
+    tree = ast.parse(source)
+    doc = _docstring_meanings(ast.get_docstring(tree) or "")
+    lines = source.splitlines()
+    out, part = [], "section 1"
+    heads = {i + 1: ln for i, ln in enumerate(lines) if ln.startswith("# ---")}
+    for node in tree.body:
+        for head_line in [n for n in heads if n < node.lineno]:
+            m = re.match(r"# -+ (.*?)(?::| -|$)", heads.pop(head_line))
+            part = m.group(1).strip() if m else part
+        if not isinstance(node, ast.Assign):
+            continue
+        targets = node.targets[0]
+        names = [t.id for t in (targets.elts if isinstance(targets, ast.Tuple) else [targets])]
+        comment = lines[node.end_lineno - 1].partition("#")[2].strip()
+        for name in names:
+            sym = getattr(table, name, None)
+            if not isinstance(sym, sp.Symbol):
+                continue
+            meaning = comment or doc.get(name) or doc.get(sym.name, "")
+            if not comment and name in ("N", "f"):
+                meaning = {"N": "normal load", "f": "coefficient of dry friction"}[name]
+            eq = _EQUATION.search(meaning)
+            out.append((sym, meaning, eq.group(0) if eq else part))
+    return out
