@@ -159,9 +159,12 @@ def formula(src: str, display: bool = False) -> str:
             row.appendChild(printer._el("mo", text=_SHOWN.get(piece, piece)))
         elif piece:
             names = dict(LOCALS)
+            piece = re.sub(r"\b([A-Za-z]\w*)('+)", lambda m: m.group(1) + "__prime" * len(m.group(2)), piece)
             for called in re.findall(r"\b([A-Za-z_]\w*)\(", piece):  # sigma(rho): a function, not the symbol
-                if called in names:
-                    names[called] = sp.Function(names[called].name)
+                base, primes = called.split("__prime")[0], called.count("__prime")
+                if called in names or primes:
+                    name = names[base].name if base in names else base
+                    names[called] = sp.Function(name + "′" * primes)
             row.appendChild(printer._print(parse_expr(piece, local_dict=names, evaluate=False)))
     mode = ' display="block"' if display else ""
     return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{row.toxml()}</math>'

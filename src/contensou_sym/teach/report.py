@@ -174,7 +174,20 @@ def _text(text: str, inline=None) -> str:
     pieces = text.split("$")
     if len(pieces) % 2 == 0:
         raise ValueError(f"unbalanced $ in {text!r}")
-    return "".join(formula(p) if i % 2 else inline(p) for i, p in enumerate(pieces))
+    def math(src: str) -> str:
+        try:
+            return formula(src)
+        except (SyntaxError, TypeError, ValueError, sp_errors()) as exc:  # shown as typed, and said so
+            print(f"formula not understood ({type(exc).__name__}): ${src}$", file=sys.stderr)
+            return f"<code>{html.escape(src)}</code>"
+
+    return "".join(math(p) if i % 2 else inline(p) for i, p in enumerate(pieces))
+
+
+def sp_errors():
+    from sympy import SympifyError
+
+    return SympifyError
 
 
 def _is_number(obj: Any) -> bool:

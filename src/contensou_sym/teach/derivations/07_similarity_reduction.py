@@ -15,23 +15,23 @@ show("rates:", similarity.planar_rates())
 show("scaling residuals:", similarity.scaling_residuals())
 show("dp/dq =", similarity.canonical_equation())
 c = similarity.orbit_constants()
-show("a =", c["a"], ", b =", c["b"], ", n_q =", c["n_q"], ", n_b =", c["n_b"])
+show("a =", c["a"], ", b =", c["b"], ", $n_q$ =", c["n_q"], ", $n_b$ =", c["n_b"])
 u_q, v_q = similarity.orbit()
 show("orbit: v(q) =", v_q)
 
 # %% [markdown]
 # The slip time.  Along the orbit dτ/dq = −u(q)P(q)/(q(a + bq)), P = (16μ + 15πq)(8μ + 3πq);
-# reducing the three terms of P to one integral by d/dt[t^(s+j)(a+bt)^(n_b)] and Pfaff's
+# reducing the three terms of P to one integral by $Derivative(t**(s + j)*(a + b*t)**n_b, t)$ and Pfaff's
 # transformation gives, with q = v/u, s = 5μ²/(14 − 5μ²), e = μ²/(7 − μ²),
 #
-#     τ* = u [T0 + T1 q + K(₂F₁(1, e; 1+s; −bq/a) − 1)].
+# $$ tau_star = u*(T_0 + T_1*q + K*(hyper((1, e), (1 + s,), -b*q/a) - 1)) $$
 #
 # It is checked by the slip-time equation u̇ ∂τ*/∂u + v̇ ∂τ*/∂v = −1 with τ*(u, 0) = 16u/(5μ)
 # (F' eliminated with the first-order form of the hypergeometric equation).
 
 # %%
 parts = similarity.stop_time_parts()
-show("T0 =", parts["T0"], ", T1 =", parts["T1"], ", K =", parts["K"])
+show("$T_0$ =", parts["T0"], ", $T_1$ =", parts["T1"], ", K =", parts["K"])
 show("F =", parts["F"])
 show("PDE and boundary residuals:", similarity.stop_time_rate_residual())
 show("term-by-term identity residual:", similarity.hypergeometric_identity_residual())
@@ -39,9 +39,9 @@ table(("limit", "value"), [(name.replace("_", " ").replace("v0", "v₀").replace
                            for name, value in similarity.axis_limits().items()])
 
 # %% [markdown]
-# Near the axes: at v0 = 0 the bracket is analytic in q (τ* = 16u0/(5μ) + O(v0)); at u0 = 0,
-# τ* = 3πv0/7 + 8u0/μ + O(u0^(1+e) v0^(−e)): continuous with a finite first derivative, but not
-# twice differentiable in u0 (e non-integer).
+# Near the axes: at v₀ = 0 the bracket is analytic in q (τ* = 16u₀/(5μ) + O(v₀)); at u₀ = 0,
+# $tau_star = 3*pi*v_0/7 + 8*u_0/mu + O(u_0**(1 + e)*v_0**(-e))$: continuous with a finite first derivative, but not
+# twice differentiable in u₀ (e non-integer).
 
 # %%
 for u0 in (1e-2, 1e-4, 1e-6, 1e-8):
@@ -67,7 +67,7 @@ table(("as the motion ends", "value"), [(name.replace("_", " "), val) for name, 
 # %%
 show("general rates:", similarity.general_rates())
 g = similarity.general_orbit_integrands()
-show("alpha(k) =", g["alpha"], ",  beta(k) =", g["beta"])
+show("α(k) =", g["alpha"], ",  β(k) =", g["beta"])
 
 verdicts("q = v/u*", "canonical coordinates*", "integral curves*", "(2.7)*", "tau*")
 figure("fig4_phase_portrait")

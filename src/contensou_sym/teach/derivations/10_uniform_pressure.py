@@ -4,7 +4,9 @@
 # A flat circular contact (coin, puck, curling stone) carries the uniform pressure σ = N/(πε²).
 # The derivation of sections 1–3 runs unchanged with `pressure="uniform"`: the chord integrals are
 # elementary, the θ-integrals become complete elliptic integrals K(m), E(m) (SymPy's convention:
-# parameter m = k²), each reduced by Legendre's ansatz and differentiated back.
+# parameter m = k²), each reduced by Legendre's ansatz and differentiated back.  This step derives
+# that law, its values, series and smoothness, the terminal ratio of a sliding–spinning disk, and
+# compares it with the literature (Farkas et al. 2003, Weidman & Malhotra 2005).
 
 # %%
 import mpmath as mp
@@ -12,8 +14,9 @@ import sympy as sp
 
 import contensou_sym.numeric as cn
 from contensou_sym import contact, reference, uniform
-from contensou_sym.display import show, verdicts
+from contensou_sym.display import number, show, verdicts
 
+SUP = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
 for name in contact.QUANTITIES:
     inner, outer = contact.branches(name, "uniform")
     show(f"{name}, k <= 1:", inner)
@@ -25,29 +28,29 @@ for name in contact.QUANTITIES:
 
 # %%
 L = uniform.limits("uniform")
-show("F'(0) =", L["dF0"], ", M(0) =", L["M0"], ", F(inf) =", L["F_inf"], ", lim kM =", L["kM_inf"])
-show("F(1) =", L["F1"], ", M(1) =", L["M1"], ", M_h(1) =", L["Mh1"])
-show("F =", uniform.series_at_zero("force", 8), "+ ...")
-show("M =", uniform.series_at_infinity("moment", 6), "+ ...  (w = 1/k)")
+show("F′(0) =", L["dF0"], ", M(0) =", L["M0"], ", F(∞) =", L["F_inf"], ", lim kM =", L["kM_inf"])
+show("F(1) =", L["F1"], ", M(1) =", L["M1"], ", $M_h(1)$ =", L["Mh1"])
+show("F =", uniform.series_at_zero("force", 8), "+ …")
+show("M =", uniform.series_at_infinity("moment", 6), "+ …  (w = 1/k)")
 for name in contact.QUANTITIES:
     s = uniform.smoothness_at_one(name)
-    show(f"{name}: C^{s['continuous_derivatives']} at k = 1; d^{s['order']}/dk^{s['order']} ~ "
-          f"{s['log_coefficients'][0]} ln|k - 1|")
+    show(f"{name}: C{str(s['continuous_derivatives']).translate(SUP)} at k = 1; the derivative of order {s['order']} ∼",
+         s['log_coefficients'][0] * sp.log(sp.Abs(sp.Symbol("k") - 1)))
 
 # %% [markdown]
 # The disk: dv/dt = −fgF(k), dω/dt = −fgM(k)/(κ²a), so with k = v/(aω)
-# dk/dt = (fg/(aω))(kM/κ² − F).  Its fixed point solves κ²F(k*) = k*M(k*).
+# $Derivative(k, t) = (f*g/(a*omega))*(k*M/kappa2 - F)$.  Its fixed point solves κ²F(k*) = k*M(k*).
 
 # %%
 show("dk/dt =", uniform.disk_rates()[2])
 lo, hi = uniform.disk_thresholds("uniform")
 show("k → ∞ at the stop for κ² ≤", lo, "; k → 0 at the stop for κ² ≥", hi)
 kstar = uniform.disk_terminal_ratio(sp.Rational(1, 2), dps=30)
-show("uniform disk (kappa^2 = 1/2): k* =", mp.nstr(kstar, 30), "(Farkas et al. 2003 print 0.653)")
-show("float64:", repr(cn.disk_terminal_ratio(0.5)))
+show("uniform disk (κ² = 1/2): k* =", number(kstar, 30), "(Farkas et al. 2003 print 0.653)")
+show("float64:", number(cn.disk_terminal_ratio(0.5), 17))
 with mp.workdps(35):
-    show("reference quadrature, kappa^2 F - k M at k*:",
-          mp.nstr(reference.force(kstar, 35, "uniform") / 2 - kstar * reference.moment(kstar, 35, "uniform"), 3))
+    show("reference quadrature, κ²F − kM at k*:",
+         number(reference.force(kstar, 35, "uniform") / 2 - kstar * reference.moment(kstar, 35, "uniform"), 3))
 
 # %% [markdown]
 # The motion itself: with N = u + v (u = aω), σ = ln(N_0/N) and y = ln k both rates depend on k
@@ -56,11 +59,11 @@ with mp.workdps(35):
 
 # %%
 psi_, H_ = uniform.disk_orbit_rates()
-show("dx/dσ =", psi_, ";  ds/dσ = N e^(−σ) ·", H_)
+show("dx/dσ =", psi_, ";  $Derivative(s, sigma) = N*exp(-sigma)$ ·", H_)
 m = cn.disk_motion(0.5, 1.0, 1.0, [0.25, 0.5, 1.0])
 s_ref, _ = uniform.disk_motion_reference(sp.Rational(1, 2), 1, None, "uniform", dps=20, level=4)
-show("stop time from v0 = aω0:", repr(m.stop_time), " reference:", mp.nstr(s_ref, 20))
-show("v(t), ω(t):", str(m.v), str(m.omega))
+show("stop time from v₀ = aω₀:", number(m.stop_time, 17), " reference:", number(s_ref, 20))
+show("v(t), ω(t) at t = 0.25, 0.5, 1:", list(m.v), ";", list(m.omega))
 
 # %% [markdown]
 # Two-point Padé fits (the construction of `rational.two_point_pade`, fed this law's series) and
@@ -68,8 +71,8 @@ show("v(t), ω(t):", str(m.v), str(m.omega))
 
 # %%
 show("F ≈", uniform.two_point_pade("force", 1, 1), "; M ≈", uniform.two_point_pade("moment", 1, 1))
-show("annulus thresholds (κ∞², κ0²):", uniform.annulus_thresholds())
+show("annulus thresholds (κ∞², κ₀²):", uniform.annulus_thresholds())
 for beta in ("0", "0.5", "0.9"):
-    show(f"annulus β = {beta}: k* =", mp.nstr(uniform.annulus_terminal_ratio(beta, dps=20), 15))
+    show(f"annulus β = {beta}: k* =", number(uniform.annulus_terminal_ratio(beta, dps=20), 15))
 
 verdicts("PRL*", "*Weidman*")
