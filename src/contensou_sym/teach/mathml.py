@@ -119,7 +119,7 @@ def to_mathml(expr, display: bool = False) -> str:
         expr = sp.Tuple(*expr)
     body = _Printer().doprint(sp.sympify(expr))
     mode = ' display="block"' if display else ""
-    return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{body}</math>'
+    return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{_minus(body)}</math>'
 
 
 _RELATIONS = ("<=", ">=", "->", "==", "=", "<", ">", "~", "≈", "≤", "≥", "→")
@@ -167,7 +167,12 @@ def formula(src: str, display: bool = False) -> str:
                     names[called] = sp.Function(name + "′" * primes)
             row.appendChild(printer._print(parse_expr(piece, local_dict=names, evaluate=False)))
     mode = ' display="block"' if display else ""
-    return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{row.toxml()}</math>'
+    return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{_minus(row.toxml())}</math>'
+
+
+def _minus(markup: str) -> str:
+    """The minus sign U+2212 where SymPy's printer writes a hyphen."""
+    return markup.replace("<mo>-</mo>", "<mo>\u2212</mo>")
 
 
 def _number_node(printer, value, digits: int):

@@ -110,11 +110,12 @@ def _scoped(name: str, body: str, names: set[str]) -> str:
 
 
 def write_pdf(out: Path, chapters: Sequence[tuple[str, str, str]], page: Callable[..., str], source: str) -> Path:
-    """Print ``chapters`` ((name, title, body) of the site's pages, in order) as ``out``/contensou-sym.pdf."""
+    """Print ``chapters`` ((name, title as HTML, body) of the site's pages, in order) as
+    ``out``/contensou-sym.pdf."""
     names = {n for n, _, _ in chapters}
 
     def document(numbers: dict[str, int]) -> str:
-        rows = "".join(f'<tr><td><a href="#ch-{n}">{html.escape(t)}</a></td>'
+        rows = "".join(f'<tr><td><a href="#ch-{n}">{t}</a></td>'
                        f'<td class="pg">{numbers.get(f"ch-{n}", "")}</td></tr>' for n, t, _ in chapters)
         head = ('<section class="title"><h1>The Contensou–Zhuravlev friction model, worked step by step</h1>'
                 f"<p>The teaching reference of contensou-sym (source {html.escape(source)}), printed from "

@@ -82,7 +82,7 @@ def fig2_friction_law(path: str) -> str:
 @_figure
 def fig4_phase_portrait(path: str, mus=(0.6, 0.2)) -> str:
     """Fig. 4: integral curves of (2.6) in the (u, v) plane, from the exact orbits
-    v = v₀ (q/q₀)^(n_q) ((a + bq)/(a + bq₀))^(n_b), u = v/q; every orbit ends at the origin."""
+    $v = v_0*(q/q_0)**n_q*((a + b*q)/(a + b*q_0))**n_b$, u = v/q; every orbit ends at the origin."""
     from ..numeric import sphere as ns
 
     with _canvas(path, 1, len(mus), figsize=(4.6 * len(mus), 3.8)) as (fig, axes):
@@ -202,7 +202,7 @@ def ode_solvers(path: str, mu: float = 0.3) -> str:
 @_figure
 def stop_time_orders(path: str) -> str:
     """τ* against μ (k₀ = 1) and the relative error of the small-μ expansion of each order n,
-    which falls like μ^(2n+2): orders 0, 1, 2 under the Padé law, 0 and 1 under the exact law."""
+    which falls like $mu**(2*n + 2)$: orders 0, 1, 2 under the Padé law, 0 and 1 under the exact law."""
     from .. import numeric as cn
 
     mu = np.logspace(-2.5, 0, 60)

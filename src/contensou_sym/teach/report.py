@@ -115,8 +115,9 @@ pre{background:#f6f8fa;padding:.6rem .8rem;overflow-x:auto;font-size:.82rem;line
 pre.code{border-left:3px solid #9ab;margin:.2rem 0}
 details.code{margin:.4rem 0}details.code>summary{cursor:pointer;font-size:.8rem;color:#57606a}
 p.out{margin:.3rem 0 .3rem 1rem}
+main p,main li{overflow-x:auto;overflow-y:hidden}
 math{font-family:"STIX Math",math;font-size:1.12em;math-style:normal}
-.scroll{overflow-x:auto;max-width:100%;
+.scroll,td>.cell{overflow-x:auto;overflow-y:hidden;max-width:100%;padding:.15em 0;
  background:linear-gradient(to right,#fff 30%,rgba(255,255,255,0)) left/2.5em 100% no-repeat local,
  linear-gradient(to left,#fff 30%,rgba(255,255,255,0)) right/2.5em 100% no-repeat local,
  radial-gradient(farthest-side at 0 50%,rgba(0,0,0,.25),transparent) left/.9em 100% no-repeat scroll,
@@ -126,7 +127,6 @@ math{font-family:"STIX Math",math;font-size:1.12em;math-style:normal}
 p.see{font-size:.88rem;color:#444;margin:.3rem 0 .3rem 1rem}
 table{border-collapse:collapse;margin:.8rem 0;font-size:.9rem;width:100%;table-layout:fixed}
 td,th{border:1px solid #ddd;padding:.3rem .5rem;vertical-align:top;text-align:left;overflow-wrap:anywhere}
-td>.cell{overflow-x:auto;max-width:100%}
 th{background:#f2f4f7}
 table.errata th:nth-child(1){width:12%}table.errata th:nth-child(2),table.errata th:nth-child(3){width:36%}
 table.errata th:nth-child(4){width:16%}
@@ -299,9 +299,23 @@ def _erratum_rows(e) -> str:
         return f'<div class="cell">{_math(x)}</div>'
 
     parts = _note(e)
-    note = f'<tr class="note"><td></td><td colspan="3">{_rich(parts)}</td></tr>' if parts else ""
+    note = f'<tr class="note"><td></td><td colspan="3"><div class="cell">{_rich(parts)}</div></td></tr>' if parts else ""
     return (f'<tr id="{_anchor(e.equation)}"><td>{html.escape(e.equation)}</td><td>{side(e.printed)}</td>'
             f"<td>{side(e.derived)}</td><td>{_status(e.status)}</td></tr>{note}")
+
+
+_WORDS = [(r"sqrt\(((?:[^()]|\([^()]*\))*)\)", r"√(\1)"), (r"\bkappa\^2\b", "κ²"), (r"\bkappa\b", "κ"), (r"\bomega_([xyz])\b", r"ω_\1"),
+          (r"\bomega\b", "ω"), (r"\balpha\b", "α"), (r"\bmu\b", "μ"), (r"\btau\*", "τ*"), (r"\btau\b", "τ"),
+          (r"\btheta\*", "θ*"), (r"\bpi\b", "π"), (r"->", "→"), (r">=", "≥"), (r"<=", "≤"), (r"\boo\b", "∞"),
+          (r"\b2F1\b", "₂F₁"), (r"\bu0\b", "u₀"), (r"\bv0\b", "v₀"), (r"\bk0\b", "k₀"), (r"k²", "k²")]
+
+
+def _subject(name: str) -> str:
+    """A check's name as a reader sees it: its ASCII spellings of symbols (mu, tau*, sqrt(…),
+    ->) in the paper's letters."""
+    for pattern, repl in _WORDS:
+        name = re.sub(pattern, repl, name)
+    return _scientific(name)
 
 
 def _anchor(name: str) -> str:
@@ -310,7 +324,7 @@ def _anchor(name: str) -> str:
 
 def _checks_table(records) -> str:
     """Records of ``contensou-sym verify``: equation, check, status, evidence."""
-    rows = "".join(f"<tr><td>{html.escape(r.equation)}</td><td>{html.escape(r.subject)}</td>"
+    rows = "".join(f"<tr><td>{html.escape(r.equation)}</td><td>{_subject(r.subject)}</td>"
                    f'<td>{_status(r.status)}</td><td><div class="cell">{_rich(_note(r))}</div></td></tr>'
                    for r in records)
     return ('<table class="checks"><tr><th>equation</th><th>check (contensou-sym verify)</th>'
@@ -381,14 +395,14 @@ def _item(kind: str, payload: Any, ctx: _Context, found: list) -> str:
     if kind == "figure":
         return _figure_block(payload, ctx)
     if kind == "code":
-        return f"<pre>{html.escape(payload)}</pre>"
+        return f'<pre class="code listing">{html.escape(payload)}</pre>'
     raise ValueError(f"unknown display item {kind!r}")
 
 
 def _page(title: str, body: str, nav: str, foot: str = "") -> str:
     return (f'<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8">\n'
             f'<meta name="viewport" content="width=device-width, initial-scale=1">\n'
-            f"<title>{html.escape(title)}</title>\n<style>{_CSS}</style>\n</head>\n<body>\n"
+            f"<title>{html.escape(title.replace('$', ''))}</title>\n<style>{_CSS}</style>\n</head>\n<body>\n"
             f"<nav>{nav}</nav>\n<main>\n{body}\n</main>\n{foot}</body>\n</html>\n")
 
 
@@ -455,7 +469,7 @@ def _notation_page() -> str:
     introduces it."""
     from . import notation
 
-    rows = "".join(f"<tr><td>{_math(sym)}</td><td>{_text(meaning)}</td><td>{html.escape(where)}</td></tr>"
+    rows = "".join(f"<tr><td>{_math(sym)}</td><td>{_subject(meaning)}</td><td>{html.escape(where)}</td></tr>"
                    for sym, meaning, where in notation.symbols())
     return ("<h1>Notation</h1><p>The one symbol table of the package (<code>contensou_sym.symbols</code>): "
             "every symbol of the derivations, what it means, and the equation or section of the paper "
@@ -515,7 +529,7 @@ def build(out_dir: str | Path, only: str | None = None, stream=None, pdf: bool =
              "(the code of each cell is folded under it), and ends with what the checks found.</p>",
              "<table><tr><th>step</th><th>verdicts on this page</th></tr>"]
     for step, statuses, _ in pages:
-        index.append(f'<tr><td><a href="{step.name}.html">{html.escape(step.title)}</a></td>'
+        index.append(f'<tr><td><a href="{step.name}.html">{_inline(step.title)}</a></td>'
                      f"<td>{'FAILED; ' if step.error else ''}{_counts(statuses)}</td></tr>")
     index.append(f'</table><p><a href="errata.html">Errata</a>: {_counts(e.status for e in ctx.errata)} '
                  f"among the {len(ctx.errata)} printed formulas; the {len(records)} checks of "
@@ -529,7 +543,7 @@ def build(out_dir: str | Path, only: str | None = None, stream=None, pdf: bool =
     if pdf:
         from . import pdf as pdf_mod
 
-        chapters = [(step.name, step.title, body) for step, _, body in pages]
+        chapters = [(step.name, _inline(step.title), body) for step, _, body in pages]
         chapters += [("errata", "Errata", errata_body), ("notation", "Notation", notation_body)]
         try:
             path = pdf_mod.write_pdf(out, chapters, _page, source)

@@ -1,5 +1,5 @@
 # %% [markdown]
-# # 2. The inner integrals Q_n(θ, k) (eq. 1.2)
+# # 2. The inner integrals $Q_n(theta, k)$ (eq. 1.2)
 #
 # On the ray θ from I the contact is the chord q ∈ [q₋, q₊]; completing the square,
 # $-q**2 + 2*q*k*cos(theta) + 1 - k**2 = a**2 - (q - k*cos(theta))**2$ with $a**2 = 1 - k**2*sin(theta)**2$, and with

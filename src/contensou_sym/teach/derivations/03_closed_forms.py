@@ -1,5 +1,5 @@
 # %% [markdown]
-# # 3. The closed forms F(k), M(k), M_h(k) (eqs. 1.3, 1.5)
+# # 3. The closed forms F(k), M(k), $M_h(k)$ (eqs. 1.3, 1.5)
 #
 # For k ≤ 1 the instantaneous centre lies in the contact and θ runs over [0, π] (each chord through
 # I once); for k > 1 the contact is seen from I under the angle 2θ*, $sin(theta_star) = 1/k$.  Each
