@@ -19,11 +19,16 @@ import pytest
 
 from contensou_sym import display, paper, report, verify
 from contensou_sym.mathml import to_mathml
+from contensou_sym.teach import latex, mathml, notation, pdf
+from contensou_sym.verification.verdicts import Number, decode_note, encode_note, note, plain
 
 EQUATIONS = [f"(1.{i})" for i in range(1, 7)] + [f"(2.{i})" for i in range(1, 9)]
 # TeX that must never reach a reader: commands and braced scripts
 RAW_TEX = re.compile(r"\\(frac|left|right|sqrt|operatorname|mathrm|cdot|quad|begin|end|dot|int|le|ge|"
                      r"approx|infty|tau|theta|mu|sigma|varepsilon|pi)\b|[\^_]\{|\$")
+# SymPy's and Python's text forms that must never reach a reader outside the code cells
+RAW_PYTHON = re.compile(r"\*\*|sqrt\(|\*pi|pi\*|Matrix\(|\[\(|\{'|immutable")
+CODE = ("code", "listing")
 
 
 class _Text(html.parser.HTMLParser):
@@ -37,7 +42,8 @@ class _Text(html.parser.HTMLParser):
     def handle_starttag(self, tag, attrs):
         if tag in ("meta", "img", "br", "hr", "link", "input"):
             return
-        skip = tag in ("style", "script") or (tag == "pre" and ("class", "code") in attrs)
+        classes = dict(attrs).get("class", "") or ""
+        skip = tag in ("style", "script") or (tag in ("pre", "details") and bool(set(classes.split()) & set(CODE)))
         self._stack.append(skip)
         self._skip += skip
 
@@ -56,21 +62,25 @@ def visible_text(page: str) -> str:
     return " ".join(p.parts)
 
 
-def build_site(out: Path) -> Path:
+def build_site(out: Path, pdf: bool = False) -> Path:
     log = out.parent / f"{out.name}.log"
     with open(log, "w", encoding="utf-8") as fh:
-        rc = report.build(out, stream=fh)
+        rc = report.build(out, stream=fh, pdf=pdf)
     assert rc == 0, log.read_text()
     return out
 
 
 def pages(site: Path) -> dict[str, str]:
-    return {p.name: p.read_text(encoding="utf-8") for p in sorted(site.glob("*.html"))}
+    return {p.name: p.read_text(encoding="utf-8") for p in sorted(site.glob("*.html"))
+            if not p.name.startswith(("probe", "print"))}
+
+
+STEP_PAGES = lambda site: {n: t for n, t in pages(site).items() if n not in ("index.html", "errata.html", "notation.html")}
 
 
 def _a_page_per_step_an_index_and_errata(site):
     names = set(pages(site))
-    assert {"index.html", "errata.html"} <= names
+    assert {"index.html", "errata.html", "notation.html"} <= names
     assert {f"{p.stem}.html" for p in report.scripts()} <= names
     index = pages(site)["index.html"]
     for p in report.scripts():
@@ -78,24 +88,24 @@ def _a_page_per_step_an_index_and_errata(site):
 
 
 def _every_equation_number_of_the_paper_is_cited(site):
-    text = " ".join(visible_text(t) for n, t in pages(site).items() if n not in ("index.html", "errata.html"))
+    text = " ".join(visible_text(t) for t in STEP_PAGES(site).values())
     missing = [e for e in EQUATIONS if e not in text]
     assert not missing
 
 
 def _every_printed_formula_is_shown_with_its_computed_verdict(site):
-    steps = " ".join(t for n, t in pages(site).items() if n not in ("index.html", "errata.html"))
+    steps = " ".join(STEP_PAGES(site).values())
     for e in paper.errata(*paper.parts()):
-        shown = re.findall(rf'<tr><td>{re.escape(_esc(e.equation))}</td>.*?<span class="status (\w+)">', steps)
+        shown = re.findall(rf'<tr[^>]*><td>{re.escape(_esc(e.equation))}</td>.*?<span class="status (\w+)">', steps)
         assert shown and set(shown) == {e.status}, (e.equation, shown)
-        assert _esc(e.detail) in steps, e.equation
+        assert report._rich(report._note(e)) in steps, e.equation
 
 
 def _every_check_of_verify_is_shown_on_a_step_page(site):
-    steps = " ".join(t for n, t in pages(site).items() if n not in ("index.html", "errata.html"))
+    steps = " ".join(STEP_PAGES(site).values())
     errata = {f"printed {e.equation}" for e in paper.errata(*paper.parts())}
     missing = [r.subject for r in verify.records() if r.subject not in errata and
-               f"<td>{_esc(r.subject)}</td>" not in steps]
+               f"<td>{report._subject(r.subject)}</td>" not in steps]
     assert not missing
 
 
@@ -103,13 +113,69 @@ def _errata_page_lists_every_correction(site):
     page = pages(site)["errata.html"]
     for e in paper.errata(*paper.parts()):
         if e.status != "confirmed":
-            assert _esc(e.detail) in page, e.equation
+            assert report._rich(report._note(e)) in page, e.equation
 
 
 def _no_raw_tex_is_visible(site):
     for name, page in pages(site).items():
         found = RAW_TEX.search(visible_text(page))
         assert found is None, f"{name}: {visible_text(page)[max(0, found.start() - 80):found.end() + 40]!r}"
+
+
+def _no_python_text_form_is_visible(site):
+    for name, page in pages(site).items():
+        text = visible_text(re.sub(r"<math\b.*?</math>", " ", page, flags=re.S))
+        found = RAW_PYTHON.search(text)
+        assert found is None, f"{name}: {text[max(0, found.start() - 80):found.end() + 40]!r}"
+
+
+def _each_step_page_is_a_text(site):
+    """A step opens with what it derives (its lead and what the checks found), then the derivation
+    with the code folded, then the verdicts; at its foot, how to reproduce it."""
+    for name, page in STEP_PAGES(site).items():
+        body = page[page.index("<main>"):]
+        lead, derivation = body.index('<div class="lead">'), body.index('<section class="derivation">')
+        assert lead < derivation and "<h1>" in body[lead:derivation], name
+        folded = re.findall(r'<details class="code"><summary>[^<]*</summary><pre class="code">', body)
+        assert folded and len(folded) == body.count('<pre class="code">'), name
+        if '<section class="checks">' in body:
+            assert body.index('<section class="checks">') > derivation
+            assert 'What the checks found:' in body[lead:derivation], name
+        stem = name[:-5]
+        assert f"contensou-sym report --only {stem}</code>" in page and verify.source_hash() in page, name
+
+
+def _notation_lists_every_symbol(site):
+    from contensou_sym.derive import symbols
+
+    page = pages(site)["notation.html"]
+    every = {v for v in vars(symbols).values() if isinstance(v, __import__("sympy").Symbol)}
+    listed = {sym for sym, _, _ in notation.symbols()}
+    assert every == listed
+    assert page.count("<tr>") == len(notation.symbols()) + 1
+    assert all(meaning for _, meaning, _ in notation.symbols()), [s for s, m, _ in notation.symbols() if not m]
+
+
+def _formulas_tex_parses_and_covers_the_errata(site):
+    text = (site / "formulas.tex").read_text(encoding="utf-8")
+    envs = re.findall(r"\\begin\{equation\}(.*?)\\end\{equation\}", text, flags=re.S)
+    assert envs and text.count("\\begin{equation}") == len(envs) == text.count("\\end{equation}")
+    labels = []
+    for env in envs:
+        depth = 0
+        for ch in re.sub(r"\\[{}]", "", env):
+            depth += {"{": 1, "}": -1}.get(ch, 0)
+            assert depth >= 0, env
+        assert depth == 0, env
+        found = re.findall(r"\\label\{([^}]*)\}", env)
+        assert len(found) == 1, env
+        labels += found
+    assert len(set(labels)) == len(labels)
+    errata = [e for e in paper.errata(*paper.parts()) if e.status != "confirmed"]
+    assert errata
+    for e in errata:
+        assert latex.label(e.equation) in labels, e.equation
+        assert f"% {e.equation}: {e.status}" in text
 
 
 def _formulas_are_well_formed_mathml(site):
@@ -123,11 +189,16 @@ def _formulas_are_well_formed_mathml(site):
 
 def _offline_every_image_is_local_and_drawn(site):
     for name, page in pages(site).items():
-        for attr in re.findall(r'(?:src|href)="([^"]+)"', page):
+        for attr in re.findall(r'(?:src|href|url)[=(]"?([^")]+)"?', page):
             assert not re.match(r"[a-z]+://", attr), (name, attr)
+        assert f"url(fonts/{report.FONT})" in page, name
         for src in re.findall(r'<img src="([^"]+)"', page):
             path = site / src
             assert path.is_file() and ET.parse(path).getroot().tag.endswith("svg"), src
+    font = site / "fonts" / report.FONT
+    packaged = Path(report.__file__).parent / "fonts"
+    assert font.read_bytes() == (packaged / report.FONT).read_bytes() and font.read_bytes()[:4] == b"OTTO"
+    assert "SIL OPEN FONT LICENSE Version 1.1" in (site / "fonts" / "OFL.txt").read_text(encoding="utf-8")
     assert {p.stem for p in (site / "figures").glob("*.svg")} >= {
         "fig2_friction_law", "fig4_phase_portrait", "ladder_errors", "law_cost_error", "ode_solvers",
         "stop_time_orders", "sphere_history"}
@@ -144,6 +215,8 @@ def _two_builds_write_the_same_bytes(site, tmp_path):
     assert sorted(p.stem for p in tmp_path.glob("0*.html")) == list(steps)
     for step in steps:
         assert (tmp_path / f"{step}.html").read_bytes() == (site / f"{step}.html").read_bytes(), step
+    for same in ("formulas.tex", "notation.html", f"fonts/{report.FONT}"):
+        assert (tmp_path / same).read_bytes() == (site / same).read_bytes(), same
     figures = list((tmp_path / "figures").glob("*.svg"))
     assert figures
     for fig in figures:
@@ -250,73 +323,166 @@ def test_a_script_run_alone_prints_plain_text():
     assert "Hertz pressure" in proc.stdout and RAW_TEX.search(proc.stdout) is None
 
 
+def test_formulas_in_text_are_mathml():
+    m = mathml.formula("sigma(rho) = 3*N/(2*pi*eps**2)*sqrt(1 - rho**2/eps**2)")
+    assert "<mi>σ</mi>" in m and "<msqrt>" in m and "<mfrac>" in m and m.count("<mo>=</mo>") == 1
+    assert "<mi>F′</mi>" in mathml.formula("F'(0) = 3*pi/8")
+    assert "<mo>≤</mo>" in mathml.formula("k <= 1") and "<mo>∼</mo>" in mathml.formula("M ~ 1/(5*k)")
+    for src in ("x = 1", "k*M -> 1/5", "Integral(Q_2, (theta, 0, theta_star))"):
+        ET.fromstring(_xml_entities(mathml.formula(src)))
+    html_ = report._text("a $k**2$ b")
+    assert html_.startswith("a <math") and html_.endswith("</math> b") and "**" not in html_
+    with pytest.raises(ValueError, match="unbalanced"):
+        report._text("a $k")
+
+
+def test_numbers_have_fixed_digits_and_powers_of_ten():
+    assert mathml.number(1.23456e-5) == ('<math xmlns="http://www.w3.org/1998/Math/MathML"><mrow><mn>1.23</mn>'
+                                         '<mo>×</mo><msup><mn>10</mn><mrow><mo>−</mo><mn>5</mn></mrow></msup></mrow></math>')
+    assert "<mn>0.5</mn>" in mathml.number(0.5) and "<mn>0.3333</mn>" in mathml.number(1 / 3, 4)
+    assert "1.0e" not in report._scientific("err 1.0e-12") and "<msup>" in report._scientific("err 1.0e-12")
+    assert "−" in mathml.to_mathml(__import__("sympy").Symbol("k") - 1)
+
+
+def test_a_note_keeps_its_parts_through_json():
+    import sympy as sp
+
+    k = sp.Symbol("k", positive=True)
+    parts = note("F(1) = ", 9 * sp.pi / 32, "; error ", 1.5e-17, " at ", Number(0.90591850045, 6), "")
+    assert len(parts) == 6 and plain(parts) == "F(1) = 9*pi/32; error 1.5e-17 at 0.905919"
+    back = decode_note(json.loads(json.dumps(encode_note(parts + (k**2,)))))
+    assert back[1] == 9 * sp.pi / 32 and back[-1] == k**2 and back[-1].is_positive
+    assert back[3] == Number(1.5e-17, 3) and back[5] == Number(0.90591850045, 6)
+
+
+def test_latex_labels_and_the_paper_notation():
+    from contensou_sym.symbols import k, theta_star
+
+    assert latex.label("(1.3) k <= 1") == "zh:1.3-k-le-1"
+    assert latex.label("(2.7) 'elliptic right-hand side'") == "zh:2.7-prime-elliptic-right-hand-side-prime"
+    assert latex.to_latex(theta_star / k) == r"\frac{\theta^{*}}{k}"
+
+
+def test_notation_has_a_meaning_for_every_symbol():
+    rows = notation.symbols()
+    assert rows and all(m for _, m, _ in rows)
+    assert any(str(s) == "alpha" and eq == "(2.2)" for s, _, eq in rows)
+
+
 # --- in a real browser ---
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
-PROBE = """<script>
-window.addEventListener('load', () => {
-  const r = e => e.getBoundingClientRect();
-  const maths = [...document.querySelectorAll('math')];
-  const fracs = [...document.querySelectorAll('mfrac')].filter(f => f.children.length === 2);
-  const imgs = [...document.images];
-  const out = {
-    math: maths.length,
-    empty_math: maths.filter(m => r(m).width <= 0 || r(m).height <= 0).length,
-    fractions: fracs.length,
-    flat_fractions: fracs.filter(f => r(f.children[0]).bottom > r(f.children[1]).top + 1).length,
-    images: imgs.length,
-    broken_images: imgs.filter(i => !(i.complete && i.naturalWidth > 0)).length,
-    text: (() => { const b = document.body.cloneNode(true);
-                   b.querySelectorAll('pre.code').forEach(e => e.remove()); return b.innerText; })(),
-  };
+#: One page that holds every page of the site in an iframe of the given width (the site's files are
+#: same-origin under --allow-file-access-from-files) and writes what it measured into <pre id=probe>.
+PROBE = """<!DOCTYPE html><html><body>%s
+<script>
+const RAW = new RegExp(%s);
+function probe(f) {
+  const d = f.contentDocument, w = f.contentWindow, r = e => e.getBoundingClientRect();
+  const b = d.body.cloneNode(true);
+  b.querySelectorAll('pre.code, pre.listing, details.code').forEach(e => e.remove());
+  const text = b.textContent, m = text.match(RAW);
+  const braces = [...d.querySelectorAll('mo')].filter(o => o.textContent.trim() === '{'
+      && o.nextElementSibling && o.nextElementSibling.localName === 'mtable');
+  const fracs = [...d.querySelectorAll('mfrac')].filter(x => x.children.length === 2);
+  const maths = [...d.querySelectorAll('math')];
+  return {name: f.dataset.name,
+          overflow: d.documentElement.scrollWidth - d.documentElement.clientWidth,
+          raw: m ? text.slice(Math.max(0, m.index - 80), m.index + 40) : null,
+          math: maths.length, empty_math: maths.filter(x => r(x).width <= 0 || r(x).height <= 0).length,
+          fractions: fracs.length, flat_fractions: fracs.filter(x => r(x.children[0]).bottom > r(x.children[1]).top + 1).length,
+          font: d.fonts.check('16px "STIX Math"') && [...d.fonts].some(x => x.family.includes('STIX') && x.status === 'loaded'),
+          braces: braces.length,
+          flat_braces: braces.filter(o => r(o).height < 1.5 * parseFloat(w.getComputedStyle(o).fontSize)).length,
+          images: d.images.length, broken_images: [...d.images].filter(i => !(i.complete && i.naturalWidth > 0)).length};
+}
+window.addEventListener('load', () => setTimeout(() => {
   const pre = document.createElement('pre'); pre.id = 'probe';
-  pre.textContent = JSON.stringify(out); document.body.appendChild(pre);
-});
-</script>"""
+  pre.textContent = JSON.stringify([...document.querySelectorAll('iframe')].map(probe));
+  document.body.appendChild(pre);
+}, 300));
+</script></body></html>"""
 
 
 def _chromium(*args: str, cwd: Path) -> str:
     flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
              "--disable-background-networking", "--disable-component-update", "--disable-sync",
-             f"--user-data-dir={cwd / 'profile'}", "--virtual-time-budget=15000"]
-    proc = subprocess.run([CHROMIUM, *flags, *args], capture_output=True, text=True, timeout=180, cwd=cwd)
+             f"--user-data-dir={cwd / 'profile'}", "--virtual-time-budget=30000"]
+    proc = subprocess.run([CHROMIUM, *flags, *args], capture_output=True, text=True, timeout=300, cwd=cwd)
     assert proc.returncode == 0, proc.stderr[-2000:]
     return proc.stdout
 
 
-def _pages_lay_out_in_headless_chromium(site, name, tmp_path):
-    probe = site / f"probe_{name}"
-    probe.write_text(pages(site)[name].replace("</body>", PROBE + "</body>"), encoding="utf-8")
-    dom = _chromium("--dump-dom", probe.as_uri(), cwd=tmp_path)
+def measured_in_chromium(site: Path, width: int, tmp: Path) -> dict[str, dict]:
+    """What every page of the site measures in headless Chromium at a window ``width`` px wide."""
+    frames = "".join(f'<iframe data-name="{n}" src="{n}" style="width:{width}px;height:900px;border:0"></iframe>'
+                     for n in pages(site))
+    probe = site / f"probe_{width}.html"
+    probe.write_text(PROBE % (frames, json.dumps(RAW_PYTHON.pattern)), encoding="utf-8")
+    dom = _chromium("--allow-file-access-from-files", f"--window-size={width + 40},900", "--dump-dom",
+                    probe.as_uri(), cwd=tmp)
+    probe.unlink()
     found = json.loads(html.unescape(re.search(r'<pre id="probe">(.*?)</pre>', dom, re.S).group(1)))
-    assert found["empty_math"] == 0 and found["flat_fractions"] == 0 and found["broken_images"] == 0
-    assert RAW_TEX.search(found["text"]) is None
-    if name != "index.html":
-        assert found["math"] > 20 and found["fractions"] > 5
-    if name == "05_pade.html":
-        assert found["images"] >= 3
-    shot = tmp_path / "shot.png"
-    _chromium(f"--screenshot={shot}", "--window-size=1200,1600", (site / name).as_uri(), cwd=tmp_path)
+    return {f["name"]: f for f in found}
+
+
+def _pages_lay_out_in_headless_chromium(site, tmp):
+    """At 1280 and 800 px: no page overflows sideways, no Python or SymPy text form is visible, the
+    math font is loaded, fractions are stacked and braces stretch, every image loads."""
+    for width in (1280, 800):
+        found = measured_in_chromium(site, width, tmp)
+        assert set(found) == set(pages(site))
+        for name, f in found.items():
+            assert f["overflow"] <= 0, (width, name, f["overflow"])
+            assert f["raw"] is None, (width, name, f["raw"])
+            assert f["empty_math"] == 0 and f["flat_fractions"] == 0 and f["broken_images"] == 0, (width, name, f)
+            assert f["flat_braces"] == 0, (width, name, f)
+            if name != "index.html":
+                assert f["math"] > 20 and f["font"], (width, name, f)
+        assert found["03_closed_forms.html"]["braces"] >= 3 and found["errata.html"]["braces"] >= 1
+        assert found["05_pade.html"]["images"] >= 3
+    shot = tmp / "shot.png"
+    _chromium(f"--screenshot={shot}", "--window-size=1280,1600", (site / "03_closed_forms.html").as_uri(), cwd=tmp)
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def _the_pdf_has_a_contents_page_and_every_step(site):
+    target = site / "contensou-sym.pdf"
+    assert target.read_bytes()[:5] == b"%PDF-"
+    chapters = [f"ch-{p.stem}" for p in report.scripts()] + ["ch-errata", "ch-notation"]
+    where = pdf.chapter_pages(target, ["ch-contents", *chapters])
+    assert where.get("ch-contents") == 2, where
+    starts = [where[c] for c in chapters]
+    assert starts == sorted(starts) and len(set(starts)) == len(starts), where
+    assert pdf.page_count(target) >= starts[-1] > len(chapters)
+    printed = (site / "print.html").read_text(encoding="utf-8")
+    for c in chapters:  # the contents page gives each chapter's page
+        assert re.search(rf'href="#{c}">.*?</a></td><td class="pg">{where[c]}</td>', printed), c
+    assert "@bottom-center{content:counter(page)" in printed
 
 
 # --- the site: built once, in one worker, and every claim about it checked on that build ---
 
 def test_the_report_site(tmp_path_factory):
-    """The whole site: a page per step, coverage of equations and verdicts, no raw TeX, MathML,
-    offline images, determinism, and (with Chromium) the layout in a real browser."""
-    site = build_site(tmp_path_factory.mktemp("report") / "site")
+    """The whole site: a page per step, coverage of equations and verdicts, no raw TeX or Python
+    text, MathML, the pages as a text, the notation, formulas.tex, offline images and font,
+    determinism, and (with Chromium) the layout in a real browser and the PDF."""
+    site = build_site(tmp_path_factory.mktemp("report") / "site", pdf=CHROMIUM is not None)
     _a_page_per_step_an_index_and_errata(site)
     _every_equation_number_of_the_paper_is_cited(site)
     _every_printed_formula_is_shown_with_its_computed_verdict(site)
     _every_check_of_verify_is_shown_on_a_step_page(site)
     _errata_page_lists_every_correction(site)
     _no_raw_tex_is_visible(site)
+    _no_python_text_form_is_visible(site)
+    _each_step_page_is_a_text(site)
+    _notation_lists_every_symbol(site)
+    _formulas_tex_parses_and_covers_the_errata(site)
     _formulas_are_well_formed_mathml(site)
     _offline_every_image_is_local_and_drawn(site)
     _two_builds_write_the_same_bytes(site, tmp_path_factory.mktemp("rebuild"))
     if CHROMIUM is None:
-        pytest.skip("the layout check needs Chromium (Debian package 'chromium'; .ci/run installs it)")
-    for name in ("index.html", "03_closed_forms.html", "05_pade.html"):
-        _pages_lay_out_in_headless_chromium(site, name, tmp_path_factory.mktemp("chromium"))
+        pytest.skip("the layout check and the PDF need Chromium (Debian package 'chromium'; .ci/run installs it)")
+    _pages_lay_out_in_headless_chromium(site, tmp_path_factory.mktemp("chromium"))
+    _the_pdf_has_a_contents_page_and_every_step(site)

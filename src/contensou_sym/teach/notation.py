@@ -18,6 +18,12 @@ __all__ = ["symbols"]
 
 _EQUATION = re.compile(r"\(\d\.\d\)")
 
+#: The symbols whose line in the table has no comment of its own.
+_UNCOMMENTED = {"N": "normal load", "f": "coefficient of dry friction",
+                "omega_x": "angular velocity of the sphere, component along x, (2.1)",
+                "omega_y": "angular velocity of the sphere, component along y, (2.1)",
+                "omega_z": "angular velocity of the sphere about the vertical (the spin), (2.4)"}
+
 
 def _docstring_meanings(doc: str) -> dict[str, str]:
     """The rows of the docstring's table: ``name(s)`` → meaning (continuation lines joined)."""
@@ -61,8 +67,7 @@ def symbols() -> list[tuple[sp.Symbol, str, str]]:
             if not isinstance(sym, sp.Symbol):
                 continue
             meaning = comment or doc.get(name) or doc.get(sym.name, "")
-            if not comment and name in ("N", "f"):
-                meaning = {"N": "normal load", "f": "coefficient of dry friction"}[name]
+            meaning = meaning or _UNCOMMENTED.get(name, "")
             eq = _EQUATION.search(meaning)
             out.append((sym, meaning, eq.group(0) if eq else part))
     return out
