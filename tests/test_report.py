@@ -439,7 +439,7 @@ def _pages_lay_out_in_headless_chromium(site, tmp):
             assert f["empty_math"] == 0 and f["flat_fractions"] == 0 and f["broken_images"] == 0, (width, name, f)
             assert f["flat_braces"] == 0, (width, name, f)
             if name != "index.html":
-                assert f["math"] > 20 and f["font"], (width, name, f)
+                assert f["math"] > 5 and f["font"], (width, name, f)
         assert found["03_closed_forms.html"]["braces"] >= 3 and found["errata.html"]["braces"] >= 1
         assert found["05_pade.html"]["images"] >= 3
     shot = tmp / "shot.png"

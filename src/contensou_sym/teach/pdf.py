@@ -119,7 +119,7 @@ def write_pdf(out: Path, chapters: Sequence[tuple[str, str, str]], page: Callabl
                        f'<td class="pg">{numbers.get(f"ch-{n}", "")}</td></tr>' for n, t, _ in chapters)
         head = ('<section class="title"><h1>The Contensou–Zhuravlev friction model, worked step by step</h1>'
                 f"<p>The teaching reference of contensou-sym (source {html.escape(source)}), printed from "
-                "<code>contensou-sym report --pdf</code>.</p></section>"
+                '<code>contensou-sym report --pdf</code>.</p><p><a href="#ch-contents">Contents</a></p></section>'
                 '<section class="step" id="ch-contents"><h1>Contents</h1>'
                 f'<table class="contents">{rows}</table></section>')
         body = "".join(f'<section class="step" id="ch-{n}">{_scoped(n, b, names)}</section>' for n, _, b in chapters)
