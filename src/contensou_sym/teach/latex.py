@@ -25,7 +25,14 @@ def _names() -> dict:
 
 
 def to_latex(obj) -> str:
-    """LaTeX of a derived value: an expression, a matrix, a tuple, a mapping, or text."""
+    r"""LaTeX of a derived value: an expression, a matrix, a tuple, a mapping, or text.
+
+    >>> from contensou_sym.derive.symbols import k, theta_star
+    >>> to_latex(k * sp.sqrt(theta_star))
+    'k \\sqrt{\\theta^{*}}'
+    >>> to_latex((k, "a_b"))
+    '\\left(k, \\text{a\\_b}\\right)'
+    """
     if isinstance(obj, str):
         return r"\text{" + re.sub(r"([&%$#_{}])", r"\\\1", obj) + "}"
     if isinstance(obj, dict):
@@ -36,14 +43,30 @@ def to_latex(obj) -> str:
 
 
 def label(equation: str) -> str:
-    """The LaTeX label of an equation of the paper: ``(1.3) k <= 1`` → ``zh:1.3-k-le-1``."""
+    """The LaTeX label of an equation of the paper: ``(1.3) k <= 1`` → ``zh:1.3-k-le-1``.
+
+    >>> label("(1.3) k <= 1"), label("(2.4) theta*")
+    ('zh:1.3-k-le-1', 'zh:2.4-theta-star')
+    """
     text = equation.replace("<=", " le ").replace(">=", " ge ").replace("<", " lt ").replace(">", " gt ")
     text = text.replace("=", " eq ").replace("*", " star ").replace("'", " prime ")
     return "zh:" + "-".join(w for w in re.split(r"[^A-Za-z0-9.]+", text) if w).strip(".")
 
 
 def formulas_tex(errata: Iterable, source: str) -> str:
-    """The text of ``formulas.tex`` for the ``errata`` (Verdicts with ``derived``)."""
+    """The text of ``formulas.tex`` for the ``errata`` (Verdicts with ``derived``).
+
+    >>> from contensou_sym.derive.symbols import k
+    >>> from contensou_sym.verification.verdicts import Verdict
+    >>> e = Verdict("(1.3) k <= 1", "(1.3) k <= 1", "confirmed", derived=3 * sp.pi * k * (4 - k**2) / 32)
+    >>> print(formulas_tex([e], "abc").split("\\n\\n", 1)[1])
+    % (1.3) k <= 1: confirmed
+    \\begin{equation}
+      \\frac{3 \\pi k \\left(4 - k^{2}\\right)}{32}
+      \\label{zh:1.3-k-le-1}
+    \\end{equation}
+    <BLANKLINE>
+    """
     out = ["% formulas.tex -- every derived formula of the paper (Zhuravlev 1999) as LaTeX, written by",
            f"% `contensou-sym report` (source {source}). Each formula is derived with SymPy and compared",
            "% with the printed one; the comment before it gives the equation and the computed status.",

@@ -114,7 +114,14 @@ class _Printer(MathMLPresentationPrinter):
 
 def to_mathml(expr, display: bool = False) -> str:
     """The ``<math>`` element of ``expr`` (anything :func:`sympy.sympify` takes; lists and
-    tuples print as tuples); ``display`` gives a block formula."""
+    tuples print as tuples); ``display`` gives a block formula.
+
+    >>> to_mathml(sp.Symbol("theta_star"))
+    '<math xmlns="http://www.w3.org/1998/Math/MathML"><msup><mi>&#952;</mi><mi>*</mi></msup></math>'
+    >>> k = sp.Symbol("k", positive=True)
+    >>> to_mathml(k**2 / 2, display=True)
+    '<math xmlns="http://www.w3.org/1998/Math/MathML" display="block"><mrow><mfrac><msup><mi>k</mi><mn>2</mn></msup><mn>2</mn></mfrac></mrow></math>'
+    """
     if isinstance(expr, (list, tuple)):
         expr = sp.Tuple(*expr)
     body = _Printer().doprint(sp.sympify(expr))
@@ -149,7 +156,11 @@ def _split_relations(src: str) -> list[str]:
 def formula(src: str, display: bool = False) -> str:
     """The ``<math>`` of a formula written in SymPy's syntax, as typed (not simplified: parsed
     with ``evaluate=False``), with the package's symbol names (:data:`LOCALS`) and a chain of
-    relations (=, <=, >=, <, >, ~, ->) between terms; an empty term (``F(1) =`` …) is skipped."""
+    relations (=, <=, >=, <, >, ~, ->) between terms; an empty term (``F(1) =`` …) is skipped.
+
+    >>> formula("F(1) = 9*pi/32")   # doctest: +ELLIPSIS
+    '<math ...><mrow><mrow><mi>F</mi>...<mo>=</mo><mrow><mfrac>...<mi>&pi;</mi></mrow><mn>32</mn></mfrac></mrow></mrow></math>'
+    """
     from sympy.parsing.sympy_parser import parse_expr
 
     printer = _Printer({"order": "none"})
@@ -197,6 +208,12 @@ def _number_node(printer, value, digits: int):
 
 
 def number(value, digits: int = 3) -> str:
-    """The ``<math>`` of a measured number with ``digits`` significant digits, as m × 10ⁿ."""
+    """The ``<math>`` of a measured number with ``digits`` significant digits, as m × 10ⁿ.
+
+    >>> number(1.2345e-7)           # doctest: +ELLIPSIS
+    '<math ...><mrow><mn>1.23</mn><mo>×</mo><msup><mn>10</mn><mrow><mo>−</mo><mn>7</mn></mrow></msup></mrow></math>'
+    >>> number(0.5)                 # doctest: +ELLIPSIS
+    '<math ...><mn>0.5</mn></math>'
+    """
     node = _number_node(_Printer(), value, digits)
     return f'<math xmlns="http://www.w3.org/1998/Math/MathML">{node.toxml()}</math>'

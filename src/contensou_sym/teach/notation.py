@@ -43,7 +43,12 @@ def _docstring_meanings(doc: str) -> dict[str, str]:
 
 
 def symbols() -> list[tuple[sp.Symbol, str, str]]:
-    """(symbol, meaning, equation or section) for every symbol, in the order of the table."""
+    """(symbol, meaning, equation or section) for every symbol, in the order of the table.
+
+    >>> sym, meaning, where = symbols()[0]
+    >>> sym, meaning[:31], where
+    (k, 'h/ε = v/(ε|ω|): distance of the', 'section 1')
+    """
     from ..derive import symbols as table
 
     path = resources.files("contensou_sym") / "derive" / "symbols.py"

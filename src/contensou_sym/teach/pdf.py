@@ -24,13 +24,20 @@ __all__ = ["chromium", "print_to_pdf", "write_pdf", "chapter_pages", "page_count
 
 
 def chromium() -> str | None:
-    """The Chromium executable on PATH (``chromium``, ``chromium-browser``), or None."""
+    """The Chromium executable on PATH (``chromium``, ``chromium-browser``), or None.
+
+    >>> chromium() is None or Path(chromium()).name.startswith("chromium")
+    True
+    """
     return shutil.which("chromium") or shutil.which("chromium-browser")
 
 
 def print_to_pdf(page: Path, target: Path, timeout: float = 300) -> None:
     """Print the HTML file ``page`` to ``target`` with headless Chromium (no network, no header or
-    footer of its own: the page numbers are the stylesheet's)."""
+    footer of its own: the page numbers are the stylesheet's).
+
+    >>> print_to_pdf(Path("report/print.html"), Path("report/contensou-sym.pdf"))   # doctest: +SKIP
+    """
     exe = chromium()
     if exe is None:
         raise RuntimeError("the PDF needs Chromium (Debian package 'chromium')")
@@ -81,12 +88,32 @@ def _page_order(objs: dict[int, bytes]) -> list[int]:
 
 
 def page_count(pdf: Path) -> int:
-    """The number of pages of a PDF."""
+    """The number of pages of a PDF.
+
+    >>> import tempfile
+    >>> pdf = (b"1 0 obj << /Type /Catalog /Pages 2 0 R /Dests << /ch-b [4 0 R /XYZ 0 0 0] >> >> endobj "
+    ...        b"2 0 obj << /Type /Pages /Kids [3 0 R 4 0 R] /Count 2 >> endobj "
+    ...        b"3 0 obj << /Type /Page /Parent 2 0 R >> endobj 4 0 obj << /Type /Page /Parent 2 0 R >> endobj")
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     _ = (Path(folder) / "a.pdf").write_bytes(pdf)
+    ...     page_count(Path(folder) / "a.pdf")
+    2
+    """
     return len(_page_order(_objects(pdf.read_bytes())))
 
 
 def chapter_pages(pdf: Path, anchors: Sequence[str]) -> dict[str, int]:
-    """The page (from 1) of each named destination ``anchors`` that the PDF holds."""
+    """The page (from 1) of each named destination ``anchors`` that the PDF holds.
+
+    >>> import tempfile
+    >>> pdf = (b"1 0 obj << /Type /Catalog /Pages 2 0 R /Dests << /ch-b [4 0 R /XYZ 0 0 0] >> >> endobj "
+    ...        b"2 0 obj << /Type /Pages /Kids [3 0 R 4 0 R] /Count 2 >> endobj "
+    ...        b"3 0 obj << /Type /Page /Parent 2 0 R >> endobj 4 0 obj << /Type /Page /Parent 2 0 R >> endobj")
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     _ = (Path(folder) / "a.pdf").write_bytes(pdf)
+    ...     chapter_pages(Path(folder) / "a.pdf", ["ch-a", "ch-b"])
+    {'ch-b': 2}
+    """
     objs = _objects(pdf.read_bytes())
     order = {n: i + 1 for i, n in enumerate(_page_order(objs))}
     text = b"\n".join(objs.values())
@@ -111,7 +138,11 @@ def _scoped(name: str, body: str, names: set[str]) -> str:
 
 def write_pdf(out: Path, chapters: Sequence[tuple[str, str, str]], page: Callable[..., str], source: str) -> Path:
     """Print ``chapters`` ((name, title as HTML, body) of the site's pages, in order) as
-    ``out``/contensou-sym.pdf."""
+    ``out``/contensou-sym.pdf.
+
+    >>> write_pdf(Path("report"), [("01_intro", "1. Intro", "<p>…</p>")], page, "0123abcd")   # doctest: +SKIP
+    PosixPath('report/contensou-sym.pdf')
+    """
     names = {n for n, _, _ in chapters}
 
     def document(numbers: dict[str, int]) -> str:

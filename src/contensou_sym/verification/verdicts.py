@@ -13,8 +13,10 @@ from ..base.args import choice
 __all__ = ["STATUSES", "Verdict", "Number", "note", "plain", "encode_note", "decode_note"]
 
 #: confirmed: as printed; corrected: the derivation differs (the note says how); reconstructed:
-#: the printed text is garbled and was read so that it agrees; failed: a check did not pass
-STATUSES = ("confirmed", "corrected", "reconstructed", "failed")
+#: the printed text is garbled and was read so that it agrees; proved: a ball of interval
+#: arithmetic (Arb), computed and tight, encloses the claimed value (:mod:`contensou_sym.proofs`);
+#: failed: a check did not pass
+STATUSES = ("confirmed", "corrected", "reconstructed", "proved", "failed")
 
 
 @dataclass(frozen=True)
@@ -23,7 +25,16 @@ class Verdict:
     ``equation``, the computed ``status`` (one of :data:`STATUSES`), the evidence ``detail``,
     the two sides compared (``printed``, ``derived``) when there are two, for a check of
     ``verify`` its run time ``seconds``, and the evidence as structured parts ``note`` (see
-    :func:`note`: text, expressions, numbers), of which ``detail`` is the plain text."""
+    :func:`note`: text, expressions, numbers), of which ``detail`` is the plain text.
+
+    >>> v = Verdict("F(k) for k <= 1", "(1.3)", "confirmed", "(3π/32) k (4 − k²), as printed")
+    >>> v.status, v.equation
+    ('confirmed', '(1.3)')
+    >>> Verdict("F(k) for k <= 1", "(1.3)", "ok")
+    Traceback (most recent call last):
+        ...
+    ValueError: status must be one of 'confirmed', 'corrected', ..., got 'ok'
+    """
 
     subject: str
     equation: str
@@ -40,7 +51,11 @@ class Verdict:
 
 @dataclass(frozen=True)
 class Number:
-    """A measured number shown with ``digits`` significant digits (``value`` a float or mpf)."""
+    """A measured number shown with ``digits`` significant digits (``value`` a float or mpf).
+
+    >>> str(Number(1 / 3)), str(Number(1 / 3, 5)), str(Number(2.5e-9))
+    ('0.333', '0.33333', '2.5e-9')
+    """
 
     value: object
     digits: int = 3
@@ -58,12 +73,22 @@ def note(*parts) -> tuple:
     """The evidence of a verdict as parts: ``str`` is prose, in which ``$...$`` encloses a formula
     in SymPy's syntax (the symbols of :mod:`contensou_sym.symbols` by name); a float or mpf is a
     measured number (3 significant digits; :class:`Number` for another count); anything else is
-    an exact value or expression (SymPy).  Empty strings are dropped."""
+    an exact value or expression (SymPy).  Empty strings are dropped.
+
+    >>> import sympy as sp
+    >>> note("F(0) = ", sp.Integer(0), "", ", error ", 1.5e-17)
+    ('F(0) = ', 0, ', error ', 1.5e-17)
+    """
     return tuple(p for p in parts if not (isinstance(p, str) and not p))
 
 
 def plain(parts) -> str:
-    """The plain text of a note (``$`` marks dropped, expressions in SymPy's text form)."""
+    """The plain text of a note (``$`` marks dropped, expressions in SymPy's text form).
+
+    >>> import sympy as sp
+    >>> plain(("$F(1)$ = ", 9 * sp.pi / 32, ", error ", Number(1.5e-17)))
+    'F(1) = 9*pi/32, error 1.5e-17'
+    """
     if isinstance(parts, str):
         return parts.replace("$", "")
     out = []
@@ -81,7 +106,12 @@ def plain(parts) -> str:
 
 def encode_note(parts) -> list:
     """A note as JSON data: text stays text; a number is ``{"number": repr, "digits": n}``; an
-    expression ``{"expr": srepr}`` (read back exactly by :func:`decode_note`)."""
+    expression ``{"expr": srepr}`` (read back exactly by :func:`decode_note`).
+
+    >>> import sympy as sp
+    >>> encode_note(("F(0) = ", sp.Integer(0), ", error ", 1.5e-17))
+    ['F(0) = ', {'expr': 'Integer(0)'}, ', error ', {'number': '1.5e-17', 'digits': 3}]
+    """
     import sympy as sp
 
     out = []
@@ -98,7 +128,11 @@ def encode_note(parts) -> list:
 
 
 def decode_note(data) -> tuple:
-    """The parts of a note from :func:`encode_note`'s data."""
+    """The parts of a note from :func:`encode_note`'s data.
+
+    >>> decode_note(['F(0) = ', {'expr': 'Integer(0)'}, ', error ', {'number': '1.5e-17', 'digits': 3}])
+    ('F(0) = ', 0, ', error ', Number(value=1.5e-17, digits=3))
+    """
     import sympy as sp
 
     out = []
