@@ -152,7 +152,7 @@ def _notation_lists_every_symbol(site):
     every = {v for v in vars(symbols).values() if isinstance(v, __import__("sympy").Symbol)}
     listed = {sym for sym, _, _ in notation.symbols()}
     assert every == listed
-    assert page.count("<tr>") == len(notation.symbols()) + 1
+    assert page.count("<tr>") == len(notation.symbols()) + len(notation.PROOFS) + 2
     assert all(meaning for _, meaning, _ in notation.symbols()), [s for s, m, _ in notation.symbols() if not m]
 
 
@@ -334,6 +334,21 @@ def test_formulas_in_text_are_mathml():
     assert html_.startswith("a <math") and html_.endswith("</math> b") and "**" not in html_
     with pytest.raises(ValueError, match="unbalanced"):
         report._text("a $k")
+
+
+def test_every_status_has_its_own_class_and_colour():
+    from contensou_sym.verification.verdicts import STATUSES
+
+    for status in STATUSES:
+        assert report._status(status) == f'<span class="status {status}">{status}</span>'
+        assert re.search(rf"\.{status}\{{color:#[0-9a-f]{{6}}\}}", report._CSS), status
+    assert 'class="status other"' in report._status("pending")
+
+
+def test_an_interval_as_written_is_bracketed():
+    m = mathml.formula("[lo, hi]")
+    assert "<mo>[</mo><mi>lo</mi><mo>,</mo><mi>hi</mi><mo>]</mo>" in m
+    ET.fromstring(_xml_entities(mathml.formula("lo <= max(abs(e)) <= hi")))
 
 
 def test_numbers_have_fixed_digits_and_powers_of_ten():

@@ -176,9 +176,22 @@ def formula(src: str, display: bool = False) -> str:
                 if called in names or primes:
                     name = names[base].name if base in names else base
                     names[called] = sp.Function(name + "′" * primes)
-            row.appendChild(printer._print(parse_expr(piece, local_dict=names, evaluate=False)))
+            row.appendChild(_node(printer, parse_expr(piece, local_dict=names, evaluate=False)))
     mode = ' display="block"' if display else ""
     return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{_minus(row.toxml())}</math>'
+
+
+def _node(printer, value):
+    """The MathML node of a parsed term; a list ``[a, b]`` (an interval as written) in brackets."""
+    if not isinstance(value, list):
+        return printer._print(value)
+    row = printer._el("mrow", printer._el("mo", text="["))
+    for j, item in enumerate(value):
+        if j:
+            row.appendChild(printer._el("mo", text=","))
+        row.appendChild(_node(printer, item))
+    row.appendChild(printer._el("mo", text="]"))
+    return row
 
 
 def _minus(markup: str) -> str:

@@ -14,7 +14,7 @@ from importlib import resources
 
 import sympy as sp
 
-__all__ = ["symbols"]
+__all__ = ["symbols", "PROOFS"]
 
 _EQUATION = re.compile(r"\(\d\.\d\)")
 
@@ -23,6 +23,18 @@ _UNCOMMENTED = {"N": "normal load", "f": "coefficient of dry friction",
                 "omega_x": "angular velocity of the sphere, component along x, (2.1)",
                 "omega_y": "angular velocity of the sphere, component along y, (2.1)",
                 "omega_z": "angular velocity of the sphere about the vertical (the spin), (2.4)"}
+
+
+#: The letters of the proofs (step 11, :mod:`contensou_sym.proofs`), which are local to them and
+#: not in the symbol table: (the letter in SymPy's syntax, its meaning, where).
+PROOFS = (
+    ("e", "the error of a law: $R/X - 1$ (relative) or $R - X$ (absolute), $R$ the law, $X$ the exact law (1.3) or (1.5)",
+     "step 11"),
+    ("[lo, hi]", "an enclosure: $lo <= max(abs(e)) <= hi$, proved by ball arithmetic", "step 11"),
+    ("y", "the variable of the middle piece $1 <= k <= 13/5$: $y = sqrt(1 - 1/k**2)$", "step 11"),
+    ("u", "the variable of the far piece $13/5 <= k <= oo$: $u = 1/k$ (not the speed $u$ of section 2)", "step 11"),
+    ("m, r", "the midpoint and half-width of a subinterval of a piece, in its Taylor bound", "step 11"),
+)
 
 
 def _docstring_meanings(doc: str) -> dict[str, str]:

@@ -499,11 +499,16 @@ def _notation_page() -> str:
 
     rows = "".join(f"<tr><td>{_math(sym)}</td><td>{_subject(meaning)}</td><td>{html.escape(where)}</td></tr>"
                    for sym, meaning, where in notation.symbols())
+    proofs = "".join(f"<tr><td>{_text('$' + letters + '$')}</td><td>{_text(meaning)}</td><td>{html.escape(where)}</td></tr>"
+                     for letters, meaning, where in notation.PROOFS)
     return ("<h1>Notation</h1><p>The one symbol table of the package (<code>contensou_sym.symbols</code>): "
             "every symbol of the derivations, what it means, and the equation or section of the paper "
             "that introduces it. The paper reuses letters in section 2 with new meanings; the table says so "
             "where it does.</p>"
-            f'<table class="notation"><tr><th>symbol</th><th>meaning</th><th>equation</th></tr>{rows}</table>')
+            f'<table class="notation"><tr><th>symbol</th><th>meaning</th><th>equation</th></tr>{rows}</table>'
+            "<h2>In the proofs</h2><p>The letters of step 11, local to the proofs "
+            "(<code>contensou_sym.proofs</code>).</p>"
+            f'<table class="notation"><tr><th>symbol</th><th>meaning</th><th>step</th></tr>{proofs}</table>')
 
 
 def _footer(command: str, source: str) -> str:

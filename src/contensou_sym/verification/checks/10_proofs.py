@@ -14,24 +14,37 @@ from __future__ import annotations
 from fractions import Fraction
 
 import mpmath as mp
+import sympy as sp
 
 from ...derive import pade
 from ...generate import _ladder_data, _split_ladder_data, ladder_laws, split_laws
 from ...proofs import fits, ladders
+from ..verdicts import Number, note
 from ..verify import check
 
 #: the relative width a proved enclosure may have at most
 WIDTH = Fraction(1, 10**9)
 
-
-def _num(x: Fraction | None, digits: int = 12) -> str:
-    return "inf" if x is None else mp.nstr(mp.mpf(x.numerator) / x.denominator, digits)
+_KIND = {"rel": "relative", "abs": "absolute"}
 
 
-def proof_note(enc) -> str:
+def _num(x: Fraction | None, digits: int = 12):
+    """An end of an enclosure as a number of ``digits`` digits (∞ for None)."""
+    if x is None:
+        return sp.oo
+    with mp.workdps(digits + 10):
+        return Number(mp.mpf(x.numerator) / x.denominator, digits)
+
+
+def _interval(lo, hi, digits: int) -> tuple:
+    return ("[", _num(lo, digits), ", ", _num(hi, digits), "]")
+
+
+def proof_note(enc) -> tuple:
     """"relative width w; n ball evaluations in s s": the tail of every proved record (verify sums
     it; the seconds are those of the proof where it was made, before the store kept it)."""
-    return f"relative width {float(enc.width):.1e}; {enc.evaluations} ball evaluations in {enc.seconds:.2f} s"
+    return note("relative width ", Number(float(enc.width), 2),
+                f"; {enc.evaluations} ball evaluations in {enc.seconds:.2f} s")
 
 
 def _inside(value, enc, slack: Fraction = Fraction(1, 10**18)) -> bool:
@@ -49,10 +62,14 @@ def _k_inside(k_value, enc) -> bool:
     return False
 
 
-def _where(enc) -> str:
-    ks = [f"[{_num(lo, 8)}, {_num(hi, 8)}]" for lo, hi in enc.k_intervals]
-    head = ", ".join(ks[:3]) + (f" and {len(ks) - 3} more" if len(ks) > 3 else "")
-    return f"k in {head}"
+def _where(enc) -> tuple:
+    """"k in [a, b], … and n more": where the maximum lies (at most three intervals named)."""
+    parts = ["$k$ in "]
+    for j, (lo, hi) in enumerate(enc.k_intervals[:3]):
+        parts += [", "] * bool(j) + list(_interval(lo, hi, 8))
+    if len(enc.k_intervals) > 3:
+        parts.append(f" and {len(enc.k_intervals) - 3} more")
+    return note(*parts)
 
 
 @check("(1.4), (1.6) max errors proved by ball arithmetic", "(1.4), (1.6)", alone=True)
@@ -65,10 +82,11 @@ def fit_maxima_proved():
             rep = sampled[q, kind]
             ok = enc.width <= WIDTH and _inside(rep.value, enc) and _k_inside(rep.k, enc) \
                 and enc.sign == (1 if rep.value > 0 else -1)
-            sign = "-" if enc.sign < 0 else "+"
-            detail = (f"max |{kind}. error| in [{_num(enc.lo, 14)}, {_num(enc.hi, 14)}] (e {sign}), {_where(enc)}; "
-                      f"the sampled maximum {mp.nstr(rep.value, 12)} at k = {mp.nstr(rep.k, 10)} "
-                      f"{'lies inside' if ok else 'is NOT inside'}; {proof_note(enc)}")
+            sign = "$e < 0$" if enc.sign < 0 else "$e > 0$"
+            detail = note(f"the maximum of $abs(e)$ ({_KIND[kind]} error) lies in ", *_interval(enc.lo, enc.hi, 14),
+                          f" ({sign}), ", *_where(enc), "; the sampled maximum ", Number(rep.value, 12),
+                          " at $k$ = ", Number(rep.k, 10), f" {'lies inside' if ok else 'is NOT inside'}; ",
+                          *proof_note(enc))
             out.append((f"{eq} max {kind}. error proved", eq, "proved" if ok else "failed", detail))
     return out
 
@@ -82,10 +100,11 @@ def _ladder_records(laws, table, enclosure, measured, label):
         val, kmax = measured(key)
         ok = enc.width <= WIDTH and committed is not None and tuple(committed) == row and _inside(val, enc) \
             and _k_inside(kmax, enc)
-        detail = (f"max |rel. error| in [{_num(enc.lo, 14)}, {_num(enc.hi, 14)}], {_where(enc)}; committed "
-                  f"PROVED {'equal' if committed is not None and tuple(committed) == row else 'DIFFERENT'}, the "
-                  f"measured maximum {mp.nstr(mp.mpf(val), 12)} {'inside' if _inside(val, enc) else 'OUTSIDE'}; "
-                  f"{proof_note(enc)}")
+        same = committed is not None and tuple(committed) == row
+        detail = note("the maximum of $abs(e)$ (relative error) lies in ", *_interval(enc.lo, enc.hi, 14), ", ",
+                      *_where(enc), f"; the committed PROVED row {'is equal' if same else 'is DIFFERENT'}, the "
+                      "measured maximum ", Number(mp.mpf(val), 12),
+                      f" {'inside' if _inside(val, enc) else 'OUTSIDE'}; ", *proof_note(enc))
         out.append((f"{label} {law.quantity} {law.name} max error proved", "ladder", "proved" if ok else "failed", detail))
     return out
 
@@ -125,9 +144,9 @@ def uniform_fit_maxima_proved():
             enc = proofs_uniform.fit_max_error(name, n, a)
             with mp.workdps(30):
                 ok = enc.width <= WIDTH and _inside(mp.mpf(err), enc, Fraction(1, 10**12))
-            detail = (f"max |rel. error| in [{_num(enc.lo, 14)}, {_num(enc.hi, 14)}], {_where(enc)}; the "
-                      f"sampled maximum {err:.12g} at k = {at:.8g} {'lies inside' if ok else 'is NOT inside'}; "
-                      f"{proof_note(enc)}")
+            detail = note("the maximum of $abs(e)$ (relative error) lies in ", *_interval(enc.lo, enc.hi, 14), ", ",
+                          *_where(enc), "; the sampled maximum ", Number(err, 12), " at $k$ = ", Number(at, 8),
+                          f" {'lies inside' if ok else 'is NOT inside'}; ", *proof_note(enc))
             out.append((f"uniform {name} two-point Pade n={n}, a={a} max error proved", "uniform",
                         "proved" if ok else "failed", detail))
     return out
