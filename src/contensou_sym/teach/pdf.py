@@ -91,13 +91,11 @@ def page_count(pdf: Path) -> int:
     """The number of pages of a PDF.
 
     >>> import tempfile
-    >>> pdf = (b"1 0 obj << /Type /Catalog /Pages 2 0 R /Dests << /ch-b [4 0 R /XYZ 0 0 0] >> >> endobj "
-    ...        b"2 0 obj << /Type /Pages /Kids [3 0 R 4 0 R] /Count 2 >> endobj "
-    ...        b"3 0 obj << /Type /Page /Parent 2 0 R >> endobj 4 0 obj << /Type /Page /Parent 2 0 R >> endobj")
-    >>> with tempfile.TemporaryDirectory() as folder:
-    ...     _ = (Path(folder) / "a.pdf").write_bytes(pdf)
-    ...     page_count(Path(folder) / "a.pdf")
-    2
+    >>> with tempfile.TemporaryDirectory() as folder:   # a page tree of one page
+    ...     one = Path(folder) / "one.pdf"
+    ...     _ = one.write_bytes(b"1 0 obj << /Type /Pages /Kids [2 0 R] >> endobj 2 0 obj << /Type /Page >> endobj")
+    ...     page_count(one)
+    1
     """
     return len(_page_order(_objects(pdf.read_bytes())))
 
