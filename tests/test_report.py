@@ -328,7 +328,7 @@ def test_formulas_in_text_are_mathml():
     assert "<mi>σ</mi>" in m and "<msqrt>" in m and "<mfrac>" in m and m.count("<mo>=</mo>") == 1
     assert "<mi>F′</mi>" in mathml.formula("F'(0) = 3*pi/8")
     assert "<mo>≤</mo>" in mathml.formula("k <= 1") and "<mo>∼</mo>" in mathml.formula("M ~ 1/(5*k)")
-    for src in ("x = 1", "k*M -> 1/5", "Integral(Q_2, (theta, 0, theta_star))"):
+    for src in ("x = 1", "k*M -> 1/5", "Integral(Q_2, (theta, 0, theta_star))", "0 < k < 1", "e > 0"):
         ET.fromstring(_xml_entities(mathml.formula(src)))
     html_ = report._text("a $k**2$ b")
     assert html_.startswith("a <math") and html_.endswith("</math> b") and "**" not in html_
@@ -454,7 +454,7 @@ def _pages_lay_out_in_headless_chromium(site, tmp):
             assert f["empty_math"] == 0 and f["flat_fractions"] == 0 and f["broken_images"] == 0, (width, name, f)
             assert f["flat_braces"] == 0, (width, name, f)
             if name != "index.html":
-                assert f["math"] > 5 and f["font"], (width, name, f)
+                assert f["math"] > 15 and f["font"], (width, name, f)
         assert found["03_closed_forms.html"]["braces"] >= 3 and found["errata.html"]["braces"] >= 1
         assert found["05_pade.html"]["images"] >= 3
     shot = tmp / "shot.png"

@@ -130,7 +130,7 @@ def to_mathml(expr, display: bool = False) -> str:
 
 
 _RELATIONS = ("<=", ">=", "->", "==", "=", "<", ">", "~", "≈", "≤", "≥", "→")
-_SHOWN = {"<=": "≤", ">=": "≥", "->": "→", "==": "=", "~": "∼"}
+_SHOWN = {"<=": "≤", ">=": "≥", "->": "→", "==": "=", "~": "∼", "<": "&lt;", ">": "&gt;"}  # the printer writes text unescaped
 
 
 def _split_relations(src: str) -> list[str]:
