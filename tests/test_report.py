@@ -464,7 +464,9 @@ def _pages_lay_out_in_headless_chromium(site, tmp):
 
 def _the_pdf_has_a_contents_page_and_every_step(site):
     target = site / "contensou-sym.pdf"
-    assert target.read_bytes()[:5] == b"%PDF-"
+    data = target.read_bytes()
+    assert data[:5] == b"%PDF-"
+    assert re.findall(rb"/(?:CreationDate|ModDate) \(D:(\d{8})", data) == [b"19700101"] * 2  # undated: same bytes
     chapters = [f"ch-{p.stem}" for p in report.scripts()] + ["ch-errata", "ch-notation"]
     where = pdf.chapter_pages(target, ["ch-contents", *chapters])
     assert where.get("ch-contents") == 2, where

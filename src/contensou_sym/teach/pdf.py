@@ -20,7 +20,7 @@ import zlib
 from pathlib import Path
 from typing import Callable, Sequence
 
-__all__ = ["chromium", "print_to_pdf", "write_pdf", "chapter_pages", "page_count"]
+__all__ = ["chromium", "print_to_pdf", "write_pdf", "chapter_pages", "page_count", "undated"]
 
 
 def chromium() -> str | None:
@@ -166,4 +166,15 @@ def write_pdf(out: Path, chapters: Sequence[tuple[str, str, str]], page: Callabl
     print_to_pdf(doc, target)
     if chapter_pages(target, anchors) != numbers:
         raise RuntimeError("the chapters moved between the two prints")
+    target.write_bytes(undated(target.read_bytes()))
     return target
+
+
+def undated(data: bytes) -> bytes:
+    """A PDF with its creation and modification dates set to 1970-01-01 (same length, so that the
+    cross-reference offsets hold): two prints of the same pages are then the same bytes.
+
+    >>> undated(b"<</CreationDate (D:20261222085755+00'00') /ModDate (D:20261222085755+00'00')>>")
+    b"<</CreationDate (D:19700101000000+00'00') /ModDate (D:19700101000000+00'00')>>"
+    """
+    return re.sub(rb"/(CreationDate|ModDate) \(D:\d{14}", lambda m: m.group(0)[:-14] + b"19700101000000", data)
