@@ -17,7 +17,7 @@ from sympy.printing.mathml import MathMLPresentationPrinter
 __all__ = ["to_mathml", "formula", "number", "LOCALS"]
 
 _NAMES = {"theta_star": ("θ", "*"), "tau_star": ("τ", "*"), "kappa2": ("κ", "2"), "m_ell": ("m", None),
-          "mu2": ("μ", "2"), "x_h": ("x", None)}
+          "mu2": ("μ", "2"), "x_h": ("x", None), "k_star": ("k", "*")}
 
 
 def _locals() -> dict:
