@@ -27,7 +27,8 @@ EQUATIONS = [f"(1.{i})" for i in range(1, 7)] + [f"(2.{i})" for i in range(1, 9)
 RAW_TEX = re.compile(r"\\(frac|left|right|sqrt|operatorname|mathrm|cdot|quad|begin|end|dot|int|le|ge|"
                      r"approx|infty|tau|theta|mu|sigma|varepsilon|pi)\b|[\^_]\{|\$")
 # SymPy's and Python's text forms that must never reach a reader outside the code cells
-RAW_PYTHON = re.compile(r"\*\*|sqrt\(|\*pi|pi\*|Matrix\(|\[\(|\{'|immutable")
+RAW_PYTHON = re.compile(r"\*\*|sqrt\(|\*pi|pi\*|Matrix\(|\[\(|\{'|immutable|\bTrue\b|\bFalse\b|\bNone\b|"
+                        r"\bmoment_about_ic\b|:mod:|:func:")
 CODE = ("code", "listing")
 
 
@@ -96,7 +97,7 @@ def _every_equation_number_of_the_paper_is_cited(site):
 def _every_printed_formula_is_shown_with_its_computed_verdict(site):
     steps = " ".join(STEP_PAGES(site).values())
     for e in paper.errata(*paper.parts()):
-        shown = re.findall(rf'<tr[^>]*><td>{re.escape(_esc(e.equation))}</td>.*?<span class="status (\w+)">', steps)
+        shown = re.findall(rf'<tr[^>]*><td>{re.escape(report._subject(e.equation))}</td>.*?<span class="status (\w+)">', steps)
         assert shown and set(shown) == {e.status}, (e.equation, shown)
         assert report._rich(report._note(e)) in steps, e.equation
 
@@ -238,10 +239,6 @@ def test_a_failing_step_shows_its_traceback_and_fails_the_build(tmp_path, monkey
 
 # --- the pieces ---
 
-def _esc(s: str) -> str:
-    return html.escape(s)
-
-
 def _xml_entities(m: str) -> str:
     return m.replace("&InvisibleTimes;", "&#x2062;").replace("&ExponentialE;", "&#x2147;").replace(
         "&dd;", "&#x2146;").replace("&pi;", "&#x3c0;").replace("&ImaginaryI;", "&#x2148;")
@@ -348,7 +345,16 @@ def test_every_status_has_its_own_class_and_colour():
 def test_an_interval_as_written_is_bracketed():
     m = mathml.formula("[lo, hi]")
     assert "<mo>[</mo><mi>lo</mi><mo>,</mo><mi>hi</mi><mo>]</mo>" in m
+    assert "<mo>(</mo><msub><mi>v</mi><mi>x</mi></msub><mo>,</mo>" in mathml.formula("(v_x, v_y)")
     ET.fromstring(_xml_entities(mathml.formula("lo <= max(abs(e)) <= hi")))
+
+
+def test_dots_and_indices_in_the_paper_notation():
+    assert '<mover accent="true"><mi>x</mi><mo>\u02d9</mo></mover>' in mathml.formula("xdot = v")
+    assert '<mover accent="true"><mi>y</mi>' in mathml.formula("yddot")
+    assert report._subject("(2.4) M_x, M_y") == "(2.4) M<sub>x</sub>, M<sub>y</sub>"
+    assert report._subject("M_f = M_f^h - h F_f") == "M<sub>f</sub> = M<sub>f</sub><sup>h</sup> - h F<sub>f</sub>"
+    assert report._subject("(1.2) q_pm; moment_about_ic") == "(1.2) q±; M<sub>h</sub>"
 
 
 def test_numbers_have_fixed_digits_and_powers_of_ten():

@@ -56,6 +56,12 @@ class _Printer(MathMLPresentationPrinter):
             base, sup = _NAMES[sym.name]
             mi = self._el("mi", text=base)
             return mi if sup is None else self._el("msup", mi, self._el("mi" if sup == "*" else "mn", text=sup))
+        m = re.fullmatch(r"([A-Za-z]+?)(d?dot)", sym.name)
+        if m:  # xdot, yddot: Newton's dots over the letter
+            over = self._el("mover", self._print_Symbol(sp.Symbol(m.group(1)), style),
+                            self._el("mo", text="\u02d9" if m.group(2) == "dot" else "\u00a8"))
+            over.setAttribute("accent", "true")
+            return over
         return super()._print_Symbol(sym, style)
 
     def _print_Function(self, expr):
@@ -182,15 +188,17 @@ def formula(src: str, display: bool = False) -> str:
 
 
 def _node(printer, value):
-    """The MathML node of a parsed term; a list ``[a, b]`` (an interval as written) in brackets."""
-    if not isinstance(value, list):
+    """The MathML node of a parsed term; a list ``[a, b]`` (an interval as written) in brackets, a
+    tuple in parentheses."""
+    if not isinstance(value, (list, tuple)):
         return printer._print(value)
-    row = printer._el("mrow", printer._el("mo", text="["))
+    left, right = "[]" if isinstance(value, list) else "()"
+    row = printer._el("mrow", printer._el("mo", text=left))
     for j, item in enumerate(value):
         if j:
             row.appendChild(printer._el("mo", text=","))
         row.appendChild(_node(printer, item))
-    row.appendChild(printer._el("mo", text="]"))
+    row.appendChild(printer._el("mo", text=right))
     return row
 
 

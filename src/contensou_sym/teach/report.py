@@ -328,14 +328,18 @@ def _erratum_rows(e) -> str:
 
     parts = _note(e)
     note = f'<tr class="note"><td></td><td colspan="3"><div class="cell">{_rich(parts)}</div></td></tr>' if parts else ""
-    return (f'<tr id="{_anchor(e.equation)}"><td>{html.escape(e.equation)}</td><td>{side(e.printed)}</td>'
+    return (f'<tr id="{_anchor(e.equation)}"><td>{_subject(e.equation)}</td><td>{side(e.printed)}</td>'
             f"<td>{side(e.derived)}</td><td>{_status(e.status)}</td></tr>{note}")
 
 
 _WORDS = [(r"sqrt\(((?:[^()]|\([^()]*\))*)\)", r"√(\1)"), (r"\bkappa\^2\b", "κ²"), (r"\bkappa\b", "κ"), (r"\bomega_([xyz])\b", r"ω_\1"),
           (r"\bomega\b", "ω"), (r"\balpha\b", "α"), (r"\bmu\b", "μ"), (r"\btau\*", "τ*"), (r"\btau\b", "τ"),
           (r"\btheta\*", "θ*"), (r"\bpi\b", "π"), (r"->", "→"), (r">=", "≥"), (r"<=", "≤"), (r"\boo\b", "∞"),
-          (r"\b2F1\b", "₂F₁"), (r"\bu0\b", "u₀"), (r"\bv0\b", "v₀"), (r"\bk0\b", "k₀"), (r"k²", "k²")]
+          (r"\b2F1\b", "₂F₁"), (r"\bu0\b", "u₀"), (r"\bv0\b", "v₀"), (r"\bk0\b", "k₀"), (r"k²", "k²"),
+          (r"\b([A-Za-zα-ω])_pm\b", r"\1±"), (r"\bmoment_about_ic\b", "M_h")]
+
+#: a letter with an index written ``M_h``, ``v_x``, ``M_f^h`` (applied to escaped text)
+_INDEX = re.compile(r"(?<![\w&])([A-Za-zα-ω])_([A-Za-z0-9]{1,3})(?:\^([A-Za-z0-9]{1,2}))?\b")
 
 
 def _subject(name: str) -> str:
@@ -343,7 +347,8 @@ def _subject(name: str) -> str:
     ->) in the paper's letters."""
     for pattern, repl in _WORDS:
         name = re.sub(pattern, repl, name)
-    return _scientific(name)
+    return _INDEX.sub(lambda m: f"{m.group(1)}<sub>{m.group(2)}</sub>" + (f"<sup>{m.group(3)}</sup>" if m.group(3) else ""),
+                      _scientific(name))
 
 
 def _anchor(name: str) -> str:
@@ -352,7 +357,7 @@ def _anchor(name: str) -> str:
 
 def _checks_table(records) -> str:
     """Records of ``contensou-sym verify``: equation, check, status, evidence."""
-    rows = "".join(f"<tr><td>{html.escape(r.equation)}</td><td>{_subject(r.subject)}</td>"
+    rows = "".join(f"<tr><td>{_subject(r.equation)}</td><td>{_subject(r.subject)}</td>"
                    f'<td>{_status(r.status)}</td><td><div class="cell">{_rich(_note(r))}</div></td></tr>'
                    for r in records)
     return ('<table class="checks"><tr><th>equation</th><th>check (contensou-sym verify)</th>'
@@ -418,7 +423,7 @@ def _item(kind: str, payload: Any, ctx: _Context, found: list) -> str:
         found.append((n, rows_e, rows_c))
         statuses = [e.status for e in rows_e] + [r.status for r in rows_c]
         eqs = list(dict.fromkeys(e.equation.split(" ")[0] for e in rows_e + rows_c))
-        return (f'<p class="see">The checks of {html.escape(", ".join(eqs[:6]))}{" …" if len(eqs) > 6 else ""}: '
+        return (f'<p class="see">The checks of {_subject(", ".join(eqs[:6]))}{" …" if len(eqs) > 6 else ""}: '
                 f'{_counts(statuses)} (<a href="#found-{n}">what they found</a>).</p>')
     if kind == "figure":
         return _figure_block(payload, ctx)
@@ -464,7 +469,7 @@ def _render_step(step: Step, ctx: _Context) -> tuple[str, list[str]]:
     checks = ['<h2 id="checks">What the checks found</h2>']
     for n, rows_e, rows_c in found:
         eqs = list(dict.fromkeys(x.equation for x in rows_e + rows_c))
-        checks.append(f'<h3 id="found-{n}">{html.escape("; ".join(eqs[:4]))}{" …" if len(eqs) > 4 else ""}</h3>')
+        checks.append(f'<h3 id="found-{n}">{_subject("; ".join(eqs[:4]))}{" …" if len(eqs) > 4 else ""}</h3>')
         checks.append(_verdict_block(rows_e, rows_c))
     body = (f'<div class="lead">{lead}\n{summary}</div>\n<section class="derivation">\n' + "\n".join(out)
             + "\n</section>\n" + ("<section class=\"checks\">\n" + "\n".join(checks) + "\n</section>" if found else ""))

@@ -18,6 +18,8 @@ from contensou_sym.display import code, number, show, table, verdicts
 from contensou_sym.symbols import z_inf
 
 NAMES = ("force", "moment", "moment_about_ic")
+LETTER = {"force": "$F$", "moment": "$M$", "moment_about_ic": "$M_h$"}
+HOLDS = {True: "holds", False: "does NOT hold"}
 v = sp.Symbol("v")
 
 # %% [markdown]
@@ -33,7 +35,8 @@ for nm in NAMES:
     f = stable_forms.inner_form(nm)
     E = sum(c * v**i for i, c in enumerate(f.coeffs))
     vname = {"k2": "k²", "w_in": "1 − k²"}[f.var]
-    show(f"{nm}: $c*k**{f.j}*E(v)$ with c =", f.const, ", E(v) =", E, f", v = {vname}, condition", number(f.cond, 3))
+    show(LETTER[nm], f": $c*k**{f.j}*E(v)$ with $c$ =", f.const, ", $E(v)$ =", E, f", $v$ = {vname}, condition",
+         number(f.cond, 3))
     assert sp.simplify(f.expr() - contact.branches(nm)[0]) == 0
 
 # %% [markdown]
@@ -45,17 +48,17 @@ for nm in NAMES:
 
 # %%
 for nm in NAMES:
-    show(f"{nm}: first-order compensation exact to O(vl²), split constant to 2⁻¹⁰⁰:",
-         str(stable_forms.compensated_rewrite_holds(nm)))
+    show(LETTER[nm], ": first-order compensation exact to $O(v_l**2)$, split constant to 2⁻¹⁰⁰:",
+         HOLDS[bool(stable_forms.compensated_rewrite_holds(nm))])
 
 # %% [markdown]
-# ## 1 < k ≤ min(k_c, √2): the closed form where nothing cancels
+# ## $1 < k <= Min(k_c, sqrt(2))$: the closed form where nothing cancels
 #
 # Write the k > 1 branch as $A(k)*theta_star + B(k)*S$ with $S = sqrt((k - 1)*(k + 1))$ and
 # $theta_star = 2*atan(1/(k + S))$ (= asin(1/k): same derivative, same value at k = 2; the half-angle
 # form is well conditioned at k → 1 where asin(1/k) is not, and libm's atan is 2-3× faster than
-# atan2).  k_c is the first root > 1 of A or B: on (1, k_c] both terms are ≥ 0, so the sum loses
-# nothing.  The piece ends at min(k_c, √2) (√2 is M's k_c), where the series takes over.
+# atan2).  $k_c$ is the first root > 1 of $A$ or $B$: on $1 < k <= k_c$ both terms are ≥ 0, so the sum loses
+# nothing.  The piece ends at $Min(k_c, sqrt(2))$ ($sqrt(2)$ is $M$'s $k_c$), where the series takes over.
 #
 # Even without cancellation, the half-dozen roundings of this piece add up to a few ulp, so the piece is evaluated in double-double arithmetic (error-free transformations,
 # which give the same exact values with or without FMA, hence the same numbers in the compiled
@@ -63,10 +66,10 @@ for nm in NAMES:
 # measured).  The piece is rare (1 < k ≤ √2), so its cost hardly shows.
 
 # %%
-show("$2*atan(1/(k + sqrt((k - 1)*(k + 1)))) = asin(1/k)$ for k > 1:", str(stable_forms.theta_star_rewrite_holds()))
+show("$2*atan(1/(k + sqrt((k - 1)*(k + 1)))) = asin(1/k)$ for $k > 1$:", HOLDS[bool(stable_forms.theta_star_rewrite_holds())])
 for nm in NAMES:
     nf = stable_forms.near_form(nm)
-    show(f"{nm}: A =", sp.factor(nf.A.expr()), ", B =", sp.factor(nf.B.expr()), ", $k_c$ =", nf.k_c)
+    show(LETTER[nm], ": $A$ =", sp.factor(nf.A.expr()), ", $B$ =", sp.factor(nf.B.expr()), ", $k_c$ =", nf.k_c)
 
 # %% [markdown]
 # ## k > √2: the series in z = 1/k², truncated by a proved bound
@@ -75,7 +78,7 @@ for nm in NAMES:
 # general terms of those two series (`sympy.fps`) give the general term $c_n$ of
 # $Q = k**p*Sum(c_n*z**n, (n, 0, oo))$, checked against `sympy.series` of the closed form.  $c_n/(RisingFactorial(1/2, n)/factorial(n))$ is
 # rational in n, so the ratio cₙ₊₁/cₙ is a rational function; |ratio| ≤ 1 for $n >= n_mono$ is
-# proved by shifting n = n_mono + m and checking that numerator and denominator polynomials in m
+# proved by shifting $n = n_mono + m$ and checking that numerator and denominator polynomials in m
 # have one-signed coefficients.  Then the tail after N terms is at most $Abs(c_N)*z**N/(1 - z)$, and
 # N on each segment of k is the least order with tail ≤ 2⁻⁵⁶ × (a lower bound of the sum).
 # The Taylor polynomial (cut at tail ≤ 2⁻⁶⁰) is then economized (Lanczos): rewritten exactly
@@ -88,8 +91,9 @@ rows = []
 for nm in NAMES:
     ser = stable_forms.large_k_series(nm)
     head = sum(ser.coeff(i) * z_inf**i for i in range(4))
-    show(f"{nm}: $k**{ser.p}$·(", head, "+ …), z = 1/k²; cₙ₊₁/cₙ =", ser.ratio, f", $n_mono$ = {ser.n_mono}")
-    show("series equals the closed form to O(z¹²):", str(stable_forms.series_rewrite_holds(nm, N=12)))
+    show(LETTER[nm], f": $k**{ser.p}$·(", head, "+ …), $z = 1/k**2$; cₙ₊₁/cₙ =", ser.ratio,
+         f", $n_mono = {ser.n_mono}$")
+    show("the series equals the closed form to $O(z**12)$:", HOLDS[bool(stable_forms.series_rewrite_holds(nm, N=12))])
     segs = stable_forms.series_segments(nm)
     for i, (k_lo, N) in enumerate(segs):
         k_hi = segs[i + 1][0] if i + 1 < len(segs) else sp.oo
