@@ -195,10 +195,10 @@ def _scientific(text: str) -> str:
 
 def _text(text: str, inline=None) -> str:
     """Prose with formulas: ``$...$`` is a formula in SymPy's syntax (:func:`.mathml.formula`),
-    the rest text (``inline`` renders it, default :func:`_scientific`)."""
+    the rest text (``inline`` renders it, default :func:`_subject`: the paper's letters, indices, m × 10ⁿ)."""
     from .mathml import formula
 
-    inline = inline or _scientific
+    inline = inline or _subject
     pieces = text.split("$")
     if len(pieces) % 2 == 0:
         raise ValueError(f"unbalanced $ in {text!r}")

@@ -26,7 +26,7 @@ show("(2.4) torque about the centre =", sphere.friction_torque().T)
 
 # %%
 for key, rhs in sphere.newton_euler().items():
-    show("d/dt", key, "=", rhs)
+    show(f"$Derivative({key}, t)$ =", rhs)
 
 # %% [markdown]
 # The change to $(omega_x, omega_y, u, v, alpha)$ with $u = R*omega_z$, $mu = eps/R$ and $tau = (3*pi*N*f/(2*m))*t$ gives (2.6).
@@ -35,7 +35,7 @@ for key, rhs in sphere.newton_euler().items():
 
 # %%
 for key, rhs in sphere.reduced_system().items():
-    show("d/dτ", key, "=", rhs)
+    show(f"$Derivative({key}, tau)$ =", rhs)
 
 # %% [markdown]
 # First integrals and quadratures ($alpha = 0$): $omega_x$ and $7*R*omega_y + 5*v$ are constant, so with the
