@@ -16,6 +16,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+import sympy
 
 from contensou_sym import display, paper, report, verify
 from contensou_sym.mathml import to_mathml
@@ -355,6 +356,12 @@ def test_dots_and_indices_in_the_paper_notation():
     assert report._subject("(2.4) M_x, M_y") == "(2.4) M<sub>x</sub>, M<sub>y</sub>"
     assert report._subject("M_f = M_f^h - h F_f") == "M<sub>f</sub> = M<sub>f</sub><sup>h</sup> - h F<sub>f</sub>"
     assert report._subject("(1.2) q_pm; moment_about_ic") == "(1.2) q±; M<sub>h</sub>"
+
+
+def test_a_negative_term_after_a_plus_is_written_with_a_minus():
+    k = sympy.Symbol("k")
+    shown = report._rich(("F = ", 3 * sympy.pi * k / 8, " + ", -3 * sympy.pi * k**3 / 32))
+    assert "+" not in visible_text(shown) and "</math> − <math" in shown and shown.count("<mo>−</mo>") == 0
 
 
 def test_numbers_have_fixed_digits_and_powers_of_ten():

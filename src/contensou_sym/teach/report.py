@@ -244,7 +244,19 @@ def _math(obj: Any) -> str:
 
 
 def _rich(parts: Iterable[Any]) -> str:
-    return "".join(_math(p) for p in parts)
+    """The parts of a line or note, a text ending in "+ " before a negative term written "− term"."""
+    parts, out = list(parts), []
+    for j, p in enumerate(parts):
+        nxt = parts[j + 1] if j + 1 < len(parts) else None
+        if isinstance(p, str) and p.endswith("+ ") and _negative(nxt):
+            p, parts[j + 1] = p[:-2] + "− ", -nxt
+        out.append(_math(p))
+    return "".join(out)
+
+
+def _negative(obj: Any) -> bool:
+    """A SymPy term that prints with a leading minus sign."""
+    return hasattr(obj, "could_extract_minus_sign") and not obj.is_Relational and obj.could_extract_minus_sign()
 
 
 def _inline(text: str) -> str:
