@@ -178,6 +178,10 @@ def _formulas_tex_parses_and_covers_the_errata(site):
     for e in errata:
         assert latex.label(e.equation) in labels, e.equation
         assert f"% {e.equation}: {e.status}" in text
+    for eq in ("1.4", "1.6"):  # the proved maximum errors of the fits
+        for kind in ("rel", "abs"):
+            assert f"zh:{eq}-max-{kind}-error" in labels
+        assert text.count(f"% ({eq}) max error: proved") == 2
 
 
 def _formulas_are_well_formed_mathml(site):
@@ -381,6 +385,14 @@ def test_a_note_keeps_its_parts_through_json():
     back = decode_note(json.loads(json.dumps(encode_note(parts + (k**2,)))))
     assert back[1] == 9 * sp.pi / 32 and back[-1] == k**2 and back[-1].is_positive
     assert back[3] == Number(1.5e-17, 3) and back[5] == Number(0.90591850045, 6)
+
+
+def test_proved_bounds_are_printed_rounded_outward():
+    from fractions import Fraction
+
+    lo, hi = Fraction(2, 3), Fraction(2, 3) + Fraction(1, 10**13)
+    shown = latex.outward(lo, hi, 14)
+    assert Fraction(shown[0]) <= lo and Fraction(shown[1]) >= hi and shown == ("0.66666666666666", "0.66666666666677")
 
 
 def test_latex_labels_and_the_paper_notation():

@@ -3,18 +3,21 @@
 SymPy's LaTeX printer with the paper's notation (θ* for ``theta_star``, κ² for ``kappa2``, ε, …);
 one ``equation`` environment per formula, labelled ``zh:`` + its equation (e.g. ``zh:1.3-k-le-1``)
 and preceded by a comment with the equation as the paper numbers it and the computed status, so
-that a paper can ``\\ref`` the verified form.  The file is written beside the site by
+that a paper can ``\\ref`` the verified form; then the proved bounds of the fits (1.4), (1.6)
+(:mod:`contensou_sym.proofs`), their ends rounded outward.  The file is written beside the site by
 ``contensou-sym report``; nothing here compiles it.
 """
 
 from __future__ import annotations
 
 import re
+from decimal import ROUND_CEILING, ROUND_FLOOR, Context, Decimal
+from fractions import Fraction
 from typing import Iterable
 
 import sympy as sp
 
-__all__ = ["to_latex", "label", "formulas_tex"]
+__all__ = ["to_latex", "label", "formulas_tex", "outward", "proved_bounds"]
 
 
 def _names() -> dict:
@@ -53,8 +56,49 @@ def label(equation: str) -> str:
     return "zh:" + "-".join(w for w in re.split(r"[^A-Za-z0-9.]+", text) if w).strip(".")
 
 
-def formulas_tex(errata: Iterable, source: str) -> str:
-    """The text of ``formulas.tex`` for the ``errata`` (Verdicts with ``derived``).
+def outward(lo: Fraction, hi: Fraction, digits: int = 14) -> tuple[str, str]:
+    """``lo`` rounded down and ``hi`` rounded up to ``digits`` significant digits (decimal text), so
+    that the printed interval still holds the proved one.
+
+    >>> outward(Fraction(1, 3), Fraction(2, 3), 4)
+    ('0.3333', '0.6667')
+    """
+    def rounded(x: Fraction, mode: str) -> str:
+        ctx = Context(prec=digits, rounding=mode)
+        return str(ctx.divide(Decimal(x.numerator), Decimal(x.denominator)))
+
+    return rounded(lo, ROUND_FLOOR), rounded(hi, ROUND_CEILING)
+
+
+_FIT = {"force": (r"F_{(1.4)}", "F"), "moment": (r"M_{(1.6)}", "M")}
+
+
+def proved_bounds() -> list[tuple[str, str, str]]:
+    """(equation, label, LaTeX) of the proved enclosures of max |e| of the fits (1.4), (1.6): e the
+    relative error fit/exact − 1 or the absolute error fit − exact, over k ∈ [0, ∞].
+
+    Four proofs: a minute when the derivation store does not hold them yet.
+
+    >>> eq, name, tex = proved_bounds()[0]        # doctest: +SKIP
+    >>> eq, name, tex[:16]                        # doctest: +SKIP
+    ('(1.4)', 'zh:1.4-max-rel-error', '0.39140025393443')
+    """
+    from ..proofs import fits
+
+    out = []
+    for quantity, equation in fits.FITS.items():
+        fit, exact = _FIT[quantity]
+        for kind, error in (("rel", rf"\frac{{{fit}(k)}}{{{exact}(k)}} - 1"), ("abs", rf"{fit}(k) - {exact}(k)")):
+            enc = fits.fit_max_error(quantity, kind)
+            lo, hi = outward(enc.lo, enc.hi)
+            out.append((equation, f"{label(equation)}-max-{kind}-error",
+                        rf"{lo} \le \max_{{k \ge 0}} \left| {error} \right| \le {hi}"))
+    return out
+
+
+def formulas_tex(errata: Iterable, source: str, bounds: Iterable[tuple[str, str, str]] = ()) -> str:
+    """The text of ``formulas.tex`` for the ``errata`` (Verdicts with ``derived``) and the proved
+    ``bounds`` (:func:`proved_bounds`).
 
     >>> from contensou_sym.derive.symbols import k
     >>> from contensou_sym.verification.verdicts import Verdict
@@ -81,4 +125,10 @@ def formulas_tex(errata: Iterable, source: str) -> str:
             name += f"-{seen[name]}"
         out += [f"% {e.equation}: {e.status}", r"\begin{equation}", f"  {to_latex(e.derived)}",
                 rf"  \label{{{name}}}", r"\end{equation}", ""]
+    if bounds:
+        out += ["% The maximum errors of the fits over k in [0, oo], proved by ball arithmetic (Arb; the ends",
+                "% rounded outward to 14 digits).", ""]
+    for equation, name, tex in bounds:
+        out += [f"% {equation} max error: proved", r"\begin{equation}", f"  {tex}", rf"  \label{{{name}}}",
+                r"\end{equation}", ""]
     return "\n".join(out)

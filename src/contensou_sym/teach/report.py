@@ -584,7 +584,7 @@ def build(out_dir: str | Path, only: str | None = None, stream=None, pdf: bool =
     notation_body = _notation_page()
     (out / "errata.html").write_text(_page("Errata", errata_body, nav, whole), encoding="utf-8")
     (out / "notation.html").write_text(_page("Notation", notation_body, nav, whole), encoding="utf-8")
-    (out / "formulas.tex").write_text(latex.formulas_tex(ctx.errata, source), encoding="utf-8")
+    (out / "formulas.tex").write_text(latex.formulas_tex(ctx.errata, source, latex.proved_bounds()), encoding="utf-8")
     index = ["<h1>The Contensou–Zhuravlev friction model, worked step by step</h1>",
              f"<p>A derivation of {html.escape(PAPER)} with contensou-sym {html.escape(__version__)} "
              f"(source {source}): every formula derived with SymPy, every printed formula "
