@@ -6,6 +6,7 @@ import pytest
 
 from contensou_sym import analysis, paper
 from contensou_sym.symbols import k, mu, u_0, up, v, v_0
+from contensou_sym.verification.verdicts import plain
 
 PI = sp.pi
 
@@ -31,9 +32,9 @@ def test_expansion_verdict(at, main, order, status):
 
 def test_expansion_verdict_names_what_is_wrong():
     _, detail = paper.expansion_verdict("force", "0", 3 * PI * k / 7, 3)
-    assert "not 3*pi*k/7" in detail
+    assert "not 3*pi*k/7" in plain(detail) and 3 * PI * k / 7 in detail   # the parts of a note: text and values
     _, detail = paper.expansion_verdict("force", "0", 3 * PI * k / 8, 2)
-    assert "no k² term" in detail and "O(k³)" in detail
+    assert "no k² term" in plain(detail) and "O(k³)" in plain(detail)
 
 
 def test_claims_follow_the_printed_expansions(monkeypatch):
