@@ -10,6 +10,7 @@ import sympy as sp
 from ...generate import codegen, stable_forms
 from ...derive import contact, hertz_fits
 from .. import oracle
+from ..verdicts import note
 from ..verify import check, passed
 
 NAMES = ("force", "moment", "moment_about_ic")
@@ -34,9 +35,10 @@ def rewrites_exact():
             bad.append(f"{nm} k<=1 compensation")
     if not hertz_fits.moebius_holds():
         bad.append("t = 3S/(2k + S) = 3y/(2 + y)")
-    ends = ", ".join(f"{nm}: {hertz_fits.end_value(nm)}" for nm in NAMES)
-    return passed(not bad, ("all rewrites exact; k > 1 in t = 3S/(2k + S), end values " + ends) if not bad
-                  else "not equal: " + ", ".join(bad))
+    label = {"force": "$F$", "moment": "$M$", "moment_about_ic": "$M_h$"}
+    ends = [part for j, nm in enumerate(NAMES) for part in (", " if j else "", label[nm], ": ", hertz_fits.end_value(nm))]
+    return passed(not bad, note("all rewrites exact; $k > 1$ in $t = 3S/(2k + S)$, end values of the fitted targets ", *ends)
+                  if not bad else "not equal: " + ", ".join(bad))
 
 
 @check("generated F, M, M_h within 3 ulp of mpmath", "(1.3), (1.5), M_h")
