@@ -1,14 +1,15 @@
-"""Where the exact law's time goes: each piece of the numba kernel, its common loop with and
-without fused multiply-adds, and the cost of one NumPy array pass; all as ratios to the two
+"""Where the exact laws' time goes: the fused kernels ``friction_loop`` (Hertz and uniform
+pressure) on k drawn inside one piece at a time, the Hertz loop compiled as it is and with
+``fastmath={"contract"}``, and the cost of one NumPy array pass; all as ratios to the two
 baselines of ``contensou_sym.bench_baselines`` (np.arcsin, the reference loop) in the same run.
 
-    PYTHONPATH=src .venv/bin/python benchmarks/bench_kernel_anatomy.py [--rounds 7]
+    .venv/bin/python benchmarks/bench_kernel_anatomy.py [--rounds 7]
 
-* ``friction_loop`` on 8192 k drawn inside one piece at a time (k ≤ 1, (1, √2], (√2, 2], k > 2)
-  and on 8192 log-uniform k in [1e-3, 1e3] (the benchmark's mix);
-* the branch-free common loop alone (both common pieces for every k and a select, as printed in
-  ``numeric/_generated.py``), compiled as it is and with ``fastmath={"contract"}`` (LLVM fuses
-  a·b + c into one fma; this changes roundings, so it is an experiment, not the package's code);
+* ``friction_loop`` of ``numeric/_friction_generated.py`` and of ``numeric/_uniform_generated.py``
+  on 8192 k in [1e-3, 1], (1, 2], (2, 1e3] and log-uniform in [1e-3, 1e3] (the benchmark's mix);
+* the Hertz loop recompiled with ``fastmath={"contract"}`` (LLVM fuses a·b + c into one fma; this
+  changes roundings and breaks the compensated k <= 1 moment, so it is an experiment, not the
+  package's code);
 * NumPy: one multiply of two 8192-arrays, one add of a scalar, and on 1e6 values the index
   list (``flatnonzero``), the gather and the scatter of the NumPy twins.
 
@@ -18,24 +19,13 @@ Best of ``--rounds`` rounds of 300 calls (8192 values) or 3 calls (1e6 values).
 from __future__ import annotations
 
 import argparse
-import inspect
 
 import numpy as np
 
 import contensou_sym.numeric as cn
 from contensou_sym import bench_baselines as bb
-from contensou_sym.numeric import _generated as gen
-
-def common_loop_source() -> str:
-    """The common loop of ``friction_loop`` as a function of its own: the generated statements of
-    the first inner loop (both common pieces for every k), then its select, without the blocks
-    and the count of bad inputs."""
-    src = inspect.getsource(gen.friction_loop.py_func).splitlines()
-    start = next(i for i, line in enumerate(src) if line.strip() == "bad += not k >= 0.0") + 1
-    stop = next(i for i, line in enumerate(src) if line.strip().startswith("nmid0 = 0"))
-    body = [line.strip() for line in src[start:stop] if line.strip()]
-    lines = ["def common(karr, out0, out1):", "    for i in range(karr.shape[0]):", "        k = karr[i]"]
-    return "\n".join(lines + ["        " + s for s in body]) + "\n"
+from contensou_sym.numeric import _friction_generated as gen
+from contensou_sym.numeric import _uniform_generated as ugen
 
 
 def best(fn, calls: int, n: int, rounds: int) -> float:
@@ -51,22 +41,21 @@ def main() -> None:
         raise SystemExit("this benchmark needs numba (unset CONTENSOU_SYM_NO_NUMBA)")
     import numba
 
-    namespace = dict(vars(gen))
-    exec(common_loop_source(), namespace)  # noqa: S102 - the generated module's own statements
-    plain = numba.njit(error_model="numpy")(namespace["common"])
-    fused = numba.njit(error_model="numpy", fastmath={"contract"})(namespace["common"])
+    plain = numba.njit(error_model="numpy")(gen.friction_loop.py_func)
+    fused = numba.njit(error_model="numpy", fastmath={"contract"})(gen.friction_loop.py_func)
 
     rng = np.random.default_rng(1)
     n = 8192
     mix = 10 ** rng.uniform(-3, 3, n)
     x = np.minimum(mix, 1 / mix)
     o0, o1, ox = np.empty(n), np.empty(n), np.empty(n)
-    cases = {f"friction_loop, k in {lo}..{hi}": rng.uniform(a, b, n)
-             for lo, hi, a, b in (("0", "1", 1e-3, 1.0), ("1", "sqrt 2", 1.0, 2**0.5),
-                                  ("sqrt 2", "2", 2**0.5, 2.0), ("2", "1e3", 2.0, 1e3))}
-    cases["friction_loop, log-uniform [1e-3, 1e3]"] = mix
-    for ks in cases.values():
+    ranges = {f"k in {lo}..{hi}": rng.uniform(a, b, n)
+              for lo, hi, a, b in (("1e-3", "1", 1e-3, 1.0), ("1", "2", np.nextafter(1.0, 2.0), 2.0),
+                                   ("2", "1e3", np.nextafter(2.0, 3.0), 1e3))}
+    ranges["log-uniform [1e-3, 1e3]"] = mix
+    for ks in ranges.values():
         gen.friction_loop(ks, o0, o1)
+        ugen.friction_loop(ks, o0, o1)
     plain(mix, o0, o1)
     fused(mix, o0, o1)
     a = b = 1 + rng.random(n)
@@ -74,10 +63,12 @@ def main() -> None:
     t_ref = bb.reference_input(n)
     bb.reference_loop(t_ref)
     rows["reference loop (8192)"] = best(lambda: bb.reference_loop(t_ref), 300, n, rounds)
-    for name, ks in cases.items():
-        rows[name] = best(lambda ks=ks: gen.friction_loop(ks, o0, o1), 300, n, rounds)
-    rows["common loop alone"] = best(lambda: plain(mix, o0, o1), 300, n, rounds)
-    rows["common loop alone, contracted to fma"] = best(lambda: fused(mix, o0, o1), 300, n, rounds)
+    for name, ks in ranges.items():
+        rows[f"Hertz friction_loop, {name}"] = best(lambda ks=ks: gen.friction_loop(ks, o0, o1), 300, n, rounds)
+    for name, ks in ranges.items():
+        rows[f"uniform friction_loop, {name}"] = best(lambda ks=ks: ugen.friction_loop(ks, o0, o1), 300, n, rounds)
+    rows["Hertz loop recompiled, no contraction"] = best(lambda: plain(mix, o0, o1), 300, n, rounds)
+    rows["Hertz loop recompiled, contracted to fma"] = best(lambda: fused(mix, o0, o1), 300, n, rounds)
     rows["NumPy a*b (8192)"] = best(lambda: a * b, 300, n, rounds)
     rows["NumPy a + 1.5 (8192)"] = best(lambda: a + 1.5, 300, n, rounds)
     base = {"np.arcsin": rows["np.arcsin (8192)"], "reference loop": rows["reference loop (8192)"]}

@@ -15,7 +15,8 @@
 * ``laws_fig2.png``: the paper's Fig. 2 (F and M, exact, with (1.4) and (1.6)) and beneath it the
   relative error |law/exact − 1| against k of (1.4), (1.6) and every ladder law;
 * ``laws_cost_error.png``: the ladder and the split ladder on the cost–error plane (certified
-  error vs ns/value), with the exact law.
+  error vs ns/value), with the exact law and, for scale, the uniform-pressure law (another law,
+  evaluated as exactly).
 
 ``numeric.law(tol)`` does not use these timings: it ranks by the operation count of
 ``numeric/cost.py`` (column "op count"), the same on every machine.
@@ -40,7 +41,8 @@ def timings(n: int, rounds: int, reps: int = 1, seed: int = 1) -> dict[str, floa
     ``reps`` calls on the same ``n`` log-uniform k in [1e-3, 1e3] (np.arcsin on min(k, 1/k))."""
     kk = 10 ** np.random.default_rng(seed).uniform(-3, 3, n)
     fns = dict(bb.baseline_functions(n, np.minimum(kk, 1 / kk)))
-    fns.update({"exact force": lambda: cn.force(kk), "exact moment": lambda: cn.moment(kk)})
+    fns.update({"exact force": lambda: cn.force(kk), "exact moment": lambda: cn.moment(kk),
+                "uniform force": lambda: cn.force(kk, "uniform"), "uniform moment": lambda: cn.moment(kk, "uniform")})
     fns.update({r.key: (lambda r=r: r(kk)) for r in laws._LADDER + laws._SPLIT})
     for tol in TOLS:
         chosen = laws.law(tol)
@@ -104,6 +106,11 @@ def table(ns: dict[str, float]) -> str:
                 f"| {ns['exact force']:.2f} | {ns['exact moment']:.2f} "
                 f"| {bb.ratio_cells(ns['exact force'], ns, '.2f')} | {bb.ratio_cells(ns['exact moment'], ns, '.2f')} "
                 f"| {laws.exact_cost('force')}, {laws.exact_cost('moment')} |")
+    rows.append(f"| uniform pressure (numeric.force/moment, pressure=\"uniform\"; another law) | exact | exact "
+                f"| {laws.EXACT_MAX_REL:.0e} | {laws.EXACT_MAX_REL:.0e} "
+                f"| {ns['uniform force']:.2f} | {ns['uniform moment']:.2f} "
+                f"| {bb.ratio_cells(ns['uniform force'], ns, '.2f')} | {bb.ratio_cells(ns['uniform moment'], ns, '.2f')} "
+                f"| — |")
     return "\n".join(rows)
 
 
@@ -175,6 +182,8 @@ def cost_chart(out: Path, ns: dict[str, float]) -> Path:
         for r in rs[::3]:
             ax.annotate(str(r.n), (ns[r.key], max(r.max_error, 1e-18)), fontsize=6)
         ax.loglog([ns[f"exact {q}"]], [laws.EXACT_MAX_REL], mk, color="k", label=f"{q} exact (numeric.{q})")
+        ax.loglog([ns[f"uniform {q}"]], [laws.EXACT_MAX_REL], mk, color="tab:red", mfc="none",
+                  label=f"{q}, uniform pressure (another law: exact, ≤ 3 ulp)")
     ax.set_xlabel(f"ns per value, in cache (float64, {cn.backend()}, {bb.machine()['cpu']}; np.arcsin "
                   f"{ns['np.arcsin']:.1f} ns, reference loop {ns.get('reference loop', float('nan')):.1f} ns)")
     ax.axhline(2.0**-53, color="0.6", lw=0.5, ls=":")

@@ -57,7 +57,7 @@ def main() -> None:
         for kap in (0.25 + 1e-12, 0.25 + 1e-8, 0.2501, 0.26, 0.3, 0.4, 0.5, 0.6, 0.66, 0.6666,
                     2 / 3 - 1e-8, 2 / 3 - 1e-12):
             exact = uniform.disk_terminal_ratio(kap, dps=30)
-            rel = float(abs(mp.mpf(nu.disk_terminal_ratio(kap)) / exact - 1))
+            rel = float(abs(mp.mpf(numeric.disk_terminal_ratio(kap)) / exact - 1))
             worst = max(worst, rel)
             print(f"kappa2 = {kap!r:22s} k* = {mp.nstr(exact, 20):>26s}  float64 relative error {rel:.1e}")
     print(f"terminal ratio: max relative error {worst:.1e}")

@@ -17,6 +17,7 @@ import pytest
 from contensou_sym.generate import c_export, codegen
 from contensou_sym.numeric import _friction_generated as g
 from contensou_sym.numeric import _split_laws_generated as sg
+from contensou_sym.numeric import _uniform_generated as ug
 
 CC = shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
 DMAX = float(np.finfo(np.float64).max)
@@ -67,6 +68,8 @@ def _twin(cname: str, ks: np.ndarray) -> np.ndarray:
         if cname.startswith("contensou_split_"):
             name, degree = cname[len("contensou_split_"):].rsplit("_", 1)
             return getattr(sg, f"{name}_split_{degree}_array")(ks)
+        if cname.endswith("_uniform"):
+            return getattr(ug, f"{cname[len('contensou_'):-len('_uniform')]}_array")(ks)[0]
         return getattr(g, f"{cname[len('contensou_'):]}_array")(ks)[0]
 
 

@@ -26,7 +26,7 @@ from typing import Callable, Sequence
 
 import mpmath
 
-__all__ = ["remez", "relative_error", "located_maximum", "chebyshev_grid", "rounded"]
+__all__ = ["remez", "relative_error", "located_maximum", "located_maximum_of", "chebyshev_grid", "rounded"]
 
 Target = Callable[[mpmath.mpf, int], tuple]
 
@@ -145,6 +145,33 @@ def located_maximum(f: Target, p: Sequence[float], centre, a, b, dps: int = 50, 
         ext = _extrema(f, pm, c, a, b, dps, n, {}, (True, True))
         best = max(ext, key=lambda pt: abs(pt[1]))
         worst = max(abs(relative_error(f, pm, c, x, dps)[0]) for x in chebyshev_grid(a, b, n // 3 + 1))
+        if worst > abs(best[1]) * (1 + mpmath.mpf(10) ** -10):
+            raise ArithmeticError("a sample exceeds every located extremum")
+        return mpmath.nstr(best[1], 20), mpmath.nstr(best[0], 20)
+
+
+def located_maximum_of(f: Target, approx: Callable, points: Sequence, check: Sequence, dps: int = 50) -> tuple[str, str]:
+    """(signed max of e = approx/f − 1, x where it occurs) as 20-digit strings, for any
+    approximant ``approx(x) -> (value, derivative)``: every local extremum located on the sorted
+    ``points`` (the ends, the sign changes of e' refined by a bracketing root finder), and no
+    sample of ``check`` larger (ArithmeticError otherwise)."""
+    def e(x):
+        with mpmath.workdps(dps):
+            F, dF = f(x, dps)
+            P, dP = approx(x)
+            return P / F - 1, (dP * F - P * dF) / F**2
+
+    with mpmath.workdps(dps):
+        xs = sorted(mpmath.mpf(x) for x in points)
+        vals = [e(x) for x in xs]
+        ext = [(xs[0], vals[0][0]), (xs[-1], vals[-1][0])]
+        for i in range(len(xs) - 1):
+            d0, d1 = vals[i][1], vals[i + 1][1]
+            if d0 == 0 or d0 * d1 < 0:
+                xr = xs[i] if d0 == 0 else mpmath.findroot(lambda x: e(x)[1], (xs[i], xs[i + 1]), solver="anderson")
+                ext.append((xr, e(xr)[0]))
+        best = max(ext, key=lambda pt: abs(pt[1]))
+        worst = max(abs(e(mpmath.mpf(x))[0]) for x in check)
         if worst > abs(best[1]) * (1 + mpmath.mpf(10) ** -10):
             raise ArithmeticError("a sample exceeds every located extremum")
         return mpmath.nstr(best[1], 20), mpmath.nstr(best[0], 20)

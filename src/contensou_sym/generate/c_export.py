@@ -28,12 +28,14 @@ import math
 from pathlib import Path
 from typing import Sequence
 
-from .straight_line import Compare, Const, Program, Var, Where, c_lines, specialize
+from .logarithm import log_statements
+from .straight_line import Compare, Const, Program, Var, Where, c_lines, expand, specialize
 
 __all__ = ["FILES", "header_source", "c_source", "write", "functions"]
 
 FILES = ("contensou.h", "contensou.c")
 C_FLAGS = "-std=c99 -O2 -ffp-contract=off"
+MACROS = {"log": log_statements}  # ln as straight-line statements (no libm log)
 
 
 def _full(inner: Program, outer: Program, output: int) -> Program:
@@ -51,7 +53,7 @@ def _function(cname: str, doc: Sequence[str], program: Program, cuts: Sequence[f
     edges = [0.0, *cuts, math.inf]
     for i, (lo, hi) in enumerate(zip(edges[:-1], edges[1:])):
         lo_in = lo if i == 0 else math.nextafter(lo, math.inf)
-        part = specialize(program, {"k": (lo_in, hi)})
+        part = expand(specialize(program, {"k": (lo_in, hi)}), MACROS)
         head = f"if (k <= {hi.hex()}) {{" if i == 0 else (f"}} else if (k <= {hi.hex()}) {{" if hi != math.inf else "} else {")
         lines.append("    " + head)
         lines += c_lines(part.body, "        ")
@@ -65,6 +67,7 @@ def functions() -> list[tuple[str, list[str], Program, list[float]]]:
     from ..derive.pade import QUANTITY_NAMES
     from . import friction_kernels as fk
     from . import split_laws
+    from . import uniform_kernels as uk
     from ._split_ladder_data import SPLIT
 
     out = []
@@ -77,6 +80,14 @@ def functions() -> list[tuple[str, list[str], Program, list[float]]]:
         doc += [f"k in {p.domain}: {p.form}; model error {p.model:.2f} ulp, a-priori bound {p.bound:.2f} ulp"
                 for p in pieces]
         out.append((f"contensou_{name}", doc, _full(inner, outer, 0), [1.0, fk.K_BIG]))
+    for name in uk.QUANTITIES:
+        bound = uk.evaluation_bound(name)
+        doc = [f"{name} under uniform pressure: " + {"force": "F/(N f)", "moment": "M/(N f eps) about the contact centre",
+               "moment_about_ic": "M_h/(N f eps) about the instantaneous centre"}[name],
+               "w(k) [R(m1 - 1/2) - ln(m1) m1 T1(m1 - 1/2)], m1 = 1 - k^2 or 1 - 1/k^2, ln a straight-line program;",
+               "a-priori evaluation bound (ulp; model error apart): "
+               + ", ".join(f"{bound[label]:.2f} on k in {label}" for label, _, _ in uk.domains(name))]
+        out.append((f"contensou_{name}_uniform", doc, uk.program((name,)), [1.0, 2.0, uk.K_BIG]))
     for name in QUANTITY_NAMES:
         for law in split_laws.split_ladder(name):
             coeffs = tuple(float(c) for c in split_laws.centred_coeffs(law))

@@ -56,12 +56,13 @@ from ..derive.minimax import located_maximum, rounded
 from ..derive.symbols import k as K
 from . import _friction_kernel_data, stable_forms
 from .rounding import Bound, Interval, RoundingError, U, add_up, analyse, div_up, down, mul_up, slopes, up
-from .straight_line import (Const, Node, Program, Var, array_lines, horner, horner2, maximum, minimum,
+from .straight_line import (Const, Node, Program, Var, lift, array_lines, horner, horner2, maximum, minimum,
                             operation_count, product_error, scalar_lines, specialize, sqrt, where)
 
 __all__ = ["QUANTITIES", "DEGREES", "MODEL_TOL", "K_BIG", "COMPENSATION_GAIN", "FUNCTIONS", "Piece", "pieces",
            "inner_program", "outer_program", "plain_inner", "coefficients", "fit_data", "data_source", "committed_data_source",
-           "data_problems", "evaluation_bound", "compensated_bound", "sample_points", "measured", "accuracy_table",
+           "data_problems", "evaluation_bound", "poly_nodes", "poly_value_float", "floats_between", "ulps",
+           "exact_coeffs", "twin_module", "ulp_error", "compensated_bound", "sample_points", "measured", "accuracy_table",
            "numeric_source", "main"]
 
 QUANTITIES = contact.QUANTITIES
@@ -90,7 +91,7 @@ def _target(name: str):
     return lambda t, dps: hertz_fits.target_value(name, t, dps)
 
 
-def _exact_coeffs(c: tuple[float, ...]) -> list[Fraction]:
+def exact_coeffs(c: tuple[float, ...]) -> list[Fraction]:
     """The polynomial the kernel evaluates, in exact rationals: c0_hi + c0_lo, c_1, …"""
     return [Fraction(c[0]) + Fraction(c[1])] + [Fraction(x) for x in c[2:]]
 
@@ -101,7 +102,7 @@ def _mp(c: list[Fraction]) -> list[mpmath.mpf]:
 
 def _certificate(name: str, c: tuple[float, ...]) -> tuple[str, str]:
     with mpmath.workdps(60):
-        p = _mp(_exact_coeffs(c))
+        p = _mp(exact_coeffs(c))
         return located_maximum(_target(name), p, hertz_fits.CENTRE, 0, 1)
 
 
@@ -161,7 +162,7 @@ def data_problems() -> list[str]:
             problems.append(f"FITS[{name!r}]: located max {val} at t = {t_at}, committed {val_s} at {t_s}")
         if abs(Fraction(val)) > MODEL_TOL:
             problems.append(f"FITS[{name!r}]: model error {val} > 2^-55")
-        end = _poly_value_float(tuple(c), 1.0)
+        end = poly_value_float(tuple(c), 1.0)
         want = float(hertz_fits.end_value(name))
         if name != "moment" and end != want:
             problems.append(f"FITS[{name!r}]: the kernel's P(1) = {end!r}, not {want!r}")
@@ -170,21 +171,20 @@ def data_problems() -> list[str]:
 
 # ================================================================ the programs ==================
 
-def _poly_nodes(c: tuple[float, ...], z: Node, w: Node) -> Node:
+def poly_nodes(c: tuple, z: Node, w: Node) -> Node:
     """c0_hi + ((c0_lo + w·E1(w)) + z·O(w)): P(z) = Σ c_j z^j with E1 = Σ c_{2i+2} w^i and
-    O = Σ c_{2i+1} w^i, w = z²."""
+    O = Σ c_{2i+1} w^i, w = z² (a coefficient is a float or a node)."""
     coeffs = (0.0,) + tuple(c[2:])  # c_0 = 0 here: the pair (c0_hi, c0_lo) is added apart
-    even, odd = horner2(coeffs, z, w)
-    # even = 0 + w·E1(w): take E1 itself, so that c0_lo is added first
+    _, odd = horner2(coeffs, z, w)
     e1 = horner(list(coeffs[2::2]), w) if len(coeffs) > 2 else Const(0.0)
-    inner = Const(c[1]) + w * e1
+    inner = lift(c[1]) + w * e1
     if odd is not None:
         inner = inner + z * odd
-    return Const(c[0]) + inner
+    return lift(c[0]) + inner
 
 
-def _poly_value_float(c: tuple[float, ...], t: float) -> float:
-    """:func:`_poly_nodes` at t in Python floats."""
+def poly_value_float(c: tuple[float, ...], t: float) -> float:
+    """:func:`poly_nodes` at t in Python floats."""
     z = t - 0.5
     w = z * z
     even = list(c[3::2])      # c_2, c_4, …
@@ -220,7 +220,7 @@ def outer_prefix() -> list[tuple[str, Node]]:
 def outer_value(name: str) -> list[tuple[str, Node]]:
     """P_q(t) and the value: F = min(P, 1), M = (P/4)/d = P/(2k + S), M_h = P·k (output ``b<tag>``)."""
     tag = TAGS[name]
-    p = _poly_nodes(coefficients(name), Var("z"), Var("w"))
+    p = poly_nodes(coefficients(name), Var("z"), Var("w"))
     P = Var(f"p{tag}")
     value = {"force": minimum(P, 1.0), "moment": (0.25 * P) / Var("d"), "moment_about_ic": P * Var("k")}[name]
     return [(f"p{tag}", p), (f"b{tag}", value)]
@@ -293,7 +293,7 @@ def _inner_choice(name: str) -> tuple[str, float, float]:
     if not is_zero(form.expr() - contact.branches(name)[0]):
         raise DerivationError(f"{name}: the inner form is not the k <= 1 branch")
     plain = Program(("k",), tuple(plain_inner(form, TAGS[name])), (f"a{TAGS[name]}",))
-    bound = _ulps(_cover_bound(plain, f"a{TAGS[name]}", _inner_cover())[0])
+    bound = ulps(_cover_bound(plain, f"a{TAGS[name]}", _inner_cover())[0])
     comp = compensated_bound(name)
     if comp * COMPENSATION_GAIN <= bound:
         return "compensated", comp, 2.0**-47
@@ -313,12 +313,12 @@ def inner_program(names: tuple[str, ...]) -> Program:
 
 # ================================================================ the error budget ==============
 
-def _ulps(rel: float) -> float:
+def ulps(rel: float) -> float:
     """A relative bound in ulps of the value: |error| ≤ rel·|v| ≤ rel·2^53·ulp(v)."""
     return up(rel * 2.0**53)
 
 
-def _floats_between(lo: float, hi: float, n: int) -> list[float]:
+def floats_between(lo: float, hi: float, n: int) -> list[float]:
     """n + 1 floats from lo to hi, geometric (exact endpoints), by exact arithmetic: the cover
     is the same on every machine."""
     with mpmath.workdps(30):
@@ -330,15 +330,15 @@ def _floats_between(lo: float, hi: float, n: int) -> list[float]:
 @lru_cache(maxsize=None)
 def _inner_cover() -> tuple[tuple[float, float], ...]:
     """Boxes of k covering [2^-1022, 1]: geometric, cut at 1/2 (Sterbenz for 1 − k)."""
-    pts = _floats_between(2.0**-1022, 0.5, 200) + _floats_between(0.5, 1.0, 64)[1:]
+    pts = floats_between(2.0**-1022, 0.5, 200) + floats_between(0.5, 1.0, 64)[1:]
     return tuple(zip(pts[:-1], pts[1:]))
 
 
 @lru_cache(maxsize=None)
 def _outer_cover() -> tuple[tuple[float, float], ...]:
     """Boxes of k covering (1, K_BIG]: geometric in k − 1 up to k = 2, geometric in k beyond."""
-    near = [1.0 + x for x in _floats_between(2.0**-52, 1.0, 1200)]
-    far = _floats_between(2.0, K_BIG, 700)[1:]
+    near = [1.0 + x for x in floats_between(2.0**-52, 1.0, 1200)]
+    far = floats_between(2.0, K_BIG, 700)[1:]
     pts = near + far
     return tuple(zip(pts[:-1], pts[1:]))
 
@@ -366,7 +366,7 @@ def _cover_bound(program: Program, output: str, cover) -> tuple[float, float]:
 
 def _derivative_bound(c: tuple[float, ...]) -> Fraction:
     """max |P'| on z ∈ [−1/2, 1/2] ≤ Σ j |c_j| 2^(1−j) (exact)."""
-    cs = _exact_coeffs(c)
+    cs = exact_coeffs(c)
     return sum((j * abs(x) * Fraction(1, 2 ** (j - 1)) for j, x in enumerate(cs) if j), Fraction(0))
 
 
@@ -435,10 +435,10 @@ def evaluation_bound(name: str) -> dict:
         rel = max(rel, analyse(output, {p: p_in, "d": d_box, "k": k_box})[out].rel)
     rel_big, sub = _cover_bound(outer_program((name,)), out, _big_cover())
     c = coefficients(name)
-    cs = _exact_coeffs(c)
+    cs = exact_coeffs(c)
     pmin = abs(cs[0]) - sum(abs(x) / 2**j for j, x in enumerate(cs) if j)
     dev = float(_derivative_bound(c) * Fraction(1, 2**64) / pmin + Fraction(1, 2**65)) * (1 + 2.0**-50)
-    return {"inner": inner, "outer": _ulps(rel), "big": _ulps(add_up(rel_big, dev)), "subnormal": sub}
+    return {"inner": inner, "outer": ulps(rel), "big": ulps(add_up(rel_big, dev)), "subnormal": sub}
 
 
 def compensated_bound(name: str) -> float:
@@ -475,7 +475,7 @@ def compensated_bound(name: str) -> float:
             rho = add_up(rho, U, mul_up(rho, U))             # times k
         rho = add_up(rho, U, 3 * U * U, mul_up(rho, 2 * U), 2.0**-100)
         worst = max(worst, rho)
-    return _ulps(worst)
+    return ulps(worst)
 
 
 # ================================================================ measured accuracy ==============
@@ -500,7 +500,7 @@ def _reference(name: str, k: float) -> mpmath.mpf:
     return law_value(name, k, 40)
 
 
-def _ulp_error(v: float, ref: mpmath.mpf) -> float:
+def ulp_error(v: float, ref: mpmath.mpf) -> float:
     if mpmath.isinf(ref):
         return 0.0 if v == math.inf else math.inf
     rf = float(ref)
@@ -510,7 +510,7 @@ def _ulp_error(v: float, ref: mpmath.mpf) -> float:
         return float(abs(mpmath.mpf(v) - ref) / math.ulp(rf))
 
 
-def _twin_module(text: str) -> types.ModuleType:
+def twin_module(text: str) -> types.ModuleType:
     """The generated text as a module of ``contensou_sym.numeric`` (its NumPy twins are called,
     nothing is compiled)."""
     mod = types.ModuleType("contensou_sym.numeric._friction_generated_build")
@@ -524,7 +524,7 @@ def measured(body_text: str) -> dict:
     :func:`sample_points` against the closed forms at 40 digits."""
     import numpy as np
 
-    mod = _twin_module(body_text)
+    mod = twin_module(body_text)
     ks = np.array(sample_points())
     out = {}
     for name in QUANTITIES:
@@ -532,7 +532,7 @@ def measured(body_text: str) -> dict:
             vals = getattr(mod, f"{name}_array")(ks)[0]
         errs = {"inner": [], "outer": []}
         for kk, v in zip(ks.tolist(), vals.tolist()):
-            errs["inner" if kk <= 1 else "outer"].append(_ulp_error(v, _reference(name, kk)))
+            errs["inner" if kk <= 1 else "outer"].append(ulp_error(v, _reference(name, kk)))
         out[name] = {p: (max(e), math.sqrt(sum(x * x for x in e) / len(e)), len(e)) for p, e in errs.items()}
     return out
 

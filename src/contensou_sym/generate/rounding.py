@@ -16,6 +16,8 @@ subnormal (sums of floats are exact there).  The rules, with â = a(1 + α), b̂
 * a ± b: e_a + e_b, relative (e_a + e_b)/min|a ± b| where the exact sum keeps away from 0, and
   for terms of one sign also max(ρ_a, ρ_b) (the smaller is kept), then the rounding; a difference
   of two exact floats within a factor 2 of each other is exact (Sterbenz);
+* an operation on two exact numbers whose float result is the exact one (checked in rationals)
+  is exact; adding 0 or multiplying by 0 (exact) is exact;
 * min, max are 1-Lipschitz: the larger absolute error; a comparison must be decided on the box
   (the cover is cut at every constant a program compares with), and a selection follows the
   branch it takes.
@@ -37,6 +39,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Mapping
 
 from .straight_line import Bin, Call, Const, Node, Program, Var, Where
@@ -174,9 +177,11 @@ def _decided(op: str, A: Interval, B: Interval) -> bool:
     return true
 
 
-def analyse(program: Program, box: Mapping[str, "Interval | Bound"]) -> dict[str, Bound]:
+def analyse(program: Program, box: Mapping[str, "Interval | Bound"], calls: Mapping | None = None) -> dict[str, Bound]:
     """The bound of every value of ``program`` for inputs in ``box``: an :class:`Interval` of exact
-    floats, or a :class:`Bound` (a computed input: its exact value's enclosure and its errors)."""
+    floats, or a :class:`Bound` (a computed input: its exact value's enclosure and its errors).
+    ``calls`` maps a further function (a macro such as ``log``) to its rule: (argument bounds) →
+    the result's bound."""
     env: dict[str, Bound] = {name: (iv if isinstance(iv, Bound) else Bound(iv, 0.0, 0.0, True))
                              for name, iv in box.items()}
 
@@ -207,6 +212,8 @@ def analyse(program: Program, box: Mapping[str, "Interval | Bound"]) -> dict[str
                     return (a if first else b) if e.fn == "min" else (b if first else a)
                 err = max(a.abs, b.abs)
                 return Bound(v, err, _rel_of(v, err), a.exact and b.exact and err == 0)
+            if calls and e.fn in calls:
+                return calls[e.fn][0](*args)
             raise RoundingError(f"no rule for {e.fn}")
         if isinstance(e, Where):
             a, b = node(e.cond.a), node(e.cond.b)
@@ -216,6 +223,22 @@ def analyse(program: Program, box: Mapping[str, "Interval | Bound"]) -> dict[str
         raise RoundingError(f"no rule for {e!r}")
 
     def _binary(op: str, a: Bound, b: Bound, e: Bin) -> Bound:
+        if a.exact and b.exact and a.value.lo == a.value.hi and b.value.lo == b.value.hi:
+            # two exact numbers: the operation is exact when the float result is the exact one
+            x, y = a.value.lo, b.value.lo
+            r = {"+": x + y, "-": x - y, "*": x * y, "/": x / y if y else math.nan}[op]
+            fx, fy = Fraction(x), Fraction(y)
+            exact = {"+": fx + fy, "-": fx - fy, "*": fx * fy, "/": fx / fy if y else None}[op]
+            if exact is not None and math.isfinite(r) and Fraction(r) == exact:
+                return Bound(Interval(r, r), 0.0, 0.0, True)
+        for zero, other in ((a, b), (b, a)):  # x ± 0 and 0 + x are x; x·0 is 0 (x finite)
+            if zero.exact and zero.value.lo == zero.value.hi == 0.0:
+                if op == "+" or (op == "-" and zero is b):
+                    return other
+                if op == "-":
+                    return Bound(-other.value, other.abs, other.rel, other.exact)
+                if op == "*":
+                    return Bound(Interval(0.0, 0.0), 0.0, 0.0, True)
         if op in "+-":
             v = a.value + b.value if op == "+" else a.value - b.value
             if a.exact and b.exact:
@@ -257,10 +280,12 @@ def analyse(program: Program, box: Mapping[str, "Interval | Bound"]) -> dict[str
     return out
 
 
-def slopes(program: Program, box: Mapping[str, Interval], wrt: str) -> dict[str, tuple[Interval, Interval]]:
+def slopes(program: Program, box: Mapping[str, Interval], wrt: str,
+           calls: Mapping | None = None) -> dict[str, tuple[Interval, Interval]]:
     """(value, d value/d ``wrt``) enclosures of every value of the exact-arithmetic program over the
     box (forward differentiation in interval arithmetic): by the mean value theorem the exact
-    program moves by at most max|slope|·|δ| when the input ``wrt`` moves by δ within the box."""
+    program moves by at most max|slope|·|δ| when the input ``wrt`` moves by δ within the box.
+    ``calls[name][1]`` gives a further function's (value, slope) from its argument's."""
     zero = Interval(0.0, 0.0)
     env = {name: (iv, Interval(1.0, 1.0) if name == wrt else zero) for name, iv in box.items()}
 
@@ -297,6 +322,8 @@ def slopes(program: Program, box: Mapping[str, Interval], wrt: str) -> dict[str,
                 if B.hi <= A.lo:
                     return v, (sb if e.fn == "min" else sa)
                 return v, hull(sa, sb)
+            if calls and e.fn in calls:
+                return calls[e.fn][1](*args)
             raise RoundingError(f"no slope rule for {e.fn}")
         if isinstance(e, Where):
             (A, _), (B, _) = node(e.cond.a), node(e.cond.b)

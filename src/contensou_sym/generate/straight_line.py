@@ -26,7 +26,7 @@ from typing import Iterable, Sequence, Union
 
 __all__ = ["Node", "Var", "Const", "Bin", "Call", "Compare", "Where", "Program", "var", "const", "sqrt", "minimum",
            "maximum", "product_error", "where", "horner", "horner2", "scalar_lines", "array_lines", "c_lines",
-           "operation_count", "specialize", "CALLS"]
+           "operation_count", "specialize", "expand", "log", "CALLS"]
 
 
 class Node:
@@ -71,7 +71,7 @@ class Bin(Node):
 
 
 #: functions a program may call: name → number of arguments
-CALLS = {"sqrt": 1, "min": 2, "max": 2, "product_error": 2}
+CALLS = {"sqrt": 1, "min": 2, "max": 2, "product_error": 2, "log": 1}
 
 
 @dataclass(frozen=True, eq=False)
@@ -124,6 +124,11 @@ def maximum(a: Operand, b: Operand) -> Call:
     return Call("max", (lift(a), lift(b)))
 
 
+def log(a: Operand) -> Call:
+    """ln a: a macro, expanded into a straight-line program (:func:`expand`) before printing."""
+    return Call("log", (lift(a),))
+
+
 def product_error(a: Operand, b: Operand) -> Call:
     """a·b − fl(a·b), exactly."""
     return Call("product_error", (lift(a), lift(b)))
@@ -133,12 +138,13 @@ def where(cond: Compare, a: Operand, b: Operand) -> Where:
     return Where(cond, lift(a), lift(b))
 
 
-def horner(coeffs: Sequence[float], x: Node) -> Node:
-    """c_0 + x·(c_1 + x·(… + x·c_n)): one multiply, then one add, per coefficient (x·1 is x)."""
-    out: Node = Const(float(coeffs[-1]))
+def horner(coeffs: Sequence, x: Node) -> Node:
+    """c_0 + x·(c_1 + x·(… + x·c_n)): one multiply, then one add, per coefficient (x·1 is x);
+    a coefficient is a float or a node (e.g. a selection between two constants)."""
+    out: Node = lift(coeffs[-1])
     for c in reversed(coeffs[:-1]):
         step = x if isinstance(out, Const) and out.value == 1.0 else x * out
-        out = Const(float(c)) + step
+        out = lift(c) + step
     return out
 
 
@@ -245,6 +251,38 @@ def specialize(program: Program, ranges: dict[str, tuple[float, float]]) -> Prog
             kept.append((name, e))
             needed |= _names(e)
     return Program(program.inputs, tuple(reversed(kept)), tuple(outputs))
+
+
+def expand(program: Program, macros: dict) -> Program:
+    """The program with every call of a macro (``macros[name](argument, tag) -> (statements,
+    result)``, e.g. ``log``) replaced by its statements, placed before the assignment that uses
+    it; each expansion gets its own tag."""
+    body: list[tuple[str, Node]] = []
+    count = [0]
+
+    def walk(e: Node) -> Node:
+        if isinstance(e, (Var, Const)):
+            return e
+        if isinstance(e, Bin):
+            return Bin(e.op, walk(e.a), walk(e.b))
+        if isinstance(e, Compare):
+            return Compare(e.op, walk(e.a), walk(e.b))
+        if isinstance(e, Where):
+            return Where(walk(e.cond), walk(e.a), walk(e.b))
+        if isinstance(e, Call):
+            args = tuple(walk(x) for x in e.args)
+            if e.fn in macros:
+                count[0] += 1
+                stmts, result = macros[e.fn](*args, f"{e.fn}{count[0]}")
+                body.extend(stmts)
+                return result
+            return Call(e.fn, args)
+        raise TypeError(f"not a node: {e!r}")
+
+    for name, e in program.body:
+        new = walk(e)
+        body.append((name, new))
+    return Program(program.inputs, tuple(body), program.outputs)
 
 
 def _names(e: Node) -> set[str]:

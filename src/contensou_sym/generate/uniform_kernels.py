@@ -1,89 +1,562 @@
-"""The text of ``numeric/_uniform_generated.py``: the uniform-pressure law as A·E + B·K per branch
-(also in double-double), its series in k² and 1/k², the AGM step counts and the disk's thresholds,
-printed from :mod:`contensou_sym.derive.uniform`."""
+"""The uniform-pressure law in float64, built like the Hertz kernels: one log form per branch.
+
+For each quantity (:mod:`contensou_sym.derive.uniform_fits`), with m₁ = 1 − m (m = k² on k ≤ 1,
+1/k² on k > 1) computed without cancellation, m₁ = (1 − k)(1 + k), (k − 1)(k + 1)/k² (k ≤ 2) or
+1 − 1/k²,
+
+    q = w(k)·G(m₁),   G = R(z) − ln(m₁)·m₁·T₁(z),   z = m₁ − 1/2,
+
+with w = k, 1, 1 on k ≤ 1 for F, M, M_h and 1, 1/k, k on k > 1, R and T₁ polynomials fitted on all
+of m₁ ∈ [0, 1] (the constant of R as two floats), ln by the straight-line program of
+:mod:`.logarithm` (no libm: the same bits in numba, NumPy and C).  M on k > 1 is the exception
+(its G has parts of order 1/m², :data:`.uniform_fits.SPECS`): M = k·H(m₁) with H = G·m in the
+same form on 1 < k ≤ 2, and M = P(1/8 − 1/k²)/k, a polynomial, on k > 2.  k = 1 gives m₁ = 0 and
+G = R(−1/2) (ln is taken of 1 there: T vanishes); beyond K_BIG = 2^32, m₁ = 1.  One branch-free
+program for every k ≥ 0, selections between the sides' coefficients: no series pieces, no
+double-double, no AGM.
+
+The budget in the generated file's header, as for the Hertz law (:mod:`.friction_kernels`):
+the model error of the rounded coefficients located at 60 digits (≤ 2⁻⁵⁵, committed in
+``_uniform_kernel_data.py``, located again by :func:`data_problems`), the a-priori evaluation
+bound (:mod:`.rounding`: k → m₁, 1/k, 1/k² on boxes of k; m₁ → G on boxes of m₁ with the
+logarithm's rule and the derivative for the error of m₁; then the weight), and the errors
+measured against the closed forms.  ``python -m contensou_sym.generate.uniform_kernels [--only
+KEY …]`` refits (a minute per fit).
+
+The text also keeps the series in k² and 1/k² and the thresholds that the disk
+(:mod:`contensou_sym.numeric.disk`) reads.
+"""
 
 from __future__ import annotations
 
+import math
+from fractions import Fraction
+from functools import lru_cache
+from pathlib import Path
+
+import mpmath
 import sympy as sp
-from sympy.printing.numpy import NumPyPrinter
 
-from ..derive import contact
-from ..derive.calculus import DerivationError, is_zero
-from ..derive.symbols import E_ell, K_ell, k
-from ..derive.uniform import (agm_steps, branches, constant_factor, disk_thresholds, limits, parameter,
-                              parameter_series)
-from .double_double import dd_lines, numpy_dd_helpers
+from ..derive import contact, uniform_fits
+from ..derive.calculus import DerivationError
+from ..derive.minimax import located_maximum_of
+from ..derive.symbols import k
+from ..derive.uniform import branches, disk_thresholds, limits, mpmath_law, parameter_series
+from . import _uniform_kernel_data, logarithm
+from .friction_kernels import (MODEL_TOL, exact_coeffs, floats_between, poly_nodes, twin_module, ulp_error,
+                               ulps)
+from .rounding import Interval, RoundingError, add_up, analyse, div_up, down, mul_up, slopes, up
+from .straight_line import (Const, Node, Program, Var, array_lines, expand, horner2, log, maximum, minimum,
+                            scalar_lines, specialize, where)
 
-__all__ = ["numeric_source"]
+__all__ = ["QUANTITIES", "DEGREES", "K_BIG", "FUNCTIONS", "fit_data", "data_source", "committed_data_source",
+           "data_problems", "coefficients", "program", "twin_pieces", "evaluation_bound", "reference", "measured",
+           "accuracy_table", "numeric_source", "main"]
 
-
-def _printed(expr: sp.Expr) -> str:
-    ex = expr
-    for m in (k**2, 1 / k**2):
-        ex = ex.subs({sp.elliptic_e(m): E_ell, sp.elliptic_k(m): K_ell})
-    return NumPyPrinter({"fully_qualified_modules": True}).doprint(ex)
-
-
-def _dd_kernel(name: str, side: str) -> list[str]:
-    """``<name>_<side>_dd(k, Eh, El, Kh, Kl)``: the branch c·(A·E + B·K) in double-double (E, K
-    given in double-double), rounded once at the end: the hi part of the result."""
-    expr = branches(name)[0 if side == "inner" else 1]
-    c, rest = constant_factor(expr, side)
-    m = parameter(side)
-    rest = rest.subs({sp.elliptic_e(m): E_ell, sp.elliptic_k(m): K_ell})
-    A, B = (sp.factor(rest.coeff(s)) for s in (E_ell, K_ell))
-    if not is_zero(sp.expand(A * E_ell + B * K_ell - rest)):
-        raise DerivationError(f"{name}: not A·E + B·K")
-    tree = sp.Mul(c, sp.Add(sp.Mul(A, E_ell, evaluate=False), sp.Mul(B, K_ell, evaluate=False),
-                            evaluate=False), evaluate=False)
-    if not is_zero(tree.subs({E_ell: sp.elliptic_e(m), K_ell: sp.elliptic_k(m)}) - expr):
-        raise DerivationError(f"{name}: the double-double tree is not the branch")
-    body, [(hi, _lo)] = dd_lines([tree], {E_ell: "E", K_ell: "K"})
-    return [f"def {name}_{side}_dd(k, Eh, El, Kh, Kl):",
-            f'    """{c}·(({A})·E + ({B})·K) in double-double, rounded once."""', *body,
-            f"    return {hi}", ""]
+QUANTITIES = contact.QUANTITIES
+#: degree n of R and n − 1 of T₁ (no T₁: the far piece) per fit: the least with model error ≤ 2⁻⁵⁵
+DEGREES = {"force:inner": 11, "moment:inner": 10, "moment:outer": 10, "moment:outer:far": 12,
+           "moment_about_ic:inner": 10, "moment_about_ic:outer": 11}
+K_BIG = 2.0**32
+DMAX = float.fromhex("0x1.fffffffffffffp+1023")
+TAGS = {"force": "f", "moment": "m", "moment_about_ic": "h"}
+FUNCTIONS = (
+    ("force", ("force",), "F/(Nf) under uniform pressure"),
+    ("moment", ("moment",), "M/(Nf eps) under uniform pressure"),
+    ("moment_about_ic", ("moment_about_ic",), "M_h/(Nf eps) under uniform pressure"),
+    ("friction", ("force", "moment"), "(F, M) under uniform pressure, sharing ln m1"),
+)
+DATA_PATH = Path(__file__).with_name("_uniform_kernel_data.py")
+NUMERIC_PATH = Path(__file__).resolve().parents[1] / "numeric" / "_uniform_generated.py"
 
 
-def numeric_source() -> str:
-    """Text of ``numeric/_uniform_generated.py``: the branches as A·E + B·K, series, thresholds.
+# ================================================================ the committed fits ============
 
-    For each quantity: ``<q>_inner(k, E, K)`` (k ≤ 1, E = E(k²), K = K(k²)), ``<q>_outer(k, E, K)``
-    (k > 1, E = E(1/k²), K = K(1/k²)); Taylor coefficients of F/k and M in m = k² (small k, where
-    the elliptic form of F cancels) and of F, kM and M_h/k in n = 1/k² (large k); the values at
-    k = 1 and the disk's thresholds in κ².
-    """
-    lines = [
-        '"""Generated by ``contensou-sym regenerate`` from contensou_sym.uniform; DO NOT EDIT.',
-        "",
-        "The uniform-pressure law (contact.force/moment/moment_about_ic, pressure=\"uniform\") as",
-        "A(k)·E + B(k)·K with E, K the complete elliptic integrals of parameter m = k² (k ≤ 1) or",
-        "1/k² (k > 1); series in m and 1/k² with exact coefficients (as floats); disk thresholds.",
-        '"""',
-        "# fmt: off",
-        "import numpy",
-        "",
-    ]
-    for name in contact.QUANTITIES:
-        for side, expr in zip(("inner", "outer"), branches(name)):
-            c, rest = constant_factor(expr, side)
-            lines += [f"def {name}_{side}(k, E, K):", f"    return {float(c)!r} * ({_printed(rest)})  # {c}", ""]
-    lines += ["from ._kernels import dekker_product_error", numpy_dd_helpers(), ""]
-    for name in contact.QUANTITIES:
-        for side in ("inner", "outer"):
-            lines += _dd_kernel(name, side)
-    pi_hi = float(sp.N(sp.pi, 50))
-    pi_lo = float(sp.N(sp.pi - sp.Rational(pi_hi), 50))
-    # the elliptic form is used for SMALL_K < k < LARGE_K, where m = k² or 1/k² ≥ M_MIN: the AGM
-    # of the complementary parameter, AGM(1, sqrt(m)), converges in fewer steps
+def _side(name: str, side: str) -> str:
+    """The fitted function of a branch (the force's outer branch is the inner Φ)."""
+    return "inner" if name == "force" else side
+
+
+def _key(name: str, side: str) -> str:
+    """The key of the fit of a branch near k = 1 (:data:`.uniform_fits.SPECS`)."""
+    return f"{name}:{_side(name, side)}"
+
+
+def _approx(spec, r: list[Fraction], t: list[Fraction]):
+    rm = [mpmath.mpf(x.numerator) / x.denominator for x in r]
+    tm = [mpmath.mpf(x.numerator) / x.denominator for x in t]
+    return lambda m1: uniform_fits.log_form(rm, tm, m1, spec.centre)
+
+
+def _grid(spec) -> tuple[list, list]:
+    """(points for locating the extrema, points to check) of m₁ ∈ (lo, hi]: Chebyshev, and
+    log-spaced where lo = 0."""
+    with mpmath.workdps(30):
+        lo = mpmath.mpf(int(spec.lo.p)) / int(spec.lo.q)
+        hi = mpmath.mpf(int(spec.hi.p)) / int(spec.hi.q)
+        n = 1500
+        pts = [lo + (hi - lo) * (1 - mpmath.cospi(mpmath.mpf(i) / n)) / 2 for i in range(1 if spec.lo == 0 else 0, n + 1)]
+        if spec.lo == 0:
+            pts += [mpmath.mpf(10) ** (-mpmath.mpf(j) / 8) for j in range(24, 320)]
+        check = [lo + (hi - lo) * (1 - mpmath.cospi((mpmath.mpf(i) + mpmath.mpf(1) / 3) / 500)) / 2 for i in range(500)]
+    return pts, check
+
+
+def _certificate(key: str, r: tuple, t: tuple) -> tuple[str, str]:
+    spec = uniform_fits.SPECS[key]
+    with mpmath.workdps(60):
+        pts, check = _grid(spec)
+        return located_maximum_of(lambda x, d: uniform_fits.target_value(spec, x, d),
+                                  _approx(spec, exact_coeffs(r), [Fraction(x) for x in t]), pts, check)
+
+
+def fit_data(keys=None) -> dict:
+    """{key: (n, (r0_hi, r0_lo, r_1 … r_n), (t_0 … t_{n−1}) or (), (located max, m₁ there))} of
+    :data:`.uniform_fits.SPECS`; ``keys``: refit only these, keep the committed others."""
+    out = {}
+    for key, n in DEGREES.items():
+        if keys is not None and key not in keys:
+            out[key] = _uniform_kernel_data.FITS[key]
+            continue
+        spec = uniform_fits.SPECS[key]
+        r, t, _ = uniform_fits.fit(spec, n, n if spec.log else 0)
+        with mpmath.workdps(60):
+            hi = float(r[0])
+            lo = float(r[0] - mpmath.mpf(hi))
+        rr = (hi, lo, *(float(x) for x in r[1:]))
+        tt = tuple(float(x) for x in t)
+        out[key] = (n, rr, tt, _certificate(key, rr, tt))
+    return out
+
+
+def data_source(data: dict) -> str:
+    """Text of :mod:`._uniform_kernel_data`."""
+    lines = ['"""The committed fits of the uniform-pressure kernels (generated: '
+             '``python -m contensou_sym.generate.uniform_kernels``; do not edit).',
+             "",
+             "FITS  {key of uniform_fits.SPECS: (n, (r0_hi, r0_lo, r_1 … r_n), (t_0 … t_{n-1}) or (), (signed",
+             "      located max of H~/H - 1 over the spec's m1 range, m1 where it occurs) (20 digits))}:",
+             "      H~ = R(z) - ln(m1) m1 T1(z) (or R(z)), z = m1 - centre, R = sum r_i z^i, T1 = sum t_j z^j",
+             '"""', "", "FITS = {"]
+    for key, (n, r, t, cert) in data.items():
+        lines += [f"    {key!r}: ({n}, {tuple(r)!r},", f"        {tuple(t)!r},", f"        {tuple(cert)!r}),"]
+    lines += ["}", ""]
+    return "\n".join(lines)
+
+
+def committed_data_source() -> str:
+    return data_source(_uniform_kernel_data.FITS)
+
+
+def coefficients(key: str) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """(R's coefficients (r0_hi, r0_lo, r_1, …), T₁'s) of a committed fit."""
+    _, r, t, _ = _uniform_kernel_data.FITS[key]
+    return tuple(r), tuple(t)
+
+
+def _g_value_float(r: tuple, t: tuple, m1: float) -> float:
+    """G at m₁ = 1 (ln 1 = 0) or 0 (T vanishes) in Python floats, as the kernel computes it."""
+    from .friction_kernels import poly_value_float
+
+    return poly_value_float(r, m1)  # R at z = m1 − 1/2; the log term is an exact 0 at both ends
+
+
+def data_problems() -> list[str]:
+    """Re-check the committed fits: the located maximum of each rounded log form's error (50
+    digits) must be the committed one (15 digits) and ≤ 2⁻⁵⁵; the kernel's G at m₁ = 1 (k → 0 and
+    k → ∞) must be F'(0) = 1 and F(∞) = 1 for the force, and M_h/k → 1 (1.0 exactly: no overflow
+    of M_h = G·k at the largest float)."""
+    problems = []
+    if set(_uniform_kernel_data.FITS) != set(uniform_fits.SPECS):
+        return [f"FITS: keys {sorted(_uniform_kernel_data.FITS)}, not those of SPECS"]
+    for key, (n, r, t, (val_s, x_s)) in _uniform_kernel_data.FITS.items():
+        if len(r) != n + 2 or len(t) != (n if uniform_fits.SPECS[key].log else 0):
+            problems.append(f"FITS[{key!r}]: {len(r)}, {len(t)} coefficients for degree {n}")
+            continue
+        val, x_at = _certificate(key, tuple(r), tuple(t))
+        if abs(mpmath.mpf(val) - mpmath.mpf(val_s)) > mpmath.mpf(10) ** -15 * abs(mpmath.mpf(val_s)):
+            problems.append(f"FITS[{key!r}]: located max {val} at m1 = {x_at}, committed {val_s} at {x_s}")
+        if abs(Fraction(val)) > MODEL_TOL:
+            problems.append(f"FITS[{key!r}]: model error {val} > 2^-55")
+        end = _g_value_float(tuple(r), tuple(t), 1.0)
+        if key in ("force:inner", "moment_about_ic:outer") and end != 1.0:
+            problems.append(f"FITS[{key!r}]: the kernel's G(m1 = 1) = {end!r}, not 1.0")
+    return problems
+
+
+# ================================================================ the programs ==================
+
+def _m1_prefix() -> list[tuple[str, Node]]:
+    """u = 1/max(k, 1), kc = k clipped to [1, K_BIG], q = kc², mq = 1/q; m₁ = (1 − k)(1 + k) on k ≤ 1,
+    (kc − 1)(kc + 1)/q on 1 < k ≤ 2 (kc − 1 exact), 1 − mq on 2 < k ≤ K_BIG (m = mq ≤ 1/4: the
+    absolute error of m₁ is that of m, small where m₁ → 1), 1 beyond; mc = m₁, or 1 where m₁ = 0
+    (k = 1: ln is taken of 1, and T vanishes there); L = ln mc, z = m₁ − 1/2, w = z²."""
+    kv = Var("k")
+    kc, q, m1 = Var("kc"), Var("q"), Var("m1")
+    return [("u", 1.0 / maximum(kv, 1.0)),
+            ("kc", minimum(maximum(kv, 1.0), K_BIG)),
+            ("q", kc * kc),
+            ("mq", 1.0 / q),
+            ("m1", where(kv <= 1.0, (1.0 - kv) * (1.0 + kv),
+                         where(kv > K_BIG, 1.0, where(kc <= 2.0, ((kc - 1.0) * (kc + 1.0)) / q, 1.0 - Var("mq"))))),
+            ("mc", where(m1 > 0.0, m1, 1.0)),
+            ("L", log(Var("mc"))),
+            ("z", m1 - 0.5),
+            ("w", Var("z") * Var("z"))]
+
+
+def _selected(a: tuple, b: tuple) -> tuple:
+    """Coefficients a on k ≤ 1, b on k > 1 (selections; the shorter padded with zeros)."""
+    n = max(len(a), len(b))
+    a, b = tuple(a) + (0.0,) * (n - len(a)), tuple(b) + (0.0,) * (n - len(b))
+    return tuple(Const(x) if x == y else where(Var("k") <= 1.0, x, y) for x, y in zip(a, b))
+
+
+def _value(name: str) -> list[tuple[str, Node]]:
+    """G = R − L·(m₁·T₁) and the value w(k)·G for ``name`` (output ``b<tag>``); for M on k > 2 the
+    far polynomial P(1/8 − mq), M = P·u, and on 1 < k ≤ 2 M = H·k (H = G·m = M/k, :data:`.uniform_fits.SPECS`)."""
+    tag = TAGS[name]
+    (ri, ti), (ro, to) = coefficients(_key(name, "inner")), coefficients(_key(name, "outer"))
+    R = poly_nodes(_selected(ri, ro), Var("z"), Var("w"))
+    even, odd = horner2(_selected(ti, to), Var("z"), Var("w"))
+    T1 = even if odd is None else even + Var("z") * odd
+    G, k, u = Var(f"g{tag}"), Var("k"), Var("u")
+    body = [(f"r{tag}", R), (f"t{tag}", T1), (f"g{tag}", Var(f"r{tag}") - Var("L") * (Var("m1") * Var(f"t{tag}")))]
+    if name == "moment":
+        rf, _ = coefficients("moment:outer:far")
+        body += [("zf", 0.125 - Var("mq")), ("wf", Var("zf") * Var("zf")), ("pf", poly_nodes(rf, Var("zf"), Var("wf")))]
+        weighted = where(k <= 1.0, G, where(Var("kc") <= 2.0, G * k, Var("pf") * u))
+    else:
+        weighted = {"force": where(k <= 1.0, k * G, G), "moment_about_ic": where(k <= 1.0, G, G * k)}[name]
+    return body + [(f"b{tag}", weighted)]
+
+
+def program(names: tuple[str, ...]) -> Program:
+    """The branch-free program of ``names`` for every k ≥ 0 (ln a macro: :func:`.straight_line.expand`)."""
+    body = _m1_prefix()
+    for nm in names:
+        body += _value(nm)
+    return Program(("k",), tuple(body), tuple(f"b{TAGS[nm]}" for nm in names))
+
+
+def _expanded(prog: Program) -> Program:
+    return expand(prog, {"log": logarithm.log_statements})
+
+
+def twin_pieces(names: tuple[str, ...]) -> list[tuple[str, Program]]:
+    """(NumPy mask, program) of each piece of the NumPy twin: k ≤ 1, 1 < k ≤ 2, 2 < k ≤ K_BIG,
+    beyond (inf, NaN)."""
+    prog = program(names)
+    up_ = math.nextafter
+    return [(f"k <= 1.0", _expanded(specialize(prog, {"k": (0.0, 1.0)}))),
+            (f"(k > 1.0) & (k <= 2.0)", _expanded(specialize(prog, {"k": (up_(1.0, 2.0), 2.0)}))),
+            (f"(k > 2.0) & (k <= {K_BIG!r})", _expanded(specialize(prog, {"k": (up_(2.0, 3.0), K_BIG)}))),
+            (f"~(k <= {K_BIG!r})", _expanded(specialize(prog, {"k": (up_(K_BIG, math.inf), math.inf)})))]
+
+
+# ================================================================ the error budget ==============
+
+def _m1_cover() -> list[tuple[float, float]]:
+    """Boxes of m₁ ∈ [2⁻⁵³, 1] (the values of m₁ at floats k ≠ 1), geometric."""
+    pts = floats_between(2.0**-53, 1.0, 700)
+    return list(zip(pts[:-1], pts[1:]))
+
+
+def _k_cover(side: str) -> list[tuple[float, float]]:
+    """Boxes of k: [2^-1022, 1 − 2⁻⁵³] (inner) or [1 + 2⁻⁵², K_BIG] (outer), fine near 1, cut at
+    k = 2 (where m₁'s formula changes)."""
+    if side == "inner":
+        pts = sorted(set(floats_between(2.0**-1022, 0.5, 200) + [1.0 - x for x in floats_between(2.0**-53, 0.5, 400)]))
+        return list(zip(pts[:-1], pts[1:]))
+    near = [1.0 + x for x in floats_between(2.0**-52, 1.0, 400)]
+    far = floats_between(math.nextafter(2.0, 3.0), K_BIG, 300)
+    return list(zip(near[:-1], near[1:])) + list(zip(far[:-1], far[1:]))
+
+
+@lru_cache(maxsize=None)
+def _prefix_errors(part: str) -> tuple[tuple[tuple[float, float, float], ...], float, float]:
+    """(((m₁ lo, m₁ hi, absolute error of the computed m₁) per box of k, sorted), ρ of u = 1/k,
+    ρ of mq = 1/k²) over every float k of ``part``: "inner" (k < 1), "outer" (1 < k ≤ K_BIG),
+    "near" (1 < k ≤ 2), "far" (2 < k ≤ K_BIG)."""
+    prog = Program(("k",), tuple(_m1_prefix()[:5]), ("m1", "u", "mq"))
+    boxes = _k_cover("inner" if part == "inner" else "outer")
+    if part == "near":
+        boxes = [b for b in boxes if b[1] <= 2.0]
+    elif part == "far":
+        boxes = [b for b in boxes if b[0] > 2.0]
+    rows, ru, rq = [], 0.0, 0.0
+    for lo, hi in boxes:
+        b = analyse(prog, {"k": Interval(lo, hi)})
+        rows.append((b["m1"].value.lo, b["m1"].value.hi, b["m1"].abs))
+        ru, rq = max(ru, b["u"].rel), max(rq, b["mq"].rel)
+    return tuple(sorted(rows)), ru, rq
+
+
+def _m1_error(rows, lo: float, hi: float) -> float:
+    """The largest absolute error of the computed m₁ where the exact m₁ is in [lo, hi]."""
+    return max((e for a, b, e in rows if a <= hi and b >= lo), default=0.0)
+
+
+def _g_program(name: str, side: str, L: Node | None = None) -> Program:
+    """m₁ → G for one side (its coefficients), L = ln m₁ (or the given node)."""
+    head = [("L", log(Var("m1")) if L is None else L), ("z", Var("m1") - 0.5), ("w", Var("z") * Var("z"))]
+    prog = Program(("m1", "k"), tuple(head + _value(name)[:3]), (f"g{TAGS[name]}",))
+    return specialize(prog, {"k": (0.0, 1.0) if side == "inner" else (2.0, 2.0)})
+
+
+def _g_bound(name: str, side: str, rows, m1_max: float = 1.0) -> float:
+    """The relative bound of the computed G (or H) over every m₁ ≤ ``m1_max`` of the side (the
+    ends included), the computed m₁ off by at most :func:`_m1_error` (``rows``: :func:`_prefix_errors`)."""
+    out = f"g{TAGS[name]}"
+    prog = _g_program(name, side)
+    k_in = {"k": Interval(1.0, 1.0) if side == "inner" else Interval(2.0, 2.0)}
+    worst = 0.0
+    for lo, hi in _m1_cover():
+        if lo >= m1_max:
+            break
+        hi = min(hi, m1_max)
+        dm = _m1_error(rows, lo, hi)
+        box = Interval(down(lo - dm), min(1.0, up(hi + dm)))
+        b = analyse(prog, {"m1": box, **k_in}, logarithm.CALLS)[out]
+        _, slope = slopes(prog, {"m1": box, **k_in}, "m1", logarithm.CALLS)[out]
+        err = add_up(b.abs, mul_up(slope.mag(), dm))
+        worst = max(worst, div_up(err, down(b.value.mig() - err)))
+    # m1 = 0 (k = 1: ln is taken of 1) and m1 = 1 (k → 0 and beyond K_BIG, where the exact m1 is
+    # 1 − 1/k² ≥ 1 − 2⁻⁶⁴): the program at the point, and the slope times the deviation
+    ends = _g_program(name, side, Const(0.0))
+    for m1, dev in ((0.0, 0.0), (1.0, 2.0**-64)) if m1_max == 1.0 else ((0.0, 0.0),):
+        b = analyse(ends, {"m1": Interval(m1, m1), **k_in})[out]
+        extra = 0.0
+        if dev:
+            _, slope = slopes(prog, {"m1": Interval(1.0 - 2.0**-60, 1.0), **k_in}, "m1", logarithm.CALLS)[out]
+            extra = mul_up(slope.mag(), dev)
+        worst = max(worst, div_up(add_up(b.abs, extra), down(b.value.mig() - b.abs)))
+    return worst
+
+
+def _far_bound(rq: float) -> float:
+    """The relative bound of the computed far polynomial P(1/8 − mq) of M (k > 2) over every
+    mq = 1/k² ∈ (0, 1/4], mq computed with relative error ``rq``; beyond K_BIG mq = 2⁻⁶⁴ stands
+    for 1/k² ∈ [0, 2⁻⁶⁴]."""
+    body = [st for st in _value("moment") if st[0] in ("zf", "wf", "pf")]
+    prog = Program(("mq",), tuple(body), ("pf",))
+    pts = floats_between(2.0**-64, 0.25, 300)
+    worst = 0.0
+    for lo, hi in zip(pts[:-1], pts[1:]):
+        dm = mul_up(rq, hi)
+        box = Interval(down(lo - dm), up(hi + dm))
+        b = analyse(prog, {"mq": box})["pf"]
+        _, slope = slopes(prog, {"mq": box}, "mq")["pf"]
+        err = add_up(b.abs, mul_up(slope.mag(), dm))
+        worst = max(worst, div_up(err, down(b.value.mig() - err)))
+    b = analyse(prog, {"mq": Interval(2.0**-64, 2.0**-64)})["pf"]
+    _, slope = slopes(prog, {"mq": Interval(0.0, 2.0**-64)}, "mq")["pf"]
+    err = add_up(b.abs, mul_up(slope.mag(), 2.0**-64))
+    return max(worst, div_up(err, down(b.value.mig() - err)))
+
+
+def _weighted(rho: float, rw: float) -> float:
+    """ρ of fl(x·w) for x with ρ and w with rw: (1 + ρ)(1 + rw)(1 + u) − 1, rounded up."""
+    return add_up(rho, rw, U_, mul_up(rho, add_up(rw, U_, mul_up(rw, U_))), mul_up(rw, U_))
+
+
+def domains(name: str) -> list[tuple[str, float, float]]:
+    """(label, lo, hi) of the ranges of k with their own bound: k ≤ 1, k > 1 (M: 1 < k ≤ 2, k > 2)."""
+    if name == "moment":
+        return [("[0, 1]", 0.0, 1.0), ("(1, 2]", 1.0, 2.0), ("(2, inf]", 2.0, math.inf)]
+    return [("[0, 1]", 0.0, 1.0), ("(1, inf]", 1.0, math.inf)]
+
+
+@lru_cache(maxsize=None)
+def evaluation_bound(name: str) -> dict:
+    """A-priori bounds in ulps of the float64 program of ``name`` against its exact-arithmetic twin,
+    {label of :func:`domains`: bound where the value is normal, "subnormal": the absolute bound,
+    in units of 2^-1074, where it may be subnormal (F for k < 2^-1022, M for k ≳ 2^1020): 1/2 for
+    the last rounding, the relative part at most bound/2 there}.
+
+    Stage 1: the absolute error of m₁, ρ of u = 1/k and of mq = 1/k² over boxes of k
+    (:func:`_prefix_errors`).  Stage 2: G on boxes of m₁: its rounding for the computed m₁ as input
+    (ln by :func:`.logarithm.log_rule`) plus max|∂G/∂m₁|·δm₁ (:func:`.rounding.slopes`), the ends
+    m₁ = 0 and 1 by themselves (:func:`_g_bound`); M's far polynomial on boxes of mq
+    (:func:`_far_bound`).  Stage 3: the weight k (exact) or u (computed), one rounding."""
+    rows, _, _ = _prefix_errors("inner")
+    inner = _g_bound(name, "inner", rows)
+    out = {"[0, 1]": ulps(_weighted(inner, 0.0) if name == "force" else inner)}
+    if name == "moment":
+        rows, _, _ = _prefix_errors("near")
+        out["(1, 2]"] = ulps(_weighted(_g_bound(name, "outer", rows, 0.75), 0.0))
+        _, ru, rq = _prefix_errors("far")
+        out["(2, inf]"] = ulps(_weighted(_far_bound(rq), ru))
+    else:
+        rows, _, _ = _prefix_errors("outer")
+        outer = _g_bound(name, "outer", rows)
+        out["(1, inf]"] = ulps(_weighted(outer, 0.0) if name == "moment_about_ic" else outer)
+    out["subnormal"] = 0.5 + max(out.values()) / 2 if name in ("force", "moment") else 0.0
+    return out
+
+
+U_ = 2.0**-53
+
+
+# ================================================================ measured accuracy ==============
+
+def sample_points(n: int = 1200) -> list[float]:
+    """Machine-independent points: n log-uniform k in [2^-60, 2^60] (exact arithmetic, rounded
+    once), k = 1 ± j ulp and 1 ± 2^-j, the ends of the old series pieces, K_BIG, powers of 2."""
+    with mpmath.workdps(30):
+        lo, hi = mpmath.log(2) * -60, mpmath.log(2) * 60
+        ks = [float(mpmath.exp(lo + (hi - lo) * (i + mpmath.mpf(1) / 3) / n)) for i in range(n)]
+    ks += [1.0 + j * 2.0**-52 for j in range(1, 6)] + [1.0 - j * 2.0**-53 for j in range(1, 6)]
+    ks += [1.0 + 2.0**-j for j in range(1, 53, 2)] + [1.0 - 2.0**-j for j in range(1, 54, 2)]
+    ks += [0.85, 1.2, math.nextafter(K_BIG, 0), K_BIG, math.nextafter(K_BIG, math.inf)]
+    ks += [2.0**j for j in range(-1074, 1024, 53)] + [DMAX, 0.0, 1.0, math.inf]
+    return sorted(set(ks))
+
+
+@lru_cache(maxsize=None)
+def _series(name: str) -> tuple[tuple, tuple]:
+    """The first four Taylor coefficients of branch/w in k² and in 1/k² (exact, rounded to 50 digits)."""
+    out = []
+    for side in ("inner", "outer"):
+        w = uniform_fits.weight(name, side)
+        expr = contact.branches(name, "uniform")[0 if side == "inner" else 1] / w
+        out.append(tuple(mpmath.mpf(sp.N(c, 50)) for c in parameter_series(expr, side, 8)[:4]))
+    return out[0], out[1]
+
+
+def reference(name: str, x: float) -> mpmath.mpf:
+    """The law at the float x to 40 digits: the closed forms at 50 + 4|log10 x| digits (they
+    cancel like x^±4) for 2^-30 ≤ x ≤ 2^30, else w(k)·(four terms of the series in k^±2, the next
+    below 2^-240 of the value); 0 and inf by their limits."""
+    if x == math.inf:
+        return {"force": mpmath.mpf(1), "moment": mpmath.mpf(0), "moment_about_ic": mpmath.inf}[name]
+    with mpmath.workdps(50):
+        xm = mpmath.mpf(x)
+        if x < 2.0**-30 or x > 2.0**30:
+            side = "inner" if x < 1 else "outer"
+            c = _series(name)[0 if side == "inner" else 1]
+            p = xm * xm if side == "inner" else 1 / (xm * xm)
+            w = sp.lambdify(k, uniform_fits.weight(name, side), "mpmath")(xm)  # 1, k (k = 0 too) or 1/k (k > 1)
+            return +(w * (c[0] + p * (c[1] + p * (c[2] + p * c[3]))))
+    X = mpmath_law(name)
+    with mpmath.workdps(50 + abs(math.frexp(x)[1]) * 6 // 5):  # 4|log10 x| digits (exact exponent)
+        return +X(mpmath.mpf(x))
+
+
+@lru_cache(maxsize=None)
+def _references(name: str) -> tuple:
+    return tuple(reference(name, x) for x in sample_points())
+
+
+def measured(body_text: str) -> dict:
+    """{name: {label of :func:`domains`: (peak ulp, rms ulp, points)}} of the NumPy twins in ``body_text``."""
+    import numpy as np
+
+    mod = twin_module(body_text)
+    ks = np.array(sample_points())
+    out = {}
+    for name in QUANTITIES:
+        with np.errstate(all="ignore"):
+            vals = getattr(mod, f"{name}_array")(ks)[0]
+        errs: dict[str, list] = {label: [] for label, _, _ in domains(name)}
+        for kk, v, ref in zip(ks.tolist(), vals.tolist(), _references(name)):
+            label = next(lb for lb, lo, hi in domains(name) if (lo < kk or lo == 0.0) and kk <= hi)
+            errs[label].append(ulp_error(v, ref))
+        out[name] = {p: (max(e), math.sqrt(sum(x * x for x in e) / len(e)), len(e)) for p, e in errs.items()}
+    return out
+
+
+_FORMS = {("force", "[0, 1]"): ("k G", "force:inner"), ("force", "(1, inf]"): ("G", "force:inner"),
+          ("moment", "[0, 1]"): ("G", "moment:inner"), ("moment", "(1, 2]"): ("k H", "moment:outer"),
+          ("moment", "(2, inf]"): ("P/k", "moment:outer:far"),
+          ("moment_about_ic", "[0, 1]"): ("G", "moment_about_ic:inner"),
+          ("moment_about_ic", "(1, inf]"): ("k G", "moment_about_ic:outer")}
+
+
+def accuracy_table(meas: dict) -> list[str]:
+    rows = ["quantity         k         form, fit (degree of R, T1)          model  bound  peak  rms",
+            "---------------  --------  -----------------------------------  -----  -----  ----  ----"]
+    for name in QUANTITIES:
+        b = evaluation_bound(name)
+        for label, _, _ in domains(name):
+            form, key = _FORMS[name, label]
+            n, _, t, (val, _) = _uniform_kernel_data.FITS[key]
+            peak, rms, _ = meas[name][label]
+            fit = f"{form}, {key} ({n}, {n - 1})" if t else f"{form}, {key} ({n}, -)"
+            rows.append(f"{name:16s} {label:9s} {fit:36s} {abs(float(val)) * 2**53:5.2f}  {b[label]:5.2f}  "
+                        f"{peak:4.2f}  {rms:4.2f}")
+    return rows + ["", f"ln: the straight-line logarithm of generate/logarithm.py, a-priori relative bound "
+                   f"{logarithm.relative_bound() * 2**53:.2f} ulp"]
+
+
+# ================================================================ the text ======================
+
+NP_BLOCK = 8192
+
+
+def _loop_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
+    prog = _expanded(program(names))
+    outs = ", ".join(f"out{j}" for j in range(len(names)))
+    lines = ["@jit", f"def {fname}_loop(karr, {outs}):",
+             f'    """{doc}: fill {outs} from karr; return the number of karr[i] that are not >= 0."""',
+             "    bad = 0", "    for i in range(karr.shape[0]):", "        k = karr[i]", "        bad += not k >= 0.0"]
+    lines += scalar_lines(prog.body, "        ")
+    lines += [f"        out{j}[i] = {o}" for j, o in enumerate(prog.outputs)]
+    return lines + ["    return bad"]
+
+
+def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
+    nn = len(names)
+    pieces = twin_pieces(names)
+    fns = ", ".join(f"(numpy.flatnonzero({mask}), _piece_{fname}_array_{i})" for i, (mask, _) in enumerate(pieces))
+    lines = [f"def {fname}_array(k):", f'    """{doc} (NumPy)."""',
+             f"    outs = tuple(numpy.empty_like(k) for _ in range({nn}))",
+             f"    for idx, fn in ({fns}):",
+             f"        for lo in range(0, idx.size, {NP_BLOCK}):",
+             f"            j = idx[lo:lo + {NP_BLOCK}]",
+             "            vals = fn(k[j])"]
+    lines += [f"            outs[{j}][j] = vals[{j}]" for j in range(nn)]
+    lines.append("    return outs")
+    for i, (_, prog) in enumerate(pieces):
+        lines += ["", "", f"def _piece_{fname}_array_{i}(k):"]
+        lines += array_lines(prog.body, "    ")
+        lines.append(f"    return ({', '.join(prog.outputs)},)")
+    return lines
+
+
+HEADER = '''"""Generated by ``contensou-sym regenerate`` from contensou_sym.generate.uniform_kernels; DO NOT EDIT.
+
+The uniform-pressure law (contact.force/moment/moment_about_ic, pressure="uniform") in float64:
+q = w(k) G(m1), m1 = 1 - m (m = k^2 on k <= 1, 1/k^2 on k > 1), G = R(z) - ln(m1) m1 T1(z),
+z = m1 - 1/2, R and T1 fitted polynomials (uniform_kernels.py: fits, error budget), ln a
+straight-line program (no libm); M on 1 < k <= 2 as k H with H = G m in that form, on k > 2
+as P(1/8 - m)/k.  ``*_loop`` (numba) and ``*_array`` (NumPy twins) give the same numbers bit for
+bit.
+
+Accuracy, in ulps of the exact value (relative bound x 2^53): model error (located maximum of
+|G~/G - 1| with the float64 coefficients, 50 digits), a-priori evaluation bound, and the error
+measured against the closed forms (series beyond 2^+-30) at 40 digits on %(npoints)d
+machine-independent points:
+
+%(table)s
+
+Also: the series in k^2 and 1/k^2 (exact coefficients rounded once) and the thresholds of the
+sliding-spinning disk (numeric/disk.py).
+"""
+# fmt: off
+# ruff: noqa
+import math
+
+import numpy
+
+from ._kernels import jit
+'''
+
+
+def _series_lines() -> list[str]:
+    """The series in k² (small k) and 1/k² (large k), the values at k = 1 and the disk's thresholds."""
     small_k, large_k = sp.Rational(17, 20), sp.Rational(6, 5)
-    m_min = min(small_k**2, 1 / large_k**2)
-    lines += [f"PI_DD = ({pi_hi!r}, {pi_lo!r})  # pi = hi + lo to 106 bits",
-              f"SMALL_K, LARGE_K = {float(small_k)!r}, {float(large_k)!r}  # series below and above",
-              f"AGM_STEPS_DD = {agm_steps()}  # AGM(1, sqrt(mc)), mc >= 2^-53: converged to 2^-110",
-              f"AGM_STEPS_DD_COMPLEMENT = {agm_steps(m_min)}  # AGM(1, sqrt(m)), m >= M_MIN",
-              f"M_MIN = {float(m_min)!r}  # {m_min} (the float64 value is below it: m >= M_MIN holds)", ""]
-    if sp.Rational(float(m_min)) > m_min:
-        raise DerivationError("M_MIN rounds up")
+    lines = [f"SMALL_K, LARGE_K = {float(small_k)!r}, {float(large_k)!r}  # the disk's series below and above", ""]
     nser = 100
     small = {"force": (branches("force")[0] / k, "inner"), "moment": (branches("moment")[0], "inner"),
              "moment_about_ic": (branches("moment_about_ic")[0], "inner")}
@@ -107,4 +580,49 @@ def numeric_source() -> str:
     lo, hi = disk_thresholds("uniform")
     lines += ["", f"KAPPA2_SPIN_FIRST = {float(lo)!r}  # {lo}: kappa2 at or below: k -> inf at the stop",
               f"KAPPA2_SLIDE_FIRST = {float(hi)!r}  # {hi}: kappa2 at or above: k -> 0 at the stop", ""]
-    return "\n".join(lines)
+    return lines
+
+
+def _body() -> list[str]:
+    lines: list[str] = []
+    for fname, names, doc in FUNCTIONS:
+        lines += ["", ""] + _loop_function(fname, names, doc)
+        lines += ["", ""] + _array_function(fname, names, doc)
+    return lines + ["", ""] + _series_lines()
+
+
+def numeric_source() -> str:
+    """Text of ``numeric/_uniform_generated.py``."""
+    if not uniform_fits.force_is_one_function():
+        raise DerivationError("F/k on k <= 1 and F on k > 1 are not one function of m")
+    if not logarithm.tail_holds():
+        raise DerivationError("the logarithm's series is cut too early")
+    problems = data_problems()
+    if problems:
+        raise DerivationError("; ".join(problems))
+    body = _body()
+    imports = HEADER.split('"""\n# fmt: off\n', 1)[1]
+    meas = measured("# fmt: off\n" + imports + "\n".join(body) + "\n")
+    table = "\n".join("    " + row for row in accuracy_table(meas))
+    return HEADER % {"table": table, "npoints": len(sample_points())} + "\n".join(body) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m contensou_sym.generate.uniform_kernels [--numeric-only]``: refit, write both files."""
+    import argparse
+    import importlib
+
+    ap = argparse.ArgumentParser(description=main.__doc__)
+    ap.add_argument("--numeric-only", action="store_true", help="only rewrite the kernels")
+    ap.add_argument("--only", nargs="*", help="refit only these keys (keep the committed others)")
+    args = ap.parse_args(argv)
+    if not args.numeric_only:
+        DATA_PATH.write_text(data_source(fit_data(args.only)), encoding="utf-8")
+        importlib.reload(_uniform_kernel_data)
+        evaluation_bound.cache_clear()
+    NUMERIC_PATH.write_text(numeric_source(), encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -265,7 +265,9 @@ def speed_ratios(n: int = 10**6, rounds: int = 15, seed: int = 1) -> dict:
     fns.update({"friction": lambda: cn.friction(k),
                 "force": lambda: cn.force(k), "moment": lambda: cn.moment(k),
                 "moment_about_ic": lambda: cn.moment_about_ic(k),
-                "force_pade": lambda: cn.force_pade(k), "moment_pade": lambda: cn.moment_pade(k)})
+                "force_pade": lambda: cn.force_pade(k), "moment_pade": lambda: cn.moment_pade(k),
+                "friction, uniform pressure": lambda: cn.friction(k, "uniform"),
+                "force, uniform pressure": lambda: cn.force(k, "uniform")})
     if cn.backend() == "numba":
         fns.update({f"{nm} (NumPy twin)": (lambda nm=nm: getattr(g, f"{nm}_array")(k))
                     for nm in ("friction", "force", "moment")})
