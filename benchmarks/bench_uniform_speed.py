@@ -8,7 +8,8 @@ On 8192 k (in cache; 200 calls a round, best of ``--rounds``) drawn uniformly in
 k = 1 neighbourhood, where the old double-double AGM cost µs per value) and log-uniform in
 [1e-3, 1e3] (the benchmark's mix), and on 1e6 log-uniform k (3 calls a round): ``force``,
 ``moment``, ``moment_about_ic`` and ``friction`` of each pressure, with ``out=`` buffers (no page
-faults).  Writes ``<out>/bench_uniform_speed.md``.
+faults), and ``friction`` without them (two new arrays a call: on 1e6 values the page faults of
+fresh memory show).  Writes ``<out>/bench_uniform_speed.md``.
 """
 
 from __future__ import annotations
@@ -21,12 +22,14 @@ import numpy as np
 import contensou_sym.numeric as cn
 from contensou_sym import bench_baselines as bb
 
-FUNCTIONS = ("force", "moment", "moment_about_ic", "friction")
+FUNCTIONS = ("force", "moment", "moment_about_ic", "friction", "friction, new arrays (no out=)")
 
 
 def _caller(fname: str, pressure: str, k: np.ndarray):
     outs = (np.empty_like(k), np.empty_like(k))
-    f = getattr(cn, fname)
+    f = getattr(cn, fname.split(",")[0])
+    if fname.startswith("friction, new"):
+        return lambda: f(k, pressure)
     if fname == "friction":
         return lambda: f(k, pressure, out=outs)
     return lambda: f(k, pressure, out=outs[0])

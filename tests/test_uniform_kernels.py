@@ -164,16 +164,13 @@ def test_limits_and_k_one():
 
 @pytest.mark.parametrize("name", NAMES)
 def test_measured_error_within_the_stated_budget(name):
-    """On every-float samples (normal values) the error of each side is within its model error
-    plus its a-priori bound (as stated in the generated file's header), and within ULP_BOUND."""
-    from contensou_sym.derive.uniform import mpmath_law
-
+    """On every-float samples (normal values) the error of each range is within its model error
+    plus its a-priori bound (as stated in the generated file's header), and within ULP_BOUND;
+    the reference: the closed forms with guard digits, their series beyond 2^±30."""
     ks = _samples()
     ks = ks[np.isfinite(ks) & (ks > 2.0**-1022)][::4]
     got = getattr(cn, name)(ks, pressure="uniform")
-    X = mpmath_law(name)
-    with mp.workdps(40):
-        refs = [X(mp.mpf(float(x))) for x in ks]
+    refs = [uk.reference(name, float(x)) for x in ks]
     err = oracle.ulp_error(got, refs)
     normal = np.abs(got) >= 2.0**-1022
     b = uk.evaluation_bound(name)

@@ -46,7 +46,7 @@ from . import _uniform_kernel_data, logarithm
 from .friction_kernels import (MODEL_TOL, exact_coeffs, floats_between, poly_nodes, twin_module, ulp_error,
                                ulps)
 from .rounding import Interval, RoundingError, add_up, analyse, div_up, down, mul_up, slopes, up
-from .straight_line import (Const, Node, Program, Var, array_lines, expand, horner2, log, maximum, minimum,
+from .straight_line import (Const, Node, Program, Var, array_lines, expand, horner2, log, maximum, minimum, product_error,
                             scalar_lines, specialize, where)
 
 __all__ = ["QUANTITIES", "DEGREES", "K_BIG", "FUNCTIONS", "fit_data", "data_source", "committed_data_source",
@@ -187,22 +187,40 @@ def data_problems() -> list[str]:
 # ================================================================ the programs ==================
 
 def _m1_prefix() -> list[tuple[str, Node]]:
-    """u = 1/max(k, 1), kc = k clipped to [1, K_BIG], q = kc², mq = 1/q; m₁ = (1 − k)(1 + k) on k ≤ 1,
-    (kc − 1)(kc + 1)/q on 1 < k ≤ 2 (kc − 1 exact), 1 − mq on 2 < k ≤ K_BIG (m = mq ≤ 1/4: the
-    absolute error of m₁ is that of m, small where m₁ → 1), 1 beyond; mc = m₁, or 1 where m₁ = 0
-    (k = 1: ln is taken of 1, and T vanishes there); L = ln mc, z = m₁ − 1/2, w = z²."""
+    """u = 1/max(k, 1), kc = k clipped to [1, K_BIG], q = kc², mq = 1/q; m₁ = (1 − k)(1 + k) on
+    k ≤ 1, 1 − mq on 2 < k ≤ K_BIG (m = mq ≤ 1/4: the absolute error of m₁ is that of m, small
+    where m₁ → 1), 1 beyond, and on 1 < k ≤ 2 (k − 1)(k + 1)/k² compensated (:data:`COMPENSATED_M1`:
+    there M/k depends on m₁ like m = 1 − m₁ and doubles m₁'s relative error near k = 2);
+    mc = m₁, or 1 where m₁ = 0 (k = 1: ln is taken of 1, and T vanishes there); L = ln mc,
+    z = m₁ − 1/2, w = z²."""
     kv = Var("k")
     kc, q, m1 = Var("kc"), Var("q"), Var("m1")
+    a1, s1, e1, nh, nl, ql, t1, rm, c1 = (Var(n) for n in ("a1", "s1", "e1", "nh", "nl", "ql", "t1", "rm", "c1"))
     return [("u", 1.0 / maximum(kv, 1.0)),
             ("kc", minimum(maximum(kv, 1.0), K_BIG)),
             ("q", kc * kc),
             ("mq", 1.0 / q),
+            # 1 < kc ≤ 2: kc − 1 exact, kc + 1 = s1 + e1 exactly (s1 − 1 and kc − (s1 − 1) exact);
+            # N = a1·(s1 + e1) = nh + nl, k² = q + ql (error-free products), m₁ = N/k²:
+            # t1 = fl(nh/q), the exact remainder nh − t1·q, and the correction c1
+            ("a1", kc - 1.0), ("s1", kc + 1.0), ("e1", kc - (s1 - 1.0)),
+            ("nh", a1 * s1), ("nl", product_error(a1, s1) + a1 * e1), ("ql", product_error(kc, kc)),
+            ("t1", nh / q), ("rm", (nh - t1 * q) - product_error(t1, q)), ("c1", ((rm + nl) - t1 * ql) / q),
             ("m1", where(kv <= 1.0, (1.0 - kv) * (1.0 + kv),
-                         where(kv > K_BIG, 1.0, where(kc <= 2.0, ((kc - 1.0) * (kc + 1.0)) / q, 1.0 - Var("mq"))))),
+                         where(kv > K_BIG, 1.0, where(kc <= 2.0, t1 + c1, 1.0 - Var("mq"))))),
             ("mc", where(m1 > 0.0, m1, 1.0)),
             ("L", log(Var("mc"))),
             ("z", m1 - 0.5),
             ("w", Var("z") * Var("z"))]
+
+
+#: the relative error of the compensated m₁ on 1 < k ≤ 2: with N = nh + nl (nl = pe(a1, s1) +
+#: fl(a1·e1), one rounding of a term ≤ 2⁻⁵²·a1, two of terms ≤ u·nh: |δnl| ≤ 3u²·nh) and
+#: k² = q + ql exactly, m₁ = t1 + (nh − t1·q + nl − t1·ql)/(q + ql) where nh − t1·q is exact
+#: (the remainder of a correctly rounded quotient, by pe(t1, q)); c1 rounds three sums and
+#: products of size ≤ 2u·t1 and divides by q instead of q + ql (|ql| ≤ u·q): |c1 − c| ≤ 8u²·t1;
+#: the last rounding of t1 + c1 adds u/2.  So |m̂₁ − m₁| ≤ (u/2 + 12u²)·m₁.
+COMPENSATED_M1 = 2.0**-54 + 12 * 2.0**-106
 
 
 def _selected(a: tuple, b: tuple) -> tuple:
@@ -217,11 +235,12 @@ def _value(name: str) -> list[tuple[str, Node]]:
     far polynomial P(1/8 − mq), M = P·u, and on 1 < k ≤ 2 M = H·k (H = G·m = M/k, :data:`.uniform_fits.SPECS`)."""
     tag = TAGS[name]
     (ri, ti), (ro, to) = coefficients(_key(name, "inner")), coefficients(_key(name, "outer"))
-    R = poly_nodes(_selected(ri, ro), Var("z"), Var("w"))
-    even, odd = horner2(_selected(ti, to), Var("z"), Var("w"))
-    T1 = even if odd is None else even + Var("z") * odd
     G, k, u = Var(f"g{tag}"), Var("k"), Var("u")
-    body = [(f"r{tag}", R), (f"t{tag}", T1), (f"g{tag}", Var(f"r{tag}") - Var("L") * (Var("m1") * Var(f"t{tag}")))]
+    body, z, w = [], Var("z"), Var("w")
+    R = poly_nodes(_selected(ri, ro), z, w)
+    even, odd = horner2(_selected(ti, to), z, w)
+    T1 = even if odd is None else even + z * odd
+    body += [(f"r{tag}", R), (f"t{tag}", T1), (f"g{tag}", Var(f"r{tag}") - Var("L") * (Var("m1") * Var(f"t{tag}")))]
     if name == "moment":
         rf, _ = coefficients("moment:outer:far")
         body += [("zf", 0.125 - Var("mq")), ("wf", Var("zf") * Var("zf")), ("pf", poly_nodes(rf, Var("zf"), Var("wf")))]
@@ -278,7 +297,9 @@ def _prefix_errors(part: str) -> tuple[tuple[tuple[float, float, float], ...], f
     """(((m₁ lo, m₁ hi, absolute error of the computed m₁) per box of k, sorted), ρ of u = 1/k,
     ρ of mq = 1/k²) over every float k of ``part``: "inner" (k < 1), "outer" (1 < k ≤ K_BIG),
     "near" (1 < k ≤ 2), "far" (2 < k ≤ K_BIG)."""
-    prog = Program(("k",), tuple(_m1_prefix()[:5]), ("m1", "u", "mq"))
+    prefix = _m1_prefix()
+    prog = Program(("k",), tuple(prefix[:prefix.index(next(st for st in prefix if st[0] == "m1")) + 1]),
+                   ("m1", "u", "mq"))
     boxes = _k_cover("inner" if part == "inner" else "outer")
     if part == "near":
         boxes = [b for b in boxes if b[1] <= 2.0]
@@ -286,8 +307,13 @@ def _prefix_errors(part: str) -> tuple[tuple[tuple[float, float, float], ...], f
         boxes = [b for b in boxes if b[0] > 2.0]
     rows, ru, rq = [], 0.0, 0.0
     for lo, hi in boxes:
-        b = analyse(prog, {"k": Interval(lo, hi)})
-        rows.append((b["m1"].value.lo, b["m1"].value.hi, b["m1"].abs))
+        if 1.0 < lo and hi <= 2.0:   # the compensated m₁ (COMPENSATED_M1), m₁ increasing in k
+            m_lo, m_hi = (float(1 - 1 / Fraction(x) ** 2) for x in (lo, hi))
+            rows.append((down(m_lo), up(m_hi), mul_up(COMPENSATED_M1, up(m_hi))))
+            b = analyse(Program(("k",), tuple(prefix[:4]), ("u", "mq")), {"k": Interval(lo, hi)})
+        else:
+            b = analyse(specialize(prog, {"k": (lo, hi)}), {"k": Interval(lo, hi)})
+            rows.append((b["m1"].value.lo, b["m1"].value.hi, b["m1"].abs))
         ru, rq = max(ru, b["u"].rel), max(rq, b["mq"].rel)
     return tuple(sorted(rows)), ru, rq
 
@@ -300,7 +326,9 @@ def _m1_error(rows, lo: float, hi: float) -> float:
 def _g_program(name: str, side: str, L: Node | None = None) -> Program:
     """m₁ → G for one side (its coefficients), L = ln m₁ (or the given node)."""
     head = [("L", log(Var("m1")) if L is None else L), ("z", Var("m1") - 0.5), ("w", Var("z") * Var("z"))]
-    prog = Program(("m1", "k"), tuple(head + _value(name)[:3]), (f"g{TAGS[name]}",))
+    value = _value(name)
+    upto = [n for n, _ in value].index(f"g{TAGS[name]}") + 1
+    prog = Program(("m1", "k"), tuple(head + value[:upto]), (f"g{TAGS[name]}",))
     return specialize(prog, {"k": (0.0, 1.0) if side == "inner" else (2.0, 2.0)})
 
 
@@ -549,7 +577,7 @@ import math
 
 import numpy
 
-from ._kernels import jit
+from ._kernels import dekker_product_error, jit, product_error
 '''
 
 

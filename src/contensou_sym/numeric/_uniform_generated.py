@@ -15,12 +15,12 @@ machine-independent points:
     quantity         k         form, fit (degree of R, T1)          model  bound  peak  rms
     ---------------  --------  -----------------------------------  -----  -----  ----  ----
     force            [0, 1]    k G, force:inner (11, 10)             0.08   6.54  1.63  0.50
-    force            (1, inf]  G, force:inner (11, 10)               0.08   4.23  1.50  0.43
+    force            (1, inf]  G, force:inner (11, 10)               0.08   3.96  1.50  0.43
     moment           [0, 1]    G, moment:inner (10, 9)               0.20   7.58  1.50  0.62
-    moment           (1, 2]    k H, moment:outer (10, 9)             0.19  33.77  1.74  0.64
+    moment           (1, 2]    k H, moment:outer (10, 9)             0.19  17.59  1.05  0.52
     moment           (2, inf]  P/k, moment:outer:far (12, -)         0.01   3.10  1.57  0.39
     moment_about_ic  [0, 1]    G, moment_about_ic:inner (10, 9)      0.11   6.80  1.87  0.50
-    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.83  2.06  0.46
+    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.64  2.06  0.46
     
     ln: the straight-line logarithm of generate/logarithm.py, a-priori relative bound 3.93 ulp
 
@@ -33,7 +33,7 @@ import math
 
 import numpy
 
-from ._kernels import jit
+from ._kernels import dekker_product_error, jit, product_error
 
 
 @jit
@@ -47,7 +47,16 @@ def force_loop(karr, out0):
         kc = min(max(k, 1.0), 4294967296.0)
         q = kc * kc
         mq = 1.0 / q
-        m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (((kc - 1.0) * (kc + 1.0)) / q if kc <= 2.0 else 1.0 - mq)))
+        a1 = kc - 1.0
+        s1 = kc + 1.0
+        e1 = kc - (s1 - 1.0)
+        nh = a1 * s1
+        nl = product_error(a1, s1) + (a1 * e1)
+        ql = product_error(kc, kc)
+        t1 = nh / q
+        rm = (nh - (t1 * q)) - product_error(t1, q)
+        c1 = ((rm + nl) - (t1 * ql)) / q
+        m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
         mc = (m1 if m1 > 0.0 else 1.0)
         log1_x0 = (mc * 4294967296.0 if mc < 2.3283064365386963e-10 else mc)
         log1_e0 = (0.0 - 32.0 if mc < 2.3283064365386963e-10 else 0.0)
@@ -124,7 +133,16 @@ def _piece_force_array_0(k):
 
 def _piece_force_array_1(k):
     q = k * k
-    m1 = ((k - 1.0) * (k + 1.0)) / q
+    a1 = k - 1.0
+    s1 = k + 1.0
+    e1 = k - (s1 - 1.0)
+    nh = a1 * s1
+    nl = dekker_product_error(a1, s1) + (a1 * e1)
+    ql = dekker_product_error(k, k)
+    t1 = nh / q
+    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
+    c1 = ((rm + nl) - (t1 * ql)) / q
+    m1 = t1 + c1
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
     log1_e0 = numpy.where(mc < 2.3283064365386963e-10, 0.0 - 32.0, 0.0)
@@ -227,7 +245,16 @@ def moment_loop(karr, out0):
         kc = min(max(k, 1.0), 4294967296.0)
         q = kc * kc
         mq = 1.0 / q
-        m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (((kc - 1.0) * (kc + 1.0)) / q if kc <= 2.0 else 1.0 - mq)))
+        a1 = kc - 1.0
+        s1 = kc + 1.0
+        e1 = kc - (s1 - 1.0)
+        nh = a1 * s1
+        nl = product_error(a1, s1) + (a1 * e1)
+        ql = product_error(kc, kc)
+        t1 = nh / q
+        rm = (nh - (t1 * q)) - product_error(t1, q)
+        c1 = ((rm + nl) - (t1 * ql)) / q
+        m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
         mc = (m1 if m1 > 0.0 else 1.0)
         log1_x0 = (mc * 4294967296.0 if mc < 2.3283064365386963e-10 else mc)
         log1_e0 = (0.0 - 32.0 if mc < 2.3283064365386963e-10 else 0.0)
@@ -274,6 +301,12 @@ def moment_array(k):
 
 
 def _piece_moment_array_0(k):
+    q = 1.0 * 1.0
+    a1 = 1.0 - 1.0
+    s1 = 1.0 + 1.0
+    nh = a1 * s1
+    t1 = nh / q
+    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
     m1 = (1.0 - k) * (1.0 + k)
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
@@ -306,7 +339,16 @@ def _piece_moment_array_0(k):
 
 def _piece_moment_array_1(k):
     q = k * k
-    m1 = ((k - 1.0) * (k + 1.0)) / q
+    a1 = k - 1.0
+    s1 = k + 1.0
+    e1 = k - (s1 - 1.0)
+    nh = a1 * s1
+    nl = dekker_product_error(a1, s1) + (a1 * e1)
+    ql = dekker_product_error(k, k)
+    t1 = nh / q
+    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
+    c1 = ((rm + nl) - (t1 * ql)) / q
+    m1 = t1 + c1
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
     log1_e0 = numpy.where(mc < 2.3283064365386963e-10, 0.0 - 32.0, 0.0)
@@ -370,7 +412,16 @@ def moment_about_ic_loop(karr, out0):
         kc = min(max(k, 1.0), 4294967296.0)
         q = kc * kc
         mq = 1.0 / q
-        m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (((kc - 1.0) * (kc + 1.0)) / q if kc <= 2.0 else 1.0 - mq)))
+        a1 = kc - 1.0
+        s1 = kc + 1.0
+        e1 = kc - (s1 - 1.0)
+        nh = a1 * s1
+        nl = product_error(a1, s1) + (a1 * e1)
+        ql = product_error(kc, kc)
+        t1 = nh / q
+        rm = (nh - (t1 * q)) - product_error(t1, q)
+        c1 = ((rm + nl) - (t1 * ql)) / q
+        m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
         mc = (m1 if m1 > 0.0 else 1.0)
         log1_x0 = (mc * 4294967296.0 if mc < 2.3283064365386963e-10 else mc)
         log1_e0 = (0.0 - 32.0 if mc < 2.3283064365386963e-10 else 0.0)
@@ -446,7 +497,16 @@ def _piece_moment_about_ic_array_0(k):
 
 def _piece_moment_about_ic_array_1(k):
     q = k * k
-    m1 = ((k - 1.0) * (k + 1.0)) / q
+    a1 = k - 1.0
+    s1 = k + 1.0
+    e1 = k - (s1 - 1.0)
+    nh = a1 * s1
+    nl = dekker_product_error(a1, s1) + (a1 * e1)
+    ql = dekker_product_error(k, k)
+    t1 = nh / q
+    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
+    c1 = ((rm + nl) - (t1 * ql)) / q
+    m1 = t1 + c1
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
     log1_e0 = numpy.where(mc < 2.3283064365386963e-10, 0.0 - 32.0, 0.0)
@@ -552,7 +612,16 @@ def friction_loop(karr, out0, out1):
         kc = min(max(k, 1.0), 4294967296.0)
         q = kc * kc
         mq = 1.0 / q
-        m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (((kc - 1.0) * (kc + 1.0)) / q if kc <= 2.0 else 1.0 - mq)))
+        a1 = kc - 1.0
+        s1 = kc + 1.0
+        e1 = kc - (s1 - 1.0)
+        nh = a1 * s1
+        nl = product_error(a1, s1) + (a1 * e1)
+        ql = product_error(kc, kc)
+        t1 = nh / q
+        rm = (nh - (t1 * q)) - product_error(t1, q)
+        c1 = ((rm + nl) - (t1 * ql)) / q
+        m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
         mc = (m1 if m1 > 0.0 else 1.0)
         log1_x0 = (mc * 4294967296.0 if mc < 2.3283064365386963e-10 else mc)
         log1_e0 = (0.0 - 32.0 if mc < 2.3283064365386963e-10 else 0.0)
@@ -605,6 +674,12 @@ def friction_array(k):
 
 
 def _piece_friction_array_0(k):
+    q = 1.0 * 1.0
+    a1 = 1.0 - 1.0
+    s1 = 1.0 + 1.0
+    nh = a1 * s1
+    t1 = nh / q
+    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
     m1 = (1.0 - k) * (1.0 + k)
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
@@ -641,7 +716,16 @@ def _piece_friction_array_0(k):
 
 def _piece_friction_array_1(k):
     q = k * k
-    m1 = ((k - 1.0) * (k + 1.0)) / q
+    a1 = k - 1.0
+    s1 = k + 1.0
+    e1 = k - (s1 - 1.0)
+    nh = a1 * s1
+    nl = dekker_product_error(a1, s1) + (a1 * e1)
+    ql = dekker_product_error(k, k)
+    t1 = nh / q
+    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
+    c1 = ((rm + nl) - (t1 * ql)) / q
+    m1 = t1 + c1
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
     log1_e0 = numpy.where(mc < 2.3283064365386963e-10, 0.0 - 32.0, 0.0)
