@@ -108,6 +108,388 @@ double contensou_moment_about_ic(double k)
     }
 }
 
+/* force under uniform pressure: F/(N f)
+   w(k) [R(m1 - 1/2) - ln(m1) m1 T1(m1 - 1/2)], m1 = 1 - k^2 or 1 - 1/k^2, ln a straight-line program;
+   a-priori evaluation bound (ulp; model error apart): 6.54 on k in [0, 1], 3.96 on k in (1, inf] */
+double contensou_force_uniform(double k)
+{
+    if (!(k >= 0.0)) {
+        return NAN;
+    }
+    if (k <= 0x1.0000000000000p+0) {
+        const double m1 = (1.0 - k) * (1.0 + k);
+        const double mc = ((m1 > 0.0) ? m1 : 1.0);
+        const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
+        const double log1_e0 = ((mc < 0x1.0000000000000p-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_x0 * 65536.0 : log1_x0);
+        const double log1_e1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_e0 - 16.0 : log1_e0);
+        const double log1_x2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_x1 * 256.0 : log1_x1);
+        const double log1_e2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_e1 - 8.0 : log1_e1);
+        const double log1_x3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_x2 * 16.0 : log1_x2);
+        const double log1_e3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_e2 - 4.0 : log1_e2);
+        const double log1_x4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_x3 * 4.0 : log1_x3);
+        const double log1_e4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_e3 - 2.0 : log1_e3);
+        const double log1_x5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_x4 * 2.0 : log1_x4);
+        const double log1_e5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_e4 - 1.0 : log1_e4);
+        const double log1_xr = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_x5 * 2.0 : log1_x5);
+        const double log1_er = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_e5 - 1.0 : log1_e5);
+        const double log1_f = log1_xr - 1.0;
+        const double log1_s = log1_f / (2.0 + log1_f);
+        const double log1_z = log1_s * log1_s;
+        const double log1_R = log1_z * (0x1.5555555555555p-1 + (log1_z * (0x1.999999999999ap-2 + (log1_z * (0x1.2492492492492p-2 + (log1_z * (0x1.c71c71c71c71cp-3 + (log1_z * (0x1.745d1745d1746p-3 + (log1_z * (0x1.3b13b13b13b14p-3 + (log1_z * (0x1.1111111111111p-3 + (log1_z * (0x1.e1e1e1e1e1e1ep-4 + (log1_z * (0x1.af286bca1af28p-4 + (log1_z * 0x1.8618618618618p-4))))))))))))))))));
+        const double log1_log = (log1_er * 0x1.62e42fee00000p-1) + ((log1_er * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
+        const double L = log1_log;
+        const double z = m1 - 0x1.0000000000000p-1;
+        const double w = z * z;
+        const double rf = 0x1.edc67d084363fp-1 + (((-0x1.7e2dc9490e848p-55) + (w * (0x1.f4072eb5f3b68p-7 + (w * ((-0x1.daf1a69c49348p-2) + (w * ((-0x1.bf9159d8f2b24p-1) + (w * ((-0x1.2d6b929da075ep-2) + (w * (-0x1.4c93a6c2dc674p-7))))))))))) + (z * (0x1.002ee7ec3fb66p-2 + (w * ((-0x1.43e916f8d46e5p-3) + (w * ((-0x1.92f18663f12cbp-1) + (w * ((-0x1.46b67a00c155fp-1) + (w * ((-0x1.420c9673a9264p-4) + (w * (-0x1.a41face741a6ap-12)))))))))))));
+        const double tf = ((-0x1.75880ea022e71p-4) + (w * ((-0x1.74a1ae7655170p-1) + (w * ((-0x1.2f6e8dc5ba3f9p+0) + (w * ((-0x1.0be0dde867eeap-1) + (w * ((-0x1.2f4bba9fbf1fdp-5) + (w * (-0x1.5ae84a7a151adp-14))))))))))) + (z * ((-0x1.86c51c87faaeep-2) + (w * ((-0x1.119866bb8f6d5p+0) + (w * ((-0x1.e69a01b4a1410p-1) + (w * ((-0x1.7952fe5c8370fp-3) + (w * (-0x1.bf6b6eb2de1e7p-9))))))))));
+        const double gf = rf - (L * (m1 * tf));
+        const double bf = k * gf;
+        return bf;
+    } else if (k <= 0x1.0000000000000p+1) {
+        const double q = k * k;
+        const double a1 = k - 1.0;
+        const double s1 = k + 1.0;
+        const double e1 = k - (s1 - 1.0);
+        const double nh = a1 * s1;
+        const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
+        const double ql = fma(k, k, -(k * k));
+        const double t1 = nh / q;
+        const double rm = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
+        const double c1 = ((rm + nl) - (t1 * ql)) / q;
+        const double m1 = t1 + c1;
+        const double mc = ((m1 > 0.0) ? m1 : 1.0);
+        const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
+        const double log1_e0 = ((mc < 0x1.0000000000000p-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_x0 * 65536.0 : log1_x0);
+        const double log1_e1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_e0 - 16.0 : log1_e0);
+        const double log1_x2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_x1 * 256.0 : log1_x1);
+        const double log1_e2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_e1 - 8.0 : log1_e1);
+        const double log1_x3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_x2 * 16.0 : log1_x2);
+        const double log1_e3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_e2 - 4.0 : log1_e2);
+        const double log1_x4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_x3 * 4.0 : log1_x3);
+        const double log1_e4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_e3 - 2.0 : log1_e3);
+        const double log1_x5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_x4 * 2.0 : log1_x4);
+        const double log1_e5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_e4 - 1.0 : log1_e4);
+        const double log1_xr = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_x5 * 2.0 : log1_x5);
+        const double log1_er = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_e5 - 1.0 : log1_e5);
+        const double log1_f = log1_xr - 1.0;
+        const double log1_s = log1_f / (2.0 + log1_f);
+        const double log1_z = log1_s * log1_s;
+        const double log1_R = log1_z * (0x1.5555555555555p-1 + (log1_z * (0x1.999999999999ap-2 + (log1_z * (0x1.2492492492492p-2 + (log1_z * (0x1.c71c71c71c71cp-3 + (log1_z * (0x1.745d1745d1746p-3 + (log1_z * (0x1.3b13b13b13b14p-3 + (log1_z * (0x1.1111111111111p-3 + (log1_z * (0x1.e1e1e1e1e1e1ep-4 + (log1_z * (0x1.af286bca1af28p-4 + (log1_z * 0x1.8618618618618p-4))))))))))))))))));
+        const double log1_log = (log1_er * 0x1.62e42fee00000p-1) + ((log1_er * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
+        const double L = log1_log;
+        const double z = m1 - 0x1.0000000000000p-1;
+        const double w = z * z;
+        const double rf = 0x1.edc67d084363fp-1 + (((-0x1.7e2dc9490e848p-55) + (w * (0x1.f4072eb5f3b68p-7 + (w * ((-0x1.daf1a69c49348p-2) + (w * ((-0x1.bf9159d8f2b24p-1) + (w * ((-0x1.2d6b929da075ep-2) + (w * (-0x1.4c93a6c2dc674p-7))))))))))) + (z * (0x1.002ee7ec3fb66p-2 + (w * ((-0x1.43e916f8d46e5p-3) + (w * ((-0x1.92f18663f12cbp-1) + (w * ((-0x1.46b67a00c155fp-1) + (w * ((-0x1.420c9673a9264p-4) + (w * (-0x1.a41face741a6ap-12)))))))))))));
+        const double tf = ((-0x1.75880ea022e71p-4) + (w * ((-0x1.74a1ae7655170p-1) + (w * ((-0x1.2f6e8dc5ba3f9p+0) + (w * ((-0x1.0be0dde867eeap-1) + (w * ((-0x1.2f4bba9fbf1fdp-5) + (w * (-0x1.5ae84a7a151adp-14))))))))))) + (z * ((-0x1.86c51c87faaeep-2) + (w * ((-0x1.119866bb8f6d5p+0) + (w * ((-0x1.e69a01b4a1410p-1) + (w * ((-0x1.7952fe5c8370fp-3) + (w * (-0x1.bf6b6eb2de1e7p-9))))))))));
+        const double gf = rf - (L * (m1 * tf));
+        return gf;
+    } else if (k <= 0x1.0000000000000p+32) {
+        const double q = k * k;
+        const double mq = 1.0 / q;
+        const double m1 = 1.0 - mq;
+        const double mc = ((m1 > 0.0) ? m1 : 1.0);
+        const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
+        const double log1_e0 = ((mc < 0x1.0000000000000p-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_x0 * 65536.0 : log1_x0);
+        const double log1_e1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_e0 - 16.0 : log1_e0);
+        const double log1_x2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_x1 * 256.0 : log1_x1);
+        const double log1_e2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_e1 - 8.0 : log1_e1);
+        const double log1_x3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_x2 * 16.0 : log1_x2);
+        const double log1_e3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_e2 - 4.0 : log1_e2);
+        const double log1_x4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_x3 * 4.0 : log1_x3);
+        const double log1_e4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_e3 - 2.0 : log1_e3);
+        const double log1_x5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_x4 * 2.0 : log1_x4);
+        const double log1_e5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_e4 - 1.0 : log1_e4);
+        const double log1_xr = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_x5 * 2.0 : log1_x5);
+        const double log1_er = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_e5 - 1.0 : log1_e5);
+        const double log1_f = log1_xr - 1.0;
+        const double log1_s = log1_f / (2.0 + log1_f);
+        const double log1_z = log1_s * log1_s;
+        const double log1_R = log1_z * (0x1.5555555555555p-1 + (log1_z * (0x1.999999999999ap-2 + (log1_z * (0x1.2492492492492p-2 + (log1_z * (0x1.c71c71c71c71cp-3 + (log1_z * (0x1.745d1745d1746p-3 + (log1_z * (0x1.3b13b13b13b14p-3 + (log1_z * (0x1.1111111111111p-3 + (log1_z * (0x1.e1e1e1e1e1e1ep-4 + (log1_z * (0x1.af286bca1af28p-4 + (log1_z * 0x1.8618618618618p-4))))))))))))))))));
+        const double log1_log = (log1_er * 0x1.62e42fee00000p-1) + ((log1_er * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
+        const double L = log1_log;
+        const double z = m1 - 0x1.0000000000000p-1;
+        const double w = z * z;
+        const double rf = 0x1.edc67d084363fp-1 + (((-0x1.7e2dc9490e848p-55) + (w * (0x1.f4072eb5f3b68p-7 + (w * ((-0x1.daf1a69c49348p-2) + (w * ((-0x1.bf9159d8f2b24p-1) + (w * ((-0x1.2d6b929da075ep-2) + (w * (-0x1.4c93a6c2dc674p-7))))))))))) + (z * (0x1.002ee7ec3fb66p-2 + (w * ((-0x1.43e916f8d46e5p-3) + (w * ((-0x1.92f18663f12cbp-1) + (w * ((-0x1.46b67a00c155fp-1) + (w * ((-0x1.420c9673a9264p-4) + (w * (-0x1.a41face741a6ap-12)))))))))))));
+        const double tf = ((-0x1.75880ea022e71p-4) + (w * ((-0x1.74a1ae7655170p-1) + (w * ((-0x1.2f6e8dc5ba3f9p+0) + (w * ((-0x1.0be0dde867eeap-1) + (w * ((-0x1.2f4bba9fbf1fdp-5) + (w * (-0x1.5ae84a7a151adp-14))))))))))) + (z * ((-0x1.86c51c87faaeep-2) + (w * ((-0x1.119866bb8f6d5p+0) + (w * ((-0x1.e69a01b4a1410p-1) + (w * ((-0x1.7952fe5c8370fp-3) + (w * (-0x1.bf6b6eb2de1e7p-9))))))))));
+        const double gf = rf - (L * (m1 * tf));
+        return gf;
+    } else {
+        const double log1_x0 = ((1.0 < 0x1.0000000000000p-32) ? 1.0 * 4294967296.0 : 1.0);
+        const double log1_e0 = ((1.0 < 0x1.0000000000000p-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_x0 * 65536.0 : log1_x0);
+        const double log1_e1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_e0 - 16.0 : log1_e0);
+        const double log1_x2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_x1 * 256.0 : log1_x1);
+        const double log1_e2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_e1 - 8.0 : log1_e1);
+        const double log1_x3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_x2 * 16.0 : log1_x2);
+        const double log1_e3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_e2 - 4.0 : log1_e2);
+        const double log1_x4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_x3 * 4.0 : log1_x3);
+        const double log1_e4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_e3 - 2.0 : log1_e3);
+        const double log1_x5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_x4 * 2.0 : log1_x4);
+        const double log1_e5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_e4 - 1.0 : log1_e4);
+        const double log1_xr = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_x5 * 2.0 : log1_x5);
+        const double log1_er = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_e5 - 1.0 : log1_e5);
+        const double log1_f = log1_xr - 1.0;
+        const double log1_s = log1_f / (2.0 + log1_f);
+        const double log1_z = log1_s * log1_s;
+        const double log1_R = log1_z * (0x1.5555555555555p-1 + (log1_z * (0x1.999999999999ap-2 + (log1_z * (0x1.2492492492492p-2 + (log1_z * (0x1.c71c71c71c71cp-3 + (log1_z * (0x1.745d1745d1746p-3 + (log1_z * (0x1.3b13b13b13b14p-3 + (log1_z * (0x1.1111111111111p-3 + (log1_z * (0x1.e1e1e1e1e1e1ep-4 + (log1_z * (0x1.af286bca1af28p-4 + (log1_z * 0x1.8618618618618p-4))))))))))))))))));
+        const double log1_log = (log1_er * 0x1.62e42fee00000p-1) + ((log1_er * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
+        const double L = log1_log;
+        const double z = 1.0 - 0x1.0000000000000p-1;
+        const double w = z * z;
+        const double rf = 0x1.edc67d084363fp-1 + (((-0x1.7e2dc9490e848p-55) + (w * (0x1.f4072eb5f3b68p-7 + (w * ((-0x1.daf1a69c49348p-2) + (w * ((-0x1.bf9159d8f2b24p-1) + (w * ((-0x1.2d6b929da075ep-2) + (w * (-0x1.4c93a6c2dc674p-7))))))))))) + (z * (0x1.002ee7ec3fb66p-2 + (w * ((-0x1.43e916f8d46e5p-3) + (w * ((-0x1.92f18663f12cbp-1) + (w * ((-0x1.46b67a00c155fp-1) + (w * ((-0x1.420c9673a9264p-4) + (w * (-0x1.a41face741a6ap-12)))))))))))));
+        const double tf = ((-0x1.75880ea022e71p-4) + (w * ((-0x1.74a1ae7655170p-1) + (w * ((-0x1.2f6e8dc5ba3f9p+0) + (w * ((-0x1.0be0dde867eeap-1) + (w * ((-0x1.2f4bba9fbf1fdp-5) + (w * (-0x1.5ae84a7a151adp-14))))))))))) + (z * ((-0x1.86c51c87faaeep-2) + (w * ((-0x1.119866bb8f6d5p+0) + (w * ((-0x1.e69a01b4a1410p-1) + (w * ((-0x1.7952fe5c8370fp-3) + (w * (-0x1.bf6b6eb2de1e7p-9))))))))));
+        const double gf = rf - (L * (1.0 * tf));
+        return gf;
+    }
+}
+
+/* moment under uniform pressure: M/(N f eps) about the contact centre
+   w(k) [R(m1 - 1/2) - ln(m1) m1 T1(m1 - 1/2)], m1 = 1 - k^2 or 1 - 1/k^2, ln a straight-line program;
+   a-priori evaluation bound (ulp; model error apart): 7.58 on k in [0, 1], 17.59 on k in (1, 2], 3.10 on k in (2, inf] */
+double contensou_moment_uniform(double k)
+{
+    if (!(k >= 0.0)) {
+        return NAN;
+    }
+    if (k <= 0x1.0000000000000p+0) {
+        const double q = 1.0 * 1.0;
+        const double a1 = 1.0 - 1.0;
+        const double s1 = 1.0 + 1.0;
+        const double nh = a1 * s1;
+        const double t1 = nh / q;
+        const double rm = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
+        const double m1 = (1.0 - k) * (1.0 + k);
+        const double mc = ((m1 > 0.0) ? m1 : 1.0);
+        const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
+        const double log1_e0 = ((mc < 0x1.0000000000000p-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_x0 * 65536.0 : log1_x0);
+        const double log1_e1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_e0 - 16.0 : log1_e0);
+        const double log1_x2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_x1 * 256.0 : log1_x1);
+        const double log1_e2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_e1 - 8.0 : log1_e1);
+        const double log1_x3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_x2 * 16.0 : log1_x2);
+        const double log1_e3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_e2 - 4.0 : log1_e2);
+        const double log1_x4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_x3 * 4.0 : log1_x3);
+        const double log1_e4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_e3 - 2.0 : log1_e3);
+        const double log1_x5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_x4 * 2.0 : log1_x4);
+        const double log1_e5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_e4 - 1.0 : log1_e4);
+        const double log1_xr = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_x5 * 2.0 : log1_x5);
+        const double log1_er = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_e5 - 1.0 : log1_e5);
+        const double log1_f = log1_xr - 1.0;
+        const double log1_s = log1_f / (2.0 + log1_f);
+        const double log1_z = log1_s * log1_s;
+        const double log1_R = log1_z * (0x1.5555555555555p-1 + (log1_z * (0x1.999999999999ap-2 + (log1_z * (0x1.2492492492492p-2 + (log1_z * (0x1.c71c71c71c71cp-3 + (log1_z * (0x1.745d1745d1746p-3 + (log1_z * (0x1.3b13b13b13b14p-3 + (log1_z * (0x1.1111111111111p-3 + (log1_z * (0x1.e1e1e1e1e1e1ep-4 + (log1_z * (0x1.af286bca1af28p-4 + (log1_z * 0x1.8618618618618p-4))))))))))))))))));
+        const double log1_log = (log1_er * 0x1.62e42fee00000p-1) + ((log1_er * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
+        const double L = log1_log;
+        const double z = m1 - 0x1.0000000000000p-1;
+        const double w = z * z;
+        const double rm = 0x1.b21d3b2fba990p-2 + (((-0x1.60d1f4dbe1dc2p-57) + (w * (0x1.70b684b2abaf8p-3 + (w * (0x1.3c94e46bf381ap-4 + (w * (0x1.0269da4d1ded3p-4 + (w * (0x1.4a340f57d7851p-7 + (w * 0x1.2afdaef295789p-14)))))))))) + (z * (0x1.70a1cc17da2c7p-2 + (w * (0x1.29cf99491ddc4p-4 + (w * (0x1.4a21d13ee2fd0p-4 + (w * (0x1.0c75f5ccfbe54p-5 + (w * 0x1.8e6c0a566b407p-10))))))))));
+        const double tm = (0x1.acd5fa60b9d67p-5 + (w * (0x1.d7dd1d4bfd21dp-4 + (w * (0x1.78f8befac7531p-4 + (w * (0x1.668d85a6cc58bp-6 + (w * 0x1.1974305332865p-11)))))))) + (z * (0x1.249d5a7835f36p-3 + (w * (0x1.cc0b284638a68p-4 + (w * (0x1.c4a51f020e9aap-5 + (w * (0x1.49a73e18910e5p-8 + (w * 0x1.ff1228b6b0839p-17)))))))));
+        const double gm = rm - (L * (m1 * tm));
+        return gm;
+    } else if (k <= 0x1.0000000000000p+1) {
+        const double q = k * k;
+        const double a1 = k - 1.0;
+        const double s1 = k + 1.0;
+        const double e1 = k - (s1 - 1.0);
+        const double nh = a1 * s1;
+        const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
+        const double ql = fma(k, k, -(k * k));
+        const double t1 = nh / q;
+        const double rm = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
+        const double c1 = ((rm + nl) - (t1 * ql)) / q;
+        const double m1 = t1 + c1;
+        const double mc = ((m1 > 0.0) ? m1 : 1.0);
+        const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
+        const double log1_e0 = ((mc < 0x1.0000000000000p-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_x0 * 65536.0 : log1_x0);
+        const double log1_e1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_e0 - 16.0 : log1_e0);
+        const double log1_x2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_x1 * 256.0 : log1_x1);
+        const double log1_e2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_e1 - 8.0 : log1_e1);
+        const double log1_x3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_x2 * 16.0 : log1_x2);
+        const double log1_e3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_e2 - 4.0 : log1_e2);
+        const double log1_x4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_x3 * 4.0 : log1_x3);
+        const double log1_e4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_e3 - 2.0 : log1_e3);
+        const double log1_x5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_x4 * 2.0 : log1_x4);
+        const double log1_e5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_e4 - 1.0 : log1_e4);
+        const double log1_xr = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_x5 * 2.0 : log1_x5);
+        const double log1_er = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_e5 - 1.0 : log1_e5);
+        const double log1_f = log1_xr - 1.0;
+        const double log1_s = log1_f / (2.0 + log1_f);
+        const double log1_z = log1_s * log1_s;
+        const double log1_R = log1_z * (0x1.5555555555555p-1 + (log1_z * (0x1.999999999999ap-2 + (log1_z * (0x1.2492492492492p-2 + (log1_z * (0x1.c71c71c71c71cp-3 + (log1_z * (0x1.745d1745d1746p-3 + (log1_z * (0x1.3b13b13b13b14p-3 + (log1_z * (0x1.1111111111111p-3 + (log1_z * (0x1.e1e1e1e1e1e1ep-4 + (log1_z * (0x1.af286bca1af28p-4 + (log1_z * 0x1.8618618618618p-4))))))))))))))))));
+        const double log1_log = (log1_er * 0x1.62e42fee00000p-1) + ((log1_er * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
+        const double L = log1_log;
+        const double z = m1 - 0x1.0000000000000p-1;
+        const double w = z * z;
+        const double rm = 0x1.a503f6ade9f65p-4 + ((0x1.f3d5cd21d3a9dp-58 + (w * (0x1.c5dcc746d01bdp-6 + (w * (0x1.7d65b65fae9c4p-2 + (w * (0x1.07e2a1217171dp-1 + (w * (0x1.be84f631403aep-4 + (w * 0x1.1ecfd209fbb74p-10)))))))))) + (z * ((-0x1.732480d875725p-2) + (w * (0x1.4d0c1c22924dfp-3 + (w * (0x1.1600ef22a21fap-1 + (w * (0x1.3ced541c57d20p-2 + (w * 0x1.395ccf310d28ep-6))))))))));
+        const double tm = (0x1.4f32967d41504p-4 + (w * (0x1.15c82093dca3ep-1 + (w * (0x1.6d7c8f08d10d5p-1 + (w * (0x1.c43eeb2656a08p-3 + (w * 0x1.d3e97f53e9f2ap-8)))))))) + (z * (0x1.467d5612a0bc7p-2 + (w * (0x1.71e07e652d1d2p-1 + (w * (0x1.f861b97be4a78p-2 + (w * (0x1.d87286cf3b65fp-5 + (w * 0x1.01b3a541f9ca6p-12)))))))));
+        const double gm = rm - (L * (m1 * tm));
+        const double bm = gm * k;
+        return bm;
+    } else if (k <= 0x1.0000000000000p+32) {
+        const double u = 1.0 / k;
+        const double q = k * k;
+        const double mq = 1.0 / q;
+        const double zf = 0x1.0000000000000p-3 - mq;
+        const double wf = zf * zf;
+        const double pf = 0x1.02c400afd92fbp-2 + (((-0x1.6fbc48d008f4dp-57) + (wf * (0x1.c4b3e0a4b0915p-8 + (wf * (0x1.df509fd58e8e6p-10 + (wf * (0x1.bc97ecebc5371p-11 + (wf * (0x1.0d4874443e460p-11 + (wf * (0x1.7d586ae15354bp-12 + (wf * 0x1.3ad8687f0c79fp-12)))))))))))) + (zf * ((-0x1.6f623eb6afaaep-6) + (wf * ((-0x1.a327cefe0f904p-9) + (wf * ((-0x1.383bcdcf76f9cp-10) + (wf * ((-0x1.51a1a48001266p-11) + (wf * ((-0x1.be1e2721fd41ap-12) + (wf * (-0x1.5d183b41f54adp-12)))))))))))));
+        const double bm = pf * u;
+        return bm;
+    } else {
+        const double u = 1.0 / k;
+        const double q = 4294967296.0 * 4294967296.0;
+        const double mq = 1.0 / q;
+        const double zf = 0x1.0000000000000p-3 - mq;
+        const double wf = zf * zf;
+        const double pf = 0x1.02c400afd92fbp-2 + (((-0x1.6fbc48d008f4dp-57) + (wf * (0x1.c4b3e0a4b0915p-8 + (wf * (0x1.df509fd58e8e6p-10 + (wf * (0x1.bc97ecebc5371p-11 + (wf * (0x1.0d4874443e460p-11 + (wf * (0x1.7d586ae15354bp-12 + (wf * 0x1.3ad8687f0c79fp-12)))))))))))) + (zf * ((-0x1.6f623eb6afaaep-6) + (wf * ((-0x1.a327cefe0f904p-9) + (wf * ((-0x1.383bcdcf76f9cp-10) + (wf * ((-0x1.51a1a48001266p-11) + (wf * ((-0x1.be1e2721fd41ap-12) + (wf * (-0x1.5d183b41f54adp-12)))))))))))));
+        const double bm = pf * u;
+        return bm;
+    }
+}
+
+/* moment_about_ic under uniform pressure: M_h/(N f eps) about the instantaneous centre
+   w(k) [R(m1 - 1/2) - ln(m1) m1 T1(m1 - 1/2)], m1 = 1 - k^2 or 1 - 1/k^2, ln a straight-line program;
+   a-priori evaluation bound (ulp; model error apart): 6.80 on k in [0, 1], 3.64 on k in (1, inf] */
+double contensou_moment_about_ic_uniform(double k)
+{
+    if (!(k >= 0.0)) {
+        return NAN;
+    }
+    if (k <= 0x1.0000000000000p+0) {
+        const double m1 = (1.0 - k) * (1.0 + k);
+        const double mc = ((m1 > 0.0) ? m1 : 1.0);
+        const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
+        const double log1_e0 = ((mc < 0x1.0000000000000p-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_x0 * 65536.0 : log1_x0);
+        const double log1_e1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_e0 - 16.0 : log1_e0);
+        const double log1_x2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_x1 * 256.0 : log1_x1);
+        const double log1_e2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_e1 - 8.0 : log1_e1);
+        const double log1_x3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_x2 * 16.0 : log1_x2);
+        const double log1_e3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_e2 - 4.0 : log1_e2);
+        const double log1_x4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_x3 * 4.0 : log1_x3);
+        const double log1_e4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_e3 - 2.0 : log1_e3);
+        const double log1_x5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_x4 * 2.0 : log1_x4);
+        const double log1_e5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_e4 - 1.0 : log1_e4);
+        const double log1_xr = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_x5 * 2.0 : log1_x5);
+        const double log1_er = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_e5 - 1.0 : log1_e5);
+        const double log1_f = log1_xr - 1.0;
+        const double log1_s = log1_f / (2.0 + log1_f);
+        const double log1_z = log1_s * log1_s;
+        const double log1_R = log1_z * (0x1.5555555555555p-1 + (log1_z * (0x1.999999999999ap-2 + (log1_z * (0x1.2492492492492p-2 + (log1_z * (0x1.c71c71c71c71cp-3 + (log1_z * (0x1.745d1745d1746p-3 + (log1_z * (0x1.3b13b13b13b14p-3 + (log1_z * (0x1.1111111111111p-3 + (log1_z * (0x1.e1e1e1e1e1e1ep-4 + (log1_z * (0x1.af286bca1af28p-4 + (log1_z * 0x1.8618618618618p-4))))))))))))))))));
+        const double log1_log = (log1_er * 0x1.62e42fee00000p-1) + ((log1_er * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
+        const double L = log1_log;
+        const double z = m1 - 0x1.0000000000000p-1;
+        const double w = z * z;
+        const double rh = 0x1.d017026f35a73p-1 + ((0x1.4d5be59fa7593p-57 + (w * ((-0x1.65c02af947d1cp-5) + (w * (0x1.84516b5bb04dep-5 + (w * (0x1.787bc3b05bca7p-5 + (w * (0x1.e599e7b987782p-8 + (w * 0x1.a995289680a54p-15)))))))))) + (z * ((-0x1.e721c27147ac2p-2) + (w * (0x1.b7dcd7519bb8ep-6 + (w * (0x1.cd4ce794870d7p-5 + (w * (0x1.8bb43fd3801cfp-6 + (w * (0x1.219644f92a02cp-10 + (w * 0.0))))))))))));
+        const double th = (0x1.84d6de53f4f59p-8 + (w * (0x1.0fabf6ddde327p-4 + (w * (0x1.0f1a51e14f8b9p-4 + (w * (0x1.081efe78615efp-6 + (w * (0x1.96e78cb8f1967p-12 + (w * 0.0)))))))))) + (z * (0x1.0736b608709e6p-5 + (w * (0x1.38ba7747b6b80p-4 + (w * (0x1.4c257dae877a1p-5 + (w * (0x1.e2e97f1c7c5d5p-9 + (w * 0x1.69c4c01f2939dp-17)))))))));
+        const double gh = rh - (L * (m1 * th));
+        return gh;
+    } else if (k <= 0x1.0000000000000p+1) {
+        const double q = k * k;
+        const double a1 = k - 1.0;
+        const double s1 = k + 1.0;
+        const double e1 = k - (s1 - 1.0);
+        const double nh = a1 * s1;
+        const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
+        const double ql = fma(k, k, -(k * k));
+        const double t1 = nh / q;
+        const double rm = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
+        const double c1 = ((rm + nl) - (t1 * ql)) / q;
+        const double m1 = t1 + c1;
+        const double mc = ((m1 > 0.0) ? m1 : 1.0);
+        const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
+        const double log1_e0 = ((mc < 0x1.0000000000000p-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_x0 * 65536.0 : log1_x0);
+        const double log1_e1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_e0 - 16.0 : log1_e0);
+        const double log1_x2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_x1 * 256.0 : log1_x1);
+        const double log1_e2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_e1 - 8.0 : log1_e1);
+        const double log1_x3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_x2 * 16.0 : log1_x2);
+        const double log1_e3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_e2 - 4.0 : log1_e2);
+        const double log1_x4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_x3 * 4.0 : log1_x3);
+        const double log1_e4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_e3 - 2.0 : log1_e3);
+        const double log1_x5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_x4 * 2.0 : log1_x4);
+        const double log1_e5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_e4 - 1.0 : log1_e4);
+        const double log1_xr = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_x5 * 2.0 : log1_x5);
+        const double log1_er = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_e5 - 1.0 : log1_e5);
+        const double log1_f = log1_xr - 1.0;
+        const double log1_s = log1_f / (2.0 + log1_f);
+        const double log1_z = log1_s * log1_s;
+        const double log1_R = log1_z * (0x1.5555555555555p-1 + (log1_z * (0x1.999999999999ap-2 + (log1_z * (0x1.2492492492492p-2 + (log1_z * (0x1.c71c71c71c71cp-3 + (log1_z * (0x1.745d1745d1746p-3 + (log1_z * (0x1.3b13b13b13b14p-3 + (log1_z * (0x1.1111111111111p-3 + (log1_z * (0x1.e1e1e1e1e1e1ep-4 + (log1_z * (0x1.af286bca1af28p-4 + (log1_z * 0x1.8618618618618p-4))))))))))))))))));
+        const double log1_log = (log1_er * 0x1.62e42fee00000p-1) + ((log1_er * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
+        const double L = log1_log;
+        const double z = m1 - 0x1.0000000000000p-1;
+        const double w = z * z;
+        const double rh = 0x1.11299134b0096p+0 + (((-0x1.c875a6d3ca258p-54) + (w * (0x1.1c9babfcfc5d0p-5 + (w * ((-0x1.90018c0e165f5p-4) + (w * ((-0x1.c2929dd8d44aap-3) + (w * ((-0x1.3882e98af4f01p-4) + (w * (-0x1.5acf6d9163a03p-9))))))))))) + (z * ((-0x1.d312b575c8379p-4) + (w * ((-0x1.abbd8ed0a8034p-7) + (w * ((-0x1.83c67fff78c94p-3) + (w * ((-0x1.4f7bba8ad2850p-3) + (w * ((-0x1.4f683294bf1c9p-6) + (w * (-0x1.b57ebad9987d4p-14)))))))))))));
+        const double th = ((-0x1.245a4245dfbbep-7) + (w * ((-0x1.3e4e07e4027e1p-3) + (w * ((-0x1.2e949856ee385p-2) + (w * ((-0x1.149c78595c4bfp-3) + (w * ((-0x1.3c16b48a00990p-7) + (w * (-0x1.690a2a93d5135p-16))))))))))) + (z * ((-0x1.d55186805be90p-5) + (w * ((-0x1.047d0e7b19b26p-2) + (w * ((-0x1.f070719d55907p-3) + (w * ((-0x1.881c1de8c7014p-5) + (w * (-0x1.d2789bc588172p-11))))))))));
+        const double gh = rh - (L * (m1 * th));
+        const double bh = gh * k;
+        return bh;
+    } else if (k <= 0x1.0000000000000p+32) {
+        const double q = k * k;
+        const double mq = 1.0 / q;
+        const double m1 = 1.0 - mq;
+        const double mc = ((m1 > 0.0) ? m1 : 1.0);
+        const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
+        const double log1_e0 = ((mc < 0x1.0000000000000p-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_x0 * 65536.0 : log1_x0);
+        const double log1_e1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_e0 - 16.0 : log1_e0);
+        const double log1_x2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_x1 * 256.0 : log1_x1);
+        const double log1_e2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_e1 - 8.0 : log1_e1);
+        const double log1_x3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_x2 * 16.0 : log1_x2);
+        const double log1_e3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_e2 - 4.0 : log1_e2);
+        const double log1_x4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_x3 * 4.0 : log1_x3);
+        const double log1_e4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_e3 - 2.0 : log1_e3);
+        const double log1_x5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_x4 * 2.0 : log1_x4);
+        const double log1_e5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_e4 - 1.0 : log1_e4);
+        const double log1_xr = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_x5 * 2.0 : log1_x5);
+        const double log1_er = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_e5 - 1.0 : log1_e5);
+        const double log1_f = log1_xr - 1.0;
+        const double log1_s = log1_f / (2.0 + log1_f);
+        const double log1_z = log1_s * log1_s;
+        const double log1_R = log1_z * (0x1.5555555555555p-1 + (log1_z * (0x1.999999999999ap-2 + (log1_z * (0x1.2492492492492p-2 + (log1_z * (0x1.c71c71c71c71cp-3 + (log1_z * (0x1.745d1745d1746p-3 + (log1_z * (0x1.3b13b13b13b14p-3 + (log1_z * (0x1.1111111111111p-3 + (log1_z * (0x1.e1e1e1e1e1e1ep-4 + (log1_z * (0x1.af286bca1af28p-4 + (log1_z * 0x1.8618618618618p-4))))))))))))))))));
+        const double log1_log = (log1_er * 0x1.62e42fee00000p-1) + ((log1_er * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
+        const double L = log1_log;
+        const double z = m1 - 0x1.0000000000000p-1;
+        const double w = z * z;
+        const double rh = 0x1.11299134b0096p+0 + (((-0x1.c875a6d3ca258p-54) + (w * (0x1.1c9babfcfc5d0p-5 + (w * ((-0x1.90018c0e165f5p-4) + (w * ((-0x1.c2929dd8d44aap-3) + (w * ((-0x1.3882e98af4f01p-4) + (w * (-0x1.5acf6d9163a03p-9))))))))))) + (z * ((-0x1.d312b575c8379p-4) + (w * ((-0x1.abbd8ed0a8034p-7) + (w * ((-0x1.83c67fff78c94p-3) + (w * ((-0x1.4f7bba8ad2850p-3) + (w * ((-0x1.4f683294bf1c9p-6) + (w * (-0x1.b57ebad9987d4p-14)))))))))))));
+        const double th = ((-0x1.245a4245dfbbep-7) + (w * ((-0x1.3e4e07e4027e1p-3) + (w * ((-0x1.2e949856ee385p-2) + (w * ((-0x1.149c78595c4bfp-3) + (w * ((-0x1.3c16b48a00990p-7) + (w * (-0x1.690a2a93d5135p-16))))))))))) + (z * ((-0x1.d55186805be90p-5) + (w * ((-0x1.047d0e7b19b26p-2) + (w * ((-0x1.f070719d55907p-3) + (w * ((-0x1.881c1de8c7014p-5) + (w * (-0x1.d2789bc588172p-11))))))))));
+        const double gh = rh - (L * (m1 * th));
+        const double bh = gh * k;
+        return bh;
+    } else {
+        const double log1_x0 = ((1.0 < 0x1.0000000000000p-32) ? 1.0 * 4294967296.0 : 1.0);
+        const double log1_e0 = ((1.0 < 0x1.0000000000000p-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_x0 * 65536.0 : log1_x0);
+        const double log1_e1 = ((log1_x0 < 0x1.0000000000000p-16) ? log1_e0 - 16.0 : log1_e0);
+        const double log1_x2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_x1 * 256.0 : log1_x1);
+        const double log1_e2 = ((log1_x1 < 0x1.0000000000000p-8) ? log1_e1 - 8.0 : log1_e1);
+        const double log1_x3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_x2 * 16.0 : log1_x2);
+        const double log1_e3 = ((log1_x2 < 0x1.0000000000000p-4) ? log1_e2 - 4.0 : log1_e2);
+        const double log1_x4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_x3 * 4.0 : log1_x3);
+        const double log1_e4 = ((log1_x3 < 0x1.0000000000000p-2) ? log1_e3 - 2.0 : log1_e3);
+        const double log1_x5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_x4 * 2.0 : log1_x4);
+        const double log1_e5 = ((log1_x4 < 0x1.0000000000000p-1) ? log1_e4 - 1.0 : log1_e4);
+        const double log1_xr = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_x5 * 2.0 : log1_x5);
+        const double log1_er = ((log1_x5 < 0x1.6a09e667f3bcdp-1) ? log1_e5 - 1.0 : log1_e5);
+        const double log1_f = log1_xr - 1.0;
+        const double log1_s = log1_f / (2.0 + log1_f);
+        const double log1_z = log1_s * log1_s;
+        const double log1_R = log1_z * (0x1.5555555555555p-1 + (log1_z * (0x1.999999999999ap-2 + (log1_z * (0x1.2492492492492p-2 + (log1_z * (0x1.c71c71c71c71cp-3 + (log1_z * (0x1.745d1745d1746p-3 + (log1_z * (0x1.3b13b13b13b14p-3 + (log1_z * (0x1.1111111111111p-3 + (log1_z * (0x1.e1e1e1e1e1e1ep-4 + (log1_z * (0x1.af286bca1af28p-4 + (log1_z * 0x1.8618618618618p-4))))))))))))))))));
+        const double log1_log = (log1_er * 0x1.62e42fee00000p-1) + ((log1_er * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
+        const double L = log1_log;
+        const double z = 1.0 - 0x1.0000000000000p-1;
+        const double w = z * z;
+        const double rh = 0x1.11299134b0096p+0 + (((-0x1.c875a6d3ca258p-54) + (w * (0x1.1c9babfcfc5d0p-5 + (w * ((-0x1.90018c0e165f5p-4) + (w * ((-0x1.c2929dd8d44aap-3) + (w * ((-0x1.3882e98af4f01p-4) + (w * (-0x1.5acf6d9163a03p-9))))))))))) + (z * ((-0x1.d312b575c8379p-4) + (w * ((-0x1.abbd8ed0a8034p-7) + (w * ((-0x1.83c67fff78c94p-3) + (w * ((-0x1.4f7bba8ad2850p-3) + (w * ((-0x1.4f683294bf1c9p-6) + (w * (-0x1.b57ebad9987d4p-14)))))))))))));
+        const double th = ((-0x1.245a4245dfbbep-7) + (w * ((-0x1.3e4e07e4027e1p-3) + (w * ((-0x1.2e949856ee385p-2) + (w * ((-0x1.149c78595c4bfp-3) + (w * ((-0x1.3c16b48a00990p-7) + (w * (-0x1.690a2a93d5135p-16))))))))))) + (z * ((-0x1.d55186805be90p-5) + (w * ((-0x1.047d0e7b19b26p-2) + (w * ((-0x1.f070719d55907p-3) + (w * ((-0x1.881c1de8c7014p-5) + (w * (-0x1.d2789bc588172p-11))))))))));
+        const double gh = rh - (L * (1.0 * th));
+        const double bh = gh * k;
+        return bh;
+    }
+}
+
 /* split law split[y^6] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
    degree 6 in y = sqrt(1 - 1/k^2); certified relative error 0.000273 (the law), plus a few ulp of float64 evaluation */
 double contensou_split_force_6(double k)

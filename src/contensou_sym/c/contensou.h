@@ -21,6 +21,9 @@ extern "C" {
 double contensou_force(double k);  /* force of the Hertz contact (exact law): F/(N f), eq. (1.3) */
 double contensou_moment(double k);  /* moment of the Hertz contact (exact law): M/(N f eps) about the contact centre, eq. (1.5) */
 double contensou_moment_about_ic(double k);  /* moment_about_ic of the Hertz contact (exact law): M_h/(N f eps) about the instantaneous centre */
+double contensou_force_uniform(double k);  /* force under uniform pressure: F/(N f) */
+double contensou_moment_uniform(double k);  /* moment under uniform pressure: M/(N f eps) about the contact centre */
+double contensou_moment_about_ic_uniform(double k);  /* moment_about_ic under uniform pressure: M_h/(N f eps) about the instantaneous centre */
 double contensou_split_force_6(double k);  /* split law split[y^6] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of */
 double contensou_split_force_7(double k);  /* split law split[y^7] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of */
 double contensou_split_force_8(double k);  /* split law split[y^8] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of */
