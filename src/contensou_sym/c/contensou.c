@@ -155,8 +155,8 @@ double contensou_force_uniform(double k)
         const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
         const double ql = fma(k, k, -(k * k));
         const double t1 = nh / q;
-        const double rm = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
-        const double c1 = ((rm + nl) - (t1 * ql)) / q;
+        const double rq1 = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
+        const double c1 = ((rq1 + nl) - (t1 * ql)) / q;
         const double m1 = t1 + c1;
         const double mc = ((m1 > 0.0) ? m1 : 1.0);
         const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
@@ -255,12 +255,6 @@ double contensou_moment_uniform(double k)
         return NAN;
     }
     if (k <= 0x1.0000000000000p+0) {
-        const double q = 1.0 * 1.0;
-        const double a1 = 1.0 - 1.0;
-        const double s1 = 1.0 + 1.0;
-        const double nh = a1 * s1;
-        const double t1 = nh / q;
-        const double rm = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
         const double m1 = (1.0 - k) * (1.0 + k);
         const double mc = ((m1 > 0.0) ? m1 : 1.0);
         const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
@@ -298,8 +292,8 @@ double contensou_moment_uniform(double k)
         const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
         const double ql = fma(k, k, -(k * k));
         const double t1 = nh / q;
-        const double rm = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
-        const double c1 = ((rm + nl) - (t1 * ql)) / q;
+        const double rq1 = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
+        const double c1 = ((rq1 + nl) - (t1 * ql)) / q;
         const double m1 = t1 + c1;
         const double mc = ((m1 > 0.0) ? m1 : 1.0);
         const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);
@@ -396,8 +390,8 @@ double contensou_moment_about_ic_uniform(double k)
         const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
         const double ql = fma(k, k, -(k * k));
         const double t1 = nh / q;
-        const double rm = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
-        const double c1 = ((rm + nl) - (t1 * ql)) / q;
+        const double rq1 = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
+        const double c1 = ((rq1 + nl) - (t1 * ql)) / q;
         const double m1 = t1 + c1;
         const double mc = ((m1 > 0.0) ? m1 : 1.0);
         const double log1_x0 = ((mc < 0x1.0000000000000p-32) ? mc * 4294967296.0 : mc);

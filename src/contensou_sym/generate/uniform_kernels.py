@@ -195,7 +195,7 @@ def _m1_prefix() -> list[tuple[str, Node]]:
     z = m₁ − 1/2, w = z²."""
     kv = Var("k")
     kc, q, m1 = Var("kc"), Var("q"), Var("m1")
-    a1, s1, e1, nh, nl, ql, t1, rm, c1 = (Var(n) for n in ("a1", "s1", "e1", "nh", "nl", "ql", "t1", "rm", "c1"))
+    a1, s1, e1, nh, nl, ql, t1, rq, c1 = (Var(n) for n in ("a1", "s1", "e1", "nh", "nl", "ql", "t1", "rq1", "c1"))
     return [("u", 1.0 / maximum(kv, 1.0)),
             ("kc", minimum(maximum(kv, 1.0), K_BIG)),
             ("q", kc * kc),
@@ -205,7 +205,7 @@ def _m1_prefix() -> list[tuple[str, Node]]:
             # t1 = fl(nh/q), the exact remainder nh − t1·q, and the correction c1
             ("a1", kc - 1.0), ("s1", kc + 1.0), ("e1", kc - (s1 - 1.0)),
             ("nh", a1 * s1), ("nl", product_error(a1, s1) + a1 * e1), ("ql", product_error(kc, kc)),
-            ("t1", nh / q), ("rm", (nh - t1 * q) - product_error(t1, q)), ("c1", ((rm + nl) - t1 * ql) / q),
+            ("t1", nh / q), ("rq1", (nh - t1 * q) - product_error(t1, q)), ("c1", ((rq + nl) - t1 * ql) / q),
             ("m1", where(kv <= 1.0, (1.0 - kv) * (1.0 + kv),
                          where(kv > K_BIG, 1.0, where(kc <= 2.0, t1 + c1, 1.0 - Var("mq"))))),
             ("mc", where(m1 > 0.0, m1, 1.0)),
@@ -255,6 +255,9 @@ def program(names: tuple[str, ...]) -> Program:
     body = _m1_prefix()
     for nm in names:
         body += _value(nm)
+    assigned = [n for n, _ in body]
+    if len(set(assigned)) != len(assigned):
+        raise DerivationError(f"a name is assigned twice: {sorted(n for n in assigned if assigned.count(n) > 1)}")
     return Program(("k",), tuple(body), tuple(f"b{TAGS[nm]}" for nm in names))
 
 

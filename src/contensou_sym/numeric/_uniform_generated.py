@@ -54,8 +54,8 @@ def force_loop(karr, out0):
         nl = product_error(a1, s1) + (a1 * e1)
         ql = product_error(kc, kc)
         t1 = nh / q
-        rm = (nh - (t1 * q)) - product_error(t1, q)
-        c1 = ((rm + nl) - (t1 * ql)) / q
+        rq1 = (nh - (t1 * q)) - product_error(t1, q)
+        c1 = ((rq1 + nl) - (t1 * ql)) / q
         m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
         mc = (m1 if m1 > 0.0 else 1.0)
         log1_x0 = (mc * 4294967296.0 if mc < 2.3283064365386963e-10 else mc)
@@ -140,8 +140,8 @@ def _piece_force_array_1(k):
     nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
     t1 = nh / q
-    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rm + nl) - (t1 * ql)) / q
+    rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
+    c1 = ((rq1 + nl) - (t1 * ql)) / q
     m1 = t1 + c1
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
@@ -252,8 +252,8 @@ def moment_loop(karr, out0):
         nl = product_error(a1, s1) + (a1 * e1)
         ql = product_error(kc, kc)
         t1 = nh / q
-        rm = (nh - (t1 * q)) - product_error(t1, q)
-        c1 = ((rm + nl) - (t1 * ql)) / q
+        rq1 = (nh - (t1 * q)) - product_error(t1, q)
+        c1 = ((rq1 + nl) - (t1 * ql)) / q
         m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
         mc = (m1 if m1 > 0.0 else 1.0)
         log1_x0 = (mc * 4294967296.0 if mc < 2.3283064365386963e-10 else mc)
@@ -301,12 +301,6 @@ def moment_array(k):
 
 
 def _piece_moment_array_0(k):
-    q = 1.0 * 1.0
-    a1 = 1.0 - 1.0
-    s1 = 1.0 + 1.0
-    nh = a1 * s1
-    t1 = nh / q
-    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
     m1 = (1.0 - k) * (1.0 + k)
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
@@ -346,8 +340,8 @@ def _piece_moment_array_1(k):
     nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
     t1 = nh / q
-    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rm + nl) - (t1 * ql)) / q
+    rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
+    c1 = ((rq1 + nl) - (t1 * ql)) / q
     m1 = t1 + c1
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
@@ -419,8 +413,8 @@ def moment_about_ic_loop(karr, out0):
         nl = product_error(a1, s1) + (a1 * e1)
         ql = product_error(kc, kc)
         t1 = nh / q
-        rm = (nh - (t1 * q)) - product_error(t1, q)
-        c1 = ((rm + nl) - (t1 * ql)) / q
+        rq1 = (nh - (t1 * q)) - product_error(t1, q)
+        c1 = ((rq1 + nl) - (t1 * ql)) / q
         m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
         mc = (m1 if m1 > 0.0 else 1.0)
         log1_x0 = (mc * 4294967296.0 if mc < 2.3283064365386963e-10 else mc)
@@ -504,8 +498,8 @@ def _piece_moment_about_ic_array_1(k):
     nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
     t1 = nh / q
-    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rm + nl) - (t1 * ql)) / q
+    rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
+    c1 = ((rq1 + nl) - (t1 * ql)) / q
     m1 = t1 + c1
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
@@ -619,8 +613,8 @@ def friction_loop(karr, out0, out1):
         nl = product_error(a1, s1) + (a1 * e1)
         ql = product_error(kc, kc)
         t1 = nh / q
-        rm = (nh - (t1 * q)) - product_error(t1, q)
-        c1 = ((rm + nl) - (t1 * ql)) / q
+        rq1 = (nh - (t1 * q)) - product_error(t1, q)
+        c1 = ((rq1 + nl) - (t1 * ql)) / q
         m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
         mc = (m1 if m1 > 0.0 else 1.0)
         log1_x0 = (mc * 4294967296.0 if mc < 2.3283064365386963e-10 else mc)
@@ -674,12 +668,6 @@ def friction_array(k):
 
 
 def _piece_friction_array_0(k):
-    q = 1.0 * 1.0
-    a1 = 1.0 - 1.0
-    s1 = 1.0 + 1.0
-    nh = a1 * s1
-    t1 = nh / q
-    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
     m1 = (1.0 - k) * (1.0 + k)
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
@@ -723,8 +711,8 @@ def _piece_friction_array_1(k):
     nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
     t1 = nh / q
-    rm = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rm + nl) - (t1 * ql)) / q
+    rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
+    c1 = ((rq1 + nl) - (t1 * ql)) / q
     m1 = t1 + c1
     mc = numpy.where(m1 > 0.0, m1, 1.0)
     log1_x0 = numpy.where(mc < 2.3283064365386963e-10, mc * 4294967296.0, mc)
