@@ -94,6 +94,8 @@ ARTIFACTS: tuple[Artifact, ...] = (
     Artifact("numeric/_slip_model_generated.py", "generate.model_choice", "build_module"),
     Artifact("numeric/_slip_model_measured.py", "generate.model_choice", "committed_data_source", "data_problems",
              fix="python -m contensou_sym.generate.model_choice"),
+    Artifact("generate/_uniform_kernel_data.py", "generate.uniform_kernels", "committed_data_source", "data_problems",
+             fix="python -m contensou_sym.generate.uniform_kernels"),
     Artifact("numeric/_uniform_generated.py", "generate.uniform_kernels", "numeric_source"),
     Artifact("c/contensou.h", "generate.c_export", "header_source"),
     Artifact("c/contensou.c", "generate.c_export", "c_source"),
