@@ -27,7 +27,7 @@ import pytest
 from contensou_sym import cli, verify
 
 SRC = Path(cli.__file__).resolve().parent
-SUBCOMMANDS = ("verify", "report", "regenerate", "bench", "simulate", "plot", "mujoco")
+SUBCOMMANDS = ("verify", "report", "regenerate", "export", "bench", "simulate", "plot", "mujoco")
 
 
 def run(argv: list[str]) -> tuple[int, str, str]:
