@@ -33,13 +33,16 @@ PACKAGE = Path(contensou_sym.__file__).resolve().parent
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 
 #: committed data, not code (and the generated modules, ``_*_generated.py``)
-DATA = ("generate/_ladder_data.py", "generate/_split_ladder_data.py", "numeric/_slip_model_measured.py")
+DATA = ("generate/_ladder_data.py", "generate/_split_ladder_data.py", "generate/_friction_kernel_data.py",
+        "generate/_uniform_kernel_data.py", "numeric/_slip_model_measured.py")
 
 #: Modules (paths under src/contensou_sym, fnmatch patterns) whose examples are not written yet:
-#: others are rewriting them.  To be emptied.
+#: the float64 kernels and their builders, rewritten last.  To be emptied.
 PENDING = (
-    "generate/emit.py", "generate/uniform_kernels.py", "generate/split_laws.py",
-    "numeric/friction.py", "numeric/uniform.py", "numeric/laws.py", "numeric/_kernels.py",
+    "derive/hertz_fits.py", "derive/minimax.py", "derive/uniform_fits.py",
+    "generate/c_export.py", "generate/friction_kernels.py", "generate/logarithm.py", "generate/rounding.py",
+    "generate/straight_line.py", "generate/uniform_kernels.py", "generate/split_laws.py",
+    "numeric/hertz.py", "numeric/uniform.py", "numeric/laws.py", "numeric/_kernels.py", "numeric/_validate.py",
     "numeric/similarity.py", "numeric/sphere.py",
 )
 
