@@ -93,6 +93,7 @@ def _mp_quad1d(name: str) -> Callable:
 def _reference_2d(name: str) -> Callable | None:
     try:
         from .. import reference as ref
+        from ..reference.law import _friction_law
     except ImportError:
         return None
     fn = getattr(ref, name, None)
@@ -101,7 +102,7 @@ def _reference_2d(name: str) -> Callable | None:
 
     def run_(ks):
         # the reference caches one quadrature for F, M and M_h: clear it so each is timed cold
-        ref._friction_law.cache_clear()
+        _friction_law.cache_clear()
         return np.array([float(fn(float(x), dps=20)) if not math.isinf(x) else float(LIMITS[name])
                          for x in ks])
     return run_
