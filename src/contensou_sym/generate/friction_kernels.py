@@ -45,6 +45,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
 from pathlib import Path
+from typing import Sequence
 
 import mpmath
 import sympy as sp
@@ -583,19 +584,25 @@ def accuracy_table(meas: dict) -> list[str]:
     return rows + [""] + notes if notes else rows
 
 
-def _loop_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
-    """The numba loop: both pieces for every k and a select (no branch, so it vectorises);
-    returns the number of k that are not ≥ 0 (the wrapper raises then)."""
-    inner, outer = inner_program(names), outer_program(names)
-    outs = ", ".join(f"out{j}" for j in range(len(names)))
+def loop_lines(fname: str, n_outputs: int, doc: str, body: list[str], values: Sequence[str]) -> list[str]:
+    """The numba loop ``{fname}_loop(karr, out0, …)``: for each k the printed statements ``body``
+    (indented for the loop), then ``out_j[i] = values[j]``; returns the number of k that are not ≥ 0
+    (the wrapper raises then)."""
+    outs = ", ".join(f"out{j}" for j in range(n_outputs))
     lines = ["@jit", f"def {fname}_loop(karr, {outs}):",
              f'    """{doc}: fill {outs} from karr; return the number of karr[i] that are not >= 0."""',
              "    bad = 0", "    for i in range(karr.shape[0]):", "        k = karr[i]", "        bad += not k >= 0.0"]
-    lines += scalar_lines(inner.body, "        ") + scalar_lines(outer.body, "        ")
-    for j, (a, b) in enumerate(zip(inner.outputs, outer.outputs)):
-        lines.append(f"        out{j}[i] = {a} if k <= 1.0 else {b}")
-    lines.append("    return bad")
-    return lines
+    lines += body
+    lines += [f"        out{j}[i] = {v}" for j, v in enumerate(values)]
+    return lines + ["    return bad"]
+
+
+def _loop_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
+    """The numba loop: both pieces for every k and a select (no branch, so it vectorises)."""
+    inner, outer = inner_program(names), outer_program(names)
+    body = scalar_lines(inner.body, "        ") + scalar_lines(outer.body, "        ")
+    return loop_lines(fname, len(names), doc, body,
+                      [f"{a} if k <= 1.0 else {b}" for a, b in zip(inner.outputs, outer.outputs)])
 
 
 def _scalar_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
@@ -622,21 +629,19 @@ def _twin_pieces(names: tuple[str, ...]) -> list[tuple[str, Program]]:
             (f"~(k <= {K_BIG!r})", specialize(outer, {"k": (math.nextafter(K_BIG, math.inf), math.inf)}))]
 
 
-def _array_function(fname: str, names: tuple[str, ...], doc: str) -> list[str]:
-    """The NumPy twin: each piece on the indices of its own k, in blocks of NP_BLOCK, scattered back
-    (a NaN goes to the last piece and comes out NaN)."""
-    nn = len(names)
-    pieces_ = _twin_pieces(names)
-    fns = ", ".join(f"(numpy.flatnonzero({mask}), _piece_{fname}_array_{i})" for i, (mask, _) in enumerate(pieces_))
+def twin_lines(fname: str, pieces: Sequence[tuple[str, Program]], n_outputs: int, doc: str) -> list[str]:
+    """The NumPy twin ``{fname}_array(k)``: each piece (mask, program) on the indices of its own k, in
+    blocks of NP_BLOCK, scattered back (a NaN goes to the last piece and comes out NaN)."""
+    fns = ", ".join(f"(numpy.flatnonzero({mask}), _piece_{fname}_array_{i})" for i, (mask, _) in enumerate(pieces))
     lines = [f"def {fname}_array(k):", f'    """{doc} (NumPy)."""',
-             f"    outs = tuple(numpy.empty_like(k) for _ in range({nn}))",
+             f"    outs = tuple(numpy.empty_like(k) for _ in range({n_outputs}))",
              f"    for idx, fn in ({fns}):",
              f"        for lo in range(0, idx.size, {NP_BLOCK}):",
              f"            j = idx[lo:lo + {NP_BLOCK}]",
              "            vals = fn(k[j])"]
-    lines += [f"            outs[{j}][j] = vals[{j}]" for j in range(nn)]
+    lines += [f"            outs[{j}][j] = vals[{j}]" for j in range(n_outputs)]
     lines.append("    return outs")
-    for i, (_, prog) in enumerate(pieces_):
+    for i, (_, prog) in enumerate(pieces):
         lines += ["", "", f"def _piece_{fname}_array_{i}(k):"]
         lines += array_lines(prog.body, "    ")
         lines.append(f"    return ({', '.join(prog.outputs)},)")
@@ -711,7 +716,7 @@ def _body() -> list[str]:
     for fname, names, doc in FUNCTIONS:
         lines += ["", ""] + _loop_function(fname, names, doc)
         lines += ["", ""] + _scalar_function(fname, names, doc)
-        lines += ["", ""] + _array_function(fname, names, doc)
+        lines += ["", ""] + twin_lines(fname, _twin_pieces(names), len(names), doc)
     lines += _pade_lines()
     return lines
 
