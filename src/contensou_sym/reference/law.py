@@ -63,7 +63,7 @@ from .gauss_legendre import gauss_legendre
 from .inputs import check_dps, check_pressure, parse_k, show
 from .tanh_sinh import TANH_SINH, integrate, nodes
 
-__all__ = ["force", "transverse_force", "moment", "moment_about_ic", "normal_load"]
+__all__ = ["force", "transverse_force", "moment", "moment_about_ic", "normal_load", "clear_cache"]
 
 _GUARD = 10  # extra working digits beyond the requested dps
 
@@ -264,6 +264,18 @@ def force(k: object, dps: int = 50, pressure: str = "hertz", ball: bool = False)
     if _flag(ball):
         return _ball(k, dps, pressure, 0, "F")
     return _friction_law(parse_k(k), check_dps(dps), check_pressure(pressure))[0]
+
+
+def clear_cache() -> None:
+    """Forget the quadratures kept for F, T, M and M_h (one is shared by the four at each k), so
+    that the next call computes its own: for timing the reference cold.
+
+    >>> _ = force("0.5", dps=20)
+    >>> clear_cache()
+    >>> _friction_law.cache_info().currsize
+    0
+    """
+    _friction_law.cache_clear()
 
 
 def transverse_force(k: object, dps: int = 50, pressure: str = "hertz") -> mpf:

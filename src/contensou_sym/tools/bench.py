@@ -93,7 +93,7 @@ def _mp_quad1d(name: str) -> Callable:
 def _reference_2d(name: str) -> Callable | None:
     try:
         from .. import reference as ref
-        from ..reference.law import _friction_law
+        from ..reference.law import clear_cache
     except ImportError:
         return None
     fn = getattr(ref, name, None)
@@ -102,7 +102,7 @@ def _reference_2d(name: str) -> Callable | None:
 
     def run_(ks):
         # the reference caches one quadrature for F, M and M_h: clear it so each is timed cold
-        _friction_law.cache_clear()
+        clear_cache()
         return np.array([float(fn(float(x), dps=20)) if not math.isinf(x) else float(LIMITS[name])
                          for x in ks])
     return run_
