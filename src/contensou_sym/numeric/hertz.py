@@ -48,7 +48,12 @@ def _gen() -> ModuleType:
 
 
 def backend() -> str:
-    """``"numba"`` or ``"numpy"``: which path evaluates the law in this process."""
+    """``"numba"`` or ``"numpy"``: which path evaluates the law in this process (the numbers are the
+    same bit for bit on both).
+
+    >>> backend() in ("numba", "numpy")
+    True
+    """
     from ._kernels import BACKEND
 
     return BACKEND
@@ -63,7 +68,34 @@ def force(k: Any, pressure: str = "hertz", *, out: np.ndarray | None = None) -> 
     """F/(Nf), eq. (1.3): (3π/32) k (4 − k²) for k ≤ 1; for k > 1
     (3k/16 + 3/(8k)) sqrt(k² − 1) + (3k/4 − 3k³/16) asin(1/k); F(∞) = 1.  A few ulp.
     ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`.  ``out``: a float64
-    array of k's shape that receives the result (NumPy's convention; it is returned)."""
+    array of k's shape that receives the result (NumPy's convention; it is returned).
+
+    F(0) = 0, F(1) = 9π/32, F(∞) = 1, slope 3π/8 at 0, and F(2) = 9√3/16 (the asin term vanishes
+    there), to within 2^−52 relative (mpmath):
+
+    >>> print(force(0.0), force(1.0), 9 * np.pi / 32, force(np.inf))
+    0.0 0.8835729338221293 0.8835729338221293 1.0
+    >>> print(force(1e-10) / 1e-10, 3 * np.pi / 8)
+    1.1780972450961724 1.1780972450961724
+    >>> import mpmath
+    >>> with mpmath.workdps(30):
+    ...     exact = 9 * mpmath.sqrt(3) / 16
+    ...     print(abs(force(2.0) - exact) / exact < 2.0**-52)
+    True
+    >>> force([0.0, 0.5, 2.0, np.inf])
+    array([0.        , 0.55223308, 0.97427858, 1.        ])
+    >>> out = np.empty(2)
+    >>> force(np.array([0.5, 2.0]), out=out) is out, out
+    (True, array([0.55223308, 0.97427858]))
+    >>> force(-1.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: k must be non-negative, got min -1.0
+    >>> force(1.0, pressure="flat")
+    Traceback (most recent call last):
+        ...
+    ValueError: pressure must be one of 'hertz', 'uniform', got 'flat'
+    """
     if _uniform(pressure):
         return uniform.force(k, out=out)
     return _evaluate("force", 1, k, out)[0]
@@ -72,7 +104,23 @@ def force(k: Any, pressure: str = "hertz", *, out: np.ndarray | None = None) -> 
 def moment(k: Any, pressure: str = "hertz", *, out: np.ndarray | None = None) -> np.ndarray | np.float64:
     """M/(Nfε) about the contact centre, eq. (1.5): (3π/128)(3k⁴ − 8k² + 8) for k ≤ 1; for k > 1
     (9/32 − 9k²/64) sqrt(k² − 1) + (9k⁴/64 − 3k²/8 + 3/8) asin(1/k); M ~ 1/(5k), M(∞) = 0.
-    ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
+    ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`.
+
+    M(0) = 3π/16 (pure pivoting), M(1) = 9π/128, M(∞) = 0 with kM → 1/5, and
+    M(2) = 3π/16 − 9√3/32, to within 2^−52 relative (mpmath):
+
+    >>> print(moment(0.0), 3 * np.pi / 16, moment(1.0), 9 * np.pi / 128, moment(np.inf))
+    0.5890486225480862 0.5890486225480862 0.22089323345553233 0.22089323345553233 0.0
+    >>> print(1e8 * moment(1e8))
+    0.2
+    >>> import mpmath
+    >>> with mpmath.workdps(30):
+    ...     exact = 3 * mpmath.pi / 16 - 9 * mpmath.sqrt(3) / 32
+    ...     print(abs(moment(2.0) - exact) / exact < 2.0**-52)
+    True
+    >>> print(moment(0.0, pressure="uniform"))                     # flat punch: M(0) = 2/3
+    0.6666666666666666
+    """
     if _uniform(pressure):
         return uniform.moment(k, out=out)
     return _evaluate("moment", 1, k, out)[0]
@@ -82,7 +130,18 @@ def moment_about_ic(k: Any, pressure: str = "hertz", *, out: np.ndarray | None =
     """M_h/(Nfε) about the instantaneous centre of velocities, = M + kF:
     (3π/128)(8 + 8k² − k⁴) for k ≤ 1; (21/32 + 3k²/64) sqrt(k² − 1)
     + (3/8 + 3k²/8 − 3k⁴/64) asin(1/k) for k > 1; M_h ~ k, M_h(∞) = ∞.
-    ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`."""
+    ``pressure="uniform"``: the flat-punch law of :mod:`numeric.uniform`.
+
+    M_h(0) = M(0) = 3π/16, M_h(1) = 45π/128, M_h(∞) = ∞; at k = 2, M + kF = 3π/16 + 27√3/32:
+
+    >>> print(moment_about_ic(0.0), moment_about_ic(1.0), 45 * np.pi / 128, moment_about_ic(np.inf))
+    0.5890486225480862 1.1044661672776617 1.1044661672776617 inf
+    >>> print(moment_about_ic(2.0), 3 * np.pi / 16 + 27 * np.sqrt(3) / 32)
+    2.0504664914343262 2.0504664914343262
+    >>> k = np.array([0.5, 2.0, 10.0])
+    >>> np.allclose(moment_about_ic(k), moment(k) + k * force(k), rtol=1e-15, atol=0)
+    True
+    """
     if _uniform(pressure):
         return uniform.moment_about_ic(k, out=out)
     return _evaluate("moment_about_ic", 1, k, out)[0]
@@ -93,7 +152,26 @@ def friction(k: Any, pressure: str = "hertz", *, out: tuple[np.ndarray, np.ndarr
     """(F/(Nf), M/(Nfε)), eqs. (1.3) and (1.5), computed together (one pass, shared work).
 
     ``out=(F_out, M_out)``: float64 arrays of k's shape that receive the results (NumPy's
-    convention; they are returned): a loop over time steps so touches no new memory."""
+    convention; they are returned): a loop over time steps so touches no new memory.
+
+    The same numbers as :func:`force` and :func:`moment`, bit for bit:
+
+    >>> k = np.array([0.0, 0.5, 1.0, 2.0, np.inf])
+    >>> F, M = friction(k)
+    >>> F, M
+    (array([0.        , 0.55223308, 0.88357293, 0.97427858, 1.        ]),
+     array([0.58904862, 0.45559229, 0.22089323, 0.10190933, 0.        ]))
+    >>> np.array_equal(F, force(k)), np.array_equal(M, moment(k))
+    (True, True)
+    >>> out = (np.empty(5), np.empty(5))
+    >>> F2, M2 = friction(k, out=out)
+    >>> F2 is out[0], M2 is out[1], np.array_equal(F2, F)
+    (True, True, True)
+    >>> friction(k, out=np.empty(5))
+    Traceback (most recent call last):
+        ...
+    ValueError: out must be a tuple of 2 arrays (one per result), got 1
+    """
     if _uniform(pressure):
         return uniform.friction(k, out=out)
     F, M = _evaluate("friction", 2, k, out)
@@ -101,12 +179,30 @@ def friction(k: Any, pressure: str = "hertz", *, out: tuple[np.ndarray, np.ndarr
 
 
 def force_pade(k: Any) -> np.ndarray | np.float64:
-    """Eq. (1.4): F/(Nf) ≈ 3πk/(8 + 3πk)."""
+    """Eq. (1.4): F/(Nf) ≈ 3πk/(8 + 3πk).
+
+    The two-point fit: the exact law's slope 3π/8 at 0 and its limit 1 at ∞, but 39% low near
+    k = 0.9 (``laws.ladder("force")[0].max_error``):
+
+    >>> print(force_pade(1.0), 3 * np.pi / (8 + 3 * np.pi), force(1.0))
+    0.5408836762217907 0.5408836762217907 0.8835729338221293
+    >>> print(force_pade(0.0), force_pade(np.inf), force_pade(1e-20) / 1e-20, 3 * np.pi / 8)
+    0.0 1.0 1.1780972450961724 1.1780972450961724
+    """
     return _evaluate("force_pade", 1, k)[0]
 
 
 def moment_pade(k: Any) -> np.ndarray | np.float64:
-    """Eq. (1.6): M/(Nfε) ≈ 3π/(16 + 15πk)."""
+    """Eq. (1.6): M/(Nfε) ≈ 3π/(16 + 15πk).
+
+    Exact at both ends, M(0) = 3π/16 and kM → 1/5, 48% off at k ≈ 0.54
+    (``laws.ladder("moment")[0].max_error``):
+
+    >>> print(moment_pade(1.0), 3 * np.pi / (16 + 15 * np.pi), moment(1.0))
+    0.14930603912490537 0.14930603912490537 0.22089323345553233
+    >>> print(moment_pade(0.0), moment_pade(np.inf), 1e20 * moment_pade(1e20))    # kM: 1/5 to an ulp
+    0.5890486225480862 0.0 0.19999999999999998
+    """
     return _evaluate("moment_pade", 1, k)[0]
 
 
@@ -147,6 +243,41 @@ def contact_friction(v: Any, omega: Any, eps: Any, N: Any, f: Any, *, at_rest: s
     the fits (1.4), (1.6) instead of the exact law.  Any finite inputs: |v|, k and the products
     are formed without intermediate overflow or underflow, so a result that is a float is
     returned as one (e.g. the moment ε²|ω|N f/(5|v|) when k overflows).
+
+    Pure sliding, pure pivoting (−(3π/16) N f ε), and k = |v|/(ε|ω|) = 1 with the spin negative
+    (force −N f (9π/32) v/|v|, moment +N f ε (9π/128)):
+
+    >>> fvec, mom = contact_friction([3.0, 4.0], 0.0, 0.01, 2.0, 0.5)
+    >>> print(fvec, mom == 0)
+    [-0.6 -0.8] True
+    >>> fvec, mom = contact_friction([0.0, 0.0], 2.0, 0.01, 2.0, 0.5)
+    >>> print(np.all(fvec == 0), mom, -3 * np.pi / 16 * 0.01)
+    True -0.005890486225480863 -0.005890486225480863
+    >>> fvec, mom = contact_friction([0.3, 0.4], -5.0, 0.1, 2.0, 0.5)
+    >>> fvec, round(float(mom), 15), round(0.1 * 9 * np.pi / 128, 15)
+    (array([-0.53014376, -0.70685835]), 0.022089323345553, 0.022089323345553)
+    >>> np.allclose(fvec, -9 * np.pi / 32 * np.array([0.6, 0.8]), rtol=1e-15, atol=0)
+    True
+    >>> fvec, mom = contact_friction([0.3, 0.4], -5.0, 0.1, 2.0, 0.5, law="pade")   # (1.4), (1.6) at k = 1
+    >>> fvec, round(float(mom), 15), round(0.1 * 3 * np.pi / (16 + 15 * np.pi), 15)
+    (array([-0.32453021, -0.43270694]), 0.014930603912491, 0.014930603912491)
+
+    k = 10^320 is not a float, the result is: ε²|ω|N f/(5|v|) = 2·10^−31:
+
+    >>> fvec, mom = contact_friction([1e300, 0.0], 1e-10, 1e-10, 1e150, 1e150)
+    >>> print(f"{fvec[0]:.12e} {mom:.12e}")
+    -1.000000000000e+300 -2.000000000000e-31
+
+    At rest:
+
+    >>> contact_friction([0.0, 0.0], 0.0, 0.01, 2.0, 0.5)
+    Traceback (most recent call last):
+        ...
+    ValueError: v = 0 and omega = 0: the friction law has no limit at rest (pass at_rest='zero' or 'nan'
+    to choose a value)
+    >>> contact_friction([[0.0, 0.0], [3.0, 4.0]], [0.0, 0.0], 0.01, 2.0, 0.5, at_rest="nan")[0]
+    array([[ nan,  nan],
+           [-0.6, -0.8]])
     """
     choice("at_rest", at_rest, AT_REST)
     choice("law", law, ("exact", "pade"))
