@@ -32,7 +32,19 @@ __all__ = ["jit", "jit_contract", "BACKEND", "Kernel", "product_error", "dekker_
 
 def dekker_product_error(a, b):
     """a·b − fl(a·b) by Dekker's splitting (exact barring overflow); a square (``b is a``)
-    splits its factor once."""
+    splits its factor once.
+
+    fl(1/3)·3 = 1 − 2⁻⁵⁴ rounds to 1; the error is exact (rational arithmetic):
+
+    >>> a, b = 1 / 3, 3.0
+    >>> a * b, dekker_product_error(a, b) == -2.0**-54
+    (1.0, True)
+    >>> from fractions import Fraction
+    >>> Fraction(a) * Fraction(b) - Fraction(a * b) == Fraction(dekker_product_error(a, b))
+    True
+    >>> dekker_product_error(0.1, 0.1) == product_error(0.1, 0.1)         # the fma of compiled code
+    True
+    """
     p = a * b
     c = 134217729.0 * a
     ah = c - (c - a)
@@ -50,7 +62,16 @@ _fma: Any = None  # the llvm.fma intrinsic, defined when numba is imported (see 
 
 
 def _fma_product_error(a, b):
-    """a·b − fl(a·b) = fma(a, b, −fl(a·b)), exact (compiled code only)."""
+    """a·b − fl(a·b) = fma(a, b, −fl(a·b)), exact (compiled code only): the numba path's
+    ``product_error``, the same numbers as :func:`dekker_product_error`.
+
+    >>> from fractions import Fraction
+    >>> a, b = 0.1, 0.3
+    >>> Fraction(a) * Fraction(b) - Fraction(a * b) == Fraction(product_error(a, b))
+    True
+    >>> product_error(a, b) == dekker_product_error(a, b)
+    True
+    """
     return _fma(a, b, -(a * b))
 
 
@@ -94,7 +115,19 @@ class Kernel:
 
     ``py_func`` is the Python function; ``dispatcher`` the numba dispatcher (created on first
     access); calling the kernel calls the dispatcher.  ``fallback`` replaces ``py_func`` when numba
-    does not import."""
+    does not import.  With numba installed (and ``CONTENSOU_SYM_NO_NUMBA`` unset) :func:`jit` is
+    this class; otherwise it is the identity, so ``jit(f)(x)`` is ``f(x)`` either way:
+
+    >>> kernel = Kernel(dekker_product_error)
+    >>> kernel
+    <Kernel dekker_product_error (not compiled)>
+    >>> kernel(0.1, 0.3) == dekker_product_error(0.1, 0.3), kernel
+    (True, <Kernel dekker_product_error (compiled)>)
+    >>> kernel.py_func is dekker_product_error
+    True
+    >>> jit(dekker_product_error)(0.1, 0.3) == dekker_product_error(0.1, 0.3)
+    True
+    """
 
     def __init__(self, py_func: Callable, fallback: Callable | None = None, **options: Any) -> None:
         self.py_func = py_func
@@ -152,6 +185,25 @@ def evaluate(k: Any, array: Callable, nout: int = 1, loop: Callable | None = Non
     (an array, or a tuple of ``nout``, of k's shape and dtype float64,
     :func:`._validate.output_arrays`) receives the results, which are then those arrays (the
     compiled loop writes into them directly when they are contiguous: no new memory is touched).
+
+    Any NumPy function of k ≥ 0 (``loop`` None), or a generated kernel and its loop:
+
+    >>> import numpy as np
+    >>> evaluate([1.0, 4.0], np.sqrt)
+    [array([1., 2.])]
+    >>> (x,) = evaluate(4.0, np.sqrt)
+    >>> type(x).__name__, float(x)
+    ('float64', 2.0)
+    >>> out = np.empty(2)
+    >>> evaluate([1.0, 4.0], np.sqrt, out=out)[0] is out
+    True
+    >>> from contensou_sym.numeric import _friction_generated as g
+    >>> evaluate([0.0, 1.0], g.friction_array, 2, g.friction_loop)       # (F, M) at k = 0 and 1
+    [array([0.        , 0.88357293]), array([0.58904862, 0.22089323])]
+    >>> evaluate([1.0, -4.0], np.sqrt)
+    Traceback (most recent call last):
+        ...
+    ValueError: k must be non-negative, got min -4.0
     """
     import numpy as np
 

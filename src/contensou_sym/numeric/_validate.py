@@ -92,7 +92,31 @@ def restore(result: np.ndarray, like: np.ndarray) -> np.ndarray | np.float64:
 def output_arrays(out: Any, shape: tuple, nout: int) -> tuple[np.ndarray, ...]:
     """``out`` (NumPy's convention: an array, or a tuple of ``nout`` arrays, for a function of
     ``nout`` results) checked to be writeable float64 ndarrays of the result's ``shape``;
-    ``ValueError`` naming ``out`` otherwise."""
+    ``ValueError`` naming ``out`` otherwise.
+
+    >>> F, M = np.empty(3), np.empty(3)
+    >>> [a is b for a, b in zip(output_arrays((F, M), (3,), 2), (F, M))]
+    [True, True]
+    >>> output_arrays(F, (3,), 1)[0] is F
+    True
+    >>> output_arrays(F, (3,), 2)
+    Traceback (most recent call last):
+        ...
+    ValueError: out must be a tuple of 2 arrays (one per result), got 1
+    >>> output_arrays(np.empty(3, dtype=np.float32), (3,), 1)
+    Traceback (most recent call last):
+        ...
+    ValueError: out must have dtype float64, got float32
+    >>> output_arrays(F.reshape(1, 3), (3,), 1)
+    Traceback (most recent call last):
+        ...
+    ValueError: out must have the shape of the result (3,), got (1, 3)
+    >>> F.flags.writeable = False
+    >>> output_arrays(F, (3,), 1)
+    Traceback (most recent call last):
+        ...
+    ValueError: out must be writeable
+    """
     arrays = out if isinstance(out, tuple) else (out,)
     if len(arrays) != nout:
         raise ValueError(f"out must be a tuple of {nout} arrays (one per result), got {len(arrays)}")
