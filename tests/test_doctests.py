@@ -42,7 +42,7 @@ PENDING = (
     "derive/hertz_fits.py", "derive/minimax.py", "derive/uniform_fits.py",
     "generate/c_export.py", "generate/friction_kernels.py", "generate/logarithm.py", "generate/rounding.py",
     "generate/straight_line.py", "generate/uniform_kernels.py", "generate/split_laws.py",
-    "numeric/laws.py", "numeric/_kernels.py",
+    "numeric/_kernels.py",
     "numeric/similarity.py", "numeric/sphere.py",
 )
 

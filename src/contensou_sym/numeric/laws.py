@@ -80,7 +80,23 @@ class RationalLaw:
     k ∈ [0, ∞] (the law with exact coefficients; ``proved``: the bound is the upper end of a
     ball-arithmetic enclosure), attained near ``k_at_max``; ``float64_error`` bounds what the
     rounding of its float64 kernel adds to that (relative to the exact law; proved a priori,
-    ``float64_proved``); :attr:`cost` its weighted operation count."""
+    ``float64_proved``); :attr:`cost` its weighted operation count.
+
+    The first rung is the fit (1.4), F = 3πk/(8 + 3πk) = (3π/8) t/(1 + (3π/8 − 1) t) in
+    t = k/(1 + k); its bound is attained (to rounding) at ``k_at_max``:
+
+    >>> r = ladder("force")[0]
+    >>> r.name, r.num, r.den
+    ('pade[1/1]', (1.1780972450961724,), (1.0, 0.17809724509617247))
+    >>> print(r(1.0), 3 * np.pi / (8 + 3 * np.pi), r(0.0), r(np.inf))
+    0.5408836762217907 0.5408836762217907 0.0 1.0
+    >>> from contensou_sym.numeric.hertz import force
+    >>> f"{r.max_error:.6f}", r.proved, f"{abs(r(r.k_at_max) / force(r.k_at_max) - 1):.6f}"
+    ('0.391400', True, '0.391400')
+    >>> out = np.empty(2)
+    >>> r(np.array([0.5, 2.0]), out=out) is out, out
+    (True, array([0.37069264, 0.70204349]))
+    """
 
     key: str
     name: str
@@ -111,7 +127,20 @@ class SplitLaw(RationalLaw):
     M = P(y)/k with y = sqrt(1 − 1/k²); ``num`` holds the coefficients of P in increasing powers
     of y − ``centre``, ``den`` is (1.0,), ``n`` the degree of P.  ``max_error`` bounds the max
     relative approximation error over k ∈ (1, ∞] (proved; attained near ``k_at_max``),
-    ``float64_error`` is the measured evaluation error ``SPLIT_FLOAT64_REL``."""
+    ``float64_error`` is the measured evaluation error ``SPLIT_FLOAT64_REL``.
+
+    >>> s = split_ladder("force")[3]
+    >>> s.name, s.n, s.den, s.proved, s.float64_proved
+    ('split[y^9]', 9, (1.0,), True, False)
+    >>> from contensou_sym.numeric.hertz import force
+    >>> k = np.array([0.0, 0.25, 0.5, 1.0])                 # k ≤ 1: the exact law's polynomial
+    >>> np.array_equal(s(k), force(k))
+    True
+    >>> k = 1 + np.geomspace(1e-12, 1e6, 2001)              # k > 1: within the proved bound
+    >>> err = np.max(np.abs(s(k) / force(k) - 1))
+    >>> f"{s.max_error:.4e}", f"{err:.4e}", bool(err <= total_error(s))
+    ('4.0281e-07', '4.0281e-07', True)
+    """
 
     centre: float = 0.0
 
@@ -125,13 +154,31 @@ _SPLIT = tuple(SplitLaw(key, name, q, d, coeffs, (1.0,), err, kmax, SPLIT_FLOAT6
 
 
 def ladder(quantity: str) -> tuple[RationalLaw, ...]:
-    """The committed laws for ``"force"`` or ``"moment"``, by increasing degree."""
+    """The committed laws for ``"force"`` or ``"moment"``, by increasing degree.
+
+    >>> [r.name for r in ladder("force")][:4], len(ladder("force")), len(ladder("moment"))
+    (['pade[1/1]', 'minimax[1/1]', 'pade[2/2]', 'minimax[2/2]'], 14, 13)
+    >>> m = ladder("moment")[0]                                # the fit (1.6), 3π/(16 + 15πk)
+    >>> print(m.name, m(0.0), 3 * np.pi / 16, m(1.0), 3 * np.pi / (16 + 15 * np.pi), m(np.inf))
+    pade[0/1] 0.5890486225480862 0.5890486225480862 0.14930603912490537 0.14930603912490537 0.0
+    >>> ladder("torque")
+    Traceback (most recent call last):
+        ...
+    ValueError: quantity must be one of 'force', 'moment', got 'torque'
+    """
     choice("quantity", quantity, ("force", "moment"))
     return tuple(r for r in _LADDER if r.quantity == quantity)
 
 
 def split_ladder(quantity: str) -> tuple[SplitLaw, ...]:
-    """The committed split laws for ``"force"`` or ``"moment"``, by increasing degree."""
+    """The committed split laws for ``"force"`` or ``"moment"``, by increasing degree (6 to 23;
+    the last ones' proved errors are below the float64 floor).
+
+    >>> [(r.name, f"{r.max_error:.1e}") for r in split_ladder("force")[::6]]
+    [('split[y^6]', '2.7e-04'), ('split[y^12]', '1.2e-09'), ('split[y^18]', '1.8e-14')]
+    >>> split_ladder("moment")[-1].name, f"{split_ladder('moment')[-1].max_error:.1e}"
+    ('split[y^23]', '3.7e-17')
+    """
     choice("quantity", quantity, ("force", "moment"))
     return tuple(r for r in _SPLIT if r.quantity == quantity)
 
@@ -150,7 +197,23 @@ class Law:
     error plus its ``float64_error``; plus 2^−1074 absolute where a value is subnormal), ``cost``
     (weighted operation
     count per value of those quantities, :mod:`contensou_sym.numeric.cost`), ``name``.  A quantity the tolerance was not asked for is
-    evaluated by the exact law."""
+    evaluated by the exact law.
+
+    >>> chosen = law(1e-6)
+    >>> chosen.name, f"{chosen.max_error:.4g}", chosen.cost, chosen.proved     # split rungs: float64 error measured
+    ('force split[y^9], moment split[y^10]', '4.224e-07', 98, False)
+    >>> k = np.geomspace(1e-3, 1e3, 1001)
+    >>> F, M = chosen.force_and_moment(k)                    # one pass: the values of .force, .moment
+    >>> np.array_equal(F, chosen.force(k)), np.array_equal(M, chosen.moment(k))
+    (True, True)
+    >>> from contensou_sym.numeric.hertz import force, moment
+    >>> float(np.max(np.abs(F / force(k) - 1))) <= chosen.max_error
+    True
+    >>> float(np.max(np.abs(M / moment(k) - 1))) <= chosen.max_error
+    True
+    >>> law(1e-3).name, law(1e-3).proved                     # ladder rungs: both errors proved
+    ('force minimax[5/5], moment minimax[6/7]', True)
+    """
 
     name: str
     max_error: float
@@ -195,12 +258,24 @@ class Law:
 
 
 def exact_cost(quantity: str) -> int:
-    """Weighted operation count per value of the exact law's kernel for ``quantity``."""
+    """Weighted operation count per value of the exact law's kernel for ``quantity``.
+
+    >>> exact_cost("force"), exact_cost("moment"), law(1e-15).cost
+    (54, 56, 110)
+    """
     return kernel_cost(quantity)
 
 
 def total_error(r: RationalLaw) -> float:
-    """Proved approximation error plus the float64 evaluation error of the rung's kernel."""
+    """Proved approximation error plus the float64 evaluation error of the rung's kernel.
+
+    >>> r = ladder("force")[7]
+    >>> r.name, f"{r.max_error:.4e}", f"{r.float64_error:.1e}", f"{total_error(r):.4e}"
+    ('minimax[4/4]', '3.5774e-03', '6.8e-14', '3.5774e-03')
+    >>> s = split_ladder("force")[-1]                          # degree 23: the rounding dominates
+    >>> f"{s.max_error:.1e}", total_error(s) == s.float64_error + s.max_error, f"{total_error(s):.3e}"
+    ('2.2e-18', True, '1.779e-15')
+    """
     return r.max_error + r.float64_error
 
 
@@ -222,6 +297,21 @@ def law(tol: float, quantity: str = "both") -> Law:
     ``max_error`` is then the larger error, ``cost`` the sum).  Candidates are the ladder's
     laws, the split laws and the exact law (error ``EXACT_MAX_REL``); ``tol`` must be a real number ≥
     ``EXACT_MAX_REL`` (below that nothing in float64 qualifies).
+
+    >>> law(1e-6).name, law(1e-2).name
+    ('force split[y^9], moment split[y^10]', 'force minimax[4/4], moment minimax[3/4]')
+    >>> law(1e-6, "force").name, law(1e-6, "force").cost, law(1e-6, "force").moment_law is None
+    ('force split[y^9]', 47, True)
+
+    At 1e-9 the first split rung good enough for the force (degree 13, cost 55) costs more than
+    the exact law (54):
+
+    >>> law(1e-9).name, law(1e-9).max_error == EXACT_MAX_REL
+    ('force exact, moment exact', True)
+    >>> law(1e-16)
+    Traceback (most recent call last):
+        ...
+    ValueError: tol must be >= 1e-15 (the float64 accuracy of the exact law), got 1e-16
     """
     quantity = choice("quantity", quantity, QUANTITIES)
     tol = real("tol", tol, finite=False)  # a scalar (0-d arrays too), not bool, not NaN; inf: any law
