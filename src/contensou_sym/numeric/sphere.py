@@ -334,6 +334,34 @@ def stop_time(mu, u0, v0, law="exact"):
 
     Parameters: ``mu`` ∈ (0, 1], ``u0`` = R|ω_z(0)| ≥ 0, ``v0`` = slip speed ≥ 0, broadcast
     together; ``law`` as in the module docstring.  Returns float64 (scalar for scalar input).
+
+    On the axes (3π/7 = 1.346396851538…, 16/(5·0.5) = 6.4), and off them against the mpmath
+    reference (first principles: the model's F, M and a collocation solution of (2.6)):
+
+    >>> print(f"{stop_time(0.5, 0.0, 1.0):.12f} {3 * np.pi / 7:.12f} {stop_time(0.5, 1.0, 0.0):.12f}")
+    1.346396851538 1.346396851538 6.400000000000
+    >>> from contensou_sym import reference
+    >>> tau = stop_time(0.1, 1.0, 1.0)
+    >>> print(f"{tau:.12f}", bool(abs(tau - reference.stop_time(0.1, 1.0, 1.0, dps=20)) < 1e-13 * tau))
+    33.168379093446 True
+    >>> tau = stop_time(0.1, 1.0, 1.0, law="pade")           # the fits (1.4)/(1.6): the closed form
+    >>> print(f"{tau:.12f}", bool(abs(tau - reference.stop_time(0.1, 1.0, 1.0, law="pade", dps=20)) < 1e-13 * tau))
+    33.580186828554 True
+
+    τ* is homogeneous of degree 1 in (u_0, v_0), exactly for powers of two; a law from
+    :func:`contensou_sym.numeric.law` gives τ* to about its own accuracy:
+
+    >>> bool(stop_time(0.1, 2.0, 2.0) == 2 * stop_time(0.1, 1.0, 1.0))
+    True
+    >>> from contensou_sym.numeric import law
+    >>> bool(abs(stop_time(0.1, 1.0, 1.0, law=law(1e-6)) / stop_time(0.1, 1.0, 1.0) - 1) < 1e-6)
+    True
+    >>> stop_time([0.1, 0.5, 1.0], 1.0, [0.0, 1.0, 2.0])    # broadcast; 32 = 16/(5·0.1)
+    array([32.        ,  7.21561619,  4.93058112])
+    >>> stop_time(2.0, 1.0, 1.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: mu must be at most 1.0 (μ = ε/R), got max 2.0
     """
     mu_, u0_, v0_ = _inputs(mu, u0, v0)
     lf = _law(law)
@@ -417,6 +445,21 @@ def orbit(mu, u0, v0, q):
     The exact orbit u = u_0 (q/q_0)^s ((a + bq)/(a + bq_0))^(n_b), v = q u (:func:`similarity.orbit`).
     Requires u0 > 0 and v0 > 0 (on the axes the orbit is the axis itself); q = 0 gives (0, 0),
     the end of slip where every orbit ends.
+
+    >>> u, v = orbit(0.1, 1.0, 1.0, [1.0, 0.5, 0.0])             # q = q_0: the start; q = 0: the end
+    >>> print(np.array2string(u, precision=12), np.array2string(v, precision=12))
+    [1.             0.998939493746 0.            ] [1.             0.499469746873 0.            ]
+
+    The point of :func:`trajectory` (Padé law) at τ = 10 lies on the orbit:
+
+    >>> u, v = trajectory(0.1, 1.0, 1.0, 10.0, law="pade")
+    >>> uo, vo = orbit(0.1, 1.0, 1.0, v / u)
+    >>> bool(np.isclose(uo, u, rtol=1e-14, atol=0) and np.isclose(vo, v, rtol=1e-14, atol=0))
+    True
+    >>> orbit(0.1, 0.0, 1.0, 0.5)
+    Traceback (most recent call last):
+        ...
+    ValueError: u0 and v0 must be positive for orbit (the axes are invariant lines)
     """
     mu_, u0_, v0_, q_ = _inputs(mu, u0, v0, ("q", q))
     if ((u0_ == 0) | (v0_ == 0)).any():
@@ -446,6 +489,26 @@ def trajectory(mu, u0, v0, tau, law="exact"):
     orbit of :func:`contensou_sym.similarity.orbit` and its time quadrature (:func:`_solve`).
     v decays like (τ* − τ)^(1/α_0), 1/α_0 ≈ 14/(5μ²), at the end and underflows to 0 long before
     τ*; u ≈ (5μM(0)/(3π))(τ* − τ).
+
+    Pure sliding, v = v_0 − 7τ/(3π) (1 − 7/(6π) at τ = 1/2), then at rest:
+
+    >>> u, v = trajectory(0.5, 0.0, 1.0, [0.0, 0.5, 10.0])
+    >>> print(u, np.array2string(v, precision=12), f"{1 - 7 / (6 * np.pi):.12f}")
+    [0. 0. 0.] [1.             0.628638466119 0.            ] 0.628638466119
+
+    Off the axes, against the mpmath reference, under the exact law and under the fits:
+
+    >>> from contensou_sym import reference
+    >>> u, v = trajectory(0.1, 1.0, 1.0, 0.2)
+    >>> ur, vr = reference.trajectory(0.1, 1.0, 1.0, 0.2, dps=20)
+    >>> print(f"{u:.12f} {v:.12f}", bool(abs(u - ur) < 1e-14 and abs(v - vr) < 1e-14))
+    0.999770128197 0.851629992902 True
+    >>> u, v = trajectory(0.1, 1.0, 1.0, 0.2, law="pade")
+    >>> ur, vr = reference.trajectory(0.1, 1.0, 1.0, 0.2, law="pade", dps=20)
+    >>> print(f"{u:.12f} {v:.12f}", bool(abs(u - ur) < 1e-14 and abs(v - vr) < 1e-14))
+    0.999779926486 0.863874689954 True
+    >>> [float(x) for x in trajectory(0.1, 1.0, 1.0, 40.0)]      # after τ* ≈ 33.17
+    [0.0, 0.0]
     """
     mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
     u, v = _uv(mu_, u0_, v0_, tau_, _law(law))
@@ -483,6 +546,22 @@ def slip_distance(mu, u0, v0, tau, law="exact"):
     Any law: S = μ C² ∫ t^(2α_0) e^(2c) β dt over the part of the orbit passed (:mod:`.similarity`).
     Padé law: v dτ = (u²/b) ζ P(ζ)/(1+ζ) dlnζ on the exact orbit.  On the slip axis u ≡ 0,
     v_0 τ − (ν/2)τ², ν = 7F(∞)/(3π).  Used by :func:`motion` for the position of the centre.
+
+    Pure sliding: S(1/2) = 1/2 − (7/(6π))/4 and, in all, 3πv_0²/14:
+
+    >>> S = slip_distance(0.5, 0.0, 1.0, [0.5, 100.0])
+    >>> print(np.array2string(S, precision=12), f"{0.5 - 7 / (24 * np.pi):.12f} {3 * np.pi / 14:.12f}")
+    [0.40715961653  0.673198425769] 0.407159616530 0.673198425769
+
+    Under the fits, against the mpmath reference (S(1) and the whole slide), and under the exact law:
+
+    >>> from contensou_sym import reference
+    >>> S = slip_distance(0.1, 1.0, 1.0, [1.0, 100.0], law="pade")
+    >>> ref = [reference.slip_distance(0.1, 1.0, 1.0, t, dps=20) for t in (1.0, 100.0)]
+    >>> print(np.array2string(S, precision=12), max(abs(s - r) for s, r in zip(S, ref)) < 1e-14)
+    [0.666696248195 0.787292911408] True
+    >>> print(np.array2string(slip_distance(0.1, 1.0, 1.0, [1.0, 100.0]), precision=12))
+    [0.629465435233 0.682211924494]
     """
     mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
     S, *_ = _slip_distance_scaled(mu_, u0_, v0_, tau_, _law(law))
@@ -509,7 +588,14 @@ def _slip_distance_scaled(mu, u0, v0, tau, lf=None):
 
 
 class Motion(NamedTuple):
-    """State of the sphere at the times τ (velocities are d/dτ; R the radius)."""
+    """State of the sphere at the times τ (velocities are d/dτ; R the radius).
+
+    >>> Motion._fields
+    ('omega_x', 'omega_y', 'omega_z', 'xdot', 'ydot', 'x', 'y')
+    >>> m = motion(0.1, [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0], 40.0)
+    >>> print(f"{m.omega_z:.12f} {m.xdot:.12f} {m.x:.12f}")
+    0.000000000000 0.714285714286 28.766346264141
+    """
 
     omega_x: np.ndarray
     omega_y: np.ndarray
@@ -534,6 +620,27 @@ def motion(mu, state0, tau, R: float = 1.0, law="exact") -> Motion:
     After τ* the sphere rolls without slipping: ẋ = K_x/7, ẏ = −K_y/7, constant.  Any α and
     either sign of spin; ``tau`` broadcasts against ``state0[..., 0]``; ``law`` as in the module
     docstring.
+
+    A sphere thrown along x without spin slides until τ* = 3π/7, then rolls at ẋ = Rω_y = 5/7;
+    at τ = 10 it is at x = (5τ + 2·3π/14)/7:
+
+    >>> m = motion(0.5, [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0], [0.0, 10.0])
+    >>> print(np.array2string(m.xdot, precision=12), np.array2string(m.omega_y, precision=12), f"{5 / 7:.12f}")
+    [1.             0.714285714286] [0.             0.714285714286] 0.714285714286
+    >>> round(float(m.x[1]), 12), round((50 + 3 * np.pi / 7) / 7, 12)
+    (7.33519955022, 7.33519955022)
+
+    With spin ω_z(0) = 1 (u_0 = v_0 = 1, μ = 1/10): at τ = 40 > τ* the spin is gone, the sphere
+    rolls at 5/7, and x = (5τ + 2S)/7 with S the whole slip distance:
+
+    >>> m = motion(0.1, [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0], 40.0)
+    >>> S = slip_distance(0.1, 1.0, 1.0, 40.0)
+    >>> print(f"{m.omega_z:.12f} {m.xdot:.12f}", bool(np.isclose(m.x, (200 + 2 * S) / 7, rtol=1e-15)))
+    0.000000000000 0.714285714286 True
+    >>> motion(0.1, [0.0, 0.0, 1.0], 1.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: state0 must have shape (..., 7), got shape (3,)
     """
     st = as_float_array("state0", state0, allow_inf=False, last_dim=7)
     R_ = as_float_array("R", R, positive=True, allow_inf=False)
