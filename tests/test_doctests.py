@@ -43,7 +43,6 @@ PENDING = (
     "generate/c_export.py", "generate/friction_kernels.py", "generate/logarithm.py", "generate/rounding.py",
     "generate/straight_line.py", "generate/uniform_kernels.py", "generate/split_laws.py",
     "numeric/_kernels.py",
-    "numeric/similarity.py",
 )
 
 #: Never given examples (permanent): the registered checks (modules, patterns) and the command

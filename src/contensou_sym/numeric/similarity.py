@@ -97,6 +97,15 @@ class LawFunctions(NamedTuple):
 
     ``F1`` = F'(0), ``M0`` = M(0), ``F_inf`` = F(∞), ``kM_inf`` = lim kM — read off the law's own
     float64 values (so that α − α_0 and β/k − β_∞ vanish at the ends in the same arithmetic).
+
+    The exact law's: F'(0) = 3π/8, M(0) = 3π/16, F(∞) = 1, lim kM = 1/5 (to an ulp):
+
+    >>> lf = law_functions("exact")
+    >>> print(lf.name, lf.F1, 3 * np.pi / 8, lf.M0, 3 * np.pi / 16, lf.F_inf, lf.kM_inf)
+    exact 1.1780972450961724 1.1780972450961724 0.5890486225480862 0.5890486225480862 1.0 0.19999999999999998
+    >>> F, M = lf.pair(np.array([0.0, 1.0]))
+    >>> F, M
+    (array([0.        , 0.88357293]), array([0.58904862, 0.22089323]))
     """
 
     name: str
@@ -115,7 +124,30 @@ def _exact_pair(k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def law_functions(law: Any) -> LawFunctions:
     """``"exact"`` ((1.3), (1.5)) or a law object with ``force(k)`` and ``moment(k)`` (e.g. the
-    result of :func:`contensou_sym.numeric.law`)."""
+    result of :func:`contensou_sym.numeric.law`).
+
+    >>> from contensou_sym.numeric import law
+    >>> lf = law_functions(law(1e-6))
+    >>> print(lf.name, lf.F1, lf.M0, lf.F_inf, lf.kM_inf)
+    force split[y^9], moment split[y^10] 1.1780972450961724 0.5890486225480862 0.9999999999999999 0.19999999999999998
+    >>> law_functions(3.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: law must be 'exact', 'pade' or a law object with force(k) and moment(k), got 3.0
+
+    A law must slide and pivot (F(∞) > 0, M(0) > 0, …):
+
+    >>> class NoForce:
+    ...     def force(self, k):
+    ...         return np.zeros_like(np.asarray(k, dtype=float))
+    ...     def moment(self, k):
+    ...         return np.ones_like(np.asarray(k, dtype=float))
+    >>> law_functions(NoForce())
+    Traceback (most recent call last):
+        ...
+    ValueError: law 'NoForce' must have F'(0) > 0, M(0) > 0, F(∞) > 0 and lim kM > 0,
+    got 0.0, 1.0, 0.0, 1e+200
+    """
     if isinstance(law, str):
         if law != "exact":
             raise ValueError(f"law must be 'exact', 'pade' or a law object from numeric.law(tol), got {law!r}")
@@ -329,7 +361,21 @@ def _pass(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> 
 
 
 def stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> np.ndarray:
-    """τ* for interior points (u_0, v_0 > 0), arrays of one shape."""
+    """τ* for interior points (u_0, v_0 > 0), arrays of one shape (scaled: max(u_0, v_0) ∈ [1/2, 1)).
+
+    :func:`contensou_sym.numeric.sphere.stop_time` calls it, so the values are the same (for
+    u_0 = v_0 = 1/2 under the exact law, half of 33.168379093446 …, against the mpmath reference):
+
+    >>> from contensou_sym.numeric import sphere
+    >>> tau = stop_time(law_functions("exact"), np.array([0.1, 0.5]), np.array([0.5, 0.5]), np.array([0.5, 0.75]))
+    >>> print(np.array2string(tau, precision=12), np.array_equal(tau, sphere.stop_time([0.1, 0.5], 0.5, [0.5, 0.75])))
+    [16.584189546723  3.905274978935] True
+    >>> from contensou_sym import reference
+    >>> bool(abs(tau[0] - reference.stop_time(0.1, 0.5, 0.5, dps=20)) < 1e-13 * tau[0])
+    True
+    >>> bool(abs(tau[1] - reference.stop_time(0.5, 0.5, 0.75, dps=20)) < 1e-13 * tau[1])
+    True
+    """
     shape = np.shape(mu)
     return _pass(law, *(np.ravel(a) for a in (mu, u0, v0))).tstar.reshape(shape)
 
@@ -337,7 +383,16 @@ def stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray)
 def quadrature_cost(law_cost: int) -> int:
     """Operations (:mod:`.cost`) per τ* in the worst case, k_0 > cosh 40 (every z-panel in use):
     the nodes times (the law, the rates α, β, one row of the integration matrix and of the
-    product weights, and five transcendental functions: cosh, tanh, ln cosh, two exp)."""
+    product weights, and five transcendental functions: cosh, tanh, ln cosh, two exp).
+
+    Affine in the law's cost, with slope the number of nodes, (2·16 + 1) + 12·(16 + 1) = 237:
+
+    >>> quadrature_cost(1) - quadrature_cost(0)
+    237
+    >>> from contensou_sym.numeric.laws import exact_cost
+    >>> quadrature_cost(exact_cost("force") + exact_cost("moment"))
+    71337
+    """
     from .cost import WEIGHTS, op_count
 
     nodes = (2 * _N + 1) + (len(_Z_EDGES) - 1) * (_N + 1)
@@ -348,7 +403,11 @@ def quadrature_cost(law_cost: int) -> int:
 # ------------------------------------------------------------------ the position at a time ----
 
 class Solution(NamedTuple):
-    """(u, v) at τ, the slip distance S(τ) = ∫_0^τ v dτ', and τ* (interior points)."""
+    """(u, v) at τ, the slip distance S(τ) = ∫_0^τ v dτ', and τ* (interior points).
+
+    >>> Solution._fields
+    ('u', 'v', 'S', 'tstar')
+    """
 
     u: np.ndarray
     v: np.ndarray
@@ -470,6 +529,22 @@ def solve(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray, tau
     its own positive quadrature (never a difference of two large times).  The segment — the left
     part, a z-panel or the part above the cap — is found from the panel sums of the pass; inside
     it, Newton's method in ln k (left part) or z, or the closed form above the cap.
+
+    At τ = 0.1 (against the mpmath reference) and after τ*, where S is the whole slip distance
+    (a quarter of 0.682211924494 for the speeds halved: S scales like λ²):
+
+    >>> sol = solve(law_functions("exact"), np.array([0.1, 0.1]), np.array([0.5, 0.5]),
+    ...             np.array([0.5, 0.5]), np.array([0.1, 100.0]))
+    >>> for name in sol._fields:
+    ...     print(name, np.array2string(getattr(sol, name), precision=12))
+    u [0.499885064099 0.            ]
+    v [0.425814996451 0.            ]
+    S [0.046290516375 0.170552981123]
+    tstar [16.584189546723 16.584189546723]
+    >>> from contensou_sym import reference
+    >>> ur, vr = reference.trajectory(0.1, 0.5, 0.5, 0.1, dps=20)
+    >>> bool(abs(sol.u[0] - ur) < 1e-14 and abs(sol.v[0] - vr) < 1e-14)
+    True
     """
     shape = np.shape(mu)
     mu, u0, v0, tau = (np.ravel(a).astype(np.float64) for a in (mu, u0, v0, tau))
