@@ -42,7 +42,6 @@ PENDING = (
     "derive/hertz_fits.py", "derive/minimax.py", "derive/uniform_fits.py",
     "generate/c_export.py", "generate/friction_kernels.py", "generate/logarithm.py", "generate/rounding.py",
     "generate/straight_line.py", "generate/uniform_kernels.py", "generate/split_laws.py",
-    "numeric/_kernels.py",
 )
 
 #: Never given examples (permanent): the registered checks (modules, patterns) and the command

@@ -46,8 +46,8 @@ selected, so that they vectorise), y = sqrt((k − 1)(k + 1))·(1/k) (k − 1 ex
 P in z = y − 1/2 (condition number ≤ 1.2, against up to 100 in powers of y) as
 E(z²) + z·O(z²) (second-order Horner: two chains of half the length, since the latency of one
 chain is what bounds the vectorised loop), compiled
-with fma contraction (:data:`contensou_sym.numeric._kernels.jit_contract`); for every pair of
-degrees that ``numeric.law(tol)`` picks, a fused kernel computes F and M with one y.
+without fma contraction (:data:`contensou_sym.numeric._kernels.jit`: the NumPy twins give the same
+numbers bit for bit); for every pair of degrees that ``numeric.law(tol)`` picks, a fused kernel computes F and M with one y.
 
 ``python -m contensou_sym.generate.split_laws`` refits and certifies (a few minutes) and writes
 :mod:`contensou_sym._split_ladder_data`; :func:`data_problems` re-certifies the committed numbers

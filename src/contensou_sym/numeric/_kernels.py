@@ -27,7 +27,7 @@ import threading
 import warnings
 from typing import Any, Callable
 
-__all__ = ["jit", "jit_contract", "BACKEND", "Kernel", "product_error", "dekker_product_error", "evaluate"]
+__all__ = ["jit", "BACKEND", "Kernel", "product_error", "dekker_product_error", "evaluate"]
 
 
 def dekker_product_error(a, b):
@@ -161,19 +161,24 @@ class Kernel:
         return f"<Kernel {self.__qualname__} ({state})>"
 
 
-def _choose() -> tuple[Callable, Callable, str, Callable]:
+def _identity(fn: Callable) -> Callable:
+    """``jit`` without numba: the function itself, run by Python.
+
+    >>> _identity(dekker_product_error) is dekker_product_error
+    True
+    """
+    return fn
+
+
+def _choose() -> tuple[Callable, str, Callable]:
     if os.environ.get("CONTENSOU_SYM_NO_NUMBA", "") == "1":
-        return (lambda fn: fn), (lambda fn: fn), "numpy", dekker_product_error
+        return _identity, "numpy", dekker_product_error
     if importlib.util.find_spec("numba") is None or importlib.util.find_spec("llvmlite") is None:
-        return (lambda fn: fn), (lambda fn: fn), "numpy", dekker_product_error
-    return (Kernel, functools.partial(Kernel, fastmath={"contract"}), "numba",
-            Kernel(_fma_product_error, fallback=dekker_product_error))
+        return _identity, "numpy", dekker_product_error
+    return Kernel, "numba", Kernel(_fma_product_error, fallback=dekker_product_error)
 
 
-# jit_contract: the same, and LLVM may fuse a·b + c into one fma (one rounding instead of two, so
-# the compiled values can differ from the NumPy path's by the rounding of the products; only for
-# kernels without error-free transformations, which need every product rounded)
-jit, jit_contract, BACKEND, product_error = _choose()
+jit, BACKEND, product_error = _choose()
 
 
 def evaluate(k: Any, array: Callable, nout: int = 1, loop: Callable | None = None, out: Any = None) -> list:

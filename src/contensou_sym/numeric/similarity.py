@@ -122,6 +122,10 @@ def _exact_pair(k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return friction(k)
 
 
+_LAW_RULE = ("law must be 'exact' or a law object with force(k) and moment(k) "
+             "(the Padé law: sphere.stop_time(..., law='pade'))")
+
+
 def law_functions(law: Any) -> LawFunctions:
     """``"exact"`` ((1.3), (1.5)) or a law object with ``force(k)`` and ``moment(k)`` (e.g. the
     result of :func:`contensou_sym.numeric.law`).
@@ -133,7 +137,8 @@ def law_functions(law: Any) -> LawFunctions:
     >>> law_functions(3.0)
     Traceback (most recent call last):
         ...
-    ValueError: law must be 'exact', 'pade' or a law object with force(k) and moment(k), got 3.0
+    ValueError: law must be 'exact' or a law object with force(k) and moment(k) (the Padé law:
+    sphere.stop_time(..., law='pade')), got 3.0
 
     A law must slide and pivot (F(∞) > 0, M(0) > 0, …):
 
@@ -150,14 +155,14 @@ def law_functions(law: Any) -> LawFunctions:
     """
     if isinstance(law, str):
         if law != "exact":
-            raise ValueError(f"law must be 'exact', 'pade' or a law object from numeric.law(tol), got {law!r}")
+            raise ValueError(f"{_LAW_RULE}, got {law!r}")
         pair, name = _exact_pair, "exact"
     elif callable(getattr(law, "force", None)) and callable(getattr(law, "moment", None)):
         def pair(k, _law=law):
             return np.asarray(_law.force(k), dtype=np.float64), np.asarray(_law.moment(k), dtype=np.float64)
         name = str(getattr(law, "name", type(law).__name__))
     else:
-        raise ValueError(f"law must be 'exact', 'pade' or a law object with force(k) and moment(k), got {law!r}")
+        raise ValueError(f"{_LAW_RULE}, got {law!r}")
     small, big = 1e-200, 1e200
     F, M = pair(np.array([small, 0.0, big]))
     out = LawFunctions(name, pair, float(F[0] / small), float(M[1]), float(F[2]), float(big * M[2]))
