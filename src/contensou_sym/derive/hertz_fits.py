@@ -52,24 +52,44 @@ _Y = sp.Symbol("y", nonnegative=True)
 
 
 def t_of_k() -> sp.Expr:
-    """t = 3S/(2k + S), S = sqrt((k − 1)(k + 1))."""
+    """t = 3S/(2k + S), S = sqrt((k − 1)(k + 1)).
+
+    >>> t_of_k().subs(k, 1), sp.limit(t_of_k(), k, sp.oo)       # k = 1 ↦ 0, k = ∞ ↦ 1
+    (0, 1)
+    >>> t_of_k().subs(k, sp.Rational(5, 4))                        # S = 3/4, y = 3/5
+    9/13
+    """
     S = sp.sqrt((k - 1) * (k + 1))
     return 3 * S / (2 * k + S)
 
 
 def y_of_t() -> sp.Expr:
-    """y = sqrt(1 − 1/k²) as a function of t: 2t/(3 − t)."""
+    """y = sqrt(1 − 1/k²) as a function of t: 2t/(3 − t).
+
+    >>> [y_of_t().subs(T, t) for t in (0, sp.Rational(9, 13), 1, -3)]   # t = −3 is y = −1 (k = ∞, other sheet)
+    [0, 3/5, 1, -1]
+    """
     return 2 * T / (3 - T)
 
 
 def k_of_t() -> sp.Expr:
-    """k = 1/sqrt(1 − y²) at y = 2t/(3 − t)."""
+    """k = 1/sqrt(1 − y²) at y = 2t/(3 − t).
+
+    >>> k_of_t().subs(T, 0), k_of_t().subs(T, sp.Rational(9, 13))
+    (1, 5/4)
+    >>> sp.simplify(k_of_t().subs(T, t_of_k().subs(k, 2)))           # the inverse of t_of_k
+    2
+    """
     return 1 / sp.sqrt(1 - y_of_t() ** 2)
 
 
 def moebius_holds() -> bool:
     """t(k) = 3y/(2 + y) with y = S/k, and y(t(k)) = S/k: exact identities for k > 1 (rational
-    functions of k and S with S² = (k − 1)(k + 1) substituted)."""
+    functions of k and S with S² = (k − 1)(k + 1) substituted).
+
+    >>> moebius_holds()
+    True
+    """
     S = sp.Symbol("S", positive=True)
     y = S / k
     t = 3 * S / (2 * k + S)
@@ -85,7 +105,13 @@ def _weight(name: str) -> sp.Expr:
 
 @lru_cache(maxsize=None)
 def target(name: str) -> sp.Expr:
-    """Ĥ_q as a function of k > 1: the k > 1 branch times its weight (1, 2k + S, 1/k)."""
+    """Ĥ_q as a function of k > 1: the k > 1 branch times its weight (1, 2k + S, 1/k).
+
+    >>> target("force")
+    (3*k/16 + 3/(8*k))*sqrt(k**2 - 1) + (-3*k**3/16 + 3*k/4)*asin(1/k)
+    >>> [target(q).subs(k, 1) for q in contact.QUANTITIES]      # t = 0: F(1), 2M(1), M_h(1)
+    [9*pi/32, 9*pi/64, 45*pi/128]
+    """
     if name not in contact.QUANTITIES:
         raise ValueError(f"name must be one of {contact.QUANTITIES}, got {name!r}")
     return _weight(name) * contact.branches(name)[1]
@@ -93,7 +119,11 @@ def target(name: str) -> sp.Expr:
 
 @lru_cache(maxsize=None)
 def end_value(name: str) -> sp.Expr:
-    """Ĥ_q(1) = lim_{k→∞} of :func:`target`: 1, 3/5, 1."""
+    """Ĥ_q(1) = lim_{k→∞} of :func:`target`: 1, 3/5, 1.
+
+    >>> [end_value(q) for q in contact.QUANTITIES]              # F → 1, k·M·(2 + y) → 3/5, M_h/k → 1
+    [1, 3/5, 1]
+    """
     val = sp.limit(target(name), k, sp.oo)
     if not val.is_Rational:
         raise DerivationError(f"{name}: the limit of the target at k = oo is not rational: {val}")
@@ -105,7 +135,21 @@ def target_value(name: str, t, dps: int) -> tuple[mpmath.mpf, mpmath.mpf]:
     which the fits never use: the end is a fixed value there).
 
     With y = 2t/(3 − t), k = 1/sqrt((1 − y)(1 + y)): dy/dt = 6/(3 − t)², dk/dy = y k³, and the
-    closed forms and their k-derivatives from :func:`contensou_sym.derive.closed_forms.law_value`."""
+    closed forms and their k-derivatives from :func:`contensou_sym.derive.closed_forms.law_value`.
+
+    At t = 1/2 (y = 2/5, k = 5/sqrt(21)), against :func:`target` and its derivative in t
+    (sympy, mpmath's numerical differentiation):
+
+    >>> H, dH = target_value("moment", 0.5, 30)
+    >>> mpmath.nstr(H, 15), mpmath.nstr(dH, 15)
+    ('0.518277491761848', '0.157545156069694')
+    >>> with mpmath.workdps(40):
+    ...     g = sp.lambdify(T, target("moment").subs(k, k_of_t()), "mpmath")
+    ...     abs(H - g(mpmath.mpf(0.5))) < 1e-29, abs(dH - mpmath.diff(g, mpmath.mpf(0.5))) < 1e-29
+    (True, True)
+    >>> abs(target_value("force", 0, 20)[0] - 9 * mpmath.pi / 32) < 1e-15    # t = 0: F(1) = 9π/32
+    True
+    """
     with mpmath.workdps(dps + 10):
         t = mpmath.mpf(t)
         if t == 1:
@@ -128,5 +172,20 @@ def target_value(name: str, t, dps: int) -> tuple[mpmath.mpf, mpmath.mpf]:
 
 def fit(name: str, degree: int, dps: int = 50) -> tuple[list[mpmath.mpf], mpmath.mpf]:
     """The minimax polynomial of ``degree`` in z = t − 1/2 for Ĥ_q on t ∈ [0, 1] with
-    P(1) = Ĥ_q(1): (coefficients, levelled relative error)."""
+    P(1) = Ĥ_q(1): (coefficients, levelled relative error).
+
+    A cubic for F at 20 digits (a fast instance), its end value kept:
+
+    >>> p, E = fit("force", 3, dps=20)
+    >>> [mpmath.nstr(c, 10) for c in p], mpmath.nstr(E, 8)
+    (['0.9054230272', '0.0998059129', '0.1450754298', '0.06724127102'], '0.00021409039')
+    >>> mpmath.nstr(sum(c * mpmath.mpf(0.5)**j for j, c in enumerate(p)), 15)   # P(1) = F(∞) = 1
+    '1.0'
+
+    The kernel's degree (a few seconds): below 2⁻⁵⁵ at degree 17.
+
+    >>> p, E = fit("force", 17)                          # doctest: +SKIP
+    >>> mpmath.nstr(E, 8), E < mpmath.mpf(2)**-55        # doctest: +SKIP
+    ('2.4885337e-18', True)
+    """
     return remez(lambda t, d: target_value(name, t, d), 0, 1, degree, CENTRE, fix_end=end_value(name), dps=dps)
