@@ -32,7 +32,12 @@ Target = Callable[[mpmath.mpf, int], tuple]
 
 
 def chebyshev_grid(a, b, n: int) -> list[mpmath.mpf]:
-    """n − 1 Chebyshev points of [a, b] (clustered at both ends), the ends excluded."""
+    """n − 1 Chebyshev points of [a, b] (clustered at both ends), the ends excluded:
+    x_i = a + (b − a)(1 − cos(iπ/n))/2, i = 1 … n − 1.
+
+    >>> [mpmath.nstr(x, 12) for x in chebyshev_grid(0, 1, 4)]     # (2 − √2)/4, 1/2, (2 + √2)/4
+    ['0.146446609407', '0.5', '0.853553390593']
+    """
     a, b = mpmath.mpf(a), mpmath.mpf(b)
     return [a + (b - a) * (1 - mpmath.cospi(mpmath.mpf(i) / n)) / 2 for i in range(1, n)]
 
@@ -47,7 +52,17 @@ def _poly(p: Sequence, z) -> tuple:
 
 
 def relative_error(f: Target, p: Sequence, centre, x, dps: int) -> tuple[mpmath.mpf, mpmath.mpf]:
-    """(e(x), e'(x)), e = P/f − 1, P(x) = Σ p_j (x − centre)^j."""
+    """(e(x), e'(x)), e = P/f − 1, P(x) = Σ p_j (x − centre)^j.
+
+    The Taylor polynomial 1 + x of exp at x = 1: e = 2/e − 1, e' = (P'f − Pf')/f² = −1/e.
+
+    >>> exp = lambda x, dps: (mpmath.exp(x), mpmath.exp(x))
+    >>> e, de = relative_error(exp, [1, 1], 0, 1, 30)
+    >>> mpmath.nstr(e, 15), mpmath.nstr(de, 15)
+    ('-0.264241117657115', '-0.367879441171442')
+    >>> mpmath.nstr(2 / mpmath.e - 1, 15), mpmath.nstr(-1 / mpmath.e, 15)
+    ('-0.264241117657115', '-0.367879441171442')
+    """
     with mpmath.workdps(dps):
         x = mpmath.mpf(x)
         F, dF = f(x, dps)
@@ -90,7 +105,23 @@ def remez(f: Target, a, b, degree: int, centre, fix_end: object = None, dps: int
     max |P/f − 1| on [a, b]; with ``fix_end`` (the exact value f(b)) P(b) = fix_end is imposed.
 
     Each step solves P(x_i) − (−1)^i E f(x_i) = f(x_i) at the d + 1 reference points (and
-    P(b) = fix_end), then exchanges the reference for the alternating extrema of the error."""
+    P(b) = fix_end), then exchanges the reference for the alternating extrema of the error.
+
+    The best line for sqrt on [1/4, 1] in relative error is known in closed form: P = α(x + 1/2)
+    (equal errors at both ends), α = 12 − 8√2 (the error −E at the minimum of P/√x, x = 1/2),
+    E = 17 − 12√2 = (√2 − 1)⁴:
+
+    >>> sqrt = lambda x, dps: (mpmath.sqrt(x), 1 / (2 * mpmath.sqrt(x)))
+    >>> p, E = remez(sqrt, 0.25, 1, 1, 0, dps=30, n=100)
+    >>> [mpmath.nstr(c, 20) for c in p], mpmath.nstr(E, 20)
+    (['0.34314575050761980479', '0.68629150101523960959'], '0.02943725152285941438')
+    >>> with mpmath.workdps(30):
+    ...     r2 = mpmath.sqrt(2)
+    ...     [abs(x - y) < 1e-29 for x, y in zip(p + [E], [6 - 4 * r2, 12 - 8 * r2, 17 - 12 * r2])]
+    [True, True, True]
+
+    With ``fix_end``: :func:`contensou_sym.derive.hertz_fits.fit`.
+    """
     with mpmath.workdps(dps):
         a, b, c = mpmath.mpf(a), mpmath.mpf(b), mpmath.mpf(centre)
         m = degree + 1 if fix_end is not None else degree + 2  # reference points
@@ -130,7 +161,13 @@ def remez(f: Target, a, b, degree: int, centre, fix_end: object = None, dps: int
 
 
 def rounded(p: Sequence) -> tuple[float, ...]:
-    """The coefficients rounded once to float64 (mpmath rounds to nearest, ties to even)."""
+    """The coefficients rounded once to float64 (mpmath rounds to nearest, ties to even).
+
+    >>> with mpmath.workdps(30):                  # 1 + 2⁻⁵³ and 1 + 3·2⁻⁵³: ties, to the even neighbour
+    ...     c = [1 + mpmath.mpf(2)**-53, 1 + 3 * mpmath.mpf(2)**-53, mpmath.mpf(1) / 3]
+    >>> rounded(c), 1 + 2.0**-51
+    ((1.0, 1.0000000000000004, 0.3333333333333333), 1.0000000000000004)
+    """
     return tuple(float(mpmath.mpf(c)) for c in p)
 
 
@@ -138,7 +175,18 @@ def located_maximum(f: Target, p: Sequence[float], centre, a, b, dps: int = 50, 
     """(signed max of e = P/f − 1 over [a, b], x where it occurs) as 20-digit strings, for the
     float64 coefficients ``p`` taken as exact: every local extremum located (the ends and the
     sign changes of e' on a Chebyshev grid of n points, refined), and no sample of a second
-    grid of n/3 points larger (ArithmeticError otherwise)."""
+    grid of n/3 points larger (ArithmeticError otherwise).
+
+    The best line for sqrt on [1/4, 1] (:func:`remez`), E = 17 − 12√2: exact, its error
+    equioscillates (−E at x = 1/2); rounded to float64, the largest error moves by 10⁻¹⁷:
+
+    >>> sqrt = lambda x, dps: (mpmath.sqrt(x), 1 / (2 * mpmath.sqrt(x)))
+    >>> p, E = remez(sqrt, 0.25, 1, 1, 0, dps=30, n=100)
+    >>> located_maximum(sqrt, p, 0, 0.25, 1, dps=30, n=60)
+    ('-0.02943725152285941438', '0.5')
+    >>> located_maximum(sqrt, rounded(p), 0, 0.25, 1, dps=30, n=60)
+    ('0.029437251522859420039', '0.25')
+    """
     with mpmath.workdps(dps):
         pm = [mpmath.mpf(c) for c in p]
         c = mpmath.mpf(centre)
@@ -154,7 +202,19 @@ def located_maximum_of(f: Target, approx: Callable, points: Sequence, check: Seq
     """(signed max of e = approx/f − 1, x where it occurs) as 20-digit strings, for any
     approximant ``approx(x) -> (value, derivative)``: every local extremum located on the sorted
     ``points`` (the ends, the sign changes of e' refined by a bracketing root finder), and no
-    sample of ``check`` larger (ArithmeticError otherwise)."""
+    sample of ``check`` larger (ArithmeticError otherwise).
+
+    The Padé approximant r = (1 + x/2)/(1 − x/2) of exp on [0, 1]: e = r·e⁻ˣ − 1 = x³/12 + O(x⁴)
+    increases (d ln(r·e⁻ˣ)/dx = 1/(1 − x²/4) − 1 ≥ 0), largest at x = 1, 3/e − 1:
+
+    >>> exp = lambda x, dps: (mpmath.exp(x), mpmath.exp(x))
+    >>> pade = lambda x: ((1 + x / 2) / (1 - x / 2), 1 / (1 - x / 2)**2)
+    >>> located_maximum_of(exp, pade, [i / 10 for i in range(11)], [i / 37 for i in range(38)], dps=30)
+    ('0.10363832351432696479', '1.0')
+    >>> with mpmath.workdps(30):
+    ...     mpmath.nstr(3 / mpmath.e - 1, 20)
+    '0.10363832351432696479'
+    """
     def e(x):
         with mpmath.workdps(dps):
             F, dF = f(x, dps)
