@@ -30,7 +30,15 @@ __all__ = ["Node", "Var", "Const", "Bin", "Call", "Compare", "Where", "Program",
 
 
 class Node:
-    """An expression over float64 values."""
+    """An expression over float64 values; Python's operators build the tree, a number operand
+    becoming a :class:`Const`, and the tree fixes the association:
+
+    >>> x = var("x")
+    >>> isinstance((x - 1.0) * (x + 1.0), Node), scalar_expr((x - 1.0) * (x + 1.0))
+    (True, '(x - 1.0) * (x + 1.0)')
+    >>> scalar_expr(x - (x - 1.0)), scalar_expr((x - x) - 1.0), scalar_expr(1 / x)
+    ('x - (x - 1.0)', '(x - x) - 1.0', '1.0 / x')
+    """
 
     def _bin(self, op: str, other: "Operand", swap: bool = False) -> "Bin":
         o = lift(other)
@@ -55,16 +63,38 @@ Operand = Union[Node, float, int]
 
 @dataclass(frozen=True, eq=False)
 class Var(Node):
+    """A float64 input or a name assigned earlier in the program.
+
+    >>> Var("k"), scalar_expr(Var("k") * 2.0)
+    (Var(name='k'), 'k * 2.0')
+    """
+
     name: str
 
 
 @dataclass(frozen=True, eq=False)
 class Const(Node):
+    """A float64 constant, printed so that it round-trips exactly (``repr``; a C99 hex literal).
+
+    >>> c_expr(Const(0.1)), float.fromhex(c_expr(Const(0.1))) == 0.1
+    ('0x1.999999999999ap-4', True)
+    >>> c_expr(Const(-2.0)), scalar_expr(Const(-2.0))            # a negative constant is parenthesized
+    ('(-2.0)', '(-2.0)')
+    """
+
     value: float
 
 
 @dataclass(frozen=True, eq=False)
 class Bin(Node):
+    """One IEEE-754 operation ``a op b``, op in + − × ÷; an operand that is itself a :class:`Bin`
+    is printed in parentheses, so the text fixes the order whatever the language's precedence.
+
+    >>> e = Bin("+", Var("x"), Bin("*", Var("y"), Const(2.0)))
+    >>> e == Var("x") + Var("y") * 2.0, scalar_expr(e)            # eq=False: nodes compare by identity
+    (False, 'x + (y * 2.0)')
+    """
+
     op: str  # "+", "-", "*", "/"
     a: Node
     b: Node
@@ -76,12 +106,25 @@ CALLS = {"sqrt": 1, "min": 2, "max": 2, "product_error": 2, "log": 1}
 
 @dataclass(frozen=True, eq=False)
 class Call(Node):
+    """A call of one of :data:`CALLS` (``sqrt``, ``min``, ``max``, ``product_error``, ``log``).
+
+    >>> Call("sqrt", (Var("x"),)), c_expr(Call("min", (Var("x"), Const(1.0))))
+    (Call(fn='sqrt', args=(Var(name='x'),)), 'fmin(x, 1.0)')
+    """
+
     fn: str
     args: tuple[Node, ...]
 
 
 @dataclass(frozen=True, eq=False)
 class Compare(Node):
+    """A comparison ``a op b`` (op in <=, <, >=, >), the condition of a :class:`Where`.
+
+    >>> x = Var("x")
+    >>> x < 1, scalar_expr(x >= 0.5)
+    (Compare(op='<', a=Var(name='x'), b=Const(value=1.0)), 'x >= 0.5')
+    """
+
     op: str  # "<=", "<", ">=", ">"
     a: Node
     b: Node
@@ -89,7 +132,13 @@ class Compare(Node):
 
 @dataclass(frozen=True, eq=False)
 class Where(Node):
-    """``a`` where ``cond`` holds, else ``b`` (both are evaluated: no branch)."""
+    """``a`` where ``cond`` holds, else ``b`` (both are evaluated: no branch).
+
+    >>> x = Var("x")
+    >>> w = Where(x < 1.0, x, Const(1.0))
+    >>> scalar_expr(w), array_expr(w), c_expr(w)
+    ('(x if x < 1.0 else 1.0)', 'numpy.where(x < 1.0, x, 1.0)', '((x < 1.0) ? x : 1.0)')
+    """
 
     cond: Compare
     a: Node
@@ -105,42 +154,104 @@ def lift(x: Operand) -> Node:
 
 
 def var(name: str) -> Var:
+    """The variable ``name``.
+
+    >>> var("k")
+    Var(name='k')
+    """
     return Var(name)
 
 
 def const(x: float) -> Const:
+    """The constant float(x).
+
+    >>> const(3), const(0.5)
+    (Const(value=3.0), Const(value=0.5))
+    """
     return Const(float(x))
 
 
 def sqrt(a: Operand) -> Call:
+    """The correctly rounded square root of a.
+
+    >>> k = var("k")
+    >>> e = sqrt((k - 1.0) * (k + 1.0))                           # S = sqrt((k − 1)(k + 1))
+    >>> scalar_expr(e), array_expr(e), c_expr(e)
+    ('math.sqrt((k - 1.0) * (k + 1.0))', 'numpy.sqrt((k - 1.0) * (k + 1.0))', 'sqrt((k - 1.0) * (k + 1.0))')
+    """
     return Call("sqrt", (lift(a),))
 
 
 def minimum(a: Operand, b: Operand) -> Call:
+    """min(a, b) (exact: one of its operands).
+
+    >>> scalar_expr(minimum(var("k"), 1)), array_expr(minimum(var("k"), 1)), c_expr(minimum(var("k"), 1))
+    ('min(k, 1.0)', 'numpy.minimum(k, 1.0)', 'fmin(k, 1.0)')
+    """
     return Call("min", (lift(a), lift(b)))
 
 
 def maximum(a: Operand, b: Operand) -> Call:
+    """max(a, b) (exact: one of its operands).
+
+    >>> scalar_expr(maximum(var("k"), 1)), array_expr(maximum(var("k"), 1)), c_expr(maximum(var("k"), 1))
+    ('max(k, 1.0)', 'numpy.maximum(k, 1.0)', 'fmax(k, 1.0)')
+    """
     return Call("max", (lift(a), lift(b)))
 
 
 def log(a: Operand) -> Call:
-    """ln a: a macro, expanded into a straight-line program (:func:`expand`) before printing."""
+    """ln a: a macro, expanded into a straight-line program (:func:`expand`) before printing.
+
+    >>> log(var("m1"))
+    Call(fn='log', args=(Var(name='m1'),))
+    >>> scalar_expr(log(var("m1")))                # no printer knows it: expand it first
+    Traceback (most recent call last):
+        ...
+    KeyError: 'log'
+    """
     return Call("log", (lift(a),))
 
 
 def product_error(a: Operand, b: Operand) -> Call:
-    """a·b − fl(a·b), exactly."""
+    """a·b − fl(a·b), exactly.
+
+    For a = b = 1 + 2⁻³⁰, a·b = 1 + 2⁻²⁹ + 2⁻⁶⁰ rounds to 1 + 2⁻²⁹: the error is 2⁻⁶⁰ (the NumPy
+    line, by Dekker's splitting):
+
+    >>> body = [("e", product_error(var("a"), var("b")))]
+    >>> scalar_lines(body), c_lines(body)
+    (['e = product_error(a, b)'], ['const double e = fma(a, b, -(a * b));'])
+    >>> import numpy
+    >>> from contensou_sym.numeric._kernels import dekker_product_error
+    >>> env = {"numpy": numpy, "dekker_product_error": dekker_product_error, "a": 1 + 2.0**-30, "b": 1 + 2.0**-30}
+    >>> exec("\\n".join(array_lines(body)), env)
+    >>> env["e"] == 2.0**-60
+    True
+    """
     return Call("product_error", (lift(a), lift(b)))
 
 
 def where(cond: Compare, a: Operand, b: Operand) -> Where:
+    """The selection ``a if cond else b`` (:class:`Where`), numbers lifted to constants.
+
+    >>> x = var("x")
+    >>> c_expr(where(x < 2.0**-32, x * 2.0**32, x))                # an exact scaling (logarithm)
+    '((x < 0x1.0000000000000p-32) ? x * 4294967296.0 : x)'
+    """
     return Where(cond, lift(a), lift(b))
 
 
 def horner(coeffs: Sequence, x: Node) -> Node:
     """c_0 + x·(c_1 + x·(… + x·c_n)): one multiply, then one add, per coefficient (x·1 is x);
-    a coefficient is a float or a node (e.g. a selection between two constants)."""
+    a coefficient is a float or a node (e.g. a selection between two constants).
+
+    >>> x = var("x")
+    >>> scalar_expr(horner([1.0, 2.0, 3.0], x))                  # 1 + 2x + 3x²
+    '1.0 + (x * (2.0 + (x * 3.0)))'
+    >>> scalar_expr(horner([1.0, 1.0, 0.5], x)), scalar_expr(horner([1.0, 1.0, 1.0], x))   # x·1 is x
+    ('1.0 + (x * (1.0 + (x * 0.5)))', '1.0 + (x * (1.0 + x))')
+    """
     out: Node = lift(coeffs[-1])
     for c in reversed(coeffs[:-1]):
         step = x if isinstance(out, Const) and out.value == 1.0 else x * out
@@ -150,14 +261,29 @@ def horner(coeffs: Sequence, x: Node) -> Node:
 
 def horner2(coeffs: Sequence[float], z: Node, w: Node) -> tuple[Node, Node | None]:
     """(E(w), O(w)) with P(z) = E(z²) + z·O(z²), w = z²: two Horner chains of half the length (the
-    latency of one chain bounds a vectorised loop, not the count of operations)."""
+    latency of one chain bounds a vectorised loop, not the count of operations).
+
+    >>> E, O = horner2([1.0, 2.0, 3.0, 4.0, 5.0], var("z"), var("w"))   # 1 + 3w + 5w², 2 + 4w
+    >>> scalar_expr(E), scalar_expr(O)
+    ('1.0 + (w * (3.0 + (w * 5.0)))', '2.0 + (w * 4.0)')
+    >>> horner2([1.0], var("z"), var("w"))[1] is None
+    True
+    """
     even, odd = list(coeffs[0::2]), list(coeffs[1::2])
     return horner(even, w), (horner(odd, w) if odd else None)
 
 
 @dataclass(frozen=True)
 class Program:
-    """Assignments in order (name, expression); ``outputs`` are names assigned or inputs."""
+    """Assignments in order (name, expression); ``outputs`` are names assigned or inputs.
+
+    The k > 1 branch's S = sqrt((k − 1)(k + 1)) of kc = max(k, 1):
+
+    >>> k, kc = var("k"), var("kc")
+    >>> prog = Program(("k",), (("kc", maximum(k, 1.0)), ("S", sqrt((kc - 1.0) * (kc + 1.0)))), ("S",))
+    >>> prog.names(), scalar_lines(prog.body)
+    (['kc', 'S'], ['kc = max(k, 1.0)', 'S = math.sqrt((kc - 1.0) * (kc + 1.0))'])
+    """
 
     inputs: tuple[str, ...]
     body: tuple[tuple[str, Node], ...]
@@ -172,7 +298,19 @@ def specialize(program: Program, ranges: dict[str, tuple[float, float]]) -> Prog
     ``min``/``max`` and selection that the ranges decide is replaced by the operand it returns
     (the same value, bit for bit), names that become copies are substituted, and assignments no
     output needs are dropped.  A NumPy twin so evaluates only what its own inputs need (and
-    nothing that would overflow on another piece's inputs)."""
+    nothing that would overflow on another piece's inputs).
+
+    >>> k, kc = var("k"), var("kc")
+    >>> prog = Program(("k",), (("kc", maximum(k, 1.0)), ("S", sqrt((kc - 1.0) * (kc + 1.0)))), ("S",))
+    >>> scalar_lines(specialize(prog, {"k": (2.0, 3.0)}).body)      # max(k, 1) is k there
+    ['S = math.sqrt((k - 1.0) * (k + 1.0))']
+    >>> sel = Program(("k",), (("a", k * 2.0), ("b", k + 1.0), ("y", where(k <= 1.0, var("a"), var("b")))), ("y",))
+    >>> low = specialize(sel, {"k": (2.0, 3.0)})                   # the branch decided: y is b, a dropped
+    >>> scalar_lines(low.body), low.outputs
+    (['b = k + 1.0'], ('b',))
+    >>> len(specialize(sel, {"k": (0.5, 2.0)}).body)                # undecided: all kept
+    3
+    """
     known: dict[str, tuple[float, float]] = dict(ranges)
     alias: dict[str, Node] = {}
 
@@ -256,7 +394,15 @@ def specialize(program: Program, ranges: dict[str, tuple[float, float]]) -> Prog
 def expand(program: Program, macros: dict) -> Program:
     """The program with every call of a macro (``macros[name](argument, tag) -> (statements,
     result)``, e.g. ``log``) replaced by its statements, placed before the assignment that uses
-    it; each expansion gets its own tag."""
+    it; each expansion gets its own tag.
+
+    A macro that squares its argument (``logarithm.log_statements`` is the package's):
+
+    >>> square = lambda a, tag: ([(f"{tag}_sq", a * a)], Var(f"{tag}_sq"))
+    >>> p = Program(("x",), (("y", Call("square", (var("x"),)) + Call("square", (var("x") + 1.0,))),), ("y",))
+    >>> scalar_lines(expand(p, {"square": square}).body)
+    ['square1_sq = x * x', 'square2_sq = (x + 1.0) * (x + 1.0)', 'y = square1_sq + square2_sq']
+    """
     body: list[tuple[str, Node]] = []
     count = [0]
 
@@ -389,7 +535,19 @@ def _lines(printer: _Printer, body: Sequence[tuple[str, Node]], indent: str) -> 
 
 def scalar_lines(body: Sequence[tuple[str, Node]], indent: str = "", suffix: str = "",
                  renamed: Iterable[str] = ()) -> list[str]:
-    """The assignments as Python for a numba loop (names in ``renamed`` get ``suffix``)."""
+    """The assignments as Python for a numba loop (names in ``renamed`` get ``suffix``).
+
+    >>> body = [("kc", maximum(var("k"), 1.0)), ("S", sqrt((var("kc") - 1.0) * (var("kc") + 1.0)))]
+    >>> scalar_lines(body, indent="    ", suffix="_1", renamed=("kc",))
+    ['    kc_1 = max(k, 1.0)', '    S = math.sqrt((kc_1 - 1.0) * (kc_1 + 1.0))']
+
+    Run at k = 17/8, every operation exact: (9/8)(25/8) = 225/64, S = 15/8:
+
+    >>> env = {"math": math, "k": 2.125}
+    >>> exec("\\n".join(scalar_lines(body)), env)
+    >>> env["S"]
+    1.875
+    """
     return _lines(_Scalar(suffix, renamed), body, indent)
 
 
@@ -398,7 +556,17 @@ def scalar_expr(e: Node) -> str:
 
 
 def array_lines(body: Sequence[tuple[str, Node]], indent: str = "") -> list[str]:
-    """The assignments as NumPy on arrays."""
+    """The assignments as NumPy on arrays.
+
+    >>> body = [("kc", maximum(var("k"), 1.0)), ("S", sqrt((var("kc") - 1.0) * (var("kc") + 1.0)))]
+    >>> array_lines(body)
+    ['kc = numpy.maximum(k, 1.0)', 'S = numpy.sqrt((kc - 1.0) * (kc + 1.0))']
+    >>> import numpy
+    >>> env = {"numpy": numpy, "k": numpy.array([0.5, 1.25, 2.125])}    # S = 0, 3/4, 15/8, exactly
+    >>> exec("\\n".join(array_lines(body)), env)
+    >>> env["S"].tolist()
+    [0.0, 0.75, 1.875]
+    """
     return _lines(_Array(), body, indent)
 
 
@@ -407,7 +575,12 @@ def array_expr(e: Node) -> str:
 
 
 def c_lines(body: Sequence[tuple[str, Node]], indent: str = "") -> list[str]:
-    """The assignments as C99 declarations (``const double``)."""
+    """The assignments as C99 declarations (``const double``), constants as exact hex literals.
+
+    >>> body = [("kc", maximum(var("k"), 1.0)), ("r", 1.0 / (2.0 * var("kc") + 0.1))]
+    >>> c_lines(body, indent="  ")
+    ['  const double kc = fmax(k, 1.0);', '  const double r = 1.0 / ((2.0 * kc) + 0x1.999999999999ap-4);']
+    """
     return _lines(_C(), body, indent)
 
 
@@ -416,7 +589,18 @@ def c_expr(e: Node) -> str:
 
 
 def operation_count(body: Sequence[tuple[str, Node]]) -> dict[str, int]:
-    """Operations by kind (``+``, ``*``, ``/``, ``sqrt``, ...; − counts as +) in the assignments."""
+    """Operations by kind (``+``, ``*``, ``/``, ``sqrt``, ...; − counts as +) in the assignments.
+
+    t = 3S/(2k + S), S = sqrt((k − 1)(k + 1)) (:mod:`contensou_sym.derive.hertz_fits`): one square
+    root and one division:
+
+    >>> k, S = var("k"), var("S")
+    >>> body = [("S", sqrt((k - 1.0) * (k + 1.0))), ("t", 3.0 * S / (2.0 * k + S))]
+    >>> operation_count(body)
+    {'sqrt': 1, '*': 3, '+': 3, '/': 1}
+    >>> operation_count([("y", where(k < 1.0, k, 1.0))])
+    {'select': 1, 'compare': 1}
+    """
     out: dict[str, int] = {}
 
     def visit(e: Node) -> None:
