@@ -54,20 +54,46 @@ _NORMAL = 2.0**-1022
 
 class RoundingError(ArithmeticError):
     """The analysis cannot bound a value on the box (an undecided comparison, a division by an
-    interval containing 0, ...)."""
+    interval containing 0, ...).
+
+    >>> x = Var("x")
+    >>> analyse(Program(("x",), (("y", Where(x < 1.5, x, Const(1.0))),), ("y",)), {"x": Interval(1.0, 2.0)})
+    Traceback (most recent call last):
+        ...
+    contensou_sym.generate.rounding.RoundingError: comparison < not decided on the box
+    >>> issubclass(RoundingError, ArithmeticError)
+    True
+    """
 
 
 def up(x: float) -> float:
-    """The next float above x (a rigorous upper bound of a correctly rounded result x)."""
+    """The next float above x (a rigorous upper bound of a correctly rounded result x).
+
+    >>> up(1.0) == 1 + 2.0**-52, up(0.0) == 2.0**-1074               # one ulp; the least subnormal
+    (True, True)
+    """
     return math.nextafter(x, math.inf)
 
 
 def down(x: float) -> float:
-    """The next float below x."""
+    """The next float below x.
+
+    >>> down(1.0) == 1 - 2.0**-53, down(-0.0) == -2.0**-1074
+    (True, True)
+    """
     return math.nextafter(x, -math.inf)
 
 
 def add_up(*xs: float) -> float:
+    """x₁ + … + x_n rounded up (each partial sum moved one float up): ≥ the exact sum of the floats.
+
+    >>> from fractions import Fraction
+    >>> s = add_up(0.1, 0.2)
+    >>> s, 0.1 + 0.2, Fraction(s) >= Fraction(0.1) + Fraction(0.2)
+    (0.3000000000000001, 0.30000000000000004, True)
+    >>> add_up(1.0, 2.0), add_up()                       # moved up even where the sum is exact
+    (3.0000000000000004, 0.0)
+    """
     out = 0.0
     for x in xs:
         out = up(out + x)
@@ -75,17 +101,46 @@ def add_up(*xs: float) -> float:
 
 
 def mul_up(a: float, b: float) -> float:
-    """a·b rounded up, a, b ≥ 0."""
+    """a·b rounded up, a, b ≥ 0.
+
+    >>> from fractions import Fraction
+    >>> mul_up(0.1, 3.0), 0.1 * 3.0, Fraction(mul_up(0.1, 3.0)) >= 3 * Fraction(0.1)
+    (0.3000000000000001, 0.30000000000000004, True)
+    """
     return up(a * b)
 
 
 def div_up(a: float, b: float) -> float:
-    """a/b rounded up, a ≥ 0, b > 0."""
+    """a/b rounded up, a ≥ 0, b > 0.
+
+    >>> div_up(1.0, 3.0), 1.0 / 3.0                     # fl(1/3) < 1/3, the next float above it
+    (0.33333333333333337, 0.3333333333333333)
+    """
     return up(a / b)
 
 
 @dataclass(frozen=True)
 class Interval:
+    """[lo, hi], floats; each operation's result moved one float outwards, so that it encloses the
+    exact result for every pair of points of the operands.
+
+    >>> from fractions import Fraction
+    >>> s = Interval.of(0.1) + Interval.of(0.2)
+    >>> s, s.lo <= Fraction(0.1) + Fraction(0.2) <= s.hi
+    (Interval(lo=0.3, hi=0.3000000000000001), True)
+    >>> Interval(1.0, 2.0) * Interval(-1.0, 3.0)           # [−2, 6], moved out
+    Interval(lo=-2.0000000000000004, hi=6.000000000000001)
+    >>> r = Interval.of(2.0).sqrt()
+    >>> r, Fraction(r.lo)**2 <= 2 <= Fraction(r.hi)**2
+    (Interval(lo=1.414213562373095, hi=1.4142135623730954), True)
+    >>> Interval(-1.0, 3.0).mag(), Interval(-1.0, 3.0).mig(), Interval(2.0, 3.0).mig()
+    (3.0, 0.0, 2.0)
+    >>> Interval.of(1.0) / Interval(-1.0, 1.0)
+    Traceback (most recent call last):
+        ...
+    contensou_sym.generate.rounding.RoundingError: division by an interval containing 0
+    """
+
     lo: float
     hi: float
 
@@ -131,7 +186,17 @@ class Interval:
 @dataclass(frozen=True)
 class Bound:
     """The exact value's enclosure, and the computed value's absolute and relative distance from
-    it (``rel`` None where the exact value may be 0); ``exact``: computed = exact value."""
+    it (``rel`` None where the exact value may be 0); ``exact``: computed = exact value.
+
+    An input x ∈ [1, 2] computed to within u = 2⁻⁵³ relative: its square is within
+    (1 + u)²(1 + u) − 1 ≈ 3u.
+
+    >>> x = Var("x")
+    >>> xin = Bound(Interval(1.0, 2.0), 2 * U, U)
+    >>> b = analyse(Program(("x",), (("y", x * x),), ("y",)), {"x": xin})["y"]
+    >>> b.exact, round(b.rel / U, 6)
+    (False, 3.0)
+    """
 
     value: Interval
     abs: float
@@ -181,7 +246,26 @@ def analyse(program: Program, box: Mapping[str, "Interval | Bound"], calls: Mapp
     """The bound of every value of ``program`` for inputs in ``box``: an :class:`Interval` of exact
     floats, or a :class:`Bound` (a computed input: its exact value's enclosure and its errors).
     ``calls`` maps a further function (a macro such as ``log``) to its rule: (argument bounds) →
-    the result's bound."""
+    the result's bound.
+
+    For exact inputs x, y ∈ [1, 2]: x·y, x + y and x/y are rounded once (u), x − y is exact
+    (Sterbenz: y/2 ≤ x ≤ 2y), as is 2x:
+
+    >>> x, y = Var("x"), Var("y")
+    >>> prog = Program(("x", "y"), (("p", x * y), ("s", x + y), ("q", x / y), ("d", x - y), ("t", 2.0 * x)), ())
+    >>> b = analyse(prog, {"x": Interval(1.0, 2.0), "y": Interval(1.0, 2.0)})
+    >>> [round(b[n].rel / U, 6) for n in "psq"], b["d"].exact, b["t"].exact
+    ([1.0, 1.0, 1.0], True, True)
+
+    S = sqrt((k − 1)(k + 1)) on k ∈ [5/4, 3/2]: k − 1 exact (Sterbenz), k + 1 and the product
+    rounded (2u), the square root halving that and rounding once more: 2u.
+
+    >>> from contensou_sym.generate.straight_line import sqrt
+    >>> k = Var("k")
+    >>> S = Program(("k",), (("S", sqrt((k - 1.0) * (k + 1.0))),), ("S",))
+    >>> round(analyse(S, {"k": Interval(1.25, 1.5)})["S"].rel / U, 6)
+    2.0
+    """
     env: dict[str, Bound] = {name: (iv if isinstance(iv, Bound) else Bound(iv, 0.0, 0.0, True))
                              for name, iv in box.items()}
 
@@ -285,7 +369,12 @@ def slopes(program: Program, box: Mapping[str, Interval], wrt: str,
     """(value, d value/d ``wrt``) enclosures of every value of the exact-arithmetic program over the
     box (forward differentiation in interval arithmetic): by the mean value theorem the exact
     program moves by at most max|slope|·|δ| when the input ``wrt`` moves by δ within the box.
-    ``calls[name][1]`` gives a further function's (value, slope) from its argument's."""
+    ``calls[name][1]`` gives a further function's (value, slope) from its argument's.
+
+    >>> x = Var("x")
+    >>> slopes(Program(("x",), (("y", x * x),), ("y",)), {"x": Interval(1.0, 2.0)}, "x")["y"]   # ⊇ ([1, 4], [2, 4])
+    (Interval(lo=0.9999999999999999, hi=4.000000000000001), Interval(lo=1.9999999999999996, hi=4.000000000000002))
+    """
     zero = Interval(0.0, 0.0)
     env = {name: (iv, Interval(1.0, 1.0) if name == wrt else zero) for name, iv in box.items()}
 
