@@ -39,7 +39,7 @@ DATA = ("generate/_ladder_data.py", "generate/_split_ladder_data.py", "generate/
 #: Modules (paths under src/contensou_sym, fnmatch patterns) whose examples are not written yet:
 #: the float64 kernels and their builders, rewritten last.  To be emptied.
 PENDING = (
-    "generate/c_export.py", "generate/friction_kernels.py", "generate/logarithm.py",
+    "generate/c_export.py", "generate/friction_kernels.py",
     "generate/uniform_kernels.py", "generate/split_laws.py",
     "numeric/hertz.py", "numeric/uniform.py", "numeric/laws.py", "numeric/_kernels.py", "numeric/_validate.py",
     "numeric/similarity.py", "numeric/sphere.py",

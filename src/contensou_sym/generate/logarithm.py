@@ -51,14 +51,41 @@ def tail_holds() -> bool:
     """Σ_{j > NTERMS} 2z^j/(2j + 1) ≤ 2⁻⁵⁰ · 2z/3 ≤ 2⁻⁵⁰·R for 0 < z ≤ z_max: the tail is below
     2z^(NTERMS+1)/(2 NTERMS + 3) · 1/(1 − z) (a geometric bound), exact rationals.  In ln(1 + f)
     the term s·R is at most 0.0035|f| and |ln(1 + f)| ≥ 0.83|f|, so the tail moves ln by less
-    than 2⁻⁵⁷ of itself."""
+    than 2⁻⁵⁷ of itself.
+
+    >>> tail_holds()
+    True
+    """
     z = _Z_MAX
     tail = Fraction(2, 2 * NTERMS + 3) * z ** (NTERMS + 1) / (1 - z)
     return tail <= Fraction(1, 2**50) * Fraction(2, 3) * z
 
 
 def log_statements(x: Node, tag: str) -> tuple[list[tuple[str, Node]], Var]:
-    """Statements computing ln x (0 < x ≤ 1) into ``<tag>_log``; names start with ``tag``."""
+    """Statements computing ln x (0 < x ≤ 1) into ``<tag>_log``; names start with ``tag``.
+
+    Six scalings and the one at √½ (a compare and two selections each), then f, s, z = s², R by
+    Horner (NTERMS coefficients) and the sum with e·ln 2: one division, no libm:
+
+    >>> from contensou_sym.generate.straight_line import operation_count, scalar_lines
+    >>> body, out = log_statements(Var("x"), "m1")
+    >>> len(body), out, operation_count(body)
+    (19, Var(name='m1_log'), {'select': 14, 'compare': 14, '*': 21, '+': 22, '/': 1})
+
+    Run as Python (the same bits as NumPy and C): ln 1 = 0 exactly, and the correctly rounded
+    ln(1/2) = −ln 2 and ln 2⁻⁵⁴ (x' = 1: e·ln2_hi + e·ln2_lo):
+
+    >>> code = compile("\\n".join(scalar_lines(body)), "ln", "exec")
+    >>> def ln(x):
+    ...     env = {"x": x}
+    ...     exec(code, env)
+    ...     return env["m1_log"]
+    >>> ln(1.0), ln(0.5), ln(2.0**-54)
+    (0.0, -0.6931471805599453, -37.42994775023705)
+    >>> with mpmath.workdps(30):
+    ...     ln(0.5) == float(mpmath.log(0.5)), ln(2.0**-54) == float(mpmath.log(2.0**-54))
+    (True, True)
+    """
     body: list[tuple[str, Node]] = []
     xv, ev = x, Const(0.0)
     for i, s in enumerate(STEPS):
@@ -96,7 +123,27 @@ def relative_bound() -> float:
     """The largest relative error of the computed ln x over every float x ∈ [2⁻⁶⁴, 1] (the
     scalings are exact: the reduced program for every e ∈ [−64, 0], on fine boxes of f where
     e·ln 2 and ln(1 + f) may cancel (e = −1) or ln is small (e = 0), on six boxes elsewhere),
-    the tail of R included."""
+    the tail of R included.
+
+    >>> from contensou_sym.generate.rounding import U
+    >>> round(relative_bound() / U, 4)                 # under 4 units of 2⁻⁵³
+    3.9323
+
+    The computed ln within it at a thousand floats of (0, 1] (against mpmath at 30 digits; the
+    largest error seen, at x = 0.692, is a third of the bound):
+
+    >>> from contensou_sym.generate.straight_line import scalar_lines
+    >>> body, _ = log_statements(Var("x"), "l")
+    >>> code = compile("\\n".join(scalar_lines(body)), "ln", "exec")
+    >>> worst = 0.0
+    >>> with mpmath.workdps(30):
+    ...     for x in [i / 1000 for i in range(1, 1000)] + [2.0**-60 * 1.1]:
+    ...         env = {"x": x}
+    ...         exec(code, env)
+    ...         worst = max(worst, abs(env["l_log"] / mpmath.log(x) - 1))
+    >>> mpmath.nstr(worst / U, 3), worst <= relative_bound()
+    ('1.38', True)
+    """
     if not tail_holds():
         raise RoundingError("the series of ln(1 + f) is cut too early")
     prog = Program(("x", "e"), tuple(_reduced(Var("x"), Var("e"), "l")), ("l_log",))
@@ -114,7 +161,19 @@ def relative_bound() -> float:
 
 
 def log_interval(a: Interval) -> Interval:
-    """An enclosure of ln over a positive interval (mpmath at 30 digits, moved one float out)."""
+    """An enclosure of ln over a positive interval (mpmath at 30 digits, moved one float out).
+
+    >>> v = log_interval(Interval(0.5, 2.0))
+    >>> v
+    Interval(lo=-0.6931471805599455, hi=0.6931471805599455)
+    >>> with mpmath.workdps(30):
+    ...     v.lo < -mpmath.log(2) and mpmath.log(2) < v.hi
+    True
+    >>> log_interval(Interval(0.0, 1.0))
+    Traceback (most recent call last):
+        ...
+    contensou_sym.generate.rounding.RoundingError: ln of an interval reaching 0
+    """
     if a.lo <= 0:
         raise RoundingError("ln of an interval reaching 0")
     with mpmath.workdps(30):
@@ -123,14 +182,32 @@ def log_interval(a: Interval) -> Interval:
 
 
 def log_slope(a: tuple[Interval, Interval]) -> tuple[Interval, Interval]:
-    """(ln A, slope of ln = slope of the argument / A) for :func:`.rounding.slopes`."""
+    """(ln A, slope of ln = slope of the argument / A) for :func:`.rounding.slopes`.
+
+    >>> log_slope((Interval(2.0, 4.0), Interval(1.0, 1.0)))      # (⊇ [ln 2, ln 4], ⊇ [1/4, 1/2])
+    (Interval(lo=0.6931471805599451, hi=1.386294361119891),
+     Interval(lo=0.24999999999999997, hi=0.5000000000000001))
+    """
     A, sa = a
     return log_interval(A), sa / A
 
 
 def log_rule(a: Bound) -> Bound:
     """The bound of the computed ln of a computed argument: |ln(a(1 + θ)) − ln a| ≤ ρ_a/(1 − ρ_a)
-    (|θ| ≤ ρ_a), then the program's own relative error."""
+    (|θ| ≤ ρ_a), then the program's own relative error.
+
+    Of an exact argument: the program's own bound r (:func:`relative_bound`); of an argument in
+    [1/4, 1/2] within u relative: ln moves by u/(1 − u), and on the box the bound is
+    (u + r·max|ln a|)/min|ln a| = (u + r ln 4)/ln 2:
+
+    >>> from contensou_sym.generate.rounding import U
+    >>> exact = log_rule(Bound(Interval.of(0.5), 0.0, 0.0, True))
+    >>> exact.rel / relative_bound() - 1 < 1e-14
+    True
+    >>> rounded = log_rule(Bound(Interval(0.25, 0.5), 0.25 * U, U))
+    >>> round(rounded.rel / U, 4), round((U + relative_bound() * math.log(4)) / math.log(2) / U, 4)
+    (9.3072, 9.3072)
+    """
     v = log_interval(a.value)
     if a.rel is None or a.rel >= 1:
         raise RoundingError("ln of a value without a relative bound")
