@@ -178,7 +178,7 @@ def located_maximum(f: Target, p: Sequence[float], centre, a, b, dps: int = 50, 
     grid of n/3 points larger (ArithmeticError otherwise).
 
     The best line for sqrt on [1/4, 1] (:func:`remez`), E = 17 − 12√2: exact, its error
-    equioscillates (−E at x = 1/2); rounded to float64, the largest error moves by 10⁻¹⁷:
+    equioscillates (−E at x = 1/2); rounded to float64, the largest error moves by less than 10⁻¹⁷:
 
     >>> sqrt = lambda x, dps: (mpmath.sqrt(x), 1 / (2 * mpmath.sqrt(x)))
     >>> p, E = remez(sqrt, 0.25, 1, 1, 0, dps=30, n=100)
