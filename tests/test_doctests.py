@@ -40,7 +40,7 @@ DATA = ("generate/_ladder_data.py", "generate/_split_ladder_data.py", "generate/
 #: the float64 kernels and their builders, rewritten last.  To be emptied.
 PENDING = (
     "derive/hertz_fits.py", "derive/minimax.py", "derive/uniform_fits.py",
-    "generate/friction_kernels.py", "generate/logarithm.py", "generate/rounding.py",
+    "generate/logarithm.py", "generate/rounding.py",
     "generate/straight_line.py", "generate/uniform_kernels.py", "generate/split_laws.py",
     "numeric/hertz.py", "numeric/uniform.py", "numeric/laws.py", "numeric/_kernels.py", "numeric/_validate.py",
     "numeric/similarity.py", "numeric/sphere.py",
@@ -53,7 +53,8 @@ NEVER = (
     "verification/checks/*",
     "cli.py", "__main__.py",
     "tools/*:main", "tools/mujoco_table.py:scene_main", "proofs/ladders.py:main",
-    "generate/ladder_laws.py:main",
+    "generate/ladder_laws.py:main", "generate/friction_kernels.py:main", "generate/uniform_kernels.py:main",
+    "generate/split_laws.py:main",
 )
 
 

@@ -93,7 +93,11 @@ def _target(name: str):
 
 
 def exact_coeffs(c: tuple[float, ...]) -> list[Fraction]:
-    """The polynomial the kernel evaluates, in exact rationals: c0_hi + c0_lo, c_1, …"""
+    """The polynomial the kernel evaluates, in exact rationals: c0_hi + c0_lo, c_1, …
+
+    >>> exact_coeffs((1.0, 2.0**-60, 0.5, -0.25))              # 1 + 2^-60: the pair, to 61 bits
+    [Fraction(1152921504606846977, 1152921504606846976), Fraction(1, 2), Fraction(-1, 4)]
+    """
     return [Fraction(c[0]) + Fraction(c[1])] + [Fraction(x) for x in c[2:]]
 
 
@@ -110,7 +114,14 @@ def _certificate(name: str, c: tuple[float, ...]) -> tuple[str, str]:
 def fit_data(degrees: dict | None = None) -> dict:
     """{name: (degree, (c0_hi, c0_lo, c_1, …, c_d), (signed located max of P/Ĥ − 1, t there))}:
     the Remez fit, its coefficients rounded once (the constant one to two floats), the maximum of
-    the rounded polynomial's error located."""
+    the rounded polynomial's error located.
+
+    Remez at 50 digits, about ten seconds: shown, not run.  The refit gives the committed data
+    digit for digit:
+
+    >>> fit_data() == _friction_kernel_data.FITS                     # doctest: +SKIP
+    True
+    """
     out = {}
     for name in QUANTITIES:
         d = (degrees or DEGREES)[name]
@@ -125,7 +136,18 @@ def fit_data(degrees: dict | None = None) -> dict:
 
 
 def data_source(data: dict) -> str:
-    """Text of :mod:`._friction_kernel_data`."""
+    """Text of :mod:`._friction_kernel_data`.
+
+    The force's fit: degree 17, the constant as the pair c0_hi + c0_lo, and the located maximum
+    of P/Ĥ − 1, −8.95e-18 (0.08 ulp) at t = 0 (k = 1):
+
+    >>> text = data_source({"force": _friction_kernel_data.FITS["force"]})
+    >>> print(text[text.index("FITS = {"):].strip())
+    FITS = {
+        'force': (17, (0.9056051708131474, 6.698288705432075e-18, ...),
+            ('-8.9519293619614308209e-18', '0.0')),
+    }
+    """
     lines = ['"""The committed fits of the exact Hertz kernels on k > 1 (generated: '
              '``python -m contensou_sym.generate.friction_kernels``; do not edit).',
              "",
@@ -140,11 +162,23 @@ def data_source(data: dict) -> str:
 
 
 def committed_data_source() -> str:
+    """Text of :mod:`._friction_kernel_data` for the data it holds (its canonical form).
+
+    >>> committed_data_source() == DATA_PATH.read_text(encoding="utf-8")
+    True
+    """
     return data_source(_friction_kernel_data.FITS)
 
 
 def coefficients(name: str) -> tuple[float, ...]:
-    """(c0_hi, c0_lo, c_1, …, c_d) of the committed P_q."""
+    """(c0_hi, c0_lo, c_1, …, c_d) of the committed P_q.
+
+    >>> c = coefficients("force")
+    >>> len(c) == DEGREES["force"] + 2                  # c0_hi, c0_lo, c_1 … c_17
+    True
+    >>> abs(c[1]) <= math.ulp(c[0]) / 2                 # the pair holds c_0 to about 106 bits
+    True
+    """
     return tuple(_friction_kernel_data.FITS[name][1])
 
 
@@ -152,7 +186,18 @@ def data_problems() -> list[str]:
     """Re-check the committed fits without refitting: the maximum of each rounded polynomial's
     error located again at 50 digits must be the committed one (15 digits) and ≤ 2⁻⁵⁵, and the
     kernel's float64 P at t = 1 must give the end value of F and M_h/k, 1.0 exactly (F(∞) = 1, and
-    M_h = P·k does not overflow at the largest float)."""
+    M_h = P·k does not overflow at the largest float).
+
+    Six seconds of mpmath: shown, not run (``contensou-sym regenerate --check`` runs it).
+
+    >>> data_problems()                                 # doctest: +SKIP
+    []
+
+    The committed maxima themselves are below the tolerance 2⁻⁵⁵:
+
+    >>> all(abs(Fraction(val)) <= MODEL_TOL for _, _, (val, _) in _friction_kernel_data.FITS.values())
+    True
+    """
     problems = []
     for name, (d, c, (val_s, t_s)) in _friction_kernel_data.FITS.items():
         if len(c) != d + 2:
@@ -174,7 +219,14 @@ def data_problems() -> list[str]:
 
 def poly_nodes(c: tuple, z: Node, w: Node) -> Node:
     """c0_hi + ((c0_lo + w·E1(w)) + z·O(w)): P(z) = Σ c_j z^j with E1 = Σ c_{2i+2} w^i and
-    O = Σ c_{2i+1} w^i, w = z² (a coefficient is a float or a node)."""
+    O = Σ c_{2i+1} w^i, w = z² (a coefficient is a float or a node).
+
+    P(z) = 1 + 2z + 3z² + 4z³, the constant as the pair 1 + 0:
+
+    >>> from contensou_sym.generate.straight_line import scalar_expr
+    >>> print(scalar_expr(poly_nodes((1.0, 0.0, 2.0, 3.0, 4.0), Var("z"), Var("w"))))
+    1.0 + ((0.0 + (w * 3.0)) + (z * (2.0 + (w * 4.0))))
+    """
     coeffs = (0.0,) + tuple(c[2:])  # c_0 = 0 here: the pair (c0_hi, c0_lo) is added apart
     _, odd = horner2(coeffs, z, w)
     e1 = horner(list(coeffs[2::2]), w) if len(coeffs) > 2 else Const(0.0)
@@ -185,7 +237,22 @@ def poly_nodes(c: tuple, z: Node, w: Node) -> Node:
 
 
 def poly_value_float(c: tuple[float, ...], t: float) -> float:
-    """:func:`poly_nodes` at t in Python floats."""
+    """:func:`poly_nodes` at t in Python floats (z = t − 1/2, w = z²: the same operations).
+
+    P(z) = 1 + 2z + 3z² + 4z³ at t = 1 (z = 1/2): 1 + 1 + 3/4 + 1/2, exact in floats:
+
+    >>> poly_value_float((1.0, 0.0, 2.0, 3.0, 4.0), 1.0)
+    3.25
+
+    The committed P at t = 1 (k = ∞): F = P_F = 1 and M_h/k = P_G = 1 exactly, and P_M = 3/5
+    (M = P_M/(2k + S) ~ 1/(5k)); at t = 0 (k = 1) P_F is F(1) = 9π/32 correctly rounded:
+
+    >>> [poly_value_float(coefficients(name), 1.0) for name in QUANTITIES]
+    [1.0, 0.6, 1.0]
+    >>> with mpmath.workdps(30):
+    ...     poly_value_float(coefficients("force"), 0.0) == float(9 * mpmath.pi / 32)
+    True
+    """
     z = t - 0.5
     w = z * z
     even = list(c[3::2])      # c_2, c_4, …
@@ -228,6 +295,32 @@ def outer_value(name: str) -> list[tuple[str, Node]]:
 
 
 def outer_program(names: tuple[str, ...]) -> Program:
+    """The k > 1 program of ``names`` (outputs ``b<tag>``): the shared prefix k → S, d, s = 1 − t,
+    z = t − 1/2, w = z² (:func:`outer_prefix`), then each quantity's P and value (:func:`outer_value`).
+
+    >>> prog = outer_program(("force", "moment"))
+    >>> prog.inputs, prog.outputs
+    (('k',), ('bf', 'bm'))
+    >>> lines = scalar_lines(prog.body)
+    >>> for line in lines[:6] + [lines[7], lines[9]]:          # the prefix, then F = min(P_F, 1), M = P_M/(2k + S)
+    ...     print(line)
+    kc = min(max(k, 1.0), 4294967296.0)
+    S = math.sqrt((kc - 1.0) * (kc + 1.0))
+    d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
+    s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
+    z = 0.5 - s
+    w = z * z
+    bf = min(pf, 1.0)
+    bm = (0.25 * pm) / d
+
+    At k = 1 the prefix gives, exactly, S = 0, s = 1 (t = 0) and z = −1/2:
+
+    >>> env = {"math": math, "k": 1.0}
+    >>> for line in lines[:6]:
+    ...     exec(line, env)
+    >>> env["S"], env["s"], env["z"]
+    (0.0, 1.0, -0.5)
+    """
     body = outer_prefix()
     for nm in names:
         body += outer_value(nm)
@@ -242,7 +335,18 @@ def _two_sum_error(a: Node, b: Node, s: str, tag: str) -> tuple[list[tuple[str, 
 
 def plain_inner(form: stable_forms.PolyForm, tag: str, k: Node = Var("k")) -> list[tuple[str, Node]]:
     """c·k^j·E(v) evaluated plainly: v = k² or (1 − k)(1 + k), E by Horner, the constant last (so
-    that a subnormal k is not flushed by c·k first); output ``a<tag>``."""
+    that a subnormal k is not flushed by c·k first); output ``a<tag>``.
+
+    M_h = (3π/128)(8 + 8k² − k⁴) on k ≤ 1, Horner in v = k²:
+
+    >>> form = stable_forms.inner_form("moment_about_ic")
+    >>> form.const, form.j, form.var, form.coeffs
+    (3*pi/128, 0, 'k2', (8, 8, -1))
+    >>> for line in scalar_lines(plain_inner(form, "h")):
+    ...     print(line)
+    h_v = k * k
+    ah = 0.07363107781851078 * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
+    """
     v = f"{tag}_v"
     vexpr = {"k2": k * k, "w_in": (1.0 - k) * (1.0 + k)}[form.var]
     E = horner([float(x) for x in form.coeffs], Var(v))
@@ -304,6 +408,29 @@ def _inner_choice(name: str) -> tuple[str, float, float]:
 
 
 def inner_program(names: tuple[str, ...]) -> Program:
+    """The k ≤ 1 program of ``names`` (outputs ``a<tag>``): each exact polynomial, plain
+    (:func:`plain_inner`) or compensated where that divides its a-priori bound by
+    :data:`COMPENSATION_GAIN`.
+
+    The force F = (3π/32)·k·(4 − k²) = c·k·(3 + v), v = 1 − k², plainly; the moment
+    M = (3π/128)(3 + 2v + 3v²) compensated: v = m_wh + m_wl exactly, E(v) as E(vh) + E'(vh)·vl,
+    and the constant as c_hi + c_lo:
+
+    >>> prog = inner_program(("force", "moment"))
+    >>> prog.inputs, prog.outputs
+    (('k',), ('af', 'am'))
+    >>> for line in scalar_lines(prog.body):
+    ...     print(line)
+    f_v = (1.0 - k) * (1.0 + k)
+    af = 0.2945243112740431 * (k * (3.0 + f_v))
+    m_ph = k * k
+    m_pl = product_error(k, k)
+    m_wh = 1.0 - m_ph
+    m_bb = m_wh - 1.0
+    m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
+    m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
+    am = (0.07363107781851078 * m_p) + (product_error(0.07363107781851078, m_p) + (2.870265935501609e-18 * m_p))
+    """
     body: list[tuple[str, Node]] = []
     for nm in names:
         form = stable_forms.inner_form(nm)
@@ -315,13 +442,24 @@ def inner_program(names: tuple[str, ...]) -> Program:
 # ================================================================ the error budget ==============
 
 def ulps(rel: float) -> float:
-    """A relative bound in ulps of the value: |error| ≤ rel·|v| ≤ rel·2^53·ulp(v)."""
+    """A relative bound in ulps of the value: |error| ≤ rel·|v| ≤ rel·2^53·ulp(v), rounded up (so
+    that it stays a bound: one float above even where rel·2^53 is exact).
+
+    >>> ulps(2.0**-53), ulps(0.0)
+    (1.0000000000000002, 5e-324)
+    """
     return up(rel * 2.0**53)
 
 
 def floats_between(lo: float, hi: float, n: int) -> list[float]:
     """n + 1 floats from lo to hi, geometric (exact endpoints), by exact arithmetic: the cover
-    is the same on every machine."""
+    is the same on every machine.
+
+    >>> floats_between(1.0, 2.0, 4)                                   # 2^(j/4)
+    [1.0, 1.189207115002721, 1.4142135623730951, 1.681792830507429, 2.0]
+    >>> floats_between(1.0, math.nextafter(1.0, 2.0), 3)                # adjacent floats: none between
+    [1.0, 1.0000000000000002]
+    """
     with mpmath.workdps(30):
         a, b = mpmath.log(lo), mpmath.log(hi)
         pts = [lo] + [float(mpmath.exp(a + (b - a) * i / n)) for i in range(1, n)] + [hi]
@@ -416,7 +554,13 @@ def evaluation_bound(name: str) -> dict:
     for the computed s as input, plus max|∂P/∂s|·ρ_s·s for the error of s
     (:func:`.rounding.slopes`), then the value with d carrying its error ρ_d.  Beyond K_BIG the
     program (s = 0 exactly) is bounded on every binade of k, and the deviation of s = 0,
-    d = 3k/4 from s(k) ≤ 2⁻⁶⁴, d(k) (relative 2⁻⁶⁵) is added: max|P'|·2⁻⁶⁴/min|P| + 2⁻⁶⁵."""
+    d = 3k/4 from s(k) ≤ 2⁻⁶⁴, d(k) (relative 2⁻⁶⁵) is added: max|P'|·2⁻⁶⁴/min|P| + 2⁻⁶⁵.
+
+    >>> {key: round(v, 2) for key, v in evaluation_bound("force").items()}
+    {'inner': 4.54, 'outer': 1.54, 'big': 1.34, 'subnormal': 0.0}
+    >>> round(evaluation_bound("moment")["subnormal"], 2)              # M < 2^-1022 for k > 9e306
+    7.0
+    """
     _, inner, _ = _inner_choice(name)
     poly, output = _poly_program(name), _output_program(name)
     p, out = f"p{TAGS[name]}", f"b{TAGS[name]}"
@@ -450,7 +594,16 @@ def compensated_bound(name: str) -> float:
     by |Ê − E(vh)| + max|E''|·vl²/2 + u|E'(vh) vl| (the rounding of the correction) + u|P̂|; the
     product by k (j = 1) adds u; c_hi·P̂ + (err + c_lo·P̂) with err = c_hi·P̂ − fl(c_hi·P̂) exact is
     c·P̂ rounded once, up to u|c_lo P̂| + u·|err + c_lo P̂| ≤ 3u²|c P̂|, plus |c − c_hi − c_lo| ≤
-    2⁻¹⁰⁰|c|."""
+    2⁻¹⁰⁰|c|.
+
+    The moment's inner piece is compensated (its plain form's bound is at least twice this); for
+    the force compensation would gain little (the plain bound is 4.54 ulp), so it stays plain:
+
+    >>> round(compensated_bound("moment"), 2), pieces("moment")[0].form
+    (5.39, 'exact, Horner in 1 - k^2, compensated')
+    >>> round(compensated_bound("force"), 2), pieces("force")[0].form
+    (4.07, 'exact, Horner in 1 - k^2')
+    """
     form = stable_forms.inner_form(name)
     coeffs = [float(x) for x in form.coeffs]
     deriv = [float(i * x) for i, x in enumerate(form.coeffs)][1:]
@@ -484,7 +637,14 @@ def compensated_bound(name: str) -> float:
 def sample_points(n: int = 1500) -> list[float]:
     """Machine-independent sample points of every piece: n log-uniform k in [2^-60, 2^60] (exact
     arithmetic, rounded once), k = 1 ± j ulp, k = 1 ± 2^-j, K_BIG and its neighbours, 2^j up to
-    2^1023, the largest float, 0 and inf."""
+    2^1023, the largest float, 0 and inf.
+
+    >>> pts = sample_points()
+    >>> len(pts), pts[:2], pts[-2:]
+    (1676, [0.0, 5e-324], [1.7976931348623157e+308, inf])
+    >>> all(x in pts for x in (math.nextafter(1.0, 0.0), 1.0, math.nextafter(1.0, 2.0), K_BIG))
+    True
+    """
     with mpmath.workdps(30):
         lo, hi = mpmath.log(2) * -60, mpmath.log(2) * 60
         ks = [float(mpmath.exp(lo + (hi - lo) * (i + mpmath.mpf(1) / 3) / n)) for i in range(n)]
@@ -502,6 +662,19 @@ def _reference(name: str, k: float) -> mpmath.mpf:
 
 
 def ulp_error(v: float, ref: mpmath.mpf) -> float:
+    """|v − ref| in ulps of ref rounded to float (at 40 digits); where ref is inf or 0, 0 if v is
+    ref, else inf.
+
+    The float 0.1 is 1/10 + 1/(5·2^55) and its ulp 2^-56: 2/5 of an ulp off (correctly rounded):
+
+    >>> ulp_error(math.nextafter(1.0, 2.0), mpmath.mpf(1))
+    1.0
+    >>> with mpmath.workdps(40):
+    ...     round(ulp_error(0.1, mpmath.mpf(1) / 10), 12)
+    0.4
+    >>> ulp_error(math.inf, mpmath.inf), ulp_error(1e300, mpmath.inf)
+    (0.0, inf)
+    """
     if mpmath.isinf(ref):
         return 0.0 if v == math.inf else math.inf
     rf = float(ref)
@@ -513,7 +686,23 @@ def ulp_error(v: float, ref: mpmath.mpf) -> float:
 
 def twin_module(text: str) -> types.ModuleType:
     """The generated text as a module of ``contensou_sym.numeric`` (its NumPy twins are called,
-    nothing is compiled)."""
+    nothing is compiled).
+
+    The committed kernels' twins: F(0) = 0, F(∞) = 1, M(∞) = 0 and M(0) = 3π/16 rounded once,
+    and within an ulp of the exact F at k = 1/2, 1, 2:
+
+    >>> import numpy as np
+    >>> mod = twin_module(NUMERIC_PATH.read_text(encoding="utf-8"))
+    >>> ks = [0.0, 0.5, 1.0, 2.0, math.inf]
+    >>> F, M = (x.tolist() for x in mod.friction_array(np.array(ks)))
+    >>> F[0], F[-1], M[-1]
+    (0.0, 1.0, 0.0)
+    >>> with mpmath.workdps(30):
+    ...     M[0] == float(3 * mpmath.pi / 16)
+    True
+    >>> max(ulp_error(v, law_value("force", kk, 40)) for kk, v in zip(ks[1:4], F[1:4])) < 1
+    True
+    """
     mod = types.ModuleType("contensou_sym.numeric._friction_generated_build")
     mod.__package__ = "contensou_sym.numeric"
     exec(compile(text, "<friction kernels>", "exec"), mod.__dict__)  # noqa: S102 - our own generated text
@@ -522,7 +711,19 @@ def twin_module(text: str) -> types.ModuleType:
 
 def measured(body_text: str) -> dict:
     """{name: (piece → (peak ulp, rms ulp, points))} of the NumPy twins in ``body_text`` on
-    :func:`sample_points` against the closed forms at 40 digits."""
+    :func:`sample_points` against the closed forms at 40 digits.
+
+    The committed kernels (a second): every peak within the piece's budget, model error plus
+    a-priori bound:
+
+    >>> meas = measured(NUMERIC_PATH.read_text(encoding="utf-8"))
+    >>> peak, rms, n = meas["force"]["outer"]
+    >>> f"{peak:.2f} {rms:.2f}", n
+    ('0.65 0.21', 838)
+    >>> all(peak <= p.model + p.bound for name in QUANTITIES
+    ...     for p, (peak, _, _) in zip(pieces(name), (meas[name]["inner"], meas[name]["outer"])))
+    True
+    """
     import numpy as np
 
     mod = twin_module(body_text)
@@ -544,7 +745,14 @@ def measured(body_text: str) -> dict:
 class Piece:
     """One piece of a quantity's kernel: its domain, how it is evaluated, its budget in ulps
     (model error, a-priori evaluation bound; ``subnormal``: the absolute bound, in units of
-    2^-1074, where the value may be subnormal)."""
+    2^-1074, where the value may be subnormal).
+
+    >>> piece = pieces("moment")[1]
+    >>> piece.domain, piece.form
+    ('(1, inf]', 'P/(2k + S), P of degree 16 in t - 1/2')
+    >>> print(f"{piece.model:.2f} {piece.bound:.2f} {piece.subnormal:.2f}")   # ulps; units of 2^-1074
+    0.13 5.09 7.00
+    """
 
     domain: str
     form: str
@@ -554,7 +762,20 @@ class Piece:
 
 
 def pieces(name: str) -> tuple[Piece, Piece]:
-    """The two pieces of ``name`` with their budgets."""
+    """The two pieces of ``name`` with their budgets (ulps of the exact value): the model error (on
+    k ≤ 1 the rounding of the constant c, 2⁻¹⁰⁰ if compensated; on k > 1 the located fit error)
+    and the a-priori evaluation bound (:func:`evaluation_bound`).
+
+    >>> for name in QUANTITIES:
+    ...     for p in pieces(name):
+    ...         print(f"{name:16s} {p.domain:9s} {p.form:38s} {p.model:5.2f} {p.bound:5.2f}")
+    force            [0, 1]    exact, Horner in 1 - k^2               0.35  4.54
+    force            (1, inf]  min(P, 1), P of degree 17 in t - 1/2   0.08  1.54
+    moment           [0, 1]    exact, Horner in 1 - k^2, compensated  0.00  5.39
+    moment           (1, inf]  P/(2k + S), P of degree 16 in t - 1/2  0.13  5.09
+    moment_about_ic  [0, 1]    exact, Horner in k^2                   0.35  3.50
+    moment_about_ic  (1, inf]  P k, P of degree 17 in t - 1/2         0.10  2.53
+    """
     form = stable_forms.inner_form(name)
     kind, _, model_in = _inner_choice(name)
     b = evaluation_bound(name)
@@ -569,7 +790,26 @@ def pieces(name: str) -> tuple[Piece, Piece]:
 
 def accuracy_table(meas: dict) -> list[str]:
     """The header table: per quantity and piece, the domain, the form, the model error and the
-    a-priori evaluation bound (ulps), and the measured peak and rms ulp error."""
+    a-priori evaluation bound (ulps), and the measured peak and rms ulp error.
+
+    The table of the committed kernels, as their file's header states it:
+
+    >>> rows = accuracy_table(measured(NUMERIC_PATH.read_text(encoding="utf-8")))
+    >>> for row in rows:
+    ...     print(row)
+    quantity         piece     form                                   model  bound  peak  rms
+    ---------------  --------  -------------------------------------  -----  -----  ----  ----
+    force            [0, 1]    exact, Horner in 1 - k^2                0.35   4.54  1.96  0.47
+    force            (1, inf]  min(P, 1), P of degree 17 in t - 1/2    0.08   1.54  0.65  0.21
+    moment           [0, 1]    exact, Horner in 1 - k^2, compensated   0.00   5.39  1.28  0.33
+    moment           (1, inf]  P/(2k + S), P of degree 16 in t - 1/2   0.13   5.09  2.04  0.61
+    moment_about_ic  [0, 1]    exact, Horner in k^2                    0.35   3.50  1.23  0.35
+    moment_about_ic  (1, inf]  P k, P of degree 17 in t - 1/2          0.10   2.53  1.49  0.36
+    <BLANKLINE>
+    moment on (1, inf] where the value is subnormal: within the bound plus 7.00 x 2^-1074
+    >>> all("    " + row in NUMERIC_PATH.read_text(encoding="utf-8") for row in rows if row)
+    True
+    """
     rows = ["quantity         piece     form                                   model  bound  peak  rms",
             "---------------  --------  -------------------------------------  -----  -----  ----  ----"]
     notes = []
@@ -722,7 +962,13 @@ def _body() -> list[str]:
 
 
 def numeric_source() -> str:
-    """Text of ``numeric/_friction_generated.py``."""
+    """Text of ``numeric/_friction_generated.py``.
+
+    Five seconds (it locates the fits' maxima again and measures): shown, not run.
+
+    >>> numeric_source() == NUMERIC_PATH.read_text(encoding="utf-8")          # doctest: +SKIP
+    True
+    """
     if not hertz_fits.moebius_holds():
         raise DerivationError("t = 3S/(2k + S) is not the Moebius image of y = S/k")
     for name in QUANTITIES:
