@@ -110,7 +110,14 @@ def _certificate(key: str, r: tuple, t: tuple) -> tuple[str, str]:
 
 def fit_data(keys=None) -> dict:
     """{key: (n, (r0_hi, r0_lo, r_1 … r_n), (t_0 … t_{n−1}) or (), (located max, m₁ there))} of
-    :data:`.uniform_fits.SPECS`; ``keys``: refit only these, keep the committed others."""
+    :data:`.uniform_fits.SPECS`; ``keys``: refit only these, keep the committed others.
+
+    Remez at 60 digits, a minute and a half for one key here: shown, not run.  The refit gives the
+    committed data digit for digit:
+
+    >>> fit_data(["force:inner"]) == _uniform_kernel_data.FITS                  # doctest: +SKIP
+    True
+    """
     out = {}
     for key, n in DEGREES.items():
         if keys is not None and key not in keys:
@@ -128,7 +135,19 @@ def fit_data(keys=None) -> dict:
 
 
 def data_source(data: dict) -> str:
-    """Text of :mod:`._uniform_kernel_data`."""
+    """Text of :mod:`._uniform_kernel_data`.
+
+    The force's fit: R of degree 11 (its constant as a pair), T₁ of degree 10, and the located
+    maximum of H~/H − 1, −8.35e-18 (0.08 ulp), at m₁ = 0.0072:
+
+    >>> text = data_source({"force:inner": _uniform_kernel_data.FITS["force:inner"]})
+    >>> print(text[text.index("FITS = {"):].strip())
+    FITS = {
+        'force:inner': (11, (0.9644049713694541, -4.1435914228983656e-17, ...),
+            (-0.09119420731638585, ...),
+            ('-8.3478547721264277766e-18', '0.0072431819370710659174')),
+    }
+    """
     lines = ['"""The committed fits of the uniform-pressure kernels (generated: '
              '``python -m contensou_sym.generate.uniform_kernels``; do not edit).',
              "",
@@ -143,11 +162,30 @@ def data_source(data: dict) -> str:
 
 
 def committed_data_source() -> str:
+    """Text of :mod:`._uniform_kernel_data` for the data it holds (its canonical form).
+
+    >>> committed_data_source() == DATA_PATH.read_text(encoding="utf-8")
+    True
+    """
     return data_source(_uniform_kernel_data.FITS)
 
 
 def coefficients(key: str) -> tuple[tuple[float, ...], tuple[float, ...]]:
-    """(R's coefficients (r0_hi, r0_lo, r_1, …), T₁'s) of a committed fit."""
+    """(R's coefficients (r0_hi, r0_lo, r_1, …), T₁'s) of a committed fit.
+
+    At m₁ = 1 (k = 0) the log term vanishes and G = R(1/2): F/k → F'(0) = 1 and M(0) = 2/3,
+    each correctly rounded; at m₁ = 0 (k = 1) G = R(−1/2) = F(1) = 8/(3π):
+
+    >>> r, t = coefficients("force:inner")
+    >>> len(r), len(t)                             # n = 11: r0_hi, r0_lo, r_1 … r_11; t_0 … t_10
+    (13, 11)
+    >>> from contensou_sym.generate.friction_kernels import poly_value_float
+    >>> poly_value_float(r, 1.0), poly_value_float(coefficients("moment:inner")[0], 1.0)
+    (1.0, 0.6666666666666666)
+    >>> with mpmath.workdps(30):
+    ...     poly_value_float(r, 0.0) == float(8 / (3 * mpmath.pi))
+    True
+    """
     _, r, t, _ = _uniform_kernel_data.FITS[key]
     return tuple(r), tuple(t)
 
@@ -163,7 +201,18 @@ def data_problems() -> list[str]:
     """Re-check the committed fits: the located maximum of each rounded log form's error (50
     digits) must be the committed one (15 digits) and ≤ 2⁻⁵⁵; the kernel's G at m₁ = 1 (k → 0 and
     k → ∞) must be F'(0) = 1 and F(∞) = 1 for the force, and M_h/k → 1 (1.0 exactly: no overflow
-    of M_h = G·k at the largest float)."""
+    of M_h = G·k at the largest float).
+
+    Fifty seconds of mpmath: shown, not run (``contensou-sym regenerate --check`` runs it).
+
+    >>> data_problems()                                 # doctest: +SKIP
+    []
+
+    The committed maxima themselves are below the tolerance 2⁻⁵⁵:
+
+    >>> all(abs(Fraction(val)) <= MODEL_TOL for *_, (val, _) in _uniform_kernel_data.FITS.values())
+    True
+    """
     problems = []
     if set(_uniform_kernel_data.FITS) != set(uniform_fits.SPECS):
         return [f"FITS: keys {sorted(_uniform_kernel_data.FITS)}, not those of SPECS"]
@@ -249,7 +298,22 @@ def _value(name: str) -> list[tuple[str, Node]]:
 
 
 def program(names: tuple[str, ...]) -> Program:
-    """The branch-free program of ``names`` for every k ≥ 0 (ln a macro: :func:`.straight_line.expand`)."""
+    """The branch-free program of ``names`` for every k ≥ 0 (ln a macro: :func:`.straight_line.expand`).
+
+    The prefix k → u, kc, q, mq, the compensated m₁ on 1 < k ≤ 2 (a1 … c1), m₁, ln m₁, z, w is
+    shared; then per quantity R, T₁, G = R − ln(m₁)·m₁·T₁ and the weighted value:
+
+    >>> prog = program(("force",))
+    >>> prog.inputs, prog.outputs
+    (('k',), ('bf',))
+    >>> [name for name, _ in prog.body][13:]
+    ['m1', 'mc', 'L', 'z', 'w', 'rf', 'tf', 'gf', 'bf']
+    >>> for line in scalar_lines(prog.body[13:14] + prog.body[-2:]):
+    ...     print(line)
+    m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
+    gf = rf - (L * (m1 * tf))
+    bf = (k * gf if k <= 1.0 else gf)
+    """
     body = _m1_prefix()
     for nm in names:
         body += _value(nm)
@@ -265,7 +329,23 @@ def _expanded(prog: Program) -> Program:
 
 def twin_pieces(names: tuple[str, ...]) -> list[tuple[str, Program]]:
     """(NumPy mask, program) of each piece of the NumPy twin: k ≤ 1, 1 < k ≤ 2, 2 < k ≤ K_BIG,
-    beyond (inf, NaN)."""
+    beyond (inf, NaN).
+
+    >>> [mask for mask, _ in twin_pieces(("force",))]
+    ['k <= 1.0', '(k > 1.0) & (k <= 2.0)', '(k > 2.0) & (k <= 4294967296.0)', '~(k <= 4294967296.0)']
+
+    The committed twins: F(0) = 0, F(∞) = 1, M(∞) = 0, and M(0) = 2/3, F(1) = 8/(3π),
+    M(1) = 8/(9π) correctly rounded:
+
+    >>> import numpy as np
+    >>> mod = twin_module(NUMERIC_PATH.read_text(encoding="utf-8"))
+    >>> F, M = (x.tolist() for x in mod.friction_array(np.array([0.0, 1.0, math.inf])))
+    >>> F[0], F[2], M[2]
+    (0.0, 1.0, 0.0)
+    >>> with mpmath.workdps(30):
+    ...     M[0] == float(mpmath.mpf(2) / 3), F[1] == float(8 / (3 * mpmath.pi)), M[1] == float(8 / (9 * mpmath.pi))
+    (True, True, True)
+    """
     prog = program(names)
     up_ = math.nextafter
     return [(f"k <= 1.0", _expanded(specialize(prog, {"k": (0.0, 1.0)}))),
@@ -407,7 +487,11 @@ def evaluation_bound(name: str) -> dict:
     (:func:`_prefix_errors`).  Stage 2: G on boxes of m₁: its rounding for the computed m₁ as input
     (ln by :func:`.logarithm.log_rule`) plus max|∂G/∂m₁|·δm₁ (:func:`.rounding.slopes`), the ends
     m₁ = 0 and 1 by themselves (:func:`_g_bound`); M's far polynomial on boxes of mq
-    (:func:`_far_bound`).  Stage 3: the weight k (exact) or u (computed), one rounding."""
+    (:func:`_far_bound`).  Stage 3: the weight k (exact) or u (computed), one rounding.
+
+    >>> {key: round(v, 2) for key, v in evaluation_bound("force").items()}   # subnormal: 1/2 + 6.54/2
+    {'[0, 1]': 6.54, '(1, inf]': 3.96, 'subnormal': 3.77}
+    """
     rows, _, _ = _prefix_errors("inner")
     inner = _g_bound(name, "inner", rows)
     out = {"[0, 1]": ulps(_weighted(inner, 0.0) if name == "force" else inner)}
@@ -456,7 +540,18 @@ def _series(name: str) -> tuple[tuple, tuple]:
 def reference(name: str, x: float) -> mpmath.mpf:
     """The law at the float x to 40 digits: the closed forms at 50 + 4|log10 x| digits (they
     cancel like x^±4) for 2^-30 ≤ x ≤ 2^30, else w(k)·(four terms of the series in k^±2, the next
-    below 2^-240 of the value); 0 and inf by their limits."""
+    below 2^-240 of the value); 0 and inf by their limits.
+
+    F(1) = 8/(3π), M(0) = 2/3, M(1) = 8/(9π) (uniform pressure), and the limits at k = ∞:
+
+    >>> with mpmath.workdps(40):
+    ...     [mpmath.almosteq(reference(name, x), exact, 10**-39) for name, x, exact in
+    ...      (("force", 1.0, 8 / (3 * mpmath.pi)), ("moment", 0.0, mpmath.mpf(2) / 3),
+    ...       ("moment", 1.0, 8 / (9 * mpmath.pi)))]
+    [True, True, True]
+    >>> reference("force", math.inf), reference("moment", math.inf), reference("moment_about_ic", math.inf)
+    (mpf('1.0'), mpf('0.0'), mpf('+inf'))
+    """
     if x == math.inf:
         return {"force": mpmath.mpf(1), "moment": mpmath.mpf(0), "moment_about_ic": mpmath.inf}[name]
     with mpmath.workdps(50):
@@ -478,7 +573,16 @@ def _references(name: str) -> tuple:
 
 
 def measured(body_text: str) -> dict:
-    """{name: {label of :func:`domains`: (peak ulp, rms ulp, points)}} of the NumPy twins in ``body_text``."""
+    """{name: {label of :func:`domains`: (peak ulp, rms ulp, points)}} of the NumPy twins in ``body_text``
+    on :func:`sample_points` against :func:`reference`.
+
+    The references at 1309 points take fifteen seconds: shown, not run.  The committed kernels'
+    peaks for the moment:
+
+    >>> meas = measured(NUMERIC_PATH.read_text(encoding="utf-8"))                  # doctest: +SKIP
+    >>> {label: f"{peak:.2f}" for label, (peak, _, _) in meas["moment"].items()}   # doctest: +SKIP
+    {'[0, 1]': '1.50', '(1, 2]': '1.05', '(2, inf]': '1.57'}
+    """
     import numpy as np
 
     mod = twin_module(body_text)
@@ -503,6 +607,33 @@ _FORMS = {("force", "[0, 1]"): ("k G", "force:inner"), ("force", "(1, inf]"): ("
 
 
 def accuracy_table(meas: dict) -> list[str]:
+    """The header table: per quantity and range of k, the form and fit, the model error and the
+    a-priori evaluation bound (ulps), and the measured peak and rms ulp error of ``meas``.
+
+    With nothing measured (zeros), the columns of the budget:
+
+    >>> zeros = {name: {label: (0.0, 0.0, 0) for label, _, _ in domains(name)} for name in QUANTITIES}
+    >>> for row in accuracy_table(zeros):
+    ...     print(row)
+    quantity         k         form, fit (degree of R, T1)          model  bound  peak  rms
+    ---------------  --------  -----------------------------------  -----  -----  ----  ----
+    force            [0, 1]    k G, force:inner (11, 10)             0.08   6.54  0.00  0.00
+    force            (1, inf]  G, force:inner (11, 10)               0.08   3.96  0.00  0.00
+    moment           [0, 1]    G, moment:inner (10, 9)               0.20   7.58  0.00  0.00
+    moment           (1, 2]    k H, moment:outer (10, 9)             0.19  17.59  0.00  0.00
+    moment           (2, inf]  P/k, moment:outer:far (12, -)         0.01   3.10  0.00  0.00
+    moment_about_ic  [0, 1]    G, moment_about_ic:inner (10, 9)      0.11   6.80  0.00  0.00
+    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.64  0.00  0.00
+    <BLANKLINE>
+    ln: the straight-line logarithm of generate/logarithm.py, a-priori relative bound 3.93 ulp
+
+    With the committed kernels measured (fifteen seconds: shown, not run), the table of their
+    file's header:
+
+    >>> rows = accuracy_table(measured(NUMERIC_PATH.read_text(encoding="utf-8")))           # doctest: +SKIP
+    >>> all("    " + row in NUMERIC_PATH.read_text(encoding="utf-8") for row in rows if row)  # doctest: +SKIP
+    True
+    """
     rows = ["quantity         k         form, fit (degree of R, T1)          model  bound  peak  rms",
             "---------------  --------  -----------------------------------  -----  -----  ----  ----"]
     for name in QUANTITIES:
@@ -589,7 +720,13 @@ def _body() -> list[str]:
 
 
 def numeric_source() -> str:
-    """Text of ``numeric/_uniform_generated.py``."""
+    """Text of ``numeric/_uniform_generated.py``.
+
+    A minute (it locates the fits' maxima again and measures): shown, not run.
+
+    >>> numeric_source() == NUMERIC_PATH.read_text(encoding="utf-8")          # doctest: +SKIP
+    True
+    """
     if not uniform_fits.force_is_one_function():
         raise DerivationError("F/k on k <= 1 and F on k > 1 are not one function of m")
     if not logarithm.tail_holds():
