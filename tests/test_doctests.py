@@ -41,7 +41,7 @@ DATA = ("generate/_ladder_data.py", "generate/_split_ladder_data.py", "generate/
 PENDING = (
     "derive/hertz_fits.py", "derive/minimax.py", "derive/uniform_fits.py",
     "generate/logarithm.py", "generate/rounding.py",
-    "generate/straight_line.py", "generate/split_laws.py",
+    "generate/straight_line.py",
     "numeric/hertz.py", "numeric/uniform.py", "numeric/laws.py", "numeric/_kernels.py", "numeric/_validate.py",
     "numeric/similarity.py", "numeric/sphere.py",
 )

@@ -38,7 +38,22 @@ DATA_PATH = Path(__file__).with_name("_split_ladder_data.py")
 
 
 def data_source(data: dict, proved: dict | None = None) -> str:
-    """Text of :mod:`contensou_sym._split_ladder_data`: the fits ``data`` and their ``proved`` enclosures."""
+    """Text of :mod:`contensou_sym._split_ladder_data`: the fits ``data`` and their ``proved`` enclosures.
+
+    The force's law of degree 6: its one free coefficient a_5, its measured maximum relative
+    error −2.73e-4 (at y = 0.588), and the proved enclosure of |error|, which holds it:
+
+    >>> key = "force:6"
+    >>> text = data_source({key: _split_ladder_data.SPLIT[key]}, {key: _split_ladder_data.PROVED[key]})
+    >>> print(text[text.index("SPLIT = {"):].strip())
+    SPLIT = {
+        'force:6': (('1.38050187698237036055379523308e-1',), ('-0.00027305125394090638373', '0.5877...')),
+    }
+    <BLANKLINE>
+    PROVED = {
+        'force:6': ('0.00027305125394054', '0.00027305125395295', (('1.2360220', '1.2360417'), ...)),
+    }
+    """
     lines = ['"""The committed split ladder (generated: ``python -m contensou_sym.generate.split_laws``; do not edit).',
              "",
              "SPLIT   {'quantity:degree': (a_5 … a_{d−1} (30 digits), (signed max relative error over",
@@ -59,18 +74,43 @@ def data_source(data: dict, proved: dict | None = None) -> str:
 
 
 def committed_data_source() -> str:
+    """Text of :mod:`contensou_sym._split_ladder_data` for the data it holds (its canonical form).
+
+    >>> committed_data_source() == DATA_PATH.read_text(encoding="utf-8")
+    True
+    """
     return data_source(_split_ladder_data.SPLIT, getattr(_split_ladder_data, "PROVED", {}))
 
 
 @lru_cache(maxsize=None)
 def split_law(name: str, degree: int) -> SplitLaw | None:
-    """The committed split law of ``degree`` (None if not fitted)."""
+    """The committed split law of ``degree`` (None if not fitted).
+
+    P(y) matches the exact law's Taylor coefficients h_0 … h_4 at y = 0 (k = 1: F(1) = 9π/32) and
+    its value at y = 1 (k = ∞): P(1) = F(∞) = 1 for the force, k·M → 1/5 for the moment:
+
+    >>> law = split_law("force", 6)
+    >>> law.name, law.coeffs[:5]
+    ('split[y^6]', (9*pi/32, 0, 3*pi/64, 0, -9*pi/256))
+    >>> sp.simplify(sum(law.coeffs)), sp.simplify(sum(split_law("moment", 6).coeffs))
+    (1, 1/5)
+    >>> split_law("force", 5) is None
+    True
+    """
     entry = _split_ladder_data.SPLIT.get(f"{name}:{degree}")
     return None if entry is None else law_from_free(name, degree, entry[0])
 
 
 def split_ladder(name: str) -> list[SplitLaw]:
-    """Every committed split law for ``name``, by increasing degree."""
+    """Every committed split law for ``name``, by increasing degree.
+
+    >>> [law.degree for law in split_ladder("moment")] == list(range(6, 24))
+    True
+    >>> split_ladder("torque")
+    Traceback (most recent call last):
+        ...
+    ValueError: quantity must be one of 'force', 'moment', got 'torque'
+    """
     pade.check_quantity(name)
     ds = sorted(int(key.split(":")[1]) for key in _split_ladder_data.SPLIT if key.startswith(name + ":"))
     return [split_law(name, d) for d in ds]
@@ -80,7 +120,18 @@ def data_problems(dps: int = 40) -> list[str]:
     """Re-certify the committed split ladder without refitting: at the committed y* the relative
     error must equal the committed value and one Newton step on e'(y) = 0 must return y* (18
     digits both); a changed digit of a coefficient or a certificate fails.  The proved enclosure
-    of each law must be consistent with its measured maximum (:func:`ladder_laws.proved_row_problems`)."""
+    of each law must be consistent with its measured maximum (:func:`ladder_laws.proved_row_problems`).
+
+    >>> data_problems()
+    []
+
+    For instance the force's law of degree 6: its proved enclosure holds its measured maximum.
+
+    >>> val, _ = _split_ladder_data.SPLIT["force:6"][1]
+    >>> lo, hi, _ = _split_ladder_data.PROVED["force:6"]
+    >>> Fraction(lo) <= abs(Fraction(val)) <= Fraction(hi)
+    True
+    """
     problems = []
     tol = mpmath.mpf(10) ** -18
     for key, (free, (val_s, y_s)) in _split_ladder_data.SPLIT.items():
@@ -113,7 +164,19 @@ CENTRE = sp.Rational(1, 2)
 
 def centred_coeffs(law: SplitLaw, dps: int = 40) -> list[mpmath.mpf]:
     """Coefficients of P in powers of z = y − CENTRE, at ``dps`` digits (Taylor shift by repeated
-    synthetic division of the exact coefficients; the shift is well conditioned, all |·| < 2)."""
+    synthetic division of the exact coefficients; the shift is well conditioned, all |·| < 2).
+
+    P(y) = Σ q_j (y − 1/2)^j: at y = 0 it is F(1) = 9π/32, at y = 1 F(∞) = 1:
+
+    >>> q = centred_coeffs(split_law("force", 6))
+    >>> len(q), max(abs(x) for x in q) < 2
+    (7, True)
+    >>> with mpmath.workdps(40):
+    ...     p0 = sum(x * mpmath.mpf(-0.5) ** j for j, x in enumerate(q))
+    ...     p1 = sum(x * mpmath.mpf(0.5) ** j for j, x in enumerate(q))
+    ...     mpmath.almosteq(p0, 9 * mpmath.pi / 32, 10**-35), mpmath.almosteq(p1, 1, 10**-35)
+    (True, True)
+    """
     with mpmath.workdps(dps + 10):
         c = mp_coeffs(law)
         x0 = mpmath.mpf(str(CENTRE))
@@ -190,7 +253,22 @@ def _kernel_text(fname: str, prog: Program) -> list[str]:
 def pairs(rows: Sequence[tuple]) -> list[tuple[int, int]]:
     """(force degree, moment degree) that ``numeric.law(tol)`` can pick together: for each tol at
     which a split law starts to qualify, the least degree of each quantity that qualifies (the
-    cost grows with the degree), counting the float64 error as law(tol) does."""
+    cost grows with the degree), counting the float64 error as law(tol) does.
+
+    Rows (key, name, quantity, degree, coefficients, max_rel, …): a force law of degree 8 alone
+    meets 1e-6, but no moment law does; at 1e-5 the pair is (8, 6), at 1e-4 (6, 6):
+
+    >>> rows = [("", "", "force", 6, (), 1e-4), ("", "", "force", 8, (), 1e-6), ("", "", "moment", 6, (), 1e-5)]
+    >>> pairs(rows)
+    [(8, 6), (6, 6)]
+
+    The committed ladder's pairs, from the most accurate down:
+
+    >>> from contensou_sym.numeric import _split_laws_generated as generated
+    >>> found = pairs(generated.LAWS)
+    >>> found == list(generated.PAIRS), found[:2], found[-2:]
+    (True, [(22, 23), (21, 23)], [(6, 7), (6, 6)])
+    """
     from ..numeric.laws import SPLIT_FLOAT64_REL
 
     errs = {q: sorted((err + SPLIT_FLOAT64_REL, d) for _, _, qq, d, _, err, *_ in rows if qq == q)
@@ -207,7 +285,11 @@ def pairs(rows: Sequence[tuple]) -> list[tuple[int, int]]:
 def numeric_source() -> str:
     """Source of ``numeric/_split_laws_generated.py``: for every split law its kernel (float64
     coefficients of P as literals) and its certified error (consumer:
-    :mod:`contensou_sym.numeric.laws`)."""
+    :mod:`contensou_sym.numeric.laws`).
+
+    >>> numeric_source() == NUMERIC_PATH.read_text(encoding="utf-8")
+    True
+    """
     head = ['"""Generated from contensou_sym.generate._split_ladder_data by contensou_sym.generate.split_laws.numeric_source(); do not edit.',
             "",
             "LAWS rows: (key, name, quantity, degree, coefficients of P in z = y - centre, max_rel, k_at_max,",
