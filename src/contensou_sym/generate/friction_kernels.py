@@ -452,8 +452,8 @@ def ulps(rel: float) -> float:
 
 
 def floats_between(lo: float, hi: float, n: int) -> list[float]:
-    """n + 1 floats from lo to hi, geometric (exact endpoints), by exact arithmetic: the cover
-    is the same on every machine.
+    """n + 1 floats from lo to hi, geometric (exact endpoints; fewer where they round to the same
+    float), by exact arithmetic: the cover is the same on every machine.
 
     >>> floats_between(1.0, 2.0, 4)                                   # 2^(j/4)
     [1.0, 1.189207115002721, 1.4142135623730951, 1.681792830507429, 2.0]
