@@ -10,7 +10,7 @@ The coverage test asks, of each module, that every name of its ``__all__`` (or, 
 ``__all__``, every public name) that is a function or a class defined in that module carries at
 least one ``>>>`` example in its docstring, but for
 
-* :data:`PENDING`: modules being rewritten now, not yet covered (this set is to be emptied);
+* :data:`PENDING`: modules being rewritten, not yet covered (empty now);
 * :data:`NEVER`: what is never given an example: the registered checks of
   ``verification/checks/`` (each is run by ``contensou-sym verify`` and its tests, and a check's
   docstring is the claim it checks) and the command lines (``cli.py``, the ``main`` of each tool
@@ -37,11 +37,8 @@ DATA = ("generate/_ladder_data.py", "generate/_split_ladder_data.py", "generate/
         "generate/_uniform_kernel_data.py", "numeric/_slip_model_measured.py")
 
 #: Modules (paths under src/contensou_sym, fnmatch patterns) whose examples are not written yet:
-#: the float64 kernels and their builders, rewritten last.  To be emptied.
-PENDING = (
-    "generate/c_export.py", "generate/friction_kernels.py",
-    "generate/uniform_kernels.py", "generate/split_laws.py",
-)
+#: none; a module being rewritten may stand here while its examples wait.
+PENDING: tuple[str, ...] = ()
 
 #: Never given examples (permanent): the registered checks (modules, patterns) and the command
 #: lines (modules, or ``module:name`` for one function: the ``main`` of the tools and of the
@@ -50,7 +47,8 @@ NEVER = (
     "verification/checks/*",
     "cli.py", "__main__.py",
     "tools/*:main", "tools/mujoco_table.py:scene_main", "proofs/ladders.py:main",
-    "generate/ladder_laws.py:main",
+    "generate/ladder_laws.py:main", "generate/friction_kernels.py:main", "generate/uniform_kernels.py:main",
+    "generate/split_laws.py:main",
 )
 
 
