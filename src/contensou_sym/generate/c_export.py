@@ -12,7 +12,7 @@ x87 extended precision) the C functions give the NumPy twins' numbers bit for bi
 Functions (double → double, k ≥ 0 and inf; NaN for k < 0 or NaN):
 
 * ``contensou_force``, ``contensou_moment``, ``contensou_moment_about_ic``: the exact Hertz law
-  (:mod:`.friction_kernels`, ≤ 3 ulp);
+  (:mod:`.friction_kernels`: measured ≤ 3 ulp, model error plus a-priori rounding bound ≤ 5.4 ulp);
 * the same with ``_uniform``: the uniform-pressure law (:mod:`.uniform_kernels`);
 * ``contensou_split_force_<d>``, ``contensou_split_moment_<d>``: the split ladder
   (:mod:`.split_laws`), each with its certified error in the header.

@@ -5,7 +5,7 @@ For each quantity q ∈ {F, M, M_h} (:func:`pieces`):
 * ``k ≤ 1``: the exact polynomial, c·k^j·E(v) with E in Horner form in v = k² or 1 − k²
   (:func:`contensou_sym.generate.stable_forms.inner_form`, proved equal to the branch); where that
   at least halves its a-priori bound (:data:`COMPENSATION_GAIN`) the rounding of v and of c is
-  compensated (v = vh + vl and c = c_hi + c_lo exactly; :func:`~.stable_forms.compensated_rewrite_holds`);
+  compensated (v = vh + vl exactly, c = c_hi + c_lo to 2⁻¹⁰⁰ relative; :func:`~.stable_forms.compensated_rewrite_holds`);
 * ``k > 1``: with S = sqrt((k − 1)(k + 1)), r = 1/(2k + S) (2k exact) and t = 3·S·r ∈ (0, 1]
   (:mod:`contensou_sym.derive.hertz_fits`: the Möbius variable in which the branch is analytic on
   [0, 1] with its singularities at t = ±3),
@@ -34,7 +34,7 @@ Both paths run the same operations: the numba loops (branch-free, so they vector
 contraction) and the NumPy twins (each piece on its own k, in blocks) give the same numbers bit
 for bit, and so does the C export (:mod:`.c_export`), printed from the same
 :class:`~.straight_line.Program` objects.  ``python -m contensou_sym.generate.friction_kernels``
-refits (Remez, about a minute) and writes both files.
+refits (Remez, about 10 s) and writes both files.
 """
 
 from __future__ import annotations
@@ -358,7 +358,7 @@ def plain_inner(form: stable_forms.PolyForm, tag: str, k: Node = Var("k")) -> li
 
 
 def _compensated(form: stable_forms.PolyForm, tag: str) -> list[tuple[str, Node]]:
-    """c·k^j·E(v) with v = vh + vl and c = c_hi + c_lo exactly: E(vh) + E'(vh)·vl, then
+    """c·k^j·E(v) with v = vh + vl exactly and c = c_hi + c_lo to 2⁻¹⁰⁰ relative: E(vh) + E'(vh)·vl, then
     c_hi·P + (err(c_hi·P) + c_lo·P) (:func:`.stable_forms.compensated_rewrite_holds`)."""
     k = Var("k")
     ph, pl = f"{tag}_ph", f"{tag}_pl"
