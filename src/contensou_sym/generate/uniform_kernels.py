@@ -100,7 +100,10 @@ def _grid(spec) -> tuple[list, list]:
     return pts, check
 
 
+@lru_cache(maxsize=None)
 def _certificate(key: str, r: tuple, t: tuple) -> tuple[str, str]:
+    """(located maximum of the rounded log form's relative error, m₁ there), at 60 digits; kept per
+    coefficient set, so that a check of changed data re-locates only what changed."""
     spec = uniform_fits.SPECS[key]
     with mpmath.workdps(60):
         pts, check = _grid(spec)
