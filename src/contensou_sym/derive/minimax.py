@@ -26,7 +26,7 @@ from typing import Callable, Sequence
 
 import mpmath
 
-__all__ = ["remez", "relative_error", "located_maximum", "located_maximum_of", "chebyshev_grid", "rounded"]
+__all__ = ["remez", "alternant", "relative_error", "located_maximum", "located_maximum_of", "chebyshev_grid", "rounded"]
 
 Target = Callable[[mpmath.mpf, int], tuple]
 
@@ -99,6 +99,28 @@ def _extrema(f: Target, p: Sequence, centre, a, b, dps: int, n: int, cache: dict
     return out
 
 
+def alternant(points: Sequence[tuple], m: int) -> list[tuple]:
+    """The Remez exchange: of the extrema ``points`` (x, e), in order of x, the m with alternating
+    signs of e, keeping the largest |e| of each run of one sign and dropping the smaller end while
+    there are more than m; points where e vanishes (|e| ≤ 10⁻¹² max |e|: ends where e = 0 by
+    design) take no part.
+
+    >>> alternant([(0, 0.0), (1, 0.5), (2, 0.8), (3, -0.9), (4, 0.7), (5, -0.1)], 3)
+    [(2, 0.8), (3, -0.9), (4, 0.7)]
+    """
+    top = max(abs(e) for _, e in points)
+    merged: list = []
+    for pt in (pt for pt in points if abs(pt[1]) > top * 1e-12):
+        if merged and mpmath.sign(merged[-1][1]) == mpmath.sign(pt[1]):
+            if abs(pt[1]) > abs(merged[-1][1]):
+                merged[-1] = pt
+        else:
+            merged.append(pt)
+    while len(merged) > m:
+        merged.pop(0 if abs(merged[0][1]) < abs(merged[-1][1]) else -1)
+    return merged
+
+
 def remez(f: Target, a, b, degree: int, centre, fix_end: object = None, dps: int = 50, n: int = 800,
           maxiter: int = 30) -> tuple[list[mpmath.mpf], mpmath.mpf]:
     """(p_0 … p_d, levelled error E) of the polynomial of ``degree`` in z = x − centre minimising
@@ -143,15 +165,7 @@ def remez(f: Target, a, b, degree: int, centre, fix_end: object = None, dps: int
             p, E = [sol[j] for j in range(degree + 1)], sol[degree + 1]
             ext = _extrema(f, p, c, a, b, dps, n, cache, (True, fix_end is None))
             emax = max(abs(e) for _, e in ext)
-            merged: list = []
-            for pt in ext:
-                if merged and mpmath.sign(merged[-1][1]) == mpmath.sign(pt[1]):
-                    if abs(pt[1]) > abs(merged[-1][1]):
-                        merged[-1] = pt
-                elif pt[1] != 0:
-                    merged.append(pt)
-            while len(merged) > len(ref):
-                merged.pop(0 if abs(merged[0][1]) < abs(merged[-1][1]) else -1)
+            merged = alternant(ext, len(ref))
             if abs(emax - abs(E)) <= mpmath.mpf(10) ** -8 * abs(E):
                 break
             if len(merged) < len(ref):

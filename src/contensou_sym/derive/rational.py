@@ -34,6 +34,7 @@ import mpmath
 import sympy as sp
 
 from . import contact, pade
+from .minimax import alternant
 from .pade import QUANTITY_NAMES, error_report, exact_value
 from .symbols import k
 from ..base.store import stored
@@ -515,22 +516,6 @@ def _extrema(name, p, q, dps, npts=600):
     return out
 
 
-def _alternant(points, m):
-    """m points with alternating signs of e, largest |e| kept (the Remez exchange)."""
-    top = max(abs(e) for _, e in points)
-    pts = [pt for pt in points if abs(pt[1]) > top * 1e-12]  # drop the ends where e = 0 by design
-    merged = []
-    for pt in pts:
-        if merged and mpmath.sign(merged[-1][1]) == mpmath.sign(pt[1]):
-            if abs(pt[1]) > abs(merged[-1][1]):
-                merged[-1] = pt
-        else:
-            merged.append(pt)
-    while len(merged) > m:  # drop the smaller end
-        merged.pop(0 if abs(merged[0][1]) < abs(merged[-1][1]) else -1)
-    return merged
-
-
 def _affine(spec: tuple) -> tuple:
     """The affine maps free → (P coefficients, Q coefficients) as float arrays (c, M): c + M x."""
     import numpy as np
@@ -601,7 +586,7 @@ def remez(spec: tuple, dps: int = 40, tol: float = 1e-14, maxiter: int = 40):
         for it in range(maxiter):
             p, q = _unpack(spec, free)
             ext = _extrema(name, p, q, dps)
-            ref = _alternant(ext, m)
+            ref = alternant(ext, m)
             emax = max(abs(e) for _, e in ext)
             if it > 0 and abs(emax - abs(E)) <= tol * abs(E):
                 break

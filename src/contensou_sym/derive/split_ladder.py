@@ -67,6 +67,7 @@ import sympy as sp
 from . import contact, pade
 from .calculus import DerivationError, is_zero
 from .closed_forms import law_value
+from .minimax import alternant
 from .pade import QUANTITY_NAMES
 from .symbols import k
 
@@ -342,15 +343,7 @@ def remez_poly(name: str, degree: int, dps: int = 50, n: int = 1200, maxiter: in
             a, E = [sol[i] for i in range(m - 1)], sol[m - 1]
             ext = _extrema(name, coeffs(a), dps, cache, n)
             emax = max(abs(e) for _, e in ext)
-            merged: list = []
-            for pt in ext:
-                if merged and mpmath.sign(merged[-1][1]) == mpmath.sign(pt[1]):
-                    if abs(pt[1]) > abs(merged[-1][1]):
-                        merged[-1] = pt
-                else:
-                    merged.append(pt)
-            while len(merged) > m:
-                merged.pop(0 if abs(merged[0][1]) < abs(merged[-1][1]) else -1)
+            merged = alternant(ext, m)
             if abs(emax - abs(E)) <= mpmath.mpf(10) ** -10 * abs(E):
                 break
             if len(merged) < m:
