@@ -485,7 +485,7 @@ double contensou_moment_about_ic_uniform(double k)
 }
 
 /* split law split[y^6] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 6 in y = sqrt(1 - 1/k^2); certified relative error 0.000273 (the law), plus a few ulp of float64 evaluation */
+   degree 6 in y = sqrt(1 - 1/k^2); relative error of the law <= 0.00027305125395295004 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_6(double k)
 {
     if (!(k >= 0.0)) {
@@ -513,7 +513,7 @@ double contensou_split_force_6(double k)
 }
 
 /* split law split[y^7] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 7 in y = sqrt(1 - 1/k^2); certified relative error 2.69e-05 (the law), plus a few ulp of float64 evaluation */
+   degree 7 in y = sqrt(1 - 1/k^2); relative error of the law <= 2.6940563596798e-05 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_7(double k)
 {
     if (!(k >= 0.0)) {
@@ -541,7 +541,7 @@ double contensou_split_force_7(double k)
 }
 
 /* split law split[y^8] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 8 in y = sqrt(1 - 1/k^2); certified relative error 3.14e-06 (the law), plus a few ulp of float64 evaluation */
+   degree 8 in y = sqrt(1 - 1/k^2); relative error of the law <= 3.1371260914283004e-06 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_8(double k)
 {
     if (!(k >= 0.0)) {
@@ -569,7 +569,7 @@ double contensou_split_force_8(double k)
 }
 
 /* split law split[y^9] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 9 in y = sqrt(1 - 1/k^2); certified relative error 4.03e-07 (the law), plus a few ulp of float64 evaluation */
+   degree 9 in y = sqrt(1 - 1/k^2); relative error of the law <= 4.0281222649579e-07 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_9(double k)
 {
     if (!(k >= 0.0)) {
@@ -597,7 +597,7 @@ double contensou_split_force_9(double k)
 }
 
 /* split law split[y^10] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 10 in y = sqrt(1 - 1/k^2); certified relative error 5.52e-08 (the law), plus a few ulp of float64 evaluation */
+   degree 10 in y = sqrt(1 - 1/k^2); relative error of the law <= 5.5150071560682005e-08 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_10(double k)
 {
     if (!(k >= 0.0)) {
@@ -625,7 +625,7 @@ double contensou_split_force_10(double k)
 }
 
 /* split law split[y^11] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 11 in y = sqrt(1 - 1/k^2); certified relative error 7.9e-09 (the law), plus a few ulp of float64 evaluation */
+   degree 11 in y = sqrt(1 - 1/k^2); relative error of the law <= 7.898137342442e-09 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_11(double k)
 {
     if (!(k >= 0.0)) {
@@ -653,7 +653,7 @@ double contensou_split_force_11(double k)
 }
 
 /* split law split[y^12] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 12 in y = sqrt(1 - 1/k^2); certified relative error 1.17e-09 (the law), plus a few ulp of float64 evaluation */
+   degree 12 in y = sqrt(1 - 1/k^2); relative error of the law <= 1.1690154240718001e-09 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_12(double k)
 {
     if (!(k >= 0.0)) {
@@ -681,7 +681,7 @@ double contensou_split_force_12(double k)
 }
 
 /* split law split[y^13] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 13 in y = sqrt(1 - 1/k^2); certified relative error 1.77e-10 (the law), plus a few ulp of float64 evaluation */
+   degree 13 in y = sqrt(1 - 1/k^2); relative error of the law <= 1.7740271877439e-10 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_13(double k)
 {
     if (!(k >= 0.0)) {
@@ -709,7 +709,7 @@ double contensou_split_force_13(double k)
 }
 
 /* split law split[y^14] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 14 in y = sqrt(1 - 1/k^2); certified relative error 2.74e-11 (the law), plus a few ulp of float64 evaluation */
+   degree 14 in y = sqrt(1 - 1/k^2); relative error of the law <= 2.7449059487383e-11 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_14(double k)
 {
     if (!(k >= 0.0)) {
@@ -737,7 +737,7 @@ double contensou_split_force_14(double k)
 }
 
 /* split law split[y^15] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 15 in y = sqrt(1 - 1/k^2); certified relative error 4.31e-12 (the law), plus a few ulp of float64 evaluation */
+   degree 15 in y = sqrt(1 - 1/k^2); relative error of the law <= 4.3130005463519e-12 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_15(double k)
 {
     if (!(k >= 0.0)) {
@@ -765,7 +765,7 @@ double contensou_split_force_15(double k)
 }
 
 /* split law split[y^16] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 16 in y = sqrt(1 - 1/k^2); certified relative error 6.86e-13 (the law), plus a few ulp of float64 evaluation */
+   degree 16 in y = sqrt(1 - 1/k^2); relative error of the law <= 6.861596146712701e-13 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_16(double k)
 {
     if (!(k >= 0.0)) {
@@ -793,7 +793,7 @@ double contensou_split_force_16(double k)
 }
 
 /* split law split[y^17] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 17 in y = sqrt(1 - 1/k^2); certified relative error 1.1e-13 (the law), plus a few ulp of float64 evaluation */
+   degree 17 in y = sqrt(1 - 1/k^2); relative error of the law <= 1.1027708531852001e-13 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_17(double k)
 {
     if (!(k >= 0.0)) {
@@ -821,7 +821,7 @@ double contensou_split_force_17(double k)
 }
 
 /* split law split[y^18] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 18 in y = sqrt(1 - 1/k^2); certified relative error 1.79e-14 (the law), plus a few ulp of float64 evaluation */
+   degree 18 in y = sqrt(1 - 1/k^2); relative error of the law <= 1.7873230860438e-14 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_18(double k)
 {
     if (!(k >= 0.0)) {
@@ -849,7 +849,7 @@ double contensou_split_force_18(double k)
 }
 
 /* split law split[y^19] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 19 in y = sqrt(1 - 1/k^2); certified relative error 2.92e-15 (the law), plus a few ulp of float64 evaluation */
+   degree 19 in y = sqrt(1 - 1/k^2); relative error of the law <= 2.9173183661671e-15 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_19(double k)
 {
     if (!(k >= 0.0)) {
@@ -877,7 +877,7 @@ double contensou_split_force_19(double k)
 }
 
 /* split law split[y^20] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 20 in y = sqrt(1 - 1/k^2); certified relative error 4.79e-16 (the law), plus a few ulp of float64 evaluation */
+   degree 20 in y = sqrt(1 - 1/k^2); relative error of the law <= 4.7901994117009e-16 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_20(double k)
 {
     if (!(k >= 0.0)) {
@@ -905,7 +905,7 @@ double contensou_split_force_20(double k)
 }
 
 /* split law split[y^21] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 21 in y = sqrt(1 - 1/k^2); certified relative error 7.91e-17 (the law), plus a few ulp of float64 evaluation */
+   degree 21 in y = sqrt(1 - 1/k^2); relative error of the law <= 7.9055096988764e-17 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_21(double k)
 {
     if (!(k >= 0.0)) {
@@ -933,7 +933,7 @@ double contensou_split_force_21(double k)
 }
 
 /* split law split[y^22] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 22 in y = sqrt(1 - 1/k^2); certified relative error 1.31e-17 (the law), plus a few ulp of float64 evaluation */
+   degree 22 in y = sqrt(1 - 1/k^2); relative error of the law <= 1.3103900594412002e-17 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_22(double k)
 {
     if (!(k >= 0.0)) {
@@ -961,7 +961,7 @@ double contensou_split_force_22(double k)
 }
 
 /* split law split[y^23] for the force: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 23 in y = sqrt(1 - 1/k^2); certified relative error 2.18e-18 (the law), plus a few ulp of float64 evaluation */
+   degree 23 in y = sqrt(1 - 1/k^2); relative error of the law <= 2.1802614876388e-18 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_force_23(double k)
 {
     if (!(k >= 0.0)) {
@@ -989,7 +989,7 @@ double contensou_split_force_23(double k)
 }
 
 /* split law split[y^6] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 6 in y = sqrt(1 - 1/k^2); certified relative error 0.00138 (the law), plus a few ulp of float64 evaluation */
+   degree 6 in y = sqrt(1 - 1/k^2); relative error of the law <= 0.0013818294321252002 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_6(double k)
 {
     if (!(k >= 0.0)) {
@@ -1018,7 +1018,7 @@ double contensou_split_moment_6(double k)
 }
 
 /* split law split[y^7] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 7 in y = sqrt(1 - 1/k^2); certified relative error 0.000152 (the law), plus a few ulp of float64 evaluation */
+   degree 7 in y = sqrt(1 - 1/k^2); relative error of the law <= 0.00015248974043969 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_7(double k)
 {
     if (!(k >= 0.0)) {
@@ -1047,7 +1047,7 @@ double contensou_split_moment_7(double k)
 }
 
 /* split law split[y^8] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 8 in y = sqrt(1 - 1/k^2); certified relative error 1.98e-05 (the law), plus a few ulp of float64 evaluation */
+   degree 8 in y = sqrt(1 - 1/k^2); relative error of the law <= 1.9771517067113e-05 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_8(double k)
 {
     if (!(k >= 0.0)) {
@@ -1076,7 +1076,7 @@ double contensou_split_moment_8(double k)
 }
 
 /* split law split[y^9] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 9 in y = sqrt(1 - 1/k^2); certified relative error 2.81e-06 (the law), plus a few ulp of float64 evaluation */
+   degree 9 in y = sqrt(1 - 1/k^2); relative error of the law <= 2.8081449095962003e-06 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_9(double k)
 {
     if (!(k >= 0.0)) {
@@ -1105,7 +1105,7 @@ double contensou_split_moment_9(double k)
 }
 
 /* split law split[y^10] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 10 in y = sqrt(1 - 1/k^2); certified relative error 4.22e-07 (the law), plus a few ulp of float64 evaluation */
+   degree 10 in y = sqrt(1 - 1/k^2); relative error of the law <= 4.2235529541426e-07 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_10(double k)
 {
     if (!(k >= 0.0)) {
@@ -1134,7 +1134,7 @@ double contensou_split_moment_10(double k)
 }
 
 /* split law split[y^11] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 11 in y = sqrt(1 - 1/k^2); certified relative error 6.6e-08 (the law), plus a few ulp of float64 evaluation */
+   degree 11 in y = sqrt(1 - 1/k^2); relative error of the law <= 6.601316435093001e-08 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_11(double k)
 {
     if (!(k >= 0.0)) {
@@ -1163,7 +1163,7 @@ double contensou_split_moment_11(double k)
 }
 
 /* split law split[y^12] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 12 in y = sqrt(1 - 1/k^2); certified relative error 1.06e-08 (the law), plus a few ulp of float64 evaluation */
+   degree 12 in y = sqrt(1 - 1/k^2); relative error of the law <= 1.0599897730095e-08 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_12(double k)
 {
     if (!(k >= 0.0)) {
@@ -1192,7 +1192,7 @@ double contensou_split_moment_12(double k)
 }
 
 /* split law split[y^13] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 13 in y = sqrt(1 - 1/k^2); certified relative error 1.74e-09 (the law), plus a few ulp of float64 evaluation */
+   degree 13 in y = sqrt(1 - 1/k^2); relative error of the law <= 1.7357051278454e-09 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_13(double k)
 {
     if (!(k >= 0.0)) {
@@ -1221,7 +1221,7 @@ double contensou_split_moment_13(double k)
 }
 
 /* split law split[y^14] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 14 in y = sqrt(1 - 1/k^2); certified relative error 2.88e-10 (the law), plus a few ulp of float64 evaluation */
+   degree 14 in y = sqrt(1 - 1/k^2); relative error of the law <= 2.8838922276414004e-10 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_14(double k)
 {
     if (!(k >= 0.0)) {
@@ -1250,7 +1250,7 @@ double contensou_split_moment_14(double k)
 }
 
 /* split law split[y^15] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 15 in y = sqrt(1 - 1/k^2); certified relative error 4.84e-11 (the law), plus a few ulp of float64 evaluation */
+   degree 15 in y = sqrt(1 - 1/k^2); relative error of the law <= 4.8449329022737e-11 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_15(double k)
 {
     if (!(k >= 0.0)) {
@@ -1279,7 +1279,7 @@ double contensou_split_moment_15(double k)
 }
 
 /* split law split[y^16] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 16 in y = sqrt(1 - 1/k^2); certified relative error 8.21e-12 (the law), plus a few ulp of float64 evaluation */
+   degree 16 in y = sqrt(1 - 1/k^2); relative error of the law <= 8.2092705915087e-12 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_16(double k)
 {
     if (!(k >= 0.0)) {
@@ -1308,7 +1308,7 @@ double contensou_split_moment_16(double k)
 }
 
 /* split law split[y^17] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 17 in y = sqrt(1 - 1/k^2); certified relative error 1.4e-12 (the law), plus a few ulp of float64 evaluation */
+   degree 17 in y = sqrt(1 - 1/k^2); relative error of the law <= 1.4002961977927e-12 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_17(double k)
 {
     if (!(k >= 0.0)) {
@@ -1337,7 +1337,7 @@ double contensou_split_moment_17(double k)
 }
 
 /* split law split[y^18] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 18 in y = sqrt(1 - 1/k^2); certified relative error 2.4e-13 (the law), plus a few ulp of float64 evaluation */
+   degree 18 in y = sqrt(1 - 1/k^2); relative error of the law <= 2.4011815619529005e-13 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_18(double k)
 {
     if (!(k >= 0.0)) {
@@ -1366,7 +1366,7 @@ double contensou_split_moment_18(double k)
 }
 
 /* split law split[y^19] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 19 in y = sqrt(1 - 1/k^2); certified relative error 4.13e-14 (the law), plus a few ulp of float64 evaluation */
+   degree 19 in y = sqrt(1 - 1/k^2); relative error of the law <= 4.1347990788305e-14 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_19(double k)
 {
     if (!(k >= 0.0)) {
@@ -1395,7 +1395,7 @@ double contensou_split_moment_19(double k)
 }
 
 /* split law split[y^20] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 20 in y = sqrt(1 - 1/k^2); certified relative error 7.14e-15 (the law), plus a few ulp of float64 evaluation */
+   degree 20 in y = sqrt(1 - 1/k^2); relative error of the law <= 7.144095187842201e-15 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_20(double k)
 {
     if (!(k >= 0.0)) {
@@ -1424,7 +1424,7 @@ double contensou_split_moment_20(double k)
 }
 
 /* split law split[y^21] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 21 in y = sqrt(1 - 1/k^2); certified relative error 1.24e-15 (the law), plus a few ulp of float64 evaluation */
+   degree 21 in y = sqrt(1 - 1/k^2); relative error of the law <= 1.2377135538578001e-15 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_21(double k)
 {
     if (!(k >= 0.0)) {
@@ -1453,7 +1453,7 @@ double contensou_split_moment_21(double k)
 }
 
 /* split law split[y^22] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 22 in y = sqrt(1 - 1/k^2); certified relative error 2.15e-16 (the law), plus a few ulp of float64 evaluation */
+   degree 22 in y = sqrt(1 - 1/k^2); relative error of the law <= 2.1490590543733001e-16 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_22(double k)
 {
     if (!(k >= 0.0)) {
@@ -1482,7 +1482,7 @@ double contensou_split_moment_22(double k)
 }
 
 /* split law split[y^23] for the moment: the exact polynomial on k <= 1, on k > 1 a polynomial of
-   degree 23 in y = sqrt(1 - 1/k^2); certified relative error 3.74e-17 (the law), plus a few ulp of float64 evaluation */
+   degree 23 in y = sqrt(1 - 1/k^2); relative error of the law <= 3.7381074275982e-17 (proved), plus a few ulp of float64 evaluation */
 double contensou_split_moment_23(double k)
 {
     if (!(k >= 0.0)) {

@@ -9,7 +9,7 @@
    on a machine with FLT_EVAL_METHOD == 0; then every function gives, bit for bit, the numbers
    of contensou_sym.numeric (its numba loops and its NumPy twins).  Accuracy, in ulps of the exact
    value: the tables of contensou_sym/numeric/_friction_generated.py (Hertz) and
-   _uniform_generated.py (uniform pressure); the split laws' certified errors are given below. */
+   _uniform_generated.py (uniform pressure); the split laws' proved error bounds are given below. */
 
 #ifndef CONTENSOU_H
 #define CONTENSOU_H

@@ -15,7 +15,7 @@ Functions (double → double, k ≥ 0 and inf; NaN for k < 0 or NaN):
   (:mod:`.friction_kernels`: measured ≤ 3 ulp, model error plus a-priori rounding bound ≤ 5.4 ulp);
 * the same with ``_uniform``: the uniform-pressure law (:mod:`.uniform_kernels`);
 * ``contensou_split_force_<d>``, ``contensou_split_moment_<d>``: the split ladder
-  (:mod:`.split_laws`), each with its certified error in the header.
+  (:mod:`.split_laws`), each with its proved error bound in the header.
 
 ``contensou-sym export c DIR`` writes the two files (:func:`write`); both are committed in the
 package as ``c/contensou.h``, ``c/contensou.c`` and registered in :mod:`.codegen`
@@ -90,7 +90,6 @@ def functions() -> list[tuple[str, list[str], Program, list[float]]]:
     from . import friction_kernels as fk
     from . import split_laws
     from . import uniform_kernels as uk
-    from ._split_ladder_data import SPLIT
 
     out = []
     for name in fk.QUANTITIES:
@@ -114,9 +113,9 @@ def functions() -> list[tuple[str, list[str], Program, list[float]]]:
         for law in split_laws.split_ladder(name):
             coeffs = tuple(float(c) for c in split_laws.centred_coeffs(law))
             prog = split_laws.split_program([(name, coeffs)])
-            val = abs(float(SPLIT[f"{name}:{law.degree}"][1][0]))
+            bound = split_laws.proved_max_error(name, law.degree)
             doc = [f"split law {law.name} for the {name}: the exact polynomial on k <= 1, on k > 1 a polynomial of",
-                   f"degree {law.degree} in y = sqrt(1 - 1/k^2); certified relative error {val:.3g} (the law), "
+                   f"degree {law.degree} in y = sqrt(1 - 1/k^2); relative error of the law <= {bound!r} (proved), "
                    "plus a few ulp of float64 evaluation"]
             out.append((f"contensou_split_{name}_{law.degree}", doc, prog, [1.0, split_laws.K_CLIP]))
     return out
@@ -133,7 +132,7 @@ _HEADER_DOC = """/* contensou.h: the Contensou–Zhuravlev friction law in float
    on a machine with FLT_EVAL_METHOD == 0; then every function gives, bit for bit, the numbers
    of contensou_sym.numeric (its numba loops and its NumPy twins).  Accuracy, in ulps of the exact
    value: the tables of contensou_sym/numeric/_friction_generated.py (Hertz) and
-   _uniform_generated.py (uniform pressure); the split laws' certified errors are given below. */
+   _uniform_generated.py (uniform pressure); the split laws' proved error bounds are given below. */
 """
 
 

@@ -1,8 +1,8 @@
 """The committed split ladder: its data, the check of that data, and its float64 kernels.
 
 The split laws of :mod:`contensou_sym.derive.split_ladder` as committed in
-:mod:`._split_ladder_data` (free coefficients and the certified maximum of each), read back
-(:func:`split_ladder`), re-certified without refitting (:func:`data_problems`), and printed as
+:mod:`._split_ladder_data` (free coefficients, the located maximum of each and its proved
+enclosure), read back (:func:`split_ladder`), re-checked without refitting (:func:`data_problems`), and printed as
 branch-free float64 kernels: the exact polynomial on k ≤ 1, Horner in z = y − 1/2 on k > 1, fused
 F-and-M pairs for the degrees ``numeric.law(tol)`` picks (:func:`numeric_source`:
 ``numeric/_split_laws_generated.py``).  ``python -m contensou_sym.generate.split_laws`` refits
@@ -30,7 +30,7 @@ from .ladder_laws import float_up, proved_row_problems
 from .stable_forms import inner_form
 from .straight_line import Node, Program, Var, array_lines, horner2, maximum, minimum, scalar_lines, sqrt, where
 
-__all__ = ["split_law", "split_ladder", "data_source", "committed_data_source", "data_problems",
+__all__ = ["split_law", "split_ladder", "proved_max_error", "data_source", "committed_data_source", "data_problems",
            "centred_coeffs", "pairs", "numeric_source", "main", "CENTRE"]
 
 
@@ -99,6 +99,20 @@ def split_law(name: str, degree: int) -> SplitLaw | None:
     """
     entry = _split_ladder_data.SPLIT.get(f"{name}:{degree}")
     return None if entry is None else law_from_free(name, degree, entry[0])
+
+
+def proved_max_error(name: str, degree: int) -> float:
+    """The least float64 ≥ the upper end of the ball-arithmetic enclosure (``PROVED``) of the split
+    law's max relative error over k > 1: a proved bound.
+
+    >>> e = proved_max_error("force", 6)
+    >>> e, Fraction(e) >= Fraction(_split_ladder_data.PROVED["force:6"][1])
+    (0.00027305125395295004, True)
+    """
+    proved = getattr(_split_ladder_data, "PROVED", {}).get(f"{name}:{degree}")
+    if proved is None:
+        raise DerivationError(f"{name}:split:{degree}: no proved bound (run python -m contensou_sym.proofs.ladders)")
+    return float_up(Fraction(proved[1]))
 
 
 def split_ladder(name: str) -> list[SplitLaw]:
@@ -284,7 +298,7 @@ def pairs(rows: Sequence[tuple]) -> list[tuple[int, int]]:
 
 def numeric_source() -> str:
     """Source of ``numeric/_split_laws_generated.py``: for every split law its kernel (float64
-    coefficients of P as literals) and its certified error (consumer:
+    coefficients of P as literals) and its proved error bound (consumer:
     :mod:`contensou_sym.numeric.laws`).
 
     >>> numeric_source() == NUMERIC_PATH.read_text(encoding="utf-8")
@@ -308,14 +322,11 @@ def numeric_source() -> str:
         for law in split_ladder(name):
             key = f"{name}:split:{law.degree}"
             _val, ys = _split_ladder_data.SPLIT[f"{name}:{law.degree}"][1]
-            proved = getattr(_split_ladder_data, "PROVED", {}).get(f"{name}:{law.degree}")
-            if proved is None:
-                raise DerivationError(f"{key}: no proved bound (run python -m contensou_sym.proofs.ladders)")
             coeffs = tuple(float(c) for c in centred_coeffs(law))
             with mpmath.workdps(30):
                 y = mpmath.mpf(ys)
                 kmax = float(1 / mpmath.sqrt((1 - y) * (1 + y)))
-            row = (key, law.name, name, law.degree, coeffs, float_up(Fraction(proved[1])), kmax, float(CENTRE), True)
+            row = (key, law.name, name, law.degree, coeffs, proved_max_error(name, law.degree), kmax, float(CENTRE), True)
             rows.append(row)
             coeffs_of[name, law.degree] = coeffs
             head.append(f"    {row!r},")
