@@ -164,7 +164,7 @@ def implicit_solve(s, w, P, Q, eps, code, z_guess):
     if s <= 0.0 and w <= 0.0:
         return 0.0, 0.0, 0.0, 0.0, -math.inf
     if s <= 0.0:                                    # pure pivot: k = 0, F = 0
-        M0 = law_values(code, 1e-30)[1]            # M(0): M(k) − M(0) = O(k), below 2^-53 M(0)
+        M0 = law_values(code, 0.0)[1]              # M(0)
         wp = max(w - Q * M0, 0.0)
         return 0.0, wp, 0.0, (w - wp) / Q, -math.inf
     if w <= 0.0:                                    # pure slide: k = ∞, F = 1, M = 0
