@@ -58,12 +58,6 @@ def _weight(name: str, var: sp.Expr = T) -> sp.Expr:
     return var if name == "force" else 1 - var
 
 
-def _targets(name: str) -> tuple[sp.Expr | None, sp.Expr]:
-    """(S(0) if fixed, S(1)): S(1) = F(∞) = 1 for F; S(0) = M(0), S(1) = lim kM for M."""
-    c = pade.pade_conditions()
-    return (None, c["F(oo)"]) if name == "force" else (c["M(0)"], c["kM(oo)"])
-
-
 @dataclass(frozen=True)
 class Law:
     """One rational law, F ≈ t·P(t)/Q(t) or M ≈ (1 − t)·P(t)/Q(t) with t = k/(1 + k).
@@ -314,11 +308,6 @@ def _sum(cs: list[dict]) -> dict:
     return out
 
 
-def _sign(x: sp.Expr) -> int:
-    """Exact sign of a constant of ℚ[π]."""
-    return _csign(_pi_coeffs(x)[0]) if sp.sympify(x) != 0 else 0
-
-
 def physical_checks(law: sp.Expr, name: str) -> dict[str, bool]:
     """The physics a law A(k)/B(k) must keep, each proved exactly (polynomials over ℚ[π]):
 
@@ -397,11 +386,6 @@ def derive_pade_rung(name: str, n: int, split: tuple[int, int]) -> Law:
 
 
 # ================================================================ minimax (Remez) ==============
-
-def _mpf(x) -> mpmath.mpf:
-    """A sympy constant as an mpf at the working precision (via its decimal string)."""
-    return mpmath.mpf(str(sp.N(x, mpmath.mp.dps + 5)))
-
 
 def _s_exact(name: str, t: mpmath.mpf, dps: int) -> tuple[mpmath.mpf, mpmath.mpf]:
     """(S(t), dS/dt) of the exact law: S = F/t or M/(1 − t), k = t/(1 − t), dk/dt = 1/(1 − t)².

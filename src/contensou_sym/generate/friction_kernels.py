@@ -58,7 +58,7 @@ from ..derive.symbols import k as K
 from . import _friction_kernel_data, stable_forms
 from .rounding import Bound, Interval, RoundingError, U, add_up, analyse, div_up, down, mul_up, slopes, up
 from .straight_line import (Const, Node, Program, Var, lift, array_lines, horner, horner2, maximum, minimum,
-                            operation_count, product_error, scalar_lines, specialize, sqrt, where)
+                            product_error, scalar_lines, specialize, sqrt, where)
 
 __all__ = ["QUANTITIES", "DEGREES", "MODEL_TOL", "K_BIG", "COMPENSATION_GAIN", "FUNCTIONS", "Piece", "pieces",
            "inner_program", "outer_program", "plain_inner", "coefficients", "fit_data", "data_source", "committed_data_source",
@@ -983,12 +983,6 @@ def numeric_source() -> str:
     table = "\n".join("    " + row for row in accuracy_table(meas))
     head = HEADER % {"table": table, "npoints": len(sample_points())}
     return head + "\n".join(body) + "\n"
-
-
-def operation_counts(name: str) -> dict[str, dict[str, int]]:
-    """Operations per value of each piece of ``name``'s kernel (:func:`.straight_line.operation_count`)."""
-    return {"inner": operation_count(inner_program((name,)).body),
-            "outer": operation_count(outer_program((name,)).body)}
 
 
 def main(argv: list[str] | None = None) -> int:

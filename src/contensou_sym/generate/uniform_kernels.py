@@ -45,7 +45,7 @@ from ..derive.uniform import branches, disk_thresholds, limits, mpmath_law, para
 from . import _uniform_kernel_data, logarithm
 from .friction_kernels import (DMAX, MODEL_TOL, TAGS, exact_coeffs, floats_between, loop_lines, poly_nodes,
                                twin_lines, twin_module, ulp_error, ulps)
-from .rounding import Interval, RoundingError, add_up, analyse, div_up, down, mul_up, slopes, up
+from .rounding import Interval, add_up, analyse, div_up, down, mul_up, slopes, up
 from .straight_line import (Const, Node, Program, Var, expand, horner2, log, maximum, minimum, product_error,
                             scalar_lines, specialize, where)
 
@@ -351,8 +351,8 @@ def twin_pieces(names: tuple[str, ...]) -> list[tuple[str, Program]]:
     """
     prog = program(names)
     up_ = math.nextafter
-    return [(f"k <= 1.0", _expanded(specialize(prog, {"k": (0.0, 1.0)}))),
-            (f"(k > 1.0) & (k <= 2.0)", _expanded(specialize(prog, {"k": (up_(1.0, 2.0), 2.0)}))),
+    return [("k <= 1.0", _expanded(specialize(prog, {"k": (0.0, 1.0)}))),
+            ("(k > 1.0) & (k <= 2.0)", _expanded(specialize(prog, {"k": (up_(1.0, 2.0), 2.0)}))),
             (f"(k > 2.0) & (k <= {K_BIG!r})", _expanded(specialize(prog, {"k": (up_(2.0, 3.0), K_BIG)}))),
             (f"~(k <= {K_BIG!r})", _expanded(specialize(prog, {"k": (up_(K_BIG, math.inf), math.inf)})))]
 

@@ -11,7 +11,6 @@ for each chapter's anchor), and the contents page of the second print gives it.
 from __future__ import annotations
 
 import html
-import os
 import re
 import shutil
 import subprocess

@@ -731,7 +731,6 @@ def _section2() -> list[Verdict]:
     du, dv = similarity.planar_rates()
     h = similarity.homogeneous_system()
     tq = sphere.friction_torque()
-    vx, vy = sphere.slip_polar()[_s.v_x], sphere.slip_polar()[_s.v_y]
     u, up = _s.u, _s.up
     ratio = sp.cancel(rs[_s.v] / rs[u])
     out = [
@@ -886,7 +885,7 @@ def _small_mu() -> list[Verdict]:
     """The closing claim, against :mod:`asymptotics` (matched expansion = expansion of the exact τ*)."""
     from ..derive import asymptotics
 
-    c = asymptotics.stop_time_coefficients()  # raises if the two routes disagree
+    asymptotics.stop_time_coefficients()  # raises if the two routes disagree
     tau = asymptotics.stop_time_asymptotic(2)
     exact_law = asymptotics.exact_law_stop_time()
     slope = {law: sp.simplify(3 * sp.pi / 7 + exact_law[law]["Psi'(0)"]) for law in exact_law}

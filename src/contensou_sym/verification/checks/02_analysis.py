@@ -12,7 +12,6 @@ import mpmath as mp
 import sympy as sp
 
 from ...derive import analysis as an
-from ...derive.contact import QUANTITIES
 from ...derive.symbols import k
 from .. import paper
 from ..verdicts import note

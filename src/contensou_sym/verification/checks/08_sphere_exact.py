@@ -49,7 +49,7 @@ def quadrature_on_pade_law():
 @check("slip_model bounds hold on an independent sweep", _EQ, "2")
 def slip_model_bounds():
     rng = np.random.default_rng(99)
-    worst, rows = 0.0, []
+    worst = 0.0
     for mu_max in (0.01, 0.3):
         n = 800
         mu = mu_max * 10 ** rng.uniform(-2, 0, n)
