@@ -91,3 +91,19 @@ def test_bad_k_gives_nan(lib):
     for cname, *_ in c_export.functions()[:3]:
         f = getattr(lib, cname)
         assert math.isnan(f(-1.0)) and math.isnan(f(-0.5)) and math.isnan(f(math.nan)) and math.isnan(f(-math.inf))
+
+
+def test_coefficient_tables_are_written_once():
+    """The C file defines each approximation's table once (exact hex literals, the Python tables'
+    values) and the functions index it."""
+    import re
+
+    text = c_export.c_source()
+    tables = {m.group(1): tuple(float.fromhex(x) for x in re.findall(r"-?0x[0-9a-f.]+p[-+]\d+", m.group(3)))
+              for m in re.finditer(r"static const double (\w+)\[(\d+)\] = \{(.*?)\};", text, re.S)}
+    assert tables["HERTZ_P_FORCE"] == g.HERTZ_P_FORCE and tables["SPLIT_MOMENT_12"] == sg.SPLIT_MOMENT_12
+    literals = re.findall(r"-?0x[0-9a-f.]+p[-+]\d+", text)
+    for name, values in tables.items():
+        for v in values:
+            if v != int(v):     # integers print as 3.0, not hex
+                assert literals.count(v.hex()) == sum(t.count(v) for t in tables.values()), (name, v)

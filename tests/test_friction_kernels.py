@@ -214,3 +214,61 @@ def test_measured_error_within_the_stated_budget(name):
     assert err[(ks <= 1) & normal].max() <= inner.model + inner.bound
     assert err[(ks > 1) & normal].max() <= outer.model + outer.bound
     assert err.max() <= oracle.ULP_BOUND[name]
+
+
+# ------------------------------------------------------------------ the coefficient tables ---------
+
+GENERATED = {"numeric/_friction_generated.py": "HERTZ_", "numeric/_split_laws_generated.py": "SPLIT_"}
+
+
+def _package_file(rel: str) -> str:
+    from pathlib import Path
+
+    import contensou_sym
+    return (Path(contensou_sym.__file__).parent / rel).read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize("rel", sorted(GENERATED))
+def test_each_coefficient_is_written_once_in_its_table(rel):
+    """Laid out as a libm: an approximation's coefficients are a table, defined once; the kernels
+    (loops, scalars, NumPy twins) index it and repeat no coefficient as a literal."""
+    import ast
+    import re
+
+    text = _package_file(rel)
+    tree = ast.parse(text)
+    tables = {node.targets[0].id: ast.literal_eval(node.value) for node in tree.body
+              if isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Name)
+              and node.targets[0].id.startswith(GENERATED[rel])}
+    assert tables, "no coefficient table"
+    literals = re.findall(r"(?<![\w.])-?\d+\.\d+(?:e[-+]?\d+)?", text)
+    for name, values in tables.items():
+        for v in values:
+            if len(repr(abs(v))) > 6:   # skip short literals (0.5, 3.0) that steps of a program use too
+                # written once per table that holds it (converged fits share digits, e.g. c_0)
+                holders = sum(values_.count(v) for values_ in tables.values())
+                assert literals.count(repr(v)) == holders, (name, v)
+        assert re.search(rf"\b{name}\[{len(values) - 1}\]", text), f"{name}: last entry unused"
+    assert not re.search(r"\b(HERTZ|SPLIT)_\w+\[\d+\]\.\d", text)
+
+
+def test_tables_hold_the_committed_fits_and_the_constants():
+    from contensou_sym.numeric import _friction_generated as gen, _split_laws_generated as split
+
+    for name in NAMES:
+        assert getattr(gen, fk.table_name(name, "outer")) == fk.coefficients(name)
+        c = getattr(gen, fk.table_name(name, "inner"))
+        const = stable_const = sp.N(sp.sympify({"force": "3*pi/32"}.get(name, "3*pi/128")), 50)
+        assert c[0] == float(stable_const)
+        if len(c) == 2:     # compensated: c_hi + c_lo to 2^-100 relative
+            assert abs(sp.Rational(c[0]) + sp.Rational(c[1]) - const) < const * sp.Rational(1, 2**100)
+    for key, _, q, d, coeffs, *_ in split.LAWS:
+        assert coeffs is getattr(split, f"SPLIT_{q.upper()}_{d}") and len(coeffs) == d + 1
+    assert split.HERTZ_C_FORCE is gen.HERTZ_C_FORCE and split.HERTZ_C_MOMENT is gen.HERTZ_C_MOMENT
+
+
+def test_a_table_used_inconsistently_is_refused():
+    a = sl.coefficient_table("T", (1.0, 2.0))
+    b = sl.coefficient_table("T", (1.0, 3.0))
+    with pytest.raises(ValueError, match="two values at index 1"):
+        sl.tables([[("y", a[1] + b[1] * a[0])]])

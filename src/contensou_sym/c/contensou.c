@@ -12,6 +12,716 @@
 #pragma STDC FP_CONTRACT OFF
 #endif
 
+/* The coefficient tables: one per approximation, each entry written once. */
+/* force, k <= 1: c = 3*pi/32 of c k^1 E(v), as c */
+static const double HERTZ_C_FORCE[1] = {
+    0x1.2d97c7f3321d2p-2,
+};
+/* force, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 17; entries c0_hi, c0_lo, c_1, ..., c_17 */
+static const double HERTZ_P_FORCE[19] = {
+    0x1.cfab7b1f7640ap-1,
+    0x1.ee3f18a725bc2p-58,
+    0x1.9b00ad6ac9328p-4,
+    0x1.1e0a9a01ecb13p-3,
+    0x1.f8f5255f2bdcep-5,
+    0x1.3dadcaef73249p-6,
+    0x1.53e4ba2695223p-7,
+    0x1.a42af7fa88e9cp-9,
+    0x1.a7404800b2a5cp-10,
+    0x1.1a609df32c476p-11,
+    0x1.065e9177c3648p-12,
+    0x1.76aca8b2e2ac2p-14,
+    0x1.47fd070c60813p-15,
+    0x1.eaf6b4f2bfb2fp-17,
+    0x1.9de683a0a0c9ep-18,
+    0x1.393f2005a1d21p-19,
+    0x1.010efa1c0b69fp-20,
+    0x1.edba0039303a3p-22,
+    0x1.998f00fee6d0bp-23,
+};
+/* moment, k <= 1: c = 3*pi/128 of c k^0 E(v), as c_hi, c_lo */
+static const double HERTZ_C_MOMENT[2] = {
+    0x1.2d97c7f3321d2p-4,
+    0x1.a79394c9e8a0ap-59,
+};
+/* moment, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 16; entries c0_hi, c0_lo, c_1, ..., c_16 */
+static const double HERTZ_P_MOMENT[18] = {
+    0x1.095baadabd76dp-1,
+    -0x1.6c4f784a2d5dbp-56,
+    0x1.42a708e7b34f5p-3,
+    0x1.245ff1854415fp-7,
+    0x1.916f912cc6e07p-9,
+    0x1.7fa26ce734a7bp-8,
+    -0x1.83349f8f87a42p-10,
+    0x1.36f8c97403458p-10,
+    -0x1.42f3eb6773119p-12,
+    0x1.6ca9f49b1b418p-13,
+    -0x1.65f174181c72ep-15,
+    0x1.723dd736a72ddp-16,
+    -0x1.4cc99496afb16p-18,
+    0x1.5ccdea7757f21p-19,
+    -0x1.1247a932f0610p-21,
+    0x1.395041a39a814p-22,
+    -0x1.bb6876b1f03f0p-25,
+    0x1.44092039797c1p-25,
+};
+/* moment_about_ic, k <= 1: c = 3*pi/128 of c k^0 E(v), as c */
+static const double HERTZ_C_MOMENT_ABOUT_IC[1] = {
+    0x1.2d97c7f3321d2p-4,
+};
+/* moment_about_ic, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 17; entries c0_hi, c0_lo, c_1, ..., c_17 */
+static const double HERTZ_P_MOMENT_ABOUT_IC[19] = {
+    0x1.1645c842cf7b8p+0,
+    0x1.e81b459e17827p-58,
+    -0x1.53a888c6113c4p-4,
+    -0x1.0792b25fbe34dp-3,
+    -0x1.4dcfa7b521ecdp-4,
+    -0x1.4314c2cd91e66p-5,
+    -0x1.23a410ff5d65ep-6,
+    -0x1.03f23683820b1p-7,
+    -0x1.b90e3b5e5b83fp-9,
+    -0x1.7ac0f6318fcc1p-10,
+    -0x1.3b00f64115169p-11,
+    -0x1.08cc00402f6cap-12,
+    -0x1.b48fa3511a5acp-14,
+    -0x1.6a830bcda54a6p-15,
+    -0x1.29711f0fdafa7p-16,
+    -0x1.e0805652ceb37p-18,
+    -0x1.85cd9844f2fddp-19,
+    -0x1.8b7f92421ff5ap-20,
+    -0x1.4cf31c6c037e0p-21,
+};
+static const double SPLIT_FORCE_6[7] = {
+    0x1.d5722680ffb4fp-1,
+    0x1.fcd080f0beee1p-4,
+    0x1.9703a7f01a8e1p-4,
+    -0x1.663a0125d197ep-6,
+    0x1.fd03987ff29a3p-7,
+    -0x1.314808976646cp-5,
+    -0x1.debac0ebc0b72p-5,
+};
+static const double SPLIT_FORCE_7[8] = {
+    0x1.d58b29cbd7853p-1,
+    0x1.002f26adc3372p-3,
+    0x1.910d845d98432p-4,
+    -0x1.1f15fc51def12p-5,
+    0x1.1837f475c78fcp-12,
+    -0x1.25f9c1683dc41p-7,
+    0x1.c0f97b863090ap-7,
+    0x1.5983259646dd7p-5,
+};
+static const double SPLIT_FORCE_8[9] = {
+    0x1.d58e1bf346162p-1,
+    0x1.001201aad37d1p-3,
+    0x1.8d1bf394fc321p-4,
+    -0x1.26cbbda804748p-5,
+    0x1.02682e00aa150p-7,
+    0x1.c9a6091dc1310p-8,
+    0x1.35c0fd5559992p-8,
+    -0x1.8c8880ec531abp-9,
+    -0x1.edb59e66e5203p-6,
+};
+static const double SPLIT_FORCE_9[10] = {
+    0x1.d58e265346721p-1,
+    0x1.0000dbe2b1f4fp-3,
+    0x1.8ce321c96e8a3p-4,
+    -0x1.20cf726c84edep-5,
+    0x1.3ad7ab7ee72ebp-7,
+    0x1.92a9a4ce2cf52p-9,
+    -0x1.15bc098a1b3d1p-7,
+    -0x1.30ff2ba11ee64p-9,
+    -0x1.872ae6d14b74cp-10,
+    0x1.5e88d3818e951p-6,
+};
+static const double SPLIT_FORCE_10[11] = {
+    0x1.d58e1b5a8bc18p-1,
+    0x1.ffff38e6f610dp-4,
+    0x1.8d05c4eaf9d6fp-4,
+    -0x1.1fd4a53b715bfp-5,
+    0x1.2b3966d8e1fcap-7,
+    0x1.48b12575ef627p-10,
+    -0x1.bbd6cdd3a258fp-8,
+    0x1.fcc00fc3e413ap-8,
+    0x1.190c527201a10p-10,
+    0x1.94019a0905438p-9,
+    -0x1.efb4eecec96d9p-7,
+};
+static const double SPLIT_FORCE_11[12] = {
+    0x1.d58e1a4c09732p-1,
+    0x1.ffffe5fdffb67p-4,
+    0x1.8d0b2a5947ba6p-4,
+    -0x1.200e68ce9bff7p-5,
+    0x1.264823558f0f6p-7,
+    0x1.8fde665f8cb01p-10,
+    -0x1.500230596acc6p-8,
+    0x1.de18d72aeb8a8p-8,
+    -0x1.a13b5d5774c67p-8,
+    -0x1.e1f8363d92e01p-12,
+    -0x1.b4a4181269bb6p-9,
+    0x1.5d7bc9c16bf88p-7,
+};
+static const double SPLIT_FORCE_12[13] = {
+    0x1.d58e1a72af5c7p-1,
+    0x1.000001f120accp-3,
+    0x1.8d0a55675dcc8p-4,
+    -0x1.201ea395ef2d5p-5,
+    0x1.26ec4160f2bc7p-7,
+    0x1.b99fe1fb391a7p-10,
+    -0x1.581d3b7aab366p-8,
+    0x1.8322b8093e0c7p-8,
+    -0x1.acf0e581552c9p-8,
+    0x1.42937b141349ap-8,
+    0x1.82bb84a7b10fcp-13,
+    0x1.8ba5f867c63b2p-9,
+    -0x1.ebb92162193cap-8,
+};
+static const double SPLIT_FORCE_13[14] = {
+    0x1.d58e1a7aa1b34p-1,
+    0x1.00000075ddc55p-3,
+    0x1.8d0a172e86fa8p-4,
+    -0x1.201d154793575p-5,
+    0x1.273dc9a86a4dcp-7,
+    0x1.b6ac8fc3a213cp-10,
+    -0x1.62317d97e4a28p-8,
+    0x1.84c1bce4129c2p-8,
+    -0x1.63295b41d187cp-8,
+    0x1.62121468fe460p-8,
+    -0x1.e0b556e40d186p-9,
+    -0x1.3b6169a298569p-14,
+    -0x1.4a42173fcb2efp-9,
+    0x1.5958839fb2701p-8,
+};
+static const double SPLIT_FORCE_14[15] = {
+    0x1.d58e1a7a20433p-1,
+    0x1.ffffffede2ab4p-4,
+    0x1.8d0a1b40fe81dp-4,
+    -0x1.201c4d31a0738p-5,
+    0x1.27395e360db1bp-7,
+    0x1.b3cd8e82a17d0p-10,
+    -0x1.61f1541b8220ap-8,
+    0x1.8df866a0ca148p-8,
+    -0x1.60bf5e4848751p-8,
+    0x1.27b0f7b4ff5bap-8,
+    -0x1.16e1751aced02p-8,
+    0x1.5d1ed18017931p-9,
+    0x1.59ea34d65bd70p-15,
+    0x1.070f21b4fc3dfp-9,
+    -0x1.e46cae0007219p-9,
+};
+static const double SPLIT_FORCE_15[16] = {
+    0x1.d58e1a79eadb5p-1,
+    0x1.fffffff886c6fp-4,
+    0x1.8d0a1d964a1d0p-4,
+    -0x1.201c5474db78cp-5,
+    0x1.27351151c7b94p-7,
+    0x1.b3db93b359f94p-10,
+    -0x1.6130cd0399fb8p-8,
+    0x1.8e1cf6d635abcp-8,
+    -0x1.68dca1fea1278p-8,
+    0x1.2300a4f5b81d2p-8,
+    -0x1.d2eebc189be4dp-9,
+    0x1.aa82b0cc26ca4p-9,
+    -0x1.f17913fd0ce5ap-10,
+    -0x1.3738ee1daf571p-15,
+    -0x1.96b42415ad0e2p-10,
+    0x1.535ece77fac4dp-9,
+};
+static const double SPLIT_FORCE_16[17] = {
+    0x1.d58e1a79ec244p-1,
+    0x1.0000000024778p-3,
+    0x1.8d0a1d8a0f55ap-4,
+    -0x1.201c5ce18a732p-5,
+    0x1.27351b91e94e0p-7,
+    0x1.b4062cdb25261p-10,
+    -0x1.612e45159ac62p-8,
+    0x1.8d5d8c764d815p-8,
+    -0x1.694bb3b7252a4p-8,
+    0x1.29f4f1353cd3ep-8,
+    -0x1.c76b15c497c32p-9,
+    0x1.64ba2d18c8f42p-9,
+    -0x1.3fab82641c9d2p-9,
+    0x1.5d104e8aa0a39p-10,
+    0x1.5d70040839a6bp-15,
+    0x1.33fb97d09436dp-10,
+    -0x1.db09a241e523dp-10,
+};
+static const double SPLIT_FORCE_17[18] = {
+    0x1.d58e1a79ed860p-1,
+    0x1.000000001d3d4p-3,
+    0x1.8d0a1d753b135p-4,
+    -0x1.201c5ce368508p-5,
+    0x1.27354f2bdadc6p-7,
+    0x1.b406e2a188b82p-10,
+    -0x1.613a7e006da88p-8,
+    0x1.8d551d9052b41p-8,
+    -0x1.6894cf3ad4cc8p-8,
+    0x1.2a95f7b63e508p-8,
+    -0x1.d3177353596abp-9,
+    0x1.58a70067e2566p-9,
+    -0x1.0a90eb6c2ab67p-9,
+    0x1.d86524e958e29p-10,
+    -0x1.e3a043fa98057p-11,
+    -0x1.836ee47284839p-15,
+    -0x1.cb89db3d6ed9ep-11,
+    0x1.4c2fafcfcbb2bp-10,
+};
+static const double SPLIT_FORCE_18[19] = {
+    0x1.d58e1a79ed875p-1,
+    0x1.ffffffffff551p-4,
+    0x1.8d0a1d7504790p-4,
+    -0x1.201c5c8ee3f39p-5,
+    0x1.27355052103e2p-7,
+    0x1.b404ae738999ep-10,
+    -0x1.613b023c48ebbp-8,
+    0x1.8d625bc65d447p-8,
+    -0x1.6887305ffd751p-8,
+    0x1.29ec99ca27658p-8,
+    -0x1.d49389bcd4a18p-9,
+    0x1.624990944e043p-9,
+    -0x1.fdcd5315775ebp-10,
+    0x1.882fdc7879d0bp-10,
+    -0x1.59649afd0f678p-10,
+    0x1.4b47e7b892a3ap-11,
+    0x1.920071095d9b4p-15,
+    0x1.53009586957ccp-11,
+    -0x1.d03baee5f152ep-11,
+};
+static const double SPLIT_FORCE_19[20] = {
+    0x1.d58e1a79ed7e1p-1,
+    0x1.fffffffffe3cap-4,
+    0x1.8d0a1d75b7f10p-4,
+    -0x1.201c5c8c7ebfcp-5,
+    0x1.27354e1348834p-7,
+    0x1.b40495b24711ep-10,
+    -0x1.613a50f716179p-8,
+    0x1.8d6341b92db5fp-8,
+    -0x1.6894e755948e2p-8,
+    0x1.29dad7af68419p-8,
+    -0x1.d361b437db51cp-9,
+    0x1.63de6316baf98p-9,
+    -0x1.06bed0a3700b3p-9,
+    0x1.72c56a9bc30c7p-10,
+    -0x1.1d32c9667510ap-10,
+    0x1.f51421ec91eadp-11,
+    -0x1.c12f433975cecp-12,
+    -0x1.87a35d388d0eap-15,
+    -0x1.efd054bd6a34bp-12,
+    0x1.4429e39eb1ec3p-11,
+};
+static const double SPLIT_FORCE_20[21] = {
+    0x1.d58e1a79ed7ddp-1,
+    0x1.fffffffffffbdp-4,
+    0x1.8d0a1d75be151p-4,
+    -0x1.201c5c8faa776p-5,
+    0x1.27354df84aa80p-7,
+    0x1.b404b0af860d7p-10,
+    -0x1.613a454dcfd04p-8,
+    0x1.8d6270d9958f6p-8,
+    -0x1.68962fe8a6833p-8,
+    0x1.29e88947ffb2ap-8,
+    -0x1.d338461dd7f5fp-9,
+    0x1.62cfff0730c56p-9,
+    -0x1.0853802efa249p-9,
+    0x1.7f65defbf18abp-10,
+    -0x1.0a388b537dc9ep-10,
+    0x1.9b3469e564c95p-11,
+    -0x1.69431bc21d42ap-11,
+    0x1.2d87cad6f8121p-12,
+    0x1.6a997f787c137p-15,
+    0x1.68111ccfed0e4p-12,
+    -0x1.c46e82d5b929ep-12,
+};
+static const double SPLIT_FORCE_21[22] = {
+    0x1.d58e1a79ed7e1p-1,
+    0x1.000000000006cp-3,
+    0x1.8d0a1d75b8294p-4,
+    -0x1.201c5c8fd3861p-5,
+    0x1.27354e1010bbep-7,
+    0x1.b404b27802d6bp-10,
+    -0x1.613a4e8d2d5b7p-8,
+    0x1.8d625e750df01p-8,
+    -0x1.6895461ff6d6dp-8,
+    0x1.29ea2cd39bdadp-8,
+    -0x1.d352ce8115e84p-9,
+    0x1.62a2fa4830b9fp-9,
+    -0x1.0768a5b411d53p-9,
+    0x1.826c390b8aa3bp-10,
+    -0x1.1448a8d97095bp-10,
+    0x1.7a6f7b460e873p-11,
+    -0x1.2678e4498d4c7p-11,
+    0x1.033aae67ae980p-11,
+    -0x1.90de0c326ccfcp-13,
+    -0x1.4288a6882d24dp-15,
+    -0x1.0402ef1ec8cf8p-12,
+    0x1.3b8c29160de45p-12,
+};
+static const double SPLIT_FORCE_22[23] = {
+    0x1.d58e1a79ed7e1p-1,
+    0x1.0000000000003p-3,
+    0x1.8d0a1d75b7d6fp-4,
+    -0x1.201c5c8fb5f26p-5,
+    0x1.27354e11abbb4p-7,
+    0x1.b404b13fbf443p-10,
+    -0x1.613a4f57f6d47p-8,
+    0x1.8d626a41da421p-8,
+    -0x1.68952c3b8a7acp-8,
+    0x1.29e931e9c451dp-8,
+    -0x1.d356af91c58d0p-9,
+    0x1.62bc09bbb4902p-9,
+    -0x1.073a224a6792ep-9,
+    0x1.80da67a0a0339p-10,
+    -0x1.1715b451df19cp-10,
+    0x1.8a56ad7d24dd5p-11,
+    -0x1.0abebe7ccf1f0p-11,
+    0x1.a39485d8fe95dp-12,
+    -0x1.72a7687743adbp-12,
+    0x1.07c7373a314b8p-13,
+    0x1.15f2deac1f973p-15,
+    0x1.75c4ad0735347p-13,
+    -0x1.b7ecc4b448e24p-13,
+};
+static const double SPLIT_FORCE_23[24] = {
+    0x1.d58e1a79ed7e1p-1,
+    0x1.ffffffffffffap-4,
+    0x1.8d0a1d75b8085p-4,
+    -0x1.201c5c8fb3e3cp-5,
+    0x1.27354e10b917ep-7,
+    0x1.b404b12532d84p-10,
+    -0x1.613a4ee3eb30dp-8,
+    0x1.8d626b813d24ep-8,
+    -0x1.68953a736faa9p-8,
+    0x1.29e9105043124p-8,
+    -0x1.d354a77a82bc6p-9,
+    0x1.62c0610988019p-9,
+    -0x1.07514bbf22431p-9,
+    0x1.807de5dbe1ebap-10,
+    -0x1.15c27881cf9aep-10,
+    0x1.8f652f2fd5a97p-11,
+    -0x1.1737b71c92986p-11,
+    0x1.756977c37da7fp-12,
+    -0x1.29b7b754cf754p-12,
+    0x1.083812d55b8efp-12,
+    -0x1.576690a08786dp-14,
+    -0x1.d3084b187cb72p-16,
+    -0x1.0b98ab73bbf24p-13,
+    0x1.3283a985aac6ep-13,
+};
+static const double SPLIT_MOMENT_6[7] = {
+    0x1.b60ed320b9a9bp-3,
+    -0x1.7e8b638594e4cp-6,
+    -0x1.c45c06177c438p-7,
+    -0x1.a6808a3159a02p-10,
+    -0x1.cc26931aef59ep-7,
+    0x1.76a698a66dd35p-5,
+    0x1.cd664df199601p-5,
+};
+static const double SPLIT_MOMENT_7[8] = {
+    0x1.b59df522dcc1fp-3,
+    -0x1.8eda2f6bee213p-6,
+    -0x1.92e64a5d92a98p-7,
+    0x1.a78bfd5cf1187p-7,
+    0x1.a0bd88d65e14bp-9,
+    0x1.f01a16f4844d2p-7,
+    -0x1.77d130d35841ap-6,
+    -0x1.7d16721c16a39p-5,
+};
+static const double SPLIT_MOMENT_8[9] = {
+    0x1.b58e3481e020cp-3,
+    -0x1.8ddb347bb1093p-6,
+    -0x1.6af2644c58e2ep-7,
+    0x1.d27d5f7a314f9p-7,
+    -0x1.9637842b78711p-8,
+    -0x1.4eadbd8b9eb16p-8,
+    -0x1.9789e82fa75b1p-7,
+    0x1.3ad674866497cp-7,
+    0x1.34d83a952df98p-5,
+};
+static const double SPLIT_MOMENT_9[10] = {
+    0x1.b58dcf4d76f1fp-3,
+    -0x1.8d16f5bb3effbp-6,
+    -0x1.67fee38a75379p-7,
+    0x1.b1493d15a8328p-7,
+    -0x1.1e096afbacd9ap-7,
+    0x1.4a301bff49dfap-13,
+    0x1.99333d7d44b79p-8,
+    0x1.3038a7dab1247p-7,
+    -0x1.137e33ad88077p-9,
+    -0x1.ec7bd437e3024p-6,
+};
+static const double SPLIT_MOMENT_10[11] = {
+    0x1.b58e13769d5afp-3,
+    -0x1.8d04d07f3c7d9p-6,
+    -0x1.69a8332e97f2ep-7,
+    0x1.aab64a599d880p-7,
+    -0x1.06a94e039fd09p-7,
+    0x1.92cd116d9cd00p-9,
+    0x1.f5b322018625bp-9,
+    -0x1.a9f92ba60c2e5p-8,
+    -0x1.b387a8f15316ap-8,
+    -0x1.e2c5cb8f1bbfdp-10,
+    0x1.834e4f4f31260p-6,
+};
+static const double SPLIT_MOMENT_11[12] = {
+    0x1.b58e1bc4813fep-3,
+    -0x1.8d094631967eap-6,
+    -0x1.69f8faa74c661p-7,
+    0x1.ac2ec3c9dcf18p-7,
+    -0x1.fb8fc43b9986fp-8,
+    0x1.5ac9823b54456p-9,
+    0x1.f2f87e0d66992p-11,
+    -0x1.841a8fb3a533ep-8,
+    0x1.90fcdbabc53b5p-8,
+    0x1.32a3847c7d1cdp-8,
+    0x1.df02968d6565bp-9,
+    -0x1.2d18dc4f4c2a2p-6,
+};
+static const double SPLIT_MOMENT_12[13] = {
+    0x1.b58e1abadf8bcp-3,
+    -0x1.8d0a3b0a7b5c9p-6,
+    -0x1.69ed812ab29e8p-7,
+    0x1.acaf9e03a3c15p-7,
+    -0x1.fdb99dd5c2aa0p-8,
+    0x1.3268fc5a77d66p-9,
+    0x1.2b4e5d86891c4p-10,
+    -0x1.af32ac8bc1158p-9,
+    0x1.b402e431ec92ap-8,
+    -0x1.6096d7dbc15dbp-8,
+    -0x1.af47fc93cddb0p-9,
+    -0x1.15e3bfdcb44d6p-8,
+    0x1.cf99d752d4113p-7,
+};
+static const double SPLIT_MOMENT_13[14] = {
+    0x1.b58e1a7479207p-3,
+    -0x1.8d0a262802daep-6,
+    -0x1.69e94c40d1d65p-7,
+    0x1.aca4c0ec1cbedp-7,
+    -0x1.ff12cf215e431p-8,
+    0x1.34d01bd8ff772p-9,
+    0x1.7f1616b44a293p-10,
+    -0x1.b05b22275bc73p-9,
+    0x1.1cf6460037b0ap-8,
+    -0x1.abe364056196cp-8,
+    0x1.271b708bc7c2ep-8,
+    0x1.32230b0e07987p-9,
+    0x1.109b0cfa30929p-8,
+    -0x1.61eea056d77d8p-7,
+};
+static const double SPLIT_MOMENT_14[15] = {
+    0x1.b58e1a77eb5bap-3,
+    -0x1.8d0a1ce605b1fp-6,
+    -0x1.69e984122879bp-7,
+    0x1.ac9d952310919p-7,
+    -0x1.ff04a8846381fp-8,
+    0x1.380d9fd7bd1c4p-9,
+    0x1.7e39ba890121bp-10,
+    -0x1.d95e7c60c1bb3p-9,
+    0x1.1519b283ca472p-8,
+    -0x1.2b7af3b77c652p-8,
+    0x1.851e208caaddep-8,
+    -0x1.dbbc1521cf9bdp-9,
+    -0x1.b9c43cd69e1d4p-10,
+    -0x1.ebdde88e6e303p-9,
+    0x1.0c42bfd7602e9p-7,
+};
+static const double SPLIT_MOMENT_15[16] = {
+    0x1.b58e1a7a01249p-3,
+    -0x1.8d0a1d26096e7p-6,
+    -0x1.69e9b21216386p-7,
+    0x1.ac9dbcb07f2c5p-7,
+    -0x1.feefbe5946e37p-8,
+    0x1.380aa8d4be7c2p-9,
+    0x1.770010a0c25a1p-10,
+    -0x1.dabe721723e1bp-9,
+    0x1.28600642c1811p-8,
+    -0x1.1e18c5d29b879p-8,
+    0x1.1a460806b7d66p-8,
+    -0x1.50e0e75c4b4d0p-8,
+    0x1.741959d7ffb4ap-9,
+    0x1.4536dbe051a91p-10,
+    0x1.a5d889ad45f1dp-9,
+    -0x1.94192267b97bap-8,
+};
+static const double SPLIT_MOMENT_16[17] = {
+    0x1.b58e1a79fccc2p-3,
+    -0x1.8d0a1d77a629ep-6,
+    -0x1.69e9b1dc794f5p-7,
+    0x1.ac9e1459cf7e9p-7,
+    -0x1.feef980822224p-8,
+    0x1.37d3d4bf093d5p-9,
+    0x1.76c66503b5981p-10,
+    -0x1.d6ee97071c6bep-9,
+    0x1.29d199b2857c6p-8,
+    -0x1.2faa7221f5e0bp-8,
+    0x1.09b2dafd2030ap-8,
+    -0x1.f2dc3f9764349p-9,
+    0x1.19ca5a4f38d64p-8,
+    -0x1.1bda955b8ad3cp-9,
+    -0x1.e8e5cc0d0976cp-11,
+    -0x1.5daed5d6b9c4dp-9,
+    0x1.2ead3d2b31ac5p-8,
+};
+static const double SPLIT_MOMENT_17[18] = {
+    0x1.b58e1a79ed5f5p-3,
+    -0x1.8d0a1d786f788p-6,
+    -0x1.69e9b00f81602p-7,
+    0x1.ac9e15f307347p-7,
+    -0x1.fef0b30f48299p-8,
+    0x1.37d1e766f2cd7p-9,
+    0x1.774b58e0b5f1ep-10,
+    -0x1.d6af665835369p-9,
+    0x1.27e42c72beb29p-8,
+    -0x1.31b105368a78dp-8,
+    0x1.195472f493430p-8,
+    -0x1.cedd37a137514p-9,
+    0x1.a650068145912p-9,
+    -0x1.cb9d79b338e5dp-9,
+    0x1.a7d48dde90f49p-10,
+    0x1.7689a4cd544adp-11,
+    0x1.1ad50635df256p-9,
+    -0x1.c332b2866d3f1p-9,
+};
+static const double SPLIT_MOMENT_18[19] = {
+    0x1.b58e1a79ed0aap-3,
+    -0x1.8d0a1d75baf06p-6,
+    -0x1.69e9b00261f6cp-7,
+    0x1.ac9e121c659fbp-7,
+    -0x1.fef0bec3cdcbbp-8,
+    0x1.37d515942186ap-9,
+    0x1.7753b70463d8cp-10,
+    -0x1.d6fb52773bcf4p-9,
+    0x1.27b3d9f29ea39p-8,
+    -0x1.2fceb2b0aed22p-8,
+    0x1.1bc2b37842a5bp-8,
+    -0x1.ea2276a4a4ac6p-9,
+    0x1.820579c682a60p-9,
+    -0x1.5abfff1856468p-9,
+    0x1.6f9fe62eeac7cp-9,
+    -0x1.365e03308fb61p-10,
+    -0x1.236e8a32e9ef1p-11,
+    -0x1.c116aabf16e54p-10,
+    0x1.4ed3d3d7a59eep-9,
+};
+static const double SPLIT_MOMENT_19[20] = {
+    0x1.b58e1a79ed7c5p-3,
+    -0x1.8d0a1d75a0e71p-6,
+    -0x1.69e9b0139552cp-7,
+    0x1.ac9e11ed1f735p-7,
+    -0x1.fef0b11265d60p-8,
+    0x1.37d54a640af66p-9,
+    0x1.774b5134430f1p-10,
+    -0x1.d70237fb7235dp-9,
+    0x1.27dd328f44467p-8,
+    -0x1.2f8f6f09c3efcp-8,
+    0x1.19f833fb48829p-8,
+    -0x1.ef7a9311863e0p-9,
+    0x1.996b8477b7121p-9,
+    -0x1.37e6914c0547bp-9,
+    0x1.16489c1b83908p-9,
+    -0x1.2197d65df8865p-9,
+    0x1.be7cf4bd5b185p-11,
+    0x1.cac0b32d57e2ap-12,
+    0x1.5f5d0ec64cfacp-10,
+    -0x1.eefcff602b35cp-10,
+};
+static const double SPLIT_MOMENT_20[21] = {
+    0x1.b58e1a79ed818p-3,
+    -0x1.8d0a1d75b76d1p-6,
+    -0x1.69e9b014864b5p-7,
+    0x1.ac9e1215d2730p-7,
+    -0x1.fef0b0227b1bep-8,
+    0x1.37d51f4a9db1ep-9,
+    0x1.774a924232912p-10,
+    -0x1.d6fd081baa085p-9,
+    0x1.27e21ea2238e7p-8,
+    -0x1.2fbac1d6ae981p-8,
+    0x1.19acabfd0d3dfp-8,
+    -0x1.ec2708b63201ap-9,
+    0x1.9ef723af181a9p-9,
+    -0x1.4bb239a22a27ap-9,
+    0x1.ebf0360d1e399p-10,
+    -0x1.b6dfb8a67825bp-10,
+    0x1.c2b1ebe72fc10p-10,
+    -0x1.3ba8a2ab29f20p-11,
+    -0x1.6bbfa73419090p-12,
+    -0x1.0fad3e023e3adp-10,
+    0x1.6c94e0200cb80p-10,
+};
+static const double SPLIT_MOMENT_21[22] = {
+    0x1.b58e1a79ed7e3p-3,
+    -0x1.8d0a1d75b8cc8p-6,
+    -0x1.69e9b013e6e32p-7,
+    0x1.ac9e1218c7a38p-7,
+    -0x1.fef0b0c1e2afdp-8,
+    0x1.37d51b702629fp-9,
+    0x1.774b0dc9644eap-10,
+    -0x1.d6fc71b314569p-9,
+    0x1.27df14fe4846bp-8,
+    -0x1.2fc1280669ccdp-8,
+    0x1.19d8a06a4c20ep-8,
+    -0x1.eb7db97693023p-9,
+    0x1.9bf003bcfe7ffp-9,
+    -0x1.5136fc3cd625ap-9,
+    0x1.0683620d3d184p-9,
+    -0x1.7c85ee0c26f53p-10,
+    0x1.55487c66a75b7p-10,
+    -0x1.5b3920ff4a6e5p-10,
+    0x1.b6acc4549d153p-12,
+    0x1.218a5c86d5f87p-12,
+    0x1.a00bdef07b8f3p-11,
+    -0x1.0baa7bc867db4p-10,
+};
+static const double SPLIT_MOMENT_22[23] = {
+    0x1.b58e1a79ed7e0p-3,
+    -0x1.8d0a1d75b8130p-6,
+    -0x1.69e9b013da998p-7,
+    0x1.ac9e1217289acp-7,
+    -0x1.fef0b0d07235fp-8,
+    0x1.37d51d922f701p-9,
+    0x1.774b1b7ee5d76p-10,
+    -0x1.d6fcc3f82074ep-9,
+    0x1.27dea97a00f92p-8,
+    -0x1.2fbdc037c07b5p-8,
+    0x1.19e06714f15cbp-8,
+    -0x1.ebd4827b45f86p-9,
+    0x1.9b3af8b694d89p-9,
+    -0x1.4e81815530634p-9,
+    0x1.0bd4d48cee80ap-9,
+    -0x1.97e1b7556c511p-10,
+    0x1.21b4f82048667p-10,
+    -0x1.066f95c436618p-10,
+    0x1.094ef39dc0b33p-10,
+    -0x1.2b5aca0a5785bp-12,
+    -0x1.cd718833ad067p-13,
+    -0x1.3bf6df00e14f0p-11,
+    0x1.87df2bf52512bp-11,
+};
+static const double SPLIT_MOMENT_23[24] = {
+    0x1.b58e1a79ed7e1p-3,
+    -0x1.8d0a1d75b803ep-6,
+    -0x1.69e9b013e03ffp-7,
+    0x1.ac9e1217019b1p-7,
+    -0x1.fef0b0c985f14p-8,
+    0x1.37d51dce9de82p-9,
+    0x1.774b14e3f7a9cp-10,
+    -0x1.d6fcceec54ffdp-9,
+    0x1.27dedd2213ab9p-8,
+    -0x1.2fbd3164eebe8p-8,
+    0x1.19dcb8e9849e4p-8,
+    -0x1.ebe67354fe3a1p-9,
+    0x1.9b8ea7d6f0e20p-9,
+    -0x1.4dc6edcedd472p-9,
+    0x1.0971b5d72f1b1p-9,
+    -0x1.a1deed026e33ep-10,
+    0x1.381d3572ba35ep-10,
+    -0x1.b3453259fe5a7p-11,
+    0x1.8ff001fc14229p-11,
+    -0x1.92a7c9263c193p-11,
+    0x1.90913aa116ab0p-13,
+    0x1.6f56704dcc9d2p-13,
+    0x1.dc90d46c454a1p-12,
+    -0x1.1e15c4f5f0cb5p-11,
+};
+
 /* force of the Hertz contact (exact law): F/(N f), eq. (1.3)
    k in [0, 1]: exact, Horner in 1 - k^2; model error 0.35 ulp, a-priori bound 4.54 ulp
    k in (1, inf]: min(P, 1), P of degree 17 in t - 1/2; model error 0.08 ulp, a-priori bound 1.54 ulp */
@@ -22,7 +732,7 @@ double contensou_force(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.0000000000000p+32) {
         const double S = sqrt((k - 1.0) * (k + 1.0));
@@ -30,13 +740,13 @@ double contensou_force(double k)
         const double s = 0x1.0000000000000p-1 / ((k + S) * d);
         const double z = 0x1.0000000000000p-1 - s;
         const double w = z * z;
-        const double pf = 0x1.cfab7b1f7640ap-1 + ((0x1.ee3f18a725bc2p-58 + (w * (0x1.1e0a9a01ecb13p-3 + (w * (0x1.3dadcaef73249p-6 + (w * (0x1.a42af7fa88e9cp-9 + (w * (0x1.1a609df32c476p-11 + (w * (0x1.76aca8b2e2ac2p-14 + (w * (0x1.eaf6b4f2bfb2fp-17 + (w * (0x1.393f2005a1d21p-19 + (w * 0x1.edba0039303a3p-22)))))))))))))))) + (z * (0x1.9b00ad6ac9328p-4 + (w * (0x1.f8f5255f2bdcep-5 + (w * (0x1.53e4ba2695223p-7 + (w * (0x1.a7404800b2a5cp-10 + (w * (0x1.065e9177c3648p-12 + (w * (0x1.47fd070c60813p-15 + (w * (0x1.9de683a0a0c9ep-18 + (w * (0x1.010efa1c0b69fp-20 + (w * 0x1.998f00fee6d0bp-23))))))))))))))))));
+        const double pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))));
         const double bf = fmin(pf, 1.0);
         return bf;
     } else {
         const double z = 0x1.0000000000000p-1 - 0.0;
         const double w = z * z;
-        const double pf = 0x1.cfab7b1f7640ap-1 + ((0x1.ee3f18a725bc2p-58 + (w * (0x1.1e0a9a01ecb13p-3 + (w * (0x1.3dadcaef73249p-6 + (w * (0x1.a42af7fa88e9cp-9 + (w * (0x1.1a609df32c476p-11 + (w * (0x1.76aca8b2e2ac2p-14 + (w * (0x1.eaf6b4f2bfb2fp-17 + (w * (0x1.393f2005a1d21p-19 + (w * 0x1.edba0039303a3p-22)))))))))))))))) + (z * (0x1.9b00ad6ac9328p-4 + (w * (0x1.f8f5255f2bdcep-5 + (w * (0x1.53e4ba2695223p-7 + (w * (0x1.a7404800b2a5cp-10 + (w * (0x1.065e9177c3648p-12 + (w * (0x1.47fd070c60813p-15 + (w * (0x1.9de683a0a0c9ep-18 + (w * (0x1.010efa1c0b69fp-20 + (w * 0x1.998f00fee6d0bp-23))))))))))))))))));
+        const double pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))));
         const double bf = fmin(pf, 1.0);
         return bf;
     }
@@ -57,7 +767,7 @@ double contensou_moment(double k)
         const double m_bb = m_wh - 1.0;
         const double m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl;
         const double m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl);
-        const double am = (0x1.2d97c7f3321d2p-4 * m_p) + (fma(0x1.2d97c7f3321d2p-4, m_p, -(0x1.2d97c7f3321d2p-4 * m_p)) + (0x1.a79394c9e8a0ap-59 * m_p));
+        const double am = (HERTZ_C_MOMENT[0] * m_p) + (fma(HERTZ_C_MOMENT[0], m_p, -(HERTZ_C_MOMENT[0] * m_p)) + (HERTZ_C_MOMENT[1] * m_p));
         return am;
     } else if (k <= 0x1.0000000000000p+32) {
         const double S = sqrt((k - 1.0) * (k + 1.0));
@@ -65,14 +775,14 @@ double contensou_moment(double k)
         const double s = 0x1.0000000000000p-1 / ((k + S) * d);
         const double z = 0x1.0000000000000p-1 - s;
         const double w = z * z;
-        const double pm = 0x1.095baadabd76dp-1 + (((-0x1.6c4f784a2d5dbp-56) + (w * (0x1.245ff1854415fp-7 + (w * (0x1.7fa26ce734a7bp-8 + (w * (0x1.36f8c97403458p-10 + (w * (0x1.6ca9f49b1b418p-13 + (w * (0x1.723dd736a72ddp-16 + (w * (0x1.5ccdea7757f21p-19 + (w * (0x1.395041a39a814p-22 + (w * 0x1.44092039797c1p-25)))))))))))))))) + (z * (0x1.42a708e7b34f5p-3 + (w * (0x1.916f912cc6e07p-9 + (w * ((-0x1.83349f8f87a42p-10) + (w * ((-0x1.42f3eb6773119p-12) + (w * ((-0x1.65f174181c72ep-15) + (w * ((-0x1.4cc99496afb16p-18) + (w * ((-0x1.1247a932f0610p-21) + (w * (-0x1.bb6876b1f03f0p-25)))))))))))))))));
+        const double pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))));
         const double bm = (0x1.0000000000000p-2 * pm) / d;
         return bm;
     } else {
         const double d = 0x1.8000000000000p-1 * k;
         const double z = 0x1.0000000000000p-1 - 0.0;
         const double w = z * z;
-        const double pm = 0x1.095baadabd76dp-1 + (((-0x1.6c4f784a2d5dbp-56) + (w * (0x1.245ff1854415fp-7 + (w * (0x1.7fa26ce734a7bp-8 + (w * (0x1.36f8c97403458p-10 + (w * (0x1.6ca9f49b1b418p-13 + (w * (0x1.723dd736a72ddp-16 + (w * (0x1.5ccdea7757f21p-19 + (w * (0x1.395041a39a814p-22 + (w * 0x1.44092039797c1p-25)))))))))))))))) + (z * (0x1.42a708e7b34f5p-3 + (w * (0x1.916f912cc6e07p-9 + (w * ((-0x1.83349f8f87a42p-10) + (w * ((-0x1.42f3eb6773119p-12) + (w * ((-0x1.65f174181c72ep-15) + (w * ((-0x1.4cc99496afb16p-18) + (w * ((-0x1.1247a932f0610p-21) + (w * (-0x1.bb6876b1f03f0p-25)))))))))))))))));
+        const double pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))));
         const double bm = (0x1.0000000000000p-2 * pm) / d;
         return bm;
     }
@@ -88,7 +798,7 @@ double contensou_moment_about_ic(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double h_v = k * k;
-        const double ah = 0x1.2d97c7f3321d2p-4 * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))));
+        const double ah = HERTZ_C_MOMENT_ABOUT_IC[0] * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))));
         return ah;
     } else if (k <= 0x1.0000000000000p+32) {
         const double S = sqrt((k - 1.0) * (k + 1.0));
@@ -96,13 +806,13 @@ double contensou_moment_about_ic(double k)
         const double s = 0x1.0000000000000p-1 / ((k + S) * d);
         const double z = 0x1.0000000000000p-1 - s;
         const double w = z * z;
-        const double ph = 0x1.1645c842cf7b8p+0 + ((0x1.e81b459e17827p-58 + (w * ((-0x1.0792b25fbe34dp-3) + (w * ((-0x1.4314c2cd91e66p-5) + (w * ((-0x1.03f23683820b1p-7) + (w * ((-0x1.7ac0f6318fcc1p-10) + (w * ((-0x1.08cc00402f6cap-12) + (w * ((-0x1.6a830bcda54a6p-15) + (w * ((-0x1.e0805652ceb37p-18) + (w * (-0x1.8b7f92421ff5ap-20))))))))))))))))) + (z * ((-0x1.53a888c6113c4p-4) + (w * ((-0x1.4dcfa7b521ecdp-4) + (w * ((-0x1.23a410ff5d65ep-6) + (w * ((-0x1.b90e3b5e5b83fp-9) + (w * ((-0x1.3b00f64115169p-11) + (w * ((-0x1.b48fa3511a5acp-14) + (w * ((-0x1.29711f0fdafa7p-16) + (w * ((-0x1.85cd9844f2fddp-19) + (w * (-0x1.4cf31c6c037e0p-21)))))))))))))))))));
+        const double ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))));
         const double bh = ph * k;
         return bh;
     } else {
         const double z = 0x1.0000000000000p-1 - 0.0;
         const double w = z * z;
-        const double ph = 0x1.1645c842cf7b8p+0 + ((0x1.e81b459e17827p-58 + (w * ((-0x1.0792b25fbe34dp-3) + (w * ((-0x1.4314c2cd91e66p-5) + (w * ((-0x1.03f23683820b1p-7) + (w * ((-0x1.7ac0f6318fcc1p-10) + (w * ((-0x1.08cc00402f6cap-12) + (w * ((-0x1.6a830bcda54a6p-15) + (w * ((-0x1.e0805652ceb37p-18) + (w * (-0x1.8b7f92421ff5ap-20))))))))))))))))) + (z * ((-0x1.53a888c6113c4p-4) + (w * ((-0x1.4dcfa7b521ecdp-4) + (w * ((-0x1.23a410ff5d65ep-6) + (w * ((-0x1.b90e3b5e5b83fp-9) + (w * ((-0x1.3b00f64115169p-11) + (w * ((-0x1.b48fa3511a5acp-14) + (w * ((-0x1.29711f0fdafa7p-16) + (w * ((-0x1.85cd9844f2fddp-19) + (w * (-0x1.4cf31c6c037e0p-21)))))))))))))))))));
+        const double ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))));
         const double bh = ph * k;
         return bh;
     }
@@ -493,20 +1203,20 @@ double contensou_split_force_6(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d5722680ffb4fp-1 + (w * (0x1.9703a7f01a8e1p-4 + (w * (0x1.fd03987ff29a3p-7 + (w * (-0x1.debac0ebc0b72p-5))))))) + (z * (0x1.fcd080f0beee1p-4 + (w * ((-0x1.663a0125d197ep-6) + (w * (-0x1.314808976646cp-5))))));
+        const double pf = (SPLIT_FORCE_6[0] + (w * (SPLIT_FORCE_6[2] + (w * (SPLIT_FORCE_6[4] + (w * SPLIT_FORCE_6[6])))))) + (z * (SPLIT_FORCE_6[1] + (w * (SPLIT_FORCE_6[3] + (w * SPLIT_FORCE_6[5])))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d5722680ffb4fp-1 + (w * (0x1.9703a7f01a8e1p-4 + (w * (0x1.fd03987ff29a3p-7 + (w * (-0x1.debac0ebc0b72p-5))))))) + (z * (0x1.fcd080f0beee1p-4 + (w * ((-0x1.663a0125d197ep-6) + (w * (-0x1.314808976646cp-5))))));
+        const double pf = (SPLIT_FORCE_6[0] + (w * (SPLIT_FORCE_6[2] + (w * (SPLIT_FORCE_6[4] + (w * SPLIT_FORCE_6[6])))))) + (z * (SPLIT_FORCE_6[1] + (w * (SPLIT_FORCE_6[3] + (w * SPLIT_FORCE_6[5])))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -521,20 +1231,20 @@ double contensou_split_force_7(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58b29cbd7853p-1 + (w * (0x1.910d845d98432p-4 + (w * (0x1.1837f475c78fcp-12 + (w * 0x1.c0f97b863090ap-7)))))) + (z * (0x1.002f26adc3372p-3 + (w * ((-0x1.1f15fc51def12p-5) + (w * ((-0x1.25f9c1683dc41p-7) + (w * 0x1.5983259646dd7p-5)))))));
+        const double pf = (SPLIT_FORCE_7[0] + (w * (SPLIT_FORCE_7[2] + (w * (SPLIT_FORCE_7[4] + (w * SPLIT_FORCE_7[6])))))) + (z * (SPLIT_FORCE_7[1] + (w * (SPLIT_FORCE_7[3] + (w * (SPLIT_FORCE_7[5] + (w * SPLIT_FORCE_7[7])))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58b29cbd7853p-1 + (w * (0x1.910d845d98432p-4 + (w * (0x1.1837f475c78fcp-12 + (w * 0x1.c0f97b863090ap-7)))))) + (z * (0x1.002f26adc3372p-3 + (w * ((-0x1.1f15fc51def12p-5) + (w * ((-0x1.25f9c1683dc41p-7) + (w * 0x1.5983259646dd7p-5)))))));
+        const double pf = (SPLIT_FORCE_7[0] + (w * (SPLIT_FORCE_7[2] + (w * (SPLIT_FORCE_7[4] + (w * SPLIT_FORCE_7[6])))))) + (z * (SPLIT_FORCE_7[1] + (w * (SPLIT_FORCE_7[3] + (w * (SPLIT_FORCE_7[5] + (w * SPLIT_FORCE_7[7])))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -549,20 +1259,20 @@ double contensou_split_force_8(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1bf346162p-1 + (w * (0x1.8d1bf394fc321p-4 + (w * (0x1.02682e00aa150p-7 + (w * (0x1.35c0fd5559992p-8 + (w * (-0x1.edb59e66e5203p-6))))))))) + (z * (0x1.001201aad37d1p-3 + (w * ((-0x1.26cbbda804748p-5) + (w * (0x1.c9a6091dc1310p-8 + (w * (-0x1.8c8880ec531abp-9))))))));
+        const double pf = (SPLIT_FORCE_8[0] + (w * (SPLIT_FORCE_8[2] + (w * (SPLIT_FORCE_8[4] + (w * (SPLIT_FORCE_8[6] + (w * SPLIT_FORCE_8[8])))))))) + (z * (SPLIT_FORCE_8[1] + (w * (SPLIT_FORCE_8[3] + (w * (SPLIT_FORCE_8[5] + (w * SPLIT_FORCE_8[7])))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1bf346162p-1 + (w * (0x1.8d1bf394fc321p-4 + (w * (0x1.02682e00aa150p-7 + (w * (0x1.35c0fd5559992p-8 + (w * (-0x1.edb59e66e5203p-6))))))))) + (z * (0x1.001201aad37d1p-3 + (w * ((-0x1.26cbbda804748p-5) + (w * (0x1.c9a6091dc1310p-8 + (w * (-0x1.8c8880ec531abp-9))))))));
+        const double pf = (SPLIT_FORCE_8[0] + (w * (SPLIT_FORCE_8[2] + (w * (SPLIT_FORCE_8[4] + (w * (SPLIT_FORCE_8[6] + (w * SPLIT_FORCE_8[8])))))))) + (z * (SPLIT_FORCE_8[1] + (w * (SPLIT_FORCE_8[3] + (w * (SPLIT_FORCE_8[5] + (w * SPLIT_FORCE_8[7])))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -577,20 +1287,20 @@ double contensou_split_force_9(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e265346721p-1 + (w * (0x1.8ce321c96e8a3p-4 + (w * (0x1.3ad7ab7ee72ebp-7 + (w * ((-0x1.15bc098a1b3d1p-7) + (w * (-0x1.872ae6d14b74cp-10))))))))) + (z * (0x1.0000dbe2b1f4fp-3 + (w * ((-0x1.20cf726c84edep-5) + (w * (0x1.92a9a4ce2cf52p-9 + (w * ((-0x1.30ff2ba11ee64p-9) + (w * 0x1.5e88d3818e951p-6)))))))));
+        const double pf = (SPLIT_FORCE_9[0] + (w * (SPLIT_FORCE_9[2] + (w * (SPLIT_FORCE_9[4] + (w * (SPLIT_FORCE_9[6] + (w * SPLIT_FORCE_9[8])))))))) + (z * (SPLIT_FORCE_9[1] + (w * (SPLIT_FORCE_9[3] + (w * (SPLIT_FORCE_9[5] + (w * (SPLIT_FORCE_9[7] + (w * SPLIT_FORCE_9[9])))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e265346721p-1 + (w * (0x1.8ce321c96e8a3p-4 + (w * (0x1.3ad7ab7ee72ebp-7 + (w * ((-0x1.15bc098a1b3d1p-7) + (w * (-0x1.872ae6d14b74cp-10))))))))) + (z * (0x1.0000dbe2b1f4fp-3 + (w * ((-0x1.20cf726c84edep-5) + (w * (0x1.92a9a4ce2cf52p-9 + (w * ((-0x1.30ff2ba11ee64p-9) + (w * 0x1.5e88d3818e951p-6)))))))));
+        const double pf = (SPLIT_FORCE_9[0] + (w * (SPLIT_FORCE_9[2] + (w * (SPLIT_FORCE_9[4] + (w * (SPLIT_FORCE_9[6] + (w * SPLIT_FORCE_9[8])))))))) + (z * (SPLIT_FORCE_9[1] + (w * (SPLIT_FORCE_9[3] + (w * (SPLIT_FORCE_9[5] + (w * (SPLIT_FORCE_9[7] + (w * SPLIT_FORCE_9[9])))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -605,20 +1315,20 @@ double contensou_split_force_10(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1b5a8bc18p-1 + (w * (0x1.8d05c4eaf9d6fp-4 + (w * (0x1.2b3966d8e1fcap-7 + (w * ((-0x1.bbd6cdd3a258fp-8) + (w * (0x1.190c527201a10p-10 + (w * (-0x1.efb4eecec96d9p-7))))))))))) + (z * (0x1.ffff38e6f610dp-4 + (w * ((-0x1.1fd4a53b715bfp-5) + (w * (0x1.48b12575ef627p-10 + (w * (0x1.fcc00fc3e413ap-8 + (w * 0x1.94019a0905438p-9)))))))));
+        const double pf = (SPLIT_FORCE_10[0] + (w * (SPLIT_FORCE_10[2] + (w * (SPLIT_FORCE_10[4] + (w * (SPLIT_FORCE_10[6] + (w * (SPLIT_FORCE_10[8] + (w * SPLIT_FORCE_10[10])))))))))) + (z * (SPLIT_FORCE_10[1] + (w * (SPLIT_FORCE_10[3] + (w * (SPLIT_FORCE_10[5] + (w * (SPLIT_FORCE_10[7] + (w * SPLIT_FORCE_10[9])))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1b5a8bc18p-1 + (w * (0x1.8d05c4eaf9d6fp-4 + (w * (0x1.2b3966d8e1fcap-7 + (w * ((-0x1.bbd6cdd3a258fp-8) + (w * (0x1.190c527201a10p-10 + (w * (-0x1.efb4eecec96d9p-7))))))))))) + (z * (0x1.ffff38e6f610dp-4 + (w * ((-0x1.1fd4a53b715bfp-5) + (w * (0x1.48b12575ef627p-10 + (w * (0x1.fcc00fc3e413ap-8 + (w * 0x1.94019a0905438p-9)))))))));
+        const double pf = (SPLIT_FORCE_10[0] + (w * (SPLIT_FORCE_10[2] + (w * (SPLIT_FORCE_10[4] + (w * (SPLIT_FORCE_10[6] + (w * (SPLIT_FORCE_10[8] + (w * SPLIT_FORCE_10[10])))))))))) + (z * (SPLIT_FORCE_10[1] + (w * (SPLIT_FORCE_10[3] + (w * (SPLIT_FORCE_10[5] + (w * (SPLIT_FORCE_10[7] + (w * SPLIT_FORCE_10[9])))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -633,20 +1343,20 @@ double contensou_split_force_11(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a4c09732p-1 + (w * (0x1.8d0b2a5947ba6p-4 + (w * (0x1.264823558f0f6p-7 + (w * ((-0x1.500230596acc6p-8) + (w * ((-0x1.a13b5d5774c67p-8) + (w * (-0x1.b4a4181269bb6p-9))))))))))) + (z * (0x1.ffffe5fdffb67p-4 + (w * ((-0x1.200e68ce9bff7p-5) + (w * (0x1.8fde665f8cb01p-10 + (w * (0x1.de18d72aeb8a8p-8 + (w * ((-0x1.e1f8363d92e01p-12) + (w * 0x1.5d7bc9c16bf88p-7)))))))))));
+        const double pf = (SPLIT_FORCE_11[0] + (w * (SPLIT_FORCE_11[2] + (w * (SPLIT_FORCE_11[4] + (w * (SPLIT_FORCE_11[6] + (w * (SPLIT_FORCE_11[8] + (w * SPLIT_FORCE_11[10])))))))))) + (z * (SPLIT_FORCE_11[1] + (w * (SPLIT_FORCE_11[3] + (w * (SPLIT_FORCE_11[5] + (w * (SPLIT_FORCE_11[7] + (w * (SPLIT_FORCE_11[9] + (w * SPLIT_FORCE_11[11])))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a4c09732p-1 + (w * (0x1.8d0b2a5947ba6p-4 + (w * (0x1.264823558f0f6p-7 + (w * ((-0x1.500230596acc6p-8) + (w * ((-0x1.a13b5d5774c67p-8) + (w * (-0x1.b4a4181269bb6p-9))))))))))) + (z * (0x1.ffffe5fdffb67p-4 + (w * ((-0x1.200e68ce9bff7p-5) + (w * (0x1.8fde665f8cb01p-10 + (w * (0x1.de18d72aeb8a8p-8 + (w * ((-0x1.e1f8363d92e01p-12) + (w * 0x1.5d7bc9c16bf88p-7)))))))))));
+        const double pf = (SPLIT_FORCE_11[0] + (w * (SPLIT_FORCE_11[2] + (w * (SPLIT_FORCE_11[4] + (w * (SPLIT_FORCE_11[6] + (w * (SPLIT_FORCE_11[8] + (w * SPLIT_FORCE_11[10])))))))))) + (z * (SPLIT_FORCE_11[1] + (w * (SPLIT_FORCE_11[3] + (w * (SPLIT_FORCE_11[5] + (w * (SPLIT_FORCE_11[7] + (w * (SPLIT_FORCE_11[9] + (w * SPLIT_FORCE_11[11])))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -661,20 +1371,20 @@ double contensou_split_force_12(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a72af5c7p-1 + (w * (0x1.8d0a55675dcc8p-4 + (w * (0x1.26ec4160f2bc7p-7 + (w * ((-0x1.581d3b7aab366p-8) + (w * ((-0x1.acf0e581552c9p-8) + (w * (0x1.82bb84a7b10fcp-13 + (w * (-0x1.ebb92162193cap-8))))))))))))) + (z * (0x1.000001f120accp-3 + (w * ((-0x1.201ea395ef2d5p-5) + (w * (0x1.b99fe1fb391a7p-10 + (w * (0x1.8322b8093e0c7p-8 + (w * (0x1.42937b141349ap-8 + (w * 0x1.8ba5f867c63b2p-9)))))))))));
+        const double pf = (SPLIT_FORCE_12[0] + (w * (SPLIT_FORCE_12[2] + (w * (SPLIT_FORCE_12[4] + (w * (SPLIT_FORCE_12[6] + (w * (SPLIT_FORCE_12[8] + (w * (SPLIT_FORCE_12[10] + (w * SPLIT_FORCE_12[12])))))))))))) + (z * (SPLIT_FORCE_12[1] + (w * (SPLIT_FORCE_12[3] + (w * (SPLIT_FORCE_12[5] + (w * (SPLIT_FORCE_12[7] + (w * (SPLIT_FORCE_12[9] + (w * SPLIT_FORCE_12[11])))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a72af5c7p-1 + (w * (0x1.8d0a55675dcc8p-4 + (w * (0x1.26ec4160f2bc7p-7 + (w * ((-0x1.581d3b7aab366p-8) + (w * ((-0x1.acf0e581552c9p-8) + (w * (0x1.82bb84a7b10fcp-13 + (w * (-0x1.ebb92162193cap-8))))))))))))) + (z * (0x1.000001f120accp-3 + (w * ((-0x1.201ea395ef2d5p-5) + (w * (0x1.b99fe1fb391a7p-10 + (w * (0x1.8322b8093e0c7p-8 + (w * (0x1.42937b141349ap-8 + (w * 0x1.8ba5f867c63b2p-9)))))))))));
+        const double pf = (SPLIT_FORCE_12[0] + (w * (SPLIT_FORCE_12[2] + (w * (SPLIT_FORCE_12[4] + (w * (SPLIT_FORCE_12[6] + (w * (SPLIT_FORCE_12[8] + (w * (SPLIT_FORCE_12[10] + (w * SPLIT_FORCE_12[12])))))))))))) + (z * (SPLIT_FORCE_12[1] + (w * (SPLIT_FORCE_12[3] + (w * (SPLIT_FORCE_12[5] + (w * (SPLIT_FORCE_12[7] + (w * (SPLIT_FORCE_12[9] + (w * SPLIT_FORCE_12[11])))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -689,20 +1399,20 @@ double contensou_split_force_13(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a7aa1b34p-1 + (w * (0x1.8d0a172e86fa8p-4 + (w * (0x1.273dc9a86a4dcp-7 + (w * ((-0x1.62317d97e4a28p-8) + (w * ((-0x1.63295b41d187cp-8) + (w * ((-0x1.e0b556e40d186p-9) + (w * (-0x1.4a42173fcb2efp-9))))))))))))) + (z * (0x1.00000075ddc55p-3 + (w * ((-0x1.201d154793575p-5) + (w * (0x1.b6ac8fc3a213cp-10 + (w * (0x1.84c1bce4129c2p-8 + (w * (0x1.62121468fe460p-8 + (w * ((-0x1.3b6169a298569p-14) + (w * 0x1.5958839fb2701p-8)))))))))))));
+        const double pf = (SPLIT_FORCE_13[0] + (w * (SPLIT_FORCE_13[2] + (w * (SPLIT_FORCE_13[4] + (w * (SPLIT_FORCE_13[6] + (w * (SPLIT_FORCE_13[8] + (w * (SPLIT_FORCE_13[10] + (w * SPLIT_FORCE_13[12])))))))))))) + (z * (SPLIT_FORCE_13[1] + (w * (SPLIT_FORCE_13[3] + (w * (SPLIT_FORCE_13[5] + (w * (SPLIT_FORCE_13[7] + (w * (SPLIT_FORCE_13[9] + (w * (SPLIT_FORCE_13[11] + (w * SPLIT_FORCE_13[13])))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a7aa1b34p-1 + (w * (0x1.8d0a172e86fa8p-4 + (w * (0x1.273dc9a86a4dcp-7 + (w * ((-0x1.62317d97e4a28p-8) + (w * ((-0x1.63295b41d187cp-8) + (w * ((-0x1.e0b556e40d186p-9) + (w * (-0x1.4a42173fcb2efp-9))))))))))))) + (z * (0x1.00000075ddc55p-3 + (w * ((-0x1.201d154793575p-5) + (w * (0x1.b6ac8fc3a213cp-10 + (w * (0x1.84c1bce4129c2p-8 + (w * (0x1.62121468fe460p-8 + (w * ((-0x1.3b6169a298569p-14) + (w * 0x1.5958839fb2701p-8)))))))))))));
+        const double pf = (SPLIT_FORCE_13[0] + (w * (SPLIT_FORCE_13[2] + (w * (SPLIT_FORCE_13[4] + (w * (SPLIT_FORCE_13[6] + (w * (SPLIT_FORCE_13[8] + (w * (SPLIT_FORCE_13[10] + (w * SPLIT_FORCE_13[12])))))))))))) + (z * (SPLIT_FORCE_13[1] + (w * (SPLIT_FORCE_13[3] + (w * (SPLIT_FORCE_13[5] + (w * (SPLIT_FORCE_13[7] + (w * (SPLIT_FORCE_13[9] + (w * (SPLIT_FORCE_13[11] + (w * SPLIT_FORCE_13[13])))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -717,20 +1427,20 @@ double contensou_split_force_14(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a7a20433p-1 + (w * (0x1.8d0a1b40fe81dp-4 + (w * (0x1.27395e360db1bp-7 + (w * ((-0x1.61f1541b8220ap-8) + (w * ((-0x1.60bf5e4848751p-8) + (w * ((-0x1.16e1751aced02p-8) + (w * (0x1.59ea34d65bd70p-15 + (w * (-0x1.e46cae0007219p-9))))))))))))))) + (z * (0x1.ffffffede2ab4p-4 + (w * ((-0x1.201c4d31a0738p-5) + (w * (0x1.b3cd8e82a17d0p-10 + (w * (0x1.8df866a0ca148p-8 + (w * (0x1.27b0f7b4ff5bap-8 + (w * (0x1.5d1ed18017931p-9 + (w * 0x1.070f21b4fc3dfp-9)))))))))))));
+        const double pf = (SPLIT_FORCE_14[0] + (w * (SPLIT_FORCE_14[2] + (w * (SPLIT_FORCE_14[4] + (w * (SPLIT_FORCE_14[6] + (w * (SPLIT_FORCE_14[8] + (w * (SPLIT_FORCE_14[10] + (w * (SPLIT_FORCE_14[12] + (w * SPLIT_FORCE_14[14])))))))))))))) + (z * (SPLIT_FORCE_14[1] + (w * (SPLIT_FORCE_14[3] + (w * (SPLIT_FORCE_14[5] + (w * (SPLIT_FORCE_14[7] + (w * (SPLIT_FORCE_14[9] + (w * (SPLIT_FORCE_14[11] + (w * SPLIT_FORCE_14[13])))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a7a20433p-1 + (w * (0x1.8d0a1b40fe81dp-4 + (w * (0x1.27395e360db1bp-7 + (w * ((-0x1.61f1541b8220ap-8) + (w * ((-0x1.60bf5e4848751p-8) + (w * ((-0x1.16e1751aced02p-8) + (w * (0x1.59ea34d65bd70p-15 + (w * (-0x1.e46cae0007219p-9))))))))))))))) + (z * (0x1.ffffffede2ab4p-4 + (w * ((-0x1.201c4d31a0738p-5) + (w * (0x1.b3cd8e82a17d0p-10 + (w * (0x1.8df866a0ca148p-8 + (w * (0x1.27b0f7b4ff5bap-8 + (w * (0x1.5d1ed18017931p-9 + (w * 0x1.070f21b4fc3dfp-9)))))))))))));
+        const double pf = (SPLIT_FORCE_14[0] + (w * (SPLIT_FORCE_14[2] + (w * (SPLIT_FORCE_14[4] + (w * (SPLIT_FORCE_14[6] + (w * (SPLIT_FORCE_14[8] + (w * (SPLIT_FORCE_14[10] + (w * (SPLIT_FORCE_14[12] + (w * SPLIT_FORCE_14[14])))))))))))))) + (z * (SPLIT_FORCE_14[1] + (w * (SPLIT_FORCE_14[3] + (w * (SPLIT_FORCE_14[5] + (w * (SPLIT_FORCE_14[7] + (w * (SPLIT_FORCE_14[9] + (w * (SPLIT_FORCE_14[11] + (w * SPLIT_FORCE_14[13])))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -745,20 +1455,20 @@ double contensou_split_force_15(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79eadb5p-1 + (w * (0x1.8d0a1d964a1d0p-4 + (w * (0x1.27351151c7b94p-7 + (w * ((-0x1.6130cd0399fb8p-8) + (w * ((-0x1.68dca1fea1278p-8) + (w * ((-0x1.d2eebc189be4dp-9) + (w * ((-0x1.f17913fd0ce5ap-10) + (w * (-0x1.96b42415ad0e2p-10))))))))))))))) + (z * (0x1.fffffff886c6fp-4 + (w * ((-0x1.201c5474db78cp-5) + (w * (0x1.b3db93b359f94p-10 + (w * (0x1.8e1cf6d635abcp-8 + (w * (0x1.2300a4f5b81d2p-8 + (w * (0x1.aa82b0cc26ca4p-9 + (w * ((-0x1.3738ee1daf571p-15) + (w * 0x1.535ece77fac4dp-9)))))))))))))));
+        const double pf = (SPLIT_FORCE_15[0] + (w * (SPLIT_FORCE_15[2] + (w * (SPLIT_FORCE_15[4] + (w * (SPLIT_FORCE_15[6] + (w * (SPLIT_FORCE_15[8] + (w * (SPLIT_FORCE_15[10] + (w * (SPLIT_FORCE_15[12] + (w * SPLIT_FORCE_15[14])))))))))))))) + (z * (SPLIT_FORCE_15[1] + (w * (SPLIT_FORCE_15[3] + (w * (SPLIT_FORCE_15[5] + (w * (SPLIT_FORCE_15[7] + (w * (SPLIT_FORCE_15[9] + (w * (SPLIT_FORCE_15[11] + (w * (SPLIT_FORCE_15[13] + (w * SPLIT_FORCE_15[15])))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79eadb5p-1 + (w * (0x1.8d0a1d964a1d0p-4 + (w * (0x1.27351151c7b94p-7 + (w * ((-0x1.6130cd0399fb8p-8) + (w * ((-0x1.68dca1fea1278p-8) + (w * ((-0x1.d2eebc189be4dp-9) + (w * ((-0x1.f17913fd0ce5ap-10) + (w * (-0x1.96b42415ad0e2p-10))))))))))))))) + (z * (0x1.fffffff886c6fp-4 + (w * ((-0x1.201c5474db78cp-5) + (w * (0x1.b3db93b359f94p-10 + (w * (0x1.8e1cf6d635abcp-8 + (w * (0x1.2300a4f5b81d2p-8 + (w * (0x1.aa82b0cc26ca4p-9 + (w * ((-0x1.3738ee1daf571p-15) + (w * 0x1.535ece77fac4dp-9)))))))))))))));
+        const double pf = (SPLIT_FORCE_15[0] + (w * (SPLIT_FORCE_15[2] + (w * (SPLIT_FORCE_15[4] + (w * (SPLIT_FORCE_15[6] + (w * (SPLIT_FORCE_15[8] + (w * (SPLIT_FORCE_15[10] + (w * (SPLIT_FORCE_15[12] + (w * SPLIT_FORCE_15[14])))))))))))))) + (z * (SPLIT_FORCE_15[1] + (w * (SPLIT_FORCE_15[3] + (w * (SPLIT_FORCE_15[5] + (w * (SPLIT_FORCE_15[7] + (w * (SPLIT_FORCE_15[9] + (w * (SPLIT_FORCE_15[11] + (w * (SPLIT_FORCE_15[13] + (w * SPLIT_FORCE_15[15])))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -773,20 +1483,20 @@ double contensou_split_force_16(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ec244p-1 + (w * (0x1.8d0a1d8a0f55ap-4 + (w * (0x1.27351b91e94e0p-7 + (w * ((-0x1.612e45159ac62p-8) + (w * ((-0x1.694bb3b7252a4p-8) + (w * ((-0x1.c76b15c497c32p-9) + (w * ((-0x1.3fab82641c9d2p-9) + (w * (0x1.5d70040839a6bp-15 + (w * (-0x1.db09a241e523dp-10))))))))))))))))) + (z * (0x1.0000000024778p-3 + (w * ((-0x1.201c5ce18a732p-5) + (w * (0x1.b4062cdb25261p-10 + (w * (0x1.8d5d8c764d815p-8 + (w * (0x1.29f4f1353cd3ep-8 + (w * (0x1.64ba2d18c8f42p-9 + (w * (0x1.5d104e8aa0a39p-10 + (w * 0x1.33fb97d09436dp-10)))))))))))))));
+        const double pf = (SPLIT_FORCE_16[0] + (w * (SPLIT_FORCE_16[2] + (w * (SPLIT_FORCE_16[4] + (w * (SPLIT_FORCE_16[6] + (w * (SPLIT_FORCE_16[8] + (w * (SPLIT_FORCE_16[10] + (w * (SPLIT_FORCE_16[12] + (w * (SPLIT_FORCE_16[14] + (w * SPLIT_FORCE_16[16])))))))))))))))) + (z * (SPLIT_FORCE_16[1] + (w * (SPLIT_FORCE_16[3] + (w * (SPLIT_FORCE_16[5] + (w * (SPLIT_FORCE_16[7] + (w * (SPLIT_FORCE_16[9] + (w * (SPLIT_FORCE_16[11] + (w * (SPLIT_FORCE_16[13] + (w * SPLIT_FORCE_16[15])))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ec244p-1 + (w * (0x1.8d0a1d8a0f55ap-4 + (w * (0x1.27351b91e94e0p-7 + (w * ((-0x1.612e45159ac62p-8) + (w * ((-0x1.694bb3b7252a4p-8) + (w * ((-0x1.c76b15c497c32p-9) + (w * ((-0x1.3fab82641c9d2p-9) + (w * (0x1.5d70040839a6bp-15 + (w * (-0x1.db09a241e523dp-10))))))))))))))))) + (z * (0x1.0000000024778p-3 + (w * ((-0x1.201c5ce18a732p-5) + (w * (0x1.b4062cdb25261p-10 + (w * (0x1.8d5d8c764d815p-8 + (w * (0x1.29f4f1353cd3ep-8 + (w * (0x1.64ba2d18c8f42p-9 + (w * (0x1.5d104e8aa0a39p-10 + (w * 0x1.33fb97d09436dp-10)))))))))))))));
+        const double pf = (SPLIT_FORCE_16[0] + (w * (SPLIT_FORCE_16[2] + (w * (SPLIT_FORCE_16[4] + (w * (SPLIT_FORCE_16[6] + (w * (SPLIT_FORCE_16[8] + (w * (SPLIT_FORCE_16[10] + (w * (SPLIT_FORCE_16[12] + (w * (SPLIT_FORCE_16[14] + (w * SPLIT_FORCE_16[16])))))))))))))))) + (z * (SPLIT_FORCE_16[1] + (w * (SPLIT_FORCE_16[3] + (w * (SPLIT_FORCE_16[5] + (w * (SPLIT_FORCE_16[7] + (w * (SPLIT_FORCE_16[9] + (w * (SPLIT_FORCE_16[11] + (w * (SPLIT_FORCE_16[13] + (w * SPLIT_FORCE_16[15])))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -801,20 +1511,20 @@ double contensou_split_force_17(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed860p-1 + (w * (0x1.8d0a1d753b135p-4 + (w * (0x1.27354f2bdadc6p-7 + (w * ((-0x1.613a7e006da88p-8) + (w * ((-0x1.6894cf3ad4cc8p-8) + (w * ((-0x1.d3177353596abp-9) + (w * ((-0x1.0a90eb6c2ab67p-9) + (w * ((-0x1.e3a043fa98057p-11) + (w * (-0x1.cb89db3d6ed9ep-11))))))))))))))))) + (z * (0x1.000000001d3d4p-3 + (w * ((-0x1.201c5ce368508p-5) + (w * (0x1.b406e2a188b82p-10 + (w * (0x1.8d551d9052b41p-8 + (w * (0x1.2a95f7b63e508p-8 + (w * (0x1.58a70067e2566p-9 + (w * (0x1.d86524e958e29p-10 + (w * ((-0x1.836ee47284839p-15) + (w * 0x1.4c2fafcfcbb2bp-10)))))))))))))))));
+        const double pf = (SPLIT_FORCE_17[0] + (w * (SPLIT_FORCE_17[2] + (w * (SPLIT_FORCE_17[4] + (w * (SPLIT_FORCE_17[6] + (w * (SPLIT_FORCE_17[8] + (w * (SPLIT_FORCE_17[10] + (w * (SPLIT_FORCE_17[12] + (w * (SPLIT_FORCE_17[14] + (w * SPLIT_FORCE_17[16])))))))))))))))) + (z * (SPLIT_FORCE_17[1] + (w * (SPLIT_FORCE_17[3] + (w * (SPLIT_FORCE_17[5] + (w * (SPLIT_FORCE_17[7] + (w * (SPLIT_FORCE_17[9] + (w * (SPLIT_FORCE_17[11] + (w * (SPLIT_FORCE_17[13] + (w * (SPLIT_FORCE_17[15] + (w * SPLIT_FORCE_17[17])))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed860p-1 + (w * (0x1.8d0a1d753b135p-4 + (w * (0x1.27354f2bdadc6p-7 + (w * ((-0x1.613a7e006da88p-8) + (w * ((-0x1.6894cf3ad4cc8p-8) + (w * ((-0x1.d3177353596abp-9) + (w * ((-0x1.0a90eb6c2ab67p-9) + (w * ((-0x1.e3a043fa98057p-11) + (w * (-0x1.cb89db3d6ed9ep-11))))))))))))))))) + (z * (0x1.000000001d3d4p-3 + (w * ((-0x1.201c5ce368508p-5) + (w * (0x1.b406e2a188b82p-10 + (w * (0x1.8d551d9052b41p-8 + (w * (0x1.2a95f7b63e508p-8 + (w * (0x1.58a70067e2566p-9 + (w * (0x1.d86524e958e29p-10 + (w * ((-0x1.836ee47284839p-15) + (w * 0x1.4c2fafcfcbb2bp-10)))))))))))))))));
+        const double pf = (SPLIT_FORCE_17[0] + (w * (SPLIT_FORCE_17[2] + (w * (SPLIT_FORCE_17[4] + (w * (SPLIT_FORCE_17[6] + (w * (SPLIT_FORCE_17[8] + (w * (SPLIT_FORCE_17[10] + (w * (SPLIT_FORCE_17[12] + (w * (SPLIT_FORCE_17[14] + (w * SPLIT_FORCE_17[16])))))))))))))))) + (z * (SPLIT_FORCE_17[1] + (w * (SPLIT_FORCE_17[3] + (w * (SPLIT_FORCE_17[5] + (w * (SPLIT_FORCE_17[7] + (w * (SPLIT_FORCE_17[9] + (w * (SPLIT_FORCE_17[11] + (w * (SPLIT_FORCE_17[13] + (w * (SPLIT_FORCE_17[15] + (w * SPLIT_FORCE_17[17])))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -829,20 +1539,20 @@ double contensou_split_force_18(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed875p-1 + (w * (0x1.8d0a1d7504790p-4 + (w * (0x1.27355052103e2p-7 + (w * ((-0x1.613b023c48ebbp-8) + (w * ((-0x1.6887305ffd751p-8) + (w * ((-0x1.d49389bcd4a18p-9) + (w * ((-0x1.fdcd5315775ebp-10) + (w * ((-0x1.59649afd0f678p-10) + (w * (0x1.920071095d9b4p-15 + (w * (-0x1.d03baee5f152ep-11))))))))))))))))))) + (z * (0x1.ffffffffff551p-4 + (w * ((-0x1.201c5c8ee3f39p-5) + (w * (0x1.b404ae738999ep-10 + (w * (0x1.8d625bc65d447p-8 + (w * (0x1.29ec99ca27658p-8 + (w * (0x1.624990944e043p-9 + (w * (0x1.882fdc7879d0bp-10 + (w * (0x1.4b47e7b892a3ap-11 + (w * 0x1.53009586957ccp-11)))))))))))))))));
+        const double pf = (SPLIT_FORCE_18[0] + (w * (SPLIT_FORCE_18[2] + (w * (SPLIT_FORCE_18[4] + (w * (SPLIT_FORCE_18[6] + (w * (SPLIT_FORCE_18[8] + (w * (SPLIT_FORCE_18[10] + (w * (SPLIT_FORCE_18[12] + (w * (SPLIT_FORCE_18[14] + (w * (SPLIT_FORCE_18[16] + (w * SPLIT_FORCE_18[18])))))))))))))))))) + (z * (SPLIT_FORCE_18[1] + (w * (SPLIT_FORCE_18[3] + (w * (SPLIT_FORCE_18[5] + (w * (SPLIT_FORCE_18[7] + (w * (SPLIT_FORCE_18[9] + (w * (SPLIT_FORCE_18[11] + (w * (SPLIT_FORCE_18[13] + (w * (SPLIT_FORCE_18[15] + (w * SPLIT_FORCE_18[17])))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed875p-1 + (w * (0x1.8d0a1d7504790p-4 + (w * (0x1.27355052103e2p-7 + (w * ((-0x1.613b023c48ebbp-8) + (w * ((-0x1.6887305ffd751p-8) + (w * ((-0x1.d49389bcd4a18p-9) + (w * ((-0x1.fdcd5315775ebp-10) + (w * ((-0x1.59649afd0f678p-10) + (w * (0x1.920071095d9b4p-15 + (w * (-0x1.d03baee5f152ep-11))))))))))))))))))) + (z * (0x1.ffffffffff551p-4 + (w * ((-0x1.201c5c8ee3f39p-5) + (w * (0x1.b404ae738999ep-10 + (w * (0x1.8d625bc65d447p-8 + (w * (0x1.29ec99ca27658p-8 + (w * (0x1.624990944e043p-9 + (w * (0x1.882fdc7879d0bp-10 + (w * (0x1.4b47e7b892a3ap-11 + (w * 0x1.53009586957ccp-11)))))))))))))))));
+        const double pf = (SPLIT_FORCE_18[0] + (w * (SPLIT_FORCE_18[2] + (w * (SPLIT_FORCE_18[4] + (w * (SPLIT_FORCE_18[6] + (w * (SPLIT_FORCE_18[8] + (w * (SPLIT_FORCE_18[10] + (w * (SPLIT_FORCE_18[12] + (w * (SPLIT_FORCE_18[14] + (w * (SPLIT_FORCE_18[16] + (w * SPLIT_FORCE_18[18])))))))))))))))))) + (z * (SPLIT_FORCE_18[1] + (w * (SPLIT_FORCE_18[3] + (w * (SPLIT_FORCE_18[5] + (w * (SPLIT_FORCE_18[7] + (w * (SPLIT_FORCE_18[9] + (w * (SPLIT_FORCE_18[11] + (w * (SPLIT_FORCE_18[13] + (w * (SPLIT_FORCE_18[15] + (w * SPLIT_FORCE_18[17])))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -857,20 +1567,20 @@ double contensou_split_force_19(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed7e1p-1 + (w * (0x1.8d0a1d75b7f10p-4 + (w * (0x1.27354e1348834p-7 + (w * ((-0x1.613a50f716179p-8) + (w * ((-0x1.6894e755948e2p-8) + (w * ((-0x1.d361b437db51cp-9) + (w * ((-0x1.06bed0a3700b3p-9) + (w * ((-0x1.1d32c9667510ap-10) + (w * ((-0x1.c12f433975cecp-12) + (w * (-0x1.efd054bd6a34bp-12))))))))))))))))))) + (z * (0x1.fffffffffe3cap-4 + (w * ((-0x1.201c5c8c7ebfcp-5) + (w * (0x1.b40495b24711ep-10 + (w * (0x1.8d6341b92db5fp-8 + (w * (0x1.29dad7af68419p-8 + (w * (0x1.63de6316baf98p-9 + (w * (0x1.72c56a9bc30c7p-10 + (w * (0x1.f51421ec91eadp-11 + (w * ((-0x1.87a35d388d0eap-15) + (w * 0x1.4429e39eb1ec3p-11)))))))))))))))))));
+        const double pf = (SPLIT_FORCE_19[0] + (w * (SPLIT_FORCE_19[2] + (w * (SPLIT_FORCE_19[4] + (w * (SPLIT_FORCE_19[6] + (w * (SPLIT_FORCE_19[8] + (w * (SPLIT_FORCE_19[10] + (w * (SPLIT_FORCE_19[12] + (w * (SPLIT_FORCE_19[14] + (w * (SPLIT_FORCE_19[16] + (w * SPLIT_FORCE_19[18])))))))))))))))))) + (z * (SPLIT_FORCE_19[1] + (w * (SPLIT_FORCE_19[3] + (w * (SPLIT_FORCE_19[5] + (w * (SPLIT_FORCE_19[7] + (w * (SPLIT_FORCE_19[9] + (w * (SPLIT_FORCE_19[11] + (w * (SPLIT_FORCE_19[13] + (w * (SPLIT_FORCE_19[15] + (w * (SPLIT_FORCE_19[17] + (w * SPLIT_FORCE_19[19])))))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed7e1p-1 + (w * (0x1.8d0a1d75b7f10p-4 + (w * (0x1.27354e1348834p-7 + (w * ((-0x1.613a50f716179p-8) + (w * ((-0x1.6894e755948e2p-8) + (w * ((-0x1.d361b437db51cp-9) + (w * ((-0x1.06bed0a3700b3p-9) + (w * ((-0x1.1d32c9667510ap-10) + (w * ((-0x1.c12f433975cecp-12) + (w * (-0x1.efd054bd6a34bp-12))))))))))))))))))) + (z * (0x1.fffffffffe3cap-4 + (w * ((-0x1.201c5c8c7ebfcp-5) + (w * (0x1.b40495b24711ep-10 + (w * (0x1.8d6341b92db5fp-8 + (w * (0x1.29dad7af68419p-8 + (w * (0x1.63de6316baf98p-9 + (w * (0x1.72c56a9bc30c7p-10 + (w * (0x1.f51421ec91eadp-11 + (w * ((-0x1.87a35d388d0eap-15) + (w * 0x1.4429e39eb1ec3p-11)))))))))))))))))));
+        const double pf = (SPLIT_FORCE_19[0] + (w * (SPLIT_FORCE_19[2] + (w * (SPLIT_FORCE_19[4] + (w * (SPLIT_FORCE_19[6] + (w * (SPLIT_FORCE_19[8] + (w * (SPLIT_FORCE_19[10] + (w * (SPLIT_FORCE_19[12] + (w * (SPLIT_FORCE_19[14] + (w * (SPLIT_FORCE_19[16] + (w * SPLIT_FORCE_19[18])))))))))))))))))) + (z * (SPLIT_FORCE_19[1] + (w * (SPLIT_FORCE_19[3] + (w * (SPLIT_FORCE_19[5] + (w * (SPLIT_FORCE_19[7] + (w * (SPLIT_FORCE_19[9] + (w * (SPLIT_FORCE_19[11] + (w * (SPLIT_FORCE_19[13] + (w * (SPLIT_FORCE_19[15] + (w * (SPLIT_FORCE_19[17] + (w * SPLIT_FORCE_19[19])))))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -885,20 +1595,20 @@ double contensou_split_force_20(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed7ddp-1 + (w * (0x1.8d0a1d75be151p-4 + (w * (0x1.27354df84aa80p-7 + (w * ((-0x1.613a454dcfd04p-8) + (w * ((-0x1.68962fe8a6833p-8) + (w * ((-0x1.d338461dd7f5fp-9) + (w * ((-0x1.0853802efa249p-9) + (w * ((-0x1.0a388b537dc9ep-10) + (w * ((-0x1.69431bc21d42ap-11) + (w * (0x1.6a997f787c137p-15 + (w * (-0x1.c46e82d5b929ep-12))))))))))))))))))))) + (z * (0x1.fffffffffffbdp-4 + (w * ((-0x1.201c5c8faa776p-5) + (w * (0x1.b404b0af860d7p-10 + (w * (0x1.8d6270d9958f6p-8 + (w * (0x1.29e88947ffb2ap-8 + (w * (0x1.62cfff0730c56p-9 + (w * (0x1.7f65defbf18abp-10 + (w * (0x1.9b3469e564c95p-11 + (w * (0x1.2d87cad6f8121p-12 + (w * 0x1.68111ccfed0e4p-12)))))))))))))))))));
+        const double pf = (SPLIT_FORCE_20[0] + (w * (SPLIT_FORCE_20[2] + (w * (SPLIT_FORCE_20[4] + (w * (SPLIT_FORCE_20[6] + (w * (SPLIT_FORCE_20[8] + (w * (SPLIT_FORCE_20[10] + (w * (SPLIT_FORCE_20[12] + (w * (SPLIT_FORCE_20[14] + (w * (SPLIT_FORCE_20[16] + (w * (SPLIT_FORCE_20[18] + (w * SPLIT_FORCE_20[20])))))))))))))))))))) + (z * (SPLIT_FORCE_20[1] + (w * (SPLIT_FORCE_20[3] + (w * (SPLIT_FORCE_20[5] + (w * (SPLIT_FORCE_20[7] + (w * (SPLIT_FORCE_20[9] + (w * (SPLIT_FORCE_20[11] + (w * (SPLIT_FORCE_20[13] + (w * (SPLIT_FORCE_20[15] + (w * (SPLIT_FORCE_20[17] + (w * SPLIT_FORCE_20[19])))))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed7ddp-1 + (w * (0x1.8d0a1d75be151p-4 + (w * (0x1.27354df84aa80p-7 + (w * ((-0x1.613a454dcfd04p-8) + (w * ((-0x1.68962fe8a6833p-8) + (w * ((-0x1.d338461dd7f5fp-9) + (w * ((-0x1.0853802efa249p-9) + (w * ((-0x1.0a388b537dc9ep-10) + (w * ((-0x1.69431bc21d42ap-11) + (w * (0x1.6a997f787c137p-15 + (w * (-0x1.c46e82d5b929ep-12))))))))))))))))))))) + (z * (0x1.fffffffffffbdp-4 + (w * ((-0x1.201c5c8faa776p-5) + (w * (0x1.b404b0af860d7p-10 + (w * (0x1.8d6270d9958f6p-8 + (w * (0x1.29e88947ffb2ap-8 + (w * (0x1.62cfff0730c56p-9 + (w * (0x1.7f65defbf18abp-10 + (w * (0x1.9b3469e564c95p-11 + (w * (0x1.2d87cad6f8121p-12 + (w * 0x1.68111ccfed0e4p-12)))))))))))))))))));
+        const double pf = (SPLIT_FORCE_20[0] + (w * (SPLIT_FORCE_20[2] + (w * (SPLIT_FORCE_20[4] + (w * (SPLIT_FORCE_20[6] + (w * (SPLIT_FORCE_20[8] + (w * (SPLIT_FORCE_20[10] + (w * (SPLIT_FORCE_20[12] + (w * (SPLIT_FORCE_20[14] + (w * (SPLIT_FORCE_20[16] + (w * (SPLIT_FORCE_20[18] + (w * SPLIT_FORCE_20[20])))))))))))))))))))) + (z * (SPLIT_FORCE_20[1] + (w * (SPLIT_FORCE_20[3] + (w * (SPLIT_FORCE_20[5] + (w * (SPLIT_FORCE_20[7] + (w * (SPLIT_FORCE_20[9] + (w * (SPLIT_FORCE_20[11] + (w * (SPLIT_FORCE_20[13] + (w * (SPLIT_FORCE_20[15] + (w * (SPLIT_FORCE_20[17] + (w * SPLIT_FORCE_20[19])))))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -913,20 +1623,20 @@ double contensou_split_force_21(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed7e1p-1 + (w * (0x1.8d0a1d75b8294p-4 + (w * (0x1.27354e1010bbep-7 + (w * ((-0x1.613a4e8d2d5b7p-8) + (w * ((-0x1.6895461ff6d6dp-8) + (w * ((-0x1.d352ce8115e84p-9) + (w * ((-0x1.0768a5b411d53p-9) + (w * ((-0x1.1448a8d97095bp-10) + (w * ((-0x1.2678e4498d4c7p-11) + (w * ((-0x1.90de0c326ccfcp-13) + (w * (-0x1.0402ef1ec8cf8p-12))))))))))))))))))))) + (z * (0x1.000000000006cp-3 + (w * ((-0x1.201c5c8fd3861p-5) + (w * (0x1.b404b27802d6bp-10 + (w * (0x1.8d625e750df01p-8 + (w * (0x1.29ea2cd39bdadp-8 + (w * (0x1.62a2fa4830b9fp-9 + (w * (0x1.826c390b8aa3bp-10 + (w * (0x1.7a6f7b460e873p-11 + (w * (0x1.033aae67ae980p-11 + (w * ((-0x1.4288a6882d24dp-15) + (w * 0x1.3b8c29160de45p-12)))))))))))))))))))));
+        const double pf = (SPLIT_FORCE_21[0] + (w * (SPLIT_FORCE_21[2] + (w * (SPLIT_FORCE_21[4] + (w * (SPLIT_FORCE_21[6] + (w * (SPLIT_FORCE_21[8] + (w * (SPLIT_FORCE_21[10] + (w * (SPLIT_FORCE_21[12] + (w * (SPLIT_FORCE_21[14] + (w * (SPLIT_FORCE_21[16] + (w * (SPLIT_FORCE_21[18] + (w * SPLIT_FORCE_21[20])))))))))))))))))))) + (z * (SPLIT_FORCE_21[1] + (w * (SPLIT_FORCE_21[3] + (w * (SPLIT_FORCE_21[5] + (w * (SPLIT_FORCE_21[7] + (w * (SPLIT_FORCE_21[9] + (w * (SPLIT_FORCE_21[11] + (w * (SPLIT_FORCE_21[13] + (w * (SPLIT_FORCE_21[15] + (w * (SPLIT_FORCE_21[17] + (w * (SPLIT_FORCE_21[19] + (w * SPLIT_FORCE_21[21])))))))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed7e1p-1 + (w * (0x1.8d0a1d75b8294p-4 + (w * (0x1.27354e1010bbep-7 + (w * ((-0x1.613a4e8d2d5b7p-8) + (w * ((-0x1.6895461ff6d6dp-8) + (w * ((-0x1.d352ce8115e84p-9) + (w * ((-0x1.0768a5b411d53p-9) + (w * ((-0x1.1448a8d97095bp-10) + (w * ((-0x1.2678e4498d4c7p-11) + (w * ((-0x1.90de0c326ccfcp-13) + (w * (-0x1.0402ef1ec8cf8p-12))))))))))))))))))))) + (z * (0x1.000000000006cp-3 + (w * ((-0x1.201c5c8fd3861p-5) + (w * (0x1.b404b27802d6bp-10 + (w * (0x1.8d625e750df01p-8 + (w * (0x1.29ea2cd39bdadp-8 + (w * (0x1.62a2fa4830b9fp-9 + (w * (0x1.826c390b8aa3bp-10 + (w * (0x1.7a6f7b460e873p-11 + (w * (0x1.033aae67ae980p-11 + (w * ((-0x1.4288a6882d24dp-15) + (w * 0x1.3b8c29160de45p-12)))))))))))))))))))));
+        const double pf = (SPLIT_FORCE_21[0] + (w * (SPLIT_FORCE_21[2] + (w * (SPLIT_FORCE_21[4] + (w * (SPLIT_FORCE_21[6] + (w * (SPLIT_FORCE_21[8] + (w * (SPLIT_FORCE_21[10] + (w * (SPLIT_FORCE_21[12] + (w * (SPLIT_FORCE_21[14] + (w * (SPLIT_FORCE_21[16] + (w * (SPLIT_FORCE_21[18] + (w * SPLIT_FORCE_21[20])))))))))))))))))))) + (z * (SPLIT_FORCE_21[1] + (w * (SPLIT_FORCE_21[3] + (w * (SPLIT_FORCE_21[5] + (w * (SPLIT_FORCE_21[7] + (w * (SPLIT_FORCE_21[9] + (w * (SPLIT_FORCE_21[11] + (w * (SPLIT_FORCE_21[13] + (w * (SPLIT_FORCE_21[15] + (w * (SPLIT_FORCE_21[17] + (w * (SPLIT_FORCE_21[19] + (w * SPLIT_FORCE_21[21])))))))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -941,20 +1651,20 @@ double contensou_split_force_22(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed7e1p-1 + (w * (0x1.8d0a1d75b7d6fp-4 + (w * (0x1.27354e11abbb4p-7 + (w * ((-0x1.613a4f57f6d47p-8) + (w * ((-0x1.68952c3b8a7acp-8) + (w * ((-0x1.d356af91c58d0p-9) + (w * ((-0x1.073a224a6792ep-9) + (w * ((-0x1.1715b451df19cp-10) + (w * ((-0x1.0abebe7ccf1f0p-11) + (w * ((-0x1.72a7687743adbp-12) + (w * (0x1.15f2deac1f973p-15 + (w * (-0x1.b7ecc4b448e24p-13))))))))))))))))))))))) + (z * (0x1.0000000000003p-3 + (w * ((-0x1.201c5c8fb5f26p-5) + (w * (0x1.b404b13fbf443p-10 + (w * (0x1.8d626a41da421p-8 + (w * (0x1.29e931e9c451dp-8 + (w * (0x1.62bc09bbb4902p-9 + (w * (0x1.80da67a0a0339p-10 + (w * (0x1.8a56ad7d24dd5p-11 + (w * (0x1.a39485d8fe95dp-12 + (w * (0x1.07c7373a314b8p-13 + (w * 0x1.75c4ad0735347p-13)))))))))))))))))))));
+        const double pf = (SPLIT_FORCE_22[0] + (w * (SPLIT_FORCE_22[2] + (w * (SPLIT_FORCE_22[4] + (w * (SPLIT_FORCE_22[6] + (w * (SPLIT_FORCE_22[8] + (w * (SPLIT_FORCE_22[10] + (w * (SPLIT_FORCE_22[12] + (w * (SPLIT_FORCE_22[14] + (w * (SPLIT_FORCE_22[16] + (w * (SPLIT_FORCE_22[18] + (w * (SPLIT_FORCE_22[20] + (w * SPLIT_FORCE_22[22])))))))))))))))))))))) + (z * (SPLIT_FORCE_22[1] + (w * (SPLIT_FORCE_22[3] + (w * (SPLIT_FORCE_22[5] + (w * (SPLIT_FORCE_22[7] + (w * (SPLIT_FORCE_22[9] + (w * (SPLIT_FORCE_22[11] + (w * (SPLIT_FORCE_22[13] + (w * (SPLIT_FORCE_22[15] + (w * (SPLIT_FORCE_22[17] + (w * (SPLIT_FORCE_22[19] + (w * SPLIT_FORCE_22[21])))))))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed7e1p-1 + (w * (0x1.8d0a1d75b7d6fp-4 + (w * (0x1.27354e11abbb4p-7 + (w * ((-0x1.613a4f57f6d47p-8) + (w * ((-0x1.68952c3b8a7acp-8) + (w * ((-0x1.d356af91c58d0p-9) + (w * ((-0x1.073a224a6792ep-9) + (w * ((-0x1.1715b451df19cp-10) + (w * ((-0x1.0abebe7ccf1f0p-11) + (w * ((-0x1.72a7687743adbp-12) + (w * (0x1.15f2deac1f973p-15 + (w * (-0x1.b7ecc4b448e24p-13))))))))))))))))))))))) + (z * (0x1.0000000000003p-3 + (w * ((-0x1.201c5c8fb5f26p-5) + (w * (0x1.b404b13fbf443p-10 + (w * (0x1.8d626a41da421p-8 + (w * (0x1.29e931e9c451dp-8 + (w * (0x1.62bc09bbb4902p-9 + (w * (0x1.80da67a0a0339p-10 + (w * (0x1.8a56ad7d24dd5p-11 + (w * (0x1.a39485d8fe95dp-12 + (w * (0x1.07c7373a314b8p-13 + (w * 0x1.75c4ad0735347p-13)))))))))))))))))))));
+        const double pf = (SPLIT_FORCE_22[0] + (w * (SPLIT_FORCE_22[2] + (w * (SPLIT_FORCE_22[4] + (w * (SPLIT_FORCE_22[6] + (w * (SPLIT_FORCE_22[8] + (w * (SPLIT_FORCE_22[10] + (w * (SPLIT_FORCE_22[12] + (w * (SPLIT_FORCE_22[14] + (w * (SPLIT_FORCE_22[16] + (w * (SPLIT_FORCE_22[18] + (w * (SPLIT_FORCE_22[20] + (w * SPLIT_FORCE_22[22])))))))))))))))))))))) + (z * (SPLIT_FORCE_22[1] + (w * (SPLIT_FORCE_22[3] + (w * (SPLIT_FORCE_22[5] + (w * (SPLIT_FORCE_22[7] + (w * (SPLIT_FORCE_22[9] + (w * (SPLIT_FORCE_22[11] + (w * (SPLIT_FORCE_22[13] + (w * (SPLIT_FORCE_22[15] + (w * (SPLIT_FORCE_22[17] + (w * (SPLIT_FORCE_22[19] + (w * SPLIT_FORCE_22[21])))))))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -969,20 +1679,20 @@ double contensou_split_force_23(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double f_v = (1.0 - k) * (1.0 + k);
-        const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+        const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
         return af;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed7e1p-1 + (w * (0x1.8d0a1d75b8085p-4 + (w * (0x1.27354e10b917ep-7 + (w * ((-0x1.613a4ee3eb30dp-8) + (w * ((-0x1.68953a736faa9p-8) + (w * ((-0x1.d354a77a82bc6p-9) + (w * ((-0x1.07514bbf22431p-9) + (w * ((-0x1.15c27881cf9aep-10) + (w * ((-0x1.1737b71c92986p-11) + (w * ((-0x1.29b7b754cf754p-12) + (w * ((-0x1.576690a08786dp-14) + (w * (-0x1.0b98ab73bbf24p-13))))))))))))))))))))))) + (z * (0x1.ffffffffffffap-4 + (w * ((-0x1.201c5c8fb3e3cp-5) + (w * (0x1.b404b12532d84p-10 + (w * (0x1.8d626b813d24ep-8 + (w * (0x1.29e9105043124p-8 + (w * (0x1.62c0610988019p-9 + (w * (0x1.807de5dbe1ebap-10 + (w * (0x1.8f652f2fd5a97p-11 + (w * (0x1.756977c37da7fp-12 + (w * (0x1.083812d55b8efp-12 + (w * ((-0x1.d3084b187cb72p-16) + (w * 0x1.3283a985aac6ep-13)))))))))))))))))))))));
+        const double pf = (SPLIT_FORCE_23[0] + (w * (SPLIT_FORCE_23[2] + (w * (SPLIT_FORCE_23[4] + (w * (SPLIT_FORCE_23[6] + (w * (SPLIT_FORCE_23[8] + (w * (SPLIT_FORCE_23[10] + (w * (SPLIT_FORCE_23[12] + (w * (SPLIT_FORCE_23[14] + (w * (SPLIT_FORCE_23[16] + (w * (SPLIT_FORCE_23[18] + (w * (SPLIT_FORCE_23[20] + (w * SPLIT_FORCE_23[22])))))))))))))))))))))) + (z * (SPLIT_FORCE_23[1] + (w * (SPLIT_FORCE_23[3] + (w * (SPLIT_FORCE_23[5] + (w * (SPLIT_FORCE_23[7] + (w * (SPLIT_FORCE_23[9] + (w * (SPLIT_FORCE_23[11] + (w * (SPLIT_FORCE_23[13] + (w * (SPLIT_FORCE_23[15] + (w * (SPLIT_FORCE_23[17] + (w * (SPLIT_FORCE_23[19] + (w * (SPLIT_FORCE_23[21] + (w * SPLIT_FORCE_23[23])))))))))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     } else {
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pf = (0x1.d58e1a79ed7e1p-1 + (w * (0x1.8d0a1d75b8085p-4 + (w * (0x1.27354e10b917ep-7 + (w * ((-0x1.613a4ee3eb30dp-8) + (w * ((-0x1.68953a736faa9p-8) + (w * ((-0x1.d354a77a82bc6p-9) + (w * ((-0x1.07514bbf22431p-9) + (w * ((-0x1.15c27881cf9aep-10) + (w * ((-0x1.1737b71c92986p-11) + (w * ((-0x1.29b7b754cf754p-12) + (w * ((-0x1.576690a08786dp-14) + (w * (-0x1.0b98ab73bbf24p-13))))))))))))))))))))))) + (z * (0x1.ffffffffffffap-4 + (w * ((-0x1.201c5c8fb3e3cp-5) + (w * (0x1.b404b12532d84p-10 + (w * (0x1.8d626b813d24ep-8 + (w * (0x1.29e9105043124p-8 + (w * (0x1.62c0610988019p-9 + (w * (0x1.807de5dbe1ebap-10 + (w * (0x1.8f652f2fd5a97p-11 + (w * (0x1.756977c37da7fp-12 + (w * (0x1.083812d55b8efp-12 + (w * ((-0x1.d3084b187cb72p-16) + (w * 0x1.3283a985aac6ep-13)))))))))))))))))))))));
+        const double pf = (SPLIT_FORCE_23[0] + (w * (SPLIT_FORCE_23[2] + (w * (SPLIT_FORCE_23[4] + (w * (SPLIT_FORCE_23[6] + (w * (SPLIT_FORCE_23[8] + (w * (SPLIT_FORCE_23[10] + (w * (SPLIT_FORCE_23[12] + (w * (SPLIT_FORCE_23[14] + (w * (SPLIT_FORCE_23[16] + (w * (SPLIT_FORCE_23[18] + (w * (SPLIT_FORCE_23[20] + (w * SPLIT_FORCE_23[22])))))))))))))))))))))) + (z * (SPLIT_FORCE_23[1] + (w * (SPLIT_FORCE_23[3] + (w * (SPLIT_FORCE_23[5] + (w * (SPLIT_FORCE_23[7] + (w * (SPLIT_FORCE_23[9] + (w * (SPLIT_FORCE_23[11] + (w * (SPLIT_FORCE_23[13] + (w * (SPLIT_FORCE_23[15] + (w * (SPLIT_FORCE_23[17] + (w * (SPLIT_FORCE_23[19] + (w * (SPLIT_FORCE_23[21] + (w * SPLIT_FORCE_23[23])))))))))))))))))))))));
         const double of = fmin(pf, 1.0);
         return of;
     }
@@ -997,21 +1707,21 @@ double contensou_split_moment_6(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b60ed320b9a9bp-3 + (w * ((-0x1.c45c06177c438p-7) + (w * ((-0x1.cc26931aef59ep-7) + (w * 0x1.cd664df199601p-5)))))) + (z * ((-0x1.7e8b638594e4cp-6) + (w * ((-0x1.a6808a3159a02p-10) + (w * 0x1.76a698a66dd35p-5)))));
+        const double pm = (SPLIT_MOMENT_6[0] + (w * (SPLIT_MOMENT_6[2] + (w * (SPLIT_MOMENT_6[4] + (w * SPLIT_MOMENT_6[6])))))) + (z * (SPLIT_MOMENT_6[1] + (w * (SPLIT_MOMENT_6[3] + (w * SPLIT_MOMENT_6[5])))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b60ed320b9a9bp-3 + (w * ((-0x1.c45c06177c438p-7) + (w * ((-0x1.cc26931aef59ep-7) + (w * 0x1.cd664df199601p-5)))))) + (z * ((-0x1.7e8b638594e4cp-6) + (w * ((-0x1.a6808a3159a02p-10) + (w * 0x1.76a698a66dd35p-5)))));
+        const double pm = (SPLIT_MOMENT_6[0] + (w * (SPLIT_MOMENT_6[2] + (w * (SPLIT_MOMENT_6[4] + (w * SPLIT_MOMENT_6[6])))))) + (z * (SPLIT_MOMENT_6[1] + (w * (SPLIT_MOMENT_6[3] + (w * SPLIT_MOMENT_6[5])))));
         const double om = pm * u;
         return om;
     }
@@ -1026,21 +1736,21 @@ double contensou_split_moment_7(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b59df522dcc1fp-3 + (w * ((-0x1.92e64a5d92a98p-7) + (w * (0x1.a0bd88d65e14bp-9 + (w * (-0x1.77d130d35841ap-6))))))) + (z * ((-0x1.8eda2f6bee213p-6) + (w * (0x1.a78bfd5cf1187p-7 + (w * (0x1.f01a16f4844d2p-7 + (w * (-0x1.7d16721c16a39p-5))))))));
+        const double pm = (SPLIT_MOMENT_7[0] + (w * (SPLIT_MOMENT_7[2] + (w * (SPLIT_MOMENT_7[4] + (w * SPLIT_MOMENT_7[6])))))) + (z * (SPLIT_MOMENT_7[1] + (w * (SPLIT_MOMENT_7[3] + (w * (SPLIT_MOMENT_7[5] + (w * SPLIT_MOMENT_7[7])))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b59df522dcc1fp-3 + (w * ((-0x1.92e64a5d92a98p-7) + (w * (0x1.a0bd88d65e14bp-9 + (w * (-0x1.77d130d35841ap-6))))))) + (z * ((-0x1.8eda2f6bee213p-6) + (w * (0x1.a78bfd5cf1187p-7 + (w * (0x1.f01a16f4844d2p-7 + (w * (-0x1.7d16721c16a39p-5))))))));
+        const double pm = (SPLIT_MOMENT_7[0] + (w * (SPLIT_MOMENT_7[2] + (w * (SPLIT_MOMENT_7[4] + (w * SPLIT_MOMENT_7[6])))))) + (z * (SPLIT_MOMENT_7[1] + (w * (SPLIT_MOMENT_7[3] + (w * (SPLIT_MOMENT_7[5] + (w * SPLIT_MOMENT_7[7])))))));
         const double om = pm * u;
         return om;
     }
@@ -1055,21 +1765,21 @@ double contensou_split_moment_8(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e3481e020cp-3 + (w * ((-0x1.6af2644c58e2ep-7) + (w * ((-0x1.9637842b78711p-8) + (w * ((-0x1.9789e82fa75b1p-7) + (w * 0x1.34d83a952df98p-5)))))))) + (z * ((-0x1.8ddb347bb1093p-6) + (w * (0x1.d27d5f7a314f9p-7 + (w * ((-0x1.4eadbd8b9eb16p-8) + (w * 0x1.3ad674866497cp-7)))))));
+        const double pm = (SPLIT_MOMENT_8[0] + (w * (SPLIT_MOMENT_8[2] + (w * (SPLIT_MOMENT_8[4] + (w * (SPLIT_MOMENT_8[6] + (w * SPLIT_MOMENT_8[8])))))))) + (z * (SPLIT_MOMENT_8[1] + (w * (SPLIT_MOMENT_8[3] + (w * (SPLIT_MOMENT_8[5] + (w * SPLIT_MOMENT_8[7])))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e3481e020cp-3 + (w * ((-0x1.6af2644c58e2ep-7) + (w * ((-0x1.9637842b78711p-8) + (w * ((-0x1.9789e82fa75b1p-7) + (w * 0x1.34d83a952df98p-5)))))))) + (z * ((-0x1.8ddb347bb1093p-6) + (w * (0x1.d27d5f7a314f9p-7 + (w * ((-0x1.4eadbd8b9eb16p-8) + (w * 0x1.3ad674866497cp-7)))))));
+        const double pm = (SPLIT_MOMENT_8[0] + (w * (SPLIT_MOMENT_8[2] + (w * (SPLIT_MOMENT_8[4] + (w * (SPLIT_MOMENT_8[6] + (w * SPLIT_MOMENT_8[8])))))))) + (z * (SPLIT_MOMENT_8[1] + (w * (SPLIT_MOMENT_8[3] + (w * (SPLIT_MOMENT_8[5] + (w * SPLIT_MOMENT_8[7])))))));
         const double om = pm * u;
         return om;
     }
@@ -1084,21 +1794,21 @@ double contensou_split_moment_9(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58dcf4d76f1fp-3 + (w * ((-0x1.67fee38a75379p-7) + (w * ((-0x1.1e096afbacd9ap-7) + (w * (0x1.99333d7d44b79p-8 + (w * (-0x1.137e33ad88077p-9))))))))) + (z * ((-0x1.8d16f5bb3effbp-6) + (w * (0x1.b1493d15a8328p-7 + (w * (0x1.4a301bff49dfap-13 + (w * (0x1.3038a7dab1247p-7 + (w * (-0x1.ec7bd437e3024p-6))))))))));
+        const double pm = (SPLIT_MOMENT_9[0] + (w * (SPLIT_MOMENT_9[2] + (w * (SPLIT_MOMENT_9[4] + (w * (SPLIT_MOMENT_9[6] + (w * SPLIT_MOMENT_9[8])))))))) + (z * (SPLIT_MOMENT_9[1] + (w * (SPLIT_MOMENT_9[3] + (w * (SPLIT_MOMENT_9[5] + (w * (SPLIT_MOMENT_9[7] + (w * SPLIT_MOMENT_9[9])))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58dcf4d76f1fp-3 + (w * ((-0x1.67fee38a75379p-7) + (w * ((-0x1.1e096afbacd9ap-7) + (w * (0x1.99333d7d44b79p-8 + (w * (-0x1.137e33ad88077p-9))))))))) + (z * ((-0x1.8d16f5bb3effbp-6) + (w * (0x1.b1493d15a8328p-7 + (w * (0x1.4a301bff49dfap-13 + (w * (0x1.3038a7dab1247p-7 + (w * (-0x1.ec7bd437e3024p-6))))))))));
+        const double pm = (SPLIT_MOMENT_9[0] + (w * (SPLIT_MOMENT_9[2] + (w * (SPLIT_MOMENT_9[4] + (w * (SPLIT_MOMENT_9[6] + (w * SPLIT_MOMENT_9[8])))))))) + (z * (SPLIT_MOMENT_9[1] + (w * (SPLIT_MOMENT_9[3] + (w * (SPLIT_MOMENT_9[5] + (w * (SPLIT_MOMENT_9[7] + (w * SPLIT_MOMENT_9[9])))))))));
         const double om = pm * u;
         return om;
     }
@@ -1113,21 +1823,21 @@ double contensou_split_moment_10(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e13769d5afp-3 + (w * ((-0x1.69a8332e97f2ep-7) + (w * ((-0x1.06a94e039fd09p-7) + (w * (0x1.f5b322018625bp-9 + (w * ((-0x1.b387a8f15316ap-8) + (w * 0x1.834e4f4f31260p-6)))))))))) + (z * ((-0x1.8d04d07f3c7d9p-6) + (w * (0x1.aab64a599d880p-7 + (w * (0x1.92cd116d9cd00p-9 + (w * ((-0x1.a9f92ba60c2e5p-8) + (w * (-0x1.e2c5cb8f1bbfdp-10))))))))));
+        const double pm = (SPLIT_MOMENT_10[0] + (w * (SPLIT_MOMENT_10[2] + (w * (SPLIT_MOMENT_10[4] + (w * (SPLIT_MOMENT_10[6] + (w * (SPLIT_MOMENT_10[8] + (w * SPLIT_MOMENT_10[10])))))))))) + (z * (SPLIT_MOMENT_10[1] + (w * (SPLIT_MOMENT_10[3] + (w * (SPLIT_MOMENT_10[5] + (w * (SPLIT_MOMENT_10[7] + (w * SPLIT_MOMENT_10[9])))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e13769d5afp-3 + (w * ((-0x1.69a8332e97f2ep-7) + (w * ((-0x1.06a94e039fd09p-7) + (w * (0x1.f5b322018625bp-9 + (w * ((-0x1.b387a8f15316ap-8) + (w * 0x1.834e4f4f31260p-6)))))))))) + (z * ((-0x1.8d04d07f3c7d9p-6) + (w * (0x1.aab64a599d880p-7 + (w * (0x1.92cd116d9cd00p-9 + (w * ((-0x1.a9f92ba60c2e5p-8) + (w * (-0x1.e2c5cb8f1bbfdp-10))))))))));
+        const double pm = (SPLIT_MOMENT_10[0] + (w * (SPLIT_MOMENT_10[2] + (w * (SPLIT_MOMENT_10[4] + (w * (SPLIT_MOMENT_10[6] + (w * (SPLIT_MOMENT_10[8] + (w * SPLIT_MOMENT_10[10])))))))))) + (z * (SPLIT_MOMENT_10[1] + (w * (SPLIT_MOMENT_10[3] + (w * (SPLIT_MOMENT_10[5] + (w * (SPLIT_MOMENT_10[7] + (w * SPLIT_MOMENT_10[9])))))))));
         const double om = pm * u;
         return om;
     }
@@ -1142,21 +1852,21 @@ double contensou_split_moment_11(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1bc4813fep-3 + (w * ((-0x1.69f8faa74c661p-7) + (w * ((-0x1.fb8fc43b9986fp-8) + (w * (0x1.f2f87e0d66992p-11 + (w * (0x1.90fcdbabc53b5p-8 + (w * 0x1.df02968d6565bp-9)))))))))) + (z * ((-0x1.8d094631967eap-6) + (w * (0x1.ac2ec3c9dcf18p-7 + (w * (0x1.5ac9823b54456p-9 + (w * ((-0x1.841a8fb3a533ep-8) + (w * (0x1.32a3847c7d1cdp-8 + (w * (-0x1.2d18dc4f4c2a2p-6))))))))))));
+        const double pm = (SPLIT_MOMENT_11[0] + (w * (SPLIT_MOMENT_11[2] + (w * (SPLIT_MOMENT_11[4] + (w * (SPLIT_MOMENT_11[6] + (w * (SPLIT_MOMENT_11[8] + (w * SPLIT_MOMENT_11[10])))))))))) + (z * (SPLIT_MOMENT_11[1] + (w * (SPLIT_MOMENT_11[3] + (w * (SPLIT_MOMENT_11[5] + (w * (SPLIT_MOMENT_11[7] + (w * (SPLIT_MOMENT_11[9] + (w * SPLIT_MOMENT_11[11])))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1bc4813fep-3 + (w * ((-0x1.69f8faa74c661p-7) + (w * ((-0x1.fb8fc43b9986fp-8) + (w * (0x1.f2f87e0d66992p-11 + (w * (0x1.90fcdbabc53b5p-8 + (w * 0x1.df02968d6565bp-9)))))))))) + (z * ((-0x1.8d094631967eap-6) + (w * (0x1.ac2ec3c9dcf18p-7 + (w * (0x1.5ac9823b54456p-9 + (w * ((-0x1.841a8fb3a533ep-8) + (w * (0x1.32a3847c7d1cdp-8 + (w * (-0x1.2d18dc4f4c2a2p-6))))))))))));
+        const double pm = (SPLIT_MOMENT_11[0] + (w * (SPLIT_MOMENT_11[2] + (w * (SPLIT_MOMENT_11[4] + (w * (SPLIT_MOMENT_11[6] + (w * (SPLIT_MOMENT_11[8] + (w * SPLIT_MOMENT_11[10])))))))))) + (z * (SPLIT_MOMENT_11[1] + (w * (SPLIT_MOMENT_11[3] + (w * (SPLIT_MOMENT_11[5] + (w * (SPLIT_MOMENT_11[7] + (w * (SPLIT_MOMENT_11[9] + (w * SPLIT_MOMENT_11[11])))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1171,21 +1881,21 @@ double contensou_split_moment_12(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1abadf8bcp-3 + (w * ((-0x1.69ed812ab29e8p-7) + (w * ((-0x1.fdb99dd5c2aa0p-8) + (w * (0x1.2b4e5d86891c4p-10 + (w * (0x1.b402e431ec92ap-8 + (w * ((-0x1.af47fc93cddb0p-9) + (w * 0x1.cf99d752d4113p-7)))))))))))) + (z * ((-0x1.8d0a3b0a7b5c9p-6) + (w * (0x1.acaf9e03a3c15p-7 + (w * (0x1.3268fc5a77d66p-9 + (w * ((-0x1.af32ac8bc1158p-9) + (w * ((-0x1.6096d7dbc15dbp-8) + (w * (-0x1.15e3bfdcb44d6p-8))))))))))));
+        const double pm = (SPLIT_MOMENT_12[0] + (w * (SPLIT_MOMENT_12[2] + (w * (SPLIT_MOMENT_12[4] + (w * (SPLIT_MOMENT_12[6] + (w * (SPLIT_MOMENT_12[8] + (w * (SPLIT_MOMENT_12[10] + (w * SPLIT_MOMENT_12[12])))))))))))) + (z * (SPLIT_MOMENT_12[1] + (w * (SPLIT_MOMENT_12[3] + (w * (SPLIT_MOMENT_12[5] + (w * (SPLIT_MOMENT_12[7] + (w * (SPLIT_MOMENT_12[9] + (w * SPLIT_MOMENT_12[11])))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1abadf8bcp-3 + (w * ((-0x1.69ed812ab29e8p-7) + (w * ((-0x1.fdb99dd5c2aa0p-8) + (w * (0x1.2b4e5d86891c4p-10 + (w * (0x1.b402e431ec92ap-8 + (w * ((-0x1.af47fc93cddb0p-9) + (w * 0x1.cf99d752d4113p-7)))))))))))) + (z * ((-0x1.8d0a3b0a7b5c9p-6) + (w * (0x1.acaf9e03a3c15p-7 + (w * (0x1.3268fc5a77d66p-9 + (w * ((-0x1.af32ac8bc1158p-9) + (w * ((-0x1.6096d7dbc15dbp-8) + (w * (-0x1.15e3bfdcb44d6p-8))))))))))));
+        const double pm = (SPLIT_MOMENT_12[0] + (w * (SPLIT_MOMENT_12[2] + (w * (SPLIT_MOMENT_12[4] + (w * (SPLIT_MOMENT_12[6] + (w * (SPLIT_MOMENT_12[8] + (w * (SPLIT_MOMENT_12[10] + (w * SPLIT_MOMENT_12[12])))))))))))) + (z * (SPLIT_MOMENT_12[1] + (w * (SPLIT_MOMENT_12[3] + (w * (SPLIT_MOMENT_12[5] + (w * (SPLIT_MOMENT_12[7] + (w * (SPLIT_MOMENT_12[9] + (w * SPLIT_MOMENT_12[11])))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1200,21 +1910,21 @@ double contensou_split_moment_13(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a7479207p-3 + (w * ((-0x1.69e94c40d1d65p-7) + (w * ((-0x1.ff12cf215e431p-8) + (w * (0x1.7f1616b44a293p-10 + (w * (0x1.1cf6460037b0ap-8 + (w * (0x1.271b708bc7c2ep-8 + (w * 0x1.109b0cfa30929p-8)))))))))))) + (z * ((-0x1.8d0a262802daep-6) + (w * (0x1.aca4c0ec1cbedp-7 + (w * (0x1.34d01bd8ff772p-9 + (w * ((-0x1.b05b22275bc73p-9) + (w * ((-0x1.abe364056196cp-8) + (w * (0x1.32230b0e07987p-9 + (w * (-0x1.61eea056d77d8p-7))))))))))))));
+        const double pm = (SPLIT_MOMENT_13[0] + (w * (SPLIT_MOMENT_13[2] + (w * (SPLIT_MOMENT_13[4] + (w * (SPLIT_MOMENT_13[6] + (w * (SPLIT_MOMENT_13[8] + (w * (SPLIT_MOMENT_13[10] + (w * SPLIT_MOMENT_13[12])))))))))))) + (z * (SPLIT_MOMENT_13[1] + (w * (SPLIT_MOMENT_13[3] + (w * (SPLIT_MOMENT_13[5] + (w * (SPLIT_MOMENT_13[7] + (w * (SPLIT_MOMENT_13[9] + (w * (SPLIT_MOMENT_13[11] + (w * SPLIT_MOMENT_13[13])))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a7479207p-3 + (w * ((-0x1.69e94c40d1d65p-7) + (w * ((-0x1.ff12cf215e431p-8) + (w * (0x1.7f1616b44a293p-10 + (w * (0x1.1cf6460037b0ap-8 + (w * (0x1.271b708bc7c2ep-8 + (w * 0x1.109b0cfa30929p-8)))))))))))) + (z * ((-0x1.8d0a262802daep-6) + (w * (0x1.aca4c0ec1cbedp-7 + (w * (0x1.34d01bd8ff772p-9 + (w * ((-0x1.b05b22275bc73p-9) + (w * ((-0x1.abe364056196cp-8) + (w * (0x1.32230b0e07987p-9 + (w * (-0x1.61eea056d77d8p-7))))))))))))));
+        const double pm = (SPLIT_MOMENT_13[0] + (w * (SPLIT_MOMENT_13[2] + (w * (SPLIT_MOMENT_13[4] + (w * (SPLIT_MOMENT_13[6] + (w * (SPLIT_MOMENT_13[8] + (w * (SPLIT_MOMENT_13[10] + (w * SPLIT_MOMENT_13[12])))))))))))) + (z * (SPLIT_MOMENT_13[1] + (w * (SPLIT_MOMENT_13[3] + (w * (SPLIT_MOMENT_13[5] + (w * (SPLIT_MOMENT_13[7] + (w * (SPLIT_MOMENT_13[9] + (w * (SPLIT_MOMENT_13[11] + (w * SPLIT_MOMENT_13[13])))))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1229,21 +1939,21 @@ double contensou_split_moment_14(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a77eb5bap-3 + (w * ((-0x1.69e984122879bp-7) + (w * ((-0x1.ff04a8846381fp-8) + (w * (0x1.7e39ba890121bp-10 + (w * (0x1.1519b283ca472p-8 + (w * (0x1.851e208caaddep-8 + (w * ((-0x1.b9c43cd69e1d4p-10) + (w * 0x1.0c42bfd7602e9p-7)))))))))))))) + (z * ((-0x1.8d0a1ce605b1fp-6) + (w * (0x1.ac9d952310919p-7 + (w * (0x1.380d9fd7bd1c4p-9 + (w * ((-0x1.d95e7c60c1bb3p-9) + (w * ((-0x1.2b7af3b77c652p-8) + (w * ((-0x1.dbbc1521cf9bdp-9) + (w * (-0x1.ebdde88e6e303p-9))))))))))))));
+        const double pm = (SPLIT_MOMENT_14[0] + (w * (SPLIT_MOMENT_14[2] + (w * (SPLIT_MOMENT_14[4] + (w * (SPLIT_MOMENT_14[6] + (w * (SPLIT_MOMENT_14[8] + (w * (SPLIT_MOMENT_14[10] + (w * (SPLIT_MOMENT_14[12] + (w * SPLIT_MOMENT_14[14])))))))))))))) + (z * (SPLIT_MOMENT_14[1] + (w * (SPLIT_MOMENT_14[3] + (w * (SPLIT_MOMENT_14[5] + (w * (SPLIT_MOMENT_14[7] + (w * (SPLIT_MOMENT_14[9] + (w * (SPLIT_MOMENT_14[11] + (w * SPLIT_MOMENT_14[13])))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a77eb5bap-3 + (w * ((-0x1.69e984122879bp-7) + (w * ((-0x1.ff04a8846381fp-8) + (w * (0x1.7e39ba890121bp-10 + (w * (0x1.1519b283ca472p-8 + (w * (0x1.851e208caaddep-8 + (w * ((-0x1.b9c43cd69e1d4p-10) + (w * 0x1.0c42bfd7602e9p-7)))))))))))))) + (z * ((-0x1.8d0a1ce605b1fp-6) + (w * (0x1.ac9d952310919p-7 + (w * (0x1.380d9fd7bd1c4p-9 + (w * ((-0x1.d95e7c60c1bb3p-9) + (w * ((-0x1.2b7af3b77c652p-8) + (w * ((-0x1.dbbc1521cf9bdp-9) + (w * (-0x1.ebdde88e6e303p-9))))))))))))));
+        const double pm = (SPLIT_MOMENT_14[0] + (w * (SPLIT_MOMENT_14[2] + (w * (SPLIT_MOMENT_14[4] + (w * (SPLIT_MOMENT_14[6] + (w * (SPLIT_MOMENT_14[8] + (w * (SPLIT_MOMENT_14[10] + (w * (SPLIT_MOMENT_14[12] + (w * SPLIT_MOMENT_14[14])))))))))))))) + (z * (SPLIT_MOMENT_14[1] + (w * (SPLIT_MOMENT_14[3] + (w * (SPLIT_MOMENT_14[5] + (w * (SPLIT_MOMENT_14[7] + (w * (SPLIT_MOMENT_14[9] + (w * (SPLIT_MOMENT_14[11] + (w * SPLIT_MOMENT_14[13])))))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1258,21 +1968,21 @@ double contensou_split_moment_15(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a7a01249p-3 + (w * ((-0x1.69e9b21216386p-7) + (w * ((-0x1.feefbe5946e37p-8) + (w * (0x1.770010a0c25a1p-10 + (w * (0x1.28600642c1811p-8 + (w * (0x1.1a460806b7d66p-8 + (w * (0x1.741959d7ffb4ap-9 + (w * 0x1.a5d889ad45f1dp-9)))))))))))))) + (z * ((-0x1.8d0a1d26096e7p-6) + (w * (0x1.ac9dbcb07f2c5p-7 + (w * (0x1.380aa8d4be7c2p-9 + (w * ((-0x1.dabe721723e1bp-9) + (w * ((-0x1.1e18c5d29b879p-8) + (w * ((-0x1.50e0e75c4b4d0p-8) + (w * (0x1.4536dbe051a91p-10 + (w * (-0x1.94192267b97bap-8))))))))))))))));
+        const double pm = (SPLIT_MOMENT_15[0] + (w * (SPLIT_MOMENT_15[2] + (w * (SPLIT_MOMENT_15[4] + (w * (SPLIT_MOMENT_15[6] + (w * (SPLIT_MOMENT_15[8] + (w * (SPLIT_MOMENT_15[10] + (w * (SPLIT_MOMENT_15[12] + (w * SPLIT_MOMENT_15[14])))))))))))))) + (z * (SPLIT_MOMENT_15[1] + (w * (SPLIT_MOMENT_15[3] + (w * (SPLIT_MOMENT_15[5] + (w * (SPLIT_MOMENT_15[7] + (w * (SPLIT_MOMENT_15[9] + (w * (SPLIT_MOMENT_15[11] + (w * (SPLIT_MOMENT_15[13] + (w * SPLIT_MOMENT_15[15])))))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a7a01249p-3 + (w * ((-0x1.69e9b21216386p-7) + (w * ((-0x1.feefbe5946e37p-8) + (w * (0x1.770010a0c25a1p-10 + (w * (0x1.28600642c1811p-8 + (w * (0x1.1a460806b7d66p-8 + (w * (0x1.741959d7ffb4ap-9 + (w * 0x1.a5d889ad45f1dp-9)))))))))))))) + (z * ((-0x1.8d0a1d26096e7p-6) + (w * (0x1.ac9dbcb07f2c5p-7 + (w * (0x1.380aa8d4be7c2p-9 + (w * ((-0x1.dabe721723e1bp-9) + (w * ((-0x1.1e18c5d29b879p-8) + (w * ((-0x1.50e0e75c4b4d0p-8) + (w * (0x1.4536dbe051a91p-10 + (w * (-0x1.94192267b97bap-8))))))))))))))));
+        const double pm = (SPLIT_MOMENT_15[0] + (w * (SPLIT_MOMENT_15[2] + (w * (SPLIT_MOMENT_15[4] + (w * (SPLIT_MOMENT_15[6] + (w * (SPLIT_MOMENT_15[8] + (w * (SPLIT_MOMENT_15[10] + (w * (SPLIT_MOMENT_15[12] + (w * SPLIT_MOMENT_15[14])))))))))))))) + (z * (SPLIT_MOMENT_15[1] + (w * (SPLIT_MOMENT_15[3] + (w * (SPLIT_MOMENT_15[5] + (w * (SPLIT_MOMENT_15[7] + (w * (SPLIT_MOMENT_15[9] + (w * (SPLIT_MOMENT_15[11] + (w * (SPLIT_MOMENT_15[13] + (w * SPLIT_MOMENT_15[15])))))))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1287,21 +1997,21 @@ double contensou_split_moment_16(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79fccc2p-3 + (w * ((-0x1.69e9b1dc794f5p-7) + (w * ((-0x1.feef980822224p-8) + (w * (0x1.76c66503b5981p-10 + (w * (0x1.29d199b2857c6p-8 + (w * (0x1.09b2dafd2030ap-8 + (w * (0x1.19ca5a4f38d64p-8 + (w * ((-0x1.e8e5cc0d0976cp-11) + (w * 0x1.2ead3d2b31ac5p-8)))))))))))))))) + (z * ((-0x1.8d0a1d77a629ep-6) + (w * (0x1.ac9e1459cf7e9p-7 + (w * (0x1.37d3d4bf093d5p-9 + (w * ((-0x1.d6ee97071c6bep-9) + (w * ((-0x1.2faa7221f5e0bp-8) + (w * ((-0x1.f2dc3f9764349p-9) + (w * ((-0x1.1bda955b8ad3cp-9) + (w * (-0x1.5daed5d6b9c4dp-9))))))))))))))));
+        const double pm = (SPLIT_MOMENT_16[0] + (w * (SPLIT_MOMENT_16[2] + (w * (SPLIT_MOMENT_16[4] + (w * (SPLIT_MOMENT_16[6] + (w * (SPLIT_MOMENT_16[8] + (w * (SPLIT_MOMENT_16[10] + (w * (SPLIT_MOMENT_16[12] + (w * (SPLIT_MOMENT_16[14] + (w * SPLIT_MOMENT_16[16])))))))))))))))) + (z * (SPLIT_MOMENT_16[1] + (w * (SPLIT_MOMENT_16[3] + (w * (SPLIT_MOMENT_16[5] + (w * (SPLIT_MOMENT_16[7] + (w * (SPLIT_MOMENT_16[9] + (w * (SPLIT_MOMENT_16[11] + (w * (SPLIT_MOMENT_16[13] + (w * SPLIT_MOMENT_16[15])))))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79fccc2p-3 + (w * ((-0x1.69e9b1dc794f5p-7) + (w * ((-0x1.feef980822224p-8) + (w * (0x1.76c66503b5981p-10 + (w * (0x1.29d199b2857c6p-8 + (w * (0x1.09b2dafd2030ap-8 + (w * (0x1.19ca5a4f38d64p-8 + (w * ((-0x1.e8e5cc0d0976cp-11) + (w * 0x1.2ead3d2b31ac5p-8)))))))))))))))) + (z * ((-0x1.8d0a1d77a629ep-6) + (w * (0x1.ac9e1459cf7e9p-7 + (w * (0x1.37d3d4bf093d5p-9 + (w * ((-0x1.d6ee97071c6bep-9) + (w * ((-0x1.2faa7221f5e0bp-8) + (w * ((-0x1.f2dc3f9764349p-9) + (w * ((-0x1.1bda955b8ad3cp-9) + (w * (-0x1.5daed5d6b9c4dp-9))))))))))))))));
+        const double pm = (SPLIT_MOMENT_16[0] + (w * (SPLIT_MOMENT_16[2] + (w * (SPLIT_MOMENT_16[4] + (w * (SPLIT_MOMENT_16[6] + (w * (SPLIT_MOMENT_16[8] + (w * (SPLIT_MOMENT_16[10] + (w * (SPLIT_MOMENT_16[12] + (w * (SPLIT_MOMENT_16[14] + (w * SPLIT_MOMENT_16[16])))))))))))))))) + (z * (SPLIT_MOMENT_16[1] + (w * (SPLIT_MOMENT_16[3] + (w * (SPLIT_MOMENT_16[5] + (w * (SPLIT_MOMENT_16[7] + (w * (SPLIT_MOMENT_16[9] + (w * (SPLIT_MOMENT_16[11] + (w * (SPLIT_MOMENT_16[13] + (w * SPLIT_MOMENT_16[15])))))))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1316,21 +2026,21 @@ double contensou_split_moment_17(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed5f5p-3 + (w * ((-0x1.69e9b00f81602p-7) + (w * ((-0x1.fef0b30f48299p-8) + (w * (0x1.774b58e0b5f1ep-10 + (w * (0x1.27e42c72beb29p-8 + (w * (0x1.195472f493430p-8 + (w * (0x1.a650068145912p-9 + (w * (0x1.a7d48dde90f49p-10 + (w * 0x1.1ad50635df256p-9)))))))))))))))) + (z * ((-0x1.8d0a1d786f788p-6) + (w * (0x1.ac9e15f307347p-7 + (w * (0x1.37d1e766f2cd7p-9 + (w * ((-0x1.d6af665835369p-9) + (w * ((-0x1.31b105368a78dp-8) + (w * ((-0x1.cedd37a137514p-9) + (w * ((-0x1.cb9d79b338e5dp-9) + (w * (0x1.7689a4cd544adp-11 + (w * (-0x1.c332b2866d3f1p-9))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_17[0] + (w * (SPLIT_MOMENT_17[2] + (w * (SPLIT_MOMENT_17[4] + (w * (SPLIT_MOMENT_17[6] + (w * (SPLIT_MOMENT_17[8] + (w * (SPLIT_MOMENT_17[10] + (w * (SPLIT_MOMENT_17[12] + (w * (SPLIT_MOMENT_17[14] + (w * SPLIT_MOMENT_17[16])))))))))))))))) + (z * (SPLIT_MOMENT_17[1] + (w * (SPLIT_MOMENT_17[3] + (w * (SPLIT_MOMENT_17[5] + (w * (SPLIT_MOMENT_17[7] + (w * (SPLIT_MOMENT_17[9] + (w * (SPLIT_MOMENT_17[11] + (w * (SPLIT_MOMENT_17[13] + (w * (SPLIT_MOMENT_17[15] + (w * SPLIT_MOMENT_17[17])))))))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed5f5p-3 + (w * ((-0x1.69e9b00f81602p-7) + (w * ((-0x1.fef0b30f48299p-8) + (w * (0x1.774b58e0b5f1ep-10 + (w * (0x1.27e42c72beb29p-8 + (w * (0x1.195472f493430p-8 + (w * (0x1.a650068145912p-9 + (w * (0x1.a7d48dde90f49p-10 + (w * 0x1.1ad50635df256p-9)))))))))))))))) + (z * ((-0x1.8d0a1d786f788p-6) + (w * (0x1.ac9e15f307347p-7 + (w * (0x1.37d1e766f2cd7p-9 + (w * ((-0x1.d6af665835369p-9) + (w * ((-0x1.31b105368a78dp-8) + (w * ((-0x1.cedd37a137514p-9) + (w * ((-0x1.cb9d79b338e5dp-9) + (w * (0x1.7689a4cd544adp-11 + (w * (-0x1.c332b2866d3f1p-9))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_17[0] + (w * (SPLIT_MOMENT_17[2] + (w * (SPLIT_MOMENT_17[4] + (w * (SPLIT_MOMENT_17[6] + (w * (SPLIT_MOMENT_17[8] + (w * (SPLIT_MOMENT_17[10] + (w * (SPLIT_MOMENT_17[12] + (w * (SPLIT_MOMENT_17[14] + (w * SPLIT_MOMENT_17[16])))))))))))))))) + (z * (SPLIT_MOMENT_17[1] + (w * (SPLIT_MOMENT_17[3] + (w * (SPLIT_MOMENT_17[5] + (w * (SPLIT_MOMENT_17[7] + (w * (SPLIT_MOMENT_17[9] + (w * (SPLIT_MOMENT_17[11] + (w * (SPLIT_MOMENT_17[13] + (w * (SPLIT_MOMENT_17[15] + (w * SPLIT_MOMENT_17[17])))))))))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1345,21 +2055,21 @@ double contensou_split_moment_18(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed0aap-3 + (w * ((-0x1.69e9b00261f6cp-7) + (w * ((-0x1.fef0bec3cdcbbp-8) + (w * (0x1.7753b70463d8cp-10 + (w * (0x1.27b3d9f29ea39p-8 + (w * (0x1.1bc2b37842a5bp-8 + (w * (0x1.820579c682a60p-9 + (w * (0x1.6f9fe62eeac7cp-9 + (w * ((-0x1.236e8a32e9ef1p-11) + (w * 0x1.4ed3d3d7a59eep-9)))))))))))))))))) + (z * ((-0x1.8d0a1d75baf06p-6) + (w * (0x1.ac9e121c659fbp-7 + (w * (0x1.37d515942186ap-9 + (w * ((-0x1.d6fb52773bcf4p-9) + (w * ((-0x1.2fceb2b0aed22p-8) + (w * ((-0x1.ea2276a4a4ac6p-9) + (w * ((-0x1.5abfff1856468p-9) + (w * ((-0x1.365e03308fb61p-10) + (w * (-0x1.c116aabf16e54p-10))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_18[0] + (w * (SPLIT_MOMENT_18[2] + (w * (SPLIT_MOMENT_18[4] + (w * (SPLIT_MOMENT_18[6] + (w * (SPLIT_MOMENT_18[8] + (w * (SPLIT_MOMENT_18[10] + (w * (SPLIT_MOMENT_18[12] + (w * (SPLIT_MOMENT_18[14] + (w * (SPLIT_MOMENT_18[16] + (w * SPLIT_MOMENT_18[18])))))))))))))))))) + (z * (SPLIT_MOMENT_18[1] + (w * (SPLIT_MOMENT_18[3] + (w * (SPLIT_MOMENT_18[5] + (w * (SPLIT_MOMENT_18[7] + (w * (SPLIT_MOMENT_18[9] + (w * (SPLIT_MOMENT_18[11] + (w * (SPLIT_MOMENT_18[13] + (w * (SPLIT_MOMENT_18[15] + (w * SPLIT_MOMENT_18[17])))))))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed0aap-3 + (w * ((-0x1.69e9b00261f6cp-7) + (w * ((-0x1.fef0bec3cdcbbp-8) + (w * (0x1.7753b70463d8cp-10 + (w * (0x1.27b3d9f29ea39p-8 + (w * (0x1.1bc2b37842a5bp-8 + (w * (0x1.820579c682a60p-9 + (w * (0x1.6f9fe62eeac7cp-9 + (w * ((-0x1.236e8a32e9ef1p-11) + (w * 0x1.4ed3d3d7a59eep-9)))))))))))))))))) + (z * ((-0x1.8d0a1d75baf06p-6) + (w * (0x1.ac9e121c659fbp-7 + (w * (0x1.37d515942186ap-9 + (w * ((-0x1.d6fb52773bcf4p-9) + (w * ((-0x1.2fceb2b0aed22p-8) + (w * ((-0x1.ea2276a4a4ac6p-9) + (w * ((-0x1.5abfff1856468p-9) + (w * ((-0x1.365e03308fb61p-10) + (w * (-0x1.c116aabf16e54p-10))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_18[0] + (w * (SPLIT_MOMENT_18[2] + (w * (SPLIT_MOMENT_18[4] + (w * (SPLIT_MOMENT_18[6] + (w * (SPLIT_MOMENT_18[8] + (w * (SPLIT_MOMENT_18[10] + (w * (SPLIT_MOMENT_18[12] + (w * (SPLIT_MOMENT_18[14] + (w * (SPLIT_MOMENT_18[16] + (w * SPLIT_MOMENT_18[18])))))))))))))))))) + (z * (SPLIT_MOMENT_18[1] + (w * (SPLIT_MOMENT_18[3] + (w * (SPLIT_MOMENT_18[5] + (w * (SPLIT_MOMENT_18[7] + (w * (SPLIT_MOMENT_18[9] + (w * (SPLIT_MOMENT_18[11] + (w * (SPLIT_MOMENT_18[13] + (w * (SPLIT_MOMENT_18[15] + (w * SPLIT_MOMENT_18[17])))))))))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1374,21 +2084,21 @@ double contensou_split_moment_19(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed7c5p-3 + (w * ((-0x1.69e9b0139552cp-7) + (w * ((-0x1.fef0b11265d60p-8) + (w * (0x1.774b5134430f1p-10 + (w * (0x1.27dd328f44467p-8 + (w * (0x1.19f833fb48829p-8 + (w * (0x1.996b8477b7121p-9 + (w * (0x1.16489c1b83908p-9 + (w * (0x1.be7cf4bd5b185p-11 + (w * 0x1.5f5d0ec64cfacp-10)))))))))))))))))) + (z * ((-0x1.8d0a1d75a0e71p-6) + (w * (0x1.ac9e11ed1f735p-7 + (w * (0x1.37d54a640af66p-9 + (w * ((-0x1.d70237fb7235dp-9) + (w * ((-0x1.2f8f6f09c3efcp-8) + (w * ((-0x1.ef7a9311863e0p-9) + (w * ((-0x1.37e6914c0547bp-9) + (w * ((-0x1.2197d65df8865p-9) + (w * (0x1.cac0b32d57e2ap-12 + (w * (-0x1.eefcff602b35cp-10))))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_19[0] + (w * (SPLIT_MOMENT_19[2] + (w * (SPLIT_MOMENT_19[4] + (w * (SPLIT_MOMENT_19[6] + (w * (SPLIT_MOMENT_19[8] + (w * (SPLIT_MOMENT_19[10] + (w * (SPLIT_MOMENT_19[12] + (w * (SPLIT_MOMENT_19[14] + (w * (SPLIT_MOMENT_19[16] + (w * SPLIT_MOMENT_19[18])))))))))))))))))) + (z * (SPLIT_MOMENT_19[1] + (w * (SPLIT_MOMENT_19[3] + (w * (SPLIT_MOMENT_19[5] + (w * (SPLIT_MOMENT_19[7] + (w * (SPLIT_MOMENT_19[9] + (w * (SPLIT_MOMENT_19[11] + (w * (SPLIT_MOMENT_19[13] + (w * (SPLIT_MOMENT_19[15] + (w * (SPLIT_MOMENT_19[17] + (w * SPLIT_MOMENT_19[19])))))))))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed7c5p-3 + (w * ((-0x1.69e9b0139552cp-7) + (w * ((-0x1.fef0b11265d60p-8) + (w * (0x1.774b5134430f1p-10 + (w * (0x1.27dd328f44467p-8 + (w * (0x1.19f833fb48829p-8 + (w * (0x1.996b8477b7121p-9 + (w * (0x1.16489c1b83908p-9 + (w * (0x1.be7cf4bd5b185p-11 + (w * 0x1.5f5d0ec64cfacp-10)))))))))))))))))) + (z * ((-0x1.8d0a1d75a0e71p-6) + (w * (0x1.ac9e11ed1f735p-7 + (w * (0x1.37d54a640af66p-9 + (w * ((-0x1.d70237fb7235dp-9) + (w * ((-0x1.2f8f6f09c3efcp-8) + (w * ((-0x1.ef7a9311863e0p-9) + (w * ((-0x1.37e6914c0547bp-9) + (w * ((-0x1.2197d65df8865p-9) + (w * (0x1.cac0b32d57e2ap-12 + (w * (-0x1.eefcff602b35cp-10))))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_19[0] + (w * (SPLIT_MOMENT_19[2] + (w * (SPLIT_MOMENT_19[4] + (w * (SPLIT_MOMENT_19[6] + (w * (SPLIT_MOMENT_19[8] + (w * (SPLIT_MOMENT_19[10] + (w * (SPLIT_MOMENT_19[12] + (w * (SPLIT_MOMENT_19[14] + (w * (SPLIT_MOMENT_19[16] + (w * SPLIT_MOMENT_19[18])))))))))))))))))) + (z * (SPLIT_MOMENT_19[1] + (w * (SPLIT_MOMENT_19[3] + (w * (SPLIT_MOMENT_19[5] + (w * (SPLIT_MOMENT_19[7] + (w * (SPLIT_MOMENT_19[9] + (w * (SPLIT_MOMENT_19[11] + (w * (SPLIT_MOMENT_19[13] + (w * (SPLIT_MOMENT_19[15] + (w * (SPLIT_MOMENT_19[17] + (w * SPLIT_MOMENT_19[19])))))))))))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1403,21 +2113,21 @@ double contensou_split_moment_20(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed818p-3 + (w * ((-0x1.69e9b014864b5p-7) + (w * ((-0x1.fef0b0227b1bep-8) + (w * (0x1.774a924232912p-10 + (w * (0x1.27e21ea2238e7p-8 + (w * (0x1.19acabfd0d3dfp-8 + (w * (0x1.9ef723af181a9p-9 + (w * (0x1.ebf0360d1e399p-10 + (w * (0x1.c2b1ebe72fc10p-10 + (w * ((-0x1.6bbfa73419090p-12) + (w * 0x1.6c94e0200cb80p-10)))))))))))))))))))) + (z * ((-0x1.8d0a1d75b76d1p-6) + (w * (0x1.ac9e1215d2730p-7 + (w * (0x1.37d51f4a9db1ep-9 + (w * ((-0x1.d6fd081baa085p-9) + (w * ((-0x1.2fbac1d6ae981p-8) + (w * ((-0x1.ec2708b63201ap-9) + (w * ((-0x1.4bb239a22a27ap-9) + (w * ((-0x1.b6dfb8a67825bp-10) + (w * ((-0x1.3ba8a2ab29f20p-11) + (w * (-0x1.0fad3e023e3adp-10))))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_20[0] + (w * (SPLIT_MOMENT_20[2] + (w * (SPLIT_MOMENT_20[4] + (w * (SPLIT_MOMENT_20[6] + (w * (SPLIT_MOMENT_20[8] + (w * (SPLIT_MOMENT_20[10] + (w * (SPLIT_MOMENT_20[12] + (w * (SPLIT_MOMENT_20[14] + (w * (SPLIT_MOMENT_20[16] + (w * (SPLIT_MOMENT_20[18] + (w * SPLIT_MOMENT_20[20])))))))))))))))))))) + (z * (SPLIT_MOMENT_20[1] + (w * (SPLIT_MOMENT_20[3] + (w * (SPLIT_MOMENT_20[5] + (w * (SPLIT_MOMENT_20[7] + (w * (SPLIT_MOMENT_20[9] + (w * (SPLIT_MOMENT_20[11] + (w * (SPLIT_MOMENT_20[13] + (w * (SPLIT_MOMENT_20[15] + (w * (SPLIT_MOMENT_20[17] + (w * SPLIT_MOMENT_20[19])))))))))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed818p-3 + (w * ((-0x1.69e9b014864b5p-7) + (w * ((-0x1.fef0b0227b1bep-8) + (w * (0x1.774a924232912p-10 + (w * (0x1.27e21ea2238e7p-8 + (w * (0x1.19acabfd0d3dfp-8 + (w * (0x1.9ef723af181a9p-9 + (w * (0x1.ebf0360d1e399p-10 + (w * (0x1.c2b1ebe72fc10p-10 + (w * ((-0x1.6bbfa73419090p-12) + (w * 0x1.6c94e0200cb80p-10)))))))))))))))))))) + (z * ((-0x1.8d0a1d75b76d1p-6) + (w * (0x1.ac9e1215d2730p-7 + (w * (0x1.37d51f4a9db1ep-9 + (w * ((-0x1.d6fd081baa085p-9) + (w * ((-0x1.2fbac1d6ae981p-8) + (w * ((-0x1.ec2708b63201ap-9) + (w * ((-0x1.4bb239a22a27ap-9) + (w * ((-0x1.b6dfb8a67825bp-10) + (w * ((-0x1.3ba8a2ab29f20p-11) + (w * (-0x1.0fad3e023e3adp-10))))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_20[0] + (w * (SPLIT_MOMENT_20[2] + (w * (SPLIT_MOMENT_20[4] + (w * (SPLIT_MOMENT_20[6] + (w * (SPLIT_MOMENT_20[8] + (w * (SPLIT_MOMENT_20[10] + (w * (SPLIT_MOMENT_20[12] + (w * (SPLIT_MOMENT_20[14] + (w * (SPLIT_MOMENT_20[16] + (w * (SPLIT_MOMENT_20[18] + (w * SPLIT_MOMENT_20[20])))))))))))))))))))) + (z * (SPLIT_MOMENT_20[1] + (w * (SPLIT_MOMENT_20[3] + (w * (SPLIT_MOMENT_20[5] + (w * (SPLIT_MOMENT_20[7] + (w * (SPLIT_MOMENT_20[9] + (w * (SPLIT_MOMENT_20[11] + (w * (SPLIT_MOMENT_20[13] + (w * (SPLIT_MOMENT_20[15] + (w * (SPLIT_MOMENT_20[17] + (w * SPLIT_MOMENT_20[19])))))))))))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1432,21 +2142,21 @@ double contensou_split_moment_21(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed7e3p-3 + (w * ((-0x1.69e9b013e6e32p-7) + (w * ((-0x1.fef0b0c1e2afdp-8) + (w * (0x1.774b0dc9644eap-10 + (w * (0x1.27df14fe4846bp-8 + (w * (0x1.19d8a06a4c20ep-8 + (w * (0x1.9bf003bcfe7ffp-9 + (w * (0x1.0683620d3d184p-9 + (w * (0x1.55487c66a75b7p-10 + (w * (0x1.b6acc4549d153p-12 + (w * 0x1.a00bdef07b8f3p-11)))))))))))))))))))) + (z * ((-0x1.8d0a1d75b8cc8p-6) + (w * (0x1.ac9e1218c7a38p-7 + (w * (0x1.37d51b702629fp-9 + (w * ((-0x1.d6fc71b314569p-9) + (w * ((-0x1.2fc1280669ccdp-8) + (w * ((-0x1.eb7db97693023p-9) + (w * ((-0x1.5136fc3cd625ap-9) + (w * ((-0x1.7c85ee0c26f53p-10) + (w * ((-0x1.5b3920ff4a6e5p-10) + (w * (0x1.218a5c86d5f87p-12 + (w * (-0x1.0baa7bc867db4p-10))))))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_21[0] + (w * (SPLIT_MOMENT_21[2] + (w * (SPLIT_MOMENT_21[4] + (w * (SPLIT_MOMENT_21[6] + (w * (SPLIT_MOMENT_21[8] + (w * (SPLIT_MOMENT_21[10] + (w * (SPLIT_MOMENT_21[12] + (w * (SPLIT_MOMENT_21[14] + (w * (SPLIT_MOMENT_21[16] + (w * (SPLIT_MOMENT_21[18] + (w * SPLIT_MOMENT_21[20])))))))))))))))))))) + (z * (SPLIT_MOMENT_21[1] + (w * (SPLIT_MOMENT_21[3] + (w * (SPLIT_MOMENT_21[5] + (w * (SPLIT_MOMENT_21[7] + (w * (SPLIT_MOMENT_21[9] + (w * (SPLIT_MOMENT_21[11] + (w * (SPLIT_MOMENT_21[13] + (w * (SPLIT_MOMENT_21[15] + (w * (SPLIT_MOMENT_21[17] + (w * (SPLIT_MOMENT_21[19] + (w * SPLIT_MOMENT_21[21])))))))))))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed7e3p-3 + (w * ((-0x1.69e9b013e6e32p-7) + (w * ((-0x1.fef0b0c1e2afdp-8) + (w * (0x1.774b0dc9644eap-10 + (w * (0x1.27df14fe4846bp-8 + (w * (0x1.19d8a06a4c20ep-8 + (w * (0x1.9bf003bcfe7ffp-9 + (w * (0x1.0683620d3d184p-9 + (w * (0x1.55487c66a75b7p-10 + (w * (0x1.b6acc4549d153p-12 + (w * 0x1.a00bdef07b8f3p-11)))))))))))))))))))) + (z * ((-0x1.8d0a1d75b8cc8p-6) + (w * (0x1.ac9e1218c7a38p-7 + (w * (0x1.37d51b702629fp-9 + (w * ((-0x1.d6fc71b314569p-9) + (w * ((-0x1.2fc1280669ccdp-8) + (w * ((-0x1.eb7db97693023p-9) + (w * ((-0x1.5136fc3cd625ap-9) + (w * ((-0x1.7c85ee0c26f53p-10) + (w * ((-0x1.5b3920ff4a6e5p-10) + (w * (0x1.218a5c86d5f87p-12 + (w * (-0x1.0baa7bc867db4p-10))))))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_21[0] + (w * (SPLIT_MOMENT_21[2] + (w * (SPLIT_MOMENT_21[4] + (w * (SPLIT_MOMENT_21[6] + (w * (SPLIT_MOMENT_21[8] + (w * (SPLIT_MOMENT_21[10] + (w * (SPLIT_MOMENT_21[12] + (w * (SPLIT_MOMENT_21[14] + (w * (SPLIT_MOMENT_21[16] + (w * (SPLIT_MOMENT_21[18] + (w * SPLIT_MOMENT_21[20])))))))))))))))))))) + (z * (SPLIT_MOMENT_21[1] + (w * (SPLIT_MOMENT_21[3] + (w * (SPLIT_MOMENT_21[5] + (w * (SPLIT_MOMENT_21[7] + (w * (SPLIT_MOMENT_21[9] + (w * (SPLIT_MOMENT_21[11] + (w * (SPLIT_MOMENT_21[13] + (w * (SPLIT_MOMENT_21[15] + (w * (SPLIT_MOMENT_21[17] + (w * (SPLIT_MOMENT_21[19] + (w * SPLIT_MOMENT_21[21])))))))))))))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1461,21 +2171,21 @@ double contensou_split_moment_22(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed7e0p-3 + (w * ((-0x1.69e9b013da998p-7) + (w * ((-0x1.fef0b0d07235fp-8) + (w * (0x1.774b1b7ee5d76p-10 + (w * (0x1.27dea97a00f92p-8 + (w * (0x1.19e06714f15cbp-8 + (w * (0x1.9b3af8b694d89p-9 + (w * (0x1.0bd4d48cee80ap-9 + (w * (0x1.21b4f82048667p-10 + (w * (0x1.094ef39dc0b33p-10 + (w * ((-0x1.cd718833ad067p-13) + (w * 0x1.87df2bf52512bp-11)))))))))))))))))))))) + (z * ((-0x1.8d0a1d75b8130p-6) + (w * (0x1.ac9e1217289acp-7 + (w * (0x1.37d51d922f701p-9 + (w * ((-0x1.d6fcc3f82074ep-9) + (w * ((-0x1.2fbdc037c07b5p-8) + (w * ((-0x1.ebd4827b45f86p-9) + (w * ((-0x1.4e81815530634p-9) + (w * ((-0x1.97e1b7556c511p-10) + (w * ((-0x1.066f95c436618p-10) + (w * ((-0x1.2b5aca0a5785bp-12) + (w * (-0x1.3bf6df00e14f0p-11))))))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_22[0] + (w * (SPLIT_MOMENT_22[2] + (w * (SPLIT_MOMENT_22[4] + (w * (SPLIT_MOMENT_22[6] + (w * (SPLIT_MOMENT_22[8] + (w * (SPLIT_MOMENT_22[10] + (w * (SPLIT_MOMENT_22[12] + (w * (SPLIT_MOMENT_22[14] + (w * (SPLIT_MOMENT_22[16] + (w * (SPLIT_MOMENT_22[18] + (w * (SPLIT_MOMENT_22[20] + (w * SPLIT_MOMENT_22[22])))))))))))))))))))))) + (z * (SPLIT_MOMENT_22[1] + (w * (SPLIT_MOMENT_22[3] + (w * (SPLIT_MOMENT_22[5] + (w * (SPLIT_MOMENT_22[7] + (w * (SPLIT_MOMENT_22[9] + (w * (SPLIT_MOMENT_22[11] + (w * (SPLIT_MOMENT_22[13] + (w * (SPLIT_MOMENT_22[15] + (w * (SPLIT_MOMENT_22[17] + (w * (SPLIT_MOMENT_22[19] + (w * SPLIT_MOMENT_22[21])))))))))))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed7e0p-3 + (w * ((-0x1.69e9b013da998p-7) + (w * ((-0x1.fef0b0d07235fp-8) + (w * (0x1.774b1b7ee5d76p-10 + (w * (0x1.27dea97a00f92p-8 + (w * (0x1.19e06714f15cbp-8 + (w * (0x1.9b3af8b694d89p-9 + (w * (0x1.0bd4d48cee80ap-9 + (w * (0x1.21b4f82048667p-10 + (w * (0x1.094ef39dc0b33p-10 + (w * ((-0x1.cd718833ad067p-13) + (w * 0x1.87df2bf52512bp-11)))))))))))))))))))))) + (z * ((-0x1.8d0a1d75b8130p-6) + (w * (0x1.ac9e1217289acp-7 + (w * (0x1.37d51d922f701p-9 + (w * ((-0x1.d6fcc3f82074ep-9) + (w * ((-0x1.2fbdc037c07b5p-8) + (w * ((-0x1.ebd4827b45f86p-9) + (w * ((-0x1.4e81815530634p-9) + (w * ((-0x1.97e1b7556c511p-10) + (w * ((-0x1.066f95c436618p-10) + (w * ((-0x1.2b5aca0a5785bp-12) + (w * (-0x1.3bf6df00e14f0p-11))))))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_22[0] + (w * (SPLIT_MOMENT_22[2] + (w * (SPLIT_MOMENT_22[4] + (w * (SPLIT_MOMENT_22[6] + (w * (SPLIT_MOMENT_22[8] + (w * (SPLIT_MOMENT_22[10] + (w * (SPLIT_MOMENT_22[12] + (w * (SPLIT_MOMENT_22[14] + (w * (SPLIT_MOMENT_22[16] + (w * (SPLIT_MOMENT_22[18] + (w * (SPLIT_MOMENT_22[20] + (w * SPLIT_MOMENT_22[22])))))))))))))))))))))) + (z * (SPLIT_MOMENT_22[1] + (w * (SPLIT_MOMENT_22[3] + (w * (SPLIT_MOMENT_22[5] + (w * (SPLIT_MOMENT_22[7] + (w * (SPLIT_MOMENT_22[9] + (w * (SPLIT_MOMENT_22[11] + (w * (SPLIT_MOMENT_22[13] + (w * (SPLIT_MOMENT_22[15] + (w * (SPLIT_MOMENT_22[17] + (w * (SPLIT_MOMENT_22[19] + (w * SPLIT_MOMENT_22[21])))))))))))))))))))));
         const double om = pm * u;
         return om;
     }
@@ -1490,21 +2200,21 @@ double contensou_split_moment_23(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m_v = (1.0 - k) * (1.0 + k);
-        const double am = 0x1.2d97c7f3321d2p-4 * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
+        const double am = HERTZ_C_MOMENT[0] * (3.0 + (m_v * (2.0 + (m_v * 3.0))));
         return am;
     } else if (k <= 0x1.38d352e5096afp+498) {
         const double u = 1.0 / k;
         const double y = sqrt((k - 1.0) * (k + 1.0)) * u;
         const double z = y - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed7e1p-3 + (w * ((-0x1.69e9b013e03ffp-7) + (w * ((-0x1.fef0b0c985f14p-8) + (w * (0x1.774b14e3f7a9cp-10 + (w * (0x1.27dedd2213ab9p-8 + (w * (0x1.19dcb8e9849e4p-8 + (w * (0x1.9b8ea7d6f0e20p-9 + (w * (0x1.0971b5d72f1b1p-9 + (w * (0x1.381d3572ba35ep-10 + (w * (0x1.8ff001fc14229p-11 + (w * (0x1.90913aa116ab0p-13 + (w * 0x1.dc90d46c454a1p-12)))))))))))))))))))))) + (z * ((-0x1.8d0a1d75b803ep-6) + (w * (0x1.ac9e1217019b1p-7 + (w * (0x1.37d51dce9de82p-9 + (w * ((-0x1.d6fcceec54ffdp-9) + (w * ((-0x1.2fbd3164eebe8p-8) + (w * ((-0x1.ebe67354fe3a1p-9) + (w * ((-0x1.4dc6edcedd472p-9) + (w * ((-0x1.a1deed026e33ep-10) + (w * ((-0x1.b3453259fe5a7p-11) + (w * ((-0x1.92a7c9263c193p-11) + (w * (0x1.6f56704dcc9d2p-13 + (w * (-0x1.1e15c4f5f0cb5p-11))))))))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_23[0] + (w * (SPLIT_MOMENT_23[2] + (w * (SPLIT_MOMENT_23[4] + (w * (SPLIT_MOMENT_23[6] + (w * (SPLIT_MOMENT_23[8] + (w * (SPLIT_MOMENT_23[10] + (w * (SPLIT_MOMENT_23[12] + (w * (SPLIT_MOMENT_23[14] + (w * (SPLIT_MOMENT_23[16] + (w * (SPLIT_MOMENT_23[18] + (w * (SPLIT_MOMENT_23[20] + (w * SPLIT_MOMENT_23[22])))))))))))))))))))))) + (z * (SPLIT_MOMENT_23[1] + (w * (SPLIT_MOMENT_23[3] + (w * (SPLIT_MOMENT_23[5] + (w * (SPLIT_MOMENT_23[7] + (w * (SPLIT_MOMENT_23[9] + (w * (SPLIT_MOMENT_23[11] + (w * (SPLIT_MOMENT_23[13] + (w * (SPLIT_MOMENT_23[15] + (w * (SPLIT_MOMENT_23[17] + (w * (SPLIT_MOMENT_23[19] + (w * (SPLIT_MOMENT_23[21] + (w * SPLIT_MOMENT_23[23])))))))))))))))))))))));
         const double om = pm * u;
         return om;
     } else {
         const double u = 1.0 / k;
         const double z = 1.0 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double pm = (0x1.b58e1a79ed7e1p-3 + (w * ((-0x1.69e9b013e03ffp-7) + (w * ((-0x1.fef0b0c985f14p-8) + (w * (0x1.774b14e3f7a9cp-10 + (w * (0x1.27dedd2213ab9p-8 + (w * (0x1.19dcb8e9849e4p-8 + (w * (0x1.9b8ea7d6f0e20p-9 + (w * (0x1.0971b5d72f1b1p-9 + (w * (0x1.381d3572ba35ep-10 + (w * (0x1.8ff001fc14229p-11 + (w * (0x1.90913aa116ab0p-13 + (w * 0x1.dc90d46c454a1p-12)))))))))))))))))))))) + (z * ((-0x1.8d0a1d75b803ep-6) + (w * (0x1.ac9e1217019b1p-7 + (w * (0x1.37d51dce9de82p-9 + (w * ((-0x1.d6fcceec54ffdp-9) + (w * ((-0x1.2fbd3164eebe8p-8) + (w * ((-0x1.ebe67354fe3a1p-9) + (w * ((-0x1.4dc6edcedd472p-9) + (w * ((-0x1.a1deed026e33ep-10) + (w * ((-0x1.b3453259fe5a7p-11) + (w * ((-0x1.92a7c9263c193p-11) + (w * (0x1.6f56704dcc9d2p-13 + (w * (-0x1.1e15c4f5f0cb5p-11))))))))))))))))))))))));
+        const double pm = (SPLIT_MOMENT_23[0] + (w * (SPLIT_MOMENT_23[2] + (w * (SPLIT_MOMENT_23[4] + (w * (SPLIT_MOMENT_23[6] + (w * (SPLIT_MOMENT_23[8] + (w * (SPLIT_MOMENT_23[10] + (w * (SPLIT_MOMENT_23[12] + (w * (SPLIT_MOMENT_23[14] + (w * (SPLIT_MOMENT_23[16] + (w * (SPLIT_MOMENT_23[18] + (w * (SPLIT_MOMENT_23[20] + (w * SPLIT_MOMENT_23[22])))))))))))))))))))))) + (z * (SPLIT_MOMENT_23[1] + (w * (SPLIT_MOMENT_23[3] + (w * (SPLIT_MOMENT_23[5] + (w * (SPLIT_MOMENT_23[7] + (w * (SPLIT_MOMENT_23[9] + (w * (SPLIT_MOMENT_23[11] + (w * (SPLIT_MOMENT_23[13] + (w * (SPLIT_MOMENT_23[15] + (w * (SPLIT_MOMENT_23[17] + (w * (SPLIT_MOMENT_23[19] + (w * (SPLIT_MOMENT_23[21] + (w * SPLIT_MOMENT_23[23])))))))))))))))))))))));
         const double om = pm * u;
         return om;
     }

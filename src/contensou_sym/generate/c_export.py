@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import Sequence
 
 from .logarithm import log_statements
-from .straight_line import Compare, Const, Program, Var, Where, c_lines, expand, specialize
+from .straight_line import Compare, Const, Program, Var, Where, c_lines, c_table_lines, expand, specialize, tables
 
 __all__ = ["FILES", "header_source", "c_source", "write", "functions"]
 
@@ -167,8 +167,8 @@ def header_source() -> str:
 
 
 def c_source() -> str:
-    """Text of ``contensou.c``: each function returns NaN unless k ≥ 0, then one branch per range
-    of k, the program specialised to it.  On k ≤ 1 the force is the exact polynomial (1.3),
+    """Text of ``contensou.c``: the coefficient tables, then the functions; each returns NaN unless
+    k ≥ 0, then takes one branch per range of k, the program specialised to it.  On k ≤ 1 the force is the exact polynomial (1.3),
     F = (3π/32)·k·(4 − k²), evaluated as c·k·(3 + v) with v = (1 − k)(1 + k) and c = 3π/32
     rounded once:
 
@@ -182,9 +182,18 @@ def c_source() -> str:
         }
         if (k <= 0x1.0000000000000p+0) {
             const double f_v = (1.0 - k) * (1.0 + k);
-            const double af = 0x1.2d97c7f3321d2p-2 * (k * (3.0 + f_v));
+            const double af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v));
             return af;
     <BLANKLINE>
+
+    The constant is read from its table, written once at the top (every approximation's
+    coefficients likewise, as exact hexadecimal literals):
+
+    >>> start = text.index("static const double HERTZ_C_FORCE")
+    >>> print(text[start:text.index("};", start) + 2])
+    static const double HERTZ_C_FORCE[1] = {
+        0x1.2d97c7f3321d2p-2,
+    };
     >>> import sympy
     >>> float.fromhex("0x1.2d97c7f3321d2p-2") == float(sympy.N(3 * sympy.pi / 32, 40))
     True
@@ -195,10 +204,18 @@ def c_source() -> str:
              "#include <float.h>", "#include <math.h>", "", '#include "contensou.h"', "",
              "#if !defined(FLT_EVAL_METHOD) || FLT_EVAL_METHOD != 0",
              "#error \"contensou.c needs FLT_EVAL_METHOD == 0 (no extended-precision intermediates)\"",
-             "#endif", "", "#if defined(__clang__)", "#pragma STDC FP_CONTRACT OFF", "#endif"]
-    for cname, doc, prog, cuts in functions():
+             "#endif", "", "#if defined(__clang__)", "#pragma STDC FP_CONTRACT OFF", "#endif", ""]
+    fns = functions()
+    lines += ["/* The coefficient tables: one per approximation, each entry written once. */"]
+    lines += c_table_lines(tables(prog.body for _, _, prog, _ in fns), _table_notes())
+    for cname, doc, prog, cuts in fns:
         lines += _function(cname, doc, prog, cuts)
     return "\n".join(lines) + "\n"
+
+
+def _table_notes() -> dict[str, str]:
+    from . import friction_kernels as fk
+    return fk.table_notes()
 
 
 def write(folder: str | Path) -> list[Path]:

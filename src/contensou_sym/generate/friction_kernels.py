@@ -57,8 +57,9 @@ from ..derive.minimax import located_maximum, rounded
 from ..derive.symbols import k as K
 from . import _friction_kernel_data, stable_forms
 from .rounding import Bound, Interval, RoundingError, U, add_up, analyse, div_up, down, mul_up, slopes, up
-from .straight_line import (Const, Node, Program, Var, lift, array_lines, horner, horner2, maximum, minimum,
-                            product_error, scalar_lines, specialize, sqrt, where)
+from .straight_line import (Const, Node, Program, Var, lift, array_lines, coefficient_table, horner, horner2,
+                            maximum, minimum, product_error, scalar_lines, specialize, sqrt, table_lines, tables,
+                            where)
 
 __all__ = ["QUANTITIES", "DEGREES", "MODEL_TOL", "K_BIG", "COMPENSATION_GAIN", "FUNCTIONS", "Piece", "pieces",
            "inner_program", "outer_program", "plain_inner", "coefficients", "fit_data", "data_source", "committed_data_source",
@@ -72,6 +73,7 @@ MODEL_TOL = Fraction(1, 2**55)
 K_BIG = 2.0**32
 COMPENSATION_GAIN = 2  # an inner piece is compensated where that divides its a-priori bound by this much
 TAGS = {"force": "f", "moment": "m", "moment_about_ic": "h"}
+_QUANTITY_OF_TAG = {tag: name for name, tag in TAGS.items()}
 DMAX = float.fromhex("0x1.fffffffffffffp+1023")
 
 # (public name, quantities, docstring)
@@ -182,6 +184,33 @@ def coefficients(name: str) -> tuple[float, ...]:
     return tuple(_friction_kernel_data.FITS[name][1])
 
 
+def table_name(name: str, piece: str) -> str:
+    """The coefficient table of a piece: ``HERTZ_P_<QUANTITY>`` (k > 1: c0_hi, c0_lo, c_1, …, c_d of
+    P_q) or ``HERTZ_C_<QUANTITY>`` (k ≤ 1: the constant c of c·k^j·E(v), or c_hi, c_lo).
+
+    >>> table_name("moment_about_ic", "outer"), table_name("force", "inner")
+    ('HERTZ_P_MOMENT_ABOUT_IC', 'HERTZ_C_FORCE')
+    """
+    return f"HERTZ_{'P' if piece == 'outer' else 'C'}_{name.upper()}"
+
+
+def table_notes() -> dict[str, str]:
+    """One comment line per coefficient table, above it in the generated files.
+
+    >>> table_notes()["HERTZ_P_FORCE"]
+    'force, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 17; entries c0_hi, c0_lo, c_1, ..., c_17'
+    """
+    out = {}
+    for name in QUANTITIES:
+        d = DEGREES[name]
+        out[table_name(name, "outer")] = (f"{name}, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree {d}; "
+                                          f"entries c0_hi, c0_lo, c_1, ..., c_{d}")
+        form = stable_forms.inner_form(name)
+        kind = "c_hi, c_lo" if _inner_choice(name)[0] == "compensated" else "c"
+        out[table_name(name, "inner")] = f"{name}, k <= 1: c = {form.const} of c k^{form.j} E(v), as {kind}"
+    return out
+
+
 def data_problems() -> list[str]:
     """Re-check the committed fits without refitting: the maximum of each rounded polynomial's
     error located again at 50 digits must be the committed one (15 digits) and ≤ 2⁻⁵⁵, and the
@@ -288,7 +317,7 @@ def outer_prefix() -> list[tuple[str, Node]]:
 def outer_value(name: str) -> list[tuple[str, Node]]:
     """P_q(t) and the value: F = min(P, 1), M = (P/4)/d = P/(2k + S), M_h = P·k (output ``b<tag>``)."""
     tag = TAGS[name]
-    p = poly_nodes(coefficients(name), Var("z"), Var("w"))
+    p = poly_nodes(coefficient_table(table_name(name, "outer"), coefficients(name)), Var("z"), Var("w"))
     P = Var(f"p{tag}")
     value = {"force": minimum(P, 1.0), "moment": (0.25 * P) / Var("d"), "moment_about_ic": P * Var("k")}[name]
     return [(f"p{tag}", p), (f"b{tag}", value)]
@@ -345,7 +374,7 @@ def plain_inner(form: stable_forms.PolyForm, tag: str, k: Node = Var("k")) -> li
     >>> for line in scalar_lines(plain_inner(form, "h")):
     ...     print(line)
     h_v = k * k
-    ah = 0.07363107781851078 * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
+    ah = HERTZ_C_MOMENT_ABOUT_IC[0] * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
     """
     v = f"{tag}_v"
     vexpr = {"k2": k * k, "w_in": (1.0 - k) * (1.0 + k)}[form.var]
@@ -353,8 +382,8 @@ def plain_inner(form: stable_forms.PolyForm, tag: str, k: Node = Var("k")) -> li
     inner = k * E if form.j == 1 else E
     if form.j not in (0, 1):
         raise DerivationError(f"inner form with k^{form.j}")
-    c = float(sp.N(form.const, 40))
-    return [(v, vexpr), (f"a{tag}", Const(c) * inner)]
+    (c,) = coefficient_table(table_name(_QUANTITY_OF_TAG[tag], "inner"), (float(sp.N(form.const, 40)),))
+    return [(v, vexpr), (f"a{tag}", c * inner)]
 
 
 def _compensated(form: stable_forms.PolyForm, tag: str) -> list[tuple[str, Node]]:
@@ -382,10 +411,10 @@ def _compensated(form: stable_forms.PolyForm, tag: str) -> list[tuple[str, Node]
     elif form.j:
         raise DerivationError(f"inner form with k^{form.j}")
     body.append((f"{tag}_p", P))
-    c_hi = float(sp.N(form.const, 40))
-    c_lo = float(sp.N(form.const - sp.Rational(c_hi), 40))
+    hi = float(sp.N(form.const, 40))
+    c_hi, c_lo = coefficient_table(table_name(_QUANTITY_OF_TAG[tag], "inner"), (hi, float(sp.N(form.const - sp.Rational(hi), 40))))
     p = Var(f"{tag}_p")
-    body.append((f"a{tag}", Const(c_hi) * p + (product_error(c_hi, p) + Const(c_lo) * p)))
+    body.append((f"a{tag}", c_hi * p + (product_error(c_hi, p) + c_lo * p)))
     return body
 
 
@@ -422,14 +451,22 @@ def inner_program(names: tuple[str, ...]) -> Program:
     >>> for line in scalar_lines(prog.body):
     ...     print(line)
     f_v = (1.0 - k) * (1.0 + k)
-    af = 0.2945243112740431 * (k * (3.0 + f_v))
+    af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v))
     m_ph = k * k
     m_pl = product_error(k, k)
     m_wh = 1.0 - m_ph
     m_bb = m_wh - 1.0
     m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
     m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-    am = (0.07363107781851078 * m_p) + (product_error(0.07363107781851078, m_p) + (2.870265935501609e-18 * m_p))
+    am = (HERTZ_C_MOMENT[0] * m_p) + (product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
+
+    The constants come from the pieces' tables (:func:`table_name`), c_hi + c_lo = 3π/128 to 2⁻¹⁰⁰:
+
+    >>> from contensou_sym.generate.straight_line import tables
+    >>> (c_hi, c_lo), = tables([prog.body])["HERTZ_C_MOMENT"],
+    >>> with mpmath.workdps(40):
+    ...     bool(abs(mpmath.mpf(c_hi) + c_lo - 3 * mpmath.pi / 128) < 2.0**-100)
+    True
     """
     body: list[tuple[str, Node]] = []
     for nm in names:
@@ -953,6 +990,8 @@ from ._kernels import dekker_product_error, jit, product_error
 def _body() -> list[str]:
     edges = (1.0, K_BIG, float(stable_forms.PADE_BIG))
     lines: list[str] = ["", "", f"EDGES = {edges!r}  # where a piece ends or a clip starts (k = 1, K_BIG, the fits' far form)"]
+    used = tables(p.body for _, names, _ in FUNCTIONS for p in (inner_program(names), outer_program(names)))
+    lines += [""] + table_lines(used, table_notes())
     for fname, names, doc in FUNCTIONS:
         lines += ["", ""] + _loop_function(fname, names, doc)
         lines += ["", ""] + _scalar_function(fname, names, doc)

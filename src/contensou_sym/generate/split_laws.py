@@ -28,7 +28,8 @@ from . import _split_ladder_data
 from .friction_kernels import TAGS, plain_inner
 from .ladder_laws import float_up, proved_row_problems
 from .stable_forms import inner_form
-from .straight_line import Node, Program, Var, array_lines, horner2, maximum, minimum, scalar_lines, sqrt, where
+from .straight_line import (Node, Program, Var, array_lines, coefficient_table, horner2, maximum, minimum, scalar_lines,
+                            sqrt, table_lines, tables, where)
 
 __all__ = ["split_law", "split_ladder", "proved_max_error", "data_source", "committed_data_source", "data_problems",
            "centred_coeffs", "pairs", "numeric_source", "main", "CENTRE"]
@@ -240,15 +241,24 @@ def _outer(name: str, coeffs: Sequence[float]) -> list[tuple[str, Node]]:
     return [(f"p{tag}", P), (f"o{tag}", where(Var("k") <= 1.0, Var(f"a{tag}"), value))]
 
 
+def table_name(name: str, degree: int) -> str:
+    """The coefficient table of the split law of ``degree`` for ``name``: its P in z = y − centre.
+
+    >>> table_name("moment", 12)
+    'SPLIT_MOMENT_12'
+    """
+    return f"SPLIT_{name.upper()}_{degree}"
+
+
 def split_program(parts: Sequence[tuple[str, Sequence[float]]]) -> Program:
     """The branch-free program of split laws (quantity, coefficients in z) sharing y: k ≤ 1 the
     exact polynomial, k > 1 P(y) or P(y)/k, both computed and one selected (so that the loop
-    vectorises)."""
+    vectorises).  The coefficients are read from the law's table (:func:`table_name`)."""
     body = _prefix()
     for name, _ in parts:
         body += list(_inner(name))
     for name, coeffs in parts:
-        body += _outer(name, coeffs)
+        body += _outer(name, coefficient_table(table_name(name, len(coeffs) - 1), coeffs))
     return Program(("k",), tuple(body), tuple(f"o{TAGS[name]}" for name, _ in parts))
 
 
@@ -313,9 +323,10 @@ def numeric_source() -> str:
             "the measured argmax; proved: max_rel is a proved bound.",
             "PAIRS: (force degree, moment degree) with a kernel friction_split_<df>_<dm>_loop(k, out_f, out_m)",
             "/ _array(k) -> (F, M) computing y once.",
-            '"""', "# fmt: off", "# ruff: noqa", "import math", "", "import numpy", "", "from ._kernels import jit", "",
-            "LAWS = ("]
-    body = []
+            '"""', "# fmt: off", "# ruff: noqa", "import math", "", "import numpy", "", "from ._kernels import jit"]
+    laws = ["LAWS = ("]
+    body: list[str] = []
+    programs: list[tuple[str, Program]] = []
     rows = []
     coeffs_of = {}
     for name in QUANTITY_NAMES:
@@ -329,15 +340,23 @@ def numeric_source() -> str:
             row = (key, law.name, name, law.degree, coeffs, proved_max_error(name, law.degree), kmax, float(CENTRE), True)
             rows.append(row)
             coeffs_of[name, law.degree] = coeffs
-            head.append(f"    {row!r},")
-            body += _kernel_text(key.replace(":", "_"), split_program([(name, coeffs)]))
-    head.append(")")
+            laws.append("    " + repr(row).replace(repr(coeffs), table_name(name, law.degree), 1) + ",")
+            programs.append((key.replace(":", "_"), split_program([(name, coeffs)])))
+    laws.append(")")
     both = pairs(rows)
-    head += ["", f"PAIRS = {tuple(both)!r}"]
+    laws += ["", f"PAIRS = {tuple(both)!r}"]
     for df, dm in both:
-        body += _kernel_text(f"friction_split_{df}_{dm}",
-                             split_program([("force", coeffs_of["force", df]), ("moment", coeffs_of["moment", dm])]))
-    return "\n".join(head + body) + "\n"
+        programs.append((f"friction_split_{df}_{dm}",
+                         split_program([("force", coeffs_of["force", df]), ("moment", coeffs_of["moment", dm])])))
+    used = tables(prog.body for _, prog in programs)
+    shared = [t for t in used if not t.startswith("SPLIT_")]   # the k <= 1 constants of the exact kernels
+    head += [f"from ._friction_generated import {', '.join(shared)}", ""]
+    head += table_lines({t: v for t, v in used.items() if t.startswith("SPLIT_")},
+                        {table_name(n, d): f"{n}, split law of degree {d}: P(z), z = y - {CENTRE}; entries c_0, ..., c_{d}"
+                         for n, d in coeffs_of})
+    for fname, prog in programs:
+        body += _kernel_text(fname, prog)
+    return "\n".join(head + [""] + laws + body) + "\n"
 
 
 NUMERIC_PATH = Path(__file__).resolve().parents[1] / "numeric" / "_split_laws_generated.py"

@@ -24,7 +24,7 @@ import math
 from dataclasses import dataclass
 from typing import Iterable, Sequence, Union
 
-__all__ = ["Node", "Var", "Const", "Bin", "Call", "Compare", "Where", "Program", "var", "const", "sqrt", "minimum",
+__all__ = ["Node", "Var", "Const", "Coef", "coefficient_table", "tables", "table_lines", "c_table_lines", "Bin", "Call", "Compare", "Where", "Program", "var", "const", "sqrt", "minimum",
            "maximum", "product_error", "where", "horner", "horner2", "scalar_lines", "array_lines", "c_lines",
            "operation_count", "specialize", "expand", "log", "CALLS"]
 
@@ -83,6 +83,32 @@ class Const(Node):
     """
 
     value: float
+
+
+@dataclass(frozen=True, eq=False)
+class Coef(Const):
+    """Entry ``index`` of the coefficient table ``table`` (a float64 constant): printed as
+    ``table[index]``, so that an approximation's coefficients are written once, in its table
+    (:func:`table_lines`, :func:`c_table_lines`), however many kernels evaluate it.  Every
+    analysis sees the :class:`Const` it is.
+
+    >>> c = coefficient_table("P_DEMO", (0.5, -0.25))
+    >>> scalar_expr(c[0] + var("x") * c[1]), c_expr(c[1]), c[1].value
+    ('P_DEMO[0] + (x * P_DEMO[1])', 'P_DEMO[1]', -0.25)
+    """
+
+    table: str = ""
+    index: int = 0
+
+
+def coefficient_table(name: str, values: Sequence[float]) -> tuple[Coef, ...]:
+    """The entries of the table ``name`` holding ``values`` (float64, in order), as :class:`Coef`
+    nodes.
+
+    >>> [scalar_expr(c) for c in coefficient_table("T", (1.0, 2.0))]
+    ['T[0]', 'T[1]']
+    """
+    return tuple(Coef(float(v), name, i) for i, v in enumerate(values))
 
 
 @dataclass(frozen=True, eq=False)
@@ -478,6 +504,8 @@ class _Printer:
     def expr(self, e: Node) -> str:
         if isinstance(e, Var):
             return self.name(e.name)
+        if isinstance(e, Coef):
+            return f"{e.table}[{e.index}]"
         if isinstance(e, Const):
             s = self.float_text(e.value)
             return f"({s})" if s.startswith("-") else s
@@ -586,6 +614,87 @@ def c_lines(body: Sequence[tuple[str, Node]], indent: str = "") -> list[str]:
 
 def c_expr(e: Node) -> str:
     return _C().expr(e)
+
+
+def tables(bodies: Iterable[Sequence[tuple[str, Node]]]) -> dict[str, tuple[float, ...]]:
+    """{table name: its values} of every :class:`Coef` in the assignments of ``bodies``, in order of
+    first use; a table must be used consistently (one value per index) and whole (no index
+    missing), else ``ValueError``.
+
+    >>> c = coefficient_table("P", (3.0, 2.0, 1.0))
+    >>> tables([[("y", c[0] + var("x") * (c[1] + var("x") * c[2]))], [("u", c[2] * var("x"))]])
+    {'P': (3.0, 2.0, 1.0)}
+    >>> tables([[("y", c[0] + c[2])]])
+    Traceback (most recent call last):
+        ...
+    ValueError: coefficient table P: index 1 unused
+    """
+    found: dict[str, dict[int, float]] = {}
+
+    def visit(e: Node) -> None:
+        if isinstance(e, Coef):
+            entries = found.setdefault(e.table, {})
+            if entries.setdefault(e.index, e.value) != e.value:
+                raise ValueError(f"coefficient table {e.table}: two values at index {e.index}")
+        for child in _children(e):
+            visit(child)
+
+    for body in bodies:
+        for _, e in body:
+            visit(e)
+    out = {}
+    for name, entries in found.items():
+        missing = sorted(set(range(max(entries) + 1)) - set(entries))
+        if missing:
+            raise ValueError(f"coefficient table {name}: index {missing[0]} unused")
+        out[name] = tuple(entries[i] for i in range(len(entries)))
+    return out
+
+
+def table_lines(tabs: dict[str, tuple[float, ...]], notes: dict[str, str] | None = None) -> list[str]:
+    """Python: one tuple per table (numba reads a global tuple as a constant), its note above it.
+
+    >>> print("\\n".join(table_lines({"P": (0.5, -0.1)}, {"P": "P(z) = 0.5 - 0.1 z"})))
+    # P(z) = 0.5 - 0.1 z
+    P = (
+        0.5,
+        -0.1,
+    )
+    """
+    lines = []
+    for name, values in tabs.items():
+        if notes and name in notes:
+            lines.append(f"# {notes[name]}")
+        lines += [f"{name} = ("] + [f"    {_python_float(v)}," for v in values] + [")"]
+    return lines
+
+
+def c_table_lines(tabs: dict[str, tuple[float, ...]], notes: dict[str, str] | None = None) -> list[str]:
+    """C99: one ``static const double`` array per table, exact hexadecimal literals.
+
+    >>> print("\\n".join(c_table_lines({"P": (0.5, -0.1)}, {"P": "P(z) = 0.5 - 0.1 z"})))
+    /* P(z) = 0.5 - 0.1 z */
+    static const double P[2] = {
+        0x1.0000000000000p-1,
+        -0x1.999999999999ap-4,
+    };
+    """
+    lines = []
+    for name, values in tabs.items():
+        if notes and name in notes:
+            lines.append(f"/* {notes[name]} */")
+        lines += [f"static const double {name}[{len(values)}] = {{"] + [f"    {v.hex()}," for v in values] + ["};"]
+    return lines
+
+
+def _children(e: Node) -> tuple[Node, ...]:
+    if isinstance(e, (Bin, Compare)):
+        return (e.a, e.b)
+    if isinstance(e, Call):
+        return e.args
+    if isinstance(e, Where):
+        return (e.cond, e.a, e.b)
+    return ()
 
 
 def operation_count(body: Sequence[tuple[str, Node]]) -> dict[str, int]:

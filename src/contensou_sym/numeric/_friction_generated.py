@@ -34,6 +34,85 @@ from ._kernels import dekker_product_error, jit, product_error
 
 EDGES = (1.0, 4294967296.0, 1.0715086071862673e+301)  # where a piece ends or a clip starts (k = 1, K_BIG, the fits' far form)
 
+# force, k <= 1: c = 3*pi/32 of c k^1 E(v), as c
+HERTZ_C_FORCE = (
+    0.2945243112740431,
+)
+# force, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 17; entries c0_hi, c0_lo, c_1, ..., c_17
+HERTZ_P_FORCE = (
+    0.9056051708131474,
+    6.698288705432075e-18,
+    0.10034244290416139,
+    0.13966865843175266,
+    0.061640332214092916,
+    0.019389579943707855,
+    0.010372725385573272,
+    0.0032056262691798187,
+    0.0016145748087860378,
+    0.0005385921671373767,
+    0.00025021496502195375,
+    8.932934978937281e-05,
+    3.909926280966382e-05,
+    1.4631858424871823e-05,
+    6.167597263687057e-06,
+    2.3338689086358995e-06,
+    9.57617550599773e-07,
+    4.598186965181432e-07,
+    1.9071558906851365e-07,
+)
+# moment, k <= 1: c = 3*pi/128 of c k^0 E(v), as c_hi, c_lo
+HERTZ_C_MOMENT = (
+    0.07363107781851078,
+    2.870265935501609e-18,
+)
+# moment, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 16; entries c0_hi, c0_lo, c_1, ..., c_16
+HERTZ_P_MOMENT = (
+    0.5182774917618481,
+    -1.9749307941297454e-17,
+    0.15754515606969446,
+    0.008922570161786934,
+    0.0030627121654001085,
+    0.005853797519380972,
+    -0.0014770719898319494,
+    0.0011862633664379198,
+    -0.0003079918010058399,
+    0.00017388529235820636,
+    -4.267015191396075e-05,
+    2.206811697168491e-05,
+    -4.9589190413413145e-06,
+    2.5987949886923266e-06,
+    -5.108861728041458e-07,
+    2.9179593694658916e-07,
+    -5.161949213862747e-08,
+    3.772271424031352e-08,
+)
+# moment_about_ic, k <= 1: c = 3*pi/128 of c k^0 E(v), as c
+HERTZ_C_MOMENT_ABOUT_IC = (
+    0.07363107781851078,
+)
+# moment_about_ic, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 17; entries c0_hi, c0_lo, c_1, ..., c_17
+HERTZ_P_MOMENT_ABOUT_IC = (
+    1.0870022929297942,
+    6.615077016831202e-18,
+    -0.08292439868189577,
+    -0.12869777064022472,
+    -0.08149686346780101,
+    -0.03943861052954105,
+    -0.01780034694589571,
+    -0.007932926767367428,
+    -0.0033649871322074805,
+    -0.001444830919709081,
+    -0.0006008219862772393,
+    -0.00025252998240064535,
+    -0.00010408427375953902,
+    -4.321478591610391e-05,
+    -1.7728917611689297e-05,
+    -7.160027581327655e-06,
+    -2.9042594484659225e-06,
+    -1.4733460749482767e-06,
+    -6.201670550447115e-07,
+)
+
 
 @jit
 def force_loop(karr, out0):
@@ -43,14 +122,14 @@ def force_loop(karr, out0):
         k = karr[i]
         bad += not k >= 0.0
         f_v = (1.0 - k) * (1.0 + k)
-        af = 0.2945243112740431 * (k * (3.0 + f_v))
+        af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v))
         kc = min(max(k, 1.0), 4294967296.0)
         S = math.sqrt((kc - 1.0) * (kc + 1.0))
         d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
         s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
         z = 0.5 - s
         w = z * z
-        pf = 0.9056051708131474 + ((6.698288705432075e-18 + (w * (0.13966865843175266 + (w * (0.019389579943707855 + (w * (0.0032056262691798187 + (w * (0.0005385921671373767 + (w * (8.932934978937281e-05 + (w * (1.4631858424871823e-05 + (w * (2.3338689086358995e-06 + (w * 4.598186965181432e-07)))))))))))))))) + (z * (0.10034244290416139 + (w * (0.061640332214092916 + (w * (0.010372725385573272 + (w * (0.0016145748087860378 + (w * (0.00025021496502195375 + (w * (3.909926280966382e-05 + (w * (6.167597263687057e-06 + (w * (9.57617550599773e-07 + (w * 1.9071558906851365e-07))))))))))))))))))
+        pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
         bf = min(pf, 1.0)
         out0[i] = af if k <= 1.0 else bf
     return bad
@@ -60,14 +139,14 @@ def force_loop(karr, out0):
 def force_scalar(k):
     """F/(Nf), eq. (1.3) at one float k >= 0 (the arithmetic of force_loop)."""
     f_v = (1.0 - k) * (1.0 + k)
-    af = 0.2945243112740431 * (k * (3.0 + f_v))
+    af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v))
     kc = min(max(k, 1.0), 4294967296.0)
     S = math.sqrt((kc - 1.0) * (kc + 1.0))
     d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
     s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
     z = 0.5 - s
     w = z * z
-    pf = 0.9056051708131474 + ((6.698288705432075e-18 + (w * (0.13966865843175266 + (w * (0.019389579943707855 + (w * (0.0032056262691798187 + (w * (0.0005385921671373767 + (w * (8.932934978937281e-05 + (w * (1.4631858424871823e-05 + (w * (2.3338689086358995e-06 + (w * 4.598186965181432e-07)))))))))))))))) + (z * (0.10034244290416139 + (w * (0.061640332214092916 + (w * (0.010372725385573272 + (w * (0.0016145748087860378 + (w * (0.00025021496502195375 + (w * (3.909926280966382e-05 + (w * (6.167597263687057e-06 + (w * (9.57617550599773e-07 + (w * 1.9071558906851365e-07))))))))))))))))))
+    pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
     bf = min(pf, 1.0)
     return (af if k <= 1.0 else bf)
 
@@ -85,7 +164,7 @@ def force_array(k):
 
 def _piece_force_array_0(k):
     f_v = (1.0 - k) * (1.0 + k)
-    af = 0.2945243112740431 * (k * (3.0 + f_v))
+    af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v))
     return (af,)
 
 
@@ -95,7 +174,7 @@ def _piece_force_array_1(k):
     s = 0.5 / ((k + S) * d)
     z = 0.5 - s
     w = z * z
-    pf = 0.9056051708131474 + ((6.698288705432075e-18 + (w * (0.13966865843175266 + (w * (0.019389579943707855 + (w * (0.0032056262691798187 + (w * (0.0005385921671373767 + (w * (8.932934978937281e-05 + (w * (1.4631858424871823e-05 + (w * (2.3338689086358995e-06 + (w * 4.598186965181432e-07)))))))))))))))) + (z * (0.10034244290416139 + (w * (0.061640332214092916 + (w * (0.010372725385573272 + (w * (0.0016145748087860378 + (w * (0.00025021496502195375 + (w * (3.909926280966382e-05 + (w * (6.167597263687057e-06 + (w * (9.57617550599773e-07 + (w * 1.9071558906851365e-07))))))))))))))))))
+    pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
     bf = numpy.minimum(pf, 1.0)
     return (bf,)
 
@@ -103,7 +182,7 @@ def _piece_force_array_1(k):
 def _piece_force_array_2(k):
     z = 0.5 - 0.0
     w = z * z
-    pf = 0.9056051708131474 + ((6.698288705432075e-18 + (w * (0.13966865843175266 + (w * (0.019389579943707855 + (w * (0.0032056262691798187 + (w * (0.0005385921671373767 + (w * (8.932934978937281e-05 + (w * (1.4631858424871823e-05 + (w * (2.3338689086358995e-06 + (w * 4.598186965181432e-07)))))))))))))))) + (z * (0.10034244290416139 + (w * (0.061640332214092916 + (w * (0.010372725385573272 + (w * (0.0016145748087860378 + (w * (0.00025021496502195375 + (w * (3.909926280966382e-05 + (w * (6.167597263687057e-06 + (w * (9.57617550599773e-07 + (w * 1.9071558906851365e-07))))))))))))))))))
+    pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
     bf = numpy.minimum(pf, 1.0)
     return (bf,)
 
@@ -121,14 +200,14 @@ def moment_loop(karr, out0):
         m_bb = m_wh - 1.0
         m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
         m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-        am = (0.07363107781851078 * m_p) + (product_error(0.07363107781851078, m_p) + (2.870265935501609e-18 * m_p))
+        am = (HERTZ_C_MOMENT[0] * m_p) + (product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
         kc = min(max(k, 1.0), 4294967296.0)
         S = math.sqrt((kc - 1.0) * (kc + 1.0))
         d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
         s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
         z = 0.5 - s
         w = z * z
-        pm = 0.5182774917618481 + (((-1.9749307941297454e-17) + (w * (0.008922570161786934 + (w * (0.005853797519380972 + (w * (0.0011862633664379198 + (w * (0.00017388529235820636 + (w * (2.206811697168491e-05 + (w * (2.5987949886923266e-06 + (w * (2.9179593694658916e-07 + (w * 3.772271424031352e-08)))))))))))))))) + (z * (0.15754515606969446 + (w * (0.0030627121654001085 + (w * ((-0.0014770719898319494) + (w * ((-0.0003079918010058399) + (w * ((-4.267015191396075e-05) + (w * ((-4.9589190413413145e-06) + (w * ((-5.108861728041458e-07) + (w * (-5.161949213862747e-08)))))))))))))))))
+        pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
         bm = (0.25 * pm) / d
         out0[i] = am if k <= 1.0 else bm
     return bad
@@ -143,14 +222,14 @@ def moment_scalar(k):
     m_bb = m_wh - 1.0
     m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
     m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-    am = (0.07363107781851078 * m_p) + (product_error(0.07363107781851078, m_p) + (2.870265935501609e-18 * m_p))
+    am = (HERTZ_C_MOMENT[0] * m_p) + (product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
     kc = min(max(k, 1.0), 4294967296.0)
     S = math.sqrt((kc - 1.0) * (kc + 1.0))
     d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
     s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
     z = 0.5 - s
     w = z * z
-    pm = 0.5182774917618481 + (((-1.9749307941297454e-17) + (w * (0.008922570161786934 + (w * (0.005853797519380972 + (w * (0.0011862633664379198 + (w * (0.00017388529235820636 + (w * (2.206811697168491e-05 + (w * (2.5987949886923266e-06 + (w * (2.9179593694658916e-07 + (w * 3.772271424031352e-08)))))))))))))))) + (z * (0.15754515606969446 + (w * (0.0030627121654001085 + (w * ((-0.0014770719898319494) + (w * ((-0.0003079918010058399) + (w * ((-4.267015191396075e-05) + (w * ((-4.9589190413413145e-06) + (w * ((-5.108861728041458e-07) + (w * (-5.161949213862747e-08)))))))))))))))))
+    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
     bm = (0.25 * pm) / d
     return (am if k <= 1.0 else bm)
 
@@ -173,7 +252,7 @@ def _piece_moment_array_0(k):
     m_bb = m_wh - 1.0
     m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
     m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-    am = (0.07363107781851078 * m_p) + (dekker_product_error(0.07363107781851078, m_p) + (2.870265935501609e-18 * m_p))
+    am = (HERTZ_C_MOMENT[0] * m_p) + (dekker_product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
     return (am,)
 
 
@@ -183,7 +262,7 @@ def _piece_moment_array_1(k):
     s = 0.5 / ((k + S) * d)
     z = 0.5 - s
     w = z * z
-    pm = 0.5182774917618481 + (((-1.9749307941297454e-17) + (w * (0.008922570161786934 + (w * (0.005853797519380972 + (w * (0.0011862633664379198 + (w * (0.00017388529235820636 + (w * (2.206811697168491e-05 + (w * (2.5987949886923266e-06 + (w * (2.9179593694658916e-07 + (w * 3.772271424031352e-08)))))))))))))))) + (z * (0.15754515606969446 + (w * (0.0030627121654001085 + (w * ((-0.0014770719898319494) + (w * ((-0.0003079918010058399) + (w * ((-4.267015191396075e-05) + (w * ((-4.9589190413413145e-06) + (w * ((-5.108861728041458e-07) + (w * (-5.161949213862747e-08)))))))))))))))))
+    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
     bm = (0.25 * pm) / d
     return (bm,)
 
@@ -192,7 +271,7 @@ def _piece_moment_array_2(k):
     d = 0.75 * k
     z = 0.5 - 0.0
     w = z * z
-    pm = 0.5182774917618481 + (((-1.9749307941297454e-17) + (w * (0.008922570161786934 + (w * (0.005853797519380972 + (w * (0.0011862633664379198 + (w * (0.00017388529235820636 + (w * (2.206811697168491e-05 + (w * (2.5987949886923266e-06 + (w * (2.9179593694658916e-07 + (w * 3.772271424031352e-08)))))))))))))))) + (z * (0.15754515606969446 + (w * (0.0030627121654001085 + (w * ((-0.0014770719898319494) + (w * ((-0.0003079918010058399) + (w * ((-4.267015191396075e-05) + (w * ((-4.9589190413413145e-06) + (w * ((-5.108861728041458e-07) + (w * (-5.161949213862747e-08)))))))))))))))))
+    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
     bm = (0.25 * pm) / d
     return (bm,)
 
@@ -205,14 +284,14 @@ def moment_about_ic_loop(karr, out0):
         k = karr[i]
         bad += not k >= 0.0
         h_v = k * k
-        ah = 0.07363107781851078 * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
+        ah = HERTZ_C_MOMENT_ABOUT_IC[0] * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
         kc = min(max(k, 1.0), 4294967296.0)
         S = math.sqrt((kc - 1.0) * (kc + 1.0))
         d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
         s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
         z = 0.5 - s
         w = z * z
-        ph = 1.0870022929297942 + ((6.615077016831202e-18 + (w * ((-0.12869777064022472) + (w * ((-0.03943861052954105) + (w * ((-0.007932926767367428) + (w * ((-0.001444830919709081) + (w * ((-0.00025252998240064535) + (w * ((-4.321478591610391e-05) + (w * ((-7.160027581327655e-06) + (w * (-1.4733460749482767e-06))))))))))))))))) + (z * ((-0.08292439868189577) + (w * ((-0.08149686346780101) + (w * ((-0.01780034694589571) + (w * ((-0.0033649871322074805) + (w * ((-0.0006008219862772393) + (w * ((-0.00010408427375953902) + (w * ((-1.7728917611689297e-05) + (w * ((-2.9042594484659225e-06) + (w * (-6.201670550447115e-07)))))))))))))))))))
+        ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))))
         bh = ph * k
         out0[i] = ah if k <= 1.0 else bh
     return bad
@@ -222,14 +301,14 @@ def moment_about_ic_loop(karr, out0):
 def moment_about_ic_scalar(k):
     """M_h/(Nf eps) about the instantaneous centre at one float k >= 0 (the arithmetic of moment_about_ic_loop)."""
     h_v = k * k
-    ah = 0.07363107781851078 * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
+    ah = HERTZ_C_MOMENT_ABOUT_IC[0] * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
     kc = min(max(k, 1.0), 4294967296.0)
     S = math.sqrt((kc - 1.0) * (kc + 1.0))
     d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
     s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
     z = 0.5 - s
     w = z * z
-    ph = 1.0870022929297942 + ((6.615077016831202e-18 + (w * ((-0.12869777064022472) + (w * ((-0.03943861052954105) + (w * ((-0.007932926767367428) + (w * ((-0.001444830919709081) + (w * ((-0.00025252998240064535) + (w * ((-4.321478591610391e-05) + (w * ((-7.160027581327655e-06) + (w * (-1.4733460749482767e-06))))))))))))))))) + (z * ((-0.08292439868189577) + (w * ((-0.08149686346780101) + (w * ((-0.01780034694589571) + (w * ((-0.0033649871322074805) + (w * ((-0.0006008219862772393) + (w * ((-0.00010408427375953902) + (w * ((-1.7728917611689297e-05) + (w * ((-2.9042594484659225e-06) + (w * (-6.201670550447115e-07)))))))))))))))))))
+    ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))))
     bh = ph * k
     return (ah if k <= 1.0 else bh)
 
@@ -247,7 +326,7 @@ def moment_about_ic_array(k):
 
 def _piece_moment_about_ic_array_0(k):
     h_v = k * k
-    ah = 0.07363107781851078 * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
+    ah = HERTZ_C_MOMENT_ABOUT_IC[0] * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
     return (ah,)
 
 
@@ -257,7 +336,7 @@ def _piece_moment_about_ic_array_1(k):
     s = 0.5 / ((k + S) * d)
     z = 0.5 - s
     w = z * z
-    ph = 1.0870022929297942 + ((6.615077016831202e-18 + (w * ((-0.12869777064022472) + (w * ((-0.03943861052954105) + (w * ((-0.007932926767367428) + (w * ((-0.001444830919709081) + (w * ((-0.00025252998240064535) + (w * ((-4.321478591610391e-05) + (w * ((-7.160027581327655e-06) + (w * (-1.4733460749482767e-06))))))))))))))))) + (z * ((-0.08292439868189577) + (w * ((-0.08149686346780101) + (w * ((-0.01780034694589571) + (w * ((-0.0033649871322074805) + (w * ((-0.0006008219862772393) + (w * ((-0.00010408427375953902) + (w * ((-1.7728917611689297e-05) + (w * ((-2.9042594484659225e-06) + (w * (-6.201670550447115e-07)))))))))))))))))))
+    ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))))
     bh = ph * k
     return (bh,)
 
@@ -265,7 +344,7 @@ def _piece_moment_about_ic_array_1(k):
 def _piece_moment_about_ic_array_2(k):
     z = 0.5 - 0.0
     w = z * z
-    ph = 1.0870022929297942 + ((6.615077016831202e-18 + (w * ((-0.12869777064022472) + (w * ((-0.03943861052954105) + (w * ((-0.007932926767367428) + (w * ((-0.001444830919709081) + (w * ((-0.00025252998240064535) + (w * ((-4.321478591610391e-05) + (w * ((-7.160027581327655e-06) + (w * (-1.4733460749482767e-06))))))))))))))))) + (z * ((-0.08292439868189577) + (w * ((-0.08149686346780101) + (w * ((-0.01780034694589571) + (w * ((-0.0033649871322074805) + (w * ((-0.0006008219862772393) + (w * ((-0.00010408427375953902) + (w * ((-1.7728917611689297e-05) + (w * ((-2.9042594484659225e-06) + (w * (-6.201670550447115e-07)))))))))))))))))))
+    ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))))
     bh = ph * k
     return (bh,)
 
@@ -278,23 +357,23 @@ def friction_loop(karr, out0, out1):
         k = karr[i]
         bad += not k >= 0.0
         f_v = (1.0 - k) * (1.0 + k)
-        af = 0.2945243112740431 * (k * (3.0 + f_v))
+        af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v))
         m_ph = k * k
         m_pl = product_error(k, k)
         m_wh = 1.0 - m_ph
         m_bb = m_wh - 1.0
         m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
         m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-        am = (0.07363107781851078 * m_p) + (product_error(0.07363107781851078, m_p) + (2.870265935501609e-18 * m_p))
+        am = (HERTZ_C_MOMENT[0] * m_p) + (product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
         kc = min(max(k, 1.0), 4294967296.0)
         S = math.sqrt((kc - 1.0) * (kc + 1.0))
         d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
         s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
         z = 0.5 - s
         w = z * z
-        pf = 0.9056051708131474 + ((6.698288705432075e-18 + (w * (0.13966865843175266 + (w * (0.019389579943707855 + (w * (0.0032056262691798187 + (w * (0.0005385921671373767 + (w * (8.932934978937281e-05 + (w * (1.4631858424871823e-05 + (w * (2.3338689086358995e-06 + (w * 4.598186965181432e-07)))))))))))))))) + (z * (0.10034244290416139 + (w * (0.061640332214092916 + (w * (0.010372725385573272 + (w * (0.0016145748087860378 + (w * (0.00025021496502195375 + (w * (3.909926280966382e-05 + (w * (6.167597263687057e-06 + (w * (9.57617550599773e-07 + (w * 1.9071558906851365e-07))))))))))))))))))
+        pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
         bf = min(pf, 1.0)
-        pm = 0.5182774917618481 + (((-1.9749307941297454e-17) + (w * (0.008922570161786934 + (w * (0.005853797519380972 + (w * (0.0011862633664379198 + (w * (0.00017388529235820636 + (w * (2.206811697168491e-05 + (w * (2.5987949886923266e-06 + (w * (2.9179593694658916e-07 + (w * 3.772271424031352e-08)))))))))))))))) + (z * (0.15754515606969446 + (w * (0.0030627121654001085 + (w * ((-0.0014770719898319494) + (w * ((-0.0003079918010058399) + (w * ((-4.267015191396075e-05) + (w * ((-4.9589190413413145e-06) + (w * ((-5.108861728041458e-07) + (w * (-5.161949213862747e-08)))))))))))))))))
+        pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
         bm = (0.25 * pm) / d
         out0[i] = af if k <= 1.0 else bf
         out1[i] = am if k <= 1.0 else bm
@@ -305,23 +384,23 @@ def friction_loop(karr, out0, out1):
 def friction_scalar(k):
     """(F/(Nf), M/(Nf eps)) sharing the common work at one float k >= 0 (the arithmetic of friction_loop)."""
     f_v = (1.0 - k) * (1.0 + k)
-    af = 0.2945243112740431 * (k * (3.0 + f_v))
+    af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v))
     m_ph = k * k
     m_pl = product_error(k, k)
     m_wh = 1.0 - m_ph
     m_bb = m_wh - 1.0
     m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
     m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-    am = (0.07363107781851078 * m_p) + (product_error(0.07363107781851078, m_p) + (2.870265935501609e-18 * m_p))
+    am = (HERTZ_C_MOMENT[0] * m_p) + (product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
     kc = min(max(k, 1.0), 4294967296.0)
     S = math.sqrt((kc - 1.0) * (kc + 1.0))
     d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
     s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
     z = 0.5 - s
     w = z * z
-    pf = 0.9056051708131474 + ((6.698288705432075e-18 + (w * (0.13966865843175266 + (w * (0.019389579943707855 + (w * (0.0032056262691798187 + (w * (0.0005385921671373767 + (w * (8.932934978937281e-05 + (w * (1.4631858424871823e-05 + (w * (2.3338689086358995e-06 + (w * 4.598186965181432e-07)))))))))))))))) + (z * (0.10034244290416139 + (w * (0.061640332214092916 + (w * (0.010372725385573272 + (w * (0.0016145748087860378 + (w * (0.00025021496502195375 + (w * (3.909926280966382e-05 + (w * (6.167597263687057e-06 + (w * (9.57617550599773e-07 + (w * 1.9071558906851365e-07))))))))))))))))))
+    pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
     bf = min(pf, 1.0)
-    pm = 0.5182774917618481 + (((-1.9749307941297454e-17) + (w * (0.008922570161786934 + (w * (0.005853797519380972 + (w * (0.0011862633664379198 + (w * (0.00017388529235820636 + (w * (2.206811697168491e-05 + (w * (2.5987949886923266e-06 + (w * (2.9179593694658916e-07 + (w * 3.772271424031352e-08)))))))))))))))) + (z * (0.15754515606969446 + (w * (0.0030627121654001085 + (w * ((-0.0014770719898319494) + (w * ((-0.0003079918010058399) + (w * ((-4.267015191396075e-05) + (w * ((-4.9589190413413145e-06) + (w * ((-5.108861728041458e-07) + (w * (-5.161949213862747e-08)))))))))))))))))
+    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
     bm = (0.25 * pm) / d
     return (af if k <= 1.0 else bf), (am if k <= 1.0 else bm)
 
@@ -340,14 +419,14 @@ def friction_array(k):
 
 def _piece_friction_array_0(k):
     f_v = (1.0 - k) * (1.0 + k)
-    af = 0.2945243112740431 * (k * (3.0 + f_v))
+    af = HERTZ_C_FORCE[0] * (k * (3.0 + f_v))
     m_ph = k * k
     m_pl = dekker_product_error(k, k)
     m_wh = 1.0 - m_ph
     m_bb = m_wh - 1.0
     m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
     m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-    am = (0.07363107781851078 * m_p) + (dekker_product_error(0.07363107781851078, m_p) + (2.870265935501609e-18 * m_p))
+    am = (HERTZ_C_MOMENT[0] * m_p) + (dekker_product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
     return (af, am,)
 
 
@@ -357,9 +436,9 @@ def _piece_friction_array_1(k):
     s = 0.5 / ((k + S) * d)
     z = 0.5 - s
     w = z * z
-    pf = 0.9056051708131474 + ((6.698288705432075e-18 + (w * (0.13966865843175266 + (w * (0.019389579943707855 + (w * (0.0032056262691798187 + (w * (0.0005385921671373767 + (w * (8.932934978937281e-05 + (w * (1.4631858424871823e-05 + (w * (2.3338689086358995e-06 + (w * 4.598186965181432e-07)))))))))))))))) + (z * (0.10034244290416139 + (w * (0.061640332214092916 + (w * (0.010372725385573272 + (w * (0.0016145748087860378 + (w * (0.00025021496502195375 + (w * (3.909926280966382e-05 + (w * (6.167597263687057e-06 + (w * (9.57617550599773e-07 + (w * 1.9071558906851365e-07))))))))))))))))))
+    pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
     bf = numpy.minimum(pf, 1.0)
-    pm = 0.5182774917618481 + (((-1.9749307941297454e-17) + (w * (0.008922570161786934 + (w * (0.005853797519380972 + (w * (0.0011862633664379198 + (w * (0.00017388529235820636 + (w * (2.206811697168491e-05 + (w * (2.5987949886923266e-06 + (w * (2.9179593694658916e-07 + (w * 3.772271424031352e-08)))))))))))))))) + (z * (0.15754515606969446 + (w * (0.0030627121654001085 + (w * ((-0.0014770719898319494) + (w * ((-0.0003079918010058399) + (w * ((-4.267015191396075e-05) + (w * ((-4.9589190413413145e-06) + (w * ((-5.108861728041458e-07) + (w * (-5.161949213862747e-08)))))))))))))))))
+    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
     bm = (0.25 * pm) / d
     return (bf, bm,)
 
@@ -368,9 +447,9 @@ def _piece_friction_array_2(k):
     d = 0.75 * k
     z = 0.5 - 0.0
     w = z * z
-    pf = 0.9056051708131474 + ((6.698288705432075e-18 + (w * (0.13966865843175266 + (w * (0.019389579943707855 + (w * (0.0032056262691798187 + (w * (0.0005385921671373767 + (w * (8.932934978937281e-05 + (w * (1.4631858424871823e-05 + (w * (2.3338689086358995e-06 + (w * 4.598186965181432e-07)))))))))))))))) + (z * (0.10034244290416139 + (w * (0.061640332214092916 + (w * (0.010372725385573272 + (w * (0.0016145748087860378 + (w * (0.00025021496502195375 + (w * (3.909926280966382e-05 + (w * (6.167597263687057e-06 + (w * (9.57617550599773e-07 + (w * 1.9071558906851365e-07))))))))))))))))))
+    pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
     bf = numpy.minimum(pf, 1.0)
-    pm = 0.5182774917618481 + (((-1.9749307941297454e-17) + (w * (0.008922570161786934 + (w * (0.005853797519380972 + (w * (0.0011862633664379198 + (w * (0.00017388529235820636 + (w * (2.206811697168491e-05 + (w * (2.5987949886923266e-06 + (w * (2.9179593694658916e-07 + (w * 3.772271424031352e-08)))))))))))))))) + (z * (0.15754515606969446 + (w * (0.0030627121654001085 + (w * ((-0.0014770719898319494) + (w * ((-0.0003079918010058399) + (w * ((-4.267015191396075e-05) + (w * ((-4.9589190413413145e-06) + (w * ((-5.108861728041458e-07) + (w * (-5.161949213862747e-08)))))))))))))))))
+    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
     bm = (0.25 * pm) / d
     return (bf, bm,)
 
