@@ -222,6 +222,40 @@ def test_numpy_fallback_gives_the_same_numbers():
     assert abs(float(out[1]) / cn.trajectory(0.07, 1.0, 2.0, 3.0)[1] - 1) <= 1e-13
 
 
+HARD_STOP_CASES = [
+    (1.0, 1.0, 5e-320), (0.01, 5e-324, 1e-300),   # k0 subnormal; u0 the least subnormal (scaled: k0 ~ 1e21)
+    (1e-4, 1e-310, 1.0), (0.2, 1.0, 0.2 * np.cosh(39.9)),   # above the cap; the last z-panel nearly whole
+    (0.7, 1.0, 0.7 * np.cosh(1.0)), (1e-8, 1.0, 1.0), (0.9, 1e200, 3e199),   # a z-panel edge; μ → 0; huge speeds
+]
+
+
+@pytest.mark.parametrize("mu, u0, v0", HARD_STOP_CASES)
+def test_stop_time_at_hard_points_against_the_reference(mu, u0, v0):
+    # the backend's path: the compiled loop under numba, else the NumPy quadrature
+    got = cn.stop_time(mu, u0, v0)
+    ref = reference.stop_time(mu, u0, v0, law="exact", dps=20)
+    assert abs(got - ref) <= 1e-12 * ref, (got, ref, float(abs(got - ref) / ref))
+
+
+@pytest.mark.skipif(not sim._compiled(), reason="the compiled path needs numba")
+def test_compiled_stop_time_agrees_with_the_numpy_quadrature(monkeypatch):
+    # k0 from 1e-300 to 1e300 (both sides of every z-panel and of the cap), μ down to 1e-8, the
+    # z-panel edges themselves and the hard points
+    rng = np.random.default_rng(23)
+    n = 4000
+    mu = 10 ** rng.uniform(-8, 0, n)
+    q = 10 ** rng.uniform(-300, 300, n)
+    u0 = np.where(q < 1, 1.0, 1.0 / q) * 10 ** rng.uniform(-3, 3, n)
+    edges = np.array(sim._Z_EDGES)
+    mu = np.concatenate([mu, np.full(edges.size, 0.3), [c[0] for c in HARD_STOP_CASES]])
+    u0 = np.concatenate([u0, np.ones(edges.size), [c[1] for c in HARD_STOP_CASES]])
+    v0 = np.concatenate([u0[:n] * q, 0.3 * np.cosh(edges), [c[2] for c in HARD_STOP_CASES]])
+    fast = cn.stop_time(mu, u0, v0)
+    monkeypatch.setattr(sim, "_compiled", lambda: False)
+    slow = cn.stop_time(mu, u0, v0)
+    assert np.all(np.isfinite(fast)) and np.max(np.abs(fast / slow - 1)) <= 1e-13
+
+
 @pytest.mark.parametrize("law", ["euler", 3, None])
 def test_bad_law(law):
     with pytest.raises(ValueError, match="law"):

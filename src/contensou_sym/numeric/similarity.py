@@ -1,4 +1,4 @@
-"""The rolling sphere under any friction law, by the similarity reduction (float64, NumPy only).
+"""The rolling sphere under any friction law, by the similarity reduction (float64).
 
 Eq. (2.6) for a law F(k), M(k) of k = v/(μu) (u = R|ω_z|, v the slip speed, τ = (3πNf/(2m)) t):
 
@@ -34,6 +34,11 @@ interpolating polynomial).  :func:`stop_time`, :func:`trajectory` and :func:`sli
 validated, broadcast float64 arrays of interior points (u_0, v_0 > 0) scaled so that
 max(u_0, v_0) ∈ [1/2, 1); :mod:`contensou_sym.numeric.sphere` does the validation, the scaling
 and the axes.
+
+τ* under the exact law has a compiled path (numba, ``_kernels.BACKEND == "numba"``): the same
+quadrature one point at a time, with k, tanh z, ln cosh z and the law's F, M tabulated once at the
+nodes of every whole z-panel and of the left part for k_L = 1 (only α, β, c and the exponentials
+depend on μ).  Other laws, :func:`solve` and the NumPy backend use the array code below.
 """
 
 from __future__ import annotations
@@ -539,6 +544,10 @@ def _compiled() -> bool:
 
 def stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> np.ndarray:
     """τ* for interior points (u_0, v_0 > 0), arrays of one shape (scaled: max(u_0, v_0) ∈ [1/2, 1)).
+
+    τ* = C H(k_0) + (time above the cap), eq. (2.6) reduced as in the module docstring.  Under the
+    exact law with numba this is the compiled loop :func:`_exact_stop_time_loop` (to ~1e−15 of the
+    NumPy quadrature of :func:`_pass`, which every other law and the NumPy backend use).
 
     :func:`contensou_sym.numeric.sphere.stop_time` calls it, so the values are the same (for
     u_0 = v_0 = 1/2 under the exact law, half of 33.168379093446 …, against the mpmath reference):

@@ -327,7 +327,7 @@ def stop_time(mu, u0, v0, law="exact"):
     """Slip time τ* of the sphere: the τ at which u = Rω_z and v reach 0 together, eq. (2.6).
 
     Any law: τ* = C H(k_0) of the similarity reduction (:mod:`.similarity`), the time integral
-    ∫ u β d ln k along the orbit.  Padé law: τ* = u_0 T(v_0/u_0) with
+    ∫ u β d ln k along the orbit (under the exact law compiled when numba is the backend).  Padé law: τ* = u_0 T(v_0/u_0) with
     T(q) = 16/(5μ) + (3π/7)q + (24/(5μ))(1 − ₂F₁(1, e; 1+s; −bq/a)) (:mod:`contensou_sym.similarity`).
     On the axes τ* = 3πv_0/(7F(∞)) (u_0 = 0) and 3πu_0/(5μM(0)) (v_0 = 0): 3πv_0/7 and
     16u_0/(5μ) for (1.3)/(1.5) and for the fits.
