@@ -43,14 +43,12 @@ depend on μ).  Other laws, :func:`solve` and the NumPy backend use the array co
 
 from __future__ import annotations
 
-import math
 from functools import lru_cache
 from typing import Any, Callable, NamedTuple
 
 import numpy as np
 
-from ._friction_generated import friction_scalar
-from ._kernels import BACKEND, jit
+from ._kernels import BACKEND
 from ._sphere_generated import orbit_rates, orbit_rates_at_zero
 
 __all__ = ["LawFunctions", "law_functions", "stop_time", "solve", "Solution", "quadrature_cost"]
@@ -393,6 +391,7 @@ class _ExactNodes(NamedTuple):
     zF: np.ndarray       # F, M at k
     zM: np.ndarray
     lk_cap: float        # ln cosh 40
+    k_tiny: float        # the least k at which the law is evaluated
 
 
 @lru_cache(maxsize=None)
@@ -406,126 +405,15 @@ def _exact_nodes(n: int, edges: tuple[float, ...]) -> _ExactNodes:
     zF, zM = _exact_pair(zk.ravel())
     return _ExactNodes(r.x, r.w, np.ascontiguousarray(r.S.T), np.ascontiguousarray(r.B), lx,
                        np.log(0.5 + r.x / 2), lF, lM, e, zk, np.tanh(z), _ln_cosh(z),
-                       zF.reshape(z.shape), zM.reshape(z.shape), float(_ln_cosh(np.array(edges[-1]))))
+                       zF.reshape(z.shape), zM.reshape(z.shape), float(_ln_cosh(np.array(edges[-1]))), _K_TINY)
 
 
-_rates = jit(orbit_rates)
+@lru_cache(maxsize=None)
+def _loop() -> Callable:
+    """The compiled loop (:mod:`._similarity_loop`), imported on first use with the generated law."""
+    from ._similarity_loop import stop_time_loop
 
-
-@jit
-def _matvec_add(St, f, scale, base, out):  # pragma: no cover - compiled
-    """out_i = base + scale Σ_j S_ij f_j: c at the nodes of a panel (the integral of its interpolant)."""
-    n = f.shape[0]
-    for i in range(n):
-        out[i] = 0.0
-    for j in range(n):
-        fj = f[j]
-        for i in range(n):
-            out[i] += St[j, i] * fj
-    for i in range(n):
-        out[i] = base + scale * out[i]
-
-
-@jit
-def _exact_stop_time_loop(mu, u0, v0, a0, b0, a_inf, b_inf, x, w, St, B, lx, ln_xb, lF, lM,
-                          edges, zk, zth, zlk, zF, zM, lk_cap, out):  # pragma: no cover - compiled
-    """τ* of :func:`_pass` under the exact law, one point at a time (the same quadrature: the left
-    part on [0, k_L], the z-panels, the closed form above cosh 40); the law at the nodes of the
-    tables where k_L = 1 and where a z-panel is whole, :func:`friction_scalar` elsewhere."""
-    n = x.shape[0]
-    P = edges.shape[0] - 1
-    f = np.empty(2 * n)
-    beta = np.empty(2 * n)
-    q = np.empty(n)
-    cz = np.empty(n)
-    ln2 = math.log(2.0)
-    for p_ in range(mu.shape[0]):
-        m, a, b = mu[p_], a0[p_], b0[p_]
-        y0 = math.log(v0[p_]) - math.log(m) - math.log(u0[p_])
-        yL = min(y0, 0.0)
-        kL = math.exp(yL)
-        # --- [0, k_L] in x = t/k_L: dc/dx = (α − α_0)/x
-        for j in range(2 * n):
-            if yL == 0.0:
-                k, F, M = lx[j], lF[j], lM[j]
-            else:
-                k = max(kL * lx[j], _K_TINY)
-                F, M = friction_scalar(k)
-            al, be = _rates(k, m, F, M)
-            f[j] = (al - a) / lx[j]
-            beta[j] = be
-        c_half = 0.0
-        c_end = 0.0
-        for j in range(n):
-            c_half += f[j] * w[j]
-        c_half *= 0.5
-        for j in range(n):
-            c_end += f[n + j] * w[j]
-        c_end = c_half + 0.5 * c_end
-        # ∫_0^{1/2} x^(α_0 − 1) g dx by the product rule for x^(α_0): m_k = ∫_0^1 x^(α_0) P̃_k
-        _matvec_add(St, f[:n], 0.5, 0.0, cz)
-        half_a0 = math.exp(-a * ln2)
-        mk = 1.0 / (a + 1.0)
-        sa = 0.0
-        for i in range(n):
-            q[i] = (math.exp(cz[i]) * beta[i] - b) / (0.5 * x[i])
-        for kk in range(n):
-            wk = 0.0
-            for i in range(n):
-                wk += B[kk, i] * q[i]
-            sa += mk * wk
-            mk *= (a - kk) / (a + kk + 2.0)
-        _matvec_add(St, f[n:], 0.5, c_half, cz)
-        sb = 0.0
-        for i in range(n):
-            sb += w[i] * math.exp((a - 1.0) * ln_xb[i] + cz[i]) * beta[n + i]
-        J = b * math.expm1(-a * ln2) / a + half_a0 * 0.5 * sa + 0.5 * sb
-        # --- z-panels, z = arccosh k: dc/dz = (α − α_0) tanh z, H integrand k^(α_0) e^c β tanh z
-        if y0 > 700.0:
-            z0 = y0 + ln2
-        else:
-            z0 = math.acosh(math.exp(max(y0, 0.0)))
-        c = c_end
-        H = 0.0
-        for p in range(P):
-            lo = edges[p]
-            if not z0 > lo:
-                break
-            whole = z0 >= edges[p + 1]
-            d = min(z0, edges[p + 1]) - lo
-            for j in range(n):
-                if whole:
-                    k, th, lk, F, M = zk[p, j], zth[p, j], zlk[p, j], zF[p, j], zM[p, j]
-                else:
-                    z = lo + d * x[j]
-                    k, th = math.cosh(z), math.tanh(z)
-                    lk = z + math.log1p(math.exp(-2.0 * z)) - ln2
-                    F, M = friction_scalar(k)
-                al, be = _rates(k, m, F, M)
-                f[j] = (al - a) * th
-                q[j] = a * lk
-                beta[j] = be * th
-            tot = 0.0
-            for j in range(n):
-                tot += f[j] * w[j]
-            _matvec_add(St, f[:n], d, c, cz)
-            h = 0.0
-            for j in range(n):
-                h += w[j] * (math.exp(q[j] + cz[j]) * beta[j])
-            H += d * h
-            c = c + d * tot
-        # --- above the cap: u = u_0 (k/k_0)^α_∞, time (v_0/μ) β_∞ (1 − (K/k_0)^(1+α_∞))/(1 + α_∞)
-        lnu = math.log(u0[p_])
-        top = 0.0
-        lkc = y0
-        if z0 > edges[P]:
-            lkc = lk_cap
-            ln_rho = lk_cap - y0
-            lnu += a_inf[p_] * ln_rho
-            top = (v0[p_] / m) * b_inf[p_] / (1.0 + a_inf[p_]) * -math.expm1((1.0 + a_inf[p_]) * ln_rho)
-        lnC = lnu - a * lkc - c
-        lnCL = lnu - c + a * (yL - lkc)
-        out[p_] = top + math.exp(lnCL) * (b / a + J) + math.exp(lnC) * H
+    return stop_time_loop
 
 
 def _exact_stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> np.ndarray:
@@ -533,20 +421,20 @@ def _exact_stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.n
     rates = Rates(law, mu)
     t = _exact_nodes(_N, _Z_EDGES)
     out = np.empty(mu.size)
-    _exact_stop_time_loop(mu, u0, v0, rates.a0, rates.b0, rates.a_inf, rates.b_inf, *t, out)
+    _loop()(mu, u0, v0, rates.a0, rates.b0, rates.a_inf, rates.b_inf, *t, out)
     return out
 
 
 def _compiled() -> bool:
     """The compiled loop is used: numba is the backend and imports (not the Python fallback)."""
-    return BACKEND == "numba" and _exact_stop_time_loop.dispatcher is not _exact_stop_time_loop.py_func
+    return BACKEND == "numba" and _loop().dispatcher is not _loop().py_func
 
 
 def stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> np.ndarray:
     """τ* for interior points (u_0, v_0 > 0), arrays of one shape (scaled: max(u_0, v_0) ∈ [1/2, 1)).
 
     τ* = C H(k_0) + (time above the cap), eq. (2.6) reduced as in the module docstring.  Under the
-    exact law with numba this is the compiled loop :func:`_exact_stop_time_loop` (to ~1e−15 of the
+    exact law with numba this is the compiled loop of :mod:`._similarity_loop` (to ~1e−15 of the
     NumPy quadrature of :func:`_pass`, which every other law and the NumPy backend use).
 
     :func:`contensou_sym.numeric.sphere.stop_time` calls it, so the values are the same (for
