@@ -78,7 +78,10 @@ def stop_time_loop(mu, u0, v0, a0, b0, a_inf, b_inf, x, w, St, B, lx, ln_xb, lF,
         for j in range(n):
             c_end += f[n + j] * w[j]
         c_end = c_half + 0.5 * c_end
-        # ∫_0^{1/2} x^(α_0 − 1) g dx by the product rule for x^(α_0): m_k = ∫_0^1 x^(α_0) P̃_k
+        # Ĵ = β_0 (2^(−α_0) − 1)/α_0 + 2^(−α_0) ½ Σ W_i (g(x_i/2) − β_0)/(x_i/2)
+        #     + ½ Σ w_i x_i'^(α_0 − 1) g(x_i'),  g = e^c β, x' = 1/2 + x/2,
+        # W the product rule for x^(α_0): Σ_i W_i h_i = Σ_k m_k (B h)_k,
+        # m_k = ∫_0^1 x^(α_0) P̃_k = m_(k−1) (α_0 − k + 1)/(α_0 + k + 1)
         _matvec_add(St, f[:n], 0.5, 0.0, cz)
         half_a0 = math.exp(-a * ln2)
         mk = 1.0 / (a + 1.0)
@@ -139,6 +142,7 @@ def stop_time_loop(mu, u0, v0, a0, b0, a_inf, b_inf, x, w, St, B, lx, ln_xb, lF,
             ln_rho = lk_cap - y0
             lnu += a_inf[p_] * ln_rho
             top = (v0[p_] / m) * b_inf[p_] / (1.0 + a_inf[p_]) * -math.expm1((1.0 + a_inf[p_]) * ln_rho)
+        # τ* = (time above the cap) + C k_L^(α_0) (β_0/α_0 + Ĵ) + C Σ_panels, C k_L^(α_0) in logs
         lnC = lnu - a * lkc - c
         lnCL = lnu - c + a * (yL - lkc)
         out[p_] = top + math.exp(lnCL) * (b / a + J) + math.exp(lnC) * H

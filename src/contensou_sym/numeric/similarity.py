@@ -405,7 +405,8 @@ def _exact_nodes(n: int, edges: tuple[float, ...]) -> _ExactNodes:
     zF, zM = _exact_pair(zk.ravel())
     return _ExactNodes(r.x, r.w, np.ascontiguousarray(r.S.T), np.ascontiguousarray(r.B), lx,
                        np.log(0.5 + r.x / 2), lF, lM, e, zk, np.tanh(z), _ln_cosh(z),
-                       zF.reshape(z.shape), zM.reshape(z.shape), float(_ln_cosh(np.array(edges[-1]))), _K_TINY)
+                       zF.reshape(z.shape), zM.reshape(z.shape), float(_ln_cosh(np.array(edges[-1]))),
+                       _K_TINY)
 
 
 @lru_cache(maxsize=None)
