@@ -1,4 +1,4 @@
-"""The rolling sphere under any friction law, by the similarity reduction (float64, NumPy only).
+"""The rolling sphere under any friction law, by the similarity reduction (float64).
 
 Eq. (2.6) for a law F(k), M(k) of k = v/(μu) (u = R|ω_z|, v the slip speed, τ = (3πNf/(2m)) t):
 
@@ -34,6 +34,11 @@ interpolating polynomial).  :func:`stop_time`, :func:`trajectory` and :func:`sli
 validated, broadcast float64 arrays of interior points (u_0, v_0 > 0) scaled so that
 max(u_0, v_0) ∈ [1/2, 1); :mod:`contensou_sym.numeric.sphere` does the validation, the scaling
 and the axes.
+
+τ* under the exact law has a compiled path (numba, ``_kernels.BACKEND == "numba"``): the same
+quadrature one point at a time, with k, tanh z, ln cosh z and the law's F, M tabulated once at the
+nodes of every whole z-panel and of the left part for k_L = 1 (only α, β, c and the exponentials
+depend on μ).  Other laws, :func:`solve` and the NumPy backend use the array code below.
 """
 
 from __future__ import annotations
@@ -43,6 +48,7 @@ from typing import Any, Callable, NamedTuple
 
 import numpy as np
 
+from ._kernels import BACKEND
 from ._sphere_generated import orbit_rates, orbit_rates_at_zero
 
 __all__ = ["LawFunctions", "law_functions", "stop_time", "solve", "Solution", "quadrature_cost"]
@@ -365,8 +371,72 @@ def _pass(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> 
                  top_time, tstar)
 
 
+class _ExactNodes(NamedTuple):
+    """What the exact law's τ* needs that does not depend on the point: the rule, and at the nodes
+    of the left part for k_L = 1 (k = x) and of every full z-panel (k = cosh z) the law's F, M,
+    with tanh z and ln cosh z.  Arrays of float64 for the compiled loop."""
+
+    x: np.ndarray        # (N,) nodes on [0, 1]
+    w: np.ndarray        # (N,) weights
+    St: np.ndarray       # (N, N) S transposed: St[j, i] = ∫_0^{x_i} ℓ_j
+    B: np.ndarray        # (N, N) Legendre coefficients from node values
+    lx: np.ndarray       # (2N,) the left nodes x/2, 1/2 + x/2
+    ln_xb: np.ndarray    # (N,) ln(1/2 + x/2)
+    lF: np.ndarray       # (2N,) F, M at k = lx
+    lM: np.ndarray
+    edges: np.ndarray    # (P + 1,) the z-panel edges
+    zk: np.ndarray       # (P, N) k = cosh z at the nodes z = z_a + (z_b − z_a) x of each panel
+    zth: np.ndarray      # tanh z
+    zlk: np.ndarray      # ln cosh z
+    zF: np.ndarray       # F, M at k
+    zM: np.ndarray
+    lk_cap: float        # ln cosh 40
+    k_tiny: float        # the least k at which the law is evaluated
+
+
+@lru_cache(maxsize=None)
+def _exact_nodes(n: int, edges: tuple[float, ...]) -> _ExactNodes:
+    r = quadrature_rule(n)
+    lx = np.concatenate([r.x / 2, 0.5 + r.x / 2])
+    lF, lM = _exact_pair(lx)
+    e = np.asarray(edges)
+    z = e[:-1, None] + (e[1:] - e[:-1])[:, None] * r.x        # the nodes of _panel for z_0 ≥ z_b
+    zk = np.cosh(z)
+    zF, zM = _exact_pair(zk.ravel())
+    return _ExactNodes(r.x, r.w, np.ascontiguousarray(r.S.T), np.ascontiguousarray(r.B), lx,
+                       np.log(0.5 + r.x / 2), lF, lM, e, zk, np.tanh(z), _ln_cosh(z),
+                       zF.reshape(z.shape), zM.reshape(z.shape), float(_ln_cosh(np.array(edges[-1]))),
+                       _K_TINY)
+
+
+@lru_cache(maxsize=None)
+def _loop() -> Callable:
+    """The compiled loop (:mod:`._similarity_loop`), imported on first use with the generated law."""
+    from ._similarity_loop import stop_time_loop
+
+    return stop_time_loop
+
+
+def _exact_stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> np.ndarray:
+    """τ* of :func:`_pass` under the exact law by the compiled loop (flat float64 arrays)."""
+    rates = Rates(law, mu)
+    t = _exact_nodes(_N, _Z_EDGES)
+    out = np.empty(mu.size)
+    _loop()(mu, u0, v0, rates.a0, rates.b0, rates.a_inf, rates.b_inf, *t, out)
+    return out
+
+
+def _compiled() -> bool:
+    """The compiled loop is used: numba is the backend and imports (not the Python fallback)."""
+    return BACKEND == "numba" and _loop().dispatcher is not _loop().py_func
+
+
 def stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray) -> np.ndarray:
     """τ* for interior points (u_0, v_0 > 0), arrays of one shape (scaled: max(u_0, v_0) ∈ [1/2, 1)).
+
+    τ* = C H(k_0) + (time above the cap), eq. (2.6) reduced as in the module docstring.  Under the
+    exact law with numba this is the compiled loop of :mod:`._similarity_loop` (to ~1e−15 of the
+    NumPy quadrature of :func:`_pass`, which every other law and the NumPy backend use).
 
     :func:`contensou_sym.numeric.sphere.stop_time` calls it, so the values are the same (for
     u_0 = v_0 = 1/2 under the exact law, half of 33.168379093446 …, against the mpmath reference):
@@ -382,7 +452,10 @@ def stop_time(law: LawFunctions, mu: np.ndarray, u0: np.ndarray, v0: np.ndarray)
     True
     """
     shape = np.shape(mu)
-    return _pass(law, *(np.ravel(a) for a in (mu, u0, v0))).tstar.reshape(shape)
+    flat = [np.ravel(a).astype(np.float64) for a in (mu, u0, v0)]
+    if law.pair is _exact_pair and _compiled():
+        return _exact_stop_time(law, *flat).reshape(shape)
+    return _pass(law, *flat).tstar.reshape(shape)
 
 
 def quadrature_cost(law_cost: int) -> int:
