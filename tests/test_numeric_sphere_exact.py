@@ -20,6 +20,7 @@ import contensou_sym.numeric as cn
 from contensou_sym import reference
 from contensou_sym.numeric import laws
 from contensou_sym.numeric import similarity as sim
+from contensou_sym.numeric import sphere
 
 EPS = np.finfo(float).eps
 PADE_LAW = laws.Law("pade (1.4)/(1.6)", 0.5, None, laws.ladder("force")[0], laws.ladder("moment")[0])
@@ -273,3 +274,17 @@ def test_bad_input(kwargs, name):
         cn.trajectory(tau=1.0, **kwargs)
     with pytest.raises(ValueError, match="tau"):
         cn.trajectory(0.1, 1, 1, -1.0)
+
+
+def test_quadrature_refuses_mu_whose_square_is_subnormal():
+    """Below 2^-500 the rates' μ² would be subnormal (μ = 1e-160 gave τ* wrong in the 4th digit):
+    the quadrature laws raise, the Padé closed form still answers; at 2^-500 τ* holds to 1e-14."""
+    mu = sphere.MU_MIN_QUADRATURE
+    for u0, v0 in ((1.0, 1.0), (1e-3, 1e3)):
+        tau = sphere.stop_time(mu, u0, v0)
+        ref = reference.stop_time(mu, u0, v0, dps=20)
+        assert abs(tau - ref) < 1e-14 * ref
+    for fn, args in ((sphere.stop_time, ()), (sphere.trajectory, (1.0,)), (sphere.slip_distance, (1.0,))):
+        with pytest.raises(ValueError, match=r"mu must be at least 2\*\*-500"):
+            fn(np.array([0.1, 1e-160]), 1.0, 1.0, *args)
+    assert np.isfinite(sphere.stop_time(1e-160, 1.0, 1.0, law="pade"))

@@ -44,10 +44,13 @@ from ._sphere_generated import AXIS_PIVOT, AXIS_SLIP, PADE_F_DENOMINATOR, PADE_M
 from .hypergeometric import slip_hyp2f1
 from ._validate import as_float_array, broadcast, restore
 
-__all__ = ["stop_time", "trajectory", "orbit", "slip_distance", "motion", "Motion", "MU_MAX"]
+__all__ = ["stop_time", "trajectory", "orbit", "slip_distance", "motion", "Motion", "MU_MAX", "MU_MIN_QUADRATURE"]
 
 #: Largest μ = ε/R accepted (physically ε ≪ R; the closed form needs μ² < 14/5).
 MU_MAX = 1.0
+#: Least μ the quadrature of a law accepts (the Padé closed form takes any μ > 0): the rates α of
+#: the similarity reduction carry μ², which is subnormal below 2^-511 and loses its digits there
+MU_MIN_QUADRATURE = 2.0**-500
 
 _ZETA_SMALL = np.log(1 / 20)   # series in ζ below, in 1/ζ above ln 20
 _ZETA_LARGE = np.log(20.0)
@@ -246,10 +249,21 @@ def _inputs(mu, u0, v0, *extra):
     return broadcast(**named)
 
 
-def _law(law) -> _sim.LawFunctions | None:
-    """None for the Padé closed form, else the law's functions for the quadrature."""
+def _law(law, mu: np.ndarray) -> _sim.LawFunctions | None:
+    """None for the Padé closed form, else the law's functions for the quadrature (which needs
+    μ ≥ MU_MIN_QUADRATURE).
+
+    >>> _law("exact", np.array([0.1, 1e-160]))
+    Traceback (most recent call last):
+        ...
+    ValueError: mu must be at least 2**-500 (3.05e-151) for law='exact' (the quadrature's rates carry μ², subnormal below that), got min 1e-160; law='pade' (the closed form) takes it
+    """
     if isinstance(law, str) and law == "pade":
         return None
+    if np.size(mu) and float(np.min(mu)) < MU_MIN_QUADRATURE:
+        raise ValueError(f"mu must be at least 2**-500 ({MU_MIN_QUADRATURE:.3g}) for law={law!r} (the quadrature's "
+                         f"rates carry μ², subnormal below that), got min {float(np.min(mu))!r}; law='pade' "
+                         "(the closed form) takes it")
     return _sim.law_functions(law)
 
 
@@ -364,7 +378,7 @@ def stop_time(mu, u0, v0, law="exact"):
     ValueError: mu must be at most 1.0 (μ = ε/R), got max 2.0
     """
     mu_, u0_, v0_ = _inputs(mu, u0, v0)
-    lf = _law(law)
+    lf = _law(law, mu_)
     E, us, vs = _scaled(u0_, v0_)
     if lf is None:
         shape = np.broadcast_shapes(np.shape(mu_), np.shape(u0_), np.shape(v0_))
@@ -511,7 +525,7 @@ def trajectory(mu, u0, v0, tau, law="exact"):
     [0.0, 0.0]
     """
     mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
-    u, v = _uv(mu_, u0_, v0_, tau_, _law(law))
+    u, v = _uv(mu_, u0_, v0_, tau_, _law(law, mu_))
     like = mu_ + u0_ + v0_ + tau_
     return restore(u, like), restore(v, like)
 
@@ -564,7 +578,7 @@ def slip_distance(mu, u0, v0, tau, law="exact"):
     [0.629465435233 0.682211924494]
     """
     mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
-    S, *_ = _slip_distance_scaled(mu_, u0_, v0_, tau_, _law(law))
+    S, *_ = _slip_distance_scaled(mu_, u0_, v0_, tau_, _law(law, mu_))
     return restore(S, mu_ + u0_ + v0_ + tau_)
 
 
@@ -657,7 +671,7 @@ def motion(mu, state0, tau, R: float = 1.0, law="exact") -> Motion:
     broadcast(mu=as_float_array("mu", mu, check_values=False), state0=wx,
               tau=as_float_array("tau", tau, check_values=False))  # shapes named as given
     mu_, u0_, v0_, tau_ = _inputs(mu, u0, v0, ("tau", tau))
-    S, u, v, inside = _slip_distance_scaled(mu_, u0_, v0_, tau_, _law(law))
+    S, u, v, inside = _slip_distance_scaled(mu_, u0_, v0_, tau_, _law(law, mu_))
     Kx, Ky = 2 * R_ * wy + 5 * xd, 2 * R_ * wx - 5 * yd
     return Motion(
         omega_x=(Ky + 5 * v * sa) / (7 * R_),
