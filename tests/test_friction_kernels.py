@@ -218,7 +218,8 @@ def test_measured_error_within_the_stated_budget(name):
 
 # ------------------------------------------------------------------ the coefficient tables ---------
 
-GENERATED = {"numeric/_friction_generated.py": "HERTZ_", "numeric/_split_laws_generated.py": "SPLIT_"}
+GENERATED = {"numeric/_friction_generated.py": "HERTZ_", "numeric/_split_laws_generated.py": "SPLIT_",
+             "numeric/_laws_generated.py": ("FORCE_", "MOMENT_")}
 
 
 def _package_file(rel: str) -> str:
@@ -249,7 +250,7 @@ def test_each_coefficient_is_written_once_in_its_table(rel):
                 holders = sum(values_.count(v) for values_ in tables.values())
                 assert literals.count(repr(v)) == holders, (name, v)
         assert re.search(rf"\b{name}\[{len(values) - 1}\]", text), f"{name}: last entry unused"
-    assert not re.search(r"\b(HERTZ|SPLIT)_\w+\[\d+\]\.\d", text)
+    assert not re.search(r"\b[A-Z]+_\w+\[\d+\]\.\d", text)
 
 
 def test_tables_hold_the_committed_fits_and_the_constants():
@@ -265,6 +266,12 @@ def test_tables_hold_the_committed_fits_and_the_constants():
     for key, _, q, d, coeffs, *_ in split.LAWS:
         assert coeffs is getattr(split, f"SPLIT_{q.upper()}_{d}") and len(coeffs) == d + 1
     assert split.HERTZ_C_FORCE is gen.HERTZ_C_FORCE and split.HERTZ_C_MOMENT is gen.HERTZ_C_MOMENT
+    from contensou_sym.generate import ladder_laws
+    from contensou_sym.numeric import _laws_generated as ladder
+
+    for key, _, q, n, num, den, *_ in ladder.LAWS:
+        tp, tq = ladder_laws.table_names(key)
+        assert num is getattr(ladder, tp) and den is getattr(ladder, tq) and den[0] == 1.0
 
 
 def test_a_table_used_inconsistently_is_refused():

@@ -261,17 +261,34 @@ def proved_row_problems(label: str, row, value: str, k_value: str) -> list[str]:
 
 # ================================================================ numeric code ==================
 
-def _horner_src(coeffs: Sequence[float], var: str) -> str:
-    """c0 + v*(c1 + v*(c2 + …)) with the float64 coefficients written as literals."""
-    out = repr(coeffs[-1])
-    for c in reversed(coeffs[:-1]):
-        out = f"{c!r} + {var} * ({out})"
+def _horner_src(n: int, table: str, var: str) -> str:
+    """c0 + v*(c1 + v*(… + v*c_{n−1})) with c_j the entry j of the coefficient table ``table``.
+
+    >>> _horner_src(3, "P", "t")
+    'P[0] + t * (P[1] + t * (P[2]))'
+    """
+    out = f"{table}[{n - 1}]"
+    for j in range(n - 2, -1, -1):
+        out = f"{table}[{j}] + {var} * ({out})"
     return out
 
 
-def _kernel_src(fname: str, name: str, num: Sequence[float], den: Sequence[float]) -> list[str]:
-    """A numba-compilable loop (literal Horner, one division for t) and its NumPy twin."""
-    P, Q = _horner_src(num, "t"), _horner_src(den, "t")
+def table_names(key: str) -> tuple[str, str]:
+    """The coefficient tables (numerator P, denominator Q) of the ladder law ``key``.
+
+    >>> table_names("force:pade:3")
+    ('FORCE_PADE_3_P', 'FORCE_PADE_3_Q')
+    """
+    stem = key.replace(":", "_").upper()
+    return f"{stem}_P", f"{stem}_Q"
+
+
+def _kernel_src(key: str, name: str, num: Sequence[float], den: Sequence[float]) -> list[str]:
+    """A numba-compilable loop (Horner from the law's coefficient tables, one division for t) and
+    its NumPy twin, named after the law's key."""
+    fname = key.replace(":", "_")
+    tp, tq = table_names(key)
+    P, Q = _horner_src(len(num), tp, "t"), _horner_src(len(den), tq, "t")
     if name == "force":  # t = k/(1 + k) with full relative accuracy; min() sends k = inf to t = 1
         t_loop = ["        xc = min(x, 1e300)", "        t = xc / (1.0 + xc)", "        w = t"]
         t_arr = ["    kc = np.minimum(k, 1e300)", "    t = kc / (1.0 + kc)", "    w = t"]
@@ -423,7 +440,8 @@ def numeric_source() -> str:
             "law (relative; where a value is subnormal, within that plus 2^-1074).  max_rel is the upper end of",
             "the ball-arithmetic enclosure of the law's max relative error (PROVED), rounded up; k_at_max the",
             "measured argmax; proved: max_rel is a proved bound (float64_rel is one too: kernel_rounding_bound).",
-            '"""', "", "import numpy as np", "", "from ._kernels import jit", "", "LAWS = ("]
+            '"""', "", "import numpy as np", "", "from ._kernels import jit", ""]
+    laws = ["LAWS = ("]
     body = []
     for name in QUANTITY_NAMES:
         for law in ladder(name):
@@ -437,11 +455,15 @@ def numeric_source() -> str:
             rounding = Fraction(kernel_rounding_bound(name, num, den)) * (1 + Fraction(err) + _U)
             f64 = float(rounding)
             f64 = f64 if Fraction(f64) >= rounding else math.nextafter(f64, math.inf)
-            head.append(f"    ({key!r}, {law.name!r}, {name!r}, {law.n}, {num!r}, {den!r}, "
+            tp, tq = table_names(key)
+            for table, values, what in ((tp, num, "numerator P"), (tq, den, "denominator Q")):
+                head += [f"# {law.name} law of the {name}: {what}, increasing powers of t",
+                         f"{table} = (", *(f"    {c!r}," for c in values), ")"]
+            laws.append(f"    ({key!r}, {law.name!r}, {name!r}, {law.n}, {tp}, {tq}, "
                         f"{err!r}, {float(kmax)!r}, {f64!r}, True),")
-            body += _kernel_src(key.replace(":", "_"), name, num, den)
-    head += [")"]
-    return "\n".join(head + body) + "\n"
+            body += _kernel_src(key, name, num, den)
+    laws += [")"]
+    return "\n".join(head + [""] + laws + body) + "\n"
 
 
 NUMERIC_PATH = Path(__file__).resolve().parents[1] / "numeric" / "_laws_generated.py"
