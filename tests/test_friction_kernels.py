@@ -20,6 +20,7 @@ from contensou_sym.derive.symbols import k as K
 from contensou_sym.generate import _friction_kernel_data, friction_kernels as fk
 from contensou_sym.generate import straight_line as sl
 from contensou_sym.generate.rounding import Interval, analyse, slopes
+from contensou_sym.numeric._kernels import dekker_product_error
 from contensou_sym.verification import oracle
 
 NAMES = contact.QUANTITIES
@@ -193,7 +194,7 @@ def _run(e, env):
     if isinstance(e, sl.Call):
         args = [_run(x, env) for x in e.args]
         with np.errstate(all="ignore"):
-            return {"sqrt": np.sqrt, "min": min, "max": max}[e.fn](*args)
+            return {"sqrt": np.sqrt, "min": min, "max": max, "product_error": dekker_product_error}[e.fn](*args)
     if isinstance(e, sl.Compare):
         a, b = _run(e.a, env), _run(e.b, env)
         return {"<=": a <= b, "<": a < b, ">=": a >= b, ">": a > b}[e.op]
@@ -256,16 +257,20 @@ def test_each_coefficient_is_written_once_in_its_table(rel):
 def test_tables_hold_the_committed_fits_and_the_constants():
     from contensou_sym.numeric import _friction_generated as gen, _split_laws_generated as split
 
+    pi = sp.pi
     for name in NAMES:
         assert getattr(gen, fk.table_name(name, "outer")) == fk.coefficients(name)
-        c = getattr(gen, fk.table_name(name, "inner"))
-        const = stable_const = sp.N(sp.sympify({"force": "3*pi/32"}.get(name, "3*pi/128")), 50)
-        assert c[0] == float(stable_const)
-        if len(c) == 2:     # compensated: c_hi + c_lo to 2^-100 relative
-            assert abs(sp.Rational(c[0]) + sp.Rational(c[1]) - const) < const * sp.Rational(1, 2**100)
+    assert gen.HERTZ_C_FORCE == (float(sp.N(3 * pi / 32, 50)),)
+    assert split.HERTZ_C_MOMENT == (float(sp.N(3 * pi / 128, 50)),)
+    # compensated k <= 1: K_0, K_1 as hi + lo within 2^-100, K_2 rounded once (c E(v), c = 3π/128)
+    for name, e in (("moment", (3, 2, 3)), ("moment_about_ic", (8, 8, -1))):
+        K0h, K0l, K1h, K1l, K2 = getattr(gen, fk.table_name(name, "compensated"))
+        for hi, lo, exact in ((K0h, K0l, 3 * pi / 128 * e[0]), (K1h, K1l, 3 * pi / 128 * e[1])):
+            assert abs(sp.Rational(hi) + sp.Rational(lo) - exact) < sp.N(exact, 50) * sp.Rational(1, 2**100)
+        assert K2 == float(sp.N(3 * pi / 128 * e[2], 50))
     for key, _, q, d, coeffs, *_ in split.LAWS:
         assert coeffs is getattr(split, f"SPLIT_{q.upper()}_{d}") and len(coeffs) == d + 1
-    assert split.HERTZ_C_FORCE is gen.HERTZ_C_FORCE and split.HERTZ_C_MOMENT is gen.HERTZ_C_MOMENT
+    assert split.HERTZ_C_FORCE is gen.HERTZ_C_FORCE
     from contensou_sym.generate import ladder_laws
     from contensou_sym.numeric import _laws_generated as ladder
 

@@ -13,7 +13,7 @@
 #endif
 
 /* The coefficient tables: one per approximation, each entry written once. */
-/* force, k <= 1: c = 3*pi/32 of c k^1 E(v), as c */
+/* force, k <= 1: c = 3*pi/32 of c k^1 E(v) */
 static const double HERTZ_C_FORCE[1] = {
     0x1.2d97c7f3321d2p-2,
 };
@@ -39,10 +39,13 @@ static const double HERTZ_P_FORCE[19] = {
     0x1.edba0039303a3p-22,
     0x1.998f00fee6d0bp-23,
 };
-/* moment, k <= 1: c = 3*pi/128 of c k^0 E(v), as c_hi, c_lo */
-static const double HERTZ_C_MOMENT[2] = {
-    0x1.2d97c7f3321d2p-4,
-    0x1.a79394c9e8a0ap-59,
+/* moment, k <= 1: c E(v) = K_0 + K_1 v + K_2 v^2, K_i = c e_i, c = 3*pi/128; entries K_0 hi, lo, K_1 hi, lo, K_2 */
+static const double HERTZ_K_MOMENT[5] = {
+    0x1.c463abeccb2bbp-3,
+    0x1.3daeaf976e788p-57,
+    0x1.2d97c7f3321d2p-3,
+    0x1.a79394c9e8a0ap-58,
+    0x1.c463abeccb2bbp-3,
 };
 /* moment, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 16; entries c0_hi, c0_lo, c_1, ..., c_16 */
 static const double HERTZ_P_MOMENT[18] = {
@@ -65,9 +68,17 @@ static const double HERTZ_P_MOMENT[18] = {
     -0x1.bb6876b1f03f0p-25,
     0x1.44092039797c1p-25,
 };
-/* moment_about_ic, k <= 1: c = 3*pi/128 of c k^0 E(v), as c */
-static const double HERTZ_C_MOMENT_ABOUT_IC[1] = {
-    0x1.2d97c7f3321d2p-4,
+/* moment, k > 1: 4/c0_hi rounded (q 4/c0_hi is 1/d to a few ulps) */
+static const double HERTZ_R_MOMENT[1] = {
+    0x1.edf1a2ba198e2p+2,
+};
+/* moment_about_ic, k <= 1: c E(v) = K_0 + K_1 v + K_2 v^2, K_i = c e_i, c = 3*pi/128; entries K_0 hi, lo, K_1 hi, lo, K_2 */
+static const double HERTZ_K_MOMENT_ABOUT_IC[5] = {
+    0x1.2d97c7f3321d2p-1,
+    0x1.a79394c9e8a0ap-56,
+    0x1.2d97c7f3321d2p-1,
+    0x1.a79394c9e8a0ap-56,
+    -0x1.2d97c7f3321d2p-4,
 };
 /* moment_about_ic, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 17; entries c0_hi, c0_lo, c_1, ..., c_17 */
 static const double HERTZ_P_MOMENT_ABOUT_IC[19] = {
@@ -91,6 +102,7 @@ static const double HERTZ_P_MOMENT_ABOUT_IC[19] = {
     -0x1.8b7f92421ff5ap-20,
     -0x1.4cf31c6c037e0p-21,
 };
+/* force, split law of degree 6: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_6[7] = {
     0x1.d5722680ffb4fp-1,
     0x1.fcd080f0beee1p-4,
@@ -100,6 +112,7 @@ static const double SPLIT_FORCE_6[7] = {
     -0x1.314808976646cp-5,
     -0x1.debac0ebc0b72p-5,
 };
+/* force, split law of degree 7: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_7[8] = {
     0x1.d58b29cbd7853p-1,
     0x1.002f26adc3372p-3,
@@ -110,6 +123,7 @@ static const double SPLIT_FORCE_7[8] = {
     0x1.c0f97b863090ap-7,
     0x1.5983259646dd7p-5,
 };
+/* force, split law of degree 8: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_8[9] = {
     0x1.d58e1bf346162p-1,
     0x1.001201aad37d1p-3,
@@ -121,6 +135,7 @@ static const double SPLIT_FORCE_8[9] = {
     -0x1.8c8880ec531abp-9,
     -0x1.edb59e66e5203p-6,
 };
+/* force, split law of degree 9: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_9[10] = {
     0x1.d58e265346721p-1,
     0x1.0000dbe2b1f4fp-3,
@@ -133,6 +148,7 @@ static const double SPLIT_FORCE_9[10] = {
     -0x1.872ae6d14b74cp-10,
     0x1.5e88d3818e951p-6,
 };
+/* force, split law of degree 10: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_10[11] = {
     0x1.d58e1b5a8bc18p-1,
     0x1.ffff38e6f610dp-4,
@@ -146,6 +162,7 @@ static const double SPLIT_FORCE_10[11] = {
     0x1.94019a0905438p-9,
     -0x1.efb4eecec96d9p-7,
 };
+/* force, split law of degree 11: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_11[12] = {
     0x1.d58e1a4c09732p-1,
     0x1.ffffe5fdffb67p-4,
@@ -160,6 +177,7 @@ static const double SPLIT_FORCE_11[12] = {
     -0x1.b4a4181269bb6p-9,
     0x1.5d7bc9c16bf88p-7,
 };
+/* force, split law of degree 12: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_12[13] = {
     0x1.d58e1a72af5c7p-1,
     0x1.000001f120accp-3,
@@ -175,6 +193,7 @@ static const double SPLIT_FORCE_12[13] = {
     0x1.8ba5f867c63b2p-9,
     -0x1.ebb92162193cap-8,
 };
+/* force, split law of degree 13: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_13[14] = {
     0x1.d58e1a7aa1b34p-1,
     0x1.00000075ddc55p-3,
@@ -191,6 +210,7 @@ static const double SPLIT_FORCE_13[14] = {
     -0x1.4a42173fcb2efp-9,
     0x1.5958839fb2701p-8,
 };
+/* force, split law of degree 14: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_14[15] = {
     0x1.d58e1a7a20433p-1,
     0x1.ffffffede2ab4p-4,
@@ -208,6 +228,7 @@ static const double SPLIT_FORCE_14[15] = {
     0x1.070f21b4fc3dfp-9,
     -0x1.e46cae0007219p-9,
 };
+/* force, split law of degree 15: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_15[16] = {
     0x1.d58e1a79eadb5p-1,
     0x1.fffffff886c6fp-4,
@@ -226,6 +247,7 @@ static const double SPLIT_FORCE_15[16] = {
     -0x1.96b42415ad0e2p-10,
     0x1.535ece77fac4dp-9,
 };
+/* force, split law of degree 16: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_16[17] = {
     0x1.d58e1a79ec244p-1,
     0x1.0000000024778p-3,
@@ -245,6 +267,7 @@ static const double SPLIT_FORCE_16[17] = {
     0x1.33fb97d09436dp-10,
     -0x1.db09a241e523dp-10,
 };
+/* force, split law of degree 17: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_17[18] = {
     0x1.d58e1a79ed860p-1,
     0x1.000000001d3d4p-3,
@@ -265,6 +288,7 @@ static const double SPLIT_FORCE_17[18] = {
     -0x1.cb89db3d6ed9ep-11,
     0x1.4c2fafcfcbb2bp-10,
 };
+/* force, split law of degree 18: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_18[19] = {
     0x1.d58e1a79ed875p-1,
     0x1.ffffffffff551p-4,
@@ -286,6 +310,7 @@ static const double SPLIT_FORCE_18[19] = {
     0x1.53009586957ccp-11,
     -0x1.d03baee5f152ep-11,
 };
+/* force, split law of degree 19: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_19[20] = {
     0x1.d58e1a79ed7e1p-1,
     0x1.fffffffffe3cap-4,
@@ -308,6 +333,7 @@ static const double SPLIT_FORCE_19[20] = {
     -0x1.efd054bd6a34bp-12,
     0x1.4429e39eb1ec3p-11,
 };
+/* force, split law of degree 20: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_20[21] = {
     0x1.d58e1a79ed7ddp-1,
     0x1.fffffffffffbdp-4,
@@ -331,6 +357,7 @@ static const double SPLIT_FORCE_20[21] = {
     0x1.68111ccfed0e4p-12,
     -0x1.c46e82d5b929ep-12,
 };
+/* force, split law of degree 21: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_21[22] = {
     0x1.d58e1a79ed7e1p-1,
     0x1.000000000006cp-3,
@@ -355,6 +382,7 @@ static const double SPLIT_FORCE_21[22] = {
     -0x1.0402ef1ec8cf8p-12,
     0x1.3b8c29160de45p-12,
 };
+/* force, split law of degree 22: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_22[23] = {
     0x1.d58e1a79ed7e1p-1,
     0x1.0000000000003p-3,
@@ -380,6 +408,7 @@ static const double SPLIT_FORCE_22[23] = {
     0x1.75c4ad0735347p-13,
     -0x1.b7ecc4b448e24p-13,
 };
+/* force, split law of degree 23: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_23[24] = {
     0x1.d58e1a79ed7e1p-1,
     0x1.ffffffffffffap-4,
@@ -406,6 +435,11 @@ static const double SPLIT_FORCE_23[24] = {
     -0x1.0b98ab73bbf24p-13,
     0x1.3283a985aac6ep-13,
 };
+/* moment, k <= 1: c = 3*pi/128 of c k^0 E(v) */
+static const double HERTZ_C_MOMENT[1] = {
+    0x1.2d97c7f3321d2p-4,
+};
+/* moment, split law of degree 6: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_6[7] = {
     0x1.b60ed320b9a9bp-3,
     -0x1.7e8b638594e4cp-6,
@@ -415,6 +449,7 @@ static const double SPLIT_MOMENT_6[7] = {
     0x1.76a698a66dd35p-5,
     0x1.cd664df199601p-5,
 };
+/* moment, split law of degree 7: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_7[8] = {
     0x1.b59df522dcc1fp-3,
     -0x1.8eda2f6bee213p-6,
@@ -425,6 +460,7 @@ static const double SPLIT_MOMENT_7[8] = {
     -0x1.77d130d35841ap-6,
     -0x1.7d16721c16a39p-5,
 };
+/* moment, split law of degree 8: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_8[9] = {
     0x1.b58e3481e020cp-3,
     -0x1.8ddb347bb1093p-6,
@@ -436,6 +472,7 @@ static const double SPLIT_MOMENT_8[9] = {
     0x1.3ad674866497cp-7,
     0x1.34d83a952df98p-5,
 };
+/* moment, split law of degree 9: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_9[10] = {
     0x1.b58dcf4d76f1fp-3,
     -0x1.8d16f5bb3effbp-6,
@@ -448,6 +485,7 @@ static const double SPLIT_MOMENT_9[10] = {
     -0x1.137e33ad88077p-9,
     -0x1.ec7bd437e3024p-6,
 };
+/* moment, split law of degree 10: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_10[11] = {
     0x1.b58e13769d5afp-3,
     -0x1.8d04d07f3c7d9p-6,
@@ -461,6 +499,7 @@ static const double SPLIT_MOMENT_10[11] = {
     -0x1.e2c5cb8f1bbfdp-10,
     0x1.834e4f4f31260p-6,
 };
+/* moment, split law of degree 11: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_11[12] = {
     0x1.b58e1bc4813fep-3,
     -0x1.8d094631967eap-6,
@@ -475,6 +514,7 @@ static const double SPLIT_MOMENT_11[12] = {
     0x1.df02968d6565bp-9,
     -0x1.2d18dc4f4c2a2p-6,
 };
+/* moment, split law of degree 12: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_12[13] = {
     0x1.b58e1abadf8bcp-3,
     -0x1.8d0a3b0a7b5c9p-6,
@@ -490,6 +530,7 @@ static const double SPLIT_MOMENT_12[13] = {
     -0x1.15e3bfdcb44d6p-8,
     0x1.cf99d752d4113p-7,
 };
+/* moment, split law of degree 13: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_13[14] = {
     0x1.b58e1a7479207p-3,
     -0x1.8d0a262802daep-6,
@@ -506,6 +547,7 @@ static const double SPLIT_MOMENT_13[14] = {
     0x1.109b0cfa30929p-8,
     -0x1.61eea056d77d8p-7,
 };
+/* moment, split law of degree 14: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_14[15] = {
     0x1.b58e1a77eb5bap-3,
     -0x1.8d0a1ce605b1fp-6,
@@ -523,6 +565,7 @@ static const double SPLIT_MOMENT_14[15] = {
     -0x1.ebdde88e6e303p-9,
     0x1.0c42bfd7602e9p-7,
 };
+/* moment, split law of degree 15: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_15[16] = {
     0x1.b58e1a7a01249p-3,
     -0x1.8d0a1d26096e7p-6,
@@ -541,6 +584,7 @@ static const double SPLIT_MOMENT_15[16] = {
     0x1.a5d889ad45f1dp-9,
     -0x1.94192267b97bap-8,
 };
+/* moment, split law of degree 16: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_16[17] = {
     0x1.b58e1a79fccc2p-3,
     -0x1.8d0a1d77a629ep-6,
@@ -560,6 +604,7 @@ static const double SPLIT_MOMENT_16[17] = {
     -0x1.5daed5d6b9c4dp-9,
     0x1.2ead3d2b31ac5p-8,
 };
+/* moment, split law of degree 17: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_17[18] = {
     0x1.b58e1a79ed5f5p-3,
     -0x1.8d0a1d786f788p-6,
@@ -580,6 +625,7 @@ static const double SPLIT_MOMENT_17[18] = {
     0x1.1ad50635df256p-9,
     -0x1.c332b2866d3f1p-9,
 };
+/* moment, split law of degree 18: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_18[19] = {
     0x1.b58e1a79ed0aap-3,
     -0x1.8d0a1d75baf06p-6,
@@ -601,6 +647,7 @@ static const double SPLIT_MOMENT_18[19] = {
     -0x1.c116aabf16e54p-10,
     0x1.4ed3d3d7a59eep-9,
 };
+/* moment, split law of degree 19: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_19[20] = {
     0x1.b58e1a79ed7c5p-3,
     -0x1.8d0a1d75a0e71p-6,
@@ -623,6 +670,7 @@ static const double SPLIT_MOMENT_19[20] = {
     0x1.5f5d0ec64cfacp-10,
     -0x1.eefcff602b35cp-10,
 };
+/* moment, split law of degree 20: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_20[21] = {
     0x1.b58e1a79ed818p-3,
     -0x1.8d0a1d75b76d1p-6,
@@ -646,6 +694,7 @@ static const double SPLIT_MOMENT_20[21] = {
     -0x1.0fad3e023e3adp-10,
     0x1.6c94e0200cb80p-10,
 };
+/* moment, split law of degree 21: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_21[22] = {
     0x1.b58e1a79ed7e3p-3,
     -0x1.8d0a1d75b8cc8p-6,
@@ -670,6 +719,7 @@ static const double SPLIT_MOMENT_21[22] = {
     0x1.a00bdef07b8f3p-11,
     -0x1.0baa7bc867db4p-10,
 };
+/* moment, split law of degree 22: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_22[23] = {
     0x1.b58e1a79ed7e0p-3,
     -0x1.8d0a1d75b8130p-6,
@@ -695,6 +745,7 @@ static const double SPLIT_MOMENT_22[23] = {
     -0x1.3bf6df00e14f0p-11,
     0x1.87df2bf52512bp-11,
 };
+/* moment, split law of degree 23: P(z), z = y - 1/2 */
 static const double SPLIT_MOMENT_23[24] = {
     0x1.b58e1a79ed7e1p-3,
     -0x1.8d0a1d75b803ep-6,
@@ -753,8 +804,8 @@ double contensou_force(double k)
 }
 
 /* moment of the Hertz contact (exact law): M/(N f eps) about the contact centre, eq. (1.5)
-   k in [0, 1]: exact, Horner in 1 - k^2, compensated; model error 0.00 ulp, a-priori bound 5.39 ulp
-   k in (1, inf]: P/(2k + S), P of degree 16 in t - 1/2; model error 0.13 ulp, a-priori bound 5.09 ulp */
+   k in [0, 1]: exact, Horner in 1 - k^2, compensated; model error 0.13 ulp, a-priori bound 2.88 ulp
+   k in (1, inf]: P/(2k + S), P of degree 16 in t - 1/2; model error 0.13 ulp, a-priori bound 4.80 ulp */
 double contensou_moment(double k)
 {
     if (!(k >= 0.0)) {
@@ -766,8 +817,12 @@ double contensou_moment(double k)
         const double m_wh = 1.0 - m_ph;
         const double m_bb = m_wh - 1.0;
         const double m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl;
-        const double m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl);
-        const double am = (HERTZ_C_MOMENT[0] * m_p) + (fma(HERTZ_C_MOMENT[0], m_p, -(HERTZ_C_MOMENT[0] * m_p)) + (HERTZ_C_MOMENT[1] * m_p));
+        const double m_ah = HERTZ_K_MOMENT[2] * m_wh;
+        const double m_al = ((m_wh >= 0x1.0000000000000p-900) ? fma(HERTZ_K_MOMENT[2], m_wh, -(HERTZ_K_MOMENT[2] * m_wh)) : 0.0);
+        const double m_s = HERTZ_K_MOMENT[0] + m_ah;
+        const double m_e = (HERTZ_K_MOMENT[0] - m_s) + m_ah;
+        const double m_lo = ((HERTZ_K_MOMENT[1] + m_al) + (((HERTZ_K_MOMENT[2] + ((2.0 * HERTZ_K_MOMENT[4]) * m_wh)) * m_wl) + (HERTZ_K_MOMENT[3] * m_wh))) + (HERTZ_K_MOMENT[4] * (m_wh * m_wh));
+        const double am = m_s + (m_e + m_lo);
         return am;
     } else if (k <= 0x1.0000000000000p+32) {
         const double S = sqrt((k - 1.0) * (k + 1.0));
@@ -775,30 +830,39 @@ double contensou_moment(double k)
         const double s = 0x1.0000000000000p-1 / ((k + S) * d);
         const double z = 0x1.0000000000000p-1 - s;
         const double w = z * z;
-        const double pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))));
-        const double bm = (0x1.0000000000000p-2 * pm) / d;
+        const double rm = (HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16])))))))))))))));
+        const double m_dl = ((0x1.0000000000000p-1 * k) - d) + (0x1.0000000000000p-2 * S);
+        const double m_q = (0x1.0000000000000p-2 * HERTZ_P_MOMENT[0]) / d;
+        const double m_rem = (((0x1.0000000000000p-2 * HERTZ_P_MOMENT[0]) - (m_q * d)) - fma(m_q, d, -(m_q * d))) - (m_q * m_dl);
+        const double bm = m_q + ((m_rem + (0x1.0000000000000p-2 * rm)) * (m_q * HERTZ_R_MOMENT[0]));
         return bm;
     } else {
         const double d = 0x1.8000000000000p-1 * k;
         const double z = 0x1.0000000000000p-1 - 0.0;
         const double w = z * z;
-        const double pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))));
-        const double bm = (0x1.0000000000000p-2 * pm) / d;
+        const double rm = (HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16])))))))))))))));
+        const double bm = (0x1.0000000000000p-2 * (HERTZ_P_MOMENT[0] + rm)) / d;
         return bm;
     }
 }
 
 /* moment_about_ic of the Hertz contact (exact law): M_h/(N f eps) about the instantaneous centre
-   k in [0, 1]: exact, Horner in k^2; model error 0.35 ulp, a-priori bound 3.50 ulp
-   k in (1, inf]: P k, P of degree 17 in t - 1/2; model error 0.10 ulp, a-priori bound 2.53 ulp */
+   k in [0, 1]: exact, Horner in k^2, compensated; model error 0.02 ulp, a-priori bound 1.34 ulp
+   k in (1, inf]: P k, P of degree 17 in t - 1/2; model error 0.10 ulp, a-priori bound 2.32 ulp */
 double contensou_moment_about_ic(double k)
 {
     if (!(k >= 0.0)) {
         return NAN;
     }
     if (k <= 0x1.0000000000000p+0) {
-        const double h_v = k * k;
-        const double ah = HERTZ_C_MOMENT_ABOUT_IC[0] * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))));
+        const double h_ph = k * k;
+        const double h_pl = fma(k, k, -(k * k));
+        const double h_ah = HERTZ_K_MOMENT_ABOUT_IC[2] * h_ph;
+        const double h_al = ((h_ph >= 0x1.0000000000000p-900) ? fma(HERTZ_K_MOMENT_ABOUT_IC[2], h_ph, -(HERTZ_K_MOMENT_ABOUT_IC[2] * h_ph)) : 0.0);
+        const double h_s = HERTZ_K_MOMENT_ABOUT_IC[0] + h_ah;
+        const double h_e = (HERTZ_K_MOMENT_ABOUT_IC[0] - h_s) + h_ah;
+        const double h_lo = ((HERTZ_K_MOMENT_ABOUT_IC[1] + h_al) + (((HERTZ_K_MOMENT_ABOUT_IC[2] + ((2.0 * HERTZ_K_MOMENT_ABOUT_IC[4]) * h_ph)) * h_pl) + (HERTZ_K_MOMENT_ABOUT_IC[3] * h_ph))) + (HERTZ_K_MOMENT_ABOUT_IC[4] * (h_ph * h_ph));
+        const double ah = h_s + (h_e + h_lo);
         return ah;
     } else if (k <= 0x1.0000000000000p+32) {
         const double S = sqrt((k - 1.0) * (k + 1.0));
@@ -806,14 +870,16 @@ double contensou_moment_about_ic(double k)
         const double s = 0x1.0000000000000p-1 / ((k + S) * d);
         const double z = 0x1.0000000000000p-1 - s;
         const double w = z * z;
-        const double ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))));
-        const double bh = ph * k;
+        const double rh = (HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18])))))))))))))))));
+        const double h_hh = HERTZ_P_MOMENT_ABOUT_IC[0] * k;
+        const double h_he = fma(HERTZ_P_MOMENT_ABOUT_IC[0], k, -(HERTZ_P_MOMENT_ABOUT_IC[0] * k));
+        const double bh = h_hh + (h_he + (rh * k));
         return bh;
     } else {
         const double z = 0x1.0000000000000p-1 - 0.0;
         const double w = z * z;
-        const double ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))));
-        const double bh = ph * k;
+        const double rh = (HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18])))))))))))))))));
+        const double bh = (HERTZ_P_MOMENT_ABOUT_IC[0] + rh) * k;
         return bh;
     }
 }

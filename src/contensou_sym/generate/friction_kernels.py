@@ -4,17 +4,19 @@ For each quantity q ∈ {F, M, M_h} (:func:`pieces`):
 
 * ``k ≤ 1``: the exact polynomial, c·k^j·E(v) with E in Horner form in v = k² or 1 − k²
   (:func:`contensou_sym.generate.stable_forms.inner_form`, proved equal to the branch); where that
-  at least halves its a-priori bound (:data:`COMPENSATION_GAIN`) the rounding of v and of c is
-  compensated (v = vh + vl exactly, c = c_hi + c_lo to 2⁻¹⁰⁰ relative; :func:`~.stable_forms.compensated_rewrite_holds`);
-* ``k > 1``: with S = sqrt((k − 1)(k + 1)), r = 1/(2k + S) (2k exact) and t = 3·S·r ∈ (0, 1]
-  (:mod:`contensou_sym.derive.hertz_fits`: the Möbius variable in which the branch is analytic on
-  [0, 1] with its singularities at t = ±3),
+  at least halves its a-priori bound (:data:`COMPENSATION_GAIN`: the moments, E of degree 2) it is
+  K_0 + K_1 v + K_2 v² with v = vh + vl and the head K_0 + K_1·vh exact (error-free products and
+  sums, :func:`_compensated`; :func:`~.stable_forms.compensated_rewrite_holds` proves the rewrite);
+* ``k > 1``: with S = sqrt((k − 1)(k + 1)), d = (2k + S)/4 and s = 1 − t = 0.5/((k + S)·d), t =
+  3S/(2k + S) ∈ (0, 1] (:mod:`contensou_sym.derive.hertz_fits`: the Möbius variable in which the
+  branch is analytic on [0, 1] with its singularities at t = ±3),
 
-      F = min(P_F(t), 1),    M = P_M(t)·r,    M_h = P_G(t)·k,
+      F = min(P_F(t), 1),    M = (P_M(t)/4)/d,    M_h = P_G(t)·k,
 
   each P a minimax polynomial in z = t − 1/2 with float64 coefficients (the constant one as a
-  pair c0_hi + c0_lo), evaluated as E(z²) + z·O(z²) (two Horner chains).  Beyond K_BIG = 2^32 the
-  kernel takes t = 1 and r = 1/(3k) (S = k there to 2^-65), so nothing overflows up to the largest
+  pair c0_hi + c0_lo), evaluated as E(z²) + z·O(z²) (two Horner chains); for the moments P =
+  c0_hi + R and the term in c0_hi is exact (:func:`compensated_outer`).  Beyond K_BIG = 2^32 the
+  kernel takes t = 1 and d = 3k/4 (S = k there to 2^-65), so nothing overflows up to the largest
   float and k = inf gives F = 1, M = 0, M_h = inf.
 
 The budget of every piece, stated in the generated file's header (:func:`accuracy_table`):
@@ -25,7 +27,8 @@ The budget of every piece, stated in the generated file's header (:func:`accurac
   by :func:`data_problems`;
 * evaluation error: an a-priori bound of the float64 program against the same program in exact
   arithmetic, over every float k of the piece (:mod:`.rounding`, on a cover of k by boxes; the
-  compensated inner pieces by :func:`compensated_bound`), in ulps (relative bound · 2⁵³);
+  compensated parts by :func:`compensated_bound` and :func:`_compensated_output_bound`, the
+  rounded parts inside them by :mod:`.rounding`), in ulps (relative bound · 2⁵³);
 * measured: peak and rms ulp error of the kernel (its NumPy twin, run by the builder: basic
   operations only, so the same on every IEEE-754 machine) against the closed forms at 40 digits on
   machine-independent sample points (:func:`sample_points`).
@@ -186,12 +189,13 @@ def coefficients(name: str) -> tuple[float, ...]:
 
 def table_name(name: str, piece: str) -> str:
     """The coefficient table of a piece: ``HERTZ_P_<QUANTITY>`` (k > 1: c0_hi, c0_lo, c_1, …, c_d of
-    P_q) or ``HERTZ_C_<QUANTITY>`` (k ≤ 1: the constant c of c·k^j·E(v), or c_hi, c_lo).
+    P_q), ``HERTZ_C_<QUANTITY>`` (k ≤ 1 plainly: the constant c of c·k^j·E(v)) or
+    ``HERTZ_K_<QUANTITY>`` (k ≤ 1 compensated: :func:`inner_constants`).
 
-    >>> table_name("moment_about_ic", "outer"), table_name("force", "inner")
-    ('HERTZ_P_MOMENT_ABOUT_IC', 'HERTZ_C_FORCE')
+    >>> table_name("moment_about_ic", "outer"), table_name("force", "plain"), table_name("moment", "compensated")
+    ('HERTZ_P_MOMENT_ABOUT_IC', 'HERTZ_C_FORCE', 'HERTZ_K_MOMENT')
     """
-    return f"HERTZ_{'P' if piece == 'outer' else 'C'}_{name.upper()}"
+    return f"HERTZ_{dict(outer='P', plain='C', compensated='K')[piece]}_{name.upper()}"
 
 
 def table_notes() -> dict[str, str]:
@@ -206,8 +210,10 @@ def table_notes() -> dict[str, str]:
         out[table_name(name, "outer")] = (f"{name}, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree {d}; "
                                           f"entries c0_hi, c0_lo, c_1, ..., c_{d}")
         form = stable_forms.inner_form(name)
-        kind = "c_hi, c_lo" if _inner_choice(name)[0] == "compensated" else "c"
-        out[table_name(name, "inner")] = f"{name}, k <= 1: c = {form.const} of c k^{form.j} E(v), as {kind}"
+        out[table_name(name, "compensated")] = (f"{name}, k <= 1: c E(v) = K_0 + K_1 v + K_2 v^2, K_i = c e_i, "
+                                                f"c = {form.const}; entries K_0 hi, lo, K_1 hi, lo, K_2")
+        out[table_name(name, "plain")] = f"{name}, k <= 1: c = {form.const} of c k^{form.j} E(v)"
+        out[f"HERTZ_R_{name.upper()}"] = f"{name}, k > 1: 4/c0_hi rounded (q 4/c0_hi is 1/d to a few ulps)"
     return out
 
 
@@ -256,13 +262,24 @@ def poly_nodes(c: tuple, z: Node, w: Node) -> Node:
     >>> print(scalar_expr(poly_nodes((1.0, 0.0, 2.0, 3.0, 4.0), Var("z"), Var("w"))))
     1.0 + ((0.0 + (w * 3.0)) + (z * (2.0 + (w * 4.0))))
     """
+    return lift(c[0]) + poly_tail(c, z, w)
+
+
+def poly_tail(c: tuple, z: Node, w: Node) -> Node:
+    """P(z) − c0_hi = (c0_lo + w·E1(w)) + z·O(w), the part of :func:`poly_nodes` after its
+    leading constant (a compensated output adds c0_hi apart).
+
+    >>> from contensou_sym.generate.straight_line import scalar_expr
+    >>> print(scalar_expr(poly_tail((1.0, 0.0, 2.0, 3.0, 4.0), Var("z"), Var("w"))))
+    (0.0 + (w * 3.0)) + (z * (2.0 + (w * 4.0)))
+    """
     coeffs = (0.0,) + tuple(c[2:])  # c_0 = 0 here: the pair (c0_hi, c0_lo) is added apart
     _, odd = horner2(coeffs, z, w)
     e1 = horner(list(coeffs[2::2]), w) if len(coeffs) > 2 else Const(0.0)
     inner = lift(c[1]) + w * e1
     if odd is not None:
         inner = inner + z * odd
-    return lift(c[0]) + inner
+    return inner
 
 
 def poly_value_float(c: tuple[float, ...], t: float) -> float:
@@ -315,12 +332,40 @@ def outer_prefix() -> list[tuple[str, Node]]:
 
 
 def outer_value(name: str) -> list[tuple[str, Node]]:
-    """P_q(t) and the value: F = min(P, 1), M = (P/4)/d = P/(2k + S), M_h = P·k (output ``b<tag>``)."""
+    """P_q(t) and the value (output ``b<tag>``): F = min(P, 1); the moments with P = c0_hi + R and
+    the leading term c0_hi exact (:func:`compensated_outer`), beyond K_BIG M = (P/4)/d and M_h = P·k."""
     tag = TAGS[name]
-    p = poly_nodes(coefficient_table(table_name(name, "outer"), coefficients(name)), Var("z"), Var("w"))
-    P = Var(f"p{tag}")
-    value = {"force": minimum(P, 1.0), "moment": (0.25 * P) / Var("d"), "moment_about_ic": P * Var("k")}[name]
-    return [(f"p{tag}", p), (f"b{tag}", value)]
+    c = coefficient_table(table_name(name, "outer"), coefficients(name))
+    if name == "force":
+        return [(f"p{tag}", poly_nodes(c, Var("z"), Var("w"))), (f"b{tag}", minimum(Var(f"p{tag}"), 1.0))]
+    R = Var(f"r{tag}")
+    body = [(R.name, poly_tail(c, Var("z"), Var("w")))]
+    value, stmts = compensated_outer(name, c[0], R)
+    return body + stmts + [(f"b{tag}", value)]
+
+
+def compensated_outer(name: str, c0: Node, R: Node) -> tuple[Node, list[tuple[str, Node]]]:
+    """A moment's value for k > 1 with P = c0 + R and the leading term exact, and its statements.
+
+    M = (P/4)/d: d = dh + dl exactly (Fast2Sum of k/2 and S/4), q = fl((c0/4)/dh), and the rest
+    rem = c0/4 − q·d exactly to first order (q·dh by its product error): M = q + (rem + R/4)·(q·(4/c0)),
+    q·(4/c0) ≈ 1/d, so that only q, the small correction and the last addition round.  M_h = P·k
+    = c0·k + R·k: fl(c0·k) + (err(c0·k) + R·k).  Beyond K_BIG (d = 3k/4, S = k to 2⁻⁶⁵, kc = K_BIG)
+    the plain forms fl(c0 + R)/4/d and fl(c0 + R)·k.
+    """
+    tag = TAGS[name]
+    k, kc, d, S = Var("k"), Var("kc"), Var("d"), Var("S")
+    big = k > K_BIG
+    v = lambda n: Var(f"{tag}_{n}")  # noqa: E731
+    if name == "moment_about_ic":
+        return (where(big, (c0 + R) * k, v("hh") + (v("he") + R * kc)),
+                [(v("hh").name, c0 * kc), (v("he").name, product_error(c0, kc))])
+    (inv,) = coefficient_table(f"HERTZ_R_{name.upper()}", (4.0 / c0.value,))
+    c4 = 0.25 * c0
+    stmts = [(v("dl").name, ((0.5 * kc) - d) + (0.25 * S)),
+             (v("q").name, c4 / d),
+             (v("rem").name, ((c4 - (v("q") * d)) - product_error(v("q"), d)) - (v("q") * v("dl")))]
+    return where(big, (0.25 * (c0 + R)) / d, v("q") + ((v("rem") + 0.25 * R) * (v("q") * inv))), stmts
 
 
 def outer_program(names: tuple[str, ...]) -> Program:
@@ -331,7 +376,7 @@ def outer_program(names: tuple[str, ...]) -> Program:
     >>> prog.inputs, prog.outputs
     (('k',), ('bf', 'bm'))
     >>> lines = scalar_lines(prog.body)
-    >>> for line in lines[:6] + [lines[7], lines[9]]:          # the prefix, then F = min(P_F, 1), M = P_M/(2k + S)
+    >>> for line in lines[:6] + [lines[7]] + lines[9:12]:     # the prefix, F = min(P_F, 1), M's exact head
     ...     print(line)
     kc = min(max(k, 1.0), 4294967296.0)
     S = math.sqrt((kc - 1.0) * (kc + 1.0))
@@ -340,7 +385,11 @@ def outer_program(names: tuple[str, ...]) -> Program:
     z = 0.5 - s
     w = z * z
     bf = min(pf, 1.0)
-    bm = (0.25 * pm) / d
+    m_dl = ((0.5 * kc) - d) + (0.25 * S)
+    m_q = (0.25 * HERTZ_P_MOMENT[0]) / d
+    m_rem = (((0.25 * HERTZ_P_MOMENT[0]) - (m_q * d)) - product_error(m_q, d)) - (m_q * m_dl)
+    >>> print(lines[12].split(" else ")[1])                 # M = q + (rem + R/4)·(q·(4/c0)), R = P − c0
+    m_q + ((m_rem + (0.25 * rm)) * (m_q * HERTZ_R_MOMENT[0])))
 
     At k = 1 the prefix gives, exactly, S = 0, s = 1 (t = 0) and z = −1/2:
 
@@ -382,39 +431,76 @@ def plain_inner(form: stable_forms.PolyForm, tag: str, k: Node = Var("k")) -> li
     inner = k * E if form.j == 1 else E
     if form.j not in (0, 1):
         raise DerivationError(f"inner form with k^{form.j}")
-    (c,) = coefficient_table(table_name(_QUANTITY_OF_TAG[tag], "inner"), (float(sp.N(form.const, 40)),))
+    (c,) = coefficient_table(table_name(_QUANTITY_OF_TAG[tag], "plain"), (float(sp.N(form.const, 40)),))
     return [(v, vexpr), (f"a{tag}", c * inner)]
 
 
-def _compensated(form: stable_forms.PolyForm, tag: str) -> list[tuple[str, Node]]:
-    """c·k^j·E(v) with v = vh + vl exactly and c = c_hi + c_lo to 2⁻¹⁰⁰ relative: E(vh) + E'(vh)·vl, then
-    c_hi·P + (err(c_hi·P) + c_lo·P) (:func:`.stable_forms.compensated_rewrite_holds`)."""
+def _split(x: sp.Expr) -> tuple[float, float]:
+    """(hi, lo): x rounded to float64, and the rest rounded (hi + lo within 2⁻¹⁰⁰|x| of x)."""
+    hi = float(sp.N(x, 40))
+    return hi, float(sp.N(x - sp.Rational(hi), 40))
+
+
+def inner_constants(name: str) -> tuple[float, ...]:
+    """The table of the compensated k ≤ 1 form c·(e_0 + e_1 v + e_2 v²) of ``name``: K_0 = c·e_0 and
+    K_1 = c·e_1 each as a pair (hi, lo), then K_2 = c·e_2 rounded once.
+
+    M = (3π/128)(3 + 2v + 3v²), v = 1 − k²: K_0 = 9π/128, K_1 = 6π/128, K_2 = 9π/128:
+
+    >>> K = inner_constants("moment")
+    >>> with mpmath.workdps(40):
+    ...     [bool(abs(mpmath.mpf(K[i]) + K[i + 1] - e * mpmath.pi / 128) < 2.0**-100) for i, e in ((0, 9), (2, 6))]
+    [True, True]
+    >>> K[4] == K[0]
+    True
+    """
+    if not stable_forms.has_compensated_form(name):
+        raise DerivationError(f"{name}: no compensated form (c k^j E(v) with j = 0 and E of degree 2)")
+    form = stable_forms.inner_form(name)
+    e0, e1, e2 = form.coeffs
+    return (*_split(form.const * e0), *_split(form.const * e1), float(sp.N(form.const * e2, 40)))
+
+
+def _exact_v(form: stable_forms.PolyForm, tag: str) -> tuple[list[tuple[str, Node]], Var, Var]:
+    """Statements giving v = vh + vl exactly: v = k² as fl(k·k) + its product error, or
+    v = 1 − k² as 1 − fl(k·k) with the two-sum error of that difference and the product error."""
     k = Var("k")
     ph, pl = f"{tag}_ph", f"{tag}_pl"
     body: list[tuple[str, Node]] = [(ph, k * k), (pl, product_error(k, k))]
     if form.var == "k2":
-        vh, vl = Var(ph), Var(pl)
-    elif form.var == "w_in":
-        wh = f"{tag}_wh"
-        body.append((wh, 1.0 - Var(ph)))
-        extra, err = _two_sum_error(Const(1.0), 0.0 - Var(ph), wh, tag)
-        body += extra
-        body.append((f"{tag}_wl", err - Var(pl)))
-        vh, vl = Var(wh), Var(f"{tag}_wl")
-    else:
+        return body, Var(ph), Var(pl)
+    if form.var != "w_in":
         raise DerivationError(f"no compensation for the variable {form.var}")
-    coeffs = [float(x) for x in form.coeffs]
-    deriv = [float(i * x) for i, x in enumerate(form.coeffs)][1:]
-    P: Node = horner(coeffs, vh) + (horner(deriv, vh) if len(deriv) > 1 else Const(deriv[0])) * vl
-    if form.j == 1:
-        P = k * P
-    elif form.j:
-        raise DerivationError(f"inner form with k^{form.j}")
-    body.append((f"{tag}_p", P))
-    hi = float(sp.N(form.const, 40))
-    c_hi, c_lo = coefficient_table(table_name(_QUANTITY_OF_TAG[tag], "inner"), (hi, float(sp.N(form.const - sp.Rational(hi), 40))))
-    p = Var(f"{tag}_p")
-    body.append((f"a{tag}", c_hi * p + (product_error(c_hi, p) + c_lo * p)))
+    wh = f"{tag}_wh"
+    body.append((wh, 1.0 - Var(ph)))
+    extra, err = _two_sum_error(Const(1.0), 0.0 - Var(ph), wh, tag)
+    body += extra
+    body.append((f"{tag}_wl", err - Var(pl)))
+    return body, Var(wh), Var(f"{tag}_wl")
+
+
+#: below it the product K_1·vh may be subnormal, where the fma and Dekker's splitting need not give
+#: the same (inexact) error: the error term is taken as 0 there (it is below 2⁻⁹⁰⁰·K_1 anyway)
+_TINY_V = 2.0**-900
+
+
+def _compensated(form: stable_forms.PolyForm, tag: str) -> list[tuple[str, Node]]:
+    """c·(e_0 + e_1 v + e_2 v²) = K_0 + K_1 v + K_2 v² with v = vh + vl exactly
+    (:func:`inner_constants`): the head K_0 + K_1·vh exactly (K_1·vh = ah + al by the product error,
+    K_0,hi + ah = s + e by Fast2Sum, |K_0| ≥ |K_1 v|), the rest rounded,
+
+        lo = ((K_0,lo + al) + ((K_1,hi + 2K_2·vh)·vl + K_1,lo·vh)) + K_2·(vh·vh),   value = s + (e + lo),
+
+    so that only the small tail and the last two additions round
+    (:func:`.stable_forms.compensated_rewrite_holds` proves the rewrite)."""
+    body, vh, vl = _exact_v(form, tag)
+    K0h, K0l, K1h, K1l, K2 = coefficient_table(table_name(_QUANTITY_OF_TAG[tag], "compensated"),
+                                               inner_constants(_QUANTITY_OF_TAG[tag]))
+    ah, al, s = (Var(f"{tag}_{n}") for n in ("ah", "al", "s"))
+    body += [(ah.name, K1h * vh), (al.name, where(vh >= _TINY_V, product_error(K1h, vh), 0.0)),
+             (s.name, K0h + ah), (f"{tag}_e", (K0h - s) + ah),
+             (f"{tag}_lo", ((K0l + al) + (((K1h + (2.0 * K2) * vh) * vl) + (K1l * vh))) + (K2 * (vh * vh))),
+             (f"a{tag}", s + (Var(f"{tag}_e") + Var(f"{tag}_lo")))]
     return body
 
 
@@ -430,7 +516,13 @@ def _inner_choice(name: str) -> tuple[str, float, float]:
     bound = ulps(_cover_bound(plain, f"a{TAGS[name]}", _inner_cover())[0])
     comp = compensated_bound(name)
     if comp * COMPENSATION_GAIN <= bound:
-        return "compensated", comp, 2.0**-47
+        # K_2 = c·e_2 rounded once: |K_2 − c e_2| v² against V = c E(v), at the maximum of v²/E(v) on [0, 1]
+        e = [sp.Integer(x) for x in form.coeffs]
+        v = sp.Symbol("v", real=True)
+        weight = sp.maximum(v**2 / sum(x * v**i for i, x in enumerate(e)), v, sp.Interval(0, 1))
+        K2 = form.const * e[2]
+        rel = abs(sp.Rational(float(sp.N(K2, 40))) - K2) / abs(form.const)
+        return "compensated", comp, float(sp.N(rel * weight, 30)) * 2**53 + 2.0**-47
     c = sp.N(form.const, 40)
     model = float(abs(sp.Rational(float(c)) - c) / c) * 2**53
     return "plain", bound, model
@@ -442,8 +534,8 @@ def inner_program(names: tuple[str, ...]) -> Program:
     :data:`COMPENSATION_GAIN`.
 
     The force F = (3π/32)·k·(4 − k²) = c·k·(3 + v), v = 1 − k², plainly; the moment
-    M = (3π/128)(3 + 2v + 3v²) compensated: v = m_wh + m_wl exactly, E(v) as E(vh) + E'(vh)·vl,
-    and the constant as c_hi + c_lo:
+    M = (3π/128)(3 + 2v + 3v²) = K_0 + K_1 v + K_2 v² compensated (:func:`_compensated`):
+    v = m_wh + m_wl exactly, the head K_0 + K_1·vh exactly as m_s + m_e, the tail m_lo rounded:
 
     >>> prog = inner_program(("force", "moment"))
     >>> prog.inputs, prog.outputs
@@ -457,15 +549,19 @@ def inner_program(names: tuple[str, ...]) -> Program:
     m_wh = 1.0 - m_ph
     m_bb = m_wh - 1.0
     m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
-    m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-    am = (HERTZ_C_MOMENT[0] * m_p) + (product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
+    m_ah = HERTZ_K_MOMENT[2] * m_wh
+    m_al = (product_error(HERTZ_K_MOMENT[2], m_wh) if m_wh >= 1.1830521861667747e-271 else 0.0)
+    m_s = HERTZ_K_MOMENT[0] + m_ah
+    m_e = (HERTZ_K_MOMENT[0] - m_s) + m_ah
+    m_lo = ((HERTZ_K_MOMENT[1] + m_al) + (((HERTZ_K_MOMENT[2] + ((2.0 * HERTZ_K_MOMENT[4]) * m_wh)) * m_wl) + (HERTZ_K_MOMENT[3] * m_wh))) + (HERTZ_K_MOMENT[4] * (m_wh * m_wh))
+    am = m_s + (m_e + m_lo)
 
-    The constants come from the pieces' tables (:func:`table_name`), c_hi + c_lo = 3π/128 to 2⁻¹⁰⁰:
+    The constants come from the piece's table (:func:`table_name`): K_0 = 9π/128 as hi + lo to 2⁻¹⁰⁰:
 
     >>> from contensou_sym.generate.straight_line import tables
-    >>> (c_hi, c_lo), = tables([prog.body])["HERTZ_C_MOMENT"],
+    >>> K = tables([prog.body])["HERTZ_K_MOMENT"]
     >>> with mpmath.workdps(40):
-    ...     bool(abs(mpmath.mpf(c_hi) + c_lo - 3 * mpmath.pi / 128) < 2.0**-100)
+    ...     bool(abs(mpmath.mpf(K[0]) + K[1] - 9 * mpmath.pi / 128) < 2.0**-100)
     True
     """
     body: list[tuple[str, Node]] = []
@@ -551,23 +647,55 @@ def _prefix_bounds() -> tuple[tuple[float, float, float, float], ...]:
     """(s_lo, s_hi, ρ_s, ρ_d) for every box of k ∈ (1, K_BIG] of :func:`_outer_cover`: the range of
     the exact s on the box and the relative errors of the computed s and d (the prefix of
     :func:`outer_prefix`, k → S, d, s)."""
-    prog = Program(("k",), tuple(outer_prefix()[:4]), ("s", "d"))
+    prog = Program(("k",), tuple(outer_prefix()[:4]), ("s", "d", "S"))
     out = []
     for lo, hi in _outer_cover():
         b = analyse(prog, {"k": Interval.of(lo, hi)})
-        out.append((b["s"].value.lo, b["s"].value.hi, b["s"].rel, b["d"].rel))
+        out.append((b["s"].value.lo, b["s"].value.hi, b["s"].rel, b["d"].rel, b["S"].rel if lo > 1.0 else 0.0))
     return tuple(out)
 
 
-def _prefix_errors(lo: float, hi: float) -> tuple[float, float]:
-    """(ρ_s, ρ_d): the largest over the boxes of k whose s meets [lo, hi]."""
-    rows = [(rs, rd) for a, b, rs, rd in _prefix_bounds() if b >= lo and a <= hi]
-    return max(r for r, _ in rows), max(r for _, r in rows)
+def _prefix_errors(lo: float, hi: float) -> tuple[float, float, float]:
+    """(ρ_s, ρ_d, ρ_S): the largest over the boxes of k whose s meets [lo, hi] (ρ_S: the relative
+    error of S, 0 at k = 1 where S = 0 exactly)."""
+    rows = [r[2:] for r in _prefix_bounds() if r[1] >= lo and r[0] <= hi]
+    return tuple(max(r[i] for r in rows) for i in range(3))
 
 
 def _poly_program(name: str) -> Program:
-    """s → z → w → P_q (the polynomial part of the outer piece)."""
-    return Program(("s",), tuple(outer_prefix()[4:] + outer_value(name)[:1]), (f"p{TAGS[name]}",))
+    """s → z → w → P_q (the polynomial part of the outer piece), or its tail R = P − c0_hi for the
+    moments (whose output adds c0_hi apart)."""
+    return Program(("s",), tuple(outer_prefix()[4:] + outer_value(name)[:1]), (f"{'p' if name == 'force' else 'r'}{TAGS[name]}",))
+
+
+def _compensated_output_bound(name: str, R: Interval, err_R: float, rho_S: float) -> float:
+    """Relative bound of the moments' compensated output (:func:`compensated_outer`) on a box where
+    the exact tail lies in R and the computed one within err_R of it, S within ρ_S relative.
+
+    M_h = fl(c0·k) + (err + fl(R̂·k)): against P·k, err_R + u|R̂| + u|err/k + R̂| + u|M_h/k|, over P.
+    M with d̂ = dh + dl (exact), rem* = c0/4 − q·d̂ (|rem*| ≤ 2u(c0/4)(1 + 3u)), A* = rem* + R/4 and
+    B = fl(q·(4/c0)) = (1 + β)/d̂, |β| ≤ ρ_B ≤ 4u + 20u²: |M̂ − P/(4d̂)|·d̂ ≤
+    u(P/4 + …) + u|Â|(1 + ρ_B) + |Â − A*|(1 + ρ_B) + |A*|ρ_B, |Â − A*| ≤ 4u|rem*| + err_R/4 + u|Â|; then
+    d̂ = d(1 + ε), |ε| ≤ ρ_S/3 (0.25|Ŝ − S| ≤ ρ_S·d/3).
+    """
+    c0 = coefficients(name)[0]
+    P = Interval.of(c0) + R
+    pmin, pmax = P.mig(), add_up(P.mag(), err_R)
+    rmag = add_up(R.mag(), err_R)
+    if name == "moment_about_ic":
+        e = add_up(err_R, mul_up(U, rmag), mul_up(U, add_up(mul_up(U, c0), mul_up(rmag, 1 + U))),
+                   mul_up(U, add_up(pmax, mul_up(2 * U, pmax))))
+        return div_up(e, pmin)
+    rem = mul_up(2 * U * (1 + 4 * U), 0.25 * c0)
+    rho_b = add_up(4 * U, 20 * U * U)                  # (1 + u)³(1 − u)/(1 − 2u) − 1 ≤ 4u + 20u²
+    a_star = add_up(rem, 0.25 * rmag)
+    da = add_up(mul_up(4 * U, rem), 0.25 * err_R, mul_up(U, mul_up(a_star, 1 + 4 * U)))
+    a_hat = add_up(a_star, da)
+    e = add_up(mul_up(U, 0.25 * pmax * (1 + 4 * U)), mul_up(U * (1 + U), mul_up(a_hat, 1 + rho_b)),
+               mul_up(da, 1 + rho_b), mul_up(a_star, rho_b))
+    rel = div_up(e, down(0.25 * pmin * (1 - U)))
+    eps = div_up(rho_S, 3.0)
+    return add_up(rel, eps, mul_up(rel, eps))
 
 
 def _output_program(name: str) -> Program:
@@ -605,17 +733,21 @@ def evaluation_bound(name: str) -> dict:
     k_box = Interval(1.0, DMAX)
     for i in range(T_BOXES):
         lo, hi = i / T_BOXES, (i + 1) / T_BOXES
-        rs, rd = _prefix_errors(lo, hi)
+        rs, rd, rS = _prefix_errors(lo, hi)
         d_box = Bound(Interval(0.5, 2.0**33), mul_up(rd, 2.0**33), rd)
         s_box = Interval(down(lo * down(1 - rs)), up(hi * up(1 + rs)))     # the computed s lies in it
-        b = analyse(poly, {"s": s_box})[p]
-        _, slope = slopes(poly, {"s": s_box}, "s")[p]
+        b = analyse(poly, {"s": s_box})[poly.outputs[0]]
+        _, slope = slopes(poly, {"s": s_box}, "s")[poly.outputs[0]]
         err = add_up(b.abs, mul_up(slope.mag(), mul_up(rs, hi)))
+        if name != "force":
+            rel = max(rel, _compensated_output_bound(name, b.value, err, rS))
+            continue
         if b.value.mig() <= err:
             raise RoundingError(f"{name}: P may vanish for s in [{lo}, {hi}]")
         p_in = Bound(b.value, err, div_up(err, b.value.mig()))
         rel = max(rel, analyse(output, {p: p_in, "d": d_box, "k": k_box})[out].rel)
-    rel_big, sub = _cover_bound(outer_program((name,)), out, _big_cover())
+    big = specialize(outer_program((name,)), {"k": (math.nextafter(K_BIG, math.inf), math.inf)})
+    rel_big, sub = _cover_bound(big, big.outputs[0], _big_cover())
     c = coefficients(name)
     cs = exact_coeffs(c)
     pmin = abs(cs[0]) - sum(abs(x) / 2**j for j, x in enumerate(cs) if j)
@@ -623,49 +755,53 @@ def evaluation_bound(name: str) -> dict:
     return {"inner": inner, "outer": ulps(rel), "big": ulps(add_up(rel_big, dev)), "subnormal": sub}
 
 
+@lru_cache(maxsize=None)
+def _compensated_cover() -> tuple[tuple[float, float], ...]:
+    """Boxes of k covering [2^-1022, 1], fine where v = k² or 1 − k² moves (k ≥ 2^-20), cut at 1/2."""
+    pts = floats_between(2.0**-1022, 2.0**-20, 60) + floats_between(2.0**-20, 0.5, 400)[1:] + floats_between(0.5, 1.0, 256)[1:]
+    return tuple(zip(pts[:-1], pts[1:]))
+
+
 def compensated_bound(name: str) -> float:
-    """A-priori bound in ulps of the compensated inner piece (:func:`_compensated`), k ∈ [2^-1022, 1].
+    """A-priori bound in ulps of the compensated inner piece (:func:`_compensated`), k ∈ [2^-1022, 1];
+    inf where the form has no compensated variant (the force: k·E(v)).
 
-    With vh + vl = v exactly (|vl| ≤ 2u·max(1, v)) and Ê = fl(E(vh)) (Horner, bounded by
-    :mod:`.rounding` over the floats vh of the box), P̂ = fl(Ê + fl(E'(vh)·vl)) differs from E(v)
-    by |Ê − E(vh)| + max|E''|·vl²/2 + u|E'(vh) vl| (the rounding of the correction) + u|P̂|; the
-    product by k (j = 1) adds u; c_hi·P̂ + (err + c_lo·P̂) with err = c_hi·P̂ − fl(c_hi·P̂) exact is
-    c·P̂ rounded once, up to u|c_lo P̂| + u·|err + c_lo P̂| ≤ 3u²|c P̂|, plus |c − c_hi − c_lo| ≤
-    2⁻¹⁰⁰|c|.
+    The head is exact: ah + al = K_1,hi·vh and s + e = K_0,hi + ah (Fast2Sum).  So the computed
+    value differs from V = K_0 + K_1 v + K_2 v² (v = vh + vl exactly, |vl| ≤ 2u·max(1, v)) by the
+    rounding of ``lo`` against its exact-arithmetic value (bounded by :mod:`.rounding` over the box,
+    with al ∈ ±u|K_1,hi vh| and vl as exact inputs), u|e + lo| and u|value| (the last two
+    additions), the Taylor rest |K_2| vl², and the splits |K_i − K_i,hi − K_i,lo| ≤ 2⁻¹⁰⁰|K_i|
+    (i = 0, 1); over min|V| on the box.  K_2's own rounding is the piece's model error
+    (:func:`_inner_choice`).
 
-    The moment's inner piece is compensated (its plain form's bound is at least twice this); for
-    the force compensation would gain little (the plain bound is 4.54 ulp), so it stays plain:
-
-    >>> round(compensated_bound("moment"), 2), pieces("moment")[0].form
-    (5.39, 'exact, Horner in 1 - k^2, compensated')
-    >>> round(compensated_bound("force"), 2), pieces("force")[0].form
-    (4.07, 'exact, Horner in 1 - k^2')
+    >>> round(compensated_bound("moment"), 2), round(compensated_bound("moment_about_ic"), 2), compensated_bound("force")
+    (2.88, 1.34, inf)
     """
+    if not stable_forms.has_compensated_form(name):
+        return math.inf
     form = stable_forms.inner_form(name)
-    coeffs = [float(x) for x in form.coeffs]
-    deriv = [float(i * x) for i, x in enumerate(form.coeffs)][1:]
-    second = [float(i * (i - 1) * x) for i, x in enumerate(form.coeffs)][2:]
-    prog = Program(("vh",), (("e", horner(coeffs, Var("vh"))),), ("e",))
+    K0h, K0l, K1h, K1l, K2 = inner_constants(name)
+    vh, vl, al = Var("vh"), Var("vl"), Var("al")
+    lo_prog = Program(("vh", "vl", "al"), (("lo", ((Const(K0l) + al) + (((Const(K1h) + Const(2.0 * K2) * vh) * vl)
+                                                                        + Const(K1l) * vh)) + Const(K2) * (vh * vh)),), ("lo",))
     vfun = {"k2": lambda x: x * x, "w_in": lambda x: (1 - x) * (1 + x)}[form.var]
+    split_rest = mul_up(2.0**-100, add_up(abs(K0h), abs(K1h)))
     worst = 0.0
-    for lo, hi in _inner_cover():
+    for lo, hi in _compensated_cover():
         vs = sorted(float(vfun(Fraction(x))) for x in (lo, hi))
-        vl = mul_up(2 * U, max(1.0, vs[1]))             # |vl| = |v − vh|
-        vbox = Interval(down(down(vs[0]) - vl), up(up(vs[1]) + vl))
-        b = analyse(prog, {"vh": vbox})["e"]
-        vmag = vbox.mag()
-        d1 = add_up(*(mul_up(abs(x), vmag**i * (1 + 2.0**-40)) for i, x in enumerate(deriv)))
-        d2 = add_up(*(mul_up(abs(x), vmag**i * (1 + 2.0**-40)) for i, x in enumerate(second)))
-        emin = down(down(b.value.mig() - b.abs) - mul_up(d1, vl))
-        if emin <= 0:
-            raise RoundingError(f"{name}: E may vanish near k in [{lo}, {hi}]")
-        err = add_up(b.abs, mul_up(d2, mul_up(vl, vl)) / 2, mul_up(U, mul_up(d1, vl)))
-        r = div_up(err, emin)
-        rho = add_up(r, mul_up(U, add_up(1.0, r)))          # the sum Ê + correction, rounded
-        if form.j:
-            rho = add_up(rho, U, mul_up(rho, U))             # times k
-        rho = add_up(rho, U, 3 * U * U, mul_up(rho, 2 * U), 2.0**-100)
-        worst = max(worst, rho)
+        vlm = mul_up(2 * U, max(1.0, vs[1]))             # |vl| = |v − vh|
+        vbox = Interval(max(0.0, down(down(vs[0]) - vlm)), up(up(vs[1]) + vlm))
+        alm = mul_up(U, mul_up(abs(K1h), vbox.mag()))
+        b = analyse(lo_prog, {"vh": vbox, "vl": Interval(-vlm, vlm), "al": Interval(-alm, alm)})["lo"]
+        V = Interval.of(K0h) + Interval.of(K1h) * vbox + Interval.of(K2) * (vbox * vbox)
+        vmin = down(V.mig() - up(abs(K0l) + mul_up(abs(K1l), vbox.mag())))   # |V| with the low parts
+        if vmin <= 0:
+            raise RoundingError(f"{name}: the value may vanish for k in [{lo}, {hi}]")
+        e_mag = mul_up(U, add_up(abs(K0h), mul_up(abs(K1h), vbox.mag())))
+        lo_mag = add_up(b.value.mag(), b.abs)
+        err = add_up(b.abs, mul_up(U, add_up(e_mag, lo_mag)), mul_up(U, add_up(V.mag(), e_mag, lo_mag, b.abs)),
+                     mul_up(abs(K2), mul_up(vlm, vlm)), split_rest)
+        worst = max(worst, div_up(err, vmin))
     return ulps(worst)
 
 
@@ -788,7 +924,7 @@ class Piece:
     >>> piece.domain, piece.form
     ('(1, inf]', 'P/(2k + S), P of degree 16 in t - 1/2')
     >>> print(f"{piece.model:.2f} {piece.bound:.2f} {piece.subnormal:.2f}")   # ulps; units of 2^-1074
-    0.13 5.09 7.00
+    0.13 4.80 7.00
     """
 
     domain: str
@@ -808,10 +944,10 @@ def pieces(name: str) -> tuple[Piece, Piece]:
     ...         print(f"{name:16s} {p.domain:9s} {p.form:38s} {p.model:5.2f} {p.bound:5.2f}")
     force            [0, 1]    exact, Horner in 1 - k^2               0.35  4.54
     force            (1, inf]  min(P, 1), P of degree 17 in t - 1/2   0.08  1.54
-    moment           [0, 1]    exact, Horner in 1 - k^2, compensated  0.00  5.39
-    moment           (1, inf]  P/(2k + S), P of degree 16 in t - 1/2  0.13  5.09
-    moment_about_ic  [0, 1]    exact, Horner in k^2                   0.35  3.50
-    moment_about_ic  (1, inf]  P k, P of degree 17 in t - 1/2         0.10  2.53
+    moment           [0, 1]    exact, Horner in 1 - k^2, compensated  0.13  2.88
+    moment           (1, inf]  P/(2k + S), P of degree 16 in t - 1/2  0.13  4.80
+    moment_about_ic  [0, 1]    exact, Horner in k^2, compensated      0.02  1.34
+    moment_about_ic  (1, inf]  P k, P of degree 17 in t - 1/2         0.10  2.32
     """
     form = stable_forms.inner_form(name)
     kind, _, model_in = _inner_choice(name)
@@ -838,10 +974,10 @@ def accuracy_table(meas: dict) -> list[str]:
     ---------------  --------  -------------------------------------  -----  -----  ----  ----
     force            [0, 1]    exact, Horner in 1 - k^2                0.35   4.54  1.96  0.47
     force            (1, inf]  min(P, 1), P of degree 17 in t - 1/2    0.08   1.54  0.65  0.21
-    moment           [0, 1]    exact, Horner in 1 - k^2, compensated   0.00   5.39  1.28  0.33
-    moment           (1, inf]  P/(2k + S), P of degree 16 in t - 1/2   0.13   5.09  2.04  0.61
-    moment_about_ic  [0, 1]    exact, Horner in k^2                    0.35   3.50  1.23  0.35
-    moment_about_ic  (1, inf]  P k, P of degree 17 in t - 1/2          0.10   2.53  1.49  0.36
+    moment           [0, 1]    exact, Horner in 1 - k^2, compensated   0.13   2.88  0.78  0.26
+    moment           (1, inf]  P/(2k + S), P of degree 16 in t - 1/2   0.13   4.80  1.11  0.49
+    moment_about_ic  [0, 1]    exact, Horner in k^2, compensated       0.02   1.34  0.50  0.25
+    moment_about_ic  (1, inf]  P k, P of degree 17 in t - 1/2          0.10   2.32  0.70  0.20
     <BLANKLINE>
     moment on (1, inf] where the value is subnormal: within the bound plus 7.00 x 2^-1074
     >>> all("    " + row in NUMERIC_PATH.read_text(encoding="utf-8") for row in rows if row)
@@ -965,7 +1101,8 @@ HEADER = '''"""Generated by ``contensou-sym regenerate`` from contensou_sym.gene
 
 The exact Hertz law (1.3), (1.5), M_h in float64.  k <= 1: the exact polynomial.  k > 1: with
 S = sqrt((k - 1)(k + 1)), t = 3S/(2k + S) in (0, 1], z = t - 1/2 = 1/2 - 2/((k + S)(2k + S)),
-F = min(P_F, 1), M = P_M/(2k + S), M_h = P_G k, each P a minimax polynomial in z
+F = min(P_F, 1), M = P_M/(2k + S), M_h = P_G k, each P a minimax polynomial in z, the moments'
+leading term c0 (of P = c0 + R) exact by error-free transformations, as on k <= 1 their head
 (friction_kernels.py: fits, error budget).  ``*_loop`` fill output arrays from a 1-D input and
 ``*_scalar`` take one float (compiled by numba when available), ``*_array`` are the pure-NumPy
 twins: the same operations, the same numbers bit for bit.
@@ -1011,7 +1148,7 @@ def numeric_source() -> str:
     if not hertz_fits.moebius_holds():
         raise DerivationError("t = 3S/(2k + S) is not the Moebius image of y = S/k")
     for name in QUANTITIES:
-        if not stable_forms.compensated_rewrite_holds(name):
+        if stable_forms.has_compensated_form(name) and not stable_forms.compensated_rewrite_holds(name):
             raise DerivationError(f"{name}: the compensated inner form is not the branch")
     problems = data_problems()
     if problems:

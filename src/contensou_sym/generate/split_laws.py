@@ -25,7 +25,8 @@ from ..derive.pade import QUANTITY_NAMES
 from ..derive.split_ladder import (DEGREES, SplitLaw, certify, fit_all, law_from_free, mp_coeffs,
                                    relative_error)
 from . import _split_ladder_data
-from .friction_kernels import TAGS, plain_inner
+from .friction_kernels import FUNCTIONS, TAGS, inner_program, outer_program, plain_inner
+from .friction_kernels import table_notes as friction_table_notes
 from .ladder_laws import float_up, proved_row_problems
 from .stable_forms import inner_form
 from .straight_line import (Node, Program, Var, array_lines, coefficient_table, horner2, maximum, minimum, scalar_lines,
@@ -349,11 +350,13 @@ def numeric_source() -> str:
         programs.append((f"friction_split_{df}_{dm}",
                          split_program([("force", coeffs_of["force", df]), ("moment", coeffs_of["moment", dm])])))
     used = tables(prog.body for _, prog in programs)
-    shared = [t for t in used if not t.startswith("SPLIT_")]   # the k <= 1 constants of the exact kernels
-    head += [f"from ._friction_generated import {', '.join(shared)}", ""]
-    head += table_lines({t: v for t, v in used.items() if t.startswith("SPLIT_")},
-                        {table_name(n, d): f"{n}, split law of degree {d}: P(z), z = y - {CENTRE}; entries c_0, ..., c_{d}"
-                         for n, d in coeffs_of})
+    # the k <= 1 constants that the exact kernels hold too are imported from them, the rest defined here
+    exact = tables(p.body for _, names, _ in FUNCTIONS for p in (inner_program(names), outer_program(names)))
+    shared = [t for t in used if t in exact and exact[t][:len(used[t])] == used[t]]
+    head += [f"from ._friction_generated import {', '.join(shared)}", ""] if shared else [""]
+    notes = {table_name(n, d): f"{n}, split law of degree {d}: P(z), z = y - {CENTRE}; entries c_0, ..., c_{d}"
+             for n, d in coeffs_of}
+    head += table_lines({t: v for t, v in used.items() if t not in shared}, {**friction_table_notes(), **notes})
     for fname, prog in programs:
         body += _kernel_text(fname, prog)
     return "\n".join(head + [""] + laws + body) + "\n"

@@ -24,7 +24,7 @@ from ..derive.symbols import k
 from ..derive.symbols import x_horner as x
 from ..base.store import stored
 
-__all__ = ["RewriteError", "PolyForm", "VARIABLES", "inner_form", "compensated_rewrite_holds", "PADE_BIG",
+__all__ = ["RewriteError", "PolyForm", "VARIABLES", "inner_form", "has_compensated_form", "compensated_rewrite_holds", "PADE_BIG",
            "pade_far_bound"]
 
 class RewriteError(RuntimeError):
@@ -143,24 +143,44 @@ def inner_form(name: str) -> PolyForm:
     return _poly_form(inner, sp.Integer(0), sp.Integer(1), ("k2", "w_in"))
 
 
-def compensated_rewrite_holds(name: str) -> bool:
-    """The compensated k ≤ 1 code is the checked PolyForm up to terms below 2⁻¹⁰⁰:
-    E(vh) + E'(vh)·vl differs from E(vh + vl) only by terms of degree ≥ 2 in vl (exact
-    polynomial identity), and the split constant c_hi + c_lo is within 2⁻¹⁰⁰|c| of c.
+def has_compensated_form(name: str) -> bool:
+    """The k ≤ 1 form c·E(v) has a compensated variant: j = 0 and E of degree 2 (the moments).
 
-    >>> compensated_rewrite_holds("moment")
-    True
+    >>> [has_compensated_form(n) for n in ("force", "moment", "moment_about_ic")]
+    [False, True, True]
     """
     form = inner_form(name)
+    return form.j == 0 and len(form.coeffs) == 3
+
+
+def compensated_rewrite_holds(name: str) -> bool:
+    """The compensated k ≤ 1 code is the checked PolyForm up to terms below 2⁻¹⁰⁰: with
+    K_i = c·e_i, c·E(v) = K_0 + K_1 v + K_2 v² (E of degree 2, j = 0), and at v = vh + vl the code's
+    head K_0 + K_1 vh and tail K_1 vl + 2K_2 vh vl + K_2 vh² differ from it only by terms of degree
+    ≥ 2 in vl (exact polynomial identities); each split constant K_i,hi + K_i,lo (i = 0, 1) is within
+    2⁻¹⁰⁰|K_i| of K_i.
+
+    >>> compensated_rewrite_holds("moment"), compensated_rewrite_holds("moment_about_ic")
+    (True, True)
+    >>> compensated_rewrite_holds("force")                    # F = c·k·E(v): no compensated form
+    False
+    """
+    if not has_compensated_form(name):
+        return False
+    form = inner_form(name)
     vh, vl = sp.symbols("vh vl")
-    E = sum(c * x**i for i, c in enumerate(form.coeffs))
-    first_order = E.subs(x, vh) + sp.diff(E, x).subs(x, vh) * vl
-    rest = sp.Poly(sp.expand(E.subs(x, vh + vl) - first_order), vl)
+    K = [form.const * e for e in form.coeffs]
+    E = form.const * sum(e * x**i for i, e in enumerate(form.coeffs))
+    polynomial = sp.expand(E - (K[0] + K[1] * x + K[2] * x**2)) == 0
+    code = K[0] + K[1] * vh + K[1] * vl + 2 * K[2] * vh * vl + K[2] * vh**2
+    rest = sp.Poly(sp.expand(E.subs(x, vh + vl) - code), vl)
     taylor_ok = rest.is_zero or min(m[0] for m in rest.monoms()) >= 2
-    c_hi = sp.Rational(float(sp.N(form.const, 40)))
-    c_lo = sp.Rational(float(sp.N(form.const - c_hi, 40)))
-    close = abs(sp.N(c_hi + c_lo - form.const, 60)) < sp.N(abs(form.const), 60) * sp.Rational(1, 2**100)
-    return bool(taylor_ok and close and is_zero(form.expr() - contact.branches(name)[0]))
+    close = True
+    for Ki in K[:2]:
+        hi = sp.Rational(float(sp.N(Ki, 40)))
+        lo = sp.Rational(float(sp.N(Ki - hi, 40)))
+        close = close and abs(sp.N(hi + lo - Ki, 60)) <= sp.N(abs(Ki), 60) * sp.Rational(1, 2**100)
+    return bool(polynomial and taylor_ok and close and is_zero(form.expr() - contact.branches(name)[0]))
 
 
 # ============================================================ the Padé fits at large k ==========

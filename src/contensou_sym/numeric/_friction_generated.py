@@ -2,7 +2,8 @@
 
 The exact Hertz law (1.3), (1.5), M_h in float64.  k <= 1: the exact polynomial.  k > 1: with
 S = sqrt((k - 1)(k + 1)), t = 3S/(2k + S) in (0, 1], z = t - 1/2 = 1/2 - 2/((k + S)(2k + S)),
-F = min(P_F, 1), M = P_M/(2k + S), M_h = P_G k, each P a minimax polynomial in z
+F = min(P_F, 1), M = P_M/(2k + S), M_h = P_G k, each P a minimax polynomial in z, the moments'
+leading term c0 (of P = c0 + R) exact by error-free transformations, as on k <= 1 their head
 (friction_kernels.py: fits, error budget).  ``*_loop`` fill output arrays from a 1-D input and
 ``*_scalar`` take one float (compiled by numba when available), ``*_array`` are the pure-NumPy
 twins: the same operations, the same numbers bit for bit.
@@ -16,10 +17,10 @@ digits on 1676 machine-independent points (peak, rms):
     ---------------  --------  -------------------------------------  -----  -----  ----  ----
     force            [0, 1]    exact, Horner in 1 - k^2                0.35   4.54  1.96  0.47
     force            (1, inf]  min(P, 1), P of degree 17 in t - 1/2    0.08   1.54  0.65  0.21
-    moment           [0, 1]    exact, Horner in 1 - k^2, compensated   0.00   5.39  1.28  0.33
-    moment           (1, inf]  P/(2k + S), P of degree 16 in t - 1/2   0.13   5.09  2.04  0.61
-    moment_about_ic  [0, 1]    exact, Horner in k^2                    0.35   3.50  1.23  0.35
-    moment_about_ic  (1, inf]  P k, P of degree 17 in t - 1/2          0.10   2.53  1.49  0.36
+    moment           [0, 1]    exact, Horner in 1 - k^2, compensated   0.13   2.88  0.78  0.26
+    moment           (1, inf]  P/(2k + S), P of degree 16 in t - 1/2   0.13   4.80  1.11  0.49
+    moment_about_ic  [0, 1]    exact, Horner in k^2, compensated       0.02   1.34  0.50  0.25
+    moment_about_ic  (1, inf]  P k, P of degree 17 in t - 1/2          0.10   2.32  0.70  0.20
     
     moment on (1, inf] where the value is subnormal: within the bound plus 7.00 x 2^-1074
 """
@@ -34,7 +35,7 @@ from ._kernels import dekker_product_error, jit, product_error
 
 EDGES = (1.0, 4294967296.0, 1.0715086071862673e+301)  # where a piece ends or a clip starts (k = 1, K_BIG, the fits' far form)
 
-# force, k <= 1: c = 3*pi/32 of c k^1 E(v), as c
+# force, k <= 1: c = 3*pi/32 of c k^1 E(v)
 HERTZ_C_FORCE = (
     0.2945243112740431,
 )
@@ -60,10 +61,13 @@ HERTZ_P_FORCE = (
     4.598186965181432e-07,
     1.9071558906851365e-07,
 )
-# moment, k <= 1: c = 3*pi/128 of c k^0 E(v), as c_hi, c_lo
-HERTZ_C_MOMENT = (
-    0.07363107781851078,
-    2.870265935501609e-18,
+# moment, k <= 1: c E(v) = K_0 + K_1 v + K_2 v^2, K_i = c e_i, c = 3*pi/128; entries K_0 hi, lo, K_1 hi, lo, K_2
+HERTZ_K_MOMENT = (
+    0.22089323345553233,
+    8.610797806504827e-18,
+    0.14726215563702155,
+    5.740531871003218e-18,
+    0.22089323345553233,
 )
 # moment, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 16; entries c0_hi, c0_lo, c_1, ..., c_16
 HERTZ_P_MOMENT = (
@@ -86,9 +90,17 @@ HERTZ_P_MOMENT = (
     -5.161949213862747e-08,
     3.772271424031352e-08,
 )
-# moment_about_ic, k <= 1: c = 3*pi/128 of c k^0 E(v), as c
-HERTZ_C_MOMENT_ABOUT_IC = (
-    0.07363107781851078,
+# moment, k > 1: 4/c0_hi rounded (q 4/c0_hi is 1/d to a few ulps)
+HERTZ_R_MOMENT = (
+    7.7178732697850325,
+)
+# moment_about_ic, k <= 1: c E(v) = K_0 + K_1 v + K_2 v^2, K_i = c e_i, c = 3*pi/128; entries K_0 hi, lo, K_1 hi, lo, K_2
+HERTZ_K_MOMENT_ABOUT_IC = (
+    0.5890486225480862,
+    2.296212748401287e-17,
+    0.5890486225480862,
+    2.296212748401287e-17,
+    -0.07363107781851078,
 )
 # moment_about_ic, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree 17; entries c0_hi, c0_lo, c_1, ..., c_17
 HERTZ_P_MOMENT_ABOUT_IC = (
@@ -199,16 +211,23 @@ def moment_loop(karr, out0):
         m_wh = 1.0 - m_ph
         m_bb = m_wh - 1.0
         m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
-        m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-        am = (HERTZ_C_MOMENT[0] * m_p) + (product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
+        m_ah = HERTZ_K_MOMENT[2] * m_wh
+        m_al = (product_error(HERTZ_K_MOMENT[2], m_wh) if m_wh >= 1.1830521861667747e-271 else 0.0)
+        m_s = HERTZ_K_MOMENT[0] + m_ah
+        m_e = (HERTZ_K_MOMENT[0] - m_s) + m_ah
+        m_lo = ((HERTZ_K_MOMENT[1] + m_al) + (((HERTZ_K_MOMENT[2] + ((2.0 * HERTZ_K_MOMENT[4]) * m_wh)) * m_wl) + (HERTZ_K_MOMENT[3] * m_wh))) + (HERTZ_K_MOMENT[4] * (m_wh * m_wh))
+        am = m_s + (m_e + m_lo)
         kc = min(max(k, 1.0), 4294967296.0)
         S = math.sqrt((kc - 1.0) * (kc + 1.0))
         d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
         s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
         z = 0.5 - s
         w = z * z
-        pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
-        bm = (0.25 * pm) / d
+        rm = (HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16])))))))))))))))
+        m_dl = ((0.5 * kc) - d) + (0.25 * S)
+        m_q = (0.25 * HERTZ_P_MOMENT[0]) / d
+        m_rem = (((0.25 * HERTZ_P_MOMENT[0]) - (m_q * d)) - product_error(m_q, d)) - (m_q * m_dl)
+        bm = ((0.25 * (HERTZ_P_MOMENT[0] + rm)) / d if k > 4294967296.0 else m_q + ((m_rem + (0.25 * rm)) * (m_q * HERTZ_R_MOMENT[0])))
         out0[i] = am if k <= 1.0 else bm
     return bad
 
@@ -221,16 +240,23 @@ def moment_scalar(k):
     m_wh = 1.0 - m_ph
     m_bb = m_wh - 1.0
     m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
-    m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-    am = (HERTZ_C_MOMENT[0] * m_p) + (product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
+    m_ah = HERTZ_K_MOMENT[2] * m_wh
+    m_al = (product_error(HERTZ_K_MOMENT[2], m_wh) if m_wh >= 1.1830521861667747e-271 else 0.0)
+    m_s = HERTZ_K_MOMENT[0] + m_ah
+    m_e = (HERTZ_K_MOMENT[0] - m_s) + m_ah
+    m_lo = ((HERTZ_K_MOMENT[1] + m_al) + (((HERTZ_K_MOMENT[2] + ((2.0 * HERTZ_K_MOMENT[4]) * m_wh)) * m_wl) + (HERTZ_K_MOMENT[3] * m_wh))) + (HERTZ_K_MOMENT[4] * (m_wh * m_wh))
+    am = m_s + (m_e + m_lo)
     kc = min(max(k, 1.0), 4294967296.0)
     S = math.sqrt((kc - 1.0) * (kc + 1.0))
     d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
     s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
     z = 0.5 - s
     w = z * z
-    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
-    bm = (0.25 * pm) / d
+    rm = (HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16])))))))))))))))
+    m_dl = ((0.5 * kc) - d) + (0.25 * S)
+    m_q = (0.25 * HERTZ_P_MOMENT[0]) / d
+    m_rem = (((0.25 * HERTZ_P_MOMENT[0]) - (m_q * d)) - product_error(m_q, d)) - (m_q * m_dl)
+    bm = ((0.25 * (HERTZ_P_MOMENT[0] + rm)) / d if k > 4294967296.0 else m_q + ((m_rem + (0.25 * rm)) * (m_q * HERTZ_R_MOMENT[0])))
     return (am if k <= 1.0 else bm)
 
 
@@ -251,8 +277,12 @@ def _piece_moment_array_0(k):
     m_wh = 1.0 - m_ph
     m_bb = m_wh - 1.0
     m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
-    m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-    am = (HERTZ_C_MOMENT[0] * m_p) + (dekker_product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
+    m_ah = HERTZ_K_MOMENT[2] * m_wh
+    m_al = numpy.where(m_wh >= 1.1830521861667747e-271, dekker_product_error(HERTZ_K_MOMENT[2], m_wh), 0.0)
+    m_s = HERTZ_K_MOMENT[0] + m_ah
+    m_e = (HERTZ_K_MOMENT[0] - m_s) + m_ah
+    m_lo = ((HERTZ_K_MOMENT[1] + m_al) + (((HERTZ_K_MOMENT[2] + ((2.0 * HERTZ_K_MOMENT[4]) * m_wh)) * m_wl) + (HERTZ_K_MOMENT[3] * m_wh))) + (HERTZ_K_MOMENT[4] * (m_wh * m_wh))
+    am = m_s + (m_e + m_lo)
     return (am,)
 
 
@@ -262,8 +292,11 @@ def _piece_moment_array_1(k):
     s = 0.5 / ((k + S) * d)
     z = 0.5 - s
     w = z * z
-    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
-    bm = (0.25 * pm) / d
+    rm = (HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16])))))))))))))))
+    m_dl = ((0.5 * k) - d) + (0.25 * S)
+    m_q = (0.25 * HERTZ_P_MOMENT[0]) / d
+    m_rem = (((0.25 * HERTZ_P_MOMENT[0]) - (m_q * d)) - dekker_product_error(m_q, d)) - (m_q * m_dl)
+    bm = m_q + ((m_rem + (0.25 * rm)) * (m_q * HERTZ_R_MOMENT[0]))
     return (bm,)
 
 
@@ -271,8 +304,8 @@ def _piece_moment_array_2(k):
     d = 0.75 * k
     z = 0.5 - 0.0
     w = z * z
-    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
-    bm = (0.25 * pm) / d
+    rm = (HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16])))))))))))))))
+    bm = (0.25 * (HERTZ_P_MOMENT[0] + rm)) / d
     return (bm,)
 
 
@@ -283,16 +316,24 @@ def moment_about_ic_loop(karr, out0):
     for i in range(karr.shape[0]):
         k = karr[i]
         bad += not k >= 0.0
-        h_v = k * k
-        ah = HERTZ_C_MOMENT_ABOUT_IC[0] * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
+        h_ph = k * k
+        h_pl = product_error(k, k)
+        h_ah = HERTZ_K_MOMENT_ABOUT_IC[2] * h_ph
+        h_al = (product_error(HERTZ_K_MOMENT_ABOUT_IC[2], h_ph) if h_ph >= 1.1830521861667747e-271 else 0.0)
+        h_s = HERTZ_K_MOMENT_ABOUT_IC[0] + h_ah
+        h_e = (HERTZ_K_MOMENT_ABOUT_IC[0] - h_s) + h_ah
+        h_lo = ((HERTZ_K_MOMENT_ABOUT_IC[1] + h_al) + (((HERTZ_K_MOMENT_ABOUT_IC[2] + ((2.0 * HERTZ_K_MOMENT_ABOUT_IC[4]) * h_ph)) * h_pl) + (HERTZ_K_MOMENT_ABOUT_IC[3] * h_ph))) + (HERTZ_K_MOMENT_ABOUT_IC[4] * (h_ph * h_ph))
+        ah = h_s + (h_e + h_lo)
         kc = min(max(k, 1.0), 4294967296.0)
         S = math.sqrt((kc - 1.0) * (kc + 1.0))
         d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
         s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
         z = 0.5 - s
         w = z * z
-        ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))))
-        bh = ph * k
+        rh = (HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18])))))))))))))))))
+        h_hh = HERTZ_P_MOMENT_ABOUT_IC[0] * kc
+        h_he = product_error(HERTZ_P_MOMENT_ABOUT_IC[0], kc)
+        bh = ((HERTZ_P_MOMENT_ABOUT_IC[0] + rh) * k if k > 4294967296.0 else h_hh + (h_he + (rh * kc)))
         out0[i] = ah if k <= 1.0 else bh
     return bad
 
@@ -300,16 +341,24 @@ def moment_about_ic_loop(karr, out0):
 @jit
 def moment_about_ic_scalar(k):
     """M_h/(Nf eps) about the instantaneous centre at one float k >= 0 (the arithmetic of moment_about_ic_loop)."""
-    h_v = k * k
-    ah = HERTZ_C_MOMENT_ABOUT_IC[0] * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
+    h_ph = k * k
+    h_pl = product_error(k, k)
+    h_ah = HERTZ_K_MOMENT_ABOUT_IC[2] * h_ph
+    h_al = (product_error(HERTZ_K_MOMENT_ABOUT_IC[2], h_ph) if h_ph >= 1.1830521861667747e-271 else 0.0)
+    h_s = HERTZ_K_MOMENT_ABOUT_IC[0] + h_ah
+    h_e = (HERTZ_K_MOMENT_ABOUT_IC[0] - h_s) + h_ah
+    h_lo = ((HERTZ_K_MOMENT_ABOUT_IC[1] + h_al) + (((HERTZ_K_MOMENT_ABOUT_IC[2] + ((2.0 * HERTZ_K_MOMENT_ABOUT_IC[4]) * h_ph)) * h_pl) + (HERTZ_K_MOMENT_ABOUT_IC[3] * h_ph))) + (HERTZ_K_MOMENT_ABOUT_IC[4] * (h_ph * h_ph))
+    ah = h_s + (h_e + h_lo)
     kc = min(max(k, 1.0), 4294967296.0)
     S = math.sqrt((kc - 1.0) * (kc + 1.0))
     d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
     s = (0.0 if k > 4294967296.0 else 0.5 / ((kc + S) * d))
     z = 0.5 - s
     w = z * z
-    ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))))
-    bh = ph * k
+    rh = (HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18])))))))))))))))))
+    h_hh = HERTZ_P_MOMENT_ABOUT_IC[0] * kc
+    h_he = product_error(HERTZ_P_MOMENT_ABOUT_IC[0], kc)
+    bh = ((HERTZ_P_MOMENT_ABOUT_IC[0] + rh) * k if k > 4294967296.0 else h_hh + (h_he + (rh * kc)))
     return (ah if k <= 1.0 else bh)
 
 
@@ -325,8 +374,14 @@ def moment_about_ic_array(k):
 
 
 def _piece_moment_about_ic_array_0(k):
-    h_v = k * k
-    ah = HERTZ_C_MOMENT_ABOUT_IC[0] * (8.0 + (h_v * (8.0 + (h_v * (-1.0)))))
+    h_ph = k * k
+    h_pl = dekker_product_error(k, k)
+    h_ah = HERTZ_K_MOMENT_ABOUT_IC[2] * h_ph
+    h_al = numpy.where(h_ph >= 1.1830521861667747e-271, dekker_product_error(HERTZ_K_MOMENT_ABOUT_IC[2], h_ph), 0.0)
+    h_s = HERTZ_K_MOMENT_ABOUT_IC[0] + h_ah
+    h_e = (HERTZ_K_MOMENT_ABOUT_IC[0] - h_s) + h_ah
+    h_lo = ((HERTZ_K_MOMENT_ABOUT_IC[1] + h_al) + (((HERTZ_K_MOMENT_ABOUT_IC[2] + ((2.0 * HERTZ_K_MOMENT_ABOUT_IC[4]) * h_ph)) * h_pl) + (HERTZ_K_MOMENT_ABOUT_IC[3] * h_ph))) + (HERTZ_K_MOMENT_ABOUT_IC[4] * (h_ph * h_ph))
+    ah = h_s + (h_e + h_lo)
     return (ah,)
 
 
@@ -336,16 +391,18 @@ def _piece_moment_about_ic_array_1(k):
     s = 0.5 / ((k + S) * d)
     z = 0.5 - s
     w = z * z
-    ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))))
-    bh = ph * k
+    rh = (HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18])))))))))))))))))
+    h_hh = HERTZ_P_MOMENT_ABOUT_IC[0] * k
+    h_he = dekker_product_error(HERTZ_P_MOMENT_ABOUT_IC[0], k)
+    bh = h_hh + (h_he + (rh * k))
     return (bh,)
 
 
 def _piece_moment_about_ic_array_2(k):
     z = 0.5 - 0.0
     w = z * z
-    ph = HERTZ_P_MOMENT_ABOUT_IC[0] + ((HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18]))))))))))))))))))
-    bh = ph * k
+    rh = (HERTZ_P_MOMENT_ABOUT_IC[1] + (w * (HERTZ_P_MOMENT_ABOUT_IC[3] + (w * (HERTZ_P_MOMENT_ABOUT_IC[5] + (w * (HERTZ_P_MOMENT_ABOUT_IC[7] + (w * (HERTZ_P_MOMENT_ABOUT_IC[9] + (w * (HERTZ_P_MOMENT_ABOUT_IC[11] + (w * (HERTZ_P_MOMENT_ABOUT_IC[13] + (w * (HERTZ_P_MOMENT_ABOUT_IC[15] + (w * HERTZ_P_MOMENT_ABOUT_IC[17])))))))))))))))) + (z * (HERTZ_P_MOMENT_ABOUT_IC[2] + (w * (HERTZ_P_MOMENT_ABOUT_IC[4] + (w * (HERTZ_P_MOMENT_ABOUT_IC[6] + (w * (HERTZ_P_MOMENT_ABOUT_IC[8] + (w * (HERTZ_P_MOMENT_ABOUT_IC[10] + (w * (HERTZ_P_MOMENT_ABOUT_IC[12] + (w * (HERTZ_P_MOMENT_ABOUT_IC[14] + (w * (HERTZ_P_MOMENT_ABOUT_IC[16] + (w * HERTZ_P_MOMENT_ABOUT_IC[18])))))))))))))))))
+    bh = (HERTZ_P_MOMENT_ABOUT_IC[0] + rh) * k
     return (bh,)
 
 
@@ -363,8 +420,12 @@ def friction_loop(karr, out0, out1):
         m_wh = 1.0 - m_ph
         m_bb = m_wh - 1.0
         m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
-        m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-        am = (HERTZ_C_MOMENT[0] * m_p) + (product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
+        m_ah = HERTZ_K_MOMENT[2] * m_wh
+        m_al = (product_error(HERTZ_K_MOMENT[2], m_wh) if m_wh >= 1.1830521861667747e-271 else 0.0)
+        m_s = HERTZ_K_MOMENT[0] + m_ah
+        m_e = (HERTZ_K_MOMENT[0] - m_s) + m_ah
+        m_lo = ((HERTZ_K_MOMENT[1] + m_al) + (((HERTZ_K_MOMENT[2] + ((2.0 * HERTZ_K_MOMENT[4]) * m_wh)) * m_wl) + (HERTZ_K_MOMENT[3] * m_wh))) + (HERTZ_K_MOMENT[4] * (m_wh * m_wh))
+        am = m_s + (m_e + m_lo)
         kc = min(max(k, 1.0), 4294967296.0)
         S = math.sqrt((kc - 1.0) * (kc + 1.0))
         d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
@@ -373,8 +434,11 @@ def friction_loop(karr, out0, out1):
         w = z * z
         pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
         bf = min(pf, 1.0)
-        pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
-        bm = (0.25 * pm) / d
+        rm = (HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16])))))))))))))))
+        m_dl = ((0.5 * kc) - d) + (0.25 * S)
+        m_q = (0.25 * HERTZ_P_MOMENT[0]) / d
+        m_rem = (((0.25 * HERTZ_P_MOMENT[0]) - (m_q * d)) - product_error(m_q, d)) - (m_q * m_dl)
+        bm = ((0.25 * (HERTZ_P_MOMENT[0] + rm)) / d if k > 4294967296.0 else m_q + ((m_rem + (0.25 * rm)) * (m_q * HERTZ_R_MOMENT[0])))
         out0[i] = af if k <= 1.0 else bf
         out1[i] = am if k <= 1.0 else bm
     return bad
@@ -390,8 +454,12 @@ def friction_scalar(k):
     m_wh = 1.0 - m_ph
     m_bb = m_wh - 1.0
     m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
-    m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-    am = (HERTZ_C_MOMENT[0] * m_p) + (product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
+    m_ah = HERTZ_K_MOMENT[2] * m_wh
+    m_al = (product_error(HERTZ_K_MOMENT[2], m_wh) if m_wh >= 1.1830521861667747e-271 else 0.0)
+    m_s = HERTZ_K_MOMENT[0] + m_ah
+    m_e = (HERTZ_K_MOMENT[0] - m_s) + m_ah
+    m_lo = ((HERTZ_K_MOMENT[1] + m_al) + (((HERTZ_K_MOMENT[2] + ((2.0 * HERTZ_K_MOMENT[4]) * m_wh)) * m_wl) + (HERTZ_K_MOMENT[3] * m_wh))) + (HERTZ_K_MOMENT[4] * (m_wh * m_wh))
+    am = m_s + (m_e + m_lo)
     kc = min(max(k, 1.0), 4294967296.0)
     S = math.sqrt((kc - 1.0) * (kc + 1.0))
     d = (0.75 * k if k > 4294967296.0 else (0.5 * kc) + (0.25 * S))
@@ -400,8 +468,11 @@ def friction_scalar(k):
     w = z * z
     pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
     bf = min(pf, 1.0)
-    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
-    bm = (0.25 * pm) / d
+    rm = (HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16])))))))))))))))
+    m_dl = ((0.5 * kc) - d) + (0.25 * S)
+    m_q = (0.25 * HERTZ_P_MOMENT[0]) / d
+    m_rem = (((0.25 * HERTZ_P_MOMENT[0]) - (m_q * d)) - product_error(m_q, d)) - (m_q * m_dl)
+    bm = ((0.25 * (HERTZ_P_MOMENT[0] + rm)) / d if k > 4294967296.0 else m_q + ((m_rem + (0.25 * rm)) * (m_q * HERTZ_R_MOMENT[0])))
     return (af if k <= 1.0 else bf), (am if k <= 1.0 else bm)
 
 
@@ -425,8 +496,12 @@ def _piece_friction_array_0(k):
     m_wh = 1.0 - m_ph
     m_bb = m_wh - 1.0
     m_wl = ((1.0 - (m_wh - m_bb)) + ((0.0 - m_ph) - m_bb)) - m_pl
-    m_p = (3.0 + (m_wh * (2.0 + (m_wh * 3.0)))) + ((2.0 + (m_wh * 6.0)) * m_wl)
-    am = (HERTZ_C_MOMENT[0] * m_p) + (dekker_product_error(HERTZ_C_MOMENT[0], m_p) + (HERTZ_C_MOMENT[1] * m_p))
+    m_ah = HERTZ_K_MOMENT[2] * m_wh
+    m_al = numpy.where(m_wh >= 1.1830521861667747e-271, dekker_product_error(HERTZ_K_MOMENT[2], m_wh), 0.0)
+    m_s = HERTZ_K_MOMENT[0] + m_ah
+    m_e = (HERTZ_K_MOMENT[0] - m_s) + m_ah
+    m_lo = ((HERTZ_K_MOMENT[1] + m_al) + (((HERTZ_K_MOMENT[2] + ((2.0 * HERTZ_K_MOMENT[4]) * m_wh)) * m_wl) + (HERTZ_K_MOMENT[3] * m_wh))) + (HERTZ_K_MOMENT[4] * (m_wh * m_wh))
+    am = m_s + (m_e + m_lo)
     return (af, am,)
 
 
@@ -438,8 +513,11 @@ def _piece_friction_array_1(k):
     w = z * z
     pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
     bf = numpy.minimum(pf, 1.0)
-    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
-    bm = (0.25 * pm) / d
+    rm = (HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16])))))))))))))))
+    m_dl = ((0.5 * k) - d) + (0.25 * S)
+    m_q = (0.25 * HERTZ_P_MOMENT[0]) / d
+    m_rem = (((0.25 * HERTZ_P_MOMENT[0]) - (m_q * d)) - dekker_product_error(m_q, d)) - (m_q * m_dl)
+    bm = m_q + ((m_rem + (0.25 * rm)) * (m_q * HERTZ_R_MOMENT[0]))
     return (bf, bm,)
 
 
@@ -449,8 +527,8 @@ def _piece_friction_array_2(k):
     w = z * z
     pf = HERTZ_P_FORCE[0] + ((HERTZ_P_FORCE[1] + (w * (HERTZ_P_FORCE[3] + (w * (HERTZ_P_FORCE[5] + (w * (HERTZ_P_FORCE[7] + (w * (HERTZ_P_FORCE[9] + (w * (HERTZ_P_FORCE[11] + (w * (HERTZ_P_FORCE[13] + (w * (HERTZ_P_FORCE[15] + (w * HERTZ_P_FORCE[17])))))))))))))))) + (z * (HERTZ_P_FORCE[2] + (w * (HERTZ_P_FORCE[4] + (w * (HERTZ_P_FORCE[6] + (w * (HERTZ_P_FORCE[8] + (w * (HERTZ_P_FORCE[10] + (w * (HERTZ_P_FORCE[12] + (w * (HERTZ_P_FORCE[14] + (w * (HERTZ_P_FORCE[16] + (w * HERTZ_P_FORCE[18]))))))))))))))))))
     bf = numpy.minimum(pf, 1.0)
-    pm = HERTZ_P_MOMENT[0] + ((HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16]))))))))))))))))
-    bm = (0.25 * pm) / d
+    rm = (HERTZ_P_MOMENT[1] + (w * (HERTZ_P_MOMENT[3] + (w * (HERTZ_P_MOMENT[5] + (w * (HERTZ_P_MOMENT[7] + (w * (HERTZ_P_MOMENT[9] + (w * (HERTZ_P_MOMENT[11] + (w * (HERTZ_P_MOMENT[13] + (w * (HERTZ_P_MOMENT[15] + (w * HERTZ_P_MOMENT[17])))))))))))))))) + (z * (HERTZ_P_MOMENT[2] + (w * (HERTZ_P_MOMENT[4] + (w * (HERTZ_P_MOMENT[6] + (w * (HERTZ_P_MOMENT[8] + (w * (HERTZ_P_MOMENT[10] + (w * (HERTZ_P_MOMENT[12] + (w * (HERTZ_P_MOMENT[14] + (w * HERTZ_P_MOMENT[16])))))))))))))))
+    bm = (0.25 * (HERTZ_P_MOMENT[0] + rm)) / d
     return (bf, bm,)
 
 

@@ -15,7 +15,7 @@ import math
 import numpy
 
 from ._kernels import jit
-from ._friction_generated import HERTZ_C_FORCE, HERTZ_C_MOMENT
+from ._friction_generated import HERTZ_C_FORCE
 
 # force, split law of degree 6: P(z), z = y - 1/2; entries c_0, ..., c_6
 SPLIT_FORCE_6 = (
@@ -349,6 +349,10 @@ SPLIT_FORCE_23 = (
     -2.7837300054355187e-05,
     -0.00012759989078103232,
     0.0001461574103605897,
+)
+# moment, k <= 1: c = 3*pi/128 of c k^0 E(v)
+HERTZ_C_MOMENT = (
+    0.07363107781851078,
 )
 # moment, split law of degree 6: P(z), z = y - 1/2; entries c_0, ..., c_6
 SPLIT_MOMENT_6 = (

@@ -42,16 +42,20 @@ for nm in NAMES:
     assert sp.simplify(f.expr() - contact.branches(nm)[0]) == 0
 
 # %% [markdown]
-# Where it halves the a-priori bound (the moment), the rounding of v and of the constant is
-# compensated with error-free transformations (Dekker's product, Knuth's sum): $v = v_h + v_l$
-# exactly, and $E(v) = E(v_h) + E_1(v_h)*v_l$ (E₁ = E′) up to a term of order $v_l**2$ (below
-# 2⁻¹⁰⁰ relative); c·P is $c_hi*P + (err(c_hi*P) + c_lo*P)$.  The exact product error is one
-# fused multiply-add in the compiled code and Dekker's splitting in the NumPy twin: the same number.
+# Where it halves the a-priori bound (the moments, c·E(v) with E of degree 2), the value is
+# $K_0 + K_1*v + K_2*v**2$ ($K_i = c*e_i$) with the head computed exactly by error-free
+# transformations (Dekker's product, Knuth's and Dekker's sums): $v = v_h + v_l$ exactly,
+# $K_1*v_h = a_h + a_l$, $K_0 + a_h = s + e$; only the small tail
+# $K_1*v_l + 2*K_2*v_h*v_l + K_2*v_h**2$ and the last two additions round.  The tail is exact to
+# $O(v_l**2)$ (below 2⁻¹⁰⁰ relative), the split constants $K_0$, $K_1$ to 2⁻¹⁰⁰.  The exact product
+# error is one fused multiply-add in the compiled code and Dekker's splitting in the NumPy twin:
+# the same number.
 
 # %%
 for nm in NAMES:
-    show(LETTER[nm], ": first-order compensation exact to $O(v_l**2)$, split constant to 2⁻¹⁰⁰:",
-         HOLDS[bool(stable_forms.compensated_rewrite_holds(nm))])
+    if stable_forms.has_compensated_form(nm):
+        show(LETTER[nm], ": head exact, tail exact to $O(v_l**2)$, split constants to 2⁻¹⁰⁰:",
+             HOLDS[bool(stable_forms.compensated_rewrite_holds(nm))])
 
 # %% [markdown]
 # ## k > 1: one polynomial in t = 3S/(2k + S)

@@ -31,7 +31,7 @@ def rewrites_exact():
         inner, _ = contact.branches(nm)
         if sp.simplify(stable_forms.inner_form(nm).expr() - inner) != 0:
             bad.append(f"{nm} k<=1")
-        if not stable_forms.compensated_rewrite_holds(nm):
+        if stable_forms.has_compensated_form(nm) and not stable_forms.compensated_rewrite_holds(nm):
             bad.append(f"{nm} k<=1 compensation")
     if not hertz_fits.moebius_holds():
         bad.append("t = 3S/(2k + S) = 3y/(2 + y)")
