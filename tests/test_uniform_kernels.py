@@ -86,14 +86,15 @@ def _log_array(x: np.ndarray) -> np.ndarray:
 
 
 def test_logarithm_within_its_bound():
-    """The straight-line ln against mpmath on floats of (0, 1]: every binade down to 2^-64, the
-    floats next to 1, √½ and its neighbours; within the a-priori relative bound (which is small)."""
-    assert logarithm.tail_holds()
+    """The straight-line ln against mpmath on floats of its domain [2^-63·√½, 1]: every binade
+    down to 2^-63, the floats next to 1, √½ and its neighbours; within the a-priori relative bound
+    (which is small)."""
+    assert logarithm.model_holds()
     rho = logarithm.relative_bound()
     assert rho < 2.0**-51
     rng = np.random.default_rng(1)
-    x = np.concatenate([np.ldexp(rng.uniform(1.0, 2.0, 3000), rng.integers(-64, 0, 3000)),
-                        1.0 - np.arange(1, 200) * 2.0**-53, [1.0, 2.0**-64, logarithm.SQRT_HALF],
+    x = np.concatenate([np.ldexp(rng.uniform(1.0, 2.0, 3000), rng.integers(-63, 0, 3000)),
+                        1.0 - np.arange(1, 200) * 2.0**-53, [1.0, 2.0**-63, logarithm.SQRT_HALF * 2.0**-63],
                         np.nextafter(logarithm.SQRT_HALF, [0.0, 1.0]), 1.0 - 2.0**-np.arange(1, 54)])
     x = x[(x > 0) & (x <= 1)]
     got = _log_array(x)
@@ -107,12 +108,12 @@ def test_logarithm_within_its_bound():
 
 
 def test_logarithm_bound_can_fail():
-    """A series cut too early (3 terms) is caught by the tail check."""
-    assert logarithm.tail_holds()
+    """A polynomial too short (3 coefficients) is caught by the bound of its model error."""
+    assert logarithm.model_holds()
     old = logarithm.NTERMS
     try:
         logarithm.NTERMS = 3
-        assert not logarithm.tail_holds()
+        assert not logarithm.model_holds()
     finally:
         logarithm.NTERMS = old
 

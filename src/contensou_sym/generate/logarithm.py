@@ -1,21 +1,33 @@
 """The natural logarithm as a straight-line float64 program (no libm): the same bits in numba,
 NumPy and C, with an a-priori bound.
 
-For 0 < x ≤ 1 (the uniform law's m₁ = 1 − m, down to 2⁻⁵⁴): the exponent is taken out by exact
-scalings, x·2^s where x < 2^−s for s = 32, 16, …, 1 (a binary search by selections, so a
-vectorised loop keeps its lanes), then x < √½ doubles once more: x = 2^e·x', x' ∈ [√½, √2), e an
-exact integer.  With f = x' − 1 (exact, Sterbenz) and s = f/(2 + f) (fdlibm's reduction),
+For 2⁻⁶³·√½ ≤ x ≤ 1 (the uniform law's m₁ = 1 − m, down to 2⁻⁵⁴): the exponent is taken out by
+exact scalings, a binary search by selections (a vectorised loop keeps its lanes) on y = x/√½,
 
-    ln(1 + f) = 2 atanh s = f − s·(f − R),   R = Σ_{j≥1} 2 s^{2j}/(2j + 1),
+    x ← 2^s·x  where  x < 2^(1−s)·√½,   s = 32, 16, 8, 4, 2, 1,                      (1)
 
-(2s = f − f·s), R by Horner in z = s² ≤ ((√2 − 1)/(√2 + 1))² to NTERMS terms, whose tail moves
-ln by less than 2⁻⁵⁷ of itself (:func:`tail_holds`, exact), and ln x = e·ln2_hi + (e·ln2_lo + ln(1 + f)) with ln2_hi
-holding 32 bits (e·ln2_hi is exact for |e| < 2²¹).  x = 0 is the caller's affair (the uniform
-kernels pass 1 there: ln 1 = 0).
+each step taking the exponent E of y ∈ [2^E, 2^(E+1)) from [−2s + 1, 0] to [−s + 1, 0], so that
+x = 2^e·x', x' ∈ [√½, √2), e ∈ [−63, 0] an exact integer (six steps for the 64 exponents; √½ is
+the float SQRT_HALF and 2^(1−s)·SQRT_HALF is exact).  With f = x' − 1 (exact, Sterbenz) and
+s = f/(2 + f) (fdlibm's reduction),
 
-:func:`relative_bound` is the a-priori relative error of the program over every float x' and
-every e ≥ −64, by :mod:`.rounding` on boxes of f (log-spaced to ±2⁻⁵³), plus the tail;
-:func:`log_rule` gives :func:`.rounding.analyse` its rule for a ``log`` call.
+    ln(1 + f) = 2 atanh s = 2s + s·R = f − s·(f − R),   R = Σ_{j≥1} 2 s^{2j}/(2j + 1),     (2)
+
+(2s = f − f·s), R ≈ z·P(z), z = s² ≤ z_max = ((√2 − 1)/(√2 + 1))², P the minimax polynomial of
+degree NTERMS − 1 of f_R(z) = R/z = Σ_{j≥0} 2z^j/(2j + 3) in relative error (:func:`coefficients`),
+evaluated as E(z²) + z·O(z²) (two chains of half the length), and
+
+    ln x = e·ln2_hi + (e·ln2_lo + ln(1 + f))                                              (3)
+
+with ln2_hi holding 32 bits (e·ln2_hi is exact for |e| < 2²¹).  x = 0 is the caller's affair (the
+uniform kernels pass 1 there: ln 1 = 0).
+
+The model error of P is bounded, not sampled (:func:`model_error`: exact rationals, P against the
+Taylor polynomial of f_R on boxes of z plus the series' geometric tail); in ln it is that relative
+error times R/(2 + R) ≤ z_max/(3(1 − z_max)) (:func:`model_effect`).  :func:`relative_bound` is
+the a-priori relative error of the program over every float x' and every e ∈ [−63, 0], by
+:mod:`.rounding` on boxes of f (log-spaced to ±2⁻⁵³), plus the model's effect; :func:`log_rule`
+gives :func:`.rounding.analyse` its rule for a ``log`` call.
 """
 
 from __future__ import annotations
@@ -27,50 +39,126 @@ from functools import lru_cache
 import mpmath
 
 from .rounding import Bound, Interval, RoundingError, add_up, analyse, div_up, down, mul_up, up
-from .straight_line import Const, Node, Program, Var, horner, where
+from .straight_line import Const, Node, Program, Var, horner2, where
 
-__all__ = ["LN2_HI", "LN2_LO", "NTERMS", "log_statements", "tail_holds", "relative_bound", "log_rule",
-           "log_slope", "log_interval", "CALLS"]
+__all__ = ["LN2_HI", "LN2_LO", "NTERMS", "coefficients", "model_error", "model_effect", "model_holds",
+           "log_statements", "relative_bound", "log_rule", "log_slope", "log_interval", "CALLS"]
 
 LN2_HI = float.fromhex("0x1.62e42fee00000p-1")   # ln 2 to 32 bits (fdlibm's ln2_hi)
 LN2_LO = float.fromhex("0x1.a39ef35793c76p-33")  # ln 2 − LN2_HI, rounded
 SQRT_HALF = float.fromhex("0x1.6a09e667f3bcdp-1")
-NTERMS = 10
+#: coefficients of P (degree NTERMS − 1 in z)
+NTERMS = 7
 STEPS = (32, 16, 8, 4, 2, 1)
+#: the budget of the model in ln, relative (:func:`model_holds`)
+MODEL_BUDGET = Fraction(1, 2**57)
 # s² ≤ ((√2 − 1)/(√2 + 1))² = 17 − 12√2 (exact, with √2 > 1.414213562373095), and a margin for
 # the rounding of s
 _Z_MAX = (17 - 12 * Fraction(1414213562373095, 10**15)) * (1 + Fraction(1, 2**40))
 
 
-def _coefficients() -> list[float]:
-    """2/(2j + 1), j = 1 … NTERMS, rounded once (R = z·Σ c_j z^(j−1))."""
-    return [float(Fraction(2, 2 * j + 1)) for j in range(1, NTERMS + 1)]
+def _f_r(z, dps: int) -> tuple:
+    """(f_R(z), f_R'(z)), f_R = Σ_{j≥0} 2z^j/(2j + 3), summed until the terms are below 10^−dps."""
+    with mpmath.workdps(dps + 5):
+        z = mpmath.mpf(z)
+        v = d = mpmath.mpf(0)
+        j, term = 0, mpmath.mpf(1)
+        while j < 4 or abs(term) > mpmath.mpf(10) ** -(dps + 5):
+            term = 2 * z**j / (2 * j + 3)
+            v += term
+            if j:
+                d += j * 2 * z ** (j - 1) / (2 * j + 3)
+            j += 1
+        return +v, +d
 
 
-def tail_holds() -> bool:
-    """Σ_{j > NTERMS} 2z^j/(2j + 1) ≤ 2⁻⁵⁰ · 2z/3 ≤ 2⁻⁵⁰·R for 0 < z ≤ z_max: the tail is below
-    2z^(NTERMS+1)/(2 NTERMS + 3) · 1/(1 − z) (a geometric bound), exact rationals.  In ln(1 + f)
-    the term s·R is at most 0.0035|f| and |ln(1 + f)| ≥ 0.83|f|, so the tail moves ln by less
-    than 2⁻⁵⁷ of itself.
+@lru_cache(maxsize=None)
+def _coefficients(n: int) -> tuple[float, ...]:
+    from ..derive.minimax import remez, rounded
 
-    >>> tail_holds()
+    p, _ = remez(_f_r, 0, mpmath.mpf(_Z_MAX.numerator) / _Z_MAX.denominator, n - 1, 0, dps=40, n=120)
+    return rounded(p)
+
+
+def coefficients() -> tuple[float, ...]:
+    """p_0 … p_{NTERMS−1} of P, the minimax polynomial of f_R on [0, z_max] in relative error
+    (Remez at 40 digits, :func:`contensou_sym.derive.minimax.remez`), rounded once; R = z·P(z).
+    each near the series' 2/(2j + 3) (p_0 three floats above 2/3: the levelled error at z = 0):
+
+    >>> c = coefficients()
+    >>> len(c), c[0] == math.nextafter(math.nextafter(math.nextafter(2 / 3, 1), 1), 1), [round(x * (2 * j + 3) / 2, 5) for j, x in enumerate(c)][:4]
+    (7, True, [1.0, 1.0, 1.0, 1.0])
+    """
+    return _coefficients(NTERMS)
+
+
+def _taylor(n: int) -> list[Fraction]:
+    return [Fraction(2, 2 * j + 3) for j in range(n)]
+
+
+@lru_cache(maxsize=None)
+def _model_error(p: tuple[float, ...]) -> Fraction:
+    # D = P − T_N (T_N: the first N terms of f_R), on boxes [m − h, m + h] of [0, z_max]:
+    # |D(z)| ≤ |D(m)| + |D'(m)|·h + sup|D''|·h²/2, sup|D''| ≤ Σ j(j − 1)|d_j| z_max^(j−2); the tail
+    # Σ_{j≥N} 2z^j/(2j + 3) ≤ 2z_max^N/((2N + 3)(1 − z_max)); f_R ≥ f_R(0) = 2/3
+    N, boxes = 24, 2048
+    d = [Fraction(x) for x in p] + [Fraction(0)] * (N - len(p))
+    d = [a - b for a, b in zip(d, _taylor(N))]
+    zmax = _Z_MAX
+    d2 = sum(j * (j - 1) * abs(c) * zmax ** (j - 2) for j, c in enumerate(d) if j >= 2)
+    h = zmax / (2 * boxes)
+    worst = Fraction(0)
+    for i in range(boxes):
+        m = (2 * i + 1) * h
+        v = dv = Fraction(0)
+        for c in reversed(d):
+            dv = dv * m + v
+            v = v * m + c
+        worst = max(worst, abs(v) + abs(dv) * h + d2 * h * h / 2)
+    tail = 2 * zmax**N / ((2 * N + 3) * (1 - zmax))
+    return (worst + tail) / Fraction(2, 3)
+
+
+def model_error() -> Fraction:
+    """A bound of |P(z)/f_R(z) − 1| over z ∈ [0, z_max] for the float64 coefficients taken as
+    exact (rationals: :func:`_model_error`'s boxes and tail).  Below 2⁻⁵⁰ with seven coefficients:
+
+    >>> e = model_error()
+    >>> e < Fraction(1, 2**50), float(e) > 4e-16           # the levelled error of P is 4.6e-16
+    (True, True)
+    """
+    return _model_error(coefficients())
+
+
+def model_effect() -> Fraction:
+    """The model's relative error in ln(1 + f) = s·(2 + R), (2): |δR|/(2 + R) ≤ model_error·R/2 with
+    R ≤ z·(2/3)/(1 − z) ≤ z_max·(2/3)/(1 − z_max).
+
+    >>> model_effect() <= MODEL_BUDGET
     True
     """
-    z = _Z_MAX
-    tail = Fraction(2, 2 * NTERMS + 3) * z ** (NTERMS + 1) / (1 - z)
-    return tail <= Fraction(1, 2**50) * Fraction(2, 3) * z
+    return model_error() * _Z_MAX / (3 * (1 - _Z_MAX))
+
+
+def model_holds() -> bool:
+    """The model moves ln by at most 2⁻⁵⁷ of itself (:func:`model_effect`; exact rationals).
+
+    >>> model_holds()
+    True
+    """
+    return model_effect() <= MODEL_BUDGET
 
 
 def log_statements(x: Node, tag: str) -> tuple[list[tuple[str, Node]], Var]:
-    """Statements computing ln x (0 < x ≤ 1) into ``<tag>_log``; names start with ``tag``.
+    """Statements computing ln x (2⁻⁶³·√½ ≤ x ≤ 1) into ``<tag>_log``; names start with ``tag``.
 
-    Six scalings and the one at √½ (a compare and two selections each), then f, s, z = s², R by
-    Horner (NTERMS coefficients) and the sum with e·ln 2: one division, no libm:
+    Six scalings (1) (a compare and two selections each), then f, s, z = s², R = z·P(z) by two
+    Horner chains in z² and the sum (3) with e·ln 2: one division, no libm:
 
     >>> from contensou_sym.generate.straight_line import operation_count, scalar_lines
     >>> body, out = log_statements(Var("x"), "m1")
     >>> len(body), out, operation_count(body)
-    (19, Var(name='m1_log'), {'select': 14, 'compare': 14, '*': 21, '+': 22, '/': 1})
+    (18, Var(name='m1_log'), {'select': 12, 'compare': 12, '*': 18, '+': 18, '/': 1})
 
     Run as Python (the same bits as NumPy and C): ln 1 = 0 exactly, and the correctly rounded
     ln(1/2) = −ln 2 and ln 2⁻⁵⁴ (x' = 1: e·ln2_hi + e·ln2_lo):
@@ -89,18 +177,18 @@ def log_statements(x: Node, tag: str) -> tuple[list[tuple[str, Node]], Var]:
     body: list[tuple[str, Node]] = []
     xv, ev = x, Const(0.0)
     for i, s in enumerate(STEPS):
-        c = xv < 2.0**-s
+        c = xv < SQRT_HALF * 2.0 ** (1 - s)
         body += [(f"{tag}_x{i}", where(c, xv * 2.0**s, xv)), (f"{tag}_e{i}", where(c, ev - float(s), ev))]
         xv, ev = Var(f"{tag}_x{i}"), Var(f"{tag}_e{i}")
-    c = xv < SQRT_HALF
-    body += [(f"{tag}_xr", where(c, xv * 2.0, xv)), (f"{tag}_er", where(c, ev - 1.0, ev))]
-    body += _reduced(Var(f"{tag}_xr"), Var(f"{tag}_er"), tag)
+    body += _reduced(xv, ev, tag)
     return body, Var(f"{tag}_log")
 
 
 def _reduced(x: Var, e: Var, tag: str) -> list[tuple[str, Node]]:
-    f, s, z, R = (Var(f"{tag}_{n}") for n in ("f", "s", "z", "R"))
-    return [(f.name, x - 1.0), (s.name, f / (2.0 + f)), (z.name, s * s), (R.name, z * horner(_coefficients(), z)),
+    f, s, z, w, R = (Var(f"{tag}_{n}") for n in ("f", "s", "z", "w", "R"))
+    even, odd = horner2(coefficients(), z, w)
+    return [(f.name, x - 1.0), (s.name, f / (2.0 + f)), (z.name, s * s), (w.name, z * z),
+            (R.name, z * (even if odd is None else even + z * odd)),
             (f"{tag}_log", e * LN2_HI + (e * LN2_LO + (f - s * (f - R))))]
 
 
@@ -120,17 +208,17 @@ def _f_boxes() -> list[tuple[float, float]]:
 
 @lru_cache(maxsize=None)
 def relative_bound() -> float:
-    """The largest relative error of the computed ln x over every float x ∈ [2⁻⁶⁴, 1] (the
-    scalings are exact: the reduced program for every e ∈ [−64, 0], on fine boxes of f where
+    """The largest relative error of the computed ln x over every float x ∈ [2⁻⁶³·√½, 1] (the
+    scalings are exact: the reduced program for every e ∈ [−63, 0], on fine boxes of f where
     e·ln 2 and ln(1 + f) may cancel (e = −1) or ln is small (e = 0), on six boxes elsewhere),
-    the tail of R included.
+    the model's effect (:func:`model_effect`) included.
 
     >>> from contensou_sym.generate.rounding import U
     >>> round(relative_bound() / U, 4)                 # under 4 units of 2⁻⁵³
-    3.9323
+    3.9254
 
     The computed ln within it at a thousand floats of (0, 1] (against mpmath at 30 digits; the
-    largest error seen, at x = 0.692, is a third of the bound):
+    largest error seen is two fifths of the bound):
 
     >>> from contensou_sym.generate.straight_line import scalar_lines
     >>> body, _ = log_statements(Var("x"), "l")
@@ -142,21 +230,22 @@ def relative_bound() -> float:
     ...         exec(code, env)
     ...         worst = max(worst, abs(env["l_log"] / mpmath.log(x) - 1))
     >>> mpmath.nstr(worst / U, 3), worst <= relative_bound()
-    ('1.38', True)
+    ('1.52', True)
     """
-    if not tail_holds():
-        raise RoundingError("the series of ln(1 + f) is cut too early")
+    if not model_holds():
+        raise RoundingError("the polynomial of ln(1 + f) is too short")
+    model = up(float(model_effect()))
     prog = Program(("x", "e"), tuple(_reduced(Var("x"), Var("e"), "l")), ("l_log",))
     worst = 0.0
     fine = _f_boxes()
     coarse = [(-0.2928932188134524, -0.15), (-0.15, 0.0), (0.0, 0.15), (0.15, 0.2), (0.2, 0.3), (0.3, 0.41421356237309515)]
-    for e in range(-64, 1):
+    for e in range(-63, 1):
         for lo, hi in (fine if e >= -1 else coarse):
             b = analyse(prog, {"x": Interval(min(1.0 + lo, 1.0 + hi), max(1.0 + lo, 1.0 + hi)),
                                "e": Interval.of(float(e))})["l_log"]
             if b.rel is None:
                 raise RoundingError(f"ln: no relative bound for f in [{lo}, {hi}], e = {e}")
-            worst = max(worst, add_up(b.rel, 2.0**-57))  # and the tail of R (tail_holds)
+            worst = max(worst, add_up(b.rel, model))
     return worst
 
 
@@ -206,7 +295,7 @@ def log_rule(a: Bound) -> Bound:
     True
     >>> rounded = log_rule(Bound(Interval(0.25, 0.5), 0.25 * U, U))
     >>> round(rounded.rel / U, 4), round((U + relative_bound() * math.log(4)) / math.log(2) / U, 4)
-    (9.3072, 9.3072)
+    (9.2936, 9.2936)
     """
     v = log_interval(a.value)
     if a.rel is None or a.rel >= 1:

@@ -1,8 +1,8 @@
 """The uniform-pressure law in float64, built like the Hertz kernels: one log form per branch.
 
 For each quantity (:mod:`contensou_sym.derive.uniform_fits`), with m₁ = 1 − m (m = k² on k ≤ 1,
-1/k² on k > 1) computed without cancellation, m₁ = (1 − k)(1 + k), (k − 1)(k + 1)/k² (k ≤ 2) or
-1 − 1/k²,
+1/k² on k > 1) computed without cancellation, m₁ = (1 − k)(1 + k) or (k − 1)(k + 1)/k²
+(compensated, one division),
 
     q = w(k)·G(m₁),   G = R(z) − ln(m₁)·m₁·T₁(z),   z = m₁ − 1/2,
 
@@ -11,7 +11,7 @@ of m₁ ∈ [0, 1] (the constant of R as two floats), ln by the straight-line pr
 :mod:`.logarithm` (no libm: the same bits in numba, NumPy and C).  M on k > 1 is the exception
 (its G has parts of order 1/m², :data:`.uniform_fits.SPECS`): M = k·H(m₁) with H = G·m in the
 same form on 1 < k ≤ 2, and M = P(1/8 − 1/k²)/k, a polynomial, on k > 2.  k = 1 gives m₁ = 0 and
-G = R(−1/2) (ln is taken of 1 there: T vanishes); beyond K_BIG = 2^32, m₁ = 1.  One branch-free
+G = R(−1/2) (ln is taken of 1 there: T vanishes); beyond K_BIG = 2^32, k is clipped and m₁ = 1.  One branch-free
 program for every k ≥ 0, selections between the sides' coefficients: no series pieces, no
 double-double, no AGM.
 
@@ -238,39 +238,43 @@ def data_problems() -> list[str]:
 
 def _m1_prefix() -> list[tuple[str, Node]]:
     """u = 1/max(k, 1), kc = k clipped to [1, K_BIG], q = kc², mq = 1/q; m₁ = (1 − k)(1 + k) on
-    k ≤ 1, 1 − mq on 2 < k ≤ K_BIG (m = mq ≤ 1/4: the absolute error of m₁ is that of m, small
-    where m₁ → 1), 1 beyond, and on 1 < k ≤ 2 (k − 1)(k + 1)/k² compensated (:data:`COMPENSATED_M1`:
-    there M/k depends on m₁ like m = 1 − m₁ and doubles m₁'s relative error near k = 2);
-    mc = m₁, or 1 where m₁ = 0 (k = 1: ln is taken of 1, and T vanishes there); L = ln mc,
-    z = m₁ − 1/2, w = z²."""
+    k ≤ 1 and, on k > 1, m₁ = (kc − 1)(kc + 1)/kc² compensated (:data:`COMPENSATED_M1`: within
+    u(1 + 31u) of itself, so that M/k on 1 < k ≤ 2, which depends on m₁ like m = 1 − m₁, loses
+    nothing there; at kc = K_BIG it is 1 − 2⁻⁶⁴ and rounds to 1, the value beyond); one division
+    (mq) and products by mq; mc = m₁, or 1 where m₁ = 0 (k = 1: ln is taken of 1, and T vanishes
+    there); L = ln mc, z = m₁ − 1/2, w = z²."""
     kv = Var("k")
-    kc, q, m1 = Var("kc"), Var("q"), Var("m1")
+    kc, q, mq, m1 = Var("kc"), Var("q"), Var("mq"), Var("m1")
     a1, s1, e1, nh, nl, ql, t1, rq, c1 = (Var(n) for n in ("a1", "s1", "e1", "nh", "nl", "ql", "t1", "rq1", "c1"))
     return [("u", 1.0 / maximum(kv, 1.0)),
             ("kc", minimum(maximum(kv, 1.0), K_BIG)),
             ("q", kc * kc),
             ("mq", 1.0 / q),
-            # 1 < kc ≤ 2: kc − 1 exact, kc + 1 = s1 + e1 exactly (s1 − 1 and kc − (s1 − 1) exact);
+            # kc − 1 exact, kc + 1 = s1 + e1 exactly (s1 − 1 and kc − (s1 − 1) exact);
             # N = a1·(s1 + e1) = nh + nl, k² = q + ql (error-free products), m₁ = N/k²:
-            # t1 = fl(nh/q), the exact remainder nh − t1·q, and the correction c1
+            # t1 = fl(nh·mq), the exact remainder nh − t1·q (Sterbenz and the product error), and
+            # the correction c1 = (N − t1·k²)/k² taken as a product by mq
             ("a1", kc - 1.0), ("s1", kc + 1.0), ("e1", kc - (s1 - 1.0)),
             ("nh", a1 * s1), ("nl", product_error(a1, s1) + a1 * e1), ("ql", product_error(kc, kc)),
-            ("t1", nh / q), ("rq1", (nh - t1 * q) - product_error(t1, q)), ("c1", ((rq + nl) - t1 * ql) / q),
-            ("m1", where(kv <= 1.0, (1.0 - kv) * (1.0 + kv),
-                         where(kv > K_BIG, 1.0, where(kc <= 2.0, t1 + c1, 1.0 - Var("mq"))))),
+            ("t1", nh * mq), ("rq1", (nh - t1 * q) - product_error(t1, q)), ("c1", ((rq + nl) - t1 * ql) * mq),
+            ("m1", where(kv <= 1.0, (1.0 - kv) * (1.0 + kv), t1 + c1)),
             ("mc", where(m1 > 0.0, m1, 1.0)),
             ("L", log(Var("mc"))),
             ("z", m1 - 0.5),
             ("w", Var("z") * Var("z"))]
 
 
-#: the relative error of the compensated m₁ on 1 < k ≤ 2: with N = nh + nl (nl = pe(a1, s1) +
-#: fl(a1·e1), one rounding of a term ≤ 2⁻⁵²·a1, two of terms ≤ u·nh: |δnl| ≤ 3u²·nh) and
-#: k² = q + ql exactly, m₁ = t1 + (nh − t1·q + nl − t1·ql)/(q + ql) where nh − t1·q is exact
-#: (the remainder of a correctly rounded quotient, by pe(t1, q)); c1 rounds three sums and
-#: products of size ≤ 2u·t1 and divides by q instead of q + ql (|ql| ≤ u·q): |c1 − c| ≤ 8u²·t1;
-#: the last rounding of t1 + c1 adds u/2.  So |m̂₁ − m₁| ≤ (u/2 + 12u²)·m₁.
-COMPENSATED_M1 = 2.0**-54 + 12 * 2.0**-106
+#: the relative error of the compensated m₁ on 1 < kc ≤ K_BIG, in units u = 2⁻⁵³ (the rounding
+#: model of :mod:`.rounding`).  kc − 1, s1 − 1 and e1 are exact for kc < 2⁵² (multiples of
+#: ulp(kc) that fit), |e1| ≤ u·s1.  N = nh + nl + δN with |pe(a1, s1)|, |a1·e1| ≤ u·nh, so
+#: |nl| ≤ 2.02u·nh and |δN| ≤ 3.02u²·nh (two roundings in nl).  mq = (1 + ε)/q, t1 = nh·mq·(1 + ε'),
+#: |t1·q − nh| ≤ 2.01u·nh: fl(t1·q) is within a factor 2 of nh, nh − fl(t1·q) is exact and rq1 is
+#: nh − t1·q rounded once (2.01u²·nh).  In X = (rq1 + nl) − t1·ql (|ql| ≤ u·q) the three further
+#: roundings are of terms ≤ 4.03u·nh, 1.01u·nh and 5.05u·nh: |X − (N − t1·k²)| ≤ 15.11u²·nh.  X·mq
+#: for X/k², k² = q(1 + ql/q): the factors (1 + ε)(1 + ε'')(1 + ql/q) are within 3.01u of 1, on
+#: |X| ≤ 5.06u·nh: |c1 − c| ≤ 30.4u²·nh/q ≤ 30.5u²·m₁ (nh/q ≤ m₁(1 + 3.1u)), c = m₁ − t1 the exact
+#: correction.  The last rounding of t1 + c1 adds u·m₁(1 + 30.5u): |m̂₁ − m₁| ≤ (u + 31u²)·m₁.
+COMPENSATED_M1 = 2.0**-53 + 31 * 2.0**-106
 
 
 def _selected(a: tuple, b: tuple) -> tuple:
@@ -303,7 +307,7 @@ def _value(name: str) -> list[tuple[str, Node]]:
 def program(names: tuple[str, ...]) -> Program:
     """The branch-free program of ``names`` for every k ≥ 0 (ln a macro: :func:`.straight_line.expand`).
 
-    The prefix k → u, kc, q, mq, the compensated m₁ on 1 < k ≤ 2 (a1 … c1), m₁, ln m₁, z, w is
+    The prefix k → u, kc, q, mq, the compensated m₁ on k > 1 (a1 … c1), m₁, ln m₁, z, w is
     shared; then per quantity R, T₁, G = R − ln(m₁)·m₁·T₁ and the weighted value:
 
     >>> prog = program(("force",))
@@ -313,7 +317,7 @@ def program(names: tuple[str, ...]) -> Program:
     ['m1', 'mc', 'L', 'z', 'w', 'rf', 'tf', 'gf', 'bf']
     >>> for line in scalar_lines(prog.body[13:14] + prog.body[-2:]):
     ...     print(line)
-    m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
+    m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else t1 + c1)
     gf = rf - (L * (m1 * tf))
     bf = (k * gf if k <= 1.0 else gf)
     """
@@ -391,7 +395,7 @@ def _prefix_errors(part: str) -> tuple[tuple[tuple[float, float, float], ...], f
         boxes = [b for b in boxes if b[0] > 2.0]
     rows, ru, rq = [], 0.0, 0.0
     for lo, hi in boxes:
-        if 1.0 < lo and hi <= 2.0:   # the compensated m₁ (COMPENSATED_M1), m₁ increasing in k
+        if 1.0 < lo:   # the compensated m₁ (COMPENSATED_M1), m₁ increasing in k
             m_lo, m_hi = (float(1 - 1 / Fraction(x) ** 2) for x in (lo, hi))
             rows.append((down(m_lo), up(m_hi), mul_up(COMPENSATED_M1, up(m_hi))))
             b = analyse(Program(("k",), tuple(prefix[:4]), ("u", "mq")), {"k": Interval(lo, hi)})
@@ -493,7 +497,7 @@ def evaluation_bound(name: str) -> dict:
     (:func:`_far_bound`).  Stage 3: the weight k (exact) or u (computed), one rounding.
 
     >>> {key: round(v, 2) for key, v in evaluation_bound("force").items()}   # subnormal: 1/2 + 6.54/2
-    {'[0, 1]': 6.54, '(1, inf]': 3.96, 'subnormal': 3.77}
+    {'[0, 1]': 6.54, '(1, inf]': 3.93, 'subnormal': 3.77}
     """
     rows, _, _ = _prefix_errors("inner")
     inner = _g_bound(name, "inner", rows)
@@ -621,12 +625,12 @@ def accuracy_table(meas: dict) -> list[str]:
     quantity         k         form, fit (degree of R, T1)          model  bound  peak  rms
     ---------------  --------  -----------------------------------  -----  -----  ----  ----
     force            [0, 1]    k G, force:inner (11, 10)             0.08   6.54  0.00  0.00
-    force            (1, inf]  G, force:inner (11, 10)               0.08   3.96  0.00  0.00
+    force            (1, inf]  G, force:inner (11, 10)               0.08   3.93  0.00  0.00
     moment           [0, 1]    G, moment:inner (10, 9)               0.20   7.58  0.00  0.00
-    moment           (1, 2]    k H, moment:outer (10, 9)             0.19  17.59  0.00  0.00
+    moment           (1, 2]    k H, moment:outer (10, 9)             0.19  19.67  0.00  0.00
     moment           (2, inf]  P/k, moment:outer:far (12, -)         0.01   3.10  0.00  0.00
     moment_about_ic  [0, 1]    G, moment_about_ic:inner (10, 9)      0.11   6.80  0.00  0.00
-    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.64  0.00  0.00
+    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.62  0.00  0.00
     <BLANKLINE>
     ln: the straight-line logarithm of generate/logarithm.py, a-priori relative bound 3.93 ulp
 
@@ -732,8 +736,8 @@ def numeric_source() -> str:
     """
     if not uniform_fits.force_is_one_function():
         raise DerivationError("F/k on k <= 1 and F on k > 1 are not one function of m")
-    if not logarithm.tail_holds():
-        raise DerivationError("the logarithm's series is cut too early")
+    if not logarithm.model_holds():
+        raise DerivationError("the logarithm's polynomial is too short")
     problems = data_problems()
     if problems:
         raise DerivationError("; ".join(problems))
