@@ -110,7 +110,7 @@ double contensou_moment_about_ic(double k)
 
 /* force under uniform pressure: F/(N f)
    w(k) [R(m1 - 1/2) - ln(m1) m1 T1(m1 - 1/2)], m1 = 1 - k^2 or 1 - 1/k^2, ln a straight-line program;
-   a-priori evaluation bound (ulp; model error apart): 6.54 on k in [0, 1], 3.93 on k in (1, inf] */
+   a-priori evaluation bound (ulp; model error apart): 6.54 on k in [0, 1], 4.40 on k in (1, inf] */
 double contensou_force_uniform(double k)
 {
     if (!(k >= 0.0)) {
@@ -118,9 +118,8 @@ double contensou_force_uniform(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m1 = (1.0 - k) * (1.0 + k);
-        const double mc = ((m1 > 0.0) ? m1 : 1.0);
-        const double log1_x0 = ((mc < 0x1.6a09e667f3bcdp-32) ? mc * 4294967296.0 : mc);
-        const double log1_e0 = ((mc < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? m1 * 4294967296.0 : m1);
+        const double log1_e0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
         const double log1_x1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_x0 * 65536.0 : log1_x0);
         const double log1_e1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_e0 - 16.0 : log1_e0);
         const double log1_x2 = ((log1_x1 < 0x1.6a09e667f3bcdp-8) ? log1_x1 * 256.0 : log1_x1);
@@ -148,19 +147,14 @@ double contensou_force_uniform(double k)
     } else if (k <= 0x1.0000000000000p+1) {
         const double q = k * k;
         const double mq = 1.0 / q;
-        const double a1 = k - 1.0;
-        const double s1 = k + 1.0;
-        const double e1 = k - (s1 - 1.0);
-        const double nh = a1 * s1;
-        const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
         const double ql = fma(k, k, -(k * k));
+        const double nh = q - 1.0;
         const double t1 = nh * mq;
         const double rq1 = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
-        const double c1 = ((rq1 + nl) - (t1 * ql)) * mq;
+        const double c1 = ((rq1 + ql) - (t1 * ql)) * mq;
         const double m1 = t1 + c1;
-        const double mc = ((m1 > 0.0) ? m1 : 1.0);
-        const double log1_x0 = ((mc < 0x1.6a09e667f3bcdp-32) ? mc * 4294967296.0 : mc);
-        const double log1_e0 = ((mc < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? m1 * 4294967296.0 : m1);
+        const double log1_e0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
         const double log1_x1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_x0 * 65536.0 : log1_x0);
         const double log1_e1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_e0 - 16.0 : log1_e0);
         const double log1_x2 = ((log1_x1 < 0x1.6a09e667f3bcdp-8) ? log1_x1 * 256.0 : log1_x1);
@@ -187,19 +181,14 @@ double contensou_force_uniform(double k)
     } else if (k <= 0x1.0000000000000p+32) {
         const double q = k * k;
         const double mq = 1.0 / q;
-        const double a1 = k - 1.0;
-        const double s1 = k + 1.0;
-        const double e1 = k - (s1 - 1.0);
-        const double nh = a1 * s1;
-        const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
         const double ql = fma(k, k, -(k * k));
+        const double nh = q - 1.0;
         const double t1 = nh * mq;
         const double rq1 = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
-        const double c1 = ((rq1 + nl) - (t1 * ql)) * mq;
+        const double c1 = ((rq1 + ql) - (t1 * ql)) * mq;
         const double m1 = t1 + c1;
-        const double mc = ((m1 > 0.0) ? m1 : 1.0);
-        const double log1_x0 = ((mc < 0x1.6a09e667f3bcdp-32) ? mc * 4294967296.0 : mc);
-        const double log1_e0 = ((mc < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? m1 * 4294967296.0 : m1);
+        const double log1_e0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
         const double log1_x1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_x0 * 65536.0 : log1_x0);
         const double log1_e1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_e0 - 16.0 : log1_e0);
         const double log1_x2 = ((log1_x1 < 0x1.6a09e667f3bcdp-8) ? log1_x1 * 256.0 : log1_x1);
@@ -226,19 +215,14 @@ double contensou_force_uniform(double k)
     } else {
         const double q = 4294967296.0 * 4294967296.0;
         const double mq = 1.0 / q;
-        const double a1 = 4294967296.0 - 1.0;
-        const double s1 = 4294967296.0 + 1.0;
-        const double e1 = 4294967296.0 - (s1 - 1.0);
-        const double nh = a1 * s1;
-        const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
         const double ql = fma(4294967296.0, 4294967296.0, -(4294967296.0 * 4294967296.0));
+        const double nh = q - 1.0;
         const double t1 = nh * mq;
         const double rq1 = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
-        const double c1 = ((rq1 + nl) - (t1 * ql)) * mq;
+        const double c1 = ((rq1 + ql) - (t1 * ql)) * mq;
         const double m1 = t1 + c1;
-        const double mc = ((m1 > 0.0) ? m1 : 1.0);
-        const double log1_x0 = ((mc < 0x1.6a09e667f3bcdp-32) ? mc * 4294967296.0 : mc);
-        const double log1_e0 = ((mc < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? m1 * 4294967296.0 : m1);
+        const double log1_e0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
         const double log1_x1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_x0 * 65536.0 : log1_x0);
         const double log1_e1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_e0 - 16.0 : log1_e0);
         const double log1_x2 = ((log1_x1 < 0x1.6a09e667f3bcdp-8) ? log1_x1 * 256.0 : log1_x1);
@@ -275,9 +259,8 @@ double contensou_moment_uniform(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m1 = (1.0 - k) * (1.0 + k);
-        const double mc = ((m1 > 0.0) ? m1 : 1.0);
-        const double log1_x0 = ((mc < 0x1.6a09e667f3bcdp-32) ? mc * 4294967296.0 : mc);
-        const double log1_e0 = ((mc < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? m1 * 4294967296.0 : m1);
+        const double log1_e0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
         const double log1_x1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_x0 * 65536.0 : log1_x0);
         const double log1_e1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_e0 - 16.0 : log1_e0);
         const double log1_x2 = ((log1_x1 < 0x1.6a09e667f3bcdp-8) ? log1_x1 * 256.0 : log1_x1);
@@ -304,19 +287,14 @@ double contensou_moment_uniform(double k)
     } else if (k <= 0x1.0000000000000p+1) {
         const double q = k * k;
         const double mq = 1.0 / q;
-        const double a1 = k - 1.0;
-        const double s1 = k + 1.0;
-        const double e1 = k - (s1 - 1.0);
-        const double nh = a1 * s1;
-        const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
         const double ql = fma(k, k, -(k * k));
+        const double nh = q - 1.0;
         const double t1 = nh * mq;
         const double rq1 = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
-        const double c1 = ((rq1 + nl) - (t1 * ql)) * mq;
+        const double c1 = ((rq1 + ql) - (t1 * ql)) * mq;
         const double m1 = t1 + c1;
-        const double mc = ((m1 > 0.0) ? m1 : 1.0);
-        const double log1_x0 = ((mc < 0x1.6a09e667f3bcdp-32) ? mc * 4294967296.0 : mc);
-        const double log1_e0 = ((mc < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? m1 * 4294967296.0 : m1);
+        const double log1_e0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
         const double log1_x1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_x0 * 65536.0 : log1_x0);
         const double log1_e1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_e0 - 16.0 : log1_e0);
         const double log1_x2 = ((log1_x1 < 0x1.6a09e667f3bcdp-8) ? log1_x1 * 256.0 : log1_x1);
@@ -364,7 +342,7 @@ double contensou_moment_uniform(double k)
 
 /* moment_about_ic under uniform pressure: M_h/(N f eps) about the instantaneous centre
    w(k) [R(m1 - 1/2) - ln(m1) m1 T1(m1 - 1/2)], m1 = 1 - k^2 or 1 - 1/k^2, ln a straight-line program;
-   a-priori evaluation bound (ulp; model error apart): 6.80 on k in [0, 1], 3.62 on k in (1, inf] */
+   a-priori evaluation bound (ulp; model error apart): 6.80 on k in [0, 1], 3.83 on k in (1, inf] */
 double contensou_moment_about_ic_uniform(double k)
 {
     if (!(k >= 0.0)) {
@@ -372,9 +350,8 @@ double contensou_moment_about_ic_uniform(double k)
     }
     if (k <= 0x1.0000000000000p+0) {
         const double m1 = (1.0 - k) * (1.0 + k);
-        const double mc = ((m1 > 0.0) ? m1 : 1.0);
-        const double log1_x0 = ((mc < 0x1.6a09e667f3bcdp-32) ? mc * 4294967296.0 : mc);
-        const double log1_e0 = ((mc < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? m1 * 4294967296.0 : m1);
+        const double log1_e0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
         const double log1_x1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_x0 * 65536.0 : log1_x0);
         const double log1_e1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_e0 - 16.0 : log1_e0);
         const double log1_x2 = ((log1_x1 < 0x1.6a09e667f3bcdp-8) ? log1_x1 * 256.0 : log1_x1);
@@ -401,19 +378,14 @@ double contensou_moment_about_ic_uniform(double k)
     } else if (k <= 0x1.0000000000000p+1) {
         const double q = k * k;
         const double mq = 1.0 / q;
-        const double a1 = k - 1.0;
-        const double s1 = k + 1.0;
-        const double e1 = k - (s1 - 1.0);
-        const double nh = a1 * s1;
-        const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
         const double ql = fma(k, k, -(k * k));
+        const double nh = q - 1.0;
         const double t1 = nh * mq;
         const double rq1 = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
-        const double c1 = ((rq1 + nl) - (t1 * ql)) * mq;
+        const double c1 = ((rq1 + ql) - (t1 * ql)) * mq;
         const double m1 = t1 + c1;
-        const double mc = ((m1 > 0.0) ? m1 : 1.0);
-        const double log1_x0 = ((mc < 0x1.6a09e667f3bcdp-32) ? mc * 4294967296.0 : mc);
-        const double log1_e0 = ((mc < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? m1 * 4294967296.0 : m1);
+        const double log1_e0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
         const double log1_x1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_x0 * 65536.0 : log1_x0);
         const double log1_e1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_e0 - 16.0 : log1_e0);
         const double log1_x2 = ((log1_x1 < 0x1.6a09e667f3bcdp-8) ? log1_x1 * 256.0 : log1_x1);
@@ -441,19 +413,14 @@ double contensou_moment_about_ic_uniform(double k)
     } else if (k <= 0x1.0000000000000p+32) {
         const double q = k * k;
         const double mq = 1.0 / q;
-        const double a1 = k - 1.0;
-        const double s1 = k + 1.0;
-        const double e1 = k - (s1 - 1.0);
-        const double nh = a1 * s1;
-        const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
         const double ql = fma(k, k, -(k * k));
+        const double nh = q - 1.0;
         const double t1 = nh * mq;
         const double rq1 = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
-        const double c1 = ((rq1 + nl) - (t1 * ql)) * mq;
+        const double c1 = ((rq1 + ql) - (t1 * ql)) * mq;
         const double m1 = t1 + c1;
-        const double mc = ((m1 > 0.0) ? m1 : 1.0);
-        const double log1_x0 = ((mc < 0x1.6a09e667f3bcdp-32) ? mc * 4294967296.0 : mc);
-        const double log1_e0 = ((mc < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? m1 * 4294967296.0 : m1);
+        const double log1_e0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
         const double log1_x1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_x0 * 65536.0 : log1_x0);
         const double log1_e1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_e0 - 16.0 : log1_e0);
         const double log1_x2 = ((log1_x1 < 0x1.6a09e667f3bcdp-8) ? log1_x1 * 256.0 : log1_x1);
@@ -481,19 +448,14 @@ double contensou_moment_about_ic_uniform(double k)
     } else {
         const double q = 4294967296.0 * 4294967296.0;
         const double mq = 1.0 / q;
-        const double a1 = 4294967296.0 - 1.0;
-        const double s1 = 4294967296.0 + 1.0;
-        const double e1 = 4294967296.0 - (s1 - 1.0);
-        const double nh = a1 * s1;
-        const double nl = fma(a1, s1, -(a1 * s1)) + (a1 * e1);
         const double ql = fma(4294967296.0, 4294967296.0, -(4294967296.0 * 4294967296.0));
+        const double nh = q - 1.0;
         const double t1 = nh * mq;
         const double rq1 = (nh - (t1 * q)) - fma(t1, q, -(t1 * q));
-        const double c1 = ((rq1 + nl) - (t1 * ql)) * mq;
+        const double c1 = ((rq1 + ql) - (t1 * ql)) * mq;
         const double m1 = t1 + c1;
-        const double mc = ((m1 > 0.0) ? m1 : 1.0);
-        const double log1_x0 = ((mc < 0x1.6a09e667f3bcdp-32) ? mc * 4294967296.0 : mc);
-        const double log1_e0 = ((mc < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
+        const double log1_x0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? m1 * 4294967296.0 : m1);
+        const double log1_e0 = ((m1 < 0x1.6a09e667f3bcdp-32) ? 0.0 - 32.0 : 0.0);
         const double log1_x1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_x0 * 65536.0 : log1_x0);
         const double log1_e1 = ((log1_x0 < 0x1.6a09e667f3bcdp-16) ? log1_e0 - 16.0 : log1_e0);
         const double log1_x2 = ((log1_x1 < 0x1.6a09e667f3bcdp-8) ? log1_x1 * 256.0 : log1_x1);

@@ -19,8 +19,9 @@ evaluated as E(z²) + z·O(z²) (two chains of half the length), and
 
     ln x = e·ln2_hi + (e·ln2_lo + ln(1 + f))                                              (3)
 
-with ln2_hi holding 32 bits (e·ln2_hi is exact for |e| < 2²¹).  x = 0 is the caller's affair (the
-uniform kernels pass 1 there: ln 1 = 0).
+with ln2_hi holding 32 bits (e·ln2_hi is exact for |e| < 2²¹).  At x = 0 the program gives a
+finite number, not ln 0 (every scaling taken: x' = 0, e = −63, f = −1, s = −1, z = 1): the
+uniform kernels multiply it by m₁ = 0.
 
 The model error of P is bounded, not sampled (:func:`model_error`: exact rationals, P against the
 Taylor polynomial of f_R on boxes of z plus the series' geometric tail); in ln it is that relative
@@ -168,8 +169,8 @@ def log_statements(x: Node, tag: str) -> tuple[list[tuple[str, Node]], Var]:
     ...     env = {"x": x}
     ...     exec(code, env)
     ...     return env["m1_log"]
-    >>> ln(1.0), ln(0.5), ln(2.0**-54)
-    (0.0, -0.6931471805599453, -37.42994775023705)
+    >>> ln(1.0), ln(0.5), ln(2.0**-54), math.isfinite(ln(0.0))
+    (0.0, -0.6931471805599453, -37.42994775023705, True)
     >>> with mpmath.workdps(30):
     ...     ln(0.5) == float(mpmath.log(0.5)), ln(2.0**-54) == float(mpmath.log(2.0**-54))
     (True, True)

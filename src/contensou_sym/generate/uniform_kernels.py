@@ -238,43 +238,42 @@ def data_problems() -> list[str]:
 
 def _m1_prefix() -> list[tuple[str, Node]]:
     """u = 1/max(k, 1), kc = k clipped to [1, K_BIG], q = kc², mq = 1/q; m₁ = (1 − k)(1 + k) on
-    k ≤ 1 and, on k > 1, m₁ = (kc − 1)(kc + 1)/kc² compensated (:data:`COMPENSATED_M1`: within
-    u(1 + 31u) of itself, so that M/k on 1 < k ≤ 2, which depends on m₁ like m = 1 − m₁, loses
-    nothing there; at kc = K_BIG it is 1 − 2⁻⁶⁴ and rounds to 1, the value beyond); one division
-    (mq) and products by mq; mc = m₁, or 1 where m₁ = 0 (k = 1: ln is taken of 1, and T vanishes
-    there); L = ln mc, z = m₁ − 1/2, w = z²."""
+    k ≤ 1 and, on k > 1, m₁ = (kc² − 1)/kc² compensated (:data:`COMPENSATED_M1`: within
+    u(1 + 13u)·m₁ + 11u² of itself, so that M/k on 1 < k ≤ 2, which depends on m₁ like
+    m = 1 − m₁, loses nothing there; at kc = K_BIG, q = 2⁶⁴ exactly, nh rounds to q and m₁ = 1,
+    the value beyond): one division (mq) and products by mq.  At k = 1 (m₁ = 0) ln m₁ is the log program's
+    finite value at 0 (:func:`.logarithm.log_statements`), multiplied by m₁ = 0: G = R(−1/2).
+    L = ln m₁, z = m₁ − 1/2, w = z²."""
     kv = Var("k")
     kc, q, mq, m1 = Var("kc"), Var("q"), Var("mq"), Var("m1")
-    a1, s1, e1, nh, nl, ql, t1, rq, c1 = (Var(n) for n in ("a1", "s1", "e1", "nh", "nl", "ql", "t1", "rq1", "c1"))
+    nh, ql, t1, rq, c1 = (Var(n) for n in ("nh", "ql", "t1", "rq1", "c1"))
     return [("u", 1.0 / maximum(kv, 1.0)),
             ("kc", minimum(maximum(kv, 1.0), K_BIG)),
             ("q", kc * kc),
             ("mq", 1.0 / q),
-            # kc − 1 exact, kc + 1 = s1 + e1 exactly (s1 − 1 and kc − (s1 − 1) exact);
-            # N = a1·(s1 + e1) = nh + nl, k² = q + ql (error-free products), m₁ = N/k²:
-            # t1 = fl(nh·mq), the exact remainder nh − t1·q (Sterbenz and the product error), and
-            # the correction c1 = (N − t1·k²)/k² taken as a product by mq
-            ("a1", kc - 1.0), ("s1", kc + 1.0), ("e1", kc - (s1 - 1.0)),
-            ("nh", a1 * s1), ("nl", product_error(a1, s1) + a1 * e1), ("ql", product_error(kc, kc)),
-            ("t1", nh * mq), ("rq1", (nh - t1 * q) - product_error(t1, q)), ("c1", ((rq + nl) - t1 * ql) * mq),
+            # kc² = q + ql (an error-free product), N = kc² − 1 = nh + ql with nh = q − 1 (exact
+            # for q < 2⁵³), m₁ = N/kc²: t1 = fl(nh·mq), the exact remainder nh − t1·q (Sterbenz
+            # and the product error), and the correction c1 = (N − t1·kc²)/kc² taken as a product by mq
+            ("ql", product_error(kc, kc)), ("nh", q - 1.0),
+            ("t1", nh * mq), ("rq1", (nh - t1 * q) - product_error(t1, q)), ("c1", ((rq + ql) - t1 * ql) * mq),
             ("m1", where(kv <= 1.0, (1.0 - kv) * (1.0 + kv), t1 + c1)),
-            ("mc", where(m1 > 0.0, m1, 1.0)),
-            ("L", log(Var("mc"))),
+            ("L", log(m1)),
             ("z", m1 - 0.5),
             ("w", Var("z") * Var("z"))]
 
 
-#: the relative error of the compensated m₁ on 1 < kc ≤ K_BIG, in units u = 2⁻⁵³ (the rounding
-#: model of :mod:`.rounding`).  kc − 1, s1 − 1 and e1 are exact for kc < 2⁵² (multiples of
-#: ulp(kc) that fit), |e1| ≤ u·s1.  N = nh + nl + δN with |pe(a1, s1)|, |a1·e1| ≤ u·nh, so
-#: |nl| ≤ 2.02u·nh and |δN| ≤ 3.02u²·nh (two roundings in nl).  mq = (1 + ε)/q, t1 = nh·mq·(1 + ε'),
-#: |t1·q − nh| ≤ 2.01u·nh: fl(t1·q) is within a factor 2 of nh, nh − fl(t1·q) is exact and rq1 is
-#: nh − t1·q rounded once (2.01u²·nh).  In X = (rq1 + nl) − t1·ql (|ql| ≤ u·q) the three further
-#: roundings are of terms ≤ 4.03u·nh, 1.01u·nh and 5.05u·nh: |X − (N − t1·k²)| ≤ 15.11u²·nh.  X·mq
-#: for X/k², k² = q(1 + ql/q): the factors (1 + ε)(1 + ε'')(1 + ql/q) are within 3.01u of 1, on
-#: |X| ≤ 5.06u·nh: |c1 − c| ≤ 30.4u²·nh/q ≤ 30.5u²·m₁ (nh/q ≤ m₁(1 + 3.1u)), c = m₁ − t1 the exact
-#: correction.  The last rounding of t1 + c1 adds u·m₁(1 + 30.5u): |m̂₁ − m₁| ≤ (u + 31u²)·m₁.
-COMPENSATED_M1 = 2.0**-53 + 31 * 2.0**-106
+#: (relative, absolute) error of the compensated m₁ on 1 < kc ≤ K_BIG, in units u = 2⁻⁵³ (the
+#: rounding model of :mod:`.rounding`): |m̂₁ − m₁| ≤ rel·m₁ + abs.  nh = q − 1 is a multiple of
+#: ulp(q) below q, exact for q < 2⁵³ (beyond, where kc² ≥ 2⁵², it is rounded: m₁ moves by at most
+#: u(1 + 2u), which :func:`_prefix_errors` adds there); nh ≥ 2⁻⁵², |ql| ≤ u·q, t1 < 1.  mq = (1 + ε)/q,
+#: t1 = nh·mq·(1 + ε'), |t1·q − nh| ≤ 2.01u·nh: fl(t1·q) is within a factor 2 of nh, nh − fl(t1·q)
+#: is exact and rq1 is nh − t1·q rounded once (2.01u²·nh).  In X = (rq1 + ql) − t1·ql the three
+#: further roundings are of terms at most 2.01u·nh + |ql|, 1.01|ql| and 2.02u·nh + 2.02|ql|:
+#: |X − (N − t1·kc²)| ≤ 6.04u²·nh + 4.03u·|ql|.  X·mq for X/kc², kc² = q(1 + ql/q): the factors
+#: are within 3.01u of 1, on |X| ≤ 2.03u·nh + 2.03|ql|: |c1 − c| ≤ 12.2u²·nh/q + 10.2u·|ql|/q ≤
+#: 12.2u²·m₁ + 10.3u² (nh/q ≤ m₁ + 1.01u), c = m₁ − t1 the exact correction.  The last rounding
+#: of t1 + c1 adds u·(m₁ + |c1 − c|).
+COMPENSATED_M1 = (2.0**-53 + 13 * 2.0**-106, 11 * 2.0**-106)
 
 
 def _selected(a: tuple, b: tuple) -> tuple:
@@ -307,15 +306,15 @@ def _value(name: str) -> list[tuple[str, Node]]:
 def program(names: tuple[str, ...]) -> Program:
     """The branch-free program of ``names`` for every k ≥ 0 (ln a macro: :func:`.straight_line.expand`).
 
-    The prefix k → u, kc, q, mq, the compensated m₁ on k > 1 (a1 … c1), m₁, ln m₁, z, w is
+    The prefix k → u, kc, q, mq, the compensated m₁ on k > 1 (ql … c1), m₁, ln m₁, z, w is
     shared; then per quantity R, T₁, G = R − ln(m₁)·m₁·T₁ and the weighted value:
 
     >>> prog = program(("force",))
     >>> prog.inputs, prog.outputs
     (('k',), ('bf',))
-    >>> [name for name, _ in prog.body][13:]
-    ['m1', 'mc', 'L', 'z', 'w', 'rf', 'tf', 'gf', 'bf']
-    >>> for line in scalar_lines(prog.body[13:14] + prog.body[-2:]):
+    >>> [name for name, _ in prog.body][9:]
+    ['m1', 'L', 'z', 'w', 'rf', 'tf', 'gf', 'bf']
+    >>> for line in scalar_lines(prog.body[9:10] + prog.body[-2:]):
     ...     print(line)
     m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else t1 + c1)
     gf = rf - (L * (m1 * tf))
@@ -397,7 +396,9 @@ def _prefix_errors(part: str) -> tuple[tuple[tuple[float, float, float], ...], f
     for lo, hi in boxes:
         if 1.0 < lo:   # the compensated m₁ (COMPENSATED_M1), m₁ increasing in k
             m_lo, m_hi = (float(1 - 1 / Fraction(x) ** 2) for x in (lo, hi))
-            rows.append((down(m_lo), up(m_hi), mul_up(COMPENSATED_M1, up(m_hi))))
+            rel, ab = COMPENSATED_M1
+            err = add_up(mul_up(rel, up(m_hi)), ab, mul_up(U_, 1.0 + 2 * U_) if hi * hi >= 2.0**52 else 0.0)
+            rows.append((down(m_lo), up(m_hi), err))
             b = analyse(Program(("k",), tuple(prefix[:4]), ("u", "mq")), {"k": Interval(lo, hi)})
         else:
             b = analyse(specialize(prog, {"k": (lo, hi)}), {"k": Interval(lo, hi)})
@@ -497,7 +498,7 @@ def evaluation_bound(name: str) -> dict:
     (:func:`_far_bound`).  Stage 3: the weight k (exact) or u (computed), one rounding.
 
     >>> {key: round(v, 2) for key, v in evaluation_bound("force").items()}   # subnormal: 1/2 + 6.54/2
-    {'[0, 1]': 6.54, '(1, inf]': 3.93, 'subnormal': 3.77}
+    {'[0, 1]': 6.54, '(1, inf]': 4.4, 'subnormal': 3.77}
     """
     rows, _, _ = _prefix_errors("inner")
     inner = _g_bound(name, "inner", rows)
@@ -625,12 +626,12 @@ def accuracy_table(meas: dict) -> list[str]:
     quantity         k         form, fit (degree of R, T1)          model  bound  peak  rms
     ---------------  --------  -----------------------------------  -----  -----  ----  ----
     force            [0, 1]    k G, force:inner (11, 10)             0.08   6.54  0.00  0.00
-    force            (1, inf]  G, force:inner (11, 10)               0.08   3.93  0.00  0.00
+    force            (1, inf]  G, force:inner (11, 10)               0.08   4.40  0.00  0.00
     moment           [0, 1]    G, moment:inner (10, 9)               0.20   7.58  0.00  0.00
     moment           (1, 2]    k H, moment:outer (10, 9)             0.19  19.67  0.00  0.00
     moment           (2, inf]  P/k, moment:outer:far (12, -)         0.01   3.10  0.00  0.00
     moment_about_ic  [0, 1]    G, moment_about_ic:inner (10, 9)      0.11   6.80  0.00  0.00
-    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.62  0.00  0.00
+    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.83  0.00  0.00
     <BLANKLINE>
     ln: the straight-line logarithm of generate/logarithm.py, a-priori relative bound 3.93 ulp
 

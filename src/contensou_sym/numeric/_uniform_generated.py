@@ -15,12 +15,12 @@ machine-independent points:
     quantity         k         form, fit (degree of R, T1)          model  bound  peak  rms
     ---------------  --------  -----------------------------------  -----  -----  ----  ----
     force            [0, 1]    k G, force:inner (11, 10)             0.08   6.54  1.63  0.50
-    force            (1, inf]  G, force:inner (11, 10)               0.08   3.93  1.50  0.43
+    force            (1, inf]  G, force:inner (11, 10)               0.08   4.40  1.50  0.43
     moment           [0, 1]    G, moment:inner (10, 9)               0.20   7.58  1.50  0.62
     moment           (1, 2]    k H, moment:outer (10, 9)             0.19  19.67  1.05  0.52
     moment           (2, inf]  P/k, moment:outer:far (12, -)         0.01   3.10  1.57  0.39
     moment_about_ic  [0, 1]    G, moment_about_ic:inner (10, 9)      0.11   6.80  1.87  0.50
-    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.62  2.06  0.46
+    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.83  2.06  0.46
     
     ln: the straight-line logarithm of generate/logarithm.py, a-priori relative bound 3.93 ulp
 
@@ -47,19 +47,14 @@ def force_loop(karr, out0):
         kc = min(max(k, 1.0), 4294967296.0)
         q = kc * kc
         mq = 1.0 / q
-        a1 = kc - 1.0
-        s1 = kc + 1.0
-        e1 = kc - (s1 - 1.0)
-        nh = a1 * s1
-        nl = product_error(a1, s1) + (a1 * e1)
         ql = product_error(kc, kc)
+        nh = q - 1.0
         t1 = nh * mq
         rq1 = (nh - (t1 * q)) - product_error(t1, q)
-        c1 = ((rq1 + nl) - (t1 * ql)) * mq
+        c1 = ((rq1 + ql) - (t1 * ql)) * mq
         m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else t1 + c1)
-        mc = (m1 if m1 > 0.0 else 1.0)
-        log1_x0 = (mc * 4294967296.0 if mc < 3.2927225399135965e-10 else mc)
-        log1_e0 = (0.0 - 32.0 if mc < 3.2927225399135965e-10 else 0.0)
+        log1_x0 = (m1 * 4294967296.0 if m1 < 3.2927225399135965e-10 else m1)
+        log1_e0 = (0.0 - 32.0 if m1 < 3.2927225399135965e-10 else 0.0)
         log1_x1 = (log1_x0 * 65536.0 if log1_x0 < 2.1579186437577746e-05 else log1_x0)
         log1_e1 = (log1_e0 - 16.0 if log1_x0 < 2.1579186437577746e-05 else log1_e0)
         log1_x2 = (log1_x1 * 256.0 if log1_x1 < 0.005524271728019903 else log1_x1)
@@ -100,9 +95,8 @@ def force_array(k):
 
 def _piece_force_array_0(k):
     m1 = (1.0 - k) * (1.0 + k)
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -132,19 +126,14 @@ def _piece_force_array_0(k):
 def _piece_force_array_1(k):
     q = k * k
     mq = 1.0 / q
-    a1 = k - 1.0
-    s1 = k + 1.0
-    e1 = k - (s1 - 1.0)
-    nh = a1 * s1
-    nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
+    nh = q - 1.0
     t1 = nh * mq
     rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rq1 + nl) - (t1 * ql)) * mq
+    c1 = ((rq1 + ql) - (t1 * ql)) * mq
     m1 = t1 + c1
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -173,19 +162,14 @@ def _piece_force_array_1(k):
 def _piece_force_array_2(k):
     q = k * k
     mq = 1.0 / q
-    a1 = k - 1.0
-    s1 = k + 1.0
-    e1 = k - (s1 - 1.0)
-    nh = a1 * s1
-    nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
+    nh = q - 1.0
     t1 = nh * mq
     rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rq1 + nl) - (t1 * ql)) * mq
+    c1 = ((rq1 + ql) - (t1 * ql)) * mq
     m1 = t1 + c1
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -214,19 +198,14 @@ def _piece_force_array_2(k):
 def _piece_force_array_3(k):
     q = 4294967296.0 * 4294967296.0
     mq = 1.0 / q
-    a1 = 4294967296.0 - 1.0
-    s1 = 4294967296.0 + 1.0
-    e1 = 4294967296.0 - (s1 - 1.0)
-    nh = a1 * s1
-    nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(4294967296.0, 4294967296.0)
+    nh = q - 1.0
     t1 = nh * mq
     rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rq1 + nl) - (t1 * ql)) * mq
+    c1 = ((rq1 + ql) - (t1 * ql)) * mq
     m1 = t1 + c1
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -263,19 +242,14 @@ def moment_loop(karr, out0):
         kc = min(max(k, 1.0), 4294967296.0)
         q = kc * kc
         mq = 1.0 / q
-        a1 = kc - 1.0
-        s1 = kc + 1.0
-        e1 = kc - (s1 - 1.0)
-        nh = a1 * s1
-        nl = product_error(a1, s1) + (a1 * e1)
         ql = product_error(kc, kc)
+        nh = q - 1.0
         t1 = nh * mq
         rq1 = (nh - (t1 * q)) - product_error(t1, q)
-        c1 = ((rq1 + nl) - (t1 * ql)) * mq
+        c1 = ((rq1 + ql) - (t1 * ql)) * mq
         m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else t1 + c1)
-        mc = (m1 if m1 > 0.0 else 1.0)
-        log1_x0 = (mc * 4294967296.0 if mc < 3.2927225399135965e-10 else mc)
-        log1_e0 = (0.0 - 32.0 if mc < 3.2927225399135965e-10 else 0.0)
+        log1_x0 = (m1 * 4294967296.0 if m1 < 3.2927225399135965e-10 else m1)
+        log1_e0 = (0.0 - 32.0 if m1 < 3.2927225399135965e-10 else 0.0)
         log1_x1 = (log1_x0 * 65536.0 if log1_x0 < 2.1579186437577746e-05 else log1_x0)
         log1_e1 = (log1_e0 - 16.0 if log1_x0 < 2.1579186437577746e-05 else log1_e0)
         log1_x2 = (log1_x1 * 256.0 if log1_x1 < 0.005524271728019903 else log1_x1)
@@ -319,9 +293,8 @@ def moment_array(k):
 
 def _piece_moment_array_0(k):
     m1 = (1.0 - k) * (1.0 + k)
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -350,19 +323,14 @@ def _piece_moment_array_0(k):
 def _piece_moment_array_1(k):
     q = k * k
     mq = 1.0 / q
-    a1 = k - 1.0
-    s1 = k + 1.0
-    e1 = k - (s1 - 1.0)
-    nh = a1 * s1
-    nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
+    nh = q - 1.0
     t1 = nh * mq
     rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rq1 + nl) - (t1 * ql)) * mq
+    c1 = ((rq1 + ql) - (t1 * ql)) * mq
     m1 = t1 + c1
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -422,19 +390,14 @@ def moment_about_ic_loop(karr, out0):
         kc = min(max(k, 1.0), 4294967296.0)
         q = kc * kc
         mq = 1.0 / q
-        a1 = kc - 1.0
-        s1 = kc + 1.0
-        e1 = kc - (s1 - 1.0)
-        nh = a1 * s1
-        nl = product_error(a1, s1) + (a1 * e1)
         ql = product_error(kc, kc)
+        nh = q - 1.0
         t1 = nh * mq
         rq1 = (nh - (t1 * q)) - product_error(t1, q)
-        c1 = ((rq1 + nl) - (t1 * ql)) * mq
+        c1 = ((rq1 + ql) - (t1 * ql)) * mq
         m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else t1 + c1)
-        mc = (m1 if m1 > 0.0 else 1.0)
-        log1_x0 = (mc * 4294967296.0 if mc < 3.2927225399135965e-10 else mc)
-        log1_e0 = (0.0 - 32.0 if mc < 3.2927225399135965e-10 else 0.0)
+        log1_x0 = (m1 * 4294967296.0 if m1 < 3.2927225399135965e-10 else m1)
+        log1_e0 = (0.0 - 32.0 if m1 < 3.2927225399135965e-10 else 0.0)
         log1_x1 = (log1_x0 * 65536.0 if log1_x0 < 2.1579186437577746e-05 else log1_x0)
         log1_e1 = (log1_e0 - 16.0 if log1_x0 < 2.1579186437577746e-05 else log1_e0)
         log1_x2 = (log1_x1 * 256.0 if log1_x1 < 0.005524271728019903 else log1_x1)
@@ -475,9 +438,8 @@ def moment_about_ic_array(k):
 
 def _piece_moment_about_ic_array_0(k):
     m1 = (1.0 - k) * (1.0 + k)
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -506,19 +468,14 @@ def _piece_moment_about_ic_array_0(k):
 def _piece_moment_about_ic_array_1(k):
     q = k * k
     mq = 1.0 / q
-    a1 = k - 1.0
-    s1 = k + 1.0
-    e1 = k - (s1 - 1.0)
-    nh = a1 * s1
-    nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
+    nh = q - 1.0
     t1 = nh * mq
     rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rq1 + nl) - (t1 * ql)) * mq
+    c1 = ((rq1 + ql) - (t1 * ql)) * mq
     m1 = t1 + c1
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -548,19 +505,14 @@ def _piece_moment_about_ic_array_1(k):
 def _piece_moment_about_ic_array_2(k):
     q = k * k
     mq = 1.0 / q
-    a1 = k - 1.0
-    s1 = k + 1.0
-    e1 = k - (s1 - 1.0)
-    nh = a1 * s1
-    nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
+    nh = q - 1.0
     t1 = nh * mq
     rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rq1 + nl) - (t1 * ql)) * mq
+    c1 = ((rq1 + ql) - (t1 * ql)) * mq
     m1 = t1 + c1
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -590,19 +542,14 @@ def _piece_moment_about_ic_array_2(k):
 def _piece_moment_about_ic_array_3(k):
     q = 4294967296.0 * 4294967296.0
     mq = 1.0 / q
-    a1 = 4294967296.0 - 1.0
-    s1 = 4294967296.0 + 1.0
-    e1 = 4294967296.0 - (s1 - 1.0)
-    nh = a1 * s1
-    nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(4294967296.0, 4294967296.0)
+    nh = q - 1.0
     t1 = nh * mq
     rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rq1 + nl) - (t1 * ql)) * mq
+    c1 = ((rq1 + ql) - (t1 * ql)) * mq
     m1 = t1 + c1
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -640,19 +587,14 @@ def friction_loop(karr, out0, out1):
         kc = min(max(k, 1.0), 4294967296.0)
         q = kc * kc
         mq = 1.0 / q
-        a1 = kc - 1.0
-        s1 = kc + 1.0
-        e1 = kc - (s1 - 1.0)
-        nh = a1 * s1
-        nl = product_error(a1, s1) + (a1 * e1)
         ql = product_error(kc, kc)
+        nh = q - 1.0
         t1 = nh * mq
         rq1 = (nh - (t1 * q)) - product_error(t1, q)
-        c1 = ((rq1 + nl) - (t1 * ql)) * mq
+        c1 = ((rq1 + ql) - (t1 * ql)) * mq
         m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else t1 + c1)
-        mc = (m1 if m1 > 0.0 else 1.0)
-        log1_x0 = (mc * 4294967296.0 if mc < 3.2927225399135965e-10 else mc)
-        log1_e0 = (0.0 - 32.0 if mc < 3.2927225399135965e-10 else 0.0)
+        log1_x0 = (m1 * 4294967296.0 if m1 < 3.2927225399135965e-10 else m1)
+        log1_e0 = (0.0 - 32.0 if m1 < 3.2927225399135965e-10 else 0.0)
         log1_x1 = (log1_x0 * 65536.0 if log1_x0 < 2.1579186437577746e-05 else log1_x0)
         log1_e1 = (log1_e0 - 16.0 if log1_x0 < 2.1579186437577746e-05 else log1_e0)
         log1_x2 = (log1_x1 * 256.0 if log1_x1 < 0.005524271728019903 else log1_x1)
@@ -702,9 +644,8 @@ def friction_array(k):
 
 def _piece_friction_array_0(k):
     m1 = (1.0 - k) * (1.0 + k)
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -737,19 +678,14 @@ def _piece_friction_array_0(k):
 def _piece_friction_array_1(k):
     q = k * k
     mq = 1.0 / q
-    a1 = k - 1.0
-    s1 = k + 1.0
-    e1 = k - (s1 - 1.0)
-    nh = a1 * s1
-    nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
+    nh = q - 1.0
     t1 = nh * mq
     rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rq1 + nl) - (t1 * ql)) * mq
+    c1 = ((rq1 + ql) - (t1 * ql)) * mq
     m1 = t1 + c1
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -783,19 +719,14 @@ def _piece_friction_array_2(k):
     u = 1.0 / k
     q = k * k
     mq = 1.0 / q
-    a1 = k - 1.0
-    s1 = k + 1.0
-    e1 = k - (s1 - 1.0)
-    nh = a1 * s1
-    nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(k, k)
+    nh = q - 1.0
     t1 = nh * mq
     rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rq1 + nl) - (t1 * ql)) * mq
+    c1 = ((rq1 + ql) - (t1 * ql)) * mq
     m1 = t1 + c1
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
@@ -829,19 +760,14 @@ def _piece_friction_array_3(k):
     u = 1.0 / k
     q = 4294967296.0 * 4294967296.0
     mq = 1.0 / q
-    a1 = 4294967296.0 - 1.0
-    s1 = 4294967296.0 + 1.0
-    e1 = 4294967296.0 - (s1 - 1.0)
-    nh = a1 * s1
-    nl = dekker_product_error(a1, s1) + (a1 * e1)
     ql = dekker_product_error(4294967296.0, 4294967296.0)
+    nh = q - 1.0
     t1 = nh * mq
     rq1 = (nh - (t1 * q)) - dekker_product_error(t1, q)
-    c1 = ((rq1 + nl) - (t1 * ql)) * mq
+    c1 = ((rq1 + ql) - (t1 * ql)) * mq
     m1 = t1 + c1
-    mc = numpy.where(m1 > 0.0, m1, 1.0)
-    log1_x0 = numpy.where(mc < 3.2927225399135965e-10, mc * 4294967296.0, mc)
-    log1_e0 = numpy.where(mc < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
+    log1_x0 = numpy.where(m1 < 3.2927225399135965e-10, m1 * 4294967296.0, m1)
+    log1_e0 = numpy.where(m1 < 3.2927225399135965e-10, 0.0 - 32.0, 0.0)
     log1_x1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_x0 * 65536.0, log1_x0)
     log1_e1 = numpy.where(log1_x0 < 2.1579186437577746e-05, log1_e0 - 16.0, log1_e0)
     log1_x2 = numpy.where(log1_x1 < 0.005524271728019903, log1_x1 * 256.0, log1_x1)
