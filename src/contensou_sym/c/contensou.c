@@ -325,7 +325,7 @@ double contensou_moment_uniform(double k)
         const double mq = 1.0 / q;
         const double zf = 0x1.0000000000000p-3 - mq;
         const double wf = zf * zf;
-        const double pf = 0x1.02c400afd92fbp-2 + (((-0x1.6fbc48d008f4dp-57) + (wf * (0x1.c4b3e0a4b0915p-8 + (wf * (0x1.df509fd58e8e6p-10 + (wf * (0x1.bc97ecebc5371p-11 + (wf * (0x1.0d4874443e460p-11 + (wf * (0x1.7d586ae15354bp-12 + (wf * 0x1.3ad8687f0c79fp-12)))))))))))) + (zf * ((-0x1.6f623eb6afaaep-6) + (wf * ((-0x1.a327cefe0f904p-9) + (wf * ((-0x1.383bcdcf76f9cp-10) + (wf * ((-0x1.51a1a48001266p-11) + (wf * ((-0x1.be1e2721fd41ap-12) + (wf * (-0x1.5d183b41f54adp-12)))))))))))));
+        const double pf = 0x1.02c400afd92fbp-2 + (((-0x1.be817b1e990afp-57) + (wf * (0x1.c4b3e0a4b3561p-8 + (wf * (0x1.df509fb542defp-10 + (wf * (0x1.bc9831cf4d415p-11 + (wf * (0x1.0d273e3ec43b4p-11 + (wf * 0x1.8c1acd092d2b0p-12)))))))))) + (zf * ((-0x1.6f623eb6afaacp-6) + (wf * ((-0x1.a327cefe1339dp-9) + (wf * ((-0x1.383bcdc5354dfp-10) + (wf * ((-0x1.51a1b039390e9p-11) + (wf * ((-0x1.be184a5c897f4p-12) + (wf * (-0x1.5da0ad26450d2p-12)))))))))))));
         const double bm = pf * u;
         return bm;
     } else {
@@ -334,7 +334,7 @@ double contensou_moment_uniform(double k)
         const double mq = 1.0 / q;
         const double zf = 0x1.0000000000000p-3 - mq;
         const double wf = zf * zf;
-        const double pf = 0x1.02c400afd92fbp-2 + (((-0x1.6fbc48d008f4dp-57) + (wf * (0x1.c4b3e0a4b0915p-8 + (wf * (0x1.df509fd58e8e6p-10 + (wf * (0x1.bc97ecebc5371p-11 + (wf * (0x1.0d4874443e460p-11 + (wf * (0x1.7d586ae15354bp-12 + (wf * 0x1.3ad8687f0c79fp-12)))))))))))) + (zf * ((-0x1.6f623eb6afaaep-6) + (wf * ((-0x1.a327cefe0f904p-9) + (wf * ((-0x1.383bcdcf76f9cp-10) + (wf * ((-0x1.51a1a48001266p-11) + (wf * ((-0x1.be1e2721fd41ap-12) + (wf * (-0x1.5d183b41f54adp-12)))))))))))));
+        const double pf = 0x1.02c400afd92fbp-2 + (((-0x1.be817b1e990afp-57) + (wf * (0x1.c4b3e0a4b3561p-8 + (wf * (0x1.df509fb542defp-10 + (wf * (0x1.bc9831cf4d415p-11 + (wf * (0x1.0d273e3ec43b4p-11 + (wf * 0x1.8c1acd092d2b0p-12)))))))))) + (zf * ((-0x1.6f623eb6afaacp-6) + (wf * ((-0x1.a327cefe1339dp-9) + (wf * ((-0x1.383bcdc5354dfp-10) + (wf * ((-0x1.51a1b039390e9p-11) + (wf * ((-0x1.be184a5c897f4p-12) + (wf * (-0x1.5da0ad26450d2p-12)))))))))))));
         const double bm = pf * u;
         return bm;
     }
@@ -342,7 +342,7 @@ double contensou_moment_uniform(double k)
 
 /* moment_about_ic under uniform pressure: M_h/(N f eps) about the instantaneous centre
    w(k) [R(m1 - 1/2) - ln(m1) m1 T1(m1 - 1/2)], m1 = 1 - k^2 or 1 - 1/k^2, ln a straight-line program;
-   a-priori evaluation bound (ulp; model error apart): 6.80 on k in [0, 1], 3.83 on k in (1, inf] */
+   a-priori evaluation bound (ulp; model error apart): 6.80 on k in [0, 1], 3.76 on k in (1, inf] */
 double contensou_moment_about_ic_uniform(double k)
 {
     if (!(k >= 0.0)) {
@@ -371,8 +371,8 @@ double contensou_moment_about_ic_uniform(double k)
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rh = 0x1.d017026f35a73p-1 + ((0x1.4d5be59fa7593p-57 + (w * ((-0x1.65c02af947d1cp-5) + (w * (0x1.84516b5bb04dep-5 + (w * (0x1.787bc3b05bca7p-5 + (w * (0x1.e599e7b987782p-8 + (w * 0x1.a995289680a54p-15)))))))))) + (z * ((-0x1.e721c27147ac2p-2) + (w * (0x1.b7dcd7519bb8ep-6 + (w * (0x1.cd4ce794870d7p-5 + (w * (0x1.8bb43fd3801cfp-6 + (w * (0x1.219644f92a02cp-10 + (w * 0.0))))))))))));
-        const double th = (0x1.84d6de53f4f59p-8 + (w * (0x1.0fabf6ddde327p-4 + (w * (0x1.0f1a51e14f8b9p-4 + (w * (0x1.081efe78615efp-6 + (w * (0x1.96e78cb8f1967p-12 + (w * 0.0)))))))))) + (z * (0x1.0736b608709e6p-5 + (w * (0x1.38ba7747b6b80p-4 + (w * (0x1.4c257dae877a1p-5 + (w * (0x1.e2e97f1c7c5d5p-9 + (w * 0x1.69c4c01f2939dp-17)))))))));
+        const double rh = 0x1.d017026f35a73p-1 + ((0x1.4d5be59fa7593p-57 + (w * ((-0x1.65c02af947d1cp-5) + (w * (0x1.84516b5bb04dep-5 + (w * (0x1.787bc3b05bca7p-5 + (w * (0x1.e599e7b987782p-8 + (w * 0x1.a995289680a54p-15)))))))))) + (z * ((-0x1.e721c27147ac2p-2) + (w * (0x1.b7dcd7519bb8ep-6 + (w * (0x1.cd4ce794870d7p-5 + (w * (0x1.8bb43fd3801cfp-6 + (w * 0x1.219644f92a02cp-10))))))))));
+        const double th = (0x1.84d6de53f4f59p-8 + (w * (0x1.0fabf6ddde327p-4 + (w * (0x1.0f1a51e14f8b9p-4 + (w * (0x1.081efe78615efp-6 + (w * 0x1.96e78cb8f1967p-12)))))))) + (z * (0x1.0736b608709e6p-5 + (w * (0x1.38ba7747b6b80p-4 + (w * (0x1.4c257dae877a1p-5 + (w * (0x1.e2e97f1c7c5d5p-9 + (w * 0x1.69c4c01f2939dp-17)))))))));
         const double gh = rh - (L * (m1 * th));
         return gh;
     } else if (k <= 0x1.0000000000000p+1) {
@@ -405,8 +405,8 @@ double contensou_moment_about_ic_uniform(double k)
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rh = 0x1.11299134b0096p+0 + (((-0x1.c875a6d3ca258p-54) + (w * (0x1.1c9babfcfc5d0p-5 + (w * ((-0x1.90018c0e165f5p-4) + (w * ((-0x1.c2929dd8d44aap-3) + (w * ((-0x1.3882e98af4f01p-4) + (w * (-0x1.5acf6d9163a03p-9))))))))))) + (z * ((-0x1.d312b575c8379p-4) + (w * ((-0x1.abbd8ed0a8034p-7) + (w * ((-0x1.83c67fff78c94p-3) + (w * ((-0x1.4f7bba8ad2850p-3) + (w * ((-0x1.4f683294bf1c9p-6) + (w * (-0x1.b57ebad9987d4p-14)))))))))))));
-        const double th = ((-0x1.245a4245dfbbep-7) + (w * ((-0x1.3e4e07e4027e1p-3) + (w * ((-0x1.2e949856ee385p-2) + (w * ((-0x1.149c78595c4bfp-3) + (w * ((-0x1.3c16b48a00990p-7) + (w * (-0x1.690a2a93d5135p-16))))))))))) + (z * ((-0x1.d55186805be90p-5) + (w * ((-0x1.047d0e7b19b26p-2) + (w * ((-0x1.f070719d55907p-3) + (w * ((-0x1.881c1de8c7014p-5) + (w * (-0x1.d2789bc588172p-11))))))))));
+        const double rh = 0x1.112397de11d30p+0 + (((-0x1.dc2a3b1e4f4d0p-58) + (w * (0x1.ee6331acb381cp-6 + (w * ((-0x1.95f638bc71e57p-4) + (w * ((-0x1.2e943fbbd6d76p-3) + (w * ((-0x1.bb53f94d107c4p-6) + (w * (-0x1.9f0aea6dacccdp-13))))))))))) + (z * ((-0x1.d7471e2642934p-4) + (w * ((-0x1.6a09c52d26b39p-6) + (w * ((-0x1.430e515eb5c2dp-3) + (w * ((-0x1.57a78fa49b114p-4) + (w * (-0x1.12241a5df35e1p-8)))))))))));
+        const double th = ((-0x1.1bbbe3d88b63fp-7) + (w * ((-0x1.1bf7f8b559d80p-3) + (w * ((-0x1.a303dad1348a2p-3) + (w * ((-0x1.d669438bb6d43p-5) + (w * (-0x1.84bd57fe9a802p-10))))))))) + (z * ((-0x1.bb256e86df45dp-5) + (w * ((-0x1.a34aeeb12b696p-3) + (w * ((-0x1.17acf56e7e2d5p-3) + (w * ((-0x1.bf73746cb5f8ep-7) + (w * (-0x1.62a5a2f4ef5c7p-15))))))))));
         const double gh = rh - (L * (m1 * th));
         const double bh = gh * k;
         return bh;
@@ -440,8 +440,8 @@ double contensou_moment_about_ic_uniform(double k)
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rh = 0x1.11299134b0096p+0 + (((-0x1.c875a6d3ca258p-54) + (w * (0x1.1c9babfcfc5d0p-5 + (w * ((-0x1.90018c0e165f5p-4) + (w * ((-0x1.c2929dd8d44aap-3) + (w * ((-0x1.3882e98af4f01p-4) + (w * (-0x1.5acf6d9163a03p-9))))))))))) + (z * ((-0x1.d312b575c8379p-4) + (w * ((-0x1.abbd8ed0a8034p-7) + (w * ((-0x1.83c67fff78c94p-3) + (w * ((-0x1.4f7bba8ad2850p-3) + (w * ((-0x1.4f683294bf1c9p-6) + (w * (-0x1.b57ebad9987d4p-14)))))))))))));
-        const double th = ((-0x1.245a4245dfbbep-7) + (w * ((-0x1.3e4e07e4027e1p-3) + (w * ((-0x1.2e949856ee385p-2) + (w * ((-0x1.149c78595c4bfp-3) + (w * ((-0x1.3c16b48a00990p-7) + (w * (-0x1.690a2a93d5135p-16))))))))))) + (z * ((-0x1.d55186805be90p-5) + (w * ((-0x1.047d0e7b19b26p-2) + (w * ((-0x1.f070719d55907p-3) + (w * ((-0x1.881c1de8c7014p-5) + (w * (-0x1.d2789bc588172p-11))))))))));
+        const double rh = 0x1.112397de11d30p+0 + (((-0x1.dc2a3b1e4f4d0p-58) + (w * (0x1.ee6331acb381cp-6 + (w * ((-0x1.95f638bc71e57p-4) + (w * ((-0x1.2e943fbbd6d76p-3) + (w * ((-0x1.bb53f94d107c4p-6) + (w * (-0x1.9f0aea6dacccdp-13))))))))))) + (z * ((-0x1.d7471e2642934p-4) + (w * ((-0x1.6a09c52d26b39p-6) + (w * ((-0x1.430e515eb5c2dp-3) + (w * ((-0x1.57a78fa49b114p-4) + (w * (-0x1.12241a5df35e1p-8)))))))))));
+        const double th = ((-0x1.1bbbe3d88b63fp-7) + (w * ((-0x1.1bf7f8b559d80p-3) + (w * ((-0x1.a303dad1348a2p-3) + (w * ((-0x1.d669438bb6d43p-5) + (w * (-0x1.84bd57fe9a802p-10))))))))) + (z * ((-0x1.bb256e86df45dp-5) + (w * ((-0x1.a34aeeb12b696p-3) + (w * ((-0x1.17acf56e7e2d5p-3) + (w * ((-0x1.bf73746cb5f8ep-7) + (w * (-0x1.62a5a2f4ef5c7p-15))))))))));
         const double gh = rh - (L * (m1 * th));
         const double bh = gh * k;
         return bh;
@@ -475,8 +475,8 @@ double contensou_moment_about_ic_uniform(double k)
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rh = 0x1.11299134b0096p+0 + (((-0x1.c875a6d3ca258p-54) + (w * (0x1.1c9babfcfc5d0p-5 + (w * ((-0x1.90018c0e165f5p-4) + (w * ((-0x1.c2929dd8d44aap-3) + (w * ((-0x1.3882e98af4f01p-4) + (w * (-0x1.5acf6d9163a03p-9))))))))))) + (z * ((-0x1.d312b575c8379p-4) + (w * ((-0x1.abbd8ed0a8034p-7) + (w * ((-0x1.83c67fff78c94p-3) + (w * ((-0x1.4f7bba8ad2850p-3) + (w * ((-0x1.4f683294bf1c9p-6) + (w * (-0x1.b57ebad9987d4p-14)))))))))))));
-        const double th = ((-0x1.245a4245dfbbep-7) + (w * ((-0x1.3e4e07e4027e1p-3) + (w * ((-0x1.2e949856ee385p-2) + (w * ((-0x1.149c78595c4bfp-3) + (w * ((-0x1.3c16b48a00990p-7) + (w * (-0x1.690a2a93d5135p-16))))))))))) + (z * ((-0x1.d55186805be90p-5) + (w * ((-0x1.047d0e7b19b26p-2) + (w * ((-0x1.f070719d55907p-3) + (w * ((-0x1.881c1de8c7014p-5) + (w * (-0x1.d2789bc588172p-11))))))))));
+        const double rh = 0x1.112397de11d30p+0 + (((-0x1.dc2a3b1e4f4d0p-58) + (w * (0x1.ee6331acb381cp-6 + (w * ((-0x1.95f638bc71e57p-4) + (w * ((-0x1.2e943fbbd6d76p-3) + (w * ((-0x1.bb53f94d107c4p-6) + (w * (-0x1.9f0aea6dacccdp-13))))))))))) + (z * ((-0x1.d7471e2642934p-4) + (w * ((-0x1.6a09c52d26b39p-6) + (w * ((-0x1.430e515eb5c2dp-3) + (w * ((-0x1.57a78fa49b114p-4) + (w * (-0x1.12241a5df35e1p-8)))))))))));
+        const double th = ((-0x1.1bbbe3d88b63fp-7) + (w * ((-0x1.1bf7f8b559d80p-3) + (w * ((-0x1.a303dad1348a2p-3) + (w * ((-0x1.d669438bb6d43p-5) + (w * (-0x1.84bd57fe9a802p-10))))))))) + (z * ((-0x1.bb256e86df45dp-5) + (w * ((-0x1.a34aeeb12b696p-3) + (w * ((-0x1.17acf56e7e2d5p-3) + (w * ((-0x1.bf73746cb5f8ep-7) + (w * (-0x1.62a5a2f4ef5c7p-15))))))))));
         const double gh = rh - (L * (m1 * th));
         const double bh = gh * k;
         return bh;

@@ -55,8 +55,8 @@ __all__ = ["QUANTITIES", "DEGREES", "K_BIG", "FUNCTIONS", "fit_data", "data_sour
 
 QUANTITIES = contact.QUANTITIES
 #: degree n of R and n − 1 of T₁ (no T₁: the far piece) per fit: the least with model error ≤ 2⁻⁵⁵
-DEGREES = {"force:inner": 11, "moment:inner": 10, "moment:outer": 10, "moment:outer:far": 12,
-           "moment_about_ic:inner": 10, "moment_about_ic:outer": 11}
+DEGREES = {"force:inner": 11, "moment:inner": 10, "moment:outer": 10, "moment:outer:far": 11,
+           "moment_about_ic:inner": 10, "moment_about_ic:outer": 10}
 K_BIG = 2.0**32
 FUNCTIONS = (
     ("force", ("force",), "F/(Nf) under uniform pressure"),
@@ -629,9 +629,9 @@ def accuracy_table(meas: dict) -> list[str]:
     force            (1, inf]  G, force:inner (11, 10)               0.08   4.40  0.00  0.00
     moment           [0, 1]    G, moment:inner (10, 9)               0.20   7.58  0.00  0.00
     moment           (1, 2]    k H, moment:outer (10, 9)             0.19  19.67  0.00  0.00
-    moment           (2, inf]  P/k, moment:outer:far (12, -)         0.01   3.10  0.00  0.00
+    moment           (2, inf]  P/k, moment:outer:far (11, -)         0.08   3.10  0.00  0.00
     moment_about_ic  [0, 1]    G, moment_about_ic:inner (10, 9)      0.11   6.80  0.00  0.00
-    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.83  0.00  0.00
+    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (10, 9)    0.05   3.76  0.00  0.00
     <BLANKLINE>
     ln: the straight-line logarithm of generate/logarithm.py, a-priori relative bound 3.93 ulp
 
