@@ -285,14 +285,26 @@ def _selected(a: tuple, b: tuple) -> tuple:
 
 def _value(name: str) -> list[tuple[str, Node]]:
     """G = R − L·(m₁·T₁) and the value w(k)·G for ``name`` (output ``b<tag>``); for M on k > 2 the
-    far polynomial P(1/8 − mq), M = P·u, and on 1 < k ≤ 2 M = H·k (H = G·m = M/k, :data:`.uniform_fits.SPECS`)."""
+    far polynomial P(1/8 − mq), M = P·u, and on 1 < k ≤ 2 M = H·k (H = G·m = M/k, :data:`.uniform_fits.SPECS`).
+
+    R and T₁ take each coefficient by a selection between the sides' fits; for M, which also
+    evaluates its far polynomial in every lane, each side's R and T₁ are evaluated apart and the
+    values selected (two selections instead of one per coefficient: the cheaper in the vectorised
+    loop there, the same operations on either side)."""
     tag = TAGS[name]
     (ri, ti), (ro, to) = coefficients(_key(name, "inner")), coefficients(_key(name, "outer"))
     G, k, u = Var(f"g{tag}"), Var("k"), Var("u")
     body, z, w = [], Var("z"), Var("w")
-    R = poly_nodes(_selected(ri, ro), z, w)
-    even, odd = horner2(_selected(ti, to), z, w)
-    T1 = even if odd is None else even + z * odd
+
+    def t_poly(c):
+        even, odd = horner2(c, z, w)
+        return even if odd is None else even + z * odd
+
+    if name == "moment":
+        R = where(k <= 1.0, poly_nodes(ri, z, w), poly_nodes(ro, z, w))
+        T1 = where(k <= 1.0, t_poly(ti), t_poly(to))
+    else:
+        R, T1 = poly_nodes(_selected(ri, ro), z, w), t_poly(_selected(ti, to))
     body += [(f"r{tag}", R), (f"t{tag}", T1), (f"g{tag}", Var(f"r{tag}") - Var("L") * (Var("m1") * Var(f"t{tag}")))]
     if name == "moment":
         rf, _ = coefficients("moment:outer:far")
