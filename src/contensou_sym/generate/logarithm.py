@@ -83,12 +83,14 @@ def _coefficients(n: int) -> tuple[float, ...]:
 
 def coefficients() -> tuple[float, ...]:
     """p_0 … p_{NTERMS−1} of P, the minimax polynomial of f_R on [0, z_max] in relative error
-    (Remez at 40 digits, :func:`contensou_sym.derive.minimax.remez`), rounded once; R = z·P(z).
-    each near the series' 2/(2j + 3) (p_0 three floats above 2/3: the levelled error at z = 0):
+    (Remez at 40 digits, :func:`contensou_sym.derive.minimax.remez`), rounded once; R = z·P(z),
+    each p_j near the series' 2/(2j + 3) (p_0 three floats above 2/3: the levelled error at z = 0):
 
     >>> c = coefficients()
-    >>> len(c), c[0] == math.nextafter(math.nextafter(math.nextafter(2 / 3, 1), 1), 1), [round(x * (2 * j + 3) / 2, 5) for j, x in enumerate(c)][:4]
-    (7, True, [1.0, 1.0, 1.0, 1.0])
+    >>> len(c), [round(x * (2 * j + 3) / 2, 5) for j, x in enumerate(c)][:4]
+    (7, [1.0, 1.0, 1.0, 1.0])
+    >>> c[0] == math.nextafter(math.nextafter(math.nextafter(2 / 3, 1), 1), 1)
+    True
     """
     return _coefficients(NTERMS)
 
