@@ -1,8 +1,8 @@
 """The uniform-pressure law in float64, built like the Hertz kernels: one log form per branch.
 
 For each quantity (:mod:`contensou_sym.derive.uniform_fits`), with m₁ = 1 − m (m = k² on k ≤ 1,
-1/k² on k > 1) computed without cancellation, m₁ = (1 − k)(1 + k), (k − 1)(k + 1)/k² (k ≤ 2) or
-1 − 1/k²,
+1/k² on k > 1) computed without cancellation, m₁ = (1 − k)(1 + k) or (k − 1)(k + 1)/k²
+(compensated, one division),
 
     q = w(k)·G(m₁),   G = R(z) − ln(m₁)·m₁·T₁(z),   z = m₁ − 1/2,
 
@@ -11,7 +11,7 @@ of m₁ ∈ [0, 1] (the constant of R as two floats), ln by the straight-line pr
 :mod:`.logarithm` (no libm: the same bits in numba, NumPy and C).  M on k > 1 is the exception
 (its G has parts of order 1/m², :data:`.uniform_fits.SPECS`): M = k·H(m₁) with H = G·m in the
 same form on 1 < k ≤ 2, and M = P(1/8 − 1/k²)/k, a polynomial, on k > 2.  k = 1 gives m₁ = 0 and
-G = R(−1/2) (ln is taken of 1 there: T vanishes); beyond K_BIG = 2^32, m₁ = 1.  One branch-free
+G = R(−1/2) (ln is taken of 1 there: T vanishes); beyond K_BIG = 2^32, k is clipped and m₁ = 1.  One branch-free
 program for every k ≥ 0, selections between the sides' coefficients: no series pieces, no
 double-double, no AGM.
 
@@ -55,8 +55,8 @@ __all__ = ["QUANTITIES", "DEGREES", "K_BIG", "FUNCTIONS", "fit_data", "data_sour
 
 QUANTITIES = contact.QUANTITIES
 #: degree n of R and n − 1 of T₁ (no T₁: the far piece) per fit: the least with model error ≤ 2⁻⁵⁵
-DEGREES = {"force:inner": 11, "moment:inner": 10, "moment:outer": 10, "moment:outer:far": 12,
-           "moment_about_ic:inner": 10, "moment_about_ic:outer": 11}
+DEGREES = {"force:inner": 11, "moment:inner": 10, "moment:outer": 10, "moment:outer:far": 11,
+           "moment_about_ic:inner": 10, "moment_about_ic:outer": 10}
 K_BIG = 2.0**32
 FUNCTIONS = (
     ("force", ("force",), "F/(Nf) under uniform pressure"),
@@ -238,39 +238,42 @@ def data_problems() -> list[str]:
 
 def _m1_prefix() -> list[tuple[str, Node]]:
     """u = 1/max(k, 1), kc = k clipped to [1, K_BIG], q = kc², mq = 1/q; m₁ = (1 − k)(1 + k) on
-    k ≤ 1, 1 − mq on 2 < k ≤ K_BIG (m = mq ≤ 1/4: the absolute error of m₁ is that of m, small
-    where m₁ → 1), 1 beyond, and on 1 < k ≤ 2 (k − 1)(k + 1)/k² compensated (:data:`COMPENSATED_M1`:
-    there M/k depends on m₁ like m = 1 − m₁ and doubles m₁'s relative error near k = 2);
-    mc = m₁, or 1 where m₁ = 0 (k = 1: ln is taken of 1, and T vanishes there); L = ln mc,
-    z = m₁ − 1/2, w = z²."""
+    k ≤ 1 and, on k > 1, m₁ = (kc² − 1)/kc² compensated (:data:`COMPENSATED_M1`: within
+    u(1 + 13u)·m₁ + 11u² of itself, so that M/k on 1 < k ≤ 2, which depends on m₁ like
+    m = 1 − m₁, loses nothing there; at kc = K_BIG, q = 2⁶⁴ exactly, nh rounds to q and m₁ = 1,
+    the value beyond): one division (mq) and products by mq.  At k = 1 (m₁ = 0) ln m₁ is the log program's
+    finite value at 0 (:func:`.logarithm.log_statements`), multiplied by m₁ = 0: G = R(−1/2).
+    L = ln m₁, z = m₁ − 1/2, w = z²."""
     kv = Var("k")
-    kc, q, m1 = Var("kc"), Var("q"), Var("m1")
-    a1, s1, e1, nh, nl, ql, t1, rq, c1 = (Var(n) for n in ("a1", "s1", "e1", "nh", "nl", "ql", "t1", "rq1", "c1"))
+    kc, q, mq, m1 = Var("kc"), Var("q"), Var("mq"), Var("m1")
+    nh, ql, t1, rq, c1 = (Var(n) for n in ("nh", "ql", "t1", "rq1", "c1"))
     return [("u", 1.0 / maximum(kv, 1.0)),
             ("kc", minimum(maximum(kv, 1.0), K_BIG)),
             ("q", kc * kc),
             ("mq", 1.0 / q),
-            # 1 < kc ≤ 2: kc − 1 exact, kc + 1 = s1 + e1 exactly (s1 − 1 and kc − (s1 − 1) exact);
-            # N = a1·(s1 + e1) = nh + nl, k² = q + ql (error-free products), m₁ = N/k²:
-            # t1 = fl(nh/q), the exact remainder nh − t1·q, and the correction c1
-            ("a1", kc - 1.0), ("s1", kc + 1.0), ("e1", kc - (s1 - 1.0)),
-            ("nh", a1 * s1), ("nl", product_error(a1, s1) + a1 * e1), ("ql", product_error(kc, kc)),
-            ("t1", nh / q), ("rq1", (nh - t1 * q) - product_error(t1, q)), ("c1", ((rq + nl) - t1 * ql) / q),
-            ("m1", where(kv <= 1.0, (1.0 - kv) * (1.0 + kv),
-                         where(kv > K_BIG, 1.0, where(kc <= 2.0, t1 + c1, 1.0 - Var("mq"))))),
-            ("mc", where(m1 > 0.0, m1, 1.0)),
-            ("L", log(Var("mc"))),
+            # kc² = q + ql (an error-free product), N = kc² − 1 = nh + ql with nh = q − 1 (exact
+            # for q < 2⁵³), m₁ = N/kc²: t1 = fl(nh·mq), the exact remainder nh − t1·q (Sterbenz
+            # and the product error), and the correction c1 = (N − t1·kc²)/kc² taken as a product by mq
+            ("ql", product_error(kc, kc)), ("nh", q - 1.0),
+            ("t1", nh * mq), ("rq1", (nh - t1 * q) - product_error(t1, q)), ("c1", ((rq + ql) - t1 * ql) * mq),
+            ("m1", where(kv <= 1.0, (1.0 - kv) * (1.0 + kv), t1 + c1)),
+            ("L", log(m1)),
             ("z", m1 - 0.5),
             ("w", Var("z") * Var("z"))]
 
 
-#: the relative error of the compensated m₁ on 1 < k ≤ 2: with N = nh + nl (nl = pe(a1, s1) +
-#: fl(a1·e1), one rounding of a term ≤ 2⁻⁵²·a1, two of terms ≤ u·nh: |δnl| ≤ 3u²·nh) and
-#: k² = q + ql exactly, m₁ = t1 + (nh − t1·q + nl − t1·ql)/(q + ql) where nh − t1·q is exact
-#: (the remainder of a correctly rounded quotient, by pe(t1, q)); c1 rounds three sums and
-#: products of size ≤ 2u·t1 and divides by q instead of q + ql (|ql| ≤ u·q): |c1 − c| ≤ 8u²·t1;
-#: the last rounding of t1 + c1 adds u/2.  So |m̂₁ − m₁| ≤ (u/2 + 12u²)·m₁.
-COMPENSATED_M1 = 2.0**-54 + 12 * 2.0**-106
+#: (relative, absolute) error of the compensated m₁ on 1 < kc ≤ K_BIG, in units u = 2⁻⁵³ (the
+#: rounding model of :mod:`.rounding`): |m̂₁ − m₁| ≤ rel·m₁ + abs.  nh = q − 1 is a multiple of
+#: ulp(q) below q, exact for q < 2⁵³ (beyond, where kc² ≥ 2⁵², it is rounded: m₁ moves by at most
+#: u(1 + 2u), which :func:`_prefix_errors` adds there); nh ≥ 2⁻⁵², |ql| ≤ u·q, t1 < 1.  mq = (1 + ε)/q,
+#: t1 = nh·mq·(1 + ε'), |t1·q − nh| ≤ 2.01u·nh: fl(t1·q) is within a factor 2 of nh, nh − fl(t1·q)
+#: is exact and rq1 is nh − t1·q rounded once (2.01u²·nh).  In X = (rq1 + ql) − t1·ql the three
+#: further roundings are of terms at most 2.01u·nh + |ql|, 1.01|ql| and 2.02u·nh + 2.02|ql|:
+#: |X − (N − t1·kc²)| ≤ 6.04u²·nh + 4.03u·|ql|.  X·mq for X/kc², kc² = q(1 + ql/q): the factors
+#: are within 3.01u of 1, on |X| ≤ 2.03u·nh + 2.03|ql|: |c1 − c| ≤ 12.2u²·nh/q + 10.2u·|ql|/q ≤
+#: 12.2u²·m₁ + 10.3u² (nh/q ≤ m₁ + 1.01u), c = m₁ − t1 the exact correction.  The last rounding
+#: of t1 + c1 adds u·(m₁ + |c1 − c|).
+COMPENSATED_M1 = (2.0**-53 + 13 * 2.0**-106, 11 * 2.0**-106)
 
 
 def _selected(a: tuple, b: tuple) -> tuple:
@@ -282,14 +285,26 @@ def _selected(a: tuple, b: tuple) -> tuple:
 
 def _value(name: str) -> list[tuple[str, Node]]:
     """G = R − L·(m₁·T₁) and the value w(k)·G for ``name`` (output ``b<tag>``); for M on k > 2 the
-    far polynomial P(1/8 − mq), M = P·u, and on 1 < k ≤ 2 M = H·k (H = G·m = M/k, :data:`.uniform_fits.SPECS`)."""
+    far polynomial P(1/8 − mq), M = P·u, and on 1 < k ≤ 2 M = H·k (H = G·m = M/k, :data:`.uniform_fits.SPECS`).
+
+    R and T₁ take each coefficient by a selection between the sides' fits; for M, which also
+    evaluates its far polynomial in every lane, each side's R and T₁ are evaluated apart and the
+    values selected (two selections instead of one per coefficient: the cheaper in the vectorised
+    loop there, the same operations on either side)."""
     tag = TAGS[name]
     (ri, ti), (ro, to) = coefficients(_key(name, "inner")), coefficients(_key(name, "outer"))
     G, k, u = Var(f"g{tag}"), Var("k"), Var("u")
     body, z, w = [], Var("z"), Var("w")
-    R = poly_nodes(_selected(ri, ro), z, w)
-    even, odd = horner2(_selected(ti, to), z, w)
-    T1 = even if odd is None else even + z * odd
+
+    def t_poly(c):
+        even, odd = horner2(c, z, w)
+        return even if odd is None else even + z * odd
+
+    if name == "moment":
+        R = where(k <= 1.0, poly_nodes(ri, z, w), poly_nodes(ro, z, w))
+        T1 = where(k <= 1.0, t_poly(ti), t_poly(to))
+    else:
+        R, T1 = poly_nodes(_selected(ri, ro), z, w), t_poly(_selected(ti, to))
     body += [(f"r{tag}", R), (f"t{tag}", T1), (f"g{tag}", Var(f"r{tag}") - Var("L") * (Var("m1") * Var(f"t{tag}")))]
     if name == "moment":
         rf, _ = coefficients("moment:outer:far")
@@ -303,17 +318,17 @@ def _value(name: str) -> list[tuple[str, Node]]:
 def program(names: tuple[str, ...]) -> Program:
     """The branch-free program of ``names`` for every k ≥ 0 (ln a macro: :func:`.straight_line.expand`).
 
-    The prefix k → u, kc, q, mq, the compensated m₁ on 1 < k ≤ 2 (a1 … c1), m₁, ln m₁, z, w is
+    The prefix k → u, kc, q, mq, the compensated m₁ on k > 1 (ql … c1), m₁, ln m₁, z, w is
     shared; then per quantity R, T₁, G = R − ln(m₁)·m₁·T₁ and the weighted value:
 
     >>> prog = program(("force",))
     >>> prog.inputs, prog.outputs
     (('k',), ('bf',))
-    >>> [name for name, _ in prog.body][13:]
-    ['m1', 'mc', 'L', 'z', 'w', 'rf', 'tf', 'gf', 'bf']
-    >>> for line in scalar_lines(prog.body[13:14] + prog.body[-2:]):
+    >>> [name for name, _ in prog.body][9:]
+    ['m1', 'L', 'z', 'w', 'rf', 'tf', 'gf', 'bf']
+    >>> for line in scalar_lines(prog.body[9:10] + prog.body[-2:]):
     ...     print(line)
-    m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else (1.0 if k > 4294967296.0 else (t1 + c1 if kc <= 2.0 else 1.0 - mq)))
+    m1 = ((1.0 - k) * (1.0 + k) if k <= 1.0 else t1 + c1)
     gf = rf - (L * (m1 * tf))
     bf = (k * gf if k <= 1.0 else gf)
     """
@@ -391,9 +406,11 @@ def _prefix_errors(part: str) -> tuple[tuple[tuple[float, float, float], ...], f
         boxes = [b for b in boxes if b[0] > 2.0]
     rows, ru, rq = [], 0.0, 0.0
     for lo, hi in boxes:
-        if 1.0 < lo and hi <= 2.0:   # the compensated m₁ (COMPENSATED_M1), m₁ increasing in k
+        if 1.0 < lo:   # the compensated m₁ (COMPENSATED_M1), m₁ increasing in k
             m_lo, m_hi = (float(1 - 1 / Fraction(x) ** 2) for x in (lo, hi))
-            rows.append((down(m_lo), up(m_hi), mul_up(COMPENSATED_M1, up(m_hi))))
+            rel, ab = COMPENSATED_M1
+            err = add_up(mul_up(rel, up(m_hi)), ab, mul_up(U_, 1.0 + 2 * U_) if hi * hi >= 2.0**52 else 0.0)
+            rows.append((down(m_lo), up(m_hi), err))
             b = analyse(Program(("k",), tuple(prefix[:4]), ("u", "mq")), {"k": Interval(lo, hi)})
         else:
             b = analyse(specialize(prog, {"k": (lo, hi)}), {"k": Interval(lo, hi)})
@@ -493,7 +510,7 @@ def evaluation_bound(name: str) -> dict:
     (:func:`_far_bound`).  Stage 3: the weight k (exact) or u (computed), one rounding.
 
     >>> {key: round(v, 2) for key, v in evaluation_bound("force").items()}   # subnormal: 1/2 + 6.54/2
-    {'[0, 1]': 6.54, '(1, inf]': 3.96, 'subnormal': 3.77}
+    {'[0, 1]': 6.54, '(1, inf]': 4.4, 'subnormal': 3.77}
     """
     rows, _, _ = _prefix_errors("inner")
     inner = _g_bound(name, "inner", rows)
@@ -621,12 +638,12 @@ def accuracy_table(meas: dict) -> list[str]:
     quantity         k         form, fit (degree of R, T1)          model  bound  peak  rms
     ---------------  --------  -----------------------------------  -----  -----  ----  ----
     force            [0, 1]    k G, force:inner (11, 10)             0.08   6.54  0.00  0.00
-    force            (1, inf]  G, force:inner (11, 10)               0.08   3.96  0.00  0.00
+    force            (1, inf]  G, force:inner (11, 10)               0.08   4.40  0.00  0.00
     moment           [0, 1]    G, moment:inner (10, 9)               0.20   7.58  0.00  0.00
-    moment           (1, 2]    k H, moment:outer (10, 9)             0.19  17.59  0.00  0.00
-    moment           (2, inf]  P/k, moment:outer:far (12, -)         0.01   3.10  0.00  0.00
+    moment           (1, 2]    k H, moment:outer (10, 9)             0.19  19.67  0.00  0.00
+    moment           (2, inf]  P/k, moment:outer:far (11, -)         0.08   3.10  0.00  0.00
     moment_about_ic  [0, 1]    G, moment_about_ic:inner (10, 9)      0.11   6.80  0.00  0.00
-    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (11, 10)   0.01   3.64  0.00  0.00
+    moment_about_ic  (1, inf]  k G, moment_about_ic:outer (10, 9)    0.05   3.76  0.00  0.00
     <BLANKLINE>
     ln: the straight-line logarithm of generate/logarithm.py, a-priori relative bound 3.93 ulp
 
@@ -732,8 +749,8 @@ def numeric_source() -> str:
     """
     if not uniform_fits.force_is_one_function():
         raise DerivationError("F/k on k <= 1 and F on k > 1 are not one function of m")
-    if not logarithm.tail_holds():
-        raise DerivationError("the logarithm's series is cut too early")
+    if not logarithm.model_holds():
+        raise DerivationError("the logarithm's polynomial is too short")
     problems = data_problems()
     if problems:
         raise DerivationError("; ".join(problems))
