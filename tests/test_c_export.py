@@ -102,6 +102,7 @@ def test_coefficient_tables_are_written_once():
     tables = {m.group(1): tuple(float.fromhex(x) for x in re.findall(r"-?0x[0-9a-f.]+p[-+]\d+", m.group(3)))
               for m in re.finditer(r"static const double (\w+)\[(\d+)\] = \{(.*?)\};", text, re.S)}
     assert tables["HERTZ_P_FORCE"] == g.HERTZ_P_FORCE and tables["SPLIT_MOMENT_12"] == sg.SPLIT_MOMENT_12
+    assert tables["UNIFORM_R_MOMENT_OUTER_FAR"] == ug.UNIFORM_R_MOMENT_OUTER_FAR and tables["LN_P"] == ug.LN_P
     literals = re.findall(r"-?0x[0-9a-f.]+p[-+]\d+", text)
     for name, values in tables.items():
         for v in values:

@@ -78,9 +78,20 @@ def test_inner_rewrite_equals_branch(name):
     assert sp.simplify(stable_forms.inner_form(name).expr() - contact.branches(name)[0]) == 0
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", ["moment", "moment_about_ic"])
 def test_compensated_inner_form(name):
-    assert stable_forms.compensated_rewrite_holds(name)
+    assert stable_forms.has_compensated_form(name) and stable_forms.compensated_rewrite_holds(name)
+
+
+def test_compensated_form_check_can_fail(monkeypatch):
+    """The force (c·k·E(v)) has no compensated form; a moment form with a wrong coefficient is
+    refused (it is not the branch)."""
+    assert not stable_forms.has_compensated_form("force")
+    assert not stable_forms.compensated_rewrite_holds("force")
+    good = stable_forms.inner_form("moment")
+    bad = stable_forms.PolyForm(good.const, good.j, good.var, (3, 2, 4), good.cond)
+    monkeypatch.setattr(stable_forms, "inner_form", lambda name: bad)
+    assert not stable_forms.compensated_rewrite_holds("moment")
 
 
 def test_pade_far_bound():

@@ -220,7 +220,7 @@ def test_measured_error_within_the_stated_budget(name):
 # ------------------------------------------------------------------ the coefficient tables ---------
 
 GENERATED = {"numeric/_friction_generated.py": "HERTZ_", "numeric/_split_laws_generated.py": "SPLIT_",
-             "numeric/_laws_generated.py": ("FORCE_", "MOMENT_")}
+             "numeric/_laws_generated.py": ("FORCE_", "MOMENT_"), "numeric/_uniform_generated.py": ("UNIFORM_", "LN_")}
 
 
 def _package_file(rel: str) -> str:

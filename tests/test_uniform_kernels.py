@@ -79,8 +79,9 @@ def _log_program() -> sl.Program:
 
 
 def _log_array(x: np.ndarray) -> np.ndarray:
-    ns = {"numpy": np, "math": math}
-    src = "def f(x):\n" + "\n".join(sl.array_lines(_log_program().body, "    ")) + "\n    return t_log\n"
+    body = _log_program().body
+    ns = {"numpy": np, "math": math, **sl.tables([body])}     # the coefficient table LN_P
+    src = "def f(x):\n" + "\n".join(sl.array_lines(body, "    ")) + "\n    return t_log\n"
     exec(src, ns)
     return ns["f"](x)
 

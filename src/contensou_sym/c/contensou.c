@@ -102,6 +102,174 @@ static const double HERTZ_P_MOMENT_ABOUT_IC[19] = {
     -0x1.8b7f92421ff5ap-20,
     -0x1.4cf31c6c037e0p-21,
 };
+/* ln(1 + f) = f - s(f - z P(z)), s = f/(2 + f), z = s^2: P, minimax of degree 6 */
+static const double LN_P[7] = {
+    0x1.5555555555558p-1,
+    0x1.99999999952a7p-2,
+    0x1.2492492df7080p-2,
+    0x1.c71c62defbc08p-3,
+    0x1.7462b65697064p-3,
+    0x1.39fe2df00add6p-3,
+    0x1.2b5a86730976dp-3,
+};
+/* force:inner: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_11 */
+static const double UNIFORM_R_FORCE_INNER[13] = {
+    0x1.edc67d084363fp-1,
+    -0x1.7e2dc9490e848p-55,
+    0x1.002ee7ec3fb66p-2,
+    0x1.f4072eb5f3b68p-7,
+    -0x1.43e916f8d46e5p-3,
+    -0x1.daf1a69c49348p-2,
+    -0x1.92f18663f12cbp-1,
+    -0x1.bf9159d8f2b24p-1,
+    -0x1.46b67a00c155fp-1,
+    -0x1.2d6b929da075ep-2,
+    -0x1.420c9673a9264p-4,
+    -0x1.4c93a6c2dc674p-7,
+    -0x1.a41face741a6ap-12,
+};
+/* force:inner: T1(z); entries t_0, ..., t_10 */
+static const double UNIFORM_T_FORCE_INNER[11] = {
+    -0x1.75880ea022e71p-4,
+    -0x1.86c51c87faaeep-2,
+    -0x1.74a1ae7655170p-1,
+    -0x1.119866bb8f6d5p+0,
+    -0x1.2f6e8dc5ba3f9p+0,
+    -0x1.e69a01b4a1410p-1,
+    -0x1.0be0dde867eeap-1,
+    -0x1.7952fe5c8370fp-3,
+    -0x1.2f4bba9fbf1fdp-5,
+    -0x1.bf6b6eb2de1e7p-9,
+    -0x1.5ae84a7a151adp-14,
+};
+/* moment:inner: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_10 */
+static const double UNIFORM_R_MOMENT_INNER[12] = {
+    0x1.b21d3b2fba990p-2,
+    -0x1.60d1f4dbe1dc2p-57,
+    0x1.70a1cc17da2c7p-2,
+    0x1.70b684b2abaf8p-3,
+    0x1.29cf99491ddc4p-4,
+    0x1.3c94e46bf381ap-4,
+    0x1.4a21d13ee2fd0p-4,
+    0x1.0269da4d1ded3p-4,
+    0x1.0c75f5ccfbe54p-5,
+    0x1.4a340f57d7851p-7,
+    0x1.8e6c0a566b407p-10,
+    0x1.2afdaef295789p-14,
+};
+/* moment:outer: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_10 */
+static const double UNIFORM_R_MOMENT_OUTER[12] = {
+    0x1.a503f6ade9f65p-4,
+    0x1.f3d5cd21d3a9dp-58,
+    -0x1.732480d875725p-2,
+    0x1.c5dcc746d01bdp-6,
+    0x1.4d0c1c22924dfp-3,
+    0x1.7d65b65fae9c4p-2,
+    0x1.1600ef22a21fap-1,
+    0x1.07e2a1217171dp-1,
+    0x1.3ced541c57d20p-2,
+    0x1.be84f631403aep-4,
+    0x1.395ccf310d28ep-6,
+    0x1.1ecfd209fbb74p-10,
+};
+/* moment:inner: T1(z); entries t_0, ..., t_9 */
+static const double UNIFORM_T_MOMENT_INNER[10] = {
+    0x1.acd5fa60b9d67p-5,
+    0x1.249d5a7835f36p-3,
+    0x1.d7dd1d4bfd21dp-4,
+    0x1.cc0b284638a68p-4,
+    0x1.78f8befac7531p-4,
+    0x1.c4a51f020e9aap-5,
+    0x1.668d85a6cc58bp-6,
+    0x1.49a73e18910e5p-8,
+    0x1.1974305332865p-11,
+    0x1.ff1228b6b0839p-17,
+};
+/* moment:outer: T1(z); entries t_0, ..., t_9 */
+static const double UNIFORM_T_MOMENT_OUTER[10] = {
+    0x1.4f32967d41504p-4,
+    0x1.467d5612a0bc7p-2,
+    0x1.15c82093dca3ep-1,
+    0x1.71e07e652d1d2p-1,
+    0x1.6d7c8f08d10d5p-1,
+    0x1.f861b97be4a78p-2,
+    0x1.c43eeb2656a08p-3,
+    0x1.d87286cf3b65fp-5,
+    0x1.d3e97f53e9f2ap-8,
+    0x1.01b3a541f9ca6p-12,
+};
+/* moment:outer:far: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_11 */
+static const double UNIFORM_R_MOMENT_OUTER_FAR[13] = {
+    0x1.02c400afd92fbp-2,
+    -0x1.be817b1e990afp-57,
+    -0x1.6f623eb6afaacp-6,
+    0x1.c4b3e0a4b3561p-8,
+    -0x1.a327cefe1339dp-9,
+    0x1.df509fb542defp-10,
+    -0x1.383bcdc5354dfp-10,
+    0x1.bc9831cf4d415p-11,
+    -0x1.51a1b039390e9p-11,
+    0x1.0d273e3ec43b4p-11,
+    -0x1.be184a5c897f4p-12,
+    0x1.8c1acd092d2b0p-12,
+    -0x1.5da0ad26450d2p-12,
+};
+/* moment_about_ic:inner: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_10 */
+static const double UNIFORM_R_MOMENT_ABOUT_IC_INNER[12] = {
+    0x1.d017026f35a73p-1,
+    0x1.4d5be59fa7593p-57,
+    -0x1.e721c27147ac2p-2,
+    -0x1.65c02af947d1cp-5,
+    0x1.b7dcd7519bb8ep-6,
+    0x1.84516b5bb04dep-5,
+    0x1.cd4ce794870d7p-5,
+    0x1.787bc3b05bca7p-5,
+    0x1.8bb43fd3801cfp-6,
+    0x1.e599e7b987782p-8,
+    0x1.219644f92a02cp-10,
+    0x1.a995289680a54p-15,
+};
+/* moment_about_ic:outer: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_10 */
+static const double UNIFORM_R_MOMENT_ABOUT_IC_OUTER[12] = {
+    0x1.112397de11d30p+0,
+    -0x1.dc2a3b1e4f4d0p-58,
+    -0x1.d7471e2642934p-4,
+    0x1.ee6331acb381cp-6,
+    -0x1.6a09c52d26b39p-6,
+    -0x1.95f638bc71e57p-4,
+    -0x1.430e515eb5c2dp-3,
+    -0x1.2e943fbbd6d76p-3,
+    -0x1.57a78fa49b114p-4,
+    -0x1.bb53f94d107c4p-6,
+    -0x1.12241a5df35e1p-8,
+    -0x1.9f0aea6dacccdp-13,
+};
+/* moment_about_ic:inner: T1(z); entries t_0, ..., t_9 */
+static const double UNIFORM_T_MOMENT_ABOUT_IC_INNER[10] = {
+    0x1.84d6de53f4f59p-8,
+    0x1.0736b608709e6p-5,
+    0x1.0fabf6ddde327p-4,
+    0x1.38ba7747b6b80p-4,
+    0x1.0f1a51e14f8b9p-4,
+    0x1.4c257dae877a1p-5,
+    0x1.081efe78615efp-6,
+    0x1.e2e97f1c7c5d5p-9,
+    0x1.96e78cb8f1967p-12,
+    0x1.69c4c01f2939dp-17,
+};
+/* moment_about_ic:outer: T1(z); entries t_0, ..., t_9 */
+static const double UNIFORM_T_MOMENT_ABOUT_IC_OUTER[10] = {
+    -0x1.1bbbe3d88b63fp-7,
+    -0x1.bb256e86df45dp-5,
+    -0x1.1bf7f8b559d80p-3,
+    -0x1.a34aeeb12b696p-3,
+    -0x1.a303dad1348a2p-3,
+    -0x1.17acf56e7e2d5p-3,
+    -0x1.d669438bb6d43p-5,
+    -0x1.bf73746cb5f8ep-7,
+    -0x1.84bd57fe9a802p-10,
+    -0x1.62a5a2f4ef5c7p-15,
+};
 /* force, split law of degree 6: P(z), z = y - 1/2 */
 static const double SPLIT_FORCE_6[7] = {
     0x1.d5722680ffb4fp-1,
@@ -910,13 +1078,13 @@ double contensou_force_uniform(double k)
         const double log1_s = log1_f / (2.0 + log1_f);
         const double log1_z = log1_s * log1_s;
         const double log1_w = log1_z * log1_z;
-        const double log1_R = log1_z * ((0x1.5555555555558p-1 + (log1_w * (0x1.2492492df7080p-2 + (log1_w * (0x1.7462b65697064p-3 + (log1_w * 0x1.2b5a86730976dp-3)))))) + (log1_z * (0x1.99999999952a7p-2 + (log1_w * (0x1.c71c62defbc08p-3 + (log1_w * 0x1.39fe2df00add6p-3))))));
+        const double log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))));
         const double log1_log = (log1_e5 * 0x1.62e42fee00000p-1) + ((log1_e5 * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rf = 0x1.edc67d084363fp-1 + (((-0x1.7e2dc9490e848p-55) + (w * (0x1.f4072eb5f3b68p-7 + (w * ((-0x1.daf1a69c49348p-2) + (w * ((-0x1.bf9159d8f2b24p-1) + (w * ((-0x1.2d6b929da075ep-2) + (w * (-0x1.4c93a6c2dc674p-7))))))))))) + (z * (0x1.002ee7ec3fb66p-2 + (w * ((-0x1.43e916f8d46e5p-3) + (w * ((-0x1.92f18663f12cbp-1) + (w * ((-0x1.46b67a00c155fp-1) + (w * ((-0x1.420c9673a9264p-4) + (w * (-0x1.a41face741a6ap-12)))))))))))));
-        const double tf = ((-0x1.75880ea022e71p-4) + (w * ((-0x1.74a1ae7655170p-1) + (w * ((-0x1.2f6e8dc5ba3f9p+0) + (w * ((-0x1.0be0dde867eeap-1) + (w * ((-0x1.2f4bba9fbf1fdp-5) + (w * (-0x1.5ae84a7a151adp-14))))))))))) + (z * ((-0x1.86c51c87faaeep-2) + (w * ((-0x1.119866bb8f6d5p+0) + (w * ((-0x1.e69a01b4a1410p-1) + (w * ((-0x1.7952fe5c8370fp-3) + (w * (-0x1.bf6b6eb2de1e7p-9))))))))));
+        const double rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))));
+        const double tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))));
         const double gf = rf - (L * (m1 * tf));
         const double bf = k * gf;
         return bf;
@@ -945,13 +1113,13 @@ double contensou_force_uniform(double k)
         const double log1_s = log1_f / (2.0 + log1_f);
         const double log1_z = log1_s * log1_s;
         const double log1_w = log1_z * log1_z;
-        const double log1_R = log1_z * ((0x1.5555555555558p-1 + (log1_w * (0x1.2492492df7080p-2 + (log1_w * (0x1.7462b65697064p-3 + (log1_w * 0x1.2b5a86730976dp-3)))))) + (log1_z * (0x1.99999999952a7p-2 + (log1_w * (0x1.c71c62defbc08p-3 + (log1_w * 0x1.39fe2df00add6p-3))))));
+        const double log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))));
         const double log1_log = (log1_e5 * 0x1.62e42fee00000p-1) + ((log1_e5 * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rf = 0x1.edc67d084363fp-1 + (((-0x1.7e2dc9490e848p-55) + (w * (0x1.f4072eb5f3b68p-7 + (w * ((-0x1.daf1a69c49348p-2) + (w * ((-0x1.bf9159d8f2b24p-1) + (w * ((-0x1.2d6b929da075ep-2) + (w * (-0x1.4c93a6c2dc674p-7))))))))))) + (z * (0x1.002ee7ec3fb66p-2 + (w * ((-0x1.43e916f8d46e5p-3) + (w * ((-0x1.92f18663f12cbp-1) + (w * ((-0x1.46b67a00c155fp-1) + (w * ((-0x1.420c9673a9264p-4) + (w * (-0x1.a41face741a6ap-12)))))))))))));
-        const double tf = ((-0x1.75880ea022e71p-4) + (w * ((-0x1.74a1ae7655170p-1) + (w * ((-0x1.2f6e8dc5ba3f9p+0) + (w * ((-0x1.0be0dde867eeap-1) + (w * ((-0x1.2f4bba9fbf1fdp-5) + (w * (-0x1.5ae84a7a151adp-14))))))))))) + (z * ((-0x1.86c51c87faaeep-2) + (w * ((-0x1.119866bb8f6d5p+0) + (w * ((-0x1.e69a01b4a1410p-1) + (w * ((-0x1.7952fe5c8370fp-3) + (w * (-0x1.bf6b6eb2de1e7p-9))))))))));
+        const double rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))));
+        const double tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))));
         const double gf = rf - (L * (m1 * tf));
         return gf;
     } else if (k <= 0x1.0000000000000p+32) {
@@ -979,13 +1147,13 @@ double contensou_force_uniform(double k)
         const double log1_s = log1_f / (2.0 + log1_f);
         const double log1_z = log1_s * log1_s;
         const double log1_w = log1_z * log1_z;
-        const double log1_R = log1_z * ((0x1.5555555555558p-1 + (log1_w * (0x1.2492492df7080p-2 + (log1_w * (0x1.7462b65697064p-3 + (log1_w * 0x1.2b5a86730976dp-3)))))) + (log1_z * (0x1.99999999952a7p-2 + (log1_w * (0x1.c71c62defbc08p-3 + (log1_w * 0x1.39fe2df00add6p-3))))));
+        const double log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))));
         const double log1_log = (log1_e5 * 0x1.62e42fee00000p-1) + ((log1_e5 * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rf = 0x1.edc67d084363fp-1 + (((-0x1.7e2dc9490e848p-55) + (w * (0x1.f4072eb5f3b68p-7 + (w * ((-0x1.daf1a69c49348p-2) + (w * ((-0x1.bf9159d8f2b24p-1) + (w * ((-0x1.2d6b929da075ep-2) + (w * (-0x1.4c93a6c2dc674p-7))))))))))) + (z * (0x1.002ee7ec3fb66p-2 + (w * ((-0x1.43e916f8d46e5p-3) + (w * ((-0x1.92f18663f12cbp-1) + (w * ((-0x1.46b67a00c155fp-1) + (w * ((-0x1.420c9673a9264p-4) + (w * (-0x1.a41face741a6ap-12)))))))))))));
-        const double tf = ((-0x1.75880ea022e71p-4) + (w * ((-0x1.74a1ae7655170p-1) + (w * ((-0x1.2f6e8dc5ba3f9p+0) + (w * ((-0x1.0be0dde867eeap-1) + (w * ((-0x1.2f4bba9fbf1fdp-5) + (w * (-0x1.5ae84a7a151adp-14))))))))))) + (z * ((-0x1.86c51c87faaeep-2) + (w * ((-0x1.119866bb8f6d5p+0) + (w * ((-0x1.e69a01b4a1410p-1) + (w * ((-0x1.7952fe5c8370fp-3) + (w * (-0x1.bf6b6eb2de1e7p-9))))))))));
+        const double rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))));
+        const double tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))));
         const double gf = rf - (L * (m1 * tf));
         return gf;
     } else {
@@ -1013,13 +1181,13 @@ double contensou_force_uniform(double k)
         const double log1_s = log1_f / (2.0 + log1_f);
         const double log1_z = log1_s * log1_s;
         const double log1_w = log1_z * log1_z;
-        const double log1_R = log1_z * ((0x1.5555555555558p-1 + (log1_w * (0x1.2492492df7080p-2 + (log1_w * (0x1.7462b65697064p-3 + (log1_w * 0x1.2b5a86730976dp-3)))))) + (log1_z * (0x1.99999999952a7p-2 + (log1_w * (0x1.c71c62defbc08p-3 + (log1_w * 0x1.39fe2df00add6p-3))))));
+        const double log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))));
         const double log1_log = (log1_e5 * 0x1.62e42fee00000p-1) + ((log1_e5 * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rf = 0x1.edc67d084363fp-1 + (((-0x1.7e2dc9490e848p-55) + (w * (0x1.f4072eb5f3b68p-7 + (w * ((-0x1.daf1a69c49348p-2) + (w * ((-0x1.bf9159d8f2b24p-1) + (w * ((-0x1.2d6b929da075ep-2) + (w * (-0x1.4c93a6c2dc674p-7))))))))))) + (z * (0x1.002ee7ec3fb66p-2 + (w * ((-0x1.43e916f8d46e5p-3) + (w * ((-0x1.92f18663f12cbp-1) + (w * ((-0x1.46b67a00c155fp-1) + (w * ((-0x1.420c9673a9264p-4) + (w * (-0x1.a41face741a6ap-12)))))))))))));
-        const double tf = ((-0x1.75880ea022e71p-4) + (w * ((-0x1.74a1ae7655170p-1) + (w * ((-0x1.2f6e8dc5ba3f9p+0) + (w * ((-0x1.0be0dde867eeap-1) + (w * ((-0x1.2f4bba9fbf1fdp-5) + (w * (-0x1.5ae84a7a151adp-14))))))))))) + (z * ((-0x1.86c51c87faaeep-2) + (w * ((-0x1.119866bb8f6d5p+0) + (w * ((-0x1.e69a01b4a1410p-1) + (w * ((-0x1.7952fe5c8370fp-3) + (w * (-0x1.bf6b6eb2de1e7p-9))))))))));
+        const double rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))));
+        const double tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))));
         const double gf = rf - (L * (m1 * tf));
         return gf;
     }
@@ -1051,13 +1219,13 @@ double contensou_moment_uniform(double k)
         const double log1_s = log1_f / (2.0 + log1_f);
         const double log1_z = log1_s * log1_s;
         const double log1_w = log1_z * log1_z;
-        const double log1_R = log1_z * ((0x1.5555555555558p-1 + (log1_w * (0x1.2492492df7080p-2 + (log1_w * (0x1.7462b65697064p-3 + (log1_w * 0x1.2b5a86730976dp-3)))))) + (log1_z * (0x1.99999999952a7p-2 + (log1_w * (0x1.c71c62defbc08p-3 + (log1_w * 0x1.39fe2df00add6p-3))))));
+        const double log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))));
         const double log1_log = (log1_e5 * 0x1.62e42fee00000p-1) + ((log1_e5 * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rm = 0x1.b21d3b2fba990p-2 + (((-0x1.60d1f4dbe1dc2p-57) + (w * (0x1.70b684b2abaf8p-3 + (w * (0x1.3c94e46bf381ap-4 + (w * (0x1.0269da4d1ded3p-4 + (w * (0x1.4a340f57d7851p-7 + (w * 0x1.2afdaef295789p-14)))))))))) + (z * (0x1.70a1cc17da2c7p-2 + (w * (0x1.29cf99491ddc4p-4 + (w * (0x1.4a21d13ee2fd0p-4 + (w * (0x1.0c75f5ccfbe54p-5 + (w * 0x1.8e6c0a566b407p-10))))))))));
-        const double tm = (0x1.acd5fa60b9d67p-5 + (w * (0x1.d7dd1d4bfd21dp-4 + (w * (0x1.78f8befac7531p-4 + (w * (0x1.668d85a6cc58bp-6 + (w * 0x1.1974305332865p-11)))))))) + (z * (0x1.249d5a7835f36p-3 + (w * (0x1.cc0b284638a68p-4 + (w * (0x1.c4a51f020e9aap-5 + (w * (0x1.49a73e18910e5p-8 + (w * 0x1.ff1228b6b0839p-17)))))))));
+        const double rm = UNIFORM_R_MOMENT_INNER[0] + ((UNIFORM_R_MOMENT_INNER[1] + (w * (UNIFORM_R_MOMENT_INNER[3] + (w * (UNIFORM_R_MOMENT_INNER[5] + (w * (UNIFORM_R_MOMENT_INNER[7] + (w * (UNIFORM_R_MOMENT_INNER[9] + (w * UNIFORM_R_MOMENT_INNER[11])))))))))) + (z * (UNIFORM_R_MOMENT_INNER[2] + (w * (UNIFORM_R_MOMENT_INNER[4] + (w * (UNIFORM_R_MOMENT_INNER[6] + (w * (UNIFORM_R_MOMENT_INNER[8] + (w * UNIFORM_R_MOMENT_INNER[10]))))))))));
+        const double tm = (UNIFORM_T_MOMENT_INNER[0] + (w * (UNIFORM_T_MOMENT_INNER[2] + (w * (UNIFORM_T_MOMENT_INNER[4] + (w * (UNIFORM_T_MOMENT_INNER[6] + (w * UNIFORM_T_MOMENT_INNER[8])))))))) + (z * (UNIFORM_T_MOMENT_INNER[1] + (w * (UNIFORM_T_MOMENT_INNER[3] + (w * (UNIFORM_T_MOMENT_INNER[5] + (w * (UNIFORM_T_MOMENT_INNER[7] + (w * UNIFORM_T_MOMENT_INNER[9])))))))));
         const double gm = rm - (L * (m1 * tm));
         return gm;
     } else if (k <= 0x1.0000000000000p+1) {
@@ -1085,13 +1253,13 @@ double contensou_moment_uniform(double k)
         const double log1_s = log1_f / (2.0 + log1_f);
         const double log1_z = log1_s * log1_s;
         const double log1_w = log1_z * log1_z;
-        const double log1_R = log1_z * ((0x1.5555555555558p-1 + (log1_w * (0x1.2492492df7080p-2 + (log1_w * (0x1.7462b65697064p-3 + (log1_w * 0x1.2b5a86730976dp-3)))))) + (log1_z * (0x1.99999999952a7p-2 + (log1_w * (0x1.c71c62defbc08p-3 + (log1_w * 0x1.39fe2df00add6p-3))))));
+        const double log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))));
         const double log1_log = (log1_e5 * 0x1.62e42fee00000p-1) + ((log1_e5 * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rm = 0x1.a503f6ade9f65p-4 + ((0x1.f3d5cd21d3a9dp-58 + (w * (0x1.c5dcc746d01bdp-6 + (w * (0x1.7d65b65fae9c4p-2 + (w * (0x1.07e2a1217171dp-1 + (w * (0x1.be84f631403aep-4 + (w * 0x1.1ecfd209fbb74p-10)))))))))) + (z * ((-0x1.732480d875725p-2) + (w * (0x1.4d0c1c22924dfp-3 + (w * (0x1.1600ef22a21fap-1 + (w * (0x1.3ced541c57d20p-2 + (w * 0x1.395ccf310d28ep-6))))))))));
-        const double tm = (0x1.4f32967d41504p-4 + (w * (0x1.15c82093dca3ep-1 + (w * (0x1.6d7c8f08d10d5p-1 + (w * (0x1.c43eeb2656a08p-3 + (w * 0x1.d3e97f53e9f2ap-8)))))))) + (z * (0x1.467d5612a0bc7p-2 + (w * (0x1.71e07e652d1d2p-1 + (w * (0x1.f861b97be4a78p-2 + (w * (0x1.d87286cf3b65fp-5 + (w * 0x1.01b3a541f9ca6p-12)))))))));
+        const double rm = UNIFORM_R_MOMENT_OUTER[0] + ((UNIFORM_R_MOMENT_OUTER[1] + (w * (UNIFORM_R_MOMENT_OUTER[3] + (w * (UNIFORM_R_MOMENT_OUTER[5] + (w * (UNIFORM_R_MOMENT_OUTER[7] + (w * (UNIFORM_R_MOMENT_OUTER[9] + (w * UNIFORM_R_MOMENT_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_OUTER[2] + (w * (UNIFORM_R_MOMENT_OUTER[4] + (w * (UNIFORM_R_MOMENT_OUTER[6] + (w * (UNIFORM_R_MOMENT_OUTER[8] + (w * UNIFORM_R_MOMENT_OUTER[10]))))))))));
+        const double tm = (UNIFORM_T_MOMENT_OUTER[0] + (w * (UNIFORM_T_MOMENT_OUTER[2] + (w * (UNIFORM_T_MOMENT_OUTER[4] + (w * (UNIFORM_T_MOMENT_OUTER[6] + (w * UNIFORM_T_MOMENT_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_OUTER[1] + (w * (UNIFORM_T_MOMENT_OUTER[3] + (w * (UNIFORM_T_MOMENT_OUTER[5] + (w * (UNIFORM_T_MOMENT_OUTER[7] + (w * UNIFORM_T_MOMENT_OUTER[9])))))))));
         const double gm = rm - (L * (m1 * tm));
         const double bm = gm * k;
         return bm;
@@ -1101,7 +1269,7 @@ double contensou_moment_uniform(double k)
         const double mq = 1.0 / q;
         const double zf = 0x1.0000000000000p-3 - mq;
         const double wf = zf * zf;
-        const double pf = 0x1.02c400afd92fbp-2 + (((-0x1.be817b1e990afp-57) + (wf * (0x1.c4b3e0a4b3561p-8 + (wf * (0x1.df509fb542defp-10 + (wf * (0x1.bc9831cf4d415p-11 + (wf * (0x1.0d273e3ec43b4p-11 + (wf * 0x1.8c1acd092d2b0p-12)))))))))) + (zf * ((-0x1.6f623eb6afaacp-6) + (wf * ((-0x1.a327cefe1339dp-9) + (wf * ((-0x1.383bcdc5354dfp-10) + (wf * ((-0x1.51a1b039390e9p-11) + (wf * ((-0x1.be184a5c897f4p-12) + (wf * (-0x1.5da0ad26450d2p-12)))))))))))));
+        const double pf = UNIFORM_R_MOMENT_OUTER_FAR[0] + ((UNIFORM_R_MOMENT_OUTER_FAR[1] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[3] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[5] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[7] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[9] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[11])))))))))) + (zf * (UNIFORM_R_MOMENT_OUTER_FAR[2] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[4] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[6] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[8] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[10] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[12]))))))))))));
         const double bm = pf * u;
         return bm;
     } else {
@@ -1110,7 +1278,7 @@ double contensou_moment_uniform(double k)
         const double mq = 1.0 / q;
         const double zf = 0x1.0000000000000p-3 - mq;
         const double wf = zf * zf;
-        const double pf = 0x1.02c400afd92fbp-2 + (((-0x1.be817b1e990afp-57) + (wf * (0x1.c4b3e0a4b3561p-8 + (wf * (0x1.df509fb542defp-10 + (wf * (0x1.bc9831cf4d415p-11 + (wf * (0x1.0d273e3ec43b4p-11 + (wf * 0x1.8c1acd092d2b0p-12)))))))))) + (zf * ((-0x1.6f623eb6afaacp-6) + (wf * ((-0x1.a327cefe1339dp-9) + (wf * ((-0x1.383bcdc5354dfp-10) + (wf * ((-0x1.51a1b039390e9p-11) + (wf * ((-0x1.be184a5c897f4p-12) + (wf * (-0x1.5da0ad26450d2p-12)))))))))))));
+        const double pf = UNIFORM_R_MOMENT_OUTER_FAR[0] + ((UNIFORM_R_MOMENT_OUTER_FAR[1] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[3] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[5] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[7] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[9] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[11])))))))))) + (zf * (UNIFORM_R_MOMENT_OUTER_FAR[2] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[4] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[6] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[8] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[10] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[12]))))))))))));
         const double bm = pf * u;
         return bm;
     }
@@ -1142,13 +1310,13 @@ double contensou_moment_about_ic_uniform(double k)
         const double log1_s = log1_f / (2.0 + log1_f);
         const double log1_z = log1_s * log1_s;
         const double log1_w = log1_z * log1_z;
-        const double log1_R = log1_z * ((0x1.5555555555558p-1 + (log1_w * (0x1.2492492df7080p-2 + (log1_w * (0x1.7462b65697064p-3 + (log1_w * 0x1.2b5a86730976dp-3)))))) + (log1_z * (0x1.99999999952a7p-2 + (log1_w * (0x1.c71c62defbc08p-3 + (log1_w * 0x1.39fe2df00add6p-3))))));
+        const double log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))));
         const double log1_log = (log1_e5 * 0x1.62e42fee00000p-1) + ((log1_e5 * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rh = 0x1.d017026f35a73p-1 + ((0x1.4d5be59fa7593p-57 + (w * ((-0x1.65c02af947d1cp-5) + (w * (0x1.84516b5bb04dep-5 + (w * (0x1.787bc3b05bca7p-5 + (w * (0x1.e599e7b987782p-8 + (w * 0x1.a995289680a54p-15)))))))))) + (z * ((-0x1.e721c27147ac2p-2) + (w * (0x1.b7dcd7519bb8ep-6 + (w * (0x1.cd4ce794870d7p-5 + (w * (0x1.8bb43fd3801cfp-6 + (w * 0x1.219644f92a02cp-10))))))))));
-        const double th = (0x1.84d6de53f4f59p-8 + (w * (0x1.0fabf6ddde327p-4 + (w * (0x1.0f1a51e14f8b9p-4 + (w * (0x1.081efe78615efp-6 + (w * 0x1.96e78cb8f1967p-12)))))))) + (z * (0x1.0736b608709e6p-5 + (w * (0x1.38ba7747b6b80p-4 + (w * (0x1.4c257dae877a1p-5 + (w * (0x1.e2e97f1c7c5d5p-9 + (w * 0x1.69c4c01f2939dp-17)))))))));
+        const double rh = UNIFORM_R_MOMENT_ABOUT_IC_INNER[0] + ((UNIFORM_R_MOMENT_ABOUT_IC_INNER[1] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[3] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[5] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[7] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[9] + (w * UNIFORM_R_MOMENT_ABOUT_IC_INNER[11])))))))))) + (z * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[2] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[4] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[6] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[8] + (w * UNIFORM_R_MOMENT_ABOUT_IC_INNER[10]))))))))));
+        const double th = (UNIFORM_T_MOMENT_ABOUT_IC_INNER[0] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[2] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[4] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[6] + (w * UNIFORM_T_MOMENT_ABOUT_IC_INNER[8])))))))) + (z * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[1] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[3] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[5] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[7] + (w * UNIFORM_T_MOMENT_ABOUT_IC_INNER[9])))))))));
         const double gh = rh - (L * (m1 * th));
         return gh;
     } else if (k <= 0x1.0000000000000p+1) {
@@ -1176,13 +1344,13 @@ double contensou_moment_about_ic_uniform(double k)
         const double log1_s = log1_f / (2.0 + log1_f);
         const double log1_z = log1_s * log1_s;
         const double log1_w = log1_z * log1_z;
-        const double log1_R = log1_z * ((0x1.5555555555558p-1 + (log1_w * (0x1.2492492df7080p-2 + (log1_w * (0x1.7462b65697064p-3 + (log1_w * 0x1.2b5a86730976dp-3)))))) + (log1_z * (0x1.99999999952a7p-2 + (log1_w * (0x1.c71c62defbc08p-3 + (log1_w * 0x1.39fe2df00add6p-3))))));
+        const double log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))));
         const double log1_log = (log1_e5 * 0x1.62e42fee00000p-1) + ((log1_e5 * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rh = 0x1.112397de11d30p+0 + (((-0x1.dc2a3b1e4f4d0p-58) + (w * (0x1.ee6331acb381cp-6 + (w * ((-0x1.95f638bc71e57p-4) + (w * ((-0x1.2e943fbbd6d76p-3) + (w * ((-0x1.bb53f94d107c4p-6) + (w * (-0x1.9f0aea6dacccdp-13))))))))))) + (z * ((-0x1.d7471e2642934p-4) + (w * ((-0x1.6a09c52d26b39p-6) + (w * ((-0x1.430e515eb5c2dp-3) + (w * ((-0x1.57a78fa49b114p-4) + (w * (-0x1.12241a5df35e1p-8)))))))))));
-        const double th = ((-0x1.1bbbe3d88b63fp-7) + (w * ((-0x1.1bf7f8b559d80p-3) + (w * ((-0x1.a303dad1348a2p-3) + (w * ((-0x1.d669438bb6d43p-5) + (w * (-0x1.84bd57fe9a802p-10))))))))) + (z * ((-0x1.bb256e86df45dp-5) + (w * ((-0x1.a34aeeb12b696p-3) + (w * ((-0x1.17acf56e7e2d5p-3) + (w * ((-0x1.bf73746cb5f8ep-7) + (w * (-0x1.62a5a2f4ef5c7p-15))))))))));
+        const double rh = UNIFORM_R_MOMENT_ABOUT_IC_OUTER[0] + ((UNIFORM_R_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[7] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[9] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[6] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[8] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[10]))))))))));
+        const double th = (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[0] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[6] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[7] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[9])))))))));
         const double gh = rh - (L * (m1 * th));
         const double bh = gh * k;
         return bh;
@@ -1211,13 +1379,13 @@ double contensou_moment_about_ic_uniform(double k)
         const double log1_s = log1_f / (2.0 + log1_f);
         const double log1_z = log1_s * log1_s;
         const double log1_w = log1_z * log1_z;
-        const double log1_R = log1_z * ((0x1.5555555555558p-1 + (log1_w * (0x1.2492492df7080p-2 + (log1_w * (0x1.7462b65697064p-3 + (log1_w * 0x1.2b5a86730976dp-3)))))) + (log1_z * (0x1.99999999952a7p-2 + (log1_w * (0x1.c71c62defbc08p-3 + (log1_w * 0x1.39fe2df00add6p-3))))));
+        const double log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))));
         const double log1_log = (log1_e5 * 0x1.62e42fee00000p-1) + ((log1_e5 * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rh = 0x1.112397de11d30p+0 + (((-0x1.dc2a3b1e4f4d0p-58) + (w * (0x1.ee6331acb381cp-6 + (w * ((-0x1.95f638bc71e57p-4) + (w * ((-0x1.2e943fbbd6d76p-3) + (w * ((-0x1.bb53f94d107c4p-6) + (w * (-0x1.9f0aea6dacccdp-13))))))))))) + (z * ((-0x1.d7471e2642934p-4) + (w * ((-0x1.6a09c52d26b39p-6) + (w * ((-0x1.430e515eb5c2dp-3) + (w * ((-0x1.57a78fa49b114p-4) + (w * (-0x1.12241a5df35e1p-8)))))))))));
-        const double th = ((-0x1.1bbbe3d88b63fp-7) + (w * ((-0x1.1bf7f8b559d80p-3) + (w * ((-0x1.a303dad1348a2p-3) + (w * ((-0x1.d669438bb6d43p-5) + (w * (-0x1.84bd57fe9a802p-10))))))))) + (z * ((-0x1.bb256e86df45dp-5) + (w * ((-0x1.a34aeeb12b696p-3) + (w * ((-0x1.17acf56e7e2d5p-3) + (w * ((-0x1.bf73746cb5f8ep-7) + (w * (-0x1.62a5a2f4ef5c7p-15))))))))));
+        const double rh = UNIFORM_R_MOMENT_ABOUT_IC_OUTER[0] + ((UNIFORM_R_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[7] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[9] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[6] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[8] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[10]))))))))));
+        const double th = (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[0] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[6] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[7] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[9])))))))));
         const double gh = rh - (L * (m1 * th));
         const double bh = gh * k;
         return bh;
@@ -1246,13 +1414,13 @@ double contensou_moment_about_ic_uniform(double k)
         const double log1_s = log1_f / (2.0 + log1_f);
         const double log1_z = log1_s * log1_s;
         const double log1_w = log1_z * log1_z;
-        const double log1_R = log1_z * ((0x1.5555555555558p-1 + (log1_w * (0x1.2492492df7080p-2 + (log1_w * (0x1.7462b65697064p-3 + (log1_w * 0x1.2b5a86730976dp-3)))))) + (log1_z * (0x1.99999999952a7p-2 + (log1_w * (0x1.c71c62defbc08p-3 + (log1_w * 0x1.39fe2df00add6p-3))))));
+        const double log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))));
         const double log1_log = (log1_e5 * 0x1.62e42fee00000p-1) + ((log1_e5 * 0x1.a39ef35793c76p-33) + (log1_f - (log1_s * (log1_f - log1_R))));
         const double L = log1_log;
         const double z = m1 - 0x1.0000000000000p-1;
         const double w = z * z;
-        const double rh = 0x1.112397de11d30p+0 + (((-0x1.dc2a3b1e4f4d0p-58) + (w * (0x1.ee6331acb381cp-6 + (w * ((-0x1.95f638bc71e57p-4) + (w * ((-0x1.2e943fbbd6d76p-3) + (w * ((-0x1.bb53f94d107c4p-6) + (w * (-0x1.9f0aea6dacccdp-13))))))))))) + (z * ((-0x1.d7471e2642934p-4) + (w * ((-0x1.6a09c52d26b39p-6) + (w * ((-0x1.430e515eb5c2dp-3) + (w * ((-0x1.57a78fa49b114p-4) + (w * (-0x1.12241a5df35e1p-8)))))))))));
-        const double th = ((-0x1.1bbbe3d88b63fp-7) + (w * ((-0x1.1bf7f8b559d80p-3) + (w * ((-0x1.a303dad1348a2p-3) + (w * ((-0x1.d669438bb6d43p-5) + (w * (-0x1.84bd57fe9a802p-10))))))))) + (z * ((-0x1.bb256e86df45dp-5) + (w * ((-0x1.a34aeeb12b696p-3) + (w * ((-0x1.17acf56e7e2d5p-3) + (w * ((-0x1.bf73746cb5f8ep-7) + (w * (-0x1.62a5a2f4ef5c7p-15))))))))));
+        const double rh = UNIFORM_R_MOMENT_ABOUT_IC_OUTER[0] + ((UNIFORM_R_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[7] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[9] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[6] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[8] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[10]))))))))));
+        const double th = (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[0] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[6] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[7] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[9])))))))));
         const double gh = rh - (L * (m1 * th));
         const double bh = gh * k;
         return bh;

@@ -207,7 +207,7 @@ def c_source() -> str:
              "#endif", "", "#if defined(__clang__)", "#pragma STDC FP_CONTRACT OFF", "#endif", ""]
     fns = functions()
     lines += ["/* The coefficient tables: one per approximation, each entry written once. */"]
-    lines += c_table_lines(tables(prog.body for _, _, prog, _ in fns), _table_notes())
+    lines += c_table_lines(tables(expand(prog, MACROS).body for _, _, prog, _ in fns), _table_notes())
     for cname, doc, prog, cuts in fns:
         lines += _function(cname, doc, prog, cuts)
     return "\n".join(lines) + "\n"
@@ -217,7 +217,9 @@ def _table_notes() -> dict[str, str]:
     from . import friction_kernels as fk
     from . import split_laws
 
-    notes = fk.table_notes()
+    from . import uniform_kernels as uk
+
+    notes = {**fk.table_notes(), **uk.table_notes()}
     for name in ("force", "moment"):
         for law in split_laws.split_ladder(name):
             notes[split_laws.table_name(name, law.degree)] = (f"{name}, split law of degree {law.degree}: P(z), "

@@ -40,7 +40,7 @@ from functools import lru_cache
 import mpmath
 
 from .rounding import Bound, Interval, RoundingError, add_up, analyse, div_up, down, mul_up, up
-from .straight_line import Const, Node, Program, Var, horner2, where
+from .straight_line import Const, Node, Program, Var, coefficient_table, horner2, where
 
 __all__ = ["LN2_HI", "LN2_LO", "NTERMS", "coefficients", "model_error", "model_effect", "model_holds",
            "log_statements", "relative_bound", "log_rule", "log_slope", "log_interval", "CALLS"]
@@ -189,7 +189,7 @@ def log_statements(x: Node, tag: str) -> tuple[list[tuple[str, Node]], Var]:
 
 def _reduced(x: Var, e: Var, tag: str) -> list[tuple[str, Node]]:
     f, s, z, w, R = (Var(f"{tag}_{n}") for n in ("f", "s", "z", "w", "R"))
-    even, odd = horner2(coefficients(), z, w)
+    even, odd = horner2(coefficient_table("LN_P", coefficients()), z, w)
     return [(f.name, x - 1.0), (s.name, f / (2.0 + f)), (z.name, s * s), (w.name, z * z),
             (R.name, z * (even if odd is None else even + z * odd)),
             (f"{tag}_log", e * LN2_HI + (e * LN2_LO + (f - s * (f - R))))]

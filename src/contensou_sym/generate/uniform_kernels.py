@@ -46,8 +46,8 @@ from . import _uniform_kernel_data, logarithm
 from .friction_kernels import (DMAX, MODEL_TOL, TAGS, exact_coeffs, floats_between, loop_lines, poly_nodes,
                                twin_lines, twin_module, ulp_error, ulps)
 from .rounding import Interval, add_up, analyse, div_up, down, mul_up, slopes, up
-from .straight_line import (Const, Node, Program, Var, expand, horner2, log, maximum, minimum, product_error,
-                            scalar_lines, specialize, where)
+from .straight_line import (Const, Node, Program, Var, coefficient_table, expand, horner2, log, maximum, minimum,
+                            product_error, scalar_lines, specialize, table_lines, tables, where)
 
 __all__ = ["QUANTITIES", "DEGREES", "K_BIG", "FUNCTIONS", "fit_data", "data_source", "committed_data_source",
            "data_problems", "coefficients", "program", "twin_pieces", "evaluation_bound", "reference", "measured",
@@ -276,11 +276,33 @@ def _m1_prefix() -> list[tuple[str, Node]]:
 COMPENSATED_M1 = (2.0**-53 + 13 * 2.0**-106, 11 * 2.0**-106)
 
 
+def table(key: str, part: str) -> tuple:
+    """The coefficient table of a fit's R (``part`` "R") or T₁ ("T"): ``UNIFORM_<R|T>_<KEY>``.
+
+    >>> [c.table for c in table("moment:outer:far", "R")][:1], len(table("force:inner", "T"))
+    (['UNIFORM_R_MOMENT_OUTER_FAR'], 11)
+    """
+    r, t = coefficients(key)
+    return coefficient_table(f"UNIFORM_{part}_{key.replace(':', '_').upper()}", r if part == "R" else t)
+
+
+def table_notes() -> dict[str, str]:
+    """One comment line per coefficient table of the uniform kernels (and the logarithm's)."""
+    out = {"LN_P": f"ln(1 + f) = f - s(f - z P(z)), s = f/(2 + f), z = s^2: P, minimax of degree {logarithm.NTERMS - 1}"}
+    for key in uniform_fits.SPECS:
+        r, t = coefficients(key)
+        out[table(key, "R")[0].table] = f"{key}: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_{len(r) - 2}"
+        if t:
+            out[table(key, "T")[0].table] = f"{key}: T1(z); entries t_0, ..., t_{len(t) - 1}"
+    return out
+
+
 def _selected(a: tuple, b: tuple) -> tuple:
     """Coefficients a on k ≤ 1, b on k > 1 (selections; the shorter padded with zeros)."""
     n = max(len(a), len(b))
     a, b = tuple(a) + (0.0,) * (n - len(a)), tuple(b) + (0.0,) * (n - len(b))
-    return tuple(Const(x) if x == y else where(Var("k") <= 1.0, x, y) for x, y in zip(a, b))
+    return tuple(x if (x.value if isinstance(x, Const) else x) == (y.value if isinstance(y, Const) else y)
+                 else where(Var("k") <= 1.0, x, y) for x, y in zip(a, b))
 
 
 def _value(name: str) -> list[tuple[str, Node]]:
@@ -292,7 +314,7 @@ def _value(name: str) -> list[tuple[str, Node]]:
     values selected (two selections instead of one per coefficient: the cheaper in the vectorised
     loop there, the same operations on either side)."""
     tag = TAGS[name]
-    (ri, ti), (ro, to) = coefficients(_key(name, "inner")), coefficients(_key(name, "outer"))
+    (ri, ti), (ro, to) = ((table(_key(name, side), "R"), table(_key(name, side), "T")) for side in ("inner", "outer"))
     G, k, u = Var(f"g{tag}"), Var("k"), Var("u")
     body, z, w = [], Var("z"), Var("w")
 
@@ -307,7 +329,7 @@ def _value(name: str) -> list[tuple[str, Node]]:
         R, T1 = poly_nodes(_selected(ri, ro), z, w), t_poly(_selected(ti, to))
     body += [(f"r{tag}", R), (f"t{tag}", T1), (f"g{tag}", Var(f"r{tag}") - Var("L") * (Var("m1") * Var(f"t{tag}")))]
     if name == "moment":
-        rf, _ = coefficients("moment:outer:far")
+        rf = table("moment:outer:far", "R")
         body += [("zf", 0.125 - Var("mq")), ("wf", Var("zf") * Var("zf")), ("pf", poly_nodes(rf, Var("zf"), Var("wf")))]
         weighted = where(k <= 1.0, G, where(Var("kc") <= 2.0, G * k, Var("pf") * u))
     else:
@@ -732,6 +754,8 @@ def _series_lines() -> list[str]:
 
 def _body() -> list[str]:
     lines: list[str] = []
+    used = tables(_expanded(program(names)).body for _, names, _ in FUNCTIONS)
+    lines += [""] + table_lines(used, table_notes())
     for fname, names, doc in FUNCTIONS:
         prog = _expanded(program(names))
         lines += ["", ""] + loop_lines(fname, len(names), doc, scalar_lines(prog.body, "        "), prog.outputs)

@@ -35,6 +35,175 @@ import numpy
 
 from ._kernels import dekker_product_error, jit, product_error
 
+# ln(1 + f) = f - s(f - z P(z)), s = f/(2 + f), z = s^2: P, minimax of degree 6
+LN_P = (
+    0.666666666666667,
+    0.3999999999989918,
+    0.28571428626106155,
+    0.2222221111582885,
+    0.18182890369178317,
+    0.15331684006501572,
+    0.14616875685276956,
+)
+# force:inner: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_11
+UNIFORM_R_FORCE_INNER = (
+    0.9644049713694541,
+    -4.1435914228983656e-17,
+    0.250178931993949,
+    0.015259645278914838,
+    -0.158159427136119,
+    -0.4638124497308138,
+    -0.7869989392280216,
+    -0.8741558148697988,
+    -0.6381109357759377,
+    -0.2943556698520434,
+    -0.07862528581842693,
+    -0.010149437357287662,
+    -0.0004006612129647038,
+)
+# force:inner: T1(z); entries t_0, ..., t_10
+UNIFORM_T_FORCE_INNER = (
+    -0.09119420731638585,
+    -0.3816112955088745,
+    -0.7277960318993291,
+    -1.0687317092810436,
+    -1.185280667088817,
+    -0.9503937275882226,
+    -0.5231999727438652,
+    -0.18424032897785778,
+    -0.03702341508867233,
+    -0.0034135410909892252,
+    -8.270916615177896e-05,
+)
+# moment:inner: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_10
+UNIFORM_R_MOMENT_INNER = (
+    0.423939633167401,
+    -9.563209124893148e-18,
+    0.3599922074850323,
+    0.18003562612781088,
+    0.07270774724189893,
+    0.07729043223591284,
+    0.08059865700323532,
+    0.06308923028870632,
+    0.03277109153702598,
+    0.010077006809009388,
+    0.0015198594388536894,
+    7.128499763927992e-05,
+)
+# moment:outer: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_10
+UNIFORM_R_MOMENT_OUTER = (
+    0.10278698310014318,
+    6.7740295973201295e-18,
+    -0.3624439365497543,
+    0.02770156345946061,
+    0.1626207540560136,
+    0.372458314504595,
+    0.5429758767868968,
+    0.5154009202312612,
+    0.30949908659927594,
+    0.10901352089787394,
+    0.01912613137774826,
+    0.0010941001842146,
+)
+# moment:inner: T1(z); entries t_0, ..., t_9
+UNIFORM_T_MOMENT_INNER = (
+    0.05234812642975833,
+    0.14287825278619842,
+    0.11520110553812697,
+    0.11231532795094668,
+    0.09203409768493455,
+    0.05525451713807013,
+    0.021884327429864164,
+    0.005030110035083112,
+    0.0005368306396118626,
+    1.5231100730320981e-05,
+)
+# moment:outer: T1(z); entries t_0, ..., t_9
+UNIFORM_T_MOMENT_OUTER = (
+    0.08183535370706713,
+    0.31883749474235085,
+    0.5425424747939542,
+    0.7224158762460837,
+    0.7138409326803649,
+    0.49256028956111875,
+    0.22082313261746855,
+    0.05767179803829658,
+    0.00713977202023112,
+    0.0002457635310961305,
+)
+# moment:outer:far: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_11
+UNIFORM_R_MOMENT_OUTER_FAR = (
+    0.2527008158997856,
+    -1.2102563550528971e-17,
+    -0.0224233257711101,
+    0.006907694191523235,
+    -0.0031979026962631455,
+    0.0018284413793619966,
+    -0.0011910766927958822,
+    0.0008479967308746584,
+    -0.0006439811615135657,
+    0.000513369166443059,
+    -0.0004254292341862025,
+    0.0003777548705088769,
+    -0.00033343090253025204,
+)
+# moment_about_ic:inner: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_10
+UNIFORM_R_MOMENT_ABOUT_IC_INNER = (
+    0.9064255486253628,
+    9.03571305583145e-18,
+    -0.4757147199287993,
+    -0.04367073434172594,
+    0.026847086212395115,
+    0.04740210502996843,
+    0.05631108503823306,
+    0.045957452969440475,
+    0.024151861505744606,
+    0.007409686158579622,
+    0.0011046866987190025,
+    5.073340541985176e-05,
+)
+# moment_about_ic:outer: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_10
+UNIFORM_R_MOMENT_ABOUT_IC_OUTER = (
+    1.0669493596231625,
+    -6.453238613173365e-18,
+    -0.11505805756693094,
+    0.03017501688992051,
+    -0.02209705596451814,
+    -0.09911176836532697,
+    -0.15774215288431162,
+    -0.14774369995107478,
+    -0.08390003309768118,
+    -0.027058595140495148,
+    -0.004183060109381271,
+    -0.0001979077527970219,
+)
+# moment_about_ic:inner: T1(z); entries t_0, ..., t_9
+UNIFORM_T_MOMENT_ABOUT_IC_INNER = (
+    0.005933217314993155,
+    0.032130580456868604,
+    0.0663261073331226,
+    0.07634970277596942,
+    0.06618720993444328,
+    0.04054522082536428,
+    0.01612067080124818,
+    0.0036843269028785466,
+    0.0003880543623008465,
+    1.0781543151880581e-05,
+)
+# moment_about_ic:outer: T1(z); entries t_0, ..., t_9
+UNIFORM_T_MOMENT_ABOUT_IC_OUTER = (
+    -0.008658872845525354,
+    -0.05409499728464404,
+    -0.1386565618843001,
+    -0.2047327659433235,
+    -0.2045971961111422,
+    -0.136560361322856,
+    -0.057423240590390744,
+    -0.013655120704626513,
+    -0.0014829239804847742,
+    -4.2277219030033594e-05,
+)
+
 
 @jit
 def force_loop(karr, out0):
@@ -69,13 +238,13 @@ def force_loop(karr, out0):
         log1_s = log1_f / (2.0 + log1_f)
         log1_z = log1_s * log1_s
         log1_w = log1_z * log1_z
-        log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+        log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
         log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
         L = log1_log
         z = m1 - 0.5
         w = z * z
-        rf = 0.9644049713694541 + (((-4.1435914228983656e-17) + (w * (0.015259645278914838 + (w * ((-0.4638124497308138) + (w * ((-0.8741558148697988) + (w * ((-0.2943556698520434) + (w * (-0.010149437357287662))))))))))) + (z * (0.250178931993949 + (w * ((-0.158159427136119) + (w * ((-0.7869989392280216) + (w * ((-0.6381109357759377) + (w * ((-0.07862528581842693) + (w * (-0.0004006612129647038)))))))))))))
-        tf = ((-0.09119420731638585) + (w * ((-0.7277960318993291) + (w * ((-1.185280667088817) + (w * ((-0.5231999727438652) + (w * ((-0.03702341508867233) + (w * (-8.270916615177896e-05))))))))))) + (z * ((-0.3816112955088745) + (w * ((-1.0687317092810436) + (w * ((-0.9503937275882226) + (w * ((-0.18424032897785778) + (w * (-0.0034135410909892252))))))))))
+        rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))))
+        tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))))
         gf = rf - (L * (m1 * tf))
         bf = (k * gf if k <= 1.0 else gf)
         out0[i] = bf
@@ -111,13 +280,13 @@ def _piece_force_array_0(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rf = 0.9644049713694541 + (((-4.1435914228983656e-17) + (w * (0.015259645278914838 + (w * ((-0.4638124497308138) + (w * ((-0.8741558148697988) + (w * ((-0.2943556698520434) + (w * (-0.010149437357287662))))))))))) + (z * (0.250178931993949 + (w * ((-0.158159427136119) + (w * ((-0.7869989392280216) + (w * ((-0.6381109357759377) + (w * ((-0.07862528581842693) + (w * (-0.0004006612129647038)))))))))))))
-    tf = ((-0.09119420731638585) + (w * ((-0.7277960318993291) + (w * ((-1.185280667088817) + (w * ((-0.5231999727438652) + (w * ((-0.03702341508867233) + (w * (-8.270916615177896e-05))))))))))) + (z * ((-0.3816112955088745) + (w * ((-1.0687317092810436) + (w * ((-0.9503937275882226) + (w * ((-0.18424032897785778) + (w * (-0.0034135410909892252))))))))))
+    rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))))
+    tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))))
     gf = rf - (L * (m1 * tf))
     bf = k * gf
     return (bf,)
@@ -148,13 +317,13 @@ def _piece_force_array_1(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rf = 0.9644049713694541 + (((-4.1435914228983656e-17) + (w * (0.015259645278914838 + (w * ((-0.4638124497308138) + (w * ((-0.8741558148697988) + (w * ((-0.2943556698520434) + (w * (-0.010149437357287662))))))))))) + (z * (0.250178931993949 + (w * ((-0.158159427136119) + (w * ((-0.7869989392280216) + (w * ((-0.6381109357759377) + (w * ((-0.07862528581842693) + (w * (-0.0004006612129647038)))))))))))))
-    tf = ((-0.09119420731638585) + (w * ((-0.7277960318993291) + (w * ((-1.185280667088817) + (w * ((-0.5231999727438652) + (w * ((-0.03702341508867233) + (w * (-8.270916615177896e-05))))))))))) + (z * ((-0.3816112955088745) + (w * ((-1.0687317092810436) + (w * ((-0.9503937275882226) + (w * ((-0.18424032897785778) + (w * (-0.0034135410909892252))))))))))
+    rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))))
+    tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))))
     gf = rf - (L * (m1 * tf))
     return (gf,)
 
@@ -184,13 +353,13 @@ def _piece_force_array_2(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rf = 0.9644049713694541 + (((-4.1435914228983656e-17) + (w * (0.015259645278914838 + (w * ((-0.4638124497308138) + (w * ((-0.8741558148697988) + (w * ((-0.2943556698520434) + (w * (-0.010149437357287662))))))))))) + (z * (0.250178931993949 + (w * ((-0.158159427136119) + (w * ((-0.7869989392280216) + (w * ((-0.6381109357759377) + (w * ((-0.07862528581842693) + (w * (-0.0004006612129647038)))))))))))))
-    tf = ((-0.09119420731638585) + (w * ((-0.7277960318993291) + (w * ((-1.185280667088817) + (w * ((-0.5231999727438652) + (w * ((-0.03702341508867233) + (w * (-8.270916615177896e-05))))))))))) + (z * ((-0.3816112955088745) + (w * ((-1.0687317092810436) + (w * ((-0.9503937275882226) + (w * ((-0.18424032897785778) + (w * (-0.0034135410909892252))))))))))
+    rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))))
+    tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))))
     gf = rf - (L * (m1 * tf))
     return (gf,)
 
@@ -220,13 +389,13 @@ def _piece_force_array_3(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rf = 0.9644049713694541 + (((-4.1435914228983656e-17) + (w * (0.015259645278914838 + (w * ((-0.4638124497308138) + (w * ((-0.8741558148697988) + (w * ((-0.2943556698520434) + (w * (-0.010149437357287662))))))))))) + (z * (0.250178931993949 + (w * ((-0.158159427136119) + (w * ((-0.7869989392280216) + (w * ((-0.6381109357759377) + (w * ((-0.07862528581842693) + (w * (-0.0004006612129647038)))))))))))))
-    tf = ((-0.09119420731638585) + (w * ((-0.7277960318993291) + (w * ((-1.185280667088817) + (w * ((-0.5231999727438652) + (w * ((-0.03702341508867233) + (w * (-8.270916615177896e-05))))))))))) + (z * ((-0.3816112955088745) + (w * ((-1.0687317092810436) + (w * ((-0.9503937275882226) + (w * ((-0.18424032897785778) + (w * (-0.0034135410909892252))))))))))
+    rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))))
+    tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))))
     gf = rf - (L * (m1 * tf))
     return (gf,)
 
@@ -264,17 +433,17 @@ def moment_loop(karr, out0):
         log1_s = log1_f / (2.0 + log1_f)
         log1_z = log1_s * log1_s
         log1_w = log1_z * log1_z
-        log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+        log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
         log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
         L = log1_log
         z = m1 - 0.5
         w = z * z
-        rm = (0.423939633167401 + (((-9.563209124893148e-18) + (w * (0.18003562612781088 + (w * (0.07729043223591284 + (w * (0.06308923028870632 + (w * (0.010077006809009388 + (w * 7.128499763927992e-05)))))))))) + (z * (0.3599922074850323 + (w * (0.07270774724189893 + (w * (0.08059865700323532 + (w * (0.03277109153702598 + (w * 0.0015198594388536894)))))))))) if k <= 1.0 else 0.10278698310014318 + ((6.7740295973201295e-18 + (w * (0.02770156345946061 + (w * (0.372458314504595 + (w * (0.5154009202312612 + (w * (0.10901352089787394 + (w * 0.0010941001842146)))))))))) + (z * ((-0.3624439365497543) + (w * (0.1626207540560136 + (w * (0.5429758767868968 + (w * (0.30949908659927594 + (w * 0.01912613137774826)))))))))))
-        tm = ((0.05234812642975833 + (w * (0.11520110553812697 + (w * (0.09203409768493455 + (w * (0.021884327429864164 + (w * 0.0005368306396118626)))))))) + (z * (0.14287825278619842 + (w * (0.11231532795094668 + (w * (0.05525451713807013 + (w * (0.005030110035083112 + (w * 1.5231100730320981e-05))))))))) if k <= 1.0 else (0.08183535370706713 + (w * (0.5425424747939542 + (w * (0.7138409326803649 + (w * (0.22082313261746855 + (w * 0.00713977202023112)))))))) + (z * (0.31883749474235085 + (w * (0.7224158762460837 + (w * (0.49256028956111875 + (w * (0.05767179803829658 + (w * 0.0002457635310961305))))))))))
+        rm = (UNIFORM_R_MOMENT_INNER[0] + ((UNIFORM_R_MOMENT_INNER[1] + (w * (UNIFORM_R_MOMENT_INNER[3] + (w * (UNIFORM_R_MOMENT_INNER[5] + (w * (UNIFORM_R_MOMENT_INNER[7] + (w * (UNIFORM_R_MOMENT_INNER[9] + (w * UNIFORM_R_MOMENT_INNER[11])))))))))) + (z * (UNIFORM_R_MOMENT_INNER[2] + (w * (UNIFORM_R_MOMENT_INNER[4] + (w * (UNIFORM_R_MOMENT_INNER[6] + (w * (UNIFORM_R_MOMENT_INNER[8] + (w * UNIFORM_R_MOMENT_INNER[10])))))))))) if k <= 1.0 else UNIFORM_R_MOMENT_OUTER[0] + ((UNIFORM_R_MOMENT_OUTER[1] + (w * (UNIFORM_R_MOMENT_OUTER[3] + (w * (UNIFORM_R_MOMENT_OUTER[5] + (w * (UNIFORM_R_MOMENT_OUTER[7] + (w * (UNIFORM_R_MOMENT_OUTER[9] + (w * UNIFORM_R_MOMENT_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_OUTER[2] + (w * (UNIFORM_R_MOMENT_OUTER[4] + (w * (UNIFORM_R_MOMENT_OUTER[6] + (w * (UNIFORM_R_MOMENT_OUTER[8] + (w * UNIFORM_R_MOMENT_OUTER[10])))))))))))
+        tm = ((UNIFORM_T_MOMENT_INNER[0] + (w * (UNIFORM_T_MOMENT_INNER[2] + (w * (UNIFORM_T_MOMENT_INNER[4] + (w * (UNIFORM_T_MOMENT_INNER[6] + (w * UNIFORM_T_MOMENT_INNER[8])))))))) + (z * (UNIFORM_T_MOMENT_INNER[1] + (w * (UNIFORM_T_MOMENT_INNER[3] + (w * (UNIFORM_T_MOMENT_INNER[5] + (w * (UNIFORM_T_MOMENT_INNER[7] + (w * UNIFORM_T_MOMENT_INNER[9]))))))))) if k <= 1.0 else (UNIFORM_T_MOMENT_OUTER[0] + (w * (UNIFORM_T_MOMENT_OUTER[2] + (w * (UNIFORM_T_MOMENT_OUTER[4] + (w * (UNIFORM_T_MOMENT_OUTER[6] + (w * UNIFORM_T_MOMENT_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_OUTER[1] + (w * (UNIFORM_T_MOMENT_OUTER[3] + (w * (UNIFORM_T_MOMENT_OUTER[5] + (w * (UNIFORM_T_MOMENT_OUTER[7] + (w * UNIFORM_T_MOMENT_OUTER[9]))))))))))
         gm = rm - (L * (m1 * tm))
         zf = 0.125 - mq
         wf = zf * zf
-        pf = 0.2527008158997856 + (((-1.2102563550528971e-17) + (wf * (0.006907694191523235 + (wf * (0.0018284413793619966 + (wf * (0.0008479967308746584 + (wf * (0.000513369166443059 + (wf * 0.0003777548705088769)))))))))) + (zf * ((-0.0224233257711101) + (wf * ((-0.0031979026962631455) + (wf * ((-0.0011910766927958822) + (wf * ((-0.0006439811615135657) + (wf * ((-0.0004254292341862025) + (wf * (-0.00033343090253025204)))))))))))))
+        pf = UNIFORM_R_MOMENT_OUTER_FAR[0] + ((UNIFORM_R_MOMENT_OUTER_FAR[1] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[3] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[5] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[7] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[9] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[11])))))))))) + (zf * (UNIFORM_R_MOMENT_OUTER_FAR[2] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[4] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[6] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[8] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[10] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[12]))))))))))))
         bm = (gm if k <= 1.0 else (gm * k if kc <= 2.0 else pf * u))
         out0[i] = bm
     return bad
@@ -309,13 +478,13 @@ def _piece_moment_array_0(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rm = 0.423939633167401 + (((-9.563209124893148e-18) + (w * (0.18003562612781088 + (w * (0.07729043223591284 + (w * (0.06308923028870632 + (w * (0.010077006809009388 + (w * 7.128499763927992e-05)))))))))) + (z * (0.3599922074850323 + (w * (0.07270774724189893 + (w * (0.08059865700323532 + (w * (0.03277109153702598 + (w * 0.0015198594388536894))))))))))
-    tm = (0.05234812642975833 + (w * (0.11520110553812697 + (w * (0.09203409768493455 + (w * (0.021884327429864164 + (w * 0.0005368306396118626)))))))) + (z * (0.14287825278619842 + (w * (0.11231532795094668 + (w * (0.05525451713807013 + (w * (0.005030110035083112 + (w * 1.5231100730320981e-05)))))))))
+    rm = UNIFORM_R_MOMENT_INNER[0] + ((UNIFORM_R_MOMENT_INNER[1] + (w * (UNIFORM_R_MOMENT_INNER[3] + (w * (UNIFORM_R_MOMENT_INNER[5] + (w * (UNIFORM_R_MOMENT_INNER[7] + (w * (UNIFORM_R_MOMENT_INNER[9] + (w * UNIFORM_R_MOMENT_INNER[11])))))))))) + (z * (UNIFORM_R_MOMENT_INNER[2] + (w * (UNIFORM_R_MOMENT_INNER[4] + (w * (UNIFORM_R_MOMENT_INNER[6] + (w * (UNIFORM_R_MOMENT_INNER[8] + (w * UNIFORM_R_MOMENT_INNER[10]))))))))))
+    tm = (UNIFORM_T_MOMENT_INNER[0] + (w * (UNIFORM_T_MOMENT_INNER[2] + (w * (UNIFORM_T_MOMENT_INNER[4] + (w * (UNIFORM_T_MOMENT_INNER[6] + (w * UNIFORM_T_MOMENT_INNER[8])))))))) + (z * (UNIFORM_T_MOMENT_INNER[1] + (w * (UNIFORM_T_MOMENT_INNER[3] + (w * (UNIFORM_T_MOMENT_INNER[5] + (w * (UNIFORM_T_MOMENT_INNER[7] + (w * UNIFORM_T_MOMENT_INNER[9])))))))))
     gm = rm - (L * (m1 * tm))
     return (gm,)
 
@@ -345,13 +514,13 @@ def _piece_moment_array_1(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rm = 0.10278698310014318 + ((6.7740295973201295e-18 + (w * (0.02770156345946061 + (w * (0.372458314504595 + (w * (0.5154009202312612 + (w * (0.10901352089787394 + (w * 0.0010941001842146)))))))))) + (z * ((-0.3624439365497543) + (w * (0.1626207540560136 + (w * (0.5429758767868968 + (w * (0.30949908659927594 + (w * 0.01912613137774826))))))))))
-    tm = (0.08183535370706713 + (w * (0.5425424747939542 + (w * (0.7138409326803649 + (w * (0.22082313261746855 + (w * 0.00713977202023112)))))))) + (z * (0.31883749474235085 + (w * (0.7224158762460837 + (w * (0.49256028956111875 + (w * (0.05767179803829658 + (w * 0.0002457635310961305)))))))))
+    rm = UNIFORM_R_MOMENT_OUTER[0] + ((UNIFORM_R_MOMENT_OUTER[1] + (w * (UNIFORM_R_MOMENT_OUTER[3] + (w * (UNIFORM_R_MOMENT_OUTER[5] + (w * (UNIFORM_R_MOMENT_OUTER[7] + (w * (UNIFORM_R_MOMENT_OUTER[9] + (w * UNIFORM_R_MOMENT_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_OUTER[2] + (w * (UNIFORM_R_MOMENT_OUTER[4] + (w * (UNIFORM_R_MOMENT_OUTER[6] + (w * (UNIFORM_R_MOMENT_OUTER[8] + (w * UNIFORM_R_MOMENT_OUTER[10]))))))))))
+    tm = (UNIFORM_T_MOMENT_OUTER[0] + (w * (UNIFORM_T_MOMENT_OUTER[2] + (w * (UNIFORM_T_MOMENT_OUTER[4] + (w * (UNIFORM_T_MOMENT_OUTER[6] + (w * UNIFORM_T_MOMENT_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_OUTER[1] + (w * (UNIFORM_T_MOMENT_OUTER[3] + (w * (UNIFORM_T_MOMENT_OUTER[5] + (w * (UNIFORM_T_MOMENT_OUTER[7] + (w * UNIFORM_T_MOMENT_OUTER[9])))))))))
     gm = rm - (L * (m1 * tm))
     bm = gm * k
     return (bm,)
@@ -363,7 +532,7 @@ def _piece_moment_array_2(k):
     mq = 1.0 / q
     zf = 0.125 - mq
     wf = zf * zf
-    pf = 0.2527008158997856 + (((-1.2102563550528971e-17) + (wf * (0.006907694191523235 + (wf * (0.0018284413793619966 + (wf * (0.0008479967308746584 + (wf * (0.000513369166443059 + (wf * 0.0003777548705088769)))))))))) + (zf * ((-0.0224233257711101) + (wf * ((-0.0031979026962631455) + (wf * ((-0.0011910766927958822) + (wf * ((-0.0006439811615135657) + (wf * ((-0.0004254292341862025) + (wf * (-0.00033343090253025204)))))))))))))
+    pf = UNIFORM_R_MOMENT_OUTER_FAR[0] + ((UNIFORM_R_MOMENT_OUTER_FAR[1] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[3] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[5] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[7] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[9] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[11])))))))))) + (zf * (UNIFORM_R_MOMENT_OUTER_FAR[2] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[4] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[6] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[8] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[10] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[12]))))))))))))
     bm = pf * u
     return (bm,)
 
@@ -374,7 +543,7 @@ def _piece_moment_array_3(k):
     mq = 1.0 / q
     zf = 0.125 - mq
     wf = zf * zf
-    pf = 0.2527008158997856 + (((-1.2102563550528971e-17) + (wf * (0.006907694191523235 + (wf * (0.0018284413793619966 + (wf * (0.0008479967308746584 + (wf * (0.000513369166443059 + (wf * 0.0003777548705088769)))))))))) + (zf * ((-0.0224233257711101) + (wf * ((-0.0031979026962631455) + (wf * ((-0.0011910766927958822) + (wf * ((-0.0006439811615135657) + (wf * ((-0.0004254292341862025) + (wf * (-0.00033343090253025204)))))))))))))
+    pf = UNIFORM_R_MOMENT_OUTER_FAR[0] + ((UNIFORM_R_MOMENT_OUTER_FAR[1] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[3] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[5] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[7] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[9] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[11])))))))))) + (zf * (UNIFORM_R_MOMENT_OUTER_FAR[2] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[4] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[6] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[8] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[10] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[12]))))))))))))
     bm = pf * u
     return (bm,)
 
@@ -412,13 +581,13 @@ def moment_about_ic_loop(karr, out0):
         log1_s = log1_f / (2.0 + log1_f)
         log1_z = log1_s * log1_s
         log1_w = log1_z * log1_z
-        log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+        log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
         log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
         L = log1_log
         z = m1 - 0.5
         w = z * z
-        rh = (0.9064255486253628 if k <= 1.0 else 1.0669493596231625) + (((9.03571305583145e-18 if k <= 1.0 else (-6.453238613173365e-18)) + (w * (((-0.04367073434172594) if k <= 1.0 else 0.03017501688992051) + (w * ((0.04740210502996843 if k <= 1.0 else (-0.09911176836532697)) + (w * ((0.045957452969440475 if k <= 1.0 else (-0.14774369995107478)) + (w * ((0.007409686158579622 if k <= 1.0 else (-0.027058595140495148)) + (w * (5.073340541985176e-05 if k <= 1.0 else (-0.0001979077527970219)))))))))))) + (z * (((-0.4757147199287993) if k <= 1.0 else (-0.11505805756693094)) + (w * ((0.026847086212395115 if k <= 1.0 else (-0.02209705596451814)) + (w * ((0.05631108503823306 if k <= 1.0 else (-0.15774215288431162)) + (w * ((0.024151861505744606 if k <= 1.0 else (-0.08390003309768118)) + (w * (0.0011046866987190025 if k <= 1.0 else (-0.004183060109381271))))))))))))
-        th = ((0.005933217314993155 if k <= 1.0 else (-0.008658872845525354)) + (w * ((0.0663261073331226 if k <= 1.0 else (-0.1386565618843001)) + (w * ((0.06618720993444328 if k <= 1.0 else (-0.2045971961111422)) + (w * ((0.01612067080124818 if k <= 1.0 else (-0.057423240590390744)) + (w * (0.0003880543623008465 if k <= 1.0 else (-0.0014829239804847742)))))))))) + (z * ((0.032130580456868604 if k <= 1.0 else (-0.05409499728464404)) + (w * ((0.07634970277596942 if k <= 1.0 else (-0.2047327659433235)) + (w * ((0.04054522082536428 if k <= 1.0 else (-0.136560361322856)) + (w * ((0.0036843269028785466 if k <= 1.0 else (-0.013655120704626513)) + (w * (1.0781543151880581e-05 if k <= 1.0 else (-4.2277219030033594e-05)))))))))))
+        rh = (UNIFORM_R_MOMENT_ABOUT_IC_INNER[0] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[0]) + (((UNIFORM_R_MOMENT_ABOUT_IC_INNER[1] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[1]) + (w * ((UNIFORM_R_MOMENT_ABOUT_IC_INNER[3] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[3]) + (w * ((UNIFORM_R_MOMENT_ABOUT_IC_INNER[5] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[5]) + (w * ((UNIFORM_R_MOMENT_ABOUT_IC_INNER[7] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[7]) + (w * ((UNIFORM_R_MOMENT_ABOUT_IC_INNER[9] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[9]) + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[11] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[11]))))))))))) + (z * ((UNIFORM_R_MOMENT_ABOUT_IC_INNER[2] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[2]) + (w * ((UNIFORM_R_MOMENT_ABOUT_IC_INNER[4] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[4]) + (w * ((UNIFORM_R_MOMENT_ABOUT_IC_INNER[6] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[6]) + (w * ((UNIFORM_R_MOMENT_ABOUT_IC_INNER[8] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[8]) + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[10] if k <= 1.0 else UNIFORM_R_MOMENT_ABOUT_IC_OUTER[10])))))))))))
+        th = ((UNIFORM_T_MOMENT_ABOUT_IC_INNER[0] if k <= 1.0 else UNIFORM_T_MOMENT_ABOUT_IC_OUTER[0]) + (w * ((UNIFORM_T_MOMENT_ABOUT_IC_INNER[2] if k <= 1.0 else UNIFORM_T_MOMENT_ABOUT_IC_OUTER[2]) + (w * ((UNIFORM_T_MOMENT_ABOUT_IC_INNER[4] if k <= 1.0 else UNIFORM_T_MOMENT_ABOUT_IC_OUTER[4]) + (w * ((UNIFORM_T_MOMENT_ABOUT_IC_INNER[6] if k <= 1.0 else UNIFORM_T_MOMENT_ABOUT_IC_OUTER[6]) + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[8] if k <= 1.0 else UNIFORM_T_MOMENT_ABOUT_IC_OUTER[8]))))))))) + (z * ((UNIFORM_T_MOMENT_ABOUT_IC_INNER[1] if k <= 1.0 else UNIFORM_T_MOMENT_ABOUT_IC_OUTER[1]) + (w * ((UNIFORM_T_MOMENT_ABOUT_IC_INNER[3] if k <= 1.0 else UNIFORM_T_MOMENT_ABOUT_IC_OUTER[3]) + (w * ((UNIFORM_T_MOMENT_ABOUT_IC_INNER[5] if k <= 1.0 else UNIFORM_T_MOMENT_ABOUT_IC_OUTER[5]) + (w * ((UNIFORM_T_MOMENT_ABOUT_IC_INNER[7] if k <= 1.0 else UNIFORM_T_MOMENT_ABOUT_IC_OUTER[7]) + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[9] if k <= 1.0 else UNIFORM_T_MOMENT_ABOUT_IC_OUTER[9]))))))))))
         gh = rh - (L * (m1 * th))
         bh = (gh if k <= 1.0 else gh * k)
         out0[i] = bh
@@ -454,13 +623,13 @@ def _piece_moment_about_ic_array_0(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rh = 0.9064255486253628 + ((9.03571305583145e-18 + (w * ((-0.04367073434172594) + (w * (0.04740210502996843 + (w * (0.045957452969440475 + (w * (0.007409686158579622 + (w * 5.073340541985176e-05)))))))))) + (z * ((-0.4757147199287993) + (w * (0.026847086212395115 + (w * (0.05631108503823306 + (w * (0.024151861505744606 + (w * 0.0011046866987190025))))))))))
-    th = (0.005933217314993155 + (w * (0.0663261073331226 + (w * (0.06618720993444328 + (w * (0.01612067080124818 + (w * 0.0003880543623008465)))))))) + (z * (0.032130580456868604 + (w * (0.07634970277596942 + (w * (0.04054522082536428 + (w * (0.0036843269028785466 + (w * 1.0781543151880581e-05)))))))))
+    rh = UNIFORM_R_MOMENT_ABOUT_IC_INNER[0] + ((UNIFORM_R_MOMENT_ABOUT_IC_INNER[1] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[3] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[5] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[7] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[9] + (w * UNIFORM_R_MOMENT_ABOUT_IC_INNER[11])))))))))) + (z * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[2] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[4] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[6] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_INNER[8] + (w * UNIFORM_R_MOMENT_ABOUT_IC_INNER[10]))))))))))
+    th = (UNIFORM_T_MOMENT_ABOUT_IC_INNER[0] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[2] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[4] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[6] + (w * UNIFORM_T_MOMENT_ABOUT_IC_INNER[8])))))))) + (z * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[1] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[3] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[5] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_INNER[7] + (w * UNIFORM_T_MOMENT_ABOUT_IC_INNER[9])))))))))
     gh = rh - (L * (m1 * th))
     return (gh,)
 
@@ -490,13 +659,13 @@ def _piece_moment_about_ic_array_1(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rh = 1.0669493596231625 + (((-6.453238613173365e-18) + (w * (0.03017501688992051 + (w * ((-0.09911176836532697) + (w * ((-0.14774369995107478) + (w * ((-0.027058595140495148) + (w * (-0.0001979077527970219))))))))))) + (z * ((-0.11505805756693094) + (w * ((-0.02209705596451814) + (w * ((-0.15774215288431162) + (w * ((-0.08390003309768118) + (w * (-0.004183060109381271)))))))))))
-    th = ((-0.008658872845525354) + (w * ((-0.1386565618843001) + (w * ((-0.2045971961111422) + (w * ((-0.057423240590390744) + (w * (-0.0014829239804847742))))))))) + (z * ((-0.05409499728464404) + (w * ((-0.2047327659433235) + (w * ((-0.136560361322856) + (w * ((-0.013655120704626513) + (w * (-4.2277219030033594e-05))))))))))
+    rh = UNIFORM_R_MOMENT_ABOUT_IC_OUTER[0] + ((UNIFORM_R_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[7] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[9] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[6] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[8] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[10]))))))))))
+    th = (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[0] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[6] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[7] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[9])))))))))
     gh = rh - (L * (m1 * th))
     bh = gh * k
     return (bh,)
@@ -527,13 +696,13 @@ def _piece_moment_about_ic_array_2(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rh = 1.0669493596231625 + (((-6.453238613173365e-18) + (w * (0.03017501688992051 + (w * ((-0.09911176836532697) + (w * ((-0.14774369995107478) + (w * ((-0.027058595140495148) + (w * (-0.0001979077527970219))))))))))) + (z * ((-0.11505805756693094) + (w * ((-0.02209705596451814) + (w * ((-0.15774215288431162) + (w * ((-0.08390003309768118) + (w * (-0.004183060109381271)))))))))))
-    th = ((-0.008658872845525354) + (w * ((-0.1386565618843001) + (w * ((-0.2045971961111422) + (w * ((-0.057423240590390744) + (w * (-0.0014829239804847742))))))))) + (z * ((-0.05409499728464404) + (w * ((-0.2047327659433235) + (w * ((-0.136560361322856) + (w * ((-0.013655120704626513) + (w * (-4.2277219030033594e-05))))))))))
+    rh = UNIFORM_R_MOMENT_ABOUT_IC_OUTER[0] + ((UNIFORM_R_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[7] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[9] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[6] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[8] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[10]))))))))))
+    th = (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[0] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[6] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[7] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[9])))))))))
     gh = rh - (L * (m1 * th))
     bh = gh * k
     return (bh,)
@@ -564,13 +733,13 @@ def _piece_moment_about_ic_array_3(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rh = 1.0669493596231625 + (((-6.453238613173365e-18) + (w * (0.03017501688992051 + (w * ((-0.09911176836532697) + (w * ((-0.14774369995107478) + (w * ((-0.027058595140495148) + (w * (-0.0001979077527970219))))))))))) + (z * ((-0.11505805756693094) + (w * ((-0.02209705596451814) + (w * ((-0.15774215288431162) + (w * ((-0.08390003309768118) + (w * (-0.004183060109381271)))))))))))
-    th = ((-0.008658872845525354) + (w * ((-0.1386565618843001) + (w * ((-0.2045971961111422) + (w * ((-0.057423240590390744) + (w * (-0.0014829239804847742))))))))) + (z * ((-0.05409499728464404) + (w * ((-0.2047327659433235) + (w * ((-0.136560361322856) + (w * ((-0.013655120704626513) + (w * (-4.2277219030033594e-05))))))))))
+    rh = UNIFORM_R_MOMENT_ABOUT_IC_OUTER[0] + ((UNIFORM_R_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[7] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[9] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[6] + (w * (UNIFORM_R_MOMENT_ABOUT_IC_OUTER[8] + (w * UNIFORM_R_MOMENT_ABOUT_IC_OUTER[10]))))))))))
+    th = (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[0] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[2] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[4] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[6] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[1] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[3] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[5] + (w * (UNIFORM_T_MOMENT_ABOUT_IC_OUTER[7] + (w * UNIFORM_T_MOMENT_ABOUT_IC_OUTER[9])))))))))
     gh = rh - (L * (m1 * th))
     bh = gh * k
     return (bh,)
@@ -609,21 +778,21 @@ def friction_loop(karr, out0, out1):
         log1_s = log1_f / (2.0 + log1_f)
         log1_z = log1_s * log1_s
         log1_w = log1_z * log1_z
-        log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+        log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
         log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
         L = log1_log
         z = m1 - 0.5
         w = z * z
-        rf = 0.9644049713694541 + (((-4.1435914228983656e-17) + (w * (0.015259645278914838 + (w * ((-0.4638124497308138) + (w * ((-0.8741558148697988) + (w * ((-0.2943556698520434) + (w * (-0.010149437357287662))))))))))) + (z * (0.250178931993949 + (w * ((-0.158159427136119) + (w * ((-0.7869989392280216) + (w * ((-0.6381109357759377) + (w * ((-0.07862528581842693) + (w * (-0.0004006612129647038)))))))))))))
-        tf = ((-0.09119420731638585) + (w * ((-0.7277960318993291) + (w * ((-1.185280667088817) + (w * ((-0.5231999727438652) + (w * ((-0.03702341508867233) + (w * (-8.270916615177896e-05))))))))))) + (z * ((-0.3816112955088745) + (w * ((-1.0687317092810436) + (w * ((-0.9503937275882226) + (w * ((-0.18424032897785778) + (w * (-0.0034135410909892252))))))))))
+        rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))))
+        tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))))
         gf = rf - (L * (m1 * tf))
         bf = (k * gf if k <= 1.0 else gf)
-        rm = (0.423939633167401 + (((-9.563209124893148e-18) + (w * (0.18003562612781088 + (w * (0.07729043223591284 + (w * (0.06308923028870632 + (w * (0.010077006809009388 + (w * 7.128499763927992e-05)))))))))) + (z * (0.3599922074850323 + (w * (0.07270774724189893 + (w * (0.08059865700323532 + (w * (0.03277109153702598 + (w * 0.0015198594388536894)))))))))) if k <= 1.0 else 0.10278698310014318 + ((6.7740295973201295e-18 + (w * (0.02770156345946061 + (w * (0.372458314504595 + (w * (0.5154009202312612 + (w * (0.10901352089787394 + (w * 0.0010941001842146)))))))))) + (z * ((-0.3624439365497543) + (w * (0.1626207540560136 + (w * (0.5429758767868968 + (w * (0.30949908659927594 + (w * 0.01912613137774826)))))))))))
-        tm = ((0.05234812642975833 + (w * (0.11520110553812697 + (w * (0.09203409768493455 + (w * (0.021884327429864164 + (w * 0.0005368306396118626)))))))) + (z * (0.14287825278619842 + (w * (0.11231532795094668 + (w * (0.05525451713807013 + (w * (0.005030110035083112 + (w * 1.5231100730320981e-05))))))))) if k <= 1.0 else (0.08183535370706713 + (w * (0.5425424747939542 + (w * (0.7138409326803649 + (w * (0.22082313261746855 + (w * 0.00713977202023112)))))))) + (z * (0.31883749474235085 + (w * (0.7224158762460837 + (w * (0.49256028956111875 + (w * (0.05767179803829658 + (w * 0.0002457635310961305))))))))))
+        rm = (UNIFORM_R_MOMENT_INNER[0] + ((UNIFORM_R_MOMENT_INNER[1] + (w * (UNIFORM_R_MOMENT_INNER[3] + (w * (UNIFORM_R_MOMENT_INNER[5] + (w * (UNIFORM_R_MOMENT_INNER[7] + (w * (UNIFORM_R_MOMENT_INNER[9] + (w * UNIFORM_R_MOMENT_INNER[11])))))))))) + (z * (UNIFORM_R_MOMENT_INNER[2] + (w * (UNIFORM_R_MOMENT_INNER[4] + (w * (UNIFORM_R_MOMENT_INNER[6] + (w * (UNIFORM_R_MOMENT_INNER[8] + (w * UNIFORM_R_MOMENT_INNER[10])))))))))) if k <= 1.0 else UNIFORM_R_MOMENT_OUTER[0] + ((UNIFORM_R_MOMENT_OUTER[1] + (w * (UNIFORM_R_MOMENT_OUTER[3] + (w * (UNIFORM_R_MOMENT_OUTER[5] + (w * (UNIFORM_R_MOMENT_OUTER[7] + (w * (UNIFORM_R_MOMENT_OUTER[9] + (w * UNIFORM_R_MOMENT_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_OUTER[2] + (w * (UNIFORM_R_MOMENT_OUTER[4] + (w * (UNIFORM_R_MOMENT_OUTER[6] + (w * (UNIFORM_R_MOMENT_OUTER[8] + (w * UNIFORM_R_MOMENT_OUTER[10])))))))))))
+        tm = ((UNIFORM_T_MOMENT_INNER[0] + (w * (UNIFORM_T_MOMENT_INNER[2] + (w * (UNIFORM_T_MOMENT_INNER[4] + (w * (UNIFORM_T_MOMENT_INNER[6] + (w * UNIFORM_T_MOMENT_INNER[8])))))))) + (z * (UNIFORM_T_MOMENT_INNER[1] + (w * (UNIFORM_T_MOMENT_INNER[3] + (w * (UNIFORM_T_MOMENT_INNER[5] + (w * (UNIFORM_T_MOMENT_INNER[7] + (w * UNIFORM_T_MOMENT_INNER[9]))))))))) if k <= 1.0 else (UNIFORM_T_MOMENT_OUTER[0] + (w * (UNIFORM_T_MOMENT_OUTER[2] + (w * (UNIFORM_T_MOMENT_OUTER[4] + (w * (UNIFORM_T_MOMENT_OUTER[6] + (w * UNIFORM_T_MOMENT_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_OUTER[1] + (w * (UNIFORM_T_MOMENT_OUTER[3] + (w * (UNIFORM_T_MOMENT_OUTER[5] + (w * (UNIFORM_T_MOMENT_OUTER[7] + (w * UNIFORM_T_MOMENT_OUTER[9]))))))))))
         gm = rm - (L * (m1 * tm))
         zf = 0.125 - mq
         wf = zf * zf
-        pf = 0.2527008158997856 + (((-1.2102563550528971e-17) + (wf * (0.006907694191523235 + (wf * (0.0018284413793619966 + (wf * (0.0008479967308746584 + (wf * (0.000513369166443059 + (wf * 0.0003777548705088769)))))))))) + (zf * ((-0.0224233257711101) + (wf * ((-0.0031979026962631455) + (wf * ((-0.0011910766927958822) + (wf * ((-0.0006439811615135657) + (wf * ((-0.0004254292341862025) + (wf * (-0.00033343090253025204)))))))))))))
+        pf = UNIFORM_R_MOMENT_OUTER_FAR[0] + ((UNIFORM_R_MOMENT_OUTER_FAR[1] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[3] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[5] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[7] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[9] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[11])))))))))) + (zf * (UNIFORM_R_MOMENT_OUTER_FAR[2] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[4] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[6] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[8] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[10] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[12]))))))))))))
         bm = (gm if k <= 1.0 else (gm * k if kc <= 2.0 else pf * u))
         out0[i] = bf
         out1[i] = bm
@@ -660,17 +829,17 @@ def _piece_friction_array_0(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rf = 0.9644049713694541 + (((-4.1435914228983656e-17) + (w * (0.015259645278914838 + (w * ((-0.4638124497308138) + (w * ((-0.8741558148697988) + (w * ((-0.2943556698520434) + (w * (-0.010149437357287662))))))))))) + (z * (0.250178931993949 + (w * ((-0.158159427136119) + (w * ((-0.7869989392280216) + (w * ((-0.6381109357759377) + (w * ((-0.07862528581842693) + (w * (-0.0004006612129647038)))))))))))))
-    tf = ((-0.09119420731638585) + (w * ((-0.7277960318993291) + (w * ((-1.185280667088817) + (w * ((-0.5231999727438652) + (w * ((-0.03702341508867233) + (w * (-8.270916615177896e-05))))))))))) + (z * ((-0.3816112955088745) + (w * ((-1.0687317092810436) + (w * ((-0.9503937275882226) + (w * ((-0.18424032897785778) + (w * (-0.0034135410909892252))))))))))
+    rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))))
+    tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))))
     gf = rf - (L * (m1 * tf))
     bf = k * gf
-    rm = 0.423939633167401 + (((-9.563209124893148e-18) + (w * (0.18003562612781088 + (w * (0.07729043223591284 + (w * (0.06308923028870632 + (w * (0.010077006809009388 + (w * 7.128499763927992e-05)))))))))) + (z * (0.3599922074850323 + (w * (0.07270774724189893 + (w * (0.08059865700323532 + (w * (0.03277109153702598 + (w * 0.0015198594388536894))))))))))
-    tm = (0.05234812642975833 + (w * (0.11520110553812697 + (w * (0.09203409768493455 + (w * (0.021884327429864164 + (w * 0.0005368306396118626)))))))) + (z * (0.14287825278619842 + (w * (0.11231532795094668 + (w * (0.05525451713807013 + (w * (0.005030110035083112 + (w * 1.5231100730320981e-05)))))))))
+    rm = UNIFORM_R_MOMENT_INNER[0] + ((UNIFORM_R_MOMENT_INNER[1] + (w * (UNIFORM_R_MOMENT_INNER[3] + (w * (UNIFORM_R_MOMENT_INNER[5] + (w * (UNIFORM_R_MOMENT_INNER[7] + (w * (UNIFORM_R_MOMENT_INNER[9] + (w * UNIFORM_R_MOMENT_INNER[11])))))))))) + (z * (UNIFORM_R_MOMENT_INNER[2] + (w * (UNIFORM_R_MOMENT_INNER[4] + (w * (UNIFORM_R_MOMENT_INNER[6] + (w * (UNIFORM_R_MOMENT_INNER[8] + (w * UNIFORM_R_MOMENT_INNER[10]))))))))))
+    tm = (UNIFORM_T_MOMENT_INNER[0] + (w * (UNIFORM_T_MOMENT_INNER[2] + (w * (UNIFORM_T_MOMENT_INNER[4] + (w * (UNIFORM_T_MOMENT_INNER[6] + (w * UNIFORM_T_MOMENT_INNER[8])))))))) + (z * (UNIFORM_T_MOMENT_INNER[1] + (w * (UNIFORM_T_MOMENT_INNER[3] + (w * (UNIFORM_T_MOMENT_INNER[5] + (w * (UNIFORM_T_MOMENT_INNER[7] + (w * UNIFORM_T_MOMENT_INNER[9])))))))))
     gm = rm - (L * (m1 * tm))
     return (bf, gm,)
 
@@ -700,16 +869,16 @@ def _piece_friction_array_1(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rf = 0.9644049713694541 + (((-4.1435914228983656e-17) + (w * (0.015259645278914838 + (w * ((-0.4638124497308138) + (w * ((-0.8741558148697988) + (w * ((-0.2943556698520434) + (w * (-0.010149437357287662))))))))))) + (z * (0.250178931993949 + (w * ((-0.158159427136119) + (w * ((-0.7869989392280216) + (w * ((-0.6381109357759377) + (w * ((-0.07862528581842693) + (w * (-0.0004006612129647038)))))))))))))
-    tf = ((-0.09119420731638585) + (w * ((-0.7277960318993291) + (w * ((-1.185280667088817) + (w * ((-0.5231999727438652) + (w * ((-0.03702341508867233) + (w * (-8.270916615177896e-05))))))))))) + (z * ((-0.3816112955088745) + (w * ((-1.0687317092810436) + (w * ((-0.9503937275882226) + (w * ((-0.18424032897785778) + (w * (-0.0034135410909892252))))))))))
+    rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))))
+    tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))))
     gf = rf - (L * (m1 * tf))
-    rm = 0.10278698310014318 + ((6.7740295973201295e-18 + (w * (0.02770156345946061 + (w * (0.372458314504595 + (w * (0.5154009202312612 + (w * (0.10901352089787394 + (w * 0.0010941001842146)))))))))) + (z * ((-0.3624439365497543) + (w * (0.1626207540560136 + (w * (0.5429758767868968 + (w * (0.30949908659927594 + (w * 0.01912613137774826))))))))))
-    tm = (0.08183535370706713 + (w * (0.5425424747939542 + (w * (0.7138409326803649 + (w * (0.22082313261746855 + (w * 0.00713977202023112)))))))) + (z * (0.31883749474235085 + (w * (0.7224158762460837 + (w * (0.49256028956111875 + (w * (0.05767179803829658 + (w * 0.0002457635310961305)))))))))
+    rm = UNIFORM_R_MOMENT_OUTER[0] + ((UNIFORM_R_MOMENT_OUTER[1] + (w * (UNIFORM_R_MOMENT_OUTER[3] + (w * (UNIFORM_R_MOMENT_OUTER[5] + (w * (UNIFORM_R_MOMENT_OUTER[7] + (w * (UNIFORM_R_MOMENT_OUTER[9] + (w * UNIFORM_R_MOMENT_OUTER[11])))))))))) + (z * (UNIFORM_R_MOMENT_OUTER[2] + (w * (UNIFORM_R_MOMENT_OUTER[4] + (w * (UNIFORM_R_MOMENT_OUTER[6] + (w * (UNIFORM_R_MOMENT_OUTER[8] + (w * UNIFORM_R_MOMENT_OUTER[10]))))))))))
+    tm = (UNIFORM_T_MOMENT_OUTER[0] + (w * (UNIFORM_T_MOMENT_OUTER[2] + (w * (UNIFORM_T_MOMENT_OUTER[4] + (w * (UNIFORM_T_MOMENT_OUTER[6] + (w * UNIFORM_T_MOMENT_OUTER[8])))))))) + (z * (UNIFORM_T_MOMENT_OUTER[1] + (w * (UNIFORM_T_MOMENT_OUTER[3] + (w * (UNIFORM_T_MOMENT_OUTER[5] + (w * (UNIFORM_T_MOMENT_OUTER[7] + (w * UNIFORM_T_MOMENT_OUTER[9])))))))))
     gm = rm - (L * (m1 * tm))
     bm = gm * k
     return (gf, bm,)
@@ -741,17 +910,17 @@ def _piece_friction_array_2(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rf = 0.9644049713694541 + (((-4.1435914228983656e-17) + (w * (0.015259645278914838 + (w * ((-0.4638124497308138) + (w * ((-0.8741558148697988) + (w * ((-0.2943556698520434) + (w * (-0.010149437357287662))))))))))) + (z * (0.250178931993949 + (w * ((-0.158159427136119) + (w * ((-0.7869989392280216) + (w * ((-0.6381109357759377) + (w * ((-0.07862528581842693) + (w * (-0.0004006612129647038)))))))))))))
-    tf = ((-0.09119420731638585) + (w * ((-0.7277960318993291) + (w * ((-1.185280667088817) + (w * ((-0.5231999727438652) + (w * ((-0.03702341508867233) + (w * (-8.270916615177896e-05))))))))))) + (z * ((-0.3816112955088745) + (w * ((-1.0687317092810436) + (w * ((-0.9503937275882226) + (w * ((-0.18424032897785778) + (w * (-0.0034135410909892252))))))))))
+    rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))))
+    tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))))
     gf = rf - (L * (m1 * tf))
     zf = 0.125 - mq
     wf = zf * zf
-    pf = 0.2527008158997856 + (((-1.2102563550528971e-17) + (wf * (0.006907694191523235 + (wf * (0.0018284413793619966 + (wf * (0.0008479967308746584 + (wf * (0.000513369166443059 + (wf * 0.0003777548705088769)))))))))) + (zf * ((-0.0224233257711101) + (wf * ((-0.0031979026962631455) + (wf * ((-0.0011910766927958822) + (wf * ((-0.0006439811615135657) + (wf * ((-0.0004254292341862025) + (wf * (-0.00033343090253025204)))))))))))))
+    pf = UNIFORM_R_MOMENT_OUTER_FAR[0] + ((UNIFORM_R_MOMENT_OUTER_FAR[1] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[3] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[5] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[7] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[9] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[11])))))))))) + (zf * (UNIFORM_R_MOMENT_OUTER_FAR[2] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[4] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[6] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[8] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[10] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[12]))))))))))))
     bm = pf * u
     return (gf, bm,)
 
@@ -782,17 +951,17 @@ def _piece_friction_array_3(k):
     log1_s = log1_f / (2.0 + log1_f)
     log1_z = log1_s * log1_s
     log1_w = log1_z * log1_z
-    log1_R = log1_z * ((0.666666666666667 + (log1_w * (0.28571428626106155 + (log1_w * (0.18182890369178317 + (log1_w * 0.14616875685276956)))))) + (log1_z * (0.3999999999989918 + (log1_w * (0.2222221111582885 + (log1_w * 0.15331684006501572))))))
+    log1_R = log1_z * ((LN_P[0] + (log1_w * (LN_P[2] + (log1_w * (LN_P[4] + (log1_w * LN_P[6])))))) + (log1_z * (LN_P[1] + (log1_w * (LN_P[3] + (log1_w * LN_P[5]))))))
     log1_log = (log1_e5 * 0.6931471803691238) + ((log1_e5 * 1.9082149292705877e-10) + (log1_f - (log1_s * (log1_f - log1_R))))
     L = log1_log
     z = m1 - 0.5
     w = z * z
-    rf = 0.9644049713694541 + (((-4.1435914228983656e-17) + (w * (0.015259645278914838 + (w * ((-0.4638124497308138) + (w * ((-0.8741558148697988) + (w * ((-0.2943556698520434) + (w * (-0.010149437357287662))))))))))) + (z * (0.250178931993949 + (w * ((-0.158159427136119) + (w * ((-0.7869989392280216) + (w * ((-0.6381109357759377) + (w * ((-0.07862528581842693) + (w * (-0.0004006612129647038)))))))))))))
-    tf = ((-0.09119420731638585) + (w * ((-0.7277960318993291) + (w * ((-1.185280667088817) + (w * ((-0.5231999727438652) + (w * ((-0.03702341508867233) + (w * (-8.270916615177896e-05))))))))))) + (z * ((-0.3816112955088745) + (w * ((-1.0687317092810436) + (w * ((-0.9503937275882226) + (w * ((-0.18424032897785778) + (w * (-0.0034135410909892252))))))))))
+    rf = UNIFORM_R_FORCE_INNER[0] + ((UNIFORM_R_FORCE_INNER[1] + (w * (UNIFORM_R_FORCE_INNER[3] + (w * (UNIFORM_R_FORCE_INNER[5] + (w * (UNIFORM_R_FORCE_INNER[7] + (w * (UNIFORM_R_FORCE_INNER[9] + (w * UNIFORM_R_FORCE_INNER[11])))))))))) + (z * (UNIFORM_R_FORCE_INNER[2] + (w * (UNIFORM_R_FORCE_INNER[4] + (w * (UNIFORM_R_FORCE_INNER[6] + (w * (UNIFORM_R_FORCE_INNER[8] + (w * (UNIFORM_R_FORCE_INNER[10] + (w * UNIFORM_R_FORCE_INNER[12]))))))))))))
+    tf = (UNIFORM_T_FORCE_INNER[0] + (w * (UNIFORM_T_FORCE_INNER[2] + (w * (UNIFORM_T_FORCE_INNER[4] + (w * (UNIFORM_T_FORCE_INNER[6] + (w * (UNIFORM_T_FORCE_INNER[8] + (w * UNIFORM_T_FORCE_INNER[10])))))))))) + (z * (UNIFORM_T_FORCE_INNER[1] + (w * (UNIFORM_T_FORCE_INNER[3] + (w * (UNIFORM_T_FORCE_INNER[5] + (w * (UNIFORM_T_FORCE_INNER[7] + (w * UNIFORM_T_FORCE_INNER[9])))))))))
     gf = rf - (L * (m1 * tf))
     zf = 0.125 - mq
     wf = zf * zf
-    pf = 0.2527008158997856 + (((-1.2102563550528971e-17) + (wf * (0.006907694191523235 + (wf * (0.0018284413793619966 + (wf * (0.0008479967308746584 + (wf * (0.000513369166443059 + (wf * 0.0003777548705088769)))))))))) + (zf * ((-0.0224233257711101) + (wf * ((-0.0031979026962631455) + (wf * ((-0.0011910766927958822) + (wf * ((-0.0006439811615135657) + (wf * ((-0.0004254292341862025) + (wf * (-0.00033343090253025204)))))))))))))
+    pf = UNIFORM_R_MOMENT_OUTER_FAR[0] + ((UNIFORM_R_MOMENT_OUTER_FAR[1] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[3] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[5] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[7] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[9] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[11])))))))))) + (zf * (UNIFORM_R_MOMENT_OUTER_FAR[2] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[4] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[6] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[8] + (wf * (UNIFORM_R_MOMENT_OUTER_FAR[10] + (wf * UNIFORM_R_MOMENT_OUTER_FAR[12]))))))))))))
     bm = pf * u
     return (gf, bm,)
 
