@@ -168,7 +168,7 @@ def log_statements(x: Node, tag: str) -> tuple[list[tuple[str, Node]], Var]:
 
     >>> code = compile("\\n".join(scalar_lines(body)), "ln", "exec")
     >>> def ln(x):
-    ...     env = {"x": x}
+    ...     env = {"x": x, "LN_P": coefficients()}            # the polynomial's coefficient table
     ...     exec(code, env)
     ...     return env["m1_log"]
     >>> ln(1.0), ln(0.5), ln(2.0**-54), math.isfinite(ln(0.0))
@@ -229,7 +229,7 @@ def relative_bound() -> float:
     >>> worst = 0.0
     >>> with mpmath.workdps(30):
     ...     for x in [i / 1000 for i in range(1, 1000)] + [2.0**-60 * 1.1]:
-    ...         env = {"x": x}
+    ...         env = {"x": x, "LN_P": coefficients()}
     ...         exec(code, env)
     ...         worst = max(worst, abs(env["l_log"] / mpmath.log(x) - 1))
     >>> mpmath.nstr(worst / U, 3), worst <= relative_bound()
