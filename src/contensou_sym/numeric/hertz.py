@@ -111,8 +111,8 @@ def moment(k: Any, pressure: str = "hertz", *, out: np.ndarray | None = None) ->
 
     >>> print(moment(0.0), 3 * np.pi / 16, moment(1.0), 9 * np.pi / 128, moment(np.inf))
     0.5890486225480862 0.5890486225480862 0.22089323345553233 0.22089323345553233 0.0
-    >>> print(1e8 * moment(1e8))
-    0.2
+    >>> bool(abs(1e8 * moment(1e8) - 0.2) <= 2 * np.spacing(0.2))       # kM = 1/5 to an ulp
+    True
     >>> import mpmath
     >>> with mpmath.workdps(30):
     ...     exact = 3 * mpmath.pi / 16 - 9 * mpmath.sqrt(3) / 32

@@ -261,7 +261,7 @@ def exact_cost(quantity: str) -> int:
     """Weighted operation count per value of the exact law's kernel for ``quantity``.
 
     >>> exact_cost("force"), exact_cost("moment"), law(1e-15).cost
-    (54, 56, 110)
+    (54, 72, 126)
     """
     return kernel_cost(quantity)
 
@@ -304,9 +304,12 @@ def law(tol: float, quantity: str = "both") -> Law:
     ('force split[y^9]', 47, True)
 
     At 1e-9 the first split rung good enough for the force (degree 13, cost 55) costs more than
-    the exact law (54):
+    the exact force kernel (54); for the moment the split rung (degree 14, cost 59) costs less than
+    the exact moment kernel (72, its leading term compensated), which only 1e-15 needs:
 
-    >>> law(1e-9).name, law(1e-9).max_error == EXACT_MAX_REL
+    >>> law(1e-9).name, law(1e-9, "moment").cost, exact_cost("moment")
+    ('force exact, moment split[y^14]', 59, 72)
+    >>> law(1e-15).name, law(1e-15).max_error == EXACT_MAX_REL
     ('force exact, moment exact', True)
     >>> law(1e-16)
     Traceback (most recent call last):

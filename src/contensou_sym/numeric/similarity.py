@@ -469,7 +469,7 @@ def quadrature_cost(law_cost: int) -> int:
     237
     >>> from contensou_sym.numeric.laws import exact_cost
     >>> quadrature_cost(exact_cost("force") + exact_cost("moment"))
-    71337
+    75129
     """
     from .cost import WEIGHTS, op_count
 
