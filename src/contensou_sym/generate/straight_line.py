@@ -651,6 +651,16 @@ def tables(bodies: Iterable[Sequence[tuple[str, Node]]]) -> dict[str, tuple[floa
     return out
 
 
+def _table_text(tabs: dict[str, tuple[float, ...]], notes: dict[str, str] | None, note: str, head: str,
+                entry, tail: str) -> list[str]:
+    lines = []
+    for name, values in tabs.items():
+        if notes and name in notes:
+            lines.append(note.format(notes[name]))
+        lines += [head.format(name=name, n=len(values))] + [f"    {entry(v)}," for v in values] + [tail]
+    return lines
+
+
 def table_lines(tabs: dict[str, tuple[float, ...]], notes: dict[str, str] | None = None) -> list[str]:
     """Python: one tuple per table (numba reads a global tuple as a constant), its note above it.
 
@@ -661,12 +671,7 @@ def table_lines(tabs: dict[str, tuple[float, ...]], notes: dict[str, str] | None
         -0.1,
     )
     """
-    lines = []
-    for name, values in tabs.items():
-        if notes and name in notes:
-            lines.append(f"# {notes[name]}")
-        lines += [f"{name} = ("] + [f"    {_python_float(v)}," for v in values] + [")"]
-    return lines
+    return _table_text(tabs, notes, "# {}", "{name} = (", _python_float, ")")
 
 
 def c_table_lines(tabs: dict[str, tuple[float, ...]], notes: dict[str, str] | None = None) -> list[str]:
@@ -679,12 +684,7 @@ def c_table_lines(tabs: dict[str, tuple[float, ...]], notes: dict[str, str] | No
         -0x1.999999999999ap-4,
     };
     """
-    lines = []
-    for name, values in tabs.items():
-        if notes and name in notes:
-            lines.append(f"/* {notes[name]} */")
-        lines += [f"static const double {name}[{len(values)}] = {{"] + [f"    {v.hex()}," for v in values] + ["};"]
-    return lines
+    return _table_text(tabs, notes, "/* {} */", "static const double {name}[{n}] = {{", float.hex, "};")
 
 
 def _children(e: Node) -> tuple[Node, ...]:
