@@ -1,6 +1,7 @@
 """``import contensou_sym.numeric`` imports neither numba nor SymPy nor mpmath (numba is imported
 by the first kernel call: numeric._kernels.Kernel), and the compiled path still works after it."""
 
+import os
 import subprocess
 import sys
 
@@ -53,6 +54,7 @@ def test_numba_that_does_not_import_falls_back_to_python(tmp_path):
             "from contensou_sym.numeric import _friction_generated as g; f2, m2 = g.friction_array(k); "
             "print(any(issubclass(x.category, RuntimeWarning) and 'does not import' in str(x.message) for x in w), "
             "bool(np.all(np.abs(f - f2) <= 2e-16 * np.abs(f2)) and np.all(np.abs(m - m2) <= 2e-16 * np.abs(m2))))")
-    out = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True, text=True)
+    env = {key: v for key, v in os.environ.items() if key != "CONTENSOU_SYM_NO_NUMBA"}   # numba found, broken
+    out = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True, text=True, env=env)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "True True"
