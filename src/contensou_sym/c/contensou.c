@@ -270,7 +270,7 @@ static const double UNIFORM_T_MOMENT_ABOUT_IC_OUTER[10] = {
     -0x1.84bd57fe9a802p-10,
     -0x1.62a5a2f4ef5c7p-15,
 };
-/* force, split law of degree 6: P(z), z = y - 1/2 */
+/* force, split law of degree 6: P(z), z = y - 1/2; entries c_0, ..., c_6 */
 static const double SPLIT_FORCE_6[7] = {
     0x1.d5722680ffb4fp-1,
     0x1.fcd080f0beee1p-4,
@@ -280,7 +280,7 @@ static const double SPLIT_FORCE_6[7] = {
     -0x1.314808976646cp-5,
     -0x1.debac0ebc0b72p-5,
 };
-/* force, split law of degree 7: P(z), z = y - 1/2 */
+/* force, split law of degree 7: P(z), z = y - 1/2; entries c_0, ..., c_7 */
 static const double SPLIT_FORCE_7[8] = {
     0x1.d58b29cbd7853p-1,
     0x1.002f26adc3372p-3,
@@ -291,7 +291,7 @@ static const double SPLIT_FORCE_7[8] = {
     0x1.c0f97b863090ap-7,
     0x1.5983259646dd7p-5,
 };
-/* force, split law of degree 8: P(z), z = y - 1/2 */
+/* force, split law of degree 8: P(z), z = y - 1/2; entries c_0, ..., c_8 */
 static const double SPLIT_FORCE_8[9] = {
     0x1.d58e1bf346162p-1,
     0x1.001201aad37d1p-3,
@@ -303,7 +303,7 @@ static const double SPLIT_FORCE_8[9] = {
     -0x1.8c8880ec531abp-9,
     -0x1.edb59e66e5203p-6,
 };
-/* force, split law of degree 9: P(z), z = y - 1/2 */
+/* force, split law of degree 9: P(z), z = y - 1/2; entries c_0, ..., c_9 */
 static const double SPLIT_FORCE_9[10] = {
     0x1.d58e265346721p-1,
     0x1.0000dbe2b1f4fp-3,
@@ -316,7 +316,7 @@ static const double SPLIT_FORCE_9[10] = {
     -0x1.872ae6d14b74cp-10,
     0x1.5e88d3818e951p-6,
 };
-/* force, split law of degree 10: P(z), z = y - 1/2 */
+/* force, split law of degree 10: P(z), z = y - 1/2; entries c_0, ..., c_10 */
 static const double SPLIT_FORCE_10[11] = {
     0x1.d58e1b5a8bc18p-1,
     0x1.ffff38e6f610dp-4,
@@ -330,7 +330,7 @@ static const double SPLIT_FORCE_10[11] = {
     0x1.94019a0905438p-9,
     -0x1.efb4eecec96d9p-7,
 };
-/* force, split law of degree 11: P(z), z = y - 1/2 */
+/* force, split law of degree 11: P(z), z = y - 1/2; entries c_0, ..., c_11 */
 static const double SPLIT_FORCE_11[12] = {
     0x1.d58e1a4c09732p-1,
     0x1.ffffe5fdffb67p-4,
@@ -345,7 +345,7 @@ static const double SPLIT_FORCE_11[12] = {
     -0x1.b4a4181269bb6p-9,
     0x1.5d7bc9c16bf88p-7,
 };
-/* force, split law of degree 12: P(z), z = y - 1/2 */
+/* force, split law of degree 12: P(z), z = y - 1/2; entries c_0, ..., c_12 */
 static const double SPLIT_FORCE_12[13] = {
     0x1.d58e1a72af5c7p-1,
     0x1.000001f120accp-3,
@@ -361,7 +361,7 @@ static const double SPLIT_FORCE_12[13] = {
     0x1.8ba5f867c63b2p-9,
     -0x1.ebb92162193cap-8,
 };
-/* force, split law of degree 13: P(z), z = y - 1/2 */
+/* force, split law of degree 13: P(z), z = y - 1/2; entries c_0, ..., c_13 */
 static const double SPLIT_FORCE_13[14] = {
     0x1.d58e1a7aa1b34p-1,
     0x1.00000075ddc55p-3,
@@ -378,7 +378,7 @@ static const double SPLIT_FORCE_13[14] = {
     -0x1.4a42173fcb2efp-9,
     0x1.5958839fb2701p-8,
 };
-/* force, split law of degree 14: P(z), z = y - 1/2 */
+/* force, split law of degree 14: P(z), z = y - 1/2; entries c_0, ..., c_14 */
 static const double SPLIT_FORCE_14[15] = {
     0x1.d58e1a7a20433p-1,
     0x1.ffffffede2ab4p-4,
@@ -396,7 +396,7 @@ static const double SPLIT_FORCE_14[15] = {
     0x1.070f21b4fc3dfp-9,
     -0x1.e46cae0007219p-9,
 };
-/* force, split law of degree 15: P(z), z = y - 1/2 */
+/* force, split law of degree 15: P(z), z = y - 1/2; entries c_0, ..., c_15 */
 static const double SPLIT_FORCE_15[16] = {
     0x1.d58e1a79eadb5p-1,
     0x1.fffffff886c6fp-4,
@@ -415,7 +415,7 @@ static const double SPLIT_FORCE_15[16] = {
     -0x1.96b42415ad0e2p-10,
     0x1.535ece77fac4dp-9,
 };
-/* force, split law of degree 16: P(z), z = y - 1/2 */
+/* force, split law of degree 16: P(z), z = y - 1/2; entries c_0, ..., c_16 */
 static const double SPLIT_FORCE_16[17] = {
     0x1.d58e1a79ec244p-1,
     0x1.0000000024778p-3,
@@ -435,7 +435,7 @@ static const double SPLIT_FORCE_16[17] = {
     0x1.33fb97d09436dp-10,
     -0x1.db09a241e523dp-10,
 };
-/* force, split law of degree 17: P(z), z = y - 1/2 */
+/* force, split law of degree 17: P(z), z = y - 1/2; entries c_0, ..., c_17 */
 static const double SPLIT_FORCE_17[18] = {
     0x1.d58e1a79ed860p-1,
     0x1.000000001d3d4p-3,
@@ -456,7 +456,7 @@ static const double SPLIT_FORCE_17[18] = {
     -0x1.cb89db3d6ed9ep-11,
     0x1.4c2fafcfcbb2bp-10,
 };
-/* force, split law of degree 18: P(z), z = y - 1/2 */
+/* force, split law of degree 18: P(z), z = y - 1/2; entries c_0, ..., c_18 */
 static const double SPLIT_FORCE_18[19] = {
     0x1.d58e1a79ed875p-1,
     0x1.ffffffffff551p-4,
@@ -478,7 +478,7 @@ static const double SPLIT_FORCE_18[19] = {
     0x1.53009586957ccp-11,
     -0x1.d03baee5f152ep-11,
 };
-/* force, split law of degree 19: P(z), z = y - 1/2 */
+/* force, split law of degree 19: P(z), z = y - 1/2; entries c_0, ..., c_19 */
 static const double SPLIT_FORCE_19[20] = {
     0x1.d58e1a79ed7e1p-1,
     0x1.fffffffffe3cap-4,
@@ -501,7 +501,7 @@ static const double SPLIT_FORCE_19[20] = {
     -0x1.efd054bd6a34bp-12,
     0x1.4429e39eb1ec3p-11,
 };
-/* force, split law of degree 20: P(z), z = y - 1/2 */
+/* force, split law of degree 20: P(z), z = y - 1/2; entries c_0, ..., c_20 */
 static const double SPLIT_FORCE_20[21] = {
     0x1.d58e1a79ed7ddp-1,
     0x1.fffffffffffbdp-4,
@@ -525,7 +525,7 @@ static const double SPLIT_FORCE_20[21] = {
     0x1.68111ccfed0e4p-12,
     -0x1.c46e82d5b929ep-12,
 };
-/* force, split law of degree 21: P(z), z = y - 1/2 */
+/* force, split law of degree 21: P(z), z = y - 1/2; entries c_0, ..., c_21 */
 static const double SPLIT_FORCE_21[22] = {
     0x1.d58e1a79ed7e1p-1,
     0x1.000000000006cp-3,
@@ -550,7 +550,7 @@ static const double SPLIT_FORCE_21[22] = {
     -0x1.0402ef1ec8cf8p-12,
     0x1.3b8c29160de45p-12,
 };
-/* force, split law of degree 22: P(z), z = y - 1/2 */
+/* force, split law of degree 22: P(z), z = y - 1/2; entries c_0, ..., c_22 */
 static const double SPLIT_FORCE_22[23] = {
     0x1.d58e1a79ed7e1p-1,
     0x1.0000000000003p-3,
@@ -576,7 +576,7 @@ static const double SPLIT_FORCE_22[23] = {
     0x1.75c4ad0735347p-13,
     -0x1.b7ecc4b448e24p-13,
 };
-/* force, split law of degree 23: P(z), z = y - 1/2 */
+/* force, split law of degree 23: P(z), z = y - 1/2; entries c_0, ..., c_23 */
 static const double SPLIT_FORCE_23[24] = {
     0x1.d58e1a79ed7e1p-1,
     0x1.ffffffffffffap-4,
@@ -607,7 +607,7 @@ static const double SPLIT_FORCE_23[24] = {
 static const double HERTZ_C_MOMENT[1] = {
     0x1.2d97c7f3321d2p-4,
 };
-/* moment, split law of degree 6: P(z), z = y - 1/2 */
+/* moment, split law of degree 6: P(z), z = y - 1/2; entries c_0, ..., c_6 */
 static const double SPLIT_MOMENT_6[7] = {
     0x1.b60ed320b9a9bp-3,
     -0x1.7e8b638594e4cp-6,
@@ -617,7 +617,7 @@ static const double SPLIT_MOMENT_6[7] = {
     0x1.76a698a66dd35p-5,
     0x1.cd664df199601p-5,
 };
-/* moment, split law of degree 7: P(z), z = y - 1/2 */
+/* moment, split law of degree 7: P(z), z = y - 1/2; entries c_0, ..., c_7 */
 static const double SPLIT_MOMENT_7[8] = {
     0x1.b59df522dcc1fp-3,
     -0x1.8eda2f6bee213p-6,
@@ -628,7 +628,7 @@ static const double SPLIT_MOMENT_7[8] = {
     -0x1.77d130d35841ap-6,
     -0x1.7d16721c16a39p-5,
 };
-/* moment, split law of degree 8: P(z), z = y - 1/2 */
+/* moment, split law of degree 8: P(z), z = y - 1/2; entries c_0, ..., c_8 */
 static const double SPLIT_MOMENT_8[9] = {
     0x1.b58e3481e020cp-3,
     -0x1.8ddb347bb1093p-6,
@@ -640,7 +640,7 @@ static const double SPLIT_MOMENT_8[9] = {
     0x1.3ad674866497cp-7,
     0x1.34d83a952df98p-5,
 };
-/* moment, split law of degree 9: P(z), z = y - 1/2 */
+/* moment, split law of degree 9: P(z), z = y - 1/2; entries c_0, ..., c_9 */
 static const double SPLIT_MOMENT_9[10] = {
     0x1.b58dcf4d76f1fp-3,
     -0x1.8d16f5bb3effbp-6,
@@ -653,7 +653,7 @@ static const double SPLIT_MOMENT_9[10] = {
     -0x1.137e33ad88077p-9,
     -0x1.ec7bd437e3024p-6,
 };
-/* moment, split law of degree 10: P(z), z = y - 1/2 */
+/* moment, split law of degree 10: P(z), z = y - 1/2; entries c_0, ..., c_10 */
 static const double SPLIT_MOMENT_10[11] = {
     0x1.b58e13769d5afp-3,
     -0x1.8d04d07f3c7d9p-6,
@@ -667,7 +667,7 @@ static const double SPLIT_MOMENT_10[11] = {
     -0x1.e2c5cb8f1bbfdp-10,
     0x1.834e4f4f31260p-6,
 };
-/* moment, split law of degree 11: P(z), z = y - 1/2 */
+/* moment, split law of degree 11: P(z), z = y - 1/2; entries c_0, ..., c_11 */
 static const double SPLIT_MOMENT_11[12] = {
     0x1.b58e1bc4813fep-3,
     -0x1.8d094631967eap-6,
@@ -682,7 +682,7 @@ static const double SPLIT_MOMENT_11[12] = {
     0x1.df02968d6565bp-9,
     -0x1.2d18dc4f4c2a2p-6,
 };
-/* moment, split law of degree 12: P(z), z = y - 1/2 */
+/* moment, split law of degree 12: P(z), z = y - 1/2; entries c_0, ..., c_12 */
 static const double SPLIT_MOMENT_12[13] = {
     0x1.b58e1abadf8bcp-3,
     -0x1.8d0a3b0a7b5c9p-6,
@@ -698,7 +698,7 @@ static const double SPLIT_MOMENT_12[13] = {
     -0x1.15e3bfdcb44d6p-8,
     0x1.cf99d752d4113p-7,
 };
-/* moment, split law of degree 13: P(z), z = y - 1/2 */
+/* moment, split law of degree 13: P(z), z = y - 1/2; entries c_0, ..., c_13 */
 static const double SPLIT_MOMENT_13[14] = {
     0x1.b58e1a7479207p-3,
     -0x1.8d0a262802daep-6,
@@ -715,7 +715,7 @@ static const double SPLIT_MOMENT_13[14] = {
     0x1.109b0cfa30929p-8,
     -0x1.61eea056d77d8p-7,
 };
-/* moment, split law of degree 14: P(z), z = y - 1/2 */
+/* moment, split law of degree 14: P(z), z = y - 1/2; entries c_0, ..., c_14 */
 static const double SPLIT_MOMENT_14[15] = {
     0x1.b58e1a77eb5bap-3,
     -0x1.8d0a1ce605b1fp-6,
@@ -733,7 +733,7 @@ static const double SPLIT_MOMENT_14[15] = {
     -0x1.ebdde88e6e303p-9,
     0x1.0c42bfd7602e9p-7,
 };
-/* moment, split law of degree 15: P(z), z = y - 1/2 */
+/* moment, split law of degree 15: P(z), z = y - 1/2; entries c_0, ..., c_15 */
 static const double SPLIT_MOMENT_15[16] = {
     0x1.b58e1a7a01249p-3,
     -0x1.8d0a1d26096e7p-6,
@@ -752,7 +752,7 @@ static const double SPLIT_MOMENT_15[16] = {
     0x1.a5d889ad45f1dp-9,
     -0x1.94192267b97bap-8,
 };
-/* moment, split law of degree 16: P(z), z = y - 1/2 */
+/* moment, split law of degree 16: P(z), z = y - 1/2; entries c_0, ..., c_16 */
 static const double SPLIT_MOMENT_16[17] = {
     0x1.b58e1a79fccc2p-3,
     -0x1.8d0a1d77a629ep-6,
@@ -772,7 +772,7 @@ static const double SPLIT_MOMENT_16[17] = {
     -0x1.5daed5d6b9c4dp-9,
     0x1.2ead3d2b31ac5p-8,
 };
-/* moment, split law of degree 17: P(z), z = y - 1/2 */
+/* moment, split law of degree 17: P(z), z = y - 1/2; entries c_0, ..., c_17 */
 static const double SPLIT_MOMENT_17[18] = {
     0x1.b58e1a79ed5f5p-3,
     -0x1.8d0a1d786f788p-6,
@@ -793,7 +793,7 @@ static const double SPLIT_MOMENT_17[18] = {
     0x1.1ad50635df256p-9,
     -0x1.c332b2866d3f1p-9,
 };
-/* moment, split law of degree 18: P(z), z = y - 1/2 */
+/* moment, split law of degree 18: P(z), z = y - 1/2; entries c_0, ..., c_18 */
 static const double SPLIT_MOMENT_18[19] = {
     0x1.b58e1a79ed0aap-3,
     -0x1.8d0a1d75baf06p-6,
@@ -815,7 +815,7 @@ static const double SPLIT_MOMENT_18[19] = {
     -0x1.c116aabf16e54p-10,
     0x1.4ed3d3d7a59eep-9,
 };
-/* moment, split law of degree 19: P(z), z = y - 1/2 */
+/* moment, split law of degree 19: P(z), z = y - 1/2; entries c_0, ..., c_19 */
 static const double SPLIT_MOMENT_19[20] = {
     0x1.b58e1a79ed7c5p-3,
     -0x1.8d0a1d75a0e71p-6,
@@ -838,7 +838,7 @@ static const double SPLIT_MOMENT_19[20] = {
     0x1.5f5d0ec64cfacp-10,
     -0x1.eefcff602b35cp-10,
 };
-/* moment, split law of degree 20: P(z), z = y - 1/2 */
+/* moment, split law of degree 20: P(z), z = y - 1/2; entries c_0, ..., c_20 */
 static const double SPLIT_MOMENT_20[21] = {
     0x1.b58e1a79ed818p-3,
     -0x1.8d0a1d75b76d1p-6,
@@ -862,7 +862,7 @@ static const double SPLIT_MOMENT_20[21] = {
     -0x1.0fad3e023e3adp-10,
     0x1.6c94e0200cb80p-10,
 };
-/* moment, split law of degree 21: P(z), z = y - 1/2 */
+/* moment, split law of degree 21: P(z), z = y - 1/2; entries c_0, ..., c_21 */
 static const double SPLIT_MOMENT_21[22] = {
     0x1.b58e1a79ed7e3p-3,
     -0x1.8d0a1d75b8cc8p-6,
@@ -887,7 +887,7 @@ static const double SPLIT_MOMENT_21[22] = {
     0x1.a00bdef07b8f3p-11,
     -0x1.0baa7bc867db4p-10,
 };
-/* moment, split law of degree 22: P(z), z = y - 1/2 */
+/* moment, split law of degree 22: P(z), z = y - 1/2; entries c_0, ..., c_22 */
 static const double SPLIT_MOMENT_22[23] = {
     0x1.b58e1a79ed7e0p-3,
     -0x1.8d0a1d75b8130p-6,
@@ -913,7 +913,7 @@ static const double SPLIT_MOMENT_22[23] = {
     -0x1.3bf6df00e14f0p-11,
     0x1.87df2bf52512bp-11,
 };
-/* moment, split law of degree 23: P(z), z = y - 1/2 */
+/* moment, split law of degree 23: P(z), z = y - 1/2; entries c_0, ..., c_23 */
 static const double SPLIT_MOMENT_23[24] = {
     0x1.b58e1a79ed7e1p-3,
     -0x1.8d0a1d75b803ep-6,

@@ -216,15 +216,9 @@ def c_source() -> str:
 def _table_notes() -> dict[str, str]:
     from . import friction_kernels as fk
     from . import split_laws
-
     from . import uniform_kernels as uk
 
-    notes = {**fk.table_notes(), **uk.table_notes()}
-    for name in ("force", "moment"):
-        for law in split_laws.split_ladder(name):
-            notes[split_laws.table_name(name, law.degree)] = (f"{name}, split law of degree {law.degree}: P(z), "
-                                                              f"z = y - {split_laws.CENTRE}")
-    return notes
+    return {**fk.table_notes(), **uk.table_notes(), **split_laws.table_notes()}
 
 
 def write(folder: str | Path) -> list[Path]:

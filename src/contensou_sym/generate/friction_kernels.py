@@ -189,13 +189,14 @@ def coefficients(name: str) -> tuple[float, ...]:
 
 def table_name(name: str, piece: str) -> str:
     """The coefficient table of a piece: ``HERTZ_P_<QUANTITY>`` (k > 1: c0_hi, c0_lo, c_1, …, c_d of
-    P_q), ``HERTZ_C_<QUANTITY>`` (k ≤ 1 plainly: the constant c of c·k^j·E(v)) or
-    ``HERTZ_K_<QUANTITY>`` (k ≤ 1 compensated: :func:`inner_constants`).
+    P_q), ``HERTZ_C_<QUANTITY>`` (k ≤ 1 plainly: the constant c of c·k^j·E(v)),
+    ``HERTZ_K_<QUANTITY>`` (k ≤ 1 compensated: :func:`inner_constants`) or ``HERTZ_R_<QUANTITY>``
+    (k > 1, the moment: 4/c0_hi, :func:`compensated_outer`).
 
     >>> table_name("moment_about_ic", "outer"), table_name("force", "plain"), table_name("moment", "compensated")
     ('HERTZ_P_MOMENT_ABOUT_IC', 'HERTZ_C_FORCE', 'HERTZ_K_MOMENT')
     """
-    return f"HERTZ_{dict(outer='P', plain='C', compensated='K')[piece]}_{name.upper()}"
+    return f"HERTZ_{dict(outer='P', plain='C', compensated='K', reciprocal='R')[piece]}_{name.upper()}"
 
 
 def table_notes() -> dict[str, str]:
@@ -210,10 +211,11 @@ def table_notes() -> dict[str, str]:
         out[table_name(name, "outer")] = (f"{name}, k > 1: P(z) = sum c_j z^j, z = t - 1/2, degree {d}; "
                                           f"entries c0_hi, c0_lo, c_1, ..., c_{d}")
         form = stable_forms.inner_form(name)
-        out[table_name(name, "compensated")] = (f"{name}, k <= 1: c E(v) = K_0 + K_1 v + K_2 v^2, K_i = c e_i, "
-                                                f"c = {form.const}; entries K_0 hi, lo, K_1 hi, lo, K_2")
         out[table_name(name, "plain")] = f"{name}, k <= 1: c = {form.const} of c k^{form.j} E(v)"
-        out[f"HERTZ_R_{name.upper()}"] = f"{name}, k > 1: 4/c0_hi rounded (q 4/c0_hi is 1/d to a few ulps)"
+        if stable_forms.has_compensated_form(name):
+            out[table_name(name, "compensated")] = (f"{name}, k <= 1: c E(v) = K_0 + K_1 v + K_2 v^2, K_i = c e_i, "
+                                                    f"c = {form.const}; entries K_0 hi, lo, K_1 hi, lo, K_2")
+    out[table_name("moment", "reciprocal")] = "moment, k > 1: 4/c0_hi rounded (q 4/c0_hi is 1/d to a few ulps)"
     return out
 
 
@@ -360,7 +362,7 @@ def compensated_outer(name: str, c0: Node, R: Node) -> tuple[Node, list[tuple[st
     if name == "moment_about_ic":
         return (where(big, (c0 + R) * k, v("hh") + (v("he") + R * kc)),
                 [(v("hh").name, c0 * kc), (v("he").name, product_error(c0, kc))])
-    (inv,) = coefficient_table(f"HERTZ_R_{name.upper()}", (4.0 / c0.value,))
+    (inv,) = coefficient_table(table_name(name, "reciprocal"), (4.0 / c0.value,))
     c4 = 0.25 * c0
     stmts = [(v("dl").name, ((0.5 * kc) - d) + (0.25 * S)),
              (v("q").name, c4 / d),
@@ -781,9 +783,11 @@ def compensated_bound(name: str) -> float:
         return math.inf
     form = stable_forms.inner_form(name)
     K0h, K0l, K1h, K1l, K2 = inner_constants(name)
-    vh, vl, al = Var("vh"), Var("vl"), Var("al")
-    lo_prog = Program(("vh", "vl", "al"), (("lo", ((Const(K0l) + al) + (((Const(K1h) + Const(2.0 * K2) * vh) * vl)
-                                                                        + Const(K1l) * vh)) + Const(K2) * (vh * vh)),), ("lo",))
+    tag = TAGS[name]
+    # the kernel's own statement for lo, its inputs vh, vl and al taken as exact floats of the box
+    vh, vl = {"k2": (f"{tag}_ph", f"{tag}_pl"), "w_in": (f"{tag}_wh", f"{tag}_wl")}[form.var]
+    lo_name = f"{tag}_lo"
+    lo_prog = Program((vh, vl, f"{tag}_al"), ((lo_name, dict(_compensated(form, tag))[lo_name]),), (lo_name,))
     vfun = {"k2": lambda x: x * x, "w_in": lambda x: (1 - x) * (1 + x)}[form.var]
     split_rest = mul_up(2.0**-100, add_up(abs(K0h), abs(K1h)))
     worst = 0.0
@@ -792,7 +796,7 @@ def compensated_bound(name: str) -> float:
         vlm = mul_up(2 * U, max(1.0, vs[1]))             # |vl| = |v − vh|
         vbox = Interval(max(0.0, down(down(vs[0]) - vlm)), up(up(vs[1]) + vlm))
         alm = mul_up(U, mul_up(abs(K1h), vbox.mag()))
-        b = analyse(lo_prog, {"vh": vbox, "vl": Interval(-vlm, vlm), "al": Interval(-alm, alm)})["lo"]
+        b = analyse(lo_prog, {vh: vbox, vl: Interval(-vlm, vlm), f"{tag}_al": Interval(-alm, alm)})[lo_name]
         V = Interval.of(K0h) + Interval.of(K1h) * vbox + Interval.of(K2) * (vbox * vbox)
         vmin = down(V.mig() - up(abs(K0l) + mul_up(abs(K1l), vbox.mag())))   # |V| with the low parts
         if vmin <= 0:

@@ -24,6 +24,7 @@ from ..derive.calculus import DerivationError, is_zero
 from ..derive.pade import QUANTITY_NAMES
 from ..derive.rational import MAX_DEGREE, Law, fit_all, law_from_free
 from . import _ladder_data
+from .straight_line import table_lines
 
 __all__ = ["pade_rung", "minimax_law", "ladder", "ladder_data_source", "committed_ladder_data_source",
            "write_ladder_data", "ladder_data_problems", "proved_row_problems", "kernel_rounding_bound",
@@ -456,9 +457,8 @@ def numeric_source() -> str:
             f64 = float(rounding)
             f64 = f64 if Fraction(f64) >= rounding else math.nextafter(f64, math.inf)
             tp, tq = table_names(key)
-            for table, values, what in ((tp, num, "numerator P"), (tq, den, "denominator Q")):
-                head += [f"# {law.name} law of the {name}: {what}, increasing powers of t",
-                         f"{table} = (", *(f"    {c!r}," for c in values), ")"]
+            head += table_lines({tp: num, tq: den}, {tp: f"{law.name} law of the {name}: numerator P, increasing powers of t",
+                                                     tq: f"{law.name} law of the {name}: denominator Q, increasing powers of t"})
             laws.append(f"    ({key!r}, {law.name!r}, {name!r}, {law.n}, {tp}, {tq}, "
                         f"{err!r}, {float(kmax)!r}, {f64!r}, True),")
             body += _kernel_src(key, name, num, den)

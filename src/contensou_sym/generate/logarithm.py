@@ -42,7 +42,7 @@ import mpmath
 from .rounding import Bound, Interval, RoundingError, add_up, analyse, div_up, down, mul_up, up
 from .straight_line import Const, Node, Program, Var, coefficient_table, horner2, where
 
-__all__ = ["LN2_HI", "LN2_LO", "NTERMS", "coefficients", "model_error", "model_effect", "model_holds",
+__all__ = ["LN2_HI", "LN2_LO", "NTERMS", "TABLE", "coefficients", "model_error", "model_effect", "model_holds",
            "log_statements", "relative_bound", "log_rule", "log_slope", "log_interval", "CALLS"]
 
 LN2_HI = float.fromhex("0x1.62e42fee00000p-1")   # ln 2 to 32 bits (fdlibm's ln2_hi)
@@ -50,6 +50,8 @@ LN2_LO = float.fromhex("0x1.a39ef35793c76p-33")  # ln 2 − LN2_HI, rounded
 SQRT_HALF = float.fromhex("0x1.6a09e667f3bcdp-1")
 #: coefficients of P (degree NTERMS − 1 in z)
 NTERMS = 7
+#: the name of P's coefficient table in the generated files
+TABLE = "LN_P"
 STEPS = (32, 16, 8, 4, 2, 1)
 #: the budget of the model in ln, relative (:func:`model_holds`)
 MODEL_BUDGET = Fraction(1, 2**57)
@@ -189,7 +191,7 @@ def log_statements(x: Node, tag: str) -> tuple[list[tuple[str, Node]], Var]:
 
 def _reduced(x: Var, e: Var, tag: str) -> list[tuple[str, Node]]:
     f, s, z, w, R = (Var(f"{tag}_{n}") for n in ("f", "s", "z", "w", "R"))
-    even, odd = horner2(coefficient_table("LN_P", coefficients()), z, w)
+    even, odd = horner2(coefficient_table(TABLE, coefficients()), z, w)
     return [(f.name, x - 1.0), (s.name, f / (2.0 + f)), (z.name, s * s), (w.name, z * z),
             (R.name, z * (even if odd is None else even + z * odd)),
             (f"{tag}_log", e * LN2_HI + (e * LN2_LO + (f - s * (f - R))))]

@@ -251,6 +251,17 @@ def table_name(name: str, degree: int) -> str:
     return f"SPLIT_{name.upper()}_{degree}"
 
 
+def table_notes() -> dict[str, str]:
+    """One comment line per split law's coefficient table.
+
+    >>> table_notes()["SPLIT_FORCE_6"]
+    'force, split law of degree 6: P(z), z = y - 1/2; entries c_0, ..., c_6'
+    """
+    return {table_name(n, law.degree): f"{n}, split law of degree {law.degree}: P(z), z = y - {CENTRE}; "
+                                        f"entries c_0, ..., c_{law.degree}"
+            for n in QUANTITY_NAMES for law in split_ladder(n)}
+
+
 def split_program(parts: Sequence[tuple[str, Sequence[float]]]) -> Program:
     """The branch-free program of split laws (quantity, coefficients in z) sharing y: k ≤ 1 the
     exact polynomial, k > 1 P(y) or P(y)/k, both computed and one selected (so that the loop
@@ -352,11 +363,9 @@ def numeric_source() -> str:
     used = tables(prog.body for _, prog in programs)
     # the k <= 1 constants that the exact kernels hold too are imported from them, the rest defined here
     exact = tables(p.body for _, names, _ in FUNCTIONS for p in (inner_program(names), outer_program(names)))
-    shared = [t for t in used if t in exact and exact[t][:len(used[t])] == used[t]]
+    shared = [t for t in used if exact.get(t) == used[t]]
     head += [f"from ._friction_generated import {', '.join(shared)}", ""] if shared else [""]
-    notes = {table_name(n, d): f"{n}, split law of degree {d}: P(z), z = y - {CENTRE}; entries c_0, ..., c_{d}"
-             for n, d in coeffs_of}
-    head += table_lines({t: v for t, v in used.items() if t not in shared}, {**friction_table_notes(), **notes})
+    head += table_lines({t: v for t, v in used.items() if t not in shared}, {**friction_table_notes(), **table_notes()})
     for fname, prog in programs:
         body += _kernel_text(fname, prog)
     return "\n".join(head + [""] + laws + body) + "\n"

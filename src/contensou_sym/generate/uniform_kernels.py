@@ -288,7 +288,7 @@ def table(key: str, part: str) -> tuple:
 
 def table_notes() -> dict[str, str]:
     """One comment line per coefficient table of the uniform kernels (and the logarithm's)."""
-    out = {"LN_P": f"ln(1 + f) = f - s(f - z P(z)), s = f/(2 + f), z = s^2: P, minimax of degree {logarithm.NTERMS - 1}"}
+    out = {logarithm.TABLE: f"ln(1 + f) = f - s(f - z P(z)), s = f/(2 + f), z = s^2: P, minimax of degree {logarithm.NTERMS - 1}"}
     for key in uniform_fits.SPECS:
         r, t = coefficients(key)
         out[table(key, "R")[0].table] = f"{key}: R(z), z = m1 - 1/2 (or 1/8 - 1/k^2); entries r0_hi, r0_lo, r_1, ..., r_{len(r) - 2}"
@@ -300,9 +300,8 @@ def table_notes() -> dict[str, str]:
 def _selected(a: tuple, b: tuple) -> tuple:
     """Coefficients a on k ≤ 1, b on k > 1 (selections; the shorter padded with zeros)."""
     n = max(len(a), len(b))
-    a, b = tuple(a) + (0.0,) * (n - len(a)), tuple(b) + (0.0,) * (n - len(b))
-    return tuple(x if (x.value if isinstance(x, Const) else x) == (y.value if isinstance(y, Const) else y)
-                 else where(Var("k") <= 1.0, x, y) for x, y in zip(a, b))
+    a, b = tuple(a) + (Const(0.0),) * (n - len(a)), tuple(b) + (Const(0.0),) * (n - len(b))
+    return tuple(x if x.value == y.value else where(Var("k") <= 1.0, x, y) for x, y in zip(a, b))
 
 
 def _value(name: str) -> list[tuple[str, Node]]:
